@@ -1,0 +1,230 @@
+//! The exact solution basis of one rod's axial field equation.
+//!
+//! In the frequency domain each link obeys `U'' + z U = q` with `z = k^2 = rho (w^2 + Omega^2) / E*`
+//! (derived per link by the macro). The homogeneous solutions used everywhere are
+//!
+//! ```text
+//! C(z, s) = cos(k s)            C' = -z l S
+//! S(z, s) = sin(k s) / (k l)    S' = C / l
+//! ```
+//!
+//! Both are entire functions of `z` (no branch at `z = 0`, real and hyperbolic for `z < 0`), and
+//! dimensionless, so boundary systems built from them stay well scaled and pass smoothly through
+//! the free rod's drift mode (`z = 0`) and past the critical speed (`z < 0`).
+
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+use crate::Complex;
+
+/// Float functions: `std` when it is on, `libm` otherwise.
+pub mod float {
+    macro_rules! unary {
+        ($($(#[$doc:meta])* $name:ident),*) => {$(
+            $(#[$doc])*
+            #[inline]
+            pub fn $name(x: f64) -> f64 {
+                #[cfg(feature = "std")]
+                {
+                    x.$name()
+                }
+                #[cfg(not(feature = "std"))]
+                {
+                    libm::$name(x)
+                }
+            }
+        )*};
+    }
+    unary!(
+        /// Square root.
+        sqrt,
+        /// Sine.
+        sin,
+        /// Cosine.
+        cos,
+        /// Tangent.
+        tan,
+        /// Hyperbolic sine.
+        sinh,
+        /// Hyperbolic cosine.
+        cosh,
+        /// Inverse hyperbolic tangent.
+        atanh,
+        /// Round toward negative infinity.
+        floor
+    );
+
+    /// Four-quadrant arctangent of `y / x`.
+    #[inline]
+    pub fn atan2(y: f64, x: f64) -> f64 {
+        #[cfg(feature = "std")]
+        {
+            y.atan2(x)
+        }
+        #[cfg(not(feature = "std"))]
+        {
+            libm::atan2(y, x)
+        }
+    }
+
+    /// `sqrt(x^2 + y^2)` without overflow.
+    #[inline]
+    pub fn hypot(x: f64, y: f64) -> f64 {
+        #[cfg(feature = "std")]
+        {
+            x.hypot(y)
+        }
+        #[cfg(not(feature = "std"))]
+        {
+            libm::hypot(x, y)
+        }
+    }
+}
+
+/// Below this `|z s^2|` the basis is evaluated from its Taylor series (error < 1e-25).
+const SERIES_LIMIT: f64 = 1e-6;
+
+/// A number the rod solvers work in: `f64` (undamped spectra) or `Complex<f64>` (complex
+/// modulus, receptance).
+pub trait Scalar:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + Mul<f64, Output = Self>
+    + PartialEq
+{
+    /// The real number `x`.
+    fn real(x: f64) -> Self;
+    /// The modulus.
+    fn modulus(self) -> f64;
+    /// `(C(z, s), S(z, s))` for a link of length `l`.
+    fn basis(z: Self, l: f64, s: f64) -> (Self, Self);
+}
+
+impl Scalar for f64 {
+    #[inline]
+    fn real(x: f64) -> Self {
+        x
+    }
+    #[inline]
+    fn modulus(self) -> f64 {
+        self.abs()
+    }
+    #[inline]
+    fn basis(z: f64, l: f64, s: f64) -> (f64, f64) {
+        let x = z * s * s;
+        if x.abs() < SERIES_LIMIT {
+            return series(x, s / l);
+        }
+        if z > 0.0 {
+            // cos(k s), sin(k s) / (k l)
+            let k = float::sqrt(z);
+            (float::cos(k * s), float::sin(k * s) / (k * l))
+        } else {
+            // z = -kappa^2: cosh(kappa s), sinh(kappa s) / (kappa l)
+            let kappa = float::sqrt(-z);
+            (float::cosh(kappa * s), float::sinh(kappa * s) / (kappa * l))
+        }
+    }
+}
+
+impl Scalar for Complex<f64> {
+    #[inline]
+    fn real(x: f64) -> Self {
+        Complex::new(x, 0.0)
+    }
+    #[inline]
+    fn modulus(self) -> f64 {
+        float::hypot(self.re, self.im)
+    }
+    #[inline]
+    fn basis(z: Self, l: f64, s: f64) -> (Self, Self) {
+        let x = z * (s * s);
+        if x.modulus() < SERIES_LIMIT {
+            return series(x, s / l);
+        }
+        let k = csqrt(z);
+        let ks = k * s;
+        // cos(a + ib) = cos a cosh b - i sin a sinh b;  sin(a + ib) = sin a cosh b + i cos a sinh b
+        let (sa, ca) = (float::sin(ks.re), float::cos(ks.re));
+        let (sb, cb) = (float::sinh(ks.im), float::cosh(ks.im));
+        let cos = Complex::new(ca * cb, -sa * sb);
+        let sin = Complex::new(sa * cb, ca * sb);
+        (cos, sin / (k * l))
+    }
+}
+
+/// `C = 1 - x/2 + x^2/24 - x^3/720`, `S = (s/l)(1 - x/6 + x^2/120 - x^3/5040)` with `x = z s^2`.
+#[inline]
+fn series<T: Scalar>(x: T, s_over_l: f64) -> (T, T) {
+    let one = T::real(1.0);
+    let c = one - x * (1.0 / 2.0) + x * x * (1.0 / 24.0) - x * x * x * (1.0 / 720.0);
+    let s = (one - x * (1.0 / 6.0) + x * x * (1.0 / 120.0) - x * x * x * (1.0 / 5040.0)) * s_over_l;
+    (c, s)
+}
+
+/// Principal square root of a complex number.
+#[inline]
+pub fn csqrt(z: Complex<f64>) -> Complex<f64> {
+    let r = float::hypot(z.re, z.im);
+    if r == 0.0 {
+        return Complex::new(0.0, 0.0);
+    }
+    // sqrt(z) = sqrt((r + re) / 2) + i sign(im) sqrt((r - re) / 2)
+    let re = float::sqrt(0.5 * (r + z.re));
+    let im = float::sqrt(0.5 * (r - z.re));
+    Complex::new(re, if z.im < 0.0 { -im } else { im })
+}
+
+/// The four end values `[U(0), U'(0), U(l), U'(l)]` of the basis functions `C` and `S`, as the
+/// columns of a 4x2 table: the boundary functionals derived by the macro act on these.
+#[inline]
+pub fn end_values<T: Scalar>(z: T, l: f64) -> [[T; 2]; 4] {
+    let (c, s) = T::basis(z, l, l);
+    let zero = T::real(0.0);
+    [
+        [T::real(1.0), zero],          // C(0) = 1, S(0) = 0
+        [zero, T::real(1.0 / l)],      // C'(0) = 0, S'(0) = 1 / l
+        [c, s],                        // C(l), S(l)
+        [-(z * s) * l, c * (1.0 / l)], // C'(l) = -z l S(l), S'(l) = C(l) / l
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn basis_matches_trigonometric_and_hyperbolic_forms() {
+        let l = 0.8;
+        for &(z, s) in &[(25.0, 0.3), (-16.0, 0.7), (1e-9, 0.5), (400.0, 0.8)] {
+            let (c, sb) = f64::basis(z, l, s);
+            let (ce, se) = if z > 0.0 {
+                let k = z.sqrt();
+                ((k * s).cos(), (k * s).sin() / (k * l))
+            } else {
+                let k = (-z).sqrt();
+                ((k * s).cosh(), (k * s).sinh() / (k * l))
+            };
+            assert!((c - ce).abs() < 1e-13 && (sb - se).abs() < 1e-13, "z = {z}");
+        }
+    }
+
+    #[test]
+    fn complex_basis_agrees_with_real_on_the_real_axis_and_the_wronskian_holds() {
+        let l = 1.3;
+        for &z in &[37.0, -12.0, 1e-8] {
+            let (c, s) = f64::basis(z, l, 1.1);
+            let (cc, sc) = Complex::basis(Complex::new(z, 0.0), l, 1.1);
+            assert!((cc.re - c).abs() < 1e-13 && (sc.re - s).abs() < 1e-13);
+            assert!(cc.im.abs() < 1e-15 && sc.im.abs() < 1e-15);
+        }
+        // C^2 + z l^2 S^2 = cos^2 + sin^2 = 1 holds for complex z too.
+        let z = Complex::new(50.0, -0.3);
+        let (c, s) = Complex::basis(z, l, 0.9);
+        let w = c * c + z * s * s * (l * l);
+        assert!((w - Complex::new(1.0, 0.0)).modulus() < 1e-12);
+    }
+}

@@ -1,0 +1,140 @@
+//! Small dense solves on the stack.
+#![allow(
+    clippy::needless_range_loop,
+    reason = "index loops mirror the elimination formulas"
+)]
+
+use nalgebra::{ComplexField, Const, DimMin, SMatrix, SVector};
+
+use crate::basis::Scalar;
+
+/// Relative pivot below which a boundary system counts as singular (the response is unbounded).
+pub const SINGULAR_PIVOT: f64 = 1e-13;
+
+/// Solves `m x = b` by LU with partial pivoting after scaling each row to unit max-norm.
+///
+/// Returns `None` when a pivot of the scaled system is below [`SINGULAR_PIVOT`] times the
+/// largest: the system is at (or numerically indistinguishable from) a resonance.
+pub fn solve<T, const D: usize>(m: [[T; D]; D], b: [T; D]) -> Option<[T; D]>
+where
+    T: Scalar + ComplexField,
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let mut a = SMatrix::<T, D, D>::from_fn(|i, j| m[i][j]);
+    let mut rhs = SVector::<T, D>::from_fn(|i, _| b[i]);
+    for i in 0..D {
+        let scale = (0..D).map(|j| Scalar::modulus(m[i][j])).fold(0.0, f64::max);
+        if scale == 0.0 || !scale.is_finite() {
+            return None;
+        }
+        for j in 0..D {
+            a[(i, j)] = a[(i, j)] * (1.0 / scale);
+        }
+        rhs[i] = rhs[i] * (1.0 / scale);
+    }
+    let lu = a.lu();
+    let u = lu.u();
+    let pivots = (0..D).map(|i| Scalar::modulus(u[(i, i)]));
+    let (lo, hi) = pivots.fold((f64::INFINITY, 0.0_f64), |(lo, hi), p| {
+        (lo.min(p), hi.max(p))
+    });
+    if lo.is_nan() || lo <= SINGULAR_PIVOT * hi {
+        return None;
+    }
+    if !lu.solve_mut(&mut rhs) {
+        return None;
+    }
+    Some(core::array::from_fn(|i| rhs[i]))
+}
+
+/// Determinant of a 2x2 matrix, `a d - b c`.
+#[inline]
+pub fn det2<T: Scalar>(m: [[T; 2]; 2]) -> T {
+    m[0][0] * m[1][1] - m[0][1] * m[1][0]
+}
+
+/// The number of negative eigenvalues of a symmetric matrix (Sylvester's law of inertia), from
+/// an `L D L^T` factorisation with symmetric diagonal pivoting.
+///
+/// A zero eigenvalue counts as non-negative.
+pub fn negative_eigenvalues<const D: usize>(mut m: [[f64; D]; D]) -> usize {
+    let mut negatives = 0;
+    let mut active = [true; D];
+    for _ in 0..D {
+        // Largest remaining diagonal entry as pivot: keeps the elimination stable.
+        let mut p = usize::MAX;
+        for i in 0..D {
+            if active[i] && (p == usize::MAX || m[i][i].abs() > m[p][p].abs()) {
+                p = i;
+            }
+        }
+        if m[p][p] == 0.0 {
+            // A zero diagonal with a coupling q: the congruence x_p += x_q keeps the inertia
+            // and makes the pivot 2 m[p][q] (the 2x2 block [[0, b], [b, 0]] has one negative).
+            let q = (0..D)
+                .filter(|&q| active[q] && q != p)
+                .max_by(|&a, &b| m[p][a].abs().total_cmp(&m[p][b].abs()));
+            if let Some(q) = q.filter(|&q| m[p][q] != 0.0) {
+                for j in 0..D {
+                    m[p][j] += m[q][j];
+                }
+                for i in 0..D {
+                    m[i][p] += m[i][q];
+                }
+            }
+        }
+        active[p] = false;
+        let d = m[p][p];
+        if d < 0.0 {
+            negatives += 1;
+        }
+        if d == 0.0 {
+            continue;
+        }
+        for i in 0..D {
+            if !active[i] {
+                continue;
+            }
+            let f = m[i][p] / d;
+            for j in 0..D {
+                if active[j] {
+                    m[i][j] -= f * m[p][j];
+                }
+            }
+        }
+    }
+    negatives
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Complex;
+
+    #[test]
+    fn solves_a_complex_system_and_refuses_a_singular_one() {
+        let m = [
+            [Complex::new(2.0, 1.0), Complex::new(0.5, 0.0)],
+            [Complex::new(-1.0, 0.0), Complex::new(3.0, -2.0)],
+        ];
+        let b = [Complex::new(1.0, 0.0), Complex::new(0.0, 1.0)];
+        let x = solve(m, b).unwrap();
+        for i in 0..2 {
+            let r = m[i][0] * x[0] + m[i][1] * x[1] - b[i];
+            assert!(Scalar::modulus(r) < 1e-14);
+        }
+        assert!(solve([[1.0, 2.0], [2.0, 4.0]], [1.0, 0.0]).is_none());
+    }
+
+    #[test]
+    fn counts_negative_eigenvalues() {
+        assert_eq!(negative_eigenvalues([[1.0, 0.0], [0.0, -2.0]]), 1);
+        assert_eq!(negative_eigenvalues([[0.0, 1.0], [1.0, 0.0]]), 1); // eigenvalues +-1
+        assert_eq!(
+            negative_eigenvalues([[2.0, -1.0, 0.0], [-1.0, 2.0, -1.0], [0.0, -1.0, 2.0]]),
+            0
+        );
+        assert_eq!(negative_eigenvalues([[-1.0, 3.0], [3.0, -1.0]]), 1); // eigenvalues 2, -4
+        assert_eq!(negative_eigenvalues([[-5.0]]), 1);
+    }
+}

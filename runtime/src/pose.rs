@@ -1,0 +1,67 @@
+use crate::error::{Error, finite};
+
+/// The frozen joint state of an `N`-link chain: relative joint angles `phi_j` (rad), rates
+/// `omega_j` (rad/s) and angular accelerations `eps_j` (rad/s^2), joint `j` driving link `j`.
+///
+/// Absolute quantities follow by summation: `theta_i = phi_1 + ... + phi_i`, and likewise the
+/// absolute rate `Omega_i` and acceleration; the generated solvers compute those sums as derived.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose<const N: usize> {
+    /// Relative joint angles `phi_j`, rad.
+    pub angles: [f64; N],
+    /// Relative joint rates `omega_j = d phi_j / dt`, rad/s.
+    pub rates: [f64; N],
+    /// Relative joint accelerations `eps_j = d omega_j / dt`, rad/s^2.
+    pub accelerations: [f64; N],
+}
+
+impl<const N: usize> Pose<N> {
+    /// A pose with the given angles and rates and no angular acceleration.
+    pub const fn new(angles: [f64; N], rates: [f64; N]) -> Self {
+        Pose {
+            angles,
+            rates,
+            accelerations: [0.0; N],
+        }
+    }
+
+    /// All joints at zero angle, at rest.
+    pub const fn at_rest() -> Self {
+        Pose::new([0.0; N], [0.0; N])
+    }
+
+    /// The same pose with the given joint accelerations.
+    pub const fn with_accelerations(mut self, accelerations: [f64; N]) -> Self {
+        self.accelerations = accelerations;
+        self
+    }
+
+    /// A pose whose every relative rate is zero but the first: the chain turns rigidly at `rate`.
+    pub const fn rigid(angles: [f64; N], rate: f64) -> Self {
+        let mut rates = [0.0; N];
+        if N > 0 {
+            rates[0] = rate;
+        }
+        Pose::new(angles, rates)
+    }
+
+    /// `Err(NonFinite)` if any component is NaN or infinite.
+    pub fn check(&self) -> Result<(), Error> {
+        for &a in &self.angles {
+            finite(a, "pose.angles")?;
+        }
+        for &r in &self.rates {
+            finite(r, "pose.rates")?;
+        }
+        for &e in &self.accelerations {
+            finite(e, "pose.accelerations")?;
+        }
+        Ok(())
+    }
+}
+
+impl<const N: usize> Default for Pose<N> {
+    fn default() -> Self {
+        Pose::at_rest()
+    }
+}
