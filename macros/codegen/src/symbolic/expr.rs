@@ -1,0 +1,535 @@
+//! Expressions in one canonical form.
+//!
+//! An [`Expr`] is an immutable tree behind an `Rc`: cloning shares the subtree. Every
+//! constructor returns the canonical form, so two equal expressions are equal trees:
+//! sums and products are flattened, like terms and like factors are merged, numbers are folded,
+//! children are sorted, and `sin`/`cos` take the canonical sign of their argument.
+
+use std::collections::BTreeMap;
+use std::fmt;
+use std::rc::Rc;
+
+/// A link parameter of the declaration.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Param {
+    /// Young's modulus `E`.
+    E,
+    /// Mass density `rho`.
+    Rho,
+    /// Cross-section `A`.
+    A,
+    /// Length `l`.
+    L,
+    /// Loss factor `eta`.
+    Eta,
+}
+
+/// Which axial field.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Field {
+    /// The axial displacement `u_i(s, t)` along the link.
+    Axial,
+    /// Its projection on the global X axis, `u_iX = u_i cos(theta_i)`.
+    GlobalX,
+    /// Its projection on the global Y axis, `u_iY = u_i sin(theta_i)`.
+    GlobalY,
+}
+
+/// A symbol. Links and joints are numbered from 1, as in the equations.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Sym {
+    /// A parameter of link `i`.
+    Param(Param, usize),
+    /// The excitation frequency `w`.
+    Freq,
+    /// The unknown's wave-number square `z = k^2` of the frequency-domain field equation.
+    WaveNumberSq(usize),
+    /// The running coordinate `s` along the link, from its base.
+    Coord,
+    /// The `order`-th time derivative of the relative joint angle: `phi_j`, `omega_j`, `eps_j`, ...
+    Joint { joint: usize, order: u8 },
+    /// The `order`-th time derivative of the absolute angle `theta_i = phi_1 + ... + phi_i`:
+    /// `theta_i`, `Omega_i`, `dOmega_i/dt`, ...
+    Absolute { link: usize, order: u8 },
+    /// `d^dt/dt^dt d^ds/ds^ds` of a field of link `i`, at the running point `s` or at the tip `l_i`.
+    Field {
+        field: Field,
+        link: usize,
+        ds: u8,
+        dt: u8,
+        at_tip: bool,
+    },
+    /// The distributed axial load `f_i(s, t)` per unit length.
+    Load(usize),
+    /// A free symbol (tests and rule patterns).
+    Named(String),
+}
+
+/// A real number, ordered and hashed by value (`-0.0` is stored as `0.0`).
+#[derive(Clone, Copy, Debug)]
+pub struct Num(f64);
+
+impl Num {
+    /// The value.
+    pub fn value(self) -> f64 {
+        self.0
+    }
+}
+impl PartialEq for Num {
+    fn eq(&self, other: &Self) -> bool {
+        self.0.to_bits() == other.0.to_bits()
+    }
+}
+impl Eq for Num {}
+impl PartialOrd for Num {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Num {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&other.0)
+    }
+}
+impl std::hash::Hash for Num {
+    fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
+        self.0.to_bits().hash(h)
+    }
+}
+
+/// One node of an expression tree.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Node {
+    /// A number.
+    Num(Num),
+    /// A symbol.
+    Sym(Sym),
+    /// A sum of two or more terms.
+    Add(Vec<Expr>),
+    /// A product of two or more factors, the numeric coefficient (if not 1) first.
+    Mul(Vec<Expr>),
+    /// An integer power (exponent not 0 or 1).
+    Pow(Expr, i32),
+    /// Sine.
+    Sin(Expr),
+    /// Cosine.
+    Cos(Expr),
+}
+
+/// A shared, canonical expression.
+#[derive(Clone, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Expr(Rc<Node>);
+
+impl fmt::Debug for Expr {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&crate::symbolic::print::unicode(self))
+    }
+}
+
+impl Expr {
+    /// The node.
+    pub fn node(&self) -> &Node {
+        &self.0
+    }
+    fn from_node(n: Node) -> Self {
+        Expr(Rc::new(n))
+    }
+    /// The number `x`.
+    pub fn num(x: f64) -> Self {
+        Expr::from_node(Node::Num(Num(if x == 0.0 { 0.0 } else { x })))
+    }
+    /// A symbol.
+    pub fn sym(s: Sym) -> Self {
+        Expr::from_node(Node::Sym(s))
+    }
+    /// A free symbol by name.
+    pub fn named(name: &str) -> Self {
+        Expr::sym(Sym::Named(name.to_string()))
+    }
+    /// `0`.
+    pub fn zero() -> Self {
+        Expr::num(0.0)
+    }
+    /// `1`.
+    pub fn one() -> Self {
+        Expr::num(1.0)
+    }
+    /// The value if this is a number.
+    pub fn as_num(&self) -> Option<f64> {
+        match self.node() {
+            Node::Num(n) => Some(n.0),
+            _ => None,
+        }
+    }
+    /// `true` for the number 0.
+    pub fn is_zero(&self) -> bool {
+        self.as_num() == Some(0.0)
+    }
+
+    /// The canonical sum of `terms`.
+    pub fn add(terms: impl IntoIterator<Item = Expr>) -> Self {
+        let mut constant = 0.0;
+        let mut like: BTreeMap<Expr, f64> = BTreeMap::new();
+        let push = |t: Expr, constant: &mut f64, like: &mut BTreeMap<Expr, f64>| {
+            let (c, m) = t.split_coefficient();
+            if m == Expr::one() {
+                *constant += c;
+            } else {
+                *like.entry(m).or_insert(0.0) += c;
+            }
+        };
+        for t in terms {
+            match t.node() {
+                Node::Add(inner) => {
+                    for u in inner {
+                        push(u.clone(), &mut constant, &mut like);
+                    }
+                }
+                _ => push(t, &mut constant, &mut like),
+            }
+        }
+        let mut out: Vec<Expr> = like
+            .into_iter()
+            .filter(|(_, c)| *c != 0.0)
+            .map(|(m, c)| Expr::scaled(c, m))
+            .collect();
+        if constant != 0.0 {
+            out.push(Expr::num(constant));
+        }
+        out.sort();
+        match out.len() {
+            0 => Expr::zero(),
+            1 => out.pop().unwrap_or_else(Expr::zero),
+            _ => Expr::from_node(Node::Add(out)),
+        }
+    }
+
+    /// The canonical product of `factors`.
+    pub fn mul(factors: impl IntoIterator<Item = Expr>) -> Self {
+        let mut coefficient = 1.0;
+        let mut powers: BTreeMap<Expr, i32> = BTreeMap::new();
+        let push =
+            |f: &Expr, coefficient: &mut f64, powers: &mut BTreeMap<Expr, i32>| match f.node() {
+                Node::Num(n) => *coefficient *= n.0,
+                Node::Pow(b, e) => *powers.entry(b.clone()).or_insert(0) += e,
+                _ => *powers.entry(f.clone()).or_insert(0) += 1,
+            };
+        for f in factors {
+            match f.node() {
+                Node::Mul(inner) => {
+                    for g in inner {
+                        push(g, &mut coefficient, &mut powers);
+                    }
+                }
+                _ => push(&f, &mut coefficient, &mut powers),
+            }
+        }
+        if coefficient == 0.0 {
+            return Expr::zero();
+        }
+        let mut out: Vec<Expr> = powers
+            .into_iter()
+            .filter(|(_, e)| *e != 0)
+            .map(|(b, e)| b.pow(e))
+            .collect();
+        out.sort();
+        // A number times one sum is that sum scaled: `-(a - b)` and `b - a` are one tree.
+        if let [single] = out.as_slice() {
+            if let Node::Add(terms) = single.node() {
+                if coefficient != 1.0 {
+                    return Expr::add(
+                        terms
+                            .iter()
+                            .map(|t| Expr::mul([Expr::num(coefficient), t.clone()])),
+                    );
+                }
+            }
+        }
+        if coefficient != 1.0 {
+            out.insert(0, Expr::num(coefficient));
+        }
+        match out.len() {
+            0 => Expr::one(),
+            1 => out.pop().unwrap_or_else(Expr::one),
+            _ => Expr::from_node(Node::Mul(out)),
+        }
+    }
+
+    /// `c * m` for a monomial `m` without numeric factor.
+    fn scaled(c: f64, m: Expr) -> Expr {
+        if c == 1.0 {
+            return m;
+        }
+        let mut factors = vec![Expr::num(c)];
+        match m.node() {
+            Node::Mul(inner) => factors.extend(inner.iter().cloned()),
+            _ => factors.push(m),
+        }
+        Expr::from_node(Node::Mul(factors))
+    }
+
+    /// `(c, m)` with `self = c * m` and `m` free of a numeric factor.
+    pub fn split_coefficient(&self) -> (f64, Expr) {
+        match self.node() {
+            Node::Num(n) => (n.0, Expr::one()),
+            Node::Mul(f) => match f[0].node() {
+                Node::Num(n) => {
+                    let rest = &f[1..];
+                    let m = if rest.len() == 1 {
+                        rest[0].clone()
+                    } else {
+                        Expr::from_node(Node::Mul(rest.to_vec()))
+                    };
+                    (n.0, m)
+                }
+                _ => (1.0, self.clone()),
+            },
+            _ => (1.0, self.clone()),
+        }
+    }
+
+    /// `self^n` for an integer `n`.
+    pub fn pow(&self, n: i32) -> Self {
+        match (n, self.node()) {
+            (0, _) => Expr::one(),
+            (1, _) => self.clone(),
+            (_, Node::Num(x)) => Expr::num(x.0.powi(n)),
+            (_, Node::Pow(b, e)) => b.pow(e * n),
+            (_, Node::Mul(f)) => Expr::mul(f.iter().map(|g| g.pow(n))),
+            _ => Expr::from_node(Node::Pow(self.clone(), n)),
+        }
+    }
+
+    /// `sin(self)`, with `sin(-x) = -sin(x)` and `sin(0) = 0`.
+    pub fn sin(&self) -> Self {
+        if self.is_zero() {
+            return Expr::zero();
+        }
+        let negated = -self;
+        if negated < *self {
+            return -Expr::from_node(Node::Sin(negated));
+        }
+        Expr::from_node(Node::Sin(self.clone()))
+    }
+
+    /// `cos(self)`, with `cos(-x) = cos(x)` and `cos(0) = 1`.
+    pub fn cos(&self) -> Self {
+        if self.is_zero() {
+            return Expr::one();
+        }
+        let negated = -self;
+        if negated < *self {
+            return Expr::from_node(Node::Cos(negated));
+        }
+        Expr::from_node(Node::Cos(self.clone()))
+    }
+
+    /// Children of this node, in order.
+    pub fn children(&self) -> Vec<Expr> {
+        match self.node() {
+            Node::Num(_) | Node::Sym(_) => vec![],
+            Node::Add(v) | Node::Mul(v) => v.clone(),
+            Node::Pow(b, _) => vec![b.clone()],
+            Node::Sin(x) | Node::Cos(x) => vec![x.clone()],
+        }
+    }
+
+    /// The same node with new children (rebuilt canonically).
+    pub fn with_children(&self, c: Vec<Expr>) -> Self {
+        match self.node() {
+            Node::Num(_) | Node::Sym(_) => self.clone(),
+            Node::Add(_) => Expr::add(c),
+            Node::Mul(_) => Expr::mul(c),
+            Node::Pow(_, e) => c[0].pow(*e),
+            Node::Sin(_) => c[0].sin(),
+            Node::Cos(_) => c[0].cos(),
+        }
+    }
+
+    /// Bottom-up rewrite: `f` sees every node after its children were rewritten.
+    pub fn map_bottom_up(&self, f: &mut impl FnMut(Expr) -> Expr) -> Self {
+        let children = self.children();
+        let rebuilt = if children.is_empty() {
+            self.clone()
+        } else {
+            self.with_children(children.iter().map(|c| c.map_bottom_up(f)).collect())
+        };
+        f(rebuilt)
+    }
+
+    /// Replaces symbols for which `f` returns an expression.
+    pub fn substitute(&self, f: &impl Fn(&Sym) -> Option<Expr>) -> Self {
+        self.map_bottom_up(&mut |e| match e.node() {
+            Node::Sym(s) => f(s).unwrap_or(e),
+            _ => e,
+        })
+    }
+
+    /// `true` if some symbol of the tree satisfies `pred`.
+    pub fn contains(&self, pred: &impl Fn(&Sym) -> bool) -> bool {
+        match self.node() {
+            Node::Sym(s) => pred(s),
+            _ => self.children().iter().any(|c| c.contains(pred)),
+        }
+    }
+
+    /// Products distributed over sums, recursively (integer powers of sums multiplied out).
+    pub fn expand(&self) -> Self {
+        self.map_bottom_up(&mut |e| match e.node() {
+            Node::Mul(f) => distribute(f),
+            Node::Pow(b, n) if *n > 1 && matches!(b.node(), Node::Add(_)) => {
+                distribute(&vec![b.clone(); *n as usize])
+            }
+            _ => e,
+        })
+    }
+
+    /// The terms of the expanded sum (a single term if it is no sum).
+    pub fn terms(&self) -> Vec<Expr> {
+        match self.node() {
+            Node::Add(t) => t.clone(),
+            _ if self.is_zero() => vec![],
+            _ => vec![self.clone()],
+        }
+    }
+
+    /// Splits the expanded expression, linear in `x`, as `(coefficient of x, rest)`.
+    pub fn collect_linear(&self, x: &Expr) -> (Expr, Expr) {
+        let mut coefficient = Vec::new();
+        let mut rest = Vec::new();
+        for t in self.expand().terms() {
+            let factors = match t.node() {
+                Node::Mul(f) => f.clone(),
+                _ => vec![t.clone()],
+            };
+            match factors.iter().position(|f| f == x) {
+                Some(i) => {
+                    let mut others = factors.clone();
+                    others.remove(i);
+                    coefficient.push(Expr::mul(others));
+                }
+                None => rest.push(t),
+            }
+        }
+        (Expr::add(coefficient), Expr::add(rest))
+    }
+}
+
+/// `prod(factors)` with every sum among them multiplied out.
+fn distribute(factors: &[Expr]) -> Expr {
+    let mut acc: Vec<Expr> = vec![Expr::one()];
+    for f in factors {
+        let terms = match f.node() {
+            Node::Add(t) => t.clone(),
+            _ => vec![f.clone()],
+        };
+        acc = acc
+            .iter()
+            .flat_map(|a| terms.iter().map(move |t| Expr::mul([a.clone(), t.clone()])))
+            .collect();
+    }
+    Expr::add(acc)
+}
+
+macro_rules! binary {
+    ($trait:ident, $method:ident, $body:expr) => {
+        impl std::ops::$trait<Expr> for Expr {
+            type Output = Expr;
+            fn $method(self, rhs: Expr) -> Expr {
+                let f: fn(Expr, Expr) -> Expr = $body;
+                f(self, rhs)
+            }
+        }
+        impl std::ops::$trait<&Expr> for &Expr {
+            type Output = Expr;
+            fn $method(self, rhs: &Expr) -> Expr {
+                let f: fn(Expr, Expr) -> Expr = $body;
+                f(self.clone(), rhs.clone())
+            }
+        }
+        impl std::ops::$trait<Expr> for &Expr {
+            type Output = Expr;
+            fn $method(self, rhs: Expr) -> Expr {
+                let f: fn(Expr, Expr) -> Expr = $body;
+                f(self.clone(), rhs)
+            }
+        }
+        impl std::ops::$trait<&Expr> for Expr {
+            type Output = Expr;
+            fn $method(self, rhs: &Expr) -> Expr {
+                let f: fn(Expr, Expr) -> Expr = $body;
+                f(self, rhs.clone())
+            }
+        }
+    };
+}
+binary!(Add, add, |a, b| Expr::add([a, b]));
+binary!(Sub, sub, |a, b| Expr::add([a, -b]));
+binary!(Mul, mul, |a, b| Expr::mul([a, b]));
+binary!(Div, div, |a, b| Expr::mul([a, b.pow(-1)]));
+
+impl std::ops::Neg for Expr {
+    type Output = Expr;
+    fn neg(self) -> Expr {
+        Expr::mul([Expr::num(-1.0), self])
+    }
+}
+impl std::ops::Neg for &Expr {
+    type Output = Expr;
+    fn neg(self) -> Expr {
+        -self.clone()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn x() -> Expr {
+        Expr::named("x")
+    }
+    fn y() -> Expr {
+        Expr::named("y")
+    }
+
+    #[test]
+    fn sums_merge_like_terms_and_fold_constants() {
+        assert_eq!(
+            x() + y() + x() + Expr::num(2.0) + Expr::num(-2.0),
+            Expr::num(2.0) * x() + y()
+        );
+        assert_eq!(x() - x(), Expr::zero());
+        assert_eq!(y() + x(), x() + y());
+    }
+
+    #[test]
+    fn products_merge_powers_and_fold_numbers() {
+        assert_eq!(
+            x() * x() * Expr::num(3.0) * Expr::num(0.5),
+            Expr::num(1.5) * x().pow(2)
+        );
+        assert_eq!(x() / x(), Expr::one());
+        assert_eq!((Expr::num(2.0) * x()).pow(2), Expr::num(4.0) * x().pow(2));
+        assert_eq!(
+            Expr::num(2700.0) / Expr::num(70e9),
+            Expr::num(2700.0 * (1.0 / 70e9))
+        );
+    }
+
+    #[test]
+    fn trigonometric_functions_take_a_canonical_sign() {
+        assert_eq!((-x()).cos(), x().cos());
+        assert_eq!((-x()).sin(), -x().sin());
+        assert_eq!((y() - x()).sin(), -(x() - y()).sin());
+        assert_eq!(Expr::zero().cos(), Expr::one());
+    }
+
+    #[test]
+    fn expansion_distributes_and_collects() {
+        let e = ((x() + y()).pow(2) - x().pow(2) - y().pow(2)).expand();
+        assert_eq!(e, Expr::num(2.0) * x() * y());
+        let (c, rest) = (Expr::num(3.0) * x() * y() + y() + Expr::num(1.0)).collect_linear(&x());
+        assert_eq!(c, Expr::num(3.0) * y());
+        assert_eq!(rest, y() + Expr::one());
+    }
+}

@@ -1,0 +1,477 @@
+//! Printing: Unicode text and LaTeX for review, Rust tokens (with shared subexpressions) for code.
+
+use std::collections::BTreeMap;
+
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::{format_ident, quote};
+
+use super::expr::{Expr, Field, Node, Param, Sym};
+
+/// How one notation spells the pieces of an expression.
+trait Notation {
+    fn symbol(&self, s: &Sym) -> String;
+    fn number(&self, x: f64) -> String;
+    fn power(&self, base: String, n: i32) -> String;
+    fn function(&self, name: &str, arg: String) -> String;
+    fn fraction(&self, num: String, den: String) -> String;
+    fn paren(&self, s: String) -> String {
+        format!("({s})")
+    }
+    const TIMES: &'static str;
+    const MINUS: &'static str;
+}
+
+fn subscript(n: usize) -> String {
+    n.to_string()
+        .chars()
+        .map(|c| char::from_u32(0x2080 + c.to_digit(10).unwrap_or(0)).unwrap_or(c))
+        .collect()
+}
+
+fn superscript(n: i32) -> String {
+    const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+    let mut s = String::new();
+    if n < 0 {
+        s.push('⁻');
+    }
+    for c in n.unsigned_abs().to_string().chars() {
+        s.push(DIGITS[c.to_digit(10).unwrap_or(0) as usize]);
+    }
+    s
+}
+
+fn plain_number(x: f64) -> String {
+    if x.fract() == 0.0 && x.abs() < 1e6 {
+        format!("{}", x as i64)
+    } else if x.abs() >= 1e6 || x.abs() < 1e-3 {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
+struct Unicode;
+impl Notation for Unicode {
+    const TIMES: &'static str = " ";
+    const MINUS: &'static str = "−";
+    fn symbol(&self, s: &Sym) -> String {
+        match s {
+            Sym::Param(p, i) => {
+                let name = match p {
+                    Param::E => "E",
+                    Param::Rho => "ρ",
+                    Param::A => "A",
+                    Param::L => "l",
+                    Param::Eta => "η",
+                };
+                format!("{name}{}", subscript(*i))
+            }
+            Sym::Joint { joint, order } => match order {
+                0 => format!("φ{}", subscript(*joint)),
+                1 => format!("ω{}", subscript(*joint)),
+                2 => format!("ε{}", subscript(*joint)),
+                n => format!("φ{}⁽{}⁾", subscript(*joint), superscript(*n as i32)),
+            },
+            Sym::Absolute { link, order } => match order {
+                0 => format!("θ{}", subscript(*link)),
+                1 => format!("Ω{}", subscript(*link)),
+                2 => format!("Ω\u{307}{}", subscript(*link)),
+                n => format!("θ{}⁽{}⁾", subscript(*link), superscript(*n as i32)),
+            },
+            Sym::Field {
+                field,
+                link,
+                ds,
+                dt,
+                at_tip,
+            } => {
+                let dots = match dt {
+                    0 => String::new(),
+                    1 => "\u{307}".into(),
+                    2 => "\u{308}".into(),
+                    n => format!("⁽{}⁾", superscript(*n as i32)),
+                };
+                let axis = match field {
+                    Field::Axial => "",
+                    Field::GlobalX => "X",
+                    Field::GlobalY => "Y",
+                };
+                let primes = "′".repeat(*ds as usize);
+                let at = if *at_tip {
+                    format!("(l{})", subscript(*link))
+                } else {
+                    String::new()
+                };
+                format!("u{dots}{}{axis}{primes}{at}", subscript(*link))
+            }
+            Sym::Coord => "s".into(),
+            Sym::Load(i) => format!("f{}", subscript(*i)),
+            Sym::Freq => "w".into(),
+            Sym::WaveNumberSq(i) => format!("k{}²", subscript(*i)),
+            Sym::Named(n) => n.clone(),
+        }
+    }
+    fn number(&self, x: f64) -> String {
+        plain_number(x)
+    }
+    fn power(&self, base: String, n: i32) -> String {
+        format!("{base}{}", superscript(n))
+    }
+    fn function(&self, name: &str, arg: String) -> String {
+        format!("{name}({arg})")
+    }
+    fn fraction(&self, num: String, den: String) -> String {
+        format!("{num}/{den}")
+    }
+}
+
+struct Latex;
+impl Notation for Latex {
+    const TIMES: &'static str = " \\, ";
+    const MINUS: &'static str = "-";
+    fn symbol(&self, s: &Sym) -> String {
+        match s {
+            Sym::Param(p, i) => {
+                let name = match p {
+                    Param::E => "E",
+                    Param::Rho => "\\rho",
+                    Param::A => "A",
+                    Param::L => "l",
+                    Param::Eta => "\\eta",
+                };
+                format!("{name}_{{{i}}}")
+            }
+            Sym::Joint { joint, order } => match order {
+                0 => format!("\\varphi_{{{joint}}}"),
+                1 => format!("\\omega_{{{joint}}}"),
+                2 => format!("\\varepsilon_{{{joint}}}"),
+                n => format!("\\varphi_{{{joint}}}^{{({n})}}"),
+            },
+            Sym::Absolute { link, order } => match order {
+                0 => format!("\\theta_{{{link}}}"),
+                1 => format!("\\Omega_{{{link}}}"),
+                2 => format!("\\dot{{\\Omega}}_{{{link}}}"),
+                n => format!("\\theta_{{{link}}}^{{({n})}}"),
+            },
+            Sym::Field {
+                field,
+                link,
+                ds,
+                dt,
+                at_tip,
+            } => {
+                let axis = match field {
+                    Field::Axial => "",
+                    Field::GlobalX => "X",
+                    Field::GlobalY => "Y",
+                };
+                let base = match dt {
+                    0 => "u".to_string(),
+                    1 => "\\dot{u}".into(),
+                    2 => "\\ddot{u}".into(),
+                    n => format!("u^{{({n})}}"),
+                };
+                let primes = "'".repeat(*ds as usize);
+                let at = if *at_tip {
+                    format!("(l_{{{link}}})")
+                } else {
+                    String::new()
+                };
+                format!("{base}_{{{link}{axis}}}{primes}{at}")
+            }
+            Sym::Coord => "s".into(),
+            Sym::Load(i) => format!("f_{{{i}}}"),
+            Sym::Freq => "w".into(),
+            Sym::WaveNumberSq(i) => format!("k_{{{i}}}^{{2}}"),
+            Sym::Named(n) => n.clone(),
+        }
+    }
+    fn number(&self, x: f64) -> String {
+        let s = plain_number(x);
+        match s.split_once('e') {
+            Some((m, e)) => format!("{m} \\cdot 10^{{{e}}}"),
+            None => s,
+        }
+    }
+    fn power(&self, base: String, n: i32) -> String {
+        format!("{base}^{{{n}}}")
+    }
+    fn function(&self, name: &str, arg: String) -> String {
+        format!("\\{name}\\left({arg}\\right)")
+    }
+    fn fraction(&self, num: String, den: String) -> String {
+        format!("\\frac{{{num}}}{{{den}}}")
+    }
+    fn paren(&self, s: String) -> String {
+        format!("\\left({s}\\right)")
+    }
+}
+
+/// Text of `e` as a factor (parenthesised if it is a sum or signed product).
+fn factor<N: Notation>(n: &N, e: &Expr) -> String {
+    match e.node() {
+        Node::Add(_) => n.paren(render(n, e)),
+        Node::Num(x) if x.value() < 0.0 => n.paren(render(n, e)),
+        Node::Mul(_) => n.paren(render(n, e)),
+        _ => render(n, e),
+    }
+}
+
+/// A monomial without sign: numerator factors over denominator factors.
+fn monomial<N: Notation>(n: &N, c: f64, m: &Expr) -> String {
+    let factors = match m.node() {
+        Node::Mul(f) => f.clone(),
+        _ if *m == Expr::one() => vec![],
+        _ => vec![m.clone()],
+    };
+    let mut num = Vec::new();
+    let mut den = Vec::new();
+    if c != 1.0 || factors.is_empty() {
+        num.push(n.number(c));
+    }
+    for f in factors {
+        match f.node() {
+            Node::Pow(b, e) if *e < 0 => den.push(if *e == -1 {
+                factor(n, b)
+            } else {
+                n.power(factor(n, b), -e)
+            }),
+            _ => num.push(factor(n, &f)),
+        }
+    }
+    let top = if num.is_empty() {
+        "1".to_string()
+    } else {
+        num.join(N::TIMES)
+    };
+    if den.is_empty() {
+        top
+    } else {
+        n.fraction(top, den.join(N::TIMES))
+    }
+}
+
+fn render<N: Notation>(n: &N, e: &Expr) -> String {
+    match e.node() {
+        Node::Num(x) => {
+            let v = x.value();
+            if v < 0.0 {
+                format!("{}{}", N::MINUS, n.number(-v))
+            } else {
+                n.number(v)
+            }
+        }
+        Node::Sym(s) => n.symbol(s),
+        Node::Add(terms) => {
+            let mut out = String::new();
+            for (i, t) in terms.iter().enumerate() {
+                let (c, m) = t.split_coefficient();
+                let body = monomial(n, c.abs(), &m);
+                match (i, c < 0.0) {
+                    (0, false) => out.push_str(&body),
+                    (0, true) => out.push_str(&format!("{}{body}", N::MINUS)),
+                    (_, false) => out.push_str(&format!(" + {body}")),
+                    (_, true) => out.push_str(&format!(" {} {body}", N::MINUS)),
+                }
+            }
+            out
+        }
+        Node::Mul(_) => {
+            let (c, m) = e.split_coefficient();
+            let body = monomial(n, c.abs(), &m);
+            if c < 0.0 {
+                format!("{}{body}", N::MINUS)
+            } else {
+                body
+            }
+        }
+        Node::Pow(_, k) if *k < 0 => monomial(n, 1.0, e),
+        Node::Pow(b, k) => n.power(factor(n, b), *k),
+        Node::Sin(x) => n.function("sin", render(n, x)),
+        Node::Cos(x) => n.function("cos", render(n, x)),
+    }
+}
+
+/// Unicode text, e.g. `ρ₁ (w² + Ω₁²)/E₁`.
+pub fn unicode(e: &Expr) -> String {
+    render(&Unicode, e)
+}
+
+/// LaTeX, e.g. `\frac{\rho_{1} \, \left(w^{2} + \Omega_{1}^{2}\right)}{E_{1}}`.
+pub fn latex(e: &Expr) -> String {
+    render(&Latex, e)
+}
+
+/// Emits Rust `f64` code for expressions, computing every shared subexpression and every
+/// `sin`/`cos` once, in `let __tN` bindings.
+pub struct RustEmitter<'a> {
+    private: TokenStream,
+    leaf: &'a dyn Fn(&Sym) -> TokenStream,
+    uses: BTreeMap<Expr, usize>,
+    bound: BTreeMap<Expr, Ident>,
+    lets: Vec<TokenStream>,
+}
+
+impl<'a> RustEmitter<'a> {
+    /// `private` is the path of the runtime's float functions; `leaf` spells each symbol.
+    pub fn new(private: TokenStream, leaf: &'a dyn Fn(&Sym) -> TokenStream) -> Self {
+        RustEmitter {
+            private,
+            leaf,
+            uses: BTreeMap::new(),
+            bound: BTreeMap::new(),
+            lets: Vec::new(),
+        }
+    }
+
+    fn count(&mut self, e: &Expr) {
+        let n = self.uses.entry(e.clone()).or_insert(0);
+        *n += 1;
+        if *n == 1 {
+            for c in e.children() {
+                self.count(&c);
+            }
+        }
+    }
+
+    /// The statements (bindings) and the value expressions for `roots`, in order.
+    pub fn emit(mut self, roots: &[Expr]) -> (Vec<TokenStream>, Vec<TokenStream>) {
+        for r in roots {
+            self.count(r);
+        }
+        let values = roots.iter().map(|r| self.value(r)).collect();
+        (self.lets, values)
+    }
+
+    fn bind(&mut self, e: &Expr, tokens: TokenStream) -> TokenStream {
+        let name = format_ident!("__t{}", self.lets.len(), span = Span::call_site());
+        self.lets.push(quote! { let #name: f64 = #tokens; });
+        self.bound.insert(e.clone(), name.clone());
+        quote! { #name }
+    }
+
+    fn value(&mut self, e: &Expr) -> TokenStream {
+        if let Some(name) = self.bound.get(e) {
+            return quote! { #name };
+        }
+        let private = self.private.clone();
+        let tokens = match e.node() {
+            Node::Num(x) => {
+                let lit = Literal::f64_unsuffixed(x.value().abs());
+                return if x.value() < 0.0 {
+                    quote! { (-#lit) }
+                } else {
+                    quote! { #lit }
+                };
+            }
+            Node::Sym(s) => return (self.leaf)(s),
+            Node::Add(terms) => {
+                let mut out = TokenStream::new();
+                for (i, t) in terms.iter().enumerate() {
+                    let (c, m) = t.split_coefficient();
+                    let body = self.value(&Expr::mul([Expr::num(c.abs()), m]));
+                    out.extend(match (i, c < 0.0) {
+                        (0, false) => quote! { #body },
+                        (0, true) => quote! { -#body },
+                        (_, false) => quote! { + #body },
+                        (_, true) => quote! { - #body },
+                    });
+                }
+                quote! { (#out) }
+            }
+            Node::Mul(f) => {
+                // Symbols first, the numeric coefficient last: `a * b * 2.0`.
+                let mut parts: Vec<TokenStream> = f[1..].iter().map(|g| self.value(g)).collect();
+                let head = self.value(&f[0]);
+                if f[0].as_num().is_some() {
+                    parts.push(head);
+                } else {
+                    parts.insert(0, head);
+                }
+                let mut it = parts.into_iter();
+                let first = it.next().unwrap_or_else(|| quote! { 1.0 });
+                let rest = it.map(|p| quote! { * #p });
+                quote! { (#first #(#rest)*) }
+            }
+            Node::Pow(b, n) => {
+                let base = self.value(b);
+                let base = if matches!(b.node(), Node::Sym(_)) {
+                    base
+                } else {
+                    self.bind(b, base)
+                };
+                let k = n.unsigned_abs() as usize;
+                let product = std::iter::repeat_n(&base, k).enumerate().map(|(i, b)| {
+                    if i == 0 {
+                        quote! { #b }
+                    } else {
+                        quote! { * #b }
+                    }
+                });
+                let product = quote! { (#(#product)*) };
+                if *n < 0 {
+                    quote! { (1.0 / #product) }
+                } else {
+                    product
+                }
+            }
+            Node::Sin(x) => {
+                let x = self.value(x);
+                return self.bind(e, quote! { #private::sin(#x) });
+            }
+            Node::Cos(x) => {
+                let x = self.value(x);
+                return self.bind(e, quote! { #private::cos(#x) });
+            }
+        };
+        if self.uses.get(e).copied().unwrap_or(0) > 1 {
+            self.bind(e, tokens)
+        } else {
+            tokens
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::symbolic::parse_test_expr as e;
+
+    #[test]
+    fn unicode_and_latex_spell_the_model() {
+        let rho = Expr::sym(Sym::Param(Param::Rho, 1));
+        let big_e = Expr::sym(Sym::Param(Param::E, 1));
+        let omega = Expr::sym(Sym::Absolute { link: 1, order: 1 });
+        let z = &rho * (Expr::sym(Sym::Freq).pow(2) + omega.pow(2)) / &big_e;
+        assert_eq!(unicode(&z), "ρ₁ (w² + Ω₁²)/E₁");
+        assert_eq!(
+            latex(&z),
+            "\\frac{\\rho_{1} \\, \\left(w^{2} + \\Omega_{1}^{2}\\right)}{E_{1}}"
+        );
+        assert_eq!(unicode(&e("a - 2*b")), "a − 2 b");
+        let u = Expr::sym(Sym::Field {
+            field: Field::Axial,
+            link: 2,
+            ds: 0,
+            dt: 2,
+            at_tip: true,
+        });
+        assert_eq!(unicode(&u), "u\u{308}₂(l₂)");
+    }
+
+    #[test]
+    fn rust_code_computes_each_shared_subexpression_once() {
+        let leaf = |s: &Sym| match s {
+            Sym::Named(n) => {
+                let id = format_ident!("{}", n);
+                quote! { #id }
+            }
+            _ => quote! { unreachable },
+        };
+        let x = e("sin(a + b) * c + sin(a + b) * (a + b)^2");
+        let (lets, values) = RustEmitter::new(quote! { rt }, &leaf).emit(&[x]);
+        let code = quote! { #(#lets)* #(#values)* }.to_string();
+        assert_eq!(code.matches("rt :: sin").count(), 1, "{code}");
+        assert_eq!(code.matches("(a + b)").count(), 1, "{code}");
+    }
+}

@@ -1,0 +1,288 @@
+//! Trigonometric rewrite rules, as data, and the simplifier that applies them to fixpoint.
+//!
+//! Each rule joins two terms of a sum that share a coefficient `c` (up to sign) and a cofactor
+//! `R`. Matching works on the expanded sum, so a rule fires wherever its pair occurs inside any
+//! larger sum, whatever the other factors are.
+
+use std::collections::BTreeMap;
+
+use super::expr::{Expr, Node};
+
+/// Which trigonometric factors a term must carry: `(sin a, cos a, sin b, cos b)` powers.
+#[derive(Clone, Copy)]
+struct Pattern {
+    sin_a: i32,
+    cos_a: i32,
+    sin_b: i32,
+    cos_b: i32,
+}
+
+/// A two-term identity `c R P1 + (sign c) R P2 -> c R result(a, b)`.
+pub struct Rule {
+    /// Short name, used in tests and in the derivation log.
+    pub name: &'static str,
+    /// The identity, as a formula.
+    pub identity: &'static str,
+    first: Pattern,
+    second: Pattern,
+    /// `+1` when the second term has the first's coefficient, `-1` when its negative.
+    sign: f64,
+    /// `false` for one-angle rules (`b` is `a`).
+    two_angles: bool,
+    result: fn(&Expr, &Expr) -> Expr,
+}
+
+const fn p(sin_a: i32, cos_a: i32, sin_b: i32, cos_b: i32) -> Pattern {
+    Pattern {
+        sin_a,
+        cos_a,
+        sin_b,
+        cos_b,
+    }
+}
+
+/// The rule set, tried in order.
+pub const RULES: &[Rule] = &[
+    Rule {
+        name: "cos_sum",
+        identity: "cos a cos b - sin a sin b = cos(a + b)",
+        first: p(0, 1, 0, 1),
+        second: p(1, 0, 1, 0),
+        sign: -1.0,
+        two_angles: true,
+        result: |a, b| (a + b).cos(),
+    },
+    Rule {
+        name: "cos_difference",
+        identity: "cos a cos b + sin a sin b = cos(a - b)",
+        first: p(0, 1, 0, 1),
+        second: p(1, 0, 1, 0),
+        sign: 1.0,
+        two_angles: true,
+        result: |a, b| (a - b).cos(),
+    },
+    Rule {
+        name: "sin_sum",
+        identity: "sin a cos b + cos a sin b = sin(a + b)",
+        first: p(1, 0, 0, 1),
+        second: p(0, 1, 1, 0),
+        sign: 1.0,
+        two_angles: true,
+        result: |a, b| (a + b).sin(),
+    },
+    Rule {
+        name: "sin_difference",
+        identity: "sin a cos b - cos a sin b = sin(a - b)",
+        first: p(1, 0, 0, 1),
+        second: p(0, 1, 1, 0),
+        sign: -1.0,
+        two_angles: true,
+        result: |a, b| (a - b).sin(),
+    },
+    Rule {
+        name: "pythagoras",
+        identity: "sin^2 a + cos^2 a = 1",
+        first: p(2, 0, 0, 0),
+        second: p(0, 2, 0, 0),
+        sign: 1.0,
+        two_angles: false,
+        result: |_, _| Expr::one(),
+    },
+];
+
+/// A term as coefficient times a map of factor bases to powers.
+#[derive(Clone, PartialEq)]
+struct Term {
+    coefficient: f64,
+    powers: BTreeMap<Expr, i32>,
+}
+
+impl Term {
+    fn of(e: &Expr) -> Term {
+        let (coefficient, m) = e.split_coefficient();
+        let mut powers = BTreeMap::new();
+        let factors = match m.node() {
+            Node::Mul(f) => f.clone(),
+            _ if m == Expr::one() => vec![],
+            _ => vec![m.clone()],
+        };
+        for f in factors {
+            match f.node() {
+                Node::Pow(b, n) => *powers.entry(b.clone()).or_insert(0) += n,
+                _ => *powers.entry(f.clone()).or_insert(0) += 1,
+            }
+        }
+        Term {
+            coefficient,
+            powers,
+        }
+    }
+
+    fn expr(&self) -> Expr {
+        Expr::mul(
+            std::iter::once(Expr::num(self.coefficient))
+                .chain(self.powers.iter().map(|(b, n)| b.pow(*n))),
+        )
+    }
+
+    /// The cofactor left after removing `pattern` on angles `(a, b)`, if the term has it.
+    fn without(&self, pattern: Pattern, a: &Expr, b: &Expr) -> Option<BTreeMap<Expr, i32>> {
+        let mut rest = self.powers.clone();
+        for (base, n) in [
+            (a.sin(), pattern.sin_a),
+            (a.cos(), pattern.cos_a),
+            (b.sin(), pattern.sin_b),
+            (b.cos(), pattern.cos_b),
+        ] {
+            if n == 0 {
+                continue;
+            }
+            let have = rest.get(&base).copied().unwrap_or(0);
+            if have < n {
+                return None;
+            }
+            if have == n {
+                rest.remove(&base);
+            } else {
+                rest.insert(base, have - n);
+            }
+        }
+        Some(rest)
+    }
+
+    /// The angles `x` of the `sin x` / `cos x` factors of this term.
+    fn angles(&self) -> Vec<Expr> {
+        let mut out: Vec<Expr> = self
+            .powers
+            .keys()
+            .filter_map(|b| match b.node() {
+                Node::Sin(x) | Node::Cos(x) => Some(x.clone()),
+                _ => None,
+            })
+            .collect();
+        out.dedup();
+        out
+    }
+}
+
+/// Tries `rule` on the ordered pair of terms; returns the joined term.
+fn join(rule: &Rule, first: &Term, second: &Term) -> Option<Expr> {
+    let angles = first.angles();
+    for a in &angles {
+        let bs: Vec<&Expr> = if rule.two_angles {
+            angles.iter().filter(|b| *b != a).collect()
+        } else {
+            vec![a]
+        };
+        for b in bs {
+            let Some(rest) = first.without(rule.first, a, b) else {
+                continue;
+            };
+            let Some(rest2) = second.without(rule.second, a, b) else {
+                continue;
+            };
+            if rest == rest2 && second.coefficient == rule.sign * first.coefficient {
+                let cofactor = Term {
+                    coefficient: first.coefficient,
+                    powers: rest,
+                }
+                .expr();
+                return Some(cofactor * (rule.result)(a, b));
+            }
+        }
+    }
+    None
+}
+
+/// One rule application somewhere in a sum's terms, if any fires.
+fn step(terms: &[Expr]) -> Option<(usize, usize, Expr)> {
+    let parsed: Vec<Term> = terms.iter().map(Term::of).collect();
+    for rule in RULES {
+        for i in 0..parsed.len() {
+            if parsed[i].angles().is_empty() {
+                continue;
+            }
+            for j in 0..parsed.len() {
+                if i != j {
+                    if let Some(joined) = join(rule, &parsed[i], &parsed[j]) {
+                        return Some((i, j, joined));
+                    }
+                }
+            }
+        }
+    }
+    None
+}
+
+/// Expands and applies [`RULES`] to every sum until none fires.
+pub fn simplify(e: &Expr) -> Expr {
+    let mut current = e.expand();
+    loop {
+        let next = current.map_bottom_up(&mut |node| match node.node() {
+            Node::Add(terms) => {
+                let mut terms = terms.clone();
+                while let Some((i, j, joined)) = step(&terms) {
+                    let (hi, lo) = if i > j { (i, j) } else { (j, i) };
+                    terms.remove(hi);
+                    terms.remove(lo);
+                    terms.push(joined);
+                    terms = Expr::add(terms).expand().terms();
+                }
+                Expr::add(terms)
+            }
+            _ => node,
+        });
+        if next == current {
+            return current;
+        }
+        current = next.expand();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::symbolic::parse_test_expr as e;
+
+    macro_rules! simplifies {
+        ($($from:literal => $to:literal),* $(,)?) => {$(
+            assert_eq!(simplify(&e($from)), simplify(&e($to)), "{} => {}", $from, $to);
+        )*};
+    }
+
+    #[test]
+    fn each_rule_fires_on_its_pattern() {
+        simplifies!(
+            "cos(a)*cos(b) - sin(a)*sin(b)" => "cos(a + b)",
+            "cos(a)*cos(b) + sin(a)*sin(b)" => "cos(a - b)",
+            "sin(a)*cos(b) + cos(a)*sin(b)" => "sin(a + b)",
+            "sin(a)*cos(b) - cos(a)*sin(b)" => "sin(a - b)",
+            "sin(a)^2 + cos(a)^2" => "1",
+        );
+    }
+
+    #[test]
+    fn rules_fire_inside_larger_sums_with_cofactors() {
+        simplifies!(
+            "3*x*y*cos(a)*cos(b) - 3*x*y*sin(a)*sin(b) + z" => "3*x*y*cos(a + b) + z",
+            "x*sin(a)^2 + x*cos(a)^2 + y" => "x + y",
+            "cos(a)*cos(b+c) - sin(a)*sin(b+c)" => "cos(a + b + c)",
+            "-(cos(a)*sin(b) + sin(a)*cos(b))" => "-sin(a + b)",
+        );
+    }
+
+    #[test]
+    fn unrelated_terms_are_left_alone() {
+        let x = e("cos(a)*cos(b) + sin(a)*sin(c)");
+        assert_eq!(simplify(&x), x.expand());
+        let y = e("cos(a)*cos(b) - 2*sin(a)*sin(b)");
+        assert_ne!(simplify(&y), e("cos(a + b)"));
+    }
+
+    #[test]
+    fn rules_name_their_identity() {
+        for rule in RULES {
+            assert!(rule.identity.contains('='), "{}", rule.name);
+        }
+    }
+}
