@@ -70,22 +70,13 @@ impl fmt::Display for Error {
                 write!(f, "excitation frequency must be >= 0 rad/s, got {w}")
             }
             Error::PositionOutsideLink { s, length } => {
-                write!(
-                    f,
-                    "position s = {s} m lies outside the link [0, {length}] m"
-                )
+                write!(f, "position s = {s} m lies outside the link [0, {length}] m")
             }
             Error::LinkOutOfRange { link, links } => {
-                write!(
-                    f,
-                    "link index {link} out of range: the chain has {links} link(s)"
-                )
+                write!(f, "link index {link} out of range: the chain has {links} link(s)")
             }
             Error::ModeOutOfRange { mode, max } => {
-                write!(
-                    f,
-                    "mode index {mode} out of range: at most {max} is resolved"
-                )
+                write!(f, "mode index {mode} out of range: at most {max} is resolved")
             }
             Error::SingleLinkOnly { links } => write!(
                 f,
@@ -99,10 +90,9 @@ impl fmt::Display for Error {
                 f,
                 "rotation rate {rate} rad/s is at or past the critical speed {critical} rad/s: no stable steady state"
             ),
-            Error::FreeBaseDrift { rate } => write!(
-                f,
-                "a free-base rod rotating at {rate} rad/s drifts outward: there is no steady state"
-            ),
+            Error::FreeBaseDrift { rate } => {
+                write!(f, "a free-base rod rotating at {rate} rad/s drifts outward: there is no steady state")
+            }
             Error::NoConvergence => write!(f, "the eigenvalue search did not converge"),
         }
     }
@@ -113,9 +103,5 @@ impl std::error::Error for Error {}
 
 /// `Err(NonFinite)` unless `x` is finite.
 pub(crate) fn finite(x: f64, what: &'static str) -> Result<f64, Error> {
-    if x.is_finite() {
-        Ok(x)
-    } else {
-        Err(Error::NonFinite { what })
-    }
+    if x.is_finite() { Ok(x) } else { Err(Error::NonFinite { what }) }
 }

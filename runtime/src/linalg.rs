@@ -1,8 +1,5 @@
 //! Small dense solves on the stack.
-#![allow(
-    clippy::needless_range_loop,
-    reason = "index loops mirror the elimination formulas"
-)]
+#![allow(clippy::needless_range_loop, reason = "index loops mirror the elimination formulas")]
 
 use nalgebra::{ComplexField, Const, DimMin, SMatrix, SVector};
 
@@ -35,9 +32,7 @@ where
     let lu = a.lu();
     let u = lu.u();
     let pivots = (0..D).map(|i| Scalar::modulus(u[(i, i)]));
-    let (lo, hi) = pivots.fold((f64::INFINITY, 0.0_f64), |(lo, hi), p| {
-        (lo.min(p), hi.max(p))
-    });
+    let (lo, hi) = pivots.fold((f64::INFINITY, 0.0_f64), |(lo, hi), p| (lo.min(p), hi.max(p)));
     if lo.is_nan() || lo <= SINGULAR_PIVOT * hi {
         return None;
     }
@@ -130,10 +125,7 @@ mod tests {
     fn counts_negative_eigenvalues() {
         assert_eq!(negative_eigenvalues([[1.0, 0.0], [0.0, -2.0]]), 1);
         assert_eq!(negative_eigenvalues([[0.0, 1.0], [1.0, 0.0]]), 1); // eigenvalues +-1
-        assert_eq!(
-            negative_eigenvalues([[2.0, -1.0, 0.0], [-1.0, 2.0, -1.0], [0.0, -1.0, 2.0]]),
-            0
-        );
+        assert_eq!(negative_eigenvalues([[2.0, -1.0, 0.0], [-1.0, 2.0, -1.0], [0.0, -1.0, 2.0]]), 0);
         assert_eq!(negative_eigenvalues([[-1.0, 3.0], [3.0, -1.0]]), 1); // eigenvalues 2, -4
         assert_eq!(negative_eigenvalues([[-5.0]]), 1);
     }

@@ -18,11 +18,7 @@ pub struct Pose<const N: usize> {
 impl<const N: usize> Pose<N> {
     /// A pose with the given angles and rates and no angular acceleration.
     pub const fn new(angles: [f64; N], rates: [f64; N]) -> Self {
-        Pose {
-            angles,
-            rates,
-            accelerations: [0.0; N],
-        }
+        Pose { angles, rates, accelerations: [0.0; N] }
     }
 
     /// All joints at zero angle, at rest.

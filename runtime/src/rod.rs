@@ -9,7 +9,7 @@ use core::f64::consts::PI;
 
 use crate::basis::{Scalar, end_values, float};
 use crate::error::finite;
-use crate::linalg::{det2, negative_eigenvalues, solve};
+use crate::linalg::{det2, solve};
 use crate::spectrum::nth_eigenvalue;
 use crate::{Complex, Error, Pose};
 
@@ -56,34 +56,31 @@ pub trait Rod<const N: usize> {
 }
 
 /// The boundary system on the basis coefficients `(a, b)` of `U = a C + b S`.
+///
+/// `modulus` is `E*/E = 1 + i eta`: the derivative end values enter the conditions only through
+/// the axial force `E A U'`, which the complex modulus scales.
 #[inline]
-fn boundary_rows<const N: usize, R: Rod<N>, T: Scalar>(z: T) -> [[T; 2]; 2] {
-    let ends = end_values(z, R::LENGTH);
+fn boundary_rows<const N: usize, R: Rod<N>, T: Scalar>(z: T, modulus: T) -> [[T; 2]; 2] {
+    let mut ends = end_values(z, R::LENGTH);
+    for derivative in [1, 3] {
+        ends[derivative] = ends[derivative].map(|v| v * modulus);
+    }
     core::array::from_fn(|row| {
         core::array::from_fn(|col| {
-            (0..4).fold(T::real(0.0), |acc, e| {
-                acc + ends[e][col] * R::BOUNDARY[row][e]
-            })
+            (0..4).fold(T::real(0.0), |acc, e| acc + ends[e][col] * R::BOUNDARY[row][e])
         })
     })
 }
 
 fn check_frequency(w: f64) -> Result<f64, Error> {
     finite(w, "w")?;
-    if w < 0.0 {
-        Err(Error::NegativeFrequency { w })
-    } else {
-        Ok(w)
-    }
+    if w < 0.0 { Err(Error::NegativeFrequency { w }) } else { Ok(w) }
 }
 
 fn check_position<const N: usize, R: Rod<N>>(s: f64) -> Result<f64, Error> {
     finite(s, "s")?;
     if !(0.0..=R::LENGTH).contains(&s) {
-        return Err(Error::PositionOutsideLink {
-            s,
-            length: R::LENGTH,
-        });
+        return Err(Error::PositionOutsideLink { s, length: R::LENGTH });
     }
     Ok(s)
 }
@@ -105,7 +102,7 @@ pub fn point_receptance<const N: usize, R: Rod<N>>(
     let w = check_frequency(w)?;
     let s = check_position::<N, R>(s)?;
     let z = damped_wave_number_sq::<N, R>(pose, w);
-    let rows = boundary_rows::<N, R, _>(z);
+    let rows = boundary_rows::<N, R, _>(z, Complex::new(1.0, R::LOSS_FACTOR));
     let load = R::TIP_LOAD.map(|f| Complex::new(f, 0.0));
     let [a, b] = solve(rows, load).ok_or(Error::AtResonance { w })?;
     let (c, sb) = Complex::basis(z, R::LENGTH, s);
@@ -113,32 +110,37 @@ pub fn point_receptance<const N: usize, R: Rod<N>>(
 }
 
 /// Tip displacement per unit harmonic axial tip force at `w` (dynamic flexibility), m/N.
-pub fn receptance<const N: usize, R: Rod<N>>(
-    pose: &Pose<N>,
-    w: f64,
-) -> Result<Complex<f64>, Error> {
+pub fn receptance<const N: usize, R: Rod<N>>(pose: &Pose<N>, w: f64) -> Result<Complex<f64>, Error> {
     point_receptance::<N, R>(pose, w, R::LENGTH)
 }
 
 /// `#{eigenvalues lambda_n < lambda}` by Wittrick-Williams: the clamped-clamped eigenvalues below
 /// `lambda` plus the negative eigenvalues of the dynamic stiffness on the unconstrained ends,
 /// `K = E A / (l S(l)) [[C(l), -1], [-1, C(l)]]` on `(U(0), U(l))`.
+///
+/// The inertia of `K` is read from signs that are exact in floating point: for the fixed base
+/// the tip entry `C / S`; for the free base the eigenvalues `(C - 1) / S = -2 sin^2(kl/2) / S` and
+/// `(C + 1) / S = 2 cos^2(kl/2) / S` (the forms `C -+ 1` would cancel near `kl = m pi`).
 fn count_below<const N: usize, R: Rod<N>>(pose: &Pose<N>, lambda: f64) -> usize {
     let z = R::wave_number_sq(pose, lambda);
     let l = R::LENGTH;
-    let clamped = if z > 0.0 {
-        float::floor(float::sqrt(z) * l / PI) as usize
-    } else {
-        0
-    };
-    let (c, s) = f64::basis(z, l, l);
+    if z <= 0.0 {
+        // cosh / sinh: K is positive semi-definite and no clamped eigenvalue lies below.
+        return 0;
+    }
+    let kl = float::sqrt(z) * l;
+    let clamped = float::floor(kl / PI) as usize;
+    let (c, s) = (float::cos(kl), float::sin(kl));
     if s == 0.0 {
         return clamped; // exactly at a clamped eigenvalue: measure zero, K undefined
     }
-    let k = R::AXIAL_STIFFNESS / (l * s);
+    let negative = |x: f64| usize::from(x != 0.0 && (x < 0.0) != (s < 0.0));
     let stiffness_negatives = match R::BASE {
-        Base::Fixed => negative_eigenvalues([[k * c]]),
-        Base::Free => negative_eigenvalues([[k * c, -k], [-k, k * c]]),
+        Base::Fixed => negative(c),
+        Base::Free => {
+            let (sh, ch) = (float::sin(0.5 * kl), float::cos(0.5 * kl));
+            negative(-sh * sh) + negative(ch * ch)
+        }
     };
     clamped + stiffness_negatives
 }
@@ -149,7 +151,7 @@ fn eigenvalue<const N: usize, R: Rod<N>>(pose: &Pose<N>, n: usize, lo: f64) -> R
     let scale = reference_eigenvalue::<N, R>();
     nth_eigenvalue(
         |lam| count_below::<N, R>(pose, lam),
-        |lam| det2(boundary_rows::<N, R, f64>(R::wave_number_sq(pose, lam))),
+        |lam| det2(boundary_rows::<N, R, f64>(R::wave_number_sq(pose, lam), 1.0)),
         n,
         lo,
         scale,
@@ -187,10 +189,7 @@ pub fn natural_frequencies<const N: usize, R: Rod<N>>(
 /// The growth rates `sqrt(-lambda)` (1/s, largest first) of the non-oscillatory modes: the free
 /// base's drift (rate `Omega`, zero at rest) and, past the critical speed, the diverging modes.
 /// Returns how many there are; at most `out.len()` are written.
-pub fn growth_rates<const N: usize, R: Rod<N>>(
-    pose: &Pose<N>,
-    out: &mut [f64],
-) -> Result<usize, Error> {
+pub fn growth_rates<const N: usize, R: Rod<N>>(pose: &Pose<N>, out: &mut [f64]) -> Result<usize, Error> {
     pose.check()?;
     let total = non_oscillatory::<N, R>(pose);
     let mut lo = -reference_eigenvalue::<N, R>();
@@ -204,23 +203,16 @@ pub fn growth_rates<const N: usize, R: Rod<N>>(
 
 /// Mode `mode` (0 = lowest natural frequency) at `s`, normalised to `max |U| = 1` over the link
 /// with `U(l) >= 0`.
-pub fn mode_shape<const N: usize, R: Rod<N>>(
-    pose: &Pose<N>,
-    mode: usize,
-    s: f64,
-) -> Result<f64, Error> {
+pub fn mode_shape<const N: usize, R: Rod<N>>(pose: &Pose<N>, mode: usize, s: f64) -> Result<f64, Error> {
     pose.check()?;
     let s = check_position::<N, R>(s)?;
     if mode > MAX_MODE {
-        return Err(Error::ModeOutOfRange {
-            mode,
-            max: MAX_MODE,
-        });
+        return Err(Error::ModeOutOfRange { mode, max: MAX_MODE });
     }
     let first = non_oscillatory::<N, R>(pose);
     let lam = eigenvalue::<N, R>(pose, first + mode, -reference_eigenvalue::<N, R>())?;
     let z = R::wave_number_sq(pose, lam);
-    let [r0, r1] = boundary_rows::<N, R, f64>(z);
+    let [r0, r1] = boundary_rows::<N, R, f64>(z, 1.0);
     // Null vector of the singular 2x2 system from its better-conditioned row.
     let (a, b) = if float::hypot(r0[0], r0[1]) >= float::hypot(r1[0], r1[1]) {
         (r0[1], -r0[0])
@@ -302,10 +294,7 @@ impl SteadyState {
         if (0.0..=self.length).contains(&s) {
             Ok(s)
         } else {
-            Err(Error::PositionOutsideLink {
-                s,
-                length: self.length,
-            })
+            Err(Error::PositionOutsideLink { s, length: self.length })
         }
     }
 }
@@ -326,17 +315,13 @@ pub fn steady_state<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<SteadyS
         return Err(Error::PastCriticalSpeed { rate, critical });
     }
     // Particular solution of u'' + z u = -g s: -(g / z) s, or -g s^3 / 6 when z = 0.
-    let (p1, p3) = if z != 0.0 {
-        (-g / z, 0.0)
-    } else {
-        (0.0, -g / 6.0)
-    };
+    let (p1, p3) = if z != 0.0 { (-g / z, 0.0) } else { (0.0, -g / 6.0) };
     let particular_ends = [0.0, p1, p1 * l + p3 * l * l * l, p1 + 3.0 * p3 * l * l];
     let rhs = R::BOUNDARY.map(|row| -(0..4).map(|e| row[e] * particular_ends[e]).sum::<f64>());
     let (a, b) = if rhs == [0.0, 0.0] {
         (0.0, 0.0)
     } else {
-        let [a, b] = solve(boundary_rows::<N, R, f64>(z), rhs)
+        let [a, b] = solve(boundary_rows::<N, R, f64>(z, 1.0), rhs)
             .ok_or(Error::PastCriticalSpeed { rate, critical })?;
         (a, b)
     };

@@ -121,20 +121,13 @@ mod tests {
         let shift = 3.0;
         let count = |lam: f64| {
             let z = lam + shift;
-            if z <= 0.0 {
-                0
-            } else {
-                libm::floor(libm::sqrt(z) / PI + 0.5) as usize
-            }
+            if z <= 0.0 { 0 } else { libm::floor(libm::sqrt(z) / PI + 0.5) as usize }
         };
         let characteristic = |lam: f64| libm::cos(libm::sqrt((lam + shift).max(0.0)));
         for n in 0..20 {
             let exact = ((2 * n + 1) as f64 * PI / 2.0).powi(2) - shift;
             let got = nth_eigenvalue(count, characteristic, n, -10.0, 1.0).unwrap();
-            assert!(
-                (got - exact).abs() <= 1e-13 * exact.abs().max(1.0),
-                "n = {n}: {got} vs {exact}"
-            );
+            assert!((got - exact).abs() <= 1e-13 * exact.abs().max(1.0), "n = {n}: {got} vs {exact}");
         }
     }
 }

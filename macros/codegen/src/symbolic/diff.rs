@@ -1,38 +1,23 @@
 //! Exact differentiation: in time (chain rule through joint angles, absolute angles and fields)
 //! and along the link coordinate `s`.
 
-use super::expr::{Expr, Node, Sym};
+use super::expr::{At, Expr, Node, Sym};
 
 /// `d/dt`: `phi -> omega -> eps -> ...`, `theta -> Omega -> dOmega/dt`, `u -> u_t -> u_tt`;
-/// parameters, `s`, `w` and loads are constant in time... except loads, which are left alone.
+/// parameters, `s` and `w` are constant.
 pub fn dt(e: &Expr) -> Expr {
     match e.node() {
         Node::Num(_) => Expr::zero(),
         Node::Sym(s) => match s {
-            Sym::Joint { joint, order } => Expr::sym(Sym::Joint {
-                joint: *joint,
-                order: order + 1,
-            }),
-            Sym::Absolute { link, order } => Expr::sym(Sym::Absolute {
-                link: *link,
-                order: order + 1,
-            }),
-            Sym::Field {
-                field,
-                link,
-                ds,
-                dt,
-                at_tip,
-            } => Expr::sym(Sym::Field {
-                field: *field,
-                link: *link,
-                ds: *ds,
-                dt: dt + 1,
-                at_tip: *at_tip,
-            }),
+            Sym::Joint { joint, order } => Expr::sym(Sym::Joint { joint: *joint, order: order + 1 }),
+            Sym::Absolute { link, order } => Expr::sym(Sym::Absolute { link: *link, order: order + 1 }),
+            Sym::Field { field, link, ds, dt, at } => {
+                Expr::sym(Sym::Field { field: *field, link: *link, ds: *ds, dt: dt + 1, at: *at })
+            }
             Sym::Param(..)
             | Sym::Coord
-            | Sym::Freq
+            | Sym::FreqSq
+            | Sym::TipForce(_)
             | Sym::WaveNumberSq(_)
             | Sym::Load(_)
             | Sym::Named(_) => Expr::zero(),
@@ -45,24 +30,14 @@ pub fn dt(e: &Expr) -> Expr {
     }
 }
 
-/// `d/ds` along the link: `u(s) -> u'(s)`, `s -> 1`; tip values and everything else are constant.
+/// `d/ds` along the link: `u(s) -> u'(s)`, `s -> 1`; end values and everything else are constant.
 pub fn ds(e: &Expr) -> Expr {
     match e.node() {
         Node::Num(_) => Expr::zero(),
         Node::Sym(s) => match s {
-            Sym::Field {
-                field,
-                link,
-                ds,
-                dt,
-                at_tip: false,
-            } => Expr::sym(Sym::Field {
-                field: *field,
-                link: *link,
-                ds: ds + 1,
-                dt: *dt,
-                at_tip: false,
-            }),
+            Sym::Field { field, link, ds, dt, at: At::S } => {
+                Expr::sym(Sym::Field { field: *field, link: *link, ds: ds + 1, dt: *dt, at: At::S })
+            }
             Sym::Coord => Expr::one(),
             _ => Expr::zero(),
         },
@@ -76,13 +51,10 @@ pub fn ds(e: &Expr) -> Expr {
 
 /// `(f1 f2 ... fn)' = sum_i f1 ... fi' ... fn`.
 fn product_rule(f: &[Expr], d: fn(&Expr) -> Expr) -> Expr {
-    Expr::add((0..f.len()).map(|i| {
-        Expr::mul(
-            f.iter()
-                .enumerate()
-                .map(|(j, g)| if i == j { d(g) } else { g.clone() }),
-        )
-    }))
+    Expr::add(
+        (0..f.len())
+            .map(|i| Expr::mul(f.iter().enumerate().map(|(j, g)| if i == j { d(g) } else { g.clone() }))),
+    )
 }
 
 #[cfg(test)]
@@ -97,31 +69,19 @@ mod tests {
     #[test]
     fn chain_rule_through_joint_angles() {
         let x = (phi(1, 0) + phi(2, 0)).cos();
-        assert_eq!(
-            dt(&x),
-            -(phi(1, 0) + phi(2, 0)).sin() * (phi(1, 1) + phi(2, 1))
-        );
+        assert_eq!(dt(&x), -(phi(1, 0) + phi(2, 0)).sin() * (phi(1, 1) + phi(2, 1)));
         let second = dt(&dt(&phi(1, 0).sin())).expand();
-        let expected =
-            (-(phi(1, 0).sin()) * phi(1, 1).pow(2) + phi(1, 0).cos() * phi(1, 2)).expand();
+        let expected = (-(phi(1, 0).sin()) * phi(1, 1).pow(2) + phi(1, 0).cos() * phi(1, 2)).expand();
         assert_eq!(second, expected);
     }
 
     #[test]
     fn product_and_power_rules() {
-        let u = Expr::sym(Sym::Field {
-            field: crate::symbolic::Field::Axial,
-            link: 1,
-            ds: 0,
-            dt: 0,
-            at_tip: false,
-        });
+        let u =
+            Expr::sym(Sym::Field { field: crate::symbolic::Field::Axial, link: 1, ds: 0, dt: 0, at: At::S });
         let ut = dt(&u);
         assert_eq!(dt(&(u.pow(3))), Expr::num(3.0) * u.pow(2) * ut.clone());
-        assert_eq!(
-            ds(&(Expr::sym(Sym::Coord) * u.clone())),
-            u.clone() + Expr::sym(Sym::Coord) * ds(&u)
-        );
+        assert_eq!(ds(&(Expr::sym(Sym::Coord) * u.clone())), u.clone() + Expr::sym(Sym::Coord) * ds(&u));
         assert_eq!(dt(&e("x*y")), Expr::zero());
     }
 }

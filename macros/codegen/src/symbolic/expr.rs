@@ -35,13 +35,26 @@ pub enum Field {
     GlobalY,
 }
 
+/// Where along its link a field is taken.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum At {
+    /// At the running coordinate `s`.
+    S,
+    /// At the base, `s = 0`.
+    Base,
+    /// At the tip, `s = l_i`.
+    Tip,
+}
+
 /// A symbol. Links and joints are numbered from 1, as in the equations.
 #[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Sym {
     /// A parameter of link `i`.
     Param(Param, usize),
-    /// The excitation frequency `w`.
-    Freq,
+    /// The square `w^2` of the excitation frequency.
+    FreqSq,
+    /// The axial tip force `F_i` on link `i` (the chain's load when `i = N`).
+    TipForce(usize),
     /// The unknown's wave-number square `z = k^2` of the frequency-domain field equation.
     WaveNumberSq(usize),
     /// The running coordinate `s` along the link, from its base.
@@ -52,13 +65,7 @@ pub enum Sym {
     /// `theta_i`, `Omega_i`, `dOmega_i/dt`, ...
     Absolute { link: usize, order: u8 },
     /// `d^dt/dt^dt d^ds/ds^ds` of a field of link `i`, at the running point `s` or at the tip `l_i`.
-    Field {
-        field: Field,
-        link: usize,
-        ds: u8,
-        dt: u8,
-        at_tip: bool,
-    },
+    Field { field: Field, link: usize, ds: u8, dt: u8, at: At },
     /// The distributed axial load `f_i(s, t)` per unit length.
     Load(usize),
     /// A free symbol (tests and rule patterns).
@@ -119,6 +126,13 @@ pub enum Node {
 /// A shared, canonical expression.
 #[derive(Clone, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct Expr(Rc<Node>);
+
+impl Default for Expr {
+    /// Zero.
+    fn default() -> Self {
+        Expr::zero()
+    }
+}
 
 impl fmt::Debug for Expr {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -188,11 +202,8 @@ impl Expr {
                 _ => push(t, &mut constant, &mut like),
             }
         }
-        let mut out: Vec<Expr> = like
-            .into_iter()
-            .filter(|(_, c)| *c != 0.0)
-            .map(|(m, c)| Expr::scaled(c, m))
-            .collect();
+        let mut out: Vec<Expr> =
+            like.into_iter().filter(|(_, c)| *c != 0.0).map(|(m, c)| Expr::scaled(c, m)).collect();
         if constant != 0.0 {
             out.push(Expr::num(constant));
         }
@@ -208,12 +219,11 @@ impl Expr {
     pub fn mul(factors: impl IntoIterator<Item = Expr>) -> Self {
         let mut coefficient = 1.0;
         let mut powers: BTreeMap<Expr, i32> = BTreeMap::new();
-        let push =
-            |f: &Expr, coefficient: &mut f64, powers: &mut BTreeMap<Expr, i32>| match f.node() {
-                Node::Num(n) => *coefficient *= n.0,
-                Node::Pow(b, e) => *powers.entry(b.clone()).or_insert(0) += e,
-                _ => *powers.entry(f.clone()).or_insert(0) += 1,
-            };
+        let push = |f: &Expr, coefficient: &mut f64, powers: &mut BTreeMap<Expr, i32>| match f.node() {
+            Node::Num(n) => *coefficient *= n.0,
+            Node::Pow(b, e) => *powers.entry(b.clone()).or_insert(0) += e,
+            _ => *powers.entry(f.clone()).or_insert(0) += 1,
+        };
         for f in factors {
             match f.node() {
                 Node::Mul(inner) => {
@@ -227,21 +237,13 @@ impl Expr {
         if coefficient == 0.0 {
             return Expr::zero();
         }
-        let mut out: Vec<Expr> = powers
-            .into_iter()
-            .filter(|(_, e)| *e != 0)
-            .map(|(b, e)| b.pow(e))
-            .collect();
+        let mut out: Vec<Expr> = powers.into_iter().filter(|(_, e)| *e != 0).map(|(b, e)| b.pow(e)).collect();
         out.sort();
         // A number times one sum is that sum scaled: `-(a - b)` and `b - a` are one tree.
         if let [single] = out.as_slice() {
             if let Node::Add(terms) = single.node() {
                 if coefficient != 1.0 {
-                    return Expr::add(
-                        terms
-                            .iter()
-                            .map(|t| Expr::mul([Expr::num(coefficient), t.clone()])),
-                    );
+                    return Expr::add(terms.iter().map(|t| Expr::mul([Expr::num(coefficient), t.clone()])));
                 }
             }
         }
@@ -423,10 +425,7 @@ fn distribute(factors: &[Expr]) -> Expr {
             Node::Add(t) => t.clone(),
             _ => vec![f.clone()],
         };
-        acc = acc
-            .iter()
-            .flat_map(|a| terms.iter().map(move |t| Expr::mul([a.clone(), t.clone()])))
-            .collect();
+        acc = acc.iter().flat_map(|a| terms.iter().map(move |t| Expr::mul([a.clone(), t.clone()]))).collect();
     }
     Expr::add(acc)
 }
@@ -494,26 +493,17 @@ mod tests {
 
     #[test]
     fn sums_merge_like_terms_and_fold_constants() {
-        assert_eq!(
-            x() + y() + x() + Expr::num(2.0) + Expr::num(-2.0),
-            Expr::num(2.0) * x() + y()
-        );
+        assert_eq!(x() + y() + x() + Expr::num(2.0) + Expr::num(-2.0), Expr::num(2.0) * x() + y());
         assert_eq!(x() - x(), Expr::zero());
         assert_eq!(y() + x(), x() + y());
     }
 
     #[test]
     fn products_merge_powers_and_fold_numbers() {
-        assert_eq!(
-            x() * x() * Expr::num(3.0) * Expr::num(0.5),
-            Expr::num(1.5) * x().pow(2)
-        );
+        assert_eq!(x() * x() * Expr::num(3.0) * Expr::num(0.5), Expr::num(1.5) * x().pow(2));
         assert_eq!(x() / x(), Expr::one());
         assert_eq!((Expr::num(2.0) * x()).pow(2), Expr::num(4.0) * x().pow(2));
-        assert_eq!(
-            Expr::num(2700.0) / Expr::num(70e9),
-            Expr::num(2700.0 * (1.0 / 70e9))
-        );
+        assert_eq!(Expr::num(2700.0) / Expr::num(70e9), Expr::num(2700.0 * (1.0 / 70e9)));
     }
 
     #[test]

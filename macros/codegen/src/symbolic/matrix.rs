@@ -16,20 +16,12 @@ impl Matrix {
     pub fn from_rows(rows: Vec<Vec<Expr>>) -> Self {
         let cols = rows.first().map_or(0, Vec::len);
         debug_assert!(rows.iter().all(|r| r.len() == cols));
-        Matrix {
-            rows: rows.len(),
-            cols,
-            data: rows.into_iter().flatten().collect(),
-        }
+        Matrix { rows: rows.len(), cols, data: rows.into_iter().flatten().collect() }
     }
 
     /// A column vector.
     pub fn column(entries: Vec<Expr>) -> Self {
-        Matrix {
-            rows: entries.len(),
-            cols: 1,
-            data: entries,
-        }
+        Matrix { rows: entries.len(), cols: 1, data: entries }
     }
 
     /// The rotation about Z by `angle`, 3x3.
@@ -53,6 +45,11 @@ impl Matrix {
         self.rows
     }
 
+    /// Number of columns.
+    pub fn cols(&self) -> usize {
+        self.cols
+    }
+
     /// Entry `(i, j)`.
     pub fn at(&self, i: usize, j: usize) -> &Expr {
         &self.data[i * self.cols + j]
@@ -67,48 +64,25 @@ impl Matrix {
                     .map(move |j| Expr::add((0..self.cols).map(|k| self.at(i, k) * other.at(k, j))))
             })
             .collect();
-        Matrix {
-            rows: self.rows,
-            cols: other.cols,
-            data,
-        }
+        Matrix { rows: self.rows, cols: other.cols, data }
     }
 
     /// The transpose.
     pub fn transpose(&self) -> Matrix {
-        let data = (0..self.cols)
-            .flat_map(|j| (0..self.rows).map(move |i| self.at(i, j).clone()))
-            .collect();
-        Matrix {
-            rows: self.cols,
-            cols: self.rows,
-            data,
-        }
+        let data = (0..self.cols).flat_map(|j| (0..self.rows).map(move |i| self.at(i, j).clone())).collect();
+        Matrix { rows: self.cols, cols: self.rows, data }
     }
 
     /// Entry-wise map.
     pub fn map(&self, f: impl Fn(&Expr) -> Expr) -> Matrix {
-        Matrix {
-            rows: self.rows,
-            cols: self.cols,
-            data: self.data.iter().map(f).collect(),
-        }
+        Matrix { rows: self.rows, cols: self.cols, data: self.data.iter().map(f).collect() }
     }
 
     /// Entry-wise sum.
     pub fn add(&self, other: &Matrix) -> Matrix {
         debug_assert_eq!((self.rows, self.cols), (other.rows, other.cols));
-        let data = self
-            .data
-            .iter()
-            .zip(&other.data)
-            .map(|(a, b)| a + b)
-            .collect();
-        Matrix {
-            rows: self.rows,
-            cols: self.cols,
-            data,
-        }
+        let data = self.data.iter().zip(&other.data).map(|(a, b)| a + b).collect();
+        Matrix { rows: self.rows, cols: self.cols, data }
     }
 
     /// Scalar multiple.
@@ -134,9 +108,7 @@ mod tests {
 
     #[test]
     fn composed_rotations_simplify_to_the_rotation_by_the_summed_angle() {
-        let q = Matrix::rot_z(&e("a"))
-            .mul(&Matrix::rot_z(&e("b")))
-            .mul(&Matrix::rot_z(&e("c")));
+        let q = Matrix::rot_z(&e("a")).mul(&Matrix::rot_z(&e("b"))).mul(&Matrix::rot_z(&e("c")));
         let q = q.simplified();
         assert_eq!(q, Matrix::rot_z(&e("a + b + c")));
     }

@@ -8,7 +8,7 @@ mod print;
 mod rules;
 
 pub use diff::{ds, dt};
-pub use expr::{Expr, Field, Node, Param, Sym};
+pub use expr::{At, Expr, Field, Node, Param, Sym};
 pub use matrix::Matrix;
 pub use print::{RustEmitter, latex, unicode};
 pub use rules::{RULES, Rule, simplify};
@@ -72,26 +72,18 @@ pub fn parse_test_expr(src: &str) -> Expr {
                 }
                 Some(c) if c.is_ascii_digit() => {
                     let start = self.i;
-                    while self.i < self.s.len()
-                        && (self.s[self.i].is_ascii_digit() || self.s[self.i] == b'.')
+                    while self.i < self.s.len() && (self.s[self.i].is_ascii_digit() || self.s[self.i] == b'.')
                     {
                         self.i += 1;
                     }
-                    Expr::num(
-                        std::str::from_utf8(&self.s[start..self.i])
-                            .unwrap()
-                            .parse()
-                            .unwrap(),
-                    )
+                    Expr::num(std::str::from_utf8(&self.s[start..self.i]).unwrap().parse().unwrap())
                 }
                 _ => {
                     let start = self.i;
                     while self.i < self.s.len() && self.s[self.i].is_ascii_alphanumeric() {
                         self.i += 1;
                     }
-                    let name = std::str::from_utf8(&self.s[start..self.i])
-                        .unwrap()
-                        .to_string();
+                    let name = std::str::from_utf8(&self.s[start..self.i]).unwrap().to_string();
                     if self.peek() == Some(b'(') {
                         let arg = self.atom();
                         return match name.as_str() {
@@ -105,10 +97,7 @@ pub fn parse_test_expr(src: &str) -> Expr {
             }
         }
     }
-    let mut p = P {
-        s: src.as_bytes(),
-        i: 0,
-    };
+    let mut p = P { s: src.as_bytes(), i: 0 };
     let e = p.sum();
     assert_eq!(p.peek(), None, "trailing input in {src}");
     e

@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
-use super::expr::{Expr, Field, Node, Param, Sym};
+use super::expr::{At, Expr, Field, Node, Param, Sym};
 
 /// How one notation spells the pieces of an expression.
 trait Notation {
@@ -22,10 +22,7 @@ trait Notation {
 }
 
 fn subscript(n: usize) -> String {
-    n.to_string()
-        .chars()
-        .map(|c| char::from_u32(0x2080 + c.to_digit(10).unwrap_or(0)).unwrap_or(c))
-        .collect()
+    n.to_string().chars().map(|c| char::from_u32(0x2080 + c.to_digit(10).unwrap_or(0)).unwrap_or(c)).collect()
 }
 
 fn superscript(n: i32) -> String {
@@ -41,6 +38,12 @@ fn superscript(n: i32) -> String {
 }
 
 fn plain_number(x: f64) -> String {
+    if let Some(d) = [2.0, 3.0, 4.0, 6.0]
+        .into_iter()
+        .find(|d| x.fract() != 0.0 && (x * d).fract() == 0.0 && x.abs() < 100.0)
+    {
+        return format!("{}/{}", (x * d) as i64, d as i64);
+    }
     if x.fract() == 0.0 && x.abs() < 1e6 {
         format!("{}", x as i64)
     } else if x.abs() >= 1e6 || x.abs() < 1e-3 {
@@ -78,13 +81,7 @@ impl Notation for Unicode {
                 2 => format!("Ω\u{307}{}", subscript(*link)),
                 n => format!("θ{}⁽{}⁾", subscript(*link), superscript(*n as i32)),
             },
-            Sym::Field {
-                field,
-                link,
-                ds,
-                dt,
-                at_tip,
-            } => {
+            Sym::Field { field, link, ds, dt, at } => {
                 let dots = match dt {
                     0 => String::new(),
                     1 => "\u{307}".into(),
@@ -96,17 +93,23 @@ impl Notation for Unicode {
                     Field::GlobalX => "X",
                     Field::GlobalY => "Y",
                 };
-                let primes = "′".repeat(*ds as usize);
-                let at = if *at_tip {
-                    format!("(l{})", subscript(*link))
-                } else {
-                    String::new()
+                let primes = match ds {
+                    0 => String::new(),
+                    1 => "′".into(),
+                    2 => "″".into(),
+                    n => format!("⁽{}⁾", superscript(*n as i32)),
+                };
+                let at = match at {
+                    At::S => String::new(),
+                    At::Base => "(0)".into(),
+                    At::Tip => format!("(l{})", subscript(*link)),
                 };
                 format!("u{dots}{}{axis}{primes}{at}", subscript(*link))
             }
             Sym::Coord => "s".into(),
             Sym::Load(i) => format!("f{}", subscript(*i)),
-            Sym::Freq => "w".into(),
+            Sym::FreqSq => "w²".into(),
+            Sym::TipForce(i) => format!("F{}", subscript(*i)),
             Sym::WaveNumberSq(i) => format!("k{}²", subscript(*i)),
             Sym::Named(n) => n.clone(),
         }
@@ -153,13 +156,7 @@ impl Notation for Latex {
                 2 => format!("\\dot{{\\Omega}}_{{{link}}}"),
                 n => format!("\\theta_{{{link}}}^{{({n})}}"),
             },
-            Sym::Field {
-                field,
-                link,
-                ds,
-                dt,
-                at_tip,
-            } => {
+            Sym::Field { field, link, ds, dt, at } => {
                 let axis = match field {
                     Field::Axial => "",
                     Field::GlobalX => "X",
@@ -172,22 +169,26 @@ impl Notation for Latex {
                     n => format!("u^{{({n})}}"),
                 };
                 let primes = "'".repeat(*ds as usize);
-                let at = if *at_tip {
-                    format!("(l_{{{link}}})")
-                } else {
-                    String::new()
+                let at = match at {
+                    At::S => String::new(),
+                    At::Base => "(0)".into(),
+                    At::Tip => format!("(l_{{{link}}})"),
                 };
                 format!("{base}_{{{link}{axis}}}{primes}{at}")
             }
             Sym::Coord => "s".into(),
             Sym::Load(i) => format!("f_{{{i}}}"),
-            Sym::Freq => "w".into(),
+            Sym::FreqSq => "w^{2}".into(),
+            Sym::TipForce(i) => format!("F_{{{i}}}"),
             Sym::WaveNumberSq(i) => format!("k_{{{i}}}^{{2}}"),
             Sym::Named(n) => n.clone(),
         }
     }
     fn number(&self, x: f64) -> String {
         let s = plain_number(x);
+        if let Some((p, q)) = s.split_once('/') {
+            return format!("\\tfrac{{{p}}}{{{q}}}");
+        }
         match s.split_once('e') {
             Some((m, e)) => format!("{m} \\cdot 10^{{{e}}}"),
             None => s,
@@ -217,13 +218,36 @@ fn factor<N: Notation>(n: &N, e: &Expr) -> String {
     }
 }
 
+/// The base of a factor (`x` for `x^n`): factors are shown in the order of their bases, so that
+/// `ρ₁ A₁ Ω₁² u₁` reads parameters, then rates, then fields.
+fn base_of(e: &Expr) -> &Expr {
+    match e.node() {
+        Node::Pow(b, _) => b,
+        _ => e,
+    }
+}
+
+/// Display rank of a term: highest time derivative of a field first, then highest `s` derivative.
+fn term_rank(t: &Expr) -> (std::cmp::Reverse<u8>, std::cmp::Reverse<u8>) {
+    let mut best = (0u8, 0u8);
+    fn walk(e: &Expr, best: &mut (u8, u8)) {
+        match e.node() {
+            Node::Sym(Sym::Field { ds, dt, .. }) => *best = (*best).max((dt + 1, *ds)),
+            _ => e.children().iter().for_each(|c| walk(c, best)),
+        }
+    }
+    walk(t, &mut best);
+    (std::cmp::Reverse(best.0), std::cmp::Reverse(best.1))
+}
+
 /// A monomial without sign: numerator factors over denominator factors.
 fn monomial<N: Notation>(n: &N, c: f64, m: &Expr) -> String {
-    let factors = match m.node() {
+    let mut factors = match m.node() {
         Node::Mul(f) => f.clone(),
         _ if *m == Expr::one() => vec![],
         _ => vec![m.clone()],
     };
+    factors.sort_by(|a, b| base_of(a).cmp(base_of(b)));
     let mut num = Vec::new();
     let mut den = Vec::new();
     if c != 1.0 || factors.is_empty() {
@@ -231,39 +255,27 @@ fn monomial<N: Notation>(n: &N, c: f64, m: &Expr) -> String {
     }
     for f in factors {
         match f.node() {
-            Node::Pow(b, e) if *e < 0 => den.push(if *e == -1 {
-                factor(n, b)
-            } else {
-                n.power(factor(n, b), -e)
-            }),
+            Node::Pow(b, e) if *e < 0 => {
+                den.push(if *e == -1 { factor(n, b) } else { n.power(factor(n, b), -e) })
+            }
             _ => num.push(factor(n, &f)),
         }
     }
-    let top = if num.is_empty() {
-        "1".to_string()
-    } else {
-        num.join(N::TIMES)
-    };
-    if den.is_empty() {
-        top
-    } else {
-        n.fraction(top, den.join(N::TIMES))
-    }
+    let top = if num.is_empty() { "1".to_string() } else { num.join(N::TIMES) };
+    if den.is_empty() { top } else { n.fraction(top, den.join(N::TIMES)) }
 }
 
 fn render<N: Notation>(n: &N, e: &Expr) -> String {
     match e.node() {
         Node::Num(x) => {
             let v = x.value();
-            if v < 0.0 {
-                format!("{}{}", N::MINUS, n.number(-v))
-            } else {
-                n.number(v)
-            }
+            if v < 0.0 { format!("{}{}", N::MINUS, n.number(-v)) } else { n.number(v) }
         }
         Node::Sym(s) => n.symbol(s),
         Node::Add(terms) => {
             let mut out = String::new();
+            let mut terms = terms.clone();
+            terms.sort_by_key(term_rank);
             for (i, t) in terms.iter().enumerate() {
                 let (c, m) = t.split_coefficient();
                 let body = monomial(n, c.abs(), &m);
@@ -279,11 +291,7 @@ fn render<N: Notation>(n: &N, e: &Expr) -> String {
         Node::Mul(_) => {
             let (c, m) = e.split_coefficient();
             let body = monomial(n, c.abs(), &m);
-            if c < 0.0 {
-                format!("{}{body}", N::MINUS)
-            } else {
-                body
-            }
+            if c < 0.0 { format!("{}{body}", N::MINUS) } else { body }
         }
         Node::Pow(_, k) if *k < 0 => monomial(n, 1.0, e),
         Node::Pow(b, k) => n.power(factor(n, b), *k),
@@ -315,13 +323,7 @@ pub struct RustEmitter<'a> {
 impl<'a> RustEmitter<'a> {
     /// `private` is the path of the runtime's float functions; `leaf` spells each symbol.
     pub fn new(private: TokenStream, leaf: &'a dyn Fn(&Sym) -> TokenStream) -> Self {
-        RustEmitter {
-            private,
-            leaf,
-            uses: BTreeMap::new(),
-            bound: BTreeMap::new(),
-            lets: Vec::new(),
-        }
+        RustEmitter { private, leaf, uses: BTreeMap::new(), bound: BTreeMap::new(), lets: Vec::new() }
     }
 
     fn count(&mut self, e: &Expr) {
@@ -395,11 +397,7 @@ impl<'a> RustEmitter<'a> {
             }
             Node::Pow(b, n) => {
                 let base = self.value(b);
-                let base = if matches!(b.node(), Node::Sym(_)) {
-                    base
-                } else {
-                    self.bind(b, base)
-                };
+                let base = if matches!(b.node(), Node::Sym(_)) { base } else { self.bind(b, base) };
                 let k = n.unsigned_abs() as usize;
                 let product = std::iter::repeat_n(&base, k).enumerate().map(|(i, b)| {
                     if i == 0 {
@@ -424,11 +422,7 @@ impl<'a> RustEmitter<'a> {
                 return self.bind(e, quote! { #private::cos(#x) });
             }
         };
-        if self.uses.get(e).copied().unwrap_or(0) > 1 {
-            self.bind(e, tokens)
-        } else {
-            tokens
-        }
+        if self.uses.get(e).copied().unwrap_or(0) > 1 { self.bind(e, tokens) } else { tokens }
     }
 }
 
@@ -442,20 +436,11 @@ mod tests {
         let rho = Expr::sym(Sym::Param(Param::Rho, 1));
         let big_e = Expr::sym(Sym::Param(Param::E, 1));
         let omega = Expr::sym(Sym::Absolute { link: 1, order: 1 });
-        let z = &rho * (Expr::sym(Sym::Freq).pow(2) + omega.pow(2)) / &big_e;
+        let z = &rho * (Expr::sym(Sym::FreqSq) + omega.pow(2)) / &big_e;
         assert_eq!(unicode(&z), "ρ₁ (w² + Ω₁²)/E₁");
-        assert_eq!(
-            latex(&z),
-            "\\frac{\\rho_{1} \\, \\left(w^{2} + \\Omega_{1}^{2}\\right)}{E_{1}}"
-        );
+        assert_eq!(latex(&z), "\\frac{\\rho_{1} \\, \\left(w^{2} + \\Omega_{1}^{2}\\right)}{E_{1}}");
         assert_eq!(unicode(&e("a - 2*b")), "a − 2 b");
-        let u = Expr::sym(Sym::Field {
-            field: Field::Axial,
-            link: 2,
-            ds: 0,
-            dt: 2,
-            at_tip: true,
-        });
+        let u = Expr::sym(Sym::Field { field: Field::Axial, link: 2, ds: 0, dt: 2, at: At::Tip });
         assert_eq!(unicode(&u), "u\u{308}₂(l₂)");
     }
 

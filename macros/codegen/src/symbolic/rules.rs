@@ -33,12 +33,7 @@ pub struct Rule {
 }
 
 const fn p(sin_a: i32, cos_a: i32, sin_b: i32, cos_b: i32) -> Pattern {
-    Pattern {
-        sin_a,
-        cos_a,
-        sin_b,
-        cos_b,
-    }
+    Pattern { sin_a, cos_a, sin_b, cos_b }
 }
 
 /// The rule set, tried in order.
@@ -112,16 +107,12 @@ impl Term {
                 _ => *powers.entry(f.clone()).or_insert(0) += 1,
             }
         }
-        Term {
-            coefficient,
-            powers,
-        }
+        Term { coefficient, powers }
     }
 
     fn expr(&self) -> Expr {
         Expr::mul(
-            std::iter::once(Expr::num(self.coefficient))
-                .chain(self.powers.iter().map(|(b, n)| b.pow(*n))),
+            std::iter::once(Expr::num(self.coefficient)).chain(self.powers.iter().map(|(b, n)| b.pow(*n))),
         )
     }
 
@@ -169,11 +160,8 @@ impl Term {
 fn join(rule: &Rule, first: &Term, second: &Term) -> Option<Expr> {
     let angles = first.angles();
     for a in &angles {
-        let bs: Vec<&Expr> = if rule.two_angles {
-            angles.iter().filter(|b| *b != a).collect()
-        } else {
-            vec![a]
-        };
+        let bs: Vec<&Expr> =
+            if rule.two_angles { angles.iter().filter(|b| *b != a).collect() } else { vec![a] };
         for b in bs {
             let Some(rest) = first.without(rule.first, a, b) else {
                 continue;
@@ -182,11 +170,7 @@ fn join(rule: &Rule, first: &Term, second: &Term) -> Option<Expr> {
                 continue;
             };
             if rest == rest2 && second.coefficient == rule.sign * first.coefficient {
-                let cofactor = Term {
-                    coefficient: first.coefficient,
-                    powers: rest,
-                }
-                .expr();
+                let cofactor = Term { coefficient: first.coefficient, powers: rest }.expr();
                 return Some(cofactor * (rule.result)(a, b));
             }
         }

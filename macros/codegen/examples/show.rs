@@ -1,0 +1,5 @@
+fn main() {
+    let src = std::env::args().nth(1).unwrap();
+    let (chain, d) = transflex_codegen::derive_source(&std::fs::read_to_string(src).unwrap()).unwrap();
+    print!("{}", transflex_codegen::report::text(&chain, &d));
+}

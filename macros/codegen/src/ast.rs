@@ -1,0 +1,46 @@
+//! The declaration as written, with the spans of every token a diagnostic may point at.
+
+use proc_macro2::Span;
+use syn::{Attribute, Ident, Visibility};
+
+/// `pub struct Name { base: fixed, link(...), ... }`.
+pub struct ChainDecl {
+    /// Outer attributes, doc comments among them; passed through to the struct.
+    pub attrs: Vec<Attribute>,
+    /// Visibility of the struct.
+    pub vis: Visibility,
+    /// The struct's name.
+    pub name: Ident,
+    /// Every `base: kind` item (validation rejects more than one).
+    pub bases: Vec<BaseDecl>,
+    /// The `link` items in order.
+    pub links: Vec<LinkDecl>,
+}
+
+/// `base: fixed`.
+pub struct BaseDecl {
+    /// The `base` keyword.
+    pub keyword: Ident,
+    /// The kind, `fixed` or `free`.
+    pub kind: Ident,
+}
+
+/// `link name(key = value, ...)`.
+pub struct LinkDecl {
+    /// The `link` keyword.
+    pub keyword: Ident,
+    /// The optional link name.
+    pub name: Option<Ident>,
+    /// The parameters as written.
+    pub params: Vec<ParamDecl>,
+    /// The span of the parenthesised parameter list.
+    pub paren: Span,
+}
+
+/// `key = value`.
+pub struct ParamDecl {
+    /// The key as written (`rho` and `ρ` both appear here).
+    pub key: Ident,
+    /// The value expression, evaluated at expansion time.
+    pub value: syn::Expr,
+}

@@ -1,0 +1,438 @@
+//! Step 3: the symbolic derivation of a chain's kinematics and equations.
+//!
+//! Everything the solvers compute is read off what is derived here: the wave number of each
+//! link's field equation, its static (centrifugal) load, and its boundary conditions as linear
+//! functionals on the end values. Nothing numeric is assumed; the numbers enter only when
+//! [`crate::emit`] substitutes the declared parameters.
+
+use crate::model::{Base, Chain};
+use crate::symbolic::{At, Expr, Field, Matrix, Node, Param, Sym, dt, simplify};
+
+/// `lhs = rhs`.
+#[derive(Clone, Debug)]
+pub struct Equation {
+    /// Left side.
+    pub lhs: Expr,
+    /// Right side.
+    pub rhs: Expr,
+}
+
+/// One named part of the link-frame acceleration.
+#[derive(Clone, Debug)]
+pub struct AccelerationTerm {
+    /// `relative`, `centrifugal`, `Coriolis`, `Euler`, or `base (transport)`.
+    pub name: &'static str,
+    /// Component along the link, `e_i`.
+    pub axial: Expr,
+    /// Component across the link, `e_i` turned by +90 degrees.
+    pub transverse: Expr,
+}
+
+/// The derivation for one link (numbered from 1).
+#[derive(Clone, Debug)]
+pub struct LinkDerivation {
+    /// Link number, from 1.
+    pub index: usize,
+    /// `Q_{i-1,i} = Rz(phi_i)`.
+    pub q_relative: Matrix,
+    /// `Q_{0i} = Q_{0,i-1} Q_{i-1,i}` as multiplied out, before simplification.
+    pub q_product: Matrix,
+    /// `Q_{0i}` simplified by the trigonometric rules, then written in the absolute angle.
+    pub q_absolute: Matrix,
+    /// `r_i(s, t)` in the global frame (coupled kinematics: the base at the deformed tips).
+    pub position: Matrix,
+    /// `dr_i/dt`.
+    pub velocity: Matrix,
+    /// `d2r_i/dt2`.
+    pub acceleration: Matrix,
+    /// `Q_{0i}^T d2r_i/dt2`, split by kind.
+    pub local_terms: Vec<AccelerationTerm>,
+    /// Kinetic energy per unit length, `1/2 rho A |dr/dt|^2`.
+    pub kinetic_density: Expr,
+    /// Strain energy per unit length, `1/2 E A u'^2`.
+    pub strain_density: Expr,
+    /// The axial equation of the coupled chain.
+    pub axial_coupled: Equation,
+    /// The axial equation of the decoupled model (an independent rod turning at `Omega_i`).
+    pub axial_decoupled: Equation,
+    /// Its projection on the global X axis in `u_iX = u_i cos(theta_i)`, `u_iY = u_i sin(theta_i)`.
+    pub global_x: Equation,
+    /// Its projection on the global Y axis.
+    pub global_y: Equation,
+    /// The decoupled model's base and tip conditions.
+    pub boundary: [Equation; 2],
+    /// The decoupled model's base condition kind.
+    pub base: Base,
+    /// `z = k_i^2` of the frequency-domain equation `U'' + z U = 0`, in `w^2` and `Omega_i`.
+    pub wave_number_sq: Expr,
+    /// `g` of the static equation `u'' + z(0) u = -g s`.
+    pub static_load: Expr,
+    /// [`LinkDerivation::boundary`] as coefficients on `[U(0), U'(0), U(l), U'(l)]`.
+    pub functionals: [[Expr; 4]; 2],
+    /// Right-hand side of the functionals per unit tip force.
+    pub tip_load: [Expr; 2],
+}
+
+/// Force balance at the tip of link `j` in the coupled chain:
+/// `E_j A_j u_j'(l_j) = external - sum_k int_0^{l_k} rho_k A_k (e_j . d2r_k/dt2) ds`.
+#[derive(Clone, Debug)]
+pub struct JointBalance {
+    /// The link `j` whose tip it is.
+    pub link: usize,
+    /// `E_j A_j u_j'(l_j)`.
+    pub axial_force: Expr,
+    /// The e_j-component of the external tip load `F e_N`.
+    pub external: Expr,
+    /// `(k, e_j . d2r_k/dt2)` for the outer links `k > j`.
+    pub inertia: Vec<(usize, Expr)>,
+}
+
+/// The derivation for a whole chain.
+#[derive(Clone, Debug)]
+pub struct Derivation {
+    /// `(theta_i, Omega_i, dOmega_i/dt)` and their definitions as joint sums, per link.
+    pub absolutes: Vec<[Equation; 3]>,
+    /// Per link.
+    pub links: Vec<LinkDerivation>,
+    /// Force balance at the tip of every link of the coupled chain.
+    pub joint_balance: Vec<JointBalance>,
+}
+
+pub(crate) fn param(p: Param, i: usize) -> Expr {
+    Expr::sym(Sym::Param(p, i))
+}
+fn joint(j: usize, order: u8) -> Expr {
+    Expr::sym(Sym::Joint { joint: j, order })
+}
+pub(crate) fn absolute(i: usize, order: u8) -> Expr {
+    Expr::sym(Sym::Absolute { link: i, order })
+}
+pub(crate) fn field(i: usize, ds: u8, dt: u8, at: At) -> Expr {
+    Expr::sym(Sym::Field { field: Field::Axial, link: i, ds, dt, at })
+}
+fn global_field(f: Field, i: usize, ds: u8, dt: u8) -> Expr {
+    Expr::sym(Sym::Field { field: f, link: i, ds, dt, at: At::S })
+}
+fn s() -> Expr {
+    Expr::sym(Sym::Coord)
+}
+
+/// `theta_i`, `Omega_i`, `dOmega_i/dt` as sums of the joint quantities.
+pub(crate) fn absolute_definition(i: usize, order: u8) -> Expr {
+    Expr::add((1..=i).map(|j| joint(j, order)))
+}
+
+/// Rewrites every `sin`/`cos` argument that is a combination `sum c_j phi_j` of joint angles in
+/// the absolute angles: `phi_j = theta_j - theta_(j-1)`, so the argument is
+/// `sum_j (c_j - c_(j+1)) theta_j`.
+fn in_absolute_angles(e: &Expr, links: usize) -> Expr {
+    let rewrite = |arg: &Expr| -> Option<Expr> {
+        let mut c = vec![0.0; links + 2];
+        for t in arg.expand().terms() {
+            let (k, m) = t.split_coefficient();
+            match m.node() {
+                Node::Sym(Sym::Joint { joint, order: 0 }) if *joint <= links => c[*joint] += k,
+                _ => return None,
+            }
+        }
+        Some(Expr::add((1..=links).map(|j| Expr::num(c[j] - c[j + 1]) * absolute(j, 0))))
+    };
+    e.map_bottom_up(&mut |node| match node.node() {
+        Node::Sin(x) => rewrite(x).map_or(node.clone(), |a| a.sin()),
+        Node::Cos(x) => rewrite(x).map_or(node.clone(), |a| a.cos()),
+        _ => node,
+    })
+}
+
+fn has_field_of(e: &Expr, pred: impl Fn(u8, u8) -> bool) -> bool {
+    e.contains(&|s: &Sym| matches!(s, Sym::Field { ds, dt, .. } if pred(*ds, *dt)))
+}
+
+/// The kind of one term of the link-frame acceleration from the link's own motion.
+fn kind_of(term: &Expr) -> &'static str {
+    let is = |order: u8| term.contains(&|s: &Sym| matches!(s, Sym::Absolute { order: o, .. } if *o == order));
+    if has_field_of(term, |_, dt| dt == 2) {
+        "relative"
+    } else if has_field_of(term, |_, dt| dt == 1) {
+        "Coriolis"
+    } else if is(2) {
+        "Euler"
+    } else if is(1) {
+        "centrifugal"
+    } else {
+        "other"
+    }
+}
+
+fn split_by_kind(axial: &Expr, transverse: &Expr) -> Vec<AccelerationTerm> {
+    let mut out: Vec<AccelerationTerm> = Vec::new();
+    for name in ["relative", "centrifugal", "Coriolis", "Euler", "other"] {
+        let pick = |e: &Expr| Expr::add(e.terms().into_iter().filter(|t| kind_of(t) == name));
+        let (a, t) = (pick(axial), pick(transverse));
+        if !a.is_zero() || !t.is_zero() {
+            out.push(AccelerationTerm { name, axial: a, transverse: t });
+        }
+    }
+    out
+}
+
+/// Terms free of every field: the rigid part of an expression.
+fn field_free(e: &Expr) -> Expr {
+    Expr::add(
+        e.expand().terms().into_iter().filter(|t| !t.contains(&|s: &Sym| matches!(s, Sym::Field { .. }))),
+    )
+}
+
+/// Pulls the factors common to every term of a sum out in front: `a b + a c -> a (b + c)`.
+pub fn factor_common(e: &Expr) -> Expr {
+    let terms = e.expand().terms();
+    if terms.len() < 2 {
+        return e.clone();
+    }
+    let powers = |t: &Expr| -> Vec<(Expr, i32)> {
+        let (_, m) = t.split_coefficient();
+        let fs = match m.node() {
+            Node::Mul(f) => f.clone(),
+            _ => vec![m.clone()],
+        };
+        fs.into_iter()
+            .map(|f| match f.node() {
+                Node::Pow(b, n) => (b.clone(), *n),
+                _ => (f, 1),
+            })
+            .collect()
+    };
+    let mut common = powers(&terms[0]);
+    for t in &terms[1..] {
+        let p = powers(t);
+        common = common
+            .into_iter()
+            .filter_map(|(b, n)| {
+                p.iter().find(|(c, _)| *c == b).and_then(|(_, m)| {
+                    let k = if n > 0 && *m > 0 {
+                        n.min(*m)
+                    } else if n < 0 && *m < 0 {
+                        n.max(*m)
+                    } else {
+                        0
+                    };
+                    (k != 0).then_some((b, k))
+                })
+            })
+            .collect();
+    }
+    if common.is_empty() {
+        return e.clone();
+    }
+    let front = Expr::mul(common.iter().map(|(b, n)| b.pow(*n)));
+    let inner = Expr::add(terms.iter().map(|t| t * front.pow(-1)));
+    Expr::mul([front, inner])
+}
+
+/// Eliminates the axial field of link `i` in favour of its global projections: each
+/// `u^(k) cos(theta)` is replaced through `d^k/dt^k (u cos theta) = u_X^(k)` (and likewise
+/// `sin -> u_Y`), highest time derivative first, until no axial field is left.
+fn to_global(e: &Expr, i: usize) -> Result<Expr, String> {
+    let theta = absolute(i, 0);
+    let (cos, sin) = (theta.cos(), theta.sin());
+    let mut current = simplify(e);
+    for _ in 0..64 {
+        let terms = current.terms();
+        // The term with the highest-order axial field of link i.
+        let pick = terms.iter().filter_map(|t| {
+            let factors = match t.node() {
+                Node::Mul(f) => f.clone(),
+                _ => vec![t.clone()],
+            };
+            factors.iter().find_map(|f| match f.node() {
+                Node::Sym(Sym::Field { field: Field::Axial, link, ds, dt, at: At::S }) if *link == i => {
+                    Some((t.clone(), f.clone(), *ds, *dt))
+                }
+                _ => None,
+            })
+        });
+        let Some((term, u, ds, k)) = pick.max_by_key(|(_, _, _, k)| *k) else {
+            return Ok(current);
+        };
+        let (trig, global) = if term.collect_linear(&cos).0.is_zero() {
+            (sin.clone(), Field::GlobalY)
+        } else {
+            (cos.clone(), Field::GlobalX)
+        };
+        let (cofactor, _) = term.collect_linear(&u).0.collect_linear(&trig);
+        if cofactor.is_zero() {
+            return Err(format!("cannot project the term {term:?} on the global axes"));
+        }
+        // d^k/dt^k (u^(ds) trig) = u^(ds, k) trig + lower-order terms.
+        let mut identity = field(i, ds, 0, At::S) * &trig;
+        for _ in 0..k {
+            identity = dt(&identity);
+        }
+        let lower = identity.expand() - &u * &trig;
+        let replacement = global_field(global, i, ds, k) - lower;
+        current = simplify(&(&current - &term + &cofactor * replacement));
+    }
+    Err("global projection did not terminate".into())
+}
+
+fn equation(lhs: Expr, rhs: Expr) -> Equation {
+    Equation { lhs, rhs }
+}
+
+/// Splits `residual = 0` into field terms on the left and the rest, negated, on the right.
+fn as_balance(residual: &Expr) -> Equation {
+    let free = field_free(residual);
+    equation(simplify(&(residual - &free)), simplify(&-free))
+}
+
+/// Derives everything for `chain`.
+pub fn derive(chain: &Chain) -> Result<Derivation, String> {
+    let n = chain.links.len();
+    let e_x = Matrix::e_x();
+    let absolutes = (1..=n)
+        .map(|i| [0u8, 1, 2].map(|order| equation(absolute(i, order), absolute_definition(i, order))))
+        .collect();
+
+    let mut links = Vec::with_capacity(n);
+    let mut q_prev: Option<Matrix> = None;
+    let mut base_point = Matrix::column(vec![Expr::zero(), Expr::zero(), Expr::zero()]);
+    let mut accelerations = Vec::with_capacity(n);
+    for i in 1..=n {
+        let q_relative = Matrix::rot_z(&joint(i, 0));
+        let q_product = match &q_prev {
+            Some(q) => q.mul(&q_relative),
+            None => q_relative.clone(),
+        };
+        let q_joint = q_product.simplified();
+        let q_absolute = q_joint.map(|e| in_absolute_angles(e, n));
+        if q_absolute != Matrix::rot_z(&absolute(i, 0)) {
+            return Err(format!("Q_0{i} did not simplify to Rz(theta_{i})"));
+        }
+        q_prev = Some(q_joint);
+
+        let own = q_absolute.mul(&e_x).scale(&(s() + field(i, 0, 0, At::S)));
+        let position = base_point.add(&own);
+        let velocity = position.map(dt).simplified();
+        let acceleration = velocity.map(dt).simplified();
+        let q_t = q_absolute.transpose();
+        let local = |m: &Matrix| q_t.mul(&m.map(|e| dt(&dt(e)))).simplified();
+        let own_local = local(&own);
+        let base_local = local(&base_point);
+        let mut local_terms = split_by_kind(own_local.at(0, 0), own_local.at(1, 0));
+        if !base_local.at(0, 0).is_zero() || !base_local.at(1, 0).is_zero() {
+            local_terms.push(AccelerationTerm {
+                name: "base (transport)",
+                axial: base_local.at(0, 0).clone(),
+                transverse: base_local.at(1, 0).clone(),
+            });
+        }
+
+        let rho_a = param(Param::Rho, i) * param(Param::A, i);
+        let ea = param(Param::E, i) * param(Param::A, i);
+        let kinetic_density = simplify(&(Expr::num(0.5) * &rho_a * velocity.dot(&velocity)));
+        let strain_density = Expr::num(0.5) * &ea * field(i, 1, 0, At::S).pow(2);
+
+        let load = Expr::sym(Sym::Load(i));
+        let elastic = &ea * field(i, 2, 0, At::S);
+        let own_axial = own_local.at(0, 0).clone();
+        let rigid = field_free(&own_axial); // -Omega^2 s: the load of the undeformed point
+        let coupled_lhs = simplify(&(&rho_a * (&own_axial - &rigid + base_local.at(0, 0)) - &elastic));
+        let rhs = simplify(&(-(&rho_a * &rigid) + &load));
+        let axial_coupled = equation(coupled_lhs, rhs.clone());
+        let decoupled_lhs = simplify(&(&rho_a * (&own_axial - &rigid) - &elastic));
+        let axial_decoupled = equation(decoupled_lhs.clone(), rhs.clone());
+        let residual = &decoupled_lhs - &rhs;
+
+        let theta = absolute(i, 0);
+        let global_x = as_balance(&to_global(&(&residual * theta.cos()), i)?);
+        let global_y = as_balance(&to_global(&(&residual * theta.sin()), i)?);
+
+        // Frequency domain: u = U e^{iwt}, u_tt -> -w^2 U, no distributed load.
+        let (mass, rest) = residual.collect_linear(&field(i, 0, 2, At::S));
+        let (stiffness, rest) = rest.collect_linear(&field(i, 2, 0, At::S));
+        let (shift, rest) = rest.collect_linear(&field(i, 0, 0, At::S));
+        if has_field_of(&rest, |_, _| true) {
+            return Err(format!("link {i}: the decoupled axial equation has unexpected field terms"));
+        }
+        let w_sq = Expr::sym(Sym::FreqSq);
+        let wave_number_sq = factor_common(&simplify(&((&mass * &w_sq - &shift) / -&stiffness)));
+        let static_rest = rest.substitute(&|s| matches!(s, Sym::Load(_)).then(Expr::zero));
+        let (static_load, remainder) = simplify(&(static_rest / &stiffness)).collect_linear(&s());
+        if !remainder.is_zero() {
+            return Err(format!("link {i}: the centrifugal load is not linear in s"));
+        }
+        let static_load = factor_common(&simplify(&static_load));
+
+        let base = if i == 1 { chain.base } else { Base::Fixed };
+        let base_condition = match base {
+            Base::Fixed => equation(field(i, 0, 0, At::Base), Expr::zero()),
+            Base::Free => equation(&ea * field(i, 1, 0, At::Base), Expr::zero()),
+        };
+        let tip_force = Expr::sym(Sym::TipForce(i));
+        let tip_condition = equation(&ea * field(i, 1, 0, At::Tip), tip_force.clone());
+        let ends = [
+            field(i, 0, 0, At::Base),
+            field(i, 1, 0, At::Base),
+            field(i, 0, 0, At::Tip),
+            field(i, 1, 0, At::Tip),
+        ];
+        let mut functionals: [[Expr; 4]; 2] = Default::default();
+        let mut tip_load: [Expr; 2] = Default::default();
+        for (row, bc) in [&base_condition, &tip_condition].into_iter().enumerate() {
+            let mut rest = &bc.lhs - &bc.rhs;
+            for (k, end) in ends.iter().enumerate() {
+                let (c, r) = rest.collect_linear(end);
+                functionals[row][k] = c;
+                rest = r;
+            }
+            let (per_force, r) = (-rest).collect_linear(&tip_force);
+            if !r.is_zero() {
+                return Err(format!("link {i}: boundary condition is not linear in the end values"));
+            }
+            tip_load[row] = per_force;
+        }
+
+        accelerations.push(acceleration.clone());
+        links.push(LinkDerivation {
+            index: i,
+            q_relative,
+            q_product,
+            q_absolute: q_absolute.clone(),
+            position,
+            velocity,
+            acceleration,
+            local_terms,
+            kinetic_density,
+            strain_density,
+            axial_coupled,
+            axial_decoupled,
+            global_x,
+            global_y,
+            boundary: [base_condition, tip_condition],
+            base,
+            wave_number_sq,
+            static_load,
+            functionals,
+            tip_load,
+        });
+        let tip = q_absolute.mul(&e_x).scale(&(param(Param::L, i) + field(i, 0, 0, At::Tip)));
+        base_point = base_point.add(&tip);
+    }
+
+    // Coupled force balance at the tip of link j: the axial force equals the e_j-component of
+    // what the outer part exerts, the external tip load minus the inertia of links j+1..N.
+    let e_n = Matrix::rot_z(&absolute(n, 0)).mul(&e_x);
+    let joint_balance = (1..=n)
+        .map(|j| {
+            let e_j = Matrix::rot_z(&absolute(j, 0)).mul(&e_x);
+            JointBalance {
+                link: j,
+                axial_force: param(Param::E, j) * param(Param::A, j) * field(j, 1, 0, At::Tip),
+                external: simplify(&(Expr::sym(Sym::TipForce(n)) * e_j.dot(&e_n))),
+                inertia: (j + 1..=n).map(|k| (k, simplify(&e_j.dot(&accelerations[k - 1])))).collect(),
+            }
+        })
+        .collect();
+
+    Ok(Derivation { absolutes, links, joint_balance })
+}

@@ -1,0 +1,267 @@
+//! Step 4: the generated code. Each link becomes a hidden type implementing the runtime's `Rod`
+//! trait, its coefficients being the derived expressions with the parameters substituted
+//! (constants folded, shared subexpressions computed once); the chain's struct gets the solvers.
+
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+use crate::derive::{Derivation, LinkDerivation, absolute_definition};
+use crate::model::{Base, Chain, Link};
+use crate::report;
+use crate::symbolic::{Expr, Param, RustEmitter, Sym};
+
+/// Substitutes the declared numbers for the parameters and the joint sums for the absolutes.
+fn numeric(e: &Expr, links: &[Link]) -> Expr {
+    e.substitute(&|s| match s {
+        Sym::Param(p, i) => {
+            let l = &links[i - 1];
+            Some(Expr::num(match p {
+                Param::E => l.e,
+                Param::Rho => l.rho,
+                Param::A => l.a,
+                Param::L => l.l,
+                Param::Eta => l.eta,
+            }))
+        }
+        Sym::Absolute { link, order } => Some(absolute_definition(*link, *order)),
+        _ => None,
+    })
+    .expand()
+}
+
+/// `{ let __t0 = ...; value }` for `e`, reading the pose and `w^2`.
+fn body(e: &Expr, links: &[Link]) -> Result<TokenStream, String> {
+    let e = numeric(e, links);
+    let unknown = std::cell::RefCell::new(None);
+    let leaf = |s: &Sym| -> TokenStream {
+        match s {
+            Sym::Joint { joint, order } => {
+                let j = Literal::usize_unsuffixed(joint - 1);
+                match order {
+                    0 => quote! { __pose.angles[#j] },
+                    1 => quote! { __pose.rates[#j] },
+                    2 => quote! { __pose.accelerations[#j] },
+                    _ => {
+                        *unknown.borrow_mut() = Some(format!("{s:?}"));
+                        quote! { 0.0 }
+                    }
+                }
+            }
+            Sym::FreqSq => quote! { __w_sq },
+            other => {
+                *unknown.borrow_mut() = Some(format!("{other:?}"));
+                quote! { 0.0 }
+            }
+        }
+    };
+    let (lets, values) = RustEmitter::new(quote! { ::transflex::__private::float }, &leaf).emit(&[e]);
+    if let Some(s) = unknown.into_inner() {
+        return Err(format!("symbol {s} has no numeric value in generated code"));
+    }
+    Ok(quote! { #(#lets)* #(#values)* })
+}
+
+fn number(e: &Expr, links: &[Link], what: &str) -> Result<Literal, String> {
+    numeric(e, links).as_num().map(Literal::f64_unsuffixed).ok_or_else(|| format!("{what} is not a constant"))
+}
+
+fn link_impl(l: &LinkDerivation, chain: &Chain, ty: &syn::Ident) -> Result<TokenStream, String> {
+    let n = chain.links.len();
+    let link = &chain.links[l.index - 1];
+    let length = Literal::f64_unsuffixed(link.l);
+    let stiffness = Literal::f64_unsuffixed(link.e * link.a);
+    let speed = Literal::f64_unsuffixed((link.e / link.rho).sqrt());
+    let eta = Literal::f64_unsuffixed(link.eta);
+    let base = match l.base {
+        Base::Fixed => quote! { ::transflex::__private::Base::Fixed },
+        Base::Free => quote! { ::transflex::__private::Base::Free },
+    };
+    let mut rows = Vec::new();
+    for row in &l.functionals {
+        let entries = row
+            .iter()
+            .map(|e| number(e, &chain.links, "a boundary functional"))
+            .collect::<Result<Vec<_>, _>>()?;
+        rows.push(quote! { [#(#entries),*] });
+    }
+    let load =
+        l.tip_load.iter().map(|e| number(e, &chain.links, "the tip load")).collect::<Result<Vec<_>, _>>()?;
+    let rate = body(&crate::derive::absolute(l.index, 1), &chain.links)?;
+    let z = body(&l.wave_number_sq, &chain.links)?;
+    let g = body(&l.static_load, &chain.links)?;
+    let doc = format!(
+        "Link {}: k² = {}, g = {}.",
+        l.index,
+        crate::symbolic::unicode(&l.wave_number_sq),
+        crate::symbolic::unicode(&l.static_load)
+    );
+    Ok(quote! {
+        #[doc = #doc]
+        #[doc(hidden)]
+        pub struct #ty;
+        impl ::transflex::__private::Rod<#n> for #ty {
+            const LENGTH: f64 = #length;
+            const AXIAL_STIFFNESS: f64 = #stiffness;
+            const WAVE_SPEED: f64 = #speed;
+            const LOSS_FACTOR: f64 = #eta;
+            const BASE: ::transflex::__private::Base = #base;
+            const BOUNDARY: [[f64; 4]; 2] = [#(#rows),*];
+            const TIP_LOAD: [f64; 2] = [#(#load),*];
+            #[inline]
+            fn absolute_rate(__pose: &::transflex::Pose<#n>) -> f64 { #rate }
+            #[inline]
+            fn wave_number_sq(__pose: &::transflex::Pose<#n>, __w_sq: f64) -> f64 { #z }
+            #[inline]
+            fn static_load(__pose: &::transflex::Pose<#n>) -> f64 { #g }
+        }
+    })
+}
+
+/// One `match link { 0 => f::<__Link0>(args), ... }` dispatch.
+fn dispatch(types: &[syn::Ident], n: usize, solver: TokenStream, args: TokenStream) -> TokenStream {
+    let arms = types.iter().enumerate().map(|(k, ty)| {
+        let k = Literal::usize_unsuffixed(k);
+        quote! { #k => ::transflex::__private::rod::#solver::<#n, #ty>(#args), }
+    });
+    quote! {
+        match link {
+            #(#arms)*
+            _ => ::core::result::Result::Err(::transflex::Error::LinkOutOfRange { link, links: #n }),
+        }
+    }
+}
+
+/// The generated items.
+pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
+    let n = chain.links.len();
+    let name = &chain.name;
+    let vis = &chain.vis;
+    let attrs = &chain.attrs;
+    let types: Vec<syn::Ident> = (0..n).map(|k| format_ident!("__{}Link{}", name, k)).collect();
+    let impls =
+        d.links.iter().zip(&types).map(|(l, ty)| link_impl(l, chain, ty)).collect::<Result<Vec<_>, _>>()?;
+    let text = report::text(chain, d);
+    let tex = report::latex_report(chain, d);
+    let struct_doc = format!("\n\n# Derived equations\n\n```text\n{text}```\n");
+    let link_consts = chain.links.iter().enumerate().filter_map(|(k, l)| {
+        l.name.as_ref().map(|id| {
+            let c = format_ident!("{}", id.to_string().to_uppercase(), span = id.span());
+            let doc = format!("Index of link `{id}` (link {} from the base).", k + 1);
+            let k = Literal::usize_unsuffixed(k);
+            quote! { #[doc = #doc] pub const #c: usize = #k; }
+        })
+    });
+    let pose = quote! { &::transflex::Pose<#n> };
+    let result = |t: TokenStream| quote! { ::core::result::Result<#t, ::transflex::Error> };
+    let r_complex = result(quote! { ::transflex::Complex<f64> });
+    let r_f64 = result(quote! { f64 });
+    let r_usize = result(quote! { usize });
+    let r_steady = result(quote! { ::transflex::SteadyState });
+    let d_receptance = dispatch(&types, n, quote! { receptance }, quote! { pose, w });
+    let d_point = dispatch(&types, n, quote! { point_receptance }, quote! { pose, w, s });
+    let d_freq = dispatch(&types, n, quote! { natural_frequencies }, quote! { pose, out });
+    let d_mode = dispatch(&types, n, quote! { mode_shape }, quote! { pose, mode, s });
+    let d_growth = dispatch(&types, n, quote! { growth_rates }, quote! { pose, out });
+    let d_steady = dispatch(&types, n, quote! { steady_state }, quote! { pose });
+    let single = if n == 1 {
+        let ty = &types[0];
+        quote! {
+            /// Dynamic flexibility: tip displacement along the link per unit harmonic axial tip
+            /// force at `w` rad/s, m/N (complex with a loss factor).
+            pub fn receptance(&self, pose: #pose, w: f64) -> #r_complex {
+                ::transflex::__private::rod::receptance::<1, #ty>(pose, w)
+            }
+            /// The lowest `out.len()` natural frequencies, rad/s, ascending; returns how many were written.
+            pub fn natural_frequencies(&self, pose: #pose, out: &mut [f64]) -> #r_usize {
+                ::transflex::__private::rod::natural_frequencies::<1, #ty>(pose, out)
+            }
+            /// Mode `mode` (0 = lowest) of `link` (0 here) at `s`, normalised to `max |U| = 1`
+            /// with a non-negative tip value; real for a single link.
+            pub fn mode_shape(&self, pose: #pose, mode: usize, link: usize, s: f64) -> #r_complex {
+                if link != 0 {
+                    return ::core::result::Result::Err(::transflex::Error::LinkOutOfRange { link, links: 1 });
+                }
+                ::transflex::__private::rod::mode_shape::<1, #ty>(pose, mode, s)
+                    .map(|u| ::transflex::Complex::new(u, 0.0))
+            }
+            /// Growth rates (1/s, largest first) of the non-oscillatory modes; returns how many exist.
+            pub fn growth_rates(&self, pose: #pose, out: &mut [f64]) -> #r_usize {
+                ::transflex::__private::rod::growth_rates::<1, #ty>(pose, out)
+            }
+            /// Static deformation and axial force under steady rotation.
+            pub fn steady_state(&self, pose: #pose) -> #r_steady {
+                ::transflex::__private::rod::steady_state::<1, #ty>(pose)
+            }
+        }
+    } else {
+        quote! {}
+    };
+    Ok(quote! {
+        #(#attrs)*
+        #[doc = #struct_doc]
+        #[derive(::core::clone::Clone, ::core::marker::Copy, ::core::fmt::Debug, ::core::default::Default, ::core::cmp::PartialEq, ::core::cmp::Eq)]
+        #vis struct #name {
+            __private: (),
+        }
+
+        const _: () = {
+            #(#impls)*
+
+            impl #name {
+                /// Number of links.
+                pub const LINKS: usize = #n;
+                #(#link_consts)*
+                /// The derived equations of this chain (Unicode text), then its parameter values.
+                pub const EQUATIONS: &'static str = #text;
+                /// The derived equations of this chain in LaTeX, then its parameter values.
+                pub const EQUATIONS_LATEX: &'static str = #tex;
+
+                /// The chain (all of its data is in its type).
+                pub const fn new() -> Self {
+                    #name { __private: () }
+                }
+
+                /// Decoupled model: tip displacement of `link` per unit axial force at its tip,
+                /// harmonic at `w` rad/s, the link turning as an independent rod at its absolute rate.
+                pub fn link_receptance(&self, link: usize, pose: #pose, w: f64) -> #r_complex {
+                    #d_receptance
+                }
+                /// Decoupled model: displacement at `s` of `link` per unit axial tip force.
+                pub fn link_point_receptance(&self, link: usize, pose: #pose, w: f64, s: f64) -> #r_complex {
+                    #d_point
+                }
+                /// Decoupled model: the lowest `out.len()` natural frequencies of `link`, rad/s, ascending.
+                pub fn link_natural_frequencies(&self, link: usize, pose: #pose, out: &mut [f64]) -> #r_usize {
+                    #d_freq
+                }
+                /// Decoupled model: mode `mode` (0 = lowest) of `link` at `s`, `max |U| = 1`, `U(l) >= 0`.
+                pub fn link_mode_shape(&self, link: usize, pose: #pose, mode: usize, s: f64) -> #r_f64 {
+                    #d_mode
+                }
+                /// Decoupled model: growth rates (1/s, largest first) of `link`'s non-oscillatory modes.
+                pub fn link_growth_rates(&self, link: usize, pose: #pose, out: &mut [f64]) -> #r_usize {
+                    #d_growth
+                }
+                /// Decoupled model: static deformation of `link` under its steady rotation.
+                pub fn link_steady_state(&self, link: usize, pose: #pose) -> #r_steady {
+                    #d_steady
+                }
+                #single
+            }
+        };
+    })
+}
+
+/// What is emitted after a compile error: the struct and its constructor, so that the user sees
+/// the real error rather than a cascade of unresolved names.
+pub fn fallback(decl_name: &syn::Ident, vis: &syn::Visibility, error: syn::Error) -> TokenStream {
+    let e = error.to_compile_error();
+    quote! {
+        #e
+        #vis struct #decl_name { __private: () }
+        impl #decl_name {
+            /// The chain (its declaration has errors).
+            pub const fn new() -> Self { #decl_name { __private: () } }
+        }
+    }
+}

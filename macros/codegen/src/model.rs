@@ -1,0 +1,207 @@
+//! Step 2: [`ChainDecl`] to a validated [`Chain`]: every parameter known, present once, finite and
+//! in range. All mistakes are collected so that one build reports each of them.
+
+use proc_macro2::Span;
+use syn::{Attribute, Ident, Visibility};
+
+use crate::ast::{ChainDecl, LinkDecl};
+use crate::consteval::evaluate;
+
+/// How the chain's first link is held at the origin.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Base {
+    /// `u_1(0) = 0`.
+    Fixed,
+    /// `E_1 A_1 u_1'(0) = 0`: sliding along its rotating guide.
+    Free,
+}
+
+/// One validated link.
+#[derive(Clone, Debug)]
+pub struct Link {
+    /// The user's name, if any.
+    pub name: Option<Ident>,
+    /// Young's modulus, Pa.
+    pub e: f64,
+    /// Density, kg/m^3.
+    pub rho: f64,
+    /// Cross-section, m^2.
+    pub a: f64,
+    /// Length, m.
+    pub l: f64,
+    /// Loss factor.
+    pub eta: f64,
+}
+
+/// A validated chain.
+pub struct Chain {
+    /// Attributes to pass through.
+    pub attrs: Vec<Attribute>,
+    /// Visibility.
+    pub vis: Visibility,
+    /// The struct's name.
+    pub name: Ident,
+    /// The base condition of link 1.
+    pub base: Base,
+    /// The links, base to tip.
+    pub links: Vec<Link>,
+}
+
+/// The parameter keys, canonical spelling first, then accepted aliases.
+const KEYS: &[(&str, &[&str])] =
+    &[("E", &["E"]), ("rho", &["rho", "ρ"]), ("A", &["A"]), ("l", &["l"]), ("eta", &["eta", "η"])];
+
+/// Names that generated items already use.
+const RESERVED: &[&str] = &["LINKS", "EQUATIONS", "EQUATIONS_LATEX"];
+
+/// Collects errors so that all of them are reported at once.
+#[derive(Default)]
+struct Errors(Option<syn::Error>);
+
+impl Errors {
+    fn push(&mut self, span: Span, message: impl std::fmt::Display) {
+        let e = syn::Error::new(span, message);
+        match &mut self.0 {
+            Some(all) => all.combine(e),
+            None => self.0 = Some(e),
+        }
+    }
+}
+
+/// Validates the declaration.
+pub fn validate(decl: ChainDecl) -> syn::Result<Chain> {
+    let mut errors = Errors::default();
+    let base = match decl.bases.as_slice() {
+        [] => Base::Fixed,
+        [first, rest @ ..] => {
+            for extra in rest {
+                errors.push(extra.keyword.span(), "duplicate `base`: a chain has one base condition");
+            }
+            match first.kind.to_string().as_str() {
+                "fixed" => Base::Fixed,
+                "free" => Base::Free,
+                other => {
+                    errors.push(
+                        first.kind.span(),
+                        format!("unknown base kind `{other}`; expected `fixed` or `free`"),
+                    );
+                    Base::Fixed
+                }
+            }
+        }
+    };
+    if decl.links.is_empty() {
+        errors.push(
+            decl.name.span(),
+            "a chain needs at least one `link(E = ..., rho = ..., A = ..., l = ...)`",
+        );
+    }
+    let links: Vec<Link> = decl.links.iter().map(|l| validate_link(l, &mut errors)).collect();
+    let mut seen: Vec<String> = Vec::new();
+    for link in &decl.links {
+        if let Some(name) = &link.name {
+            let upper = name.to_string().to_uppercase();
+            if seen.contains(&upper) {
+                errors.push(name.span(), format!("duplicate link name `{name}`"));
+            } else if RESERVED.contains(&upper.as_str()) {
+                errors.push(name.span(), format!("link name `{name}` would shadow the generated `{upper}`"));
+            }
+            seen.push(upper);
+        }
+    }
+    match errors.0 {
+        Some(e) => Err(e),
+        None => Ok(Chain { attrs: decl.attrs, vis: decl.vis, name: decl.name, base, links }),
+    }
+}
+
+fn validate_link(decl: &LinkDecl, errors: &mut Errors) -> Link {
+    let mut values: [Option<f64>; 5] = [None; 5];
+    let mut given: [bool; 5] = [false; 5];
+    for p in &decl.params {
+        let key = p.key.to_string();
+        let Some(slot) = KEYS.iter().position(|(_, aliases)| aliases.contains(&key.as_str())) else {
+            let expected = KEYS.iter().map(|(k, _)| format!("`{k}`")).collect::<Vec<_>>().join(", ");
+            let hint = suggestion(&key).map(|s| format!(" (did you mean `{s}`?)")).unwrap_or_default();
+            errors.push(p.key.span(), format!("unknown parameter `{key}`; expected one of {expected}{hint}"));
+            continue;
+        };
+        if given[slot] {
+            errors.push(p.key.span(), format!("duplicate parameter `{}`", KEYS[slot].0));
+            continue;
+        }
+        given[slot] = true;
+        match evaluate(&p.value) {
+            Ok(v) => {
+                let canonical = KEYS[slot].0;
+                let in_range =
+                    if canonical == "eta" { v.is_finite() && v >= 0.0 } else { v.is_finite() && v > 0.0 };
+                if in_range {
+                    values[slot] = Some(v);
+                } else if canonical == "eta" {
+                    errors.push(span_of(&p.value), format!("`eta` must be finite and >= 0, found {v}"));
+                } else {
+                    errors
+                        .push(span_of(&p.value), format!("`{canonical}` must be finite and > 0, found {v}"));
+                }
+            }
+            Err(e) => errors.push(e.span(), e),
+        }
+    }
+    let missing: Vec<&str> = (0..4).filter(|&i| !given[i]).map(|i| KEYS[i].0).collect();
+    if !missing.is_empty() {
+        let list = missing.iter().map(|k| format!("`{k}`")).collect::<Vec<_>>().join(", ");
+        let noun = if missing.len() == 1 { "parameter" } else { "parameters" };
+        errors.push(decl.paren, format!("missing {noun} {list} in `link(...)`"));
+    }
+    Link {
+        name: decl.name.clone(),
+        e: values[0].unwrap_or(1.0),
+        rho: values[1].unwrap_or(1.0),
+        a: values[2].unwrap_or(1.0),
+        l: values[3].unwrap_or(1.0),
+        eta: values[4].unwrap_or(0.0),
+    }
+}
+
+fn span_of(e: &syn::Expr) -> Span {
+    syn::spanned::Spanned::span(e)
+}
+
+/// The closest known key by edit distance, when it is close.
+fn suggestion(key: &str) -> Option<&'static str> {
+    KEYS.iter()
+        .flat_map(|(k, aliases)| aliases.iter().map(move |a| (*k, *a)))
+        .map(|(k, a)| (k, edit_distance(&key.to_lowercase(), &a.to_lowercase())))
+        .filter(|&(_, d)| d <= 2)
+        .min_by_key(|&(_, d)| d)
+        .map(|(k, _)| k)
+}
+
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let cur = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != cb)).min(row[j] + 1).min(cur + 1);
+            prev = cur;
+        }
+    }
+    row[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn suggestions_find_near_misses_only() {
+        assert_eq!(suggestion("rh"), Some("rho"));
+        assert_eq!(suggestion("e"), Some("E"));
+        assert_eq!(suggestion("length"), None);
+        assert_eq!(suggestion("et"), Some("eta"));
+    }
+}

@@ -1,0 +1,211 @@
+//! The reviewable output: every derived equation of a chain, in Unicode text or LaTeX, followed
+//! by the declared parameter values. This is what `Name::EQUATIONS` and `Name::EQUATIONS_LATEX`
+//! hold and what the generated struct's documentation shows.
+
+use std::fmt::Write;
+
+use crate::derive::{Derivation, Equation};
+use crate::model::{Base, Chain};
+use crate::symbolic::{Expr, Matrix, Sym, latex, unicode};
+
+/// How one notation writes the report's pieces.
+struct Style {
+    expr: fn(&Expr) -> String,
+    heading: fn(&str) -> String,
+    line: fn(&str, String) -> String,
+    labelled: fn(&str, String) -> String,
+    matrix: fn(&Matrix, fn(&Expr) -> String) -> String,
+    names: Names,
+}
+
+/// Spellings of the compound names used in the report.
+struct Names {
+    q_rel: fn(usize) -> String,
+    q_abs: fn(usize) -> String,
+    r: fn(usize, u8) -> String,
+    energy: fn(&str, usize) -> String,
+    integral: fn(usize, String) -> String,
+    along: fn(usize) -> String,
+    across: &'static str,
+    integrate: fn(usize, String) -> String,
+    equals: &'static str,
+}
+
+fn sub(n: usize) -> String {
+    n.to_string().chars().map(|c| char::from_u32(0x2080 + c.to_digit(10).unwrap_or(0)).unwrap_or(c)).collect()
+}
+
+const TEXT: Style = Style {
+    expr: unicode,
+    heading: |h| format!("\n## {h}\n"),
+    line: |name, body| format!("  {name} = {body}\n"),
+    labelled: |label, body| format!("  {label}: {body}\n"),
+    matrix: |m, f| {
+        let rows: Vec<String> = (0..m.rows())
+            .map(|i| {
+                let cols: Vec<String> = (0..m.cols()).map(|j| f(m.at(i, j))).collect();
+                cols.join(", ")
+            })
+            .collect();
+        if m.cols() == 1 { format!("[{}]ᵀ", rows.join(", ")) } else { format!("[[{}]]", rows.join("], [")) }
+    },
+    names: Names {
+        q_rel: |i| format!("Q{}{}", sub(i - 1), sub(i)),
+        q_abs: |i| format!("Q{}{}", sub(0), sub(i)),
+        r: |i, order| match order {
+            0 => format!("r{}", sub(i)),
+            1 => format!("dr{}/dt", sub(i)),
+            _ => format!("d²r{}/dt²", sub(i)),
+        },
+        energy: |kind, i| format!("{kind}{}", sub(i)),
+        integral: |k, body| format!("∫₀^l{} ρ{} A{} [{body}] ds", sub(k), sub(k), sub(k)),
+        along: |i| format!("along e{}", sub(i)),
+        across: "across",
+        integrate: |i, body| format!("∫₀^l{} [{body}] ds", sub(i)),
+        equals: " = ",
+    },
+};
+
+const LATEX: Style = Style {
+    expr: latex,
+    heading: |h| format!("\n% {h}\n"),
+    line: |name, body| format!("{name} = {body} \\\\\n"),
+    labelled: |label, body| format!("\\text{{{label}:}} \\quad {body} \\\\\n"),
+    matrix: |m, f| {
+        let rows: Vec<String> = (0..m.rows())
+            .map(|i| (0..m.cols()).map(|j| f(m.at(i, j))).collect::<Vec<_>>().join(" & "))
+            .collect();
+        format!("\\begin{{bmatrix}} {} \\end{{bmatrix}}", rows.join(" \\\\ "))
+    },
+    names: Names {
+        q_rel: |i| format!("Q_{{{}{}}}", i - 1, i),
+        q_abs: |i| format!("Q_{{0{i}}}"),
+        r: |i, order| match order {
+            0 => format!("r_{{{i}}}"),
+            1 => format!("\\dot{{r}}_{{{i}}}"),
+            _ => format!("\\ddot{{r}}_{{{i}}}"),
+        },
+        energy: |kind, i| format!("{kind}_{{{i}}}"),
+        integral: |k, body| format!("\\int_0^{{l_{{{k}}}}} \\rho_{{{k}}} A_{{{k}}} \\left[{body}\\right] ds"),
+        along: |i| format!("e_{{{i}}} \\cdot"),
+        across: "e_{\\perp} \\cdot",
+        integrate: |i, body| format!("\\int_0^{{l_{{{i}}}}} \\left[{body}\\right] ds"),
+        equals: " = ",
+    },
+};
+
+fn eq(style: &Style, e: &Equation) -> String {
+    format!("{}{}{}", (style.expr)(&e.lhs), style.names.equals, (style.expr)(&e.rhs))
+}
+
+fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
+    let f = style.expr;
+    let n = chain.links.len();
+    let base = match chain.base {
+        Base::Fixed => "fixed (u₁(0) = 0)",
+        Base::Free => "free (E₁ A₁ u₁′(0) = 0)",
+    };
+    let mut out = String::new();
+    let _ = writeln!(out, "{}: planar chain of {n} elastic link(s) in rotation, base {base}", chain.name);
+    out.push_str(&(style.heading)("Absolute angle, rate and acceleration of each link"));
+    for defs in &d.absolutes {
+        for e in defs {
+            out.push_str(&(style.line)(&f(&e.lhs), f(&e.rhs)));
+        }
+    }
+    for l in &d.links {
+        let i = l.index;
+        out.push_str(&(style.heading)(&format!("Link {i}: kinematics")));
+        out.push_str(&(style.line)(&(style.names.q_rel)(i), (style.matrix)(&l.q_relative, f)));
+        if i > 1 {
+            let raw = format!(
+                "{} {} = {}",
+                (style.names.q_abs)(i - 1),
+                (style.names.q_rel)(i),
+                (style.matrix)(&l.q_product, f)
+            );
+            out.push_str(&(style.line)(&(style.names.q_abs)(i), raw));
+        }
+        out.push_str(&(style.line)(&(style.names.q_abs)(i), (style.matrix)(&l.q_absolute, f)));
+        for (order, m) in [&l.position, &l.velocity, &l.acceleration].into_iter().enumerate() {
+            out.push_str(&(style.line)(&(style.names.r)(i, order as u8), (style.matrix)(m, f)));
+        }
+        out.push_str(&(style.heading)(&format!(
+            "Link {i}: acceleration in the link frame, Q{}{}ᵀ d²r{}/dt²",
+            sub(0),
+            sub(i),
+            sub(i)
+        )));
+        for t in &l.local_terms {
+            let body = format!(
+                "{} {}; {} {}",
+                (style.names.along)(i),
+                f(&t.axial),
+                style.names.across,
+                f(&t.transverse)
+            );
+            out.push_str(&(style.labelled)(t.name, body));
+        }
+        out.push_str(&(style.heading)(&format!("Link {i}: kinetic and strain energy")));
+        out.push_str(&(style.line)(
+            &(style.names.energy)("T", i),
+            (style.names.integrate)(i, f(&l.kinetic_density)),
+        ));
+        out.push_str(&(style.line)(
+            &(style.names.energy)("V", i),
+            (style.names.integrate)(i, f(&l.strain_density)),
+        ));
+        out.push_str(&(style.heading)(&format!("Link {i}: axial equation of motion")));
+        out.push_str(&(style.labelled)("coupled", eq(style, &l.axial_coupled)));
+        out.push_str(&(style.labelled)("decoupled", eq(style, &l.axial_decoupled)));
+        out.push_str(&(style.labelled)("decoupled, global X", eq(style, &l.global_x)));
+        out.push_str(&(style.labelled)("decoupled, global Y", eq(style, &l.global_y)));
+        out.push_str(&(style.heading)(&format!(
+            "Link {i}: decoupled boundary conditions and frequency domain"
+        )));
+        out.push_str(&(style.labelled)("base", eq(style, &l.boundary[0])));
+        out.push_str(&(style.labelled)("tip", eq(style, &l.boundary[1])));
+        let k2 = f(&Expr::sym(Sym::WaveNumberSq(i)));
+        out.push_str(&(style.labelled)(
+            "field equation",
+            format!("U{}″ + {k2} U{} = 0, {k2} = {}", sub(i), sub(i), f(&l.wave_number_sq)),
+        ));
+        out.push_str(&(style.labelled)(
+            "static load",
+            format!("u{}″ + {k2}(w = 0) u{} = −g s, g = {}", sub(i), sub(i), f(&l.static_load)),
+        ));
+    }
+    out.push_str(&(style.heading)("Coupled chain: force balance at each link's tip"));
+    for b in &d.joint_balance {
+        let mut rhs = f(&b.external);
+        for (k, integrand) in &b.inertia {
+            rhs.push_str(&format!(" − {}", (style.names.integral)(*k, f(integrand))));
+        }
+        out.push_str(&(style.line)(&f(&b.axial_force), rhs));
+    }
+    out.push_str(&(style.heading)("Parameters"));
+    for (k, link) in chain.links.iter().enumerate() {
+        let name = link.name.as_ref().map(|n| format!(" ({n})")).unwrap_or_default();
+        let _ = writeln!(
+            out,
+            "  link {}{name}: E = {:e} Pa, rho = {} kg/m^3, A = {:e} m^2, l = {} m, eta = {}",
+            k + 1,
+            link.e,
+            link.rho,
+            link.a,
+            link.l,
+            link.eta
+        );
+    }
+    out
+}
+
+/// The report in Unicode text.
+pub fn text(chain: &Chain, d: &Derivation) -> String {
+    render(chain, d, &TEXT)
+}
+
+/// The report in LaTeX (one displayed equation a line, `%` headings).
+pub fn latex_report(chain: &Chain, d: &Derivation) -> String {
+    render(chain, d, &LATEX)
+}

@@ -1,0 +1,268 @@
+#![allow(mixed_script_confusables, reason = "the test spells one density `ρ`, as the DSL allows")]
+
+//! Single-link solvers against the closed forms of the model (MODEL section 5), to 1e-9 relative.
+
+use transflex::{Complex, Error, Pose};
+
+transflex::chain! {
+    /// The seed's aluminium rod, pinned at the origin.
+    pub struct FixedRod {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+    }
+}
+
+transflex::chain! {
+    /// The seed's rod, free to slide along its guide.
+    pub struct FreeRod {
+        base: free,
+        link(E = 70e9, ρ = 2700.0, A = 1e-4, l = 1.0),
+    }
+}
+
+transflex::chain! {
+    /// A damped steel rod of another length, to exercise every parameter.
+    pub struct DampedFixed {
+        base: fixed,
+        link(E = 210e9, rho = 7850.0, A = 2.0 * 1e-5, l = 0.35, eta = 0.02),
+    }
+}
+
+transflex::chain! {
+    pub struct DampedFree {
+        base: free,
+        link(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.35, eta = 0.002),
+    }
+}
+
+const E: f64 = 70e9;
+const RHO: f64 = 2700.0;
+const A: f64 = 1e-4;
+const L: f64 = 1.0;
+const TOL: f64 = 1e-9;
+
+fn c() -> f64 {
+    (E / RHO).sqrt()
+}
+
+/// `k = sqrt((w^2 + Omega^2) rho / E*)`, complex.
+fn k(w: f64, omega: f64, e: f64, rho: f64, eta: f64) -> Complex<f64> {
+    let e_star = Complex::new(e, e * eta);
+    (Complex::new((w * w + omega * omega) * rho, 0.0) / e_star).sqrt()
+}
+
+fn fixed_closed_form(w: f64, omega: f64, e: f64, rho: f64, a: f64, l: f64, eta: f64) -> Complex<f64> {
+    let k = k(w, omega, e, rho, eta);
+    (k * l).tan() / (Complex::new(e, e * eta) * a * k)
+}
+
+fn free_closed_form(w: f64, omega: f64, e: f64, rho: f64, a: f64, l: f64, eta: f64) -> Complex<f64> {
+    let k = k(w, omega, e, rho, eta);
+    -(k * l).cos() / ((k * l).sin() * Complex::new(e, e * eta) * a * k)
+}
+
+fn rel(a: Complex<f64>, b: Complex<f64>) -> f64 {
+    (a - b).norm() / b.norm()
+}
+
+/// Excitation frequencies spread over the first ten modes, none within 1e-6 of a resonance.
+fn frequencies() -> impl Iterator<Item = f64> {
+    (0..400).map(|i| 17.0 + 251.3 * i as f64)
+}
+
+#[test]
+fn fixed_rod_receptance_matches_tan_kl_over_eak() {
+    let rod = FixedRod::new();
+    let mut worst = 0.0f64;
+    for omega in [0.0, 10.0, 100.0, 1000.0, 5000.0] {
+        for w in frequencies() {
+            let got = rod.receptance(&Pose::new([0.3], [omega]), w).unwrap();
+            let want = fixed_closed_form(w, omega, E, RHO, A, L, 0.0);
+            worst = worst.max(rel(got, want));
+        }
+    }
+    assert!(worst < TOL, "worst relative error {worst:e}");
+}
+
+#[test]
+fn free_rod_receptance_matches_minus_cot_kl_over_eak() {
+    let rod = FreeRod::new();
+    let mut worst = 0.0f64;
+    for omega in [0.0, 10.0, 25.0, 50.0, 75.0, 100.0, 2000.0] {
+        for w in frequencies() {
+            let got = rod.receptance(&Pose::new([0.0], [omega]), w).unwrap();
+            let want = free_closed_form(w, omega, E, RHO, A, L, 0.0);
+            worst = worst.max(rel(got, want));
+        }
+    }
+    assert!(worst < TOL, "worst relative error {worst:e}");
+}
+
+#[test]
+fn damped_receptance_uses_the_complex_modulus() {
+    let (e, rho, a, l) = (210e9, 7850.0, 2e-5, 0.35);
+    let mut worst = 0.0f64;
+    for omega in [0.0, 300.0, 3000.0] {
+        for w in frequencies().map(|w| w * 2.7) {
+            let pose = Pose::new([1.0], [omega]);
+            let got = DampedFixed::new().receptance(&pose, w).unwrap();
+            worst = worst.max(rel(got, fixed_closed_form(w, omega, e, rho, a, l, 0.02)));
+            let got = DampedFree::new().receptance(&pose, w).unwrap();
+            worst = worst.max(rel(got, free_closed_form(w, omega, e, rho, a, l, 0.002)));
+        }
+    }
+    assert!(worst < TOL, "worst relative error {worst:e}");
+    // Damping makes the response finite and lossy exactly at the undamped resonance.
+    let w1 = (210e9f64 / 7850.0).sqrt() * std::f64::consts::PI / (2.0 * l);
+    let at = DampedFixed::new().receptance(&Pose::at_rest(), w1).unwrap();
+    assert!(at.im < 0.0 && at.norm().is_finite());
+}
+
+#[test]
+fn the_seeds_tabulated_frequencies() {
+    let mut w = [0.0; 3];
+    FixedRod::new().natural_frequencies(&Pose::at_rest(), &mut w).unwrap();
+    for (got, want) in w.iter().zip([7998.10, 23994.31, 39990.52]) {
+        assert!((got - want).abs() < 0.006, "{got} vs {want}");
+    }
+    FixedRod::new().natural_frequencies(&Pose::new([0.0], [1000.0]), &mut w).unwrap();
+    for (got, want) in w.iter().zip([7935.34, 23973.46, 39978.01]) {
+        assert!((got - want).abs() < 0.006, "{got} vs {want}");
+    }
+    FreeRod::new().natural_frequencies(&Pose::at_rest(), &mut w).unwrap();
+    for (got, want) in w.iter().zip([15996.21, 31992.41, 47988.62]) {
+        assert!((got - want).abs() < 0.006, "{got} vs {want}");
+    }
+}
+
+#[test]
+fn first_ten_frequencies_match_the_closed_forms() {
+    let pi = std::f64::consts::PI;
+    for omega in [0.0, 10.0, 100.0, 1000.0, 7000.0] {
+        let pose = Pose::new([0.0], [omega]);
+        let mut w = [0.0; 10];
+        assert_eq!(FixedRod::new().natural_frequencies(&pose, &mut w), Ok(10));
+        for (n, got) in w.iter().enumerate() {
+            let want = ((c() * (2 * n + 1) as f64 * pi / (2.0 * L)).powi(2) - omega * omega).sqrt();
+            assert!((got - want).abs() / want < TOL, "fixed, Omega {omega}, n {n}: {got} vs {want}");
+        }
+        assert_eq!(FreeRod::new().natural_frequencies(&pose, &mut w), Ok(10));
+        for (n, got) in w.iter().enumerate() {
+            let want = ((c() * (n + 1) as f64 * pi / L).powi(2) - omega * omega).sqrt();
+            assert!((got - want).abs() / want < TOL, "free, Omega {omega}, n {n}: {got} vs {want}");
+        }
+    }
+}
+
+#[test]
+fn past_the_critical_speed_the_first_mode_becomes_a_growth_rate() {
+    let pi = std::f64::consts::PI;
+    let critical = pi * c() / (2.0 * L);
+    let omega = 1.5 * critical;
+    let pose = Pose::new([0.0], [omega]);
+    let mut rates = [0.0; 4];
+    assert_eq!(FixedRod::new().growth_rates(&pose, &mut rates), Ok(1));
+    let want = (omega * omega - critical * critical).sqrt();
+    assert!((rates[0] - want).abs() / want < TOL, "{} vs {want}", rates[0]);
+    // The frequencies skip the diverged mode: the first is the old second.
+    let mut w = [0.0; 2];
+    FixedRod::new().natural_frequencies(&pose, &mut w).unwrap();
+    let second = ((3.0 * critical).powi(2) - omega * omega).sqrt();
+    assert!((w[0] - second).abs() / second < TOL);
+    // Below it there is none.
+    assert_eq!(FixedRod::new().growth_rates(&Pose::new([0.0], [0.99 * critical]), &mut rates), Ok(0));
+}
+
+#[test]
+fn the_free_rods_drift_mode_grows_at_the_rotation_rate() {
+    let mut rates = [0.0; 2];
+    for omega in [10.0, 25.0, 100.0, 4000.0] {
+        assert_eq!(FreeRod::new().growth_rates(&Pose::new([0.0], [omega]), &mut rates), Ok(1));
+        assert!((rates[0] - omega).abs() / omega < 1e-7, "{} vs {omega}", rates[0]);
+    }
+    // At rest the drift is the seed's straight-line mode: zero rate, not a frequency.
+    assert_eq!(FreeRod::new().growth_rates(&Pose::at_rest(), &mut rates), Ok(1));
+    assert!(rates[0].abs() < 1e-3);
+    assert_eq!(FixedRod::new().growth_rates(&Pose::at_rest(), &mut rates), Ok(0));
+}
+
+#[test]
+fn mode_shapes_are_the_closed_forms_normalised() {
+    let pi = std::f64::consts::PI;
+    for omega in [0.0, 1000.0] {
+        let pose = Pose::new([0.0], [omega]);
+        for mode in 0..5 {
+            for i in 0..=40 {
+                let s = L * i as f64 / 40.0;
+                let fixed = FixedRod::new().mode_shape(&pose, mode, 0, s).unwrap();
+                // sin((2n + 1) pi s / 2l) has tip value (-1)^n: flipped to make it >= 0.
+                let want = ((2 * mode + 1) as f64 * pi * s / (2.0 * L)).sin()
+                    * if mode % 2 == 0 { 1.0 } else { -1.0 };
+                assert!(
+                    (fixed.re - want).abs() < 1e-9 && fixed.im == 0.0,
+                    "fixed mode {mode} s {s}: {fixed} vs {want}"
+                );
+                let free = FreeRod::new().mode_shape(&pose, mode, 0, s).unwrap();
+                let n = (mode + 1) as f64;
+                let sign = if (mode + 1) % 2 == 0 { 1.0 } else { -1.0 }; // cos(n pi) >= 0 at the tip
+                let want = sign * (n * pi * s / L).cos();
+                assert!((free.re - want).abs() < 1e-9, "free mode {mode} s {s}: {} vs {want}", free.re);
+            }
+        }
+    }
+}
+
+#[test]
+fn steady_state_matches_the_closed_form_and_diverges_at_the_critical_speed() {
+    for omega in [10.0, 100.0, 1000.0, 5000.0, 7900.0] {
+        let beta = omega / c();
+        let st = FixedRod::new().steady_state(&Pose::new([0.0], [omega])).unwrap();
+        let force = E * A * (1.0 / (beta * L).cos() - 1.0);
+        assert!((st.root_force - force).abs() / force < TOL, "Omega {omega}: {} vs {force}", st.root_force);
+        for i in 0..=10 {
+            let s = L * i as f64 / 10.0;
+            let u = (beta * s).sin() / (beta * (beta * L).cos()) - s;
+            let got = st.displacement(s).unwrap();
+            assert!(
+                (got - u).abs() <= TOL * u.abs().max(1e-300) + 1e-22,
+                "Omega {omega}, s {s}: {got} vs {u}"
+            );
+        }
+        assert!((st.tip_displacement - st.displacement(L).unwrap()).abs() == 0.0);
+        assert!(st.axial_force(L).unwrap().abs() < 1e-6 * force);
+    }
+    let critical = std::f64::consts::PI * c() / (2.0 * L);
+    assert!(matches!(
+        FixedRod::new().steady_state(&Pose::new([0.0], [1.01 * critical])),
+        Err(Error::PastCriticalSpeed { .. })
+    ));
+    assert!(matches!(
+        FreeRod::new().steady_state(&Pose::new([0.0], [5.0])),
+        Err(Error::FreeBaseDrift { .. })
+    ));
+    let rest = FreeRod::new().steady_state(&Pose::at_rest()).unwrap();
+    assert_eq!((rest.tip_displacement, rest.root_force), (0.0, 0.0));
+}
+
+#[test]
+fn bad_input_is_an_error_that_says_what_was_wrong() {
+    let rod = FixedRod::new();
+    let ok = Pose::new([0.0], [10.0]);
+    assert_eq!(rod.receptance(&ok, -1.0), Err(Error::NegativeFrequency { w: -1.0 }));
+    assert!(matches!(rod.receptance(&ok, f64::NAN), Err(Error::NonFinite { what: "w" })));
+    assert!(matches!(rod.receptance(&Pose::new([f64::INFINITY], [0.0]), 1.0), Err(Error::NonFinite { .. })));
+    assert!(matches!(rod.mode_shape(&ok, 0, 0, 1.5), Err(Error::PositionOutsideLink { .. })));
+    assert!(matches!(rod.mode_shape(&ok, 0, 1, 0.5), Err(Error::LinkOutOfRange { link: 1, links: 1 })));
+    assert!(matches!(rod.mode_shape(&ok, usize::MAX, 0, 0.5), Err(Error::ModeOutOfRange { .. })));
+    assert!(matches!(rod.link_receptance(3, &ok, 1.0), Err(Error::LinkOutOfRange { link: 3, links: 1 })));
+    // Exactly at a computed resonance of the undamped rod.
+    let mut w = [0.0; 2];
+    rod.natural_frequencies(&ok, &mut w).unwrap();
+    for wn in w {
+        let e = rod.receptance(&ok, wn).unwrap_err();
+        assert!(matches!(e, Error::AtResonance { .. }), "{e}");
+        assert!(e.to_string().contains("resonance"));
+    }
+    let text = Error::PositionOutsideLink { s: 1.5, length: 1.0 }.to_string();
+    assert!(text.contains("1.5") && text.contains("outside"), "{text}");
+}
