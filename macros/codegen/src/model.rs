@@ -172,7 +172,7 @@ fn span_of(e: &syn::Expr) -> Span {
 fn suggestion(key: &str) -> Option<&'static str> {
     KEYS.iter()
         .flat_map(|(k, aliases)| aliases.iter().map(move |a| (*k, *a)))
-        .map(|(k, a)| (k, edit_distance(&key.to_lowercase(), &a.to_lowercase())))
+        .map(|(k, a)| (k, edit_distance(key, a)))
         .filter(|&(_, d)| d <= 2)
         .min_by_key(|&(_, d)| d)
         .map(|(k, _)| k)

@@ -375,6 +375,19 @@ impl Expr {
         }
     }
 
+    /// The numeric value, with `value` giving each symbol's.
+    pub fn eval(&self, value: &impl Fn(&Sym) -> f64) -> f64 {
+        match self.node() {
+            Node::Num(n) => n.0,
+            Node::Sym(s) => value(s),
+            Node::Add(t) => t.iter().map(|e| e.eval(value)).sum(),
+            Node::Mul(f) => f.iter().map(|e| e.eval(value)).product(),
+            Node::Pow(b, n) => b.eval(value).powi(*n),
+            Node::Sin(x) => x.eval(value).sin(),
+            Node::Cos(x) => x.eval(value).cos(),
+        }
+    }
+
     /// Products distributed over sums, recursively (integer powers of sums multiplied out).
     pub fn expand(&self) -> Self {
         self.map_bottom_up(&mut |e| match e.node() {

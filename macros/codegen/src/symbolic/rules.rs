@@ -156,46 +156,71 @@ impl Term {
     }
 }
 
-/// Tries `rule` on the ordered pair of terms; returns the joined term.
-fn join(rule: &Rule, first: &Term, second: &Term) -> Option<Expr> {
-    let angles = first.angles();
-    for a in &angles {
-        let bs: Vec<&Expr> =
-            if rule.two_angles { angles.iter().filter(|b| *b != a).collect() } else { vec![a] };
-        for b in bs {
-            let Some(rest) = first.without(rule.first, a, b) else {
-                continue;
-            };
-            let Some(rest2) = second.without(rule.second, a, b) else {
-                continue;
-            };
-            if rest == rest2 && second.coefficient == rule.sign * first.coefficient {
-                let cofactor = Term { coefficient: first.coefficient, powers: rest }.expr();
-                return Some(cofactor * (rule.result)(a, b));
-            }
-        }
-    }
-    None
-}
+/// A place where a rule could join two terms: the rule, its angles, the common cofactor and the
+/// coefficient the partner must carry.
+type MatchKey = (usize, Expr, Expr, Vec<(Expr, i32)>, u64);
 
-/// One rule application somewhere in a sum's terms, if any fires.
-fn step(terms: &[Expr]) -> Option<(usize, usize, Expr)> {
-    let parsed: Vec<Term> = terms.iter().map(Term::of).collect();
-    for rule in RULES {
-        for i in 0..parsed.len() {
-            if parsed[i].angles().is_empty() {
-                continue;
-            }
-            for j in 0..parsed.len() {
-                if i != j {
-                    if let Some(joined) = join(rule, &parsed[i], &parsed[j]) {
-                        return Some((i, j, joined));
+/// Every pattern occurrence in `terms`, keyed so that a first-pattern occurrence and its
+/// second-pattern partner share the key: one pass finds all joinable pairs without comparing
+/// every pair of terms.
+fn occurrences(parsed: &[Term]) -> (BTreeMap<MatchKey, Vec<usize>>, BTreeMap<MatchKey, Vec<usize>>) {
+    let mut firsts: BTreeMap<MatchKey, Vec<usize>> = BTreeMap::new();
+    let mut seconds: BTreeMap<MatchKey, Vec<usize>> = BTreeMap::new();
+    for (idx, term) in parsed.iter().enumerate() {
+        let angles = term.angles();
+        for (r, rule) in RULES.iter().enumerate() {
+            for a in &angles {
+                let bs: Vec<&Expr> =
+                    if rule.two_angles { angles.iter().filter(|b| *b != a).collect() } else { vec![a] };
+                for b in bs {
+                    if let Some(rest) = term.without(rule.first, a, b) {
+                        let key =
+                            (r, a.clone(), b.clone(), rest.into_iter().collect(), term.coefficient.to_bits());
+                        firsts.entry(key).or_default().push(idx);
+                    }
+                    if let Some(rest) = term.without(rule.second, a, b) {
+                        let wanted = (term.coefficient / rule.sign).to_bits();
+                        seconds
+                            .entry((r, a.clone(), b.clone(), rest.into_iter().collect(), wanted))
+                            .or_default()
+                            .push(idx);
                     }
                 }
             }
         }
     }
-    None
+    (firsts, seconds)
+}
+
+/// Joins as many disjoint pairs of `terms` as the rules allow, in one pass; `None` if none.
+fn join_pass(terms: &[Expr]) -> Option<Vec<Expr>> {
+    let parsed: Vec<Term> = terms.iter().map(Term::of).collect();
+    let (firsts, seconds) = occurrences(&parsed);
+    let mut used = vec![false; terms.len()];
+    let mut joined = Vec::new();
+    for (key, first_idx) in &firsts {
+        let Some(second_idx) = seconds.get(key) else { continue };
+        let (r, a, b, rest, coefficient) = key;
+        for &i in first_idx {
+            if used[i] {
+                continue;
+            }
+            if let Some(&j) = second_idx.iter().find(|&&j| j != i && !used[j]) {
+                used[i] = true;
+                used[j] = true;
+                let cofactor = Term {
+                    coefficient: f64::from_bits(*coefficient),
+                    powers: rest.iter().cloned().collect(),
+                };
+                joined.push(cofactor.expr() * (RULES[*r].result)(a, b));
+            }
+        }
+    }
+    if joined.is_empty() {
+        return None;
+    }
+    joined.extend(terms.iter().zip(&used).filter(|(_, u)| !**u).map(|(t, _)| t.clone()));
+    Some(joined)
 }
 
 /// Expands and applies [`RULES`] to every sum until none fires.
@@ -205,12 +230,8 @@ pub fn simplify(e: &Expr) -> Expr {
         let next = current.map_bottom_up(&mut |node| match node.node() {
             Node::Add(terms) => {
                 let mut terms = terms.clone();
-                while let Some((i, j, joined)) = step(&terms) {
-                    let (hi, lo) = if i > j { (i, j) } else { (j, i) };
-                    terms.remove(hi);
-                    terms.remove(lo);
-                    terms.push(joined);
-                    terms = Expr::add(terms).expand().terms();
+                while let Some(joined) = join_pass(&terms) {
+                    terms = Expr::add(joined).expand().terms();
                 }
                 Expr::add(terms)
             }

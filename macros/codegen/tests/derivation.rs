@@ -1,0 +1,283 @@
+//! The symbolic derivation checked numerically: for random parameters, joint trajectories and
+//! smooth axial fields, the derived velocity and acceleration equal finite-difference time
+//! derivatives of the derived position, and the derived global-axis equations equal the axial
+//! equation projected on X and Y.
+
+use transflex_codegen::derive::Derivation;
+use transflex_codegen::symbolic::{At, Expr, Field, Param, Sym};
+
+/// A small deterministic generator (SplitMix64).
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+}
+
+/// `phi_j(t) = a sin(b t + c) + d t`: smooth, with every derivative in closed form.
+#[derive(Clone, Copy)]
+struct Trajectory {
+    a: f64,
+    b: f64,
+    c: f64,
+    d: f64,
+}
+impl Trajectory {
+    fn at(&self, t: f64, order: u8) -> f64 {
+        let x = self.b * t + self.c;
+        let wave = self.a
+            * self.b.powi(order as i32)
+            * match order % 4 {
+                0 => x.sin(),
+                1 => x.cos(),
+                2 => -x.sin(),
+                _ => -x.cos(),
+            };
+        wave + match order {
+            0 => self.d * t,
+            1 => self.d,
+            _ => 0.0,
+        }
+    }
+}
+
+/// `u_i(s, t) = (p s + q s^2) sin(r t + v)`: zero at the base, smooth in s and t.
+#[derive(Clone, Copy)]
+struct AxialField {
+    p: f64,
+    q: f64,
+    r: f64,
+    v: f64,
+}
+impl AxialField {
+    fn at(&self, s: f64, ds: u8, dt: u8, t: f64) -> f64 {
+        let shape = match ds {
+            0 => self.p * s + self.q * s * s,
+            1 => self.p + 2.0 * self.q * s,
+            2 => 2.0 * self.q,
+            _ => 0.0,
+        };
+        let x = self.r * t + self.v;
+        let time = self.r.powi(dt as i32)
+            * match dt % 4 {
+                0 => x.sin(),
+                1 => x.cos(),
+                2 => -x.sin(),
+                _ => -x.cos(),
+            };
+        shape * time
+    }
+}
+
+struct Case {
+    params: Vec<[f64; 5]>,
+    joints: Vec<Trajectory>,
+    fields: Vec<AxialField>,
+    s: f64,
+}
+
+impl Case {
+    fn random(rng: &mut Rng, n: usize) -> Case {
+        Case {
+            params: (0..n)
+                .map(|_| {
+                    [
+                        rng.range(5e10, 3e11),
+                        rng.range(1e3, 9e3),
+                        rng.range(1e-5, 1e-3),
+                        rng.range(0.2, 2.0),
+                        0.0,
+                    ]
+                })
+                .collect(),
+            joints: (0..n)
+                .map(|_| Trajectory {
+                    a: rng.range(-1.0, 1.0),
+                    b: rng.range(0.5, 3.0),
+                    c: rng.range(0.0, 6.0),
+                    d: rng.range(-2.0, 2.0),
+                })
+                .collect(),
+            fields: (0..n)
+                .map(|_| AxialField {
+                    p: rng.range(-0.05, 0.05),
+                    q: rng.range(-0.05, 0.05),
+                    r: rng.range(1.0, 4.0),
+                    v: rng.range(0.0, 6.0),
+                })
+                .collect(),
+            s: rng.range(0.0, 0.2),
+        }
+    }
+
+    /// The value of every symbol at time `t`; fields of link `link` at `s`.
+    fn value(&self, sym: &Sym, t: f64, s_link: usize) -> f64 {
+        match sym {
+            Sym::Param(p, i) => self.params[i - 1][*p as usize],
+            Sym::Joint { joint, order } => self.joints[joint - 1].at(t, *order),
+            Sym::Absolute { link, order } => (0..*link).map(|j| self.joints[j].at(t, *order)).sum(),
+            Sym::Coord => self.s,
+            Sym::Field { field, link, ds, dt, at } => {
+                let s = match at {
+                    At::S => {
+                        assert_eq!(*link, s_link, "running field of another link");
+                        self.s
+                    }
+                    At::Base => 0.0,
+                    At::Tip => self.params[link - 1][Param::L as usize],
+                };
+                let u = self.fields[link - 1];
+                let theta = |order: u8| -> f64 { (0..*link).map(|j| self.joints[j].at(t, order)).sum() };
+                match field {
+                    Field::Axial => u.at(s, *ds, *dt, t),
+                    // u_X = u cos(theta), u_Y = u sin(theta): their time derivatives by finite
+                    // differences of the closed forms (checked against the symbolic ones below).
+                    Field::GlobalX | Field::GlobalY => {
+                        let g = |t: f64| {
+                            let th = theta_at(self, *link, t);
+                            let base = u.at(s, *ds, 0, t);
+                            if *field == Field::GlobalX { base * th.cos() } else { base * th.sin() }
+                        };
+                        let _ = theta;
+                        derivative(&g, t, *dt)
+                    }
+                }
+            }
+            other => panic!("no value for {other:?}"),
+        }
+    }
+}
+
+fn theta_at(c: &Case, link: usize, t: f64) -> f64 {
+    (0..link).map(|j| c.joints[j].at(t, 0)).sum()
+}
+
+/// Central finite differences of order 0, 1 or 2.
+fn derivative(f: &impl Fn(f64) -> f64, t: f64, order: u8) -> f64 {
+    let h = 1e-4;
+    match order {
+        0 => f(t),
+        1 => (f(t + h) - f(t - h)) / (2.0 * h),
+        2 => (f(t + h) - 2.0 * f(t) + f(t - h)) / (h * h),
+        _ => panic!("order {order}"),
+    }
+}
+
+fn declaration(n: usize, rng: &mut Rng) -> (String, Derivation, Vec<[f64; 5]>) {
+    let mut src = String::from("struct Random { base: fixed,");
+    let mut params = Vec::new();
+    for _ in 0..n {
+        let p = [rng.range(5e10, 3e11), rng.range(1e3, 9e3), rng.range(1e-5, 1e-3), rng.range(0.2, 2.0), 0.0];
+        src += &format!("link(E = {:e}, rho = {}, A = {:e}, l = {}),", p[0], p[1], p[2], p[3]);
+        params.push(p);
+    }
+    src += "}";
+    let (_, d) = transflex_codegen::derive_source(&src).expect("derives");
+    (src, d, params)
+}
+
+#[test]
+fn derived_velocity_and_acceleration_are_the_time_derivatives_of_the_position() {
+    let mut rng = Rng(7);
+    let (mut worst_v, mut worst_a) = (0.0f64, 0.0f64);
+    for n in 1..=4 {
+        let (_, d, params) = declaration(n, &mut rng);
+        for _ in 0..5 {
+            let mut case = Case::random(&mut rng, n);
+            case.params = params.clone();
+            let t0 = rng.range(0.0, 3.0);
+            for link in &d.links {
+                let i = link.index;
+                for row in 0..2 {
+                    let r = |t: f64| link.position.at(row, 0).eval(&|s| case.value(s, t, i));
+                    let v = link.velocity.at(row, 0).eval(&|s| case.value(s, t0, i));
+                    let a = link.acceleration.at(row, 0).eval(&|s| case.value(s, t0, i));
+                    let (fd_v, fd_a) = (derivative(&r, t0, 1), derivative(&r, t0, 2));
+                    let scale = 1.0 + a.abs().max(v.abs());
+                    worst_v = worst_v.max((v - fd_v).abs() / scale);
+                    worst_a = worst_a.max((a - fd_a).abs() / scale);
+                    assert!((v - fd_v).abs() < 1e-7 * scale, "n {n} link {i} row {row}: v {v} vs {fd_v}");
+                    assert!((a - fd_a).abs() < 5e-7 * scale, "n {n} link {i} row {row}: a {a} vs {fd_a}");
+                }
+                // r_i at s = 0 of link i > 1 is the deformed tip of link i - 1.
+                if i > 1 {
+                    let prev = &d.links[i - 2];
+                    let mut at_tip = Case { s: params[i - 2][3], ..Case::random(&mut Rng(1), n) };
+                    at_tip.params = params.clone();
+                    at_tip.joints = case.joints.clone();
+                    at_tip.fields = case.fields.clone();
+                    let mut at_base = Case { s: 0.0, ..Case::random(&mut Rng(1), n) };
+                    at_base.params = params.clone();
+                    at_base.joints = case.joints.clone();
+                    at_base.fields = case.fields.clone();
+                    for row in 0..2 {
+                        let tip = prev.position.at(row, 0).eval(&|s| at_tip.value(s, t0, i - 1));
+                        let base = link.position.at(row, 0).eval(&|s| at_base.value(s, t0, i));
+                        assert!((tip - base).abs() < 1e-12, "joint {i}: {tip} vs {base}");
+                    }
+                }
+            }
+        }
+    }
+    eprintln!("finite differences (h = 1e-4): velocity {worst_v:.1e}, acceleration {worst_a:.1e} relative");
+}
+
+#[test]
+fn a_missing_term_would_be_caught() {
+    // The check above is sensitive: dropping the Coriolis term of the acceleration breaks it.
+    let mut rng = Rng(11);
+    let (_, d, params) = declaration(1, &mut rng);
+    let mut case = Case::random(&mut rng, 1);
+    case.params = params;
+    let link = &d.links[0];
+    let coriolis_free = link.acceleration.at(0, 0).substitute(&|s| match s {
+        Sym::Field { dt: 1, .. } => Some(Expr::zero()),
+        _ => None,
+    });
+    let r = |t: f64| link.position.at(0, 0).eval(&|s| case.value(s, t, 1));
+    let a = coriolis_free.eval(&|s| case.value(s, 1.0, 1));
+    let fd = derivative(&r, 1.0, 2);
+    // Far beyond the 5e-7 tolerance of the exact check.
+    assert!((a - fd).abs() > 1e-3 * (1.0 + fd.abs()), "{a} vs {fd}");
+}
+
+#[test]
+fn global_axis_equations_are_the_axial_equation_projected() {
+    let mut rng = Rng(3);
+    for n in 1..=3 {
+        let (_, d, params) = declaration(n, &mut rng);
+        for _ in 0..5 {
+            let mut case = Case::random(&mut rng, n);
+            case.params = params.clone();
+            let t0 = rng.range(0.0, 3.0);
+            for link in &d.links {
+                let i = link.index;
+                let v = |e: &Expr| {
+                    e.eval(&|s| if matches!(s, Sym::Load(_)) { 0.0 } else { case.value(s, t0, i) })
+                };
+                let axial = v(&link.axial_decoupled.lhs) - v(&link.axial_decoupled.rhs);
+                let x = v(&link.global_x.lhs) - v(&link.global_x.rhs);
+                let y = v(&link.global_y.lhs) - v(&link.global_y.rhs);
+                let theta = theta_at(&case, i, t0);
+                let scale = 1e-4 * (1.0 + axial.abs() + v(&link.axial_decoupled.rhs).abs());
+                assert!(
+                    (x - axial * theta.cos()).abs() < scale,
+                    "link {i}: X {x} vs {}",
+                    axial * theta.cos()
+                );
+                assert!(
+                    (y - axial * theta.sin()).abs() < scale,
+                    "link {i}: Y {y} vs {}",
+                    axial * theta.sin()
+                );
+            }
+        }
+    }
+}
