@@ -135,20 +135,19 @@ impl Case {
                 };
                 let u = self.fields[link - 1];
                 let theta = |order: u8| -> f64 { (0..*link).map(|j| self.joints[j].at(t, order)).sum() };
-                match field {
-                    Field::Axial => u.at(s, *ds, *dt, t),
-                    // u_X = u cos(theta), u_Y = u sin(theta): their time derivatives by finite
-                    // differences of the closed forms (checked against the symbolic ones below).
-                    Field::GlobalX | Field::GlobalY => {
-                        let g = |t: f64| {
-                            let th = theta_at(self, *link, t);
-                            let base = u.at(s, *ds, 0, t);
-                            if *field == Field::GlobalX { base * th.cos() } else { base * th.sin() }
-                        };
-                        let _ = theta;
-                        derivative(&g, t, *dt)
-                    }
-                }
+                // Time derivatives of the projection factor cos(theta) (X) or sin(theta) (Y).
+                let (th, th1, th2) = (theta(0), theta(1), theta(2));
+                let (c, sn) = (th.cos(), th.sin());
+                let factor = match field {
+                    Field::Axial => [1.0, 0.0, 0.0],
+                    Field::GlobalX => [c, -sn * th1, -c * th1 * th1 - sn * th2],
+                    Field::GlobalY => [sn, c * th1, -sn * th1 * th1 + c * th2],
+                };
+                // Leibniz: d^k/dt^k (u f) = sum_m C(k, m) u^(m) f^(k - m).
+                let binomial = [[1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [1.0, 2.0, 1.0]];
+                (0..=*dt as usize)
+                    .map(|m| binomial[*dt as usize][m] * u.at(s, *ds, m as u8, t) * factor[*dt as usize - m])
+                    .sum()
             }
             other => panic!("no value for {other:?}"),
         }
@@ -157,6 +156,11 @@ impl Case {
 
 fn theta_at(c: &Case, link: usize, t: f64) -> f64 {
     (0..link).map(|j| c.joints[j].at(t, 0)).sum()
+}
+
+/// The sum of the absolute values of the terms of `lhs - rhs`: the scale of its roundoff.
+fn magnitude(eq: &transflex_codegen::derive::Equation, value: &impl Fn(&Sym) -> f64) -> f64 {
+    (&eq.lhs - &eq.rhs).expand().terms().iter().map(|t| t.eval(value).abs()).sum()
 }
 
 /// Central finite differences of order 0, 1 or 2.
@@ -256,28 +260,33 @@ fn global_axis_equations_are_the_axial_equation_projected() {
         for _ in 0..5 {
             let mut case = Case::random(&mut rng, n);
             case.params = params.clone();
+            // Fast rotation, so that the rotation terms stand well above the elastic ones' roundoff.
+            case.joints.iter_mut().for_each(|j| j.d *= 40.0);
             let t0 = rng.range(0.0, 3.0);
             for link in &d.links {
                 let i = link.index;
-                let v = |e: &Expr| {
-                    e.eval(&|s| if matches!(s, Sym::Load(_)) { 0.0 } else { case.value(s, t0, i) })
-                };
-                let axial = v(&link.axial_decoupled.lhs) - v(&link.axial_decoupled.rhs);
-                let x = v(&link.global_x.lhs) - v(&link.global_x.rhs);
-                let y = v(&link.global_y.lhs) - v(&link.global_y.rhs);
+                let value = |s: &Sym| if matches!(s, Sym::Load(_)) { 0.3 } else { case.value(s, t0, i) };
+                let residual = |eq: &transflex_codegen::derive::Equation| eq.lhs.eval(&value) - eq.rhs.eval(&value);
+                let axial = residual(&link.axial_decoupled);
                 let theta = theta_at(&case, i, t0);
-                let scale = 1e-4 * (1.0 + axial.abs() + v(&link.axial_decoupled.rhs).abs());
-                assert!(
-                    (x - axial * theta.cos()).abs() < scale,
-                    "link {i}: X {x} vs {}",
-                    axial * theta.cos()
-                );
-                assert!(
-                    (y - axial * theta.sin()).abs() < scale,
-                    "link {i}: Y {y} vs {}",
-                    axial * theta.sin()
-                );
+                let tol = 1e-13 * magnitude(&link.global_x, &value).max(magnitude(&link.global_y, &value));
+                let (x, y) = (residual(&link.global_x), residual(&link.global_y));
+                assert!((x - axial * theta.cos()).abs() < tol, "link {i}: X {x} vs {}", axial * theta.cos());
+                assert!((y - axial * theta.sin()).abs() < tol, "link {i}: Y {y} vs {}", axial * theta.sin());
+
+                // The seed's printed form (one Omega^2 u_X instead of two) fails the same check
+                // by far more than the tolerance: the check can tell them apart.
+                let omega_sq_ux = param(Param::Rho, i)
+                    * param(Param::A, i)
+                    * Expr::sym(Sym::Absolute { link: i, order: 1 }).pow(2)
+                    * Expr::sym(Sym::Field { field: Field::GlobalX, link: i, ds: 0, dt: 0, at: At::S });
+                let seed_like = omega_sq_ux.eval(&value);
+                assert!(seed_like.abs() > 100.0 * tol, "link {i}: the Omega^2 u_X term {seed_like} is below {tol}");
             }
         }
     }
+}
+
+fn param(p: Param, i: usize) -> Expr {
+    Expr::sym(Sym::Param(p, i))
 }
