@@ -5,7 +5,6 @@
 //! (`PI`, `TAU`, `E`, `SQRT_2`, `FRAC_PI_2`, ...) by a path ending `f64::consts::NAME`, and the
 //! methods `.sqrt()` and `.powi(n)` on such values.
 
-use syn::spanned::Spanned;
 use syn::{BinOp, Expr, Lit, UnOp};
 
 const CONSTS: &[(&str, f64)] = &[
@@ -26,8 +25,8 @@ const CONSTS: &[(&str, f64)] = &[
 ];
 
 fn unsupported(e: &Expr) -> syn::Error {
-    syn::Error::new(
-        e.span(),
+    syn::Error::new_spanned(
+        e,
         "expected a number or a constant expression (literals, `+ - * /`, `core::f64::consts::*`)",
     )
 }
@@ -49,7 +48,7 @@ pub fn evaluate(e: &Expr) -> syn::Result<f64> {
                 BinOp::Add(_) => Ok(x + y),
                 BinOp::Sub(_) => Ok(x - y),
                 BinOp::Mul(_) => Ok(x * y),
-                BinOp::Div(_) if y == 0.0 => Err(syn::Error::new(b.right.span(), "division by zero")),
+                BinOp::Div(_) if y == 0.0 => Err(syn::Error::new_spanned(&b.right, "division by zero")),
                 BinOp::Div(_) => Ok(x / y),
                 _ => Err(unsupported(e)),
             }
@@ -61,8 +60,8 @@ pub fn evaluate(e: &Expr) -> syn::Result<f64> {
             let in_consts = n >= 3 && segments[n - 3] == "f64" && segments[n - 2] == "consts";
             match CONSTS.iter().find(|(k, _)| *k == name) {
                 Some((_, v)) if in_consts => Ok(*v),
-                _ => Err(syn::Error::new(
-                    e.span(),
+                _ => Err(syn::Error::new_spanned(
+                    e,
                     "expected a number; named constants must be spelled `core::f64::consts::NAME`",
                 )),
             }
@@ -74,7 +73,7 @@ pub fn evaluate(e: &Expr) -> syn::Result<f64> {
                 ("powi", 1) => {
                     let n = evaluate(&m.args[0])?;
                     if n.fract() != 0.0 || n.abs() > 64.0 {
-                        return Err(syn::Error::new(m.args[0].span(), "expected a small integer exponent"));
+                        return Err(syn::Error::new_spanned(&m.args[0], "expected a small integer exponent"));
                     }
                     Ok(x.powi(n as i32))
                 }

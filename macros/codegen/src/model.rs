@@ -60,7 +60,15 @@ struct Errors(Option<syn::Error>);
 
 impl Errors {
     fn push(&mut self, span: Span, message: impl std::fmt::Display) {
-        let e = syn::Error::new(span, message);
+        self.add(syn::Error::new(span, message));
+    }
+
+    /// An error over all of `tokens` (a whole expression such as `-70e9`, not its first token).
+    fn push_spanned(&mut self, tokens: &impl quote::ToTokens, message: impl std::fmt::Display) {
+        self.add(syn::Error::new_spanned(tokens, message));
+    }
+
+    fn add(&mut self, e: syn::Error) {
         match &mut self.0 {
             Some(all) => all.combine(e),
             None => self.0 = Some(e),
@@ -127,7 +135,9 @@ fn validate_link(decl: &LinkDecl, errors: &mut Errors) -> Link {
             continue;
         };
         if given[slot] {
-            errors.push(p.key.span(), format!("duplicate parameter `{}`", KEYS[slot].0));
+            let canonical = KEYS[slot].0;
+            let alias = if key == canonical { String::new() } else { format!(" (written `{key}`)") };
+            errors.push(p.key.span(), format!("duplicate parameter `{canonical}`{alias}"));
             continue;
         }
         given[slot] = true;
@@ -139,13 +149,12 @@ fn validate_link(decl: &LinkDecl, errors: &mut Errors) -> Link {
                 if in_range {
                     values[slot] = Some(v);
                 } else if canonical == "eta" {
-                    errors.push(span_of(&p.value), format!("`eta` must be finite and >= 0, found {v}"));
+                    errors.push_spanned(&p.value, format!("`eta` must be finite and >= 0, found {v}"));
                 } else {
-                    errors
-                        .push(span_of(&p.value), format!("`{canonical}` must be finite and > 0, found {v}"));
+                    errors.push_spanned(&p.value, format!("`{canonical}` must be finite and > 0, found {v}"));
                 }
             }
-            Err(e) => errors.push(e.span(), e),
+            Err(e) => errors.add(e),
         }
     }
     let missing: Vec<&str> = (0..4).filter(|&i| !given[i]).map(|i| KEYS[i].0).collect();
@@ -162,10 +171,6 @@ fn validate_link(decl: &LinkDecl, errors: &mut Errors) -> Link {
         l: values[3].unwrap_or(1.0),
         eta: values[4].unwrap_or(0.0),
     }
-}
-
-fn span_of(e: &syn::Expr) -> Span {
-    syn::spanned::Spanned::span(e)
 }
 
 /// The closest known key by edit distance, when it is close.

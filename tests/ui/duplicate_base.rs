@@ -1,0 +1,9 @@
+transflex::chain! {
+    pub struct Rod {
+        base: fixed,
+        base: free,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+    }
+}
+
+fn main() {}

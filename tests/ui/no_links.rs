@@ -1,0 +1,7 @@
+transflex::chain! {
+    pub struct Empty {
+        base: fixed,
+    }
+}
+
+fn main() {}
