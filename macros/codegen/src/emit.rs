@@ -10,7 +10,8 @@ use crate::model::{Base, Chain, Link};
 use crate::report;
 use crate::symbolic::{Expr, Param, RustEmitter, Sym};
 
-/// Substitutes the declared numbers for the parameters and the joint sums for the absolutes.
+/// Substitutes the declared numbers for the parameters and the joint sums for the absolutes
+/// (kept as sums: `Omega_3` is computed once as `omega_1 + omega_2 + omega_3`).
 fn numeric(e: &Expr, links: &[Link]) -> Expr {
     e.substitute(&|s| match s {
         Sym::Param(p, i) => {
@@ -26,7 +27,6 @@ fn numeric(e: &Expr, links: &[Link]) -> Expr {
         Sym::Absolute { link, order } => Some(absolute_definition(*link, *order)),
         _ => None,
     })
-    .expand()
 }
 
 /// `{ let __t0 = ...; value }` for `e`, reading the pose and `w^2`.
@@ -66,7 +66,7 @@ fn number(e: &Expr, links: &[Link], what: &str) -> Result<Literal, String> {
 }
 
 fn link_impl(l: &LinkDerivation, chain: &Chain, ty: &syn::Ident) -> Result<TokenStream, String> {
-    let n = chain.links.len();
+    let n = Literal::usize_unsuffixed(chain.links.len());
     let link = &chain.links[l.index - 1];
     let length = Literal::f64_unsuffixed(link.l);
     let stiffness = Literal::f64_unsuffixed(link.e * link.a);
@@ -118,7 +118,7 @@ fn link_impl(l: &LinkDerivation, chain: &Chain, ty: &syn::Ident) -> Result<Token
 }
 
 /// One `match link { 0 => f::<__Link0>(args), ... }` dispatch.
-fn dispatch(types: &[syn::Ident], n: usize, solver: TokenStream, args: TokenStream) -> TokenStream {
+fn dispatch(types: &[syn::Ident], n: &Literal, solver: TokenStream, args: TokenStream) -> TokenStream {
     let arms = types.iter().enumerate().map(|(k, ty)| {
         let k = Literal::usize_unsuffixed(k);
         quote! { #k => ::transflex::__private::rod::#solver::<#n, #ty>(#args), }
@@ -133,11 +133,12 @@ fn dispatch(types: &[syn::Ident], n: usize, solver: TokenStream, args: TokenStre
 
 /// The generated items.
 pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
-    let n = chain.links.len();
+    let n = Literal::usize_unsuffixed(chain.links.len());
     let name = &chain.name;
     let vis = &chain.vis;
     let attrs = &chain.attrs;
-    let types: Vec<syn::Ident> = (0..n).map(|k| format_ident!("__{}Link{}", name, k)).collect();
+    let types: Vec<syn::Ident> =
+        (0..chain.links.len()).map(|k| format_ident!("__{}Link{}", name, k)).collect();
     let impls =
         d.links.iter().zip(&types).map(|(l, ty)| link_impl(l, chain, ty)).collect::<Result<Vec<_>, _>>()?;
     let text = report::text(chain, d);
@@ -157,13 +158,13 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
     let r_f64 = result(quote! { f64 });
     let r_usize = result(quote! { usize });
     let r_steady = result(quote! { ::transflex::SteadyState });
-    let d_receptance = dispatch(&types, n, quote! { receptance }, quote! { pose, w });
-    let d_point = dispatch(&types, n, quote! { point_receptance }, quote! { pose, w, s });
-    let d_freq = dispatch(&types, n, quote! { natural_frequencies }, quote! { pose, out });
-    let d_mode = dispatch(&types, n, quote! { mode_shape }, quote! { pose, mode, s });
-    let d_growth = dispatch(&types, n, quote! { growth_rates }, quote! { pose, out });
-    let d_steady = dispatch(&types, n, quote! { steady_state }, quote! { pose });
-    let single = if n == 1 {
+    let d_receptance = dispatch(&types, &n, quote! { receptance }, quote! { pose, w });
+    let d_point = dispatch(&types, &n, quote! { point_receptance }, quote! { pose, w, s });
+    let d_freq = dispatch(&types, &n, quote! { natural_frequencies }, quote! { pose, out });
+    let d_mode = dispatch(&types, &n, quote! { mode_shape }, quote! { pose, mode, s });
+    let d_growth = dispatch(&types, &n, quote! { growth_rates }, quote! { pose, out });
+    let d_steady = dispatch(&types, &n, quote! { steady_state }, quote! { pose });
+    let single = if chain.links.len() == 1 {
         let ty = &types[0];
         quote! {
             /// Dynamic flexibility: tip displacement along the link per unit harmonic axial tip

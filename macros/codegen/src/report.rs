@@ -2,15 +2,15 @@
 //! by the declared parameter values. This is what `Name::EQUATIONS` and `Name::EQUATIONS_LATEX`
 //! hold and what the generated struct's documentation shows.
 
-use std::fmt::Write;
-
-use crate::derive::{Derivation, Equation};
+use crate::derive::{Derivation, Equation, field, param};
 use crate::model::{Base, Chain};
-use crate::symbolic::{Expr, Matrix, Sym, latex, unicode};
+use crate::symbolic::{At, Expr, Matrix, Param, Sym, latex, unicode};
 
 /// How one notation writes the report's pieces.
 struct Style {
     expr: fn(&Expr) -> String,
+    title: fn(&str) -> String,
+    unit: fn(&str) -> String,
     heading: fn(&str) -> String,
     line: fn(&str, String) -> String,
     labelled: fn(&str, String) -> String,
@@ -37,6 +37,8 @@ fn sub(n: usize) -> String {
 
 const TEXT: Style = Style {
     expr: unicode,
+    title: |t| format!("{t}\n"),
+    unit: |u| format!(" {u}"),
     heading: |h| format!("\n## {h}\n"),
     line: |name, body| format!("  {name} = {body}\n"),
     labelled: |label, body| format!("  {label}: {body}\n"),
@@ -68,6 +70,8 @@ const TEXT: Style = Style {
 
 const LATEX: Style = Style {
     expr: latex,
+    title: |t| format!("% {t}\n"),
+    unit: |u| format!(" \\,\\mathrm{{{u}}}"),
     heading: |h| format!("\n% {h}\n"),
     line: |name, body| format!("{name} = {body} \\\\\n"),
     labelled: |label, body| format!("\\text{{{label}:}} \\quad {body} \\\\\n"),
@@ -87,8 +91,8 @@ const LATEX: Style = Style {
         },
         energy: |kind, i| format!("{kind}_{{{i}}}"),
         integral: |k, body| format!("\\int_0^{{l_{{{k}}}}} \\rho_{{{k}}} A_{{{k}}} \\left[{body}\\right] ds"),
-        along: |i| format!("e_{{{i}}} \\cdot"),
-        across: "e_{\\perp} \\cdot",
+        along: |i| format!("\\text{{along }} e_{{{i}}}:"),
+        across: "\\text{across:}",
         integrate: |i, body| format!("\\int_0^{{l_{{{i}}}}} \\left[{body}\\right] ds"),
         equals: " = ",
     },
@@ -102,11 +106,14 @@ fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
     let f = style.expr;
     let n = chain.links.len();
     let base = match chain.base {
-        Base::Fixed => "fixed (u₁(0) = 0)",
-        Base::Free => "free (E₁ A₁ u₁′(0) = 0)",
+        Base::Fixed => "fixed",
+        Base::Free => "free",
     };
     let mut out = String::new();
-    let _ = writeln!(out, "{}: planar chain of {n} elastic link(s) in rotation, base {base}", chain.name);
+    out.push_str(&(style.title)(&format!(
+        "{}: planar chain of {n} elastic link(s) in rotation, base {base}",
+        chain.name
+    )));
     out.push_str(&(style.heading)("Absolute angle, rate and acceleration of each link"));
     for defs in &d.absolutes {
         for e in defs {
@@ -131,10 +138,7 @@ fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
             out.push_str(&(style.line)(&(style.names.r)(i, order as u8), (style.matrix)(m, f)));
         }
         out.push_str(&(style.heading)(&format!(
-            "Link {i}: acceleration in the link frame, Q{}{}ᵀ d²r{}/dt²",
-            sub(0),
-            sub(i),
-            sub(i)
+            "Link {i}: acceleration in the link frame (Q_0{i}^T d2r_{i}/dt2)"
         )));
         for t in &l.local_terms {
             let body = format!(
@@ -165,15 +169,15 @@ fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
         )));
         out.push_str(&(style.labelled)("base", eq(style, &l.boundary[0])));
         out.push_str(&(style.labelled)("tip", eq(style, &l.boundary[1])));
-        let k2 = f(&Expr::sym(Sym::WaveNumberSq(i)));
-        out.push_str(&(style.labelled)(
-            "field equation",
-            format!("U{}″ + {k2} U{} = 0, {k2} = {}", sub(i), sub(i), f(&l.wave_number_sq)),
-        ));
-        out.push_str(&(style.labelled)(
-            "static load",
-            format!("u{}″ + {k2}(w = 0) u{} = −g s, g = {}", sub(i), sub(i), f(&l.static_load)),
-        ));
+        let (u, u2) = (field(i, 0, 0, At::S), field(i, 2, 0, At::S));
+        let k2 = Expr::sym(Sym::WaveNumberSq(i));
+        let g = Expr::sym(Sym::StaticLoad(i));
+        let harmonic = eq(style, &Equation { lhs: &u2 + &k2 * &u, rhs: Expr::zero() });
+        out.push_str(&(style.labelled)("field equation for u = U(s) exp(i w t)", harmonic));
+        out.push_str(&(style.line)(&f(&k2), f(&l.wave_number_sq)));
+        let statics = eq(style, &Equation { lhs: &u2 + &k2 * &u, rhs: -(&g * Expr::sym(Sym::Coord)) });
+        out.push_str(&(style.labelled)("static field equation (k at w = 0)", statics));
+        out.push_str(&(style.line)(&f(&g), f(&l.static_load)));
     }
     out.push_str(&(style.heading)("Coupled chain: force balance at each link's tip"));
     for b in &d.joint_balance {
@@ -185,17 +189,21 @@ fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
     }
     out.push_str(&(style.heading)("Parameters"));
     for (k, link) in chain.links.iter().enumerate() {
-        let name = link.name.as_ref().map(|n| format!(" ({n})")).unwrap_or_default();
-        let _ = writeln!(
-            out,
-            "  link {}{name}: E = {:e} Pa, rho = {} kg/m^3, A = {:e} m^2, l = {} m, eta = {}",
-            k + 1,
-            link.e,
-            link.rho,
-            link.a,
-            link.l,
-            link.eta
-        );
+        let i = k + 1;
+        if let Some(name) = &link.name {
+            out.push_str(&(style.title)(&format!("link {i}: {name}")));
+        }
+        let values = [
+            (Param::E, link.e, "Pa"),
+            (Param::Rho, link.rho, "kg/m^3"),
+            (Param::A, link.a, "m^2"),
+            (Param::L, link.l, "m"),
+            (Param::Eta, link.eta, ""),
+        ];
+        for (p, v, u) in values {
+            let unit = if u.is_empty() { String::new() } else { (style.unit)(u) };
+            out.push_str(&(style.line)(&f(&param(p, i)), format!("{}{unit}", f(&Expr::num(v)))));
+        }
     }
     out
 }

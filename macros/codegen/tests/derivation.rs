@@ -266,7 +266,8 @@ fn global_axis_equations_are_the_axial_equation_projected() {
             for link in &d.links {
                 let i = link.index;
                 let value = |s: &Sym| if matches!(s, Sym::Load(_)) { 0.3 } else { case.value(s, t0, i) };
-                let residual = |eq: &transflex_codegen::derive::Equation| eq.lhs.eval(&value) - eq.rhs.eval(&value);
+                let residual =
+                    |eq: &transflex_codegen::derive::Equation| eq.lhs.eval(&value) - eq.rhs.eval(&value);
                 let axial = residual(&link.axial_decoupled);
                 let theta = theta_at(&case, i, t0);
                 let tol = 1e-13 * magnitude(&link.global_x, &value).max(magnitude(&link.global_y, &value));
@@ -281,7 +282,10 @@ fn global_axis_equations_are_the_axial_equation_projected() {
                     * Expr::sym(Sym::Absolute { link: i, order: 1 }).pow(2)
                     * Expr::sym(Sym::Field { field: Field::GlobalX, link: i, ds: 0, dt: 0, at: At::S });
                 let seed_like = omega_sq_ux.eval(&value);
-                assert!(seed_like.abs() > 100.0 * tol, "link {i}: the Omega^2 u_X term {seed_like} is below {tol}");
+                assert!(
+                    seed_like.abs() > 100.0 * tol,
+                    "link {i}: the Omega^2 u_X term {seed_like} is below {tol}"
+                );
             }
         }
     }

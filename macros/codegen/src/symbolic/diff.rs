@@ -19,6 +19,7 @@ pub fn dt(e: &Expr) -> Expr {
             | Sym::FreqSq
             | Sym::TipForce(_)
             | Sym::WaveNumberSq(_)
+            | Sym::StaticLoad(_)
             | Sym::Load(_)
             | Sym::Named(_) => Expr::zero(),
         },

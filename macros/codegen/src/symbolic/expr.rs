@@ -57,6 +57,8 @@ pub enum Sym {
     TipForce(usize),
     /// The unknown's wave-number square `z = k^2` of the frequency-domain field equation.
     WaveNumberSq(usize),
+    /// The static centrifugal load coefficient `g_i` of `u'' + k^2(0) u = -g s`.
+    StaticLoad(usize),
     /// The running coordinate `s` along the link, from its base.
     Coord,
     /// The `order`-th time derivative of the relative joint angle: `phi_j`, `omega_j`, `eps_j`, ...

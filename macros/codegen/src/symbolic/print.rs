@@ -111,6 +111,7 @@ impl Notation for Unicode {
             Sym::FreqSq => "w²".into(),
             Sym::TipForce(i) => format!("F{}", subscript(*i)),
             Sym::WaveNumberSq(i) => format!("k{}²", subscript(*i)),
+            Sym::StaticLoad(i) => format!("g{}", subscript(*i)),
             Sym::Named(n) => n.clone(),
         }
     }
@@ -181,6 +182,7 @@ impl Notation for Latex {
             Sym::FreqSq => "w^{2}".into(),
             Sym::TipForce(i) => format!("F_{{{i}}}"),
             Sym::WaveNumberSq(i) => format!("k_{{{i}}}^{{2}}"),
+            Sym::StaticLoad(i) => format!("g_{{{i}}}"),
             Sym::Named(n) => n.clone(),
         }
     }
@@ -368,10 +370,14 @@ impl<'a> RustEmitter<'a> {
             }
             Node::Sym(s) => return (self.leaf)(s),
             Node::Add(terms) => {
+                // A coefficient shared by every term is multiplied once: `(a + b) * c`.
+                let shared = terms[0].split_coefficient().0.abs();
+                let common = shared != 1.0 && terms.iter().all(|t| t.split_coefficient().0.abs() == shared);
                 let mut out = TokenStream::new();
                 for (i, t) in terms.iter().enumerate() {
                     let (c, m) = t.split_coefficient();
-                    let body = self.value(&Expr::mul([Expr::num(c.abs()), m]));
+                    let magnitude = if common { 1.0 } else { c.abs() };
+                    let body = self.value(&Expr::mul([Expr::num(magnitude), m]));
                     out.extend(match (i, c < 0.0) {
                         (0, false) => quote! { #body },
                         (0, true) => quote! { -#body },
@@ -379,7 +385,12 @@ impl<'a> RustEmitter<'a> {
                         (_, true) => quote! { - #body },
                     });
                 }
-                quote! { (#out) }
+                if common {
+                    let c = Literal::f64_unsuffixed(shared);
+                    quote! { ((#out) * #c) }
+                } else {
+                    quote! { (#out) }
+                }
             }
             Node::Mul(f) => {
                 // Symbols first, the numeric coefficient last: `a * b * 2.0`.
