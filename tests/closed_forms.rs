@@ -53,7 +53,9 @@ fn k(w: f64, omega: f64, e: f64, rho: f64, eta: f64) -> Complex<f64> {
 
 fn fixed_closed_form(w: f64, omega: f64, e: f64, rho: f64, a: f64, l: f64, eta: f64) -> Complex<f64> {
     let k = k(w, omega, e, rho, eta);
-    (k * l).tan() / (Complex::new(e, e * eta) * a * k)
+    // sin / cos rather than `tan`: num-complex's tan(x) = sin 2x / (cos 2x + cosh 2y) cancels
+    // near the poles.
+    (k * l).sin() / ((k * l).cos() * Complex::new(e, e * eta) * a * k)
 }
 
 fn free_closed_form(w: f64, omega: f64, e: f64, rho: f64, a: f64, l: f64, eta: f64) -> Complex<f64> {

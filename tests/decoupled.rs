@@ -1,0 +1,85 @@
+//! The seed's manipulators in its own (decoupled) model: every link an independent rod turning
+//! at its absolute rate, fixed at its joint; link 1 with the chain's base condition.
+
+use transflex::{Complex, Error, Pose};
+
+transflex::chain! {
+    pub struct TwoLink {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
+    }
+}
+
+transflex::chain! {
+    /// A free base under a three-link arm with mixed materials and damping.
+    pub struct ThreeLink {
+        base: free,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, eta = 0.002),
+        link fore(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7),
+        link hand(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3, eta = 0.01),
+    }
+}
+
+/// `tan(k l) / (E* A k)` (fixed base) or `-cot(k l) / (E* A k)` (free base).
+fn closed_form(fixed: bool, w: f64, omega: f64, [e, rho, a, l, eta]: [f64; 5]) -> Complex<f64> {
+    let e_star = Complex::new(e, e * eta);
+    let k = (Complex::new((w * w + omega * omega) * rho, 0.0) / e_star).sqrt();
+    // sin / cos rather than `tan`: num-complex's tan(x) = sin 2x / (cos 2x + cosh 2y) cancels
+    // near the poles.
+    let t = (k * l).sin() / (k * l).cos();
+    if fixed { t / (e_star * a * k) } else { -Complex::new(1.0, 0.0) / (t * e_star * a * k) }
+}
+
+#[test]
+fn each_link_turns_at_its_absolute_rate() {
+    let pose = Pose::new([0.2, 1.1], [300.0, -120.0]);
+    let links = [[70e9, 2700.0, 1e-4, 1.0, 0.0], [70e9, 2700.0, 1e-4, 0.6, 0.0]];
+    let absolute = [300.0, 180.0];
+    let mut worst = 0.0f64;
+    for (i, (p, omega)) in links.into_iter().zip(absolute).enumerate() {
+        for w in (1..300).map(|j| 37.0 * j as f64 + 0.5) {
+            let got = TwoLink::new().link_receptance(i, &pose, w).unwrap();
+            let want = closed_form(true, w, omega, p);
+            worst = worst.max((got - want).norm() / want.norm());
+        }
+        let mut f = [0.0; 4];
+        TwoLink::new().link_natural_frequencies(i, &pose, &mut f).unwrap();
+        let c = (p[0] / p[1]).sqrt();
+        for (n, got) in f.iter().enumerate() {
+            let want = ((c * (2 * n + 1) as f64 * std::f64::consts::PI / (2.0 * p[3])).powi(2) - omega * omega).sqrt();
+            assert!((got - want).abs() / want < 1e-9, "link {i} mode {n}: {got} vs {want}");
+        }
+    }
+    assert!(worst < 1e-9, "{worst:e}");
+    // Link 2 sees omega_1 + omega_2, not omega_2 alone: a different rate changes its answer.
+    let other = Pose::new([0.2, 1.1], [300.0, 0.0]);
+    let a = TwoLink::new().link_receptance(1, &pose, 5000.0).unwrap();
+    let b = TwoLink::new().link_receptance(1, &other, 5000.0).unwrap();
+    assert!((a - b).norm() > 1e-6 * a.norm());
+}
+
+#[test]
+fn three_links_with_a_free_base_and_named_indices() {
+    assert_eq!((ThreeLink::LINKS, ThreeLink::UPPER, ThreeLink::FORE, ThreeLink::HAND), (3, 0, 1, 2));
+    let pose = Pose::new([0.0, 0.4, -0.3], [50.0, 20.0, -10.0]);
+    let links = [[70e9, 2700.0, 1e-4, 1.0, 0.002], [70e9, 2700.0, 6e-5, 0.7, 0.0], [210e9, 7850.0, 2e-5, 0.3, 0.01]];
+    let absolute = [50.0, 70.0, 60.0];
+    for (i, (p, omega)) in links.into_iter().zip(absolute).enumerate() {
+        for w in [10.0, 900.0, 12_345.0, 40_000.0] {
+            let got = ThreeLink::new().link_receptance(i, &pose, w).unwrap();
+            let want = closed_form(i != ThreeLink::UPPER, w, omega, p);
+            assert!((got - want).norm() / want.norm() < 1e-9, "link {i} w {w}: {got} vs {want}");
+        }
+        let mut rates = [0.0; 2];
+        let drifting = ThreeLink::new().link_growth_rates(i, &pose, &mut rates).unwrap();
+        assert_eq!(drifting, usize::from(i == ThreeLink::UPPER), "only the free-base link drifts");
+        if i == ThreeLink::UPPER {
+            assert!((rates[0] - omega).abs() < 1e-6 * omega);
+        }
+    }
+    assert!(matches!(ThreeLink::new().link_steady_state(0, &pose), Err(Error::FreeBaseDrift { .. })));
+    let hand = ThreeLink::new().link_steady_state(ThreeLink::HAND, &pose).unwrap();
+    assert!(hand.root_force > 0.0 && hand.tip_displacement > 0.0, "centrifugal tension stretches the hand");
+    assert!(matches!(ThreeLink::new().link_receptance(3, &pose, 1.0), Err(Error::LinkOutOfRange { link: 3, links: 3 })));
+}
