@@ -56,16 +56,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target").join("paper");
     std::fs::create_dir_all(&out)?;
 
-    frequency_table("Rod fixed at the origin", &[0.0, 10.0, 100.0, 1000.0], |pose, w| FixedRod::new().natural_frequencies(pose, w), |n, omega| {
-        ((C * (2 * n + 1) as f64 * PI / (2.0 * L)).powi(2) - omega * omega).sqrt()
-    })?;
-    frequency_table("Free rod", &[0.0, 10.0, 25.0, 50.0, 75.0, 100.0], |pose, w| FreeRod::new().natural_frequencies(pose, w), |n, omega| {
-        ((C * (n + 1) as f64 * PI / L).powi(2) - omega * omega).sqrt()
-    })?;
+    frequency_table(
+        "Rod fixed at the origin",
+        &[0.0, 10.0, 100.0, 1000.0],
+        |pose, w| FixedRod::new().natural_frequencies(pose, w),
+        |n, omega| ((C * (2 * n + 1) as f64 * PI / (2.0 * L)).powi(2) - omega * omega).sqrt(),
+    )?;
+    frequency_table(
+        "Free rod",
+        &[0.0, 10.0, 25.0, 50.0, 75.0, 100.0],
+        |pose, w| FreeRod::new().natural_frequencies(pose, w),
+        |n, omega| ((C * (n + 1) as f64 * PI / L).powi(2) - omega * omega).sqrt(),
+    )?;
     let mut drift = [0.0; 1];
     for omega in [0.0, 10.0, 100.0] {
         FreeRod::new().growth_rates(&Pose::new([0.0], [omega]), &mut drift)?;
-        println!("free rod at Omega = {omega:>5} rad/s: drift mode, growth rate {:.6} 1/s (closed form {omega})", drift[0]);
+        println!(
+            "free rod at Omega = {omega:>5} rad/s: drift mode, growth rate {:.6} 1/s (closed form {omega})",
+            drift[0]
+        );
     }
 
     println!("\n=== Two-link manipulator: derived equations ===\n{}", TwoLink::EQUATIONS);
@@ -73,7 +82,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut written = Vec::new();
     // The seed's Fig. 5 and 6: the first three mode shapes (at rest; rotation leaves them unchanged).
     for (name, file, shape) in [
-        ("fixed", "fig5_fixed_rod_modes.svg", &(|m, s| FixedRod::new().mode_shape(&Pose::at_rest(), m, 0, s)) as &dyn Fn(usize, f64) -> Result<transflex::Complex<f64>, Error>),
+        (
+            "fixed",
+            "fig5_fixed_rod_modes.svg",
+            &(|m, s| FixedRod::new().mode_shape(&Pose::at_rest(), m, 0, s))
+                as &dyn Fn(usize, f64) -> Result<transflex::Complex<f64>, Error>,
+        ),
         ("free", "fig6_free_rod_modes.svg", &|m, s| FreeRod::new().mode_shape(&Pose::at_rest(), m, 0, s)),
     ] {
         let mut series = Vec::new();
@@ -82,10 +96,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let s = L * i as f64 / 200.0;
                 shape(mode, s).map(|u| (s, u.re))
             });
-            series.push(Series { label: format!("mode {}", mode + 1), points: points.collect::<Result<_, _>>()? });
+            series.push(Series {
+                label: format!("mode {}", mode + 1),
+                points: points.collect::<Result<_, _>>()?,
+            });
         }
         let path = out.join(file);
-        line_chart(&path, &format!("Rod {name} at the origin: first three axial modes"), "s, m", "U(s) / max|U|", Scale::Linear, &series)?;
+        line_chart(
+            &path,
+            &format!("Rod {name} at the origin: first three axial modes"),
+            "s, m",
+            "U(s) / max|U|",
+            Scale::Linear,
+            &series,
+        )?;
         written.push(path);
     }
 
@@ -103,7 +127,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         })
         .collect();
     let path = out.join("fig7_free_rod_flexibility.svg");
-    line_chart(&path, "Free rod: dynamic flexibility |alpha(w)|", "excitation frequency w, rad/s", "|alpha|, m/N", Scale::Log, &series)?;
+    line_chart(
+        &path,
+        "Free rod: dynamic flexibility |alpha(w)|",
+        "excitation frequency w, rad/s",
+        "|alpha|, m/N",
+        Scale::Log,
+        &series,
+    )?;
     written.push(path);
     let series: Vec<Series> = [0.0, 10.0, 100.0, 1000.0]
         .iter()
@@ -113,13 +144,35 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         })
         .collect();
     let path = out.join("fig8_fixed_rod_flexibility.svg");
-    line_chart(&path, "Rod fixed at the origin: dynamic flexibility |alpha(w)|", "excitation frequency w, rad/s", "|alpha|, m/N", Scale::Log, &series)?;
+    line_chart(
+        &path,
+        "Rod fixed at the origin: dynamic flexibility |alpha(w)|",
+        "excitation frequency w, rad/s",
+        "|alpha|, m/N",
+        Scale::Log,
+        &series,
+    )?;
     written.push(path);
 
     // Details at the first resonance, where the transportation effect is visible.
     for (name, file, omegas, lo, hi, solve) in [
-        ("Free rod", "fig7_detail_free_rod_first_resonance.svg", &free_speeds[..], 15_980.0, 16_005.0, &(|o: f64, w: f64| FreeRod::new().receptance(&Pose::new([0.0], [o]), w)) as &dyn Fn(f64, f64) -> Result<transflex::Complex<f64>, Error>),
-        ("Rod fixed at the origin", "fig8_detail_fixed_rod_first_resonance.svg", &[0.0, 10.0, 100.0, 1000.0][..], 7_900.0, 8_030.0, &|o, w| FixedRod::new().receptance(&Pose::new([0.0], [o]), w)),
+        (
+            "Free rod",
+            "fig7_detail_free_rod_first_resonance.svg",
+            &free_speeds[..],
+            15_980.0,
+            16_005.0,
+            &(|o: f64, w: f64| FreeRod::new().receptance(&Pose::new([0.0], [o]), w))
+                as &dyn Fn(f64, f64) -> Result<transflex::Complex<f64>, Error>,
+        ),
+        (
+            "Rod fixed at the origin",
+            "fig8_detail_fixed_rod_first_resonance.svg",
+            &[0.0, 10.0, 100.0, 1000.0][..],
+            7_900.0,
+            8_030.0,
+            &|o, w| FixedRod::new().receptance(&Pose::new([0.0], [o]), w),
+        ),
     ] {
         let fine: Vec<f64> = (0..=4000).map(|i| lo + (hi - lo) * i as f64 / 4000.0).collect();
         let series: Vec<Series> = omegas
@@ -130,7 +183,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             })
             .collect();
         let path = out.join(file);
-        line_chart(&path, &format!("{name}: first resonance moves down as the rotation rate grows"), "excitation frequency w, rad/s", "|alpha|, m/N", Scale::Log, &series)?;
+        line_chart(
+            &path,
+            &format!("{name}: first resonance moves down as the rotation rate grows"),
+            "excitation frequency w, rad/s",
+            "|alpha|, m/N",
+            Scale::Log,
+            &series,
+        )?;
         written.push(path);
     }
 
@@ -143,7 +203,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         })
         .collect();
     let path = out.join("two_link_flexibility.svg");
-    line_chart(&path, "Two-link manipulator (decoupled), omega = (100, 50) rad/s", "excitation frequency w, rad/s", "|alpha_i|, m/N", Scale::Log, &series)?;
+    line_chart(
+        &path,
+        "Two-link manipulator (decoupled), omega = (100, 50) rad/s",
+        "excitation frequency w, rad/s",
+        "|alpha_i|, m/N",
+        Scale::Log,
+        &series,
+    )?;
     written.push(path);
     let three = Pose::new([0.0, PI / 3.0, -PI / 4.0], [100.0, 50.0, -30.0]);
     let names = ["upper", "fore", "hand"];
@@ -155,7 +222,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         })
         .collect();
     let path = out.join("three_link_flexibility.svg");
-    line_chart(&path, "Three-link manipulator (decoupled), omega = (100, 50, -30) rad/s", "excitation frequency w, rad/s", "|alpha_i|, m/N", Scale::Log, &series)?;
+    line_chart(
+        &path,
+        "Three-link manipulator (decoupled), omega = (100, 50, -30) rad/s",
+        "excitation frequency w, rad/s",
+        "|alpha_i|, m/N",
+        Scale::Log,
+        &series,
+    )?;
     written.push(path);
 
     println!("\nFigures written to {}:", out.display());
@@ -173,7 +247,10 @@ fn frequency_table(
     closed_form: impl Fn(usize, f64) -> f64,
 ) -> Result<(), Error> {
     println!("\n=== {title}: natural frequencies, rad/s ===");
-    println!("{:>10} | {:>12} {:>12} {:>12} | {:>12} {:>12} {:>12} | {:>9}", "Omega", "w1", "w2", "w3", "w1 exact", "w2 exact", "w3 exact", "max rel");
+    println!(
+        "{:>10} | {:>12} {:>12} {:>12} | {:>12} {:>12} {:>12} | {:>9}",
+        "Omega", "w1", "w2", "w3", "w1 exact", "w2 exact", "w3 exact", "max rel"
+    );
     for &omega in rates {
         let mut w = [0.0; 3];
         solve(&Pose::new([0.0], [omega]), &mut w)?;

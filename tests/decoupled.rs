@@ -47,7 +47,9 @@ fn each_link_turns_at_its_absolute_rate() {
         TwoLink::new().link_natural_frequencies(i, &pose, &mut f).unwrap();
         let c = (p[0] / p[1]).sqrt();
         for (n, got) in f.iter().enumerate() {
-            let want = ((c * (2 * n + 1) as f64 * std::f64::consts::PI / (2.0 * p[3])).powi(2) - omega * omega).sqrt();
+            let want = ((c * (2 * n + 1) as f64 * std::f64::consts::PI / (2.0 * p[3])).powi(2)
+                - omega * omega)
+                .sqrt();
             assert!((got - want).abs() / want < 1e-9, "link {i} mode {n}: {got} vs {want}");
         }
     }
@@ -63,7 +65,8 @@ fn each_link_turns_at_its_absolute_rate() {
 fn three_links_with_a_free_base_and_named_indices() {
     assert_eq!((ThreeLink::LINKS, ThreeLink::UPPER, ThreeLink::FORE, ThreeLink::HAND), (3, 0, 1, 2));
     let pose = Pose::new([0.0, 0.4, -0.3], [50.0, 20.0, -10.0]);
-    let links = [[70e9, 2700.0, 1e-4, 1.0, 0.002], [70e9, 2700.0, 6e-5, 0.7, 0.0], [210e9, 7850.0, 2e-5, 0.3, 0.01]];
+    let links =
+        [[70e9, 2700.0, 1e-4, 1.0, 0.002], [70e9, 2700.0, 6e-5, 0.7, 0.0], [210e9, 7850.0, 2e-5, 0.3, 0.01]];
     let absolute = [50.0, 70.0, 60.0];
     for (i, (p, omega)) in links.into_iter().zip(absolute).enumerate() {
         for w in [10.0, 900.0, 12_345.0, 40_000.0] {
@@ -81,5 +84,8 @@ fn three_links_with_a_free_base_and_named_indices() {
     assert!(matches!(ThreeLink::new().link_steady_state(0, &pose), Err(Error::FreeBaseDrift { .. })));
     let hand = ThreeLink::new().link_steady_state(ThreeLink::HAND, &pose).unwrap();
     assert!(hand.root_force > 0.0 && hand.tip_displacement > 0.0, "centrifugal tension stretches the hand");
-    assert!(matches!(ThreeLink::new().link_receptance(3, &pose, 1.0), Err(Error::LinkOutOfRange { link: 3, links: 3 })));
+    assert!(matches!(
+        ThreeLink::new().link_receptance(3, &pose, 1.0),
+        Err(Error::LinkOutOfRange { link: 3, links: 3 })
+    ));
 }

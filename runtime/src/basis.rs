@@ -53,6 +53,19 @@ pub mod float {
         floor
     );
 
+    /// `(sin x, cos x)` in one evaluation.
+    #[inline]
+    pub fn sin_cos(x: f64) -> (f64, f64) {
+        #[cfg(feature = "std")]
+        {
+            x.sin_cos()
+        }
+        #[cfg(not(feature = "std"))]
+        {
+            libm::sincos(x)
+        }
+    }
+
     /// Four-quadrant arctangent of `y / x`.
     #[inline]
     pub fn atan2(y: f64, x: f64) -> f64 {
@@ -97,8 +110,9 @@ pub trait Scalar:
 {
     /// The real number `x`.
     fn real(x: f64) -> Self;
-    /// The modulus.
-    fn modulus(self) -> f64;
+    /// The 1-norm `|re| + |im|`: a magnitude for scaling and singularity tests, within a factor
+    /// `sqrt(2)` of the modulus and cheaper.
+    fn magnitude(self) -> f64;
     /// `(C(z, s), S(z, s))` for a link of length `l`.
     fn basis(z: Self, l: f64, s: f64) -> (Self, Self);
 }
@@ -109,7 +123,7 @@ impl Scalar for f64 {
         x
     }
     #[inline]
-    fn modulus(self) -> f64 {
+    fn magnitude(self) -> f64 {
         self.abs()
     }
     #[inline]
@@ -121,7 +135,8 @@ impl Scalar for f64 {
         if z > 0.0 {
             // cos(k s), sin(k s) / (k l)
             let k = float::sqrt(z);
-            (float::cos(k * s), float::sin(k * s) / (k * l))
+            let (sin, cos) = float::sin_cos(k * s);
+            (cos, sin / (k * l))
         } else {
             // z = -kappa^2: cosh(kappa s), sinh(kappa s) / (kappa l)
             let kappa = float::sqrt(-z);
@@ -136,19 +151,19 @@ impl Scalar for Complex<f64> {
         Complex::new(x, 0.0)
     }
     #[inline]
-    fn modulus(self) -> f64 {
-        float::hypot(self.re, self.im)
+    fn magnitude(self) -> f64 {
+        self.re.abs() + self.im.abs()
     }
     #[inline]
     fn basis(z: Self, l: f64, s: f64) -> (Self, Self) {
         let x = z * (s * s);
-        if x.modulus() < SERIES_LIMIT {
+        if x.magnitude() < SERIES_LIMIT {
             return series(x, s / l);
         }
         let k = csqrt(z);
         let ks = k * s;
         // cos(a + ib) = cos a cosh b - i sin a sinh b;  sin(a + ib) = sin a cosh b + i cos a sinh b
-        let (sa, ca) = (float::sin(ks.re), float::cos(ks.re));
+        let (sa, ca) = float::sin_cos(ks.re);
         let (sb, cb) = (float::sinh(ks.im), float::cosh(ks.im));
         let cos = Complex::new(ca * cb, -sa * sb);
         let sin = Complex::new(sa * cb, ca * sb);
@@ -180,9 +195,9 @@ pub fn csqrt(z: Complex<f64>) -> Complex<f64> {
 
 /// The four end values `[U(0), U'(0), U(l), U'(l)]` of the basis functions `C` and `S`, as the
 /// columns of a 4x2 table: the boundary functionals derived by the macro act on these.
+/// `(c, s)` are the tip values `T::basis(z, l, l)`.
 #[inline]
-pub fn end_values<T: Scalar>(z: T, l: f64) -> [[T; 2]; 4] {
-    let (c, s) = T::basis(z, l, l);
+pub fn end_values<T: Scalar>(z: T, l: f64, (c, s): (T, T)) -> [[T; 2]; 4] {
     let zero = T::real(0.0);
     [
         [T::real(1.0), zero],          // C(0) = 1, S(0) = 0
@@ -225,6 +240,6 @@ mod tests {
         let z = Complex::new(50.0, -0.3);
         let (c, s) = Complex::basis(z, l, 0.9);
         let w = c * c + z * s * s * (l * l);
-        assert!((w - Complex::new(1.0, 0.0)).modulus() < 1e-12);
+        assert!((w - Complex::new(1.0, 0.0)).magnitude() < 1e-12);
     }
 }

@@ -60,8 +60,8 @@ pub trait Rod<const N: usize> {
 /// `modulus` is `E*/E = 1 + i eta`: the derivative end values enter the conditions only through
 /// the axial force `E A U'`, which the complex modulus scales.
 #[inline]
-fn boundary_rows<const N: usize, R: Rod<N>, T: Scalar>(z: T, modulus: T) -> [[T; 2]; 2] {
-    let mut ends = end_values(z, R::LENGTH);
+fn boundary_rows<const N: usize, R: Rod<N>, T: Scalar>(z: T, tip: (T, T), modulus: T) -> [[T; 2]; 2] {
+    let mut ends = end_values(z, R::LENGTH, tip);
     for derivative in [1, 3] {
         ends[derivative] = ends[derivative].map(|v| v * modulus);
     }
@@ -85,14 +85,24 @@ fn check_position<const N: usize, R: Rod<N>>(s: f64) -> Result<f64, Error> {
     Ok(s)
 }
 
-/// The complex `z` at excitation `w`: `rho (w^2 + Omega^2) / (E (1 + i eta))`.
+/// `U(s)` of the forced response to a unit tip force, in `T` (real when undamped).
 #[inline]
-fn damped_wave_number_sq<const N: usize, R: Rod<N>>(pose: &Pose<N>, w: f64) -> Complex<f64> {
-    let z = R::wave_number_sq(pose, w * w);
-    Complex::new(z, 0.0) / Complex::new(1.0, R::LOSS_FACTOR)
+fn forced_response<const N: usize, R: Rod<N>, T>(z: T, modulus: T, s: f64) -> Option<T>
+where
+    T: Scalar + nalgebra::ComplexField,
+{
+    let l = R::LENGTH;
+    let tip = T::basis(z, l, l);
+    let rows = boundary_rows::<N, R, T>(z, tip, modulus);
+    let [a, b] = solve(rows, R::TIP_LOAD.map(<T as Scalar>::real))?;
+    let (c, sb) = if s == l { tip } else { T::basis(z, l, s) };
+    Some(a * c + b * sb)
 }
 
 /// Axial displacement at `s` per unit harmonic axial tip force at `w`, m/N.
+///
+/// With the complex modulus `E (1 + i eta)`, `z = rho (w^2 + Omega^2) / E*`; an undamped link
+/// (`eta = 0`, known at compile time) is solved in real arithmetic.
 pub fn point_receptance<const N: usize, R: Rod<N>>(
     pose: &Pose<N>,
     w: f64,
@@ -101,12 +111,14 @@ pub fn point_receptance<const N: usize, R: Rod<N>>(
     pose.check()?;
     let w = check_frequency(w)?;
     let s = check_position::<N, R>(s)?;
-    let z = damped_wave_number_sq::<N, R>(pose, w);
-    let rows = boundary_rows::<N, R, _>(z, Complex::new(1.0, R::LOSS_FACTOR));
-    let load = R::TIP_LOAD.map(|f| Complex::new(f, 0.0));
-    let [a, b] = solve(rows, load).ok_or(Error::AtResonance { w })?;
-    let (c, sb) = Complex::basis(z, R::LENGTH, s);
-    Ok(a * c + b * sb)
+    let z = R::wave_number_sq(pose, w * w);
+    let u = if R::LOSS_FACTOR == 0.0 {
+        forced_response::<N, R, f64>(z, 1.0, s).map(|u| Complex::new(u, 0.0))
+    } else {
+        let modulus = Complex::new(1.0, R::LOSS_FACTOR);
+        forced_response::<N, R, Complex<f64>>(Complex::new(z, 0.0) / modulus, modulus, s)
+    };
+    u.ok_or(Error::AtResonance { w })
 }
 
 /// Tip displacement per unit harmonic axial tip force at `w` (dynamic flexibility), m/N.
@@ -151,7 +163,10 @@ fn eigenvalue<const N: usize, R: Rod<N>>(pose: &Pose<N>, n: usize, lo: f64) -> R
     let scale = reference_eigenvalue::<N, R>();
     nth_eigenvalue(
         |lam| count_below::<N, R>(pose, lam),
-        |lam| det2(boundary_rows::<N, R, f64>(R::wave_number_sq(pose, lam), 1.0)),
+        |lam| {
+            let z = R::wave_number_sq(pose, lam);
+            det2(boundary_rows::<N, R, f64>(z, f64::basis(z, R::LENGTH, R::LENGTH), 1.0))
+        },
         n,
         lo,
         scale,
@@ -212,7 +227,8 @@ pub fn mode_shape<const N: usize, R: Rod<N>>(pose: &Pose<N>, mode: usize, s: f64
     let first = non_oscillatory::<N, R>(pose);
     let lam = eigenvalue::<N, R>(pose, first + mode, -reference_eigenvalue::<N, R>())?;
     let z = R::wave_number_sq(pose, lam);
-    let [r0, r1] = boundary_rows::<N, R, f64>(z, 1.0);
+    let l = R::LENGTH;
+    let [r0, r1] = boundary_rows::<N, R, f64>(z, f64::basis(z, l, l), 1.0);
     // Null vector of the singular 2x2 system from its better-conditioned row.
     let (a, b) = if float::hypot(r0[0], r0[1]) >= float::hypot(r1[0], r1[1]) {
         (r0[1], -r0[0])
@@ -321,7 +337,7 @@ pub fn steady_state<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<SteadyS
     let (a, b) = if rhs == [0.0, 0.0] {
         (0.0, 0.0)
     } else {
-        let [a, b] = solve(boundary_rows::<N, R, f64>(z, 1.0), rhs)
+        let [a, b] = solve(boundary_rows::<N, R, f64>(z, f64::basis(z, l, l), 1.0), rhs)
             .ok_or(Error::PastCriticalSpeed { rate, critical })?;
         (a, b)
     };
