@@ -24,7 +24,8 @@ where
         let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
         let size = (Scalar::magnitude(m[0][0]) + Scalar::magnitude(m[0][1]))
             * (Scalar::magnitude(m[1][0]) + Scalar::magnitude(m[1][1]));
-        if !(Scalar::magnitude(det) > SINGULAR_PIVOT * size) {
+        let det_size = Scalar::magnitude(det);
+        if det_size.is_nan() || det_size <= SINGULAR_PIVOT * size {
             return None;
         }
         let x = (m[1][1] * b[0] - m[0][1] * b[1]) / det;

@@ -6,15 +6,18 @@ use crate::derive::{Derivation, Equation, field, param};
 use crate::model::{Base, Chain};
 use crate::symbolic::{At, Expr, Matrix, Param, Sym, latex, unicode};
 
+/// A printer of expressions in one notation.
+type Printer = fn(&Expr) -> String;
+
 /// How one notation writes the report's pieces.
 struct Style {
-    expr: fn(&Expr) -> String,
+    expr: Printer,
     title: fn(&str) -> String,
     unit: fn(&str) -> String,
     heading: fn(&str) -> String,
     line: fn(&str, String) -> String,
     labelled: fn(&str, String) -> String,
-    matrix: fn(&Matrix, fn(&Expr) -> String) -> String,
+    matrix: fn(&Matrix, Printer) -> String,
     names: Names,
 }
 
