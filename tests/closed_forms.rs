@@ -83,6 +83,7 @@ fn fixed_rod_receptance_matches_tan_kl_over_eak() {
             worst = worst.max(rel(got, want));
         }
     }
+    eprintln!("fixed rod receptance: worst relative error {worst:.1e} (2000 points)");
     assert!(worst < TOL, "worst relative error {worst:e}");
 }
 
@@ -97,6 +98,7 @@ fn free_rod_receptance_matches_minus_cot_kl_over_eak() {
             worst = worst.max(rel(got, want));
         }
     }
+    eprintln!("free rod receptance: worst relative error {worst:.1e} (2800 points)");
     assert!(worst < TOL, "worst relative error {worst:e}");
 }
 
@@ -113,6 +115,7 @@ fn damped_receptance_uses_the_complex_modulus() {
             worst = worst.max(rel(got, free_closed_form(w, omega, e, rho, a, l, 0.002)));
         }
     }
+    eprintln!("damped receptance (both bases): worst relative error {worst:.1e} (2400 points)");
     assert!(worst < TOL, "worst relative error {worst:e}");
     // Damping makes the response finite and lossy exactly at the undamped resonance.
     let w1 = (210e9f64 / 7850.0).sqrt() * std::f64::consts::PI / (2.0 * l);
@@ -140,20 +143,24 @@ fn the_seeds_tabulated_frequencies() {
 #[test]
 fn first_ten_frequencies_match_the_closed_forms() {
     let pi = std::f64::consts::PI;
+    let mut worst = 0.0f64;
     for omega in [0.0, 10.0, 100.0, 1000.0, 7000.0] {
         let pose = Pose::new([0.0], [omega]);
         let mut w = [0.0; 10];
         assert_eq!(FixedRod::new().natural_frequencies(&pose, &mut w), Ok(10));
         for (n, got) in w.iter().enumerate() {
             let want = ((c() * (2 * n + 1) as f64 * pi / (2.0 * L)).powi(2) - omega * omega).sqrt();
+            worst = worst.max((got - want).abs() / want);
             assert!((got - want).abs() / want < TOL, "fixed, Omega {omega}, n {n}: {got} vs {want}");
         }
         assert_eq!(FreeRod::new().natural_frequencies(&pose, &mut w), Ok(10));
         for (n, got) in w.iter().enumerate() {
             let want = ((c() * (n + 1) as f64 * pi / L).powi(2) - omega * omega).sqrt();
+            worst = worst.max((got - want).abs() / want);
             assert!((got - want).abs() / want < TOL, "free, Omega {omega}, n {n}: {got} vs {want}");
         }
     }
+    eprintln!("first ten frequencies, both bases, five rates: worst relative error {worst:.1e}");
 }
 
 #[test]
@@ -191,6 +198,7 @@ fn the_free_rods_drift_mode_grows_at_the_rotation_rate() {
 #[test]
 fn mode_shapes_are_the_closed_forms_normalised() {
     let pi = std::f64::consts::PI;
+    let mut worst = 0.0f64;
     for omega in [0.0, 1000.0] {
         let pose = Pose::new([0.0], [omega]);
         for mode in 0..5 {
@@ -208,23 +216,30 @@ fn mode_shapes_are_the_closed_forms_normalised() {
                 let n = (mode + 1) as f64;
                 let sign = if (mode + 1) % 2 == 0 { 1.0 } else { -1.0 }; // cos(n pi) >= 0 at the tip
                 let want = sign * (n * pi * s / L).cos();
+                worst = worst.max((free.re - want).abs());
                 assert!((free.re - want).abs() < 1e-9, "free mode {mode} s {s}: {} vs {want}", free.re);
             }
         }
     }
+    eprintln!("mode shapes 1-5, both bases: worst absolute error {worst:.1e} (max |U| = 1)");
 }
 
 #[test]
 fn steady_state_matches_the_closed_form_and_diverges_at_the_critical_speed() {
+    let (mut worst_force, mut worst_u) = (0.0f64, 0.0f64);
     for omega in [10.0, 100.0, 1000.0, 5000.0, 7900.0] {
         let beta = omega / c();
         let st = FixedRod::new().steady_state(&Pose::new([0.0], [omega])).unwrap();
         let force = E * A * (1.0 / (beta * L).cos() - 1.0);
+        worst_force = worst_force.max((st.root_force - force).abs() / force);
         assert!((st.root_force - force).abs() / force < TOL, "Omega {omega}: {} vs {force}", st.root_force);
         for i in 0..=10 {
             let s = L * i as f64 / 10.0;
             let u = (beta * s).sin() / (beta * (beta * L).cos()) - s;
             let got = st.displacement(s).unwrap();
+            if u != 0.0 {
+                worst_u = worst_u.max((got - u).abs() / u.abs());
+            }
             assert!(
                 (got - u).abs() <= TOL * u.abs().max(1e-300) + 1e-22,
                 "Omega {omega}, s {s}: {got} vs {u}"
@@ -233,6 +248,7 @@ fn steady_state_matches_the_closed_form_and_diverges_at_the_critical_speed() {
         assert!((st.tip_displacement - st.displacement(L).unwrap()).abs() == 0.0);
         assert!(st.axial_force(L).unwrap().abs() < 1e-6 * force);
     }
+    eprintln!("steady state: root force worst relative error {worst_force:.1e}, displacement {worst_u:.1e}");
     let critical = std::f64::consts::PI * c() / (2.0 * L);
     assert!(matches!(
         FixedRod::new().steady_state(&Pose::new([0.0], [1.01 * critical])),
