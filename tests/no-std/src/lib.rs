@@ -1,5 +1,6 @@
-//! A chain built and solved with the runtime's `std` feature off.
+//! A chain built and solved with the runtime's `std` feature off; generated items are documented.
 #![no_std]
+#![deny(missing_docs)]
 
 transflex::chain! {
     /// A two-link arm.
