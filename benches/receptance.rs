@@ -32,18 +32,25 @@ fn frequencies() -> Vec<f64> {
     (0..64).map(|i| 100.0 + 1234.5 * i as f64).collect()
 }
 
-#[divan::bench]
-fn generated_receptance(bencher: divan::Bencher) {
-    let rod = FixedRod::new();
+/// Sums `receptance` over [`frequencies`] at 1000 rad/s, timed.
+fn bench_receptance(
+    bencher: divan::Bencher,
+    receptance: impl Fn(&Pose<1>, f64) -> Result<Complex<f64>, transflex::Error>,
+) {
     let pose = Pose::new([0.0], [1000.0]);
     let ws = frequencies();
     bencher.bench_local(|| {
         let mut acc = Complex::new(0.0, 0.0);
         for &w in &ws {
-            acc += rod.receptance(black_box(&pose), black_box(w)).unwrap_or_default();
+            acc += receptance(black_box(&pose), black_box(w)).unwrap_or_default();
         }
         acc
     });
+}
+
+#[divan::bench]
+fn generated_receptance(bencher: divan::Bencher) {
+    bench_receptance(bencher, |pose, w| FixedRod::new().receptance(pose, w));
 }
 
 /// `tan(k l) / (E A k)`, real: the undamped closed form.
@@ -64,16 +71,7 @@ fn closed_form_real(bencher: divan::Bencher) {
 
 #[divan::bench]
 fn generated_damped_receptance(bencher: divan::Bencher) {
-    let rod = DampedRod::new();
-    let pose = Pose::new([0.0], [1000.0]);
-    let ws = frequencies();
-    bencher.bench_local(|| {
-        let mut acc = Complex::new(0.0, 0.0);
-        for &w in &ws {
-            acc += rod.receptance(black_box(&pose), black_box(w)).unwrap_or_default();
-        }
-        acc
-    });
+    bench_receptance(bencher, |pose, w| DampedRod::new().receptance(pose, w));
 }
 
 /// `tan(k l) / (E* A k)` with the complex modulus `E* = E (1 + i eta)`, `eta = 0.01`: the

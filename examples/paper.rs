@@ -50,6 +50,16 @@ transflex::chain! {
 }
 
 const C: f64 = 5091.750772173155; // sqrt(70e9 / 2700), m/s
+
+/// A dynamic flexibility at one excitation frequency, m/N.
+type Flexibility = Result<transflex::Complex<f64>, Error>;
+/// A labelled flexibility curve.
+type Curve = (String, Box<dyn Fn(f64) -> Flexibility>);
+
+/// `n` points evenly spaced on `[lo, hi]`.
+fn grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    (0..=n).map(|i| lo + (hi - lo) * i as f64 / n as f64).collect()
+}
 const L: f64 = 1.0;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -113,124 +123,84 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         written.push(path);
     }
 
-    // The seed's Fig. 7 and 8: |dynamic flexibility| against excitation frequency.
-    let grid: Vec<f64> = (1..=6000).map(|i| 50_000.0 * i as f64 / 6000.0).collect();
-    let flexibility = |f: &dyn Fn(f64) -> Result<transflex::Complex<f64>, Error>| -> Vec<(f64, f64)> {
-        grid.iter().filter_map(|&w| f(w).ok().map(|a| (w, a.norm()))).collect()
+    // The seed's Fig. 7 and 8: |dynamic flexibility| against excitation frequency, and details at
+    // the first resonance, where the transportation effect is visible.
+    let wide = grid(50.0, 50_000.0, 6000);
+    let free_rates = [0.0, 10.0, 25.0, 50.0, 75.0, 100.0];
+    let fixed_rates = [0.0, 10.0, 100.0, 1000.0];
+    let free = |omega: f64| move |w: f64| FreeRod::new().receptance(&Pose::new([0.0], [omega]), w);
+    let fixed = |omega: f64| move |w: f64| FixedRod::new().receptance(&Pose::new([0.0], [omega]), w);
+    let at_rates = |rates: &[f64], solver: &dyn Fn(f64) -> Box<dyn Fn(f64) -> Flexibility>| -> Vec<Curve> {
+        rates.iter().map(|&o| (format!("Omega = {o} rad/s"), solver(o))).collect()
     };
-    let free_speeds = [0.0, 10.0, 25.0, 50.0, 75.0, 100.0];
-    let series: Vec<Series> = free_speeds
-        .iter()
-        .map(|&omega| Series {
-            label: format!("Omega = {omega} rad/s"),
-            points: flexibility(&|w| FreeRod::new().receptance(&Pose::new([0.0], [omega]), w)),
-        })
-        .collect();
-    let path = out.join("fig7_free_rod_flexibility.svg");
-    line_chart(
-        &path,
-        "Free rod: dynamic flexibility |alpha(w)|",
-        "excitation frequency w, rad/s",
-        "|alpha|, m/N",
-        Scale::Log,
-        &series,
-    )?;
-    written.push(path);
-    let series: Vec<Series> = [0.0, 10.0, 100.0, 1000.0]
-        .iter()
-        .map(|&omega| Series {
-            label: format!("Omega = {omega} rad/s"),
-            points: flexibility(&|w| FixedRod::new().receptance(&Pose::new([0.0], [omega]), w)),
-        })
-        .collect();
-    let path = out.join("fig8_fixed_rod_flexibility.svg");
-    line_chart(
-        &path,
-        "Rod fixed at the origin: dynamic flexibility |alpha(w)|",
-        "excitation frequency w, rad/s",
-        "|alpha|, m/N",
-        Scale::Log,
-        &series,
-    )?;
-    written.push(path);
-
-    // Details at the first resonance, where the transportation effect is visible.
-    for (name, file, omegas, lo, hi, solve) in [
+    let figures: Vec<(&str, String, Vec<f64>, Vec<Curve>)> = vec![
         (
-            "Free rod",
+            "fig7_free_rod_flexibility.svg",
+            "Free rod: dynamic flexibility |alpha(w)|".into(),
+            wide.clone(),
+            at_rates(&free_rates, &|o| Box::new(free(o))),
+        ),
+        (
+            "fig8_fixed_rod_flexibility.svg",
+            "Rod fixed at the origin: dynamic flexibility |alpha(w)|".into(),
+            wide.clone(),
+            at_rates(&fixed_rates, &|o| Box::new(fixed(o))),
+        ),
+        (
             "fig7_detail_free_rod_first_resonance.svg",
-            &free_speeds[..],
-            15_980.0,
-            16_005.0,
-            &(|o: f64, w: f64| FreeRod::new().receptance(&Pose::new([0.0], [o]), w))
-                as &dyn Fn(f64, f64) -> Result<transflex::Complex<f64>, Error>,
+            "Free rod: the first resonance moves down as the rate grows".into(),
+            grid(15_980.0, 16_005.0, 4000),
+            at_rates(&free_rates, &|o| Box::new(free(o))),
         ),
         (
-            "Rod fixed at the origin",
             "fig8_detail_fixed_rod_first_resonance.svg",
-            &[0.0, 10.0, 100.0, 1000.0][..],
-            7_900.0,
-            8_030.0,
-            &|o, w| FixedRod::new().receptance(&Pose::new([0.0], [o]), w),
+            "Fixed rod: the first resonance moves down as the rate grows".into(),
+            grid(7_900.0, 8_030.0, 4000),
+            at_rates(&fixed_rates, &|o| Box::new(fixed(o))),
         ),
-    ] {
-        let fine: Vec<f64> = (0..=4000).map(|i| lo + (hi - lo) * i as f64 / 4000.0).collect();
-        let series: Vec<Series> = omegas
+        (
+            "two_link_flexibility.svg",
+            "Two-link manipulator (decoupled), omega = (100, 50) rad/s".into(),
+            wide.clone(),
+            (0..TwoLink::LINKS)
+                .map(|link| -> Curve {
+                    let pose = Pose::new([0.0, PI / 2.0], [100.0, 50.0]);
+                    (
+                        format!("link {}", link + 1),
+                        Box::new(move |w| TwoLink::new().link_receptance(link, &pose, w)),
+                    )
+                })
+                .collect(),
+        ),
+        (
+            "three_link_flexibility.svg",
+            "Three-link manipulator (decoupled), omega = (100, 50, -30) rad/s".into(),
+            wide,
+            [("upper", ThreeLink::UPPER), ("fore", ThreeLink::FORE), ("hand", ThreeLink::HAND)]
+                .into_iter()
+                .map(|(name, link)| -> Curve {
+                    let pose = Pose::new([0.0, PI / 3.0, -PI / 4.0], [100.0, 50.0, -30.0]);
+                    (
+                        format!("link {} ({name})", link + 1),
+                        Box::new(move |w| ThreeLink::new().link_receptance(link, &pose, w)),
+                    )
+                })
+                .collect(),
+        ),
+    ];
+    for (file, title, ws, curves) in figures {
+        let series: Vec<Series> = curves
             .iter()
-            .map(|&omega| Series {
-                label: format!("Omega = {omega} rad/s"),
-                points: fine.iter().filter_map(|&w| solve(omega, w).ok().map(|a| (w, a.norm()))).collect(),
+            .map(|(label, f)| Series {
+                label: label.clone(),
+                // Resonances themselves (undamped, exactly singular) are skipped, not plotted.
+                points: ws.iter().filter_map(|&w| f(w).ok().map(|a| (w, a.norm()))).collect(),
             })
             .collect();
         let path = out.join(file);
-        line_chart(
-            &path,
-            &format!("{name}: first resonance moves down as the rotation rate grows"),
-            "excitation frequency w, rad/s",
-            "|alpha|, m/N",
-            Scale::Log,
-            &series,
-        )?;
+        line_chart(&path, &title, "excitation frequency w, rad/s", "|alpha|, m/N", Scale::Log, &series)?;
         written.push(path);
     }
-
-    // The manipulators in the seed's model: each link's own dynamic flexibility.
-    let two = Pose::new([0.0, PI / 2.0], [100.0, 50.0]);
-    let series: Vec<Series> = (0..TwoLink::LINKS)
-        .map(|link| Series {
-            label: format!("link {}", link + 1),
-            points: flexibility(&|w| TwoLink::new().link_receptance(link, &two, w)),
-        })
-        .collect();
-    let path = out.join("two_link_flexibility.svg");
-    line_chart(
-        &path,
-        "Two-link manipulator (decoupled), omega = (100, 50) rad/s",
-        "excitation frequency w, rad/s",
-        "|alpha_i|, m/N",
-        Scale::Log,
-        &series,
-    )?;
-    written.push(path);
-    let three = Pose::new([0.0, PI / 3.0, -PI / 4.0], [100.0, 50.0, -30.0]);
-    let names = ["upper", "fore", "hand"];
-    let series: Vec<Series> = [ThreeLink::UPPER, ThreeLink::FORE, ThreeLink::HAND]
-        .into_iter()
-        .map(|link| Series {
-            label: format!("link {} ({})", link + 1, names[link]),
-            points: flexibility(&|w| ThreeLink::new().link_receptance(link, &three, w)),
-        })
-        .collect();
-    let path = out.join("three_link_flexibility.svg");
-    line_chart(
-        &path,
-        "Three-link manipulator (decoupled), omega = (100, 50, -30) rad/s",
-        "excitation frequency w, rad/s",
-        "|alpha_i|, m/N",
-        Scale::Log,
-        &series,
-    )?;
-    written.push(path);
 
     println!("\nFigures written to {}:", out.display());
     for p in written {

@@ -35,11 +35,6 @@ pub enum Error {
         /// The highest index accepted.
         max: usize,
     },
-    /// A method that exists for single-link chains only was called on a longer chain.
-    SingleLinkOnly {
-        /// How many links the chain has.
-        links: usize,
-    },
     /// The undamped system was evaluated exactly at one of its resonances (or anti-resonances of
     /// the boundary system), where the response is unbounded.
     AtResonance {
@@ -78,10 +73,6 @@ impl fmt::Display for Error {
             Error::ModeOutOfRange { mode, max } => {
                 write!(f, "mode index {mode} out of range: at most {max} is resolved")
             }
-            Error::SingleLinkOnly { links } => write!(
-                f,
-                "this chain-level solver is generated for single-link chains; this chain has {links} links (use the `link_*` solvers)"
-            ),
             Error::AtResonance { w } => write!(
                 f,
                 "undamped response is unbounded at w = {w} rad/s (a resonance); add a loss factor `eta` or move off it"

@@ -63,59 +63,6 @@ pub fn det2<T: Scalar>(m: [[T; 2]; 2]) -> T {
     m[0][0] * m[1][1] - m[0][1] * m[1][0]
 }
 
-/// The number of negative eigenvalues of a symmetric matrix (Sylvester's law of inertia), from
-/// an `L D L^T` factorisation with symmetric diagonal pivoting.
-///
-/// A zero eigenvalue counts as non-negative.
-pub fn negative_eigenvalues<const D: usize>(mut m: [[f64; D]; D]) -> usize {
-    let mut negatives = 0;
-    let mut active = [true; D];
-    for _ in 0..D {
-        // Largest remaining diagonal entry as pivot: keeps the elimination stable.
-        let mut p = usize::MAX;
-        for i in 0..D {
-            if active[i] && (p == usize::MAX || m[i][i].abs() > m[p][p].abs()) {
-                p = i;
-            }
-        }
-        if m[p][p] == 0.0 {
-            // A zero diagonal with a coupling q: the congruence x_p += x_q keeps the inertia
-            // and makes the pivot 2 m[p][q] (the 2x2 block [[0, b], [b, 0]] has one negative).
-            let q = (0..D)
-                .filter(|&q| active[q] && q != p)
-                .max_by(|&a, &b| m[p][a].abs().total_cmp(&m[p][b].abs()));
-            if let Some(q) = q.filter(|&q| m[p][q] != 0.0) {
-                for j in 0..D {
-                    m[p][j] += m[q][j];
-                }
-                for i in 0..D {
-                    m[i][p] += m[i][q];
-                }
-            }
-        }
-        active[p] = false;
-        let d = m[p][p];
-        if d < 0.0 {
-            negatives += 1;
-        }
-        if d == 0.0 {
-            continue;
-        }
-        for i in 0..D {
-            if !active[i] {
-                continue;
-            }
-            let f = m[i][p] / d;
-            for j in 0..D {
-                if active[j] {
-                    m[i][j] -= f * m[p][j];
-                }
-            }
-        }
-    }
-    negatives
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -141,14 +88,5 @@ mod tests {
             assert!(r.abs() < 1e-14);
         }
         assert!(solve([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 1.0, 1.0]], [1.0, 0.0, 0.0]).is_none());
-    }
-
-    #[test]
-    fn counts_negative_eigenvalues() {
-        assert_eq!(negative_eigenvalues([[1.0, 0.0], [0.0, -2.0]]), 1);
-        assert_eq!(negative_eigenvalues([[0.0, 1.0], [1.0, 0.0]]), 1); // eigenvalues +-1
-        assert_eq!(negative_eigenvalues([[2.0, -1.0, 0.0], [-1.0, 2.0, -1.0], [0.0, -1.0, 2.0]]), 0);
-        assert_eq!(negative_eigenvalues([[-1.0, 3.0], [3.0, -1.0]]), 1); // eigenvalues 2, -4
-        assert_eq!(negative_eigenvalues([[-5.0]]), 1);
     }
 }
