@@ -207,6 +207,36 @@ pub fn end_values<T: Scalar>(z: T, l: f64, (c, s): (T, T)) -> [[T; 2]; 4] {
     ]
 }
 
+/// The particular solution of `U'' + z U = 1` with `U(0) = U'(0) = 0`,
+/// `D(s) = (1 - C(s)) / z = (s^2 / 2) (sin(k s / 2) / (k s / 2))^2`, and its slope `D'(s) = l S(s)`
+/// (entire in `z`, like the basis).
+#[inline]
+pub fn particular<T: Scalar>(z: T, l: f64, s: f64, basis_s: T) -> (T, T) {
+    if s == 0.0 {
+        return (T::real(0.0), T::real(0.0));
+    }
+    let half = 0.5 * s;
+    let (_, sinc_half) = T::basis(z, half, half); // sin(k s/2) / (k s/2)
+    (sinc_half * sinc_half * (0.5 * s * s), basis_s * l)
+}
+
+/// `(int C, int S, int D)` over `[0, l]`, given the tip values `(C(l), S(l))` and `D(l)`:
+/// `int C = l S(l)`, `int S = D(l) / l`, `int D = l (1 - S(l)) / z` (series for small `z l^2`).
+#[inline]
+pub fn integrals<T: Scalar>(z: T, l: f64, (_, s): (T, T), d_tip: T) -> (T, T, T) {
+    let x = z * (l * l);
+    let int_d = if x.magnitude() < 1e-2 {
+        // l^3 (1/6 - x/120 + x^2/5040 - x^3/362880 + x^4/39916800)
+        let one = T::real(1.0);
+        (one * (1.0 / 6.0) - x * (1.0 / 120.0) + x * x * (1.0 / 5040.0) - x * x * x * (1.0 / 362880.0)
+            + x * x * x * x * (1.0 / 39916800.0))
+            * (l * l * l)
+    } else {
+        (T::real(1.0) - s) * l / z
+    };
+    (s * l, d_tip * (1.0 / l), int_d)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -224,6 +254,46 @@ mod tests {
                 ((k * s).cosh(), (k * s).sinh() / (k * l))
             };
             assert!((c - ce).abs() < 1e-13 && (sb - se).abs() < 1e-13, "z = {z}");
+        }
+    }
+
+    #[test]
+    fn particular_solution_and_integrals_match_quadrature() {
+        let l = 0.7;
+        for &z in &[30.0, -20.0, 1e-9, 250.0] {
+            let zc = Complex::new(z, 0.01 * z);
+            let (c, s) = Complex::basis(zc, l, l);
+            let (d, _) = particular(zc, l, l, s);
+            // D = (1 - C) / z where that is well conditioned.
+            if z.abs() > 1.0 {
+                assert!((d - (Complex::new(1.0, 0.0) - c) / zc).magnitude() < 1e-13);
+            }
+            let (ic, is, id) = integrals(zc, l, (c, s), d);
+            // Simpson's rule with 2000 panels.
+            let n = 2000;
+            let h = l / n as f64;
+            let mut acc = [Complex::new(0.0, 0.0); 3];
+            for i in 0..=n {
+                let x = i as f64 * h;
+                let weight = if i == 0 || i == n {
+                    1.0
+                } else if i % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
+                let (cx, sx) = Complex::basis(zc, l, x);
+                let (dx, _) = particular(zc, l, x, sx);
+                for (a, v) in acc.iter_mut().zip([cx, sx, dx]) {
+                    *a += v * (weight * h / 3.0);
+                }
+            }
+            for (got, want) in [ic, is, id].into_iter().zip(acc) {
+                assert!(
+                    (got - want).magnitude() < 1e-10 * want.magnitude().max(1e-3),
+                    "z {z}: {got} vs {want}"
+                );
+            }
         }
     }
 

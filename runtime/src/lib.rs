@@ -15,6 +15,7 @@
 extern crate std;
 
 pub mod basis;
+pub mod chain;
 mod error;
 pub mod linalg;
 mod pose;

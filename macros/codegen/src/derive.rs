@@ -177,7 +177,7 @@ fn split_by_kind(axial: &Expr, transverse: &Expr) -> Vec<AccelerationTerm> {
 }
 
 /// Terms free of every field: the rigid part of an expression.
-fn field_free(e: &Expr) -> Expr {
+pub(crate) fn field_free(e: &Expr) -> Expr {
     Expr::add(
         e.expand().terms().into_iter().filter(|t| !t.contains(&|s: &Sym| matches!(s, Sym::Field { .. }))),
     )

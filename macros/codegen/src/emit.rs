@@ -5,6 +5,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
+use crate::coupled::{CoupledSystem, coupled_system, split_imag};
 use crate::derive::{Derivation, LinkDerivation, absolute_definition};
 use crate::model::{Base, Chain, Link};
 use crate::report;
@@ -29,35 +30,39 @@ fn numeric(e: &Expr, links: &[Link]) -> Expr {
     })
 }
 
-/// `{ let __t0 = ...; value }` for `e`, reading the pose and `w^2`.
-fn body(e: &Expr, links: &[Link]) -> Result<TokenStream, String> {
-    let e = numeric(e, links);
+/// The bindings and values of `exprs` (one shared set of `let __tN`), reading the pose, `w` and
+/// `w^2`.
+fn bodies(exprs: &[Expr], links: &[Link]) -> Result<(Vec<TokenStream>, Vec<TokenStream>), String> {
+    let exprs: Vec<Expr> = exprs.iter().map(|e| numeric(e, links)).collect();
     let unknown = std::cell::RefCell::new(None);
     let leaf = |s: &Sym| -> TokenStream {
         match s {
-            Sym::Joint { joint, order } => {
+            Sym::Joint { joint, order } if *order <= 2 => {
                 let j = Literal::usize_unsuffixed(joint - 1);
                 match order {
                     0 => quote! { __pose.angles[#j] },
                     1 => quote! { __pose.rates[#j] },
-                    2 => quote! { __pose.accelerations[#j] },
-                    _ => {
-                        *unknown.borrow_mut() = Some(format!("{s:?}"));
-                        quote! { 0.0 }
-                    }
+                    _ => quote! { __pose.accelerations[#j] },
                 }
             }
             Sym::FreqSq => quote! { __w_sq },
+            Sym::Freq => quote! { __w },
             other => {
                 *unknown.borrow_mut() = Some(format!("{other:?}"));
                 quote! { 0.0 }
             }
         }
     };
-    let (lets, values) = RustEmitter::new(quote! { ::transflex::__private::float }, &leaf).emit(&[e]);
-    if let Some(s) = unknown.into_inner() {
-        return Err(format!("symbol {s} has no numeric value in generated code"));
+    let out = RustEmitter::new(quote! { ::transflex::__private::float }, &leaf).emit(&exprs);
+    match unknown.into_inner() {
+        Some(s) => Err(format!("symbol {s} has no numeric value in generated code")),
+        None => Ok(out),
     }
+}
+
+/// `{ let __t0 = ...; value }` for `e`.
+fn body(e: &Expr, links: &[Link]) -> Result<TokenStream, String> {
+    let (lets, values) = bodies(std::slice::from_ref(e), links)?;
     Ok(quote! { #(#lets)* #(#values)* })
 }
 
@@ -117,6 +122,101 @@ fn link_impl(l: &LinkDerivation, chain: &Chain, ty: &syn::Ident) -> Result<Token
     })
 }
 
+/// The chain's `Coupled` impl: the coupled system's coefficients as derived, complex ones split
+/// into real and imaginary parts, all computed in one function with shared subexpressions.
+fn coupled_impl(
+    chain: &Chain,
+    sys: &CoupledSystem,
+    links: &[syn::Ident],
+    ty: &syn::Ident,
+) -> Result<TokenStream, String> {
+    let n = chain.links.len();
+    let nl = Literal::usize_unsuffixed(n);
+    // Every coefficient as (re, im) roots, in a fixed order.
+    let mut roots = Vec::new();
+    let push_complex = |e: &Expr, roots: &mut Vec<Expr>| {
+        let (re, im) = split_imag(e);
+        roots.push(re);
+        roots.push(im);
+    };
+    for row in sys.base_load.iter().chain(&sys.balance_integral).chain(&sys.balance_tip) {
+        for e in row {
+            push_complex(e, &mut roots);
+        }
+    }
+    let complex_count = roots.len();
+    let reals: Vec<&Expr> = sys
+        .balance_own
+        .iter()
+        .chain(&sys.balance_load)
+        .chain(&sys.tip_projection)
+        .chain(sys.point_projection.iter().flatten())
+        .collect();
+    for e in &reals {
+        let (re, im) = split_imag(e);
+        if !im.is_zero() {
+            return Err(format!("coefficient {e:?} was expected to be real"));
+        }
+        roots.push(re);
+    }
+    let (lets, values) = bodies(&roots, &chain.links)?;
+    let complex: Vec<TokenStream> = values[..complex_count]
+        .chunks(2)
+        .map(|p| {
+            let (re, im) = (&p[0], &p[1]);
+            quote! { ::transflex::Complex::new(#re, #im) }
+        })
+        .collect();
+    let real = &values[complex_count..];
+    let square =
+        |v: &[TokenStream]| -> Vec<TokenStream> { v.chunks(n).map(|row| quote! { [#(#row),*] }).collect() };
+    let base_load = square(&complex[..n * n]);
+    let balance_integral = square(&complex[n * n..2 * n * n]);
+    let balance_tip = square(&complex[2 * n * n..]);
+    let (own, rest) = real.split_at(n);
+    let (load, rest) = rest.split_at(n);
+    let (tip, rest) = rest.split_at(n);
+    let point = square(rest);
+    let mut base = Vec::new();
+    for f in &sys.base_functionals {
+        let entries =
+            f.iter().map(|e| number(e, &chain.links, "a base functional")).collect::<Result<Vec<_>, _>>()?;
+        base.push(quote! { [#(#entries),*] });
+    }
+    let kind = match chain.base {
+        Base::Fixed => quote! { ::transflex::__private::Base::Fixed },
+        Base::Free => quote! { ::transflex::__private::Base::Free },
+    };
+    let rod = quote! { ::transflex::__private::Rod<#nl> };
+    Ok(quote! {
+        #[doc(hidden)]
+        pub struct #ty;
+        impl ::transflex::__private::Coupled<#nl> for #ty {
+            const BASE: [[f64; 2]; #nl] = [#(#base),*];
+            const LENGTH: [f64; #nl] = [#(<#links as #rod>::LENGTH),*];
+            const LOSS_FACTOR: [f64; #nl] = [#(<#links as #rod>::LOSS_FACTOR),*];
+            const BASE_KIND: ::transflex::__private::Base = #kind;
+            #[inline]
+            fn wave_numbers_sq(__pose: &::transflex::Pose<#nl>, __w_sq: f64) -> [f64; #nl] {
+                [#(<#links as #rod>::wave_number_sq(__pose, __w_sq)),*]
+            }
+            #[inline]
+            fn coupling(__pose: &::transflex::Pose<#nl>, __w: f64) -> ::transflex::__private::Coupling<#nl> {
+                #(#lets)*
+                ::transflex::__private::Coupling {
+                    base_load: [#(#base_load),*],
+                    balance_own: [#(#own),*],
+                    balance_integral: [#(#balance_integral),*],
+                    balance_tip: [#(#balance_tip),*],
+                    balance_load: [#(#load),*],
+                    tip_projection: [#(#tip),*],
+                    point_projection: [#(#point),*],
+                }
+            }
+        }
+    })
+}
+
 /// One `match link { 0 => f::<__Link0>(args), ... }` dispatch.
 fn dispatch(types: &[syn::Ident], n: &Literal, solver: TokenStream, args: TokenStream) -> TokenStream {
     let arms = types.iter().enumerate().map(|(k, ty)| {
@@ -141,6 +241,9 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
         (0..chain.links.len()).map(|k| format_ident!("__{}Link{}", name, k)).collect();
     let impls =
         d.links.iter().zip(&types).map(|(l, ty)| link_impl(l, chain, ty)).collect::<Result<Vec<_>, _>>()?;
+    let chain_ty = format_ident!("__{}Chain", name);
+    let unknowns = Literal::usize_unsuffixed(3 * chain.links.len());
+    let coupled = coupled_impl(chain, &coupled_system(d)?, &types, &chain_ty)?;
     let text = report::text(chain, d);
     let tex = report::latex_report(chain, d);
     let struct_doc = format!("\n\n# Derived equations\n\n```text\n{text}```\n");
@@ -164,14 +267,16 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
     let d_mode = dispatch(&types, &n, quote! { mode_shape }, quote! { pose, mode, s });
     let d_growth = dispatch(&types, &n, quote! { growth_rates }, quote! { pose, out });
     let d_steady = dispatch(&types, &n, quote! { steady_state }, quote! { pose });
+    // A single link's coupled system is its own rod: the 2x2 rod solver answers it directly.
+    let receptance = if chain.links.len() == 1 {
+        let ty = &types[0];
+        quote! { ::transflex::__private::rod::receptance::<1, #ty>(pose, w) }
+    } else {
+        quote! { ::transflex::__private::chain::receptance::<#n, #unknowns, #chain_ty>(pose, w) }
+    };
     let single = if chain.links.len() == 1 {
         let ty = &types[0];
         quote! {
-            /// Dynamic flexibility: tip displacement along the link per unit harmonic axial tip
-            /// force at `w` rad/s, m/N (complex with a loss factor).
-            pub fn receptance(&self, pose: #pose, w: f64) -> #r_complex {
-                ::transflex::__private::rod::receptance::<1, #ty>(pose, w)
-            }
             /// The lowest `out.len()` natural frequencies, rad/s, ascending; returns how many were written.
             pub fn natural_frequencies(&self, pose: #pose, out: &mut [f64]) -> #r_usize {
                 ::transflex::__private::rod::natural_frequencies::<1, #ty>(pose, out)
@@ -207,6 +312,7 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
 
         const _: () = {
             #(#impls)*
+            #coupled
 
             impl #name {
                 /// Number of links.
@@ -246,6 +352,18 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
                 /// Decoupled model: static deformation of `link` under its steady rotation.
                 pub fn link_steady_state(&self, link: usize, pose: #pose) -> #r_steady {
                     #d_steady
+                }
+
+                /// Dynamic flexibility of the coupled chain: the tip's displacement along the last
+                /// link, base motion included, per unit harmonic axial tip force at `w` rad/s, m/N
+                /// (complex: Coriolis coupling and loss factors).
+                pub fn receptance(&self, pose: #pose, w: f64) -> #r_complex {
+                    #receptance
+                }
+                /// Coupled chain: displacement of point `s` of `link` along that link's axis, base
+                /// motion included, per unit harmonic axial tip force at `w` rad/s, m/N.
+                pub fn point_receptance(&self, pose: #pose, w: f64, link: usize, s: f64) -> #r_complex {
+                    ::transflex::__private::chain::point_receptance::<#n, #unknowns, #chain_ty>(pose, w, link, s)
                 }
                 #single
             }

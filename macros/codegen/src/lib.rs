@@ -9,6 +9,7 @@
 
 pub mod ast;
 mod consteval;
+pub mod coupled;
 pub mod derive;
 pub mod emit;
 pub mod model;

@@ -17,6 +17,9 @@ pub fn dt(e: &Expr) -> Expr {
             Sym::Param(..)
             | Sym::Coord
             | Sym::FreqSq
+            | Sym::Freq
+            | Sym::ImagFreq
+            | Sym::Integral(_)
             | Sym::TipForce(_)
             | Sym::WaveNumberSq(_)
             | Sym::StaticLoad(_)

@@ -53,6 +53,12 @@ pub enum Sym {
     Param(Param, usize),
     /// The square `w^2` of the excitation frequency.
     FreqSq,
+    /// The excitation frequency `w`.
+    Freq,
+    /// `i w`: the factor each time derivative becomes for `u = U e^{iwt}`.
+    ImagFreq,
+    /// `int_0^{l_i} U_i(s) ds` of the frequency-domain field of link `i`.
+    Integral(usize),
     /// The axial tip force `F_i` on link `i` (the chain's load when `i = N`).
     TipForce(usize),
     /// The unknown's wave-number square `z = k^2` of the frequency-domain field equation.

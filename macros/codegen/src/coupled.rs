@@ -1,0 +1,239 @@
+//! The coupled chain in the frequency domain, read off the derived equations.
+//!
+//! For `u = U e^{iwt}` every time derivative becomes a factor `i w`. Link `k` then obeys
+//! `U_k'' + k_k^2 U_k = G_k`, with the uniform load `G_k` of its base acceleration linear in the
+//! tip values `T_m = U_m(l_m)` of the inner links; its base condition is the chain's (link 1) or
+//! `U_k(0) = 0` (the compatibility at its joint), and the force balance at the tip of every link
+//! `j` is linear in `U_j'(l_j)`, the integrals `int_0^{l_k} U_k ds` of the outer links and the tip
+//! values. This module collects those coefficients; they are complex polynomials in `i w` whose
+//! real and imaginary parts the emitter writes out.
+
+use crate::derive::{Derivation, Equation, factor_common, field, field_free, param};
+use crate::symbolic::{At, Expr, Param, Sym, simplify};
+
+/// The coefficients of the coupled frequency-domain system (indices from 0).
+#[derive(Clone, Debug)]
+pub struct CoupledSystem {
+    /// `G_k = sum_m base_load[k][m] T_m` (before the complex modulus `1 / (1 + i eta_k)`).
+    pub base_load: Vec<Vec<Expr>>,
+    /// The coefficient of `U_j'(l_j)` in the force balance at the tip of link `j`.
+    pub balance_own: Vec<Expr>,
+    /// The coefficient of `int_0^{l_k} U_k ds` in the force balance at the tip of link `j`.
+    pub balance_integral: Vec<Vec<Expr>>,
+    /// The coefficient of `T_m` in the force balance at the tip of link `j`.
+    pub balance_tip: Vec<Vec<Expr>>,
+    /// The right side of the force balance at the tip of link `j`, per unit tip force.
+    pub balance_load: Vec<Expr>,
+    /// Displacement of the chain's tip along `e_N`: `sum_m tip_projection[m] T_m`.
+    pub tip_projection: Vec<Expr>,
+    /// Displacement of point `s` of link `k` along `e_k`: `U_k(s) + sum_m point_projection[k][m] T_m`.
+    pub point_projection: Vec<Vec<Expr>>,
+    /// The base condition of link `k` on `[U_k(0), U_k'(0)]`.
+    pub base_functionals: Vec<[Expr; 2]>,
+    /// The equations, for the report.
+    pub equations: Vec<Equation>,
+}
+
+fn tip(m: usize) -> Expr {
+    field(m, 0, 0, At::Tip)
+}
+
+fn imag_freq() -> Expr {
+    Expr::sym(Sym::ImagFreq)
+}
+
+/// The field-dependent part of an expression.
+fn dynamic(e: &Expr) -> Expr {
+    e.expand() - field_free(e)
+}
+
+/// `u^(d)` (any point) becomes `(i w)^d U`.
+fn to_frequency(e: &Expr) -> Expr {
+    e.substitute(&|s| match s {
+        Sym::Field { field, link, ds, dt, at } if *dt > 0 => Some(
+            imag_freq().pow(*dt as i32)
+                * Expr::sym(Sym::Field { field: *field, link: *link, ds: *ds, dt: 0, at: *at }),
+        ),
+        _ => None,
+    })
+    .expand()
+}
+
+/// Coefficients of `e` (linear in `symbols`) on each symbol; an error if anything is left over.
+fn coefficients(e: &Expr, symbols: &[Expr], what: &str) -> Result<Vec<Expr>, String> {
+    let mut rest = e.expand();
+    let mut out = Vec::with_capacity(symbols.len());
+    for x in symbols {
+        let (c, r) = rest.collect_linear(x);
+        out.push(simplify(&c));
+        rest = r;
+    }
+    if !simplify(&rest).is_zero() {
+        return Err(format!("{what}: terms left over after collecting: {rest:?}"));
+    }
+    Ok(out)
+}
+
+/// `int_0^{l_k} (...) ds` of an integrand linear in `U_k(s)` and in tip values, free of `s`.
+fn integrate_over(e: &Expr, k: usize) -> Result<Expr, String> {
+    let running = field(k, 0, 0, At::S);
+    let l = param(Param::L, k);
+    let mut out = Vec::new();
+    for t in e.expand().terms() {
+        if t.contains(&|s| matches!(s, Sym::Coord)) {
+            return Err(format!("link {k}: inertia integrand depends on s: {t:?}"));
+        }
+        let (c, r) = t.collect_linear(&running);
+        out.push(c * Expr::sym(Sym::Integral(k)) + r * &l);
+    }
+    Ok(Expr::add(out))
+}
+
+/// Reads the coupled frequency-domain system off `d`.
+pub fn coupled_system(d: &Derivation) -> Result<CoupledSystem, String> {
+    let n = d.links.len();
+    let tips: Vec<Expr> = (1..=n).map(tip).collect();
+    let mut base_load = Vec::with_capacity(n);
+    let mut equations = Vec::new();
+    for l in &d.links {
+        let k = l.index;
+        let residual = to_frequency(&dynamic(&(&l.axial_coupled.lhs - &l.axial_coupled.rhs)));
+        let (own, rest) = residual.collect_linear(&field(k, 0, 0, At::S));
+        let (curvature, rest) = rest.collect_linear(&field(k, 2, 0, At::S));
+        let coupling = coefficients(&rest, &tips, &format!("link {k} axial equation"))?;
+        // c_s U'' + c_u U + sum c_m T_m = 0  =>  U'' + (c_u / c_s) U = -sum (c_m / c_s) T_m
+        let z = simplify(&(&own / &curvature));
+        let expected =
+            l.wave_number_sq.substitute(&|s| matches!(s, Sym::FreqSq).then(|| -imag_freq().pow(2)));
+        if simplify(&(&z - expected)) != Expr::zero() {
+            return Err(format!("link {k}: coupled wave number {z:?} differs from the decoupled one"));
+        }
+        let g: Vec<Expr> = coupling.iter().map(|c| factor_common(&simplify(&(-(c / &curvature))))).collect();
+        let load = Expr::add(g.iter().zip(&tips).map(|(c, t)| c * t));
+        equations.push(Equation {
+            lhs: field(k, 2, 0, At::S) + Expr::sym(Sym::WaveNumberSq(k)) * field(k, 0, 0, At::S),
+            rhs: load,
+        });
+        base_load.push(g);
+    }
+
+    let mut balance_own = Vec::with_capacity(n);
+    let mut balance_integral = Vec::with_capacity(n);
+    let mut balance_tip = Vec::with_capacity(n);
+    let mut balance_load = Vec::with_capacity(n);
+    for b in &d.joint_balance {
+        let j = b.link;
+        let mut lhs = b.axial_force.clone();
+        for (k, integrand) in &b.inertia {
+            let rho_a = param(Param::Rho, *k) * param(Param::A, *k);
+            lhs = lhs + rho_a * integrate_over(&to_frequency(&dynamic(integrand)), *k)?;
+        }
+        let integrals: Vec<Expr> = (1..=n).map(|k| Expr::sym(Sym::Integral(k))).collect();
+        let mut symbols = vec![field(j, 1, 0, At::Tip)];
+        symbols.extend(integrals.iter().cloned());
+        symbols.extend(tips.iter().cloned());
+        let c = coefficients(&lhs, &symbols, &format!("force balance at the tip of link {j}"))?;
+        let (load, rest) = b.external.collect_linear(&Expr::sym(Sym::TipForce(n)));
+        if !rest.is_zero() {
+            return Err(format!("link {j}: external load is not proportional to the tip force"));
+        }
+        equations.push(Equation { lhs: simplify(&lhs), rhs: simplify(&b.external) });
+        balance_own.push(c[0].clone());
+        balance_integral.push(c[1..=n].to_vec());
+        balance_tip.push(c[n + 1..].to_vec());
+        balance_load.push(simplify(&load));
+    }
+
+    // Displacements along a link's own axis, read off the derived positions.
+    let along = |k: usize| -> Expr {
+        let l = &d.links[k - 1];
+        let axis = l.q_absolute.mul(&crate::symbolic::Matrix::e_x());
+        simplify(&dynamic(&axis.transpose().mul(&l.position).at(0, 0).clone()))
+    };
+    let tip_disp = along(n).substitute(&|s| match s {
+        Sym::Field { link, at: At::S, ds: 0, dt: 0, .. } if *link == n => Some(tip(n)),
+        _ => None,
+    });
+    let tip_projection = coefficients(&tip_disp, &tips, "tip displacement")?;
+    equations.push(Equation { lhs: Expr::sym(Sym::Named("δ".into())), rhs: tip_disp });
+    let mut point_projection = Vec::with_capacity(n);
+    for k in 1..=n {
+        let mut symbols = vec![field(k, 0, 0, At::S)];
+        symbols.extend(tips.iter().cloned());
+        let c = coefficients(&along(k), &symbols, &format!("displacement along link {k}"))?;
+        if c[0] != Expr::one() {
+            return Err(format!("link {k}: own displacement enters with {:?}", c[0]));
+        }
+        point_projection.push(c[1..].to_vec());
+    }
+    let base_functionals =
+        d.links.iter().map(|l| [l.functionals[0][0].clone(), l.functionals[0][1].clone()]).collect();
+    Ok(CoupledSystem {
+        base_load,
+        balance_own,
+        balance_integral,
+        balance_tip,
+        balance_load,
+        tip_projection,
+        point_projection,
+        base_functionals,
+        equations,
+    })
+}
+
+/// `(re, im)` of a polynomial in `i w`: `(i w)^p = i^p w^p`.
+pub fn split_imag(e: &Expr) -> (Expr, Expr) {
+    let iw = imag_freq();
+    let w = Expr::sym(Sym::Freq);
+    let (mut re, mut im) = (Vec::new(), Vec::new());
+    for t in e.expand().terms() {
+        let factors = match t.node() {
+            crate::symbolic::Node::Mul(f) => f.clone(),
+            _ => vec![t.clone()],
+        };
+        let p: i32 = factors
+            .iter()
+            .map(|f| match f.node() {
+                crate::symbolic::Node::Pow(b, n) if *b == iw => *n,
+                _ if *f == iw => 1,
+                _ => 0,
+            })
+            .sum();
+        let rest = &t * iw.pow(-p) * w.pow(p);
+        match p.rem_euclid(4) {
+            0 => re.push(rest),
+            1 => im.push(rest),
+            2 => re.push(-rest),
+            _ => im.push(-rest),
+        }
+    }
+    (Expr::add(re), Expr::add(im))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn powers_of_i_w_split_into_real_and_imaginary_parts() {
+        let (x, w) = (Expr::named("x"), Expr::sym(Sym::Freq));
+        let e =
+            imag_freq().pow(2) * &x + Expr::num(2.0) * imag_freq() * &x + imag_freq().pow(3) + Expr::one();
+        let (re, im) = split_imag(&e);
+        assert_eq!(re, Expr::one() - w.pow(2) * &x);
+        assert_eq!(im, Expr::num(2.0) * &w * &x - w.pow(3));
+    }
+
+    #[test]
+    fn the_two_link_coupling_is_the_tip_acceleration_of_link_one() {
+        let src = "struct T { link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0), link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6) }";
+        let (_, d) = crate::derive_source(src).unwrap();
+        let c = coupled_system(&d).unwrap();
+        // G_2 = rho_2 / E_2 (e_2 . d2p_2/dt2): ((i w)^2 - Omega_1^2) cos(theta_1 - theta_2) - ...
+        let (re, _) = split_imag(&c.base_load[1][0]);
+        assert!(format!("{re:?}").contains("cos(θ₁ − θ₂)"), "{re:?}");
+        assert!(c.base_load[0].iter().all(Expr::is_zero), "link 1 has a fixed base point");
+        assert_eq!(c.tip_projection[1], Expr::one());
+        assert_eq!(c.balance_load[1], Expr::one());
+    }
+}

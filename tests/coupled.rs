@@ -1,0 +1,216 @@
+//! The coupled chain's exact receptance: special cases in closed form, and an independent
+//! finite-element discretisation (tests/support/fe.rs) converging to it.
+
+#[path = "support/fe.rs"]
+mod fe;
+
+use fe::LinkParams;
+use transflex::{Complex, Error, Pose};
+
+transflex::chain! {
+    pub struct Rod {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.6),
+    }
+}
+
+transflex::chain! {
+    /// Two equal links; collinear they are one rod of length 1.6 m.
+    pub struct EqualPair {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.8),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.8),
+    }
+}
+
+transflex::chain! {
+    pub struct DampedSingle {
+        base: free,
+        link(E = 210e9, rho = 7850.0, A = 3e-5, l = 0.45, eta = 0.01),
+    }
+}
+
+transflex::chain! {
+    pub struct MixedTwo {
+        base: free,
+        link(E = 70e9, rho = 2700.0, A = 1.2e-4, l = 0.55, eta = 0.004),
+        link(E = 210e9, rho = 7850.0, A = 4e-5, l = 0.35),
+    }
+}
+
+transflex::chain! {
+    pub struct MixedThree {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
+        link(E = 110e9, rho = 4430.0, A = 6e-5, l = 0.45, eta = 0.002),
+        link(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3),
+    }
+}
+
+transflex::chain! {
+    pub struct MixedFour {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.5, eta = 0.001),
+        link(E = 70e9, rho = 2700.0, A = 8e-5, l = 0.4),
+        link(E = 200e9, rho = 8000.0, A = 3e-5, l = 0.35, eta = 0.003),
+        link(E = 120e9, rho = 4500.0, A = 2e-5, l = 0.25),
+    }
+}
+
+const AL: LinkParams = LinkParams { e: 70e9, rho: 2700.0, a: 1e-4, l: 0.8, eta: 0.0 };
+
+/// `sin(k l) / (cos(k l) E* A k)` of a fixed-free rod.
+fn fixed_free(p: LinkParams, w: f64, omega: f64) -> Complex<f64> {
+    let e_star = Complex::new(p.e, p.e * p.eta);
+    let k = (Complex::new((w * w + omega * omega) * p.rho, 0.0) / e_star).sqrt();
+    (k * p.l).sin() / ((k * p.l).cos() * e_star * p.a * k)
+}
+
+fn rel(a: Complex<f64>, b: Complex<f64>) -> f64 {
+    (a - b).norm() / b.norm()
+}
+
+#[test]
+fn a_single_link_through_the_coupled_solver_is_the_rod() {
+    for (omega, w) in [(0.0, 1500.0), (300.0, 4200.0), (2500.0, 9000.0)] {
+        let pose = Pose::new([0.4], [omega]);
+        let coupled = Rod::new().point_receptance(&pose, w, 0, 1.6).unwrap();
+        let rod = Rod::new().receptance(&pose, w).unwrap();
+        assert!(rel(coupled, rod) < 1e-12, "{coupled} vs {rod}");
+        let coupled = DampedSingle::new().point_receptance(&pose, w, 0, 0.45).unwrap();
+        let rod = DampedSingle::new().receptance(&pose, w).unwrap();
+        assert!(rel(coupled, rod) < 1e-12, "{coupled} vs {rod}");
+    }
+}
+
+#[test]
+fn collinear_equal_links_are_one_long_rod() {
+    let long = LinkParams { l: 1.6, ..AL };
+    let mut worst = 0.0f64;
+    for omega in [0.0, 150.0, 1200.0] {
+        // All joints locked in line, the chain turning rigidly.
+        let pose = Pose::rigid([0.3, 0.0], omega);
+        for w in [100.0, 2100.0, 4321.0, 9000.0, 17_000.0] {
+            let got = EqualPair::new().receptance(&pose, w).unwrap();
+            worst = worst.max(rel(got, fixed_free(long, w, omega)));
+            // The joint moves as the long rod's point s = 0.8: sin(k s) / (E A k cos(k L)).
+            let k = ((w * w + omega * omega) * AL.rho / AL.e).sqrt();
+            let joint = (k * 0.8).sin() / (AL.e * AL.a * k * (k * 1.6).cos());
+            let got = EqualPair::new().point_receptance(&pose, w, 0, 0.8).unwrap();
+            worst = worst.max((got.re - joint).abs() / joint.abs());
+        }
+    }
+    assert!(worst < 1e-9, "{worst:e}");
+}
+
+#[test]
+fn a_right_angle_elbow_at_rest_leaves_link_one_unloaded() {
+    let pose = Pose::new([0.0, std::f64::consts::FRAC_PI_2], [0.0, 0.0]);
+    for w in [700.0, 5000.0, 12_000.0] {
+        let got = EqualPair::new().receptance(&pose, w).unwrap();
+        assert!(rel(got, fixed_free(AL, w, 0.0)) < 1e-9);
+        let joint = EqualPair::new().point_receptance(&pose, w, 0, 0.8).unwrap();
+        assert!(joint.norm() < 1e-12 * got.norm(), "{joint}");
+    }
+}
+
+#[test]
+fn coupled_solver_refuses_bad_input() {
+    let pose = Pose::new([0.0, 1.0], [10.0, 5.0]);
+    let c = EqualPair::new();
+    assert!(matches!(c.receptance(&pose, -1.0), Err(Error::NegativeFrequency { .. })));
+    assert!(matches!(c.receptance(&pose, f64::NAN), Err(Error::NonFinite { .. })));
+    assert!(matches!(c.point_receptance(&pose, 10.0, 2, 0.1), Err(Error::LinkOutOfRange { .. })));
+    assert!(matches!(c.point_receptance(&pose, 10.0, 1, 0.9), Err(Error::PositionOutsideLink { .. })));
+    assert!(matches!(c.receptance(&Pose::new([f64::NAN, 0.0], [0.0; 2]), 1.0), Err(Error::NonFinite { .. })));
+}
+
+/// A small deterministic generator (SplitMix64).
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+}
+
+type Solver<const N: usize> = fn(&Pose<N>, f64) -> Result<Complex<f64>, Error>;
+
+/// Exact against FE at 2, 4, 8, 16, 32 elements per link for random poses and frequencies;
+/// returns the worst relative error at the finest mesh and checks that refinement converges.
+fn against_fe<const N: usize>(links: &[LinkParams], free: bool, exact: Solver<N>, rng: &mut Rng) -> f64 {
+    let mut worst = 0.0f64;
+    for _ in 0..4 {
+        let angles: [f64; N] = core::array::from_fn(|_| rng.range(-2.5, 2.5));
+        let rates: [f64; N] = core::array::from_fn(|_| rng.range(-150.0, 150.0));
+        let accelerations: [f64; N] = core::array::from_fn(|_| rng.range(-2000.0, 2000.0));
+        let pose = Pose::new(angles, rates).with_accelerations(accelerations);
+        let w = rng.range(1000.0, 9000.0);
+        let want = exact(&pose, w).unwrap();
+        let errors: Vec<f64> = [2, 4, 8, 16, 32]
+            .iter()
+            .map(|&ne| rel(fe::receptance(links, free, &angles, &rates, &accelerations, w, ne).0, want))
+            .collect();
+        for pair in errors.windows(2) {
+            assert!(
+                pair[1] < pair[0] || pair[1] < 1e-9,
+                "FE does not converge toward the exact solver: {errors:?}"
+            );
+        }
+        worst = worst.max(errors[errors.len() - 1]);
+        let shown: Vec<String> = errors.iter().map(|e| format!("{e:.1e}")).collect();
+        eprintln!("  {N} link(s), w = {w:.0}: FE relative error by mesh 2/4/8/16/32: {}", shown.join(" "));
+    }
+    worst
+}
+
+#[test]
+fn finite_elements_converge_to_the_exact_coupled_receptance() {
+    let mut rng = Rng(2026);
+    let al = |l, a, eta| LinkParams { e: 70e9, rho: 2700.0, a, l, eta };
+    let st = |e, rho, l, a, eta| LinkParams { e, rho, a, l, eta };
+    let mut worst = 0.0f64;
+    worst = worst.max(against_fe::<1>(
+        &[st(210e9, 7850.0, 0.45, 3e-5, 0.01)],
+        true,
+        |p, w| DampedSingle::new().receptance(p, w),
+        &mut rng,
+    ));
+    worst = worst.max(against_fe::<2>(
+        &[al(0.8, 1e-4, 0.0), al(0.8, 1e-4, 0.0)],
+        false,
+        |p, w| EqualPair::new().receptance(p, w),
+        &mut rng,
+    ));
+    worst = worst.max(against_fe::<2>(
+        &[al(0.55, 1.2e-4, 0.004), st(210e9, 7850.0, 0.35, 4e-5, 0.0)],
+        true,
+        |p, w| MixedTwo::new().receptance(p, w),
+        &mut rng,
+    ));
+    worst = worst.max(against_fe::<3>(
+        &[al(0.6, 1e-4, 0.0), st(110e9, 4430.0, 0.45, 6e-5, 0.002), st(210e9, 7850.0, 0.3, 2e-5, 0.0)],
+        false,
+        |p, w| MixedThree::new().receptance(p, w),
+        &mut rng,
+    ));
+    worst = worst.max(against_fe::<4>(
+        &[
+            al(0.5, 1e-4, 0.001),
+            al(0.4, 8e-5, 0.0),
+            st(200e9, 8000.0, 0.35, 3e-5, 0.003),
+            st(120e9, 4500.0, 0.25, 2e-5, 0.0),
+        ],
+        false,
+        |p, w| MixedFour::new().receptance(p, w),
+        &mut rng,
+    ));
+    eprintln!("coupled receptance vs FE (32 cubic elements per link): worst relative difference {worst:.1e}");
+    assert!(worst < 1e-6, "{worst:e}");
+}

@@ -1,0 +1,146 @@
+//! An independent discretisation of the coupled chain: cubic finite elements along every link,
+//! assembled from d'Alembert's principle with the position vector built numerically,
+//!
+//! ```text
+//! sum_k int rho_k A_k dr_k . d2r_k/dt2 ds + sum_k int E*_k A_k du_k' u_k' ds = F e_N . dr_N(l_N)
+//! r_k(s) = sum_{j<k} (l_j + T_j) e_j + (s + u_k(s)) e_k
+//! ```
+//!
+//! in the frequency domain at a frozen pose: a point `x e_j` carried by frame `j` accelerates
+//! as `((i w)^2 - Omega_j^2) x e_j + (2 i w Omega_j + dOmega_j/dt) x n_j`. Nothing of the exact
+//! solver (its basis, its derived coefficients) is used.
+
+use nalgebra::{DMatrix, DVector};
+use transflex::Complex;
+
+/// One link's parameters.
+#[derive(Clone, Copy, Debug)]
+pub struct LinkParams {
+    pub e: f64,
+    pub rho: f64,
+    pub a: f64,
+    pub l: f64,
+    pub eta: f64,
+}
+
+/// 4-point Gauss-Legendre on [0, 1].
+const GAUSS: [(f64, f64); 4] = [
+    (0.069_431_844_202_973_71, 0.173_927_422_568_726_93),
+    (0.330_009_478_207_571_87, 0.326_072_577_431_273_07),
+    (0.669_990_521_792_428_1, 0.326_072_577_431_273_07),
+    (0.930_568_155_797_026_3, 0.173_927_422_568_726_93),
+];
+
+/// Cubic Lagrange shape functions on [0, 1] (nodes 0, 1/3, 2/3, 1) and their derivatives.
+fn shape(x: f64) -> ([f64; 4], [f64; 4]) {
+    let nodes = [0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0];
+    let mut n = [0.0; 4];
+    let mut dn = [0.0; 4];
+    for a in 0..4 {
+        let mut value = 1.0;
+        let mut slope = 0.0;
+        for b in 0..4 {
+            if b == a {
+                continue;
+            }
+            let denom = nodes[a] - nodes[b];
+            let mut term = 1.0 / denom;
+            for c in 0..4 {
+                if c != a && c != b {
+                    term *= (x - nodes[c]) / (nodes[a] - nodes[c]);
+                }
+            }
+            slope += term;
+            value *= (x - nodes[b]) / denom;
+        }
+        n[a] = value;
+        dn[a] = slope;
+    }
+    (n, dn)
+}
+
+/// Tip displacement along `e_N` per unit axial tip force, and each link's tip value `T_k`.
+pub fn receptance(
+    links: &[LinkParams],
+    free_base: bool,
+    angles: &[f64],
+    rates: &[f64],
+    accelerations: &[f64],
+    w: f64,
+    elements: usize,
+) -> (Complex<f64>, Vec<Complex<f64>>) {
+    let n = links.len();
+    let nodes = 3 * elements; // per link, node 0 (the base) excluded
+    // DOF numbering: link k's nodes 1..=nodes at offset, plus link 1's base node if free.
+    let base_dof = if free_base { Some(0) } else { None };
+    let first = usize::from(free_base);
+    let dof = |k: usize, node: usize| -> Option<usize> {
+        if node == 0 { if k == 0 { base_dof } else { None } } else { Some(first + k * nodes + node - 1) }
+    };
+    let size = first + n * nodes;
+    let tip_dof = |k: usize| first + k * nodes + nodes - 1;
+
+    let theta: Vec<f64> = (0..n).map(|k| angles[..=k].iter().sum()).collect();
+    let omega: Vec<f64> = (0..n).map(|k| rates[..=k].iter().sum()).collect();
+    let omega_dot: Vec<f64> = (0..n).map(|k| accelerations[..=k].iter().sum()).collect();
+    let axis = |k: usize| [theta[k].cos(), theta[k].sin()];
+    let normal = |k: usize| [-theta[k].sin(), theta[k].cos()];
+    let iw = Complex::new(0.0, w);
+    // Acceleration per unit axial displacement carried by frame k.
+    let accel = |k: usize| -> [Complex<f64>; 2] {
+        let along = iw * iw - omega[k] * omega[k];
+        let across = iw * (2.0 * omega[k]) + omega_dot[k];
+        let (e, nrm) = (axis(k), normal(k));
+        [along * e[0] + across * nrm[0], along * e[1] + across * nrm[1]]
+    };
+
+    let mut m = DMatrix::<Complex<f64>>::zeros(size, size);
+    let mut rhs = DVector::<Complex<f64>>::zeros(size);
+    for (k, p) in links.iter().enumerate() {
+        let h = p.l / elements as f64;
+        let e_star = Complex::new(p.e, p.e * p.eta);
+        for el in 0..elements {
+            for &(x, weight) in &GAUSS {
+                let (nv, dn) = shape(x);
+                let ds = weight * h;
+                // Virtual displacement and acceleration of the point, as (dof, vector) pairs.
+                let mut virtual_: Vec<(usize, [f64; 2])> = (0..k).map(|j| (tip_dof(j), axis(j))).collect();
+                let mut actual: Vec<(usize, [Complex<f64>; 2])> =
+                    (0..k).map(|j| (tip_dof(j), accel(j))).collect();
+                let e_k = axis(k);
+                let a_k = accel(k);
+                for a in 0..4 {
+                    if let Some(d) = dof(k, 3 * el + a) {
+                        virtual_.push((d, [nv[a] * e_k[0], nv[a] * e_k[1]]));
+                        actual.push((d, [a_k[0] * nv[a], a_k[1] * nv[a]]));
+                    }
+                }
+                for &(i, v) in &virtual_ {
+                    for &(j, acc) in &actual {
+                        m[(i, j)] += (acc[0] * v[0] + acc[1] * v[1]) * (p.rho * p.a * ds);
+                    }
+                }
+                // Strain energy: E* A du' u'.
+                for a in 0..4 {
+                    for b in 0..4 {
+                        if let (Some(i), Some(j)) = (dof(k, 3 * el + a), dof(k, 3 * el + b)) {
+                            m[(i, j)] += e_star * (p.a * dn[a] * dn[b] / (h * h) * ds);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let e_n = axis(n - 1);
+    for j in 0..n {
+        let e_j = axis(j);
+        rhs[tip_dof(j)] += Complex::new(e_n[0] * e_j[0] + e_n[1] * e_j[1], 0.0);
+    }
+    let x = m.lu().solve(&rhs).expect("the FE system is regular away from resonances");
+    let tips: Vec<Complex<f64>> = (0..n).map(|k| x[tip_dof(k)]).collect();
+    let along_tip = (0..n).map(|j| {
+        let e_j = axis(j);
+        tips[j] * (e_n[0] * e_j[0] + e_n[1] * e_j[1])
+    });
+    (along_tip.sum(), tips)
+}
