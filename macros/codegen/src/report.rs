@@ -190,6 +190,20 @@ fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
         }
         out.push_str(&(style.line)(&f(&b.axial_force), rhs));
     }
+    if let Ok(system) = crate::coupled::coupled_system(d) {
+        out.push_str(&(style.heading)(
+            "Coupled chain in the frequency domain (each u is its amplitude U in u = U exp(i w t); a time derivative is a factor (i w))",
+        ));
+        let n = chain.links.len();
+        for (k, e) in system.equations.iter().enumerate() {
+            let label = match k {
+                k if k < n => format!("field equation, link {}", k + 1),
+                k if k < 2 * n => format!("force balance, tip of link {}", k - n + 1),
+                _ => "tip displacement along the last link".to_string(),
+            };
+            out.push_str(&(style.labelled)(&label, eq(style, e)));
+        }
+    }
     out.push_str(&(style.heading)("Parameters"));
     for (k, link) in chain.links.iter().enumerate() {
         let i = k + 1;

@@ -111,7 +111,7 @@ impl Notation for Unicode {
             Sym::FreqSq => "w²".into(),
             Sym::Freq => "w".into(),
             Sym::ImagFreq => "(i w)".into(),
-            Sym::Integral(i) => format!("∫₀^l{} U{} ds", subscript(*i), subscript(*i)),
+            Sym::Integral(i) => format!("∫₀^l{} u{} ds", subscript(*i), subscript(*i)),
             Sym::TipForce(i) => format!("F{}", subscript(*i)),
             Sym::WaveNumberSq(i) => format!("k{}²", subscript(*i)),
             Sym::StaticLoad(i) => format!("g{}", subscript(*i)),
@@ -185,7 +185,7 @@ impl Notation for Latex {
             Sym::FreqSq => "w^{2}".into(),
             Sym::Freq => "w".into(),
             Sym::ImagFreq => "(i w)".into(),
-            Sym::Integral(i) => format!("\\int_0^{{l_{{{i}}}}} U_{{{i}}} \\, ds"),
+            Sym::Integral(i) => format!("\\int_0^{{l_{{{i}}}}} u_{{{i}}} \\, ds"),
             Sym::TipForce(i) => format!("F_{{{i}}}"),
             Sym::WaveNumberSq(i) => format!("k_{{{i}}}^{{2}}"),
             Sym::StaticLoad(i) => format!("g_{{{i}}}"),
@@ -414,7 +414,8 @@ impl<'a> RustEmitter<'a> {
             }
             Node::Pow(b, n) => {
                 let base = self.value(b);
-                let base = if matches!(b.node(), Node::Sym(_)) { base } else { self.bind(b, base) };
+                let shared = matches!(b.node(), Node::Sym(_)) || self.bound.contains_key(b);
+                let base = if shared { base } else { self.bind(b, base) };
                 let k = n.unsigned_abs() as usize;
                 let product = std::iter::repeat_n(&base, k).enumerate().map(|(i, b)| {
                     if i == 0 {
