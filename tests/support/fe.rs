@@ -10,6 +10,8 @@
 //! as `((i w)^2 - Omega_j^2) x e_j + (2 i w Omega_j + dOmega_j/dt) x n_j`. Nothing of the exact
 //! solver (its basis, its derived coefficients) is used.
 
+#![allow(clippy::needless_range_loop, reason = "element loops index shape functions and DOFs together")]
+
 use nalgebra::{DMatrix, DVector};
 use transflex::Complex;
 
