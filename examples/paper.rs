@@ -5,6 +5,8 @@
 //!
 //! `cargo run --release --example paper`; figures go to `target/paper/`.
 
+#[path = "support/compare.rs"]
+mod compare;
 #[path = "support/figure.rs"]
 mod figure;
 
@@ -55,6 +57,11 @@ const C: f64 = 5091.750772173155; // sqrt(70e9 / 2700), m/s
 type Flexibility = Result<transflex::Complex<f64>, Error>;
 /// A labelled flexibility curve.
 type Curve = (String, Box<dyn Fn(f64) -> Flexibility>);
+
+/// `|alpha(w)|` on the frequency grid of the dynamic-flexibility figures (resonances skipped).
+fn wide_points(f: &dyn Fn(f64) -> Flexibility) -> Vec<(f64, f64)> {
+    grid(50.0, 50_000.0, 6000).into_iter().filter_map(|w| f(w).ok().map(|a| (w, a.norm()))).collect()
+}
 
 /// `n` points evenly spaced on `[lo, hi]`.
 fn grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
@@ -201,6 +208,37 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         line_chart(&path, &title, "excitation frequency w, rad/s", "|alpha|, m/N", Scale::Log, &series)?;
         written.push(path);
     }
+
+    // Beyond the seed: the coupled chain, where joints transmit motion and force.
+    println!("\n=== Two-link manipulator, coupled chain against the seed's decoupled link 2 ===");
+    compare::elbow_table(
+        &|p, w| TwoLink::new().receptance(p, w),
+        &|p, w| TwoLink::new().link_receptance(1, p, w),
+        &[0.0, 60.0, 90.0],
+        &[0.0, 100.0],
+        &[2000.0],
+    )?;
+    let pose = Pose::new([0.0, PI / 3.0], [100.0, 50.0]);
+    let series: Vec<Series> = [
+        (
+            "coupled chain, tip along e2",
+            &(|w| TwoLink::new().receptance(&pose, w)) as &dyn Fn(f64) -> Flexibility,
+        ),
+        ("decoupled link 2", &|w| TwoLink::new().link_receptance(1, &pose, w)),
+    ]
+    .iter()
+    .map(|(label, f)| Series { label: label.to_string(), points: wide_points(f) })
+    .collect();
+    let path = out.join("two_link_coupled_vs_decoupled.svg");
+    line_chart(
+        &path,
+        "Two-link arm, elbow 60 deg, omega = (100, 50) rad/s",
+        "excitation frequency w, rad/s",
+        "|alpha|, m/N",
+        Scale::Log,
+        &series,
+    )?;
+    written.push(path);
 
     println!("\nFigures written to {}:", out.display());
     for p in written {

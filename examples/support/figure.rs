@@ -11,6 +11,7 @@ pub struct Series {
 }
 
 /// How the y axis is scaled.
+#[allow(dead_code, reason = "each example uses the scales it needs")]
 pub enum Scale {
     Linear,
     Log,

@@ -1,0 +1,118 @@
+//! The seed's two- and three-link manipulators in the coupled model beside its decoupled one:
+//! dynamic flexibility of the chain's tip, and the difference the joints make against elbow angle
+//! and rotation rate. `cargo run --release --example manipulators`; figures go to
+//! `target/manipulators/`.
+
+#[path = "support/compare.rs"]
+mod compare;
+#[path = "support/figure.rs"]
+mod figure;
+
+use std::f64::consts::PI;
+use std::path::PathBuf;
+
+use figure::{Scale, Series, line_chart};
+use transflex::{Complex, Error, Pose};
+
+transflex::chain! {
+    /// The seed's two-link manipulator.
+    pub struct TwoLink {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
+    }
+}
+
+transflex::chain! {
+    /// A three-link arm: aluminium upper and fore links, a steel hand.
+    pub struct ThreeLink {
+        base: fixed,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, eta = 0.002),
+        link fore(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7),
+        link hand(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3),
+    }
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target").join("manipulators");
+    std::fs::create_dir_all(&out)?;
+    let mut written = Vec::new();
+    let grid: Vec<f64> = (1..=5000).map(|i| 30_000.0 * i as f64 / 5000.0).collect();
+    let curve = |label: &str, f: &dyn Fn(f64) -> Result<Complex<f64>, Error>| Series {
+        label: label.to_string(),
+        points: grid.iter().filter_map(|&w| f(w).ok().map(|a| (w, a.norm()))).collect(),
+    };
+
+    let two = Pose::new([0.0, PI / 3.0], [100.0, 50.0]);
+    let series = vec![
+        curve("coupled chain, tip along e2", &|w| TwoLink::new().receptance(&two, w)),
+        curve("decoupled link 2 alone", &|w| TwoLink::new().link_receptance(1, &two, w)),
+        curve("decoupled link 1 alone", &|w| TwoLink::new().link_receptance(0, &two, w)),
+    ];
+    let path = out.join("two_link_coupled_vs_decoupled.svg");
+    line_chart(
+        &path,
+        "Two-link arm, elbow 60 deg, omega = (100, 50) rad/s",
+        "excitation frequency w, rad/s",
+        "|alpha|, m/N",
+        Scale::Log,
+        &series,
+    )?;
+    written.push(path);
+
+    let three = Pose::new([0.0, PI / 3.0, -PI / 4.0], [100.0, 50.0, -30.0]);
+    let series = vec![
+        curve("coupled chain, tip along e3", &|w| ThreeLink::new().receptance(&three, w)),
+        curve("decoupled hand alone", &|w| ThreeLink::new().link_receptance(ThreeLink::HAND, &three, w)),
+    ];
+    let path = out.join("three_link_coupled_vs_decoupled.svg");
+    line_chart(
+        &path,
+        "Three-link arm, omega = (100, 50, -30) rad/s",
+        "excitation frequency w, rad/s",
+        "|alpha|, m/N",
+        Scale::Log,
+        &series,
+    )?;
+    written.push(path);
+
+    // The tip flexibility against the elbow angle at a few excitation frequencies.
+    let angles: Vec<f64> = (0..=180).map(|d| d as f64).collect();
+    let series: Vec<Series> = [1000.0, 3000.0, 6000.0]
+        .into_iter()
+        .map(|w| Series {
+            label: format!("w = {w} rad/s"),
+            points: angles
+                .iter()
+                .filter_map(|&deg| {
+                    let pose = Pose::new([0.0, deg.to_radians()], [100.0, 0.0]);
+                    TwoLink::new().receptance(&pose, w).ok().map(|a| (deg, a.norm()))
+                })
+                .collect(),
+        })
+        .collect();
+    let path = out.join("two_link_flexibility_vs_elbow.svg");
+    line_chart(
+        &path,
+        "Two-link arm turning rigidly at 100 rad/s: tip flexibility",
+        "elbow angle phi2, deg",
+        "|alpha|, m/N",
+        Scale::Log,
+        &series,
+    )?;
+    written.push(path);
+
+    println!("Two-link arm turning rigidly: the tip's |alpha| along e2, coupled chain against link 2 alone");
+    compare::elbow_table(
+        &|p, w| TwoLink::new().receptance(p, w),
+        &|p, w| TwoLink::new().link_receptance(1, p, w),
+        &[0.0, 30.0, 60.0, 90.0, 120.0, 180.0],
+        &[0.0, 100.0, 1000.0],
+        &[1000.0, 3000.0],
+    )?;
+    println!("\nFigures written to {}:", out.display());
+    for p in written {
+        println!("  {}", p.display());
+    }
+    Ok(())
+}
