@@ -214,3 +214,23 @@ fn finite_elements_converge_to_the_exact_coupled_receptance() {
     eprintln!("coupled receptance vs FE (32 cubic elements per link): worst relative difference {worst:.1e}");
     assert!(worst < 1e-6, "{worst:e}");
 }
+
+#[test]
+fn coupled_and_decoupled_models_side_by_side() {
+    let c = EqualPair::new();
+    let ratio = |deg: f64, rate: f64, w: f64| {
+        let pose = Pose::rigid([0.0, deg.to_radians()], rate);
+        c.receptance(&pose, w).unwrap().norm() / c.link_receptance(1, &pose, w).unwrap().norm()
+    };
+    // Collinear, the coupled tip is the long rod's: about three times as flexible at 2000 rad/s.
+    let long = LinkParams { l: 1.6, ..AL };
+    let expected = fixed_free(long, 2000.0, 0.0).norm() / fixed_free(AL, 2000.0, 0.0).norm();
+    assert!((ratio(0.0, 0.0, 2000.0) - expected).abs() < 1e-9 * expected);
+    // The elbow at 90 degrees isolates link 2 at rest; in rotation only the Coriolis coupling
+    // through link 1 remains, and it grows with the rate.
+    assert!((ratio(90.0, 0.0, 2000.0) - 1.0).abs() < 1e-12);
+    let (slow, fast) = (ratio(90.0, 100.0, 2000.0) - 1.0, ratio(90.0, 1000.0, 2000.0) - 1.0);
+    assert!(slow.abs() > 1e-7 && fast.abs() > 50.0 * slow.abs(), "{slow:e} {fast:e}");
+    // In between, the joint transmits a fraction cos(phi) of the load into link 1.
+    assert!(ratio(60.0, 0.0, 2000.0) > 1.1);
+}

@@ -1,0 +1,92 @@
+//! The coupled chain's exact receptance for 1, 2, 3 and 6 links, and the independent finite-element
+//! model of the test suite at the mesh that matches it to 1e-6, in one run:
+//! `cargo bench --bench coupled`.
+
+#[path = "../tests/support/fe.rs"]
+mod fe;
+
+use divan::black_box;
+use fe::LinkParams;
+use transflex::Pose;
+
+transflex::chain! {
+    pub struct One {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+    }
+}
+
+transflex::chain! {
+    pub struct Two {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
+    }
+}
+
+transflex::chain! {
+    pub struct Three {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        link(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7),
+        link(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3),
+    }
+}
+
+transflex::chain! {
+    pub struct Six {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.5),
+        link(E = 70e9, rho = 2700.0, A = 9e-5, l = 0.45),
+        link(E = 70e9, rho = 2700.0, A = 8e-5, l = 0.4),
+        link(E = 70e9, rho = 2700.0, A = 7e-5, l = 0.35),
+        link(E = 210e9, rho = 7850.0, A = 3e-5, l = 0.3),
+        link(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.25),
+    }
+}
+
+fn main() {
+    divan::main();
+}
+
+const W: f64 = 3000.0;
+
+#[divan::bench]
+fn exact_1_link(b: divan::Bencher) {
+    let pose = Pose::new([0.2], [100.0]);
+    b.bench_local(|| One::new().point_receptance(black_box(&pose), black_box(W), 0, 1.0));
+}
+
+#[divan::bench]
+fn exact_2_links(b: divan::Bencher) {
+    let pose = Pose::new([0.2, 1.0], [100.0, 50.0]);
+    b.bench_local(|| Two::new().receptance(black_box(&pose), black_box(W)));
+}
+
+#[divan::bench]
+fn exact_3_links(b: divan::Bencher) {
+    let pose = Pose::new([0.2, 1.0, -0.7], [100.0, 50.0, -30.0]);
+    b.bench_local(|| Three::new().receptance(black_box(&pose), black_box(W)));
+}
+
+#[divan::bench]
+fn exact_6_links(b: divan::Bencher) {
+    let pose = Pose::new([0.2, 1.0, -0.7, 0.4, 0.3, -0.2], [100.0, 50.0, -30.0, 20.0, 10.0, 5.0]);
+    b.bench_local(|| Six::new().receptance(black_box(&pose), black_box(W)));
+}
+
+/// The three-link arm by cubic finite elements, 4 per link (relative difference from the exact
+/// solver below 1e-6 here; tests/coupled.rs shows the convergence).
+#[divan::bench]
+fn finite_elements_3_links_4_per_link(b: divan::Bencher) {
+    let links = [
+        LinkParams { e: 70e9, rho: 2700.0, a: 1e-4, l: 1.0, eta: 0.0 },
+        LinkParams { e: 70e9, rho: 2700.0, a: 6e-5, l: 0.7, eta: 0.0 },
+        LinkParams { e: 210e9, rho: 7850.0, a: 2e-5, l: 0.3, eta: 0.0 },
+    ];
+    let (angles, rates, eps) = ([0.2, 1.0, -0.7], [100.0, 50.0, -30.0], [0.0; 3]);
+    let exact = Three::new().receptance(&Pose::new(angles, rates), W).unwrap_or_default();
+    let fe4 = fe::receptance(&links, false, &angles, &rates, &eps, W, 4).0;
+    assert!((fe4 - exact).norm() < 1e-6 * exact.norm(), "mesh does not match: {fe4} vs {exact}");
+    b.bench_local(|| fe::receptance(&links, false, black_box(&angles), &rates, &eps, black_box(W), 4));
+}
