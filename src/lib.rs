@@ -67,6 +67,6 @@ pub mod prelude {
 #[doc(hidden)]
 pub mod __private {
     pub use transflex_runtime::basis::float;
-    pub use transflex_runtime::chain::{self, Coupled, Coupling};
+    pub use transflex_runtime::chain::{self, Coefficients, Coupled};
     pub use transflex_runtime::rod::{self, Base, Rod};
 }

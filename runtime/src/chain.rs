@@ -12,29 +12,41 @@
 //! force at tip j:      E*_j A_j U_j'(l_j) + sum_k beta_jk int U_k + sum_m tau_jm T_m = F lambda_j
 //! ```
 //!
-//! The coefficients `g`, `beta`, `tau`, `lambda` are derived by the macro from the chain's
-//! kinematics (`Coupled::coupling`); this module only assembles and solves.
+//! Every coefficient is a polynomial `c0 + c1 (i w) + c2 (i w)^2` derived by the macro from the
+//! chain's kinematics ([`Coupled::coefficients`]); this module assembles, solves, and searches the
+//! complex `w` plane for the zeros of the system's determinant (the free vibrations).
 
-use nalgebra::{Const, DimMin};
+use nalgebra::{Const, DimMin, SMatrix, SVector};
 
-use crate::basis::{Scalar, integrals, particular};
+use crate::basis::{Scalar, float, integrals, particular};
 use crate::error::finite;
 use crate::linalg::solve;
 use crate::rod::Base;
+use crate::spectrum::{Zero, zeros_in};
 use crate::{Complex, Error, Pose};
 
-/// The derived coefficients of a chain's coupled system at one pose and frequency (indices
-/// from 0; see the module docs for their place in the equations).
+/// `[c0, c1, c2]`: the polynomial `c0 + c1 (i w) + c2 (i w)^2`.
+pub type Poly = [f64; 3];
+
+#[inline]
+fn eval(p: &Poly, iw: Complex<f64>) -> Complex<f64> {
+    (iw * p[2] + p[1]) * iw + p[0]
+}
+
+/// The derived coefficients of a chain's coupled system at one pose (indices from 0; see the
+/// module docs for their place in the equations).
 #[derive(Clone, Copy, Debug)]
-pub struct Coupling<const N: usize> {
+pub struct Coefficients<const N: usize> {
+    /// `z_k`, the undamped wave-number square of link `k`: `rho_k (w^2 + Omega_k^2) / E_k`.
+    pub wave_number: [Poly; N],
     /// `g_km`: `G_k = g_km T_m / (1 + i eta_k)`.
-    pub base_load: [[Complex<f64>; N]; N],
+    pub base_load: [[Poly; N]; N],
     /// The coefficient of `U_j'(l_j)` (before the complex modulus): `E_j A_j`.
     pub balance_own: [f64; N],
     /// `beta_jk`: the coefficient of `int_0^{l_k} U_k ds` at the tip of link `j`.
-    pub balance_integral: [[Complex<f64>; N]; N],
+    pub balance_integral: [[Poly; N]; N],
     /// `tau_jm`: the coefficient of `T_m` at the tip of link `j`.
-    pub balance_tip: [[Complex<f64>; N]; N],
+    pub balance_tip: [[Poly; N]; N],
     /// `lambda_j`: the right side at the tip of link `j` per unit tip force.
     pub balance_load: [f64; N],
     /// The chain's tip displacement along `e_N` is `sum_m tip_projection[m] T_m`.
@@ -53,48 +65,38 @@ pub trait Coupled<const N: usize> {
     const LOSS_FACTOR: [f64; N];
     /// How link 1's base is held.
     const BASE_KIND: Base;
-    /// `z_k` of the undamped field equations at `w^2 = w_sq`, 1/m^2.
-    fn wave_numbers_sq(pose: &Pose<N>, w_sq: f64) -> [f64; N];
-    /// The derived coefficients at excitation `w`.
-    fn coupling(pose: &Pose<N>, w: f64) -> Coupling<N>;
+    /// The derived coefficients at a pose.
+    fn coefficients(pose: &Pose<N>) -> Coefficients<N>;
 }
 
-/// The solved fields: `U_k(s) = a_k C(s) + b_k S(s) + G_k D(s)`.
-struct Fields<const N: usize> {
+/// The assembled system at one `w` and the per-link quantities the fields are built from.
+struct System<const N: usize, const D: usize> {
+    m: [[Complex<f64>; D]; D],
+    rhs: [Complex<f64>; D],
     z: [Complex<f64>; N],
-    a: [Complex<f64>; N],
-    b: [Complex<f64>; N],
-    load: [Complex<f64>; N],
-    tips: [Complex<f64>; N],
-    coupling: Coupling<N>,
+    g: [[Complex<f64>; N]; N],
 }
 
-fn solve_fields<const N: usize, const D: usize, Ch: Coupled<N>>(
-    pose: &Pose<N>,
-    w: f64,
-) -> Result<Fields<N>, Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+/// Assembles the system at (possibly complex) `w`; `damped` applies the loss factors.
+fn assemble<const N: usize, const D: usize, Ch: Coupled<N>>(
+    co: &Coefficients<N>,
+    w: Complex<f64>,
+    damped: bool,
+) -> System<N, D> {
     const { assert!(D == 3 * N, "the coupled system has 3 unknowns per link") };
-    pose.check()?;
-    finite(w, "w")?;
-    if w < 0.0 {
-        return Err(Error::NegativeFrequency { w });
-    }
-    let coupling = Ch::coupling(pose, w);
-    let z_real = Ch::wave_numbers_sq(pose, w * w);
+    let iw = Complex::new(-w.im, w.re);
     let zero = Complex::new(0.0, 0.0);
-    // Per link: z, the basis and particular solution at the tip, their integrals, and g / (1 + i eta).
-    let modulus: [Complex<f64>; N] = core::array::from_fn(|k| Complex::new(1.0, Ch::LOSS_FACTOR[k]));
-    let z: [Complex<f64>; N] = core::array::from_fn(|k| Complex::new(z_real[k], 0.0) / modulus[k]);
+    let modulus: [Complex<f64>; N] =
+        core::array::from_fn(|k| Complex::new(1.0, if damped { Ch::LOSS_FACTOR[k] } else { 0.0 }));
+    let z: [Complex<f64>; N] = core::array::from_fn(|k| eval(&co.wave_number[k], iw) / modulus[k]);
     let tip: [(Complex<f64>, Complex<f64>); N] =
         core::array::from_fn(|k| Complex::basis(z[k], Ch::LENGTH[k], Ch::LENGTH[k]));
     let d_tip: [Complex<f64>; N] =
         core::array::from_fn(|k| particular(z[k], Ch::LENGTH[k], Ch::LENGTH[k], tip[k].1).0);
     let ints: [(Complex<f64>, Complex<f64>, Complex<f64>); N] =
         core::array::from_fn(|k| integrals(z[k], Ch::LENGTH[k], tip[k], d_tip[k]));
-    let g: [[Complex<f64>; N]; N] = core::array::from_fn(|k| coupling.base_load[k].map(|g| g / modulus[k]));
+    let g: [[Complex<f64>; N]; N] =
+        core::array::from_fn(|k| core::array::from_fn(|q| eval(&co.base_load[k][q], iw) / modulus[k]));
 
     let mut m = [[zero; D]; D];
     let mut rhs = [zero; D];
@@ -113,10 +115,12 @@ where
         for q in 0..N {
             m[row][t + q] -= d_tip[k] * g[k][q];
         }
-        // Force balance at the tip of k: its own axial force E* A U'(l), with
+        // Force balance at the tip of k, divided by E_k A_k (a constant: the determinant stays
+        // analytic in w): its own axial force (1 + i eta) U'(l), with
         // U'(l) = -a z l S(l) + b C(l) / l + G l S(l) ...
         let row = 2 * N + k;
-        let own = modulus[k] * coupling.balance_own[k];
+        let scale = 1.0 / co.balance_own[k];
+        let own = modulus[k];
         m[row][a + k] += own * (-(z[k] * s) * l);
         m[row][b + k] += own * (c / l);
         for q in 0..N {
@@ -124,7 +128,7 @@ where
         }
         // ... the inertia of every outer link q through int U_q = a int C + b int S + G int D ...
         for q in 0..N {
-            let beta = coupling.balance_integral[k][q];
+            let beta = eval(&co.balance_integral[k][q], iw) * scale;
             let (int_c, int_s, int_d) = ints[q];
             m[row][a + q] += beta * int_c;
             m[row][b + q] += beta * int_s;
@@ -132,21 +136,63 @@ where
                 m[row][t + r] += beta * int_d * g[q][r];
             }
             // ... and the tip values.
-            m[row][t + q] += coupling.balance_tip[k][q];
+            m[row][t + q] += eval(&co.balance_tip[k][q], iw) * scale;
         }
-        rhs[row] = Complex::new(coupling.balance_load[k], 0.0);
+        rhs[row] = Complex::new(co.balance_load[k] * scale, 0.0);
     }
-    let x = solve(m, rhs).ok_or(Error::AtResonance { w })?;
-    let tips: [Complex<f64>; N] = core::array::from_fn(|k| x[t + k]);
-    let load = core::array::from_fn(|k| (0..N).fold(zero, |acc, q| acc + g[k][q] * tips[q]));
-    Ok(Fields {
-        z,
-        a: core::array::from_fn(|k| x[a + k]),
-        b: core::array::from_fn(|k| x[b + k]),
-        load,
-        tips,
-        coupling,
-    })
+    System { m, rhs, z, g }
+}
+
+/// The solved fields: `U_k(s) = a_k C(s) + b_k S(s) + G_k D(s)`.
+struct Fields<const N: usize> {
+    z: [Complex<f64>; N],
+    a: [Complex<f64>; N],
+    b: [Complex<f64>; N],
+    load: [Complex<f64>; N],
+    tips: [Complex<f64>; N],
+}
+
+impl<const N: usize> Fields<N> {
+    fn from_solution<const D: usize>(sys: &System<N, D>, x: &[Complex<f64>; D]) -> Self {
+        let tips: [Complex<f64>; N] = core::array::from_fn(|k| x[2 * N + k]);
+        let load = core::array::from_fn(|k| {
+            (0..N).fold(Complex::new(0.0, 0.0), |acc, q| acc + sys.g[k][q] * tips[q])
+        });
+        Fields {
+            z: sys.z,
+            a: core::array::from_fn(|k| x[k]),
+            b: core::array::from_fn(|k| x[N + k]),
+            load,
+            tips,
+        }
+    }
+
+    /// `U_k(s)`, the link's own axial field.
+    fn own(&self, k: usize, l: f64, s: f64) -> Complex<f64> {
+        let (c, sb) = Complex::basis(self.z[k], l, s);
+        let (d, _) = particular(self.z[k], l, s, sb);
+        self.a[k] * c + self.b[k] * sb + self.load[k] * d
+    }
+}
+
+fn check_frequency(w: f64) -> Result<f64, Error> {
+    finite(w, "w")?;
+    if w < 0.0 { Err(Error::NegativeFrequency { w }) } else { Ok(w) }
+}
+
+fn forced<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    w: f64,
+) -> Result<(Fields<N>, Coefficients<N>), Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    pose.check()?;
+    let w = check_frequency(w)?;
+    let co = Ch::coefficients(pose);
+    let sys = assemble::<N, D, Ch>(&co, Complex::new(w, 0.0), true);
+    let x = solve(sys.m, sys.rhs).ok_or(Error::AtResonance { w })?;
+    Ok((Fields::from_solution(&sys, &x), co))
 }
 
 /// Tip displacement of the chain along `e_N`, base motion included, per unit harmonic axial tip
@@ -158,8 +204,19 @@ pub fn receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
 where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {
-    let f = solve_fields::<N, D, Ch>(pose, w)?;
-    Ok((0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * f.coupling.tip_projection[m]))
+    let (f, co) = forced::<N, D, Ch>(pose, w)?;
+    Ok((0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.tip_projection[m]))
+}
+
+fn check_point<const N: usize>(lengths: &[f64; N], link: usize, s: f64) -> Result<(), Error> {
+    if link >= N {
+        return Err(Error::LinkOutOfRange { link, links: N });
+    }
+    finite(s, "s")?;
+    if !(0.0..=lengths[link]).contains(&s) {
+        return Err(Error::PositionOutsideLink { s, length: lengths[link] });
+    }
+    Ok(())
 }
 
 /// Displacement of point `s` of `link` along the link's own axis, base motion included, per unit
@@ -173,19 +230,263 @@ pub fn point_receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
 where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {
-    if link >= N {
-        return Err(Error::LinkOutOfRange { link, links: N });
+    check_point(&Ch::LENGTH, link, s)?;
+    let (f, co) = forced::<N, D, Ch>(pose, w)?;
+    let base = (0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.point_projection[link][m]);
+    Ok(f.own(link, Ch::LENGTH[link], s) + base)
+}
+
+/// The determinant of the undamped system at complex `w`.
+fn determinant<const N: usize, const D: usize, Ch: Coupled<N>>(
+    co: &Coefficients<N>,
+    w: Complex<f64>,
+) -> Complex<f64>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let sys = assemble::<N, D, Ch>(co, w, false);
+    SMatrix::<Complex<f64>, D, D>::from_fn(|i, j| sys.m[i][j]).lu().determinant()
+}
+
+/// The scale of the spectrum, `pi min(c_k) / sum(l_k)`, rad/s; from the wave numbers' slopes.
+fn spectral_scale<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> f64 {
+    let total: f64 = Ch::LENGTH.iter().sum();
+    // z = c0 - (rho/E) (i w)^2: the slope -c2 is 1 / c^2.
+    let slowest = co
+        .wave_number
+        .iter()
+        .map(|p| float::sqrt(1.0 / (-p[2]).max(f64::MIN_POSITIVE)))
+        .fold(f64::INFINITY, f64::min);
+    core::f64::consts::PI * slowest / total
+}
+
+/// Bound on `|Im w|` searched: twice the sum of the rates plus the square root of the sum of the
+/// accelerations (plus a floor), rad/s.
+fn imaginary_bound<const N: usize>(pose: &Pose<N>, scale: f64) -> f64 {
+    let rates: f64 = pose.rates.iter().map(|r| r.abs()).sum();
+    let accelerations: f64 = pose.accelerations.iter().map(|e| e.abs()).sum();
+    2.0 * rates + 2.0 * float::sqrt(accelerations) + 1e-3 * scale
+}
+
+/// The complex search keeps this fraction of the spectral scale off the imaginary axis, where
+/// the non-oscillatory modes lie ([`growth_rates`] finds those).
+const AXIS_MARGIN: f64 = 1e-7;
+
+/// Every zero of the undamped determinant with `delta <= Re w <= reach`, `|Im w| <= bound`,
+/// multiplicities repeated, into `out`; returns how many there are (at most `out.len()` kept)
+/// and how many of them are oscillatory (all of them: the imaginary axis, where the
+/// non-oscillatory modes lie, is left to [`growth_rates`]).
+fn free_vibrations<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    wanted_oscillatory: usize,
+    out: &mut [Zero],
+) -> Result<(usize, usize), Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    pose.check()?;
+    let co = Ch::coefficients(pose);
+    let scale = spectral_scale::<N, Ch>(&co);
+    let bound = imaginary_bound(pose, scale);
+    let delta = AXIS_MARGIN * scale;
+    let det = |w: Complex<f64>| determinant::<N, D, Ch>(&co, w);
+    // Reach far enough along Re w for the wanted oscillatory zeros (doubling); the odd factor
+    // keeps the edge off the regularly spaced frequencies of uniform chains.
+    let mut reach = scale * (wanted_oscillatory as f64 + 1.5) * 1.073_1;
+    for _ in 0..40 {
+        let (found, oscillatory) = zeros_in(&det, (delta, reach), (-bound, bound), 0.0, out)?;
+        if oscillatory >= wanted_oscillatory || found > out.len() {
+            return Ok((found, oscillatory));
+        }
+        reach *= 2.0;
     }
-    finite(s, "s")?;
-    let l = Ch::LENGTH[link];
-    if !(0.0..=l).contains(&s) {
-        return Err(Error::PositionOutsideLink { s, length: l });
+    Err(Error::NoConvergence)
+}
+
+/// Room for the zeros of one search.
+const MAX_ZEROS: usize = 96;
+
+/// The lowest `out.len()` natural frequencies (rad/s, ascending): `Re w` of the oscillatory
+/// free vibrations (the imaginary parts of the eigenvalues `lambda = i w`).
+pub fn natural_frequencies<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    out: &mut [f64],
+) -> Result<usize, Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let mut lambda = [Complex::new(0.0, 0.0); MAX_ZEROS];
+    let n = out.len().min(MAX_ZEROS);
+    let written = eigenvalues::<N, D, Ch>(pose, &mut lambda[..n])?;
+    for (o, l) in out.iter_mut().zip(&lambda[..written]) {
+        *o = l.im;
     }
-    let f = solve_fields::<N, D, Ch>(pose, w)?;
-    let (c, sb) = Complex::basis(f.z[link], l, s);
-    let (d, _) = particular(f.z[link], l, s, sb);
-    let own = f.a[link] * c + f.b[link] * sb + f.load[link] * d;
-    let base =
-        (0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * f.coupling.point_projection[link][m]);
-    Ok(own + base)
+    Ok(written)
+}
+
+/// The eigenvalues `lambda = i w` of the oscillatory free vibrations (`Im lambda > 0`, ascending
+/// in `Im lambda`); `Re lambda > 0` is a growing mode. At most 88 are resolved per call.
+pub fn eigenvalues<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    out: &mut [Complex<f64>],
+) -> Result<usize, Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let wanted = out.len().min(MAX_ZEROS - 8);
+    let mut zeros = [Zero::default(); MAX_ZEROS];
+    let (found, _) = free_vibrations::<N, D, Ch>(pose, wanted, &mut zeros)?;
+    let mut written = 0;
+    for z in zeros[..found.min(MAX_ZEROS)].iter().filter(|z| z.oscillatory) {
+        if written == out.len() {
+            break;
+        }
+        out[written] = Complex::new(-z.w.im, z.w.re);
+        written += 1;
+    }
+    Ok(written)
+}
+
+/// Growth rates (1/s, largest first) of the non-oscillatory free vibrations, the zeros
+/// `w = -i sigma` of the determinant on the imaginary axis (where the undamped system is real):
+/// `sigma` in `(0, bound]` by a sign scan with `SCAN` steps and bisection, and a zero rate for the
+/// rigid drift of a free base at rest (a double zero at `w = 0`). Returns how many.
+pub fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    out: &mut [f64],
+) -> Result<usize, Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    const SCAN: usize = 4000;
+    pose.check()?;
+    let co = Ch::coefficients(pose);
+    let scale = spectral_scale::<N, Ch>(&co);
+    let bound = imaginary_bound(pose, scale);
+    let det = |sigma: f64| determinant::<N, D, Ch>(&co, Complex::new(0.0, -sigma)).re;
+    let mut count = 0;
+    let mut push = |rate: f64, count: &mut usize| {
+        if *count < out.len() {
+            out[*count] = rate;
+        }
+        *count += 1;
+    };
+    // w = 0 is a zero of the determinant only for the drift of a free base at rest.
+    let probe = det(1e-3 * scale).abs();
+    if det(0.0).abs() <= 1e-9 * probe {
+        push(0.0, &mut count);
+    }
+    let (mut lo, mut f_lo) = (1e-6 * scale, det(1e-6 * scale));
+    for i in 1..=SCAN {
+        let hi = bound * i as f64 / SCAN as f64;
+        if hi <= lo {
+            continue;
+        }
+        let f_hi = det(hi);
+        if f_lo.signum() != f_hi.signum() {
+            let (mut a, mut b, mut fa) = (lo, hi, f_lo);
+            for _ in 0..200 {
+                let m = 0.5 * (a + b);
+                if m <= a || m >= b {
+                    break;
+                }
+                let fm = det(m);
+                if fm.signum() == fa.signum() {
+                    a = m;
+                    fa = fm;
+                } else {
+                    b = m;
+                }
+            }
+            push(0.5 * (a + b), &mut count);
+        }
+        lo = hi;
+        f_lo = f_hi;
+    }
+    let kept = count.min(out.len());
+    out[..kept].sort_unstable_by(|a, b| b.total_cmp(a));
+    Ok(count)
+}
+
+/// Mode `mode` (0 = lowest natural frequency) of `link` at `s`: the link's own axial field
+/// `U_link(s)`, complex, normalised so that the tip value of largest modulus among all links is 1.
+pub fn mode_shape<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    mode: usize,
+    link: usize,
+    s: f64,
+) -> Result<Complex<f64>, Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    check_point(&Ch::LENGTH, link, s)?;
+    if mode >= MAX_ZEROS - 8 {
+        return Err(Error::ModeOutOfRange { mode, max: MAX_ZEROS - 9 });
+    }
+    let mut lambda = [Complex::new(0.0, 0.0); MAX_ZEROS];
+    let written = eigenvalues::<N, D, Ch>(pose, &mut lambda[..mode + 1])?;
+    if written <= mode {
+        return Err(Error::NoConvergence);
+    }
+    let w = Complex::new(lambda[mode].im, -lambda[mode].re);
+    // One step of inverse iteration next to the eigenvalue: the solution is the null vector.
+    let co = Ch::coefficients(pose);
+    let w_near = w * (1.0 + 1e-11);
+    let sys = assemble::<N, D, Ch>(&co, w_near, false);
+    let lu = SMatrix::<Complex<f64>, D, D>::from_fn(|i, j| sys.m[i][j]).lu();
+    let mut x = SVector::<Complex<f64>, D>::from_element(Complex::new(1.0, 0.0));
+    if !lu.solve_mut(&mut x) {
+        return Err(Error::NoConvergence);
+    }
+    let x: [Complex<f64>; D] = core::array::from_fn(|i| x[i]);
+    let fields = Fields::from_solution(&sys, &x);
+    let reference = fields.tips.iter().copied().fold(Complex::new(0.0, 0.0), |best, t| {
+        if Scalar::magnitude(t) > Scalar::magnitude(best) { t } else { best }
+    });
+    Ok(fields.own(link, Ch::LENGTH[link], s) / reference)
+}
+
+/// The lowest rigid rotation rate (joints locked at `pose.angles`, the chain turning as one) at
+/// which a mode stops oscillating, rad/s: the first zero in `Omega` of the determinant at `w = 0`.
+pub fn critical_speed<const N: usize, const D: usize, Ch: Coupled<N>>(pose: &Pose<N>) -> Result<f64, Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    pose.check()?;
+    let at = |rate: f64| {
+        let co = Ch::coefficients(&Pose::rigid(pose.angles, rate));
+        determinant::<N, D, Ch>(&co, Complex::new(0.0, 0.0)).re
+    };
+    let scale = spectral_scale::<N, Ch>(&Ch::coefficients(pose));
+    let steps = 800;
+    let top = 8.0 * scale;
+    let mut lo = 1e-6 * scale;
+    let mut f_lo = at(lo);
+    for i in 1..=steps {
+        let hi = top * i as f64 / steps as f64;
+        let f_hi = at(hi);
+        if f_lo == 0.0 {
+            return Ok(lo);
+        }
+        if f_lo.signum() != f_hi.signum() {
+            let (mut a, mut b, mut fa) = (lo, hi, f_lo);
+            for _ in 0..200 {
+                let m = 0.5 * (a + b);
+                if m <= a || m >= b {
+                    break;
+                }
+                let fm = at(m);
+                if fm.signum() == fa.signum() {
+                    a = m;
+                    fa = fm;
+                } else {
+                    b = m;
+                }
+            }
+            return Ok(0.5 * (a + b));
+        }
+        lo = hi;
+        f_lo = f_hi;
+    }
+    Err(Error::NoConvergence)
 }

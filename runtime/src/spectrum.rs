@@ -1,11 +1,21 @@
-//! Eigenvalues of a self-adjoint boundary problem, none missed and none spurious.
+//! Eigenvalues, none missed and none spurious.
 //!
-//! The eigen-parameter is `lambda = w^2`. A counting function `J(lambda)` (the number of
-//! eigenvalues strictly below `lambda`, from the Wittrick-Williams theorem) isolates the n-th
-//! eigenvalue by bisection; a sign change of the (entire) characteristic determinant inside the
-//! isolating bracket then refines it by the Illinois variant of regula falsi.
+//! For a self-adjoint boundary problem the eigen-parameter is `lambda = w^2`. A counting function
+//! `J(lambda)` (the number of eigenvalues strictly below `lambda`, from the Wittrick-Williams
+//! theorem) isolates the n-th eigenvalue by bisection; a sign change of the (entire)
+//! characteristic determinant inside the isolating bracket then refines it by the Illinois
+//! variant of regula falsi.
+//!
+//! Where the eigenvalues are complex (the coupled chain, gyroscopic and, at a frozen pose with
+//! relative joint rates, non-conservative), [`zeros_in`] finds every zero of an analytic
+//! determinant in a rectangle of the complex `w` plane by the argument principle: the winding
+//! number of the determinant along the rectangle's edge counts the zeros inside, bisection
+//! isolates them, and Newton's method refines each.
 
-use crate::Error;
+use core::f64::consts::PI;
+
+use crate::basis::{Scalar, float};
+use crate::{Complex, Error};
 
 /// Iteration budget of every search loop.
 const MAX_STEPS: usize = 400;
@@ -110,10 +120,226 @@ fn refine(
     if fa.abs() < fb.abs() { a } else { b }
 }
 
+/// One zero of a determinant in the complex `w` plane.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Zero {
+    /// Where it is.
+    pub w: Complex<f64>,
+    /// `Re w` beyond the non-oscillatory band.
+    pub oscillatory: bool,
+}
+
+/// A rectangle `[re.0, re.1] x [im.0, im.1]` of the complex plane.
+#[derive(Clone, Copy, Debug)]
+struct Rect {
+    re: (f64, f64),
+    im: (f64, f64),
+}
+
+impl Rect {
+    fn size(&self) -> f64 {
+        (self.re.1 - self.re.0).max(self.im.1 - self.im.0)
+    }
+    fn center(&self) -> Complex<f64> {
+        Complex::new(0.5 * (self.re.0 + self.re.1), 0.5 * (self.im.0 + self.im.1))
+    }
+    fn contains(&self, w: Complex<f64>) -> bool {
+        w.re >= self.re.0 && w.re < self.re.1 && w.im >= self.im.0 && w.im < self.im.1
+    }
+    /// The two parts across the longer side, cut at fraction `cut` (off the middle, so that a
+    /// zero on a symmetric split line is unlikely).
+    fn halves(&self, cut: f64) -> (Rect, Rect) {
+        if self.re.1 - self.re.0 >= self.im.1 - self.im.0 {
+            let m = self.re.0 + cut * (self.re.1 - self.re.0);
+            (Rect { re: (self.re.0, m), ..*self }, Rect { re: (m, self.re.1), ..*self })
+        } else {
+            let m = self.im.0 + cut * (self.im.1 - self.im.0);
+            (Rect { im: (self.im.0, m), ..*self }, Rect { im: (m, self.im.1), ..*self })
+        }
+    }
+}
+
+/// Phase of `z`.
+fn arg(z: Complex<f64>) -> f64 {
+    float::atan2(z.im, z.re)
+}
+
+/// The change of `arg f` from `a` to `b`, sampled finely enough that each step turns by less
+/// than `pi / 8` while `|f|` changes by less than a factor `e`; `None` where a zero sits on the
+/// segment (or too close to resolve).
+fn phase_change(
+    f: &impl Fn(Complex<f64>) -> Complex<f64>,
+    a: Complex<f64>,
+    b: Complex<f64>,
+    fa: Complex<f64>,
+    fb: Complex<f64>,
+    depth: u32,
+) -> Option<f64> {
+    let ratio = fb / fa;
+    let turn = arg(ratio);
+    let stretch = Scalar::magnitude(ratio);
+    if turn.abs() < PI / 8.0 && stretch < core::f64::consts::E && stretch > 1.0 / core::f64::consts::E {
+        return Some(turn);
+    }
+    if depth == 0 {
+        return None;
+    }
+    let m = (a + b) * 0.5;
+    let fm = f(m);
+    if !(fm.re.is_finite() && fm.im.is_finite()) || Scalar::magnitude(fm) == 0.0 {
+        return None;
+    }
+    Some(phase_change(f, a, m, fa, fm, depth - 1)? + phase_change(f, m, b, fm, fb, depth - 1)?)
+}
+
+/// The number of zeros of the analytic `f` inside `r` (the winding number of `f` along its edge).
+fn count(f: &impl Fn(Complex<f64>) -> Complex<f64>, r: &Rect) -> Option<usize> {
+    let corners = [
+        Complex::new(r.re.0, r.im.0),
+        Complex::new(r.re.1, r.im.0),
+        Complex::new(r.re.1, r.im.1),
+        Complex::new(r.re.0, r.im.1),
+    ];
+    const SEGMENTS: usize = 16;
+    let mut total = 0.0;
+    for e in 0..4 {
+        let (p, q) = (corners[e], corners[(e + 1) % 4]);
+        let mut a = p;
+        let mut fa = f(a);
+        for i in 1..=SEGMENTS {
+            let b = p + (q - p) * (i as f64 / SEGMENTS as f64);
+            let fb = f(b);
+            if !(fb.re.is_finite() && fb.im.is_finite()) || Scalar::magnitude(fb) == 0.0 {
+                return None;
+            }
+            total += phase_change(f, a, b, fa, fb, 40)?;
+            a = b;
+            fa = fb;
+        }
+    }
+    let winding = total / (2.0 * PI);
+    let rounded = float::floor(winding + 0.5);
+    if (winding - rounded).abs() > 0.1 || rounded < 0.0 {
+        return None;
+    }
+    Some(rounded as usize)
+}
+
+/// Newton's method from `start` with a central-difference derivative; `Some` if it settles.
+fn newton(
+    f: &impl Fn(Complex<f64>) -> Complex<f64>,
+    start: Complex<f64>,
+    step: f64,
+    scale: f64,
+) -> Option<Complex<f64>> {
+    let mut w = start;
+    for _ in 0..80 {
+        let fw = f(w);
+        if Scalar::magnitude(fw) == 0.0 {
+            return Some(w);
+        }
+        let h = Complex::new(step, 0.0);
+        let slope = (f(w + h) - f(w - h)) / (h * 2.0);
+        if Scalar::magnitude(slope) == 0.0 {
+            return None;
+        }
+        let dw = fw / slope;
+        w -= dw;
+        if Scalar::magnitude(dw) <= 1e-14 * scale {
+            return Some(w);
+        }
+    }
+    None
+}
+
+/// Every zero (with multiplicity) of the analytic `f` in `re x im`, sorted by `Re w`, into `out`;
+/// `Re w > band` marks a zero oscillatory. Returns how many zeros there are (more than
+/// `out.len()` means `out` holds only the first ones found) and how many are oscillatory.
+pub fn zeros_in(
+    f: &impl Fn(Complex<f64>) -> Complex<f64>,
+    re: (f64, f64),
+    im: (f64, f64),
+    band: f64,
+    out: &mut [Zero],
+) -> Result<(usize, usize), Error> {
+    let scale = (re.1 - re.0).abs().max((im.1 - im.0).abs());
+    let tiny = 1e-10 * scale;
+    // A rectangle whose edge passes through a zero is enlarged a little and tried again.
+    let mut whole = Rect { re, im };
+    let mut total = None;
+    for k in 0..8 {
+        total = count(f, &whole);
+        if total.is_some() {
+            break;
+        }
+        let grow = 1e-4 * scale * (k + 1) as f64;
+        whole = Rect {
+            re: (whole.re.0 - grow, whole.re.1 + 1.7 * grow),
+            im: (whole.im.0 - 1.3 * grow, whole.im.1 + grow),
+        };
+    }
+    let total = total.ok_or(Error::NoConvergence)?;
+    let mut found = 0;
+    let mut stack = [(whole, 0usize); 128];
+    stack[0] = (whole, total);
+    let mut top = 1;
+    let mut steps = 0;
+    while top > 0 {
+        top -= 1;
+        let (r, n) = stack[top];
+        steps += 1;
+        if n == 0 {
+            continue;
+        }
+        if steps > 20_000 {
+            return Err(Error::NoConvergence);
+        }
+        if n == 1 {
+            if let Some(w) = newton(f, r.center(), 1e-7 * r.size().max(tiny), scale) {
+                if r.contains(w) {
+                    if found < out.len() {
+                        out[found] = Zero { w, oscillatory: w.re > band };
+                    }
+                    found += 1;
+                    continue;
+                }
+            }
+        }
+        if r.size() < tiny {
+            // A multiple zero (or a cluster closer than the resolution): its centre, n times.
+            for _ in 0..n {
+                if found < out.len() {
+                    out[found] = Zero { w: r.center(), oscillatory: r.center().re > band };
+                }
+                found += 1;
+            }
+            continue;
+        }
+        // A cut through (or too near) a zero cannot be counted: cut elsewhere.
+        let split = [0.513_7, 0.461_1, 0.557_3, 0.389_9].iter().find_map(|&cut| {
+            let (first, second) = r.halves(cut);
+            count(f, &first).map(|n1| (first, second, n1))
+        });
+        let (first, second, n1) = split.ok_or(Error::NoConvergence)?;
+        if n1 > n {
+            return Err(Error::NoConvergence);
+        }
+        if top + 2 > stack.len() {
+            return Err(Error::NoConvergence);
+        }
+        stack[top] = (first, n1);
+        stack[top + 1] = (second, n - n1);
+        top += 2;
+    }
+    let kept = found.min(out.len());
+    out[..kept].sort_unstable_by(|a, b| a.w.re.total_cmp(&b.w.re));
+    let oscillatory = out[..kept].iter().filter(|z| z.oscillatory).count();
+    Ok((found, oscillatory))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use core::f64::consts::PI;
 
     #[test]
     fn finds_each_eigenvalue_of_a_known_spectrum_in_order() {
@@ -128,6 +354,35 @@ mod tests {
             let exact = ((2 * n + 1) as f64 * PI / 2.0).powi(2) - shift;
             let got = nth_eigenvalue(count, characteristic, n, -10.0, 1.0).unwrap();
             assert!((got - exact).abs() <= 1e-13 * exact.abs().max(1.0), "n = {n}: {got} vs {exact}");
+        }
+    }
+
+    #[test]
+    fn finds_every_zero_of_a_polynomial_with_multiplicity() {
+        // (w - 1)(w - 2 - 0.5i)(w - 2 + 0.5i)(w - 3i)^2 (w + 0.5)
+        let roots = [
+            Complex::new(1.0, 0.0),
+            Complex::new(2.0, 0.5),
+            Complex::new(2.0, -0.5),
+            Complex::new(0.0, 3.0),
+            Complex::new(0.0, 3.0),
+            Complex::new(-0.5, 0.0),
+        ];
+        let f = |w: Complex<f64>| roots.iter().fold(Complex::new(1.0, 0.0), |acc, r| acc * (w - r));
+        let mut out = [Zero::default(); 8];
+        let (found, oscillatory) = zeros_in(&f, (-0.1, 4.0), (-4.0, 4.0), 0.01, &mut out).unwrap();
+        assert_eq!((found, oscillatory), (5, 3));
+        let want = [
+            Complex::new(0.0, 3.0),
+            Complex::new(0.0, 3.0),
+            Complex::new(1.0, 0.0),
+            Complex::new(2.0, -0.5),
+            Complex::new(2.0, 0.5),
+        ];
+        let mut got: [Complex<f64>; 5] = core::array::from_fn(|i| out[i].w);
+        got.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+        for (g, w) in got.iter().zip(want) {
+            assert!(Scalar::magnitude(g - w) < 1e-8, "{g} vs {w}");
         }
     }
 }

@@ -30,6 +30,8 @@ pub struct CoupledSystem {
     pub point_projection: Vec<Vec<Expr>>,
     /// The base condition of link `k` on `[U_k(0), U_k'(0)]`.
     pub base_functionals: Vec<[Expr; 2]>,
+    /// `k_k^2` of link `k` as a polynomial in `i w` (the coupled equation's own coefficient).
+    pub wave_number: Vec<Expr>,
     /// The equations, for the report.
     pub equations: Vec<Equation>,
 }
@@ -94,6 +96,7 @@ pub fn coupled_system(d: &Derivation) -> Result<CoupledSystem, String> {
     let n = d.links.len();
     let tips: Vec<Expr> = (1..=n).map(tip).collect();
     let mut base_load = Vec::with_capacity(n);
+    let mut wave_number = Vec::with_capacity(n);
     let mut equations = Vec::new();
     for l in &d.links {
         let k = l.index;
@@ -115,6 +118,7 @@ pub fn coupled_system(d: &Derivation) -> Result<CoupledSystem, String> {
             rhs: load,
         });
         base_load.push(g);
+        wave_number.push(z);
     }
 
     let mut balance_own = Vec::with_capacity(n);
@@ -177,15 +181,16 @@ pub fn coupled_system(d: &Derivation) -> Result<CoupledSystem, String> {
         tip_projection,
         point_projection,
         base_functionals,
+        wave_number,
         equations,
     })
 }
 
-/// `(re, im)` of a polynomial in `i w`: `(i w)^p = i^p w^p`.
-pub fn split_imag(e: &Expr) -> (Expr, Expr) {
+/// The coefficients `[c0, c1, c2]` of `c0 + c1 (i w) + c2 (i w)^2`: every coefficient of the
+/// coupled system is such a polynomial (accelerations carry at most two time derivatives).
+pub fn powers_of_iw(e: &Expr) -> Result<[Expr; 3], String> {
     let iw = imag_freq();
-    let w = Expr::sym(Sym::Freq);
-    let (mut re, mut im) = (Vec::new(), Vec::new());
+    let mut out: [Vec<Expr>; 3] = Default::default();
     for t in e.expand().terms() {
         let factors = match t.node() {
             crate::symbolic::Node::Mul(f) => f.clone(),
@@ -199,15 +204,12 @@ pub fn split_imag(e: &Expr) -> (Expr, Expr) {
                 _ => 0,
             })
             .sum();
-        let rest = &t * iw.pow(-p) * w.pow(p);
-        match p.rem_euclid(4) {
-            0 => re.push(rest),
-            1 => im.push(rest),
-            2 => re.push(-rest),
-            _ => im.push(-rest),
+        if !(0..=2).contains(&p) {
+            return Err(format!("coefficient {e:?} has a power {p} of i w"));
         }
+        out[p as usize].push(&t * iw.pow(-p));
     }
-    (Expr::add(re), Expr::add(im))
+    Ok(out.map(Expr::add))
 }
 
 #[cfg(test)]
@@ -215,13 +217,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn powers_of_i_w_split_into_real_and_imaginary_parts() {
-        let (x, w) = (Expr::named("x"), Expr::sym(Sym::Freq));
-        let e =
-            imag_freq().pow(2) * &x + Expr::num(2.0) * imag_freq() * &x + imag_freq().pow(3) + Expr::one();
-        let (re, im) = split_imag(&e);
-        assert_eq!(re, Expr::one() - w.pow(2) * &x);
-        assert_eq!(im, Expr::num(2.0) * &w * &x - w.pow(3));
+    fn coefficients_split_by_powers_of_i_w() {
+        let x = Expr::named("x");
+        let e = imag_freq().pow(2) * &x + Expr::num(2.0) * imag_freq() * &x + Expr::one();
+        let [c0, c1, c2] = powers_of_iw(&e).unwrap();
+        assert_eq!((c0, c1, c2), (Expr::one(), Expr::num(2.0) * &x, x.clone()));
+        assert!(powers_of_iw(&imag_freq().pow(3)).is_err());
     }
 
     #[test]
@@ -230,8 +231,8 @@ mod tests {
         let (_, d) = crate::derive_source(src).unwrap();
         let c = coupled_system(&d).unwrap();
         // G_2 = rho_2 / E_2 (e_2 . d2p_2/dt2): ((i w)^2 - Omega_1^2) cos(theta_1 - theta_2) - ...
-        let (re, _) = split_imag(&c.base_load[1][0]);
-        assert!(format!("{re:?}").contains("cos(θ₁ − θ₂)"), "{re:?}");
+        let [_, _, c2] = powers_of_iw(&c.base_load[1][0]).unwrap();
+        assert!(format!("{c2:?}").contains("cos(θ₁ − θ₂)"), "{c2:?}");
         assert!(c.base_load[0].iter().all(Expr::is_zero), "link 1 has a fixed base point");
         assert_eq!(c.tip_projection[1], Expr::one());
         assert_eq!(c.balance_load[1], Expr::one());

@@ -5,7 +5,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::coupled::{CoupledSystem, coupled_system, split_imag};
+use crate::coupled::{CoupledSystem, coupled_system, powers_of_iw};
 use crate::derive::{Derivation, LinkDerivation, absolute_definition};
 use crate::model::{Base, Chain, Link};
 use crate::report;
@@ -30,8 +30,7 @@ fn numeric(e: &Expr, links: &[Link]) -> Expr {
     })
 }
 
-/// The bindings and values of `exprs` (one shared set of `let __tN`), reading the pose, `w` and
-/// `w^2`.
+/// The bindings and values of `exprs` (one shared set of `let __tN`), reading the pose and `w^2`.
 fn bodies(exprs: &[Expr], links: &[Link]) -> Result<(Vec<TokenStream>, Vec<TokenStream>), String> {
     let exprs: Vec<Expr> = exprs.iter().map(|e| numeric(e, links)).collect();
     let unknown = std::cell::RefCell::new(None);
@@ -46,7 +45,6 @@ fn bodies(exprs: &[Expr], links: &[Link]) -> Result<(Vec<TokenStream>, Vec<Token
                 }
             }
             Sym::FreqSq => quote! { __w_sq },
-            Sym::Freq => quote! { __w },
             other => {
                 *unknown.borrow_mut() = Some(format!("{other:?}"));
                 quote! { 0.0 }
@@ -122,8 +120,9 @@ fn link_impl(l: &LinkDerivation, chain: &Chain, ty: &syn::Ident) -> Result<Token
     })
 }
 
-/// The chain's `Coupled` impl: the coupled system's coefficients as derived, complex ones split
-/// into real and imaginary parts, all computed in one function with shared subexpressions.
+/// The chain's `Coupled` impl: the coupled system's coefficients as derived, each a polynomial in
+/// `i w` whose real coefficients depend on the pose, all computed in one function with shared
+/// subexpressions.
 fn coupled_impl(
     chain: &Chain,
     sys: &CoupledSystem,
@@ -132,19 +131,20 @@ fn coupled_impl(
 ) -> Result<TokenStream, String> {
     let n = chain.links.len();
     let nl = Literal::usize_unsuffixed(n);
-    // Every coefficient as (re, im) roots, in a fixed order.
+    // Every coefficient as the polynomial [c0, c1, c2] in (i w), in a fixed order.
     let mut roots = Vec::new();
-    let push_complex = |e: &Expr, roots: &mut Vec<Expr>| {
-        let (re, im) = split_imag(e);
-        roots.push(re);
-        roots.push(im);
-    };
-    for row in sys.base_load.iter().chain(&sys.balance_integral).chain(&sys.balance_tip) {
-        for e in row {
-            push_complex(e, &mut roots);
-        }
+    let polynomials: Vec<&Expr> = sys
+        .base_load
+        .iter()
+        .chain(&sys.balance_integral)
+        .chain(&sys.balance_tip)
+        .flatten()
+        .chain(&sys.wave_number)
+        .collect();
+    for e in &polynomials {
+        roots.extend(powers_of_iw(e)?);
     }
-    let complex_count = roots.len();
+    let polynomial_count = roots.len();
     let reals: Vec<&Expr> = sys
         .balance_own
         .iter()
@@ -153,26 +153,21 @@ fn coupled_impl(
         .chain(sys.point_projection.iter().flatten())
         .collect();
     for e in &reals {
-        let (re, im) = split_imag(e);
-        if !im.is_zero() {
-            return Err(format!("coefficient {e:?} was expected to be real"));
+        let [c0, c1, c2] = powers_of_iw(e)?;
+        if !c1.is_zero() || !c2.is_zero() {
+            return Err(format!("coefficient {e:?} was expected to be independent of w"));
         }
-        roots.push(re);
+        roots.push(c0);
     }
     let (lets, values) = bodies(&roots, &chain.links)?;
-    let complex: Vec<TokenStream> = values[..complex_count]
-        .chunks(2)
-        .map(|p| {
-            let (re, im) = (&p[0], &p[1]);
-            quote! { ::transflex::Complex::new(#re, #im) }
-        })
-        .collect();
-    let real = &values[complex_count..];
+    let poly: Vec<TokenStream> = values[..polynomial_count].chunks(3).map(|c| quote! { [#(#c),*] }).collect();
+    let real = &values[polynomial_count..];
     let square =
         |v: &[TokenStream]| -> Vec<TokenStream> { v.chunks(n).map(|row| quote! { [#(#row),*] }).collect() };
-    let base_load = square(&complex[..n * n]);
-    let balance_integral = square(&complex[n * n..2 * n * n]);
-    let balance_tip = square(&complex[2 * n * n..]);
+    let base_load = square(&poly[..n * n]);
+    let balance_integral = square(&poly[n * n..2 * n * n]);
+    let balance_tip = square(&poly[2 * n * n..3 * n * n]);
+    let wave_number = &poly[3 * n * n..];
     let (own, rest) = real.split_at(n);
     let (load, rest) = rest.split_at(n);
     let (tip, rest) = rest.split_at(n);
@@ -197,13 +192,10 @@ fn coupled_impl(
             const LOSS_FACTOR: [f64; #nl] = [#(<#links as #rod>::LOSS_FACTOR),*];
             const BASE_KIND: ::transflex::__private::Base = #kind;
             #[inline]
-            fn wave_numbers_sq(__pose: &::transflex::Pose<#nl>, __w_sq: f64) -> [f64; #nl] {
-                [#(<#links as #rod>::wave_number_sq(__pose, __w_sq)),*]
-            }
-            #[inline]
-            fn coupling(__pose: &::transflex::Pose<#nl>, __w: f64) -> ::transflex::__private::Coupling<#nl> {
+            fn coefficients(__pose: &::transflex::Pose<#nl>) -> ::transflex::__private::Coefficients<#nl> {
                 #(#lets)*
-                ::transflex::__private::Coupling {
+                ::transflex::__private::Coefficients {
+                    wave_number: [#(#wave_number),*],
                     base_load: [#(#base_load),*],
                     balance_own: [#(#own),*],
                     balance_integral: [#(#balance_integral),*],
@@ -300,8 +292,36 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
             }
         }
     } else {
-        quote! {}
+        let chain_fn =
+            |f: TokenStream| quote! { ::transflex::__private::chain::#f::<#n, #unknowns, #chain_ty> };
+        let (freq, mode, growth) = (
+            chain_fn(quote! { natural_frequencies }),
+            chain_fn(quote! { mode_shape }),
+            chain_fn(quote! { growth_rates }),
+        );
+        quote! {
+            /// Coupled chain: the lowest `out.len()` natural frequencies, rad/s, ascending (the
+            /// imaginary parts of the oscillatory eigenvalues, see `eigenvalues`); returns how
+            /// many were written.
+            pub fn natural_frequencies(&self, pose: #pose, out: &mut [f64]) -> #r_usize {
+                #freq(pose, out)
+            }
+            /// Coupled chain: mode `mode` (0 = lowest) of `link` at `s`, the link's own axial
+            /// field, complex, normalised so that the largest tip value of all links is 1.
+            pub fn mode_shape(&self, pose: #pose, mode: usize, link: usize, s: f64) -> #r_complex {
+                #mode(pose, mode, link, s)
+            }
+            /// Coupled chain: growth rates (1/s, largest first) of the non-oscillatory modes;
+            /// returns how many exist.
+            pub fn growth_rates(&self, pose: #pose, out: &mut [f64]) -> #r_usize {
+                #growth(pose, out)
+            }
+        }
     };
+    let (eigen, critical) = (
+        quote! { ::transflex::__private::chain::eigenvalues::<#n, #unknowns, #chain_ty> },
+        quote! { ::transflex::__private::chain::critical_speed::<#n, #unknowns, #chain_ty> },
+    );
     Ok(quote! {
         #(#attrs)*
         #[doc = #struct_doc]
@@ -364,6 +384,17 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
                 /// motion included, per unit harmonic axial tip force at `w` rad/s, m/N.
                 pub fn point_receptance(&self, pose: #pose, w: f64, link: usize, s: f64) -> #r_complex {
                     ::transflex::__private::chain::point_receptance::<#n, #unknowns, #chain_ty>(pose, w, link, s)
+                }
+                /// Coupled chain, undamped, frozen pose: the eigenvalues `lambda = i w` of the
+                /// oscillatory free vibrations (`Im lambda` the frequency, rad/s, ascending;
+                /// `Re lambda > 0` a growing mode); returns how many were written.
+                pub fn eigenvalues(&self, pose: #pose, out: &mut [::transflex::Complex<f64>]) -> #r_usize {
+                    #eigen(pose, out)
+                }
+                /// The lowest rigid rotation rate (joints locked at `pose.angles`, the chain
+                /// turning as one) at which a mode stops oscillating, rad/s.
+                pub fn critical_speed(&self, pose: #pose) -> #r_f64 {
+                    #critical(pose)
                 }
                 #single
             }

@@ -17,7 +17,6 @@ pub fn dt(e: &Expr) -> Expr {
             Sym::Param(..)
             | Sym::Coord
             | Sym::FreqSq
-            | Sym::Freq
             | Sym::ImagFreq
             | Sym::Integral(_)
             | Sym::TipForce(_)

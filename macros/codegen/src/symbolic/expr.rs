@@ -53,8 +53,6 @@ pub enum Sym {
     Param(Param, usize),
     /// The square `w^2` of the excitation frequency.
     FreqSq,
-    /// The excitation frequency `w`.
-    Freq,
     /// `i w`: the factor each time derivative becomes for `u = U e^{iwt}`.
     ImagFreq,
     /// `int_0^{l_i} U_i(s) ds` of the frequency-domain field of link `i`.

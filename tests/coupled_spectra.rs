@@ -1,0 +1,142 @@
+//! Free vibrations of the coupled chain: eigenvalues, natural frequencies, growth rates, mode
+//! shapes and critical speeds against the special cases of MODEL section 5.
+
+use std::f64::consts::PI;
+
+use transflex::{Complex, Pose};
+
+transflex::chain! {
+    pub struct Fixed {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+    }
+}
+
+transflex::chain! {
+    pub struct Free {
+        base: free,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+    }
+}
+
+transflex::chain! {
+    pub struct EqualPair {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.8),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.8),
+    }
+}
+
+transflex::chain! {
+    pub struct FreePair {
+        base: free,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.5),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.5),
+    }
+}
+
+const C: f64 = 5091.750772173155;
+const TOL: f64 = 1e-9;
+
+#[test]
+fn single_links_through_the_coupled_search_match_the_closed_forms() {
+    for omega in [0.0, 100.0, 1000.0] {
+        let pose = Pose::new([0.0], [omega]);
+        let mut lambda = [Complex::new(0.0, 0.0); 6];
+        assert_eq!(Fixed::new().eigenvalues(&pose, &mut lambda), Ok(6));
+        for (n, l) in lambda.iter().enumerate() {
+            let want = ((C * (2 * n + 1) as f64 * PI / 2.0).powi(2) - omega * omega).sqrt();
+            // Re lambda = -Im w is zero for this conservative system up to the determinant's roundoff.
+            assert!((l.im - want).abs() < TOL * want && l.re.abs() < 1e-7 * want, "fixed {n}: {l} vs {want}");
+        }
+        assert_eq!(Free::new().eigenvalues(&pose, &mut lambda), Ok(6));
+        for (n, l) in lambda.iter().enumerate() {
+            let want = ((C * (n + 1) as f64 * PI).powi(2) - omega * omega).sqrt();
+            assert!((l.im - want).abs() < TOL * want, "free {n}: {l} vs {want}");
+        }
+    }
+    let critical = Fixed::new().critical_speed(&Pose::at_rest()).unwrap();
+    assert!((critical - PI * C / 2.0).abs() < TOL * critical, "{critical}");
+}
+
+#[test]
+fn collinear_equal_links_vibrate_as_one_long_rod() {
+    let long = 1.6;
+    for omega in [0.0, 300.0, 2000.0] {
+        let pose = Pose::rigid([0.7, 0.0], omega);
+        let mut w = [0.0; 10];
+        assert_eq!(EqualPair::new().natural_frequencies(&pose, &mut w), Ok(10));
+        for (n, got) in w.iter().enumerate() {
+            let want = ((C * (2 * n + 1) as f64 * PI / (2.0 * long)).powi(2) - omega * omega).sqrt();
+            assert!((got - want).abs() < TOL * want, "Omega {omega}, mode {n}: {got} vs {want}");
+        }
+    }
+    let critical = EqualPair::new().critical_speed(&Pose::new([0.3, 0.0], [0.0, 0.0])).unwrap();
+    assert!((critical - PI * C / (2.0 * long)).abs() < TOL * critical, "{critical}");
+    // The first mode of the long rod, seen on link 1 and normalised by the larger tip value:
+    // T_1 = sin(pi/4) > T_2 = 1 - sin(pi/4), so U_1(s) = sin(pi s / 2L) / sin(pi/4).
+    for s in [0.0, 0.2, 0.5, 0.8] {
+        let u = EqualPair::new().mode_shape(&Pose::at_rest(), 0, 0, s).unwrap();
+        let want = (PI * s / (2.0 * long)).sin() / (PI / 4.0).sin();
+        assert!((u - Complex::new(want, 0.0)).norm() < 1e-7, "s {s}: {u} vs {want}");
+    }
+}
+
+/// The roots of `alpha tan(alpha) = ratio` (a fixed rod with a tip mass `m / ratio`), ascending.
+fn tip_mass_roots(ratio: f64, count: usize) -> Vec<f64> {
+    (0..count)
+        .map(|n| {
+            // One root in each (n pi, n pi + pi/2): bisection on alpha sin - ratio cos.
+            let (mut a, mut b) = (n as f64 * PI + 1e-12, n as f64 * PI + PI / 2.0 - 1e-12);
+            let f = |x: f64| x * x.sin() - ratio * x.cos();
+            for _ in 0..200 {
+                let m = 0.5 * (a + b);
+                if f(a).signum() == f(m).signum() { a = m } else { b = m }
+            }
+            0.5 * (a + b)
+        })
+        .collect()
+}
+
+#[test]
+fn a_right_angle_elbow_at_rest_is_a_tip_mass_rod_and_a_fixed_free_rod() {
+    let l = 0.8;
+    let mut want: Vec<f64> = tip_mass_roots(1.0, 10).into_iter().map(|a| a * C / l).collect();
+    want.extend((0..10).map(|n| (2 * n + 1) as f64 * PI / 2.0 * C / l));
+    want.sort_by(f64::total_cmp);
+    let mut w = [0.0; 12];
+    let pose = Pose::new([0.4, PI / 2.0], [0.0, 0.0]);
+    assert_eq!(EqualPair::new().natural_frequencies(&pose, &mut w), Ok(12));
+    for (n, (got, want)) in w.iter().zip(&want).enumerate() {
+        assert!((got - want).abs() < TOL * want, "mode {n}: {got} vs {want}");
+    }
+}
+
+#[test]
+fn the_free_chains_drift_and_its_relative_rate_make_complex_eigenvalues() {
+    // A free base under two collinear links turning rigidly: a free-free rod of 1 m drifting at Omega.
+    let mut rates = [0.0; 4];
+    let pose = Pose::rigid([0.0, 0.0], 50.0);
+    assert_eq!(FreePair::new().growth_rates(&pose, &mut rates), Ok(1));
+    assert!((rates[0] - 50.0).abs() < 1e-6, "{rates:?}");
+    let mut w = [0.0; 3];
+    FreePair::new().natural_frequencies(&pose, &mut w).unwrap();
+    for (n, got) in w.iter().enumerate() {
+        let want = ((C * (n + 1) as f64 * PI).powi(2) - 2500.0).sqrt();
+        assert!((got - want).abs() < TOL * want, "{got} vs {want}");
+    }
+    // A bent elbow with a relative joint rate: the frozen system is not conservative; its
+    // eigenvalues leave the imaginary axis, the more so the faster the joint turns.
+    let mut slow = [Complex::new(0.0, 0.0); 2];
+    let mut fast = [Complex::new(0.0, 0.0); 2];
+    EqualPair::new().eigenvalues(&Pose::new([0.0, 1.0], [100.0, 20.0]), &mut slow).unwrap();
+    EqualPair::new().eigenvalues(&Pose::new([0.0, 1.0], [100.0, 200.0]), &mut fast).unwrap();
+    assert!(fast[0].im > 1000.0 && slow[0].im > 1000.0);
+    let mut conservative = [Complex::new(0.0, 0.0); 2];
+    EqualPair::new().eigenvalues(&Pose::new([0.0, 1.0], [100.0, 0.0]), &mut conservative).unwrap();
+    assert!(conservative[0].re.abs() < 1e-6 * conservative[0].im, "{conservative:?}");
+    eprintln!(
+        "elbow 1 rad, Omega_1 = 100: lambda_1 = {} (omega_2 = 0), {} (20), {} (200)",
+        conservative[0], slow[0], fast[0]
+    );
+}
