@@ -102,6 +102,90 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     )?;
     written.push(path);
 
+    // Campbell diagram: the first natural frequencies against the rigid rotation rate, with the
+    // critical speed at which the first one reaches zero.
+    let bent = [0.0, PI / 3.0];
+    let critical = TwoLink::new().critical_speed(&Pose::new(bent, [0.0, 0.0]))?;
+    let rates: Vec<f64> = (0..=60).map(|i| 0.98 * critical * i as f64 / 60.0).collect();
+    let mut campbell: Vec<Series> =
+        (0..4).map(|n| Series { label: format!("mode {}", n + 1), points: Vec::new() }).collect();
+    for &rate in &rates {
+        let mut w = [0.0; 4];
+        TwoLink::new().natural_frequencies(&Pose::rigid(bent, rate), &mut w)?;
+        for (series, w) in campbell.iter_mut().zip(w) {
+            series.points.push((rate, w));
+        }
+    }
+    let top = campbell.iter().flat_map(|s| s.points.iter().map(|p| p.1)).fold(0.0, f64::max);
+    campbell.push(Series {
+        label: format!("critical speed {critical:.0} rad/s"),
+        points: vec![(critical, 0.0), (critical, top)],
+    });
+    let path = out.join("two_link_campbell.svg");
+    line_chart(
+        &path,
+        "Two-link arm, elbow 60 deg, turning rigidly: Campbell diagram",
+        "rotation rate Omega, rad/s",
+        "natural frequency, rad/s",
+        Scale::Linear,
+        &campbell,
+    )?;
+    written.push(path);
+
+    // The first natural frequencies against the elbow angle, at rest and turning.
+    let mut by_angle: Vec<Series> = Vec::new();
+    for rate in [0.0, 2000.0] {
+        let mut modes: Vec<Series> = (0..3)
+            .map(|n| Series { label: format!("mode {}, Omega = {rate} rad/s", n + 1), points: Vec::new() })
+            .collect();
+        for deg in (0..=180).step_by(5) {
+            let mut w = [0.0; 3];
+            TwoLink::new()
+                .natural_frequencies(&Pose::rigid([0.0, f64::to_radians(deg as f64)], rate), &mut w)?;
+            for (series, w) in modes.iter_mut().zip(w) {
+                series.points.push((deg as f64, w));
+            }
+        }
+        by_angle.extend(modes);
+    }
+    let path = out.join("two_link_frequencies_vs_elbow.svg");
+    line_chart(
+        &path,
+        "Two-link arm: first natural frequencies against the elbow angle",
+        "elbow angle phi2, deg",
+        "natural frequency, rad/s",
+        Scale::Linear,
+        &by_angle,
+    )?;
+    written.push(path);
+
+    // Mode shapes drawn along the chain: each link's own axial field, base to tip, at s measured
+    // along the whole chain (real part; the modes are real for rigid rotation).
+    let pose = Pose::rigid([0.0, PI / 3.0], 500.0);
+    let lengths = [1.0, 0.6];
+    let mut shapes = Vec::new();
+    for mode in 0..3 {
+        let mut points = Vec::new();
+        for (link, &l) in lengths.iter().enumerate() {
+            let offset: f64 = lengths[..link].iter().sum();
+            for i in 0..=50 {
+                let s = l * i as f64 / 50.0;
+                points.push((offset + s, TwoLink::new().mode_shape(&pose, mode, link, s)?.re));
+            }
+        }
+        shapes.push(Series { label: format!("mode {}", mode + 1), points });
+    }
+    let path = out.join("two_link_mode_shapes.svg");
+    line_chart(
+        &path,
+        "Two-link arm, elbow 60 deg, Omega = 500 rad/s: mode shapes along the chain",
+        "arc length along the chain, m (joint at 1.0)",
+        "own axial field U_i(s), largest tip = 1",
+        Scale::Linear,
+        &shapes,
+    )?;
+    written.push(path);
+
     println!("Two-link arm turning rigidly: the tip's |alpha| along e2, coupled chain against link 2 alone");
     compare::elbow_table(
         &|p, w| TwoLink::new().receptance(p, w),

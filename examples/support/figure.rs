@@ -54,7 +54,13 @@ pub fn line_chart(
         Scale::Linear => {
             let pad = 0.05 * (y1 - y0).max(1e-12);
             let mut chart = builder.build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))?;
-            chart.configure_mesh().x_desc(x_label).y_desc(y_label).x_label_formatter(&|x| tick(*x)).draw()?;
+            chart
+                .configure_mesh()
+                .x_desc(x_label)
+                .y_desc(y_label)
+                .x_label_formatter(&|x| tick(*x))
+                .y_label_formatter(&|y| tick(*y))
+                .draw()?;
             draw(&mut chart, series)?;
         }
         Scale::Log => {

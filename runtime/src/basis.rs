@@ -180,17 +180,21 @@ fn series<T: Scalar>(x: T, s_over_l: f64) -> (T, T) {
     (c, s)
 }
 
-/// Principal square root of a complex number.
+/// Principal square root of a complex number, without cancellation: the larger of the two
+/// parts comes from `sqrt((r + |re|) / 2)`, the other from `im / (2 * that)` (the form
+/// `sqrt((r - re) / 2)` would lose `im` entirely near the positive real axis).
 #[inline]
 pub fn csqrt(z: Complex<f64>) -> Complex<f64> {
     let r = float::hypot(z.re, z.im);
     if r == 0.0 {
         return Complex::new(0.0, 0.0);
     }
-    // sqrt(z) = sqrt((r + re) / 2) + i sign(im) sqrt((r - re) / 2)
-    let re = float::sqrt(0.5 * (r + z.re));
-    let im = float::sqrt(0.5 * (r - z.re));
-    Complex::new(re, if z.im < 0.0 { -im } else { im })
+    let t = float::sqrt(0.5 * (r + z.re.abs()));
+    if z.re >= 0.0 {
+        Complex::new(t, z.im / (2.0 * t))
+    } else {
+        Complex::new(z.im.abs() / (2.0 * t), if z.im < 0.0 { -t } else { t })
+    }
 }
 
 /// The four end values `[U(0), U'(0), U(l), U'(l)]` of the basis functions `C` and `S`, as the
@@ -254,6 +258,19 @@ mod tests {
                 ((k * s).cosh(), (k * s).sinh() / (k * l))
             };
             assert!((c - ce).abs() < 1e-13 && (sb - se).abs() < 1e-13, "z = {z}");
+        }
+    }
+
+    #[test]
+    fn complex_square_root_is_accurate_near_the_real_axis() {
+        for &(re, im) in &[(4.0, 1e-12), (4.0, -3e-9), (-9.0, 1e-10), (-9.0, -2e-14), (0.0, 2.0), (1e8, 1.0)]
+        {
+            let z = Complex::new(re, im);
+            let k = csqrt(z);
+            let back = k * k;
+            assert!((back.re - re).abs() <= 1e-15 * re.abs().max(1.0), "{z}: {k}");
+            assert!((back.im - im).abs() <= 1e-15 * im.abs().max(1e-300), "{z}: {k} squared {back}");
+            assert!(k.re >= 0.0);
         }
     }
 

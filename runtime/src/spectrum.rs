@@ -295,7 +295,9 @@ pub fn zeros_in(
             return Err(Error::NoConvergence);
         }
         if n == 1 {
-            if let Some(w) = newton(f, r.center(), 1e-7 * r.size().max(tiny), scale) {
+            let c = r.center();
+            let step = 1e-7 * r.size().max(1e-3 * Scalar::magnitude(c)).max(tiny);
+            if let Some(w) = newton(f, c, step, scale) {
                 if r.contains(w) {
                     if found < out.len() {
                         out[found] = Zero { w, oscillatory: w.re > band };
