@@ -61,16 +61,25 @@ fn shape(x: f64) -> ([f64; 4], [f64; 4]) {
     (n, dn)
 }
 
-/// Tip displacement along `e_N` per unit axial tip force, and each link's tip value `T_k`.
-pub fn receptance(
+/// The assembled FE system at `i w = iw` (any complex value): matrix, load vector per unit tip
+/// force, the tip DOF of each link, and the projection of each tip on `e_N`.
+struct Assembled {
+    m: DMatrix<Complex<f64>>,
+    rhs: DVector<Complex<f64>>,
+    tips: Vec<usize>,
+    along_tip: Vec<f64>,
+}
+
+#[allow(clippy::too_many_arguments, reason = "the chain, its pose, the frequency and the mesh")]
+fn assemble(
     links: &[LinkParams],
     free_base: bool,
     angles: &[f64],
     rates: &[f64],
     accelerations: &[f64],
-    w: f64,
+    iw: Complex<f64>,
     elements: usize,
-) -> (Complex<f64>, Vec<Complex<f64>>) {
+) -> Assembled {
     let n = links.len();
     let nodes = 3 * elements; // per link, node 0 (the base) excluded
     // DOF numbering: link k's nodes 1..=nodes at offset, plus link 1's base node if free.
@@ -87,7 +96,6 @@ pub fn receptance(
     let omega_dot: Vec<f64> = (0..n).map(|k| accelerations[..=k].iter().sum()).collect();
     let axis = |k: usize| [theta[k].cos(), theta[k].sin()];
     let normal = |k: usize| [-theta[k].sin(), theta[k].cos()];
-    let iw = Complex::new(0.0, w);
     // Acceleration per unit axial displacement carried by frame k.
     let accel = |k: usize| -> [Complex<f64>; 2] {
         let along = iw * iw - omega[k] * omega[k];
@@ -134,15 +142,63 @@ pub fn receptance(
         }
     }
     let e_n = axis(n - 1);
+    let along_tip: Vec<f64> = (0..n).map(|j| e_n[0] * axis(j)[0] + e_n[1] * axis(j)[1]).collect();
     for j in 0..n {
-        let e_j = axis(j);
-        rhs[tip_dof(j)] += Complex::new(e_n[0] * e_j[0] + e_n[1] * e_j[1], 0.0);
+        rhs[tip_dof(j)] += Complex::new(along_tip[j], 0.0);
     }
-    let x = m.lu().solve(&rhs).expect("the FE system is regular away from resonances");
-    let tips: Vec<Complex<f64>> = (0..n).map(|k| x[tip_dof(k)]).collect();
-    let along_tip = (0..n).map(|j| {
-        let e_j = axis(j);
-        tips[j] * (e_n[0] * e_j[0] + e_n[1] * e_j[1])
-    });
-    (along_tip.sum(), tips)
+    Assembled { m, rhs, tips: (0..n).map(tip_dof).collect(), along_tip }
+}
+
+/// Tip displacement along `e_N` per unit axial tip force, and each link's tip value `T_k`.
+pub fn receptance(
+    links: &[LinkParams],
+    free_base: bool,
+    angles: &[f64],
+    rates: &[f64],
+    accelerations: &[f64],
+    w: f64,
+    elements: usize,
+) -> (Complex<f64>, Vec<Complex<f64>>) {
+    let a = assemble(links, free_base, angles, rates, accelerations, Complex::new(0.0, w), elements);
+    let x = a.m.lu().solve(&a.rhs).expect("the FE system is regular away from resonances");
+    let tips: Vec<Complex<f64>> = a.tips.iter().map(|&d| x[d]).collect();
+    (tips.iter().zip(&a.along_tip).map(|(t, p)| t * *p).sum(), tips)
+}
+
+/// The undamped FE eigenvalues `lambda = i w` with `Im lambda > 0`, ascending: the system is
+/// `K + lambda G + lambda^2 M`, read off samples at `lambda = 0, +-L` (`L` of the order of the
+/// frequencies, so that `L^2 M` is not lost against `K`), solved as the companion eigenproblem
+/// `[[0, I], [-M^-1 K, -M^-1 G]]` (in `mu = lambda / L`) by a complex Schur decomposition.
+pub fn eigenvalues(
+    links: &[LinkParams],
+    free_base: bool,
+    angles: &[f64],
+    rates: &[f64],
+    elements: usize,
+) -> Vec<Complex<f64>> {
+    let undamped: Vec<LinkParams> = links.iter().map(|p| LinkParams { eta: 0.0, ..*p }).collect();
+    let zeros = vec![0.0; links.len()];
+    let at = |lambda: f64| {
+        assemble(&undamped, free_base, angles, rates, &zeros, Complex::new(lambda, 0.0), elements).m
+    };
+    const L: f64 = 1e4;
+    let (k, plus, minus) = (at(0.0), at(L), at(-L));
+    let g = (&plus - &minus) * Complex::new(0.5 / L, 0.0);
+    let m = ((&plus + &minus) * Complex::new(0.5, 0.0) - &k) * Complex::new(1.0 / (L * L), 0.0);
+    let n = k.nrows();
+    // In mu = lambda / L the companion matrix is O(1) for the low modes: far better conditioned.
+    let m_inv = (m * Complex::new(L * L, 0.0)).try_inverse().expect("the FE mass matrix is regular");
+    let (mk, mg) = (&m_inv * &k, &m_inv * (g * Complex::new(L, 0.0)));
+    let mut companion = DMatrix::<Complex<f64>>::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        companion[(i, n + i)] = Complex::new(1.0, 0.0);
+        for j in 0..n {
+            companion[(n + i, j)] = -mk[(i, j)];
+            companion[(n + i, n + j)] = -mg[(i, j)];
+        }
+    }
+    let (_, t) = nalgebra::Schur::new(companion).unpack();
+    let mut out: Vec<Complex<f64>> = (0..2 * n).map(|i| t[(i, i)] * L).filter(|l| l.im > 1e-6).collect();
+    out.sort_by(|a, b| a.im.total_cmp(&b.im));
+    out
 }
