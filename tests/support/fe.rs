@@ -11,6 +11,7 @@
 //! solver (its basis, its derived coefficients) is used.
 
 #![allow(clippy::needless_range_loop, reason = "element loops index shape functions and DOFs together")]
+#![allow(dead_code, reason = "each test or bench that includes the reference model uses part of it")]
 
 use nalgebra::{DMatrix, DVector};
 use transflex::Complex;
