@@ -1,13 +1,13 @@
-//! The coupled chain's exact receptance for 1, 2, 3 and 6 links, and the independent finite-element
-//! model of the test suite at the mesh that matches it to 1e-6, in one run:
-//! `cargo bench --bench coupled`.
+//! The coupled chain's exact receptance and first ten natural frequencies for 1, 2, 3 and 6
+//! links, and the independent finite-element model of the test suite at the mesh that matches
+//! it to 1e-6, in one run: `cargo bench --bench coupled`.
 
 #[path = "../tests/support/fe.rs"]
 mod fe;
 
 use divan::black_box;
 use fe::LinkParams;
-use transflex::Pose;
+use transflex::{Complex, Pose};
 
 transflex::chain! {
     pub struct One {
@@ -89,4 +89,64 @@ fn finite_elements_3_links_4_per_link(b: divan::Bencher) {
     let fe4 = fe::receptance(&links, false, &angles, &rates, &eps, W, 4).0;
     assert!((fe4 - exact).norm() < 1e-6 * exact.norm(), "mesh does not match: {fe4} vs {exact}");
     b.bench_local(|| fe::receptance(&links, false, black_box(&angles), &rates, &eps, black_box(W), 4));
+}
+
+/// The first ten natural frequencies of the coupled chain (argument-principle search).
+mod first_ten_frequencies {
+    use super::*;
+
+    #[divan::bench]
+    fn exact_1_link(b: divan::Bencher) {
+        let pose = Pose::new([0.2], [100.0]);
+        b.bench_local(|| {
+            let mut w = [Complex::new(0.0, 0.0); 10];
+            One::new().eigenvalues(black_box(&pose), &mut w).unwrap_or_default()
+        });
+    }
+
+    #[divan::bench]
+    fn exact_2_links(b: divan::Bencher) {
+        let pose = Pose::new([0.2, 1.0], [100.0, 50.0]);
+        b.bench_local(|| {
+            let mut w = [0.0; 10];
+            Two::new().natural_frequencies(black_box(&pose), &mut w).unwrap_or_default()
+        });
+    }
+
+    #[divan::bench]
+    fn exact_3_links(b: divan::Bencher) {
+        let pose = Pose::new([0.2, 1.0, -0.7], [100.0, 50.0, -30.0]);
+        b.bench_local(|| {
+            let mut w = [0.0; 10];
+            Three::new().natural_frequencies(black_box(&pose), &mut w).unwrap_or_default()
+        });
+    }
+
+    #[divan::bench]
+    fn exact_6_links(b: divan::Bencher) {
+        let pose = Pose::new([0.2, 1.0, -0.7, 0.4, 0.3, -0.2], [100.0, 50.0, -30.0, 20.0, 10.0, 5.0]);
+        b.bench_local(|| {
+            let mut w = [0.0; 10];
+            Six::new().natural_frequencies(black_box(&pose), &mut w).unwrap_or_default()
+        });
+    }
+
+    /// The three-link arm's FE spectrum at 20 cubic elements per link, the coarsest of 8, 12,
+    /// 16, 20 at which the first ten eigenvalues are within 1e-6 of the exact ones (3.1e-7);
+    /// tests/coupled_spectra.rs shows the convergence.
+    #[divan::bench(sample_count = 10, sample_size = 1)]
+    fn finite_elements_3_links_20_per_link(b: divan::Bencher) {
+        let links = [
+            LinkParams { e: 70e9, rho: 2700.0, a: 1e-4, l: 1.0, eta: 0.0 },
+            LinkParams { e: 70e9, rho: 2700.0, a: 6e-5, l: 0.7, eta: 0.0 },
+            LinkParams { e: 210e9, rho: 7850.0, a: 2e-5, l: 0.3, eta: 0.0 },
+        ];
+        let (angles, rates) = ([0.2, 1.0, -0.7], [100.0, 50.0, -30.0]);
+        let mut exact = [Complex::new(0.0, 0.0); 10];
+        Three::new().eigenvalues(&Pose::new(angles, rates), &mut exact).unwrap_or_default();
+        let approx = fe::eigenvalues(&links, false, &angles, &rates, 20);
+        let worst = exact.iter().zip(&approx).map(|(e, a)| (e - a).norm() / e.norm()).fold(0.0, f64::max);
+        assert!(worst < 1e-6, "mesh does not match: {worst:e}");
+        b.bench_local(|| fe::eigenvalues(&links, false, black_box(&angles), &rates, 20));
+    }
 }
