@@ -56,11 +56,12 @@
 #![deny(missing_docs)]
 
 pub use transflex_macros::chain;
+pub use transflex_runtime::chain::ChainSteadyState;
 pub use transflex_runtime::{Complex, Error, Pose, SteadyState};
 
 /// The names a user of generated chains needs.
 pub mod prelude {
-    pub use crate::{Complex, Error, Pose, SteadyState, chain};
+    pub use crate::{ChainSteadyState, Complex, Error, Pose, SteadyState, chain};
 }
 
 /// What generated code calls; not a public API.

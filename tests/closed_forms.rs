@@ -229,24 +229,31 @@ fn steady_state_matches_the_closed_form_and_diverges_at_the_critical_speed() {
     let (mut worst_force, mut worst_u) = (0.0f64, 0.0f64);
     for omega in [10.0, 100.0, 1000.0, 5000.0, 7900.0] {
         let beta = omega / c();
-        let st = FixedRod::new().steady_state(&Pose::new([0.0], [omega])).unwrap();
+        let pose = Pose::new([0.0], [omega]);
+        let st = FixedRod::new().steady_state(&pose).unwrap();
+        let rod = FixedRod::new().link_steady_state(0, &pose).unwrap();
         let force = E * A * (1.0 / (beta * L).cos() - 1.0);
-        worst_force = worst_force.max((st.root_force - force).abs() / force);
-        assert!((st.root_force - force).abs() / force < TOL, "Omega {omega}: {} vs {force}", st.root_force);
+        for got in [st.root_force[0], rod.root_force] {
+            worst_force = worst_force.max((got - force).abs() / force);
+            assert!((got - force).abs() / force < TOL, "Omega {omega}: {got} vs {force}");
+        }
         for i in 0..=10 {
             let s = L * i as f64 / 10.0;
             let u = (beta * s).sin() / (beta * (beta * L).cos()) - s;
-            let got = st.displacement(s).unwrap();
-            if u != 0.0 {
-                worst_u = worst_u.max((got - u).abs() / u.abs());
+            // The coupled chain's static solver and the decoupled rod's, both against the closed form.
+            for got in [st.displacement(0, s).unwrap(), rod.displacement(s).unwrap()] {
+                if u != 0.0 {
+                    worst_u = worst_u.max((got - u).abs() / u.abs());
+                }
+                assert!(
+                    (got - u).abs() <= TOL * u.abs().max(1e-300) + 1e-22,
+                    "Omega {omega}, s {s}: {got} vs {u}"
+                );
             }
-            assert!(
-                (got - u).abs() <= TOL * u.abs().max(1e-300) + 1e-22,
-                "Omega {omega}, s {s}: {got} vs {u}"
-            );
         }
-        assert!((st.tip_displacement - st.displacement(L).unwrap()).abs() == 0.0);
-        assert!(st.axial_force(L).unwrap().abs() < 1e-6 * force);
+        assert!((st.tip_displacement[0] - st.displacement(0, L).unwrap()).abs() == 0.0);
+        assert!(st.axial_force(0, L).unwrap().abs() < 1e-6 * force);
+        assert!(rod.axial_force(L).unwrap().abs() < 1e-6 * force);
     }
     eprintln!("steady state: root force worst relative error {worst_force:.1e}, displacement {worst_u:.1e}");
     let critical = std::f64::consts::PI * c() / (2.0 * L);
@@ -259,7 +266,7 @@ fn steady_state_matches_the_closed_form_and_diverges_at_the_critical_speed() {
         Err(Error::FreeBaseDrift { .. })
     ));
     let rest = FreeRod::new().steady_state(&Pose::at_rest()).unwrap();
-    assert_eq!((rest.tip_displacement, rest.root_force), (0.0, 0.0));
+    assert_eq!((rest.tip_displacement[0], rest.root_force[0]), (0.0, 0.0));
 }
 
 #[test]

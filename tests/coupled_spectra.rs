@@ -178,3 +178,44 @@ fn finite_element_spectra_converge_to_the_exact_eigenvalues() {
     }
     assert!(worst < 1e-6, "{worst:e}");
 }
+
+#[test]
+fn steady_state_of_collinear_links_is_the_long_rods_and_of_an_elbow_a_tip_mass_rods() {
+    let (ea, long) = (70e9 * 1e-4, 1.6);
+    for omega in [100.0, 1000.0, 3000.0] {
+        // Collinear, turning rigidly: u(s) = sin(beta s) / (beta cos(beta L)) - s along 1.6 m.
+        let beta = omega / C;
+        let u = |s: f64| (beta * s).sin() / (beta * (beta * long).cos()) - s;
+        let du = |s: f64| (beta * s).cos() / (beta * long).cos() - 1.0;
+        let st = EqualPair::new().steady_state(&Pose::rigid([0.4, 0.0], omega)).unwrap();
+        assert!(
+            (st.tip_displacement[0] - u(0.8)).abs() < TOL * u(0.8),
+            "{} vs {}",
+            st.tip_displacement[0],
+            u(0.8)
+        );
+        let own = u(1.6) - u(0.8);
+        assert!((st.tip_displacement[1] - own).abs() < TOL * own);
+        assert!((st.root_force[0] - ea * du(0.0)).abs() < TOL * ea * du(0.0));
+        assert!((st.root_force[1] - ea * du(0.8)).abs() < TOL * ea * du(0.8));
+        assert!((st.displacement(1, 0.3).unwrap() - (u(1.1) - u(0.8))).abs() < TOL * u(1.1));
+
+        // A right-angle elbow: link 2 is a rod of its own (its base acceleration is across it);
+        // link 1 carries link 2's centrifugal force m_2 Omega^2 (l_1 + u_1(l_1)) at its tip.
+        let st = EqualPair::new().steady_state(&Pose::rigid([0.0, PI / 2.0], omega)).unwrap();
+        let (l, m2) = (0.8, 2700.0 * 1e-4 * 0.8);
+        let single = (beta * l).sin() / (beta * (beta * l).cos()) - l;
+        assert!(
+            (st.tip_displacement[1] - single).abs() < TOL * single,
+            "{} vs {single}",
+            st.tip_displacement[1]
+        );
+        let amplitude = ea / (ea * beta * (beta * l).cos() - m2 * omega * omega * (beta * l).sin());
+        let tip = amplitude * (beta * l).sin() - l;
+        assert!((st.tip_displacement[0] - tip).abs() < TOL * tip, "{} vs {tip}", st.tip_displacement[0]);
+    }
+    let past = EqualPair::new().steady_state(&Pose::rigid([0.0, 0.0], 1.2 * PI * C / (2.0 * long)));
+    assert!(matches!(past, Err(transflex::Error::PastCriticalSpeed { .. })), "{past:?}");
+    let drifting = FreePair::new().steady_state(&Pose::rigid([0.0, 0.0], 10.0));
+    assert!(matches!(drifting, Err(transflex::Error::FreeBaseDrift { .. })));
+}

@@ -224,6 +224,31 @@ pub fn particular<T: Scalar>(z: T, l: f64, s: f64, basis_s: T) -> (T, T) {
     (sinc_half * sinc_half * (0.5 * s * s), basis_s * l)
 }
 
+/// The particular solution of `U'' + z U = s` with `U(0) = U'(0) = 0`,
+/// `E(s) = (s - l S(s)) / z` (series `s^3/6 - z s^5/120 + ...` for small `z s^2`; `E' = D`), and
+/// its integral over `[0, l]`, `(l^2/2 - D(l)) / z` (series `l^4/24 - z l^6/720 + ...`).
+#[inline]
+pub fn cubic<T: Scalar>(z: T, l: f64, s: f64, basis_s: T, d_l: T) -> (T, T) {
+    let one = T::real(1.0);
+    let x = z * (s * s);
+    let e = if x.magnitude() < 1e-2 {
+        (one * (1.0 / 6.0) - x * (1.0 / 120.0) + x * x * (1.0 / 5040.0) - x * x * x * (1.0 / 362880.0)
+            + x * x * x * x * (1.0 / 39916800.0))
+            * (s * s * s)
+    } else {
+        (T::real(s) - basis_s * l) / z
+    };
+    let y = z * (l * l);
+    let int_e = if y.magnitude() < 1e-2 {
+        (one * (1.0 / 24.0) - y * (1.0 / 720.0) + y * y * (1.0 / 40320.0) - y * y * y * (1.0 / 3628800.0)
+            + y * y * y * y * (1.0 / 479001600.0))
+            * (l * l * l * l)
+    } else {
+        (T::real(0.5 * l * l) - d_l) / z
+    };
+    (e, int_e)
+}
+
 /// `(int C, int S, int D)` over `[0, l]`, given the tip values `(C(l), S(l))` and `D(l)`:
 /// `int C = l S(l)`, `int S = D(l) / l`, `int D = l (1 - S(l)) / z` (series for small `z l^2`).
 #[inline]
@@ -305,6 +330,22 @@ mod tests {
                     *a += v * (weight * h / 3.0);
                 }
             }
+            // E(s) and its integral, by the same rule.
+            let (_, int_e) = cubic(zc, l, l, s, d);
+            let mut acc_e = Complex::new(0.0, 0.0);
+            for i in 0..=n {
+                let x = i as f64 * h;
+                let weight = if i == 0 || i == n {
+                    1.0
+                } else if i % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
+                let (_, sx) = Complex::basis(zc, l, x);
+                acc_e += cubic(zc, l, x, sx, d).0 * (weight * h / 3.0);
+            }
+            assert!((int_e - acc_e).magnitude() < 1e-10 * acc_e.magnitude(), "z {z}: {int_e} vs {acc_e}");
             for (got, want) in [ic, is, id].into_iter().zip(acc) {
                 assert!(
                     (got - want).magnitude() < 1e-10 * want.magnitude().max(1e-3),

@@ -18,7 +18,7 @@
 
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 
-use crate::basis::{Scalar, float, integrals, particular};
+use crate::basis::{Scalar, cubic, float, integrals, particular};
 use crate::error::finite;
 use crate::linalg::solve;
 use crate::rod::Base;
@@ -51,6 +51,13 @@ pub struct Coefficients<const N: usize> {
     pub balance_load: [f64; N],
     /// The chain's tip displacement along `e_N` is `sum_m tip_projection[m] T_m`.
     pub tip_projection: [f64; N],
+    /// Steady state: the uniform part `h0_k` of link `k`'s static load `G_k + h0_k + h1_k s`.
+    pub static_uniform: [f64; N],
+    /// Steady state: the linear part `h1_k`.
+    pub static_linear: [f64; N],
+    /// Steady state: the right side of the force balance at the tip of `j` (the outer links'
+    /// rigid inertia).
+    pub static_balance: [f64; N],
     /// Point `s` of link `k` moves along `e_k` by `U_k(s) + sum_m point_projection[k][m] T_m`.
     pub point_projection: [[f64; N]; N],
 }
@@ -75,6 +82,9 @@ struct System<const N: usize, const D: usize> {
     rhs: [Complex<f64>; D],
     z: [Complex<f64>; N],
     g: [[Complex<f64>; N]; N],
+    tip: [(Complex<f64>, Complex<f64>); N],
+    d_tip: [Complex<f64>; N],
+    int_d: [Complex<f64>; N],
 }
 
 /// Assembles the system at (possibly complex) `w`; `damped` applies the loss factors.
@@ -140,7 +150,7 @@ fn assemble<const N: usize, const D: usize, Ch: Coupled<N>>(
         }
         rhs[row] = Complex::new(co.balance_load[k] * scale, 0.0);
     }
-    System { m, rhs, z, g }
+    System { m, rhs, z, g, tip, d_tip, int_d: ints.map(|i| i.2) }
 }
 
 /// The solved fields: `U_k(s) = a_k C(s) + b_k S(s) + G_k D(s)`.
@@ -489,4 +499,120 @@ where
         f_lo = f_hi;
     }
     Err(Error::NoConvergence)
+}
+
+/// The static axial state of every link of the chain under steady motion:
+/// `U_k(s) = a_k C(s) + b_k S(s) + (G_k + h0_k) D(s) + h1_k E(s)`.
+#[derive(Clone, Copy, Debug)]
+pub struct ChainSteadyState<const N: usize> {
+    /// Axial displacement of each link's tip relative to its joint, `u_k(l_k)`, m.
+    pub tip_displacement: [f64; N],
+    /// Axial force at each link's root, `E_k A_k u_k'(0)`, N (tension positive).
+    pub root_force: [f64; N],
+    z: [f64; N],
+    a: [f64; N],
+    b: [f64; N],
+    uniform: [f64; N],
+    linear: [f64; N],
+    length: [f64; N],
+    axial_stiffness: [f64; N],
+}
+
+impl<const N: usize> ChainSteadyState<N> {
+    /// Static axial displacement of `link` at `s`, relative to its joint, m.
+    pub fn displacement(&self, link: usize, s: f64) -> Result<f64, Error> {
+        check_point(&self.length, link, s)?;
+        Ok(self.at(link, s).0)
+    }
+
+    /// Static axial force of `link` at `s`, N.
+    pub fn axial_force(&self, link: usize, s: f64) -> Result<f64, Error> {
+        check_point(&self.length, link, s)?;
+        Ok(self.axial_stiffness[link] * self.at(link, s).1)
+    }
+
+    /// `(U(s), U'(s))` of a link.
+    fn at(&self, k: usize, s: f64) -> (f64, f64) {
+        let (z, l) = (self.z[k], self.length[k]);
+        let (c, sb) = f64::basis(z, l, s);
+        let (d, d_slope) = particular(z, l, s, sb);
+        let (_, d_l) = particular(z, l, l, f64::basis(z, l, l).1);
+        let (e, _) = cubic(z, l, s, sb, d_l);
+        let u = self.a[k] * c + self.b[k] * sb + self.uniform[k] * d + self.linear[k] * e;
+        let slope =
+            -self.a[k] * z * l * sb + self.b[k] * c / l + self.uniform[k] * d_slope + self.linear[k] * d;
+        (u, slope)
+    }
+}
+
+/// The static deformation of every link under the chain's steady motion (centrifugal loads, the
+/// rigid acceleration of each link's base, the outer links' inertia at every joint), no tip load.
+///
+/// An error where no steady state exists: a free base in rotation drifts
+/// (`Error::FreeBaseDrift`); a chain with a non-oscillatory mode has passed its critical speed
+/// (`Error::PastCriticalSpeed`).
+pub fn steady_state<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    axial_stiffness: [f64; N],
+) -> Result<ChainSteadyState<N>, Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    pose.check()?;
+    let rate = pose.rates.iter().sum::<f64>();
+    if Ch::BASE_KIND == Base::Free && pose.rates.iter().any(|r| *r != 0.0) {
+        return Err(Error::FreeBaseDrift { rate });
+    }
+    // A growing mode means no stable steady state (the rigid drift of a free base at rest has
+    // rate zero and is no obstacle: the chain is simply at rest).
+    let mut rates = [0.0; 1];
+    if growth_rates::<N, D, Ch>(pose, &mut rates)? > 0 && rates[0] > 0.0 {
+        let critical = critical_speed::<N, D, Ch>(pose).unwrap_or(f64::NAN);
+        return Err(Error::PastCriticalSpeed { rate, critical });
+    }
+    let co = Ch::coefficients(pose);
+    let mut sys = assemble::<N, D, Ch>(&co, Complex::new(0.0, 0.0), false);
+    // The static loads h0 + h1 s enter through D and E: move their terms to the right side.
+    let zero = Complex::new(0.0, 0.0);
+    let cubics: [(Complex<f64>, Complex<f64>); N] =
+        core::array::from_fn(|k| cubic(sys.z[k], Ch::LENGTH[k], Ch::LENGTH[k], sys.tip[k].1, sys.d_tip[k]));
+    for k in 0..N {
+        let (h0, h1) = (co.static_uniform[k], co.static_linear[k]);
+        let l = Ch::LENGTH[k];
+        sys.rhs[N + k] = sys.d_tip[k] * h0 + cubics[k].0 * h1;
+        let row = 2 * N + k;
+        let mut rhs = Complex::new(co.static_balance[k] / co.balance_own[k], 0.0);
+        rhs -= sys.tip[k].1 * (l * h0) + sys.d_tip[k] * h1;
+        for q in 0..N {
+            let beta = eval(&co.balance_integral[k][q], zero) / co.balance_own[k];
+            rhs -= beta * (sys.int_d[q] * co.static_uniform[q] + cubics[q].1 * co.static_linear[q]);
+        }
+        sys.rhs[row] = rhs;
+    }
+    for k in 0..N {
+        sys.rhs[k] = zero;
+    }
+    // No load, no deformation (also where the system is singular: a free base at rest).
+    let x = if sys.rhs.iter().all(|r| *r == zero) {
+        [zero; D]
+    } else {
+        solve(sys.m, sys.rhs).ok_or(Error::PastCriticalSpeed { rate, critical: f64::NAN })?
+    };
+    let fields = Fields::from_solution(&sys, &x);
+    let mut state = ChainSteadyState {
+        tip_displacement: [0.0; N],
+        root_force: [0.0; N],
+        z: sys.z.map(|z| z.re),
+        a: fields.a.map(|a| a.re),
+        b: fields.b.map(|b| b.re),
+        uniform: core::array::from_fn(|k| fields.load[k].re + co.static_uniform[k]),
+        linear: co.static_linear,
+        length: Ch::LENGTH,
+        axial_stiffness,
+    };
+    for k in 0..N {
+        state.tip_displacement[k] = state.at(k, Ch::LENGTH[k]).0;
+        state.root_force[k] = axial_stiffness[k] * state.at(k, 0.0).1;
+    }
+    Ok(state)
 }

@@ -32,6 +32,14 @@ pub struct CoupledSystem {
     pub base_functionals: Vec<[Expr; 2]>,
     /// `k_k^2` of link `k` as a polynomial in `i w` (the coupled equation's own coefficient).
     pub wave_number: Vec<Expr>,
+    /// Steady state: the static load of link `k` is `G_k + h0_k + h1_k s` (centrifugal and rigid
+    /// base acceleration): `h0`.
+    pub static_uniform: Vec<Expr>,
+    /// Steady state: `h1`.
+    pub static_linear: Vec<Expr>,
+    /// Steady state: the right side of the force balance at the tip of `j`, minus the outer
+    /// links' rigid inertia.
+    pub static_balance: Vec<Expr>,
     /// The equations, for the report.
     pub equations: Vec<Equation>,
 }
@@ -91,15 +99,57 @@ fn integrate_over(e: &Expr, k: usize) -> Result<Expr, String> {
     Ok(Expr::add(out))
 }
 
+/// `e` at rest in time: every time derivative of a field, and the distributed load, set to zero.
+fn at_rest(e: &Expr) -> Expr {
+    e.substitute(&|s| match s {
+        Sym::Field { dt, .. } if *dt > 0 => Some(Expr::zero()),
+        Sym::Load(_) => Some(Expr::zero()),
+        _ => None,
+    })
+    .expand()
+}
+
+/// `int_0^l (...) ds` of a polynomial in `s`: `s^p -> l^(p+1) / (p+1)`.
+fn integrate_polynomial(e: &Expr, l: &Expr) -> Expr {
+    let s = Expr::sym(Sym::Coord);
+    Expr::add(e.expand().terms().into_iter().map(|t| {
+        let factors = match t.node() {
+            crate::symbolic::Node::Mul(f) => f.clone(),
+            _ => vec![t.clone()],
+        };
+        let p: i32 = factors
+            .iter()
+            .map(|f| match f.node() {
+                crate::symbolic::Node::Pow(b, n) if *b == s => *n,
+                _ if *f == s => 1,
+                _ => 0,
+            })
+            .sum();
+        &t * s.pow(-p) * l.pow(p + 1) / Expr::num(f64::from(p + 1))
+    }))
+}
+
 /// Reads the coupled frequency-domain system off `d`.
 pub fn coupled_system(d: &Derivation) -> Result<CoupledSystem, String> {
     let n = d.links.len();
     let tips: Vec<Expr> = (1..=n).map(tip).collect();
     let mut base_load = Vec::with_capacity(n);
     let mut wave_number = Vec::with_capacity(n);
+    let (mut static_uniform, mut static_linear) = (Vec::with_capacity(n), Vec::with_capacity(n));
     let mut equations = Vec::new();
     for l in &d.links {
         let k = l.index;
+        // Steady state: c_s u'' + c_u u + sum c_m T_m + r0 + r1 s = 0 with the fields at rest.
+        let resting = at_rest(&(&l.axial_coupled.lhs - &l.axial_coupled.rhs));
+        let rigid = field_free(&resting);
+        let (r1, r0) = rigid.collect_linear(&Expr::sym(Sym::Coord));
+        if r0.contains(&|s| matches!(s, Sym::Coord)) || r1.contains(&|s| matches!(s, Sym::Coord)) {
+            return Err(format!("link {k}: the static load is not linear in s"));
+        }
+        let (_, rest) = dynamic(&resting).collect_linear(&field(k, 0, 0, At::S));
+        let (curvature_static, _) = rest.collect_linear(&field(k, 2, 0, At::S));
+        static_uniform.push(factor_common(&simplify(&(-(r0 / &curvature_static)))));
+        static_linear.push(factor_common(&simplify(&(-(r1 / &curvature_static)))));
         let residual = to_frequency(&dynamic(&(&l.axial_coupled.lhs - &l.axial_coupled.rhs)));
         let (own, rest) = residual.collect_linear(&field(k, 0, 0, At::S));
         let (curvature, rest) = rest.collect_linear(&field(k, 2, 0, At::S));
@@ -125,8 +175,15 @@ pub fn coupled_system(d: &Derivation) -> Result<CoupledSystem, String> {
     let mut balance_integral = Vec::with_capacity(n);
     let mut balance_tip = Vec::with_capacity(n);
     let mut balance_load = Vec::with_capacity(n);
+    let mut static_balance = Vec::with_capacity(n);
     for b in &d.joint_balance {
         let j = b.link;
+        let mut rigid_inertia = Vec::new();
+        for (k, integrand) in &b.inertia {
+            let rho_a = param(Param::Rho, *k) * param(Param::A, *k);
+            rigid_inertia.push(rho_a * integrate_polynomial(&field_free(integrand), &param(Param::L, *k)));
+        }
+        static_balance.push(factor_common(&simplify(&-Expr::add(rigid_inertia))));
         let mut lhs = b.axial_force.clone();
         for (k, integrand) in &b.inertia {
             let rho_a = param(Param::Rho, *k) * param(Param::A, *k);
@@ -182,6 +239,9 @@ pub fn coupled_system(d: &Derivation) -> Result<CoupledSystem, String> {
         point_projection,
         base_functionals,
         wave_number,
+        static_uniform,
+        static_linear,
+        static_balance,
         equations,
     })
 }

@@ -150,6 +150,9 @@ fn coupled_impl(
         .iter()
         .chain(&sys.balance_load)
         .chain(&sys.tip_projection)
+        .chain(&sys.static_uniform)
+        .chain(&sys.static_linear)
+        .chain(&sys.static_balance)
         .chain(sys.point_projection.iter().flatten())
         .collect();
     for e in &reals {
@@ -171,6 +174,9 @@ fn coupled_impl(
     let (own, rest) = real.split_at(n);
     let (load, rest) = rest.split_at(n);
     let (tip, rest) = rest.split_at(n);
+    let (uniform, rest) = rest.split_at(n);
+    let (linear, rest) = rest.split_at(n);
+    let (static_balance, rest) = rest.split_at(n);
     let point = square(rest);
     let mut base = Vec::new();
     for f in &sys.base_functionals {
@@ -202,6 +208,9 @@ fn coupled_impl(
                     balance_tip: [#(#balance_tip),*],
                     balance_load: [#(#load),*],
                     tip_projection: [#(#tip),*],
+                    static_uniform: [#(#uniform),*],
+                    static_linear: [#(#linear),*],
+                    static_balance: [#(#static_balance),*],
                     point_projection: [#(#point),*],
                 }
             }
@@ -253,6 +262,7 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
     let r_f64 = result(quote! { f64 });
     let r_usize = result(quote! { usize });
     let r_steady = result(quote! { ::transflex::SteadyState });
+    let r_chain_steady = result(quote! { ::transflex::ChainSteadyState<#n> });
     let d_receptance = dispatch(&types, &n, quote! { receptance }, quote! { pose, w });
     let d_point = dispatch(&types, &n, quote! { point_receptance }, quote! { pose, w, s });
     let d_freq = dispatch(&types, &n, quote! { natural_frequencies }, quote! { pose, out });
@@ -285,10 +295,6 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
             /// Growth rates (1/s, largest first) of the non-oscillatory modes; returns how many exist.
             pub fn growth_rates(&self, pose: #pose, out: &mut [f64]) -> #r_usize {
                 ::transflex::__private::rod::growth_rates::<1, #ty>(pose, out)
-            }
-            /// Static deformation and axial force under steady rotation.
-            pub fn steady_state(&self, pose: #pose) -> #r_steady {
-                ::transflex::__private::rod::steady_state::<1, #ty>(pose)
             }
         }
     } else {
@@ -395,6 +401,14 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
                 /// turning as one) at which a mode stops oscillating, rad/s.
                 pub fn critical_speed(&self, pose: #pose) -> #r_f64 {
                     #critical(pose)
+                }
+                /// Coupled chain: the static deformation and axial force of every link under the
+                /// steady motion (the transportation effect on the static configuration).
+                pub fn steady_state(&self, pose: #pose) -> #r_chain_steady {
+                    ::transflex::__private::chain::steady_state::<#n, #unknowns, #chain_ty>(
+                        pose,
+                        [#(<#types as ::transflex::__private::Rod<#n>>::AXIAL_STIFFNESS),*],
+                    )
                 }
                 #single
             }

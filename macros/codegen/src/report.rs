@@ -203,6 +203,30 @@ fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
             };
             out.push_str(&(style.labelled)(&label, eq(style, e)));
         }
+        for k in 1..=n {
+            let compatibility = Equation { lhs: field(k, 0, 0, At::Base), rhs: Expr::zero() };
+            let joint = if k == 1 {
+                "base condition, link 1".to_string()
+            } else {
+                format!("compatibility at joint {k}")
+            };
+            if k > 1 || chain.base == Base::Fixed {
+                out.push_str(&(style.labelled)(&joint, eq(style, &compatibility)));
+            }
+        }
+        for k in 0..n {
+            let load = &system.static_uniform[k] + &system.static_linear[k] * Expr::sym(Sym::Coord);
+            out.push_str(&(style.labelled)(
+                &format!("steady state, link {}: static load beyond G", k + 1),
+                f(&load),
+            ));
+        }
+        for (j, b) in system.static_balance.iter().enumerate() {
+            out.push_str(&(style.labelled)(
+                &format!("steady state, tip of link {}: rigid inertia of the outer links", j + 1),
+                f(b),
+            ));
+        }
     }
     out.push_str(&(style.heading)("Parameters"));
     for (k, link) in chain.links.iter().enumerate() {
