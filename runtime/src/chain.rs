@@ -16,6 +16,8 @@
 //! chain's kinematics ([`Coupled::coefficients`]); this module assembles, solves, and searches the
 //! complex `w` plane for the zeros of the system's determinant (the free vibrations).
 
+#![allow(clippy::needless_range_loop, reason = "assembly loops index several per-link arrays together")]
+
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 
 use crate::basis::{Scalar, cubic, float, integrals, particular};
