@@ -45,13 +45,36 @@
 //! constant per named link, `Name::EQUATIONS` / `Name::EQUATIONS_LATEX` (every derived equation,
 //! then the parameters; also in the struct's documentation), and the solvers:
 //!
-//! - decoupled model, per link (`link` from 0): `link_receptance`, `link_point_receptance`,
-//!   `link_natural_frequencies`, `link_mode_shape`, `link_growth_rates`, `link_steady_state`;
-//! - for single-link chains, the chain-level `receptance`, `natural_frequencies`, `mode_shape`,
-//!   `growth_rates` and `steady_state`.
+//! - the coupled chain, whose joints transmit motion and force: `receptance`,
+//!   `point_receptance`, `natural_frequencies`, `eigenvalues`, `mode_shape`, `growth_rates`,
+//!   `critical_speed`, `steady_state`;
+//! - the seed's decoupled model, per link (`link` from 0): `link_receptance`,
+//!   `link_point_receptance`, `link_natural_frequencies`, `link_mode_shape`, `link_growth_rates`,
+//!   `link_steady_state`.
 //!
 //! Every solver takes a frozen [`Pose`], returns a [`Result`] with an [`Error`] for bad input,
 //! never allocates and never panics. The model and its derivation are in `docs/model.md`.
+//!
+//! ```
+//! transflex::chain! {
+//!     pub struct Arm {
+//!         base: fixed,
+//!         link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+//!         link fore(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
+//!     }
+//! }
+//!
+//! use transflex::{Complex, Pose};
+//! let arm = Arm::new();
+//! let pose = Pose::new([0.0, 1.0], [100.0, 0.0]); // elbow at 1 rad, turning rigidly
+//! let tip = arm.receptance(&pose, 2000.0).unwrap();
+//! let mut lambda = [Complex::new(0.0, 0.0); 3];
+//! arm.eigenvalues(&pose, &mut lambda).unwrap(); // i w: real parts ~0 in rigid rotation
+//! let critical = arm.critical_speed(&pose).unwrap();
+//! let statics = arm.steady_state(&pose).unwrap();
+//! assert!(statics.root_force[Arm::UPPER] > statics.root_force[Arm::FORE]);
+//! # let _ = (tip, critical);
+//! ```
 #![no_std]
 #![deny(missing_docs)]
 

@@ -24,7 +24,7 @@ use crate::basis::{Scalar, cubic, float, integrals, particular};
 use crate::error::finite;
 use crate::linalg::solve;
 use crate::rod::Base;
-use crate::spectrum::{Zero, zeros_in};
+use crate::spectrum::{Zero, bisect_sign_change, zeros_in};
 use crate::{Complex, Error, Pose};
 
 /// `[c0, c1, c2]`: the polynomial `c0 + c1 (i w) + c2 (i w)^2`.
@@ -396,21 +396,7 @@ where
         }
         let f_hi = det(hi);
         if f_lo.signum() != f_hi.signum() {
-            let (mut a, mut b, mut fa) = (lo, hi, f_lo);
-            for _ in 0..200 {
-                let m = 0.5 * (a + b);
-                if m <= a || m >= b {
-                    break;
-                }
-                let fm = det(m);
-                if fm.signum() == fa.signum() {
-                    a = m;
-                    fa = fm;
-                } else {
-                    b = m;
-                }
-            }
-            push(0.5 * (a + b), &mut count);
+            push(bisect_sign_change(&det, lo, hi, f_lo), &mut count);
         }
         lo = hi;
         f_lo = f_hi;
@@ -481,21 +467,7 @@ where
             return Ok(lo);
         }
         if f_lo.signum() != f_hi.signum() {
-            let (mut a, mut b, mut fa) = (lo, hi, f_lo);
-            for _ in 0..200 {
-                let m = 0.5 * (a + b);
-                if m <= a || m >= b {
-                    break;
-                }
-                let fm = at(m);
-                if fm.signum() == fa.signum() {
-                    a = m;
-                    fa = fm;
-                } else {
-                    b = m;
-                }
-            }
-            return Ok(0.5 * (a + b));
+            return Ok(bisect_sign_change(&at, lo, hi, f_lo));
         }
         lo = hi;
         f_lo = f_hi;

@@ -120,6 +120,25 @@ fn refine(
     if fa.abs() < fb.abs() { a } else { b }
 }
 
+/// The zero of the continuous real `f` in `[a, b]`, where `f(a) = fa` and `f(b)` differ in sign,
+/// by bisection to the last bit.
+pub fn bisect_sign_change(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, mut fa: f64) -> f64 {
+    for _ in 0..MAX_STEPS {
+        let m = 0.5 * (a + b);
+        if m <= a || m >= b {
+            break;
+        }
+        let fm = f(m);
+        if fm.signum() == fa.signum() {
+            a = m;
+            fa = fm;
+        } else {
+            b = m;
+        }
+    }
+    0.5 * (a + b)
+}
+
 /// One zero of a determinant in the complex `w` plane.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Zero {

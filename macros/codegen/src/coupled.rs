@@ -113,18 +113,7 @@ fn at_rest(e: &Expr) -> Expr {
 fn integrate_polynomial(e: &Expr, l: &Expr) -> Expr {
     let s = Expr::sym(Sym::Coord);
     Expr::add(e.expand().terms().into_iter().map(|t| {
-        let factors = match t.node() {
-            crate::symbolic::Node::Mul(f) => f.clone(),
-            _ => vec![t.clone()],
-        };
-        let p: i32 = factors
-            .iter()
-            .map(|f| match f.node() {
-                crate::symbolic::Node::Pow(b, n) if *b == s => *n,
-                _ if *f == s => 1,
-                _ => 0,
-            })
-            .sum();
+        let p = t.power_of(&s);
         &t * s.pow(-p) * l.pow(p + 1) / Expr::num(f64::from(p + 1))
     }))
 }
@@ -252,18 +241,7 @@ pub fn powers_of_iw(e: &Expr) -> Result<[Expr; 3], String> {
     let iw = imag_freq();
     let mut out: [Vec<Expr>; 3] = Default::default();
     for t in e.expand().terms() {
-        let factors = match t.node() {
-            crate::symbolic::Node::Mul(f) => f.clone(),
-            _ => vec![t.clone()],
-        };
-        let p: i32 = factors
-            .iter()
-            .map(|f| match f.node() {
-                crate::symbolic::Node::Pow(b, n) if *b == iw => *n,
-                _ if *f == iw => 1,
-                _ => 0,
-            })
-            .sum();
+        let p = t.power_of(&iw);
         if !(0..=2).contains(&p) {
             return Err(format!("coefficient {e:?} has a power {p} of i w"));
         }

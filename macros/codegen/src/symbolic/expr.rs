@@ -405,6 +405,19 @@ impl Expr {
         })
     }
 
+    /// The exponent of `base` among the factors of this term (`x^3 y` has `3` of `x`).
+    pub fn power_of(&self, base: &Expr) -> i32 {
+        let one = |f: &Expr| match f.node() {
+            Node::Pow(b, n) if b == base => *n,
+            _ if f == base => 1,
+            _ => 0,
+        };
+        match self.node() {
+            Node::Mul(f) => f.iter().map(one).sum(),
+            _ => one(self),
+        }
+    }
+
     /// The terms of the expanded sum (a single term if it is no sum).
     pub fn terms(&self) -> Vec<Expr> {
         match self.node() {
