@@ -396,7 +396,7 @@ where
         }
         let f_hi = det(hi);
         if f_lo.signum() != f_hi.signum() {
-            push(bisect_sign_change(&det, lo, hi, f_lo), &mut count);
+            push(bisect_sign_change(det, lo, hi, f_lo), &mut count);
         }
         lo = hi;
         f_lo = f_hi;
@@ -467,7 +467,7 @@ where
             return Ok(lo);
         }
         if f_lo.signum() != f_hi.signum() {
-            return Ok(bisect_sign_change(&at, lo, hi, f_lo));
+            return Ok(bisect_sign_change(at, lo, hi, f_lo));
         }
         lo = hi;
         f_lo = f_hi;
