@@ -234,3 +234,75 @@ fn coupled_and_decoupled_models_side_by_side() {
     // In between, the joint transmits a fraction cos(phi) of the load into link 1.
     assert!(ratio(60.0, 0.0, 2000.0) > 1.1);
 }
+
+type Spectrum<const N: usize> = fn(&Pose<N>, &mut [Complex<f64>]) -> Result<usize, Error>;
+
+/// The first four undamped eigenvalues against the FE spectrum on three meshes (elements per
+/// link; finer for short, stiff chains whose fourth mode is high) at a random pose and rates;
+/// checks the convergence and returns the error at the finest mesh.
+fn spectrum_against_fe<const N: usize>(
+    links: &[LinkParams],
+    free: bool,
+    exact: Spectrum<N>,
+    meshes: [usize; 3],
+    rng: &mut Rng,
+) -> f64 {
+    let angles: [f64; N] = core::array::from_fn(|_| rng.range(-2.5, 2.5));
+    let rates: [f64; N] = core::array::from_fn(|_| rng.range(-150.0, 150.0));
+    let mut lambda = [Complex::new(0.0, 0.0); 4];
+    assert_eq!(exact(&Pose::new(angles, rates), &mut lambda), Ok(4));
+    let errors: Vec<f64> = meshes
+        .iter()
+        .map(|&ne| {
+            let approx = fe::eigenvalues(links, free, &angles, &rates, ne);
+            lambda.iter().zip(&approx).map(|(e, a)| (e - a).norm() / e.norm()).fold(0.0, f64::max)
+        })
+        .collect();
+    for pair in errors.windows(2) {
+        assert!(pair[1] < pair[0] || pair[1] < 1e-9, "FE spectrum does not converge: {errors:?}");
+    }
+    let shown: Vec<String> = errors.iter().map(|e| format!("{e:.1e}")).collect();
+    eprintln!(
+        "  {N} link(s): FE relative eigenvalue error (first 4) at {meshes:?} elements per link: {}",
+        shown.join(" ")
+    );
+    errors[errors.len() - 1]
+}
+
+#[test]
+fn finite_element_spectra_converge_to_the_exact_eigenvalues() {
+    let mut rng = Rng(77);
+    let al = |l, a| LinkParams { e: 70e9, rho: 2700.0, a, l, eta: 0.0 };
+    let st = |e, rho, l, a| LinkParams { e, rho, a, l, eta: 0.0 };
+    let mut worst = 0.0f64;
+    worst = worst.max(spectrum_against_fe::<1>(
+        &[st(210e9, 7850.0, 0.45, 3e-5)],
+        true,
+        |p, o| DampedSingle::new().eigenvalues(p, o),
+        [8, 16, 32],
+        &mut rng,
+    ));
+    worst = worst.max(spectrum_against_fe::<2>(
+        &[al(0.55, 1.2e-4), st(210e9, 7850.0, 0.35, 4e-5)],
+        true,
+        |p, o| MixedTwo::new().eigenvalues(p, o),
+        [4, 8, 16],
+        &mut rng,
+    ));
+    worst = worst.max(spectrum_against_fe::<3>(
+        &[al(0.6, 1e-4), st(110e9, 4430.0, 0.45, 6e-5), st(210e9, 7850.0, 0.3, 2e-5)],
+        false,
+        |p, o| MixedThree::new().eigenvalues(p, o),
+        [2, 4, 8],
+        &mut rng,
+    ));
+    worst = worst.max(spectrum_against_fe::<4>(
+        &[al(0.5, 1e-4), al(0.4, 8e-5), st(200e9, 8000.0, 0.35, 3e-5), st(120e9, 4500.0, 0.25, 2e-5)],
+        false,
+        |p, o| MixedFour::new().eigenvalues(p, o),
+        [2, 4, 8],
+        &mut rng,
+    ));
+    eprintln!("coupled eigenvalues vs FE (finest meshes): worst relative difference {worst:.1e}");
+    assert!(worst < 1e-6, "{worst:e}");
+}

@@ -141,44 +141,6 @@ fn the_free_chains_drift_and_its_relative_rate_make_complex_eigenvalues() {
     );
 }
 
-#[path = "support/fe.rs"]
-mod fe;
-
-transflex::chain! {
-    pub struct MixedThree {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
-        link(E = 110e9, rho = 4430.0, A = 6e-5, l = 0.45),
-        link(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3),
-    }
-}
-
-#[test]
-fn finite_element_spectra_converge_to_the_exact_eigenvalues() {
-    let links = [
-        fe::LinkParams { e: 70e9, rho: 2700.0, a: 1e-4, l: 0.6, eta: 0.0 },
-        fe::LinkParams { e: 110e9, rho: 4430.0, a: 6e-5, l: 0.45, eta: 0.0 },
-        fe::LinkParams { e: 210e9, rho: 7850.0, a: 2e-5, l: 0.3, eta: 0.0 },
-    ];
-    let mut worst = 0.0f64;
-    for (angles, rates) in [([0.3, 1.1, -0.8], [150.0, 0.0, 0.0]), ([0.0, 0.7, 2.0], [100.0, 60.0, -40.0])] {
-        let mut exact = [Complex::new(0.0, 0.0); 4];
-        MixedThree::new().eigenvalues(&Pose::new(angles, rates), &mut exact).unwrap();
-        let mut previous = f64::INFINITY;
-        for elements in [2, 4, 8] {
-            let approx = fe::eigenvalues(&links, false, &angles, &rates, elements);
-            let err = exact.iter().zip(&approx).map(|(e, a)| (e - a).norm() / e.norm()).fold(0.0, f64::max);
-            eprintln!(
-                "  rates {rates:?}, {elements} cubic elements per link: worst relative eigenvalue error {err:.1e}"
-            );
-            assert!(err < previous || err < 1e-9, "no convergence: {err:e} after {previous:e}");
-            previous = err;
-        }
-        worst = worst.max(previous);
-    }
-    assert!(worst < 1e-6, "{worst:e}");
-}
-
 #[test]
 fn steady_state_of_collinear_links_is_the_long_rods_and_of_an_elbow_a_tip_mass_rods() {
     let (ea, long) = (70e9 * 1e-4, 1.6);
