@@ -102,33 +102,26 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     )?;
     written.push(path);
 
-    // Campbell diagram: the first natural frequencies against the rigid rotation rate, with the
+    // Campbell diagrams: the first natural frequencies against the rigid rotation rate, with the
     // critical speed at which the first one reaches zero.
-    let bent = [0.0, PI / 3.0];
-    let critical = TwoLink::new().critical_speed(&Pose::new(bent, [0.0, 0.0]))?;
-    let rates: Vec<f64> = (0..=60).map(|i| 0.98 * critical * i as f64 / 60.0).collect();
-    let mut campbell: Vec<Series> =
-        (0..4).map(|n| Series { label: format!("mode {}", n + 1), points: Vec::new() }).collect();
-    for &rate in &rates {
-        let mut w = [0.0; 4];
-        TwoLink::new().natural_frequencies(&Pose::rigid(bent, rate), &mut w)?;
-        for (series, w) in campbell.iter_mut().zip(w) {
-            series.points.push((rate, w));
-        }
-    }
-    let top = campbell.iter().flat_map(|s| s.points.iter().map(|p| p.1)).fold(0.0, f64::max);
-    campbell.push(Series {
-        label: format!("critical speed {critical:.0} rad/s"),
-        points: vec![(critical, 0.0), (critical, top)],
-    });
+    let bent2 = [0.0, PI / 3.0];
+    let critical = TwoLink::new().critical_speed(&Pose::new(bent2, [0.0; 2]))?;
     let path = out.join("two_link_campbell.svg");
-    line_chart(
+    campbell(
         &path,
         "Two-link arm, elbow 60 deg, turning rigidly: Campbell diagram",
-        "rotation rate Omega, rad/s",
-        "natural frequency, rad/s",
-        Scale::Linear,
-        &campbell,
+        critical,
+        &|rate, w| TwoLink::new().natural_frequencies(&Pose::rigid(bent2, rate), w),
+    )?;
+    written.push(path);
+    let bent3 = [0.0, PI / 3.0, -PI / 4.0];
+    let critical = ThreeLink::new().critical_speed(&Pose::new(bent3, [0.0; 3]))?;
+    let path = out.join("three_link_campbell.svg");
+    campbell(
+        &path,
+        "Three-link arm, elbows 60 and -45 deg, turning rigidly: Campbell diagram",
+        critical,
+        &|rate, w| ThreeLink::new().natural_frequencies(&Pose::rigid(bent3, rate), w),
     )?;
     written.push(path);
 
@@ -159,30 +152,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     )?;
     written.push(path);
 
-    // Mode shapes drawn along the chain: each link's own axial field, base to tip, at s measured
-    // along the whole chain (real part; the modes are real for rigid rotation).
-    let pose = Pose::rigid([0.0, PI / 3.0], 500.0);
-    let lengths = [1.0, 0.6];
-    let mut shapes = Vec::new();
-    for mode in 0..3 {
-        let mut points = Vec::new();
-        for (link, &l) in lengths.iter().enumerate() {
-            let offset: f64 = lengths[..link].iter().sum();
-            for i in 0..=50 {
-                let s = l * i as f64 / 50.0;
-                points.push((offset + s, TwoLink::new().mode_shape(&pose, mode, link, s)?.re));
-            }
-        }
-        shapes.push(Series { label: format!("mode {}", mode + 1), points });
-    }
+    // Mode shapes drawn along the chain.
     let path = out.join("two_link_mode_shapes.svg");
-    line_chart(
+    let pose = Pose::rigid(bent2, 500.0);
+    mode_shapes(
         &path,
-        "Two-link arm, elbow 60 deg, Omega = 500 rad/s: mode shapes along the chain",
-        "arc length along the chain, m (joint at 1.0)",
-        "own axial field U_i(s), largest tip = 1",
-        Scale::Linear,
-        &shapes,
+        "Two-link arm, elbow 60 deg, Omega = 500 rad/s: mode shapes",
+        &[1.0, 0.6],
+        &|mode, link, s| TwoLink::new().mode_shape(&pose, mode, link, s),
+    )?;
+    written.push(path);
+    let path = out.join("three_link_mode_shapes.svg");
+    let pose = Pose::rigid(bent3, 500.0);
+    mode_shapes(
+        &path,
+        "Three-link arm, Omega = 500 rad/s: mode shapes",
+        &[1.0, 0.7, 0.3],
+        &|mode, link, s| ThreeLink::new().mode_shape(&pose, mode, link, s),
     )?;
     written.push(path);
 
@@ -199,4 +185,63 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         println!("  {}", p.display());
     }
     Ok(())
+}
+
+/// Natural frequencies of a chain turning rigidly at a rate, written into the slice.
+type Frequencies<'a> = &'a dyn Fn(f64, &mut [f64]) -> Result<usize, Error>;
+
+/// The first four natural frequencies against the rigid rotation rate up to the critical speed,
+/// which is marked.
+fn campbell(
+    path: &std::path::Path,
+    title: &str,
+    critical: f64,
+    frequencies: Frequencies,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let mut series: Vec<Series> =
+        (0..4).map(|n| Series { label: format!("mode {}", n + 1), points: Vec::new() }).collect();
+    for i in 0..=60 {
+        let rate = 0.98 * critical * i as f64 / 60.0;
+        let mut w = [0.0; 4];
+        frequencies(rate, &mut w)?;
+        for (s, w) in series.iter_mut().zip(w) {
+            s.points.push((rate, w));
+        }
+    }
+    let top = series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).fold(0.0, f64::max);
+    series.push(Series {
+        label: format!("critical speed {critical:.0} rad/s"),
+        points: vec![(critical, 0.0), (critical, top)],
+    });
+    line_chart(path, title, "rotation rate Omega, rad/s", "natural frequency, rad/s", Scale::Linear, &series)
+}
+
+/// The first three modes drawn along the chain: each link's own axial field (real part; the
+/// modes are real for rigid rotation) against the arc length from the base.
+fn mode_shapes(
+    path: &std::path::Path,
+    title: &str,
+    lengths: &[f64],
+    shape: &dyn Fn(usize, usize, f64) -> Result<Complex<f64>, Error>,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let mut series = Vec::new();
+    for mode in 0..3 {
+        let mut points = Vec::new();
+        for (link, &l) in lengths.iter().enumerate() {
+            let offset: f64 = lengths[..link].iter().sum();
+            for i in 0..=50 {
+                let s = l * i as f64 / 50.0;
+                points.push((offset + s, shape(mode, link, s)?.re));
+            }
+        }
+        series.push(Series { label: format!("mode {}", mode + 1), points });
+    }
+    line_chart(
+        path,
+        title,
+        "arc length along the chain from the base, m",
+        "own axial field U_i(s), largest tip = 1",
+        Scale::Linear,
+        &series,
+    )
 }
