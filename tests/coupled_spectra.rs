@@ -125,6 +125,9 @@ fn the_free_chains_drift_and_its_relative_rate_make_complex_eigenvalues() {
         let want = ((C * (n + 1) as f64 * PI).powi(2) - 2500.0).sqrt();
         assert!((got - want).abs() < TOL * want, "{got} vs {want}");
     }
+    // Its first elastic mode stops oscillating where (c pi / 1 m)^2 = Omega^2.
+    let critical = FreePair::new().critical_speed(&Pose::rigid([0.0, 0.0], 0.0)).unwrap();
+    assert!((critical - PI * C).abs() < TOL * critical, "{critical}");
     // A bent elbow with a relative joint rate: the frozen system is not conservative; its
     // eigenvalues leave the imaginary axis, the more so the faster the joint turns.
     let mut slow = [Complex::new(0.0, 0.0); 2];
