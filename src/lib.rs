@@ -94,3 +94,8 @@ pub mod __private {
     pub use transflex_runtime::chain::{self, Coefficients, Coupled};
     pub use transflex_runtime::rod::{self, Base, Rod};
 }
+
+/// The README's example, compiled and run as a doctest.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctest;
