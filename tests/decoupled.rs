@@ -89,3 +89,18 @@ fn three_links_with_a_free_base_and_named_indices() {
         Err(Error::LinkOutOfRange { link: 3, links: 3 })
     ));
 }
+
+transflex::chain! {
+    /// A raw identifier as a link name: its constant is the unraw'd name in capitals.
+    pub struct RawName {
+        link r#fn(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+    }
+}
+
+#[test]
+fn raw_link_names_make_plain_constants_and_the_base_defaults_to_fixed() {
+    assert_eq!(RawName::FN, 0);
+    let mut rates = [0.0; 1];
+    // Fixed by default: no drift mode.
+    assert_eq!(RawName::new().growth_rates(&Pose::new([0.0], [10.0]), &mut rates), Ok(0));
+}

@@ -250,7 +250,8 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
     let struct_doc = format!("\n\n# Derived equations\n\n```text\n{text}```\n");
     let link_consts = chain.links.iter().enumerate().filter_map(|(k, l)| {
         l.name.as_ref().map(|id| {
-            let c = format_ident!("{}", id.to_string().to_uppercase(), span = id.span());
+            // Validated to be an identifier by `model::validate`.
+            let c = syn::Ident::new(&crate::model::constant_name(id), id.span());
             let doc = format!("Index of link `{id}` (link {} from the base).", k + 1);
             let k = Literal::usize_unsuffixed(k);
             quote! { #[doc = #doc] pub const #c: usize = #k; }

@@ -108,8 +108,13 @@ pub fn validate(decl: ChainDecl) -> syn::Result<Chain> {
     let mut seen: Vec<String> = Vec::new();
     for link in &decl.links {
         if let Some(name) = &link.name {
-            let upper = name.to_string().to_uppercase();
-            if seen.contains(&upper) {
+            let upper = constant_name(name);
+            if syn::parse_str::<Ident>(&upper).is_err() {
+                errors.push(
+                    name.span(),
+                    format!("link name `{name}` does not give a constant name (`{upper}`)"),
+                );
+            } else if seen.contains(&upper) {
                 errors.push(name.span(), format!("duplicate link name `{name}`"));
             } else if RESERVED.contains(&upper.as_str()) {
                 errors.push(name.span(), format!("link name `{name}` would shadow the generated `{upper}`"));
@@ -171,6 +176,11 @@ fn validate_link(decl: &LinkDecl, errors: &mut Errors) -> Link {
         l: values[3].unwrap_or(1.0),
         eta: values[4].unwrap_or(0.0),
     }
+}
+
+/// The index constant a link name becomes: `upper` -> `UPPER` (raw identifiers unraw'd).
+pub fn constant_name(name: &Ident) -> String {
+    syn::ext::IdentExt::unraw(name).to_string().to_uppercase()
 }
 
 /// The closest known key by edit distance, when it is close.
