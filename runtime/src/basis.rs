@@ -171,13 +171,25 @@ impl Scalar for Complex<f64> {
     }
 }
 
+/// `sum_{n < TERMS} (-x)^n / (first + 2n)!`, by Horner: every small-argument series of the basis
+/// and its particular solutions has this form (`C: first 0`, `S: 1`, `D: 2`, `E, int D: 3`,
+/// `int E: 4`).
+#[inline]
+fn factorial_series<T: Scalar, const TERMS: usize>(x: T, first: u32) -> T {
+    let mut coefficients = [0.0; TERMS];
+    let mut c = (1..=first).fold(1.0, |acc, k| acc / f64::from(k));
+    for (n, slot) in coefficients.iter_mut().enumerate() {
+        *slot = c;
+        let m = first + 2 * n as u32;
+        c = -c / f64::from((m + 1) * (m + 2));
+    }
+    coefficients.iter().rev().fold(T::real(0.0), |acc, &c| acc * x + T::real(c))
+}
+
 /// `C = 1 - x/2 + x^2/24 - x^3/720`, `S = (s/l)(1 - x/6 + x^2/120 - x^3/5040)` with `x = z s^2`.
 #[inline]
 fn series<T: Scalar>(x: T, s_over_l: f64) -> (T, T) {
-    let one = T::real(1.0);
-    let c = one - x * (1.0 / 2.0) + x * x * (1.0 / 24.0) - x * x * x * (1.0 / 720.0);
-    let s = (one - x * (1.0 / 6.0) + x * x * (1.0 / 120.0) - x * x * x * (1.0 / 5040.0)) * s_over_l;
-    (c, s)
+    (factorial_series::<T, 4>(x, 0), factorial_series::<T, 4>(x, 1) * s_over_l)
 }
 
 /// Principal square root of a complex number, without cancellation: the larger of the two
@@ -229,20 +241,15 @@ pub fn particular<T: Scalar>(z: T, l: f64, s: f64, basis_s: T) -> (T, T) {
 /// its integral over `[0, l]`, `(l^2/2 - D(l)) / z` (series `l^4/24 - z l^6/720 + ...`).
 #[inline]
 pub fn cubic<T: Scalar>(z: T, l: f64, s: f64, basis_s: T, d_l: T) -> (T, T) {
-    let one = T::real(1.0);
     let x = z * (s * s);
     let e = if x.magnitude() < 1e-2 {
-        (one * (1.0 / 6.0) - x * (1.0 / 120.0) + x * x * (1.0 / 5040.0) - x * x * x * (1.0 / 362880.0)
-            + x * x * x * x * (1.0 / 39916800.0))
-            * (s * s * s)
+        factorial_series::<T, 5>(x, 3) * (s * s * s)
     } else {
         (T::real(s) - basis_s * l) / z
     };
     let y = z * (l * l);
     let int_e = if y.magnitude() < 1e-2 {
-        (one * (1.0 / 24.0) - y * (1.0 / 720.0) + y * y * (1.0 / 40320.0) - y * y * y * (1.0 / 3628800.0)
-            + y * y * y * y * (1.0 / 479001600.0))
-            * (l * l * l * l)
+        factorial_series::<T, 5>(y, 4) * (l * l * l * l)
     } else {
         (T::real(0.5 * l * l) - d_l) / z
     };
@@ -255,11 +262,7 @@ pub fn cubic<T: Scalar>(z: T, l: f64, s: f64, basis_s: T, d_l: T) -> (T, T) {
 pub fn integrals<T: Scalar>(z: T, l: f64, (_, s): (T, T), d_tip: T) -> (T, T, T) {
     let x = z * (l * l);
     let int_d = if x.magnitude() < 1e-2 {
-        // l^3 (1/6 - x/120 + x^2/5040 - x^3/362880 + x^4/39916800)
-        let one = T::real(1.0);
-        (one * (1.0 / 6.0) - x * (1.0 / 120.0) + x * x * (1.0 / 5040.0) - x * x * x * (1.0 / 362880.0)
-            + x * x * x * x * (1.0 / 39916800.0))
-            * (l * l * l)
+        factorial_series::<T, 5>(x, 3) * (l * l * l)
     } else {
         (T::real(1.0) - s) * l / z
     };
@@ -284,6 +287,20 @@ mod tests {
             };
             assert!((c - ce).abs() < 1e-13 && (sb - se).abs() < 1e-13, "z = {z}");
         }
+    }
+
+    #[test]
+    fn factorial_series_are_the_taylor_coefficients() {
+        let x = 0.37;
+        assert!(
+            (factorial_series::<f64, 4>(x, 0) - (1.0 - x / 2.0 + x * x / 24.0 - x * x * x / 720.0)).abs()
+                < 1e-15
+        );
+        let want =
+            1.0 / 24.0 - x / 720.0 + x * x / 40320.0 - x * x * x / 3628800.0 + x * x * x * x / 479001600.0;
+        assert!((factorial_series::<f64, 5>(x, 4) - want).abs() < 1e-17);
+        // cos(k s) = C: the 4-term series at x = (k s)^2 = 1e-6 is exact to roundoff.
+        assert!((factorial_series::<f64, 4>(1e-6, 0) - (1e-3f64).cos()).abs() < 1e-16);
     }
 
     #[test]
