@@ -71,6 +71,13 @@ fn collinear_equal_links_vibrate_as_one_long_rod() {
             assert!((got - want).abs() < TOL * want, "Omega {omega}, mode {n}: {got} vs {want}");
         }
     }
+    // Many at once: the search region is sized to hold them all, none missed at the top.
+    let mut many = [0.0; 80];
+    assert_eq!(EqualPair::new().natural_frequencies(&Pose::at_rest(), &mut many), Ok(80));
+    for (n, got) in many.iter().enumerate() {
+        let want = C * (2 * n + 1) as f64 * PI / (2.0 * long);
+        assert!((got - want).abs() < TOL * want, "mode {n} of 80: {got} vs {want}");
+    }
     let critical = EqualPair::new().critical_speed(&Pose::new([0.3, 0.0], [0.0, 0.0])).unwrap();
     assert!((critical - PI * C / (2.0 * long)).abs() < TOL * critical, "{critical}");
     // The first mode of the long rod, seen on link 1 and normalised by the larger tip value:
@@ -183,4 +190,31 @@ fn steady_state_of_collinear_links_is_the_long_rods_and_of_an_elbow_a_tip_mass_r
     assert!(matches!(past, Err(transflex::Error::PastCriticalSpeed { .. })), "{past:?}");
     let drifting = FreePair::new().steady_state(&Pose::rigid([0.0, 0.0], 10.0));
     assert!(matches!(drifting, Err(transflex::Error::FreeBaseDrift { .. })));
+}
+
+transflex::chain! {
+    /// Link 2 (pi/2 m, A chosen so that alpha tan(alpha) = m1/m2 at alpha = 1): at a right-angle
+    /// elbow at rest, link 1's first tip-mass frequency and link 2's first fixed-free frequency
+    /// are both exactly c (rad/s): a coincident pair.
+    pub struct CoincidentElbow {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        link(E = 70e9, rho = 2700.0, A = 4.087688549950185e-5, l = core::f64::consts::FRAC_PI_2),
+    }
+}
+
+#[test]
+fn a_coincident_pair_of_frequencies_is_found_twice() {
+    let mut w = [0.0; 6];
+    let pose = Pose::new([0.0, PI / 2.0], [0.0, 0.0]);
+    assert_eq!(CoincidentElbow::new().natural_frequencies(&pose, &mut w), Ok(6));
+    // The union of the tip-mass rod (alpha tan alpha = tan 1, w = alpha c / 1 m) and the
+    // fixed-free rod of pi/2 m (w = (2n + 1) c).
+    let mut want: Vec<f64> = tip_mass_roots(1.0f64.tan(), 6).into_iter().map(|a| a * C).collect();
+    want.extend((0..6).map(|n| (2 * n + 1) as f64 * C));
+    want.sort_by(f64::total_cmp);
+    assert!((want[0] - C).abs() < 1e-9 * C && (want[1] - C).abs() < 1e-9 * C, "{want:?}");
+    for (n, (got, want)) in w.iter().zip(&want).enumerate() {
+        assert!((got - want).abs() < 1e-7 * want, "mode {n}: {got} vs {want}");
+    }
 }

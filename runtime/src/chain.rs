@@ -24,7 +24,7 @@ use crate::basis::{Scalar, cubic, float, integrals, particular};
 use crate::error::finite;
 use crate::linalg::solve;
 use crate::rod::Base;
-use crate::spectrum::{Zero, bisect_sign_change, zeros_in};
+use crate::spectrum::{bisect_sign_change, zeros_in};
 use crate::{Complex, Error, Pose};
 
 /// `[c0, c1, c2]`: the polynomial `c0 + c1 (i w) + c2 (i w)^2`.
@@ -280,37 +280,52 @@ fn imaginary_bound<const N: usize>(pose: &Pose<N>, scale: f64) -> f64 {
     2.0 * rates + 2.0 * float::sqrt(accelerations) + 1e-3 * scale
 }
 
+/// The least distance, as a fraction of the spectral scale, between the real axis and the
+/// horizontal edges of the complex search.
+const EDGE_CLEARANCE: f64 = 0.02;
+
 /// The complex search keeps this fraction of the spectral scale off the imaginary axis, where
 /// the non-oscillatory modes lie ([`growth_rates`] finds those).
 const AXIS_MARGIN: f64 = 1e-7;
 
-/// Every zero of the undamped determinant with `delta <= Re w <= reach`, `|Im w| <= bound`,
-/// multiplicities repeated, into `out`; returns how many there are (at most `out.len()` kept)
-/// and how many of them are oscillatory (all of them: the imaginary axis, where the
-/// non-oscillatory modes lie, is left to [`growth_rates`]).
+/// The oscillatory free vibrations: every zero of the undamped determinant with
+/// `delta <= Re w <= reach`, `|Im w| <= bound`, multiplicities repeated, into `out` sorted by
+/// `Re w`; `reach` is sized so that between `wanted` and `out.len()` zeros are inside (doubled
+/// until enough, bisected back where too many), so `out` holds all of them and thus the lowest.
+/// Returns how many there are. (The imaginary axis, where the non-oscillatory modes lie, is left
+/// to [`growth_rates`].)
 fn free_vibrations<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
-    wanted_oscillatory: usize,
-    out: &mut [Zero],
-) -> Result<(usize, usize), Error>
+    wanted: usize,
+    out: &mut [Complex<f64>],
+) -> Result<usize, Error>
 where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {
     pose.check()?;
     let co = Ch::coefficients(pose);
     let scale = spectral_scale::<N, Ch>(&co);
-    let bound = imaginary_bound(pose, scale);
+    // Zeros near the real axis stay at least `bound` from the horizontal edges; the edges are
+    // sampled four times per that distance, so no pair of zeros slips between two samples.
+    let bound = imaginary_bound(pose, scale).max(EDGE_CLEARANCE * scale);
+    let step = 0.25 * bound;
     let delta = AXIS_MARGIN * scale;
     let det = |w: Complex<f64>| determinant::<N, D, Ch>(&co, w);
-    // Reach far enough along Re w for the wanted oscillatory zeros (doubling); the odd factor
-    // keeps the edge off the regularly spaced frequencies of uniform chains.
-    let mut reach = scale * (wanted_oscillatory as f64 + 1.5) * 1.073_1;
-    for _ in 0..40 {
-        let (found, oscillatory) = zeros_in(&det, (delta, reach), (-bound, bound), 0.0, out)?;
-        if oscillatory >= wanted_oscillatory || found > out.len() {
-            return Ok((found, oscillatory));
+    // Reach far enough along Re w for the wanted zeros (doubling); the odd factor keeps the
+    // edge off the regularly spaced frequencies of uniform chains.
+    let mut reach = scale * (wanted as f64 + 1.5) * 1.073_1;
+    let (mut too_few, mut too_many) = (delta, f64::INFINITY);
+    for _ in 0..60 {
+        let found = zeros_in(&det, (delta, reach), (-bound, bound), step, out)?;
+        if found >= wanted && found <= out.len() {
+            return Ok(found);
         }
-        reach *= 2.0;
+        if found < wanted {
+            too_few = reach;
+        } else {
+            too_many = reach;
+        }
+        reach = if too_many.is_finite() { 0.5 * (too_few + too_many) } else { 2.0 * reach };
     }
     Err(Error::NoConvergence)
 }
@@ -346,15 +361,11 @@ where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {
     let wanted = out.len().min(MAX_ZEROS - 8);
-    let mut zeros = [Zero::default(); MAX_ZEROS];
-    let (found, _) = free_vibrations::<N, D, Ch>(pose, wanted, &mut zeros)?;
-    let mut written = 0;
-    for z in zeros[..found.min(MAX_ZEROS)].iter().filter(|z| z.oscillatory) {
-        if written == out.len() {
-            break;
-        }
-        out[written] = Complex::new(-z.w.im, z.w.re);
-        written += 1;
+    let mut zeros = [Complex::new(0.0, 0.0); MAX_ZEROS];
+    let found = free_vibrations::<N, D, Ch>(pose, wanted, &mut zeros)?;
+    let written = found.min(wanted);
+    for (o, w) in out.iter_mut().zip(&zeros[..written]) {
+        *o = Complex::new(-w.im, w.re);
     }
     Ok(written)
 }

@@ -139,15 +139,6 @@ pub fn bisect_sign_change(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, mut fa
     0.5 * (a + b)
 }
 
-/// One zero of a determinant in the complex `w` plane.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Zero {
-    /// Where it is.
-    pub w: Complex<f64>,
-    /// `Re w` beyond the non-oscillatory band.
-    pub oscillatory: bool,
-}
-
 /// A rectangle `[re.0, re.1] x [im.0, im.1]` of the complex plane.
 #[derive(Clone, Copy, Debug)]
 struct Rect {
@@ -211,22 +202,25 @@ fn phase_change(
     Some(phase_change(f, a, m, fa, fm, depth - 1)? + phase_change(f, m, b, fm, fb, depth - 1)?)
 }
 
-/// The number of zeros of the analytic `f` inside `r` (the winding number of `f` along its edge).
-fn count(f: &impl Fn(Complex<f64>) -> Complex<f64>, r: &Rect) -> Option<usize> {
+/// The number of zeros of the analytic `f` inside `r` (the winding number of `f` along its edge),
+/// sampling each edge at least every `step` before refining adaptively: two zeros passed between
+/// two samples would turn the phase by a full turn and go unseen, so `step` must be below the
+/// distance of the zeros from the edges that the caller keeps.
+fn count(f: &impl Fn(Complex<f64>) -> Complex<f64>, r: &Rect, step: f64) -> Option<usize> {
     let corners = [
         Complex::new(r.re.0, r.im.0),
         Complex::new(r.re.1, r.im.0),
         Complex::new(r.re.1, r.im.1),
         Complex::new(r.re.0, r.im.1),
     ];
-    const SEGMENTS: usize = 16;
     let mut total = 0.0;
     for e in 0..4 {
         let (p, q) = (corners[e], corners[(e + 1) % 4]);
+        let segments = (Scalar::magnitude(q - p) / step).clamp(16.0, 1e6) as usize;
         let mut a = p;
         let mut fa = f(a);
-        for i in 1..=SEGMENTS {
-            let b = p + (q - p) * (i as f64 / SEGMENTS as f64);
+        for i in 1..=segments {
+            let b = p + (q - p) * (i as f64 / segments as f64);
             let fb = f(b);
             if !(fb.re.is_finite() && fb.im.is_finite()) || Scalar::magnitude(fb) == 0.0 {
                 return None;
@@ -272,22 +266,22 @@ fn newton(
 }
 
 /// Every zero (with multiplicity) of the analytic `f` in `re x im`, sorted by `Re w`, into `out`;
-/// `Re w > band` marks a zero oscillatory. Returns how many zeros there are (more than
-/// `out.len()` means `out` holds only the first ones found) and how many are oscillatory.
+/// returns how many zeros there are (more than `out.len()` means `out` holds only some of them:
+/// the caller sizes the rectangle). Edges are first sampled every `step` (see [`count`]).
 pub fn zeros_in(
     f: &impl Fn(Complex<f64>) -> Complex<f64>,
     re: (f64, f64),
     im: (f64, f64),
-    band: f64,
-    out: &mut [Zero],
-) -> Result<(usize, usize), Error> {
+    step: f64,
+    out: &mut [Complex<f64>],
+) -> Result<usize, Error> {
     let scale = (re.1 - re.0).abs().max((im.1 - im.0).abs());
     let tiny = 1e-10 * scale;
     // A rectangle whose edge passes through a zero is enlarged a little and tried again.
     let mut whole = Rect { re, im };
     let mut total = None;
     for k in 0..8 {
-        total = count(f, &whole);
+        total = count(f, &whole, step);
         if total.is_some() {
             break;
         }
@@ -319,7 +313,7 @@ pub fn zeros_in(
             if let Some(w) = newton(f, c, step, scale) {
                 if r.contains(w) {
                     if found < out.len() {
-                        out[found] = Zero { w, oscillatory: w.re > band };
+                        out[found] = w;
                     }
                     found += 1;
                     continue;
@@ -330,7 +324,7 @@ pub fn zeros_in(
             // A multiple zero (or a cluster closer than the resolution): its centre, n times.
             for _ in 0..n {
                 if found < out.len() {
-                    out[found] = Zero { w: r.center(), oscillatory: r.center().re > band };
+                    out[found] = r.center();
                 }
                 found += 1;
             }
@@ -339,7 +333,7 @@ pub fn zeros_in(
         // A cut through (or too near) a zero cannot be counted: cut elsewhere.
         let split = [0.513_7, 0.461_1, 0.557_3, 0.389_9].iter().find_map(|&cut| {
             let (first, second) = r.halves(cut);
-            count(f, &first).map(|n1| (first, second, n1))
+            count(f, &first, step).map(|n1| (first, second, n1))
         });
         let (first, second, n1) = split.ok_or(Error::NoConvergence)?;
         if n1 > n {
@@ -353,9 +347,8 @@ pub fn zeros_in(
         top += 2;
     }
     let kept = found.min(out.len());
-    out[..kept].sort_unstable_by(|a, b| a.w.re.total_cmp(&b.w.re));
-    let oscillatory = out[..kept].iter().filter(|z| z.oscillatory).count();
-    Ok((found, oscillatory))
+    out[..kept].sort_unstable_by(|a, b| a.re.total_cmp(&b.re));
+    Ok(found)
 }
 
 #[cfg(test)]
@@ -390,9 +383,8 @@ mod tests {
             Complex::new(-0.5, 0.0),
         ];
         let f = |w: Complex<f64>| roots.iter().fold(Complex::new(1.0, 0.0), |acc, r| acc * (w - r));
-        let mut out = [Zero::default(); 8];
-        let (found, oscillatory) = zeros_in(&f, (-0.1, 4.0), (-4.0, 4.0), 0.01, &mut out).unwrap();
-        assert_eq!((found, oscillatory), (5, 3));
+        let mut out = [Complex::new(0.0, 0.0); 8];
+        assert_eq!(zeros_in(&f, (-0.1, 4.0), (-4.0, 4.0), 0.05, &mut out), Ok(5));
         let want = [
             Complex::new(0.0, 3.0),
             Complex::new(0.0, 3.0),
@@ -400,7 +392,7 @@ mod tests {
             Complex::new(2.0, -0.5),
             Complex::new(2.0, 0.5),
         ];
-        let mut got: [Complex<f64>; 5] = core::array::from_fn(|i| out[i].w);
+        let mut got: [Complex<f64>; 5] = core::array::from_fn(|i| out[i]);
         got.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
         for (g, w) in got.iter().zip(want) {
             assert!(Scalar::magnitude(g - w) < 1e-8, "{g} vs {w}");
