@@ -337,6 +337,8 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
             __private: (),
         }
 
+        // Folded parameter values can be digits of a well-known constant (l = FRAC_PI_2).
+        #[allow(clippy::approx_constant)]
         const _: () = {
             #(#impls)*
             #coupled
