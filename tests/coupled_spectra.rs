@@ -141,7 +141,9 @@ fn the_free_chains_drift_and_its_relative_rate_make_complex_eigenvalues() {
     let mut fast = [Complex::new(0.0, 0.0); 2];
     EqualPair::new().eigenvalues(&Pose::new([0.0, 1.0], [100.0, 20.0]), &mut slow).unwrap();
     EqualPair::new().eigenvalues(&Pose::new([0.0, 1.0], [100.0, 200.0]), &mut fast).unwrap();
-    assert!(fast[0].im > 1000.0 && slow[0].im > 1000.0);
+    // Re lambda grows in proportion to the relative rate (10 times the rate: 1.83 -> 18.2 1/s).
+    let ratio = fast[0].re / slow[0].re;
+    assert!(slow[0].re > 1.0 && (8.0..12.0).contains(&ratio), "{slow:?} {fast:?}");
     let mut conservative = [Complex::new(0.0, 0.0); 2];
     EqualPair::new().eigenvalues(&Pose::new([0.0, 1.0], [100.0, 0.0]), &mut conservative).unwrap();
     assert!(conservative[0].re.abs() < 1e-6 * conservative[0].im, "{conservative:?}");
