@@ -79,12 +79,13 @@
 #![deny(missing_docs)]
 
 pub use transflex_macros::chain;
-pub use transflex_runtime::chain::ChainSteadyState;
-pub use transflex_runtime::{Complex, Error, Pose, SteadyState};
+pub use transflex_runtime::{
+    Complex, Error, Link, LinkSteadyState, MAX_MODES, Modes, Point, Pose, SteadyState,
+};
 
 /// The names a user of generated chains needs.
 pub mod prelude {
-    pub use crate::{ChainSteadyState, Complex, Error, Pose, SteadyState, chain};
+    pub use crate::{Complex, Error, Link, LinkSteadyState, MAX_MODES, Modes, Point, Pose, SteadyState, chain};
 }
 
 /// What generated code calls; not a public API.
@@ -92,7 +93,7 @@ pub mod prelude {
 pub mod __private {
     pub use transflex_runtime::basis::float;
     pub use transflex_runtime::chain::{self, Coefficients, Coupled};
-    pub use transflex_runtime::rod::{self, Base, Rod};
+    pub use transflex_runtime::rod::{self, Rod};
 }
 
 /// The README's example, compiled and run as a doctest.

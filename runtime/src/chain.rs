@@ -21,11 +21,13 @@
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 
 use crate::basis::{Scalar, cubic, float, integrals, particular};
-use crate::error::finite;
+use crate::error::check_frequency;
 use crate::linalg::solve;
-use crate::rod::Base;
+use crate::modes::{LinkField, MAX_MODES, Modes, normalise};
+use crate::rod::{self, Rod, end_is_free};
 use crate::spectrum::{bisect_sign_change, zeros_in};
-use crate::{Complex, Error, Pose};
+use crate::steady::{LinkSteadyState, SteadyState};
+use crate::{Complex, Error, Point, Pose};
 
 /// `[c0, c1, c2]`: the polynomial `c0 + c1 (i w) + c2 (i w)^2`.
 pub type Poly = [f64; 3];
@@ -70,12 +72,20 @@ pub trait Coupled<const N: usize> {
     const BASE: [[f64; 2]; N];
     /// Link lengths, m.
     const LENGTH: [f64; N];
+    /// Axial stiffnesses `E_k A_k`, N.
+    const AXIAL_STIFFNESS: [f64; N];
     /// Loss factors.
     const LOSS_FACTOR: [f64; N];
-    /// How link 1's base is held.
-    const BASE_KIND: Base;
+    /// The first link as a rod. A chain of one link is that rod (the same derived equations):
+    /// every solver then takes the rod's path, the one routing policy for `N = 1`.
+    type FirstLink: Rod<N>;
     /// The derived coefficients at a pose.
     fn coefficients(pose: &Pose<N>) -> Coefficients<N>;
+}
+
+/// Whether the chain's base slides along its guide (read off the derived base functional).
+const fn base_slides<const N: usize, Ch: Coupled<N>>() -> bool {
+    end_is_free(Ch::BASE[0][0])
 }
 
 /// The assembled system at one `w` and the per-link quantities the fields are built from.
@@ -155,41 +165,23 @@ fn assemble<const N: usize, const D: usize, Ch: Coupled<N>>(
     System { m, rhs, z, g, tip, d_tip, int_d: ints.map(|i| i.2) }
 }
 
-/// The solved fields: `U_k(s) = a_k C(s) + b_k S(s) + G_k D(s)`.
+/// The solved fields `U_k(s) = a_k C(s) + b_k S(s) + G_k D(s)` and the tip values `T_k`.
 struct Fields<const N: usize> {
-    z: [Complex<f64>; N],
-    a: [Complex<f64>; N],
-    b: [Complex<f64>; N],
-    load: [Complex<f64>; N],
+    links: [LinkField; N],
     tips: [Complex<f64>; N],
 }
 
 impl<const N: usize> Fields<N> {
     fn from_solution<const D: usize>(sys: &System<N, D>, x: &[Complex<f64>; D]) -> Self {
         let tips: [Complex<f64>; N] = core::array::from_fn(|k| x[2 * N + k]);
-        let load = core::array::from_fn(|k| {
-            (0..N).fold(Complex::new(0.0, 0.0), |acc, q| acc + sys.g[k][q] * tips[q])
+        let links = core::array::from_fn(|k| LinkField {
+            z: sys.z[k],
+            a: x[k],
+            b: x[N + k],
+            load: (0..N).fold(Complex::new(0.0, 0.0), |acc, q| acc + sys.g[k][q] * tips[q]),
         });
-        Fields {
-            z: sys.z,
-            a: core::array::from_fn(|k| x[k]),
-            b: core::array::from_fn(|k| x[N + k]),
-            load,
-            tips,
-        }
+        Fields { links, tips }
     }
-
-    /// `U_k(s)`, the link's own axial field.
-    fn own(&self, k: usize, l: f64, s: f64) -> Complex<f64> {
-        let (c, sb) = Complex::basis(self.z[k], l, s);
-        let (d, _) = particular(self.z[k], l, s, sb);
-        self.a[k] * c + self.b[k] * sb + self.load[k] * d
-    }
-}
-
-fn check_frequency(w: f64) -> Result<f64, Error> {
-    finite(w, "w")?;
-    if w < 0.0 { Err(Error::NegativeFrequency { w }) } else { Ok(w) }
 }
 
 fn forced<const N: usize, const D: usize, Ch: Coupled<N>>(
@@ -202,6 +194,7 @@ where
     pose.check()?;
     let w = check_frequency(w)?;
     let co = Ch::coefficients(pose);
+    check_stable::<N, D, Ch>(pose, &co)?;
     let sys = assemble::<N, D, Ch>(&co, Complex::new(w, 0.0), true);
     let x = solve(sys.m, sys.rhs).ok_or(Error::AtResonance { w })?;
     Ok((Fields::from_solution(&sys, &x), co))
@@ -216,36 +209,30 @@ pub fn receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
 where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {
+    if N == 1 {
+        return rod::receptance::<N, Ch::FirstLink>(pose, w);
+    }
     let (f, co) = forced::<N, D, Ch>(pose, w)?;
     Ok((0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.tip_projection[m]))
 }
 
-fn check_point<const N: usize>(lengths: &[f64; N], link: usize, s: f64) -> Result<(), Error> {
-    if link >= N {
-        return Err(Error::LinkOutOfRange { link, links: N });
-    }
-    finite(s, "s")?;
-    if !(0.0..=lengths[link]).contains(&s) {
-        return Err(Error::PositionOutsideLink { s, length: lengths[link] });
-    }
-    Ok(())
-}
-
-/// Displacement of point `s` of `link` along the link's own axis, base motion included, per unit
-/// harmonic axial tip force at `w`, m/N.
+/// Displacement of a point along its link's own axis, base motion included, per unit harmonic
+/// axial tip force at `w`, m/N.
 pub fn point_receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     w: f64,
-    link: usize,
-    s: f64,
+    at: Point,
 ) -> Result<Complex<f64>, Error>
 where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {
-    check_point(&Ch::LENGTH, link, s)?;
+    let (link, s) = at.check(&Ch::LENGTH)?;
+    if N == 1 {
+        return rod::point_receptance::<N, Ch::FirstLink>(pose, w, s);
+    }
     let (f, co) = forced::<N, D, Ch>(pose, w)?;
     let base = (0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.point_projection[link][m]);
-    Ok(f.own(link, Ch::LENGTH[link], s) + base)
+    Ok(f.links[link].value(Ch::LENGTH[link], s) + base)
 }
 
 /// The determinant of the undamped system at complex `w`.
@@ -330,44 +317,59 @@ where
     Err(Error::NoConvergence)
 }
 
-/// Room for the zeros of one search.
-const MAX_ZEROS: usize = 96;
+/// Room for the zeros of one search: [`MAX_MODES`] and a margin for the zeros that a search
+/// region holds beyond the wanted ones.
+const MAX_ZEROS: usize = MAX_MODES + 8;
 
-/// The lowest `out.len()` natural frequencies (rad/s, ascending): `Re w` of the oscillatory
-/// free vibrations (the imaginary parts of the eigenvalues `lambda = i w`).
-pub fn natural_frequencies<const N: usize, const D: usize, Ch: Coupled<N>>(
+/// The lowest `wanted` oscillatory zeros `w` of the undamped determinant, ascending in `Re w`.
+fn lowest_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
-    out: &mut [f64],
-) -> Result<usize, Error>
+    wanted: usize,
+) -> Result<[Complex<f64>; MAX_ZEROS], Error>
 where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {
-    let mut lambda = [Complex::new(0.0, 0.0); MAX_ZEROS];
-    let n = out.len().min(MAX_ZEROS);
-    let written = eigenvalues::<N, D, Ch>(pose, &mut lambda[..n])?;
-    for (o, l) in out.iter_mut().zip(&lambda[..written]) {
-        *o = l.im;
-    }
-    Ok(written)
-}
-
-/// The eigenvalues `lambda = i w` of the oscillatory free vibrations (`Im lambda > 0`, ascending
-/// in `Im lambda`); `Re lambda > 0` is a growing mode. At most 88 are resolved per call.
-pub fn eigenvalues<const N: usize, const D: usize, Ch: Coupled<N>>(
-    pose: &Pose<N>,
-    out: &mut [Complex<f64>],
-) -> Result<usize, Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
-    let wanted = out.len().min(MAX_ZEROS - 8);
     let mut zeros = [Complex::new(0.0, 0.0); MAX_ZEROS];
     let found = free_vibrations::<N, D, Ch>(pose, wanted, &mut zeros)?;
-    let written = found.min(wanted);
-    for (o, w) in out.iter_mut().zip(&zeros[..written]) {
-        *o = Complex::new(-w.im, w.re);
+    if found < wanted {
+        return Err(Error::NoConvergence);
     }
-    Ok(written)
+    Ok(zeros)
+}
+
+/// The eigenvalue `lambda = i w` of a zero `w`.
+fn eigenvalue_of(w: Complex<f64>) -> Complex<f64> {
+    Complex::new(-w.im, w.re)
+}
+
+/// The lowest `M` eigenvalues `lambda = i w` of the oscillatory free vibrations (`Im lambda > 0`,
+/// ascending in `Im lambda`); `Re lambda > 0` is a growing mode.
+pub fn eigenvalues<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+) -> Result<[Complex<f64>; M], Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    const { assert!(M <= MAX_MODES, "at most MAX_MODES modes are resolved per call") };
+    if N == 1 {
+        let w = rod::natural_frequencies::<N, M, Ch::FirstLink>(pose)?;
+        return Ok(w.map(|w| Complex::new(0.0, w)));
+    }
+    pose.check()?;
+    check_stable::<N, D, Ch>(pose, &Ch::coefficients(pose))?;
+    let zeros = lowest_zeros::<N, D, Ch>(pose, M)?;
+    Ok(core::array::from_fn(|m| eigenvalue_of(zeros[m])))
+}
+
+/// The lowest `M` natural frequencies (rad/s, ascending): the imaginary parts of the
+/// eigenvalues `lambda = i w` of the oscillatory free vibrations.
+pub fn natural_frequencies<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+) -> Result<[f64; M], Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    Ok(eigenvalues::<N, D, M, Ch>(pose)?.map(|l| l.im))
 }
 
 /// Growth rates (1/s, largest first) of the non-oscillatory free vibrations, the zeros
@@ -382,6 +384,9 @@ where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {
     const SCAN: usize = 4000;
+    if N == 1 {
+        return rod::growth_rates::<N, Ch::FirstLink>(pose, out);
+    }
     pose.check()?;
     let co = Ch::coefficients(pose);
     let scale = spectral_scale::<N, Ch>(&co);
@@ -417,56 +422,148 @@ where
     Ok(count)
 }
 
-/// Mode `mode` (0 = lowest natural frequency) of `link` at `s`: the link's own axial field
-/// `U_link(s)`, complex, normalised so that the tip value of largest modulus among all links is 1.
-pub fn mode_shape<const N: usize, const D: usize, Ch: Coupled<N>>(
-    pose: &Pose<N>,
-    mode: usize,
-    link: usize,
-    s: f64,
-) -> Result<Complex<f64>, Error>
+/// The fields of the free vibration at the zero `w` of the undamped determinant, normalised
+/// (largest tip value 1): one step of inverse iteration next to `w`, whose solution is the null
+/// vector.
+fn mode_fields<const N: usize, const D: usize, Ch: Coupled<N>>(
+    co: &Coefficients<N>,
+    w: Complex<f64>,
+) -> Result<[LinkField; N], Error>
 where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {
-    check_point(&Ch::LENGTH, link, s)?;
-    if mode >= MAX_ZEROS - 8 {
-        return Err(Error::ModeOutOfRange { mode, max: MAX_ZEROS - 9 });
-    }
-    let mut lambda = [Complex::new(0.0, 0.0); MAX_ZEROS];
-    let written = eigenvalues::<N, D, Ch>(pose, &mut lambda[..mode + 1])?;
-    if written <= mode {
-        return Err(Error::NoConvergence);
-    }
-    let w = Complex::new(lambda[mode].im, -lambda[mode].re);
-    // One step of inverse iteration next to the eigenvalue: the solution is the null vector.
-    let co = Ch::coefficients(pose);
-    let w_near = w * (1.0 + 1e-11);
-    let sys = assemble::<N, D, Ch>(&co, w_near, false);
+    let sys = assemble::<N, D, Ch>(co, w * (1.0 + 1e-11), false);
     let lu = SMatrix::<Complex<f64>, D, D>::from_fn(|i, j| sys.m[i][j]).lu();
     let mut x = SVector::<Complex<f64>, D>::from_element(Complex::new(1.0, 0.0));
     if !lu.solve_mut(&mut x) {
         return Err(Error::NoConvergence);
     }
     let x: [Complex<f64>; D] = core::array::from_fn(|i| x[i]);
-    let fields = Fields::from_solution(&sys, &x);
-    let reference = fields.tips.iter().copied().fold(Complex::new(0.0, 0.0), |best, t| {
-        if Scalar::magnitude(t) > Scalar::magnitude(best) { t } else { best }
-    });
-    Ok(fields.own(link, Ch::LENGTH[link], s) / reference)
+    Ok(normalise(Fields::from_solution(&sys, &x).links, &Ch::LENGTH))
 }
 
-/// The lowest rigid rotation rate (joints locked at `pose.angles`, the chain turning as one) at
-/// which a mode stops oscillating, rad/s: the first zero in `Omega` of the determinant at `w = 0`.
-pub fn critical_speed<const N: usize, const D: usize, Ch: Coupled<N>>(pose: &Pose<N>) -> Result<f64, Error>
+/// The lowest `M` free vibrations, eigenvalues and mode shapes, computed once ([`Modes`]).
+pub fn modes<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+) -> Result<Modes<N, M>, Error>
 where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {
+    const { assert!(M <= MAX_MODES, "at most MAX_MODES modes are resolved per call") };
+    if N == 1 {
+        let found = rod::modes::<N, M, Ch::FirstLink>(pose)?;
+        return Ok(Modes {
+            eigenvalues: found.map(|(w, _)| Complex::new(0.0, w)),
+            fields: found.map(|(_, f)| [f; N]),
+            lengths: Ch::LENGTH,
+        });
+    }
     pose.check()?;
-    let at = |rate: f64| {
-        let co = Ch::coefficients(&Pose::rigid(pose.angles, rate));
-        determinant::<N, D, Ch>(&co, Complex::new(0.0, 0.0)).re
+    let co = Ch::coefficients(pose);
+    check_stable::<N, D, Ch>(pose, &co)?;
+    let zeros = lowest_zeros::<N, D, Ch>(pose, M)?;
+    let mut fields = [[LinkField::ZERO; N]; M];
+    for (slot, &w) in fields.iter_mut().zip(&zeros) {
+        *slot = mode_fields::<N, D, Ch>(&co, w)?;
+    }
+    Ok(Modes { eigenvalues: core::array::from_fn(|m| eigenvalue_of(zeros[m])), fields, lengths: Ch::LENGTH })
+}
+
+/// Mode `mode` (0 = lowest natural frequency) at a point: a one-shot [`Modes::shape`] (the
+/// eigenvalue search runs on every call; compute [`modes`] once to draw a shape).
+pub fn mode_shape<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    mode: usize,
+    at: Point,
+) -> Result<Complex<f64>, Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let (link, s) = at.check(&Ch::LENGTH)?;
+    if mode >= MAX_MODES {
+        return Err(Error::ModeOutOfRange { mode, max: MAX_MODES - 1 });
+    }
+    if N == 1 {
+        return rod::mode_shape::<N, Ch::FirstLink>(pose, mode, s);
+    }
+    pose.check()?;
+    let co = Ch::coefficients(pose);
+    check_stable::<N, D, Ch>(pose, &co)?;
+    let zeros = lowest_zeros::<N, D, Ch>(pose, mode + 1)?;
+    Ok(mode_fields::<N, D, Ch>(&co, zeros[mode])?[link].value(Ch::LENGTH[link], s))
+}
+
+/// `det` of the undamped system at `w = 0`, real.
+fn static_determinant<const N: usize, const D: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> f64
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    determinant::<N, D, Ch>(co, Complex::new(0.0, 0.0)).re
+}
+
+/// `Err(PastCriticalSpeed)` where an elastic mode diverges at the frozen pose: the one stability
+/// test of the chain solvers.
+///
+/// Along the path that scales the pose's rates by `t` (and its accelerations by `t^2`) from rest,
+/// the determinant at `w = 0` vanishes exactly where a static eigenvalue crosses zero, so its
+/// sign against the sign near rest counts the diverging modes modulo 2. A fixed base at rest
+/// has the static system `a_k = 0, T_k = a_k + b_k, b_k / l_k = 0`, of determinant sign
+/// `(-1)^N` (times the signs of the base functionals); a free base is singular at rest (its
+/// drift), so its reference is taken at a small `t`. A pose without rotation is never past a
+/// critical speed (the softening is centrifugal).
+fn check_stable<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    co: &Coefficients<N>,
+) -> Result<(), Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    if N == 1 {
+        return rod::check_stable::<N, Ch::FirstLink>(pose);
+    }
+    let spin = pose.rates.iter().fold(0.0, |m: f64, r| m.max(r.abs()));
+    if spin == 0.0 {
+        return Ok(());
+    }
+    let at_pose = static_determinant::<N, D, Ch>(co);
+    let reference = if base_slides::<N, Ch>() {
+        let push = pose.accelerations.iter().fold(0.0, |m: f64, e| m.max(e.abs()));
+        let t = (1e-3 * spectral_scale::<N, Ch>(co) / spin.max(float::sqrt(push))).min(1.0);
+        let near_rest = Pose {
+            angles: pose.angles,
+            rates: pose.rates.map(|r| r * t),
+            accelerations: pose.accelerations.map(|e| e * t * t),
+        };
+        static_determinant::<N, D, Ch>(&Ch::coefficients(&near_rest))
+    } else {
+        Ch::BASE.iter().fold(if N % 2 == 0 { 1.0 } else { -1.0 }, |sign, b| sign * b[0].signum())
     };
-    let scale = spectral_scale::<N, Ch>(&Ch::coefficients(pose));
+    if at_pose != 0.0 && at_pose.signum() == reference.signum() {
+        return Ok(());
+    }
+    Err(Error::PastCriticalSpeed {
+        rate: absolute_rates(pose).iter().fold(0.0, |m: f64, r| m.max(r.abs())),
+        critical: divergence_speed::<N, D, Ch>(&pose.angles).unwrap_or(f64::NAN),
+    })
+}
+
+/// `Omega_k = omega_1 + ... + omega_k`.
+fn absolute_rates<const N: usize>(pose: &Pose<N>) -> [f64; N] {
+    let mut sum = 0.0;
+    pose.rates.map(|r| {
+        sum += r;
+        sum
+    })
+}
+
+/// The rigid rotation rate (joints locked at `angles`) at which the first elastic mode diverges:
+/// the first zero in `Omega` of the determinant at `w = 0`, by a scan and bisection.
+fn divergence_speed<const N: usize, const D: usize, Ch: Coupled<N>>(angles: &[f64; N]) -> Result<f64, Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let at = |rate: f64| static_determinant::<N, D, Ch>(&Ch::coefficients(&Pose::rigid(*angles, rate)));
+    let scale = spectral_scale::<N, Ch>(&Ch::coefficients(&Pose::new(*angles, [0.0; N])));
     let steps = 800;
     let top = 8.0 * scale;
     let mut lo = 1e-6 * scale;
@@ -486,76 +583,45 @@ where
     Err(Error::NoConvergence)
 }
 
-/// The static axial state of every link of the chain under steady motion:
-/// `U_k(s) = a_k C(s) + b_k S(s) + (G_k + h0_k) D(s) + h1_k E(s)`.
-#[derive(Clone, Copy, Debug)]
-pub struct ChainSteadyState<const N: usize> {
-    /// Axial displacement of each link's tip relative to its joint, `u_k(l_k)`, m.
-    pub tip_displacement: [f64; N],
-    /// Axial force at each link's root, `E_k A_k u_k'(0)`, N (tension positive).
-    pub root_force: [f64; N],
-    z: [f64; N],
-    a: [f64; N],
-    b: [f64; N],
-    uniform: [f64; N],
-    linear: [f64; N],
-    length: [f64; N],
-    axial_stiffness: [f64; N],
-}
-
-impl<const N: usize> ChainSteadyState<N> {
-    /// Static axial displacement of `link` at `s`, relative to its joint, m.
-    pub fn displacement(&self, link: usize, s: f64) -> Result<f64, Error> {
-        check_point(&self.length, link, s)?;
-        Ok(self.at(link, s).0)
-    }
-
-    /// Static axial force of `link` at `s`, N.
-    pub fn axial_force(&self, link: usize, s: f64) -> Result<f64, Error> {
-        check_point(&self.length, link, s)?;
-        Ok(self.axial_stiffness[link] * self.at(link, s).1)
-    }
-
-    /// `(U(s), U'(s))` of a link.
-    fn at(&self, k: usize, s: f64) -> (f64, f64) {
-        let (z, l) = (self.z[k], self.length[k]);
-        let (c, sb) = f64::basis(z, l, s);
-        let (d, d_slope) = particular(z, l, s, sb);
-        let (_, d_l) = particular(z, l, l, f64::basis(z, l, l).1);
-        let (e, _) = cubic(z, l, s, sb, d_l);
-        let u = self.a[k] * c + self.b[k] * sb + self.uniform[k] * d + self.linear[k] * e;
-        let slope =
-            -self.a[k] * z * l * sb + self.b[k] * c / l + self.uniform[k] * d_slope + self.linear[k] * d;
-        (u, slope)
-    }
-}
-
-/// The static deformation of every link under the chain's steady motion (centrifugal loads, the
-/// rigid acceleration of each link's base, the outer links' inertia at every joint), no tip load.
-///
-/// An error where no steady state exists: a free base in rotation drifts
-/// (`Error::FreeBaseDrift`); a chain with a non-oscillatory mode has passed its critical speed
-/// (`Error::PastCriticalSpeed`).
-pub fn steady_state<const N: usize, const D: usize, Ch: Coupled<N>>(
-    pose: &Pose<N>,
-    axial_stiffness: [f64; N],
-) -> Result<ChainSteadyState<N>, Error>
+/// The lowest rigid rotation rate at the joint angles `angles` (the chain turning as one) above
+/// which it has no stable steady state, rad/s: where its first elastic mode diverges, or 0 for a
+/// free base, which drifts along its guide at any rate (as [`steady_state`] reports).
+pub fn critical_speed<const N: usize, const D: usize, Ch: Coupled<N>>(angles: &[f64; N]) -> Result<f64, Error>
 where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {
-    pose.check()?;
-    let rate = pose.rates.iter().sum::<f64>();
-    if Ch::BASE_KIND == Base::Free && pose.rates.iter().any(|r| *r != 0.0) {
-        return Err(Error::FreeBaseDrift { rate });
+    if N == 1 {
+        return rod::critical_speed::<N, Ch::FirstLink>(angles);
     }
-    // A growing mode means no stable steady state (the rigid drift of a free base at rest has
-    // rate zero and is no obstacle: the chain is simply at rest).
-    let mut rates = [0.0; 1];
-    if growth_rates::<N, D, Ch>(pose, &mut rates)? > 0 && rates[0] > 0.0 {
-        let critical = critical_speed::<N, D, Ch>(pose).unwrap_or(f64::NAN);
-        return Err(Error::PastCriticalSpeed { rate, critical });
+    Pose::new(*angles, [0.0; N]).check()?;
+    if base_slides::<N, Ch>() { Ok(0.0) } else { divergence_speed::<N, D, Ch>(angles) }
+}
+
+/// The static deformation of every link under the chain's steady motion (centrifugal loads, the
+/// rigid acceleration of each link's base, the outer links' inertia at every joint), no tip load:
+/// `U_k(s) = a_k C(s) + b_k S(s) + (G_k + h0_k) D(s) + h1_k E(s)`.
+///
+/// An error where no steady state exists: a free base drifts while any link turns
+/// (`Error::FreeBaseDrift`, naming the first turning link); past a critical speed an elastic mode
+/// diverges (`Error::PastCriticalSpeed`).
+pub fn steady_state<const N: usize, const D: usize, Ch: Coupled<N>>(pose: &Pose<N>) -> Result<SteadyState<N>, Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    if N == 1 {
+        let link = rod::steady_state::<N, Ch::FirstLink>(pose)?;
+        return Ok(SteadyState { links: [link; N] });
+    }
+    pose.check()?;
+    let slides = base_slides::<N, Ch>();
+    if slides {
+        let rates = absolute_rates(pose);
+        if let Some(link) = rates.iter().position(|r| *r != 0.0) {
+            return Err(Error::FreeBaseDrift { link, rate: rates[link] });
+        }
     }
     let co = Ch::coefficients(pose);
+    check_stable::<N, D, Ch>(pose, &co)?;
     let mut sys = assemble::<N, D, Ch>(&co, Complex::new(0.0, 0.0), false);
     // The static loads h0 + h1 s enter through D and E: move their terms to the right side.
     let zero = Complex::new(0.0, 0.0);
@@ -564,40 +630,44 @@ where
     for k in 0..N {
         let (h0, h1) = (co.static_uniform[k], co.static_linear[k]);
         let l = Ch::LENGTH[k];
+        sys.rhs[k] = zero;
         sys.rhs[N + k] = sys.d_tip[k] * h0 + cubics[k].0 * h1;
-        let row = 2 * N + k;
         let mut rhs = Complex::new(co.static_balance[k] / co.balance_own[k], 0.0);
         rhs -= sys.tip[k].1 * (l * h0) + sys.d_tip[k] * h1;
         for q in 0..N {
             let beta = eval(&co.balance_integral[k][q], zero) / co.balance_own[k];
             rhs -= beta * (sys.int_d[q] * co.static_uniform[q] + cubics[q].1 * co.static_linear[q]);
         }
-        sys.rhs[row] = rhs;
-    }
-    for k in 0..N {
-        sys.rhs[k] = zero;
+        sys.rhs[2 * N + k] = rhs;
     }
     // No load, no deformation (also where the system is singular: a free base at rest).
     let x = if sys.rhs.iter().all(|r| *r == zero) {
         [zero; D]
     } else {
-        solve(sys.m, sys.rhs).ok_or(Error::PastCriticalSpeed { rate, critical: f64::NAN })?
+        match solve(sys.m, sys.rhs) {
+            Some(x) => x,
+            // Singular at rest with a load along the guide: the free base is pushed along it.
+            None if slides => return Err(Error::FreeBaseDrift { link: 0, rate: 0.0 }),
+            None => {
+                return Err(Error::PastCriticalSpeed {
+                    rate: absolute_rates(pose).iter().fold(0.0, |m: f64, r| m.max(r.abs())),
+                    critical: divergence_speed::<N, D, Ch>(&pose.angles).unwrap_or(f64::NAN),
+                });
+            }
+        }
     };
     let fields = Fields::from_solution(&sys, &x);
-    let mut state = ChainSteadyState {
-        tip_displacement: [0.0; N],
-        root_force: [0.0; N],
-        z: sys.z.map(|z| z.re),
-        a: fields.a.map(|a| a.re),
-        b: fields.b.map(|b| b.re),
-        uniform: core::array::from_fn(|k| fields.load[k].re + co.static_uniform[k]),
-        linear: co.static_linear,
-        length: Ch::LENGTH,
-        axial_stiffness,
-    };
-    for k in 0..N {
-        state.tip_displacement[k] = state.at(k, Ch::LENGTH[k]).0;
-        state.root_force[k] = axial_stiffness[k] * state.at(k, 0.0).1;
-    }
-    Ok(state)
+    let links = core::array::from_fn(|k| {
+        let f = &fields.links[k];
+        LinkSteadyState {
+            z: f.z.re,
+            a: f.a.re,
+            b: f.b.re,
+            uniform: f.load.re + co.static_uniform[k],
+            linear: co.static_linear[k],
+            length: Ch::LENGTH[k],
+            axial_stiffness: Ch::AXIAL_STIFFNESS[k],
+        }
+    });
+    Ok(SteadyState { links })
 }

@@ -28,7 +28,7 @@ pub enum Error {
         /// How many links the chain has.
         links: usize,
     },
-    /// A mode index past the highest mode the solvers resolve ([`crate::rod::MAX_MODE`]).
+    /// A mode index past the modes computed (a [`crate::Modes`] of `M` modes holds `0..M`).
     ModeOutOfRange {
         /// The index given (0 is the lowest mode).
         mode: usize,
@@ -41,16 +41,24 @@ pub enum Error {
         /// The frequency given, rad/s.
         w: f64,
     },
-    /// The rotation rate is at or past the link's critical speed: no stable static state exists.
+    /// The frozen pose is at or past a critical speed: an elastic mode diverges (a real
+    /// eigenvalue `lambda = i w > 0`), so neither a stable static state nor a bounded forced
+    /// response about it exists. Every solver but `growth_rates` (which reports the divergence
+    /// rates) refuses such a pose.
     PastCriticalSpeed {
-        /// The absolute rotation rate of the link, rad/s.
+        /// The largest absolute rotation rate `|Omega_k|` of the links concerned, rad/s.
         rate: f64,
-        /// The critical rate `pi c / (2 l)` of the fixed-base link, rad/s.
+        /// The rigid rotation rate, at the pose's joint angles, at which the first elastic mode
+        /// diverges, rad/s (`pi c / (2 l)` for one fixed-base rod, `pi c / l` for a free one).
         critical: f64,
     },
-    /// A rod whose base is free to slide drifts outward while it rotates: there is no steady state.
+    /// A chain whose base is free to slide along its rotating guide drifts outward while any
+    /// link turns (or the outer links load the guide): there is no steady state.
     FreeBaseDrift {
-        /// The absolute rotation rate of the link, rad/s.
+        /// The first link (from 0 at the base) whose absolute rotation rate is not zero.
+        link: usize,
+        /// That link's absolute rotation rate `Omega`, rad/s (0 when only accelerations load
+        /// the guide).
         rate: f64,
     },
     /// The eigenvalue search did not converge (it would take a non-finite or absurd parameter).
@@ -81,9 +89,10 @@ impl fmt::Display for Error {
                 f,
                 "rotation rate {rate} rad/s is at or past the critical speed {critical} rad/s: no stable steady state"
             ),
-            Error::FreeBaseDrift { rate } => {
-                write!(f, "a free-base rod rotating at {rate} rad/s drifts outward: there is no steady state")
-            }
+            Error::FreeBaseDrift { link, rate } => write!(
+                f,
+                "a free base drifts along its guide while link {link} turns at {rate} rad/s: there is no steady state"
+            ),
             Error::NoConvergence => write!(f, "the eigenvalue search did not converge"),
         }
     }
@@ -95,4 +104,10 @@ impl std::error::Error for Error {}
 /// `Err(NonFinite)` unless `x` is finite.
 pub(crate) fn finite(x: f64, what: &'static str) -> Result<f64, Error> {
     if x.is_finite() { Ok(x) } else { Err(Error::NonFinite { what }) }
+}
+
+/// The excitation frequency `w`, rad/s: finite and `>= 0`.
+pub(crate) fn check_frequency(w: f64) -> Result<f64, Error> {
+    finite(w, "w")?;
+    if w < 0.0 { Err(Error::NegativeFrequency { w }) } else { Ok(w) }
 }

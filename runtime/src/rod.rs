@@ -7,27 +7,17 @@
 
 use core::f64::consts::PI;
 
-use crate::basis::{Scalar, end_values, float};
-use crate::error::finite;
+use crate::basis::{Scalar, cubic, end_values, float, particular};
+use crate::error::check_frequency;
 use crate::linalg::{det2, solve};
+use crate::modes::{LinkField, MAX_MODES, Modes};
 use crate::spectrum::nth_eigenvalue;
-use crate::{Complex, Error, Pose};
-
-/// The highest mode index the solvers accept (0 is the lowest).
-pub const MAX_MODE: usize = 1 << 16;
+use crate::steady::LinkSteadyState;
+use crate::{Complex, Error, Link, Pose};
 
 /// Relative size, against the first clamped eigenvalue `(pi c / l)^2`, below which an eigenvalue
 /// `lambda = w^2` counts as non-oscillatory (zero frequency, a drift or neutral mode).
 pub const NEUTRAL_EIGENVALUE: f64 = 1e-12;
-
-/// How the base (`s = 0`) of the link is held.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Base {
-    /// `u(0) = 0`: pinned at the joint.
-    Fixed,
-    /// `E A u'(0) = 0`: free to slide along its rotating guide.
-    Free,
-}
 
 /// One link as derived by the macro. `N` is the chain's number of joints.
 pub trait Rod<const N: usize> {
@@ -39,10 +29,8 @@ pub trait Rod<const N: usize> {
     const WAVE_SPEED: f64;
     /// Loss factor `eta`: the modulus is `E (1 + i eta)` in the frequency domain.
     const LOSS_FACTOR: f64;
-    /// How the base is held.
-    const BASE: Base;
     /// Boundary conditions as linear functionals on `[U(0), U'(0), U(l), U'(l)]`: row 0 at the
-    /// base, row 1 at the tip.
+    /// base, row 1 at the tip. How the ends are held is read from these alone.
     const BOUNDARY: [[f64; 4]; 2];
     /// Right-hand side of [`Rod::BOUNDARY`] per unit axial tip force.
     const TIP_LOAD: [f64; 2];
@@ -53,6 +41,18 @@ pub trait Rod<const N: usize> {
     fn wave_number_sq(pose: &Pose<N>, w_sq: f64) -> f64;
     /// `g` of the static field equation `u'' + z(0) u = -g s` (the centrifugal load), 1/m^3.
     fn static_load(pose: &Pose<N>) -> f64;
+}
+
+/// Whether a boundary functional leaves the end's displacement free (a force condition, as at a
+/// free base or the loaded tip) rather than prescribing it: its coefficient on the displacement
+/// is zero. The one place where how an end is held is interpreted.
+pub const fn end_is_free(functional_on_displacement: f64) -> bool {
+    functional_on_displacement == 0.0
+}
+
+/// Which ends of the rod are free to move: `(base, tip)`.
+const fn free_ends<const N: usize, R: Rod<N>>() -> (bool, bool) {
+    (end_is_free(R::BOUNDARY[0][0]), end_is_free(R::BOUNDARY[1][2]))
 }
 
 /// The boundary system on the basis coefficients `(a, b)` of `U = a C + b S`.
@@ -72,17 +72,9 @@ fn boundary_rows<const N: usize, R: Rod<N>, T: Scalar>(z: T, tip: (T, T), modulu
     })
 }
 
-fn check_frequency(w: f64) -> Result<f64, Error> {
-    finite(w, "w")?;
-    if w < 0.0 { Err(Error::NegativeFrequency { w }) } else { Ok(w) }
-}
-
+/// `s` checked against the rod's length.
 fn check_position<const N: usize, R: Rod<N>>(s: f64) -> Result<f64, Error> {
-    finite(s, "s")?;
-    if !(0.0..=R::LENGTH).contains(&s) {
-        return Err(Error::PositionOutsideLink { s, length: R::LENGTH });
-    }
-    Ok(s)
+    Link(0).at(s).check(&[R::LENGTH]).map(|(_, s)| s)
 }
 
 /// `U(s)` of the forced response to a unit tip force, in `T` (real when undamped).
@@ -111,6 +103,7 @@ pub fn point_receptance<const N: usize, R: Rod<N>>(
     pose.check()?;
     let w = check_frequency(w)?;
     let s = check_position::<N, R>(s)?;
+    check_stable::<N, R>(pose)?;
     let z = R::wave_number_sq(pose, w * w);
     let u = if R::LOSS_FACTOR == 0.0 {
         forced_response::<N, R, f64>(z, 1.0, s).map(|u| Complex::new(u, 0.0))
@@ -127,11 +120,11 @@ pub fn receptance<const N: usize, R: Rod<N>>(pose: &Pose<N>, w: f64) -> Result<C
 }
 
 /// `#{eigenvalues lambda_n < lambda}` by Wittrick-Williams: the clamped-clamped eigenvalues below
-/// `lambda` plus the negative eigenvalues of the dynamic stiffness on the unconstrained ends,
-/// `K = E A / (l S(l)) [[C(l), -1], [-1, C(l)]]` on `(U(0), U(l))`.
+/// `lambda` plus the negative eigenvalues of the dynamic stiffness on the ends left free by the
+/// boundary functionals, `K = E A / (l S(l)) [[C(l), -1], [-1, C(l)]]` on `(U(0), U(l))`.
 ///
-/// The inertia of `K` is read from signs that are exact in floating point: for the fixed base
-/// the tip entry `C / S`; for the free base the eigenvalues `(C - 1) / S = -2 sin^2(kl/2) / S` and
+/// The inertia of `K` is read from signs that are exact in floating point: with one end free the
+/// diagonal entry `C / S`; with both free the eigenvalues `(C - 1) / S = -2 sin^2(kl/2) / S` and
 /// `(C + 1) / S = 2 cos^2(kl/2) / S` (the forms `C -+ 1` would cancel near `kl = m pi`).
 fn count_below<const N: usize, R: Rod<N>>(pose: &Pose<N>, lambda: f64) -> usize {
     let z = R::wave_number_sq(pose, lambda);
@@ -147,9 +140,10 @@ fn count_below<const N: usize, R: Rod<N>>(pose: &Pose<N>, lambda: f64) -> usize 
         return clamped; // exactly at a clamped eigenvalue: measure zero, K undefined
     }
     let negative = |x: f64| usize::from(x != 0.0 && (x < 0.0) != (s < 0.0));
-    let stiffness_negatives = match R::BASE {
-        Base::Fixed => negative(c),
-        Base::Free => {
+    let stiffness_negatives = match free_ends::<N, R>() {
+        (false, false) => 0,
+        (true, false) | (false, true) => negative(c),
+        (true, true) => {
             let (sh, ch) = (float::sin(0.5 * kl), float::cos(0.5 * kl));
             negative(-sh * sh) + negative(ch * ch)
         }
@@ -184,21 +178,75 @@ fn non_oscillatory<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> usize {
     count_below::<N, R>(pose, NEUTRAL_EIGENVALUE * reference_eigenvalue::<N, R>())
 }
 
-/// The lowest `out.len()` natural frequencies (rad/s, ascending) of the undamped link; returns
-/// how many were written (all of `out`: the spectrum is unbounded).
-pub fn natural_frequencies<const N: usize, R: Rod<N>>(
+/// How many elastic modes diverge at the frozen pose: the eigenvalues below `lambda = 0`, less
+/// the rigid drift of a rod free at both ends (`lambda = -Omega^2`, not an elastic mode).
+fn diverging<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> usize {
+    let below = count_below::<N, R>(pose, 0.0);
+    let drifting = free_ends::<N, R>() == (true, true) && R::wave_number_sq(pose, 0.0) > 0.0;
+    below - usize::from(drifting && below > 0)
+}
+
+/// `Err(PastCriticalSpeed)` where an elastic mode diverges: the one stability test of the rod
+/// solvers.
+pub(crate) fn check_stable<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<(), Error> {
+    if diverging::<N, R>(pose) == 0 {
+        return Ok(());
+    }
+    Err(Error::PastCriticalSpeed {
+        rate: R::absolute_rate(pose).abs(),
+        critical: divergence_speed::<N, R>(&pose.angles)?,
+    })
+}
+
+/// The rigid rotation rate at which the first elastic mode diverges, from the derived wave
+/// number: bracketed by doubling, then bisected on the count to the last bit.
+fn divergence_speed<const N: usize, R: Rod<N>>(angles: &[f64; N]) -> Result<f64, Error> {
+    let past = |rate: f64| diverging::<N, R>(&Pose::rigid(*angles, rate)) > 0;
+    let (mut lo, mut hi) = (0.0, PI * R::WAVE_SPEED / R::LENGTH);
+    for _ in 0..64 {
+        if past(hi) {
+            break;
+        }
+        (lo, hi) = (hi, 2.0 * hi);
+    }
+    if !past(hi) {
+        return Err(Error::NoConvergence);
+    }
+    loop {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            return Ok(hi);
+        }
+        if past(mid) { hi = mid } else { lo = mid }
+    }
+}
+
+/// The lowest rigid rotation rate at the given joint angles above which the rod has no stable
+/// steady state, rad/s: where its first elastic mode diverges (`pi c / (2 l)` pinned), or 0 for
+/// a rod free at its base, which drifts along its guide at any rate.
+pub fn critical_speed<const N: usize, R: Rod<N>>(angles: &[f64; N]) -> Result<f64, Error> {
+    for &a in angles {
+        crate::error::finite(a, "angles")?;
+    }
+    if free_ends::<N, R>().0 { Ok(0.0) } else { divergence_speed::<N, R>(angles) }
+}
+
+/// The lowest `M` natural frequencies (rad/s, ascending) of the undamped link.
+pub fn natural_frequencies<const N: usize, const M: usize, R: Rod<N>>(
     pose: &Pose<N>,
-    out: &mut [f64],
-) -> Result<usize, Error> {
+) -> Result<[f64; M], Error> {
+    const { assert!(M <= MAX_MODES, "at most MAX_MODES modes are resolved per call") };
     pose.check()?;
+    check_stable::<N, R>(pose)?;
     let first = non_oscillatory::<N, R>(pose);
     let mut lo = -reference_eigenvalue::<N, R>();
+    let mut out = [0.0; M];
     for (m, slot) in out.iter_mut().enumerate() {
         let lam = eigenvalue::<N, R>(pose, first + m, lo)?;
         *slot = float::sqrt(lam.max(0.0));
         lo = lam;
     }
-    Ok(out.len())
+    Ok(out)
 }
 
 /// The growth rates `sqrt(-lambda)` (1/s, largest first) of the non-oscillatory modes: the free
@@ -216,143 +264,90 @@ pub fn growth_rates<const N: usize, R: Rod<N>>(pose: &Pose<N>, out: &mut [f64]) 
     Ok(total)
 }
 
-/// Mode `mode` (0 = lowest natural frequency) at `s`, normalised to `max |U| = 1` over the link
-/// with `U(l) >= 0`.
-pub fn mode_shape<const N: usize, R: Rod<N>>(pose: &Pose<N>, mode: usize, s: f64) -> Result<f64, Error> {
-    pose.check()?;
-    let s = check_position::<N, R>(s)?;
-    if mode > MAX_MODE {
-        return Err(Error::ModeOutOfRange { mode, max: MAX_MODE });
-    }
+/// Mode `mode` (0 = lowest natural frequency) from `lo` on: its frequency and its field,
+/// normalised to `U(l) = 1` (which is `max |U|` for a rod).
+fn mode<const N: usize, R: Rod<N>>(pose: &Pose<N>, mode: usize, lo: f64) -> Result<(f64, LinkField), Error> {
     let first = non_oscillatory::<N, R>(pose);
-    let lam = eigenvalue::<N, R>(pose, first + mode, -reference_eigenvalue::<N, R>())?;
+    let lam = eigenvalue::<N, R>(pose, first + mode, lo)?;
     let z = R::wave_number_sq(pose, lam);
     let l = R::LENGTH;
-    let [r0, r1] = boundary_rows::<N, R, f64>(z, f64::basis(z, l, l), 1.0);
+    let tip = f64::basis(z, l, l);
+    let [r0, r1] = boundary_rows::<N, R, f64>(z, tip, 1.0);
     // Null vector of the singular 2x2 system from its better-conditioned row.
     let (a, b) = if float::hypot(r0[0], r0[1]) >= float::hypot(r1[0], r1[1]) {
         (r0[1], -r0[0])
     } else {
         (r1[1], -r1[0])
     };
-    let l = R::LENGTH;
-    let value = |s: f64| {
-        let (c, sb) = f64::basis(z, l, s);
-        a * c + b * sb
-    };
-    let peak = max_abs(z, l, a, b, value);
-    let sign = if value(l) < 0.0 { -1.0 } else { 1.0 };
-    Ok(sign * value(s) / peak)
+    let u_tip = a * tip.0 + b * tip.1;
+    let c = |x: f64| Complex::new(x / u_tip, 0.0);
+    let field = LinkField { z: Complex::new(z, 0.0), a: c(a), b: c(b), load: Complex::new(0.0, 0.0) };
+    Ok((float::sqrt(lam.max(0.0)), field))
 }
 
-/// `max |a C(s) + b S(s)|` over `[0, l]`: the endpoints and the interior stationary points.
-fn max_abs(z: f64, l: f64, a: f64, b: f64, value: impl Fn(f64) -> f64) -> f64 {
-    let mut peak = value(0.0).abs().max(value(l).abs());
-    if z > 0.0 {
-        // U = R cos(k s - phi), R = hypot(a, b / (k l)): a crest at k s = phi + m pi.
-        let k = float::sqrt(z);
-        let amplitude = float::hypot(a, b / (k * l));
-        let phi = float::atan2(b / (k * l), a);
-        let phi = if phi < 0.0 { phi + PI } else { phi };
-        if phi / k <= l {
-            peak = peak.max(amplitude);
-        }
-    } else if z < 0.0 {
-        // U' = 0 where tanh(kappa s) = -b / (a kappa l).
-        let kappa = float::sqrt(-z);
-        let t = -b / (a * kappa * l);
-        if t.abs() < 1.0 {
-            let s = float::atanh(t) / kappa;
-            if (0.0..=l).contains(&s) {
-                peak = peak.max(value(s).abs());
-            }
-        }
+/// The lowest `M` modes of the link (frequencies and shapes), computed once.
+pub(crate) fn modes<const N: usize, const M: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<[(f64, LinkField); M], Error> {
+    const { assert!(M <= MAX_MODES, "at most MAX_MODES modes are resolved per call") };
+    pose.check()?;
+    check_stable::<N, R>(pose)?;
+    let mut out = [(0.0, LinkField::ZERO); M];
+    let mut lo = -reference_eigenvalue::<N, R>();
+    for (m, slot) in out.iter_mut().enumerate() {
+        *slot = mode::<N, R>(pose, m, lo)?;
+        lo = slot.0 * slot.0 * (1.0 - 4.0 * f64::EPSILON);
     }
-    peak
+    Ok(out)
 }
 
-/// The static axial state of a link under steady rotation: `u(s) = a C(s) + b S(s) + u_p(s)`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SteadyState {
-    /// Axial displacement of the tip `u(l)`, m (the static elongation).
-    pub tip_displacement: f64,
-    /// Axial force at the root `E A u'(0)`, N (tension positive).
-    pub root_force: f64,
-    z: f64,
-    a: f64,
-    b: f64,
-    /// `u_p = p1 s + p3 s^3`.
-    p1: f64,
-    p3: f64,
-    length: f64,
-    axial_stiffness: f64,
+/// The lowest `M` modes of the link as a [`Modes`] of one link.
+pub fn link_modes<const N: usize, const M: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<Modes<1, M>, Error> {
+    let found = modes::<N, M, R>(pose)?;
+    Ok(Modes {
+        eigenvalues: found.map(|(w, _)| Complex::new(0.0, w)),
+        fields: found.map(|(_, f)| [f]),
+        lengths: [R::LENGTH],
+    })
 }
 
-impl SteadyState {
-    /// Static axial displacement at `s`, m.
-    pub fn displacement(&self, s: f64) -> Result<f64, Error> {
-        let s = self.check(s)?;
-        let (c, sb) = f64::basis(self.z, self.length, s);
-        Ok(self.a * c + self.b * sb + self.p1 * s + self.p3 * s * s * s)
+/// Mode `mode` (0 = lowest natural frequency) at `s`, normalised to `U(l) = 1 = max |U|`: one
+/// eigenvalue search (microseconds), then one basis evaluation.
+pub fn mode_shape<const N: usize, R: Rod<N>>(pose: &Pose<N>, mode_index: usize, s: f64) -> Result<Complex<f64>, Error> {
+    pose.check()?;
+    let s = check_position::<N, R>(s)?;
+    if mode_index >= MAX_MODES {
+        return Err(Error::ModeOutOfRange { mode: mode_index, max: MAX_MODES - 1 });
     }
-
-    /// Static axial force `E A u'(s)` at `s`, N.
-    pub fn axial_force(&self, s: f64) -> Result<f64, Error> {
-        let s = self.check(s)?;
-        let l = self.length;
-        let (c, sb) = f64::basis(self.z, l, s);
-        let slope = -self.a * self.z * l * sb + self.b * c / l + self.p1 + 3.0 * self.p3 * s * s;
-        Ok(self.axial_stiffness * slope)
-    }
-
-    fn check(&self, s: f64) -> Result<f64, Error> {
-        finite(s, "s")?;
-        if (0.0..=self.length).contains(&s) {
-            Ok(s)
-        } else {
-            Err(Error::PositionOutsideLink { s, length: self.length })
-        }
-    }
+    check_stable::<N, R>(pose)?;
+    let (_, field) = mode::<N, R>(pose, mode_index, -reference_eigenvalue::<N, R>())?;
+    Ok(field.value(R::LENGTH, s))
 }
 
 /// The static deformation under the centrifugal load `u'' + z(0) u = -g s` with the link's
-/// boundary conditions and no tip force.
-pub fn steady_state<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<SteadyState, Error> {
+/// boundary conditions and no tip force: `u = a C + b S - g E(s)` with the entire particular
+/// solution `E`, exact down to `Omega = 0`.
+pub fn steady_state<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<LinkSteadyState, Error> {
     pose.check()?;
-    let rate = R::absolute_rate(pose);
     let z = R::wave_number_sq(pose, 0.0);
     let g = R::static_load(pose);
     let l = R::LENGTH;
-    if R::BASE == Base::Free && (z != 0.0 || g != 0.0) {
-        return Err(Error::FreeBaseDrift { rate });
+    if free_ends::<N, R>() == (true, true) && (z != 0.0 || g != 0.0) {
+        return Err(Error::FreeBaseDrift { link: 0, rate: R::absolute_rate(pose) });
     }
-    let critical = PI * R::WAVE_SPEED / (2.0 * l);
-    if count_below::<N, R>(pose, 0.0) > 0 {
-        return Err(Error::PastCriticalSpeed { rate, critical });
-    }
-    // Particular solution of u'' + z u = -g s: -(g / z) s, or -g s^3 / 6 when z = 0.
-    let (p1, p3) = if z != 0.0 { (-g / z, 0.0) } else { (0.0, -g / 6.0) };
-    let particular_ends = [0.0, p1, p1 * l + p3 * l * l * l, p1 + 3.0 * p3 * l * l];
+    check_stable::<N, R>(pose)?;
+    // End values of the particular part -g E(s): E(0) = E'(0) = 0, E'(l) = D(l).
+    let tip = f64::basis(z, l, l);
+    let (d_l, _) = particular(z, l, l, tip.1);
+    let (e_l, _) = cubic(z, l, l, tip.1, d_l);
+    let particular_ends = [0.0, 0.0, -g * e_l, -g * d_l];
     let rhs = R::BOUNDARY.map(|row| -(0..4).map(|e| row[e] * particular_ends[e]).sum::<f64>());
     let (a, b) = if rhs == [0.0, 0.0] {
         (0.0, 0.0)
     } else {
-        let [a, b] = solve(boundary_rows::<N, R, f64>(z, f64::basis(z, l, l), 1.0), rhs)
-            .ok_or(Error::PastCriticalSpeed { rate, critical })?;
+        let [a, b] = solve(boundary_rows::<N, R, f64>(z, tip, 1.0), rhs).ok_or(Error::PastCriticalSpeed {
+            rate: R::absolute_rate(pose).abs(),
+            critical: divergence_speed::<N, R>(&pose.angles)?,
+        })?;
         (a, b)
     };
-    let mut state = SteadyState {
-        tip_displacement: 0.0,
-        root_force: 0.0,
-        z,
-        a,
-        b,
-        p1,
-        p3,
-        length: l,
-        axial_stiffness: R::AXIAL_STIFFNESS,
-    };
-    state.tip_displacement = state.displacement(l)?;
-    state.root_force = state.axial_force(0.0)?;
-    Ok(state)
+    Ok(LinkSteadyState { z, a, b, uniform: 0.0, linear: -g, length: l, axial_stiffness: R::AXIAL_STIFFNESS })
 }

@@ -8,8 +8,9 @@
 //! values. This module collects those coefficients; they are complex polynomials in `i w` whose
 //! real and imaginary parts the emitter writes out.
 
-use crate::derive::{Derivation, Equation, factor_common, field, field_free, param};
+use crate::derive::{JointBalance, LinkDerivation};
 use crate::symbolic::{At, Expr, Param, Sym, simplify};
+use crate::symbols::{Equation, factor_common, field, field_free, param};
 
 /// The coefficients of the coupled frequency-domain system (indices from 0).
 #[derive(Clone, Debug)]
@@ -118,15 +119,15 @@ fn integrate_polynomial(e: &Expr, l: &Expr) -> Expr {
     }))
 }
 
-/// Reads the coupled frequency-domain system off `d`.
-pub fn coupled_system(d: &Derivation) -> Result<CoupledSystem, String> {
-    let n = d.links.len();
+/// Reads the coupled frequency-domain system off the derived link equations and joint balances.
+pub fn coupled_system(links: &[LinkDerivation], joint_balance: &[JointBalance]) -> Result<CoupledSystem, String> {
+    let n = links.len();
     let tips: Vec<Expr> = (1..=n).map(tip).collect();
     let mut base_load = Vec::with_capacity(n);
     let mut wave_number = Vec::with_capacity(n);
     let (mut static_uniform, mut static_linear) = (Vec::with_capacity(n), Vec::with_capacity(n));
     let mut equations = Vec::new();
-    for l in &d.links {
+    for l in links {
         let k = l.index;
         // Steady state: c_s u'' + c_u u + sum c_m T_m + r0 + r1 s = 0 with the fields at rest.
         let resting = at_rest(&(&l.axial_coupled.lhs - &l.axial_coupled.rhs));
@@ -165,7 +166,7 @@ pub fn coupled_system(d: &Derivation) -> Result<CoupledSystem, String> {
     let mut balance_tip = Vec::with_capacity(n);
     let mut balance_load = Vec::with_capacity(n);
     let mut static_balance = Vec::with_capacity(n);
-    for b in &d.joint_balance {
+    for b in joint_balance {
         let j = b.link;
         let mut rigid_inertia = Vec::new();
         for (k, integrand) in &b.inertia {
@@ -196,7 +197,7 @@ pub fn coupled_system(d: &Derivation) -> Result<CoupledSystem, String> {
 
     // Displacements along a link's own axis, read off the derived positions.
     let along = |k: usize| -> Expr {
-        let l = &d.links[k - 1];
+        let l = &links[k - 1];
         let axis = l.q_absolute.mul(&crate::symbolic::Matrix::e_x());
         simplify(&dynamic(&axis.transpose().mul(&l.position).at(0, 0).clone()))
     };
@@ -217,7 +218,7 @@ pub fn coupled_system(d: &Derivation) -> Result<CoupledSystem, String> {
         point_projection.push(c[1..].to_vec());
     }
     let base_functionals =
-        d.links.iter().map(|l| [l.functionals[0][0].clone(), l.functionals[0][1].clone()]).collect();
+        links.iter().map(|l| [l.functionals[0][0].clone(), l.functionals[0][1].clone()]).collect();
     Ok(CoupledSystem {
         base_load,
         balance_own,
@@ -267,7 +268,7 @@ mod tests {
     fn the_two_link_coupling_is_the_tip_acceleration_of_link_one() {
         let src = "struct T { link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0), link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6) }";
         let (_, d) = crate::derive_source(src).unwrap();
-        let c = coupled_system(&d).unwrap();
+        let c = &d.coupled;
         // G_2 = rho_2 / E_2 (e_2 . d2p_2/dt2): ((i w)^2 - Omega_1^2) cos(theta_1 - theta_2) - ...
         let [_, _, c2] = powers_of_iw(&c.base_load[1][0]).unwrap();
         assert!(format!("{c2:?}").contains("cos(θ₁ − θ₂)"), "{c2:?}");

@@ -5,17 +5,13 @@
 //! functionals on the end values. Nothing numeric is assumed; the numbers enter only when
 //! [`crate::emit`] substitutes the declared parameters.
 
+use crate::coupled::{CoupledSystem, coupled_system};
 use crate::model::{Base, Chain};
 use crate::symbolic::{At, Expr, Field, Matrix, Node, Param, Sym, dt, simplify};
-
-/// `lhs = rhs`.
-#[derive(Clone, Debug)]
-pub struct Equation {
-    /// Left side.
-    pub lhs: Expr,
-    /// Right side.
-    pub rhs: Expr,
-}
+use crate::symbols::{
+    Equation, absolute, absolute_definition, equation, factor_common, field, field_free, global_field, has_field_of,
+    joint, param, s,
+};
 
 /// One named part of the link-frame acceleration.
 #[derive(Clone, Debug)]
@@ -96,30 +92,8 @@ pub struct Derivation {
     pub links: Vec<LinkDerivation>,
     /// Force balance at the tip of every link of the coupled chain.
     pub joint_balance: Vec<JointBalance>,
-}
-
-pub(crate) fn param(p: Param, i: usize) -> Expr {
-    Expr::sym(Sym::Param(p, i))
-}
-fn joint(j: usize, order: u8) -> Expr {
-    Expr::sym(Sym::Joint { joint: j, order })
-}
-pub(crate) fn absolute(i: usize, order: u8) -> Expr {
-    Expr::sym(Sym::Absolute { link: i, order })
-}
-pub(crate) fn field(i: usize, ds: u8, dt: u8, at: At) -> Expr {
-    Expr::sym(Sym::Field { field: Field::Axial, link: i, ds, dt, at })
-}
-fn global_field(f: Field, i: usize, ds: u8, dt: u8) -> Expr {
-    Expr::sym(Sym::Field { field: f, link: i, ds, dt, at: At::S })
-}
-fn s() -> Expr {
-    Expr::sym(Sym::Coord)
-}
-
-/// `theta_i`, `Omega_i`, `dOmega_i/dt` as sums of the joint quantities.
-pub(crate) fn absolute_definition(i: usize, order: u8) -> Expr {
-    Expr::add((1..=i).map(|j| joint(j, order)))
+    /// The coupled chain's frequency-domain system, read off the equations above.
+    pub coupled: CoupledSystem,
 }
 
 /// Rewrites every `sin`/`cos` argument that is a combination `sum c_j phi_j` of joint angles in
@@ -142,10 +116,6 @@ fn in_absolute_angles(e: &Expr, links: usize) -> Expr {
         Node::Cos(x) => rewrite(x).map_or(node.clone(), |a| a.cos()),
         _ => node,
     })
-}
-
-fn has_field_of(e: &Expr, pred: impl Fn(u8, u8) -> bool) -> bool {
-    e.contains(&|s: &Sym| matches!(s, Sym::Field { ds, dt, .. } if pred(*ds, *dt)))
 }
 
 /// The kind of one term of the link-frame acceleration from the link's own motion.
@@ -174,59 +144,6 @@ fn split_by_kind(axial: &Expr, transverse: &Expr) -> Vec<AccelerationTerm> {
         }
     }
     out
-}
-
-/// Terms free of every field: the rigid part of an expression.
-pub(crate) fn field_free(e: &Expr) -> Expr {
-    Expr::add(
-        e.expand().terms().into_iter().filter(|t| !t.contains(&|s: &Sym| matches!(s, Sym::Field { .. }))),
-    )
-}
-
-/// Pulls the factors common to every term of a sum out in front: `a b + a c -> a (b + c)`.
-pub fn factor_common(e: &Expr) -> Expr {
-    let terms = e.expand().terms();
-    if terms.len() < 2 {
-        return e.clone();
-    }
-    let powers = |t: &Expr| -> Vec<(Expr, i32)> {
-        let (_, m) = t.split_coefficient();
-        let fs = match m.node() {
-            Node::Mul(f) => f.clone(),
-            _ => vec![m.clone()],
-        };
-        fs.into_iter()
-            .map(|f| match f.node() {
-                Node::Pow(b, n) => (b.clone(), *n),
-                _ => (f, 1),
-            })
-            .collect()
-    };
-    let mut common = powers(&terms[0]);
-    for t in &terms[1..] {
-        let p = powers(t);
-        common = common
-            .into_iter()
-            .filter_map(|(b, n)| {
-                p.iter().find(|(c, _)| *c == b).and_then(|(_, m)| {
-                    let k = if n > 0 && *m > 0 {
-                        n.min(*m)
-                    } else if n < 0 && *m < 0 {
-                        n.max(*m)
-                    } else {
-                        0
-                    };
-                    (k != 0).then_some((b, k))
-                })
-            })
-            .collect();
-    }
-    if common.is_empty() {
-        return e.clone();
-    }
-    let front = Expr::mul(common.iter().map(|(b, n)| b.pow(*n)));
-    let inner = Expr::add(terms.iter().map(|t| t * front.pow(-1)));
-    Expr::mul([front, inner])
 }
 
 /// Eliminates the axial field of link `i` in favour of its global projections: each
@@ -273,10 +190,6 @@ fn to_global(e: &Expr, i: usize) -> Result<Expr, String> {
         current = simplify(&(&current - &term + &cofactor * replacement));
     }
     Err("global projection did not terminate".into())
-}
-
-fn equation(lhs: Expr, rhs: Expr) -> Equation {
-    Equation { lhs, rhs }
 }
 
 /// Splits `residual = 0` into field terms on the left and the rest, negated, on the right.
@@ -422,7 +335,7 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
     // Coupled force balance at the tip of link j: the axial force equals the e_j-component of
     // what the outer part exerts, the external tip load minus the inertia of links j+1..N.
     let e_n = Matrix::rot_z(&absolute(n, 0)).mul(&e_x);
-    let joint_balance = (1..=n)
+    let joint_balance: Vec<JointBalance> = (1..=n)
         .map(|j| {
             let e_j = Matrix::rot_z(&absolute(j, 0)).mul(&e_x);
             JointBalance {
@@ -434,5 +347,6 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
         })
         .collect();
 
-    Ok(Derivation { absolutes, links, joint_balance })
+    let coupled = coupled_system(&links, &joint_balance)?;
+    Ok(Derivation { absolutes, links, joint_balance, coupled })
 }

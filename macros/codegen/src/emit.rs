@@ -5,34 +5,106 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::coupled::{CoupledSystem, coupled_system, powers_of_iw};
-use crate::derive::{Derivation, LinkDerivation, absolute_definition};
-use crate::model::{Base, Chain, Link};
+use crate::coupled::{CoupledSystem, powers_of_iw};
+use crate::derive::{Derivation, LinkDerivation};
+use crate::model::{Chain, Link};
 use crate::report;
-use crate::symbolic::{Expr, Param, RustEmitter, Sym};
+use crate::symbolic::{Expr, Node, Param, RustEmitter, Sym};
+use crate::symbols::{absolute, absolute_definition};
+
+/// Why the emitter stopped.
+#[derive(Debug)]
+pub enum EmitError {
+    /// A derived constant is not finite for the declared parameters: their magnitudes overflow
+    /// (or underflow into a division by zero) in `f64`. Reported on those parameters.
+    NonFinite {
+        /// What the constant is.
+        what: String,
+        /// The parameters it is made of, `(link from 1, parameter)`.
+        params: Vec<(usize, Param)>,
+    },
+    /// The derivation produced something the emitter cannot write: a defect of transflex.
+    Internal(String),
+}
+
+impl From<String> for EmitError {
+    fn from(m: String) -> Self {
+        EmitError::Internal(m)
+    }
+}
+
+/// The parameters `(link, parameter)` that `e` is made of, in order of first appearance.
+fn parameters_of(e: &Expr) -> Vec<(usize, Param)> {
+    let mut out = Vec::new();
+    let mut stack = vec![e.clone()];
+    while let Some(x) = stack.pop() {
+        if let Node::Sym(Sym::Param(p, i)) = x.node() {
+            if !out.contains(&(*i, *p)) {
+                out.push((*i, *p));
+            }
+        }
+        stack.extend(x.children());
+    }
+    out
+}
+
+/// Whether every number in `e` is finite.
+fn all_finite(e: &Expr) -> bool {
+    let mut stack = vec![e.clone()];
+    while let Some(x) = stack.pop() {
+        if let Some(v) = x.as_num() {
+            if !v.is_finite() {
+                return false;
+            }
+        }
+        stack.extend(x.children());
+    }
+    true
+}
+
+/// The value of parameter `p` of a link.
+fn value_of(link: &Link, p: Param) -> f64 {
+    match p {
+        Param::E => link.e,
+        Param::Rho => link.rho,
+        Param::A => link.a,
+        Param::L => link.l,
+        Param::Eta => link.eta,
+    }
+}
 
 /// Substitutes the declared numbers for the parameters and the joint sums for the absolutes
-/// (kept as sums: `Omega_3` is computed once as `omega_1 + omega_2 + omega_3`).
-fn numeric(e: &Expr, links: &[Link]) -> Expr {
-    e.substitute(&|s| match s {
-        Sym::Param(p, i) => {
-            let l = &links[i - 1];
-            Some(Expr::num(match p {
-                Param::E => l.e,
-                Param::Rho => l.rho,
-                Param::A => l.a,
-                Param::L => l.l,
-                Param::Eta => l.eta,
-            }))
-        }
+/// (kept as sums: `Omega_3` is computed once as `omega_1 + omega_2 + omega_3`), and checks that
+/// every folded constant is finite.
+fn numeric(e: &Expr, links: &[Link], what: &str) -> Result<Expr, EmitError> {
+    let out = e.substitute(&|s| match s {
+        Sym::Param(p, i) => Some(Expr::num(value_of(&links[i - 1], *p))),
         Sym::Absolute { link, order } => Some(absolute_definition(*link, *order)),
         _ => None,
-    })
+    });
+    if all_finite(&out) {
+        Ok(out)
+    } else {
+        Err(EmitError::NonFinite { what: what.to_string(), params: parameters_of(e) })
+    }
+}
+
+/// A literal for a constant computed from `params` of `link` (1-based).
+fn constant(x: f64, what: &str, link: usize, params: &[Param]) -> Result<Literal, EmitError> {
+    if x.is_finite() {
+        Ok(Literal::f64_unsuffixed(x))
+    } else {
+        Err(EmitError::NonFinite { what: what.to_string(), params: params.iter().map(|p| (link, *p)).collect() })
+    }
 }
 
 /// The bindings and values of `exprs` (one shared set of `let __tN`), reading the pose and `w^2`.
-fn bodies(exprs: &[Expr], links: &[Link]) -> Result<(Vec<TokenStream>, Vec<TokenStream>), String> {
-    let exprs: Vec<Expr> = exprs.iter().map(|e| numeric(e, links)).collect();
+fn bodies(
+    exprs: &[(Expr, String)],
+    links: &[Link],
+) -> Result<(Vec<TokenStream>, Vec<TokenStream>), EmitError> {
+    let exprs: Vec<Expr> =
+        exprs.iter().map(|(e, what)| numeric(e, links, what)).collect::<Result<_, _>>()?;
     let unknown = std::cell::RefCell::new(None);
     let leaf = |s: &Sym| -> TokenStream {
         match s {
@@ -53,48 +125,48 @@ fn bodies(exprs: &[Expr], links: &[Link]) -> Result<(Vec<TokenStream>, Vec<Token
     };
     let out = RustEmitter::new(quote! { ::transflex::__private::float }, &leaf).emit(&exprs);
     match unknown.into_inner() {
-        Some(s) => Err(format!("symbol {s} has no numeric value in generated code")),
+        Some(s) => Err(EmitError::Internal(format!("symbol {s} has no numeric value in generated code"))),
         None => Ok(out),
     }
 }
 
 /// `{ let __t0 = ...; value }` for `e`.
-fn body(e: &Expr, links: &[Link]) -> Result<TokenStream, String> {
-    let (lets, values) = bodies(std::slice::from_ref(e), links)?;
+fn body(e: &Expr, links: &[Link], what: &str) -> Result<TokenStream, EmitError> {
+    let (lets, values) = bodies(&[(e.clone(), what.to_string())], links)?;
     Ok(quote! { #(#lets)* #(#values)* })
 }
 
-fn number(e: &Expr, links: &[Link], what: &str) -> Result<Literal, String> {
-    numeric(e, links).as_num().map(Literal::f64_unsuffixed).ok_or_else(|| format!("{what} is not a constant"))
+fn number(e: &Expr, links: &[Link], what: &str) -> Result<Literal, EmitError> {
+    numeric(e, links, what)?
+        .as_num()
+        .map(Literal::f64_unsuffixed)
+        .ok_or_else(|| EmitError::Internal(format!("{what} is not a constant")))
 }
 
-fn link_impl(l: &LinkDerivation, chain: &Chain, ty: &syn::Ident) -> Result<TokenStream, String> {
+fn link_impl(l: &LinkDerivation, chain: &Chain, ty: &syn::Ident) -> Result<TokenStream, EmitError> {
     let n = Literal::usize_unsuffixed(chain.links.len());
-    let link = &chain.links[l.index - 1];
-    let length = Literal::f64_unsuffixed(link.l);
-    let stiffness = Literal::f64_unsuffixed(link.e * link.a);
-    let speed = Literal::f64_unsuffixed((link.e / link.rho).sqrt());
-    let eta = Literal::f64_unsuffixed(link.eta);
-    let base = match l.base {
-        Base::Fixed => quote! { ::transflex::__private::Base::Fixed },
-        Base::Free => quote! { ::transflex::__private::Base::Free },
-    };
+    let i = l.index;
+    let link = &chain.links[i - 1];
+    let length = constant(link.l, "the length", i, &[Param::L])?;
+    let stiffness = constant(link.e * link.a, "the axial stiffness E A", i, &[Param::E, Param::A])?;
+    let speed = constant((link.e / link.rho).sqrt(), "the wave speed sqrt(E / rho)", i, &[Param::E, Param::Rho])?;
+    let eta = constant(link.eta, "the loss factor", i, &[Param::Eta])?;
     let mut rows = Vec::new();
     for row in &l.functionals {
         let entries = row
             .iter()
-            .map(|e| number(e, &chain.links, "a boundary functional"))
+            .map(|e| number(e, &chain.links, "a boundary condition"))
             .collect::<Result<Vec<_>, _>>()?;
         rows.push(quote! { [#(#entries),*] });
     }
     let load =
         l.tip_load.iter().map(|e| number(e, &chain.links, "the tip load")).collect::<Result<Vec<_>, _>>()?;
-    let rate = body(&crate::derive::absolute(l.index, 1), &chain.links)?;
-    let z = body(&l.wave_number_sq, &chain.links)?;
-    let g = body(&l.static_load, &chain.links)?;
+    let rate = body(&absolute(i, 1), &chain.links, "the absolute rate")?;
+    let z = body(&l.wave_number_sq, &chain.links, "the wave number k²")?;
+    let g = body(&l.static_load, &chain.links, "the static load")?;
     let doc = format!(
         "Link {}: k² = {}, g = {}.",
-        l.index,
+        i,
         crate::symbolic::unicode(&l.wave_number_sq),
         crate::symbolic::unicode(&l.static_load)
     );
@@ -107,7 +179,6 @@ fn link_impl(l: &LinkDerivation, chain: &Chain, ty: &syn::Ident) -> Result<Token
             const AXIAL_STIFFNESS: f64 = #stiffness;
             const WAVE_SPEED: f64 = #speed;
             const LOSS_FACTOR: f64 = #eta;
-            const BASE: ::transflex::__private::Base = #base;
             const BOUNDARY: [[f64; 4]; 2] = [#(#rows),*];
             const TIP_LOAD: [f64; 2] = [#(#load),*];
             #[inline]
@@ -120,120 +191,132 @@ fn link_impl(l: &LinkDerivation, chain: &Chain, ty: &syn::Ident) -> Result<Token
     })
 }
 
+/// How one field of the runtime's `Coefficients` is laid out.
+enum Layout {
+    /// `[Poly; N]`: polynomials `[c0, c1, c2]` in `i w`.
+    PolyVector,
+    /// `[[Poly; N]; N]`.
+    PolySquare,
+    /// `[f64; N]`: independent of `w`.
+    RealVector,
+    /// `[[f64; N]; N]`.
+    RealSquare,
+}
+
+/// The fields of the runtime's `Coefficients`, each named once with the derived expressions it
+/// holds (row-major for squares).
+fn coefficient_fields(sys: &CoupledSystem) -> Vec<(&'static str, Layout, Vec<Expr>)> {
+    let flat = |m: &Vec<Vec<Expr>>| m.iter().flatten().cloned().collect::<Vec<_>>();
+    vec![
+        ("wave_number", Layout::PolyVector, sys.wave_number.clone()),
+        ("base_load", Layout::PolySquare, flat(&sys.base_load)),
+        ("balance_own", Layout::RealVector, sys.balance_own.clone()),
+        ("balance_integral", Layout::PolySquare, flat(&sys.balance_integral)),
+        ("balance_tip", Layout::PolySquare, flat(&sys.balance_tip)),
+        ("balance_load", Layout::RealVector, sys.balance_load.clone()),
+        ("tip_projection", Layout::RealVector, sys.tip_projection.clone()),
+        ("static_uniform", Layout::RealVector, sys.static_uniform.clone()),
+        ("static_linear", Layout::RealVector, sys.static_linear.clone()),
+        ("static_balance", Layout::RealVector, sys.static_balance.clone()),
+        ("point_projection", Layout::RealSquare, flat(&sys.point_projection)),
+    ]
+}
+
 /// The chain's `Coupled` impl: the coupled system's coefficients as derived, each a polynomial in
 /// `i w` whose real coefficients depend on the pose, all computed in one function with shared
-/// subexpressions.
+/// subexpressions, written field by field.
 fn coupled_impl(
     chain: &Chain,
     sys: &CoupledSystem,
     links: &[syn::Ident],
     ty: &syn::Ident,
-) -> Result<TokenStream, String> {
+) -> Result<TokenStream, EmitError> {
     let n = chain.links.len();
     let nl = Literal::usize_unsuffixed(n);
-    // Every coefficient as the polynomial [c0, c1, c2] in (i w), in a fixed order.
-    let mut roots = Vec::new();
-    let polynomials: Vec<&Expr> = sys
-        .base_load
-        .iter()
-        .chain(&sys.balance_integral)
-        .chain(&sys.balance_tip)
-        .flatten()
-        .chain(&sys.wave_number)
-        .collect();
-    for e in &polynomials {
-        roots.extend(powers_of_iw(e)?);
-    }
-    let polynomial_count = roots.len();
-    let reals: Vec<&Expr> = sys
-        .balance_own
-        .iter()
-        .chain(&sys.balance_load)
-        .chain(&sys.tip_projection)
-        .chain(&sys.static_uniform)
-        .chain(&sys.static_linear)
-        .chain(&sys.static_balance)
-        .chain(sys.point_projection.iter().flatten())
-        .collect();
-    for e in &reals {
-        let [c0, c1, c2] = powers_of_iw(e)?;
-        if !c1.is_zero() || !c2.is_zero() {
-            return Err(format!("coefficient {e:?} was expected to be independent of w"));
+    let fields = coefficient_fields(sys);
+    // One list of roots for the shared subexpressions; each field remembers its range.
+    let mut roots: Vec<(Expr, String)> = Vec::new();
+    let mut ranges = Vec::with_capacity(fields.len());
+    for (name, layout, exprs) in &fields {
+        let start = roots.len();
+        for e in exprs {
+            let what = format!("the coupled coefficient `{name}`");
+            match layout {
+                Layout::PolyVector | Layout::PolySquare => {
+                    roots.extend(powers_of_iw(e)?.into_iter().map(|c| (c, what.clone())))
+                }
+                Layout::RealVector | Layout::RealSquare => {
+                    let [c0, c1, c2] = powers_of_iw(e)?;
+                    if !c1.is_zero() || !c2.is_zero() {
+                        return Err(EmitError::Internal(format!("{name}: {e:?} depends on w")));
+                    }
+                    roots.push((c0, what));
+                }
+            }
         }
-        roots.push(c0);
+        ranges.push(start..roots.len());
     }
     let (lets, values) = bodies(&roots, &chain.links)?;
-    let poly: Vec<TokenStream> = values[..polynomial_count].chunks(3).map(|c| quote! { [#(#c),*] }).collect();
-    let real = &values[polynomial_count..];
-    let square =
-        |v: &[TokenStream]| -> Vec<TokenStream> { v.chunks(n).map(|row| quote! { [#(#row),*] }).collect() };
-    let base_load = square(&poly[..n * n]);
-    let balance_integral = square(&poly[n * n..2 * n * n]);
-    let balance_tip = square(&poly[2 * n * n..3 * n * n]);
-    let wave_number = &poly[3 * n * n..];
-    let (own, rest) = real.split_at(n);
-    let (load, rest) = rest.split_at(n);
-    let (tip, rest) = rest.split_at(n);
-    let (uniform, rest) = rest.split_at(n);
-    let (linear, rest) = rest.split_at(n);
-    let (static_balance, rest) = rest.split_at(n);
-    let point = square(rest);
+    let rows = |v: &[TokenStream], width: usize| -> Vec<TokenStream> {
+        v.chunks(width).map(|c| quote! { [#(#c),*] }).collect()
+    };
+    let inits = fields.iter().zip(ranges).map(|((name, layout, _), range)| {
+        let field = format_ident!("{}", name);
+        let v = &values[range];
+        let value = match layout {
+            Layout::PolyVector => rows(v, 3),
+            Layout::PolySquare => rows(&rows(v, 3), n),
+            Layout::RealVector => v.to_vec(),
+            Layout::RealSquare => rows(v, n),
+        };
+        quote! { #field: [#(#value),*] }
+    });
     let mut base = Vec::new();
     for f in &sys.base_functionals {
         let entries =
-            f.iter().map(|e| number(e, &chain.links, "a base functional")).collect::<Result<Vec<_>, _>>()?;
+            f.iter().map(|e| number(e, &chain.links, "a base condition")).collect::<Result<Vec<_>, _>>()?;
         base.push(quote! { [#(#entries),*] });
     }
-    let kind = match chain.base {
-        Base::Fixed => quote! { ::transflex::__private::Base::Fixed },
-        Base::Free => quote! { ::transflex::__private::Base::Free },
-    };
     let rod = quote! { ::transflex::__private::Rod<#nl> };
+    let first = &links[0];
     Ok(quote! {
         #[doc(hidden)]
         pub struct #ty;
         impl ::transflex::__private::Coupled<#nl> for #ty {
             const BASE: [[f64; 2]; #nl] = [#(#base),*];
             const LENGTH: [f64; #nl] = [#(<#links as #rod>::LENGTH),*];
+            const AXIAL_STIFFNESS: [f64; #nl] = [#(<#links as #rod>::AXIAL_STIFFNESS),*];
             const LOSS_FACTOR: [f64; #nl] = [#(<#links as #rod>::LOSS_FACTOR),*];
-            const BASE_KIND: ::transflex::__private::Base = #kind;
+            type FirstLink = #first;
             #[inline]
             fn coefficients(__pose: &::transflex::Pose<#nl>) -> ::transflex::__private::Coefficients<#nl> {
                 #(#lets)*
-                ::transflex::__private::Coefficients {
-                    wave_number: [#(#wave_number),*],
-                    base_load: [#(#base_load),*],
-                    balance_own: [#(#own),*],
-                    balance_integral: [#(#balance_integral),*],
-                    balance_tip: [#(#balance_tip),*],
-                    balance_load: [#(#load),*],
-                    tip_projection: [#(#tip),*],
-                    static_uniform: [#(#uniform),*],
-                    static_linear: [#(#linear),*],
-                    static_balance: [#(#static_balance),*],
-                    point_projection: [#(#point),*],
-                }
+                ::transflex::__private::Coefficients { #(#inits),* }
             }
         }
     })
 }
 
-/// One `match link { 0 => f::<__Link0>(args), ... }` dispatch.
+/// One `match link.0 { 0 => f::<N, __Link0>(args), ... }` dispatch over the links as rods
+/// (`solver` may carry const generics between `N` and the rod type: `natural_frequencies, M`).
 fn dispatch(types: &[syn::Ident], n: &Literal, solver: TokenStream, args: TokenStream) -> TokenStream {
+    let mut parts = solver.into_iter();
+    let function: TokenStream = parts.next().into_iter().collect();
+    let generics: TokenStream = parts.collect();
     let arms = types.iter().enumerate().map(|(k, ty)| {
         let k = Literal::usize_unsuffixed(k);
-        quote! { #k => ::transflex::__private::rod::#solver::<#n, #ty>(#args), }
+        quote! { #k => ::transflex::__private::rod::#function::<#n #generics, #ty>(#args), }
     });
     quote! {
-        match link {
+        match link.0 {
             #(#arms)*
-            _ => ::core::result::Result::Err(::transflex::Error::LinkOutOfRange { link, links: #n }),
+            link => ::core::result::Result::Err(::transflex::Error::LinkOutOfRange { link, links: #n }),
         }
     }
 }
 
 /// The generated items.
-pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
+pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let n = Literal::usize_unsuffixed(chain.links.len());
     let name = &chain.name;
     let vis = &chain.vis;
@@ -244,7 +327,7 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
         d.links.iter().zip(&types).map(|(l, ty)| link_impl(l, chain, ty)).collect::<Result<Vec<_>, _>>()?;
     let chain_ty = format_ident!("__{}Chain", name);
     let unknowns = Literal::usize_unsuffixed(3 * chain.links.len());
-    let coupled = coupled_impl(chain, &coupled_system(d)?, &types, &chain_ty)?;
+    let coupled = coupled_impl(chain, &d.coupled, &types, &chain_ty)?;
     let text = report::text(chain, d);
     let tex = report::latex_report(chain, d);
     let struct_doc = format!("\n\n# Derived equations\n\n```text\n{text}```\n");
@@ -252,9 +335,9 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
         l.name.as_ref().map(|id| {
             // Validated to be an identifier by `model::validate`.
             let c = syn::Ident::new(&crate::model::constant_name(id), id.span());
-            let doc = format!("Index of link `{id}` (link {} from the base).", k + 1);
+            let doc = format!("Link `{id}` (link {} from the base).", k + 1);
             let k = Literal::usize_unsuffixed(k);
-            quote! { #[doc = #doc] pub const #c: usize = #k; }
+            quote! { #[doc = #doc] pub const #c: ::transflex::Link = ::transflex::Link(#k); }
         })
     });
     let pose = quote! { &::transflex::Pose<#n> };
@@ -262,73 +345,28 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
     let r_complex = result(quote! { ::transflex::Complex<f64> });
     let r_f64 = result(quote! { f64 });
     let r_usize = result(quote! { usize });
-    let r_steady = result(quote! { ::transflex::SteadyState });
-    let r_chain_steady = result(quote! { ::transflex::ChainSteadyState<#n> });
+    let r_frequencies = result(quote! { [f64; M] });
+    let link = quote! { ::transflex::Link };
+    let point = quote! { ::transflex::Point };
     let d_receptance = dispatch(&types, &n, quote! { receptance }, quote! { pose, w });
-    let d_point = dispatch(&types, &n, quote! { point_receptance }, quote! { pose, w, s });
-    let d_freq = dispatch(&types, &n, quote! { natural_frequencies }, quote! { pose, out });
-    let d_mode = dispatch(&types, &n, quote! { mode_shape }, quote! { pose, mode, s });
+    let d_point = dispatch(&types, &n, quote! { point_receptance }, quote! { pose, w, at.s });
+    let d_freq = dispatch(&types, &n, quote! { natural_frequencies, M }, quote! { pose });
+    let d_mode = dispatch(&types, &n, quote! { mode_shape }, quote! { pose, mode, at.s });
     let d_growth = dispatch(&types, &n, quote! { growth_rates }, quote! { pose, out });
     let d_steady = dispatch(&types, &n, quote! { steady_state }, quote! { pose });
-    // A single link's coupled system is its own rod: the 2x2 rod solver answers it directly.
-    let receptance = if chain.links.len() == 1 {
-        let ty = &types[0];
-        quote! { ::transflex::__private::rod::receptance::<1, #ty>(pose, w) }
-    } else {
-        quote! { ::transflex::__private::chain::receptance::<#n, #unknowns, #chain_ty>(pose, w) }
-    };
-    let single = if chain.links.len() == 1 {
-        let ty = &types[0];
-        quote! {
-            /// The lowest `out.len()` natural frequencies, rad/s, ascending; returns how many were written.
-            pub fn natural_frequencies(&self, pose: #pose, out: &mut [f64]) -> #r_usize {
-                ::transflex::__private::rod::natural_frequencies::<1, #ty>(pose, out)
-            }
-            /// Mode `mode` (0 = lowest) of `link` (0 here) at `s`, normalised to `max |U| = 1`
-            /// with a non-negative tip value; real for a single link.
-            pub fn mode_shape(&self, pose: #pose, mode: usize, link: usize, s: f64) -> #r_complex {
-                if link != 0 {
-                    return ::core::result::Result::Err(::transflex::Error::LinkOutOfRange { link, links: 1 });
-                }
-                ::transflex::__private::rod::mode_shape::<1, #ty>(pose, mode, s)
-                    .map(|u| ::transflex::Complex::new(u, 0.0))
-            }
-            /// Growth rates (1/s, largest first) of the non-oscillatory modes; returns how many exist.
-            pub fn growth_rates(&self, pose: #pose, out: &mut [f64]) -> #r_usize {
-                ::transflex::__private::rod::growth_rates::<1, #ty>(pose, out)
-            }
-        }
-    } else {
-        let chain_fn =
-            |f: TokenStream| quote! { ::transflex::__private::chain::#f::<#n, #unknowns, #chain_ty> };
-        let (freq, mode, growth) = (
-            chain_fn(quote! { natural_frequencies }),
-            chain_fn(quote! { mode_shape }),
-            chain_fn(quote! { growth_rates }),
-        );
-        quote! {
-            /// Coupled chain: the lowest `out.len()` natural frequencies, rad/s, ascending (the
-            /// imaginary parts of the oscillatory eigenvalues, see `eigenvalues`); returns how
-            /// many were written.
-            pub fn natural_frequencies(&self, pose: #pose, out: &mut [f64]) -> #r_usize {
-                #freq(pose, out)
-            }
-            /// Coupled chain: mode `mode` (0 = lowest) of `link` at `s`, the link's own axial
-            /// field, complex, normalised so that the largest tip value of all links is 1.
-            pub fn mode_shape(&self, pose: #pose, mode: usize, link: usize, s: f64) -> #r_complex {
-                #mode(pose, mode, link, s)
-            }
-            /// Coupled chain: growth rates (1/s, largest first) of the non-oscillatory modes;
-            /// returns how many exist.
-            pub fn growth_rates(&self, pose: #pose, out: &mut [f64]) -> #r_usize {
-                #growth(pose, out)
-            }
-        }
-    };
-    let (eigen, critical) = (
-        quote! { ::transflex::__private::chain::eigenvalues::<#n, #unknowns, #chain_ty> },
-        quote! { ::transflex::__private::chain::critical_speed::<#n, #unknowns, #chain_ty> },
-    );
+    let chain_fn = |f: TokenStream| quote! { ::transflex::__private::chain::#f };
+    let [receptance, point_receptance, frequencies, eigenvalues, modes, mode_shape, growth, critical, steady] = [
+        quote! { receptance::<#n, #unknowns, #chain_ty> },
+        quote! { point_receptance::<#n, #unknowns, #chain_ty> },
+        quote! { natural_frequencies::<#n, #unknowns, M, #chain_ty> },
+        quote! { eigenvalues::<#n, #unknowns, M, #chain_ty> },
+        quote! { modes::<#n, #unknowns, M, #chain_ty> },
+        quote! { mode_shape::<#n, #unknowns, #chain_ty> },
+        quote! { growth_rates::<#n, #unknowns, #chain_ty> },
+        quote! { critical_speed::<#n, #unknowns, #chain_ty> },
+        quote! { steady_state::<#n, #unknowns, #chain_ty> },
+    ]
+    .map(chain_fn);
     Ok(quote! {
         #(#attrs)*
         #[doc = #struct_doc]
@@ -357,63 +395,88 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
                     #name { __private: () }
                 }
 
-                /// Decoupled model: tip displacement of `link` per unit axial force at its tip,
-                /// harmonic at `w` rad/s, the link turning as an independent rod at its absolute rate.
-                pub fn link_receptance(&self, link: usize, pose: #pose, w: f64) -> #r_complex {
-                    #d_receptance
-                }
-                /// Decoupled model: displacement at `s` of `link` per unit axial tip force.
-                pub fn link_point_receptance(&self, link: usize, pose: #pose, w: f64, s: f64) -> #r_complex {
-                    #d_point
-                }
-                /// Decoupled model: the lowest `out.len()` natural frequencies of `link`, rad/s, ascending.
-                pub fn link_natural_frequencies(&self, link: usize, pose: #pose, out: &mut [f64]) -> #r_usize {
-                    #d_freq
-                }
-                /// Decoupled model: mode `mode` (0 = lowest) of `link` at `s`, `max |U| = 1`, `U(l) >= 0`.
-                pub fn link_mode_shape(&self, link: usize, pose: #pose, mode: usize, s: f64) -> #r_f64 {
-                    #d_mode
-                }
-                /// Decoupled model: growth rates (1/s, largest first) of `link`'s non-oscillatory modes.
-                pub fn link_growth_rates(&self, link: usize, pose: #pose, out: &mut [f64]) -> #r_usize {
-                    #d_growth
-                }
-                /// Decoupled model: static deformation of `link` under its steady rotation.
-                pub fn link_steady_state(&self, link: usize, pose: #pose) -> #r_steady {
-                    #d_steady
-                }
-
                 /// Dynamic flexibility of the coupled chain: the tip's displacement along the last
                 /// link, base motion included, per unit harmonic axial tip force at `w` rad/s, m/N
                 /// (complex: Coriolis coupling and loss factors).
                 pub fn receptance(&self, pose: #pose, w: f64) -> #r_complex {
-                    #receptance
+                    #receptance(pose, w)
                 }
-                /// Coupled chain: displacement of point `s` of `link` along that link's axis, base
+                /// Coupled chain: displacement of the point `at` along its link's axis, base
                 /// motion included, per unit harmonic axial tip force at `w` rad/s, m/N.
-                pub fn point_receptance(&self, pose: #pose, w: f64, link: usize, s: f64) -> #r_complex {
-                    ::transflex::__private::chain::point_receptance::<#n, #unknowns, #chain_ty>(pose, w, link, s)
+                pub fn point_receptance(&self, pose: #pose, w: f64, at: #point) -> #r_complex {
+                    #point_receptance(pose, w, at)
                 }
-                /// Coupled chain, undamped, frozen pose: the eigenvalues `lambda = i w` of the
-                /// oscillatory free vibrations (`Im lambda` the frequency, rad/s, ascending;
-                /// `Re lambda > 0` a growing mode); returns how many were written.
-                pub fn eigenvalues(&self, pose: #pose, out: &mut [::transflex::Complex<f64>]) -> #r_usize {
-                    #eigen(pose, out)
+                /// Coupled chain, undamped, frozen pose: the lowest `M` natural frequencies, rad/s,
+                /// ascending (`M <= transflex::MAX_MODES`, checked at compile time).
+                pub fn natural_frequencies<const M: usize>(&self, pose: #pose) -> #r_frequencies {
+                    #frequencies(pose)
                 }
-                /// The lowest rigid rotation rate (joints locked at `pose.angles`, the chain
-                /// turning as one) at which a mode stops oscillating, rad/s.
-                pub fn critical_speed(&self, pose: #pose) -> #r_f64 {
-                    #critical(pose)
+                /// Coupled chain, undamped, frozen pose: the lowest `M` eigenvalues `lambda = i w`
+                /// of the oscillatory free vibrations (`Im lambda` the frequency, rad/s, ascending;
+                /// `Re lambda > 0` a growing mode; `M <= transflex::MAX_MODES`).
+                pub fn eigenvalues<const M: usize>(&self, pose: #pose) -> ::core::result::Result<[::transflex::Complex<f64>; M], ::transflex::Error> {
+                    #eigenvalues(pose)
+                }
+                /// Coupled chain, undamped, frozen pose: the lowest `M` free vibrations computed
+                /// once, eigenvalues and mode shapes, to evaluate any mode anywhere
+                /// (`M <= transflex::MAX_MODES`).
+                pub fn modes<const M: usize>(&self, pose: #pose) -> ::core::result::Result<::transflex::Modes<#n, M>, ::transflex::Error> {
+                    #modes(pose)
+                }
+                /// Coupled chain: mode `mode` (0 = lowest) at the point `at`, normalised as
+                /// `transflex::Modes` says; one eigenvalue search per call (use `modes` to draw a shape).
+                pub fn mode_shape(&self, pose: #pose, mode: usize, at: #point) -> #r_complex {
+                    #mode_shape(pose, mode, at)
+                }
+                /// Coupled chain: growth rates (1/s, largest first) of the non-oscillatory modes
+                /// (a free base's drift, diverging modes past a critical speed); writes at most
+                /// `out.len()` and returns how many exist.
+                pub fn growth_rates(&self, pose: #pose, out: &mut [f64]) -> #r_usize {
+                    #growth(pose, out)
+                }
+                /// The lowest rigid rotation rate at the joint angles `angles` (rad; the chain
+                /// turning as one) above which no stable steady state exists, rad/s: where the
+                /// first elastic mode diverges, or 0 for a free base, which drifts at any rate.
+                pub fn critical_speed(&self, angles: &[f64; #n]) -> #r_f64 {
+                    #critical(angles)
                 }
                 /// Coupled chain: the static deformation and axial force of every link under the
                 /// steady motion (the transportation effect on the static configuration).
-                pub fn steady_state(&self, pose: #pose) -> #r_chain_steady {
-                    ::transflex::__private::chain::steady_state::<#n, #unknowns, #chain_ty>(
-                        pose,
-                        [#(<#types as ::transflex::__private::Rod<#n>>::AXIAL_STIFFNESS),*],
-                    )
+                pub fn steady_state(&self, pose: #pose) -> ::core::result::Result<::transflex::SteadyState<#n>, ::transflex::Error> {
+                    #steady(pose)
                 }
-                #single
+
+                /// Decoupled model: tip displacement of `link` per unit axial force at its tip,
+                /// harmonic at `w` rad/s, the link turning as an independent rod at its absolute rate.
+                pub fn link_receptance(&self, pose: #pose, link: #link, w: f64) -> #r_complex {
+                    #d_receptance
+                }
+                /// Decoupled model: displacement at the point `at` per unit axial force at the tip
+                /// of its link.
+                pub fn link_point_receptance(&self, pose: #pose, w: f64, at: #point) -> #r_complex {
+                    let link = at.link;
+                    #d_point
+                }
+                /// Decoupled model: the lowest `M` natural frequencies of `link`, rad/s, ascending
+                /// (`M <= transflex::MAX_MODES`).
+                pub fn link_natural_frequencies<const M: usize>(&self, pose: #pose, link: #link) -> #r_frequencies {
+                    #d_freq
+                }
+                /// Decoupled model: mode `mode` (0 = lowest) of the point's link at the point,
+                /// normalised to a tip value of 1 (which is `max |U|`).
+                pub fn link_mode_shape(&self, pose: #pose, mode: usize, at: #point) -> #r_complex {
+                    let link = at.link;
+                    #d_mode
+                }
+                /// Decoupled model: growth rates (1/s, largest first) of `link`'s non-oscillatory
+                /// modes; writes at most `out.len()` and returns how many exist.
+                pub fn link_growth_rates(&self, pose: #pose, link: #link, out: &mut [f64]) -> #r_usize {
+                    #d_growth
+                }
+                /// Decoupled model: static deformation of `link` under its steady rotation.
+                pub fn link_steady_state(&self, pose: #pose, link: #link) -> ::core::result::Result<::transflex::LinkSteadyState, ::transflex::Error> {
+                    #d_steady
+                }
             }
         };
     })

@@ -16,6 +16,7 @@ pub mod model;
 mod parse;
 pub mod report;
 pub mod symbolic;
+pub mod symbols;
 
 use proc_macro2::{Span, TokenStream};
 
@@ -30,9 +31,13 @@ pub fn expand(input: TokenStream) -> TokenStream {
         Ok(c) => c,
         Err(e) => return emit::fallback(&name, &vis, e),
     };
-    match derive::derive(&chain).and_then(|d| emit::emit(&chain, &d)) {
+    let emitted = derive::derive(&chain).map_err(emit::EmitError::Internal).and_then(|d| emit::emit(&chain, &d));
+    match emitted {
         Ok(tokens) => tokens,
-        Err(msg) => {
+        Err(emit::EmitError::NonFinite { what, params }) => {
+            emit::fallback(&name, &vis, model::non_finite_error(&chain, &what, &params))
+        }
+        Err(emit::EmitError::Internal(msg)) => {
             let e = syn::Error::new(Span::call_site(), format!("transflex internal derivation error: {msg}"));
             emit::fallback(&name, &vis, e)
         }

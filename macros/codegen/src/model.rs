@@ -6,6 +6,7 @@ use syn::{Attribute, Ident, Visibility};
 
 use crate::ast::{ChainDecl, LinkDecl};
 use crate::consteval::evaluate;
+use crate::symbolic::Param;
 
 /// How the chain's first link is held at the origin.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -17,7 +18,7 @@ pub enum Base {
 }
 
 /// One validated link.
-#[derive(Clone, Debug)]
+#[derive(Clone)]
 pub struct Link {
     /// The user's name, if any.
     pub name: Option<Ident>,
@@ -31,6 +32,11 @@ pub struct Link {
     pub l: f64,
     /// Loss factor.
     pub eta: f64,
+    /// Each parameter's value as written, in the order `E, rho, A, l, eta` (`None` where a
+    /// default applies), for diagnostics on derived constants.
+    pub declared: [Option<syn::Expr>; 5],
+    /// The span of the link's parameter list.
+    pub paren: Span,
 }
 
 /// A validated chain.
@@ -130,6 +136,7 @@ pub fn validate(decl: ChainDecl) -> syn::Result<Chain> {
 
 fn validate_link(decl: &LinkDecl, errors: &mut Errors) -> Link {
     let mut values: [Option<f64>; 5] = [None; 5];
+    let mut declared: [Option<syn::Expr>; 5] = Default::default();
     let mut given: [bool; 5] = [false; 5];
     for p in &decl.params {
         let key = p.key.to_string();
@@ -146,6 +153,7 @@ fn validate_link(decl: &LinkDecl, errors: &mut Errors) -> Link {
             continue;
         }
         given[slot] = true;
+        declared[slot] = Some(p.value.clone());
         match evaluate(&p.value) {
             Ok(v) => {
                 let canonical = KEYS[slot].0;
@@ -175,7 +183,46 @@ fn validate_link(decl: &LinkDecl, errors: &mut Errors) -> Link {
         a: values[2].unwrap_or(1.0),
         l: values[3].unwrap_or(1.0),
         eta: values[4].unwrap_or(0.0),
+        declared,
+        paren: decl.paren,
     }
+}
+
+/// The position of a parameter in [`KEYS`] and [`Link::declared`].
+fn slot(p: Param) -> usize {
+    match p {
+        Param::E => 0,
+        Param::Rho => 1,
+        Param::A => 2,
+        Param::L => 3,
+        Param::Eta => 4,
+    }
+}
+
+/// The error for a derived constant that is not finite in `f64`: one message on each declared
+/// parameter it is made of, naming them all.
+pub fn non_finite_error(chain: &Chain, what: &str, params: &[(usize, Param)]) -> syn::Error {
+    let names: Vec<String> = params
+        .iter()
+        .map(|&(i, p)| {
+            let link = &chain.links[i - 1];
+            let value = [link.e, link.rho, link.a, link.l, link.eta][slot(p)];
+            format!("`{}` = {value:e} of link {i}", KEYS[slot(p)].0)
+        })
+        .collect();
+    let message = format!(
+        "{what} is not finite in f64 for these parameters ({}): their magnitudes overflow; rescale the units",
+        names.join(", ")
+    );
+    let mut errors = Errors::default();
+    for &(i, p) in params {
+        let link = &chain.links[i - 1];
+        match &link.declared[slot(p)] {
+            Some(expr) => errors.push_spanned(expr, &message),
+            None => errors.push(link.paren, &message),
+        }
+    }
+    errors.0.unwrap_or_else(|| syn::Error::new(chain.name.span(), message))
 }
 
 /// The index constant a link name becomes: `upper` -> `UPPER` (raw identifiers unraw'd).

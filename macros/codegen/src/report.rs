@@ -2,7 +2,8 @@
 //! by the declared parameter values. This is what `Name::EQUATIONS` and `Name::EQUATIONS_LATEX`
 //! hold and what the generated struct's documentation shows.
 
-use crate::derive::{Derivation, Equation, field, param};
+use crate::derive::Derivation;
+use crate::symbols::{Equation, field, param};
 use crate::model::{Base, Chain};
 use crate::symbolic::{At, Expr, Matrix, Param, Sym, latex, unicode};
 
@@ -190,7 +191,8 @@ fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
         }
         out.push_str(&(style.line)(&f(&b.axial_force), rhs));
     }
-    if let Ok(system) = crate::coupled::coupled_system(d) {
+    {
+        let system = &d.coupled;
         out.push_str(&(style.heading)(
             "Coupled chain in the frequency domain (each u is its amplitude U in u = U exp(i w t); a time derivative is a factor (i w))",
         ));
