@@ -2,7 +2,10 @@
 
 //! Single-link solvers against the closed forms of the model (MODEL section 5), to 1e-9 relative.
 
-use transflex::{Complex, Error, Pose};
+#[path = "support/steady.rs"]
+mod steady;
+
+use transflex::{Complex, Error, Link, Pose};
 
 transflex::chain! {
     /// The seed's aluminium rod, pinned at the origin.
@@ -125,16 +128,15 @@ fn damped_receptance_uses_the_complex_modulus() {
 
 #[test]
 fn the_seeds_tabulated_frequencies() {
-    let mut w = [0.0; 3];
-    FixedRod::new().natural_frequencies(&Pose::at_rest(), &mut w).unwrap();
+    let w: [f64; 3] = FixedRod::new().natural_frequencies(&Pose::at_rest()).unwrap();
     for (got, want) in w.iter().zip([7998.10, 23994.31, 39990.52]) {
         assert!((got - want).abs() < 0.006, "{got} vs {want}");
     }
-    FixedRod::new().natural_frequencies(&Pose::new([0.0], [1000.0]), &mut w).unwrap();
+    let w: [f64; 3] = FixedRod::new().natural_frequencies(&Pose::new([0.0], [1000.0])).unwrap();
     for (got, want) in w.iter().zip([7935.34, 23973.46, 39978.01]) {
         assert!((got - want).abs() < 0.006, "{got} vs {want}");
     }
-    FreeRod::new().natural_frequencies(&Pose::at_rest(), &mut w).unwrap();
+    let w: [f64; 3] = FreeRod::new().natural_frequencies(&Pose::at_rest()).unwrap();
     for (got, want) in w.iter().zip([15996.21, 31992.41, 47988.62]) {
         assert!((got - want).abs() < 0.006, "{got} vs {want}");
     }
@@ -146,14 +148,13 @@ fn first_ten_frequencies_match_the_closed_forms() {
     let mut worst = 0.0f64;
     for omega in [0.0, 10.0, 100.0, 1000.0, 7000.0] {
         let pose = Pose::new([0.0], [omega]);
-        let mut w = [0.0; 10];
-        assert_eq!(FixedRod::new().natural_frequencies(&pose, &mut w), Ok(10));
+        let w: [f64; 10] = FixedRod::new().natural_frequencies(&pose).unwrap();
         for (n, got) in w.iter().enumerate() {
             let want = ((c() * (2 * n + 1) as f64 * pi / (2.0 * L)).powi(2) - omega * omega).sqrt();
             worst = worst.max((got - want).abs() / want);
             assert!((got - want).abs() / want < TOL, "fixed, Omega {omega}, n {n}: {got} vs {want}");
         }
-        assert_eq!(FreeRod::new().natural_frequencies(&pose, &mut w), Ok(10));
+        let w: [f64; 10] = FreeRod::new().natural_frequencies(&pose).unwrap();
         for (n, got) in w.iter().enumerate() {
             let want = ((c() * (n + 1) as f64 * pi / L).powi(2) - omega * omega).sqrt();
             worst = worst.max((got - want).abs() / want);
@@ -173,11 +174,24 @@ fn past_the_critical_speed_the_first_mode_becomes_a_growth_rate() {
     assert_eq!(FixedRod::new().growth_rates(&pose, &mut rates), Ok(1));
     let want = (omega * omega - critical * critical).sqrt();
     assert!((rates[0] - want).abs() / want < TOL, "{} vs {want}", rates[0]);
-    // The frequencies skip the diverged mode: the first is the old second.
-    let mut w = [0.0; 2];
-    FixedRod::new().natural_frequencies(&pose, &mut w).unwrap();
-    let second = ((3.0 * critical).powi(2) - omega * omega).sqrt();
-    assert!((w[0] - second).abs() / second < TOL);
+    // Every other solver refuses the unstable frozen pose, naming the critical speed.
+    let refused = |e: Result<(), Error>| match e {
+        Err(Error::PastCriticalSpeed { rate, critical: at }) => {
+            assert!((rate - omega).abs() < 1e-12 * omega && (at - critical).abs() < TOL * critical, "{rate} {at}")
+        }
+        other => panic!("{other:?}"),
+    };
+    let rod = FixedRod::new();
+    refused(rod.receptance(&pose, 100.0).map(drop));
+    refused(rod.natural_frequencies::<2>(&pose).map(drop));
+    refused(rod.eigenvalues::<2>(&pose).map(drop));
+    refused(rod.modes::<2>(&pose).map(drop));
+    refused(rod.mode_shape(&pose, 0, Link(0).at(0.5)).map(drop));
+    refused(rod.steady_state(&pose).map(drop));
+    refused(rod.link_receptance(&pose, Link(0), 100.0).map(drop));
+    refused(rod.link_natural_frequencies::<2>(&pose, Link(0)).map(drop));
+    refused(rod.link_steady_state(&pose, Link(0)).map(drop));
+    assert!((rod.critical_speed(&[0.3]).unwrap() - critical).abs() < TOL * critical);
     // Below it there is none.
     assert_eq!(FixedRod::new().growth_rates(&Pose::new([0.0], [0.99 * critical]), &mut rates), Ok(0));
 }
@@ -204,7 +218,7 @@ fn mode_shapes_are_the_closed_forms_normalised() {
         for mode in 0..5 {
             for i in 0..=40 {
                 let s = L * i as f64 / 40.0;
-                let fixed = FixedRod::new().mode_shape(&pose, mode, 0, s).unwrap();
+                let fixed = FixedRod::new().mode_shape(&pose, mode, Link(0).at(s)).unwrap();
                 // sin((2n + 1) pi s / 2l) has tip value (-1)^n: flipped to make it >= 0.
                 let want = ((2 * mode + 1) as f64 * pi * s / (2.0 * L)).sin()
                     * if mode % 2 == 0 { 1.0 } else { -1.0 };
@@ -212,7 +226,7 @@ fn mode_shapes_are_the_closed_forms_normalised() {
                     (fixed.re - want).abs() < 1e-9 && fixed.im == 0.0,
                     "fixed mode {mode} s {s}: {fixed} vs {want}"
                 );
-                let free = FreeRod::new().mode_shape(&pose, mode, 0, s).unwrap();
+                let free = FreeRod::new().mode_shape(&pose, mode, Link(0).at(s)).unwrap();
                 let n = (mode + 1) as f64;
                 let sign = if (mode + 1) % 2 == 0 { 1.0 } else { -1.0 }; // cos(n pi) >= 0 at the tip
                 let want = sign * (n * pi * s / L).cos();
@@ -221,52 +235,67 @@ fn mode_shapes_are_the_closed_forms_normalised() {
             }
         }
     }
-    eprintln!("mode shapes 1-5, both bases: worst absolute error {worst:.1e} (max |U| = 1)");
+    eprintln!("mode shapes 1-5, both bases: worst absolute error {worst:.1e} (U(l) = 1 = max |U|)");
+    // Computed once, evaluated anywhere: the same values as the one-shot calls.
+    let pose = Pose::new([0.0], [1000.0]);
+    let modes = FixedRod::new().modes::<5>(&pose).unwrap();
+    let frequencies: [f64; 5] = FixedRod::new().natural_frequencies(&pose).unwrap();
+    assert_eq!(modes.frequencies(), frequencies);
+    for mode in 0..5 {
+        let at = Link(0).at(0.37);
+        let (once, one_shot) = (modes.shape(mode, at).unwrap(), FixedRod::new().mode_shape(&pose, mode, at).unwrap());
+        assert!((once - one_shot).norm() < 1e-13, "{once} vs {one_shot}");
+    }
+    assert!(matches!(modes.shape(5, Link(0).at(0.1)), Err(Error::ModeOutOfRange { mode: 5, max: 4 })));
 }
 
 #[test]
-fn steady_state_matches_the_closed_form_and_diverges_at_the_critical_speed() {
+fn steady_state_matches_the_closed_form_at_every_rate_and_diverges_at_the_critical_speed() {
     let (mut worst_force, mut worst_u) = (0.0f64, 0.0f64);
-    for omega in [10.0, 100.0, 1000.0, 5000.0, 7900.0] {
+    // Down to 0.01 rad/s, where a particular solution -g s / z would cancel with the
+    // homogeneous part (relative error 1e-4 there): 1e-12 at every rate.
+    for omega in [0.01, 0.1, 1.0, 10.0, 100.0, 1000.0, 5000.0, 7900.0] {
         let beta = omega / c();
         let pose = Pose::new([0.0], [omega]);
-        let st = FixedRod::new().steady_state(&pose).unwrap();
-        let rod = FixedRod::new().link_steady_state(0, &pose).unwrap();
-        let force = E * A * (1.0 / (beta * L).cos() - 1.0);
-        for got in [st.root_force[0], rod.root_force] {
+        let chain = FixedRod::new().steady_state(&pose).unwrap();
+        let rod = FixedRod::new().link_steady_state(&pose, Link(0)).unwrap();
+        let force = E * A * steady::root_strain(beta, L);
+        for got in [chain.root_forces()[0], rod.root_force()] {
             worst_force = worst_force.max((got - force).abs() / force);
-            assert!((got - force).abs() / force < TOL, "Omega {omega}: {got} vs {force}");
         }
-        for i in 0..=10 {
+        for got in [chain.tip_displacements()[0], rod.tip_displacement()] {
+            let want = steady::displacement(beta, L, L);
+            worst_u = worst_u.max((got - want).abs() / want);
+        }
+        for i in 1..=10 {
             let s = L * i as f64 / 10.0;
-            let u = (beta * s).sin() / (beta * (beta * L).cos()) - s;
-            // The coupled chain's static solver and the decoupled rod's, both against the closed form.
-            for got in [st.displacement(0, s).unwrap(), rod.displacement(s).unwrap()] {
-                if u != 0.0 {
-                    worst_u = worst_u.max((got - u).abs() / u.abs());
-                }
-                assert!(
-                    (got - u).abs() <= TOL * u.abs().max(1e-300) + 1e-22,
-                    "Omega {omega}, s {s}: {got} vs {u}"
-                );
+            let u = steady::displacement(beta, L, s);
+            // The chain-level and the decoupled solver, both against the closed form.
+            for got in [chain.displacement(Link(0).at(s)).unwrap(), rod.displacement(s).unwrap()] {
+                worst_u = worst_u.max((got - u).abs() / u.abs());
             }
         }
-        assert!((st.tip_displacement[0] - st.displacement(0, L).unwrap()).abs() == 0.0);
-        assert!(st.axial_force(0, L).unwrap().abs() < 1e-6 * force);
-        assert!(rod.axial_force(L).unwrap().abs() < 1e-6 * force);
+        assert!(chain.axial_force(Link(0).at(L)).unwrap().abs() < 1e-9 * force);
+        assert!(rod.axial_force(L).unwrap().abs() < 1e-9 * force);
     }
-    eprintln!("steady state: root force worst relative error {worst_force:.1e}, displacement {worst_u:.1e}");
+    eprintln!("steady state, 0.01 to 7900 rad/s: root force worst relative error {worst_force:.1e}, displacement {worst_u:.1e}");
+    assert!(worst_force < 1e-12 && worst_u < 1e-12, "{worst_force:e} {worst_u:e}");
     let critical = std::f64::consts::PI * c() / (2.0 * L);
     assert!(matches!(
         FixedRod::new().steady_state(&Pose::new([0.0], [1.01 * critical])),
         Err(Error::PastCriticalSpeed { .. })
     ));
-    assert!(matches!(
+    assert_eq!(
         FreeRod::new().steady_state(&Pose::new([0.0], [5.0])),
-        Err(Error::FreeBaseDrift { .. })
-    ));
+        Err(Error::FreeBaseDrift { link: 0, rate: 5.0 })
+    );
+    // A free base drifts at any rate: its critical speed is 0.
+    assert_eq!(FreeRod::new().critical_speed(&[0.0]), Ok(0.0));
     let rest = FreeRod::new().steady_state(&Pose::at_rest()).unwrap();
-    assert_eq!((rest.tip_displacement[0], rest.root_force[0]), (0.0, 0.0));
+    assert_eq!((rest.tip_displacements()[0], rest.root_forces()[0]), (0.0, 0.0));
+    // What Debug shows is what the user can read.
+    let shown = format!("{:?}", FixedRod::new().steady_state(&Pose::new([0.0], [100.0])).unwrap());
+    assert!(shown.starts_with("SteadyState { tip_displacements: [") && shown.contains("root_forces"), "{shown}");
 }
 
 #[test]
@@ -276,13 +305,15 @@ fn bad_input_is_an_error_that_says_what_was_wrong() {
     assert_eq!(rod.receptance(&ok, -1.0), Err(Error::NegativeFrequency { w: -1.0 }));
     assert!(matches!(rod.receptance(&ok, f64::NAN), Err(Error::NonFinite { what: "w" })));
     assert!(matches!(rod.receptance(&Pose::new([f64::INFINITY], [0.0]), 1.0), Err(Error::NonFinite { .. })));
-    assert!(matches!(rod.mode_shape(&ok, 0, 0, 1.5), Err(Error::PositionOutsideLink { .. })));
-    assert!(matches!(rod.mode_shape(&ok, 0, 1, 0.5), Err(Error::LinkOutOfRange { link: 1, links: 1 })));
-    assert!(matches!(rod.mode_shape(&ok, usize::MAX, 0, 0.5), Err(Error::ModeOutOfRange { .. })));
-    assert!(matches!(rod.link_receptance(3, &ok, 1.0), Err(Error::LinkOutOfRange { link: 3, links: 1 })));
+    assert!(matches!(rod.mode_shape(&ok, 0, Link(0).at(1.5)), Err(Error::PositionOutsideLink { .. })));
+    assert!(matches!(rod.mode_shape(&ok, 0, Link(1).at(0.5)), Err(Error::LinkOutOfRange { link: 1, links: 1 })));
+    assert!(matches!(
+        rod.mode_shape(&ok, usize::MAX, Link(0).at(0.5)),
+        Err(Error::ModeOutOfRange { mode: usize::MAX, max }) if max == transflex::MAX_MODES - 1
+    ));
+    assert!(matches!(rod.link_receptance(&ok, Link(3), 1.0), Err(Error::LinkOutOfRange { link: 3, links: 1 })));
     // Exactly at a computed resonance of the undamped rod.
-    let mut w = [0.0; 2];
-    rod.natural_frequencies(&ok, &mut w).unwrap();
+    let w: [f64; 2] = rod.natural_frequencies(&ok).unwrap();
     for wn in w {
         let e = rod.receptance(&ok, wn).unwrap_err();
         assert!(matches!(e, Error::AtResonance { .. }), "{e}");

@@ -5,7 +5,7 @@
 mod fe;
 
 use fe::LinkParams;
-use transflex::{Complex, Error, Pose};
+use transflex::{Complex, Error, Link, Pose};
 
 transflex::chain! {
     pub struct Rod {
@@ -71,16 +71,32 @@ fn rel(a: Complex<f64>, b: Complex<f64>) -> f64 {
 }
 
 #[test]
-fn a_single_link_through_the_coupled_solver_is_the_rod() {
+fn a_single_links_point_receptance_is_the_rods_closed_form() {
+    // Fixed base: U(s) = sin(k s) / (E A k cos(k l)); free base: U(s) = -cos(k s) / (E* A k sin(k l)).
+    let k = |p: LinkParams, w: f64, omega: f64| {
+        (Complex::new((w * w + omega * omega) * p.rho, 0.0) / Complex::new(p.e, p.e * p.eta)).sqrt()
+    };
+    let fixed = LinkParams { l: 1.6, ..AL };
+    let free = LinkParams { e: 210e9, rho: 7850.0, a: 3e-5, l: 0.45, eta: 0.01 };
+    let mut worst = 0.0f64;
     for (omega, w) in [(0.0, 1500.0), (300.0, 4200.0), (2500.0, 9000.0)] {
         let pose = Pose::new([0.4], [omega]);
-        let coupled = Rod::new().point_receptance(&pose, w, 0, 1.6).unwrap();
-        let rod = Rod::new().receptance(&pose, w).unwrap();
-        assert!(rel(coupled, rod) < 1e-12, "{coupled} vs {rod}");
-        let coupled = DampedSingle::new().point_receptance(&pose, w, 0, 0.45).unwrap();
-        let rod = DampedSingle::new().receptance(&pose, w).unwrap();
-        assert!(rel(coupled, rod) < 1e-12, "{coupled} vs {rod}");
+        for frac in [0.0, 0.3, 0.77, 1.0] {
+            let (kf, s) = (k(fixed, w, omega), frac * fixed.l);
+            let want = (kf * s).sin() / ((kf * fixed.l).cos() * fixed.e * fixed.a * kf);
+            let got = Rod::new().point_receptance(&pose, w, Link(0).at(s)).unwrap();
+            if want.norm() > 0.0 {
+                worst = worst.max(rel(got, want));
+            } else {
+                assert_eq!(got, Complex::new(0.0, 0.0));
+            }
+            let (kd, s) = (k(free, w, omega), frac * free.l);
+            let e_star = Complex::new(free.e, free.e * free.eta);
+            let want = -(kd * s).cos() / ((kd * free.l).sin() * e_star * free.a * kd);
+            worst = worst.max(rel(DampedSingle::new().point_receptance(&pose, w, Link(0).at(s)).unwrap(), want));
+        }
     }
+    assert!(worst < 1e-9, "{worst:e}");
 }
 
 #[test]
@@ -96,7 +112,7 @@ fn collinear_equal_links_are_one_long_rod() {
             // The joint moves as the long rod's point s = 0.8: sin(k s) / (E A k cos(k L)).
             let k = ((w * w + omega * omega) * AL.rho / AL.e).sqrt();
             let joint = (k * 0.8).sin() / (AL.e * AL.a * k * (k * 1.6).cos());
-            let got = EqualPair::new().point_receptance(&pose, w, 0, 0.8).unwrap();
+            let got = EqualPair::new().point_receptance(&pose, w, Link(0).at(0.8)).unwrap();
             worst = worst.max((got.re - joint).abs() / joint.abs());
         }
     }
@@ -109,7 +125,7 @@ fn a_right_angle_elbow_at_rest_leaves_link_one_unloaded() {
     for w in [700.0, 5000.0, 12_000.0] {
         let got = EqualPair::new().receptance(&pose, w).unwrap();
         assert!(rel(got, fixed_free(AL, w, 0.0)) < 1e-9);
-        let joint = EqualPair::new().point_receptance(&pose, w, 0, 0.8).unwrap();
+        let joint = EqualPair::new().point_receptance(&pose, w, Link(0).at(0.8)).unwrap();
         assert!(joint.norm() < 1e-12 * got.norm(), "{joint}");
     }
 }
@@ -120,8 +136,8 @@ fn coupled_solver_refuses_bad_input() {
     let c = EqualPair::new();
     assert!(matches!(c.receptance(&pose, -1.0), Err(Error::NegativeFrequency { .. })));
     assert!(matches!(c.receptance(&pose, f64::NAN), Err(Error::NonFinite { .. })));
-    assert!(matches!(c.point_receptance(&pose, 10.0, 2, 0.1), Err(Error::LinkOutOfRange { .. })));
-    assert!(matches!(c.point_receptance(&pose, 10.0, 1, 0.9), Err(Error::PositionOutsideLink { .. })));
+    assert!(matches!(c.point_receptance(&pose, 10.0, Link(2).at(0.1)), Err(Error::LinkOutOfRange { .. })));
+    assert!(matches!(c.point_receptance(&pose, 10.0, Link(1).at(0.9)), Err(Error::PositionOutsideLink { .. })));
     assert!(matches!(c.receptance(&Pose::new([f64::NAN, 0.0], [0.0; 2]), 1.0), Err(Error::NonFinite { .. })));
 }
 
@@ -209,7 +225,7 @@ fn coupled_and_decoupled_models_side_by_side() {
     let c = EqualPair::new();
     let ratio = |deg: f64, rate: f64, w: f64| {
         let pose = Pose::rigid([0.0, deg.to_radians()], rate);
-        c.receptance(&pose, w).unwrap().norm() / c.link_receptance(1, &pose, w).unwrap().norm()
+        c.receptance(&pose, w).unwrap().norm() / c.link_receptance(&pose, Link(1), w).unwrap().norm()
     };
     // Collinear, the coupled tip is the long rod's: about three times as flexible at 2000 rad/s.
     let long = LinkParams { l: 1.6, ..AL };
@@ -224,7 +240,7 @@ fn coupled_and_decoupled_models_side_by_side() {
     assert!(ratio(60.0, 0.0, 2000.0) > 1.1);
 }
 
-type Spectrum<const N: usize> = fn(&Pose<N>, &mut [Complex<f64>]) -> Result<usize, Error>;
+type Spectrum<const N: usize> = fn(&Pose<N>) -> Result<[Complex<f64>; 4], Error>;
 
 /// The first four undamped eigenvalues against the FE spectrum on three meshes (elements per
 /// link; finer for short, stiff chains whose fourth mode is high) at a random pose and rates;
@@ -238,8 +254,7 @@ fn spectrum_against_fe<const N: usize>(
 ) -> f64 {
     let angles: [f64; N] = core::array::from_fn(|_| rng.range(-2.5, 2.5));
     let rates: [f64; N] = core::array::from_fn(|_| rng.range(-150.0, 150.0));
-    let mut lambda = [Complex::new(0.0, 0.0); 4];
-    assert_eq!(exact(&Pose::new(angles, rates), &mut lambda), Ok(4));
+    let lambda = exact(&Pose::new(angles, rates)).unwrap();
     let errors: Vec<f64> = meshes
         .iter()
         .map(|&ne| {
@@ -267,28 +282,28 @@ fn finite_element_spectra_converge_to_the_exact_eigenvalues() {
     worst = worst.max(spectrum_against_fe::<1>(
         &[st(210e9, 7850.0, 0.45, 3e-5)],
         true,
-        |p, o| DampedSingle::new().eigenvalues(p, o),
+        |p| DampedSingle::new().eigenvalues(p),
         [8, 16, 32],
         &mut rng,
     ));
     worst = worst.max(spectrum_against_fe::<2>(
         &[al(0.55, 1.2e-4), st(210e9, 7850.0, 0.35, 4e-5)],
         true,
-        |p, o| MixedTwo::new().eigenvalues(p, o),
+        |p| MixedTwo::new().eigenvalues(p),
         [4, 8, 16],
         &mut rng,
     ));
     worst = worst.max(spectrum_against_fe::<3>(
         &[al(0.6, 1e-4), st(110e9, 4430.0, 0.45, 6e-5), st(210e9, 7850.0, 0.3, 2e-5)],
         false,
-        |p, o| MixedThree::new().eigenvalues(p, o),
+        |p| MixedThree::new().eigenvalues(p),
         [2, 4, 8],
         &mut rng,
     ));
     worst = worst.max(spectrum_against_fe::<4>(
         &[al(0.5, 1e-4), al(0.4, 8e-5), st(200e9, 8000.0, 0.35, 3e-5), st(120e9, 4500.0, 0.25, 2e-5)],
         false,
-        |p, o| MixedFour::new().eigenvalues(p, o),
+        |p| MixedFour::new().eigenvalues(p),
         [2, 4, 8],
         &mut rng,
     ));

@@ -3,7 +3,7 @@
 
 use std::f64::consts::PI;
 
-use transflex::{Complex, Pose};
+use transflex::{Complex, Error, Link, Pose};
 
 transflex::chain! {
     pub struct Fixed {
@@ -42,20 +42,19 @@ const TOL: f64 = 1e-9;
 fn single_links_through_the_coupled_search_match_the_closed_forms() {
     for omega in [0.0, 100.0, 1000.0] {
         let pose = Pose::new([0.0], [omega]);
-        let mut lambda = [Complex::new(0.0, 0.0); 6];
-        assert_eq!(Fixed::new().eigenvalues(&pose, &mut lambda), Ok(6));
+        let lambda: [Complex<f64>; 6] = Fixed::new().eigenvalues(&pose).unwrap();
         for (n, l) in lambda.iter().enumerate() {
             let want = ((C * (2 * n + 1) as f64 * PI / 2.0).powi(2) - omega * omega).sqrt();
             // Re lambda = -Im w is zero for this conservative system up to the determinant's roundoff.
             assert!((l.im - want).abs() < TOL * want && l.re.abs() < 1e-7 * want, "fixed {n}: {l} vs {want}");
         }
-        assert_eq!(Free::new().eigenvalues(&pose, &mut lambda), Ok(6));
+        let lambda: [Complex<f64>; 6] = Free::new().eigenvalues(&pose).unwrap();
         for (n, l) in lambda.iter().enumerate() {
             let want = ((C * (n + 1) as f64 * PI).powi(2) - omega * omega).sqrt();
             assert!((l.im - want).abs() < TOL * want, "free {n}: {l} vs {want}");
         }
     }
-    let critical = Fixed::new().critical_speed(&Pose::at_rest()).unwrap();
+    let critical = Fixed::new().critical_speed(&[0.0]).unwrap();
     assert!((critical - PI * C / 2.0).abs() < TOL * critical, "{critical}");
 }
 
@@ -64,28 +63,39 @@ fn collinear_equal_links_vibrate_as_one_long_rod() {
     let long = 1.6;
     for omega in [0.0, 300.0, 2000.0] {
         let pose = Pose::rigid([0.7, 0.0], omega);
-        let mut w = [0.0; 10];
-        assert_eq!(EqualPair::new().natural_frequencies(&pose, &mut w), Ok(10));
+        let w: [f64; 10] = EqualPair::new().natural_frequencies(&pose).unwrap();
         for (n, got) in w.iter().enumerate() {
             let want = ((C * (2 * n + 1) as f64 * PI / (2.0 * long)).powi(2) - omega * omega).sqrt();
             assert!((got - want).abs() < TOL * want, "Omega {omega}, mode {n}: {got} vs {want}");
         }
     }
     // Many at once: the search region is sized to hold them all, none missed at the top.
-    let mut many = [0.0; 80];
-    assert_eq!(EqualPair::new().natural_frequencies(&Pose::at_rest(), &mut many), Ok(80));
+    let many: [f64; 80] = EqualPair::new().natural_frequencies(&Pose::at_rest()).unwrap();
     for (n, got) in many.iter().enumerate() {
         let want = C * (2 * n + 1) as f64 * PI / (2.0 * long);
         assert!((got - want).abs() < TOL * want, "mode {n} of 80: {got} vs {want}");
     }
-    let critical = EqualPair::new().critical_speed(&Pose::new([0.3, 0.0], [0.0, 0.0])).unwrap();
+    let critical = EqualPair::new().critical_speed(&[0.3, 0.0]).unwrap();
     assert!((critical - PI * C / (2.0 * long)).abs() < TOL * critical, "{critical}");
     // The first mode of the long rod, seen on link 1 and normalised by the larger tip value:
     // T_1 = sin(pi/4) > T_2 = 1 - sin(pi/4), so U_1(s) = sin(pi s / 2L) / sin(pi/4).
+    let modes = EqualPair::new().modes::<3>(&Pose::at_rest()).unwrap();
     for s in [0.0, 0.2, 0.5, 0.8] {
-        let u = EqualPair::new().mode_shape(&Pose::at_rest(), 0, 0, s).unwrap();
+        let u = EqualPair::new().mode_shape(&Pose::at_rest(), 0, Link(0).at(s)).unwrap();
         let want = (PI * s / (2.0 * long)).sin() / (PI / 4.0).sin();
         assert!((u - Complex::new(want, 0.0)).norm() < 1e-7, "s {s}: {u} vs {want}");
+        // The computed-once modes give the same shape, for every mode and on both links.
+        assert!((modes.shape(0, Link(0).at(s)).unwrap() - u).norm() < 1e-12);
+        for mode in 0..3 {
+            // Mode n of the long rod, sin((2n + 1) pi x / 2L), scaled by its larger tip value.
+            let shape = |x: f64| ((2 * mode + 1) as f64 * PI * x / (2.0 * long)).sin();
+            let scale = [shape(0.8), shape(1.6) - shape(0.8)].into_iter().fold(0.0, |m: f64, t| {
+                if t.abs() > m.abs() { t } else { m }
+            });
+            let on_link_two = modes.shape(mode, Link(1).at(s)).unwrap();
+            let want = (shape(0.8 + s) - shape(0.8)) / scale;
+            assert!((on_link_two - Complex::new(want, 0.0)).norm() < 1e-7, "mode {mode}, s {s}: {on_link_two}");
+        }
     }
 }
 
@@ -111,9 +121,8 @@ fn a_right_angle_elbow_at_rest_is_a_tip_mass_rod_and_a_fixed_free_rod() {
     let mut want: Vec<f64> = tip_mass_roots(1.0, 10).into_iter().map(|a| a * C / l).collect();
     want.extend((0..10).map(|n| (2 * n + 1) as f64 * PI / 2.0 * C / l));
     want.sort_by(f64::total_cmp);
-    let mut w = [0.0; 12];
     let pose = Pose::new([0.4, PI / 2.0], [0.0, 0.0]);
-    assert_eq!(EqualPair::new().natural_frequencies(&pose, &mut w), Ok(12));
+    let w: [f64; 12] = EqualPair::new().natural_frequencies(&pose).unwrap();
     for (n, (got, want)) in w.iter().zip(&want).enumerate() {
         assert!((got - want).abs() < TOL * want, "mode {n}: {got} vs {want}");
     }
@@ -126,26 +135,33 @@ fn the_free_chains_drift_and_its_relative_rate_make_complex_eigenvalues() {
     let pose = Pose::rigid([0.0, 0.0], 50.0);
     assert_eq!(FreePair::new().growth_rates(&pose, &mut rates), Ok(1));
     assert!((rates[0] - 50.0).abs() < 1e-6, "{rates:?}");
-    let mut w = [0.0; 3];
-    FreePair::new().natural_frequencies(&pose, &mut w).unwrap();
+    let w: [f64; 3] = FreePair::new().natural_frequencies(&pose).unwrap();
     for (n, got) in w.iter().enumerate() {
         let want = ((C * (n + 1) as f64 * PI).powi(2) - 2500.0).sqrt();
         assert!((got - want).abs() < TOL * want, "{got} vs {want}");
     }
-    // Its first elastic mode stops oscillating where (c pi / 1 m)^2 = Omega^2.
-    let critical = FreePair::new().critical_speed(&Pose::rigid([0.0, 0.0], 0.0)).unwrap();
-    assert!((critical - PI * C).abs() < TOL * critical, "{critical}");
+    // A free base has no steady state at any rate: its critical speed is 0 ...
+    assert_eq!(FreePair::new().critical_speed(&[0.0, 0.0]), Ok(0.0));
+    // ... and its first elastic mode diverges where (c pi / 1 m)^2 = Omega^2, which every
+    // solver reports past that rate.
+    let past = Pose::rigid([0.0, 0.0], 1.01 * PI * C);
+    match FreePair::new().receptance(&past, 1000.0) {
+        Err(Error::PastCriticalSpeed { critical, .. }) => {
+            assert!((critical - PI * C).abs() < TOL * critical, "{critical}")
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(matches!(FreePair::new().natural_frequencies::<2>(&past), Err(Error::PastCriticalSpeed { .. })));
+    assert!(FreePair::new().receptance(&Pose::rigid([0.0, 0.0], 0.99 * PI * C), 1000.0).is_ok());
     // A bent elbow with a relative joint rate: the frozen system is not conservative; its
     // eigenvalues leave the imaginary axis, the more so the faster the joint turns.
-    let mut slow = [Complex::new(0.0, 0.0); 2];
-    let mut fast = [Complex::new(0.0, 0.0); 2];
-    EqualPair::new().eigenvalues(&Pose::new([0.0, 1.0], [100.0, 20.0]), &mut slow).unwrap();
-    EqualPair::new().eigenvalues(&Pose::new([0.0, 1.0], [100.0, 200.0]), &mut fast).unwrap();
+    let slow: [Complex<f64>; 2] = EqualPair::new().eigenvalues(&Pose::new([0.0, 1.0], [100.0, 20.0])).unwrap();
+    let fast: [Complex<f64>; 2] = EqualPair::new().eigenvalues(&Pose::new([0.0, 1.0], [100.0, 200.0])).unwrap();
     // Re lambda grows in proportion to the relative rate (10 times the rate: 1.83 -> 18.2 1/s).
     let ratio = fast[0].re / slow[0].re;
     assert!(slow[0].re > 1.0 && (8.0..12.0).contains(&ratio), "{slow:?} {fast:?}");
-    let mut conservative = [Complex::new(0.0, 0.0); 2];
-    EqualPair::new().eigenvalues(&Pose::new([0.0, 1.0], [100.0, 0.0]), &mut conservative).unwrap();
+    let conservative: [Complex<f64>; 2] =
+        EqualPair::new().eigenvalues(&Pose::new([0.0, 1.0], [100.0, 0.0])).unwrap();
     assert!(conservative[0].re.abs() < 1e-6 * conservative[0].im, "{conservative:?}");
     eprintln!(
         "elbow 1 rad, Omega_1 = 100: lambda_1 = {} (omega_2 = 0), {} (20), {} (200)",
@@ -163,16 +179,16 @@ fn steady_state_of_collinear_links_is_the_long_rods_and_of_an_elbow_a_tip_mass_r
         let du = |s: f64| (beta * s).cos() / (beta * long).cos() - 1.0;
         let st = EqualPair::new().steady_state(&Pose::rigid([0.4, 0.0], omega)).unwrap();
         assert!(
-            (st.tip_displacement[0] - u(0.8)).abs() < TOL * u(0.8),
+            (st.tip_displacements()[0] - u(0.8)).abs() < TOL * u(0.8),
             "{} vs {}",
-            st.tip_displacement[0],
+            st.tip_displacements()[0],
             u(0.8)
         );
         let own = u(1.6) - u(0.8);
-        assert!((st.tip_displacement[1] - own).abs() < TOL * own);
-        assert!((st.root_force[0] - ea * du(0.0)).abs() < TOL * ea * du(0.0));
-        assert!((st.root_force[1] - ea * du(0.8)).abs() < TOL * ea * du(0.8));
-        assert!((st.displacement(1, 0.3).unwrap() - (u(1.1) - u(0.8))).abs() < TOL * u(1.1));
+        assert!((st.tip_displacements()[1] - own).abs() < TOL * own);
+        assert!((st.root_forces()[0] - ea * du(0.0)).abs() < TOL * ea * du(0.0));
+        assert!((st.root_forces()[1] - ea * du(0.8)).abs() < TOL * ea * du(0.8));
+        assert!((st.displacement(Link(1).at(0.3)).unwrap() - (u(1.1) - u(0.8))).abs() < TOL * u(1.1));
 
         // A right-angle elbow: link 2 is a rod of its own (its base acceleration is across it);
         // link 1 carries link 2's centrifugal force m_2 Omega^2 (l_1 + u_1(l_1)) at its tip.
@@ -180,18 +196,23 @@ fn steady_state_of_collinear_links_is_the_long_rods_and_of_an_elbow_a_tip_mass_r
         let (l, m2) = (0.8, 2700.0 * 1e-4 * 0.8);
         let single = (beta * l).sin() / (beta * (beta * l).cos()) - l;
         assert!(
-            (st.tip_displacement[1] - single).abs() < TOL * single,
+            (st.tip_displacements()[1] - single).abs() < TOL * single,
             "{} vs {single}",
-            st.tip_displacement[1]
+            st.tip_displacements()[1]
         );
         let amplitude = ea / (ea * beta * (beta * l).cos() - m2 * omega * omega * (beta * l).sin());
         let tip = amplitude * (beta * l).sin() - l;
-        assert!((st.tip_displacement[0] - tip).abs() < TOL * tip, "{} vs {tip}", st.tip_displacement[0]);
+        assert!((st.tip_displacements()[0] - tip).abs() < TOL * tip, "{} vs {tip}", st.tip_displacements()[0]);
     }
     let past = EqualPair::new().steady_state(&Pose::rigid([0.0, 0.0], 1.2 * PI * C / (2.0 * long)));
     assert!(matches!(past, Err(transflex::Error::PastCriticalSpeed { .. })), "{past:?}");
     let drifting = FreePair::new().steady_state(&Pose::rigid([0.0, 0.0], 10.0));
-    assert!(matches!(drifting, Err(transflex::Error::FreeBaseDrift { .. })));
+    assert_eq!(drifting, Err(Error::FreeBaseDrift { link: 0, rate: 10.0 }));
+    // Link 1 turning at 10 rad/s and link 2 back at -10: link 1's guide turns, the chain drifts.
+    let counter = FreePair::new().steady_state(&Pose::new([0.0, 0.5], [10.0, -10.0]));
+    assert_eq!(counter, Err(Error::FreeBaseDrift { link: 0, rate: 10.0 }));
+    let outer = FreePair::new().steady_state(&Pose::new([0.0, 0.5], [0.0, 7.0]));
+    assert_eq!(outer, Err(Error::FreeBaseDrift { link: 1, rate: 7.0 }));
 }
 
 transflex::chain! {
@@ -207,9 +228,8 @@ transflex::chain! {
 
 #[test]
 fn a_coincident_pair_of_frequencies_is_found_twice() {
-    let mut w = [0.0; 6];
     let pose = Pose::new([0.0, PI / 2.0], [0.0, 0.0]);
-    assert_eq!(CoincidentElbow::new().natural_frequencies(&pose, &mut w), Ok(6));
+    let w: [f64; 6] = CoincidentElbow::new().natural_frequencies(&pose).unwrap();
     // The union of the tip-mass rod (alpha tan alpha = tan 1, w = alpha c / 1 m) and the
     // fixed-free rod of pi/2 m (w = (2n + 1) c).
     let mut want: Vec<f64> = tip_mass_roots(1.0f64.tan(), 6).into_iter().map(|a| a * C).collect();

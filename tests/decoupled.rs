@@ -1,7 +1,10 @@
 //! The seed's manipulators in its own (decoupled) model: every link an independent rod turning
 //! at its absolute rate, fixed at its joint; link 1 with the chain's base condition.
 
-use transflex::{Complex, Error, Pose};
+#[path = "support/steady.rs"]
+mod steady;
+
+use transflex::{Complex, Error, Link, Pose};
 
 transflex::chain! {
     pub struct TwoLink {
@@ -39,12 +42,11 @@ fn each_link_turns_at_its_absolute_rate() {
     let mut worst = 0.0f64;
     for (i, (p, omega)) in links.into_iter().zip(absolute).enumerate() {
         for w in (1..300).map(|j| 37.0 * j as f64 + 0.5) {
-            let got = TwoLink::new().link_receptance(i, &pose, w).unwrap();
+            let got = TwoLink::new().link_receptance(&pose, Link(i), w).unwrap();
             let want = closed_form(true, w, omega, p);
             worst = worst.max((got - want).norm() / want.norm());
         }
-        let mut f = [0.0; 4];
-        TwoLink::new().link_natural_frequencies(i, &pose, &mut f).unwrap();
+        let f: [f64; 4] = TwoLink::new().link_natural_frequencies(&pose, Link(i)).unwrap();
         let c = (p[0] / p[1]).sqrt();
         for (n, got) in f.iter().enumerate() {
             let want = ((c * (2 * n + 1) as f64 * std::f64::consts::PI / (2.0 * p[3])).powi(2)
@@ -56,36 +58,44 @@ fn each_link_turns_at_its_absolute_rate() {
     assert!(worst < 1e-9, "{worst:e}");
     // Link 2 sees omega_1 + omega_2, not omega_2 alone: a different rate changes its answer.
     let other = Pose::new([0.2, 1.1], [300.0, 0.0]);
-    let a = TwoLink::new().link_receptance(1, &pose, 5000.0).unwrap();
-    let b = TwoLink::new().link_receptance(1, &other, 5000.0).unwrap();
+    let a = TwoLink::new().link_receptance(&pose, Link(1), 5000.0).unwrap();
+    let b = TwoLink::new().link_receptance(&other, Link(1), 5000.0).unwrap();
     assert!((a - b).norm() > 1e-6 * a.norm());
 }
 
 #[test]
 fn three_links_with_a_free_base_and_named_indices() {
-    assert_eq!((ThreeLink::LINKS, ThreeLink::UPPER, ThreeLink::FORE, ThreeLink::HAND), (3, 0, 1, 2));
+    assert_eq!((ThreeLink::LINKS, ThreeLink::UPPER, ThreeLink::FORE, ThreeLink::HAND), (3, Link(0), Link(1), Link(2)));
     let pose = Pose::new([0.0, 0.4, -0.3], [50.0, 20.0, -10.0]);
     let links =
         [[70e9, 2700.0, 1e-4, 1.0, 0.002], [70e9, 2700.0, 6e-5, 0.7, 0.0], [210e9, 7850.0, 2e-5, 0.3, 0.01]];
     let absolute = [50.0, 70.0, 60.0];
     for (i, (p, omega)) in links.into_iter().zip(absolute).enumerate() {
+        let link = Link(i);
         for w in [10.0, 900.0, 12_345.0, 40_000.0] {
-            let got = ThreeLink::new().link_receptance(i, &pose, w).unwrap();
-            let want = closed_form(i != ThreeLink::UPPER, w, omega, p);
+            let got = ThreeLink::new().link_receptance(&pose, link, w).unwrap();
+            let want = closed_form(link != ThreeLink::UPPER, w, omega, p);
             assert!((got - want).norm() / want.norm() < 1e-9, "link {i} w {w}: {got} vs {want}");
         }
         let mut rates = [0.0; 2];
-        let drifting = ThreeLink::new().link_growth_rates(i, &pose, &mut rates).unwrap();
-        assert_eq!(drifting, usize::from(i == ThreeLink::UPPER), "only the free-base link drifts");
-        if i == ThreeLink::UPPER {
+        let drifting = ThreeLink::new().link_growth_rates(&pose, link, &mut rates).unwrap();
+        assert_eq!(drifting, usize::from(link == ThreeLink::UPPER), "only the free-base link drifts");
+        if link == ThreeLink::UPPER {
             assert!((rates[0] - omega).abs() < 1e-6 * omega);
         }
     }
-    assert!(matches!(ThreeLink::new().link_steady_state(0, &pose), Err(Error::FreeBaseDrift { .. })));
-    let hand = ThreeLink::new().link_steady_state(ThreeLink::HAND, &pose).unwrap();
-    assert!(hand.root_force > 0.0 && hand.tip_displacement > 0.0, "centrifugal tension stretches the hand");
+    assert_eq!(
+        ThreeLink::new().link_steady_state(&pose, ThreeLink::UPPER),
+        Err(Error::FreeBaseDrift { link: 0, rate: 50.0 })
+    );
+    // The hand, a steel rod of 0.3 m fixed at its joint, turns at 50 + 20 - 10 = 60 rad/s.
+    let hand = ThreeLink::new().link_steady_state(&pose, ThreeLink::HAND).unwrap();
+    let (ea, beta) = (210e9 * 2e-5, 60.0 / (210e9f64 / 7850.0).sqrt());
+    let (force, tip) = (ea * steady::root_strain(beta, 0.3), steady::displacement(beta, 0.3, 0.3));
+    assert!((hand.root_force() - force).abs() < 1e-12 * force, "{} vs {force}", hand.root_force());
+    assert!((hand.tip_displacement() - tip).abs() < 1e-12 * tip, "{} vs {tip}", hand.tip_displacement());
     assert!(matches!(
-        ThreeLink::new().link_receptance(3, &pose, 1.0),
+        ThreeLink::new().link_receptance(&pose, Link(3), 1.0),
         Err(Error::LinkOutOfRange { link: 3, links: 3 })
     ));
 }
@@ -99,7 +109,7 @@ transflex::chain! {
 
 #[test]
 fn raw_link_names_make_plain_constants_and_the_base_defaults_to_fixed() {
-    assert_eq!(RawName::FN, 0);
+    assert_eq!(RawName::FN, Link(0));
     let mut rates = [0.0; 1];
     // Fixed by default: no drift mode.
     assert_eq!(RawName::new().growth_rates(&Pose::new([0.0], [10.0]), &mut rates), Ok(0));

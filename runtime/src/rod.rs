@@ -264,8 +264,8 @@ pub fn growth_rates<const N: usize, R: Rod<N>>(pose: &Pose<N>, out: &mut [f64]) 
     Ok(total)
 }
 
-/// Mode `mode` (0 = lowest natural frequency) from `lo` on: its frequency and its field,
-/// normalised to `U(l) = 1` (which is `max |U|` for a rod).
+/// Mode `mode` (0 = lowest natural frequency), searched from `lo` on: its eigenvalue
+/// `lambda = w^2` and its field, normalised to `U(l) = 1` (which is `max |U|` for a rod).
 fn mode<const N: usize, R: Rod<N>>(pose: &Pose<N>, mode: usize, lo: f64) -> Result<(f64, LinkField), Error> {
     let first = non_oscillatory::<N, R>(pose);
     let lam = eigenvalue::<N, R>(pose, first + mode, lo)?;
@@ -282,7 +282,7 @@ fn mode<const N: usize, R: Rod<N>>(pose: &Pose<N>, mode: usize, lo: f64) -> Resu
     let u_tip = a * tip.0 + b * tip.1;
     let c = |x: f64| Complex::new(x / u_tip, 0.0);
     let field = LinkField { z: Complex::new(z, 0.0), a: c(a), b: c(b), load: Complex::new(0.0, 0.0) };
-    Ok((float::sqrt(lam.max(0.0)), field))
+    Ok((lam, field))
 }
 
 /// The lowest `M` modes of the link (frequencies and shapes), computed once.
@@ -293,8 +293,9 @@ pub(crate) fn modes<const N: usize, const M: usize, R: Rod<N>>(pose: &Pose<N>) -
     let mut out = [(0.0, LinkField::ZERO); M];
     let mut lo = -reference_eigenvalue::<N, R>();
     for (m, slot) in out.iter_mut().enumerate() {
-        *slot = mode::<N, R>(pose, m, lo)?;
-        lo = slot.0 * slot.0 * (1.0 - 4.0 * f64::EPSILON);
+        let (lam, field) = mode::<N, R>(pose, m, lo)?;
+        *slot = (float::sqrt(lam.max(0.0)), field);
+        lo = lam;
     }
     Ok(out)
 }

@@ -148,7 +148,7 @@ fn theta_at(c: &Case, link: usize, t: f64) -> f64 {
 }
 
 /// The sum of the absolute values of the terms of `lhs - rhs`: the scale of its roundoff.
-fn magnitude(eq: &transflex_codegen::derive::Equation, value: &impl Fn(&Sym) -> f64) -> f64 {
+fn magnitude(eq: &transflex_codegen::symbols::Equation, value: &impl Fn(&Sym) -> f64) -> f64 {
     (&eq.lhs - &eq.rhs).expand().terms().iter().map(|t| t.eval(value).abs()).sum()
 }
 
@@ -256,7 +256,7 @@ fn global_axis_equations_are_the_axial_equation_projected() {
                 let i = link.index;
                 let value = |s: &Sym| if matches!(s, Sym::Load(_)) { 0.3 } else { case.value(s, t0, i) };
                 let residual =
-                    |eq: &transflex_codegen::derive::Equation| eq.lhs.eval(&value) - eq.rhs.eval(&value);
+                    |eq: &transflex_codegen::symbols::Equation| eq.lhs.eval(&value) - eq.rhs.eval(&value);
                 let axial = residual(&link.axial_decoupled);
                 let theta = theta_at(&case, i, t0);
                 let tol = 1e-13 * magnitude(&link.global_x, &value).max(magnitude(&link.global_y, &value));
