@@ -394,15 +394,28 @@ impl Expr {
         }
     }
 
-    /// Products distributed over sums, recursively (integer powers of sums multiplied out).
+    /// The expression as a sum of monomials: products distributed over sums, positive integer
+    /// powers of sums multiplied out, recursively (inside `sin`/`cos` too).
+    ///
+    /// A monomial is `c f1^k1 ... fn^kn` with each base `fi` a symbol, a `sin`/`cos`, or a sum
+    /// raised to a negative power: `(a + b)^-1` has no finite expansion into monomials, so it stays
+    /// an opaque factor, with its base expanded. Products of monomials are monomials again (their
+    /// sums only meet with negative exponents), hence no sum is left inside a product or a positive
+    /// power, and `expand` is idempotent. Two spellings of one rational function may stay distinct:
+    /// `(a + b)^-2` is not `(a^2 + 2ab + b^2)^-1`.
     pub fn expand(&self) -> Self {
-        self.map_bottom_up(&mut |e| match e.node() {
-            Node::Mul(f) => distribute(f),
-            Node::Pow(b, n) if *n > 1 && matches!(b.node(), Node::Add(_)) => {
-                distribute(&vec![b.clone(); *n as usize])
-            }
-            _ => e,
-        })
+        match self.node() {
+            Node::Num(_) | Node::Sym(_) => self.clone(),
+            Node::Add(t) => Expr::add(t.iter().map(Expr::expand)),
+            // Rebuilding the product first merges equal bases, so `(a + b)^-1 (a + b (c+1) - b c)`
+            // cancels to 1 instead of splitting into `a/(a + b) + b/(a + b)`.
+            Node::Mul(f) => multiply_out(&Expr::mul(f.iter().map(Expr::expand))),
+            // A monomial base spreads the power over its factors, which may turn its own
+            // `(a + b)^-k` into a positive power to multiply out: `(x/(a+b))^-1 = a/x + b/x`.
+            Node::Pow(b, n) => multiply_out(&b.expand().pow(*n)),
+            Node::Sin(x) => x.expand().sin(),
+            Node::Cos(x) => x.expand().cos(),
+        }
     }
 
     /// The exponent of `base` among the factors of this term (`x^3 y` has `3` of `x`).
@@ -449,15 +462,33 @@ impl Expr {
     }
 }
 
-/// `prod(factors)` with every sum among them multiplied out.
+/// A canonical product multiplied out. Its factors are expanded sums, monomials, or powers of
+/// expanded sums, which [`Expr::mul`] forms when it merges equal sums (`(a + b)(a + b)` is
+/// `(a + b)^2`): positive ones are multiplied out, negative ones kept.
+fn multiply_out(product: &Expr) -> Expr {
+    match product.node() {
+        Node::Mul(f) => distribute(f),
+        _ => distribute(std::slice::from_ref(product)),
+    }
+}
+
+/// `prod(factors)`, every sum and positive power of a sum among them multiplied out.
 fn distribute(factors: &[Expr]) -> Expr {
     let mut acc: Vec<Expr> = vec![Expr::one()];
+    let times = |acc: &[Expr], terms: &[Expr]| -> Vec<Expr> {
+        acc.iter().flat_map(|a| terms.iter().map(move |t| Expr::mul([a.clone(), t.clone()]))).collect()
+    };
     for f in factors {
-        let terms = match f.node() {
-            Node::Add(t) => t.clone(),
-            _ => vec![f.clone()],
-        };
-        acc = acc.iter().flat_map(|a| terms.iter().map(move |t| Expr::mul([a.clone(), t.clone()]))).collect();
+        match f.node() {
+            Node::Add(t) => acc = times(&acc, t),
+            Node::Pow(b, n) if *n > 0 && matches!(b.node(), Node::Add(_)) => {
+                let terms = b.children();
+                for _ in 0..*n {
+                    acc = times(&acc, &terms);
+                }
+            }
+            _ => acc = times(&acc, std::slice::from_ref(f)),
+        }
     }
     Expr::add(acc)
 }
@@ -544,6 +575,53 @@ mod tests {
         assert_eq!((-x()).sin(), -x().sin());
         assert_eq!((y() - x()).sin(), -(x() - y()).sin());
         assert_eq!(Expr::zero().cos(), Expr::one());
+    }
+
+    /// A value for each named symbol, for checks by evaluation.
+    fn at(s: &Sym) -> f64 {
+        match s {
+            Sym::Named(n) => match n.as_str() {
+                "a" => 0.7,
+                "b" => -1.3,
+                "c" => 2.1,
+                "x" => 0.4,
+                _ => 1.9,
+            },
+            _ => 0.0,
+        }
+    }
+
+    /// `x (a+b) (a + b (c+1) - b c)`: the last factor cancels to `a + b` only once expanded, and
+    /// the rebuilt product merges it with its twin into `(a+b)²`, which must be multiplied out too.
+    #[test]
+    fn expansion_multiplies_out_powers_of_sums_that_appear_while_rebuilding() {
+        use crate::symbolic::parse_test_expr as p;
+        let e = p("x*(a + b)*(a + b*(c + 1) - b*c)");
+        let expanded = e.expand();
+        assert_eq!(expanded, p("x*a^2 + 2*x*a*b + x*b^2"));
+        let (coefficient, rest) = expanded.collect_linear(&x());
+        assert_eq!(coefficient, p("a^2 + 2*a*b + b^2"));
+        assert!(rest.is_zero(), "{rest:?}");
+        let (a, b) = (0.7, -1.3);
+        assert!((coefficient.eval(&at) - (a + b) * (a + b)).abs() < 1e-12);
+        assert_eq!(e.collect_linear(&x()).0, coefficient);
+        assert!((expanded.eval(&at) - e.eval(&at)).abs() < 1e-12);
+    }
+
+    /// Negative powers of sums stay opaque factors, their bases expanded; a positive power that a
+    /// negative power of a monomial uncovers is multiplied out.
+    #[test]
+    fn expansion_keeps_negative_powers_of_sums_as_factors() {
+        use crate::symbolic::parse_test_expr as p;
+        let e = p("(a + b*(c + 1) - b*c)^-2*(x + 1)");
+        assert_eq!(e.expand(), p("x*(a + b)^-2 + (a + b)^-2"));
+        let f = p("(x*(a + b)^-1*(c + 1) - x*c*(a + b)^-1)^-1");
+        assert_eq!(f.expand(), p("a/x + b/x"));
+        assert_eq!(p("(a + b)^-1*(a + b*(c + 1) - b*c)").expand(), Expr::one());
+        for g in [e, f] {
+            assert_eq!(g.expand().expand(), g.expand());
+            assert!((g.expand().eval(&at) - g.eval(&at)).abs() < 1e-12);
+        }
     }
 
     #[test]
