@@ -6,7 +6,6 @@
 //! children are sorted, and `sin`/`cos` take the canonical sign of their argument.
 
 use std::collections::BTreeMap;
-use std::fmt;
 use std::rc::Rc;
 
 /// A link parameter of the declaration.
@@ -129,7 +128,8 @@ pub enum Node {
     Cos(Expr),
 }
 
-/// A shared, canonical expression.
+/// A shared, canonical expression. Its `Debug` (the Unicode notation) is implemented in the
+/// printing module, so that printing depends on expressions and not the other way round.
 #[derive(Clone, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct Expr(Rc<Node>);
 
@@ -137,12 +137,6 @@ impl Default for Expr {
     /// Zero.
     fn default() -> Self {
         Expr::zero()
-    }
-}
-
-impl fmt::Debug for Expr {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&crate::symbolic::print::unicode(self))
     }
 }
 

@@ -1,6 +1,7 @@
 //! Printing: Unicode text and LaTeX for review, Rust tokens (with shared subexpressions) for code.
 
 use std::collections::BTreeMap;
+use std::fmt;
 
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
@@ -311,6 +312,13 @@ pub fn unicode(e: &Expr) -> String {
     render(&Unicode, e)
 }
 
+/// Expressions debug-print in the Unicode notation.
+impl fmt::Debug for Expr {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&unicode(self))
+    }
+}
+
 /// LaTeX, e.g. `\frac{\rho_{1} \, \left(w^{2} + \Omega_{1}^{2}\right)}{E_{1}}`.
 pub fn latex(e: &Expr) -> String {
     render(&Latex, e)
@@ -458,6 +466,16 @@ mod tests {
         assert_eq!(unicode(&e("a - 2*b")), "a − 2 b");
         let u = Expr::sym(Sym::Field { field: Field::Axial, link: 2, ds: 0, dt: 2, at: At::Tip });
         assert_eq!(unicode(&u), "u\u{308}₂(l₂)");
+    }
+
+    /// `expr` is the lower layer: it must not reach into the printers (its `Debug` lives here).
+    #[test]
+    fn expressions_do_not_depend_on_the_printers() {
+        let source = include_str!("expr.rs");
+        for needle in ["print::", "unicode(", "latex(", "RustEmitter"] {
+            assert!(!source.contains(needle), "expr.rs mentions {needle}");
+        }
+        assert_eq!(format!("{:?}", e("a - 2*b")), "a − 2 b");
     }
 
     #[test]
