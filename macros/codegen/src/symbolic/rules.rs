@@ -4,7 +4,7 @@
 //! `R`. Matching works on the expanded sum, so a rule fires wherever its pair occurs inside any
 //! larger sum, whatever the other factors are.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 
 use super::expr::{Expr, Node};
 
@@ -141,9 +141,11 @@ impl Term {
         Some(rest)
     }
 
-    /// The angles `x` of the `sin x` / `cos x` factors of this term.
+    /// The distinct angles `x` of the `sin x` / `cos x` factors of this term, in order. (The
+    /// factor bases are sorted with every `sin` before every `cos`, so one angle need not
+    /// repeat adjacently: a set removes the duplicates.)
     fn angles(&self) -> Vec<Expr> {
-        let mut out: Vec<Expr> = self
+        let angles: BTreeSet<Expr> = self
             .powers
             .keys()
             .filter_map(|b| match b.node() {
@@ -151,8 +153,7 @@ impl Term {
                 _ => None,
             })
             .collect();
-        out.dedup();
-        out
+        angles.into_iter().collect()
     }
 }
 
@@ -282,6 +283,12 @@ mod tests {
         assert_eq!(simplify(&x), x.expand());
         let y = e("cos(a)*cos(b) - 2*sin(a)*sin(b)");
         assert_ne!(simplify(&y), e("cos(a + b)"));
+    }
+
+    #[test]
+    fn each_angle_is_listed_once() {
+        let t = Term::of(&e("x*sin(a)*cos(a)*sin(b)*cos(b)^2"));
+        assert_eq!(t.angles(), vec![e("a"), e("b")]);
     }
 
     #[test]
