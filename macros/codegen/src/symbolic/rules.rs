@@ -248,6 +248,7 @@ pub fn simplify(e: &Expr) -> Expr {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::symbolic::Sym;
     use crate::symbolic::parse_test_expr as e;
 
     macro_rules! simplifies {
@@ -291,10 +292,36 @@ mod tests {
         assert_eq!(t.angles(), vec![e("a"), e("b")]);
     }
 
+    /// `P1 + sign P2 = result` holds for the rule data itself, tested by evaluation at
+    /// pseudo-random angles (the `identity` text is for people; this checks what runs).
     #[test]
-    fn rules_name_their_identity() {
+    fn every_rule_is_an_identity() {
+        let monomial = |q: Pattern, a: &Expr, b: &Expr| {
+            a.sin().pow(q.sin_a) * a.cos().pow(q.cos_a) * b.sin().pow(q.sin_b) * b.cos().pow(q.cos_b)
+        };
+        let (a, b) = (e("a"), e("b"));
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut uniform = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 20.0 - 10.0
+        };
         for rule in RULES {
-            assert!(rule.identity.contains('='), "{}", rule.name);
+            let b = if rule.two_angles { b.clone() } else { a.clone() };
+            let lhs = monomial(rule.first, &a, &b) + Expr::num(rule.sign) * monomial(rule.second, &a, &b);
+            let rhs = (rule.result)(&a, &b);
+            for _ in 0..200 {
+                let (va, vb) = (uniform(), uniform());
+                let at = |s: &Sym| match s {
+                    Sym::Named(n) if n == "a" => va,
+                    Sym::Named(n) if n == "b" => vb,
+                    _ => f64::NAN,
+                };
+                let (l, r) = (lhs.eval(&at), rhs.eval(&at));
+                assert!((l - r).abs() < 1e-12, "{}: {l} != {r} at a = {va}, b = {vb}", rule.name);
+            }
+            assert_eq!(simplify(&(e("3*x") * &lhs)), simplify(&(e("3*x") * rhs)), "{}", rule.name);
         }
     }
 }
