@@ -7,6 +7,9 @@ mod matrix;
 mod print;
 mod rules;
 
+#[cfg(test)]
+mod properties;
+
 pub use diff::{ds, dt};
 pub use expr::{At, Expr, Field, Node, Param, Sym};
 pub use matrix::Matrix;
