@@ -1,6 +1,7 @@
 //! Properties of the engine on seeded random expressions (sums, products, integer powers of
 //! either sign, `sin`/`cos`, numbers): expansion is idempotent and, like simplification, keeps
-//! the value; `d/dt` agrees with finite differences along a trajectory.
+//! the value; `d/dt` agrees with finite differences along a trajectory; the Unicode printer's
+//! text parses back (through `parse_test_expr`) to the expression.
 //!
 //! Values are compared against a rounding-error scale: for a tree evaluated in floating point the
 //! error is of order `eps * scale`, with `scale` the value computed with every term and factor
@@ -8,6 +9,7 @@
 
 use super::diff::dt;
 use super::expr::{At, Expr, Field, Node, Param, Sym};
+use super::print::unicode;
 use super::rules::simplify;
 
 /// SplitMix64: a tiny, seeded, reproducible generator.
@@ -317,4 +319,115 @@ fn time_derivatives_match_finite_differences_along_a_trajectory() {
         worst.compared, worst.skipped, worst.ratio
     );
     assert!(worst.skipped * 10 < CASES && unresolved * 10 < CASES);
+}
+
+/// The Unicode text of an expression in named symbols, rewritten in the test notation of
+/// [`parse_test_expr`]: superscripts become `^n`, `−` becomes `-` (unary `0-`), juxtaposition
+/// `*`, scientific numbers plain decimals, and a fraction bar's denominator (every factor after
+/// it, up to the end of the term) is parenthesised.
+fn to_test_notation(text: &str) -> String {
+    const SUPERSCRIPTS: &str = "⁰¹²³⁴⁵⁶⁷⁸⁹";
+    let mut plain = String::new();
+    let mut in_superscript = false;
+    for c in text.chars() {
+        let digit = SUPERSCRIPTS.chars().position(|s| s == c);
+        if (digit.is_some() || c == '⁻') && !in_superscript {
+            plain.push('^');
+        }
+        in_superscript = digit.is_some() || c == '⁻';
+        match digit {
+            Some(d) => plain.push(char::from(b'0' + d as u8)),
+            None if c == '⁻' => plain.push('-'),
+            None => plain.push(c),
+        }
+    }
+    let plain = plain.replace(" + ", "+").replace(" − ", "-");
+    let mut out = String::new();
+    let (mut depth, mut open) = (0usize, Vec::new());
+    let bytes: Vec<char> = plain.chars().collect();
+    let mut i = 0;
+    while i < bytes.len() {
+        let c = bytes[i];
+        let close_bars = |out: &mut String, open: &mut Vec<usize>, depth: usize| {
+            while open.last() == Some(&depth) {
+                open.pop();
+                out.push(')');
+            }
+        };
+        match c {
+            '−' => out.push_str("0-"),
+            ' ' => out.push('*'),
+            '(' => {
+                depth += 1;
+                out.push('(');
+            }
+            ')' => {
+                close_bars(&mut out, &mut open, depth);
+                depth -= 1;
+                out.push(')');
+            }
+            '+' | '-' => {
+                close_bars(&mut out, &mut open, depth);
+                out.push(c);
+            }
+            '/' if !bytes.get(i + 1).is_some_and(char::is_ascii_digit) => {
+                open.push(depth);
+                out.push_str("/(");
+            }
+            d if d.is_ascii_digit() => {
+                let start = i;
+                while i + 1 < bytes.len() && (bytes[i + 1].is_ascii_digit() || bytes[i + 1] == '.') {
+                    i += 1;
+                }
+                if bytes.get(i + 1) == Some(&'e') {
+                    i += 2;
+                    while i + 1 < bytes.len() && (bytes[i + 1].is_ascii_digit() || bytes[i + 1] == '-') {
+                        i += 1;
+                    }
+                }
+                let token: String = bytes[start..=i].iter().collect();
+                let value: f64 = token.parse().unwrap_or_else(|_| panic!("number {token} in {text}"));
+                out.push_str(&format!("{value}"));
+            }
+            _ => out.push(c),
+        }
+        i += 1;
+    }
+    out.extend(open.iter().map(|_| ')'));
+    out
+}
+
+#[test]
+fn unicode_text_parses_back_to_the_expression() {
+    let mut r = Rng(0x5eed_0005);
+    let leaves = named(&["a", "b", "c", "d"]);
+    let (mut exact, mut expanded, mut numeric) = (0, 0, Worst::default());
+    for case in 0..CASES {
+        let e = random_expr(&mut r, 3, &leaves);
+        let e = if case % 2 == 0 { e } else { e.expand() };
+        let text = unicode(&e);
+        let back = super::parse_test_expr(&to_test_notation(&text));
+        if back == e {
+            exact += 1;
+            continue;
+        }
+        // Parsing builds products in another order, and `2 (a + b)` alone is `2 a + 2 b`
+        // while `2 (a + b) c` keeps its 2 outside: equal trees only once expanded.
+        if back.expand() == e.expand() {
+            expanded += 1;
+            continue;
+        }
+        // Numbers such as 1/3 print as fractions that need not parse back to the same bits.
+        for _ in 0..3 {
+            let at = point(&mut r);
+            let Some(sc) = scale(&e, &at) else { continue };
+            numeric.check("unicode", &e, &[(&e, e.eval(&at)), (&back, back.eval(&at))], sc, 1e-12);
+        }
+    }
+    eprintln!(
+        "unicode: of {CASES}, {exact} parse back identically, {expanded} equal once expanded, the rest equal in \
+         value (worst {:.1e} of scale)",
+        numeric.ratio
+    );
+    assert!(exact + expanded + 10 >= CASES);
 }
