@@ -413,6 +413,10 @@ impl Expr {
     }
 
     /// The exponent of `base` among the factors of this term (`x^3 y` has `3` of `x`).
+    ///
+    /// Only direct factors count: for a term of an [`expand`](Expr::expand)ed sum that is every
+    /// occurrence of a symbol `base`, except inside `sin`/`cos` or a negative power of a sum
+    /// (`x/(1 + x)` has `1` of `x`). [`Expr::split_power`] rejects those.
     pub fn power_of(&self, base: &Expr) -> i32 {
         let one = |f: &Expr| match f.node() {
             Node::Pow(b, n) if b == base => *n,
@@ -423,6 +427,16 @@ impl Expr {
             Node::Mul(f) => f.iter().map(one).sum(),
             _ => one(self),
         }
+    }
+
+    /// `(p, c)` with `self = c x^p` and `c` free of the symbol `x`, for a term of an expanded sum;
+    /// `None` if `x` also occurs inside a factor (`sin(x)`, `(1 + x)^-1`), where no power of it
+    /// splits off.
+    pub fn split_power(&self, x: &Sym) -> Option<(i32, Expr)> {
+        let base = Expr::sym(x.clone());
+        let p = self.power_of(&base);
+        let cofactor = self * base.pow(-p);
+        (!cofactor.contains(&|s| s == x)).then_some((p, cofactor))
     }
 
     /// The terms of the expanded sum (a single term if it is no sum).
@@ -616,6 +630,19 @@ mod tests {
             assert_eq!(g.expand().expand(), g.expand());
             assert!((g.expand().eval(&at) - g.eval(&at)).abs() < 1e-12);
         }
+    }
+
+    #[test]
+    fn powers_split_off_only_where_the_symbol_is_a_direct_factor() {
+        use crate::symbolic::parse_test_expr as p;
+        let x = Sym::Named("x".into());
+        assert_eq!(p("3*x^2*y").split_power(&x), Some((2, p("3*y"))));
+        assert_eq!(p("y/x").split_power(&x), Some((-1, y())));
+        assert_eq!(y().split_power(&x), Some((0, y())));
+        let hidden = p("x*(a + b*(c + 1) - b*c + x)^-1").expand();
+        assert_eq!(hidden.power_of(&Expr::named("x")), 1);
+        assert_eq!(hidden.split_power(&x), None);
+        assert_eq!(p("x*sin(x)").split_power(&x), None);
     }
 
     #[test]

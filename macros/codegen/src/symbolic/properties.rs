@@ -431,3 +431,22 @@ fn unicode_text_parses_back_to_the_expression() {
     );
     assert!(exact + expanded + 10 >= CASES);
 }
+
+/// What `integrate_polynomial` and `powers_of_iw` rely on: every term of an expanded polynomial
+/// is `c x^p` with `c` free of `x`, and the terms put back together are the expansion.
+#[test]
+fn expanded_polynomials_split_into_powers_of_a_symbol() {
+    let mut r = Rng(0x5eed_0006);
+    let leaves = named(&["a", "b", "c"]);
+    let a = Sym::Named("a".into());
+    for _ in 0..CASES {
+        let e = random_polynomial(&mut r, 3, &leaves);
+        let x = e.expand();
+        let rebuilt = Expr::add(x.terms().iter().map(|t| {
+            let (p, c) = t.split_power(&a).unwrap_or_else(|| panic!("{t:?} of {e:?} splits no power of a"));
+            assert!(p >= 0, "{t:?}");
+            c * Expr::sym(a.clone()).pow(p)
+        }));
+        assert_eq!(rebuilt, x, "{e:?}");
+    }
+}
