@@ -123,7 +123,7 @@ fn point(r: &mut Rng) -> impl Fn(&Sym) -> f64 + use<> {
     }
 }
 
-/// Worst observed `|difference| / scale`, for the report of the test.
+/// Worst observed `|difference| / max(scale, 1)` and the counts, for the test's summary line.
 #[derive(Default)]
 struct Worst {
     ratio: f64,
@@ -131,7 +131,8 @@ struct Worst {
     skipped: usize,
 }
 impl Worst {
-    /// Compares `a` and `b` (each `(expression, value)`) at one point within `tol * scale`.
+    /// Checks that every `(expression, value)` of `pairs` has the first one's value within
+    /// `tol * max(scale, 1)`.
     fn check(&mut self, what: &str, e: &Expr, pairs: &[(&Expr, f64)], scale: f64, tol: f64) {
         let reference = pairs[0].1;
         for (other, value) in &pairs[1..] {
