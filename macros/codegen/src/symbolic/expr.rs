@@ -6,7 +6,6 @@
 //! children are sorted, and `sin`/`cos` take the canonical sign of their argument.
 
 use std::collections::BTreeMap;
-use std::fmt;
 use std::rc::Rc;
 
 /// A link parameter of the declaration.
@@ -129,7 +128,8 @@ pub enum Node {
     Cos(Expr),
 }
 
-/// A shared, canonical expression.
+/// A shared, canonical expression. Its `Debug` (the Unicode notation) is implemented in the
+/// printing module, so that printing depends on expressions and not the other way round.
 #[derive(Clone, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct Expr(Rc<Node>);
 
@@ -137,12 +137,6 @@ impl Default for Expr {
     /// Zero.
     fn default() -> Self {
         Expr::zero()
-    }
-}
-
-impl fmt::Debug for Expr {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&crate::symbolic::print::unicode(self))
     }
 }
 
@@ -394,18 +388,35 @@ impl Expr {
         }
     }
 
-    /// Products distributed over sums, recursively (integer powers of sums multiplied out).
+    /// The expression as a sum of monomials: products distributed over sums, positive integer
+    /// powers of sums multiplied out, recursively (inside `sin`/`cos` too).
+    ///
+    /// A monomial is `c f1^k1 ... fn^kn` with each base `fi` a symbol, a `sin`/`cos`, or a sum
+    /// raised to a negative power: `(a + b)^-1` has no finite expansion into monomials, so it stays
+    /// an opaque factor, with its base expanded. Products of monomials are monomials again (their
+    /// sums only meet with negative exponents), hence no sum is left inside a product or a positive
+    /// power, and `expand` is idempotent. Two spellings of one rational function may stay distinct:
+    /// `(a + b)^-2` is not `(a^2 + 2ab + b^2)^-1`.
     pub fn expand(&self) -> Self {
-        self.map_bottom_up(&mut |e| match e.node() {
-            Node::Mul(f) => distribute(f),
-            Node::Pow(b, n) if *n > 1 && matches!(b.node(), Node::Add(_)) => {
-                distribute(&vec![b.clone(); *n as usize])
-            }
-            _ => e,
-        })
+        match self.node() {
+            Node::Num(_) | Node::Sym(_) => self.clone(),
+            Node::Add(t) => Expr::add(t.iter().map(Expr::expand)),
+            // Rebuilding the product first merges equal bases, so `(a + b)^-1 (a + b (c+1) - b c)`
+            // cancels to 1 instead of splitting into `a/(a + b) + b/(a + b)`.
+            Node::Mul(f) => multiply_out(&Expr::mul(f.iter().map(Expr::expand))),
+            // A monomial base spreads the power over its factors, which may turn its own
+            // `(a + b)^-k` into a positive power to multiply out: `(x/(a+b))^-1 = a/x + b/x`.
+            Node::Pow(b, n) => multiply_out(&b.expand().pow(*n)),
+            Node::Sin(x) => x.expand().sin(),
+            Node::Cos(x) => x.expand().cos(),
+        }
     }
 
     /// The exponent of `base` among the factors of this term (`x^3 y` has `3` of `x`).
+    ///
+    /// Only direct factors count: for a term of an [`expand`](Expr::expand)ed sum that is every
+    /// occurrence of a symbol `base`, except inside `sin`/`cos` or a negative power of a sum
+    /// (`x/(1 + x)` has `1` of `x`). [`Expr::split_power`] rejects those.
     pub fn power_of(&self, base: &Expr) -> i32 {
         let one = |f: &Expr| match f.node() {
             Node::Pow(b, n) if b == base => *n,
@@ -416,6 +427,16 @@ impl Expr {
             Node::Mul(f) => f.iter().map(one).sum(),
             _ => one(self),
         }
+    }
+
+    /// `(p, c)` with `self = c x^p` and `c` free of the symbol `x`, for a term of an expanded sum;
+    /// `None` if `x` also occurs inside a factor (`sin(x)`, `(1 + x)^-1`), where no power of it
+    /// splits off.
+    pub fn split_power(&self, x: &Sym) -> Option<(i32, Expr)> {
+        let base = Expr::sym(x.clone());
+        let p = self.power_of(&base);
+        let cofactor = self * base.pow(-p);
+        (!cofactor.contains(&|s| s == x)).then_some((p, cofactor))
     }
 
     /// The terms of the expanded sum (a single term if it is no sum).
@@ -449,15 +470,33 @@ impl Expr {
     }
 }
 
-/// `prod(factors)` with every sum among them multiplied out.
+/// A canonical product multiplied out. Its factors are expanded sums, monomials, or powers of
+/// expanded sums, which [`Expr::mul`] forms when it merges equal sums (`(a + b)(a + b)` is
+/// `(a + b)^2`): positive ones are multiplied out, negative ones kept.
+fn multiply_out(product: &Expr) -> Expr {
+    match product.node() {
+        Node::Mul(f) => distribute(f),
+        _ => distribute(std::slice::from_ref(product)),
+    }
+}
+
+/// `prod(factors)`, every sum and positive power of a sum among them multiplied out.
 fn distribute(factors: &[Expr]) -> Expr {
     let mut acc: Vec<Expr> = vec![Expr::one()];
+    let times = |acc: &[Expr], terms: &[Expr]| -> Vec<Expr> {
+        acc.iter().flat_map(|a| terms.iter().map(move |t| Expr::mul([a.clone(), t.clone()]))).collect()
+    };
     for f in factors {
-        let terms = match f.node() {
-            Node::Add(t) => t.clone(),
-            _ => vec![f.clone()],
-        };
-        acc = acc.iter().flat_map(|a| terms.iter().map(move |t| Expr::mul([a.clone(), t.clone()]))).collect();
+        match f.node() {
+            Node::Add(t) => acc = times(&acc, t),
+            Node::Pow(b, n) if *n > 0 && matches!(b.node(), Node::Add(_)) => {
+                let terms = b.children();
+                for _ in 0..*n {
+                    acc = times(&acc, &terms);
+                }
+            }
+            _ => acc = times(&acc, std::slice::from_ref(f)),
+        }
     }
     Expr::add(acc)
 }
@@ -544,6 +583,66 @@ mod tests {
         assert_eq!((-x()).sin(), -x().sin());
         assert_eq!((y() - x()).sin(), -(x() - y()).sin());
         assert_eq!(Expr::zero().cos(), Expr::one());
+    }
+
+    /// A value for each named symbol, for checks by evaluation.
+    fn at(s: &Sym) -> f64 {
+        match s {
+            Sym::Named(n) => match n.as_str() {
+                "a" => 0.7,
+                "b" => -1.3,
+                "c" => 2.1,
+                "x" => 0.4,
+                _ => 1.9,
+            },
+            _ => 0.0,
+        }
+    }
+
+    /// `x (a+b) (a + b (c+1) - b c)`: the last factor cancels to `a + b` only once expanded, and
+    /// the rebuilt product merges it with its twin into `(a+b)²`, which must be multiplied out too.
+    #[test]
+    fn expansion_multiplies_out_powers_of_sums_that_appear_while_rebuilding() {
+        use crate::symbolic::parse_test_expr as p;
+        let e = p("x*(a + b)*(a + b*(c + 1) - b*c)");
+        let expanded = e.expand();
+        assert_eq!(expanded, p("x*a^2 + 2*x*a*b + x*b^2"));
+        let (coefficient, rest) = expanded.collect_linear(&x());
+        assert_eq!(coefficient, p("a^2 + 2*a*b + b^2"));
+        assert!(rest.is_zero(), "{rest:?}");
+        let (a, b) = (0.7, -1.3);
+        assert!((coefficient.eval(&at) - (a + b) * (a + b)).abs() < 1e-12);
+        assert_eq!(e.collect_linear(&x()).0, coefficient);
+        assert!((expanded.eval(&at) - e.eval(&at)).abs() < 1e-12);
+    }
+
+    /// Negative powers of sums stay opaque factors, their bases expanded; a positive power that a
+    /// negative power of a monomial uncovers is multiplied out.
+    #[test]
+    fn expansion_keeps_negative_powers_of_sums_as_factors() {
+        use crate::symbolic::parse_test_expr as p;
+        let e = p("(a + b*(c + 1) - b*c)^-2*(x + 1)");
+        assert_eq!(e.expand(), p("x*(a + b)^-2 + (a + b)^-2"));
+        let f = p("(x*(a + b)^-1*(c + 1) - x*c*(a + b)^-1)^-1");
+        assert_eq!(f.expand(), p("a/x + b/x"));
+        assert_eq!(p("(a + b)^-1*(a + b*(c + 1) - b*c)").expand(), Expr::one());
+        for g in [e, f] {
+            assert_eq!(g.expand().expand(), g.expand());
+            assert!((g.expand().eval(&at) - g.eval(&at)).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn powers_split_off_only_where_the_symbol_is_a_direct_factor() {
+        use crate::symbolic::parse_test_expr as p;
+        let x = Sym::Named("x".into());
+        assert_eq!(p("3*x^2*y").split_power(&x), Some((2, p("3*y"))));
+        assert_eq!(p("y/x").split_power(&x), Some((-1, y())));
+        assert_eq!(y().split_power(&x), Some((0, y())));
+        let hidden = p("x*(a + b*(c + 1) - b*c + x)^-1").expand();
+        assert_eq!(hidden.power_of(&Expr::named("x")), 1);
+        assert_eq!(hidden.split_power(&x), None);
+        assert_eq!(p("x*sin(x)").split_power(&x), None);
     }
 
     #[test]

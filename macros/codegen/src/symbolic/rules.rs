@@ -4,7 +4,7 @@
 //! `R`. Matching works on the expanded sum, so a rule fires wherever its pair occurs inside any
 //! larger sum, whatever the other factors are.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 
 use super::expr::{Expr, Node};
 
@@ -141,9 +141,11 @@ impl Term {
         Some(rest)
     }
 
-    /// The angles `x` of the `sin x` / `cos x` factors of this term.
+    /// The distinct angles `x` of the `sin x` / `cos x` factors of this term, in order. (The
+    /// factor bases are sorted with every `sin` before every `cos`, so one angle need not
+    /// repeat adjacently: a set removes the duplicates.)
     fn angles(&self) -> Vec<Expr> {
-        let mut out: Vec<Expr> = self
+        let angles: BTreeSet<Expr> = self
             .powers
             .keys()
             .filter_map(|b| match b.node() {
@@ -151,8 +153,7 @@ impl Term {
                 _ => None,
             })
             .collect();
-        out.dedup();
-        out
+        angles.into_iter().collect()
     }
 }
 
@@ -247,6 +248,7 @@ pub fn simplify(e: &Expr) -> Expr {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::symbolic::Sym;
     use crate::symbolic::parse_test_expr as e;
 
     macro_rules! simplifies {
@@ -285,9 +287,41 @@ mod tests {
     }
 
     #[test]
-    fn rules_name_their_identity() {
+    fn each_angle_is_listed_once() {
+        let t = Term::of(&e("x*sin(a)*cos(a)*sin(b)*cos(b)^2"));
+        assert_eq!(t.angles(), vec![e("a"), e("b")]);
+    }
+
+    /// `P1 + sign P2 = result` holds for the rule data itself, tested by evaluation at
+    /// pseudo-random angles (the `identity` text is for people; this checks what runs).
+    #[test]
+    fn every_rule_is_an_identity() {
+        let monomial = |q: Pattern, a: &Expr, b: &Expr| {
+            a.sin().pow(q.sin_a) * a.cos().pow(q.cos_a) * b.sin().pow(q.sin_b) * b.cos().pow(q.cos_b)
+        };
+        let (a, b) = (e("a"), e("b"));
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut uniform = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 20.0 - 10.0
+        };
         for rule in RULES {
-            assert!(rule.identity.contains('='), "{}", rule.name);
+            let b = if rule.two_angles { b.clone() } else { a.clone() };
+            let lhs = monomial(rule.first, &a, &b) + Expr::num(rule.sign) * monomial(rule.second, &a, &b);
+            let rhs = (rule.result)(&a, &b);
+            for _ in 0..200 {
+                let (va, vb) = (uniform(), uniform());
+                let at = |s: &Sym| match s {
+                    Sym::Named(n) if n == "a" => va,
+                    Sym::Named(n) if n == "b" => vb,
+                    _ => f64::NAN,
+                };
+                let (l, r) = (lhs.eval(&at), rhs.eval(&at));
+                assert!((l - r).abs() < 1e-12, "{}: {l} != {r} at a = {va}, b = {vb}", rule.name);
+            }
+            assert_eq!(simplify(&(e("3*x") * &lhs)), simplify(&(e("3*x") * rhs)), "{}", rule.name);
         }
     }
 }
