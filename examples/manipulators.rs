@@ -38,9 +38,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     std::fs::create_dir_all(&out)?;
     let mut written = Vec::new();
     let grid: Vec<f64> = (1..=5000).map(|i| 30_000.0 * i as f64 / 5000.0).collect();
-    let curve = |label: &str, f: &dyn Fn(f64) -> Result<Complex<f64>, Error>| Series {
-        label: label.to_string(),
-        points: grid.iter().filter_map(|&w| f(w).ok().map(|a| (w, a.norm()))).collect(),
+    let curve = |label: &str, f: &dyn Fn(f64) -> Result<Complex<f64>, Error>| {
+        Series::new(label, grid.iter().filter_map(|&w| f(w).ok().map(|a| (w, a.norm()))).collect())
     };
 
     let two = Pose::new([0.0, PI / 3.0], [100.0, 50.0]);
@@ -53,10 +52,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     line_chart(
         &path,
         "Two-link arm, elbow 60 deg, omega = (100, 50) rad/s",
+        &[],
         "excitation frequency w, rad/s",
         "|alpha|, m/N",
         Scale::Log,
-        &series,
+        series,
     )?;
     written.push(path);
 
@@ -69,10 +69,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     line_chart(
         &path,
         "Three-link arm, omega = (100, 50, -30) rad/s",
+        &[],
         "excitation frequency w, rad/s",
         "|alpha|, m/N",
         Scale::Log,
-        &series,
+        series,
     )?;
     written.push(path);
 
@@ -80,25 +81,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let angles: Vec<f64> = (0..=180).map(|d| d as f64).collect();
     let series: Vec<Series> = [1000.0, 3000.0, 6000.0]
         .into_iter()
-        .map(|w| Series {
-            label: format!("w = {w} rad/s"),
-            points: angles
-                .iter()
-                .filter_map(|&deg| {
-                    let pose = Pose::new([0.0, deg.to_radians()], [100.0, 0.0]);
-                    TwoLink::new().receptance(&pose, w).ok().map(|a| (deg, a.norm()))
-                })
-                .collect(),
+        .map(|w| {
+            Series::new(
+                format!("w = {w} rad/s"),
+                angles
+                    .iter()
+                    .filter_map(|&deg| {
+                        let pose = Pose::new([0.0, deg.to_radians()], [100.0, 0.0]);
+                        TwoLink::new().receptance(&pose, w).ok().map(|a| (deg, a.norm()))
+                    })
+                    .collect(),
+            )
         })
         .collect();
     let path = out.join("two_link_flexibility_vs_elbow.svg");
     line_chart(
         &path,
         "Two-link arm turning rigidly at 100 rad/s: tip flexibility",
+        &[],
         "elbow angle phi2, deg",
         "|alpha|, m/N",
         Scale::Log,
-        &series,
+        series,
     )?;
     written.push(path);
 
@@ -129,7 +133,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut by_angle: Vec<Series> = Vec::new();
     for rate in [0.0, 2000.0] {
         let mut modes: Vec<Series> = (0..3)
-            .map(|n| Series { label: format!("mode {}, Omega = {rate} rad/s", n + 1), points: Vec::new() })
+            .map(|n| Series::new(format!("mode {}, Omega = {rate} rad/s", n + 1), Vec::new()))
             .collect();
         for deg in (0..=180).step_by(5) {
             let mut w = [0.0; 3];
@@ -145,10 +149,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     line_chart(
         &path,
         "Two-link arm: first natural frequencies against the elbow angle",
+        &[],
         "elbow angle phi2, deg",
         "natural frequency, rad/s",
         Scale::Linear,
-        &by_angle,
+        by_angle,
     )?;
     written.push(path);
 
@@ -199,7 +204,7 @@ fn campbell(
     frequencies: Frequencies,
 ) -> Result<(), Box<dyn std::error::Error>> {
     let mut series: Vec<Series> =
-        (0..4).map(|n| Series { label: format!("mode {}", n + 1), points: Vec::new() }).collect();
+        (0..4).map(|n| Series::new(format!("mode {}", n + 1), Vec::new())).collect();
     for i in 0..=60 {
         let rate = 0.98 * critical * i as f64 / 60.0;
         let mut w = [0.0; 4];
@@ -209,11 +214,19 @@ fn campbell(
         }
     }
     let top = series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).fold(0.0, f64::max);
-    series.push(Series {
-        label: format!("critical speed {critical:.0} rad/s"),
-        points: vec![(critical, 0.0), (critical, top)],
-    });
-    line_chart(path, title, "rotation rate Omega, rad/s", "natural frequency, rad/s", Scale::Linear, &series)
+    series.push(Series::new(
+        format!("critical speed {critical:.0} rad/s"),
+        vec![(critical, 0.0), (critical, top)],
+    ));
+    line_chart(
+        path,
+        title,
+        &[],
+        "rotation rate Omega, rad/s",
+        "natural frequency, rad/s",
+        Scale::Linear,
+        series,
+    )
 }
 
 /// The first three modes drawn along the chain: each link's own axial field (real part; the
@@ -234,14 +247,15 @@ fn mode_shapes(
                 points.push((offset + s, shape(mode, link, s)?.re));
             }
         }
-        series.push(Series { label: format!("mode {}", mode + 1), points });
+        series.push(Series::new(format!("mode {}", mode + 1), points));
     }
     line_chart(
         path,
         title,
+        &[],
         "arc length along the chain from the base, m",
         "own axial field U_i(s), largest tip = 1",
         Scale::Linear,
-        &series,
+        series,
     )
 }

@@ -9,11 +9,13 @@
 mod compare;
 #[path = "support/figure.rs"]
 mod figure;
+#[path = "support/sample.rs"]
+mod sample;
 
 use std::f64::consts::PI;
 use std::path::PathBuf;
 
-use figure::{Scale, Series, line_chart};
+use figure::{Panel, Scale, Series, figure, line_chart};
 use transflex::{Error, Pose};
 
 transflex::chain! {
@@ -55,18 +57,24 @@ const C: f64 = 5091.750772173155; // sqrt(70e9 / 2700), m/s
 
 /// A dynamic flexibility at one excitation frequency, m/N.
 type Flexibility = Result<transflex::Complex<f64>, Error>;
-/// A labelled flexibility curve.
-type Curve = (String, Box<dyn Fn(f64) -> Flexibility>);
+/// A flexibility against the excitation frequency.
+type Receptance = Box<dyn Fn(f64) -> Flexibility>;
+/// A labelled flexibility curve with its natural frequencies.
+type Curve = (String, Receptance, Vec<f64>);
 
-/// `|alpha(w)|` on the frequency grid of the dynamic-flexibility figures (resonances skipped).
-fn wide_points(f: &dyn Fn(f64) -> Flexibility) -> Vec<(f64, f64)> {
-    grid(50.0, 50_000.0, 6000).into_iter().filter_map(|w| f(w).ok().map(|a| (w, a.norm()))).collect()
+/// The excitation frequencies of the dynamic-flexibility figures, rad/s.
+const W_LO: f64 = 50.0;
+const W_HI: f64 = 50_000.0;
+/// The y range of the undamped dynamic-flexibility figures, m/N.
+const CLIP: (f64, f64) = (1e-11, 1e-4);
+
+fn clip_note() -> String {
+    "Undamped links: |α| → ∞ at a resonance and → 0 at an antiresonance; the curves are sampled \
+     densely about each (relative distances 10⁻¹ to 10⁻¹¹) and clipped to the drawn range \
+     10⁻¹¹ … 10⁻⁴ m/N, so every undamped peak and dip runs off the plot."
+        .into()
 }
 
-/// `n` points evenly spaced on `[lo, hi]`.
-fn grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
-    (0..=n).map(|i| lo + (hi - lo) * i as f64 / n as f64).collect()
-}
 const L: f64 = 1.0;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -97,6 +105,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("\n=== Two-link manipulator: derived equations ===\n{}", TwoLink::EQUATIONS);
 
     let mut written = Vec::new();
+    let rod = "Rod: E = 70 GPa, ρ = 2700 kg/m³, A = 1·10⁻⁴ m², l = 1 m, η = 0 (undamped), \
+               c = √(E/ρ) = 5092 m/s; Ω is the absolute rotation rate of the rod.";
     // The seed's Fig. 5 and 6: the first three mode shapes (at rest; rotation leaves them unchanged).
     for (name, file, shape) in [
         (
@@ -109,105 +119,139 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     ] {
         let mut series = Vec::new();
         for mode in 0..3 {
-            let points = (0..=200).map(|i| {
-                let s = L * i as f64 / 200.0;
+            let points = (0..=400).map(|i| {
+                let s = L * i as f64 / 400.0;
                 shape(mode, s).map(|u| (s, u.re))
             });
-            series.push(Series {
-                label: format!("mode {}", mode + 1),
-                points: points.collect::<Result<_, _>>()?,
-            });
+            series.push(Series::new(format!("mode {}", mode + 1), points.collect::<Result<_, _>>()?));
         }
         let path = out.join(file);
         line_chart(
             &path,
-            &format!("Rod {name} at the origin: first three axial modes"),
-            "s, m",
-            "U(s) / max|U|",
+            &format!("Rod {name} at the origin: the first three axial mode shapes U(s)"),
+            &[
+                rod.into(),
+                "Drawn at rest (Ω = 0); rotation lowers the natural frequencies but leaves the shapes \
+                 unchanged. Each shape is normalised to max |U| = 1 with U(l) ≥ 0."
+                    .into(),
+            ],
+            "position along the rod s, m",
+            "U(s) / max |U|",
             Scale::Linear,
-            &series,
+            series,
         )?;
         written.push(path);
     }
 
-    // The seed's Fig. 7 and 8: |dynamic flexibility| against excitation frequency, and details at
-    // the first resonance, where the transportation effect is visible.
-    let wide = grid(50.0, 50_000.0, 6000);
+    // The seed's Fig. 7 and 8: |dynamic flexibility| against excitation frequency, with the relative
+    // change that rotation makes (the curves themselves coincide to the line width), and details
+    // at the first resonance, where the transportation effect is visible.
     let free_rates = [0.0, 10.0, 25.0, 50.0, 75.0, 100.0];
     let fixed_rates = [0.0, 10.0, 100.0, 1000.0];
     let free = |omega: f64| move |w: f64| FreeRod::new().receptance(&Pose::new([0.0], [omega]), w);
     let fixed = |omega: f64| move |w: f64| FixedRod::new().receptance(&Pose::new([0.0], [omega]), w);
-    let at_rates = |rates: &[f64], solver: &dyn Fn(f64) -> Box<dyn Fn(f64) -> Flexibility>| -> Vec<Curve> {
-        rates.iter().map(|&o| (format!("Omega = {o} rad/s"), solver(o))).collect()
-    };
-    let figures: Vec<(&str, String, Vec<f64>, Vec<Curve>)> = vec![
-        (
-            "fig7_free_rod_flexibility.svg",
-            "Free rod: dynamic flexibility |alpha(w)|".into(),
-            wide.clone(),
-            at_rates(&free_rates, &|o| Box::new(free(o))),
-        ),
-        (
-            "fig8_fixed_rod_flexibility.svg",
-            "Rod fixed at the origin: dynamic flexibility |alpha(w)|".into(),
-            wide.clone(),
-            at_rates(&fixed_rates, &|o| Box::new(fixed(o))),
-        ),
-        (
-            "fig7_detail_free_rod_first_resonance.svg",
-            "Free rod: the first resonance moves down as the rate grows".into(),
-            grid(15_980.0, 16_005.0, 4000),
-            at_rates(&free_rates, &|o| Box::new(free(o))),
-        ),
-        (
-            "fig8_detail_fixed_rod_first_resonance.svg",
-            "Fixed rod: the first resonance moves down as the rate grows".into(),
-            grid(7_900.0, 8_030.0, 4000),
-            at_rates(&fixed_rates, &|o| Box::new(fixed(o))),
-        ),
-        (
-            "two_link_flexibility.svg",
-            "Two-link manipulator (decoupled), omega = (100, 50) rad/s".into(),
-            wide.clone(),
-            (0..TwoLink::LINKS)
-                .map(|link| -> Curve {
-                    let pose = Pose::new([0.0, PI / 2.0], [100.0, 50.0]);
-                    (
-                        format!("link {}", link + 1),
-                        Box::new(move |w| TwoLink::new().link_receptance(link, &pose, w)),
-                    )
-                })
-                .collect(),
-        ),
-        (
-            "three_link_flexibility.svg",
-            "Three-link manipulator (decoupled), omega = (100, 50, -30) rad/s".into(),
-            wide,
-            [("upper", ThreeLink::UPPER), ("fore", ThreeLink::FORE), ("hand", ThreeLink::HAND)]
-                .into_iter()
-                .map(|(name, link)| -> Curve {
-                    let pose = Pose::new([0.0, PI / 3.0, -PI / 4.0], [100.0, 50.0, -30.0]);
-                    (
-                        format!("link {} ({name})", link + 1),
-                        Box::new(move |w| ThreeLink::new().link_receptance(link, &pose, w)),
-                    )
-                })
-                .collect(),
-        ),
-    ];
-    for (file, title, ws, curves) in figures {
-        let series: Vec<Series> = curves
-            .iter()
-            .map(|(label, f)| Series {
-                label: label.clone(),
-                // Resonances themselves (undamped, exactly singular) are skipped, not plotted.
-                points: ws.iter().filter_map(|&w| f(w).ok().map(|a| (w, a.norm()))).collect(),
+    let free_modes =
+        |omega: f64| modes(&|out| FreeRod::new().natural_frequencies(&Pose::new([0.0], [omega]), out));
+    let fixed_modes =
+        |omega: f64| modes(&|out| FixedRod::new().natural_frequencies(&Pose::new([0.0], [omega]), out));
+    let path = out.join("fig7_free_rod_flexibility.svg");
+    rate_family(
+        &path,
+        "Free rod turning at the absolute rate Ω: tip dynamic flexibility |α(w)|",
+        &[rod.into(), "Base free to slide along the rotating guide; harmonic axial force at the tip.".into()],
+        &free_rates,
+        &|o| Box::new(free(o)),
+        &|o| free_modes(o),
+    )?;
+    written.push(path);
+    let path = out.join("fig8_fixed_rod_flexibility.svg");
+    rate_family(
+        &path,
+        "Rod fixed at the origin, turning at the absolute rate Ω: tip dynamic flexibility |α(w)|",
+        &[rod.into(), "Base pinned at the rotation axis; harmonic axial force at the tip.".into()],
+        &fixed_rates,
+        &|o| Box::new(fixed(o)),
+        &|o| fixed_modes(o),
+    )?;
+    written.push(path);
+    let path = out.join("fig7_detail_free_rod_first_resonance.svg");
+    first_resonance(
+        &path,
+        "Free rod: the first resonance w₁ moves down as the absolute rate Ω grows",
+        rod,
+        &free_rates,
+        &|o| Box::new(free(o)),
+        &|o| free_modes(o),
+        &[((-0.45, 0.1), (1e-3, 1e1))],
+    )?;
+    written.push(path);
+    let path = out.join("fig8_detail_fixed_rod_first_resonance.svg");
+    first_resonance(
+        &path,
+        "Fixed rod: the first resonance w₁ moves down as the absolute rate Ω grows",
+        rod,
+        &fixed_rates,
+        &|o| Box::new(fixed(o)),
+        &|o| fixed_modes(o),
+        &[((-75.0, 10.0), (1e-6, 1e-2)), ((-0.8, 0.1), (1e-4, 1e0))],
+    )?;
+    written.push(path);
+
+    let two_links = "Links 1 and 2: E = 70 GPa, ρ = 2700 kg/m³, A = 1·10⁻⁴ m², l₁ = 1 m, l₂ = 0.6 m, \
+                     η = 0 (undamped).";
+    let pose = Pose::new([0.0, PI / 2.0], [100.0, 50.0]);
+    let path = out.join("two_link_flexibility.svg");
+    flexibility_figure(
+        &path,
+        "Two-link manipulator, decoupled model: tip flexibility of each link, joint rates ω₁ = 100, \
+         ω₂ = 50 rad/s",
+        &[
+            two_links.into(),
+            "Pose: φ₁ = 0, φ₂ = 90°; joint rates ω₁ = 100 rad/s, ω₂ = 50 rad/s, so the links turn at \
+             the absolute rates Ω₁ = 100 rad/s and Ω₂ = 150 rad/s. Each link is a rod of its own, \
+             link 1 fixed at the origin, link 2 fixed at the elbow; axial force at the link's tip."
+                .into(),
+        ],
+        (0..TwoLink::LINKS)
+            .map(|link| -> Curve {
+                (
+                    format!("link {}", link + 1),
+                    Box::new(move |w| TwoLink::new().link_receptance(link, &pose, w)),
+                    modes(&|out| TwoLink::new().link_natural_frequencies(link, &pose, out)),
+                )
             })
-            .collect();
-        let path = out.join(file);
-        line_chart(&path, &title, "excitation frequency w, rad/s", "|alpha|, m/N", Scale::Log, &series)?;
-        written.push(path);
-    }
+            .collect(),
+    )?;
+    written.push(path);
+
+    let three_links = "Links: upper E = 70 GPa, ρ = 2700 kg/m³, A = 1·10⁻⁴ m², l = 1 m, η = 0.002; \
+                       fore E = 70 GPa, ρ = 2700 kg/m³, A = 6·10⁻⁵ m², l = 0.7 m, η = 0; \
+                       hand (steel) E = 210 GPa, ρ = 7850 kg/m³, A = 2·10⁻⁵ m², l = 0.3 m, η = 0.";
+    let pose = Pose::new([0.0, PI / 3.0, -PI / 4.0], [100.0, 50.0, -30.0]);
+    let path = out.join("three_link_flexibility.svg");
+    flexibility_figure(
+        &path,
+        "Three-link manipulator, decoupled model: tip flexibility of each link, joint rates \
+         ω = (100, 50, −30) rad/s",
+        &[
+            three_links.into(),
+            "Pose: φ = (0, 60°, −45°); joint rates ω₁ = 100, ω₂ = 50, ω₃ = −30 rad/s, so the links turn \
+             at the absolute rates Ω = (100, 150, 120) rad/s. The upper link is damped: its peaks \
+             are drawn at their true height."
+                .into(),
+        ],
+        [("upper", ThreeLink::UPPER), ("fore", ThreeLink::FORE), ("hand", ThreeLink::HAND)]
+            .into_iter()
+            .map(|(name, link)| -> Curve {
+                (
+                    format!("link {} ({name})", link + 1),
+                    Box::new(move |w| ThreeLink::new().link_receptance(link, &pose, w)),
+                    modes(&|out| ThreeLink::new().link_natural_frequencies(link, &pose, out)),
+                )
+            })
+            .collect(),
+    )?;
+    written.push(path);
 
     // Beyond the seed: the coupled chain, where joints transmit motion and force.
     println!("\n=== Two-link manipulator, coupled chain against the seed's decoupled link 2 ===");
@@ -219,24 +263,30 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         &[2000.0],
     )?;
     let pose = Pose::new([0.0, PI / 3.0], [100.0, 50.0]);
-    let series: Vec<Series> = [
-        (
-            "coupled chain, tip along e2",
-            &(|w| TwoLink::new().receptance(&pose, w)) as &dyn Fn(f64) -> Flexibility,
-        ),
-        ("decoupled link 2", &|w| TwoLink::new().link_receptance(1, &pose, w)),
-    ]
-    .iter()
-    .map(|(label, f)| Series { label: label.to_string(), points: wide_points(f) })
-    .collect();
     let path = out.join("two_link_coupled_vs_decoupled.svg");
-    line_chart(
+    flexibility_figure(
         &path,
-        "Two-link arm, elbow 60 deg, omega = (100, 50) rad/s",
-        "excitation frequency w, rad/s",
-        "|alpha|, m/N",
-        Scale::Log,
-        &series,
+        "Two-link arm, elbow 60°, joint rates ω₁ = 100, ω₂ = 50 rad/s: coupled chain against \
+         decoupled link 2",
+        &[
+            two_links.into(),
+            "Pose: φ₁ = 0, φ₂ = 60°; joint rates ω₁ = 100 rad/s, ω₂ = 50 rad/s (absolute rates \
+             Ω₁ = 100, Ω₂ = 150 rad/s). Coupled: the whole chain, base motion of link 2 included, \
+             force and displacement at the tip along link 2 (e₂)."
+                .into(),
+        ],
+        vec![
+            (
+                "coupled chain, tip along e₂".into(),
+                Box::new(move |w| TwoLink::new().receptance(&pose, w)),
+                modes(&|out| TwoLink::new().natural_frequencies(&pose, out)),
+            ),
+            (
+                "decoupled link 2".into(),
+                Box::new(move |w| TwoLink::new().link_receptance(1, &pose, w)),
+                modes(&|out| TwoLink::new().link_natural_frequencies(1, &pose, out)),
+            ),
+        ],
     )?;
     written.push(path);
 
@@ -270,4 +320,138 @@ fn frequency_table(
         );
     }
     Ok(())
+}
+
+/// The lowest natural frequencies that a solver writes (enough to pass `W_HI`).
+fn modes(solve: &dyn Fn(&mut [f64]) -> Result<usize, Error>) -> Vec<f64> {
+    let mut w = [0.0; 12];
+    let n = solve(&mut w).unwrap_or(0);
+    w[..n].to_vec()
+}
+
+/// `|α(w)|` of each curve, clipped, sampled about the resonances and antiresonances.
+fn flexibility_figure(
+    path: &std::path::Path,
+    title: &str,
+    notes: &[String],
+    curves: Vec<Curve>,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let series = curves
+        .iter()
+        .map(|(label, f, modes)| Series::new(label.clone(), sample::flexibility(f, W_LO, W_HI, 6000, modes)))
+        .collect();
+    let mut notes = notes.to_vec();
+    notes.push(clip_note());
+    figure(
+        path,
+        title,
+        &notes,
+        vec![
+            Panel::new("excitation frequency w, rad/s", "|α(w)|, m/N", Scale::Log, series)
+                .y_range(CLIP.0, CLIP.1),
+        ],
+    )
+}
+
+/// A rod's `|α(w)|` at each absolute rate, over the relative change against the rod at rest,
+/// `| |α(w; Ω)| / |α(w; 0)| − 1 |` (the curves of the first panel coincide to the line width).
+fn rate_family(
+    path: &std::path::Path,
+    title: &str,
+    notes: &[String],
+    rates: &[f64],
+    receptance: &dyn Fn(f64) -> Receptance,
+    modes: &dyn Fn(f64) -> Vec<f64>,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let at_rest = receptance(0.0);
+    let rest_grid = sample::refined_grid(&*at_rest, W_LO, W_HI, 6000, &modes(0.0));
+    let (mut curves, mut change) = (Vec::new(), Vec::new());
+    for &o in rates {
+        let f = receptance(o);
+        let mut grid = sample::refined_grid(&*f, W_LO, W_HI, 6000, &modes(o));
+        let label = format!("Ω = {o} rad/s");
+        curves.push(Series::new(label.clone(), sample::magnitude(&*f, &grid)));
+        if o != 0.0 {
+            grid.extend_from_slice(&rest_grid);
+            grid.sort_by(f64::total_cmp);
+            grid.dedup();
+            let points = grid
+                .iter()
+                .filter_map(|&w| Some((w, (f(w).ok()?.norm() / at_rest(w).ok()?.norm() - 1.0).abs())))
+                .collect();
+            change.push(Series::new(label, points));
+        }
+    }
+    let mut notes = notes.to_vec();
+    notes.push(clip_note());
+    notes.push(
+        "Lower panel: the relative change of |α| that rotation makes, clipped to 10⁻⁸ … 10²; it \
+         grows as Ω² away from the resonances and peaks where the resonances and antiresonances \
+         have moved."
+            .into(),
+    );
+    figure(
+        path,
+        title,
+        &notes,
+        vec![
+            Panel::new("excitation frequency w, rad/s", "|α(w)|, m/N", Scale::Log, curves)
+                .y_range(CLIP.0, CLIP.1)
+                .nested(),
+            Panel::new("excitation frequency w, rad/s", "| |α(w; Ω)| / |α(w; 0)| − 1 |", Scale::Log, change)
+                .y_range(1e-8, 1e2),
+        ],
+    )
+}
+
+/// Zooms on the first resonance at each rate: `|α|` against `w − w₁(Ω = 0)`, one panel per
+/// `(x window, y range)`.
+fn first_resonance(
+    path: &std::path::Path,
+    title: &str,
+    rod: &str,
+    rates: &[f64],
+    receptance: &dyn Fn(f64) -> Receptance,
+    modes: &dyn Fn(f64) -> Vec<f64>,
+    windows: &[((f64, f64), (f64, f64))],
+) -> Result<(), Box<dyn std::error::Error>> {
+    let w1 = modes(0.0)[0];
+    let mut panels = Vec::new();
+    for &((lo, hi), (y0, y1)) in windows {
+        let series = rates
+            .iter()
+            .map(|&o| {
+                let f = receptance(o);
+                let shift = modes(o)[0] - w1;
+                let points = sample::flexibility(&*f, w1 + lo, w1 + hi, 4000, &modes(o));
+                let label = if o == 0.0 {
+                    format!("Ω = 0: w₁ = {w1:.2} rad/s")
+                } else {
+                    format!("Ω = {o} rad/s: w₁ shifted by {shift:.4} rad/s").replace('-', "−")
+                };
+                Series::new(label, points.into_iter().map(|(w, a)| (w - w1, a)).collect())
+            })
+            .collect();
+        panels.push(
+            Panel::new(
+                &format!("w − w₁(Ω = 0), rad/s   (w₁(Ω = 0) = {w1:.2} rad/s)"),
+                "|α(w)|, m/N",
+                Scale::Log,
+                series,
+            )
+            .x_range(lo, hi)
+            .y_range(y0, y1),
+        );
+    }
+    figure(
+        path,
+        title,
+        &[
+            rod.into(),
+            "The closed form w₁(Ω)² = w₁(0)² − Ω² gives the shift −Ω²/(2 w₁) to first order. Undamped: each \
+             curve runs off the plot at its own resonance (clipped to the drawn range)."
+                .into(),
+        ],
+        panels,
+    )
 }

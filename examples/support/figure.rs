@@ -1,111 +1,343 @@
-//! Line charts as SVG (plotters), shared by the examples.
+//! Line charts as SVG (plotters), shared by the examples: one or more stacked panels, a legend in
+//! its own column at the right (never over the data) and notes under the panels (the parameters
+//! of the figure and any clip limits).
 
 use std::path::Path;
 
+use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+const FONT: &str = "DejaVu Sans, sans-serif";
 
 /// One named curve.
 pub struct Series {
     pub label: String,
     pub points: Vec<(f64, f64)>,
+    /// Dashed line (a reference: closed form, marker).
+    pub dashed: bool,
+    /// Palette slot; by default the position of the label among the figure's distinct labels.
+    pub color: Option<usize>,
+}
+
+impl Series {
+    pub fn new(label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
+        Series { label: label.into(), points, dashed: false, color: None }
+    }
+
+    #[allow(dead_code, reason = "each example uses the styles it needs")]
+    pub fn dashed(mut self) -> Self {
+        self.dashed = true;
+        self
+    }
+
+    #[allow(dead_code, reason = "each example uses the styles it needs")]
+    pub fn color(mut self, slot: usize) -> Self {
+        self.color = Some(slot);
+        self
+    }
 }
 
 /// How the y axis is scaled.
 #[allow(dead_code, reason = "each example uses the scales it needs")]
+#[derive(Clone, Copy, PartialEq, Eq)]
 pub enum Scale {
     Linear,
     Log,
 }
 
-const PALETTE: [RGBColor; 6] = [
+/// One chart of a figure.
+pub struct Panel {
+    pub x_label: String,
+    pub y_label: String,
+    pub scale: Scale,
+    pub series: Vec<Series>,
+    /// The drawn y range; the curves are clipped at its edges (say so in the figure's notes).
+    /// `None`: fitted to the data (whole decades on a log axis).
+    pub y_range: Option<(f64, f64)>,
+    /// The drawn x range; `None`: fitted to the data.
+    pub x_range: Option<(f64, f64)>,
+    /// Curves drawn thickest first, so that curves lying on top of each other stay visible.
+    pub nested: bool,
+}
+
+#[allow(dead_code, reason = "each example uses the options it needs")]
+impl Panel {
+    pub fn new(x_label: &str, y_label: &str, scale: Scale, series: Vec<Series>) -> Self {
+        Panel {
+            x_label: x_label.into(),
+            y_label: y_label.into(),
+            scale,
+            series,
+            y_range: None,
+            x_range: None,
+            nested: false,
+        }
+    }
+
+    pub fn y_range(mut self, lo: f64, hi: f64) -> Self {
+        self.y_range = Some((lo, hi));
+        self
+    }
+
+    pub fn x_range(mut self, lo: f64, hi: f64) -> Self {
+        self.x_range = Some((lo, hi));
+        self
+    }
+
+    pub fn nested(mut self) -> Self {
+        self.nested = true;
+        self
+    }
+}
+
+const PALETTE: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
     RGBColor(148, 103, 189),
     RGBColor(255, 127, 14),
     RGBColor(23, 190, 207),
+    RGBColor(140, 86, 75),
+    RGBColor(0, 0, 0),
 ];
 
-/// Draws `series` into an SVG file at `path` with a title, axis labels (with units) and a legend.
+const WIDTH: u32 = 1200;
+const PANEL_HEIGHT: u32 = 460;
+const LEGEND_WIDTH: u32 = 300;
+const NOTE_LINE: u32 = 21;
+const NOTE_CHARS: usize = 150;
+
+type Res = Result<(), Box<dyn std::error::Error>>;
+
+/// A single-panel figure.
+#[allow(dead_code, reason = "each example uses the forms it needs")]
 pub fn line_chart(
     path: &Path,
     title: &str,
+    notes: &[String],
     x_label: &str,
     y_label: &str,
     y_scale: Scale,
-    series: &[Series],
-) -> Result<(), Box<dyn std::error::Error>> {
-    let all = series.iter().flat_map(|s| s.points.iter());
-    let (mut x0, mut x1, mut y0, mut y1) =
-        (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
-    for &(x, y) in all {
-        if x.is_finite() && y.is_finite() {
-            x0 = x0.min(x);
-            x1 = x1.max(x);
-            y0 = y0.min(y);
-            y1 = y1.max(y);
+    series: Vec<Series>,
+) -> Res {
+    figure(path, title, notes, vec![Panel::new(x_label, y_label, y_scale, series)])
+}
+
+/// Draws `panels` stacked into an SVG file at `path`, with a title, a legend of every distinct
+/// series label and the `notes` (wrapped) under the panels.
+pub fn figure(path: &Path, title: &str, notes: &[String], panels: Vec<Panel>) -> Res {
+    let lines: Vec<String> = notes.iter().flat_map(|n| wrap(n, NOTE_CHARS)).collect();
+    let notes_height = 12 + NOTE_LINE * lines.len() as u32;
+    let height = 50 + PANEL_HEIGHT * panels.len() as u32 + notes_height;
+    let root = SVGBackend::new(path, (WIDTH, height)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let body = root.titled(title, (FONT, 22))?;
+    let (charts, bottom) = body.split_vertically(body.dim_in_pixel().1 - notes_height);
+    let (charts, legend) = charts.split_horizontally(WIDTH - LEGEND_WIDTH);
+
+    // Colours by label, shared by all panels.
+    let mut labels: Vec<(String, usize, bool)> = Vec::new();
+    for s in panels.iter().flat_map(|p| p.series.iter()) {
+        if !labels.iter().any(|(l, _, _)| *l == s.label) {
+            let slot = s.color.unwrap_or(labels.len());
+            labels.push((s.label.clone(), slot, s.dashed));
         }
     }
-    let root = SVGBackend::new(path, (900, 600)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let mut builder = ChartBuilder::on(&root);
-    builder.caption(title, ("sans-serif", 24)).margin(15).x_label_area_size(50).y_label_area_size(80);
-    match y_scale {
-        Scale::Linear => {
-            let pad = 0.05 * (y1 - y0).max(1e-12);
-            let mut chart = builder.build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))?;
-            chart
-                .configure_mesh()
-                .x_desc(x_label)
-                .y_desc(y_label)
-                .x_label_formatter(&|x| tick(*x))
-                .y_label_formatter(&|y| tick(*y))
-                .draw()?;
-            draw(&mut chart, series)?;
+    let color_of = |s: &Series| labels.iter().find(|(l, _, _)| *l == s.label).map_or(0, |(_, c, _)| *c);
+
+    for (panel, area) in panels.iter().zip(charts.split_evenly((panels.len(), 1))) {
+        draw_panel(&area, panel, &color_of)?;
+    }
+
+    // The legend, in its own column.
+    let style = TextStyle::from((FONT, 15).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
+    for (k, (label, slot, dashed)) in labels.iter().enumerate() {
+        let y = 40 + 24 * k as i32;
+        let color = PALETTE[slot % PALETTE.len()];
+        if *dashed {
+            for x in [8, 22] {
+                legend.draw(&PathElement::new(vec![(x, y), (x + 9, y)], color.stroke_width(2)))?;
+            }
+        } else {
+            legend.draw(&PathElement::new(vec![(8, y), (38, y)], color.stroke_width(3)))?;
         }
-        Scale::Log => {
-            let mut chart = builder.build_cartesian_2d(x0..x1, (y0.max(1e-300)..y1).log_scale())?;
-            chart
-                .configure_mesh()
-                .x_desc(x_label)
-                .y_desc(y_label)
-                .x_label_formatter(&|x| tick(*x))
-                .y_label_formatter(&|y| format!("{y:.0e}"))
-                .draw()?;
-            draw(&mut chart, series)?;
-        }
+        legend.draw(&Text::new(label.clone(), (46, y), style.clone()))?;
+    }
+
+    let style = TextStyle::from((FONT, 15).into_font()).pos(Pos::new(HPos::Left, VPos::Top));
+    for (k, line) in lines.iter().enumerate() {
+        bottom.draw(&Text::new(line.clone(), (20, 6 + NOTE_LINE as i32 * k as i32), style.clone()))?;
     }
     root.present()?;
     Ok(())
 }
 
-/// An axis tick without spurious decimals: `5000`, `0.25`.
-fn tick(x: f64) -> String {
-    if x.abs() >= 100.0 { format!("{x:.0}") } else { format!("{}", (x * 1e6).round() / 1e6) }
+fn draw_panel(
+    area: &DrawingArea<SVGBackend, Shift>,
+    panel: &Panel,
+    color_of: &dyn Fn(&Series) -> usize,
+) -> Res {
+    let log = panel.scale == Scale::Log;
+    let valid = |&(x, y): &(f64, f64)| x.is_finite() && y.is_finite() && (!log || y > 0.0);
+    let all = || panel.series.iter().flat_map(|s| s.points.iter().copied()).filter(valid);
+    let (x0, x1) = panel.x_range.unwrap_or_else(|| {
+        all().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (x, _)| (a.min(x), b.max(x)))
+    });
+    let in_x = |&(x, _): &(f64, f64)| x >= x0 && x <= x1;
+    let (y0, y1) = panel.y_range.unwrap_or_else(|| {
+        let (lo, hi) = all()
+            .filter(in_x)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (_, y)| (a.min(y), b.max(y)));
+        if log {
+            (10f64.powf(lo.log10().floor()), 10f64.powf(hi.log10().ceil()))
+        } else {
+            let pad = 0.05 * (hi - lo).max(1e-12 * hi.abs().max(1.0));
+            (lo - pad, hi + pad)
+        }
+    });
+    let mut builder = ChartBuilder::on(area);
+    builder.margin(12).margin_right(20).x_label_area_size(55).y_label_area_size(95);
+    let mut curves: Vec<(usize, usize, Vec<Vec<(f64, f64)>>, bool)> = Vec::new();
+    for (k, s) in panel.series.iter().enumerate() {
+        let inside: Vec<(f64, f64)> = s.points.iter().copied().filter(in_x).collect();
+        curves.push((k, color_of(s), clip(&inside, y0, y1, log), s.dashed));
+    }
+    let n = curves.len();
+    let width = |k: usize| if panel.nested { 2 + (n - 1 - k) as u32 } else { 2 };
+    macro_rules! finish {
+        ($chart:expr, $y_fmt:expr, $y_labels:expr) => {{
+            let mut chart = $chart;
+            chart
+                .configure_mesh()
+                .x_desc(panel.x_label.as_str())
+                .y_desc(panel.y_label.as_str())
+                .label_style((FONT, 15))
+                .axis_desc_style((FONT, 17))
+                .light_line_style(RGBColor(235, 235, 235))
+                .bold_line_style(RGBColor(200, 200, 200))
+                .x_labels(10)
+                .y_labels($y_labels)
+                .x_label_formatter(&|x| tick(*x))
+                .y_label_formatter($y_fmt)
+                .draw()?;
+            for (k, color, pieces, dashed) in &curves {
+                let color = PALETTE[color % PALETTE.len()];
+                let style = color.stroke_width(width(*k));
+                for piece in pieces {
+                    if *dashed {
+                        chart.draw_series(DashedLineSeries::new(piece.iter().copied(), 8, 6, style))?;
+                    } else {
+                        chart.draw_series(LineSeries::new(piece.iter().copied(), style))?;
+                    }
+                }
+            }
+        }};
+    }
+    if log {
+        let decades = (y1 / y0).log10().round().max(1.0) as usize;
+        // Widened by a hair so that the decades at the ends get their ticks.
+        let (lo, hi) = (y0 * (1.0 - 1e-9), y1 * (1.0 + 1e-9));
+        finish!(
+            builder.build_cartesian_2d(x0..x1, (lo..hi).log_scale())?,
+            &|y| power_of_ten(*y),
+            decades + 1
+        );
+    } else {
+        finish!(builder.build_cartesian_2d(x0..x1, y0..y1)?, &|y| tick(*y), 10);
+    }
+    Ok(())
 }
 
-fn draw<'a, DB: DrawingBackend + 'a, CT: CoordTranslate<From = (f64, f64)>>(
-    chart: &mut ChartContext<'a, DB, CT>,
-    series: &[Series],
-) -> Result<(), Box<dyn std::error::Error>>
-where
-    DB::ErrorType: 'static,
-{
-    for (k, s) in series.iter().enumerate() {
-        let color = PALETTE[k % PALETTE.len()];
-        chart
-            .draw_series(LineSeries::new(
-                s.points.iter().copied().filter(|(x, y)| x.is_finite() && y.is_finite()),
-                color.stroke_width(2),
-            ))?
-            .label(s.label.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+/// The polyline cut into the pieces that lie within `[lo, hi]` (interpolated in `log10 y` on a log
+/// axis), breaking at invalid points.
+fn clip(points: &[(f64, f64)], lo: f64, hi: f64, log: bool) -> Vec<Vec<(f64, f64)>> {
+    let t = |y: f64| if log { y.log10() } else { y };
+    let back = |t: f64| if log { 10f64.powf(t) } else { t };
+    let (tlo, thi) = (t(lo), t(hi));
+    let valid = |&(x, y): &(f64, f64)| x.is_finite() && y.is_finite() && (!log || y > 0.0);
+    let mut out = Vec::new();
+    let mut cur: Vec<(f64, f64)> = Vec::new();
+    let flush = |cur: &mut Vec<(f64, f64)>, out: &mut Vec<Vec<(f64, f64)>>| {
+        if cur.len() > 1 {
+            out.push(std::mem::take(cur));
+        } else {
+            cur.clear();
+        }
+    };
+    for pair in points.windows(2) {
+        let (p, q) = (pair[0], pair[1]);
+        if !valid(&p) || !valid(&q) {
+            flush(&mut cur, &mut out);
+            continue;
+        }
+        let (ta, tb) = (t(p.1), t(q.1));
+        let d = tb - ta;
+        let (s0, s1) = if d == 0.0 {
+            if ta < tlo || ta > thi { (1.0, 0.0) } else { (0.0, 1.0) }
+        } else {
+            let (a, b) = ((tlo - ta) / d, (thi - ta) / d);
+            (a.min(b).max(0.0), a.max(b).min(1.0))
+        };
+        if s0 > s1 {
+            flush(&mut cur, &mut out);
+            continue;
+        }
+        let at = |s: f64| (p.0 + s * (q.0 - p.0), back((ta + s * d).clamp(tlo, thi)));
+        if s0 > 0.0 || cur.is_empty() {
+            flush(&mut cur, &mut out);
+            cur.push(at(s0));
+        }
+        cur.push(at(s1));
+        if s1 < 1.0 {
+            flush(&mut cur, &mut out);
+        }
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()?;
-    Ok(())
+    flush(&mut cur, &mut out);
+    out
+}
+
+/// An axis tick without spurious decimals or a negative zero: `5000`, `0.25`, `−0.5`, `0`.
+fn tick(x: f64) -> String {
+    let r = if x.abs() >= 100.0 { x.round() } else { (x * 1e6).round() / 1e6 };
+    if r == 0.0 {
+        return "0".into();
+    }
+    let s = if x.abs() >= 100.0 { format!("{r:.0}") } else { format!("{r}") };
+    s.replace('-', "\u{2212}")
+}
+
+/// `10⁻⁸` at a power of ten, nothing elsewhere.
+fn power_of_ten(y: f64) -> String {
+    let e = y.log10();
+    if (e - e.round()).abs() > 1e-6 {
+        return String::new();
+    }
+    let e = e.round() as i32;
+    let digits: String = e
+        .to_string()
+        .chars()
+        .map(|c| match c {
+            '-' => '⁻',
+            d => ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'][d.to_digit(10).unwrap_or(0) as usize],
+        })
+        .collect();
+    format!("10{digits}")
+}
+
+/// Word-wraps `text` to lines of at most `width` characters.
+fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut lines = Vec::new();
+    let mut line = String::new();
+    for word in text.split(' ') {
+        if !line.is_empty() && line.chars().count() + 1 + word.chars().count() > width {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line.push_str(word);
+    }
+    lines.push(line);
+    lines
 }
