@@ -7,11 +7,13 @@
 mod compare;
 #[path = "support/figure.rs"]
 mod figure;
+#[path = "support/sample.rs"]
+mod sample;
 
 use std::f64::consts::PI;
 use std::path::PathBuf;
 
-use figure::{Scale, Series, line_chart};
+use figure::{Panel, Scale, Series, figure, line_chart};
 use transflex::{Complex, Error, Pose};
 
 transflex::chain! {
@@ -33,76 +35,150 @@ transflex::chain! {
     }
 }
 
+/// The excitation frequencies of the flexibility figures, rad/s.
+const W_LO: f64 = 30.0;
+const W_HI: f64 = 30_000.0;
+/// The y range of the flexibility figures, m/N.
+const CLIP: (f64, f64) = (1e-11, 1e-4);
+
+const TWO_LINKS: &str = "Links 1 and 2: E = 70 GPa, ρ = 2700 kg/m³, A = 1·10⁻⁴ m², l₁ = 1 m, l₂ = 0.6 m, \
+                         η = 0 (undamped).";
+const THREE_LINKS: &str = "Links: upper E = 70 GPa, ρ = 2700 kg/m³, A = 1·10⁻⁴ m², l = 1 m, η = 0.002; \
+                           fore E = 70 GPa, ρ = 2700 kg/m³, A = 6·10⁻⁵ m², l = 0.7 m, η = 0; \
+                           hand (steel) E = 210 GPa, ρ = 7850 kg/m³, A = 2·10⁻⁵ m², l = 0.3 m, η = 0.";
+
+/// A receptance against the excitation frequency, m/N.
+type Flexibility<'a> = &'a dyn Fn(f64) -> Result<Complex<f64>, Error>;
+
+/// The lowest natural frequencies that a solver writes (enough to pass `W_HI`).
+fn modes(solve: &dyn Fn(&mut [f64]) -> Result<usize, Error>) -> Vec<f64> {
+    let mut w = [0.0; 10];
+    let n = solve(&mut w).unwrap_or(0);
+    w[..n].to_vec()
+}
+
+/// A chain's eigenvalue solver at a fixed pose, writing into the slice.
+type Eigenvalues<'a> = &'a dyn Fn(&mut [Complex<f64>]) -> Result<usize, Error>;
+
+/// The lowest frozen-pose eigenvalues `λ` of a chain.
+fn eigenvalues(solve: Eigenvalues) -> Vec<Complex<f64>> {
+    let mut e = [Complex::new(0.0, 0.0); 3];
+    let n = solve(&mut e).unwrap_or(0);
+    e[..n].to_vec()
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target").join("manipulators");
     std::fs::create_dir_all(&out)?;
     let mut written = Vec::new();
-    let grid: Vec<f64> = (1..=5000).map(|i| 30_000.0 * i as f64 / 5000.0).collect();
-    let curve = |label: &str, f: &dyn Fn(f64) -> Result<Complex<f64>, Error>| {
-        Series::new(label, grid.iter().filter_map(|&w| f(w).ok().map(|a| (w, a.norm()))).collect())
+    let curve = |label: &str, f: Flexibility, resonances: Vec<f64>| {
+        Series::new(label, sample::flexibility(f, W_LO, W_HI, 5000, &resonances))
     };
+    let clip_note = "An undamped receptance is infinite at a resonance and zero at an antiresonance: the curves \
+     are sampled densely about each (relative distances 10⁻¹ to 10⁻¹¹) and clipped to the drawn \
+     range 10⁻¹¹ … 10⁻⁴ m/N, so those peaks and dips run off the plot.";
 
     let two = Pose::new([0.0, PI / 3.0], [100.0, 50.0]);
     let series = vec![
-        curve("coupled chain, tip along e2", &|w| TwoLink::new().receptance(&two, w)),
-        curve("decoupled link 2 alone", &|w| TwoLink::new().link_receptance(1, &two, w)),
-        curve("decoupled link 1 alone", &|w| TwoLink::new().link_receptance(0, &two, w)),
+        curve(
+            "coupled chain, tip along e₂",
+            &|w| TwoLink::new().receptance(&two, w),
+            modes(&|o| TwoLink::new().natural_frequencies(&two, o)),
+        ),
+        curve(
+            "decoupled link 2 alone",
+            &|w| TwoLink::new().link_receptance(1, &two, w),
+            modes(&|o| TwoLink::new().link_natural_frequencies(1, &two, o)),
+        ),
+        curve(
+            "decoupled link 1 alone",
+            &|w| TwoLink::new().link_receptance(0, &two, w),
+            modes(&|o| TwoLink::new().link_natural_frequencies(0, &two, o)),
+        ),
     ];
     let path = out.join("two_link_coupled_vs_decoupled.svg");
-    line_chart(
+    figure(
         &path,
-        "Two-link arm, elbow 60 deg, omega = (100, 50) rad/s",
-        &[],
-        "excitation frequency w, rad/s",
-        "|alpha|, m/N",
-        Scale::Log,
-        series,
+        "Two-link arm, elbow 60°, joint rates ω₁ = 100, ω₂ = 50 rad/s: tip flexibility |α(w)|",
+        &[
+            TWO_LINKS.into(),
+            "Pose: φ₁ = 0, φ₂ = 60°; joint rates ω₁ = 100 rad/s, ω₂ = 50 rad/s (absolute rates Ω₁ = 100, \
+             Ω₂ = 150 rad/s). Coupled: the whole chain, base motion of link 2 included, force and \
+             displacement at the tip along link 2 (e₂). Decoupled: each link a rod of its own at its \
+             absolute rate, force at its tip."
+                .into(),
+            clip_note.into(),
+            sample::off_axis_note("coupled chain", &eigenvalues(&|e| TwoLink::new().eigenvalues(&two, e))),
+        ],
+        vec![
+            Panel::new("excitation frequency w, rad/s", "|α(w)|, m/N", Scale::Log, series)
+                .y_range(CLIP.0, CLIP.1),
+        ],
     )?;
     written.push(path);
 
     let three = Pose::new([0.0, PI / 3.0, -PI / 4.0], [100.0, 50.0, -30.0]);
     let series = vec![
-        curve("coupled chain, tip along e3", &|w| ThreeLink::new().receptance(&three, w)),
-        curve("decoupled hand alone", &|w| ThreeLink::new().link_receptance(ThreeLink::HAND, &three, w)),
+        curve(
+            "coupled chain, tip along e₃",
+            &|w| ThreeLink::new().receptance(&three, w),
+            modes(&|o| ThreeLink::new().natural_frequencies(&three, o)),
+        ),
+        curve(
+            "decoupled hand alone",
+            &|w| ThreeLink::new().link_receptance(ThreeLink::HAND, &three, w),
+            modes(&|o| ThreeLink::new().link_natural_frequencies(ThreeLink::HAND, &three, o)),
+        ),
     ];
     let path = out.join("three_link_coupled_vs_decoupled.svg");
-    line_chart(
+    figure(
         &path,
-        "Three-link arm, omega = (100, 50, -30) rad/s",
-        &[],
-        "excitation frequency w, rad/s",
-        "|alpha|, m/N",
-        Scale::Log,
-        series,
+        "Three-link arm, joint rates ω = (100, 50, −30) rad/s: tip flexibility |α(w)|",
+        &[
+            THREE_LINKS.into(),
+            "Pose: φ = (0, 60°, −45°); joint rates ω₁ = 100, ω₂ = 50, ω₃ = −30 rad/s (absolute rates \
+             Ω = (100, 150, 120) rad/s). Coupled: the whole chain, force and displacement at the tip \
+             along the hand (e₃); its resonances are damped through the upper link. Decoupled: the \
+             hand as a rod of its own at its absolute rate."
+                .into(),
+            clip_note.into(),
+            sample::off_axis_note(
+                "coupled chain",
+                &eigenvalues(&|e| ThreeLink::new().eigenvalues(&three, e)),
+            ),
+        ],
+        vec![
+            Panel::new("excitation frequency w, rad/s", "|α(w)|, m/N", Scale::Log, series)
+                .y_range(CLIP.0, CLIP.1),
+        ],
     )?;
     written.push(path);
 
     // The tip flexibility against the elbow angle at a few excitation frequencies.
-    let angles: Vec<f64> = (0..=180).map(|d| d as f64).collect();
+    // Sampled like a frequency sweep: refined about every sign change of Re α (the antiresonances
+    // that the elbow angle sweeps through).
     let series: Vec<Series> = [1000.0, 3000.0, 6000.0]
         .into_iter()
         .map(|w| {
-            Series::new(
-                format!("w = {w} rad/s"),
-                angles
-                    .iter()
-                    .filter_map(|&deg| {
-                        let pose = Pose::new([0.0, deg.to_radians()], [100.0, 0.0]);
-                        TwoLink::new().receptance(&pose, w).ok().map(|a| (deg, a.norm()))
-                    })
-                    .collect(),
-            )
+            let at = move |deg: f64| {
+                TwoLink::new().receptance(&Pose::new([0.0, deg.to_radians()], [100.0, 0.0]), w)
+            };
+            Series::new(format!("w = {w} rad/s"), sample::flexibility(&at, 0.0, 180.0, 720, &[]))
         })
         .collect();
     let path = out.join("two_link_flexibility_vs_elbow.svg");
-    line_chart(
+    figure(
         &path,
-        "Two-link arm turning rigidly at 100 rad/s: tip flexibility",
-        &[],
-        "elbow angle phi2, deg",
-        "|alpha|, m/N",
-        Scale::Log,
-        series,
+        "Two-link arm turning rigidly at Ω = 100 rad/s: tip flexibility |α| against the elbow angle",
+        &[
+            TWO_LINKS.into(),
+            "Pose: φ₁ = 0, elbow angle φ₂ on the axis; joint rates ω₁ = 100 rad/s, ω₂ = 0 (the chain \
+             turns rigidly). Coupled chain: force and displacement at the tip along link 2, harmonic at \
+             the excitation frequency w of each curve. At w = 6000 rad/s (above the first natural \
+             frequency) two antiresonances pass: |α| → 0 there, drawn clipped at 10⁻¹⁰ m/N."
+                .into(),
+        ],
+        vec![Panel::new("elbow angle φ₂, deg", "|α|, m/N", Scale::Log, series).y_range(1e-10, 1e-6)],
     )?;
     written.push(path);
 
@@ -113,7 +189,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = out.join("two_link_campbell.svg");
     campbell(
         &path,
-        "Two-link arm, elbow 60 deg, turning rigidly: Campbell diagram",
+        "Two-link arm, elbow 60°, turning rigidly at Ω: Campbell diagram",
+        &[TWO_LINKS.into(), "Pose: φ = (0, 60°); joint rates ω₁ = Ω, ω₂ = 0; coupled chain.".into()],
         critical,
         &|rate, w| TwoLink::new().natural_frequencies(&Pose::rigid(bent2, rate), w),
     )?;
@@ -123,7 +200,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = out.join("three_link_campbell.svg");
     campbell(
         &path,
-        "Three-link arm, elbows 60 and -45 deg, turning rigidly: Campbell diagram",
+        "Three-link arm, elbows 60° and −45°, turning rigidly at Ω: Campbell diagram",
+        &[
+            THREE_LINKS.into(),
+            "Pose: φ = (0, 60°, −45°); joint rates ω₁ = Ω, ω₂ = ω₃ = 0; coupled chain, undamped \
+             frequencies."
+                .into(),
+        ],
         critical,
         &|rate, w| ThreeLink::new().natural_frequencies(&Pose::rigid(bent3, rate), w),
     )?;
@@ -133,9 +216,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut by_angle: Vec<Series> = Vec::new();
     for rate in [0.0, 2000.0] {
         let mut modes: Vec<Series> = (0..3)
-            .map(|n| Series::new(format!("mode {}, Omega = {rate} rad/s", n + 1), Vec::new()))
+            .map(|n| {
+                let label = if rate == 0.0 {
+                    format!("mode {}, at rest", n + 1)
+                } else {
+                    format!("mode {}, Ω = {rate} rad/s", n + 1)
+                };
+                let series = Series::new(label, Vec::new()).color(n);
+                if rate == 0.0 { series } else { series.dashed() }
+            })
             .collect();
-        for deg in (0..=180).step_by(5) {
+        for deg in 0..=180 {
             let mut w = [0.0; 3];
             TwoLink::new()
                 .natural_frequencies(&Pose::rigid([0.0, f64::to_radians(deg as f64)], rate), &mut w)?;
@@ -145,15 +236,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         by_angle.extend(modes);
     }
+    let shifts: Vec<Series> = (0..3)
+        .map(|n| {
+            let (rest, turning) = (&by_angle[n].points, &by_angle[n + 3].points);
+            let points = rest.iter().zip(turning).map(|(&(deg, a), &(_, b))| (deg, b - a)).collect();
+            Series::new(format!("mode {}, Ω = 2000 rad/s", n + 1), points).color(n).dashed()
+        })
+        .collect();
     let path = out.join("two_link_frequencies_vs_elbow.svg");
-    line_chart(
+    figure(
         &path,
-        "Two-link arm: first natural frequencies against the elbow angle",
-        &[],
-        "elbow angle phi2, deg",
-        "natural frequency, rad/s",
-        Scale::Linear,
-        by_angle,
+        "Two-link arm: the first natural frequencies against the elbow angle, at rest and turning",
+        &[
+            TWO_LINKS.into(),
+            "Pose: φ₁ = 0, elbow angle φ₂ on the axis; at rest, or turning rigidly at Ω = 2000 rad/s \
+             (ω₁ = 2000 rad/s, ω₂ = 0); coupled chain. Lower panel: the shift wₙ(Ω) − wₙ(0) that the \
+             rotation makes, which the upper panel shows only for mode 1."
+                .into(),
+        ],
+        vec![
+            Panel::new("elbow angle φ₂, deg", "natural frequency wₙ, rad/s", Scale::Linear, by_angle),
+            Panel::new("elbow angle φ₂, deg", "wₙ(Ω) − wₙ(0), rad/s", Scale::Linear, shifts),
+        ],
     )?;
     written.push(path);
 
@@ -162,7 +266,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let pose = Pose::rigid(bent2, 500.0);
     mode_shapes(
         &path,
-        "Two-link arm, elbow 60 deg, Omega = 500 rad/s: mode shapes",
+        "Two-link arm, elbow 60°, turning rigidly at Ω = 500 rad/s: the first three mode shapes",
+        &[TWO_LINKS.into(), "Pose: φ = (0, 60°); joint rates ω₁ = 500 rad/s, ω₂ = 0; coupled chain.".into()],
         &[1.0, 0.6],
         &|mode, link, s| TwoLink::new().mode_shape(&pose, mode, link, s),
     )?;
@@ -171,7 +276,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let pose = Pose::rigid(bent3, 500.0);
     mode_shapes(
         &path,
-        "Three-link arm, Omega = 500 rad/s: mode shapes",
+        "Three-link arm, elbows 60° and −45°, turning rigidly at Ω = 500 rad/s: the first three mode shapes",
+        &[
+            THREE_LINKS.into(),
+            "Pose: φ = (0, 60°, −45°); joint rates ω₁ = 500 rad/s, ω₂ = ω₃ = 0; coupled chain.".into(),
+        ],
         &[1.0, 0.7, 0.3],
         &|mode, link, s| ThreeLink::new().mode_shape(&pose, mode, link, s),
     )?;
@@ -200,13 +309,14 @@ type Frequencies<'a> = &'a dyn Fn(f64, &mut [f64]) -> Result<usize, Error>;
 fn campbell(
     path: &std::path::Path,
     title: &str,
+    notes: &[String],
     critical: f64,
     frequencies: Frequencies,
 ) -> Result<(), Box<dyn std::error::Error>> {
     let mut series: Vec<Series> =
         (0..4).map(|n| Series::new(format!("mode {}", n + 1), Vec::new())).collect();
-    for i in 0..=60 {
-        let rate = 0.98 * critical * i as f64 / 60.0;
+    for i in 0..=240 {
+        let rate = 0.995 * critical * i as f64 / 240.0;
         let mut w = [0.0; 4];
         frequencies(rate, &mut w)?;
         for (s, w) in series.iter_mut().zip(w) {
@@ -214,18 +324,24 @@ fn campbell(
         }
     }
     let top = series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).fold(0.0, f64::max);
-    series.push(Series::new(
-        format!("critical speed {critical:.0} rad/s"),
-        vec![(critical, 0.0), (critical, top)],
+    series.push(
+        Series::new(format!("critical speed, {critical:.0} rad/s"), vec![(critical, 0.0), (critical, top)])
+            .dashed()
+            .color(7),
+    );
+    let mut notes = notes.to_vec();
+    notes.push(format!(
+        "Drawn up to 0.995 of the critical speed {critical:.1} rad/s, where the first mode stops \
+         oscillating."
     ));
-    line_chart(
+    figure(
         path,
         title,
-        &[],
-        "rotation rate Omega, rad/s",
-        "natural frequency, rad/s",
-        Scale::Linear,
-        series,
+        &notes,
+        vec![
+            Panel::new("rigid rotation rate Ω, rad/s", "natural frequency, rad/s", Scale::Linear, series)
+                .x_range(0.0, 1.04 * critical),
+        ],
     )
 }
 
@@ -234,6 +350,7 @@ fn campbell(
 fn mode_shapes(
     path: &std::path::Path,
     title: &str,
+    notes: &[String],
     lengths: &[f64],
     shape: &dyn Fn(usize, usize, f64) -> Result<Complex<f64>, Error>,
 ) -> Result<(), Box<dyn std::error::Error>> {
@@ -241,20 +358,36 @@ fn mode_shapes(
     for mode in 0..3 {
         let mut points = Vec::new();
         for (link, &l) in lengths.iter().enumerate() {
+            if link > 0 {
+                points.push((f64::NAN, f64::NAN)); // each link's own field: no line across a joint
+            }
             let offset: f64 = lengths[..link].iter().sum();
-            for i in 0..=50 {
-                let s = l * i as f64 / 50.0;
+            for i in 0..=200 {
+                let s = l * i as f64 / 200.0;
                 points.push((offset + s, shape(mode, link, s)?.re));
             }
         }
         series.push(Series::new(format!("mode {}", mode + 1), points));
     }
+    let joints: Vec<String> = lengths
+        .iter()
+        .scan(0.0, |at, l| {
+            *at += l;
+            Some(format!("{at:.1} m"))
+        })
+        .collect();
+    let mut notes = notes.to_vec();
+    notes.push(format!(
+        "Each link's own axial field Uᵢ(s) (real part) against the arc length from the base; the links \
+         end at {}. Normalised so that the largest tip value of all links is 1.",
+        joints.join(", ")
+    ));
     line_chart(
         path,
         title,
-        &[],
+        &notes,
         "arc length along the chain from the base, m",
-        "own axial field U_i(s), largest tip = 1",
+        "axial field Uᵢ(s)",
         Scale::Linear,
         series,
     )

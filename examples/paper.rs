@@ -69,9 +69,9 @@ const W_HI: f64 = 50_000.0;
 const CLIP: (f64, f64) = (1e-11, 1e-4);
 
 fn clip_note() -> String {
-    "Undamped links: |α| → ∞ at a resonance and → 0 at an antiresonance; the curves are sampled \
-     densely about each (relative distances 10⁻¹ to 10⁻¹¹) and clipped to the drawn range \
-     10⁻¹¹ … 10⁻⁴ m/N, so every undamped peak and dip runs off the plot."
+    "An undamped receptance is infinite at a resonance and zero at an antiresonance: the curves \
+     are sampled densely about each (relative distances 10⁻¹ to 10⁻¹¹) and clipped to the drawn \
+     range 10⁻¹¹ … 10⁻⁴ m/N, so those peaks and dips run off the plot."
         .into()
 }
 
@@ -274,6 +274,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
              Ω₁ = 100, Ω₂ = 150 rad/s). Coupled: the whole chain, base motion of link 2 included, \
              force and displacement at the tip along link 2 (e₂)."
                 .into(),
+            sample::off_axis_note("coupled chain", &{
+                let mut e = [transflex::Complex::new(0.0, 0.0); 3];
+                let n = TwoLink::new().eigenvalues(&pose, &mut e)?;
+                e[..n].to_vec()
+            }),
         ],
         vec![
             (
@@ -404,6 +409,9 @@ fn rate_family(
     )
 }
 
+/// A zoom: the x window about `w₁(Ω = 0)` and the y range, rad/s and m/N.
+type Window = ((f64, f64), (f64, f64));
+
 /// Zooms on the first resonance at each rate: `|α|` against `w − w₁(Ω = 0)`, one panel per
 /// `(x window, y range)`.
 fn first_resonance(
@@ -413,7 +421,7 @@ fn first_resonance(
     rates: &[f64],
     receptance: &dyn Fn(f64) -> Receptance,
     modes: &dyn Fn(f64) -> Vec<f64>,
-    windows: &[((f64, f64), (f64, f64))],
+    windows: &[Window],
 ) -> Result<(), Box<dyn std::error::Error>> {
     let w1 = modes(0.0)[0];
     let mut panels = Vec::new();

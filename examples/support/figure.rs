@@ -102,13 +102,18 @@ const PALETTE: [RGBColor; 8] = [
     RGBColor(0, 0, 0),
 ];
 
-const WIDTH: u32 = 1200;
-const PANEL_HEIGHT: u32 = 460;
-const LEGEND_WIDTH: u32 = 300;
-const NOTE_LINE: u32 = 21;
+/// Pixels per layout unit: plotters writes whole-pixel SVG coordinates, so the figures are laid
+/// out at twice their nominal size to draw curves without visible steps.
+const S: u32 = 2;
+const WIDTH: u32 = 1200 * S;
+const PANEL_HEIGHT: u32 = 460 * S;
+const LEGEND_WIDTH: u32 = 300 * S;
+const NOTE_LINE: u32 = 21 * S;
 const NOTE_CHARS: usize = 150;
 
 type Res = Result<(), Box<dyn std::error::Error>>;
+/// The visible pieces of a clipped polyline.
+type Pieces = Vec<Vec<(f64, f64)>>;
 
 /// A single-panel figure.
 #[allow(dead_code, reason = "each example uses the forms it needs")]
@@ -128,11 +133,11 @@ pub fn line_chart(
 /// series label and the `notes` (wrapped) under the panels.
 pub fn figure(path: &Path, title: &str, notes: &[String], panels: Vec<Panel>) -> Res {
     let lines: Vec<String> = notes.iter().flat_map(|n| wrap(n, NOTE_CHARS)).collect();
-    let notes_height = 12 + NOTE_LINE * lines.len() as u32;
-    let height = 50 + PANEL_HEIGHT * panels.len() as u32 + notes_height;
+    let notes_height = 12 * S + NOTE_LINE * lines.len() as u32;
+    let height = 50 * S + PANEL_HEIGHT * panels.len() as u32 + notes_height;
     let root = SVGBackend::new(path, (WIDTH, height)).into_drawing_area();
     root.fill(&WHITE)?;
-    let body = root.titled(title, (FONT, 22))?;
+    let body = root.titled(title, (FONT, 22 * S))?;
     let (charts, bottom) = body.split_vertically(body.dim_in_pixel().1 - notes_height);
     let (charts, legend) = charts.split_horizontally(WIDTH - LEGEND_WIDTH);
 
@@ -151,23 +156,24 @@ pub fn figure(path: &Path, title: &str, notes: &[String], panels: Vec<Panel>) ->
     }
 
     // The legend, in its own column.
-    let style = TextStyle::from((FONT, 15).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
+    let style = TextStyle::from((FONT, 15 * S).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
     for (k, (label, slot, dashed)) in labels.iter().enumerate() {
-        let y = 40 + 24 * k as i32;
+        let (u, y) = (S as i32, (40 + 24 * k as i32) * S as i32);
         let color = PALETTE[slot % PALETTE.len()];
         if *dashed {
-            for x in [8, 22] {
-                legend.draw(&PathElement::new(vec![(x, y), (x + 9, y)], color.stroke_width(2)))?;
+            for x in [8 * u, 22 * u] {
+                legend.draw(&PathElement::new(vec![(x, y), (x + 9 * u, y)], color.stroke_width(2 * S)))?;
             }
         } else {
-            legend.draw(&PathElement::new(vec![(8, y), (38, y)], color.stroke_width(3)))?;
+            legend.draw(&PathElement::new(vec![(8 * u, y), (38 * u, y)], color.stroke_width(3 * S)))?;
         }
-        legend.draw(&Text::new(label.clone(), (46, y), style.clone()))?;
+        legend.draw(&Text::new(label.clone(), (46 * u, y), style.clone()))?;
     }
 
-    let style = TextStyle::from((FONT, 15).into_font()).pos(Pos::new(HPos::Left, VPos::Top));
+    let style = TextStyle::from((FONT, 15 * S).into_font()).pos(Pos::new(HPos::Left, VPos::Top));
     for (k, line) in lines.iter().enumerate() {
-        bottom.draw(&Text::new(line.clone(), (20, 6 + NOTE_LINE as i32 * k as i32), style.clone()))?;
+        let at = (20 * S as i32, (6 * S + NOTE_LINE * k as u32) as i32);
+        bottom.draw(&Text::new(line.clone(), at, style.clone()))?;
     }
     root.present()?;
     Ok(())
@@ -184,7 +190,8 @@ fn draw_panel(
     let (x0, x1) = panel.x_range.unwrap_or_else(|| {
         all().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (x, _)| (a.min(x), b.max(x)))
     });
-    let in_x = |&(x, _): &(f64, f64)| x >= x0 && x <= x1;
+    // Invalid points stay: they break the line.
+    let in_x = |&(x, _): &(f64, f64)| !x.is_finite() || (x >= x0 && x <= x1);
     let (y0, y1) = panel.y_range.unwrap_or_else(|| {
         let (lo, hi) = all()
             .filter(in_x)
@@ -197,14 +204,14 @@ fn draw_panel(
         }
     });
     let mut builder = ChartBuilder::on(area);
-    builder.margin(12).margin_right(20).x_label_area_size(55).y_label_area_size(95);
-    let mut curves: Vec<(usize, usize, Vec<Vec<(f64, f64)>>, bool)> = Vec::new();
+    builder.margin(12 * S).margin_right(20 * S).x_label_area_size(55 * S).y_label_area_size(95 * S);
+    let mut curves: Vec<(usize, usize, Pieces, bool)> = Vec::new();
     for (k, s) in panel.series.iter().enumerate() {
         let inside: Vec<(f64, f64)> = s.points.iter().copied().filter(in_x).collect();
         curves.push((k, color_of(s), clip(&inside, y0, y1, log), s.dashed));
     }
     let n = curves.len();
-    let width = |k: usize| if panel.nested { 2 + (n - 1 - k) as u32 } else { 2 };
+    let width = |k: usize| S * if panel.nested { 2 + (n - 1 - k) as u32 } else { 2 };
     macro_rules! finish {
         ($chart:expr, $y_fmt:expr, $y_labels:expr) => {{
             let mut chart = $chart;
@@ -212,8 +219,8 @@ fn draw_panel(
                 .configure_mesh()
                 .x_desc(panel.x_label.as_str())
                 .y_desc(panel.y_label.as_str())
-                .label_style((FONT, 15))
-                .axis_desc_style((FONT, 17))
+                .label_style((FONT, 15 * S))
+                .axis_desc_style((FONT, 17 * S))
                 .light_line_style(RGBColor(235, 235, 235))
                 .bold_line_style(RGBColor(200, 200, 200))
                 .x_labels(10)
@@ -226,7 +233,12 @@ fn draw_panel(
                 let style = color.stroke_width(width(*k));
                 for piece in pieces {
                     if *dashed {
-                        chart.draw_series(DashedLineSeries::new(piece.iter().copied(), 8, 6, style))?;
+                        chart.draw_series(DashedLineSeries::new(
+                            piece.iter().copied(),
+                            8 * S,
+                            6 * S,
+                            style,
+                        ))?;
                     } else {
                         chart.draw_series(LineSeries::new(piece.iter().copied(), style))?;
                     }
@@ -251,14 +263,14 @@ fn draw_panel(
 
 /// The polyline cut into the pieces that lie within `[lo, hi]` (interpolated in `log10 y` on a log
 /// axis), breaking at invalid points.
-fn clip(points: &[(f64, f64)], lo: f64, hi: f64, log: bool) -> Vec<Vec<(f64, f64)>> {
+fn clip(points: &[(f64, f64)], lo: f64, hi: f64, log: bool) -> Pieces {
     let t = |y: f64| if log { y.log10() } else { y };
     let back = |t: f64| if log { 10f64.powf(t) } else { t };
     let (tlo, thi) = (t(lo), t(hi));
     let valid = |&(x, y): &(f64, f64)| x.is_finite() && y.is_finite() && (!log || y > 0.0);
     let mut out = Vec::new();
     let mut cur: Vec<(f64, f64)> = Vec::new();
-    let flush = |cur: &mut Vec<(f64, f64)>, out: &mut Vec<Vec<(f64, f64)>>| {
+    let flush = |cur: &mut Vec<(f64, f64)>, out: &mut Pieces| {
         if cur.len() > 1 {
             out.push(std::mem::take(cur));
         } else {

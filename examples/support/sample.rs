@@ -72,3 +72,16 @@ pub fn magnitude(f: Receptance, grid: &[f64]) -> Vec<(f64, f64)> {
 pub fn flexibility(f: Receptance, lo: f64, hi: f64, n: usize, resonances: &[f64]) -> Vec<(f64, f64)> {
     magnitude(f, &refined_grid(f, lo, hi, n, resonances))
 }
+
+/// States why a chain's resonance peaks are finite although its links may be undamped: the
+/// frozen-pose eigenvalues `λ` (as `eigenvalues` writes them) lie off the imaginary axis.
+#[allow(dead_code, reason = "each example uses the helpers it needs")]
+pub fn off_axis_note(curve: &str, eigenvalues: &[Complex<f64>]) -> String {
+    let re: Vec<String> = eigenvalues.iter().map(|l| format!("{:.2}", l.re).replace('-', "−")).collect();
+    format!(
+        "The {curve} has finite peaks, drawn at their true height: its frozen-pose eigenvalues λ lie off \
+         the imaginary axis (Re λ = {} 1/s for the lowest {}).",
+        re.join(", "),
+        re.len()
+    )
+}
