@@ -435,7 +435,7 @@ fn first_resonance(
                 let label = if o == 0.0 {
                     format!("Ω = 0: w₁ = {w1:.2} rad/s")
                 } else {
-                    format!("Ω = {o} rad/s: w₁ shifted by {shift:.4} rad/s").replace('-', "−")
+                    format!("Ω = {o} rad/s: Δw₁ = {shift:.4} rad/s").replace('-', "−")
                 };
                 Series::new(label, points.into_iter().map(|(w, a)| (w - w1, a)).collect())
             })
@@ -456,7 +456,7 @@ fn first_resonance(
         title,
         &[
             rod.into(),
-            "The closed form w₁(Ω)² = w₁(0)² − Ω² gives the shift −Ω²/(2 w₁) to first order. Undamped: each \
+            "Δw₁ = w₁(Ω) − w₁(0), from the solver; the closed form w₁(Ω)² = w₁(0)² − Ω² gives the shift −Ω²/(2 w₁) to first order. Undamped: each \
              curve runs off the plot at its own resonance (clipped to the drawn range)."
                 .into(),
         ],
