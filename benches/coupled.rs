@@ -7,7 +7,7 @@ mod fe;
 
 use divan::black_box;
 use fe::LinkParams;
-use transflex::{Complex, Pose};
+use transflex::{Complex, Link, Pose};
 
 transflex::chain! {
     pub struct One {
@@ -54,7 +54,7 @@ const W: f64 = 3000.0;
 #[divan::bench]
 fn exact_1_link(b: divan::Bencher) {
     let pose = Pose::new([0.2], [100.0]);
-    b.bench_local(|| One::new().point_receptance(black_box(&pose), black_box(W), 0, 1.0));
+    b.bench_local(|| One::new().point_receptance(black_box(&pose), black_box(W), Link(0).at(1.0)));
 }
 
 #[divan::bench]
@@ -98,37 +98,25 @@ mod first_ten_frequencies {
     #[divan::bench]
     fn exact_1_link(b: divan::Bencher) {
         let pose = Pose::new([0.2], [100.0]);
-        b.bench_local(|| {
-            let mut w = [Complex::new(0.0, 0.0); 10];
-            One::new().eigenvalues(black_box(&pose), &mut w).unwrap_or_default()
-        });
+        b.bench_local(|| One::new().eigenvalues::<10>(black_box(&pose)));
     }
 
     #[divan::bench]
     fn exact_2_links(b: divan::Bencher) {
         let pose = Pose::new([0.2, 1.0], [100.0, 50.0]);
-        b.bench_local(|| {
-            let mut w = [0.0; 10];
-            Two::new().natural_frequencies(black_box(&pose), &mut w).unwrap_or_default()
-        });
+        b.bench_local(|| Two::new().natural_frequencies::<10>(black_box(&pose)));
     }
 
     #[divan::bench]
     fn exact_3_links(b: divan::Bencher) {
         let pose = Pose::new([0.2, 1.0, -0.7], [100.0, 50.0, -30.0]);
-        b.bench_local(|| {
-            let mut w = [0.0; 10];
-            Three::new().natural_frequencies(black_box(&pose), &mut w).unwrap_or_default()
-        });
+        b.bench_local(|| Three::new().natural_frequencies::<10>(black_box(&pose)));
     }
 
     #[divan::bench]
     fn exact_6_links(b: divan::Bencher) {
         let pose = Pose::new([0.2, 1.0, -0.7, 0.4, 0.3, -0.2], [100.0, 50.0, -30.0, 20.0, 10.0, 5.0]);
-        b.bench_local(|| {
-            let mut w = [0.0; 10];
-            Six::new().natural_frequencies(black_box(&pose), &mut w).unwrap_or_default()
-        });
+        b.bench_local(|| Six::new().natural_frequencies::<10>(black_box(&pose)));
     }
 
     /// The three-link arm's FE spectrum at 20 cubic elements per link, the coarsest of 8, 12,
@@ -142,11 +130,40 @@ mod first_ten_frequencies {
             LinkParams { e: 210e9, rho: 7850.0, a: 2e-5, l: 0.3, eta: 0.0 },
         ];
         let (angles, rates) = ([0.2, 1.0, -0.7], [100.0, 50.0, -30.0]);
-        let mut exact = [Complex::new(0.0, 0.0); 10];
-        Three::new().eigenvalues(&Pose::new(angles, rates), &mut exact).unwrap_or_default();
+        let exact: [Complex<f64>; 10] =
+            Three::new().eigenvalues(&Pose::new(angles, rates)).unwrap_or_default();
         let approx = fe::eigenvalues(&links, false, &angles, &rates, 20);
         let worst = exact.iter().zip(&approx).map(|(e, a)| (e - a).norm() / e.norm()).fold(0.0, f64::max);
         assert!(worst < 1e-6, "mesh does not match: {worst:e}");
         b.bench_local(|| fe::eigenvalues(&links, false, black_box(&angles), &rates, 20));
+    }
+}
+
+/// Mode shapes of the two-link arm: the free vibrations computed once (`modes`), then one shape
+/// value per call, against the one-shot `mode_shape`, which searches the spectrum on every call,
+/// and against one receptance evaluation (the cost a shape value should have).
+mod mode_shapes_2_links {
+    use super::*;
+
+    fn pose() -> Pose<2> {
+        Pose::new([0.2, 1.0], [100.0, 50.0])
+    }
+
+    #[divan::bench]
+    fn computed_once_then_per_point(b: divan::Bencher) {
+        let modes = Two::new().modes::<3>(&pose()).unwrap();
+        b.bench_local(|| modes.shape(black_box(2), black_box(Link(1).at(0.37))));
+    }
+
+    #[divan::bench]
+    fn one_shot_per_point(b: divan::Bencher) {
+        let pose = pose();
+        b.bench_local(|| Two::new().mode_shape(black_box(&pose), black_box(2), black_box(Link(1).at(0.37))));
+    }
+
+    #[divan::bench]
+    fn receptance(b: divan::Bencher) {
+        let pose = pose();
+        b.bench_local(|| Two::new().receptance(black_box(&pose), black_box(W)));
     }
 }

@@ -95,9 +95,5 @@ fn closed_form_damped(bencher: divan::Bencher) {
 fn generated_first_ten_frequencies(bencher: divan::Bencher) {
     let rod = FixedRod::new();
     let pose = Pose::new([0.0], [1000.0]);
-    bencher.bench_local(|| {
-        let mut w = [0.0; 10];
-        rod.natural_frequencies(black_box(&pose), &mut w).unwrap_or_default();
-        w
-    });
+    bencher.bench_local(|| rod.natural_frequencies::<10>(black_box(&pose)).unwrap_or_default());
 }

@@ -14,7 +14,7 @@ use std::f64::consts::PI;
 use std::path::PathBuf;
 
 use figure::{Panel, Scale, Series, figure, line_chart};
-use transflex::{Complex, Error, Pose};
+use transflex::{Complex, Error, Link, Modes, Pose};
 
 transflex::chain! {
     /// The seed's two-link manipulator.
@@ -51,20 +51,13 @@ const THREE_LINKS: &str = "Links: upper E = 70 GPa, ρ = 2700 kg/m³, A = 1·10�
 type Flexibility<'a> = &'a dyn Fn(f64) -> Result<Complex<f64>, Error>;
 
 /// The lowest natural frequencies that a solver writes (enough to pass `W_HI`).
-fn modes(solve: &dyn Fn(&mut [f64]) -> Result<usize, Error>) -> Vec<f64> {
-    let mut w = [0.0; 10];
-    let n = solve(&mut w).unwrap_or(0);
-    w[..n].to_vec()
+fn modes(found: Result<[f64; 10], Error>) -> Vec<f64> {
+    found.map(|w| w.to_vec()).unwrap_or_default()
 }
 
-/// A chain's eigenvalue solver at a fixed pose, writing into the slice.
-type Eigenvalues<'a> = &'a dyn Fn(&mut [Complex<f64>]) -> Result<usize, Error>;
-
-/// The lowest frozen-pose eigenvalues `λ` of a chain.
-fn eigenvalues(solve: Eigenvalues) -> Vec<Complex<f64>> {
-    let mut e = [Complex::new(0.0, 0.0); 3];
-    let n = solve(&mut e).unwrap_or(0);
-    e[..n].to_vec()
+/// The lowest frozen-pose eigenvalues `λ` of a chain, if they were found.
+fn eigenvalues(found: Result<[Complex<f64>; 3], Error>) -> Vec<Complex<f64>> {
+    found.map(|e| e.to_vec()).unwrap_or_default()
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -83,17 +76,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         curve(
             "coupled chain, tip along e₂",
             &|w| TwoLink::new().receptance(&two, w),
-            modes(&|o| TwoLink::new().natural_frequencies(&two, o)),
+            modes(TwoLink::new().natural_frequencies(&two)),
         ),
         curve(
             "decoupled link 2 alone",
-            &|w| TwoLink::new().link_receptance(1, &two, w),
-            modes(&|o| TwoLink::new().link_natural_frequencies(1, &two, o)),
+            &|w| TwoLink::new().link_receptance(&two, Link(1), w),
+            modes(TwoLink::new().link_natural_frequencies(&two, Link(1))),
         ),
         curve(
             "decoupled link 1 alone",
-            &|w| TwoLink::new().link_receptance(0, &two, w),
-            modes(&|o| TwoLink::new().link_natural_frequencies(0, &two, o)),
+            &|w| TwoLink::new().link_receptance(&two, Link(0), w),
+            modes(TwoLink::new().link_natural_frequencies(&two, Link(0))),
         ),
     ];
     let path = out.join("two_link_coupled_vs_decoupled.svg");
@@ -108,7 +101,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
              absolute rate, force at its tip."
                 .into(),
             clip_note.into(),
-            sample::off_axis_note("coupled chain", &eigenvalues(&|e| TwoLink::new().eigenvalues(&two, e))),
+            sample::off_axis_note("coupled chain", &eigenvalues(TwoLink::new().eigenvalues(&two))),
         ],
         vec![
             Panel::new("excitation frequency w, rad/s", "|α(w)|, m/N", Scale::Log, series)
@@ -122,12 +115,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         curve(
             "coupled chain, tip along e₃",
             &|w| ThreeLink::new().receptance(&three, w),
-            modes(&|o| ThreeLink::new().natural_frequencies(&three, o)),
+            modes(ThreeLink::new().natural_frequencies(&three)),
         ),
         curve(
             "decoupled hand alone",
-            &|w| ThreeLink::new().link_receptance(ThreeLink::HAND, &three, w),
-            modes(&|o| ThreeLink::new().link_natural_frequencies(ThreeLink::HAND, &three, o)),
+            &|w| ThreeLink::new().link_receptance(&three, ThreeLink::HAND, w),
+            modes(ThreeLink::new().link_natural_frequencies(&three, ThreeLink::HAND)),
         ),
     ];
     let path = out.join("three_link_coupled_vs_decoupled.svg");
@@ -142,10 +135,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
              hand as a rod of its own at its absolute rate."
                 .into(),
             clip_note.into(),
-            sample::off_axis_note(
-                "coupled chain",
-                &eigenvalues(&|e| ThreeLink::new().eigenvalues(&three, e)),
-            ),
+            sample::off_axis_note("coupled chain", &eigenvalues(ThreeLink::new().eigenvalues(&three))),
         ],
         vec![
             Panel::new("excitation frequency w, rad/s", "|α(w)|, m/N", Scale::Log, series)
@@ -185,18 +175,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // Campbell diagrams: the first natural frequencies against the rigid rotation rate, with the
     // critical speed at which the first one reaches zero.
     let bent2 = [0.0, PI / 3.0];
-    let critical = TwoLink::new().critical_speed(&Pose::new(bent2, [0.0; 2]))?;
+    let critical = TwoLink::new().critical_speed(&bent2)?;
     let path = out.join("two_link_campbell.svg");
     campbell(
         &path,
         "Two-link arm, elbow 60°, turning rigidly at Ω: Campbell diagram",
         &[TWO_LINKS.into(), "Pose: φ = (0, 60°); joint rates ω₁ = Ω, ω₂ = 0; coupled chain.".into()],
         critical,
-        &|rate, w| TwoLink::new().natural_frequencies(&Pose::rigid(bent2, rate), w),
+        &|rate| TwoLink::new().natural_frequencies(&Pose::rigid(bent2, rate)),
     )?;
     written.push(path);
     let bent3 = [0.0, PI / 3.0, -PI / 4.0];
-    let critical = ThreeLink::new().critical_speed(&Pose::new(bent3, [0.0; 3]))?;
+    let critical = ThreeLink::new().critical_speed(&bent3)?;
     let path = out.join("three_link_campbell.svg");
     campbell(
         &path,
@@ -208,7 +198,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 .into(),
         ],
         critical,
-        &|rate, w| ThreeLink::new().natural_frequencies(&Pose::rigid(bent3, rate), w),
+        &|rate| ThreeLink::new().natural_frequencies(&Pose::rigid(bent3, rate)),
     )?;
     written.push(path);
 
@@ -227,9 +217,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             })
             .collect();
         for deg in 0..=180 {
-            let mut w = [0.0; 3];
-            TwoLink::new()
-                .natural_frequencies(&Pose::rigid([0.0, f64::to_radians(deg as f64)], rate), &mut w)?;
+            let w: [f64; 3] =
+                TwoLink::new().natural_frequencies(&Pose::rigid([0.0, f64::to_radians(deg as f64)], rate))?;
             for (series, w) in modes.iter_mut().zip(w) {
                 series.points.push((deg as f64, w));
             }
@@ -269,7 +258,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "Two-link arm, elbow 60°, turning rigidly at Ω = 500 rad/s: the first three mode shapes",
         &[TWO_LINKS.into(), "Pose: φ = (0, 60°); joint rates ω₁ = 500 rad/s, ω₂ = 0; coupled chain.".into()],
         &[1.0, 0.6],
-        &|mode, link, s| TwoLink::new().mode_shape(&pose, mode, link, s),
+        &TwoLink::new().modes::<3>(&pose)?,
     )?;
     written.push(path);
     let path = out.join("three_link_mode_shapes.svg");
@@ -282,14 +271,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "Pose: φ = (0, 60°, −45°); joint rates ω₁ = 500 rad/s, ω₂ = ω₃ = 0; coupled chain.".into(),
         ],
         &[1.0, 0.7, 0.3],
-        &|mode, link, s| ThreeLink::new().mode_shape(&pose, mode, link, s),
+        &ThreeLink::new().modes::<3>(&pose)?,
     )?;
     written.push(path);
 
     println!("Two-link arm turning rigidly: the tip's |alpha| along e2, coupled chain against link 2 alone");
     compare::elbow_table(
         &|p, w| TwoLink::new().receptance(p, w),
-        &|p, w| TwoLink::new().link_receptance(1, p, w),
+        &|p, w| TwoLink::new().link_receptance(p, Link(1), w),
         &[0.0, 30.0, 60.0, 90.0, 120.0, 180.0],
         &[0.0, 100.0, 1000.0],
         &[1000.0, 3000.0],
@@ -302,7 +291,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 }
 
 /// Natural frequencies of a chain turning rigidly at a rate, written into the slice.
-type Frequencies<'a> = &'a dyn Fn(f64, &mut [f64]) -> Result<usize, Error>;
+type Frequencies<'a> = &'a dyn Fn(f64) -> Result<[f64; 4], Error>;
 
 /// The first four natural frequencies against the rigid rotation rate up to the critical speed,
 /// which is marked.
@@ -317,8 +306,7 @@ fn campbell(
         (0..4).map(|n| Series::new(format!("mode {}", n + 1), Vec::new())).collect();
     for i in 0..=240 {
         let rate = 0.995 * critical * i as f64 / 240.0;
-        let mut w = [0.0; 4];
-        frequencies(rate, &mut w)?;
+        let w = frequencies(rate)?;
         for (s, w) in series.iter_mut().zip(w) {
             s.points.push((rate, w));
         }
@@ -347,12 +335,12 @@ fn campbell(
 
 /// The first three modes drawn along the chain: each link's own axial field (real part; the
 /// modes are real for rigid rotation) against the arc length from the base.
-fn mode_shapes(
+fn mode_shapes<const N: usize>(
     path: &std::path::Path,
     title: &str,
     notes: &[String],
-    lengths: &[f64],
-    shape: &dyn Fn(usize, usize, f64) -> Result<Complex<f64>, Error>,
+    lengths: &[f64; N],
+    modes: &Modes<N, 3>,
 ) -> Result<(), Box<dyn std::error::Error>> {
     let mut series = Vec::new();
     for mode in 0..3 {
@@ -364,7 +352,7 @@ fn mode_shapes(
             let offset: f64 = lengths[..link].iter().sum();
             for i in 0..=200 {
                 let s = l * i as f64 / 200.0;
-                points.push((offset + s, shape(mode, link, s)?.re));
+                points.push((offset + s, modes.shape(mode, Link(link).at(s))?.re));
             }
         }
         series.push(Series::new(format!("mode {}", mode + 1), points));

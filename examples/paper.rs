@@ -16,7 +16,7 @@ use std::f64::consts::PI;
 use std::path::PathBuf;
 
 use figure::{Panel, Scale, Series, figure, line_chart};
-use transflex::{Error, Pose};
+use transflex::{Error, Link, Pose};
 
 transflex::chain! {
     /// The seed's aluminium rod, pinned at the origin.
@@ -84,13 +84,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     frequency_table(
         "Rod fixed at the origin",
         &[0.0, 10.0, 100.0, 1000.0],
-        |pose, w| FixedRod::new().natural_frequencies(pose, w),
+        |pose| FixedRod::new().natural_frequencies(pose),
         |n, omega| ((C * (2 * n + 1) as f64 * PI / (2.0 * L)).powi(2) - omega * omega).sqrt(),
     )?;
     frequency_table(
         "Free rod",
         &[0.0, 10.0, 25.0, 50.0, 75.0, 100.0],
-        |pose, w| FreeRod::new().natural_frequencies(pose, w),
+        |pose| FreeRod::new().natural_frequencies(pose),
         |n, omega| ((C * (n + 1) as f64 * PI / L).powi(2) - omega * omega).sqrt(),
     )?;
     let mut drift = [0.0; 1];
@@ -109,19 +109,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                c = √(E/ρ) = 5092 m/s; Ω is the absolute rotation rate of the rod.";
     // The seed's Fig. 5 and 6: the first three mode shapes (at rest; rotation leaves them unchanged).
     for (name, file, shape) in [
-        (
-            "fixed",
-            "fig5_fixed_rod_modes.svg",
-            &(|m, s| FixedRod::new().mode_shape(&Pose::at_rest(), m, 0, s))
-                as &dyn Fn(usize, f64) -> Result<transflex::Complex<f64>, Error>,
-        ),
-        ("free", "fig6_free_rod_modes.svg", &|m, s| FreeRod::new().mode_shape(&Pose::at_rest(), m, 0, s)),
+        ("fixed", "fig5_fixed_rod_modes.svg", FixedRod::new().modes::<3>(&Pose::at_rest())?),
+        ("free", "fig6_free_rod_modes.svg", FreeRod::new().modes::<3>(&Pose::at_rest())?),
     ] {
         let mut series = Vec::new();
         for mode in 0..3 {
             let points = (0..=400).map(|i| {
                 let s = L * i as f64 / 400.0;
-                shape(mode, s).map(|u| (s, u.re))
+                shape.shape(mode, Link(0).at(s)).map(|u| (s, u.re))
             });
             series.push(Series::new(format!("mode {}", mode + 1), points.collect::<Result<_, _>>()?));
         }
@@ -132,7 +127,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             &[
                 rod.into(),
                 "Drawn at rest (Ω = 0); rotation lowers the natural frequencies but leaves the shapes \
-                 unchanged. Each shape is normalised to max |U| = 1 with U(l) ≥ 0."
+                 unchanged. Each shape is normalised to its tip value, U(l) = 1, which is max |U|."
                     .into(),
             ],
             "position along the rod s, m",
@@ -150,10 +145,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let fixed_rates = [0.0, 10.0, 100.0, 1000.0];
     let free = |omega: f64| move |w: f64| FreeRod::new().receptance(&Pose::new([0.0], [omega]), w);
     let fixed = |omega: f64| move |w: f64| FixedRod::new().receptance(&Pose::new([0.0], [omega]), w);
-    let free_modes =
-        |omega: f64| modes(&|out| FreeRod::new().natural_frequencies(&Pose::new([0.0], [omega]), out));
-    let fixed_modes =
-        |omega: f64| modes(&|out| FixedRod::new().natural_frequencies(&Pose::new([0.0], [omega]), out));
+    let free_modes = |omega: f64| modes(FreeRod::new().natural_frequencies(&Pose::new([0.0], [omega])));
+    let fixed_modes = |omega: f64| modes(FixedRod::new().natural_frequencies(&Pose::new([0.0], [omega])));
     let path = out.join("fig7_free_rod_flexibility.svg");
     rate_family(
         &path,
@@ -216,8 +209,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .map(|link| -> Curve {
                 (
                     format!("link {}", link + 1),
-                    Box::new(move |w| TwoLink::new().link_receptance(link, &pose, w)),
-                    modes(&|out| TwoLink::new().link_natural_frequencies(link, &pose, out)),
+                    Box::new(move |w| TwoLink::new().link_receptance(&pose, Link(link), w)),
+                    modes(TwoLink::new().link_natural_frequencies(&pose, Link(link))),
                 )
             })
             .collect(),
@@ -244,9 +237,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .into_iter()
             .map(|(name, link)| -> Curve {
                 (
-                    format!("link {} ({name})", link + 1),
-                    Box::new(move |w| ThreeLink::new().link_receptance(link, &pose, w)),
-                    modes(&|out| ThreeLink::new().link_natural_frequencies(link, &pose, out)),
+                    format!("link {} ({name})", link.index() + 1),
+                    Box::new(move |w| ThreeLink::new().link_receptance(&pose, link, w)),
+                    modes(ThreeLink::new().link_natural_frequencies(&pose, link)),
                 )
             })
             .collect(),
@@ -257,7 +250,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("\n=== Two-link manipulator, coupled chain against the seed's decoupled link 2 ===");
     compare::elbow_table(
         &|p, w| TwoLink::new().receptance(p, w),
-        &|p, w| TwoLink::new().link_receptance(1, p, w),
+        &|p, w| TwoLink::new().link_receptance(p, Link(1), w),
         &[0.0, 60.0, 90.0],
         &[0.0, 100.0],
         &[2000.0],
@@ -274,22 +267,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
              Ω₁ = 100, Ω₂ = 150 rad/s). Coupled: the whole chain, base motion of link 2 included, \
              force and displacement at the tip along link 2 (e₂)."
                 .into(),
-            sample::off_axis_note("coupled chain", &{
-                let mut e = [transflex::Complex::new(0.0, 0.0); 3];
-                let n = TwoLink::new().eigenvalues(&pose, &mut e)?;
-                e[..n].to_vec()
-            }),
+            sample::off_axis_note("coupled chain", &TwoLink::new().eigenvalues::<3>(&pose)?),
         ],
         vec![
             (
                 "coupled chain, tip along e₂".into(),
                 Box::new(move |w| TwoLink::new().receptance(&pose, w)),
-                modes(&|out| TwoLink::new().natural_frequencies(&pose, out)),
+                modes(TwoLink::new().natural_frequencies(&pose)),
             ),
             (
                 "decoupled link 2".into(),
-                Box::new(move |w| TwoLink::new().link_receptance(1, &pose, w)),
-                modes(&|out| TwoLink::new().link_natural_frequencies(1, &pose, out)),
+                Box::new(move |w| TwoLink::new().link_receptance(&pose, Link(1), w)),
+                modes(TwoLink::new().link_natural_frequencies(&pose, Link(1))),
             ),
         ],
     )?;
@@ -306,7 +295,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 fn frequency_table(
     title: &str,
     rates: &[f64],
-    solve: impl Fn(&Pose<1>, &mut [f64]) -> Result<usize, Error>,
+    solve: impl Fn(&Pose<1>) -> Result<[f64; 3], Error>,
     closed_form: impl Fn(usize, f64) -> f64,
 ) -> Result<(), Error> {
     println!("\n=== {title}: natural frequencies, rad/s ===");
@@ -315,8 +304,7 @@ fn frequency_table(
         "Omega", "w1", "w2", "w3", "w1 exact", "w2 exact", "w3 exact", "max rel"
     );
     for &omega in rates {
-        let mut w = [0.0; 3];
-        solve(&Pose::new([0.0], [omega]), &mut w)?;
+        let w = solve(&Pose::new([0.0], [omega]))?;
         let exact: Vec<f64> = (0..3).map(|n| closed_form(n, omega)).collect();
         let err = w.iter().zip(&exact).map(|(a, b)| (a - b).abs() / b).fold(0.0, f64::max);
         println!(
@@ -328,10 +316,8 @@ fn frequency_table(
 }
 
 /// The lowest natural frequencies that a solver writes (enough to pass `W_HI`).
-fn modes(solve: &dyn Fn(&mut [f64]) -> Result<usize, Error>) -> Vec<f64> {
-    let mut w = [0.0; 12];
-    let n = solve(&mut w).unwrap_or(0);
-    w[..n].to_vec()
+fn modes(found: Result<[f64; 12], Error>) -> Vec<f64> {
+    found.map(|w| w.to_vec()).unwrap_or_default()
 }
 
 /// `|α(w)|` of each curve, clipped, sampled about the resonances and antiresonances.

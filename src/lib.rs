@@ -85,7 +85,9 @@ pub use transflex_runtime::{
 
 /// The names a user of generated chains needs.
 pub mod prelude {
-    pub use crate::{Complex, Error, Link, LinkSteadyState, MAX_MODES, Modes, Point, Pose, SteadyState, chain};
+    pub use crate::{
+        Complex, Error, Link, LinkSteadyState, MAX_MODES, Modes, Point, Pose, SteadyState, chain,
+    };
 }
 
 /// What generated code calls; not a public API.

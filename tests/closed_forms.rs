@@ -177,7 +177,10 @@ fn past_the_critical_speed_the_first_mode_becomes_a_growth_rate() {
     // Every other solver refuses the unstable frozen pose, naming the critical speed.
     let refused = |e: Result<(), Error>| match e {
         Err(Error::PastCriticalSpeed { rate, critical: at }) => {
-            assert!((rate - omega).abs() < 1e-12 * omega && (at - critical).abs() < TOL * critical, "{rate} {at}")
+            assert!(
+                (rate - omega).abs() < 1e-12 * omega && (at - critical).abs() < TOL * critical,
+                "{rate} {at}"
+            )
         }
         other => panic!("{other:?}"),
     };
@@ -243,7 +246,8 @@ fn mode_shapes_are_the_closed_forms_normalised() {
     assert_eq!(modes.frequencies(), frequencies);
     for mode in 0..5 {
         let at = Link(0).at(0.37);
-        let (once, one_shot) = (modes.shape(mode, at).unwrap(), FixedRod::new().mode_shape(&pose, mode, at).unwrap());
+        let (once, one_shot) =
+            (modes.shape(mode, at).unwrap(), FixedRod::new().mode_shape(&pose, mode, at).unwrap());
         assert!((once - one_shot).norm() < 1e-13, "{once} vs {one_shot}");
     }
     assert!(matches!(modes.shape(5, Link(0).at(0.1)), Err(Error::ModeOutOfRange { mode: 5, max: 4 })));
@@ -278,7 +282,9 @@ fn steady_state_matches_the_closed_form_at_every_rate_and_diverges_at_the_critic
         assert!(chain.axial_force(Link(0).at(L)).unwrap().abs() < 1e-9 * force);
         assert!(rod.axial_force(L).unwrap().abs() < 1e-9 * force);
     }
-    eprintln!("steady state, 0.01 to 7900 rad/s: root force worst relative error {worst_force:.1e}, displacement {worst_u:.1e}");
+    eprintln!(
+        "steady state, 0.01 to 7900 rad/s: root force worst relative error {worst_force:.1e}, displacement {worst_u:.1e}"
+    );
     assert!(worst_force < 1e-12 && worst_u < 1e-12, "{worst_force:e} {worst_u:e}");
     let critical = std::f64::consts::PI * c() / (2.0 * L);
     assert!(matches!(
@@ -295,7 +301,10 @@ fn steady_state_matches_the_closed_form_at_every_rate_and_diverges_at_the_critic
     assert_eq!((rest.tip_displacements()[0], rest.root_forces()[0]), (0.0, 0.0));
     // What Debug shows is what the user can read.
     let shown = format!("{:?}", FixedRod::new().steady_state(&Pose::new([0.0], [100.0])).unwrap());
-    assert!(shown.starts_with("SteadyState { tip_displacements: [") && shown.contains("root_forces"), "{shown}");
+    assert!(
+        shown.starts_with("SteadyState { tip_displacements: [") && shown.contains("root_forces"),
+        "{shown}"
+    );
 }
 
 #[test]
@@ -306,12 +315,18 @@ fn bad_input_is_an_error_that_says_what_was_wrong() {
     assert!(matches!(rod.receptance(&ok, f64::NAN), Err(Error::NonFinite { what: "w" })));
     assert!(matches!(rod.receptance(&Pose::new([f64::INFINITY], [0.0]), 1.0), Err(Error::NonFinite { .. })));
     assert!(matches!(rod.mode_shape(&ok, 0, Link(0).at(1.5)), Err(Error::PositionOutsideLink { .. })));
-    assert!(matches!(rod.mode_shape(&ok, 0, Link(1).at(0.5)), Err(Error::LinkOutOfRange { link: 1, links: 1 })));
+    assert!(matches!(
+        rod.mode_shape(&ok, 0, Link(1).at(0.5)),
+        Err(Error::LinkOutOfRange { link: 1, links: 1 })
+    ));
     assert!(matches!(
         rod.mode_shape(&ok, usize::MAX, Link(0).at(0.5)),
         Err(Error::ModeOutOfRange { mode: usize::MAX, max }) if max == transflex::MAX_MODES - 1
     ));
-    assert!(matches!(rod.link_receptance(&ok, Link(3), 1.0), Err(Error::LinkOutOfRange { link: 3, links: 1 })));
+    assert!(matches!(
+        rod.link_receptance(&ok, Link(3), 1.0),
+        Err(Error::LinkOutOfRange { link: 3, links: 1 })
+    ));
     // Exactly at a computed resonance of the undamped rod.
     let w: [f64; 2] = rod.natural_frequencies(&ok).unwrap();
     for wn in w {

@@ -93,7 +93,8 @@ fn a_single_links_point_receptance_is_the_rods_closed_form() {
             let (kd, s) = (k(free, w, omega), frac * free.l);
             let e_star = Complex::new(free.e, free.e * free.eta);
             let want = -(kd * s).cos() / ((kd * free.l).sin() * e_star * free.a * kd);
-            worst = worst.max(rel(DampedSingle::new().point_receptance(&pose, w, Link(0).at(s)).unwrap(), want));
+            worst =
+                worst.max(rel(DampedSingle::new().point_receptance(&pose, w, Link(0).at(s)).unwrap(), want));
         }
     }
     assert!(worst < 1e-9, "{worst:e}");
@@ -137,7 +138,10 @@ fn coupled_solver_refuses_bad_input() {
     assert!(matches!(c.receptance(&pose, -1.0), Err(Error::NegativeFrequency { .. })));
     assert!(matches!(c.receptance(&pose, f64::NAN), Err(Error::NonFinite { .. })));
     assert!(matches!(c.point_receptance(&pose, 10.0, Link(2).at(0.1)), Err(Error::LinkOutOfRange { .. })));
-    assert!(matches!(c.point_receptance(&pose, 10.0, Link(1).at(0.9)), Err(Error::PositionOutsideLink { .. })));
+    assert!(matches!(
+        c.point_receptance(&pose, 10.0, Link(1).at(0.9)),
+        Err(Error::PositionOutsideLink { .. })
+    ));
     assert!(matches!(c.receptance(&Pose::new([f64::NAN, 0.0], [0.0; 2]), 1.0), Err(Error::NonFinite { .. })));
 }
 

@@ -89,12 +89,15 @@ fn collinear_equal_links_vibrate_as_one_long_rod() {
         for mode in 0..3 {
             // Mode n of the long rod, sin((2n + 1) pi x / 2L), scaled by its larger tip value.
             let shape = |x: f64| ((2 * mode + 1) as f64 * PI * x / (2.0 * long)).sin();
-            let scale = [shape(0.8), shape(1.6) - shape(0.8)].into_iter().fold(0.0, |m: f64, t| {
-                if t.abs() > m.abs() { t } else { m }
-            });
+            let scale = [shape(0.8), shape(1.6) - shape(0.8)]
+                .into_iter()
+                .fold(0.0, |m: f64, t| if t.abs() > m.abs() { t } else { m });
             let on_link_two = modes.shape(mode, Link(1).at(s)).unwrap();
             let want = (shape(0.8 + s) - shape(0.8)) / scale;
-            assert!((on_link_two - Complex::new(want, 0.0)).norm() < 1e-7, "mode {mode}, s {s}: {on_link_two}");
+            assert!(
+                (on_link_two - Complex::new(want, 0.0)).norm() < 1e-7,
+                "mode {mode}, s {s}: {on_link_two}"
+            );
         }
     }
 }
@@ -155,8 +158,10 @@ fn the_free_chains_drift_and_its_relative_rate_make_complex_eigenvalues() {
     assert!(FreePair::new().receptance(&Pose::rigid([0.0, 0.0], 0.99 * PI * C), 1000.0).is_ok());
     // A bent elbow with a relative joint rate: the frozen system is not conservative; its
     // eigenvalues leave the imaginary axis, the more so the faster the joint turns.
-    let slow: [Complex<f64>; 2] = EqualPair::new().eigenvalues(&Pose::new([0.0, 1.0], [100.0, 20.0])).unwrap();
-    let fast: [Complex<f64>; 2] = EqualPair::new().eigenvalues(&Pose::new([0.0, 1.0], [100.0, 200.0])).unwrap();
+    let slow: [Complex<f64>; 2] =
+        EqualPair::new().eigenvalues(&Pose::new([0.0, 1.0], [100.0, 20.0])).unwrap();
+    let fast: [Complex<f64>; 2] =
+        EqualPair::new().eigenvalues(&Pose::new([0.0, 1.0], [100.0, 200.0])).unwrap();
     // Re lambda grows in proportion to the relative rate (10 times the rate: 1.83 -> 18.2 1/s).
     let ratio = fast[0].re / slow[0].re;
     assert!(slow[0].re > 1.0 && (8.0..12.0).contains(&ratio), "{slow:?} {fast:?}");
@@ -202,7 +207,11 @@ fn steady_state_of_collinear_links_is_the_long_rods_and_of_an_elbow_a_tip_mass_r
         );
         let amplitude = ea / (ea * beta * (beta * l).cos() - m2 * omega * omega * (beta * l).sin());
         let tip = amplitude * (beta * l).sin() - l;
-        assert!((st.tip_displacements()[0] - tip).abs() < TOL * tip, "{} vs {tip}", st.tip_displacements()[0]);
+        assert!(
+            (st.tip_displacements()[0] - tip).abs() < TOL * tip,
+            "{} vs {tip}",
+            st.tip_displacements()[0]
+        );
     }
     let past = EqualPair::new().steady_state(&Pose::rigid([0.0, 0.0], 1.2 * PI * C / (2.0 * long)));
     assert!(matches!(past, Err(transflex::Error::PastCriticalSpeed { .. })), "{past:?}");
@@ -239,4 +248,107 @@ fn a_coincident_pair_of_frequencies_is_found_twice() {
     for (n, (got, want)) in w.iter().zip(&want).enumerate() {
         assert!((got - want).abs() < 1e-7 * want, "mode {n}: {got} vs {want}");
     }
+}
+
+transflex::chain! {
+    /// Three unequal links of two materials.
+    pub struct Mixed {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
+        link(E = 110e9, rho = 4430.0, A = 6e-5, l = 0.45),
+        link(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3),
+    }
+}
+
+transflex::chain! {
+    /// Three links on a free base.
+    pub struct FreeMixed {
+        base: free,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.5),
+        link(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.4),
+        link(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.25),
+    }
+}
+
+#[path = "support/fe.rs"]
+mod fe;
+#[path = "support/rng.rs"]
+mod rng;
+
+/// Every solver says the same about a pose: past the critical speed each refuses it, below it
+/// each answers. The verdict of the solvers is checked against an independent one: the number of
+/// negative eigenvalues of the finite-element static stiffness (8 cubic elements per link), a
+/// diverging elastic mode being one beyond a free base's drift.
+#[test]
+fn every_solver_agrees_on_whether_a_pose_is_past_the_critical_speed() {
+    let al = |l, a| fe::LinkParams { e: 70e9, rho: 2700.0, a, l, eta: 0.0 };
+    let steel = |l, a| fe::LinkParams { e: 210e9, rho: 7850.0, a, l, eta: 0.0 };
+    let fixed_links = [
+        al(0.6, 1e-4),
+        fe::LinkParams { e: 110e9, rho: 4430.0, a: 6e-5, l: 0.45, eta: 0.0 },
+        steel(0.3, 2e-5),
+    ];
+    let free_links = [al(0.5, 1e-4), al(0.4, 6e-5), steel(0.25, 2e-5)];
+    let mut rng = rng::Rng(4242);
+    let mut counts = [0usize; 2];
+    for case in 0..40 {
+        let free = case % 2 == 1;
+        let links = if free { &free_links } else { &fixed_links };
+        let angles = [rng.range(-1.5, 1.5), rng.range(-2.5, 2.5), rng.range(-2.5, 2.5)];
+        let diverging = |rate: f64| {
+            fe::static_negative_eigenvalues(links, free, &angles, &[rate, 0.0, 0.0], 8) > usize::from(free)
+        };
+        // The reference critical speed: where the FE static stiffness loses definiteness.
+        let (mut lo, mut hi) = (1.0f64, 1e5f64);
+        for _ in 0..40 {
+            let mid = (lo * hi).sqrt();
+            if diverging(mid) { hi = mid } else { lo = mid }
+        }
+        let critical = hi;
+        // Rigid rotation between 0.2 and 3 times the critical speed, 1 % away from it.
+        let mut factor = rng.range(0.2, 3.0);
+        if (factor - 1.0).abs() < 0.01 {
+            factor = 1.5;
+        }
+        let pose = Pose::rigid(angles, factor * critical);
+        let past = diverging(factor * critical);
+        assert_eq!(past, factor > 1.0, "case {case}: FE verdict at {factor} x {critical}");
+        let verdicts = if free {
+            let m = FreeMixed::new();
+            [
+                m.receptance(&pose, 500.0).err(),
+                m.point_receptance(&pose, 500.0, Link(1).at(0.2)).err(),
+                m.natural_frequencies::<2>(&pose).err(),
+                m.eigenvalues::<2>(&pose).err(),
+                m.modes::<2>(&pose).err(),
+                m.mode_shape(&pose, 0, Link(0).at(0.1)).err(),
+            ]
+        } else {
+            let m = Mixed::new();
+            [
+                m.receptance(&pose, 500.0).err(),
+                m.point_receptance(&pose, 500.0, Link(1).at(0.2)).err(),
+                m.natural_frequencies::<2>(&pose).err(),
+                m.eigenvalues::<2>(&pose).err(),
+                m.modes::<2>(&pose).err(),
+                m.steady_state(&pose).err(),
+            ]
+        };
+        for verdict in verdicts {
+            match verdict {
+                None => assert!(!past, "case {case}: answered past the critical speed ({factor})"),
+                Some(Error::PastCriticalSpeed { critical: named, .. }) => {
+                    assert!(past, "case {case}: refused below the critical speed ({factor})");
+                    assert!((named - critical).abs() < 1e-5 * critical, "{named} vs {critical}");
+                }
+                Some(other) => panic!("case {case}: {other:?}"),
+            }
+        }
+        if !free {
+            assert!((Mixed::new().critical_speed(&angles).unwrap() - critical).abs() < 1e-5 * critical);
+        }
+        counts[usize::from(past)] += 1;
+    }
+    eprintln!("stability verdicts: {} poses below, {} past the critical speed", counts[0], counts[1]);
+    assert!(counts[0] > 8 && counts[1] > 8);
 }

@@ -65,7 +65,10 @@ fn each_link_turns_at_its_absolute_rate() {
 
 #[test]
 fn three_links_with_a_free_base_and_named_indices() {
-    assert_eq!((ThreeLink::LINKS, ThreeLink::UPPER, ThreeLink::FORE, ThreeLink::HAND), (3, Link(0), Link(1), Link(2)));
+    assert_eq!(
+        (ThreeLink::LINKS, ThreeLink::UPPER, ThreeLink::FORE, ThreeLink::HAND),
+        (3, Link(0), Link(1), Link(2))
+    );
     let pose = Pose::new([0.0, 0.4, -0.3], [50.0, 20.0, -10.0]);
     let links =
         [[70e9, 2700.0, 1e-4, 1.0, 0.002], [70e9, 2700.0, 6e-5, 0.7, 0.0], [210e9, 7850.0, 2e-5, 0.3, 0.01]];

@@ -50,7 +50,9 @@ pub mod float {
         /// Inverse hyperbolic tangent.
         atanh,
         /// Round toward negative infinity.
-        floor
+        floor,
+        /// Round toward positive infinity.
+        ceil
     );
 
     /// `(sin x, cos x)` in one evaluation.

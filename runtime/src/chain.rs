@@ -74,6 +74,8 @@ pub trait Coupled<const N: usize> {
     const LENGTH: [f64; N];
     /// Axial stiffnesses `E_k A_k`, N.
     const AXIAL_STIFFNESS: [f64; N];
+    /// Wave speeds `c_k = sqrt(E_k / rho_k)`, m/s.
+    const WAVE_SPEED: [f64; N];
     /// Loss factors.
     const LOSS_FACTOR: [f64; N];
     /// The first link as a rod. A chain of one link is that rod (the same derived equations):
@@ -501,16 +503,42 @@ where
     determinant::<N, D, Ch>(co, Complex::new(0.0, 0.0)).re
 }
 
+/// A rotation rate below which no elastic mode of the chain can diverge, rad/s:
+/// `(pi / 2 L) sqrt(min E_k A_k / max rho_k A_k)` with `L` the chain's total length.
+///
+/// In rigid rotation the static stiffness is the strain energy less the centrifugal softening
+/// `Omega^2 / 2 int rho A |delta r|^2`. Every point moves by at most the integral of the axial
+/// strain from the base along the chain (the joints are compatible), so the softening is at most
+/// that of a straight rod of length `L`, whose Rayleigh quotient is at least
+/// `(pi / 2 L)^2 min(E A) / max(rho A)`. A free base only adds a rigid drift: by interlacing,
+/// its elastic modes diverge no earlier than the pinned chain's.
+fn divergence_bound<const N: usize, Ch: Coupled<N>>() -> f64 {
+    let total: f64 = Ch::LENGTH.iter().sum();
+    let stiffest_softening = (0..N).fold((f64::INFINITY, 0.0f64), |(ea, rho_a), k| {
+        let c = Ch::WAVE_SPEED[k];
+        (ea.min(Ch::AXIAL_STIFFNESS[k]), rho_a.max(Ch::AXIAL_STIFFNESS[k] / (c * c)))
+    });
+    core::f64::consts::PI / (2.0 * total) * float::sqrt(stiffest_softening.0 / stiffest_softening.1)
+}
+
+/// The pose with its rates scaled by `t` and its accelerations by `t^2`.
+fn scaled<const N: usize>(pose: &Pose<N>, t: f64) -> Pose<N> {
+    Pose {
+        angles: pose.angles,
+        rates: pose.rates.map(|r| r * t),
+        accelerations: pose.accelerations.map(|e| e * t * t),
+    }
+}
+
 /// `Err(PastCriticalSpeed)` where an elastic mode diverges at the frozen pose: the one stability
 /// test of the chain solvers.
 ///
-/// Along the path that scales the pose's rates by `t` (and its accelerations by `t^2`) from rest,
-/// the determinant at `w = 0` vanishes exactly where a static eigenvalue crosses zero, so its
-/// sign against the sign near rest counts the diverging modes modulo 2. A fixed base at rest
-/// has the static system `a_k = 0, T_k = a_k + b_k, b_k / l_k = 0`, of determinant sign
-/// `(-1)^N` (times the signs of the base functionals); a free base is singular at rest (its
-/// drift), so its reference is taken at a small `t`. A pose without rotation is never past a
-/// critical speed (the softening is centrifugal).
+/// Below [`divergence_bound`] (the absolute rates, and the square roots of the absolute
+/// accelerations, all smaller) nothing diverges and nothing is computed. Above it, the pose's
+/// rates are scaled by `t` (accelerations by `t^2`) from the bound up to the pose: the
+/// determinant at `w = 0` vanishes exactly where a static eigenvalue crosses zero, so its sign
+/// changes, sampled every half bound in rate, count the diverging modes (two crossings closer
+/// than half the bound could pass unseen; the counting search of the spectrum will close that).
 fn check_stable<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     co: &Coefficients<N>,
@@ -521,28 +549,31 @@ where
     if N == 1 {
         return rod::check_stable::<N, Ch::FirstLink>(pose);
     }
-    let spin = pose.rates.iter().fold(0.0, |m: f64, r| m.max(r.abs()));
-    if spin == 0.0 {
+    let largest = |v: [f64; N]| v.iter().fold(0.0, |m: f64, x| m.max(x.abs()));
+    let size = largest(absolute_rates(pose))
+        .max(float::sqrt(largest(absolute_rates(&Pose { rates: pose.accelerations, ..*pose }))));
+    let bound = divergence_bound::<N, Ch>();
+    if size < bound {
         return Ok(());
     }
-    let at_pose = static_determinant::<N, D, Ch>(co);
-    let reference = if base_slides::<N, Ch>() {
-        let push = pose.accelerations.iter().fold(0.0, |m: f64, e| m.max(e.abs()));
-        let t = (1e-3 * spectral_scale::<N, Ch>(co) / spin.max(float::sqrt(push))).min(1.0);
-        let near_rest = Pose {
-            angles: pose.angles,
-            rates: pose.rates.map(|r| r * t),
-            accelerations: pose.accelerations.map(|e| e * t * t),
-        };
-        static_determinant::<N, D, Ch>(&Ch::coefficients(&near_rest))
-    } else {
-        Ch::BASE.iter().fold(if N % 2 == 0 { 1.0 } else { -1.0 }, |sign, b| sign * b[0].signum())
-    };
-    if at_pose != 0.0 && at_pose.signum() == reference.signum() {
+    let det_at = |t: f64| static_determinant::<N, D, Ch>(&Ch::coefficients(&scaled(pose, t)));
+    let (start, step) = (0.99 * bound / size, 0.5 * bound / size);
+    let steps = float::ceil((1.0 - start) / step) as usize;
+    let mut previous = det_at(start);
+    let mut crossings = 0;
+    for i in 1..=steps {
+        let current =
+            if i == steps { static_determinant::<N, D, Ch>(co) } else { det_at(start + i as f64 * step) };
+        if current == 0.0 || current.signum() != previous.signum() {
+            crossings += 1;
+        }
+        previous = current;
+    }
+    if crossings == 0 {
         return Ok(());
     }
     Err(Error::PastCriticalSpeed {
-        rate: absolute_rates(pose).iter().fold(0.0, |m: f64, r| m.max(r.abs())),
+        rate: largest(absolute_rates(pose)),
         critical: divergence_speed::<N, D, Ch>(&pose.angles).unwrap_or(f64::NAN),
     })
 }
@@ -604,7 +635,9 @@ where
 /// An error where no steady state exists: a free base drifts while any link turns
 /// (`Error::FreeBaseDrift`, naming the first turning link); past a critical speed an elastic mode
 /// diverges (`Error::PastCriticalSpeed`).
-pub fn steady_state<const N: usize, const D: usize, Ch: Coupled<N>>(pose: &Pose<N>) -> Result<SteadyState<N>, Error>
+pub fn steady_state<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+) -> Result<SteadyState<N>, Error>
 where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {

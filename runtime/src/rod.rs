@@ -286,7 +286,9 @@ fn mode<const N: usize, R: Rod<N>>(pose: &Pose<N>, mode: usize, lo: f64) -> Resu
 }
 
 /// The lowest `M` modes of the link (frequencies and shapes), computed once.
-pub(crate) fn modes<const N: usize, const M: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<[(f64, LinkField); M], Error> {
+pub(crate) fn modes<const N: usize, const M: usize, R: Rod<N>>(
+    pose: &Pose<N>,
+) -> Result<[(f64, LinkField); M], Error> {
     const { assert!(M <= MAX_MODES, "at most MAX_MODES modes are resolved per call") };
     pose.check()?;
     check_stable::<N, R>(pose)?;
@@ -312,7 +314,11 @@ pub fn link_modes<const N: usize, const M: usize, R: Rod<N>>(pose: &Pose<N>) -> 
 
 /// Mode `mode` (0 = lowest natural frequency) at `s`, normalised to `U(l) = 1 = max |U|`: one
 /// eigenvalue search (microseconds), then one basis evaluation.
-pub fn mode_shape<const N: usize, R: Rod<N>>(pose: &Pose<N>, mode_index: usize, s: f64) -> Result<Complex<f64>, Error> {
+pub fn mode_shape<const N: usize, R: Rod<N>>(
+    pose: &Pose<N>,
+    mode_index: usize,
+    s: f64,
+) -> Result<Complex<f64>, Error> {
     pose.check()?;
     let s = check_position::<N, R>(s)?;
     if mode_index >= MAX_MODES {

@@ -203,3 +203,19 @@ pub fn eigenvalues(
     out.sort_by(|a, b| a.im.total_cmp(&b.im));
     out
 }
+
+/// How many eigenvalues of the FE static stiffness (the system at `w = 0`) at a frozen pose have
+/// a negative real part: the statically diverging modes (a free base's drift among them while
+/// it turns). Counted on the symmetric part, which in rigid rotation is the whole.
+pub fn static_negative_eigenvalues(
+    links: &[LinkParams],
+    free_base: bool,
+    angles: &[f64],
+    rates: &[f64],
+    elements: usize,
+) -> usize {
+    let zeros = vec![0.0; links.len()];
+    let k = assemble(links, free_base, angles, rates, &zeros, Complex::new(0.0, 0.0), elements).m;
+    let real = DMatrix::<f64>::from_fn(k.nrows(), k.ncols(), |i, j| 0.5 * (k[(i, j)].re + k[(j, i)].re));
+    real.symmetric_eigenvalues().iter().filter(|&&l| l < 0.0).count()
+}

@@ -2,7 +2,7 @@ fn main() {
     let src = std::env::args().nth(1).unwrap();
     let (chain, d) = transflex_codegen::derive_source(&std::fs::read_to_string(src).unwrap()).unwrap();
     print!("{}", transflex_codegen::report::text(&chain, &d));
-    let c = transflex_codegen::coupled::coupled_system(&d).unwrap();
+    let c = &d.coupled;
     for e in &c.equations {
         println!("{:?} = {:?}", e.lhs, e.rhs);
     }

@@ -110,17 +110,25 @@ fn at_rest(e: &Expr) -> Expr {
     .expand()
 }
 
-/// `int_0^l (...) ds` of a polynomial in `s`: `s^p -> l^(p+1) / (p+1)`.
-fn integrate_polynomial(e: &Expr, l: &Expr) -> Expr {
-    let s = Expr::sym(Sym::Coord);
-    Expr::add(e.expand().terms().into_iter().map(|t| {
-        let p = t.power_of(&s);
-        &t * s.pow(-p) * l.pow(p + 1) / Expr::num(f64::from(p + 1))
-    }))
+/// `int_0^l (...) ds` of a polynomial in `s`: `s^p -> l^(p+1) / (p+1)`; an error for a term in
+/// which `s` is not a plain power (inside `sin`, a negative power of a sum, ...).
+fn integrate_polynomial(e: &Expr, l: &Expr) -> Result<Expr, String> {
+    let mut out = Vec::new();
+    for t in e.expand().terms() {
+        let (p, c) = t.split_power(&Sym::Coord).ok_or_else(|| format!("{t:?} is no polynomial in s"))?;
+        if p < 0 {
+            return Err(format!("{t:?} is singular at s = 0"));
+        }
+        out.push(c * l.pow(p + 1) / Expr::num(f64::from(p + 1)));
+    }
+    Ok(Expr::add(out))
 }
 
 /// Reads the coupled frequency-domain system off the derived link equations and joint balances.
-pub fn coupled_system(links: &[LinkDerivation], joint_balance: &[JointBalance]) -> Result<CoupledSystem, String> {
+pub fn coupled_system(
+    links: &[LinkDerivation],
+    joint_balance: &[JointBalance],
+) -> Result<CoupledSystem, String> {
     let n = links.len();
     let tips: Vec<Expr> = (1..=n).map(tip).collect();
     let mut base_load = Vec::with_capacity(n);
@@ -171,7 +179,7 @@ pub fn coupled_system(links: &[LinkDerivation], joint_balance: &[JointBalance]) 
         let mut rigid_inertia = Vec::new();
         for (k, integrand) in &b.inertia {
             let rho_a = param(Param::Rho, *k) * param(Param::A, *k);
-            rigid_inertia.push(rho_a * integrate_polynomial(&field_free(integrand), &param(Param::L, *k)));
+            rigid_inertia.push(rho_a * integrate_polynomial(&field_free(integrand), &param(Param::L, *k))?);
         }
         static_balance.push(factor_common(&simplify(&-Expr::add(rigid_inertia))));
         let mut lhs = b.axial_force.clone();
@@ -239,14 +247,13 @@ pub fn coupled_system(links: &[LinkDerivation], joint_balance: &[JointBalance]) 
 /// The coefficients `[c0, c1, c2]` of `c0 + c1 (i w) + c2 (i w)^2`: every coefficient of the
 /// coupled system is such a polynomial (accelerations carry at most two time derivatives).
 pub fn powers_of_iw(e: &Expr) -> Result<[Expr; 3], String> {
-    let iw = imag_freq();
     let mut out: [Vec<Expr>; 3] = Default::default();
     for t in e.expand().terms() {
-        let p = t.power_of(&iw);
+        let (p, c) = t.split_power(&Sym::ImagFreq).ok_or_else(|| format!("{t:?} is no polynomial in i w"))?;
         if !(0..=2).contains(&p) {
             return Err(format!("coefficient {e:?} has a power {p} of i w"));
         }
-        out[p as usize].push(&t * iw.pow(-p));
+        out[p as usize].push(c);
     }
     Ok(out.map(Expr::add))
 }
@@ -262,6 +269,13 @@ mod tests {
         let [c0, c1, c2] = powers_of_iw(&e).unwrap();
         assert_eq!((c0, c1, c2), (Expr::one(), Expr::num(2.0) * &x, x.clone()));
         assert!(powers_of_iw(&imag_freq().pow(3)).is_err());
+        // i w inside a factor is no polynomial: an error rather than a wrong split.
+        assert!(powers_of_iw(&(Expr::one() + imag_freq() * &x).pow(-1)).is_err());
+        let s = Expr::sym(Sym::Coord);
+        let l = Expr::named("l");
+        let cubic = integrate_polynomial(&(Expr::num(3.0) * s.pow(2) + &x), &l).unwrap();
+        assert_eq!(simplify(&(cubic - (l.pow(3) + &x * &l))), Expr::zero());
+        assert!(integrate_polynomial(&(s.clone() * (Expr::one() + s.clone()).pow(-1)), &l).is_err());
     }
 
     #[test]

@@ -9,8 +9,8 @@ use crate::coupled::{CoupledSystem, coupled_system};
 use crate::model::{Base, Chain};
 use crate::symbolic::{At, Expr, Field, Matrix, Node, Param, Sym, dt, simplify};
 use crate::symbols::{
-    Equation, absolute, absolute_definition, equation, factor_common, field, field_free, global_field, has_field_of,
-    joint, param, s,
+    Equation, absolute, absolute_definition, equation, factor_common, field, field_free, global_field,
+    has_field_of, joint, param, s,
 };
 
 /// One named part of the link-frame acceleration.

@@ -94,7 +94,10 @@ fn constant(x: f64, what: &str, link: usize, params: &[Param]) -> Result<Literal
     if x.is_finite() {
         Ok(Literal::f64_unsuffixed(x))
     } else {
-        Err(EmitError::NonFinite { what: what.to_string(), params: params.iter().map(|p| (link, *p)).collect() })
+        Err(EmitError::NonFinite {
+            what: what.to_string(),
+            params: params.iter().map(|p| (link, *p)).collect(),
+        })
     }
 }
 
@@ -103,8 +106,7 @@ fn bodies(
     exprs: &[(Expr, String)],
     links: &[Link],
 ) -> Result<(Vec<TokenStream>, Vec<TokenStream>), EmitError> {
-    let exprs: Vec<Expr> =
-        exprs.iter().map(|(e, what)| numeric(e, links, what)).collect::<Result<_, _>>()?;
+    let exprs: Vec<Expr> = exprs.iter().map(|(e, what)| numeric(e, links, what)).collect::<Result<_, _>>()?;
     let unknown = std::cell::RefCell::new(None);
     let leaf = |s: &Sym| -> TokenStream {
         match s {
@@ -149,7 +151,8 @@ fn link_impl(l: &LinkDerivation, chain: &Chain, ty: &syn::Ident) -> Result<Token
     let link = &chain.links[i - 1];
     let length = constant(link.l, "the length", i, &[Param::L])?;
     let stiffness = constant(link.e * link.a, "the axial stiffness E A", i, &[Param::E, Param::A])?;
-    let speed = constant((link.e / link.rho).sqrt(), "the wave speed sqrt(E / rho)", i, &[Param::E, Param::Rho])?;
+    let speed =
+        constant((link.e / link.rho).sqrt(), "the wave speed sqrt(E / rho)", i, &[Param::E, Param::Rho])?;
     let eta = constant(link.eta, "the loss factor", i, &[Param::Eta])?;
     let mut rows = Vec::new();
     for row in &l.functionals {
@@ -286,6 +289,7 @@ fn coupled_impl(
             const BASE: [[f64; 2]; #nl] = [#(#base),*];
             const LENGTH: [f64; #nl] = [#(<#links as #rod>::LENGTH),*];
             const AXIAL_STIFFNESS: [f64; #nl] = [#(<#links as #rod>::AXIAL_STIFFNESS),*];
+            const WAVE_SPEED: [f64; #nl] = [#(<#links as #rod>::WAVE_SPEED),*];
             const LOSS_FACTOR: [f64; #nl] = [#(<#links as #rod>::LOSS_FACTOR),*];
             type FirstLink = #first;
             #[inline]
@@ -355,18 +359,19 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let d_growth = dispatch(&types, &n, quote! { growth_rates }, quote! { pose, out });
     let d_steady = dispatch(&types, &n, quote! { steady_state }, quote! { pose });
     let chain_fn = |f: TokenStream| quote! { ::transflex::__private::chain::#f };
-    let [receptance, point_receptance, frequencies, eigenvalues, modes, mode_shape, growth, critical, steady] = [
-        quote! { receptance::<#n, #unknowns, #chain_ty> },
-        quote! { point_receptance::<#n, #unknowns, #chain_ty> },
-        quote! { natural_frequencies::<#n, #unknowns, M, #chain_ty> },
-        quote! { eigenvalues::<#n, #unknowns, M, #chain_ty> },
-        quote! { modes::<#n, #unknowns, M, #chain_ty> },
-        quote! { mode_shape::<#n, #unknowns, #chain_ty> },
-        quote! { growth_rates::<#n, #unknowns, #chain_ty> },
-        quote! { critical_speed::<#n, #unknowns, #chain_ty> },
-        quote! { steady_state::<#n, #unknowns, #chain_ty> },
-    ]
-    .map(chain_fn);
+    let [receptance, point_receptance, frequencies, eigenvalues, modes, mode_shape, growth, critical, steady] =
+        [
+            quote! { receptance::<#n, #unknowns, #chain_ty> },
+            quote! { point_receptance::<#n, #unknowns, #chain_ty> },
+            quote! { natural_frequencies::<#n, #unknowns, M, #chain_ty> },
+            quote! { eigenvalues::<#n, #unknowns, M, #chain_ty> },
+            quote! { modes::<#n, #unknowns, M, #chain_ty> },
+            quote! { mode_shape::<#n, #unknowns, #chain_ty> },
+            quote! { growth_rates::<#n, #unknowns, #chain_ty> },
+            quote! { critical_speed::<#n, #unknowns, #chain_ty> },
+            quote! { steady_state::<#n, #unknowns, #chain_ty> },
+        ]
+        .map(chain_fn);
     Ok(quote! {
         #(#attrs)*
         #[doc = #struct_doc]

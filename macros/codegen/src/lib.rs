@@ -31,7 +31,8 @@ pub fn expand(input: TokenStream) -> TokenStream {
         Ok(c) => c,
         Err(e) => return emit::fallback(&name, &vis, e),
     };
-    let emitted = derive::derive(&chain).map_err(emit::EmitError::Internal).and_then(|d| emit::emit(&chain, &d));
+    let emitted =
+        derive::derive(&chain).map_err(emit::EmitError::Internal).and_then(|d| emit::emit(&chain, &d));
     match emitted {
         Ok(tokens) => tokens,
         Err(emit::EmitError::NonFinite { what, params }) => {

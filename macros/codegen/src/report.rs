@@ -3,9 +3,9 @@
 //! hold and what the generated struct's documentation shows.
 
 use crate::derive::Derivation;
-use crate::symbols::{Equation, field, param};
 use crate::model::{Base, Chain};
 use crate::symbolic::{At, Expr, Matrix, Param, Sym, latex, unicode};
+use crate::symbols::{Equation, field, param};
 
 /// A printer of expressions in one notation.
 type Printer = fn(&Expr) -> String;

@@ -98,4 +98,3 @@ pub fn factor_common(e: &Expr) -> Expr {
     let inner = Expr::add(terms.iter().map(|t| t * front.pow(-1)));
     Expr::mul([front, inner])
 }
-
