@@ -3,6 +3,7 @@
 
 mod diff;
 mod expr;
+pub mod mathml;
 mod matrix;
 mod print;
 mod rules;

@@ -37,7 +37,7 @@ fn superscript(n: i32) -> String {
     s
 }
 
-fn plain_number(x: f64) -> String {
+pub(crate) fn plain_number(x: f64) -> String {
     if let Some(d) = [2.0, 3.0, 4.0, 6.0]
         .into_iter()
         .find(|d| x.fract() != 0.0 && (x * d).fract() == 0.0 && x.abs() < 100.0)
@@ -226,7 +226,7 @@ fn factor<N: Notation>(n: &N, e: &Expr) -> String {
 
 /// The base of a factor (`x` for `x^n`): factors are shown in the order of their bases, so that
 /// `ρ₁ A₁ Ω₁² u₁` reads parameters, then rates, then fields.
-fn base_of(e: &Expr) -> &Expr {
+pub(crate) fn base_of(e: &Expr) -> &Expr {
     match e.node() {
         Node::Pow(b, _) => b,
         _ => e,
@@ -234,7 +234,7 @@ fn base_of(e: &Expr) -> &Expr {
 }
 
 /// Display rank of a term: highest time derivative of a field first, then highest `s` derivative.
-fn term_rank(t: &Expr) -> (std::cmp::Reverse<u8>, std::cmp::Reverse<u8>) {
+pub(crate) fn term_rank(t: &Expr) -> (std::cmp::Reverse<u8>, std::cmp::Reverse<u8>) {
     let mut best = (0u8, 0u8);
     fn walk(e: &Expr, best: &mut (u8, u8)) {
         match e.node() {
