@@ -39,6 +39,57 @@ fn equations(input: TokenStream) -> String {
     )
 }
 
+/// The struct documentation: markdown headings and a parameter table, every equation one line of
+/// HTML (a MathML block that markdown passes through untouched).
+fn documentation(input: TokenStream) -> String {
+    let (chain, d) = transflex_codegen::derive_source(&input.to_string()).expect("derives");
+    transflex_codegen::report::html(&chain, &d)
+}
+
+fn check_documentation(doc: &str) {
+    assert!(doc.starts_with("# Derived equations\n"), "{doc}");
+    let mut equations = 0;
+    for line in doc.lines() {
+        if line.starts_with("<div") {
+            assert!(line.ends_with("</math></div>"), "one equation a line: {line}");
+            assert_eq!(line.matches("<math display=\"block\">").count(), 1, "{line}");
+            assert!(!line.contains("\\u{"), "{line}");
+            equations += 1;
+        } else {
+            assert!(!line.contains("<math"), "math outside an equation line: {line}");
+        }
+    }
+    assert!(equations > 20, "{equations} equations");
+    for heading in
+        ["## Chain", "## Link 1", "### Kinematics", "### Axial equation of motion", "## Coupled chain"]
+    {
+        assert!(doc.contains(&format!("\n{heading}\n")), "no {heading}");
+    }
+    assert!(doc.contains("| Link | E (Pa) |"), "parameter table");
+}
+
+#[test]
+fn documentation_is_mathml_under_headings() {
+    for chain in [fixed_rod(), free_rod(), two_link(), three_link()] {
+        check_documentation(&documentation(chain));
+    }
+    let doc = documentation(three_link());
+    assert!(doc.contains("| 1 (`upper`) | `70e9` | `2700.0` | `1e-4` | `1.0` | `0.002` |"), "{doc}");
+    assert!(doc.contains("<msubsup><mi>E</mi><mn>1</mn><mo>*</mo></msubsup>"), "damped link 1");
+}
+
+#[test]
+fn parameters_are_printed_as_declared() {
+    let (chain, d) = transflex_codegen::derive_source(
+        "struct P { link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.8), link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0 / 2.0) }",
+    )
+    .expect("derives");
+    let text = transflex_codegen::report::text(&chain, &d);
+    assert!(text.contains("l₁ = 0.8 m"), "{text}");
+    assert!(text.contains("l₂ = 1.0 / 2.0 = 0.5 m"), "{text}");
+    assert!(text.contains("η₂ = 0 (not declared)"), "{text}");
+}
+
 fn fixed_rod() -> TokenStream {
     quote! {
         /// The seed's rod fixed at the origin.

@@ -247,7 +247,7 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
     let coupled = coupled_impl(chain, &coupled_system(d)?, &types, &chain_ty)?;
     let text = report::text(chain, d);
     let tex = report::latex_report(chain, d);
-    let struct_doc = format!("\n\n# Derived equations\n\n```text\n{text}```\n");
+    let struct_doc = format!("\n\n{}", report::html(chain, d));
     let link_consts = chain.links.iter().enumerate().filter_map(|(k, l)| {
         l.name.as_ref().map(|id| {
             // Validated to be an identifier by `model::validate`.
@@ -340,6 +340,10 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
         // Folded parameter values can be digits of a well-known constant (l = FRAC_PI_2).
         #[allow(clippy::approx_constant)]
         const _: () = {
+            // The reports' literals, kept out of the documented constants: rustdoc would print
+            // them, escaped, as the constants' values.
+            const __EQUATIONS: &str = #text;
+            const __EQUATIONS_LATEX: &str = #tex;
             #(#impls)*
             #coupled
 
@@ -347,10 +351,11 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, String> {
                 /// Number of links.
                 pub const LINKS: usize = #n;
                 #(#link_consts)*
-                /// The derived equations of this chain (Unicode text), then its parameter values.
-                pub const EQUATIONS: &'static str = #text;
+                /// The derived equations of this chain (Unicode text), then its parameter values
+                /// (rendered as mathematics in this type's documentation).
+                pub const EQUATIONS: &'static str = __EQUATIONS;
                 /// The derived equations of this chain in LaTeX, then its parameter values.
-                pub const EQUATIONS_LATEX: &'static str = #tex;
+                pub const EQUATIONS_LATEX: &'static str = __EQUATIONS_LATEX;
 
                 /// The chain (all of its data is in its type).
                 pub const fn new() -> Self {

@@ -31,6 +31,31 @@ pub struct Link {
     pub l: f64,
     /// Loss factor.
     pub eta: f64,
+    /// Each parameter as declared, in the order `E`, `rho`, `A`, `l`, `eta` (`None` when not
+    /// given: only `eta`, which defaults to 0).
+    pub declared: [Option<Declared>; 5],
+}
+
+/// The source text of one declared parameter value.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Declared {
+    /// The expression as written, e.g. `70e9` or `1.0 / 2.0`.
+    pub text: String,
+    /// `true` for a plain number literal, whose text is its value.
+    pub literal: bool,
+}
+
+impl Declared {
+    fn of(value: &syn::Expr) -> Self {
+        let text = quote::ToTokens::to_token_stream(value).to_string();
+        // Token spacing as a person writes it: `core::f64::consts::PI`, `(1.0 / 2.0)`, `-1`.
+        let text = text.replace(" :: ", "::").replace(":: ", "::").replace("( ", "(").replace(" )", ")");
+        let text = match text.strip_prefix("- ") {
+            Some(rest) => format!("-{rest}"),
+            None => text,
+        };
+        Declared { text, literal: matches!(value, syn::Expr::Lit(_)) }
+    }
 }
 
 /// A validated chain.
@@ -131,6 +156,7 @@ pub fn validate(decl: ChainDecl) -> syn::Result<Chain> {
 fn validate_link(decl: &LinkDecl, errors: &mut Errors) -> Link {
     let mut values: [Option<f64>; 5] = [None; 5];
     let mut given: [bool; 5] = [false; 5];
+    let mut declared: [Option<Declared>; 5] = Default::default();
     for p in &decl.params {
         let key = p.key.to_string();
         let Some(slot) = KEYS.iter().position(|(_, aliases)| aliases.contains(&key.as_str())) else {
@@ -146,6 +172,7 @@ fn validate_link(decl: &LinkDecl, errors: &mut Errors) -> Link {
             continue;
         }
         given[slot] = true;
+        declared[slot] = Some(Declared::of(&p.value));
         match evaluate(&p.value) {
             Ok(v) => {
                 let canonical = KEYS[slot].0;
@@ -175,6 +202,7 @@ fn validate_link(decl: &LinkDecl, errors: &mut Errors) -> Link {
         a: values[2].unwrap_or(1.0),
         l: values[3].unwrap_or(1.0),
         eta: values[4].unwrap_or(0.0),
+        declared,
     }
 }
 

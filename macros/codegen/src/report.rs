@@ -1,9 +1,10 @@
-//! The reviewable output: every derived equation of a chain, in Unicode text or LaTeX, followed
-//! by the declared parameter values. This is what `Name::EQUATIONS` and `Name::EQUATIONS_LATEX`
-//! hold and what the generated struct's documentation shows.
+//! The reviewable output: every derived equation of a chain, in Unicode text, LaTeX or MathML,
+//! followed by the declared parameter values. The text and LaTeX are what `Name::EQUATIONS` and
+//! `Name::EQUATIONS_LATEX` hold; the MathML page is the generated struct's documentation.
 
 use crate::derive::{Derivation, Equation, field, param};
-use crate::model::{Base, Chain};
+use crate::model::{Base, Chain, Declared, Link};
+use crate::symbolic::mathml::{self, LINE, dotted, escape};
 use crate::symbolic::{At, Expr, Matrix, Param, Sym, latex, unicode};
 
 /// A printer of expressions in one notation.
@@ -12,12 +13,16 @@ type Printer = fn(&Expr) -> String;
 /// How one notation writes the report's pieces.
 struct Style {
     expr: Printer,
+    equation: fn(&Expr, &Expr) -> String,
     title: fn(&str) -> String,
-    unit: fn(&str) -> String,
+    /// A section heading: `(group, title)` for a nested page (MathML), else the flat heading.
     heading: fn(&str) -> String,
+    group: Option<fn(&str) -> String>,
     line: fn(&str, String) -> String,
     labelled: fn(&str, String) -> String,
+    note: fn(&str) -> String,
     matrix: fn(&Matrix, Printer) -> String,
+    parameters: fn(&Chain, &Style) -> String,
     names: Names,
 }
 
@@ -25,26 +30,61 @@ struct Style {
 struct Names {
     q_rel: fn(usize) -> String,
     q_abs: fn(usize) -> String,
+    /// A name with a parenthesised remark: `Q₀₂ (simplified)`.
+    remark: fn(String, &str) -> String,
+    /// `a b` (a product of names).
+    product: fn(String, String) -> String,
     r: fn(usize, u8) -> String,
     energy: fn(&str, usize) -> String,
     integral: fn(usize, String) -> String,
-    along: fn(usize) -> String,
-    across: &'static str,
+    /// `along eᵢ: a; across: t`.
+    local: fn(usize, String, String) -> String,
     integrate: fn(usize, String) -> String,
+    minus: &'static str,
     equals: &'static str,
+    /// The complex modulus `E_i*` in this notation.
+    modulus: fn(usize) -> String,
+    /// `E_i` starred in printed text (so that it keeps its place among the factors).
+    star: fn(&str, usize) -> String,
+    /// A parameter not declared, at its default.
+    undeclared: fn(String) -> String,
+    /// Its definition `E_i (1 + i η_i)`.
+    modulus_def: fn(usize) -> String,
+    /// A declared value: its literal text, or the expression and its value.
+    declared: fn(&Declared, f64) -> String,
+    unit: fn(&str) -> String,
 }
 
 fn sub(n: usize) -> String {
     n.to_string().chars().map(|c| char::from_u32(0x2080 + c.to_digit(10).unwrap_or(0)).unwrap_or(c)).collect()
 }
 
+/// A value in decimal notation (`0.5`, `7e10`): never as a fraction, for the parameter list.
+fn decimal(v: f64) -> String {
+    if v != 0.0 && (v.abs() >= 1e6 || v.abs() < 1e-3) { format!("{v:e}") } else { format!("{v}") }
+}
+
+/// A literal as LaTeX: `70e9` -> `70 \cdot 10^{9}`.
+fn latex_literal(text: &str) -> String {
+    match text.split_once(['e', 'E']) {
+        Some((m, e)) if !text.starts_with("0x") => format!("{m} \\cdot 10^{{{}}}", e.trim_start_matches('+')),
+        _ => text.to_string(),
+    }
+}
+
+fn math_sub(name: &str, i: usize) -> String {
+    format!("<msub><mi>{name}</mi><mn>{i}</mn></msub>")
+}
+
 const TEXT: Style = Style {
     expr: unicode,
+    equation: |l, r| format!("{} = {}", unicode(l), unicode(r)),
     title: |t| format!("{t}\n"),
-    unit: |u| format!(" {u}"),
     heading: |h| format!("\n## {h}\n"),
+    group: None,
     line: |name, body| format!("  {name} = {body}\n"),
     labelled: |label, body| format!("  {label}: {body}\n"),
+    note: |n| format!("  ({n})\n"),
     matrix: |m, f| {
         let rows: Vec<String> = (0..m.rows())
             .map(|i| {
@@ -54,9 +94,12 @@ const TEXT: Style = Style {
             .collect();
         if m.cols() == 1 { format!("[{}]ᵀ", rows.join(", ")) } else { format!("[[{}]]", rows.join("], [")) }
     },
+    parameters: list_parameters,
     names: Names {
         q_rel: |i| format!("Q{}{}", sub(i - 1), sub(i)),
         q_abs: |i| format!("Q{}{}", sub(0), sub(i)),
+        remark: |name, r| format!("{name} ({r})"),
+        product: |a, b| format!("{a} {b}"),
         r: |i, order| match order {
             0 => format!("r{}", sub(i)),
             1 => format!("dr{}/dt", sub(i)),
@@ -64,29 +107,53 @@ const TEXT: Style = Style {
         },
         energy: |kind, i| format!("{kind}{}", sub(i)),
         integral: |k, body| format!("∫₀^l{} ρ{} A{} [{body}] ds", sub(k), sub(k), sub(k)),
-        along: |i| format!("along e{}", sub(i)),
-        across: "across",
+        local: |i, a, t| format!("along e{} {a}; across {t}", sub(i)),
         integrate: |i, body| format!("∫₀^l{} [{body}] ds", sub(i)),
+        minus: " − ",
         equals: " = ",
+        modulus: |i| format!("E{}*", sub(i)),
+        star: |text, i| {
+            let (plain, starred) = (format!("E{}", sub(i)), format!("E{}*", sub(i)));
+            let mut out = String::with_capacity(text.len() + 8);
+            let mut rest = text;
+            while let Some(at) = rest.find(&plain) {
+                let after = &rest[at + plain.len()..];
+                let digit = after.chars().next().is_some_and(|c| ('₀'..='₉').contains(&c));
+                out.push_str(&rest[..at]);
+                out.push_str(if digit { &plain } else { &starred });
+                rest = after;
+            }
+            out.push_str(rest);
+            out
+        },
+        undeclared: |v| format!("{v} (not declared)"),
+        modulus_def: |i| format!("E{} (1 + i η{})", sub(i), sub(i)),
+        declared: |d, v| if d.literal { d.text.clone() } else { format!("{} = {}", d.text, decimal(v)) },
+        unit: |u| format!(" {u}"),
     },
 };
 
 const LATEX: Style = Style {
     expr: latex,
+    equation: |l, r| format!("{} = {}", latex(l), latex(r)),
     title: |t| format!("% {t}\n"),
-    unit: |u| format!(" \\,\\mathrm{{{u}}}"),
     heading: |h| format!("\n% {h}\n"),
+    group: None,
     line: |name, body| format!("{name} = {body} \\\\\n"),
     labelled: |label, body| format!("\\text{{{label}:}} \\quad {body} \\\\\n"),
+    note: |n| format!("% ({n})\n"),
     matrix: |m, f| {
         let rows: Vec<String> = (0..m.rows())
             .map(|i| (0..m.cols()).map(|j| f(m.at(i, j))).collect::<Vec<_>>().join(" & "))
             .collect();
         format!("\\begin{{bmatrix}} {} \\end{{bmatrix}}", rows.join(" \\\\ "))
     },
+    parameters: list_parameters,
     names: Names {
         q_rel: |i| format!("Q_{{{}{}}}", i - 1, i),
         q_abs: |i| format!("Q_{{0{i}}}"),
+        remark: |name, r| format!("{name} \\ \\text{{({r})}}"),
+        product: |a, b| format!("{a} {b}"),
         r: |i, order| match order {
             0 => format!("r_{{{i}}}"),
             1 => format!("\\dot{{r}}_{{{i}}}"),
@@ -94,15 +161,184 @@ const LATEX: Style = Style {
         },
         energy: |kind, i| format!("{kind}_{{{i}}}"),
         integral: |k, body| format!("\\int_0^{{l_{{{k}}}}} \\rho_{{{k}}} A_{{{k}}} \\left[{body}\\right] ds"),
-        along: |i| format!("\\text{{along }} e_{{{i}}}:"),
-        across: "\\text{across:}",
+        local: |i, a, t| format!("\\text{{along }} e_{{{i}}}: {a}; \\text{{across:}} {t}"),
         integrate: |i, body| format!("\\int_0^{{l_{{{i}}}}} \\left[{body}\\right] ds"),
+        minus: " - ",
         equals: " = ",
+        modulus: |i| format!("E^{{*}}_{{{i}}}"),
+        star: |text, i| text.replace(&format!("E_{{{i}}}"), &format!("E^{{*}}_{{{i}}}")),
+        undeclared: |v| format!("{v} \\ \\text{{(not declared)}}"),
+        modulus_def: |i| format!("E_{{{i}}} \\, \\left(1 + i \\, \\eta_{{{i}}}\\right)"),
+        declared: |d, v| {
+            if d.literal {
+                latex_literal(&d.text)
+            } else {
+                format!("\\texttt{{{}}} = {}", d.text.replace('_', "\\_"), latex_literal(&decimal(v)))
+            }
+        },
+        unit: |u| format!(" \\,\\mathrm{{{u}}}"),
+    },
+};
+
+/// The page's layout: a math font where one is installed (stretchy brackets need one), equations
+/// left-aligned and indented under their labels, and no scroll bars around them (each sum is
+/// broken into rows that fit).
+const STYLE: &str = "<style>\
+.transflex-eq { overflow-x: auto; overflow-y: hidden; padding: 0.1em 0; }\
+.transflex-eq math { font-family: 'STIX Two Math', 'Latin Modern Math', 'DejaVu Math TeX Gyre', math; \
+text-align: left; margin: 0.2em 0 0.5em 2em; }\
+.transflex-eq mtd { text-align: left; }\
+.transflex-matrix > mtr > mtd { padding: 0.3em 0.6em; }\
+</style>";
+
+/// One displayed equation of the MathML page (a block of HTML on one line: markdown leaves it
+/// alone).
+fn math_line(label: Option<&str>, body: String) -> String {
+    let label = label.map(|l| format!("<span>{}:</span>", escape(l))).unwrap_or_default();
+    format!("<div class=\"transflex-eq\">{label}<math display=\"block\">{body}</math></div>\n")
+}
+
+const MATHML: Style = Style {
+    expr: |e| mathml::mathml_block(e, LINE - 12),
+    equation: mathml::mathml_equation,
+    title: |t| format!("\n{}\n\n", escape(t)),
+    heading: |h| format!("\n### {h}\n\n"),
+    group: Some(|g| format!("\n## {g}\n\n")),
+    line: |name, body| math_line(None, format!("<mrow>{name}<mo>=</mo>{body}</mrow>")),
+    labelled: |label, body| math_line(Some(label), body),
+    note: |n| format!("\n{}\n\n", escape(n)),
+    matrix: |m, _| {
+        let budget = LINE / (m.cols() + 1);
+        let rows: String = (0..m.rows())
+            .map(|i| {
+                let cols: String = (0..m.cols())
+                    .map(|j| format!("<mtd>{}</mtd>", mathml::mathml_block(m.at(i, j), budget)))
+                    .collect();
+                format!("<mtr>{cols}</mtr>")
+            })
+            .collect();
+        format!("<mrow><mo>[</mo><mtable class=\"transflex-matrix\">{rows}</mtable><mo>]</mo></mrow>")
+    },
+    parameters: table_parameters,
+    names: Names {
+        q_rel: |i| format!("<msub><mi>Q</mi><mn>{}{i}</mn></msub>", i - 1),
+        q_abs: |i| format!("<msub><mi>Q</mi><mn>0{i}</mn></msub>"),
+        remark: |name, r| format!("{name}<mspace width=\"0.5em\"/><mtext>({})</mtext>", escape(r)),
+        product: |a, b| format!("<mrow>{a}<mspace width=\"0.1667em\"/>{b}</mrow>"),
+        r: |i, order| format!("<msub>{}<mn>{i}</mn></msub>", dotted("<mi>r</mi>".into(), order)),
+        energy: |kind, i| math_sub(kind, i),
+        integral: |k, body| {
+            let density = format!("{}<mspace width=\"0.1667em\"/>{}", math_sub("ρ", k), math_sub("A", k));
+            mathml::integral(k, format!("{density}<mrow><mo>[</mo>{body}<mo>]</mo></mrow>"))
+        },
+        local: |i, a, t| {
+            format!(
+                "<mtable><mtr><mtd><mtext>along&#xA0;</mtext>{}<mo>:</mo></mtd><mtd>{a}</mtd></mtr><mtr><mtd><mtext>across:</mtext></mtd><mtd>{t}</mtd></mtr></mtable>",
+                math_sub("e", i)
+            )
+        },
+        integrate: |i, body| mathml::integral(i, format!("<mrow><mo>[</mo>{body}<mo>]</mo></mrow>")),
+        minus: "<mo>−</mo>",
+        equals: "<mo>=</mo>",
+        modulus: |i| format!("<msubsup><mi>E</mi><mn>{i}</mn><mo>*</mo></msubsup>"),
+        star: |text, i| {
+            text.replace(
+                &format!("<msub><mi>E</mi><mn>{i}</mn></msub>"),
+                &format!("<msubsup><mi>E</mi><mn>{i}</mn><mo>*</mo></msubsup>"),
+            )
+        },
+        undeclared: |v| format!("{v} (not declared)"),
+        modulus_def: |i| {
+            format!(
+                "{}<mspace width=\"0.1667em\"/><mrow><mo>(</mo><mn>1</mn><mo>+</mo><mi>i</mi><mspace width=\"0.1667em\"/>{}<mo>)</mo></mrow>",
+                math_sub("E", i),
+                math_sub("η", i)
+            )
+        },
+        declared: |d, v| {
+            let text = format!("`{}`", d.text.replace('|', "\\|"));
+            if d.literal { text } else { format!("{text} = {}", decimal(v)) }
+        },
+        unit: |u| u.to_string(),
     },
 };
 
 fn eq(style: &Style, e: &Equation) -> String {
-    format!("{}{}{}", (style.expr)(&e.lhs), style.names.equals, (style.expr)(&e.rhs))
+    (style.equation)(&e.lhs, &e.rhs)
+}
+
+/// The declared parameters of `link`: symbol, value, unit.
+fn declared_values(link: &Link) -> [(Param, f64, &'static str, Option<&Declared>); 5] {
+    let d = &link.declared;
+    [
+        (Param::E, link.e, "Pa", d[0].as_ref()),
+        (Param::Rho, link.rho, "kg/m^3", d[1].as_ref()),
+        (Param::A, link.a, "m^2", d[2].as_ref()),
+        (Param::L, link.l, "m", d[3].as_ref()),
+        (Param::Eta, link.eta, "", d[4].as_ref()),
+    ]
+}
+
+/// The parameters one a line (text and LaTeX).
+fn list_parameters(chain: &Chain, style: &Style) -> String {
+    let f = style.expr;
+    let mut out = String::new();
+    for (k, link) in chain.links.iter().enumerate() {
+        let i = k + 1;
+        if let Some(name) = &link.name {
+            out.push_str(&(style.title)(&format!("link {i}: {name}")));
+        }
+        for (p, v, u, declared) in declared_values(link) {
+            let unit = if u.is_empty() { String::new() } else { (style.names.unit)(u) };
+            let value = match declared {
+                Some(d) => (style.names.declared)(d, v),
+                None => (style.names.undeclared)(f(&Expr::num(v))),
+            };
+            out.push_str(&(style.line)(&f(&param(p, i)), format!("{value}{unit}")));
+        }
+    }
+    out
+}
+
+/// The parameters as a markdown table (the MathML page).
+fn table_parameters(chain: &Chain, style: &Style) -> String {
+    let mut out = String::from(
+        "\nAs declared (an expression with its value).\n\n| Link | E (Pa) | ρ (kg/m³) | A (m²) | l (m) | η |\n|---|---|---|---|---|---|\n",
+    );
+    for (k, link) in chain.links.iter().enumerate() {
+        let name = link.name.as_ref().map(|n| format!(" (`{n}`)")).unwrap_or_default();
+        out.push_str(&format!("| {}{name} |", k + 1));
+        for (_, v, _, declared) in declared_values(link) {
+            let value = match declared {
+                Some(d) => (style.names.declared)(d, v),
+                None => (style.names.undeclared)(v.to_string()),
+            };
+            out.push_str(&format!(" {value} |"));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// `text` with `E_k` starred (the complex modulus `E_k*`) for every damped link `k`.
+fn complex_modulus(text: String, chain: &Chain, style: &Style) -> String {
+    (1..=chain.links.len())
+        .filter(|k| chain.links[k - 1].eta != 0.0)
+        .fold(text, |t, k| (style.names.star)(&t, k))
+}
+
+/// Writes a section heading: the group (once, on a nested page) and the title.
+fn section(out: &mut String, style: &Style, last: &mut String, group: &str, title: &str, flat: &str) {
+    match style.group {
+        Some(g) => {
+            if group != last {
+                out.push_str(&g(group));
+                *last = group.to_string();
+            }
+            out.push_str(&(style.heading)(title));
+        }
+        None => out.push_str(&(style.heading)(flat)),
+    }
 }
 
 fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
@@ -113,11 +349,19 @@ fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
         Base::Free => "free",
     };
     let mut out = String::new();
+    let mut group = String::new();
     out.push_str(&(style.title)(&format!(
         "{}: planar chain of {n} elastic link(s) in rotation, base {base}",
         chain.name
     )));
-    out.push_str(&(style.heading)("Absolute angle, rate and acceleration of each link"));
+    section(
+        &mut out,
+        style,
+        &mut group,
+        "Chain",
+        "Absolute angle, rate and acceleration of each link",
+        "Absolute angle, rate and acceleration of each link",
+    );
     for defs in &d.absolutes {
         for e in defs {
             out.push_str(&(style.line)(&f(&e.lhs), f(&e.rhs)));
@@ -125,83 +369,151 @@ fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
     }
     for l in &d.links {
         let i = l.index;
-        out.push_str(&(style.heading)(&format!("Link {i}: kinematics")));
-        out.push_str(&(style.line)(&(style.names.q_rel)(i), (style.matrix)(&l.q_relative, f)));
-        if i > 1 {
-            let raw = format!(
-                "{} {} = {}",
-                (style.names.q_abs)(i - 1),
-                (style.names.q_rel)(i),
-                (style.matrix)(&l.q_product, f)
-            );
-            out.push_str(&(style.line)(&(style.names.q_abs)(i), raw));
+        let link = &chain.links[i - 1];
+        let g = format!("Link {i}");
+        section(&mut out, style, &mut group, &g, "Kinematics", &format!("Link {i}: kinematics"));
+        let names = &style.names;
+        if i == 1 {
+            let rel = (names.remark)((names.q_abs)(1), "joint rotation");
+            out.push_str(&(style.line)(&rel, (style.matrix)(&l.q_relative, f)));
+            let abs = (names.remark)((names.q_abs)(1), "in the absolute angle");
+            out.push_str(&(style.line)(&abs, (style.matrix)(&l.q_absolute, f)));
+        } else {
+            out.push_str(&(style.line)(&(names.q_rel)(i), (style.matrix)(&l.q_relative, f)));
+            let product = (names.product)((names.q_abs)(i - 1), (names.q_rel)(i));
+            let multiplied = (names.remark)((names.q_abs)(i), "multiplied out");
+            let body = format!("{product}{}{}", names.equals, (style.matrix)(&l.q_product, f));
+            out.push_str(&(style.line)(&multiplied, body));
+            let simplified = (names.remark)((names.q_abs)(i), "simplified");
+            out.push_str(&(style.line)(&simplified, (style.matrix)(&l.q_absolute, f)));
         }
-        out.push_str(&(style.line)(&(style.names.q_abs)(i), (style.matrix)(&l.q_absolute, f)));
         for (order, m) in [&l.position, &l.velocity, &l.acceleration].into_iter().enumerate() {
-            out.push_str(&(style.line)(&(style.names.r)(i, order as u8), (style.matrix)(m, f)));
+            out.push_str(&(style.line)(&(names.r)(i, order as u8), (style.matrix)(m, f)));
         }
-        out.push_str(&(style.heading)(&format!(
-            "Link {i}: acceleration in the link frame (Q_0{i}^T d2r_{i}/dt2)"
-        )));
+        section(
+            &mut out,
+            style,
+            &mut group,
+            &g,
+            &format!("Acceleration in the link frame (Q{}{}ᵀ d²r{}/dt²)", sub(0), sub(i), sub(i)),
+            &format!("Link {i}: acceleration in the link frame (Q_0{i}^T d2r_{i}/dt2)"),
+        );
         for t in &l.local_terms {
-            let body = format!(
-                "{} {}; {} {}",
-                (style.names.along)(i),
-                f(&t.axial),
-                style.names.across,
-                f(&t.transverse)
-            );
-            out.push_str(&(style.labelled)(t.name, body));
+            out.push_str(&(style.labelled)(t.name, (names.local)(i, f(&t.axial), f(&t.transverse))));
         }
-        out.push_str(&(style.heading)(&format!("Link {i}: kinetic and strain energy")));
-        out.push_str(&(style.line)(
-            &(style.names.energy)("T", i),
-            (style.names.integrate)(i, f(&l.kinetic_density)),
-        ));
-        out.push_str(&(style.line)(
-            &(style.names.energy)("V", i),
-            (style.names.integrate)(i, f(&l.strain_density)),
-        ));
-        out.push_str(&(style.heading)(&format!("Link {i}: axial equation of motion")));
+        section(
+            &mut out,
+            style,
+            &mut group,
+            &g,
+            "Kinetic and strain energy",
+            &format!("Link {i}: kinetic and strain energy"),
+        );
+        out.push_str(&(style.line)(&(names.energy)("T", i), (names.integrate)(i, f(&l.kinetic_density))));
+        out.push_str(&(style.line)(&(names.energy)("V", i), (names.integrate)(i, f(&l.strain_density))));
+        section(
+            &mut out,
+            style,
+            &mut group,
+            &g,
+            "Axial equation of motion",
+            &format!("Link {i}: axial equation of motion"),
+        );
         out.push_str(&(style.labelled)("coupled", eq(style, &l.axial_coupled)));
         out.push_str(&(style.labelled)("decoupled", eq(style, &l.axial_decoupled)));
         out.push_str(&(style.labelled)("decoupled, global X", eq(style, &l.global_x)));
         out.push_str(&(style.labelled)("decoupled, global Y", eq(style, &l.global_y)));
-        out.push_str(&(style.heading)(&format!(
-            "Link {i}: decoupled boundary conditions and frequency domain"
-        )));
+        section(
+            &mut out,
+            style,
+            &mut group,
+            &g,
+            "Decoupled boundary conditions and frequency domain",
+            &format!("Link {i}: decoupled boundary conditions and frequency domain"),
+        );
         out.push_str(&(style.labelled)("base", eq(style, &l.boundary[0])));
         out.push_str(&(style.labelled)("tip", eq(style, &l.boundary[1])));
         let (u, u2) = (field(i, 0, 0, At::S), field(i, 2, 0, At::S));
         let k2 = Expr::sym(Sym::WaveNumberSq(i));
-        let g = Expr::sym(Sym::StaticLoad(i));
+        let gs = Expr::sym(Sym::StaticLoad(i));
         let harmonic = eq(style, &Equation { lhs: &u2 + &k2 * &u, rhs: Expr::zero() });
         out.push_str(&(style.labelled)("field equation for u = U(s) exp(i w t)", harmonic));
-        out.push_str(&(style.line)(&f(&k2), f(&l.wave_number_sq)));
-        let statics = eq(style, &Equation { lhs: &u2 + &k2 * &u, rhs: -(&g * Expr::sym(Sym::Coord)) });
-        out.push_str(&(style.labelled)("static field equation (k at w = 0)", statics));
-        out.push_str(&(style.line)(&f(&g), f(&l.static_load)));
+        let damped = link.eta != 0.0;
+        if damped {
+            // The forced response divides k² by the complex modulus (the runtime's LOSS_FACTOR).
+            let z = complex_modulus(f(&l.wave_number_sq), chain, style);
+            out.push_str(&(style.line)(&f(&k2), z));
+            out.push_str(&(style.line)(&(names.modulus)(i), (names.modulus_def)(i)));
+            out.push_str(&(style.note)(&format!(
+                "η{s} ≠ 0: the forced response (receptance) uses the complex modulus E{s}* = E{s} (1 + i η{s}), \
+                 in k{s}² and in the tip force E{s}* A{s} u{s}′(l{s}); the natural frequencies, growth rates, \
+                 mode shapes and the steady state are those of the undamped link, with E{s}",
+                s = sub(i)
+            )));
+        } else {
+            out.push_str(&(style.line)(&f(&k2), f(&l.wave_number_sq)));
+        }
+        let statics = eq(style, &Equation { lhs: &u2 + &k2 * &u, rhs: -(&gs * Expr::sym(Sym::Coord)) });
+        let static_label = if damped {
+            "static field equation (k at w = 0, modulus E)"
+        } else {
+            "static field equation (k at w = 0)"
+        };
+        out.push_str(&(style.labelled)(static_label, statics));
+        out.push_str(&(style.line)(&f(&gs), f(&l.static_load)));
     }
-    out.push_str(&(style.heading)("Coupled chain: force balance at each link's tip"));
+    section(
+        &mut out,
+        style,
+        &mut group,
+        "Coupled chain",
+        "Force balance at each link's tip",
+        "Coupled chain: force balance at each link's tip",
+    );
     for b in &d.joint_balance {
         let mut rhs = f(&b.external);
         for (k, integrand) in &b.inertia {
-            rhs.push_str(&format!(" − {}", (style.names.integral)(*k, f(integrand))));
+            rhs.push_str(style.names.minus);
+            rhs.push_str(&(style.names.integral)(*k, f(integrand)));
         }
         out.push_str(&(style.line)(&f(&b.axial_force), rhs));
     }
     if let Ok(system) = crate::coupled::coupled_system(d) {
-        out.push_str(&(style.heading)(
+        section(
+            &mut out,
+            style,
+            &mut group,
+            "Coupled chain",
+            "Frequency domain",
             "Coupled chain in the frequency domain (each u is its amplitude U in u = U exp(i w t); a time derivative is a factor (i w))",
+        );
+        if style.group.is_some() {
+            out.push_str(&(style.note)(
+                "Each u is its amplitude U in u = U exp(i w t); a time derivative is a factor (i w).",
+            ));
+        }
+        let damped: Vec<String> = (1..=n)
+            .filter(|k| chain.links[k - 1].eta != 0.0)
+            .map(|k| format!("E{s}* = E{s} (1 + i η{s})", s = sub(k)))
+            .collect();
+        if !damped.is_empty() {
+            out.push_str(&(style.note)(&format!(
+                "damped links: {} in place of E, as in the receptances; the eigenvalues, natural \
+                 frequencies, critical speed and steady state are those of the undamped chain",
+                damped.join(", ")
+            )));
+        }
+        out.push_str(&(style.note)(
+            "Gₖ, the right side of link k's field equation, is the load of the acceleration of the link's \
+             base (the tips of the inner links)",
         ));
-        let n = chain.links.len();
         for (k, e) in system.equations.iter().enumerate() {
             let label = match k {
-                k if k < n => format!("field equation, link {}", k + 1),
+                k if k < n => format!("field equation, link {} (its right side is G{})", k + 1, sub(k + 1)),
                 k if k < 2 * n => format!("force balance, tip of link {}", k - n + 1),
                 _ => "tip displacement along the last link".to_string(),
             };
-            out.push_str(&(style.labelled)(&label, eq(style, e)));
+            out.push_str(&(style.labelled)(&label, complex_modulus(eq(style, e), chain, style)));
         }
         for k in 1..=n {
             let compatibility = Equation { lhs: field(k, 0, 0, At::Base), rhs: Expr::zero() };
@@ -214,10 +526,16 @@ fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
                 out.push_str(&(style.labelled)(&joint, eq(style, &compatibility)));
             }
         }
+        section(&mut out, style, &mut group, "Coupled chain", "Steady state", "Coupled chain: steady state");
+        out.push_str(&(style.note)(
+            "the static deformation under the steady motion solves uₖ″ + kₖ² uₖ = Gₖ + h₀ + h₁ s at w = 0 \
+             with the fields at rest: the static load h₀ + h₁ s of the rigid motion on top of the \
+             base-acceleration load Gₖ of the field equation",
+        ));
         for k in 0..n {
             let load = &system.static_uniform[k] + &system.static_linear[k] * Expr::sym(Sym::Coord);
             out.push_str(&(style.labelled)(
-                &format!("steady state, link {}: static load beyond G", k + 1),
+                &format!("steady state, link {}: static load h₀ + h₁ s on top of G{}", k + 1, sub(k + 1)),
                 f(&load),
             ));
         }
@@ -228,24 +546,8 @@ fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
             ));
         }
     }
-    out.push_str(&(style.heading)("Parameters"));
-    for (k, link) in chain.links.iter().enumerate() {
-        let i = k + 1;
-        if let Some(name) = &link.name {
-            out.push_str(&(style.title)(&format!("link {i}: {name}")));
-        }
-        let values = [
-            (Param::E, link.e, "Pa"),
-            (Param::Rho, link.rho, "kg/m^3"),
-            (Param::A, link.a, "m^2"),
-            (Param::L, link.l, "m"),
-            (Param::Eta, link.eta, ""),
-        ];
-        for (p, v, u) in values {
-            let unit = if u.is_empty() { String::new() } else { (style.unit)(u) };
-            out.push_str(&(style.line)(&f(&param(p, i)), format!("{}{unit}", f(&Expr::num(v)))));
-        }
-    }
+    section(&mut out, style, &mut group, "Parameters", "Declared values", "Parameters");
+    out.push_str(&(style.parameters)(chain, style));
     out
 }
 
@@ -257,4 +559,10 @@ pub fn text(chain: &Chain, d: &Derivation) -> String {
 /// The report in LaTeX (one displayed equation a line, `%` headings).
 pub fn latex_report(chain: &Chain, d: &Derivation) -> String {
     render(chain, d, &LATEX)
+}
+
+/// The report as a rustdoc page: markdown headings, each equation in MathML (`<math
+/// display="block">`, rendered natively by browsers), the parameters in a table.
+pub fn html(chain: &Chain, d: &Derivation) -> String {
+    format!("# Derived equations\n\n{STYLE}\n{}", render(chain, d, &MATHML))
 }
