@@ -335,7 +335,9 @@ fn section(out: &mut String, style: &Style, last: &mut String, group: &str, titl
                 out.push_str(&g(group));
                 *last = group.to_string();
             }
-            out.push_str(&(style.heading)(title));
+            if !title.is_empty() {
+                out.push_str(&(style.heading)(title));
+            }
         }
         None => out.push_str(&(style.heading)(flat)),
     }
@@ -546,7 +548,7 @@ fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
             ));
         }
     }
-    section(&mut out, style, &mut group, "Parameters", "Declared values", "Parameters");
+    section(&mut out, style, &mut group, "Parameters", "", "Parameters");
     out.push_str(&(style.parameters)(chain, style));
     out
 }

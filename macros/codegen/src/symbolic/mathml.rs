@@ -78,7 +78,12 @@ fn symbol(s: &Sym) -> String {
             let u = dotted(mi("u"), *dt);
             let body = match ds {
                 0 => format!("<msub>{u}{index}</msub>"),
-                n @ 1..=3 => format!("<msubsup>{u}{index}{}</msubsup>", mo(&"′".repeat(*n as usize))),
+                // Primes on the baseline: a math font's prime glyph is raised already (as a
+                // superscript it would be scaled down twice).
+                n @ 1..=3 => format!(
+                    "<mrow><msub>{u}{index}</msub><mo lspace=\"0\" rspace=\"0\">{}</mo></mrow>",
+                    ["′", "″", "‴"][*n as usize - 1]
+                ),
                 n => format!("<msubsup>{u}{index}{}</msubsup>", paren(mn(&n.to_string()))),
             };
             match at {
@@ -91,7 +96,8 @@ fn symbol(s: &Sym) -> String {
         Sym::Load(i) => sub(mi("f"), *i),
         Sym::FreqSq => format!("<msup>{}{}</msup>", mi("w"), mn("2")),
         Sym::ImagFreq => paren(format!("{}{}", mi("i"), mi("w"))),
-        Sym::Integral(i) => integral(*i, sub(mi("u"), *i)),
+        // Parenthesised: it is a factor among others, `ρ₂ A₂ (∫ u₂ ds) Ω₂²`.
+        Sym::Integral(i) => paren(integral(*i, sub(mi("u"), *i))),
         Sym::TipForce(i) => sub(mi("F"), *i),
         Sym::WaveNumberSq(i) => format!("<msubsup>{}{}{}</msubsup>", mi("k"), mn(&i.to_string()), mn("2")),
         Sym::StaticLoad(i) => sub(mi("g"), *i),
@@ -348,7 +354,7 @@ mod tests {
     fn spells_dots_primes_fractions_and_functions() {
         let u = Expr::sym(Sym::Field { field: Field::Axial, link: 2, ds: 1, dt: 2, at: At::Tip });
         let m = mathml(&u);
-        assert!(m.contains("<mo>¨</mo>") && m.contains("<mo>′</mo>") && m.contains("<mi>l</mi>"), "{m}");
+        assert!(m.contains("<mo>¨</mo>") && m.contains(">′</mo>") && m.contains("<mi>l</mi>"), "{m}");
         let f = mathml(&(p("a") * p("b + c").sin() / p("d")));
         assert!(f.starts_with("<mrow><mfrac>") && f.contains("<mi>sin</mi>"), "{f}");
         assert_eq!(mathml(&Expr::num(0.5)), "<mfrac><mn>1</mn><mn>2</mn></mfrac>");
