@@ -21,10 +21,6 @@ fn mn(s: &str) -> String {
     format!("<mn>{s}</mn>")
 }
 
-fn mo(s: &str) -> String {
-    format!("<mo>{s}</mo>")
-}
-
 fn sub(base: String, index: usize) -> String {
     format!("<msub>{base}{}</msub>", mn(&index.to_string()))
 }
@@ -338,11 +334,6 @@ pub fn mathml_equation(lhs: &Expr, rhs: &Expr) -> String {
         (LINE / 2, LINE / 2)
     };
     format!("<mrow>{}<mo>=</mo>{}</mrow>", render(lhs, ba), render(rhs, bb))
-}
-
-/// The width [`mathml_block`] measures `e` by.
-pub fn mathml_width(e: &Expr) -> usize {
-    width(e)
 }
 
 #[cfg(test)]
