@@ -32,11 +32,36 @@ pub struct Link {
     pub l: f64,
     /// Loss factor.
     pub eta: f64,
-    /// Each parameter's value as written, in the order `E, rho, A, l, eta` (`None` where a
-    /// default applies), for diagnostics on derived constants.
-    pub declared: [Option<syn::Expr>; 5],
+    /// Each parameter as declared, in the order `E`, `rho`, `A`, `l`, `eta` (`None` when not
+    /// given: only `eta`, which defaults to 0).
+    pub declared: [Option<Declared>; 5],
     /// The span of the link's parameter list.
     pub paren: Span,
+}
+
+/// One declared parameter value: its source text, and its tokens for diagnostics on what is
+/// derived from it.
+#[derive(Clone)]
+pub struct Declared {
+    /// The expression as written, e.g. `70e9` or `1.0 / 2.0`.
+    pub text: String,
+    /// `true` for a plain number literal, whose text is its value.
+    pub literal: bool,
+    /// The expression's tokens.
+    pub expr: syn::Expr,
+}
+
+impl Declared {
+    fn of(value: &syn::Expr) -> Self {
+        let text = quote::ToTokens::to_token_stream(value).to_string();
+        // Token spacing as a person writes it: `core::f64::consts::PI`, `(1.0 / 2.0)`, `-1`.
+        let text = text.replace(" :: ", "::").replace(":: ", "::").replace("( ", "(").replace(" )", ")");
+        let text = match text.strip_prefix("- ") {
+            Some(rest) => format!("-{rest}"),
+            None => text,
+        };
+        Declared { text, literal: matches!(value, syn::Expr::Lit(_)), expr: value.clone() }
+    }
 }
 
 /// A validated chain.
@@ -136,8 +161,8 @@ pub fn validate(decl: ChainDecl) -> syn::Result<Chain> {
 
 fn validate_link(decl: &LinkDecl, errors: &mut Errors) -> Link {
     let mut values: [Option<f64>; 5] = [None; 5];
-    let mut declared: [Option<syn::Expr>; 5] = Default::default();
     let mut given: [bool; 5] = [false; 5];
+    let mut declared: [Option<Declared>; 5] = Default::default();
     for p in &decl.params {
         let key = p.key.to_string();
         let Some(slot) = KEYS.iter().position(|(_, aliases)| aliases.contains(&key.as_str())) else {
@@ -153,7 +178,7 @@ fn validate_link(decl: &LinkDecl, errors: &mut Errors) -> Link {
             continue;
         }
         given[slot] = true;
-        declared[slot] = Some(p.value.clone());
+        declared[slot] = Some(Declared::of(&p.value));
         match evaluate(&p.value) {
             Ok(v) => {
                 let canonical = KEYS[slot].0;
@@ -218,7 +243,7 @@ pub fn non_finite_error(chain: &Chain, what: &str, params: &[(usize, Param)]) ->
     for &(i, p) in params {
         let link = &chain.links[i - 1];
         match &link.declared[slot(p)] {
-            Some(expr) => errors.push_spanned(expr, &message),
+            Some(declared) => errors.push_spanned(&declared.expr, &message),
             None => errors.push(link.paren, &message),
         }
     }
