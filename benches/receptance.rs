@@ -1,4 +1,4 @@
-//! The generated receptance of the seed's fixed rod against hand-written closed forms, in one
+//! The generated receptance of the paper's fixed rod against hand-written closed forms, in one
 //! run: `cargo bench --bench receptance`. The ratio of the medians is what the docs report.
 
 use divan::black_box;

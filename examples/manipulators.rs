@@ -1,4 +1,4 @@
-//! The seed's two- and three-link manipulators in the coupled model beside its decoupled one:
+//! The paper's two- and three-link manipulators in the coupled model beside its decoupled one:
 //! dynamic flexibility of the chain's tip, and the difference the joints make against elbow angle
 //! and rotation rate. `cargo run --release --example manipulators`; figures go to
 //! `target/manipulators/`.
@@ -17,7 +17,7 @@ use figure::{Panel, Scale, Series, figure, line_chart};
 use transflex::{Complex, Error, Link, Modes, Pose};
 
 transflex::chain! {
-    /// The seed's two-link manipulator.
+    /// The paper's two-link manipulator.
     pub struct TwoLink {
         base: fixed,
         link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),

@@ -1,7 +1,7 @@
-//! Reproduces the seed paper: the rod fixed at the origin and the free rod (natural frequencies
+//! Reproduces the paper: the rod fixed at the origin and the free rod (natural frequencies
 //! beside the closed forms, mode shapes, dynamic flexibility at several rotation rates), the
 //! two-link manipulator's derived equations, and the per-link dynamic flexibility of the two-
-//! and three-link manipulators in the seed's (decoupled) model.
+//! and three-link manipulators in the paper's (decoupled) model.
 //!
 //! `cargo run --release --example paper`; figures go to `target/paper/`.
 
@@ -19,7 +19,7 @@ use figure::{Panel, Scale, Series, figure, line_chart};
 use transflex::{Error, Link, Pose};
 
 transflex::chain! {
-    /// The seed's aluminium rod, pinned at the origin.
+    /// The paper's aluminium rod, pinned at the origin.
     pub struct FixedRod {
         base: fixed,
         link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
@@ -27,7 +27,7 @@ transflex::chain! {
 }
 
 transflex::chain! {
-    /// The seed's rod, free to slide along its rotating guide.
+    /// The paper's rod, free to slide along its rotating guide.
     pub struct FreeRod {
         base: free,
         link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
@@ -35,7 +35,7 @@ transflex::chain! {
 }
 
 transflex::chain! {
-    /// The seed's two-link manipulator.
+    /// The paper's two-link manipulator.
     pub struct TwoLink {
         base: fixed,
         link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
@@ -107,7 +107,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut written = Vec::new();
     let rod = "Rod: E = 70 GPa, ρ = 2700 kg/m³, A = 1·10⁻⁴ m², l = 1 m, η = 0 (undamped), \
                c = √(E/ρ) = 5092 m/s; Ω is the absolute rotation rate of the rod.";
-    // The seed's Fig. 5 and 6: the first three mode shapes (at rest; rotation leaves them unchanged).
+    // The paper's Fig. 5 and 6: the first three mode shapes (at rest; rotation leaves them unchanged).
     for (name, file, shape) in [
         ("fixed", "fig5_fixed_rod_modes.svg", FixedRod::new().modes::<3>(&Pose::at_rest())?),
         ("free", "fig6_free_rod_modes.svg", FreeRod::new().modes::<3>(&Pose::at_rest())?),
@@ -138,7 +138,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         written.push(path);
     }
 
-    // The seed's Fig. 7 and 8: |dynamic flexibility| against excitation frequency, with the relative
+    // The paper's Fig. 7 and 8: |dynamic flexibility| against excitation frequency, with the relative
     // change that rotation makes (the curves themselves coincide to the line width), and details
     // at the first resonance, where the transportation effect is visible.
     let free_rates = [0.0, 10.0, 25.0, 50.0, 75.0, 100.0];
@@ -246,8 +246,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     )?;
     written.push(path);
 
-    // Beyond the seed: the coupled chain, where joints transmit motion and force.
-    println!("\n=== Two-link manipulator, coupled chain against the seed's decoupled link 2 ===");
+    // Beyond the paper: the coupled chain, where joints transmit motion and force.
+    println!("\n=== Two-link manipulator, coupled chain against the paper's decoupled link 2 ===");
     compare::elbow_table(
         &|p, w| TwoLink::new().receptance(p, w),
         &|p, w| TwoLink::new().link_receptance(p, Link(1), w),

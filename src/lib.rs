@@ -1,10 +1,11 @@
 //! transflex derives, at compile time, the equations of the longitudinal vibrations of planar
 //! chains of elastic links in rotation (the transportation effect: centrifugal, Coriolis and
-//! Euler terms) and generates monomorphic, allocation-free solvers for them.
+//! Euler terms), after *Longitudinal vibrations of mechanical systems with the transportation
+//! effect*, and generates monomorphic, allocation-free solvers for them.
 //!
 //! ```
 //! transflex::chain! {
-//!     /// The seed's rod fixed at the origin.
+//!     /// The paper's rod fixed at the origin.
 //!     pub struct FixedRod {
 //!         base: fixed,
 //!         link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
@@ -15,8 +16,7 @@
 //! let rod = FixedRod::new();
 //! let pose = Pose::new([0.0], [1000.0]); // turning at 1000 rad/s
 //! let alpha = rod.receptance(&pose, 5000.0).unwrap(); // m/N
-//! let mut w = [0.0; 3];
-//! rod.natural_frequencies(&pose, &mut w).unwrap();
+//! let w: [f64; 3] = rod.natural_frequencies(&pose).unwrap();
 //! assert!((w[0] - 7935.34).abs() < 0.01);
 //! println!("{}", FixedRod::EQUATIONS);
 //! # let _ = alpha;
@@ -32,28 +32,37 @@
 //!   also spelled `ρ`), cross-section (m²), length (m), all finite and positive, and the optional
 //!   loss factor `eta` (also `η`, >= 0, default 0) used as the complex modulus `E (1 + i eta)`.
 //!   One or more links, base to tip. A link may be named (`link upper(...)`): the name becomes
-//!   the index constant `Name::UPPER`.
+//!   the constant `Name::UPPER`, a [`Link`].
 //! - Values are constant expressions: integer and float literals, unary `-`, `+ - * /`,
 //!   parentheses, the constants of `core::f64::consts` spelled with their path
 //!   (`core::f64::consts::PI / 4.0`), and `.sqrt()` / `.powi(n)`.
 //!
-//! Mistakes are compile errors on the offending token; see `docs/dsl.md`.
+//! Mistakes are compile errors on the offending token, and so is a derived constant (such as
+//! `E A`) that is not finite in `f64`; see `docs/dsl.md`.
 //!
 //! # What is generated
 //!
-//! For `struct Name` with `N` links: `Name::LINKS`, `Name::new()` (and `Default`), an index
+//! For `struct Name` with `N` links: `Name::LINKS`, `Name::new()` (and `Default`), a [`Link`]
 //! constant per named link, `Name::EQUATIONS` / `Name::EQUATIONS_LATEX` (every derived equation,
-//! then the parameters; also in the struct's documentation), and the solvers:
+//! then the parameters; rendered as mathematics in the struct's documentation), and the solvers.
+//! One argument order for all of them: the pose, then the frequency, then the link or the point
+//! ([`Point`], written `Name::UPPER.at(s)`):
 //!
-//! - the coupled chain, whose joints transmit motion and force: `receptance`,
-//!   `point_receptance`, `natural_frequencies`, `eigenvalues`, `mode_shape`, `growth_rates`,
-//!   `critical_speed`, `steady_state`;
-//! - the seed's decoupled model, per link (`link` from 0): `link_receptance`,
-//!   `link_point_receptance`, `link_natural_frequencies`, `link_mode_shape`, `link_growth_rates`,
-//!   `link_steady_state`.
+//! - the coupled chain, whose joints transmit motion and force: `receptance(pose, w)`,
+//!   `point_receptance(pose, w, at)`, `natural_frequencies::<M>(pose)`, `eigenvalues::<M>(pose)`,
+//!   `modes::<M>(pose)` (a [`Modes`]: eigenvalues and shapes computed once),
+//!   `mode_shape(pose, mode, at)`, `growth_rates(pose, out)`, `critical_speed(angles)`,
+//!   `steady_state(pose)` (a [`SteadyState`]);
+//! - the paper's decoupled model, each link an independent rod: `link_receptance(pose, link, w)`,
+//!   `link_point_receptance(pose, w, at)`, `link_natural_frequencies::<M>(pose, link)`,
+//!   `link_mode_shape(pose, mode, at)`, `link_growth_rates(pose, link, out)`,
+//!   `link_steady_state(pose, link)` (a [`LinkSteadyState`]).
 //!
-//! Every solver takes a frozen [`Pose`], returns a [`Result`] with an [`Error`] for bad input,
-//! never allocates and never panics. The model and its derivation are in `docs/model.md`.
+//! A chain of one link is its own rod: every solver of it takes the rod's path. `M` is at most
+//! [`MAX_MODES`], checked at compile time. Every solver takes a frozen [`Pose`], returns a
+//! [`Result`] with an [`Error`] for bad input or for a pose past the critical speed (all but
+//! `growth_rates`, which reports the divergence), never allocates and never panics. The model
+//! and its derivation are in `docs/model.md`.
 //!
 //! ```
 //! transflex::chain! {
@@ -67,13 +76,16 @@
 //! use transflex::{Complex, Pose};
 //! let arm = Arm::new();
 //! let pose = Pose::new([0.0, 1.0], [100.0, 0.0]); // elbow at 1 rad, turning rigidly
-//! let tip = arm.receptance(&pose, 2000.0).unwrap();
-//! let mut lambda = [Complex::new(0.0, 0.0); 3];
-//! arm.eigenvalues(&pose, &mut lambda).unwrap(); // i w: real parts ~0 in rigid rotation
-//! let critical = arm.critical_speed(&pose).unwrap();
+//! let tip = arm.point_receptance(&pose, 2000.0, Arm::FORE.at(0.6)).unwrap();
+//! let lambda: [Complex<f64>; 3] = arm.eigenvalues(&pose).unwrap(); // i w: real parts ~0 in rigid rotation
+//! assert!(lambda[0].re.abs() < 1e-6 * lambda[0].im);
+//! let modes = arm.modes::<3>(&pose).unwrap();
+//! let shape = modes.shape(0, Arm::UPPER.at(0.5)).unwrap();
+//! let critical = arm.critical_speed(&pose.angles).unwrap();
 //! let statics = arm.steady_state(&pose).unwrap();
-//! assert!(statics.root_force[Arm::UPPER] > statics.root_force[Arm::FORE]);
-//! # let _ = (tip, critical);
+//! let forces = statics.root_forces();
+//! assert!(forces[Arm::UPPER.index()] > forces[Arm::FORE.index()]);
+//! # let _ = (tip, shape, critical);
 //! ```
 #![no_std]
 #![deny(missing_docs)]

@@ -8,7 +8,7 @@ mod steady;
 use transflex::{Complex, Error, Link, Pose};
 
 transflex::chain! {
-    /// The seed's aluminium rod, pinned at the origin.
+    /// The paper's aluminium rod, pinned at the origin.
     pub struct FixedRod {
         base: fixed,
         link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
@@ -16,7 +16,7 @@ transflex::chain! {
 }
 
 transflex::chain! {
-    /// The seed's rod, free to slide along its guide.
+    /// The paper's rod, free to slide along its guide.
     pub struct FreeRod {
         base: free,
         link(E = 70e9, ρ = 2700.0, A = 1e-4, l = 1.0),
@@ -127,7 +127,7 @@ fn damped_receptance_uses_the_complex_modulus() {
 }
 
 #[test]
-fn the_seeds_tabulated_frequencies() {
+fn the_papers_tabulated_frequencies() {
     let w: [f64; 3] = FixedRod::new().natural_frequencies(&Pose::at_rest()).unwrap();
     for (got, want) in w.iter().zip([7998.10, 23994.31, 39990.52]) {
         assert!((got - want).abs() < 0.006, "{got} vs {want}");
@@ -206,7 +206,7 @@ fn the_free_rods_drift_mode_grows_at_the_rotation_rate() {
         assert_eq!(FreeRod::new().growth_rates(&Pose::new([0.0], [omega]), &mut rates), Ok(1));
         assert!((rates[0] - omega).abs() / omega < 1e-7, "{} vs {omega}", rates[0]);
     }
-    // At rest the drift is the seed's straight-line mode: zero rate, not a frequency.
+    // At rest the drift is the paper's straight-line mode: zero rate, not a frequency.
     assert_eq!(FreeRod::new().growth_rates(&Pose::at_rest(), &mut rates), Ok(1));
     assert!(rates[0].abs() < 1e-3);
     assert_eq!(FixedRod::new().growth_rates(&Pose::at_rest(), &mut rates), Ok(0));

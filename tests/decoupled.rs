@@ -1,4 +1,4 @@
-//! The seed's manipulators in its own (decoupled) model: every link an independent rod turning
+//! The paper's manipulators in its own (decoupled) model: every link an independent rod turning
 //! at its absolute rate, fixed at its joint; link 1 with the chain's base condition.
 
 #[path = "support/steady.rs"]

@@ -1,5 +1,5 @@
 //! Reviewed snapshots of what `chain!` generates: the pretty-printed expansion and the derived
-//! equations of the seed's fixed rod, free rod, two-link and three-link manipulators.
+//! equations of the paper's fixed rod, free rod, two-link and three-link manipulators.
 
 use proc_macro2::{Group, Literal, TokenStream, TokenTree};
 use quote::quote;
@@ -92,7 +92,7 @@ fn parameters_are_printed_as_declared() {
 
 fn fixed_rod() -> TokenStream {
     quote! {
-        /// The seed's rod fixed at the origin.
+        /// The paper's rod fixed at the origin.
         pub struct FixedRod {
             base: fixed,
             link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
@@ -102,7 +102,7 @@ fn fixed_rod() -> TokenStream {
 
 fn free_rod() -> TokenStream {
     quote! {
-        /// The seed's rod free to slide along its guide.
+        /// The paper's rod free to slide along its guide.
         pub struct FreeRod {
             base: free,
             link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),

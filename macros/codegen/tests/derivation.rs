@@ -264,16 +264,16 @@ fn global_axis_equations_are_the_axial_equation_projected() {
                 assert!((x - axial * theta.cos()).abs() < tol, "link {i}: X {x} vs {}", axial * theta.cos());
                 assert!((y - axial * theta.sin()).abs() < tol, "link {i}: Y {y} vs {}", axial * theta.sin());
 
-                // The seed's printed form (one Omega^2 u_X instead of two) fails the same check
+                // The paper's printed form (one Omega^2 u_X instead of two) fails the same check
                 // by far more than the tolerance: the check can tell them apart.
                 let omega_sq_ux = param(Param::Rho, i)
                     * param(Param::A, i)
                     * Expr::sym(Sym::Absolute { link: i, order: 1 }).pow(2)
                     * Expr::sym(Sym::Field { field: Field::GlobalX, link: i, ds: 0, dt: 0, at: At::S });
-                let seed_like = omega_sq_ux.eval(&value);
+                let papers_form = omega_sq_ux.eval(&value);
                 assert!(
-                    seed_like.abs() > 100.0 * tol,
-                    "link {i}: the Omega^2 u_X term {seed_like} is below {tol}"
+                    papers_form.abs() > 100.0 * tol,
+                    "link {i}: the Omega^2 u_X term {papers_form} is below {tol}"
                 );
             }
         }
