@@ -277,10 +277,7 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
         let static_load = factor_common(&simplify(&static_load));
 
         let base = if i == 1 { chain.base } else { Base::Fixed };
-        let base_condition = match base {
-            Base::Fixed => equation(field(i, 0, 0, At::Base), Expr::zero()),
-            Base::Free => equation(&ea * field(i, 1, 0, At::Base), Expr::zero()),
-        };
+        let base_condition = base.condition(i);
         let tip_force = Expr::sym(Sym::TipForce(i));
         let tip_condition = equation(&ea * field(i, 1, 0, At::Tip), tip_force.clone());
         let ends = [

@@ -6,15 +6,39 @@ use syn::{Attribute, Ident, Visibility};
 
 use crate::ast::{ChainDecl, LinkDecl};
 use crate::consteval::evaluate;
-use crate::symbolic::Param;
+use crate::symbolic::{At, Expr, Param};
+use crate::symbols::{Equation, equation, field, param};
 
-/// How the chain's first link is held at the origin.
+/// How the chain's first link is held at the origin. Everything downstream (the derived boundary
+/// functionals, and through them the runtime's spectral counts and drift checks) follows from
+/// [`Base::condition`]: a new kind of base is a variant, its keyword and its condition here.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Base {
     /// `u_1(0) = 0`.
     Fixed,
     /// `E_1 A_1 u_1'(0) = 0`: sliding along its rotating guide.
     Free,
+}
+
+impl Base {
+    /// Every kind with its keyword in the DSL.
+    pub const KINDS: [(Base, &'static str); 2] = [(Base::Fixed, "fixed"), (Base::Free, "free")];
+
+    /// The keyword of this kind.
+    pub fn keyword(self) -> &'static str {
+        Base::KINDS.iter().find(|(b, _)| *b == self).map_or("", |(_, k)| k)
+    }
+
+    /// The condition at the base `s = 0` of link `link` (from 1) held this way.
+    pub fn condition(self, link: usize) -> Equation {
+        match self {
+            Base::Fixed => equation(field(link, 0, 0, At::Base), Expr::zero()),
+            Base::Free => equation(
+                param(Param::E, link) * param(Param::A, link) * field(link, 1, 0, At::Base),
+                Expr::zero(),
+            ),
+        }
+    }
 }
 
 /// One validated link.
@@ -116,13 +140,14 @@ pub fn validate(decl: ChainDecl) -> syn::Result<Chain> {
             for extra in rest {
                 errors.push(extra.keyword.span(), "duplicate `base`: a chain has one base condition");
             }
-            match first.kind.to_string().as_str() {
-                "fixed" => Base::Fixed,
-                "free" => Base::Free,
-                other => {
+            let word = first.kind.to_string();
+            match Base::KINDS.iter().find(|(_, k)| *k == word) {
+                Some((base, _)) => *base,
+                None => {
+                    let expected: Vec<String> = Base::KINDS.iter().map(|(_, k)| format!("`{k}`")).collect();
                     errors.push(
                         first.kind.span(),
-                        format!("unknown base kind `{other}`; expected `fixed` or `free`"),
+                        format!("unknown base kind `{word}`; expected {}", expected.join(" or ")),
                     );
                     Base::Fixed
                 }

@@ -3,7 +3,7 @@
 //! `Name::EQUATIONS_LATEX` hold; the MathML page is the generated struct's documentation.
 
 use crate::derive::Derivation;
-use crate::model::{Base, Chain, Declared, Link};
+use crate::model::{Chain, Declared, Link};
 use crate::symbolic::mathml::{self, LINE, dotted, escape};
 use crate::symbolic::{At, Expr, Matrix, Param, Sym, latex, unicode};
 use crate::symbols::{Equation, field, param};
@@ -347,10 +347,7 @@ fn section(out: &mut String, style: &Style, last: &mut String, group: &str, titl
 fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
     let f = style.expr;
     let n = chain.links.len();
-    let base = match chain.base {
-        Base::Fixed => "fixed",
-        Base::Free => "free",
-    };
+    let base = chain.base.keyword();
     let mut out = String::new();
     let mut group = String::new();
     out.push_str(&(style.title)(&format!(
@@ -519,16 +516,13 @@ fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
             };
             out.push_str(&(style.labelled)(&label, complex_modulus(eq(style, e), chain, style)));
         }
-        for k in 1..=n {
-            let compatibility = Equation { lhs: field(k, 0, 0, At::Base), rhs: Expr::zero() };
-            let joint = if k == 1 {
+        for l in &d.links {
+            let joint = if l.index == 1 {
                 "base condition, link 1".to_string()
             } else {
-                format!("compatibility at joint {k}")
+                format!("compatibility at joint {}", l.index)
             };
-            if k > 1 || chain.base == Base::Fixed {
-                out.push_str(&(style.labelled)(&joint, eq(style, &compatibility)));
-            }
+            out.push_str(&(style.labelled)(&joint, eq(style, &l.boundary[0])));
         }
         section(&mut out, style, &mut group, "Coupled chain", "Steady state", "Coupled chain: steady state");
         out.push_str(&(style.note)(
