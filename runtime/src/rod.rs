@@ -189,7 +189,10 @@ fn diverging<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> usize {
 /// `Err(PastCriticalSpeed)` where an elastic mode diverges: the one stability test of the rod
 /// solvers.
 pub(crate) fn check_stable<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<(), Error> {
-    if diverging::<N, R>(pose) == 0 {
+    // Below `k l = pi / 2` at `w = 0` no end condition lets a mode diverge (the lowest is the
+    // fixed-free rod's): no trigonometry on the poses a machine runs at.
+    let kl_sq = R::wave_number_sq(pose, 0.0) * R::LENGTH * R::LENGTH;
+    if kl_sq < 0.25 * PI * PI || diverging::<N, R>(pose) == 0 {
         return Ok(());
     }
     Err(Error::PastCriticalSpeed {
