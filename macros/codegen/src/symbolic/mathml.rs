@@ -6,7 +6,7 @@
 //! `<mtable>`, each continuation row starting with its sign.
 
 use super::expr::{At, Expr, Field, Node, Param, Sym};
-use super::print::{base_of, plain_number, term_rank};
+use super::print::{fraction_parts, plain_number, term_rank};
 
 /// The width of a displayed line, in characters: what the rustdoc page shows without scrolling.
 pub const LINE: usize = 96;
@@ -188,28 +188,24 @@ fn factor(e: &Expr, budget: usize) -> String {
     }
 }
 
+/// A monomial without sign, as a fraction where it has a denominator.
 fn monomial(c: f64, m: &Expr, budget: usize) -> String {
-    let mut factors = match m.node() {
-        Node::Mul(f) => f.clone(),
-        _ if *m == Expr::one() => vec![],
-        _ => vec![m.clone()],
-    };
-    factors.sort_by(|a, b| base_of(a).cmp(base_of(b)));
+    let (top, bottom) = fraction_parts(m);
     let mut num = Vec::new();
-    let mut den = Vec::new();
-    if c != 1.0 || factors.is_empty() {
+    if c != 1.0 || (top.is_empty() && bottom.is_empty()) {
         num.push(number(c));
     }
-    for f in factors {
-        match f.node() {
-            Node::Pow(b, e) if *e < 0 => den.push(if *e == -1 {
+    num.extend(top.iter().map(|f| factor(f, budget)));
+    let den: Vec<String> = bottom
+        .iter()
+        .map(|(b, e)| {
+            if *e == 1 {
                 factor(b, budget)
             } else {
-                format!("<msup><mrow>{}</mrow>{}</msup>", factor(b, budget), mn(&(-e).to_string()))
-            }),
-            _ => num.push(factor(&f, budget)),
-        }
-    }
+                format!("<msup><mrow>{}</mrow>{}</msup>", factor(b, budget), mn(&e.to_string()))
+            }
+        })
+        .collect();
     let top = if num.is_empty() { mn("1") } else { num.join(TIMES) };
     if den.is_empty() {
         top

@@ -227,7 +227,7 @@ fn factor<N: Notation>(n: &N, e: &Expr) -> String {
 
 /// The base of a factor (`x` for `x^n`): factors are shown in the order of their bases, so that
 /// `ρ₁ A₁ Ω₁² u₁` reads parameters, then rates, then fields.
-pub(crate) fn base_of(e: &Expr) -> &Expr {
+fn base_of(e: &Expr) -> &Expr {
     match e.node() {
         Node::Pow(b, _) => b,
         _ => e,
@@ -247,8 +247,10 @@ pub(crate) fn term_rank(t: &Expr) -> (std::cmp::Reverse<u8>, std::cmp::Reverse<u
     (std::cmp::Reverse(best.0), std::cmp::Reverse(best.1))
 }
 
-/// A monomial without sign: numerator factors over denominator factors.
-fn monomial<N: Notation>(n: &N, c: f64, m: &Expr) -> String {
+/// The factors of a monomial `m` in display order (by base), split into the numerator's and
+/// the denominator's, each of the latter with its exponent made positive. Every printer writes
+/// a monomial from these.
+pub(crate) fn fraction_parts(m: &Expr) -> (Vec<Expr>, Vec<(Expr, i32)>) {
     let mut factors = match m.node() {
         Node::Mul(f) => f.clone(),
         _ if *m == Expr::one() => vec![],
@@ -257,17 +259,25 @@ fn monomial<N: Notation>(n: &N, c: f64, m: &Expr) -> String {
     factors.sort_by(|a, b| base_of(a).cmp(base_of(b)));
     let mut num = Vec::new();
     let mut den = Vec::new();
-    if c != 1.0 || factors.is_empty() {
-        num.push(n.number(c));
-    }
     for f in factors {
         match f.node() {
-            Node::Pow(b, e) if *e < 0 => {
-                den.push(if *e == -1 { factor(n, b) } else { n.power(factor(n, b), -e) })
-            }
-            _ => num.push(factor(n, &f)),
+            Node::Pow(b, e) if *e < 0 => den.push((b.clone(), -e)),
+            _ => num.push(f),
         }
     }
+    (num, den)
+}
+
+/// A monomial without sign: numerator factors over denominator factors.
+fn monomial<N: Notation>(n: &N, c: f64, m: &Expr) -> String {
+    let (top, bottom) = fraction_parts(m);
+    let mut num = Vec::new();
+    if c != 1.0 || (top.is_empty() && bottom.is_empty()) {
+        num.push(n.number(c));
+    }
+    num.extend(top.iter().map(|f| factor(n, f)));
+    let den: Vec<String> =
+        bottom.iter().map(|(b, e)| if *e == 1 { factor(n, b) } else { n.power(factor(n, b), *e) }).collect();
     let top = if num.is_empty() { "1".to_string() } else { num.join(N::TIMES) };
     if den.is_empty() { top } else { n.fraction(top, den.join(N::TIMES)) }
 }
