@@ -10,8 +10,7 @@
 use core::fmt;
 
 use crate::basis::{Scalar, cubic, particular};
-use crate::error::finite;
-use crate::{Error, Point};
+use crate::{Error, Link, Point};
 
 /// The static axial state of one link: displacement and axial force along it.
 #[derive(Clone, Copy, PartialEq)]
@@ -39,12 +38,7 @@ impl LinkSteadyState {
     }
 
     fn check(&self, s: f64) -> Result<f64, Error> {
-        let s = finite(s, "s")?;
-        if (0.0..=self.length).contains(&s) {
-            Ok(s)
-        } else {
-            Err(Error::PositionOutsideLink { s, length: self.length })
-        }
+        Link(0).at(s).check(&[self.length]).map(|(_, s)| s)
     }
 
     /// Axial displacement of the tip relative to the link's joint, `u(l)`, m (the elongation).
