@@ -1,0 +1,12 @@
+//! Flash probe: the two-link coupled receptance.
+#![no_std]
+#![no_main]
+
+#[allow(unused_imports)]
+use core::hint::black_box;
+#[allow(unused_imports)]
+use transflex_firmware::{FREQUENCIES, THREE_POSES, TWO_POSES, ThreeLink, TwoLink};
+
+transflex_firmware::flash_probe!(|| TwoLink::new()
+    .receptance(black_box(&TWO_POSES[0]), black_box(FREQUENCIES[1]))
+    .map(|a| a.re));

@@ -1,0 +1,76 @@
+// The chains, poses and frequencies the firmware solves, and the values it prints: included by
+// the firmware (`src/lib.rs`) and by the host's comparison (`tests/firmware.rs`), so that both
+// compute the same list with the same code.
+
+transflex::chain! {
+    /// The paper's two-link arm: aluminium, 1.0 m and 0.6 m, pinned at the origin.
+    pub struct TwoLink {
+        base: fixed,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        link fore(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
+    }
+}
+
+transflex::chain! {
+    /// A three-link arm: aluminium upper and fore links (the upper one damped), a steel hand.
+    pub struct ThreeLink {
+        base: fixed,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, eta = 0.002),
+        link fore(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7),
+        link hand(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3),
+    }
+}
+
+/// Excitation frequencies of the receptances, rad/s (none near a resonance).
+pub const FREQUENCIES: [f64; 3] = [500.0, 3000.0, 12_000.0];
+
+/// The two-link arm turning rigidly with its elbow at 60 degrees, and with relative rates and
+/// accelerations.
+pub const TWO_POSES: [transflex::Pose<2>; 2] = [
+    transflex::Pose::new([0.0, core::f64::consts::FRAC_PI_3], [100.0, 0.0]),
+    transflex::Pose::new([0.3, -0.7], [50.0, 30.0]).with_accelerations([200.0, -100.0]),
+];
+
+/// The three-link arm, likewise.
+pub const THREE_POSES: [transflex::Pose<3>; 2] = [
+    transflex::Pose::new([0.0, core::f64::consts::FRAC_PI_3, -core::f64::consts::FRAC_PI_4], [100.0, 0.0, 0.0]),
+    transflex::Pose::new([0.2, 1.0, -0.7], [60.0, 20.0, -30.0]).with_accelerations([100.0, 0.0, 50.0]),
+];
+
+/// Every value the firmware prints, in order, as `(quantity, value)`: receptances (real and
+/// imaginary parts) at every pose and frequency, the first three natural frequencies and the
+/// steady state (tip displacement and root force of every link) at the first pose.
+pub fn values(out: &mut impl FnMut(&'static str, f64)) -> Result<(), transflex::Error> {
+    let (two, three) = (TwoLink::new(), ThreeLink::new());
+    for pose in &TWO_POSES {
+        for w in FREQUENCIES {
+            let alpha = two.receptance(pose, w)?;
+            out("two.receptance.re", alpha.re);
+            out("two.receptance.im", alpha.im);
+        }
+    }
+    for pose in &THREE_POSES {
+        for w in FREQUENCIES {
+            let alpha = three.receptance(pose, w)?;
+            out("three.receptance.re", alpha.re);
+            out("three.receptance.im", alpha.im);
+        }
+    }
+    for w in two.natural_frequencies::<3>(&TWO_POSES[0])? {
+        out("two.natural_frequency", w);
+    }
+    for w in three.natural_frequencies::<3>(&THREE_POSES[0])? {
+        out("three.natural_frequency", w);
+    }
+    let statics = two.steady_state(&TWO_POSES[0])?;
+    for (u, f) in statics.tip_displacements().into_iter().zip(statics.root_forces()) {
+        out("two.steady_state.tip_displacement", u);
+        out("two.steady_state.root_force", f);
+    }
+    let statics = three.steady_state(&THREE_POSES[0])?;
+    for (u, f) in statics.tip_displacements().into_iter().zip(statics.root_forces()) {
+        out("three.steady_state.tip_displacement", u);
+        out("three.steady_state.root_force", f);
+    }
+    Ok(())
+}
