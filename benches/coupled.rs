@@ -167,3 +167,20 @@ mod mode_shapes_2_links {
         b.bench_local(|| Two::new().receptance(black_box(&pose), black_box(W)));
     }
 }
+
+/// The coupled steady state (one solve at w = 0, no spectral scan) against one receptance.
+mod steady_state {
+    use super::*;
+
+    #[divan::bench]
+    fn exact_2_links(b: divan::Bencher) {
+        let pose = Pose::new([0.2, 1.0], [100.0, 50.0]);
+        b.bench_local(|| Two::new().steady_state(black_box(&pose)).map(|s| s.root_forces()[0]));
+    }
+
+    #[divan::bench]
+    fn exact_3_links(b: divan::Bencher) {
+        let pose = Pose::new([0.2, 1.0, -0.7], [100.0, 50.0, -30.0]);
+        b.bench_local(|| Three::new().steady_state(black_box(&pose)).map(|s| s.root_forces()[0]));
+    }
+}

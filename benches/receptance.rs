@@ -97,3 +97,30 @@ fn generated_first_ten_frequencies(bencher: divan::Bencher) {
     let pose = Pose::new([0.0], [1000.0]);
     bencher.bench_local(|| rod.natural_frequencies::<10>(black_box(&pose)).unwrap_or_default());
 }
+
+/// The rod's steady state (a closed form: one 2x2 solve on the exact basis) against one
+/// receptance evaluation of the same rod.
+mod steady_state {
+    use super::*;
+
+    #[divan::bench]
+    fn generated_steady_state(bencher: divan::Bencher) {
+        let pose = Pose::new([0.0], [1000.0]);
+        bencher.bench_local(|| FixedRod::new().steady_state(black_box(&pose)).map(|s| s.root_forces()[0]));
+    }
+
+    #[divan::bench]
+    fn generated_one_receptance(bencher: divan::Bencher) {
+        let pose = Pose::new([0.0], [1000.0]);
+        bencher.bench_local(|| FixedRod::new().receptance(black_box(&pose), black_box(3000.0)));
+    }
+
+    /// `E A (1 / cos(beta l) - 1)`, the closed form of the root force.
+    #[divan::bench]
+    fn closed_form_root_force(bencher: divan::Bencher) {
+        bencher.bench_local(|| {
+            let beta = black_box(1000.0) * (RHO / E).sqrt();
+            E * A * (1.0 / (beta * L).cos() - 1.0)
+        });
+    }
+}

@@ -353,11 +353,16 @@ pub fn steady_state<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<LinkSte
     let (a, b) = if rhs == [0.0, 0.0] {
         (0.0, 0.0)
     } else {
-        let [a, b] = solve(boundary_rows::<N, R, f64>(z, tip, 1.0), rhs).ok_or(Error::PastCriticalSpeed {
-            rate: R::absolute_rate(pose).abs(),
-            critical: divergence_speed::<N, R>(&pose.angles)?,
-        })?;
-        (a, b)
+        match solve(boundary_rows::<N, R, f64>(z, tip, 1.0), rhs) {
+            Some([a, b]) => (a, b),
+            // Singular only at the critical speed itself (the count is 0 just below it).
+            None => {
+                return Err(Error::PastCriticalSpeed {
+                    rate: R::absolute_rate(pose).abs(),
+                    critical: divergence_speed::<N, R>(&pose.angles)?,
+                });
+            }
+        }
     };
     Ok(LinkSteadyState { z, a, b, uniform: 0.0, linear: -g, length: l, axial_stiffness: R::AXIAL_STIFFNESS })
 }
