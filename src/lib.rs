@@ -45,8 +45,8 @@
 //! For `struct Name` with `N` links: `Name::LINKS`, `Name::new()` (and `Default`), a [`Link`]
 //! constant per named link, `Name::EQUATIONS` / `Name::EQUATIONS_LATEX` (every derived equation,
 //! then the parameters; rendered as mathematics in the struct's documentation), and the solvers.
-//! One argument order for all of them: the pose, then the frequency, then the link or the point
-//! ([`Point`], written `Name::UPPER.at(s)`):
+//! One argument order for all of them: the pose first; then, where they apply, the link, the
+//! frequency, the mode and the point ([`Point`], written `Name::UPPER.at(s)`):
 //!
 //! - the coupled chain, whose joints transmit motion and force: `receptance(pose, w)`,
 //!   `point_receptance(pose, w, at)`, `natural_frequencies::<M>(pose)`, `eigenvalues::<M>(pose)`,
@@ -59,7 +59,7 @@
 //!   `link_steady_state(pose, link)` (a [`LinkSteadyState`]).
 //!
 //! A chain of one link is its own rod: every solver of it takes the rod's path. `M` is at most
-//! [`MAX_MODES`], checked at compile time. Every solver takes a frozen [`Pose`], returns a
+//! [`MAX_MODES`], checked when the call is built. Every solver takes a frozen [`Pose`], returns a
 //! [`Result`] with an [`Error`] for bad input or for a pose past the critical speed (all but
 //! `growth_rates`, which reports the divergence), never allocates and never panics. The model
 //! and its derivation are in `docs/model.md`.

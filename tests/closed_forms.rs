@@ -195,6 +195,21 @@ fn past_the_critical_speed_the_first_mode_becomes_a_growth_rate() {
     refused(rod.link_natural_frequencies::<2>(&pose, Link(0)).map(drop));
     refused(rod.link_steady_state(&pose, Link(0)).map(drop));
     assert!((rod.critical_speed(&[0.3]).unwrap() - critical).abs() < TOL * critical);
+    // At and next to it every solver says the same: the first mode is reported (not dropped)
+    // while its frequency is above the neutral threshold, and refused with it.
+    let solvers_critical = rod.critical_speed(&[0.0]).unwrap();
+    for f in [1.0 - 1e-9, 1.0 - 1e-12, 1.0 - 1e-13, 1.0, 1.0 + 1e-13] {
+        let pose = Pose::new([0.0], [f * solvers_critical]);
+        let w = rod.natural_frequencies::<2>(&pose);
+        let (r, st) = (rod.receptance(&pose, 100.0).err(), rod.steady_state(&pose).err());
+        assert_eq!((w.is_err(), r.is_some(), st.is_some()), (w.is_err(), w.is_err(), w.is_err()), "{f}");
+        if let Ok(w) = w {
+            assert!(w[0] < 1e-3 * critical, "{f}: the first mode was dropped: {w:?}");
+        }
+        if f <= 1.0 - 1e-9 || f >= 1.0 {
+            assert_eq!(w.is_err(), f >= 1.0, "{f}: {w:?}");
+        }
+    }
     // Below it there is none.
     assert_eq!(FixedRod::new().growth_rates(&Pose::new([0.0], [0.99 * critical]), &mut rates), Ok(0));
 }
@@ -300,6 +315,7 @@ fn steady_state_matches_the_closed_form_at_every_rate_and_diverges_at_the_critic
     let rest = FreeRod::new().steady_state(&Pose::at_rest()).unwrap();
     assert_eq!((rest.tip_displacements()[0], rest.root_forces()[0]), (0.0, 0.0));
     // What Debug shows is what the user can read.
+    assert_eq!(format!("{:?}", FixedRod::new()), "FixedRod");
     let shown = format!("{:?}", FixedRod::new().steady_state(&Pose::new([0.0], [100.0])).unwrap());
     assert!(
         shown.starts_with("SteadyState { tip_displacements: [") && shown.contains("root_forces"),

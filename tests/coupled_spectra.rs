@@ -352,3 +352,51 @@ fn every_solver_agrees_on_whether_a_pose_is_past_the_critical_speed() {
     eprintln!("stability verdicts: {} poses below, {} past the critical speed", counts[0], counts[1]);
     assert!(counts[0] > 8 && counts[1] > 8);
 }
+
+/// At and next to the critical speed every solver says the same, to the last bits of the rate;
+/// far past it (or at absurd rates) the refusal is as quick as just past it; a frequency or rate
+/// too large for `f64` is an error, not a resonance.
+#[test]
+fn solvers_agree_at_the_critical_speed_and_far_past_it() {
+    for angles in [[0.0, 0.0], [0.0, 1.0]] {
+        let critical = EqualPair::new().critical_speed(&angles).unwrap();
+        for f in [1.0 - 1e-6, 1.0 - 1e-9, 1.0 - 1e-12, 1.0 - 1e-14, 1.0, 1.0 + 1e-12, 1.0 + 1e-6] {
+            let pose = Pose::rigid(angles, f * critical);
+            let verdicts = [
+                EqualPair::new().receptance(&pose, 700.0).err(),
+                EqualPair::new().natural_frequencies::<2>(&pose).err(),
+                EqualPair::new().modes::<2>(&pose).err(),
+                EqualPair::new().steady_state(&pose).err(),
+            ];
+            let first = verdicts[0];
+            assert!(
+                matches!(first, None | Some(Error::PastCriticalSpeed { .. })),
+                "{angles:?} at {f}: {first:?}"
+            );
+            for v in verdicts {
+                assert_eq!(v.is_some(), first.is_some(), "{angles:?} at {f}: {verdicts:?}");
+            }
+            if f >= 1.0 {
+                assert!(first.is_some(), "{angles:?}: answered at {f} of the critical speed");
+            }
+            if f <= 1.0 - 1e-9 {
+                assert!(first.is_none(), "{angles:?}: refused at {f} of the critical speed");
+            }
+        }
+        for rate in [1e6, 1e12, 1e300] {
+            assert!(matches!(
+                EqualPair::new().receptance(&Pose::rigid(angles, rate), 700.0),
+                Err(Error::PastCriticalSpeed { .. })
+            ));
+        }
+    }
+    assert!(matches!(
+        EqualPair::new().receptance(&Pose::rigid([0.0, 1.0], 10.0), 1e300),
+        Err(Error::NonFinite { .. })
+    ));
+    // A free base under an angular acceleration alone: the outer link's tangential inertia
+    // pushes the base along its guide.
+    let pushed =
+        FreePair::new().steady_state(&Pose::new([0.0, 1.0], [0.0, 0.0]).with_accelerations([1.0, 0.0]));
+    assert_eq!(pushed, Err(Error::FreeBaseDrift { link: 0, rate: 0.0 }));
+}

@@ -21,7 +21,7 @@
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 
 use crate::basis::{Scalar, cubic, float, integrals, particular};
-use crate::error::check_frequency;
+use crate::error::{OVERFLOW, check_frequency, finite};
 use crate::linalg::solve;
 use crate::modes::{LinkField, MAX_MODES, Modes, normalise};
 use crate::rod::{self, Rod, end_is_free};
@@ -198,6 +198,9 @@ where
     let co = Ch::coefficients(pose);
     check_stable::<N, D, Ch>(pose, &co)?;
     let sys = assemble::<N, D, Ch>(&co, Complex::new(w, 0.0), true);
+    for z in &sys.z {
+        finite(z.re, OVERFLOW)?;
+    }
     let x = solve(sys.m, sys.rhs).ok_or(Error::AtResonance { w })?;
     Ok((Fields::from_solution(&sys, &x), co))
 }
@@ -352,7 +355,7 @@ pub fn eigenvalues<const N: usize, const D: usize, const M: usize, Ch: Coupled<N
 where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {
-    const { assert!(M <= MAX_MODES, "at most MAX_MODES modes are resolved per call") };
+    const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
     if N == 1 {
         let w = rod::natural_frequencies::<N, M, Ch::FirstLink>(pose)?;
         return Ok(w.map(|w| Complex::new(0.0, w)));
@@ -451,7 +454,7 @@ pub fn modes<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
 where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {
-    const { assert!(M <= MAX_MODES, "at most MAX_MODES modes are resolved per call") };
+    const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
     if N == 1 {
         let found = rod::modes::<N, M, Ch::FirstLink>(pose)?;
         return Ok(Modes {
@@ -553,29 +556,61 @@ where
     let size = largest(absolute_rates(pose))
         .max(float::sqrt(largest(absolute_rates(&Pose { rates: pose.accelerations, ..*pose }))));
     let bound = divergence_bound::<N, Ch>();
-    if size < bound {
+    // Clear of the bound nothing diverges and the lowest frequency stays clear of zero.
+    if size < 0.99 * bound {
         return Ok(());
     }
     let det_at = |t: f64| static_determinant::<N, D, Ch>(&Ch::coefficients(&scaled(pose, t)));
-    let (start, step) = (0.99 * bound / size, 0.5 * bound / size);
-    let steps = float::ceil((1.0 - start) / step) as usize;
-    let mut previous = det_at(start);
-    let mut crossings = 0;
-    for i in 1..=steps {
-        let current =
-            if i == steps { static_determinant::<N, D, Ch>(co) } else { det_at(start + i as f64 * step) };
-        if current == 0.0 || current.signum() != previous.signum() {
-            crossings += 1;
+    let step = 0.5 * bound / size;
+    let mut t = 0.98 * bound / size;
+    let mut previous = det_at(t);
+    // Up to the first crossing only: a pose far past the critical speed costs no more samples
+    // than one just past it.
+    let crossed = loop {
+        t = (t + step).min(1.0);
+        let current = if t >= 1.0 { static_determinant::<N, D, Ch>(co) } else { det_at(t) };
+        if !current.is_finite() || current == 0.0 || current.signum() != previous.signum() {
+            break true;
+        }
+        if t >= 1.0 {
+            break false;
         }
         previous = current;
-    }
-    if crossings == 0 {
+    };
+    if !crossed && !near_zero_frequency::<N, D, Ch>(co) {
         return Ok(());
     }
     Err(Error::PastCriticalSpeed {
         rate: largest(absolute_rates(pose)),
         critical: divergence_speed::<N, D, Ch>(&pose.angles).unwrap_or(f64::NAN),
     })
+}
+
+/// A free vibration this close to `w = 0`, as a fraction of the spectral scale, counts as
+/// having reached zero: the pose is at the critical speed (to about `1e-10` of it in rate). The
+/// complex search, which keeps `AXIS_MARGIN` (a hundredth of this) off the axis, does not
+/// resolve zeros so close to its edge.
+const NEAR_ZERO: f64 = 1e-5;
+
+/// Whether a free vibration lies within [`NEAR_ZERO`] of the spectral scale from `w = 0`.
+fn near_zero_frequency<const N: usize, const D: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> bool
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let delta = NEAR_ZERO * spectral_scale::<N, Ch>(co);
+    let det = |w: Complex<f64>| determinant::<N, D, Ch>(co, w);
+    let mut zeros = [Complex::new(0.0, 0.0); 4];
+    // Off-centre edges, so that no edge runs through w = 0.
+    !matches!(
+        zeros_in(
+            &det,
+            (-0.97 * delta, 1.03 * delta),
+            (-1.01 * delta, 0.99 * delta),
+            0.25 * delta,
+            &mut zeros
+        ),
+        Ok(0)
+    )
 }
 
 /// `Omega_k = omega_1 + ... + omega_k`.
@@ -632,8 +667,8 @@ where
 /// rigid acceleration of each link's base, the outer links' inertia at every joint), no tip load:
 /// `U_k(s) = a_k C(s) + b_k S(s) + (G_k + h0_k) D(s) + h1_k E(s)`.
 ///
-/// An error where no steady state exists: a free base drifts while any link turns
-/// (`Error::FreeBaseDrift`, naming the first turning link); past a critical speed an elastic mode
+/// An error where no steady state exists: a free base drifts while any link turns or accelerates
+/// (`Error::FreeBaseDrift`, naming the first such link); past a critical speed an elastic mode
 /// diverges (`Error::PastCriticalSpeed`).
 pub fn steady_state<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
@@ -648,8 +683,10 @@ where
     pose.check()?;
     let slides = base_slides::<N, Ch>();
     if slides {
+        // The outer links' centrifugal and tangential inertia pushes the base along its guide.
         let rates = absolute_rates(pose);
-        if let Some(link) = rates.iter().position(|r| *r != 0.0) {
+        let accelerations = absolute_rates(&Pose { rates: pose.accelerations, ..*pose });
+        if let Some(link) = (0..N).find(|&k| rates[k] != 0.0 || accelerations[k] != 0.0) {
             return Err(Error::FreeBaseDrift { link, rate: rates[link] });
         }
     }

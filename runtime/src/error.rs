@@ -4,7 +4,7 @@ use core::fmt;
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum Error {
-    /// An input was NaN or infinite.
+    /// An input was NaN or infinite, or so large that the wave number it makes overflows.
     NonFinite {
         /// Which input.
         what: &'static str,
@@ -52,13 +52,13 @@ pub enum Error {
         /// diverges, rad/s (`pi c / (2 l)` for one fixed-base rod, `pi c / l` for a free one).
         critical: f64,
     },
-    /// A chain whose base is free to slide along its rotating guide drifts outward while any
-    /// link turns (or the outer links load the guide): there is no steady state.
+    /// A chain whose base is free to slide along its rotating guide drifts along it while any
+    /// link turns or accelerates (the links' inertia loads the guide): there is no steady state.
     FreeBaseDrift {
-        /// The first link (from 0 at the base) whose absolute rotation rate is not zero.
+        /// The first link (from 0 at the base) whose absolute rotation rate or angular
+        /// acceleration is not zero.
         link: usize,
-        /// That link's absolute rotation rate `Omega`, rad/s (0 when only accelerations load
-        /// the guide).
+        /// That link's absolute rotation rate `Omega`, rad/s (0 where it only accelerates).
         rate: f64,
     },
     /// The eigenvalue search did not converge (it would take a non-finite or absurd parameter).
@@ -91,7 +91,7 @@ impl fmt::Display for Error {
             ),
             Error::FreeBaseDrift { link, rate } => write!(
                 f,
-                "a free base drifts along its guide while link {link} turns at {rate} rad/s: there is no steady state"
+                "a free base drifts along its guide while link {link} turns (at {rate} rad/s) or accelerates: there is no steady state"
             ),
             Error::NoConvergence => write!(f, "the eigenvalue search did not converge"),
         }
@@ -105,6 +105,9 @@ impl std::error::Error for Error {}
 pub(crate) fn finite(x: f64, what: &'static str) -> Result<f64, Error> {
     if x.is_finite() { Ok(x) } else { Err(Error::NonFinite { what }) }
 }
+
+/// What [`Error::NonFinite`] names when the inputs are finite but the wave number they make is not.
+pub(crate) const OVERFLOW: &str = "k^2 = rho (w^2 + Omega^2) / E (w or a rate so large that it overflows)";
 
 /// The excitation frequency `w`, rad/s: finite and `>= 0`.
 pub(crate) fn check_frequency(w: f64) -> Result<f64, Error> {

@@ -7,7 +7,7 @@ use crate::basis::{Scalar, particular};
 use crate::{Complex, Error, Point};
 
 /// The most modes one search resolves, for every chain: `Modes<N, M>` and the spectra
-/// `natural_frequencies::<M>` / `eigenvalues::<M>` take `M <= MAX_MODES`, checked at compile time.
+/// `natural_frequencies::<M>` / `eigenvalues::<M>` take `M <= MAX_MODES`, checked when the call is built (`cargo build`).
 pub const MAX_MODES: usize = 88;
 
 /// One link's field in one mode: `U(s) = a C(s) + b S(s) + g D(s)` on the exact basis.

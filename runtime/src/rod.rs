@@ -8,7 +8,7 @@
 use core::f64::consts::PI;
 
 use crate::basis::{Scalar, cubic, end_values, float, particular};
-use crate::error::check_frequency;
+use crate::error::{OVERFLOW, check_frequency, finite};
 use crate::linalg::{det2, solve};
 use crate::modes::{LinkField, MAX_MODES, Modes};
 use crate::spectrum::nth_eigenvalue;
@@ -104,7 +104,7 @@ pub fn point_receptance<const N: usize, R: Rod<N>>(
     let w = check_frequency(w)?;
     let s = check_position::<N, R>(s)?;
     check_stable::<N, R>(pose)?;
-    let z = R::wave_number_sq(pose, w * w);
+    let z = finite(R::wave_number_sq(pose, w * w), OVERFLOW)?;
     let u = if R::LOSS_FACTOR == 0.0 {
         forced_response::<N, R, f64>(z, 1.0, s).map(|u| Complex::new(u, 0.0))
     } else {
@@ -178,12 +178,13 @@ fn non_oscillatory<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> usize {
     count_below::<N, R>(pose, NEUTRAL_EIGENVALUE * reference_eigenvalue::<N, R>())
 }
 
-/// How many elastic modes diverge at the frozen pose: the eigenvalues below `lambda = 0`, less
-/// the rigid drift of a rod free at both ends (`lambda = -Omega^2`, not an elastic mode).
+/// How many elastic modes diverge at the frozen pose, or are so close to it that the spectrum
+/// counts them non-oscillatory: the eigenvalues up to [`NEUTRAL_EIGENVALUE`] of the scale, less
+/// the rigid drift of a rod free at both ends (`lambda = -Omega^2`, or 0 at rest: not an elastic
+/// mode).
 fn diverging<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> usize {
-    let below = count_below::<N, R>(pose, 0.0);
-    let drifting = free_ends::<N, R>() == (true, true) && R::wave_number_sq(pose, 0.0) > 0.0;
-    below - usize::from(drifting && below > 0)
+    let neutral = non_oscillatory::<N, R>(pose);
+    neutral.saturating_sub(usize::from(free_ends::<N, R>() == (true, true)))
 }
 
 /// `Err(PastCriticalSpeed)` where an elastic mode diverges: the one stability test of the rod
@@ -192,7 +193,7 @@ pub(crate) fn check_stable<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<
     // Below `k l = pi / 2` at `w = 0` no end condition lets a mode diverge (the lowest is the
     // fixed-free rod's): no trigonometry on the poses a machine runs at.
     let kl_sq = R::wave_number_sq(pose, 0.0) * R::LENGTH * R::LENGTH;
-    if kl_sq < 0.25 * PI * PI || diverging::<N, R>(pose) == 0 {
+    if kl_sq < 0.25 * PI * PI * (1.0 - 1e-9) || diverging::<N, R>(pose) == 0 {
         return Ok(());
     }
     Err(Error::PastCriticalSpeed {
@@ -238,7 +239,7 @@ pub fn critical_speed<const N: usize, R: Rod<N>>(angles: &[f64; N]) -> Result<f6
 pub fn natural_frequencies<const N: usize, const M: usize, R: Rod<N>>(
     pose: &Pose<N>,
 ) -> Result<[f64; M], Error> {
-    const { assert!(M <= MAX_MODES, "at most MAX_MODES modes are resolved per call") };
+    const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
     pose.check()?;
     check_stable::<N, R>(pose)?;
     let first = non_oscillatory::<N, R>(pose);
@@ -292,7 +293,7 @@ fn mode<const N: usize, R: Rod<N>>(pose: &Pose<N>, mode: usize, lo: f64) -> Resu
 pub(crate) fn modes<const N: usize, const M: usize, R: Rod<N>>(
     pose: &Pose<N>,
 ) -> Result<[(f64, LinkField); M], Error> {
-    const { assert!(M <= MAX_MODES, "at most MAX_MODES modes are resolved per call") };
+    const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
     pose.check()?;
     check_stable::<N, R>(pose)?;
     let mut out = [(0.0, LinkField::ZERO); M];

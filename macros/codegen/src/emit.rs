@@ -15,8 +15,8 @@ use crate::symbols::{absolute, absolute_definition};
 /// Why the emitter stopped.
 #[derive(Debug)]
 pub enum EmitError {
-    /// A derived constant is not finite for the declared parameters: their magnitudes overflow
-    /// (or underflow into a division by zero) in `f64`. Reported on those parameters.
+    /// A derived constant is not representable for the declared parameters: their magnitudes
+    /// overflow or underflow `f64`. Reported on those parameters.
     NonFinite {
         /// What the constant is.
         what: String,
@@ -48,12 +48,13 @@ fn parameters_of(e: &Expr) -> Vec<(usize, Param)> {
     out
 }
 
-/// Whether every number in `e` is finite.
+/// Whether every number in `e` is representable: finite, and zero or normal (a subnormal
+/// number is what is left of an underflow).
 fn all_finite(e: &Expr) -> bool {
     let mut stack = vec![e.clone()];
     while let Some(x) = stack.pop() {
         if let Some(v) = x.as_num() {
-            if !v.is_finite() {
+            if !v.is_finite() || (v != 0.0 && !v.is_normal()) {
                 return false;
             }
         }
@@ -89,9 +90,11 @@ fn numeric(e: &Expr, links: &[Link], what: &str) -> Result<Expr, EmitError> {
     }
 }
 
-/// A literal for a constant computed from `params` of `link` (1-based).
+/// A literal for a constant computed from `params` of `link` (1-based): positive quantities must
+/// be normal numbers (a product of declared positive values that underflows to 0 is an error).
 fn constant(x: f64, what: &str, link: usize, params: &[Param]) -> Result<Literal, EmitError> {
-    if x.is_finite() {
+    let representable = if params == [Param::Eta] { x.is_finite() } else { x.is_normal() && x > 0.0 };
+    if representable {
         Ok(Literal::f64_unsuffixed(x))
     } else {
         Err(EmitError::NonFinite {
@@ -206,22 +209,67 @@ enum Layout {
     RealSquare,
 }
 
-/// The fields of the runtime's `Coefficients`, each named once with the derived expressions it
-/// holds (row-major for squares).
-fn coefficient_fields(sys: &CoupledSystem) -> Vec<(&'static str, Layout, Vec<Expr>)> {
+/// The fields of the runtime's `Coefficients`, each named once with what it is (for
+/// diagnostics) and the derived expressions it holds (row-major for squares).
+fn coefficient_fields(sys: &CoupledSystem) -> Vec<(&'static str, &'static str, Layout, Vec<Expr>)> {
     let flat = |m: &Vec<Vec<Expr>>| m.iter().flatten().cloned().collect::<Vec<_>>();
     vec![
-        ("wave_number", Layout::PolyVector, sys.wave_number.clone()),
-        ("base_load", Layout::PolySquare, flat(&sys.base_load)),
-        ("balance_own", Layout::RealVector, sys.balance_own.clone()),
-        ("balance_integral", Layout::PolySquare, flat(&sys.balance_integral)),
-        ("balance_tip", Layout::PolySquare, flat(&sys.balance_tip)),
-        ("balance_load", Layout::RealVector, sys.balance_load.clone()),
-        ("tip_projection", Layout::RealVector, sys.tip_projection.clone()),
-        ("static_uniform", Layout::RealVector, sys.static_uniform.clone()),
-        ("static_linear", Layout::RealVector, sys.static_linear.clone()),
-        ("static_balance", Layout::RealVector, sys.static_balance.clone()),
-        ("point_projection", Layout::RealSquare, flat(&sys.point_projection)),
+        ("wave_number", "the wave number k² of a link", Layout::PolyVector, sys.wave_number.clone()),
+        ("base_load", "the load G of a link's base acceleration", Layout::PolySquare, flat(&sys.base_load)),
+        (
+            "balance_own",
+            "the axial stiffness E A in a joint's force balance",
+            Layout::RealVector,
+            sys.balance_own.clone(),
+        ),
+        (
+            "balance_integral",
+            "the outer links' inertia in a joint's force balance",
+            Layout::PolySquare,
+            flat(&sys.balance_integral),
+        ),
+        (
+            "balance_tip",
+            "the tip values' inertia in a joint's force balance",
+            Layout::PolySquare,
+            flat(&sys.balance_tip),
+        ),
+        (
+            "balance_load",
+            "the tip force in a joint's force balance",
+            Layout::RealVector,
+            sys.balance_load.clone(),
+        ),
+        (
+            "tip_projection",
+            "the tip displacement along the last link",
+            Layout::RealVector,
+            sys.tip_projection.clone(),
+        ),
+        (
+            "static_uniform",
+            "the uniform static load of a link",
+            Layout::RealVector,
+            sys.static_uniform.clone(),
+        ),
+        (
+            "static_linear",
+            "the centrifugal static load of a link",
+            Layout::RealVector,
+            sys.static_linear.clone(),
+        ),
+        (
+            "static_balance",
+            "the outer links' rigid inertia at a joint",
+            Layout::RealVector,
+            sys.static_balance.clone(),
+        ),
+        (
+            "point_projection",
+            "a point's displacement along its link",
+            Layout::RealSquare,
+            flat(&sys.point_projection),
+        ),
     ]
 }
 
@@ -240,10 +288,10 @@ fn coupled_impl(
     // One list of roots for the shared subexpressions; each field remembers its range.
     let mut roots: Vec<(Expr, String)> = Vec::new();
     let mut ranges = Vec::with_capacity(fields.len());
-    for (name, layout, exprs) in &fields {
+    for (name, description, layout, exprs) in &fields {
         let start = roots.len();
         for e in exprs {
-            let what = format!("the coupled coefficient `{name}`");
+            let what = format!("{description} (coupled system)");
             match layout {
                 Layout::PolyVector | Layout::PolySquare => {
                     roots.extend(powers_of_iw(e)?.into_iter().map(|c| (c, what.clone())))
@@ -263,7 +311,7 @@ fn coupled_impl(
     let rows = |v: &[TokenStream], width: usize| -> Vec<TokenStream> {
         v.chunks(width).map(|c| quote! { [#(#c),*] }).collect()
     };
-    let inits = fields.iter().zip(ranges).map(|((name, layout, _), range)| {
+    let inits = fields.iter().zip(ranges).map(|((name, _, layout, _), range)| {
         let field = format_ident!("{}", name);
         let v = &values[range];
         let value = match layout {
@@ -330,6 +378,7 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let impls =
         d.links.iter().zip(&types).map(|(l, ty)| link_impl(l, chain, ty)).collect::<Result<Vec<_>, _>>()?;
     let chain_ty = format_ident!("__{}Chain", name);
+    let name_text = syn::ext::IdentExt::unraw(name).to_string();
     let unknowns = Literal::usize_unsuffixed(3 * chain.links.len());
     let coupled = coupled_impl(chain, &d.coupled, &types, &chain_ty)?;
     let text = report::text(chain, d);
@@ -375,8 +424,9 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     Ok(quote! {
         #(#attrs)*
         #[doc = #struct_doc]
-        #[derive(::core::clone::Clone, ::core::marker::Copy, ::core::fmt::Debug, ::core::default::Default, ::core::cmp::PartialEq, ::core::cmp::Eq)]
+        #[derive(::core::clone::Clone, ::core::marker::Copy, ::core::default::Default, ::core::cmp::PartialEq, ::core::cmp::Eq)]
         #vis struct #name {
+            #[doc(hidden)]
             __private: (),
         }
 
@@ -389,6 +439,13 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             const __EQUATIONS_LATEX: &str = #tex;
             #(#impls)*
             #coupled
+
+            // All of the chain is in its type: it prints as its name.
+            impl ::core::fmt::Debug for #name {
+                fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
+                    f.write_str(#name_text)
+                }
+            }
 
             impl #name {
                 /// Number of links.
@@ -417,7 +474,7 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                     #point_receptance(pose, w, at)
                 }
                 /// Coupled chain, undamped, frozen pose: the lowest `M` natural frequencies, rad/s,
-                /// ascending (`M <= transflex::MAX_MODES`, checked at compile time).
+                /// ascending (`M <= transflex::MAX_MODES`, checked when the call is built).
                 pub fn natural_frequencies<const M: usize>(&self, pose: #pose) -> #r_frequencies {
                     #frequencies(pose)
                 }

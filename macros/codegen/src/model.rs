@@ -261,7 +261,7 @@ pub fn non_finite_error(chain: &Chain, what: &str, params: &[(usize, Param)]) ->
         })
         .collect();
     let message = format!(
-        "{what} is not finite in f64 for these parameters ({}): their magnitudes overflow; rescale the units",
+        "{what} is not representable in f64 for these parameters ({}): their magnitudes overflow or underflow; rescale the units",
         names.join(", ")
     );
     let mut errors = Errors::default();

@@ -1,6 +1,6 @@
 //! Valid but extreme magnitudes: every parameter passes validation on its own, yet a derived
 //! constant (`E A`, `rho / E`, `sqrt(E / rho)`, a folded coupled coefficient) overflows or
-//! underflows in `f64`. The macro must answer with a compile error naming those parameters, never
+//! underflows `f64`. The macro must answer with a compile error naming those parameters, never
 //! panic, and expand normally as long as every derived constant is finite.
 
 use std::str::FromStr;
@@ -26,6 +26,7 @@ fn overflowing_derived_constants_are_errors_on_their_parameters() {
         ("link(E = 1e200, rho = 2700.0, A = 1e200, l = 1.0)", "E A", &["`E`", "`A`"][..]),
         ("link(E = 1e-300, rho = 1e300, A = 1e-4, l = 1.0)", "", &["`E`", "`rho`"][..]),
         ("link(E = 1e300, rho = 1e-300, A = 1e-4, l = 1.0)", "", &["`E`", "`rho`"][..]),
+        ("link(E = 1e-300, rho = 1e-300, A = 1e-300, l = 1e-300)", "E A", &["`E`", "`A`"][..]),
         (
             "link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0), link(E = 1e-300, rho = 1e300, A = 1e-4, l = 0.5)",
             "",
@@ -36,7 +37,7 @@ fn overflowing_derived_constants_are_errors_on_their_parameters() {
         let messages = errors(links);
         assert!(!messages.is_empty(), "no error for {links}");
         for m in &messages {
-            assert!(m.contains("not finite") && m.contains(constant), "{links}: {m}");
+            assert!(m.contains("not representable") && m.contains(constant), "{links}: {m}");
             for name in named {
                 assert!(m.contains(name), "{links}: {m} does not name {name}");
             }
