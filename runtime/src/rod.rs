@@ -67,9 +67,26 @@ fn boundary_rows<const N: usize, R: Rod<N>, T: Scalar>(z: T, tip: (T, T), modulu
     }
     core::array::from_fn(|row| {
         core::array::from_fn(|col| {
-            (0..4).fold(T::real(0.0), |acc, e| acc + ends[e][col] * R::BOUNDARY[row][e])
+            // The functionals are constants: the zero ones drop out at compile time.
+            (0..4).fold(T::real(0.0), |acc, e| {
+                if R::BOUNDARY[row][e] == 0.0 { acc } else { acc + ends[e][col] * R::BOUNDARY[row][e] }
+            })
         })
     })
+}
+
+/// What the base condition alone fixes, read off its functional at compile time: a pinned base
+/// (`U(0)` only) makes `a = 0`, a sliding one (`U'(0)` only) `b = 0`; `None` for a mixed one.
+/// The 2x2 boundary system then reduces to one equation: the closed form the derivation implies.
+const fn base_fixes<const N: usize, R: Rod<N>>() -> Option<usize> {
+    let row = R::BOUNDARY[0];
+    if row[2] != 0.0 || row[3] != 0.0 || (row[0] == 0.0) == (row[1] == 0.0) {
+        None
+    } else if row[1] == 0.0 {
+        Some(0)
+    } else {
+        Some(1)
+    }
 }
 
 /// `s` checked against the rod's length.
@@ -86,7 +103,23 @@ where
     let l = R::LENGTH;
     let tip = T::basis(z, l, l);
     let rows = boundary_rows::<N, R, T>(z, tip, modulus);
-    let [a, b] = solve(rows, R::TIP_LOAD.map(<T as Scalar>::real))?;
+    let load = R::TIP_LOAD.map(<T as Scalar>::real);
+    let [a, b] = match base_fixes::<N, R>() {
+        // The base's right side is 0 (no force at the base): the other coefficient follows from
+        // the tip row alone; singular where that row's pivot vanishes against the row.
+        Some(fixed) if R::TIP_LOAD[0] == 0.0 => {
+            let free = 1 - fixed;
+            let pivot = rows[1][free];
+            let size = Scalar::magnitude(rows[1][0]) + Scalar::magnitude(rows[1][1]);
+            if !(Scalar::magnitude(pivot) > crate::linalg::SINGULAR_PIVOT * size) {
+                return None;
+            }
+            let mut x = [<T as Scalar>::real(0.0); 2];
+            x[free] = load[1] / pivot;
+            x
+        }
+        _ => solve(rows, load)?,
+    };
     let (c, sb) = if s == l { tip } else { T::basis(z, l, s) };
     Some(a * c + b * sb)
 }
