@@ -111,7 +111,8 @@ where
             let free = 1 - fixed;
             let pivot = rows[1][free];
             let size = Scalar::magnitude(rows[1][0]) + Scalar::magnitude(rows[1][1]);
-            if !(Scalar::magnitude(pivot) > crate::linalg::SINGULAR_PIVOT * size) {
+            let pivot_size = Scalar::magnitude(pivot);
+            if pivot_size.is_nan() || pivot_size <= crate::linalg::SINGULAR_PIVOT * size {
                 return None;
             }
             let mut x = [<T as Scalar>::real(0.0); 2];
