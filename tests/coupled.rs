@@ -314,3 +314,23 @@ fn finite_element_spectra_converge_to_the_exact_eigenvalues() {
     eprintln!("coupled eigenvalues vs FE (finest meshes): worst relative difference {worst:.1e}");
     assert!(worst < 1e-6, "{worst:e}");
 }
+
+/// At a link's own clamped frequency (`sin(k l) = 0`: its block of the reduced tip-value system is
+/// singular) the receptance comes from the whole system; it must continue the reduced solution
+/// on either side.
+#[test]
+fn the_receptance_is_continuous_through_a_links_clamped_frequency() {
+    // Link 1 of `MixedThree` (aluminium, 0.6 m) is clamped-clamped resonant at pi c / 0.6.
+    let pose = Pose::new([0.3, 1.1, -0.6], [40.0, 0.0, 0.0]);
+    let clamped = ((std::f64::consts::PI / 0.6) * (70e9f64 / 2700.0).sqrt()).hypot(0.0);
+    // Omega = 40 rad/s shifts it: k^2 = rho (w^2 + Omega^2) / E.
+    let clamped = (clamped * clamped - 40.0 * 40.0).sqrt();
+    let at = |w: f64| MixedThree::new().receptance(&pose, w).unwrap();
+    for h in [1e-3, 1e-5] {
+        let (below, here, above) = (at(clamped * (1.0 - h)), at(clamped), at(clamped * (1.0 + h)));
+        let middle = (below + above) * 0.5;
+        // The second difference of a smooth curve: O(h^2) of the value (its curvature here, next
+        // to a resonance, is about 80 w^-2).
+        assert!((here - middle).norm() < 200.0 * h * h * here.norm(), "{h}: {here} vs {middle}");
+    }
+}
