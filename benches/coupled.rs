@@ -184,3 +184,27 @@ mod steady_state {
         b.bench_local(|| Three::new().steady_state(black_box(&pose)).map(|s| s.root_forces()[0]));
     }
 }
+
+/// The receptance from the whole `3N x 3N` system, the algorithm the reduced solve replaced,
+/// measured in the same run as its reference.
+mod whole_system_receptance {
+    use super::*;
+
+    #[divan::bench]
+    fn exact_2_links(b: divan::Bencher) {
+        let pose = Pose::new([0.2, 1.0], [100.0, 50.0]);
+        b.bench_local(|| Two::new().__receptance_whole_system(black_box(&pose), black_box(W)));
+    }
+
+    #[divan::bench]
+    fn exact_3_links(b: divan::Bencher) {
+        let pose = Pose::new([0.2, 1.0, -0.7], [100.0, 50.0, -30.0]);
+        b.bench_local(|| Three::new().__receptance_whole_system(black_box(&pose), black_box(W)));
+    }
+
+    #[divan::bench]
+    fn exact_6_links(b: divan::Bencher) {
+        let pose = Pose::new([0.2, 1.0, -0.7, 0.4, 0.3, -0.2], [100.0, 50.0, -30.0, 20.0, 10.0, 5.0]);
+        b.bench_local(|| Six::new().__receptance_whole_system(black_box(&pose), black_box(W)));
+    }
+}

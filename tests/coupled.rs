@@ -334,3 +334,36 @@ fn the_receptance_is_continuous_through_a_links_clamped_frequency() {
         assert!((here - middle).norm() < 200.0 * h * h * here.norm(), "{h}: {here} vs {middle}");
     }
 }
+
+/// The forced system reduced to the tip values against the whole `3N x 3N` system, at random
+/// poses (rates, accelerations) and frequencies of damped and undamped chains of 2 to 4 links.
+#[test]
+fn the_reduced_system_is_the_whole_system() {
+    let mut rng = Rng(31);
+    let mut worst = 0.0f64;
+    for _ in 0..60 {
+        let w = rng.range(100.0, 30_000.0);
+        let p2 = Pose::new(
+            [rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)],
+            [rng.range(-200.0, 200.0), rng.range(-200.0, 200.0)],
+        )
+        .with_accelerations([rng.range(-3000.0, 3000.0), rng.range(-3000.0, 3000.0)]);
+        let p3 = Pose::new(
+            [rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)],
+            [rng.range(-200.0, 200.0), 0.0, rng.range(-200.0, 200.0)],
+        );
+        let p4 = Pose::rigid([0.1, rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), 0.4], rng.range(0.0, 500.0));
+        let pairs = [
+            (MixedTwo::new().receptance(&p2, w), MixedTwo::new().__receptance_whole_system(&p2, w)),
+            (EqualPair::new().receptance(&p2, w), EqualPair::new().__receptance_whole_system(&p2, w)),
+            (MixedThree::new().receptance(&p3, w), MixedThree::new().__receptance_whole_system(&p3, w)),
+            (MixedFour::new().receptance(&p4, w), MixedFour::new().__receptance_whole_system(&p4, w)),
+        ];
+        for (reduced, whole) in pairs {
+            let (reduced, whole) = (reduced.unwrap(), whole.unwrap());
+            worst = worst.max(rel(reduced, whole));
+        }
+    }
+    eprintln!("reduced against whole system, 240 receptances: worst relative difference {worst:.1e}");
+    assert!(worst < 1e-10, "{worst:e}");
+}

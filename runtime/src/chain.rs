@@ -282,6 +282,7 @@ impl<const N: usize> Fields<N> {
 fn forced<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     w: f64,
+    reduce: bool,
 ) -> Result<(Fields<N>, Coefficients<N>), Error>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
@@ -295,7 +296,7 @@ where
     for z in &p.z {
         finite(z.re, OVERFLOW)?;
     }
-    if let Some(fields) = solve_reduced::<N, Ch>(&p) {
+    if let Some(fields) = if reduce { solve_reduced::<N, Ch>(&p) } else { None } {
         return Ok((fields.ok_or(Error::AtResonance { w })?, co));
     }
     let sys = assemble::<N, D, Ch>(&co, Complex::new(w, 0.0), true);
@@ -316,7 +317,21 @@ where
     if N == 1 {
         return rod::receptance::<N, Ch::FirstLink>(pose, w);
     }
-    let (f, co) = forced::<N, D, Ch>(pose, w)?;
+    let (f, co) = forced::<N, D, Ch>(pose, w, true)?;
+    Ok((0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.tip_projection[m]))
+}
+
+/// [`receptance`] from the whole `3N x 3N` system, without the reduction to the tip values: the
+/// reference that the tests and benchmarks hold the reduced solve against.
+pub fn receptance_whole_system<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    w: f64,
+) -> Result<Complex<f64>, Error>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let (f, co) = forced::<N, D, Ch>(pose, w, false)?;
     Ok((0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.tip_projection[m]))
 }
 
@@ -335,7 +350,7 @@ where
     if N == 1 {
         return rod::point_receptance::<N, Ch::FirstLink>(pose, w, s);
     }
-    let (f, co) = forced::<N, D, Ch>(pose, w)?;
+    let (f, co) = forced::<N, D, Ch>(pose, w, true)?;
     let base = (0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.point_projection[link][m]);
     Ok(f.links[link].value(Ch::LENGTH[link], s) + base)
 }

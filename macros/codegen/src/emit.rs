@@ -468,6 +468,11 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 pub fn receptance(&self, pose: #pose, w: f64) -> #r_complex {
                     #receptance(pose, w)
                 }
+                /// `receptance` from the whole `3N x 3N` system (the reference of tests and benchmarks).
+                #[doc(hidden)]
+                pub fn __receptance_whole_system(&self, pose: #pose, w: f64) -> #r_complex {
+                    ::transflex::__private::chain::receptance_whole_system::<#n, #unknowns, #chain_ty>(pose, w)
+                }
                 /// Coupled chain: displacement of the point `at` along its link's axis, base
                 /// motion included, per unit harmonic axial tip force at `w` rad/s, m/N.
                 pub fn point_receptance(&self, pose: #pose, w: f64, at: #point) -> #r_complex {
