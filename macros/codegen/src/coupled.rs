@@ -8,7 +8,7 @@
 //! values. This module collects those coefficients; they are complex polynomials in `i w` whose
 //! real and imaginary parts the emitter writes out.
 
-use crate::derive::{JointBalance, LinkDerivation};
+use crate::derived::{JointBalance, LinkDerivation};
 use crate::symbolic::{At, Expr, Param, Sym, simplify};
 use crate::symbols::{Equation, factor_common, field, field_free, param};
 

@@ -6,82 +6,13 @@
 //! [`crate::emit`] substitutes the declared parameters.
 
 use crate::coupled::{CoupledSystem, coupled_system};
+pub use crate::derived::{AccelerationTerm, JointBalance, LinkDerivation};
 use crate::model::{Base, Chain};
 use crate::symbolic::{At, Expr, Field, Matrix, Node, Param, Sym, dt, simplify};
 use crate::symbols::{
     Equation, absolute, absolute_definition, equation, factor_common, field, field_free, global_field,
     has_field_of, joint, param, s,
 };
-
-/// One named part of the link-frame acceleration.
-#[derive(Clone, Debug)]
-pub struct AccelerationTerm {
-    /// `relative`, `centrifugal`, `Coriolis`, `Euler`, or `base (transport)`.
-    pub name: &'static str,
-    /// Component along the link, `e_i`.
-    pub axial: Expr,
-    /// Component across the link, `e_i` turned by +90 degrees.
-    pub transverse: Expr,
-}
-
-/// The derivation for one link (numbered from 1).
-#[derive(Clone, Debug)]
-pub struct LinkDerivation {
-    /// Link number, from 1.
-    pub index: usize,
-    /// `Q_{i-1,i} = Rz(phi_i)`.
-    pub q_relative: Matrix,
-    /// `Q_{0i} = Q_{0,i-1} Q_{i-1,i}` as multiplied out, before simplification.
-    pub q_product: Matrix,
-    /// `Q_{0i}` simplified by the trigonometric rules, then written in the absolute angle.
-    pub q_absolute: Matrix,
-    /// `r_i(s, t)` in the global frame (coupled kinematics: the base at the deformed tips).
-    pub position: Matrix,
-    /// `dr_i/dt`.
-    pub velocity: Matrix,
-    /// `d2r_i/dt2`.
-    pub acceleration: Matrix,
-    /// `Q_{0i}^T d2r_i/dt2`, split by kind.
-    pub local_terms: Vec<AccelerationTerm>,
-    /// Kinetic energy per unit length, `1/2 rho A |dr/dt|^2`.
-    pub kinetic_density: Expr,
-    /// Strain energy per unit length, `1/2 E A u'^2`.
-    pub strain_density: Expr,
-    /// The axial equation of the coupled chain.
-    pub axial_coupled: Equation,
-    /// The axial equation of the decoupled model (an independent rod turning at `Omega_i`).
-    pub axial_decoupled: Equation,
-    /// Its projection on the global X axis in `u_iX = u_i cos(theta_i)`, `u_iY = u_i sin(theta_i)`.
-    pub global_x: Equation,
-    /// Its projection on the global Y axis.
-    pub global_y: Equation,
-    /// The decoupled model's base and tip conditions.
-    pub boundary: [Equation; 2],
-    /// The decoupled model's base condition kind.
-    pub base: Base,
-    /// `z = k_i^2` of the frequency-domain equation `U'' + z U = 0`, in `w^2` and `Omega_i`.
-    pub wave_number_sq: Expr,
-    /// `g` of the static equation `u'' + z(0) u = -g s`.
-    pub static_load: Expr,
-    /// [`LinkDerivation::boundary`] as coefficients on `[U(0), U'(0), U(l), U'(l)]`.
-    pub functionals: [[Expr; 4]; 2],
-    /// Right-hand side of the functionals per unit tip force.
-    pub tip_load: [Expr; 2],
-}
-
-/// Force balance at the tip of link `j` in the coupled chain:
-/// `E_j A_j u_j'(l_j) = external - sum_k int_0^{l_k} rho_k A_k (e_j . d2r_k/dt2) ds`.
-#[derive(Clone, Debug)]
-pub struct JointBalance {
-    /// The link `j` whose tip it is.
-    pub link: usize,
-    /// `E_j A_j u_j'(l_j)`.
-    pub axial_force: Expr,
-    /// The e_j-component of the external tip load `F e_N`.
-    pub external: Expr,
-    /// `(k, e_j . d2r_k/dt2)` for the outer links `k > j`.
-    pub inertia: Vec<(usize, Expr)>,
-}
 
 /// The derivation for a whole chain.
 #[derive(Clone, Debug)]

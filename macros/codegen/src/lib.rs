@@ -11,6 +11,7 @@ pub mod ast;
 mod consteval;
 pub mod coupled;
 pub mod derive;
+pub mod derived;
 pub mod emit;
 pub mod model;
 mod parse;
