@@ -267,7 +267,7 @@ fn newton(
 
 /// Every zero (with multiplicity) of the analytic `f` in `re x im`, sorted by `Re w`, into `out`;
 /// returns how many zeros there are (more than `out.len()` means `out` holds only some of them:
-/// the caller sizes the rectangle). Edges are first sampled every `step` (see [`count`]).
+/// the caller sizes the rectangle). Edges are first sampled every `step` (see `count`).
 pub fn zeros_in(
     f: &impl Fn(Complex<f64>) -> Complex<f64>,
     re: (f64, f64),

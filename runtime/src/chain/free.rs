@@ -1,0 +1,250 @@
+//! Free vibrations of the frozen pose: the zeros of the undamped determinant in the complex `w`
+//! plane (eigenvalues, natural frequencies, modes) and on the imaginary axis (growth rates).
+
+use super::*;
+
+/// The scale of the spectrum, `pi min(c_k) / sum(l_k)`, rad/s; from the wave numbers' slopes.
+pub(super) fn spectral_scale<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> f64 {
+    let total: f64 = Ch::LENGTH.iter().sum();
+    // z = c0 - (rho/E) (i w)^2: the slope -c2 is 1 / c^2.
+    let slowest = co
+        .wave_number
+        .iter()
+        .map(|p| float::sqrt(1.0 / (-p[2]).max(f64::MIN_POSITIVE)))
+        .fold(f64::INFINITY, f64::min);
+    core::f64::consts::PI * slowest / total
+}
+
+/// Bound on `|Im w|` searched: twice the sum of the rates plus the square root of the sum of the
+/// accelerations (plus a floor), rad/s.
+pub(super) fn imaginary_bound<const N: usize>(pose: &Pose<N>, scale: f64) -> f64 {
+    let rates: f64 = pose.rates.iter().map(|r| r.abs()).sum();
+    let accelerations: f64 = pose.accelerations.iter().map(|e| e.abs()).sum();
+    2.0 * rates + 2.0 * float::sqrt(accelerations) + 1e-3 * scale
+}
+
+/// The least distance, as a fraction of the spectral scale, between the real axis and the
+/// horizontal edges of the complex search.
+pub(super) const EDGE_CLEARANCE: f64 = 0.02;
+
+/// The complex search keeps this fraction of the spectral scale off the imaginary axis, where
+/// the non-oscillatory modes lie ([`growth_rates`] finds those).
+pub(super) const AXIS_MARGIN: f64 = 1e-7;
+
+/// The oscillatory free vibrations: every zero of the undamped determinant with
+/// `delta <= Re w <= reach`, `|Im w| <= bound`, multiplicities repeated, into `out` sorted by
+/// `Re w`; `reach` is sized so that between `wanted` and `out.len()` zeros are inside (doubled
+/// until enough, bisected back where too many), so `out` holds all of them and thus the lowest.
+/// Returns how many there are. (The imaginary axis, where the non-oscillatory modes lie, is left
+/// to [`growth_rates`].)
+pub(super) fn free_vibrations<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    wanted: usize,
+    out: &mut [Complex<f64>],
+) -> Result<usize, Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    pose.check()?;
+    let co = Ch::coefficients(pose);
+    let scale = spectral_scale::<N, Ch>(&co);
+    // Zeros near the real axis stay at least `bound` from the horizontal edges; the edges are
+    // sampled four times per that distance, so no pair of zeros slips between two samples.
+    let bound = imaginary_bound(pose, scale).max(EDGE_CLEARANCE * scale);
+    let step = 0.25 * bound;
+    let delta = AXIS_MARGIN * scale;
+    let det = |w: Complex<f64>| determinant::<N, D, Ch>(&co, w);
+    // Reach far enough along Re w for the wanted zeros (doubling); the odd factor keeps the
+    // edge off the regularly spaced frequencies of uniform chains.
+    let mut reach = scale * (wanted as f64 + 1.5) * 1.073_1;
+    let (mut too_few, mut too_many) = (delta, f64::INFINITY);
+    for _ in 0..60 {
+        let found = zeros_in(&det, (delta, reach), (-bound, bound), step, out)?;
+        if found >= wanted && found <= out.len() {
+            return Ok(found);
+        }
+        if found < wanted {
+            too_few = reach;
+        } else {
+            too_many = reach;
+        }
+        reach = if too_many.is_finite() { 0.5 * (too_few + too_many) } else { 2.0 * reach };
+    }
+    Err(Error::NoConvergence)
+}
+
+/// Room for the zeros of one search: [`MAX_MODES`] and a margin for the zeros that a search
+/// region holds beyond the wanted ones.
+pub(super) const MAX_ZEROS: usize = MAX_MODES + 8;
+
+/// The lowest `wanted` oscillatory zeros `w` of the undamped determinant, ascending in `Re w`.
+pub(super) fn lowest_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    wanted: usize,
+) -> Result<[Complex<f64>; MAX_ZEROS], Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let mut zeros = [Complex::new(0.0, 0.0); MAX_ZEROS];
+    let found = free_vibrations::<N, D, Ch>(pose, wanted, &mut zeros)?;
+    if found < wanted {
+        return Err(Error::NoConvergence);
+    }
+    Ok(zeros)
+}
+
+/// The eigenvalue `lambda = i w` of a zero `w`.
+pub(super) fn eigenvalue_of(w: Complex<f64>) -> Complex<f64> {
+    Complex::new(-w.im, w.re)
+}
+
+/// The lowest `M` eigenvalues `lambda = i w` of the oscillatory free vibrations (`Im lambda > 0`,
+/// ascending in `Im lambda`); `Re lambda > 0` is a growing mode.
+pub fn eigenvalues<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+) -> Result<[Complex<f64>; M], Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
+    if N == 1 {
+        let w = rod::natural_frequencies::<N, M, Ch::FirstLink>(pose)?;
+        return Ok(w.map(|w| Complex::new(0.0, w)));
+    }
+    pose.check()?;
+    check_stable::<N, D, Ch>(pose, &Ch::coefficients(pose))?;
+    let zeros = lowest_zeros::<N, D, Ch>(pose, M)?;
+    Ok(core::array::from_fn(|m| eigenvalue_of(zeros[m])))
+}
+
+/// The lowest `M` natural frequencies (rad/s, ascending): the imaginary parts of the
+/// eigenvalues `lambda = i w` of the oscillatory free vibrations.
+pub fn natural_frequencies<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+) -> Result<[f64; M], Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    Ok(eigenvalues::<N, D, M, Ch>(pose)?.map(|l| l.im))
+}
+
+/// Growth rates (1/s, largest first) of the non-oscillatory free vibrations, the zeros
+/// `w = -i sigma` of the determinant on the imaginary axis (where the undamped system is real):
+/// `sigma` in `(0, bound]` by a sign scan with `SCAN` steps and bisection, and a zero rate for the
+/// rigid drift of a free base at rest (a double zero at `w = 0`). Returns how many.
+pub fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    out: &mut [f64],
+) -> Result<usize, Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    const SCAN: usize = 4000;
+    if N == 1 {
+        return rod::growth_rates::<N, Ch::FirstLink>(pose, out);
+    }
+    pose.check()?;
+    let co = Ch::coefficients(pose);
+    let scale = spectral_scale::<N, Ch>(&co);
+    let bound = imaginary_bound(pose, scale);
+    let det = |sigma: f64| determinant::<N, D, Ch>(&co, Complex::new(0.0, -sigma)).re;
+    let mut count = 0;
+    let mut push = |rate: f64, count: &mut usize| {
+        if *count < out.len() {
+            out[*count] = rate;
+        }
+        *count += 1;
+    };
+    // w = 0 is a zero of the determinant only for the drift of a free base at rest.
+    let probe = det(1e-3 * scale).abs();
+    if det(0.0).abs() <= 1e-9 * probe {
+        push(0.0, &mut count);
+    }
+    let (mut lo, mut f_lo) = (1e-6 * scale, det(1e-6 * scale));
+    for i in 1..=SCAN {
+        let hi = bound * i as f64 / SCAN as f64;
+        if hi <= lo {
+            continue;
+        }
+        let f_hi = det(hi);
+        if f_lo.signum() != f_hi.signum() {
+            push(bisect_sign_change(det, lo, hi, f_lo), &mut count);
+        }
+        lo = hi;
+        f_lo = f_hi;
+    }
+    let kept = count.min(out.len());
+    out[..kept].sort_unstable_by(|a, b| b.total_cmp(a));
+    Ok(count)
+}
+
+/// The fields of the free vibration at the zero `w` of the undamped determinant, normalised
+/// (largest tip value 1): one step of inverse iteration next to `w`, whose solution is the null
+/// vector.
+pub(super) fn mode_fields<const N: usize, const D: usize, Ch: Coupled<N>>(
+    co: &Coefficients<N>,
+    w: Complex<f64>,
+) -> Result<[LinkField; N], Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let sys = assemble::<N, D, Ch>(co, w * (1.0 + 1e-11), false);
+    let lu = SMatrix::<Complex<f64>, D, D>::from_fn(|i, j| sys.m[i][j]).lu();
+    let mut x = SVector::<Complex<f64>, D>::from_element(Complex::new(1.0, 0.0));
+    if !lu.solve_mut(&mut x) {
+        return Err(Error::NoConvergence);
+    }
+    let x: [Complex<f64>; D] = core::array::from_fn(|i| x[i]);
+    Ok(normalise(Fields::from_solution(&sys, &x).links, &Ch::LENGTH))
+}
+
+/// The lowest `M` free vibrations, eigenvalues and mode shapes, computed once ([`Modes`]).
+pub fn modes<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+) -> Result<Modes<N, M>, Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
+    if N == 1 {
+        let found = rod::modes::<N, M, Ch::FirstLink>(pose)?;
+        return Ok(Modes {
+            eigenvalues: found.map(|(w, _)| Complex::new(0.0, w)),
+            fields: found.map(|(_, f)| [f; N]),
+            lengths: Ch::LENGTH,
+        });
+    }
+    pose.check()?;
+    let co = Ch::coefficients(pose);
+    check_stable::<N, D, Ch>(pose, &co)?;
+    let zeros = lowest_zeros::<N, D, Ch>(pose, M)?;
+    let mut fields = [[LinkField::ZERO; N]; M];
+    for (slot, &w) in fields.iter_mut().zip(&zeros) {
+        *slot = mode_fields::<N, D, Ch>(&co, w)?;
+    }
+    Ok(Modes { eigenvalues: core::array::from_fn(|m| eigenvalue_of(zeros[m])), fields, lengths: Ch::LENGTH })
+}
+
+/// Mode `mode` (0 = lowest natural frequency) at a point: a one-shot [`Modes::shape`] (the
+/// eigenvalue search runs on every call; compute [`modes`] once to draw a shape).
+pub fn mode_shape<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    mode: usize,
+    at: Point,
+) -> Result<Complex<f64>, Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let (link, s) = at.check(&Ch::LENGTH)?;
+    if mode >= MAX_MODES {
+        return Err(Error::ModeOutOfRange { mode, max: MAX_MODES - 1 });
+    }
+    if N == 1 {
+        return rod::mode_shape::<N, Ch::FirstLink>(pose, mode, s);
+    }
+    pose.check()?;
+    let co = Ch::coefficients(pose);
+    check_stable::<N, D, Ch>(pose, &co)?;
+    let zeros = lowest_zeros::<N, D, Ch>(pose, mode + 1)?;
+    Ok(mode_fields::<N, D, Ch>(&co, zeros[mode])?[link].value(Ch::LENGTH[link], s))
+}

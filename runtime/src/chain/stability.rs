@@ -1,0 +1,156 @@
+//! Whether a frozen pose is past a critical speed, the one test of every solver, and the critical
+//! speed itself.
+
+use super::*;
+
+/// A rotation rate below which no elastic mode of the chain can diverge, rad/s:
+/// `(pi / 2 L) sqrt(min E_k A_k / max rho_k A_k)` with `L` the chain's total length.
+///
+/// In rigid rotation the static stiffness is the strain energy less the centrifugal softening
+/// `Omega^2 / 2 int rho A |delta r|^2`. Every point moves by at most the integral of the axial
+/// strain from the base along the chain (the joints are compatible), so the softening is at most
+/// that of a straight rod of length `L`, whose Rayleigh quotient is at least
+/// `(pi / 2 L)^2 min(E A) / max(rho A)`. A free base only adds a rigid drift: by interlacing,
+/// its elastic modes diverge no earlier than the pinned chain's.
+pub(super) fn divergence_bound<const N: usize, Ch: Coupled<N>>() -> f64 {
+    let total: f64 = Ch::LENGTH.iter().sum();
+    let stiffest_softening = (0..N).fold((f64::INFINITY, 0.0f64), |(ea, rho_a), k| {
+        let c = Ch::WAVE_SPEED[k];
+        (ea.min(Ch::AXIAL_STIFFNESS[k]), rho_a.max(Ch::AXIAL_STIFFNESS[k] / (c * c)))
+    });
+    core::f64::consts::PI / (2.0 * total) * float::sqrt(stiffest_softening.0 / stiffest_softening.1)
+}
+
+/// The pose with its rates scaled by `t` and its accelerations by `t^2`.
+pub(super) fn scaled<const N: usize>(pose: &Pose<N>, t: f64) -> Pose<N> {
+    Pose {
+        angles: pose.angles,
+        rates: pose.rates.map(|r| r * t),
+        accelerations: pose.accelerations.map(|e| e * t * t),
+    }
+}
+
+/// `Err(PastCriticalSpeed)` where an elastic mode diverges at the frozen pose: the one stability
+/// test of the chain solvers.
+///
+/// Below [`divergence_bound`] (the absolute rates, and the square roots of the absolute
+/// accelerations, all smaller) nothing diverges and nothing is computed. Above it, the pose's
+/// rates are scaled by `t` (accelerations by `t^2`) from the bound up to the pose: the
+/// determinant at `w = 0` vanishes exactly where a static eigenvalue crosses zero, so its sign
+/// changes, sampled every half bound in rate, count the diverging modes (two crossings closer
+/// than half the bound could pass unseen; the counting search of the spectrum will close that).
+pub(super) fn check_stable<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    co: &Coefficients<N>,
+) -> Result<(), Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    if N == 1 {
+        return rod::check_stable::<N, Ch::FirstLink>(pose);
+    }
+    let largest = |v: [f64; N]| v.iter().fold(0.0, |m: f64, x| m.max(x.abs()));
+    let size = largest(absolute_rates(pose))
+        .max(float::sqrt(largest(absolute_rates(&Pose { rates: pose.accelerations, ..*pose }))));
+    let bound = divergence_bound::<N, Ch>();
+    // Clear of the bound nothing diverges and the lowest frequency stays clear of zero.
+    if size < 0.99 * bound {
+        return Ok(());
+    }
+    let det_at = |t: f64| static_determinant::<N, D, Ch>(&Ch::coefficients(&scaled(pose, t)));
+    let step = 0.5 * bound / size;
+    let mut t = 0.98 * bound / size;
+    let mut previous = det_at(t);
+    // Up to the first crossing only: a pose far past the critical speed costs no more samples
+    // than one just past it.
+    let crossed = loop {
+        t = (t + step).min(1.0);
+        let current = if t >= 1.0 { static_determinant::<N, D, Ch>(co) } else { det_at(t) };
+        if !current.is_finite() || current == 0.0 || current.signum() != previous.signum() {
+            break true;
+        }
+        if t >= 1.0 {
+            break false;
+        }
+        previous = current;
+    };
+    if !crossed && !near_zero_frequency::<N, D, Ch>(co) {
+        return Ok(());
+    }
+    Err(Error::PastCriticalSpeed {
+        rate: largest(absolute_rates(pose)),
+        critical: divergence_speed::<N, D, Ch>(&pose.angles).unwrap_or(f64::NAN),
+    })
+}
+
+/// A free vibration this close to `w = 0`, as a fraction of the spectral scale, counts as
+/// having reached zero: the pose is at the critical speed (to about `1e-10` of it in rate). The
+/// complex search, which keeps `AXIS_MARGIN` (a hundredth of this) off the axis, does not
+/// resolve zeros so close to its edge.
+pub(super) const NEAR_ZERO: f64 = 1e-5;
+
+/// Whether a free vibration lies within [`NEAR_ZERO`] of the spectral scale from `w = 0`.
+pub(super) fn near_zero_frequency<const N: usize, const D: usize, Ch: Coupled<N>>(
+    co: &Coefficients<N>,
+) -> bool
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let delta = NEAR_ZERO * spectral_scale::<N, Ch>(co);
+    let det = |w: Complex<f64>| determinant::<N, D, Ch>(co, w);
+    let mut zeros = [Complex::new(0.0, 0.0); 4];
+    // Off-centre edges, so that no edge runs through w = 0.
+    !matches!(
+        zeros_in(
+            &det,
+            (-0.97 * delta, 1.03 * delta),
+            (-1.01 * delta, 0.99 * delta),
+            0.25 * delta,
+            &mut zeros
+        ),
+        Ok(0)
+    )
+}
+
+/// The rigid rotation rate (joints locked at `angles`) at which the first elastic mode diverges:
+/// the first zero in `Omega` of the determinant at `w = 0`, by a scan and bisection.
+pub(super) fn divergence_speed<const N: usize, const D: usize, Ch: Coupled<N>>(
+    angles: &[f64; N],
+) -> Result<f64, Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let at = |rate: f64| static_determinant::<N, D, Ch>(&Ch::coefficients(&Pose::rigid(*angles, rate)));
+    let scale = spectral_scale::<N, Ch>(&Ch::coefficients(&Pose::new(*angles, [0.0; N])));
+    let steps = 800;
+    let top = 8.0 * scale;
+    let mut lo = 1e-6 * scale;
+    let mut f_lo = at(lo);
+    for i in 1..=steps {
+        let hi = top * i as f64 / steps as f64;
+        let f_hi = at(hi);
+        if f_lo == 0.0 {
+            return Ok(lo);
+        }
+        if f_lo.signum() != f_hi.signum() {
+            return Ok(bisect_sign_change(at, lo, hi, f_lo));
+        }
+        lo = hi;
+        f_lo = f_hi;
+    }
+    Err(Error::NoConvergence)
+}
+
+/// The lowest rigid rotation rate at the joint angles `angles` (the chain turning as one) above
+/// which it has no stable steady state, rad/s: where its first elastic mode diverges, or 0 for a
+/// free base, which drifts along its guide at any rate (as [`steady_state`] reports).
+pub fn critical_speed<const N: usize, const D: usize, Ch: Coupled<N>>(angles: &[f64; N]) -> Result<f64, Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    if N == 1 {
+        return rod::critical_speed::<N, Ch::FirstLink>(angles);
+    }
+    Pose::new(*angles, [0.0; N]).check()?;
+    if base_slides::<N, Ch>() { Ok(0.0) } else { divergence_speed::<N, D, Ch>(angles) }
+}

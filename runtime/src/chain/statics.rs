@@ -1,0 +1,82 @@
+//! The steady state: the static deformation under the steady motion.
+
+use super::*;
+
+/// The static deformation of every link under the chain's steady motion (centrifugal loads, the
+/// rigid acceleration of each link's base, the outer links' inertia at every joint), no tip load:
+/// `U_k(s) = a_k C(s) + b_k S(s) + (G_k + h0_k) D(s) + h1_k E(s)`.
+///
+/// An error where no steady state exists: a free base drifts while any link turns or accelerates
+/// (`Error::FreeBaseDrift`, naming the first such link); past a critical speed an elastic mode
+/// diverges (`Error::PastCriticalSpeed`).
+pub fn steady_state<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+) -> Result<SteadyState<N>, Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    if N == 1 {
+        let link = rod::steady_state::<N, Ch::FirstLink>(pose)?;
+        return Ok(SteadyState { links: [link; N] });
+    }
+    pose.check()?;
+    let slides = base_slides::<N, Ch>();
+    if slides {
+        // The outer links' centrifugal and tangential inertia pushes the base along its guide.
+        let rates = absolute_rates(pose);
+        let accelerations = absolute_rates(&Pose { rates: pose.accelerations, ..*pose });
+        if let Some(link) = (0..N).find(|&k| rates[k] != 0.0 || accelerations[k] != 0.0) {
+            return Err(Error::FreeBaseDrift { link, rate: rates[link] });
+        }
+    }
+    let co = Ch::coefficients(pose);
+    check_stable::<N, D, Ch>(pose, &co)?;
+    let mut sys = assemble::<N, D, Ch>(&co, Complex::new(0.0, 0.0), false);
+    // The static loads h0 + h1 s enter through D and E: move their terms to the right side.
+    let zero = Complex::new(0.0, 0.0);
+    let cubics: [(Complex<f64>, Complex<f64>); N] =
+        core::array::from_fn(|k| cubic(sys.z[k], Ch::LENGTH[k], Ch::LENGTH[k], sys.tip[k].1, sys.d_tip[k]));
+    for k in 0..N {
+        let (h0, h1) = (co.static_uniform[k], co.static_linear[k]);
+        let l = Ch::LENGTH[k];
+        sys.rhs[k] = zero;
+        sys.rhs[N + k] = sys.d_tip[k] * h0 + cubics[k].0 * h1;
+        let mut rhs = Complex::new(co.static_balance[k] / co.balance_own[k], 0.0);
+        rhs -= sys.tip[k].1 * (l * h0) + sys.d_tip[k] * h1;
+        for q in 0..N {
+            let beta = eval(&co.balance_integral[k][q], zero) / co.balance_own[k];
+            rhs -= beta * (sys.int_d[q] * co.static_uniform[q] + cubics[q].1 * co.static_linear[q]);
+        }
+        sys.rhs[2 * N + k] = rhs;
+    }
+    // No load, no deformation (also where the system is singular: a free base at rest).
+    let x = if sys.rhs.iter().all(|r| *r == zero) {
+        [zero; D]
+    } else {
+        match solve(sys.m, sys.rhs) {
+            Some(x) => x,
+            // Singular at rest with a load along the guide: the free base is pushed along it.
+            None if slides => return Err(Error::FreeBaseDrift { link: 0, rate: 0.0 }),
+            None => {
+                return Err(Error::PastCriticalSpeed {
+                    rate: absolute_rates(pose).iter().fold(0.0, |m: f64, r| m.max(r.abs())),
+                    critical: divergence_speed::<N, D, Ch>(&pose.angles).unwrap_or(f64::NAN),
+                });
+            }
+        }
+    };
+    let fields = Fields::from_solution(&sys, &x);
+    let links = core::array::from_fn(|k| {
+        let f = &fields.links[k];
+        LinkSteadyState {
+            z: f.z.re,
+            a: f.a.re,
+            b: f.b.re,
+            uniform: f.load.re + co.static_uniform[k],
+            linear: co.static_linear[k],
+            length: Ch::LENGTH[k],
+            axial_stiffness: Ch::AXIAL_STIFFNESS[k],
+        }
+    });
+    Ok(SteadyState { links })
+}

@@ -1,0 +1,293 @@
+//! The coupled system at one frequency: its parts, the whole `3N x 3N` matrix (whose determinant
+//! is the characteristic function), the forced response reduced to the tip values.
+
+use super::*;
+
+/// The assembled system at one `w` and the per-link quantities the fields are built from.
+pub(super) struct System<const N: usize, const D: usize> {
+    pub(super) m: [[Complex<f64>; D]; D],
+    pub(super) rhs: [Complex<f64>; D],
+    pub(super) z: [Complex<f64>; N],
+    pub(super) g: [[Complex<f64>; N]; N],
+    pub(super) tip: [(Complex<f64>, Complex<f64>); N],
+    pub(super) d_tip: [Complex<f64>; N],
+    pub(super) int_d: [Complex<f64>; N],
+}
+
+/// The per-link quantities of the system at one `w`: basis and particular solutions at the tips,
+/// the loads and the force-balance coefficients (the latter divided by `E_j A_j`, a constant, so
+/// that the determinant stays analytic in `w`).
+pub(super) struct Parts<const N: usize> {
+    pub(super) modulus: [Complex<f64>; N],
+    pub(super) z: [Complex<f64>; N],
+    pub(super) tip: [(Complex<f64>, Complex<f64>); N],
+    pub(super) d_tip: [Complex<f64>; N],
+    pub(super) ints: [(Complex<f64>, Complex<f64>, Complex<f64>); N],
+    pub(super) g: [[Complex<f64>; N]; N],
+    pub(super) beta: [[Complex<f64>; N]; N],
+    pub(super) tau: [[Complex<f64>; N]; N],
+    pub(super) load: [Complex<f64>; N],
+}
+
+/// The parts at (possibly complex) `w`; `damped` applies the loss factors.
+pub(super) fn parts<const N: usize, Ch: Coupled<N>>(
+    co: &Coefficients<N>,
+    w: Complex<f64>,
+    damped: bool,
+) -> Parts<N> {
+    let iw = Complex::new(-w.im, w.re);
+    let modulus: [Complex<f64>; N] =
+        core::array::from_fn(|k| Complex::new(1.0, if damped { Ch::LOSS_FACTOR[k] } else { 0.0 }));
+    let z: [Complex<f64>; N] = core::array::from_fn(|k| eval(&co.wave_number[k], iw) / modulus[k]);
+    let tip: [(Complex<f64>, Complex<f64>); N] =
+        core::array::from_fn(|k| Complex::basis(z[k], Ch::LENGTH[k], Ch::LENGTH[k]));
+    let d_tip: [Complex<f64>; N] =
+        core::array::from_fn(|k| particular(z[k], Ch::LENGTH[k], Ch::LENGTH[k], tip[k].1).0);
+    let ints = core::array::from_fn(|k| integrals(z[k], Ch::LENGTH[k], tip[k], d_tip[k]));
+    let g = core::array::from_fn(|k| core::array::from_fn(|q| eval(&co.base_load[k][q], iw) / modulus[k]));
+    let scaled = |p: &[[Poly; N]; N]| -> [[Complex<f64>; N]; N] {
+        core::array::from_fn(|k| core::array::from_fn(|q| eval(&p[k][q], iw) * (1.0 / co.balance_own[k])))
+    };
+    Parts {
+        modulus,
+        z,
+        tip,
+        d_tip,
+        ints,
+        g,
+        beta: scaled(&co.balance_integral),
+        tau: scaled(&co.balance_tip),
+        load: core::array::from_fn(|k| Complex::new(co.balance_load[k] / co.balance_own[k], 0.0)),
+    }
+}
+
+/// Assembles the whole `3N x 3N` system at (possibly complex) `w` (its determinant is the
+/// characteristic function of the free vibrations); `damped` applies the loss factors.
+pub(super) fn assemble<const N: usize, const D: usize, Ch: Coupled<N>>(
+    co: &Coefficients<N>,
+    w: Complex<f64>,
+    damped: bool,
+) -> System<N, D> {
+    const { assert!(D == 3 * N, "the coupled system has 3 unknowns per link") };
+    let p = parts::<N, Ch>(co, w, damped);
+    let zero = Complex::new(0.0, 0.0);
+    let mut m = [[zero; D]; D];
+    let mut rhs = [zero; D];
+    let (a, b, t) = (0, N, 2 * N); // column offsets of a_k, b_k, T_k
+    for k in 0..N {
+        let l = Ch::LENGTH[k];
+        let (c, s) = p.tip[k];
+        // Base: U(0) = a, U'(0) = b / l.
+        m[k][a + k] = Complex::new(Ch::BASE[k][0], 0.0);
+        m[k][b + k] = Complex::new(Ch::BASE[k][1] / l, 0.0);
+        // Tip value: T_k - a C(l) - b S(l) - D(l) sum_m g_km T_m = 0.
+        let row = N + k;
+        m[row][t + k] += Complex::new(1.0, 0.0);
+        m[row][a + k] -= c;
+        m[row][b + k] -= s;
+        for q in 0..N {
+            m[row][t + q] -= p.d_tip[k] * p.g[k][q];
+        }
+        // Force balance at the tip of k, over E_k A_k: its own axial force (1 + i eta) U'(l),
+        // with U'(l) = -a z l S(l) + b C(l) / l + G l S(l) ...
+        let row = 2 * N + k;
+        let own = p.modulus[k];
+        m[row][a + k] += own * (-(p.z[k] * s) * l);
+        m[row][b + k] += own * (c / l);
+        for q in 0..N {
+            m[row][t + q] += own * s * l * p.g[k][q];
+        }
+        // ... the inertia of every outer link q through int U_q = a int C + b int S + G int D ...
+        for q in 0..N {
+            let (int_c, int_s, int_d) = p.ints[q];
+            m[row][a + q] += p.beta[k][q] * int_c;
+            m[row][b + q] += p.beta[k][q] * int_s;
+            for r in 0..N {
+                m[row][t + r] += p.beta[k][q] * int_d * p.g[q][r];
+            }
+            // ... and the tip values.
+            m[row][t + q] += p.tau[k][q];
+        }
+        rhs[row] = p.load[k];
+    }
+    System { m, rhs, z: p.z, g: p.g, tip: p.tip, d_tip: p.d_tip, int_d: p.ints.map(|i| i.2) }
+}
+
+/// The forced system reduced to the `N` tip values: each link's base row and tip-value row give
+/// its basis coefficients as `(a_k, b_k) = (alpha_k, beta_k) Y_k` with `Y = (I - D G) T` (the
+/// tip value less the particular part), and the force balances become `R T = F` with
+///
+/// ```text
+/// R = (diag(w) + B diag(v)) (I - D G) + (diag(E* l S) + B diag(int D)) G + tau
+/// w_k = (1 + i eta_k) (-z_k l_k S_k alpha_k + C_k / l_k beta_k),  v_q = alpha_q int C_q + beta_q int S_q
+/// ```
+///
+/// `None` where a link's own 2x2 block is near singular (within `1e-4` of its size, next to the
+/// link's own clamped frequency, where the reduction would amplify rounding: the whole system is
+/// then solved instead); `Some(None)` at a resonance of the chain.
+pub(super) fn solve_reduced<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Option<Option<Fields<N>>>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    let zero = Complex::new(0.0, 0.0);
+    let mut basis = [(zero, zero); N];
+    for k in 0..N {
+        let (c, s) = p.tip[k];
+        let (b0, b1) = (Ch::BASE[k][0], Ch::BASE[k][1] / Ch::LENGTH[k]);
+        // [[b0, b1], [C, S]] (alpha, beta) = (0, 1)
+        let det = s * b0 - c * b1;
+        let size = Scalar::magnitude(s) * b0.abs() + Scalar::magnitude(c) * b1.abs();
+        if Scalar::magnitude(det).is_nan() || Scalar::magnitude(det) <= 1e-4 * size {
+            return None;
+        }
+        basis[k] = (Complex::new(-b1, 0.0) / det, Complex::new(b0, 0.0) / det);
+    }
+    let ay: [[Complex<f64>; N]; N] = core::array::from_fn(|k| {
+        core::array::from_fn(|r| Complex::new(if k == r { 1.0 } else { 0.0 }, 0.0) - p.d_tip[k] * p.g[k][r])
+    });
+    let own: [Complex<f64>; N] = core::array::from_fn(|k| {
+        let (l, (c, s), (alpha, beta)) = (Ch::LENGTH[k], p.tip[k], basis[k]);
+        p.modulus[k] * (-(p.z[k] * s) * l * alpha + c * (1.0 / l) * beta)
+    });
+    let through_integral: [Complex<f64>; N] =
+        core::array::from_fn(|q| basis[q].0 * p.ints[q].0 + basis[q].1 * p.ints[q].1);
+    let mut reduced = [[zero; N]; N];
+    for k in 0..N {
+        for r in 0..N {
+            let mut x =
+                own[k] * ay[k][r] + p.modulus[k] * p.tip[k].1 * Ch::LENGTH[k] * p.g[k][r] + p.tau[k][r];
+            for q in 0..N {
+                x += p.beta[k][q] * (through_integral[q] * ay[q][r] + p.ints[q].2 * p.g[q][r]);
+            }
+            reduced[k][r] = x;
+        }
+    }
+    let Some(tips) = solve(reduced, p.load) else { return Some(None) };
+    let links = core::array::from_fn(|k| {
+        let y = (0..N).fold(zero, |acc, r| acc + ay[k][r] * tips[r]);
+        LinkField {
+            z: p.z[k],
+            a: basis[k].0 * y,
+            b: basis[k].1 * y,
+            load: (0..N).fold(zero, |acc, q| acc + p.g[k][q] * tips[q]),
+        }
+    });
+    Some(Some(Fields { links, tips }))
+}
+
+/// The solved fields `U_k(s) = a_k C(s) + b_k S(s) + G_k D(s)` and the tip values `T_k`.
+pub(super) struct Fields<const N: usize> {
+    pub(super) links: [LinkField; N],
+    pub(super) tips: [Complex<f64>; N],
+}
+
+impl<const N: usize> Fields<N> {
+    pub(super) fn from_solution<const D: usize>(sys: &System<N, D>, x: &[Complex<f64>; D]) -> Self {
+        let tips: [Complex<f64>; N] = core::array::from_fn(|k| x[2 * N + k]);
+        let links = core::array::from_fn(|k| LinkField {
+            z: sys.z[k],
+            a: x[k],
+            b: x[N + k],
+            load: (0..N).fold(Complex::new(0.0, 0.0), |acc, q| acc + sys.g[k][q] * tips[q]),
+        });
+        Fields { links, tips }
+    }
+}
+
+/// The forced response at `w`: the system reduced to the tip values, or the whole system where a
+/// link's own block is singular.
+pub(super) fn forced<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    w: f64,
+    reduce: bool,
+) -> Result<(Fields<N>, Coefficients<N>), Error>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    pose.check()?;
+    let w = check_frequency(w)?;
+    let co = Ch::coefficients(pose);
+    check_stable::<N, D, Ch>(pose, &co)?;
+    let p = parts::<N, Ch>(&co, Complex::new(w, 0.0), true);
+    for z in &p.z {
+        finite(z.re, OVERFLOW)?;
+    }
+    if let Some(fields) = if reduce { solve_reduced::<N, Ch>(&p) } else { None } {
+        return Ok((fields.ok_or(Error::AtResonance { w })?, co));
+    }
+    let sys = assemble::<N, D, Ch>(&co, Complex::new(w, 0.0), true);
+    let x = solve(sys.m, sys.rhs).ok_or(Error::AtResonance { w })?;
+    Ok((Fields::from_solution(&sys, &x), co))
+}
+
+/// Tip displacement of the chain along `e_N`, base motion included, per unit harmonic axial tip
+/// force at `w` (dynamic flexibility), m/N.
+pub fn receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    w: f64,
+) -> Result<Complex<f64>, Error>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    if N == 1 {
+        return rod::receptance::<N, Ch::FirstLink>(pose, w);
+    }
+    let (f, co) = forced::<N, D, Ch>(pose, w, true)?;
+    Ok((0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.tip_projection[m]))
+}
+
+/// [`receptance`] from the whole `3N x 3N` system, without the reduction to the tip values: the
+/// reference that the tests and benchmarks hold the reduced solve against.
+pub fn receptance_whole_system<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    w: f64,
+) -> Result<Complex<f64>, Error>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let (f, co) = forced::<N, D, Ch>(pose, w, false)?;
+    Ok((0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.tip_projection[m]))
+}
+
+/// Displacement of a point along its link's own axis, base motion included, per unit harmonic
+/// axial tip force at `w`, m/N.
+pub fn point_receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    w: f64,
+    at: Point,
+) -> Result<Complex<f64>, Error>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let (link, s) = at.check(&Ch::LENGTH)?;
+    if N == 1 {
+        return rod::point_receptance::<N, Ch::FirstLink>(pose, w, s);
+    }
+    let (f, co) = forced::<N, D, Ch>(pose, w, true)?;
+    let base = (0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.point_projection[link][m]);
+    Ok(f.links[link].value(Ch::LENGTH[link], s) + base)
+}
+
+/// The determinant of the undamped system at complex `w`.
+pub(super) fn determinant<const N: usize, const D: usize, Ch: Coupled<N>>(
+    co: &Coefficients<N>,
+    w: Complex<f64>,
+) -> Complex<f64>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let sys = assemble::<N, D, Ch>(co, w, false);
+    SMatrix::<Complex<f64>, D, D>::from_fn(|i, j| sys.m[i][j]).lu().determinant()
+}
+
+/// `det` of the undamped system at `w = 0`, real.
+pub(super) fn static_determinant<const N: usize, const D: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> f64
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    determinant::<N, D, Ch>(co, Complex::new(0.0, 0.0)).re
+}
