@@ -333,8 +333,9 @@ fn campbell(
     )
 }
 
-/// The first three modes drawn along the chain: each link's own axial field (real part; the
-/// modes are real for rigid rotation) against the arc length from the base.
+/// The first three modes drawn along the chain: each link's own axial field (its real part; the
+/// Coriolis coupling of the bent links adds an imaginary part, whose size the notes state)
+/// against the arc length from the base.
 fn mode_shapes<const N: usize>(
     path: &std::path::Path,
     title: &str,
@@ -343,6 +344,7 @@ fn mode_shapes<const N: usize>(
     modes: &Modes<N, 3>,
 ) -> Result<(), Box<dyn std::error::Error>> {
     let mut series = Vec::new();
+    let mut imaginary = 0.0f64;
     for mode in 0..3 {
         let mut points = Vec::new();
         for (link, &l) in lengths.iter().enumerate() {
@@ -352,7 +354,9 @@ fn mode_shapes<const N: usize>(
             let offset: f64 = lengths[..link].iter().sum();
             for i in 0..=200 {
                 let s = l * i as f64 / 200.0;
-                points.push((offset + s, modes.shape(mode, Link(link).at(s))?.re));
+                let u = modes.shape(mode, Link(link).at(s))?;
+                imaginary = imaginary.max(u.im.abs());
+                points.push((offset + s, u.re));
             }
         }
         series.push(Series::new(format!("mode {}", mode + 1), points));
@@ -367,8 +371,10 @@ fn mode_shapes<const N: usize>(
     let mut notes = notes.to_vec();
     notes.push(format!(
         "Each link's own axial field Uᵢ(s) (real part) against the arc length from the base; the links \
-         end at {}. Normalised so that the largest tip value of all links is 1.",
-        joints.join(", ")
+         end at {}. Normalised so that the largest tip value of all links is 1. The Coriolis coupling \
+         of the bent links makes the shapes complex: their imaginary parts, not drawn, reach {:.3}.",
+        joints.join(", "),
+        imaginary
     ));
     line_chart(
         path,

@@ -58,8 +58,8 @@ pub(crate) fn normalise<const N: usize>(fields: [LinkField; N], lengths: &[f64; 
 ///
 /// A mode shape is each link's own axial field `U_k(s)` (relative to its joint), complex, scaled
 /// so that the tip value `U_k(l_k)` of largest modulus among all links is exactly 1. For one rod
-/// this is `U(l) = 1 = max |U|`; in rigid rotation (no relative joint rates) the shapes are real
-/// to rounding, with relative rates the Coriolis coupling makes them complex.
+/// this is `U(l) = 1 = max |U|`. The shapes are real at rest and for a collinear chain; in
+/// rotation the Coriolis coupling between bent links, and relative joint rates, make them complex.
 ///
 /// It lives on the stack: 16 bytes per eigenvalue and 64 per link and mode (`Modes<3, 10>` is
 /// 2 kB), so a firmware asks for the few modes it uses.
