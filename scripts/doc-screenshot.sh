@@ -6,14 +6,15 @@
 #
 #   scripts/doc-screenshot.sh [Struct] [out.png] [height]
 #
-# Struct defaults to TwoLink, out.png to target/doc-screenshot/<Struct>.png, height to 4000 px
+# Struct defaults to TwoLink, out.png to target/doc-screenshot/<Struct>.png, height to 9000 px (the
+# whole TwoLink page, its coupled system and parameter table included)
 # (Chromium caps a screenshot at 16384 px). A math font (fonts-stix, fonts-lmodern or DejaVu Math
 # TeX Gyre) makes the brackets around matrices and long sums stretch.
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 name=${1:-TwoLink}
 out=${2:-$root/target/doc-screenshot/$name.png}
-height=${3:-4000}
+height=${3:-9000}
 browser=$(command -v chromium || command -v chromium-browser || command -v google-chrome || true)
 if [ -z "$browser" ]; then
     echo "no Chromium found: apt-get update && apt-get install -y chromium" >&2
@@ -21,7 +22,7 @@ if [ -z "$browser" ]; then
 fi
 cd "$root"
 cargo doc --no-deps --example manipulators
-page=$root/target/doc/manipulators/struct.$name.html
+page=${CARGO_TARGET_DIR:-$root/target}/doc/manipulators/struct.$name.html
 mkdir -p "$(dirname "$out")"
 profile=$(mktemp -d)
 trap 'rm -rf "$profile"' EXIT

@@ -310,8 +310,14 @@ fn steady_state_matches_the_closed_form_at_every_rate_and_diverges_at_the_critic
         FreeRod::new().steady_state(&Pose::new([0.0], [5.0])),
         Err(Error::FreeBaseDrift { link: 0, rate: 5.0 })
     );
-    // A free base drifts at any rate: its critical speed is 0.
-    assert_eq!(FreeRod::new().critical_speed(&[0.0]), Ok(0.0));
+    // A free rod's critical speed is where its first elastic mode diverges, pi c / l; it drifts
+    // (a rigid mode) at any rate below that, which is why its steady state is refused.
+    let free_critical = FreeRod::new().critical_speed(&[0.0]).unwrap();
+    assert!((free_critical - 2.0 * critical).abs() < TOL * free_critical, "{free_critical}");
+    match FreeRod::new().receptance(&Pose::new([0.0], [1.01 * free_critical]), 100.0) {
+        Err(Error::PastCriticalSpeed { critical: named, .. }) => assert_eq!(named, free_critical),
+        other => panic!("{other:?}"),
+    }
     let rest = FreeRod::new().steady_state(&Pose::at_rest()).unwrap();
     assert_eq!((rest.tip_displacements()[0], rest.root_forces()[0]), (0.0, 0.0));
     // What Debug shows is what the user can read.

@@ -143,10 +143,11 @@ fn the_free_chains_drift_and_its_relative_rate_make_complex_eigenvalues() {
         let want = ((C * (n + 1) as f64 * PI).powi(2) - 2500.0).sqrt();
         assert!((got - want).abs() < TOL * want, "{got} vs {want}");
     }
-    // A free base has no steady state at any rate: its critical speed is 0 ...
-    assert_eq!(FreePair::new().critical_speed(&[0.0, 0.0]), Ok(0.0));
-    // ... and its first elastic mode diverges where (c pi / 1 m)^2 = Omega^2, which every
-    // solver reports past that rate.
+    // Its critical speed is where its first elastic mode diverges, (c pi / 1 m)^2 = Omega^2
+    // (the drift is a rigid mode at any rate), and every solver refuses the pose past it,
+    // naming the same speed.
+    let critical = FreePair::new().critical_speed(&[0.0, 0.0]).unwrap();
+    assert!((critical - PI * C).abs() < TOL * critical, "{critical}");
     let past = Pose::rigid([0.0, 0.0], 1.01 * PI * C);
     match FreePair::new().receptance(&past, 1000.0) {
         Err(Error::PastCriticalSpeed { critical, .. }) => {

@@ -97,6 +97,18 @@ fn three_links_with_a_free_base_and_named_indices() {
     let (force, tip) = (ea * steady::root_strain(beta, 0.3), steady::displacement(beta, 0.3, 0.3));
     assert!((hand.root_force() - force).abs() < 1e-12 * force, "{} vs {force}", hand.root_force());
     assert!((hand.tip_displacement() - tip).abs() < 1e-12 * tip, "{} vs {tip}", hand.tip_displacement());
+    // The hand's modes computed once: the same frequencies and shapes as the one-shot calls, and
+    // points of another link refused.
+    let modes = ThreeLink::new().link_modes::<3>(&pose, ThreeLink::HAND).unwrap();
+    let frequencies: [f64; 3] = ThreeLink::new().link_natural_frequencies(&pose, ThreeLink::HAND).unwrap();
+    assert_eq!(modes.frequencies(), frequencies);
+    for mode in 0..3 {
+        let at = ThreeLink::HAND.at(0.17);
+        let (once, one_shot) =
+            (modes.shape(mode, at).unwrap(), ThreeLink::new().link_mode_shape(&pose, mode, at).unwrap());
+        assert!((once - one_shot).norm() < 1e-13, "{once} vs {one_shot}");
+    }
+    assert!(matches!(modes.shape(0, ThreeLink::FORE.at(0.1)), Err(Error::LinkOutOfRange { link: 1, .. })));
     assert!(matches!(
         ThreeLink::new().link_receptance(&pose, Link(3), 1.0),
         Err(Error::LinkOutOfRange { link: 3, links: 3 })

@@ -4,7 +4,7 @@
 use core::fmt;
 
 use crate::basis::{Scalar, particular};
-use crate::{Complex, Error, Point};
+use crate::{Complex, Error, Link, Point};
 
 /// The most modes one search resolves, for every chain: `Modes<N, M>` and the spectra
 /// `natural_frequencies::<M>` / `eigenvalues::<M>` take `M <= MAX_MODES`, checked when the call is built (`cargo build`).
@@ -68,6 +68,9 @@ pub struct Modes<const N: usize, const M: usize> {
     pub(crate) eigenvalues: [Complex<f64>; M],
     pub(crate) fields: [[LinkField; N]; M],
     pub(crate) lengths: [f64; N],
+    /// The chain's index of the first link these modes cover: 0 for a chain's modes, the link's
+    /// own for the decoupled model's modes of one link.
+    pub(crate) first_link: usize,
 }
 
 impl<const N: usize, const M: usize> Modes<N, M> {
@@ -88,7 +91,14 @@ impl<const N: usize, const M: usize> Modes<N, M> {
         if mode >= M {
             return Err(Error::ModeOutOfRange { mode, max: M.saturating_sub(1) });
         }
-        let (k, s) = at.check(&self.lengths)?;
+        // A point of another link than these modes cover: out of their range.
+        let local = at.link.0.checked_sub(self.first_link).unwrap_or(usize::MAX);
+        let (k, s) = match Link(local).at(at.s).check(&self.lengths) {
+            Err(Error::LinkOutOfRange { .. }) => {
+                return Err(Error::LinkOutOfRange { link: at.link.0, links: self.first_link + N });
+            }
+            checked => checked?,
+        };
         Ok(self.fields[mode][k].value(self.lengths[k], s))
     }
 }

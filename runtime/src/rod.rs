@@ -52,6 +52,18 @@ pub const fn end_is_free(functional_on_displacement: f64) -> bool {
 
 /// Which ends of the rod are free to move: `(base, tip)`.
 const fn free_ends<const N: usize, R: Rod<N>>() -> (bool, bool) {
+    const {
+        let [base, tip] = R::BOUNDARY;
+        // Each condition holds its own end by its displacement or by its force alone: the
+        // spectral count and the reductions here know no spring or mixed end, which a new kind
+        // of end condition would have to teach them.
+        assert!(
+            base[2] == 0.0 && base[3] == 0.0 && tip[0] == 0.0 && tip[1] == 0.0,
+            "an end condition involves the other end"
+        );
+        assert!((base[0] == 0.0) != (base[1] == 0.0), "a mixed base condition");
+        assert!((tip[2] == 0.0) != (tip[3] == 0.0), "a mixed tip condition");
+    }
     (end_is_free(R::BOUNDARY[0][0]), end_is_free(R::BOUNDARY[1][2]))
 }
 
@@ -259,14 +271,15 @@ fn divergence_speed<const N: usize, R: Rod<N>>(angles: &[f64; N]) -> Result<f64,
     }
 }
 
-/// The lowest rigid rotation rate at the given joint angles above which the rod has no stable
-/// steady state, rad/s: where its first elastic mode diverges (`pi c / (2 l)` pinned), or 0 for
-/// a rod free at its base, which drifts along its guide at any rate.
+/// The rigid rotation rate at the given joint angles at which the rod's first elastic mode
+/// diverges, rad/s (`pi c / (2 l)` pinned, `pi c / l` free at both ends): past it every solver
+/// but `growth_rates` refuses the pose. (A rod free at its base also drifts along its guide at
+/// any nonzero rate: a rigid mode, which `growth_rates` reports and `steady_state` refuses.)
 pub fn critical_speed<const N: usize, R: Rod<N>>(angles: &[f64; N]) -> Result<f64, Error> {
     for &a in angles {
         crate::error::finite(a, "angles")?;
     }
-    if free_ends::<N, R>().0 { Ok(0.0) } else { divergence_speed::<N, R>(angles) }
+    divergence_speed::<N, R>(angles)
 }
 
 /// The lowest `M` natural frequencies (rad/s, ascending) of the undamped link.
@@ -340,13 +353,18 @@ pub(crate) fn modes<const N: usize, const M: usize, R: Rod<N>>(
     Ok(out)
 }
 
-/// The lowest `M` modes of the link as a [`Modes`] of one link.
-pub fn link_modes<const N: usize, const M: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<Modes<1, M>, Error> {
+/// The lowest `M` modes of the link (the chain's link `link`), computed once, as a [`Modes`] of
+/// that one link.
+pub fn link_modes<const N: usize, const M: usize, R: Rod<N>>(
+    pose: &Pose<N>,
+    link: Link,
+) -> Result<Modes<1, M>, Error> {
     let found = modes::<N, M, R>(pose)?;
     Ok(Modes {
         eigenvalues: found.map(|(w, _)| Complex::new(0.0, w)),
         fields: found.map(|(_, f)| [f]),
         lengths: [R::LENGTH],
+        first_link: link.0,
     })
 }
 

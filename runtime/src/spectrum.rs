@@ -310,14 +310,14 @@ pub fn zeros_in(
         if n == 1 {
             let c = r.center();
             let step = 1e-7 * r.size().max(1e-3 * Scalar::magnitude(c)).max(tiny);
-            if let Some(w) = newton(f, c, step, scale) {
-                if r.contains(w) {
-                    if found < out.len() {
-                        out[found] = w;
-                    }
-                    found += 1;
-                    continue;
+            if let Some(w) = newton(f, c, step, scale)
+                && r.contains(w)
+            {
+                if found < out.len() {
+                    out[found] = w;
                 }
+                found += 1;
+                continue;
             }
         }
         if r.size() < tiny {

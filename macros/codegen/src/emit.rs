@@ -38,10 +38,10 @@ fn parameters_of(e: &Expr) -> Vec<(usize, Param)> {
     let mut out = Vec::new();
     let mut stack = vec![e.clone()];
     while let Some(x) = stack.pop() {
-        if let Node::Sym(Sym::Param(p, i)) = x.node() {
-            if !out.contains(&(*i, *p)) {
-                out.push((*i, *p));
-            }
+        if let Node::Sym(Sym::Param(p, i)) = x.node()
+            && !out.contains(&(*i, *p))
+        {
+            out.push((*i, *p));
         }
         stack.extend(x.children());
     }
@@ -53,10 +53,10 @@ fn parameters_of(e: &Expr) -> Vec<(usize, Param)> {
 fn all_finite(e: &Expr) -> bool {
     let mut stack = vec![e.clone()];
     while let Some(x) = stack.pop() {
-        if let Some(v) = x.as_num() {
-            if !v.is_finite() || (v != 0.0 && !v.is_normal()) {
-                return false;
-            }
+        if let Some(v) = x.as_num()
+            && (!v.is_finite() || (v != 0.0 && !v.is_normal()))
+        {
+            return false;
         }
         stack.extend(x.children());
     }
@@ -405,6 +405,7 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let d_point = dispatch(&types, &n, quote! { point_receptance }, quote! { pose, w, at.s });
     let d_freq = dispatch(&types, &n, quote! { natural_frequencies, M }, quote! { pose });
     let d_mode = dispatch(&types, &n, quote! { mode_shape }, quote! { pose, mode, at.s });
+    let d_modes = dispatch(&types, &n, quote! { link_modes, M }, quote! { pose, link });
     let d_growth = dispatch(&types, &n, quote! { growth_rates }, quote! { pose, out });
     let d_steady = dispatch(&types, &n, quote! { steady_state }, quote! { pose });
     let chain_fn = |f: TokenStream| quote! { ::transflex::__private::chain::#f };
@@ -506,9 +507,10 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 pub fn growth_rates(&self, pose: #pose, out: &mut [f64]) -> #r_usize {
                     #growth(pose, out)
                 }
-                /// The lowest rigid rotation rate at the joint angles `angles` (rad; the chain
-                /// turning as one) above which no stable steady state exists, rad/s: where the
-                /// first elastic mode diverges, or 0 for a free base, which drifts at any rate.
+                /// The rigid rotation rate at the joint angles `angles` (rad; the chain turning as
+                /// one) at which the first elastic mode diverges, rad/s: past it every solver but
+                /// `growth_rates` refuses the pose. (A free base also drifts at any nonzero rate:
+                /// `growth_rates` reports it, `steady_state` refuses it.)
                 pub fn critical_speed(&self, angles: &[f64; #n]) -> #r_f64 {
                     #critical(angles)
                 }
@@ -534,8 +536,13 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 pub fn link_natural_frequencies<const M: usize>(&self, pose: #pose, link: #link) -> #r_frequencies {
                     #d_freq
                 }
+                /// Decoupled model: the lowest `M` modes of `link`, computed once (`M <=
+                /// transflex::MAX_MODES`): `shape(mode, at)` takes points of that link.
+                pub fn link_modes<const M: usize>(&self, pose: #pose, link: #link) -> ::core::result::Result<::transflex::Modes<1, M>, ::transflex::Error> {
+                    #d_modes
+                }
                 /// Decoupled model: mode `mode` (0 = lowest) of the point's link at the point,
-                /// normalised to a tip value of 1 (which is `max |U|`).
+                /// normalised to a tip value of 1 (which is `max |U|`); one search per call.
                 pub fn link_mode_shape(&self, pose: #pose, mode: usize, at: #point) -> #r_complex {
                     let link = at.link;
                     #d_mode

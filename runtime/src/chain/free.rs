@@ -212,6 +212,7 @@ where
             eigenvalues: found.map(|(w, _)| Complex::new(0.0, w)),
             fields: found.map(|(_, f)| [f; N]),
             lengths: Ch::LENGTH,
+            first_link: 0,
         });
     }
     pose.check()?;
@@ -222,7 +223,12 @@ where
     for (slot, &w) in fields.iter_mut().zip(&zeros) {
         *slot = mode_fields::<N, D, Ch>(&co, w)?;
     }
-    Ok(Modes { eigenvalues: core::array::from_fn(|m| eigenvalue_of(zeros[m])), fields, lengths: Ch::LENGTH })
+    Ok(Modes {
+        eigenvalues: core::array::from_fn(|m| eigenvalue_of(zeros[m])),
+        fields,
+        lengths: Ch::LENGTH,
+        first_link: 0,
+    })
 }
 
 /// Mode `mode` (0 = lowest natural frequency) at a point: a one-shot [`Modes::shape`] (the

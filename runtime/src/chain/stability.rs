@@ -141,9 +141,10 @@ where
     Err(Error::NoConvergence)
 }
 
-/// The lowest rigid rotation rate at the joint angles `angles` (the chain turning as one) above
-/// which it has no stable steady state, rad/s: where its first elastic mode diverges, or 0 for a
-/// free base, which drifts along its guide at any rate (as [`steady_state`] reports).
+/// The rigid rotation rate at the joint angles `angles` (the chain turning as one) at which its
+/// first elastic mode diverges, rad/s: past it every solver but `growth_rates` refuses the pose
+/// (the `critical` of `Error::PastCriticalSpeed`). A free base also drifts along its guide at any
+/// nonzero rate: a rigid mode, which `growth_rates` reports and [`steady_state`] refuses.
 pub fn critical_speed<const N: usize, const D: usize, Ch: Coupled<N>>(angles: &[f64; N]) -> Result<f64, Error>
 where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
@@ -152,5 +153,5 @@ where
         return rod::critical_speed::<N, Ch::FirstLink>(angles);
     }
     Pose::new(*angles, [0.0; N]).check()?;
-    if base_slides::<N, Ch>() { Ok(0.0) } else { divergence_speed::<N, D, Ch>(angles) }
+    divergence_speed::<N, D, Ch>(angles)
 }

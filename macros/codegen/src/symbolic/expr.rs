@@ -240,12 +240,11 @@ impl Expr {
         let mut out: Vec<Expr> = powers.into_iter().filter(|(_, e)| *e != 0).map(|(b, e)| b.pow(e)).collect();
         out.sort();
         // A number times one sum is that sum scaled: `-(a - b)` and `b - a` are one tree.
-        if let [single] = out.as_slice() {
-            if let Node::Add(terms) = single.node() {
-                if coefficient != 1.0 {
-                    return Expr::add(terms.iter().map(|t| Expr::mul([Expr::num(coefficient), t.clone()])));
-                }
-            }
+        if let [single] = out.as_slice()
+            && let Node::Add(terms) = single.node()
+            && coefficient != 1.0
+        {
+            return Expr::add(terms.iter().map(|t| Expr::mul([Expr::num(coefficient), t.clone()])));
         }
         if coefficient != 1.0 {
             out.insert(0, Expr::num(coefficient));
