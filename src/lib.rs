@@ -55,7 +55,8 @@
 //!   `steady_state(pose)` (a [`SteadyState`]);
 //! - the paper's decoupled model, each link an independent rod: `link_receptance(pose, link, w)`,
 //!   `link_point_receptance(pose, w, at)`, `link_natural_frequencies::<M>(pose, link)`,
-//!   `link_mode_shape(pose, mode, at)`, `link_growth_rates(pose, link, out)`,
+//!   `link_modes::<M>(pose, link)`, `link_mode_shape(pose, mode, at)`,
+//!   `link_growth_rates(pose, link, out)`,
 //!   `link_steady_state(pose, link)` (a [`LinkSteadyState`]).
 //!
 //! A chain of one link is its own rod: every solver of it takes the rod's path. `M` is at most
