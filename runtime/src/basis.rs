@@ -158,6 +158,11 @@ impl Scalar for Complex<f64> {
     }
     #[inline]
     fn basis(z: Self, l: f64, s: f64) -> (Self, Self) {
+        if z.im == 0.0 {
+            // Undamped at a real frequency: real arithmetic (no hyperbolic parts to compute).
+            let (c, sb) = f64::basis(z.re, l, s);
+            return (Complex::new(c, 0.0), Complex::new(sb, 0.0));
+        }
         let x = z * (s * s);
         if x.magnitude() < SERIES_LIMIT {
             return series(x, s / l);
