@@ -113,33 +113,39 @@ pub(super) fn assemble<const N: usize, const D: usize, Ch: Coupled<N>>(
     System { m, rhs, z: p.z, g: p.g, tip: p.tip, d_tip: p.d_tip, int_d: p.ints.map(|i| i.2) }
 }
 
-/// The forced system reduced to the `N` tip values: each link's base row and tip-value row give
-/// its basis coefficients as `(a_k, b_k) = (alpha_k, beta_k) Y_k` with `Y = (I - D G) T` (the
-/// tip value less the particular part), and the force balances become `R T = F` with
+/// The system reduced to the `N` tip values: each link's base row and tip-value row give its
+/// basis coefficients as `(a_k, b_k) = (alpha_k, beta_k) Y_k` with `Y = (I - D G) T` (the tip
+/// value less the particular part), and the force balances become `R T = F` with
 ///
 /// ```text
 /// R = (diag(w) + B diag(v)) (I - D G) + (diag(E* l S) + B diag(int D)) G + tau
 /// w_k = (1 + i eta_k) (-z_k l_k S_k alpha_k + C_k / l_k beta_k),  v_q = alpha_q int C_q + beta_q int S_q
 /// ```
 ///
-/// `None` where a link's own 2x2 block is near singular (within `1e-4` of its size, next to the
-/// link's own clamped frequency, where the reduction would amplify rounding: the whole system is
-/// then solved instead); `Some(None)` at a resonance of the chain.
-pub(super) fn solve_reduced<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Option<Option<Fields<N>>>
-where
-    Const<N>: DimMin<Const<N>, Output = Const<N>>,
-{
+/// (`R` is the Schur complement of the links' `2 x 2` blocks `[[B0_k, B1_k / l_k], [-C_k, -S_k]]`:
+/// `det` of the whole system is `prod_k det(block_k) det(R)`, which the spectral search does not
+/// use: its zeros, refined next to the links' clamped frequencies, came out less accurate.)
+pub(super) struct Reduced<const N: usize> {
+    matrix: [[Complex<f64>; N]; N],
+    /// `(alpha_k, beta_k)`.
+    basis: [(Complex<f64>, Complex<f64>); N],
+    /// `I - D G`.
+    ay: [[Complex<f64>; N]; N],
+    /// The least `|det(block_k)|` relative to the block's size.
+    conditioning: f64,
+}
+
+pub(super) fn reduce<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Reduced<N> {
     let zero = Complex::new(0.0, 0.0);
     let mut basis = [(zero, zero); N];
+    let mut conditioning = f64::INFINITY;
     for k in 0..N {
         let (c, s) = p.tip[k];
         let (b0, b1) = (Ch::BASE[k][0], Ch::BASE[k][1] / Ch::LENGTH[k]);
         // [[b0, b1], [C, S]] (alpha, beta) = (0, 1)
         let det = s * b0 - c * b1;
         let size = Scalar::magnitude(s) * b0.abs() + Scalar::magnitude(c) * b1.abs();
-        if Scalar::magnitude(det).is_nan() || Scalar::magnitude(det) <= 1e-4 * size {
-            return None;
-        }
+        conditioning = conditioning.min(Scalar::magnitude(det) / size);
         basis[k] = (Complex::new(-b1, 0.0) / det, Complex::new(b0, 0.0) / det);
     }
     let ay: [[Complex<f64>; N]; N] = core::array::from_fn(|k| {
@@ -151,7 +157,7 @@ where
     });
     let through_integral: [Complex<f64>; N] =
         core::array::from_fn(|q| basis[q].0 * p.ints[q].0 + basis[q].1 * p.ints[q].1);
-    let mut reduced = [[zero; N]; N];
+    let mut matrix = [[zero; N]; N];
     for k in 0..N {
         for r in 0..N {
             let mut x =
@@ -159,16 +165,32 @@ where
             for q in 0..N {
                 x += p.beta[k][q] * (through_integral[q] * ay[q][r] + p.ints[q].2 * p.g[q][r]);
             }
-            reduced[k][r] = x;
+            matrix[k][r] = x;
         }
     }
-    let Some(tips) = solve(reduced, p.load) else { return Some(None) };
+    Reduced { matrix, basis, ay, conditioning }
+}
+
+/// The forced response from the [`Reduced`] system. `None` where a link's own block is near
+/// singular (within `1e-4` of its size, next to the link's own clamped frequency, where the
+/// reduction would amplify rounding: the whole system is then solved instead); `Some(None)` at a
+/// resonance of the chain.
+pub(super) fn solve_reduced<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Option<Option<Fields<N>>>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    let r = reduce::<N, Ch>(p);
+    if r.conditioning.is_nan() || r.conditioning <= 1e-4 {
+        return None;
+    }
+    let zero = Complex::new(0.0, 0.0);
+    let Some(tips) = solve(r.matrix, p.load) else { return Some(None) };
     let links = core::array::from_fn(|k| {
-        let y = (0..N).fold(zero, |acc, r| acc + ay[k][r] * tips[r]);
+        let y = (0..N).fold(zero, |acc, q| acc + r.ay[k][q] * tips[q]);
         LinkField {
             z: p.z[k],
-            a: basis[k].0 * y,
-            b: basis[k].1 * y,
+            a: r.basis[k].0 * y,
+            b: r.basis[k].1 * y,
             load: (0..N).fold(zero, |acc, q| acc + p.g[k][q] * tips[q]),
         }
     });
@@ -272,7 +294,7 @@ where
     Ok(f.links[link].value(Ch::LENGTH[link], s) + base)
 }
 
-/// The determinant of the undamped system at complex `w`.
+/// The determinant of the whole undamped system at complex `w`.
 pub(super) fn determinant<const N: usize, const D: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
     w: Complex<f64>,
