@@ -102,9 +102,13 @@ const PALETTE: [RGBColor; 8] = [
     RGBColor(0, 0, 0),
 ];
 
-/// Pixels per layout unit: plotters writes whole-pixel SVG coordinates, so the figures are laid
-/// out at twice their nominal size to draw curves without visible steps.
-const S: u32 = 2;
+/// Pixels per layout unit: plotters writes whole-pixel SVG coordinates, so the figures are drawn
+/// at eight times their nominal size (1200 units wide) and displayed at a quarter of that (the
+/// SVG's `viewBox` keeps the drawing): curves are placed to an eighth of a displayed pixel and
+/// draw without visible steps.
+const S: u32 = 8;
+/// The displayed size is the drawn size over this.
+const DISPLAY_DIVISOR: u32 = 4;
 const WIDTH: u32 = 1200 * S;
 const PANEL_HEIGHT: u32 = 460 * S;
 const LEGEND_WIDTH: u32 = 300 * S;
@@ -176,6 +180,20 @@ pub fn figure(path: &Path, title: &str, notes: &[String], panels: Vec<Panel>) ->
         bottom.draw(&Text::new(line.clone(), at, style.clone()))?;
     }
     root.present()?;
+    drop(root);
+    display_smaller(path, height)
+}
+
+/// Rewrites the SVG's displayed `width`/`height` to [`DISPLAY_DIVISOR`] times less than its
+/// drawing (its `viewBox`, which plotters writes equal to the drawing's size, stays).
+fn display_smaller(path: &Path, height: u32) -> Res {
+    let svg = std::fs::read_to_string(path)?;
+    let drawn = format!("<svg width=\"{WIDTH}\" height=\"{height}\"");
+    let shown = format!("<svg width=\"{}\" height=\"{}\"", WIDTH / DISPLAY_DIVISOR, height / DISPLAY_DIVISOR);
+    if !svg.starts_with(&drawn) {
+        return Err(format!("unexpected SVG header in {}", path.display()).into());
+    }
+    std::fs::write(path, svg.replacen(&drawn, &shown, 1))?;
     Ok(())
 }
 
