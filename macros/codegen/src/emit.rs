@@ -435,7 +435,7 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
         #[allow(clippy::approx_constant)]
         const _: () = {
             // The reports' literals, kept out of the documented constants: rustdoc would print
-            // them, escaped, as the constants' values.
+            // them, escaped, as the constants' values (and prints no value at all for a call).
             const __EQUATIONS: &str = #text;
             const __EQUATIONS_LATEX: &str = #tex;
             #(#impls)*
@@ -454,9 +454,9 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 #(#link_consts)*
                 /// The derived equations of this chain (Unicode text), then its parameter values
                 /// (rendered as mathematics in this type's documentation).
-                pub const EQUATIONS: &'static str = __EQUATIONS;
+                pub const EQUATIONS: &'static str = ::core::convert::identity(__EQUATIONS);
                 /// The derived equations of this chain in LaTeX, then its parameter values.
-                pub const EQUATIONS_LATEX: &'static str = __EQUATIONS_LATEX;
+                pub const EQUATIONS_LATEX: &'static str = ::core::convert::identity(__EQUATIONS_LATEX);
 
                 /// The chain (all of its data is in its type).
                 pub const fn new() -> Self {
