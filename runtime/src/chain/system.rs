@@ -257,7 +257,12 @@ where
         return rod::receptance::<N, Ch::FirstLink>(pose, w);
     }
     let (f, co) = forced::<N, D, Ch>(pose, w, true)?;
-    Ok((0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.tip_projection[m]))
+    Ok(tip_displacement(&f, &co))
+}
+
+/// The chain's tip displacement along `e_N`: `sum_m tip_projection[m] T_m`.
+fn tip_displacement<const N: usize>(f: &Fields<N>, co: &Coefficients<N>) -> Complex<f64> {
+    (0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.tip_projection[m])
 }
 
 /// [`receptance`] from the whole `3N x 3N` system, without the reduction to the tip values: the
@@ -271,7 +276,7 @@ where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {
     let (f, co) = forced::<N, D, Ch>(pose, w, false)?;
-    Ok((0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.tip_projection[m]))
+    Ok(tip_displacement(&f, &co))
 }
 
 /// Displacement of a point along its link's own axis, base motion included, per unit harmonic
