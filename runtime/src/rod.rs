@@ -10,7 +10,7 @@ use core::f64::consts::PI;
 use crate::basis::{Scalar, cubic, end_values, float, particular};
 use crate::error::{OVERFLOW, check_frequency, finite};
 use crate::linalg::{det2, solve};
-use crate::modes::{LinkField, MAX_MODES, Modes};
+use crate::modes::{LinkField, MAX_MODES, Modes, normalise};
 use crate::spectrum::nth_eigenvalue;
 use crate::steady::LinkSteadyState;
 use crate::{Complex, Error, Link, Pose};
@@ -242,7 +242,12 @@ pub(crate) fn check_stable<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<
     if kl_sq < 0.25 * PI * PI * (1.0 - 1e-9) || diverging::<N, R>(pose) == 0 {
         return Ok(());
     }
-    Err(Error::PastCriticalSpeed {
+    Err(past_critical::<N, R>(pose)?)
+}
+
+/// The refusal of a pose past the critical speed: the link's rate and the speed itself.
+fn past_critical<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<Error, Error> {
+    Ok(Error::PastCriticalSpeed {
         rate: R::absolute_rate(pose).abs(),
         critical: divergence_speed::<N, R>(&pose.angles)?,
     })
@@ -330,9 +335,10 @@ fn mode<const N: usize, R: Rod<N>>(pose: &Pose<N>, mode: usize, lo: f64) -> Resu
     } else {
         (r1[1], -r1[0])
     };
-    let u_tip = a * tip.0 + b * tip.1;
-    let c = |x: f64| Complex::new(x / u_tip, 0.0);
-    let field = LinkField { z: Complex::new(z, 0.0), a: c(a), b: c(b), load: Complex::new(0.0, 0.0) };
+    let c = |x: f64| Complex::new(x, 0.0);
+    let field = LinkField { z: c(z), a: c(a), b: c(b), load: c(0.0) };
+    // The one normalisation of every chain's modes: the (here only) tip value is 1.
+    let [field] = normalise([field], &[l]);
     Ok((lam, field))
 }
 
@@ -409,12 +415,7 @@ pub fn steady_state<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<LinkSte
         match solve(boundary_rows::<N, R, f64>(z, tip, 1.0), rhs) {
             Some([a, b]) => (a, b),
             // Singular only at the critical speed itself (the count is 0 just below it).
-            None => {
-                return Err(Error::PastCriticalSpeed {
-                    rate: R::absolute_rate(pose).abs(),
-                    critical: divergence_speed::<N, R>(&pose.angles)?,
-                });
-            }
+            None => return Err(past_critical::<N, R>(pose)?),
         }
     };
     Ok(LinkSteadyState { z, a, b, uniform: 0.0, linear: -g, length: l, axial_stiffness: R::AXIAL_STIFFNESS })

@@ -90,11 +90,10 @@ fn numeric(e: &Expr, links: &[Link], what: &str) -> Result<Expr, EmitError> {
     }
 }
 
-/// A literal for a constant computed from `params` of `link` (1-based): positive quantities must
-/// be normal numbers (a product of declared positive values that underflows to 0 is an error).
+/// A literal for a positive constant computed from `params` of `link` (1-based): it must be a
+/// normal number (a product of declared positive values that underflows to 0 is an error).
 fn constant(x: f64, what: &str, link: usize, params: &[Param]) -> Result<Literal, EmitError> {
-    let representable = if params == [Param::Eta] { x.is_finite() } else { x.is_normal() && x > 0.0 };
-    if representable {
+    if x.is_normal() && x > 0.0 {
         Ok(Literal::f64_unsuffixed(x))
     } else {
         Err(EmitError::NonFinite {
@@ -156,7 +155,8 @@ fn link_impl(l: &LinkDerivation, chain: &Chain, ty: &syn::Ident) -> Result<Token
     let stiffness = constant(link.e * link.a, "the axial stiffness E A", i, &[Param::E, Param::A])?;
     let speed =
         constant((link.e / link.rho).sqrt(), "the wave speed sqrt(E / rho)", i, &[Param::E, Param::Rho])?;
-    let eta = constant(link.eta, "the loss factor", i, &[Param::Eta])?;
+    // Validated finite and >= 0, and emitted as declared: nothing is derived from it here.
+    let eta = Literal::f64_unsuffixed(link.eta);
     let mut rows = Vec::new();
     for row in &l.functionals {
         let entries = row

@@ -103,11 +103,17 @@ const fn base_slides<const N: usize, Ch: Coupled<N>>() -> bool {
     end_is_free(Ch::BASE[0][0])
 }
 
-/// `Omega_k = omega_1 + ... + omega_k`.
-fn absolute_rates<const N: usize>(pose: &Pose<N>) -> [f64; N] {
+/// The absolute quantities of the links from the joints' relative ones, `sum_{j <= k} x_j`:
+/// rates `Omega_k` from `omega_j`, accelerations from `eps_j`.
+fn absolute<const N: usize>(relative: &[f64; N]) -> [f64; N] {
     let mut sum = 0.0;
-    pose.rates.map(|r| {
+    relative.map(|r| {
         sum += r;
         sum
     })
+}
+
+/// The largest modulus of `v`.
+fn largest<const N: usize>(v: [f64; N]) -> f64 {
+    v.iter().fold(0.0, |m: f64, x| m.max(x.abs()))
 }

@@ -49,9 +49,7 @@ where
     if N == 1 {
         return rod::check_stable::<N, Ch::FirstLink>(pose);
     }
-    let largest = |v: [f64; N]| v.iter().fold(0.0, |m: f64, x| m.max(x.abs()));
-    let size = largest(absolute_rates(pose))
-        .max(float::sqrt(largest(absolute_rates(&Pose { rates: pose.accelerations, ..*pose }))));
+    let size = largest(absolute(&pose.rates)).max(float::sqrt(largest(absolute(&pose.accelerations))));
     let bound = divergence_bound::<N, Ch>();
     // Clear of the bound nothing diverges and the lowest frequency stays clear of zero.
     if size < 0.99 * bound {
@@ -77,10 +75,19 @@ where
     if !crossed && !near_zero_frequency::<N, D, Ch>(co) {
         return Ok(());
     }
-    Err(Error::PastCriticalSpeed {
-        rate: largest(absolute_rates(pose)),
+    Err(past_critical::<N, D, Ch>(pose))
+}
+
+/// The refusal of a pose past the critical speed: the largest absolute link rate and the
+/// critical speed at the pose's angles.
+pub(super) fn past_critical<const N: usize, const D: usize, Ch: Coupled<N>>(pose: &Pose<N>) -> Error
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    Error::PastCriticalSpeed {
+        rate: largest(absolute(&pose.rates)),
         critical: divergence_speed::<N, D, Ch>(&pose.angles).unwrap_or(f64::NAN),
-    })
+    }
 }
 
 /// A free vibration this close to `w = 0`, as a fraction of the spectral scale, counts as

@@ -23,8 +23,7 @@ where
     let slides = base_slides::<N, Ch>();
     if slides {
         // The outer links' centrifugal and tangential inertia pushes the base along its guide.
-        let rates = absolute_rates(pose);
-        let accelerations = absolute_rates(&Pose { rates: pose.accelerations, ..*pose });
+        let (rates, accelerations) = (absolute(&pose.rates), absolute(&pose.accelerations));
         if let Some(link) = (0..N).find(|&k| rates[k] != 0.0 || accelerations[k] != 0.0) {
             return Err(Error::FreeBaseDrift { link, rate: rates[link] });
         }
@@ -58,10 +57,7 @@ where
             // Singular at rest with a load along the guide: the free base is pushed along it.
             None if slides => return Err(Error::FreeBaseDrift { link: 0, rate: 0.0 }),
             None => {
-                return Err(Error::PastCriticalSpeed {
-                    rate: absolute_rates(pose).iter().fold(0.0, |m: f64, r| m.max(r.abs())),
-                    critical: divergence_speed::<N, D, Ch>(&pose.angles).unwrap_or(f64::NAN),
-                });
+                return Err(past_critical::<N, D, Ch>(pose));
             }
         }
     };

@@ -5,8 +5,8 @@
 //! budget (in characters of its Unicode spelling, roughly) is broken into left-aligned rows of an
 //! `<mtable>`, each continuation row starting with its sign.
 
-use super::expr::{At, Expr, Field, Node, Param, Sym};
-use super::print::{fraction_parts, plain_number, term_rank};
+use super::expr::{At, Expr, Field, Node, Sym};
+use super::print::{fraction_parts, param_letter, plain_number, term_rank};
 
 /// The width of a displayed line, in characters: what the rustdoc page shows without scrolling.
 pub const LINE: usize = 96;
@@ -32,16 +32,7 @@ fn paren(s: String) -> String {
 /// The symbol with its dots (time derivatives) and primes (derivatives in `s`).
 fn symbol(s: &Sym) -> String {
     match s {
-        Sym::Param(p, i) => {
-            let name = match p {
-                Param::E => "E",
-                Param::Rho => "ρ",
-                Param::A => "A",
-                Param::L => "l",
-                Param::Eta => "η",
-            };
-            sub(mi(name), *i)
-        }
+        Sym::Param(p, i) => sub(mi(param_letter(*p)), *i),
         Sym::Joint { joint, order } => match order {
             0 => sub(mi("φ"), *joint),
             1 => sub(mi("ω"), *joint),

@@ -55,21 +55,23 @@ pub(crate) fn plain_number(x: f64) -> String {
 }
 
 struct Unicode;
+/// The letter of a parameter, as the text and MathML printers write it.
+pub(crate) fn param_letter(p: Param) -> &'static str {
+    match p {
+        Param::E => "E",
+        Param::Rho => "ρ",
+        Param::A => "A",
+        Param::L => "l",
+        Param::Eta => "η",
+    }
+}
+
 impl Notation for Unicode {
     const TIMES: &'static str = " ";
     const MINUS: &'static str = "−";
     fn symbol(&self, s: &Sym) -> String {
         match s {
-            Sym::Param(p, i) => {
-                let name = match p {
-                    Param::E => "E",
-                    Param::Rho => "ρ",
-                    Param::A => "A",
-                    Param::L => "l",
-                    Param::Eta => "η",
-                };
-                format!("{name}{}", subscript(*i))
-            }
+            Sym::Param(p, i) => format!("{}{}", param_letter(*p), subscript(*i)),
             Sym::Joint { joint, order } => match order {
                 0 => format!("φ{}", subscript(*joint)),
                 1 => format!("ω{}", subscript(*joint)),
