@@ -242,11 +242,11 @@ where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {
     let (link, s) = at.check(&Ch::LENGTH)?;
-    if mode >= MAX_MODES {
-        return Err(Error::ModeOutOfRange { mode, max: MAX_MODES - 1 });
-    }
     if N == 1 {
         return rod::mode_shape::<N, Ch::FirstLink>(pose, mode, s);
+    }
+    if mode >= MAX_MODES {
+        return Err(Error::ModeOutOfRange { mode, max: MAX_MODES - 1 });
     }
     pose.check()?;
     let co = Ch::coefficients(pose);
