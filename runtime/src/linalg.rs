@@ -3,6 +3,7 @@
 
 use nalgebra::{ComplexField, Const, DimMin, SMatrix, SVector};
 
+use crate::Complex;
 use crate::basis::Scalar;
 
 /// Relative pivot below which a boundary system counts as singular (the response is unbounded).
@@ -63,10 +64,169 @@ pub fn det2<T: Scalar>(m: [[T; 2]; 2]) -> T {
     m[0][0] * m[1][1] - m[0][1] * m[1][0]
 }
 
+/// Determinant of a small complex matrix by Gaussian elimination with partial pivoting.
+pub fn determinant<const D: usize>(mut a: [[Complex<f64>; D]; D]) -> Complex<f64> {
+    let mut det = Complex::new(1.0, 0.0);
+    for j in 0..D {
+        let pivot_row =
+            (j..D).fold(
+                j,
+                |best, i| {
+                    if Scalar::magnitude(a[i][j]) > Scalar::magnitude(a[best][j]) { i } else { best }
+                },
+            );
+        if pivot_row != j {
+            a.swap(pivot_row, j);
+            det = -det;
+        }
+        let pivot = a[j][j];
+        if Scalar::magnitude(pivot) == 0.0 {
+            return Complex::new(0.0, 0.0);
+        }
+        det *= pivot;
+        let inverse = Complex::new(1.0, 0.0) / pivot;
+        for i in j + 1..D {
+            let f = a[i][j] * inverse;
+            for k in j + 1..D {
+                let t = a[j][k];
+                a[i][k] -= f * t;
+            }
+        }
+    }
+    det
+}
+
+/// The number of negative eigenvalues of the Hermitian matrix `a` (its inertia, by Sylvester's
+/// law): the signs of the pivots of a symmetric elimination, `P A P^H = L B L^H`, with `1 x 1`
+/// pivots on the largest remaining diagonal entry and `2 x 2` pivots where the diagonal is small
+/// against the off-diagonal (Bunch-Parlett), so that no small pivot amplifies rounding. (No
+/// threshold on the pivots: a dynamic stiffness next to a pole has entries of very different
+/// size, whose Schur complements are still exact in sign.) `None` where a pivot is exactly zero
+/// or not finite.
+pub fn negative_eigenvalues<const D: usize>(mut a: [[Complex<f64>; D]; D]) -> Option<usize> {
+    // Bunch-Parlett's threshold (1 + sqrt 17) / 8 bounds the element growth.
+    const ALPHA: f64 = 0.640_388_203_202_208;
+    let mut negatives = 0;
+    let mut j = 0;
+    while j < D {
+        // The largest diagonal and off-diagonal entries of the remaining block.
+        let (mut d_at, mut d_max) = (j, 0.0);
+        let (mut o_at, mut o_max) = ((j, j), 0.0);
+        for i in j..D {
+            if a[i][i].re.abs() > d_max {
+                (d_at, d_max) = (i, a[i][i].re.abs());
+            }
+            for k in i + 1..D {
+                if Scalar::magnitude(a[i][k]) > o_max {
+                    (o_at, o_max) = ((i, k), Scalar::magnitude(a[i][k]));
+                }
+            }
+        }
+        if !(d_max.max(o_max) > 0.0 && d_max.is_finite() && o_max.is_finite()) {
+            return None;
+        }
+        if d_max >= ALPHA * o_max {
+            swap_symmetric(&mut a, j, d_at);
+            let pivot = a[j][j].re;
+            negatives += usize::from(pivot < 0.0);
+            for i in j + 1..D {
+                let f = a[i][j] / pivot;
+                for k in j + 1..D {
+                    let t = a[j][k];
+                    a[i][k] -= f * t;
+                }
+            }
+            j += 1;
+        } else {
+            // A 2 x 2 pivot [[p, q], [conj q, r]] with |q|^2 > p r: one negative eigenvalue.
+            swap_symmetric(&mut a, j, o_at.0);
+            swap_symmetric(&mut a, j + 1, o_at.1);
+            let (p, q, r) = (a[j][j].re, a[j][j + 1], a[j + 1][j + 1].re);
+            let det = p * r - q.norm_sqr();
+            negatives += if det < 0.0 {
+                1
+            } else if p + r < 0.0 {
+                2
+            } else {
+                0
+            };
+            // Eliminate rows below with the block's inverse [[r, -q], [-conj q, p]] / det.
+            for i in j + 2..D {
+                let (x, y) = (a[i][j], a[i][j + 1]);
+                let f0 = (x * r - y * q.conj()) / det;
+                let f1 = (y * p - x * q) / det;
+                for k in j + 2..D {
+                    let (t0, t1) = (a[j][k], a[j + 1][k]);
+                    a[i][k] -= f0 * t0 + f1 * t1;
+                }
+            }
+            j += 2;
+        }
+    }
+    Some(negatives)
+}
+
+/// Swaps rows and columns `i` and `k` (a congruence: the inertia is unchanged).
+fn swap_symmetric<const D: usize>(a: &mut [[Complex<f64>; D]; D], i: usize, k: usize) {
+    if i == k {
+        return;
+    }
+    a.swap(i, k);
+    for row in a.iter_mut() {
+        row.swap(i, k);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Complex;
+
+    /// `Q diag(d) Q^H` for a unitary `Q` built from two complex plane rotations.
+    fn hermitian_with_eigenvalues(d: [f64; 3]) -> [[Complex<f64>; 3]; 3] {
+        let (c1, s1) = (0.8, Complex::new(0.36, 0.48));
+        let (c2, s2) = (0.6, Complex::new(0.0, 0.8));
+        let g1 = [
+            [Complex::new(c1, 0.0), -s1.conj(), Complex::new(0.0, 0.0)],
+            [s1, Complex::new(c1, 0.0), Complex::new(0.0, 0.0)],
+            [Complex::new(0.0, 0.0), Complex::new(0.0, 0.0), Complex::new(1.0, 0.0)],
+        ];
+        let g2 = [
+            [Complex::new(1.0, 0.0), Complex::new(0.0, 0.0), Complex::new(0.0, 0.0)],
+            [Complex::new(0.0, 0.0), Complex::new(c2, 0.0), -s2.conj()],
+            [Complex::new(0.0, 0.0), s2, Complex::new(c2, 0.0)],
+        ];
+        let q: [[Complex<f64>; 3]; 3] = core::array::from_fn(|i| {
+            core::array::from_fn(|j| (0..3).fold(Complex::new(0.0, 0.0), |acc, k| acc + g1[i][k] * g2[k][j]))
+        });
+        core::array::from_fn(|i| {
+            core::array::from_fn(|j| {
+                (0..3).fold(Complex::new(0.0, 0.0), |acc, k| acc + q[i][k] * d[k] * q[j][k].conj())
+            })
+        })
+    }
+
+    #[test]
+    fn counts_the_negative_eigenvalues_of_hermitian_matrices() {
+        for (d, want) in [
+            ([3.0, 2.0, 1.0], 0),
+            ([3.0, -2.0, 1.0], 1),
+            ([-3.0, 2.0, -1e-9], 2),
+            ([-3.0, -2.0, -1.0], 3),
+            // Entries of very different size, as next to a pole of a dynamic stiffness.
+            ([1e19, -3e-5, 2.0], 1),
+        ] {
+            assert_eq!(negative_eigenvalues(hermitian_with_eigenvalues(d)), Some(want), "{d:?}");
+        }
+        // A zero diagonal: only a 2 x 2 pivot sees the indefinite pair.
+        let pair = [
+            [Complex::new(0.0, 0.0), Complex::new(0.0, 2.0)],
+            [Complex::new(0.0, -2.0), Complex::new(0.0, 0.0)],
+        ];
+        assert_eq!(negative_eigenvalues(pair), Some(1));
+        assert_eq!(negative_eigenvalues([[Complex::new(0.0, 0.0); 2]; 2]), None);
+        let det = determinant(hermitian_with_eigenvalues([3.0, -2.0, 0.5]));
+        assert!((det - Complex::new(-3.0, 0.0)).norm() < 1e-14, "{det}");
+    }
 
     #[test]
     fn solves_a_complex_system_and_refuses_a_singular_one() {

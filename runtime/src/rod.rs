@@ -11,7 +11,7 @@ use crate::basis::{Scalar, cubic, end_values, float, particular};
 use crate::error::{OVERFLOW, check_frequency, finite};
 use crate::linalg::{det2, solve};
 use crate::modes::{LinkField, MAX_MODES, Modes, normalise};
-use crate::spectrum::nth_eigenvalue;
+use crate::spectrum::{FULL_PRECISION, first_past, nth_eigenvalue};
 use crate::steady::LinkSteadyState;
 use crate::{Complex, Error, Link, Pose};
 
@@ -210,6 +210,7 @@ fn eigenvalue<const N: usize, R: Rod<N>>(pose: &Pose<N>, n: usize, lo: f64) -> R
         n,
         lo,
         scale,
+        FULL_PRECISION,
     )
 }
 
@@ -257,23 +258,7 @@ fn past_critical<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<Error, Err
 /// number: bracketed by doubling, then bisected on the count to the last bit.
 fn divergence_speed<const N: usize, R: Rod<N>>(angles: &[f64; N]) -> Result<f64, Error> {
     let past = |rate: f64| diverging::<N, R>(&Pose::rigid(*angles, rate)) > 0;
-    let (mut lo, mut hi) = (0.0, PI * R::WAVE_SPEED / R::LENGTH);
-    for _ in 0..64 {
-        if past(hi) {
-            break;
-        }
-        (lo, hi) = (hi, 2.0 * hi);
-    }
-    if !past(hi) {
-        return Err(Error::NoConvergence);
-    }
-    loop {
-        let mid = 0.5 * (lo + hi);
-        if mid <= lo || mid >= hi {
-            return Ok(hi);
-        }
-        if past(mid) { hi = mid } else { lo = mid }
-    }
+    first_past(past, 0.0, PI * R::WAVE_SPEED / R::LENGTH)
 }
 
 /// The rigid rotation rate at the given joint angles at which the rod's first elastic mode

@@ -17,19 +17,24 @@ use core::f64::consts::PI;
 use crate::basis::{Scalar, float};
 use crate::{Complex, Error};
 
+/// The relative width of a bracket refined to the last bit.
+pub const FULL_PRECISION: f64 = 4.0 * f64::EPSILON;
+
 /// Iteration budget of every search loop.
 const MAX_STEPS: usize = 400;
 
 /// The `n`-th eigenvalue (0-based, ascending, counted from the most negative), given the counting
 /// function `count(lambda) = #{eigenvalues < lambda}` and the characteristic function whose
 /// simple zeros are the eigenvalues. `lo` is a value with `count(lo) <= n` (a hint: it is lowered
-/// until that holds), `scale` a positive magnitude to start the upper search from.
+/// until that holds), `scale` a positive magnitude to start the upper search from; the result is
+/// refined to `tolerance` relative (the last bit at [`FULL_PRECISION`]).
 pub fn nth_eigenvalue(
     count: impl Fn(f64) -> usize,
     characteristic: impl Fn(f64) -> f64,
     n: usize,
     mut lo: f64,
     scale: f64,
+    tolerance: f64,
 ) -> Result<f64, Error> {
     let mut step = scale.abs().max(f64::MIN_POSITIVE);
     let mut steps = 0;
@@ -72,27 +77,34 @@ pub fn nth_eigenvalue(
             return Err(Error::NoConvergence);
         }
     }
-    Ok(refine(&count, &characteristic, n, lo, hi))
+    Ok(refine(&count, &characteristic, n, lo, hi, tolerance))
 }
 
-/// Illinois regula falsi on the characteristic function inside an isolating bracket, with a
-/// bisection on the count wherever the determinant gives no sign change.
+/// Regula falsi with the Anderson-Bjoerck correction on the characteristic function inside an
+/// isolating bracket, with a bisection on the count wherever the determinant gives no sign
+/// change; done when the bracket is within `tolerance` of the eigenvalue.
 fn refine(
     count: &impl Fn(f64) -> usize,
     characteristic: &impl Fn(f64) -> f64,
     n: usize,
     mut a: f64,
     mut b: f64,
+    tolerance: f64,
 ) -> f64 {
     let (mut fa, mut fb) = (characteristic(a), characteristic(b));
     let mut side = 0i8;
     for _ in 0..MAX_STEPS {
-        if b - a <= 4.0 * f64::EPSILON * a.abs().max(b.abs()) {
+        if b - a <= tolerance * a.abs().max(b.abs()) {
             break;
         }
-        let x = if fa.is_finite() && fb.is_finite() && fa.signum() != fb.signum() {
+        let sign_change = fa.is_finite() && fb.is_finite() && fa.signum() != fb.signum();
+        let x = if sign_change {
             let x = (a * fb - b * fa) / (fb - fa);
-            if x > a && x < b { x } else { 0.5 * (a + b) }
+            // At least half the tolerance inside either end (Dekker's safeguard): once the
+            // iterate has converged, the next step lands across the eigenvalue and closes the
+            // bracket, instead of creeping up to it from one side.
+            let margin = 0.5 * tolerance * a.abs().max(b.abs());
+            if x > a && x < b { x.clamp(a + margin, b - margin) } else { 0.5 * (a + b) }
         } else {
             0.5 * (a + b)
         };
@@ -100,24 +112,54 @@ fn refine(
         if fx == 0.0 {
             return x;
         }
-        // Stay on the count's side of truth: the eigenvalue lies where count jumps n -> n + 1.
-        if count(x) > n {
+        // The bracket holds one eigenvalue, the one zero of the (entire) characteristic function:
+        // where its ends differ in sign, the sign at `x` tells the side; otherwise the count does
+        // (the eigenvalue lies where it jumps n -> n + 1).
+        let above = if sign_change && fx.is_finite() { fx.signum() == fb.signum() } else { count(x) > n };
+        // An end kept twice in a row has its value scaled down (Anderson-Bjoerck), so that it
+        // moves too: superlinear where plain regula falsi would stall on one side.
+        let damping = |kept: f64, replaced: f64| {
+            let m = 1.0 - fx / replaced;
+            if m > 0.0 && m.is_finite() { kept * m } else { kept * 0.5 }
+        };
+        if above {
+            if side == 1 {
+                fa = damping(fa, fb);
+            }
             b = x;
             fb = fx;
-            if side == 1 {
-                fa *= 0.5;
-            }
             side = 1;
         } else {
+            if side == -1 {
+                fb = damping(fb, fa);
+            }
             a = x;
             fa = fx;
-            if side == -1 {
-                fb *= 0.5;
-            }
             side = -1;
         }
     }
     if fa.abs() < fb.abs() { a } else { b }
+}
+
+/// The least `x > lo` at which the monotone predicate `past` holds (to the last bit), given that
+/// it fails at `lo`: bracketed by doubling from `hi`, then bisected.
+pub fn first_past(past: impl Fn(f64) -> bool, mut lo: f64, mut hi: f64) -> Result<f64, Error> {
+    for _ in 0..64 {
+        if past(hi) {
+            break;
+        }
+        (lo, hi) = (hi, 2.0 * hi);
+    }
+    if !past(hi) {
+        return Err(Error::NoConvergence);
+    }
+    loop {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            return Ok(hi);
+        }
+        if past(mid) { hi = mid } else { lo = mid }
+    }
 }
 
 /// The zero of the continuous real `f` in `[a, b]`, where `f(a) = fa` and `f(b)` differ in sign,
@@ -188,7 +230,7 @@ fn phase_change(
     let ratio = fb / fa;
     let turn = arg(ratio);
     let stretch = Scalar::magnitude(ratio);
-    if turn.abs() < PI / 8.0 && stretch < core::f64::consts::E && stretch > 1.0 / core::f64::consts::E {
+    if turn.abs() < PI / 4.0 && stretch < 4.0 && stretch > 0.25 {
         return Some(turn);
     }
     if depth == 0 {
@@ -207,6 +249,17 @@ fn phase_change(
 /// two samples would turn the phase by a full turn and go unseen, so `step` must be below the
 /// distance of the zeros from the edges that the caller keeps.
 fn count(f: &impl Fn(Complex<f64>) -> Complex<f64>, r: &Rect, step: f64) -> Option<usize> {
+    let step = step.max(r.size() * 1e-6);
+    winding(f, r, &|_| step)
+}
+
+/// [`count`] with a sampling step that varies along the edge: `step(w)` is the step allowed
+/// at `w` (a quarter of the distance from `w` of the nearest zero the caller allows).
+fn winding(
+    f: &impl Fn(Complex<f64>) -> Complex<f64>,
+    r: &Rect,
+    step: &impl Fn(Complex<f64>) -> f64,
+) -> Option<usize> {
     let corners = [
         Complex::new(r.re.0, r.im.0),
         Complex::new(r.re.1, r.im.0),
@@ -216,11 +269,15 @@ fn count(f: &impl Fn(Complex<f64>) -> Complex<f64>, r: &Rect, step: f64) -> Opti
     let mut total = 0.0;
     for e in 0..4 {
         let (p, q) = (corners[e], corners[(e + 1) % 4]);
-        let segments = (Scalar::magnitude(q - p) / step).clamp(16.0, 1e6) as usize;
-        let mut a = p;
+        let length = Scalar::magnitude(q - p);
+        let (mut t, mut a) = (0.0, p);
         let mut fa = f(a);
-        for i in 1..=segments {
-            let b = p + (q - p) * (i as f64 / segments as f64);
+        while t < length {
+            // The step allowed at both ends of the next segment, and at least 16 per edge.
+            let h0 = step(a).min(length / 16.0);
+            let h = h0.min(step(p + (q - p) * ((t + h0) / length).min(1.0)));
+            t = (t + h).min(length);
+            let b = if t >= length { q } else { p + (q - p) * (t / length) };
             let fb = f(b);
             if !(fb.re.is_finite() && fb.im.is_finite()) || Scalar::magnitude(fb) == 0.0 {
                 return None;
@@ -236,6 +293,46 @@ fn count(f: &impl Fn(Complex<f64>) -> Complex<f64>, r: &Rect, step: f64) -> Opti
         return None;
     }
     Some(rounded as usize)
+}
+
+/// The number of zeros of the analytic `f` in `re x im`, the edges sampled at least every
+/// `step(w)` at `w` (below the distance from `w` of every zero, see [`count`]); `None` where an
+/// edge passes through a zero or too near one to resolve.
+pub fn zeros_inside(
+    f: &impl Fn(Complex<f64>) -> Complex<f64>,
+    re: (f64, f64),
+    im: (f64, f64),
+    step: &impl Fn(Complex<f64>) -> f64,
+) -> Option<usize> {
+    winding(f, &Rect { re, im }, step)
+}
+
+/// The zero of the analytic `f` next to `start` by the secant method (one evaluation per step),
+/// `Some` if it settles to `1e-14` of `scale`.
+pub fn secant(
+    f: &impl Fn(Complex<f64>) -> Complex<f64>,
+    start: Complex<f64>,
+    scale: f64,
+) -> Option<Complex<f64>> {
+    let (mut w0, mut w1) = (start, start + Complex::new(1e-7 * scale, 0.0));
+    let (mut f0, mut f1) = (f(w0), f(w1));
+    for _ in 0..40 {
+        if Scalar::magnitude(f1) == 0.0 {
+            return Some(w1);
+        }
+        let slope = (f1 - f0) / (w1 - w0);
+        if Scalar::magnitude(slope) == 0.0 || !(slope.re.is_finite() && slope.im.is_finite()) {
+            return None;
+        }
+        let dw = f1 / slope;
+        (w0, f0) = (w1, f1);
+        w1 -= dw;
+        if Scalar::magnitude(dw) <= 1e-14 * scale {
+            return Some(w1);
+        }
+        f1 = f(w1);
+    }
+    None
 }
 
 /// Newton's method from `start` with a central-difference derivative; `Some` if it settles.
@@ -366,7 +463,7 @@ mod tests {
         let characteristic = |lam: f64| libm::cos(libm::sqrt((lam + shift).max(0.0)));
         for n in 0..20 {
             let exact = ((2 * n + 1) as f64 * PI / 2.0).powi(2) - shift;
-            let got = nth_eigenvalue(count, characteristic, n, -10.0, 1.0).unwrap();
+            let got = nth_eigenvalue(count, characteristic, n, -10.0, 1.0, FULL_PRECISION).unwrap();
             assert!((got - exact).abs() <= 1e-13 * exact.abs().max(1.0), "n = {n}: {got} vs {exact}");
         }
     }

@@ -474,6 +474,16 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 pub fn __receptance_whole_system(&self, pose: #pose, w: f64) -> #r_complex {
                     ::transflex::__private::chain::receptance_whole_system::<#n, #unknowns, #chain_ty>(pose, w)
                 }
+                /// How `eigenvalues::<M>` finds the free vibrations at `pose` (diagnostics of tests).
+                #[doc(hidden)]
+                pub fn __spectral_method<const M: usize>(&self, pose: #pose) -> ::core::result::Result<::transflex::__private::chain::SpectralMethod, ::transflex::Error> {
+                    ::transflex::__private::chain::spectral_method::<#n, #unknowns, M, #chain_ty>(pose)
+                }
+                /// `eigenvalues` by the search of the complex plane alone (the reference of tests).
+                #[doc(hidden)]
+                pub fn __eigenvalues_by_search<const M: usize>(&self, pose: #pose) -> ::core::result::Result<[::transflex::Complex<f64>; M], ::transflex::Error> {
+                    ::transflex::__private::chain::eigenvalues_by_search::<#n, #unknowns, M, #chain_ty>(pose)
+                }
                 /// Coupled chain: displacement of the point `at` along its link's axis, base
                 /// motion included, per unit harmonic axial tip force at `w` rad/s, m/N.
                 pub fn point_receptance(&self, pose: #pose, w: f64, at: #point) -> #r_complex {

@@ -77,8 +77,63 @@ where
 /// region holds beyond the wanted ones.
 pub(super) const MAX_ZEROS: usize = MAX_MODES + 8;
 
-/// The lowest `wanted` oscillatory zeros `w` of the undamped determinant, ascending in `Re w`.
+/// How the free vibrations of a pose were found.
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SpectralMethod {
+    /// Counted on the real axis (a conservative pose).
+    Counted,
+    /// Followed from the conservative pose in this many steps, and certified.
+    Followed(usize),
+    /// The certificate failed: searched in the complex plane.
+    Searched,
+}
+
+/// The lowest `wanted` oscillatory zeros `w` of the undamped determinant, ascending in `Re w`:
+/// counted on the real axis at a conservative pose ([`counted_frequencies`]), otherwise followed
+/// from the conservative pose's and certified ([`followed_zeros`]), falling back to the search of
+/// the complex plane where the certificate fails.
 pub(super) fn lowest_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    wanted: usize,
+) -> Result<([Complex<f64>; MAX_ZEROS], SpectralMethod), Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let mut zeros = [Complex::new(0.0, 0.0); MAX_ZEROS];
+    if conservative(pose) {
+        let mut w = [0.0; MAX_ZEROS];
+        counted_frequencies::<N, D, Ch>(&Ch::coefficients(pose), &mut w[..wanted], FULL_PRECISION)?;
+        for (z, w) in zeros.iter_mut().zip(&w[..wanted]) {
+            *z = Complex::new(*w, 0.0);
+        }
+        return Ok((zeros, SpectralMethod::Counted));
+    }
+    match followed_zeros::<N, D, Ch>(pose, wanted) {
+        Some((zeros, steps)) => Ok((zeros, SpectralMethod::Followed(steps))),
+        None => Ok((searched_zeros::<N, D, Ch>(pose, wanted)?, SpectralMethod::Searched)),
+    }
+}
+
+/// The method [`eigenvalues`] takes at a pose for the lowest `M` (diagnostics of the tests).
+#[doc(hidden)]
+pub fn spectral_method<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+) -> Result<SpectralMethod, Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    if N == 1 {
+        return Ok(SpectralMethod::Counted);
+    }
+    pose.check()?;
+    check_stable::<N, D, Ch>(pose, &Ch::coefficients(pose))?;
+    Ok(lowest_zeros::<N, D, Ch>(pose, M)?.1)
+}
+
+/// The lowest `wanted` oscillatory zeros by the search of the complex plane alone
+/// ([`free_vibrations`]): the reference the tests hold the counting and following methods against.
+pub(super) fn searched_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     wanted: usize,
 ) -> Result<[Complex<f64>; MAX_ZEROS], Error>
@@ -91,6 +146,22 @@ where
         return Err(Error::NoConvergence);
     }
     Ok(zeros)
+}
+
+/// [`eigenvalues`] by the search of the complex plane alone, without counting or following:
+/// the independent reference of the tests.
+#[doc(hidden)]
+pub fn eigenvalues_by_search<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+) -> Result<[Complex<f64>; M], Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
+    pose.check()?;
+    check_stable::<N, D, Ch>(pose, &Ch::coefficients(pose))?;
+    let zeros = searched_zeros::<N, D, Ch>(pose, M)?;
+    Ok(core::array::from_fn(|m| eigenvalue_of(zeros[m])))
 }
 
 /// The eigenvalue `lambda = i w` of a zero `w`.
@@ -113,7 +184,7 @@ where
     }
     pose.check()?;
     check_stable::<N, D, Ch>(pose, &Ch::coefficients(pose))?;
-    let zeros = lowest_zeros::<N, D, Ch>(pose, M)?;
+    let (zeros, _) = lowest_zeros::<N, D, Ch>(pose, M)?;
     Ok(core::array::from_fn(|m| eigenvalue_of(zeros[m])))
 }
 
@@ -180,7 +251,9 @@ where
 
 /// The fields of the free vibration at the zero `w` of the undamped determinant, normalised
 /// (largest tip value 1): one step of inverse iteration next to `w`, whose solution is the null
-/// vector.
+/// vector. The shift off `w` is tiny against the spectrum's spacing, and grows where the
+/// system is singular to working precision there too (a zero known to more digits than the
+/// determinant resolves, next to a critical speed).
 pub(super) fn mode_fields<const N: usize, const D: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
     w: Complex<f64>,
@@ -188,14 +261,18 @@ pub(super) fn mode_fields<const N: usize, const D: usize, Ch: Coupled<N>>(
 where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {
-    let sys = assemble::<N, D, Ch>(co, w * (1.0 + 1e-11), false);
-    let lu = SMatrix::<Complex<f64>, D, D>::from_fn(|i, j| sys.m[i][j]).lu();
-    let mut x = SVector::<Complex<f64>, D>::from_element(Complex::new(1.0, 0.0));
-    if !lu.solve_mut(&mut x) {
-        return Err(Error::NoConvergence);
+    let scale = spectral_scale::<N, Ch>(co);
+    for shift in [1e-11, 1e-9, 1e-7] {
+        let at = w + Complex::new(1.0, 0.5) * (shift * (Scalar::magnitude(w) + 1e-2 * scale));
+        let sys = assemble::<N, D, Ch>(co, at, false);
+        let lu = SMatrix::<Complex<f64>, D, D>::from_fn(|i, j| sys.m[i][j]).lu();
+        let mut x = SVector::<Complex<f64>, D>::from_element(Complex::new(1.0, 0.0));
+        if lu.solve_mut(&mut x) {
+            let x: [Complex<f64>; D] = core::array::from_fn(|i| x[i]);
+            return Ok(normalise(Fields::from_solution(&sys, &x).links, &Ch::LENGTH));
+        }
     }
-    let x: [Complex<f64>; D] = core::array::from_fn(|i| x[i]);
-    Ok(normalise(Fields::from_solution(&sys, &x).links, &Ch::LENGTH))
+    Err(Error::NoConvergence)
 }
 
 /// The lowest `M` free vibrations, eigenvalues and mode shapes, computed once ([`Modes`]).
@@ -218,7 +295,7 @@ where
     pose.check()?;
     let co = Ch::coefficients(pose);
     check_stable::<N, D, Ch>(pose, &co)?;
-    let zeros = lowest_zeros::<N, D, Ch>(pose, M)?;
+    let (zeros, _) = lowest_zeros::<N, D, Ch>(pose, M)?;
     let mut fields = [[LinkField::ZERO; N]; M];
     for (slot, &w) in fields.iter_mut().zip(&zeros) {
         *slot = mode_fields::<N, D, Ch>(&co, w)?;
@@ -251,6 +328,6 @@ where
     pose.check()?;
     let co = Ch::coefficients(pose);
     check_stable::<N, D, Ch>(pose, &co)?;
-    let zeros = lowest_zeros::<N, D, Ch>(pose, mode + 1)?;
+    let (zeros, _) = lowest_zeros::<N, D, Ch>(pose, mode + 1)?;
     Ok(mode_fields::<N, D, Ch>(&co, zeros[mode])?[link].value(Ch::LENGTH[link], s))
 }

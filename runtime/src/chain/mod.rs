@@ -21,6 +21,8 @@
 
 #![allow(clippy::needless_range_loop, reason = "assembly loops index several per-link arrays together")]
 
+mod count;
+mod follow;
 mod free;
 mod stability;
 mod statics;
@@ -35,12 +37,17 @@ use nalgebra::{Const, DimMin, SMatrix, SVector};
 
 use crate::basis::{Scalar, cubic, float, integrals, particular};
 use crate::error::{OVERFLOW, check_frequency, finite};
-use crate::linalg::solve;
+use crate::linalg::{self, negative_eigenvalues, solve};
 use crate::modes::{LinkField, MAX_MODES, Modes, normalise};
 use crate::rod::{self, Rod, end_is_free};
-use crate::spectrum::{bisect_sign_change, zeros_in};
+use crate::spectrum::{
+    FULL_PRECISION, bisect_sign_change, first_past, nth_eigenvalue, secant, zeros_in, zeros_inside,
+};
+
 use crate::steady::{LinkSteadyState, SteadyState};
 use crate::{Complex, Error, Point, Pose};
+use count::*;
+use follow::*;
 
 /// `[c0, c1, c2]`: the polynomial `c0 + c1 (i w) + c2 (i w)^2`.
 pub type Poly = [f64; 3];

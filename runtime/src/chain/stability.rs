@@ -34,11 +34,14 @@ pub(super) fn scaled<const N: usize>(pose: &Pose<N>, t: f64) -> Pose<N> {
 /// test of the chain solvers.
 ///
 /// Below [`divergence_bound`] (the absolute rates, and the square roots of the absolute
-/// accelerations, all smaller) nothing diverges and nothing is computed. Above it, the pose's
-/// rates are scaled by `t` (accelerations by `t^2`) from the bound up to the pose: the
-/// determinant at `w = 0` vanishes exactly where a static eigenvalue crosses zero, so its sign
-/// changes, sampled every half bound in rate, count the diverging modes (two crossings closer
-/// than half the bound could pass unseen; the counting search of the spectrum will close that).
+/// accelerations, all smaller) nothing diverges and nothing is computed. Above it, a
+/// conservative pose (the chain turning rigidly and steadily) is decided by one count: the
+/// modes at or below [`NEAR_ZERO`] of the spectral scale ([`diverging_count`]), exact by the
+/// inertia theorem. A non-conservative pose has no inertia count (its static stiffness is not
+/// symmetric): its rates are scaled by `t` (accelerations by `t^2`) from the bound up to the
+/// pose, and the determinant at `w = 0`, which vanishes exactly where a static eigenvalue
+/// crosses zero, is sampled every half bound in rate for a sign change (two crossings closer
+/// than that could pass unseen), with a test for a frequency near zero at the pose.
 pub(super) fn check_stable<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     co: &Coefficients<N>,
@@ -54,6 +57,10 @@ where
     // Clear of the bound nothing diverges and the lowest frequency stays clear of zero.
     if size < 0.99 * bound {
         return Ok(());
+    }
+    // A conservative pose: one count at (next to) `w = 0`.
+    if conservative(pose) {
+        return if diverging_count::<N, Ch>(co) == 0 { Ok(()) } else { Err(past_critical::<N, D, Ch>(pose)) };
     }
     let det_at = |t: f64| static_determinant::<N, D, Ch>(&Ch::coefficients(&scaled(pose, t)));
     let step = 0.5 * bound / size;
@@ -120,32 +127,19 @@ where
 }
 
 /// The rigid rotation rate (joints locked at `angles`) at which the first elastic mode diverges:
-/// the first zero in `Omega` of the determinant at `w = 0`, by a scan and bisection.
+/// where the static stiffness first has a negative eigenvalue ([`diverged_count`]).
 pub(super) fn divergence_speed<const N: usize, const D: usize, Ch: Coupled<N>>(
     angles: &[f64; N],
 ) -> Result<f64, Error>
 where
     Const<D>: DimMin<Const<D>, Output = Const<D>>,
 {
-    let at = |rate: f64| static_determinant::<N, D, Ch>(&Ch::coefficients(&Pose::rigid(*angles, rate)));
-    let scale = spectral_scale::<N, Ch>(&Ch::coefficients(&Pose::new(*angles, [0.0; N])));
-    let steps = 800;
-    let top = 8.0 * scale;
-    let mut lo = 1e-6 * scale;
-    let mut f_lo = at(lo);
-    for i in 1..=steps {
-        let hi = top * i as f64 / steps as f64;
-        let f_hi = at(hi);
-        if f_lo == 0.0 {
-            return Ok(lo);
-        }
-        if f_lo.signum() != f_hi.signum() {
-            return Ok(bisect_sign_change(at, lo, hi, f_lo));
-        }
-        lo = hi;
-        f_lo = f_hi;
-    }
-    Err(Error::NoConvergence)
+    // Rigid rotation is conservative: the count of the static stiffness's negative eigenvalues
+    // grows with the rate (the centrifugal softening `-Omega^2 M_c` is semi-definite), so a
+    // bisection on it from the proven bound finds the first divergence to the last bit.
+    let past = |rate: f64| diverged_count::<N, Ch>(&Ch::coefficients(&Pose::rigid(*angles, rate))) > 0;
+    let bound = divergence_bound::<N, Ch>();
+    first_past(past, 0.98 * bound, 2.0 * bound)
 }
 
 /// The rigid rotation rate at the joint angles `angles` (the chain turning as one) at which its

@@ -122,30 +122,36 @@ pub(super) fn assemble<const N: usize, const D: usize, Ch: Coupled<N>>(
 /// w_k = (1 + i eta_k) (-z_k l_k S_k alpha_k + C_k / l_k beta_k),  v_q = alpha_q int C_q + beta_q int S_q
 /// ```
 ///
-/// (`R` is the Schur complement of the links' `2 x 2` blocks `[[B0_k, B1_k / l_k], [-C_k, -S_k]]`:
-/// `det` of the whole system is `prod_k det(block_k) det(R)`, which the spectral search does not
-/// use: its zeros, refined next to the links' clamped frequencies, came out less accurate.)
+/// (`R` is the Schur complement of the links' `2 x 2` blocks `[[B0_k, B1_k / l_k], [-C_k, -S_k]]`,
+/// so `det` of the whole system is `prod_k det(block_k) det(R)`: the characteristic function of
+/// the spectral methods, except next to a link's clamped frequency, where a block is singular
+/// and `R` loses the digits its pole swamps.)
 pub(super) struct Reduced<const N: usize> {
-    matrix: [[Complex<f64>; N]; N],
+    pub(super) matrix: [[Complex<f64>; N]; N],
     /// `(alpha_k, beta_k)`.
     basis: [(Complex<f64>, Complex<f64>); N],
     /// `I - D G`.
     ay: [[Complex<f64>; N]; N],
     /// The least `|det(block_k)|` relative to the block's size.
-    conditioning: f64,
+    pub(super) conditioning: f64,
+    /// `det(block_k)` (the links clamped at their tip values are singular at its zeros).
+    pub(super) block_determinant: [Complex<f64>; N],
 }
 
 pub(super) fn reduce<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Reduced<N> {
     let zero = Complex::new(0.0, 0.0);
     let mut basis = [(zero, zero); N];
     let mut conditioning = f64::INFINITY;
+    let mut block_determinant = [zero; N];
     for k in 0..N {
         let (c, s) = p.tip[k];
         let (b0, b1) = (Ch::BASE[k][0], Ch::BASE[k][1] / Ch::LENGTH[k]);
         // [[b0, b1], [C, S]] (alpha, beta) = (0, 1)
         let det = s * b0 - c * b1;
-        let size = Scalar::magnitude(s) * b0.abs() + Scalar::magnitude(c) * b1.abs();
+        // Relative to the sizes of both rows (a product of row norms bounds the determinant).
+        let size = (b0.abs() + b1.abs()) * (Scalar::magnitude(c) + Scalar::magnitude(s));
         conditioning = conditioning.min(Scalar::magnitude(det) / size);
+        block_determinant[k] = det;
         basis[k] = (Complex::new(-b1, 0.0) / det, Complex::new(b0, 0.0) / det);
     }
     let ay: [[Complex<f64>; N]; N] = core::array::from_fn(|k| {
@@ -168,7 +174,7 @@ pub(super) fn reduce<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Reduced<N>
             matrix[k][r] = x;
         }
     }
-    Reduced { matrix, basis, ay, conditioning }
+    Reduced { matrix, basis, ay, conditioning, block_determinant }
 }
 
 /// The forced response from the [`Reduced`] system. `None` where a link's own block is near

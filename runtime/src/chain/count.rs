@@ -1,0 +1,158 @@
+//! The conservative pose's free vibrations by counting (Wittrick-Williams), the stability test
+//! and the critical speed as counts at `w = 0`.
+//!
+//! Where the joints are locked (no relative rate) and nothing accelerates, the chain turns
+//! rigidly and steadily: in the turning frame it is a gyroscopic system `M u'' + G u' + K u = f`
+//! with `M`, `K` symmetric and `G` skew, whose dynamic stiffness `K + i w G - w^2 M` is Hermitian
+//! at real `w`. Condensed on the tip values `T_k` (the links' interiors solved exactly), it is
+//! `K_T(w) = diag(E_k A_k) R(w)` with `R` the reduced system of [`reduce`], and by
+//! Haynsworth's inertia additivity the number of negative eigenvalues of the whole dynamic
+//! stiffness is
+//!
+//! ```text
+//! J(w) = J_0(w) + s(K_T(w))
+//! ```
+//!
+//! with `s` the negative eigenvalues of the `N x N` matrix `K_T` and `J_0` those of the links
+//! clamped at their tip values (rods at their own rates: `k l = n pi`, or `(n - 1/2) pi` for a
+//! link whose base slides). Where the static stiffness is positive definite (below the critical
+//! speed) every `x` has exactly one positive root `w` of `x* (K + i w G - w^2 M) x`, the
+//! eigenvalues are the min-max values of that root (the gyroscopic Rayleigh functional), and
+//! `J(w)` is the number of natural frequencies below `w`, none missed. A free base adds one
+//! negative direction, its drift, counted once at every `w > 0`.
+
+use super::*;
+
+/// Whether the pose is conservative: the chain turns rigidly (every joint's relative rate but
+/// the base joint's is zero) and steadily (no angular acceleration).
+pub(super) fn conservative<const N: usize>(pose: &Pose<N>) -> bool {
+    pose.rates.iter().skip(1).all(|r| *r == 0.0) && pose.accelerations.iter().all(|e| *e == 0.0)
+}
+
+/// The number of eigenvalues of the links clamped at their tip values below `w`, from their
+/// wave numbers at `w` (rods at their own absolute rates).
+fn clamped_count<const N: usize, Ch: Coupled<N>>(z: &[Complex<f64>; N]) -> usize {
+    (0..N)
+        .map(|k| {
+            if z[k].re <= 0.0 {
+                return 0;
+            }
+            let turns = float::sqrt(z[k].re) * Ch::LENGTH[k] / core::f64::consts::PI;
+            // A sliding base: k l = (n - 1/2) pi; a pinned one: k l = n pi.
+            let shift = if end_is_free(Ch::BASE[k][0]) { 0.5 } else { 0.0 };
+            // Saturating: a rate too large for any count is past every critical speed.
+            float::floor(turns + shift) as usize
+        })
+        .fold(0, usize::saturating_add)
+}
+
+/// The tip-value dynamic stiffness at real `w` of a conservative pose, `diag(E_k A_k) R(w)`
+/// (Hermitian), with the links' wave numbers.
+fn dynamic_stiffness<const N: usize, Ch: Coupled<N>>(
+    co: &Coefficients<N>,
+    w: f64,
+) -> ([[Complex<f64>; N]; N], [Complex<f64>; N]) {
+    let p = parts::<N, Ch>(co, Complex::new(w, 0.0), false);
+    let r = reduce::<N, Ch>(&p);
+    (core::array::from_fn(|k| core::array::from_fn(|q| r.matrix[k][q] * co.balance_own[k])), p.z)
+}
+
+/// `J(w)`: the number of eigenvalues of the conservative pose's dynamic stiffness below `w`
+/// (natural frequencies below `w`, plus the drift of a free base). `None` exactly at a zero of
+/// `K_T` or a clamped eigenvalue (measure zero: the caller moves off it).
+pub(super) fn count_below<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>, w: f64) -> Option<usize> {
+    let (k, z) = dynamic_stiffness::<N, Ch>(co, w);
+    Some(clamped_count::<N, Ch>(&z).saturating_add(negative_eigenvalues(k)?))
+}
+
+/// [`count_below`] at `w`, or where it is undefined in floating point the count nearest to `w`,
+/// searched outward up to `1e-7` of `w` (or of the spectral scale). It is undefined at a zero
+/// pivot: at an eigenvalue, or next to a link's clamped frequency, where the pole of `K_T`
+/// swamps its finite part (within about `1e-8` of it). Off by one there only when an
+/// eigenvalue is that close, which the spectrum's refinement settles on the determinant's sign.
+fn count_near<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>, w: f64, scale: f64) -> usize {
+    if let Some(c) = count_below::<N, Ch>(co, w) {
+        return c;
+    }
+    let unit = w.abs().max(scale);
+    let mut offset = 1e-12 * unit;
+    while offset <= 1e-7 * unit {
+        for x in [w + offset, w - offset] {
+            if let Some(c) = count_below::<N, Ch>(co, x) {
+                return c;
+            }
+        }
+        offset *= 4.0;
+    }
+    // Nowhere defined: the stiffness is not finite (a rate beyond the range of f64), past
+    // every critical speed.
+    usize::MAX / 2
+}
+
+/// How many modes are non-oscillatory at a conservative pose: `J` at [`NEAR_ZERO`] of the
+/// spectral scale (the drift of a free base, and any mode diverging or this near divergence).
+pub(super) fn non_oscillatory_count<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> usize {
+    let scale = spectral_scale::<N, Ch>(co);
+    count_near::<N, Ch>(co, NEAR_ZERO * scale, scale)
+}
+
+/// How many elastic modes diverge (or are within [`NEAR_ZERO`] of it) at a conservative pose:
+/// the non-oscillatory count less a free base's drift.
+pub(super) fn diverging_count<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> usize {
+    non_oscillatory_count::<N, Ch>(co).saturating_sub(usize::from(base_slides::<N, Ch>()))
+}
+
+/// How many elastic modes have diverged at a conservative pose: the negative eigenvalues of its
+/// static stiffness, `J(0)`, less a free base's drift.
+pub(super) fn diverged_count<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> usize {
+    let scale = spectral_scale::<N, Ch>(co);
+    count_near::<N, Ch>(co, 0.0, scale).saturating_sub(usize::from(base_slides::<N, Ch>()))
+}
+
+/// The characteristic function of the free vibrations, entire in `w`: `det(block_k) det(R)`
+/// over the links' `2 x 2` blocks (the determinant of the whole system, from `N x N` work),
+/// or the whole `3N x 3N` determinant next to a link's clamped frequency, where the reduction
+/// would amplify rounding.
+pub(super) fn characteristic<const N: usize, const D: usize, Ch: Coupled<N>>(
+    co: &Coefficients<N>,
+    w: Complex<f64>,
+) -> Complex<f64>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let p = parts::<N, Ch>(co, w, false);
+    let r = reduce::<N, Ch>(&p);
+    if r.conditioning.is_nan() || r.conditioning <= 1e-4 {
+        return determinant::<N, D, Ch>(co, w);
+    }
+    // The whole system's blocks are `[[B0_k, B1_k / l_k], [-C_k, -S_k]]`: each is minus
+    // `block_determinant`, so that `det = (-1)^N prod_k block_determinant_k det(R)`.
+    let blocks = (0..N).fold(Complex::new(1.0, 0.0), |acc, k| acc * -r.block_determinant[k]);
+    blocks * linalg::determinant(r.matrix)
+}
+
+/// The lowest `out.len()` natural frequencies of a conservative pose, ascending, into `out`: each
+/// isolated by bisection on the count and refined to `tolerance` (relative) by regula falsi on
+/// the characteristic function (real on the real axis), none missed and none spurious.
+pub(super) fn counted_frequencies<const N: usize, const D: usize, Ch: Coupled<N>>(
+    co: &Coefficients<N>,
+    out: &mut [f64],
+    tolerance: f64,
+) -> Result<(), Error>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let scale = spectral_scale::<N, Ch>(co);
+    let floor = NEAR_ZERO * scale;
+    let offset = count_near::<N, Ch>(co, floor, scale);
+    let count =
+        |w: f64| if w <= floor { 0 } else { count_near::<N, Ch>(co, w, scale).saturating_sub(offset) };
+    let real = |w: f64| characteristic::<N, D, Ch>(co, Complex::new(w, 0.0)).re;
+    let mut lo = floor;
+    for (n, slot) in out.iter_mut().enumerate() {
+        let w = nth_eigenvalue(count, real, n, lo, scale, tolerance)?;
+        *slot = w;
+        lo = w * (1.0 - 1e-9);
+    }
+    Ok(())
+}

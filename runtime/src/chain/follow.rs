@@ -1,0 +1,107 @@
+//! The free vibrations of a non-conservative pose (relative joint rates, accelerations), followed
+//! from the conservative pose's and certified by one count in the complex plane.
+//!
+//! Relative rates and accelerations make the frozen system non-conservative, its eigenvalues
+//! complex and no inertia count applies. They perturb the conservative pose with the same angles
+//! turning rigidly at the base joint's rate, whose frequencies the count gives exactly
+//! ([`counted_frequencies`]). From each of those, the secant method converges to the zero of the
+//! characteristic function it has moved to. The result is certified by the argument principle on
+//! one rectangle `[w_1 / 2, reach] x [-b, b]` whose right edge runs midway between the last
+//! wanted zero and the next: its winding number must equal the number of distinct zeros found
+//! inside, so none is missed and none is spurious. The rectangle is wide (`b` half the spectral
+//! scale, well beyond the zeros' bound), so its long edges see a smooth phase and need few
+//! samples. Where any step fails (a zero followed to a neighbour's, a count that disagrees), the
+//! caller searches the complex plane instead.
+
+use super::*;
+
+/// The lowest `wanted` oscillatory zeros of a non-conservative pose, ascending in `Re w`, and the
+/// number of steps they were followed in, when following and the certificate succeed.
+pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    wanted: usize,
+) -> Option<([Complex<f64>; MAX_ZEROS], usize)>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    if wanted == 0 || wanted + 1 > MAX_ZEROS {
+        return None;
+    }
+    let mut rigid = Pose::rigid(pose.angles, 0.0);
+    rigid.rates[0] = pose.rates[0];
+    let reference = Ch::coefficients(&rigid);
+    if diverging_count::<N, Ch>(&reference) != 0 {
+        return None;
+    }
+    // One zero beyond the wanted ones places the certificate's right edge.
+    let mut start = [0.0; MAX_ZEROS];
+    // Starts need not be exact: the secant method refines them at the pose.
+    counted_frequencies::<N, D, Ch>(&reference, &mut start[..=wanted], 1e-6).ok()?;
+
+    // Followed along the path that turns the relative rates and accelerations on, in one step
+    // and, where that lands two starts on one zero (a large perturbation), in more.
+    let scale = spectral_scale::<N, Ch>(&Ch::coefficients(pose));
+    let at = |t: f64| {
+        let mut p = *pose;
+        for r in p.rates.iter_mut().skip(1) {
+            *r *= t;
+        }
+        p.accelerations = p.accelerations.map(|e| e * t);
+        Ch::coefficients(&p)
+    };
+    for steps in [1, 4, 16] {
+        let mut zeros = [Complex::new(0.0, 0.0); MAX_ZEROS];
+        for (z, &w) in zeros.iter_mut().zip(&start[..=wanted]) {
+            *z = Complex::new(w, 0.0);
+        }
+        let followed = (1..=steps).all(|i| {
+            let co = at(i as f64 / steps as f64);
+            let f = |w: Complex<f64>| characteristic::<N, D, Ch>(&co, w);
+            zeros[..=wanted].iter_mut().all(|z| secant(&f, *z, scale).map(|w| *z = w).is_some())
+        });
+        if followed && let Some(certified) = certify::<N, D, Ch>(pose, wanted, scale, zeros) {
+            return Some((certified, steps));
+        }
+    }
+    None
+}
+
+/// `zeros` (the `wanted + 1` followed zeros) sorted, when they are distinct and the winding number
+/// of the characteristic function around the lowest `wanted` of them is `wanted`.
+fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    wanted: usize,
+    scale: f64,
+    mut zeros: [Complex<f64>; MAX_ZEROS],
+) -> Option<[Complex<f64>; MAX_ZEROS]>
+where
+    Const<D>: DimMin<Const<D>, Output = Const<D>>,
+{
+    let co = Ch::coefficients(pose);
+    let f = |w: Complex<f64>| characteristic::<N, D, Ch>(&co, w);
+    let found = &mut zeros[..=wanted];
+    found.sort_unstable_by(|a, b| a.re.total_cmp(&b.re));
+    // Distinct: two starts that converged to one zero leave another unfound.
+    let resolution = 1e-9 * scale;
+    for i in 1..found.len() {
+        if Scalar::magnitude(found[i] - found[i - 1]) <= resolution {
+            return None;
+        }
+    }
+    let (last, next) = (found[wanted - 1], found[wanted]);
+    let gap = next.re - last.re;
+    let height = found.iter().fold(0.0f64, |h, z| h.max(z.im.abs()));
+    let bound = imaginary_bound(pose, scale).max(height);
+    let b = (1.5 * scale).max(2.0 * bound);
+    if gap <= resolution {
+        return None;
+    }
+    // Each edge sampled at a quarter of the distance the nearest zero keeps from it: the
+    // followed zeros, and outside the band `|Im w| <= bound` no zero at all. The left edge runs
+    // at half the lowest frequency, clear of the non-oscillatory zeros on the imaginary axis.
+    let (left, right) = (0.5 * found[0].re, 0.5 * (last.re + next.re));
+    let near = (0.5 * gap).min(left);
+    let step = |w: Complex<f64>| 0.25 * (w.im.abs() - bound).max(near).min(b - bound);
+    let inside = zeros_inside(&f, (left, right), (-b, b), &step)?;
+    (inside == wanted).then_some(zeros)
+}

@@ -1,0 +1,170 @@
+//! The counting and following methods of the free vibrations against the search of the complex
+//! plane they replaced (kept as the independent reference): 1008 random poses of twelve chains
+//! (1 to 6 links, both bases, four materials), at rest, turning rigidly, with relative joint rates
+//! and with angular accelerations. Zero missed, zero spurious: the lowest six eigenvalues agree
+//! one by one to 1e-9, and where one method refuses a pose the other refuses it alike.
+
+#[path = "support/rng.rs"]
+mod rng;
+
+use transflex::__private::chain::SpectralMethod;
+use transflex::{Complex, Error, Pose};
+
+macro_rules! chains {
+    ($($name:ident: $base:ident [$(($e:expr, $rho:expr, $a:expr, $l:expr)),+]),+ $(,)?) => {
+        $(transflex::chain! {
+            pub struct $name {
+                base: $base,
+                $(link(E = $e, rho = $rho, A = $a, l = $l),)+
+            }
+        })+
+    };
+}
+
+// Aluminium, steel, titanium and a carbon-fibre composite.
+chains! {
+    Fixed1: fixed [(70e9, 2700.0, 1e-4, 0.9)],
+    Free1: free [(210e9, 7850.0, 4e-5, 0.7)],
+    Fixed2: fixed [(70e9, 2700.0, 1e-4, 1.0), (70e9, 2700.0, 1e-4, 0.6)],
+    Free2: free [(110e9, 4430.0, 8e-5, 0.5), (135e9, 1600.0, 3e-5, 0.4)],
+    Fixed3: fixed [(70e9, 2700.0, 1e-4, 0.7), (210e9, 7850.0, 2e-4, 0.5), (70e9, 2700.0, 5e-5, 0.4)],
+    Free3: free [(135e9, 1600.0, 1e-4, 0.6), (70e9, 2700.0, 6e-5, 0.45), (210e9, 7850.0, 2e-5, 0.3)],
+    Fixed4: fixed [(70e9, 2700.0, 1e-4, 0.5), (110e9, 4430.0, 9e-5, 0.45), (70e9, 2700.0, 7e-5, 0.4),
+        (210e9, 7850.0, 3e-5, 0.3)],
+    Free4: free [(210e9, 7850.0, 1e-4, 0.4), (70e9, 2700.0, 8e-5, 0.4), (135e9, 1600.0, 6e-5, 0.35),
+        (70e9, 2700.0, 4e-5, 0.3)],
+    Fixed5: fixed [(70e9, 2700.0, 1e-4, 0.45), (70e9, 2700.0, 9e-5, 0.4), (110e9, 4430.0, 8e-5, 0.35),
+        (135e9, 1600.0, 6e-5, 0.3), (210e9, 7850.0, 3e-5, 0.25)],
+    Free5: free [(110e9, 4430.0, 1e-4, 0.4), (70e9, 2700.0, 9e-5, 0.35), (70e9, 2700.0, 8e-5, 0.35),
+        (210e9, 7850.0, 4e-5, 0.3), (135e9, 1600.0, 2e-5, 0.2)],
+    Fixed6: fixed [(70e9, 2700.0, 1e-4, 0.5), (70e9, 2700.0, 9e-5, 0.45), (70e9, 2700.0, 8e-5, 0.4),
+        (70e9, 2700.0, 7e-5, 0.35), (210e9, 7850.0, 3e-5, 0.3), (210e9, 7850.0, 2e-5, 0.25)],
+    Free6: free [(135e9, 1600.0, 1e-4, 0.35), (110e9, 4430.0, 9e-5, 0.35), (70e9, 2700.0, 8e-5, 0.3),
+        (70e9, 2700.0, 7e-5, 0.3), (210e9, 7850.0, 3e-5, 0.25), (70e9, 2700.0, 2e-5, 0.2)],
+}
+
+const MODES: usize = 6;
+const POSES_PER_CHAIN: usize = 84;
+const TOLERANCE: f64 = 1e-9;
+
+/// What one chain's comparison saw.
+#[derive(Default)]
+struct Tally {
+    compared: usize,
+    refused: usize,
+    worst: f64,
+    /// Poses counted, followed in 1, 4 or 16 steps, searched.
+    methods: [usize; 5],
+}
+
+/// A random pose of an `N`-link chain whose rigid critical speed at the pose's angles is
+/// `critical`: kind 0 at rest, 1 turning rigidly, 2 with relative joint rates, 3 with angular
+/// accelerations too; rates up to 0.9 of the critical speed (a few poses land past it).
+fn random_pose<const N: usize>(rng: &mut rng::Rng, kind: usize, angles: [f64; N], critical: f64) -> Pose<N> {
+    let mut rates = [0.0; N];
+    if kind >= 1 {
+        rates[0] = rng.range(-0.9, 0.9) * critical;
+    }
+    if kind >= 2 {
+        for r in rates.iter_mut().skip(1) {
+            *r = rng.range(-0.15, 0.15) * critical;
+        }
+    }
+    let mut pose = Pose::new(angles, rates);
+    if kind == 3 {
+        pose =
+            pose.with_accelerations(core::array::from_fn(|_| rng.range(-0.02, 0.02) * critical * critical));
+    }
+    pose
+}
+
+fn compare(
+    chain: &str,
+    pose: &str,
+    got: Result<[Complex<f64>; MODES], Error>,
+    want: Result<[Complex<f64>; MODES], Error>,
+    tally: &mut Tally,
+) {
+    match (got, want) {
+        (Ok(got), Ok(want)) => {
+            for (m, (g, w)) in got.iter().zip(&want).enumerate() {
+                let error = (g - w).norm() / w.norm();
+                assert!(error <= TOLERANCE, "{chain} at {pose}, mode {m}: {g} vs {w} (search)");
+                tally.worst = tally.worst.max(error);
+            }
+            tally.compared += 1;
+        }
+        (Err(got), Err(want)) => {
+            assert_eq!(
+                core::mem::discriminant(&got),
+                core::mem::discriminant(&want),
+                "{chain} at {pose}: {got:?} vs {want:?}"
+            );
+            tally.refused += 1;
+        }
+        (got, want) => panic!("{chain} at {pose}: {got:?} vs {want:?} (search)"),
+    }
+}
+
+macro_rules! check_chain {
+    ($chain:ident, $n:literal, $rng:expr, $total:expr) => {{
+        let mut tally = Tally::default();
+        for case in 0..POSES_PER_CHAIN {
+            let angles: [f64; $n] = core::array::from_fn(|_| $rng.range(-3.1, 3.1));
+            let critical = $chain::new().critical_speed(&angles).unwrap();
+            let pose = random_pose($rng, case % 4, angles, critical);
+            let got = $chain::new().eigenvalues::<MODES>(&pose);
+            if let Ok(method) = $chain::new().__spectral_method::<MODES>(&pose) {
+                tally.methods[match method {
+                    SpectralMethod::Counted => 0,
+                    SpectralMethod::Followed(1) => 1,
+                    SpectralMethod::Followed(4) => 2,
+                    SpectralMethod::Followed(_) => 3,
+                    SpectralMethod::Searched => 4,
+                }] += 1;
+            }
+            let want = $chain::new().__eigenvalues_by_search::<MODES>(&pose);
+            compare(stringify!($chain), &format!("{pose:?}"), got, want, &mut tally);
+        }
+        eprintln!(
+            "{}: {} poses compared, {} refused alike, worst {:.1e}; counted, followed in 1/4/16, searched: {:?}",
+            stringify!($chain),
+            tally.compared,
+            tally.refused,
+            tally.worst,
+            tally.methods
+        );
+        for (t, m) in $total.methods.iter_mut().zip(tally.methods) {
+            *t += m;
+        }
+        $total.compared += tally.compared;
+        $total.refused += tally.refused;
+        $total.worst = $total.worst.max(tally.worst);
+    }};
+}
+
+#[test]
+fn counting_and_following_agree_with_the_search_on_1008_random_poses() {
+    let mut rng = rng::Rng(20261213);
+    let rng = &mut rng;
+    let mut total = Tally::default();
+    check_chain!(Fixed1, 1, rng, total);
+    check_chain!(Free1, 1, rng, total);
+    check_chain!(Fixed2, 2, rng, total);
+    check_chain!(Free2, 2, rng, total);
+    check_chain!(Fixed3, 3, rng, total);
+    check_chain!(Free3, 3, rng, total);
+    check_chain!(Fixed4, 4, rng, total);
+    check_chain!(Free4, 4, rng, total);
+    check_chain!(Fixed5, 5, rng, total);
+    check_chain!(Free5, 5, rng, total);
+    check_chain!(Fixed6, 6, rng, total);
+    check_chain!(Free6, 6, rng, total);
+    eprintln!(
+        "all: {} compared, {} refused alike, worst {:.1e}; counted, followed in 1/4/16, searched: {:?}",
+        total.compared, total.refused, total.worst, total.methods
+    );
+    assert_eq!(total.compared + total.refused, 12 * POSES_PER_CHAIN);
+    // Most poses are answered: the comparison is of spectra, not of refusals.
+    assert!(total.compared > 900, "{}", total.compared);
+}
