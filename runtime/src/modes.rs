@@ -31,7 +31,7 @@ impl LinkField {
     #[inline]
     pub(crate) fn value(&self, l: f64, s: f64) -> Complex<f64> {
         let (c, sb) = Complex::basis(self.z, l, s);
-        let (d, _) = particular(self.z, l, s, sb);
+        let (d, _) = particular(self.z, l, (c, sb));
         self.a * c + self.b * sb + self.load * d
     }
 

@@ -7,9 +7,9 @@
 
 use core::f64::consts::PI;
 
-use crate::basis::{Scalar, cubic, end_values, float, particular};
+use crate::basis::{SERIES_LIMIT, Scalar, cubic, end_values, float, particular};
 use crate::error::{OVERFLOW, check_frequency, finite};
-use crate::linalg::{det2, solve};
+use crate::linalg::{SINGULAR_PIVOT, det2, solve};
 use crate::modes::{LinkField, MAX_MODES, Modes, normalise};
 use crate::spectrum::{FULL_PRECISION, first_past, nth_eigenvalue};
 use crate::steady::LinkSteadyState;
@@ -137,6 +137,49 @@ where
     Some(a * c + b * sb)
 }
 
+/// The eigenvalues in closed form, where the derivation makes them one (the base pinned or
+/// sliding, the tip loaded by a force alone): `k_n l = (n + turns) pi`, `turns` 1/2 for a pinned
+/// base (the fixed-free rod) and 0 for a sliding one (the free-free rod, `n = 0` its drift).
+const fn closed_form_turns<const N: usize, R: Rod<N>>() -> Option<f64> {
+    let tip = R::BOUNDARY[1];
+    match base_fixes::<N, R>() {
+        Some(fixed) if R::TIP_LOAD[0] == 0.0 && tip[2] == 0.0 && tip[3] != 0.0 => {
+            Some(if fixed == 0 { 0.5 } else { 0.0 })
+        }
+        _ => None,
+    }
+}
+
+/// The undamped tip receptance in closed form, where the derivation makes it one: the base
+/// pinned or sliding (read off its functional), the tip loaded by a force alone and `z > 0`
+/// clear of the series range. Solving the boundary system on the basis by hand,
+///
+/// ```text
+/// pinned:  U(l) =  (F / t) tan(k l) / k      sliding:  U(l) = -(F / t) cot(k l) / k
+/// ```
+///
+/// with `t` the tip functional's coefficient on `U'(l)` and `F` its load: `tan(kl)/(EAk)` and
+/// `-cot(kl)/(EAk)` for the derived `t = E A`. `Some(None)` at a resonance, by the same test as
+/// the general solve (the pivot against its row); `None` where the closed form does not apply.
+#[inline]
+fn tip_closed_form<const N: usize, R: Rod<N>>(z: f64) -> Option<Option<f64>> {
+    let pinned = closed_form_turns::<N, R>()? != 0.0;
+    let l = R::LENGTH;
+    if R::LOSS_FACTOR != 0.0 || z * l * l < SERIES_LIMIT {
+        return None;
+    }
+    let k = float::sqrt(z);
+    let kl = k * l;
+    let t = float::tan(kl);
+    let gain = R::TIP_LOAD[1] / R::BOUNDARY[1][3];
+    // The pivot against its row: C against |z l S| + |C| / l (pinned), z l S against the same
+    // (sliding), both divided by |C| / l: 1 against |kl tan(kl)| + 1, or the reverse.
+    let slope = (kl * t).abs();
+    let resonant =
+        if pinned { 1.0 <= SINGULAR_PIVOT * (slope + 1.0) } else { slope <= SINGULAR_PIVOT * (slope + 1.0) };
+    Some((!resonant && t.is_finite()).then(|| if pinned { gain * t / k } else { -gain / (t * k) }))
+}
+
 /// Axial displacement at `s` per unit harmonic axial tip force at `w`, m/N.
 ///
 /// With the complex modulus `E (1 + i eta)`, `z = rho (w^2 + Omega^2) / E*`; an undamped link
@@ -146,11 +189,22 @@ pub fn point_receptance<const N: usize, R: Rod<N>>(
     w: f64,
     s: f64,
 ) -> Result<Complex<f64>, Error> {
+    let s = check_position::<N, R>(s)?;
+    response::<N, R>(pose, w, s)
+}
+
+/// [`point_receptance`] at a checked position.
+#[inline]
+fn response<const N: usize, R: Rod<N>>(pose: &Pose<N>, w: f64, s: f64) -> Result<Complex<f64>, Error> {
     pose.check()?;
     let w = check_frequency(w)?;
-    let s = check_position::<N, R>(s)?;
     check_stable::<N, R>(pose)?;
     let z = finite(R::wave_number_sq(pose, w * w), OVERFLOW)?;
+    if s == R::LENGTH
+        && let Some(u) = tip_closed_form::<N, R>(z)
+    {
+        return u.map(|u| Complex::new(u, 0.0)).ok_or(Error::AtResonance { w });
+    }
     let u = if R::LOSS_FACTOR == 0.0 {
         forced_response::<N, R, f64>(z, 1.0, s).map(|u| Complex::new(u, 0.0))
     } else {
@@ -162,7 +216,7 @@ pub fn point_receptance<const N: usize, R: Rod<N>>(
 
 /// Tip displacement per unit harmonic axial tip force at `w` (dynamic flexibility), m/N.
 pub fn receptance<const N: usize, R: Rod<N>>(pose: &Pose<N>, w: f64) -> Result<Complex<f64>, Error> {
-    point_receptance::<N, R>(pose, w, R::LENGTH)
+    response::<N, R>(pose, w, R::LENGTH)
 }
 
 /// `#{eigenvalues lambda_n < lambda}` by Wittrick-Williams: the clamped-clamped eigenvalues below
@@ -201,6 +255,14 @@ fn count_below<const N: usize, R: Rod<N>>(pose: &Pose<N>, lambda: f64) -> usize 
 /// negative), searched from `lo`.
 fn eigenvalue<const N: usize, R: Rod<N>>(pose: &Pose<N>, n: usize, lo: f64) -> Result<f64, Error> {
     let scale = reference_eigenvalue::<N, R>();
+    if let Some(turns) = closed_form_turns::<N, R>() {
+        // `z` is linear in `lambda = w^2` (rho (w^2 + Omega^2) / E): its slope from a difference
+        // over the spectrum's scale, where the rate's part cannot cancel it away.
+        let z0 = R::wave_number_sq(pose, 0.0);
+        let slope = (R::wave_number_sq(pose, scale) - z0) / scale;
+        let k = (n as f64 + turns) * PI / R::LENGTH;
+        return Ok((k * k - z0) / slope);
+    }
     nth_eigenvalue(
         |lam| count_below::<N, R>(pose, lam),
         |lam| {
@@ -390,7 +452,7 @@ pub fn steady_state<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<LinkSte
     check_stable::<N, R>(pose)?;
     // End values of the particular part -g E(s): E(0) = E'(0) = 0, E'(l) = D(l).
     let tip = f64::basis(z, l, l);
-    let (d_l, _) = particular(z, l, l, tip.1);
+    let (d_l, _) = particular(z, l, tip);
     let (e_l, _) = cubic(z, l, l, tip.1, d_l);
     let particular_ends = [0.0, 0.0, -g * e_l, -g * d_l];
     let rhs = R::BOUNDARY.map(|row| -(0..4).map(|e| row[e] * particular_ends[e]).sum::<f64>());

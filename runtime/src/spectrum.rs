@@ -469,6 +469,23 @@ mod tests {
     }
 
     #[test]
+    fn the_winding_count_sees_a_zero_left_out_of_those_divided_out() {
+        // sin(pi w) has the zeros 1, 2, 3 in (0.5, 3.5) x (-1, 1).
+        let f = |w: Complex<f64>| {
+            let (x, y) = (PI * w.re, PI * w.im);
+            Complex::new(libm::sin(x) * libm::cosh(y), libm::cos(x) * libm::sinh(y))
+        };
+        let step = |_: Complex<f64>| 0.1;
+        let divided =
+            |zeros: &'static [f64]| move |w: Complex<f64>| zeros.iter().fold(f(w), |acc, &z| acc / (w - z));
+        assert_eq!(zeros_inside(&f, (0.5, 3.5), (-1.0, 1.0), &step), Some(3));
+        assert_eq!(zeros_inside(&divided(&[1.0, 2.0, 3.0]), (0.5, 3.5), (-1.0, 1.0), &step), Some(0));
+        assert_eq!(zeros_inside(&divided(&[1.0, 3.0]), (0.5, 3.5), (-1.0, 1.0), &step), Some(1));
+        // A zero divided out that is not one: a pole inside, seen as a winding of -1 (refused).
+        assert_eq!(zeros_inside(&divided(&[1.0, 2.0, 3.0, 2.5]), (0.5, 3.5), (-1.0, 1.0), &step), None);
+    }
+
+    #[test]
     fn finds_every_zero_of_a_polynomial_with_multiplicity() {
         // (w - 1)(w - 2 - 0.5i)(w - 2 + 0.5i)(w - 3i)^2 (w + 0.5)
         let roots = [

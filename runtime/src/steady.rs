@@ -29,9 +29,9 @@ impl LinkSteadyState {
     fn at(&self, s: f64) -> (f64, f64) {
         let (z, l) = (self.z, self.length);
         let (c, sb) = f64::basis(z, l, s);
-        let (d, d_slope) = particular(z, l, s, sb);
-        let (_, d_l) = particular(z, l, l, f64::basis(z, l, l).1);
-        let (e, _) = cubic(z, l, s, sb, d_l);
+        let (d, d_slope) = particular(z, l, (c, sb));
+        // `cubic`'s second value, the integral of E over the link, is not needed here.
+        let (e, _) = cubic(z, l, s, sb, 0.0);
         let u = self.a * c + self.b * sb + self.uniform * d + self.linear * e;
         let slope = -self.a * z * l * sb + self.b * c / l + self.uniform * d_slope + self.linear * d;
         (u, slope)

@@ -67,7 +67,8 @@ where
 }
 
 /// `zeros` (the `wanted + 1` followed zeros) sorted, when they are distinct and the winding number
-/// of the characteristic function around the lowest `wanted` of them is `wanted`.
+/// of the characteristic function around the lowest `wanted` of them is `wanted`: that of the
+/// function with them divided out is zero.
 fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     wanted: usize,
@@ -96,12 +97,18 @@ where
     if gap <= resolution {
         return None;
     }
-    // Each edge sampled at a quarter of the distance the nearest zero keeps from it: the
-    // followed zeros, and outside the band `|Im w| <= bound` no zero at all. The left edge runs
-    // at half the lowest frequency, clear of the non-oscillatory zeros on the imaginary axis.
+    // The found zeros divided out (each factor scaled to stay in range): the rest winds zero
+    // times exactly when no other zero is inside, and its phase is smooth along the edges.
+    let inner = &found[..wanted];
+    let rest = |w: Complex<f64>| inner.iter().fold(f(w), |acc, z| acc / ((w - z) / scale));
+    // Each edge sampled at half the distance the nearest zero keeps from it: the found zeros,
+    // and outside the band `|Im w| <= bound` no zero at all (a pair of zeros that distance from
+    // an edge turns the phase between two samples by at most 1 rad, which the adaptive sampling
+    // resolves). The left edge runs at half the lowest frequency, clear of the non-oscillatory
+    // zeros on the imaginary axis.
     let (left, right) = (0.5 * found[0].re, 0.5 * (last.re + next.re));
     let near = (0.5 * gap).min(left);
-    let step = |w: Complex<f64>| 0.25 * (w.im.abs() - bound).max(near).min(b - bound);
-    let inside = zeros_inside(&f, (left, right), (-b, b), &step)?;
-    (inside == wanted).then_some(zeros)
+    let step = |w: Complex<f64>| 0.5 * (w.im.abs() - bound).max(near).min(b - bound);
+    let inside = zeros_inside(&rest, (left, right), (-b, b), &step)?;
+    (inside == 0).then_some(zeros)
 }

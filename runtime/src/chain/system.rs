@@ -29,6 +29,17 @@ pub(super) struct Parts<const N: usize> {
     pub(super) load: [Complex<f64>; N],
 }
 
+/// Whether the coefficients have the serial chain's structure that [`parts`] and [`reduce`]
+/// skip the zeros of: no base load from an outer or the own link, no own or inner link's
+/// inertia in a force balance.
+fn serial_structure<const N: usize>(co: &Coefficients<N>) -> bool {
+    (0..N).all(|k| {
+        (0..N).all(|q| {
+            (q < k || co.base_load[k][q] == [0.0; 3]) && (q > k || co.balance_integral[k][q] == [0.0; 3])
+        })
+    })
+}
+
 /// The parts at (possibly complex) `w`; `damped` applies the loss factors.
 pub(super) fn parts<const N: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
@@ -38,16 +49,22 @@ pub(super) fn parts<const N: usize, Ch: Coupled<N>>(
     let iw = Complex::new(-w.im, w.re);
     let modulus: [Complex<f64>; N] =
         core::array::from_fn(|k| Complex::new(1.0, if damped { Ch::LOSS_FACTOR[k] } else { 0.0 }));
-    let z: [Complex<f64>; N] = core::array::from_fn(|k| eval(&co.wave_number[k], iw) / modulus[k]);
+    // `1 / (1 + i eta)`, exactly 1 for an undamped link (no division on the common path).
+    let compliance: [Complex<f64>; N] = core::array::from_fn(|k| {
+        if modulus[k].im == 0.0 { Complex::new(1.0, 0.0) } else { Complex::new(1.0, 0.0) / modulus[k] }
+    });
+    let z: [Complex<f64>; N] = core::array::from_fn(|k| eval(&co.wave_number[k], iw) * compliance[k]);
     let tip: [(Complex<f64>, Complex<f64>); N] =
         core::array::from_fn(|k| Complex::basis(z[k], Ch::LENGTH[k], Ch::LENGTH[k]));
-    let d_tip: [Complex<f64>; N] =
-        core::array::from_fn(|k| particular(z[k], Ch::LENGTH[k], Ch::LENGTH[k], tip[k].1).0);
+    let d_tip: [Complex<f64>; N] = core::array::from_fn(|k| particular(z[k], Ch::LENGTH[k], tip[k]).0);
     let ints = core::array::from_fn(|k| integrals(z[k], Ch::LENGTH[k], tip[k], d_tip[k]));
-    let g = core::array::from_fn(|k| core::array::from_fn(|q| eval(&co.base_load[k][q], iw) / modulus[k]));
-    let scaled = |p: &[[Poly; N]; N]| -> [[Complex<f64>; N]; N] {
-        core::array::from_fn(|k| core::array::from_fn(|q| eval(&p[k][q], iw) * (1.0 / co.balance_own[k])))
-    };
+    debug_assert!(serial_structure(co), "a base load from an outer link, or an inner link's inertia");
+    let zero = Complex::new(0.0, 0.0);
+    // The chain is serial: link k's base moves with the inner tips (q < k) only.
+    let g = core::array::from_fn(|k| {
+        core::array::from_fn(|q| if q < k { eval(&co.base_load[k][q], iw) * compliance[k] } else { zero })
+    });
+    let scaled = |p: &[[Poly; N]; N], k: usize, q: usize| eval(&p[k][q], iw) * (1.0 / co.balance_own[k]);
     Parts {
         modulus,
         z,
@@ -55,8 +72,11 @@ pub(super) fn parts<const N: usize, Ch: Coupled<N>>(
         d_tip,
         ints,
         g,
-        beta: scaled(&co.balance_integral),
-        tau: scaled(&co.balance_tip),
+        // ... and the force at tip j carries the inertia of the outer links (q > j) only.
+        beta: core::array::from_fn(|k| {
+            core::array::from_fn(|q| if q > k { scaled(&co.balance_integral, k, q) } else { zero })
+        }),
+        tau: core::array::from_fn(|k| core::array::from_fn(|q| scaled(&co.balance_tip, k, q))),
         load: core::array::from_fn(|k| Complex::new(co.balance_load[k] / co.balance_own[k], 0.0)),
     }
 }
@@ -168,7 +188,7 @@ pub(super) fn reduce<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Reduced<N>
         for r in 0..N {
             let mut x =
                 own[k] * ay[k][r] + p.modulus[k] * p.tip[k].1 * Ch::LENGTH[k] * p.g[k][r] + p.tau[k][r];
-            for q in 0..N {
+            for q in k + 1..N {
                 x += p.beta[k][q] * (through_integral[q] * ay[q][r] + p.ints[q].2 * p.g[q][r]);
             }
             matrix[k][r] = x;
