@@ -91,7 +91,66 @@ fn finite_elements_3_links_4_per_link(b: divan::Bencher) {
     b.bench_local(|| fe::receptance(&links, false, black_box(&angles), &rates, &eps, black_box(W), 4));
 }
 
-/// The first ten natural frequencies of the coupled chain (argument-principle search).
+/// The first three natural frequencies of the two-link arm: counted (the arm turning rigidly),
+/// followed and certified (with a relative joint rate), and the complex-plane search that both
+/// replaced, kept as their reference.
+mod first_three_frequencies_2_links {
+    use super::*;
+
+    const RIGID: Pose<2> = Pose::rigid([0.2, 1.0], 100.0);
+    const MOVING: Pose<2> = Pose::new([0.2, 1.0], [100.0, 50.0]);
+
+    #[divan::bench]
+    fn counted_turning_rigidly(b: divan::Bencher) {
+        b.bench_local(|| Two::new().natural_frequencies::<3>(black_box(&RIGID)));
+    }
+
+    #[divan::bench]
+    fn followed_with_a_joint_rate(b: divan::Bencher) {
+        b.bench_local(|| Two::new().natural_frequencies::<3>(black_box(&MOVING)));
+    }
+
+    #[divan::bench]
+    fn search_turning_rigidly(b: divan::Bencher) {
+        b.bench_local(|| Two::new().__eigenvalues_by_search::<3>(black_box(&RIGID)));
+    }
+
+    #[divan::bench]
+    fn search_with_a_joint_rate(b: divan::Bencher) {
+        b.bench_local(|| Two::new().__eigenvalues_by_search::<3>(black_box(&MOVING)));
+    }
+}
+
+/// The three-link arm's first ten natural frequencies, counted, followed and by the search.
+mod first_ten_frequencies_3_links {
+    use super::*;
+
+    const RIGID: Pose<3> = Pose::rigid([0.2, 1.0, -0.7], 100.0);
+    const MOVING: Pose<3> = Pose::new([0.2, 1.0, -0.7], [100.0, 50.0, -30.0]);
+
+    #[divan::bench]
+    fn counted_turning_rigidly(b: divan::Bencher) {
+        b.bench_local(|| Three::new().natural_frequencies::<10>(black_box(&RIGID)));
+    }
+
+    #[divan::bench]
+    fn followed_with_joint_rates(b: divan::Bencher) {
+        b.bench_local(|| Three::new().natural_frequencies::<10>(black_box(&MOVING)));
+    }
+
+    #[divan::bench]
+    fn search_turning_rigidly(b: divan::Bencher) {
+        b.bench_local(|| Three::new().__eigenvalues_by_search::<10>(black_box(&RIGID)));
+    }
+
+    #[divan::bench]
+    fn search_with_joint_rates(b: divan::Bencher) {
+        b.bench_local(|| Three::new().__eigenvalues_by_search::<10>(black_box(&MOVING)));
+    }
+}
+
+/// The first ten natural frequencies of the coupled chain with joint rates (followed and
+/// certified), 1 to 6 links, and the finite-element model's.
 mod first_ten_frequencies {
     use super::*;
 

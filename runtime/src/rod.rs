@@ -453,6 +453,28 @@ pub fn steady_state<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<LinkSte
     // End values of the particular part -g E(s): E(0) = E'(0) = 0, E'(l) = D(l).
     let tip = f64::basis(z, l, l);
     let (d_l, _) = particular(z, l, tip);
+    // A pinned or sliding base and a free tip: the tip row alone, u'(l) = 0, in closed form.
+    if closed_form_turns::<N, R>().is_some() && R::BOUNDARY[1][3] != 0.0 {
+        let (a, b) = if closed_form_turns::<N, R>() == Some(0.5) {
+            (0.0, g * d_l * l / tip.0) // b C(l) / l - g D(l) = 0
+        } else if g == 0.0 {
+            (0.0, 0.0)
+        } else {
+            (-g * d_l / (z * l * tip.1), 0.0) // -a z l S(l) - g D(l) = 0
+        };
+        if !(a.is_finite() && b.is_finite()) {
+            return Err(past_critical::<N, R>(pose)?);
+        }
+        return Ok(LinkSteadyState {
+            z,
+            a,
+            b,
+            uniform: 0.0,
+            linear: -g,
+            length: l,
+            axial_stiffness: R::AXIAL_STIFFNESS,
+        });
+    }
     let (e_l, _) = cubic(z, l, l, tip.1, d_l);
     let particular_ends = [0.0, 0.0, -g * e_l, -g * d_l];
     let rhs = R::BOUNDARY.map(|row| -(0..4).map(|e| row[e] * particular_ends[e]).sum::<f64>());

@@ -250,15 +250,17 @@ fn phase_change(
 /// distance of the zeros from the edges that the caller keeps.
 fn count(f: &impl Fn(Complex<f64>) -> Complex<f64>, r: &Rect, step: f64) -> Option<usize> {
     let step = step.max(r.size() * 1e-6);
-    winding(f, r, &|_| step)
+    winding(f, r, &|_| step, 16)
 }
 
 /// [`count`] with a sampling step that varies along the edge: `step(w)` is the step allowed
-/// at `w` (a quarter of the distance from `w` of the nearest zero the caller allows).
+/// at `w` (a fraction of the distance from `w` of the nearest zero the caller allows), and at
+/// least `least` samples per edge.
 fn winding(
     f: &impl Fn(Complex<f64>) -> Complex<f64>,
     r: &Rect,
     step: &impl Fn(Complex<f64>) -> f64,
+    least: u32,
 ) -> Option<usize> {
     let corners = [
         Complex::new(r.re.0, r.im.0),
@@ -273,8 +275,8 @@ fn winding(
         let (mut t, mut a) = (0.0, p);
         let mut fa = f(a);
         while t < length {
-            // The step allowed at both ends of the next segment, and at least 16 per edge.
-            let h0 = step(a).min(length / 16.0);
+            // The step allowed at both ends of the next segment, and at least `least` per edge.
+            let h0 = step(a).min(length / f64::from(least));
             let h = h0.min(step(p + (q - p) * ((t + h0) / length).min(1.0)));
             t = (t + h).min(length);
             let b = if t >= length { q } else { p + (q - p) * (t / length) };
@@ -304,7 +306,7 @@ pub fn zeros_inside(
     im: (f64, f64),
     step: &impl Fn(Complex<f64>) -> f64,
 ) -> Option<usize> {
-    winding(f, &Rect { re, im }, step)
+    winding(f, &Rect { re, im }, step, 4)
 }
 
 /// The zero of the analytic `f` next to `start` by the secant method (one evaluation per step),

@@ -28,6 +28,10 @@ impl LinkSteadyState {
     /// `u(s)` and `u'(s)`.
     fn at(&self, s: f64) -> (f64, f64) {
         let (z, l) = (self.z, self.length);
+        if s == 0.0 {
+            // C(0) = 1, S(0) = 0, S'(0) = 1 / l; the particular parts start at rest.
+            return (self.a, self.b / l);
+        }
         let (c, sb) = f64::basis(z, l, s);
         let (d, d_slope) = particular(z, l, (c, sb));
         // `cubic`'s second value, the integral of E over the link, is not needed here.
