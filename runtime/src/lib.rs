@@ -28,7 +28,7 @@ mod steady;
 
 pub use error::Error;
 pub use modes::{MAX_MODES, Modes};
-pub use nalgebra::Complex;
+pub use num_complex::Complex;
 pub use point::{Link, Point};
 pub use pose::Pose;
 pub use steady::{LinkSteadyState, SteadyState};

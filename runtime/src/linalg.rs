@@ -1,61 +1,94 @@
 //! Small dense solves on the stack.
 #![allow(clippy::needless_range_loop, reason = "index loops mirror the elimination formulas")]
 
-use nalgebra::{ComplexField, Const, DimMin, SMatrix, SVector};
-
 use crate::Complex;
 use crate::basis::Scalar;
 
 /// Relative pivot below which a boundary system counts as singular (the response is unbounded).
 pub const SINGULAR_PIVOT: f64 = 1e-13;
 
-/// Solves `m x = b`: Cramer's rule for `D = 2`, otherwise LU with partial pivoting after
-/// scaling each row to unit max-norm.
+/// Solves `m x = b`: Cramer's rule for `D = 2`, otherwise Gaussian elimination with partial
+/// pivoting after scaling each row to unit max-norm.
 ///
 /// Returns `None` when the system is singular relative to its size (for `D = 2`,
 /// `|det| <= SINGULAR_PIVOT * |row 1| |row 2|`; otherwise a pivot of the scaled system below
 /// [`SINGULAR_PIVOT`] times the largest): at, or numerically indistinguishable from, a resonance.
-pub fn solve<T, const D: usize>(m: [[T; D]; D], b: [T; D]) -> Option<[T; D]>
-where
-    T: Scalar + ComplexField,
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+pub fn solve<T: Scalar, const D: usize>(m: [[T; D]; D], b: [T; D]) -> Option<[T; D]> {
+    eliminate(m, b, SINGULAR_PIVOT)
+}
+
+/// Solves `m x = b` however near singular `m` is (any nonzero pivot): one step of inverse
+/// iteration next to an eigenvalue, whose solution is the null vector. `None` at an exactly
+/// zero pivot.
+pub fn solve_near_singular<T: Scalar, const D: usize>(m: [[T; D]; D], b: [T; D]) -> Option<[T; D]> {
+    eliminate(m, b, 0.0)
+}
+
+/// [`solve`] with a given relative pivot threshold (`D = 2` by Cramer's rule).
+fn eliminate<T: Scalar, const D: usize>(m: [[T; D]; D], b: [T; D], singular: f64) -> Option<[T; D]> {
     if D == 2 {
         // x = (d b0 - b b1) / det, y = (a b1 - c b0) / det
         let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
         let size = (Scalar::magnitude(m[0][0]) + Scalar::magnitude(m[0][1]))
             * (Scalar::magnitude(m[1][0]) + Scalar::magnitude(m[1][1]));
         let det_size = Scalar::magnitude(det);
-        if det_size.is_nan() || det_size <= SINGULAR_PIVOT * size {
+        if det_size.is_nan() || det_size == 0.0 || det_size <= singular * size {
             return None;
         }
         let x = (m[1][1] * b[0] - m[0][1] * b[1]) / det;
         let y = (m[0][0] * b[1] - m[1][0] * b[0]) / det;
         return Some(core::array::from_fn(|i| if i == 0 { x } else { y }));
     }
-    let mut a = SMatrix::<T, D, D>::from_fn(|i, j| m[i][j]);
-    let mut rhs = SVector::<T, D>::from_fn(|i, _| b[i]);
+    let (mut a, mut x) = (m, b);
     for i in 0..D {
-        let scale = (0..D).map(|j| Scalar::magnitude(m[i][j])).fold(0.0, f64::max);
+        let scale = a[i].iter().map(|v| Scalar::magnitude(*v)).fold(0.0, f64::max);
         if scale == 0.0 || !scale.is_finite() {
             return None;
         }
-        for j in 0..D {
-            a[(i, j)] = a[(i, j)] * (1.0 / scale);
+        a[i] = a[i].map(|v| v * (1.0 / scale));
+        x[i] = x[i] * (1.0 / scale);
+    }
+    // Gaussian elimination with partial pivoting (by the 1-norm of the entries), the pivots
+    // kept for the singularity test, then back substitution: no allocation, no panic.
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
+    for j in 0..D {
+        let p =
+            (j..D).fold(
+                j,
+                |best, i| {
+                    if Scalar::magnitude(a[i][j]) > Scalar::magnitude(a[best][j]) { i } else { best }
+                },
+            );
+        a.swap(p, j);
+        x.swap(p, j);
+        let pivot = a[j][j];
+        let size = Scalar::magnitude(pivot);
+        (lo, hi) = (lo.min(size), hi.max(size));
+        if size == 0.0 || !size.is_finite() {
+            return None;
         }
-        rhs[i] = rhs[i] * (1.0 / scale);
+        let inverse = T::real(1.0) / pivot;
+        for i in j + 1..D {
+            let f = a[i][j] * inverse;
+            for k in j + 1..D {
+                let t = a[j][k];
+                a[i][k] = a[i][k] - f * t;
+            }
+            let t = x[j];
+            x[i] = x[i] - f * t;
+        }
     }
-    let lu = a.lu();
-    let u = lu.u();
-    let pivots = (0..D).map(|i| Scalar::magnitude(u[(i, i)]));
-    let (lo, hi) = pivots.fold((f64::INFINITY, 0.0_f64), |(lo, hi), p| (lo.min(p), hi.max(p)));
-    if lo.is_nan() || lo <= SINGULAR_PIVOT * hi {
+    if lo <= singular * hi {
         return None;
     }
-    if !lu.solve_mut(&mut rhs) {
-        return None;
+    for j in (0..D).rev() {
+        let mut v = x[j];
+        for k in j + 1..D {
+            v = v - a[j][k] * x[k];
+        }
+        x[j] = v / a[j][j];
     }
-    Some(core::array::from_fn(|i| rhs[i]))
+    Some(x)
 }
 
 /// Determinant of a 2x2 matrix, `a d - b c`.
@@ -137,7 +170,7 @@ pub fn negative_eigenvalues<const D: usize>(mut a: [[Complex<f64>; D]; D]) -> Op
                 }
             }
             j += 1;
-        } else {
+        } else if j + 1 < D {
             // A 2 x 2 pivot [[p, q], [conj q, r]] with |q|^2 > p r: one negative eigenvalue.
             swap_symmetric(&mut a, j, o_at.0);
             swap_symmetric(&mut a, j + 1, o_at.1);
@@ -161,6 +194,9 @@ pub fn negative_eigenvalues<const D: usize>(mut a: [[Complex<f64>; D]; D]) -> Op
                 }
             }
             j += 2;
+        } else {
+            // Unreachable: a last 1 x 1 block has no off-diagonal entry to prefer.
+            return None;
         }
     }
     Some(negatives)

@@ -110,7 +110,7 @@ fn check_position<const N: usize, R: Rod<N>>(s: f64) -> Result<f64, Error> {
 #[inline]
 fn forced_response<const N: usize, R: Rod<N>, T>(z: T, modulus: T, s: f64) -> Option<T>
 where
-    T: Scalar + nalgebra::ComplexField,
+    T: Scalar,
 {
     let l = R::LENGTH;
     let tip = T::basis(z, l, l);

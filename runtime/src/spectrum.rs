@@ -104,7 +104,7 @@ fn refine(
             // iterate has converged, the next step lands across the eigenvalue and closes the
             // bracket, instead of creeping up to it from one side.
             let margin = 0.5 * tolerance * a.abs().max(b.abs());
-            if x > a && x < b { x.clamp(a + margin, b - margin) } else { 0.5 * (a + b) }
+            if x > a && x < b { x.max(a + margin).min(b - margin) } else { 0.5 * (a + b) }
         } else {
             0.5 * (a + b)
         };
@@ -139,6 +139,18 @@ fn refine(
         }
     }
     if fa.abs() < fb.abs() { a } else { b }
+}
+
+/// Sorts a short slice in place by `before` (insertion sort: a handful of zeros at a time, and
+/// unlike `core`'s sorts no check, and so no panic, for an inconsistent order).
+pub fn sort_by(v: &mut [Complex<f64>], before: impl Fn(&Complex<f64>, &Complex<f64>) -> bool) {
+    for i in 1..v.len() {
+        let mut j = i;
+        while j > 0 && before(&v[j], &v[j - 1]) {
+            v.swap(j, j - 1);
+            j -= 1;
+        }
+    }
 }
 
 /// The least `x > lo` at which the monotone predicate `past` holds (to the last bit), given that
@@ -398,7 +410,7 @@ pub fn zeros_in(
     let mut steps = 0;
     while top > 0 {
         top -= 1;
-        let (r, n) = stack[top];
+        let Some(&(r, n)) = stack.get(top) else { return Err(Error::NoConvergence) };
         steps += 1;
         if n == 0 {
             continue;
@@ -438,15 +450,13 @@ pub fn zeros_in(
         if n1 > n {
             return Err(Error::NoConvergence);
         }
-        if top + 2 > stack.len() {
-            return Err(Error::NoConvergence);
-        }
-        stack[top] = (first, n1);
-        stack[top + 1] = (second, n - n1);
+        let Some(slots) = stack.get_mut(top..top + 2) else { return Err(Error::NoConvergence) };
+        slots[0] = (first, n1);
+        slots[1] = (second, n - n1);
         top += 2;
     }
     let kept = found.min(out.len());
-    out[..kept].sort_unstable_by(|a, b| a.re.total_cmp(&b.re));
+    sort_by(&mut out[..kept], |a, b| a.re < b.re);
     Ok(found)
 }
 

@@ -38,8 +38,8 @@ pub const THREE_POSES: [transflex::Pose<3>; 2] = [
 ];
 
 /// Every value the firmware prints, in order, as `(quantity, value)`: receptances (real and
-/// imaginary parts) at every pose and frequency, the first three natural frequencies and the
-/// steady state (tip displacement and root force of every link) at the first pose.
+/// imaginary parts) at every pose and frequency, the first three eigenvalues at every pose and
+/// the steady state (tip displacement and root force of every link) at the first pose.
 pub fn values(out: &mut impl FnMut(&'static str, f64)) -> Result<(), transflex::Error> {
     let (two, three) = (TwoLink::new(), ThreeLink::new());
     for pose in &TWO_POSES {
@@ -56,11 +56,19 @@ pub fn values(out: &mut impl FnMut(&'static str, f64)) -> Result<(), transflex::
             out("three.receptance.im", alpha.im);
         }
     }
-    for w in two.natural_frequencies::<3>(&TWO_POSES[0])? {
-        out("two.natural_frequency", w);
+    // The first pose turns rigidly (the spectrum is counted), the second has joint rates and
+    // accelerations (followed from the first kind and certified).
+    for pose in &TWO_POSES {
+        for lambda in two.eigenvalues::<3>(pose)? {
+            out("two.eigenvalue.re", lambda.re);
+            out("two.eigenvalue.im", lambda.im);
+        }
     }
-    for w in three.natural_frequencies::<3>(&THREE_POSES[0])? {
-        out("three.natural_frequency", w);
+    for pose in &THREE_POSES {
+        for lambda in three.eigenvalues::<3>(pose)? {
+            out("three.eigenvalue.re", lambda.re);
+            out("three.eigenvalue.im", lambda.im);
+        }
     }
     let statics = two.steady_state(&TWO_POSES[0])?;
     for (u, f) in statics.tip_displacements().into_iter().zip(statics.root_forces()) {

@@ -10,7 +10,6 @@ use core::sync::atomic::{AtomicU32, Ordering};
 use cortex_m::peripheral::SYST;
 use cortex_m::peripheral::syst::SystClkSource;
 use cortex_m_rt::exception;
-use cortex_m_semihosting::debug;
 
 include!("chains.rs");
 
@@ -79,12 +78,26 @@ pub fn measure<R>(f: impl FnOnce() -> R) -> (R, Cost) {
 }
 
 /// A panic (none is expected: the solvers return errors) ends the run with a failure status.
+#[cfg(not(feature = "prove-no-panic"))]
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo) -> ! {
-    debug::exit(debug::EXIT_FAILURE);
+    cortex_m_semihosting::debug::exit(cortex_m_semihosting::debug::EXIT_FAILURE);
     loop {
         cortex_m::asm::wfi();
     }
+}
+
+/// With `--features prove-no-panic` the panic handler calls a function that exists nowhere: the
+/// program links only if the optimiser has removed every path to a panic, which proves that no
+/// input reaches one (every bounds check and `unwrap` left in the code is unreachable).
+#[cfg(feature = "prove-no-panic")]
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    unsafe extern "C" {
+        fn transflex_firmware_reaches_a_panic() -> !;
+    }
+    // SAFETY: never called in a program that links; the link fails where it could be.
+    unsafe { transflex_firmware_reaches_a_panic() }
 }
 
 /// A program that runs one solver and prints one number from it: the flash (`.text`) it takes is

@@ -27,6 +27,9 @@ fn run() -> Result<(), Error> {
     cost("two.link_receptance", measure(|| two.link_receptance(p2, Link(1), w)))?;
     cost("two.natural_frequencies_3", measure(|| two.natural_frequencies::<3>(p2)))?;
     cost("three.natural_frequencies_3", measure(|| three.natural_frequencies::<3>(p3)))?;
+    let (m2, m3) = (&TWO_POSES[1], &THREE_POSES[1]);
+    cost("two.natural_frequencies_3.moving", measure(|| two.natural_frequencies::<3>(m2)))?;
+    cost("three.natural_frequencies_3.moving", measure(|| three.natural_frequencies::<3>(m3)))?;
     cost("two.link_natural_frequencies_3", measure(|| two.link_natural_frequencies::<3>(p2, Link(1))))?;
     cost("two.modes_3", measure(|| two.modes::<3>(p2)))?;
     let modes = two.modes::<3>(p2)?;

@@ -116,10 +116,7 @@ pub(super) fn diverged_count<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N
 pub(super) fn characteristic<const N: usize, const D: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
     w: Complex<f64>,
-) -> Complex<f64>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Complex<f64> {
     let p = parts::<N, Ch>(co, w, false);
     let r = reduce::<N, Ch>(&p);
     if r.conditioning.is_nan() || r.conditioning <= 1e-4 {
@@ -138,10 +135,7 @@ pub(super) fn counted_frequencies<const N: usize, const D: usize, Ch: Coupled<N>
     co: &Coefficients<N>,
     out: &mut [f64],
     tolerance: f64,
-) -> Result<(), Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<(), Error> {
     let scale = spectral_scale::<N, Ch>(co);
     let floor = NEAR_ZERO * scale;
     let offset = count_near::<N, Ch>(co, floor, scale);

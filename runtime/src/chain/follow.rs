@@ -20,10 +20,7 @@ use super::*;
 pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     wanted: usize,
-) -> Option<([Complex<f64>; MAX_ZEROS], usize)>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Option<([Complex<f64>; MAX_ZEROS], usize)> {
     if wanted == 0 || wanted + 1 > MAX_ZEROS {
         return None;
     }
@@ -36,7 +33,7 @@ where
     // One zero beyond the wanted ones places the certificate's right edge.
     let mut start = [0.0; MAX_ZEROS];
     // Starts need not be exact: the secant method refines them at the pose.
-    counted_frequencies::<N, D, Ch>(&reference, &mut start[..=wanted], 1e-6).ok()?;
+    counted_frequencies::<N, D, Ch>(&reference, start.get_mut(..=wanted)?, 1e-6).ok()?;
 
     // Followed along the path that turns the relative rates and accelerations on, in one step
     // and, where that lands two starts on one zero (a large perturbation), in more.
@@ -51,13 +48,13 @@ where
     };
     for steps in [1, 4, 16] {
         let mut zeros = [Complex::new(0.0, 0.0); MAX_ZEROS];
-        for (z, &w) in zeros.iter_mut().zip(&start[..=wanted]) {
+        for (z, &w) in zeros.iter_mut().zip(start.iter().take(wanted + 1)) {
             *z = Complex::new(w, 0.0);
         }
         let followed = (1..=steps).all(|i| {
             let co = at(i as f64 / steps as f64);
             let f = |w: Complex<f64>| characteristic::<N, D, Ch>(&co, w);
-            zeros[..=wanted].iter_mut().all(|z| secant(&f, *z, scale).map(|w| *z = w).is_some())
+            zeros.iter_mut().take(wanted + 1).all(|z| secant(&f, *z, scale).map(|w| *z = w).is_some())
         });
         if followed && let Some(certified) = certify::<N, D, Ch>(pose, wanted, scale, zeros) {
             return Some((certified, steps));
@@ -74,14 +71,11 @@ fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     wanted: usize,
     scale: f64,
     mut zeros: [Complex<f64>; MAX_ZEROS],
-) -> Option<[Complex<f64>; MAX_ZEROS]>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Option<[Complex<f64>; MAX_ZEROS]> {
     let co = Ch::coefficients(pose);
     let f = |w: Complex<f64>| characteristic::<N, D, Ch>(&co, w);
-    let found = &mut zeros[..=wanted];
-    found.sort_unstable_by(|a, b| a.re.total_cmp(&b.re));
+    let found = zeros.get_mut(..=wanted)?;
+    sort_by(found, |a, b| a.re < b.re);
     // Distinct: two starts that converged to one zero leave another unfound.
     let resolution = 1e-9 * scale;
     for i in 1..found.len() {
@@ -89,7 +83,7 @@ where
             return None;
         }
     }
-    let (last, next) = (found[wanted - 1], found[wanted]);
+    let (&last, &next) = (found.get(wanted.checked_sub(1)?)?, found.get(wanted)?);
     let gap = next.re - last.re;
     let height = found.iter().fold(0.0f64, |h, z| h.max(z.im.abs()));
     let bound = imaginary_bound(pose, scale).max(height);
@@ -99,7 +93,7 @@ where
     }
     // The found zeros divided out (each factor scaled to stay in range): the rest winds zero
     // times exactly when no other zero is inside, and its phase is smooth along the edges.
-    let inner = &found[..wanted];
+    let inner = found.get(..wanted)?;
     let rest = |w: Complex<f64>| inner.iter().fold(f(w), |acc, z| acc / ((w - z) / scale));
     // Each edge sampled at half the distance the nearest zero keeps from it: the found zeros,
     // and outside the band `|Im w| <= bound` no zero at all (a pair of zeros that distance from

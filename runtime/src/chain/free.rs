@@ -41,10 +41,7 @@ pub(super) fn free_vibrations<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     wanted: usize,
     out: &mut [Complex<f64>],
-) -> Result<usize, Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<usize, Error> {
     pose.check()?;
     let co = Ch::coefficients(pose);
     let scale = spectral_scale::<N, Ch>(&co);
@@ -96,15 +93,13 @@ pub enum SpectralMethod {
 pub(super) fn lowest_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     wanted: usize,
-) -> Result<([Complex<f64>; MAX_ZEROS], SpectralMethod), Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<([Complex<f64>; MAX_ZEROS], SpectralMethod), Error> {
     let mut zeros = [Complex::new(0.0, 0.0); MAX_ZEROS];
     if conservative(pose) {
         let mut w = [0.0; MAX_ZEROS];
-        counted_frequencies::<N, D, Ch>(&Ch::coefficients(pose), &mut w[..wanted], FULL_PRECISION)?;
-        for (z, w) in zeros.iter_mut().zip(&w[..wanted]) {
+        let counted = w.get_mut(..wanted).ok_or(Error::NoConvergence)?;
+        counted_frequencies::<N, D, Ch>(&Ch::coefficients(pose), counted, FULL_PRECISION)?;
+        for (z, w) in zeros.iter_mut().zip(counted.iter()) {
             *z = Complex::new(*w, 0.0);
         }
         return Ok((zeros, SpectralMethod::Counted));
@@ -119,10 +114,7 @@ where
 #[doc(hidden)]
 pub fn spectral_method<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
-) -> Result<SpectralMethod, Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<SpectralMethod, Error> {
     if N == 1 {
         return Ok(SpectralMethod::Counted);
     }
@@ -136,10 +128,7 @@ where
 pub(super) fn searched_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     wanted: usize,
-) -> Result<[Complex<f64>; MAX_ZEROS], Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<[Complex<f64>; MAX_ZEROS], Error> {
     let mut zeros = [Complex::new(0.0, 0.0); MAX_ZEROS];
     let found = free_vibrations::<N, D, Ch>(pose, wanted, &mut zeros)?;
     if found < wanted {
@@ -153,10 +142,7 @@ where
 #[doc(hidden)]
 pub fn eigenvalues_by_search<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
-) -> Result<[Complex<f64>; M], Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<[Complex<f64>; M], Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
     pose.check()?;
     check_stable::<N, D, Ch>(pose, &Ch::coefficients(pose))?;
@@ -173,10 +159,7 @@ pub(super) fn eigenvalue_of(w: Complex<f64>) -> Complex<f64> {
 /// ascending in `Im lambda`); `Re lambda > 0` is a growing mode.
 pub fn eigenvalues<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
-) -> Result<[Complex<f64>; M], Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<[Complex<f64>; M], Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
     if N == 1 {
         let w = rod::natural_frequencies::<N, M, Ch::FirstLink>(pose)?;
@@ -192,10 +175,7 @@ where
 /// eigenvalues `lambda = i w` of the oscillatory free vibrations.
 pub fn natural_frequencies<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
-) -> Result<[f64; M], Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<[f64; M], Error> {
     Ok(eigenvalues::<N, D, M, Ch>(pose)?.map(|l| l.im))
 }
 
@@ -206,10 +186,7 @@ where
 pub fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     out: &mut [f64],
-) -> Result<usize, Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<usize, Error> {
     const SCAN: usize = 4000;
     if N == 1 {
         return rod::growth_rates::<N, Ch::FirstLink>(pose, out);
@@ -245,7 +222,15 @@ where
         f_lo = f_hi;
     }
     let kept = count.min(out.len());
-    out[..kept].sort_unstable_by(|a, b| b.total_cmp(a));
+    // Largest first (insertion sort: no panic path).
+    let rates = &mut out[..kept];
+    for i in 1..rates.len() {
+        let mut j = i;
+        while j > 0 && rates[j] > rates[j - 1] {
+            rates.swap(j, j - 1);
+            j -= 1;
+        }
+    }
     Ok(count)
 }
 
@@ -257,18 +242,12 @@ where
 pub(super) fn mode_fields<const N: usize, const D: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
     w: Complex<f64>,
-) -> Result<[LinkField; N], Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<[LinkField; N], Error> {
     let scale = spectral_scale::<N, Ch>(co);
     for shift in [1e-11, 1e-9, 1e-7] {
         let at = w + Complex::new(1.0, 0.5) * (shift * (Scalar::magnitude(w) + 1e-2 * scale));
         let sys = assemble::<N, D, Ch>(co, at, false);
-        let lu = SMatrix::<Complex<f64>, D, D>::from_fn(|i, j| sys.m[i][j]).lu();
-        let mut x = SVector::<Complex<f64>, D>::from_element(Complex::new(1.0, 0.0));
-        if lu.solve_mut(&mut x) {
-            let x: [Complex<f64>; D] = core::array::from_fn(|i| x[i]);
+        if let Some(x) = linalg::solve_near_singular(sys.m, [Complex::new(1.0, 0.0); D]) {
             return Ok(normalise(Fields::from_solution(&sys, &x).links, &Ch::LENGTH));
         }
     }
@@ -278,10 +257,7 @@ where
 /// The lowest `M` free vibrations, eigenvalues and mode shapes, computed once ([`Modes`]).
 pub fn modes<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
-) -> Result<Modes<N, M>, Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<Modes<N, M>, Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
     if N == 1 {
         let found = rod::modes::<N, M, Ch::FirstLink>(pose)?;
@@ -314,10 +290,7 @@ pub fn mode_shape<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     mode: usize,
     at: Point,
-) -> Result<Complex<f64>, Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<Complex<f64>, Error> {
     let (link, s) = at.check(&Ch::LENGTH)?;
     if N == 1 {
         return rod::mode_shape::<N, Ch::FirstLink>(pose, mode, s);

@@ -33,15 +33,13 @@ pub use stability::*;
 pub use statics::*;
 pub use system::*;
 
-use nalgebra::{Const, DimMin, SMatrix, SVector};
-
 use crate::basis::{Scalar, cubic, float, integrals, particular};
 use crate::error::{OVERFLOW, check_frequency, finite};
 use crate::linalg::{self, negative_eigenvalues, solve};
 use crate::modes::{LinkField, MAX_MODES, Modes, normalise};
 use crate::rod::{self, Rod, end_is_free};
 use crate::spectrum::{
-    FULL_PRECISION, bisect_sign_change, first_past, nth_eigenvalue, secant, zeros_in, zeros_inside,
+    FULL_PRECISION, bisect_sign_change, first_past, nth_eigenvalue, secant, sort_by, zeros_in, zeros_inside,
 };
 
 use crate::steady::{LinkSteadyState, SteadyState};

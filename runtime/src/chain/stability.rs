@@ -45,10 +45,7 @@ pub(super) fn scaled<const N: usize>(pose: &Pose<N>, t: f64) -> Pose<N> {
 pub(super) fn check_stable<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     co: &Coefficients<N>,
-) -> Result<(), Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<(), Error> {
     if N == 1 {
         return rod::check_stable::<N, Ch::FirstLink>(pose);
     }
@@ -87,10 +84,7 @@ where
 
 /// The refusal of a pose past the critical speed: the largest absolute link rate and the
 /// critical speed at the pose's angles.
-pub(super) fn past_critical<const N: usize, const D: usize, Ch: Coupled<N>>(pose: &Pose<N>) -> Error
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+pub(super) fn past_critical<const N: usize, const D: usize, Ch: Coupled<N>>(pose: &Pose<N>) -> Error {
     Error::PastCriticalSpeed {
         rate: largest(absolute(&pose.rates)),
         critical: divergence_speed::<N, D, Ch>(&pose.angles).unwrap_or(f64::NAN),
@@ -106,10 +100,7 @@ pub(super) const NEAR_ZERO: f64 = 1e-5;
 /// Whether a free vibration lies within [`NEAR_ZERO`] of the spectral scale from `w = 0`.
 pub(super) fn near_zero_frequency<const N: usize, const D: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
-) -> bool
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> bool {
     let delta = NEAR_ZERO * spectral_scale::<N, Ch>(co);
     let det = |w: Complex<f64>| determinant::<N, D, Ch>(co, w);
     let mut zeros = [Complex::new(0.0, 0.0); 4];
@@ -130,10 +121,7 @@ where
 /// where the static stiffness first has a negative eigenvalue ([`diverged_count`]).
 pub(super) fn divergence_speed<const N: usize, const D: usize, Ch: Coupled<N>>(
     angles: &[f64; N],
-) -> Result<f64, Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<f64, Error> {
     // Rigid rotation is conservative: the count of the static stiffness's negative eigenvalues
     // grows with the rate (the centrifugal softening `-Omega^2 M_c` is semi-definite), so a
     // bisection on it from the proven bound finds the first divergence to the last bit.
@@ -146,10 +134,9 @@ where
 /// first elastic mode diverges, rad/s: past it every solver but `growth_rates` refuses the pose
 /// (the `critical` of `Error::PastCriticalSpeed`). A free base also drifts along its guide at any
 /// nonzero rate: a rigid mode, which `growth_rates` reports and [`steady_state`] refuses.
-pub fn critical_speed<const N: usize, const D: usize, Ch: Coupled<N>>(angles: &[f64; N]) -> Result<f64, Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+pub fn critical_speed<const N: usize, const D: usize, Ch: Coupled<N>>(
+    angles: &[f64; N],
+) -> Result<f64, Error> {
     if N == 1 {
         return rod::critical_speed::<N, Ch::FirstLink>(angles);
     }

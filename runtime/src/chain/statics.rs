@@ -11,10 +11,7 @@ use super::*;
 /// diverges (`Error::PastCriticalSpeed`).
 pub fn steady_state<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
-) -> Result<SteadyState<N>, Error>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<SteadyState<N>, Error> {
     if N == 1 {
         let link = rod::steady_state::<N, Ch::FirstLink>(pose)?;
         return Ok(SteadyState { links: [link; N] });

@@ -201,10 +201,7 @@ pub(super) fn reduce<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Reduced<N>
 /// singular (within `1e-4` of its size, next to the link's own clamped frequency, where the
 /// reduction would amplify rounding: the whole system is then solved instead); `Some(None)` at a
 /// resonance of the chain.
-pub(super) fn solve_reduced<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Option<Option<Fields<N>>>
-where
-    Const<N>: DimMin<Const<N>, Output = Const<N>>,
-{
+pub(super) fn solve_reduced<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Option<Option<Fields<N>>> {
     let r = reduce::<N, Ch>(p);
     if r.conditioning.is_nan() || r.conditioning <= 1e-4 {
         return None;
@@ -248,11 +245,7 @@ pub(super) fn forced<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     w: f64,
     reduce: bool,
-) -> Result<(Fields<N>, Coefficients<N>), Error>
-where
-    Const<N>: DimMin<Const<N>, Output = Const<N>>,
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<(Fields<N>, Coefficients<N>), Error> {
     pose.check()?;
     let w = check_frequency(w)?;
     let co = Ch::coefficients(pose);
@@ -274,11 +267,7 @@ where
 pub fn receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     w: f64,
-) -> Result<Complex<f64>, Error>
-where
-    Const<N>: DimMin<Const<N>, Output = Const<N>>,
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<Complex<f64>, Error> {
     if N == 1 {
         return rod::receptance::<N, Ch::FirstLink>(pose, w);
     }
@@ -296,11 +285,7 @@ fn tip_displacement<const N: usize>(f: &Fields<N>, co: &Coefficients<N>) -> Comp
 pub fn receptance_whole_system<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     w: f64,
-) -> Result<Complex<f64>, Error>
-where
-    Const<N>: DimMin<Const<N>, Output = Const<N>>,
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<Complex<f64>, Error> {
     let (f, co) = forced::<N, D, Ch>(pose, w, false)?;
     Ok(tip_displacement(&f, &co))
 }
@@ -311,11 +296,7 @@ pub fn point_receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     w: f64,
     at: Point,
-) -> Result<Complex<f64>, Error>
-where
-    Const<N>: DimMin<Const<N>, Output = Const<N>>,
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Result<Complex<f64>, Error> {
     let (link, s) = at.check(&Ch::LENGTH)?;
     if N == 1 {
         return rod::point_receptance::<N, Ch::FirstLink>(pose, w, s);
@@ -329,18 +310,14 @@ where
 pub(super) fn determinant<const N: usize, const D: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
     w: Complex<f64>,
-) -> Complex<f64>
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+) -> Complex<f64> {
     let sys = assemble::<N, D, Ch>(co, w, false);
-    SMatrix::<Complex<f64>, D, D>::from_fn(|i, j| sys.m[i][j]).lu().determinant()
+    linalg::determinant(sys.m)
 }
 
 /// `det` of the undamped system at `w = 0`, real.
-pub(super) fn static_determinant<const N: usize, const D: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> f64
-where
-    Const<D>: DimMin<Const<D>, Output = Const<D>>,
-{
+pub(super) fn static_determinant<const N: usize, const D: usize, Ch: Coupled<N>>(
+    co: &Coefficients<N>,
+) -> f64 {
     determinant::<N, D, Ch>(co, Complex::new(0.0, 0.0)).re
 }

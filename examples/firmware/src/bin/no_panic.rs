@@ -1,0 +1,43 @@
+//! Every solver the firmware uses, on inputs the program cannot know (read through
+//! `black_box`), with no float formatting: built with `--features prove-no-panic` it links only
+//! if no path to a panic is left in the solvers (the formatting code of `core` has its own).
+#![no_std]
+#![no_main]
+
+use core::hint::black_box;
+use transflex::{Link, Pose};
+use transflex_firmware::{ThreeLink, TwoLink};
+
+/// Keeps `x` alive without formatting it.
+fn keep<T>(x: T) {
+    black_box(x);
+}
+
+#[cortex_m_rt::entry]
+fn main() -> ! {
+    let (two, three) = (TwoLink::new(), ThreeLink::new());
+    let p2: Pose<2> = black_box(Pose::new([0.1, 0.2], [3.0, 4.0]).with_accelerations([5.0, 6.0]));
+    let p3: Pose<3> = black_box(Pose::new([0.1, 0.2, 0.3], [3.0, 4.0, 5.0]));
+    let (w, s, mode, link) = (black_box(3000.0), black_box(0.3), black_box(1usize), black_box(1usize));
+    keep(two.receptance(&p2, w));
+    keep(three.receptance(&p3, w));
+    keep(two.point_receptance(&p2, w, Link(link).at(s)));
+    keep(two.link_receptance(&p2, Link(link), w));
+    keep(two.natural_frequencies::<3>(&p2));
+    keep(three.natural_frequencies::<3>(&p3));
+    keep(two.eigenvalues::<3>(&p2));
+    keep(two.link_natural_frequencies::<3>(&p2, Link(link)));
+    keep(two.modes::<3>(&p2).and_then(|m| m.shape(mode, Link(link).at(s))));
+    keep(two.mode_shape(&p2, mode, Link(link).at(s)));
+    keep(two.critical_speed(&p2.angles));
+    let mut rates = [0.0; 4];
+    keep(two.growth_rates(&p2, &mut rates));
+    keep(rates);
+    keep(two.steady_state(&p2).and_then(|st| st.displacement(Link(link).at(s))));
+    keep(three.steady_state(&p3).map(|st| st.root_forces()));
+    keep(two.link_steady_state(&p2, Link(link)).and_then(|st| st.displacement(s)));
+    cortex_m_semihosting::debug::exit(cortex_m_semihosting::debug::EXIT_SUCCESS);
+    loop {
+        cortex_m::asm::wfi();
+    }
+}
