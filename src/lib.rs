@@ -106,9 +106,8 @@ pub mod prelude {
 /// What generated code calls; not a public API.
 #[doc(hidden)]
 pub mod __private {
-    pub use transflex_runtime::basis::float;
-    pub use transflex_runtime::chain::{self, Coefficients, Coupled};
-    pub use transflex_runtime::rod::{self, Rod};
+    pub use transflex_runtime::double::{chain, float, rod};
+    pub use transflex_runtime::traits::{Coefficients, Coupled, Rod};
 }
 
 /// The README's example, compiled and run as a doctest.

@@ -1,5 +1,7 @@
 use core::fmt;
 
+use crate::Real;
+
 /// Everything a generated solver can refuse, with what was wrong.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
@@ -102,7 +104,7 @@ impl fmt::Display for Error {
 impl std::error::Error for Error {}
 
 /// `Err(NonFinite)` unless `x` is finite.
-pub(crate) fn finite(x: f64, what: &'static str) -> Result<f64, Error> {
+pub(crate) fn finite<T: Real>(x: T, what: &'static str) -> Result<T, Error> {
     if x.is_finite() { Ok(x) } else { Err(Error::NonFinite { what }) }
 }
 
@@ -110,7 +112,7 @@ pub(crate) fn finite(x: f64, what: &'static str) -> Result<f64, Error> {
 pub(crate) const OVERFLOW: &str = "k^2 = rho (w^2 + Omega^2) / E (w or a rate so large that it overflows)";
 
 /// The excitation frequency `w`, rad/s: finite and `>= 0`.
-pub(crate) fn check_frequency(w: f64) -> Result<f64, Error> {
+pub(crate) fn check_frequency<T: Real>(w: T) -> Result<T, Error> {
     finite(w, "w")?;
-    if w < 0.0 { Err(Error::NegativeFrequency { w }) } else { Ok(w) }
+    if w < T::ZERO { Err(Error::NegativeFrequency { w: w.to_f64() }) } else { Ok(w) }
 }

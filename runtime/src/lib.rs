@@ -15,20 +15,18 @@
 #[cfg(any(test, feature = "std"))]
 extern crate std;
 
-pub mod basis;
-pub mod chain;
 mod error;
-pub mod linalg;
-mod modes;
 mod point;
 mod pose;
-pub mod rod;
-pub mod spectrum;
-mod steady;
+mod real;
+pub mod results;
+pub mod traits;
+
+pub mod double;
 
 pub use error::Error;
-pub use modes::{MAX_MODES, Modes};
 pub use num_complex::Complex;
 pub use point::{Link, Point};
 pub use pose::Pose;
-pub use steady::{LinkSteadyState, SteadyState};
+pub use real::Real;
+pub use results::{LinkSteadyState, MAX_MODES, Modes, SteadyState};

@@ -3,8 +3,8 @@
 
 use core::fmt;
 
-use crate::Error;
 use crate::error::finite;
+use crate::{Error, Real};
 
 /// A link of a chain, counted from the base: `Link(0)` is the link at the base joint. A named
 /// link's index constant (`Arm::FORE`) is a `Link`.
@@ -42,15 +42,18 @@ pub struct Point {
 impl Point {
     /// The link index and `s`, checked against the chain's link lengths: `LinkOutOfRange`,
     /// `NonFinite` or `PositionOutsideLink` otherwise.
-    pub fn check<const N: usize>(self, lengths: &[f64; N]) -> Result<(usize, f64), Error> {
+    pub fn check<const N: usize, T: Real>(self, lengths: &[T; N]) -> Result<(usize, T), Error> {
         let link = self.link.0;
-        if link >= N {
+        let Some(&length) = lengths.get(link) else {
             return Err(Error::LinkOutOfRange { link, links: N });
-        }
+        };
         let s = finite(self.s, "s")?;
-        if !(0.0..=lengths[link]).contains(&s) {
-            return Err(Error::PositionOutsideLink { s, length: lengths[link] });
+        // Compared in the solver's scalar, in which the length is given (the tip of a link
+        // declared 0.7 m long is `at(0.7)` in f32 too).
+        let at = T::from_f64(s);
+        if !(at >= T::ZERO && at <= length) {
+            return Err(Error::PositionOutsideLink { s, length: length.to_f64() });
         }
-        Ok((link, s))
+        Ok((link, at))
     }
 }

@@ -1,3 +1,4 @@
+use crate::Real;
 use crate::error::{Error, finite};
 
 /// The frozen joint state of an `N`-link chain: relative joint angles `phi_j` (rad), rates
@@ -5,36 +6,41 @@ use crate::error::{Error, finite};
 ///
 /// Absolute quantities follow by summation: `theta_i = phi_1 + ... + phi_i`, and likewise the
 /// absolute rate `Omega_i` and acceleration; the generated solvers compute those sums as derived.
+///
+/// The scalar `T` (`f64` unless given) is the precision every solver computes in: a pose in
+/// `f32`, with a frequency in `f32`, runs the solver in single precision.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Pose<const N: usize> {
+pub struct Pose<const N: usize, T = f64> {
     /// Relative joint angles `phi_j`, rad.
-    pub angles: [f64; N],
+    pub angles: [T; N],
     /// Relative joint rates `omega_j = d phi_j / dt`, rad/s.
-    pub rates: [f64; N],
+    pub rates: [T; N],
     /// Relative joint accelerations `eps_j = d omega_j / dt`, rad/s^2.
-    pub accelerations: [f64; N],
+    pub accelerations: [T; N],
 }
 
 impl<const N: usize> Pose<N> {
-    /// A pose with the given angles and rates and no angular acceleration.
-    pub const fn new(angles: [f64; N], rates: [f64; N]) -> Self {
-        Pose { angles, rates, accelerations: [0.0; N] }
-    }
-
-    /// All joints at zero angle, at rest.
+    /// All joints at zero angle, at rest (in `f64`; `Pose::<N, f32>::default()` in `f32`).
     pub const fn at_rest() -> Self {
         Pose::new([0.0; N], [0.0; N])
     }
+}
+
+impl<const N: usize, T: Real> Pose<N, T> {
+    /// A pose with the given angles and rates and no angular acceleration.
+    pub const fn new(angles: [T; N], rates: [T; N]) -> Self {
+        Pose { angles, rates, accelerations: [T::ZERO; N] }
+    }
 
     /// The same pose with the given joint accelerations.
-    pub const fn with_accelerations(mut self, accelerations: [f64; N]) -> Self {
+    pub const fn with_accelerations(mut self, accelerations: [T; N]) -> Self {
         self.accelerations = accelerations;
         self
     }
 
     /// A pose whose every relative rate is zero but the first: the chain turns rigidly at `rate`.
-    pub const fn rigid(angles: [f64; N], rate: f64) -> Self {
-        let mut rates = [0.0; N];
+    pub const fn rigid(angles: [T; N], rate: T) -> Self {
+        let mut rates = [T::ZERO; N];
         if N > 0 {
             rates[0] = rate;
         }
@@ -56,8 +62,9 @@ impl<const N: usize> Pose<N> {
     }
 }
 
-impl<const N: usize> Default for Pose<N> {
+impl<const N: usize, T: Real> Default for Pose<N, T> {
+    /// All joints at zero angle, at rest.
     fn default() -> Self {
-        Pose::at_rest()
+        Pose::new([T::ZERO; N], [T::ZERO; N])
     }
 }

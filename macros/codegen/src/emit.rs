@@ -180,7 +180,7 @@ fn link_impl(l: &LinkDerivation, chain: &Chain, ty: &syn::Ident) -> Result<Token
         #[doc = #doc]
         #[doc(hidden)]
         pub struct #ty;
-        impl ::transflex::__private::Rod<#n> for #ty {
+        impl ::transflex::__private::Rod<#n, f64> for #ty {
             const LENGTH: f64 = #length;
             const AXIAL_STIFFNESS: f64 = #stiffness;
             const WAVE_SPEED: f64 = #speed;
@@ -328,12 +328,12 @@ fn coupled_impl(
             f.iter().map(|e| number(e, &chain.links, "a base condition")).collect::<Result<Vec<_>, _>>()?;
         base.push(quote! { [#(#entries),*] });
     }
-    let rod = quote! { ::transflex::__private::Rod<#nl> };
+    let rod = quote! { ::transflex::__private::Rod<#nl, f64> };
     let first = &links[0];
     Ok(quote! {
         #[doc(hidden)]
         pub struct #ty;
-        impl ::transflex::__private::Coupled<#nl> for #ty {
+        impl ::transflex::__private::Coupled<#nl, f64> for #ty {
             const BASE: [[f64; 2]; #nl] = [#(#base),*];
             const LENGTH: [f64; #nl] = [#(<#links as #rod>::LENGTH),*];
             const AXIAL_STIFFNESS: [f64; #nl] = [#(<#links as #rod>::AXIAL_STIFFNESS),*];
@@ -341,7 +341,7 @@ fn coupled_impl(
             const LOSS_FACTOR: [f64; #nl] = [#(<#links as #rod>::LOSS_FACTOR),*];
             type FirstLink = #first;
             #[inline]
-            fn coefficients(__pose: &::transflex::Pose<#nl>) -> ::transflex::__private::Coefficients<#nl> {
+            fn coefficients(__pose: &::transflex::Pose<#nl>) -> ::transflex::__private::Coefficients<#nl, f64> {
                 #(#lets)*
                 ::transflex::__private::Coefficients { #(#inits),* }
             }

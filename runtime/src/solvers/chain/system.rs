@@ -5,28 +5,28 @@ use super::*;
 
 /// The assembled system at one `w` and the per-link quantities the fields are built from.
 pub(super) struct System<const N: usize, const D: usize> {
-    pub(super) m: [[Complex<f64>; D]; D],
-    pub(super) rhs: [Complex<f64>; D],
-    pub(super) z: [Complex<f64>; N],
-    pub(super) g: [[Complex<f64>; N]; N],
-    pub(super) tip: [(Complex<f64>, Complex<f64>); N],
-    pub(super) d_tip: [Complex<f64>; N],
-    pub(super) int_d: [Complex<f64>; N],
+    pub(super) m: [[Complex<Real>; D]; D],
+    pub(super) rhs: [Complex<Real>; D],
+    pub(super) z: [Complex<Real>; N],
+    pub(super) g: [[Complex<Real>; N]; N],
+    pub(super) tip: [(Complex<Real>, Complex<Real>); N],
+    pub(super) d_tip: [Complex<Real>; N],
+    pub(super) int_d: [Complex<Real>; N],
 }
 
 /// The per-link quantities of the system at one `w`: basis and particular solutions at the tips,
 /// the loads and the force-balance coefficients (the latter divided by `E_j A_j`, a constant, so
 /// that the determinant stays analytic in `w`).
 pub(super) struct Parts<const N: usize> {
-    pub(super) modulus: [Complex<f64>; N],
-    pub(super) z: [Complex<f64>; N],
-    pub(super) tip: [(Complex<f64>, Complex<f64>); N],
-    pub(super) d_tip: [Complex<f64>; N],
-    pub(super) ints: [(Complex<f64>, Complex<f64>, Complex<f64>); N],
-    pub(super) g: [[Complex<f64>; N]; N],
-    pub(super) beta: [[Complex<f64>; N]; N],
-    pub(super) tau: [[Complex<f64>; N]; N],
-    pub(super) load: [Complex<f64>; N],
+    pub(super) modulus: [Complex<Real>; N],
+    pub(super) z: [Complex<Real>; N],
+    pub(super) tip: [(Complex<Real>, Complex<Real>); N],
+    pub(super) d_tip: [Complex<Real>; N],
+    pub(super) ints: [(Complex<Real>, Complex<Real>, Complex<Real>); N],
+    pub(super) g: [[Complex<Real>; N]; N],
+    pub(super) beta: [[Complex<Real>; N]; N],
+    pub(super) tau: [[Complex<Real>; N]; N],
+    pub(super) load: [Complex<Real>; N],
 }
 
 /// Whether the coefficients have the serial chain's structure that [`parts`] and [`reduce`]
@@ -43,20 +43,20 @@ fn serial_structure<const N: usize>(co: &Coefficients<N>) -> bool {
 /// The parts at (possibly complex) `w`; `damped` applies the loss factors.
 pub(super) fn parts<const N: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
-    w: Complex<f64>,
+    w: Complex<Real>,
     damped: bool,
 ) -> Parts<N> {
     let iw = Complex::new(-w.im, w.re);
-    let modulus: [Complex<f64>; N] =
+    let modulus: [Complex<Real>; N] =
         core::array::from_fn(|k| Complex::new(1.0, if damped { Ch::LOSS_FACTOR[k] } else { 0.0 }));
     // `1 / (1 + i eta)`, exactly 1 for an undamped link (no division on the common path).
-    let compliance: [Complex<f64>; N] = core::array::from_fn(|k| {
+    let compliance: [Complex<Real>; N] = core::array::from_fn(|k| {
         if modulus[k].im == 0.0 { Complex::new(1.0, 0.0) } else { Complex::new(1.0, 0.0) / modulus[k] }
     });
-    let z: [Complex<f64>; N] = core::array::from_fn(|k| eval(&co.wave_number[k], iw) * compliance[k]);
-    let tip: [(Complex<f64>, Complex<f64>); N] =
+    let z: [Complex<Real>; N] = core::array::from_fn(|k| eval(&co.wave_number[k], iw) * compliance[k]);
+    let tip: [(Complex<Real>, Complex<Real>); N] =
         core::array::from_fn(|k| Complex::basis(z[k], Ch::LENGTH[k], Ch::LENGTH[k]));
-    let d_tip: [Complex<f64>; N] = core::array::from_fn(|k| particular(z[k], Ch::LENGTH[k], tip[k]).0);
+    let d_tip: [Complex<Real>; N] = core::array::from_fn(|k| particular(z[k], Ch::LENGTH[k], tip[k]).0);
     let ints = core::array::from_fn(|k| integrals(z[k], Ch::LENGTH[k], tip[k], d_tip[k]));
     debug_assert!(serial_structure(co), "a base load from an outer link, or an inner link's inertia");
     let zero = Complex::new(0.0, 0.0);
@@ -85,7 +85,7 @@ pub(super) fn parts<const N: usize, Ch: Coupled<N>>(
 /// characteristic function of the free vibrations); `damped` applies the loss factors.
 pub(super) fn assemble<const N: usize, const D: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
-    w: Complex<f64>,
+    w: Complex<Real>,
     damped: bool,
 ) -> System<N, D> {
     const { assert!(D == 3 * N, "the coupled system has 3 unknowns per link") };
@@ -147,21 +147,21 @@ pub(super) fn assemble<const N: usize, const D: usize, Ch: Coupled<N>>(
 /// the spectral methods, except next to a link's clamped frequency, where a block is singular
 /// and `R` loses the digits its pole swamps.)
 pub(super) struct Reduced<const N: usize> {
-    pub(super) matrix: [[Complex<f64>; N]; N],
+    pub(super) matrix: [[Complex<Real>; N]; N],
     /// `(alpha_k, beta_k)`.
-    basis: [(Complex<f64>, Complex<f64>); N],
+    basis: [(Complex<Real>, Complex<Real>); N],
     /// `I - D G`.
-    ay: [[Complex<f64>; N]; N],
+    ay: [[Complex<Real>; N]; N],
     /// The least `|det(block_k)|` relative to the block's size.
-    pub(super) conditioning: f64,
+    pub(super) conditioning: Real,
     /// `det(block_k)` (the links clamped at their tip values are singular at its zeros).
-    pub(super) block_determinant: [Complex<f64>; N],
+    pub(super) block_determinant: [Complex<Real>; N],
 }
 
 pub(super) fn reduce<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Reduced<N> {
     let zero = Complex::new(0.0, 0.0);
     let mut basis = [(zero, zero); N];
-    let mut conditioning = f64::INFINITY;
+    let mut conditioning = Real::INFINITY;
     let mut block_determinant = [zero; N];
     for k in 0..N {
         let (c, s) = p.tip[k];
@@ -174,14 +174,14 @@ pub(super) fn reduce<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Reduced<N>
         block_determinant[k] = det;
         basis[k] = (Complex::new(-b1, 0.0) / det, Complex::new(b0, 0.0) / det);
     }
-    let ay: [[Complex<f64>; N]; N] = core::array::from_fn(|k| {
+    let ay: [[Complex<Real>; N]; N] = core::array::from_fn(|k| {
         core::array::from_fn(|r| Complex::new(if k == r { 1.0 } else { 0.0 }, 0.0) - p.d_tip[k] * p.g[k][r])
     });
-    let own: [Complex<f64>; N] = core::array::from_fn(|k| {
+    let own: [Complex<Real>; N] = core::array::from_fn(|k| {
         let (l, (c, s), (alpha, beta)) = (Ch::LENGTH[k], p.tip[k], basis[k]);
         p.modulus[k] * (-(p.z[k] * s) * l * alpha + c * (1.0 / l) * beta)
     });
-    let through_integral: [Complex<f64>; N] =
+    let through_integral: [Complex<Real>; N] =
         core::array::from_fn(|q| basis[q].0 * p.ints[q].0 + basis[q].1 * p.ints[q].1);
     let mut matrix = [[zero; N]; N];
     for k in 0..N {
@@ -223,12 +223,12 @@ pub(super) fn solve_reduced<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Opt
 /// The solved fields `U_k(s) = a_k C(s) + b_k S(s) + G_k D(s)` and the tip values `T_k`.
 pub(super) struct Fields<const N: usize> {
     pub(super) links: [LinkField; N],
-    pub(super) tips: [Complex<f64>; N],
+    pub(super) tips: [Complex<Real>; N],
 }
 
 impl<const N: usize> Fields<N> {
-    pub(super) fn from_solution<const D: usize>(sys: &System<N, D>, x: &[Complex<f64>; D]) -> Self {
-        let tips: [Complex<f64>; N] = core::array::from_fn(|k| x[2 * N + k]);
+    pub(super) fn from_solution<const D: usize>(sys: &System<N, D>, x: &[Complex<Real>; D]) -> Self {
+        let tips: [Complex<Real>; N] = core::array::from_fn(|k| x[2 * N + k]);
         let links = core::array::from_fn(|k| LinkField {
             z: sys.z[k],
             a: x[k],
@@ -243,7 +243,7 @@ impl<const N: usize> Fields<N> {
 /// link's own block is singular.
 pub(super) fn forced<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
-    w: f64,
+    w: Real,
     reduce: bool,
 ) -> Result<(Fields<N>, Coefficients<N>), Error> {
     pose.check()?;
@@ -266,8 +266,8 @@ pub(super) fn forced<const N: usize, const D: usize, Ch: Coupled<N>>(
 /// force at `w` (dynamic flexibility), m/N.
 pub fn receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
-    w: f64,
-) -> Result<Complex<f64>, Error> {
+    w: Real,
+) -> Result<Complex<Real>, Error> {
     if N == 1 {
         return rod::receptance::<N, Ch::FirstLink>(pose, w);
     }
@@ -276,7 +276,7 @@ pub fn receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
 }
 
 /// The chain's tip displacement along `e_N`: `sum_m tip_projection[m] T_m`.
-fn tip_displacement<const N: usize>(f: &Fields<N>, co: &Coefficients<N>) -> Complex<f64> {
+fn tip_displacement<const N: usize>(f: &Fields<N>, co: &Coefficients<N>) -> Complex<Real> {
     (0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.tip_projection[m])
 }
 
@@ -284,8 +284,8 @@ fn tip_displacement<const N: usize>(f: &Fields<N>, co: &Coefficients<N>) -> Comp
 /// reference that the tests and benchmarks hold the reduced solve against.
 pub fn receptance_whole_system<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
-    w: f64,
-) -> Result<Complex<f64>, Error> {
+    w: Real,
+) -> Result<Complex<Real>, Error> {
     let (f, co) = forced::<N, D, Ch>(pose, w, false)?;
     Ok(tip_displacement(&f, &co))
 }
@@ -294,9 +294,9 @@ pub fn receptance_whole_system<const N: usize, const D: usize, Ch: Coupled<N>>(
 /// axial tip force at `w`, m/N.
 pub fn point_receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
-    w: f64,
+    w: Real,
     at: Point,
-) -> Result<Complex<f64>, Error> {
+) -> Result<Complex<Real>, Error> {
     let (link, s) = at.check(&Ch::LENGTH)?;
     if N == 1 {
         return rod::point_receptance::<N, Ch::FirstLink>(pose, w, s);
@@ -309,8 +309,8 @@ pub fn point_receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
 /// The determinant of the whole undamped system at complex `w`.
 pub(super) fn determinant<const N: usize, const D: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
-    w: Complex<f64>,
-) -> Complex<f64> {
+    w: Complex<Real>,
+) -> Complex<Real> {
     let sys = assemble::<N, D, Ch>(co, w, false);
     linalg::determinant(sys.m)
 }
@@ -318,6 +318,6 @@ pub(super) fn determinant<const N: usize, const D: usize, Ch: Coupled<N>>(
 /// `det` of the undamped system at `w = 0`, real.
 pub(super) fn static_determinant<const N: usize, const D: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
-) -> f64 {
+) -> Real {
     determinant::<N, D, Ch>(co, Complex::new(0.0, 0.0)).re
 }

@@ -12,17 +12,17 @@ use super::*;
 /// that of a straight rod of length `L`, whose Rayleigh quotient is at least
 /// `(pi / 2 L)^2 min(E A) / max(rho A)`. A free base only adds a rigid drift: by interlacing,
 /// its elastic modes diverge no earlier than the pinned chain's.
-pub(super) fn divergence_bound<const N: usize, Ch: Coupled<N>>() -> f64 {
-    let total: f64 = Ch::LENGTH.iter().sum();
-    let stiffest_softening = (0..N).fold((f64::INFINITY, 0.0f64), |(ea, rho_a), k| {
+pub(super) fn divergence_bound<const N: usize, Ch: Coupled<N>>() -> Real {
+    let total: Real = Ch::LENGTH.iter().sum();
+    let stiffest_softening = (0..N).fold((Real::INFINITY, 0.0f64), |(ea, rho_a), k| {
         let c = Ch::WAVE_SPEED[k];
         (ea.min(Ch::AXIAL_STIFFNESS[k]), rho_a.max(Ch::AXIAL_STIFFNESS[k] / (c * c)))
     });
-    core::f64::consts::PI / (2.0 * total) * float::sqrt(stiffest_softening.0 / stiffest_softening.1)
+    super::super::consts::PI / (2.0 * total) * float::sqrt(stiffest_softening.0 / stiffest_softening.1)
 }
 
 /// The pose with its rates scaled by `t` and its accelerations by `t^2`.
-pub(super) fn scaled<const N: usize>(pose: &Pose<N>, t: f64) -> Pose<N> {
+pub(super) fn scaled<const N: usize>(pose: &Pose<N>, t: Real) -> Pose<N> {
     Pose {
         angles: pose.angles,
         rates: pose.rates.map(|r| r * t),
@@ -59,7 +59,7 @@ pub(super) fn check_stable<const N: usize, const D: usize, Ch: Coupled<N>>(
     if conservative(pose) {
         return if diverging_count::<N, Ch>(co) == 0 { Ok(()) } else { Err(past_critical::<N, D, Ch>(pose)) };
     }
-    let det_at = |t: f64| static_determinant::<N, D, Ch>(&Ch::coefficients(&scaled(pose, t)));
+    let det_at = |t: Real| static_determinant::<N, D, Ch>(&Ch::coefficients(&scaled(pose, t)));
     let step = 0.5 * bound / size;
     let mut t = 0.98 * bound / size;
     let mut previous = det_at(t);
@@ -87,7 +87,7 @@ pub(super) fn check_stable<const N: usize, const D: usize, Ch: Coupled<N>>(
 pub(super) fn past_critical<const N: usize, const D: usize, Ch: Coupled<N>>(pose: &Pose<N>) -> Error {
     Error::PastCriticalSpeed {
         rate: largest(absolute(&pose.rates)),
-        critical: divergence_speed::<N, D, Ch>(&pose.angles).unwrap_or(f64::NAN),
+        critical: divergence_speed::<N, D, Ch>(&pose.angles).unwrap_or(Real::NAN),
     }
 }
 
@@ -95,14 +95,14 @@ pub(super) fn past_critical<const N: usize, const D: usize, Ch: Coupled<N>>(pose
 /// having reached zero: the pose is at the critical speed (to about `1e-10` of it in rate). The
 /// complex search, which keeps `AXIS_MARGIN` (a hundredth of this) off the axis, does not
 /// resolve zeros so close to its edge.
-pub(super) const NEAR_ZERO: f64 = 1e-5;
+pub(super) const NEAR_ZERO: Real = 1e-5;
 
 /// Whether a free vibration lies within [`NEAR_ZERO`] of the spectral scale from `w = 0`.
 pub(super) fn near_zero_frequency<const N: usize, const D: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
 ) -> bool {
     let delta = NEAR_ZERO * spectral_scale::<N, Ch>(co);
-    let det = |w: Complex<f64>| determinant::<N, D, Ch>(co, w);
+    let det = |w: Complex<Real>| determinant::<N, D, Ch>(co, w);
     let mut zeros = [Complex::new(0.0, 0.0); 4];
     // Off-centre edges, so that no edge runs through w = 0.
     !matches!(
@@ -120,12 +120,12 @@ pub(super) fn near_zero_frequency<const N: usize, const D: usize, Ch: Coupled<N>
 /// The rigid rotation rate (joints locked at `angles`) at which the first elastic mode diverges:
 /// where the static stiffness first has a negative eigenvalue ([`diverged_count`]).
 pub(super) fn divergence_speed<const N: usize, const D: usize, Ch: Coupled<N>>(
-    angles: &[f64; N],
-) -> Result<f64, Error> {
+    angles: &[Real; N],
+) -> Result<Real, Error> {
     // Rigid rotation is conservative: the count of the static stiffness's negative eigenvalues
     // grows with the rate (the centrifugal softening `-Omega^2 M_c` is semi-definite), so a
     // bisection on it from the proven bound finds the first divergence to the last bit.
-    let past = |rate: f64| diverged_count::<N, Ch>(&Ch::coefficients(&Pose::rigid(*angles, rate))) > 0;
+    let past = |rate: Real| diverged_count::<N, Ch>(&Ch::coefficients(&Pose::rigid(*angles, rate))) > 0;
     let bound = divergence_bound::<N, Ch>();
     first_past(past, 0.98 * bound, 2.0 * bound)
 }
@@ -135,8 +135,8 @@ pub(super) fn divergence_speed<const N: usize, const D: usize, Ch: Coupled<N>>(
 /// (the `critical` of `Error::PastCriticalSpeed`). A free base also drifts along its guide at any
 /// nonzero rate: a rigid mode, which `growth_rates` reports and [`steady_state`] refuses.
 pub fn critical_speed<const N: usize, const D: usize, Ch: Coupled<N>>(
-    angles: &[f64; N],
-) -> Result<f64, Error> {
+    angles: &[Real; N],
+) -> Result<Real, Error> {
     if N == 1 {
         return rod::critical_speed::<N, Ch::FirstLink>(angles);
     }

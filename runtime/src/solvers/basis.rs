@@ -14,101 +14,15 @@
 
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
+use super::Real;
 use crate::Complex;
 
-/// Float functions: `std` when it is on, `libm` otherwise.
-pub mod float {
-    macro_rules! unary {
-        ($($(#[$doc:meta])* $name:ident),*) => {$(
-            $(#[$doc])*
-            #[inline]
-            pub fn $name(x: f64) -> f64 {
-                #[cfg(feature = "std")]
-                {
-                    x.$name()
-                }
-                #[cfg(not(feature = "std"))]
-                {
-                    libm::$name(x)
-                }
-            }
-        )*};
-    }
-    unary!(
-        /// Square root.
-        sqrt,
-        /// Sine.
-        sin,
-        /// Cosine.
-        cos,
-        /// Tangent.
-        tan,
-        /// Hyperbolic sine.
-        sinh,
-        /// Hyperbolic cosine.
-        cosh,
-        /// Inverse hyperbolic tangent.
-        atanh,
-        /// Round toward negative infinity.
-        floor,
-        /// Round toward positive infinity.
-        ceil
-    );
-
-    /// `(sin x, cos x)` in one evaluation (libm's, also with `std`: the standard library's
-    /// `sin_cos` makes two calls and measured 1.2 times slower here).
-    #[inline]
-    pub fn sin_cos(x: f64) -> (f64, f64) {
-        libm::sincos(x)
-    }
-
-    /// `(sinh x, cosh x)` from one exponential (`expm1` near zero, where `e^x - e^-x` would
-    /// cancel).
-    #[inline]
-    pub fn sinh_cosh(x: f64) -> (f64, f64) {
-        if x.abs() < 0.5 {
-            let m = libm::expm1(x);
-            // sinh = (m + m / (m + 1)) / 2, cosh = 1 + m^2 / (2 (m + 1))
-            let inverse = 1.0 / (m + 1.0);
-            (0.5 * (m + m * inverse), 1.0 + 0.5 * m * m * inverse)
-        } else {
-            let e = libm::exp(x.abs());
-            let (s, c) = (0.5 * (e - 1.0 / e), 0.5 * (e + 1.0 / e));
-            (if x < 0.0 { -s } else { s }, c)
-        }
-    }
-
-    /// Four-quadrant arctangent of `y / x`.
-    #[inline]
-    pub fn atan2(y: f64, x: f64) -> f64 {
-        #[cfg(feature = "std")]
-        {
-            y.atan2(x)
-        }
-        #[cfg(not(feature = "std"))]
-        {
-            libm::atan2(y, x)
-        }
-    }
-
-    /// `sqrt(x^2 + y^2)` without overflow.
-    #[inline]
-    pub fn hypot(x: f64, y: f64) -> f64 {
-        #[cfg(feature = "std")]
-        {
-            x.hypot(y)
-        }
-        #[cfg(not(feature = "std"))]
-        {
-            libm::hypot(x, y)
-        }
-    }
-}
+pub use super::float;
 
 /// Below this `|z s^2|` the basis is evaluated from its Taylor series (error < 1e-25).
-pub(crate) const SERIES_LIMIT: f64 = 1e-6;
+pub(crate) const SERIES_LIMIT: Real = 1e-6;
 
-/// A number the rod solvers work in: `f64` (undamped spectra) or `Complex<f64>` (complex
+/// A number the rod solvers work in: `Real` (undamped spectra) or `Complex<Real>` (complex
 /// modulus, receptance).
 pub trait Scalar:
     Copy
@@ -117,29 +31,29 @@ pub trait Scalar:
     + Mul<Output = Self>
     + Div<Output = Self>
     + Neg<Output = Self>
-    + Mul<f64, Output = Self>
+    + Mul<Real, Output = Self>
     + PartialEq
 {
     /// The real number `x`.
-    fn real(x: f64) -> Self;
+    fn real(x: Real) -> Self;
     /// The 1-norm `|re| + |im|`: a magnitude for scaling and singularity tests, within a factor
     /// `sqrt(2)` of the modulus and cheaper.
-    fn magnitude(self) -> f64;
+    fn magnitude(self) -> Real;
     /// `(C(z, s), S(z, s))` for a link of length `l`.
-    fn basis(z: Self, l: f64, s: f64) -> (Self, Self);
+    fn basis(z: Self, l: Real, s: Real) -> (Self, Self);
 }
 
-impl Scalar for f64 {
+impl Scalar for Real {
     #[inline]
-    fn real(x: f64) -> Self {
+    fn real(x: Real) -> Self {
         x
     }
     #[inline]
-    fn magnitude(self) -> f64 {
+    fn magnitude(self) -> Real {
         self.abs()
     }
     #[inline]
-    fn basis(z: f64, l: f64, s: f64) -> (f64, f64) {
+    fn basis(z: Real, l: Real, s: Real) -> (Real, Real) {
         let x = z * s * s;
         if x.abs() < SERIES_LIMIT {
             return series(x, s / l);
@@ -157,20 +71,20 @@ impl Scalar for f64 {
     }
 }
 
-impl Scalar for Complex<f64> {
+impl Scalar for Complex<Real> {
     #[inline]
-    fn real(x: f64) -> Self {
+    fn real(x: Real) -> Self {
         Complex::new(x, 0.0)
     }
     #[inline]
-    fn magnitude(self) -> f64 {
+    fn magnitude(self) -> Real {
         self.re.abs() + self.im.abs()
     }
     #[inline]
-    fn basis(z: Self, l: f64, s: f64) -> (Self, Self) {
+    fn basis(z: Self, l: Real, s: Real) -> (Self, Self) {
         if z.im == 0.0 {
             // Undamped at a real frequency: real arithmetic (no hyperbolic parts to compute).
-            let (c, sb) = f64::basis(z.re, l, s);
+            let (c, sb) = Real::basis(z.re, l, s);
             return (Complex::new(c, 0.0), Complex::new(sb, 0.0));
         }
         let x = z * (s * s);
@@ -194,18 +108,18 @@ impl Scalar for Complex<f64> {
 #[inline]
 fn factorial_series<T: Scalar, const TERMS: usize>(x: T, first: u32) -> T {
     let mut coefficients = [0.0; TERMS];
-    let mut c = (1..=first).fold(1.0, |acc, k| acc / f64::from(k));
+    let mut c = (1..=first).fold(1.0, |acc, k| acc / Real::from(k));
     for (n, slot) in coefficients.iter_mut().enumerate() {
         *slot = c;
         let m = first + 2 * n as u32;
-        c = -c / f64::from((m + 1) * (m + 2));
+        c = -c / Real::from((m + 1) * (m + 2));
     }
     coefficients.iter().rev().fold(T::real(0.0), |acc, &c| acc * x + T::real(c))
 }
 
 /// `C = 1 - x/2 + x^2/24 - x^3/720`, `S = (s/l)(1 - x/6 + x^2/120 - x^3/5040)` with `x = z s^2`.
 #[inline]
-fn series<T: Scalar>(x: T, s_over_l: f64) -> (T, T) {
+fn series<T: Scalar>(x: T, s_over_l: Real) -> (T, T) {
     (factorial_series::<T, 4>(x, 0), factorial_series::<T, 4>(x, 1) * s_over_l)
 }
 
@@ -213,7 +127,7 @@ fn series<T: Scalar>(x: T, s_over_l: f64) -> (T, T) {
 /// parts comes from `sqrt((r + |re|) / 2)`, the other from `im / (2 * that)` (the form
 /// `sqrt((r - re) / 2)` would lose `im` entirely near the positive real axis).
 #[inline]
-pub fn csqrt(z: Complex<f64>) -> Complex<f64> {
+pub fn csqrt(z: Complex<Real>) -> Complex<Real> {
     let size = z.re.abs().max(z.im.abs());
     // The plain modulus where its squares cannot overflow or underflow.
     let r = if size > 1e-150 && size < 1e150 {
@@ -236,7 +150,7 @@ pub fn csqrt(z: Complex<f64>) -> Complex<f64> {
 /// columns of a 4x2 table: the boundary functionals derived by the macro act on these.
 /// `(c, s)` are the tip values `T::basis(z, l, l)`.
 #[inline]
-pub fn end_values<T: Scalar>(z: T, l: f64, (c, s): (T, T)) -> [[T; 2]; 4] {
+pub fn end_values<T: Scalar>(z: T, l: Real, (c, s): (T, T)) -> [[T; 2]; 4] {
     let zero = T::real(0.0);
     [
         [T::real(1.0), zero],          // C(0) = 1, S(0) = 0
@@ -252,7 +166,7 @@ pub fn end_values<T: Scalar>(z: T, l: f64, (c, s): (T, T)) -> [[T; 2]; 4] {
 /// free of the cancellation `1 - C` suffers for small `k s`; where `1 + C` is small instead
 /// (`k s` near `pi`), `1 - C` is near 2 and the first form is exact. No further trigonometry.
 #[inline]
-pub fn particular<T: Scalar>(z: T, l: f64, (c, sb): (T, T)) -> (T, T) {
+pub fn particular<T: Scalar>(z: T, l: Real, (c, sb): (T, T)) -> (T, T) {
     let one = T::real(1.0);
     let d = if (one + c).magnitude() >= 1.0 { sb * sb * (l * l) / (one + c) } else { (one - c) / z };
     (d, sb * l)
@@ -262,7 +176,7 @@ pub fn particular<T: Scalar>(z: T, l: f64, (c, sb): (T, T)) -> (T, T) {
 /// `E(s) = (s - l S(s)) / z` (series `s^3/6 - z s^5/120 + ...` for small `z s^2`; `E' = D`), and
 /// its integral over `[0, l]`, `(l^2/2 - D(l)) / z` (series `l^4/24 - z l^6/720 + ...`).
 #[inline]
-pub fn cubic<T: Scalar>(z: T, l: f64, s: f64, basis_s: T, d_l: T) -> (T, T) {
+pub fn cubic<T: Scalar>(z: T, l: Real, s: Real, basis_s: T, d_l: T) -> (T, T) {
     let x = z * (s * s);
     let e = if x.magnitude() < 1e-2 {
         factorial_series::<T, 5>(x, 3) * (s * s * s)
@@ -281,7 +195,7 @@ pub fn cubic<T: Scalar>(z: T, l: f64, s: f64, basis_s: T, d_l: T) -> (T, T) {
 /// `(int C, int S, int D)` over `[0, l]`, given the tip values `(C(l), S(l))` and `D(l)`:
 /// `int C = l S(l)`, `int S = D(l) / l`, `int D = l (1 - S(l)) / z` (series for small `z l^2`).
 #[inline]
-pub fn integrals<T: Scalar>(z: T, l: f64, (_, s): (T, T), d_tip: T) -> (T, T, T) {
+pub fn integrals<T: Scalar>(z: T, l: Real, (_, s): (T, T), d_tip: T) -> (T, T, T) {
     let x = z * (l * l);
     let int_d = if x.magnitude() < 1e-2 {
         factorial_series::<T, 5>(x, 3) * (l * l * l)
@@ -299,7 +213,7 @@ mod tests {
     fn basis_matches_trigonometric_and_hyperbolic_forms() {
         let l = 0.8;
         for &(z, s) in &[(25.0, 0.3), (-16.0, 0.7), (1e-9, 0.5), (400.0, 0.8)] {
-            let (c, sb) = f64::basis(z, l, s);
+            let (c, sb) = Real::basis(z, l, s);
             let (ce, se) = if z > 0.0 {
                 let k = z.sqrt();
                 ((k * s).cos(), (k * s).sin() / (k * l))
@@ -315,14 +229,14 @@ mod tests {
     fn factorial_series_are_the_taylor_coefficients() {
         let x = 0.37;
         assert!(
-            (factorial_series::<f64, 4>(x, 0) - (1.0 - x / 2.0 + x * x / 24.0 - x * x * x / 720.0)).abs()
+            (factorial_series::<Real, 4>(x, 0) - (1.0 - x / 2.0 + x * x / 24.0 - x * x * x / 720.0)).abs()
                 < 1e-15
         );
         let want =
             1.0 / 24.0 - x / 720.0 + x * x / 40320.0 - x * x * x / 3628800.0 + x * x * x * x / 479001600.0;
-        assert!((factorial_series::<f64, 5>(x, 4) - want).abs() < 1e-17);
+        assert!((factorial_series::<Real, 5>(x, 4) - want).abs() < 1e-17);
         // cos(k s) = C: the 4-term series at x = (k s)^2 = 1e-6 is exact to roundoff.
-        assert!((factorial_series::<f64, 4>(1e-6, 0) - (1e-3f64).cos()).abs() < 1e-16);
+        assert!((factorial_series::<Real, 4>(1e-6, 0) - (1e-3f64).cos()).abs() < 1e-16);
     }
 
     #[test]
@@ -361,10 +275,10 @@ mod tests {
             let (ic, is, id) = integrals(zc, l, (c, s), d);
             // Simpson's rule with 2000 panels.
             let n = 2000;
-            let h = l / n as f64;
+            let h = l / n as Real;
             let mut acc = [Complex::new(0.0, 0.0); 3];
             for i in 0..=n {
-                let x = i as f64 * h;
+                let x = i as Real * h;
                 let weight = if i == 0 || i == n {
                     1.0
                 } else if i % 2 == 1 {
@@ -382,7 +296,7 @@ mod tests {
             let (_, int_e) = cubic(zc, l, l, s, d);
             let mut acc_e = Complex::new(0.0, 0.0);
             for i in 0..=n {
-                let x = i as f64 * h;
+                let x = i as Real * h;
                 let weight = if i == 0 || i == n {
                     1.0
                 } else if i % 2 == 1 {
@@ -407,7 +321,7 @@ mod tests {
     fn complex_basis_agrees_with_real_on_the_real_axis_and_the_wronskian_holds() {
         let l = 1.3;
         for &z in &[37.0, -12.0, 1e-8] {
-            let (c, s) = f64::basis(z, l, 1.1);
+            let (c, s) = Real::basis(z, l, 1.1);
             let (cc, sc) = Complex::basis(Complex::new(z, 0.0), l, 1.1);
             assert!((cc.re - c).abs() < 1e-13 && (sc.re - s).abs() < 1e-13);
             assert!(cc.im.abs() < 1e-15 && sc.im.abs() < 1e-15);

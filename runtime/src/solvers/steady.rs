@@ -9,30 +9,20 @@
 
 use core::fmt;
 
-use crate::basis::{Scalar, cubic, particular};
+use super::Real;
+use super::basis::{Scalar, cubic, particular};
+use super::types::{LinkSteadyState, SteadyState};
 use crate::{Error, Link, Point};
-
-/// The static axial state of one link: displacement and axial force along it.
-#[derive(Clone, Copy, PartialEq)]
-pub struct LinkSteadyState {
-    pub(crate) z: f64,
-    pub(crate) a: f64,
-    pub(crate) b: f64,
-    pub(crate) uniform: f64,
-    pub(crate) linear: f64,
-    pub(crate) length: f64,
-    pub(crate) axial_stiffness: f64,
-}
 
 impl LinkSteadyState {
     /// `u(s)` and `u'(s)`.
-    fn at(&self, s: f64) -> (f64, f64) {
+    fn at(&self, s: Real) -> (Real, Real) {
         let (z, l) = (self.z, self.length);
         if s == 0.0 {
             // C(0) = 1, S(0) = 0, S'(0) = 1 / l; the particular parts start at rest.
             return (self.a, self.b / l);
         }
-        let (c, sb) = f64::basis(z, l, s);
+        let (c, sb) = Real::basis(z, l, s);
         let (d, d_slope) = particular(z, l, (c, sb));
         // `cubic`'s second value, the integral of E over the link, is not needed here.
         let (e, _) = cubic(z, l, s, sb, 0.0);
@@ -41,32 +31,32 @@ impl LinkSteadyState {
         (u, slope)
     }
 
-    fn check(&self, s: f64) -> Result<f64, Error> {
+    fn check(&self, s: Real) -> Result<Real, Error> {
         Link(0).at(s).check(&[self.length]).map(|(_, s)| s)
     }
 
     /// Axial displacement of the tip relative to the link's joint, `u(l)`, m (the elongation).
-    pub fn tip_displacement(&self) -> f64 {
+    pub fn tip_displacement(&self) -> Real {
         self.at(self.length).0
     }
 
     /// Axial force at the root, `E A u'(0)`, N (tension positive).
-    pub fn root_force(&self) -> f64 {
+    pub fn root_force(&self) -> Real {
         self.axial_stiffness * self.at(0.0).1
     }
 
     /// Axial displacement at `s` (m from the joint) relative to the joint, m.
-    pub fn displacement(&self, s: f64) -> Result<f64, Error> {
+    pub fn displacement(&self, s: Real) -> Result<Real, Error> {
         Ok(self.at(self.check(s)?).0)
     }
 
     /// Axial force `E A u'(s)` at `s`, N.
-    pub fn axial_force(&self, s: f64) -> Result<f64, Error> {
+    pub fn axial_force(&self, s: Real) -> Result<Real, Error> {
         Ok(self.axial_stiffness * self.at(self.check(s)?).1)
     }
 
     /// The link's length, m.
-    pub fn length(&self) -> f64 {
+    pub fn length(&self) -> Real {
         self.length
     }
 }
@@ -81,31 +71,25 @@ impl fmt::Debug for LinkSteadyState {
     }
 }
 
-/// The static axial state of every link of an `N`-link chain.
-#[derive(Clone, Copy, PartialEq)]
-pub struct SteadyState<const N: usize> {
-    pub(crate) links: [LinkSteadyState; N],
-}
-
 impl<const N: usize> SteadyState<N> {
     /// Each link's tip displacement relative to its joint, `u_k(l_k)`, m, base to tip.
-    pub fn tip_displacements(&self) -> [f64; N] {
+    pub fn tip_displacements(&self) -> [Real; N] {
         self.links.map(|l| l.tip_displacement())
     }
 
     /// Each link's axial force at its root, `E_k A_k u_k'(0)`, N (tension positive).
-    pub fn root_forces(&self) -> [f64; N] {
+    pub fn root_forces(&self) -> [Real; N] {
         self.links.map(|l| l.root_force())
     }
 
     /// Axial displacement at a point, relative to its link's joint, m.
-    pub fn displacement(&self, at: Point) -> Result<f64, Error> {
+    pub fn displacement(&self, at: Point) -> Result<Real, Error> {
         let (k, s) = at.check(&self.links.map(|l| l.length))?;
         self.links[k].displacement(s)
     }
 
     /// Axial force at a point, N.
-    pub fn axial_force(&self, at: Point) -> Result<f64, Error> {
+    pub fn axial_force(&self, at: Point) -> Result<Real, Error> {
         let (k, s) = at.check(&self.links.map(|l| l.length))?;
         self.links[k].axial_force(s)
     }

@@ -12,13 +12,14 @@
 //! number of the determinant along the rectangle's edge counts the zeros inside, bisection
 //! isolates them, and Newton's method refines each.
 
-use core::f64::consts::PI;
+use super::consts::PI;
 
-use crate::basis::{Scalar, float};
+use super::Real;
+use super::basis::{Scalar, float};
 use crate::{Complex, Error};
 
 /// The relative width of a bracket refined to the last bit.
-pub const FULL_PRECISION: f64 = 4.0 * f64::EPSILON;
+pub const FULL_PRECISION: Real = 4.0 * Real::EPSILON;
 
 /// Iteration budget of every search loop.
 const MAX_STEPS: usize = 400;
@@ -29,14 +30,14 @@ const MAX_STEPS: usize = 400;
 /// until that holds), `scale` a positive magnitude to start the upper search from; the result is
 /// refined to `tolerance` relative (the last bit at [`FULL_PRECISION`]).
 pub fn nth_eigenvalue(
-    count: impl Fn(f64) -> usize,
-    characteristic: impl Fn(f64) -> f64,
+    count: impl Fn(Real) -> usize,
+    characteristic: impl Fn(Real) -> Real,
     n: usize,
-    mut lo: f64,
-    scale: f64,
-    tolerance: f64,
-) -> Result<f64, Error> {
-    let mut step = scale.abs().max(f64::MIN_POSITIVE);
+    mut lo: Real,
+    scale: Real,
+    tolerance: Real,
+) -> Result<Real, Error> {
+    let mut step = scale.abs().max(Real::MIN_POSITIVE);
     let mut steps = 0;
     while count(lo) > n {
         lo -= step;
@@ -46,7 +47,7 @@ pub fn nth_eigenvalue(
             return Err(Error::NoConvergence);
         }
     }
-    let mut step = scale.abs().max(f64::MIN_POSITIVE);
+    let mut step = scale.abs().max(Real::MIN_POSITIVE);
     let mut hi = lo + step;
     while count(hi) <= n {
         lo = hi;
@@ -84,13 +85,13 @@ pub fn nth_eigenvalue(
 /// isolating bracket, with a bisection on the count wherever the determinant gives no sign
 /// change; done when the bracket is within `tolerance` of the eigenvalue.
 fn refine(
-    count: &impl Fn(f64) -> usize,
-    characteristic: &impl Fn(f64) -> f64,
+    count: &impl Fn(Real) -> usize,
+    characteristic: &impl Fn(Real) -> Real,
     n: usize,
-    mut a: f64,
-    mut b: f64,
-    tolerance: f64,
-) -> f64 {
+    mut a: Real,
+    mut b: Real,
+    tolerance: Real,
+) -> Real {
     let (mut fa, mut fb) = (characteristic(a), characteristic(b));
     let mut side = 0i8;
     for _ in 0..MAX_STEPS {
@@ -118,7 +119,7 @@ fn refine(
         let above = if sign_change && fx.is_finite() { fx.signum() == fb.signum() } else { count(x) > n };
         // An end kept twice in a row has its value scaled down (Anderson-Bjoerck), so that it
         // moves too: superlinear where plain regula falsi would stall on one side.
-        let damping = |kept: f64, replaced: f64| {
+        let damping = |kept: Real, replaced: Real| {
             let m = 1.0 - fx / replaced;
             if m > 0.0 && m.is_finite() { kept * m } else { kept * 0.5 }
         };
@@ -143,7 +144,7 @@ fn refine(
 
 /// Sorts a short slice in place by `before` (insertion sort: a handful of zeros at a time, and
 /// unlike `core`'s sorts no check, and so no panic, for an inconsistent order).
-pub fn sort_by(v: &mut [Complex<f64>], before: impl Fn(&Complex<f64>, &Complex<f64>) -> bool) {
+pub fn sort_by(v: &mut [Complex<Real>], before: impl Fn(&Complex<Real>, &Complex<Real>) -> bool) {
     for i in 1..v.len() {
         let mut j = i;
         while j > 0 && before(&v[j], &v[j - 1]) {
@@ -155,7 +156,7 @@ pub fn sort_by(v: &mut [Complex<f64>], before: impl Fn(&Complex<f64>, &Complex<f
 
 /// The least `x > lo` at which the monotone predicate `past` holds (to the last bit), given that
 /// it fails at `lo`: bracketed by doubling from `hi`, then bisected.
-pub fn first_past(past: impl Fn(f64) -> bool, mut lo: f64, mut hi: f64) -> Result<f64, Error> {
+pub fn first_past(past: impl Fn(Real) -> bool, mut lo: Real, mut hi: Real) -> Result<Real, Error> {
     for _ in 0..64 {
         if past(hi) {
             break;
@@ -176,7 +177,7 @@ pub fn first_past(past: impl Fn(f64) -> bool, mut lo: f64, mut hi: f64) -> Resul
 
 /// The zero of the continuous real `f` in `[a, b]`, where `f(a) = fa` and `f(b)` differ in sign,
 /// by bisection to the last bit.
-pub fn bisect_sign_change(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, mut fa: f64) -> f64 {
+pub fn bisect_sign_change(f: impl Fn(Real) -> Real, mut a: Real, mut b: Real, mut fa: Real) -> Real {
     for _ in 0..MAX_STEPS {
         let m = 0.5 * (a + b);
         if m <= a || m >= b {
@@ -196,23 +197,23 @@ pub fn bisect_sign_change(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, mut fa
 /// A rectangle `[re.0, re.1] x [im.0, im.1]` of the complex plane.
 #[derive(Clone, Copy, Debug)]
 struct Rect {
-    re: (f64, f64),
-    im: (f64, f64),
+    re: (Real, Real),
+    im: (Real, Real),
 }
 
 impl Rect {
-    fn size(&self) -> f64 {
+    fn size(&self) -> Real {
         (self.re.1 - self.re.0).max(self.im.1 - self.im.0)
     }
-    fn center(&self) -> Complex<f64> {
+    fn center(&self) -> Complex<Real> {
         Complex::new(0.5 * (self.re.0 + self.re.1), 0.5 * (self.im.0 + self.im.1))
     }
-    fn contains(&self, w: Complex<f64>) -> bool {
+    fn contains(&self, w: Complex<Real>) -> bool {
         w.re >= self.re.0 && w.re < self.re.1 && w.im >= self.im.0 && w.im < self.im.1
     }
     /// The two parts across the longer side, cut at fraction `cut` (off the middle, so that a
     /// zero on a symmetric split line is unlikely).
-    fn halves(&self, cut: f64) -> (Rect, Rect) {
+    fn halves(&self, cut: Real) -> (Rect, Rect) {
         if self.re.1 - self.re.0 >= self.im.1 - self.im.0 {
             let m = self.re.0 + cut * (self.re.1 - self.re.0);
             (Rect { re: (self.re.0, m), ..*self }, Rect { re: (m, self.re.1), ..*self })
@@ -224,7 +225,7 @@ impl Rect {
 }
 
 /// Phase of `z`.
-fn arg(z: Complex<f64>) -> f64 {
+fn arg(z: Complex<Real>) -> Real {
     float::atan2(z.im, z.re)
 }
 
@@ -232,13 +233,13 @@ fn arg(z: Complex<f64>) -> f64 {
 /// than `pi / 8` while `|f|` changes by less than a factor `e`; `None` where a zero sits on the
 /// segment (or too close to resolve).
 fn phase_change(
-    f: &impl Fn(Complex<f64>) -> Complex<f64>,
-    a: Complex<f64>,
-    b: Complex<f64>,
-    fa: Complex<f64>,
-    fb: Complex<f64>,
+    f: &impl Fn(Complex<Real>) -> Complex<Real>,
+    a: Complex<Real>,
+    b: Complex<Real>,
+    fa: Complex<Real>,
+    fb: Complex<Real>,
     depth: u32,
-) -> Option<f64> {
+) -> Option<Real> {
     let ratio = fb / fa;
     let turn = arg(ratio);
     let stretch = Scalar::magnitude(ratio);
@@ -260,7 +261,7 @@ fn phase_change(
 /// sampling each edge at least every `step` before refining adaptively: two zeros passed between
 /// two samples would turn the phase by a full turn and go unseen, so `step` must be below the
 /// distance of the zeros from the edges that the caller keeps.
-fn count(f: &impl Fn(Complex<f64>) -> Complex<f64>, r: &Rect, step: f64) -> Option<usize> {
+fn count(f: &impl Fn(Complex<Real>) -> Complex<Real>, r: &Rect, step: Real) -> Option<usize> {
     let step = step.max(r.size() * 1e-6);
     winding(f, r, &|_| step, 16)
 }
@@ -269,9 +270,9 @@ fn count(f: &impl Fn(Complex<f64>) -> Complex<f64>, r: &Rect, step: f64) -> Opti
 /// at `w` (a fraction of the distance from `w` of the nearest zero the caller allows), and at
 /// least `least` samples per edge.
 fn winding(
-    f: &impl Fn(Complex<f64>) -> Complex<f64>,
+    f: &impl Fn(Complex<Real>) -> Complex<Real>,
     r: &Rect,
-    step: &impl Fn(Complex<f64>) -> f64,
+    step: &impl Fn(Complex<Real>) -> Real,
     least: u32,
 ) -> Option<usize> {
     let corners = [
@@ -288,7 +289,7 @@ fn winding(
         let mut fa = f(a);
         while t < length {
             // The step allowed at both ends of the next segment, and at least `least` per edge.
-            let h0 = step(a).min(length / f64::from(least));
+            let h0 = step(a).min(length / Real::from(least));
             let h = h0.min(step(p + (q - p) * ((t + h0) / length).min(1.0)));
             t = (t + h).min(length);
             let b = if t >= length { q } else { p + (q - p) * (t / length) };
@@ -313,10 +314,10 @@ fn winding(
 /// `step(w)` at `w` (below the distance from `w` of every zero, see [`count`]); `None` where an
 /// edge passes through a zero or too near one to resolve.
 pub fn zeros_inside(
-    f: &impl Fn(Complex<f64>) -> Complex<f64>,
-    re: (f64, f64),
-    im: (f64, f64),
-    step: &impl Fn(Complex<f64>) -> f64,
+    f: &impl Fn(Complex<Real>) -> Complex<Real>,
+    re: (Real, Real),
+    im: (Real, Real),
+    step: &impl Fn(Complex<Real>) -> Real,
 ) -> Option<usize> {
     winding(f, &Rect { re, im }, step, 4)
 }
@@ -324,10 +325,10 @@ pub fn zeros_inside(
 /// The zero of the analytic `f` next to `start` by the secant method (one evaluation per step),
 /// `Some` if it settles to `1e-14` of `scale`.
 pub fn secant(
-    f: &impl Fn(Complex<f64>) -> Complex<f64>,
-    start: Complex<f64>,
-    scale: f64,
-) -> Option<Complex<f64>> {
+    f: &impl Fn(Complex<Real>) -> Complex<Real>,
+    start: Complex<Real>,
+    scale: Real,
+) -> Option<Complex<Real>> {
     let (mut w0, mut w1) = (start, start + Complex::new(1e-7 * scale, 0.0));
     let (mut f0, mut f1) = (f(w0), f(w1));
     for _ in 0..40 {
@@ -351,11 +352,11 @@ pub fn secant(
 
 /// Newton's method from `start` with a central-difference derivative; `Some` if it settles.
 fn newton(
-    f: &impl Fn(Complex<f64>) -> Complex<f64>,
-    start: Complex<f64>,
-    step: f64,
-    scale: f64,
-) -> Option<Complex<f64>> {
+    f: &impl Fn(Complex<Real>) -> Complex<Real>,
+    start: Complex<Real>,
+    step: Real,
+    scale: Real,
+) -> Option<Complex<Real>> {
     let mut w = start;
     for _ in 0..80 {
         let fw = f(w);
@@ -380,11 +381,11 @@ fn newton(
 /// returns how many zeros there are (more than `out.len()` means `out` holds only some of them:
 /// the caller sizes the rectangle). Edges are first sampled every `step` (see `count`).
 pub fn zeros_in(
-    f: &impl Fn(Complex<f64>) -> Complex<f64>,
-    re: (f64, f64),
-    im: (f64, f64),
-    step: f64,
-    out: &mut [Complex<f64>],
+    f: &impl Fn(Complex<Real>) -> Complex<Real>,
+    re: (Real, Real),
+    im: (Real, Real),
+    step: Real,
+    out: &mut [Complex<Real>],
 ) -> Result<usize, Error> {
     let scale = (re.1 - re.0).abs().max((im.1 - im.0).abs());
     let tiny = 1e-10 * scale;
@@ -396,7 +397,7 @@ pub fn zeros_in(
         if total.is_some() {
             break;
         }
-        let grow = 1e-4 * scale * (k + 1) as f64;
+        let grow = 1e-4 * scale * (k + 1) as Real;
         whole = Rect {
             re: (whole.re.0 - grow, whole.re.1 + 1.7 * grow),
             im: (whole.im.0 - 1.3 * grow, whole.im.1 + grow),
@@ -468,13 +469,13 @@ mod tests {
     fn finds_each_eigenvalue_of_a_known_spectrum_in_order() {
         // Eigenvalues lambda_n = ((2n + 1) pi / 2)^2 - 3, shifted below zero for n = 0 when it is.
         let shift = 3.0;
-        let count = |lam: f64| {
+        let count = |lam: Real| {
             let z = lam + shift;
             if z <= 0.0 { 0 } else { libm::floor(libm::sqrt(z) / PI + 0.5) as usize }
         };
-        let characteristic = |lam: f64| libm::cos(libm::sqrt((lam + shift).max(0.0)));
+        let characteristic = |lam: Real| libm::cos(libm::sqrt((lam + shift).max(0.0)));
         for n in 0..20 {
-            let exact = ((2 * n + 1) as f64 * PI / 2.0).powi(2) - shift;
+            let exact = ((2 * n + 1) as Real * PI / 2.0).powi(2) - shift;
             let got = nth_eigenvalue(count, characteristic, n, -10.0, 1.0, FULL_PRECISION).unwrap();
             assert!((got - exact).abs() <= 1e-13 * exact.abs().max(1.0), "n = {n}: {got} vs {exact}");
         }
@@ -483,13 +484,13 @@ mod tests {
     #[test]
     fn the_winding_count_sees_a_zero_left_out_of_those_divided_out() {
         // sin(pi w) has the zeros 1, 2, 3 in (0.5, 3.5) x (-1, 1).
-        let f = |w: Complex<f64>| {
+        let f = |w: Complex<Real>| {
             let (x, y) = (PI * w.re, PI * w.im);
             Complex::new(libm::sin(x) * libm::cosh(y), libm::cos(x) * libm::sinh(y))
         };
-        let step = |_: Complex<f64>| 0.1;
+        let step = |_: Complex<Real>| 0.1;
         let divided =
-            |zeros: &'static [f64]| move |w: Complex<f64>| zeros.iter().fold(f(w), |acc, &z| acc / (w - z));
+            |zeros: &'static [Real]| move |w: Complex<Real>| zeros.iter().fold(f(w), |acc, &z| acc / (w - z));
         assert_eq!(zeros_inside(&f, (0.5, 3.5), (-1.0, 1.0), &step), Some(3));
         assert_eq!(zeros_inside(&divided(&[1.0, 2.0, 3.0]), (0.5, 3.5), (-1.0, 1.0), &step), Some(0));
         assert_eq!(zeros_inside(&divided(&[1.0, 3.0]), (0.5, 3.5), (-1.0, 1.0), &step), Some(1));
@@ -508,7 +509,7 @@ mod tests {
             Complex::new(0.0, 3.0),
             Complex::new(-0.5, 0.0),
         ];
-        let f = |w: Complex<f64>| roots.iter().fold(Complex::new(1.0, 0.0), |acc, r| acc * (w - r));
+        let f = |w: Complex<Real>| roots.iter().fold(Complex::new(1.0, 0.0), |acc, r| acc * (w - r));
         let mut out = [Complex::new(0.0, 0.0); 8];
         assert_eq!(zeros_in(&f, (-0.1, 4.0), (-4.0, 4.0), 0.05, &mut out), Ok(5));
         let want = [
@@ -518,7 +519,7 @@ mod tests {
             Complex::new(2.0, -0.5),
             Complex::new(2.0, 0.5),
         ];
-        let mut got: [Complex<f64>; 5] = core::array::from_fn(|i| out[i]);
+        let mut got: [Complex<Real>; 5] = core::array::from_fn(|i| out[i]);
         got.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
         for (g, w) in got.iter().zip(want) {
             assert!(Scalar::magnitude(g - w) < 1e-8, "{g} vs {w}");

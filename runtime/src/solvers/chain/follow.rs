@@ -20,7 +20,7 @@ use super::*;
 pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     wanted: usize,
-) -> Option<([Complex<f64>; MAX_ZEROS], usize)> {
+) -> Option<([Complex<Real>; MAX_ZEROS], usize)> {
     if wanted == 0 || wanted + 1 > MAX_ZEROS {
         return None;
     }
@@ -38,7 +38,7 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     // Followed along the path that turns the relative rates and accelerations on, in one step
     // and, where that lands two starts on one zero (a large perturbation), in more.
     let scale = spectral_scale::<N, Ch>(&Ch::coefficients(pose));
-    let at = |t: f64| {
+    let at = |t: Real| {
         let mut p = *pose;
         for r in p.rates.iter_mut().skip(1) {
             *r *= t;
@@ -52,8 +52,8 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
             *z = Complex::new(w, 0.0);
         }
         let followed = (1..=steps).all(|i| {
-            let co = at(i as f64 / steps as f64);
-            let f = |w: Complex<f64>| characteristic::<N, D, Ch>(&co, w);
+            let co = at(i as Real / steps as Real);
+            let f = |w: Complex<Real>| characteristic::<N, D, Ch>(&co, w);
             zeros.iter_mut().take(wanted + 1).all(|z| secant(&f, *z, scale).map(|w| *z = w).is_some())
         });
         if followed && let Some(certified) = certify::<N, D, Ch>(pose, wanted, scale, zeros) {
@@ -69,11 +69,11 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
 fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     wanted: usize,
-    scale: f64,
-    mut zeros: [Complex<f64>; MAX_ZEROS],
-) -> Option<[Complex<f64>; MAX_ZEROS]> {
+    scale: Real,
+    mut zeros: [Complex<Real>; MAX_ZEROS],
+) -> Option<[Complex<Real>; MAX_ZEROS]> {
     let co = Ch::coefficients(pose);
-    let f = |w: Complex<f64>| characteristic::<N, D, Ch>(&co, w);
+    let f = |w: Complex<Real>| characteristic::<N, D, Ch>(&co, w);
     let found = zeros.get_mut(..=wanted)?;
     sort_by(found, |a, b| a.re < b.re);
     // Distinct: two starts that converged to one zero leave another unfound.
@@ -94,7 +94,7 @@ fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     // The found zeros divided out (each factor scaled to stay in range): the rest winds zero
     // times exactly when no other zero is inside, and its phase is smooth along the edges.
     let inner = found.get(..wanted)?;
-    let rest = |w: Complex<f64>| inner.iter().fold(f(w), |acc, z| acc / ((w - z) / scale));
+    let rest = |w: Complex<Real>| inner.iter().fold(f(w), |acc, z| acc / ((w - z) / scale));
     // Each edge sampled at half the distance the nearest zero keeps from it: the found zeros,
     // and outside the band `|Im w| <= bound` no zero at all (a pair of zeros that distance from
     // an edge turns the phase between two samples by at most 1 rad, which the adaptive sampling
@@ -102,7 +102,7 @@ fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     // zeros on the imaginary axis.
     let (left, right) = (0.5 * found[0].re, 0.5 * (last.re + next.re));
     let near = (0.5 * gap).min(left);
-    let step = |w: Complex<f64>| 0.5 * (w.im.abs() - bound).max(near).min(b - bound);
+    let step = |w: Complex<Real>| 0.5 * (w.im.abs() - bound).max(near).min(b - bound);
     let inside = zeros_inside(&rest, (left, right), (-b, b), &step)?;
     (inside == 0).then_some(zeros)
 }

@@ -5,48 +5,26 @@
 //! functionals. The functions here turn those into receptance, spectra, modes and steady state
 //! using the exact basis of [`crate::basis`].
 
-use core::f64::consts::PI;
+use super::consts::PI;
 
-use crate::basis::{SERIES_LIMIT, Scalar, cubic, end_values, float, particular};
+use super::Real;
+use super::basis::{SERIES_LIMIT, Scalar, cubic, end_values, float, particular};
+use super::linalg::{SINGULAR_PIVOT, det2, solve};
+use super::modes::normalise;
+use super::spectrum::{FULL_PRECISION, first_past, nth_eigenvalue};
+use super::types::{LinkField, LinkSteadyState, Modes, Pose, Rod};
+use crate::MAX_MODES;
 use crate::error::{OVERFLOW, check_frequency, finite};
-use crate::linalg::{SINGULAR_PIVOT, det2, solve};
-use crate::modes::{LinkField, MAX_MODES, Modes, normalise};
-use crate::spectrum::{FULL_PRECISION, first_past, nth_eigenvalue};
-use crate::steady::LinkSteadyState;
-use crate::{Complex, Error, Link, Pose};
+use crate::{Complex, Error, Link};
 
 /// Relative size, against the first clamped eigenvalue `(pi c / l)^2`, below which an eigenvalue
 /// `lambda = w^2` counts as non-oscillatory (zero frequency, a drift or neutral mode).
-pub const NEUTRAL_EIGENVALUE: f64 = 1e-12;
-
-/// One link as derived by the macro. `N` is the chain's number of joints.
-pub trait Rod<const N: usize> {
-    /// Length `l`, m.
-    const LENGTH: f64;
-    /// Axial stiffness `E A`, N.
-    const AXIAL_STIFFNESS: f64;
-    /// Wave speed `c = sqrt(E / rho)`, m/s.
-    const WAVE_SPEED: f64;
-    /// Loss factor `eta`: the modulus is `E (1 + i eta)` in the frequency domain.
-    const LOSS_FACTOR: f64;
-    /// Boundary conditions as linear functionals on `[U(0), U'(0), U(l), U'(l)]`: row 0 at the
-    /// base, row 1 at the tip. How the ends are held is read from these alone.
-    const BOUNDARY: [[f64; 4]; 2];
-    /// Right-hand side of [`Rod::BOUNDARY`] per unit axial tip force.
-    const TIP_LOAD: [f64; 2];
-
-    /// The link's absolute rotation rate `Omega_i`, rad/s.
-    fn absolute_rate(pose: &Pose<N>) -> f64;
-    /// `z = k^2` of the undamped field equation `U'' + z U = ...` at `w^2 = w_sq`, 1/m^2.
-    fn wave_number_sq(pose: &Pose<N>, w_sq: f64) -> f64;
-    /// `g` of the static field equation `u'' + z(0) u = -g s` (the centrifugal load), 1/m^3.
-    fn static_load(pose: &Pose<N>) -> f64;
-}
+pub const NEUTRAL_EIGENVALUE: Real = 1e-12;
 
 /// Whether a boundary functional leaves the end's displacement free (a force condition, as at a
 /// free base or the loaded tip) rather than prescribing it: its coefficient on the displacement
 /// is zero. The one place where how an end is held is interpreted.
-pub const fn end_is_free(functional_on_displacement: f64) -> bool {
+pub const fn end_is_free(functional_on_displacement: Real) -> bool {
     functional_on_displacement == 0.0
 }
 
@@ -102,13 +80,13 @@ const fn base_fixes<const N: usize, R: Rod<N>>() -> Option<usize> {
 }
 
 /// `s` checked against the rod's length.
-fn check_position<const N: usize, R: Rod<N>>(s: f64) -> Result<f64, Error> {
+fn check_position<const N: usize, R: Rod<N>>(s: Real) -> Result<Real, Error> {
     Link(0).at(s).check(&[R::LENGTH]).map(|(_, s)| s)
 }
 
 /// `U(s)` of the forced response to a unit tip force, in `T` (real when undamped).
 #[inline]
-fn forced_response<const N: usize, R: Rod<N>, T>(z: T, modulus: T, s: f64) -> Option<T>
+fn forced_response<const N: usize, R: Rod<N>, T>(z: T, modulus: T, s: Real) -> Option<T>
 where
     T: Scalar,
 {
@@ -124,7 +102,7 @@ where
             let pivot = rows[1][free];
             let size = Scalar::magnitude(rows[1][0]) + Scalar::magnitude(rows[1][1]);
             let pivot_size = Scalar::magnitude(pivot);
-            if pivot_size.is_nan() || pivot_size <= crate::linalg::SINGULAR_PIVOT * size {
+            if pivot_size.is_nan() || pivot_size <= super::linalg::SINGULAR_PIVOT * size {
                 return None;
             }
             let mut x = [<T as Scalar>::real(0.0); 2];
@@ -140,7 +118,7 @@ where
 /// The eigenvalues in closed form, where the derivation makes them one (the base pinned or
 /// sliding, the tip loaded by a force alone): `k_n l = (n + turns) pi`, `turns` 1/2 for a pinned
 /// base (the fixed-free rod) and 0 for a sliding one (the free-free rod, `n = 0` its drift).
-const fn closed_form_turns<const N: usize, R: Rod<N>>() -> Option<f64> {
+const fn closed_form_turns<const N: usize, R: Rod<N>>() -> Option<Real> {
     let tip = R::BOUNDARY[1];
     match base_fixes::<N, R>() {
         Some(fixed) if R::TIP_LOAD[0] == 0.0 && tip[2] == 0.0 && tip[3] != 0.0 => {
@@ -162,7 +140,7 @@ const fn closed_form_turns<const N: usize, R: Rod<N>>() -> Option<f64> {
 /// `-cot(kl)/(EAk)` for the derived `t = E A`. `Some(None)` at a resonance, by the same test as
 /// the general solve (the pivot against its row); `None` where the closed form does not apply.
 #[inline]
-fn tip_closed_form<const N: usize, R: Rod<N>>(z: f64) -> Option<Option<f64>> {
+fn tip_closed_form<const N: usize, R: Rod<N>>(z: Real) -> Option<Option<Real>> {
     let pinned = closed_form_turns::<N, R>()? != 0.0;
     let l = R::LENGTH;
     if R::LOSS_FACTOR != 0.0 || z * l * l < SERIES_LIMIT {
@@ -186,16 +164,16 @@ fn tip_closed_form<const N: usize, R: Rod<N>>(z: f64) -> Option<Option<f64>> {
 /// (`eta = 0`, known at compile time) is solved in real arithmetic.
 pub fn point_receptance<const N: usize, R: Rod<N>>(
     pose: &Pose<N>,
-    w: f64,
-    s: f64,
-) -> Result<Complex<f64>, Error> {
+    w: Real,
+    s: Real,
+) -> Result<Complex<Real>, Error> {
     let s = check_position::<N, R>(s)?;
     response::<N, R>(pose, w, s)
 }
 
 /// [`point_receptance`] at a checked position.
 #[inline]
-fn response<const N: usize, R: Rod<N>>(pose: &Pose<N>, w: f64, s: f64) -> Result<Complex<f64>, Error> {
+fn response<const N: usize, R: Rod<N>>(pose: &Pose<N>, w: Real, s: Real) -> Result<Complex<Real>, Error> {
     pose.check()?;
     let w = check_frequency(w)?;
     check_stable::<N, R>(pose)?;
@@ -206,16 +184,16 @@ fn response<const N: usize, R: Rod<N>>(pose: &Pose<N>, w: f64, s: f64) -> Result
         return u.map(|u| Complex::new(u, 0.0)).ok_or(Error::AtResonance { w });
     }
     let u = if R::LOSS_FACTOR == 0.0 {
-        forced_response::<N, R, f64>(z, 1.0, s).map(|u| Complex::new(u, 0.0))
+        forced_response::<N, R, Real>(z, 1.0, s).map(|u| Complex::new(u, 0.0))
     } else {
         let modulus = Complex::new(1.0, R::LOSS_FACTOR);
-        forced_response::<N, R, Complex<f64>>(Complex::new(z, 0.0) / modulus, modulus, s)
+        forced_response::<N, R, Complex<Real>>(Complex::new(z, 0.0) / modulus, modulus, s)
     };
     u.ok_or(Error::AtResonance { w })
 }
 
 /// Tip displacement per unit harmonic axial tip force at `w` (dynamic flexibility), m/N.
-pub fn receptance<const N: usize, R: Rod<N>>(pose: &Pose<N>, w: f64) -> Result<Complex<f64>, Error> {
+pub fn receptance<const N: usize, R: Rod<N>>(pose: &Pose<N>, w: Real) -> Result<Complex<Real>, Error> {
     response::<N, R>(pose, w, R::LENGTH)
 }
 
@@ -226,7 +204,7 @@ pub fn receptance<const N: usize, R: Rod<N>>(pose: &Pose<N>, w: f64) -> Result<C
 /// The inertia of `K` is read from signs that are exact in floating point: with one end free the
 /// diagonal entry `C / S`; with both free the eigenvalues `(C - 1) / S = -2 sin^2(kl/2) / S` and
 /// `(C + 1) / S = 2 cos^2(kl/2) / S` (the forms `C -+ 1` would cancel near `kl = m pi`).
-fn count_below<const N: usize, R: Rod<N>>(pose: &Pose<N>, lambda: f64) -> usize {
+fn count_below<const N: usize, R: Rod<N>>(pose: &Pose<N>, lambda: Real) -> usize {
     let z = R::wave_number_sq(pose, lambda);
     let l = R::LENGTH;
     if z <= 0.0 {
@@ -239,7 +217,7 @@ fn count_below<const N: usize, R: Rod<N>>(pose: &Pose<N>, lambda: f64) -> usize 
     if s == 0.0 {
         return clamped; // exactly at a clamped eigenvalue: measure zero, K undefined
     }
-    let negative = |x: f64| usize::from(x != 0.0 && (x < 0.0) != (s < 0.0));
+    let negative = |x: Real| usize::from(x != 0.0 && (x < 0.0) != (s < 0.0));
     let stiffness_negatives = match free_ends::<N, R>() {
         (false, false) => 0,
         (true, false) | (false, true) => negative(c),
@@ -253,21 +231,21 @@ fn count_below<const N: usize, R: Rod<N>>(pose: &Pose<N>, lambda: f64) -> usize 
 
 /// The `n`-th eigenvalue `lambda = w^2` of the undamped link (0-based, ascending from the most
 /// negative), searched from `lo`.
-fn eigenvalue<const N: usize, R: Rod<N>>(pose: &Pose<N>, n: usize, lo: f64) -> Result<f64, Error> {
+fn eigenvalue<const N: usize, R: Rod<N>>(pose: &Pose<N>, n: usize, lo: Real) -> Result<Real, Error> {
     let scale = reference_eigenvalue::<N, R>();
     if let Some(turns) = closed_form_turns::<N, R>() {
         // `z` is linear in `lambda = w^2` (rho (w^2 + Omega^2) / E): its slope from a difference
         // over the spectrum's scale, where the rate's part cannot cancel it away.
         let z0 = R::wave_number_sq(pose, 0.0);
         let slope = (R::wave_number_sq(pose, scale) - z0) / scale;
-        let k = (n as f64 + turns) * PI / R::LENGTH;
+        let k = (n as Real + turns) * PI / R::LENGTH;
         return Ok((k * k - z0) / slope);
     }
     nth_eigenvalue(
         |lam| count_below::<N, R>(pose, lam),
         |lam| {
             let z = R::wave_number_sq(pose, lam);
-            det2(boundary_rows::<N, R, f64>(z, f64::basis(z, R::LENGTH, R::LENGTH), 1.0))
+            det2(boundary_rows::<N, R, Real>(z, Real::basis(z, R::LENGTH, R::LENGTH), 1.0))
         },
         n,
         lo,
@@ -277,7 +255,7 @@ fn eigenvalue<const N: usize, R: Rod<N>>(pose: &Pose<N>, n: usize, lo: f64) -> R
 }
 
 /// `(pi c / l)^2`: the scale of the spectrum.
-fn reference_eigenvalue<const N: usize, R: Rod<N>>() -> f64 {
+fn reference_eigenvalue<const N: usize, R: Rod<N>>() -> Real {
     let w = PI * R::WAVE_SPEED / R::LENGTH;
     w * w
 }
@@ -318,8 +296,8 @@ fn past_critical<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<Error, Err
 
 /// The rigid rotation rate at which the first elastic mode diverges, from the derived wave
 /// number: bracketed by doubling, then bisected on the count to the last bit.
-fn divergence_speed<const N: usize, R: Rod<N>>(angles: &[f64; N]) -> Result<f64, Error> {
-    let past = |rate: f64| diverging::<N, R>(&Pose::rigid(*angles, rate)) > 0;
+fn divergence_speed<const N: usize, R: Rod<N>>(angles: &[Real; N]) -> Result<Real, Error> {
+    let past = |rate: Real| diverging::<N, R>(&Pose::rigid(*angles, rate)) > 0;
     first_past(past, 0.0, PI * R::WAVE_SPEED / R::LENGTH)
 }
 
@@ -327,7 +305,7 @@ fn divergence_speed<const N: usize, R: Rod<N>>(angles: &[f64; N]) -> Result<f64,
 /// diverges, rad/s (`pi c / (2 l)` pinned, `pi c / l` free at both ends): past it every solver
 /// but `growth_rates` refuses the pose. (A rod free at its base also drifts along its guide at
 /// any nonzero rate: a rigid mode, which `growth_rates` reports and `steady_state` refuses.)
-pub fn critical_speed<const N: usize, R: Rod<N>>(angles: &[f64; N]) -> Result<f64, Error> {
+pub fn critical_speed<const N: usize, R: Rod<N>>(angles: &[Real; N]) -> Result<Real, Error> {
     for &a in angles {
         crate::error::finite(a, "angles")?;
     }
@@ -337,7 +315,7 @@ pub fn critical_speed<const N: usize, R: Rod<N>>(angles: &[f64; N]) -> Result<f6
 /// The lowest `M` natural frequencies (rad/s, ascending) of the undamped link.
 pub fn natural_frequencies<const N: usize, const M: usize, R: Rod<N>>(
     pose: &Pose<N>,
-) -> Result<[f64; M], Error> {
+) -> Result<[Real; M], Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
     pose.check()?;
     check_stable::<N, R>(pose)?;
@@ -355,7 +333,7 @@ pub fn natural_frequencies<const N: usize, const M: usize, R: Rod<N>>(
 /// The growth rates `sqrt(-lambda)` (1/s, largest first) of the non-oscillatory modes: the free
 /// base's drift (rate `Omega`, zero at rest) and, past the critical speed, the diverging modes.
 /// Returns how many there are; at most `out.len()` are written.
-pub fn growth_rates<const N: usize, R: Rod<N>>(pose: &Pose<N>, out: &mut [f64]) -> Result<usize, Error> {
+pub fn growth_rates<const N: usize, R: Rod<N>>(pose: &Pose<N>, out: &mut [Real]) -> Result<usize, Error> {
     pose.check()?;
     let total = non_oscillatory::<N, R>(pose);
     let mut lo = -reference_eigenvalue::<N, R>();
@@ -369,20 +347,24 @@ pub fn growth_rates<const N: usize, R: Rod<N>>(pose: &Pose<N>, out: &mut [f64]) 
 
 /// Mode `mode` (0 = lowest natural frequency), searched from `lo` on: its eigenvalue
 /// `lambda = w^2` and its field, normalised to `U(l) = 1` (which is `max |U|` for a rod).
-fn mode<const N: usize, R: Rod<N>>(pose: &Pose<N>, mode: usize, lo: f64) -> Result<(f64, LinkField), Error> {
+fn mode<const N: usize, R: Rod<N>>(
+    pose: &Pose<N>,
+    mode: usize,
+    lo: Real,
+) -> Result<(Real, LinkField), Error> {
     let first = non_oscillatory::<N, R>(pose);
     let lam = eigenvalue::<N, R>(pose, first + mode, lo)?;
     let z = R::wave_number_sq(pose, lam);
     let l = R::LENGTH;
-    let tip = f64::basis(z, l, l);
-    let [r0, r1] = boundary_rows::<N, R, f64>(z, tip, 1.0);
+    let tip = Real::basis(z, l, l);
+    let [r0, r1] = boundary_rows::<N, R, Real>(z, tip, 1.0);
     // Null vector of the singular 2x2 system from its better-conditioned row.
     let (a, b) = if float::hypot(r0[0], r0[1]) >= float::hypot(r1[0], r1[1]) {
         (r0[1], -r0[0])
     } else {
         (r1[1], -r1[0])
     };
-    let c = |x: f64| Complex::new(x, 0.0);
+    let c = |x: Real| Complex::new(x, 0.0);
     let field = LinkField { z: c(z), a: c(a), b: c(b), load: c(0.0) };
     // The one normalisation of every chain's modes: the (here only) tip value is 1.
     let [field] = normalise([field], &[l]);
@@ -392,7 +374,7 @@ fn mode<const N: usize, R: Rod<N>>(pose: &Pose<N>, mode: usize, lo: f64) -> Resu
 /// The lowest `M` modes of the link (frequencies and shapes), computed once.
 pub(crate) fn modes<const N: usize, const M: usize, R: Rod<N>>(
     pose: &Pose<N>,
-) -> Result<[(f64, LinkField); M], Error> {
+) -> Result<[(Real, LinkField); M], Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
     pose.check()?;
     check_stable::<N, R>(pose)?;
@@ -426,8 +408,8 @@ pub fn link_modes<const N: usize, const M: usize, R: Rod<N>>(
 pub fn mode_shape<const N: usize, R: Rod<N>>(
     pose: &Pose<N>,
     mode_index: usize,
-    s: f64,
-) -> Result<Complex<f64>, Error> {
+    s: Real,
+) -> Result<Complex<Real>, Error> {
     pose.check()?;
     let s = check_position::<N, R>(s)?;
     if mode_index >= MAX_MODES {
@@ -451,7 +433,7 @@ pub fn steady_state<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<LinkSte
     }
     check_stable::<N, R>(pose)?;
     // End values of the particular part -g E(s): E(0) = E'(0) = 0, E'(l) = D(l).
-    let tip = f64::basis(z, l, l);
+    let tip = Real::basis(z, l, l);
     let (d_l, _) = particular(z, l, tip);
     // A pinned or sliding base and a free tip: the tip row alone, u'(l) = 0, in closed form.
     if closed_form_turns::<N, R>().is_some() && R::BOUNDARY[1][3] != 0.0 {
@@ -477,11 +459,11 @@ pub fn steady_state<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<LinkSte
     }
     let (e_l, _) = cubic(z, l, l, tip.1, d_l);
     let particular_ends = [0.0, 0.0, -g * e_l, -g * d_l];
-    let rhs = R::BOUNDARY.map(|row| -(0..4).map(|e| row[e] * particular_ends[e]).sum::<f64>());
+    let rhs = R::BOUNDARY.map(|row| -(0..4).map(|e| row[e] * particular_ends[e]).sum::<Real>());
     let (a, b) = if rhs == [0.0, 0.0] {
         (0.0, 0.0)
     } else {
-        match solve(boundary_rows::<N, R, f64>(z, tip, 1.0), rhs) {
+        match solve(boundary_rows::<N, R, Real>(z, tip, 1.0), rhs) {
             Some([a, b]) => (a, b),
             // Singular only at the critical speed itself (the count is 0 just below it).
             None => return Err(past_critical::<N, R>(pose)?),

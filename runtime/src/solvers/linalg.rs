@@ -1,11 +1,12 @@
 //! Small dense solves on the stack.
 #![allow(clippy::needless_range_loop, reason = "index loops mirror the elimination formulas")]
 
+use super::Real;
+use super::basis::Scalar;
 use crate::Complex;
-use crate::basis::Scalar;
 
 /// Relative pivot below which a boundary system counts as singular (the response is unbounded).
-pub const SINGULAR_PIVOT: f64 = 1e-13;
+pub const SINGULAR_PIVOT: Real = 1e-13;
 
 /// Solves `m x = b`: Cramer's rule for `D = 2`, otherwise Gaussian elimination with partial
 /// pivoting after scaling each row to unit max-norm.
@@ -25,7 +26,7 @@ pub fn solve_near_singular<T: Scalar, const D: usize>(m: [[T; D]; D], b: [T; D])
 }
 
 /// [`solve`] with a given relative pivot threshold (`D = 2` by Cramer's rule).
-fn eliminate<T: Scalar, const D: usize>(m: [[T; D]; D], b: [T; D], singular: f64) -> Option<[T; D]> {
+fn eliminate<T: Scalar, const D: usize>(m: [[T; D]; D], b: [T; D], singular: Real) -> Option<[T; D]> {
     if D == 2 {
         // x = (d b0 - b b1) / det, y = (a b1 - c b0) / det
         let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
@@ -41,7 +42,7 @@ fn eliminate<T: Scalar, const D: usize>(m: [[T; D]; D], b: [T; D], singular: f64
     }
     let (mut a, mut x) = (m, b);
     for i in 0..D {
-        let scale = a[i].iter().map(|v| Scalar::magnitude(*v)).fold(0.0, f64::max);
+        let scale = a[i].iter().map(|v| Scalar::magnitude(*v)).fold(0.0, Real::max);
         if scale == 0.0 || !scale.is_finite() {
             return None;
         }
@@ -50,7 +51,7 @@ fn eliminate<T: Scalar, const D: usize>(m: [[T; D]; D], b: [T; D], singular: f64
     }
     // Gaussian elimination with partial pivoting (by the 1-norm of the entries), the pivots
     // kept for the singularity test, then back substitution: no allocation, no panic.
-    let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
+    let (mut lo, mut hi) = (Real::INFINITY, 0.0_f64);
     for j in 0..D {
         let p =
             (j..D).fold(
@@ -98,7 +99,7 @@ pub fn det2<T: Scalar>(m: [[T; 2]; 2]) -> T {
 }
 
 /// Determinant of a small complex matrix by Gaussian elimination with partial pivoting.
-pub fn determinant<const D: usize>(mut a: [[Complex<f64>; D]; D]) -> Complex<f64> {
+pub fn determinant<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Complex<Real> {
     let mut det = Complex::new(1.0, 0.0);
     for j in 0..D {
         let pivot_row =
@@ -136,9 +137,9 @@ pub fn determinant<const D: usize>(mut a: [[Complex<f64>; D]; D]) -> Complex<f64
 /// threshold on the pivots: a dynamic stiffness next to a pole has entries of very different
 /// size, whose Schur complements are still exact in sign.) `None` where a pivot is exactly zero
 /// or not finite.
-pub fn negative_eigenvalues<const D: usize>(mut a: [[Complex<f64>; D]; D]) -> Option<usize> {
+pub fn negative_eigenvalues<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Option<usize> {
     // Bunch-Parlett's threshold (1 + sqrt 17) / 8 bounds the element growth.
-    const ALPHA: f64 = 0.640_388_203_202_208;
+    const ALPHA: Real = 0.640_388_203_202_208;
     let mut negatives = 0;
     let mut j = 0;
     while j < D {
@@ -203,7 +204,7 @@ pub fn negative_eigenvalues<const D: usize>(mut a: [[Complex<f64>; D]; D]) -> Op
 }
 
 /// Swaps rows and columns `i` and `k` (a congruence: the inertia is unchanged).
-fn swap_symmetric<const D: usize>(a: &mut [[Complex<f64>; D]; D], i: usize, k: usize) {
+fn swap_symmetric<const D: usize>(a: &mut [[Complex<Real>; D]; D], i: usize, k: usize) {
     if i == k {
         return;
     }
@@ -218,7 +219,7 @@ mod tests {
     use super::*;
 
     /// `Q diag(d) Q^H` for a unitary `Q` built from two complex plane rotations.
-    fn hermitian_with_eigenvalues(d: [f64; 3]) -> [[Complex<f64>; 3]; 3] {
+    fn hermitian_with_eigenvalues(d: [Real; 3]) -> [[Complex<Real>; 3]; 3] {
         let (c1, s1) = (0.8, Complex::new(0.36, 0.48));
         let (c2, s2) = (0.6, Complex::new(0.0, 0.8));
         let g1 = [
@@ -231,7 +232,7 @@ mod tests {
             [Complex::new(0.0, 0.0), Complex::new(c2, 0.0), -s2.conj()],
             [Complex::new(0.0, 0.0), s2, Complex::new(c2, 0.0)],
         ];
-        let q: [[Complex<f64>; 3]; 3] = core::array::from_fn(|i| {
+        let q: [[Complex<Real>; 3]; 3] = core::array::from_fn(|i| {
             core::array::from_fn(|j| (0..3).fold(Complex::new(0.0, 0.0), |acc, k| acc + g1[i][k] * g2[k][j]))
         });
         core::array::from_fn(|i| {
@@ -280,7 +281,7 @@ mod tests {
         let m3 = [[4.0, 1.0, 0.5], [1.0, -3.0, 2.0], [0.0, 2.0, 5.0]];
         let x = solve(m3, [1.0, 2.0, 3.0]).unwrap();
         for i in 0..3 {
-            let r: f64 = (0..3).map(|j| m3[i][j] * x[j]).sum::<f64>() - [1.0, 2.0, 3.0][i];
+            let r: Real = (0..3).map(|j| m3[i][j] * x[j]).sum::<Real>() - [1.0, 2.0, 3.0][i];
             assert!(r.abs() < 1e-14);
         }
         assert!(solve([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 1.0, 1.0]], [1.0, 0.0, 0.0]).is_none());

@@ -4,32 +4,32 @@
 use super::*;
 
 /// The scale of the spectrum, `pi min(c_k) / sum(l_k)`, rad/s; from the wave numbers' slopes.
-pub(super) fn spectral_scale<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> f64 {
-    let total: f64 = Ch::LENGTH.iter().sum();
+pub(super) fn spectral_scale<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> Real {
+    let total: Real = Ch::LENGTH.iter().sum();
     // z = c0 - (rho/E) (i w)^2: the slope -c2 is 1 / c^2.
     let slowest = co
         .wave_number
         .iter()
-        .map(|p| float::sqrt(1.0 / (-p[2]).max(f64::MIN_POSITIVE)))
-        .fold(f64::INFINITY, f64::min);
-    core::f64::consts::PI * slowest / total
+        .map(|p| float::sqrt(1.0 / (-p[2]).max(Real::MIN_POSITIVE)))
+        .fold(Real::INFINITY, Real::min);
+    super::super::consts::PI * slowest / total
 }
 
 /// Bound on `|Im w|` searched: twice the sum of the rates plus the square root of the sum of the
 /// accelerations (plus a floor), rad/s.
-pub(super) fn imaginary_bound<const N: usize>(pose: &Pose<N>, scale: f64) -> f64 {
-    let rates: f64 = pose.rates.iter().map(|r| r.abs()).sum();
-    let accelerations: f64 = pose.accelerations.iter().map(|e| e.abs()).sum();
+pub(super) fn imaginary_bound<const N: usize>(pose: &Pose<N>, scale: Real) -> Real {
+    let rates: Real = pose.rates.iter().map(|r| r.abs()).sum();
+    let accelerations: Real = pose.accelerations.iter().map(|e| e.abs()).sum();
     2.0 * rates + 2.0 * float::sqrt(accelerations) + 1e-3 * scale
 }
 
 /// The least distance, as a fraction of the spectral scale, between the real axis and the
 /// horizontal edges of the complex search.
-pub(super) const EDGE_CLEARANCE: f64 = 0.02;
+pub(super) const EDGE_CLEARANCE: Real = 0.02;
 
 /// The complex search keeps this fraction of the spectral scale off the imaginary axis, where
 /// the non-oscillatory modes lie ([`growth_rates`] finds those).
-pub(super) const AXIS_MARGIN: f64 = 1e-7;
+pub(super) const AXIS_MARGIN: Real = 1e-7;
 
 /// The oscillatory free vibrations: every zero of the undamped determinant with
 /// `delta <= Re w <= reach`, `|Im w| <= bound`, multiplicities repeated, into `out` sorted by
@@ -40,7 +40,7 @@ pub(super) const AXIS_MARGIN: f64 = 1e-7;
 pub(super) fn free_vibrations<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     wanted: usize,
-    out: &mut [Complex<f64>],
+    out: &mut [Complex<Real>],
 ) -> Result<usize, Error> {
     pose.check()?;
     let co = Ch::coefficients(pose);
@@ -50,11 +50,11 @@ pub(super) fn free_vibrations<const N: usize, const D: usize, Ch: Coupled<N>>(
     let bound = imaginary_bound(pose, scale).max(EDGE_CLEARANCE * scale);
     let step = 0.25 * bound;
     let delta = AXIS_MARGIN * scale;
-    let det = |w: Complex<f64>| determinant::<N, D, Ch>(&co, w);
+    let det = |w: Complex<Real>| determinant::<N, D, Ch>(&co, w);
     // Reach far enough along Re w for the wanted zeros (doubling); the odd factor keeps the
     // edge off the regularly spaced frequencies of uniform chains.
-    let mut reach = scale * (wanted as f64 + 1.5) * 1.073_1;
-    let (mut too_few, mut too_many) = (delta, f64::INFINITY);
+    let mut reach = scale * (wanted as Real + 1.5) * 1.073_1;
+    let (mut too_few, mut too_many) = (delta, Real::INFINITY);
     for _ in 0..60 {
         let found = zeros_in(&det, (delta, reach), (-bound, bound), step, out)?;
         if found >= wanted && found <= out.len() {
@@ -93,7 +93,7 @@ pub enum SpectralMethod {
 pub(super) fn lowest_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     wanted: usize,
-) -> Result<([Complex<f64>; MAX_ZEROS], SpectralMethod), Error> {
+) -> Result<([Complex<Real>; MAX_ZEROS], SpectralMethod), Error> {
     let mut zeros = [Complex::new(0.0, 0.0); MAX_ZEROS];
     if conservative(pose) {
         let mut w = [0.0; MAX_ZEROS];
@@ -128,7 +128,7 @@ pub fn spectral_method<const N: usize, const D: usize, const M: usize, Ch: Coupl
 pub(super) fn searched_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     wanted: usize,
-) -> Result<[Complex<f64>; MAX_ZEROS], Error> {
+) -> Result<[Complex<Real>; MAX_ZEROS], Error> {
     let mut zeros = [Complex::new(0.0, 0.0); MAX_ZEROS];
     let found = free_vibrations::<N, D, Ch>(pose, wanted, &mut zeros)?;
     if found < wanted {
@@ -142,7 +142,7 @@ pub(super) fn searched_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
 #[doc(hidden)]
 pub fn eigenvalues_by_search<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
-) -> Result<[Complex<f64>; M], Error> {
+) -> Result<[Complex<Real>; M], Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
     pose.check()?;
     check_stable::<N, D, Ch>(pose, &Ch::coefficients(pose))?;
@@ -151,7 +151,7 @@ pub fn eigenvalues_by_search<const N: usize, const D: usize, const M: usize, Ch:
 }
 
 /// The eigenvalue `lambda = i w` of a zero `w`.
-pub(super) fn eigenvalue_of(w: Complex<f64>) -> Complex<f64> {
+pub(super) fn eigenvalue_of(w: Complex<Real>) -> Complex<Real> {
     Complex::new(-w.im, w.re)
 }
 
@@ -159,7 +159,7 @@ pub(super) fn eigenvalue_of(w: Complex<f64>) -> Complex<f64> {
 /// ascending in `Im lambda`); `Re lambda > 0` is a growing mode.
 pub fn eigenvalues<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
-) -> Result<[Complex<f64>; M], Error> {
+) -> Result<[Complex<Real>; M], Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
     if N == 1 {
         let w = rod::natural_frequencies::<N, M, Ch::FirstLink>(pose)?;
@@ -175,7 +175,7 @@ pub fn eigenvalues<const N: usize, const D: usize, const M: usize, Ch: Coupled<N
 /// eigenvalues `lambda = i w` of the oscillatory free vibrations.
 pub fn natural_frequencies<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
-) -> Result<[f64; M], Error> {
+) -> Result<[Real; M], Error> {
     Ok(eigenvalues::<N, D, M, Ch>(pose)?.map(|l| l.im))
 }
 
@@ -185,7 +185,7 @@ pub fn natural_frequencies<const N: usize, const D: usize, const M: usize, Ch: C
 /// rigid drift of a free base at rest (a double zero at `w = 0`). Returns how many.
 pub fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
-    out: &mut [f64],
+    out: &mut [Real],
 ) -> Result<usize, Error> {
     const SCAN: usize = 4000;
     if N == 1 {
@@ -195,9 +195,9 @@ pub fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N>>(
     let co = Ch::coefficients(pose);
     let scale = spectral_scale::<N, Ch>(&co);
     let bound = imaginary_bound(pose, scale);
-    let det = |sigma: f64| determinant::<N, D, Ch>(&co, Complex::new(0.0, -sigma)).re;
+    let det = |sigma: Real| determinant::<N, D, Ch>(&co, Complex::new(0.0, -sigma)).re;
     let mut count = 0;
-    let mut push = |rate: f64, count: &mut usize| {
+    let mut push = |rate: Real, count: &mut usize| {
         if *count < out.len() {
             out[*count] = rate;
         }
@@ -210,7 +210,7 @@ pub fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N>>(
     }
     let (mut lo, mut f_lo) = (1e-6 * scale, det(1e-6 * scale));
     for i in 1..=SCAN {
-        let hi = bound * i as f64 / SCAN as f64;
+        let hi = bound * i as Real / SCAN as Real;
         if hi <= lo {
             continue;
         }
@@ -241,7 +241,7 @@ pub fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N>>(
 /// determinant resolves, next to a critical speed).
 pub(super) fn mode_fields<const N: usize, const D: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
-    w: Complex<f64>,
+    w: Complex<Real>,
 ) -> Result<[LinkField; N], Error> {
     let scale = spectral_scale::<N, Ch>(co);
     for shift in [1e-11, 1e-9, 1e-7] {
@@ -290,7 +290,7 @@ pub fn mode_shape<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     mode: usize,
     at: Point,
-) -> Result<Complex<f64>, Error> {
+) -> Result<Complex<Real>, Error> {
     let (link, s) = at.check(&Ch::LENGTH)?;
     if N == 1 {
         return rod::mode_shape::<N, Ch::FirstLink>(pose, mode, s);

@@ -31,13 +31,13 @@ pub(super) fn conservative<const N: usize>(pose: &Pose<N>) -> bool {
 
 /// The number of eigenvalues of the links clamped at their tip values below `w`, from their
 /// wave numbers at `w` (rods at their own absolute rates).
-fn clamped_count<const N: usize, Ch: Coupled<N>>(z: &[Complex<f64>; N]) -> usize {
+fn clamped_count<const N: usize, Ch: Coupled<N>>(z: &[Complex<Real>; N]) -> usize {
     (0..N)
         .map(|k| {
             if z[k].re <= 0.0 {
                 return 0;
             }
-            let turns = float::sqrt(z[k].re) * Ch::LENGTH[k] / core::f64::consts::PI;
+            let turns = float::sqrt(z[k].re) * Ch::LENGTH[k] / super::super::consts::PI;
             // A sliding base: k l = (n - 1/2) pi; a pinned one: k l = n pi.
             let shift = if end_is_free(Ch::BASE[k][0]) { 0.5 } else { 0.0 };
             // Saturating: a rate too large for any count is past every critical speed.
@@ -50,8 +50,8 @@ fn clamped_count<const N: usize, Ch: Coupled<N>>(z: &[Complex<f64>; N]) -> usize
 /// (Hermitian), with the links' wave numbers.
 fn dynamic_stiffness<const N: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
-    w: f64,
-) -> ([[Complex<f64>; N]; N], [Complex<f64>; N]) {
+    w: Real,
+) -> ([[Complex<Real>; N]; N], [Complex<Real>; N]) {
     let p = parts::<N, Ch>(co, Complex::new(w, 0.0), false);
     let r = reduce::<N, Ch>(&p);
     (core::array::from_fn(|k| core::array::from_fn(|q| r.matrix[k][q] * co.balance_own[k])), p.z)
@@ -60,7 +60,7 @@ fn dynamic_stiffness<const N: usize, Ch: Coupled<N>>(
 /// `J(w)`: the number of eigenvalues of the conservative pose's dynamic stiffness below `w`
 /// (natural frequencies below `w`, plus the drift of a free base). `None` exactly at a zero of
 /// `K_T` or a clamped eigenvalue (measure zero: the caller moves off it).
-pub(super) fn count_below<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>, w: f64) -> Option<usize> {
+pub(super) fn count_below<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>, w: Real) -> Option<usize> {
     let (k, z) = dynamic_stiffness::<N, Ch>(co, w);
     Some(clamped_count::<N, Ch>(&z).saturating_add(negative_eigenvalues(k)?))
 }
@@ -70,7 +70,7 @@ pub(super) fn count_below<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>, 
 /// pivot: at an eigenvalue, or next to a link's clamped frequency, where the pole of `K_T`
 /// swamps its finite part (within about `1e-8` of it). Off by one there only when an
 /// eigenvalue is that close, which the spectrum's refinement settles on the determinant's sign.
-fn count_near<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>, w: f64, scale: f64) -> usize {
+fn count_near<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>, w: Real, scale: Real) -> usize {
     if let Some(c) = count_below::<N, Ch>(co, w) {
         return c;
     }
@@ -84,7 +84,7 @@ fn count_near<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>, w: f64, scal
         }
         offset *= 4.0;
     }
-    // Nowhere defined: the stiffness is not finite (a rate beyond the range of f64), past
+    // Nowhere defined: the stiffness is not finite (a rate beyond the range of Real), past
     // every critical speed.
     usize::MAX / 2
 }
@@ -115,8 +115,8 @@ pub(super) fn diverged_count<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N
 /// would amplify rounding.
 pub(super) fn characteristic<const N: usize, const D: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
-    w: Complex<f64>,
-) -> Complex<f64> {
+    w: Complex<Real>,
+) -> Complex<Real> {
     let p = parts::<N, Ch>(co, w, false);
     let r = reduce::<N, Ch>(&p);
     if r.conditioning.is_nan() || r.conditioning <= 1e-4 {
@@ -133,15 +133,15 @@ pub(super) fn characteristic<const N: usize, const D: usize, Ch: Coupled<N>>(
 /// the characteristic function (real on the real axis), none missed and none spurious.
 pub(super) fn counted_frequencies<const N: usize, const D: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
-    out: &mut [f64],
-    tolerance: f64,
+    out: &mut [Real],
+    tolerance: Real,
 ) -> Result<(), Error> {
     let scale = spectral_scale::<N, Ch>(co);
     let floor = NEAR_ZERO * scale;
     let offset = count_near::<N, Ch>(co, floor, scale);
     let count =
-        |w: f64| if w <= floor { 0 } else { count_near::<N, Ch>(co, w, scale).saturating_sub(offset) };
-    let real = |w: f64| characteristic::<N, D, Ch>(co, Complex::new(w, 0.0)).re;
+        |w: Real| if w <= floor { 0 } else { count_near::<N, Ch>(co, w, scale).saturating_sub(offset) };
+    let real = |w: Real| characteristic::<N, D, Ch>(co, Complex::new(w, 0.0)).re;
     let mut lo = floor;
     for (n, slot) in out.iter_mut().enumerate() {
         let w = nth_eigenvalue(count, real, n, lo, scale, tolerance)?;

@@ -30,7 +30,7 @@ pub fn steady_state<const N: usize, const D: usize, Ch: Coupled<N>>(
     let mut sys = assemble::<N, D, Ch>(&co, Complex::new(0.0, 0.0), false);
     // The static loads h0 + h1 s enter through D and E: move their terms to the right side.
     let zero = Complex::new(0.0, 0.0);
-    let cubics: [(Complex<f64>, Complex<f64>); N] =
+    let cubics: [(Complex<Real>, Complex<Real>); N] =
         core::array::from_fn(|k| cubic(sys.z[k], Ch::LENGTH[k], Ch::LENGTH[k], sys.tip[k].1, sys.d_tip[k]));
     for k in 0..N {
         let (h0, h1) = (co.static_uniform[k], co.static_linear[k]);
