@@ -93,13 +93,13 @@
 
 pub use transflex_macros::chain;
 pub use transflex_runtime::{
-    Complex, Error, Link, LinkSteadyState, MAX_MODES, Modes, Point, Pose, SteadyState,
+    Complex, Error, Link, LinkSteadyState, MAX_MODES, Modes, Point, Pose, Real, SteadyState,
 };
 
 /// The names a user of generated chains needs.
 pub mod prelude {
     pub use crate::{
-        Complex, Error, Link, LinkSteadyState, MAX_MODES, Modes, Point, Pose, SteadyState, chain,
+        Complex, Error, Link, LinkSteadyState, MAX_MODES, Modes, Point, Pose, Real, SteadyState, chain,
     };
 }
 
@@ -107,6 +107,8 @@ pub mod prelude {
 #[doc(hidden)]
 pub mod __private {
     pub use transflex_runtime::double::{chain, float, rod};
+    pub use transflex_runtime::results::SpectralMethod;
+    pub use transflex_runtime::single::float as float32;
     pub use transflex_runtime::traits::{Coefficients, Coupled, Rod};
 }
 

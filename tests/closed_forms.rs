@@ -216,7 +216,7 @@ fn past_the_critical_speed_the_first_mode_becomes_a_growth_rate() {
 
 #[test]
 fn the_free_rods_drift_mode_grows_at_the_rotation_rate() {
-    let mut rates = [0.0; 2];
+    let mut rates = [0.0_f64; 2];
     for omega in [10.0, 25.0, 100.0, 4000.0] {
         assert_eq!(FreeRod::new().growth_rates(&Pose::new([0.0], [omega]), &mut rates), Ok(1));
         assert!((rates[0] - omega).abs() / omega < 1e-7, "{} vs {omega}", rates[0]);
@@ -321,7 +321,7 @@ fn steady_state_matches_the_closed_form_at_every_rate_and_diverges_at_the_critic
     let rest = FreeRod::new().steady_state(&Pose::at_rest()).unwrap();
     assert_eq!((rest.tip_displacements()[0], rest.root_forces()[0]), (0.0, 0.0));
     // What Debug shows is what the user can read.
-    assert_eq!(format!("{:?}", FixedRod::new()), "FixedRod");
+    assert_eq!(format!("{:?}", FixedRod::<f64>::new()), "FixedRod");
     let shown = format!("{:?}", FixedRod::new().steady_state(&Pose::new([0.0], [100.0])).unwrap());
     assert!(
         shown.starts_with("SteadyState { tip_displacements: [") && shown.contains("root_forces"),

@@ -11,6 +11,10 @@
 //! feature is on.
 #![no_std]
 #![deny(missing_docs)]
+#![allow(
+    clippy::duplicate_mod,
+    reason = "the solvers are compiled once per scalar from one source: `double`, `single`"
+)]
 
 #[cfg(any(test, feature = "std"))]
 extern crate std;
@@ -23,6 +27,7 @@ pub mod results;
 pub mod traits;
 
 pub mod double;
+pub mod single;
 
 pub use error::Error;
 pub use num_complex::Complex;

@@ -4,6 +4,10 @@
 use core::fmt;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
+use crate::results::{LinkField, LinkSteadyState, Modes, SpectralMethod, SteadyState};
+use crate::traits::{Coupled, Rod};
+use crate::{Complex, Error, Link, Point, Pose};
+
 /// `f64` or `f32` (sealed). The generated solvers are generic over it: a pose and frequency in
 /// `f32` run every computation in single precision, for the FPU of a Cortex-M4F.
 pub trait Real:
@@ -28,6 +32,223 @@ pub trait Real:
     fn to_f64(self) -> f64;
     /// `x` rounded to this scalar.
     fn from_f64(x: f64) -> Self;
+
+    // The solvers of this precision, called by the generated methods and the results' methods.
+    #[doc(hidden)]
+    fn field_value(field: &LinkField<Self>, l: Self, s: Self) -> Complex<Self>;
+    #[doc(hidden)]
+    fn steady_at(state: &LinkSteadyState<Self>, s: Self) -> (Self, Self);
+    #[doc(hidden)]
+    fn receptance<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+        pose: &Pose<N, Self>,
+        w: Self,
+    ) -> Result<Complex<Self>, Error>;
+    #[doc(hidden)]
+    fn receptance_whole_system<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+        pose: &Pose<N, Self>,
+        w: Self,
+    ) -> Result<Complex<Self>, Error>;
+    #[doc(hidden)]
+    fn point_receptance<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+        pose: &Pose<N, Self>,
+        w: Self,
+        at: Point,
+    ) -> Result<Complex<Self>, Error>;
+    #[doc(hidden)]
+    fn natural_frequencies<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+        pose: &Pose<N, Self>,
+    ) -> Result<[Self; M], Error>;
+    #[doc(hidden)]
+    fn eigenvalues<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+        pose: &Pose<N, Self>,
+    ) -> Result<[Complex<Self>; M], Error>;
+    #[doc(hidden)]
+    fn eigenvalues_by_search<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+        pose: &Pose<N, Self>,
+    ) -> Result<[Complex<Self>; M], Error>;
+    #[doc(hidden)]
+    fn spectral_method<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+        pose: &Pose<N, Self>,
+    ) -> Result<SpectralMethod, Error>;
+    #[doc(hidden)]
+    fn modes<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+        pose: &Pose<N, Self>,
+    ) -> Result<Modes<N, M, Self>, Error>;
+    #[doc(hidden)]
+    fn mode_shape<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+        pose: &Pose<N, Self>,
+        mode: usize,
+        at: Point,
+    ) -> Result<Complex<Self>, Error>;
+    #[doc(hidden)]
+    fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+        pose: &Pose<N, Self>,
+        out: &mut [Self],
+    ) -> Result<usize, Error>;
+    #[doc(hidden)]
+    fn critical_speed<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+        angles: &[Self; N],
+    ) -> Result<Self, Error>;
+    #[doc(hidden)]
+    fn steady_state<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+        pose: &Pose<N, Self>,
+    ) -> Result<SteadyState<N, Self>, Error>;
+    #[doc(hidden)]
+    fn rod_receptance<const N: usize, L: Rod<N, Self>>(
+        pose: &Pose<N, Self>,
+        w: Self,
+    ) -> Result<Complex<Self>, Error>;
+    #[doc(hidden)]
+    fn rod_point_receptance<const N: usize, L: Rod<N, Self>>(
+        pose: &Pose<N, Self>,
+        w: Self,
+        s: f64,
+    ) -> Result<Complex<Self>, Error>;
+    #[doc(hidden)]
+    fn rod_natural_frequencies<const N: usize, const M: usize, L: Rod<N, Self>>(
+        pose: &Pose<N, Self>,
+    ) -> Result<[Self; M], Error>;
+    #[doc(hidden)]
+    fn rod_mode_shape<const N: usize, L: Rod<N, Self>>(
+        pose: &Pose<N, Self>,
+        mode: usize,
+        s: f64,
+    ) -> Result<Complex<Self>, Error>;
+    #[doc(hidden)]
+    fn rod_modes<const N: usize, const M: usize, L: Rod<N, Self>>(
+        pose: &Pose<N, Self>,
+        link: Link,
+    ) -> Result<Modes<1, M, Self>, Error>;
+    #[doc(hidden)]
+    fn rod_growth_rates<const N: usize, L: Rod<N, Self>>(
+        pose: &Pose<N, Self>,
+        out: &mut [Self],
+    ) -> Result<usize, Error>;
+    #[doc(hidden)]
+    fn rod_steady_state<const N: usize, L: Rod<N, Self>>(
+        pose: &Pose<N, Self>,
+    ) -> Result<LinkSteadyState<Self>, Error>;
+}
+
+/// The dispatch of [`Real`]'s solvers to one precision's module.
+macro_rules! solvers {
+    ($m:ident) => {
+        fn field_value(field: &LinkField<Self>, l: Self, s: Self) -> Complex<Self> {
+            field.value(l, s)
+        }
+        fn steady_at(state: &LinkSteadyState<Self>, s: Self) -> (Self, Self) {
+            state.at(s)
+        }
+        fn receptance<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+            pose: &Pose<N, Self>,
+            w: Self,
+        ) -> Result<Complex<Self>, Error> {
+            crate::$m::chain::receptance::<N, D, Ch>(pose, w)
+        }
+        fn receptance_whole_system<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+            pose: &Pose<N, Self>,
+            w: Self,
+        ) -> Result<Complex<Self>, Error> {
+            crate::$m::chain::receptance_whole_system::<N, D, Ch>(pose, w)
+        }
+        fn point_receptance<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+            pose: &Pose<N, Self>,
+            w: Self,
+            at: Point,
+        ) -> Result<Complex<Self>, Error> {
+            crate::$m::chain::point_receptance::<N, D, Ch>(pose, w, at)
+        }
+        fn natural_frequencies<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+            pose: &Pose<N, Self>,
+        ) -> Result<[Self; M], Error> {
+            crate::$m::chain::natural_frequencies::<N, D, M, Ch>(pose)
+        }
+        fn eigenvalues<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+            pose: &Pose<N, Self>,
+        ) -> Result<[Complex<Self>; M], Error> {
+            crate::$m::chain::eigenvalues::<N, D, M, Ch>(pose)
+        }
+        fn eigenvalues_by_search<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+            pose: &Pose<N, Self>,
+        ) -> Result<[Complex<Self>; M], Error> {
+            crate::$m::chain::eigenvalues_by_search::<N, D, M, Ch>(pose)
+        }
+        fn spectral_method<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+            pose: &Pose<N, Self>,
+        ) -> Result<SpectralMethod, Error> {
+            crate::$m::chain::spectral_method::<N, D, M, Ch>(pose)
+        }
+        fn modes<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+            pose: &Pose<N, Self>,
+        ) -> Result<Modes<N, M, Self>, Error> {
+            crate::$m::chain::modes::<N, D, M, Ch>(pose)
+        }
+        fn mode_shape<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+            pose: &Pose<N, Self>,
+            mode: usize,
+            at: Point,
+        ) -> Result<Complex<Self>, Error> {
+            crate::$m::chain::mode_shape::<N, D, Ch>(pose, mode, at)
+        }
+        fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+            pose: &Pose<N, Self>,
+            out: &mut [Self],
+        ) -> Result<usize, Error> {
+            crate::$m::chain::growth_rates::<N, D, Ch>(pose, out)
+        }
+        fn critical_speed<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+            angles: &[Self; N],
+        ) -> Result<Self, Error> {
+            crate::$m::chain::critical_speed::<N, D, Ch>(angles)
+        }
+        fn steady_state<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+            pose: &Pose<N, Self>,
+        ) -> Result<SteadyState<N, Self>, Error> {
+            crate::$m::chain::steady_state::<N, D, Ch>(pose)
+        }
+        fn rod_receptance<const N: usize, L: Rod<N, Self>>(
+            pose: &Pose<N, Self>,
+            w: Self,
+        ) -> Result<Complex<Self>, Error> {
+            crate::$m::rod::receptance::<N, L>(pose, w)
+        }
+        fn rod_point_receptance<const N: usize, L: Rod<N, Self>>(
+            pose: &Pose<N, Self>,
+            w: Self,
+            s: f64,
+        ) -> Result<Complex<Self>, Error> {
+            crate::$m::rod::point_receptance::<N, L>(pose, w, Self::from_f64(s))
+        }
+        fn rod_natural_frequencies<const N: usize, const M: usize, L: Rod<N, Self>>(
+            pose: &Pose<N, Self>,
+        ) -> Result<[Self; M], Error> {
+            crate::$m::rod::natural_frequencies::<N, M, L>(pose)
+        }
+        fn rod_mode_shape<const N: usize, L: Rod<N, Self>>(
+            pose: &Pose<N, Self>,
+            mode: usize,
+            s: f64,
+        ) -> Result<Complex<Self>, Error> {
+            crate::$m::rod::mode_shape::<N, L>(pose, mode, Self::from_f64(s))
+        }
+        fn rod_modes<const N: usize, const M: usize, L: Rod<N, Self>>(
+            pose: &Pose<N, Self>,
+            link: Link,
+        ) -> Result<Modes<1, M, Self>, Error> {
+            crate::$m::rod::link_modes::<N, M, L>(pose, link)
+        }
+        fn rod_growth_rates<const N: usize, L: Rod<N, Self>>(
+            pose: &Pose<N, Self>,
+            out: &mut [Self],
+        ) -> Result<usize, Error> {
+            crate::$m::rod::growth_rates::<N, L>(pose, out)
+        }
+        fn rod_steady_state<const N: usize, L: Rod<N, Self>>(
+            pose: &Pose<N, Self>,
+        ) -> Result<LinkSteadyState<Self>, Error> {
+            crate::$m::rod::steady_state::<N, L>(pose)
+        }
+    };
 }
 
 mod sealed {
@@ -50,6 +271,7 @@ impl Real for f64 {
     fn from_f64(x: f64) -> Self {
         x
     }
+    solvers!(double);
 }
 
 impl Real for f32 {
@@ -66,4 +288,5 @@ impl Real for f32 {
     fn from_f64(x: f64) -> Self {
         x as f32
     }
+    solvers!(single);
 }

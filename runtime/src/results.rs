@@ -1,7 +1,9 @@
 //! What the solvers return, for both scalars (`f64`, `f32`): their methods are in each
 //! precision's solvers.
 
-use crate::Complex;
+use core::fmt;
+
+use crate::{Complex, Error, Link, Point, Real};
 
 /// The most modes one search resolves, for every chain: `Modes<N, M>` and the spectra
 /// `natural_frequencies::<M>` / `eigenvalues::<M>` take `M <= MAX_MODES`, checked when the call is built (`cargo build`).
@@ -53,4 +55,131 @@ pub struct LinkSteadyState<T = f64> {
 #[derive(Clone, Copy, PartialEq)]
 pub struct SteadyState<const N: usize, T = f64> {
     pub(crate) links: [LinkSteadyState<T>; N],
+}
+
+/// How the free vibrations of a pose were found.
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SpectralMethod {
+    /// Counted on the real axis (a conservative pose).
+    Counted,
+    /// Followed from the conservative pose in this many steps, and certified.
+    Followed(usize),
+    /// The certificate failed: searched in the complex plane.
+    Searched,
+}
+
+impl<const N: usize, const M: usize, T: Real> Modes<N, M, T> {
+    /// The eigenvalues `lambda = i w`: `Im lambda` the natural frequency, rad/s, ascending;
+    /// `Re lambda > 0` a growing mode (a frozen-pose effect of relative joint rates).
+    pub fn eigenvalues(&self) -> &[Complex<T>; M] {
+        &self.eigenvalues
+    }
+
+    /// The natural frequencies `Im lambda`, rad/s, ascending.
+    pub fn frequencies(&self) -> [T; M] {
+        self.eigenvalues.map(|l| l.im)
+    }
+
+    /// Mode `mode` (0 = lowest) at a point: that link's own axial field, normalised as the type's
+    /// documentation says. Costs one evaluation of the exact basis.
+    pub fn shape(&self, mode: usize, at: Point) -> Result<Complex<T>, Error> {
+        let Some(fields) = self.fields.get(mode) else {
+            return Err(Error::ModeOutOfRange { mode, max: M.saturating_sub(1) });
+        };
+        // A point of another link than these modes cover: out of their range.
+        let local = at.link.0.checked_sub(self.first_link).unwrap_or(usize::MAX);
+        let (k, s) = match Link(local).at(at.s).check(&self.lengths) {
+            Err(Error::LinkOutOfRange { .. }) => {
+                return Err(Error::LinkOutOfRange { link: at.link.0, links: self.first_link + N });
+            }
+            checked => checked?,
+        };
+        Ok(T::field_value(&fields[k], self.lengths[k], s))
+    }
+}
+
+impl<const N: usize, const M: usize, T: Real> fmt::Debug for Modes<N, M, T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Modes").field("eigenvalues", &self.eigenvalues).finish()
+    }
+}
+
+impl<T: Real> LinkSteadyState<T> {
+    fn check(&self, s: f64) -> Result<T, Error> {
+        Link(0).at(s).check(&[self.length]).map(|(_, s)| s)
+    }
+
+    /// Axial displacement of the tip relative to the link's joint, `u(l)`, m (the elongation).
+    pub fn tip_displacement(&self) -> T {
+        T::steady_at(self, self.length).0
+    }
+
+    /// Axial force at the root, `E A u'(0)`, N (tension positive).
+    pub fn root_force(&self) -> T {
+        self.axial_stiffness * T::steady_at(self, T::ZERO).1
+    }
+
+    /// Axial displacement at `s` (m from the joint) relative to the joint, m.
+    pub fn displacement(&self, s: f64) -> Result<T, Error> {
+        Ok(T::steady_at(self, self.check(s)?).0)
+    }
+
+    /// Axial force `E A u'(s)` at `s`, N.
+    pub fn axial_force(&self, s: f64) -> Result<T, Error> {
+        Ok(self.axial_stiffness * T::steady_at(self, self.check(s)?).1)
+    }
+
+    /// The link's length, m.
+    pub fn length(&self) -> T {
+        self.length
+    }
+}
+
+impl<T: Real> fmt::Debug for LinkSteadyState<T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("LinkSteadyState")
+            .field("tip_displacement", &self.tip_displacement())
+            .field("root_force", &self.root_force())
+            .field("length", &self.length)
+            .finish()
+    }
+}
+
+impl<const N: usize, T: Real> SteadyState<N, T> {
+    /// Each link's tip displacement relative to its joint, `u_k(l_k)`, m, base to tip.
+    pub fn tip_displacements(&self) -> [T; N] {
+        self.links.map(|l| l.tip_displacement())
+    }
+
+    /// Each link's axial force at its root, `E_k A_k u_k'(0)`, N (tension positive).
+    pub fn root_forces(&self) -> [T; N] {
+        self.links.map(|l| l.root_force())
+    }
+
+    /// Axial displacement at a point, relative to its link's joint, m.
+    pub fn displacement(&self, at: Point) -> Result<T, Error> {
+        let (k, _) = at.check(&self.links.map(|l| l.length))?;
+        self.links[k].displacement(at.s)
+    }
+
+    /// Axial force at a point, N.
+    pub fn axial_force(&self, at: Point) -> Result<T, Error> {
+        let (k, _) = at.check(&self.links.map(|l| l.length))?;
+        self.links[k].axial_force(at.s)
+    }
+
+    /// The links' states, base to tip.
+    pub fn links(&self) -> &[LinkSteadyState<T>; N] {
+        &self.links
+    }
+}
+
+impl<const N: usize, T: Real> fmt::Debug for SteadyState<N, T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("SteadyState")
+            .field("tip_displacements", &self.tip_displacements())
+            .field("root_forces", &self.root_forces())
+            .finish()
+    }
 }

@@ -103,10 +103,57 @@ fn constant(x: f64, what: &str, link: usize, params: &[Param]) -> Result<Literal
     }
 }
 
+/// The float type the derived traits are implemented in: every chain gets `f64`, and `f32` where
+/// all of its constants are representable there.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Scalar {
+    F64,
+    F32,
+}
+
+impl Scalar {
+    fn ty(self) -> TokenStream {
+        match self {
+            Scalar::F64 => quote! { f64 },
+            Scalar::F32 => quote! { f32 },
+        }
+    }
+
+    /// The derived constants are written at f64's precision; in f32 the compiler rounds them.
+    fn rounding(self) -> TokenStream {
+        match self {
+            Scalar::F64 => TokenStream::new(),
+            Scalar::F32 => quote! { #[allow(clippy::excessive_precision)] },
+        }
+    }
+
+    /// The runtime's float functions in this scalar.
+    fn float(self) -> TokenStream {
+        match self {
+            Scalar::F64 => quote! { ::transflex::__private::float },
+            Scalar::F32 => quote! { ::transflex::__private::float32 },
+        }
+    }
+}
+
+/// Whether every number in `tokens` is zero or a normal `f32`: the `f32` impls are emitted only
+/// then (a constant out of `f32`'s range would round to infinity or zero there).
+fn representable_in_f32(tokens: &TokenStream) -> bool {
+    tokens.clone().into_iter().all(|t| match t {
+        proc_macro2::TokenTree::Group(g) => representable_in_f32(&g.stream()),
+        proc_macro2::TokenTree::Literal(l) => l.to_string().parse::<f64>().map_or(true, |x| {
+            let y = x as f32;
+            x == 0.0 || (y.is_finite() && y.abs() >= f32::MIN_POSITIVE)
+        }),
+        _ => true,
+    })
+}
+
 /// The bindings and values of `exprs` (one shared set of `let __tN`), reading the pose and `w^2`.
 fn bodies(
     exprs: &[(Expr, String)],
     links: &[Link],
+    scalar: Scalar,
 ) -> Result<(Vec<TokenStream>, Vec<TokenStream>), EmitError> {
     let exprs: Vec<Expr> = exprs.iter().map(|(e, what)| numeric(e, links, what)).collect::<Result<_, _>>()?;
     let unknown = std::cell::RefCell::new(None);
@@ -127,7 +174,7 @@ fn bodies(
             }
         }
     };
-    let out = RustEmitter::new(quote! { ::transflex::__private::float }, &leaf).emit(&exprs);
+    let out = RustEmitter::new(scalar.float(), scalar.ty(), &leaf).emit(&exprs);
     match unknown.into_inner() {
         Some(s) => Err(EmitError::Internal(format!("symbol {s} has no numeric value in generated code"))),
         None => Ok(out),
@@ -135,8 +182,8 @@ fn bodies(
 }
 
 /// `{ let __t0 = ...; value }` for `e`.
-fn body(e: &Expr, links: &[Link], what: &str) -> Result<TokenStream, EmitError> {
-    let (lets, values) = bodies(&[(e.clone(), what.to_string())], links)?;
+fn body(e: &Expr, links: &[Link], what: &str, scalar: Scalar) -> Result<TokenStream, EmitError> {
+    let (lets, values) = bodies(&[(e.clone(), what.to_string())], links, scalar)?;
     Ok(quote! { #(#lets)* #(#values)* })
 }
 
@@ -147,7 +194,12 @@ fn number(e: &Expr, links: &[Link], what: &str) -> Result<Literal, EmitError> {
         .ok_or_else(|| EmitError::Internal(format!("{what} is not a constant")))
 }
 
-fn link_impl(l: &LinkDerivation, chain: &Chain, ty: &syn::Ident) -> Result<TokenStream, EmitError> {
+fn link_impl(
+    l: &LinkDerivation,
+    chain: &Chain,
+    ty: &syn::Ident,
+    scalar: Scalar,
+) -> Result<TokenStream, EmitError> {
     let n = Literal::usize_unsuffixed(chain.links.len());
     let i = l.index;
     let link = &chain.links[i - 1];
@@ -167,32 +219,36 @@ fn link_impl(l: &LinkDerivation, chain: &Chain, ty: &syn::Ident) -> Result<Token
     }
     let load =
         l.tip_load.iter().map(|e| number(e, &chain.links, "the tip load")).collect::<Result<Vec<_>, _>>()?;
-    let rate = body(&absolute(i, 1), &chain.links, "the absolute rate")?;
-    let z = body(&l.wave_number_sq, &chain.links, "the wave number k²")?;
-    let g = body(&l.static_load, &chain.links, "the static load")?;
+    let rate = body(&absolute(i, 1), &chain.links, "the absolute rate", scalar)?;
+    let z = body(&l.wave_number_sq, &chain.links, "the wave number k²", scalar)?;
+    let g = body(&l.static_load, &chain.links, "the static load", scalar)?;
     let doc = format!(
         "Link {}: k² = {}, g = {}.",
         i,
         crate::symbolic::unicode(&l.wave_number_sq),
         crate::symbolic::unicode(&l.static_load)
     );
+    let real = scalar.ty();
+    // The link's type, declared once (with the f64 impl).
+    let declaration =
+        (scalar == Scalar::F64).then(|| quote! { #[doc = #doc] #[doc(hidden)] pub struct #ty; });
+    let rounding = scalar.rounding();
     Ok(quote! {
-        #[doc = #doc]
-        #[doc(hidden)]
-        pub struct #ty;
-        impl ::transflex::__private::Rod<#n, f64> for #ty {
-            const LENGTH: f64 = #length;
-            const AXIAL_STIFFNESS: f64 = #stiffness;
-            const WAVE_SPEED: f64 = #speed;
-            const LOSS_FACTOR: f64 = #eta;
-            const BOUNDARY: [[f64; 4]; 2] = [#(#rows),*];
-            const TIP_LOAD: [f64; 2] = [#(#load),*];
+        #declaration
+        #rounding
+        impl ::transflex::__private::Rod<#n, #real> for #ty {
+            const LENGTH: #real = #length;
+            const AXIAL_STIFFNESS: #real = #stiffness;
+            const WAVE_SPEED: #real = #speed;
+            const LOSS_FACTOR: #real = #eta;
+            const BOUNDARY: [[#real; 4]; 2] = [#(#rows),*];
+            const TIP_LOAD: [#real; 2] = [#(#load),*];
             #[inline]
-            fn absolute_rate(__pose: &::transflex::Pose<#n>) -> f64 { #rate }
+            fn absolute_rate(__pose: &::transflex::Pose<#n, #real>) -> #real { #rate }
             #[inline]
-            fn wave_number_sq(__pose: &::transflex::Pose<#n>, __w_sq: f64) -> f64 { #z }
+            fn wave_number_sq(__pose: &::transflex::Pose<#n, #real>, __w_sq: #real) -> #real { #z }
             #[inline]
-            fn static_load(__pose: &::transflex::Pose<#n>) -> f64 { #g }
+            fn static_load(__pose: &::transflex::Pose<#n, #real>) -> #real { #g }
         }
     })
 }
@@ -281,6 +337,7 @@ fn coupled_impl(
     sys: &CoupledSystem,
     links: &[syn::Ident],
     ty: &syn::Ident,
+    scalar: Scalar,
 ) -> Result<TokenStream, EmitError> {
     let n = chain.links.len();
     let nl = Literal::usize_unsuffixed(n);
@@ -307,7 +364,7 @@ fn coupled_impl(
         }
         ranges.push(start..roots.len());
     }
-    let (lets, values) = bodies(&roots, &chain.links)?;
+    let (lets, values) = bodies(&roots, &chain.links, scalar)?;
     let rows = |v: &[TokenStream], width: usize| -> Vec<TokenStream> {
         v.chunks(width).map(|c| quote! { [#(#c),*] }).collect()
     };
@@ -328,20 +385,23 @@ fn coupled_impl(
             f.iter().map(|e| number(e, &chain.links, "a base condition")).collect::<Result<Vec<_>, _>>()?;
         base.push(quote! { [#(#entries),*] });
     }
-    let rod = quote! { ::transflex::__private::Rod<#nl, f64> };
+    let real = scalar.ty();
+    let rod = quote! { ::transflex::__private::Rod<#nl, #real> };
     let first = &links[0];
+    let declaration = (scalar == Scalar::F64).then(|| quote! { #[doc(hidden)] pub struct #ty; });
+    let rounding = scalar.rounding();
     Ok(quote! {
-        #[doc(hidden)]
-        pub struct #ty;
-        impl ::transflex::__private::Coupled<#nl, f64> for #ty {
-            const BASE: [[f64; 2]; #nl] = [#(#base),*];
-            const LENGTH: [f64; #nl] = [#(<#links as #rod>::LENGTH),*];
-            const AXIAL_STIFFNESS: [f64; #nl] = [#(<#links as #rod>::AXIAL_STIFFNESS),*];
-            const WAVE_SPEED: [f64; #nl] = [#(<#links as #rod>::WAVE_SPEED),*];
-            const LOSS_FACTOR: [f64; #nl] = [#(<#links as #rod>::LOSS_FACTOR),*];
+        #declaration
+        #rounding
+        impl ::transflex::__private::Coupled<#nl, #real> for #ty {
+            const BASE: [[#real; 2]; #nl] = [#(#base),*];
+            const LENGTH: [#real; #nl] = [#(<#links as #rod>::LENGTH),*];
+            const AXIAL_STIFFNESS: [#real; #nl] = [#(<#links as #rod>::AXIAL_STIFFNESS),*];
+            const WAVE_SPEED: [#real; #nl] = [#(<#links as #rod>::WAVE_SPEED),*];
+            const LOSS_FACTOR: [#real; #nl] = [#(<#links as #rod>::LOSS_FACTOR),*];
             type FirstLink = #first;
             #[inline]
-            fn coefficients(__pose: &::transflex::Pose<#nl>) -> ::transflex::__private::Coefficients<#nl, f64> {
+            fn coefficients(__pose: &::transflex::Pose<#nl, #real>) -> ::transflex::__private::Coefficients<#nl, #real> {
                 #(#lets)*
                 ::transflex::__private::Coefficients { #(#inits),* }
             }
@@ -357,7 +417,7 @@ fn dispatch(types: &[syn::Ident], n: &Literal, solver: TokenStream, args: TokenS
     let generics: TokenStream = parts.collect();
     let arms = types.iter().enumerate().map(|(k, ty)| {
         let k = Literal::usize_unsuffixed(k);
-        quote! { #k => ::transflex::__private::rod::#function::<#n #generics, #ty>(#args), }
+        quote! { #k => <T as ::transflex::Real>::#function::<#n #generics, #ty>(#args), }
     });
     quote! {
         match link.0 {
@@ -375,12 +435,28 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let attrs = &chain.attrs;
     let types: Vec<syn::Ident> =
         (0..chain.links.len()).map(|k| format_ident!("__{}Link{}", name, k)).collect();
-    let impls =
-        d.links.iter().zip(&types).map(|(l, ty)| link_impl(l, chain, ty)).collect::<Result<Vec<_>, _>>()?;
+    let impls = d
+        .links
+        .iter()
+        .zip(&types)
+        .map(|(l, ty)| link_impl(l, chain, ty, Scalar::F64))
+        .collect::<Result<Vec<_>, _>>()?;
     let chain_ty = format_ident!("__{}Chain", name);
     let name_text = syn::ext::IdentExt::unraw(name).to_string();
     let unknowns = Literal::usize_unsuffixed(3 * chain.links.len());
-    let coupled = coupled_impl(chain, &d.coupled, &types, &chain_ty)?;
+    let coupled = coupled_impl(chain, &d.coupled, &types, &chain_ty, Scalar::F64)?;
+    // The same derivation in f32, where every constant is representable there.
+    let single = {
+        let links = d
+            .links
+            .iter()
+            .zip(&types)
+            .map(|(l, ty)| link_impl(l, chain, ty, Scalar::F32))
+            .collect::<Result<Vec<_>, _>>()?;
+        let coupled = coupled_impl(chain, &d.coupled, &types, &chain_ty, Scalar::F32)?;
+        let all = quote! { #(#links)* #coupled };
+        if representable_in_f32(&all) { all } else { TokenStream::new() }
+    };
     let text = report::text(chain, d);
     let tex = report::latex_report(chain, d);
     let struct_doc = format!("\n\n{}", report::html(chain, d));
@@ -393,22 +469,27 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             quote! { #[doc = #doc] pub const #c: ::transflex::Link = ::transflex::Link(#k); }
         })
     });
-    let pose = quote! { &::transflex::Pose<#n> };
+    let pose = quote! { &::transflex::Pose<#n, T> };
     let result = |t: TokenStream| quote! { ::core::result::Result<#t, ::transflex::Error> };
-    let r_complex = result(quote! { ::transflex::Complex<f64> });
-    let r_f64 = result(quote! { f64 });
+    let r_complex = result(quote! { ::transflex::Complex<T> });
+    let r_real = result(quote! { T });
     let r_usize = result(quote! { usize });
-    let r_frequencies = result(quote! { [f64; M] });
+    let r_frequencies = result(quote! { [T; M] });
+    let r_eigenvalues = result(quote! { [::transflex::Complex<T>; M] });
     let link = quote! { ::transflex::Link };
     let point = quote! { ::transflex::Point };
-    let d_receptance = dispatch(&types, &n, quote! { receptance }, quote! { pose, w });
-    let d_point = dispatch(&types, &n, quote! { point_receptance }, quote! { pose, w, at.s });
-    let d_freq = dispatch(&types, &n, quote! { natural_frequencies, M }, quote! { pose });
-    let d_mode = dispatch(&types, &n, quote! { mode_shape }, quote! { pose, mode, at.s });
-    let d_modes = dispatch(&types, &n, quote! { link_modes, M }, quote! { pose, link });
-    let d_growth = dispatch(&types, &n, quote! { growth_rates }, quote! { pose, out });
-    let d_steady = dispatch(&types, &n, quote! { steady_state }, quote! { pose });
-    let chain_fn = |f: TokenStream| quote! { ::transflex::__private::chain::#f };
+    // Every solver is generic over the scalar of the pose: the chain's and links' derived traits
+    // in that scalar (f32 where the chain's constants fit it).
+    let chain_bound = quote! { where #chain_ty: ::transflex::__private::Coupled<#n, T> };
+    let links_bound = quote! { where #(#types: ::transflex::__private::Rod<#n, T>),* };
+    let d_receptance = dispatch(&types, &n, quote! { rod_receptance }, quote! { pose, w });
+    let d_point = dispatch(&types, &n, quote! { rod_point_receptance }, quote! { pose, w, at.s });
+    let d_freq = dispatch(&types, &n, quote! { rod_natural_frequencies, M }, quote! { pose });
+    let d_mode = dispatch(&types, &n, quote! { rod_mode_shape }, quote! { pose, mode, at.s });
+    let d_modes = dispatch(&types, &n, quote! { rod_modes, M }, quote! { pose, link });
+    let d_growth = dispatch(&types, &n, quote! { rod_growth_rates }, quote! { pose, out });
+    let d_steady = dispatch(&types, &n, quote! { rod_steady_state }, quote! { pose });
+    let solver = |f: TokenStream| quote! { <T as ::transflex::Real>::#f };
     let [receptance, point_receptance, frequencies, eigenvalues, modes, mode_shape, growth, critical, steady] =
         [
             quote! { receptance::<#n, #unknowns, #chain_ty> },
@@ -421,14 +502,20 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             quote! { critical_speed::<#n, #unknowns, #chain_ty> },
             quote! { steady_state::<#n, #unknowns, #chain_ty> },
         ]
-        .map(chain_fn);
+        .map(solver);
+    let [whole_system, spectral_method, by_search] = [
+        quote! { receptance_whole_system::<#n, #unknowns, #chain_ty> },
+        quote! { spectral_method::<#n, #unknowns, M, #chain_ty> },
+        quote! { eigenvalues_by_search::<#n, #unknowns, M, #chain_ty> },
+    ]
+    .map(solver);
     Ok(quote! {
         #(#attrs)*
         #[doc = #struct_doc]
         #[derive(::core::clone::Clone, ::core::marker::Copy, ::core::default::Default, ::core::cmp::PartialEq, ::core::cmp::Eq)]
-        #vis struct #name {
+        #vis struct #name<T = f64> {
             #[doc(hidden)]
-            __private: (),
+            __private: ::core::marker::PhantomData<T>,
         }
 
         // Folded parameter values can be digits of a well-known constant (l = FRAC_PI_2).
@@ -440,9 +527,10 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             const __EQUATIONS_LATEX: &str = #tex;
             #(#impls)*
             #coupled
+            #single
 
             // All of the chain is in its type: it prints as its name.
-            impl ::core::fmt::Debug for #name {
+            impl<T> ::core::fmt::Debug for #name<T> {
                 fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
                     f.write_str(#name_text)
                 }
@@ -458,112 +546,117 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 /// The derived equations of this chain in LaTeX, then its parameter values.
                 pub const EQUATIONS_LATEX: &'static str = ::core::convert::identity(__EQUATIONS_LATEX);
 
-                /// The chain (all of its data is in its type).
+            }
+
+            /// The solvers, in the scalar `T` of the pose and frequency (`f64`, or `f32` for a
+            /// single-precision FPU).
+            impl<T: ::transflex::Real> #name<T> {
+                /// The chain (all of its data is in its type), solved in `T`.
                 pub const fn new() -> Self {
-                    #name { __private: () }
+                    #name { __private: ::core::marker::PhantomData }
                 }
 
                 /// Dynamic flexibility of the coupled chain: the tip's displacement along the last
                 /// link, base motion included, per unit harmonic axial tip force at `w` rad/s, m/N
                 /// (complex: Coriolis coupling and loss factors).
-                pub fn receptance(&self, pose: #pose, w: f64) -> #r_complex {
+                pub fn receptance(&self, pose: #pose, w: T) -> #r_complex #chain_bound {
                     #receptance(pose, w)
                 }
                 /// `receptance` from the whole `3N x 3N` system (the reference of tests and benchmarks).
                 #[doc(hidden)]
-                pub fn __receptance_whole_system(&self, pose: #pose, w: f64) -> #r_complex {
-                    ::transflex::__private::chain::receptance_whole_system::<#n, #unknowns, #chain_ty>(pose, w)
+                pub fn __receptance_whole_system(&self, pose: #pose, w: T) -> #r_complex #chain_bound {
+                    #whole_system(pose, w)
                 }
                 /// How `eigenvalues::<M>` finds the free vibrations at `pose` (diagnostics of tests).
                 #[doc(hidden)]
-                pub fn __spectral_method<const M: usize>(&self, pose: #pose) -> ::core::result::Result<::transflex::__private::chain::SpectralMethod, ::transflex::Error> {
-                    ::transflex::__private::chain::spectral_method::<#n, #unknowns, M, #chain_ty>(pose)
+                pub fn __spectral_method<const M: usize>(&self, pose: #pose) -> ::core::result::Result<::transflex::__private::SpectralMethod, ::transflex::Error> #chain_bound {
+                    #spectral_method(pose)
                 }
                 /// `eigenvalues` by the search of the complex plane alone (the reference of tests).
                 #[doc(hidden)]
-                pub fn __eigenvalues_by_search<const M: usize>(&self, pose: #pose) -> ::core::result::Result<[::transflex::Complex<f64>; M], ::transflex::Error> {
-                    ::transflex::__private::chain::eigenvalues_by_search::<#n, #unknowns, M, #chain_ty>(pose)
+                pub fn __eigenvalues_by_search<const M: usize>(&self, pose: #pose) -> #r_eigenvalues #chain_bound {
+                    #by_search(pose)
                 }
                 /// Coupled chain: displacement of the point `at` along its link's axis, base
                 /// motion included, per unit harmonic axial tip force at `w` rad/s, m/N.
-                pub fn point_receptance(&self, pose: #pose, w: f64, at: #point) -> #r_complex {
+                pub fn point_receptance(&self, pose: #pose, w: T, at: #point) -> #r_complex #chain_bound {
                     #point_receptance(pose, w, at)
                 }
                 /// Coupled chain, undamped, frozen pose: the lowest `M` natural frequencies, rad/s,
                 /// ascending (`M <= transflex::MAX_MODES`, checked when the call is built).
-                pub fn natural_frequencies<const M: usize>(&self, pose: #pose) -> #r_frequencies {
+                pub fn natural_frequencies<const M: usize>(&self, pose: #pose) -> #r_frequencies #chain_bound {
                     #frequencies(pose)
                 }
                 /// Coupled chain, undamped, frozen pose: the lowest `M` eigenvalues `lambda = i w`
                 /// of the oscillatory free vibrations (`Im lambda` the frequency, rad/s, ascending;
                 /// `Re lambda > 0` a growing mode; `M <= transflex::MAX_MODES`).
-                pub fn eigenvalues<const M: usize>(&self, pose: #pose) -> ::core::result::Result<[::transflex::Complex<f64>; M], ::transflex::Error> {
+                pub fn eigenvalues<const M: usize>(&self, pose: #pose) -> #r_eigenvalues #chain_bound {
                     #eigenvalues(pose)
                 }
                 /// Coupled chain, undamped, frozen pose: the lowest `M` free vibrations computed
                 /// once, eigenvalues and mode shapes, to evaluate any mode anywhere
                 /// (`M <= transflex::MAX_MODES`).
-                pub fn modes<const M: usize>(&self, pose: #pose) -> ::core::result::Result<::transflex::Modes<#n, M>, ::transflex::Error> {
+                pub fn modes<const M: usize>(&self, pose: #pose) -> ::core::result::Result<::transflex::Modes<#n, M, T>, ::transflex::Error> #chain_bound {
                     #modes(pose)
                 }
                 /// Coupled chain: mode `mode` (0 = lowest) at the point `at`, normalised as
                 /// `transflex::Modes` says; one eigenvalue search per call (use `modes` to draw a shape).
-                pub fn mode_shape(&self, pose: #pose, mode: usize, at: #point) -> #r_complex {
+                pub fn mode_shape(&self, pose: #pose, mode: usize, at: #point) -> #r_complex #chain_bound {
                     #mode_shape(pose, mode, at)
                 }
                 /// Coupled chain: growth rates (1/s, largest first) of the non-oscillatory modes
                 /// (a free base's drift, diverging modes past a critical speed); writes at most
                 /// `out.len()` and returns how many exist.
-                pub fn growth_rates(&self, pose: #pose, out: &mut [f64]) -> #r_usize {
+                pub fn growth_rates(&self, pose: #pose, out: &mut [T]) -> #r_usize #chain_bound {
                     #growth(pose, out)
                 }
                 /// The rigid rotation rate at the joint angles `angles` (rad; the chain turning as
                 /// one) at which the first elastic mode diverges, rad/s: past it every solver but
                 /// `growth_rates` refuses the pose. (A free base also drifts at any nonzero rate:
                 /// `growth_rates` reports it, `steady_state` refuses it.)
-                pub fn critical_speed(&self, angles: &[f64; #n]) -> #r_f64 {
+                pub fn critical_speed(&self, angles: &[T; #n]) -> #r_real #chain_bound {
                     #critical(angles)
                 }
                 /// Coupled chain: the static deformation and axial force of every link under the
                 /// steady motion (the transportation effect on the static configuration).
-                pub fn steady_state(&self, pose: #pose) -> ::core::result::Result<::transflex::SteadyState<#n>, ::transflex::Error> {
+                pub fn steady_state(&self, pose: #pose) -> ::core::result::Result<::transflex::SteadyState<#n, T>, ::transflex::Error> #chain_bound {
                     #steady(pose)
                 }
 
                 /// Decoupled model: tip displacement of `link` per unit axial force at its tip,
                 /// harmonic at `w` rad/s, the link turning as an independent rod at its absolute rate.
-                pub fn link_receptance(&self, pose: #pose, link: #link, w: f64) -> #r_complex {
+                pub fn link_receptance(&self, pose: #pose, link: #link, w: T) -> #r_complex #links_bound {
                     #d_receptance
                 }
                 /// Decoupled model: displacement at the point `at` per unit axial force at the tip
                 /// of its link.
-                pub fn link_point_receptance(&self, pose: #pose, w: f64, at: #point) -> #r_complex {
+                pub fn link_point_receptance(&self, pose: #pose, w: T, at: #point) -> #r_complex #links_bound {
                     let link = at.link;
                     #d_point
                 }
                 /// Decoupled model: the lowest `M` natural frequencies of `link`, rad/s, ascending
                 /// (`M <= transflex::MAX_MODES`).
-                pub fn link_natural_frequencies<const M: usize>(&self, pose: #pose, link: #link) -> #r_frequencies {
+                pub fn link_natural_frequencies<const M: usize>(&self, pose: #pose, link: #link) -> #r_frequencies #links_bound {
                     #d_freq
                 }
                 /// Decoupled model: the lowest `M` modes of `link`, computed once (`M <=
                 /// transflex::MAX_MODES`): `shape(mode, at)` takes points of that link.
-                pub fn link_modes<const M: usize>(&self, pose: #pose, link: #link) -> ::core::result::Result<::transflex::Modes<1, M>, ::transflex::Error> {
+                pub fn link_modes<const M: usize>(&self, pose: #pose, link: #link) -> ::core::result::Result<::transflex::Modes<1, M, T>, ::transflex::Error> #links_bound {
                     #d_modes
                 }
                 /// Decoupled model: mode `mode` (0 = lowest) of the point's link at the point,
                 /// normalised to a tip value of 1 (which is `max |U|`); one search per call.
-                pub fn link_mode_shape(&self, pose: #pose, mode: usize, at: #point) -> #r_complex {
+                pub fn link_mode_shape(&self, pose: #pose, mode: usize, at: #point) -> #r_complex #links_bound {
                     let link = at.link;
                     #d_mode
                 }
                 /// Decoupled model: growth rates (1/s, largest first) of `link`'s non-oscillatory
                 /// modes; writes at most `out.len()` and returns how many exist.
-                pub fn link_growth_rates(&self, pose: #pose, link: #link, out: &mut [f64]) -> #r_usize {
+                pub fn link_growth_rates(&self, pose: #pose, link: #link, out: &mut [T]) -> #r_usize #links_bound {
                     #d_growth
                 }
                 /// Decoupled model: static deformation of `link` under its steady rotation.
-                pub fn link_steady_state(&self, pose: #pose, link: #link) -> ::core::result::Result<::transflex::LinkSteadyState, ::transflex::Error> {
+                pub fn link_steady_state(&self, pose: #pose, link: #link) -> ::core::result::Result<::transflex::LinkSteadyState<T>, ::transflex::Error> #links_bound {
                     #d_steady
                 }
             }

@@ -15,6 +15,7 @@
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
 use super::Real;
+use super::precision::{SAFE_SQUARE_MAX, SAFE_SQUARE_MIN};
 use crate::Complex;
 
 pub use super::float;
@@ -108,11 +109,11 @@ impl Scalar for Complex<Real> {
 #[inline]
 fn factorial_series<T: Scalar, const TERMS: usize>(x: T, first: u32) -> T {
     let mut coefficients = [0.0; TERMS];
-    let mut c = (1..=first).fold(1.0, |acc, k| acc / Real::from(k));
+    let mut c = (1..=first).fold(1.0, |acc, k| acc / k as Real);
     for (n, slot) in coefficients.iter_mut().enumerate() {
         *slot = c;
         let m = first + 2 * n as u32;
-        c = -c / Real::from((m + 1) * (m + 2));
+        c = -c / ((m + 1) * (m + 2)) as Real;
     }
     coefficients.iter().rev().fold(T::real(0.0), |acc, &c| acc * x + T::real(c))
 }
@@ -130,7 +131,7 @@ fn series<T: Scalar>(x: T, s_over_l: Real) -> (T, T) {
 pub fn csqrt(z: Complex<Real>) -> Complex<Real> {
     let size = z.re.abs().max(z.im.abs());
     // The plain modulus where its squares cannot overflow or underflow.
-    let r = if size > 1e-150 && size < 1e150 {
+    let r = if size > SAFE_SQUARE_MIN && size < SAFE_SQUARE_MAX {
         float::sqrt(z.re * z.re + z.im * z.im)
     } else {
         float::hypot(z.re, z.im)
@@ -205,6 +206,8 @@ pub fn integrals<T: Scalar>(z: T, l: Real, (_, s): (T, T), d_tip: T) -> (T, T, T
     (s * l, d_tip * (1.0 / l), int_d)
 }
 
+// The unit tests check the algorithms at double precision's tolerances.
+double_precision_tests! {
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -236,7 +239,7 @@ mod tests {
             1.0 / 24.0 - x / 720.0 + x * x / 40320.0 - x * x * x / 3628800.0 + x * x * x * x / 479001600.0;
         assert!((factorial_series::<Real, 5>(x, 4) - want).abs() < 1e-17);
         // cos(k s) = C: the 4-term series at x = (k s)^2 = 1e-6 is exact to roundoff.
-        assert!((factorial_series::<Real, 4>(1e-6, 0) - (1e-3f64).cos()).abs() < 1e-16);
+        assert!((factorial_series::<Real, 4>(1e-6, 0) - float::cos(1e-3)).abs() < 1e-16);
     }
 
     #[test]
@@ -256,8 +259,8 @@ mod tests {
     fn sinh_cosh_from_one_exponential_match_the_library() {
         for &x in &[-40.0, -3.0, -0.7, -0.5, -0.49, -1e-3, -1e-12, 0.0, 1e-12, 1e-3, 0.3, 0.5, 2.0, 30.0] {
             let (s, c) = float::sinh_cosh(x);
-            let (ws, wc) = (libm::sinh(x), libm::cosh(x));
-            assert!((s - ws).abs() <= 4e-16 * ws.abs() && (c - wc).abs() <= 4e-16 * wc, "{x}: {s} {c}");
+            let (ws, wc) = (x.sinh(), x.cosh());
+            assert!((s - ws).abs() <= 2.0 * Real::EPSILON * ws.abs() && (c - wc).abs() <= 2.0 * Real::EPSILON * wc, "{x}: {s} {c}");
         }
     }
 
@@ -332,4 +335,5 @@ mod tests {
         let w = c * c + z * s * s * (l * l);
         assert!((w - Complex::new(1.0, 0.0)).magnitude() < 1e-12);
     }
+}
 }

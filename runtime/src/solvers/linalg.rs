@@ -5,8 +5,7 @@ use super::Real;
 use super::basis::Scalar;
 use crate::Complex;
 
-/// Relative pivot below which a boundary system counts as singular (the response is unbounded).
-pub const SINGULAR_PIVOT: Real = 1e-13;
+pub use super::precision::SINGULAR_PIVOT;
 
 /// Solves `m x = b`: Cramer's rule for `D = 2`, otherwise Gaussian elimination with partial
 /// pivoting after scaling each row to unit max-norm.
@@ -51,7 +50,7 @@ fn eliminate<T: Scalar, const D: usize>(m: [[T; D]; D], b: [T; D], singular: Rea
     }
     // Gaussian elimination with partial pivoting (by the 1-norm of the entries), the pivots
     // kept for the singularity test, then back substitution: no allocation, no panic.
-    let (mut lo, mut hi) = (Real::INFINITY, 0.0_f64);
+    let (mut lo, mut hi) = (Real::INFINITY, 0.0 as Real);
     for j in 0..D {
         let p =
             (j..D).fold(
@@ -139,7 +138,7 @@ pub fn determinant<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Complex<Re
 /// or not finite.
 pub fn negative_eigenvalues<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Option<usize> {
     // Bunch-Parlett's threshold (1 + sqrt 17) / 8 bounds the element growth.
-    const ALPHA: Real = 0.640_388_203_202_208;
+    const ALPHA: Real = 0.640_388_2;
     let mut negatives = 0;
     let mut j = 0;
     while j < D {
@@ -214,6 +213,8 @@ fn swap_symmetric<const D: usize>(a: &mut [[Complex<Real>; D]; D], i: usize, k: 
     }
 }
 
+// The unit tests check the algorithms at double precision's tolerances.
+double_precision_tests! {
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -286,4 +287,5 @@ mod tests {
         }
         assert!(solve([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 1.0, 1.0]], [1.0, 0.0, 0.0]).is_none());
     }
+}
 }

@@ -11,15 +11,14 @@ use super::Real;
 use super::basis::{SERIES_LIMIT, Scalar, cubic, end_values, float, particular};
 use super::linalg::{SINGULAR_PIVOT, det2, solve};
 use super::modes::normalise;
+use super::precision::SCREEN_MARGIN;
 use super::spectrum::{FULL_PRECISION, first_past, nth_eigenvalue};
 use super::types::{LinkField, LinkSteadyState, Modes, Pose, Rod};
 use crate::MAX_MODES;
 use crate::error::{OVERFLOW, check_frequency, finite};
 use crate::{Complex, Error, Link};
 
-/// Relative size, against the first clamped eigenvalue `(pi c / l)^2`, below which an eigenvalue
-/// `lambda = w^2` counts as non-oscillatory (zero frequency, a drift or neutral mode).
-pub const NEUTRAL_EIGENVALUE: Real = 1e-12;
+pub use super::precision::NEUTRAL_EIGENVALUE;
 
 /// Whether a boundary functional leaves the end's displacement free (a force condition, as at a
 /// free base or the loaded tip) rather than prescribing it: its coefficient on the displacement
@@ -81,7 +80,7 @@ const fn base_fixes<const N: usize, R: Rod<N>>() -> Option<usize> {
 
 /// `s` checked against the rod's length.
 fn check_position<const N: usize, R: Rod<N>>(s: Real) -> Result<Real, Error> {
-    Link(0).at(s).check(&[R::LENGTH]).map(|(_, s)| s)
+    Link(0).at(crate::Real::to_f64(s)).check(&[R::LENGTH]).map(|(_, s)| s)
 }
 
 /// `U(s)` of the forced response to a unit tip force, in `T` (real when undamped).
@@ -181,7 +180,7 @@ fn response<const N: usize, R: Rod<N>>(pose: &Pose<N>, w: Real, s: Real) -> Resu
     if s == R::LENGTH
         && let Some(u) = tip_closed_form::<N, R>(z)
     {
-        return u.map(|u| Complex::new(u, 0.0)).ok_or(Error::AtResonance { w });
+        return u.map(|u| Complex::new(u, 0.0)).ok_or(Error::AtResonance { w: crate::Real::to_f64(w) });
     }
     let u = if R::LOSS_FACTOR == 0.0 {
         forced_response::<N, R, Real>(z, 1.0, s).map(|u| Complex::new(u, 0.0))
@@ -189,7 +188,7 @@ fn response<const N: usize, R: Rod<N>>(pose: &Pose<N>, w: Real, s: Real) -> Resu
         let modulus = Complex::new(1.0, R::LOSS_FACTOR);
         forced_response::<N, R, Complex<Real>>(Complex::new(z, 0.0) / modulus, modulus, s)
     };
-    u.ok_or(Error::AtResonance { w })
+    u.ok_or(Error::AtResonance { w: crate::Real::to_f64(w) })
 }
 
 /// Tip displacement per unit harmonic axial tip force at `w` (dynamic flexibility), m/N.
@@ -280,7 +279,7 @@ pub(crate) fn check_stable<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<
     // Below `k l = pi / 2` at `w = 0` no end condition lets a mode diverge (the lowest is the
     // fixed-free rod's): no trigonometry on the poses a machine runs at.
     let kl_sq = R::wave_number_sq(pose, 0.0) * R::LENGTH * R::LENGTH;
-    if kl_sq < 0.25 * PI * PI * (1.0 - 1e-9) || diverging::<N, R>(pose) == 0 {
+    if kl_sq < 0.25 * PI * PI * (1.0 - SCREEN_MARGIN) || diverging::<N, R>(pose) == 0 {
         return Ok(());
     }
     Err(past_critical::<N, R>(pose)?)
@@ -289,8 +288,8 @@ pub(crate) fn check_stable<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<
 /// The refusal of a pose past the critical speed: the link's rate and the speed itself.
 fn past_critical<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<Error, Error> {
     Ok(Error::PastCriticalSpeed {
-        rate: R::absolute_rate(pose).abs(),
-        critical: divergence_speed::<N, R>(&pose.angles)?,
+        rate: crate::Real::to_f64(R::absolute_rate(pose).abs()),
+        critical: crate::Real::to_f64(divergence_speed::<N, R>(&pose.angles)?),
     })
 }
 
@@ -429,7 +428,7 @@ pub fn steady_state<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<LinkSte
     let g = R::static_load(pose);
     let l = R::LENGTH;
     if free_ends::<N, R>() == (true, true) && (z != 0.0 || g != 0.0) {
-        return Err(Error::FreeBaseDrift { link: 0, rate: R::absolute_rate(pose) });
+        return Err(Error::FreeBaseDrift { link: 0, rate: crate::Real::to_f64(R::absolute_rate(pose)) });
     }
     check_stable::<N, R>(pose)?;
     // End values of the particular part -g E(s): E(0) = E'(0) = 0, E'(l) = D(l).

@@ -16,6 +16,7 @@ use super::consts::PI;
 
 use super::Real;
 use super::basis::{Scalar, float};
+use super::precision::{CLUSTER, CONVERGED, NEWTON_STEP, SECANT_START};
 use crate::{Complex, Error};
 
 /// The relative width of a bracket refined to the last bit.
@@ -289,7 +290,7 @@ fn winding(
         let mut fa = f(a);
         while t < length {
             // The step allowed at both ends of the next segment, and at least `least` per edge.
-            let h0 = step(a).min(length / Real::from(least));
+            let h0 = step(a).min(length / least as Real);
             let h = h0.min(step(p + (q - p) * ((t + h0) / length).min(1.0)));
             t = (t + h).min(length);
             let b = if t >= length { q } else { p + (q - p) * (t / length) };
@@ -329,7 +330,7 @@ pub fn secant(
     start: Complex<Real>,
     scale: Real,
 ) -> Option<Complex<Real>> {
-    let (mut w0, mut w1) = (start, start + Complex::new(1e-7 * scale, 0.0));
+    let (mut w0, mut w1) = (start, start + Complex::new(SECANT_START * scale, 0.0));
     let (mut f0, mut f1) = (f(w0), f(w1));
     for _ in 0..40 {
         if Scalar::magnitude(f1) == 0.0 {
@@ -342,7 +343,7 @@ pub fn secant(
         let dw = f1 / slope;
         (w0, f0) = (w1, f1);
         w1 -= dw;
-        if Scalar::magnitude(dw) <= 1e-14 * scale {
+        if Scalar::magnitude(dw) <= CONVERGED * scale {
             return Some(w1);
         }
         f1 = f(w1);
@@ -370,7 +371,7 @@ fn newton(
         }
         let dw = fw / slope;
         w -= dw;
-        if Scalar::magnitude(dw) <= 1e-14 * scale {
+        if Scalar::magnitude(dw) <= CONVERGED * scale {
             return Some(w);
         }
     }
@@ -388,7 +389,7 @@ pub fn zeros_in(
     out: &mut [Complex<Real>],
 ) -> Result<usize, Error> {
     let scale = (re.1 - re.0).abs().max((im.1 - im.0).abs());
-    let tiny = 1e-10 * scale;
+    let tiny = CLUSTER * scale;
     // A rectangle whose edge passes through a zero is enlarged a little and tried again.
     let mut whole = Rect { re, im };
     let mut total = None;
@@ -421,7 +422,7 @@ pub fn zeros_in(
         }
         if n == 1 {
             let c = r.center();
-            let step = 1e-7 * r.size().max(1e-3 * Scalar::magnitude(c)).max(tiny);
+            let step = NEWTON_STEP * r.size().max(1e-3 * Scalar::magnitude(c)).max(tiny);
             if let Some(w) = newton(f, c, step, scale)
                 && r.contains(w)
             {
@@ -461,6 +462,8 @@ pub fn zeros_in(
     Ok(found)
 }
 
+// The unit tests check the algorithms at double precision's tolerances.
+double_precision_tests! {
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -471,9 +474,9 @@ mod tests {
         let shift = 3.0;
         let count = |lam: Real| {
             let z = lam + shift;
-            if z <= 0.0 { 0 } else { libm::floor(libm::sqrt(z) / PI + 0.5) as usize }
+            if z <= 0.0 { 0 } else { float::floor(float::sqrt(z) / PI + 0.5) as usize }
         };
-        let characteristic = |lam: Real| libm::cos(libm::sqrt((lam + shift).max(0.0)));
+        let characteristic = |lam: Real| float::cos(float::sqrt((lam + shift).max(0.0)));
         for n in 0..20 {
             let exact = ((2 * n + 1) as Real * PI / 2.0).powi(2) - shift;
             let got = nth_eigenvalue(count, characteristic, n, -10.0, 1.0, FULL_PRECISION).unwrap();
@@ -486,7 +489,7 @@ mod tests {
         // sin(pi w) has the zeros 1, 2, 3 in (0.5, 3.5) x (-1, 1).
         let f = |w: Complex<Real>| {
             let (x, y) = (PI * w.re, PI * w.im);
-            Complex::new(libm::sin(x) * libm::cosh(y), libm::cos(x) * libm::sinh(y))
+            Complex::new(float::sin(x) * float::cosh(y), float::cos(x) * float::sinh(y))
         };
         let step = |_: Complex<Real>| 0.1;
         let divided =
@@ -525,4 +528,5 @@ mod tests {
             assert!(Scalar::magnitude(g - w) < 1e-8, "{g} vs {w}");
         }
     }
+}
 }

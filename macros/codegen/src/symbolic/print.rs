@@ -336,10 +336,11 @@ pub fn latex(e: &Expr) -> String {
     render(&Latex, e)
 }
 
-/// Emits Rust `f64` code for expressions, computing every shared subexpression and every
+/// Emits Rust code in `f64` or `f32` for expressions, computing every shared subexpression and every
 /// `sin`/`cos` once, in `let __tN` bindings.
 pub struct RustEmitter<'a> {
     private: TokenStream,
+    scalar: TokenStream,
     leaf: &'a dyn Fn(&Sym) -> TokenStream,
     uses: BTreeMap<Expr, usize>,
     bound: BTreeMap<Expr, Ident>,
@@ -347,9 +348,10 @@ pub struct RustEmitter<'a> {
 }
 
 impl<'a> RustEmitter<'a> {
-    /// `private` is the path of the runtime's float functions; `leaf` spells each symbol.
-    pub fn new(private: TokenStream, leaf: &'a dyn Fn(&Sym) -> TokenStream) -> Self {
-        RustEmitter { private, leaf, uses: BTreeMap::new(), bound: BTreeMap::new(), lets: Vec::new() }
+    /// `private` is the path of the runtime's float functions, `scalar` the float type the code
+    /// computes in; `leaf` spells each symbol.
+    pub fn new(private: TokenStream, scalar: TokenStream, leaf: &'a dyn Fn(&Sym) -> TokenStream) -> Self {
+        RustEmitter { private, scalar, leaf, uses: BTreeMap::new(), bound: BTreeMap::new(), lets: Vec::new() }
     }
 
     fn count(&mut self, e: &Expr) {
@@ -373,7 +375,8 @@ impl<'a> RustEmitter<'a> {
 
     fn bind(&mut self, e: &Expr, tokens: TokenStream) -> TokenStream {
         let name = format_ident!("__t{}", self.lets.len(), span = Span::call_site());
-        self.lets.push(quote! { let #name: f64 = #tokens; });
+        let scalar = &self.scalar;
+        self.lets.push(quote! { let #name: #scalar = #tokens; });
         self.bound.insert(e.clone(), name.clone());
         quote! { #name }
     }
@@ -500,7 +503,7 @@ mod tests {
             _ => quote! { unreachable },
         };
         let x = e("sin(a + b) * c + sin(a + b) * (a + b)^2");
-        let (lets, values) = RustEmitter::new(quote! { rt }, &leaf).emit(&[x]);
+        let (lets, values) = RustEmitter::new(quote! { rt }, quote! { f64 }, &leaf).emit(&[x]);
         let code = quote! { #(#lets)* #(#values)* }.to_string();
         assert_eq!(code.matches("rt :: sin").count(), 1, "{code}");
         assert_eq!(code.matches("(a + b)").count(), 1, "{code}");

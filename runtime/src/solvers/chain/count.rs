@@ -75,8 +75,8 @@ fn count_near<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>, w: Real, sca
         return c;
     }
     let unit = w.abs().max(scale);
-    let mut offset = 1e-12 * unit;
-    while offset <= 1e-7 * unit {
+    let mut offset = COUNT_NUDGE * unit;
+    while offset <= COUNT_REACH * unit {
         for x in [w + offset, w - offset] {
             if let Some(c) = count_below::<N, Ch>(co, x) {
                 return c;
@@ -119,7 +119,7 @@ pub(super) fn characteristic<const N: usize, const D: usize, Ch: Coupled<N>>(
 ) -> Complex<Real> {
     let p = parts::<N, Ch>(co, w, false);
     let r = reduce::<N, Ch>(&p);
-    if r.conditioning.is_nan() || r.conditioning <= 1e-4 {
+    if r.conditioning.is_nan() || r.conditioning <= REDUCED_CONDITIONING {
         return determinant::<N, D, Ch>(co, w);
     }
     // The whole system's blocks are `[[B0_k, B1_k / l_k], [-C_k, -S_k]]`: each is minus
@@ -146,7 +146,7 @@ pub(super) fn counted_frequencies<const N: usize, const D: usize, Ch: Coupled<N>
     for (n, slot) in out.iter_mut().enumerate() {
         let w = nth_eigenvalue(count, real, n, lo, scale, tolerance)?;
         *slot = w;
-        lo = w * (1.0 - 1e-9);
+        lo = w * (1.0 - NEXT_BELOW);
     }
     Ok(())
 }

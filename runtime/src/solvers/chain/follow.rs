@@ -33,7 +33,7 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     // One zero beyond the wanted ones places the certificate's right edge.
     let mut start = [0.0; MAX_ZEROS];
     // Starts need not be exact: the secant method refines them at the pose.
-    counted_frequencies::<N, D, Ch>(&reference, start.get_mut(..=wanted)?, 1e-6).ok()?;
+    counted_frequencies::<N, D, Ch>(&reference, start.get_mut(..=wanted)?, START_TOLERANCE).ok()?;
 
     // Followed along the path that turns the relative rates and accelerations on, in one step
     // and, where that lands two starts on one zero (a large perturbation), in more.
@@ -77,7 +77,7 @@ fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     let found = zeros.get_mut(..=wanted)?;
     sort_by(found, |a, b| a.re < b.re);
     // Distinct: two starts that converged to one zero leave another unfound.
-    let resolution = 1e-9 * scale;
+    let resolution = RESOLUTION * scale;
     for i in 1..found.len() {
         if Scalar::magnitude(found[i] - found[i - 1]) <= resolution {
             return None;
@@ -85,7 +85,7 @@ fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     }
     let (&last, &next) = (found.get(wanted.checked_sub(1)?)?, found.get(wanted)?);
     let gap = next.re - last.re;
-    let height = found.iter().fold(0.0f64, |h, z| h.max(z.im.abs()));
+    let height = found.iter().fold(0.0, |h: Real, z| h.max(z.im.abs()));
     let bound = imaginary_bound(pose, scale).max(height);
     let b = (1.5 * scale).max(2.0 * bound);
     if gap <= resolution {

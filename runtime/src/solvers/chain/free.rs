@@ -27,10 +27,6 @@ pub(super) fn imaginary_bound<const N: usize>(pose: &Pose<N>, scale: Real) -> Re
 /// horizontal edges of the complex search.
 pub(super) const EDGE_CLEARANCE: Real = 0.02;
 
-/// The complex search keeps this fraction of the spectral scale off the imaginary axis, where
-/// the non-oscillatory modes lie ([`growth_rates`] finds those).
-pub(super) const AXIS_MARGIN: Real = 1e-7;
-
 /// The oscillatory free vibrations: every zero of the undamped determinant with
 /// `delta <= Re w <= reach`, `|Im w| <= bound`, multiplicities repeated, into `out` sorted by
 /// `Re w`; `reach` is sized so that between `wanted` and `out.len()` zeros are inside (doubled
@@ -74,17 +70,7 @@ pub(super) fn free_vibrations<const N: usize, const D: usize, Ch: Coupled<N>>(
 /// region holds beyond the wanted ones.
 pub(super) const MAX_ZEROS: usize = MAX_MODES + 8;
 
-/// How the free vibrations of a pose were found.
-#[doc(hidden)]
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SpectralMethod {
-    /// Counted on the real axis (a conservative pose).
-    Counted,
-    /// Followed from the conservative pose in this many steps, and certified.
-    Followed(usize),
-    /// The certificate failed: searched in the complex plane.
-    Searched,
-}
+pub use crate::results::SpectralMethod;
 
 /// The lowest `wanted` oscillatory zeros `w` of the undamped determinant, ascending in `Re w`:
 /// counted on the real axis at a conservative pose ([`counted_frequencies`]), otherwise followed
@@ -205,10 +191,10 @@ pub fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N>>(
     };
     // w = 0 is a zero of the determinant only for the drift of a free base at rest.
     let probe = det(1e-3 * scale).abs();
-    if det(0.0).abs() <= 1e-9 * probe {
+    if det(0.0).abs() <= ZERO_DRIFT * probe {
         push(0.0, &mut count);
     }
-    let (mut lo, mut f_lo) = (1e-6 * scale, det(1e-6 * scale));
+    let (mut lo, mut f_lo) = (GROWTH_FLOOR * scale, det(GROWTH_FLOOR * scale));
     for i in 1..=SCAN {
         let hi = bound * i as Real / SCAN as Real;
         if hi <= lo {
@@ -244,7 +230,7 @@ pub(super) fn mode_fields<const N: usize, const D: usize, Ch: Coupled<N>>(
     w: Complex<Real>,
 ) -> Result<[LinkField; N], Error> {
     let scale = spectral_scale::<N, Ch>(co);
-    for shift in [1e-11, 1e-9, 1e-7] {
+    for shift in MODE_SHIFTS {
         let at = w + Complex::new(1.0, 0.5) * (shift * (Scalar::magnitude(w) + 1e-2 * scale));
         let sys = assemble::<N, D, Ch>(co, at, false);
         if let Some(x) = linalg::solve_near_singular(sys.m, [Complex::new(1.0, 0.0); D]) {

@@ -37,6 +37,10 @@ use super::Real;
 use super::basis::{Scalar, cubic, float, integrals, particular};
 use super::linalg::{self, negative_eigenvalues, solve};
 use super::modes::normalise;
+use super::precision::{
+    AXIS_MARGIN, COUNT_NUDGE, COUNT_REACH, GROWTH_FLOOR, MODE_SHIFTS, NEAR_ZERO, NEXT_BELOW,
+    REDUCED_CONDITIONING, RESOLUTION, START_TOLERANCE, ZERO_DRIFT,
+};
 use super::rod::{self, end_is_free};
 use super::spectrum::{
     FULL_PRECISION, bisect_sign_change, first_past, nth_eigenvalue, secant, sort_by, zeros_in, zeros_inside,

@@ -14,7 +14,7 @@ use super::*;
 /// its elastic modes diverge no earlier than the pinned chain's.
 pub(super) fn divergence_bound<const N: usize, Ch: Coupled<N>>() -> Real {
     let total: Real = Ch::LENGTH.iter().sum();
-    let stiffest_softening = (0..N).fold((Real::INFINITY, 0.0f64), |(ea, rho_a), k| {
+    let stiffest_softening = (0..N).fold((Real::INFINITY, 0.0 as Real), |(ea, rho_a), k| {
         let c = Ch::WAVE_SPEED[k];
         (ea.min(Ch::AXIAL_STIFFNESS[k]), rho_a.max(Ch::AXIAL_STIFFNESS[k] / (c * c)))
     });
@@ -86,16 +86,10 @@ pub(super) fn check_stable<const N: usize, const D: usize, Ch: Coupled<N>>(
 /// critical speed at the pose's angles.
 pub(super) fn past_critical<const N: usize, const D: usize, Ch: Coupled<N>>(pose: &Pose<N>) -> Error {
     Error::PastCriticalSpeed {
-        rate: largest(absolute(&pose.rates)),
-        critical: divergence_speed::<N, D, Ch>(&pose.angles).unwrap_or(Real::NAN),
+        rate: crate::Real::to_f64(largest(absolute(&pose.rates))),
+        critical: divergence_speed::<N, D, Ch>(&pose.angles).map_or(f64::NAN, crate::Real::to_f64),
     }
 }
-
-/// A free vibration this close to `w = 0`, as a fraction of the spectral scale, counts as
-/// having reached zero: the pose is at the critical speed (to about `1e-10` of it in rate). The
-/// complex search, which keeps `AXIS_MARGIN` (a hundredth of this) off the axis, does not
-/// resolve zeros so close to its edge.
-pub(super) const NEAR_ZERO: Real = 1e-5;
 
 /// Whether a free vibration lies within [`NEAR_ZERO`] of the spectral scale from `w = 0`.
 pub(super) fn near_zero_frequency<const N: usize, const D: usize, Ch: Coupled<N>>(

@@ -22,7 +22,7 @@ pub fn steady_state<const N: usize, const D: usize, Ch: Coupled<N>>(
         // The outer links' centrifugal and tangential inertia pushes the base along its guide.
         let (rates, accelerations) = (absolute(&pose.rates), absolute(&pose.accelerations));
         if let Some(link) = (0..N).find(|&k| rates[k] != 0.0 || accelerations[k] != 0.0) {
-            return Err(Error::FreeBaseDrift { link, rate: rates[link] });
+            return Err(Error::FreeBaseDrift { link, rate: crate::Real::to_f64(rates[link]) });
         }
     }
     let co = Ch::coefficients(pose);

@@ -203,7 +203,7 @@ pub(super) fn reduce<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Reduced<N>
 /// resonance of the chain.
 pub(super) fn solve_reduced<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Option<Option<Fields<N>>> {
     let r = reduce::<N, Ch>(p);
-    if r.conditioning.is_nan() || r.conditioning <= 1e-4 {
+    if r.conditioning.is_nan() || r.conditioning <= REDUCED_CONDITIONING {
         return None;
     }
     let zero = Complex::new(0.0, 0.0);
@@ -255,10 +255,10 @@ pub(super) fn forced<const N: usize, const D: usize, Ch: Coupled<N>>(
         finite(z.re, OVERFLOW)?;
     }
     if let Some(fields) = if reduce { solve_reduced::<N, Ch>(&p) } else { None } {
-        return Ok((fields.ok_or(Error::AtResonance { w })?, co));
+        return Ok((fields.ok_or(Error::AtResonance { w: crate::Real::to_f64(w) })?, co));
     }
     let sys = assemble::<N, D, Ch>(&co, Complex::new(w, 0.0), true);
-    let x = solve(sys.m, sys.rhs).ok_or(Error::AtResonance { w })?;
+    let x = solve(sys.m, sys.rhs).ok_or(Error::AtResonance { w: crate::Real::to_f64(w) })?;
     Ok((Fields::from_solution(&sys, &x), co))
 }
 
