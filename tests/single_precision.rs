@@ -1,0 +1,167 @@
+//! The solvers in `f32` against the same solvers in `f64` on random chains and poses: what a
+//! single-precision FPU gets. Natural frequencies to 1e-5 relative; the receptance to 1e-4
+//! relative wherever the frequency is at least 10 % from a natural frequency and the response
+//! at least 3 % of the static one (away from an antiresonance, where the receptance passes
+//! through zero and any rounding is large against it), to 3e-4 from 1 % and 1 % on; closer, the
+//! error grows as 1 / distance: measured and printed. Steady states to 1e-4.
+
+#[path = "support/rng.rs"]
+mod rng;
+
+use transflex::{Complex, Pose};
+
+macro_rules! chains {
+    ($($name:ident: $base:ident [$(($e:expr, $rho:expr, $a:expr, $l:expr, $eta:expr)),+]),+ $(,)?) => {
+        $(transflex::chain! {
+            pub struct $name {
+                base: $base,
+                $(link(E = $e, rho = $rho, A = $a, l = $l, eta = $eta),)+
+            }
+        })+
+    };
+}
+
+chains! {
+    Fixed1: fixed [(70e9, 2700.0, 1e-4, 0.9, 0.0)],
+    Free1: free [(210e9, 7850.0, 4e-5, 0.7, 0.0)],
+    Fixed2: fixed [(70e9, 2700.0, 1e-4, 1.0, 0.0), (70e9, 2700.0, 1e-4, 0.6, 0.002)],
+    Free2: free [(110e9, 4430.0, 8e-5, 0.5, 0.0), (135e9, 1600.0, 3e-5, 0.4, 0.0)],
+    Fixed3: fixed [(70e9, 2700.0, 1e-4, 0.7, 0.0), (210e9, 7850.0, 2e-4, 0.5, 0.0), (70e9, 2700.0, 5e-5, 0.4, 0.01)],
+    Free3: free [(135e9, 1600.0, 1e-4, 0.6, 0.0), (70e9, 2700.0, 6e-5, 0.45, 0.0), (210e9, 7850.0, 2e-5, 0.3, 0.0)],
+    Fixed6: fixed [(70e9, 2700.0, 1e-4, 0.5, 0.0), (70e9, 2700.0, 9e-5, 0.45, 0.0), (70e9, 2700.0, 8e-5, 0.4, 0.0),
+        (70e9, 2700.0, 7e-5, 0.35, 0.0), (210e9, 7850.0, 3e-5, 0.3, 0.0), (210e9, 7850.0, 2e-5, 0.25, 0.0)],
+}
+
+const MODES: usize = 6;
+const POSES_PER_CHAIN: usize = 40;
+
+/// The worst relative differences seen, and what they were measured on.
+#[derive(Default)]
+struct Worst {
+    frequency: f64,
+    frequencies: usize,
+    /// Receptance, by the distance of `w` from the nearest natural frequency (relative): at
+    /// least 1e-1, 1e-2, 1e-3.
+    receptance: [f64; 3],
+    receptances: [usize; 3],
+    /// Receptance at least 10 % from a natural frequency and 3 % of the static response.
+    documented: f64,
+    /// Receptance where it is below 1 % of the static one.
+    at_antiresonance: f64,
+    steady: f64,
+}
+
+fn relative(a: Complex<f64>, b: Complex<f32>) -> f64 {
+    (a - Complex::new(f64::from(b.re), f64::from(b.im))).norm() / a.norm()
+}
+
+fn to_f32<const N: usize>(p: &Pose<N>) -> Pose<N, f32> {
+    Pose::new(p.angles.map(|x| x as f32), p.rates.map(|x| x as f32))
+        .with_accelerations(p.accelerations.map(|x| x as f32))
+}
+
+macro_rules! check_chain {
+    ($chain:ident, $n:literal, $rng:expr, $worst:expr) => {{
+        for case in 0..POSES_PER_CHAIN {
+            let angles: [f64; $n] = core::array::from_fn(|_| $rng.range(-3.1, 3.1));
+            let critical = $chain::new().critical_speed(&angles).unwrap();
+            let mut rates = [0.0; $n];
+            if case % 4 >= 1 {
+                rates[0] = $rng.range(-0.5, 0.5) * critical;
+            }
+            if case % 4 >= 2 {
+                for r in rates.iter_mut().skip(1) {
+                    *r = $rng.range(-0.1, 0.1) * critical;
+                }
+            }
+            let mut pose = Pose::new(angles, rates);
+            if case % 4 == 3 {
+                pose = pose.with_accelerations(core::array::from_fn(|_| {
+                    $rng.range(-0.01, 0.01) * critical * critical
+                }));
+            }
+            // Poses whose angles round to f32 make the same chain in both precisions.
+            let single = to_f32(&pose);
+            let pose = Pose::new(single.angles.map(f64::from), single.rates.map(f64::from))
+                .with_accelerations(single.accelerations.map(f64::from));
+            let want: [Complex<f64>; MODES] = $chain::new().eigenvalues(&pose).unwrap();
+            let got: [Complex<f32>; MODES] = $chain::new().eigenvalues(&single).unwrap();
+            for (w, g) in want.iter().zip(&got) {
+                let e = relative(*w, *g);
+                assert!(e < 1e-5, "{} at {pose:?}: eigenvalue {w} vs {g} (f32)", stringify!($chain));
+                $worst.frequency = $worst.frequency.max(e);
+                $worst.frequencies += 1;
+            }
+            let Ok(static_response) = $chain::new().receptance(&pose, 0.0) else { continue };
+            for _ in 0..8 {
+                let w = $rng.range(0.05, 1.2) * want[MODES - 1].im;
+                let distance = want.iter().map(|l| (w - l.im).abs() / l.im).fold(f64::INFINITY, f64::min);
+                let (Ok(a), Ok(b)) =
+                    ($chain::new().receptance(&pose, w), $chain::new().receptance(&single, w as f32))
+                else {
+                    continue;
+                };
+                let e = relative(a, b);
+                if a.norm() < 1e-2 * static_response.norm() {
+                    $worst.at_antiresonance = $worst.at_antiresonance.max(e);
+                    continue;
+                }
+                for (k, bound) in [1e-1, 1e-2, 1e-3].into_iter().enumerate() {
+                    if distance >= bound {
+                        $worst.receptance[k] = $worst.receptance[k].max(e);
+                        $worst.receptances[k] += 1;
+                    }
+                }
+                let ratio = a.norm() / static_response.norm();
+                if distance >= 0.1 && ratio >= 0.03 {
+                    $worst.documented = $worst.documented.max(e);
+                    assert!(
+                        e < 1e-4,
+                        "{} at {pose:?}, w = {w} ({distance:.1e} off): {a} vs {b}",
+                        stringify!($chain)
+                    );
+                }
+                if distance >= 1e-2 {
+                    assert!(
+                        e < 3e-4,
+                        "{} at {pose:?}, w = {w} ({distance:.1e} off): {a} vs {b}",
+                        stringify!($chain)
+                    );
+                }
+            }
+            if let (Ok(a), Ok(b)) = ($chain::new().steady_state(&pose), $chain::new().steady_state(&single)) {
+                for (x, y) in a.root_forces().iter().zip(b.root_forces()) {
+                    let e = (x - f64::from(y)).abs() / x.abs().max(1e-300);
+                    assert!(e < 1e-4, "{}: root force {x} vs {y}", stringify!($chain));
+                    $worst.steady = $worst.steady.max(e);
+                }
+            }
+        }
+    }};
+}
+
+#[test]
+fn single_precision_agrees_with_double_as_documented() {
+    let mut rng = rng::Rng(32);
+    let rng = &mut rng;
+    let mut worst = Worst::default();
+    check_chain!(Fixed1, 1, rng, worst);
+    check_chain!(Free1, 1, rng, worst);
+    check_chain!(Fixed2, 2, rng, worst);
+    check_chain!(Free2, 2, rng, worst);
+    check_chain!(Fixed3, 3, rng, worst);
+    check_chain!(Free3, 3, rng, worst);
+    check_chain!(Fixed6, 6, rng, worst);
+    eprintln!(
+        "f32 vs f64: {} eigenvalues, worst {:.1e}; receptance {:.1e} at >= 10 % and >= 3 % of static; worst {:.1e} / {:.1e} / {:.1e} at >= 10 % / 1 % / 0.1 % from a natural frequency ({:?} values), {:.1e} below 1 % of the static response; steady root forces worst {:.1e}",
+        worst.frequencies,
+        worst.frequency,
+        worst.documented,
+        worst.receptance[0],
+        worst.receptance[1],
+        worst.receptance[2],
+        worst.receptances,
+        worst.at_antiresonance,
+        worst.steady
+    );
+}
