@@ -216,7 +216,7 @@ fn past_the_critical_speed_the_first_mode_becomes_a_growth_rate() {
 
 #[test]
 fn the_free_rods_drift_mode_grows_at_the_rotation_rate() {
-    let mut rates = [0.0_f64; 2];
+    let mut rates = [0.0; 2];
     for omega in [10.0, 25.0, 100.0, 4000.0] {
         assert_eq!(FreeRod::new().growth_rates(&Pose::new([0.0], [omega]), &mut rates), Ok(1));
         assert!((rates[0] - omega).abs() / omega < 1e-7, "{} vs {omega}", rates[0]);

@@ -134,7 +134,7 @@ fn a_right_angle_elbow_at_rest_is_a_tip_mass_rod_and_a_fixed_free_rod() {
 #[test]
 fn the_free_chains_drift_and_its_relative_rate_make_complex_eigenvalues() {
     // A free base under two collinear links turning rigidly: a free-free rod of 1 m drifting at Omega.
-    let mut rates = [0.0_f64; 4];
+    let mut rates = [0.0; 4];
     let pose = Pose::rigid([0.0, 0.0], 50.0);
     assert_eq!(FreePair::new().growth_rates(&pose, &mut rates), Ok(1));
     assert!((rates[0] - 50.0).abs() < 1e-6, "{rates:?}");

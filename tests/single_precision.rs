@@ -55,11 +55,6 @@ fn relative(a: Complex<f64>, b: Complex<f32>) -> f64 {
     (a - Complex::new(f64::from(b.re), f64::from(b.im))).norm() / a.norm()
 }
 
-fn to_f32<const N: usize>(p: &Pose<N>) -> Pose<N, f32> {
-    Pose::new(p.angles.map(|x| x as f32), p.rates.map(|x| x as f32))
-        .with_accelerations(p.accelerations.map(|x| x as f32))
-}
-
 macro_rules! check_chain {
     ($chain:ident, $n:literal, $rng:expr, $worst:expr) => {{
         for case in 0..POSES_PER_CHAIN {
@@ -81,9 +76,8 @@ macro_rules! check_chain {
                 }));
             }
             // Poses whose angles round to f32 make the same chain in both precisions.
-            let single = to_f32(&pose);
-            let pose = Pose::new(single.angles.map(f64::from), single.rates.map(f64::from))
-                .with_accelerations(single.accelerations.map(f64::from));
+            let single: Pose<$n, f32> = pose.cast();
+            let pose: Pose<$n> = single.cast();
             let want: [Complex<f64>; MODES] = $chain::new().eigenvalues(&pose).unwrap();
             let got: [Complex<f32>; MODES] = $chain::new().eigenvalues(&single).unwrap();
             for (w, g) in want.iter().zip(&got) {
@@ -164,4 +158,24 @@ fn single_precision_agrees_with_double_as_documented() {
         worst.at_antiresonance,
         worst.steady
     );
+}
+
+transflex::chain! {
+    /// A rod whose axial stiffness (1e39 N) is beyond f32's range.
+    pub struct Stiff {
+        base: fixed,
+        link(E = 1e39, rho = 2700.0, A = 1.0, l = 1.0),
+    }
+}
+
+#[test]
+fn a_chain_beyond_f32s_range_is_solved_in_f64_and_refused_in_f32() {
+    let alpha = Stiff::new().receptance(&Pose::new([0.0], [10.0]), 1e3).unwrap();
+    assert!((alpha.re - 1e-39).abs() < 1e-6 * 1e-39, "{alpha}");
+    let single: Pose<1, f32> = Pose::of([0.0], [10.0]);
+    assert!(matches!(Stiff::new().receptance(&single, 1e3), Err(transflex::Error::NonFinite { .. })));
+    assert!(matches!(
+        Stiff::new().natural_frequencies::<2>(&single),
+        Err(transflex::Error::NonFinite { .. })
+    ));
 }

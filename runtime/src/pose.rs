@@ -20,31 +20,50 @@ pub struct Pose<const N: usize, T = f64> {
 }
 
 impl<const N: usize> Pose<N> {
+    /// A pose with the given angles and rates and no angular acceleration (in `f64`;
+    /// [`Pose::of`] in another scalar).
+    pub const fn new(angles: [f64; N], rates: [f64; N]) -> Self {
+        Pose { angles, rates, accelerations: [0.0; N] }
+    }
+
     /// All joints at zero angle, at rest (in `f64`; `Pose::<N, f32>::default()` in `f32`).
     pub const fn at_rest() -> Self {
         Pose::new([0.0; N], [0.0; N])
     }
+
+    /// A pose whose every relative rate is zero but the first: the chain turns rigidly at `rate`
+    /// (in `f64`; [`Pose::rigid_of`] in another scalar).
+    pub const fn rigid(angles: [f64; N], rate: f64) -> Self {
+        Pose::rigid_of(angles, rate)
+    }
 }
 
 impl<const N: usize, T: Real> Pose<N, T> {
-    /// A pose with the given angles and rates and no angular acceleration.
-    pub const fn new(angles: [T; N], rates: [T; N]) -> Self {
+    /// A pose in the scalar `T` with the given angles and rates and no angular acceleration:
+    /// `Pose::<2, f32>::of([0.2, 1.0], [100.0, 50.0])` runs the solvers in single precision.
+    pub const fn of(angles: [T; N], rates: [T; N]) -> Self {
         Pose { angles, rates, accelerations: [T::ZERO; N] }
+    }
+
+    /// [`Pose::rigid`] in the scalar `T`.
+    pub const fn rigid_of(angles: [T; N], rate: T) -> Self {
+        let mut rates = [T::ZERO; N];
+        if N > 0 {
+            rates[0] = rate;
+        }
+        Pose::of(angles, rates)
+    }
+
+    /// The same pose in the scalar `U` (rounded to it).
+    pub fn cast<U: Real>(&self) -> Pose<N, U> {
+        let to = |v: [T; N]| v.map(|x| U::from_f64(x.to_f64()));
+        Pose { angles: to(self.angles), rates: to(self.rates), accelerations: to(self.accelerations) }
     }
 
     /// The same pose with the given joint accelerations.
     pub const fn with_accelerations(mut self, accelerations: [T; N]) -> Self {
         self.accelerations = accelerations;
         self
-    }
-
-    /// A pose whose every relative rate is zero but the first: the chain turns rigidly at `rate`.
-    pub const fn rigid(angles: [T; N], rate: T) -> Self {
-        let mut rates = [T::ZERO; N];
-        if N > 0 {
-            rates[0] = rate;
-        }
-        Pose::new(angles, rates)
     }
 
     /// `Err(NonFinite)` if any component is NaN or infinite.
@@ -65,6 +84,6 @@ impl<const N: usize, T: Real> Pose<N, T> {
 impl<const N: usize, T: Real> Default for Pose<N, T> {
     /// All joints at zero angle, at rest.
     fn default() -> Self {
-        Pose::new([T::ZERO; N], [T::ZERO; N])
+        Pose::of([T::ZERO; N], [T::ZERO; N])
     }
 }

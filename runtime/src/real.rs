@@ -5,7 +5,7 @@ use core::fmt;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
 use crate::results::{LinkField, LinkSteadyState, Modes, SpectralMethod, SteadyState};
-use crate::traits::{Coupled, Rod};
+use crate::traits::{Coupled, DerivedChain, DerivedLink, Rod};
 use crate::{Complex, Error, Link, Point, Pose};
 
 /// `f64` or `f32` (sealed). The generated solvers are generic over it: a pose and frequency in
@@ -39,96 +39,110 @@ pub trait Real:
     #[doc(hidden)]
     fn steady_at(state: &LinkSteadyState<Self>, s: Self) -> (Self, Self);
     #[doc(hidden)]
-    fn receptance<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+    fn receptance<const N: usize, const D: usize, Ch: DerivedChain<N>>(
         pose: &Pose<N, Self>,
         w: Self,
     ) -> Result<Complex<Self>, Error>;
     #[doc(hidden)]
-    fn receptance_whole_system<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+    fn receptance_whole_system<const N: usize, const D: usize, Ch: DerivedChain<N>>(
         pose: &Pose<N, Self>,
         w: Self,
     ) -> Result<Complex<Self>, Error>;
     #[doc(hidden)]
-    fn point_receptance<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+    fn point_receptance<const N: usize, const D: usize, Ch: DerivedChain<N>>(
         pose: &Pose<N, Self>,
         w: Self,
         at: Point,
     ) -> Result<Complex<Self>, Error>;
     #[doc(hidden)]
-    fn natural_frequencies<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+    fn natural_frequencies<const N: usize, const D: usize, const M: usize, Ch: DerivedChain<N>>(
         pose: &Pose<N, Self>,
     ) -> Result<[Self; M], Error>;
     #[doc(hidden)]
-    fn eigenvalues<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+    fn eigenvalues<const N: usize, const D: usize, const M: usize, Ch: DerivedChain<N>>(
         pose: &Pose<N, Self>,
     ) -> Result<[Complex<Self>; M], Error>;
     #[doc(hidden)]
-    fn eigenvalues_by_search<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+    fn eigenvalues_by_search<const N: usize, const D: usize, const M: usize, Ch: DerivedChain<N>>(
         pose: &Pose<N, Self>,
     ) -> Result<[Complex<Self>; M], Error>;
     #[doc(hidden)]
-    fn spectral_method<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+    fn spectral_method<const N: usize, const D: usize, const M: usize, Ch: DerivedChain<N>>(
         pose: &Pose<N, Self>,
     ) -> Result<SpectralMethod, Error>;
     #[doc(hidden)]
-    fn modes<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+    fn modes<const N: usize, const D: usize, const M: usize, Ch: DerivedChain<N>>(
         pose: &Pose<N, Self>,
     ) -> Result<Modes<N, M, Self>, Error>;
     #[doc(hidden)]
-    fn mode_shape<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+    fn mode_shape<const N: usize, const D: usize, Ch: DerivedChain<N>>(
         pose: &Pose<N, Self>,
         mode: usize,
         at: Point,
     ) -> Result<Complex<Self>, Error>;
     #[doc(hidden)]
-    fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+    fn growth_rates<const N: usize, const D: usize, Ch: DerivedChain<N>>(
         pose: &Pose<N, Self>,
         out: &mut [Self],
     ) -> Result<usize, Error>;
     #[doc(hidden)]
-    fn critical_speed<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+    fn critical_speed<const N: usize, const D: usize, Ch: DerivedChain<N>>(
         angles: &[Self; N],
     ) -> Result<Self, Error>;
     #[doc(hidden)]
-    fn steady_state<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+    fn steady_state<const N: usize, const D: usize, Ch: DerivedChain<N>>(
         pose: &Pose<N, Self>,
     ) -> Result<SteadyState<N, Self>, Error>;
     #[doc(hidden)]
-    fn rod_receptance<const N: usize, L: Rod<N, Self>>(
+    fn rod_receptance<const N: usize, L: DerivedLink<N>>(
         pose: &Pose<N, Self>,
         w: Self,
     ) -> Result<Complex<Self>, Error>;
     #[doc(hidden)]
-    fn rod_point_receptance<const N: usize, L: Rod<N, Self>>(
+    fn rod_point_receptance<const N: usize, L: DerivedLink<N>>(
         pose: &Pose<N, Self>,
         w: Self,
         s: f64,
     ) -> Result<Complex<Self>, Error>;
     #[doc(hidden)]
-    fn rod_natural_frequencies<const N: usize, const M: usize, L: Rod<N, Self>>(
+    fn rod_natural_frequencies<const N: usize, const M: usize, L: DerivedLink<N>>(
         pose: &Pose<N, Self>,
     ) -> Result<[Self; M], Error>;
     #[doc(hidden)]
-    fn rod_mode_shape<const N: usize, L: Rod<N, Self>>(
+    fn rod_mode_shape<const N: usize, L: DerivedLink<N>>(
         pose: &Pose<N, Self>,
         mode: usize,
         s: f64,
     ) -> Result<Complex<Self>, Error>;
     #[doc(hidden)]
-    fn rod_modes<const N: usize, const M: usize, L: Rod<N, Self>>(
+    fn rod_modes<const N: usize, const M: usize, L: DerivedLink<N>>(
         pose: &Pose<N, Self>,
         link: Link,
     ) -> Result<Modes<1, M, Self>, Error>;
     #[doc(hidden)]
-    fn rod_growth_rates<const N: usize, L: Rod<N, Self>>(
+    fn rod_growth_rates<const N: usize, L: DerivedLink<N>>(
         pose: &Pose<N, Self>,
         out: &mut [Self],
     ) -> Result<usize, Error>;
     #[doc(hidden)]
-    fn rod_steady_state<const N: usize, L: Rod<N, Self>>(
+    fn rod_steady_state<const N: usize, L: DerivedLink<N>>(
         pose: &Pose<N, Self>,
     ) -> Result<LinkSteadyState<Self>, Error>;
 }
+
+/// `Err(NonFinite)` where the chain's derivation in `T` left a constant out of `T`'s range.
+fn representable<const N: usize, T, Ch: Coupled<N, T>>() -> Result<(), Error> {
+    if Ch::REPRESENTABLE { Ok(()) } else { Err(Error::NonFinite { what: OUT_OF_RANGE }) }
+}
+
+/// [`representable`] for one link.
+fn representable_link<const N: usize, T, L: Rod<N, T>>() -> Result<(), Error> {
+    if L::REPRESENTABLE { Ok(()) } else { Err(Error::NonFinite { what: OUT_OF_RANGE }) }
+}
+
+/// What a chain whose constants leave `f32`'s range reports when solved in `f32`.
+const OUT_OF_RANGE: &str =
+    "a derived constant of the chain in this scalar (outside f32's range: solve in f64)";
 
 /// The dispatch of [`Real`]'s solvers to one precision's module.
 macro_rules! solvers {
@@ -139,113 +153,132 @@ macro_rules! solvers {
         fn steady_at(state: &LinkSteadyState<Self>, s: Self) -> (Self, Self) {
             state.at(s)
         }
-        fn receptance<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+        fn receptance<const N: usize, const D: usize, Ch: DerivedChain<N>>(
             pose: &Pose<N, Self>,
             w: Self,
         ) -> Result<Complex<Self>, Error> {
+            representable::<N, Self, Ch>()?;
             crate::$m::chain::receptance::<N, D, Ch>(pose, w)
         }
-        fn receptance_whole_system<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+        fn receptance_whole_system<const N: usize, const D: usize, Ch: DerivedChain<N>>(
             pose: &Pose<N, Self>,
             w: Self,
         ) -> Result<Complex<Self>, Error> {
+            representable::<N, Self, Ch>()?;
             crate::$m::chain::receptance_whole_system::<N, D, Ch>(pose, w)
         }
-        fn point_receptance<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+        fn point_receptance<const N: usize, const D: usize, Ch: DerivedChain<N>>(
             pose: &Pose<N, Self>,
             w: Self,
             at: Point,
         ) -> Result<Complex<Self>, Error> {
+            representable::<N, Self, Ch>()?;
             crate::$m::chain::point_receptance::<N, D, Ch>(pose, w, at)
         }
-        fn natural_frequencies<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+        fn natural_frequencies<const N: usize, const D: usize, const M: usize, Ch: DerivedChain<N>>(
             pose: &Pose<N, Self>,
         ) -> Result<[Self; M], Error> {
+            representable::<N, Self, Ch>()?;
             crate::$m::chain::natural_frequencies::<N, D, M, Ch>(pose)
         }
-        fn eigenvalues<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+        fn eigenvalues<const N: usize, const D: usize, const M: usize, Ch: DerivedChain<N>>(
             pose: &Pose<N, Self>,
         ) -> Result<[Complex<Self>; M], Error> {
+            representable::<N, Self, Ch>()?;
             crate::$m::chain::eigenvalues::<N, D, M, Ch>(pose)
         }
-        fn eigenvalues_by_search<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+        fn eigenvalues_by_search<const N: usize, const D: usize, const M: usize, Ch: DerivedChain<N>>(
             pose: &Pose<N, Self>,
         ) -> Result<[Complex<Self>; M], Error> {
+            representable::<N, Self, Ch>()?;
             crate::$m::chain::eigenvalues_by_search::<N, D, M, Ch>(pose)
         }
-        fn spectral_method<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+        fn spectral_method<const N: usize, const D: usize, const M: usize, Ch: DerivedChain<N>>(
             pose: &Pose<N, Self>,
         ) -> Result<SpectralMethod, Error> {
+            representable::<N, Self, Ch>()?;
             crate::$m::chain::spectral_method::<N, D, M, Ch>(pose)
         }
-        fn modes<const N: usize, const D: usize, const M: usize, Ch: Coupled<N, Self>>(
+        fn modes<const N: usize, const D: usize, const M: usize, Ch: DerivedChain<N>>(
             pose: &Pose<N, Self>,
         ) -> Result<Modes<N, M, Self>, Error> {
+            representable::<N, Self, Ch>()?;
             crate::$m::chain::modes::<N, D, M, Ch>(pose)
         }
-        fn mode_shape<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+        fn mode_shape<const N: usize, const D: usize, Ch: DerivedChain<N>>(
             pose: &Pose<N, Self>,
             mode: usize,
             at: Point,
         ) -> Result<Complex<Self>, Error> {
+            representable::<N, Self, Ch>()?;
             crate::$m::chain::mode_shape::<N, D, Ch>(pose, mode, at)
         }
-        fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+        fn growth_rates<const N: usize, const D: usize, Ch: DerivedChain<N>>(
             pose: &Pose<N, Self>,
             out: &mut [Self],
         ) -> Result<usize, Error> {
+            representable::<N, Self, Ch>()?;
             crate::$m::chain::growth_rates::<N, D, Ch>(pose, out)
         }
-        fn critical_speed<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+        fn critical_speed<const N: usize, const D: usize, Ch: DerivedChain<N>>(
             angles: &[Self; N],
         ) -> Result<Self, Error> {
+            representable::<N, Self, Ch>()?;
             crate::$m::chain::critical_speed::<N, D, Ch>(angles)
         }
-        fn steady_state<const N: usize, const D: usize, Ch: Coupled<N, Self>>(
+        fn steady_state<const N: usize, const D: usize, Ch: DerivedChain<N>>(
             pose: &Pose<N, Self>,
         ) -> Result<SteadyState<N, Self>, Error> {
+            representable::<N, Self, Ch>()?;
             crate::$m::chain::steady_state::<N, D, Ch>(pose)
         }
-        fn rod_receptance<const N: usize, L: Rod<N, Self>>(
+        fn rod_receptance<const N: usize, L: DerivedLink<N>>(
             pose: &Pose<N, Self>,
             w: Self,
         ) -> Result<Complex<Self>, Error> {
+            representable_link::<N, Self, L>()?;
             crate::$m::rod::receptance::<N, L>(pose, w)
         }
-        fn rod_point_receptance<const N: usize, L: Rod<N, Self>>(
+        fn rod_point_receptance<const N: usize, L: DerivedLink<N>>(
             pose: &Pose<N, Self>,
             w: Self,
             s: f64,
         ) -> Result<Complex<Self>, Error> {
+            representable_link::<N, Self, L>()?;
             crate::$m::rod::point_receptance::<N, L>(pose, w, Self::from_f64(s))
         }
-        fn rod_natural_frequencies<const N: usize, const M: usize, L: Rod<N, Self>>(
+        fn rod_natural_frequencies<const N: usize, const M: usize, L: DerivedLink<N>>(
             pose: &Pose<N, Self>,
         ) -> Result<[Self; M], Error> {
+            representable_link::<N, Self, L>()?;
             crate::$m::rod::natural_frequencies::<N, M, L>(pose)
         }
-        fn rod_mode_shape<const N: usize, L: Rod<N, Self>>(
+        fn rod_mode_shape<const N: usize, L: DerivedLink<N>>(
             pose: &Pose<N, Self>,
             mode: usize,
             s: f64,
         ) -> Result<Complex<Self>, Error> {
+            representable_link::<N, Self, L>()?;
             crate::$m::rod::mode_shape::<N, L>(pose, mode, Self::from_f64(s))
         }
-        fn rod_modes<const N: usize, const M: usize, L: Rod<N, Self>>(
+        fn rod_modes<const N: usize, const M: usize, L: DerivedLink<N>>(
             pose: &Pose<N, Self>,
             link: Link,
         ) -> Result<Modes<1, M, Self>, Error> {
+            representable_link::<N, Self, L>()?;
             crate::$m::rod::link_modes::<N, M, L>(pose, link)
         }
-        fn rod_growth_rates<const N: usize, L: Rod<N, Self>>(
+        fn rod_growth_rates<const N: usize, L: DerivedLink<N>>(
             pose: &Pose<N, Self>,
             out: &mut [Self],
         ) -> Result<usize, Error> {
+            representable_link::<N, Self, L>()?;
             crate::$m::rod::growth_rates::<N, L>(pose, out)
         }
-        fn rod_steady_state<const N: usize, L: Rod<N, Self>>(
+        fn rod_steady_state<const N: usize, L: DerivedLink<N>>(
             pose: &Pose<N, Self>,
         ) -> Result<LinkSteadyState<Self>, Error> {
+            representable_link::<N, Self, L>()?;
             crate::$m::rod::steady_state::<N, L>(pose)
         }
     };

@@ -19,6 +19,9 @@ pub trait Rod<const N: usize, T> {
     const BOUNDARY: [[T; 4]; 2];
     /// Right-hand side of [`Rod::BOUNDARY`] per unit axial tip force.
     const TIP_LOAD: [T; 2];
+    /// Whether every derived constant is representable in `T` (false for an f32 derivation of a
+    /// chain whose constants leave f32's range: its solvers then return an error).
+    const REPRESENTABLE: bool = true;
 
     /// The link's absolute rotation rate `Omega_i`, rad/s.
     fn absolute_rate(pose: &Pose<N, T>) -> T;
@@ -72,9 +75,19 @@ pub trait Coupled<const N: usize, T> {
     const WAVE_SPEED: [T; N];
     /// Loss factors.
     const LOSS_FACTOR: [T; N];
+    /// Whether every derived constant is representable in `T` (see [`Rod::REPRESENTABLE`]).
+    const REPRESENTABLE: bool = true;
     /// The first link as a rod. A chain of one link is that rod (the same derived equations):
     /// every solver then takes the rod's path, the one routing policy for `N = 1`.
     type FirstLink: Rod<N, T>;
     /// The derived coefficients at a pose.
     fn coefficients(pose: &Pose<N, T>) -> Coefficients<N, T>;
 }
+
+/// A chain derived in both scalars: what the generated methods take, for any `T: Real`.
+pub trait DerivedChain<const N: usize>: Coupled<N, f64> + Coupled<N, f32> {}
+impl<const N: usize, C: Coupled<N, f64> + Coupled<N, f32>> DerivedChain<N> for C {}
+
+/// A link derived in both scalars.
+pub trait DerivedLink<const N: usize>: Rod<N, f64> + Rod<N, f32> {}
+impl<const N: usize, L: Rod<N, f64> + Rod<N, f32>> DerivedLink<N> for L {}

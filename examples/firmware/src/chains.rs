@@ -37,48 +37,54 @@ pub const THREE_POSES: [transflex::Pose<3>; 2] = [
     transflex::Pose::new([0.2, 1.0, -0.7], [60.0, 20.0, -30.0]).with_accelerations([100.0, 0.0, 50.0]),
 ];
 
-/// Every value the firmware prints, in order, as `(quantity, value)`: receptances (real and
-/// imaginary parts) at every pose and frequency, the first three eigenvalues at every pose and
-/// the steady state (tip displacement and root force of every link) at the first pose.
-pub fn values(out: &mut impl FnMut(&'static str, f64)) -> Result<(), transflex::Error> {
-    let (two, three) = (TwoLink::new(), ThreeLink::new());
+/// A pose of the list in the scalar `T` (the poses are declared in f64).
+pub fn scalar_pose<const N: usize, T: transflex::Real>(p: &transflex::Pose<N>) -> transflex::Pose<N, T> {
+    p.cast()
+}
+
+/// Every value the firmware prints, in order, as `(quantity, value)`, computed in the scalar `T`:
+/// receptances (real and imaginary parts) at every pose and frequency, the first three
+/// eigenvalues at every pose and the steady state (tip displacement and root force of every link)
+/// at the first pose.
+pub fn values<T: transflex::Real>(out: &mut impl FnMut(&'static str, f64)) -> Result<(), transflex::Error> {
+    let (two, three) = (TwoLink::<T>::new(), ThreeLink::<T>::new());
     for pose in &TWO_POSES {
         for w in FREQUENCIES {
-            let alpha = two.receptance(pose, w)?;
-            out("two.receptance.re", alpha.re);
-            out("two.receptance.im", alpha.im);
+            let alpha = two.receptance(&scalar_pose(pose), T::from_f64(w))?;
+            out("two.receptance.re", alpha.re.to_f64());
+            out("two.receptance.im", alpha.im.to_f64());
         }
     }
     for pose in &THREE_POSES {
         for w in FREQUENCIES {
-            let alpha = three.receptance(pose, w)?;
-            out("three.receptance.re", alpha.re);
-            out("three.receptance.im", alpha.im);
+            let alpha = three.receptance(&scalar_pose(pose), T::from_f64(w))?;
+            out("three.receptance.re", alpha.re.to_f64());
+            out("three.receptance.im", alpha.im.to_f64());
         }
     }
     // The first pose turns rigidly (the spectrum is counted), the second has joint rates and
     // accelerations (followed from the first kind and certified).
     for pose in &TWO_POSES {
-        for lambda in two.eigenvalues::<3>(pose)? {
-            out("two.eigenvalue.re", lambda.re);
-            out("two.eigenvalue.im", lambda.im);
+        for lambda in two.eigenvalues::<3>(&scalar_pose(pose))? {
+            out("two.eigenvalue.re", lambda.re.to_f64());
+            out("two.eigenvalue.im", lambda.im.to_f64());
         }
     }
     for pose in &THREE_POSES {
-        for lambda in three.eigenvalues::<3>(pose)? {
-            out("three.eigenvalue.re", lambda.re);
-            out("three.eigenvalue.im", lambda.im);
+        for lambda in three.eigenvalues::<3>(&scalar_pose(pose))? {
+            out("three.eigenvalue.re", lambda.re.to_f64());
+            out("three.eigenvalue.im", lambda.im.to_f64());
         }
     }
-    let statics = two.steady_state(&TWO_POSES[0])?;
+    let statics = two.steady_state(&scalar_pose(&TWO_POSES[0]))?;
     for (u, f) in statics.tip_displacements().into_iter().zip(statics.root_forces()) {
-        out("two.steady_state.tip_displacement", u);
-        out("two.steady_state.root_force", f);
+        out("two.steady_state.tip_displacement", u.to_f64());
+        out("two.steady_state.root_force", f.to_f64());
     }
-    let statics = three.steady_state(&THREE_POSES[0])?;
+    let statics = three.steady_state(&scalar_pose(&THREE_POSES[0]))?;
     for (u, f) in statics.tip_displacements().into_iter().zip(statics.root_forces()) {
-        out("three.steady_state.tip_displacement", u);
-        out("three.steady_state.root_force", f);
+        out("three.steady_state.tip_displacement", u.to_f64());
+        out("three.steady_state.root_force", f.to_f64());
     }
     Ok(())
 }

@@ -1,41 +1,55 @@
-//! Prints, over semihosting, every value of [`transflex_firmware::values`] (receptances at several
-//! frequencies and poses, the first three natural frequencies, the steady state of the two- and
-//! three-link arms), then what one call of each solver costs on the target. The host's
+//! Prints, over semihosting, every value of [`transflex_firmware::values`] in f64 and in f32
+//! (receptances at several frequencies and poses, the first three eigenvalues, the steady state of
+//! the two- and three-link arms), then what one call of each solver costs on the target in each. The host's
 //! `tests/firmware.rs` compares every value with its own.
 #![no_std]
 #![no_main]
 
 use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprintln};
-use transflex::{Error, Link};
+use transflex::{Error, Link, Real};
 use transflex_firmware::{
-    Cost, FREQUENCIES, THREE_POSES, TWO_POSES, ThreeLink, TwoLink, measure, start_clock, values,
+    Cost, FREQUENCIES, THREE_POSES, TWO_POSES, ThreeLink, TwoLink, measure, scalar_pose, start_clock, values,
 };
 
-fn cost(solver: &str, (result, c): (Result<impl Sized, Error>, Cost)) -> Result<(), Error> {
+/// Prints one solver's cost (its result kept by `measure`, its error reported).
+fn cost(scalar: &str, solver: &str, (result, c): (Result<impl Sized, Error>, Cost)) -> Result<(), Error> {
     result?;
-    hprintln!("cost {} instructions {} stack {}", solver, c.instructions, c.stack);
+    hprintln!("cost {} {} instructions {} stack {}", scalar, solver, c.instructions, c.stack);
+    Ok(())
+}
+
+/// What one call of each solver costs in the scalar `T`, printed as `cost <T> <solver> ...`.
+fn costs<T: Real>(scalar: &str) -> Result<(), Error> {
+    let (two, three) = (TwoLink::<T>::new(), ThreeLink::<T>::new());
+    let (p2, p3) = (&scalar_pose::<2, T>(&TWO_POSES[0]), &scalar_pose::<3, T>(&THREE_POSES[0]));
+    let (m2, m3) = (&scalar_pose::<2, T>(&TWO_POSES[1]), &scalar_pose::<3, T>(&THREE_POSES[1]));
+    let w = T::from_f64(FREQUENCIES[1]);
+    cost(scalar, "two.receptance", measure(|| two.receptance(p2, w)))?;
+    cost(scalar, "three.receptance", measure(|| three.receptance(p3, w)))?;
+    cost(scalar, "two.link_receptance", measure(|| two.link_receptance(p2, Link(1), w)))?;
+    cost(scalar, "two.natural_frequencies_3", measure(|| two.natural_frequencies::<3>(p2)))?;
+    cost(scalar, "three.natural_frequencies_3", measure(|| three.natural_frequencies::<3>(p3)))?;
+    cost(scalar, "two.natural_frequencies_3.moving", measure(|| two.natural_frequencies::<3>(m2)))?;
+    cost(scalar, "three.natural_frequencies_3.moving", measure(|| three.natural_frequencies::<3>(m3)))?;
+    cost(
+        scalar,
+        "two.link_natural_frequencies_3",
+        measure(|| two.link_natural_frequencies::<3>(p2, Link(1))),
+    )?;
+    cost(scalar, "two.modes_3", measure(|| two.modes::<3>(p2)))?;
+    let modes = two.modes::<3>(p2)?;
+    cost(scalar, "two.modes_3.shape", measure(|| modes.shape(2, TwoLink::FORE.at(0.3))))?;
+    cost(scalar, "two.steady_state", measure(|| two.steady_state(p2)))?;
+    cost(scalar, "three.steady_state", measure(|| three.steady_state(p3)))?;
     Ok(())
 }
 
 fn run() -> Result<(), Error> {
-    values(&mut |name, x| hprintln!("f64 {} {:.17e}", name, x))?;
-    let (two, three) = (TwoLink::new(), ThreeLink::new());
-    let (p2, p3, w) = (&TWO_POSES[0], &THREE_POSES[0], FREQUENCIES[1]);
-    cost("two.receptance", measure(|| two.receptance(p2, w)))?;
-    cost("three.receptance", measure(|| three.receptance(p3, w)))?;
-    cost("two.link_receptance", measure(|| two.link_receptance(p2, Link(1), w)))?;
-    cost("two.natural_frequencies_3", measure(|| two.natural_frequencies::<3>(p2)))?;
-    cost("three.natural_frequencies_3", measure(|| three.natural_frequencies::<3>(p3)))?;
-    let (m2, m3) = (&TWO_POSES[1], &THREE_POSES[1]);
-    cost("two.natural_frequencies_3.moving", measure(|| two.natural_frequencies::<3>(m2)))?;
-    cost("three.natural_frequencies_3.moving", measure(|| three.natural_frequencies::<3>(m3)))?;
-    cost("two.link_natural_frequencies_3", measure(|| two.link_natural_frequencies::<3>(p2, Link(1))))?;
-    cost("two.modes_3", measure(|| two.modes::<3>(p2)))?;
-    let modes = two.modes::<3>(p2)?;
-    cost("two.modes_3.shape", measure(|| modes.shape(2, TwoLink::FORE.at(0.3))))?;
-    cost("two.steady_state", measure(|| two.steady_state(p2)))?;
-    cost("three.steady_state", measure(|| three.steady_state(p3)))?;
+    values::<f64>(&mut |name, x| hprintln!("f64 {} {:.17e}", name, x))?;
+    values::<f32>(&mut |name, x| hprintln!("f32 {} {:.9e}", name, x))?;
+    costs::<f64>("f64")?;
+    costs::<f32>("f32")?;
     Ok(())
 }
 

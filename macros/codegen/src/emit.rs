@@ -149,6 +149,48 @@ fn representable_in_f32(tokens: &TokenStream) -> bool {
     })
 }
 
+/// The f32 impls of a chain whose constants leave f32's range: each float literal written as a
+/// cast from f64 (which saturates instead of failing to compile) and every impl marked
+/// `REPRESENTABLE = false`, so that its f32 solvers return an error instead of computing.
+fn out_of_range_in_f32(tokens: TokenStream) -> TokenStream {
+    use proc_macro2::{Delimiter, Group, TokenTree};
+    fn cast(tokens: TokenStream) -> TokenStream {
+        tokens
+            .into_iter()
+            .map(|t| match t {
+                TokenTree::Group(g) => {
+                    let mut inner = Group::new(g.delimiter(), cast(g.stream()));
+                    inner.set_span(g.span());
+                    TokenTree::Group(inner)
+                }
+                TokenTree::Literal(l)
+                    if l.to_string().contains(['.', 'e']) && l.to_string().parse::<f64>().is_ok() =>
+                {
+                    TokenTree::Group(Group::new(Delimiter::Parenthesis, quote! { #l as f64 as f32 }))
+                }
+                other => other,
+            })
+            .collect()
+    }
+    // `impl ... for X { ... }`: the marker const goes first in each impl's body.
+    let mut out = TokenStream::new();
+    let mut in_impl = false;
+    for t in cast(tokens) {
+        match &t {
+            TokenTree::Ident(i) if i == "impl" => in_impl = true,
+            TokenTree::Group(g) if in_impl && g.delimiter() == Delimiter::Brace => {
+                in_impl = false;
+                let body = g.stream();
+                out.extend(quote! { { const REPRESENTABLE: bool = false; #body } });
+                continue;
+            }
+            _ => {}
+        }
+        out.extend([t]);
+    }
+    out
+}
+
 /// The bindings and values of `exprs` (one shared set of `let __tN`), reading the pose and `w^2`.
 fn bodies(
     exprs: &[(Expr, String)],
@@ -455,7 +497,7 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             .collect::<Result<Vec<_>, _>>()?;
         let coupled = coupled_impl(chain, &d.coupled, &types, &chain_ty, Scalar::F32)?;
         let all = quote! { #(#links)* #coupled };
-        if representable_in_f32(&all) { all } else { TokenStream::new() }
+        if representable_in_f32(&all) { all } else { out_of_range_in_f32(all) }
     };
     let text = report::text(chain, d);
     let tex = report::latex_report(chain, d);
@@ -478,10 +520,8 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let r_eigenvalues = result(quote! { [::transflex::Complex<T>; M] });
     let link = quote! { ::transflex::Link };
     let point = quote! { ::transflex::Point };
-    // Every solver is generic over the scalar of the pose: the chain's and links' derived traits
-    // in that scalar (f32 where the chain's constants fit it).
-    let chain_bound = quote! { where #chain_ty: ::transflex::__private::Coupled<#n, T> };
-    let links_bound = quote! { where #(#types: ::transflex::__private::Rod<#n, T>),* };
+    // Every solver is generic over the scalar of the pose: the chain and its links are derived in
+    // both (f32's solvers return an error where a constant leaves its range).
     let d_receptance = dispatch(&types, &n, quote! { rod_receptance }, quote! { pose, w });
     let d_point = dispatch(&types, &n, quote! { rod_point_receptance }, quote! { pose, w, at.s });
     let d_freq = dispatch(&types, &n, quote! { rod_natural_frequencies, M }, quote! { pose });
@@ -559,104 +599,104 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 /// Dynamic flexibility of the coupled chain: the tip's displacement along the last
                 /// link, base motion included, per unit harmonic axial tip force at `w` rad/s, m/N
                 /// (complex: Coriolis coupling and loss factors).
-                pub fn receptance(&self, pose: #pose, w: T) -> #r_complex #chain_bound {
+                pub fn receptance(&self, pose: #pose, w: T) -> #r_complex {
                     #receptance(pose, w)
                 }
                 /// `receptance` from the whole `3N x 3N` system (the reference of tests and benchmarks).
                 #[doc(hidden)]
-                pub fn __receptance_whole_system(&self, pose: #pose, w: T) -> #r_complex #chain_bound {
+                pub fn __receptance_whole_system(&self, pose: #pose, w: T) -> #r_complex {
                     #whole_system(pose, w)
                 }
                 /// How `eigenvalues::<M>` finds the free vibrations at `pose` (diagnostics of tests).
                 #[doc(hidden)]
-                pub fn __spectral_method<const M: usize>(&self, pose: #pose) -> ::core::result::Result<::transflex::__private::SpectralMethod, ::transflex::Error> #chain_bound {
+                pub fn __spectral_method<const M: usize>(&self, pose: #pose) -> ::core::result::Result<::transflex::__private::SpectralMethod, ::transflex::Error> {
                     #spectral_method(pose)
                 }
                 /// `eigenvalues` by the search of the complex plane alone (the reference of tests).
                 #[doc(hidden)]
-                pub fn __eigenvalues_by_search<const M: usize>(&self, pose: #pose) -> #r_eigenvalues #chain_bound {
+                pub fn __eigenvalues_by_search<const M: usize>(&self, pose: #pose) -> #r_eigenvalues {
                     #by_search(pose)
                 }
                 /// Coupled chain: displacement of the point `at` along its link's axis, base
                 /// motion included, per unit harmonic axial tip force at `w` rad/s, m/N.
-                pub fn point_receptance(&self, pose: #pose, w: T, at: #point) -> #r_complex #chain_bound {
+                pub fn point_receptance(&self, pose: #pose, w: T, at: #point) -> #r_complex {
                     #point_receptance(pose, w, at)
                 }
                 /// Coupled chain, undamped, frozen pose: the lowest `M` natural frequencies, rad/s,
                 /// ascending (`M <= transflex::MAX_MODES`, checked when the call is built).
-                pub fn natural_frequencies<const M: usize>(&self, pose: #pose) -> #r_frequencies #chain_bound {
+                pub fn natural_frequencies<const M: usize>(&self, pose: #pose) -> #r_frequencies {
                     #frequencies(pose)
                 }
                 /// Coupled chain, undamped, frozen pose: the lowest `M` eigenvalues `lambda = i w`
                 /// of the oscillatory free vibrations (`Im lambda` the frequency, rad/s, ascending;
                 /// `Re lambda > 0` a growing mode; `M <= transflex::MAX_MODES`).
-                pub fn eigenvalues<const M: usize>(&self, pose: #pose) -> #r_eigenvalues #chain_bound {
+                pub fn eigenvalues<const M: usize>(&self, pose: #pose) -> #r_eigenvalues {
                     #eigenvalues(pose)
                 }
                 /// Coupled chain, undamped, frozen pose: the lowest `M` free vibrations computed
                 /// once, eigenvalues and mode shapes, to evaluate any mode anywhere
                 /// (`M <= transflex::MAX_MODES`).
-                pub fn modes<const M: usize>(&self, pose: #pose) -> ::core::result::Result<::transflex::Modes<#n, M, T>, ::transflex::Error> #chain_bound {
+                pub fn modes<const M: usize>(&self, pose: #pose) -> ::core::result::Result<::transflex::Modes<#n, M, T>, ::transflex::Error> {
                     #modes(pose)
                 }
                 /// Coupled chain: mode `mode` (0 = lowest) at the point `at`, normalised as
                 /// `transflex::Modes` says; one eigenvalue search per call (use `modes` to draw a shape).
-                pub fn mode_shape(&self, pose: #pose, mode: usize, at: #point) -> #r_complex #chain_bound {
+                pub fn mode_shape(&self, pose: #pose, mode: usize, at: #point) -> #r_complex {
                     #mode_shape(pose, mode, at)
                 }
                 /// Coupled chain: growth rates (1/s, largest first) of the non-oscillatory modes
                 /// (a free base's drift, diverging modes past a critical speed); writes at most
                 /// `out.len()` and returns how many exist.
-                pub fn growth_rates(&self, pose: #pose, out: &mut [T]) -> #r_usize #chain_bound {
+                pub fn growth_rates(&self, pose: #pose, out: &mut [T]) -> #r_usize {
                     #growth(pose, out)
                 }
                 /// The rigid rotation rate at the joint angles `angles` (rad; the chain turning as
                 /// one) at which the first elastic mode diverges, rad/s: past it every solver but
                 /// `growth_rates` refuses the pose. (A free base also drifts at any nonzero rate:
                 /// `growth_rates` reports it, `steady_state` refuses it.)
-                pub fn critical_speed(&self, angles: &[T; #n]) -> #r_real #chain_bound {
+                pub fn critical_speed(&self, angles: &[T; #n]) -> #r_real {
                     #critical(angles)
                 }
                 /// Coupled chain: the static deformation and axial force of every link under the
                 /// steady motion (the transportation effect on the static configuration).
-                pub fn steady_state(&self, pose: #pose) -> ::core::result::Result<::transflex::SteadyState<#n, T>, ::transflex::Error> #chain_bound {
+                pub fn steady_state(&self, pose: #pose) -> ::core::result::Result<::transflex::SteadyState<#n, T>, ::transflex::Error> {
                     #steady(pose)
                 }
 
                 /// Decoupled model: tip displacement of `link` per unit axial force at its tip,
                 /// harmonic at `w` rad/s, the link turning as an independent rod at its absolute rate.
-                pub fn link_receptance(&self, pose: #pose, link: #link, w: T) -> #r_complex #links_bound {
+                pub fn link_receptance(&self, pose: #pose, link: #link, w: T) -> #r_complex {
                     #d_receptance
                 }
                 /// Decoupled model: displacement at the point `at` per unit axial force at the tip
                 /// of its link.
-                pub fn link_point_receptance(&self, pose: #pose, w: T, at: #point) -> #r_complex #links_bound {
+                pub fn link_point_receptance(&self, pose: #pose, w: T, at: #point) -> #r_complex {
                     let link = at.link;
                     #d_point
                 }
                 /// Decoupled model: the lowest `M` natural frequencies of `link`, rad/s, ascending
                 /// (`M <= transflex::MAX_MODES`).
-                pub fn link_natural_frequencies<const M: usize>(&self, pose: #pose, link: #link) -> #r_frequencies #links_bound {
+                pub fn link_natural_frequencies<const M: usize>(&self, pose: #pose, link: #link) -> #r_frequencies {
                     #d_freq
                 }
                 /// Decoupled model: the lowest `M` modes of `link`, computed once (`M <=
                 /// transflex::MAX_MODES`): `shape(mode, at)` takes points of that link.
-                pub fn link_modes<const M: usize>(&self, pose: #pose, link: #link) -> ::core::result::Result<::transflex::Modes<1, M, T>, ::transflex::Error> #links_bound {
+                pub fn link_modes<const M: usize>(&self, pose: #pose, link: #link) -> ::core::result::Result<::transflex::Modes<1, M, T>, ::transflex::Error> {
                     #d_modes
                 }
                 /// Decoupled model: mode `mode` (0 = lowest) of the point's link at the point,
                 /// normalised to a tip value of 1 (which is `max |U|`); one search per call.
-                pub fn link_mode_shape(&self, pose: #pose, mode: usize, at: #point) -> #r_complex #links_bound {
+                pub fn link_mode_shape(&self, pose: #pose, mode: usize, at: #point) -> #r_complex {
                     let link = at.link;
                     #d_mode
                 }
                 /// Decoupled model: growth rates (1/s, largest first) of `link`'s non-oscillatory
                 /// modes; writes at most `out.len()` and returns how many exist.
-                pub fn link_growth_rates(&self, pose: #pose, link: #link, out: &mut [T]) -> #r_usize #links_bound {
+                pub fn link_growth_rates(&self, pose: #pose, link: #link, out: &mut [T]) -> #r_usize {
                     #d_growth
                 }
                 /// Decoupled model: static deformation of `link` under its steady rotation.
-                pub fn link_steady_state(&self, pose: #pose, link: #link) -> ::core::result::Result<::transflex::LinkSteadyState<T>, ::transflex::Error> #links_bound {
+                pub fn link_steady_state(&self, pose: #pose, link: #link) -> ::core::result::Result<::transflex::LinkSteadyState<T>, ::transflex::Error> {
                     #d_steady
                 }
             }

@@ -296,7 +296,7 @@ fn past_critical<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<Error, Err
 /// The rigid rotation rate at which the first elastic mode diverges, from the derived wave
 /// number: bracketed by doubling, then bisected on the count to the last bit.
 fn divergence_speed<const N: usize, R: Rod<N>>(angles: &[Real; N]) -> Result<Real, Error> {
-    let past = |rate: Real| diverging::<N, R>(&Pose::rigid(*angles, rate)) > 0;
+    let past = |rate: Real| diverging::<N, R>(&Pose::rigid_of(*angles, rate)) > 0;
     first_past(past, 0.0, PI * R::WAVE_SPEED / R::LENGTH)
 }
 

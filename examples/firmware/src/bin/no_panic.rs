@@ -36,6 +36,23 @@ fn main() -> ! {
     keep(two.steady_state(&p2).and_then(|st| st.displacement(Link(link).at(s))));
     keep(three.steady_state(&p3).map(|st| st.root_forces()));
     keep(two.link_steady_state(&p2, Link(link)).and_then(|st| st.displacement(s)));
+    // The same in single precision.
+    let (two, three) = (TwoLink::<f32>::new(), ThreeLink::<f32>::new());
+    let p2: Pose<2, f32> = black_box(Pose::of([0.1, 0.2], [3.0, 4.0]).with_accelerations([5.0, 6.0]));
+    let p3: Pose<3, f32> = black_box(Pose::of([0.1, 0.2, 0.3], [3.0, 4.0, 5.0]));
+    let w: f32 = black_box(3000.0);
+    keep(two.receptance(&p2, w));
+    keep(three.receptance(&p3, w));
+    keep(two.point_receptance(&p2, w, Link(link).at(s)));
+    keep(two.link_receptance(&p2, Link(link), w));
+    keep(two.natural_frequencies::<3>(&p2));
+    keep(three.natural_frequencies::<3>(&p3));
+    keep(two.modes::<3>(&p2).and_then(|m| m.shape(mode, Link(link).at(s))));
+    keep(two.critical_speed(&p2.angles));
+    let mut rates = [0.0f32; 4];
+    keep(two.growth_rates(&p2, &mut rates));
+    keep(rates);
+    keep(three.steady_state(&p3).map(|st| st.root_forces()));
     cortex_m_semihosting::debug::exit(cortex_m_semihosting::debug::EXIT_SUCCESS);
     loop {
         cortex_m::asm::wfi();

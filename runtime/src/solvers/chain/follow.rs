@@ -24,7 +24,7 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     if wanted == 0 || wanted + 1 > MAX_ZEROS {
         return None;
     }
-    let mut rigid = Pose::rigid(pose.angles, 0.0);
+    let mut rigid = Pose::rigid_of(pose.angles, 0.0);
     rigid.rates[0] = pose.rates[0];
     let reference = Ch::coefficients(&rigid);
     if diverging_count::<N, Ch>(&reference) != 0 {

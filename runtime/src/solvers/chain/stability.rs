@@ -119,7 +119,7 @@ pub(super) fn divergence_speed<const N: usize, const D: usize, Ch: Coupled<N>>(
     // Rigid rotation is conservative: the count of the static stiffness's negative eigenvalues
     // grows with the rate (the centrifugal softening `-Omega^2 M_c` is semi-definite), so a
     // bisection on it from the proven bound finds the first divergence to the last bit.
-    let past = |rate: Real| diverged_count::<N, Ch>(&Ch::coefficients(&Pose::rigid(*angles, rate))) > 0;
+    let past = |rate: Real| diverged_count::<N, Ch>(&Ch::coefficients(&Pose::rigid_of(*angles, rate))) > 0;
     let bound = divergence_bound::<N, Ch>();
     first_past(past, 0.98 * bound, 2.0 * bound)
 }
@@ -134,6 +134,6 @@ pub fn critical_speed<const N: usize, const D: usize, Ch: Coupled<N>>(
     if N == 1 {
         return rod::critical_speed::<N, Ch::FirstLink>(angles);
     }
-    Pose::new(*angles, [0.0; N]).check()?;
+    Pose::of(*angles, [0.0; N]).check()?;
     divergence_speed::<N, D, Ch>(angles)
 }

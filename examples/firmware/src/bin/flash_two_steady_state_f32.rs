@@ -1,0 +1,12 @@
+//! Flash probe (f32): the steady state of the two-link arm.
+#![no_std]
+#![no_main]
+
+#[allow(unused_imports)]
+use core::hint::black_box;
+#[allow(unused_imports)]
+use transflex_firmware::{FREQUENCIES, THREE_POSES, TWO_POSES, ThreeLink, TwoLink};
+
+transflex_firmware::flash_probe!(|| TwoLink::<f32>::new()
+    .steady_state(black_box(&transflex_firmware::scalar_pose::<2, f32>(&TWO_POSES[0])))
+    .map(|s| f64::from(s.root_forces()[0])));
