@@ -1,11 +1,13 @@
 //! The numeric runtime behind `transflex::chain!`.
 //!
 //! The macro derives, for every link of a declared chain, the coefficients of its axial field
-//! equation and its boundary conditions, and emits them as an implementation of [`rod::Rod`]
-//! (the link as an independent rod) and of [`chain::Coupled`] (the whole chain). This crate
-//! holds what those coefficients are fed to: the exact rod basis ([`basis`]), small
-//! stack-allocated linear solves ([`linalg`]), eigenvalue counting and isolation ([`spectrum`]),
-//! and the solvers ([`rod`], [`chain`]) with their results ([`Modes`], [`SteadyState`]).
+//! equation and its boundary conditions, and emits them as implementations of [`traits::Rod`]
+//! (the link as an independent rod) and of [`traits::Coupled`] (the whole chain), in `f64` and in
+//! `f32`. This crate holds what those coefficients are fed to: the solvers, written once in
+//! `src/solvers/` over a scalar and compiled in both precisions ([`double`], [`single`]): the
+//! exact rod basis, small stack-allocated linear solves, eigenvalue counting and isolation, the
+//! rod and chain solvers; their results ([`Modes`], [`SteadyState`]) and the scalar trait
+//! ([`Real`]) through which the generated methods pick the precision.
 //!
 //! `#![no_std]`, no heap allocation anywhere; float functions go through `libm` unless the `std`
 //! feature is on.

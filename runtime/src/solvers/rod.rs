@@ -3,7 +3,7 @@
 //! The macro derives, from the link's axial equation of motion and boundary conditions, an
 //! implementation of [`Rod`]: the wave number `z(w^2)`, the static load, and the boundary
 //! functionals. The functions here turn those into receptance, spectra, modes and steady state
-//! using the exact basis of [`crate::basis`].
+//! using the exact basis of [`super::basis`].
 
 use super::consts::PI;
 

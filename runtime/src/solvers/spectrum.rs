@@ -312,7 +312,7 @@ fn winding(
 }
 
 /// The number of zeros of the analytic `f` in `re x im`, the edges sampled at least every
-/// `step(w)` at `w` (below the distance from `w` of every zero, see [`count`]); `None` where an
+/// `step(w)` at `w` (below the distance from `w` of every zero, see `count`); `None` where an
 /// edge passes through a zero or too near one to resolve.
 pub fn zeros_inside(
     f: &impl Fn(Complex<Real>) -> Complex<Real>,

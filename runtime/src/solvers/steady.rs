@@ -4,7 +4,7 @@
 //! Each link's static field obeys `u'' + z u = q0 + q1 s` (`z = rho Omega^2 / E`, the uniform and
 //! linear loads from the base acceleration, the centrifugal force and the outer links), so
 //! `u(s) = a C(s) + b S(s) + q0 D(s) + q1 E(s)` with the entire particular solutions `D`, `E` of
-//! [`crate::basis`]: no `1 / z` is ever formed, and the state is as accurate at 0.01 rad/s as at
+//! [`super::basis`]: no `1 / z` is ever formed, and the state is as accurate at 0.01 rad/s as at
 //! 1000 rad/s.
 
 use super::Real;

@@ -3,7 +3,7 @@
 //! Link `k` obeys `U_k'' + z_k U_k = G_k` with the uniform load `G_k = sum_m g_km T_m` of its base
 //! acceleration (linear in the inner tip values `T_m = U_m(l_m)`), so that
 //! `U_k(s) = a_k C(s) + b_k S(s) + G_k D(s)` with the particular solution `D` of
-//! [`super::super::basis::particular`]. The unknowns `(a_k, b_k, T_k)` of all links solve one complex
+//! [`super::basis::particular`]. The unknowns `(a_k, b_k, T_k)` of all links solve one complex
 //! `3N x 3N` system on the stack:
 //!
 //! ```text
@@ -13,7 +13,7 @@
 //! ```
 //!
 //! Every coefficient is a polynomial `c0 + c1 (i w) + c2 (i w)^2` derived by the macro from the
-//! chain's kinematics ([`Coupled::coefficients`]). The submodules follow the solvers: `system`
+//! chain's kinematics ([`crate::traits::Coupled::coefficients`]). The submodules follow the solvers: `system`
 //! assembles the system at one frequency and solves the forced response (reduced to the tip
 //! values), `free` searches the complex `w` plane for the zeros of its determinant (the free
 //! vibrations), `stability` decides whether a pose is past a critical speed, and `statics` solves
