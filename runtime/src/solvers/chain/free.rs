@@ -181,7 +181,8 @@ pub fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N>>(
     let co = Ch::coefficients(pose);
     let scale = spectral_scale::<N, Ch>(&co);
     let bound = imaginary_bound(pose, scale);
-    let det = |sigma: Real| determinant::<N, D, Ch>(&co, Complex::new(0.0, -sigma)).re;
+    // The characteristic function is real on the imaginary axis (polynomials in `i w = sigma`).
+    let det = |sigma: Real| characteristic::<N, D, Ch>(&co, Complex::new(0.0, -sigma)).re;
     let mut count = 0;
     let mut push = |rate: Real, count: &mut usize| {
         if *count < out.len() {
