@@ -9,68 +9,12 @@ macro_rules! double_precision_tests {
     ($($tests:tt)*) => { $($tests)* };
 }
 
-#[path = "solvers/basis.rs"]
-pub mod basis;
-#[path = "solvers/chain/mod.rs"]
-pub mod chain;
-#[path = "solvers/float.rs"]
-pub mod float;
-#[path = "solvers/linalg.rs"]
-pub mod linalg;
-#[path = "solvers/modes.rs"]
-mod modes;
-#[path = "solvers/rod.rs"]
-pub mod rod;
-#[path = "solvers/spectrum.rs"]
-pub mod spectrum;
-#[path = "solvers/steady.rs"]
-mod steady;
-#[path = "solvers/types.rs"]
-pub mod types;
+include!("solvers/modules.rs");
 
-/// The tolerances of these solvers, scaled to the scalar's precision (one list, one value per
-/// precision).
+/// The tolerances of these solvers, scaled to the scalar's precision (`solvers/precision.rs`).
 pub(crate) mod precision {
     use super::Real;
 
-    /// Numbers between this and `SAFE_SQUARE_MAX` square without overflow or underflow.
-    pub const SAFE_SQUARE_MIN: Real = 1e-150;
-    /// See `SAFE_SQUARE_MIN`.
-    pub const SAFE_SQUARE_MAX: Real = 1e150;
-    /// Relative pivot below which a boundary system counts as singular (the response is unbounded).
-    pub const SINGULAR_PIVOT: Real = 1e-13;
-    /// Relative size, against the first clamped eigenvalue `(pi c / l)^2`, below which an eigenvalue `lambda = w^2` counts as non-oscillatory (zero frequency, a drift or neutral mode).
-    pub const NEUTRAL_EIGENVALUE: Real = 1e-12;
-    /// Relative margin of the rod's stability screen on `(k l)^2` below `(pi / 2)^2`, beyond the rounding of `k l`.
-    pub const SCREEN_MARGIN: Real = 1e-9;
-    /// The first relative step off a point where a count is undefined in floating point.
-    pub const COUNT_NUDGE: Real = 1e-12;
-    /// The farthest relative step off it (past the band where a pole swamps the stiffness).
-    pub const COUNT_REACH: Real = 1e-7;
-    /// Least relative determinant of a link's block for the reduced system (below it the whole system is solved).
-    pub const REDUCED_CONDITIONING: Real = 1e-4;
-    /// Relative distance below an eigenvalue from which the next one is searched.
-    pub const NEXT_BELOW: Real = 1e-9;
-    /// Relative accuracy of the counted frequencies the following starts from.
-    pub const START_TOLERANCE: Real = 1e-6;
-    /// Relative distance (of the spectral scale) below which two followed zeros are one.
-    pub const RESOLUTION: Real = 1e-9;
-    /// Fraction of the spectral scale the complex search keeps off the imaginary axis, where the non-oscillatory modes lie.
-    pub const AXIS_MARGIN: Real = 1e-7;
-    /// A free vibration this close to `w = 0`, as a fraction of the spectral scale, counts as having reached zero: the pose is at the critical speed.
-    pub const NEAR_ZERO: Real = 1e-5;
-    /// Relative size of the determinant at `w = 0`, against a probe off it, at which a free base at rest has its drift as a double zero there.
-    pub const ZERO_DRIFT: Real = 1e-9;
-    /// Fraction of the spectral scale from which growth rates are scanned.
-    pub const GROWTH_FLOOR: Real = 1e-6;
-    /// Relative shifts off an eigenvalue for the inverse iteration of its mode, tried in turn.
-    pub const MODE_SHIFTS: [Real; 3] = [1e-11, 1e-9, 1e-7];
-    /// First secant step, as a fraction of the scale.
-    pub const SECANT_START: Real = 1e-7;
-    /// A Newton or secant step this small, as a fraction of the scale, has converged.
-    pub const CONVERGED: Real = 1e-14;
-    /// Size, as a fraction of the search rectangle, below which a cluster of zeros is one multiple zero.
-    pub const CLUSTER: Real = 1e-10;
-    /// Central-difference step of Newton's method, as a fraction of the region's size.
-    pub const NEWTON_STEP: Real = 1e-7;
+    include!("solvers/precision.rs");
+    tolerances!(double);
 }

@@ -5,7 +5,7 @@
 #![no_main]
 
 use core::hint::black_box;
-use transflex::{Link, Pose};
+use transflex::{Link, Pose, Real};
 use transflex_firmware::{ThreeLink, TwoLink};
 
 /// Keeps `x` alive without formatting it.
@@ -13,12 +13,14 @@ fn keep<T>(x: T) {
     black_box(x);
 }
 
-#[cortex_m_rt::entry]
-fn main() -> ! {
-    let (two, three) = (TwoLink::new(), ThreeLink::new());
-    let p2: Pose<2> = black_box(Pose::new([0.1, 0.2], [3.0, 4.0]).with_accelerations([5.0, 6.0]));
-    let p3: Pose<3> = black_box(Pose::new([0.1, 0.2, 0.3], [3.0, 4.0, 5.0]));
-    let (w, s, mode, link) = (black_box(3000.0), black_box(0.3), black_box(1usize), black_box(1usize));
+/// Every solver in the scalar `T`, on inputs read through `black_box`.
+fn solve_all<T: Real>() {
+    let (two, three) = (TwoLink::<T>::new(), ThreeLink::<T>::new());
+    let at = |x: f64| T::from_f64(x);
+    let p2: Pose<2, T> =
+        black_box(Pose::of([at(0.1), at(0.2)], [at(3.0), at(4.0)]).with_accelerations([at(5.0), at(6.0)]));
+    let p3: Pose<3, T> = black_box(Pose::of([at(0.1), at(0.2), at(0.3)], [at(3.0), at(4.0), at(5.0)]));
+    let (w, s, mode, link) = (black_box(at(3000.0)), black_box(0.3), black_box(1usize), black_box(1usize));
     keep(two.receptance(&p2, w));
     keep(three.receptance(&p3, w));
     keep(two.point_receptance(&p2, w, Link(link).at(s)));
@@ -30,29 +32,18 @@ fn main() -> ! {
     keep(two.modes::<3>(&p2).and_then(|m| m.shape(mode, Link(link).at(s))));
     keep(two.mode_shape(&p2, mode, Link(link).at(s)));
     keep(two.critical_speed(&p2.angles));
-    let mut rates = [0.0; 4];
+    let mut rates = [T::ZERO; 4];
     keep(two.growth_rates(&p2, &mut rates));
     keep(rates);
     keep(two.steady_state(&p2).and_then(|st| st.displacement(Link(link).at(s))));
     keep(three.steady_state(&p3).map(|st| st.root_forces()));
     keep(two.link_steady_state(&p2, Link(link)).and_then(|st| st.displacement(s)));
-    // The same in single precision.
-    let (two, three) = (TwoLink::<f32>::new(), ThreeLink::<f32>::new());
-    let p2: Pose<2, f32> = black_box(Pose::of([0.1, 0.2], [3.0, 4.0]).with_accelerations([5.0, 6.0]));
-    let p3: Pose<3, f32> = black_box(Pose::of([0.1, 0.2, 0.3], [3.0, 4.0, 5.0]));
-    let w: f32 = black_box(3000.0);
-    keep(two.receptance(&p2, w));
-    keep(three.receptance(&p3, w));
-    keep(two.point_receptance(&p2, w, Link(link).at(s)));
-    keep(two.link_receptance(&p2, Link(link), w));
-    keep(two.natural_frequencies::<3>(&p2));
-    keep(three.natural_frequencies::<3>(&p3));
-    keep(two.modes::<3>(&p2).and_then(|m| m.shape(mode, Link(link).at(s))));
-    keep(two.critical_speed(&p2.angles));
-    let mut rates = [0.0f32; 4];
-    keep(two.growth_rates(&p2, &mut rates));
-    keep(rates);
-    keep(three.steady_state(&p3).map(|st| st.root_forces()));
+}
+
+#[cortex_m_rt::entry]
+fn main() -> ! {
+    solve_all::<f64>();
+    solve_all::<f32>();
     cortex_m_semihosting::debug::exit(cortex_m_semihosting::debug::EXIT_SUCCESS);
     loop {
         cortex_m::asm::wfi();
