@@ -101,8 +101,10 @@ fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     // resolves). The left edge runs at half the lowest frequency, clear of the non-oscillatory
     // zeros on the imaginary axis.
     let (left, right) = (0.5 * found[0].re, 0.5 * (last.re + next.re));
-    let near = (0.5 * gap).min(left);
-    let step = |w: Complex<Real>| 0.5 * (w.im.abs() - bound).max(near).min(b - bound);
+    // Near the real axis the nearest zeros of the right edge are the M-th and next, half a gap
+    // away; those of the left edge the lowest and the imaginary axis's, `left` away.
+    let near = |w: Complex<Real>| if w.re - left > right - w.re { 0.5 * gap } else { left };
+    let step = |w: Complex<Real>| 0.5 * (w.im.abs() - bound).max(near(w)).min(b - bound);
     let inside = zeros_inside(&rest, (left, right), (-b, b), &step)?;
     (inside == 0).then_some(zeros)
 }
