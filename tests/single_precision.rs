@@ -48,6 +48,8 @@ struct Worst {
     documented: f64,
     /// Receptance where it is below 1 % of the static one.
     at_antiresonance: f64,
+    /// Mode shapes (normalised to 1), absolute.
+    shape: f64,
     steady: f64,
 }
 
@@ -123,6 +125,21 @@ macro_rules! check_chain {
                     );
                 }
             }
+            // Mode shapes are normalised to a largest tip value of 1: their error is absolute.
+            if let (Ok(a), Ok(b)) = ($chain::new().modes::<3>(&pose), $chain::new().modes::<3>(&single)) {
+                for mode in 0..3 {
+                    for link in 0..$n {
+                        // Every link of these chains is at least 0.25 m long.
+                        for s in [0.05, 0.15, 0.25] {
+                            let at = transflex::Link(link).at(s);
+                            let (u, v) = (a.shape(mode, at).unwrap(), b.shape(mode, at).unwrap());
+                            let e = (u - Complex::new(f64::from(v.re), f64::from(v.im))).norm();
+                            assert!(e < 1e-2, "{} mode {mode} at {at:?}: {u} vs {v}", stringify!($chain));
+                            $worst.shape = $worst.shape.max(e);
+                        }
+                    }
+                }
+            }
             if let (Ok(a), Ok(b)) = ($chain::new().steady_state(&pose), $chain::new().steady_state(&single)) {
                 for (x, y) in a.root_forces().iter().zip(b.root_forces()) {
                     let e = (x - f64::from(y)).abs() / x.abs().max(1e-300);
@@ -147,7 +164,7 @@ fn single_precision_agrees_with_double_as_documented() {
     check_chain!(Free3, 3, rng, worst);
     check_chain!(Fixed6, 6, rng, worst);
     eprintln!(
-        "f32 vs f64: {} eigenvalues, worst {:.1e}; receptance {:.1e} at >= 10 % and >= 3 % of static; worst {:.1e} / {:.1e} / {:.1e} at >= 10 % / 1 % / 0.1 % from a natural frequency ({:?} values), {:.1e} below 1 % of the static response; steady root forces worst {:.1e}",
+        "f32 vs f64: {} eigenvalues, worst {:.1e}; receptance {:.1e} at >= 10 % and >= 3 % of static; worst {:.1e} / {:.1e} / {:.1e} at >= 10 % / 1 % / 0.1 % from a natural frequency ({:?} values), {:.1e} below 1 % of the static response; mode shapes worst {:.1e} (absolute, normalised to 1); steady root forces worst {:.1e}",
         worst.frequencies,
         worst.frequency,
         worst.documented,
@@ -156,6 +173,7 @@ fn single_precision_agrees_with_double_as_documented() {
         worst.receptance[2],
         worst.receptances,
         worst.at_antiresonance,
+        worst.shape,
         worst.steady
     );
 }
@@ -178,4 +196,26 @@ fn a_chain_beyond_f32s_range_is_solved_in_f64_and_refused_in_f32() {
         Stiff::new().natural_frequencies::<2>(&single),
         Err(transflex::Error::NonFinite { .. })
     ));
+}
+
+/// What code generic over the scalar can do: call the solvers and print their results.
+fn report<T: transflex::Real>(arm: &Fixed2<T>, pose: &Pose<2, T>) -> Result<String, transflex::Error> {
+    let alpha = arm.receptance(pose, T::from_f64(3000.0))?;
+    let w: [T; 3] = arm.natural_frequencies(pose)?;
+    Ok(format!(
+        "alpha = {alpha:e}, |alpha|^2 = {:e}, w = {:.1} {:.1} {:.1}",
+        alpha.norm_sqr(),
+        w[0],
+        w[1],
+        w[2]
+    ))
+}
+
+#[test]
+fn code_generic_over_the_scalar_runs_in_both() {
+    let pose = Pose::new([0.2, 1.0], [100.0, 50.0]);
+    let (double, single) =
+        (report(&Fixed2::new(), &pose).unwrap(), report(&Fixed2::new(), &pose.cast::<f32>()).unwrap());
+    // The frequencies, printed to 0.1 rad/s, agree.
+    assert_eq!(double.split("w = ").nth(1), single.split("w = ").nth(1), "{double}\n{single}");
 }

@@ -81,7 +81,10 @@ impl fmt::Display for Error {
                 write!(f, "link index {link} out of range: the chain has {links} link(s)")
             }
             Error::ModeOutOfRange { mode, max } => {
-                write!(f, "mode index {mode} out of range: at most {max} is resolved")
+                write!(
+                    f,
+                    "mode index {mode} out of range: the highest index resolved is {max} (0 is the lowest mode)"
+                )
             }
             Error::AtResonance { w } => write!(
                 f,

@@ -15,6 +15,8 @@ pub trait Real:
     + PartialOrd
     + fmt::Debug
     + fmt::Display
+    + fmt::LowerExp
+    + num_traits::Num
     + Default
     + Add<Output = Self>
     + Sub<Output = Self>
