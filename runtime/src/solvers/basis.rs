@@ -264,6 +264,17 @@ mod tests {
         }
     }
 
+    /// Simpson's weight of node `i` of `n` (even) panels, over the panel width.
+    fn simpson_weight(i: usize, n: usize) -> Real {
+        (if i == 0 || i == n {
+            1.0
+        } else if i % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        }) / 3.0
+    }
+
     #[test]
     fn particular_solution_and_integrals_match_quadrature() {
         let l = 0.7;
@@ -281,34 +292,20 @@ mod tests {
             let h = l / n as Real;
             let mut acc = [Complex::new(0.0, 0.0); 3];
             for i in 0..=n {
-                let x = i as Real * h;
-                let weight = if i == 0 || i == n {
-                    1.0
-                } else if i % 2 == 1 {
-                    4.0
-                } else {
-                    2.0
-                };
+                let (x, weight) = (i as Real * h, simpson_weight(i, n) * h);
                 let (cx, sx) = Complex::basis(zc, l, x);
                 let (dx, _) = particular(zc, l, (cx, sx));
                 for (a, v) in acc.iter_mut().zip([cx, sx, dx]) {
-                    *a += v * (weight * h / 3.0);
+                    *a += v * weight;
                 }
             }
             // E(s) and its integral, by the same rule.
             let (_, int_e) = cubic(zc, l, l, s, d);
             let mut acc_e = Complex::new(0.0, 0.0);
             for i in 0..=n {
-                let x = i as Real * h;
-                let weight = if i == 0 || i == n {
-                    1.0
-                } else if i % 2 == 1 {
-                    4.0
-                } else {
-                    2.0
-                };
+                let (x, weight) = (i as Real * h, simpson_weight(i, n) * h);
                 let (_, sx) = Complex::basis(zc, l, x);
-                acc_e += cubic(zc, l, x, sx, d).0 * (weight * h / 3.0);
+                acc_e += cubic(zc, l, x, sx, d).0 * weight;
             }
             assert!((int_e - acc_e).magnitude() < 1e-10 * acc_e.magnitude(), "z {z}: {int_e} vs {acc_e}");
             for (got, want) in [ic, is, id].into_iter().zip(acc) {

@@ -48,36 +48,7 @@ fn eliminate<T: Scalar, const D: usize>(m: [[T; D]; D], b: [T; D], singular: Rea
         a[i] = a[i].map(|v| v * (1.0 / scale));
         x[i] = x[i] * (1.0 / scale);
     }
-    // Gaussian elimination with partial pivoting (by the 1-norm of the entries), the pivots
-    // kept for the singularity test, then back substitution: no allocation, no panic.
-    let (mut lo, mut hi) = (Real::INFINITY, 0.0 as Real);
-    for j in 0..D {
-        let p =
-            (j..D).fold(
-                j,
-                |best, i| {
-                    if Scalar::magnitude(a[i][j]) > Scalar::magnitude(a[best][j]) { i } else { best }
-                },
-            );
-        a.swap(p, j);
-        x.swap(p, j);
-        let pivot = a[j][j];
-        let size = Scalar::magnitude(pivot);
-        (lo, hi) = (lo.min(size), hi.max(size));
-        if size == 0.0 || !size.is_finite() {
-            return None;
-        }
-        let inverse = T::real(1.0) / pivot;
-        for i in j + 1..D {
-            let f = a[i][j] * inverse;
-            for k in j + 1..D {
-                let t = a[j][k];
-                a[i][k] = a[i][k] - f * t;
-            }
-            let t = x[j];
-            x[i] = x[i] - f * t;
-        }
-    }
+    let (_, lo, hi) = forward(&mut a, &mut x)?;
     if lo <= singular * hi {
         return None;
     }
@@ -97,36 +68,46 @@ pub fn det2<T: Scalar>(m: [[T; 2]; 2]) -> T {
     m[0][0] * m[1][1] - m[0][1] * m[1][0]
 }
 
-/// Determinant of a small complex matrix by Gaussian elimination with partial pivoting.
-pub fn determinant<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Complex<Real> {
-    let mut det = Complex::new(1.0, 0.0);
+/// Gaussian elimination with partial pivoting (by the 1-norm of the entries) of `a`, applied to
+/// `x` too: `a` becomes upper triangular. Returns the sign of the row permutation and the least
+/// and largest pivot sizes; `None` at a zero or non-finite pivot. No allocation, no panic.
+fn forward<T: Scalar, const D: usize>(a: &mut [[T; D]; D], x: &mut [T; D]) -> Option<(Real, Real, Real)> {
+    let (mut sign, mut lo, mut hi) = (1.0 as Real, Real::INFINITY, 0.0 as Real);
     for j in 0..D {
-        let pivot_row =
-            (j..D).fold(
-                j,
-                |best, i| {
-                    if Scalar::magnitude(a[i][j]) > Scalar::magnitude(a[best][j]) { i } else { best }
-                },
-            );
-        if pivot_row != j {
-            a.swap(pivot_row, j);
-            det = -det;
+        let p = (j..D).fold(j, |best, i| if Scalar::magnitude(a[i][j]) > Scalar::magnitude(a[best][j]) { i } else { best });
+        if p != j {
+            a.swap(p, j);
+            x.swap(p, j);
+            sign = -sign;
         }
         let pivot = a[j][j];
-        if Scalar::magnitude(pivot) == 0.0 {
-            return Complex::new(0.0, 0.0);
+        let size = Scalar::magnitude(pivot);
+        (lo, hi) = (lo.min(size), hi.max(size));
+        if size == 0.0 || !size.is_finite() {
+            return None;
         }
-        det *= pivot;
-        let inverse = Complex::new(1.0, 0.0) / pivot;
+        let inverse = T::real(1.0) / pivot;
         for i in j + 1..D {
             let f = a[i][j] * inverse;
             for k in j + 1..D {
                 let t = a[j][k];
-                a[i][k] -= f * t;
+                a[i][k] = a[i][k] - f * t;
             }
+            let t = x[j];
+            x[i] = x[i] - f * t;
         }
     }
-    det
+    Some((sign, lo, hi))
+}
+
+/// Determinant of a small complex matrix: the product of the pivots of [`forward`] (zero at a
+/// zero pivot).
+pub fn determinant<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Complex<Real> {
+    let mut unused = [Complex::new(0.0, 0.0); D];
+    match forward(&mut a, &mut unused) {
+        Some((sign, _, _)) => (0..D).fold(Complex::new(sign, 0.0), |det, j| det * a[j][j]),
+        None => Complex::new(0.0, 0.0),
+    }
 }
 
 /// The number of negative eigenvalues of the Hermitian matrix `a` (its inertia, by Sylvester's

@@ -435,8 +435,8 @@ pub fn steady_state<const N: usize, R: Rod<N>>(pose: &Pose<N>) -> Result<LinkSte
     let tip = Real::basis(z, l, l);
     let (d_l, _) = particular(z, l, tip);
     // A pinned or sliding base and a free tip: the tip row alone, u'(l) = 0, in closed form.
-    if closed_form_turns::<N, R>().is_some() && R::BOUNDARY[1][3] != 0.0 {
-        let (a, b) = if closed_form_turns::<N, R>() == Some(0.5) {
+    if let Some(turns) = closed_form_turns::<N, R>() {
+        let (a, b) = if turns != 0.0 {
             (0.0, g * d_l * l / tip.0) // b C(l) / l - g D(l) = 0
         } else if g == 0.0 {
             (0.0, 0.0)

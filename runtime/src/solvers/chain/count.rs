@@ -138,7 +138,7 @@ pub(super) fn counted_frequencies<const N: usize, const D: usize, Ch: Coupled<N>
 ) -> Result<(), Error> {
     let scale = spectral_scale::<N, Ch>(co);
     let floor = NEAR_ZERO * scale;
-    let offset = count_near::<N, Ch>(co, floor, scale);
+    let offset = non_oscillatory_count::<N, Ch>(co);
     let count =
         |w: Real| if w <= floor { 0 } else { count_near::<N, Ch>(co, w, scale).saturating_sub(offset) };
     let real = |w: Real| characteristic::<N, D, Ch>(co, Complex::new(w, 0.0)).re;

@@ -19,6 +19,7 @@ use super::*;
 /// number of steps they were followed in, when following and the certificate succeed.
 pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
+    co: &Coefficients<N>,
     wanted: usize,
 ) -> Option<([Complex<Real>; MAX_ZEROS], usize)> {
     if wanted == 0 || wanted + 1 > MAX_ZEROS {
@@ -37,8 +38,12 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
 
     // Followed along the path that turns the relative rates and accelerations on, in one step
     // and, where that lands two starts on one zero (a large perturbation), in more.
-    let scale = spectral_scale::<N, Ch>(&Ch::coefficients(pose));
+    let scale = spectral_scale::<N, Ch>(co);
+    // The coefficients at fraction `t` of the path (the pose's own at its end).
     let at = |t: Real| {
+        if t >= 1.0 {
+            return *co;
+        }
         let mut p = *pose;
         for r in p.rates.iter_mut().skip(1) {
             *r *= t;
@@ -56,7 +61,7 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
             let f = |w: Complex<Real>| characteristic::<N, D, Ch>(&co, w);
             zeros.iter_mut().take(wanted + 1).all(|z| secant(&f, *z, scale).map(|w| *z = w).is_some())
         });
-        if followed && let Some(certified) = certify::<N, D, Ch>(pose, wanted, scale, zeros) {
+        if followed && let Some(certified) = certify::<N, D, Ch>(pose, co, wanted, scale, zeros) {
             return Some((certified, steps));
         }
     }
@@ -68,12 +73,12 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
 /// function with them divided out is zero.
 fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
+    co: &Coefficients<N>,
     wanted: usize,
     scale: Real,
     mut zeros: [Complex<Real>; MAX_ZEROS],
 ) -> Option<[Complex<Real>; MAX_ZEROS]> {
-    let co = Ch::coefficients(pose);
-    let f = |w: Complex<Real>| characteristic::<N, D, Ch>(&co, w);
+    let f = |w: Complex<Real>| characteristic::<N, D, Ch>(co, w);
     let found = zeros.get_mut(..=wanted)?;
     sort_by(found, |a, b| a.re < b.re);
     // Distinct: two starts that converged to one zero leave another unfound.

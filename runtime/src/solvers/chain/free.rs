@@ -75,22 +75,23 @@ pub use crate::results::SpectralMethod;
 /// The lowest `wanted` oscillatory zeros `w` of the undamped determinant, ascending in `Re w`:
 /// counted on the real axis at a conservative pose ([`counted_frequencies`]), otherwise followed
 /// from the conservative pose's and certified ([`followed_zeros`]), falling back to the search of
-/// the complex plane where the certificate fails.
+/// the complex plane where the certificate fails. `co` are the pose's coefficients.
 pub(super) fn lowest_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
+    co: &Coefficients<N>,
     wanted: usize,
 ) -> Result<([Complex<Real>; MAX_ZEROS], SpectralMethod), Error> {
     let mut zeros = [Complex::new(0.0, 0.0); MAX_ZEROS];
     if conservative(pose) {
         let mut w = [0.0; MAX_ZEROS];
         let counted = w.get_mut(..wanted).ok_or(Error::NoConvergence)?;
-        counted_frequencies::<N, D, Ch>(&Ch::coefficients(pose), counted, FULL_PRECISION)?;
+        counted_frequencies::<N, D, Ch>(co, counted, FULL_PRECISION)?;
         for (z, w) in zeros.iter_mut().zip(counted.iter()) {
             *z = Complex::new(*w, 0.0);
         }
         return Ok((zeros, SpectralMethod::Counted));
     }
-    match followed_zeros::<N, D, Ch>(pose, wanted) {
+    match followed_zeros::<N, D, Ch>(pose, co, wanted) {
         Some((zeros, steps)) => Ok((zeros, SpectralMethod::Followed(steps))),
         None => Ok((searched_zeros::<N, D, Ch>(pose, wanted)?, SpectralMethod::Searched)),
     }
@@ -105,8 +106,9 @@ pub fn spectral_method<const N: usize, const D: usize, const M: usize, Ch: Coupl
         return Ok(SpectralMethod::Counted);
     }
     pose.check()?;
-    check_stable::<N, D, Ch>(pose, &Ch::coefficients(pose))?;
-    Ok(lowest_zeros::<N, D, Ch>(pose, M)?.1)
+    let co = Ch::coefficients(pose);
+    check_stable::<N, D, Ch>(pose, &co)?;
+    Ok(lowest_zeros::<N, D, Ch>(pose, &co, M)?.1)
 }
 
 /// The lowest `wanted` oscillatory zeros by the search of the complex plane alone
@@ -152,8 +154,9 @@ pub fn eigenvalues<const N: usize, const D: usize, const M: usize, Ch: Coupled<N
         return Ok(w.map(|w| Complex::new(0.0, w)));
     }
     pose.check()?;
-    check_stable::<N, D, Ch>(pose, &Ch::coefficients(pose))?;
-    let (zeros, _) = lowest_zeros::<N, D, Ch>(pose, M)?;
+    let co = Ch::coefficients(pose);
+    check_stable::<N, D, Ch>(pose, &co)?;
+    let (zeros, _) = lowest_zeros::<N, D, Ch>(pose, &co, M)?;
     Ok(core::array::from_fn(|m| eigenvalue_of(zeros[m])))
 }
 
@@ -258,7 +261,7 @@ pub fn modes<const N: usize, const D: usize, const M: usize, Ch: Coupled<N>>(
     pose.check()?;
     let co = Ch::coefficients(pose);
     check_stable::<N, D, Ch>(pose, &co)?;
-    let (zeros, _) = lowest_zeros::<N, D, Ch>(pose, M)?;
+    let (zeros, _) = lowest_zeros::<N, D, Ch>(pose, &co, M)?;
     let mut fields = [[LinkField::ZERO; N]; M];
     for (slot, &w) in fields.iter_mut().zip(&zeros) {
         *slot = mode_fields::<N, D, Ch>(&co, w)?;
@@ -288,6 +291,6 @@ pub fn mode_shape<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose.check()?;
     let co = Ch::coefficients(pose);
     check_stable::<N, D, Ch>(pose, &co)?;
-    let (zeros, _) = lowest_zeros::<N, D, Ch>(pose, mode + 1)?;
+    let (zeros, _) = lowest_zeros::<N, D, Ch>(pose, &co, mode + 1)?;
     Ok(mode_fields::<N, D, Ch>(&co, zeros[mode])?[link].value(Ch::LENGTH[link], s))
 }
