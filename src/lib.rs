@@ -92,14 +92,17 @@
 #![deny(missing_docs)]
 
 pub use transflex_macros::chain;
+pub use transflex_runtime::traits::Chain;
 pub use transflex_runtime::{
-    Complex, Error, Link, LinkSteadyState, MAX_MODES, Modes, Point, Pose, Real, SteadyState,
+    Complex, ConstantRates, Cycloidal, Damping, Error, Link, LinkSteadyState, MAX_MODES, Modes, Motion,
+    Point, Pose, Real, Simulation, Start, SteadyState,
 };
 
 /// The names a user of generated chains needs.
 pub mod prelude {
     pub use crate::{
-        Complex, Error, Link, LinkSteadyState, MAX_MODES, Modes, Point, Pose, Real, SteadyState, chain,
+        Chain, Complex, ConstantRates, Cycloidal, Damping, Error, Link, LinkSteadyState, MAX_MODES, Modes,
+        Motion, Point, Pose, Real, Simulation, Start, SteadyState, chain,
     };
 }
 

@@ -65,6 +65,17 @@ pub enum Error {
     },
     /// The eigenvalue search did not converge (it would take a non-finite or absurd parameter).
     NoConvergence,
+    /// A time step that is not a positive finite number of seconds.
+    TimeStep {
+        /// The step given, s.
+        dt: f64,
+    },
+    /// The discretised equations of a time step (or of the start) are singular: a free base
+    /// under a steady load along its guide, or a pose exactly at a critical speed.
+    SingularStep {
+        /// The time at which the step would end, s.
+        t: f64,
+    },
 }
 
 impl fmt::Display for Error {
@@ -99,6 +110,13 @@ impl fmt::Display for Error {
                 "a free base drifts along its guide while link {link} turns (at {rate} rad/s) or accelerates: there is no steady state"
             ),
             Error::NoConvergence => write!(f, "the eigenvalue search did not converge"),
+            Error::TimeStep { dt } => {
+                write!(f, "time step must be a positive finite number of seconds, got {dt}")
+            }
+            Error::SingularStep { t } => write!(
+                f,
+                "the equations of motion are singular at t = {t} s (a free base pushed along its guide, or a critical speed)"
+            ),
         }
     }
 }

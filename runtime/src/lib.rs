@@ -22,18 +22,24 @@
 extern crate std;
 
 mod error;
+mod motion;
 mod point;
 mod pose;
 mod real;
 pub mod results;
+mod simulation;
 pub mod traits;
 
 pub mod double;
 pub mod single;
 
 pub use error::Error;
+pub use motion::{ConstantRates, Cycloidal, Motion};
 pub use num_complex::Complex;
 pub use point::{Link, Point};
 pub use pose::Pose;
 pub use real::Real;
 pub use results::{LinkSteadyState, MAX_MODES, Modes, SteadyState};
+#[doc(hidden)]
+pub use simulation::State;
+pub use simulation::{Damping, Simulation, Start};

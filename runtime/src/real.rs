@@ -5,6 +5,7 @@ use core::fmt;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
 use crate::results::{LinkField, LinkSteadyState, Modes, SpectralMethod, SteadyState};
+use crate::simulation::{Damping, Start, State};
 use crate::traits::{Coupled, DerivedChain, DerivedLink, Rod};
 use crate::{Complex, Error, Link, Point, Pose};
 
@@ -28,6 +29,10 @@ pub trait Real:
 {
     /// Zero.
     const ZERO: Self;
+    /// The machine epsilon: the gap between 1 and the next value.
+    const EPSILON: Self;
+    /// `(sin x, cos x)`.
+    fn sin_cos(self) -> (Self, Self);
     /// Whether the value is neither infinite nor NaN.
     fn is_finite(self) -> bool;
     /// The value in `f64` (exact).
@@ -130,6 +135,23 @@ pub trait Real:
     fn rod_steady_state<const N: usize, L: DerivedLink<N>>(
         pose: &Pose<N, Self>,
     ) -> Result<LinkSteadyState<Self>, Error>;
+    #[doc(hidden)]
+    fn simulation_start<const N: usize, const M: usize, Ch: DerivedChain<N>>(
+        pose: &Pose<N, Self>,
+        start: Start<N, M, Self>,
+        damping: Damping<Self>,
+    ) -> Result<State<N, M, Self>, Error>;
+    #[doc(hidden)]
+    fn simulation_step<const N: usize, const M: usize, Ch: DerivedChain<N>>(
+        state: &mut State<N, M, Self>,
+        dt: Self,
+        pose: &Pose<N, Self>,
+        forces: &[Self; N],
+    ) -> Result<(), Error>;
+    #[doc(hidden)]
+    fn simulation_energy<const N: usize, const M: usize, Ch: DerivedChain<N>>(
+        state: &State<N, M, Self>,
+    ) -> Self;
 }
 
 /// `Err(NonFinite)` where the chain's derivation in `T` left a constant out of `T`'s range.
@@ -283,6 +305,30 @@ macro_rules! solvers {
             representable_link::<N, Self, L>()?;
             crate::$m::rod::steady_state::<N, L>(pose)
         }
+        fn simulation_start<const N: usize, const M: usize, Ch: DerivedChain<N>>(
+            pose: &Pose<N, Self>,
+            start: Start<N, M, Self>,
+            damping: Damping<Self>,
+        ) -> Result<State<N, M, Self>, Error> {
+            representable::<N, Self, Ch>()?;
+            crate::simulation::start::<N, M, Self, Ch>(pose, start, damping)
+        }
+        fn simulation_step<const N: usize, const M: usize, Ch: DerivedChain<N>>(
+            state: &mut State<N, M, Self>,
+            dt: Self,
+            pose: &Pose<N, Self>,
+            forces: &[Self; N],
+        ) -> Result<(), Error> {
+            crate::simulation::step::<N, M, Self, Ch>(state, dt, pose, forces)
+        }
+        fn simulation_energy<const N: usize, const M: usize, Ch: DerivedChain<N>>(
+            state: &State<N, M, Self>,
+        ) -> Self {
+            crate::simulation::energy_integral::<N, M, Self, Ch>(state)
+        }
+        fn sin_cos(self) -> (Self, Self) {
+            crate::$m::float::sin_cos(self)
+        }
     };
 }
 
@@ -294,6 +340,7 @@ mod sealed {
 
 impl Real for f64 {
     const ZERO: Self = 0.0;
+    const EPSILON: Self = f64::EPSILON;
     #[inline]
     fn is_finite(self) -> bool {
         f64::is_finite(self)
@@ -311,6 +358,7 @@ impl Real for f64 {
 
 impl Real for f32 {
     const ZERO: Self = 0.0;
+    const EPSILON: Self = f32::EPSILON;
     #[inline]
     fn is_finite(self) -> bool {
         f32::is_finite(self)

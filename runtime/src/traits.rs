@@ -88,6 +88,16 @@ pub trait Coupled<const N: usize, T> {
 pub trait DerivedChain<const N: usize>: Coupled<N, f64> + Coupled<N, f32> {}
 impl<const N: usize, C: Coupled<N, f64> + Coupled<N, f32>> DerivedChain<N> for C {}
 
+/// A declared chain in its scalar: what a [`crate::Simulation`] is generic over
+/// (`Simulation<2, 4, TwoLink>`). Every `chain!` struct implements it.
+pub trait Chain<const N: usize> {
+    /// The scalar the chain is solved in.
+    type Scalar: crate::Real;
+    /// The derived chain behind it.
+    #[doc(hidden)]
+    type Derived: DerivedChain<N>;
+}
+
 /// A link derived in both scalars.
 pub trait DerivedLink<const N: usize>: Rod<N, f64> + Rod<N, f32> {}
 impl<const N: usize, L: Rod<N, f64> + Rod<N, f32>> DerivedLink<N> for L {}

@@ -569,6 +569,11 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             #coupled
             #single
 
+            impl<T: ::transflex::Real> ::transflex::Chain<#n> for #name<T> {
+                type Scalar = T;
+                type Derived = #chain_ty;
+            }
+
             // All of the chain is in its type: it prints as its name.
             impl<T> ::core::fmt::Debug for #name<T> {
                 fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
@@ -661,6 +666,17 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 /// steady motion (the transportation effect on the static configuration).
                 pub fn steady_state(&self, pose: #pose) -> ::core::result::Result<::transflex::SteadyState<#n, T>, ::transflex::Error> {
                     #steady(pose)
+                }
+
+                /// Coupled chain in motion, from `t = 0` at `pose`: `M` trial functions per link,
+                /// stepped in time along the joints' motion (see `transflex::Simulation`).
+                pub fn simulation<const M: usize>(
+                    &self,
+                    pose: #pose,
+                    start: ::transflex::Start<#n, M, T>,
+                    damping: ::transflex::Damping<T>,
+                ) -> ::core::result::Result<::transflex::Simulation<#n, M, Self>, ::transflex::Error> {
+                    ::transflex::Simulation::new(pose, start, damping)
                 }
 
                 /// Decoupled model: tip displacement of `link` per unit axial force at its tip,

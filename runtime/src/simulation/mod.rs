@@ -1,0 +1,239 @@
+//! The chain in motion: the time-domain response along a prescribed joint motion.
+//!
+//! Each link's axial displacement is expanded in `M` trial functions ([`basis`]), and the
+//! equations of motion at every instant are the frequency domain's derived coefficients at that
+//! instant's pose read as differential operators (`i w` is `d/dt`: the derivation is of the
+//! instantaneous equations, the frequency domain freezes them). Galerkin's method gives
+//! `M(t) q'' + C(t) q' + K(t) q = f(t)` with `N M` unknowns, stepped by the trapezoidal rule
+//! (Newmark's average acceleration): second order, unconditionally stable, no numerical damping
+//! of the stiff high modes, and for constant coefficients it conserves every quadratic invariant
+//! of the undamped system exactly (the rotating frame's energy integral among them).
+
+mod basis;
+mod operator;
+
+use core::marker::PhantomData;
+
+use crate::traits::Chain;
+use crate::{Error, Motion, Point, Pose, Real};
+use basis::LinkBasis;
+
+/// Causal damping for the time domain: Rayleigh damping `C = mass M + stiffness K` on every
+/// link's own mass and elastic stiffness.
+///
+/// A mode of frequency `w` then has the damping ratio `zeta = mass / (2 w) + stiffness w / 2`.
+/// The frequency domain's loss factor `eta` (hysteretic: no causal time-domain equivalent) is
+/// matched at one frequency `w` by [`Damping::loss_factor_at`], `stiffness = eta / w`: the same
+/// dissipation per cycle at `w` (`eta = 2 zeta` at a resonance there), more above it, less below.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Damping<T = f64> {
+    /// The mass-proportional coefficient, 1/s.
+    pub mass: T,
+    /// The stiffness-proportional coefficient, s.
+    pub stiffness: T,
+}
+
+impl<T: Real> Damping<T> {
+    /// No damping.
+    pub fn none() -> Self {
+        Damping { mass: T::ZERO, stiffness: T::ZERO }
+    }
+
+    /// Rayleigh damping `C = mass M + stiffness K`.
+    pub fn rayleigh(mass: T, stiffness: T) -> Self {
+        Damping { mass, stiffness }
+    }
+
+    /// The stiffness-proportional damping whose dissipation equals the loss factor `eta`'s at
+    /// the frequency `w`, rad/s: `stiffness = eta / w`.
+    pub fn loss_factor_at(eta: T, w: T) -> Self {
+        Damping { mass: T::ZERO, stiffness: eta / w }
+    }
+
+    /// `Err(NonFinite)` for a non-finite or negative coefficient.
+    fn check(&self) -> Result<(), Error> {
+        for x in [self.mass, self.stiffness] {
+            if !x.is_finite() || x < T::ZERO {
+                return Err(Error::NonFinite { what: "damping (finite and >= 0)" });
+            }
+        }
+        Ok(())
+    }
+}
+
+impl<T: Real> Default for Damping<T> {
+    fn default() -> Self {
+        Damping::none()
+    }
+}
+
+/// The elastic state the simulation starts from, at `t = 0`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Start<const N: usize, const M: usize, T = f64> {
+    /// Undeformed and without elastic velocity.
+    AtRest,
+    /// The static deformation of the initial pose (the discretised steady state), at rest.
+    Steady,
+    /// The given coordinates of every link's trial functions (see [`Simulation::coordinates`])
+    /// and their rates.
+    State {
+        /// Coordinates, m.
+        displacement: [[T; M]; N],
+        /// Their time derivatives, m/s.
+        velocity: [[T; M]; N],
+    },
+}
+
+/// What a step reads and writes; the scalar's solver steps it.
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug)]
+pub struct State<const N: usize, const M: usize, T> {
+    time: T,
+    pose: Pose<N, T>,
+    forces: [T; N],
+    q: [[T; M]; N],
+    v: [[T; M]; N],
+    a: [[T; M]; N],
+    damping: Damping<T>,
+    basis: [LinkBasis<M, T>; N],
+    lengths: [T; N],
+    axial_stiffness: [T; N],
+    tip_projection: [T; N],
+    point_projection: [[T; N]; N],
+}
+
+pub(crate) use operator::{energy_integral, start, step};
+
+/// A chain of `N` links in motion, `M` trial functions per link, in the scalar of the chain `C`
+/// (`Simulation<2, 4, TwoLink>`, or `Simulation<2, 4, TwoLink<f32>>` in single precision).
+///
+/// [`step`](Simulation::step) advances one sample without allocating: what a control loop or a
+/// firmware runs. [`run`](Simulation::run) drives a whole [`Motion`] and calls an observer per
+/// sample.
+#[derive(Clone, Copy, Debug)]
+pub struct Simulation<const N: usize, const M: usize, C: Chain<N>> {
+    state: State<N, M, C::Scalar>,
+    chain: PhantomData<C>,
+}
+
+impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
+    /// A simulation at `t = 0` in `pose`, from `start`, with `damping`.
+    pub fn new(
+        pose: &Pose<N, C::Scalar>,
+        start: Start<N, M, C::Scalar>,
+        damping: Damping<C::Scalar>,
+    ) -> Result<Self, Error> {
+        let state = <C::Scalar as Real>::simulation_start::<N, M, C::Derived>(pose, start, damping)?;
+        Ok(Simulation { state, chain: PhantomData })
+    }
+
+    /// Advances by `dt` seconds, to the `pose` of the joints at the step's end, under the axial
+    /// `forces` at the step's end (`forces[k]` at the tip of link `k`, along its axis: the last
+    /// one is `receptance`'s tip force). `Err` for a non-positive `dt`, a non-finite input, or a
+    /// singular step (the state is then unchanged).
+    pub fn step(
+        &mut self,
+        dt: C::Scalar,
+        pose: &Pose<N, C::Scalar>,
+        forces: &[C::Scalar; N],
+    ) -> Result<(), Error> {
+        <C::Scalar as Real>::simulation_step::<N, M, C::Derived>(&mut self.state, dt, pose, forces)
+    }
+
+    /// Runs `steps` steps of `dt` along `motion`, with tip forces `forces(t)`, calling `observe`
+    /// at the start and after every step.
+    pub fn run(
+        &mut self,
+        motion: &impl Motion<N, C::Scalar>,
+        mut forces: impl FnMut(C::Scalar) -> [C::Scalar; N],
+        dt: C::Scalar,
+        steps: usize,
+        mut observe: impl FnMut(&Self),
+    ) -> Result<(), Error> {
+        let start = self.state.time;
+        observe(self);
+        for n in 1..=steps {
+            // From the start, not accumulated: no drift of the sampling instants.
+            let t = start + dt * C::Scalar::from_f64(n as f64);
+            self.step(t - self.state.time, &motion.pose(t), &forces(t))?;
+            observe(self);
+        }
+        Ok(())
+    }
+
+    /// The time, s.
+    pub fn time(&self) -> C::Scalar {
+        self.state.time
+    }
+
+    /// The joints' pose now.
+    pub fn pose(&self) -> &Pose<N, C::Scalar> {
+        &self.state.pose
+    }
+
+    /// The coordinates of every link's trial functions, m (link `k`'s field is
+    /// `U_k(s) = sum_j coordinates[k][j] phi_kj(s)`; docs/model.md lists the `phi_kj`).
+    pub fn coordinates(&self) -> &[[C::Scalar; M]; N] {
+        &self.state.q
+    }
+
+    /// Their rates, m/s.
+    pub fn velocities(&self) -> &[[C::Scalar; M]; N] {
+        &self.state.v
+    }
+
+    /// Every link's elastic tip displacement `U_k(l_k)` along its own axis, m.
+    pub fn tip_values(&self) -> [C::Scalar; N] {
+        core::array::from_fn(|k| {
+            (0..M).fold(C::Scalar::ZERO, |acc, j| acc + self.state.basis[k].tip[j] * self.state.q[k][j])
+        })
+    }
+
+    /// The chain's tip displacement along the last link, base motion included, m (what
+    /// `receptance` gives per unit tip force in the frequency domain).
+    pub fn tip_displacement(&self) -> C::Scalar {
+        let tips = self.tip_values();
+        (0..N).fold(C::Scalar::ZERO, |acc, m| acc + self.state.tip_projection[m] * tips[m])
+    }
+
+    /// The elastic displacement of a point along its link's axis, base motion included, m.
+    pub fn displacement(&self, at: Point) -> Result<C::Scalar, Error> {
+        let (k, s) = at.check(&self.state.lengths)?;
+        let values = self.state.basis[k].at(s);
+        let own = (0..M).fold(C::Scalar::ZERO, |acc, j| acc + values[j].0 * self.state.q[k][j]);
+        let tips = self.tip_values();
+        Ok((0..N).fold(own, |acc, m| acc + self.state.point_projection[k][m] * tips[m]))
+    }
+
+    /// The axial force `E A U'(s)` at a point, N (from the trial functions' slopes, which
+    /// converge more slowly in `M` than the displacements).
+    pub fn axial_force(&self, at: Point) -> Result<C::Scalar, Error> {
+        let (k, s) = at.check(&self.state.lengths)?;
+        let values = self.state.basis[k].at(s);
+        let slope = (0..M).fold(C::Scalar::ZERO, |acc, j| acc + values[j].1 * self.state.q[k][j]);
+        Ok(self.state.axial_stiffness[k] * slope)
+    }
+
+    /// The elastic energy `sum_k E_k A_k int U_k'^2 ds / 2`, J.
+    pub fn elastic_energy(&self) -> C::Scalar {
+        let mut sum = C::Scalar::ZERO;
+        for k in 0..N {
+            let (b, q) = (&self.state.basis[k], &self.state.q[k]);
+            let mut link = C::Scalar::ZERO;
+            for i in 0..M {
+                for j in 0..M {
+                    link = link + q[i] * b.stiffness[i][j] * q[j];
+                }
+            }
+            sum = sum + self.state.axial_stiffness[k] * link;
+        }
+        C::Scalar::from_f64(0.5) * sum
+    }
+
+    /// The rotating frame's energy integral `q'.M q' / 2 + q.K q / 2 - f.q` at the present pose
+    /// and loads, J: conserved while the chain turns rigidly at a constant rate, undamped, under
+    /// constant tip forces (the Jacobi integral, `T2 - T0 + V` relative to the undeformed chain).
+    pub fn energy_integral(&self) -> C::Scalar {
+        <C::Scalar as Real>::simulation_energy::<N, M, C::Derived>(&self.state)
+    }
+}

@@ -1,0 +1,316 @@
+//! The discretised equations of motion at one instant, assembled from the chain's derived
+//! coefficients at that instant's pose, and the trapezoidal (Newmark average-acceleration) step.
+
+use super::basis::{Family, LinkBasis};
+use super::{Damping, Start, State};
+use crate::traits::{Coefficients, Coupled};
+use crate::{Error, Pose, Real};
+
+/// The `N M` unknowns, per link and trial function.
+pub(crate) type Vector<const N: usize, const M: usize, T> = [[T; M]; N];
+/// A matrix on [`Vector`]s: `matrix[k][i][q][j]`, row `(k, i)`, column `(q, j)`.
+type Matrix<const N: usize, const M: usize, T> = [[Vector<N, M, T>; M]; N];
+
+/// The equations `M q'' + C q' + K q = f` at one pose and load, entry by entry.
+///
+/// Row `(k, i)` is link `k`'s field equation `U'' + z_k U = G_k + h0_k + h1_k s` tested with
+/// `phi_ki` and multiplied by `-E_k A_k`, its tip force `E_k A_k U_k'(l_k)` taken from the force
+/// balance at the tip. Every derived coefficient is a polynomial `c0 + c1 (i w) + c2 (i w)^2`
+/// whose powers of `i w` are time derivatives: `c0` goes to `K`, `c1` to `C`, `c2` to `M`.
+struct Operator<'a, const N: usize, const M: usize, T> {
+    basis: &'a [LinkBasis<M, T>; N],
+    co: Coefficients<N, T>,
+    damping: Damping<T>,
+}
+
+impl<const N: usize, const M: usize, T: Real> Operator<'_, N, M, T> {
+    /// The coefficients `[K, C, M]` of unknown `(q, j)` in row `(k, i)`.
+    fn entry(&self, k: usize, i: usize, q: usize, j: usize) -> [T; 3] {
+        let co = &self.co;
+        let (bk, bq) = (&self.basis[k], &self.basis[q]);
+        let ea = co.balance_own[k];
+        let mut e = [T::ZERO; 3];
+        for (d, e) in e.iter_mut().enumerate() {
+            // The tip values' part of the force at tip k (every link's).
+            let mut x = co.balance_tip[k][q][d] * bk.tip[i] * bq.tip[j];
+            if q < k {
+                // The uniform load of link k's base acceleration, from the inner tips.
+                x = x + ea * co.base_load[k][q][d] * bk.integral[i] * bq.tip[j];
+            } else if q > k {
+                // The inertia of the outer links at tip k.
+                x = x + co.balance_integral[k][q][d] * bk.tip[i] * bq.integral[j];
+            } else {
+                x = x - ea * co.wave_number[k][d] * bk.mass[i][j];
+            }
+            *e = x;
+        }
+        if q == k {
+            let elastic = ea * bk.stiffness[i][j];
+            let own_mass = -(ea * co.wave_number[k][2]) * bk.mass[i][j];
+            e[0] = e[0] + elastic;
+            e[1] = e[1] + self.damping.mass * own_mass + self.damping.stiffness * elastic;
+        }
+        e
+    }
+
+    /// `f` in row `(k, i)`: the tip forces (`forces[j]` along `e_j` at the tip of link `j`), the
+    /// outer links' rigid-motion inertia at tip `k`, and the link's own static load.
+    fn load(&self, k: usize, i: usize, forces: &[T; N]) -> T {
+        let co = &self.co;
+        let b = &self.basis[k];
+        let mut at_tip = co.static_balance[k];
+        for (j, &f) in forces.iter().enumerate().skip(k) {
+            // A force along e_j pushes tip k by its component along e_k.
+            at_tip = at_tip + f * if j == k { T::one() } else { co.point_projection[j][k] };
+        }
+        b.tip[i] * at_tip
+            - co.balance_own[k] * (co.static_uniform[k] * b.integral[i] + co.static_linear[k] * b.moment[i])
+    }
+
+    /// `S = w0 K + w1 C + w2 M` and `f - K q - C v`.
+    fn combined(
+        &self,
+        weights: [T; 3],
+        q: &Vector<N, M, T>,
+        v: &Vector<N, M, T>,
+        forces: &[T; N],
+    ) -> (Matrix<N, M, T>, Vector<N, M, T>) {
+        let mut s = [[[[T::ZERO; M]; N]; M]; N];
+        let mut r = [[T::ZERO; M]; N];
+        for k in 0..N {
+            for i in 0..M {
+                let mut rhs = self.load(k, i, forces);
+                for q_ in 0..N {
+                    for j in 0..M {
+                        let e = self.entry(k, i, q_, j);
+                        s[k][i][q_][j] = weights[0] * e[0] + weights[1] * e[1] + weights[2] * e[2];
+                        rhs = rhs - e[0] * q[q_][j] - e[1] * v[q_][j];
+                    }
+                }
+                r[k][i] = rhs;
+            }
+        }
+        (s, r)
+    }
+}
+
+/// `|x|`.
+fn abs<T: Real>(x: T) -> T {
+    if x < T::ZERO { -x } else { x }
+}
+
+/// Solves `s x = r` by Gaussian elimination with partial pivoting (rows scaled to their largest
+/// entry first); `None` if a pivot vanishes against its row.
+fn solve<const N: usize, const M: usize, T: Real>(
+    mut s: Matrix<N, M, T>,
+    mut r: Vector<N, M, T>,
+) -> Option<Vector<N, M, T>> {
+    let d = N * M;
+    let at = |x: usize| (x / M, x % M);
+    for row in 0..d {
+        let (k, i) = at(row);
+        let scale = s[k][i].iter().flatten().fold(T::ZERO, |m, &x| if abs(x) > m { abs(x) } else { m });
+        if !scale.is_finite() || scale <= T::ZERO {
+            return None;
+        }
+        let inverse = T::one() / scale;
+        s[k][i] = s[k][i].map(|link| link.map(|x| x * inverse));
+        r[k][i] = r[k][i] * inverse;
+    }
+    // A pivot at rounding level against its (unit) row: the step's matrix is singular.
+    let tiny = T::from_f64(64.0) * T::EPSILON;
+    for col in 0..d {
+        let (cq, cj) = at(col);
+        let mut pivot = col;
+        for row in col + 1..d {
+            let (k, i) = at(row);
+            let (pk, pi) = at(pivot);
+            if abs(s[k][i][cq][cj]) > abs(s[pk][pi][cq][cj]) {
+                pivot = row;
+            }
+        }
+        let (pk, pi) = at(pivot);
+        let size = abs(s[pk][pi][cq][cj]);
+        if !size.is_finite() || size <= tiny {
+            return None;
+        }
+        if pivot != col {
+            let (k, i) = at(col);
+            let row = s[k][i];
+            s[k][i] = s[pk][pi];
+            s[pk][pi] = row;
+            let x = r[k][i];
+            r[k][i] = r[pk][pi];
+            r[pk][pi] = x;
+        }
+        let (k, i) = at(col);
+        let p = s[k][i][cq][cj];
+        for row in col + 1..d {
+            let (rk, ri) = at(row);
+            let factor = s[rk][ri][cq][cj] / p;
+            if factor == T::ZERO {
+                continue;
+            }
+            for c in col..d {
+                let (q, j) = at(c);
+                s[rk][ri][q][j] = s[rk][ri][q][j] - factor * s[k][i][q][j];
+            }
+            r[rk][ri] = r[rk][ri] - factor * r[k][i];
+        }
+    }
+    let mut x = [[T::ZERO; M]; N];
+    for row in (0..d).rev() {
+        let (k, i) = at(row);
+        let mut sum = r[k][i];
+        for c in row + 1..d {
+            let (q, j) = at(c);
+            sum = sum - s[k][i][q][j] * x[q][j];
+        }
+        let (q, j) = at(row);
+        x[q][j] = sum / s[k][i][q][j];
+    }
+    Some(x)
+}
+
+/// `Err(NonFinite)` unless every load is finite.
+fn check_forces<const N: usize, T: Real>(forces: &[T; N]) -> Result<(), Error> {
+    for &f in forces {
+        crate::error::finite(f, "forces")?;
+    }
+    Ok(())
+}
+
+/// The elastic state at `t = 0`, its acceleration from the equations of motion.
+pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
+    pose: &Pose<N, T>,
+    start: Start<N, M, T>,
+    damping: Damping<T>,
+) -> Result<State<N, M, T>, Error> {
+    pose.check()?;
+    damping.check()?;
+    const { assert!(M > 0, "at least one trial function per link") };
+    let basis: [LinkBasis<M, T>; N] = core::array::from_fn(|k| {
+        // The derived base functional: `U(0) = 0` (pinned) or `U'(0) = 0` (sliding).
+        let family = if Ch::BASE[k][1] == T::ZERO { Family::Pinned } else { Family::Sliding };
+        LinkBasis::new(family, Ch::LENGTH[k])
+    });
+    let co = Ch::coefficients(pose);
+    let op = Operator { basis: &basis, co, damping };
+    let zero = [[T::ZERO; M]; N];
+    let forces = [T::ZERO; N];
+    let (q, v) = match start {
+        Start::AtRest => (zero, zero),
+        Start::Steady => {
+            if basis[0].family() == Family::Sliding {
+                // As `steady_state`: the outer links' inertia pushes a free base along its guide.
+                let (mut rate, mut acceleration) = (T::ZERO, T::ZERO);
+                for k in 0..N {
+                    (rate, acceleration) = (rate + pose.rates[k], acceleration + pose.accelerations[k]);
+                    if rate != T::ZERO || acceleration != T::ZERO {
+                        return Err(Error::FreeBaseDrift { link: k, rate: rate.to_f64() });
+                    }
+                }
+            }
+            let (k, f) = op.combined([T::one(), T::ZERO, T::ZERO], &zero, &zero, &forces);
+            // No load, no deformation (also where a free base at rest makes `K` singular).
+            if f.iter().flatten().all(|x| *x == T::ZERO) {
+                (zero, zero)
+            } else {
+                (solve(k, f).ok_or(Error::SingularStep { t: 0.0 })?, zero)
+            }
+        }
+        Start::State { displacement, velocity } => {
+            for x in displacement.iter().chain(&velocity).flatten() {
+                crate::error::finite(*x, "start state")?;
+            }
+            (displacement, velocity)
+        }
+    };
+    let (m, r) = op.combined([T::ZERO, T::ZERO, T::one()], &q, &v, &forces);
+    let a = solve(m, r).ok_or(Error::SingularStep { t: 0.0 })?;
+    Ok(State {
+        time: T::ZERO,
+        pose: *pose,
+        forces,
+        q,
+        v,
+        a,
+        damping,
+        basis,
+        lengths: Ch::LENGTH,
+        axial_stiffness: Ch::AXIAL_STIFFNESS,
+        tip_projection: co.tip_projection,
+        point_projection: co.point_projection,
+    })
+}
+
+/// One trapezoidal step to `t + dt`, at which the joints are at `pose` and the tip forces are
+/// `forces`:
+///
+/// ```text
+/// q+ = q + dt v + dt^2/4 (a + a+),   v+ = v + dt/2 (a + a+),
+/// (M + dt/2 C + dt^2/4 K)(t+) a+ = f(t+) - C(t+)(v + dt/2 a) - K(t+)(q + dt v + dt^2/4 a)
+/// ```
+pub(crate) fn step<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
+    state: &mut State<N, M, T>,
+    dt: T,
+    pose: &Pose<N, T>,
+    forces: &[T; N],
+) -> Result<(), Error> {
+    if !dt.is_finite() || dt <= T::ZERO {
+        return Err(Error::TimeStep { dt: dt.to_f64() });
+    }
+    pose.check()?;
+    check_forces(forces)?;
+    let half = T::from_f64(0.5) * dt;
+    let quarter = T::from_f64(0.25) * dt * dt;
+    let predicted_q: Vector<N, M, T> = core::array::from_fn(|k| {
+        core::array::from_fn(|j| state.q[k][j] + dt * state.v[k][j] + quarter * state.a[k][j])
+    });
+    let predicted_v: Vector<N, M, T> =
+        core::array::from_fn(|k| core::array::from_fn(|j| state.v[k][j] + half * state.a[k][j]));
+    let co = Ch::coefficients(pose);
+    let op = Operator { basis: &state.basis, co, damping: state.damping };
+    let (s, r) = op.combined([quarter, half, T::one()], &predicted_q, &predicted_v, forces);
+    let time = state.time + dt;
+    let a = solve(s, r).ok_or(Error::SingularStep { t: time.to_f64() })?;
+    for k in 0..N {
+        for j in 0..M {
+            state.q[k][j] = predicted_q[k][j] + quarter * a[k][j];
+            state.v[k][j] = predicted_v[k][j] + half * a[k][j];
+        }
+    }
+    state.a = a;
+    state.time = time;
+    state.pose = *pose;
+    state.forces = *forces;
+    state.tip_projection = co.tip_projection;
+    state.point_projection = co.point_projection;
+    Ok(())
+}
+
+/// `v.M v / 2 + q.K q / 2 - f.q` at the state's pose and loads: with constant coefficients,
+/// symmetric `M` and `K` and a skew `C` (a chain turning rigidly at a constant rate, undamped,
+/// under constant loads) its time derivative `-v.C v` vanishes: the energy integral of the
+/// rotating frame (`T2 - T0 + V`, the Jacobi integral, relative to the undeformed chain).
+pub(crate) fn energy_integral<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
+    state: &State<N, M, T>,
+) -> T {
+    let op = Operator { basis: &state.basis, co: Ch::coefficients(&state.pose), damping: Damping::none() };
+    let half = T::from_f64(0.5);
+    let mut sum = T::ZERO;
+    for k in 0..N {
+        for i in 0..M {
+            sum = sum - op.load(k, i, &state.forces) * state.q[k][i];
+            for q in 0..N {
+                for j in 0..M {
+                    let e = op.entry(k, i, q, j);
+                    sum = sum
+                        + half
+                            * (state.v[k][i] * e[2] * state.v[q][j] + state.q[k][i] * e[0] * state.q[q][j]);
+                }
+            }
+        }
+    }
+    sum
+}

@@ -1,0 +1,436 @@
+//! The time domain against the frequency domain, the closed forms of MODEL section 6 and the
+//! integrator's invariants.
+
+#[path = "support/steady.rs"]
+#[allow(dead_code, reason = "the root force's closed form is not used here")]
+mod steady;
+
+use std::f64::consts::PI;
+
+use nalgebra::DMatrix;
+use transflex::{Chain, ConstantRates, Damping, Error, Link, Motion, Pose, Simulation, Start};
+
+transflex::chain! {
+    /// The paper's aluminium rod.
+    pub struct Rod {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+    }
+}
+
+transflex::chain! {
+    /// The two-link arm of examples/motion.rs.
+    pub struct TwoLink {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
+    }
+}
+
+transflex::chain! {
+    pub struct FreePair {
+        base: free,
+        link(E = 210e9, rho = 7850.0, A = 2e-4, l = 0.8),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.5),
+    }
+}
+
+/// The amplitude `(a, b)` of `y = a cos(w t) + b sin(w t)` fitted by least squares to the tip
+/// displacement (less its value at `t = 0`) once a tip force `cos(w t)`, switched on by a
+/// smooth ramp over 300 periods (which excites the free vibrations by a negligible amount), has
+/// reached full amplitude: the undamped steady response `a = Re receptance`, `b = -Im`.
+fn harmonic_amplitude<const N: usize, const M: usize, C: Chain<N, Scalar = f64>>(
+    mut sim: Simulation<N, M, C>,
+    w: f64,
+) -> (f64, f64) {
+    let pose = *sim.pose();
+    let motion = ConstantRates { angles: pose.angles, rates: pose.rates };
+    let u0 = sim.tip_displacement();
+    let period = 2.0 * PI / w;
+    let (ramp, hold) = (300.0 * period, 100.0 * period);
+    let dt = period / 1000.0;
+    let mut normal = [[0.0; 2]; 2];
+    let mut right = [0.0; 2];
+    let force = |t: f64| {
+        let envelope = if t < ramp { 0.5 * (1.0 - (PI * t / ramp).cos()) } else { 1.0 };
+        let mut f = [0.0; N];
+        f[N - 1] = envelope * (w * t).cos();
+        f
+    };
+    sim.run(&motion, force, dt, ((ramp + hold) / dt) as usize, |s| {
+        if s.time() > ramp {
+            let y = s.tip_displacement() - u0;
+            let basis = [(w * s.time()).cos(), (w * s.time()).sin()];
+            for i in 0..2 {
+                right[i] += y * basis[i];
+                for j in 0..2 {
+                    normal[i][j] += basis[i] * basis[j];
+                }
+            }
+        }
+    })
+    .unwrap();
+    let det = normal[0][0] * normal[1][1] - normal[0][1] * normal[1][0];
+    (
+        (right[0] * normal[1][1] - right[1] * normal[0][1]) / det,
+        (right[1] * normal[0][0] - right[0] * normal[1][0]) / det,
+    )
+}
+
+#[test]
+fn harmonic_response_matches_the_receptance() {
+    let rod = Rod::new();
+    let pose = Pose::new([0.0], [1000.0]);
+    let mut worst: f64 = 0.0;
+    for w in [3000.0, 12000.0] {
+        let exact = rod.receptance(&pose, w).unwrap();
+        let sim = rod.simulation::<8>(&pose, Start::Steady, Damping::none()).unwrap();
+        let (a, b) = harmonic_amplitude(sim, w);
+        let error = Complex64::new(a - exact.re, -b - exact.im).norm() / exact.norm();
+        println!("rod, w = {w}: {a:.7e} against {:.7e}, relative error {error:.1e}", exact.re);
+        worst = worst.max(error);
+    }
+    let arm = TwoLink::new();
+    // Turning rigidly (the coefficients are constant in time), the joint bent.
+    let pose = Pose::rigid([0.3, 1.2], 300.0);
+    for w in [3000.0, 9000.0] {
+        let exact = arm.receptance(&pose, w).unwrap();
+        let sim = arm.simulation::<8>(&pose, Start::Steady, Damping::none()).unwrap();
+        let (a, b) = harmonic_amplitude(sim, w);
+        let error = Complex64::new(a - exact.re, -b - exact.im).norm() / exact.norm();
+        println!("two links, w = {w}: {a:.7e} against {:.7e}, relative error {error:.1e}", exact.re);
+        worst = worst.max(error);
+    }
+    assert!(worst < 1e-4, "worst relative error {worst:.2e}");
+}
+
+type Complex64 = transflex::Complex<f64>;
+
+/// The eigenvalues of the discretised model, from its free response: one step of `dt` from every
+/// unit state gives the step's propagator `P`, whose eigenvalues are the trapezoidal rule's
+/// `z = (1 + lambda dt / 2) / (1 - lambda dt / 2)` of the model's `lambda = i w`; mapped back,
+/// `lambda = (2 / dt)(z - 1)/(z + 1)`. Returns the frequencies `Im lambda > 0`, ascending, and
+/// the frequencies the step itself reproduces, `arg(z) / dt`.
+fn free_response_frequencies<const N: usize, const M: usize, C: Chain<N, Scalar = f64>>(
+    pose: &Pose<N>,
+    dt: f64,
+) -> (Vec<f64>, Vec<f64>) {
+    let z = propagator_eigenvalues::<N, M, C>(pose, dt, Damping::none());
+    let one = Complex64::new(1.0, 0.0);
+    let mut model: Vec<f64> =
+        z.iter().map(|z| ((z - one) / (z + one) * (2.0 / dt)).im).filter(|w| *w > 1.0).collect();
+    let mut stepped: Vec<f64> = z.iter().map(|z| z.arg() / dt).filter(|w| *w > 1e-3).collect();
+    model.sort_by(f64::total_cmp);
+    stepped.sort_by(f64::total_cmp);
+    (model, stepped)
+}
+
+/// The eigenvalues of one step's propagator at a frozen pose: the step from every unit state
+/// less the step from rest (the static loads make the step affine).
+fn propagator_eigenvalues<const N: usize, const M: usize, C: Chain<N, Scalar = f64>>(
+    pose: &Pose<N>,
+    dt: f64,
+    damping: Damping,
+) -> Vec<Complex64> {
+    let d = N * M;
+    let motion = ConstantRates { angles: pose.angles, rates: pose.rates };
+    let after_one_step = |q: [[f64; M]; N], v: [[f64; M]; N]| {
+        let mut sim =
+            Simulation::<N, M, C>::new(pose, Start::State { displacement: q, velocity: v }, damping).unwrap();
+        sim.step(dt, &motion.pose(dt), &[0.0; N]).unwrap();
+        (*sim.coordinates(), *sim.velocities())
+    };
+    let (q0, v0) = after_one_step([[0.0; M]; N], [[0.0; M]; N]);
+    let mut propagator = DMatrix::<f64>::zeros(2 * d, 2 * d);
+    for col in 0..2 * d {
+        let (mut q, mut v) = ([[0.0; M]; N], [[0.0; M]; N]);
+        let unit = if col < d { &mut q } else { &mut v };
+        unit[(col % d) / M][col % M] = 1.0;
+        let (q, v) = after_one_step(q, v);
+        for row in 0..d {
+            let (k, j) = (row / M, row % M);
+            propagator[(row, col)] = q[k][j] - q0[k][j];
+            propagator[(d + row, col)] = v[k][j] - v0[k][j];
+        }
+    }
+    propagator.complex_eigenvalues().iter().copied().collect()
+}
+
+#[test]
+fn free_response_spectrum_matches_the_natural_frequencies() {
+    let dt = 2e-6;
+    let mut worst: f64 = 0.0;
+    let mut check = |name: &str, model: &[f64], exact: &[f64]| {
+        for (m, e) in model.iter().zip(exact) {
+            let error = (m - e).abs() / e;
+            println!("{name}: {m:.6} rad/s against {e:.6}, relative error {error:.1e}");
+            worst = worst.max(error);
+        }
+    };
+    let rod = Rod::new();
+    let pose = Pose::new([0.0], [1000.0]);
+    let (model, _) = free_response_frequencies::<1, 12, Rod>(&pose, dt);
+    check("rod", &model[..3], &rod.natural_frequencies::<3>(&pose).unwrap());
+    let arm = TwoLink::new();
+    for pose in [Pose::rigid([0.3, 1.2], 300.0), Pose::new([0.0, PI / 2.0], [0.0, 0.0])] {
+        let (model, _) = free_response_frequencies::<2, 12, TwoLink>(&pose, dt);
+        check("two links", &model[..3], &arm.natural_frequencies::<3>(&pose).unwrap());
+    }
+    // The free base at rest: its drift is a zero frequency (not counted), the rest elastic.
+    let pair = FreePair::new();
+    let pose = Pose::new([0.4, -0.9], [0.0, 0.0]);
+    let (model, _) = free_response_frequencies::<2, 12, FreePair>(&pose, dt);
+    check("free base", &model[..3], &pair.natural_frequencies::<3>(&pose).unwrap());
+    assert!(worst < 1e-5, "worst relative error {worst:.2e}");
+}
+
+/// The trapezoidal step reproduces a frequency `w` as `(2 / dt) atan(w dt / 2)`: second order.
+#[test]
+fn the_step_is_second_order_in_time() {
+    let pose = Pose::rigid([0.3, 1.2], 300.0);
+    let mut errors = Vec::new();
+    for dt in [4e-5, 2e-5, 1e-5] {
+        let (model, stepped) = free_response_frequencies::<2, 6, TwoLink>(&pose, dt);
+        let error = (stepped[0] - model[0]).abs() / model[0];
+        let predicted = (2.0 / dt) * (model[0] * dt / 2.0).atan();
+        assert!(
+            (stepped[0] - predicted).abs() < 1e-9 * model[0],
+            "the step's dispersion is the trapezoidal rule's"
+        );
+        errors.push(error);
+    }
+    let orders: Vec<f64> = errors.windows(2).map(|e| (e[0] / e[1]).log2()).collect();
+    println!("first frequency's error {errors:?}, orders {orders:.3?}");
+    assert!(orders.iter().all(|p| (p - 2.0).abs() < 0.05), "orders {orders:?}");
+}
+
+/// Convergence in the number of trial functions per link: the first three frequencies of the
+/// two-link arm, and the static tip deflection under centrifugal load.
+#[test]
+fn convergence_in_trial_functions() {
+    let arm = TwoLink::new();
+    let pose = Pose::rigid([0.3, 1.2], 300.0);
+    let exact = arm.natural_frequencies::<3>(&pose).unwrap();
+    let statics = arm.steady_state(&pose).unwrap().tip_displacements();
+    let (f2, s2) = at_trial_functions::<2>(&pose, &exact, &statics);
+    let (f4, s4) = at_trial_functions::<4>(&pose, &exact, &statics);
+    let (f8, s8) = at_trial_functions::<8>(&pose, &exact, &statics);
+    println!(
+        "frequencies' worst error M = 2, 4, 8: {f2:.2e} {f4:.2e} {f8:.2e}; orders {:.2} {:.2}",
+        (f2 / f4).log2(),
+        (f4 / f8).log2()
+    );
+    println!(
+        "static tips' worst error M = 2, 4, 8: {s2:.2e} {s4:.2e} {s8:.2e}; orders {:.2} {:.2}",
+        (s2 / s4).log2(),
+        (s4 / s8).log2()
+    );
+    assert!(f8 < f4 && f4 < f2 && s8 < s4 && s4 < s2, "monotone convergence");
+    assert!((f4 / f8).log2() > 2.5 && (s4 / s8).log2() > 2.5, "at least third order in M");
+}
+
+fn at_trial_functions<const M: usize>(pose: &Pose<2>, exact: &[f64; 3], statics: &[f64; 2]) -> (f64, f64) {
+    let (model, _) = free_response_frequencies::<2, M, TwoLink>(pose, 1e-6);
+    let frequencies = model.iter().zip(exact).map(|(m, e)| (m - e).abs() / e).fold(0.0, f64::max);
+    let sim = TwoLink::new().simulation::<M>(pose, Start::Steady, Damping::none()).unwrap();
+    let tips = sim.tip_values();
+    let statics = tips.iter().zip(statics).map(|(t, e)| (t - e).abs() / e.abs()).fold(0.0, f64::max);
+    (frequencies, statics)
+}
+
+/// MODEL section 6: a rod spun up suddenly, undeformed, oscillates about its steady state,
+/// `u(s, t) = u_s(s) - sum_n a_n U_n(s) cos(w_n t)`.
+#[test]
+fn sudden_spin_up_oscillates_about_the_steady_state() {
+    let (e, rho, l, omega) = (70e9_f64, 2700.0, 1.0, 1000.0);
+    let (c, beta) = ((e / rho).sqrt(), omega / (e / rho).sqrt());
+    let pose = Pose::new([0.0], [omega]);
+    let mut sim = Rod::new().simulation::<12>(&pose, Start::AtRest, Damping::none()).unwrap();
+    // The series, its coefficients by Simpson's rule on u_s.
+    let modes: Vec<(f64, f64)> = (1..=40)
+        .map(|n| {
+            let kappa = (2 * n - 1) as f64 * PI / (2.0 * l);
+            let samples = 2000;
+            let h = l / samples as f64;
+            let coefficient: f64 = (0..=samples)
+                .map(|i| {
+                    let s = i as f64 * h;
+                    let weight = if i == 0 || i == samples {
+                        1.0
+                    } else if i % 2 == 1 {
+                        4.0
+                    } else {
+                        2.0
+                    };
+                    weight * h / 3.0 * steady::displacement(beta, l, s) * (kappa * s).sin()
+                })
+                .sum::<f64>()
+                * 2.0
+                / l;
+            (coefficient * (kappa * l).sin(), ((c * kappa).powi(2) - omega * omega).sqrt())
+        })
+        .collect();
+    let steady_tip = steady::displacement(beta, l, l);
+    let exact = |t: f64| steady_tip - modes.iter().map(|(a, w)| a * (w * t).cos()).sum::<f64>();
+    let motion = ConstantRates { angles: [0.0], rates: [omega] };
+    let (mut worst, mut highest): (f64, f64) = (0.0, 0.0);
+    sim.run(
+        &motion,
+        |_| [0.0],
+        2e-7,
+        20_000,
+        |s| {
+            worst = worst.max((s.tip_displacement() - exact(s.time())).abs());
+            highest = highest.max(s.tip_displacement());
+        },
+    )
+    .unwrap();
+    println!(
+        "sudden spin-up: tip within {:.1e} of the series (of u_s(l) = {steady_tip:.4e}); peak {:.4} u_s(l)",
+        worst / steady_tip,
+        highest / steady_tip
+    );
+    assert!(worst < 1e-4 * steady_tip);
+    assert!((highest / steady_tip - 2.0).abs() < 0.05, "the tip swings to about twice the steady deflection");
+}
+
+/// A slow spin-up follows the steady state at the instantaneous rate; the Euler term acts across
+/// the axis and does not load it.
+#[test]
+fn slow_spin_up_follows_the_steady_state() {
+    let arm = TwoLink::new();
+    let (final_rate, ramp) = (400.0, 0.05);
+    // Smooth in rate and acceleration: Omega = final (3 x^2 - 2 x^3), x = t / ramp.
+    let motion = move |t: f64| {
+        let x = (t / ramp).clamp(0.0, 1.0);
+        let rate = final_rate * x * x * (3.0 - 2.0 * x);
+        let angle = final_rate * ramp * x * x * x * (1.0 - 0.5 * x);
+        let acceleration = if x < 1.0 { final_rate * 6.0 * x * (1.0 - x) / ramp } else { 0.0 };
+        Pose::new([angle, 0.8], [rate, 0.0]).with_accelerations([acceleration, 0.0])
+    };
+    let mut sim = arm.simulation::<8>(&motion(0.0), Start::AtRest, Damping::none()).unwrap();
+    let mut worst: f64 = 0.0;
+    let mut reference: f64 = 0.0;
+    sim.run(
+        &motion,
+        |_| [0.0; 2],
+        2e-6,
+        25_000,
+        |s| {
+            if s.time() > 0.2 * ramp {
+                let exact = arm.steady_state(s.pose()).unwrap().tip_displacements();
+                let tips = s.tip_values();
+                for k in 0..2 {
+                    worst = worst.max((tips[k] - exact[k]).abs());
+                    reference = reference.max(exact[k].abs());
+                }
+            }
+        },
+    )
+    .unwrap();
+    println!("slow spin-up: tips within {:.1e} of the instantaneous steady state", worst / reference);
+    assert!(worst < 2e-3 * reference);
+}
+
+/// Rigid rotation at a constant rate, undamped: the rotating frame's energy integral is conserved
+/// over 10^5 steps.
+#[test]
+fn the_energy_integral_is_conserved() {
+    let arm = TwoLink::new();
+    let pose = Pose::rigid([0.3, 1.2], 300.0);
+    let start = Start::State {
+        displacement: [[1e-6, 0.0, 3e-7, 0.0], [0.0, 2e-7, 0.0, -1e-7]],
+        velocity: [[0.0; 4]; 2],
+    };
+    let mut sim = arm.simulation::<4>(&pose, start, Damping::none()).unwrap();
+    let motion = ConstantRates { angles: pose.angles, rates: pose.rates };
+    let (dt, force) = (1e-6, [0.0, 5.0]);
+    // The tip force is zero at t = 0 and constant from the first step on.
+    sim.step(dt, &motion.pose(dt), &force).unwrap();
+    let initial = sim.energy_integral();
+    let mut worst: f64 = 0.0;
+    sim.run(&motion, |_| force, dt, 100_000, |s| worst = worst.max((s.energy_integral() - initial).abs()))
+        .unwrap();
+    println!("energy integral: relative drift {:.1e} over 1e5 steps", worst / initial.abs());
+    assert!(worst < 1e-9 * initial.abs());
+}
+
+/// Viscous damping decays the free vibration at the designed rate: `loss_factor_at(eta, w1)`
+/// acts on the elastic stiffness as the loss factor does, so the first mode's damping ratio is
+/// `(eta / 2)(w_elastic / w1)^2`, `w_elastic` its frequency without the centrifugal softening
+/// (the frequency domain's modal loss factor, exactly).
+#[test]
+fn damping_matches_the_loss_factor_at_its_frequency() {
+    let pose = Pose::new([0.0], [1000.0]);
+    let w1 = Rod::new().natural_frequencies::<1>(&pose).unwrap()[0];
+    let elastic = Rod::new().natural_frequencies::<1>(&Pose::at_rest()).unwrap()[0];
+    let eta = 0.02;
+    let dt = 1e-6;
+    let one = Complex64::new(1.0, 0.0);
+    let lambda = propagator_eigenvalues::<1, 6, Rod>(&pose, dt, Damping::loss_factor_at(eta, w1))
+        .iter()
+        .map(|z| (z - one) / (z + one) * (2.0 / dt))
+        .filter(|l| l.im > 1.0)
+        .min_by(|a, b| a.im.total_cmp(&b.im))
+        .unwrap();
+    let zeta = -lambda.re / lambda.norm();
+    let expected = eta / 2.0 * (elastic / w1).powi(2);
+    println!("first mode damping ratio {zeta:.7} against {expected:.7}");
+    assert!((zeta - expected).abs() < 1e-4 * expected);
+}
+
+#[test]
+fn bad_input_is_refused() {
+    let arm = TwoLink::new();
+    let pose = Pose::rigid([0.3, 1.2], 300.0);
+    let mut sim = arm.simulation::<4>(&pose, Start::AtRest, Damping::none()).unwrap();
+    assert_eq!(sim.step(0.0, &pose, &[0.0; 2]), Err(Error::TimeStep { dt: 0.0 }));
+    assert_eq!(sim.step(-1e-6, &pose, &[0.0; 2]), Err(Error::TimeStep { dt: -1e-6 }));
+    assert!(matches!(sim.step(1e-6, &pose, &[f64::NAN, 0.0]), Err(Error::NonFinite { .. })));
+    assert!(matches!(
+        sim.step(1e-6, &Pose::new([f64::INFINITY, 0.0], [0.0; 2]), &[0.0; 2]),
+        Err(Error::NonFinite { .. })
+    ));
+    assert_eq!(sim.time(), 0.0, "a refused step leaves the state");
+    assert!(matches!(sim.displacement(Link(2).at(0.1)), Err(Error::LinkOutOfRange { .. })));
+    assert!(matches!(sim.axial_force(Link(1).at(0.7)), Err(Error::PositionOutsideLink { .. })));
+    assert!(matches!(
+        arm.simulation::<4>(&pose, Start::AtRest, Damping::rayleigh(-1.0, 0.0)),
+        Err(Error::NonFinite { .. })
+    ));
+    // A free base turning has no static state to start from (as `steady_state`); at rest it does.
+    let pair = FreePair::new();
+    let turning = Pose::new([0.0, 0.0], [0.0, 10.0]);
+    assert_eq!(
+        pair.simulation::<4>(&turning, Start::Steady, Damping::none()).err(),
+        pair.steady_state(&turning).err()
+    );
+    let at_rest =
+        pair.simulation::<4>(&Pose::new([0.0, 0.0], [0.0, 0.0]), Start::Steady, Damping::none()).unwrap();
+    assert_eq!(at_rest.tip_values(), [0.0; 2]);
+}
+
+/// A force at an inner tip enters as the frequency domain's tip force does at the last: the
+/// derived load of the chain's tip force is the projection the simulation applies.
+#[test]
+fn tip_forces_on_every_link_follow_the_derived_projections() {
+    let arm = TwoLink::new();
+    let pose = Pose::rigid([0.3, 1.2], 0.0);
+    // Static response to a unit force at the last tip: the receptance at w = 0.
+    let dt = 1e-5;
+    let damped = Damping::rayleigh(2.0 * 0.7 * 8000.0, 0.0);
+    let mut slow = arm.simulation::<8>(&pose, Start::AtRest, damped).unwrap();
+    slow.run(&|_| pose, |_| [0.0, 1.0], dt, 20_000, |_| {}).unwrap();
+    let exact = arm.receptance(&pose, 0.0).unwrap().re;
+    let error = (slow.tip_displacement() - exact).abs() / exact;
+    println!("static tip response to the last tip's force: relative error {error:.1e}");
+    assert!(error < 1e-12);
+    // The inner tip's force of the same size along e_1 moves the inner tip by the inner link's
+    // compliance alone (the outer link rides on it rigidly at rest).
+    let mut inner = arm.simulation::<8>(&pose, Start::AtRest, damped).unwrap();
+    inner.run(&|_| pose, |_| [1.0, 0.0], dt, 20_000, |_| {}).unwrap();
+    let compliance = 1.0 / (70e9 * 1e-4);
+    let error = (inner.tip_values()[0] - compliance).abs() / compliance;
+    println!("static inner tip under its own force: relative error {error:.1e}");
+    assert!(error < 1e-12);
+}
