@@ -1,7 +1,8 @@
 //! Reproduces the paper: the rod fixed at the origin and the free rod (natural frequencies
 //! beside the closed forms, mode shapes, dynamic flexibility at several rotation rates), the
 //! two-link manipulator's derived equations, and the per-link dynamic flexibility of the two-
-//! and three-link manipulators in the paper's (decoupled) model.
+//! and three-link manipulators in the paper's (decoupled) model; then the two-link arm in motion
+//! (residual vibration after cycloidal moves, and the moves shaped; examples/motion.rs draws it).
 //!
 //! `cargo run --release --example paper`; figures go to `target/paper/`.
 
@@ -9,6 +10,8 @@
 mod compare;
 #[path = "support/figure.rs"]
 mod figure;
+#[path = "support/moves.rs"]
+mod moves;
 #[path = "support/sample.rs"]
 mod sample;
 
@@ -283,6 +286,27 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ],
     )?;
     written.push(path);
+
+    // The arm in motion: what the paper's frozen-pose analysis leads to along a move.
+    let end = moves::cycloidal(1.0).end();
+    let w: [f64; 3] = TwoLink::new().natural_frequencies(&Pose::new(end, [0.0, 0.0]))?;
+    println!(
+        "\n=== Two-link arm in motion: cycloidal moves from (0, 90°) by (1.0, -0.8) rad ===\n\
+         residual tip vibration after the move (largest over 10 periods of w1 = {:.1} rad/s at the final pose), \
+         plain and with ZV shapers for the final pose's first one and two modes",
+        w[0]
+    );
+    for duration in [5e-3, 10e-3, 20e-3] {
+        let r = moves::residuals::<TwoLink>(duration, &w)?;
+        println!(
+            "  T = {:>4.1} ms: plain {:.3e} m, ZV(w1) {:.3e} m, ZV(w1, w2) {:.3e} m ({:.1} x less)",
+            duration * 1e3,
+            r.plain,
+            r.first_mode,
+            r.two_modes,
+            r.plain / r.two_modes
+        );
+    }
 
     println!("\nFigures written to {}:", out.display());
     for p in written {

@@ -1,14 +1,18 @@
 //! The time domain against the frequency domain, the closed forms of MODEL section 6 and the
 //! integrator's invariants.
 
+#[path = "support/fe.rs"]
+mod fe;
+#[path = "../examples/support/moves.rs"]
+mod moves;
 #[path = "support/steady.rs"]
 #[allow(dead_code, reason = "the root force's closed form is not used here")]
 mod steady;
 
 use std::f64::consts::PI;
 
-use nalgebra::DMatrix;
-use transflex::{Chain, ConstantRates, Damping, Error, Link, Motion, Pose, Simulation, Start};
+use nalgebra::{DMatrix, DVector};
+use transflex::{Chain, ConstantRates, Cycloidal, Damping, Error, Link, Motion, Pose, Simulation, Start};
 
 transflex::chain! {
     /// The paper's aluminium rod.
@@ -433,4 +437,192 @@ fn tip_forces_on_every_link_follow_the_derived_projections() {
     let error = (inner.tip_values()[0] - compliance).abs() / compliance;
     println!("static inner tip under its own force: relative error {error:.1e}");
     assert!(error < 1e-12);
+}
+
+/// The cycloid's rates and accelerations are its angles' derivatives (central differences), and
+/// it rests at both ends.
+#[test]
+fn the_cycloidal_move_is_consistent() {
+    let m = Cycloidal { start: [0.2, -1.0], travel: [1.0, -0.8], duration: 0.01 };
+    let h = 1e-7;
+    for i in 1..100 {
+        let t = 0.01 * i as f64 / 100.0;
+        let (before, at, after) = (m.pose(t - h), m.pose(t), m.pose(t + h));
+        for j in 0..2 {
+            let rate = (after.angles[j] - before.angles[j]) / (2.0 * h);
+            let acceleration = (after.rates[j] - before.rates[j]) / (2.0 * h);
+            assert!((rate - at.rates[j]).abs() < 1e-6 * (1.0 + at.rates[j].abs()), "rate at t = {t}");
+            assert!(
+                (acceleration - at.accelerations[j]).abs() < 1e-4 * (1.0 + at.accelerations[j].abs()),
+                "at t = {t}"
+            );
+        }
+    }
+    assert_eq!(m.pose(-1.0), Pose::new([0.2, -1.0], [0.0, 0.0]));
+    assert_eq!(m.pose(f64::NAN), Pose::new([0.2, -1.0], [0.0, 0.0]));
+    assert_eq!(m.pose(0.02).angles, m.end());
+    assert_eq!(m.pose(0.02).rates, [0.0; 2]);
+}
+
+/// The response to a tip force along a move, with every coefficient varying in time, against an
+/// independent discretisation: the cubic finite elements of tests/support/fe.rs (built from
+/// d'Alembert's principle with the position vector, none of the derived coefficients) integrated
+/// by the same rule. The finite-element model carries no rigid-motion loads, so the simulation's
+/// response to the force is taken as the run with the force less the run without (the model is
+/// linear in the elastic state).
+#[test]
+fn a_forced_move_agrees_with_finite_elements() {
+    let links = [
+        fe::LinkParams { e: 70e9, rho: 2700.0, a: 1e-4, l: 1.0, eta: 0.0 },
+        fe::LinkParams { e: 70e9, rho: 2700.0, a: 1e-4, l: 0.6, eta: 0.0 },
+    ];
+    let motion = moves::cycloidal(6e-3);
+    let pulse = |t: f64| if t < 1e-3 { 100.0 * (PI * t / 1e-3).sin().powi(2) } else { 0.0 };
+    let (dt, steps) = (2e-6, 4000);
+    let times: Vec<f64> = (0..=steps).map(|n| n as f64 * dt).collect();
+    // The simulation: with the force, less without.
+    let run = |force: bool| -> Vec<f64> {
+        let mut sim =
+            TwoLink::new().simulation::<12>(&motion.pose(0.0), Start::AtRest, Damping::none()).unwrap();
+        let mut out = Vec::new();
+        sim.run(
+            &motion,
+            |t| [0.0, if force { pulse(t) } else { 0.0 }],
+            dt,
+            steps,
+            |s| out.push(s.tip_displacement()),
+        )
+        .unwrap();
+        out
+    };
+    let (with, without) = (run(true), run(false));
+    let modal: Vec<f64> = with.iter().zip(&without).map(|(a, b)| a - b).collect();
+    let size = modal.iter().fold(0.0, |m: f64, u| m.max(u.abs()));
+    let mut errors = Vec::new();
+    for elements in [2, 4, 8] {
+        let fe_tip = finite_elements_along(&links, &motion, &pulse, &times, elements);
+        let error = fe_tip.iter().zip(&modal).fold(0.0, |m: f64, (a, b)| m.max((a - b).abs())) / size;
+        println!(
+            "forced move: finite elements ({elements} cubic per link) against the simulation: {error:.2e} of the largest response {size:.3e} m"
+        );
+        errors.push(error);
+    }
+    assert!(errors[2] < errors[0], "the finite elements converge to the simulation");
+    assert!(errors[2] < 1e-3, "agreement {:.2e}", errors[2]);
+}
+
+/// The finite-element model stepped by the trapezoidal rule along `motion` under the tip force
+/// `force(t)`: its tip displacement along the last link at every time.
+fn finite_elements_along(
+    links: &[fe::LinkParams],
+    motion: &impl Motion<2>,
+    force: &impl Fn(f64) -> f64,
+    times: &[f64],
+    elements: usize,
+) -> Vec<f64> {
+    let at = |t: f64| {
+        let p = motion.pose(t);
+        fe::time_domain(links, false, &p.angles, &p.rates, &p.accelerations, elements)
+    };
+    let start = at(times[0]);
+    let n = start.k.nrows();
+    let (mut x, mut v, mut a) =
+        (DVector::<f64>::zeros(n), DVector::<f64>::zeros(n), DVector::<f64>::zeros(n));
+    let tip = |s: &fe::TimeDomain, x: &DVector<f64>| {
+        s.tips.iter().zip(&s.along_tip).map(|(d, p)| x[*d] * p).sum::<f64>()
+    };
+    let mut out = vec![tip(&start, &x)];
+    for w in times.windows(2) {
+        let (t, dt) = (w[1], w[1] - w[0]);
+        let s = at(t);
+        let xp = &x + &v * dt + &a * (0.25 * dt * dt);
+        let vp = &v + &a * (0.5 * dt);
+        let lhs = &s.m + &s.g * (0.5 * dt) + &s.k * (0.25 * dt * dt);
+        let rhs = &s.load * force(t) - &s.g * &vp - &s.k * &xp;
+        a = lhs.lu().solve(&rhs).unwrap();
+        x = xp + &a * (0.25 * dt * dt);
+        v = vp + &a * (0.5 * dt);
+        out.push(tip(&s, &x));
+    }
+    out
+}
+
+/// Convergence of the simulated move in the number of trial functions and in the time step: the
+/// tip displacement along the move of examples/motion.rs.
+#[test]
+fn a_move_converges_in_trial_functions_and_time_step() {
+    let motion = moves::cycloidal(6e-3);
+    let until = 8e-3;
+    let history = |m: usize, dt: f64| -> Vec<f64> {
+        let steps = (until / dt).round() as usize;
+        let mut out = Vec::new();
+        macro_rules! run {
+            ($m:literal) => {{
+                let mut sim = TwoLink::new()
+                    .simulation::<$m>(&motion.pose(0.0), Start::AtRest, Damping::none())
+                    .unwrap();
+                sim.run(&motion, |_| [0.0; 2], dt, steps, |s| out.push(s.tip_displacement())).unwrap();
+            }};
+        }
+        match m {
+            3 => run!(3),
+            6 => run!(6),
+            12 => run!(12),
+            _ => run!(16),
+        }
+        out
+    };
+    // In time: M = 6, dt halved twice against a fine reference (every 4th sample shared).
+    let reference = history(6, 0.25e-6);
+    let size = reference.iter().fold(0.0, |m: f64, u| m.max(u.abs()));
+    let in_time: Vec<f64> = [4e-6, 2e-6, 1e-6]
+        .iter()
+        .map(|&dt| {
+            let h = history(6, dt);
+            let stride = (dt / 0.25e-6).round() as usize;
+            h.iter().enumerate().fold(0.0, |m: f64, (i, u)| m.max((u - reference[i * stride]).abs())) / size
+        })
+        .collect();
+    let time_orders: Vec<f64> = in_time.windows(2).map(|e| (e[0] / e[1]).log2()).collect();
+    // In trial functions: dt = 1e-6, against M = 16.
+    let reference = history(16, 1e-6);
+    let in_space: Vec<f64> = [3, 6, 12]
+        .iter()
+        .map(|&m| {
+            history(m, 1e-6).iter().zip(&reference).fold(0.0, |e: f64, (a, b)| e.max((a - b).abs())) / size
+        })
+        .collect();
+    let space_orders: Vec<f64> = in_space.windows(2).map(|e| (e[0] / e[1]).log2()).collect();
+    println!("move: errors in time step 4, 2, 1 us {in_time:?}, orders {time_orders:.2?}");
+    println!("move: errors in trial functions 3, 6, 12 {in_space:?}, orders {space_orders:.2?}");
+    assert!(time_orders.iter().all(|p| (p - 2.0).abs() < 0.2), "second order in time: {time_orders:?}");
+    assert!(space_orders.iter().all(|p| *p > 2.0), "convergence in trial functions: {space_orders:?}");
+}
+
+/// The shapers of examples/motion.rs. ZV for the first two modes of the final pose reduces the
+/// largest residual displacement tenfold in the median over move times of 6 to 16 periods of the
+/// first mode (not at every one: the loads are not linear in the joint command, so no shaper of
+/// the command cancels them exactly, and the plain move's own residual has minima); ZV for the
+/// first mode alone leaves the second mode's residual.
+#[test]
+fn input_shaping_reduces_the_residual_vibration() {
+    let end = moves::cycloidal(1.0).end();
+    let w: [f64; 3] = TwoLink::new().natural_frequencies(&Pose::new(end, [0.0, 0.0])).unwrap();
+    let period = 2.0 * PI / w[0];
+    let mut two: Vec<f64> = Vec::new();
+    let mut one: Vec<f64> = Vec::new();
+    for i in 0..=20 {
+        let r = moves::residuals::<TwoLink>(period * (6.0 + 0.5 * i as f64), &w).unwrap();
+        two.push(r.plain / r.two_modes);
+        one.push(r.plain / r.first_mode);
+    }
+    for f in [&mut one, &mut two] {
+        f.sort_by(f64::total_cmp);
+    }
+    println!(
+        "residual reduction over 6 to 16 periods: ZV(w1) median {:.1} x (least {:.1}); ZV(w1, w2) median {:.1} x (least {:.1}, most {:.1})",
+        one[10], one[0], two[10], two[0], two[20]
+    );
+    assert!(two[10] >= 10.0, "median reduction {:.1}", two[10]);
+    assert!(one[10] > 1.5 && one[10] < two[10], "the first mode's shaper alone helps less");
 }

@@ -10,7 +10,7 @@ use crate::{Pose, Real};
 /// the time derivatives of its angles (the solver takes them as given).
 ///
 /// Any closure `Fn(T) -> Pose<N, T>` is a motion.
-pub trait Motion<const N: usize, T> {
+pub trait Motion<const N: usize, T = f64> {
     /// The pose at `t`.
     fn pose(&self, t: T) -> Pose<N, T>;
 }

@@ -219,3 +219,37 @@ pub fn static_negative_eigenvalues(
     let real = DMatrix::<f64>::from_fn(k.nrows(), k.ncols(), |i, j| 0.5 * (k[(i, j)].re + k[(j, i)].re));
     real.symmetric_eigenvalues().iter().filter(|&&l| l < 0.0).count()
 }
+
+/// The undamped FE equations of motion `M x'' + G x' + K x = f` at the pose's instant (any
+/// rates and accelerations), read off the system at `i w = 0, +-L`: the time domain's reference.
+pub struct TimeDomain {
+    pub k: DMatrix<f64>,
+    pub g: DMatrix<f64>,
+    pub m: DMatrix<f64>,
+    /// The load per unit axial force at the last tip.
+    pub load: DVector<f64>,
+    /// The tip DOF of each link and its projection on `e_N`.
+    pub tips: Vec<usize>,
+    pub along_tip: Vec<f64>,
+}
+
+pub fn time_domain(
+    links: &[LinkParams],
+    free_base: bool,
+    angles: &[f64],
+    rates: &[f64],
+    accelerations: &[f64],
+    elements: usize,
+) -> TimeDomain {
+    let undamped: Vec<LinkParams> = links.iter().map(|p| LinkParams { eta: 0.0, ..*p }).collect();
+    let at = |iw: f64| {
+        assemble(&undamped, free_base, angles, rates, accelerations, Complex::new(iw, 0.0), elements)
+    };
+    const L: f64 = 1e4;
+    let (zero, plus, minus) = (at(0.0), at(L), at(-L));
+    let re = |m: &DMatrix<Complex<f64>>| m.map(|x| x.re);
+    let (k, p, n) = (re(&zero.m), re(&plus.m), re(&minus.m));
+    let g = (&p - &n) * (0.5 / L);
+    let m = ((&p + &n) * 0.5 - &k) * (1.0 / (L * L));
+    TimeDomain { k, g, m, load: zero.rhs.map(|x| x.re), tips: zero.tips, along_tip: zero.along_tip }
+}
