@@ -626,3 +626,29 @@ fn input_shaping_reduces_the_residual_vibration() {
     assert!(two[10] >= 10.0, "median reduction {:.1}", two[10]);
     assert!(one[10] > 1.5 && one[10] < two[10], "the first mode's shaper alone helps less");
 }
+
+/// The same move in single precision (the firmware's FPU), against double.
+#[test]
+fn single_precision_follows_double() {
+    let (duration, dt, steps) = (6e-3, 2e-6, 4000);
+    let double = moves::cycloidal(duration);
+    let single = Cycloidal::<2, f32> {
+        start: double.start.map(|x| x as f32),
+        travel: double.travel.map(|x| x as f32),
+        duration: duration as f32,
+    };
+    let mut tips64 = Vec::new();
+    let mut sim = TwoLink::new().simulation::<6>(&double.pose(0.0), Start::AtRest, Damping::none()).unwrap();
+    sim.run(&double, |_| [0.0; 2], dt, steps, |s| tips64.push(s.tip_displacement())).unwrap();
+    let mut tips32 = Vec::new();
+    let mut sim =
+        TwoLink::<f32>::new().simulation::<6>(&single.pose(0.0), Start::AtRest, Damping::none()).unwrap();
+    sim.run(&single, |_| [0.0; 2], dt as f32, steps, |s| tips32.push(s.tip_displacement())).unwrap();
+    let size = tips64.iter().fold(0.0, |m: f64, u| m.max(u.abs()));
+    let error =
+        tips64.iter().zip(&tips32).fold(0.0, |m: f64, (a, b)| m.max((a - f64::from(*b)).abs())) / size;
+    println!(
+        "f32 against f64 along the 6 ms move, {steps} steps: {error:.1e} of the largest tip displacement"
+    );
+    assert!(error < 2e-5);
+}

@@ -37,6 +37,27 @@ pub const THREE_POSES: [transflex::Pose<3>; 2] = [
     transflex::Pose::new([0.2, 1.0, -0.7], [60.0, 20.0, -30.0]).with_accelerations([100.0, 0.0, 50.0]),
 ];
 
+/// The two-link arm's move in the time domain: a cycloidal rest-to-rest move of 5 ms, simulated
+/// with 4 trial functions per link in steps of 10 us (500 steps: the move and 1.25 periods of the
+/// first mode after it).
+pub const MOVE_STEPS: usize = 500;
+
+/// The move in the scalar `T`.
+pub fn two_link_move<T: transflex::Real>() -> transflex::Cycloidal<2, T> {
+    transflex::Cycloidal {
+        start: [T::ZERO, T::from_f64(core::f64::consts::FRAC_PI_2)],
+        travel: [T::from_f64(1.0), T::from_f64(-0.8)],
+        duration: T::from_f64(5e-3),
+    }
+}
+
+/// The simulation of [`two_link_move`] at its start.
+pub fn two_link_simulation<T: transflex::Real>()
+-> Result<transflex::Simulation<2, 4, TwoLink<T>>, transflex::Error> {
+    let pose = transflex::Motion::pose(&two_link_move::<T>(), T::ZERO);
+    TwoLink::<T>::new().simulation::<4>(&pose, transflex::Start::AtRest, transflex::Damping::none())
+}
+
 /// A pose of the list in the scalar `T` (the poses are declared in f64).
 pub fn scalar_pose<const N: usize, T: transflex::Real>(p: &transflex::Pose<N>) -> transflex::Pose<N, T> {
     p.cast()
@@ -86,5 +107,18 @@ pub fn values<T: transflex::Real>(out: &mut impl FnMut(&'static str, f64)) -> Re
         out("three.steady_state.tip_displacement", u.to_f64());
         out("three.steady_state.root_force", f.to_f64());
     }
+    // Along the move: the largest tip displacement, and the tip at the move's middle.
+    let mut sim = two_link_simulation::<T>()?;
+    let (mut largest, mut middle, mut step) = (0.0f64, 0.0, 0);
+    sim.run(&two_link_move::<T>(), |_| [T::ZERO; 2], T::from_f64(1e-5), MOVE_STEPS, |s| {
+        let u = s.tip_displacement().to_f64();
+        largest = largest.max(u.abs());
+        if step == MOVE_STEPS / 4 {
+            middle = u;
+        }
+        step += 1;
+    })?;
+    out("two.move.largest_tip_displacement", largest);
+    out("two.move.tip_displacement_at_half", middle);
     Ok(())
 }

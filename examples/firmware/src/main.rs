@@ -1,15 +1,16 @@
 //! Prints, over semihosting, every value of [`transflex_firmware::values`] in f64 and in f32
 //! (receptances at several frequencies and poses, the first three eigenvalues, the steady state of
-//! the two- and three-link arms), then what one call of each solver costs on the target in each. The host's
+//! the two- and three-link arms, the two-link arm along a move), then what one call of each solver costs on the target in each. The host's
 //! `tests/firmware.rs` compares every value with its own.
 #![no_std]
 #![no_main]
 
 use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprintln};
-use transflex::{Error, Link, Real};
+use transflex::{Error, Link, Motion, Real};
 use transflex_firmware::{
-    Cost, FREQUENCIES, THREE_POSES, TWO_POSES, ThreeLink, TwoLink, measure, scalar_pose, start_clock, values,
+    Cost, FREQUENCIES, MOVE_STEPS, THREE_POSES, TWO_POSES, ThreeLink, TwoLink, measure, scalar_pose,
+    start_clock, two_link_move, two_link_simulation, values,
 };
 
 /// Prints one solver's cost (its result kept by `measure`, its error reported).
@@ -42,6 +43,15 @@ fn costs<T: Real>(scalar: &str) -> Result<(), Error> {
     cost(scalar, "two.modes_3.shape", measure(|| modes.shape(2, TwoLink::FORE.at(0.3))))?;
     cost(scalar, "two.steady_state", measure(|| two.steady_state(p2)))?;
     cost(scalar, "three.steady_state", measure(|| three.steady_state(p3)))?;
+    // One time step of the moving arm (4 trial functions per link), mid-move.
+    let motion = two_link_move::<T>();
+    let mut sim = two_link_simulation::<T>()?;
+    let dt = T::from_f64(1e-5);
+    for n in 1..=MOVE_STEPS / 4 {
+        sim.step(dt, &motion.pose(dt * T::from_f64(n as f64)), &[T::ZERO; 2])?;
+    }
+    let next = motion.pose(sim.time() + dt);
+    cost(scalar, "two.simulation.step", measure(|| sim.step(dt, &next, &[T::ZERO; 2])))?;
     Ok(())
 }
 

@@ -199,19 +199,28 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
     /// The elastic displacement of a point along its link's axis, base motion included, m.
     pub fn displacement(&self, at: Point) -> Result<C::Scalar, Error> {
         let (k, s) = at.check(&self.state.lengths)?;
-        let values = self.state.basis[k].at(s);
-        let own = (0..M).fold(C::Scalar::ZERO, |acc, j| acc + values[j].0 * self.state.q[k][j]);
+        let (Some(basis), Some(q), Some(projection)) =
+            (self.state.basis.get(k), self.state.q.get(k), self.state.point_projection.get(k))
+        else {
+            return Err(Error::LinkOutOfRange { link: k, links: N });
+        };
+        let values = basis.at(s);
+        let own = values.iter().zip(q).fold(C::Scalar::ZERO, |acc, (v, q)| acc + v.0 * *q);
         let tips = self.tip_values();
-        Ok((0..N).fold(own, |acc, m| acc + self.state.point_projection[k][m] * tips[m]))
+        Ok(projection.iter().zip(&tips).fold(own, |acc, (p, t)| acc + *p * *t))
     }
 
     /// The axial force `E A U'(s)` at a point, N (from the trial functions' slopes, which
     /// converge more slowly in `M` than the displacements).
     pub fn axial_force(&self, at: Point) -> Result<C::Scalar, Error> {
         let (k, s) = at.check(&self.state.lengths)?;
-        let values = self.state.basis[k].at(s);
-        let slope = (0..M).fold(C::Scalar::ZERO, |acc, j| acc + values[j].1 * self.state.q[k][j]);
-        Ok(self.state.axial_stiffness[k] * slope)
+        let (Some(basis), Some(q), Some(&stiffness)) =
+            (self.state.basis.get(k), self.state.q.get(k), self.state.axial_stiffness.get(k))
+        else {
+            return Err(Error::LinkOutOfRange { link: k, links: N });
+        };
+        let slope = basis.at(s).iter().zip(q).fold(C::Scalar::ZERO, |acc, (v, q)| acc + v.1 * *q);
+        Ok(stiffness * slope)
     }
 
     /// The elastic energy `sum_k E_k A_k int U_k'^2 ds / 2`, J.

@@ -1,6 +1,8 @@
 //! The discretised equations of motion at one instant, assembled from the chain's derived
 //! coefficients at that instant's pose, and the trapezoidal (Newmark average-acceleration) step.
 
+#![allow(clippy::needless_range_loop, reason = "assembly and elimination index rows and columns together")]
+
 use super::basis::{Family, LinkBasis};
 use super::{Damping, Start, State};
 use crate::traits::{Coefficients, Coupled};
@@ -53,17 +55,29 @@ impl<const N: usize, const M: usize, T: Real> Operator<'_, N, M, T> {
         e
     }
 
-    /// `f` in row `(k, i)`: the tip forces (`forces[j]` along `e_j` at the tip of link `j`), the
-    /// outer links' rigid-motion inertia at tip `k`, and the link's own static load.
-    fn load(&self, k: usize, i: usize, forces: &[T; N]) -> T {
+    /// The axial force at every tip `k` along `e_k`: the outer links' rigid-motion inertia, and
+    /// the tip forces (`forces[j]` along `e_j` at the tip of link `j`, pushing tip `k <= j` by
+    /// its component along `e_k`).
+    fn tip_loads(&self, forces: &[T; N]) -> [T; N] {
+        let mut at_tip = self.co.static_balance;
+        for ((j, &f), towards) in forces.iter().enumerate().zip(&self.co.point_projection) {
+            for ((k, load), &along) in at_tip.iter_mut().enumerate().zip(towards) {
+                if k == j {
+                    *load = *load + f;
+                } else if k < j {
+                    *load = *load + f * along;
+                }
+            }
+        }
+        at_tip
+    }
+
+    /// `f` in row `(k, i)`, given the [`Operator::tip_loads`]: the tip's load and the link's own
+    /// static load.
+    fn load(&self, k: usize, i: usize, tip_loads: &[T; N]) -> T {
         let co = &self.co;
         let b = &self.basis[k];
-        let mut at_tip = co.static_balance[k];
-        for (j, &f) in forces.iter().enumerate().skip(k) {
-            // A force along e_j pushes tip k by its component along e_k.
-            at_tip = at_tip + f * if j == k { T::one() } else { co.point_projection[j][k] };
-        }
-        b.tip[i] * at_tip
+        b.tip[i] * tip_loads[k]
             - co.balance_own[k] * (co.static_uniform[k] * b.integral[i] + co.static_linear[k] * b.moment[i])
     }
 
@@ -77,9 +91,10 @@ impl<const N: usize, const M: usize, T: Real> Operator<'_, N, M, T> {
     ) -> (Matrix<N, M, T>, Vector<N, M, T>) {
         let mut s = [[[[T::ZERO; M]; N]; M]; N];
         let mut r = [[T::ZERO; M]; N];
+        let tip_loads = self.tip_loads(forces);
         for k in 0..N {
             for i in 0..M {
-                let mut rhs = self.load(k, i, forces);
+                let mut rhs = self.load(k, i, &tip_loads);
                 for q_ in 0..N {
                     for j in 0..M {
                         let e = self.entry(k, i, q_, j);
@@ -100,74 +115,81 @@ fn abs<T: Real>(x: T) -> T {
 }
 
 /// Solves `s x = r` by Gaussian elimination with partial pivoting (rows scaled to their largest
-/// entry first); `None` if a pivot vanishes against its row.
+/// entry first); `None` if a pivot vanishes against its row. Unknowns and rows are ordered link
+/// by link, `(k, i)` before `(k, i + 1)`; every index is a loop variable over `0..N` or `0..M`,
+/// so that no bounds check is left in the compiled loops.
 fn solve<const N: usize, const M: usize, T: Real>(
     mut s: Matrix<N, M, T>,
     mut r: Vector<N, M, T>,
 ) -> Option<Vector<N, M, T>> {
-    let d = N * M;
-    let at = |x: usize| (x / M, x % M);
-    for row in 0..d {
-        let (k, i) = at(row);
-        let scale = s[k][i].iter().flatten().fold(T::ZERO, |m, &x| if abs(x) > m { abs(x) } else { m });
-        if !scale.is_finite() || scale <= T::ZERO {
-            return None;
+    for k in 0..N {
+        for i in 0..M {
+            let scale = s[k][i].iter().flatten().fold(T::ZERO, |m, &x| if abs(x) > m { abs(x) } else { m });
+            if !scale.is_finite() || scale <= T::ZERO {
+                return None;
+            }
+            let inverse = T::one() / scale;
+            s[k][i] = s[k][i].map(|link| link.map(|x| x * inverse));
+            r[k][i] = r[k][i] * inverse;
         }
-        let inverse = T::one() / scale;
-        s[k][i] = s[k][i].map(|link| link.map(|x| x * inverse));
-        r[k][i] = r[k][i] * inverse;
     }
     // A pivot at rounding level against its (unit) row: the step's matrix is singular.
     let tiny = T::from_f64(64.0) * T::EPSILON;
-    for col in 0..d {
-        let (cq, cj) = at(col);
-        let mut pivot = col;
-        for row in col + 1..d {
-            let (k, i) = at(row);
-            let (pk, pi) = at(pivot);
-            if abs(s[k][i][cq][cj]) > abs(s[pk][pi][cq][cj]) {
-                pivot = row;
+    for pk in 0..N {
+        for pi in 0..M {
+            // The largest entry of column (pk, pi) on or below the diagonal.
+            let mut best = (pk, pi);
+            let mut size = abs(s[pk][pi][pk][pi]);
+            for k in pk..N {
+                for i in 0..M {
+                    if (k, i) > (pk, pi) && abs(s[k][i][pk][pi]) > size {
+                        (best, size) = ((k, i), abs(s[k][i][pk][pi]));
+                    }
+                }
             }
-        }
-        let (pk, pi) = at(pivot);
-        let size = abs(s[pk][pi][cq][cj]);
-        if !size.is_finite() || size <= tiny {
-            return None;
-        }
-        if pivot != col {
-            let (k, i) = at(col);
-            let row = s[k][i];
-            s[k][i] = s[pk][pi];
-            s[pk][pi] = row;
-            let x = r[k][i];
-            r[k][i] = r[pk][pi];
-            r[pk][pi] = x;
-        }
-        let (k, i) = at(col);
-        let p = s[k][i][cq][cj];
-        for row in col + 1..d {
-            let (rk, ri) = at(row);
-            let factor = s[rk][ri][cq][cj] / p;
-            if factor == T::ZERO {
-                continue;
+            if !size.is_finite() || size <= tiny {
+                return None;
             }
-            for c in col..d {
-                let (q, j) = at(c);
-                s[rk][ri][q][j] = s[rk][ri][q][j] - factor * s[k][i][q][j];
+            for k in pk..N {
+                for i in 0..M {
+                    if (k, i) == best && best != (pk, pi) {
+                        (s[k][i], s[pk][pi]) = (s[pk][pi], s[k][i]);
+                        (r[k][i], r[pk][pi]) = (r[pk][pi], r[k][i]);
+                    }
+                }
             }
-            r[rk][ri] = r[rk][ri] - factor * r[k][i];
+            let pivot_row = s[pk][pi];
+            let p = pivot_row[pk][pi];
+            for k in pk..N {
+                for i in 0..M {
+                    if (k, i) <= (pk, pi) {
+                        continue;
+                    }
+                    let factor = s[k][i][pk][pi] / p;
+                    if factor == T::ZERO {
+                        continue;
+                    }
+                    for (row, pivot) in s[k][i].iter_mut().flatten().zip(pivot_row.iter().flatten()) {
+                        *row = *row - factor * *pivot;
+                    }
+                    r[k][i] = r[k][i] - factor * r[pk][pi];
+                }
+            }
         }
     }
     let mut x = [[T::ZERO; M]; N];
-    for row in (0..d).rev() {
-        let (k, i) = at(row);
-        let mut sum = r[k][i];
-        for c in row + 1..d {
-            let (q, j) = at(c);
-            sum = sum - s[k][i][q][j] * x[q][j];
+    for k in (0..N).rev() {
+        for i in (0..M).rev() {
+            let mut sum = r[k][i];
+            for q in k..N {
+                for j in 0..M {
+                    if (q, j) > (k, i) {
+                        sum = sum - s[k][i][q][j] * x[q][j];
+                    }
+                }
+            }
+            x[k][i] = sum / s[k][i][k][i];
         }
-        let (q, j) = at(row);
-        x[q][j] = sum / s[k][i][q][j];
     }
     Some(x)
 }
@@ -299,9 +321,10 @@ pub(crate) fn energy_integral<const N: usize, const M: usize, T: Real, Ch: Coupl
     let op = Operator { basis: &state.basis, co: Ch::coefficients(&state.pose), damping: Damping::none() };
     let half = T::from_f64(0.5);
     let mut sum = T::ZERO;
+    let tip_loads = op.tip_loads(&state.forces);
     for k in 0..N {
         for i in 0..M {
-            sum = sum - op.load(k, i, &state.forces) * state.q[k][i];
+            sum = sum - op.load(k, i, &tip_loads) * state.q[k][i];
             for q in 0..N {
                 for j in 0..M {
                     let e = op.entry(k, i, q, j);

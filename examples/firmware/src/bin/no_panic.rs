@@ -38,6 +38,16 @@ fn solve_all<T: Real>() {
     keep(two.steady_state(&p2).and_then(|st| st.displacement(Link(link).at(s))));
     keep(three.steady_state(&p3).map(|st| st.root_forces()));
     keep(two.link_steady_state(&p2, Link(link)).and_then(|st| st.displacement(s)));
+    // The time domain: a simulation started and stepped, and what it reports.
+    let start = black_box(transflex::Start::<2, 4, T>::Steady);
+    if let Ok(mut sim) = two.simulation::<4>(&p2, start, transflex::Damping::rayleigh(at(1.0), at(1e-6))) {
+        keep(sim.step(black_box(at(1e-5)), &p2, &black_box([at(1.0), at(2.0)])));
+        keep(sim.tip_displacement());
+        keep(sim.displacement(Link(link).at(s)));
+        keep(sim.axial_force(Link(link).at(s)));
+        keep(sim.elastic_energy());
+        keep(sim.energy_integral());
+    }
 }
 
 #[cortex_m_rt::entry]
