@@ -57,7 +57,11 @@
 //!   `link_point_receptance(pose, w, at)`, `link_natural_frequencies::<M>(pose, link)`,
 //!   `link_modes::<M>(pose, link)`, `link_mode_shape(pose, mode, at)`,
 //!   `link_growth_rates(pose, link, out)`,
-//!   `link_steady_state(pose, link)` (a [`LinkSteadyState`]).
+//!   `link_steady_state(pose, link)` (a [`LinkSteadyState`]);
+//! - the chain in motion: `simulation::<M>(pose, start, damping)`, a [`Simulation`] with `M`
+//!   trial functions per link that [`Simulation::step`]s along a [`Motion`] (a closure, or
+//!   [`ConstantRates`], or the rest-to-rest [`Cycloidal`] move), its matrices the derived
+//!   coefficients at each instant's pose, with causal [`Damping`].
 //!
 //! A chain of one link is its own rod: every solver of it takes the rod's path. `M` is at most
 //! [`MAX_MODES`], checked when the call is built. Every solver takes a frozen [`Pose`], returns a
