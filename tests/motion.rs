@@ -216,6 +216,16 @@ fn convergence_in_trial_functions() {
     let pose = Pose::rigid([0.3, 1.2], 300.0);
     let exact = arm.natural_frequencies::<3>(&pose).unwrap();
     let statics = arm.steady_state(&pose).unwrap().tip_displacements();
+    // Root forces from the links' equilibrium converge with the displacements; from the slopes,
+    // slowly.
+    let root = arm.steady_state(&pose).unwrap().root_forces();
+    let worst =
+        |forces: [f64; 2]| forces.iter().zip(&root).map(|(f, e)| (f - e).abs() / e.abs()).fold(0.0, f64::max);
+    let sim = arm.simulation::<8>(&pose, Start::Steady, Damping::none()).unwrap();
+    let (equilibrium, slopes) =
+        (worst(sim.root_forces()), worst([0, 1].map(|k| sim.axial_force(Link(k).at(0.0)).unwrap())));
+    println!("root forces, M = 8: from the equilibrium {equilibrium:.1e}, from the slopes {slopes:.1e}");
+    assert!(equilibrium < 1e-7 && slopes > 1e-3);
     let (f2, s2) = at_trial_functions::<2>(&pose, &exact, &statics);
     let (f4, s4) = at_trial_functions::<4>(&pose, &exact, &statics);
     let (f8, s8) = at_trial_functions::<8>(&pose, &exact, &statics);
@@ -313,8 +323,7 @@ fn slow_spin_up_follows_the_steady_state() {
         Pose::new([angle, 0.8], [rate, 0.0]).with_accelerations([acceleration, 0.0])
     };
     let mut sim = arm.simulation::<8>(&motion(0.0), Start::AtRest, Damping::none()).unwrap();
-    let mut worst: f64 = 0.0;
-    let mut reference: f64 = 0.0;
+    let (mut worst, mut reference, mut worst_force, mut force): (f64, f64, f64, f64) = (0.0, 0.0, 0.0, 0.0);
     sim.run(
         &motion,
         |_| [0.0; 2],
@@ -322,18 +331,25 @@ fn slow_spin_up_follows_the_steady_state() {
         25_000,
         |s| {
             if s.time() > 0.2 * ramp {
-                let exact = arm.steady_state(s.pose()).unwrap().tip_displacements();
-                let tips = s.tip_values();
+                let steady = arm.steady_state(s.pose()).unwrap();
+                let (exact, tips) = (steady.tip_displacements(), s.tip_values());
+                let (exact_forces, forces) = (steady.root_forces(), s.root_forces());
                 for k in 0..2 {
                     worst = worst.max((tips[k] - exact[k]).abs());
                     reference = reference.max(exact[k].abs());
+                    worst_force = worst_force.max((forces[k] - exact_forces[k]).abs());
+                    force = force.max(exact_forces[k].abs());
                 }
             }
         },
     )
     .unwrap();
-    println!("slow spin-up: tips within {:.1e} of the instantaneous steady state", worst / reference);
-    assert!(worst < 2e-3 * reference);
+    println!(
+        "slow spin-up: tips within {:.1e}, root forces within {:.1e} of the instantaneous steady state",
+        worst / reference,
+        worst_force / force
+    );
+    assert!(worst < 2e-3 * reference && worst_force < 2e-3 * force);
 }
 
 /// Rigid rotation at a constant rate, undamped: the rotating frame's energy integral is conserved

@@ -152,6 +152,10 @@ pub trait Real:
     fn simulation_energy<const N: usize, const M: usize, Ch: DerivedChain<N>>(
         state: &State<N, M, Self>,
     ) -> Self;
+    #[doc(hidden)]
+    fn simulation_root_forces<const N: usize, const M: usize, Ch: DerivedChain<N>>(
+        state: &State<N, M, Self>,
+    ) -> [Self; N];
 }
 
 /// `Err(NonFinite)` where the chain's derivation in `T` left a constant out of `T`'s range.
@@ -325,6 +329,11 @@ macro_rules! solvers {
             state: &State<N, M, Self>,
         ) -> Self {
             crate::simulation::energy_integral::<N, M, Self, Ch>(state)
+        }
+        fn simulation_root_forces<const N: usize, const M: usize, Ch: DerivedChain<N>>(
+            state: &State<N, M, Self>,
+        ) -> [Self; N] {
+            crate::simulation::root_forces::<N, M, Self, Ch>(state)
         }
         fn sin_cos(self) -> (Self, Self) {
             crate::$m::float::sin_cos(self)

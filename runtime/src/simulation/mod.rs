@@ -102,7 +102,7 @@ pub struct State<const N: usize, const M: usize, T> {
     point_projection: [[T; N]; N],
 }
 
-pub(crate) use operator::{energy_integral, start, step};
+pub(crate) use operator::{energy_integral, root_forces, start, step};
 
 /// A chain of `N` links in motion, `M` trial functions per link, in the scalar of the chain `C`
 /// (`Simulation<2, 4, TwoLink>`, or `Simulation<2, 4, TwoLink<f32>>` in single precision).
@@ -210,8 +210,9 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
         Ok(projection.iter().zip(&tips).fold(own, |acc, (p, t)| acc + *p * *t))
     }
 
-    /// The axial force `E A U'(s)` at a point, N (from the trial functions' slopes, which
-    /// converge more slowly in `M` than the displacements).
+    /// The axial force `E A U'(s)` at a point, N, from the trial functions' slopes (which
+    /// converge more slowly in `M` than the displacements: at a root, [`Simulation::root_forces`]
+    /// is the accurate one).
     pub fn axial_force(&self, at: Point) -> Result<C::Scalar, Error> {
         let (k, s) = at.check(&self.state.lengths)?;
         let (Some(basis), Some(q), Some(&stiffness)) =
@@ -221,6 +222,13 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
         };
         let slope = basis.at(s).iter().zip(q).fold(C::Scalar::ZERO, |acc, (v, q)| acc + v.1 * *q);
         Ok(stiffness * slope)
+    }
+
+    /// Every link's axial force at its root, N (tension positive), base to tip: from the link's
+    /// equilibrium (the force at its tip less its loads and inertia along it), which converges
+    /// as fast as the displacements.
+    pub fn root_forces(&self) -> [C::Scalar; N] {
+        <C::Scalar as Real>::simulation_root_forces::<N, M, C::Derived>(&self.state)
     }
 
     /// The elastic energy `sum_k E_k A_k int U_k'^2 ds / 2`, J.

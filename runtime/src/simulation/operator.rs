@@ -337,3 +337,46 @@ pub(crate) fn energy_integral<const N: usize, const M: usize, T: Real, Ch: Coupl
     }
     sum
 }
+
+/// Every link's root force from its equilibrium rather than its slope: the force at the tip from
+/// the force balance, less the link's distributed loads and inertia integrated along it,
+///
+/// ```text
+/// N_k(0) = N_k(l) - E_k A_k int (G_k + h0_k + h1_k s - z_k(d/dt) U_k) ds
+/// N_k(l) = tip load_k - sum_{q>k} beta_kq(d/dt) int U_q - sum_m tau_km(d/dt) T_m
+/// ```
+///
+/// with `U`, `U'` and `U''` from the state's coordinates, rates and accelerations: it converges
+/// as the displacements do (the slope `U'(0)` of the trial functions converges slowly).
+pub(crate) fn root_forces<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
+    state: &State<N, M, T>,
+) -> [T; N] {
+    let co = Ch::coefficients(&state.pose);
+    let op = Operator { basis: &state.basis, co, damping: Damping::none() };
+    let tip_loads = op.tip_loads(&state.forces);
+    let derivatives = [&state.q, &state.v, &state.a];
+    // int U_k^(d) ds and T_k^(d), d = 0, 1, 2.
+    let integral: [[T; 3]; N] = core::array::from_fn(|k| {
+        derivatives.map(|x| (0..M).fold(T::ZERO, |acc, j| acc + state.basis[k].integral[j] * x[k][j]))
+    });
+    let tip: [[T; 3]; N] = core::array::from_fn(|k| {
+        derivatives.map(|x| (0..M).fold(T::ZERO, |acc, j| acc + state.basis[k].tip[j] * x[k][j]))
+    });
+    core::array::from_fn(|k| {
+        let l = Ch::LENGTH[k];
+        let mut at_tip = tip_loads[k];
+        let mut along = co.static_uniform[k] * l + co.static_linear[k] * l * l * T::from_f64(0.5);
+        for d in 0..3 {
+            along = along - co.wave_number[k][d] * integral[k][d];
+            for q in 0..N {
+                at_tip = at_tip - co.balance_tip[k][q][d] * tip[q][d];
+                if q > k {
+                    at_tip = at_tip - co.balance_integral[k][q][d] * integral[q][d];
+                } else if q < k {
+                    along = along + co.base_load[k][q][d] * tip[q][d] * l;
+                }
+            }
+        }
+        at_tip - co.balance_own[k] * along
+    })
+}

@@ -45,6 +45,7 @@ fn solve_all<T: Real>() {
         keep(sim.tip_displacement());
         keep(sim.displacement(Link(link).at(s)));
         keep(sim.axial_force(Link(link).at(s)));
+        keep(sim.root_forces());
         keep(sim.elastic_energy());
         keep(sim.energy_integral());
     }
