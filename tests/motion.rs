@@ -668,3 +668,49 @@ fn single_precision_follows_double() {
     );
     assert!(error < 2e-5);
 }
+
+/// The spectrum of a free response as a signal: the two-link arm turning rigidly, released from a
+/// disturbed static state, its tip displacement sampled at every step; the matrix-pencil method
+/// (the sampled response of a linear system is a sum of exponentials `z^n`) finds the `z`, the
+/// trapezoidal rule's Cayley transform maps them back, and the lowest three frequencies are
+/// compared with `natural_frequencies`.
+#[test]
+fn the_released_arm_rings_at_its_natural_frequencies() {
+    const M: usize = 12;
+    let arm = TwoLink::new();
+    let pose = Pose::rigid([0.3, 1.2], 300.0);
+    let steady = arm.simulation::<M>(&pose, Start::Steady, Damping::none()).unwrap();
+    let mut disturbed = *steady.coordinates();
+    for (k, link) in disturbed.iter_mut().enumerate() {
+        for (j, q) in link.iter_mut().enumerate() {
+            *q += 1e-6 / (1.0 + (k * M + j) as f64);
+        }
+    }
+    let start = Start::State { displacement: disturbed, velocity: [[0.0; M]; 2] };
+    let mut sim = arm.simulation::<M>(&pose, start, Damping::none()).unwrap();
+    let motion = ConstantRates { angles: pose.angles, rates: pose.rates };
+    let dt = 2e-6;
+    let mut signal = Vec::new();
+    sim.run(&motion, |_| [0.0; 2], dt, 1500, |s| signal.push(s.tip_displacement())).unwrap();
+    // Matrix pencil: the right singular vectors of the Hankel matrix, shifted by one sample.
+    let pencil = signal.len() / 3;
+    let hankel = DMatrix::from_fn(signal.len() - pencil, pencil + 1, |r, c| signal[r + c]);
+    let svd = hankel.svd(false, true);
+    let largest = svd.singular_values[0];
+    let rank = svd.singular_values.iter().filter(|s| **s > 1e-11 * largest).count();
+    let v = svd.v_t.unwrap().transpose();
+    let shifted = |from: usize| v.view((from, 0), (pencil, rank)).into_owned();
+    let (v0, v1) = (shifted(0), shifted(1));
+    let poles = (v0.pseudo_inverse(1e-14).unwrap() * v1).complex_eigenvalues();
+    let one = Complex64::new(1.0, 0.0);
+    let mut frequencies: Vec<f64> =
+        poles.iter().map(|z| ((z - one) / (z + one) * (2.0 / dt)).im).filter(|w| *w > 1.0).collect();
+    frequencies.sort_by(f64::total_cmp);
+    let exact = arm.natural_frequencies::<3>(&pose).unwrap();
+    let worst = frequencies.iter().zip(&exact).map(|(w, e)| (w - e).abs() / e).fold(0.0, f64::max);
+    println!(
+        "released arm: {rank} exponentials in the tip signal; the lowest three frequencies {:.3?} against {exact:.3?}, worst {worst:.1e}",
+        &frequencies[..3]
+    );
+    assert!(worst < 1e-5);
+}
