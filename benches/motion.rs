@@ -36,7 +36,7 @@ const DT: f64 = 5e-6;
 const DURATION: f64 = 1e3;
 
 fn move_of<const N: usize>() -> Cycloidal<N> {
-    Cycloidal { start: [0.3; N], travel: [1e3; N], duration: DURATION }
+    Cycloidal::new([0.3; N], [1e3; N], DURATION).unwrap()
 }
 
 /// Steps a simulation along the move, one step per iteration.

@@ -40,7 +40,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target").join("motion");
     std::fs::create_dir_all(&out)?;
     let arm = TwoLink::new();
-    let end = moves::cycloidal(1.0).end();
+    let end = moves::end();
     let w: [f64; 3] = arm.natural_frequencies(&Pose::new(end, [0.0, 0.0]))?;
     let period = 2.0 * PI / w[0];
     println!(
@@ -66,7 +66,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut panels = Vec::new();
     println!("\nDuring the move: simulated tip against the frozen-pose steady state (quasi-static)");
     for duration in [5e-3, 10e-3, 20e-3] {
-        let plain = moves::cycloidal(duration);
+        let plain = moves::cycloidal(duration)?;
         let shaped = Shaped::new(plain, &w[..2]);
         let until = duration + 8.0 * period;
         let history = moves::tip_history::<TwoLink>(&plain, until, w[2])?;

@@ -288,7 +288,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     written.push(path);
 
     // The arm in motion: what the paper's frozen-pose analysis leads to along a move.
-    let end = moves::cycloidal(1.0).end();
+    let end = moves::end();
     let w: [f64; 3] = TwoLink::new().natural_frequencies(&Pose::new(end, [0.0, 0.0]))?;
     println!(
         "\n=== Two-link arm in motion: cycloidal moves from (0, 90°) by (1.0, -0.8) rad ===\n\
@@ -307,6 +307,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             r.plain / r.two_modes
         );
     }
+
+    let period = 2.0 * PI / w[0];
+    let mut reductions = (0..=20)
+        .map(|i| {
+            moves::residuals::<TwoLink>(period * (6.0 + 0.5 * i as f64), &w).map(|r| r.plain / r.two_modes)
+        })
+        .collect::<Result<Vec<f64>, _>>()?;
+    reductions.sort_by(f64::total_cmp);
+    println!(
+        "  over move times of 6 to 16 periods of w1 (21 moves): ZV(w1, w2) reduces the residual {:.1} x in the median \
+         ({:.1} ... {:.1} x); examples/motion.rs draws it against the move time",
+        reductions[10], reductions[0], reductions[20]
+    );
 
     println!("\nFigures written to {}:", out.display());
     for p in written {

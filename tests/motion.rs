@@ -55,7 +55,7 @@ fn harmonic_amplitude<const N: usize, const M: usize, C: Chain<N, Scalar = f64>>
     let dt = period / 1000.0;
     let mut normal = [[0.0; 2]; 2];
     let mut right = [0.0; 2];
-    let force = |t: f64| {
+    let force = |t: f64, _: &Simulation<N, M, C>| {
         let envelope = if t < ramp { 0.5 * (1.0 - (PI * t / ramp).cos()) } else { 1.0 };
         let mut f = [0.0; N];
         f[N - 1] = envelope * (w * t).cos();
@@ -290,7 +290,7 @@ fn sudden_spin_up_oscillates_about_the_steady_state() {
     let (mut worst, mut highest): (f64, f64) = (0.0, 0.0);
     sim.run(
         &motion,
-        |_| [0.0],
+        |_, _| [0.0],
         2e-7,
         20_000,
         |s| {
@@ -326,7 +326,7 @@ fn slow_spin_up_follows_the_steady_state() {
     let (mut worst, mut reference, mut worst_force, mut force): (f64, f64, f64, f64) = (0.0, 0.0, 0.0, 0.0);
     sim.run(
         &motion,
-        |_| [0.0; 2],
+        |_, _| [0.0; 2],
         2e-6,
         25_000,
         |s| {
@@ -365,11 +365,10 @@ fn the_energy_integral_is_conserved() {
     let mut sim = arm.simulation::<4>(&pose, start, Damping::none()).unwrap();
     let motion = ConstantRates { angles: pose.angles, rates: pose.rates };
     let (dt, force) = (1e-6, [0.0, 5.0]);
-    // The tip force is zero at t = 0 and constant from the first step on.
-    sim.step(dt, &motion.pose(dt), &force).unwrap();
+    sim.apply_forces(&force).unwrap();
     let initial = sim.energy_integral();
     let mut worst: f64 = 0.0;
-    sim.run(&motion, |_| force, dt, 100_000, |s| worst = worst.max((s.energy_integral() - initial).abs()))
+    sim.run(&motion, |_, _| force, dt, 100_000, |s| worst = worst.max((s.energy_integral() - initial).abs()))
         .unwrap();
     println!("energy integral: relative drift {:.1e} over 1e5 steps", worst / initial.abs());
     assert!(worst < 1e-9 * initial.abs());
@@ -418,6 +417,24 @@ fn bad_input_is_refused() {
         arm.simulation::<4>(&pose, Start::AtRest, Damping::rayleigh(-1.0, 0.0)),
         Err(Error::NonFinite { .. })
     ));
+    // Past the critical speed, `Start::Steady` is refused as `steady_state` is; other starts
+    // simulate the divergence.
+    let past = Pose::rigid([0.3, 1.2], 1.5 * arm.critical_speed(&[0.3, 1.2]).unwrap());
+    assert!(matches!(
+        arm.simulation::<4>(&past, Start::Steady, Damping::none()).err(),
+        Some(Error::PastCriticalSpeed { .. })
+    ));
+    assert_eq!(
+        arm.simulation::<4>(&past, Start::Steady, Damping::none()).err(),
+        arm.steady_state(&past).err()
+    );
+    assert!(arm.simulation::<4>(&past, Start::AtRest, Damping::none()).is_ok());
+    // A move's duration must be positive and finite, its angles finite.
+    for duration in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        assert!(matches!(Cycloidal::new([0.0; 2], [1.0; 2], duration), Err(Error::Duration { .. })));
+    }
+    assert!(matches!(Cycloidal::new([f64::NAN, 0.0], [1.0; 2], 1.0), Err(Error::NonFinite { .. })));
+    assert!(matches!(sim.apply_forces(&[0.0, f64::INFINITY]), Err(Error::NonFinite { .. })));
     // A free base turning has no static state to start from (as `steady_state`); at rest it does.
     let pair = FreePair::new();
     let turning = Pose::new([0.0, 0.0], [0.0, 10.0]);
@@ -440,7 +457,7 @@ fn tip_forces_on_every_link_follow_the_derived_projections() {
     let dt = 1e-5;
     let damped = Damping::rayleigh(2.0 * 0.7 * 8000.0, 0.0);
     let mut slow = arm.simulation::<8>(&pose, Start::AtRest, damped).unwrap();
-    slow.run(&|_| pose, |_| [0.0, 1.0], dt, 20_000, |_| {}).unwrap();
+    slow.run(&|_| pose, |_, _| [0.0, 1.0], dt, 20_000, |_| {}).unwrap();
     let exact = arm.receptance(&pose, 0.0).unwrap().re;
     let error = (slow.tip_displacement() - exact).abs() / exact;
     println!("static tip response to the last tip's force: relative error {error:.1e}");
@@ -448,7 +465,7 @@ fn tip_forces_on_every_link_follow_the_derived_projections() {
     // The inner tip's force of the same size along e_1 moves the inner tip by the inner link's
     // compliance alone (the outer link rides on it rigidly at rest).
     let mut inner = arm.simulation::<8>(&pose, Start::AtRest, damped).unwrap();
-    inner.run(&|_| pose, |_| [1.0, 0.0], dt, 20_000, |_| {}).unwrap();
+    inner.run(&|_| pose, |_, _| [1.0, 0.0], dt, 20_000, |_| {}).unwrap();
     let compliance = 1.0 / (70e9 * 1e-4);
     let error = (inner.tip_values()[0] - compliance).abs() / compliance;
     println!("static inner tip under its own force: relative error {error:.1e}");
@@ -459,7 +476,7 @@ fn tip_forces_on_every_link_follow_the_derived_projections() {
 /// it rests at both ends.
 #[test]
 fn the_cycloidal_move_is_consistent() {
-    let m = Cycloidal { start: [0.2, -1.0], travel: [1.0, -0.8], duration: 0.01 };
+    let m = Cycloidal::new([0.2, -1.0], [1.0, -0.8], 0.01).unwrap();
     let h = 1e-7;
     for i in 1..100 {
         let t = 0.01 * i as f64 / 100.0;
@@ -492,7 +509,7 @@ fn a_forced_move_agrees_with_finite_elements() {
         fe::LinkParams { e: 70e9, rho: 2700.0, a: 1e-4, l: 1.0, eta: 0.0 },
         fe::LinkParams { e: 70e9, rho: 2700.0, a: 1e-4, l: 0.6, eta: 0.0 },
     ];
-    let motion = moves::cycloidal(6e-3);
+    let motion = moves::cycloidal(6e-3).unwrap();
     let pulse = |t: f64| if t < 1e-3 { 100.0 * (PI * t / 1e-3).sin().powi(2) } else { 0.0 };
     let (dt, steps) = (2e-6, 4000);
     let times: Vec<f64> = (0..=steps).map(|n| n as f64 * dt).collect();
@@ -503,7 +520,7 @@ fn a_forced_move_agrees_with_finite_elements() {
         let mut out = Vec::new();
         sim.run(
             &motion,
-            |t| [0.0, if force { pulse(t) } else { 0.0 }],
+            |t, _| [0.0, if force { pulse(t) } else { 0.0 }],
             dt,
             steps,
             |s| out.push(s.tip_displacement()),
@@ -567,7 +584,7 @@ fn finite_elements_along(
 /// tip displacement along the move of examples/motion.rs.
 #[test]
 fn a_move_converges_in_trial_functions_and_time_step() {
-    let motion = moves::cycloidal(6e-3);
+    let motion = moves::cycloidal(6e-3).unwrap();
     let until = 8e-3;
     let history = |m: usize, dt: f64| -> Vec<f64> {
         let steps = (until / dt).round() as usize;
@@ -577,7 +594,7 @@ fn a_move_converges_in_trial_functions_and_time_step() {
                 let mut sim = TwoLink::new()
                     .simulation::<$m>(&motion.pose(0.0), Start::AtRest, Damping::none())
                     .unwrap();
-                sim.run(&motion, |_| [0.0; 2], dt, steps, |s| out.push(s.tip_displacement())).unwrap();
+                sim.run(&motion, |_, _| [0.0; 2], dt, steps, |s| out.push(s.tip_displacement())).unwrap();
             }};
         }
         match m {
@@ -622,7 +639,7 @@ fn a_move_converges_in_trial_functions_and_time_step() {
 /// first mode alone leaves the second mode's residual.
 #[test]
 fn input_shaping_reduces_the_residual_vibration() {
-    let end = moves::cycloidal(1.0).end();
+    let end = moves::end();
     let w: [f64; 3] = TwoLink::new().natural_frequencies(&Pose::new(end, [0.0, 0.0])).unwrap();
     let period = 2.0 * PI / w[0];
     let mut two: Vec<f64> = Vec::new();
@@ -647,19 +664,20 @@ fn input_shaping_reduces_the_residual_vibration() {
 #[test]
 fn single_precision_follows_double() {
     let (duration, dt, steps) = (6e-3, 2e-6, 4000);
-    let double = moves::cycloidal(duration);
-    let single = Cycloidal::<2, f32> {
-        start: double.start.map(|x| x as f32),
-        travel: double.travel.map(|x| x as f32),
-        duration: duration as f32,
-    };
+    let double = moves::cycloidal(duration).unwrap();
+    let single = Cycloidal::<2, f32>::new(
+        double.start().map(|x| x as f32),
+        double.travel().map(|x| x as f32),
+        duration as f32,
+    )
+    .unwrap();
     let mut tips64 = Vec::new();
     let mut sim = TwoLink::new().simulation::<6>(&double.pose(0.0), Start::AtRest, Damping::none()).unwrap();
-    sim.run(&double, |_| [0.0; 2], dt, steps, |s| tips64.push(s.tip_displacement())).unwrap();
+    sim.run(&double, |_, _| [0.0; 2], dt, steps, |s| tips64.push(s.tip_displacement())).unwrap();
     let mut tips32 = Vec::new();
     let mut sim =
         TwoLink::<f32>::new().simulation::<6>(&single.pose(0.0), Start::AtRest, Damping::none()).unwrap();
-    sim.run(&single, |_| [0.0; 2], dt as f32, steps, |s| tips32.push(s.tip_displacement())).unwrap();
+    sim.run(&single, |_, _| [0.0; 2], dt as f32, steps, |s| tips32.push(s.tip_displacement())).unwrap();
     let size = tips64.iter().fold(0.0, |m: f64, u| m.max(u.abs()));
     let error =
         tips64.iter().zip(&tips32).fold(0.0, |m: f64, (a, b)| m.max((a - f64::from(*b)).abs())) / size;
@@ -691,7 +709,7 @@ fn the_released_arm_rings_at_its_natural_frequencies() {
     let motion = ConstantRates { angles: pose.angles, rates: pose.rates };
     let dt = 2e-6;
     let mut signal = Vec::new();
-    sim.run(&motion, |_| [0.0; 2], dt, 1500, |s| signal.push(s.tip_displacement())).unwrap();
+    sim.run(&motion, |_, _| [0.0; 2], dt, 1500, |s| signal.push(s.tip_displacement())).unwrap();
     // Matrix pencil: the right singular vectors of the Hankel matrix, shifted by one sample.
     let pencil = signal.len() / 3;
     let hankel = DMatrix::from_fn(signal.len() - pencil, pencil + 1, |r, c| signal[r + c]);
@@ -713,4 +731,23 @@ fn the_released_arm_rings_at_its_natural_frequencies() {
         &frequencies[..3]
     );
     assert!(worst < 1e-5);
+}
+
+/// `run`'s force law sees the state at each step's start: the same as a hand-written loop of
+/// `step`s with a sampled feedback (here a spring on the tip, `F = -k u`).
+#[test]
+fn run_feeds_the_state_back_as_a_sampled_controller() {
+    let arm = TwoLink::new();
+    let motion = moves::cycloidal(6e-3).unwrap();
+    let (dt, steps, k) = (5e-6, 1600, 2e6);
+    let mut by_run = arm.simulation::<6>(&motion.pose(0.0), Start::AtRest, Damping::none()).unwrap();
+    by_run.run(&motion, |_, s| [0.0, -k * s.tip_displacement()], dt, steps, |_| {}).unwrap();
+    let mut by_hand = arm.simulation::<6>(&motion.pose(0.0), Start::AtRest, Damping::none()).unwrap();
+    for n in 1..=steps {
+        let t = n as f64 * dt;
+        let force = [0.0, -k * by_hand.tip_displacement()];
+        by_hand.step(t - by_hand.time(), &motion.pose(t), &force).unwrap();
+    }
+    assert_eq!(by_run.coordinates(), by_hand.coordinates());
+    assert_eq!(by_run.time(), by_hand.time());
 }

@@ -21,9 +21,14 @@ const RESIDUAL_PERIODS: f64 = 10.0;
 pub const START: [f64; 2] = [0.0, PI / 2.0];
 pub const TRAVEL: [f64; 2] = [1.0, -0.8];
 
+/// Where the joints rest after the move.
+pub fn end() -> [f64; 2] {
+    [START[0] + TRAVEL[0], START[1] + TRAVEL[1]]
+}
+
 /// The cycloidal move of [`START`] by [`TRAVEL`] in `duration` seconds.
-pub fn cycloidal(duration: f64) -> Cycloidal<2> {
-    Cycloidal { start: START, travel: TRAVEL, duration }
+pub fn cycloidal(duration: f64) -> Result<Cycloidal<2>, Error> {
+    Cycloidal::new(START, TRAVEL, duration)
 }
 
 /// A move convolved with one ZV shaper per frequency in `w` (undamped: two impulses of 1/2,
@@ -46,7 +51,7 @@ impl Shaped {
 
     /// When the shaped move comes to rest, s.
     pub fn end(&self) -> f64 {
-        self.base.duration + self.delays.iter().fold(0.0, |m: f64, d| m.max(*d))
+        self.base.duration() + self.delays.iter().fold(0.0, |m: f64, d| m.max(*d))
     }
 }
 
@@ -79,7 +84,7 @@ pub fn tip_history<C: Chain<2, Scalar = f64>>(
     let mut out = Vec::new();
     sim.run(
         motion,
-        |_| [0.0; 2],
+        |_, _| [0.0; 2],
         dt,
         (until / dt).ceil() as usize,
         |s| out.push((s.time(), s.tip_displacement())),
@@ -123,7 +128,7 @@ pub struct Residuals {
 /// [`Residuals`] of the cycloidal move of `duration`, the shapers designed from the natural
 /// frequencies `w` of the final pose.
 pub fn residuals<C: Chain<2, Scalar = f64>>(duration: f64, w: &[f64; 3]) -> Result<Residuals, Error> {
-    let plain = cycloidal(duration);
+    let plain = cycloidal(duration)?;
     let first = Shaped::new(plain, &w[..1]);
     let two = Shaped::new(plain, &w[..2]);
     let (plain_largest, plain_modes) = residual::<C>(&plain, duration, w)?;

@@ -45,8 +45,8 @@ pub enum Error {
     },
     /// The frozen pose is at or past a critical speed: an elastic mode diverges (a real
     /// eigenvalue `lambda = i w > 0`), so neither a stable static state nor a bounded forced
-    /// response about it exists. Every solver but `growth_rates` (which reports the divergence
-    /// rates) refuses such a pose.
+    /// response about it exists. Every frequency-domain solver but `growth_rates` (which reports
+    /// the divergence rates) refuses such a pose, and so does the time domain's `Start::Steady`.
     PastCriticalSpeed {
         /// The largest absolute rotation rate `|Omega_k|` of the links concerned, rad/s.
         rate: f64,
@@ -65,6 +65,11 @@ pub enum Error {
     },
     /// The eigenvalue search did not converge (it would take a non-finite or absurd parameter).
     NoConvergence,
+    /// A move's duration that is not a positive finite number of seconds.
+    Duration {
+        /// The duration given, s.
+        duration: f64,
+    },
     /// A time step that is not a positive finite number of seconds.
     TimeStep {
         /// The step given, s.
@@ -110,6 +115,9 @@ impl fmt::Display for Error {
                 "a free base drifts along its guide while link {link} turns (at {rate} rad/s) or accelerates: there is no steady state"
             ),
             Error::NoConvergence => write!(f, "the eigenvalue search did not converge"),
+            Error::Duration { duration } => {
+                write!(f, "a move's duration must be a positive finite number of seconds, got {duration}")
+            }
             Error::TimeStep { dt } => {
                 write!(f, "time step must be a positive finite number of seconds, got {dt}")
             }

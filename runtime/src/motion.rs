@@ -4,7 +4,8 @@
 //! angles, rates and accelerations at every instant, and the time-domain solver reads the derived
 //! coefficients of the chain at that pose.
 
-use crate::{Pose, Real};
+use crate::error::finite;
+use crate::{Error, Pose, Real};
 
 /// The joints' prescribed motion: the pose at time `t`, s. Its rates and accelerations must be
 /// the time derivatives of its angles (the solver takes them as given).
@@ -48,15 +49,42 @@ impl<const N: usize, T: Real> Motion<N, T> for ConstantRates<N, T> {
 /// Before `t = 0` the joints rest at `start`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Cycloidal<const N: usize, T = f64> {
-    /// The angles at rest before the move, rad.
-    pub start: [T; N],
-    /// Each joint's travel, rad.
-    pub travel: [T; N],
-    /// The move time, s (positive).
-    pub duration: T,
+    start: [T; N],
+    travel: [T; N],
+    duration: T,
 }
 
 impl<const N: usize, T: Real> Cycloidal<N, T> {
+    /// The move from `start` by `travel` (rad) in `duration` (s): `Err(NonFinite)` unless every
+    /// angle is finite, `Err(Duration)` unless the duration is finite and positive.
+    pub fn new(start: [T; N], travel: [T; N], duration: T) -> Result<Self, Error> {
+        for &x in &start {
+            finite(x, "start")?;
+        }
+        for &x in &travel {
+            finite(x, "travel")?;
+        }
+        if !duration.is_finite() || duration <= T::ZERO {
+            return Err(Error::Duration { duration: duration.to_f64() });
+        }
+        Ok(Cycloidal { start, travel, duration })
+    }
+
+    /// The angles at rest before the move, rad.
+    pub fn start(&self) -> [T; N] {
+        self.start
+    }
+
+    /// Each joint's travel, rad.
+    pub fn travel(&self) -> [T; N] {
+        self.travel
+    }
+
+    /// The move time, s.
+    pub fn duration(&self) -> T {
+        self.duration
+    }
+
     /// The angles at rest after the move.
     pub fn end(&self) -> [T; N] {
         core::array::from_fn(|j| self.start[j] + self.travel[j])

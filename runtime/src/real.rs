@@ -156,6 +156,11 @@ pub trait Real:
     fn simulation_root_forces<const N: usize, const M: usize, Ch: DerivedChain<N>>(
         state: &State<N, M, Self>,
     ) -> [Self; N];
+    #[doc(hidden)]
+    fn simulation_apply<const N: usize, const M: usize, Ch: DerivedChain<N>>(
+        state: &mut State<N, M, Self>,
+        forces: &[Self; N],
+    ) -> Result<(), Error>;
 }
 
 /// `Err(NonFinite)` where the chain's derivation in `T` left a constant out of `T`'s range.
@@ -334,6 +339,12 @@ macro_rules! solvers {
             state: &State<N, M, Self>,
         ) -> [Self; N] {
             crate::simulation::root_forces::<N, M, Self, Ch>(state)
+        }
+        fn simulation_apply<const N: usize, const M: usize, Ch: DerivedChain<N>>(
+            state: &mut State<N, M, Self>,
+            forces: &[Self; N],
+        ) -> Result<(), Error> {
+            crate::simulation::apply::<N, M, Self, Ch>(state, forces)
         }
         fn sin_cos(self) -> (Self, Self) {
             crate::$m::float::sin_cos(self)

@@ -96,6 +96,11 @@ pub trait Chain<const N: usize> {
     /// The derived chain behind it.
     #[doc(hidden)]
     type Derived: DerivedChain<N>;
+    /// The chain's `steady_state` (whose refusals `Start::Steady` shares).
+    #[doc(hidden)]
+    fn steady_state(
+        pose: &Pose<N, Self::Scalar>,
+    ) -> Result<crate::SteadyState<N, Self::Scalar>, crate::Error>;
 }
 
 /// A link derived in both scalars.

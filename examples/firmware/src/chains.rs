@@ -43,18 +43,18 @@ pub const THREE_POSES: [transflex::Pose<3>; 2] = [
 pub const MOVE_STEPS: usize = 500;
 
 /// The move in the scalar `T`.
-pub fn two_link_move<T: transflex::Real>() -> transflex::Cycloidal<2, T> {
-    transflex::Cycloidal {
-        start: [T::ZERO, T::from_f64(core::f64::consts::FRAC_PI_2)],
-        travel: [T::from_f64(1.0), T::from_f64(-0.8)],
-        duration: T::from_f64(5e-3),
-    }
+pub fn two_link_move<T: transflex::Real>() -> Result<transflex::Cycloidal<2, T>, transflex::Error> {
+    transflex::Cycloidal::new(
+        [T::ZERO, T::from_f64(core::f64::consts::FRAC_PI_2)],
+        [T::from_f64(1.0), T::from_f64(-0.8)],
+        T::from_f64(5e-3),
+    )
 }
 
 /// The simulation of [`two_link_move`] at its start.
 pub fn two_link_simulation<T: transflex::Real>()
 -> Result<transflex::Simulation<2, 4, TwoLink<T>>, transflex::Error> {
-    let pose = transflex::Motion::pose(&two_link_move::<T>(), T::ZERO);
+    let pose = transflex::Motion::pose(&two_link_move::<T>()?, T::ZERO);
     TwoLink::<T>::new().simulation::<4>(&pose, transflex::Start::AtRest, transflex::Damping::none())
 }
 
@@ -110,7 +110,7 @@ pub fn values<T: transflex::Real>(out: &mut impl FnMut(&'static str, f64)) -> Re
     // Along the move: the largest tip displacement, and the tip at the move's middle.
     let mut sim = two_link_simulation::<T>()?;
     let (mut largest, mut middle, mut step) = (0.0f64, 0.0, 0);
-    sim.run(&two_link_move::<T>(), |_| [T::ZERO; 2], T::from_f64(1e-5), MOVE_STEPS, |s| {
+    sim.run(&two_link_move::<T>()?, |_, _| [T::ZERO; 2], T::from_f64(1e-5), MOVE_STEPS, |s| {
         let u = s.tip_displacement().to_f64();
         largest = largest.max(u.abs());
         if step == MOVE_STEPS / 4 {

@@ -44,7 +44,7 @@ fn costs<T: Real>(scalar: &str) -> Result<(), Error> {
     cost(scalar, "two.steady_state", measure(|| two.steady_state(p2)))?;
     cost(scalar, "three.steady_state", measure(|| three.steady_state(p3)))?;
     // One time step of the moving arm (4 trial functions per link), mid-move.
-    let motion = two_link_move::<T>();
+    let motion = two_link_move::<T>()?;
     let mut sim = two_link_simulation::<T>()?;
     let dt = T::from_f64(1e-5);
     for n in 1..=MOVE_STEPS / 4 {

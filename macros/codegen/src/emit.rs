@@ -572,6 +572,9 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             impl<T: ::transflex::Real> ::transflex::Chain<#n> for #name<T> {
                 type Scalar = T;
                 type Derived = #chain_ty;
+                fn steady_state(pose: #pose) -> ::core::result::Result<::transflex::SteadyState<#n, T>, ::transflex::Error> {
+                    #steady(pose)
+                }
             }
 
             // All of the chain is in its type: it prints as its name.
@@ -656,8 +659,9 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                     #growth(pose, out)
                 }
                 /// The rigid rotation rate at the joint angles `angles` (rad; the chain turning as
-                /// one) at which the first elastic mode diverges, rad/s: past it every solver but
-                /// `growth_rates` refuses the pose. (A free base also drifts at any nonzero rate:
+                /// one) at which the first elastic mode diverges, rad/s: past it every
+                /// frequency-domain solver but `growth_rates` refuses the pose, and the time
+                /// domain's `Start::Steady`. (A free base also drifts at any nonzero rate:
                 /// `growth_rates` reports it, `steady_state` refuses it.)
                 pub fn critical_speed(&self, angles: &[T; #n]) -> #r_real {
                     #critical(angles)

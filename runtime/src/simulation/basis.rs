@@ -33,7 +33,6 @@ enum Kind<T> {
 /// One link's `M` trial functions `phi_j` and the integrals the discretised equations take.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct LinkBasis<const M: usize, T> {
-    family: Family,
     length: T,
     kinds: [Kind<T>; M],
     /// `phi_j(l)`.
@@ -126,12 +125,7 @@ impl<const M: usize, T: Real> LinkBasis<M, T> {
         };
         let mass = core::array::from_fn(|i| core::array::from_fn(|j| pair(i, j).0));
         let stiffness = core::array::from_fn(|i| core::array::from_fn(|j| pair(i, j).1));
-        LinkBasis { family, length, kinds, tip, integral, moment, mass, stiffness }
-    }
-
-    /// The end conditions its functions satisfy.
-    pub(crate) fn family(&self) -> Family {
-        self.family
+        LinkBasis { length, kinds, tip, integral, moment, mass, stiffness }
     }
 
     /// `(phi_j(s), phi_j'(s))` at `0 <= s <= l`.

@@ -102,7 +102,7 @@ pub struct State<const N: usize, const M: usize, T> {
     point_projection: [[T; N]; N],
 }
 
-pub(crate) use operator::{energy_integral, root_forces, start, step};
+pub(crate) use operator::{apply, energy_integral, root_forces, start, step};
 
 /// A chain of `N` links in motion, `M` trial functions per link, in the scalar of the chain `C`
 /// (`Simulation<2, 4, TwoLink>`, or `Simulation<2, 4, TwoLink<f32>>` in single precision).
@@ -117,14 +117,27 @@ pub struct Simulation<const N: usize, const M: usize, C: Chain<N>> {
 }
 
 impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
-    /// A simulation at `t = 0` in `pose`, from `start`, with `damping`.
+    /// A simulation at `t = 0` in `pose`, from `start`, with `damping`, no tip force (apply one
+    /// with [`Simulation::apply_forces`]). `Start::Steady` is refused where `steady_state` is: past
+    /// a critical speed, and for a free base in motion. (From other starts a pose past a critical
+    /// speed is simulated: its response grows, as the diverging mode does.)
     pub fn new(
         pose: &Pose<N, C::Scalar>,
         start: Start<N, M, C::Scalar>,
         damping: Damping<C::Scalar>,
     ) -> Result<Self, Error> {
+        if let Start::Steady = start {
+            C::steady_state(pose)?;
+        }
         let state = <C::Scalar as Real>::simulation_start::<N, M, C::Derived>(pose, start, damping)?;
         Ok(Simulation { state, chain: PhantomData })
+    }
+
+    /// Applies the tip `forces` (as [`Simulation::step`] takes them) from now on, without a step:
+    /// a step in the load at the present instant (the acceleration follows from the equations of
+    /// motion; the energy integral then counts the new load).
+    pub fn apply_forces(&mut self, forces: &[C::Scalar; N]) -> Result<(), Error> {
+        <C::Scalar as Real>::simulation_apply::<N, M, C::Derived>(&mut self.state, forces)
     }
 
     /// Advances by `dt` seconds, to the `pose` of the joints at the step's end, under the axial
@@ -140,12 +153,14 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
         <C::Scalar as Real>::simulation_step::<N, M, C::Derived>(&mut self.state, dt, pose, forces)
     }
 
-    /// Runs `steps` steps of `dt` along `motion`, with tip forces `forces(t)`, calling `observe`
-    /// at the start and after every step.
+    /// Runs `steps` steps of `dt` along `motion`, calling `observe` at the start and after every
+    /// step. The tip forces at the end of each step are `forces(t, &self)`, `t` the step's end and
+    /// `self` the state at its start (a feedback law sees the state one step late, as a sampled
+    /// controller does).
     pub fn run(
         &mut self,
         motion: &impl Motion<N, C::Scalar>,
-        mut forces: impl FnMut(C::Scalar) -> [C::Scalar; N],
+        mut forces: impl FnMut(C::Scalar, &Self) -> [C::Scalar; N],
         dt: C::Scalar,
         steps: usize,
         mut observe: impl FnMut(&Self),
@@ -155,7 +170,8 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
         for n in 1..=steps {
             // From the start, not accumulated: no drift of the sampling instants.
             let t = start + dt * C::Scalar::from_f64(n as f64);
-            self.step(t - self.state.time, &motion.pose(t), &forces(t))?;
+            let load = forces(t, self);
+            self.step(t - self.state.time, &motion.pose(t), &load)?;
             observe(self);
         }
         Ok(())

@@ -223,16 +223,8 @@ pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
     let (q, v) = match start {
         Start::AtRest => (zero, zero),
         Start::Steady => {
-            if basis[0].family() == Family::Sliding {
-                // As `steady_state`: the outer links' inertia pushes a free base along its guide.
-                let (mut rate, mut acceleration) = (T::ZERO, T::ZERO);
-                for k in 0..N {
-                    (rate, acceleration) = (rate + pose.rates[k], acceleration + pose.accelerations[k]);
-                    if rate != T::ZERO || acceleration != T::ZERO {
-                        return Err(Error::FreeBaseDrift { link: k, rate: rate.to_f64() });
-                    }
-                }
-            }
+            // The chain's `steady_state` has ruled out a pose past a critical speed and a free base
+            // in motion (`Simulation::new`).
             let (k, f) = op.combined([T::one(), T::ZERO, T::ZERO], &zero, &zero, &forces);
             // No load, no deformation (also where a free base at rest makes `K` singular).
             if f.iter().flatten().all(|x| *x == T::ZERO) {
@@ -264,6 +256,20 @@ pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
         tip_projection: co.tip_projection,
         point_projection: co.point_projection,
     })
+}
+
+/// New tip forces at the state's instant (a step in the load): the acceleration follows from the
+/// equations of motion.
+pub(crate) fn apply<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
+    state: &mut State<N, M, T>,
+    forces: &[T; N],
+) -> Result<(), Error> {
+    check_forces(forces)?;
+    let op = Operator { basis: &state.basis, co: Ch::coefficients(&state.pose), damping: state.damping };
+    let (m, r) = op.combined([T::ZERO, T::ZERO, T::one()], &state.q, &state.v, forces);
+    state.a = solve(m, r).ok_or(Error::SingularStep { t: state.time.to_f64() })?;
+    state.forces = *forces;
+    Ok(())
 }
 
 /// One trapezoidal step to `t + dt`, at which the joints are at `pose` and the tip forces are

@@ -8,7 +8,7 @@ use transflex_firmware::{two_link_move, two_link_simulation};
 
 transflex_firmware::flash_probe!(|| {
     let mut sim = two_link_simulation::<f64>()?;
-    let pose = two_link_move::<f64>().pose(black_box(1e-3));
+    let pose = two_link_move::<f64>()?.pose(black_box(1e-3));
     sim.step(black_box(1e-5), &pose, &black_box([0.0; 2]))?;
     Ok(sim.tip_displacement())
 });

@@ -8,7 +8,7 @@ use transflex_firmware::{two_link_move, two_link_simulation};
 
 transflex_firmware::flash_probe!(|| {
     let mut sim = two_link_simulation::<f32>()?;
-    let pose = two_link_move::<f32>().pose(black_box(1e-3));
+    let pose = two_link_move::<f32>()?.pose(black_box(1e-3));
     sim.step(black_box(1e-5), &pose, &black_box([0.0; 2]))?;
     Ok(f64::from(sim.tip_displacement()))
 });

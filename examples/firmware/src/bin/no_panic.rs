@@ -41,6 +41,7 @@ fn solve_all<T: Real>() {
     // The time domain: a simulation started and stepped, and what it reports.
     let start = black_box(transflex::Start::<2, 4, T>::Steady);
     if let Ok(mut sim) = two.simulation::<4>(&p2, start, transflex::Damping::rayleigh(at(1.0), at(1e-6))) {
+        keep(sim.apply_forces(&black_box([at(0.5), at(0.5)])));
         keep(sim.step(black_box(at(1e-5)), &p2, &black_box([at(1.0), at(2.0)])));
         keep(sim.tip_displacement());
         keep(sim.displacement(Link(link).at(s)));
