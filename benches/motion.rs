@@ -104,3 +104,25 @@ fn finite_elements_3_links_2_per_link(b: divan::Bencher) {
     ];
     bench_finite_element_steps::<3>(b, &links, 2);
 }
+
+/// The finite-element step without its assembly: the matrices of one pose kept, one LU solve of
+/// the step's matrix per step (the bare linear algebra of 12 unknowns).
+#[divan::bench]
+fn finite_elements_2_links_2_per_link_solve_only(b: divan::Bencher) {
+    let links = [ALUMINIUM, LinkParams { l: 0.6, ..ALUMINIUM }];
+    let p: Pose<2> = move_of::<2>().pose(1.0);
+    let s = fe::time_domain(&links, false, &p.angles, &p.rates, &p.accelerations, 2);
+    let n = s.k.nrows();
+    let (mut x, mut v, mut a) =
+        (DVector::<f64>::zeros(n), DVector::<f64>::zeros(n), DVector::<f64>::zeros(n));
+    let lhs = &s.m + &s.g * (0.5 * DT) + &s.k * (0.25 * DT * DT);
+    b.bench_local(|| {
+        let xp = &x + &v * DT + &a * (0.25 * DT * DT);
+        let vp = &v + &a * (0.5 * DT);
+        let rhs = &s.load - &s.g * &vp - &s.k * &xp;
+        a = black_box(&lhs).clone().lu().solve(&rhs).unwrap();
+        x = xp + &a * (0.25 * DT * DT);
+        v = vp + &a * (0.5 * DT);
+        x[s.tips[1]]
+    });
+}

@@ -24,6 +24,10 @@ transflex::chain! {
     }
 }
 
+/// Both links' Young's modulus (Pa) and cross-section (m²), as declared.
+const MODULUS: f64 = 70e9;
+const AREA: f64 = 1e-4;
+
 const ARM: &str = "Links 1 and 2: E = 70 GPa, ρ = 2700 kg/m³, A = 1·10⁻⁴ m², l₁ = 1 m, l₂ = 0.6 m, fixed base, \
                    undamped.";
 const MOVE: &str = "Cycloidal rest-to-rest move of both joints from (φ₁, φ₂) = (0, 90°) by (1.0, −0.8) rad \
@@ -65,7 +69,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // The tip during and after three moves, against the frozen-pose steady state.
     let mut panels = Vec::new();
     println!("\nDuring the move: simulated tip against the frozen-pose steady state (quasi-static)");
-    for duration in [5e-3, 10e-3, 20e-3] {
+    let mut stresses = Vec::new();
+    for duration in [8e-3, 12e-3, 20e-3] {
         let plain = moves::cycloidal(duration)?;
         let shaped = Shaped::new(plain, &w[..2]);
         let until = duration + 8.0 * period;
@@ -81,13 +86,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 size = size.max(f.abs());
             }
         }
+        let forces = moves::largest_root_forces::<TwoLink>(&plain, until, w[2])?;
+        let stress = forces[0].max(forces[1]) / AREA;
         println!(
-            "  T = {:>4.1} ms ({:>4.1} periods of w₁): largest deviation {:.2} % of the largest quasi-static deflection {:.3} mm",
+            "  T = {:>4.1} ms ({:>4.1} periods of w₁): largest deviation {:.2} % of the largest quasi-static deflection {:.3} mm; \
+             largest root stress {:.0} MPa (strain {:.1e})",
             duration * 1e3,
             duration / period,
             100.0 * deviation / size,
-            size * 1e3
+            size * 1e3,
+            stress * 1e-6,
+            stress / MODULUS
         );
+        stresses.push(format!("{:.0} MPa at {:.0} ms", stress * 1e-6, duration * 1e3));
         let mm = |h: &[(f64, f64)]| h.iter().map(|(t, u)| (t * 1e3, u * 1e3)).collect::<Vec<_>>();
         panels.push(Panel::new(
             &format!(
@@ -115,6 +126,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
              frozen-pose steady state is the static deformation at the instantaneous pose, rates and \
              accelerations: what the frequency-domain solvers give without the time domain."
                 .into(),
+            format!(
+                "The largest axial stress at a link's root during the move: {}. It grows as 1/T²: \
+                 moves faster than about 7 ms pass the yield stress of aluminium alloys (about 250 MPa), \
+                 where the linearly elastic model still answers but a real arm would yield.",
+                stresses.join(", ")
+            ),
             freq_note.clone(),
         ],
         panels,
@@ -165,9 +182,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
              rest; top, the amplitude of each mode in it (fitted at the final pose's natural frequencies); \
              middle, its largest value. The first mode's residual has its minima one period 2π/w₁ of the \
              final pose apart, as a lone oscillator's would be, but not at whole numbers of periods (dashed, \
-             where a lone oscillator driven by the cycloid's acceleration would rest): at T ≈ (n + 0.37) · 2π/w₁, \
-             because the loads also grow with the square of the rates (centrifugal) and turn with the elbow \
-             during the move. The second mode then dominates the largest displacement."
+             where a lone oscillator driven by the cycloid's acceleration would rest): at T ≈ (n + 0.37) · 2π/w₁. \
+             For a move 100 times smaller they fall at whole periods: the shift is the large move's, whose \
+             loads grow with the square of the rates (centrifugal) and turn with the elbow (the frequencies \
+             along the move, above the final pose's, would shift them earlier, not later). The second mode \
+             dominates the largest displacement. Moves below about 7 ms pass the yield stress of aluminium \
+             alloys at a root (see the other figure)."
                 .into(),
             format!(
                 "Bottom: the shapers' reduction of the largest residual. Over T ≥ 6 periods, ZV for modes 1 \

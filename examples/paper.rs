@@ -296,7 +296,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
          plain and with ZV shapers for the final pose's first one and two modes",
         w[0]
     );
-    for duration in [5e-3, 10e-3, 20e-3] {
+    for duration in [8e-3, 12e-3, 20e-3] {
         let r = moves::residuals::<TwoLink>(duration, &w)?;
         println!(
             "  T = {:>4.1} ms: plain {:.3e} m, ZV(w1) {:.3e} m, ZV(w1, w2) {:.3e} m ({:.1} x less)",

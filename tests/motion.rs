@@ -32,6 +32,24 @@ transflex::chain! {
 }
 
 transflex::chain! {
+    /// The two-link arm with a loss factor on each link.
+    pub struct DampedTwoLink {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, eta = 0.02),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6, eta = 0.01),
+    }
+}
+
+transflex::chain! {
+    pub struct ThreeLink {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        link(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7),
+        link(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3),
+    }
+}
+
+transflex::chain! {
     pub struct FreePair {
         base: free,
         link(E = 210e9, rho = 7850.0, A = 2e-4, l = 0.8),
@@ -308,8 +326,8 @@ fn sudden_spin_up_oscillates_about_the_steady_state() {
     assert!((highest / steady_tip - 2.0).abs() < 0.05, "the tip swings to about twice the steady deflection");
 }
 
-/// A slow spin-up follows the steady state at the instantaneous rate; the Euler term acts across
-/// the axis and does not load it.
+/// A slow spin-up follows the steady state at the instantaneous rate (with its rates and
+/// accelerations: link 1's Euler term acts across its own axis, and loads link 2 through the joint).
 #[test]
 fn slow_spin_up_follows_the_steady_state() {
     let arm = TwoLink::new();
@@ -396,6 +414,16 @@ fn damping_matches_the_loss_factor_at_its_frequency() {
     let expected = eta / 2.0 * (elastic / w1).powi(2);
     println!("first mode damping ratio {zeta:.7} against {expected:.7}");
     assert!((zeta - expected).abs() < 1e-4 * expected);
+    // Mass-proportional: every mode of one link decays at `mass / 2`.
+    let alpha = 200.0;
+    let decay: Vec<f64> = propagator_eigenvalues::<1, 6, Rod>(&pose, dt, Damping::rayleigh(alpha, 0.0))
+        .iter()
+        .map(|z| (z - one) / (z + one) * (2.0 / dt))
+        .filter(|l| l.im > 1.0 && l.im < 5e4)
+        .map(|l| -l.re)
+        .collect();
+    println!("mass-proportional damping {alpha}: decay rates {decay:.6?} (alpha / 2 = {})", alpha / 2.0);
+    assert!(decay.len() >= 3 && decay.iter().all(|d| (d - alpha / 2.0).abs() < 1e-6 * alpha));
 }
 
 #[test]
@@ -497,12 +525,10 @@ fn the_cycloidal_move_is_consistent() {
     assert_eq!(m.pose(0.02).rates, [0.0; 2]);
 }
 
-/// The response to a tip force along a move, with every coefficient varying in time, against an
-/// independent discretisation: the cubic finite elements of tests/support/fe.rs (built from
-/// d'Alembert's principle with the position vector, none of the derived coefficients) integrated
-/// by the same rule. The finite-element model carries no rigid-motion loads, so the simulation's
-/// response to the force is taken as the run with the force less the run without (the model is
-/// linear in the elastic state).
+/// A move with a tip force, every coefficient and load varying in time, against an independent
+/// discretisation: the cubic finite elements of tests/support/fe.rs, built from d'Alembert's
+/// principle with the position vector (the rigid motion's inertial loads from the rigid
+/// acceleration of every point, none of the derived coefficients), integrated by the same rule.
 #[test]
 fn a_forced_move_agrees_with_finite_elements() {
     let links = [
@@ -513,35 +539,21 @@ fn a_forced_move_agrees_with_finite_elements() {
     let pulse = |t: f64| if t < 1e-3 { 100.0 * (PI * t / 1e-3).sin().powi(2) } else { 0.0 };
     let (dt, steps) = (2e-6, 4000);
     let times: Vec<f64> = (0..=steps).map(|n| n as f64 * dt).collect();
-    // The simulation: with the force, less without.
-    let run = |force: bool| -> Vec<f64> {
-        let mut sim =
-            TwoLink::new().simulation::<12>(&motion.pose(0.0), Start::AtRest, Damping::none()).unwrap();
-        let mut out = Vec::new();
-        sim.run(
-            &motion,
-            |t, _| [0.0, if force { pulse(t) } else { 0.0 }],
-            dt,
-            steps,
-            |s| out.push(s.tip_displacement()),
-        )
-        .unwrap();
-        out
-    };
-    let (with, without) = (run(true), run(false));
-    let modal: Vec<f64> = with.iter().zip(&without).map(|(a, b)| a - b).collect();
+    let mut modal = Vec::new();
+    let mut sim = TwoLink::new().simulation::<12>(&motion.pose(0.0), Start::AtRest, Damping::none()).unwrap();
+    sim.run(&motion, |t, _| [0.0, pulse(t)], dt, steps, |s| modal.push(s.tip_displacement())).unwrap();
     let size = modal.iter().fold(0.0, |m: f64, u| m.max(u.abs()));
     let mut errors = Vec::new();
     for elements in [2, 4, 8] {
         let fe_tip = finite_elements_along(&links, &motion, &pulse, &times, elements);
         let error = fe_tip.iter().zip(&modal).fold(0.0, |m: f64, (a, b)| m.max((a - b).abs())) / size;
         println!(
-            "forced move: finite elements ({elements} cubic per link) against the simulation: {error:.2e} of the largest response {size:.3e} m"
+            "forced move: finite elements ({elements} cubic per link) against the simulation: {error:.2e} of the largest tip displacement {size:.3e} m"
         );
         errors.push(error);
     }
-    assert!(errors[2] < errors[0], "the finite elements converge to the simulation");
-    assert!(errors[2] < 1e-3, "agreement {:.2e}", errors[2]);
+    assert!(errors[2] < errors[1] && errors[1] < errors[0], "the finite elements converge to the simulation");
+    assert!(errors[2] < 2e-5, "agreement {:.2e}", errors[2]);
 }
 
 /// The finite-element model stepped by the trapezoidal rule along `motion` under the tip force
@@ -571,7 +583,7 @@ fn finite_elements_along(
         let xp = &x + &v * dt + &a * (0.25 * dt * dt);
         let vp = &v + &a * (0.5 * dt);
         let lhs = &s.m + &s.g * (0.5 * dt) + &s.k * (0.25 * dt * dt);
-        let rhs = &s.load * force(t) - &s.g * &vp - &s.k * &xp;
+        let rhs = &s.load * force(t) + &s.rigid - &s.g * &vp - &s.k * &xp;
         a = lhs.lu().solve(&rhs).unwrap();
         x = xp + &a * (0.25 * dt * dt);
         v = vp + &a * (0.5 * dt);
@@ -750,4 +762,63 @@ fn run_feeds_the_state_back_as_a_sampled_controller() {
     }
     assert_eq!(by_run.coordinates(), by_hand.coordinates());
     assert_eq!(by_run.time(), by_hand.time());
+}
+
+/// A long run in f32 keeps its clock: the time is kept in f64 whatever the scalar. An f32 clock
+/// stops resolving the step after 2^24 steps (and resolves it worse before): here 2^24 + 16 steps
+/// of 1 s, each of which must be taken whole.
+#[test]
+fn a_long_f32_run_keeps_its_clock() {
+    let steps = (1 << 24) + 16;
+    let start = Start::State { displacement: [[1e-6_f32]], velocity: [[0.0]] };
+    let mut rod = Rod::<f32>::new().simulation::<1>(&Pose::default(), start, Damping::none()).unwrap();
+    let mut taken = 0usize;
+    rod.run(&|_| Pose::<1, f32>::default(), |_, _| [0.0], 1.0, steps, |_| taken += 1).unwrap();
+    assert_eq!(taken, steps + 1);
+    assert_eq!(f64::from(rod.time()), steps as f64);
+}
+
+/// With each link's declared loss factor matched at the forcing frequency, the steady harmonic
+/// response is the damped `receptance` (the loss factor and the stiffness-proportional damping
+/// act alike on the elastic stiffness at that frequency); the free vibrations die out on the way.
+#[test]
+fn declared_loss_factors_give_the_damped_receptance() {
+    let arm = DampedTwoLink::new();
+    let pose = Pose::rigid([0.3, 1.2], 300.0);
+    let mut worst: f64 = 0.0;
+    for w in [3000.0, 9000.0] {
+        let exact = arm.receptance(&pose, w).unwrap();
+        let sim = arm.simulation::<8>(&pose, Start::Steady, Damping::declared_loss_factors_at(w)).unwrap();
+        let (a, b) = harmonic_amplitude(sim, w);
+        let error = Complex64::new(a - exact.re, -b - exact.im).norm() / exact.norm();
+        println!(
+            "damped two links, w = {w}: ({a:.6e}, {:.6e}) against ({:.6e}, {:.6e}), relative error {error:.1e}",
+            -b, exact.re, exact.im
+        );
+        worst = worst.max(error);
+        assert!(exact.im.abs() > 1e-3 * exact.norm(), "the damping shows in the reference");
+    }
+    assert!(worst < 1e-4, "worst relative error {worst:.2e}");
+}
+
+/// A force at the last tip enters the simulation through the derived projections of the tips
+/// (`point_projection`, which carries forces at every tip) exactly as the frequency domain's
+/// derived tip load (`balance_load`) enters the receptance.
+#[test]
+fn the_tip_loads_projections_are_the_frequency_domains() {
+    use transflex::__private::Coupled;
+    fn check<const N: usize, C: Chain<N, Scalar = f64>>(poses: &[Pose<N>]) {
+        for pose in poses {
+            let co = <C::Derived as Coupled<N, f64>>::coefficients(pose);
+            for k in 0..N {
+                let projected = if k == N - 1 { 1.0 } else { co.point_projection[N - 1][k] };
+                assert!((projected - co.balance_load[k]).abs() < 1e-15, "link {k} at {pose:?}");
+            }
+        }
+    }
+    check::<2, TwoLink>(&[Pose::new([0.3, 1.2], [10.0, -4.0]), Pose::new([-2.0, 0.4], [0.0, 30.0])]);
+    check::<3, ThreeLink>(&[
+        Pose::new([0.3, 1.2, -0.7], [10.0, -4.0, 2.0]).with_accelerations([1.0, 2.0, 3.0]),
+        Pose::new([-2.0, 0.4, 2.5], [0.0, 30.0, 0.0]),
+    ]);
 }

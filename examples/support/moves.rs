@@ -92,6 +92,30 @@ pub fn tip_history<C: Chain<2, Scalar = f64>>(
     Ok(out)
 }
 
+/// The largest axial force at each link's root along `motion` until `until`, N.
+pub fn largest_root_forces<C: Chain<2, Scalar = f64>>(
+    motion: &impl Motion<2>,
+    until: f64,
+    highest: f64,
+) -> Result<[f64; 2], Error> {
+    let dt = 2.0 * PI / highest / STEPS_PER_PERIOD;
+    let mut sim =
+        Simulation::<2, TRIAL_FUNCTIONS, C>::new(&motion.pose(0.0), Start::AtRest, Damping::none())?;
+    let mut largest = [0.0f64; 2];
+    sim.run(
+        motion,
+        |_, _| [0.0; 2],
+        dt,
+        (until / dt).ceil() as usize,
+        |s| {
+            for (m, f) in largest.iter_mut().zip(s.root_forces()) {
+                *m = m.max(f.abs());
+            }
+        },
+    )?;
+    Ok(largest)
+}
+
 /// The residual vibration after a move that comes to rest at `end`, over the
 /// [`RESIDUAL_PERIODS`] periods of `w[0]` that follow: the largest tip displacement, m, and the
 /// tip amplitude of each of the modes `w` (the free vibration at rest is `sum_k a_k cos(w_k t) +

@@ -67,6 +67,10 @@ fn shape(x: f64) -> ([f64; 4], [f64; 4]) {
 struct Assembled {
     m: DMatrix<Complex<f64>>,
     rhs: DVector<Complex<f64>>,
+    /// The rigid motion's inertial load: `-int rho A dr . d2r_rigid/dt2` with
+    /// `r_rigid = sum_{j<k} l_j e_j + s e_k` (a unit vector `e_j` accelerating as
+    /// `-Omega_j^2 e_j + dOmega_j/dt n_j`).
+    rigid: DVector<f64>,
     tips: Vec<usize>,
     along_tip: Vec<f64>,
 }
@@ -107,6 +111,13 @@ fn assemble(
 
     let mut m = DMatrix::<Complex<f64>>::zeros(size, size);
     let mut rhs = DVector::<Complex<f64>>::zeros(size);
+    let mut rigid = DVector::<f64>::zeros(size);
+    // The rigid acceleration of the unit vector of frame k.
+    let rigid_accel = |k: usize| -> [f64; 2] {
+        let (e, nrm) = (axis(k), normal(k));
+        let (a, b) = (-omega[k] * omega[k], omega_dot[k]);
+        [a * e[0] + b * nrm[0], a * e[1] + b * nrm[1]]
+    };
     for (k, p) in links.iter().enumerate() {
         let h = p.l / elements as f64;
         let e_star = Complex::new(p.e, p.e * p.eta);
@@ -131,6 +142,16 @@ fn assemble(
                         m[(i, j)] += (acc[0] * v[0] + acc[1] * v[1]) * (p.rho * p.a * ds);
                     }
                 }
+                // The point's rigid acceleration: the inner links' lengths and its own position.
+                let s = (el as f64 + x) * h;
+                let mut a_rigid = [0.0; 2];
+                for j in 0..=k {
+                    let (length, r) = (if j < k { links[j].l } else { s }, rigid_accel(j));
+                    a_rigid = [a_rigid[0] + length * r[0], a_rigid[1] + length * r[1]];
+                }
+                for &(i, v) in &virtual_ {
+                    rigid[i] -= (a_rigid[0] * v[0] + a_rigid[1] * v[1]) * (p.rho * p.a * ds);
+                }
                 // Strain energy: E* A du' u'.
                 for a in 0..4 {
                     for b in 0..4 {
@@ -147,7 +168,7 @@ fn assemble(
     for j in 0..n {
         rhs[tip_dof(j)] += Complex::new(along_tip[j], 0.0);
     }
-    Assembled { m, rhs, tips: (0..n).map(tip_dof).collect(), along_tip }
+    Assembled { m, rhs, rigid, tips: (0..n).map(tip_dof).collect(), along_tip }
 }
 
 /// Tip displacement along `e_N` per unit axial tip force, and each link's tip value `T_k`.
@@ -228,6 +249,8 @@ pub struct TimeDomain {
     pub m: DMatrix<f64>,
     /// The load per unit axial force at the last tip.
     pub load: DVector<f64>,
+    /// The rigid motion's inertial load (centrifugal, Euler, the bases' accelerations).
+    pub rigid: DVector<f64>,
     /// The tip DOF of each link and its projection on `e_N`.
     pub tips: Vec<usize>,
     pub along_tip: Vec<f64>,
@@ -251,5 +274,13 @@ pub fn time_domain(
     let (k, p, n) = (re(&zero.m), re(&plus.m), re(&minus.m));
     let g = (&p - &n) * (0.5 / L);
     let m = ((&p + &n) * 0.5 - &k) * (1.0 / (L * L));
-    TimeDomain { k, g, m, load: zero.rhs.map(|x| x.re), tips: zero.tips, along_tip: zero.along_tip }
+    TimeDomain {
+        k,
+        g,
+        m,
+        load: zero.rhs.map(|x| x.re),
+        rigid: zero.rigid,
+        tips: zero.tips,
+        along_tip: zero.along_tip,
+    }
 }

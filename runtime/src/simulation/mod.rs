@@ -18,41 +18,57 @@ use crate::traits::Chain;
 use crate::{Error, Motion, Point, Pose, Real};
 use basis::LinkBasis;
 
-/// Causal damping for the time domain: Rayleigh damping `C = mass M + stiffness K` on every
-/// link's own mass and elastic stiffness.
+/// Causal damping for the time domain: `C += mass M_k + stiffness_k K_k` on every link `k`'s own
+/// mass `M_k = rho_k A_k int phi phi` and elastic stiffness `K_k = E_k A_k int phi' phi'`.
 ///
-/// A mode of frequency `w` then has the damping ratio `zeta = mass / (2 w) + stiffness w / 2`.
-/// The frequency domain's loss factor `eta` (hysteretic: no causal time-domain equivalent) is
-/// matched at one frequency `w` by [`Damping::loss_factor_at`], `stiffness = eta / w`: the same
-/// dissipation per cycle at `w` (`eta = 2 zeta` at a resonance there), more above it, less below.
+/// The frequency domain's loss factor `eta` (hysteretic, `E (1 + i eta)`: no causal time-domain
+/// equivalent) acts on the same elastic stiffness; at one frequency `w` the stiffness-
+/// proportional `stiffness_k = eta_k / w` dissipates exactly as it does (`i w stiffness_k K_k =
+/// i eta_k K_k`): [`Damping::loss_factor_at`] for one loss factor on every link,
+/// [`Damping::declared_loss_factors_at`] for each link's declared `eta`. Above `w` it dissipates
+/// more, below less. For one link, a mode of frequency `w` has the damping ratio
+/// `mass / (2 w) + stiffness w_el^2 / (2 w)`, `w_el` its frequency without the centrifugal
+/// softening; in a chain the joints' inertia coupling is not damped, so the ratios of its modes
+/// are not that formula (`docs/model.md` §9).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Damping<T = f64> {
-    /// The mass-proportional coefficient, 1/s.
-    pub mass: T,
-    /// The stiffness-proportional coefficient, s.
-    pub stiffness: T,
+    mass: T,
+    stiffness: T,
+    /// Times each link's declared loss factor, added to `stiffness` on that link.
+    per_loss_factor: T,
 }
 
 impl<T: Real> Damping<T> {
     /// No damping.
     pub fn none() -> Self {
-        Damping { mass: T::ZERO, stiffness: T::ZERO }
+        Damping { mass: T::ZERO, stiffness: T::ZERO, per_loss_factor: T::ZERO }
     }
 
-    /// Rayleigh damping `C = mass M + stiffness K`.
+    /// Rayleigh damping, the same on every link: `mass` (1/s) times its own mass, `stiffness`
+    /// (s) times its elastic stiffness.
     pub fn rayleigh(mass: T, stiffness: T) -> Self {
-        Damping { mass, stiffness }
+        Damping { mass, stiffness, per_loss_factor: T::ZERO }
     }
 
-    /// The stiffness-proportional damping whose dissipation equals the loss factor `eta`'s at
-    /// the frequency `w`, rad/s: `stiffness = eta / w`.
+    /// The loss factor `eta` on every link, matched at `w` rad/s: `stiffness = eta / w`.
     pub fn loss_factor_at(eta: T, w: T) -> Self {
-        Damping { mass: T::ZERO, stiffness: eta / w }
+        Damping::rayleigh(T::ZERO, eta / w)
+    }
+
+    /// Each link's declared loss factor `eta_k` (`chain!`'s `eta`), matched at `w` rad/s:
+    /// `stiffness_k = eta_k / w`. At `w` the harmonic response is the damped `receptance`.
+    pub fn declared_loss_factors_at(w: T) -> Self {
+        Damping { mass: T::ZERO, stiffness: T::ZERO, per_loss_factor: T::one() / w }
+    }
+
+    /// The stiffness-proportional coefficient of a link with the loss factor `eta`, s.
+    fn stiffness_of(&self, eta: T) -> T {
+        self.stiffness + self.per_loss_factor * eta
     }
 
     /// `Err(NonFinite)` for a non-finite or negative coefficient.
     fn check(&self) -> Result<(), Error> {
-        for x in [self.mass, self.stiffness] {
+        for x in [self.mass, self.stiffness, self.per_loss_factor] {
             if !x.is_finite() || x < T::ZERO {
                 return Err(Error::NonFinite { what: "damping (finite and >= 0)" });
             }
@@ -88,7 +104,8 @@ pub enum Start<const N: usize, const M: usize, T = f64> {
 #[doc(hidden)]
 #[derive(Clone, Copy, Debug)]
 pub struct State<const N: usize, const M: usize, T> {
-    time: T,
+    /// In f64 whatever `T`: an f32 clock would stop resolving a 10 us step after about a minute.
+    time: f64,
     pose: Pose<N, T>,
     forces: [T; N],
     q: [[T; M]; N],
@@ -165,13 +182,14 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
         steps: usize,
         mut observe: impl FnMut(&Self),
     ) -> Result<(), Error> {
-        let start = self.state.time;
+        let (start, dt_f64) = (self.state.time, dt.to_f64());
         observe(self);
         for n in 1..=steps {
-            // From the start, not accumulated: no drift of the sampling instants.
-            let t = start + dt * C::Scalar::from_f64(n as f64);
-            let load = forces(t, self);
-            self.step(t - self.state.time, &motion.pose(t), &load)?;
+            // From the start, not accumulated (no drift of the sampling instants), in f64.
+            let t = start + dt_f64 * n as f64;
+            let at = C::Scalar::from_f64(t);
+            let load = forces(at, self);
+            self.step(C::Scalar::from_f64(t - self.state.time), &motion.pose(at), &load)?;
             observe(self);
         }
         Ok(())
@@ -179,7 +197,7 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
 
     /// The time, s.
     pub fn time(&self) -> C::Scalar {
-        self.state.time
+        C::Scalar::from_f64(self.state.time)
     }
 
     /// The joints' pose now.

@@ -23,6 +23,8 @@ struct Operator<'a, const N: usize, const M: usize, T> {
     basis: &'a [LinkBasis<M, T>; N],
     co: Coefficients<N, T>,
     damping: Damping<T>,
+    /// The links' declared loss factors (for [`Damping::declared_loss_factors_at`]).
+    loss_factor: [T; N],
 }
 
 impl<const N: usize, const M: usize, T: Real> Operator<'_, N, M, T> {
@@ -50,7 +52,9 @@ impl<const N: usize, const M: usize, T: Real> Operator<'_, N, M, T> {
             let elastic = ea * bk.stiffness[i][j];
             let own_mass = -(ea * co.wave_number[k][2]) * bk.mass[i][j];
             e[0] = e[0] + elastic;
-            e[1] = e[1] + self.damping.mass * own_mass + self.damping.stiffness * elastic;
+            e[1] = e[1]
+                + self.damping.mass * own_mass
+                + self.damping.stiffness_of(self.loss_factor[k]) * elastic;
         }
         e
     }
@@ -217,7 +221,7 @@ pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
         LinkBasis::new(family, Ch::LENGTH[k])
     });
     let co = Ch::coefficients(pose);
-    let op = Operator { basis: &basis, co, damping };
+    let op = Operator { basis: &basis, co, damping, loss_factor: Ch::LOSS_FACTOR };
     let zero = [[T::ZERO; M]; N];
     let forces = [T::ZERO; N];
     let (q, v) = match start {
@@ -243,7 +247,7 @@ pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
     let (m, r) = op.combined([T::ZERO, T::ZERO, T::one()], &q, &v, &forces);
     let a = solve(m, r).ok_or(Error::SingularStep { t: 0.0 })?;
     Ok(State {
-        time: T::ZERO,
+        time: 0.0,
         pose: *pose,
         forces,
         q,
@@ -265,9 +269,14 @@ pub(crate) fn apply<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
     forces: &[T; N],
 ) -> Result<(), Error> {
     check_forces(forces)?;
-    let op = Operator { basis: &state.basis, co: Ch::coefficients(&state.pose), damping: state.damping };
+    let op = Operator {
+        basis: &state.basis,
+        co: Ch::coefficients(&state.pose),
+        damping: state.damping,
+        loss_factor: Ch::LOSS_FACTOR,
+    };
     let (m, r) = op.combined([T::ZERO, T::ZERO, T::one()], &state.q, &state.v, forces);
-    state.a = solve(m, r).ok_or(Error::SingularStep { t: state.time.to_f64() })?;
+    state.a = solve(m, r).ok_or(Error::SingularStep { t: state.time })?;
     state.forces = *forces;
     Ok(())
 }
@@ -298,10 +307,10 @@ pub(crate) fn step<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
     let predicted_v: Vector<N, M, T> =
         core::array::from_fn(|k| core::array::from_fn(|j| state.v[k][j] + half * state.a[k][j]));
     let co = Ch::coefficients(pose);
-    let op = Operator { basis: &state.basis, co, damping: state.damping };
+    let op = Operator { basis: &state.basis, co, damping: state.damping, loss_factor: Ch::LOSS_FACTOR };
     let (s, r) = op.combined([quarter, half, T::one()], &predicted_q, &predicted_v, forces);
-    let time = state.time + dt;
-    let a = solve(s, r).ok_or(Error::SingularStep { t: time.to_f64() })?;
+    let time = state.time + dt.to_f64();
+    let a = solve(s, r).ok_or(Error::SingularStep { t: time })?;
     for k in 0..N {
         for j in 0..M {
             state.q[k][j] = predicted_q[k][j] + quarter * a[k][j];
@@ -324,7 +333,12 @@ pub(crate) fn step<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
 pub(crate) fn energy_integral<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
     state: &State<N, M, T>,
 ) -> T {
-    let op = Operator { basis: &state.basis, co: Ch::coefficients(&state.pose), damping: Damping::none() };
+    let op = Operator {
+        basis: &state.basis,
+        co: Ch::coefficients(&state.pose),
+        damping: Damping::none(),
+        loss_factor: Ch::LOSS_FACTOR,
+    };
     let half = T::from_f64(0.5);
     let mut sum = T::ZERO;
     let tip_loads = op.tip_loads(&state.forces);
@@ -358,7 +372,7 @@ pub(crate) fn root_forces<const N: usize, const M: usize, T: Real, Ch: Coupled<N
     state: &State<N, M, T>,
 ) -> [T; N] {
     let co = Ch::coefficients(&state.pose);
-    let op = Operator { basis: &state.basis, co, damping: Damping::none() };
+    let op = Operator { basis: &state.basis, co, damping: Damping::none(), loss_factor: Ch::LOSS_FACTOR };
     let tip_loads = op.tip_loads(&state.forces);
     let derivatives = [&state.q, &state.v, &state.a];
     // int U_k^(d) ds and T_k^(d), d = 0, 1, 2.

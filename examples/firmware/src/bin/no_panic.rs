@@ -38,11 +38,32 @@ fn solve_all<T: Real>() {
     keep(two.steady_state(&p2).and_then(|st| st.displacement(Link(link).at(s))));
     keep(three.steady_state(&p3).map(|st| st.root_forces()));
     keep(two.link_steady_state(&p2, Link(link)).and_then(|st| st.displacement(s)));
-    // The time domain: a simulation started and stepped, and what it reports.
-    let start = black_box(transflex::Start::<2, 4, T>::Steady);
-    if let Ok(mut sim) = two.simulation::<4>(&p2, start, transflex::Damping::rayleigh(at(1.0), at(1e-6))) {
+    // The time domain: a move, simulations from every start, stepped, run and read.
+    let motion = transflex::Cycloidal::new(
+        black_box([at(0.1), at(0.2)]),
+        black_box([at(1.0), at(-0.8)]),
+        black_box(at(5e-3)),
+    );
+    let displacement = black_box([[at(1e-6); 4]; 2]);
+    let starts = [
+        transflex::Start::<2, 4, T>::Steady,
+        transflex::Start::AtRest,
+        transflex::Start::State { displacement, velocity: displacement },
+    ];
+    for start in starts {
+        let damping = transflex::Damping::rayleigh(at(1.0), at(1e-6));
+        let Ok(mut sim) = two.simulation::<4>(&p2, black_box(start), black_box(damping)) else { continue };
         keep(sim.apply_forces(&black_box([at(0.5), at(0.5)])));
         keep(sim.step(black_box(at(1e-5)), &p2, &black_box([at(1.0), at(2.0)])));
+        if let Ok(motion) = motion {
+            keep(sim.run(
+                &motion,
+                |_, s| [T::ZERO, s.tip_displacement()],
+                black_box(at(1e-5)),
+                black_box(3),
+                |s| keep(s.time()),
+            ));
+        }
         keep(sim.tip_displacement());
         keep(sim.displacement(Link(link).at(s)));
         keep(sim.axial_force(Link(link).at(s)));
@@ -50,6 +71,10 @@ fn solve_all<T: Real>() {
         keep(sim.elastic_energy());
         keep(sim.energy_integral());
     }
+    keep(
+        two.simulation::<4>(&p2, transflex::Start::AtRest, transflex::Damping::declared_loss_factors_at(w))
+            .map(|s| s.time()),
+    );
 }
 
 #[cortex_m_rt::entry]
