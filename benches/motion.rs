@@ -76,13 +76,7 @@ fn bench_finite_element_steps<const N: usize>(b: divan::Bencher, links: &[LinkPa
     b.bench_local(|| {
         t += DT;
         let s = at(t);
-        let xp = &x + &v * DT + &a * (0.25 * DT * DT);
-        let vp = &v + &a * (0.5 * DT);
-        let lhs = &s.m + &s.g * (0.5 * DT) + &s.k * (0.25 * DT * DT);
-        let rhs = &s.load - &s.g * &vp - &s.k * &xp;
-        a = lhs.lu().solve(&rhs).unwrap();
-        x = xp + &a * (0.25 * DT * DT);
-        v = vp + &a * (0.5 * DT);
+        (x, v, a) = fe::trapezoidal_step(&s, &s.load, DT, (&x, &v, &a));
         x[s.tips[N - 1]]
     });
 }
@@ -115,14 +109,8 @@ fn finite_elements_2_links_2_per_link_solve_only(b: divan::Bencher) {
     let n = s.k.nrows();
     let (mut x, mut v, mut a) =
         (DVector::<f64>::zeros(n), DVector::<f64>::zeros(n), DVector::<f64>::zeros(n));
-    let lhs = &s.m + &s.g * (0.5 * DT) + &s.k * (0.25 * DT * DT);
     b.bench_local(|| {
-        let xp = &x + &v * DT + &a * (0.25 * DT * DT);
-        let vp = &v + &a * (0.5 * DT);
-        let rhs = &s.load - &s.g * &vp - &s.k * &xp;
-        a = black_box(&lhs).clone().lu().solve(&rhs).unwrap();
-        x = xp + &a * (0.25 * DT * DT);
-        v = vp + &a * (0.5 * DT);
+        (x, v, a) = fe::trapezoidal_step(black_box(&s), &s.load, DT, (&x, &v, &a));
         x[s.tips[1]]
     });
 }

@@ -580,13 +580,7 @@ fn finite_elements_along(
     for w in times.windows(2) {
         let (t, dt) = (w[1], w[1] - w[0]);
         let s = at(t);
-        let xp = &x + &v * dt + &a * (0.25 * dt * dt);
-        let vp = &v + &a * (0.5 * dt);
-        let lhs = &s.m + &s.g * (0.5 * dt) + &s.k * (0.25 * dt * dt);
-        let rhs = &s.load * force(t) + &s.rigid - &s.g * &vp - &s.k * &xp;
-        a = lhs.lu().solve(&rhs).unwrap();
-        x = xp + &a * (0.25 * dt * dt);
-        v = vp + &a * (0.5 * dt);
+        (x, v, a) = fe::trapezoidal_step(&s, &(&s.load * force(t) + &s.rigid), dt, (&x, &v, &a));
         out.push(tip(&s, &x));
     }
     out

@@ -284,3 +284,19 @@ pub fn time_domain(
         along_tip: zero.along_tip,
     }
 }
+
+/// One trapezoidal (Newmark average-acceleration) step of `M x'' + G x' + K x = f` with the
+/// matrices `s` of the step's end and the load `f` there: `(x, v, a)` advanced by `dt`.
+pub fn trapezoidal_step(
+    s: &TimeDomain,
+    f: &DVector<f64>,
+    dt: f64,
+    (x, v, a): (&DVector<f64>, &DVector<f64>, &DVector<f64>),
+) -> (DVector<f64>, DVector<f64>, DVector<f64>) {
+    let xp = x + v * dt + a * (0.25 * dt * dt);
+    let vp = v + a * (0.5 * dt);
+    let lhs = &s.m + &s.g * (0.5 * dt) + &s.k * (0.25 * dt * dt);
+    let rhs = f - &s.g * &vp - &s.k * &xp;
+    let a = lhs.lu().solve(&rhs).expect("the step's matrix is regular");
+    (xp + &a * (0.25 * dt * dt), vp + &a * (0.5 * dt), a)
+}
