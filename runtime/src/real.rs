@@ -186,6 +186,7 @@ macro_rules! solvers {
         fn steady_at(state: &LinkSteadyState<Self>, s: Self) -> (Self, Self) {
             state.at(s)
         }
+        #[inline(always)]
         fn receptance<const N: usize, const D: usize, Ch: DerivedChain<N>>(
             pose: &Pose<N, Self>,
             w: Self,

@@ -607,6 +607,7 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 /// Dynamic flexibility of the coupled chain: the tip's displacement along the last
                 /// link, base motion included, per unit harmonic axial tip force at `w` rad/s, m/N
                 /// (complex: Coriolis coupling and loss factors).
+                #[inline(always)]
                 pub fn receptance(&self, pose: #pose, w: T) -> #r_complex {
                     #receptance(pose, w)
                 }

@@ -171,7 +171,7 @@ pub fn point_receptance<const N: usize, R: Rod<N>>(
 }
 
 /// [`point_receptance`] at a checked position.
-#[inline]
+#[inline(always)]
 fn response<const N: usize, R: Rod<N>>(pose: &Pose<N>, w: Real, s: Real) -> Result<Complex<Real>, Error> {
     pose.check()?;
     let w = check_frequency(w)?;
@@ -192,6 +192,11 @@ fn response<const N: usize, R: Rod<N>>(pose: &Pose<N>, w: Real, s: Real) -> Resu
 }
 
 /// Tip displacement per unit harmonic axial tip force at `w` (dynamic flexibility), m/N.
+///
+/// Inlined into the caller with the whole path above it (the generated method, the scalar's
+/// dispatch, the chain's `N = 1` routing): as a call it measured 1.25 times the bare closed form
+/// (the call, the spills around `tan`, the `Result` in memory), inlined 1.02 times.
+#[inline(always)]
 pub fn receptance<const N: usize, R: Rod<N>>(pose: &Pose<N>, w: Real) -> Result<Complex<Real>, Error> {
     response::<N, R>(pose, w, R::LENGTH)
 }

@@ -264,6 +264,10 @@ pub(super) fn forced<const N: usize, const D: usize, Ch: Coupled<N>>(
 
 /// Tip displacement of the chain along `e_N`, base motion included, per unit harmonic axial tip
 /// force at `w` (dynamic flexibility), m/N.
+///
+/// The routing is inlined so that one rod's closed form inlines into the caller
+/// ([`rod::receptance`]); the chain's solve stays one call.
+#[inline(always)]
 pub fn receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     w: Real,
@@ -271,6 +275,15 @@ pub fn receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
     if N == 1 {
         return rod::receptance::<N, Ch::FirstLink>(pose, w);
     }
+    chain_receptance::<N, D, Ch>(pose, w)
+}
+
+/// [`receptance`] of two links and more.
+#[inline(never)]
+fn chain_receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    w: Real,
+) -> Result<Complex<Real>, Error> {
     let (f, co) = forced::<N, D, Ch>(pose, w, true)?;
     Ok(tip_displacement(&f, &co))
 }
