@@ -134,7 +134,7 @@ macro_rules! check_chain {
                             let at = transflex::Link(link).at(s);
                             let (u, v) = (a.shape(mode, at).unwrap(), b.shape(mode, at).unwrap());
                             let e = (u - Complex::new(f64::from(v.re), f64::from(v.im))).norm();
-                            assert!(e < 1e-2, "{} mode {mode} at {at:?}: {u} vs {v}", stringify!($chain));
+                            assert!(e < 2e-4, "{} mode {mode} at {at:?}: {u} vs {v}", stringify!($chain));
                             $worst.shape = $worst.shape.max(e);
                         }
                     }

@@ -36,7 +36,7 @@ macro_rules! tolerances {
         /// Fraction of the spectral scale from which growth rates are scanned.
         GROWTH_FLOOR: Real = 1e-6, 1e-3;
         /// Relative shifts off an eigenvalue for the inverse iteration of its mode, tried in turn.
-        MODE_SHIFTS: [Real; 3] = [1e-11, 1e-9, 1e-7], [1e-5, 1e-4, 1e-3];
+        MODE_SHIFTS: [Real; 3] = [1e-14, 1e-12, 1e-10], [1e-7, 1e-6, 1e-5];
         /// First secant step, as a fraction of the scale.
         SECANT_START: Real = 1e-7, 1e-3;
         /// A Newton or secant step this small, as a fraction of the scale, has converged.

@@ -226,16 +226,18 @@ pub fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N>>(
 
 /// The fields of the free vibration at the zero `w` of the undamped determinant, normalised
 /// (largest tip value 1): one step of inverse iteration next to `w`, whose solution is the null
-/// vector. The shift off `w` is tiny against the spectrum's spacing, and grows where the
-/// system is singular to working precision there too (a zero known to more digits than the
-/// determinant resolves, next to a critical speed).
+/// vector. Its error grows in proportion to the shift off `w` (measured: the f64 shapes of two
+/// collinear links 2e-10 off the closed form at a shift of 1e-11 relative, 2e-13 at 1e-14; f32
+/// shapes 5.7e-3 off f64 at 1e-5, 6.7e-5 at 1e-7), so the shift is a few units of rounding,
+/// and larger only where the system is exactly singular in working precision there too. It is
+/// real, so that the null vector of a real system (a pose at rest) stays real.
 pub(super) fn mode_fields<const N: usize, const D: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
     w: Complex<Real>,
 ) -> Result<[LinkField; N], Error> {
     let scale = spectral_scale::<N, Ch>(co);
     for shift in MODE_SHIFTS {
-        let at = w + Complex::new(1.0, 0.5) * (shift * (Scalar::magnitude(w) + 1e-2 * scale));
+        let at = w + Complex::new(shift * (Scalar::magnitude(w) + 1e-2 * scale), 0.0);
         let sys = assemble::<N, D, Ch>(co, at, false);
         if let Some(x) = linalg::solve_near_singular(sys.m, [Complex::new(1.0, 0.0); D]) {
             return Ok(normalise(Fields::from_solution(&sys, &x).links, &Ch::LENGTH));
