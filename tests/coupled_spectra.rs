@@ -83,7 +83,7 @@ fn collinear_equal_links_vibrate_as_one_long_rod() {
     for s in [0.0, 0.2, 0.5, 0.8] {
         let u = EqualPair::new().mode_shape(&Pose::at_rest(), 0, Link(0).at(s)).unwrap();
         let want = (PI * s / (2.0 * long)).sin() / (PI / 4.0).sin();
-        assert!((u - Complex::new(want, 0.0)).norm() < 1e-7, "s {s}: {u} vs {want}");
+        assert!((u - Complex::new(want, 0.0)).norm() < 1e-11, "s {s}: {u} vs {want}");
         // The computed-once modes give the same shape, for every mode and on both links.
         assert!((modes.shape(0, Link(0).at(s)).unwrap() - u).norm() < 1e-12);
         for mode in 0..3 {
@@ -95,7 +95,7 @@ fn collinear_equal_links_vibrate_as_one_long_rod() {
             let on_link_two = modes.shape(mode, Link(1).at(s)).unwrap();
             let want = (shape(0.8 + s) - shape(0.8)) / scale;
             assert!(
-                (on_link_two - Complex::new(want, 0.0)).norm() < 1e-7,
+                (on_link_two - Complex::new(want, 0.0)).norm() < 1e-11,
                 "mode {mode}, s {s}: {on_link_two}"
             );
         }
