@@ -42,4 +42,4 @@ pub use real::Real;
 pub use results::{LinkSteadyState, MAX_MODES, Modes, SteadyState};
 #[doc(hidden)]
 pub use simulation::State;
-pub use simulation::{Damping, Simulation, Start};
+pub use simulation::{Damping, MAX_UNKNOWNS, Simulation, Start};

@@ -18,6 +18,11 @@ use crate::traits::Chain;
 use crate::{Error, Motion, Point, Pose, Real};
 use basis::LinkBasis;
 
+/// The most unknowns (links times trial functions per link) a [`Simulation`] takes, checked when
+/// the call is built: a step's matrix lives on the stack, `(N M)^2` scalars, which the step holds
+/// about three times (at the limit 128 KiB each in f64).
+pub const MAX_UNKNOWNS: usize = 128;
+
 /// Causal damping for the time domain: `C += mass M_k + stiffness_k K_k` on every link `k`'s own
 /// mass `M_k = rho_k A_k int phi phi` and elastic stiffness `K_k = E_k A_k int phi' phi'`.
 ///

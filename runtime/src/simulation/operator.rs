@@ -215,6 +215,12 @@ pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
     pose.check()?;
     damping.check()?;
     const { assert!(M > 0, "at least one trial function per link") };
+    const {
+        assert!(
+            N * M <= super::MAX_UNKNOWNS,
+            "at most transflex::MAX_UNKNOWNS unknowns (links times trial functions) in a simulation"
+        )
+    };
     let basis: [LinkBasis<M, T>; N] = core::array::from_fn(|k| {
         // The derived base functional: `U(0) = 0` (pinned) or `U'(0) = 0` (sliding).
         let family = if Ch::BASE[k][1] == T::ZERO { Family::Pinned } else { Family::Sliding };
