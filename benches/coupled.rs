@@ -267,3 +267,22 @@ mod whole_system_receptance {
         b.bench_local(|| Six::new().__receptance_whole_system(black_box(&pose), black_box(W)));
     }
 }
+
+/// Growth rates of the two-link arm turning rigidly: below its critical speed the count at
+/// `w = 0` answers (no non-oscillatory mode), past it the scan of the imaginary axis runs.
+mod growth_rates_2_links {
+    use super::*;
+
+    #[divan::bench]
+    fn below_the_critical_speed(b: divan::Bencher) {
+        let pose = Pose::rigid([0.2, 1.0], 100.0);
+        b.bench_local(|| Two::new().growth_rates(black_box(&pose), &mut [0.0; 4]));
+    }
+
+    #[divan::bench]
+    fn past_the_critical_speed(b: divan::Bencher) {
+        let critical = Two::new().critical_speed(&[0.2, 1.0]).unwrap();
+        let pose = Pose::rigid([0.2, 1.0], 1.2 * critical);
+        b.bench_local(|| Two::new().growth_rates(black_box(&pose), &mut [0.0; 4]));
+    }
+}

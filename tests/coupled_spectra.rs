@@ -292,6 +292,7 @@ fn every_solver_agrees_on_whether_a_pose_is_past_the_critical_speed() {
     let free_links = [al(0.5, 1e-4), al(0.4, 6e-5), steel(0.25, 2e-5)];
     let mut rng = rng::Rng(4242);
     let mut counts = [0usize; 2];
+    let mut growth = [0usize; 2];
     for case in 0..40 {
         let free = case % 2 == 1;
         let links = if free { &free_links } else { &fixed_links };
@@ -347,10 +348,31 @@ fn every_solver_agrees_on_whether_a_pose_is_past_the_critical_speed() {
         }
         if !free {
             assert!((Mixed::new().critical_speed(&angles).unwrap() - critical).abs() < 1e-5 * critical);
+            // Growth rates: none below the critical speed (answered by the count, no scan). Past
+            // it, the real ones number at most the FE stiffness's diverging directions and have
+            // their parity: the determinant on the imaginary axis starts with the sign of the
+            // static stiffness's and ends positive, and gyroscopic coupling can turn a pair of
+            // divergences into a flutter (complex) pair or stabilise it, but not one alone.
+            let mut rates = [0.0; 4];
+            let found = Mixed::new().growth_rates(&pose, &mut rates).unwrap();
+            let negative =
+                fe::static_negative_eigenvalues(links, false, &angles, &[factor * critical, 0.0, 0.0], 8);
+            if past {
+                assert!(
+                    found <= negative && found % 2 == negative % 2,
+                    "case {case}: {found} rates, {negative} negative"
+                );
+                growth[usize::from(found > 0)] += 1;
+            } else {
+                assert_eq!(found, 0, "case {case}");
+            }
         }
         counts[usize::from(past)] += 1;
     }
-    eprintln!("stability verdicts: {} poses below, {} past the critical speed", counts[0], counts[1]);
+    eprintln!(
+        "stability verdicts: {} poses below, {} past the critical speed ({} fixed-base ones with growth rates, {} with none)",
+        counts[0], counts[1], growth[1], growth[0]
+    );
     assert!(counts[0] > 8 && counts[1] > 8);
 }
 

@@ -172,6 +172,10 @@ pub fn natural_frequencies<const N: usize, const D: usize, const M: usize, Ch: C
 /// `w = -i sigma` of the determinant on the imaginary axis (where the undamped system is real):
 /// `sigma` in `(0, bound]` by a sign scan with `SCAN` steps and bisection, and a zero rate for the
 /// rigid drift of a free base at rest (a double zero at `w = 0`). Returns how many.
+///
+/// A conservative pose whose count finds no mode at or below [`NEAR_ZERO`] of the spectral scale
+/// (no drift, no divergence: the static stiffness positive definite) has none, without a scan:
+/// its gyroscopic terms do no work, so by Lagrange–Dirichlet every free vibration is oscillatory.
 pub fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     out: &mut [Real],
@@ -182,6 +186,9 @@ pub fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N>>(
     }
     pose.check()?;
     let co = Ch::coefficients(pose);
+    if conservative(pose) && non_oscillatory_count::<N, Ch>(&co) == 0 {
+        return Ok(0);
+    }
     let scale = spectral_scale::<N, Ch>(&co);
     let bound = imaginary_bound(pose, scale);
     // The characteristic function is real on the imaginary axis (polynomials in `i w = sigma`).
