@@ -109,7 +109,8 @@ pub enum Start<const N: usize, const M: usize, T = f64> {
 #[doc(hidden)]
 #[derive(Clone, Copy, Debug)]
 pub struct State<const N: usize, const M: usize, T> {
-    /// In f64 whatever `T`: an f32 clock would stop resolving a 10 us step after about a minute.
+    /// In f64 whatever `T`: an f32 clock stops resolving a step after 2^24 of them (and rounds the
+    /// steps before).
     time: f64,
     pose: Pose<N, T>,
     forces: [T; N],
