@@ -14,6 +14,8 @@ use std::f64::consts::PI;
 use nalgebra::{DMatrix, DVector};
 use transflex::{Chain, ConstantRates, Cycloidal, Damping, Error, Link, Motion, Pose, Simulation, Start};
 
+type Complex64 = transflex::Complex<f64>;
+
 transflex::chain! {
     /// The paper's aluminium rod.
     pub struct Rod {
@@ -57,14 +59,15 @@ transflex::chain! {
     }
 }
 
-/// The amplitude `(a, b)` of `y = a cos(w t) + b sin(w t)` fitted by least squares to the tip
+/// The complex amplitude `alpha` of `y = Re(alpha e^{i w t})` fitted by least squares to the tip
 /// displacement (less its value at `t = 0`) once a tip force `cos(w t)`, switched on by a
 /// smooth ramp over 300 periods (which excites the free vibrations by a negligible amount), has
-/// reached full amplitude: the undamped steady response `a = Re receptance`, `b = -Im`.
-fn harmonic_amplitude<const N: usize, const M: usize, C: Chain<N, Scalar = f64>>(
+/// reached full amplitude: the steady response, `receptance(w)` (fitted as `a cos + b sin`,
+/// `alpha = a - i b`).
+fn harmonic_response<const N: usize, const M: usize, C: Chain<N, Scalar = f64>>(
     mut sim: Simulation<N, M, C>,
     w: f64,
-) -> (f64, f64) {
+) -> Complex64 {
     let pose = *sim.pose();
     let motion = ConstantRates { angles: pose.angles, rates: pose.rates };
     let u0 = sim.tip_displacement();
@@ -93,10 +96,9 @@ fn harmonic_amplitude<const N: usize, const M: usize, C: Chain<N, Scalar = f64>>
     })
     .unwrap();
     let det = normal[0][0] * normal[1][1] - normal[0][1] * normal[1][0];
-    (
-        (right[0] * normal[1][1] - right[1] * normal[0][1]) / det,
-        (right[1] * normal[0][0] - right[0] * normal[1][0]) / det,
-    )
+    let a = (right[0] * normal[1][1] - right[1] * normal[0][1]) / det;
+    let b = (right[1] * normal[0][0] - right[0] * normal[1][0]) / det;
+    Complex64::new(a, -b)
 }
 
 #[test]
@@ -107,9 +109,9 @@ fn harmonic_response_matches_the_receptance() {
     for w in [3000.0, 12000.0] {
         let exact = rod.receptance(&pose, w).unwrap();
         let sim = rod.simulation::<8>(&pose, Start::Steady, Damping::none()).unwrap();
-        let (a, b) = harmonic_amplitude(sim, w);
-        let error = Complex64::new(a - exact.re, -b - exact.im).norm() / exact.norm();
-        println!("rod, w = {w}: {a:.7e} against {:.7e}, relative error {error:.1e}", exact.re);
+        let response = harmonic_response(sim, w);
+        let error = (response - exact).norm() / exact.norm();
+        println!("rod, w = {w}: {response:.7e} against {exact:.7e}, relative error {error:.1e}");
         worst = worst.max(error);
     }
     let arm = TwoLink::new();
@@ -118,15 +120,13 @@ fn harmonic_response_matches_the_receptance() {
     for w in [3000.0, 9000.0] {
         let exact = arm.receptance(&pose, w).unwrap();
         let sim = arm.simulation::<8>(&pose, Start::Steady, Damping::none()).unwrap();
-        let (a, b) = harmonic_amplitude(sim, w);
-        let error = Complex64::new(a - exact.re, -b - exact.im).norm() / exact.norm();
-        println!("two links, w = {w}: {a:.7e} against {:.7e}, relative error {error:.1e}", exact.re);
+        let response = harmonic_response(sim, w);
+        let error = (response - exact).norm() / exact.norm();
+        println!("two links, w = {w}: {response:.7e} against {exact:.7e}, relative error {error:.1e}");
         worst = worst.max(error);
     }
     assert!(worst < 1e-4, "worst relative error {worst:.2e}");
 }
-
-type Complex64 = transflex::Complex<f64>;
 
 /// The eigenvalues of the discretised model, from its free response: one step of `dt` from every
 /// unit state gives the step's propagator `P`, whose eigenvalues are the trapezoidal rule's
@@ -783,12 +783,9 @@ fn declared_loss_factors_give_the_damped_receptance() {
     for w in [3000.0, 9000.0] {
         let exact = arm.receptance(&pose, w).unwrap();
         let sim = arm.simulation::<8>(&pose, Start::Steady, Damping::declared_loss_factors_at(w)).unwrap();
-        let (a, b) = harmonic_amplitude(sim, w);
-        let error = Complex64::new(a - exact.re, -b - exact.im).norm() / exact.norm();
-        println!(
-            "damped two links, w = {w}: ({a:.6e}, {:.6e}) against ({:.6e}, {:.6e}), relative error {error:.1e}",
-            -b, exact.re, exact.im
-        );
+        let response = harmonic_response(sim, w);
+        let error = (response - exact).norm() / exact.norm();
+        println!("damped two links, w = {w}: {response:.6e} against {exact:.6e}, relative error {error:.1e}");
         worst = worst.max(error);
         assert!(exact.im.abs() > 1e-3 * exact.norm(), "the damping shows in the reference");
     }

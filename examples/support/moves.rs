@@ -71,6 +71,20 @@ impl Motion<2> for Shaped {
     }
 }
 
+/// The arm from rest along `motion` until `until`, with the time step for `highest` rad/s,
+/// `observe` called at every sample.
+fn simulate<C: Chain<2, Scalar = f64>>(
+    motion: &impl Motion<2>,
+    until: f64,
+    highest: f64,
+    observe: impl FnMut(&Simulation<2, TRIAL_FUNCTIONS, C>),
+) -> Result<(), Error> {
+    let dt = 2.0 * PI / highest / STEPS_PER_PERIOD;
+    let mut sim =
+        Simulation::<2, TRIAL_FUNCTIONS, C>::new(&motion.pose(0.0), Start::AtRest, Damping::none())?;
+    sim.run(motion, |_, _| [0.0; 2], dt, (until / dt).ceil() as usize, observe)
+}
+
 /// The tip's elastic displacement along the last link (m), sampled along `motion` from rest
 /// until `until`, with the time step for `highest` rad/s.
 pub fn tip_history<C: Chain<2, Scalar = f64>>(
@@ -78,17 +92,8 @@ pub fn tip_history<C: Chain<2, Scalar = f64>>(
     until: f64,
     highest: f64,
 ) -> Result<Vec<(f64, f64)>, Error> {
-    let dt = 2.0 * PI / highest / STEPS_PER_PERIOD;
-    let mut sim =
-        Simulation::<2, TRIAL_FUNCTIONS, C>::new(&motion.pose(0.0), Start::AtRest, Damping::none())?;
     let mut out = Vec::new();
-    sim.run(
-        motion,
-        |_, _| [0.0; 2],
-        dt,
-        (until / dt).ceil() as usize,
-        |s| out.push((s.time(), s.tip_displacement())),
-    )?;
+    simulate::<C>(motion, until, highest, |s| out.push((s.time(), s.tip_displacement())))?;
     Ok(out)
 }
 
@@ -98,21 +103,12 @@ pub fn largest_root_forces<C: Chain<2, Scalar = f64>>(
     until: f64,
     highest: f64,
 ) -> Result<[f64; 2], Error> {
-    let dt = 2.0 * PI / highest / STEPS_PER_PERIOD;
-    let mut sim =
-        Simulation::<2, TRIAL_FUNCTIONS, C>::new(&motion.pose(0.0), Start::AtRest, Damping::none())?;
     let mut largest = [0.0f64; 2];
-    sim.run(
-        motion,
-        |_, _| [0.0; 2],
-        dt,
-        (until / dt).ceil() as usize,
-        |s| {
-            for (m, f) in largest.iter_mut().zip(s.root_forces()) {
-                *m = m.max(f.abs());
-            }
-        },
-    )?;
+    simulate::<C>(motion, until, highest, |s| {
+        for (m, f) in largest.iter_mut().zip(s.root_forces()) {
+            *m = m.max(f.abs());
+        }
+    })?;
     Ok(largest)
 }
 

@@ -477,26 +477,24 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let attrs = &chain.attrs;
     let types: Vec<syn::Ident> =
         (0..chain.links.len()).map(|k| format_ident!("__{}Link{}", name, k)).collect();
-    let impls = d
-        .links
-        .iter()
-        .zip(&types)
-        .map(|(l, ty)| link_impl(l, chain, ty, Scalar::F64))
-        .collect::<Result<Vec<_>, _>>()?;
     let chain_ty = format_ident!("__{}Chain", name);
     let name_text = syn::ext::IdentExt::unraw(name).to_string();
     let unknowns = Literal::usize_unsuffixed(3 * chain.links.len());
-    let coupled = coupled_impl(chain, &d.coupled, &types, &chain_ty, Scalar::F64)?;
-    // The same derivation in f32, where every constant is representable there.
-    let single = {
+    // The links and the chain as derived, in one scalar.
+    let derived_in = |scalar: Scalar| -> Result<TokenStream, EmitError> {
         let links = d
             .links
             .iter()
             .zip(&types)
-            .map(|(l, ty)| link_impl(l, chain, ty, Scalar::F32))
+            .map(|(l, ty)| link_impl(l, chain, ty, scalar))
             .collect::<Result<Vec<_>, _>>()?;
-        let coupled = coupled_impl(chain, &d.coupled, &types, &chain_ty, Scalar::F32)?;
-        let all = quote! { #(#links)* #coupled };
+        let coupled = coupled_impl(chain, &d.coupled, &types, &chain_ty, scalar)?;
+        Ok(quote! { #(#links)* #coupled })
+    };
+    let double = derived_in(Scalar::F64)?;
+    // The same derivation in f32, where every constant is representable there.
+    let single = {
+        let all = derived_in(Scalar::F32)?;
         if representable_in_f32(&all) { all } else { out_of_range_in_f32(all) }
     };
     let text = report::text(chain, d);
@@ -565,8 +563,7 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             // them, escaped, as the constants' values (and prints no value at all for a call).
             const __EQUATIONS: &str = #text;
             const __EQUATIONS_LATEX: &str = #tex;
-            #(#impls)*
-            #coupled
+            #double
             #single
 
             impl<T: ::transflex::Real> ::transflex::Chain<#n> for #name<T> {

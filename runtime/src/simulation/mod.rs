@@ -14,7 +14,7 @@ mod operator;
 
 use core::marker::PhantomData;
 
-use crate::traits::Chain;
+use crate::traits::{Chain, Coefficients};
 use crate::{Error, Motion, Point, Pose, Real};
 use basis::LinkBasis;
 
@@ -120,9 +120,8 @@ pub struct State<const N: usize, const M: usize, T> {
     damping: Damping<T>,
     basis: [LinkBasis<M, T>; N],
     lengths: [T; N],
-    axial_stiffness: [T; N],
-    tip_projection: [T; N],
-    point_projection: [[T; N]; N],
+    /// The derived coefficients at `pose`.
+    co: Coefficients<N, T>,
 }
 
 pub(crate) use operator::{apply, energy_integral, root_forces, start, step};
@@ -233,14 +232,14 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
     /// `receptance` gives per unit tip force in the frequency domain).
     pub fn tip_displacement(&self) -> C::Scalar {
         let tips = self.tip_values();
-        (0..N).fold(C::Scalar::ZERO, |acc, m| acc + self.state.tip_projection[m] * tips[m])
+        (0..N).fold(C::Scalar::ZERO, |acc, m| acc + self.state.co.tip_projection[m] * tips[m])
     }
 
     /// The elastic displacement of a point along its link's axis, base motion included, m.
     pub fn displacement(&self, at: Point) -> Result<C::Scalar, Error> {
         let (k, s) = at.check(&self.state.lengths)?;
         let (Some(basis), Some(q), Some(projection)) =
-            (self.state.basis.get(k), self.state.q.get(k), self.state.point_projection.get(k))
+            (self.state.basis.get(k), self.state.q.get(k), self.state.co.point_projection.get(k))
         else {
             return Err(Error::LinkOutOfRange { link: k, links: N });
         };
@@ -256,7 +255,7 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
     pub fn axial_force(&self, at: Point) -> Result<C::Scalar, Error> {
         let (k, s) = at.check(&self.state.lengths)?;
         let (Some(basis), Some(q), Some(&stiffness)) =
-            (self.state.basis.get(k), self.state.q.get(k), self.state.axial_stiffness.get(k))
+            (self.state.basis.get(k), self.state.q.get(k), self.state.co.balance_own.get(k))
         else {
             return Err(Error::LinkOutOfRange { link: k, links: N });
         };
@@ -282,7 +281,7 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
                     link = link + q[i] * b.stiffness[i][j] * q[j];
                 }
             }
-            sum = sum + self.state.axial_stiffness[k] * link;
+            sum = sum + self.state.co.balance_own[k] * link;
         }
         C::Scalar::from_f64(0.5) * sum
     }

@@ -21,16 +21,25 @@ type Matrix<const N: usize, const M: usize, T> = [[Vector<N, M, T>; M]; N];
 /// whose powers of `i w` are time derivatives: `c0` goes to `K`, `c1` to `C`, `c2` to `M`.
 struct Operator<'a, const N: usize, const M: usize, T> {
     basis: &'a [LinkBasis<M, T>; N],
-    co: Coefficients<N, T>,
+    co: &'a Coefficients<N, T>,
     damping: Damping<T>,
     /// The links' declared loss factors (for [`Damping::declared_loss_factors_at`]).
     loss_factor: [T; N],
 }
 
-impl<const N: usize, const M: usize, T: Real> Operator<'_, N, M, T> {
+impl<'a, const N: usize, const M: usize, T: Real> Operator<'a, N, M, T> {
+    /// The equations of the chain `Ch` with the coefficients `co` of one pose.
+    fn of<Ch: Coupled<N, T>>(
+        basis: &'a [LinkBasis<M, T>; N],
+        co: &'a Coefficients<N, T>,
+        damping: Damping<T>,
+    ) -> Self {
+        Operator { basis, co, damping, loss_factor: Ch::LOSS_FACTOR }
+    }
+
     /// The coefficients `[K, C, M]` of unknown `(q, j)` in row `(k, i)`.
     fn entry(&self, k: usize, i: usize, q: usize, j: usize) -> [T; 3] {
-        let co = &self.co;
+        let co = self.co;
         let (bk, bq) = (&self.basis[k], &self.basis[q]);
         let ea = co.balance_own[k];
         let mut e = [T::ZERO; 3];
@@ -79,7 +88,7 @@ impl<const N: usize, const M: usize, T: Real> Operator<'_, N, M, T> {
     /// `f` in row `(k, i)`, given the [`Operator::tip_loads`]: the tip's load and the link's own
     /// static load.
     fn load(&self, k: usize, i: usize, tip_loads: &[T; N]) -> T {
-        let co = &self.co;
+        let co = self.co;
         let b = &self.basis[k];
         b.tip[i] * tip_loads[k]
             - co.balance_own[k] * (co.static_uniform[k] * b.integral[i] + co.static_linear[k] * b.moment[i])
@@ -121,7 +130,9 @@ fn abs<T: Real>(x: T) -> T {
 /// Solves `s x = r` by Gaussian elimination with partial pivoting (rows scaled to their largest
 /// entry first); `None` if a pivot vanishes against its row. Unknowns and rows are ordered link
 /// by link, `(k, i)` before `(k, i + 1)`; every index is a loop variable over `0..N` or `0..M`,
-/// so that no bounds check is left in the compiled loops.
+/// so that no bounds check is left in the compiled loops. (The solvers' own elimination,
+/// `linalg`, takes a flat `D x D` matrix in one precision; here `D = N M` cannot be a const
+/// generic and the code is generic over the scalar.)
 fn solve<const N: usize, const M: usize, T: Real>(
     mut s: Matrix<N, M, T>,
     mut r: Vector<N, M, T>,
@@ -227,7 +238,7 @@ pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
         LinkBasis::new(family, Ch::LENGTH[k])
     });
     let co = Ch::coefficients(pose);
-    let op = Operator { basis: &basis, co, damping, loss_factor: Ch::LOSS_FACTOR };
+    let op = Operator::of::<Ch>(&basis, &co, damping);
     let zero = [[T::ZERO; M]; N];
     let forces = [T::ZERO; N];
     let (q, v) = match start {
@@ -252,20 +263,7 @@ pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
     };
     let (m, r) = op.combined([T::ZERO, T::ZERO, T::one()], &q, &v, &forces);
     let a = solve(m, r).ok_or(Error::SingularStep { t: 0.0 })?;
-    Ok(State {
-        time: 0.0,
-        pose: *pose,
-        forces,
-        q,
-        v,
-        a,
-        damping,
-        basis,
-        lengths: Ch::LENGTH,
-        axial_stiffness: Ch::AXIAL_STIFFNESS,
-        tip_projection: co.tip_projection,
-        point_projection: co.point_projection,
-    })
+    Ok(State { time: 0.0, pose: *pose, forces, q, v, a, damping, basis, lengths: Ch::LENGTH, co })
 }
 
 /// New tip forces at the state's instant (a step in the load): the acceleration follows from the
@@ -275,12 +273,7 @@ pub(crate) fn apply<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
     forces: &[T; N],
 ) -> Result<(), Error> {
     check_forces(forces)?;
-    let op = Operator {
-        basis: &state.basis,
-        co: Ch::coefficients(&state.pose),
-        damping: state.damping,
-        loss_factor: Ch::LOSS_FACTOR,
-    };
+    let op = Operator::of::<Ch>(&state.basis, &state.co, state.damping);
     let (m, r) = op.combined([T::ZERO, T::ZERO, T::one()], &state.q, &state.v, forces);
     state.a = solve(m, r).ok_or(Error::SingularStep { t: state.time })?;
     state.forces = *forces;
@@ -313,7 +306,7 @@ pub(crate) fn step<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
     let predicted_v: Vector<N, M, T> =
         core::array::from_fn(|k| core::array::from_fn(|j| state.v[k][j] + half * state.a[k][j]));
     let co = Ch::coefficients(pose);
-    let op = Operator { basis: &state.basis, co, damping: state.damping, loss_factor: Ch::LOSS_FACTOR };
+    let op = Operator::of::<Ch>(&state.basis, &co, state.damping);
     let (s, r) = op.combined([quarter, half, T::one()], &predicted_q, &predicted_v, forces);
     let time = state.time + dt.to_f64();
     let a = solve(s, r).ok_or(Error::SingularStep { t: time })?;
@@ -327,8 +320,7 @@ pub(crate) fn step<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
     state.time = time;
     state.pose = *pose;
     state.forces = *forces;
-    state.tip_projection = co.tip_projection;
-    state.point_projection = co.point_projection;
+    state.co = co;
     Ok(())
 }
 
@@ -339,12 +331,7 @@ pub(crate) fn step<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
 pub(crate) fn energy_integral<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
     state: &State<N, M, T>,
 ) -> T {
-    let op = Operator {
-        basis: &state.basis,
-        co: Ch::coefficients(&state.pose),
-        damping: Damping::none(),
-        loss_factor: Ch::LOSS_FACTOR,
-    };
+    let op = Operator::of::<Ch>(&state.basis, &state.co, Damping::none());
     let half = T::from_f64(0.5);
     let mut sum = T::ZERO;
     let tip_loads = op.tip_loads(&state.forces);
@@ -377,8 +364,8 @@ pub(crate) fn energy_integral<const N: usize, const M: usize, T: Real, Ch: Coupl
 pub(crate) fn root_forces<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
     state: &State<N, M, T>,
 ) -> [T; N] {
-    let co = Ch::coefficients(&state.pose);
-    let op = Operator { basis: &state.basis, co, damping: Damping::none(), loss_factor: Ch::LOSS_FACTOR };
+    let co = &state.co;
+    let op = Operator::of::<Ch>(&state.basis, co, Damping::none());
     let tip_loads = op.tip_loads(&state.forces);
     let derivatives = [&state.q, &state.v, &state.a];
     // int U_k^(d) ds and T_k^(d), d = 0, 1, 2.

@@ -143,9 +143,9 @@ fn refine(
     if fa.abs() < fb.abs() { a } else { b }
 }
 
-/// Sorts a short slice in place by `before` (insertion sort: a handful of zeros at a time, and
-/// unlike `core`'s sorts no check, and so no panic, for an inconsistent order).
-pub fn sort_by(v: &mut [Complex<Real>], before: impl Fn(&Complex<Real>, &Complex<Real>) -> bool) {
+/// Sorts a short slice in place by `before` (insertion sort: a handful of zeros or rates at a
+/// time, and unlike `core`'s sorts no check, and so no panic, for an inconsistent order).
+pub fn sort_by<T>(v: &mut [T], before: impl Fn(&T, &T) -> bool) {
     for i in 1..v.len() {
         let mut j = i;
         while j > 0 && before(&v[j], &v[j - 1]) {

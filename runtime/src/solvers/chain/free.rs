@@ -219,14 +219,9 @@ pub fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N>>(
         f_lo = f_hi;
     }
     let kept = count.min(out.len());
-    // Largest first (insertion sort: no panic path).
-    let rates = &mut out[..kept];
-    for i in 1..rates.len() {
-        let mut j = i;
-        while j > 0 && rates[j] > rates[j - 1] {
-            rates.swap(j, j - 1);
-            j -= 1;
-        }
+    // Largest first.
+    if let Some(rates) = out.get_mut(..kept) {
+        sort_by(rates, |a, b| a > b);
     }
     Ok(count)
 }
