@@ -268,10 +268,16 @@ mod whole_system_receptance {
     }
 }
 
-/// Growth rates of the two-link arm turning rigidly: below its critical speed the count at
-/// `w = 0` answers (no non-oscillatory mode), past it the scan of the imaginary axis runs.
+/// Growth rates of the two-link arm: below its critical speed the count at `w = 0` answers (no
+/// non-oscillatory mode); past it the argument principle in `lambda = i w` counts them, turning
+/// rigidly and with a joint rate, against the sign scan of the imaginary axis it replaced.
 mod growth_rates_2_links {
     use super::*;
+
+    fn past(relative: f64) -> Pose<2> {
+        let critical = Two::new().critical_speed(&[0.2, 1.0]).unwrap_or_default();
+        Pose::new([0.2, 1.0], [1.2 * critical, relative * critical])
+    }
 
     #[divan::bench]
     fn below_the_critical_speed(b: divan::Bencher) {
@@ -280,9 +286,26 @@ mod growth_rates_2_links {
     }
 
     #[divan::bench]
-    fn past_the_critical_speed(b: divan::Bencher) {
-        let critical = Two::new().critical_speed(&[0.2, 1.0]).unwrap();
-        let pose = Pose::rigid([0.2, 1.0], 1.2 * critical);
+    fn counted_past_the_critical_speed(b: divan::Bencher) {
+        let pose = past(0.0);
         b.bench_local(|| Two::new().growth_rates(black_box(&pose), &mut [0.0; 4]));
+    }
+
+    #[divan::bench]
+    fn counted_past_it_with_a_joint_rate(b: divan::Bencher) {
+        let pose = past(0.1);
+        b.bench_local(|| Two::new().growth_rates(black_box(&pose), &mut [0.0; 4]));
+    }
+
+    #[divan::bench]
+    fn scan_past_the_critical_speed(b: divan::Bencher) {
+        let pose = past(0.0);
+        b.bench_local(|| Two::new().__growth_rates_by_scan(black_box(&pose), &mut [0.0; 4]));
+    }
+
+    #[divan::bench]
+    fn scan_past_it_with_a_joint_rate(b: divan::Bencher) {
+        let pose = past(0.1);
+        b.bench_local(|| Two::new().__growth_rates_by_scan(black_box(&pose), &mut [0.0; 4]));
     }
 }

@@ -3,7 +3,8 @@
 //! relative wherever the frequency is at least 10 % from a natural frequency and the response
 //! at least 3 % of the static one (away from an antiresonance, where the receptance passes
 //! through zero and any rounding is large against it), to 3e-4 from 1 % and 1 % on; closer, the
-//! error grows as 1 / distance: measured and printed. Steady states to 1e-4.
+//! error grows as 1 / distance: measured and printed. Steady states to 1e-4; growth rates past
+//! the critical speed as many, to 1e-4.
 
 #[path = "support/rng.rs"]
 mod rng;
@@ -51,6 +52,9 @@ struct Worst {
     /// Mode shapes (normalised to 1), absolute.
     shape: f64,
     steady: f64,
+    /// Growth rates past the critical speed (relative), and how many.
+    growth: f64,
+    growth_rates: usize,
 }
 
 fn relative(a: Complex<f64>, b: Complex<f32>) -> f64 {
@@ -140,6 +144,21 @@ macro_rules! check_chain {
                     }
                 }
             }
+            // Past the critical speed: the growth rates, as many and alike.
+            let mut past = pose;
+            past.rates[0] = 1.3 * critical * if pose.rates[0] < 0.0 { -1.0 } else { 1.0 };
+            let past_single: Pose<$n, f32> = past.cast();
+            let past: Pose<$n> = past_single.cast();
+            let (mut a, mut b) = ([0.0f64; 8], [0.0f32; 8]);
+            let na = $chain::new().growth_rates(&past, &mut a).unwrap();
+            let nb = $chain::new().growth_rates(&past_single, &mut b).unwrap();
+            assert_eq!(na, nb, "{} at {past:?}: {a:?} vs {b:?} (f32)", stringify!($chain));
+            for (x, y) in a.iter().zip(&b).take(na) {
+                let e = (x - f64::from(*y)).abs() / x.abs().max(1e-300);
+                assert!(e < 1e-4, "{} at {past:?}: growth rate {x} vs {y} (f32)", stringify!($chain));
+                $worst.growth = $worst.growth.max(e);
+                $worst.growth_rates += 1;
+            }
             if let (Ok(a), Ok(b)) = ($chain::new().steady_state(&pose), $chain::new().steady_state(&single)) {
                 for (x, y) in a.root_forces().iter().zip(b.root_forces()) {
                     let e = (x - f64::from(y)).abs() / x.abs().max(1e-300);
@@ -164,7 +183,7 @@ fn single_precision_agrees_with_double_as_documented() {
     check_chain!(Free3, 3, rng, worst);
     check_chain!(Fixed6, 6, rng, worst);
     eprintln!(
-        "f32 vs f64: {} eigenvalues, worst {:.1e}; receptance {:.1e} at >= 10 % and >= 3 % of static; worst {:.1e} / {:.1e} / {:.1e} at >= 10 % / 1 % / 0.1 % from a natural frequency ({:?} values), {:.1e} below 1 % of the static response; mode shapes worst {:.1e} (absolute, normalised to 1); steady root forces worst {:.1e}",
+        "f32 vs f64: {} eigenvalues, worst {:.1e}; receptance {:.1e} at >= 10 % and >= 3 % of static; worst {:.1e} / {:.1e} / {:.1e} at >= 10 % / 1 % / 0.1 % from a natural frequency ({:?} values), {:.1e} below 1 % of the static response; mode shapes worst {:.1e} (absolute, normalised to 1); steady root forces worst {:.1e}; {} growth rates past the critical speed, worst {:.1e}",
         worst.frequencies,
         worst.frequency,
         worst.documented,
@@ -174,7 +193,9 @@ fn single_precision_agrees_with_double_as_documented() {
         worst.receptances,
         worst.at_antiresonance,
         worst.shape,
-        worst.steady
+        worst.steady,
+        worst.growth_rates,
+        worst.growth
     );
 }
 

@@ -3,6 +3,9 @@
 //! (1 to 6 links, both bases, four materials), at rest, turning rigidly, with relative joint rates
 //! and with angular accelerations. Zero missed, zero spurious: the lowest six eigenvalues agree
 //! one by one to 1e-9, and where one method refuses a pose the other refuses it alike.
+//!
+//! The growth rates by the argument principle against the sign scan of the imaginary axis on
+//! the same chains, at poses up to 1.6 times the critical speed.
 
 #[path = "support/rng.rs"]
 mod rng;
@@ -167,4 +170,90 @@ fn counting_and_following_agree_with_the_search_on_1008_random_poses() {
     assert_eq!(total.compared + total.refused, 12 * POSES_PER_CHAIN);
     // Most poses are answered: the comparison is of spectra, not of refusals.
     assert!(total.compared > 900, "{}", total.compared);
+}
+
+/// What the comparison of the growth rates saw: poses, poses with rates, rates, the worst
+/// relative difference, rates the count found that the scan missed.
+#[derive(Default, Debug)]
+struct GrowthTally {
+    poses: usize,
+    unstable: usize,
+    rates: usize,
+    worst: f64,
+    unseen_by_scan: usize,
+}
+
+/// The growth rates of a pose by the count and by the scan: every rate the scan finds is one
+/// the count finds (to 1e-9 relative); the count may find more only where the scan cannot see
+/// them (two rates closer than its step, or a double one: each seen by the count twice).
+fn compare_growth(chain: &str, pose: &str, got: &[f64], want: &[f64], tally: &mut GrowthTally) {
+    let mut unmatched: Vec<f64> = got.to_vec();
+    for w in want {
+        let best = unmatched
+            .iter()
+            .enumerate()
+            .map(|(i, g)| (i, (g - w).abs() / w.abs().max(1e-300)))
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        let Some((i, error)) = best else {
+            panic!("{chain} at {pose}: the scan's rate {w} not counted ({got:?})")
+        };
+        assert!(error <= TOLERANCE, "{chain} at {pose}: {got:?} vs {want:?} (scan)");
+        tally.worst = tally.worst.max(error);
+        unmatched.swap_remove(i);
+    }
+    // Rates unseen by the scan come in pairs closer than its step (or a double rate).
+    assert!(unmatched.len().is_multiple_of(2), "{chain} at {pose}: {got:?} vs {want:?} (scan)");
+    tally.unseen_by_scan += unmatched.len();
+    tally.poses += 1;
+    tally.unstable += usize::from(!got.is_empty());
+    tally.rates += got.len();
+}
+
+macro_rules! check_growth {
+    ($chain:ident, $n:literal, $rng:expr, $total:expr) => {{
+        for case in 0..GROWTH_POSES_PER_CHAIN {
+            let angles: [f64; $n] = core::array::from_fn(|_| $rng.range(-3.1, 3.1));
+            let critical = $chain::new().critical_speed(&angles).unwrap();
+            let mut pose = random_pose($rng, case % 4, angles, critical);
+            // Up to 1.6 times the critical speed: about half the poses past it.
+            let boost = $rng.range(0.5, 1.8);
+            pose.rates = pose.rates.map(|r| r * boost);
+            let (mut got, mut want) = ([0.0; 16], [0.0; 16]);
+            let n_got = $chain::new().growth_rates(&pose, &mut got).unwrap();
+            let n_want = $chain::new().__growth_rates_by_scan(&pose, &mut want).unwrap();
+            assert!(n_got <= 16 && n_want <= 16);
+            compare_growth(
+                stringify!($chain),
+                &format!("{pose:?}"),
+                &got[..n_got],
+                &want[..n_want],
+                &mut $total,
+            );
+        }
+    }};
+}
+
+const GROWTH_POSES_PER_CHAIN: usize = 40;
+
+#[test]
+fn growth_rates_by_the_count_agree_with_the_scan_on_480_random_poses() {
+    let mut rng = rng::Rng(20261214);
+    let rng = &mut rng;
+    let mut total = GrowthTally::default();
+    check_growth!(Fixed2, 2, rng, total);
+    check_growth!(Free2, 2, rng, total);
+    check_growth!(Fixed3, 3, rng, total);
+    check_growth!(Free3, 3, rng, total);
+    check_growth!(Fixed4, 4, rng, total);
+    check_growth!(Free4, 4, rng, total);
+    check_growth!(Fixed5, 5, rng, total);
+    check_growth!(Free5, 5, rng, total);
+    check_growth!(Fixed6, 6, rng, total);
+    check_growth!(Free6, 6, rng, total);
+    check_growth!(Fixed1, 1, rng, total);
+    check_growth!(Free1, 1, rng, total);
+    eprintln!("growth rates: {total:?}");
+    assert_eq!(total.poses, 12 * GROWTH_POSES_PER_CHAIN);
+    // The comparison is of rates, not of stable poses.
+    assert!(total.unstable > 100, "{total:?}");
 }

@@ -93,6 +93,11 @@ pub trait Real:
         out: &mut [Self],
     ) -> Result<usize, Error>;
     #[doc(hidden)]
+    fn growth_rates_by_scan<const N: usize, const D: usize, Ch: DerivedChain<N>>(
+        pose: &Pose<N, Self>,
+        out: &mut [Self],
+    ) -> Result<usize, Error>;
+    #[doc(hidden)]
     fn critical_speed<const N: usize, const D: usize, Ch: DerivedChain<N>>(
         angles: &[Self; N],
     ) -> Result<Self, Error>;
@@ -253,6 +258,13 @@ macro_rules! solvers {
         ) -> Result<usize, Error> {
             representable::<N, Self, Ch>()?;
             crate::$m::chain::growth_rates::<N, D, Ch>(pose, out)
+        }
+        fn growth_rates_by_scan<const N: usize, const D: usize, Ch: DerivedChain<N>>(
+            pose: &Pose<N, Self>,
+            out: &mut [Self],
+        ) -> Result<usize, Error> {
+            representable::<N, Self, Ch>()?;
+            crate::$m::chain::growth_rates_by_scan::<N, D, Ch>(pose, out)
         }
         fn critical_speed<const N: usize, const D: usize, Ch: DerivedChain<N>>(
             angles: &[Self; N],

@@ -541,10 +541,11 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             quote! { steady_state::<#n, #unknowns, #chain_ty> },
         ]
         .map(solver);
-    let [whole_system, spectral_method, by_search] = [
+    let [whole_system, spectral_method, by_search, growth_by_scan] = [
         quote! { receptance_whole_system::<#n, #unknowns, #chain_ty> },
         quote! { spectral_method::<#n, #unknowns, M, #chain_ty> },
         quote! { eigenvalues_by_search::<#n, #unknowns, M, #chain_ty> },
+        quote! { growth_rates_by_scan::<#n, #unknowns, #chain_ty> },
     ]
     .map(solver);
     Ok(quote! {
@@ -622,6 +623,11 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 #[doc(hidden)]
                 pub fn __eigenvalues_by_search<const M: usize>(&self, pose: #pose) -> #r_eigenvalues {
                     #by_search(pose)
+                }
+                /// `growth_rates` by the sign scan of the imaginary axis alone (the reference of tests).
+                #[doc(hidden)]
+                pub fn __growth_rates_by_scan(&self, pose: #pose, out: &mut [T]) -> #r_usize {
+                    #growth_by_scan(pose, out)
                 }
                 /// Coupled chain: displacement of the point `at` along its link's axis, base
                 /// motion included, per unit harmonic axial tip force at `w` rad/s, m/N.

@@ -169,42 +169,140 @@ pub fn natural_frequencies<const N: usize, const D: usize, const M: usize, Ch: C
 }
 
 /// Growth rates (1/s, largest first) of the non-oscillatory free vibrations, the zeros
-/// `w = -i sigma` of the determinant on the imaginary axis (where the undamped system is real):
-/// `sigma` in `(0, bound]` by a sign scan with `SCAN` steps and bisection, and a zero rate for the
-/// rigid drift of a free base at rest (a double zero at `w = 0`). Returns how many.
+/// `w = -i sigma` of the determinant on the imaginary axis (where the undamped system is real),
+/// with a zero rate for the rigid drift of a free base at rest (a double zero at `w = 0`).
+/// Returns how many, each as often as its multiplicity.
 ///
 /// A conservative pose whose count finds no mode at or below [`NEAR_ZERO`] of the spectral scale
-/// (no drift, no divergence: the static stiffness positive definite) has none, without a scan:
-/// its gyroscopic terms do no work, so by Lagrange–Dirichlet every free vibration is oscillatory.
+/// (no drift, no divergence: the static stiffness positive definite) has none, without any
+/// search: its gyroscopic terms do no work, so by Lagrange–Dirichlet every free vibration is
+/// oscillatory. Every other pose counts its zeros by the argument principle in `lambda = i w`
+/// ([`rates_by_count`]); where that count cannot be made, the sign scan of the imaginary axis
+/// ([`rates_by_scan`]) answers.
 pub fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     out: &mut [Real],
 ) -> Result<usize, Error> {
-    const SCAN: usize = 4000;
+    rates_of::<N, D, Ch>(pose, out, true)
+}
+
+/// [`growth_rates`] by the sign scan of the imaginary axis alone, without the count or the
+/// Lagrange–Dirichlet shortcut: the reference the tests hold the count against.
+#[doc(hidden)]
+pub fn growth_rates_by_scan<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    out: &mut [Real],
+) -> Result<usize, Error> {
+    rates_of::<N, D, Ch>(pose, out, false)
+}
+
+/// [`growth_rates`], counted (`by_count`) or scanned.
+fn rates_of<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    out: &mut [Real],
+    by_count: bool,
+) -> Result<usize, Error> {
     if N == 1 {
         return rod::growth_rates::<N, Ch::FirstLink>(pose, out);
     }
     pose.check()?;
     let co = Ch::coefficients(pose);
-    if conservative(pose) && non_oscillatory_count::<N, Ch>(&co) == 0 {
+    if by_count && conservative(pose) && non_oscillatory_count::<N, Ch>(&co) == 0 {
         return Ok(0);
     }
-    let scale = spectral_scale::<N, Ch>(&co);
-    let bound = imaginary_bound(pose, scale);
-    // The characteristic function is real on the imaginary axis (polynomials in `i w = sigma`).
-    let det = |sigma: Real| characteristic::<N, D, Ch>(&co, Complex::new(0.0, -sigma)).re;
-    let mut count = 0;
-    let mut push = |rate: Real, count: &mut usize| {
-        if *count < out.len() {
-            out[*count] = rate;
-        }
-        *count += 1;
-    };
-    // w = 0 is a zero of the determinant only for the drift of a free base at rest.
-    let probe = det(1e-3 * scale).abs();
-    if det(0.0).abs() <= ZERO_DRIFT * probe {
-        push(0.0, &mut count);
+    let drift = drifts_at_rest::<N, D, Ch>(&co);
+    let mut rates = Rates { out, count: 0 };
+    if drift {
+        rates.push(0.0);
     }
+    if !by_count || rates_by_count::<N, D, Ch>(pose, &co, &mut rates).is_none() {
+        // Only the drift is kept of what a failed count had found.
+        rates.count = usize::from(drift);
+        rates_by_scan::<N, D, Ch>(pose, &co, &mut rates);
+    }
+    Ok(rates.sorted())
+}
+
+/// The growth rates found so far: at most `out.len()` kept, all counted.
+struct Rates<'a> {
+    out: &'a mut [Real],
+    count: usize,
+}
+
+impl Rates<'_> {
+    fn push(&mut self, rate: Real) {
+        if let Some(slot) = self.out.get_mut(self.count) {
+            *slot = rate;
+        }
+        self.count += 1;
+    }
+    /// The kept rates sorted largest first; how many there are.
+    fn sorted(self) -> usize {
+        let kept = self.count.min(self.out.len());
+        if let Some(rates) = self.out.get_mut(..kept) {
+            sort_by(rates, |a, b| a > b);
+        }
+        self.count
+    }
+}
+
+/// The characteristic function of `lambda = i w` (real on the real axis: polynomials in
+/// `i w = lambda` with real coefficients), whose real zeros `sigma > 0` are the growth rates.
+fn in_lambda<const N: usize, const D: usize, Ch: Coupled<N>>(
+    co: &Coefficients<N>,
+    lambda: Complex<Real>,
+) -> Complex<Real> {
+    characteristic::<N, D, Ch>(co, Complex::new(lambda.im, -lambda.re))
+}
+
+/// Whether `w = 0` is a zero of the determinant: only for the drift of a free base at rest.
+fn drifts_at_rest<const N: usize, const D: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> bool {
+    let probe = in_lambda::<N, D, Ch>(co, Complex::new(1e-3 * spectral_scale::<N, Ch>(co), 0.0)).re.abs();
+    in_lambda::<N, D, Ch>(co, Complex::new(0.0, 0.0)).re.abs() <= ZERO_DRIFT * probe
+}
+
+/// The growth rates in `(GROWTH_FLOOR scale, bound]` by the argument principle: every zero of
+/// the characteristic function in `lambda` inside the rectangle `[floor, 3/2 bound] x [-h, h]`
+/// (`h` half the bound on `|Re lambda|`), counted along its edge and isolated by halving
+/// ([`zeros_in`]); the real ones are the rates, the others (complex pairs `sigma +- i nu`,
+/// oscillatory and slow) are left to the oscillatory spectrum. No zero is farther than the
+/// bound from the imaginary axis of `w`, so the right edge keeps half the bound from every
+/// zero. `None` where an edge cannot be kept clear of a zero (the caller scans instead).
+fn rates_by_count<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    co: &Coefficients<N>,
+    rates: &mut Rates,
+) -> Option<()> {
+    let scale = spectral_scale::<N, Ch>(co);
+    let bound = imaginary_bound(pose, scale);
+    let height = 0.5 * bound;
+    let f = |lambda: Complex<Real>| in_lambda::<N, D, Ch>(co, lambda);
+    let mut zeros = [Complex::new(0.0, 0.0); MAX_ZEROS];
+    let found =
+        zeros_in(&f, (GROWTH_FLOOR * scale, 1.5 * bound), (-height, height), 0.25 * height, &mut zeros).ok()?;
+    // More zeros than room: the rectangle holds a cluster this precision cannot tell apart.
+    let found = zeros.get(..found)?;
+    for z in found {
+        // A real zero's Newton iterates stay real to rounding; a pair's members are apart.
+        if z.im.abs() <= RESOLUTION * scale {
+            rates.push(z.re);
+        }
+    }
+    Some(())
+}
+
+/// The growth rates in `(GROWTH_FLOOR scale, bound]` by a sign scan of the characteristic
+/// function on the imaginary axis in `SCAN` steps, each change refined by bisection: two zeros
+/// closer than a step, and a double one, go unseen.
+fn rates_by_scan<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    co: &Coefficients<N>,
+    rates: &mut Rates,
+) {
+    const SCAN: usize = 4000;
+    let scale = spectral_scale::<N, Ch>(co);
+    let bound = imaginary_bound(pose, scale);
+    let det = |sigma: Real| in_lambda::<N, D, Ch>(co, Complex::new(sigma, 0.0)).re;
     let (mut lo, mut f_lo) = (GROWTH_FLOOR * scale, det(GROWTH_FLOOR * scale));
     for i in 1..=SCAN {
         let hi = bound * i as Real / SCAN as Real;
@@ -213,17 +311,11 @@ pub fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N>>(
         }
         let f_hi = det(hi);
         if f_lo.signum() != f_hi.signum() {
-            push(bisect_sign_change(det, lo, hi, f_lo), &mut count);
+            rates.push(bisect_sign_change(det, lo, hi, f_lo));
         }
         lo = hi;
         f_lo = f_hi;
     }
-    let kept = count.min(out.len());
-    // Largest first.
-    if let Some(rates) = out.get_mut(..kept) {
-        sort_by(rates, |a, b| a > b);
-    }
-    Ok(count)
 }
 
 /// The fields of the free vibration at the zero `w` of the undamped determinant, normalised
