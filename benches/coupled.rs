@@ -1,6 +1,7 @@
-//! The coupled chain's exact receptance and first ten natural frequencies for 1, 2, 3 and 6
-//! links, and the independent finite-element model of the test suite at the mesh that matches
-//! it to 1e-6, in one run: `cargo bench --bench coupled`.
+//! The coupled chain's exact receptance for 1, 2, 3, 6 and 12 links and its first ten natural
+//! frequencies for 1 to 6 links, against the whole-system solve and the search they replaced and
+//! the independent finite-element model of the test suite at the mesh that matches it to 1e-6,
+//! in one run: `cargo bench --bench coupled`.
 
 #[path = "../tests/support/fe.rs"]
 mod fe;
@@ -45,8 +46,34 @@ transflex::chain! {
     }
 }
 
+transflex::chain! {
+    pub struct Twelve {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.3),
+        link(E = 70e9, rho = 2700.0, A = 9.5e-5, l = 0.29),
+        link(E = 70e9, rho = 2700.0, A = 9e-5, l = 0.28),
+        link(E = 70e9, rho = 2700.0, A = 8.5e-5, l = 0.27),
+        link(E = 70e9, rho = 2700.0, A = 8e-5, l = 0.26),
+        link(E = 70e9, rho = 2700.0, A = 7.5e-5, l = 0.25),
+        link(E = 110e9, rho = 4430.0, A = 7e-5, l = 0.24),
+        link(E = 110e9, rho = 4430.0, A = 6e-5, l = 0.23),
+        link(E = 110e9, rho = 4430.0, A = 5e-5, l = 0.22),
+        link(E = 210e9, rho = 7850.0, A = 4e-5, l = 0.21),
+        link(E = 210e9, rho = 7850.0, A = 3e-5, l = 0.2),
+        link(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.19),
+    }
+}
+
 fn main() {
     divan::main();
+}
+
+/// A twelve-link pose: angles and rates of unlike sizes and signs.
+fn twelve_links() -> Pose<12> {
+    Pose::new(
+        core::array::from_fn(|k| 0.3 * (k as f64 * 1.7).sin()),
+        core::array::from_fn(|k| 100.0 / (k + 1) as f64 * if k % 2 == 0 { 1.0 } else { -1.0 }),
+    )
 }
 
 const W: f64 = 3000.0;
@@ -73,6 +100,12 @@ fn exact_3_links(b: divan::Bencher) {
 fn exact_6_links(b: divan::Bencher) {
     let pose = Pose::new([0.2, 1.0, -0.7, 0.4, 0.3, -0.2], [100.0, 50.0, -30.0, 20.0, 10.0, 5.0]);
     b.bench_local(|| Six::new().receptance(black_box(&pose), black_box(W)));
+}
+
+#[divan::bench]
+fn exact_12_links(b: divan::Bencher) {
+    let pose = twelve_links();
+    b.bench_local(|| Twelve::new().receptance(black_box(&pose), black_box(W)));
 }
 
 /// The three-link arm by cubic finite elements, 4 per link (relative difference from the exact
@@ -244,7 +277,7 @@ mod steady_state {
     }
 }
 
-/// The receptance from the whole `3N x 3N` system, the algorithm the reduced solve replaced,
+/// The receptance from the whole `3N x 3N` system, the algorithm the transfer solve replaced,
 /// measured in the same run as its reference.
 mod whole_system_receptance {
     use super::*;
@@ -265,6 +298,12 @@ mod whole_system_receptance {
     fn exact_6_links(b: divan::Bencher) {
         let pose = Pose::new([0.2, 1.0, -0.7, 0.4, 0.3, -0.2], [100.0, 50.0, -30.0, 20.0, 10.0, 5.0]);
         b.bench_local(|| Six::new().__receptance_whole_system(black_box(&pose), black_box(W)));
+    }
+
+    #[divan::bench]
+    fn exact_12_links(b: divan::Bencher) {
+        let pose = twelve_links();
+        b.bench_local(|| Twelve::new().__receptance_whole_system(black_box(&pose), black_box(W)));
     }
 }
 

@@ -116,7 +116,7 @@ pub mod __private {
     pub use transflex_runtime::double::{chain, float, rod};
     pub use transflex_runtime::results::SpectralMethod;
     pub use transflex_runtime::single::float as float32;
-    pub use transflex_runtime::traits::{Coefficients, Coupled, Rod};
+    pub use transflex_runtime::traits::{Coefficients, Coupled, Rod, Serial};
 }
 
 /// The README's example, compiled and run as a doctest.

@@ -151,16 +151,21 @@ use rng::Rng;
 
 type Solver<const N: usize> = fn(&Pose<N>, f64) -> Result<Complex<f64>, Error>;
 
+/// A random pose (angles, rates and accelerations) and frequency for the comparisons with FE.
+fn pose_and_frequency<const N: usize>(rng: &mut Rng) -> (Pose<N>, f64) {
+    let angles: [f64; N] = core::array::from_fn(|_| rng.range(-2.5, 2.5));
+    let rates: [f64; N] = core::array::from_fn(|_| rng.range(-150.0, 150.0));
+    let accelerations: [f64; N] = core::array::from_fn(|_| rng.range(-2000.0, 2000.0));
+    (Pose::new(angles, rates).with_accelerations(accelerations), rng.range(1000.0, 9000.0))
+}
+
 /// Exact against FE at 2, 4, 8, 16, 32 elements per link for random poses and frequencies;
 /// returns the worst relative error at the finest mesh and checks that refinement converges.
 fn against_fe<const N: usize>(links: &[LinkParams], free: bool, exact: Solver<N>, rng: &mut Rng) -> f64 {
     let mut worst = 0.0f64;
     for _ in 0..4 {
-        let angles: [f64; N] = core::array::from_fn(|_| rng.range(-2.5, 2.5));
-        let rates: [f64; N] = core::array::from_fn(|_| rng.range(-150.0, 150.0));
-        let accelerations: [f64; N] = core::array::from_fn(|_| rng.range(-2000.0, 2000.0));
-        let pose = Pose::new(angles, rates).with_accelerations(accelerations);
-        let w = rng.range(1000.0, 9000.0);
+        let (pose, w) = pose_and_frequency::<N>(rng);
+        let (angles, rates, accelerations) = (pose.angles, pose.rates, pose.accelerations);
         let want = exact(&pose, w).unwrap();
         let errors: Vec<f64> = [2, 4, 8, 16, 32]
             .iter()
@@ -221,6 +226,64 @@ fn finite_elements_converge_to_the_exact_coupled_receptance() {
         &mut rng,
     ));
     eprintln!("coupled receptance vs FE (32 cubic elements per link): worst relative difference {worst:.1e}");
+    assert!(worst < 1e-6, "{worst:e}");
+}
+
+/// Point receptances at every joint (each link's tip, along its own axis: its tip value and the
+/// inner tips carried along) against the finite elements' tip values at 32 elements per link.
+#[test]
+fn point_receptances_at_the_joints_match_finite_elements() {
+    type Point<const N: usize> = fn(&Pose<N>, f64, transflex::Point) -> Result<Complex<f64>, Error>;
+    fn check<const N: usize>(links: &[LinkParams], free: bool, exact: Point<N>, rng: &mut Rng) -> f64 {
+        let mut worst = 0.0f64;
+        for _ in 0..3 {
+            let (pose, w) = pose_and_frequency::<N>(rng);
+            let (angles, rates, accelerations) = (pose.angles, pose.rates, pose.accelerations);
+            let (_, tips) = fe::receptance(links, free, &angles, &rates, &accelerations, w, 32);
+            let theta: Vec<f64> =
+                angles.iter().scan(0.0, |sum, a| Some(*sum + a).inspect(|t| *sum = *t)).collect();
+            let size = tips.iter().fold(0.0f64, |m, t| m.max(t.norm()));
+            for k in 0..N {
+                let want = (0..k).fold(tips[k], |acc, m| acc + tips[m] * (theta[k] - theta[m]).cos());
+                let got = exact(&pose, w, Link(k).at(links[k].l)).unwrap();
+                worst = worst.max((got - want).norm() / size);
+            }
+        }
+        worst
+    }
+    let mut rng = Rng(77);
+    let al = |l, a, eta| LinkParams { e: 70e9, rho: 2700.0, a, l, eta };
+    let st = |e, rho, l, a, eta| LinkParams { e, rho, a, l, eta };
+    let worst = [
+        check::<2>(
+            &[al(0.55, 1.2e-4, 0.004), st(210e9, 7850.0, 0.35, 4e-5, 0.0)],
+            true,
+            |p, w, at| MixedTwo::new().point_receptance(p, w, at),
+            &mut rng,
+        ),
+        check::<3>(
+            &[al(0.6, 1e-4, 0.0), st(110e9, 4430.0, 0.45, 6e-5, 0.002), st(210e9, 7850.0, 0.3, 2e-5, 0.0)],
+            false,
+            |p, w, at| MixedThree::new().point_receptance(p, w, at),
+            &mut rng,
+        ),
+        check::<4>(
+            &[
+                al(0.5, 1e-4, 0.001),
+                al(0.4, 8e-5, 0.0),
+                st(200e9, 8000.0, 0.35, 3e-5, 0.003),
+                st(120e9, 4500.0, 0.25, 2e-5, 0.0),
+            ],
+            false,
+            |p, w, at| MixedFour::new().point_receptance(p, w, at),
+            &mut rng,
+        ),
+    ]
+    .into_iter()
+    .fold(0.0f64, f64::max);
+    eprintln!(
+        "point receptances at the joints vs FE (32 per link), of the largest tip value: worst {worst:.1e}"
+    );
     assert!(worst < 1e-6, "{worst:e}");
 }
 
@@ -335,10 +398,11 @@ fn the_receptance_is_continuous_through_a_links_clamped_frequency() {
     }
 }
 
-/// The forced system reduced to the tip values against the whole `3N x 3N` system, at random
-/// poses (rates, accelerations) and frequencies of damped and undamped chains of 2 to 4 links.
+/// The transfer solve through the joints against the whole `3N x 3N` system, at random poses
+/// (rates, accelerations) and frequencies of damped and undamped chains of 2 to 4 links, both
+/// bases.
 #[test]
-fn the_reduced_system_is_the_whole_system() {
+fn the_transfer_solve_is_the_whole_system() {
     let mut rng = Rng(31);
     let mut worst = 0.0f64;
     for _ in 0..60 {
@@ -359,11 +423,11 @@ fn the_reduced_system_is_the_whole_system() {
             (MixedThree::new().receptance(&p3, w), MixedThree::new().__receptance_whole_system(&p3, w)),
             (MixedFour::new().receptance(&p4, w), MixedFour::new().__receptance_whole_system(&p4, w)),
         ];
-        for (reduced, whole) in pairs {
-            let (reduced, whole) = (reduced.unwrap(), whole.unwrap());
-            worst = worst.max(rel(reduced, whole));
+        for (transfer, whole) in pairs {
+            let (transfer, whole) = (transfer.unwrap(), whole.unwrap());
+            worst = worst.max(rel(transfer, whole));
         }
     }
-    eprintln!("reduced against whole system, 240 receptances: worst relative difference {worst:.1e}");
+    eprintln!("transfer against whole system, 240 receptances: worst relative difference {worst:.1e}");
     assert!(worst < 1e-10, "{worst:e}");
 }

@@ -63,6 +63,22 @@ pub struct Coefficients<const N: usize, T> {
     pub point_projection: [[T; N]; N],
 }
 
+/// A serial chain's coupling as the products of two vectors per link, in the global frame
+/// (what the transfer solve takes, in `O(N)`): the base load of link `k` is
+/// `G_k = e_k . sum_{m<k} a_m T_m / c_k^2`, the force balance at tip `j` projects the outer links'
+/// inertia `sum_{k>j} rho_k A_k (a_k int U_k + l_k sum_{m<k} a_m T_m)` on `e_j`, and
+/// displacements project the links' axes on one another.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Serial<const N: usize, T> {
+    /// `z_k`, as in [`Coefficients::wave_number`].
+    pub wave_number: [Poly<T>; N],
+    /// `a_k`: the acceleration of link `k`'s points per unit axial displacement,
+    /// `((i w)^2 - Omega_k^2) e_k + (2 i w Omega_k + dOmega_k/dt) e_k^perp`, by component.
+    pub motion: [[Poly<T>; 2]; N],
+    /// `e_k = [cos theta_k, sin theta_k]`.
+    pub axis: [[T; 2]; N],
+}
+
 /// A chain as derived by the macro. `N` is its number of links.
 pub trait Coupled<const N: usize, T> {
     /// How the base of each link is held, as coefficients on `[U_k(0), U_k'(0)]`.
@@ -77,11 +93,16 @@ pub trait Coupled<const N: usize, T> {
     const LOSS_FACTOR: [T; N];
     /// Whether every derived constant is representable in `T` (see [`Rod::REPRESENTABLE`]).
     const REPRESENTABLE: bool = true;
+    /// Whether the derived coefficients are the products of [`Coupled::serial`] (checked by the
+    /// macro): the solvers then take the transfer solve.
+    const SERIAL: bool;
     /// The first link as a rod. A chain of one link is that rod (the same derived equations):
     /// every solver then takes the rod's path, the one routing policy for `N = 1`.
     type FirstLink: Rod<N, T>;
     /// The derived coefficients at a pose.
     fn coefficients(pose: &Pose<N, T>) -> Coefficients<N, T>;
+    /// The serial factors at a pose (meaningful where [`Coupled::SERIAL`]).
+    fn serial(pose: &Pose<N, T>) -> Serial<N, T>;
 }
 
 /// A chain derived in both scalars: what the generated methods take, for any `T: Real`.

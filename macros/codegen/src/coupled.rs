@@ -43,6 +43,52 @@ pub struct CoupledSystem {
     pub static_balance: Vec<Expr>,
     /// The equations, for the report.
     pub equations: Vec<Equation>,
+    /// The chain's kinematics per link, whose products the coefficients above are.
+    pub serial: SerialFactors,
+}
+
+/// Per link `k`, the two vectors every coupling coefficient of a serial chain is a product of:
+/// its axis `e_k` and the acceleration of its points per unit axial displacement, both in the
+/// first link's frame. The base load of link `k` is `rho_k / E_k e_k . sum_{m<k} a_m T_m`; the force
+/// balance at tip `j` projects the outer links' inertia `sum_{k>j} rho_k A_k (a_k int U_k +
+/// l_k sum_{m<k} a_m T_m)` on `e_j`; displacements project `e_m` on `e_k`. The emitter checks
+/// these identities against the coefficients as derived before it lets a solver rely on them.
+#[derive(Clone, Debug)]
+pub struct SerialFactors {
+    /// `e_k = [cos(theta_k - theta_1), sin(theta_k - theta_1)]`.
+    pub axis: Vec<[Expr; 2]>,
+    /// `a_k`: the coefficient of `U_k(s)` in `d2r_k/dt2` with `d/dt -> i w`,
+    /// `((i w)^2 - Omega_k^2) e_k + (2 i w Omega_k + dOmega_k/dt) e_k^perp`.
+    pub motion: Vec<[Expr; 2]>,
+}
+
+/// The [`SerialFactors`] read off the derived kinematics: the rotation `Q_0k e_x` and the
+/// acceleration `d2r_k/dt2`.
+fn serial_factors(links: &[LinkDerivation]) -> Result<SerialFactors, String> {
+    let mut axis = Vec::with_capacity(links.len());
+    let mut motion = Vec::with_capacity(links.len());
+    // In the first link's frame: every coupling is a dot product, the same in any frame, and
+    // there the first axis is `e_x` (one angle fewer to take the sine and cosine of).
+    let to_first = links.first().ok_or("a chain has links")?.q_absolute.transpose();
+    for l in links {
+        let k = l.index;
+        let e = to_first.mul(&l.q_absolute).mul(&crate::symbolic::Matrix::e_x());
+        axis.push([simplify(e.at(0, 0)), simplify(e.at(1, 0))]);
+        let acceleration = to_first.mul(&l.acceleration);
+        let component = |i: usize| -> Result<Expr, String> {
+            let a = to_frequency(&dynamic(acceleration.at(i, 0)));
+            let (c, _) = a.collect_linear(&field(k, 0, 0, At::S));
+            let c = simplify(&c);
+            if c.contains(&|s| matches!(s, Sym::Coord | Sym::Field { .. })) {
+                return Err(format!(
+                    "link {k}: the acceleration per unit displacement is not uniform: {c:?}"
+                ));
+            }
+            Ok(c)
+        };
+        motion.push([component(0)?, component(1)?]);
+    }
+    Ok(SerialFactors { axis, motion })
 }
 
 fn tip(m: usize) -> Expr {
@@ -241,6 +287,7 @@ pub fn coupled_system(
         static_linear,
         static_balance,
         equations,
+        serial: serial_factors(links)?,
     })
 }
 

@@ -371,6 +371,67 @@ fn coefficient_fields(sys: &CoupledSystem) -> Vec<(&'static str, &'static str, L
     ]
 }
 
+/// Whether the coupled system's coefficients, as derived, are the products of the
+/// [`crate::coupled::SerialFactors`] a serial chain's transfer solve takes: checked as numeric
+/// identities at four pseudo-random poses and frequencies (the coefficients are polynomials in
+/// the rates, `i w` and the sines and cosines of the angles, so that unequal expressions differ
+/// at almost every point). Where they are not, the solvers keep the general path.
+fn serial_holds(sys: &CoupledSystem, links: &[Link]) -> bool {
+    let n = links.len();
+    let f = &sys.serial;
+    let param = |p: Param, k: usize| Expr::num(value_of(&links[k], p));
+    let dot = |a: &[Expr; 2], b: &[Expr; 2]| &a[0] * &b[0] + &a[1] * &b[1];
+    let rho_a = |k: usize| param(Param::Rho, k) * param(Param::A, k);
+    let mut pairs: Vec<(Expr, Expr)> = Vec::new();
+    for k in 0..n {
+        pairs.push((sys.balance_own[k].clone(), param(Param::E, k) * param(Param::A, k)));
+        pairs.push((sys.balance_load[k].clone(), dot(&f.axis[k], &f.axis[n - 1])));
+        pairs.push((sys.tip_projection[k].clone(), dot(&f.axis[n - 1], &f.axis[k])));
+        if k > 0 {
+            pairs.push((sys.base_functionals[k][0].clone(), Expr::one()));
+            pairs.push((sys.base_functionals[k][1].clone(), Expr::zero()));
+        }
+        for m in 0..n {
+            let (below, above) = (m < k, m > k);
+            let base = if below {
+                param(Param::Rho, k) / param(Param::E, k) * dot(&f.axis[k], &f.motion[m])
+            } else {
+                Expr::zero()
+            };
+            pairs.push((sys.base_load[k][m].clone(), base));
+            let integral = if above { rho_a(m) * dot(&f.axis[k], &f.motion[m]) } else { Expr::zero() };
+            pairs.push((sys.balance_integral[k][m].clone(), integral));
+            let outer = Expr::add((k.max(m) + 1..n).map(|q| rho_a(q) * param(Param::L, q)));
+            pairs.push((sys.balance_tip[k][m].clone(), outer * dot(&f.axis[k], &f.motion[m])));
+            let point = if below { dot(&f.axis[k], &f.axis[m]) } else { Expr::zero() };
+            pairs.push((sys.point_projection[k][m].clone(), point));
+        }
+    }
+    let Ok(pairs) = pairs
+        .iter()
+        .map(|(a, b)| Ok::<_, EmitError>((numeric(a, links, "")?, numeric(b, links, "")?)))
+        .collect::<Result<Vec<_>, _>>()
+    else {
+        return false;
+    };
+    (0..4u32).all(|point| {
+        // A small deterministic sequence: angles within a turn, rates, accelerations and i w of
+        // unlike sizes.
+        let x = |i: u32| (f64::from(i * 7919 + point * 104_729 + 13) * 0.618_033_988_749_895).fract() - 0.5;
+        let value = |s: &Sym| match s {
+            Sym::Joint { joint, order } => {
+                let i = *joint as u32 * 3 + u32::from(*order);
+                [6.0, 80.0, 900.0].get(usize::from(*order)).map_or(f64::NAN, |size| size * x(i))
+            }
+            Sym::ImagFreq => 4000.0 * x(1000),
+            _ => f64::NAN,
+        };
+        // Each side against the sum of its terms' moduli: the rounding its value carries.
+        let size = |e: &Expr| e.expand().terms().iter().map(|t| t.eval(&value).abs()).sum::<f64>();
+        pairs.iter().all(|(a, b)| (a.eval(&value) - b.eval(&value)).abs() <= 1e-10 * (size(a) + size(b)))
+    })
+}
+
 /// The chain's `Coupled` impl: the coupled system's coefficients as derived, each a polynomial in
 /// `i w` whose real coefficients depend on the pose, all computed in one function with shared
 /// subexpressions, written field by field.
@@ -427,6 +488,24 @@ fn coupled_impl(
             f.iter().map(|e| number(e, &chain.links, "a base condition")).collect::<Result<Vec<_>, _>>()?;
         base.push(quote! { [#(#entries),*] });
     }
+    // The serial factors, where the coefficients are their products (zeros elsewhere: unused).
+    let serial = serial_holds(sys, &chain.links);
+    let mut serial_roots: Vec<(Expr, String)> = Vec::new();
+    if serial {
+        let what = "a serial factor (coupled system)".to_string();
+        for e in sys.wave_number.iter().chain(sys.serial.motion.iter().flatten()) {
+            serial_roots.extend(powers_of_iw(e)?.into_iter().map(|c| (c, what.clone())));
+        }
+        serial_roots.extend(sys.serial.axis.iter().flatten().map(|e| (e.clone(), what.clone())));
+    } else {
+        serial_roots.resize(11 * n, (Expr::zero(), String::new()));
+    }
+    let (serial_lets, serial_values) = bodies(&serial_roots, &chain.links, scalar)?;
+    let (wave, rest) = serial_values.split_at(3 * n);
+    let (motion, axis) = rest.split_at(6 * n);
+    let serial_wave = rows(wave, 3);
+    let serial_motion = rows(&rows(motion, 3), 2);
+    let serial_axis = rows(axis, 2);
     let real = scalar.ty();
     let rod = quote! { ::transflex::__private::Rod<#nl, #real> };
     let first = &links[0];
@@ -441,11 +520,21 @@ fn coupled_impl(
             const AXIAL_STIFFNESS: [#real; #nl] = [#(<#links as #rod>::AXIAL_STIFFNESS),*];
             const WAVE_SPEED: [#real; #nl] = [#(<#links as #rod>::WAVE_SPEED),*];
             const LOSS_FACTOR: [#real; #nl] = [#(<#links as #rod>::LOSS_FACTOR),*];
+            const SERIAL: bool = #serial;
             type FirstLink = #first;
             #[inline]
             fn coefficients(__pose: &::transflex::Pose<#nl, #real>) -> ::transflex::__private::Coefficients<#nl, #real> {
                 #(#lets)*
                 ::transflex::__private::Coefficients { #(#inits),* }
+            }
+            #[inline]
+            fn serial(__pose: &::transflex::Pose<#nl, #real>) -> ::transflex::__private::Serial<#nl, #real> {
+                #(#serial_lets)*
+                ::transflex::__private::Serial {
+                    wave_number: [#(#serial_wave),*],
+                    motion: [#(#serial_motion),*],
+                    axis: [#(#serial_axis),*],
+                }
             }
         }
     })
@@ -614,6 +703,9 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 pub fn __receptance_whole_system(&self, pose: #pose, w: T) -> #r_complex {
                     #whole_system(pose, w)
                 }
+                /// Whether the coupled solvers take the serial transfer solve (diagnostics of tests).
+                #[doc(hidden)]
+                pub const __SERIAL: bool = <#chain_ty as ::transflex::__private::Coupled<#n, f64>>::SERIAL;
                 /// How `eigenvalues::<M>` finds the free vibrations at `pose` (diagnostics of tests).
                 #[doc(hidden)]
                 pub fn __spectral_method<const M: usize>(&self, pose: #pose) -> ::core::result::Result<::transflex::__private::SpectralMethod, ::transflex::Error> {
@@ -739,5 +831,36 @@ pub fn fallback(decl_name: &syn::Ident, vis: &syn::Visibility, error: syn::Error
             /// The chain (its declaration has errors).
             pub const fn new() -> Self { #decl_name { __private: () } }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The identity check accepts the chain's own kinematics and refuses any factor off by a
+    /// sign, a term or a part in a thousand.
+    #[test]
+    fn the_serial_factors_are_checked_against_the_derived_coefficients() {
+        let src = "struct T { base: free, link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0), \
+                   link(E = 210e9, rho = 7850.0, A = 4e-5, l = 0.6), link(E = 70e9, rho = 2700.0, A = 2e-5, l = 0.3) }";
+        let (chain, d) = crate::derive_source(src).unwrap();
+        assert!(serial_holds(&d.coupled, &chain.links));
+        let corrupt = |f: &dyn Fn(&mut CoupledSystem)| {
+            let mut sys = d.coupled.clone();
+            f(&mut sys);
+            serial_holds(&sys, &chain.links)
+        };
+        assert!(!corrupt(&|s| s.serial.motion[1][0] = -s.serial.motion[1][0].clone()));
+        assert!(!corrupt(&|s| s.serial.motion[0][1] = Expr::num(1.001) * &s.serial.motion[0][1]));
+        // The Coriolis term of the middle link dropped.
+        assert!(!corrupt(&|s| {
+            let [c0, _, c2] = powers_of_iw(&s.serial.motion[1][1]).unwrap();
+            let iw = Expr::sym(Sym::ImagFreq);
+            s.serial.motion[1][1] = c0 + c2 * iw.pow(2);
+        }));
+        assert!(!corrupt(&|s| s.serial.axis[2] = [s.serial.axis[2][1].clone(), s.serial.axis[2][0].clone()]));
+        // A coefficient as derived that is not the product: a base load from an outer link.
+        assert!(!corrupt(&|s| s.base_load[0][2] = s.base_load[2][0].clone()));
     }
 }

@@ -11,6 +11,8 @@ macro_rules! tolerances {
         SAFE_SQUARE_MAX: Real = 1e150, 1e18;
         /// Relative pivot below which a boundary system counts as singular (the response is unbounded).
         SINGULAR_PIVOT: Real = 1e-13, 5e-5;
+        /// Amplification of rounding (a pivot's cancellation times a tip value's) beyond which the transfer solve hands over to the whole system.
+        TRANSFER_LOSS: Real = 1e7, 3e2;
         /// Relative size, against the first clamped eigenvalue `(pi c / l)^2`, below which an eigenvalue `lambda = w^2` counts as non-oscillatory (zero frequency, a drift or neutral mode).
         NEUTRAL_EIGENVALUE: Real = 1e-12, 1e-5;
         /// Relative margin of the rod's stability screen on `(k l)^2` below `(pi / 2)^2`, beyond the rounding of `k l`.

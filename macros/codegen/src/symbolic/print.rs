@@ -419,6 +419,11 @@ impl<'a> RustEmitter<'a> {
                     quote! { (#out) }
                 }
             }
+            Node::Mul(f) if f.len() > 1 && f[0].as_num() == Some(-1.0) => {
+                // `-(a * b)`, not `a * b * (-1.0)`.
+                let rest = self.value(&Expr::mul(f[1..].iter().cloned()));
+                quote! { (-#rest) }
+            }
             Node::Mul(f) => {
                 // Symbols first, the numeric coefficient last: `a * b * 2.0`.
                 let mut parts: Vec<TokenStream> = f[1..].iter().map(|g| self.value(g)).collect();
@@ -452,13 +457,27 @@ impl<'a> RustEmitter<'a> {
                     product
                 }
             }
-            Node::Sin(x) => {
+            Node::Sin(x) | Node::Cos(x) => {
+                // Sine and cosine of one angle, both used: one evaluation of both.
+                let (sin, cos) = (x.sin(), x.cos());
+                let paired = [&sin, &cos].iter().all(|t| matches!(t.node(), Node::Sin(_) | Node::Cos(_)))
+                    && self.uses.contains_key(if matches!(e.node(), Node::Sin(_)) { &cos } else { &sin });
                 let x = self.value(x);
-                return self.bind(e, quote! { #private::sin(#x) });
-            }
-            Node::Cos(x) => {
-                let x = self.value(x);
-                return self.bind(e, quote! { #private::cos(#x) });
+                if paired {
+                    let n = self.lets.len();
+                    let (s, c) = (format_ident!("__s{}", n), format_ident!("__c{}", n));
+                    let scalar = &self.scalar;
+                    self.lets.push(quote! { let (#s, #c): (#scalar, #scalar) = #private::sin_cos(#x); });
+                    self.bound.insert(sin, s);
+                    self.bound.insert(cos, c);
+                    return self.value(e);
+                }
+                let f = if matches!(e.node(), Node::Sin(_)) {
+                    quote! { sin }
+                } else {
+                    quote! { cos }
+                };
+                return self.bind(e, quote! { #private::#f(#x) });
             }
         };
         if self.uses.get(e).copied().unwrap_or(0) > 1 { self.bind(e, tokens) } else { tokens }

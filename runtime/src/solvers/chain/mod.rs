@@ -27,6 +27,7 @@ mod free;
 mod stability;
 mod statics;
 mod system;
+mod transfer;
 
 pub use free::*;
 pub use stability::*;
@@ -35,11 +36,11 @@ pub use system::*;
 
 use super::Real;
 use super::basis::{Scalar, cubic, float, integrals, particular};
-use super::linalg::{self, negative_eigenvalues, solve};
+use super::linalg::{self, SINGULAR_PIVOT, negative_eigenvalues, solve};
 use super::modes::normalise;
 use super::precision::{
     AXIS_MARGIN, COUNT_NUDGE, COUNT_REACH, GROWTH_FLOOR, MODE_SHIFTS, NEAR_ZERO, NEXT_BELOW,
-    REDUCED_CONDITIONING, RESOLUTION, START_TOLERANCE, ZERO_DRIFT,
+    REDUCED_CONDITIONING, RESOLUTION, START_TOLERANCE, TRANSFER_LOSS, ZERO_DRIFT,
 };
 use super::rod::{self, end_is_free};
 use super::spectrum::{
@@ -52,6 +53,7 @@ use crate::error::{OVERFLOW, check_frequency, finite};
 use crate::{Complex, Error, Point};
 use count::*;
 use follow::*;
+use transfer::*;
 
 #[inline]
 fn eval(p: &Poly, iw: Complex<Real>) -> Complex<Real> {

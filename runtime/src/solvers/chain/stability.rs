@@ -30,6 +30,14 @@ pub(super) fn scaled<const N: usize>(pose: &Pose<N>, t: Real) -> Pose<N> {
     }
 }
 
+/// Whether the pose is clear of [`divergence_bound`] (the absolute rates, and the square roots
+/// of the absolute accelerations, all below 0.99 of it): nothing diverges there and the lowest
+/// frequency stays clear of zero, with nothing computed.
+pub(super) fn clear_of_divergence<const N: usize, Ch: Coupled<N>>(pose: &Pose<N>) -> bool {
+    let size = largest(absolute(&pose.rates)).max(float::sqrt(largest(absolute(&pose.accelerations))));
+    size < 0.99 * divergence_bound::<N, Ch>()
+}
+
 /// `Err(PastCriticalSpeed)` where an elastic mode diverges at the frozen pose: the one stability
 /// test of the chain solvers.
 ///
@@ -49,12 +57,11 @@ pub(super) fn check_stable<const N: usize, const D: usize, Ch: Coupled<N>>(
     if N == 1 {
         return rod::check_stable::<N, Ch::FirstLink>(pose);
     }
-    let size = largest(absolute(&pose.rates)).max(float::sqrt(largest(absolute(&pose.accelerations))));
-    let bound = divergence_bound::<N, Ch>();
-    // Clear of the bound nothing diverges and the lowest frequency stays clear of zero.
-    if size < 0.99 * bound {
+    if clear_of_divergence::<N, Ch>(pose) {
         return Ok(());
     }
+    let size = largest(absolute(&pose.rates)).max(float::sqrt(largest(absolute(&pose.accelerations))));
+    let bound = divergence_bound::<N, Ch>();
     // A conservative pose: one count at (next to) `w = 0`.
     if conservative(pose) {
         return if diverging_count::<N, Ch>(co) == 0 { Ok(()) } else { Err(past_critical::<N, D, Ch>(pose)) };

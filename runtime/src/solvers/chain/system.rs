@@ -2,6 +2,7 @@
 //! is the characteristic function), the forced response reduced to the tip values.
 
 use super::*;
+use crate::traits::Serial;
 
 /// The assembled system at one `w` and the per-link quantities the fields are built from.
 pub(super) struct System<const N: usize, const D: usize> {
@@ -148,10 +149,6 @@ pub(super) fn assemble<const N: usize, const D: usize, Ch: Coupled<N>>(
 /// and `R` loses the digits its pole swamps.)
 pub(super) struct Reduced<const N: usize> {
     pub(super) matrix: [[Complex<Real>; N]; N],
-    /// `(alpha_k, beta_k)`.
-    basis: [(Complex<Real>, Complex<Real>); N],
-    /// `I - D G`.
-    ay: [[Complex<Real>; N]; N],
     /// The least `|det(block_k)|` relative to the block's size.
     pub(super) conditioning: Real,
     /// `det(block_k)` (the links clamped at their tip values are singular at its zeros).
@@ -194,30 +191,7 @@ pub(super) fn reduce<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Reduced<N>
             matrix[k][r] = x;
         }
     }
-    Reduced { matrix, basis, ay, conditioning, block_determinant }
-}
-
-/// The forced response from the [`Reduced`] system. `None` where a link's own block is near
-/// singular (within `1e-4` of its size, next to the link's own clamped frequency, where the
-/// reduction would amplify rounding: the whole system is then solved instead); `Some(None)` at a
-/// resonance of the chain.
-pub(super) fn solve_reduced<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Option<Option<Fields<N>>> {
-    let r = reduce::<N, Ch>(p);
-    if r.conditioning.is_nan() || r.conditioning <= REDUCED_CONDITIONING {
-        return None;
-    }
-    let zero = Complex::new(0.0, 0.0);
-    let Some(tips) = solve(r.matrix, p.load) else { return Some(None) };
-    let links = core::array::from_fn(|k| {
-        let y = (0..N).fold(zero, |acc, q| acc + r.ay[k][q] * tips[q]);
-        LinkField {
-            z: p.z[k],
-            a: r.basis[k].0 * y,
-            b: r.basis[k].1 * y,
-            load: (0..N).fold(zero, |acc, q| acc + p.g[k][q] * tips[q]),
-        }
-    });
-    Some(Some(Fields { links, tips }))
+    Reduced { matrix, conditioning, block_determinant }
 }
 
 /// The solved fields `U_k(s) = a_k C(s) + b_k S(s) + G_k D(s)` and the tip values `T_k`.
@@ -239,27 +213,43 @@ impl<const N: usize> Fields<N> {
     }
 }
 
-/// The forced response at `w`: the system reduced to the tip values, or the whole system where a
-/// link's own block is singular.
+/// The forced response at `w` by the whole `3N x 3N` system.
 pub(super) fn forced<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     w: Real,
-    reduce: bool,
 ) -> Result<(Fields<N>, Coefficients<N>), Error> {
     pose.check()?;
     let w = check_frequency(w)?;
     let co = Ch::coefficients(pose);
     check_stable::<N, D, Ch>(pose, &co)?;
-    let p = parts::<N, Ch>(&co, Complex::new(w, 0.0), true);
-    for z in &p.z {
+    let sys = assemble::<N, D, Ch>(&co, Complex::new(w, 0.0), true);
+    for z in &sys.z {
         finite(z.re, OVERFLOW)?;
     }
-    if let Some(fields) = if reduce { solve_reduced::<N, Ch>(&p) } else { None } {
-        return Ok((fields.ok_or(Error::AtResonance { w: crate::Real::to_f64(w) })?, co));
-    }
-    let sys = assemble::<N, D, Ch>(&co, Complex::new(w, 0.0), true);
     let x = solve(sys.m, sys.rhs).ok_or(Error::AtResonance { w: crate::Real::to_f64(w) })?;
     Ok((Fields::from_solution(&sys, &x), co))
+}
+
+/// The forced response at `w` of a serial chain by the transfer solve through its joints, in
+/// `O(N)` (the derived coefficients are computed only where the stability test needs them);
+/// `Ok(None)` where the caller solves the whole system instead (next to a link's clamped
+/// frequency, where the sweep would lose digits, or a wave number beyond the range of `Real`,
+/// which the whole system reports).
+fn transferred<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    w: Real,
+) -> Result<Option<(Fields<N>, Serial<N, Real>)>, Error> {
+    pose.check()?;
+    let w = check_frequency(w)?;
+    if !clear_of_divergence::<N, Ch>(pose) {
+        check_stable::<N, D, Ch>(pose, &Ch::coefficients(pose))?;
+    }
+    let serial = Ch::serial(pose);
+    match transfer_response::<N, Ch>(&serial, w) {
+        Some(Some(fields)) => Ok(Some((fields, serial))),
+        Some(None) => Err(Error::AtResonance { w: crate::Real::to_f64(w) }),
+        None => Ok(None),
+    }
 }
 
 /// Tip displacement of the chain along `e_N`, base motion included, per unit harmonic axial tip
@@ -278,14 +268,19 @@ pub fn receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
     chain_receptance::<N, D, Ch>(pose, w)
 }
 
-/// [`receptance`] of two links and more.
+/// [`receptance`] of two links and more: the transfer solve of a serial chain, the whole system
+/// next to a link's clamped frequency (or where the coefficients are not the serial products).
 #[inline(never)]
 fn chain_receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     w: Real,
 ) -> Result<Complex<Real>, Error> {
-    let (f, co) = forced::<N, D, Ch>(pose, w, true)?;
-    Ok(tip_displacement(&f, &co))
+    if Ch::SERIAL
+        && let Some((f, serial)) = transferred::<N, D, Ch>(pose, w)?
+    {
+        return Ok(carried_along(&serial, &f.tips, N));
+    }
+    receptance_whole_system::<N, D, Ch>(pose, w)
 }
 
 /// The chain's tip displacement along `e_N`: `sum_m tip_projection[m] T_m`.
@@ -293,13 +288,13 @@ fn tip_displacement<const N: usize>(f: &Fields<N>, co: &Coefficients<N>) -> Comp
     (0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.tip_projection[m])
 }
 
-/// [`receptance`] from the whole `3N x 3N` system, without the reduction to the tip values: the
-/// reference that the tests and benchmarks hold the reduced solve against.
+/// [`receptance`] from the whole `3N x 3N` system, without the transfer solve: the reference
+/// that the tests and benchmarks hold it against.
 pub fn receptance_whole_system<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     w: Real,
 ) -> Result<Complex<Real>, Error> {
-    let (f, co) = forced::<N, D, Ch>(pose, w, false)?;
+    let (f, co) = forced::<N, D, Ch>(pose, w)?;
     Ok(tip_displacement(&f, &co))
 }
 
@@ -314,7 +309,12 @@ pub fn point_receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
     if N == 1 {
         return rod::point_receptance::<N, Ch::FirstLink>(pose, w, s);
     }
-    let (f, co) = forced::<N, D, Ch>(pose, w, true)?;
+    if Ch::SERIAL
+        && let Some((f, serial)) = transferred::<N, D, Ch>(pose, w)?
+    {
+        return Ok(f.links[link].value(Ch::LENGTH[link], s) + carried_along(&serial, &f.tips, link));
+    }
+    let (f, co) = forced::<N, D, Ch>(pose, w)?;
     let base = (0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.point_projection[link][m]);
     Ok(f.links[link].value(Ch::LENGTH[link], s) + base)
 }

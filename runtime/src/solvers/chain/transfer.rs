@@ -1,0 +1,255 @@
+//! The forced response of a serial chain in `O(N)`: a transfer solve through the joints.
+//!
+//! Every coupling of the chain passes through its joints as a vector in the plane: the base of
+//! link `k` accelerates with `P_k = sum_{m<k} a_m T_m` (the inner tips carried along), and the
+//! joint at the tip of link `j` carries the outer links' inertia `Phi_j` (both per unit
+//! frequency-domain amplitude, [`crate::traits::Serial`]). Link `k`'s field, given its tip value
+//! `T_k` and its uniform load `G_k = g_k . P_k` (`g_k = e_k / c_k^2`, over the complex modulus),
+//! is `U_k = (T_k - G_k D(l)) (alpha C + beta S) + G_k D` with its base condition in
+//! `(alpha, beta)`, so that
+//!
+//! ```text
+//! U_k'(l) = p_k T_k + q_k G_k        int U_k = r_k T_k + t_k G_k
+//! ```
+//!
+//! One sweep from the tip inward writes the outer chain's inertia as an impedance on the base's
+//! acceleration, `Phi_{k-1} = Z_k P_k + phi_k` (a complex `2 x 2` matrix and vector; `Z_N = 0`):
+//! the force balance at tip `k`, `E*_k A_k U_k'(l) + e_k . Phi_k = (e_k . e_N) F` with
+//! `Phi_k = Z_{k+1} (P_k + a_k T_k) + phi_{k+1}`, gives `T_k = h_k . P_k + tau_k`, and
+//!
+//! ```text
+//! Phi_{k-1} = Phi_k + rho_k A_k (a_k int U_k + l_k P_k)
+//! ```
+//!
+//! is linear in `P_k` again. The base of the chain does not accelerate (`P_1 = 0`), and one sweep
+//! outward gives every `T_k`, `P_k` and field. The cost is a fixed number of operations per link.
+//! The whole system's determinant is `prod_k (-det block_k) d_k / (E_k A_k)` with the pivots
+//! `d_k` of the inward sweep, the reduced system's eliminated from the tip.
+
+use super::*;
+use crate::traits::Serial;
+
+type C = Complex<Real>;
+type Vector = [C; 2];
+type Matrix = [[C; 2]; 2];
+
+fn dot(a: &Vector, b: &Vector) -> C {
+    a[0] * b[0] + a[1] * b[1]
+}
+
+fn real(a: &[Real; 2]) -> Vector {
+    [Complex::new(a[0], 0.0), Complex::new(a[1], 0.0)]
+}
+
+/// `m v`.
+fn apply(m: &Matrix, v: &Vector) -> Vector {
+    [m[0][0] * v[0] + m[0][1] * v[1], m[1][0] * v[0] + m[1][1] * v[1]]
+}
+
+/// `m^T v`.
+fn apply_transposed(m: &Matrix, v: &Vector) -> Vector {
+    [m[0][0] * v[0] + m[1][0] * v[1], m[0][1] * v[0] + m[1][1] * v[1]]
+}
+
+/// One link's part of the transfer solve at one `w`.
+#[derive(Clone, Copy)]
+struct Link {
+    z: C,
+    /// `(alpha, beta)`: the basis coefficients per unit `Y = T - G D(l)`.
+    basis: (C, C),
+    d_tip: C,
+    /// `g_k`: `G_k = g_k . P_k`.
+    load: Vector,
+    motion: Vector,
+    /// `T_k = h_k . P_k + tau_k`.
+    h: Vector,
+    tau: C,
+    /// How much of its terms the pivot lost to cancellation.
+    cancelled: Real,
+}
+
+/// The links' constants the sweep takes, folded at compile time (divisions cost most on a
+/// microcontroller's software `f64`): `1 / l`, `1 / c^2`, `rho A` and the base condition
+/// `(b0, b1 / l)` on `(U(0), U'(0))`.
+struct Constants<const N: usize> {
+    inverse_length: [Real; N],
+    slowness: [Real; N],
+    mass_density: [Real; N],
+    base: [(Real, Real); N],
+}
+
+const fn constants<const N: usize, Ch: Coupled<N>>() -> Constants<N> {
+    let mut c = Constants { inverse_length: [0.0; N], slowness: [0.0; N], mass_density: [0.0; N], base: [(0.0, 0.0); N] };
+    let mut k = 0;
+    while k < N {
+        let speed = Ch::WAVE_SPEED[k];
+        c.inverse_length[k] = 1.0 / Ch::LENGTH[k];
+        c.slowness[k] = 1.0 / (speed * speed);
+        c.mass_density[k] = Ch::AXIAL_STIFFNESS[k] / (speed * speed);
+        c.base[k] = (Ch::BASE[k][0], Ch::BASE[k][1] / Ch::LENGTH[k]);
+        k += 1;
+    }
+    c
+}
+
+/// One link's own part at its wave number: the basis coefficients `(alpha, beta)` per unit
+/// `Y = T - G D(l)`, `D(l)`, and `U'(l)`, `int U` per unit `T` and `G`.
+struct Own<T> {
+    basis: (T, T),
+    d_tip: T,
+    /// `(p, q)`: `U'(l) = p T + q G`.
+    slope: (T, T),
+    /// `(r, t)`: `int U = r T + t G`.
+    integral: (T, T),
+}
+
+impl Own<Real> {
+    fn complex(self) -> Own<C> {
+        let c = |x: Real| Complex::new(x, 0.0);
+        Own {
+            basis: (c(self.basis.0), c(self.basis.1)),
+            d_tip: c(self.d_tip),
+            slope: (c(self.slope.0), c(self.slope.1)),
+            integral: (c(self.integral.0), c(self.integral.1)),
+        }
+    }
+}
+
+/// [`Own`] for the base condition `b0 U(0) + b1 U'(0) = 0`; `None` where the link's block is
+/// near singular (next to its clamped frequency).
+fn own_part<T: Scalar>(z: T, l: Real, inverse_length: Real, (b0, b1): (Real, Real)) -> Option<Own<T>> {
+    let tip = T::basis(z, l, l);
+    let (cl, sl) = tip;
+    let d_tip = particular(z, l, tip).0;
+    let (int_c, int_s, int_d) = integrals(z, l, tip, d_tip);
+    let det = sl * b0 - cl * b1;
+    let size = (b0.abs() + b1.abs()) * (cl.magnitude() + sl.magnitude());
+    // NaN fails the test too.
+    let conditioning = det.magnitude() / size;
+    if conditioning.is_nan() || conditioning <= REDUCED_CONDITIONING {
+        return None;
+    }
+    let inverse = T::real(1.0) / det;
+    let (alpha, beta) = (inverse * -b1, inverse * b0);
+    let slope = -(z * sl) * l * alpha + cl * inverse_length * beta;
+    let integral = alpha * int_c + beta * int_s;
+    Some(Own {
+        basis: (alpha, beta),
+        d_tip,
+        slope: (slope, sl * l - slope * d_tip),
+        integral: (integral, int_d - integral * d_tip),
+    })
+}
+
+/// The tip values and fields of the forced response at real `w`, damped: `None` where a link's
+/// own block is near singular (next to its clamped frequency), a wave number is not finite, or
+/// the sweep loses more than [`TRANSFER_LOSS`] to cancellation (next to a resonance of an outer
+/// part of the chain on a still base), and the caller solves the whole system; `Some(None)` at a
+/// resonance of the chain.
+pub(super) fn transfer_response<const N: usize, Ch: Coupled<N>>(
+    serial: &Serial<N, Real>,
+    w: Real,
+) -> Option<Option<Fields<N>>> {
+    let iw = Complex::new(0.0, w);
+    let zero = Complex::new(0.0, 0.0);
+    let last = real(serial.axis.get(N.checked_sub(1)?)?);
+    let mut links = [Link {
+        z: zero,
+        basis: (zero, zero),
+        d_tip: zero,
+        load: [zero; 2],
+        motion: [zero; 2],
+        h: [zero; 2],
+        tau: zero,
+        cancelled: 1.0,
+    }; N];
+    // Inward: the outer chain's impedance `Z` and inertia `phi` at the base of link k.
+    let (mut impedance, mut inertia): (Matrix, Vector) = ([[zero; 2]; 2], [zero; 2]);
+    let constants = const { constants::<N, Ch>() };
+    for k in (0..N).rev() {
+        let l = Ch::LENGTH[k];
+        let modulus = Complex::new(1.0, Ch::LOSS_FACTOR[k]);
+        let compliance = if modulus.im == 0.0 { Complex::new(1.0, 0.0) } else { Complex::new(1.0, 0.0) / modulus };
+        let z = eval(&serial.wave_number[k], iw) * compliance;
+        if !z.re.is_finite() {
+            return None;
+        }
+        // Real arithmetic where the link is undamped at a real frequency.
+        let (inverse_length, base) = (constants.inverse_length[k], constants.base[k]);
+        let own = if z.im == 0.0 {
+            own_part(z.re, l, inverse_length, base).map(Own::complex)
+        } else {
+            own_part(z, l, inverse_length, base)
+        };
+        let Own { basis: (alpha, beta), d_tip, slope: (p, q), integral: (r, t) } = own?;
+        let axis = real(&serial.axis[k]);
+        let slowness = constants.slowness[k];
+        let load = [compliance * (axis[0] * slowness), compliance * (axis[1] * slowness)];
+        let motion = [eval(&serial.motion[k][0], iw), eval(&serial.motion[k][1], iw)];
+        let (ea, rho_a) = (Ch::AXIAL_STIFFNESS[k], constants.mass_density[k]);
+        // The force balance at tip k: d T_k = (e_k . e_N) - e_k . phi - (E* A q g + Z^T e_k) . P_k.
+        // (The last link carries no outer chain: Z = 0, phi = 0.)
+        let outer = k + 1 < N;
+        let carried = if outer { apply(&impedance, &motion) } else { [zero; 2] };
+        let stiffness_part = modulus * ea * p;
+        let carried_part = if outer { dot(&axis, &carried) } else { zero };
+        let pivot = stiffness_part + carried_part;
+        // A pivot lost to cancellation, as the elimination of a whole system judges it: at (or
+        // numerically indistinguishable from) a resonance.
+        let pivot_size = Scalar::magnitude(pivot);
+        let terms = Scalar::magnitude(stiffness_part) + Scalar::magnitude(carried_part);
+        if pivot_size.is_nan() || pivot_size == 0.0 || pivot_size <= SINGULAR_PIVOT * terms {
+            return Some(None);
+        }
+        let per = Complex::new(1.0, 0.0) / pivot;
+        let load_at_tip = if outer { dot(&axis, &last) - dot(&axis, &inertia) } else { Complex::new(1.0, 0.0) };
+        let tau = load_at_tip * per;
+        // The first link's base is still (P_1 = 0): nothing more to carry inward.
+        let mut h = [zero; 2];
+        if k > 0 {
+            let through = if outer { apply_transposed(&impedance, &axis) } else { [zero; 2] };
+            let own = modulus * ea * q;
+            h = [-(own * load[0] + through[0]) * per, -(own * load[1] + through[1]) * per];
+            // Phi_{k-1} = (Z + rho A l I + rho A t a g^T) P + (Z a + rho A r a) T + phi, T = h . P + tau.
+            let u = [carried[0] + motion[0] * (rho_a * r), carried[1] + motion[1] * (rho_a * r)];
+            for i in 0..2 {
+                for j in 0..2 {
+                    let diagonal = if i == j { rho_a * l } else { 0.0 };
+                    impedance[i][j] += motion[i] * load[j] * (rho_a * t) + u[i] * h[j] + diagonal;
+                }
+                inertia[i] += u[i] * tau;
+            }
+        }
+        links[k] = Link { z, basis: (alpha, beta), d_tip, load, motion, h, tau, cancelled: terms / pivot_size };
+    }
+    // Outward: the base of the chain is still, `P_1 = 0`.
+    let mut base = [zero; 2];
+    let mut tips = [zero; N];
+    let mut fields = [LinkField::ZERO; N];
+    for k in 0..N {
+        let link = &links[k];
+        let load = dot(&link.load, &base);
+        let (carried, tau) = (dot(&link.h, &base), link.tau);
+        let tip = carried + tau;
+        // Next to a resonance of the outer chain on a still base, the pivot is small and the tip
+        // value the difference of large terms: the rounding of both, amplified.
+        let loss = link.cancelled * (Scalar::magnitude(carried) + Scalar::magnitude(tau)) / Scalar::magnitude(tip);
+        if loss.is_nan() || loss > TRANSFER_LOSS {
+            return None;
+        }
+        let y = tip - load * link.d_tip;
+        fields[k] = LinkField { z: link.z, a: link.basis.0 * y, b: link.basis.1 * y, load };
+        tips[k] = tip;
+        base = [base[0] + link.motion[0] * tip, base[1] + link.motion[1] * tip];
+    }
+    Some(Some(Fields { links: fields, tips }))
+}
+
+/// The displacement along `e_k` of the base of link `k` (the inner tips carried along),
+/// `e_k . sum_{m<k} e_m T_m`; `k = N` gives the chain's tip along `e_N`, `T_N` included.
+pub(super) fn carried_along<const N: usize>(serial: &Serial<N, Real>, tips: &[C; N], k: usize) -> C {
+    let zero = Complex::new(0.0, 0.0);
+    let Some(axis) = serial.axis.get(k.min(N.saturating_sub(1))) else { return zero };
+    let axis = real(axis);
+    (0..k.min(N)).fold(zero, |acc, m| acc + dot(&axis, &real(&serial.axis[m])) * tips[m])
+}
