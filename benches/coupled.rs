@@ -348,3 +348,39 @@ mod growth_rates_2_links {
         b.bench_local(|| Two::new().__growth_rates_by_scan(black_box(&pose), &mut [0.0; 4]));
     }
 }
+
+/// The stability test of a pose with a relative joint rate above the divergence bound (every
+/// solver runs it first): the count of the static characteristic function's real zeros in the
+/// square rate, against the scan in rate it replaced, below and past the critical speed.
+mod stability_with_a_joint_rate_2_links {
+    use super::*;
+
+    fn pose(base: f64) -> Pose<2> {
+        let critical = Two::new().critical_speed(&[0.2, 1.0]).unwrap_or_default();
+        Pose::new([0.2, 1.0], [base * critical, 0.04 * critical])
+    }
+
+    #[divan::bench]
+    fn counted_below_the_critical_speed(b: divan::Bencher) {
+        let pose = pose(0.95);
+        b.bench_local(|| Two::new().receptance(black_box(&pose), black_box(W)));
+    }
+
+    #[divan::bench]
+    fn scan_below_the_critical_speed(b: divan::Bencher) {
+        let pose = pose(0.95);
+        b.bench_local(|| Two::new().__check_stable_by_scan(black_box(&pose)));
+    }
+
+    #[divan::bench]
+    fn counted_past_the_critical_speed(b: divan::Bencher) {
+        let pose = pose(1.3);
+        b.bench_local(|| Two::new().receptance(black_box(&pose), black_box(W)));
+    }
+
+    #[divan::bench]
+    fn scan_past_the_critical_speed(b: divan::Bencher) {
+        let pose = pose(1.3);
+        b.bench_local(|| Two::new().__check_stable_by_scan(black_box(&pose)));
+    }
+}

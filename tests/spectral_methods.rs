@@ -257,3 +257,70 @@ fn growth_rates_by_the_count_agree_with_the_scan_on_480_random_poses() {
     // The comparison is of rates, not of stable poses.
     assert!(total.unstable > 100, "{total:?}");
 }
+
+/// What the comparison of the stability verdicts saw: poses above the divergence bound, refused
+/// by both, answered by both.
+#[derive(Default, Debug)]
+struct VerdictTally {
+    poses: usize,
+    refused: usize,
+    answered: usize,
+}
+
+macro_rules! check_verdicts {
+    ($chain:ident, $n:literal, $rng:expr, $total:expr) => {{
+        for case in 0..VERDICT_POSES_PER_CHAIN {
+            let angles: [f64; $n] = core::array::from_fn(|_| $rng.range(-3.1, 3.1));
+            let critical = $chain::new().critical_speed(&angles).unwrap();
+            // Relative rates, and accelerations in every other pose; across the critical speed.
+            let mut pose = random_pose($rng, 2 + case % 2, angles, critical);
+            let boost = $rng.range(0.9, 2.2);
+            pose.rates = pose.rates.map(|r| r * boost);
+            let counted = $chain::new().receptance(&pose, 1.0).err();
+            let scanned = $chain::new().__check_stable_by_scan(&pose).err();
+            assert!(
+                matches!(counted, None | Some(Error::PastCriticalSpeed { .. })),
+                "{} at {pose:?}: {counted:?}",
+                stringify!($chain)
+            );
+            assert_eq!(
+                counted.is_some(),
+                scanned.is_some(),
+                "{} at {pose:?}: {counted:?} vs {scanned:?}",
+                stringify!($chain)
+            );
+            $total.poses += 1;
+            if counted.is_some() {
+                $total.refused += 1;
+            } else {
+                $total.answered += 1;
+            }
+        }
+    }};
+}
+
+const VERDICT_POSES_PER_CHAIN: usize = 40;
+
+/// The stability test of a non-conservative pose (relative rates, accelerations) by the count
+/// of the static characteristic function's real zeros in the square rate against the scan in
+/// rate it replaced, at 400 random poses of the chains of two links and more across their
+/// critical speeds: the same verdict at every pose.
+#[test]
+fn stability_by_the_count_agrees_with_the_scan_on_400_random_poses() {
+    let mut rng = rng::Rng(20261215);
+    let rng = &mut rng;
+    let mut total = VerdictTally::default();
+    check_verdicts!(Fixed2, 2, rng, total);
+    check_verdicts!(Free2, 2, rng, total);
+    check_verdicts!(Fixed3, 3, rng, total);
+    check_verdicts!(Free3, 3, rng, total);
+    check_verdicts!(Fixed4, 4, rng, total);
+    check_verdicts!(Free4, 4, rng, total);
+    check_verdicts!(Fixed5, 5, rng, total);
+    check_verdicts!(Free5, 5, rng, total);
+    check_verdicts!(Fixed6, 6, rng, total);
+    check_verdicts!(Free6, 6, rng, total);
+    eprintln!("stability verdicts: {total:?}");
+    assert_eq!(total.poses, 10 * VERDICT_POSES_PER_CHAIN);
+    assert!(total.refused > 50 && total.answered > 50, "{total:?}");
+}

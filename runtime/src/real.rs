@@ -98,6 +98,10 @@ pub trait Real:
         out: &mut [Self],
     ) -> Result<usize, Error>;
     #[doc(hidden)]
+    fn check_stable_by_scan<const N: usize, const D: usize, Ch: DerivedChain<N>>(
+        pose: &Pose<N, Self>,
+    ) -> Result<(), Error>;
+    #[doc(hidden)]
     fn critical_speed<const N: usize, const D: usize, Ch: DerivedChain<N>>(
         angles: &[Self; N],
     ) -> Result<Self, Error>;
@@ -265,6 +269,12 @@ macro_rules! solvers {
         ) -> Result<usize, Error> {
             representable::<N, Self, Ch>()?;
             crate::$m::chain::growth_rates_by_scan::<N, D, Ch>(pose, out)
+        }
+        fn check_stable_by_scan<const N: usize, const D: usize, Ch: DerivedChain<N>>(
+            pose: &Pose<N, Self>,
+        ) -> Result<(), Error> {
+            representable::<N, Self, Ch>()?;
+            crate::$m::chain::check_stable_by_scan::<N, D, Ch>(pose)
         }
         fn critical_speed<const N: usize, const D: usize, Ch: DerivedChain<N>>(
             angles: &[Self; N],

@@ -630,11 +630,12 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             quote! { steady_state::<#n, #unknowns, #chain_ty> },
         ]
         .map(solver);
-    let [whole_system, spectral_method, by_search, growth_by_scan] = [
+    let [whole_system, spectral_method, by_search, growth_by_scan, stable_by_scan] = [
         quote! { receptance_whole_system::<#n, #unknowns, #chain_ty> },
         quote! { spectral_method::<#n, #unknowns, M, #chain_ty> },
         quote! { eigenvalues_by_search::<#n, #unknowns, M, #chain_ty> },
         quote! { growth_rates_by_scan::<#n, #unknowns, #chain_ty> },
+        quote! { check_stable_by_scan::<#n, #unknowns, #chain_ty> },
     ]
     .map(solver);
     Ok(quote! {
@@ -720,6 +721,11 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 #[doc(hidden)]
                 pub fn __growth_rates_by_scan(&self, pose: #pose, out: &mut [T]) -> #r_usize {
                     #growth_by_scan(pose, out)
+                }
+                /// The stability test with the scan in rate for a non-conservative pose (the reference of tests).
+                #[doc(hidden)]
+                pub fn __check_stable_by_scan(&self, pose: #pose) -> ::core::result::Result<(), ::transflex::Error> {
+                    #stable_by_scan(pose)
                 }
                 /// Coupled chain: displacement of the point `at` along its link's axis, base
                 /// motion included, per unit harmonic axial tip force at `w` rad/s, m/N.

@@ -46,10 +46,11 @@ pub(super) fn clear_of_divergence<const N: usize, Ch: Coupled<N>>(pose: &Pose<N>
 /// conservative pose (the chain turning rigidly and steadily) is decided by one count: the
 /// modes at or below [`NEAR_ZERO`] of the spectral scale ([`diverging_count`]), exact by the
 /// inertia theorem. A non-conservative pose has no inertia count (its static stiffness is not
-/// symmetric): its rates are scaled by `t` (accelerations by `t^2`) from the bound up to the
-/// pose, and the determinant at `w = 0`, which vanishes exactly where a static eigenvalue
-/// crosses zero, is sampled every half bound in rate for a sign change (two crossings closer
-/// than that could pass unseen), with a test for a frequency near zero at the pose.
+/// symmetric): with its rates scaled by `t` (accelerations by `t^2`) from the bound up to the
+/// pose, a static eigenvalue crosses zero where the static characteristic function of
+/// `mu = t^2` does, and its real zeros are counted by the argument principle
+/// ([`crossing_by_count`]; the scan in rate of [`crossing_by_scan`] where that count cannot be
+/// made), with a test for a frequency near zero at the pose.
 pub(super) fn check_stable<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     co: &Coefficients<N>,
@@ -66,27 +67,87 @@ pub(super) fn check_stable<const N: usize, const D: usize, Ch: Coupled<N>>(
     if conservative(pose) {
         return if diverging_count::<N, Ch>(co) == 0 { Ok(()) } else { Err(past_critical::<N, D, Ch>(pose)) };
     }
-    let det_at = |t: Real| static_determinant::<N, D, Ch>(&Ch::coefficients(&scaled(pose, t)));
-    let step = 0.5 * bound / size;
-    let mut t = 0.98 * bound / size;
-    let mut previous = det_at(t);
-    // Up to the first crossing only: a pose far past the critical speed costs no more samples
-    // than one just past it.
-    let crossed = loop {
-        t = (t + step).min(1.0);
-        let current = if t >= 1.0 { static_determinant::<N, D, Ch>(co) } else { det_at(t) };
-        if !current.is_finite() || current == 0.0 || current.signum() != previous.signum() {
-            break true;
-        }
-        if t >= 1.0 {
-            break false;
-        }
-        previous = current;
+    let start = 0.98 * bound / size;
+    let crossed = match if Ch::SERIAL { crossing_by_count::<N, Ch>(pose, start) } else { None } {
+        Some(crossed) => crossed,
+        None => crossing_by_scan::<N, D, Ch>(pose, co, start, bound / size),
     };
     if !crossed && !near_zero_frequency::<N, D, Ch>(co) {
         return Ok(());
     }
     Err(past_critical::<N, D, Ch>(pose))
+}
+
+/// [`check_stable`] with the non-conservative poses' scan in rate instead of the count (the
+/// reference the tests hold the count against).
+#[doc(hidden)]
+pub fn check_stable_by_scan<const N: usize, const D: usize, Ch: Coupled<N>>(pose: &Pose<N>) -> Result<(), Error> {
+    pose.check()?;
+    let co = Ch::coefficients(pose);
+    if N == 1 || clear_of_divergence::<N, Ch>(pose) || conservative(pose) {
+        return check_stable::<N, D, Ch>(pose, &co);
+    }
+    let size = largest(absolute(&pose.rates)).max(float::sqrt(largest(absolute(&pose.accelerations))));
+    let bound = divergence_bound::<N, Ch>();
+    if !crossing_by_scan::<N, D, Ch>(pose, &co, 0.98 * bound / size, bound / size)
+        && !near_zero_frequency::<N, D, Ch>(&co)
+    {
+        return Ok(());
+    }
+    Err(past_critical::<N, D, Ch>(pose))
+}
+
+/// Whether a static eigenvalue crosses zero between the fraction `start` of the pose's rates
+/// and the pose (`mu = t^2` from `start^2` to 1), by the argument principle: the static
+/// characteristic function is entire in `mu` ([`static_characteristic`]), its zeros in the
+/// square `[start^2, 1] x [-(1 - start^2), 1 - start^2]` are counted along its edge and isolated
+/// ([`zeros_in`]), and a real one is a crossing (a complex pair is none: the static stiffness of a
+/// non-conservative pose is not symmetric). The function is real on the real axis, so that a
+/// change of sign between the ends decides a crossing at once. `None` where the count cannot be
+/// made.
+fn crossing_by_count<const N: usize, Ch: Coupled<N>>(pose: &Pose<N>, start: Real) -> Option<bool> {
+    let serial = Ch::serial(pose);
+    let from = start * start;
+    let width = 1.0 - from;
+    let nan = Complex::new(Real::NAN, Real::NAN);
+    let f = |mu: Complex<Real>| static_characteristic::<N, Ch>(&serial, mu).unwrap_or(nan);
+    // Real on the real axis: a change of sign between the ends is a crossing, without a count.
+    let (at_start, at_pose) = (f(Complex::new(from, 0.0)).re, f(Complex::new(1.0, 0.0)).re);
+    if at_start.is_finite() && at_pose.is_finite() && at_start.signum() != at_pose.signum() {
+        return Some(true);
+    }
+    let mut zeros = [Complex::new(0.0, 0.0); 8];
+    let found = zeros_in(&f, (from, 1.0), (-width, width), 0.25 * width, &mut zeros).ok()?;
+    let found = zeros.get(..found)?;
+    Some(found.iter().any(|z| z.im.abs() <= RESOLUTION * width))
+}
+
+/// Whether the static determinant changes sign between the fraction `start` of the pose's rates
+/// (accelerations by its square) and the pose, sampled every `step` in that fraction (half the
+/// divergence bound in rate): two crossings closer than that pass unseen.
+fn crossing_by_scan<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    co: &Coefficients<N>,
+    start: Real,
+    step: Real,
+) -> bool {
+    let det_at = |t: Real| static_determinant::<N, D, Ch>(&Ch::coefficients(&scaled(pose, t)));
+    let step = 0.5 * step;
+    let mut t = start;
+    let mut previous = det_at(t);
+    // Up to the first crossing only: a pose far past the critical speed costs no more samples
+    // than one just past it.
+    loop {
+        t = (t + step).min(1.0);
+        let current = if t >= 1.0 { static_determinant::<N, D, Ch>(co) } else { det_at(t) };
+        if !current.is_finite() || current == 0.0 || current.signum() != previous.signum() {
+            return true;
+        }
+        if t >= 1.0 {
+            return false;
+        }
+        previous = current;
+    }
 }
 
 /// The refusal of a pose past the critical speed: the largest absolute link rate and the

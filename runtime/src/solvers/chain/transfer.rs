@@ -101,6 +101,8 @@ struct Own<T> {
     slope: (T, T),
     /// `(r, t)`: `int U = r T + t G`.
     integral: (T, T),
+    /// The determinant of the link's block, `S(l) b0 - C(l) b1`.
+    block: T,
 }
 
 impl Own<Real> {
@@ -111,6 +113,7 @@ impl Own<Real> {
             d_tip: c(self.d_tip),
             slope: (c(self.slope.0), c(self.slope.1)),
             integral: (c(self.integral.0), c(self.integral.1)),
+            block: c(self.block),
         }
     }
 }
@@ -138,21 +141,38 @@ fn own_part<T: Scalar>(z: T, l: Real, inverse_length: Real, (b0, b1): (Real, Rea
         d_tip,
         slope: (slope, sl * l - slope * d_tip),
         integral: (integral, int_d - integral * d_tip),
+        block: det,
     })
 }
 
-/// The tip values and fields of the forced response at real `w`, damped: `None` where a link's
-/// own block is near singular (next to its clamped frequency), a wave number is not finite, or
-/// the sweep loses more than [`TRANSFER_LOSS`] to cancellation (next to a resonance of an outer
-/// part of the chain on a still base), and the caller solves the whole system; `Some(None)` at a
-/// resonance of the chain.
-pub(super) fn transfer_response<const N: usize, Ch: Coupled<N>>(
+/// One link's state at the frequency (or static scaling) the sweep runs at: its wave number,
+/// its points' acceleration per unit displacement, its complex modulus and `1 / modulus`.
+struct LinkAt {
+    z: C,
+    motion: Vector,
+    modulus: C,
+    compliance: C,
+}
+
+/// Why a sweep stopped.
+enum Stop {
+    /// A link's own block near singular or a wave number not finite: the whole system decides.
+    Whole,
+    /// A pivot lost to cancellation: a resonance.
+    Resonance,
+}
+
+/// The inward sweep: each link's part of the solve and the characteristic function
+/// `prod_k (-det block_k) d_k / (E_k A_k)`, the whole system's determinant. `resonance` stops at
+/// a pivot lost to cancellation (a forced response there is unbounded); the characteristic
+/// function goes on through it.
+fn sweep<const N: usize, Ch: Coupled<N>>(
     serial: &Serial<N, Real>,
-    w: Real,
-) -> Option<Option<Fields<N>>> {
-    let iw = Complex::new(0.0, w);
+    at: impl Fn(usize) -> LinkAt,
+    resonance: bool,
+) -> Result<([Link; N], C), Stop> {
     let zero = Complex::new(0.0, 0.0);
-    let last = real(serial.axis.get(N.checked_sub(1)?)?);
+    let last = real(serial.axis.get(N.wrapping_sub(1)).ok_or(Stop::Whole)?);
     let mut links = [Link {
         z: zero,
         basis: (zero, zero),
@@ -163,16 +183,15 @@ pub(super) fn transfer_response<const N: usize, Ch: Coupled<N>>(
         tau: zero,
         cancelled: 1.0,
     }; N];
+    let mut determinant = Complex::new(1.0, 0.0);
     // Inward: the outer chain's impedance `Z` and inertia `phi` at the base of link k.
     let (mut impedance, mut inertia): (Matrix, Vector) = ([[zero; 2]; 2], [zero; 2]);
     let constants = const { constants::<N, Ch>() };
     for k in (0..N).rev() {
         let l = Ch::LENGTH[k];
-        let modulus = Complex::new(1.0, Ch::LOSS_FACTOR[k]);
-        let compliance = if modulus.im == 0.0 { Complex::new(1.0, 0.0) } else { Complex::new(1.0, 0.0) / modulus };
-        let z = eval(&serial.wave_number[k], iw) * compliance;
+        let LinkAt { z, motion, modulus, compliance } = at(k);
         if !z.re.is_finite() {
-            return None;
+            return Err(Stop::Whole);
         }
         // Real arithmetic where the link is undamped at a real frequency.
         let (inverse_length, base) = (constants.inverse_length[k], constants.base[k]);
@@ -181,11 +200,10 @@ pub(super) fn transfer_response<const N: usize, Ch: Coupled<N>>(
         } else {
             own_part(z, l, inverse_length, base)
         };
-        let Own { basis: (alpha, beta), d_tip, slope: (p, q), integral: (r, t) } = own?;
+        let Own { basis: (alpha, beta), d_tip, slope: (p, q), integral: (r, t), block } = own.ok_or(Stop::Whole)?;
         let axis = real(&serial.axis[k]);
         let slowness = constants.slowness[k];
         let load = [compliance * (axis[0] * slowness), compliance * (axis[1] * slowness)];
-        let motion = [eval(&serial.motion[k][0], iw), eval(&serial.motion[k][1], iw)];
         let (ea, rho_a) = (Ch::AXIAL_STIFFNESS[k], constants.mass_density[k]);
         // The force balance at tip k: d T_k = (e_k . e_N) - e_k . phi - (E* A q g + Z^T e_k) . P_k.
         // (The last link carries no outer chain: Z = 0, phi = 0.)
@@ -194,12 +212,13 @@ pub(super) fn transfer_response<const N: usize, Ch: Coupled<N>>(
         let stiffness_part = modulus * ea * p;
         let carried_part = if outer { dot(&axis, &carried) } else { zero };
         let pivot = stiffness_part + carried_part;
+        determinant = determinant * -block * pivot * (1.0 / ea);
         // A pivot lost to cancellation, as the elimination of a whole system judges it: at (or
         // numerically indistinguishable from) a resonance.
         let pivot_size = Scalar::magnitude(pivot);
         let terms = Scalar::magnitude(stiffness_part) + Scalar::magnitude(carried_part);
-        if pivot_size.is_nan() || pivot_size == 0.0 || pivot_size <= SINGULAR_PIVOT * terms {
-            return Some(None);
+        if resonance && (pivot_size.is_nan() || pivot_size == 0.0 || pivot_size <= SINGULAR_PIVOT * terms) {
+            return Err(Stop::Resonance);
         }
         let per = Complex::new(1.0, 0.0) / pivot;
         let load_at_tip = if outer { dot(&axis, &last) - dot(&axis, &inertia) } else { Complex::new(1.0, 0.0) };
@@ -222,7 +241,36 @@ pub(super) fn transfer_response<const N: usize, Ch: Coupled<N>>(
         }
         links[k] = Link { z, basis: (alpha, beta), d_tip, load, motion, h, tau, cancelled: terms / pivot_size };
     }
+    Ok((links, determinant))
+}
+
+/// The tip values and fields of the forced response at real `w`, damped: `None` where a link's
+/// own block is near singular (next to its clamped frequency), a wave number is not finite, or
+/// the sweep loses more than [`TRANSFER_LOSS`] to cancellation (next to a resonance of an outer
+/// part of the chain on a still base), and the caller solves the whole system; `Some(None)` at a
+/// resonance of the chain.
+pub(super) fn transfer_response<const N: usize, Ch: Coupled<N>>(
+    serial: &Serial<N, Real>,
+    w: Real,
+) -> Option<Option<Fields<N>>> {
+    let iw = Complex::new(0.0, w);
+    let at = |k: usize| {
+        let modulus = Complex::new(1.0, Ch::LOSS_FACTOR[k]);
+        let compliance = if modulus.im == 0.0 { Complex::new(1.0, 0.0) } else { Complex::new(1.0, 0.0) / modulus };
+        LinkAt {
+            z: eval(&serial.wave_number[k], iw) * compliance,
+            motion: [eval(&serial.motion[k][0], iw), eval(&serial.motion[k][1], iw)],
+            modulus,
+            compliance,
+        }
+    };
+    let links = match sweep::<N, Ch>(serial, at, true) {
+        Ok((links, _)) => links,
+        Err(Stop::Whole) => return None,
+        Err(Stop::Resonance) => return Some(None),
+    };
     // Outward: the base of the chain is still, `P_1 = 0`.
+    let zero = Complex::new(0.0, 0.0);
     let mut base = [zero; 2];
     let mut tips = [zero; N];
     let mut fields = [LinkField::ZERO; N];
@@ -243,6 +291,21 @@ pub(super) fn transfer_response<const N: usize, Ch: Coupled<N>>(
         base = [base[0] + link.motion[0] * tip, base[1] + link.motion[1] * tip];
     }
     Some(Some(Fields { links: fields, tips }))
+}
+
+/// The static characteristic function of the pose with every rate scaled by `sqrt(mu)` (and
+/// every acceleration by `mu`), at complex `mu`: at `w = 0` the wave numbers and the
+/// accelerations per unit displacement are `mu` times the pose's, so that it is entire in `mu`
+/// and its real zeros are where a static eigenvalue crosses zero on the way from rest to the
+/// pose. `None` where a link's block is near singular (a pole of the reduction).
+pub(super) fn static_characteristic<const N: usize, Ch: Coupled<N>>(serial: &Serial<N, Real>, mu: C) -> Option<C> {
+    let at = |k: usize| LinkAt {
+        z: mu * serial.wave_number[k][0],
+        motion: [mu * serial.motion[k][0][0], mu * serial.motion[k][1][0]],
+        modulus: Complex::new(1.0, 0.0),
+        compliance: Complex::new(1.0, 0.0),
+    };
+    sweep::<N, Ch>(serial, at, false).ok().map(|(_, determinant)| determinant)
 }
 
 /// The displacement along `e_k` of the base of link `k` (the inner tips carried along),
