@@ -12,7 +12,7 @@ use super::basis::{SERIES_LIMIT, Scalar, cubic, end_values, float, particular};
 use super::linalg::{SINGULAR_PIVOT, det2, solve};
 use super::modes::normalise;
 use super::precision::SCREEN_MARGIN;
-use super::spectrum::{FULL_PRECISION, first_past, nth_eigenvalue};
+use super::spectrum::{Accuracy, FULL_PRECISION, first_past, nth_eigenvalue};
 use super::types::{LinkField, LinkSteadyState, Modes, Pose, Rod};
 use crate::MAX_MODES;
 use crate::error::{OVERFLOW, check_frequency, finite};
@@ -245,7 +245,7 @@ fn eigenvalue<const N: usize, R: Rod<N>>(pose: &Pose<N>, n: usize, lo: Real) -> 
         let k = (n as Real + turns) * PI / R::LENGTH;
         return Ok((k * k - z0) / slope);
     }
-    nth_eigenvalue(
+    let (lam, _) = nth_eigenvalue(
         |lam| count_below::<N, R>(pose, lam),
         |lam| {
             let z = R::wave_number_sq(pose, lam);
@@ -254,8 +254,9 @@ fn eigenvalue<const N: usize, R: Rod<N>>(pose: &Pose<N>, n: usize, lo: Real) -> 
         n,
         lo,
         scale,
-        FULL_PRECISION,
-    )
+        Accuracy::Bracket(FULL_PRECISION),
+    )?;
+    Ok(lam)
 }
 
 /// `(pi c / l)^2`: the scale of the spectrum.

@@ -25,46 +25,62 @@ pub const FULL_PRECISION: Real = 4.0 * Real::EPSILON;
 /// Iteration budget of every search loop.
 const MAX_STEPS: usize = 400;
 
+/// How far [`nth_eigenvalue`] refines an eigenvalue.
+#[derive(Clone, Copy, Debug)]
+pub enum Accuracy {
+    /// Until a bracket this narrow (relative) holds it ([`FULL_PRECISION`]: to the last bit).
+    Bracket(Real),
+    /// Until an iterate moves by less than this (relative): an estimate, for a start that a
+    /// later step refines and checks.
+    Estimate(Real),
+}
+
 /// The `n`-th eigenvalue (0-based, ascending, counted from the most negative), given the counting
 /// function `count(lambda) = #{eigenvalues < lambda}` and the characteristic function whose
 /// simple zeros are the eigenvalues. `lo` is a value with `count(lo) <= n` (a hint: it is lowered
 /// until that holds), `scale` a positive magnitude to start the upper search from; the result is
-/// refined to `tolerance` relative (the last bit at [`FULL_PRECISION`]).
+/// refined as `accuracy` says. Returns the eigenvalue and, where a bracket isolated it, that
+/// bracket's upper end (`count` there is `n + 1`: where the next search may start, clear of
+/// this eigenvalue).
 pub fn nth_eigenvalue(
     count: impl Fn(Real) -> usize,
     characteristic: impl Fn(Real) -> Real,
     n: usize,
     mut lo: Real,
     scale: Real,
-    tolerance: Real,
-) -> Result<Real, Error> {
+    accuracy: Accuracy,
+) -> Result<(Real, Option<Real>), Error> {
     let mut step = scale.abs().max(Real::MIN_POSITIVE);
     let mut steps = 0;
-    while count(lo) > n {
+    // Every count is taken once: each costs a factorisation.
+    let mut c_lo = count(lo);
+    while c_lo > n {
         lo -= step;
         step *= 2.0;
         steps += 1;
         if steps > MAX_STEPS || !lo.is_finite() {
             return Err(Error::NoConvergence);
         }
+        c_lo = count(lo);
     }
     let mut step = scale.abs().max(Real::MIN_POSITIVE);
     let mut hi = lo + step;
-    while count(hi) <= n {
-        lo = hi;
+    let mut c_hi = count(hi);
+    while c_hi <= n {
+        (lo, c_lo) = (hi, c_hi);
         step *= 2.0;
         hi += step;
         steps += 1;
         if steps > MAX_STEPS || !hi.is_finite() {
             return Err(Error::NoConvergence);
         }
+        c_hi = count(hi);
     }
     // Now count(lo) <= n < count(hi). Shrink until the bracket holds eigenvalue n alone.
-    let (mut c_lo, mut c_hi) = (count(lo), count(hi));
     while c_lo != n || c_hi != n + 1 {
         let mid = 0.5 * (lo + hi);
         if mid <= lo || mid >= hi {
-            return Ok(mid); // coincident eigenvalues, resolved to the last bit
+            return Ok((mid, None)); // coincident eigenvalues, resolved to the last bit
         }
         let c = count(mid);
         if c > n {
@@ -79,22 +95,28 @@ pub fn nth_eigenvalue(
             return Err(Error::NoConvergence);
         }
     }
-    Ok(refine(&count, &characteristic, n, lo, hi, tolerance))
+    Ok((refine(&count, &characteristic, n, lo, hi, accuracy), Some(hi)))
 }
 
 /// Regula falsi with the Anderson-Bjoerck correction on the characteristic function inside an
 /// isolating bracket, with a bisection on the count wherever the determinant gives no sign
-/// change; done when the bracket is within `tolerance` of the eigenvalue.
+/// change; done when the bracket is within the tolerance of the eigenvalue, or for an estimate
+/// when an iterate moved by less than it.
 fn refine(
     count: &impl Fn(Real) -> usize,
     characteristic: &impl Fn(Real) -> Real,
     n: usize,
     mut a: Real,
     mut b: Real,
-    tolerance: Real,
+    accuracy: Accuracy,
 ) -> Real {
+    let (tolerance, estimate) = match accuracy {
+        Accuracy::Bracket(t) => (t, false),
+        Accuracy::Estimate(t) => (t, true),
+    };
     let (mut fa, mut fb) = (characteristic(a), characteristic(b));
     let mut side = 0i8;
+    let mut previous = Real::NAN;
     for _ in 0..MAX_STEPS {
         if b - a <= tolerance * a.abs().max(b.abs()) {
             break;
@@ -110,6 +132,10 @@ fn refine(
         } else {
             0.5 * (a + b)
         };
+        if estimate && (x - previous).abs() <= tolerance * x.abs() {
+            return x;
+        }
+        previous = x;
         let fx = characteristic(x);
         if fx == 0.0 {
             return x;
@@ -284,31 +310,74 @@ fn winding(
     ];
     let mut total = 0.0;
     for e in 0..4 {
-        let (p, q) = (corners[e], corners[(e + 1) % 4]);
-        let length = Scalar::magnitude(q - p);
-        let (mut t, mut a) = (0.0, p);
-        let mut fa = f(a);
-        while t < length {
-            // The step allowed at both ends of the next segment, and at least `least` per edge.
-            let h0 = step(a).min(length / least as Real);
-            let h = h0.min(step(p + (q - p) * ((t + h0) / length).min(1.0)));
-            t = (t + h).min(length);
-            let b = if t >= length { q } else { p + (q - p) * (t / length) };
-            let fb = f(b);
-            if !(fb.re.is_finite() && fb.im.is_finite()) || Scalar::magnitude(fb) == 0.0 {
-                return None;
-            }
-            total += phase_change(f, a, b, fa, fb, 40)?;
-            a = b;
-            fa = fb;
-        }
+        total += edge_phase(f, corners[e], corners[(e + 1) % 4], step, least)?;
     }
-    let winding = total / (2.0 * PI);
-    let rounded = float::floor(winding + 0.5);
-    if (winding - rounded).abs() > 0.1 || rounded < 0.0 {
+    whole_turns(total / (2.0 * PI))
+}
+
+/// The change of `arg f` along the segment from `p` to `q`, sampled at least every `step(w)` and
+/// `least` times, refined adaptively ([`phase_change`]); `None` where a zero is on it or too near.
+fn edge_phase(
+    f: &impl Fn(Complex<Real>) -> Complex<Real>,
+    p: Complex<Real>,
+    q: Complex<Real>,
+    step: &impl Fn(Complex<Real>) -> Real,
+    least: u32,
+) -> Option<Real> {
+    let length = Scalar::magnitude(q - p);
+    let (mut t, mut a) = (0.0, p);
+    let mut fa = f(a);
+    let mut total = 0.0;
+    while t < length {
+        // The step allowed at both ends of the next segment, and at least `least` per edge.
+        let h0 = step(a).min(length / least as Real);
+        let h = h0.min(step(p + (q - p) * ((t + h0) / length).min(1.0)));
+        t = (t + h).min(length);
+        let b = if t >= length { q } else { p + (q - p) * (t / length) };
+        let fb = f(b);
+        if !(fb.re.is_finite() && fb.im.is_finite()) || Scalar::magnitude(fb) == 0.0 {
+            return None;
+        }
+        total += phase_change(f, a, b, fa, fb, 40)?;
+        a = b;
+        fa = fb;
+    }
+    Some(total)
+}
+
+/// `turns` as a whole number of turns, `None` where it is not one (a zero too near an edge).
+fn whole_turns(turns: Real) -> Option<usize> {
+    let rounded = float::floor(turns + 0.5);
+    if (turns - rounded).abs() > 0.1 || rounded < 0.0 {
         return None;
     }
     Some(rounded as usize)
+}
+
+/// The winding number of `f` around the rectangle `[-right, right] x [-height, height]`, for an
+/// `f` with the mirror symmetry `f(-conj w) = conj f(w)` about the imaginary axis, from its right
+/// half alone: the left half's phase change equals the right half's, so that the whole turns by
+/// twice the change of `arg f` from `-i height` along the bottom, right and top edges to
+/// `i height`. It counts `2 n + m`, with `n` the zeros of positive real part inside and `m`
+/// those on the imaginary axis. Sampled as [`zeros_inside`] samples; `None` where an edge passes
+/// through or too near a zero.
+pub fn mirrored_zeros_inside(
+    f: &impl Fn(Complex<Real>) -> Complex<Real>,
+    right: Real,
+    height: Real,
+    step: &impl Fn(Complex<Real>) -> Real,
+) -> Option<usize> {
+    let corners = [
+        Complex::new(0.0, -height),
+        Complex::new(right, -height),
+        Complex::new(right, height),
+        Complex::new(0.0, height),
+    ];
+    let mut total = 0.0;
+    for e in 0..3 {
+        total += edge_phase(f, corners[e], corners[e + 1], step, 4)?;
+    }
+    whole_turns(total / PI)
 }
 
 /// The number of zeros of the analytic `f` in `re x im`, the edges sampled at least every
@@ -479,7 +548,8 @@ mod tests {
         let characteristic = |lam: Real| float::cos(float::sqrt((lam + shift).max(0.0)));
         for n in 0..20 {
             let exact = ((2 * n + 1) as Real * PI / 2.0).powi(2) - shift;
-            let got = nth_eigenvalue(count, characteristic, n, -10.0, 1.0, FULL_PRECISION).unwrap();
+            let (got, _) =
+                nth_eigenvalue(count, characteristic, n, -10.0, 1.0, Accuracy::Bracket(FULL_PRECISION)).unwrap();
             assert!((got - exact).abs() <= 1e-13 * exact.abs().max(1.0), "n = {n}: {got} vs {exact}");
         }
     }
@@ -499,6 +569,26 @@ mod tests {
         assert_eq!(zeros_inside(&divided(&[1.0, 3.0]), (0.5, 3.5), (-1.0, 1.0), &step), Some(1));
         // A zero divided out that is not one: a pole inside, seen as a winding of -1 (refused).
         assert_eq!(zeros_inside(&divided(&[1.0, 2.0, 3.0, 2.5]), (0.5, 3.5), (-1.0, 1.0), &step), None);
+    }
+
+    #[test]
+    fn the_mirrored_count_takes_twice_the_right_half_and_the_axis_once() {
+        // A real polynomial in i w: zeros at +-1, +-2 and on the imaginary axis at w = 0.5 i.
+        let f = |w: Complex<Real>| {
+            let iw = Complex::new(-w.im, w.re);
+            (w * w - 1.0) * (w * w - 4.0) * (iw + Complex::new(0.5, 0.0))
+        };
+        let step = |_: Complex<Real>| 0.1;
+        assert_eq!(mirrored_zeros_inside(&f, 3.0, 1.0, &step), Some(5));
+        assert_eq!(mirrored_zeros_inside(&f, 1.5, 1.0, &step), Some(3));
+        // The axis zero left out of a shorter rectangle.
+        assert_eq!(mirrored_zeros_inside(&f, 1.5, 0.4, &step), Some(2));
+        // Every zero divided out with its mirror image: none left.
+        let divided = |w: Complex<Real>| {
+            let iw = Complex::new(-w.im, w.re);
+            f(w) / ((w * w - 1.0) * (w * w - 4.0) * (iw + Complex::new(0.5, 0.0)))
+        };
+        assert_eq!(mirrored_zeros_inside(&divided, 3.0, 1.0, &step), Some(0));
     }
 
     #[test]

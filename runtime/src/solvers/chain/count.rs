@@ -129,12 +129,12 @@ pub(super) fn characteristic<const N: usize, const D: usize, Ch: Coupled<N>>(
 }
 
 /// The lowest `out.len()` natural frequencies of a conservative pose, ascending, into `out`: each
-/// isolated by bisection on the count and refined to `tolerance` (relative) by regula falsi on
-/// the characteristic function (real on the real axis), none missed and none spurious.
+/// isolated by bisection on the count and refined as `accuracy` says by regula falsi on the
+/// characteristic function (real on the real axis), none missed and none spurious.
 pub(super) fn counted_frequencies<const N: usize, const D: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
     out: &mut [Real],
-    tolerance: Real,
+    accuracy: Accuracy,
 ) -> Result<(), Error> {
     let scale = spectral_scale::<N, Ch>(co);
     let floor = NEAR_ZERO * scale;
@@ -144,9 +144,16 @@ pub(super) fn counted_frequencies<const N: usize, const D: usize, Ch: Coupled<N>
     let real = |w: Real| characteristic::<N, D, Ch>(co, Complex::new(w, 0.0)).re;
     let mut lo = floor;
     for (n, slot) in out.iter_mut().enumerate() {
-        let w = nth_eigenvalue(count, real, n, lo, scale, tolerance)?;
+        let (w, above) = nth_eigenvalue(count, real, n, lo, scale, accuracy)?;
         *slot = w;
-        lo = w * (1.0 - NEXT_BELOW);
+        // An estimate's next search from above this eigenvalue's isolating bracket (the
+        // characteristic function is not small there: regula falsi does not creep off a zero);
+        // a full refinement's from just below it (a wide bracket costs it more steps than the
+        // creeping).
+        lo = match (accuracy, above) {
+            (Accuracy::Estimate(_), Some(above)) => above,
+            _ => w * (1.0 - NEXT_BELOW),
+        };
     }
     Ok(())
 }

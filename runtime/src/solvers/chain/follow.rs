@@ -5,12 +5,16 @@
 //! complex and no inertia count applies. They perturb the conservative pose with the same angles
 //! turning rigidly at the base joint's rate, whose frequencies the count gives exactly
 //! ([`counted_frequencies`]). From each of those, the secant method converges to the zero of the
-//! characteristic function it has moved to. The result is certified by the argument principle on
-//! one rectangle `[w_1 / 2, reach] x [-b, b]` whose right edge runs midway between the last
-//! wanted zero and the next: its winding number must equal the number of distinct zeros found
-//! inside, so none is missed and none is spurious. The rectangle is wide (`b` half the spectral
-//! scale, well beyond the zeros' bound), so its long edges see a smooth phase and need few
-//! samples. Where any step fails (a zero followed to a neighbour's, a count that disagrees), the
+//! characteristic function it has moved to. The result is certified by the argument principle:
+//! the characteristic function is real in `i w`, so `f(-conj w) = conj f(w)`, and its winding
+//! around the rectangle `[-reach, reach] x [-b, b]`, symmetric about the imaginary axis and with
+//! its right edge midway between the last wanted zero and the next, follows from the right half of
+//! the edge alone. With the found zeros and their mirror images divided out it must be zero: no
+//! oscillatory zero missed below `reach` and none on the imaginary axis. A free base's drift is
+//! such a zero, so its chains are certified on `[w_1 / 2, reach] x [-b, b]` instead (the found
+//! zeros divided out, the winding zero). The rectangle is tall (`b` at least 1.5 times the
+//! spectral scale, well beyond the zeros' bound), so its long edges see a smooth phase and need
+//! few samples. Where any step fails (a zero followed to a neighbour's, a count that disagrees), the
 //! caller searches the complex plane instead.
 
 use super::*;
@@ -34,7 +38,8 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     // One zero beyond the wanted ones places the certificate's right edge.
     let mut start = [0.0; MAX_ZEROS];
     // Starts need not be exact: the secant method refines them at the pose.
-    counted_frequencies::<N, D, Ch>(&reference, start.get_mut(..=wanted)?, START_TOLERANCE).ok()?;
+    let starts = start.get_mut(..=wanted)?;
+    counted_frequencies::<N, D, Ch>(&reference, starts, Accuracy::Estimate(START_TOLERANCE)).ok()?;
 
     // Followed along the path that turns the relative rates and accelerations on, in one step
     // and, where that lands two starts on one zero (a large perturbation), in more.
@@ -96,16 +101,34 @@ fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     if gap <= resolution {
         return None;
     }
+    let inner = found.get(..wanted)?;
+    let right = 0.5 * (last.re + next.re);
+    // First around the rectangle `[-right, right] x [-b, b]`, symmetric about the imaginary axis,
+    // from its right half alone (the characteristic function is real in `i w`, so that
+    // `f(-conj w) = conj f(w)`), with the found zeros and their mirror images divided out: the
+    // rest winds `2 n + m` times, `n` the zeros missed with `0 < Re w < right` and `m` those on
+    // the imaginary axis, so that a winding of zero leaves neither.
+    let mirrored = |w: Complex<Real>| {
+        inner.iter().fold(f(w), |acc, z| acc / ((w - z) * (w + z.conj()) / (scale * scale)))
+    };
+    // Each edge sampled at half the distance the nearest zero keeps from it (see below): on the
+    // right edge the M-th and next, half a gap away, on the others the band `|Im w| <= bound`.
+    let step = |w: Complex<Real>| 0.5 * (w.im.abs() - bound).max(0.5 * gap).min(b - bound);
+    // (A free base's drift is a zero on the imaginary axis at every pose: its chains go straight
+    // to the rectangle below.)
+    if !base_slides::<N, Ch>() && mirrored_zeros_inside(&mirrored, right, b, &step) == Some(0) {
+        return Some(zeros);
+    }
+    // Where zeros lie on the imaginary axis, around `[w_1 / 2, right]` alone.
     // The found zeros divided out (each factor scaled to stay in range): the rest winds zero
     // times exactly when no other zero is inside, and its phase is smooth along the edges.
-    let inner = found.get(..wanted)?;
     let rest = |w: Complex<Real>| inner.iter().fold(f(w), |acc, z| acc / ((w - z) / scale));
     // Each edge sampled at half the distance the nearest zero keeps from it: the found zeros,
     // and outside the band `|Im w| <= bound` no zero at all (a pair of zeros that distance from
     // an edge turns the phase between two samples by at most 1 rad, which the adaptive sampling
     // resolves). The left edge runs at half the lowest frequency, clear of the non-oscillatory
     // zeros on the imaginary axis.
-    let (left, right) = (0.5 * found[0].re, 0.5 * (last.re + next.re));
+    let left = 0.5 * found[0].re;
     // Near the real axis the nearest zeros of the right edge are the M-th and next, half a gap
     // away; those of the left edge the lowest and the imaginary axis's, `left` away.
     let near = |w: Complex<Real>| if w.re - left > right - w.re { 0.5 * gap } else { left };

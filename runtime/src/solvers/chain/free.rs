@@ -85,7 +85,7 @@ pub(super) fn lowest_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     if conservative(pose) {
         let mut w = [0.0; MAX_ZEROS];
         let counted = w.get_mut(..wanted).ok_or(Error::NoConvergence)?;
-        counted_frequencies::<N, D, Ch>(co, counted, FULL_PRECISION)?;
+        counted_frequencies::<N, D, Ch>(co, counted, Accuracy::Bracket(FULL_PRECISION))?;
         for (z, w) in zeros.iter_mut().zip(counted.iter()) {
             *z = Complex::new(*w, 0.0);
         }

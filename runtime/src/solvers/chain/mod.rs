@@ -44,7 +44,8 @@ use super::precision::{
 };
 use super::rod::{self, end_is_free};
 use super::spectrum::{
-    FULL_PRECISION, bisect_sign_change, first_past, nth_eigenvalue, secant, sort_by, zeros_in, zeros_inside,
+    Accuracy, FULL_PRECISION, bisect_sign_change, first_past, mirrored_zeros_inside, nth_eigenvalue, secant, sort_by, zeros_in,
+    zeros_inside,
 };
 use super::types::{Coefficients, Coupled, LinkField, LinkSteadyState, Modes, Poly, Pose, SteadyState};
 use crate::MAX_MODES;
