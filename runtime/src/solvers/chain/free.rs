@@ -177,8 +177,8 @@ pub fn natural_frequencies<const N: usize, const D: usize, const M: usize, Ch: C
 /// (no drift, no divergence: the static stiffness positive definite) has none, without any
 /// search: its gyroscopic terms do no work, so by Lagrange–Dirichlet every free vibration is
 /// oscillatory. Every other pose counts its zeros by the argument principle in `lambda = i w`
-/// ([`rates_by_count`]); where that count cannot be made, the sign scan of the imaginary axis
-/// ([`rates_by_scan`]) answers.
+/// (`rates_by_count`); where that count cannot be made, the sign scan of the imaginary axis
+/// (`rates_by_scan`) answers.
 pub fn growth_rates<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     out: &mut [Real],

@@ -13,11 +13,13 @@
 //! ```
 //!
 //! Every coefficient is a polynomial `c0 + c1 (i w) + c2 (i w)^2` derived by the macro from the
-//! chain's kinematics ([`crate::traits::Coupled::coefficients`]). The submodules follow the solvers: `system`
-//! assembles the system at one frequency and solves the forced response (reduced to the tip
-//! values), `free` searches the complex `w` plane for the zeros of its determinant (the free
-//! vibrations), `stability` decides whether a pose is past a critical speed, and `statics` solves
-//! the steady state at `w = 0`.
+//! chain's kinematics ([`crate::traits::Coupled::coefficients`]). The submodules follow the
+//! solvers: `system` assembles the whole system at one frequency and routes the forced response,
+//! `transfer` solves it in `O(N)` through the joints of a serial chain (from the derived factors
+//! [`crate::traits::Coupled::serial`]), `count` counts the free vibrations of a conservative pose
+//! and `follow` follows and certifies them at other poses, `free` holds the spectral solvers, the
+//! growth rates and the complex search they fall back to, `stability` decides whether a pose is
+//! past a critical speed, and `statics` solves the steady state at `w = 0`.
 
 #![allow(clippy::needless_range_loop, reason = "assembly loops index several per-link arrays together")]
 

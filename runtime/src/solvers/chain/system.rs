@@ -1,5 +1,7 @@
 //! The coupled system at one frequency: its parts, the whole `3N x 3N` matrix (whose determinant
-//! is the characteristic function), the forced response reduced to the tip values.
+//! is the characteristic function), its reduction to the tip values (the counts and the
+//! characteristic function from `N x N` work), and the forced response: the transfer solve of a
+//! serial chain, or the whole system.
 
 use super::*;
 use crate::traits::Serial;

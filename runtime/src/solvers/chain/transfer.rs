@@ -1,4 +1,5 @@
-//! The forced response of a serial chain in `O(N)`: a transfer solve through the joints.
+//! The serial chain in `O(N)`: a transfer solve through the joints, for the forced response and
+//! for the static characteristic function that the stability test counts the zeros of.
 //!
 //! Every coupling of the chain passes through its joints as a vector in the plane: the base of
 //! link `k` accelerates with `P_k = sum_{m<k} a_m T_m` (the inner tips carried along), and the
@@ -24,7 +25,8 @@
 //! is linear in `P_k` again. The base of the chain does not accelerate (`P_1 = 0`), and one sweep
 //! outward gives every `T_k`, `P_k` and field. The cost is a fixed number of operations per link.
 //! The whole system's determinant is `prod_k (-det block_k) d_k / (E_k A_k)` with the pivots
-//! `d_k` of the inward sweep, the reduced system's eliminated from the tip.
+//! `d_k` of the inward sweep, the reduced system's eliminated from the tip (equal to the reduced
+//! system's characteristic function to rounding).
 
 use super::*;
 use crate::traits::Serial;
