@@ -3,7 +3,7 @@
 //! For a self-adjoint boundary problem the eigen-parameter is `lambda = w^2`. A counting function
 //! `J(lambda)` (the number of eigenvalues strictly below `lambda`, from the Wittrick-Williams
 //! theorem) isolates the n-th eigenvalue by bisection; a sign change of the (entire)
-//! characteristic determinant inside the isolating bracket then refines it by the Illinois
+//! characteristic determinant inside the isolating bracket then refines it by the Anderson-Bjoerck
 //! variant of regula falsi.
 //!
 //! Where the eigenvalues are complex (the coupled chain, gyroscopic and, at a frozen pose with

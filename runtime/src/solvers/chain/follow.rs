@@ -3,16 +3,17 @@
 //!
 //! Relative rates and accelerations make the frozen system non-conservative, its eigenvalues
 //! complex and no inertia count applies. They perturb the conservative pose with the same angles
-//! turning rigidly at the base joint's rate, whose frequencies the count gives exactly
-//! ([`counted_frequencies`]). From each of those, the secant method converges to the zero of the
+//! turning rigidly at the base joint's rate, whose frequencies the count isolates exactly and
+//! regula falsi estimates ([`counted_frequencies`]). From each of those, the secant method converges to the zero of the
 //! characteristic function it has moved to. The result is certified by the argument principle:
 //! the characteristic function is real in `i w`, so `f(-conj w) = conj f(w)`, and its winding
 //! around the rectangle `[-reach, reach] x [-b, b]`, symmetric about the imaginary axis and with
 //! its right edge midway between the last wanted zero and the next, follows from the right half of
-//! the edge alone. With the found zeros and their mirror images divided out it must be zero: no
-//! oscillatory zero missed below `reach` and none on the imaginary axis. A free base's drift is
-//! such a zero, so its chains are certified on `[w_1 / 2, reach] x [-b, b]` instead (the found
-//! zeros divided out, the winding zero). The rectangle is tall (`b` at least 1.5 times the
+//! the edge alone. With the found zeros and their mirror images divided out a winding of zero
+//! proves that no oscillatory zero is missed below `reach` and none lies on the imaginary axis.
+//! Where it is not zero (a zero on the axis; a free base's drift is one at every pose, so its
+//! chains go there directly), the rectangle `[w_1 / 2, reach] x [-b, b]` is wound instead (the
+//! found zeros divided out, the winding zero). The rectangle is tall (`b` at least 1.5 times the
 //! spectral scale, well beyond the zeros' bound), so its long edges see a smooth phase and need
 //! few samples. Where any step fails (a zero followed to a neighbour's, a count that disagrees), the
 //! caller searches the complex plane instead.

@@ -17,8 +17,9 @@
 //! solvers: `system` assembles the whole system at one frequency and routes the forced response,
 //! `transfer` solves it in `O(N)` through the joints of a serial chain (from the derived factors
 //! [`crate::traits::Coupled::serial`]), `count` counts the free vibrations of a conservative pose
-//! and `follow` follows and certifies them at other poses, `free` holds the spectral solvers, the
-//! growth rates and the complex search they fall back to, `stability` decides whether a pose is
+//! and `follow` follows and certifies them at other poses, `free` holds the spectral solvers (with
+//! the complex search they fall back to) and the growth rates (with the sign scan theirs fall
+//! back to), `stability` decides whether a pose is
 //! past a critical speed, and `statics` solves the steady state at `w = 0`.
 
 #![allow(clippy::needless_range_loop, reason = "assembly loops index several per-link arrays together")]

@@ -25,8 +25,8 @@
 //! is linear in `P_k` again. The base of the chain does not accelerate (`P_1 = 0`), and one sweep
 //! outward gives every `T_k`, `P_k` and field. The cost is a fixed number of operations per link.
 //! The whole system's determinant is `prod_k (-det block_k) d_k / (E_k A_k)` with the pivots
-//! `d_k` of the inward sweep, the reduced system's eliminated from the tip (equal to the reduced
-//! system's characteristic function to rounding).
+//! `d_k` of the inward sweep: the reduced system's determinant, its unknowns eliminated from the
+//! tip (equal to the reduced system's characteristic function to rounding).
 
 use super::*;
 use crate::traits::Serial;
