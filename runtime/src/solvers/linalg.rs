@@ -100,7 +100,7 @@ fn forward<T: Scalar, const D: usize>(a: &mut [[T; D]; D], x: &mut [T; D]) -> Op
     Some((sign, lo, hi))
 }
 
-/// Determinant of a small complex matrix: the product of the pivots of [`forward`] (zero at a
+/// Determinant of a small complex matrix: the product of the pivots of `forward` (zero at a
 /// zero pivot).
 pub fn determinant<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Complex<Real> {
     let mut unused = [Complex::new(0.0, 0.0); D];

@@ -173,7 +173,7 @@ pub fn natural_frequencies<const N: usize, const D: usize, const M: usize, Ch: C
 /// with a zero rate for the rigid drift of a free base at rest (a double zero at `w = 0`).
 /// Returns how many, each as often as its multiplicity.
 ///
-/// A conservative pose whose count finds no mode at or below [`NEAR_ZERO`] of the spectral scale
+/// A conservative pose whose count finds no mode at or below `NEAR_ZERO` of the spectral scale
 /// (no drift, no divergence: the static stiffness positive definite) has none, without any
 /// search: its gyroscopic terms do no work, so by Lagrange–Dirichlet every free vibration is
 /// oscillatory. Every other pose counts its zeros by the argument principle in `lambda = i w`
