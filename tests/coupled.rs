@@ -403,9 +403,10 @@ fn the_receptance_is_continuous_through_a_links_clamped_frequency() {
 /// bases.
 #[test]
 fn the_transfer_solve_is_the_whole_system() {
-    // The macro found every chain's coefficients to be the serial factors' products.
-    assert!(MixedTwo::<f64>::__SERIAL && EqualPair::<f64>::__SERIAL);
-    assert!(MixedThree::<f64>::__SERIAL && MixedFour::<f64>::__SERIAL);
+    // The macro found every chain's coefficients to be the serial factors' products (checked as
+    // the test compiles).
+    const { assert!(MixedTwo::<f64>::__SERIAL && EqualPair::<f64>::__SERIAL) };
+    const { assert!(MixedThree::<f64>::__SERIAL && MixedFour::<f64>::__SERIAL) };
     let mut rng = Rng(31);
     let mut worst = 0.0f64;
     for _ in 0..60 {
