@@ -407,10 +407,11 @@ fn serial_holds(sys: &CoupledSystem, links: &[Link]) -> bool {
             pairs.push((sys.point_projection[k][m].clone(), point));
         }
     }
-    let Ok(pairs) = pairs
-        .iter()
-        .map(|(a, b)| Ok::<_, EmitError>((numeric(a, links, "")?, numeric(b, links, "")?)))
-        .collect::<Result<Vec<_>, _>>()
+    // Each side as its terms, once: the value is their sum and the rounding it carries is of
+    // the sum of their moduli.
+    let terms = |e: &Expr| numeric(e, links, "").map(|e| e.expand().terms());
+    let Ok(pairs) =
+        pairs.iter().map(|(a, b)| Ok::<_, EmitError>((terms(a)?, terms(b)?))).collect::<Result<Vec<_>, _>>()
     else {
         return false;
     };
@@ -426,9 +427,13 @@ fn serial_holds(sys: &CoupledSystem, links: &[Link]) -> bool {
             Sym::ImagFreq => 4000.0 * x(1000),
             _ => f64::NAN,
         };
-        // Each side against the sum of its terms' moduli: the rounding its value carries.
-        let size = |e: &Expr| e.expand().terms().iter().map(|t| t.eval(&value).abs()).sum::<f64>();
-        pairs.iter().all(|(a, b)| (a.eval(&value) - b.eval(&value)).abs() <= 1e-10 * (size(a) + size(b)))
+        let sums = |terms: &[Expr]| {
+            terms.iter().map(|t| t.eval(&value)).fold((0.0, 0.0), |(sum, size), x| (sum + x, size + x.abs()))
+        };
+        pairs.iter().all(|(a, b)| {
+            let ((a, size_a), (b, size_b)) = (sums(a), sums(b));
+            (a - b).abs() <= 1e-10 * (size_a + size_b)
+        })
     })
 }
 
@@ -438,6 +443,7 @@ fn serial_holds(sys: &CoupledSystem, links: &[Link]) -> bool {
 fn coupled_impl(
     chain: &Chain,
     sys: &CoupledSystem,
+    serial: bool,
     links: &[syn::Ident],
     ty: &syn::Ident,
     scalar: Scalar,
@@ -489,7 +495,6 @@ fn coupled_impl(
         base.push(quote! { [#(#entries),*] });
     }
     // The serial factors, where the coefficients are their products (zeros elsewhere: unused).
-    let serial = serial_holds(sys, &chain.links);
     let mut serial_roots: Vec<(Expr, String)> = Vec::new();
     if serial {
         let what = "a serial factor (coupled system)".to_string();
@@ -569,6 +574,8 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let chain_ty = format_ident!("__{}Chain", name);
     let name_text = syn::ext::IdentExt::unraw(name).to_string();
     let unknowns = Literal::usize_unsuffixed(3 * chain.links.len());
+    // Checked once for both scalars.
+    let serial = serial_holds(&d.coupled, &chain.links);
     // The links and the chain as derived, in one scalar.
     let derived_in = |scalar: Scalar| -> Result<TokenStream, EmitError> {
         let links = d
@@ -577,7 +584,7 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             .zip(&types)
             .map(|(l, ty)| link_impl(l, chain, ty, scalar))
             .collect::<Result<Vec<_>, _>>()?;
-        let coupled = coupled_impl(chain, &d.coupled, &types, &chain_ty, scalar)?;
+        let coupled = coupled_impl(chain, &d.coupled, serial, &types, &chain_ty, scalar)?;
         Ok(quote! { #(#links)* #coupled })
     };
     let double = derived_in(Scalar::F64)?;

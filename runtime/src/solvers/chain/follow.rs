@@ -4,8 +4,8 @@
 //! Relative rates and accelerations make the frozen system non-conservative, its eigenvalues
 //! complex and no inertia count applies. They perturb the conservative pose with the same angles
 //! turning rigidly at the base joint's rate, whose frequencies the count isolates exactly and
-//! regula falsi estimates ([`counted_frequencies`]). From each of those, the secant method converges to the zero of the
-//! characteristic function it has moved to. The result is certified by the argument principle:
+//! regula falsi estimates ([`counted_frequencies`]). From each of those, the secant method
+//! converges to the zero of the characteristic function it has moved to. The result is certified by the argument principle:
 //! the characteristic function is real in `i w`, so `f(-conj w) = conj f(w)`, and its winding
 //! around the rectangle `[-reach, reach] x [-b, b]`, symmetric about the imaginary axis and with
 //! its right edge midway between the last wanted zero and the next, follows from the right half of

@@ -30,12 +30,16 @@ pub(super) fn scaled<const N: usize>(pose: &Pose<N>, t: Real) -> Pose<N> {
     }
 }
 
-/// Whether the pose is clear of [`divergence_bound`] (the absolute rates, and the square roots
-/// of the absolute accelerations, all below 0.99 of it): nothing diverges there and the lowest
-/// frequency stays clear of zero, with nothing computed.
+/// The size of a pose against [`divergence_bound`]: its largest absolute rate, or the square
+/// root of its largest absolute acceleration, whichever is larger, rad/s.
+fn size_of<const N: usize>(pose: &Pose<N>) -> Real {
+    largest(absolute(&pose.rates)).max(float::sqrt(largest(absolute(&pose.accelerations))))
+}
+
+/// Whether the pose is clear of [`divergence_bound`] (its size below 0.99 of it): nothing
+/// diverges there and the lowest frequency stays clear of zero, with nothing computed.
 pub(super) fn clear_of_divergence<const N: usize, Ch: Coupled<N>>(pose: &Pose<N>) -> bool {
-    let size = largest(absolute(&pose.rates)).max(float::sqrt(largest(absolute(&pose.accelerations))));
-    size < 0.99 * divergence_bound::<N, Ch>()
+    size_of(pose) < 0.99 * divergence_bound::<N, Ch>()
 }
 
 /// `Err(PastCriticalSpeed)` where an elastic mode diverges at the frozen pose: the one stability
@@ -55,27 +59,7 @@ pub(super) fn check_stable<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     co: &Coefficients<N>,
 ) -> Result<(), Error> {
-    if N == 1 {
-        return rod::check_stable::<N, Ch::FirstLink>(pose);
-    }
-    if clear_of_divergence::<N, Ch>(pose) {
-        return Ok(());
-    }
-    let size = largest(absolute(&pose.rates)).max(float::sqrt(largest(absolute(&pose.accelerations))));
-    let bound = divergence_bound::<N, Ch>();
-    // A conservative pose: one count at (next to) `w = 0`.
-    if conservative(pose) {
-        return if diverging_count::<N, Ch>(co) == 0 { Ok(()) } else { Err(past_critical::<N, D, Ch>(pose)) };
-    }
-    let start = 0.98 * bound / size;
-    let crossed = match if Ch::SERIAL { crossing_by_count::<N, Ch>(pose, start) } else { None } {
-        Some(crossed) => crossed,
-        None => crossing_by_scan::<N, D, Ch>(pose, co, start, bound / size),
-    };
-    if !crossed && !near_zero_frequency::<N, D, Ch>(co) {
-        return Ok(());
-    }
-    Err(past_critical::<N, D, Ch>(pose))
+    verdict::<N, D, Ch>(pose, co, true)
 }
 
 /// [`check_stable`] with the non-conservative poses' scan in rate instead of the count (the
@@ -83,15 +67,29 @@ pub(super) fn check_stable<const N: usize, const D: usize, Ch: Coupled<N>>(
 #[doc(hidden)]
 pub fn check_stable_by_scan<const N: usize, const D: usize, Ch: Coupled<N>>(pose: &Pose<N>) -> Result<(), Error> {
     pose.check()?;
-    let co = Ch::coefficients(pose);
-    if N == 1 || clear_of_divergence::<N, Ch>(pose) || conservative(pose) {
-        return check_stable::<N, D, Ch>(pose, &co);
+    verdict::<N, D, Ch>(pose, &Ch::coefficients(pose), false)
+}
+
+/// [`check_stable`], a non-conservative pose's crossing counted (`by_count`) or scanned.
+fn verdict<const N: usize, const D: usize, Ch: Coupled<N>>(
+    pose: &Pose<N>,
+    co: &Coefficients<N>,
+    by_count: bool,
+) -> Result<(), Error> {
+    if N == 1 {
+        return rod::check_stable::<N, Ch::FirstLink>(pose);
     }
-    let size = largest(absolute(&pose.rates)).max(float::sqrt(largest(absolute(&pose.accelerations))));
-    let bound = divergence_bound::<N, Ch>();
-    if !crossing_by_scan::<N, D, Ch>(pose, &co, 0.98 * bound / size, bound / size)
-        && !near_zero_frequency::<N, D, Ch>(&co)
-    {
+    if clear_of_divergence::<N, Ch>(pose) {
+        return Ok(());
+    }
+    // A conservative pose: one count at (next to) `w = 0`.
+    if conservative(pose) {
+        return if diverging_count::<N, Ch>(co) == 0 { Ok(()) } else { Err(past_critical::<N, D, Ch>(pose)) };
+    }
+    let start = 0.98 * divergence_bound::<N, Ch>() / size_of(pose);
+    let counted = if by_count && Ch::SERIAL { crossing_by_count::<N, Ch>(pose, start) } else { None };
+    let crossed = counted.unwrap_or_else(|| crossing_by_scan::<N, D, Ch>(pose, co, start));
+    if !crossed && !near_zero_frequency::<N, D, Ch>(co) {
         return Ok(());
     }
     Err(past_critical::<N, D, Ch>(pose))
@@ -123,16 +121,15 @@ fn crossing_by_count<const N: usize, Ch: Coupled<N>>(pose: &Pose<N>, start: Real
 }
 
 /// Whether the static determinant changes sign between the fraction `start` of the pose's rates
-/// (accelerations by its square) and the pose, sampled every `step` in that fraction (half the
-/// divergence bound in rate): two crossings closer than that pass unseen.
+/// (accelerations by its square) and the pose, sampled every half divergence bound in rate: two
+/// crossings closer than that pass unseen.
 fn crossing_by_scan<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     co: &Coefficients<N>,
     start: Real,
-    step: Real,
 ) -> bool {
     let det_at = |t: Real| static_determinant::<N, D, Ch>(&Ch::coefficients(&scaled(pose, t)));
-    let step = 0.5 * step;
+    let step = 0.5 * divergence_bound::<N, Ch>() / size_of(pose);
     let mut t = start;
     let mut previous = det_at(t);
     // Up to the first crossing only: a pose far past the critical speed costs no more samples

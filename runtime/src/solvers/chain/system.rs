@@ -157,19 +157,23 @@ pub(super) struct Reduced<const N: usize> {
     pub(super) block_determinant: [Complex<Real>; N],
 }
 
+/// A link's block `[[b0, b1], [C(l), S(l)]]` (its base condition on `(U(0), U'(0))` and its tip
+/// value), which `(alpha, beta) = (0, 1)` solves: its determinant `S b0 - C b1` and that relative
+/// to the sizes of both rows (a product of row norms bounds the determinant; NaN stays NaN).
+pub(super) fn link_block<T: Scalar>((c, s): (T, T), (b0, b1): (Real, Real)) -> (T, Real) {
+    let det = s * b0 - c * b1;
+    (det, det.magnitude() / ((b0.abs() + b1.abs()) * (c.magnitude() + s.magnitude())))
+}
+
 pub(super) fn reduce<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Reduced<N> {
     let zero = Complex::new(0.0, 0.0);
     let mut basis = [(zero, zero); N];
     let mut conditioning = Real::INFINITY;
     let mut block_determinant = [zero; N];
     for k in 0..N {
-        let (c, s) = p.tip[k];
         let (b0, b1) = (Ch::BASE[k][0], Ch::BASE[k][1] / Ch::LENGTH[k]);
-        // [[b0, b1], [C, S]] (alpha, beta) = (0, 1)
-        let det = s * b0 - c * b1;
-        // Relative to the sizes of both rows (a product of row norms bounds the determinant).
-        let size = (b0.abs() + b1.abs()) * (Scalar::magnitude(c) + Scalar::magnitude(s));
-        conditioning = conditioning.min(Scalar::magnitude(det) / size);
+        let (det, relative) = link_block(p.tip[k], (b0, b1));
+        conditioning = conditioning.min(relative);
         block_determinant[k] = det;
         basis[k] = (Complex::new(-b1, 0.0) / det, Complex::new(b0, 0.0) / det);
     }

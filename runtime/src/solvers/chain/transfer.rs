@@ -70,30 +70,6 @@ struct Link {
     cancelled: Real,
 }
 
-/// The links' constants the sweep takes, folded at compile time (divisions cost most on a
-/// microcontroller's software `f64`): `1 / l`, `1 / c^2`, `rho A` and the base condition
-/// `(b0, b1 / l)` on `(U(0), U'(0))`.
-struct Constants<const N: usize> {
-    inverse_length: [Real; N],
-    slowness: [Real; N],
-    mass_density: [Real; N],
-    base: [(Real, Real); N],
-}
-
-const fn constants<const N: usize, Ch: Coupled<N>>() -> Constants<N> {
-    let mut c = Constants { inverse_length: [0.0; N], slowness: [0.0; N], mass_density: [0.0; N], base: [(0.0, 0.0); N] };
-    let mut k = 0;
-    while k < N {
-        let speed = Ch::WAVE_SPEED[k];
-        c.inverse_length[k] = 1.0 / Ch::LENGTH[k];
-        c.slowness[k] = 1.0 / (speed * speed);
-        c.mass_density[k] = Ch::AXIAL_STIFFNESS[k] / (speed * speed);
-        c.base[k] = (Ch::BASE[k][0], Ch::BASE[k][1] / Ch::LENGTH[k]);
-        k += 1;
-    }
-    c
-}
-
 /// One link's own part at its wave number: the basis coefficients `(alpha, beta)` per unit
 /// `Y = T - G D(l)`, `D(l)`, and `U'(l)`, `int U` per unit `T` and `G`.
 struct Own<T> {
@@ -122,21 +98,18 @@ impl Own<Real> {
 
 /// [`Own`] for the base condition `b0 U(0) + b1 U'(0) = 0`; `None` where the link's block is
 /// near singular (next to its clamped frequency).
-fn own_part<T: Scalar>(z: T, l: Real, inverse_length: Real, (b0, b1): (Real, Real)) -> Option<Own<T>> {
+fn own_part<T: Scalar>(z: T, l: Real, (b0, b1): (Real, Real)) -> Option<Own<T>> {
     let tip = T::basis(z, l, l);
     let (cl, sl) = tip;
     let d_tip = particular(z, l, tip).0;
     let (int_c, int_s, int_d) = integrals(z, l, tip, d_tip);
-    let det = sl * b0 - cl * b1;
-    let size = (b0.abs() + b1.abs()) * (cl.magnitude() + sl.magnitude());
-    // NaN fails the test too.
-    let conditioning = det.magnitude() / size;
+    let (det, conditioning) = link_block(tip, (b0, b1));
     if conditioning.is_nan() || conditioning <= REDUCED_CONDITIONING {
         return None;
     }
     let inverse = T::real(1.0) / det;
     let (alpha, beta) = (inverse * -b1, inverse * b0);
-    let slope = -(z * sl) * l * alpha + cl * inverse_length * beta;
+    let slope = -(z * sl) * l * alpha + cl * (1.0 / l) * beta;
     let integral = alpha * int_c + beta * int_s;
     Some(Own {
         basis: (alpha, beta),
@@ -188,7 +161,6 @@ fn sweep<const N: usize, Ch: Coupled<N>>(
     let mut determinant = Complex::new(1.0, 0.0);
     // Inward: the outer chain's impedance `Z` and inertia `phi` at the base of link k.
     let (mut impedance, mut inertia): (Matrix, Vector) = ([[zero; 2]; 2], [zero; 2]);
-    let constants = const { constants::<N, Ch>() };
     for k in (0..N).rev() {
         let l = Ch::LENGTH[k];
         let LinkAt { z, motion, modulus, compliance } = at(k);
@@ -196,17 +168,18 @@ fn sweep<const N: usize, Ch: Coupled<N>>(
             return Err(Stop::Whole);
         }
         // Real arithmetic where the link is undamped at a real frequency.
-        let (inverse_length, base) = (constants.inverse_length[k], constants.base[k]);
+        let base = (Ch::BASE[k][0], Ch::BASE[k][1] / l);
         let own = if z.im == 0.0 {
-            own_part(z.re, l, inverse_length, base).map(Own::complex)
+            own_part(z.re, l, base).map(Own::complex)
         } else {
-            own_part(z, l, inverse_length, base)
+            own_part(z, l, base)
         };
         let Own { basis: (alpha, beta), d_tip, slope: (p, q), integral: (r, t), block } = own.ok_or(Stop::Whole)?;
         let axis = real(&serial.axis[k]);
-        let slowness = constants.slowness[k];
+        let speed = Ch::WAVE_SPEED[k];
+        let slowness = 1.0 / (speed * speed);
         let load = [compliance * (axis[0] * slowness), compliance * (axis[1] * slowness)];
-        let (ea, rho_a) = (Ch::AXIAL_STIFFNESS[k], constants.mass_density[k]);
+        let (ea, rho_a) = (Ch::AXIAL_STIFFNESS[k], Ch::AXIAL_STIFFNESS[k] * slowness);
         // The force balance at tip k: d T_k = (e_k . e_N) - e_k . phi - (E* A q g + Z^T e_k) . P_k.
         // (The last link carries no outer chain: Z = 0, phi = 0.)
         let outer = k + 1 < N;
