@@ -33,6 +33,8 @@ unary!(
     cosh,
     /// Inverse hyperbolic tangent.
     atanh,
+    /// Exponential.
+    exp,
     /// Round toward negative infinity.
     floor,
     /// Round toward positive infinity.

@@ -101,8 +101,14 @@ fn forward<T: Scalar, const D: usize>(a: &mut [[T; D]; D], x: &mut [T; D]) -> Op
 }
 
 /// Determinant of a small complex matrix: the product of the pivots of `forward` (zero at a
-/// zero pivot).
+/// zero pivot), or for one or two rows the products themselves (no division).
 pub fn determinant<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Complex<Real> {
+    if D == 1 {
+        return a[0][0];
+    }
+    if D == 2 {
+        return a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    }
     let mut unused = [Complex::new(0.0, 0.0); D];
     match forward(&mut a, &mut unused) {
         Some((sign, _, _)) => (0..D).fold(Complex::new(sign, 0.0), |det, j| det * a[j][j]),
@@ -117,10 +123,17 @@ pub fn determinant<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Complex<Re
 /// threshold on the pivots: a dynamic stiffness next to a pole has entries of very different
 /// size, whose Schur complements are still exact in sign.) `None` where a pivot is exactly zero
 /// or not finite.
-pub fn negative_eigenvalues<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Option<usize> {
+pub fn negative_eigenvalues<const D: usize>(a: [[Complex<Real>; D]; D]) -> Option<usize> {
+    Some(inertia(a)?.0)
+}
+
+/// The number of negative eigenvalues of the Hermitian matrix `a` ([`negative_eigenvalues`]) and
+/// its determinant, the product of the pivots' (the symmetric swaps leave it unchanged).
+pub fn inertia<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Option<(usize, Real)> {
     // Bunch-Parlett's threshold (1 + sqrt 17) / 8 bounds the element growth.
     const ALPHA: Real = 0.640_388_2;
     let mut negatives = 0;
+    let mut determinant = 1.0;
     let mut j = 0;
     while j < D {
         // The largest diagonal and off-diagonal entries of the remaining block.
@@ -143,6 +156,7 @@ pub fn negative_eigenvalues<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> O
             swap_symmetric(&mut a, j, d_at);
             let pivot = a[j][j].re;
             negatives += usize::from(pivot < 0.0);
+            determinant *= pivot;
             for i in j + 1..D {
                 let f = a[i][j] / pivot;
                 for k in j + 1..D {
@@ -157,6 +171,7 @@ pub fn negative_eigenvalues<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> O
             swap_symmetric(&mut a, j + 1, o_at.1);
             let (p, q, r) = (a[j][j].re, a[j][j + 1], a[j + 1][j + 1].re);
             let det = p * r - q.norm_sqr();
+            determinant *= det;
             negatives += if det < 0.0 {
                 1
             } else if p + r < 0.0 {
@@ -180,7 +195,7 @@ pub fn negative_eigenvalues<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> O
             return None;
         }
     }
-    Some(negatives)
+    Some((negatives, determinant))
 }
 
 /// Swaps rows and columns `i` and `k` (a congruence: the inertia is unchanged).
@@ -245,6 +260,24 @@ mod tests {
         assert_eq!(negative_eigenvalues([[Complex::new(0.0, 0.0); 2]; 2]), None);
         let det = determinant(hermitian_with_eigenvalues([3.0, -2.0, 0.5]));
         assert!((det - Complex::new(-3.0, 0.0)).norm() < 1e-14, "{det}");
+    }
+
+    #[test]
+    fn the_inertia_count_gives_the_determinant_too() {
+        // The product of the pivots, 1 x 1 and 2 x 2 alike, against the eigenvalues' product.
+        for d in [[3.0, 2.0, 1.0], [3.0, -2.0, 0.5], [-3.0, 2.0, -1e-3], [1e3, -0.25, 2.0]] {
+            let (negatives, det) = inertia(hermitian_with_eigenvalues(d)).unwrap();
+            let want = d[0] * d[1] * d[2];
+            assert_eq!(negatives, d.iter().filter(|x| **x < 0.0).count());
+            assert!((det - want).abs() <= 1e-12 * want.abs(), "{d:?}: {det} vs {want}");
+        }
+        let pair = [
+            [Complex::new(0.0, 0.0), Complex::new(0.0, 2.0)],
+            [Complex::new(0.0, -2.0), Complex::new(1.0, 0.0)],
+        ];
+        assert_eq!(inertia(pair), Some((1, -4.0)));
+        // Two rows: the products, as the elimination has them.
+        assert_eq!(determinant(pair), Complex::new(-4.0, 0.0));
     }
 
     #[test]

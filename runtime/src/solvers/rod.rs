@@ -12,7 +12,7 @@ use super::basis::{SERIES_LIMIT, Scalar, cubic, end_values, float, particular};
 use super::linalg::{SINGULAR_PIVOT, det2, solve};
 use super::modes::normalise;
 use super::precision::SCREEN_MARGIN;
-use super::spectrum::{Accuracy, FULL_PRECISION, first_past, nth_eigenvalue};
+use super::spectrum::{Accuracy, FULL_PRECISION, Probe, first_past, nth_eigenvalue};
 use super::types::{LinkField, LinkSteadyState, Modes, Pose, Rod};
 use crate::MAX_MODES;
 use crate::error::{OVERFLOW, check_frequency, finite};
@@ -245,18 +245,19 @@ fn eigenvalue<const N: usize, R: Rod<N>>(pose: &Pose<N>, n: usize, lo: Real) -> 
         let k = (n as Real + turns) * PI / R::LENGTH;
         return Ok((k * k - z0) / slope);
     }
-    let (lam, _) = nth_eigenvalue(
-        |lam| count_below::<N, R>(pose, lam),
+    let probe = |lam| Probe::count(lam, count_below::<N, R>(pose, lam));
+    let isolated = nth_eigenvalue(
+        probe,
         |lam| {
             let z = R::wave_number_sq(pose, lam);
             det2(boundary_rows::<N, R, Real>(z, Real::basis(z, R::LENGTH, R::LENGTH), 1.0))
         },
         n,
-        lo,
+        (probe(lo), None),
         scale,
         Accuracy::Bracket(FULL_PRECISION),
     )?;
-    Ok(lam)
+    Ok(isolated.root.at)
 }
 
 /// `(pi c / l)^2`: the scale of the spectrum.

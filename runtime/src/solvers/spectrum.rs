@@ -30,91 +30,146 @@ const MAX_STEPS: usize = 400;
 pub enum Accuracy {
     /// Until a bracket this narrow (relative) holds it ([`FULL_PRECISION`]: to the last bit).
     Bracket(Real),
-    /// Until an iterate moves by less than this (relative): an estimate, for a start that a
-    /// later step refines and checks.
+    /// Until an iterate moves by less than this fraction of its distance from the nearer end of
+    /// the isolating bracket (less than its distance from the neighbouring eigenvalues): an
+    /// estimate, for a start that a later step refines and checks.
     Estimate(Real),
 }
 
+/// The counting function at one point, `count = #{eigenvalues < at}`, with the characteristic
+/// function's value there where computing the count gave it too (NaN where it did not): the
+/// isolating brackets' ends then cost no further evaluation.
+#[derive(Clone, Copy, Debug)]
+pub struct Probe {
+    /// Where.
+    pub at: Real,
+    /// The number of eigenvalues below `at`.
+    pub count: usize,
+    /// The characteristic function at `at`, or NaN.
+    pub value: Real,
+}
+
+impl Probe {
+    /// A count without the characteristic function's value.
+    pub fn count(at: Real, count: usize) -> Probe {
+        Probe { at, count, value: Real::NAN }
+    }
+}
+
+/// An eigenvalue as [`nth_eigenvalue`] finds it, with the probes the next search can start from.
+#[derive(Clone, Copy, Debug)]
+pub struct Isolated {
+    /// The eigenvalue, with the characteristic function's slope there where known.
+    pub root: Root,
+    /// Where a bracket isolated it, the probe at that bracket's upper end (its count is `n + 1`:
+    /// where the next search may start, clear of this eigenvalue).
+    pub above: Option<Probe>,
+    /// The lowest probe taken whose count exceeds `n + 1` (an upper end for the next search).
+    pub beyond: Option<Probe>,
+}
+
 /// The `n`-th eigenvalue (0-based, ascending, counted from the most negative), given the counting
-/// function `count(lambda) = #{eigenvalues < lambda}` and the characteristic function whose
-/// simple zeros are the eigenvalues. `lo` is a value with `count(lo) <= n` (a hint: it is lowered
-/// until that holds), `scale` a positive magnitude to start the upper search from; the result is
-/// refined as `accuracy` says. Returns the eigenvalue and, where a bracket isolated it, that
-/// bracket's upper end (`count` there is `n + 1`: where the next search may start, clear of
-/// this eigenvalue).
+/// function `probe` ([`Probe`]) and the characteristic function whose simple zeros are the
+/// eigenvalues. `lo` is a probe taken with `lo.count <= n` (a hint: it is lowered until that
+/// holds) and `hi`, where there is one, a probe taken with `hi.count > n` above it (otherwise
+/// searched for upward from `lo` in steps from `scale`, a positive magnitude); the result is
+/// refined as `accuracy` says.
 pub fn nth_eigenvalue(
-    count: impl Fn(Real) -> usize,
+    probe: impl Fn(Real) -> Probe,
     characteristic: impl Fn(Real) -> Real,
     n: usize,
-    mut lo: Real,
+    (mut lo, hi): (Probe, Option<Probe>),
     scale: Real,
     accuracy: Accuracy,
-) -> Result<(Real, Option<Real>), Error> {
+) -> Result<Isolated, Error> {
     let mut step = scale.abs().max(Real::MIN_POSITIVE);
     let mut steps = 0;
     // Every count is taken once: each costs a factorisation.
-    let mut c_lo = count(lo);
-    while c_lo > n {
-        lo -= step;
+    while lo.count > n {
+        let at = lo.at - step;
         step *= 2.0;
         steps += 1;
-        if steps > MAX_STEPS || !lo.is_finite() {
+        if steps > MAX_STEPS || !at.is_finite() {
             return Err(Error::NoConvergence);
         }
-        c_lo = count(lo);
+        lo = probe(at);
     }
     let mut step = scale.abs().max(Real::MIN_POSITIVE);
-    let mut hi = lo + step;
-    let mut c_hi = count(hi);
-    while c_hi <= n {
-        (lo, c_lo) = (hi, c_hi);
+    let mut hi = match hi {
+        Some(hi) if hi.count > n && hi.at > lo.at => hi,
+        _ => probe(lo.at + step),
+    };
+    while hi.count <= n {
+        lo = hi;
         step *= 2.0;
-        hi += step;
         steps += 1;
-        if steps > MAX_STEPS || !hi.is_finite() {
+        let at = lo.at + step;
+        if steps > MAX_STEPS || !at.is_finite() {
             return Err(Error::NoConvergence);
         }
-        c_hi = count(hi);
+        hi = probe(at);
     }
-    // Now count(lo) <= n < count(hi). Shrink until the bracket holds eigenvalue n alone.
-    while c_lo != n || c_hi != n + 1 {
-        let mid = 0.5 * (lo + hi);
-        if mid <= lo || mid >= hi {
-            return Ok((mid, None)); // coincident eigenvalues, resolved to the last bit
+    // Now lo.count <= n < hi.count. Shrink until the bracket holds eigenvalue n alone, keeping
+    // the lowest upper end passed over whose count exceeds n + 1.
+    let mut beyond = None;
+    while lo.count != n || hi.count != n + 1 {
+        let mid = 0.5 * (lo.at + hi.at);
+        if mid <= lo.at || mid >= hi.at {
+            // Coincident eigenvalues, resolved to the last bit.
+            return Ok(Isolated { root: Root { at: mid, slope: Real::NAN }, above: None, beyond: None });
         }
-        let c = count(mid);
-        if c > n {
-            hi = mid;
-            c_hi = c;
+        let m = probe(mid);
+        if m.count > n {
+            if hi.count > n + 1 {
+                beyond = Some(hi);
+            }
+            hi = m;
         } else {
-            lo = mid;
-            c_lo = c;
+            lo = m;
         }
         steps += 1;
         if steps > MAX_STEPS {
             return Err(Error::NoConvergence);
         }
     }
-    Ok((refine(&count, &characteristic, n, lo, hi, accuracy), Some(hi)))
+    let count = |x: Real| probe(x).count;
+    let root = refine(&count, &characteristic, n, lo, hi, accuracy);
+    Ok(Isolated { root, above: Some(hi), beyond })
+}
+
+/// A zero of the characteristic function and its slope there (from the last two evaluations,
+/// NaN where unknown).
+#[derive(Clone, Copy, Debug)]
+pub struct Root {
+    /// Where.
+    pub at: Real,
+    /// The characteristic function's slope.
+    pub slope: Real,
 }
 
 /// Regula falsi with the Anderson-Bjoerck correction on the characteristic function inside an
-/// isolating bracket, with a bisection on the count wherever the determinant gives no sign
-/// change; done when the bracket is within the tolerance of the eigenvalue, or for an estimate
-/// when an iterate moved by less than it.
+/// isolating bracket (its ends' values taken from the probes where they hold them), with a
+/// bisection on the count wherever the determinant gives no sign change; done when the bracket
+/// is within the tolerance of the eigenvalue, or for an estimate when an iterate moved by less
+/// than it.
 fn refine(
     count: &impl Fn(Real) -> usize,
     characteristic: &impl Fn(Real) -> Real,
     n: usize,
-    mut a: Real,
-    mut b: Real,
+    lo: Probe,
+    hi: Probe,
     accuracy: Accuracy,
-) -> Real {
+) -> Root {
     let (tolerance, estimate) = match accuracy {
         Accuracy::Bracket(t) => (t, false),
         Accuracy::Estimate(t) => (t, true),
     };
-    let (mut fa, mut fb) = (characteristic(a), characteristic(b));
+    let value = |p: Probe| if p.value.is_finite() { p.value } else { characteristic(p.at) };
+    let (mut a, mut b) = (lo.at, hi.at);
+    let (mut fa, mut fb) = (value(lo), value(hi));
+    // The last two evaluations, undamped, for the slope.
+    let mut last = [(a, fa), (b, fb)];
+    let slope = |last: &[(Real, Real); 2]| (last[1].1 - last[0].1) / (last[1].0 - last[0].0);
     let mut side = 0i8;
     let mut previous = Real::NAN;
     for _ in 0..MAX_STEPS {
@@ -132,13 +187,14 @@ fn refine(
         } else {
             0.5 * (a + b)
         };
-        if estimate && (x - previous).abs() <= tolerance * x.abs() {
-            return x;
+        if estimate && (x - previous).abs() <= tolerance * (x - lo.at).min(hi.at - x) {
+            return Root { at: x, slope: slope(&last) };
         }
         previous = x;
         let fx = characteristic(x);
+        last = [last[1], (x, fx)];
         if fx == 0.0 {
-            return x;
+            return Root { at: x, slope: slope(&last) };
         }
         // The bracket holds one eigenvalue, the one zero of the (entire) characteristic function:
         // where its ends differ in sign, the sign at `x` tells the side; otherwise the count does
@@ -166,7 +222,7 @@ fn refine(
             side = -1;
         }
     }
-    if fa.abs() < fb.abs() { a } else { b }
+    Root { at: if fa.abs() < fb.abs() { a } else { b }, slope: slope(&last) }
 }
 
 /// Sorts a short slice in place by `before` (insertion sort: a handful of zeros or rates at a
@@ -256,32 +312,54 @@ fn arg(z: Complex<Real>) -> Real {
     float::atan2(z.im, z.re)
 }
 
-/// The change of `arg f` from `a` to `b`, sampled finely enough that each step turns by less
-/// than `pi / 8` while `|f|` changes by less than a factor `e`; `None` where a zero sits on the
-/// segment (or too close to resolve).
+/// The change of `arg f` from `a` to `b`, sampled finely enough that each step turns the phase
+/// of `f(w) exp(+-i growth w)` by less than `pi / 4` while its modulus changes by less than a
+/// factor 4; `None` where a zero sits on the segment (or too close to resolve). The factor, of
+/// the sign of `Im w` on the step (none on a step across the real axis), takes out the growth
+/// `exp(-+i growth w)` of an entire function of exponential type `growth` away from the real
+/// axis, whose own phase change along the step, `-+growth Re(b - a)`, is exact: only what remains
+/// is sampled. (Any factor gives the same change where the samples resolve it.)
 fn phase_change(
     f: &impl Fn(Complex<Real>) -> Complex<Real>,
-    a: Complex<Real>,
-    b: Complex<Real>,
-    fa: Complex<Real>,
-    fb: Complex<Real>,
+    (a, fa): (Complex<Real>, Complex<Real>),
+    (b, fb): (Complex<Real>, Complex<Real>),
+    growth: Real,
     depth: u32,
 ) -> Option<Real> {
+    let tilt = if a.im >= 0.0 && b.im >= 0.0 {
+        growth
+    } else if a.im <= 0.0 && b.im <= 0.0 {
+        -growth
+    } else {
+        0.0
+    };
     let ratio = fb / fa;
-    let turn = arg(ratio);
-    let stretch = Scalar::magnitude(ratio);
+    let shift = tilt * (b - a).re;
+    // The tilted ratio's phase, a small angle where the samples are fine enough.
+    let turns = (arg(ratio) + shift) / (2.0 * PI);
+    let turn = 2.0 * PI * (turns - float::floor(turns + 0.5));
+    let stretch = if tilt == 0.0 {
+        Scalar::magnitude(ratio)
+    } else {
+        Scalar::magnitude(ratio) * float::exp(-tilt * (b - a).im)
+    };
     if turn.abs() < PI / 4.0 && stretch < 4.0 && stretch > 0.25 {
-        return Some(turn);
+        return Some(turn - shift);
     }
     if depth == 0 {
         return None;
     }
     let m = (a + b) * 0.5;
     let fm = f(m);
-    if !(fm.re.is_finite() && fm.im.is_finite()) || Scalar::magnitude(fm) == 0.0 {
+    if !usable(fm) {
         return None;
     }
-    Some(phase_change(f, a, m, fa, fm, depth - 1)? + phase_change(f, m, b, fm, fb, depth - 1)?)
+    Some(phase_change(f, (a, fa), (m, fm), growth, depth - 1)? + phase_change(f, (m, fm), (b, fb), growth, depth - 1)?)
+}
+
+/// Whether a value of `f` has a phase: finite and not zero.
+fn usable(z: Complex<Real>) -> bool {
+    z.re.is_finite() && z.im.is_finite() && Scalar::magnitude(z) != 0.0
 }
 
 /// The number of zeros of the analytic `f` inside `r` (the winding number of `f` along its edge),
@@ -290,59 +368,92 @@ fn phase_change(
 /// distance of the zeros from the edges that the caller keeps.
 fn count(f: &impl Fn(Complex<Real>) -> Complex<Real>, r: &Rect, step: Real) -> Option<usize> {
     let step = step.max(r.size() * 1e-6);
-    winding(f, r, &|_| step, 16)
+    winding(f, r, &|_| step, 16, 0.0)
 }
 
 /// [`count`] with a sampling step that varies along the edge: `step(w)` is the step allowed
-/// at `w` (a fraction of the distance from `w` of the nearest zero the caller allows), and at
-/// least `least` samples per edge.
+/// at `w` (a fraction of the distance from `w` of the nearest zero the caller allows), at least
+/// `least` samples per edge, and the growth of an `f` of exponential type `growth` taken out
+/// ([`phase_change`]; zero for none).
 fn winding(
     f: &impl Fn(Complex<Real>) -> Complex<Real>,
     r: &Rect,
     step: &impl Fn(Complex<Real>) -> Real,
     least: u32,
+    growth: Real,
 ) -> Option<usize> {
-    let corners = [
-        Complex::new(r.re.0, r.im.0),
-        Complex::new(r.re.1, r.im.0),
-        Complex::new(r.re.1, r.im.1),
-        Complex::new(r.re.0, r.im.1),
+    let (x, y) = (r.re, r.im);
+    // Each edge sampled at least `least` times.
+    let (across, up) = ((x.1 - x.0) / least as Real, (y.1 - y.0) / least as Real);
+    let path = [
+        (Complex::new(x.0, y.0), 0.0),
+        (Complex::new(x.1, y.0), across),
+        (Complex::new(x.1, y.1), up),
+        (Complex::new(x.0, y.1), across),
+        (Complex::new(x.0, y.0), up),
     ];
-    let mut total = 0.0;
-    for e in 0..4 {
-        total += edge_phase(f, corners[e], corners[(e + 1) % 4], step, least)?;
-    }
-    whole_turns(total / (2.0 * PI))
+    whole_turns(path_phase(f, &path, step, growth)? / (2.0 * PI))
 }
 
-/// The change of `arg f` along the segment from `p` to `q`, sampled at least every `step(w)` and
-/// `least` times, refined adaptively ([`phase_change`]); `None` where a zero is on it or too near.
+/// The change of `arg f` along the polygonal path through `vertices`, each of its edges sampled
+/// as [`edge_phase`] samples them, in steps no longer than the vertex's second element on the
+/// edge that ends there (each vertex evaluated once; a path that closes on its first vertex
+/// reuses its value).
+fn path_phase(
+    f: &impl Fn(Complex<Real>) -> Complex<Real>,
+    vertices: &[(Complex<Real>, Real)],
+    step: &impl Fn(Complex<Real>) -> Real,
+    growth: Real,
+) -> Option<Real> {
+    let (&(first, _), rest) = vertices.split_first()?;
+    let f_first = f(first);
+    let (mut total, mut from) = (0.0, (first, f_first));
+    for &(to, longest) in rest {
+        let known = (to == first).then_some(f_first);
+        let (phase, f_to) = edge_phase(f, from, (to, known), &|w| step(w).min(longest), growth)?;
+        total += phase;
+        from = (to, f_to);
+    }
+    Some(total)
+}
+
+/// The change of `arg f` along the segment from `p` to `q`, sampled at least every `step(w)`,
+/// refined adaptively ([`phase_change`], with `growth`), and `f(q)`; `None` where a zero is on
+/// it or too near. `f(p)` is given, `f(q)` where known.
 fn edge_phase(
     f: &impl Fn(Complex<Real>) -> Complex<Real>,
-    p: Complex<Real>,
-    q: Complex<Real>,
+    (p, fp): (Complex<Real>, Complex<Real>),
+    (q, fq): (Complex<Real>, Option<Complex<Real>>),
     step: &impl Fn(Complex<Real>) -> Real,
-    least: u32,
-) -> Option<Real> {
+    growth: Real,
+) -> Option<(Real, Complex<Real>)> {
+    if !usable(fp) {
+        return None;
+    }
     let length = Scalar::magnitude(q - p);
     let (mut t, mut a) = (0.0, p);
-    let mut fa = f(a);
+    let mut fa = fp;
     let mut total = 0.0;
     while t < length {
-        // The step allowed at both ends of the next segment, and at least `least` per edge.
-        let h0 = step(a).min(length / least as Real);
+        // The step allowed at both ends of the next segment.
+        let h0 = step(a);
         let h = h0.min(step(p + (q - p) * ((t + h0) / length).min(1.0)));
         t = (t + h).min(length);
-        let b = if t >= length { q } else { p + (q - p) * (t / length) };
-        let fb = f(b);
-        if !(fb.re.is_finite() && fb.im.is_finite()) || Scalar::magnitude(fb) == 0.0 {
+        let (b, fb) = match fq {
+            Some(fq) if t >= length => (q, fq),
+            _ => {
+                let b = if t >= length { q } else { p + (q - p) * (t / length) };
+                (b, f(b))
+            }
+        };
+        if !usable(fb) {
             return None;
         }
-        total += phase_change(f, a, b, fa, fb, 40)?;
+        total += phase_change(f, (a, fa), (b, fb), growth, 40)?;
         a = b;
         fa = fb;
     }
-    Some(total)
+    Some((total, fa))
 }
 
 /// `turns` as a whole number of turns, `None` where it is not one (a zero too near an edge).
@@ -359,61 +470,94 @@ fn whole_turns(turns: Real) -> Option<usize> {
 /// half alone: the left half's phase change equals the right half's, so that the whole turns by
 /// twice the change of `arg f` from `-i height` along the bottom, right and top edges to
 /// `i height`. It counts `2 n + m`, with `n` the zeros of positive real part inside and `m`
-/// those on the imaginary axis. Sampled as [`zeros_inside`] samples; `None` where an edge passes
-/// through or too near a zero.
+/// those on the imaginary axis. Sampled as [`zeros_inside`] samples, with the growth of an `f`
+/// of exponential type `growth` taken out (zero for none); `None` where an edge passes through
+/// or too near a zero.
 pub fn mirrored_zeros_inside(
     f: &impl Fn(Complex<Real>) -> Complex<Real>,
     right: Real,
     height: Real,
     step: &impl Fn(Complex<Real>) -> Real,
+    growth: Real,
 ) -> Option<usize> {
-    let corners = [
-        Complex::new(0.0, -height),
-        Complex::new(right, -height),
-        Complex::new(right, height),
-        Complex::new(0.0, height),
+    // Each edge sampled at least four times.
+    let (across, up) = (0.25 * right, 0.5 * height);
+    let path = [
+        (Complex::new(0.0, -height), 0.0),
+        (Complex::new(right, -height), across),
+        (Complex::new(right, height), up),
+        (Complex::new(0.0, height), across),
     ];
-    let mut total = 0.0;
-    for e in 0..3 {
-        total += edge_phase(f, corners[e], corners[e + 1], step, 4)?;
-    }
-    whole_turns(total / PI)
+    whole_turns(path_phase(f, &path, step, growth)? / PI)
 }
 
 /// The number of zeros of the analytic `f` in `re x im`, the edges sampled at least every
-/// `step(w)` at `w` (below the distance from `w` of every zero, see `count`); `None` where an
-/// edge passes through a zero or too near one to resolve.
+/// `step(w)` at `w` (below the distance from `w` of every zero, see `count`), with the growth of
+/// an `f` of exponential type `growth` taken out (zero for none); `None` where an edge passes
+/// through a zero or too near one to resolve.
 pub fn zeros_inside(
     f: &impl Fn(Complex<Real>) -> Complex<Real>,
     re: (Real, Real),
     im: (Real, Real),
     step: &impl Fn(Complex<Real>) -> Real,
+    growth: Real,
 ) -> Option<usize> {
-    winding(f, &Rect { re, im }, step, 4)
+    winding(f, &Rect { re, im }, step, 4, growth)
 }
 
 /// The zero of the analytic `f` next to `start` by the secant method (one evaluation per step),
-/// `Some` if it settles to `1e-14` of `scale`.
+/// `Some` with the last secant slope if it settles to `1e-14` of `scale`. `slope` is an
+/// estimate of `f'` near the zero (from a neighbouring function whose zero `start` is) for the
+/// first step, or NaN for none (a first difference `SECANT_START` of the scale long instead).
+///
+/// Settled means the last step, or the error the secant method's own model predicts for the
+/// next iterate, is that small: `e_{n+1} = |f''/(2 f')| e_n e_{n-1}`, the curvature from the
+/// divided difference of the last three evaluations (ten times over, for safety), so that the
+/// iterate that would only confirm convergence is not evaluated.
 pub fn secant(
     f: &impl Fn(Complex<Real>) -> Complex<Real>,
     start: Complex<Real>,
+    slope: Complex<Real>,
     scale: Real,
-) -> Option<Complex<Real>> {
-    let (mut w0, mut w1) = (start, start + Complex::new(SECANT_START * scale, 0.0));
-    let (mut f0, mut f1) = (f(w0), f(w1));
+) -> Option<(Complex<Real>, Complex<Real>)> {
+    let usable = |s: Complex<Real>| s.re.is_finite() && s.im.is_finite() && Scalar::magnitude(s) != 0.0;
+    let settled = CONVERGED * scale;
+    let (mut w0, mut f0) = (start, f(start));
+    let mut slope = slope;
+    let mut w1 = if usable(slope) {
+        w0 - f0 / slope
+    } else {
+        slope = Complex::new(Real::NAN, 0.0);
+        start + Complex::new(SECANT_START * scale, 0.0)
+    };
+    if usable(slope) && Scalar::magnitude(w1 - w0) <= settled {
+        return Some((w1, slope));
+    }
+    let mut f1 = f(w1);
+    // The point before `w0` and the secant slope through it and `w0`, once there are three.
+    let mut before: Option<(Complex<Real>, Complex<Real>)> = None;
     for _ in 0..40 {
         if Scalar::magnitude(f1) == 0.0 {
-            return Some(w1);
+            return Some((w1, slope));
         }
-        let slope = (f1 - f0) / (w1 - w0);
-        if Scalar::magnitude(slope) == 0.0 || !(slope.re.is_finite() && slope.im.is_finite()) {
+        let new_slope = (f1 - f0) / (w1 - w0);
+        if !usable(new_slope) {
             return None;
         }
-        let dw = f1 / slope;
+        let dw = f1 / new_slope;
+        let last_step = Scalar::magnitude(w1 - w0);
+        // |f'' / (2 f')| from the divided difference of the last three points.
+        let curvature = match before {
+            Some((w_before, s_before)) => Scalar::magnitude((new_slope - s_before) / (w1 - w_before) / new_slope),
+            None => Real::INFINITY,
+        };
+        before = Some((w0, new_slope));
+        slope = new_slope;
         (w0, f0) = (w1, f1);
         w1 -= dw;
-        if Scalar::magnitude(dw) <= CONVERGED * scale {
-            return Some(w1);
+        let step = Scalar::magnitude(dw);
+        if step <= settled || 10.0 * curvature * step * last_step <= settled {
+            return Some((w1, slope));
         }
         f1 = f(w1);
     }
@@ -548,8 +692,11 @@ mod tests {
         let characteristic = |lam: Real| float::cos(float::sqrt((lam + shift).max(0.0)));
         for n in 0..20 {
             let exact = ((2 * n + 1) as Real * PI / 2.0).powi(2) - shift;
-            let (got, _) =
-                nth_eigenvalue(count, characteristic, n, -10.0, 1.0, Accuracy::Bracket(FULL_PRECISION)).unwrap();
+            let probe = |lam: Real| Probe::count(lam, count(lam));
+            let isolated =
+                nth_eigenvalue(probe, characteristic, n, (probe(-10.0), None), 1.0, Accuracy::Bracket(FULL_PRECISION))
+                    .unwrap();
+            let got = isolated.root.at;
             assert!((got - exact).abs() <= 1e-13 * exact.abs().max(1.0), "n = {n}: {got} vs {exact}");
         }
     }
@@ -564,11 +711,11 @@ mod tests {
         let step = |_: Complex<Real>| 0.1;
         let divided =
             |zeros: &'static [Real]| move |w: Complex<Real>| zeros.iter().fold(f(w), |acc, &z| acc / (w - z));
-        assert_eq!(zeros_inside(&f, (0.5, 3.5), (-1.0, 1.0), &step), Some(3));
-        assert_eq!(zeros_inside(&divided(&[1.0, 2.0, 3.0]), (0.5, 3.5), (-1.0, 1.0), &step), Some(0));
-        assert_eq!(zeros_inside(&divided(&[1.0, 3.0]), (0.5, 3.5), (-1.0, 1.0), &step), Some(1));
+        assert_eq!(zeros_inside(&f, (0.5, 3.5), (-1.0, 1.0), &step, 0.0), Some(3));
+        assert_eq!(zeros_inside(&divided(&[1.0, 2.0, 3.0]), (0.5, 3.5), (-1.0, 1.0), &step, 0.0), Some(0));
+        assert_eq!(zeros_inside(&divided(&[1.0, 3.0]), (0.5, 3.5), (-1.0, 1.0), &step, 0.0), Some(1));
         // A zero divided out that is not one: a pole inside, seen as a winding of -1 (refused).
-        assert_eq!(zeros_inside(&divided(&[1.0, 2.0, 3.0, 2.5]), (0.5, 3.5), (-1.0, 1.0), &step), None);
+        assert_eq!(zeros_inside(&divided(&[1.0, 2.0, 3.0, 2.5]), (0.5, 3.5), (-1.0, 1.0), &step, 0.0), None);
     }
 
     #[test]
@@ -579,16 +726,66 @@ mod tests {
             (w * w - 1.0) * (w * w - 4.0) * (iw + Complex::new(0.5, 0.0))
         };
         let step = |_: Complex<Real>| 0.1;
-        assert_eq!(mirrored_zeros_inside(&f, 3.0, 1.0, &step), Some(5));
-        assert_eq!(mirrored_zeros_inside(&f, 1.5, 1.0, &step), Some(3));
+        assert_eq!(mirrored_zeros_inside(&f, 3.0, 1.0, &step, 0.0), Some(5));
+        assert_eq!(mirrored_zeros_inside(&f, 1.5, 1.0, &step, 0.0), Some(3));
         // The axis zero left out of a shorter rectangle.
-        assert_eq!(mirrored_zeros_inside(&f, 1.5, 0.4, &step), Some(2));
+        assert_eq!(mirrored_zeros_inside(&f, 1.5, 0.4, &step, 0.0), Some(2));
         // Every zero divided out with its mirror image: none left.
         let divided = |w: Complex<Real>| {
             let iw = Complex::new(-w.im, w.re);
             f(w) / ((w * w - 1.0) * (w * w - 4.0) * (iw + Complex::new(0.5, 0.0)))
         };
-        assert_eq!(mirrored_zeros_inside(&divided, 3.0, 1.0, &step), Some(0));
+        assert_eq!(mirrored_zeros_inside(&divided, 3.0, 1.0, &step, 0.0), Some(0));
+    }
+
+    #[test]
+    fn the_growth_taken_out_leaves_the_count_and_saves_samples() {
+        // cos(pi w): real in i w, of exponential type pi, zeros at +-1/2, +-3/2, ...; with one
+        // more zero pair off the axis, w = 1.2 + 0.05 i and its mirror image.
+        let extra = Complex::new(1.2, 0.05);
+        let evaluations = core::cell::Cell::new(0);
+        let f = |w: Complex<Real>, with_extra: bool| {
+            evaluations.set(evaluations.get() + 1);
+            let (x, y) = (PI * w.re, PI * w.im);
+            let cos = Complex::new(float::cos(x) * float::cosh(y), -float::sin(x) * float::sinh(y));
+            if with_extra { cos * (w - extra) * (w + extra.conj()) } else { cos }
+        };
+        // Sampled at half the distance of the nearest zero: 0.5 from the right edge at 2, and
+        // far above the zeros near the real axis on the others.
+        let step = |w: Complex<Real>| 0.25 * (w.im.abs() - 0.1).max(0.5);
+        for (with_extra, want) in [(false, 4), (true, 6)] {
+            let g = |w: Complex<Real>| f(w, with_extra);
+            evaluations.set(0);
+            assert_eq!(mirrored_zeros_inside(&g, 2.0, 6.0, &step, 0.0), Some(want));
+            let plain = evaluations.get();
+            evaluations.set(0);
+            assert_eq!(mirrored_zeros_inside(&g, 2.0, 6.0, &step, PI), Some(want));
+            let tilted = evaluations.get();
+            // Without the growth taken out, |cos| grows as exp(pi |Im w|) up the right edge and
+            // its phase turns by pi per unit along the far edges: more samples resolve that.
+            assert!(5 * tilted < 3 * plain, "{tilted} samples with the growth taken out, {plain} without");
+            evaluations.set(0);
+            assert_eq!(zeros_inside(&g, (0.25, 2.0), (-6.0, 6.0), &step, PI), Some(want / 2));
+        }
+    }
+
+    #[test]
+    fn the_secant_method_settles_from_a_neighbouring_slope_or_none() {
+        // A zero at 1.3 + 0.2 i of exp(w) (w - z): started from 1.25 with the slope of a
+        // neighbouring function, or with none.
+        let z = Complex::new(1.3, 0.2);
+        let evaluations = core::cell::Cell::new(0);
+        let f = |w: Complex<Real>| {
+            evaluations.set(evaluations.get() + 1);
+            let e = float::exp(w.re);
+            Complex::new(e * float::cos(w.im), e * float::sin(w.im)) * (w - z)
+        };
+        for slope in [Complex::new(3.5, 0.0), Complex::new(Real::NAN, 0.0)] {
+            evaluations.set(0);
+            let (w, _) = secant(&f, Complex::new(1.25, 0.0), slope, 1.0).unwrap();
+            assert!(Scalar::magnitude(w - z) < 1e-14, "{w} from slope {slope}");
+            assert!(evaluations.get() <= 8, "{} evaluations", evaluations.get());
+        }
     }
 
     #[test]

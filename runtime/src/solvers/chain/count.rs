@@ -46,52 +46,61 @@ fn clamped_count<const N: usize, Ch: Coupled<N>>(z: &[Complex<Real>; N]) -> usiz
         .fold(0, usize::saturating_add)
 }
 
-/// The tip-value dynamic stiffness at real `w` of a conservative pose, `diag(E_k A_k) R(w)`
-/// (Hermitian), with the links' wave numbers.
-fn dynamic_stiffness<const N: usize, Ch: Coupled<N>>(
-    co: &Coefficients<N>,
-    w: Real,
-) -> ([[Complex<Real>; N]; N], [Complex<Real>; N]) {
+/// `J(w)`: the number of eigenvalues of the conservative pose's dynamic stiffness below `w`
+/// (natural frequencies below `w`, plus the drift of a free base), from the inertia of the
+/// tip-value dynamic stiffness `diag(E_k A_k) R(w)` (Hermitian) and the links' wave numbers, with
+/// the characteristic function at `w` from the same factorisation (NaN next to a link's clamped
+/// frequency, where [`characteristic`] takes the whole system instead). `None` exactly at a zero
+/// of `K_T` or a clamped eigenvalue (measure zero: the caller moves off it).
+pub(super) fn count_below<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>, w: Real) -> Option<(usize, Real)> {
     let p = parts::<N, Ch>(co, Complex::new(w, 0.0), false);
     let r = reduce::<N, Ch>(&p);
-    (core::array::from_fn(|k| core::array::from_fn(|q| r.matrix[k][q] * co.balance_own[k])), p.z)
+    let stiffness: [[Complex<Real>; N]; N] =
+        core::array::from_fn(|k| core::array::from_fn(|q| r.matrix[k][q] * co.balance_own[k]));
+    let (negatives, det_stiffness) = linalg::inertia(stiffness)?;
+    let value = if reduced_holds(&r) {
+        let det_r = det_stiffness / co.balance_own.iter().product::<Real>();
+        from_reduced(&r, Complex::new(det_r, 0.0)).re
+    } else {
+        Real::NAN
+    };
+    Some((clamped_count::<N, Ch>(&p.z).saturating_add(negatives), value))
 }
 
-/// `J(w)`: the number of eigenvalues of the conservative pose's dynamic stiffness below `w`
-/// (natural frequencies below `w`, plus the drift of a free base). `None` exactly at a zero of
-/// `K_T` or a clamped eigenvalue (measure zero: the caller moves off it).
-pub(super) fn count_below<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>, w: Real) -> Option<usize> {
-    let (k, z) = dynamic_stiffness::<N, Ch>(co, w);
-    Some(clamped_count::<N, Ch>(&z).saturating_add(negative_eigenvalues(k)?))
-}
-
-/// [`count_below`] at `w`, or where it is undefined in floating point the count nearest to `w`,
-/// searched outward up to `1e-7` of `w` (or of the spectral scale). It is undefined at a zero
-/// pivot: at an eigenvalue, or next to a link's clamped frequency, where the pole of `K_T`
-/// swamps its finite part (within about `1e-8` of it). Off by one there only when an
-/// eigenvalue is that close, which the spectrum's refinement settles on the determinant's sign.
-fn count_near<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>, w: Real, scale: Real) -> usize {
-    if let Some(c) = count_below::<N, Ch>(co, w) {
-        return c;
+/// [`count_below`] at `w`, or where it is undefined in floating point the count nearest to `w`
+/// (without the characteristic function's value), searched outward up to `1e-7` of `w` (or of
+/// the spectral scale). It is undefined at a zero pivot: at an eigenvalue, or next to a link's
+/// clamped frequency, where the pole of `K_T` swamps its finite part (within about `1e-8` of it).
+/// Off by one there only when an eigenvalue is that close, which the spectrum's refinement
+/// settles on the determinant's sign.
+fn count_near<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>, w: Real, scale: Real) -> Probe {
+    if let Some((count, value)) = count_below::<N, Ch>(co, w) {
+        return Probe { at: w, count, value };
     }
     let unit = w.abs().max(scale);
     let mut offset = COUNT_NUDGE * unit;
     while offset <= COUNT_REACH * unit {
         for x in [w + offset, w - offset] {
-            if let Some(c) = count_below::<N, Ch>(co, x) {
-                return c;
+            if let Some((count, _)) = count_below::<N, Ch>(co, x) {
+                return Probe::count(w, count);
             }
         }
         offset *= 4.0;
     }
     // Nowhere defined: the stiffness is not finite (a rate beyond the range of Real), past
     // every critical speed.
-    usize::MAX / 2
+    Probe::count(w, usize::MAX / 2)
 }
 
 /// How many modes are non-oscillatory at a conservative pose: `J` at [`NEAR_ZERO`] of the
 /// spectral scale (the drift of a free base, and any mode diverging or this near divergence).
 pub(super) fn non_oscillatory_count<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> usize {
+    non_oscillatory_probe::<N, Ch>(co).count
+}
+
+/// The count of [`non_oscillatory_count`] as the probe it is taken at, with the characteristic
+/// function's value there (the lower end of the first frequency's search).
+pub(super) fn non_oscillatory_probe<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> Probe {
     let scale = spectral_scale::<N, Ch>(co);
     count_near::<N, Ch>(co, NEAR_ZERO * scale, scale)
 }
@@ -106,7 +115,7 @@ pub(super) fn diverging_count<const N: usize, Ch: Coupled<N>>(co: &Coefficients<
 /// static stiffness, `J(0)`, less a free base's drift.
 pub(super) fn diverged_count<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> usize {
     let scale = spectral_scale::<N, Ch>(co);
-    count_near::<N, Ch>(co, 0.0, scale).saturating_sub(usize::from(base_slides::<N, Ch>()))
+    count_near::<N, Ch>(co, 0.0, scale).count.saturating_sub(usize::from(base_slides::<N, Ch>()))
 }
 
 /// The characteristic function of the free vibrations, entire in `w`: `det(block_k) det(R)`
@@ -119,41 +128,114 @@ pub(super) fn characteristic<const N: usize, const D: usize, Ch: Coupled<N>>(
 ) -> Complex<Real> {
     let p = parts::<N, Ch>(co, w, false);
     let r = reduce::<N, Ch>(&p);
-    if r.conditioning.is_nan() || r.conditioning <= REDUCED_CONDITIONING {
+    if !reduced_holds(&r) {
         return determinant::<N, D, Ch>(co, w);
     }
-    // The whole system's blocks are `[[B0_k, B1_k / l_k], [-C_k, -S_k]]`: each is minus
-    // `block_determinant`, so that `det = (-1)^N prod_k block_determinant_k det(R)`.
-    let blocks = (0..N).fold(Complex::new(1.0, 0.0), |acc, k| acc * -r.block_determinant[k]);
-    blocks * linalg::determinant(r.matrix)
+    from_reduced(&r, linalg::determinant(r.matrix))
 }
 
-/// The lowest `out.len()` natural frequencies of a conservative pose, ascending, into `out`: each
-/// isolated by bisection on the count and refined as `accuracy` says by regula falsi on the
-/// characteristic function (real on the real axis), none missed and none spurious.
+/// Whether the reduced system gives the characteristic function: no link's block near singular.
+fn reduced_holds<const N: usize>(r: &Reduced<N>) -> bool {
+    r.conditioning > REDUCED_CONDITIONING
+}
+
+/// The characteristic function from the reduced system's determinant `det_r`: the whole
+/// system's blocks are `[[B0_k, B1_k / l_k], [-C_k, -S_k]]`, each minus `block_determinant`, so
+/// that `det = (-1)^N prod_k block_determinant_k det(R)`.
+fn from_reduced<const N: usize>(r: &Reduced<N>, det_r: Complex<Real>) -> Complex<Real> {
+    r.block_determinant.iter().fold(det_r, |acc, b| acc * -*b)
+}
+
+/// The counting function of a conservative pose with its `non_oscillatory` modes left out, at
+/// `w`, with the characteristic function's value ([`Probe`]): zero up to [`NEAR_ZERO`] of the
+/// spectral scale `scale`.
+fn probe<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>, non_oscillatory: usize, scale: Real, w: Real) -> Probe {
+    if w <= NEAR_ZERO * scale {
+        return Probe::count(w, 0);
+    }
+    let p = count_near::<N, Ch>(co, w, scale);
+    Probe { count: p.count.saturating_sub(non_oscillatory), ..p }
+}
+
+/// The lowest `out.len()` natural frequencies of a conservative pose (with the characteristic
+/// function's slopes there), ascending, into `out`: each isolated by bisection on the count and
+/// refined as `accuracy` says (of its index) by regula falsi on the characteristic function (real
+/// on the real axis), none missed and none spurious. `floor` is the pose's
+/// [`non_oscillatory_probe`], which the caller has taken. Returns the probes the search of the
+/// next frequency would start from (one below it, and one above where a search passed it).
 pub(super) fn counted_frequencies<const N: usize, const D: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
-    out: &mut [Real],
-    accuracy: Accuracy,
-) -> Result<(), Error> {
-    let scale = spectral_scale::<N, Ch>(co);
-    let floor = NEAR_ZERO * scale;
-    let offset = non_oscillatory_count::<N, Ch>(co);
-    let count =
-        |w: Real| if w <= floor { 0 } else { count_near::<N, Ch>(co, w, scale).saturating_sub(offset) };
-    let real = |w: Real| characteristic::<N, D, Ch>(co, Complex::new(w, 0.0)).re;
-    let mut lo = floor;
+    floor: Probe,
+    out: &mut [Root],
+    accuracy: impl Fn(usize) -> Accuracy,
+) -> Result<(Probe, Option<Probe>), Error> {
+    // No frequency below the floor but the non-oscillatory modes, which the counts leave out.
+    let mut from = (Probe { count: 0, ..floor }, None);
     for (n, slot) in out.iter_mut().enumerate() {
-        let (w, above) = nth_eigenvalue(count, real, n, lo, scale, accuracy)?;
-        *slot = w;
-        // An estimate's next search from above this eigenvalue's isolating bracket (the
-        // characteristic function is not small there: regula falsi does not creep off a zero);
-        // a full refinement's from just below it (a wide bracket costs it more steps than the
-        // creeping).
-        lo = match (accuracy, above) {
-            (Accuracy::Estimate(_), Some(above)) => above,
-            _ => w * (1.0 - NEXT_BELOW),
-        };
+        (*slot, from) = next_frequency::<N, D, Ch>(co, floor.count, n, from, accuracy(n))?;
     }
-    Ok(())
+    Ok(from)
+}
+
+/// The `n`-th natural frequency of a conservative pose as [`counted_frequencies`] finds it, its
+/// search started from the probes `from` (one below it, and one above where there is one), and
+/// the probes the next search starts from.
+pub(super) fn next_frequency<const N: usize, const D: usize, Ch: Coupled<N>>(
+    co: &Coefficients<N>,
+    non_oscillatory: usize,
+    n: usize,
+    from: (Probe, Option<Probe>),
+    accuracy: Accuracy,
+) -> Result<(Root, (Probe, Option<Probe>)), Error> {
+    let scale = spectral_scale::<N, Ch>(co);
+    let probe = |w: Real| probe::<N, Ch>(co, non_oscillatory, scale, w);
+    let real = |w: Real| characteristic::<N, D, Ch>(co, Complex::new(w, 0.0)).re;
+    let isolated = nth_eigenvalue(probe, real, n, from, scale, accuracy)?;
+    // An estimate's next search from above this eigenvalue's isolating bracket (the
+    // characteristic function is not small there: regula falsi does not creep off a zero); a
+    // full refinement's from just below it (a wide bracket costs it more steps than the creeping).
+    let lo = match (accuracy, isolated.above) {
+        (Accuracy::Estimate(_), Some(above)) => above,
+        _ => probe(isolated.root.at * (1.0 - NEXT_BELOW)),
+    };
+    Ok((isolated.root, (lo, isolated.beyond)))
+}
+
+/// A probe between the `wanted`-th natural frequency of a conservative pose, `last`, and the
+/// next, at least `clearance` above `last` (the next frequency lies above it): `from` itself (the
+/// probes [`counted_frequencies`] returned), or one spectral scale above `last`, bisected back
+/// towards `from` where that passes the next frequency. `None` where the next frequency is nearer
+/// `last` than that.
+pub(super) fn clear_above<const N: usize, Ch: Coupled<N>>(
+    co: &Coefficients<N>,
+    non_oscillatory: usize,
+    (wanted, last): (usize, Real),
+    (lo, mut hi): (Probe, Option<Probe>),
+    clearance: Real,
+) -> Option<Probe> {
+    if lo.count != wanted {
+        return None;
+    }
+    if lo.at - last >= clearance {
+        return Some(lo);
+    }
+    let scale = spectral_scale::<N, Ch>(co);
+    for _ in 0..4 {
+        let at = match hi {
+            Some(hi) => 0.5 * (lo.at + hi.at),
+            None => last + scale,
+        };
+        if at - last < clearance {
+            return None;
+        }
+        let p = probe::<N, Ch>(co, non_oscillatory, scale, at);
+        if p.count == wanted {
+            return Some(p);
+        }
+        if p.count < wanted {
+            return None; // not a counting function's: refuse
+        }
+        hi = Some(p);
+    }
+    None
 }

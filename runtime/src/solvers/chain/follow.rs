@@ -20,6 +20,10 @@
 
 use super::*;
 
+/// How far above the last wanted frequency of the conservative pose, as a fraction of the
+/// spectral scale, a probe below the next keeps the certificate's right edge clear of both.
+const CLEARANCE: Real = 0.25;
+
 /// The lowest `wanted` oscillatory zeros of a non-conservative pose, ascending in `Re w`, and the
 /// number of steps they were followed in, when following and the certificate succeed.
 pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
@@ -33,14 +37,23 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     let mut rigid = Pose::rigid_of(pose.angles, 0.0);
     rigid.rates[0] = pose.rates[0];
     let reference = Ch::coefficients(&rigid);
-    if diverging_count::<N, Ch>(&reference) != 0 {
-        return None;
+    let floor = non_oscillatory_probe::<N, Ch>(&reference);
+    let non_oscillatory = floor.count;
+    if non_oscillatory != usize::from(base_slides::<N, Ch>()) {
+        return None; // a mode of the conservative pose diverging
     }
-    // One zero beyond the wanted ones places the certificate's right edge.
-    let mut start = [0.0; MAX_ZEROS];
-    // Starts need not be exact: the secant method refines them at the pose.
-    let starts = start.get_mut(..=wanted)?;
-    counted_frequencies::<N, D, Ch>(&reference, starts, Accuracy::Estimate(START_TOLERANCE)).ok()?;
+    let mut start = [Root { at: 0.0, slope: Real::NAN }; MAX_ZEROS];
+    // Starts need not be exact: the secant method refines them at the pose, its first step
+    // along the conservative pose's slope.
+    let starts = start.get_mut(..wanted)?;
+    let accuracy = Accuracy::Estimate(START_TOLERANCE);
+    let from = counted_frequencies::<N, D, Ch>(&reference, floor, starts, |_| accuracy).ok()?;
+    // The next zero places the certificate's right edge: the conservative pose's lies above a
+    // probe well clear of the last wanted one, or where it is nearer, is estimated (at most once).
+    let last_start = starts.last()?.at;
+    let clearance = CLEARANCE * spectral_scale::<N, Ch>(&reference);
+    let clear = clear_above::<N, Ch>(&reference, non_oscillatory, (wanted, last_start), from, clearance);
+    let mut next_start = None;
 
     // Followed along the path that turns the relative rates and accelerations on, in one step
     // and, where that lands two starts on one zero (a large perturbation), in more.
@@ -58,34 +71,68 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
         Ch::coefficients(&p)
     };
     for steps in [1, 4, 16] {
-        let mut zeros = [Complex::new(0.0, 0.0); MAX_ZEROS];
-        for (z, &w) in zeros.iter_mut().zip(start.iter().take(wanted + 1)) {
-            *z = Complex::new(w, 0.0);
+        // Each zero with the slope of the characteristic function there, for the next step's start.
+        let mut zeros = [(Complex::new(0.0, 0.0), Complex::new(0.0, 0.0)); MAX_ZEROS];
+        for (z, root) in zeros.iter_mut().zip(start.iter().take(wanted)) {
+            *z = (Complex::new(root.at, 0.0), Complex::new(root.slope, 0.0));
         }
         let followed = (1..=steps).all(|i| {
             let co = at(i as Real / steps as Real);
             let f = |w: Complex<Real>| characteristic::<N, D, Ch>(&co, w);
-            zeros.iter_mut().take(wanted + 1).all(|z| secant(&f, *z, scale).map(|w| *z = w).is_some())
+            zeros.iter_mut().take(wanted).all(|z| secant(&f, z.0, z.1, scale).map(|found| *z = found).is_some())
         });
-        if followed && let Some(certified) = certify::<N, D, Ch>(pose, co, wanted, scale, zeros) {
+        let zeros = zeros.map(|z| z.0);
+        if !followed {
+            continue;
+        }
+        // Where the next zero lies, give or take: the zeros moved, and the next is taken to move
+        // no farther than twice as far. Above the clear probe, or where that is too near the last
+        // found zero, at the conservative pose's estimate, or where that is not well clear
+        // either, followed to the pose too.
+        let moved = zeros.iter().zip(start.iter()).take(wanted).fold(0.0, |m: Real, (z, root)| {
+            m.max(Scalar::magnitude(*z - Complex::new(root.at, 0.0)))
+        });
+        let last = zeros.iter().take(wanted).fold(Real::NEG_INFINITY, |m: Real, z| m.max(z.re));
+        let below_next = clear.map(|p| p.at - 2.0 * moved).filter(|&at| at - last >= 0.5 * clearance);
+        let next = if let Some(at) = below_next {
+            (at, 0.0)
+        } else {
+            let estimate = match next_start {
+                Some(estimate) => estimate,
+                None => next_frequency::<N, D, Ch>(&reference, non_oscillatory, wanted, from, accuracy).ok()?.0,
+            };
+            next_start = Some(estimate);
+            let uncertain = 2.0 * moved + START_TOLERANCE * estimate.at;
+            if uncertain <= 0.125 * (estimate.at - last) {
+                (estimate.at, uncertain)
+            } else {
+                let f = |w: Complex<Real>| characteristic::<N, D, Ch>(co, w);
+                let slope = Complex::new(estimate.slope, 0.0);
+                let Some((z, _)) = secant(&f, Complex::new(estimate.at, 0.0), slope, scale) else { continue };
+                (z.re, 0.0)
+            }
+        };
+        if let Some(certified) = certify::<N, D, Ch>(pose, co, wanted, scale, zeros, next) {
             return Some((certified, steps));
         }
     }
     None
 }
 
-/// `zeros` (the `wanted + 1` followed zeros) sorted, when they are distinct and the winding number
-/// of the characteristic function around the lowest `wanted` of them is `wanted`: that of the
-/// function with them divided out is zero.
+/// `zeros` (the `wanted` followed zeros) sorted, when they are distinct and the characteristic
+/// function winds around them and no other zero. `next` is where the next zero lies on the real
+/// axis, give or take its second element (no nearer than their difference): the rectangle's
+/// right edge runs between it and the last found zero.
 fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     pose: &Pose<N>,
     co: &Coefficients<N>,
     wanted: usize,
     scale: Real,
     mut zeros: [Complex<Real>; MAX_ZEROS],
+    (next, uncertain): (Real, Real),
 ) -> Option<[Complex<Real>; MAX_ZEROS]> {
     let f = |w: Complex<Real>| characteristic::<N, D, Ch>(co, w);
-    let found = zeros.get_mut(..=wanted)?;
+    let found = zeros.get_mut(..wanted)?;
     sort_by(found, |a, b| a.re < b.re);
     // Distinct: two starts that converged to one zero leave another unfound.
     let resolution = RESOLUTION * scale;
@@ -94,36 +141,35 @@ fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
             return None;
         }
     }
-    let (&last, &next) = (found.get(wanted.checked_sub(1)?)?, found.get(wanted)?);
-    let gap = next.re - last.re;
+    let last = *found.get(wanted.checked_sub(1)?)?;
+    let right = 0.5 * (last.re + next);
+    // The least distance of the right edge from the last found zero and from the next.
+    let gap = 2.0 * (right - last.re).min(next - uncertain - right);
     let height = found.iter().fold(0.0, |h: Real, z| h.max(z.im.abs()));
     let bound = imaginary_bound(pose, scale).max(height);
     let b = (1.5 * scale).max(2.0 * bound);
     if gap <= resolution {
         return None;
     }
-    let inner = found.get(..wanted)?;
-    let right = 0.5 * (last.re + next.re);
+    let growth = exponential_type::<N, Ch>(co);
+    // The found zeros are distinct zeros inside each rectangle below: a winding of exactly
+    // theirs leaves no other. (Dividing them out would change nothing: the argument principle
+    // counts zeros less poles.)
     // First around the rectangle `[-right, right] x [-b, b]`, symmetric about the imaginary axis,
     // from its right half alone (the characteristic function is real in `i w`, so that
-    // `f(-conj w) = conj f(w)`), with the found zeros and their mirror images divided out: the
-    // rest winds `2 n + m` times, `n` the zeros missed with `0 < Re w < right` and `m` those on
-    // the imaginary axis, so that a winding of zero leaves neither.
-    let mirrored = |w: Complex<Real>| {
-        inner.iter().fold(f(w), |acc, z| acc / ((w - z) * (w + z.conj()) / (scale * scale)))
-    };
+    // `f(-conj w) = conj f(w)`): it winds `2 n + m` times, `n` the zeros with `0 < Re w < right`
+    // and `m` those on the imaginary axis, so that a winding of `2 wanted` leaves neither a
+    // missed zero nor one on the axis.
     // Each edge sampled at half the distance the nearest zero keeps from it (see below): on the
     // right edge the M-th and next, half a gap away, on the others the band `|Im w| <= bound`.
     let step = |w: Complex<Real>| 0.5 * (w.im.abs() - bound).max(0.5 * gap).min(b - bound);
     // (A free base's drift is a zero on the imaginary axis at every pose: its chains go straight
     // to the rectangle below.)
-    if !base_slides::<N, Ch>() && mirrored_zeros_inside(&mirrored, right, b, &step) == Some(0) {
+    if !base_slides::<N, Ch>() && mirrored_zeros_inside(&f, right, b, &step, growth) == Some(2 * wanted) {
         return Some(zeros);
     }
-    // Where zeros lie on the imaginary axis, around `[w_1 / 2, right]` alone.
-    // The found zeros divided out (each factor scaled to stay in range): the rest winds zero
-    // times exactly when no other zero is inside, and its phase is smooth along the edges.
-    let rest = |w: Complex<Real>| inner.iter().fold(f(w), |acc, z| acc / ((w - z) / scale));
+    // Where zeros lie on the imaginary axis, around `[w_1 / 2, right]` alone: it winds once per
+    // zero inside.
     // Each edge sampled at half the distance the nearest zero keeps from it: the found zeros,
     // and outside the band `|Im w| <= bound` no zero at all (a pair of zeros that distance from
     // an edge turns the phase between two samples by at most 1 rad, which the adaptive sampling
@@ -134,6 +180,15 @@ fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     // away; those of the left edge the lowest and the imaginary axis's, `left` away.
     let near = |w: Complex<Real>| if w.re - left > right - w.re { 0.5 * gap } else { left };
     let step = |w: Complex<Real>| 0.5 * (w.im.abs() - bound).max(near(w)).min(b - bound);
-    let inside = zeros_inside(&rest, (left, right), (-b, b), &step)?;
-    (inside == 0).then_some(zeros)
+    let inside = zeros_inside(&f, (left, right), (-b, b), &step, growth)?;
+    (inside == wanted).then_some(zeros)
+}
+
+/// The exponential type of the characteristic function, `sum_k l_k / c_k`: away from the real axis
+/// it grows as `exp(|Im w| sum_k l_k / c_k)` and turns as `exp(-+i Re w sum_k l_k / c_k)` (each
+/// link's `cos(k_k l_k)` and `sin(k_k l_k)`, with `k_k -> w / c_k`), which the certificate's
+/// windings take out so that their samples need resolve only the rest.
+fn exponential_type<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> Real {
+    // z = c0 + c2 (i w)^2 + ...: the slope -c2 is 1 / c^2.
+    (0..N).map(|k| Ch::LENGTH[k] * float::sqrt((-co.wave_number[k][2]).max(0.0))).sum()
 }

@@ -83,11 +83,12 @@ pub(super) fn lowest_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
 ) -> Result<([Complex<Real>; MAX_ZEROS], SpectralMethod), Error> {
     let mut zeros = [Complex::new(0.0, 0.0); MAX_ZEROS];
     if conservative(pose) {
-        let mut w = [0.0; MAX_ZEROS];
-        let counted = w.get_mut(..wanted).ok_or(Error::NoConvergence)?;
-        counted_frequencies::<N, D, Ch>(co, counted, Accuracy::Bracket(FULL_PRECISION))?;
-        for (z, w) in zeros.iter_mut().zip(counted.iter()) {
-            *z = Complex::new(*w, 0.0);
+        let mut roots = [Root { at: 0.0, slope: 0.0 }; MAX_ZEROS];
+        let counted = roots.get_mut(..wanted).ok_or(Error::NoConvergence)?;
+        let floor = non_oscillatory_probe::<N, Ch>(co);
+        counted_frequencies::<N, D, Ch>(co, floor, counted, |_| Accuracy::Bracket(FULL_PRECISION))?;
+        for (z, root) in zeros.iter_mut().zip(counted.iter()) {
+            *z = Complex::new(root.at, 0.0);
         }
         return Ok((zeros, SpectralMethod::Counted));
     }

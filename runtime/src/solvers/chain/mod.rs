@@ -39,7 +39,7 @@ pub use system::*;
 
 use super::Real;
 use super::basis::{Scalar, cubic, float, integrals, particular};
-use super::linalg::{self, SINGULAR_PIVOT, negative_eigenvalues, solve};
+use super::linalg::{self, SINGULAR_PIVOT, solve};
 use super::modes::normalise;
 use super::precision::{
     AXIS_MARGIN, COUNT_NUDGE, COUNT_REACH, GROWTH_FLOOR, MODE_SHIFTS, NEAR_ZERO, NEXT_BELOW,
@@ -47,7 +47,8 @@ use super::precision::{
 };
 use super::rod::{self, end_is_free};
 use super::spectrum::{
-    Accuracy, FULL_PRECISION, bisect_sign_change, first_past, mirrored_zeros_inside, nth_eigenvalue, secant, sort_by, zeros_in,
+    Accuracy, FULL_PRECISION, Probe, Root, bisect_sign_change, first_past, mirrored_zeros_inside, nth_eigenvalue, secant, sort_by,
+    zeros_in,
     zeros_inside,
 };
 use super::types::{Coefficients, Coupled, LinkField, LinkSteadyState, Modes, Poly, Pose, SteadyState};
