@@ -26,7 +26,7 @@ macro_rules! tolerances {
         /// Relative distance below an eigenvalue from which the next one is searched.
         NEXT_BELOW: Real = 1e-9, 1e-5;
         /// Accuracy of the counted frequencies the following starts from, as a fraction of their distance from the neighbouring ones (see `Accuracy::Estimate`).
-        START_TOLERANCE: Real = 1e-3, 1e-3;
+        START_TOLERANCE: Real = 3e-3, 3e-3;
         /// Relative distance (of the spectral scale) below which two followed zeros are one.
         RESOLUTION: Real = 1e-9, 1e-4;
         /// Fraction of the spectral scale the complex search keeps off the imaginary axis, where the non-oscillatory modes lie.

@@ -160,9 +160,12 @@ fn refine(
     hi: Probe,
     accuracy: Accuracy,
 ) -> Root {
-    let (tolerance, estimate) = match accuracy {
-        Accuracy::Bracket(t) => (t, false),
-        Accuracy::Estimate(t) => (t, true),
+    // The accuracy wanted inside the bracket `[a, b]`: relative to the eigenvalue, or for an
+    // estimate to the distance from the isolating bracket's ends (its neighbours lie beyond).
+    let estimate = matches!(accuracy, Accuracy::Estimate(_));
+    let unit = |a: Real, b: Real| match accuracy {
+        Accuracy::Bracket(t) => t * a.abs().max(b.abs()),
+        Accuracy::Estimate(t) => t * (a - lo.at).min(hi.at - b),
     };
     let value = |p: Probe| if p.value.is_finite() { p.value } else { characteristic(p.at) };
     let (mut a, mut b) = (lo.at, hi.at);
@@ -173,7 +176,8 @@ fn refine(
     let mut side = 0i8;
     let mut previous = Real::NAN;
     for _ in 0..MAX_STEPS {
-        if b - a <= tolerance * a.abs().max(b.abs()) {
+        let unit = unit(a, b);
+        if b - a <= unit {
             break;
         }
         let sign_change = fa.is_finite() && fb.is_finite() && fa.signum() != fb.signum();
@@ -182,12 +186,12 @@ fn refine(
             // At least half the tolerance inside either end (Dekker's safeguard): once the
             // iterate has converged, the next step lands across the eigenvalue and closes the
             // bracket, instead of creeping up to it from one side.
-            let margin = 0.5 * tolerance * a.abs().max(b.abs());
+            let margin = 0.5 * unit;
             if x > a && x < b { x.max(a + margin).min(b - margin) } else { 0.5 * (a + b) }
         } else {
             0.5 * (a + b)
         };
-        if estimate && (x - previous).abs() <= tolerance * (x - lo.at).min(hi.at - x) {
+        if estimate && (x - previous).abs() <= unit {
             return Root { at: x, slope: slope(&last) };
         }
         previous = x;
@@ -333,16 +337,13 @@ fn phase_change(
     } else {
         0.0
     };
-    let ratio = fb / fa;
+    // The phase of `fb / fa` (of `fb conj(fa)`, without a division) ...
     let shift = tilt * (b - a).re;
-    // The tilted ratio's phase, a small angle where the samples are fine enough.
-    let turns = (arg(ratio) + shift) / (2.0 * PI);
+    let turns = (arg(fb * fa.conj()) + shift) / (2.0 * PI);
+    // ... and of the tilted ratio, a small angle where the samples are fine enough.
     let turn = 2.0 * PI * (turns - float::floor(turns + 0.5));
-    let stretch = if tilt == 0.0 {
-        Scalar::magnitude(ratio)
-    } else {
-        Scalar::magnitude(ratio) * float::exp(-tilt * (b - a).im)
-    };
+    let rise = tilt * (b - a).im;
+    let stretch = Scalar::magnitude(fb) / Scalar::magnitude(fa) * if rise == 0.0 { 1.0 } else { float::exp(-rise) };
     if turn.abs() < PI / 4.0 && stretch < 4.0 && stretch > 0.25 {
         return Some(turn - shift);
     }

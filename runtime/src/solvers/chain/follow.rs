@@ -160,9 +160,11 @@ fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     // `f(-conj w) = conj f(w)`): it winds `2 n + m` times, `n` the zeros with `0 < Re w < right`
     // and `m` those on the imaginary axis, so that a winding of `2 wanted` leaves neither a
     // missed zero nor one on the axis.
-    // Each edge sampled at half the distance the nearest zero keeps from it (see below): on the
-    // right edge the M-th and next, half a gap away, on the others the band `|Im w| <= bound`.
-    let step = |w: Complex<Real>| 0.5 * (w.im.abs() - bound).max(0.5 * gap).min(b - bound);
+    // Each edge sampled at half the distance the nearest zero keeps from it (see below): from the
+    // horizontal edges the band `|Im w| <= bound`, from the right edge the M-th and next zeros, half
+    // a gap to the side, and the band above or below.
+    let clear = |w: Complex<Real>, across: Real| float::hypot(across, (w.im.abs() - bound).max(0.0));
+    let step = |w: Complex<Real>| 0.5 * if w.re < right { b - bound } else { clear(w, 0.5 * gap) };
     // (A free base's drift is a zero on the imaginary axis at every pose: its chains go straight
     // to the rectangle below.)
     if !base_slides::<N, Ch>() && mirrored_zeros_inside(&f, right, b, &step, growth) == Some(2 * wanted) {
@@ -176,10 +178,17 @@ fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     // resolves). The left edge runs at half the lowest frequency, clear of the non-oscillatory
     // zeros on the imaginary axis.
     let left = 0.5 * found[0].re;
-    // Near the real axis the nearest zeros of the right edge are the M-th and next, half a gap
-    // away; those of the left edge the lowest and the imaginary axis's, `left` away.
-    let near = |w: Complex<Real>| if w.re - left > right - w.re { 0.5 * gap } else { left };
-    let step = |w: Complex<Real>| 0.5 * (w.im.abs() - bound).max(near(w)).min(b - bound);
+    // The nearest zeros of the right edge are the M-th and next, half a gap to the side; those of
+    // the left edge the lowest and the imaginary axis's, `left` to the side.
+    let step = |w: Complex<Real>| {
+        0.5 * if w.re >= right {
+            clear(w, 0.5 * gap)
+        } else if w.re <= left {
+            clear(w, left)
+        } else {
+            b - bound
+        }
+    };
     let inside = zeros_inside(&f, (left, right), (-b, b), &step, growth)?;
     (inside == wanted).then_some(zeros)
 }

@@ -29,7 +29,6 @@ pub(super) struct Parts<const N: usize> {
     pub(super) g: [[Complex<Real>; N]; N],
     pub(super) beta: [[Complex<Real>; N]; N],
     pub(super) tau: [[Complex<Real>; N]; N],
-    pub(super) load: [Complex<Real>; N],
 }
 
 /// Whether the coefficients have the serial chain's structure that [`parts`] and [`reduce`]
@@ -67,7 +66,8 @@ pub(super) fn parts<const N: usize, Ch: Coupled<N>>(
     let g = core::array::from_fn(|k| {
         core::array::from_fn(|q| if q < k { eval(&co.base_load[k][q], iw) * compliance[k] } else { zero })
     });
-    let scaled = |p: &[[Poly; N]; N], k: usize, q: usize| eval(&p[k][q], iw) * (1.0 / co.balance_own[k]);
+    let own_inverse: [Real; N] = core::array::from_fn(|k| 1.0 / co.balance_own[k]);
+    let scaled = |p: &[[Poly; N]; N], k: usize, q: usize| eval(&p[k][q], iw) * own_inverse[k];
     Parts {
         modulus,
         z,
@@ -80,7 +80,6 @@ pub(super) fn parts<const N: usize, Ch: Coupled<N>>(
             core::array::from_fn(|q| if q > k { scaled(&co.balance_integral, k, q) } else { zero })
         }),
         tau: core::array::from_fn(|k| core::array::from_fn(|q| scaled(&co.balance_tip, k, q))),
-        load: core::array::from_fn(|k| Complex::new(co.balance_load[k] / co.balance_own[k], 0.0)),
     }
 }
 
@@ -131,7 +130,7 @@ pub(super) fn assemble<const N: usize, const D: usize, Ch: Coupled<N>>(
             // ... and the tip values.
             m[row][t + q] += p.tau[k][q];
         }
-        rhs[row] = p.load[k];
+        rhs[row] = Complex::new(co.balance_load[k] / co.balance_own[k], 0.0);
     }
     System { m, rhs, z: p.z, g: p.g, tip: p.tip, d_tip: p.d_tip, int_d: p.ints.map(|i| i.2) }
 }
@@ -177,8 +176,14 @@ pub(super) fn reduce<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Reduced<N>
         block_determinant[k] = det;
         basis[k] = (Complex::new(-b1, 0.0) / det, Complex::new(b0, 0.0) / det);
     }
+    // `Y = (I - D G) T`, with `G` strictly lower triangular (a link's base moves with the inner
+    // tips only): the products with its structural zeros are left out.
     let ay: [[Complex<Real>; N]; N] = core::array::from_fn(|k| {
-        core::array::from_fn(|r| Complex::new(if k == r { 1.0 } else { 0.0 }, 0.0) - p.d_tip[k] * p.g[k][r])
+        core::array::from_fn(|r| match r.cmp(&k) {
+            core::cmp::Ordering::Less => -(p.d_tip[k] * p.g[k][r]),
+            core::cmp::Ordering::Equal => Complex::new(1.0, 0.0),
+            core::cmp::Ordering::Greater => zero,
+        })
     });
     let own: [Complex<Real>; N] = core::array::from_fn(|k| {
         let (l, (c, s), (alpha, beta)) = (Ch::LENGTH[k], p.tip[k], basis[k]);
@@ -188,11 +193,21 @@ pub(super) fn reduce<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Reduced<N>
         core::array::from_fn(|q| basis[q].0 * p.ints[q].0 + basis[q].1 * p.ints[q].1);
     let mut matrix = [[zero; N]; N];
     for k in 0..N {
+        let tip_force = p.modulus[k] * p.tip[k].1 * Ch::LENGTH[k];
         for r in 0..N {
-            let mut x =
-                own[k] * ay[k][r] + p.modulus[k] * p.tip[k].1 * Ch::LENGTH[k] * p.g[k][r] + p.tau[k][r];
-            for q in k + 1..N {
-                x += p.beta[k][q] * (through_integral[q] * ay[q][r] + p.ints[q].2 * p.g[q][r]);
+            let mut x = p.tau[k][r];
+            if r <= k {
+                x += own[k] * ay[k][r];
+            }
+            if r < k {
+                x += tip_force * p.g[k][r];
+            }
+            for q in (k + 1..N).filter(|&q| r <= q) {
+                let mut y = through_integral[q] * ay[q][r];
+                if r < q {
+                    y += p.ints[q].2 * p.g[q][r];
+                }
+                x += p.beta[k][q] * y;
             }
             matrix[k][r] = x;
         }
