@@ -482,7 +482,7 @@ pub fn mirrored_zeros_inside(
     growth: Real,
 ) -> Option<usize> {
     // Each edge sampled at least four times.
-    let (across, up) = (0.25 * right, 0.5 * height);
+    let (across, up) = (0.5 * right, 0.5 * height);
     let path = [
         (Complex::new(0.0, -height), 0.0),
         (Complex::new(right, -height), across),
@@ -768,6 +768,29 @@ mod tests {
             evaluations.set(0);
             assert_eq!(zeros_inside(&g, (0.25, 2.0), (-6.0, 6.0), &step, PI), Some(want / 2));
         }
+    }
+
+    #[test]
+    fn samples_at_the_nearest_zeros_distance_see_a_cluster_next_to_the_edge() {
+        // cos(pi w) with two more zeros at 1.5 +- 0.3 i (and their mirror images): three zeros
+        // half a unit from the right edge at 2, whose nearest zeros (at 1.5 and 2.5, and the band
+        // |Im w| <= 0.35) it is sampled at that distance from, the horizontal edges at 6 at
+        // theirs: each zero turns the phase by at most 0.93 rad between two samples, and the
+        // refinement resolves the cluster's turn.
+        let cos = |w: Complex<Real>| {
+            let (x, y) = (PI * w.re, PI * w.im);
+            Complex::new(float::cos(x) * float::cosh(y), -float::sin(x) * float::sinh(y))
+        };
+        let (up, down) = (Complex::new(1.5, 0.3), Complex::new(1.5, -0.3));
+        let cluster = |w: Complex<Real>| {
+            cos(w) * (w - up) * (w + up.conj()) * (w - down) * (w + down.conj())
+        };
+        let (band, height, right) = (0.35, 6.0, 2.0);
+        let step = |w: Complex<Real>| {
+            if w.re < right { height - band } else { float::hypot(0.5, (w.im.abs() - band).max(0.0)) }
+        };
+        assert_eq!(mirrored_zeros_inside(&cos, right, height, &step, PI), Some(4));
+        assert_eq!(mirrored_zeros_inside(&cluster, right, height, &step, PI), Some(8));
     }
 
     #[test]

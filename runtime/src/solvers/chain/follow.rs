@@ -4,25 +4,30 @@
 //! Relative rates and accelerations make the frozen system non-conservative, its eigenvalues
 //! complex and no inertia count applies. They perturb the conservative pose with the same angles
 //! turning rigidly at the base joint's rate, whose frequencies the count isolates exactly and
-//! regula falsi estimates ([`counted_frequencies`]). From each of those, the secant method
-//! converges to the zero of the characteristic function it has moved to. The result is certified by the argument principle:
-//! the characteristic function is real in `i w`, so `f(-conj w) = conj f(w)`, and its winding
-//! around the rectangle `[-reach, reach] x [-b, b]`, symmetric about the imaginary axis and with
-//! its right edge midway between the last wanted zero and the next, follows from the right half of
-//! the edge alone. With the found zeros and their mirror images divided out a winding of zero
-//! proves that no oscillatory zero is missed below `reach` and none lies on the imaginary axis.
-//! Where it is not zero (a zero on the axis; a free base's drift is one at every pose, so its
-//! chains go there directly), the rectangle `[w_1 / 2, reach] x [-b, b]` is wound instead (the
-//! found zeros divided out, the winding zero). The rectangle is tall (`b` at least 1.5 times the
-//! spectral scale, well beyond the zeros' bound), so its long edges see a smooth phase and need
-//! few samples. Where any step fails (a zero followed to a neighbour's, a count that disagrees), the
-//! caller searches the complex plane instead.
+//! regula falsi estimates ([`counted_frequencies`]). From each of those the secant method, its
+//! first step along the conservative pose's slope, converges to the zero of the characteristic
+//! function it has moved to. The result is certified by the argument principle: the
+//! characteristic function is real in `i w`, so `f(-conj w) = conj f(w)`, and its winding around
+//! the rectangle `[-reach, reach] x [-b, b]`, symmetric about the imaginary axis and with its
+//! right edge between the last wanted zero and the next (a count bounds the next), follows from
+//! the right half of the edge alone. A winding of twice the found zeros proves that no
+//! oscillatory zero is missed below `reach` and none lies on the imaginary axis. Where it is not
+//! that (a zero on the axis; a free base's drift is one at every pose, so its chains go there
+//! directly), the rectangle `[w_1 / 2, reach] x [-b, b]` is wound instead (once per found zero).
+//! The rectangle is tall (`b` at least 1.5 times the spectral scale, well beyond the zeros'
+//! bound), and the windings take the characteristic function's exponential growth out of their
+//! samples, so that its long edges see a smooth phase and need few samples. Where any step fails
+//! (a zero followed to a neighbour's, a count that disagrees), the caller searches the complex
+//! plane instead.
 
 use super::*;
 
 /// How far above the last wanted frequency of the conservative pose, as a fraction of the
 /// spectral scale, a probe below the next keeps the certificate's right edge clear of both.
 const CLEARANCE: Real = 0.25;
+
+/// The certificate's sampling step as a fraction of the distance the nearest zero keeps.
+const SAMPLING: Real = 0.8;
 
 /// The lowest `wanted` oscillatory zeros of a non-conservative pose, ascending in `Re w`, and the
 /// number of steps they were followed in, when following and the certificate succeed.
@@ -31,7 +36,7 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
     wanted: usize,
 ) -> Option<([Complex<Real>; MAX_ZEROS], usize)> {
-    if wanted == 0 || wanted + 1 > MAX_ZEROS {
+    if wanted == 0 || wanted > MAX_ZEROS {
         return None;
     }
     let mut rigid = Pose::rigid_of(pose.angles, 0.0);
@@ -85,10 +90,10 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
         if !followed {
             continue;
         }
-        // Where the next zero lies, give or take: the zeros moved, and the next is taken to move
-        // no farther than twice as far. Above the clear probe, or where that is too near the last
-        // found zero, at the conservative pose's estimate, or where that is not well clear
-        // either, followed to the pose too.
+        // Where the next zero lies, give or take, with the next taken to move no farther than
+        // twice as far as the followed ones did: above the clear probe; where that comes too near
+        // the last found zero, at the conservative pose's estimate; where that is not well clear
+        // either, where it is followed to at the pose.
         let moved = zeros.iter().zip(start.iter()).take(wanted).fold(0.0, |m: Real, (z, root)| {
             m.max(Scalar::magnitude(*z - Complex::new(root.at, 0.0)))
         });
@@ -164,7 +169,7 @@ fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     // horizontal edges the band `|Im w| <= bound`, from the right edge the M-th and next zeros, half
     // a gap to the side, and the band above or below.
     let clear = |w: Complex<Real>, across: Real| float::hypot(across, (w.im.abs() - bound).max(0.0));
-    let step = |w: Complex<Real>| 0.5 * if w.re < right { b - bound } else { clear(w, 0.5 * gap) };
+    let step = |w: Complex<Real>| SAMPLING * if w.re < right { b - bound } else { clear(w, 0.5 * gap) };
     // (A free base's drift is a zero on the imaginary axis at every pose: its chains go straight
     // to the rectangle below.)
     if !base_slides::<N, Ch>() && mirrored_zeros_inside(&f, right, b, &step, growth) == Some(2 * wanted) {
@@ -181,7 +186,7 @@ fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     // The nearest zeros of the right edge are the M-th and next, half a gap to the side; those of
     // the left edge the lowest and the imaginary axis's, `left` to the side.
     let step = |w: Complex<Real>| {
-        0.5 * if w.re >= right {
+        SAMPLING * if w.re >= right {
             clear(w, 0.5 * gap)
         } else if w.re <= left {
             clear(w, left)
