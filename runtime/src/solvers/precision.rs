@@ -27,6 +27,8 @@ macro_rules! tolerances {
         NEXT_BELOW: Real = 1e-9, 1e-5;
         /// Accuracy of the counted frequencies the following starts from, as a fraction of their distance from the neighbouring ones (see `Accuracy::Estimate`).
         START_TOLERANCE: Real = 3e-3, 3e-3;
+        /// Whether a followed zero's first secant step runs along the conservative pose's slope (in `f32` the secant slopes through the points that lands on, that near the zero, are too noisy: the step ends up to 5e-6 off; a first difference `SECANT_START` long instead).
+        FOLLOW_ALONG_SLOPE: bool = true, false;
         /// Relative distance (of the spectral scale) below which two followed zeros are one.
         RESOLUTION: Real = 1e-9, 1e-4;
         /// Fraction of the spectral scale the complex search keeps off the imaginary axis, where the non-oscillatory modes lie.

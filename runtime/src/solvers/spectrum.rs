@@ -507,7 +507,7 @@ pub fn zeros_inside(
 }
 
 /// The zero of the analytic `f` next to `start` by the secant method (one evaluation per step),
-/// `Some` with the last secant slope if it settles to `1e-14` of `scale`. `slope` is an
+/// `Some` if it settles to `1e-14` of `scale`. `slope` is an
 /// estimate of `f'` near the zero (from a neighbouring function whose zero `start` is) for the
 /// first step, or NaN for none (a first difference `SECANT_START` of the scale long instead).
 ///
@@ -520,45 +520,38 @@ pub fn secant(
     start: Complex<Real>,
     slope: Complex<Real>,
     scale: Real,
-) -> Option<(Complex<Real>, Complex<Real>)> {
+) -> Option<Complex<Real>> {
     let usable = |s: Complex<Real>| s.re.is_finite() && s.im.is_finite() && Scalar::magnitude(s) != 0.0;
     let settled = CONVERGED * scale;
     let (mut w0, mut f0) = (start, f(start));
-    let mut slope = slope;
-    let mut w1 = if usable(slope) {
-        w0 - f0 / slope
-    } else {
-        slope = Complex::new(Real::NAN, 0.0);
-        start + Complex::new(SECANT_START * scale, 0.0)
-    };
+    let mut w1 = if usable(slope) { w0 - f0 / slope } else { start + Complex::new(SECANT_START * scale, 0.0) };
     if usable(slope) && Scalar::magnitude(w1 - w0) <= settled {
-        return Some((w1, slope));
+        return Some(w1);
     }
     let mut f1 = f(w1);
     // The point before `w0` and the secant slope through it and `w0`, once there are three.
     let mut before: Option<(Complex<Real>, Complex<Real>)> = None;
     for _ in 0..40 {
         if Scalar::magnitude(f1) == 0.0 {
-            return Some((w1, slope));
+            return Some(w1);
         }
-        let new_slope = (f1 - f0) / (w1 - w0);
-        if !usable(new_slope) {
+        let slope = (f1 - f0) / (w1 - w0);
+        if !usable(slope) {
             return None;
         }
-        let dw = f1 / new_slope;
+        let dw = f1 / slope;
         let last_step = Scalar::magnitude(w1 - w0);
         // |f'' / (2 f')| from the divided difference of the last three points.
         let curvature = match before {
-            Some((w_before, s_before)) => Scalar::magnitude((new_slope - s_before) / (w1 - w_before) / new_slope),
+            Some((w_before, s_before)) => Scalar::magnitude((slope - s_before) / (w1 - w_before) / slope),
             None => Real::INFINITY,
         };
-        before = Some((w0, new_slope));
-        slope = new_slope;
+        before = Some((w0, slope));
         (w0, f0) = (w1, f1);
         w1 -= dw;
         let step = Scalar::magnitude(dw);
         if step <= settled || 10.0 * curvature * step * last_step <= settled {
-            return Some((w1, slope));
+            return Some(w1);
         }
         f1 = f(w1);
     }
@@ -806,7 +799,7 @@ mod tests {
         };
         for slope in [Complex::new(3.5, 0.0), Complex::new(Real::NAN, 0.0)] {
             evaluations.set(0);
-            let (w, _) = secant(&f, Complex::new(1.25, 0.0), slope, 1.0).unwrap();
+            let w = secant(&f, Complex::new(1.25, 0.0), slope, 1.0).unwrap();
             assert!(Scalar::magnitude(w - z) < 1e-14, "{w} from slope {slope}");
             assert!(evaluations.get() <= 8, "{} evaluations", evaluations.get());
         }

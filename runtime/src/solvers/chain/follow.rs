@@ -76,17 +76,21 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
         Ch::coefficients(&p)
     };
     for steps in [1, 4, 16] {
-        // Each zero with the slope of the characteristic function there, for the next step's start.
-        let mut zeros = [(Complex::new(0.0, 0.0), Complex::new(0.0, 0.0)); MAX_ZEROS];
+        let mut zeros = [Complex::new(0.0, 0.0); MAX_ZEROS];
         for (z, root) in zeros.iter_mut().zip(start.iter().take(wanted)) {
-            *z = (Complex::new(root.at, 0.0), Complex::new(root.slope, 0.0));
+            *z = Complex::new(root.at, 0.0);
         }
+        // Every step's first secant step along the conservative pose's slope (near enough where
+        // the steps are small), where the precision allows it.
+        let first_slope =
+            |root: &Root| Complex::new(if FOLLOW_ALONG_SLOPE { root.slope } else { Real::NAN }, 0.0);
         let followed = (1..=steps).all(|i| {
             let co = at(i as Real / steps as Real);
             let f = |w: Complex<Real>| characteristic::<N, D, Ch>(&co, w);
-            zeros.iter_mut().take(wanted).all(|z| secant(&f, z.0, z.1, scale).map(|found| *z = found).is_some())
+            zeros.iter_mut().zip(start.iter()).take(wanted).all(|(z, root)| {
+                secant(&f, *z, first_slope(root), scale).map(|found| *z = found).is_some()
+            })
         });
-        let zeros = zeros.map(|z| z.0);
         if !followed {
             continue;
         }
@@ -112,8 +116,9 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
                 (estimate.at, uncertain)
             } else {
                 let f = |w: Complex<Real>| characteristic::<N, D, Ch>(co, w);
-                let slope = Complex::new(estimate.slope, 0.0);
-                let Some((z, _)) = secant(&f, Complex::new(estimate.at, 0.0), slope, scale) else { continue };
+                let Some(z) = secant(&f, Complex::new(estimate.at, 0.0), first_slope(&estimate), scale) else {
+                    continue;
+                };
                 (z.re, 0.0)
             }
         };

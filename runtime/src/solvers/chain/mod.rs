@@ -42,7 +42,7 @@ use super::basis::{Scalar, cubic, float, integrals, particular};
 use super::linalg::{self, SINGULAR_PIVOT, solve};
 use super::modes::normalise;
 use super::precision::{
-    AXIS_MARGIN, COUNT_NUDGE, COUNT_REACH, GROWTH_FLOOR, MODE_SHIFTS, NEAR_ZERO, NEXT_BELOW,
+    AXIS_MARGIN, COUNT_NUDGE, COUNT_REACH, FOLLOW_ALONG_SLOPE, GROWTH_FLOOR, MODE_SHIFTS, NEAR_ZERO, NEXT_BELOW,
     REDUCED_CONDITIONING, RESOLUTION, START_TOLERANCE, TRANSFER_LOSS, ZERO_DRIFT,
 };
 use super::rod::{self, end_is_free};
