@@ -307,7 +307,7 @@ mod whole_system_receptance {
     }
 }
 
-/// Growth rates of the two-link arm: below its critical speed the count at `w = 0` answers (no
+/// Growth rates of the two-link arm: below its critical speed the count at `NEAR_ZERO` answers (no
 /// non-oscillatory mode); past it the argument principle in `lambda = i w` counts them, turning
 /// rigidly and with a joint rate, against the sign scan of the imaginary axis it replaced.
 mod growth_rates_2_links {

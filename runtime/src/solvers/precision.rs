@@ -25,9 +25,9 @@ macro_rules! tolerances {
         REDUCED_CONDITIONING: Real = 1e-4, 1e-2;
         /// Relative distance below an eigenvalue from which the next one is searched.
         NEXT_BELOW: Real = 1e-9, 1e-5;
-        /// Accuracy of the counted frequencies the following starts from, as a fraction of their distance from the neighbouring ones (see `Accuracy::Estimate`).
+        /// Where the estimates of the counted frequencies the following starts from stop: a move below this fraction of the bracket's distance from the isolating bracket's ends (see `Accuracy::Estimate`).
         START_TOLERANCE: Real = 3e-3, 3e-3;
-        /// Whether a followed zero's first secant step runs along the conservative pose's slope (in `f32` the secant slopes through the points that lands on, that near the zero, are too noisy: the step ends up to 5e-6 off; a first difference `SECANT_START` long instead).
+        /// Whether a followed zero's first secant step runs along the conservative pose's slope (in `f32` it lands so near the zero that the next secant slopes are noisy: a followed zero ended 4.6e-6 off; a first difference `SECANT_START` long instead).
         FOLLOW_ALONG_SLOPE: bool = true, false;
         /// Relative distance (of the spectral scale) below which two followed zeros are one.
         RESOLUTION: Real = 1e-9, 1e-4;

@@ -481,7 +481,7 @@ pub fn mirrored_zeros_inside(
     step: &impl Fn(Complex<Real>) -> Real,
     growth: Real,
 ) -> Option<usize> {
-    // Each edge sampled at least four times.
+    // The bottom and top edges sampled at least twice, the right edge four times.
     let (across, up) = (0.5 * right, 0.5 * height);
     let path = [
         (Complex::new(0.0, -height), 0.0),
@@ -507,7 +507,7 @@ pub fn zeros_inside(
 }
 
 /// The zero of the analytic `f` next to `start` by the secant method (one evaluation per step),
-/// `Some` if it settles to `1e-14` of `scale`. `slope` is an
+/// `Some` if it settles to `CONVERGED` of `scale` (`1e-14` in f64). `slope` is an
 /// estimate of `f'` near the zero (from a neighbouring function whose zero `start` is) for the
 /// first step, or NaN for none (a first difference `SECANT_START` of the scale long instead).
 ///
@@ -744,7 +744,7 @@ mod tests {
             let cos = Complex::new(float::cos(x) * float::cosh(y), -float::sin(x) * float::sinh(y));
             if with_extra { cos * (w - extra) * (w + extra.conj()) } else { cos }
         };
-        // Sampled at half the distance of the nearest zero: 0.5 from the right edge at 2, and
+        // Sampled at a quarter of the distance of the nearest zero: 0.5 from the right edge at 2, and
         // far above the zeros near the real axis on the others.
         let step = |w: Complex<Real>| 0.25 * (w.im.abs() - 0.1).max(0.5);
         for (with_extra, want) in [(false, 4), (true, 6)] {

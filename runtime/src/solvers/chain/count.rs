@@ -68,7 +68,7 @@ pub(super) fn count_below<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>, 
 }
 
 /// [`count_below`] at `w`, or where it is undefined in floating point the count nearest to `w`
-/// (without the characteristic function's value), searched outward up to `1e-7` of `w` (or of
+/// (without the characteristic function's value), searched outward up to `COUNT_REACH` of `w` (or of
 /// the spectral scale). It is undefined at a zero pivot: at an eigenvalue, or next to a link's
 /// clamped frequency, where the pole of `K_T` swamps its finite part (within about `1e-8` of it).
 /// Off by one there only when an eigenvalue is that close, which the spectrum's refinement
@@ -202,10 +202,11 @@ pub(super) fn next_frequency<const N: usize, const D: usize, Ch: Coupled<N>>(
 }
 
 /// A probe between the `wanted`-th natural frequency of a conservative pose, `last`, and the
-/// next, at least `clearance` above `last` (the next frequency lies above it): `from` itself (the
-/// probes [`counted_frequencies`] returned), or one spectral scale above `last`, bisected back
-/// towards `from` where that passes the next frequency. `None` where the next frequency is nearer
-/// `last` than that.
+/// next, at least `clearance` above `last` (the next frequency lies above it): the lower of the
+/// probes `from` that [`counted_frequencies`] returned, or a new one one spectral scale above
+/// `last` (midway between them where the upper one is taken), bisected back towards it up to four
+/// times where it passes the next frequency. `None` where the next frequency is nearer `last`
+/// than that, or not found so.
 pub(super) fn clear_above<const N: usize, Ch: Coupled<N>>(
     co: &Coefficients<N>,
     non_oscillatory: usize,

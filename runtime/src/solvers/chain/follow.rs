@@ -171,7 +171,7 @@ fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     // `f(-conj w) = conj f(w)`): it winds `2 n + m` times, `n` the zeros with `0 < Re w < right`
     // and `m` those on the imaginary axis, so that a winding of `2 wanted` leaves neither a
     // missed zero nor one on the axis.
-    // Each edge sampled at the distance the nearest zero keeps from it (see below): from the
+    // Each edge sampled at `SAMPLING` of the distance the nearest zero keeps from it (see below): from the
     // horizontal edges the band `|Im w| <= bound`, from the right edge the M-th and next zeros, half
     // a gap to the side, and the band above or below.
     let clear = |w: Complex<Real>, across: Real| float::hypot(across, (w.im.abs() - bound).max(0.0));
@@ -183,10 +183,10 @@ fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     }
     // Where zeros lie on the imaginary axis, around `[w_1 / 2, right]` alone: it winds once per
     // zero inside.
-    // Each edge sampled at the distance the nearest zero keeps from it: the found zeros, and
-    // outside the band `|Im w| <= bound` no zero at all (a zero that distance from an edge turns
-    // the phase between two samples by at most 0.93 rad, a pair by 1.9: less than a turn, which the
-    // adaptive sampling sees and resolves). The left edge runs at half the lowest frequency, clear
+    // Each edge sampled at `SAMPLING` of the distance the nearest zero keeps from it: the found
+    // zeros, and outside the band `|Im w| <= bound` no zero at all (a zero that distance from an
+    // edge turns the phase between two samples by at most `2 atan(0.4) = 0.76` rad, a pair by 1.5:
+    // less than a turn, which the adaptive sampling sees and resolves). The left edge runs at half the lowest frequency, clear
     // of the non-oscillatory zeros on the imaginary axis.
     let left = 0.5 * found[0].re;
     // The nearest zeros of the right edge are the M-th and next, half a gap to the side; those of

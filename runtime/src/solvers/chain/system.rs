@@ -152,7 +152,8 @@ pub(super) struct Reduced<const N: usize> {
     pub(super) matrix: [[Complex<Real>; N]; N],
     /// The least `|det(block_k)|` relative to the block's size.
     pub(super) conditioning: Real,
-    /// `det(block_k)` (the links clamped at their tip values are singular at its zeros).
+    /// `det [[b0, b1], [C, S]]` of each link, minus that of its block above (the links clamped at
+    /// their tip values are singular at its zeros).
     pub(super) block_determinant: [Complex<Real>; N],
 }
 
