@@ -117,18 +117,14 @@ pub fn determinant<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Complex<Re
 }
 
 /// The number of negative eigenvalues of the Hermitian matrix `a` (its inertia, by Sylvester's
-/// law): the signs of the pivots of a symmetric elimination, `P A P^H = L B L^H`, with `1 x 1`
-/// pivots on the largest remaining diagonal entry and `2 x 2` pivots where the diagonal is small
-/// against the off-diagonal (Bunch-Parlett), so that no small pivot amplifies rounding. (No
+/// law) and its determinant: the signs of the pivots of a symmetric elimination,
+/// `P A P^H = L B L^H`, with `1 x 1` pivots on the largest remaining diagonal entry and `2 x 2`
+/// pivots where the diagonal is small against the off-diagonal (Bunch-Parlett), so that no small
+/// pivot amplifies rounding. (No
 /// threshold on the pivots: a dynamic stiffness next to a pole has entries of very different
-/// size, whose Schur complements are still exact in sign.) `None` where a pivot is exactly zero
-/// or not finite.
-pub fn negative_eigenvalues<const D: usize>(a: [[Complex<Real>; D]; D]) -> Option<usize> {
-    Some(inertia(a)?.0)
-}
-
-/// The number of negative eigenvalues of the Hermitian matrix `a` ([`negative_eigenvalues`]) and
-/// its determinant, the product of the pivots' (the symmetric swaps leave it unchanged).
+/// size, whose Schur complements are still exact in sign.) The determinant is the product of the
+/// pivots' (the symmetric swaps leave it unchanged). `None` where a pivot is exactly zero or not
+/// finite.
 pub fn inertia<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Option<(usize, Real)> {
     // Bunch-Parlett's threshold (1 + sqrt 17) / 8 bounds the element growth.
     const ALPHA: Real = 0.640_388_2;
@@ -239,6 +235,10 @@ mod tests {
         })
     }
 
+    fn inertia_count<const D: usize>(a: [[Complex<Real>; D]; D]) -> Option<usize> {
+        Some(inertia(a)?.0)
+    }
+
     #[test]
     fn counts_the_negative_eigenvalues_of_hermitian_matrices() {
         for (d, want) in [
@@ -249,15 +249,15 @@ mod tests {
             // Entries of very different size, as next to a pole of a dynamic stiffness.
             ([1e19, -3e-5, 2.0], 1),
         ] {
-            assert_eq!(negative_eigenvalues(hermitian_with_eigenvalues(d)), Some(want), "{d:?}");
+            assert_eq!(inertia_count(hermitian_with_eigenvalues(d)), Some(want), "{d:?}");
         }
         // A zero diagonal: only a 2 x 2 pivot sees the indefinite pair.
         let pair = [
             [Complex::new(0.0, 0.0), Complex::new(0.0, 2.0)],
             [Complex::new(0.0, -2.0), Complex::new(0.0, 0.0)],
         ];
-        assert_eq!(negative_eigenvalues(pair), Some(1));
-        assert_eq!(negative_eigenvalues([[Complex::new(0.0, 0.0); 2]; 2]), None);
+        assert_eq!(inertia_count(pair), Some(1));
+        assert_eq!(inertia_count([[Complex::new(0.0, 0.0); 2]; 2]), None);
         let det = determinant(hermitian_with_eigenvalues([3.0, -2.0, 0.5]));
         assert!((det - Complex::new(-3.0, 0.0)).norm() < 1e-14, "{det}");
     }

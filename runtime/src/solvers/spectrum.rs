@@ -30,8 +30,8 @@ const MAX_STEPS: usize = 400;
 pub enum Accuracy {
     /// Until a bracket this narrow (relative) holds it ([`FULL_PRECISION`]: to the last bit).
     Bracket(Real),
-    /// Until an iterate moves by less than this fraction of its distance from the nearer end of
-    /// the isolating bracket (less than its distance from the neighbouring eigenvalues): an
+    /// Until an iterate moves by less than this fraction of the current bracket's distance from
+    /// the isolating bracket's ends (less than the eigenvalue's distance from its neighbours): an
     /// estimate, for a start that a later step refines and checks.
     Estimate(Real),
 }
