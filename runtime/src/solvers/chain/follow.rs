@@ -159,7 +159,11 @@ fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     let height = found.iter().fold(0.0, |h: Real, z| h.max(z.im.abs()));
     let bound = imaginary_bound(pose, scale).max(height);
     let b = (1.5 * scale).max(2.0 * bound);
-    if gap <= resolution {
+    // The found zeros must lie clear of the imaginary axis, in the right half of the rectangle
+    // below (a mirror image found in place of its zero is the same mode, and would let another
+    // go missing) and right of the left edge of the one after it.
+    let left = 0.5 * found[0].re;
+    if gap <= resolution || left <= 0.0 {
         return None;
     }
     let growth = exponential_type::<N, Ch>(co);
@@ -186,9 +190,8 @@ fn certify<const N: usize, const D: usize, Ch: Coupled<N>>(
     // Each edge sampled at `SAMPLING` of the distance the nearest zero keeps from it: the found
     // zeros, and outside the band `|Im w| <= bound` no zero at all (a zero that distance from an
     // edge turns the phase between two samples by at most `2 atan(0.4) = 0.76` rad, a pair by 1.5:
-    // less than a turn, which the adaptive sampling sees and resolves). The left edge runs at half the lowest frequency, clear
-    // of the non-oscillatory zeros on the imaginary axis.
-    let left = 0.5 * found[0].re;
+    // less than a turn, which the adaptive sampling sees and resolves). The left edge runs at
+    // half the lowest frequency, clear of the non-oscillatory zeros on the imaginary axis.
     // The nearest zeros of the right edge are the M-th and next, half a gap to the side; those of
     // the left edge the lowest and the imaginary axis's, `left` to the side.
     let step = |w: Complex<Real>| {
