@@ -358,7 +358,8 @@ fn phase_change(
     Some(phase_change(f, (a, fa), (m, fm), growth, depth - 1)? + phase_change(f, (m, fm), (b, fb), growth, depth - 1)?)
 }
 
-/// Whether a value of `f` has a phase: finite and not zero.
+/// Whether a complex value is finite and not zero (a value of `f` with a phase, a slope to divide
+/// by).
 fn usable(z: Complex<Real>) -> bool {
     z.re.is_finite() && z.im.is_finite() && Scalar::magnitude(z) != 0.0
 }
@@ -521,7 +522,6 @@ pub fn secant(
     slope: Complex<Real>,
     scale: Real,
 ) -> Option<Complex<Real>> {
-    let usable = |s: Complex<Real>| s.re.is_finite() && s.im.is_finite() && Scalar::magnitude(s) != 0.0;
     let settled = CONVERGED * scale;
     let (mut w0, mut f0) = (start, f(start));
     let mut w1 = if usable(slope) { w0 - f0 / slope } else { start + Complex::new(SECANT_START * scale, 0.0) };
@@ -797,12 +797,16 @@ mod tests {
             let e = float::exp(w.re);
             Complex::new(e * float::cos(w.im), e * float::sin(w.im)) * (w - z)
         };
-        for slope in [Complex::new(3.5, 0.0), Complex::new(Real::NAN, 0.0)] {
+        let cost = |slope: Complex<Real>| {
             evaluations.set(0);
             let w = secant(&f, Complex::new(1.25, 0.0), slope, 1.0).unwrap();
             assert!(Scalar::magnitude(w - z) < 1e-14, "{w} from slope {slope}");
-            assert!(evaluations.get() <= 8, "{} evaluations", evaluations.get());
-        }
+            evaluations.get()
+        };
+        // The neighbouring slope (f' = 3.6 + 0.7 i at the zero) saves the first difference's
+        // evaluations: 5 against 8.
+        let (along, differenced) = (cost(Complex::new(3.5, 0.0)), cost(Complex::new(Real::NAN, 0.0)));
+        assert!(along < differenced && differenced <= 8, "{along} and {differenced} evaluations");
     }
 
     #[test]

@@ -95,14 +95,8 @@ fn count_near<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>, w: Real, sca
 /// How many modes are non-oscillatory at a conservative pose: `J` at [`NEAR_ZERO`] of the
 /// spectral scale (the drift of a free base, and any mode diverging or this near divergence).
 pub(super) fn non_oscillatory_count<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> usize {
-    non_oscillatory_probe::<N, Ch>(co).count
-}
-
-/// The count of [`non_oscillatory_count`] as the probe it is taken at, with the characteristic
-/// function's value there (the lower end of the first frequency's search).
-pub(super) fn non_oscillatory_probe<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>) -> Probe {
     let scale = spectral_scale::<N, Ch>(co);
-    count_near::<N, Ch>(co, NEAR_ZERO * scale, scale)
+    count_near::<N, Ch>(co, NEAR_ZERO * scale, scale).count
 }
 
 /// How many elastic modes diverge (or are within [`NEAR_ZERO`] of it) at a conservative pose:
@@ -146,97 +140,108 @@ fn from_reduced<const N: usize>(r: &Reduced<N>, det_r: Complex<Real>) -> Complex
     r.block_determinant.iter().fold(det_r, |acc, b| acc * -*b)
 }
 
-/// The counting function of a conservative pose with its `non_oscillatory` modes left out, at
-/// `w`, with the characteristic function's value ([`Probe`]): zero up to [`NEAR_ZERO`] of the
-/// spectral scale `scale`.
-fn probe<const N: usize, Ch: Coupled<N>>(co: &Coefficients<N>, non_oscillatory: usize, scale: Real, w: Real) -> Probe {
-    if w <= NEAR_ZERO * scale {
-        return Probe::count(w, 0);
-    }
-    let p = count_near::<N, Ch>(co, w, scale);
-    Probe { count: p.count.saturating_sub(non_oscillatory), ..p }
+/// The counting function of a conservative pose as the spectrum's searches probe it: its
+/// coefficients, its spectral scale, and the probe at [`NEAR_ZERO`] of that scale whose count,
+/// the non-oscillatory modes ([`non_oscillatory_count`]), the counts leave out (and where the
+/// first frequency's search starts).
+pub(super) struct Counting<'a, const N: usize> {
+    co: &'a Coefficients<N>,
+    pub(super) scale: Real,
+    pub(super) floor: Probe,
 }
 
-/// The lowest `out.len()` natural frequencies of a conservative pose (with the characteristic
-/// function's slopes there), ascending, into `out`: each isolated by bisection on the count and
-/// refined as `accuracy` says (of its index) by regula falsi on the characteristic function (real
-/// on the real axis), none missed and none spurious. `floor` is the pose's
-/// [`non_oscillatory_probe`], which the caller has taken. Returns the probes the search of the
-/// next frequency would start from (one below it, and one above where a search passed it).
-pub(super) fn counted_frequencies<const N: usize, const D: usize, Ch: Coupled<N>>(
-    co: &Coefficients<N>,
-    floor: Probe,
-    out: &mut [Root],
-    accuracy: impl Fn(usize) -> Accuracy,
-) -> Result<(Probe, Option<Probe>), Error> {
-    // No frequency below the floor but the non-oscillatory modes, which the counts leave out.
-    let mut from = (Probe { count: 0, ..floor }, None);
-    for (n, slot) in out.iter_mut().enumerate() {
-        (*slot, from) = next_frequency::<N, D, Ch>(co, floor.count, n, from, accuracy(n))?;
+impl<'a, const N: usize> Counting<'a, N> {
+    pub(super) fn new<Ch: Coupled<N>>(co: &'a Coefficients<N>) -> Self {
+        let scale = spectral_scale::<N, Ch>(co);
+        Counting { co, scale, floor: count_near::<N, Ch>(co, NEAR_ZERO * scale, scale) }
     }
-    Ok(from)
-}
 
-/// The `n`-th natural frequency of a conservative pose as [`counted_frequencies`] finds it, its
-/// search started from the probes `from` (one below it, and one above where there is one), and
-/// the probes the next search starts from.
-pub(super) fn next_frequency<const N: usize, const D: usize, Ch: Coupled<N>>(
-    co: &Coefficients<N>,
-    non_oscillatory: usize,
-    n: usize,
-    from: (Probe, Option<Probe>),
-    accuracy: Accuracy,
-) -> Result<(Root, (Probe, Option<Probe>)), Error> {
-    let scale = spectral_scale::<N, Ch>(co);
-    let probe = |w: Real| probe::<N, Ch>(co, non_oscillatory, scale, w);
-    let real = |w: Real| characteristic::<N, D, Ch>(co, Complex::new(w, 0.0)).re;
-    let isolated = nth_eigenvalue(probe, real, n, from, scale, accuracy)?;
-    // An estimate's next search from above this eigenvalue's isolating bracket (the
-    // characteristic function is not small there: regula falsi does not creep off a zero); a
-    // full refinement's from just below it (a wide bracket costs it more steps than the creeping).
-    let lo = match (accuracy, isolated.above) {
-        (Accuracy::Estimate(_), Some(above)) => above,
-        _ => probe(isolated.root.at * (1.0 - NEXT_BELOW)),
-    };
-    Ok((isolated.root, (lo, isolated.beyond)))
-}
+    /// The count of the oscillatory frequencies below `w`, with the characteristic function's
+    /// value there ([`Probe`]): zero up to the floor.
+    fn probe<Ch: Coupled<N>>(&self, w: Real) -> Probe {
+        if w <= self.floor.at {
+            return Probe::count(w, 0);
+        }
+        let p = count_near::<N, Ch>(self.co, w, self.scale);
+        Probe { count: p.count.saturating_sub(self.floor.count), ..p }
+    }
 
-/// A probe between the `wanted`-th natural frequency of a conservative pose, `last`, and the
-/// next, at least `clearance` above `last` (the next frequency lies above it): the lower of the
-/// probes `from` that [`counted_frequencies`] returned, or a new one one spectral scale above
-/// `last` (midway between them where the upper one is taken), bisected back towards it up to four
-/// times where it passes the next frequency. `None` where the next frequency is nearer `last`
-/// than that, or not found so.
-pub(super) fn clear_above<const N: usize, Ch: Coupled<N>>(
-    co: &Coefficients<N>,
-    non_oscillatory: usize,
-    (wanted, last): (usize, Real),
-    (lo, mut hi): (Probe, Option<Probe>),
-    clearance: Real,
-) -> Option<Probe> {
-    if lo.count != wanted {
-        return None;
+    /// The lowest `out.len()` natural frequencies (with the characteristic function's slopes
+    /// there), ascending, into `out`: each isolated by bisection on the count and refined as
+    /// `accuracy` says (of its index) by regula falsi on the characteristic function (real on
+    /// the real axis), none missed and none spurious. Returns the probes the search of the next
+    /// frequency would start from (one below it, and one above where a search passed it).
+    pub(super) fn frequencies<const D: usize, Ch: Coupled<N>>(
+        &self,
+        out: &mut [Root],
+        accuracy: impl Fn(usize) -> Accuracy,
+    ) -> Result<(Probe, Option<Probe>), Error> {
+        // No frequency below the floor but the non-oscillatory modes, which the counts leave out.
+        let mut from = (Probe { count: 0, ..self.floor }, None);
+        for (n, slot) in out.iter_mut().enumerate() {
+            (*slot, from) = self.next_frequency::<D, Ch>(n, from, accuracy(n))?;
+        }
+        Ok(from)
     }
-    if lo.at - last >= clearance {
-        return Some(lo);
-    }
-    let scale = spectral_scale::<N, Ch>(co);
-    for _ in 0..4 {
-        let at = match hi {
-            Some(hi) => 0.5 * (lo.at + hi.at),
-            None => last + scale,
+
+    /// The `n`-th natural frequency as [`Counting::frequencies`] finds it, its search started
+    /// from the probes `from` (one below it, and one above where there is one), and the probes
+    /// the next search starts from.
+    pub(super) fn next_frequency<const D: usize, Ch: Coupled<N>>(
+        &self,
+        n: usize,
+        from: (Probe, Option<Probe>),
+        accuracy: Accuracy,
+    ) -> Result<(Root, (Probe, Option<Probe>)), Error> {
+        let probe = |w: Real| self.probe::<Ch>(w);
+        let real = |w: Real| characteristic::<N, D, Ch>(self.co, Complex::new(w, 0.0)).re;
+        let isolated = nth_eigenvalue(probe, real, n, from, self.scale, accuracy)?;
+        // An estimate's next search from above this eigenvalue's isolating bracket (the
+        // characteristic function is not small there: regula falsi does not creep off a zero);
+        // a full refinement's from just below it (a wide bracket costs it more steps than the
+        // creeping).
+        let lo = match (accuracy, isolated.above) {
+            (Accuracy::Estimate(_), Some(above)) => above,
+            _ => probe(isolated.root.at * (1.0 - NEXT_BELOW)),
         };
-        if at - last < clearance {
+        Ok((isolated.root, (lo, isolated.beyond)))
+    }
+
+    /// A probe between the `wanted`-th natural frequency, `last`, and the next, at least
+    /// `clearance` above `last` (the next frequency lies above it): the lower of the probes
+    /// `from` that [`Counting::frequencies`] returned, or a new one one spectral scale above
+    /// `last` (midway between them where the upper one is taken), bisected back towards it up to
+    /// four times where it passes the next frequency. `None` where the next frequency is nearer
+    /// `last` than that, or not found so.
+    pub(super) fn clear_above<Ch: Coupled<N>>(
+        &self,
+        (wanted, last): (usize, Real),
+        (lo, mut hi): (Probe, Option<Probe>),
+        clearance: Real,
+    ) -> Option<Probe> {
+        if lo.count != wanted {
             return None;
         }
-        let p = probe::<N, Ch>(co, non_oscillatory, scale, at);
-        if p.count == wanted {
-            return Some(p);
+        if lo.at - last >= clearance {
+            return Some(lo);
         }
-        if p.count < wanted {
-            return None; // not a counting function's: refuse
+        for _ in 0..4 {
+            let at = match hi {
+                Some(hi) => 0.5 * (lo.at + hi.at),
+                None => last + self.scale,
+            };
+            if at - last < clearance {
+                return None;
+            }
+            let p = self.probe::<Ch>(at);
+            if p.count == wanted {
+                return Some(p);
+            }
+            if p.count < wanted {
+                return None; // not a counting function's: refuse
+            }
+            hi = Some(p);
         }
-        hi = Some(p);
+        None
     }
-    None
 }

@@ -4,7 +4,7 @@
 //! Relative rates and accelerations make the frozen system non-conservative, its eigenvalues
 //! complex and no inertia count applies. They perturb the conservative pose with the same angles
 //! turning rigidly at the base joint's rate, whose frequencies the count isolates exactly and
-//! regula falsi estimates ([`counted_frequencies`]). From each of those the secant method, its
+//! regula falsi estimates ([`Counting::frequencies`]). From each of those the secant method, its
 //! first step along the conservative pose's slope, converges to the zero of the characteristic
 //! function it has moved to. The result is certified by the argument principle: the
 //! characteristic function is real in `i w`, so `f(-conj w) = conj f(w)`, and its winding around
@@ -43,9 +43,8 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     let mut rigid = Pose::rigid_of(pose.angles, 0.0);
     rigid.rates[0] = pose.rates[0];
     let reference = Ch::coefficients(&rigid);
-    let floor = non_oscillatory_probe::<N, Ch>(&reference);
-    let non_oscillatory = floor.count;
-    if non_oscillatory != usize::from(base_slides::<N, Ch>()) {
+    let counting = Counting::new::<Ch>(&reference);
+    if counting.floor.count != usize::from(base_slides::<N, Ch>()) {
         return None; // a mode of the conservative pose diverging
     }
     let mut start = [Root { at: 0.0, slope: Real::NAN }; MAX_ZEROS];
@@ -53,12 +52,12 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     // along the conservative pose's slope.
     let starts = start.get_mut(..wanted)?;
     let accuracy = Accuracy::Estimate(START_TOLERANCE);
-    let from = counted_frequencies::<N, D, Ch>(&reference, floor, starts, |_| accuracy).ok()?;
+    let from = counting.frequencies::<D, Ch>(starts, |_| accuracy).ok()?;
     // The next zero places the certificate's right edge: the conservative pose's lies above a
     // probe well clear of the last wanted one, or where it is nearer, is estimated (at most once).
     let last_start = starts.last()?.at;
-    let clearance = CLEARANCE * spectral_scale::<N, Ch>(&reference);
-    let clear = clear_above::<N, Ch>(&reference, non_oscillatory, (wanted, last_start), from, clearance);
+    let clearance = CLEARANCE * counting.scale;
+    let clear = counting.clear_above::<Ch>((wanted, last_start), from, clearance);
     let mut next_start = None;
 
     // Followed along the path that turns the relative rates and accelerations on, in one step
@@ -76,15 +75,14 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
         p.accelerations = p.accelerations.map(|e| e * t);
         Ch::coefficients(&p)
     };
+    // Every secant's first step along the conservative pose's slope (near enough where the steps
+    // are small), where the precision allows it.
+    let first_slope = |root: &Root| Complex::new(if FOLLOW_ALONG_SLOPE { root.slope } else { Real::NAN }, 0.0);
     for steps in [1, 4, 16] {
         let mut zeros = [Complex::new(0.0, 0.0); MAX_ZEROS];
         for (z, root) in zeros.iter_mut().zip(start.iter().take(wanted)) {
             *z = Complex::new(root.at, 0.0);
         }
-        // Every step's first secant step along the conservative pose's slope (near enough where
-        // the steps are small), where the precision allows it.
-        let first_slope =
-            |root: &Root| Complex::new(if FOLLOW_ALONG_SLOPE { root.slope } else { Real::NAN }, 0.0);
         let followed = (1..=steps).all(|i| {
             let co = at(i as Real / steps as Real);
             let f = |w: Complex<Real>| characteristic::<N, D, Ch>(&co, w);
@@ -109,7 +107,7 @@ pub(super) fn followed_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
         } else {
             let estimate = match next_start {
                 Some(estimate) => estimate,
-                None => next_frequency::<N, D, Ch>(&reference, non_oscillatory, wanted, from, accuracy).ok()?.0,
+                None => counting.next_frequency::<D, Ch>(wanted, from, accuracy).ok()?.0,
             };
             next_start = Some(estimate);
             let uncertain = 2.0 * moved + START_TOLERANCE * estimate.at;

@@ -73,7 +73,7 @@ pub(super) const MAX_ZEROS: usize = MAX_MODES + 8;
 pub use crate::results::SpectralMethod;
 
 /// The lowest `wanted` oscillatory zeros `w` of the undamped determinant, ascending in `Re w`:
-/// counted on the real axis at a conservative pose ([`counted_frequencies`]), otherwise followed
+/// counted on the real axis at a conservative pose ([`Counting::frequencies`]), otherwise followed
 /// from the conservative pose's and certified ([`followed_zeros`]), falling back to the search of
 /// the complex plane where the certificate fails. `co` are the pose's coefficients.
 pub(super) fn lowest_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
@@ -85,8 +85,7 @@ pub(super) fn lowest_zeros<const N: usize, const D: usize, Ch: Coupled<N>>(
     if conservative(pose) {
         let mut roots = [Root { at: 0.0, slope: 0.0 }; MAX_ZEROS];
         let counted = roots.get_mut(..wanted).ok_or(Error::NoConvergence)?;
-        let floor = non_oscillatory_probe::<N, Ch>(co);
-        counted_frequencies::<N, D, Ch>(co, floor, counted, |_| Accuracy::Bracket(FULL_PRECISION))?;
+        Counting::new::<Ch>(co).frequencies::<D, Ch>(counted, |_| Accuracy::Bracket(FULL_PRECISION))?;
         for (z, root) in zeros.iter_mut().zip(counted.iter()) {
             *z = Complex::new(root.at, 0.0);
         }

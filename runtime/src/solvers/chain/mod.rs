@@ -19,8 +19,8 @@
 //! [`crate::traits::Coupled::serial`]), `count` counts the free vibrations of a conservative pose
 //! and `follow` follows and certifies them at other poses, `free` holds the spectral solvers (with
 //! the complex search they fall back to) and the growth rates (with the sign scan theirs fall
-//! back to), `stability` decides whether a pose is
-//! past a critical speed, and `statics` solves the steady state at `w = 0`.
+//! back to), `stability` decides whether a pose is past a critical speed, and `statics` solves
+//! the steady state at `w = 0`.
 
 #![allow(clippy::needless_range_loop, reason = "assembly loops index several per-link arrays together")]
 
@@ -48,8 +48,7 @@ use super::precision::{
 use super::rod::{self, end_is_free};
 use super::spectrum::{
     Accuracy, FULL_PRECISION, Probe, Root, bisect_sign_change, first_past, mirrored_zeros_inside, nth_eigenvalue, secant, sort_by,
-    zeros_in,
-    zeros_inside,
+    zeros_in, zeros_inside,
 };
 use super::types::{Coefficients, Coupled, LinkField, LinkSteadyState, Modes, Poly, Pose, SteadyState};
 use crate::MAX_MODES;
