@@ -3,6 +3,10 @@
 //! the independent finite-element model of the test suite at the mesh that matches it to 1e-6,
 //! in one run: `cargo bench --bench coupled`.
 
+#[path = "../tests/support/reference.rs"]
+mod reference;
+use reference::Reference;
+
 #[path = "../tests/support/fe.rs"]
 mod fe;
 
@@ -145,12 +149,12 @@ mod first_three_frequencies_2_links {
 
     #[divan::bench]
     fn search_turning_rigidly(b: divan::Bencher) {
-        b.bench_local(|| Two::new().__eigenvalues_by_search::<3>(black_box(&RIGID)));
+        b.bench_local(|| Reference::<Two, 2, 6>::eigenvalues_by_search::<3>(black_box(&RIGID)));
     }
 
     #[divan::bench]
     fn search_with_a_joint_rate(b: divan::Bencher) {
-        b.bench_local(|| Two::new().__eigenvalues_by_search::<3>(black_box(&MOVING)));
+        b.bench_local(|| Reference::<Two, 2, 6>::eigenvalues_by_search::<3>(black_box(&MOVING)));
     }
 }
 
@@ -173,12 +177,12 @@ mod first_ten_frequencies_3_links {
 
     #[divan::bench]
     fn search_turning_rigidly(b: divan::Bencher) {
-        b.bench_local(|| Three::new().__eigenvalues_by_search::<10>(black_box(&RIGID)));
+        b.bench_local(|| Reference::<Three, 3, 9>::eigenvalues_by_search::<10>(black_box(&RIGID)));
     }
 
     #[divan::bench]
     fn search_with_joint_rates(b: divan::Bencher) {
-        b.bench_local(|| Three::new().__eigenvalues_by_search::<10>(black_box(&MOVING)));
+        b.bench_local(|| Reference::<Three, 3, 9>::eigenvalues_by_search::<10>(black_box(&MOVING)));
     }
 }
 
@@ -285,25 +289,27 @@ mod whole_system_receptance {
     #[divan::bench]
     fn exact_2_links(b: divan::Bencher) {
         let pose = Pose::new([0.2, 1.0], [100.0, 50.0]);
-        b.bench_local(|| Two::new().__receptance_whole_system(black_box(&pose), black_box(W)));
+        b.bench_local(|| Reference::<Two, 2, 6>::receptance_whole_system(black_box(&pose), black_box(W)));
     }
 
     #[divan::bench]
     fn exact_3_links(b: divan::Bencher) {
         let pose = Pose::new([0.2, 1.0, -0.7], [100.0, 50.0, -30.0]);
-        b.bench_local(|| Three::new().__receptance_whole_system(black_box(&pose), black_box(W)));
+        b.bench_local(|| Reference::<Three, 3, 9>::receptance_whole_system(black_box(&pose), black_box(W)));
     }
 
     #[divan::bench]
     fn exact_6_links(b: divan::Bencher) {
         let pose = Pose::new([0.2, 1.0, -0.7, 0.4, 0.3, -0.2], [100.0, 50.0, -30.0, 20.0, 10.0, 5.0]);
-        b.bench_local(|| Six::new().__receptance_whole_system(black_box(&pose), black_box(W)));
+        b.bench_local(|| Reference::<Six, 6, 18>::receptance_whole_system(black_box(&pose), black_box(W)));
     }
 
     #[divan::bench]
     fn exact_12_links(b: divan::Bencher) {
         let pose = twelve_links();
-        b.bench_local(|| Twelve::new().__receptance_whole_system(black_box(&pose), black_box(W)));
+        b.bench_local(|| {
+            Reference::<Twelve, 12, 36>::receptance_whole_system(black_box(&pose), black_box(W))
+        });
     }
 }
 
@@ -339,13 +345,13 @@ mod growth_rates_2_links {
     #[divan::bench]
     fn scan_past_the_critical_speed(b: divan::Bencher) {
         let pose = past(0.0);
-        b.bench_local(|| Two::new().__growth_rates_by_scan(black_box(&pose), &mut [0.0; 4]));
+        b.bench_local(|| Reference::<Two, 2, 6>::growth_rates_by_scan(black_box(&pose), &mut [0.0; 4]));
     }
 
     #[divan::bench]
     fn scan_past_it_with_a_joint_rate(b: divan::Bencher) {
         let pose = past(0.1);
-        b.bench_local(|| Two::new().__growth_rates_by_scan(black_box(&pose), &mut [0.0; 4]));
+        b.bench_local(|| Reference::<Two, 2, 6>::growth_rates_by_scan(black_box(&pose), &mut [0.0; 4]));
     }
 }
 
@@ -369,7 +375,7 @@ mod stability_with_a_joint_rate_2_links {
     #[divan::bench]
     fn scan_below_the_critical_speed(b: divan::Bencher) {
         let pose = pose(0.95);
-        b.bench_local(|| Two::new().__check_stable_by_scan(black_box(&pose)));
+        b.bench_local(|| Reference::<Two, 2, 6>::check_stable_by_scan(black_box(&pose)));
     }
 
     #[divan::bench]
@@ -381,6 +387,6 @@ mod stability_with_a_joint_rate_2_links {
     #[divan::bench]
     fn scan_past_the_critical_speed(b: divan::Bencher) {
         let pose = pose(1.3);
-        b.bench_local(|| Two::new().__check_stable_by_scan(black_box(&pose)));
+        b.bench_local(|| Reference::<Two, 2, 6>::check_stable_by_scan(black_box(&pose)));
     }
 }

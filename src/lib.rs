@@ -96,7 +96,7 @@
 #![deny(missing_docs)]
 
 pub use transflex_macros::chain;
-pub use transflex_runtime::traits::Chain;
+pub use transflex_runtime::derived::Chain;
 pub use transflex_runtime::{
     Complex, ConstantRates, Cycloidal, Damping, Error, Link, LinkSteadyState, MAX_MODES, MAX_UNKNOWNS, Modes,
     Motion, Point, Pose, Real, Simulation, Start, SteadyState,
@@ -113,10 +113,9 @@ pub mod prelude {
 /// What generated code calls; not a public API.
 #[doc(hidden)]
 pub mod __private {
-    pub use transflex_runtime::double::{chain, float, rod};
-    pub use transflex_runtime::results::SpectralMethod;
-    pub use transflex_runtime::single::float as float32;
-    pub use transflex_runtime::traits::{Coefficients, Coupled, Rod, Serial};
+    pub use transflex_runtime::Real;
+    pub use transflex_runtime::derived::{Coefficients, Coupled, Rod, Serial};
+    pub use transflex_runtime::solvers::{chain, rod};
 }
 
 /// The README's example, compiled and run as a doctest.

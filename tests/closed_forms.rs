@@ -176,7 +176,7 @@ fn past_the_critical_speed_the_first_mode_becomes_a_growth_rate() {
     assert!((rates[0] - want).abs() / want < TOL, "{} vs {want}", rates[0]);
     // Every other solver refuses the unstable frozen pose, naming the critical speed.
     let refused = |e: Result<(), Error>| match e {
-        Err(Error::PastCriticalSpeed { rate, critical: at }) => {
+        Err(Error::PastCriticalSpeed { rate, critical: at, .. }) => {
             assert!(
                 (rate - omega).abs() < 1e-12 * omega && (at - critical).abs() < TOL * critical,
                 "{rate} {at}"

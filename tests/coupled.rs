@@ -1,6 +1,10 @@
 //! The coupled chain's exact receptance: special cases in closed form, and an independent
 //! finite-element discretisation (tests/support/fe.rs) converging to it.
 
+#[path = "support/reference.rs"]
+mod reference;
+use reference::Reference;
+
 #[path = "support/fe.rs"]
 mod fe;
 
@@ -405,8 +409,8 @@ fn the_receptance_is_continuous_through_a_links_clamped_frequency() {
 fn the_transfer_solve_is_the_whole_system() {
     // The macro found every chain's coefficients to be the serial factors' products (checked as
     // the test compiles).
-    const { assert!(MixedTwo::<f64>::__SERIAL && EqualPair::<f64>::__SERIAL) };
-    const { assert!(MixedThree::<f64>::__SERIAL && MixedFour::<f64>::__SERIAL) };
+    const { assert!(Reference::<MixedTwo, 2, 6>::SERIAL && Reference::<EqualPair, 2, 6>::SERIAL) };
+    const { assert!(Reference::<MixedThree, 3, 9>::SERIAL && Reference::<MixedFour, 4, 12>::SERIAL) };
     let mut rng = Rng(31);
     let mut worst = 0.0f64;
     for _ in 0..60 {
@@ -422,10 +426,22 @@ fn the_transfer_solve_is_the_whole_system() {
         );
         let p4 = Pose::rigid([0.1, rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), 0.4], rng.range(0.0, 500.0));
         let pairs = [
-            (MixedTwo::new().receptance(&p2, w), MixedTwo::new().__receptance_whole_system(&p2, w)),
-            (EqualPair::new().receptance(&p2, w), EqualPair::new().__receptance_whole_system(&p2, w)),
-            (MixedThree::new().receptance(&p3, w), MixedThree::new().__receptance_whole_system(&p3, w)),
-            (MixedFour::new().receptance(&p4, w), MixedFour::new().__receptance_whole_system(&p4, w)),
+            (
+                MixedTwo::new().receptance(&p2, w),
+                Reference::<MixedTwo, 2, 6>::receptance_whole_system(&p2, w),
+            ),
+            (
+                EqualPair::new().receptance(&p2, w),
+                Reference::<EqualPair, 2, 6>::receptance_whole_system(&p2, w),
+            ),
+            (
+                MixedThree::new().receptance(&p3, w),
+                Reference::<MixedThree, 3, 9>::receptance_whole_system(&p3, w),
+            ),
+            (
+                MixedFour::new().receptance(&p4, w),
+                Reference::<MixedFour, 4, 12>::receptance_whole_system(&p4, w),
+            ),
         ];
         for (transfer, whole) in pairs {
             let (transfer, whole) = (transfer.unwrap(), whole.unwrap());

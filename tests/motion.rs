@@ -800,7 +800,7 @@ fn the_tip_loads_projections_are_the_frequency_domains() {
     use transflex::__private::Coupled;
     fn check<const N: usize, C: Chain<N, Scalar = f64>>(poses: &[Pose<N>]) {
         for pose in poses {
-            let co = <C::Derived as Coupled<N, f64>>::coefficients(pose);
+            let co = <C::Derived as Coupled<N>>::coefficients(pose);
             for k in 0..N {
                 let projected = if k == N - 1 { 1.0 } else { co.point_projection[N - 1][k] };
                 assert!((projected - co.balance_load[k]).abs() < 1e-15, "link {k} at {pose:?}");

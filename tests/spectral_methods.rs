@@ -10,8 +10,12 @@
 #[path = "support/rng.rs"]
 mod rng;
 
-use transflex::__private::chain::SpectralMethod;
+#[path = "support/reference.rs"]
+mod reference;
+
+use reference::Reference;
 use transflex::{Complex, Error, Pose};
+use transflex_runtime::solvers::chain::reference::SpectralMethod;
 
 macro_rules! chains {
     ($($name:ident: $base:ident [$(($e:expr, $rho:expr, $a:expr, $l:expr)),+]),+ $(,)?) => {
@@ -117,7 +121,7 @@ macro_rules! check_chain {
             let critical = $chain::new().critical_speed(&angles).unwrap();
             let pose = random_pose($rng, case % 4, angles, critical);
             let got = $chain::new().eigenvalues::<MODES>(&pose);
-            if let Ok(method) = $chain::new().__spectral_method::<MODES>(&pose) {
+            if let Ok(method) = Reference::<$chain, $n, { 3 * $n }>::spectral_method::<MODES>(&pose) {
                 tally.methods[match method {
                     SpectralMethod::Counted => 0,
                     SpectralMethod::Followed(1) => 1,
@@ -126,7 +130,7 @@ macro_rules! check_chain {
                     SpectralMethod::Searched => 4,
                 }] += 1;
             }
-            let want = $chain::new().__eigenvalues_by_search::<MODES>(&pose);
+            let want = Reference::<$chain, $n, { 3 * $n }>::eigenvalues_by_search::<MODES>(&pose);
             compare(stringify!($chain), &format!("{pose:?}"), got, want, &mut tally);
         }
         eprintln!(
@@ -220,7 +224,7 @@ macro_rules! check_growth {
             pose.rates = pose.rates.map(|r| r * boost);
             let (mut got, mut want) = ([0.0; 16], [0.0; 16]);
             let n_got = $chain::new().growth_rates(&pose, &mut got).unwrap();
-            let n_want = $chain::new().__growth_rates_by_scan(&pose, &mut want).unwrap();
+            let n_want = Reference::<$chain, $n, { 3 * $n }>::growth_rates_by_scan(&pose, &mut want).unwrap();
             assert!(n_got <= 16 && n_want <= 16);
             compare_growth(
                 stringify!($chain),
@@ -277,7 +281,7 @@ macro_rules! check_verdicts {
             let boost = $rng.range(0.9, 2.2);
             pose.rates = pose.rates.map(|r| r * boost);
             let counted = $chain::new().receptance(&pose, 1.0).err();
-            let scanned = $chain::new().__check_stable_by_scan(&pose).err();
+            let scanned = Reference::<$chain, $n, { 3 * $n }>::check_stable_by_scan(&pose).err();
             assert!(
                 matches!(counted, None | Some(Error::PastCriticalSpeed { .. })),
                 "{} at {pose:?}: {counted:?}",

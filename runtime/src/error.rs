@@ -37,19 +37,26 @@ pub enum Error {
         /// The highest index accepted.
         max: usize,
     },
-    /// The undamped system was evaluated exactly at one of its resonances (or anti-resonances of
-    /// the boundary system), where the response is unbounded.
+    /// The undamped system was evaluated at one of its resonances (or anti-resonances of the
+    /// boundary system), where the response is unbounded, or within the resolution of the scalar
+    /// of one: nearer than its relative pivot threshold (`Real::SINGULAR_PIVOT`, `1e-13` in f64,
+    /// `5e-5` in f32), where it cannot be told apart from one.
     AtResonance {
         /// The frequency given, rad/s.
         w: f64,
+        /// The resolution of the scalar solved in (relative).
+        resolution: f64,
     },
     /// The frozen pose is at or past a critical speed: an elastic mode diverges (a real
     /// eigenvalue `lambda = i w > 0`), so neither a stable static state nor a bounded forced
     /// response about it exists. Every frequency-domain solver but `growth_rates` (which reports
     /// the divergence rates) refuses such a pose, and so does the time domain's `Start::Steady`.
     PastCriticalSpeed {
-        /// The largest absolute rotation rate `|Omega_k|` of the links concerned, rad/s.
+        /// The largest absolute rotation rate `|Omega_k|` of the links, rad/s.
         rate: f64,
+        /// The largest absolute angular acceleration of the links, rad/s^2 (a pose may diverge by
+        /// its accelerations or its relative rates below the rigid critical speed).
+        acceleration: f64,
         /// The rigid rotation rate, at the pose's joint angles, at which the first elastic mode
         /// diverges, rad/s (`pi c / (2 l)` for one fixed-base rod, `pi c / l` for a free one).
         critical: f64,
@@ -102,13 +109,22 @@ impl fmt::Display for Error {
                     "mode index {mode} out of range: the highest index resolved is {max} (0 is the lowest mode)"
                 )
             }
-            Error::AtResonance { w } => write!(
+            Error::AtResonance { w, resolution } => write!(
                 f,
-                "undamped response is unbounded at w = {w} rad/s (a resonance); add a loss factor `eta` or move off it"
+                "undamped response is unbounded at w = {w} rad/s: a resonance, or within this precision's resolution ({resolution:e} relative) of one; add a loss factor `eta`, move off it, or solve in f64"
             ),
-            Error::PastCriticalSpeed { rate, critical } => write!(
+            // At the critical speed, to the count's tolerance, or past it.
+            Error::PastCriticalSpeed { rate, critical, .. } if rate >= 0.999 * critical => write!(
                 f,
                 "rotation rate {rate} rad/s is at or past the critical speed {critical} rad/s: no stable steady state"
+            ),
+            Error::PastCriticalSpeed { rate, acceleration: 0.0, critical } => write!(
+                f,
+                "the joints' relative rates (links up to {rate} rad/s) make an elastic mode diverge below the rigid critical speed {critical} rad/s: no stable steady state"
+            ),
+            Error::PastCriticalSpeed { rate, acceleration, critical } => write!(
+                f,
+                "the pose (links up to {rate} rad/s and {acceleration} rad/s^2) makes an elastic mode diverge, below the rigid critical speed {critical} rad/s: no stable steady state"
             ),
             Error::FreeBaseDrift { link, rate } => write!(
                 f,
@@ -131,6 +147,13 @@ impl fmt::Display for Error {
 
 #[cfg(feature = "std")]
 impl std::error::Error for Error {}
+
+impl Error {
+    /// [`Error::AtResonance`] at `w`, with the resolution of its scalar.
+    pub(crate) fn at_resonance<T: Real>(w: T) -> Error {
+        Error::AtResonance { w: w.to_f64(), resolution: T::SINGULAR_PIVOT.to_f64() }
+    }
+}
 
 /// `Err(NonFinite)` unless `x` is finite.
 pub(crate) fn finite<T: Real>(x: T, what: &'static str) -> Result<T, Error> {

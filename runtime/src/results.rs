@@ -1,5 +1,5 @@
-//! What the solvers return, for both scalars (`f64`, `f32`): their methods are in each
-//! precision's solvers.
+//! What the solvers return, in their scalar (`f64` or `f32`); a link's field is evaluated by the
+//! solvers' `field` module.
 
 use core::fmt;
 
@@ -57,18 +57,6 @@ pub struct SteadyState<const N: usize, T = f64> {
     pub(crate) links: [LinkSteadyState<T>; N],
 }
 
-/// How the free vibrations of a pose were found.
-#[doc(hidden)]
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SpectralMethod {
-    /// Counted on the real axis (a conservative pose).
-    Counted,
-    /// Followed from the conservative pose in this many steps, and certified.
-    Followed(usize),
-    /// The certificate failed: searched in the complex plane.
-    Searched,
-}
-
 impl<const N: usize, const M: usize, T: Real> Modes<N, M, T> {
     /// The eigenvalues `lambda = i w`: `Im lambda` the natural frequency, rad/s, ascending;
     /// `Re lambda > 0` a growing mode (a frozen-pose effect of relative joint rates).
@@ -95,7 +83,7 @@ impl<const N: usize, const M: usize, T: Real> Modes<N, M, T> {
             }
             checked => checked?,
         };
-        Ok(T::field_value(&fields[k], self.lengths[k], s))
+        Ok(fields[k].value(self.lengths[k], s))
     }
 }
 
@@ -112,22 +100,22 @@ impl<T: Real> LinkSteadyState<T> {
 
     /// Axial displacement of the tip relative to the link's joint, `u(l)`, m (the elongation).
     pub fn tip_displacement(&self) -> T {
-        T::steady_at(self, self.length).0
+        self.at(self.length).0
     }
 
     /// Axial force at the root, `E A u'(0)`, N (tension positive).
     pub fn root_force(&self) -> T {
-        self.axial_stiffness * T::steady_at(self, T::ZERO).1
+        self.axial_stiffness * self.at(T::ZERO).1
     }
 
     /// Axial displacement at `s` (m from the joint) relative to the joint, m.
     pub fn displacement(&self, s: f64) -> Result<T, Error> {
-        Ok(T::steady_at(self, self.check(s)?).0)
+        Ok(self.at(self.check(s)?).0)
     }
 
     /// Axial force `E A u'(s)` at `s`, N.
     pub fn axial_force(&self, s: f64) -> Result<T, Error> {
-        Ok(self.axial_stiffness * T::steady_at(self, self.check(s)?).1)
+        Ok(self.axial_stiffness * self.at(self.check(s)?).1)
     }
 
     /// The link's length, m.

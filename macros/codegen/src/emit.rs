@@ -103,99 +103,59 @@ fn constant(x: f64, what: &str, link: usize, params: &[Param]) -> Result<Literal
     }
 }
 
-/// The float type the derived traits are implemented in: every chain gets `f64`, and `f32` where
-/// all of its constants are representable there.
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Scalar {
-    F64,
-    F32,
+/// The least and largest nonzero magnitude among the numbers a derived impl is made of: what a
+/// scalar must hold to solve the chain (`Rod::MAGNITUDES`, `Coupled::MAGNITUDES`).
+#[derive(Clone, Copy, Debug)]
+struct Magnitudes {
+    least: f64,
+    largest: f64,
 }
 
-impl Scalar {
-    fn ty(self) -> TokenStream {
-        match self {
-            Scalar::F64 => quote! { f64 },
-            Scalar::F32 => quote! { f32 },
+impl Magnitudes {
+    fn new() -> Self {
+        Magnitudes { least: f64::INFINITY, largest: 0.0 }
+    }
+
+    fn add(&mut self, x: f64) {
+        let x = x.abs();
+        if x != 0.0 {
+            self.least = self.least.min(x);
+            self.largest = self.largest.max(x);
         }
     }
 
-    /// The derived constants are written at f64's precision; in f32 the compiler rounds them.
-    fn rounding(self) -> TokenStream {
-        match self {
-            Scalar::F64 => TokenStream::new(),
-            Scalar::F32 => quote! { #[allow(clippy::excessive_precision)] },
-        }
+    fn join(&mut self, other: Magnitudes) {
+        self.least = self.least.min(other.least);
+        self.largest = self.largest.max(other.largest);
     }
 
-    /// The runtime's float functions in this scalar.
-    fn float(self) -> TokenStream {
-        match self {
-            Scalar::F64 => quote! { ::transflex::__private::float },
-            Scalar::F32 => quote! { ::transflex::__private::float32 },
-        }
+    /// `[least, largest]` (`[1, 1]` where there is no nonzero number: every scalar holds it).
+    fn tokens(&self) -> TokenStream {
+        let (least, largest) = if self.largest == 0.0 { (1.0, 1.0) } else { (self.least, self.largest) };
+        let (least, largest) = (Literal::f64_unsuffixed(least), Literal::f64_unsuffixed(largest));
+        quote! { [#least, #largest] }
     }
 }
 
-/// Whether every number in `tokens` is zero or a normal `f32`: the `f32` impls are emitted only
-/// then (a constant out of `f32`'s range would round to infinity or zero there).
-fn representable_in_f32(tokens: &TokenStream) -> bool {
-    tokens.clone().into_iter().all(|t| match t {
-        proc_macro2::TokenTree::Group(g) => representable_in_f32(&g.stream()),
-        proc_macro2::TokenTree::Literal(l) => l.to_string().parse::<f64>().map_or(true, |x| {
-            let y = x as f32;
-            x == 0.0 || (y.is_finite() && y.abs() >= f32::MIN_POSITIVE)
-        }),
-        _ => true,
-    })
+/// The generated functions are generic over the scalar `__T`; a number `x` in them is
+/// `__c(x)`, `__c` the scalar's `from_f64` (bound in each body that has one). Counts the numbers
+/// written and joins their magnitudes.
+fn scalar_number(found: &std::cell::RefCell<(Magnitudes, usize)>) -> impl Fn(f64) -> TokenStream + '_ {
+    move |x: f64| {
+        let mut found = found.borrow_mut();
+        found.0.add(x);
+        found.1 += 1;
+        let x = Literal::f64_unsuffixed(x);
+        quote! { __c(#x) }
+    }
 }
 
-/// The f32 impls of a chain whose constants leave f32's range: each float literal written as a
-/// cast from f64 (which saturates instead of failing to compile) and every impl marked
-/// `REPRESENTABLE = false`, so that its f32 solvers return an error instead of computing.
-fn out_of_range_in_f32(tokens: TokenStream) -> TokenStream {
-    use proc_macro2::{Delimiter, Group, TokenTree};
-    fn cast(tokens: TokenStream) -> TokenStream {
-        tokens
-            .into_iter()
-            .map(|t| match t {
-                TokenTree::Group(g) => {
-                    let mut inner = Group::new(g.delimiter(), cast(g.stream()));
-                    inner.set_span(g.span());
-                    TokenTree::Group(inner)
-                }
-                TokenTree::Literal(l)
-                    if l.to_string().contains(['.', 'e']) && l.to_string().parse::<f64>().is_ok() =>
-                {
-                    TokenTree::Group(Group::new(Delimiter::Parenthesis, quote! { #l as f64 as f32 }))
-                }
-                other => other,
-            })
-            .collect()
-    }
-    // `impl ... for X { ... }`: the marker const goes first in each impl's body.
-    let mut out = TokenStream::new();
-    let mut in_impl = false;
-    for t in cast(tokens) {
-        match &t {
-            TokenTree::Ident(i) if i == "impl" => in_impl = true,
-            TokenTree::Group(g) if in_impl && g.delimiter() == Delimiter::Brace => {
-                in_impl = false;
-                let body = g.stream();
-                out.extend(quote! { { const REPRESENTABLE: bool = false; #body } });
-                continue;
-            }
-            _ => {}
-        }
-        out.extend([t]);
-    }
-    out
-}
-
-/// The bindings and values of `exprs` (one shared set of `let __tN`), reading the pose and `w^2`.
+/// The bindings and values of `exprs` (one shared set of `let __tN`), reading the pose and `w^2`,
+/// in the generic scalar `__T`; the magnitudes of their numbers join `magnitudes`.
 fn bodies(
     exprs: &[(Expr, String)],
     links: &[Link],
-    scalar: Scalar,
+    magnitudes: &mut Magnitudes,
 ) -> Result<(Vec<TokenStream>, Vec<TokenStream>), EmitError> {
     let exprs: Vec<Expr> = exprs.iter().map(|(e, what)| numeric(e, links, what)).collect::<Result<_, _>>()?;
     let unknown = std::cell::RefCell::new(None);
@@ -216,83 +176,97 @@ fn bodies(
             }
         }
     };
-    let out = RustEmitter::new(scalar.float(), scalar.ty(), &leaf).emit(&exprs);
+    let found = std::cell::RefCell::new((Magnitudes::new(), 0));
+    let number = scalar_number(&found);
+    let real = quote! { <__T as ::transflex::__private::Real> };
+    let (mut lets, values) = RustEmitter::new(real, quote! { __T }, &leaf, &number).emit(&exprs);
+    drop(number);
+    let (found, numbers) = found.into_inner();
+    magnitudes.join(found);
+    if numbers > 0 {
+        lets.insert(0, quote! { let __c = <__T as ::transflex::__private::Real>::from_f64; });
+    }
     match unknown.into_inner() {
         Some(s) => Err(EmitError::Internal(format!("symbol {s} has no numeric value in generated code"))),
-        None => Ok(out),
+        None => Ok((lets, values)),
     }
 }
 
 /// `{ let __t0 = ...; value }` for `e`.
-fn body(e: &Expr, links: &[Link], what: &str, scalar: Scalar) -> Result<TokenStream, EmitError> {
-    let (lets, values) = bodies(&[(e.clone(), what.to_string())], links, scalar)?;
+fn body(e: &Expr, links: &[Link], what: &str, magnitudes: &mut Magnitudes) -> Result<TokenStream, EmitError> {
+    let (lets, values) = bodies(&[(e.clone(), what.to_string())], links, magnitudes)?;
     Ok(quote! { #(#lets)* #(#values)* })
 }
 
-fn number(e: &Expr, links: &[Link], what: &str) -> Result<Literal, EmitError> {
-    numeric(e, links, what)?
-        .as_num()
-        .map(Literal::f64_unsuffixed)
-        .ok_or_else(|| EmitError::Internal(format!("{what} is not a constant")))
+fn number(e: &Expr, links: &[Link], what: &str) -> Result<f64, EmitError> {
+    numeric(e, links, what)?.as_num().ok_or_else(|| EmitError::Internal(format!("{what} is not a constant")))
 }
 
+/// A link's `Rod` impl and the magnitudes of its numbers.
 fn link_impl(
     l: &LinkDerivation,
     chain: &Chain,
     ty: &syn::Ident,
-    scalar: Scalar,
-) -> Result<TokenStream, EmitError> {
+) -> Result<(TokenStream, Magnitudes), EmitError> {
     let n = Literal::usize_unsuffixed(chain.links.len());
     let i = l.index;
     let link = &chain.links[i - 1];
-    let length = constant(link.l, "the length", i, &[Param::L])?;
-    let stiffness = constant(link.e * link.a, "the axial stiffness E A", i, &[Param::E, Param::A])?;
+    let mut magnitudes = Magnitudes::new();
+    let mut constant = |x: f64, what: &str, params: &[Param]| {
+        magnitudes.add(x);
+        constant(x, what, i, params)
+    };
+    let length = constant(link.l, "the length", &[Param::L])?;
+    let stiffness = constant(link.e * link.a, "the axial stiffness E A", &[Param::E, Param::A])?;
     let speed =
-        constant((link.e / link.rho).sqrt(), "the wave speed sqrt(E / rho)", i, &[Param::E, Param::Rho])?;
+        constant((link.e / link.rho).sqrt(), "the wave speed sqrt(E / rho)", &[Param::E, Param::Rho])?;
     // Validated finite and >= 0, and emitted as declared: nothing is derived from it here.
+    magnitudes.add(link.eta);
     let eta = Literal::f64_unsuffixed(link.eta);
+    let mut value = |e: &Expr, what: &str| {
+        let x = number(e, &chain.links, what)?;
+        magnitudes.add(x);
+        Ok::<_, EmitError>(Literal::f64_unsuffixed(x))
+    };
     let mut rows = Vec::new();
     for row in &l.functionals {
-        let entries = row
-            .iter()
-            .map(|e| number(e, &chain.links, "a boundary condition"))
-            .collect::<Result<Vec<_>, _>>()?;
+        let entries = row.iter().map(|e| value(e, "a boundary condition")).collect::<Result<Vec<_>, _>>()?;
         rows.push(quote! { [#(#entries),*] });
     }
-    let load =
-        l.tip_load.iter().map(|e| number(e, &chain.links, "the tip load")).collect::<Result<Vec<_>, _>>()?;
-    let rate = body(&absolute(i, 1), &chain.links, "the absolute rate", scalar)?;
-    let z = body(&l.wave_number_sq, &chain.links, "the wave number k²", scalar)?;
-    let g = body(&l.static_load, &chain.links, "the static load", scalar)?;
+    let load = l.tip_load.iter().map(|e| value(e, "the tip load")).collect::<Result<Vec<_>, _>>()?;
+    let rate = body(&absolute(i, 1), &chain.links, "the absolute rate", &mut magnitudes)?;
+    let z = body(&l.wave_number_sq, &chain.links, "the wave number k²", &mut magnitudes)?;
+    let g = body(&l.static_load, &chain.links, "the static load", &mut magnitudes)?;
     let doc = format!(
         "Link {}: k² = {}, g = {}.",
         i,
         crate::symbolic::unicode(&l.wave_number_sq),
         crate::symbolic::unicode(&l.static_load)
     );
-    let real = scalar.ty();
-    // The link's type, declared once (with the f64 impl).
-    let declaration =
-        (scalar == Scalar::F64).then(|| quote! { #[doc = #doc] #[doc(hidden)] pub struct #ty; });
-    let rounding = scalar.rounding();
-    Ok(quote! {
-        #declaration
-        #rounding
-        impl ::transflex::__private::Rod<#n, #real> for #ty {
-            const LENGTH: #real = #length;
-            const AXIAL_STIFFNESS: #real = #stiffness;
-            const WAVE_SPEED: #real = #speed;
-            const LOSS_FACTOR: #real = #eta;
-            const BOUNDARY: [[#real; 4]; 2] = [#(#rows),*];
-            const TIP_LOAD: [#real; 2] = [#(#load),*];
+    let range = magnitudes.tokens();
+    let real = quote! { ::transflex::__private::Real };
+    let pose = quote! { &::transflex::Pose<#n, __T> };
+    let tokens = quote! {
+        #[doc = #doc]
+        #[doc(hidden)]
+        pub struct #ty;
+        impl ::transflex::__private::Rod<#n> for #ty {
+            const LENGTH: f64 = #length;
+            const AXIAL_STIFFNESS: f64 = #stiffness;
+            const WAVE_SPEED: f64 = #speed;
+            const LOSS_FACTOR: f64 = #eta;
+            const BOUNDARY: [[f64; 4]; 2] = [#(#rows),*];
+            const TIP_LOAD: [f64; 2] = [#(#load),*];
+            const MAGNITUDES: [f64; 2] = #range;
             #[inline]
-            fn absolute_rate(__pose: &::transflex::Pose<#n, #real>) -> #real { #rate }
+            fn absolute_rate<__T: #real>(__pose: #pose) -> __T { #rate }
             #[inline]
-            fn wave_number_sq(__pose: &::transflex::Pose<#n, #real>, __w_sq: #real) -> #real { #z }
+            fn wave_number_sq<__T: #real>(__pose: #pose, __w_sq: __T) -> __T { #z }
             #[inline]
-            fn static_load(__pose: &::transflex::Pose<#n, #real>) -> #real { #g }
+            fn static_load<__T: #real>(__pose: #pose) -> __T { #g }
         }
-    })
+    };
+    Ok((tokens, magnitudes))
 }
 
 /// How one field of the runtime's `Coefficients` is laid out.
@@ -446,7 +420,7 @@ fn coupled_impl(
     serial: bool,
     links: &[syn::Ident],
     ty: &syn::Ident,
-    scalar: Scalar,
+    mut magnitudes: Magnitudes,
 ) -> Result<TokenStream, EmitError> {
     let n = chain.links.len();
     let nl = Literal::usize_unsuffixed(n);
@@ -473,7 +447,7 @@ fn coupled_impl(
         }
         ranges.push(start..roots.len());
     }
-    let (lets, values) = bodies(&roots, &chain.links, scalar)?;
+    let (lets, values) = bodies(&roots, &chain.links, &mut magnitudes)?;
     let rows = |v: &[TokenStream], width: usize| -> Vec<TokenStream> {
         v.chunks(width).map(|c| quote! { [#(#c),*] }).collect()
     };
@@ -490,8 +464,14 @@ fn coupled_impl(
     });
     let mut base = Vec::new();
     for f in &sys.base_functionals {
-        let entries =
-            f.iter().map(|e| number(e, &chain.links, "a base condition")).collect::<Result<Vec<_>, _>>()?;
+        let entries = f
+            .iter()
+            .map(|e| {
+                let x = number(e, &chain.links, "a base condition")?;
+                magnitudes.add(x);
+                Ok(Literal::f64_unsuffixed(x))
+            })
+            .collect::<Result<Vec<_>, EmitError>>()?;
         base.push(quote! { [#(#entries),*] });
     }
     // The serial factors, where the coefficients are their products (zeros elsewhere: unused).
@@ -505,35 +485,36 @@ fn coupled_impl(
     } else {
         serial_roots.resize(11 * n, (Expr::zero(), String::new()));
     }
-    let (serial_lets, serial_values) = bodies(&serial_roots, &chain.links, scalar)?;
+    let (serial_lets, serial_values) = bodies(&serial_roots, &chain.links, &mut magnitudes)?;
     let (wave, rest) = serial_values.split_at(3 * n);
     let (motion, axis) = rest.split_at(6 * n);
     let serial_wave = rows(wave, 3);
     let serial_motion = rows(&rows(motion, 3), 2);
     let serial_axis = rows(axis, 2);
-    let real = scalar.ty();
-    let rod = quote! { ::transflex::__private::Rod<#nl, #real> };
+    let rod = quote! { ::transflex::__private::Rod<#nl> };
     let first = &links[0];
-    let declaration = (scalar == Scalar::F64).then(|| quote! { #[doc(hidden)] pub struct #ty; });
-    let rounding = scalar.rounding();
+    let range = magnitudes.tokens();
+    let real = quote! { ::transflex::__private::Real };
+    let pose = quote! { &::transflex::Pose<#nl, __T> };
     Ok(quote! {
-        #declaration
-        #rounding
-        impl ::transflex::__private::Coupled<#nl, #real> for #ty {
-            const BASE: [[#real; 2]; #nl] = [#(#base),*];
-            const LENGTH: [#real; #nl] = [#(<#links as #rod>::LENGTH),*];
-            const AXIAL_STIFFNESS: [#real; #nl] = [#(<#links as #rod>::AXIAL_STIFFNESS),*];
-            const WAVE_SPEED: [#real; #nl] = [#(<#links as #rod>::WAVE_SPEED),*];
-            const LOSS_FACTOR: [#real; #nl] = [#(<#links as #rod>::LOSS_FACTOR),*];
+        #[doc(hidden)]
+        pub struct #ty;
+        impl ::transflex::__private::Coupled<#nl> for #ty {
+            const BASE: [[f64; 2]; #nl] = [#(#base),*];
+            const LENGTH: [f64; #nl] = [#(<#links as #rod>::LENGTH),*];
+            const AXIAL_STIFFNESS: [f64; #nl] = [#(<#links as #rod>::AXIAL_STIFFNESS),*];
+            const WAVE_SPEED: [f64; #nl] = [#(<#links as #rod>::WAVE_SPEED),*];
+            const LOSS_FACTOR: [f64; #nl] = [#(<#links as #rod>::LOSS_FACTOR),*];
+            const MAGNITUDES: [f64; 2] = #range;
             const SERIAL: bool = #serial;
             type FirstLink = #first;
             #[inline]
-            fn coefficients(__pose: &::transflex::Pose<#nl, #real>) -> ::transflex::__private::Coefficients<#nl, #real> {
+            fn coefficients<__T: #real>(__pose: #pose) -> ::transflex::__private::Coefficients<#nl, __T> {
                 #(#lets)*
                 ::transflex::__private::Coefficients { #(#inits),* }
             }
             #[inline]
-            fn serial(__pose: &::transflex::Pose<#nl, #real>) -> ::transflex::__private::Serial<#nl, #real> {
+            fn serial<__T: #real>(__pose: #pose) -> ::transflex::__private::Serial<#nl, __T> {
                 #(#serial_lets)*
                 ::transflex::__private::Serial {
                     wave_number: [#(#serial_wave),*],
@@ -545,15 +526,18 @@ fn coupled_impl(
     })
 }
 
-/// One `match link.0 { 0 => f::<N, __Link0>(args), ... }` dispatch over the links as rods
-/// (`solver` may carry const generics between `N` and the rod type: `natural_frequencies, M`).
-fn dispatch(types: &[syn::Ident], n: &Literal, solver: TokenStream, args: TokenStream) -> TokenStream {
-    let mut parts = solver.into_iter();
-    let function: TokenStream = parts.next().into_iter().collect();
-    let generics: TokenStream = parts.collect();
+/// One `match link.0 { 0 => rod::f::<N, [M,] T, __Link0>(args), ... }` dispatch over the links
+/// as rods.
+fn dispatch(
+    types: &[syn::Ident],
+    n: &Literal,
+    solver: syn::Ident,
+    modes: TokenStream,
+    args: TokenStream,
+) -> TokenStream {
     let arms = types.iter().enumerate().map(|(k, ty)| {
         let k = Literal::usize_unsuffixed(k);
-        quote! { #k => <T as ::transflex::Real>::#function::<#n #generics, #ty>(#args), }
+        quote! { #k => ::transflex::__private::rod::#solver::<#n, #modes T, #ty>(#args), }
     });
     quote! {
         match link.0 {
@@ -574,24 +558,19 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let chain_ty = format_ident!("__{}Chain", name);
     let name_text = syn::ext::IdentExt::unraw(name).to_string();
     let unknowns = Literal::usize_unsuffixed(3 * chain.links.len());
-    // Checked once for both scalars.
     let serial = serial_holds(&d.coupled, &chain.links);
-    // The links and the chain as derived, in one scalar.
-    let derived_in = |scalar: Scalar| -> Result<TokenStream, EmitError> {
-        let links = d
-            .links
-            .iter()
-            .zip(&types)
-            .map(|(l, ty)| link_impl(l, chain, ty, scalar))
-            .collect::<Result<Vec<_>, _>>()?;
-        let coupled = coupled_impl(chain, &d.coupled, serial, &types, &chain_ty, scalar)?;
-        Ok(quote! { #(#links)* #coupled })
-    };
-    let double = derived_in(Scalar::F64)?;
-    // The same derivation in f32, where every constant is representable there.
-    let single = {
-        let all = derived_in(Scalar::F32)?;
-        if representable_in_f32(&all) { all } else { out_of_range_in_f32(all) }
+    // The links and the chain as derived, generic over the scalar: a scalar that does not hold
+    // their numbers (f32 for a chain of extreme magnitudes) refuses them at run time.
+    let derived = {
+        let mut magnitudes = Magnitudes::new();
+        let mut link_impls = Vec::with_capacity(types.len());
+        for (l, ty) in d.links.iter().zip(&types) {
+            let (tokens, m) = link_impl(l, chain, ty)?;
+            magnitudes.join(m);
+            link_impls.push(tokens);
+        }
+        let coupled = coupled_impl(chain, &d.coupled, serial, &types, &chain_ty, magnitudes)?;
+        quote! { #(#link_impls)* #coupled }
     };
     let text = report::text(chain, d);
     let tex = report::latex_report(chain, d);
@@ -614,37 +593,41 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let r_eigenvalues = result(quote! { [::transflex::Complex<T>; M] });
     let link = quote! { ::transflex::Link };
     let point = quote! { ::transflex::Point };
-    // Every solver is generic over the scalar of the pose: the chain and its links are derived in
-    // both (f32's solvers return an error where a constant leaves its range).
-    let d_receptance = dispatch(&types, &n, quote! { rod_receptance }, quote! { pose, w });
-    let d_point = dispatch(&types, &n, quote! { rod_point_receptance }, quote! { pose, w, at.s });
-    let d_freq = dispatch(&types, &n, quote! { rod_natural_frequencies, M }, quote! { pose });
-    let d_mode = dispatch(&types, &n, quote! { rod_mode_shape }, quote! { pose, mode, at.s });
-    let d_modes = dispatch(&types, &n, quote! { rod_modes, M }, quote! { pose, link });
-    let d_growth = dispatch(&types, &n, quote! { rod_growth_rates }, quote! { pose, out });
-    let d_steady = dispatch(&types, &n, quote! { rod_steady_state }, quote! { pose });
-    let solver = |f: TokenStream| quote! { <T as ::transflex::Real>::#f };
-    let [receptance, point_receptance, frequencies, eigenvalues, modes, mode_shape, growth, critical, steady] =
-        [
-            quote! { receptance::<#n, #unknowns, #chain_ty> },
-            quote! { point_receptance::<#n, #unknowns, #chain_ty> },
-            quote! { natural_frequencies::<#n, #unknowns, M, #chain_ty> },
-            quote! { eigenvalues::<#n, #unknowns, M, #chain_ty> },
-            quote! { modes::<#n, #unknowns, M, #chain_ty> },
-            quote! { mode_shape::<#n, #unknowns, #chain_ty> },
-            quote! { growth_rates::<#n, #unknowns, #chain_ty> },
-            quote! { critical_speed::<#n, #unknowns, #chain_ty> },
-            quote! { steady_state::<#n, #unknowns, #chain_ty> },
-        ]
-        .map(solver);
-    let [whole_system, spectral_method, by_search, growth_by_scan, stable_by_scan] = [
-        quote! { receptance_whole_system::<#n, #unknowns, #chain_ty> },
-        quote! { spectral_method::<#n, #unknowns, M, #chain_ty> },
-        quote! { eigenvalues_by_search::<#n, #unknowns, M, #chain_ty> },
-        quote! { growth_rates_by_scan::<#n, #unknowns, #chain_ty> },
-        quote! { check_stable_by_scan::<#n, #unknowns, #chain_ty> },
-    ]
-    .map(solver);
+    // Every solver is generic over the scalar of the pose, `T`: the chain solvers take the chain
+    // (of `3 N` unknowns), the decoupled model's the link's rod.
+    let chain_solver = |solver: &str, modes: bool| {
+        let f = format_ident!("{}", solver);
+        let m = if modes {
+            quote! { M, }
+        } else {
+            TokenStream::new()
+        };
+        quote! { ::transflex::__private::chain::#f::<#n, #unknowns, #m T, #chain_ty> }
+    };
+    let receptance = chain_solver("receptance", false);
+    let point_receptance = chain_solver("point_receptance", false);
+    let natural_frequencies = chain_solver("natural_frequencies", true);
+    let eigenvalues = chain_solver("eigenvalues", true);
+    let modes = chain_solver("modes", true);
+    let mode_shape = chain_solver("mode_shape", false);
+    let growth_rates = chain_solver("growth_rates", false);
+    let critical_speed = chain_solver("critical_speed", false);
+    let steady_state = chain_solver("steady_state", false);
+    let link_solver = |solver: &str, modes: bool, args: TokenStream| {
+        let m = if modes {
+            quote! { M, }
+        } else {
+            TokenStream::new()
+        };
+        dispatch(&types, &n, format_ident!("{}", solver), m, args)
+    };
+    let link_receptance = link_solver("receptance", false, quote! { pose, w });
+    let link_point_receptance = link_solver("point_receptance", false, quote! { pose, w, at.s });
+    let link_natural_frequencies = link_solver("natural_frequencies", true, quote! { pose });
+    let link_mode_shape = link_solver("mode_shape", false, quote! { pose, mode, at.s });
+    let link_modes = link_solver("link_modes", true, quote! { pose, link });
+    let link_growth_rates = link_solver("growth_rates", false, quote! { pose, out });
+    let link_steady_state = link_solver("steady_state", false, quote! { pose });
     Ok(quote! {
         #(#attrs)*
         #[doc = #struct_doc]
@@ -661,14 +644,13 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             // them, escaped, as the constants' values (and prints no value at all for a call).
             const __EQUATIONS: &str = #text;
             const __EQUATIONS_LATEX: &str = #tex;
-            #double
-            #single
+            #derived
 
             impl<T: ::transflex::Real> ::transflex::Chain<#n> for #name<T> {
                 type Scalar = T;
                 type Derived = #chain_ty;
                 fn steady_state(pose: #pose) -> ::core::result::Result<::transflex::SteadyState<#n, T>, ::transflex::Error> {
-                    #steady(pose)
+                    #steady_state(pose)
                 }
             }
 
@@ -706,34 +688,6 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 pub fn receptance(&self, pose: #pose, w: T) -> #r_complex {
                     #receptance(pose, w)
                 }
-                /// `receptance` from the whole `3N x 3N` system (the reference of tests and benchmarks).
-                #[doc(hidden)]
-                pub fn __receptance_whole_system(&self, pose: #pose, w: T) -> #r_complex {
-                    #whole_system(pose, w)
-                }
-                /// Whether the coupled solvers take the serial transfer solve (diagnostics of tests).
-                #[doc(hidden)]
-                pub const __SERIAL: bool = <#chain_ty as ::transflex::__private::Coupled<#n, f64>>::SERIAL;
-                /// How `eigenvalues::<M>` finds the free vibrations at `pose` (diagnostics of tests).
-                #[doc(hidden)]
-                pub fn __spectral_method<const M: usize>(&self, pose: #pose) -> ::core::result::Result<::transflex::__private::SpectralMethod, ::transflex::Error> {
-                    #spectral_method(pose)
-                }
-                /// `eigenvalues` by the search of the complex plane alone (the reference of tests).
-                #[doc(hidden)]
-                pub fn __eigenvalues_by_search<const M: usize>(&self, pose: #pose) -> #r_eigenvalues {
-                    #by_search(pose)
-                }
-                /// `growth_rates` by the sign scan of the imaginary axis alone (the reference of tests).
-                #[doc(hidden)]
-                pub fn __growth_rates_by_scan(&self, pose: #pose, out: &mut [T]) -> #r_usize {
-                    #growth_by_scan(pose, out)
-                }
-                /// The stability test with the scan in rate for a non-conservative pose (the reference of tests).
-                #[doc(hidden)]
-                pub fn __check_stable_by_scan(&self, pose: #pose) -> ::core::result::Result<(), ::transflex::Error> {
-                    #stable_by_scan(pose)
-                }
                 /// Coupled chain: displacement of the point `at` along its link's axis, base
                 /// motion included, per unit harmonic axial tip force at `w` rad/s, m/N.
                 pub fn point_receptance(&self, pose: #pose, w: T, at: #point) -> #r_complex {
@@ -742,7 +696,7 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 /// Coupled chain, undamped, frozen pose: the lowest `M` natural frequencies, rad/s,
                 /// ascending (`M <= transflex::MAX_MODES`, checked when the call is built).
                 pub fn natural_frequencies<const M: usize>(&self, pose: #pose) -> #r_frequencies {
-                    #frequencies(pose)
+                    #natural_frequencies(pose)
                 }
                 /// Coupled chain, undamped, frozen pose: the lowest `M` eigenvalues `lambda = i w`
                 /// of the oscillatory free vibrations (`Im lambda` the frequency, rad/s, ascending;
@@ -765,7 +719,7 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 /// (a free base's drift, diverging modes past a critical speed); writes at most
                 /// `out.len()` and returns how many exist.
                 pub fn growth_rates(&self, pose: #pose, out: &mut [T]) -> #r_usize {
-                    #growth(pose, out)
+                    #growth_rates(pose, out)
                 }
                 /// The rigid rotation rate at the joint angles `angles` (rad; the chain turning as
                 /// one) at which the first elastic mode diverges, rad/s: past it every
@@ -773,12 +727,12 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 /// domain's `Start::Steady`. (A free base also drifts at any nonzero rate:
                 /// `growth_rates` reports it, `steady_state` refuses it.)
                 pub fn critical_speed(&self, angles: &[T; #n]) -> #r_real {
-                    #critical(angles)
+                    #critical_speed(angles)
                 }
                 /// Coupled chain: the static deformation and axial force of every link under the
                 /// steady motion (the transportation effect on the static configuration).
                 pub fn steady_state(&self, pose: #pose) -> ::core::result::Result<::transflex::SteadyState<#n, T>, ::transflex::Error> {
-                    #steady(pose)
+                    #steady_state(pose)
                 }
 
                 /// Coupled chain in motion, from `t = 0` at `pose`: `M` trial functions per link,
@@ -795,38 +749,38 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 /// Decoupled model: tip displacement of `link` per unit axial force at its tip,
                 /// harmonic at `w` rad/s, the link turning as an independent rod at its absolute rate.
                 pub fn link_receptance(&self, pose: #pose, link: #link, w: T) -> #r_complex {
-                    #d_receptance
+                    #link_receptance
                 }
                 /// Decoupled model: displacement at the point `at` per unit axial force at the tip
                 /// of its link.
                 pub fn link_point_receptance(&self, pose: #pose, w: T, at: #point) -> #r_complex {
                     let link = at.link;
-                    #d_point
+                    #link_point_receptance
                 }
                 /// Decoupled model: the lowest `M` natural frequencies of `link`, rad/s, ascending
                 /// (`M <= transflex::MAX_MODES`).
                 pub fn link_natural_frequencies<const M: usize>(&self, pose: #pose, link: #link) -> #r_frequencies {
-                    #d_freq
+                    #link_natural_frequencies
                 }
                 /// Decoupled model: the lowest `M` modes of `link`, computed once (`M <=
                 /// transflex::MAX_MODES`): `shape(mode, at)` takes points of that link.
                 pub fn link_modes<const M: usize>(&self, pose: #pose, link: #link) -> ::core::result::Result<::transflex::Modes<1, M, T>, ::transflex::Error> {
-                    #d_modes
+                    #link_modes
                 }
                 /// Decoupled model: mode `mode` (0 = lowest) of the point's link at the point,
                 /// normalised to a tip value of 1 (which is `max |U|`); one search per call.
                 pub fn link_mode_shape(&self, pose: #pose, mode: usize, at: #point) -> #r_complex {
                     let link = at.link;
-                    #d_mode
+                    #link_mode_shape
                 }
                 /// Decoupled model: growth rates (1/s, largest first) of `link`'s non-oscillatory
                 /// modes; writes at most `out.len()` and returns how many exist.
                 pub fn link_growth_rates(&self, pose: #pose, link: #link, out: &mut [T]) -> #r_usize {
-                    #d_growth
+                    #link_growth_rates
                 }
                 /// Decoupled model: static deformation of `link` under its steady rotation.
                 pub fn link_steady_state(&self, pose: #pose, link: #link) -> ::core::result::Result<::transflex::LinkSteadyState<T>, ::transflex::Error> {
-                    #d_steady
+                    #link_steady_state
                 }
             }
         };

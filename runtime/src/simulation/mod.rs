@@ -14,7 +14,7 @@ mod operator;
 
 use core::marker::PhantomData;
 
-use crate::traits::{Chain, Coefficients};
+use crate::derived::{Chain, Coefficients};
 use crate::{Error, Motion, Point, Pose, Real};
 use basis::LinkBasis;
 
@@ -105,7 +105,7 @@ pub enum Start<const N: usize, const M: usize, T = f64> {
     },
 }
 
-/// What a step reads and writes; the scalar's solver steps it.
+/// What a step reads and writes.
 #[doc(hidden)]
 #[derive(Clone, Copy, Debug)]
 pub struct State<const N: usize, const M: usize, T> {
@@ -123,8 +123,6 @@ pub struct State<const N: usize, const M: usize, T> {
     /// The derived coefficients at `pose`.
     co: Coefficients<N, T>,
 }
-
-pub(crate) use operator::{apply, energy_integral, root_forces, start, step};
 
 /// A chain of `N` links in motion, `M` trial functions per link, in the scalar of the chain `C`
 /// (`Simulation<2, 4, TwoLink>`, or `Simulation<2, 4, TwoLink<f32>>` in single precision).
@@ -151,7 +149,10 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
         if let Start::Steady = start {
             C::steady_state(pose)?;
         }
-        let state = <C::Scalar as Real>::simulation_start::<N, M, C::Derived>(pose, start, damping)?;
+        crate::solvers::rod::check_scalar::<C::Scalar>(
+            <C::Derived as crate::derived::Coupled<N>>::MAGNITUDES,
+        )?;
+        let state = operator::start::<N, M, C::Scalar, C::Derived>(pose, start, damping)?;
         Ok(Simulation { state, chain: PhantomData })
     }
 
@@ -159,7 +160,7 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
     /// a step in the load at the present instant (the acceleration follows from the equations of
     /// motion; the energy integral then counts the new load).
     pub fn apply_forces(&mut self, forces: &[C::Scalar; N]) -> Result<(), Error> {
-        <C::Scalar as Real>::simulation_apply::<N, M, C::Derived>(&mut self.state, forces)
+        operator::apply::<N, M, C::Scalar, C::Derived>(&mut self.state, forces)
     }
 
     /// Advances by `dt` seconds, to the `pose` of the joints at the step's end, under the axial
@@ -172,7 +173,7 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
         pose: &Pose<N, C::Scalar>,
         forces: &[C::Scalar; N],
     ) -> Result<(), Error> {
-        <C::Scalar as Real>::simulation_step::<N, M, C::Derived>(&mut self.state, dt, pose, forces)
+        operator::step::<N, M, C::Scalar, C::Derived>(&mut self.state, dt, pose, forces)
     }
 
     /// Runs `steps` steps of `dt` along `motion`, calling `observe` at the start and after every
@@ -267,7 +268,7 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
     /// equilibrium (the force at its tip less its loads and inertia along it), which converges
     /// as fast as the displacements.
     pub fn root_forces(&self) -> [C::Scalar; N] {
-        <C::Scalar as Real>::simulation_root_forces::<N, M, C::Derived>(&self.state)
+        operator::root_forces::<N, M, C::Scalar, C::Derived>(&self.state)
     }
 
     /// The elastic energy `sum_k E_k A_k int U_k'^2 ds / 2`, J.
@@ -278,10 +279,10 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
             let mut link = C::Scalar::ZERO;
             for i in 0..M {
                 for j in 0..M {
-                    link = link + q[i] * b.stiffness[i][j] * q[j];
+                    link += q[i] * b.stiffness[i][j] * q[j];
                 }
             }
-            sum = sum + self.state.co.balance_own[k] * link;
+            sum += self.state.co.balance_own[k] * link;
         }
         C::Scalar::from_f64(0.5) * sum
     }
@@ -290,6 +291,6 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
     /// and loads, J: conserved while the chain turns rigidly at a constant rate, undamped, under
     /// constant tip forces (the Jacobi integral, `T2 - T0 + V` relative to the undeformed chain).
     pub fn energy_integral(&self) -> C::Scalar {
-        <C::Scalar as Real>::simulation_energy::<N, M, C::Derived>(&self.state)
+        operator::energy_integral::<N, M, C::Scalar, C::Derived>(&self.state)
     }
 }

@@ -5,7 +5,7 @@
 
 use super::basis::{Family, LinkBasis};
 use super::{Damping, Start, State};
-use crate::traits::{Coefficients, Coupled};
+use crate::derived::{Coefficients, Coupled};
 use crate::{Error, Pose, Real};
 
 /// The `N M` unknowns, per link and trial function.
@@ -29,12 +29,12 @@ struct Operator<'a, const N: usize, const M: usize, T> {
 
 impl<'a, const N: usize, const M: usize, T: Real> Operator<'a, N, M, T> {
     /// The equations of the chain `Ch` with the coefficients `co` of one pose.
-    fn of<Ch: Coupled<N, T>>(
+    fn of<Ch: Coupled<N>>(
         basis: &'a [LinkBasis<M, T>; N],
         co: &'a Coefficients<N, T>,
         damping: Damping<T>,
     ) -> Self {
-        Operator { basis, co, damping, loss_factor: Ch::LOSS_FACTOR }
+        Operator { basis, co, damping, loss_factor: Ch::LOSS_FACTOR.map(T::from_f64) }
     }
 
     /// The coefficients `[K, C, M]` of unknown `(q, j)` in row `(k, i)`.
@@ -48,19 +48,19 @@ impl<'a, const N: usize, const M: usize, T: Real> Operator<'a, N, M, T> {
             let mut x = co.balance_tip[k][q][d] * bk.tip[i] * bq.tip[j];
             if q < k {
                 // The uniform load of link k's base acceleration, from the inner tips.
-                x = x + ea * co.base_load[k][q][d] * bk.integral[i] * bq.tip[j];
+                x += ea * co.base_load[k][q][d] * bk.integral[i] * bq.tip[j];
             } else if q > k {
                 // The inertia of the outer links at tip k.
-                x = x + co.balance_integral[k][q][d] * bk.tip[i] * bq.integral[j];
+                x += co.balance_integral[k][q][d] * bk.tip[i] * bq.integral[j];
             } else {
-                x = x - ea * co.wave_number[k][d] * bk.mass[i][j];
+                x -= ea * co.wave_number[k][d] * bk.mass[i][j];
             }
             *e = x;
         }
         if q == k {
             let elastic = ea * bk.stiffness[i][j];
             let own_mass = -(ea * co.wave_number[k][2]) * bk.mass[i][j];
-            e[0] = e[0] + elastic;
+            e[0] += elastic;
             e[1] = e[1]
                 + self.damping.mass * own_mass
                 + self.damping.stiffness_of(self.loss_factor[k]) * elastic;
@@ -76,9 +76,9 @@ impl<'a, const N: usize, const M: usize, T: Real> Operator<'a, N, M, T> {
         for ((j, &f), towards) in forces.iter().enumerate().zip(&self.co.point_projection) {
             for ((k, load), &along) in at_tip.iter_mut().enumerate().zip(towards) {
                 if k == j {
-                    *load = *load + f;
+                    *load += f;
                 } else if k < j {
-                    *load = *load + f * along;
+                    *load += f * along;
                 }
             }
         }
@@ -145,11 +145,11 @@ fn solve<const N: usize, const M: usize, T: Real>(
             }
             let inverse = T::one() / scale;
             s[k][i] = s[k][i].map(|link| link.map(|x| x * inverse));
-            r[k][i] = r[k][i] * inverse;
+            r[k][i] *= inverse;
         }
     }
     // A pivot at rounding level against its (unit) row: the step's matrix is singular.
-    let tiny = T::from_f64(64.0) * T::EPSILON;
+    let tiny = T::STEP_SINGULAR;
     for pk in 0..N {
         for pi in 0..M {
             // The largest entry of column (pk, pi) on or below the diagonal.
@@ -185,9 +185,9 @@ fn solve<const N: usize, const M: usize, T: Real>(
                         continue;
                     }
                     for (row, pivot) in s[k][i].iter_mut().flatten().zip(pivot_row.iter().flatten()) {
-                        *row = *row - factor * *pivot;
+                        *row -= factor * *pivot;
                     }
-                    r[k][i] = r[k][i] - factor * r[pk][pi];
+                    r[k][i] -= factor * r[pk][pi];
                 }
             }
         }
@@ -199,7 +199,7 @@ fn solve<const N: usize, const M: usize, T: Real>(
             for q in k..N {
                 for j in 0..M {
                     if (q, j) > (k, i) {
-                        sum = sum - s[k][i][q][j] * x[q][j];
+                        sum -= s[k][i][q][j] * x[q][j];
                     }
                 }
             }
@@ -218,7 +218,7 @@ fn check_forces<const N: usize, T: Real>(forces: &[T; N]) -> Result<(), Error> {
 }
 
 /// The elastic state at `t = 0`, its acceleration from the equations of motion.
-pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
+pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
     start: Start<N, M, T>,
     damping: Damping<T>,
@@ -234,8 +234,8 @@ pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
     };
     let basis: [LinkBasis<M, T>; N] = core::array::from_fn(|k| {
         // The derived base functional: `U(0) = 0` (pinned) or `U'(0) = 0` (sliding).
-        let family = if Ch::BASE[k][1] == T::ZERO { Family::Pinned } else { Family::Sliding };
-        LinkBasis::new(family, Ch::LENGTH[k])
+        let family = if Ch::BASE[k][1] == 0.0 { Family::Pinned } else { Family::Sliding };
+        LinkBasis::new(family, T::from_f64(Ch::LENGTH[k]))
     });
     let co = Ch::coefficients(pose);
     let op = Operator::of::<Ch>(&basis, &co, damping);
@@ -263,12 +263,23 @@ pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
     };
     let (m, r) = op.combined([T::ZERO, T::ZERO, T::one()], &q, &v, &forces);
     let a = solve(m, r).ok_or(Error::SingularStep { t: 0.0 })?;
-    Ok(State { time: 0.0, pose: *pose, forces, q, v, a, damping, basis, lengths: Ch::LENGTH, co })
+    Ok(State {
+        time: 0.0,
+        pose: *pose,
+        forces,
+        q,
+        v,
+        a,
+        damping,
+        basis,
+        lengths: Ch::LENGTH.map(T::from_f64),
+        co,
+    })
 }
 
 /// New tip forces at the state's instant (a step in the load): the acceleration follows from the
 /// equations of motion.
-pub(crate) fn apply<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
+pub(crate) fn apply<const N: usize, const M: usize, T: Real, Ch: Coupled<N>>(
     state: &mut State<N, M, T>,
     forces: &[T; N],
 ) -> Result<(), Error> {
@@ -287,7 +298,7 @@ pub(crate) fn apply<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
 /// q+ = q + dt v + dt^2/4 (a + a+),   v+ = v + dt/2 (a + a+),
 /// (M + dt/2 C + dt^2/4 K)(t+) a+ = f(t+) - C(t+)(v + dt/2 a) - K(t+)(q + dt v + dt^2/4 a)
 /// ```
-pub(crate) fn step<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
+pub(crate) fn step<const N: usize, const M: usize, T: Real, Ch: Coupled<N>>(
     state: &mut State<N, M, T>,
     dt: T,
     pose: &Pose<N, T>,
@@ -328,7 +339,7 @@ pub(crate) fn step<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
 /// symmetric `M` and `K` and a skew `C` (a chain turning rigidly at a constant rate, undamped,
 /// under constant loads) its time derivative `-v.C v` vanishes: the energy integral of the
 /// rotating frame (`T2 - T0 + V`, the Jacobi integral, relative to the undeformed chain).
-pub(crate) fn energy_integral<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
+pub(crate) fn energy_integral<const N: usize, const M: usize, T: Real, Ch: Coupled<N>>(
     state: &State<N, M, T>,
 ) -> T {
     let op = Operator::of::<Ch>(&state.basis, &state.co, Damping::none());
@@ -337,13 +348,12 @@ pub(crate) fn energy_integral<const N: usize, const M: usize, T: Real, Ch: Coupl
     let tip_loads = op.tip_loads(&state.forces);
     for k in 0..N {
         for i in 0..M {
-            sum = sum - op.load(k, i, &tip_loads) * state.q[k][i];
+            sum -= op.load(k, i, &tip_loads) * state.q[k][i];
             for q in 0..N {
                 for j in 0..M {
                     let e = op.entry(k, i, q, j);
-                    sum = sum
-                        + half
-                            * (state.v[k][i] * e[2] * state.v[q][j] + state.q[k][i] * e[0] * state.q[q][j]);
+                    sum +=
+                        half * (state.v[k][i] * e[2] * state.v[q][j] + state.q[k][i] * e[0] * state.q[q][j]);
                 }
             }
         }
@@ -361,7 +371,7 @@ pub(crate) fn energy_integral<const N: usize, const M: usize, T: Real, Ch: Coupl
 ///
 /// with `U`, `U'` and `U''` from the state's coordinates, rates and accelerations: it converges
 /// as the displacements do (the slope `U'(0)` of the trial functions converges slowly).
-pub(crate) fn root_forces<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
+pub(crate) fn root_forces<const N: usize, const M: usize, T: Real, Ch: Coupled<N>>(
     state: &State<N, M, T>,
 ) -> [T; N] {
     let co = &state.co;
@@ -376,17 +386,17 @@ pub(crate) fn root_forces<const N: usize, const M: usize, T: Real, Ch: Coupled<N
         derivatives.map(|x| (0..M).fold(T::ZERO, |acc, j| acc + state.basis[k].tip[j] * x[k][j]))
     });
     core::array::from_fn(|k| {
-        let l = Ch::LENGTH[k];
+        let l = state.lengths[k];
         let mut at_tip = tip_loads[k];
         let mut along = co.static_uniform[k] * l + co.static_linear[k] * l * l * T::from_f64(0.5);
         for d in 0..3 {
-            along = along - co.wave_number[k][d] * integral[k][d];
+            along -= co.wave_number[k][d] * integral[k][d];
             for q in 0..N {
-                at_tip = at_tip - co.balance_tip[k][q][d] * tip[q][d];
+                at_tip -= co.balance_tip[k][q][d] * tip[q][d];
                 if q > k {
-                    at_tip = at_tip - co.balance_integral[k][q][d] * integral[q][d];
+                    at_tip -= co.balance_integral[k][q][d] * integral[q][d];
                 } else if q < k {
-                    along = along + co.base_load[k][q][d] * tip[q][d] * l;
+                    along += co.base_load[k][q][d] * tip[q][d] * l;
                 }
             }
         }

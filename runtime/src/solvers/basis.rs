@@ -14,17 +14,19 @@
 
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
-use super::Real;
-use super::precision::{SAFE_SQUARE_MAX, SAFE_SQUARE_MIN};
-use crate::Complex;
-
-pub use super::float;
+use crate::real::c;
+use crate::{Complex, Real};
 
 /// Below this `|z s^2|` the basis is evaluated from its Taylor series (error < 1e-25).
-pub(crate) const SERIES_LIMIT: Real = 1e-6;
+pub(crate) const SERIES_LIMIT: f64 = 1e-6;
 
-/// A number the rod solvers work in: `Real` (undamped spectra) or `Complex<Real>` (complex
-/// modulus, receptance).
+/// Below this `|z s^2|` the particular solutions `E` and the integrals are evaluated from their
+/// series (five terms: the next is below `1e-2^5 / 9!`, under f64's rounding), where the closed
+/// forms' `1 / z` would cancel.
+const PARTICULAR_SERIES_LIMIT: f64 = 1e-2;
+
+/// A number the rod solvers work in: a [`Real`] (undamped spectra) or a `Complex` of one
+/// (complex modulus, receptance).
 pub trait Scalar:
     Copy
     + Add<Output = Self>
@@ -32,71 +34,75 @@ pub trait Scalar:
     + Mul<Output = Self>
     + Div<Output = Self>
     + Neg<Output = Self>
-    + Mul<Real, Output = Self>
+    + Mul<<Self as Scalar>::Real, Output = Self>
     + PartialEq
 {
+    /// The real scalar of its parts.
+    type Real: Real;
     /// The real number `x`.
-    fn real(x: Real) -> Self;
+    fn real(x: Self::Real) -> Self;
     /// The 1-norm `|re| + |im|`: a magnitude for scaling and singularity tests, within a factor
     /// `sqrt(2)` of the modulus and cheaper.
-    fn magnitude(self) -> Real;
+    fn magnitude(self) -> Self::Real;
     /// `(C(z, s), S(z, s))` for a link of length `l`.
-    fn basis(z: Self, l: Real, s: Real) -> (Self, Self);
+    fn basis(z: Self, l: Self::Real, s: Self::Real) -> (Self, Self);
 }
 
-impl Scalar for Real {
+impl<T: Real> Scalar for T {
+    type Real = T;
     #[inline]
-    fn real(x: Real) -> Self {
+    fn real(x: T) -> Self {
         x
     }
     #[inline]
-    fn magnitude(self) -> Real {
+    fn magnitude(self) -> T {
         self.abs()
     }
     #[inline]
-    fn basis(z: Real, l: Real, s: Real) -> (Real, Real) {
+    fn basis(z: T, l: T, s: T) -> (T, T) {
         let x = z * s * s;
-        if x.abs() < SERIES_LIMIT {
+        if x.abs() < c(SERIES_LIMIT) {
             return series(x, s / l);
         }
-        if z > 0.0 {
+        if z > T::ZERO {
             // cos(k s), sin(k s) / (k l)
-            let k = float::sqrt(z);
-            let (sin, cos) = float::sin_cos(k * s);
+            let k = z.sqrt();
+            let (sin, cos) = (k * s).sin_cos();
             (cos, sin / (k * l))
         } else {
             // z = -kappa^2: cosh(kappa s), sinh(kappa s) / (kappa l)
-            let kappa = float::sqrt(-z);
-            (float::cosh(kappa * s), float::sinh(kappa * s) / (kappa * l))
+            let kappa = (-z).sqrt();
+            ((kappa * s).cosh(), (kappa * s).sinh() / (kappa * l))
         }
     }
 }
 
-impl Scalar for Complex<Real> {
+impl<T: Real> Scalar for Complex<T> {
+    type Real = T;
     #[inline]
-    fn real(x: Real) -> Self {
-        Complex::new(x, 0.0)
+    fn real(x: T) -> Self {
+        Complex::new(x, T::ZERO)
     }
     #[inline]
-    fn magnitude(self) -> Real {
+    fn magnitude(self) -> T {
         self.re.abs() + self.im.abs()
     }
     #[inline]
-    fn basis(z: Self, l: Real, s: Real) -> (Self, Self) {
-        if z.im == 0.0 {
+    fn basis(z: Self, l: T, s: T) -> (Self, Self) {
+        if z.im == T::ZERO {
             // Undamped at a real frequency: real arithmetic (no hyperbolic parts to compute).
-            let (c, sb) = Real::basis(z.re, l, s);
-            return (Complex::new(c, 0.0), Complex::new(sb, 0.0));
+            let (c, sb) = T::basis(z.re, l, s);
+            return (Complex::new(c, T::ZERO), Complex::new(sb, T::ZERO));
         }
         let x = z * (s * s);
-        if x.magnitude() < SERIES_LIMIT {
+        if x.magnitude() < c(SERIES_LIMIT) {
             return series(x, s / l);
         }
         let k = csqrt(z);
         let ks = k * s;
         // cos(a + ib) = cos a cosh b - i sin a sinh b;  sin(a + ib) = sin a cosh b + i cos a sinh b
-        let (sa, ca) = float::sin_cos(ks.re);
-        let (sb, cb) = float::sinh_cosh(ks.im);
+        let (sa, ca) = ks.re.sin_cos();
+        let (sb, cb) = ks.im.sinh_cosh();
         let cos = Complex::new(ca * cb, -sa * sb);
         let sin = Complex::new(sa * cb, ca * sb);
         (cos, sin / (k * l))
@@ -107,57 +113,59 @@ impl Scalar for Complex<Real> {
 /// and its particular solutions has this form (`C: first 0`, `S: 1`, `D: 2`, `E, int D: 3`,
 /// `int E: 4`).
 #[inline]
-fn factorial_series<T: Scalar, const TERMS: usize>(x: T, first: u32) -> T {
-    let mut coefficients = [0.0; TERMS];
-    let mut c = (1..=first).fold(1.0, |acc, k| acc / k as Real);
+fn factorial_series<S: Scalar, const TERMS: usize>(x: S, first: usize) -> S {
+    // In the scalar itself (`f32`'s coefficients in `f32`: no double-precision arithmetic).
+    let count = |k: usize| S::Real::from_usize(k);
+    let mut coefficients = [S::Real::ZERO; TERMS];
+    let mut c = (1..=first).fold(S::Real::ONE, |acc, k| acc / count(k));
     for (n, slot) in coefficients.iter_mut().enumerate() {
         *slot = c;
-        let m = first + 2 * n as u32;
-        c = -c / ((m + 1) * (m + 2)) as Real;
+        let m = first + 2 * n;
+        c = -c / count((m + 1) * (m + 2));
     }
-    coefficients.iter().rev().fold(T::real(0.0), |acc, &c| acc * x + T::real(c))
+    coefficients.iter().rev().fold(S::real(S::Real::ZERO), |acc, &c| acc * x + S::real(c))
 }
 
 /// `C = 1 - x/2 + x^2/24 - x^3/720`, `S = (s/l)(1 - x/6 + x^2/120 - x^3/5040)` with `x = z s^2`.
 #[inline]
-fn series<T: Scalar>(x: T, s_over_l: Real) -> (T, T) {
-    (factorial_series::<T, 4>(x, 0), factorial_series::<T, 4>(x, 1) * s_over_l)
+fn series<S: Scalar>(x: S, s_over_l: S::Real) -> (S, S) {
+    (factorial_series::<S, 4>(x, 0), factorial_series::<S, 4>(x, 1) * s_over_l)
 }
 
 /// Principal square root of a complex number, without cancellation: the larger of the two
 /// parts comes from `sqrt((r + |re|) / 2)`, the other from `im / (2 * that)` (the form
 /// `sqrt((r - re) / 2)` would lose `im` entirely near the positive real axis).
 #[inline]
-pub fn csqrt(z: Complex<Real>) -> Complex<Real> {
+pub fn csqrt<T: Real>(z: Complex<T>) -> Complex<T> {
     let size = z.re.abs().max(z.im.abs());
     // The plain modulus where its squares cannot overflow or underflow.
-    let r = if size > SAFE_SQUARE_MIN && size < SAFE_SQUARE_MAX {
-        float::sqrt(z.re * z.re + z.im * z.im)
+    let r = if size > T::SAFE_SQUARE_MIN && size < T::SAFE_SQUARE_MAX {
+        (z.re * z.re + z.im * z.im).sqrt()
     } else {
-        float::hypot(z.re, z.im)
+        z.re.hypot(z.im)
     };
-    if r == 0.0 {
-        return Complex::new(0.0, 0.0);
+    if r == T::ZERO {
+        return Complex::new(T::ZERO, T::ZERO);
     }
-    let t = float::sqrt(0.5 * (r + z.re.abs()));
-    if z.re >= 0.0 {
-        Complex::new(t, z.im / (2.0 * t))
+    let t = (T::HALF * (r + z.re.abs())).sqrt();
+    if z.re >= T::ZERO {
+        Complex::new(t, z.im / (T::TWO * t))
     } else {
-        Complex::new(z.im.abs() / (2.0 * t), if z.im < 0.0 { -t } else { t })
+        Complex::new(z.im.abs() / (T::TWO * t), if z.im < T::ZERO { -t } else { t })
     }
 }
 
 /// The four end values `[U(0), U'(0), U(l), U'(l)]` of the basis functions `C` and `S`, as the
 /// columns of a 4x2 table: the boundary functionals derived by the macro act on these.
-/// `(c, s)` are the tip values `T::basis(z, l, l)`.
+/// `(c, s)` are the tip values `S::basis(z, l, l)`.
 #[inline]
-pub fn end_values<T: Scalar>(z: T, l: Real, (c, s): (T, T)) -> [[T; 2]; 4] {
-    let zero = T::real(0.0);
+pub fn end_values<S: Scalar>(z: S, l: S::Real, (c, s): (S, S)) -> [[S; 2]; 4] {
+    let (zero, one) = (S::real(S::Real::ZERO), S::Real::ONE);
     [
-        [T::real(1.0), zero],          // C(0) = 1, S(0) = 0
-        [zero, T::real(1.0 / l)],      // C'(0) = 0, S'(0) = 1 / l
+        [S::real(one), zero],          // C(0) = 1, S(0) = 0
+        [zero, S::real(one / l)],      // C'(0) = 0, S'(0) = 1 / l
         [c, s],                        // C(l), S(l)
-        [-(z * s) * l, c * (1.0 / l)], // C'(l) = -z l S(l), S'(l) = C(l) / l
+        [-(z * s) * l, c * (one / l)], // C'(l) = -z l S(l), S'(l) = C(l) / l
     ]
 }
 
@@ -167,9 +175,9 @@ pub fn end_values<T: Scalar>(z: T, l: Real, (c, s): (T, T)) -> [[T; 2]; 4] {
 /// free of the cancellation `1 - C` suffers for small `k s`; where `1 + C` is small instead
 /// (`k s` near `pi`), `1 - C` is near 2 and the first form is exact. No further trigonometry.
 #[inline]
-pub fn particular<T: Scalar>(z: T, l: Real, (c, sb): (T, T)) -> (T, T) {
-    let one = T::real(1.0);
-    let d = if (one + c).magnitude() >= 1.0 { sb * sb * (l * l) / (one + c) } else { (one - c) / z };
+pub fn particular<S: Scalar>(z: S, l: S::Real, (c, sb): (S, S)) -> (S, S) {
+    let one = S::real(S::Real::ONE);
+    let d = if (one + c).magnitude() >= S::Real::ONE { sb * sb * (l * l) / (one + c) } else { (one - c) / z };
     (d, sb * l)
 }
 
@@ -177,18 +185,18 @@ pub fn particular<T: Scalar>(z: T, l: Real, (c, sb): (T, T)) -> (T, T) {
 /// `E(s) = (s - l S(s)) / z` (series `s^3/6 - z s^5/120 + ...` for small `z s^2`; `E' = D`), and
 /// its integral over `[0, l]`, `(l^2/2 - D(l)) / z` (series `l^4/24 - z l^6/720 + ...`).
 #[inline]
-pub fn cubic<T: Scalar>(z: T, l: Real, s: Real, basis_s: T, d_l: T) -> (T, T) {
+pub fn cubic<S: Scalar>(z: S, l: S::Real, s: S::Real, basis_s: S, d_l: S) -> (S, S) {
     let x = z * (s * s);
-    let e = if x.magnitude() < 1e-2 {
-        factorial_series::<T, 5>(x, 3) * (s * s * s)
+    let e = if x.magnitude() < c(PARTICULAR_SERIES_LIMIT) {
+        factorial_series::<S, 5>(x, 3) * (s * s * s)
     } else {
-        (T::real(s) - basis_s * l) / z
+        (S::real(s) - basis_s * l) / z
     };
     let y = z * (l * l);
-    let int_e = if y.magnitude() < 1e-2 {
-        factorial_series::<T, 5>(y, 4) * (l * l * l * l)
+    let int_e = if y.magnitude() < c(PARTICULAR_SERIES_LIMIT) {
+        factorial_series::<S, 5>(y, 4) * (l * l * l * l)
     } else {
-        (T::real(0.5 * l * l) - d_l) / z
+        (S::real(S::Real::HALF * l * l) - d_l) / z
     };
     (e, int_e)
 }
@@ -196,21 +204,22 @@ pub fn cubic<T: Scalar>(z: T, l: Real, s: Real, basis_s: T, d_l: T) -> (T, T) {
 /// `(int C, int S, int D)` over `[0, l]`, given the tip values `(C(l), S(l))` and `D(l)`:
 /// `int C = l S(l)`, `int S = D(l) / l`, `int D = l (1 - S(l)) / z` (series for small `z l^2`).
 #[inline]
-pub fn integrals<T: Scalar>(z: T, l: Real, (_, s): (T, T), d_tip: T) -> (T, T, T) {
+pub fn integrals<S: Scalar>(z: S, l: S::Real, (_, s): (S, S), d_tip: S) -> (S, S, S) {
     let x = z * (l * l);
-    let int_d = if x.magnitude() < 1e-2 {
-        factorial_series::<T, 5>(x, 3) * (l * l * l)
+    let int_d = if x.magnitude() < c(PARTICULAR_SERIES_LIMIT) {
+        factorial_series::<S, 5>(x, 3) * (l * l * l)
     } else {
-        (T::real(1.0) - s) * l / z
+        (S::real(S::Real::ONE) - s) * l / z
     };
-    (s * l, d_tip * (1.0 / l), int_d)
+    (s * l, d_tip * (S::Real::ONE / l), int_d)
 }
 
 // The unit tests check the algorithms at double precision's tolerances.
-double_precision_tests! {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    type Real = f64;
 
     #[test]
     fn basis_matches_trigonometric_and_hyperbolic_forms() {
@@ -239,12 +248,13 @@ mod tests {
             1.0 / 24.0 - x / 720.0 + x * x / 40320.0 - x * x * x / 3628800.0 + x * x * x * x / 479001600.0;
         assert!((factorial_series::<Real, 5>(x, 4) - want).abs() < 1e-17);
         // cos(k s) = C: the 4-term series at x = (k s)^2 = 1e-6 is exact to roundoff.
-        assert!((factorial_series::<Real, 4>(1e-6, 0) - float::cos(1e-3)).abs() < 1e-16);
+        assert!((factorial_series::<Real, 4>(1e-6, 0) - 1e-3f64.cos()).abs() < 1e-16);
     }
 
     #[test]
     fn complex_square_root_is_accurate_near_the_real_axis() {
-        for &(re, im) in &[(4.0, 1e-12), (4.0, -3e-9), (-9.0, 1e-10), (-9.0, -2e-14), (0.0, 2.0), (1e8, 1.0)]
+        for &(re, im) in
+            &[(4.0f64, 1e-12f64), (4.0, -3e-9), (-9.0, 1e-10), (-9.0, -2e-14), (0.0, 2.0), (1e8, 1.0)]
         {
             let z = Complex::new(re, im);
             let k = csqrt(z);
@@ -257,10 +267,14 @@ mod tests {
 
     #[test]
     fn sinh_cosh_from_one_exponential_match_the_library() {
-        for &x in &[-40.0, -3.0, -0.7, -0.5, -0.49, -1e-3, -1e-12, 0.0, 1e-12, 1e-3, 0.3, 0.5, 2.0, 30.0] {
-            let (s, c) = float::sinh_cosh(x);
+        for &x in &[-40.0f64, -3.0, -0.7, -0.5, -0.49, -1e-3, -1e-12, 0.0, 1e-12, 1e-3, 0.3, 0.5, 2.0, 30.0] {
+            let (s, c) = crate::Real::sinh_cosh(x);
             let (ws, wc) = (x.sinh(), x.cosh());
-            assert!((s - ws).abs() <= 2.0 * Real::EPSILON * ws.abs() && (c - wc).abs() <= 2.0 * Real::EPSILON * wc, "{x}: {s} {c}");
+            assert!(
+                (s - ws).abs() <= 2.0 * Real::EPSILON * ws.abs()
+                    && (c - wc).abs() <= 2.0 * Real::EPSILON * wc,
+                "{x}: {s} {c}"
+            );
         }
     }
 
@@ -278,7 +292,7 @@ mod tests {
     #[test]
     fn particular_solution_and_integrals_match_quadrature() {
         let l = 0.7;
-        for &z in &[30.0, -20.0, 1e-9, 250.0] {
+        for &z in &[30.0f64, -20.0, 1e-9, 250.0] {
             let zc = Complex::new(z, 0.01 * z);
             let (c, s) = Complex::basis(zc, l, l);
             let (d, _) = particular(zc, l, (c, s));
@@ -332,5 +346,4 @@ mod tests {
         let w = c * c + z * s * s * (l * l);
         assert!((w - Complex::new(1.0, 0.0)).magnitude() < 1e-12);
     }
-}
 }

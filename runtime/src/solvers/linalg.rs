@@ -1,38 +1,39 @@
 //! Small dense solves on the stack.
 #![allow(clippy::needless_range_loop, reason = "index loops mirror the elimination formulas")]
 
-use super::Real;
 use super::basis::Scalar;
-use crate::Complex;
+use crate::{Complex, Real};
 
-pub use super::precision::SINGULAR_PIVOT;
+/// Bunch-Parlett's threshold `(1 + sqrt 17) / 8` between a `1 x 1` and a `2 x 2` pivot of the
+/// symmetric elimination: it bounds the element growth.
+const BUNCH_PARLETT: f64 = 0.640_388_2;
 
 /// Solves `m x = b`: Cramer's rule for `D = 2`, otherwise Gaussian elimination with partial
 /// pivoting after scaling each row to unit max-norm.
 ///
 /// Returns `None` when the system is singular relative to its size (for `D = 2`,
 /// `|det| <= SINGULAR_PIVOT * |row 1| |row 2|`; otherwise a pivot of the scaled system below
-/// [`SINGULAR_PIVOT`] times the largest): at, or numerically indistinguishable from, a resonance.
-pub fn solve<T: Scalar, const D: usize>(m: [[T; D]; D], b: [T; D]) -> Option<[T; D]> {
-    eliminate(m, b, SINGULAR_PIVOT)
+/// `Real::SINGULAR_PIVOT` times the largest): at, or numerically indistinguishable from, a resonance.
+pub fn solve<S: Scalar, const D: usize>(m: [[S; D]; D], b: [S; D]) -> Option<[S; D]> {
+    eliminate(m, b, S::Real::SINGULAR_PIVOT)
 }
 
 /// Solves `m x = b` however near singular `m` is (any nonzero pivot): one step of inverse
 /// iteration next to an eigenvalue, whose solution is the null vector. `None` at an exactly
 /// zero pivot.
-pub fn solve_near_singular<T: Scalar, const D: usize>(m: [[T; D]; D], b: [T; D]) -> Option<[T; D]> {
-    eliminate(m, b, 0.0)
+pub fn solve_near_singular<S: Scalar, const D: usize>(m: [[S; D]; D], b: [S; D]) -> Option<[S; D]> {
+    eliminate(m, b, S::Real::ZERO)
 }
 
 /// [`solve`] with a given relative pivot threshold (`D = 2` by Cramer's rule).
-fn eliminate<T: Scalar, const D: usize>(m: [[T; D]; D], b: [T; D], singular: Real) -> Option<[T; D]> {
+fn eliminate<S: Scalar, const D: usize>(m: [[S; D]; D], b: [S; D], singular: S::Real) -> Option<[S; D]> {
     if D == 2 {
         // x = (d b0 - b b1) / det, y = (a b1 - c b0) / det
         let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
         let size = (Scalar::magnitude(m[0][0]) + Scalar::magnitude(m[0][1]))
             * (Scalar::magnitude(m[1][0]) + Scalar::magnitude(m[1][1]));
         let det_size = Scalar::magnitude(det);
-        if det_size.is_nan() || det_size == 0.0 || det_size <= singular * size {
+        if det_size.is_nan() || det_size == S::Real::ZERO || det_size <= singular * size {
             return None;
         }
         let x = (m[1][1] * b[0] - m[0][1] * b[1]) / det;
@@ -41,12 +42,13 @@ fn eliminate<T: Scalar, const D: usize>(m: [[T; D]; D], b: [T; D], singular: Rea
     }
     let (mut a, mut x) = (m, b);
     for i in 0..D {
-        let scale = a[i].iter().map(|v| Scalar::magnitude(*v)).fold(0.0, Real::max);
-        if scale == 0.0 || !scale.is_finite() {
+        let scale = a[i].iter().map(|v| Scalar::magnitude(*v)).fold(S::Real::ZERO, Real::max);
+        if scale == S::Real::ZERO || !scale.is_finite() {
             return None;
         }
-        a[i] = a[i].map(|v| v * (1.0 / scale));
-        x[i] = x[i] * (1.0 / scale);
+        let inverse = S::Real::ONE / scale;
+        a[i] = a[i].map(|v| v * inverse);
+        x[i] = x[i] * inverse;
     }
     let (_, lo, hi) = forward(&mut a, &mut x)?;
     if lo <= singular * hi {
@@ -64,17 +66,24 @@ fn eliminate<T: Scalar, const D: usize>(m: [[T; D]; D], b: [T; D], singular: Rea
 
 /// Determinant of a 2x2 matrix, `a d - b c`.
 #[inline]
-pub fn det2<T: Scalar>(m: [[T; 2]; 2]) -> T {
+pub fn det2<S: Scalar>(m: [[S; 2]; 2]) -> S {
     m[0][0] * m[1][1] - m[0][1] * m[1][0]
 }
 
 /// Gaussian elimination with partial pivoting (by the 1-norm of the entries) of `a`, applied to
 /// `x` too: `a` becomes upper triangular. Returns the sign of the row permutation and the least
 /// and largest pivot sizes; `None` at a zero or non-finite pivot. No allocation, no panic.
-fn forward<T: Scalar, const D: usize>(a: &mut [[T; D]; D], x: &mut [T; D]) -> Option<(Real, Real, Real)> {
-    let (mut sign, mut lo, mut hi) = (1.0 as Real, Real::INFINITY, 0.0 as Real);
+fn forward<S: Scalar, const D: usize>(
+    a: &mut [[S; D]; D],
+    x: &mut [S; D],
+) -> Option<(S::Real, S::Real, S::Real)> {
+    let (mut sign, mut lo, mut hi) = (S::Real::ONE, S::Real::INFINITY, S::Real::ZERO);
     for j in 0..D {
-        let p = (j..D).fold(j, |best, i| if Scalar::magnitude(a[i][j]) > Scalar::magnitude(a[best][j]) { i } else { best });
+        let p =
+            (j..D).fold(
+                j,
+                |best, i| if Scalar::magnitude(a[i][j]) > Scalar::magnitude(a[best][j]) { i } else { best },
+            );
         if p != j {
             a.swap(p, j);
             x.swap(p, j);
@@ -83,10 +92,10 @@ fn forward<T: Scalar, const D: usize>(a: &mut [[T; D]; D], x: &mut [T; D]) -> Op
         let pivot = a[j][j];
         let size = Scalar::magnitude(pivot);
         (lo, hi) = (lo.min(size), hi.max(size));
-        if size == 0.0 || !size.is_finite() {
+        if size == S::Real::ZERO || !size.is_finite() {
             return None;
         }
-        let inverse = T::real(1.0) / pivot;
+        let inverse = S::real(S::Real::ONE) / pivot;
         for i in j + 1..D {
             let f = a[i][j] * inverse;
             for k in j + 1..D {
@@ -102,17 +111,18 @@ fn forward<T: Scalar, const D: usize>(a: &mut [[T; D]; D], x: &mut [T; D]) -> Op
 
 /// Determinant of a small complex matrix: the product of the pivots of `forward` (zero at a
 /// zero pivot), or for one or two rows the products themselves (no division).
-pub fn determinant<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Complex<Real> {
+pub fn determinant<T: Real, const D: usize>(mut a: [[Complex<T>; D]; D]) -> Complex<T> {
     if D == 1 {
         return a[0][0];
     }
     if D == 2 {
         return a[0][0] * a[1][1] - a[0][1] * a[1][0];
     }
-    let mut unused = [Complex::new(0.0, 0.0); D];
+    let zero = Complex::new(T::ZERO, T::ZERO);
+    let mut unused = [zero; D];
     match forward(&mut a, &mut unused) {
-        Some((sign, _, _)) => (0..D).fold(Complex::new(sign, 0.0), |det, j| det * a[j][j]),
-        None => Complex::new(0.0, 0.0),
+        Some((sign, _, _)) => (0..D).fold(Complex::new(sign, T::ZERO), |det, j| det * a[j][j]),
+        None => zero,
     }
 }
 
@@ -125,16 +135,15 @@ pub fn determinant<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Complex<Re
 /// size, whose Schur complements are still exact in sign.) The determinant is the product of the
 /// pivots' (the symmetric swaps leave it unchanged). `None` where a pivot is exactly zero or not
 /// finite.
-pub fn inertia<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Option<(usize, Real)> {
-    // Bunch-Parlett's threshold (1 + sqrt 17) / 8 bounds the element growth.
-    const ALPHA: Real = 0.640_388_2;
+pub fn inertia<T: Real, const D: usize>(mut a: [[Complex<T>; D]; D]) -> Option<(usize, T)> {
+    let alpha = T::from_f64(BUNCH_PARLETT);
     let mut negatives = 0;
-    let mut determinant = 1.0;
+    let mut determinant = T::ONE;
     let mut j = 0;
     while j < D {
         // The largest diagonal and off-diagonal entries of the remaining block.
-        let (mut d_at, mut d_max) = (j, 0.0);
-        let (mut o_at, mut o_max) = ((j, j), 0.0);
+        let (mut d_at, mut d_max) = (j, T::ZERO);
+        let (mut o_at, mut o_max) = ((j, j), T::ZERO);
         for i in j..D {
             if a[i][i].re.abs() > d_max {
                 (d_at, d_max) = (i, a[i][i].re.abs());
@@ -145,13 +154,13 @@ pub fn inertia<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Option<(usize,
                 }
             }
         }
-        if !(d_max.max(o_max) > 0.0 && d_max.is_finite() && o_max.is_finite()) {
+        if !(d_max.max(o_max) > T::ZERO && d_max.is_finite() && o_max.is_finite()) {
             return None;
         }
-        if d_max >= ALPHA * o_max {
+        if d_max >= alpha * o_max {
             swap_symmetric(&mut a, j, d_at);
             let pivot = a[j][j].re;
-            negatives += usize::from(pivot < 0.0);
+            negatives += usize::from(pivot < T::ZERO);
             determinant *= pivot;
             for i in j + 1..D {
                 let f = a[i][j] / pivot;
@@ -168,9 +177,9 @@ pub fn inertia<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Option<(usize,
             let (p, q, r) = (a[j][j].re, a[j][j + 1], a[j + 1][j + 1].re);
             let det = p * r - q.norm_sqr();
             determinant *= det;
-            negatives += if det < 0.0 {
+            negatives += if det < T::ZERO {
                 1
-            } else if p + r < 0.0 {
+            } else if p + r < T::ZERO {
                 2
             } else {
                 0
@@ -195,7 +204,7 @@ pub fn inertia<const D: usize>(mut a: [[Complex<Real>; D]; D]) -> Option<(usize,
 }
 
 /// Swaps rows and columns `i` and `k` (a congruence: the inertia is unchanged).
-fn swap_symmetric<const D: usize>(a: &mut [[Complex<Real>; D]; D], i: usize, k: usize) {
+fn swap_symmetric<T: Real, const D: usize>(a: &mut [[Complex<T>; D]; D], i: usize, k: usize) {
     if i == k {
         return;
     }
@@ -206,10 +215,11 @@ fn swap_symmetric<const D: usize>(a: &mut [[Complex<Real>; D]; D], i: usize, k: 
 }
 
 // The unit tests check the algorithms at double precision's tolerances.
-double_precision_tests! {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    type Real = f64;
 
     /// `Q diag(d) Q^H` for a unitary `Q` built from two complex plane rotations.
     fn hermitian_with_eigenvalues(d: [Real; 3]) -> [[Complex<Real>; 3]; 3] {
@@ -301,5 +311,4 @@ mod tests {
         }
         assert!(solve([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 1.0, 1.0]], [1.0, 0.0, 0.0]).is_none());
     }
-}
 }

@@ -12,60 +12,118 @@
 //! number of the determinant along the rectangle's edge counts the zeros inside, bisection
 //! isolates them, and Newton's method refines each.
 
-use super::consts::PI;
+use super::basis::Scalar;
+use crate::real::c;
+use crate::{Complex, Error, Real};
 
-use super::Real;
-use super::basis::{Scalar, float};
-use super::precision::{CLUSTER, CONVERGED, NEWTON_STEP, SECANT_START};
-use crate::{Complex, Error};
-
-/// The relative width of a bracket refined to the last bit.
-pub const FULL_PRECISION: Real = 4.0 * Real::EPSILON;
+/// The relative width of a bracket refined to the last bit, in units of rounding.
+const FULL_PRECISION: f64 = 4.0;
 
 /// Iteration budget of every search loop.
 const MAX_STEPS: usize = 400;
 
+/// A phase step, as a fraction of `pi`, below which two samples of an edge resolve its change:
+/// at most a quarter turn's half (`pi / 4`) leaves no room for a zero's full turn between them.
+const PHASE_STEP: f64 = 0.25;
+
+/// The factor by which the modulus may change between two samples of an edge (its logarithm
+/// bounds what a nearby zero can hide, as [`PHASE_STEP`] bounds the phase).
+const STRETCH_STEP: f64 = 4.0;
+
+/// How often a phase step is halved before the edge counts as passing through a zero: `2^-40`
+/// of the sampling step is below any distance the callers keep from a zero.
+const REFINEMENT_DEPTH: u32 = 40;
+
+/// A winding this far (in turns) from a whole number is no count: a zero too near the edge.
+const WHOLE_TURN: f64 = 0.1;
+
+/// The finest uniform sampling step, as a fraction of the rectangle's size (a floor for a
+/// caller's step; the refinement resolves below it).
+const FINEST_STEP: f64 = 1e-6;
+
+/// Samples per edge, at least, of a count with a uniform step ([`zeros_in`]'s subdivisions).
+const COUNT_SAMPLES: u32 = 16;
+
+/// Samples per edge, at least, of a count with a step that follows the nearest zero.
+const INSIDE_SAMPLES: u32 = 4;
+
+/// Iteration budget of the secant method (superlinear: a few steps from the starts it is given).
+const SECANT_STEPS: usize = 40;
+
+/// The safety factor on the secant method's own error model before it counts as settled.
+const SECANT_SAFETY: f64 = 10.0;
+
+/// Iteration budget of Newton's method from a subdivided rectangle's centre.
+const NEWTON_STEPS: usize = 80;
+
+/// Newton's difference step is at least this fraction of the centre's modulus (a rectangle far
+/// from the origin has rounding relative to its position, not its size).
+const NEWTON_FLOOR: f64 = 1e-3;
+
+/// How often a rectangle whose edge passes through a zero is enlarged before the count gives up.
+const ENLARGEMENTS: usize = 8;
+
+/// The enlargement, per attempt, as a fraction of the rectangle's size.
+const ENLARGEMENT: f64 = 1e-4;
+
+/// The most rectangles pending in the subdivision (its depth-first stack).
+const SUBDIVISION_DEPTH: usize = 128;
+
+/// The most rectangles the subdivision visits.
+const SUBDIVISIONS: usize = 20_000;
+
+/// Where a rectangle is cut in two, as fractions of its longer side, tried in turn: off the
+/// middle, so that a zero on a symmetric split line is unlikely, and unlike each other.
+const CUTS: [f64; 4] = [0.513_7, 0.461_1, 0.557_3, 0.389_9];
+
 /// How far [`nth_eigenvalue`] refines an eigenvalue.
 #[derive(Clone, Copy, Debug)]
-pub enum Accuracy {
-    /// Until a bracket this narrow (relative) holds it ([`FULL_PRECISION`]: to the last bit).
-    Bracket(Real),
+pub enum Accuracy<T> {
+    /// Until a bracket this narrow (relative) holds it ([`Accuracy::full`]: to the last bit).
+    Bracket(T),
     /// Until an iterate moves by less than this fraction of the current bracket's distance from
     /// the isolating bracket's ends (less than the eigenvalue's distance from its neighbours): an
     /// estimate, for a start that a later step refines and checks.
-    Estimate(Real),
+    Estimate(T),
+}
+
+impl<T: Real> Accuracy<T> {
+    /// A bracket refined to the last bit.
+    pub fn full() -> Self {
+        Accuracy::Bracket(c::<T>(FULL_PRECISION) * T::EPSILON)
+    }
 }
 
 /// The counting function at one point, `count = #{eigenvalues < at}`, with the characteristic
 /// function's value there where computing the count gave it too (NaN where it did not): the
 /// isolating brackets' ends then cost no further evaluation.
 #[derive(Clone, Copy, Debug)]
-pub struct Probe {
+pub struct Probe<T> {
     /// Where.
-    pub at: Real,
+    pub at: T,
     /// The number of eigenvalues below `at`.
     pub count: usize,
     /// The characteristic function at `at`, or NaN.
-    pub value: Real,
+    pub value: T,
 }
 
-impl Probe {
+impl<T: Real> Probe<T> {
     /// A count without the characteristic function's value.
-    pub fn count(at: Real, count: usize) -> Probe {
-        Probe { at, count, value: Real::NAN }
+    pub fn count(at: T, count: usize) -> Probe<T> {
+        Probe { at, count, value: T::NAN }
     }
 }
 
 /// An eigenvalue as [`nth_eigenvalue`] finds it, with the probes the next search can start from.
 #[derive(Clone, Copy, Debug)]
-pub struct Isolated {
+pub struct Isolated<T> {
     /// The eigenvalue, with the characteristic function's slope there where known.
-    pub root: Root,
+    pub root: Root<T>,
     /// Where a bracket isolated it, the probe at that bracket's upper end (its count is `n + 1`:
     /// where the next search may start, clear of this eigenvalue).
-    pub above: Option<Probe>,
+    pub above: Option<Probe<T>>,
     /// The lowest probe taken whose count exceeds `n + 1` (an upper end for the next search).
-    pub beyond: Option<Probe>,
+    pub beyond: Option<Probe<T>>,
 }
 
 /// The `n`-th eigenvalue (0-based, ascending, counted from the most negative), given the counting
@@ -74,34 +132,34 @@ pub struct Isolated {
 /// holds) and `hi`, where there is one, a probe taken with `hi.count > n` above it (otherwise
 /// searched for upward from `lo` in steps from `scale`, a positive magnitude); the result is
 /// refined as `accuracy` says.
-pub fn nth_eigenvalue(
-    probe: impl Fn(Real) -> Probe,
-    characteristic: impl Fn(Real) -> Real,
+pub fn nth_eigenvalue<T: Real>(
+    probe: impl Fn(T) -> Probe<T>,
+    characteristic: impl Fn(T) -> T,
     n: usize,
-    (mut lo, hi): (Probe, Option<Probe>),
-    scale: Real,
-    accuracy: Accuracy,
-) -> Result<Isolated, Error> {
-    let mut step = scale.abs().max(Real::MIN_POSITIVE);
+    (mut lo, hi): (Probe<T>, Option<Probe<T>>),
+    scale: T,
+    accuracy: Accuracy<T>,
+) -> Result<Isolated<T>, Error> {
+    let mut step = scale.abs().max(T::MIN_POSITIVE);
     let mut steps = 0;
     // Every count is taken once: each costs a factorisation.
     while lo.count > n {
         let at = lo.at - step;
-        step *= 2.0;
+        step *= T::TWO;
         steps += 1;
         if steps > MAX_STEPS || !at.is_finite() {
             return Err(Error::NoConvergence);
         }
         lo = probe(at);
     }
-    let mut step = scale.abs().max(Real::MIN_POSITIVE);
+    let mut step = scale.abs().max(T::MIN_POSITIVE);
     let mut hi = match hi {
         Some(hi) if hi.count > n && hi.at > lo.at => hi,
         _ => probe(lo.at + step),
     };
     while hi.count <= n {
         lo = hi;
-        step *= 2.0;
+        step *= T::TWO;
         steps += 1;
         let at = lo.at + step;
         if steps > MAX_STEPS || !at.is_finite() {
@@ -113,10 +171,10 @@ pub fn nth_eigenvalue(
     // the lowest upper end passed over whose count exceeds n + 1.
     let mut beyond = None;
     while lo.count != n || hi.count != n + 1 {
-        let mid = 0.5 * (lo.at + hi.at);
+        let mid = T::HALF * (lo.at + hi.at);
         if mid <= lo.at || mid >= hi.at {
             // Coincident eigenvalues, resolved to the last bit.
-            return Ok(Isolated { root: Root { at: mid, slope: Real::NAN }, above: None, beyond: None });
+            return Ok(Isolated { root: Root { at: mid, slope: T::NAN }, above: None, beyond: None });
         }
         let m = probe(mid);
         if m.count > n {
@@ -132,7 +190,7 @@ pub fn nth_eigenvalue(
             return Err(Error::NoConvergence);
         }
     }
-    let count = |x: Real| probe(x).count;
+    let count = |x: T| probe(x).count;
     let root = refine(&count, &characteristic, n, lo, hi, accuracy);
     Ok(Isolated { root, above: Some(hi), beyond })
 }
@@ -140,11 +198,11 @@ pub fn nth_eigenvalue(
 /// A zero of the characteristic function and its slope there (from the last two evaluations,
 /// NaN where unknown).
 #[derive(Clone, Copy, Debug)]
-pub struct Root {
+pub struct Root<T> {
     /// Where.
-    pub at: Real,
+    pub at: T,
     /// The characteristic function's slope.
-    pub slope: Real,
+    pub slope: T,
 }
 
 /// Regula falsi with the Anderson-Bjoerck correction on the characteristic function inside an
@@ -152,29 +210,29 @@ pub struct Root {
 /// bisection on the count wherever the determinant gives no sign change; done when the bracket
 /// is within the tolerance of the eigenvalue, or for an estimate when an iterate moved by less
 /// than it.
-fn refine(
-    count: &impl Fn(Real) -> usize,
-    characteristic: &impl Fn(Real) -> Real,
+fn refine<T: Real>(
+    count: &impl Fn(T) -> usize,
+    characteristic: &impl Fn(T) -> T,
     n: usize,
-    lo: Probe,
-    hi: Probe,
-    accuracy: Accuracy,
-) -> Root {
+    lo: Probe<T>,
+    hi: Probe<T>,
+    accuracy: Accuracy<T>,
+) -> Root<T> {
     // The accuracy wanted inside the bracket `[a, b]`: relative to the eigenvalue, or for an
     // estimate to the distance from the isolating bracket's ends (its neighbours lie beyond).
     let estimate = matches!(accuracy, Accuracy::Estimate(_));
-    let unit = |a: Real, b: Real| match accuracy {
+    let unit = |a: T, b: T| match accuracy {
         Accuracy::Bracket(t) => t * a.abs().max(b.abs()),
         Accuracy::Estimate(t) => t * (a - lo.at).min(hi.at - b),
     };
-    let value = |p: Probe| if p.value.is_finite() { p.value } else { characteristic(p.at) };
+    let value = |p: Probe<T>| if p.value.is_finite() { p.value } else { characteristic(p.at) };
     let (mut a, mut b) = (lo.at, hi.at);
     let (mut fa, mut fb) = (value(lo), value(hi));
     // The last two evaluations, undamped, for the slope.
     let mut last = [(a, fa), (b, fb)];
-    let slope = |last: &[(Real, Real); 2]| (last[1].1 - last[0].1) / (last[1].0 - last[0].0);
+    let slope = |last: &[(T, T); 2]| (last[1].1 - last[0].1) / (last[1].0 - last[0].0);
     let mut side = 0i8;
-    let mut previous = Real::NAN;
+    let mut previous = T::NAN;
     for _ in 0..MAX_STEPS {
         let unit = unit(a, b);
         if b - a <= unit {
@@ -186,10 +244,10 @@ fn refine(
             // At least half the tolerance inside either end (Dekker's safeguard): once the
             // iterate has converged, the next step lands across the eigenvalue and closes the
             // bracket, instead of creeping up to it from one side.
-            let margin = 0.5 * unit;
-            if x > a && x < b { x.max(a + margin).min(b - margin) } else { 0.5 * (a + b) }
+            let margin = T::HALF * unit;
+            if x > a && x < b { x.max(a + margin).min(b - margin) } else { T::HALF * (a + b) }
         } else {
-            0.5 * (a + b)
+            T::HALF * (a + b)
         };
         if estimate && (x - previous).abs() <= unit {
             return Root { at: x, slope: slope(&last) };
@@ -197,7 +255,7 @@ fn refine(
         previous = x;
         let fx = characteristic(x);
         last = [last[1], (x, fx)];
-        if fx == 0.0 {
+        if fx == T::ZERO {
             return Root { at: x, slope: slope(&last) };
         }
         // The bracket holds one eigenvalue, the one zero of the (entire) characteristic function:
@@ -206,9 +264,9 @@ fn refine(
         let above = if sign_change && fx.is_finite() { fx.signum() == fb.signum() } else { count(x) > n };
         // An end kept twice in a row has its value scaled down (Anderson-Bjoerck), so that it
         // moves too: superlinear where plain regula falsi would stall on one side.
-        let damping = |kept: Real, replaced: Real| {
-            let m = 1.0 - fx / replaced;
-            if m > 0.0 && m.is_finite() { kept * m } else { kept * 0.5 }
+        let damping = |kept: T, replaced: T| {
+            let m = T::ONE - fx / replaced;
+            if m > T::ZERO && m.is_finite() { kept * m } else { kept * T::HALF }
         };
         if above {
             if side == 1 {
@@ -243,18 +301,18 @@ pub fn sort_by<T>(v: &mut [T], before: impl Fn(&T, &T) -> bool) {
 
 /// The least `x > lo` at which the monotone predicate `past` holds (to the last bit), given that
 /// it fails at `lo`: bracketed by doubling from `hi`, then bisected.
-pub fn first_past(past: impl Fn(Real) -> bool, mut lo: Real, mut hi: Real) -> Result<Real, Error> {
+pub fn first_past<T: Real>(past: impl Fn(T) -> bool, mut lo: T, mut hi: T) -> Result<T, Error> {
     for _ in 0..64 {
         if past(hi) {
             break;
         }
-        (lo, hi) = (hi, 2.0 * hi);
+        (lo, hi) = (hi, T::TWO * hi);
     }
     if !past(hi) {
         return Err(Error::NoConvergence);
     }
     loop {
-        let mid = 0.5 * (lo + hi);
+        let mid = T::HALF * (lo + hi);
         if mid <= lo || mid >= hi {
             return Ok(hi);
         }
@@ -264,9 +322,9 @@ pub fn first_past(past: impl Fn(Real) -> bool, mut lo: Real, mut hi: Real) -> Re
 
 /// The zero of the continuous real `f` in `[a, b]`, where `f(a) = fa` and `f(b)` differ in sign,
 /// by bisection to the last bit.
-pub fn bisect_sign_change(f: impl Fn(Real) -> Real, mut a: Real, mut b: Real, mut fa: Real) -> Real {
+pub fn bisect_sign_change<T: Real>(f: impl Fn(T) -> T, mut a: T, mut b: T, mut fa: T) -> T {
     for _ in 0..MAX_STEPS {
-        let m = 0.5 * (a + b);
+        let m = T::HALF * (a + b);
         if m <= a || m >= b {
             break;
         }
@@ -278,29 +336,29 @@ pub fn bisect_sign_change(f: impl Fn(Real) -> Real, mut a: Real, mut b: Real, mu
             b = m;
         }
     }
-    0.5 * (a + b)
+    T::HALF * (a + b)
 }
 
 /// A rectangle `[re.0, re.1] x [im.0, im.1]` of the complex plane.
 #[derive(Clone, Copy, Debug)]
-struct Rect {
-    re: (Real, Real),
-    im: (Real, Real),
+struct Rect<T> {
+    re: (T, T),
+    im: (T, T),
 }
 
-impl Rect {
-    fn size(&self) -> Real {
+impl<T: Real> Rect<T> {
+    fn size(&self) -> T {
         (self.re.1 - self.re.0).max(self.im.1 - self.im.0)
     }
-    fn center(&self) -> Complex<Real> {
-        Complex::new(0.5 * (self.re.0 + self.re.1), 0.5 * (self.im.0 + self.im.1))
+    fn center(&self) -> Complex<T> {
+        Complex::new(T::HALF * (self.re.0 + self.re.1), T::HALF * (self.im.0 + self.im.1))
     }
-    fn contains(&self, w: Complex<Real>) -> bool {
+    fn contains(&self, w: Complex<T>) -> bool {
         w.re >= self.re.0 && w.re < self.re.1 && w.im >= self.im.0 && w.im < self.im.1
     }
     /// The two parts across the longer side, cut at fraction `cut` (off the middle, so that a
     /// zero on a symmetric split line is unlikely).
-    fn halves(&self, cut: Real) -> (Rect, Rect) {
+    fn halves(&self, cut: T) -> (Rect<T>, Rect<T>) {
         if self.re.1 - self.re.0 >= self.im.1 - self.im.0 {
             let m = self.re.0 + cut * (self.re.1 - self.re.0);
             (Rect { re: (self.re.0, m), ..*self }, Rect { re: (m, self.re.1), ..*self })
@@ -312,8 +370,8 @@ impl Rect {
 }
 
 /// Phase of `z`.
-fn arg(z: Complex<Real>) -> Real {
-    float::atan2(z.im, z.re)
+fn arg<T: Real>(z: Complex<T>) -> T {
+    z.im.atan2(z.re)
 }
 
 /// The change of `arg f` from `a` to `b`, sampled finely enough that each step turns the phase
@@ -323,93 +381,100 @@ fn arg(z: Complex<Real>) -> Real {
 /// `exp(-+i growth w)` of an entire function of exponential type `growth` away from the real
 /// axis, whose own phase change along the step, `-+growth Re(b - a)`, is exact: only what remains
 /// is sampled. (Any factor gives the same change where the samples resolve it.)
-fn phase_change(
-    f: &impl Fn(Complex<Real>) -> Complex<Real>,
-    (a, fa): (Complex<Real>, Complex<Real>),
-    (b, fb): (Complex<Real>, Complex<Real>),
-    growth: Real,
+fn phase_change<T: Real>(
+    f: &impl Fn(Complex<T>) -> Complex<T>,
+    (a, fa): (Complex<T>, Complex<T>),
+    (b, fb): (Complex<T>, Complex<T>),
+    growth: T,
     depth: u32,
-) -> Option<Real> {
-    let tilt = if a.im >= 0.0 && b.im >= 0.0 {
+) -> Option<T> {
+    let tilt = if a.im >= T::ZERO && b.im >= T::ZERO {
         growth
-    } else if a.im <= 0.0 && b.im <= 0.0 {
+    } else if a.im <= T::ZERO && b.im <= T::ZERO {
         -growth
     } else {
-        0.0
+        T::ZERO
     };
     // The phase of `fb / fa` (of `fb conj(fa)`, without a division) ...
     let shift = tilt * (b - a).re;
-    let turns = (arg(fb * fa.conj()) + shift) / (2.0 * PI);
+    let turn_angle = T::TWO * T::PI;
+    let turns = (arg(fb * fa.conj()) + shift) / turn_angle;
     // ... and of the tilted ratio, a small angle where the samples are fine enough.
-    let turn = 2.0 * PI * (turns - float::floor(turns + 0.5));
+    let turn = turn_angle * (turns - (turns + T::HALF).floor());
     let rise = tilt * (b - a).im;
-    let stretch = Scalar::magnitude(fb) / Scalar::magnitude(fa) * if rise == 0.0 { 1.0 } else { float::exp(-rise) };
-    if turn.abs() < PI / 4.0 && stretch < 4.0 && stretch > 0.25 {
+    let stretch =
+        Scalar::magnitude(fb) / Scalar::magnitude(fa) * if rise == T::ZERO { T::ONE } else { (-rise).exp() };
+    if turn.abs() < c::<T>(PHASE_STEP) * T::PI && stretch < c(STRETCH_STEP) && stretch > c(1.0 / STRETCH_STEP)
+    {
         return Some(turn - shift);
     }
     if depth == 0 {
         return None;
     }
-    let m = (a + b) * 0.5;
+    let m = (a + b) * T::HALF;
     let fm = f(m);
     if !usable(fm) {
         return None;
     }
-    Some(phase_change(f, (a, fa), (m, fm), growth, depth - 1)? + phase_change(f, (m, fm), (b, fb), growth, depth - 1)?)
+    Some(
+        phase_change(f, (a, fa), (m, fm), growth, depth - 1)?
+            + phase_change(f, (m, fm), (b, fb), growth, depth - 1)?,
+    )
 }
 
 /// Whether a complex value is finite and not zero (a value of `f` with a phase, a slope to divide
 /// by).
-fn usable(z: Complex<Real>) -> bool {
-    z.re.is_finite() && z.im.is_finite() && Scalar::magnitude(z) != 0.0
+fn usable<T: Real>(z: Complex<T>) -> bool {
+    z.re.is_finite() && z.im.is_finite() && Scalar::magnitude(z) != T::ZERO
 }
 
 /// The number of zeros of the analytic `f` inside `r` (the winding number of `f` along its edge),
 /// sampling each edge at least every `step` before refining adaptively: two zeros passed between
 /// two samples would turn the phase by a full turn and go unseen, so `step` must be below the
 /// distance of the zeros from the edges that the caller keeps.
-fn count(f: &impl Fn(Complex<Real>) -> Complex<Real>, r: &Rect, step: Real) -> Option<usize> {
-    let step = step.max(r.size() * 1e-6);
-    winding(f, r, &|_| step, 16, 0.0)
+fn count<T: Real>(f: &impl Fn(Complex<T>) -> Complex<T>, r: &Rect<T>, step: T) -> Option<usize> {
+    let step = step.max(r.size() * c(FINEST_STEP));
+    winding(f, r, &|_| step, COUNT_SAMPLES, T::ZERO)
 }
 
 /// [`count`] with a sampling step that varies along the edge: `step(w)` is the step allowed
 /// at `w` (a fraction of the distance from `w` of the nearest zero the caller allows), at least
 /// `least` samples per edge, and the growth of an `f` of exponential type `growth` taken out
 /// ([`phase_change`]; zero for none).
-fn winding(
-    f: &impl Fn(Complex<Real>) -> Complex<Real>,
-    r: &Rect,
-    step: &impl Fn(Complex<Real>) -> Real,
+fn winding<T: Real>(
+    f: &impl Fn(Complex<T>) -> Complex<T>,
+    r: &Rect<T>,
+    step: &impl Fn(Complex<T>) -> T,
     least: u32,
-    growth: Real,
+    growth: T,
 ) -> Option<usize> {
     let (x, y) = (r.re, r.im);
     // Each edge sampled at least `least` times.
-    let (across, up) = ((x.1 - x.0) / least as Real, (y.1 - y.0) / least as Real);
+    let least = T::from_usize(least as usize);
+    let (across, up) = ((x.1 - x.0) / least, (y.1 - y.0) / least);
     let path = [
-        (Complex::new(x.0, y.0), 0.0),
+        (Complex::new(x.0, y.0), T::ZERO),
         (Complex::new(x.1, y.0), across),
         (Complex::new(x.1, y.1), up),
         (Complex::new(x.0, y.1), across),
         (Complex::new(x.0, y.0), up),
     ];
-    whole_turns(path_phase(f, &path, step, growth)? / (2.0 * PI))
+    whole_turns(path_phase(f, &path, step, growth)? / (T::TWO * T::PI))
 }
 
 /// The change of `arg f` along the polygonal path through `vertices`, each of its edges sampled
 /// as [`edge_phase`] samples them, in steps no longer than the vertex's second element on the
 /// edge that ends there (each vertex evaluated once; a path that closes on its first vertex
 /// reuses its value).
-fn path_phase(
-    f: &impl Fn(Complex<Real>) -> Complex<Real>,
-    vertices: &[(Complex<Real>, Real)],
-    step: &impl Fn(Complex<Real>) -> Real,
-    growth: Real,
-) -> Option<Real> {
+fn path_phase<T: Real>(
+    f: &impl Fn(Complex<T>) -> Complex<T>,
+    vertices: &[(Complex<T>, T)],
+    step: &impl Fn(Complex<T>) -> T,
+    growth: T,
+) -> Option<T> {
     let (&(first, _), rest) = vertices.split_first()?;
     let f_first = f(first);
-    let (mut total, mut from) = (0.0, (first, f_first));
+    let (mut total, mut from) = (T::ZERO, (first, f_first));
     for &(to, longest) in rest {
         let known = (to == first).then_some(f_first);
         let (phase, f_to) = edge_phase(f, from, (to, known), &|w| step(w).min(longest), growth)?;
@@ -422,24 +487,24 @@ fn path_phase(
 /// The change of `arg f` along the segment from `p` to `q`, sampled at least every `step(w)`,
 /// refined adaptively ([`phase_change`], with `growth`), and `f(q)`; `None` where a zero is on
 /// it or too near. `f(p)` is given, `f(q)` where known.
-fn edge_phase(
-    f: &impl Fn(Complex<Real>) -> Complex<Real>,
-    (p, fp): (Complex<Real>, Complex<Real>),
-    (q, fq): (Complex<Real>, Option<Complex<Real>>),
-    step: &impl Fn(Complex<Real>) -> Real,
-    growth: Real,
-) -> Option<(Real, Complex<Real>)> {
+fn edge_phase<T: Real>(
+    f: &impl Fn(Complex<T>) -> Complex<T>,
+    (p, fp): (Complex<T>, Complex<T>),
+    (q, fq): (Complex<T>, Option<Complex<T>>),
+    step: &impl Fn(Complex<T>) -> T,
+    growth: T,
+) -> Option<(T, Complex<T>)> {
     if !usable(fp) {
         return None;
     }
     let length = Scalar::magnitude(q - p);
-    let (mut t, mut a) = (0.0, p);
+    let (mut t, mut a) = (T::ZERO, p);
     let mut fa = fp;
-    let mut total = 0.0;
+    let mut total = T::ZERO;
     while t < length {
         // The step allowed at both ends of the next segment.
         let h0 = step(a);
-        let h = h0.min(step(p + (q - p) * ((t + h0) / length).min(1.0)));
+        let h = h0.min(step(p + (q - p) * ((t + h0) / length).min(T::ONE)));
         t = (t + h).min(length);
         let (b, fb) = match fq {
             Some(fq) if t >= length => (q, fq),
@@ -451,7 +516,7 @@ fn edge_phase(
         if !usable(fb) {
             return None;
         }
-        total += phase_change(f, (a, fa), (b, fb), growth, 40)?;
+        total += phase_change(f, (a, fa), (b, fb), growth, REFINEMENT_DEPTH)?;
         a = b;
         fa = fb;
     }
@@ -459,12 +524,12 @@ fn edge_phase(
 }
 
 /// `turns` as a whole number of turns, `None` where it is not one (a zero too near an edge).
-fn whole_turns(turns: Real) -> Option<usize> {
-    let rounded = float::floor(turns + 0.5);
-    if (turns - rounded).abs() > 0.1 || rounded < 0.0 {
+fn whole_turns<T: Real>(turns: T) -> Option<usize> {
+    let rounded = (turns + T::HALF).floor();
+    if (turns - rounded).abs() > c(WHOLE_TURN) || rounded < T::ZERO {
         return None;
     }
-    Some(rounded as usize)
+    Some(rounded.to_usize())
 }
 
 /// The winding number of `f` around the rectangle `[-right, right] x [-height, height]`, for an
@@ -475,36 +540,36 @@ fn whole_turns(turns: Real) -> Option<usize> {
 /// those on the imaginary axis. Sampled as [`zeros_inside`] samples, with the growth of an `f`
 /// of exponential type `growth` taken out (zero for none); `None` where an edge passes through
 /// or too near a zero.
-pub fn mirrored_zeros_inside(
-    f: &impl Fn(Complex<Real>) -> Complex<Real>,
-    right: Real,
-    height: Real,
-    step: &impl Fn(Complex<Real>) -> Real,
-    growth: Real,
+pub fn mirrored_zeros_inside<T: Real>(
+    f: &impl Fn(Complex<T>) -> Complex<T>,
+    right: T,
+    height: T,
+    step: &impl Fn(Complex<T>) -> T,
+    growth: T,
 ) -> Option<usize> {
     // The bottom and top edges sampled at least twice, the right edge four times.
-    let (across, up) = (0.5 * right, 0.5 * height);
+    let (across, up) = (T::HALF * right, T::HALF * height);
     let path = [
-        (Complex::new(0.0, -height), 0.0),
+        (Complex::new(T::ZERO, -height), T::ZERO),
         (Complex::new(right, -height), across),
         (Complex::new(right, height), up),
-        (Complex::new(0.0, height), across),
+        (Complex::new(T::ZERO, height), across),
     ];
-    whole_turns(path_phase(f, &path, step, growth)? / PI)
+    whole_turns(path_phase(f, &path, step, growth)? / T::PI)
 }
 
 /// The number of zeros of the analytic `f` in `re x im`, the edges sampled at least every
 /// `step(w)` at `w` (below the distance from `w` of every zero, see `count`), with the growth of
 /// an `f` of exponential type `growth` taken out (zero for none); `None` where an edge passes
 /// through a zero or too near one to resolve.
-pub fn zeros_inside(
-    f: &impl Fn(Complex<Real>) -> Complex<Real>,
-    re: (Real, Real),
-    im: (Real, Real),
-    step: &impl Fn(Complex<Real>) -> Real,
-    growth: Real,
+pub fn zeros_inside<T: Real>(
+    f: &impl Fn(Complex<T>) -> Complex<T>,
+    re: (T, T),
+    im: (T, T),
+    step: &impl Fn(Complex<T>) -> T,
+    growth: T,
 ) -> Option<usize> {
-    winding(f, &Rect { re, im }, step, 4, growth)
+    winding(f, &Rect { re, im }, step, INSIDE_SAMPLES, growth)
 }
 
 /// The zero of the analytic `f` next to `start` by the secant method (one evaluation per step),
@@ -516,23 +581,24 @@ pub fn zeros_inside(
 /// next iterate, is that small: `e_{n+1} = |f''/(2 f')| e_n e_{n-1}`, the curvature from the
 /// divided difference of the last three evaluations (ten times over, for safety), so that the
 /// iterate that would only confirm convergence is not evaluated.
-pub fn secant(
-    f: &impl Fn(Complex<Real>) -> Complex<Real>,
-    start: Complex<Real>,
-    slope: Complex<Real>,
-    scale: Real,
-) -> Option<Complex<Real>> {
-    let settled = CONVERGED * scale;
+pub fn secant<T: Real>(
+    f: &impl Fn(Complex<T>) -> Complex<T>,
+    start: Complex<T>,
+    slope: Complex<T>,
+    scale: T,
+) -> Option<Complex<T>> {
+    let settled = T::CONVERGED * scale;
     let (mut w0, mut f0) = (start, f(start));
-    let mut w1 = if usable(slope) { w0 - f0 / slope } else { start + Complex::new(SECANT_START * scale, 0.0) };
+    let mut w1 =
+        if usable(slope) { w0 - f0 / slope } else { start + Complex::new(T::SECANT_START * scale, T::ZERO) };
     if usable(slope) && Scalar::magnitude(w1 - w0) <= settled {
         return Some(w1);
     }
     let mut f1 = f(w1);
     // The point before `w0` and the secant slope through it and `w0`, once there are three.
-    let mut before: Option<(Complex<Real>, Complex<Real>)> = None;
-    for _ in 0..40 {
-        if Scalar::magnitude(f1) == 0.0 {
+    let mut before: Option<(Complex<T>, Complex<T>)> = None;
+    for _ in 0..SECANT_STEPS {
+        if Scalar::magnitude(f1) == T::ZERO {
             return Some(w1);
         }
         let slope = (f1 - f0) / (w1 - w0);
@@ -544,13 +610,13 @@ pub fn secant(
         // |f'' / (2 f')| from the divided difference of the last three points.
         let curvature = match before {
             Some((w_before, s_before)) => Scalar::magnitude((slope - s_before) / (w1 - w_before) / slope),
-            None => Real::INFINITY,
+            None => T::INFINITY,
         };
         before = Some((w0, slope));
         (w0, f0) = (w1, f1);
         w1 -= dw;
         let step = Scalar::magnitude(dw);
-        if step <= settled || 10.0 * curvature * step * last_step <= settled {
+        if step <= settled || c::<T>(SECANT_SAFETY) * curvature * step * last_step <= settled {
             return Some(w1);
         }
         f1 = f(w1);
@@ -559,26 +625,26 @@ pub fn secant(
 }
 
 /// Newton's method from `start` with a central-difference derivative; `Some` if it settles.
-fn newton(
-    f: &impl Fn(Complex<Real>) -> Complex<Real>,
-    start: Complex<Real>,
-    step: Real,
-    scale: Real,
-) -> Option<Complex<Real>> {
+fn newton<T: Real>(
+    f: &impl Fn(Complex<T>) -> Complex<T>,
+    start: Complex<T>,
+    step: T,
+    scale: T,
+) -> Option<Complex<T>> {
     let mut w = start;
-    for _ in 0..80 {
+    for _ in 0..NEWTON_STEPS {
         let fw = f(w);
-        if Scalar::magnitude(fw) == 0.0 {
+        if Scalar::magnitude(fw) == T::ZERO {
             return Some(w);
         }
-        let h = Complex::new(step, 0.0);
-        let slope = (f(w + h) - f(w - h)) / (h * 2.0);
-        if Scalar::magnitude(slope) == 0.0 {
+        let h = Complex::new(step, T::ZERO);
+        let slope = (f(w + h) - f(w - h)) / (h * T::TWO);
+        if Scalar::magnitude(slope) == T::ZERO {
             return None;
         }
         let dw = fw / slope;
         w -= dw;
-        if Scalar::magnitude(dw) <= CONVERGED * scale {
+        if Scalar::magnitude(dw) <= T::CONVERGED * scale {
             return Some(w);
         }
     }
@@ -588,32 +654,33 @@ fn newton(
 /// Every zero (with multiplicity) of the analytic `f` in `re x im`, sorted by `Re w`, into `out`;
 /// returns how many zeros there are (more than `out.len()` means `out` holds only some of them:
 /// the caller sizes the rectangle). Edges are first sampled every `step` (see `count`).
-pub fn zeros_in(
-    f: &impl Fn(Complex<Real>) -> Complex<Real>,
-    re: (Real, Real),
-    im: (Real, Real),
-    step: Real,
-    out: &mut [Complex<Real>],
+pub fn zeros_in<T: Real>(
+    f: &impl Fn(Complex<T>) -> Complex<T>,
+    re: (T, T),
+    im: (T, T),
+    step: T,
+    out: &mut [Complex<T>],
 ) -> Result<usize, Error> {
     let scale = (re.1 - re.0).abs().max((im.1 - im.0).abs());
-    let tiny = CLUSTER * scale;
+    let tiny = T::CLUSTER * scale;
     // A rectangle whose edge passes through a zero is enlarged a little and tried again.
     let mut whole = Rect { re, im };
     let mut total = None;
-    for k in 0..8 {
+    for k in 0..ENLARGEMENTS {
         total = count(f, &whole, step);
         if total.is_some() {
             break;
         }
-        let grow = 1e-4 * scale * (k + 1) as Real;
+        // Unequal on the four sides, so that no enlargement keeps a zero on an edge.
+        let grow = c::<T>(ENLARGEMENT) * scale * T::from_usize(k + 1);
         whole = Rect {
-            re: (whole.re.0 - grow, whole.re.1 + 1.7 * grow),
-            im: (whole.im.0 - 1.3 * grow, whole.im.1 + grow),
+            re: (whole.re.0 - grow, whole.re.1 + c::<T>(1.7) * grow),
+            im: (whole.im.0 - c::<T>(1.3) * grow, whole.im.1 + grow),
         };
     }
     let total = total.ok_or(Error::NoConvergence)?;
     let mut found = 0;
-    let mut stack = [(whole, 0usize); 128];
+    let mut stack = [(whole, 0usize); SUBDIVISION_DEPTH];
     stack[0] = (whole, total);
     let mut top = 1;
     let mut steps = 0;
@@ -624,13 +691,14 @@ pub fn zeros_in(
         if n == 0 {
             continue;
         }
-        if steps > 20_000 {
+        if steps > SUBDIVISIONS {
             return Err(Error::NoConvergence);
         }
         if n == 1 {
-            let c = r.center();
-            let step = NEWTON_STEP * r.size().max(1e-3 * Scalar::magnitude(c)).max(tiny);
-            if let Some(w) = newton(f, c, step, scale)
+            let centre = r.center();
+            let step =
+                T::NEWTON_STEP * r.size().max(c::<T>(NEWTON_FLOOR) * Scalar::magnitude(centre)).max(tiny);
+            if let Some(w) = newton(f, centre, step, scale)
                 && r.contains(w)
             {
                 if found < out.len() {
@@ -651,8 +719,8 @@ pub fn zeros_in(
             continue;
         }
         // A cut through (or too near) a zero cannot be counted: cut elsewhere.
-        let split = [0.513_7, 0.461_1, 0.557_3, 0.389_9].iter().find_map(|&cut| {
-            let (first, second) = r.halves(cut);
+        let split = CUTS.iter().find_map(|&cut| {
+            let (first, second) = r.halves(c(cut));
             count(f, &first, step).map(|n1| (first, second, n1))
         });
         let (first, second, n1) = split.ok_or(Error::NoConvergence)?;
@@ -670,10 +738,12 @@ pub fn zeros_in(
 }
 
 // The unit tests check the algorithms at double precision's tolerances.
-double_precision_tests! {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    type Real = f64;
+    use core::f64::consts::PI;
 
     #[test]
     fn finds_each_eigenvalue_of_a_known_spectrum_in_order() {
@@ -681,14 +751,14 @@ mod tests {
         let shift = 3.0;
         let count = |lam: Real| {
             let z = lam + shift;
-            if z <= 0.0 { 0 } else { float::floor(float::sqrt(z) / PI + 0.5) as usize }
+            if z <= 0.0 { 0 } else { Real::floor(Real::sqrt(z) / PI + 0.5) as usize }
         };
-        let characteristic = |lam: Real| float::cos(float::sqrt((lam + shift).max(0.0)));
+        let characteristic = |lam: Real| Real::cos(Real::sqrt((lam + shift).max(0.0)));
         for n in 0..20 {
             let exact = ((2 * n + 1) as Real * PI / 2.0).powi(2) - shift;
             let probe = |lam: Real| Probe::count(lam, count(lam));
             let isolated =
-                nth_eigenvalue(probe, characteristic, n, (probe(-10.0), None), 1.0, Accuracy::Bracket(FULL_PRECISION))
+                nth_eigenvalue(probe, characteristic, n, (probe(-10.0), None), 1.0, Accuracy::full())
                     .unwrap();
             let got = isolated.root.at;
             assert!((got - exact).abs() <= 1e-13 * exact.abs().max(1.0), "n = {n}: {got} vs {exact}");
@@ -700,7 +770,7 @@ mod tests {
         // sin(pi w) has the zeros 1, 2, 3 in (0.5, 3.5) x (-1, 1).
         let f = |w: Complex<Real>| {
             let (x, y) = (PI * w.re, PI * w.im);
-            Complex::new(float::sin(x) * float::cosh(y), float::cos(x) * float::sinh(y))
+            Complex::new(Real::sin(x) * Real::cosh(y), Real::cos(x) * Real::sinh(y))
         };
         let step = |_: Complex<Real>| 0.1;
         let divided =
@@ -741,7 +811,7 @@ mod tests {
         let f = |w: Complex<Real>, with_extra: bool| {
             evaluations.set(evaluations.get() + 1);
             let (x, y) = (PI * w.re, PI * w.im);
-            let cos = Complex::new(float::cos(x) * float::cosh(y), -float::sin(x) * float::sinh(y));
+            let cos = Complex::new(Real::cos(x) * Real::cosh(y), -Real::sin(x) * Real::sinh(y));
             if with_extra { cos * (w - extra) * (w + extra.conj()) } else { cos }
         };
         // Sampled at a quarter of the distance of the nearest zero: 0.5 from the right edge at 2, and
@@ -772,15 +842,13 @@ mod tests {
         // refinement resolves the cluster's turn.
         let cos = |w: Complex<Real>| {
             let (x, y) = (PI * w.re, PI * w.im);
-            Complex::new(float::cos(x) * float::cosh(y), -float::sin(x) * float::sinh(y))
+            Complex::new(Real::cos(x) * Real::cosh(y), -Real::sin(x) * Real::sinh(y))
         };
         let (up, down) = (Complex::new(1.5, 0.3), Complex::new(1.5, -0.3));
-        let cluster = |w: Complex<Real>| {
-            cos(w) * (w - up) * (w + up.conj()) * (w - down) * (w + down.conj())
-        };
+        let cluster = |w: Complex<Real>| cos(w) * (w - up) * (w + up.conj()) * (w - down) * (w + down.conj());
         let (band, height, right) = (0.35, 6.0, 2.0);
         let step = |w: Complex<Real>| {
-            if w.re < right { height - band } else { float::hypot(0.5, (w.im.abs() - band).max(0.0)) }
+            if w.re < right { height - band } else { Real::hypot(0.5, (w.im.abs() - band).max(0.0)) }
         };
         assert_eq!(mirrored_zeros_inside(&cos, right, height, &step, PI), Some(4));
         assert_eq!(mirrored_zeros_inside(&cluster, right, height, &step, PI), Some(8));
@@ -794,8 +862,8 @@ mod tests {
         let evaluations = core::cell::Cell::new(0);
         let f = |w: Complex<Real>| {
             evaluations.set(evaluations.get() + 1);
-            let e = float::exp(w.re);
-            Complex::new(e * float::cos(w.im), e * float::sin(w.im)) * (w - z)
+            let e = Real::exp(w.re);
+            Complex::new(e * Real::cos(w.im), e * Real::sin(w.im)) * (w - z)
         };
         let cost = |slope: Complex<Real>| {
             evaluations.set(0);
@@ -836,5 +904,4 @@ mod tests {
             assert!(Scalar::magnitude(g - w) < 1e-8, "{g} vs {w}");
         }
     }
-}
 }

@@ -3,7 +3,7 @@
 use std::collections::BTreeMap;
 use std::fmt;
 
-use proc_macro2::{Ident, Literal, Span, TokenStream};
+use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote};
 
 use super::expr::{At, Expr, Field, Node, Param, Sym};
@@ -342,6 +342,7 @@ pub struct RustEmitter<'a> {
     private: TokenStream,
     scalar: TokenStream,
     leaf: &'a dyn Fn(&Sym) -> TokenStream,
+    number: &'a dyn Fn(f64) -> TokenStream,
     uses: BTreeMap<Expr, usize>,
     bound: BTreeMap<Expr, Ident>,
     lets: Vec<TokenStream>,
@@ -349,9 +350,22 @@ pub struct RustEmitter<'a> {
 
 impl<'a> RustEmitter<'a> {
     /// `private` is the path of the runtime's float functions, `scalar` the float type the code
-    /// computes in; `leaf` spells each symbol.
-    pub fn new(private: TokenStream, scalar: TokenStream, leaf: &'a dyn Fn(&Sym) -> TokenStream) -> Self {
-        RustEmitter { private, scalar, leaf, uses: BTreeMap::new(), bound: BTreeMap::new(), lets: Vec::new() }
+    /// computes in; `leaf` spells each symbol and `number` each (non-negative) number.
+    pub fn new(
+        private: TokenStream,
+        scalar: TokenStream,
+        leaf: &'a dyn Fn(&Sym) -> TokenStream,
+        number: &'a dyn Fn(f64) -> TokenStream,
+    ) -> Self {
+        RustEmitter {
+            private,
+            scalar,
+            leaf,
+            number,
+            uses: BTreeMap::new(),
+            bound: BTreeMap::new(),
+            lets: Vec::new(),
+        }
     }
 
     fn count(&mut self, e: &Expr) {
@@ -388,7 +402,7 @@ impl<'a> RustEmitter<'a> {
         let private = self.private.clone();
         let tokens = match e.node() {
             Node::Num(x) => {
-                let lit = Literal::f64_unsuffixed(x.value().abs());
+                let lit = (self.number)(x.value().abs());
                 return if x.value() < 0.0 {
                     quote! { (-#lit) }
                 } else {
@@ -413,7 +427,7 @@ impl<'a> RustEmitter<'a> {
                     });
                 }
                 if common {
-                    let c = Literal::f64_unsuffixed(shared);
+                    let c = (self.number)(shared);
                     quote! { ((#out) * #c) }
                 } else {
                     quote! { (#out) }
@@ -434,7 +448,7 @@ impl<'a> RustEmitter<'a> {
                     parts.insert(0, head);
                 }
                 let mut it = parts.into_iter();
-                let first = it.next().unwrap_or_else(|| quote! { 1.0 });
+                let first = it.next().unwrap_or_else(|| (self.number)(1.0));
                 let rest = it.map(|p| quote! { * #p });
                 quote! { (#first #(#rest)*) }
             }
@@ -452,7 +466,8 @@ impl<'a> RustEmitter<'a> {
                 });
                 let product = quote! { (#(#product)*) };
                 if *n < 0 {
-                    quote! { (1.0 / #product) }
+                    let one = (self.number)(1.0);
+                    quote! { (#one / #product) }
                 } else {
                     product
                 }
@@ -488,6 +503,7 @@ impl<'a> RustEmitter<'a> {
 mod tests {
     use super::*;
     use crate::symbolic::parse_test_expr as e;
+    use proc_macro2::Literal;
 
     #[test]
     fn unicode_and_latex_spell_the_model() {
@@ -522,7 +538,11 @@ mod tests {
             _ => quote! { unreachable },
         };
         let x = e("sin(a + b) * c + sin(a + b) * (a + b)^2");
-        let (lets, values) = RustEmitter::new(quote! { rt }, quote! { f64 }, &leaf).emit(&[x]);
+        let number = |x: f64| {
+            let x = Literal::f64_unsuffixed(x);
+            quote! { #x }
+        };
+        let (lets, values) = RustEmitter::new(quote! { rt }, quote! { f64 }, &leaf, &number).emit(&[x]);
         let code = quote! { #(#lets)* #(#values)* }.to_string();
         assert_eq!(code.matches("rt :: sin").count(), 1, "{code}");
         assert_eq!(code.matches("(a + b)").count(), 1, "{code}");

@@ -3,6 +3,26 @@
 
 use super::*;
 
+/// The fraction of [`divergence_bound`] below which a pose counts as clear of it, with nothing
+/// computed: a margin for the rounding of the bound and of the pose's size.
+const CLEAR: f64 = 0.99;
+
+/// The fraction of [`divergence_bound`] from which the non-conservative poses' crossings and the
+/// critical speed's bisection start: below the bound, where nothing has crossed.
+const BELOW_BOUND: f64 = 0.98;
+
+/// The scan in rate samples every this fraction of [`divergence_bound`]: two crossings closer
+/// than that pass unseen (the reference the count is held against).
+const SCAN_STEP: f64 = 0.5;
+
+/// The zeros of the static characteristic function are counted in a square whose edges are
+/// sampled this many times per side at least.
+const STATIC_SAMPLES: f64 = 4.0;
+
+/// The square around `w = 0` in which [`near_zero_frequency`] counts zeros, as fractions of its
+/// half-width: off-centre, so that no edge runs through `w = 0`.
+const NEAR_ZERO_EDGES: ([f64; 2], [f64; 2]) = ([-0.97, 1.03], [-1.01, 0.99]);
+
 /// A rotation rate below which no elastic mode of the chain can diverge, rad/s:
 /// `(pi / 2 L) sqrt(min E_k A_k / max rho_k A_k)` with `L` the chain's total length.
 ///
@@ -12,17 +32,18 @@ use super::*;
 /// that of a straight rod of length `L`, whose Rayleigh quotient is at least
 /// `(pi / 2 L)^2 min(E A) / max(rho A)`. A free base only adds a rigid drift: by interlacing,
 /// its elastic modes diverge no earlier than the pinned chain's.
-pub(super) fn divergence_bound<const N: usize, Ch: Coupled<N>>() -> Real {
-    let total: Real = Ch::LENGTH.iter().sum();
-    let stiffest_softening = (0..N).fold((Real::INFINITY, 0.0 as Real), |(ea, rho_a), k| {
-        let c = Ch::WAVE_SPEED[k];
-        (ea.min(Ch::AXIAL_STIFFNESS[k]), rho_a.max(Ch::AXIAL_STIFFNESS[k] / (c * c)))
+pub(super) fn divergence_bound<const N: usize, T: Real, Ch: Coupled<N>>() -> T {
+    let constants = Constants::<N, T>::of::<Ch>();
+    let total = constants.length.iter().fold(T::ZERO, |sum, &l| sum + l);
+    let stiffest_softening = (0..N).fold((T::INFINITY, T::ZERO), |(ea, rho_a), k| {
+        let (stiffness, speed) = (constants.axial_stiffness[k], constants.wave_speed[k]);
+        (ea.min(stiffness), rho_a.max(stiffness / (speed * speed)))
     });
-    super::super::consts::PI / (2.0 * total) * float::sqrt(stiffest_softening.0 / stiffest_softening.1)
+    T::PI / (T::TWO * total) * (stiffest_softening.0 / stiffest_softening.1).sqrt()
 }
 
 /// The pose with its rates scaled by `t` and its accelerations by `t^2`.
-pub(super) fn scaled<const N: usize>(pose: &Pose<N>, t: Real) -> Pose<N> {
+pub(super) fn scaled<const N: usize, T: Real>(pose: &Pose<N, T>, t: T) -> Pose<N, T> {
     Pose {
         angles: pose.angles,
         rates: pose.rates.map(|r| r * t),
@@ -32,67 +53,116 @@ pub(super) fn scaled<const N: usize>(pose: &Pose<N>, t: Real) -> Pose<N> {
 
 /// The size of a pose against [`divergence_bound`]: its largest absolute rate, or the square
 /// root of its largest absolute acceleration, whichever is larger, rad/s.
-fn size_of<const N: usize>(pose: &Pose<N>) -> Real {
-    largest(absolute(&pose.rates)).max(float::sqrt(largest(absolute(&pose.accelerations))))
+fn size_of<const N: usize, T: Real>(pose: &Pose<N, T>) -> T {
+    largest(absolute(&pose.rates)).max(largest(absolute(&pose.accelerations)).sqrt())
 }
 
-/// Whether the pose is clear of [`divergence_bound`] (its size below 0.99 of it): nothing
+/// Whether the pose is clear of [`divergence_bound`] (its size below [`CLEAR`] of it): nothing
 /// diverges there and the lowest frequency stays clear of zero, with nothing computed.
-pub(super) fn clear_of_divergence<const N: usize, Ch: Coupled<N>>(pose: &Pose<N>) -> bool {
-    size_of(pose) < 0.99 * divergence_bound::<N, Ch>()
+pub(super) fn clear_of_divergence<const N: usize, T: Real, Ch: Coupled<N>>(pose: &Pose<N, T>) -> bool {
+    size_of(pose) < c::<T>(CLEAR) * divergence_bound::<N, T, Ch>()
 }
 
-/// `Err(PastCriticalSpeed)` where an elastic mode diverges at the frozen pose: the one stability
-/// test of the chain solvers.
-///
-/// Below [`divergence_bound`] (the absolute rates, and the square roots of the absolute
-/// accelerations, all smaller) nothing diverges and nothing is computed. Above it, a
-/// conservative pose (the chain turning rigidly and steadily) is decided by one count: the
-/// modes at or below [`NEAR_ZERO`] of the spectral scale ([`diverging_count`]), exact by the
-/// inertia theorem. A non-conservative pose has no inertia count (its static stiffness is not
-/// symmetric): with its rates scaled by `t` (accelerations by `t^2`) from the bound up to the
-/// pose, a static eigenvalue crosses zero where the static characteristic function of
-/// `mu = t^2` does, and its real zeros are counted by the argument principle
-/// ([`crossing_by_count`]; the scan in rate of [`crossing_by_scan`] where that count cannot be
-/// made), with a test for a frequency near zero at the pose.
-pub(super) fn check_stable<const N: usize, const D: usize, Ch: Coupled<N>>(
-    pose: &Pose<N>,
-    co: &Coefficients<N>,
+/// `Err(PastCriticalSpeed)` where an elastic mode diverges at a checked pose, its coefficients
+/// computed only where it is not clear of divergence.
+pub(super) fn check_stable_at<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
 ) -> Result<(), Error> {
-    verdict::<N, D, Ch>(pose, co, true)
-}
-
-/// [`check_stable`] with the non-conservative poses' scan in rate instead of the count (the
-/// reference the tests hold the count against).
-#[doc(hidden)]
-pub fn check_stable_by_scan<const N: usize, const D: usize, Ch: Coupled<N>>(pose: &Pose<N>) -> Result<(), Error> {
-    pose.check()?;
-    verdict::<N, D, Ch>(pose, &Ch::coefficients(pose), false)
-}
-
-/// [`check_stable`], a non-conservative pose's crossing counted (`by_count`) or scanned.
-fn verdict<const N: usize, const D: usize, Ch: Coupled<N>>(
-    pose: &Pose<N>,
-    co: &Coefficients<N>,
-    by_count: bool,
-) -> Result<(), Error> {
-    if N == 1 {
-        return rod::check_stable::<N, Ch::FirstLink>(pose);
-    }
-    if clear_of_divergence::<N, Ch>(pose) {
+    if clear_of_divergence::<N, T, Ch>(pose) {
         return Ok(());
     }
-    // A conservative pose: one count at (next to) `w = 0`.
-    if conservative(pose) {
-        return if diverging_count::<N, Ch>(co) == 0 { Ok(()) } else { Err(past_critical::<N, D, Ch>(pose)) };
+    Frozen::<N, D, T, Ch>::at(pose).check_stable()
+}
+
+impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch> {
+    /// `Err(PastCriticalSpeed)` where an elastic mode diverges at the frozen pose: the one
+    /// stability test of the chain solvers.
+    ///
+    /// Below [`divergence_bound`] (the absolute rates, and the square roots of the absolute
+    /// accelerations, all smaller) nothing diverges and nothing is computed. Above it, a
+    /// conservative pose (the chain turning rigidly and steadily) is decided by one count: the
+    /// modes at or below `NEAR_ZERO` of the spectral scale ([`Frozen::diverging_count`]),
+    /// exact by the inertia theorem. A non-conservative pose has no inertia count (its static
+    /// stiffness is not symmetric): with its rates scaled by `t` (accelerations by `t^2`) from
+    /// the bound up to the pose, a static eigenvalue crosses zero where the static
+    /// characteristic function of `mu = t^2` does, and its real zeros are counted by the
+    /// argument principle ([`crossing_by_count`]; the scan in rate of
+    /// [`Frozen::crossing_by_scan`] where that count cannot be made), with a test for a
+    /// frequency near zero at the pose.
+    pub(super) fn check_stable(&self) -> Result<(), Error> {
+        self.verdict(true)
     }
-    let start = 0.98 * divergence_bound::<N, Ch>() / size_of(pose);
-    let counted = if by_count && Ch::SERIAL { crossing_by_count::<N, Ch>(pose, start) } else { None };
-    let crossed = counted.unwrap_or_else(|| crossing_by_scan::<N, D, Ch>(pose, co, start));
-    if !crossed && !near_zero_frequency::<N, D, Ch>(co) {
-        return Ok(());
+
+    /// [`Frozen::check_stable`], a non-conservative pose's crossing counted (`by_count`) or
+    /// scanned.
+    fn verdict(&self, by_count: bool) -> Result<(), Error> {
+        let pose = &self.pose;
+        if clear_of_divergence::<N, T, Ch>(pose) {
+            return Ok(());
+        }
+        // A conservative pose: one count at (next to) `w = 0`.
+        if conservative(pose) {
+            return if self.diverging_count() == 0 {
+                Ok(())
+            } else {
+                Err(past_critical::<N, D, T, Ch>(pose))
+            };
+        }
+        let start = c::<T>(BELOW_BOUND) * divergence_bound::<N, T, Ch>() / size_of(pose);
+        let counted = if by_count && Ch::SERIAL { crossing_by_count::<N, T, Ch>(pose, start) } else { None };
+        let crossed = counted.unwrap_or_else(|| self.crossing_by_scan(start));
+        if !crossed && !self.near_zero_frequency() {
+            return Ok(());
+        }
+        Err(past_critical::<N, D, T, Ch>(pose))
     }
-    Err(past_critical::<N, D, Ch>(pose))
+
+    /// Whether the static determinant changes sign between the fraction `start` of the pose's
+    /// rates (accelerations by its square) and the pose, sampled every [`SCAN_STEP`] of the
+    /// divergence bound in rate: two crossings closer than that pass unseen.
+    fn crossing_by_scan(&self, start: T) -> bool {
+        let pose = &self.pose;
+        let det_at = |t: T| static_determinant::<N, D, T, Ch>(&Ch::coefficients(&scaled(pose, t)));
+        let step = c::<T>(SCAN_STEP) * divergence_bound::<N, T, Ch>() / size_of(pose);
+        let mut t = start;
+        let mut previous = det_at(t);
+        // Up to the first crossing only: a pose far past the critical speed costs no more samples
+        // than one just past it.
+        loop {
+            t = (t + step).min(T::ONE);
+            let current = if t >= T::ONE { static_determinant::<N, D, T, Ch>(&self.co) } else { det_at(t) };
+            if !current.is_finite() || current == T::ZERO || current.signum() != previous.signum() {
+                return true;
+            }
+            if t >= T::ONE {
+                return false;
+            }
+            previous = current;
+        }
+    }
+
+    /// Whether a free vibration lies within `NEAR_ZERO` of the spectral scale from `w = 0`.
+    fn near_zero_frequency(&self) -> bool {
+        let delta = T::NEAR_ZERO * self.scale;
+        let det = |w: Complex<T>| determinant::<N, D, T, Ch>(&self.co, w);
+        let mut zeros = [Complex::new(T::ZERO, T::ZERO); 4];
+        let ([left, right], [bottom, top]) = NEAR_ZERO_EDGES;
+        let edges = |a: f64, b: f64| (c::<T>(a) * delta, c::<T>(b) * delta);
+        let sampling = delta / c(STATIC_SAMPLES);
+        !matches!(zeros_in(&det, edges(left, right), edges(bottom, top), sampling, &mut zeros), Ok(0))
+    }
+}
+
+/// [`Frozen::check_stable`] with the non-conservative poses' scan in rate instead of the count
+/// (the reference the tests hold the count against).
+#[cfg(feature = "reference")]
+pub fn check_stable_by_scan<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+) -> Result<(), Error> {
+    match route::<N, T, Ch>(pose)? {
+        Route::Rod => rod::check_stable::<N, T, Ch::FirstLink>(pose),
+        Route::Chain => Frozen::<N, D, T, Ch>::at(pose).verdict(false),
+    }
 }
 
 /// Whether a static eigenvalue crosses zero between the fraction `start` of the pose's rates
@@ -103,102 +173,57 @@ fn verdict<const N: usize, const D: usize, Ch: Coupled<N>>(
 /// non-conservative pose is not symmetric). The function is real on the real axis, so that a
 /// change of sign between the ends decides a crossing at once. `None` where the count cannot be
 /// made.
-fn crossing_by_count<const N: usize, Ch: Coupled<N>>(pose: &Pose<N>, start: Real) -> Option<bool> {
+fn crossing_by_count<const N: usize, T: Real, Ch: Coupled<N>>(pose: &Pose<N, T>, start: T) -> Option<bool> {
     let serial = Ch::serial(pose);
     let from = start * start;
-    let width = 1.0 - from;
-    let nan = Complex::new(Real::NAN, Real::NAN);
-    let f = |mu: Complex<Real>| static_characteristic::<N, Ch>(&serial, mu).unwrap_or(nan);
+    let width = T::ONE - from;
+    let nan = Complex::new(T::NAN, T::NAN);
+    let f = |mu: Complex<T>| static_characteristic::<N, T, Ch>(&serial, mu).unwrap_or(nan);
     // Real on the real axis: a change of sign between the ends is a crossing, without a count.
-    let (at_start, at_pose) = (f(Complex::new(from, 0.0)).re, f(Complex::new(1.0, 0.0)).re);
+    let (at_start, at_pose) = (f(Complex::new(from, T::ZERO)).re, f(Complex::new(T::ONE, T::ZERO)).re);
     if at_start.is_finite() && at_pose.is_finite() && at_start.signum() != at_pose.signum() {
         return Some(true);
     }
-    let mut zeros = [Complex::new(0.0, 0.0); 8];
-    let found = zeros_in(&f, (from, 1.0), (-width, width), 0.25 * width, &mut zeros).ok()?;
+    let mut zeros = [Complex::new(T::ZERO, T::ZERO); 8];
+    let found = zeros_in(&f, (from, T::ONE), (-width, width), width / c(STATIC_SAMPLES), &mut zeros).ok()?;
     let found = zeros.get(..found)?;
-    Some(found.iter().any(|z| z.im.abs() <= RESOLUTION * width))
+    Some(found.iter().any(|z| z.im.abs() <= T::RESOLUTION * width))
 }
 
-/// Whether the static determinant changes sign between the fraction `start` of the pose's rates
-/// (accelerations by its square) and the pose, sampled every half divergence bound in rate: two
-/// crossings closer than that pass unseen.
-fn crossing_by_scan<const N: usize, const D: usize, Ch: Coupled<N>>(
-    pose: &Pose<N>,
-    co: &Coefficients<N>,
-    start: Real,
-) -> bool {
-    let det_at = |t: Real| static_determinant::<N, D, Ch>(&Ch::coefficients(&scaled(pose, t)));
-    let step = 0.5 * divergence_bound::<N, Ch>() / size_of(pose);
-    let mut t = start;
-    let mut previous = det_at(t);
-    // Up to the first crossing only: a pose far past the critical speed costs no more samples
-    // than one just past it.
-    loop {
-        t = (t + step).min(1.0);
-        let current = if t >= 1.0 { static_determinant::<N, D, Ch>(co) } else { det_at(t) };
-        if !current.is_finite() || current == 0.0 || current.signum() != previous.signum() {
-            return true;
-        }
-        if t >= 1.0 {
-            return false;
-        }
-        previous = current;
-    }
-}
-
-/// The refusal of a pose past the critical speed: the largest absolute link rate and the
-/// critical speed at the pose's angles.
-pub(super) fn past_critical<const N: usize, const D: usize, Ch: Coupled<N>>(pose: &Pose<N>) -> Error {
+/// The refusal of a pose past the critical speed: its largest absolute link rate and
+/// acceleration, and the critical speed at the pose's angles.
+pub(super) fn past_critical<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+) -> Error {
     Error::PastCriticalSpeed {
-        rate: crate::Real::to_f64(largest(absolute(&pose.rates))),
-        critical: divergence_speed::<N, D, Ch>(&pose.angles).map_or(f64::NAN, crate::Real::to_f64),
+        rate: largest(absolute(&pose.rates)).to_f64(),
+        acceleration: largest(absolute(&pose.accelerations)).to_f64(),
+        critical: divergence_speed::<N, D, T, Ch>(&pose.angles).map_or(f64::NAN, Real::to_f64),
     }
-}
-
-/// Whether a free vibration lies within [`NEAR_ZERO`] of the spectral scale from `w = 0`.
-pub(super) fn near_zero_frequency<const N: usize, const D: usize, Ch: Coupled<N>>(
-    co: &Coefficients<N>,
-) -> bool {
-    let delta = NEAR_ZERO * spectral_scale::<N, Ch>(co);
-    let det = |w: Complex<Real>| determinant::<N, D, Ch>(co, w);
-    let mut zeros = [Complex::new(0.0, 0.0); 4];
-    // Off-centre edges, so that no edge runs through w = 0.
-    !matches!(
-        zeros_in(
-            &det,
-            (-0.97 * delta, 1.03 * delta),
-            (-1.01 * delta, 0.99 * delta),
-            0.25 * delta,
-            &mut zeros
-        ),
-        Ok(0)
-    )
 }
 
 /// The rigid rotation rate (joints locked at `angles`) at which the first elastic mode diverges:
-/// where the static stiffness first has a negative eigenvalue ([`diverged_count`]).
-pub(super) fn divergence_speed<const N: usize, const D: usize, Ch: Coupled<N>>(
-    angles: &[Real; N],
-) -> Result<Real, Error> {
+/// where the static stiffness first has a negative eigenvalue ([`Frozen::diverged_count`]).
+fn divergence_speed<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    angles: &[T; N],
+) -> Result<T, Error> {
     // Rigid rotation is conservative: the count of the static stiffness's negative eigenvalues
     // grows with the rate (the centrifugal softening `-Omega^2 M_c` is semi-definite), so a
     // bisection on it from the proven bound finds the first divergence to the last bit.
-    let past = |rate: Real| diverged_count::<N, Ch>(&Ch::coefficients(&Pose::rigid_of(*angles, rate))) > 0;
-    let bound = divergence_bound::<N, Ch>();
-    first_past(past, 0.98 * bound, 2.0 * bound)
+    let past = |rate: T| Frozen::<N, D, T, Ch>::at(&Pose::rigid_of(*angles, rate)).diverged_count() > 0;
+    let bound = divergence_bound::<N, T, Ch>();
+    first_past(past, c::<T>(BELOW_BOUND) * bound, T::TWO * bound)
 }
 
 /// The rigid rotation rate at the joint angles `angles` (the chain turning as one) at which its
 /// first elastic mode diverges, rad/s: past it every solver but `growth_rates` refuses the pose
 /// (the `critical` of `Error::PastCriticalSpeed`). A free base also drifts along its guide at any
 /// nonzero rate: a rigid mode, which `growth_rates` reports and [`steady_state`] refuses.
-pub fn critical_speed<const N: usize, const D: usize, Ch: Coupled<N>>(
-    angles: &[Real; N],
-) -> Result<Real, Error> {
-    if N == 1 {
-        return rod::critical_speed::<N, Ch::FirstLink>(angles);
+pub fn critical_speed<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    angles: &[T; N],
+) -> Result<T, Error> {
+    match route::<N, T, Ch>(&Pose::of(*angles, [T::ZERO; N]))? {
+        Route::Rod => rod::critical_speed::<N, T, Ch::FirstLink>(angles),
+        Route::Chain => divergence_speed::<N, D, T, Ch>(angles),
     }
-    Pose::of(*angles, [0.0; N]).check()?;
-    divergence_speed::<N, D, Ch>(angles)
 }

@@ -4,70 +4,71 @@
 //! serial chain, or the whole system.
 
 use super::*;
-use crate::traits::Serial;
 
 /// The assembled system at one `w` and the per-link quantities the fields are built from.
-pub(super) struct System<const N: usize, const D: usize> {
-    pub(super) m: [[Complex<Real>; D]; D],
-    pub(super) rhs: [Complex<Real>; D],
-    pub(super) z: [Complex<Real>; N],
-    pub(super) g: [[Complex<Real>; N]; N],
-    pub(super) tip: [(Complex<Real>, Complex<Real>); N],
-    pub(super) d_tip: [Complex<Real>; N],
-    pub(super) int_d: [Complex<Real>; N],
+pub(super) struct System<const N: usize, const D: usize, T> {
+    pub(super) m: [[Complex<T>; D]; D],
+    pub(super) rhs: [Complex<T>; D],
+    pub(super) z: [Complex<T>; N],
+    pub(super) g: [[Complex<T>; N]; N],
+    pub(super) tip: [(Complex<T>, Complex<T>); N],
+    pub(super) d_tip: [Complex<T>; N],
+    pub(super) int_d: [Complex<T>; N],
 }
 
 /// The per-link quantities of the system at one `w`: basis and particular solutions at the tips,
 /// the loads and the force-balance coefficients (the latter divided by `E_j A_j`, a constant, so
 /// that the determinant stays analytic in `w`).
-pub(super) struct Parts<const N: usize> {
-    pub(super) modulus: [Complex<Real>; N],
-    pub(super) z: [Complex<Real>; N],
-    pub(super) tip: [(Complex<Real>, Complex<Real>); N],
-    pub(super) d_tip: [Complex<Real>; N],
-    pub(super) ints: [(Complex<Real>, Complex<Real>, Complex<Real>); N],
-    pub(super) g: [[Complex<Real>; N]; N],
-    pub(super) beta: [[Complex<Real>; N]; N],
-    pub(super) tau: [[Complex<Real>; N]; N],
+pub(super) struct Parts<const N: usize, T> {
+    pub(super) modulus: [Complex<T>; N],
+    pub(super) z: [Complex<T>; N],
+    pub(super) tip: [(Complex<T>, Complex<T>); N],
+    pub(super) d_tip: [Complex<T>; N],
+    pub(super) ints: [(Complex<T>, Complex<T>, Complex<T>); N],
+    pub(super) g: [[Complex<T>; N]; N],
+    pub(super) beta: [[Complex<T>; N]; N],
+    pub(super) tau: [[Complex<T>; N]; N],
 }
 
 /// Whether the coefficients have the serial chain's structure that [`parts`] and [`reduce`]
 /// skip the zeros of: no base load from an outer or the own link, no own or inner link's
 /// inertia in a force balance.
-fn serial_structure<const N: usize>(co: &Coefficients<N>) -> bool {
+fn serial_structure<const N: usize, T: Real>(co: &Coefficients<N, T>) -> bool {
     (0..N).all(|k| {
         (0..N).all(|q| {
-            (q < k || co.base_load[k][q] == [0.0; 3]) && (q > k || co.balance_integral[k][q] == [0.0; 3])
+            (q < k || co.base_load[k][q] == [T::ZERO; 3])
+                && (q > k || co.balance_integral[k][q] == [T::ZERO; 3])
         })
     })
 }
 
 /// The parts at (possibly complex) `w`; `damped` applies the loss factors.
-pub(super) fn parts<const N: usize, Ch: Coupled<N>>(
-    co: &Coefficients<N>,
-    w: Complex<Real>,
+pub(super) fn parts<const N: usize, T: Real, Ch: Coupled<N>>(
+    co: &Coefficients<N, T>,
+    w: Complex<T>,
     damped: bool,
-) -> Parts<N> {
+) -> Parts<N, T> {
+    let (zero, one) = (Complex::new(T::ZERO, T::ZERO), Complex::new(T::ONE, T::ZERO));
     let iw = Complex::new(-w.im, w.re);
-    let modulus: [Complex<Real>; N] =
-        core::array::from_fn(|k| Complex::new(1.0, if damped { Ch::LOSS_FACTOR[k] } else { 0.0 }));
-    // `1 / (1 + i eta)`, exactly 1 for an undamped link (no division on the common path).
-    let compliance: [Complex<Real>; N] = core::array::from_fn(|k| {
-        if modulus[k].im == 0.0 { Complex::new(1.0, 0.0) } else { Complex::new(1.0, 0.0) / modulus[k] }
+    let constants = Constants::<N, T>::of::<Ch>();
+    let l = constants.length;
+    let modulus: [Complex<T>; N] = core::array::from_fn(|k| {
+        Complex::new(T::ONE, if damped { constants.loss_factor[k] } else { T::ZERO })
     });
-    let z: [Complex<Real>; N] = core::array::from_fn(|k| eval(&co.wave_number[k], iw) * compliance[k]);
-    let tip: [(Complex<Real>, Complex<Real>); N] =
-        core::array::from_fn(|k| Complex::basis(z[k], Ch::LENGTH[k], Ch::LENGTH[k]));
-    let d_tip: [Complex<Real>; N] = core::array::from_fn(|k| particular(z[k], Ch::LENGTH[k], tip[k]).0);
-    let ints = core::array::from_fn(|k| integrals(z[k], Ch::LENGTH[k], tip[k], d_tip[k]));
+    // `1 / (1 + i eta)`, exactly 1 for an undamped link (no division on the common path).
+    let compliance: [Complex<T>; N] =
+        core::array::from_fn(|k| if modulus[k].im == T::ZERO { one } else { one / modulus[k] });
+    let z: [Complex<T>; N] = core::array::from_fn(|k| eval(&co.wave_number[k], iw) * compliance[k]);
+    let tip: [(Complex<T>, Complex<T>); N] = core::array::from_fn(|k| Complex::basis(z[k], l[k], l[k]));
+    let d_tip: [Complex<T>; N] = core::array::from_fn(|k| particular(z[k], l[k], tip[k]).0);
+    let ints = core::array::from_fn(|k| integrals(z[k], l[k], tip[k], d_tip[k]));
     debug_assert!(serial_structure(co), "a base load from an outer link, or an inner link's inertia");
-    let zero = Complex::new(0.0, 0.0);
     // The chain is serial: link k's base moves with the inner tips (q < k) only.
     let g = core::array::from_fn(|k| {
         core::array::from_fn(|q| if q < k { eval(&co.base_load[k][q], iw) * compliance[k] } else { zero })
     });
-    let own_inverse: [Real; N] = core::array::from_fn(|k| 1.0 / co.balance_own[k]);
-    let scaled = |p: &[[Poly; N]; N], k: usize, q: usize| eval(&p[k][q], iw) * own_inverse[k];
+    let own_inverse: [T; N] = core::array::from_fn(|k| T::ONE / co.balance_own[k]);
+    let scaled = |p: &[[Poly<T>; N]; N], k: usize, q: usize| eval(&p[k][q], iw) * own_inverse[k];
     Parts {
         modulus,
         z,
@@ -85,26 +86,28 @@ pub(super) fn parts<const N: usize, Ch: Coupled<N>>(
 
 /// Assembles the whole `3N x 3N` system at (possibly complex) `w` (its determinant is the
 /// characteristic function of the free vibrations); `damped` applies the loss factors.
-pub(super) fn assemble<const N: usize, const D: usize, Ch: Coupled<N>>(
-    co: &Coefficients<N>,
-    w: Complex<Real>,
+pub(super) fn assemble<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    co: &Coefficients<N, T>,
+    w: Complex<T>,
     damped: bool,
-) -> System<N, D> {
+) -> System<N, D, T> {
     const { assert!(D == 3 * N, "the coupled system has 3 unknowns per link") };
-    let p = parts::<N, Ch>(co, w, damped);
-    let zero = Complex::new(0.0, 0.0);
+    let p = parts::<N, T, Ch>(co, w, damped);
+    let constants = Constants::<N, T>::of::<Ch>();
+    let zero = Complex::new(T::ZERO, T::ZERO);
     let mut m = [[zero; D]; D];
     let mut rhs = [zero; D];
     let (a, b, t) = (0, N, 2 * N); // column offsets of a_k, b_k, T_k
     for k in 0..N {
-        let l = Ch::LENGTH[k];
+        let l = constants.length[k];
         let (c, s) = p.tip[k];
         // Base: U(0) = a, U'(0) = b / l.
-        m[k][a + k] = Complex::new(Ch::BASE[k][0], 0.0);
-        m[k][b + k] = Complex::new(Ch::BASE[k][1] / l, 0.0);
+        let (b0, b1) = constants.base[k];
+        m[k][a + k] = Complex::new(b0, T::ZERO);
+        m[k][b + k] = Complex::new(b1, T::ZERO);
         // Tip value: T_k - a C(l) - b S(l) - D(l) sum_m g_km T_m = 0.
         let row = N + k;
-        m[row][t + k] += Complex::new(1.0, 0.0);
+        m[row][t + k] += Complex::new(T::ONE, T::ZERO);
         m[row][a + k] -= c;
         m[row][b + k] -= s;
         for q in 0..N {
@@ -130,7 +133,7 @@ pub(super) fn assemble<const N: usize, const D: usize, Ch: Coupled<N>>(
             // ... and the tip values.
             m[row][t + q] += p.tau[k][q];
         }
-        rhs[row] = Complex::new(co.balance_load[k] / co.balance_own[k], 0.0);
+        rhs[row] = Complex::new(co.balance_load[k] / co.balance_own[k], T::ZERO);
     }
     System { m, rhs, z: p.z, g: p.g, tip: p.tip, d_tip: p.d_tip, int_d: p.ints.map(|i| i.2) }
 }
@@ -148,53 +151,54 @@ pub(super) fn assemble<const N: usize, const D: usize, Ch: Coupled<N>>(
 /// so `det` of the whole system is `prod_k det(block_k) det(R)`: the characteristic function of
 /// the spectral methods, except next to a link's clamped frequency, where a block is singular
 /// and `R` loses the digits its pole swamps.)
-pub(super) struct Reduced<const N: usize> {
-    pub(super) matrix: [[Complex<Real>; N]; N],
+pub(super) struct Reduced<const N: usize, T> {
+    pub(super) matrix: [[Complex<T>; N]; N],
     /// The least `|det(block_k)|` relative to the block's size.
-    pub(super) conditioning: Real,
+    pub(super) conditioning: T,
     /// `det [[b0, b1], [C, S]]` of each link, minus that of its block above (the links clamped at
     /// their tip values are singular at its zeros).
-    pub(super) block_determinant: [Complex<Real>; N],
+    pub(super) block_determinant: [Complex<T>; N],
 }
 
 /// A link's block `[[b0, b1], [C(l), S(l)]]` (its base condition on `(U(0), U'(0))` and its tip
 /// value), which `(alpha, beta) = (0, 1)` solves: its determinant `S b0 - C b1` and that relative
 /// to the sizes of both rows (a product of row norms bounds the determinant; NaN stays NaN).
-pub(super) fn link_block<T: Scalar>((c, s): (T, T), (b0, b1): (Real, Real)) -> (T, Real) {
+pub(super) fn link_block<S: Scalar>((c, s): (S, S), (b0, b1): (S::Real, S::Real)) -> (S, S::Real) {
     let det = s * b0 - c * b1;
     (det, det.magnitude() / ((b0.abs() + b1.abs()) * (c.magnitude() + s.magnitude())))
 }
 
-pub(super) fn reduce<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Reduced<N> {
-    let zero = Complex::new(0.0, 0.0);
+pub(super) fn reduce<const N: usize, T: Real, Ch: Coupled<N>>(p: &Parts<N, T>) -> Reduced<N, T> {
+    let constants = Constants::<N, T>::of::<Ch>();
+    let zero = Complex::new(T::ZERO, T::ZERO);
     let mut basis = [(zero, zero); N];
-    let mut conditioning = Real::INFINITY;
+    let mut conditioning = T::INFINITY;
     let mut block_determinant = [zero; N];
     for k in 0..N {
-        let (b0, b1) = (Ch::BASE[k][0], Ch::BASE[k][1] / Ch::LENGTH[k]);
+        let (b0, b1) = constants.base[k];
         let (det, relative) = link_block(p.tip[k], (b0, b1));
         conditioning = conditioning.min(relative);
         block_determinant[k] = det;
-        basis[k] = (Complex::new(-b1, 0.0) / det, Complex::new(b0, 0.0) / det);
+        basis[k] = (Complex::new(-b1, T::ZERO) / det, Complex::new(b0, T::ZERO) / det);
     }
     // `Y = (I - D G) T`, with `G` strictly lower triangular (a link's base moves with the inner
     // tips only): the products with its structural zeros are left out.
-    let ay: [[Complex<Real>; N]; N] = core::array::from_fn(|k| {
+    let ay: [[Complex<T>; N]; N] = core::array::from_fn(|k| {
         core::array::from_fn(|r| match r.cmp(&k) {
             core::cmp::Ordering::Less => -(p.d_tip[k] * p.g[k][r]),
-            core::cmp::Ordering::Equal => Complex::new(1.0, 0.0),
+            core::cmp::Ordering::Equal => Complex::new(T::ONE, T::ZERO),
             core::cmp::Ordering::Greater => zero,
         })
     });
-    let own: [Complex<Real>; N] = core::array::from_fn(|k| {
-        let (l, (c, s), (alpha, beta)) = (Ch::LENGTH[k], p.tip[k], basis[k]);
-        p.modulus[k] * (-(p.z[k] * s) * l * alpha + c * (1.0 / l) * beta)
+    let own: [Complex<T>; N] = core::array::from_fn(|k| {
+        let (l, (c, s), (alpha, beta)) = (constants.length[k], p.tip[k], basis[k]);
+        p.modulus[k] * (-(p.z[k] * s) * l * alpha + c * (T::ONE / l) * beta)
     });
-    let through_integral: [Complex<Real>; N] =
+    let through_integral: [Complex<T>; N] =
         core::array::from_fn(|q| basis[q].0 * p.ints[q].0 + basis[q].1 * p.ints[q].1);
     let mut matrix = [[zero; N]; N];
     for k in 0..N {
-        let tip_force = p.modulus[k] * p.tip[k].1 * Ch::LENGTH[k];
+        let tip_force = p.modulus[k] * p.tip[k].1 * constants.length[k];
         for r in 0..N {
             let mut x = p.tau[k][r];
             if r <= k {
@@ -217,62 +221,57 @@ pub(super) fn reduce<const N: usize, Ch: Coupled<N>>(p: &Parts<N>) -> Reduced<N>
 }
 
 /// The solved fields `U_k(s) = a_k C(s) + b_k S(s) + G_k D(s)` and the tip values `T_k`.
-pub(super) struct Fields<const N: usize> {
-    pub(super) links: [LinkField; N],
-    pub(super) tips: [Complex<Real>; N],
+pub(super) struct Fields<const N: usize, T> {
+    pub(super) links: [LinkField<T>; N],
+    pub(super) tips: [Complex<T>; N],
 }
 
-impl<const N: usize> Fields<N> {
-    pub(super) fn from_solution<const D: usize>(sys: &System<N, D>, x: &[Complex<Real>; D]) -> Self {
-        let tips: [Complex<Real>; N] = core::array::from_fn(|k| x[2 * N + k]);
+impl<const N: usize, T: Real> Fields<N, T> {
+    pub(super) fn from_solution<const D: usize>(sys: &System<N, D, T>, x: &[Complex<T>; D]) -> Self {
+        let tips: [Complex<T>; N] = core::array::from_fn(|k| x[2 * N + k]);
         let links = core::array::from_fn(|k| LinkField {
             z: sys.z[k],
             a: x[k],
             b: x[N + k],
-            load: (0..N).fold(Complex::new(0.0, 0.0), |acc, q| acc + sys.g[k][q] * tips[q]),
+            load: (0..N).fold(Complex::new(T::ZERO, T::ZERO), |acc, q| acc + sys.g[k][q] * tips[q]),
         });
         Fields { links, tips }
     }
 }
 
-/// The forced response at `w` by the whole `3N x 3N` system.
-pub(super) fn forced<const N: usize, const D: usize, Ch: Coupled<N>>(
-    pose: &Pose<N>,
-    w: Real,
-) -> Result<(Fields<N>, Coefficients<N>), Error> {
-    pose.check()?;
-    let w = check_frequency(w)?;
-    let co = Ch::coefficients(pose);
-    check_stable::<N, D, Ch>(pose, &co)?;
-    let sys = assemble::<N, D, Ch>(&co, Complex::new(w, 0.0), true);
+/// The forced response at `w` (checked) by the whole `3N x 3N` system, of a stable pose.
+fn forced<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    frozen: &Frozen<N, D, T, Ch>,
+    w: T,
+) -> Result<Fields<N, T>, Error> {
+    let sys = assemble::<N, D, T, Ch>(&frozen.co, Complex::new(w, T::ZERO), true);
     for z in &sys.z {
         finite(z.re, OVERFLOW)?;
     }
-    let x = solve(sys.m, sys.rhs).ok_or(Error::AtResonance { w: crate::Real::to_f64(w) })?;
-    Ok((Fields::from_solution(&sys, &x), co))
+    let x = solve(sys.m, sys.rhs).ok_or_else(|| Error::at_resonance(w))?;
+    Ok(Fields::from_solution(&sys, &x))
 }
 
-/// The forced response at `w` of a serial chain by the transfer solve through its joints, in
-/// `O(N)` (the derived coefficients are computed only where the stability test needs them);
-/// `Ok(None)` where the caller solves the whole system instead (next to a link's clamped
-/// frequency, where the sweep would lose digits, or a wave number beyond the range of `Real`,
-/// which the whole system reports).
-fn transferred<const N: usize, const D: usize, Ch: Coupled<N>>(
-    pose: &Pose<N>,
-    w: Real,
-) -> Result<Option<(Fields<N>, Serial<N, Real>)>, Error> {
-    pose.check()?;
-    let w = check_frequency(w)?;
-    if !clear_of_divergence::<N, Ch>(pose) {
-        check_stable::<N, D, Ch>(pose, &Ch::coefficients(pose))?;
-    }
+/// The forced response at `w` (checked) of a serial chain by the transfer solve through its
+/// joints, in `O(N)`: the stability test computes the derived coefficients only where the pose
+/// is not clear of divergence. `Ok(None)` where the caller solves the whole system instead
+/// (next to a link's clamped frequency, where the sweep would lose digits, or a wave number
+/// beyond the range of `T`, which the whole system reports).
+fn transferred<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    w: T,
+) -> Result<Option<Transferred<N, T>>, Error> {
+    check_stable_at::<N, D, T, Ch>(pose)?;
     let serial = Ch::serial(pose);
-    match transfer_response::<N, Ch>(&serial, w) {
+    match transfer_response::<N, T, Ch>(&serial, w) {
         Some(Some(fields)) => Ok(Some((fields, serial))),
-        Some(None) => Err(Error::AtResonance { w: crate::Real::to_f64(w) }),
+        Some(None) => Err(Error::at_resonance(w)),
         None => Ok(None),
     }
 }
+
+/// The fields of a transfer solve and the serial factors it was made from.
+type Transferred<const N: usize, T> = (Fields<N, T>, Serial<N, T>);
 
 /// Tip displacement of the chain along `e_N`, base motion included, per unit harmonic axial tip
 /// force at `w` (dynamic flexibility), m/N.
@@ -280,79 +279,96 @@ fn transferred<const N: usize, const D: usize, Ch: Coupled<N>>(
 /// The routing is inlined so that one rod's closed form inlines into the caller
 /// ([`rod::receptance`]); the chain's solve stays one call.
 #[inline(always)]
-pub fn receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
-    pose: &Pose<N>,
-    w: Real,
-) -> Result<Complex<Real>, Error> {
-    if N == 1 {
-        return rod::receptance::<N, Ch::FirstLink>(pose, w);
+pub fn receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    w: T,
+) -> Result<Complex<T>, Error> {
+    match route::<N, T, Ch>(pose)? {
+        Route::Rod => rod::receptance::<N, T, Ch::FirstLink>(pose, w),
+        Route::Chain => chain_receptance::<N, D, T, Ch>(pose, w),
     }
-    chain_receptance::<N, D, Ch>(pose, w)
 }
 
 /// [`receptance`] of two links and more: the transfer solve of a serial chain, the whole system
 /// next to a link's clamped frequency (or where the coefficients are not the serial products).
 #[inline(never)]
-fn chain_receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
-    pose: &Pose<N>,
-    w: Real,
-) -> Result<Complex<Real>, Error> {
+fn chain_receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    w: T,
+) -> Result<Complex<T>, Error> {
+    let w = check_frequency(w)?;
     if Ch::SERIAL
-        && let Some((f, serial)) = transferred::<N, D, Ch>(pose, w)?
+        && let Some((f, serial)) = transferred::<N, D, T, Ch>(pose, w)?
     {
         return Ok(carried_along(&serial, &f.tips, N));
     }
-    receptance_whole_system::<N, D, Ch>(pose, w)
+    whole_system_receptance::<N, D, T, Ch>(pose, w)
 }
 
-/// The chain's tip displacement along `e_N`: `sum_m tip_projection[m] T_m`.
-fn tip_displacement<const N: usize>(f: &Fields<N>, co: &Coefficients<N>) -> Complex<Real> {
-    (0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.tip_projection[m])
+/// [`receptance`] of a checked pose and frequency by the whole system.
+fn whole_system_receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    w: T,
+) -> Result<Complex<T>, Error> {
+    let frozen = Frozen::<N, D, T, Ch>::at(pose);
+    frozen.check_stable()?;
+    let f = forced::<N, D, T, Ch>(&frozen, w)?;
+    Ok((0..N).fold(Complex::new(T::ZERO, T::ZERO), |acc, m| acc + f.tips[m] * frozen.co.tip_projection[m]))
 }
 
 /// [`receptance`] from the whole `3N x 3N` system, without the transfer solve: the reference
 /// that the tests and benchmarks hold it against.
-pub fn receptance_whole_system<const N: usize, const D: usize, Ch: Coupled<N>>(
-    pose: &Pose<N>,
-    w: Real,
-) -> Result<Complex<Real>, Error> {
-    let (f, co) = forced::<N, D, Ch>(pose, w)?;
-    Ok(tip_displacement(&f, &co))
+#[cfg(feature = "reference")]
+pub fn receptance_whole_system<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    w: T,
+) -> Result<Complex<T>, Error> {
+    match route::<N, T, Ch>(pose)? {
+        Route::Rod => rod::receptance::<N, T, Ch::FirstLink>(pose, w),
+        Route::Chain => whole_system_receptance::<N, D, T, Ch>(pose, check_frequency(w)?),
+    }
 }
 
 /// Displacement of a point along its link's own axis, base motion included, per unit harmonic
 /// axial tip force at `w`, m/N.
-pub fn point_receptance<const N: usize, const D: usize, Ch: Coupled<N>>(
-    pose: &Pose<N>,
-    w: Real,
+pub fn point_receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    w: T,
     at: Point,
-) -> Result<Complex<Real>, Error> {
-    let (link, s) = at.check(&Ch::LENGTH)?;
-    if N == 1 {
-        return rod::point_receptance::<N, Ch::FirstLink>(pose, w, s);
+) -> Result<Complex<T>, Error> {
+    if let Route::Rod = route::<N, T, Ch>(pose)? {
+        at.check(&lengths::<N, T, Ch>())?;
+        return rod::point_receptance::<N, T, Ch::FirstLink>(pose, w, at.s);
     }
+    let length = lengths::<N, T, Ch>();
+    let (link, s) = at.check(&length)?;
+    let w = check_frequency(w)?;
+    let l = length[link];
     if Ch::SERIAL
-        && let Some((f, serial)) = transferred::<N, D, Ch>(pose, w)?
+        && let Some((f, serial)) = transferred::<N, D, T, Ch>(pose, w)?
     {
-        return Ok(f.links[link].value(Ch::LENGTH[link], s) + carried_along(&serial, &f.tips, link));
+        return Ok(f.links[link].value(l, s) + carried_along(&serial, &f.tips, link));
     }
-    let (f, co) = forced::<N, D, Ch>(pose, w)?;
-    let base = (0..N).fold(Complex::new(0.0, 0.0), |acc, m| acc + f.tips[m] * co.point_projection[link][m]);
-    Ok(f.links[link].value(Ch::LENGTH[link], s) + base)
+    let frozen = Frozen::<N, D, T, Ch>::at(pose);
+    frozen.check_stable()?;
+    let f = forced::<N, D, T, Ch>(&frozen, w)?;
+    let projection = &frozen.co.point_projection[link];
+    let base = (0..N).fold(Complex::new(T::ZERO, T::ZERO), |acc, m| acc + f.tips[m] * projection[m]);
+    Ok(f.links[link].value(l, s) + base)
 }
 
 /// The determinant of the whole undamped system at complex `w`.
-pub(super) fn determinant<const N: usize, const D: usize, Ch: Coupled<N>>(
-    co: &Coefficients<N>,
-    w: Complex<Real>,
-) -> Complex<Real> {
-    let sys = assemble::<N, D, Ch>(co, w, false);
+pub(super) fn determinant<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    co: &Coefficients<N, T>,
+    w: Complex<T>,
+) -> Complex<T> {
+    let sys = assemble::<N, D, T, Ch>(co, w, false);
     linalg::determinant(sys.m)
 }
 
 /// `det` of the undamped system at `w = 0`, real.
-pub(super) fn static_determinant<const N: usize, const D: usize, Ch: Coupled<N>>(
-    co: &Coefficients<N>,
-) -> Real {
-    determinant::<N, D, Ch>(co, Complex::new(0.0, 0.0)).re
+pub(super) fn static_determinant<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    co: &Coefficients<N, T>,
+) -> T {
+    determinant::<N, D, T, Ch>(co, Complex::new(T::ZERO, T::ZERO)).re
 }

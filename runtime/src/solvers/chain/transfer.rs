@@ -4,7 +4,7 @@
 //! Every coupling of the chain passes through its joints as a vector in the plane: the base of
 //! link `k` accelerates with `P_k = sum_{m<k} a_m T_m` (the inner tips carried along), and the
 //! joint at the tip of link `j` carries the outer links' inertia `Phi_j` (both per unit
-//! frequency-domain amplitude, [`crate::traits::Serial`]). Link `k`'s field, given its tip value
+//! frequency-domain amplitude, [`crate::derived::Serial`]). Link `k`'s field, given its tip value
 //! `T_k` and its uniform load `G_k = g_k . P_k` (`g_k = e_k / c_k^2`, over the complex modulus),
 //! is `U_k = (T_k - G_k D(l)) (alpha C + beta S) + G_k D` with its base condition in
 //! `(alpha, beta)`, so that
@@ -29,63 +29,65 @@
 //! tip (equal to the reduced system's characteristic function to rounding).
 
 use super::*;
-use crate::traits::Serial;
 
-type C = Complex<Real>;
-type Vector = [C; 2];
-type Matrix = [[C; 2]; 2];
+type Vector<T> = [Complex<T>; 2];
+type Matrix<T> = [[Complex<T>; 2]; 2];
 
-fn dot(a: &Vector, b: &Vector) -> C {
+#[inline]
+fn dot<T: Real>(a: &Vector<T>, b: &Vector<T>) -> Complex<T> {
     a[0] * b[0] + a[1] * b[1]
 }
 
-fn real(a: &[Real; 2]) -> Vector {
-    [Complex::new(a[0], 0.0), Complex::new(a[1], 0.0)]
+#[inline]
+fn real<T: Real>(a: &[T; 2]) -> Vector<T> {
+    [Complex::new(a[0], T::ZERO), Complex::new(a[1], T::ZERO)]
 }
 
 /// `m v`.
-fn apply(m: &Matrix, v: &Vector) -> Vector {
+#[inline]
+fn apply<T: Real>(m: &Matrix<T>, v: &Vector<T>) -> Vector<T> {
     [m[0][0] * v[0] + m[0][1] * v[1], m[1][0] * v[0] + m[1][1] * v[1]]
 }
 
 /// `m^T v`.
-fn apply_transposed(m: &Matrix, v: &Vector) -> Vector {
+#[inline]
+fn apply_transposed<T: Real>(m: &Matrix<T>, v: &Vector<T>) -> Vector<T> {
     [m[0][0] * v[0] + m[1][0] * v[1], m[0][1] * v[0] + m[1][1] * v[1]]
 }
 
 /// One link's part of the transfer solve at one `w`.
 #[derive(Clone, Copy)]
-struct Link {
-    z: C,
+struct Link<T> {
+    z: Complex<T>,
     /// `(alpha, beta)`: the basis coefficients per unit `Y = T - G D(l)`.
-    basis: (C, C),
-    d_tip: C,
+    basis: (Complex<T>, Complex<T>),
+    d_tip: Complex<T>,
     /// `g_k`: `G_k = g_k . P_k`.
-    load: Vector,
-    motion: Vector,
+    load: Vector<T>,
+    motion: Vector<T>,
     /// `T_k = h_k . P_k + tau_k`.
-    h: Vector,
-    tau: C,
+    h: Vector<T>,
+    tau: Complex<T>,
     /// How much of its terms the pivot lost to cancellation.
-    cancelled: Real,
+    cancelled: T,
 }
 
 /// One link's own part at its wave number: the basis coefficients `(alpha, beta)` per unit
 /// `Y = T - G D(l)`, `D(l)`, and `U'(l)`, `int U` per unit `T` and `G`.
-struct Own<T> {
-    basis: (T, T),
-    d_tip: T,
+struct Own<S> {
+    basis: (S, S),
+    d_tip: S,
     /// `(p, q)`: `U'(l) = p T + q G`.
-    slope: (T, T),
+    slope: (S, S),
     /// `(r, t)`: `int U = r T + t G`.
-    integral: (T, T),
+    integral: (S, S),
     /// The determinant of the link's block, `S(l) b0 - C(l) b1`.
-    block: T,
+    block: S,
 }
 
-impl Own<Real> {
-    fn complex(self) -> Own<C> {
-        let c = |x: Real| Complex::new(x, 0.0);
+impl<T: Real> Own<T> {
+    fn complex(self) -> Own<Complex<T>> {
+        let c = |x: T| Complex::new(x, T::ZERO);
         Own {
             basis: (c(self.basis.0), c(self.basis.1)),
             d_tip: c(self.d_tip),
@@ -98,18 +100,18 @@ impl Own<Real> {
 
 /// [`Own`] for the base condition `b0 U(0) + b1 U'(0) = 0`; `None` where the link's block is
 /// near singular (next to its clamped frequency).
-fn own_part<T: Scalar>(z: T, l: Real, (b0, b1): (Real, Real)) -> Option<Own<T>> {
-    let tip = T::basis(z, l, l);
+fn own_part<S: Scalar>(z: S, l: S::Real, (b0, b1): (S::Real, S::Real)) -> Option<Own<S>> {
+    let tip = S::basis(z, l, l);
     let (cl, sl) = tip;
     let d_tip = particular(z, l, tip).0;
     let (int_c, int_s, int_d) = integrals(z, l, tip, d_tip);
     let (det, conditioning) = link_block(tip, (b0, b1));
-    if conditioning.is_nan() || conditioning <= REDUCED_CONDITIONING {
+    if conditioning.is_nan() || conditioning <= S::Real::REDUCED_CONDITIONING {
         return None;
     }
-    let inverse = T::real(1.0) / det;
+    let inverse = S::real(S::Real::ONE) / det;
     let (alpha, beta) = (inverse * -b1, inverse * b0);
-    let slope = -(z * sl) * l * alpha + cl * (1.0 / l) * beta;
+    let slope = -(z * sl) * l * alpha + cl * (S::Real::ONE / l) * beta;
     let integral = alpha * int_c + beta * int_s;
     Some(Own {
         basis: (alpha, beta),
@@ -122,11 +124,11 @@ fn own_part<T: Scalar>(z: T, l: Real, (b0, b1): (Real, Real)) -> Option<Own<T>> 
 
 /// One link's state at the frequency (or static scaling) the sweep runs at: its wave number,
 /// its points' acceleration per unit displacement, its complex modulus and `1 / modulus`.
-struct LinkAt {
-    z: C,
-    motion: Vector,
-    modulus: C,
-    compliance: C,
+struct LinkAt<T> {
+    z: Complex<T>,
+    motion: Vector<T>,
+    modulus: Complex<T>,
+    compliance: Complex<T>,
 }
 
 /// Why a sweep stopped.
@@ -141,12 +143,13 @@ enum Stop {
 /// `prod_k (-det block_k) d_k / (E_k A_k)`, the whole system's determinant. `resonance` stops at
 /// a pivot lost to cancellation (a forced response there is unbounded); the characteristic
 /// function goes on through it.
-fn sweep<const N: usize, Ch: Coupled<N>>(
-    serial: &Serial<N, Real>,
-    at: impl Fn(usize) -> LinkAt,
+fn sweep<const N: usize, T: Real, Ch: Coupled<N>>(
+    serial: &Serial<N, T>,
+    at: impl Fn(usize) -> LinkAt<T>,
     resonance: bool,
-) -> Result<([Link; N], C), Stop> {
-    let zero = Complex::new(0.0, 0.0);
+) -> Result<([Link<T>; N], Complex<T>), Stop> {
+    let zero = Complex::new(T::ZERO, T::ZERO);
+    let one = Complex::new(T::ONE, T::ZERO);
     let last = real(serial.axis.get(N.wrapping_sub(1)).ok_or(Stop::Whole)?);
     let mut links = [Link {
         z: zero,
@@ -156,30 +159,30 @@ fn sweep<const N: usize, Ch: Coupled<N>>(
         motion: [zero; 2],
         h: [zero; 2],
         tau: zero,
-        cancelled: 1.0,
+        cancelled: T::ONE,
     }; N];
-    let mut determinant = Complex::new(1.0, 0.0);
+    let mut determinant = one;
+    let constants = Constants::<N, T>::of::<Ch>();
     // Inward: the outer chain's impedance `Z` and inertia `phi` at the base of link k.
-    let (mut impedance, mut inertia): (Matrix, Vector) = ([[zero; 2]; 2], [zero; 2]);
+    let (mut impedance, mut inertia): (Matrix<T>, Vector<T>) = ([[zero; 2]; 2], [zero; 2]);
     for k in (0..N).rev() {
-        let l = Ch::LENGTH[k];
+        let l = constants.length[k];
         let LinkAt { z, motion, modulus, compliance } = at(k);
         if !z.re.is_finite() {
             return Err(Stop::Whole);
         }
-        // Real arithmetic where the link is undamped at a real frequency.
-        let base = (Ch::BASE[k][0], Ch::BASE[k][1] / l);
-        let own = if z.im == 0.0 {
-            own_part(z.re, l, base).map(Own::complex)
-        } else {
-            own_part(z, l, base)
-        };
-        let Own { basis: (alpha, beta), d_tip, slope: (p, q), integral: (r, t), block } = own.ok_or(Stop::Whole)?;
+        // T arithmetic where the link is undamped at a real frequency.
+        let base = constants.base[k];
+        let own =
+            if z.im == T::ZERO { own_part(z.re, l, base).map(Own::complex) } else { own_part(z, l, base) };
+        let Own { basis: (alpha, beta), d_tip, slope: (p, q), integral: (r, t), block } =
+            own.ok_or(Stop::Whole)?;
         let axis = real(&serial.axis[k]);
-        let speed = Ch::WAVE_SPEED[k];
-        let slowness = 1.0 / (speed * speed);
+        let speed = constants.wave_speed[k];
+        let slowness = T::ONE / (speed * speed);
         let load = [compliance * (axis[0] * slowness), compliance * (axis[1] * slowness)];
-        let (ea, rho_a) = (Ch::AXIAL_STIFFNESS[k], Ch::AXIAL_STIFFNESS[k] * slowness);
+        let ea = constants.axial_stiffness[k];
+        let rho_a = ea * slowness;
         // The force balance at tip k: d T_k = (e_k . e_N) - e_k . phi - (E* A q g + Z^T e_k) . P_k.
         // (The last link carries no outer chain: Z = 0, phi = 0.)
         let outer = k + 1 < N;
@@ -187,16 +190,18 @@ fn sweep<const N: usize, Ch: Coupled<N>>(
         let stiffness_part = modulus * ea * p;
         let carried_part = if outer { dot(&axis, &carried) } else { zero };
         let pivot = stiffness_part + carried_part;
-        determinant = determinant * -block * pivot * (1.0 / ea);
+        determinant = determinant * -block * pivot * (T::ONE / ea);
         // A pivot lost to cancellation, as the elimination of a whole system judges it: at (or
         // numerically indistinguishable from) a resonance.
         let pivot_size = Scalar::magnitude(pivot);
         let terms = Scalar::magnitude(stiffness_part) + Scalar::magnitude(carried_part);
-        if resonance && (pivot_size.is_nan() || pivot_size == 0.0 || pivot_size <= SINGULAR_PIVOT * terms) {
+        if resonance
+            && (pivot_size.is_nan() || pivot_size == T::ZERO || pivot_size <= T::SINGULAR_PIVOT * terms)
+        {
             return Err(Stop::Resonance);
         }
-        let per = Complex::new(1.0, 0.0) / pivot;
-        let load_at_tip = if outer { dot(&axis, &last) - dot(&axis, &inertia) } else { Complex::new(1.0, 0.0) };
+        let per = one / pivot;
+        let load_at_tip = if outer { dot(&axis, &last) - dot(&axis, &inertia) } else { one };
         let tau = load_at_tip * per;
         // The first link's base is still (P_1 = 0): nothing more to carry inward.
         let mut h = [zero; 2];
@@ -205,16 +210,17 @@ fn sweep<const N: usize, Ch: Coupled<N>>(
             let own = modulus * ea * q;
             h = [-(own * load[0] + through[0]) * per, -(own * load[1] + through[1]) * per];
             // Phi_{k-1} = (Z + rho A l I + rho A t a g^T) P + (Z a + rho A r a) T + phi, T = h . P + tau.
-            let u = [carried[0] + motion[0] * (rho_a * r), carried[1] + motion[1] * (rho_a * r)];
+            let u = [carried[0] + motion[0] * (r * rho_a), carried[1] + motion[1] * (r * rho_a)];
             for i in 0..2 {
                 for j in 0..2 {
-                    let diagonal = if i == j { rho_a * l } else { 0.0 };
-                    impedance[i][j] += motion[i] * load[j] * (rho_a * t) + u[i] * h[j] + diagonal;
+                    let diagonal = if i == j { rho_a * l } else { T::ZERO };
+                    impedance[i][j] += motion[i] * load[j] * (t * rho_a) + u[i] * h[j] + diagonal;
                 }
                 inertia[i] += u[i] * tau;
             }
         }
-        links[k] = Link { z, basis: (alpha, beta), d_tip, load, motion, h, tau, cancelled: terms / pivot_size };
+        links[k] =
+            Link { z, basis: (alpha, beta), d_tip, load, motion, h, tau, cancelled: terms / pivot_size };
     }
     Ok((links, determinant))
 }
@@ -224,14 +230,16 @@ fn sweep<const N: usize, Ch: Coupled<N>>(
 /// the sweep loses more than [`TRANSFER_LOSS`] to cancellation (next to a resonance of an outer
 /// part of the chain on a still base), and the caller solves the whole system; `Some(None)` at a
 /// resonance of the chain.
-pub(super) fn transfer_response<const N: usize, Ch: Coupled<N>>(
-    serial: &Serial<N, Real>,
-    w: Real,
-) -> Option<Option<Fields<N>>> {
-    let iw = Complex::new(0.0, w);
+pub(super) fn transfer_response<const N: usize, T: Real, Ch: Coupled<N>>(
+    serial: &Serial<N, T>,
+    w: T,
+) -> Option<Option<Fields<N, T>>> {
+    let iw = Complex::new(T::ZERO, w);
+    let one = Complex::new(T::ONE, T::ZERO);
+    let loss_factor = Constants::<N, T>::of::<Ch>().loss_factor;
     let at = |k: usize| {
-        let modulus = Complex::new(1.0, Ch::LOSS_FACTOR[k]);
-        let compliance = if modulus.im == 0.0 { Complex::new(1.0, 0.0) } else { Complex::new(1.0, 0.0) / modulus };
+        let modulus = Complex::new(T::ONE, loss_factor[k]);
+        let compliance = if modulus.im == T::ZERO { one } else { one / modulus };
         LinkAt {
             z: eval(&serial.wave_number[k], iw) * compliance,
             motion: [eval(&serial.motion[k][0], iw), eval(&serial.motion[k][1], iw)],
@@ -239,13 +247,13 @@ pub(super) fn transfer_response<const N: usize, Ch: Coupled<N>>(
             compliance,
         }
     };
-    let links = match sweep::<N, Ch>(serial, at, true) {
+    let links = match sweep::<N, T, Ch>(serial, at, true) {
         Ok((links, _)) => links,
         Err(Stop::Whole) => return None,
         Err(Stop::Resonance) => return Some(None),
     };
     // Outward: the base of the chain is still, `P_1 = 0`.
-    let zero = Complex::new(0.0, 0.0);
+    let zero = Complex::new(T::ZERO, T::ZERO);
     let mut base = [zero; 2];
     let mut tips = [zero; N];
     let mut fields = [LinkField::ZERO; N];
@@ -256,8 +264,9 @@ pub(super) fn transfer_response<const N: usize, Ch: Coupled<N>>(
         let tip = carried + tau;
         // Next to a resonance of the outer chain on a still base, the pivot is small and the tip
         // value the difference of large terms: the rounding of both, amplified.
-        let loss = link.cancelled * (Scalar::magnitude(carried) + Scalar::magnitude(tau)) / Scalar::magnitude(tip);
-        if loss.is_nan() || loss > TRANSFER_LOSS {
+        let loss =
+            link.cancelled * (Scalar::magnitude(carried) + Scalar::magnitude(tau)) / Scalar::magnitude(tip);
+        if loss.is_nan() || loss > T::TRANSFER_LOSS {
             return None;
         }
         let y = tip - load * link.d_tip;
@@ -273,20 +282,28 @@ pub(super) fn transfer_response<const N: usize, Ch: Coupled<N>>(
 /// accelerations per unit displacement are `mu` times the pose's, so that it is entire in `mu`
 /// and its real zeros are where a static eigenvalue crosses zero on the way from rest to the
 /// pose. `None` where a link's block is near singular (a pole of the reduction).
-pub(super) fn static_characteristic<const N: usize, Ch: Coupled<N>>(serial: &Serial<N, Real>, mu: C) -> Option<C> {
+pub(super) fn static_characteristic<const N: usize, T: Real, Ch: Coupled<N>>(
+    serial: &Serial<N, T>,
+    mu: Complex<T>,
+) -> Option<Complex<T>> {
+    let one = Complex::new(T::ONE, T::ZERO);
     let at = |k: usize| LinkAt {
         z: mu * serial.wave_number[k][0],
         motion: [mu * serial.motion[k][0][0], mu * serial.motion[k][1][0]],
-        modulus: Complex::new(1.0, 0.0),
-        compliance: Complex::new(1.0, 0.0),
+        modulus: one,
+        compliance: one,
     };
-    sweep::<N, Ch>(serial, at, false).ok().map(|(_, determinant)| determinant)
+    sweep::<N, T, Ch>(serial, at, false).ok().map(|(_, determinant)| determinant)
 }
 
 /// The displacement along `e_k` of the base of link `k` (the inner tips carried along),
 /// `e_k . sum_{m<k} e_m T_m`; `k = N` gives the chain's tip along `e_N`, `T_N` included.
-pub(super) fn carried_along<const N: usize>(serial: &Serial<N, Real>, tips: &[C; N], k: usize) -> C {
-    let zero = Complex::new(0.0, 0.0);
+pub(super) fn carried_along<const N: usize, T: Real>(
+    serial: &Serial<N, T>,
+    tips: &[Complex<T>; N],
+    k: usize,
+) -> Complex<T> {
+    let zero = Complex::new(T::ZERO, T::ZERO);
     let Some(axis) = serial.axis.get(k.min(N.saturating_sub(1))) else { return zero };
     let axis = real(axis);
     (0..k.min(N)).fold(zero, |acc, m| acc + dot(&axis, &real(&serial.axis[m])) * tips[m])

@@ -9,35 +9,38 @@ use super::*;
 /// An error where no steady state exists: a free base drifts while any link turns or accelerates
 /// (`Error::FreeBaseDrift`, naming the first such link); past a critical speed an elastic mode
 /// diverges (`Error::PastCriticalSpeed`).
-pub fn steady_state<const N: usize, const D: usize, Ch: Coupled<N>>(
-    pose: &Pose<N>,
-) -> Result<SteadyState<N>, Error> {
-    if N == 1 {
-        let link = rod::steady_state::<N, Ch::FirstLink>(pose)?;
+pub fn steady_state<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+) -> Result<SteadyState<N, T>, Error> {
+    if let Route::Rod = route::<N, T, Ch>(pose)? {
+        let link = rod::steady_state::<N, T, Ch::FirstLink>(pose)?;
         return Ok(SteadyState { links: [link; N] });
     }
-    pose.check()?;
     let slides = base_slides::<N, Ch>();
     if slides {
         // The outer links' centrifugal and tangential inertia pushes the base along its guide.
         let (rates, accelerations) = (absolute(&pose.rates), absolute(&pose.accelerations));
-        if let Some(link) = (0..N).find(|&k| rates[k] != 0.0 || accelerations[k] != 0.0) {
-            return Err(Error::FreeBaseDrift { link, rate: crate::Real::to_f64(rates[link]) });
+        if let Some(link) = (0..N).find(|&k| rates[k] != T::ZERO || accelerations[k] != T::ZERO) {
+            return Err(Error::FreeBaseDrift { link, rate: rates[link].to_f64() });
         }
     }
-    let co = Ch::coefficients(pose);
-    check_stable::<N, D, Ch>(pose, &co)?;
-    let mut sys = assemble::<N, D, Ch>(&co, Complex::new(0.0, 0.0), false);
+    let frozen = Frozen::<N, D, T, Ch>::at(pose);
+    frozen.check_stable()?;
+    let co = &frozen.co;
+    let zero = Complex::new(T::ZERO, T::ZERO);
+    let mut sys = assemble::<N, D, T, Ch>(co, zero, false);
     // The static loads h0 + h1 s enter through D and E: move their terms to the right side.
-    let zero = Complex::new(0.0, 0.0);
-    let cubics: [(Complex<Real>, Complex<Real>); N] =
-        core::array::from_fn(|k| cubic(sys.z[k], Ch::LENGTH[k], Ch::LENGTH[k], sys.tip[k].1, sys.d_tip[k]));
+    let constants = Constants::<N, T>::of::<Ch>();
+    let cubics: [(Complex<T>, Complex<T>); N] = core::array::from_fn(|k| {
+        let l = constants.length[k];
+        cubic(sys.z[k], l, l, sys.tip[k].1, sys.d_tip[k])
+    });
     for k in 0..N {
         let (h0, h1) = (co.static_uniform[k], co.static_linear[k]);
-        let l = Ch::LENGTH[k];
+        let l = constants.length[k];
         sys.rhs[k] = zero;
         sys.rhs[N + k] = sys.d_tip[k] * h0 + cubics[k].0 * h1;
-        let mut rhs = Complex::new(co.static_balance[k] / co.balance_own[k], 0.0);
+        let mut rhs = Complex::new(co.static_balance[k] / co.balance_own[k], T::ZERO);
         rhs -= sys.tip[k].1 * (l * h0) + sys.d_tip[k] * h1;
         for q in 0..N {
             let beta = eval(&co.balance_integral[k][q], zero) / co.balance_own[k];
@@ -53,9 +56,7 @@ pub fn steady_state<const N: usize, const D: usize, Ch: Coupled<N>>(
             Some(x) => x,
             // Singular at rest with a load along the guide: the free base is pushed along it.
             None if slides => return Err(Error::FreeBaseDrift { link: 0, rate: 0.0 }),
-            None => {
-                return Err(past_critical::<N, D, Ch>(pose));
-            }
+            None => return Err(past_critical::<N, D, T, Ch>(pose)),
         }
     };
     let fields = Fields::from_solution(&sys, &x);
@@ -67,8 +68,8 @@ pub fn steady_state<const N: usize, const D: usize, Ch: Coupled<N>>(
             b: f.b.re,
             uniform: f.load.re + co.static_uniform[k],
             linear: co.static_linear[k],
-            length: Ch::LENGTH[k],
-            axial_stiffness: Ch::AXIAL_STIFFNESS[k],
+            length: constants.length[k],
+            axial_stiffness: constants.axial_stiffness[k],
         }
     });
     Ok(SteadyState { links })

@@ -1,0 +1,189 @@
+//! What the macro derives for a chain, as the traits the solvers take: the links as rods
+//! ([`Rod`]) and the coupled chain ([`Coupled`]).
+//!
+//! The derived constants are given in `f64`, as derived; the solvers round them to their
+//! scalar. The derived functions of the pose are generic over the scalar: one implementation
+//! serves both precisions. Whether a scalar holds the derived constants at all is the one
+//! thing that differs between them ([`Rod::MAGNITUDES`], [`Real::holds`]).
+
+use crate::{Pose, Real};
+
+/// One link as derived by the macro. `N` is the chain's number of joints.
+pub trait Rod<const N: usize> {
+    /// Length `l`, m.
+    const LENGTH: f64;
+    /// Axial stiffness `E A`, N.
+    const AXIAL_STIFFNESS: f64;
+    /// Wave speed `c = sqrt(E / rho)`, m/s.
+    const WAVE_SPEED: f64;
+    /// Loss factor `eta`: the modulus is `E (1 + i eta)` in the frequency domain.
+    const LOSS_FACTOR: f64;
+    /// Boundary conditions as linear functionals on `[U(0), U'(0), U(l), U'(l)]`: row 0 at the
+    /// base, row 1 at the tip. How the ends are held is read from these alone.
+    const BOUNDARY: [[f64; 4]; 2];
+    /// Right-hand side of [`Rod::BOUNDARY`] per unit axial tip force.
+    const TIP_LOAD: [f64; 2];
+    /// The least and largest nonzero magnitude among the constants of the link's derivation
+    /// (those above and those of its functions below): a scalar that does not hold them
+    /// ([`Real::holds`]) refuses the link (`Error::NonFinite`).
+    const MAGNITUDES: [f64; 2];
+
+    /// The link's absolute rotation rate `Omega_i`, rad/s.
+    fn absolute_rate<T: Real>(pose: &Pose<N, T>) -> T;
+    /// `z = k^2` of the undamped field equation `U'' + z U = ...` at `w^2 = w_sq`, 1/m^2.
+    fn wave_number_sq<T: Real>(pose: &Pose<N, T>, w_sq: T) -> T;
+    /// `g` of the static field equation `u'' + z(0) u = -g s` (the centrifugal load), 1/m^3.
+    fn static_load<T: Real>(pose: &Pose<N, T>) -> T;
+}
+
+/// `[c0, c1, c2]`: the polynomial `c0 + c1 (i w) + c2 (i w)^2`.
+pub type Poly<T> = [T; 3];
+
+/// Calls `$then!` with the coupled system's coefficients, each once with its layout, what it is
+/// (for diagnostics) and its documentation: the runtime's [`Coefficients`] and the macro's
+/// derivation and emission of them are all made from this one list.
+///
+/// Layouts: [`PolyVector`], [`PolySquare`], [`RealVector`], [`RealSquare`] (the real ones
+/// independent of `w`).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! coupled_coefficients {
+    ($then:ident) => {
+        $then! {
+            /// `z_k`, the undamped wave-number square of link `k`: `rho_k (w^2 + Omega_k^2) / E_k`.
+            wave_number: PolyVector, "the wave number k² of a link";
+            /// `g_km`: link `k`'s uniform load `G_k = g_km T_m / (1 + i eta_k)` from its base's
+            /// acceleration.
+            base_load: PolySquare, "the load G of a link's base acceleration";
+            /// The coefficient of `U_j'(l_j)` (before the complex modulus): `E_j A_j`.
+            balance_own: RealVector, "the axial stiffness E A in a joint's force balance";
+            /// `beta_jk`: the coefficient of `int_0^{l_k} U_k ds` at the tip of link `j`.
+            balance_integral: PolySquare, "the outer links' inertia in a joint's force balance";
+            /// `tau_jm`: the coefficient of `T_m` at the tip of link `j`.
+            balance_tip: PolySquare, "the tip values' inertia in a joint's force balance";
+            /// `lambda_j`: the right side at the tip of link `j` per unit tip force.
+            balance_load: RealVector, "the tip force in a joint's force balance";
+            /// The chain's tip displacement along `e_N` is `sum_m tip_projection[m] T_m`.
+            tip_projection: RealVector, "the tip displacement along the last link";
+            /// Steady state: the uniform part `h0_k` of link `k`'s static load `G_k + h0_k + h1_k s`.
+            static_uniform: RealVector, "the uniform static load of a link";
+            /// Steady state: the linear part `h1_k`.
+            static_linear: RealVector, "the centrifugal static load of a link";
+            /// Steady state: the right side of the force balance at the tip of `j` (the outer
+            /// links' rigid inertia).
+            static_balance: RealVector, "the outer links' rigid inertia at a joint";
+            /// Point `s` of link `k` moves along `e_k` by `U_k(s) + sum_m point_projection[k][m] T_m`.
+            point_projection: RealSquare, "a point's displacement along its link";
+        }
+    };
+}
+
+/// Calls `$then!` with the factors of a serial chain's coupling (see [`Serial`]), as
+/// [`coupled_coefficients!`] does for the coefficients. Layouts: [`PolyVector`], [`PolyPair`],
+/// [`RealPair`].
+#[doc(hidden)]
+#[macro_export]
+macro_rules! serial_factors {
+    ($then:ident) => {
+        $then! {
+            /// `z_k`, as in [`Coefficients::wave_number`].
+            wave_number: PolyVector, "the wave number k² of a link";
+            /// `a_k`: the acceleration of link `k`'s points per unit axial displacement,
+            /// `((i w)^2 - Omega_k^2) e_k + (2 i w Omega_k + dOmega_k/dt) e_k^perp`, by component.
+            motion: PolyPair, "a link's acceleration per unit axial displacement";
+            /// `e_k = [cos theta_k, sin theta_k]`.
+            axis: RealPair, "a link's axis";
+        }
+    };
+}
+
+/// A polynomial in `i w` per link.
+pub type PolyVector<const N: usize, T> = [Poly<T>; N];
+/// A polynomial in `i w` per pair of links.
+pub type PolySquare<const N: usize, T> = [[Poly<T>; N]; N];
+/// A plane vector of polynomials in `i w` per link.
+pub type PolyPair<const N: usize, T> = [[Poly<T>; 2]; N];
+/// A number per link.
+pub type RealVector<const N: usize, T> = [T; N];
+/// A number per pair of links.
+pub type RealSquare<const N: usize, T> = [[T; N]; N];
+/// A plane vector per link.
+pub type RealPair<const N: usize, T> = [[T; 2]; N];
+
+/// The struct of one list of [`coupled_coefficients!`] or [`serial_factors!`].
+macro_rules! layout_struct {
+    ($(#[$struct_doc:meta])* $name:ident; $($(#[$doc:meta])* $field:ident: $layout:ident, $what:literal;)*) => {
+        $(#[$struct_doc])*
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct $name<const N: usize, T> {
+            $($(#[$doc])* pub $field: $layout<N, T>,)*
+        }
+    };
+}
+
+macro_rules! coefficients_struct {
+    ($($list:tt)*) => {
+        layout_struct! {
+            /// The derived coefficients of a chain's coupled system at one pose (indices from 0;
+            /// see the chain solvers' module docs for their place in the equations).
+            Coefficients; $($list)*
+        }
+    };
+}
+coupled_coefficients!(coefficients_struct);
+
+macro_rules! serial_struct {
+    ($($list:tt)*) => {
+        layout_struct! {
+            /// A serial chain's coupling as the products of two vectors per link, in the first
+            /// link's frame (what the transfer solve takes, in `O(N)`): the base load of link `k`
+            /// is `G_k = e_k . sum_{m<k} a_m T_m / c_k^2`, the force balance at tip `j` projects
+            /// the outer links' inertia `sum_{k>j} rho_k A_k (a_k int U_k + l_k sum_{m<k} a_m T_m)`
+            /// on `e_j`, and displacements project the links' axes on one another.
+            Serial; $($list)*
+        }
+    };
+}
+serial_factors!(serial_struct);
+
+/// A chain as derived by the macro. `N` is its number of links.
+pub trait Coupled<const N: usize> {
+    /// How the base of each link is held, as coefficients on `[U_k(0), U_k'(0)]`.
+    const BASE: [[f64; 2]; N];
+    /// Link lengths, m.
+    const LENGTH: [f64; N];
+    /// Axial stiffnesses `E_k A_k`, N.
+    const AXIAL_STIFFNESS: [f64; N];
+    /// Wave speeds `c_k = sqrt(E_k / rho_k)`, m/s.
+    const WAVE_SPEED: [f64; N];
+    /// Loss factors.
+    const LOSS_FACTOR: [f64; N];
+    /// The least and largest nonzero magnitude among the derivation's constants (see
+    /// [`Rod::MAGNITUDES`]).
+    const MAGNITUDES: [f64; 2];
+    /// Whether the derived coefficients are the products of [`Coupled::serial`] (checked by the
+    /// macro): the solvers then take the transfer solve.
+    const SERIAL: bool;
+    /// The first link as a rod. A chain of one link is that rod (the same derived equations):
+    /// every solver then takes the rod's path, the one routing policy for `N = 1`.
+    type FirstLink: Rod<N>;
+    /// The derived coefficients at a pose.
+    fn coefficients<T: Real>(pose: &Pose<N, T>) -> Coefficients<N, T>;
+    /// The serial factors at a pose (meaningful where [`Coupled::SERIAL`]).
+    fn serial<T: Real>(pose: &Pose<N, T>) -> Serial<N, T>;
+}
+
+/// A declared chain in its scalar: what a [`crate::Simulation`] is generic over
+/// (`Simulation<2, 4, TwoLink>`). Every `chain!` struct implements it.
+pub trait Chain<const N: usize> {
+    /// The scalar the chain is solved in.
+    type Scalar: Real;
+    /// The derived chain behind it.
+    #[doc(hidden)]
+    type Derived: Coupled<N>;
+    /// The chain's `steady_state` (whose refusals `Start::Steady` shares).
+    #[doc(hidden)]
+    fn steady_state(
+        pose: &Pose<N, Self::Scalar>,
+    ) -> Result<crate::SteadyState<N, Self::Scalar>, crate::Error>;
+}
