@@ -88,10 +88,10 @@ impl fmt::Display for Error {
         match *self {
             Error::NonFinite { what } => write!(f, "`{what}` must be finite (got NaN or infinity)"),
             Error::NegativeFrequency { w } => {
-                write!(f, "excitation frequency must be >= 0 rad/s, got {w}")
+                write!(f, "excitation frequency must be >= 0 rad/s, got {}", Number(w))
             }
             Error::PositionOutsideLink { s, length } => {
-                write!(f, "position s = {s} m lies outside the link [0, {length}] m")
+                write!(f, "position s = {} m lies outside the link [0, {}] m", Number(s), Number(length))
             }
             Error::LinkOutOfRange { link, links } => {
                 write!(f, "link index {link} out of range: the chain has {links} link(s)")
@@ -104,27 +104,51 @@ impl fmt::Display for Error {
             }
             Error::AtResonance { w } => write!(
                 f,
-                "undamped response is unbounded at w = {w} rad/s (a resonance); add a loss factor `eta` or move off it"
+                "undamped response is unbounded at w = {} rad/s (a resonance); add a loss factor `eta` or move off it",
+                Number(w)
             ),
             Error::PastCriticalSpeed { rate, critical } => write!(
                 f,
-                "rotation rate {rate} rad/s is at or past the critical speed {critical} rad/s: no stable steady state"
+                "rotation rate {} rad/s is at or past the critical speed {} rad/s: no stable steady state",
+                Number(rate),
+                Number(critical)
             ),
             Error::FreeBaseDrift { link, rate } => write!(
                 f,
-                "a free base drifts along its guide while link {link} turns (at {rate} rad/s) or accelerates: there is no steady state"
+                "a free base drifts along its guide while link {link} turns (at {} rad/s) or accelerates: there is no steady state",
+                Number(rate)
             ),
             Error::NoConvergence => write!(f, "the eigenvalue search did not converge"),
-            Error::Duration { duration } => {
-                write!(f, "a move's duration must be a positive finite number of seconds, got {duration}")
-            }
+            Error::Duration { duration } => write!(
+                f,
+                "a move's duration must be a positive finite number of seconds, got {}",
+                Number(duration)
+            ),
             Error::TimeStep { dt } => {
-                write!(f, "time step must be a positive finite number of seconds, got {dt}")
+                write!(f, "time step must be a positive finite number of seconds, got {}", Number(dt))
             }
             Error::SingularStep { t } => write!(
                 f,
-                "the equations of motion are singular at t = {t} s (a free base pushed along its guide, or a critical speed)"
+                "the equations of motion are singular at t = {} s (a free base pushed along its guide, or a critical speed)",
+                Number(t)
             ),
+        }
+    }
+}
+
+/// A number as the messages print it: positionally (`{}`) for magnitudes from 1e-4 to below 1e6
+/// and zero, in exponent form (`{:e}`) beyond, so that 1e200 prints as `1e200` and not as 201
+/// digits, nor 1e-300 as 300 zeros; NaN and the infinities as `NaN`, `inf`, `-inf`. Both forms
+/// are the shortest that read back as the same `f64`.
+struct Number(f64);
+
+impl fmt::Display for Number {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (x, size) = (self.0, self.0.abs());
+        if !x.is_finite() || size == 0.0 || (1e-4..1e6).contains(&size) {
+            write!(f, "{x}")
+        } else {
+            write!(f, "{x:e}")
         }
     }
 }
@@ -144,4 +168,92 @@ pub(crate) const OVERFLOW: &str = "k^2 = rho (w^2 + Omega^2) / E (w or a rate so
 pub(crate) fn check_frequency<T: Real>(w: T) -> Result<T, Error> {
     finite(w, "w")?;
     if w < T::ZERO { Err(Error::NegativeFrequency { w: w.to_f64() }) } else { Ok(w) }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::string::{String, ToString};
+    use std::vec::Vec;
+
+    use super::*;
+
+    /// Every variant with a number in it, built from one value.
+    fn every_variant(x: f64) -> [Error; 8] {
+        [
+            Error::NegativeFrequency { w: x },
+            Error::PositionOutsideLink { s: x, length: x },
+            Error::AtResonance { w: x },
+            Error::PastCriticalSpeed { rate: x, critical: x },
+            Error::FreeBaseDrift { link: 1, rate: x },
+            Error::Duration { duration: x },
+            Error::TimeStep { dt: x },
+            Error::SingularStep { t: x },
+        ]
+    }
+
+    /// Each number of a message as it prints.
+    #[test]
+    fn numbers_print_readably() {
+        for (x, text) in [
+            (1e200, "1e200"),
+            (-1e200, "-1e200"),
+            (1e-300, "1e-300"),
+            (5e-324, "5e-324"),
+            (f64::MAX, "1.7976931348623157e308"),
+            (1234567.0, "1.234567e6"),
+            (999999.5, "999999.5"),
+            (7e10, "7e10"),
+            (0.8000000000000002, "0.8000000000000002"),
+            (-100.0, "-100"),
+            (1e-4, "0.0001"),
+            (9.9e-5, "9.9e-5"),
+            (0.0, "0"),
+            (-0.0, "-0"),
+            (f64::NAN, "NaN"),
+            (f64::INFINITY, "inf"),
+            (f64::NEG_INFINITY, "-inf"),
+        ] {
+            assert_eq!(Number(x).to_string(), text);
+            // Read back as the same number.
+            if x.is_finite() {
+                assert_eq!(text.parse::<f64>().ok(), Some(x), "{text}");
+            }
+        }
+    }
+
+    /// The message of every variant with 1e200, 1e-300, NaN and ordinary values: the number
+    /// appears in its readable form, never as a run of digits.
+    #[test]
+    fn every_message_prints_its_numbers_readably() {
+        for (x, text) in
+            [(1e200, "1e200"), (1e-300, "1e-300"), (f64::NAN, "NaN"), (2.5, "2.5"), (-3e7, "-3e7")]
+        {
+            for e in every_variant(x) {
+                let message = e.to_string();
+                assert!(message.contains(text), "{message}");
+                let longest_digits =
+                    message.split(|c: char| !c.is_ascii_digit()).map(str::len).max().unwrap_or(0);
+                assert!(longest_digits < 18, "{message}");
+            }
+        }
+        // The variants with two numbers print both.
+        let two = Error::PositionOutsideLink { s: 0.8000000000001, length: 0.8 }.to_string();
+        assert_eq!(two, "position s = 0.8000000000001 m lies outside the link [0, 0.8] m");
+        let two = Error::PastCriticalSpeed { rate: 1e200, critical: 7996.5 }.to_string();
+        assert!(two.contains("1e200 rad/s") && two.contains("7996.5 rad/s"), "{two}");
+        // The messages without numbers.
+        let others: Vec<String> = [
+            Error::NonFinite { what: "w" },
+            Error::LinkOutOfRange { link: 3, links: 2 },
+            Error::ModeOutOfRange { mode: 9, max: 2 },
+            Error::NoConvergence,
+        ]
+        .iter()
+        .map(ToString::to_string)
+        .collect();
+        assert_eq!(others[0], "`w` must be finite (got NaN or infinity)");
+        assert!(others[1].contains("3") && others[1].contains("2 link(s)"));
+        assert!(others[2].contains("9") && others[2].contains("is 2"));
+        assert!(others[3].contains("did not converge"));
+    }
 }
