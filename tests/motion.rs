@@ -441,10 +441,28 @@ fn bad_input_is_refused() {
     assert_eq!(sim.time(), 0.0, "a refused step leaves the state");
     assert!(matches!(sim.displacement(Link(2).at(0.1)), Err(Error::LinkOutOfRange { .. })));
     assert!(matches!(sim.axial_force(Link(1).at(0.7)), Err(Error::PositionOutsideLink { .. })));
-    assert!(matches!(
-        arm.simulation::<4>(&pose, Start::AtRest, Damping::rayleigh(-1.0, 0.0)),
-        Err(Error::NonFinite { .. })
-    ));
+    // Damping: a negative coefficient is refused as negative, a zero or negative matching
+    // frequency as such, NaN as non-finite; each message says so.
+    let refusal = |damping| arm.simulation::<4>(&pose, Start::AtRest, damping).err();
+    assert_eq!(
+        refusal(Damping::rayleigh(-100.0, 0.0)),
+        Some(Error::NegativeDamping { what: "damping.mass", value: -100.0 })
+    );
+    assert_eq!(refusal(Damping::loss_factor_at(0.01, 0.0)), Some(Error::DampingFrequency { w: 0.0 }));
+    assert_eq!(refusal(Damping::declared_loss_factors_at(-5.0)), Some(Error::DampingFrequency { w: -5.0 }));
+    assert_eq!(
+        refusal(Damping::rayleigh(0.0, f64::NAN)),
+        Some(Error::NonFinite { what: "damping.stiffness" })
+    );
+    for (damping, says) in [
+        (Damping::rayleigh(-100.0, 0.0), "`damping.mass` must be >= 0"),
+        (Damping::loss_factor_at(-0.01, 100.0), "`damping.eta` must be >= 0"),
+        (Damping::loss_factor_at(0.01, 0.0), "must be > 0 rad/s, got 0"),
+        (Damping::loss_factor_at(0.01, f64::NAN), "`damping.w` must be finite"),
+    ] {
+        let text = refusal(damping).map(|e| e.to_string()).unwrap_or_default();
+        assert!(text.contains(says), "{text}");
+    }
     // Past the critical speed, `Start::Steady` is refused as `steady_state` is; other starts
     // simulate the divergence.
     let past = Pose::rigid([0.3, 1.2], 1.5 * arm.critical_speed(&[0.3, 1.2]).unwrap());

@@ -6,9 +6,10 @@ use crate::Real;
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum Error {
-    /// An input was NaN or infinite, or so large that the wave number it makes overflows.
+    /// An input was NaN or infinite, or a quantity made from finite inputs overflows: the wave
+    /// number of a large `w` or rate, a damping's `eta / w`.
     NonFinite {
-        /// Which input.
+        /// Which input, or the quantity that overflows.
         what: &'static str,
     },
     /// The excitation frequency was negative.
@@ -70,6 +71,21 @@ pub enum Error {
         /// The duration given, s.
         duration: f64,
     },
+    /// A damping coefficient or loss factor that is negative: it would feed energy into the
+    /// chain instead of dissipating it.
+    NegativeDamping {
+        /// Which input (`damping.mass`, `damping.stiffness` or `damping.eta`).
+        what: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// The frequency at which [`crate::Damping::loss_factor_at`] or
+    /// [`crate::Damping::declared_loss_factors_at`] matches a loss factor is zero or negative
+    /// (the matching divides by it).
+    DampingFrequency {
+        /// The frequency given, rad/s.
+        w: f64,
+    },
     /// A time step that is not a positive finite number of seconds.
     TimeStep {
         /// The step given, s.
@@ -124,6 +140,12 @@ impl fmt::Display for Error {
                 "a move's duration must be a positive finite number of seconds, got {}",
                 Number(duration)
             ),
+            Error::NegativeDamping { what, value } => {
+                write!(f, "`{what}` must be >= 0 (damping dissipates), got {}", Number(value))
+            }
+            Error::DampingFrequency { w } => {
+                write!(f, "a loss factor is matched at a frequency that must be > 0 rad/s, got {}", Number(w))
+            }
             Error::TimeStep { dt } => {
                 write!(f, "time step must be a positive finite number of seconds, got {}", Number(dt))
             }
@@ -178,7 +200,7 @@ mod tests {
     use super::*;
 
     /// Every variant with a number in it, built from one value.
-    fn every_variant(x: f64) -> [Error; 8] {
+    fn every_variant(x: f64) -> [Error; 10] {
         [
             Error::NegativeFrequency { w: x },
             Error::PositionOutsideLink { s: x, length: x },
@@ -186,6 +208,8 @@ mod tests {
             Error::PastCriticalSpeed { rate: x, critical: x },
             Error::FreeBaseDrift { link: 1, rate: x },
             Error::Duration { duration: x },
+            Error::NegativeDamping { what: "damping.mass", value: x },
+            Error::DampingFrequency { w: x },
             Error::TimeStep { dt: x },
             Error::SingularStep { t: x },
         ]
@@ -255,5 +279,14 @@ mod tests {
         assert!(others[1].contains("3") && others[1].contains("2 link(s)"));
         assert!(others[2].contains("9") && others[2].contains("is 2"));
         assert!(others[3].contains("did not converge"));
+    }
+
+    /// Damping's refusals: a negative coefficient as negative, a zero frequency as not positive.
+    #[test]
+    fn damping_messages_say_what_is_wrong() {
+        let text = Error::NegativeDamping { what: "damping.mass", value: -100.0 }.to_string();
+        assert_eq!(text, "`damping.mass` must be >= 0 (damping dissipates), got -100");
+        let text = Error::DampingFrequency { w: 0.0 }.to_string();
+        assert_eq!(text, "a loss factor is matched at a frequency that must be > 0 rad/s, got 0");
     }
 }

@@ -14,6 +14,7 @@ mod operator;
 
 use core::marker::PhantomData;
 
+use crate::error::finite;
 use crate::traits::{Chain, Coefficients};
 use crate::{Error, Motion, Point, Pose, Real};
 use basis::LinkBasis;
@@ -35,51 +36,97 @@ pub const MAX_UNKNOWNS: usize = 128;
 /// `mass / (2 w) + stiffness w_el^2 / (2 w)`, `w_el` its frequency without the centrifugal
 /// softening; in a chain the joints' inertia coupling is not damped, so the ratios of its modes
 /// are not that formula (`docs/model.md` §9).
+///
+/// The constructors take any value; the simulation refuses, when it is built, a coefficient or
+/// loss factor that is negative ([`Error::NegativeDamping`]), a matching frequency `w` that is
+/// zero or negative ([`Error::DampingFrequency`]), and a NaN or infinite one, or an `eta / w`
+/// that overflows ([`Error::NonFinite`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Damping<T = f64> {
-    mass: T,
-    stiffness: T,
-    /// Times each link's declared loss factor, added to `stiffness` on that link.
-    per_loss_factor: T,
+pub struct Damping<T = f64>(Given<T>);
+
+/// A [`Damping`] as its constructor was given it, for the simulation to check and name what is
+/// wrong.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Given<T> {
+    Rayleigh { mass: T, stiffness: T },
+    LossFactor { eta: T, w: T },
+    DeclaredLossFactors { w: T },
 }
 
 impl<T: Real> Damping<T> {
     /// No damping.
     pub fn none() -> Self {
-        Damping { mass: T::ZERO, stiffness: T::ZERO, per_loss_factor: T::ZERO }
+        Damping::rayleigh(T::ZERO, T::ZERO)
     }
 
     /// Rayleigh damping, the same on every link: `mass` (1/s) times its own mass, `stiffness`
-    /// (s) times its elastic stiffness.
+    /// (s) times its elastic stiffness. Both finite and `>= 0`.
     pub fn rayleigh(mass: T, stiffness: T) -> Self {
-        Damping { mass, stiffness, per_loss_factor: T::ZERO }
+        Damping(Given::Rayleigh { mass, stiffness })
     }
 
-    /// The loss factor `eta` on every link, matched at `w` rad/s: `stiffness = eta / w`.
+    /// The loss factor `eta` (finite, `>= 0`) on every link, matched at `w` rad/s (finite,
+    /// `> 0`): `stiffness = eta / w`.
     pub fn loss_factor_at(eta: T, w: T) -> Self {
-        Damping::rayleigh(T::ZERO, eta / w)
+        Damping(Given::LossFactor { eta, w })
     }
 
-    /// Each link's declared loss factor `eta_k` (`chain!`'s `eta`), matched at `w` rad/s:
-    /// `stiffness_k = eta_k / w`. At `w` the harmonic response is the damped `receptance`.
+    /// Each link's declared loss factor `eta_k` (`chain!`'s `eta`), matched at `w` rad/s (finite,
+    /// `> 0`): `stiffness_k = eta_k / w`. At `w` the harmonic response is the damped `receptance`.
     pub fn declared_loss_factors_at(w: T) -> Self {
-        Damping { mass: T::ZERO, stiffness: T::ZERO, per_loss_factor: T::one() / w }
+        Damping(Given::DeclaredLossFactors { w })
     }
+
+    /// The coefficients a step takes: each input finite and `>= 0`, a matching frequency `> 0`,
+    /// and the coefficients they make finite.
+    fn resolve(&self) -> Result<DampingCoefficients<T>, Error> {
+        let matched = |w: T| {
+            finite(w, "damping.w")?;
+            if w <= T::ZERO { Err(Error::DampingFrequency { w: w.to_f64() }) } else { Ok(w) }
+        };
+        let overflow = |x: T| {
+            let what = "eta / w (a matching frequency so small that it overflows)";
+            if x.is_finite() { Ok(x) } else { Err(Error::NonFinite { what }) }
+        };
+        let mut c = DampingCoefficients::NONE;
+        match self.0 {
+            Given::Rayleigh { mass, stiffness } => {
+                c.mass = coefficient(mass, "damping.mass")?;
+                c.stiffness = coefficient(stiffness, "damping.stiffness")?;
+            }
+            Given::LossFactor { eta, w } => {
+                let eta = coefficient(eta, "damping.eta")?;
+                c.stiffness = overflow(eta / matched(w)?)?;
+            }
+            Given::DeclaredLossFactors { w } => c.per_loss_factor = overflow(T::one() / matched(w)?)?,
+        }
+        Ok(c)
+    }
+}
+
+/// What a step reads of a [`Damping`]: `C += mass M_k + (stiffness + per_loss_factor eta_k) K_k`
+/// on link `k` of declared loss factor `eta_k`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct DampingCoefficients<T> {
+    mass: T,
+    stiffness: T,
+    per_loss_factor: T,
+}
+
+impl<T: Real> DampingCoefficients<T> {
+    /// No damping.
+    const NONE: Self = DampingCoefficients { mass: T::ZERO, stiffness: T::ZERO, per_loss_factor: T::ZERO };
 
     /// The stiffness-proportional coefficient of a link with the loss factor `eta`, s.
     fn stiffness_of(&self, eta: T) -> T {
         self.stiffness + self.per_loss_factor * eta
     }
+}
 
-    /// `Err(NonFinite)` for a non-finite or negative coefficient.
-    fn check(&self) -> Result<(), Error> {
-        for x in [self.mass, self.stiffness, self.per_loss_factor] {
-            if !x.is_finite() || x < T::ZERO {
-                return Err(Error::NonFinite { what: "damping (finite and >= 0)" });
-            }
-        }
-        Ok(())
-    }
+/// `x` if finite and `>= 0`; `NonFinite` or `NegativeDamping` naming `what` otherwise.
+fn coefficient<T: Real>(x: T, what: &'static str) -> Result<T, Error> {
+    finite(x, what)?;
+    if x < T::ZERO { Err(Error::NegativeDamping { what, value: x.to_f64() }) } else { Ok(x) }
 }
 
 impl<T: Real> Default for Damping<T> {
@@ -117,7 +164,7 @@ pub struct State<const N: usize, const M: usize, T> {
     q: [[T; M]; N],
     v: [[T; M]; N],
     a: [[T; M]; N],
-    damping: Damping<T>,
+    damping: DampingCoefficients<T>,
     basis: [LinkBasis<M, T>; N],
     lengths: [T; N],
     /// The derived coefficients at `pose`.
@@ -291,5 +338,81 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
     /// constant tip forces (the Jacobi integral, `T2 - T0 + V` relative to the undeformed chain).
     pub fn energy_integral(&self) -> C::Scalar {
         <C::Scalar as Real>::simulation_energy::<N, M, C::Derived>(&self.state)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::string::ToString;
+
+    use super::*;
+
+    /// Each refusal names what is wrong: a negative coefficient as negative, a zero or negative
+    /// matching frequency as such, NaN and infinities as non-finite; in both scalars.
+    #[test]
+    fn damping_refusals_say_what_is_wrong() {
+        let negative = |what, value| Err(Error::NegativeDamping { what, value });
+        let non_finite = |what| Err(Error::NonFinite { what });
+        assert_eq!(Damping::rayleigh(-100.0, 0.0).resolve().map(|_| ()), negative("damping.mass", -100.0));
+        assert_eq!(Damping::rayleigh(0.0, -1e-6).resolve().map(|_| ()), negative("damping.stiffness", -1e-6));
+        assert_eq!(Damping::rayleigh(f64::NAN, 0.0).resolve().map(|_| ()), non_finite("damping.mass"));
+        assert_eq!(
+            Damping::rayleigh(0.0, f64::INFINITY).resolve().map(|_| ()),
+            non_finite("damping.stiffness")
+        );
+        assert_eq!(
+            Damping::loss_factor_at(-0.01, 100.0).resolve().map(|_| ()),
+            negative("damping.eta", -0.01)
+        );
+        assert_eq!(Damping::loss_factor_at(f64::NAN, 100.0).resolve().map(|_| ()), non_finite("damping.eta"));
+        for w in [0.0, -0.0, -100.0] {
+            assert_eq!(
+                Damping::loss_factor_at(0.01, w).resolve().map(|_| ()),
+                Err(Error::DampingFrequency { w })
+            );
+            assert_eq!(
+                Damping::declared_loss_factors_at(w).resolve().map(|_| ()),
+                Err(Error::DampingFrequency { w })
+            );
+        }
+        for w in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            assert_eq!(Damping::loss_factor_at(0.01, w).resolve().map(|_| ()), non_finite("damping.w"));
+            assert_eq!(Damping::declared_loss_factors_at(w).resolve().map(|_| ()), non_finite("damping.w"));
+        }
+        // A positive frequency so small that `eta / w` or `1 / w` overflows.
+        for d in [Damping::loss_factor_at(1.0, 1e-310), Damping::declared_loss_factors_at(1e-310)] {
+            assert!(
+                matches!(d.resolve().map(|_| ()), Err(Error::NonFinite { what }) if what.starts_with("eta / w"))
+            );
+        }
+        assert_eq!(
+            Damping::<f32>::rayleigh(-100.0, 0.0).resolve().map(|_| ()),
+            negative("damping.mass", -100.0)
+        );
+        assert_eq!(
+            Damping::<f32>::loss_factor_at(0.01, 0.0).resolve().map(|_| ()),
+            Err(Error::DampingFrequency { w: 0.0 })
+        );
+        assert!(matches!(
+            Damping::<f32>::declared_loss_factors_at(1e-39).resolve().map(|_| ()),
+            Err(Error::NonFinite { .. })
+        ));
+        // The two: neither says "finite".
+        for d in [Damping::rayleigh(-100.0, 0.0), Damping::loss_factor_at(0.01, 0.0)] {
+            let text = d.resolve().map(|_| ()).map_err(|e| e.to_string()).err().unwrap_or_default();
+            assert!(!text.is_empty() && !text.contains("finite"), "{text}");
+        }
+        // What is accepted.
+        for d in [
+            Damping::none(),
+            Damping::rayleigh(10.0, 1e-6),
+            Damping::rayleigh(-0.0, 0.0),
+            Damping::loss_factor_at(0.0, 1.0),
+            Damping::loss_factor_at(0.02, 5000.0),
+            Damping::declared_loss_factors_at(5000.0),
+            Damping::loss_factor_at(0.01, 1e-300),
+        ] {
+            assert_eq!(d.resolve().map(|_| ()), Ok(()), "{d:?}");
+        }
     }
 }

@@ -4,7 +4,7 @@
 #![allow(clippy::needless_range_loop, reason = "assembly and elimination index rows and columns together")]
 
 use super::basis::{Family, LinkBasis};
-use super::{Damping, Start, State};
+use super::{Damping, DampingCoefficients, Start, State};
 use crate::traits::{Coefficients, Coupled};
 use crate::{Error, Pose, Real};
 
@@ -22,7 +22,7 @@ type Matrix<const N: usize, const M: usize, T> = [[Vector<N, M, T>; M]; N];
 struct Operator<'a, const N: usize, const M: usize, T> {
     basis: &'a [LinkBasis<M, T>; N],
     co: &'a Coefficients<N, T>,
-    damping: Damping<T>,
+    damping: DampingCoefficients<T>,
     /// The links' declared loss factors (for [`Damping::declared_loss_factors_at`]).
     loss_factor: [T; N],
 }
@@ -32,7 +32,7 @@ impl<'a, const N: usize, const M: usize, T: Real> Operator<'a, N, M, T> {
     fn of<Ch: Coupled<N, T>>(
         basis: &'a [LinkBasis<M, T>; N],
         co: &'a Coefficients<N, T>,
-        damping: Damping<T>,
+        damping: DampingCoefficients<T>,
     ) -> Self {
         Operator { basis, co, damping, loss_factor: Ch::LOSS_FACTOR }
     }
@@ -224,7 +224,7 @@ pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
     damping: Damping<T>,
 ) -> Result<State<N, M, T>, Error> {
     pose.check()?;
-    damping.check()?;
+    let damping = damping.resolve()?;
     const { assert!(M > 0, "at least one trial function per link") };
     const {
         assert!(
@@ -331,7 +331,7 @@ pub(crate) fn step<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
 pub(crate) fn energy_integral<const N: usize, const M: usize, T: Real, Ch: Coupled<N, T>>(
     state: &State<N, M, T>,
 ) -> T {
-    let op = Operator::of::<Ch>(&state.basis, &state.co, Damping::none());
+    let op = Operator::of::<Ch>(&state.basis, &state.co, DampingCoefficients::NONE);
     let half = T::from_f64(0.5);
     let mut sum = T::ZERO;
     let tip_loads = op.tip_loads(&state.forces);
@@ -365,7 +365,7 @@ pub(crate) fn root_forces<const N: usize, const M: usize, T: Real, Ch: Coupled<N
     state: &State<N, M, T>,
 ) -> [T; N] {
     let co = &state.co;
-    let op = Operator::of::<Ch>(&state.basis, co, Damping::none());
+    let op = Operator::of::<Ch>(&state.basis, co, DampingCoefficients::NONE);
     let tip_loads = op.tip_loads(&state.forces);
     let derivatives = [&state.q, &state.v, &state.a];
     // int U_k^(d) ds and T_k^(d), d = 0, 1, 2.
