@@ -480,6 +480,8 @@ fn bad_input_is_refused() {
         assert!(matches!(Cycloidal::new([0.0; 2], [1.0; 2], duration), Err(Error::Duration { .. })));
     }
     assert!(matches!(Cycloidal::new([f64::NAN, 0.0], [1.0; 2], 1.0), Err(Error::NonFinite { .. })));
+    // A duration so short that the peak acceleration overflows.
+    assert!(matches!(Cycloidal::new([0.0; 2], [1.0; 2], 1e-300), Err(Error::NonFinite { .. })));
     assert!(matches!(sim.apply_forces(&[0.0, f64::INFINITY]), Err(Error::NonFinite { .. })));
     // A free base turning has no static state to start from (as `steady_state`); at rest it does.
     let pair = FreePair::new();

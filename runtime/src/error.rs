@@ -7,7 +7,7 @@ use crate::Real;
 #[non_exhaustive]
 pub enum Error {
     /// An input was NaN or infinite, or a quantity made from finite inputs overflows: the wave
-    /// number of a large `w` or rate, a damping's `eta / w`.
+    /// number of a large `w` or rate, a move's peak rate or acceleration, a damping's `eta / w`.
     NonFinite {
         /// Which input, or the quantity that overflows.
         what: &'static str,
