@@ -145,6 +145,50 @@ fn coupled_solver_refuses_bad_input() {
     assert!(matches!(c.receptance(&Pose::new([f64::NAN, 0.0], [0.0; 2]), 1.0), Err(Error::NonFinite { .. })));
 }
 
+/// The last point of a `linspace` over a 0.8 m link, `0.8000000000000002`, is the link's end:
+/// every solver that takes a point gives there exactly what it gives at `0.8`, in f64 and f32
+/// (a position a few units of rounding outside the link is the end it is next to). A position
+/// 1e-9 m beyond the end is outside.
+#[test]
+fn a_linspace_endpoint_is_the_links_end() {
+    let (l, n) = (0.8, 11);
+    let last = (0..=n).map(|i| i as f64 * (l / n as f64)).next_back().unwrap_or(l);
+    assert_eq!(last, 0.8000000000000002);
+    let c = EqualPair::new();
+    let pose = Pose::new([0.0, 1.0], [100.0, 0.0]);
+    let modes = c.modes::<2>(&pose).unwrap();
+    let statics = c.steady_state(&pose).unwrap();
+    let link_statics = c.link_steady_state(&pose, Link(1)).unwrap();
+    for link in [Link(0), Link(1)] {
+        let (end, past) = (link.at(l), link.at(last));
+        assert_eq!(c.point_receptance(&pose, 3000.0, past), c.point_receptance(&pose, 3000.0, end));
+        assert_eq!(modes.shape(1, past), modes.shape(1, end));
+        assert_eq!(statics.displacement(past), statics.displacement(end));
+        assert_eq!(statics.axial_force(past), statics.axial_force(end));
+        let beyond = link.at(l + 1e-9);
+        assert_eq!(
+            c.point_receptance(&pose, 3000.0, beyond),
+            Err(Error::PositionOutsideLink { s: l + 1e-9, length: l })
+        );
+        assert!(matches!(modes.shape(1, beyond), Err(Error::PositionOutsideLink { .. })));
+    }
+    assert_eq!(link_statics.displacement(last), link_statics.displacement(l));
+    assert!(link_statics.displacement(l + 1e-9).is_err());
+    // Slightly below the joint is the joint.
+    assert_eq!(
+        c.point_receptance(&pose, 3000.0, Link(1).at(-1e-17)),
+        c.point_receptance(&pose, 3000.0, Link(1).at(0.0))
+    );
+    // In f32, an f32 linspace's last point, which overshoots 0.8f32 by one unit.
+    let c32 = EqualPair::<f32>::new();
+    let pose32 = pose.cast::<f32>();
+    let last32 = (0..=3).map(|i| i as f32 * (0.8f32 / 3.0)).next_back().unwrap_or(0.8);
+    assert!(last32 > 0.8f32, "{last32}");
+    let (end, past) = (Link(1).at(0.8), Link(1).at(f64::from(last32)));
+    assert_eq!(c32.point_receptance(&pose32, 3000.0, past), c32.point_receptance(&pose32, 3000.0, end));
+    assert!(c32.point_receptance(&pose32, 3000.0, Link(1).at(0.8 + 1e-6)).is_err());
+}
+
 #[path = "support/rng.rs"]
 mod rng;
 use rng::Rng;
