@@ -29,7 +29,8 @@
 //! - `base:` `fixed` pins link 1 at the origin (`u_1(0) = 0`); `free` lets it slide along its
 //!   rotating guide (`E_1 A_1 u_1'(0) = 0`). Optional, `fixed` by default; at most once.
 //! - `link(E = .., rho = .., A = .., l = .., eta = ..)`: Young's modulus (Pa), density (kg/m³,
-//!   also spelled `ρ`), cross-section (m²), length (m), all finite and positive, and the optional
+//!   also spelled `ρ`, which makes rustc warn `mixed_script_confusables` in the declaring crate:
+//!   prefer `rho`), cross-section (m²), length (m), all finite and positive, and the optional
 //!   loss factor `eta` (also `η`, >= 0, default 0) used as the complex modulus `E (1 + i eta)`.
 //!   One or more links, base to tip. A link may be named (`link upper(...)`): the name becomes
 //!   the constant `Name::UPPER`, a [`Link`].

@@ -1,4 +1,7 @@
-#![allow(mixed_script_confusables, reason = "the test spells one density `ρ`, as the DSL allows")]
+#![allow(
+    mixed_script_confusables,
+    reason = "the one test of the alias `ρ` (which every other declaration spells `rho`)"
+)]
 
 //! Single-link solvers against the closed forms of the model (MODEL section 5), to 1e-9 relative.
 
@@ -16,7 +19,8 @@ transflex::chain! {
 }
 
 transflex::chain! {
-    /// The paper's rod, free to slide along its guide.
+    /// The paper's rod, free to slide along its guide; its density spelled with the alias `ρ`,
+    /// whose closed forms below show it read as `rho`.
     pub struct FreeRod {
         base: free,
         link(E = 70e9, ρ = 2700.0, A = 1e-4, l = 1.0),
@@ -358,4 +362,46 @@ fn bad_input_is_an_error_that_says_what_was_wrong() {
     }
     let text = Error::PositionOutsideLink { s: 1.5, length: 1.0 }.to_string();
     assert!(text.contains("1.5") && text.contains("outside"), "{text}");
+}
+
+/// `ρ` makes rustc warn `mixed_script_confusables` in a crate that declares it: every declaration
+/// of the project's examples, tests and documents spells the density `rho`, but this file's
+/// `FreeRod` (the alias's test) and the duplicate-key diagnostic's test (which names the alias).
+#[test]
+fn declarations_spell_the_density_rho() {
+    fn files(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
+        for entry in std::fs::read_dir(dir).into_iter().flatten().flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                if !path.ends_with("target") && !path.ends_with(".git") {
+                    files(&path, out);
+                }
+            } else if path.extension().is_some_and(|e| e == "rs" || e == "md") {
+                out.push(path);
+            }
+        }
+    }
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut all = vec![root.join("README.md")];
+    for dir in ["docs", "examples", "tests", "benches", "src", "macros", "runtime"] {
+        files(&root.join(dir), &mut all);
+    }
+    let allowed = [root.join("tests/closed_forms.rs"), root.join("tests/ui/duplicate_key.rs")];
+    let mut found = Vec::new();
+    for path in all.iter().filter(|file| !allowed.contains(file)) {
+        let text = std::fs::read_to_string(path).unwrap_or_default();
+        for (n, line) in text.lines().enumerate() {
+            // A declared value runs to the next `,` or `)` without a space (`ρ = 2700.0,`); a
+            // quantity in prose has its unit after one (`ρ = 2700 kg/m³`).
+            for (at, _) in line.match_indices("ρ = ") {
+                let value = &line[at + "ρ = ".len()..];
+                let end = value.find([',', ')']).unwrap_or(value.len());
+                if end > 0 && !value[..end].contains(' ') {
+                    found.push(format!("{}:{}: {}", path.display(), n + 1, line.trim()));
+                }
+            }
+        }
+    }
+    assert!(all.len() > 50, "{} files", all.len());
+    assert!(found.is_empty(), "declarations spelling the density `ρ`:\n{}", found.join("\n"));
 }

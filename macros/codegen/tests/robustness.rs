@@ -8,7 +8,7 @@ use proc_macro2::{TokenStream, TokenTree};
 const DECLARATION: &str = "/// Doc.
     pub struct Arm {
         base: free,
-        link upper(E = 70e9, ρ = 2700.0, A = 2.0 * 1e-4, l = core::f64::consts::PI / 4.0, eta = 0.01),
+        link upper(E = 70e9, rho = 2700.0, A = 2.0 * 1e-4, l = core::f64::consts::PI / 4.0, eta = 0.01),
         link(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3),
     }";
 
