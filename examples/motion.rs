@@ -153,7 +153,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     ];
     for n in 4..=16 {
         let t = n as f64 * period * 1e3;
-        modal_series.push(Series::new("T = n · 2π/w₁", vec![(t, lo), (t, hi)]).dashed().color(7));
+        modal_series.push(Series::new("T = n · 2π/w₁", vec![(t, lo), (t, hi)]).dotted().color(7));
     }
     let residual_series = vec![
         Series::new("plain move", ms(&|r| r.plain)),
@@ -181,7 +181,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "Residual: the tip's displacement along link 2 over the 10 periods of w₁ after the arm comes to \
              rest; top, the amplitude of each mode in it (fitted at the final pose's natural frequencies); \
              middle, its largest value. The first mode's residual has its minima one period 2π/w₁ of the \
-             final pose apart, as a lone oscillator's would be, but not at whole numbers of periods (dashed, \
+             final pose apart, as a lone oscillator's would be, but not at whole numbers of periods (dotted, \
              where a lone oscillator driven by the cycloid's acceleration would rest): at T ≈ (n + 0.37) · 2π/w₁. \
              For a move 100 times smaller they fall at whole periods: the shift is the large move's, whose \
              loads grow with the square of the rates (centrifugal) and turn with the elbow (the frequencies \

@@ -1,6 +1,6 @@
-//! Line charts as SVG (plotters), shared by the examples: one or more stacked panels, a legend in
-//! its own column at the right (never over the data) and notes under the panels (the parameters
-//! of the figure and any clip limits).
+//! Line charts as SVG (plotters), shared by the examples: one or more stacked panels, each with
+//! the legend of its own curves in a column at its right (never over the data), and notes under
+//! the panels (the parameters of the figure and any clip limits).
 
 use std::path::Path;
 
@@ -10,24 +10,50 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 const FONT: &str = "DejaVu Sans, sans-serif";
 
+/// How a curve is stroked.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Line {
+    Solid,
+    /// A reference: closed form, marker.
+    Dashed,
+    /// A second kind of reference in the same figure.
+    Dotted,
+}
+
+impl Line {
+    /// Dash and gap lengths in drawn pixels; `None` for a solid line.
+    fn pattern(self) -> Option<(u32, u32)> {
+        match self {
+            Line::Solid => None,
+            Line::Dashed => Some((8 * S, 6 * S)),
+            Line::Dotted => Some((2 * S, 4 * S)),
+        }
+    }
+}
+
 /// One named curve.
 pub struct Series {
     pub label: String,
     pub points: Vec<(f64, f64)>,
-    /// Dashed line (a reference: closed form, marker).
-    pub dashed: bool,
+    pub line: Line,
     /// Palette slot; by default the position of the label among the figure's distinct labels.
     pub color: Option<usize>,
 }
 
 impl Series {
     pub fn new(label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
-        Series { label: label.into(), points, dashed: false, color: None }
+        Series { label: label.into(), points, line: Line::Solid, color: None }
     }
 
     #[allow(dead_code, reason = "each example uses the styles it needs")]
     pub fn dashed(mut self) -> Self {
-        self.dashed = true;
+        self.line = Line::Dashed;
+        self
+    }
+
+    #[allow(dead_code, reason = "each example uses the styles it needs")]
+    pub fn dotted(mut self) -> Self {
+        self.line = Line::Dotted;
         self
     }
 
@@ -133,8 +159,9 @@ pub fn line_chart(
     figure(path, title, notes, vec![Panel::new(x_label, y_label, y_scale, series)])
 }
 
-/// Draws `panels` stacked into an SVG file at `path`, with a title, a legend of every distinct
-/// series label and the `notes` (wrapped) under the panels.
+/// Draws `panels` stacked into an SVG file at `path`, with a title, beside each panel the legend
+/// of its distinct series labels, and the `notes` (wrapped) under the panels. A label has one
+/// colour in every panel.
 pub fn figure(path: &Path, title: &str, notes: &[String], panels: Vec<Panel>) -> Res {
     let lines: Vec<String> = notes.iter().flat_map(|n| wrap(n, NOTE_CHARS)).collect();
     let notes_height = 12 * S + NOTE_LINE * lines.len() as u32;
@@ -146,32 +173,29 @@ pub fn figure(path: &Path, title: &str, notes: &[String], panels: Vec<Panel>) ->
     let (charts, legend) = charts.split_horizontally(WIDTH - LEGEND_WIDTH);
 
     // Colours by label, shared by all panels.
-    let mut labels: Vec<(String, usize, bool)> = Vec::new();
+    let mut colors: Vec<(String, usize)> = Vec::new();
     for s in panels.iter().flat_map(|p| p.series.iter()) {
-        if !labels.iter().any(|(l, _, _)| *l == s.label) {
-            let slot = s.color.unwrap_or(labels.len());
-            labels.push((s.label.clone(), slot, s.dashed));
+        if !colors.iter().any(|(l, _)| *l == s.label) {
+            let slot = s.color.unwrap_or(colors.len());
+            colors.push((s.label.clone(), slot));
         }
     }
-    let color_of = |s: &Series| labels.iter().find(|(l, _, _)| *l == s.label).map_or(0, |(_, c, _)| *c);
+    let color_of = |s: &Series| colors.iter().find(|(l, _)| *l == s.label).map_or(0, |(_, c)| *c);
 
-    for (panel, area) in panels.iter().zip(charts.split_evenly((panels.len(), 1))) {
+    let rows = (panels.len(), 1);
+    for ((panel, area), legend) in panels.iter().zip(charts.split_evenly(rows)).zip(legend.split_evenly(rows))
+    {
         draw_panel(&area, panel, &color_of)?;
-    }
-
-    // The legend, in its own column.
-    let style = TextStyle::from((FONT, 15 * S).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
-    for (k, (label, slot, dashed)) in labels.iter().enumerate() {
-        let (u, y) = (S as i32, (40 + 24 * k as i32) * S as i32);
-        let color = PALETTE[slot % PALETTE.len()];
-        if *dashed {
-            for x in [8 * u, 22 * u] {
-                legend.draw(&PathElement::new(vec![(x, y), (x + 9 * u, y)], color.stroke_width(2 * S)))?;
+        // The panel's own labels, each once, in the order of its curves.
+        let mut own: Vec<&Series> = Vec::new();
+        for s in &panel.series {
+            if !own.iter().any(|o| o.label == s.label) {
+                own.push(s);
             }
-        } else {
-            legend.draw(&PathElement::new(vec![(8 * u, y), (38 * u, y)], color.stroke_width(3 * S)))?;
         }
-        legend.draw(&Text::new(label.clone(), (46 * u, y), style.clone()))?;
+        for (k, s) in own.iter().enumerate() {
+            draw_legend_entry(&legend, k, s, PALETTE[color_of(s) % PALETTE.len()])?;
+        }
     }
 
     let style = TextStyle::from((FONT, 15 * S).into_font()).pos(Pos::new(HPos::Left, VPos::Top));
@@ -182,6 +206,27 @@ pub fn figure(path: &Path, title: &str, notes: &[String], panels: Vec<Panel>) ->
     root.present()?;
     drop(root);
     display_smaller(path, height)
+}
+
+/// Entry `k` of a panel's legend: a sample of the curve's line and its label.
+fn draw_legend_entry(legend: &DrawingArea<SVGBackend, Shift>, k: usize, s: &Series, color: RGBColor) -> Res {
+    let style = TextStyle::from((FONT, 15 * S).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
+    let (u, y) = (S as i32, (40 + 24 * k as i32) * S as i32);
+    let (from, to) = (8 * u, 38 * u);
+    match s.line.pattern() {
+        None => legend.draw(&PathElement::new(vec![(from, y), (to, y)], color.stroke_width(3 * S)))?,
+        Some((dash, gap)) => {
+            let (dash, gap) = (dash as i32, gap as i32);
+            let mut x = from;
+            while x < to {
+                let end = (x + dash).min(to);
+                legend.draw(&PathElement::new(vec![(x, y), (end, y)], color.stroke_width(2 * S)))?;
+                x = end + gap;
+            }
+        }
+    }
+    legend.draw(&Text::new(s.label.clone(), (46 * u, y), style))?;
+    Ok(())
 }
 
 /// Rewrites the SVG's displayed `width`/`height` to [`DISPLAY_DIVISOR`] times less than its
@@ -223,10 +268,10 @@ fn draw_panel(
     });
     let mut builder = ChartBuilder::on(area);
     builder.margin(12 * S).margin_right(20 * S).x_label_area_size(55 * S).y_label_area_size(95 * S);
-    let mut curves: Vec<(usize, usize, Pieces, bool)> = Vec::new();
+    let mut curves: Vec<(usize, usize, Pieces, Line)> = Vec::new();
     for (k, s) in panel.series.iter().enumerate() {
         let inside: Vec<(f64, f64)> = s.points.iter().copied().filter(in_x).collect();
-        curves.push((k, color_of(s), clip(&inside, y0, y1, log), s.dashed));
+        curves.push((k, color_of(s), clip(&inside, y0, y1, log), s.line));
     }
     let n = curves.len();
     let width = |k: usize| S * if panel.nested { 2 + (n - 1 - k) as u32 } else { 2 };
@@ -246,17 +291,12 @@ fn draw_panel(
                 .x_label_formatter(&|x| tick(*x))
                 .y_label_formatter($y_fmt)
                 .draw()?;
-            for (k, color, pieces, dashed) in &curves {
+            for (k, color, pieces, line) in &curves {
                 let color = PALETTE[color % PALETTE.len()];
                 let style = color.stroke_width(width(*k));
                 for piece in pieces {
-                    if *dashed {
-                        chart.draw_series(DashedLineSeries::new(
-                            piece.iter().copied(),
-                            8 * S,
-                            6 * S,
-                            style,
-                        ))?;
+                    if let Some((dash, gap)) = line.pattern() {
+                        chart.draw_series(DashedLineSeries::new(piece.iter().copied(), dash, gap, style))?;
                     } else {
                         chart.draw_series(LineSeries::new(piece.iter().copied(), style))?;
                     }
