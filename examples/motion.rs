@@ -12,7 +12,7 @@ use std::f64::consts::PI;
 use std::path::PathBuf;
 
 use figure::{Panel, Scale, Series, figure};
-use moves::{Residuals, Shaped, TRIAL_FUNCTIONS};
+use moves::{LONGEST, PER_PERIOD, REDUCTION_FROM, Reduction, Residuals, Shaped, TRIAL_FUNCTIONS};
 use transflex::{Motion, Pose};
 
 transflex::chain! {
@@ -139,9 +139,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     written.push(path);
 
     // Residual vibration against the move time, with and without shaping.
-    let durations: Vec<f64> = (0..=192).map(|i| period * (4.0 + 0.0625 * i as f64)).collect();
-    let rows: Vec<Residuals> =
-        durations.iter().map(|&d| moves::residuals::<TwoLink>(d, &w)).collect::<Result<_, _>>()?;
+    // From 4 periods: the reduction's moves and some shorter ones.
+    let durations = moves::move_times(period, 4);
+    let rows = moves::residual_study::<TwoLink>(&durations, &w)?;
     let ms = |f: &dyn Fn(&Residuals) -> f64| {
         rows.iter().map(|r| (r.duration * 1e3, f(r) * 1e3)).collect::<Vec<_>>()
     };
@@ -160,14 +160,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Series::new("ZV for mode 1", ms(&|r| r.first_mode)),
         Series::new("ZV for modes 1 and 2", ms(&|r| r.two_modes)),
     ];
-    // The shapers' reduction over the longer moves (6 periods and more), for the figure and the table.
-    let reductions = |f: &dyn Fn(&Residuals) -> f64| {
-        let mut r: Vec<f64> = rows.iter().filter(|r| r.duration >= 6.0 * period).map(f).collect();
-        r.sort_by(f64::total_cmp);
-        (r[r.len() / 2], r[0], r[r.len() - 1])
-    };
-    let one = reductions(&|r| r.plain / r.first_mode);
-    let two = reductions(&|r| r.plain / r.two_modes);
+    // The shapers' reduction over the moves of REDUCTION_FROM periods and more, as examples/paper.rs
+    // prints it (the same moves, the same computation).
+    let reduction = Reduction::of(&rows, period);
+    let over = format!(
+        "over the {} moves of {REDUCTION_FROM} to {LONGEST} periods of w₁ (every 1/{PER_PERIOD} period)",
+        reduction.moves
+    );
     let ratio =
         |f: &dyn Fn(&Residuals) -> f64| rows.iter().map(|r| (r.duration * 1e3, f(r))).collect::<Vec<_>>();
     let x_range = (durations[0] * 1e3, durations[durations.len() - 1] * 1e3);
@@ -190,13 +189,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
              alloys at a root (see the other figure)."
                 .into(),
             format!(
-                "Bottom: the shapers' reduction of the largest residual. Over T ≥ 6 periods, ZV for modes 1 \
-                 and 2 reduces it {:.1} × in the median ({:.1} … {:.1} ×), ZV for mode 1 alone {:.1} × (the \
-                 second mode remains). A shaper cancels the vibration of a linear, time-invariant system \
+                "Bottom: the shapers' reduction of the largest residual. {}{}, ZV for modes 1 and 2 reduces \
+                 it {:.1} × in the median ({:.1} … {:.1} ×), ZV for mode 1 alone {:.1} × (the second mode \
+                 remains). A shaper cancels the vibration of a linear, time-invariant system \
                  exactly; here the loads are not linear in the joint command (centrifugal ∝ Ω², \
                  directions ∝ cos, sin of the angles), so the shaped moves keep a residual, and the ratio \
                  dips where the plain move's own residual has a minimum.",
-                two.0, two.1, two.2, one.0
+                over[..1].to_uppercase(),
+                &over[1..],
+                reduction.median,
+                reduction.least,
+                reduction.most,
+                reduction.first_mode
             ),
             freq_note,
         ],
@@ -242,8 +246,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .collect();
     println!("  the first mode's residual is least at T = {} periods of w₁", minima.join(", "));
     println!(
-        "  over T >= 6 periods: ZV(w₁, w₂) reduces the residual {:.1} × in the median ({:.1} … {:.1} ×), ZV(w₁) {:.1} ×",
-        two.0, two.1, two.2, one.0
+        "  {over}: ZV(w₁, w₂) reduces the residual {:.1} × in the median ({:.1} … {:.1} ×), ZV(w₁) {:.1} ×",
+        reduction.median, reduction.least, reduction.most, reduction.first_mode
     );
     println!("\nFigures:");
     for p in &written {

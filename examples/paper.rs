@@ -308,17 +308,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
 
-    let period = 2.0 * PI / w[0];
-    let mut reductions = (0..=20)
-        .map(|i| {
-            moves::residuals::<TwoLink>(period * (6.0 + 0.5 * i as f64), &w).map(|r| r.plain / r.two_modes)
-        })
-        .collect::<Result<Vec<f64>, _>>()?;
-    reductions.sort_by(f64::total_cmp);
+    // The same moves and the same computation as examples/motion.rs, which draws them.
+    let reduction = moves::reduction::<TwoLink>(&w)?;
     println!(
-        "  over move times of 6 to 16 periods of w1 (21 moves): ZV(w1, w2) reduces the residual {:.1} x in the median \
-         ({:.1} ... {:.1} x); examples/motion.rs draws it against the move time",
-        reductions[10], reductions[0], reductions[20]
+        "  over the {} moves of {} to {} periods of w1 (every 1/{} period): ZV(w1, w2) reduces the residual \
+         {:.1} x in the median ({:.1} ... {:.1} x), ZV(w1) {:.1} x; examples/motion.rs draws it against the move time",
+        reduction.moves,
+        moves::REDUCTION_FROM,
+        moves::LONGEST,
+        moves::PER_PERIOD,
+        reduction.median,
+        reduction.least,
+        reduction.most,
+        reduction.first_mode
     );
 
     println!("\nFigures written to {}:", out.display());

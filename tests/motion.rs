@@ -658,7 +658,8 @@ fn a_move_converges_in_trial_functions_and_time_step() {
     assert!(space_orders.iter().all(|p| *p > 2.0), "convergence in trial functions: {space_orders:?}");
 }
 
-/// The shapers of examples/motion.rs. ZV for the first two modes of the final pose reduces the
+/// The shapers of examples/motion.rs and examples/paper.rs, summarised as both print it (one
+/// computation, `moves::reduction`). ZV for the first two modes of the final pose reduces the
 /// largest residual displacement tenfold in the median over move times of 6 to 16 periods of the
 /// first mode (not at every one: the loads are not linear in the joint command, so no shaper of
 /// the command cancels them exactly, and the plain move's own residual has minima); ZV for the
@@ -667,23 +668,21 @@ fn a_move_converges_in_trial_functions_and_time_step() {
 fn input_shaping_reduces_the_residual_vibration() {
     let end = moves::end();
     let w: [f64; 3] = TwoLink::new().natural_frequencies(&Pose::new(end, [0.0, 0.0])).unwrap();
-    let period = 2.0 * PI / w[0];
-    let mut two: Vec<f64> = Vec::new();
-    let mut one: Vec<f64> = Vec::new();
-    for i in 0..=20 {
-        let r = moves::residuals::<TwoLink>(period * (6.0 + 0.5 * i as f64), &w).unwrap();
-        two.push(r.plain / r.two_modes);
-        one.push(r.plain / r.first_mode);
-    }
-    for f in [&mut one, &mut two] {
-        f.sort_by(f64::total_cmp);
-    }
+    let r = moves::reduction::<TwoLink>(&w).unwrap();
     println!(
-        "residual reduction over 6 to 16 periods: ZV(w1) median {:.1} x (least {:.1}); ZV(w1, w2) median {:.1} x (least {:.1}, most {:.1})",
-        one[10], one[0], two[10], two[0], two[20]
+        "residual reduction over {} moves of 6 to 16 periods: ZV(w1, w2) median {:.1} x ({:.1} ... {:.1} x); ZV(w1) median {:.1} x",
+        r.moves, r.median, r.least, r.most, r.first_mode
     );
-    assert!(two[10] >= 10.0, "median reduction {:.1}", two[10]);
-    assert!(one[10] > 1.5 && one[10] < two[10], "the first mode's shaper alone helps less");
+    assert_eq!(r.moves, 161, "6 to 16 periods every 1/16 period");
+    assert!(r.median >= 10.0, "median reduction {:.1}", r.median);
+    assert!(r.least > 1.0 && r.least <= r.median && r.median <= r.most);
+    assert!(r.first_mode > 1.5 && r.first_mode < r.median, "the first mode's shaper alone helps less");
+    // The figure's longer grid, summarised, gives the same numbers: its moves from 6 periods on
+    // are these, bit for bit.
+    let period = 2.0 * PI / w[0];
+    let longer = moves::move_times(period, 4);
+    let from_six = moves::move_times(period, moves::REDUCTION_FROM);
+    assert_eq!(&longer[longer.len() - from_six.len()..], &from_six[..]);
 }
 
 /// The same move in single precision (the firmware's FPU), against double.

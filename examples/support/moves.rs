@@ -164,3 +164,72 @@ pub fn residuals<C: Chain<2, Scalar = f64>>(duration: f64, w: &[f64; 3]) -> Resu
         two_modes_modes,
     })
 }
+
+/// Move times are sampled every `1 / PER_PERIOD` of the first mode's period at the final pose.
+pub const PER_PERIOD: usize = 16;
+/// The longest move of the residual study, in periods of the first mode.
+pub const LONGEST: usize = 16;
+/// The shortest move over which the shapers' reduction is summarised, in periods of the first
+/// mode: shorter moves stress the links' roots past the yield of aluminium alloys (the stresses
+/// grow as `1 / T^2`; examples/motion.rs prints them).
+pub const REDUCTION_FROM: usize = 6;
+
+/// The move times of the residual study from `from` periods of the first mode to [`LONGEST`],
+/// every `1 / PER_PERIOD` period, s (`period` the first mode's, s). Every call gives the same
+/// times for the same move, bit for bit.
+pub fn move_times(period: f64, from: usize) -> Vec<f64> {
+    (from * PER_PERIOD..=LONGEST * PER_PERIOD).map(|i| period * i as f64 / PER_PERIOD as f64).collect()
+}
+
+/// [`Residuals`] of the cycloidal move at each of `durations`, the shapers designed from `w`.
+pub fn residual_study<C: Chain<2, Scalar = f64>>(
+    durations: &[f64],
+    w: &[f64; 3],
+) -> Result<Vec<Residuals>, Error> {
+    durations.iter().map(|&d| residuals::<C>(d, w)).collect()
+}
+
+/// The shapers' reduction of the largest residual (plain over shaped) over the moves of
+/// [`REDUCTION_FROM`] to [`LONGEST`] periods: what both examples print and the docs quote.
+#[derive(Clone, Copy, Debug)]
+pub struct Reduction {
+    /// How many moves.
+    pub moves: usize,
+    /// ZV for the first two modes: the median, least and most.
+    pub median: f64,
+    pub least: f64,
+    pub most: f64,
+    /// ZV for the first mode alone: the median.
+    pub first_mode: f64,
+}
+
+impl Reduction {
+    /// Over those of `rows` that last [`REDUCTION_FROM`] periods or more (`period` the first
+    /// mode's, s); NaN without such rows.
+    pub fn of(rows: &[Residuals], period: f64) -> Self {
+        let shortest = move_times(period, REDUCTION_FROM)[0];
+        let sorted = |f: &dyn Fn(&Residuals) -> f64| {
+            let mut r: Vec<f64> = rows.iter().filter(|r| r.duration >= shortest).map(f).collect();
+            r.sort_by(f64::total_cmp);
+            r
+        };
+        let two = sorted(&|r| r.plain / r.two_modes);
+        let one = sorted(&|r| r.plain / r.first_mode);
+        let at = |r: &[f64], k: usize| r.get(k).copied().unwrap_or(f64::NAN);
+        Reduction {
+            moves: two.len(),
+            median: at(&two, two.len() / 2),
+            least: at(&two, 0),
+            most: at(&two, two.len().wrapping_sub(1)),
+            first_mode: at(&one, one.len() / 2),
+        }
+    }
+}
+
+/// The [`Reduction`] of the shapers designed from the final pose's frequencies `w`, computed over
+/// its own move times.
+pub fn reduction<C: Chain<2, Scalar = f64>>(w: &[f64; 3]) -> Result<Reduction, Error> {
+    let period = 2.0 * PI / w[0];
+    let rows = residual_study::<C>(&move_times(period, REDUCTION_FROM), w)?;
+    Ok(Reduction::of(&rows, period))
+}
