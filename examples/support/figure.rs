@@ -22,7 +22,7 @@ pub enum Line {
 
 impl Line {
     /// Dash and gap lengths in drawn pixels; `None` for a solid line.
-    fn pattern(self) -> Option<(u32, u32)> {
+    pub fn pattern(self) -> Option<(u32, u32)> {
         match self {
             Line::Solid => None,
             Line::Dashed => Some((8 * S, 6 * S)),
