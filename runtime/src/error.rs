@@ -17,7 +17,8 @@ pub enum Error {
         /// The frequency given, rad/s.
         w: f64,
     },
-    /// A position `s` outside `[0, l]` of its link.
+    /// A position `s` outside `[0, l]` of its link, farther than the rounding that
+    /// [`crate::Point::ROUNDING`] allows (a position within it is the end).
     PositionOutsideLink {
         /// The position given, m.
         s: f64,
