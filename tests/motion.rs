@@ -441,10 +441,28 @@ fn bad_input_is_refused() {
     assert_eq!(sim.time(), 0.0, "a refused step leaves the state");
     assert!(matches!(sim.displacement(Link(2).at(0.1)), Err(Error::LinkOutOfRange { .. })));
     assert!(matches!(sim.axial_force(Link(1).at(0.7)), Err(Error::PositionOutsideLink { .. })));
-    assert!(matches!(
-        arm.simulation::<4>(&pose, Start::AtRest, Damping::rayleigh(-1.0, 0.0)),
-        Err(Error::NonFinite { .. })
-    ));
+    // Damping: a negative coefficient is refused as negative, a zero or negative matching
+    // frequency as such, NaN as non-finite; each message says so.
+    let refusal = |damping| arm.simulation::<4>(&pose, Start::AtRest, damping).err();
+    assert_eq!(
+        refusal(Damping::rayleigh(-100.0, 0.0)),
+        Some(Error::NegativeDamping { what: "damping.mass", value: -100.0 })
+    );
+    assert_eq!(refusal(Damping::loss_factor_at(0.01, 0.0)), Some(Error::DampingFrequency { w: 0.0 }));
+    assert_eq!(refusal(Damping::declared_loss_factors_at(-5.0)), Some(Error::DampingFrequency { w: -5.0 }));
+    assert_eq!(
+        refusal(Damping::rayleigh(0.0, f64::NAN)),
+        Some(Error::NonFinite { what: "damping.stiffness" })
+    );
+    for (damping, says) in [
+        (Damping::rayleigh(-100.0, 0.0), "`damping.mass` must be >= 0"),
+        (Damping::loss_factor_at(-0.01, 100.0), "`damping.eta` must be >= 0"),
+        (Damping::loss_factor_at(0.01, 0.0), "must be > 0 rad/s, got 0"),
+        (Damping::loss_factor_at(0.01, f64::NAN), "`damping.w` must be finite"),
+    ] {
+        let text = refusal(damping).map(|e| e.to_string()).unwrap_or_default();
+        assert!(text.contains(says), "{text}");
+    }
     // Past the critical speed, `Start::Steady` is refused as `steady_state` is; other starts
     // simulate the divergence.
     let past = Pose::rigid([0.3, 1.2], 1.5 * arm.critical_speed(&[0.3, 1.2]).unwrap());
@@ -462,6 +480,8 @@ fn bad_input_is_refused() {
         assert!(matches!(Cycloidal::new([0.0; 2], [1.0; 2], duration), Err(Error::Duration { .. })));
     }
     assert!(matches!(Cycloidal::new([f64::NAN, 0.0], [1.0; 2], 1.0), Err(Error::NonFinite { .. })));
+    // A duration so short that the peak acceleration overflows.
+    assert!(matches!(Cycloidal::new([0.0; 2], [1.0; 2], 1e-300), Err(Error::NonFinite { .. })));
     assert!(matches!(sim.apply_forces(&[0.0, f64::INFINITY]), Err(Error::NonFinite { .. })));
     // A free base turning has no static state to start from (as `steady_state`); at rest it does.
     let pair = FreePair::new();
@@ -638,7 +658,8 @@ fn a_move_converges_in_trial_functions_and_time_step() {
     assert!(space_orders.iter().all(|p| *p > 2.0), "convergence in trial functions: {space_orders:?}");
 }
 
-/// The shapers of examples/motion.rs. ZV for the first two modes of the final pose reduces the
+/// The shapers of examples/motion.rs and examples/paper.rs, summarised as both print it (one
+/// computation, `moves::reduction`). ZV for the first two modes of the final pose reduces the
 /// largest residual displacement tenfold in the median over move times of 6 to 16 periods of the
 /// first mode (not at every one: the loads are not linear in the joint command, so no shaper of
 /// the command cancels them exactly, and the plain move's own residual has minima); ZV for the
@@ -647,23 +668,21 @@ fn a_move_converges_in_trial_functions_and_time_step() {
 fn input_shaping_reduces_the_residual_vibration() {
     let end = moves::end();
     let w: [f64; 3] = TwoLink::new().natural_frequencies(&Pose::new(end, [0.0, 0.0])).unwrap();
-    let period = 2.0 * PI / w[0];
-    let mut two: Vec<f64> = Vec::new();
-    let mut one: Vec<f64> = Vec::new();
-    for i in 0..=20 {
-        let r = moves::residuals::<TwoLink>(period * (6.0 + 0.5 * i as f64), &w).unwrap();
-        two.push(r.plain / r.two_modes);
-        one.push(r.plain / r.first_mode);
-    }
-    for f in [&mut one, &mut two] {
-        f.sort_by(f64::total_cmp);
-    }
+    let r = moves::reduction::<TwoLink>(&w).unwrap();
     println!(
-        "residual reduction over 6 to 16 periods: ZV(w1) median {:.1} x (least {:.1}); ZV(w1, w2) median {:.1} x (least {:.1}, most {:.1})",
-        one[10], one[0], two[10], two[0], two[20]
+        "residual reduction over {} moves of 6 to 16 periods: ZV(w1, w2) median {:.1} x ({:.1} ... {:.1} x); ZV(w1) median {:.1} x",
+        r.moves, r.median, r.least, r.most, r.first_mode
     );
-    assert!(two[10] >= 10.0, "median reduction {:.1}", two[10]);
-    assert!(one[10] > 1.5 && one[10] < two[10], "the first mode's shaper alone helps less");
+    assert_eq!(r.moves, 161, "6 to 16 periods every 1/16 period");
+    assert!(r.median >= 10.0, "median reduction {:.1}", r.median);
+    assert!(r.least > 1.0 && r.least <= r.median && r.median <= r.most);
+    assert!(r.first_mode > 1.5 && r.first_mode < r.median, "the first mode's shaper alone helps less");
+    // The figure's longer grid, summarised, gives the same numbers: its moves from 6 periods on
+    // are these, bit for bit.
+    let period = 2.0 * PI / w[0];
+    let longer = moves::move_times(period, 4);
+    let from_six = moves::move_times(period, moves::REDUCTION_FROM);
+    assert_eq!(&longer[longer.len() - from_six.len()..], &from_six[..]);
 }
 
 /// The same move in single precision (the firmware's FPU), against double.

@@ -6,9 +6,10 @@ use crate::Real;
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum Error {
-    /// An input was NaN or infinite, or so large that the wave number it makes overflows.
+    /// An input was NaN or infinite, or a quantity made from finite inputs overflows: the wave
+    /// number of a large `w` or rate, a move's peak rate or acceleration, a damping's `eta / w`.
     NonFinite {
-        /// Which input.
+        /// Which input, or the quantity that overflows.
         what: &'static str,
     },
     /// The excitation frequency was negative.
@@ -16,7 +17,8 @@ pub enum Error {
         /// The frequency given, rad/s.
         w: f64,
     },
-    /// A position `s` outside `[0, l]` of its link.
+    /// A position `s` outside `[0, l]` of its link, farther than the rounding that
+    /// [`crate::Point::ROUNDING`] allows (a position within it is the end).
     PositionOutsideLink {
         /// The position given, m.
         s: f64,
@@ -77,6 +79,21 @@ pub enum Error {
         /// The duration given, s.
         duration: f64,
     },
+    /// A damping coefficient or loss factor that is negative: it would feed energy into the
+    /// chain instead of dissipating it.
+    NegativeDamping {
+        /// Which input (`damping.mass`, `damping.stiffness` or `damping.eta`).
+        what: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// The frequency at which [`crate::Damping::loss_factor_at`] or
+    /// [`crate::Damping::declared_loss_factors_at`] matches a loss factor is zero or negative
+    /// (the matching divides by it).
+    DampingFrequency {
+        /// The frequency given, rad/s.
+        w: f64,
+    },
     /// A time step that is not a positive finite number of seconds.
     TimeStep {
         /// The step given, s.
@@ -95,10 +112,10 @@ impl fmt::Display for Error {
         match *self {
             Error::NonFinite { what } => write!(f, "`{what}` must be finite (got NaN or infinity)"),
             Error::NegativeFrequency { w } => {
-                write!(f, "excitation frequency must be >= 0 rad/s, got {w}")
+                write!(f, "excitation frequency must be >= 0 rad/s, got {}", Number(w))
             }
             Error::PositionOutsideLink { s, length } => {
-                write!(f, "position s = {s} m lies outside the link [0, {length}] m")
+                write!(f, "position s = {} m lies outside the link [0, {}] m", Number(s), Number(length))
             }
             Error::LinkOutOfRange { link, links } => {
                 write!(f, "link index {link} out of range: the chain has {links} link(s)")
@@ -111,36 +128,72 @@ impl fmt::Display for Error {
             }
             Error::AtResonance { w, resolution } => write!(
                 f,
-                "undamped response is unbounded at w = {w} rad/s: a resonance, or within this precision's resolution ({resolution:e} relative) of one; add a loss factor `eta`, move off it, or solve in f64"
+                "undamped response is unbounded at w = {} rad/s: a resonance, or within this precision's resolution ({} relative) of one; add a loss factor `eta`, move off it, or solve in f64",
+                Number(w),
+                Number(resolution)
             ),
             // At the critical speed, to the count's tolerance, or past it.
             Error::PastCriticalSpeed { rate, critical, .. } if rate >= 0.999 * critical => write!(
                 f,
-                "rotation rate {rate} rad/s is at or past the critical speed {critical} rad/s: no stable steady state"
+                "rotation rate {} rad/s is at or past the critical speed {} rad/s: no stable steady state",
+                Number(rate),
+                Number(critical)
             ),
             Error::PastCriticalSpeed { rate, acceleration: 0.0, critical } => write!(
                 f,
-                "the joints' relative rates (links up to {rate} rad/s) make an elastic mode diverge below the rigid critical speed {critical} rad/s: no stable steady state"
+                "the joints' relative rates (links up to {} rad/s) make an elastic mode diverge below the rigid critical speed {} rad/s: no stable steady state",
+                Number(rate),
+                Number(critical)
             ),
             Error::PastCriticalSpeed { rate, acceleration, critical } => write!(
                 f,
-                "the pose (links up to {rate} rad/s and {acceleration} rad/s^2) makes an elastic mode diverge, below the rigid critical speed {critical} rad/s: no stable steady state"
+                "the pose (links up to {} rad/s and {} rad/s^2) makes an elastic mode diverge, below the rigid critical speed {} rad/s: no stable steady state",
+                Number(rate),
+                Number(acceleration),
+                Number(critical)
             ),
             Error::FreeBaseDrift { link, rate } => write!(
                 f,
-                "a free base drifts along its guide while link {link} turns (at {rate} rad/s) or accelerates: there is no steady state"
+                "a free base drifts along its guide while link {link} turns (at {} rad/s) or accelerates: there is no steady state",
+                Number(rate)
             ),
             Error::NoConvergence => write!(f, "the eigenvalue search did not converge"),
-            Error::Duration { duration } => {
-                write!(f, "a move's duration must be a positive finite number of seconds, got {duration}")
+            Error::Duration { duration } => write!(
+                f,
+                "a move's duration must be a positive finite number of seconds, got {}",
+                Number(duration)
+            ),
+            Error::NegativeDamping { what, value } => {
+                write!(f, "`{what}` must be >= 0 (damping dissipates), got {}", Number(value))
+            }
+            Error::DampingFrequency { w } => {
+                write!(f, "a loss factor is matched at a frequency that must be > 0 rad/s, got {}", Number(w))
             }
             Error::TimeStep { dt } => {
-                write!(f, "time step must be a positive finite number of seconds, got {dt}")
+                write!(f, "time step must be a positive finite number of seconds, got {}", Number(dt))
             }
             Error::SingularStep { t } => write!(
                 f,
-                "the equations of motion are singular at t = {t} s (a free base pushed along its guide, or a critical speed)"
+                "the equations of motion are singular at t = {} s (a free base pushed along its guide, or a critical speed)",
+                Number(t)
             ),
+        }
+    }
+}
+
+/// A number as the messages print it: positionally (`{}`) for magnitudes from 1e-4 to below 1e6
+/// and zero, in exponent form (`{:e}`) beyond, so that 1e200 prints as `1e200` and not as 201
+/// digits, nor 1e-300 as 300 zeros; NaN and the infinities as `NaN`, `inf`, `-inf`. Both forms
+/// are the shortest that read back as the same `f64`.
+struct Number(f64);
+
+impl fmt::Display for Number {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (x, size) = (self.0, self.0.abs());
+        if !x.is_finite() || size == 0.0 || (1e-4..1e6).contains(&size) {
+            write!(f, "{x}")
+        } else {
+            write!(f, "{x:e}")
         }
     }
 }
@@ -167,4 +220,103 @@ pub(crate) const OVERFLOW: &str = "k^2 = rho (w^2 + Omega^2) / E (w or a rate so
 pub(crate) fn check_frequency<T: Real>(w: T) -> Result<T, Error> {
     finite(w, "w")?;
     if w < T::ZERO { Err(Error::NegativeFrequency { w: w.to_f64() }) } else { Ok(w) }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::string::{String, ToString};
+    use std::vec::Vec;
+
+    use super::*;
+
+    /// Every variant with a number in it, built from one value.
+    fn every_variant(x: f64) -> [Error; 10] {
+        [
+            Error::NegativeFrequency { w: x },
+            Error::PositionOutsideLink { s: x, length: x },
+            Error::AtResonance { w: x, resolution: x },
+            Error::PastCriticalSpeed { rate: x, acceleration: x, critical: x },
+            Error::FreeBaseDrift { link: 1, rate: x },
+            Error::Duration { duration: x },
+            Error::NegativeDamping { what: "damping.mass", value: x },
+            Error::DampingFrequency { w: x },
+            Error::TimeStep { dt: x },
+            Error::SingularStep { t: x },
+        ]
+    }
+
+    /// Each number of a message as it prints.
+    #[test]
+    fn numbers_print_readably() {
+        for (x, text) in [
+            (1e200, "1e200"),
+            (-1e200, "-1e200"),
+            (1e-300, "1e-300"),
+            (5e-324, "5e-324"),
+            (f64::MAX, "1.7976931348623157e308"),
+            (1234567.0, "1.234567e6"),
+            (999999.5, "999999.5"),
+            (7e10, "7e10"),
+            (0.8000000000000002, "0.8000000000000002"),
+            (-100.0, "-100"),
+            (1e-4, "0.0001"),
+            (9.9e-5, "9.9e-5"),
+            (0.0, "0"),
+            (-0.0, "-0"),
+            (f64::NAN, "NaN"),
+            (f64::INFINITY, "inf"),
+            (f64::NEG_INFINITY, "-inf"),
+        ] {
+            assert_eq!(Number(x).to_string(), text);
+            // Read back as the same number.
+            if x.is_finite() {
+                assert_eq!(text.parse::<f64>().ok(), Some(x), "{text}");
+            }
+        }
+    }
+
+    /// The message of every variant with 1e200, 1e-300, NaN and ordinary values: the number
+    /// appears in its readable form, never as a run of digits.
+    #[test]
+    fn every_message_prints_its_numbers_readably() {
+        for (x, text) in
+            [(1e200, "1e200"), (1e-300, "1e-300"), (f64::NAN, "NaN"), (2.5, "2.5"), (-3e7, "-3e7")]
+        {
+            for e in every_variant(x) {
+                let message = e.to_string();
+                assert!(message.contains(text), "{message}");
+                let longest_digits =
+                    message.split(|c: char| !c.is_ascii_digit()).map(str::len).max().unwrap_or(0);
+                assert!(longest_digits < 18, "{message}");
+            }
+        }
+        // The variants with two numbers print both.
+        let two = Error::PositionOutsideLink { s: 0.8000000000001, length: 0.8 }.to_string();
+        assert_eq!(two, "position s = 0.8000000000001 m lies outside the link [0, 0.8] m");
+        let two = Error::PastCriticalSpeed { rate: 1e200, acceleration: 0.0, critical: 7996.5 }.to_string();
+        assert!(two.contains("1e200 rad/s") && two.contains("7996.5 rad/s"), "{two}");
+        // The messages without numbers.
+        let others: Vec<String> = [
+            Error::NonFinite { what: "w" },
+            Error::LinkOutOfRange { link: 3, links: 2 },
+            Error::ModeOutOfRange { mode: 9, max: 2 },
+            Error::NoConvergence,
+        ]
+        .iter()
+        .map(ToString::to_string)
+        .collect();
+        assert_eq!(others[0], "`w` must be finite (got NaN or infinity)");
+        assert!(others[1].contains("3") && others[1].contains("2 link(s)"));
+        assert!(others[2].contains("9") && others[2].contains("is 2"));
+        assert!(others[3].contains("did not converge"));
+    }
+
+    /// Damping's refusals: a negative coefficient as negative, a zero frequency as not positive.
+    #[test]
+    fn damping_messages_say_what_is_wrong() {
+        let text = Error::NegativeDamping { what: "damping.mass", value: -100.0 }.to_string();
+        assert_eq!(text, "`damping.mass` must be >= 0 (damping dissipates), got -100");
+        let text = Error::DampingFrequency { w: 0.0 }.to_string();
+        assert_eq!(text, "a loss factor is matched at a frequency that must be > 0 rad/s, got 0");
+    }
 }
