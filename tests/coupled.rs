@@ -149,6 +149,36 @@ fn coupled_solver_refuses_bad_input() {
     assert!(matches!(c.receptance(&Pose::new([f64::NAN, 0.0], [0.0; 2]), 1.0), Err(Error::NonFinite { .. })));
 }
 
+/// A point named on one chain (`Left::FORE`) given to another chain's solvers is refused, where
+/// `Link(k)` is any chain's `k`-th link; both chains have a link of that index.
+#[test]
+fn a_point_of_another_chain_is_refused() {
+    transflex::chain! {
+        struct Left { link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0), link fore(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6) }
+    }
+    transflex::chain! {
+        struct Right { link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0), link fore(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.5) }
+    }
+    let pose = Pose::new([0.0, 1.0], [10.0, 0.0]);
+    let another = |e| matches!(e, Err(Error::LinkOfAnotherChain { link: 1 }));
+    let (left, right) = (Left::new(), Right::new());
+    assert!(another(right.point_receptance(&pose, 10.0, Left::FORE.at(0.3)).map(|_| ())));
+    assert!(another(right.mode_shape(&pose, 0, Left::FORE.at(0.3)).map(|_| ())));
+    assert!(another(right.link_receptance(&pose, Left::FORE, 10.0).map(|_| ())));
+    assert!(another(right.link_point_receptance(&pose, 10.0, Left::FORE.at(0.3)).map(|_| ())));
+    assert!(another(right.link_modes::<2>(&pose, Left::FORE).map(|_| ())));
+    assert!(another(right.modes::<2>(&pose).unwrap().shape(0, Left::FORE.at(0.3)).map(|_| ())));
+    assert!(another(right.steady_state(&pose).unwrap().axial_force(Left::FORE.at(0.3)).map(|_| ())));
+    // Its own constants, and `Link(1)`, are accepted; the link compares by index.
+    assert!(right.point_receptance(&pose, 10.0, Right::FORE.at(0.3)).is_ok());
+    assert!(right.point_receptance(&pose, 10.0, Link(1).at(0.3)).is_ok());
+    assert!(left.point_receptance(&pose, 10.0, Left::FORE.at(0.3)).is_ok());
+    assert_eq!(Left::FORE, Right::FORE);
+    assert_eq!(Left::FORE, Link(1));
+    let text = right.point_receptance(&pose, 10.0, Left::FORE.at(0.3)).unwrap_err().to_string();
+    assert!(text.contains("another chain"), "{text}");
+}
+
 /// The last point of a `linspace` over a 0.8 m link, `0.8000000000000002`, is the link's end:
 /// every solver that takes a point gives there exactly what it gives at `0.8`, in f64 and f32
 /// (a position a few units of rounding outside the link is the end it is next to). A position

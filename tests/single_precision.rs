@@ -207,6 +207,50 @@ transflex::chain! {
     }
 }
 
+transflex::chain! {
+    /// An arm whose first link's cross-section (1e-300 m²) leaves f32's range, and so its axial
+    /// stiffness and its inertia.
+    pub struct Thin {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-300, l = 1.0),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
+    }
+}
+
+transflex::chain! {
+    /// A rod of a modulus (1e-300 Pa) beyond f32's range.
+    pub struct Soft {
+        base: fixed,
+        link(E = 1e-300, rho = 2700.0, A = 1e-4, l = 1.0),
+    }
+}
+
+/// Chains whose constants leave f32's range build, and every f32 solver refuses them (where
+/// the f32 derivation used to fail the build).
+#[test]
+fn chains_of_tiny_constants_build_and_are_refused_in_f32() {
+    let single: Pose<2, f32> = Pose::of([0.0, 1.0], [1.0, 0.0]);
+    let refused = |r: Result<(), transflex::Error>| matches!(r, Err(transflex::Error::NonFinite { .. }));
+    assert!(refused(Thin::<f32>::new().receptance(&single, 10.0).map(|_| ())));
+    assert!(refused(Thin::<f32>::new().natural_frequencies::<2>(&single).map(|_| ())));
+    assert!(refused(Thin::<f32>::new().steady_state(&single).map(|_| ())));
+    assert!(refused(Thin::<f32>::new().critical_speed(&single.angles).map(|_| ())));
+    assert!(refused(Thin::<f32>::new().link_receptance(&single, transflex::Link(0), 10.0).map(|_| ())));
+    let rod: Pose<1, f32> = Pose::of([0.0], [0.0]);
+    assert!(refused(Soft::<f32>::new().receptance(&rod, 1e-140).map(|_| ())));
+    assert!(refused(
+        Soft::<f32>::new()
+            .simulation::<2>(&rod, transflex::Start::AtRest, transflex::Damping::none())
+            .map(|_| ())
+    ));
+    // In f64 the soft rod is a rod: at rest its receptance is `tan(kl)/(EAk)`.
+    let (w, c) = (1e-150, (1e-300f64 / 2700.0).sqrt());
+    let k = w / c;
+    let want = k.tan() / (1e-300 * 1e-4 * k);
+    let got = Soft::new().receptance(&Pose::new([0.0], [0.0]), w).unwrap();
+    assert!((got.re - want).abs() < 1e-9 * want.abs(), "{got} vs {want}");
+}
+
 #[test]
 fn a_chain_beyond_f32s_range_is_solved_in_f64_and_refused_in_f32() {
     let alpha = Stiff::new().receptance(&Pose::new([0.0], [10.0]), 1e3).unwrap();

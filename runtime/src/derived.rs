@@ -27,6 +27,9 @@ pub trait Rod<const N: usize> {
     /// (those above and those of its functions below): a scalar that does not hold them
     /// ([`Real::holds`]) refuses the link (`Error::NonFinite`).
     const MAGNITUDES: [f64; 2];
+    /// The identity of the chain the link belongs to (its named links carry it: see
+    /// [`crate::Link`]).
+    const CHAIN: u64;
 
     /// The link's absolute rotation rate `Omega_i`, rad/s.
     fn absolute_rate<T: Real>(pose: &Pose<N, T>) -> T;
@@ -118,7 +121,21 @@ macro_rules! layout_struct {
         pub struct $name<const N: usize, T> {
             $($(#[$doc])* pub $field: $layout<N, T>,)*
         }
+
+        impl<const N: usize, T: Real> $name<N, T> {
+            /// Whether every entry is finite (a pose's rates or accelerations can be so large
+            /// that they overflow).
+            pub fn is_finite(&self) -> bool {
+                true $(&& layout_struct!(@finite self.$field, $layout))*
+            }
+        }
     };
+    (@finite $value:expr, PolyVector) => { $value.iter().flatten().all(|x| x.is_finite()) };
+    (@finite $value:expr, PolySquare) => { $value.iter().flatten().flatten().all(|x| x.is_finite()) };
+    (@finite $value:expr, PolyPair) => { $value.iter().flatten().flatten().all(|x| x.is_finite()) };
+    (@finite $value:expr, RealVector) => { $value.iter().all(|x| x.is_finite()) };
+    (@finite $value:expr, RealSquare) => { $value.iter().flatten().all(|x| x.is_finite()) };
+    (@finite $value:expr, RealPair) => { $value.iter().flatten().all(|x| x.is_finite()) };
 }
 
 macro_rules! coefficients_struct {
@@ -161,6 +178,8 @@ pub trait Coupled<const N: usize> {
     /// The least and largest nonzero magnitude among the derivation's constants (see
     /// [`Rod::MAGNITUDES`]).
     const MAGNITUDES: [f64; 2];
+    /// The identity of the chain (its named links carry it: see [`crate::Link`]).
+    const CHAIN: u64;
     /// Whether the derived coefficients are the products of [`Coupled::serial`] (checked by the
     /// macro): the solvers then take the transfer solve.
     const SERIAL: bool;

@@ -32,6 +32,19 @@ pub enum Error {
         /// How many links the chain has.
         links: usize,
     },
+    /// A link, or a point on it, named on another chain than the one given it (`Arm::FORE` given
+    /// to another chain's solver): `Link(k)` is the `k`-th link of any chain.
+    LinkOfAnotherChain {
+        /// The link's index.
+        link: usize,
+    },
+    /// More growth rates exist than the buffer given for them holds (none is dropped silently).
+    TooManyRates {
+        /// How many growth rates there are (`usize::MAX`: more than a count holds).
+        rates: usize,
+        /// How many the buffer holds.
+        room: usize,
+    },
     /// A mode index past the modes computed (a [`crate::Modes`] of `M` modes holds `0..M`).
     ModeOutOfRange {
         /// The index given (0 is the lowest mode).
@@ -72,7 +85,8 @@ pub enum Error {
         /// That link's absolute rotation rate `Omega`, rad/s (0 where it only accelerates).
         rate: f64,
     },
-    /// The eigenvalue search did not converge (it would take a non-finite or absurd parameter).
+    /// A search did not converge within its budget (every loop of the solvers is bounded: an
+    /// extreme pose or parameter is refused rather than searched without end).
     NoConvergence,
     /// A move's duration that is not a positive finite number of seconds.
     Duration {
@@ -94,6 +108,9 @@ pub enum Error {
         /// The frequency given, rad/s.
         w: f64,
     },
+    /// A simulation of no trial functions per link (`M = 0`; the generated `simulation::<0>`
+    /// fails the build instead).
+    NoTrialFunctions,
     /// A time step that is not a positive finite number of seconds.
     TimeStep {
         /// The step given, s.
@@ -120,6 +137,18 @@ impl fmt::Display for Error {
             Error::LinkOutOfRange { link, links } => {
                 write!(f, "link index {link} out of range: the chain has {links} link(s)")
             }
+            Error::LinkOfAnotherChain { link } => write!(
+                f,
+                "link {link} was named on another chain: give this chain its own constants, or `Link({link})`"
+            ),
+            Error::TooManyRates { rates: usize::MAX, room } => write!(
+                f,
+                "more growth rates exist than a count holds (a pose far past its critical speed); the buffer holds {room}"
+            ),
+            Error::TooManyRates { rates, room } => write!(
+                f,
+                "{rates} growth rates exist and the buffer holds {room}: give one of {rates} or more"
+            ),
             Error::ModeOutOfRange { mode, max } => {
                 write!(
                     f,
@@ -157,7 +186,9 @@ impl fmt::Display for Error {
                 "a free base drifts along its guide while link {link} turns (at {} rad/s) or accelerates: there is no steady state",
                 Number(rate)
             ),
-            Error::NoConvergence => write!(f, "the eigenvalue search did not converge"),
+            Error::NoConvergence => {
+                write!(f, "the search did not converge within its budget (an extreme pose or parameter)")
+            }
             Error::Duration { duration } => write!(
                 f,
                 "a move's duration must be a positive finite number of seconds, got {}",
@@ -168,6 +199,9 @@ impl fmt::Display for Error {
             }
             Error::DampingFrequency { w } => {
                 write!(f, "a loss factor is matched at a frequency that must be > 0 rad/s, got {}", Number(w))
+            }
+            Error::NoTrialFunctions => {
+                write!(f, "a simulation takes at least one trial function per link (M = 0 given)")
             }
             Error::TimeStep { dt } => {
                 write!(f, "time step must be a positive finite number of seconds, got {}", Number(dt))

@@ -6,12 +6,34 @@ use core::fmt;
 use crate::error::finite;
 use crate::{Error, Real};
 
-/// A link of a chain, counted from the base: `Link(0)` is the link at the base joint. A named
-/// link's index constant (`Arm::FORE`) is a `Link`.
-#[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct Link(pub usize);
+/// A link of a chain, counted from the base: `Link(0)` is the link at the base joint.
+///
+/// A named link's constant (`Arm::FORE`) belongs to its chain: a point on it given to another
+/// chain's solver is refused (`Error::LinkOfAnotherChain`), while `Link(k)` is the `k`-th link of
+/// whichever chain it is given to. Links compare, order and hash by their index alone.
+#[derive(Clone, Copy)]
+pub struct Link {
+    index: usize,
+    /// The chain the link was named on (`ANY_CHAIN` for `Link(k)`).
+    chain: u64,
+}
+
+/// The chain of a link made by [`Link()`]: any.
+const ANY_CHAIN: u64 = 0;
+
+/// The `index`-th link (from 0 at the base) of whichever chain it is given to.
+#[allow(non_snake_case, reason = "written `Link(k)`, as the type it makes")]
+pub const fn Link(index: usize) -> Link {
+    Link { index, chain: ANY_CHAIN }
+}
 
 impl Link {
+    /// The `index`-th link of the chain whose identity is `chain` (a generated chain's named links).
+    #[doc(hidden)]
+    pub const fn of_chain(index: usize, chain: u64) -> Link {
+        Link { index, chain }
+    }
+
     /// The material point `s` metres from this link's joint (its base).
     pub const fn at(self, s: f64) -> Point {
         Point { link: self, s }
@@ -19,13 +41,50 @@ impl Link {
 
     /// The index from 0 at the base, for indexing per-link arrays.
     pub const fn index(self) -> usize {
-        self.0
+        self.index
+    }
+
+    /// The index, for the chain whose identity is `chain`: `Err(LinkOfAnotherChain)` for a link
+    /// named on another chain.
+    #[doc(hidden)]
+    pub const fn index_in(self, chain: u64) -> Result<usize, Error> {
+        if self.chain == ANY_CHAIN || self.chain == chain {
+            Ok(self.index)
+        } else {
+            Err(Error::LinkOfAnotherChain { link: self.index })
+        }
+    }
+}
+
+impl PartialEq for Link {
+    fn eq(&self, other: &Self) -> bool {
+        self.index == other.index
+    }
+}
+
+impl Eq for Link {}
+
+impl PartialOrd for Link {
+    fn partial_cmp(&self, other: &Self) -> Option<core::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Link {
+    fn cmp(&self, other: &Self) -> core::cmp::Ordering {
+        self.index.cmp(&other.index)
+    }
+}
+
+impl core::hash::Hash for Link {
+    fn hash<H: core::hash::Hasher>(&self, state: &mut H) {
+        self.index.hash(state);
     }
 }
 
 impl fmt::Debug for Link {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "Link({})", self.0)
+        write!(f, "Link({})", self.index)
     }
 }
 
@@ -51,11 +110,23 @@ impl Point {
     /// position computed from the length errs by its rounding, at either end.
     pub const ROUNDING: f64 = 4.0;
 
+    /// [`Point::check`] for the chain whose identity is `chain`: `Err(LinkOfAnotherChain)` first
+    /// for a point on a link named on another chain.
+    #[doc(hidden)]
+    pub fn check_in<const N: usize, T: Real>(
+        self,
+        chain: u64,
+        lengths: &[T; N],
+    ) -> Result<(usize, T), Error> {
+        self.link.index_in(chain)?;
+        self.check(lengths)
+    }
+
     /// The link index and `s`, checked against the chain's link lengths: `LinkOutOfRange`,
     /// `NonFinite` or `PositionOutsideLink` otherwise. A position within [`Point::ROUNDING`]
     /// units of rounding outside the link is returned as the end it is next to.
     pub fn check<const N: usize, T: Real>(self, lengths: &[T; N]) -> Result<(usize, T), Error> {
-        let link = self.link.0;
+        let link = self.link.index;
         let Some(&length) = lengths.get(link) else {
             return Err(Error::LinkOutOfRange { link, links: N });
         };
@@ -63,10 +134,11 @@ impl Point {
         // Compared in the solver's scalar, in which the length is given (the tip of a link
         // declared 0.7 m long is `at(0.7)` in f32 too).
         let at = T::from_f64(s);
-        let slack = T::from_f64(Self::ROUNDING) * T::EPSILON * length;
         if at >= T::ZERO && at <= length {
-            Ok((link, at))
-        } else if at < T::ZERO && at >= -slack {
+            return Ok((link, at));
+        }
+        let slack = T::from_f64(Self::ROUNDING) * T::EPSILON * length;
+        if at < T::ZERO && at >= -slack {
             Ok((link, T::ZERO))
         } else if at > length && at <= length + slack {
             Ok((link, length))

@@ -37,6 +37,8 @@ pub struct Modes<const N: usize, const M: usize, T = f64> {
     /// The chain's index of the first link these modes cover: 0 for a chain's modes, the link's
     /// own for the decoupled model's modes of one link.
     pub(crate) first_link: usize,
+    /// The identity of the chain (its named links carry it).
+    pub(crate) chain: u64,
 }
 
 /// The static axial state of one link: displacement and axial force along it.
@@ -55,6 +57,8 @@ pub struct LinkSteadyState<T = f64> {
 #[derive(Clone, Copy, PartialEq)]
 pub struct SteadyState<const N: usize, T = f64> {
     pub(crate) links: [LinkSteadyState<T>; N],
+    /// The identity of the chain (its named links carry it).
+    pub(crate) chain: u64,
 }
 
 impl<const N: usize, const M: usize, T: Real> Modes<N, M, T> {
@@ -76,10 +80,11 @@ impl<const N: usize, const M: usize, T: Real> Modes<N, M, T> {
             return Err(Error::ModeOutOfRange { mode, max: M.saturating_sub(1) });
         };
         // A point of another link than these modes cover: out of their range.
-        let local = at.link.0.checked_sub(self.first_link).unwrap_or(usize::MAX);
+        let link = at.link.index_in(self.chain)?;
+        let local = link.checked_sub(self.first_link).unwrap_or(usize::MAX);
         let (k, s) = match Link(local).at(at.s).check(&self.lengths) {
             Err(Error::LinkOutOfRange { .. }) => {
-                return Err(Error::LinkOutOfRange { link: at.link.0, links: self.first_link + N });
+                return Err(Error::LinkOutOfRange { link, links: self.first_link + N });
             }
             checked => checked?,
         };
@@ -147,13 +152,13 @@ impl<const N: usize, T: Real> SteadyState<N, T> {
 
     /// Axial displacement at a point, relative to its link's joint, m.
     pub fn displacement(&self, at: Point) -> Result<T, Error> {
-        let (k, _) = at.check(&self.links.map(|l| l.length))?;
+        let (k, _) = at.check_in(self.chain, &self.links.map(|l| l.length))?;
         self.links[k].displacement(at.s)
     }
 
     /// Axial force at a point, N.
     pub fn axial_force(&self, at: Point) -> Result<T, Error> {
-        let (k, _) = at.check(&self.links.map(|l| l.length))?;
+        let (k, _) = at.check_in(self.chain, &self.links.map(|l| l.length))?;
         self.links[k].axial_force(at.s)
     }
 

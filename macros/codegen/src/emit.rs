@@ -207,6 +207,7 @@ fn link_impl(
     l: &LinkDerivation,
     chain: &Chain,
     ty: &syn::Ident,
+    id: u64,
 ) -> Result<(TokenStream, Magnitudes), EmitError> {
     let n = Literal::usize_unsuffixed(chain.links.len());
     let i = l.index;
@@ -220,6 +221,14 @@ fn link_impl(
     let stiffness = constant(link.e * link.a, "the axial stiffness E A", &[Param::E, Param::A])?;
     let speed =
         constant((link.e / link.rho).sqrt(), "the wave speed sqrt(E / rho)", &[Param::E, Param::Rho])?;
+    // The solvers compute in `w^2` and the rates' squares: the square of the rod's spectral scale
+    // `pi c / l` must be a number of the scalar, or every solver of it is meaningless.
+    let scale = std::f64::consts::PI * (link.e / link.rho).sqrt() / link.l;
+    constant(
+        scale * scale,
+        "the square of the link's lowest frequency scale (pi c / l)²",
+        &[Param::E, Param::Rho, Param::L],
+    )?;
     // Validated finite and >= 0, and emitted as declared: nothing is derived from it here.
     magnitudes.add(link.eta);
     let eta = Literal::f64_unsuffixed(link.eta);
@@ -258,6 +267,7 @@ fn link_impl(
             const BOUNDARY: [[f64; 4]; 2] = [#(#rows),*];
             const TIP_LOAD: [f64; 2] = [#(#load),*];
             const MAGNITUDES: [f64; 2] = #range;
+            const CHAIN: u64 = #id;
             #[inline]
             fn absolute_rate<__T: #real>(__pose: #pose) -> __T { #rate }
             #[inline]
@@ -421,6 +431,7 @@ fn coupled_impl(
     links: &[syn::Ident],
     ty: &syn::Ident,
     mut magnitudes: Magnitudes,
+    id: u64,
 ) -> Result<TokenStream, EmitError> {
     let n = chain.links.len();
     let nl = Literal::usize_unsuffixed(n);
@@ -506,6 +517,7 @@ fn coupled_impl(
             const WAVE_SPEED: [f64; #nl] = [#(<#links as #rod>::WAVE_SPEED),*];
             const LOSS_FACTOR: [f64; #nl] = [#(<#links as #rod>::LOSS_FACTOR),*];
             const MAGNITUDES: [f64; 2] = #range;
+            const CHAIN: u64 = #id;
             const SERIAL: bool = #serial;
             type FirstLink = #first;
             #[inline]
@@ -531,20 +543,34 @@ fn coupled_impl(
 fn dispatch(
     types: &[syn::Ident],
     n: &Literal,
+    id: u64,
     solver: syn::Ident,
     modes: TokenStream,
     args: TokenStream,
 ) -> TokenStream {
     let arms = types.iter().enumerate().map(|(k, ty)| {
         let k = Literal::usize_unsuffixed(k);
-        quote! { #k => ::transflex::__private::rod::#solver::<#n, #modes T, #ty>(#args), }
+        quote! { ::core::result::Result::Ok(#k) => ::transflex::__private::rod::#solver::<#n, #modes T, #ty>(#args), }
     });
+    let id = Literal::u64_suffixed(id);
     quote! {
-        match link.0 {
+        match link.index_in(#id) {
             #(#arms)*
-            link => ::core::result::Result::Err(::transflex::Error::LinkOutOfRange { link, links: #n }),
+            ::core::result::Result::Ok(link) => ::core::result::Result::Err(::transflex::Error::LinkOutOfRange { link, links: #n }),
+            ::core::result::Result::Err(e) => ::core::result::Result::Err(e),
         }
     }
+}
+
+/// The identity of a chain that its named links carry (`Link::of_chain`): a hash (FNV-1a) of
+/// its name and its derived equations with their parameters, never 0 (`Link(k)`'s any chain).
+fn chain_identity(name: &str, equations: &str) -> u64 {
+    let hash = name
+        .bytes()
+        .chain([0])
+        .chain(equations.bytes())
+        .fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3));
+    hash.max(1)
 }
 
 /// The generated items.
@@ -559,20 +585,38 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let name_text = syn::ext::IdentExt::unraw(name).to_string();
     let unknowns = Literal::usize_unsuffixed(3 * chain.links.len());
     let serial = serial_holds(&d.coupled, &chain.links);
+    let text = report::text(chain, d);
+    let id = chain_identity(&name_text, &text);
+    let id_literal = Literal::u64_suffixed(id);
     // The links and the chain as derived, generic over the scalar: a scalar that does not hold
     // their numbers (f32 for a chain of extreme magnitudes) refuses them at run time.
     let derived = {
         let mut magnitudes = Magnitudes::new();
         let mut link_impls = Vec::with_capacity(types.len());
         for (l, ty) in d.links.iter().zip(&types) {
-            let (tokens, m) = link_impl(l, chain, ty)?;
+            let (tokens, m) = link_impl(l, chain, ty, id)?;
             magnitudes.join(m);
             link_impls.push(tokens);
         }
-        let coupled = coupled_impl(chain, &d.coupled, serial, &types, &chain_ty, magnitudes)?;
+        // The chain's spectral scale `pi min(c_k) / sum(l_k)`, squared, likewise.
+        let total: f64 = chain.links.iter().map(|l| l.l).sum();
+        let (slowest, c) = chain.links.iter().enumerate().fold((0, f64::INFINITY), |(k, c), (i, l)| {
+            let ci = (l.e / l.rho).sqrt();
+            if ci < c { (i, ci) } else { (k, c) }
+        });
+        let scale = std::f64::consts::PI * c / total;
+        if !(scale * scale).is_normal() {
+            let mut params: Vec<(usize, Param)> = (1..=chain.links.len()).map(|i| (i, Param::L)).collect();
+            params.extend([(slowest + 1, Param::E), (slowest + 1, Param::Rho)]);
+            return Err(EmitError::NonFinite {
+                what: "the square of the chain's lowest frequency scale (pi min c / sum l)²".into(),
+                params,
+            });
+        }
+        magnitudes.add(scale * scale);
+        let coupled = coupled_impl(chain, &d.coupled, serial, &types, &chain_ty, magnitudes, id)?;
         quote! { #(#link_impls)* #coupled }
     };
-    let text = report::text(chain, d);
     let tex = report::latex_report(chain, d);
     let struct_doc = format!("\n\n{}", report::html(chain, d));
     let link_consts = chain.links.iter().enumerate().filter_map(|(k, l)| {
@@ -581,7 +625,7 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             let c = syn::Ident::new(&crate::model::constant_name(id), id.span());
             let doc = format!("Link `{id}` (link {} from the base).", k + 1);
             let k = Literal::usize_unsuffixed(k);
-            quote! { #[doc = #doc] pub const #c: ::transflex::Link = ::transflex::Link(#k); }
+            quote! { #[doc = #doc] pub const #c: ::transflex::Link = ::transflex::Link::of_chain(#k, #id_literal); }
         })
     });
     let pose = quote! { &::transflex::Pose<#n, T> };
@@ -619,7 +663,7 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
         } else {
             TokenStream::new()
         };
-        dispatch(&types, &n, format_ident!("{}", solver), m, args)
+        dispatch(&types, &n, id, format_ident!("{}", solver), m, args)
     };
     let link_receptance = link_solver("receptance", false, quote! { pose, w });
     let link_point_receptance = link_solver("point_receptance", false, quote! { pose, w, at.s });
@@ -716,8 +760,9 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                     #mode_shape(pose, mode, at)
                 }
                 /// Coupled chain: growth rates (1/s, largest first) of the non-oscillatory modes
-                /// (a free base's drift, diverging modes past a critical speed); writes at most
-                /// `out.len()` and returns how many exist.
+                /// (a free base's drift, diverging modes past a critical speed), written to the
+                /// start of `out`; returns how many exist (`Error::TooManyRates` where `out` holds
+                /// fewer).
                 pub fn growth_rates(&self, pose: #pose, out: &mut [T]) -> #r_usize {
                     #growth_rates(pose, out)
                 }
@@ -743,6 +788,13 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                     start: ::transflex::Start<#n, M, T>,
                     damping: ::transflex::Damping<T>,
                 ) -> ::core::result::Result<::transflex::Simulation<#n, M, Self>, ::transflex::Error> {
+                    const {
+                        ::core::assert!(M > 0, "`simulation::<M>` takes M >= 1 trial functions per link");
+                        ::core::assert!(
+                            #n * M <= ::transflex::MAX_UNKNOWNS,
+                            "`simulation::<M>` takes at most transflex::MAX_UNKNOWNS unknowns (links times M)"
+                        );
+                    }
                     ::transflex::Simulation::new(pose, start, damping)
                 }
 
@@ -774,7 +826,8 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                     #link_mode_shape
                 }
                 /// Decoupled model: growth rates (1/s, largest first) of `link`'s non-oscillatory
-                /// modes; writes at most `out.len()` and returns how many exist.
+                /// modes, written to the start of `out`; returns how many exist
+                /// (`Error::TooManyRates` where `out` holds fewer).
                 pub fn link_growth_rates(&self, pose: #pose, link: #link, out: &mut [T]) -> #r_usize {
                     #link_growth_rates
                 }

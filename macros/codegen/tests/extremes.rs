@@ -32,6 +32,18 @@ fn overflowing_derived_constants_are_errors_on_their_parameters() {
             "",
             &["link 2"][..],
         ),
+        // A link so long that its lowest frequency (8e-297 rad/s) squared underflows: every
+        // solver, computing in `w^2`, would be meaningless.
+        (
+            "link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1e300)",
+            "lowest frequency",
+            &["`l`", "`E`", "`rho`"][..],
+        ),
+        (
+            "link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0), link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1e300)",
+            "lowest frequency",
+            &["`l`"][..],
+        ),
     ];
     for (links, constant, named) in cases {
         let messages = errors(links);

@@ -14,7 +14,7 @@ mod operator;
 
 use core::marker::PhantomData;
 
-use crate::derived::{Chain, Coefficients};
+use crate::derived::{Chain, Coefficients, Coupled};
 use crate::error::finite;
 use crate::{Error, Motion, Point, Pose, Real};
 use basis::LinkBasis;
@@ -285,7 +285,7 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
 
     /// The elastic displacement of a point along its link's axis, base motion included, m.
     pub fn displacement(&self, at: Point) -> Result<C::Scalar, Error> {
-        let (k, s) = at.check(&self.state.lengths)?;
+        let (k, s) = at.check_in(<C::Derived as Coupled<N>>::CHAIN, &self.state.lengths)?;
         let (Some(basis), Some(q), Some(projection)) =
             (self.state.basis.get(k), self.state.q.get(k), self.state.co.point_projection.get(k))
         else {
@@ -301,7 +301,7 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
     /// converge more slowly in `M` than the displacements: at a root, [`Simulation::root_forces`]
     /// is the accurate one).
     pub fn axial_force(&self, at: Point) -> Result<C::Scalar, Error> {
-        let (k, s) = at.check(&self.state.lengths)?;
+        let (k, s) = at.check_in(<C::Derived as Coupled<N>>::CHAIN, &self.state.lengths)?;
         let (Some(basis), Some(q), Some(&stiffness)) =
             (self.state.basis.get(k), self.state.q.get(k), self.state.co.balance_own.get(k))
         else {

@@ -209,6 +209,20 @@ fn solve<const N: usize, const M: usize, T: Real>(
     Some(x)
 }
 
+/// The refusal of a step whose coefficients or state would overflow the scalar.
+fn overflow() -> Error {
+    Error::NonFinite {
+        what: "the step (its rates, accelerations or loads so large that the state overflows)",
+    }
+}
+
+/// Whether every entry of the vectors is finite.
+fn all_finite<const N: usize, const M: usize, const K: usize, T: Real>(
+    vectors: [&Vector<N, M, T>; K],
+) -> bool {
+    vectors.iter().all(|v| v.iter().flatten().all(|x| x.is_finite()))
+}
+
 /// `Err(NonFinite)` unless every load is finite.
 fn check_forces<const N: usize, T: Real>(forces: &[T; N]) -> Result<(), Error> {
     for &f in forces {
@@ -225,7 +239,9 @@ pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N>>(
 ) -> Result<State<N, M, T>, Error> {
     pose.check()?;
     let damping = damping.resolve()?;
-    const { assert!(M > 0, "at least one trial function per link") };
+    if M == 0 {
+        return Err(Error::NoTrialFunctions);
+    }
     const {
         assert!(
             N * M <= super::MAX_UNKNOWNS,
@@ -263,6 +279,9 @@ pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N>>(
     };
     let (m, r) = op.combined([T::ZERO, T::ZERO, T::one()], &q, &v, &forces);
     let a = solve(m, r).ok_or(Error::SingularStep { t: 0.0 })?;
+    if !co.is_finite() || !all_finite([&q, &v, &a]) {
+        return Err(overflow());
+    }
     Ok(State {
         time: 0.0,
         pose: *pose,
@@ -286,7 +305,11 @@ pub(crate) fn apply<const N: usize, const M: usize, T: Real, Ch: Coupled<N>>(
     check_forces(forces)?;
     let op = Operator::of::<Ch>(&state.basis, &state.co, state.damping);
     let (m, r) = op.combined([T::ZERO, T::ZERO, T::one()], &state.q, &state.v, forces);
-    state.a = solve(m, r).ok_or(Error::SingularStep { t: state.time })?;
+    let a = solve(m, r).ok_or(Error::SingularStep { t: state.time })?;
+    if !all_finite([&a]) {
+        return Err(overflow());
+    }
+    state.a = a;
     state.forces = *forces;
     Ok(())
 }
@@ -320,13 +343,19 @@ pub(crate) fn step<const N: usize, const M: usize, T: Real, Ch: Coupled<N>>(
     let op = Operator::of::<Ch>(&state.basis, &co, state.damping);
     let (s, r) = op.combined([quarter, half, T::one()], &predicted_q, &predicted_v, forces);
     let time = state.time + dt.to_f64();
-    let a = solve(s, r).ok_or(Error::SingularStep { t: time })?;
-    for k in 0..N {
-        for j in 0..M {
-            state.q[k][j] = predicted_q[k][j] + quarter * a[k][j];
-            state.v[k][j] = predicted_v[k][j] + half * a[k][j];
-        }
+    // Coefficients that overflow make the matrix's rows non-finite, which the solve refuses.
+    let a = solve(s, r)
+        .ok_or_else(|| if co.is_finite() { Error::SingularStep { t: time } } else { overflow() })?;
+    let q: Vector<N, M, T> =
+        core::array::from_fn(|k| core::array::from_fn(|j| predicted_q[k][j] + quarter * a[k][j]));
+    let v: Vector<N, M, T> =
+        core::array::from_fn(|k| core::array::from_fn(|j| predicted_v[k][j] + half * a[k][j]));
+    // A refused step leaves the state as it was.
+    if !all_finite([&q, &v, &a]) {
+        return Err(overflow());
     }
+    state.q = q;
+    state.v = v;
     state.a = a;
     state.time = time;
     state.pose = *pose;

@@ -13,8 +13,9 @@ impl<T: Real> LinkField<T> {
         load: Complex::new(T::ZERO, T::ZERO),
     };
 
-    /// `U(s) = a C(s) + b S(s) + load D(s)` on a link of length `l`.
-    #[inline]
+    /// `U(s) = a C(s) + b S(s) + load D(s)` on a link of length `l`: inlined into its callers
+    /// (a call returns the complex value through memory).
+    #[inline(always)]
     pub(crate) fn value(&self, l: T, s: T) -> Complex<T> {
         let (c, sb) = Complex::basis(self.z, l, s);
         let (d, _) = particular(self.z, l, (c, sb));

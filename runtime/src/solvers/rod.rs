@@ -344,7 +344,8 @@ pub fn natural_frequencies<const N: usize, const M: usize, T: Real, R: Rod<N>>(
 
 /// The growth rates `sqrt(-lambda)` (1/s, largest first) of the non-oscillatory modes: the free
 /// base's drift (rate `Omega`, zero at rest) and, past the critical speed, the diverging modes.
-/// Returns how many there are; at most `out.len()` are written.
+/// Returns how many there are, written to the start of `out` (`Err(TooManyRates)` where `out`
+/// holds fewer).
 pub fn growth_rates<const N: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
     out: &mut [T],
@@ -352,6 +353,9 @@ pub fn growth_rates<const N: usize, T: Real, R: Rod<N>>(
     check_scalar::<T>(R::MAGNITUDES)?;
     pose.check()?;
     let total = non_oscillatory::<N, T, R>(pose);
+    if total > out.len() {
+        return Err(Error::TooManyRates { rates: total, room: out.len() });
+    }
     let mut lo = -reference_eigenvalue::<N, T, R>();
     for (m, slot) in out.iter_mut().take(total).enumerate() {
         let lam = eigenvalue::<N, T, R>(pose, m, lo)?;
@@ -423,7 +427,8 @@ pub fn link_modes<const N: usize, const M: usize, T: Real, R: Rod<N>>(
         eigenvalues: found.map(|(w, _)| Complex::new(T::ZERO, w)),
         fields: found.map(|(_, f)| [f]),
         lengths: [length::<N, T, R>()],
-        first_link: link.0,
+        first_link: link.index_in(R::CHAIN)?,
+        chain: R::CHAIN,
     })
 }
 

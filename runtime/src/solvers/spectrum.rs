@@ -76,6 +76,32 @@ const SUBDIVISIONS: usize = 20_000;
 /// middle, so that a zero on a symmetric split line is unlikely, and unlike each other.
 const CUTS: [f64; 4] = [0.513_7, 0.461_1, 0.557_3, 0.389_9];
 
+/// The most evaluations of the function one winding count takes ([`zeros_inside`],
+/// [`mirrored_zeros_inside`]): its edges are sampled at the distance of the zeros the caller
+/// keeps from them, so that an edge crowded by more zeros than any spectrum the solvers ask for
+/// has (an extreme pose) ends the count instead of sampling without end.
+const COUNT_EVALUATIONS: usize = 20_000;
+
+/// The most evaluations of the function one search of every zero in a rectangle takes
+/// ([`zeros_in`], its subdivisions' counts and Newton's steps together).
+const SEARCH_EVALUATIONS: usize = 400_000;
+
+/// `f`, evaluated at most `budget` times: NaN after that, which every count and refinement
+/// takes for a failure, so that no search runs without end.
+fn budgeted<T: Real>(
+    f: &impl Fn(Complex<T>) -> Complex<T>,
+    budget: usize,
+) -> impl Fn(Complex<T>) -> Complex<T> + '_ {
+    let left = core::cell::Cell::new(budget);
+    move |w| match left.get().checked_sub(1) {
+        Some(n) => {
+            left.set(n);
+            f(w)
+        }
+        None => Complex::new(T::NAN, T::NAN),
+    }
+}
+
 /// How far [`nth_eigenvalue`] refines an eigenvalue.
 #[derive(Clone, Copy, Debug)]
 pub enum Accuracy<T> {
@@ -547,6 +573,7 @@ pub fn mirrored_zeros_inside<T: Real>(
     step: &impl Fn(Complex<T>) -> T,
     growth: T,
 ) -> Option<usize> {
+    let f = budgeted(f, COUNT_EVALUATIONS);
     // The bottom and top edges sampled at least twice, the right edge four times.
     let (across, up) = (T::HALF * right, T::HALF * height);
     let path = [
@@ -555,7 +582,7 @@ pub fn mirrored_zeros_inside<T: Real>(
         (Complex::new(right, height), up),
         (Complex::new(T::ZERO, height), across),
     ];
-    whole_turns(path_phase(f, &path, step, growth)? / T::PI)
+    whole_turns(path_phase(&f, &path, step, growth)? / T::PI)
 }
 
 /// The number of zeros of the analytic `f` in `re x im`, the edges sampled at least every
@@ -569,7 +596,7 @@ pub fn zeros_inside<T: Real>(
     step: &impl Fn(Complex<T>) -> T,
     growth: T,
 ) -> Option<usize> {
-    winding(f, &Rect { re, im }, step, INSIDE_SAMPLES, growth)
+    winding(&budgeted(f, COUNT_EVALUATIONS), &Rect { re, im }, step, INSIDE_SAMPLES, growth)
 }
 
 /// The zero of the analytic `f` next to `start` by the secant method (one evaluation per step),
@@ -661,6 +688,7 @@ pub fn zeros_in<T: Real>(
     step: T,
     out: &mut [Complex<T>],
 ) -> Result<usize, Error> {
+    let f = &budgeted(f, SEARCH_EVALUATIONS);
     let scale = (re.1 - re.0).abs().max((im.1 - im.0).abs());
     let tiny = T::CLUSTER * scale;
     // A rectangle whose edge passes through a zero is enlarged a little and tried again.

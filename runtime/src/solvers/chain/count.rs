@@ -30,6 +30,10 @@ pub(super) type Starts<T> = (Probe<T>, Option<Probe<T>>);
 /// How much farther each probe of [`Frozen::count_near`] steps off an undefined count.
 const NUDGE_GROWTH: f64 = 4.0;
 
+/// The most steps of [`Frozen::count_near`] (`NUDGE_GROWTH^NUDGES` is beyond the ratio
+/// `COUNT_REACH / COUNT_NUDGE` of either precision).
+const NUDGES: usize = 12;
+
 /// How often [`Counting::clear_above`] halves its probe towards the last frequency.
 const CLEAR_HALVINGS: usize = 4;
 
@@ -105,7 +109,12 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
         }
         let unit = w.abs().max(self.scale);
         let mut offset = T::COUNT_NUDGE * unit;
-        while offset <= T::COUNT_REACH * unit {
+        // At most `NUDGES` steps (`COUNT_REACH` is reached in fewer; an infinite `unit`, never).
+        for _ in 0..NUDGES {
+            let within = offset <= T::COUNT_REACH * unit;
+            if !within {
+                break;
+            }
             for x in [w + offset, w - offset] {
                 if let Some((count, _)) = self.count_below(x) {
                     return Probe::count(w, count);

@@ -117,6 +117,20 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
     }
 }
 
+/// The refusal of a pose whose rates or accelerations are so large that what a solver computes
+/// from them (the derived coefficients, a response) overflows the scalar.
+pub(super) fn overflow() -> Error {
+    Error::NonFinite {
+        what: "pose (its rates or angular accelerations so large that the solution overflows)",
+    }
+}
+
+/// `z`, or the refusal of an overflow where it is not finite: every response a solver returns is
+/// finite.
+pub(super) fn finite_response<T: Real>(z: Complex<T>) -> Result<Complex<T>, Error> {
+    if z.re.is_finite() && z.im.is_finite() { Ok(z) } else { Err(overflow()) }
+}
+
 /// The chain's derived constants in the scalar `T`, each array converted whole from the
 /// derivation's `f64`: conversions of constants, which the compiler folds (a conversion at run
 /// time, indexing the `f64` arrays, would be a software call on an FPU without double precision).

@@ -15,6 +15,10 @@ const BELOW_BOUND: f64 = 0.98;
 /// than that pass unseen (the reference the count is held against).
 const SCAN_STEP: f64 = 0.5;
 
+/// The most samples of the scan in rate: a pose so far past the bound that the scan would take
+/// more, and whose count failed, is not decided (`Error::NoConvergence`).
+const SCAN_SAMPLES: usize = 4096;
+
 /// The zeros of the static characteristic function are counted in a square whose edges are
 /// sampled this many times per side at least.
 const STATIC_SAMPLES: f64 = 4.0;
@@ -90,7 +94,25 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
     /// [`Frozen::crossing_by_scan`] where that count cannot be made), with a test for a
     /// frequency near zero at the pose.
     pub(super) fn check_stable(&self) -> Result<(), Error> {
+        // Clear of divergence nothing is computed (a solver that goes on checks what it computes).
+        if clear_of_divergence::<N, T, Ch>(&self.pose) {
+            return Ok(());
+        }
+        if let Err(overflow) = self.check_finite() {
+            // Turning rigidly faster than the critical speed (the divergences only grow with the
+            // rate): past it, whatever the coefficients' range.
+            let rate = largest(absolute(&self.pose.rates));
+            let past = conservative(&self.pose)
+                && divergence_speed::<N, D, T, Ch>(&self.pose.angles).is_ok_and(|critical| rate > critical);
+            return Err(if past { past_critical::<N, D, T, Ch>(&self.pose) } else { overflow });
+        }
         self.verdict(true)
+    }
+
+    /// `Err(NonFinite)` where the pose's rates or accelerations are so large that its derived
+    /// coefficients overflow the scalar.
+    pub(super) fn check_finite(&self) -> Result<(), Error> {
+        if self.co.is_finite() { Ok(()) } else { Err(overflow()) }
     }
 
     /// [`Frozen::check_stable`], a non-conservative pose's crossing counted (`by_count`) or
@@ -110,7 +132,10 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
         }
         let start = c::<T>(BELOW_BOUND) * divergence_bound::<N, T, Ch>() / size_of(pose);
         let counted = if by_count && Ch::SERIAL { crossing_by_count::<N, T, Ch>(pose, start) } else { None };
-        let crossed = counted.unwrap_or_else(|| self.crossing_by_scan(start));
+        let crossed = match counted {
+            Some(crossed) => crossed,
+            None => self.crossing_by_scan(start).ok_or(Error::NoConvergence)?,
+        };
         if !crossed && !self.near_zero_frequency() {
             return Ok(());
         }
@@ -119,8 +144,9 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
 
     /// Whether the static determinant changes sign between the fraction `start` of the pose's
     /// rates (accelerations by its square) and the pose, sampled every [`SCAN_STEP`] of the
-    /// divergence bound in rate: two crossings closer than that pass unseen.
-    fn crossing_by_scan(&self, start: T) -> bool {
+    /// divergence bound in rate: two crossings closer than that pass unseen. `None` where that
+    /// takes more than [`SCAN_SAMPLES`] samples and none crossed.
+    fn crossing_by_scan(&self, start: T) -> Option<bool> {
         let pose = &self.pose;
         let det_at = |t: T| static_determinant::<N, D, T, Ch>(&Ch::coefficients(&scaled(pose, t)));
         let step = c::<T>(SCAN_STEP) * divergence_bound::<N, T, Ch>() / size_of(pose);
@@ -128,17 +154,18 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
         let mut previous = det_at(t);
         // Up to the first crossing only: a pose far past the critical speed costs no more samples
         // than one just past it.
-        loop {
+        for _ in 0..SCAN_SAMPLES {
             t = (t + step).min(T::ONE);
             let current = if t >= T::ONE { static_determinant::<N, D, T, Ch>(&self.co) } else { det_at(t) };
             if !current.is_finite() || current == T::ZERO || current.signum() != previous.signum() {
-                return true;
+                return Some(true);
             }
             if t >= T::ONE {
-                return false;
+                return Some(false);
             }
             previous = current;
         }
+        None
     }
 
     /// Whether a free vibration lies within `NEAR_ZERO` of the spectral scale from `w = 0`.
@@ -161,7 +188,11 @@ pub fn check_stable_by_scan<const N: usize, const D: usize, T: Real, Ch: Coupled
 ) -> Result<(), Error> {
     match route::<N, T, Ch>(pose)? {
         Route::Rod => rod::check_stable::<N, T, Ch::FirstLink>(pose),
-        Route::Chain => Frozen::<N, D, T, Ch>::at(pose).verdict(false),
+        Route::Chain => {
+            let frozen = Frozen::<N, D, T, Ch>::at(pose);
+            frozen.check_finite()?;
+            frozen.verdict(false)
+        }
     }
 }
 

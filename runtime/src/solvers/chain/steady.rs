@@ -14,7 +14,7 @@ pub fn steady_state<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
 ) -> Result<SteadyState<N, T>, Error> {
     if let Route::Rod = route::<N, T, Ch>(pose)? {
         let link = rod::steady_state::<N, T, Ch::FirstLink>(pose)?;
-        return Ok(SteadyState { links: [link; N] });
+        return Ok(SteadyState { links: [link; N], chain: Ch::CHAIN });
     }
     let slides = base_slides::<N, Ch>();
     if slides {
@@ -59,6 +59,12 @@ pub fn steady_state<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
             None => return Err(past_critical::<N, D, T, Ch>(pose)),
         }
     };
+    // Coefficients that overflow (rates or accelerations beyond the scalar's range) leave the
+    // solution non-finite.
+    let loads = co.static_uniform.iter().chain(&co.static_linear);
+    if !x.iter().all(|x| x.re.is_finite()) || !loads.into_iter().all(|x| x.is_finite()) {
+        return Err(overflow());
+    }
     let fields = Fields::from_solution(&sys, &x);
     let links = core::array::from_fn(|k| {
         let f = &fields.links[k];
@@ -72,5 +78,5 @@ pub fn steady_state<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
             axial_stiffness: constants.axial_stiffness[k],
         }
     });
-    Ok(SteadyState { links })
+    Ok(SteadyState { links, chain: Ch::CHAIN })
 }

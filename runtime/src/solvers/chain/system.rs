@@ -300,7 +300,7 @@ fn chain_receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     if Ch::SERIAL
         && let Some((f, serial)) = transferred::<N, D, T, Ch>(pose, w)?
     {
-        return Ok(carried_along(&serial, &f.tips, N));
+        return finite_response(carried_along(&serial, &f.tips, N));
     }
     whole_system_receptance::<N, D, T, Ch>(pose, w)
 }
@@ -313,7 +313,9 @@ fn whole_system_receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<
     let frozen = Frozen::<N, D, T, Ch>::at(pose);
     frozen.check_stable()?;
     let f = forced::<N, D, T, Ch>(&frozen, w)?;
-    Ok((0..N).fold(Complex::new(T::ZERO, T::ZERO), |acc, m| acc + f.tips[m] * frozen.co.tip_projection[m]))
+    finite_response(
+        (0..N).fold(Complex::new(T::ZERO, T::ZERO), |acc, m| acc + f.tips[m] * frozen.co.tip_projection[m]),
+    )
 }
 
 /// [`receptance`] from the whole `3N x 3N` system, without the transfer solve: the reference
@@ -337,24 +339,24 @@ pub fn point_receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>
     at: Point,
 ) -> Result<Complex<T>, Error> {
     if let Route::Rod = route::<N, T, Ch>(pose)? {
-        at.check(&lengths::<N, T, Ch>())?;
+        at.check_in(Ch::CHAIN, &lengths::<N, T, Ch>())?;
         return rod::point_receptance::<N, T, Ch::FirstLink>(pose, w, at.s);
     }
     let length = lengths::<N, T, Ch>();
-    let (link, s) = at.check(&length)?;
+    let (link, s) = at.check_in(Ch::CHAIN, &length)?;
     let w = check_frequency(w)?;
     let l = length[link];
     if Ch::SERIAL
         && let Some((f, serial)) = transferred::<N, D, T, Ch>(pose, w)?
     {
-        return Ok(f.links[link].value(l, s) + carried_along(&serial, &f.tips, link));
+        return finite_response(f.links[link].value(l, s) + carried_along(&serial, &f.tips, link));
     }
     let frozen = Frozen::<N, D, T, Ch>::at(pose);
     frozen.check_stable()?;
     let f = forced::<N, D, T, Ch>(&frozen, w)?;
     let projection = &frozen.co.point_projection[link];
     let base = (0..N).fold(Complex::new(T::ZERO, T::ZERO), |acc, m| acc + f.tips[m] * projection[m]);
-    Ok(f.links[link].value(l, s) + base)
+    finite_response(f.links[link].value(l, s) + base)
 }
 
 /// The determinant of the whole undamped system at complex `w`.

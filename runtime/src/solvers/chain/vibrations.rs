@@ -206,10 +206,11 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
         }
     }
 
-    /// [`growth_rates`] of a checked pose, counted (`by_count`) or scanned.
-    fn rates(&self, out: &mut [T], by_count: bool) -> usize {
+    /// [`growth_rates`] of a checked pose, counted (`by_count`) or scanned: `Err(NoConvergence)`
+    /// where a rate found is not finite.
+    fn rates(&self, out: &mut [T], by_count: bool) -> Result<usize, Error> {
         if by_count && conservative(&self.pose) && self.non_oscillatory_count() == 0 {
-            return 0;
+            return Ok(0);
         }
         let drift = self.drifts_at_rest();
         let mut rates = Rates { out, count: 0 };
@@ -221,7 +222,14 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
             rates.count = usize::from(drift);
             self.rates_by_scan(&mut rates);
         }
-        rates.sorted()
+        let count = rates.sorted();
+        if count > out.len() {
+            return Err(Error::TooManyRates { rates: count, room: out.len() });
+        }
+        if out.iter().take(count).any(|r| !r.is_finite()) {
+            return Err(Error::NoConvergence);
+        }
+        Ok(count)
     }
 }
 
@@ -234,6 +242,7 @@ pub fn spectral_method<const N: usize, const D: usize, const M: usize, T: Real, 
         Route::Rod => Ok(SpectralMethod::Counted),
         Route::Chain => {
             let frozen = Frozen::<N, D, T, Ch>::at(pose);
+            frozen.check_finite()?;
             frozen.check_stable()?;
             Ok(frozen.lowest_zeros(M)?.1)
         }
@@ -251,6 +260,7 @@ pub fn eigenvalues_by_search<const N: usize, const D: usize, const M: usize, T: 
         Route::Rod => eigenvalues::<N, D, M, T, Ch>(pose),
         Route::Chain => {
             let frozen = Frozen::<N, D, T, Ch>::at(pose);
+            frozen.check_finite()?;
             frozen.check_stable()?;
             let zeros = frozen.searched_zeros(M)?;
             Ok(core::array::from_fn(|m| eigenvalue_of(zeros[m])))
@@ -276,6 +286,7 @@ pub fn eigenvalues<const N: usize, const D: usize, const M: usize, T: Real, Ch: 
         }
         Route::Chain => {
             let frozen = Frozen::<N, D, T, Ch>::at(pose);
+            frozen.check_finite()?;
             frozen.check_stable()?;
             let (zeros, _) = frozen.lowest_zeros(M)?;
             Ok(core::array::from_fn(|m| eigenvalue_of(zeros[m])))
@@ -294,7 +305,8 @@ pub fn natural_frequencies<const N: usize, const D: usize, const M: usize, T: Re
 /// Growth rates (1/s, largest first) of the non-oscillatory free vibrations, the zeros
 /// `w = -i sigma` of the determinant on the imaginary axis (where the undamped system is real),
 /// with a zero rate for the rigid drift of a free base at rest (a double zero at `w = 0`).
-/// Returns how many, each as often as its multiplicity.
+/// Returns how many, each as often as its multiplicity, written to the start of `out`
+/// (`Err(TooManyRates)` where `out` holds fewer).
 ///
 /// A conservative pose whose count finds no mode at or below `NEAR_ZERO` of the spectral scale
 /// (no drift, no divergence: the static stiffness positive definite) has none, without any
@@ -308,7 +320,11 @@ pub fn growth_rates<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
 ) -> Result<usize, Error> {
     match route::<N, T, Ch>(pose)? {
         Route::Rod => rod::growth_rates::<N, T, Ch::FirstLink>(pose, out),
-        Route::Chain => Ok(Frozen::<N, D, T, Ch>::at(pose).rates(out, true)),
+        Route::Chain => {
+            let frozen = Frozen::<N, D, T, Ch>::at(pose);
+            frozen.check_finite()?;
+            frozen.rates(out, true)
+        }
     }
 }
 
@@ -321,7 +337,11 @@ pub fn growth_rates_by_scan<const N: usize, const D: usize, T: Real, Ch: Coupled
 ) -> Result<usize, Error> {
     match route::<N, T, Ch>(pose)? {
         Route::Rod => rod::growth_rates::<N, T, Ch::FirstLink>(pose, out),
-        Route::Chain => Ok(Frozen::<N, D, T, Ch>::at(pose).rates(out, false)),
+        Route::Chain => {
+            let frozen = Frozen::<N, D, T, Ch>::at(pose);
+            frozen.check_finite()?;
+            frozen.rates(out, false)
+        }
     }
 }
 
@@ -360,9 +380,11 @@ pub fn modes<const N: usize, const D: usize, const M: usize, T: Real, Ch: Couple
             fields: found.map(|(_, f)| [f; N]),
             lengths: lengths::<N, T, Ch>(),
             first_link: 0,
+            chain: Ch::CHAIN,
         });
     }
     let frozen = Frozen::<N, D, T, Ch>::at(pose);
+    frozen.check_finite()?;
     frozen.check_stable()?;
     let (zeros, _) = frozen.lowest_zeros(M)?;
     let mut fields = [[LinkField::ZERO; N]; M];
@@ -374,6 +396,7 @@ pub fn modes<const N: usize, const D: usize, const M: usize, T: Real, Ch: Couple
         fields,
         lengths: lengths::<N, T, Ch>(),
         first_link: 0,
+        chain: Ch::CHAIN,
     })
 }
 
@@ -385,7 +408,7 @@ pub fn mode_shape<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     at: Point,
 ) -> Result<Complex<T>, Error> {
     let length = lengths::<N, T, Ch>();
-    let (link, s) = at.check(&length)?;
+    let (link, s) = at.check_in(Ch::CHAIN, &length)?;
     if let Route::Rod = route::<N, T, Ch>(pose)? {
         return rod::mode_shape::<N, T, Ch::FirstLink>(pose, mode, at.s);
     }
@@ -393,6 +416,7 @@ pub fn mode_shape<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
         return Err(Error::ModeOutOfRange { mode, max: MAX_MODES - 1 });
     }
     let frozen = Frozen::<N, D, T, Ch>::at(pose);
+    frozen.check_finite()?;
     frozen.check_stable()?;
     let (zeros, _) = frozen.lowest_zeros(mode + 1)?;
     Ok(frozen.mode_fields(zeros[mode])?[link].value(length[link], s))

@@ -1,0 +1,294 @@
+//! Random and extreme run-time input, as a fuzzer would try it, through every solver of a fixed
+//! and a free-base two-link arm, in f64 and f32, in the dev profile (overflow checks on): no
+//! panic, no call that does not return, every `Ok` finite, every refusal's message true.
+
+#[path = "support/rng.rs"]
+mod rng;
+
+use std::sync::mpsc;
+use std::time::Duration;
+
+use rng::Rng;
+use transflex::{Complex, Cycloidal, Damping, Error, Link, Pose, Real, Start};
+
+transflex::chain! {
+    /// A fixed two-link arm of aluminium and steel, the fore link damped.
+    pub struct Arm {
+        base: fixed,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        link fore(E = 210e9, rho = 7850.0, A = 4e-5, l = 0.8, eta = 0.01),
+    }
+}
+
+transflex::chain! {
+    /// A free-base pair.
+    pub struct Slider {
+        base: free,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.5),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.5),
+    }
+}
+
+/// Values a fuzzer reaches for.
+const EXTREMES: [f64; 22] = [
+    0.0,
+    -0.0,
+    1.0,
+    -1.0,
+    10.0,
+    9294.0,
+    1e6,
+    -1e6,
+    1e30,
+    -1e30,
+    1e300,
+    -1e300,
+    f64::MAX,
+    f64::MIN,
+    f64::MIN_POSITIVE,
+    5e-324,
+    -5e-324,
+    1e-300,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    f64::NAN,
+    std::f64::consts::PI,
+];
+
+/// An extreme value, or an ordinary one of the given size.
+fn pick(rng: &mut Rng, size: f64) -> f64 {
+    if rng.next() < 0.5 {
+        EXTREMES[(rng.next() * EXTREMES.len() as f64) as usize]
+    } else {
+        rng.range(-size, size)
+    }
+}
+
+fn finite<T: Real>(x: T) -> bool {
+    x.is_finite()
+}
+
+fn finite_complex<T: Real>(z: Complex<T>) -> bool {
+    z.re.is_finite() && z.im.is_finite()
+}
+
+/// What the refusal says must hold: a critical speed named is a speed, and a rate it says is past
+/// it is.
+fn check_refusal(e: &Error, what: &str) {
+    let text = e.to_string();
+    assert!(!text.is_empty(), "{what}: {e:?}");
+    assert!(text.len() < 400, "{what}: a message of {} characters: {text}", text.len());
+    if let Error::PastCriticalSpeed { rate, critical, .. } = *e {
+        assert!(critical.is_nan() || critical >= 0.0, "{what}: {e:?}");
+        if text.starts_with("rotation rate") {
+            assert!(rate >= 0.999 * critical, "{what}: {text}");
+        }
+    }
+}
+
+/// Checks one call's result: finite where `Ok`, a true refusal otherwise.
+fn check<V>(what: &str, result: Result<V, Error>, ok_is_finite: impl Fn(&V) -> bool) {
+    match result {
+        Ok(v) => assert!(ok_is_finite(&v), "{what}: an Ok that is not finite"),
+        Err(e) => check_refusal(&e, what),
+    }
+}
+
+/// Every solver of a two-link chain `$chain` at one pose, frequency and point, in `$t`.
+macro_rules! every_solver {
+    ($chain:ident, $t:ty, $pose:expr, $w:expr, $s:expr, $what:expr) => {{
+        let arm = $chain::<$t>::new();
+        let pose: Pose<2, $t> = $pose;
+        let w: $t = $w;
+        let what: &str = $what;
+        let at = Link(1).at($s);
+        check(&format!("{what} receptance"), arm.receptance(&pose, w), |z| finite_complex(*z));
+        check(&format!("{what} point_receptance"), arm.point_receptance(&pose, w, at), |z| {
+            finite_complex(*z)
+        });
+        check(&format!("{what} natural_frequencies"), arm.natural_frequencies::<3>(&pose), |v| {
+            v.iter().all(|x| finite(*x))
+        });
+        check(&format!("{what} eigenvalues"), arm.eigenvalues::<2>(&pose), |v| {
+            v.iter().all(|z| finite_complex(*z))
+        });
+        check(&format!("{what} modes"), arm.modes::<2>(&pose), |m| {
+            m.eigenvalues().iter().all(|z| finite_complex(*z)) && m.shape(1, at).map_or(true, finite_complex)
+        });
+        check(&format!("{what} mode_shape"), arm.mode_shape(&pose, 1, at), |z| finite_complex(*z));
+        let mut rates = [<$t>::ZERO; 8];
+        check(&format!("{what} growth_rates"), arm.growth_rates(&pose, &mut rates), |&n| {
+            rates.iter().take(n).all(|x| finite(*x) && *x >= <$t>::ZERO)
+        });
+        check(&format!("{what} critical_speed"), arm.critical_speed(&pose.angles), |x| finite(*x));
+        check(&format!("{what} steady_state"), arm.steady_state(&pose), |s| {
+            s.root_forces().iter().all(|x| finite(*x))
+                && s.tip_displacements().iter().all(|x| finite(*x))
+                && s.axial_force(at).map_or(true, finite)
+        });
+        check(&format!("{what} link_receptance"), arm.link_receptance(&pose, Link(0), w), |z| {
+            finite_complex(*z)
+        });
+        check(
+            &format!("{what} link_natural_frequencies"),
+            arm.link_natural_frequencies::<2>(&pose, Link(1)),
+            |v| v.iter().all(|x| finite(*x)),
+        );
+        check(&format!("{what} link_steady_state"), arm.link_steady_state(&pose, Link(1)), |s| {
+            finite(s.root_force())
+        });
+    }};
+}
+
+/// A pose of extremes and ordinary values.
+fn extreme_pose(rng: &mut Rng) -> Pose<2> {
+    Pose::new([pick(rng, 3.0), pick(rng, 3.0)], [pick(rng, 300.0), pick(rng, 300.0)])
+        .with_accelerations([pick(rng, 3000.0), pick(rng, 3000.0)])
+}
+
+/// Runs `f` on its own thread and fails if it has not returned within `limit`: a solver that
+/// does not return is a failure, not a hung test.
+fn within(limit: Duration, name: &'static str, f: impl FnOnce() + Send + 'static) {
+    let (done, finished) = mpsc::channel();
+    let worker = std::thread::spawn(move || {
+        f();
+        let _ = done.send(());
+    });
+    match finished.recv_timeout(limit) {
+        Ok(()) => worker.join().expect("the fuzz thread panicked"),
+        Err(mpsc::RecvTimeoutError::Disconnected) => {
+            if let Err(panic) = worker.join() {
+                std::panic::resume_unwind(panic);
+            }
+        }
+        Err(mpsc::RecvTimeoutError::Timeout) => panic!("{name}: a call did not return within {limit:?}"),
+    }
+}
+
+#[test]
+fn every_solver_answers_extreme_input_with_a_finite_value_or_a_true_refusal() {
+    within(Duration::from_secs(240), "extreme input", || {
+        let mut rng = Rng(2027);
+        for case in 0..400 {
+            let pose = extreme_pose(&mut rng);
+            let w = pick(&mut rng, 20_000.0);
+            let s = if rng.next() < 0.3 { pick(&mut rng, 1.0) } else { rng.range(0.0, 0.8) };
+            let what = format!("case {case} at {pose:?}, w = {w:e}, s = {s:e}");
+            every_solver!(Arm, f64, pose, w, s, &what);
+            every_solver!(Slider, f64, pose, w, s.min(0.5), &what);
+            every_solver!(Arm, f32, pose.cast(), w as f32, s, &format!("{what} (f32)"));
+        }
+    });
+}
+
+/// The cases: a huge angular acceleration at far angles, every rate at `f64::MAX`.
+#[test]
+fn the_reported_extremes_return() {
+    within(Duration::from_secs(60), "reported extremes", || {
+        let poses = [
+            Pose::new([1e6, -1e6], [0.0, 0.0]).with_accelerations([-1e300, 0.0]),
+            Pose::new([0.3, 1.0], [f64::MAX, f64::MAX]),
+            Pose::new([0.3, 1.0], [10.0, 0.0]).with_accelerations([-1e30, 0.0]),
+            Pose::new([0.3, 1.0], [f64::MAX, 0.0]),
+        ];
+        for pose in poses {
+            every_solver!(Arm, f64, pose, 2000.0, 0.5, &format!("{pose:?}"));
+        }
+        // At -1e30 rad/s^2 the refusal says what is past the critical speed: the acceleration.
+        let e = Arm::new().receptance(&poses[2], 2000.0).unwrap_err();
+        let text = e.to_string();
+        assert!(text.contains("rad/s^2"), "{text}");
+    });
+}
+
+transflex::chain! {
+    /// A rod and an arm of a density of 1e300 kg/m³: critical speeds of 4e-145 rad/s.
+    pub struct DenseRod {
+        base: fixed,
+        link(E = 70e9, rho = 1e300, A = 1e-4, l = 1.0),
+    }
+}
+
+transflex::chain! {
+    /// See [`DenseRod`].
+    pub struct DenseArm {
+        base: fixed,
+        link(E = 70e9, rho = 1e300, A = 1e-4, l = 1.0),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
+    }
+}
+
+/// A chain so dense that its critical speed is 4e-145 rad/s: at 1 rad/s every solver refuses the
+/// pose as past it (never an `Ok` of a steady state that does not exist), and the rod's counts
+/// of huge arguments saturate instead of overflowing.
+#[test]
+fn a_dense_chain_is_past_its_critical_speed_at_one_radian_per_second() {
+    let past = |r: Result<(), Error>| matches!(r, Err(Error::PastCriticalSpeed { .. }));
+    let rod_pose = Pose::new([0.0], [1.0]);
+    assert!(past(DenseRod::new().steady_state(&rod_pose).map(|_| ())));
+    assert!(past(DenseRod::new().receptance(&rod_pose, 10.0).map(|_| ())));
+    assert!(past(DenseRod::new().natural_frequencies::<2>(&rod_pose).map(|_| ())));
+    let critical = DenseRod::new().critical_speed(&[0.0]).unwrap();
+    let c = (70e9f64 / 1e300).sqrt();
+    // To the count's tolerance: a mode within `NEUTRAL_EIGENVALUE` of the scale counts as diverged.
+    assert!((critical - std::f64::consts::FRAC_PI_2 * c).abs() < 1e-11 * critical, "{critical:e}");
+    // At 1 rad/s every mode of frequency below 1 rad/s at rest diverges: 1.2e144 of them, more
+    // than any count holds.
+    let mut rates = [0.0; 4];
+    let e = DenseRod::new().growth_rates(&rod_pose, &mut rates).unwrap_err();
+    assert_eq!(e, Error::TooManyRates { rates: usize::MAX, room: 4 });
+    assert!(e.to_string().contains("more growth rates"), "{e}");
+    let arm_pose = Pose::new([0.0, 0.5], [1.0, 0.0]);
+    assert!(past(DenseArm::new().steady_state(&arm_pose).map(|_| ())));
+    assert!(past(DenseArm::new().receptance(&arm_pose, 10.0).map(|_| ())));
+    assert!(past(DenseArm::new().natural_frequencies::<2>(&arm_pose).map(|_| ())));
+    // At rest it vibrates, slowly: the rod's first frequency `pi c / 2 l`.
+    let w = DenseRod::new().natural_frequencies::<1>(&Pose::new([0.0], [0.0])).unwrap()[0];
+    assert!((w - std::f64::consts::FRAC_PI_2 * c).abs() < 1e-12 * w, "{w:e}");
+}
+
+/// Growth rates into a buffer that holds fewer than exist: refused, none dropped silently.
+#[test]
+fn growth_rates_need_room_for_every_rate() {
+    // The free pair turning: its drift, and past the critical speed a diverging mode.
+    let critical = Slider::new().critical_speed(&[0.0, 0.0]).unwrap();
+    let pose = Pose::new([0.0, 0.0], [1.5 * critical, 0.0]);
+    let mut room = [0.0; 8];
+    let rates = Slider::new().growth_rates(&pose, &mut room).unwrap();
+    assert!(rates >= 2, "{rates}");
+    let mut one = [0.0; 1];
+    assert_eq!(Slider::new().growth_rates(&pose, &mut one), Err(Error::TooManyRates { rates, room: 1 }));
+    let rod = Pose::new([0.0], [2.0 * DenseRod::new().critical_speed(&[0.0]).unwrap()]);
+    assert_eq!(DenseRod::new().growth_rates(&rod, &mut []), Err(Error::TooManyRates { rates: 1, room: 0 }));
+}
+
+/// Moves and steps of extreme durations, travels and time steps: refused or finite.
+#[test]
+fn the_time_domain_answers_extreme_input() {
+    within(Duration::from_secs(120), "time domain", || {
+        let mut rng = Rng(77);
+        for case in 0..150 {
+            let (travel, duration, dt) = (pick(&mut rng, 2.0), pick(&mut rng, 0.02), pick(&mut rng, 1e-5));
+            let Ok(motion) = Cycloidal::new([0.0, 1.0], [travel, -travel], duration) else { continue };
+            let start = transflex::Motion::pose(&motion, 0.0);
+            let sim = Arm::new().simulation::<3>(&start, Start::AtRest, Damping::none());
+            let Ok(mut sim) = sim else { continue };
+            let result = sim.run(
+                &motion,
+                |_, _| [0.0, pick(&mut Rng(case), 10.0)],
+                dt,
+                20,
+                |s| {
+                    assert!(
+                        s.tip_displacement().is_finite(),
+                        "case {case}: travel {travel:e}, duration {duration:e}, dt {dt:e} at t = {:e}",
+                        s.time()
+                    );
+                },
+            );
+            if let Err(e) = result {
+                check_refusal(&e, &format!("case {case}"));
+            }
+        }
+    });
+}
