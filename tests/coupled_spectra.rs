@@ -271,6 +271,10 @@ transflex::chain! {
     }
 }
 
+#[path = "support/reference.rs"]
+mod reference;
+use reference::Reference;
+
 #[path = "support/fe.rs"]
 mod fe;
 #[path = "support/rng.rs"]
@@ -422,4 +426,48 @@ fn solvers_agree_at_the_critical_speed_and_far_past_it() {
     let pushed =
         FreePair::new().steady_state(&Pose::new([0.0, 1.0], [0.0, 0.0]).with_accelerations([1.0, 0.0]));
     assert_eq!(pushed, Err(Error::FreeBaseDrift { link: 0, rate: 0.0 }));
+}
+
+/// Growth rates turning rigidly from half to ten times the critical speed (400 random poses of
+/// the three-link arm, angles at random): counted without a scan, every rate the scan of the
+/// imaginary axis finds among them to 1e-9, and as many as the finite-element static stiffness's
+/// diverging directions, or fewer by pairs (a gyroscopic system's real rates number at most its
+/// static stiffness's negative eigenvalues, with their parity: the Hamiltonian–Krein count).
+#[test]
+fn growth_rates_far_past_the_critical_speed_against_the_finite_elements() {
+    let links = [
+        fe::LinkParams { e: 70e9, rho: 2700.0, a: 1e-4, l: 0.6, eta: 0.0 },
+        fe::LinkParams { e: 110e9, rho: 4430.0, a: 6e-5, l: 0.45, eta: 0.0 },
+        fe::LinkParams { e: 210e9, rho: 7850.0, a: 2e-5, l: 0.3, eta: 0.0 },
+    ];
+    let mut rng = rng::Rng(1015);
+    let (mut poses, mut unstable, mut rates, mut fewer, mut worst) = (0, 0, 0, 0, 0.0f64);
+    for case in 0..400 {
+        let angles = [rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)];
+        let critical = Mixed::new().critical_speed(&angles).unwrap();
+        let factor = 0.5 * 20.0f64.powf(rng.next());
+        let pose = Pose::rigid(angles, factor * critical);
+        let (mut got, mut want) = ([0.0; 32], [0.0; 32]);
+        let found = Mixed::new().growth_rates(&pose, &mut got).unwrap_or_else(|e| panic!("case {case}: {e}"));
+        let scanned = Reference::<Mixed, 3, 9>::growth_rates_by_scan(&pose, &mut want).unwrap();
+        for w in &want[..scanned] {
+            let error = got[..found].iter().map(|g| (g - w).abs() / w).fold(f64::INFINITY, f64::min);
+            assert!(error < 1e-9, "case {case}: the scan's rate {w} not counted ({:?})", &got[..found]);
+            worst = worst.max(error);
+        }
+        let negative =
+            fe::static_negative_eigenvalues(&links, false, &angles, &[factor * critical, 0.0, 0.0], 8);
+        assert!(
+            found <= negative && found % 2 == negative % 2,
+            "case {case} at {factor:.2} x: {found} rates, {negative} negative"
+        );
+        poses += 1;
+        unstable += usize::from(found > 0);
+        rates += found;
+        fewer += usize::from(found < negative);
+    }
+    eprintln!(
+        "growth rates from 0.5 to 10 times the critical speed: {poses} poses, {unstable} with rates, {rates} rates, {fewer} with fewer than the diverging directions (pairs turned complex), worst against the scan {worst:.1e}"
+    );
+    assert!(unstable > 200 && fewer > 0, "{unstable} unstable, {fewer} with fewer");
 }

@@ -219,13 +219,15 @@ macro_rules! check_growth {
             let angles: [f64; $n] = core::array::from_fn(|_| $rng.range(-3.1, 3.1));
             let critical = $chain::new().critical_speed(&angles).unwrap();
             let mut pose = random_pose($rng, case % 4, angles, critical);
-            // Up to 1.6 times the critical speed: about half the poses past it.
-            let boost = $rng.range(0.5, 1.8);
+            // From half to ten times the critical speed, log-uniform: most poses past it, some
+            // far past.
+            let boost = 0.5 * 20.0f64.powf($rng.next());
             pose.rates = pose.rates.map(|r| r * boost);
-            let (mut got, mut want) = ([0.0; 16], [0.0; 16]);
-            let n_got = $chain::new().growth_rates(&pose, &mut got).unwrap();
+            let (mut got, mut want) = ([0.0; 64], [0.0; 64]);
+            let n_got =
+                $chain::new().growth_rates(&pose, &mut got).unwrap_or_else(|e| panic!("{pose:?}: {e}"));
             let n_want = Reference::<$chain, $n, { 3 * $n }>::growth_rates_by_scan(&pose, &mut want).unwrap();
-            assert!(n_got <= 16 && n_want <= 16);
+            assert!(n_got <= 64 && n_want <= 64);
             compare_growth(
                 stringify!($chain),
                 &format!("{pose:?}"),

@@ -123,6 +123,12 @@ macro_rules! layout_struct {
         }
 
         impl<const N: usize, T: Real> $name<N, T> {
+            /// The same with every polynomial in `i w` mapped by `f` (the real entries as they
+            /// are).
+            pub fn map_polynomials(&self, f: impl Fn(Poly<T>) -> Poly<T>) -> Self {
+                $name { $($field: layout_struct!(@map f, self.$field, $layout),)* }
+            }
+
             /// Whether every entry is finite (a pose's rates or accelerations can be so large
             /// that they overflow).
             pub fn is_finite(&self) -> bool {
@@ -130,6 +136,12 @@ macro_rules! layout_struct {
             }
         }
     };
+    (@map $f:ident, $value:expr, PolyVector) => { $value.map(|p| $f(p)) };
+    (@map $f:ident, $value:expr, PolySquare) => { $value.map(|row| row.map(|p| $f(p))) };
+    (@map $f:ident, $value:expr, PolyPair) => { $value.map(|pair| pair.map(|p| $f(p))) };
+    (@map $f:ident, $value:expr, RealVector) => { $value };
+    (@map $f:ident, $value:expr, RealSquare) => { $value };
+    (@map $f:ident, $value:expr, RealPair) => { $value };
     (@finite $value:expr, PolyVector) => { $value.iter().flatten().all(|x| x.is_finite()) };
     (@finite $value:expr, PolySquare) => { $value.iter().flatten().flatten().all(|x| x.is_finite()) };
     (@finite $value:expr, PolyPair) => { $value.iter().flatten().flatten().all(|x| x.is_finite()) };

@@ -82,8 +82,15 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
     /// instead). `None` exactly at a zero of `K_T` or a clamped eigenvalue (measure zero: the
     /// caller moves off it).
     pub(super) fn count_below(&self, w: T) -> Option<(usize, T)> {
+        self.count_at(Complex::new(w, T::ZERO))
+    }
+
+    /// [`Frozen::count_below`] at complex `w` where the dynamic stiffness is Hermitian there: a
+    /// real `w` of a conservative pose, or `w = -i sigma` of one without its gyroscopic terms
+    /// (`K + sigma^2 M`: its negative eigenvalues the growth rates above `sigma`).
+    pub(super) fn count_at(&self, w: Complex<T>) -> Option<(usize, T)> {
         let co = &self.co;
-        let p = parts::<N, T, Ch>(co, Complex::new(w, T::ZERO), false);
+        let p = parts::<N, T, Ch>(co, w, false);
         let r = reduce::<N, T, Ch>(&p);
         let stiffness: [[Complex<T>; N]; N] =
             core::array::from_fn(|k| core::array::from_fn(|q| r.matrix[k][q] * co.balance_own[k]));
@@ -103,7 +110,7 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
     /// eigenvalue, or next to a link's clamped frequency, where the pole of `K_T` swamps its
     /// finite part (within about `1e-8` of it). Off by one there only when an eigenvalue is that
     /// close, which the spectrum's refinement settles on the determinant's sign.
-    fn count_near(&self, w: T) -> Probe<T> {
+    pub(super) fn count_near(&self, w: T) -> Probe<T> {
         if let Some((count, value)) = self.count_below(w) {
             return Probe { at: w, count, value };
         }

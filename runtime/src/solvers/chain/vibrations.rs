@@ -20,6 +20,10 @@ const SEARCH_SAMPLES: f64 = 4.0;
 /// of uniform chains.
 const REACH_FACTOR: f64 = 1.073_1;
 
+/// The paths from the system without gyroscopic terms to the pose's, in this many equal steps,
+/// tried in turn (the growth rates' following, as the frequencies').
+const FOLLOWING_STEPS: [usize; 3] = [1, 4, 16];
+
 /// How often the complex search resizes its reach before it gives up.
 const REACH_ATTEMPTS: usize = 60;
 
@@ -206,10 +210,112 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
         }
     }
 
+    /// The same pose with its gyroscopic terms (the coefficients' first powers of `i w`: the
+    /// Coriolis coupling) scaled by `t`.
+    fn gyroscopic(&self, t: T) -> Self {
+        Frozen { pose: self.pose, co: self.co.map_polynomials(|[c0, c1, c2]| [c0, c1 * t, c2]), ..*self }
+    }
+
+    /// The growth rates of a conservative pose, followed from its system without gyroscopic
+    /// terms and certified by their number.
+    ///
+    /// Turning rigidly and steadily the chain is gyroscopic, `M u'' + G u' + K u = 0` in the
+    /// turning frame; `k` negative eigenvalues of `K` (the static count `J(0)`: the diverged
+    /// modes and a free base's drift). Without `G` its growth rates are the `sigma` at which
+    /// `K + sigma^2 M` is singular, exactly `k` of them: the negative eigenvalues of
+    /// `K + sigma^2 M` number the rates above `sigma` ([`Frozen::count_at`] at `w = -i sigma`),
+    /// which isolate each by bisection and estimate it by regula falsi as the spectrum's counts
+    /// do. From those the secant method follows them to the system with `G` (in one step, or
+    /// where two land on one zero, in more). A gyroscopic system has at most `k` eigenvalues of
+    /// positive real part, real ones and complex pairs together (the count of its
+    /// Hamiltonian–Krein index: `k = n_real + 2 n_complex + 2 n_imaginary^-`), so `k` distinct
+    /// real rates found are all of them. `None` where fewer are found (a pair turned complex by
+    /// the gyroscopic coupling, or a following that failed): the caller counts instead.
+    fn rates_by_following(&self, rates: &mut Rates<'_, T>) -> Option<()> {
+        let total = self.count_near(T::ZERO).count;
+        if total == 0 {
+            return Some(());
+        }
+        if total > MAX_ZEROS {
+            return None;
+        }
+        let scale = self.scale;
+        let free = self.gyroscopic(T::ZERO);
+        // In `x = -sigma`, the rates above `sigma` are the eigenvalues below `x`; every rate
+        // lies in `(0, bound]`, past which the count is `total` again (`K + sigma^2 M` is even in
+        // `sigma`): clamped there.
+        let bound = imaginary_bound(&self.pose, scale);
+        let probe = |x: T| {
+            if x >= -T::GROWTH_FLOOR * scale {
+                return Probe::count(x, total);
+            }
+            match free.count_at(Complex::new(T::ZERO, x)) {
+                Some((count, value)) => Probe { at: x, count, value },
+                None => Probe::count(
+                    x,
+                    free.count_at(Complex::new(T::ZERO, x * (T::ONE + T::COUNT_NUDGE)))
+                        .map_or(total, |c| c.0),
+                ),
+            }
+        };
+        let characteristic = |x: T| free.in_lambda(Complex::new(-x, T::ZERO)).re;
+        let mut starts = [Root { at: T::ZERO, slope: T::NAN }; MAX_ZEROS];
+        let mut from = (probe(-c::<T>(RATES_REACH) * bound), None);
+        let accuracy = Accuracy::Estimate(T::START_TOLERANCE);
+        for (n, slot) in starts.iter_mut().take(total).enumerate() {
+            let isolated = nth_eigenvalue(probe, characteristic, n, from, scale, accuracy).ok()?;
+            *slot = isolated.root;
+            from = (isolated.above?, isolated.beyond);
+        }
+        // From each `sigma_0 = -x` to the gyroscopic system's zero of `f(lambda)` (its slope in
+        // `lambda` the opposite of the count's in `x`).
+        let first_slope =
+            |root: &Root<T>| Complex::new(if T::FOLLOW_ALONG_SLOPE { -root.slope } else { T::NAN }, T::ZERO);
+        for steps in FOLLOWING_STEPS {
+            let mut zeros = [Complex::new(T::ZERO, T::ZERO); MAX_ZEROS];
+            for (z, root) in zeros.iter_mut().zip(&starts).take(total) {
+                *z = Complex::new(-root.at, T::ZERO);
+            }
+            let followed = (1..=steps).all(|i| {
+                let step = (i < steps).then(|| self.gyroscopic(T::from_usize(i) / T::from_usize(steps)));
+                let frozen = step.as_ref().unwrap_or(self);
+                let f = |lambda: Complex<T>| frozen.in_lambda(lambda);
+                zeros.iter_mut().zip(&starts).take(total).all(|(z, root)| {
+                    secant(&f, *z, first_slope(root), scale).map(|found| *z = found).is_some()
+                })
+            });
+            let found = &mut zeros[..total];
+            if !followed {
+                continue;
+            }
+            // Real, positive and distinct, and a change of sign of the (real) characteristic
+            // function across each: then all of them.
+            sort_by(found, |a, b| a.re > b.re);
+            let resolution = T::RESOLUTION * scale;
+            let real = found.iter().all(|z| z.im.abs() <= resolution && z.re > T::GROWTH_FLOOR * scale);
+            let distinct = found.windows(2).all(|pair| pair[0].re - pair[1].re > resolution);
+            let f = |sigma: T| self.in_lambda(Complex::new(sigma, T::ZERO)).re;
+            let crossed = || {
+                found.iter().all(|z| {
+                    let (below, above) = (f(z.re - resolution), f(z.re + resolution));
+                    below.is_finite() && above.is_finite() && below.signum() != above.signum()
+                })
+            };
+            if real && distinct && crossed() {
+                for z in found.iter() {
+                    rates.push(z.re);
+                }
+                return Some(());
+            }
+        }
+        None
+    }
+
     /// [`growth_rates`] of a checked pose, counted (`by_count`) or scanned: `Err(NoConvergence)`
-    /// where a rate found is not finite.
+    /// where a rate found is not finite, or where the count cannot be made.
     fn rates(&self, out: &mut [T], by_count: bool) -> Result<usize, Error> {
-        if by_count && conservative(&self.pose) && self.non_oscillatory_count() == 0 {
+        let conservative = conservative(&self.pose);
+        if by_count && conservative && self.non_oscillatory_count() == 0 {
             return Ok(0);
         }
         let drift = self.drifts_at_rest();
@@ -217,9 +323,13 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
         if drift {
             rates.push(T::ZERO);
         }
-        if !by_count || self.rates_by_count(&mut rates).is_none() {
-            // Only the drift is kept of what a failed count had found.
-            rates.count = usize::from(drift);
+        if by_count {
+            let followed = conservative && !drift && self.rates_by_following(&mut rates).is_some();
+            if !followed {
+                rates.count = usize::from(drift);
+                self.rates_by_count(&mut rates).ok_or(Error::NoConvergence)?;
+            }
+        } else {
             self.rates_by_scan(&mut rates);
         }
         let count = rates.sorted();
