@@ -585,6 +585,28 @@ pub fn mirrored_zeros_inside<T: Real>(
     whole_turns(path_phase(&f, &path, step, growth)? / T::PI)
 }
 
+/// The number of zeros inside the rectangle `[a, b] x [-h, h]` of an `f` real on the real axis
+/// (`f(conj z) = conj f(z)`): its winding is twice the change of `arg f` along the upper half of
+/// the edge, from `b` up, across and down to `a` (both real, where `f` is real), so that only
+/// that half is sampled, at least every `step(z)`; `None` where an edge passes through or too
+/// near a zero.
+pub fn real_axis_zeros_inside<T: Real>(
+    f: &impl Fn(Complex<T>) -> Complex<T>,
+    (a, b): (T, T),
+    h: T,
+    step: &impl Fn(Complex<T>) -> T,
+) -> Option<usize> {
+    let f = budgeted(f, COUNT_EVALUATIONS);
+    // The long edge sampled at least twice, the short ones once.
+    let path = [
+        (Complex::new(b, T::ZERO), T::ZERO),
+        (Complex::new(b, h), h),
+        (Complex::new(a, h), T::HALF * (b - a)),
+        (Complex::new(a, T::ZERO), h),
+    ];
+    whole_turns(path_phase(&f, &path, step, T::ZERO)? / T::PI)
+}
+
 /// The number of zeros of the analytic `f` in `re x im`, the edges sampled at least every
 /// `step(w)` at `w` (below the distance from `w` of every zero, see `count`), with the growth of
 /// an `f` of exponential type `growth` taken out (zero for none); `None` where an edge passes

@@ -24,6 +24,16 @@ const REACH_FACTOR: f64 = 1.073_1;
 /// tried in turn (the growth rates' following, as the frequencies').
 const FOLLOWING_STEPS: [usize; 3] = [1, 4, 16];
 
+/// The half-height, as a fraction of the spectral scale, of the thin rectangle around the real
+/// axis that certifies the real growth rates found when they are fewer than the static
+/// stiffness's negative eigenvalues: below the lowest frequency of a chain turning rigidly (its
+/// short left edge keeps clear of the imaginary axis's zeros).
+const AXIS_BAND: f64 = 0.25;
+
+/// That rectangle's sampling step as a fraction of its half-height: the real zeros keep that
+/// distance from its long edges.
+const AXIS_SAMPLING: f64 = 0.8;
+
 /// How often the complex search resizes its reach before it gives up.
 const REACH_ATTEMPTS: usize = 60;
 
@@ -271,44 +281,75 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
         // `lambda` the opposite of the count's in `x`).
         let first_slope =
             |root: &Root<T>| Complex::new(if T::FOLLOW_ALONG_SLOPE { -root.slope } else { T::NAN }, T::ZERO);
+        let resolution = T::RESOLUTION * scale;
+        let f = |sigma: T| self.in_lambda(Complex::new(sigma, T::ZERO)).re;
+        // A real rate: positive, real, and the (real) characteristic function changes sign
+        // across it.
+        let is_rate = |z: &Complex<T>| {
+            let (below, above) = (f(z.re - resolution), f(z.re + resolution));
+            z.im.abs() <= resolution
+                && z.re > T::GROWTH_FLOOR * scale
+                && below.is_finite()
+                && above.is_finite()
+                && below.signum() != above.signum()
+        };
+        // The distinct real rates among the followed zeros (those the secant settled on).
+        let mut found = [T::ZERO; MAX_ZEROS];
+        let mut real;
+        // With more than one, the thin rectangle's count first: none inside is no rate.
+        let mut near_the_axis = (total > 1).then(|| self.real_zeros_near_the_axis());
+        if near_the_axis == Some(Some(0)) {
+            return Some(());
+        }
         for steps in FOLLOWING_STEPS {
-            let mut zeros = [Complex::new(T::ZERO, T::ZERO); MAX_ZEROS];
+            let mut zeros = [Some(Complex::new(T::ZERO, T::ZERO)); MAX_ZEROS];
             for (z, root) in zeros.iter_mut().zip(&starts).take(total) {
-                *z = Complex::new(-root.at, T::ZERO);
+                *z = Some(Complex::new(-root.at, T::ZERO));
             }
-            let followed = (1..=steps).all(|i| {
+            for i in 1..=steps {
                 let step = (i < steps).then(|| self.gyroscopic(T::from_usize(i) / T::from_usize(steps)));
                 let frozen = step.as_ref().unwrap_or(self);
                 let f = |lambda: Complex<T>| frozen.in_lambda(lambda);
-                zeros.iter_mut().zip(&starts).take(total).all(|(z, root)| {
-                    secant(&f, *z, first_slope(root), scale).map(|found| *z = found).is_some()
-                })
-            });
-            let found = &mut zeros[..total];
-            if !followed {
-                continue;
+                for (z, root) in zeros.iter_mut().zip(&starts).take(total) {
+                    *z = z.and_then(|z| secant(&f, z, first_slope(root), scale));
+                }
             }
-            // Real, positive and distinct, and a change of sign of the (real) characteristic
-            // function across each: then all of them.
-            sort_by(found, |a, b| a.re > b.re);
-            let resolution = T::RESOLUTION * scale;
-            let real = found.iter().all(|z| z.im.abs() <= resolution && z.re > T::GROWTH_FLOOR * scale);
-            let distinct = found.windows(2).all(|pair| pair[0].re - pair[1].re > resolution);
-            let f = |sigma: T| self.in_lambda(Complex::new(sigma, T::ZERO)).re;
-            let crossed = || {
-                found.iter().all(|z| {
-                    let (below, above) = (f(z.re - resolution), f(z.re + resolution));
-                    below.is_finite() && above.is_finite() && below.signum() != above.signum()
-                })
-            };
-            if real && distinct && crossed() {
-                for z in found.iter() {
-                    rates.push(z.re);
+            real = 0;
+            // The zeros of a conservative pose come in pairs `+-lambda` (its characteristic
+            // function is even): a followed zero at `-sigma` is the rate `sigma`.
+            for z in zeros.iter().take(total).flatten().map(|z| Complex::new(z.re.abs(), z.im)) {
+                if is_rate(&z) && found[..real].iter().all(|r| (*r - z.re).abs() > resolution) {
+                    found[real] = z.re;
+                    real += 1;
+                }
+            }
+            // All `k` found, or as many as the zeros inside a thin rectangle around the real
+            // axis (the rest are complex, or imaginary of the other signature).
+            if real == total
+                || *near_the_axis.get_or_insert_with(|| self.real_zeros_near_the_axis()) == Some(real)
+            {
+                for &rate in &found[..real] {
+                    rates.push(rate);
                 }
                 return Some(());
             }
         }
         None
+    }
+
+    /// The number of zeros of the characteristic function in `lambda` inside the rectangle
+    /// `[GROWTH_FLOOR scale, RATES_REACH bound] x [-h, h]` around the real axis, `h` a fraction
+    /// of the spectral scale ([`AXIS_BAND`], below the lowest frequency of a chain, so that the
+    /// short left edge keeps clear of the imaginary axis's zeros): real on the real axis, it
+    /// winds twice as far as along the rectangle's upper half ([`real_axis_zeros_inside`]), each
+    /// edge sampled at [`AXIS_SAMPLING`] of the distance its nearest zeros keep (the real axis's
+    /// from the long edges). `None` where an edge passes too near a zero.
+    fn real_zeros_near_the_axis(&self) -> Option<usize> {
+        let scale = self.scale;
+        let height = c::<T>(AXIS_BAND) * scale;
+        let re = (T::GROWTH_FLOOR * scale, c::<T>(RATES_REACH) * imaginary_bound(&self.pose, scale));
+        let step = |_: Complex<T>| c::<T>(AXIS_SAMPLING) * height;
+        real_axis_zeros_inside(&|lambda: Complex<T>| self.in_lambda(lambda), re, height, &step)
     }
 
     /// [`growth_rates`] of a checked pose, counted (`by_count`) or scanned: `Err(NoConvergence)`
