@@ -348,6 +348,7 @@ pub fn first_past<T: Real>(past: impl Fn(T) -> bool, mut lo: T, mut hi: T) -> Re
 
 /// The zero of the continuous real `f` in `[a, b]`, where `f(a) = fa` and `f(b)` differ in sign,
 /// by bisection to the last bit.
+#[cfg(feature = "reference")]
 pub fn bisect_sign_change<T: Real>(f: impl Fn(T) -> T, mut a: T, mut b: T, mut fa: T) -> T {
     for _ in 0..MAX_STEPS {
         let m = T::HALF * (a + b);

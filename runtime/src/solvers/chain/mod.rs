@@ -55,9 +55,11 @@ use super::basis::{Scalar, cubic, integrals, particular};
 use super::field::normalise;
 use super::linalg::{self, solve};
 use super::rod::{self, check_scalar, end_is_free};
+#[cfg(feature = "reference")]
+use super::spectrum::bisect_sign_change;
 use super::spectrum::{
-    Accuracy, Probe, Root, bisect_sign_change, first_past, mirrored_zeros_inside, nth_eigenvalue,
-    real_axis_zeros_inside, secant, sort_by, zeros_in, zeros_inside,
+    Accuracy, Probe, Root, first_past, mirrored_zeros_inside, nth_eigenvalue, real_axis_zeros_inside, secant,
+    sort_by, zeros_in, zeros_inside,
 };
 use crate::derived::{Coefficients, Coupled, Poly, Serial};
 use crate::error::{OVERFLOW, check_frequency, finite};

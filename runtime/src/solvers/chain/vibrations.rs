@@ -38,6 +38,7 @@ const AXIS_SAMPLING: f64 = 0.8;
 const REACH_ATTEMPTS: usize = 60;
 
 /// The sign scan of the growth rates takes this many steps along the imaginary axis.
+#[cfg(feature = "reference")]
 const SCAN: usize = 4000;
 
 /// Where the drift of a free base at rest is probed, as a fraction of the spectral scale: off
@@ -200,7 +201,8 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
 
     /// The growth rates in `(GROWTH_FLOOR scale, bound]` by a sign scan of the characteristic
     /// function on the imaginary axis in [`SCAN`] steps, each change refined by bisection: two
-    /// zeros closer than a step, and a double one, go unseen.
+    /// zeros closer than a step, and a double one, go unseen (the tests' reference).
+    #[cfg(feature = "reference")]
     fn rates_by_scan(&self, rates: &mut Rates<'_, T>) {
         let scale = self.scale;
         let bound = imaginary_bound(&self.pose, scale);
@@ -352,11 +354,11 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
         real_axis_zeros_inside(&|lambda: Complex<T>| self.in_lambda(lambda), re, height, &step)
     }
 
-    /// [`growth_rates`] of a checked pose, counted (`by_count`) or scanned: `Err(NoConvergence)`
-    /// where a rate found is not finite, or where the count cannot be made.
-    fn rates(&self, out: &mut [T], by_count: bool) -> Result<usize, Error> {
+    /// [`growth_rates`] of a checked pose: `Err(NoConvergence)` where they cannot be counted, or
+    /// a rate found is not finite.
+    fn rates(&self, out: &mut [T]) -> Result<usize, Error> {
         let conservative = conservative(&self.pose);
-        if by_count && conservative && self.non_oscillatory_count() == 0 {
+        if conservative && self.non_oscillatory_count() == 0 {
             return Ok(0);
         }
         let drift = self.drifts_at_rest();
@@ -364,23 +366,23 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
         if drift {
             rates.push(T::ZERO);
         }
-        if by_count {
-            let followed = conservative && !drift && self.rates_by_following(&mut rates).is_some();
-            if !followed {
-                rates.count = usize::from(drift);
-                self.rates_by_count(&mut rates).ok_or(Error::NoConvergence)?;
-            }
-        } else {
-            self.rates_by_scan(&mut rates);
+        let followed = conservative && !drift && self.rates_by_following(&mut rates).is_some();
+        if !followed {
+            rates.count = usize::from(drift);
+            self.rates_by_count(&mut rates).ok_or(Error::NoConvergence)?;
         }
-        let count = rates.sorted();
-        if count > out.len() {
-            return Err(Error::TooManyRates { rates: count, room: out.len() });
+        rates.finished()
+    }
+
+    /// [`growth_rates`] of a checked pose by the sign scan alone (the tests' reference).
+    #[cfg(feature = "reference")]
+    fn rates_scanned(&self, out: &mut [T]) -> Result<usize, Error> {
+        let mut rates = Rates { out, count: 0 };
+        if self.drifts_at_rest() {
+            rates.push(T::ZERO);
         }
-        if out.iter().take(count).any(|r| !r.is_finite()) {
-            return Err(Error::NoConvergence);
-        }
-        Ok(count)
+        self.rates_by_scan(&mut rates);
+        rates.finished()
     }
 }
 
@@ -462,9 +464,11 @@ pub fn natural_frequencies<const N: usize, const D: usize, const M: usize, T: Re
 /// A conservative pose whose count finds no mode at or below `NEAR_ZERO` of the spectral scale
 /// (no drift, no divergence: the static stiffness positive definite) has none, without any
 /// search: its gyroscopic terms do no work, so by Lagrange–Dirichlet every free vibration is
-/// oscillatory. Every other pose counts its zeros by the argument principle in `lambda = i w`
-/// (`rates_by_count`); where that count cannot be made, the sign scan of the imaginary axis
-/// (`rates_by_scan`) answers.
+/// oscillatory. A conservative pose past it follows its rates from the system without
+/// gyroscopic terms and certifies them by their number (`rates_by_following`); every other pose,
+/// and one whose rates cannot be certified so, counts its zeros by the argument principle in
+/// `lambda = i w` (`rates_by_count`), and where that count cannot be made within its budget the
+/// pose is refused (`Error::NoConvergence`).
 pub fn growth_rates<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
     out: &mut [T],
@@ -474,7 +478,7 @@ pub fn growth_rates<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
         Route::Chain => {
             let frozen = Frozen::<N, D, T, Ch>::at(pose);
             frozen.check_finite()?;
-            frozen.rates(out, true)
+            frozen.rates(out)
         }
     }
 }
@@ -491,7 +495,7 @@ pub fn growth_rates_by_scan<const N: usize, const D: usize, T: Real, Ch: Coupled
         Route::Chain => {
             let frozen = Frozen::<N, D, T, Ch>::at(pose);
             frozen.check_finite()?;
-            frozen.rates(out, false)
+            frozen.rates_scanned(out)
         }
     }
 }
@@ -509,13 +513,16 @@ impl<T: Real> Rates<'_, T> {
         }
         self.count += 1;
     }
-    /// The kept rates sorted largest first; how many there are.
-    fn sorted(self) -> usize {
-        let kept = self.count.min(self.out.len());
-        if let Some(rates) = self.out.get_mut(..kept) {
-            sort_by(rates, |a, b| a > b);
+    /// The rates sorted largest first, and how many there are: `Err(TooManyRates)` where `out`
+    /// holds fewer, `Err(NoConvergence)` where one is not finite.
+    fn finished(self) -> Result<usize, Error> {
+        let room = self.out.len();
+        let rates = self.out.get_mut(..self.count).ok_or(Error::TooManyRates { rates: self.count, room })?;
+        sort_by(rates, |a, b| a > b);
+        if rates.iter().any(|r| !r.is_finite()) {
+            return Err(Error::NoConvergence);
         }
-        self.count
+        Ok(self.count)
     }
 }
 
