@@ -131,8 +131,7 @@ fn abs<T: Real>(x: T) -> T {
 /// entry first); `None` if a pivot vanishes against its row. Unknowns and rows are ordered link
 /// by link, `(k, i)` before `(k, i + 1)`; every index is a loop variable over `0..N` or `0..M`,
 /// so that no bounds check is left in the compiled loops. (The solvers' own elimination,
-/// `linalg`, takes a flat `D x D` matrix in one precision; here `D = N M` cannot be a const
-/// generic and the code is generic over the scalar.)
+/// `linalg`, takes a flat `D x D` matrix; here `D = N M` cannot be a const generic.)
 fn solve<const N: usize, const M: usize, T: Real>(
     mut s: Matrix<N, M, T>,
     mut r: Vector<N, M, T>,

@@ -15,10 +15,13 @@ const BOUND_FLOOR: f64 = 1e-3;
 /// them, so that no pair of zeros slips between two samples.
 const SEARCH_SAMPLES: f64 = 4.0;
 
-/// The complex search's first reach along `Re w`, in spectral scales per wanted zero beyond
-/// one and a half, times an odd factor that keeps the edge off the regularly spaced frequencies
-/// of uniform chains.
+/// The complex search's first reach along `Re w`, in spectral scales: the wanted zeros and
+/// [`REACH_MARGIN`] more (a uniform chain's frequencies are about a scale apart), times an odd
+/// factor that keeps the edge off the regularly spaced frequencies of uniform chains.
 const REACH_FACTOR: f64 = 1.073_1;
+
+/// See [`REACH_FACTOR`].
+const REACH_MARGIN: f64 = 1.5;
 
 /// The paths from the system without gyroscopic terms to the pose's, in this many equal steps,
 /// tried in turn (the growth rates' following, as the frequencies').
@@ -91,7 +94,7 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
         let delta = T::AXIS_MARGIN * scale;
         let det = |w: Complex<T>| determinant::<N, D, T, Ch>(&self.co, w);
         // Reach far enough along Re w for the wanted zeros (doubling).
-        let mut reach = scale * (T::from_usize(wanted) + c(1.5)) * c(REACH_FACTOR);
+        let mut reach = scale * (T::from_usize(wanted) + c(REACH_MARGIN)) * c(REACH_FACTOR);
         let (mut too_few, mut too_many) = (delta, T::INFINITY);
         for _ in 0..REACH_ATTEMPTS {
             let found = zeros_in(&det, (delta, reach), (-bound, bound), step, out)?;
