@@ -323,8 +323,9 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
             // The zeros of a conservative pose come in pairs `+-lambda` (its characteristic
             // function is even): a followed zero at `-sigma` is the rate `sigma`.
             for z in zeros.iter().take(total).flatten().map(|z| Complex::new(z.re.abs(), z.im)) {
-                if is_rate(&z) && found[..real].iter().all(|r| (*r - z.re).abs() > resolution) {
-                    found[real] = z.re;
+                let new = found.iter().take(real).all(|r| (*r - z.re).abs() > resolution);
+                if let (true, true, Some(slot)) = (new, is_rate(&z), found.get_mut(real)) {
+                    *slot = z.re;
                     real += 1;
                 }
             }
@@ -333,7 +334,7 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
             if real == total
                 || *near_the_axis.get_or_insert_with(|| self.real_zeros_near_the_axis()) == Some(real)
             {
-                for &rate in &found[..real] {
+                for &rate in found.iter().take(real) {
                     rates.push(rate);
                 }
                 return Some(());
