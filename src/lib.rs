@@ -115,7 +115,7 @@ pub mod prelude {
 #[doc(hidden)]
 pub mod __private {
     pub use transflex_runtime::Real;
-    pub use transflex_runtime::derived::{Coefficients, Coupled, Rod, Serial};
+    pub use transflex_runtime::derived::{Coefficients, Coupled, LinkConstants, Rod, Serial};
     pub use transflex_runtime::solvers::{chain, rod};
 }
 

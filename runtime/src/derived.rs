@@ -8,16 +8,41 @@
 
 use crate::{Pose, Real};
 
+/// One link's constants, each named: as derived (in `f64`, [`Rod::LINK`]), or in a solver's
+/// scalar (what its results carry). A link's new constant is one more field here.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinkConstants<T = f64> {
+    /// Length `l`, m.
+    pub length: T,
+    /// Cross-section's area `A`, m².
+    pub area: T,
+    /// Axial stiffness `E A`, N.
+    pub axial_stiffness: T,
+    /// Wave speed `c = sqrt(E / rho)`, m/s.
+    pub wave_speed: T,
+    /// Loss factor `eta`: the modulus is `E (1 + i eta)` in the frequency domain.
+    pub loss_factor: T,
+}
+
+impl LinkConstants {
+    /// The constants in the scalar `T`.
+    #[inline(always)]
+    pub fn to<T: Real>(&self) -> LinkConstants<T> {
+        let LinkConstants { length, area, axial_stiffness, wave_speed, loss_factor } = *self;
+        LinkConstants {
+            length: T::from_f64(length),
+            area: T::from_f64(area),
+            axial_stiffness: T::from_f64(axial_stiffness),
+            wave_speed: T::from_f64(wave_speed),
+            loss_factor: T::from_f64(loss_factor),
+        }
+    }
+}
+
 /// One link as derived by the macro. `N` is the chain's number of joints.
 pub trait Rod<const N: usize> {
-    /// Length `l`, m.
-    const LENGTH: f64;
-    /// Axial stiffness `E A`, N.
-    const AXIAL_STIFFNESS: f64;
-    /// Wave speed `c = sqrt(E / rho)`, m/s.
-    const WAVE_SPEED: f64;
-    /// Loss factor `eta`: the modulus is `E (1 + i eta)` in the frequency domain.
-    const LOSS_FACTOR: f64;
+    /// The link's constants.
+    const LINK: LinkConstants;
     /// Boundary conditions as linear functionals on `[U(0), U'(0), U(l), U'(l)]`: row 0 at the
     /// base, row 1 at the tip. How the ends are held is read from these alone.
     const BOUNDARY: [[f64; 4]; 2];
@@ -179,14 +204,8 @@ serial_factors!(serial_struct);
 pub trait Coupled<const N: usize> {
     /// How the base of each link is held, as coefficients on `[U_k(0), U_k'(0)]`.
     const BASE: [[f64; 2]; N];
-    /// Link lengths, m.
-    const LENGTH: [f64; N];
-    /// Axial stiffnesses `E_k A_k`, N.
-    const AXIAL_STIFFNESS: [f64; N];
-    /// Wave speeds `c_k = sqrt(E_k / rho_k)`, m/s.
-    const WAVE_SPEED: [f64; N];
-    /// Loss factors.
-    const LOSS_FACTOR: [f64; N];
+    /// The links' constants, base to tip.
+    const LINKS: [LinkConstants; N];
     /// The least and largest nonzero magnitude among the derivation's constants (see
     /// [`Rod::MAGNITUDES`]).
     const MAGNITUDES: [f64; 2];

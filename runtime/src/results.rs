@@ -3,6 +3,8 @@
 
 use core::fmt;
 
+use crate::derived::LinkConstants;
+use crate::error::finite;
 use crate::{Complex, Error, Link, Point, Real};
 
 /// The most modes one search resolves, for every chain: `Modes<N, M>` and the spectra
@@ -49,8 +51,8 @@ pub struct LinkSteadyState<T = f64> {
     pub(crate) b: T,
     pub(crate) uniform: T,
     pub(crate) linear: T,
-    pub(crate) length: T,
-    pub(crate) axial_stiffness: T,
+    /// The link's constants.
+    pub(crate) link: LinkConstants<T>,
 }
 
 /// The static axial state of every link of an `N`-link chain.
@@ -100,17 +102,17 @@ impl<const N: usize, const M: usize, T: Real> fmt::Debug for Modes<N, M, T> {
 
 impl<T: Real> LinkSteadyState<T> {
     fn check(&self, s: f64) -> Result<T, Error> {
-        Link(0).at(s).check(&[self.length]).map(|(_, s)| s)
+        Link(0).at(s).check(&[self.link.length]).map(|(_, s)| s)
     }
 
     /// Axial displacement of the tip relative to the link's joint, `u(l)`, m (the elongation).
     pub fn tip_displacement(&self) -> T {
-        self.at(self.length).0
+        self.at(self.link.length).0
     }
 
     /// Axial force at the root, `E A u'(0)`, N (tension positive).
     pub fn root_force(&self) -> T {
-        self.axial_stiffness * self.at(T::ZERO).1
+        self.link.axial_stiffness * self.at(T::ZERO).1
     }
 
     /// Axial displacement at `s` (m from the joint) relative to the joint, m.
@@ -120,12 +122,18 @@ impl<T: Real> LinkSteadyState<T> {
 
     /// Axial force `E A u'(s)` at `s`, N.
     pub fn axial_force(&self, s: f64) -> Result<T, Error> {
-        Ok(self.axial_stiffness * self.at(self.check(s)?).1)
+        Ok(self.link.axial_stiffness * self.at(self.check(s)?).1)
+    }
+
+    /// Axial stress `N / A = E u'(s)` at `s`, Pa (tension positive); `Err(NonFinite)` where a
+    /// finite force over a small area overflows the scalar.
+    pub fn axial_stress(&self, s: f64) -> Result<T, Error> {
+        finite(self.axial_force(s)? / self.link.area, "the axial stress N / A")
     }
 
     /// The link's length, m.
     pub fn length(&self) -> T {
-        self.length
+        self.link.length
     }
 }
 
@@ -134,7 +142,7 @@ impl<T: Real> fmt::Debug for LinkSteadyState<T> {
         f.debug_struct("LinkSteadyState")
             .field("tip_displacement", &self.tip_displacement())
             .field("root_force", &self.root_force())
-            .field("length", &self.length)
+            .field("length", &self.link.length)
             .finish()
     }
 }
@@ -152,14 +160,20 @@ impl<const N: usize, T: Real> SteadyState<N, T> {
 
     /// Axial displacement at a point, relative to its link's joint, m.
     pub fn displacement(&self, at: Point) -> Result<T, Error> {
-        let (k, _) = at.check_in(self.chain, &self.links.map(|l| l.length))?;
+        let (k, _) = at.check_in(self.chain, &self.links.map(|l| l.link.length))?;
         self.links[k].displacement(at.s)
     }
 
     /// Axial force at a point, N.
     pub fn axial_force(&self, at: Point) -> Result<T, Error> {
-        let (k, _) = at.check_in(self.chain, &self.links.map(|l| l.length))?;
+        let (k, _) = at.check_in(self.chain, &self.links.map(|l| l.link.length))?;
         self.links[k].axial_force(at.s)
+    }
+
+    /// Axial stress `N / A` at a point, Pa (tension positive).
+    pub fn axial_stress(&self, at: Point) -> Result<T, Error> {
+        let (k, _) = at.check_in(self.chain, &self.links.map(|l| l.link.length))?;
+        self.links[k].axial_stress(at.s)
     }
 
     /// The links' states, base to tip.

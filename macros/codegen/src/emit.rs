@@ -218,6 +218,7 @@ fn link_impl(
         constant(x, what, i, params)
     };
     let length = constant(link.l, "the length", &[Param::L])?;
+    let area = constant(link.a, "the cross-section's area", &[Param::A])?;
     let stiffness = constant(link.e * link.a, "the axial stiffness E A", &[Param::E, Param::A])?;
     let speed =
         constant((link.e / link.rho).sqrt(), "the wave speed sqrt(E / rho)", &[Param::E, Param::Rho])?;
@@ -260,10 +261,13 @@ fn link_impl(
         #[doc(hidden)]
         pub struct #ty;
         impl ::transflex::__private::Rod<#n> for #ty {
-            const LENGTH: f64 = #length;
-            const AXIAL_STIFFNESS: f64 = #stiffness;
-            const WAVE_SPEED: f64 = #speed;
-            const LOSS_FACTOR: f64 = #eta;
+            const LINK: ::transflex::__private::LinkConstants = ::transflex::__private::LinkConstants {
+                length: #length,
+                area: #area,
+                axial_stiffness: #stiffness,
+                wave_speed: #speed,
+                loss_factor: #eta,
+            };
             const BOUNDARY: [[f64; 4]; 2] = [#(#rows),*];
             const TIP_LOAD: [f64; 2] = [#(#load),*];
             const MAGNITUDES: [f64; 2] = #range;
@@ -512,10 +516,7 @@ fn coupled_impl(
         pub struct #ty;
         impl ::transflex::__private::Coupled<#nl> for #ty {
             const BASE: [[f64; 2]; #nl] = [#(#base),*];
-            const LENGTH: [f64; #nl] = [#(<#links as #rod>::LENGTH),*];
-            const AXIAL_STIFFNESS: [f64; #nl] = [#(<#links as #rod>::AXIAL_STIFFNESS),*];
-            const WAVE_SPEED: [f64; #nl] = [#(<#links as #rod>::WAVE_SPEED),*];
-            const LOSS_FACTOR: [f64; #nl] = [#(<#links as #rod>::LOSS_FACTOR),*];
+            const LINKS: [::transflex::__private::LinkConstants; #nl] = [#(<#links as #rod>::LINK),*];
             const MAGNITUDES: [f64; 2] = #range;
             const CHAIN: u64 = #id;
             const SERIAL: bool = #serial;

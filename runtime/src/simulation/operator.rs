@@ -34,7 +34,7 @@ impl<'a, const N: usize, const M: usize, T: Real> Operator<'a, N, M, T> {
         co: &'a Coefficients<N, T>,
         damping: DampingCoefficients<T>,
     ) -> Self {
-        Operator { basis, co, damping, loss_factor: Ch::LOSS_FACTOR.map(T::from_f64) }
+        Operator { basis, co, damping, loss_factor: Ch::LINKS.map(|l| T::from_f64(l.loss_factor)) }
     }
 
     /// The coefficients `[K, C, M]` of unknown `(q, j)` in row `(k, i)`.
@@ -250,7 +250,7 @@ pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N>>(
     let basis: [LinkBasis<M, T>; N] = core::array::from_fn(|k| {
         // The derived base functional: `U(0) = 0` (pinned) or `U'(0) = 0` (sliding).
         let family = if Ch::BASE[k][1] == 0.0 { Family::Pinned } else { Family::Sliding };
-        LinkBasis::new(family, T::from_f64(Ch::LENGTH[k]))
+        LinkBasis::new(family, T::from_f64(Ch::LINKS[k].length))
     });
     let co = Ch::coefficients(pose);
     let op = Operator::of::<Ch>(&basis, &co, damping);
@@ -290,7 +290,7 @@ pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N>>(
         a,
         damping,
         basis,
-        lengths: Ch::LENGTH.map(T::from_f64),
+        lengths: Ch::LINKS.map(|l| T::from_f64(l.length)),
         co,
     })
 }

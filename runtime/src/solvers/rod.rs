@@ -52,7 +52,7 @@ const fn free_ends<const N: usize, R: Rod<N>>() -> (bool, bool) {
 /// The rod's length in its scalar.
 #[inline(always)]
 fn length<const N: usize, T: Real, R: Rod<N>>() -> T {
-    c(R::LENGTH)
+    c(R::LINK.length)
 }
 
 /// The boundary system on the basis coefficients `(a, b)` of `U = a C + b S`.
@@ -151,7 +151,7 @@ const fn closed_form_turns<const N: usize, R: Rod<N>>() -> Option<f64> {
 fn tip_closed_form<const N: usize, T: Real, R: Rod<N>>(z: T) -> Option<Option<T>> {
     let pinned = closed_form_turns::<N, R>()? != 0.0;
     let l = length::<N, T, R>();
-    if R::LOSS_FACTOR != 0.0 || z * l * l < c(SERIES_LIMIT) {
+    if R::LINK.loss_factor != 0.0 || z * l * l < c(SERIES_LIMIT) {
         return None;
     }
     let k = z.sqrt();
@@ -192,10 +192,10 @@ fn response<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, w: T, s: T) -
     {
         return u.map(|u| Complex::new(u, T::ZERO)).ok_or_else(|| Error::at_resonance(w));
     }
-    let u = if R::LOSS_FACTOR == 0.0 {
+    let u = if R::LINK.loss_factor == 0.0 {
         forced_response::<N, R, T>(z, T::ONE, s).map(|u| Complex::new(u, T::ZERO))
     } else {
-        let modulus = Complex::new(T::ONE, c(R::LOSS_FACTOR));
+        let modulus = Complex::new(T::ONE, c(R::LINK.loss_factor));
         forced_response::<N, R, Complex<T>>(Complex::new(z, T::ZERO) / modulus, modulus, s)
     };
     u.ok_or_else(|| Error::at_resonance(w))
@@ -275,7 +275,7 @@ fn eigenvalue<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, n: usize, l
 
 /// `(pi c / l)^2`: the scale of the spectrum.
 fn reference_eigenvalue<const N: usize, T: Real, R: Rod<N>>() -> T {
-    let w = T::PI * c(R::WAVE_SPEED / R::LENGTH);
+    let w = T::PI * c(R::LINK.wave_speed / R::LINK.length);
     w * w
 }
 
@@ -320,7 +320,7 @@ fn past_critical<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>) -> Resul
 /// number: bracketed by doubling, then bisected on the count to the last bit.
 fn divergence_speed<const N: usize, T: Real, R: Rod<N>>(angles: &[T; N]) -> Result<T, Error> {
     let past = |rate: T| diverging::<N, T, R>(&Pose::rigid_of(*angles, rate)) > 0;
-    first_past(past, T::ZERO, T::PI * c(R::WAVE_SPEED / R::LENGTH))
+    first_past(past, T::ZERO, T::PI * c(R::LINK.wave_speed / R::LINK.length))
 }
 
 /// The rigid rotation rate at the given joint angles at which the rod's first elastic mode
@@ -466,15 +466,7 @@ pub fn steady_state<const N: usize, T: Real, R: Rod<N>>(
         return Err(Error::FreeBaseDrift { link: 0, rate: R::absolute_rate(pose).to_f64() });
     }
     check_stable::<N, T, R>(pose)?;
-    let state = |a: T, b: T| LinkSteadyState {
-        z,
-        a,
-        b,
-        uniform: T::ZERO,
-        linear: -g,
-        length: l,
-        axial_stiffness: c(R::AXIAL_STIFFNESS),
-    };
+    let state = |a: T, b: T| LinkSteadyState { z, a, b, uniform: T::ZERO, linear: -g, link: R::LINK.to() };
     // End values of the particular part -g E(s): E(0) = E'(0) = 0, E'(l) = D(l).
     let tip = T::basis(z, l, l);
     let (d_l, _) = particular(z, l, tip);

@@ -36,8 +36,10 @@ fn solve_all<T: Real>() {
     keep(two.growth_rates(&p2, &mut rates));
     keep(rates);
     keep(two.steady_state(&p2).and_then(|st| st.displacement(Link(link).at(s))));
+    keep(two.steady_state(&p2).and_then(|st| st.axial_stress(Link(link).at(s))));
     keep(three.steady_state(&p3).map(|st| st.root_forces()));
     keep(two.link_steady_state(&p2, Link(link)).and_then(|st| st.displacement(s)));
+    keep(two.link_steady_state(&p2, Link(link)).and_then(|st| st.axial_stress(s)));
     // The time domain: a move, simulations from every start, stepped, run and read.
     let motion = transflex::Cycloidal::new(
         black_box([at(0.1), at(0.2)]),

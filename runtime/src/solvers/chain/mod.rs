@@ -61,7 +61,7 @@ use super::spectrum::{
     Accuracy, Probe, Root, first_past, mirrored_zeros_inside, nth_eigenvalue, real_axis_zeros_inside, secant,
     sort_by, zeros_in, zeros_inside,
 };
-use crate::derived::{Coefficients, Coupled, Poly, Serial};
+use crate::derived::{Coefficients, Coupled, LinkConstants, Poly, Serial};
 use crate::error::{OVERFLOW, check_frequency, finite};
 use crate::real::c;
 use crate::results::{LinkField, LinkSteadyState, Modes, SteadyState};
@@ -148,19 +148,23 @@ pub(super) struct Constants<const N: usize, T> {
     pub(super) loss_factor: [T; N],
     /// Each link's base condition on `(U(0), U'(0))` as `(b0, b1 / l)`.
     pub(super) base: [(T, T); N],
+    /// Every link's constants, as its results carry them.
+    pub(super) links: [LinkConstants<T>; N],
 }
 
 impl<const N: usize, T: Real> Constants<N, T> {
     #[inline(always)]
     pub(super) fn of<Ch: Coupled<N>>() -> Self {
-        let length = Ch::LENGTH.map(c);
+        let links = Ch::LINKS.map(|l| l.to::<T>());
+        let length = links.map(|l| l.length);
         let base: [[T; 2]; N] = Ch::BASE.map(|b| b.map(c));
         Constants {
             length,
-            axial_stiffness: Ch::AXIAL_STIFFNESS.map(c),
-            wave_speed: Ch::WAVE_SPEED.map(c),
-            loss_factor: Ch::LOSS_FACTOR.map(c),
+            axial_stiffness: links.map(|l| l.axial_stiffness),
+            wave_speed: links.map(|l| l.wave_speed),
+            loss_factor: links.map(|l| l.loss_factor),
             base: core::array::from_fn(|k| (base[k][0], base[k][1] / length[k])),
+            links,
         }
     }
 }

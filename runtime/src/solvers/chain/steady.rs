@@ -74,8 +74,7 @@ pub fn steady_state<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
             b: f.b.re,
             uniform: f.load.re + co.static_uniform[k],
             linear: co.static_linear[k],
-            length: constants.length[k],
-            axial_stiffness: constants.axial_stiffness[k],
+            link: constants.links[k],
         }
     });
     Ok(SteadyState { links, chain: Ch::CHAIN })
