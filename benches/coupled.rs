@@ -3,6 +3,8 @@
 //! the independent finite-element model of the test suite at the mesh that matches it to 1e-6,
 //! in one run: `cargo bench --bench coupled`.
 
+#[path = "../examples/support/chains.rs"]
+mod chains;
 #[path = "../tests/support/reference.rs"]
 mod reference;
 use reference::Reference;
@@ -10,33 +12,10 @@ use reference::Reference;
 #[path = "../tests/support/fe.rs"]
 mod fe;
 
+use chains::{FixedRod, TwoLink, UndampedThreeLink};
 use divan::black_box;
 use fe::LinkParams;
 use transflex::{Complex, Link, Pose};
-
-transflex::chain! {
-    pub struct One {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-    }
-}
-
-transflex::chain! {
-    pub struct Two {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
-    }
-}
-
-transflex::chain! {
-    pub struct Three {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-        link(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7),
-        link(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3),
-    }
-}
 
 transflex::chain! {
     pub struct Six {
@@ -85,19 +64,19 @@ const W: f64 = 3000.0;
 #[divan::bench]
 fn exact_1_link(b: divan::Bencher) {
     let pose = Pose::new([0.2], [100.0]);
-    b.bench_local(|| One::new().point_receptance(black_box(&pose), black_box(W), Link(0).at(1.0)));
+    b.bench_local(|| FixedRod::new().point_receptance(black_box(&pose), black_box(W), Link(0).at(1.0)));
 }
 
 #[divan::bench]
 fn exact_2_links(b: divan::Bencher) {
     let pose = Pose::new([0.2, 1.0], [100.0, 50.0]);
-    b.bench_local(|| Two::new().receptance(black_box(&pose), black_box(W)));
+    b.bench_local(|| TwoLink::new().receptance(black_box(&pose), black_box(W)));
 }
 
 #[divan::bench]
 fn exact_3_links(b: divan::Bencher) {
     let pose = Pose::new([0.2, 1.0, -0.7], [100.0, 50.0, -30.0]);
-    b.bench_local(|| Three::new().receptance(black_box(&pose), black_box(W)));
+    b.bench_local(|| UndampedThreeLink::new().receptance(black_box(&pose), black_box(W)));
 }
 
 #[divan::bench]
@@ -122,7 +101,7 @@ fn finite_elements_3_links_4_per_link(b: divan::Bencher) {
         LinkParams { e: 210e9, rho: 7850.0, a: 2e-5, l: 0.3, eta: 0.0 },
     ];
     let (angles, rates, eps) = ([0.2, 1.0, -0.7], [100.0, 50.0, -30.0], [0.0; 3]);
-    let exact = Three::new().receptance(&Pose::new(angles, rates), W).unwrap_or_default();
+    let exact = UndampedThreeLink::new().receptance(&Pose::new(angles, rates), W).unwrap_or_default();
     let fe4 = fe::receptance(&links, false, &angles, &rates, &eps, W, 4).0;
     assert!((fe4 - exact).norm() < 1e-6 * exact.norm(), "mesh does not match: {fe4} vs {exact}");
     b.bench_local(|| fe::receptance(&links, false, black_box(&angles), &rates, &eps, black_box(W), 4));
@@ -139,22 +118,22 @@ mod first_three_frequencies_2_links {
 
     #[divan::bench]
     fn counted_turning_rigidly(b: divan::Bencher) {
-        b.bench_local(|| Two::new().natural_frequencies::<3>(black_box(&RIGID)));
+        b.bench_local(|| TwoLink::new().natural_frequencies::<3>(black_box(&RIGID)));
     }
 
     #[divan::bench]
     fn followed_with_a_joint_rate(b: divan::Bencher) {
-        b.bench_local(|| Two::new().natural_frequencies::<3>(black_box(&MOVING)));
+        b.bench_local(|| TwoLink::new().natural_frequencies::<3>(black_box(&MOVING)));
     }
 
     #[divan::bench]
     fn search_turning_rigidly(b: divan::Bencher) {
-        b.bench_local(|| Reference::<Two, 2, 6>::eigenvalues_by_search::<3>(black_box(&RIGID)));
+        b.bench_local(|| Reference::<TwoLink, 2, 6>::eigenvalues_by_search::<3>(black_box(&RIGID)));
     }
 
     #[divan::bench]
     fn search_with_a_joint_rate(b: divan::Bencher) {
-        b.bench_local(|| Reference::<Two, 2, 6>::eigenvalues_by_search::<3>(black_box(&MOVING)));
+        b.bench_local(|| Reference::<TwoLink, 2, 6>::eigenvalues_by_search::<3>(black_box(&MOVING)));
     }
 }
 
@@ -167,22 +146,26 @@ mod first_ten_frequencies_3_links {
 
     #[divan::bench]
     fn counted_turning_rigidly(b: divan::Bencher) {
-        b.bench_local(|| Three::new().natural_frequencies::<10>(black_box(&RIGID)));
+        b.bench_local(|| UndampedThreeLink::new().natural_frequencies::<10>(black_box(&RIGID)));
     }
 
     #[divan::bench]
     fn followed_with_joint_rates(b: divan::Bencher) {
-        b.bench_local(|| Three::new().natural_frequencies::<10>(black_box(&MOVING)));
+        b.bench_local(|| UndampedThreeLink::new().natural_frequencies::<10>(black_box(&MOVING)));
     }
 
     #[divan::bench]
     fn search_turning_rigidly(b: divan::Bencher) {
-        b.bench_local(|| Reference::<Three, 3, 9>::eigenvalues_by_search::<10>(black_box(&RIGID)));
+        b.bench_local(|| {
+            Reference::<UndampedThreeLink, 3, 9>::eigenvalues_by_search::<10>(black_box(&RIGID))
+        });
     }
 
     #[divan::bench]
     fn search_with_joint_rates(b: divan::Bencher) {
-        b.bench_local(|| Reference::<Three, 3, 9>::eigenvalues_by_search::<10>(black_box(&MOVING)));
+        b.bench_local(|| {
+            Reference::<UndampedThreeLink, 3, 9>::eigenvalues_by_search::<10>(black_box(&MOVING))
+        });
     }
 }
 
@@ -194,19 +177,19 @@ mod first_ten_frequencies {
     #[divan::bench]
     fn exact_1_link(b: divan::Bencher) {
         let pose = Pose::new([0.2], [100.0]);
-        b.bench_local(|| One::new().eigenvalues::<10>(black_box(&pose)));
+        b.bench_local(|| FixedRod::new().eigenvalues::<10>(black_box(&pose)));
     }
 
     #[divan::bench]
     fn exact_2_links(b: divan::Bencher) {
         let pose = Pose::new([0.2, 1.0], [100.0, 50.0]);
-        b.bench_local(|| Two::new().natural_frequencies::<10>(black_box(&pose)));
+        b.bench_local(|| TwoLink::new().natural_frequencies::<10>(black_box(&pose)));
     }
 
     #[divan::bench]
     fn exact_3_links(b: divan::Bencher) {
         let pose = Pose::new([0.2, 1.0, -0.7], [100.0, 50.0, -30.0]);
-        b.bench_local(|| Three::new().natural_frequencies::<10>(black_box(&pose)));
+        b.bench_local(|| UndampedThreeLink::new().natural_frequencies::<10>(black_box(&pose)));
     }
 
     #[divan::bench]
@@ -227,7 +210,7 @@ mod first_ten_frequencies {
         ];
         let (angles, rates) = ([0.2, 1.0, -0.7], [100.0, 50.0, -30.0]);
         let exact: [Complex<f64>; 10] =
-            Three::new().eigenvalues(&Pose::new(angles, rates)).unwrap_or_default();
+            UndampedThreeLink::new().eigenvalues(&Pose::new(angles, rates)).unwrap_or_default();
         let approx = fe::eigenvalues(&links, false, &angles, &rates, 20);
         let worst = exact.iter().zip(&approx).map(|(e, a)| (e - a).norm() / e.norm()).fold(0.0, f64::max);
         assert!(worst < 1e-6, "mesh does not match: {worst:e}");
@@ -247,20 +230,22 @@ mod mode_shapes_2_links {
 
     #[divan::bench]
     fn computed_once_then_per_point(b: divan::Bencher) {
-        let modes = Two::new().modes::<3>(&pose()).unwrap();
+        let modes = TwoLink::new().modes::<3>(&pose()).unwrap();
         b.bench_local(|| modes.shape(black_box(2), black_box(Link(1).at(0.37))));
     }
 
     #[divan::bench]
     fn one_shot_per_point(b: divan::Bencher) {
         let pose = pose();
-        b.bench_local(|| Two::new().mode_shape(black_box(&pose), black_box(2), black_box(Link(1).at(0.37))));
+        b.bench_local(|| {
+            TwoLink::new().mode_shape(black_box(&pose), black_box(2), black_box(Link(1).at(0.37)))
+        });
     }
 
     #[divan::bench]
     fn receptance(b: divan::Bencher) {
         let pose = pose();
-        b.bench_local(|| Two::new().receptance(black_box(&pose), black_box(W)));
+        b.bench_local(|| TwoLink::new().receptance(black_box(&pose), black_box(W)));
     }
 }
 
@@ -271,13 +256,13 @@ mod steady_state {
     #[divan::bench]
     fn exact_2_links(b: divan::Bencher) {
         let pose = Pose::new([0.2, 1.0], [100.0, 50.0]);
-        b.bench_local(|| Two::new().steady_state(black_box(&pose)).map(|s| s.root_forces()[0]));
+        b.bench_local(|| TwoLink::new().steady_state(black_box(&pose)).map(|s| s.root_forces()[0]));
     }
 
     #[divan::bench]
     fn exact_3_links(b: divan::Bencher) {
         let pose = Pose::new([0.2, 1.0, -0.7], [100.0, 50.0, -30.0]);
-        b.bench_local(|| Three::new().steady_state(black_box(&pose)).map(|s| s.root_forces()[0]));
+        b.bench_local(|| UndampedThreeLink::new().steady_state(black_box(&pose)).map(|s| s.root_forces()[0]));
     }
 }
 
@@ -289,13 +274,15 @@ mod whole_system_receptance {
     #[divan::bench]
     fn exact_2_links(b: divan::Bencher) {
         let pose = Pose::new([0.2, 1.0], [100.0, 50.0]);
-        b.bench_local(|| Reference::<Two, 2, 6>::receptance_whole_system(black_box(&pose), black_box(W)));
+        b.bench_local(|| Reference::<TwoLink, 2, 6>::receptance_whole_system(black_box(&pose), black_box(W)));
     }
 
     #[divan::bench]
     fn exact_3_links(b: divan::Bencher) {
         let pose = Pose::new([0.2, 1.0, -0.7], [100.0, 50.0, -30.0]);
-        b.bench_local(|| Reference::<Three, 3, 9>::receptance_whole_system(black_box(&pose), black_box(W)));
+        b.bench_local(|| {
+            Reference::<UndampedThreeLink, 3, 9>::receptance_whole_system(black_box(&pose), black_box(W))
+        });
     }
 
     #[divan::bench]
@@ -320,38 +307,38 @@ mod growth_rates_2_links {
     use super::*;
 
     fn past(relative: f64) -> Pose<2> {
-        let critical = Two::new().critical_speed(&[0.2, 1.0]).unwrap_or_default();
+        let critical = TwoLink::new().critical_speed(&[0.2, 1.0]).unwrap_or_default();
         Pose::new([0.2, 1.0], [1.2 * critical, relative * critical])
     }
 
     #[divan::bench]
     fn below_the_critical_speed(b: divan::Bencher) {
         let pose = Pose::rigid([0.2, 1.0], 100.0);
-        b.bench_local(|| Two::new().growth_rates(black_box(&pose), &mut [0.0; 4]));
+        b.bench_local(|| TwoLink::new().growth_rates(black_box(&pose), &mut [0.0; 4]));
     }
 
     #[divan::bench]
     fn counted_past_the_critical_speed(b: divan::Bencher) {
         let pose = past(0.0);
-        b.bench_local(|| Two::new().growth_rates(black_box(&pose), &mut [0.0; 4]));
+        b.bench_local(|| TwoLink::new().growth_rates(black_box(&pose), &mut [0.0; 4]));
     }
 
     #[divan::bench]
     fn counted_past_it_with_a_joint_rate(b: divan::Bencher) {
         let pose = past(0.1);
-        b.bench_local(|| Two::new().growth_rates(black_box(&pose), &mut [0.0; 4]));
+        b.bench_local(|| TwoLink::new().growth_rates(black_box(&pose), &mut [0.0; 4]));
     }
 
     #[divan::bench]
     fn scan_past_the_critical_speed(b: divan::Bencher) {
         let pose = past(0.0);
-        b.bench_local(|| Reference::<Two, 2, 6>::growth_rates_by_scan(black_box(&pose), &mut [0.0; 4]));
+        b.bench_local(|| Reference::<TwoLink, 2, 6>::growth_rates_by_scan(black_box(&pose), &mut [0.0; 4]));
     }
 
     #[divan::bench]
     fn scan_past_it_with_a_joint_rate(b: divan::Bencher) {
         let pose = past(0.1);
-        b.bench_local(|| Reference::<Two, 2, 6>::growth_rates_by_scan(black_box(&pose), &mut [0.0; 4]));
+        b.bench_local(|| Reference::<TwoLink, 2, 6>::growth_rates_by_scan(black_box(&pose), &mut [0.0; 4]));
     }
 }
 
@@ -362,31 +349,31 @@ mod stability_with_a_joint_rate_2_links {
     use super::*;
 
     fn pose(base: f64) -> Pose<2> {
-        let critical = Two::new().critical_speed(&[0.2, 1.0]).unwrap_or_default();
+        let critical = TwoLink::new().critical_speed(&[0.2, 1.0]).unwrap_or_default();
         Pose::new([0.2, 1.0], [base * critical, 0.04 * critical])
     }
 
     #[divan::bench]
     fn counted_below_the_critical_speed(b: divan::Bencher) {
         let pose = pose(0.95);
-        b.bench_local(|| Two::new().receptance(black_box(&pose), black_box(W)));
+        b.bench_local(|| TwoLink::new().receptance(black_box(&pose), black_box(W)));
     }
 
     #[divan::bench]
     fn scan_below_the_critical_speed(b: divan::Bencher) {
         let pose = pose(0.95);
-        b.bench_local(|| Reference::<Two, 2, 6>::check_stable_by_scan(black_box(&pose)));
+        b.bench_local(|| Reference::<TwoLink, 2, 6>::check_stable_by_scan(black_box(&pose)));
     }
 
     #[divan::bench]
     fn counted_past_the_critical_speed(b: divan::Bencher) {
         let pose = pose(1.3);
-        b.bench_local(|| Two::new().receptance(black_box(&pose), black_box(W)));
+        b.bench_local(|| TwoLink::new().receptance(black_box(&pose), black_box(W)));
     }
 
     #[divan::bench]
     fn scan_past_the_critical_speed(b: divan::Bencher) {
         let pose = pose(1.3);
-        b.bench_local(|| Reference::<Two, 2, 6>::check_stable_by_scan(black_box(&pose)));
+        b.bench_local(|| Reference::<TwoLink, 2, 6>::check_stable_by_scan(black_box(&pose)));
     }
 }

@@ -2,30 +2,16 @@
 //! against one step of the test suite's finite-element model along the same move (assembled at
 //! the new pose and solved by nalgebra's LU), in one run: `cargo bench --bench motion`.
 
+#[path = "../examples/support/chains.rs"]
+mod chains;
 #[path = "../tests/support/fe.rs"]
 mod fe;
 
+use chains::{TwoLink, UndampedThreeLink};
 use divan::black_box;
 use fe::LinkParams;
 use nalgebra::DVector;
 use transflex::{Cycloidal, Damping, Motion, Pose, Simulation, Start};
-
-transflex::chain! {
-    pub struct Two {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
-    }
-}
-
-transflex::chain! {
-    pub struct Three {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-        link(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7),
-        link(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3),
-    }
-}
 
 fn main() {
     divan::main();
@@ -53,12 +39,12 @@ fn bench_steps<const N: usize, const M: usize, C: transflex::Chain<N, Scalar = f
 
 #[divan::bench]
 fn step_2_links_4_per_link(b: divan::Bencher) {
-    bench_steps::<2, 4, Two>(b);
+    bench_steps::<2, 4, TwoLink>(b);
 }
 
 #[divan::bench]
 fn step_3_links_4_per_link(b: divan::Bencher) {
-    bench_steps::<3, 4, Three>(b);
+    bench_steps::<3, 4, UndampedThreeLink>(b);
 }
 
 /// The finite-element model's step at the new pose: its matrices assembled, then the

@@ -1,15 +1,12 @@
 //! The generated receptance of the paper's fixed rod against hand-written closed forms, in one
 //! run: `cargo bench --bench receptance`. The ratio of the medians is what the docs report.
 
+#[path = "../examples/support/chains.rs"]
+mod chains;
+
+use chains::FixedRod;
 use divan::black_box;
 use transflex::{Complex, Pose};
-
-transflex::chain! {
-    pub struct FixedRod {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-    }
-}
 
 transflex::chain! {
     pub struct DampedRod {

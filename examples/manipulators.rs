@@ -3,6 +3,8 @@
 //! and rotation rate. `cargo run --release --example manipulators`; figures go to
 //! `target/manipulators/`.
 
+#[path = "support/chains.rs"]
+mod chains;
 #[path = "support/compare.rs"]
 mod compare;
 #[path = "support/figure.rs"]
@@ -13,27 +15,9 @@ mod sample;
 use std::f64::consts::PI;
 use std::path::PathBuf;
 
+use chains::{ThreeLink, TwoLink};
 use figure::{Panel, Scale, Series, figure, line_chart};
 use transflex::{Complex, Error, Link, Modes, Pose};
-
-transflex::chain! {
-    /// The paper's two-link manipulator.
-    pub struct TwoLink {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
-    }
-}
-
-transflex::chain! {
-    /// A three-link arm: aluminium upper and fore links, a steel hand.
-    pub struct ThreeLink {
-        base: fixed,
-        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, eta = 0.002),
-        link fore(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7),
-        link hand(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3),
-    }
-}
 
 /// The excitation frequencies of the flexibility figures, rad/s.
 const W_LO: f64 = 30.0;

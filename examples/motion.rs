@@ -3,6 +3,8 @@
 //! shaped by zero-vibration (ZV) input shapers designed from the natural frequencies of the final
 //! pose. `cargo run --release --example motion`; figures go to `target/motion/`.
 
+#[path = "support/chains.rs"]
+mod chains;
 #[path = "support/figure.rs"]
 mod figure;
 #[path = "support/moves.rs"]
@@ -11,18 +13,10 @@ mod moves;
 use std::f64::consts::PI;
 use std::path::PathBuf;
 
+use chains::TwoLink;
 use figure::{Panel, Scale, Series, figure};
 use moves::{LONGEST, PER_PERIOD, REDUCTION_FROM, Reduction, Residuals, Shaped, TRIAL_FUNCTIONS};
 use transflex::{Motion, Pose};
-
-transflex::chain! {
-    /// The paper's two-link manipulator.
-    pub struct TwoLink {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
-    }
-}
 
 /// Both links' Young's modulus (Pa) and cross-section (m²), as declared.
 const MODULUS: f64 = 70e9;

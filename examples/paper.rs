@@ -6,6 +6,8 @@
 //!
 //! `cargo run --release --example paper`; figures go to `target/paper/`.
 
+#[path = "support/chains.rs"]
+mod chains;
 #[path = "support/compare.rs"]
 mod compare;
 #[path = "support/figure.rs"]
@@ -18,43 +20,9 @@ mod sample;
 use std::f64::consts::PI;
 use std::path::PathBuf;
 
+use chains::{FixedRod, FreeRod, ThreeLink, TwoLink};
 use figure::{Panel, Scale, Series, figure, line_chart};
 use transflex::{Error, Link, Pose};
-
-transflex::chain! {
-    /// The paper's aluminium rod, pinned at the origin.
-    pub struct FixedRod {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-    }
-}
-
-transflex::chain! {
-    /// The paper's rod, free to slide along its rotating guide.
-    pub struct FreeRod {
-        base: free,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-    }
-}
-
-transflex::chain! {
-    /// The paper's two-link manipulator.
-    pub struct TwoLink {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
-    }
-}
-
-transflex::chain! {
-    /// A three-link arm: aluminium upper and fore links, a steel hand.
-    pub struct ThreeLink {
-        base: fixed,
-        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, eta = 0.002),
-        link fore(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7),
-        link hand(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3),
-    }
-}
 
 const C: f64 = 5091.750772173155; // sqrt(70e9 / 2700), m/s
 

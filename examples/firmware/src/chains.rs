@@ -2,24 +2,8 @@
 // the firmware (`src/lib.rs`) and by the host's comparison (`tests/firmware.rs`), so that both
 // compute the same list with the same code.
 
-transflex::chain! {
-    /// The paper's two-link arm: aluminium, 1.0 m and 0.6 m, pinned at the origin.
-    pub struct TwoLink {
-        base: fixed,
-        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-        link fore(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
-    }
-}
-
-transflex::chain! {
-    /// A three-link arm: aluminium upper and fore links (the upper one damped), a steel hand.
-    pub struct ThreeLink {
-        base: fixed,
-        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, eta = 0.002),
-        link fore(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7),
-        link hand(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3),
-    }
-}
+// The chains, shared with the examples, tests and benchmarks.
+include!("../../support/chains.rs");
 
 /// Excitation frequencies of the receptances, rad/s (none near a resonance).
 pub const FREQUENCIES: [f64; 3] = [500.0, 3000.0, 12_000.0];

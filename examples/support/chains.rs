@@ -1,0 +1,48 @@
+// The chains the examples, tests, benchmarks and firmware share, each declared once here: a
+// module of the examples, tests and benchmarks (`#[path = ".../support/chains.rs"] mod chains;`)
+// and included by the firmware's `no_std` library (so no inner attributes or doc comments).
+
+transflex::chain! {
+    /// The paper's aluminium rod, pinned at the origin.
+    pub struct FixedRod {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+    }
+}
+
+transflex::chain! {
+    /// The paper's rod, free to slide along its rotating guide.
+    pub struct FreeRod {
+        base: free,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+    }
+}
+
+transflex::chain! {
+    /// The paper's two-link manipulator: aluminium, 1.0 m and 0.6 m, pinned at the origin.
+    pub struct TwoLink {
+        base: fixed,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        link fore(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
+    }
+}
+
+transflex::chain! {
+    /// A three-link arm: aluminium upper and fore links (the upper one damped), a steel hand.
+    pub struct ThreeLink {
+        base: fixed,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, eta = 0.002),
+        link fore(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7),
+        link hand(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3),
+    }
+}
+
+transflex::chain! {
+    /// [`ThreeLink`] without its damping (the time domain's and the benchmarks' three-link arm).
+    pub struct UndampedThreeLink {
+        base: fixed,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        link fore(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7),
+        link hand(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3),
+    }
+}
