@@ -65,13 +65,7 @@ fn all_finite(e: &Expr) -> bool {
 
 /// The value of parameter `p` of a link.
 fn value_of(link: &Link, p: Param) -> f64 {
-    match p {
-        Param::E => link.e,
-        Param::Rho => link.rho,
-        Param::A => link.a,
-        Param::L => link.l,
-        Param::Eta => link.eta,
-    }
+    *link.params.get(p)
 }
 
 /// Substitutes the declared numbers for the parameters and the joint sums for the absolutes
@@ -211,7 +205,7 @@ fn link_impl(
 ) -> Result<(TokenStream, Magnitudes), EmitError> {
     let n = Literal::usize_unsuffixed(chain.links.len());
     let i = l.index;
-    let link = &chain.links[i - 1];
+    let link = &chain.links[i - 1].params;
     let mut magnitudes = Magnitudes::new();
     let mut constant = |x: f64, what: &str, params: &[Param]| {
         magnitudes.add(x);
@@ -600,9 +594,9 @@ pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             link_impls.push(tokens);
         }
         // The chain's spectral scale `pi min(c_k) / sum(l_k)`, squared, likewise.
-        let total: f64 = chain.links.iter().map(|l| l.l).sum();
+        let total: f64 = chain.links.iter().map(|l| l.params.l).sum();
         let (slowest, c) = chain.links.iter().enumerate().fold((0, f64::INFINITY), |(k, c), (i, l)| {
-            let ci = (l.e / l.rho).sqrt();
+            let ci = (l.params.e / l.params.rho).sqrt();
             if ci < c { (i, ci) } else { (k, c) }
         });
         let scale = std::f64::consts::PI * c / total;

@@ -46,21 +46,91 @@ impl Base {
 pub struct Link {
     /// The user's name, if any.
     pub name: Option<Ident>,
-    /// Young's modulus, Pa.
-    pub e: f64,
-    /// Density, kg/m^3.
-    pub rho: f64,
-    /// Cross-section, m^2.
-    pub a: f64,
-    /// Length, m.
-    pub l: f64,
-    /// Loss factor.
-    pub eta: f64,
-    /// Each parameter as declared, in the order `E`, `rho`, `A`, `l`, `eta` (`None` when not
-    /// given: only `eta`, which defaults to 0).
-    pub declared: [Option<Declared>; 5],
+    /// The parameters' values.
+    pub params: Parameters<f64>,
+    /// Each parameter as declared (`None` when not given: only those with a default).
+    pub declared: Parameters<Option<Declared>>,
     /// The span of the link's parameter list.
     pub paren: Span,
+}
+
+/// One value per link parameter, each a named field: the validated values ([`Link::params`]),
+/// the declared expressions ([`Link::declared`]). A new parameter is a field here, a [`Param`]
+/// variant and its [`Param::spec`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Parameters<V> {
+    /// Young's modulus `E`, Pa.
+    pub e: V,
+    /// Density `rho`, kg/m^3.
+    pub rho: V,
+    /// Cross-section's area `A`, m^2.
+    pub a: V,
+    /// Length `l`, m.
+    pub l: V,
+    /// Loss factor `eta`.
+    pub eta: V,
+}
+
+impl<V> Parameters<V> {
+    /// The value of `p`.
+    pub fn get(&self, p: Param) -> &V {
+        match p {
+            Param::E => &self.e,
+            Param::Rho => &self.rho,
+            Param::A => &self.a,
+            Param::L => &self.l,
+            Param::Eta => &self.eta,
+        }
+    }
+
+    fn get_mut(&mut self, p: Param) -> &mut V {
+        match p {
+            Param::E => &mut self.e,
+            Param::Rho => &mut self.rho,
+            Param::A => &mut self.a,
+            Param::L => &mut self.l,
+            Param::Eta => &mut self.eta,
+        }
+    }
+}
+
+/// What the language knows of a link parameter.
+pub struct ParamSpec {
+    /// The canonical key, then the accepted aliases.
+    pub keys: &'static [&'static str],
+    /// The unit, in ASCII (`kg/m^3`; empty for a ratio) and as displayed (`kg/m³`).
+    pub unit: (&'static str, &'static str),
+    /// The value of a parameter that may be left out (`None`: it must be given).
+    pub default: Option<f64>,
+    /// Whether 0 is in range (otherwise the value must be `> 0`; always finite).
+    pub zero_allowed: bool,
+}
+
+impl Param {
+    /// Every parameter, in the order of the reports' lists and tables.
+    pub const ALL: [Param; 5] = [Param::E, Param::Rho, Param::A, Param::L, Param::Eta];
+
+    /// Its keys, unit, default and range.
+    pub fn spec(self) -> ParamSpec {
+        let (keys, unit, default, zero_allowed): (&[&str], _, _, _) = match self {
+            Param::E => (&["E"], ("Pa", "Pa"), None, false),
+            Param::Rho => (&["rho", "ρ"], ("kg/m^3", "kg/m³"), None, false),
+            Param::A => (&["A"], ("m^2", "m²"), None, false),
+            Param::L => (&["l"], ("m", "m"), None, false),
+            Param::Eta => (&["eta", "η"], ("", ""), Some(0.0), true),
+        };
+        ParamSpec { keys, unit, default, zero_allowed }
+    }
+
+    /// The canonical key (`rho` for `ρ`).
+    pub fn key(self) -> &'static str {
+        self.spec().keys[0]
+    }
+
+    /// The parameter a key names, canonical or an alias.
+    fn of_key(key: &str) -> Option<Param> {
+        Param::ALL.into_iter().find(|p| p.spec().keys.contains(&key))
+    }
 }
 
 /// One declared parameter value: its source text, and its tokens for diagnostics on what is
@@ -101,10 +171,6 @@ pub struct Chain {
     /// The links, base to tip.
     pub links: Vec<Link>,
 }
-
-/// The parameter keys, canonical spelling first, then accepted aliases.
-const KEYS: &[(&str, &[&str])] =
-    &[("E", &["E"]), ("rho", &["rho", "ρ"]), ("A", &["A"]), ("l", &["l"]), ("eta", &["eta", "η"])];
 
 /// Names that generated items already use.
 const RESERVED: &[&str] = &["LINKS", "EQUATIONS", "EQUATIONS_LATEX"];
@@ -185,68 +251,55 @@ pub fn validate(decl: ChainDecl) -> syn::Result<Chain> {
 }
 
 fn validate_link(decl: &LinkDecl, errors: &mut Errors) -> Link {
-    let mut values: [Option<f64>; 5] = [None; 5];
-    let mut given: [bool; 5] = [false; 5];
-    let mut declared: [Option<Declared>; 5] = Default::default();
+    let mut values: Parameters<Option<f64>> = Parameters::default();
+    let mut declared: Parameters<Option<Declared>> = Parameters::default();
     for p in &decl.params {
         let key = p.key.to_string();
-        let Some(slot) = KEYS.iter().position(|(_, aliases)| aliases.contains(&key.as_str())) else {
-            let expected = KEYS.iter().map(|(k, _)| format!("`{k}`")).collect::<Vec<_>>().join(", ");
+        let Some(param) = Param::of_key(&key) else {
+            let expected = Param::ALL.map(|p| format!("`{}`", p.key())).join(", ");
             let hint = suggestion(&key).map(|s| format!(" (did you mean `{s}`?)")).unwrap_or_default();
             errors.push(p.key.span(), format!("unknown parameter `{key}`; expected one of {expected}{hint}"));
             continue;
         };
-        if given[slot] {
-            let canonical = KEYS[slot].0;
+        let canonical = param.key();
+        if declared.get(param).is_some() {
             let alias = if key == canonical { String::new() } else { format!(" (written `{key}`)") };
             errors.push(p.key.span(), format!("duplicate parameter `{canonical}`{alias}"));
             continue;
         }
-        given[slot] = true;
-        declared[slot] = Some(Declared::of(&p.value));
+        *declared.get_mut(param) = Some(Declared::of(&p.value));
         match evaluate(&p.value) {
             Ok(v) => {
-                let canonical = KEYS[slot].0;
-                let in_range =
-                    if canonical == "eta" { v.is_finite() && v >= 0.0 } else { v.is_finite() && v > 0.0 };
-                if in_range {
-                    values[slot] = Some(v);
-                } else if canonical == "eta" {
-                    errors.push_spanned(&p.value, format!("`eta` must be finite and >= 0, found {v}"));
+                let spec = param.spec();
+                if v.is_finite() && (v > 0.0 || (spec.zero_allowed && v == 0.0)) {
+                    *values.get_mut(param) = Some(v);
                 } else {
-                    errors.push_spanned(&p.value, format!("`{canonical}` must be finite and > 0, found {v}"));
+                    let range = if spec.zero_allowed { ">= 0" } else { "> 0" };
+                    errors.push_spanned(
+                        &p.value,
+                        format!("`{canonical}` must be finite and {range}, found {v}"),
+                    );
                 }
             }
             Err(e) => errors.add(e),
         }
     }
-    let missing: Vec<&str> = (0..4).filter(|&i| !given[i]).map(|i| KEYS[i].0).collect();
+    let missing: Vec<String> = Param::ALL
+        .into_iter()
+        .filter(|&p| p.spec().default.is_none() && declared.get(p).is_none())
+        .map(|p| format!("`{}`", p.key()))
+        .collect();
     if !missing.is_empty() {
-        let list = missing.iter().map(|k| format!("`{k}`")).collect::<Vec<_>>().join(", ");
         let noun = if missing.len() == 1 { "parameter" } else { "parameters" };
-        errors.push(decl.paren, format!("missing {noun} {list} in `link(...)`"));
+        errors.push(decl.paren, format!("missing {noun} {} in `link(...)`", missing.join(", ")));
     }
-    Link {
-        name: decl.name.clone(),
-        e: values[0].unwrap_or(1.0),
-        rho: values[1].unwrap_or(1.0),
-        a: values[2].unwrap_or(1.0),
-        l: values[3].unwrap_or(1.0),
-        eta: values[4].unwrap_or(0.0),
-        declared,
-        paren: decl.paren,
+    // A value left out, or refused (with its error above), is the default or 1: what the derivation
+    // runs on while the build fails on its errors.
+    let mut params = Parameters::default();
+    for p in Param::ALL {
+        *params.get_mut(p) = values.get(p).or(p.spec().default).unwrap_or(1.0);
     }
-}
-
-/// The position of a parameter in [`KEYS`] and [`Link::declared`].
-fn slot(p: Param) -> usize {
-    match p {
-        Param::E => 0,
-        Param::Rho => 1,
-        Param::A => 2,
-        Param::L => 3,
-        Param::Eta => 4,
-    }
+    Link { name: decl.name.clone(), params, declared, paren: decl.paren }
 }
 
 /// The error for a derived constant that is not finite in `f64`: one message on each declared
@@ -256,8 +309,7 @@ pub fn non_finite_error(chain: &Chain, what: &str, params: &[(usize, Param)]) ->
         .iter()
         .map(|&(i, p)| {
             let link = &chain.links[i - 1];
-            let value = [link.e, link.rho, link.a, link.l, link.eta][slot(p)];
-            format!("`{}` = {value:e} of link {i}", KEYS[slot(p)].0)
+            format!("`{}` = {:e} of link {i}", p.key(), link.params.get(p))
         })
         .collect();
     let message = format!(
@@ -267,7 +319,7 @@ pub fn non_finite_error(chain: &Chain, what: &str, params: &[(usize, Param)]) ->
     let mut errors = Errors::default();
     for &(i, p) in params {
         let link = &chain.links[i - 1];
-        match &link.declared[slot(p)] {
+        match link.declared.get(p) {
             Some(declared) => errors.push_spanned(&declared.expr, &message),
             None => errors.push(link.paren, &message),
         }
@@ -282,8 +334,9 @@ pub fn constant_name(name: &Ident) -> String {
 
 /// The closest known key by edit distance, when it is close.
 fn suggestion(key: &str) -> Option<&'static str> {
-    KEYS.iter()
-        .flat_map(|(k, aliases)| aliases.iter().map(move |a| (*k, *a)))
+    Param::ALL
+        .into_iter()
+        .flat_map(|p| p.spec().keys.iter().map(move |a| (p.key(), *a)))
         .map(|(k, a)| (k, edit_distance(key, a)))
         .filter(|&(_, d)| d <= 2)
         .min_by_key(|&(_, d)| d)

@@ -268,16 +268,9 @@ fn eq(style: &Style, e: &Equation) -> String {
     (style.equation)(&e.lhs, &e.rhs)
 }
 
-/// The declared parameters of `link`: symbol, value, unit.
-fn declared_values(link: &Link) -> [(Param, f64, &'static str, Option<&Declared>); 5] {
-    let d = &link.declared;
-    [
-        (Param::E, link.e, "Pa", d[0].as_ref()),
-        (Param::Rho, link.rho, "kg/m^3", d[1].as_ref()),
-        (Param::A, link.a, "m^2", d[2].as_ref()),
-        (Param::L, link.l, "m", d[3].as_ref()),
-        (Param::Eta, link.eta, "", d[4].as_ref()),
-    ]
+/// The declared parameters of `link`: symbol, value, ASCII unit, as declared.
+fn declared_values(link: &Link) -> impl Iterator<Item = (Param, f64, &'static str, Option<&Declared>)> {
+    Param::ALL.into_iter().map(|p| (p, *link.params.get(p), p.spec().unit.0, link.declared.get(p).as_ref()))
 }
 
 /// The parameters one a line (text and LaTeX).
@@ -303,9 +296,15 @@ fn list_parameters(chain: &Chain, style: &Style) -> String {
 
 /// The parameters as a markdown table (the MathML page).
 fn table_parameters(chain: &Chain, style: &Style) -> String {
-    let mut out = String::from(
-        "\nAs declared (an expression with its value).\n\n| Link | E (Pa) | ρ (kg/m³) | A (m²) | l (m) | η |\n|---|---|---|---|---|---|\n",
-    );
+    let mut out = String::from("\nAs declared (an expression with its value).\n\n| Link |");
+    for p in Param::ALL {
+        let letter = crate::symbolic::param_letter(p);
+        match p.spec().unit.1 {
+            "" => out.push_str(&format!(" {letter} |")),
+            unit => out.push_str(&format!(" {letter} ({unit}) |")),
+        }
+    }
+    out.push_str(&format!("\n|---|{}\n", "---|".repeat(Param::ALL.len())));
     for (k, link) in chain.links.iter().enumerate() {
         let name = link.name.as_ref().map(|n| format!(" (`{n}`)")).unwrap_or_default();
         out.push_str(&format!("| {}{name} |", k + 1));
@@ -324,7 +323,7 @@ fn table_parameters(chain: &Chain, style: &Style) -> String {
 /// `text` with `E_k` starred (the complex modulus `E_k*`) for every damped link `k`.
 fn complex_modulus(text: String, chain: &Chain, style: &Style) -> String {
     (1..=chain.links.len())
-        .filter(|k| chain.links[k - 1].eta != 0.0)
+        .filter(|k| chain.links[k - 1].params.eta != 0.0)
         .fold(text, |t, k| (style.names.star)(&t, k))
 }
 
@@ -438,9 +437,9 @@ fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
         let gs = Expr::sym(Sym::StaticLoad(i));
         let harmonic = eq(style, &Equation { lhs: &u2 + &k2 * &u, rhs: Expr::zero() });
         out.push_str(&(style.labelled)("field equation for u = U(s) exp(i w t)", harmonic));
-        let damped = link.eta != 0.0;
+        let damped = link.params.eta != 0.0;
         if damped {
-            // The forced response divides k² by the complex modulus (the runtime's LOSS_FACTOR).
+            // The forced response divides k² by the complex modulus (the runtime's loss factor).
             let z = complex_modulus(f(&l.wave_number_sq), chain, style);
             out.push_str(&(style.line)(&f(&k2), z));
             out.push_str(&(style.line)(&(names.modulus)(i), (names.modulus_def)(i)));
@@ -494,7 +493,7 @@ fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
             ));
         }
         let damped: Vec<String> = (1..=n)
-            .filter(|k| chain.links[k - 1].eta != 0.0)
+            .filter(|k| chain.links[k - 1].params.eta != 0.0)
             .map(|k| format!("E{s}* = E{s} (1 + i η{s})", s = sub(k)))
             .collect();
         if !damped.is_empty() {

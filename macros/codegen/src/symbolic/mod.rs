@@ -14,7 +14,7 @@ mod properties;
 pub use diff::{ds, dt};
 pub use expr::{At, Expr, Field, Node, Param, Sym};
 pub use matrix::Matrix;
-pub use print::{RustEmitter, latex, unicode};
+pub use print::{RustEmitter, latex, param_letter, unicode};
 pub use rules::{RULES, Rule, simplify};
 
 /// Parses the tiny test notation `2*a*cos(b + c)^2 - d/e` (free symbols by name).

@@ -56,7 +56,7 @@ pub(crate) fn plain_number(x: f64) -> String {
 
 struct Unicode;
 /// The letter of a parameter, as the text and MathML printers write it.
-pub(crate) fn param_letter(p: Param) -> &'static str {
+pub fn param_letter(p: Param) -> &'static str {
     match p {
         Param::E => "E",
         Param::Rho => "ρ",
