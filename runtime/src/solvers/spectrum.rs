@@ -65,6 +65,10 @@ const ENLARGEMENTS: usize = 8;
 
 /// The enlargement, per attempt, as a fraction of the rectangle's size.
 const ENLARGEMENT: f64 = 1e-4;
+/// The far edges' steps against the near ones' in an enlargement (right edge against left, bottom
+/// against top): unequal and incommensurate, so that no enlargement moves all four edges alike
+/// and keeps a zero on one of them.
+const ENLARGEMENT_SKEW: (f64, f64) = (1.7, 1.3);
 
 /// The most rectangles pending in the subdivision (its depth-first stack).
 const SUBDIVISION_DEPTH: usize = 128;
@@ -722,11 +726,10 @@ pub fn zeros_in<T: Real>(
         if total.is_some() {
             break;
         }
-        // Unequal on the four sides, so that no enlargement keeps a zero on an edge.
         let grow = c::<T>(ENLARGEMENT) * scale * T::from_usize(k + 1);
         whole = Rect {
-            re: (whole.re.0 - grow, whole.re.1 + c::<T>(1.7) * grow),
-            im: (whole.im.0 - c::<T>(1.3) * grow, whole.im.1 + grow),
+            re: (whole.re.0 - grow, whole.re.1 + c::<T>(ENLARGEMENT_SKEW.0) * grow),
+            im: (whole.im.0 - c::<T>(ENLARGEMENT_SKEW.1) * grow, whole.im.1 + grow),
         };
     }
     let total = total.ok_or(Error::NoConvergence)?;
