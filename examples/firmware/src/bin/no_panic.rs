@@ -1,4 +1,4 @@
-//! Every solver the firmware uses, on inputs the program cannot know (read through
+//! Every generated solver and result accessor, on inputs the program cannot know (read through
 //! `black_box`), with no float formatting: built with `--features prove-no-panic` it links only
 //! if no path to a panic is left in the solvers (the formatting code of `core` has its own).
 #![no_std]
@@ -29,6 +29,10 @@ fn solve_all<T: Real>() {
     keep(three.natural_frequencies::<3>(&p3));
     keep(two.eigenvalues::<3>(&p2));
     keep(two.link_natural_frequencies::<3>(&p2, Link(link)));
+    keep(two.link_point_receptance(&p2, w, Link(link).at(s)));
+    keep(two.link_modes::<3>(&p2, Link(link)).and_then(|m| m.shape(mode, Link(0).at(s))));
+    keep(two.link_mode_shape(&p2, mode, Link(link).at(s)));
+    keep(two.link_growth_rates(&p2, Link(link), &mut [T::ZERO; 2]));
     keep(two.modes::<3>(&p2).and_then(|m| m.shape(mode, Link(link).at(s))));
     keep(two.mode_shape(&p2, mode, Link(link).at(s)));
     keep(two.critical_speed(&p2.angles));
@@ -37,7 +41,10 @@ fn solve_all<T: Real>() {
     keep(rates);
     keep(two.steady_state(&p2).and_then(|st| st.displacement(Link(link).at(s))));
     keep(two.steady_state(&p2).and_then(|st| st.axial_stress(Link(link).at(s))));
-    keep(three.steady_state(&p3).map(|st| st.root_forces()));
+    keep(three.steady_state(&p3).map(|st| (st.root_forces(), st.tip_displacements())));
+    keep(three.steady_state(&p3).and_then(|st| st.axial_force(Link(link).at(s))));
+    keep(two.link_steady_state(&p2, Link(link)).map(|st| (st.root_force(), st.tip_displacement())));
+    keep(two.link_steady_state(&p2, Link(link)).and_then(|st| st.axial_force(s)));
     keep(two.link_steady_state(&p2, Link(link)).and_then(|st| st.displacement(s)));
     keep(two.link_steady_state(&p2, Link(link)).and_then(|st| st.axial_stress(s)));
     // The time domain: a move, simulations from every start, stepped, run and read.
