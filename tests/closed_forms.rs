@@ -5,8 +5,12 @@
 
 //! Single-link solvers against the closed forms of the model (MODEL section 5), to 1e-9 relative.
 
+#[path = "support/figures.rs"]
+mod figures;
 #[path = "support/steady.rs"]
 mod steady;
+
+use figures::figure;
 
 use transflex::{Complex, Error, Link, Pose};
 
@@ -91,6 +95,7 @@ fn fixed_rod_receptance_matches_tan_kl_over_eak() {
         }
     }
     eprintln!("fixed rod receptance: worst relative error {worst:.1e} (2000 points)");
+    figure("closed_forms.fixed_rod_receptance.worst", format!("{worst:.1e}"));
     assert!(worst < TOL, "worst relative error {worst:e}");
 }
 
@@ -106,6 +111,7 @@ fn free_rod_receptance_matches_minus_cot_kl_over_eak() {
         }
     }
     eprintln!("free rod receptance: worst relative error {worst:.1e} (2800 points)");
+    figure("closed_forms.free_rod_receptance.worst", format!("{worst:.1e}"));
     assert!(worst < TOL, "worst relative error {worst:e}");
 }
 
@@ -123,6 +129,7 @@ fn damped_receptance_uses_the_complex_modulus() {
         }
     }
     eprintln!("damped receptance (both bases): worst relative error {worst:.1e} (2400 points)");
+    figure("closed_forms.damped_receptance.worst", format!("{worst:.1e}"));
     assert!(worst < TOL, "worst relative error {worst:e}");
     // Damping makes the response finite and lossy exactly at the undamped resonance.
     let w1 = (210e9f64 / 7850.0).sqrt() * std::f64::consts::PI / (2.0 * l);
@@ -166,6 +173,7 @@ fn first_ten_frequencies_match_the_closed_forms() {
         }
     }
     eprintln!("first ten frequencies, both bases, five rates: worst relative error {worst:.1e}");
+    figure("closed_forms.first_ten_frequencies.worst", format!("{worst:.1e}"));
 }
 
 #[test]
@@ -244,6 +252,7 @@ fn mode_shapes_are_the_closed_forms_normalised() {
                 // sin((2n + 1) pi s / 2l) has tip value (-1)^n: flipped to make it >= 0.
                 let want = ((2 * mode + 1) as f64 * pi * s / (2.0 * L)).sin()
                     * if mode % 2 == 0 { 1.0 } else { -1.0 };
+                worst = worst.max((fixed.re - want).abs());
                 assert!(
                     (fixed.re - want).abs() < 1e-9 && fixed.im == 0.0,
                     "fixed mode {mode} s {s}: {fixed} vs {want}"
@@ -258,6 +267,7 @@ fn mode_shapes_are_the_closed_forms_normalised() {
         }
     }
     eprintln!("mode shapes 1-5, both bases: worst absolute error {worst:.1e} (U(l) = 1 = max |U|)");
+    figure("closed_forms.mode_shapes.worst", format!("{worst:.1e}"));
     // Computed once, evaluated anywhere: the same values as the one-shot calls.
     let pose = Pose::new([0.0], [1000.0]);
     let modes = FixedRod::new().modes::<5>(&pose).unwrap();
@@ -304,6 +314,8 @@ fn steady_state_matches_the_closed_form_at_every_rate_and_diverges_at_the_critic
     eprintln!(
         "steady state, 0.01 to 7900 rad/s: root force worst relative error {worst_force:.1e}, displacement {worst_u:.1e}"
     );
+    figure("closed_forms.steady_state.root_force.worst", format!("{worst_force:.1e}"));
+    figure("closed_forms.steady_state.displacement.worst", format!("{worst_u:.1e}"));
     assert!(worst_force < 1e-12 && worst_u < 1e-12, "{worst_force:e} {worst_u:e}");
     let critical = std::f64::consts::PI * c() / (2.0 * L);
     assert!(matches!(

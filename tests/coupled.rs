@@ -7,8 +7,11 @@ use reference::Reference;
 
 #[path = "support/fe.rs"]
 mod fe;
+#[path = "support/figures.rs"]
+mod figures;
 
 use fe::LinkParams;
+use figures::figure;
 use transflex::{Complex, Error, Link, Pose};
 
 transflex::chain! {
@@ -239,9 +242,16 @@ fn pose_and_frequency<const N: usize>(rng: &mut Rng) -> (Pose<N>, f64) {
 
 /// Exact against FE at 2, 4, 8, 16, 32 elements per link for random poses and frequencies;
 /// returns the worst relative error at the finest mesh and checks that refinement converges.
-fn against_fe<const N: usize>(links: &[LinkParams], free: bool, exact: Solver<N>, rng: &mut Rng) -> f64 {
+/// The first pose's errors at 2 to 16 elements are the figure `coupled.fe_receptance.<name>.by_mesh`.
+fn against_fe<const N: usize>(
+    name: &str,
+    links: &[LinkParams],
+    free: bool,
+    exact: Solver<N>,
+    rng: &mut Rng,
+) -> f64 {
     let mut worst = 0.0f64;
-    for _ in 0..4 {
+    for sample in 0..4 {
         let (pose, w) = pose_and_frequency::<N>(rng);
         let (angles, rates, accelerations) = (pose.angles, pose.rates, pose.accelerations);
         let want = exact(&pose, w).unwrap();
@@ -258,6 +268,9 @@ fn against_fe<const N: usize>(links: &[LinkParams], free: bool, exact: Solver<N>
         worst = worst.max(errors[errors.len() - 1]);
         let shown: Vec<String> = errors.iter().map(|e| format!("{e:.1e}")).collect();
         eprintln!("  {N} link(s), w = {w:.0}: FE relative error by mesh 2/4/8/16/32: {}", shown.join(" "));
+        if sample == 0 {
+            figure(&format!("coupled.fe_receptance.{name}.by_mesh"), figures::errors(&errors[..4]));
+        }
     }
     worst
 }
@@ -269,30 +282,35 @@ fn finite_elements_converge_to_the_exact_coupled_receptance() {
     let st = |e, rho, l, a, eta| LinkParams { e, rho, a, l, eta };
     let mut worst = 0.0f64;
     worst = worst.max(against_fe::<1>(
+        "damped_single",
         &[st(210e9, 7850.0, 0.45, 3e-5, 0.01)],
         true,
         |p, w| DampedSingle::new().receptance(p, w),
         &mut rng,
     ));
     worst = worst.max(against_fe::<2>(
+        "equal_pair",
         &[al(0.8, 1e-4, 0.0), al(0.8, 1e-4, 0.0)],
         false,
         |p, w| EqualPair::new().receptance(p, w),
         &mut rng,
     ));
     worst = worst.max(against_fe::<2>(
+        "mixed_two",
         &[al(0.55, 1.2e-4, 0.004), st(210e9, 7850.0, 0.35, 4e-5, 0.0)],
         true,
         |p, w| MixedTwo::new().receptance(p, w),
         &mut rng,
     ));
     worst = worst.max(against_fe::<3>(
+        "mixed_three",
         &[al(0.6, 1e-4, 0.0), st(110e9, 4430.0, 0.45, 6e-5, 0.002), st(210e9, 7850.0, 0.3, 2e-5, 0.0)],
         false,
         |p, w| MixedThree::new().receptance(p, w),
         &mut rng,
     ));
     worst = worst.max(against_fe::<4>(
+        "mixed_four",
         &[
             al(0.5, 1e-4, 0.001),
             al(0.4, 8e-5, 0.0),
@@ -304,6 +322,7 @@ fn finite_elements_converge_to_the_exact_coupled_receptance() {
         &mut rng,
     ));
     eprintln!("coupled receptance vs FE (32 cubic elements per link): worst relative difference {worst:.1e}");
+    figure("coupled.fe_receptance.worst", format!("{worst:.1e}"));
     assert!(worst < 1e-6, "{worst:e}");
 }
 
@@ -362,6 +381,7 @@ fn point_receptances_at_the_joints_match_finite_elements() {
     eprintln!(
         "point receptances at the joints vs FE (32 per link), of the largest tip value: worst {worst:.1e}"
     );
+    figure("coupled.joint_receptances_vs_fe.worst", format!("{worst:.1e}"));
     assert!(worst < 1e-6, "{worst:e}");
 }
 
@@ -415,6 +435,7 @@ fn spectrum_against_fe<const N: usize>(
         "  {N} link(s): FE relative eigenvalue error (first 4) at {meshes:?} elements per link: {}",
         shown.join(" ")
     );
+    figure(&format!("coupled.fe_spectrum.links_{N}.by_mesh"), figures::errors(&errors));
     errors[errors.len() - 1]
 }
 
@@ -453,6 +474,7 @@ fn finite_element_spectra_converge_to_the_exact_eigenvalues() {
         &mut rng,
     ));
     eprintln!("coupled eigenvalues vs FE (finest meshes): worst relative difference {worst:.1e}");
+    figure("coupled.fe_spectrum.worst", format!("{worst:.1e}"));
     assert!(worst < 1e-6, "{worst:e}");
 }
 
@@ -523,5 +545,6 @@ fn the_transfer_solve_is_the_whole_system() {
         }
     }
     eprintln!("transfer against whole system, 240 receptances: worst relative difference {worst:.1e}");
+    figure("coupled.transfer_vs_whole_system.worst", format!("{worst:.1e}"));
     assert!(worst < 1e-10, "{worst:e}");
 }

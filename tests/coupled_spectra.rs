@@ -1,8 +1,12 @@
 //! Free vibrations of the coupled chain: eigenvalues, natural frequencies, growth rates, mode
 //! shapes and critical speeds against the special cases of MODEL section 5.
 
+#[path = "support/figures.rs"]
+mod figures;
+
 use std::f64::consts::PI;
 
+use figures::figure;
 use transflex::{Complex, Error, Link, Pose};
 
 transflex::chain! {
@@ -172,6 +176,10 @@ fn the_free_chains_drift_and_its_relative_rate_make_complex_eigenvalues() {
     eprintln!(
         "elbow 1 rad, Omega_1 = 100: lambda_1 = {} (omega_2 = 0), {} (20), {} (200)",
         conservative[0], slow[0], fast[0]
+    );
+    figure(
+        "coupled_spectra.rigid_rotation.re_over_im",
+        figures::error(conservative[0].re.abs() / conservative[0].im),
     );
 }
 
@@ -377,6 +385,10 @@ fn every_solver_agrees_on_whether_a_pose_is_past_the_critical_speed() {
         "stability verdicts: {} poses below, {} past the critical speed ({} fixed-base ones with growth rates, {} with none)",
         counts[0], counts[1], growth[1], growth[0]
     );
+    figure("coupled_spectra.stability_vs_fe.below", counts[0]);
+    figure("coupled_spectra.stability_vs_fe.past", counts[1]);
+    figure("coupled_spectra.stability_vs_fe.past_with_rates", growth[1]);
+    figure("coupled_spectra.stability_vs_fe.past_without_rates", growth[0]);
     assert!(counts[0] > 8 && counts[1] > 8);
 }
 
@@ -469,5 +481,10 @@ fn growth_rates_far_past_the_critical_speed_against_the_finite_elements() {
     eprintln!(
         "growth rates from 0.5 to 10 times the critical speed: {poses} poses, {unstable} with rates, {rates} rates, {fewer} with fewer than the diverging directions (pairs turned complex), worst against the scan {worst:.1e}"
     );
+    figure("coupled_spectra.growth_far_past.poses", poses);
+    figure("coupled_spectra.growth_far_past.unstable", unstable);
+    figure("coupled_spectra.growth_far_past.rates", rates);
+    figure("coupled_spectra.growth_far_past.fewer", fewer);
+    figure("coupled_spectra.growth_far_past.worst", format!("{worst:.1e}"));
     assert!(unstable > 200 && fewer > 0, "{unstable} unstable, {fewer} with fewer");
 }

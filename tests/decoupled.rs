@@ -1,8 +1,12 @@
 //! The paper's manipulators in its own (decoupled) model: every link an independent rod turning
 //! at its absolute rate, fixed at its joint; link 1 with the chain's base condition.
 
+#[path = "support/figures.rs"]
+mod figures;
 #[path = "support/steady.rs"]
 mod steady;
+
+use figures::figure;
 
 use transflex::{Complex, Error, Link, Pose};
 
@@ -39,7 +43,7 @@ fn each_link_turns_at_its_absolute_rate() {
     let pose = Pose::new([0.2, 1.1], [300.0, -120.0]);
     let links = [[70e9, 2700.0, 1e-4, 1.0, 0.0], [70e9, 2700.0, 1e-4, 0.6, 0.0]];
     let absolute = [300.0, 180.0];
-    let mut worst = 0.0f64;
+    let (mut worst, mut worst_frequency) = (0.0f64, 0.0f64);
     for (i, (p, omega)) in links.into_iter().zip(absolute).enumerate() {
         for w in (1..300).map(|j| 37.0 * j as f64 + 0.5) {
             let got = TwoLink::new().link_receptance(&pose, Link(i), w).unwrap();
@@ -52,9 +56,12 @@ fn each_link_turns_at_its_absolute_rate() {
             let want = ((c * (2 * n + 1) as f64 * std::f64::consts::PI / (2.0 * p[3])).powi(2)
                 - omega * omega)
                 .sqrt();
+            worst_frequency = worst_frequency.max((got - want).abs() / want);
             assert!((got - want).abs() / want < 1e-9, "link {i} mode {n}: {got} vs {want}");
         }
     }
+    figure("decoupled.absolute_rates.receptance.worst", format!("{worst:.1e}"));
+    figure("decoupled.absolute_rates.frequencies.worst", format!("{worst_frequency:.1e}"));
     assert!(worst < 1e-9, "{worst:e}");
     // Link 2 sees omega_1 + omega_2, not omega_2 alone: a different rate changes its answer.
     let other = Pose::new([0.2, 1.1], [300.0, 0.0]);

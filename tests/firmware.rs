@@ -5,6 +5,11 @@
 //! the host's f64 one within the documented accuracy of single precision (docs/verification.md:
 //! eigenvalues 1e-5, receptances away from resonances and steady states 1e-4).
 
+#[path = "support/figures.rs"]
+mod figures;
+
+use figures::figure;
+
 include!("../examples/firmware/src/chains.rs");
 
 /// `(quantity, value)` lines of the firmware's output in one scalar (`"f64"`, `"f32"`), and
@@ -67,4 +72,7 @@ fn every_value_printed_by_the_firmware_is_the_hosts() {
         "firmware (Cortex-M4F) against host: {} values; f64 worst relative difference {worst_double:.1e}, f32 (against the host's f64) {worst_single:.1e}",
         host.len()
     );
+    figure("firmware_against_host.values", host.len());
+    figure("firmware_against_host.f64.worst", figures::error(worst_double));
+    figure("firmware_against_host.f32.worst", format!("{worst_single:.1e}"));
 }

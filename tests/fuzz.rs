@@ -2,12 +2,16 @@
 //! and a free-base two-link arm, in f64 and f32, in the dev profile (overflow checks on): no
 //! panic, no call that does not return, every `Ok` finite, every refusal's message true.
 
+#[path = "support/figures.rs"]
+mod figures;
 #[path = "support/rng.rs"]
 mod rng;
 
+use std::cell::Cell;
 use std::sync::mpsc;
 use std::time::Duration;
 
+use figures::figure;
 use rng::Rng;
 use transflex::{Complex, Cycloidal, Damping, Error, Link, Pose, Real, Start};
 
@@ -86,11 +90,24 @@ fn check_refusal(e: &Error, what: &str) {
     }
 }
 
+thread_local! {
+    /// The calls checked on this thread: answered, refused (each test's calls run on a thread
+    /// of their own, `within`).
+    static CALLS: Cell<(usize, usize)> = const { Cell::new((0, 0)) };
+}
+
 /// Checks one call's result: finite where `Ok`, a true refusal otherwise.
 fn check<V>(what: &str, result: Result<V, Error>, ok_is_finite: impl Fn(&V) -> bool) {
+    let (answered, refused) = CALLS.get();
     match result {
-        Ok(v) => assert!(ok_is_finite(&v), "{what}: an Ok that is not finite"),
-        Err(e) => check_refusal(&e, what),
+        Ok(v) => {
+            assert!(ok_is_finite(&v), "{what}: an Ok that is not finite");
+            CALLS.set((answered + 1, refused));
+        }
+        Err(e) => {
+            check_refusal(&e, what);
+            CALLS.set((answered, refused + 1));
+        }
     }
 }
 
@@ -178,6 +195,10 @@ fn every_solver_answers_extreme_input_with_a_finite_value_or_a_true_refusal() {
             every_solver!(Slider, f64, pose, w, s.min(0.5), &what);
             every_solver!(Arm, f32, pose.cast(), w as f32, s, &format!("{what} (f32)"));
         }
+        let (answered, refused) = CALLS.get();
+        figure("fuzz.extreme_input.calls", answered + refused);
+        figure("fuzz.extreme_input.answered", answered);
+        figure("fuzz.extreme_input.refused", refused);
     });
 }
 
@@ -267,12 +288,20 @@ fn growth_rates_need_room_for_every_rate() {
 fn the_time_domain_answers_extreme_input() {
     within(Duration::from_secs(120), "time domain", || {
         let mut rng = Rng(77);
+        // Moves refused, simulations refused, runs refused, runs of every step.
+        let mut tally = [0usize; 4];
         for case in 0..150 {
             let (travel, duration, dt) = (pick(&mut rng, 2.0), pick(&mut rng, 0.02), pick(&mut rng, 1e-5));
-            let Ok(motion) = Cycloidal::new([0.0, 1.0], [travel, -travel], duration) else { continue };
+            let Ok(motion) = Cycloidal::new([0.0, 1.0], [travel, -travel], duration) else {
+                tally[0] += 1;
+                continue;
+            };
             let start = transflex::Motion::pose(&motion, 0.0);
             let sim = Arm::new().simulation::<3>(&start, Start::AtRest, Damping::none());
-            let Ok(mut sim) = sim else { continue };
+            let Ok(mut sim) = sim else {
+                tally[1] += 1;
+                continue;
+            };
             let result = sim.run(
                 &motion,
                 |_, _| [0.0, pick(&mut Rng(case), 10.0)],
@@ -288,7 +317,14 @@ fn the_time_domain_answers_extreme_input() {
             );
             if let Err(e) = result {
                 check_refusal(&e, &format!("case {case}"));
+                tally[2] += 1;
+            } else {
+                tally[3] += 1;
             }
         }
+        figure("fuzz.time_domain.moves_refused", tally[0]);
+        figure("fuzz.time_domain.simulations_refused", tally[1]);
+        figure("fuzz.time_domain.runs_refused", tally[2]);
+        figure("fuzz.time_domain.runs", tally[3]);
     });
 }

@@ -3,6 +3,8 @@
 
 #[path = "support/fe.rs"]
 mod fe;
+#[path = "support/figures.rs"]
+mod figures;
 #[path = "../examples/support/moves.rs"]
 mod moves;
 #[path = "support/steady.rs"]
@@ -11,6 +13,7 @@ mod steady;
 
 use std::f64::consts::PI;
 
+use figures::figure;
 use nalgebra::{DMatrix, DVector};
 use transflex::{Chain, ConstantRates, Cycloidal, Damping, Error, Link, Motion, Pose, Simulation, Start};
 
@@ -112,6 +115,7 @@ fn harmonic_response_matches_the_receptance() {
         let response = harmonic_response(sim, w);
         let error = (response - exact).norm() / exact.norm();
         println!("rod, w = {w}: {response:.7e} against {exact:.7e}, relative error {error:.1e}");
+        figure(&format!("motion.harmonic_response.rod.w_{w}"), format!("{error:.1e}"));
         worst = worst.max(error);
     }
     let arm = TwoLink::new();
@@ -123,6 +127,7 @@ fn harmonic_response_matches_the_receptance() {
         let response = harmonic_response(sim, w);
         let error = (response - exact).norm() / exact.norm();
         println!("two links, w = {w}: {response:.7e} against {exact:.7e}, relative error {error:.1e}");
+        figure(&format!("motion.harmonic_response.two_links.w_{w}"), format!("{error:.1e}"));
         worst = worst.max(error);
     }
     assert!(worst < 1e-4, "worst relative error {worst:.2e}");
@@ -182,11 +187,17 @@ fn propagator_eigenvalues<const N: usize, const M: usize, C: Chain<N, Scalar = f
 fn free_response_spectrum_matches_the_natural_frequencies() {
     let dt = 2e-6;
     let mut worst: f64 = 0.0;
-    let mut check = |name: &str, model: &[f64], exact: &[f64]| {
+    // The worst of each kind of chain, for the figures.
+    let mut by_kind: Vec<(&str, f64)> = Vec::new();
+    let mut check = |name: &'static str, model: &[f64], exact: &[f64]| {
         for (m, e) in model.iter().zip(exact) {
             let error = (m - e).abs() / e;
             println!("{name}: {m:.6} rad/s against {e:.6}, relative error {error:.1e}");
             worst = worst.max(error);
+            match by_kind.iter_mut().find(|(kind, _)| *kind == name) {
+                Some((_, w)) => *w = w.max(error),
+                None => by_kind.push((name, error)),
+            }
         }
     };
     let rod = Rod::new();
@@ -203,6 +214,9 @@ fn free_response_spectrum_matches_the_natural_frequencies() {
     let pose = Pose::new([0.4, -0.9], [0.0, 0.0]);
     let (model, _) = free_response_frequencies::<2, 12, FreePair>(&pose, dt);
     check("free base", &model[..3], &pair.natural_frequencies::<3>(&pose).unwrap());
+    for (kind, w) in &by_kind {
+        figure(&format!("motion.free_response.{}.worst", kind.replace(' ', "_")), format!("{w:.1e}"));
+    }
     assert!(worst < 1e-5, "worst relative error {worst:.2e}");
 }
 
@@ -223,6 +237,8 @@ fn the_step_is_second_order_in_time() {
     }
     let orders: Vec<f64> = errors.windows(2).map(|e| (e[0] / e[1]).log2()).collect();
     println!("first frequency's error {errors:?}, orders {orders:.3?}");
+    figure("motion.step_dispersion.errors", figures::errors(&errors));
+    figure("motion.step_dispersion.orders", figures::orders(&orders, 2));
     assert!(orders.iter().all(|p| (p - 2.0).abs() < 0.05), "orders {orders:?}");
 }
 
@@ -243,6 +259,8 @@ fn convergence_in_trial_functions() {
     let (equilibrium, slopes) =
         (worst(sim.root_forces()), worst([0, 1].map(|k| sim.axial_force(Link(k).at(0.0)).unwrap())));
     println!("root forces, M = 8: from the equilibrium {equilibrium:.1e}, from the slopes {slopes:.1e}");
+    figure("motion.root_forces.from_equilibrium", format!("{equilibrium:.1e}"));
+    figure("motion.root_forces.from_slopes", format!("{slopes:.1e}"));
     assert!(equilibrium < 1e-7 && slopes > 1e-3);
     let (f2, s2) = at_trial_functions::<2>(&pose, &exact, &statics);
     let (f4, s4) = at_trial_functions::<4>(&pose, &exact, &statics);
@@ -256,6 +274,16 @@ fn convergence_in_trial_functions() {
         "static tips' worst error M = 2, 4, 8: {s2:.2e} {s4:.2e} {s8:.2e}; orders {:.2} {:.2}",
         (s2 / s4).log2(),
         (s4 / s8).log2()
+    );
+    figure("motion.trial_functions.frequencies.errors", figures::errors(&[f2, f4, f8]));
+    figure(
+        "motion.trial_functions.frequencies.orders",
+        figures::orders(&[(f2 / f4).log2(), (f4 / f8).log2()], 1),
+    );
+    figure("motion.trial_functions.static_tips.errors", figures::errors(&[s2, s4, s8]));
+    figure(
+        "motion.trial_functions.static_tips.orders",
+        figures::orders(&[(s2 / s4).log2(), (s4 / s8).log2()], 1),
     );
     assert!(f8 < f4 && f4 < f2 && s8 < s4 && s4 < s2, "monotone convergence");
     assert!((f4 / f8).log2() > 2.5 && (s4 / s8).log2() > 2.5, "at least third order in M");
@@ -322,6 +350,8 @@ fn sudden_spin_up_oscillates_about_the_steady_state() {
         worst / steady_tip,
         highest / steady_tip
     );
+    figure("motion.sudden_spin_up.worst", format!("{:.1e}", worst / steady_tip));
+    figure("motion.sudden_spin_up.peak", format!("{:.4}", highest / steady_tip));
     assert!(worst < 1e-4 * steady_tip);
     assert!((highest / steady_tip - 2.0).abs() < 0.05, "the tip swings to about twice the steady deflection");
 }
@@ -367,6 +397,8 @@ fn slow_spin_up_follows_the_steady_state() {
         worst / reference,
         worst_force / force
     );
+    figure("motion.slow_spin_up.tips", format!("{:.1e}", worst / reference));
+    figure("motion.slow_spin_up.root_forces", format!("{:.1e}", worst_force / force));
     assert!(worst < 2e-3 * reference && worst_force < 2e-3 * force);
 }
 
@@ -389,6 +421,7 @@ fn the_energy_integral_is_conserved() {
     sim.run(&motion, |_, _| force, dt, 100_000, |s| worst = worst.max((s.energy_integral() - initial).abs()))
         .unwrap();
     println!("energy integral: relative drift {:.1e} over 1e5 steps", worst / initial.abs());
+    figure("motion.energy_integral.drift", format!("{:.1e}", worst / initial.abs()));
     assert!(worst < 1e-9 * initial.abs());
 }
 
@@ -413,6 +446,8 @@ fn damping_matches_the_loss_factor_at_its_frequency() {
     let zeta = -lambda.re / lambda.norm();
     let expected = eta / 2.0 * (elastic / w1).powi(2);
     println!("first mode damping ratio {zeta:.7} against {expected:.7}");
+    figure("motion.loss_factor.damping_ratio", format!("{zeta:.7}"));
+    figure("motion.loss_factor.expected", format!("{expected:.7}"));
     assert!((zeta - expected).abs() < 1e-4 * expected);
     // Mass-proportional: every mode of one link decays at `mass / 2`.
     let alpha = 200.0;
@@ -423,6 +458,8 @@ fn damping_matches_the_loss_factor_at_its_frequency() {
         .map(|l| -l.re)
         .collect();
     println!("mass-proportional damping {alpha}: decay rates {decay:.6?} (alpha / 2 = {})", alpha / 2.0);
+    let off = decay.iter().map(|d| (d - alpha / 2.0).abs() / (alpha / 2.0)).fold(0.0, f64::max);
+    figure("motion.mass_proportional.decay_rates.worst", format!("{off:.0e}"));
     assert!(decay.len() >= 3 && decay.iter().all(|d| (d - alpha / 2.0).abs() < 1e-6 * alpha));
 }
 
@@ -509,6 +546,7 @@ fn tip_forces_on_every_link_follow_the_derived_projections() {
     let exact = arm.receptance(&pose, 0.0).unwrap().re;
     let error = (slow.tip_displacement() - exact).abs() / exact;
     println!("static tip response to the last tip's force: relative error {error:.1e}");
+    figure("motion.static_response.last_tip", figures::error(error));
     assert!(error < 1e-12);
     // The inner tip's force of the same size along e_1 moves the inner tip by the inner link's
     // compliance alone (the outer link rides on it rigidly at rest).
@@ -517,6 +555,7 @@ fn tip_forces_on_every_link_follow_the_derived_projections() {
     let compliance = 1.0 / (70e9 * 1e-4);
     let error = (inner.tip_values()[0] - compliance).abs() / compliance;
     println!("static inner tip under its own force: relative error {error:.1e}");
+    figure("motion.static_response.inner_tip", figures::error(error));
     assert!(error < 1e-12);
 }
 
@@ -572,6 +611,8 @@ fn a_forced_move_agrees_with_finite_elements() {
         );
         errors.push(error);
     }
+    figure("motion.forced_move_vs_fe.errors", figures::errors(&errors));
+    figure("motion.forced_move_vs_fe.largest_tip", format!("{:.2} mm", size * 1e3));
     assert!(errors[2] < errors[1] && errors[1] < errors[0], "the finite elements converge to the simulation");
     assert!(errors[2] < 2e-5, "agreement {:.2e}", errors[2]);
 }
@@ -654,6 +695,10 @@ fn a_move_converges_in_trial_functions_and_time_step() {
     let space_orders: Vec<f64> = in_space.windows(2).map(|e| (e[0] / e[1]).log2()).collect();
     println!("move: errors in time step 4, 2, 1 us {in_time:?}, orders {time_orders:.2?}");
     println!("move: errors in trial functions 3, 6, 12 {in_space:?}, orders {space_orders:.2?}");
+    figure("motion.move.time_step.errors", figures::errors(&in_time));
+    figure("motion.move.time_step.orders", figures::orders(&time_orders, 2));
+    figure("motion.move.trial_functions.errors", figures::errors(&in_space));
+    figure("motion.move.trial_functions.orders", figures::orders(&space_orders, 1));
     assert!(time_orders.iter().all(|p| (p - 2.0).abs() < 0.2), "second order in time: {time_orders:?}");
     assert!(space_orders.iter().all(|p| *p > 2.0), "convergence in trial functions: {space_orders:?}");
 }
@@ -673,6 +718,11 @@ fn input_shaping_reduces_the_residual_vibration() {
         "residual reduction over {} moves of 6 to 16 periods: ZV(w1, w2) median {:.1} x ({:.1} ... {:.1} x); ZV(w1) median {:.1} x",
         r.moves, r.median, r.least, r.most, r.first_mode
     );
+    figure("motion.shapers.moves", r.moves);
+    figure("motion.shapers.two_modes.median", format!("{:.1}", r.median));
+    figure("motion.shapers.two_modes.least", format!("{:.1}", r.least));
+    figure("motion.shapers.two_modes.most", format!("{:.1}", r.most));
+    figure("motion.shapers.first_mode.median", format!("{:.1}", r.first_mode));
     assert_eq!(r.moves, 161, "6 to 16 periods every 1/16 period");
     assert!(r.median >= 10.0, "median reduction {:.1}", r.median);
     assert!(r.least > 1.0 && r.least <= r.median && r.median <= r.most);
@@ -709,6 +759,7 @@ fn single_precision_follows_double() {
     println!(
         "f32 against f64 along the 6 ms move, {steps} steps: {error:.1e} of the largest tip displacement"
     );
+    figure("motion.single_precision_move.worst", format!("{error:.1e}"));
     assert!(error < 2e-5);
 }
 
@@ -755,6 +806,8 @@ fn the_released_arm_rings_at_its_natural_frequencies() {
         "released arm: {rank} exponentials in the tip signal; the lowest three frequencies {:.3?} against {exact:.3?}, worst {worst:.1e}",
         &frequencies[..3]
     );
+    figure("motion.released_arm.exponentials", rank);
+    figure("motion.released_arm.worst", format!("{worst:.1e}"));
     assert!(worst < 1e-5);
 }
 
@@ -805,6 +858,7 @@ fn declared_loss_factors_give_the_damped_receptance() {
         let response = harmonic_response(sim, w);
         let error = (response - exact).norm() / exact.norm();
         println!("damped two links, w = {w}: {response:.6e} against {exact:.6e}, relative error {error:.1e}");
+        figure(&format!("motion.declared_loss_factors.w_{w}"), format!("{error:.1e}"));
         worst = worst.max(error);
         assert!(exact.im.abs() > 1e-3 * exact.norm(), "the damping shows in the reference");
     }

@@ -6,9 +6,12 @@
 //! error grows as 1 / distance: measured and printed. Steady states to 1e-4; growth rates past
 //! the critical speed as many, to 1e-4.
 
+#[path = "support/figures.rs"]
+mod figures;
 #[path = "support/rng.rs"]
 mod rng;
 
+use figures::figure;
 use transflex::{Complex, Pose};
 
 macro_rules! chains {
@@ -197,6 +200,16 @@ fn single_precision_agrees_with_double_as_documented() {
         worst.growth_rates,
         worst.growth
     );
+    figure("single_precision.eigenvalues.count", worst.frequencies);
+    figure("single_precision.eigenvalues.worst", format!("{:.1e}", worst.frequency));
+    figure("single_precision.receptance.documented", format!("{:.1e}", worst.documented));
+    figure("single_precision.receptance.from_1_percent", format!("{:.1e}", worst.receptance[1]));
+    figure("single_precision.receptance.from_0_1_percent", format!("{:.1e}", worst.receptance[2]));
+    figure("single_precision.receptance.near_antiresonance", format!("{:.1e}", worst.at_antiresonance));
+    figure("single_precision.mode_shapes.worst", format!("{:.1e}", worst.shape));
+    figure("single_precision.root_forces.worst", format!("{:.1e}", worst.steady));
+    figure("single_precision.growth_rates.count", worst.growth_rates);
+    figure("single_precision.growth_rates.worst", format!("{:.1e}", worst.growth));
 }
 
 transflex::chain! {

@@ -7,12 +7,15 @@
 //! The growth rates by the argument principle against the sign scan of the imaginary axis on
 //! the same chains, at poses up to 1.6 times the critical speed.
 
+#[path = "support/figures.rs"]
+mod figures;
 #[path = "support/rng.rs"]
 mod rng;
 
 #[path = "support/reference.rs"]
 mod reference;
 
+use figures::figure;
 use reference::Reference;
 use transflex::{Complex, Error, Pose};
 use transflex_runtime::solvers::chain::reference::SpectralMethod;
@@ -171,6 +174,13 @@ fn counting_and_following_agree_with_the_search_on_1008_random_poses() {
         "all: {} compared, {} refused alike, worst {:.1e}; counted, followed in 1/4/16, searched: {:?}",
         total.compared, total.refused, total.worst, total.methods
     );
+    figure("spectral_methods.eigenvalues.compared", total.compared);
+    figure("spectral_methods.eigenvalues.refused", total.refused);
+    figure("spectral_methods.eigenvalues.worst", format!("{:.1e}", total.worst));
+    figure("spectral_methods.eigenvalues.counted", total.methods[0]);
+    figure("spectral_methods.eigenvalues.followed_in_one_step", total.methods[1]);
+    figure("spectral_methods.eigenvalues.followed_in_more", total.methods[2] + total.methods[3]);
+    figure("spectral_methods.eigenvalues.searched", total.methods[4]);
     assert_eq!(total.compared + total.refused, 12 * POSES_PER_CHAIN);
     // Most poses are answered: the comparison is of spectra, not of refusals.
     assert!(total.compared > 900, "{}", total.compared);
@@ -259,6 +269,11 @@ fn growth_rates_by_the_count_agree_with_the_scan_on_480_random_poses() {
     check_growth!(Fixed1, 1, rng, total);
     check_growth!(Free1, 1, rng, total);
     eprintln!("growth rates: {total:?}");
+    figure("spectral_methods.growth_rates.poses", total.poses);
+    figure("spectral_methods.growth_rates.unstable", total.unstable);
+    figure("spectral_methods.growth_rates.rates", total.rates);
+    figure("spectral_methods.growth_rates.worst", format!("{:.1e}", total.worst));
+    figure("spectral_methods.growth_rates.unseen_by_scan", total.unseen_by_scan);
     assert_eq!(total.poses, 12 * GROWTH_POSES_PER_CHAIN);
     // The comparison is of rates, not of stable poses.
     assert!(total.unstable > 100, "{total:?}");
@@ -327,6 +342,9 @@ fn stability_by_the_count_agrees_with_the_scan_on_400_random_poses() {
     check_verdicts!(Fixed6, 6, rng, total);
     check_verdicts!(Free6, 6, rng, total);
     eprintln!("stability verdicts: {total:?}");
+    figure("spectral_methods.stability.poses", total.poses);
+    figure("spectral_methods.stability.refused", total.refused);
+    figure("spectral_methods.stability.answered", total.answered);
     assert_eq!(total.poses, 10 * VERDICT_POSES_PER_CHAIN);
     assert!(total.refused > 50 && total.answered > 50, "{total:?}");
 }
