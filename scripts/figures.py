@@ -3,21 +3,30 @@
 commands that print them, so that no figure is copied into the documents by hand.
 
     scripts/figures.py tests              run the test suite (--nocapture) and take its figures
+                                          (with TRANSFLEX_FIRMWARE_OUTPUT set, as `.ci/run` sets
+                                          it, the ignored firmware comparison too)
     scripts/figures.py bench              run the benchmarks and take their medians and ratios
     scripts/figures.py firmware [OUTPUT]  take the firmware's costs (OUTPUT: what `cargo run
                                           --release` printed in examples/firmware; run it when
                                           not given) and the probes' flash from
                                           arm-none-eabi-size
-    scripts/figures.py check              list the documents' figures and any without a value
+    scripts/figures.py check              list the documents' figures by the command that
+                                          measures them, and any without a value
 
 A figure in a document is written `<!--fig NAME-->VALUE<!--/fig-->`: the commands above replace
 VALUE with the figure NAME as measured. The tests print theirs as lines `figure NAME VALUE`
-(tests/support/figures.rs); the benchmarks' names are divan's paths (`coupled/exact_3_links`,
-medians) and the ratios defined in RATIOS; the firmware's are `firmware.<scalar>.<solver>.<what>`.
-The firmware's cost table is written whole between `<!--table firmware-->` and `<!--/table-->`.
-Figures the run did not produce keep their values, and are listed.
+(tests/support/figures.rs; dotted names, `closed_forms.fixed_rod_receptance.worst`). The
+benchmarks' names are divan's paths, `<bench>/<module>/<function>` (the bench target, the
+function's module in it if any, the function: `coupled/first_three_frequencies_2_links/
+counted_turning_rigidly`), each the median as divan prints it, `...:fastest` its fastest sample;
+and the ratios and per-link times defined in RATIOS, from the same run. The firmware's are
+`firmware.<scalar>.<solver>.<what>`. The firmware's cost table is written whole between
+`<!--table firmware-->` and `<!--/table-->`. Figures the run did not produce keep their values,
+and are listed.
 """
 
+import math
+import os
 import pathlib
 import re
 import subprocess
@@ -25,7 +34,8 @@ import sys
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 DOCS = [ROOT / "docs" / "verification.md", ROOT / "docs" / "firmware.md", ROOT / "README.md"]
-FIGURE = re.compile(r"<!--fig ([^ >]+)-->(.*?)<!--/fig-->", re.S)
+# A figure's value holds no comment: a marker left open cannot swallow the text up to the next.
+FIGURE = re.compile(r"<!--fig ([^ >]+)-->((?:(?!<!--).)*?)<!--/fig-->", re.S)
 
 # The firmware's table: a row's label, its solver as the firmware prints it, and the flash
 # probes of its f64 and f32 builds (`None`: none; a text in parentheses: that text instead; a
@@ -51,23 +61,56 @@ FIRMWARE_ROWS = [
      "flash_two_simulation_step", "flash_two_simulation_step_f32 (with `new`)"),
 ]
 
-# Ratios of two benchmark medians: name, numerator, denominator.
+# The benchmarks, in this order, each run once with these arguments (the receptance's rows take
+# nanoseconds to a microsecond: more and larger samples).
+BENCHES = [
+    ("receptance", ["--sample-size", "512", "--sample-count", "200"]),
+    ("coupled", []),
+    ("motion", []),
+]
+
+# Figures derived from the medians of one run: name, numerator, denominator, significant digits.
+# A denominator that is a path makes a ratio (`0.49 ×`); one that is a number divides the time
+# (`130 ns`, a time per link).
 RATIOS = [
-    ("ratio.rod_receptance", "receptance/fixed_rod_receptance", "receptance/bare_closed_form"),
-    ("ratio.rod_steady_state", "receptance/fixed_rod_steady_state", "receptance/fixed_rod_receptance"),
-    ("ratio.three_link_transfer", "coupled/exact_3_links", "coupled/whole_system_3_links"),
-    ("ratio.twelve_link_transfer", "coupled/exact_12_links", "coupled/whole_system_12_links"),
-    ("ratio.two_link_rigid_search", "coupled/natural_frequencies_2_links/search_turning_rigidly",
-     "coupled/natural_frequencies_2_links/turning_rigidly"),
-    ("ratio.two_link_moving_search", "coupled/natural_frequencies_2_links/search_with_a_joint_rate",
-     "coupled/natural_frequencies_2_links/with_a_joint_rate"),
-    ("ratio.three_link_rigid_search", "coupled/natural_frequencies_3_links/search_turning_rigidly",
-     "coupled/natural_frequencies_3_links/turning_rigidly"),
-    ("ratio.three_link_moving_search", "coupled/natural_frequencies_3_links/search_with_joint_rates",
-     "coupled/natural_frequencies_3_links/with_joint_rates"),
-    ("ratio.shape_per_receptance", "coupled/mode_shape_per_point", "coupled/exact_2_links"),
-    ("ratio.step_per_fe", "motion/step_2_links/exact", "motion/step_2_links/finite_elements"),
-    ("ratio.step3_per_fe", "motion/step_3_links/exact", "motion/step_3_links/finite_elements"),
+    # One rod (benches/receptance.rs).
+    ("ratio.rod_receptance", "receptance/generated_receptance", "receptance/closed_form_real", 2),
+    ("ratio.rod_receptance.fastest", "receptance/generated_receptance:fastest",
+     "receptance/closed_form_real:fastest", 3),
+    ("ratio.rod_damped_receptance", "receptance/generated_damped_receptance", "receptance/closed_form_damped", 2),
+    ("ratio.rod_steady_state", "receptance/steady_state/generated_steady_state",
+     "receptance/steady_state/generated_one_receptance", 3),
+    ("ratio.rod_steady_state.fastest", "receptance/steady_state/generated_steady_state:fastest",
+     "receptance/steady_state/generated_one_receptance:fastest", 3),
+    ("ratio.rod_steady_state_per_root_force", "receptance/steady_state/generated_steady_state",
+     "receptance/steady_state/closed_form_root_force", 2),
+    # Chains (benches/coupled.rs).
+    ("ratio.three_link_transfer", "coupled/exact_3_links", "coupled/whole_system_receptance/exact_3_links", 2),
+    ("ratio.twelve_link_transfer", "coupled/exact_12_links", "coupled/whole_system_receptance/exact_12_links", 2),
+    ("coupled/exact_2_links:per_link", "coupled/exact_2_links", 2, 3),
+    ("coupled/exact_3_links:per_link", "coupled/exact_3_links", 3, 3),
+    ("coupled/exact_6_links:per_link", "coupled/exact_6_links", 6, 3),
+    ("coupled/exact_12_links:per_link", "coupled/exact_12_links", 12, 3),
+    ("ratio.fe_receptance_3_links", "coupled/finite_elements_3_links_4_per_link", "coupled/exact_3_links", 2),
+    ("ratio.two_link_rigid_search", "coupled/first_three_frequencies_2_links/search_turning_rigidly",
+     "coupled/first_three_frequencies_2_links/counted_turning_rigidly", 3),
+    ("ratio.two_link_moving_search", "coupled/first_three_frequencies_2_links/search_with_a_joint_rate",
+     "coupled/first_three_frequencies_2_links/followed_with_a_joint_rate", 3),
+    ("ratio.three_link_rigid_search", "coupled/first_ten_frequencies_3_links/search_turning_rigidly",
+     "coupled/first_ten_frequencies_3_links/counted_turning_rigidly", 3),
+    ("ratio.three_link_moving_search", "coupled/first_ten_frequencies_3_links/search_with_joint_rates",
+     "coupled/first_ten_frequencies_3_links/followed_with_joint_rates", 3),
+    ("ratio.shape_per_receptance", "coupled/mode_shapes_2_links/computed_once_then_per_point",
+     "coupled/mode_shapes_2_links/receptance", 2),
+    ("ratio.growth_rates_per_scan", "coupled/growth_rates_2_links/counted_past_the_critical_speed",
+     "coupled/growth_rates_2_links/scan_past_the_critical_speed", 2),
+    ("ratio.growth_rates_per_scan.joint_rate", "coupled/growth_rates_2_links/counted_past_it_with_a_joint_rate",
+     "coupled/growth_rates_2_links/scan_past_it_with_a_joint_rate", 2),
+    # The time step (benches/motion.rs).
+    ("ratio.step_2_links_per_fe", "motion/step_2_links_4_per_link", "motion/finite_elements_2_links_2_per_link", 2),
+    ("ratio.step_3_links_per_fe", "motion/step_3_links_4_per_link", "motion/finite_elements_3_links_2_per_link", 2),
+    ("ratio.step_2_links_per_fe_solve", "motion/step_2_links_4_per_link",
+     "motion/finite_elements_2_links_2_per_link_solve_only", 2),
 ]
 
 
@@ -106,7 +149,10 @@ def substitute(figures):
 
 
 def from_tests():
-    out = run(["cargo", "test", "--workspace", "--", "--nocapture", "--test-threads", "2"])
+    command = ["cargo", "test", "--workspace", "--", "--nocapture", "--test-threads", "2"]
+    if os.environ.get("TRANSFLEX_FIRMWARE_OUTPUT"):
+        command.append("--include-ignored")
+    out = run(command)
     figures = {}
     for line in out.splitlines():
         m = re.match(r"\s*figure (\S+) (.+?)\s*$", line)
@@ -115,37 +161,70 @@ def from_tests():
     return figures
 
 
+TIME = r"[0-9.]+ (?:ps|ns|µs|μs|ms|s)"
+
+
 def parse_divan(out, bench):
-    """divan's tree of medians: `├─ name   fastest │ slowest │ median │ mean │ ...`."""
+    """divan's tree: a header `<bench>  fastest │ slowest │ median │ mean │ samples │ iters`, then
+    one line per module or function, `├─ name  1.25 µs │ 3.123 µs │ 1.259 µs │ 1.484 µs │ 10 │ 100`
+    (a module's cells empty), indented by three characters (`│  ` or spaces) per level. Returns
+    `<bench>/<path>` -> the median and `<bench>/<path>:fastest` -> the fastest sample."""
     figures, path = {}, []
     for line in out.splitlines():
-        m = re.match(r"^([│ ]*)(?:[├╰]─ )?(\S+)\s+(?:│\s*)?([0-9.]+ [nµm]?s)?", line)
-        if not m or "fastest" in line:
+        m = re.match(r"^((?:│  |   )*)[├╰]─ (\S+)(.*)$", line)
+        if not m:
             continue
-        depth = len(m.group(1).replace("│", " ")) // 3
-        name = m.group(2)
-        if name in ("│", "╰", "├") or name.startswith("Timer"):
-            continue
-        path = path[:depth] + [name]
-        cells = [c.strip() for c in line.split("│")]
-        times = [c for c in cells if re.fullmatch(r"[0-9.]+ [nµm]?s", c)]
-        if len(times) >= 3:
-            figures[f"{bench}/{'/'.join(path)}"] = times[2]
+        depth = len(m.group(1)) // 3
+        path = path[:depth] + [m.group(2)]
+        cells = [c.strip() for c in m.group(3).split("│")]
+        if len(cells) >= 4 and all(re.fullmatch(TIME, c) for c in cells[:4]):
+            name = f"{bench}/{'/'.join(path)}"
+            figures[name] = cells[2]
+            figures[f"{name}:fastest"] = cells[0]
     return figures
 
 
 def seconds(text):
     value, unit = text.split()
-    return float(value) * {"ns": 1e-9, "µs": 1e-6, "ms": 1e-3, "s": 1.0}[unit]
+    return float(value) * {"ps": 1e-12, "ns": 1e-9, "µs": 1e-6, "μs": 1e-6, "ms": 1e-3, "s": 1.0}[unit]
+
+
+def significant(x, digits):
+    """`x` to `digits` significant digits, trailing zeros kept (0.050); from 10^(digits - 1) on,
+    whole (443)."""
+    if x == 0 or not math.isfinite(x):
+        return f"{x:g}"
+    decimals = max(0, digits - 1 - math.floor(math.log10(abs(x))))
+    return f"{x:.{decimals}f}"
+
+
+def duration(s, digits):
+    """A time in the unit that puts it between 1 and 1000, as divan prints one."""
+    for unit, scale in (("s", 1.0), ("ms", 1e-3), ("µs", 1e-6), ("ns", 1e-9)):
+        if s >= scale:
+            return f"{significant(s / scale, digits)} {unit}"
+    return f"{significant(s / 1e-12, digits)} ps"
+
+
+def derived(figures):
+    """The RATIOS of the medians in `figures`."""
+    out = {}
+    for name, top, bottom, digits in RATIOS:
+        if top not in figures or (isinstance(bottom, str) and bottom not in figures):
+            continue
+        if isinstance(bottom, str):
+            out[name] = f"{significant(seconds(figures[top]) / seconds(figures[bottom]), digits)} ×"
+        else:
+            out[name] = duration(seconds(figures[top]) / bottom, digits)
+    return out
 
 
 def from_bench():
     figures = {}
-    for bench in ["receptance", "coupled", "motion"]:
-        figures.update(parse_divan(run(["cargo", "bench", "--bench", bench]), bench))
-    for name, top, bottom in RATIOS:
-        if top in figures and bottom in figures:
-            figures[name] = f"{seconds(figures[top]) / seconds(figures[bottom]):.2f} ×"
+    for bench, args in BENCHES:
+        command = ["cargo", "bench", "--bench", bench] + (["--", *args] if args else [])
+        figures.update(parse_divan(run(command), bench))
+    figures.update(derived(figures))
     return figures
 
 
@@ -219,9 +298,24 @@ def main():
         sys.exit(__doc__)
     what = sys.argv[1]
     if what == "check":
+        found = []
         for doc in DOCS:
             for m in FIGURE.finditer(doc.read_text()):
-                print(f"{doc.relative_to(ROOT)}: {m.group(1)} = {m.group(2)}")
+                found.append((kind(m.group(1)), str(doc.relative_to(ROOT)), m.group(1), m.group(2)))
+        for command in ("tests", "bench", "firmware"):
+            names = {name for k, _, name, _ in found if k == command}
+            print(f"== {command}: {len(names)} figures")
+            for k, doc, name, value in found:
+                if k == command:
+                    print(f"{doc}: {name} = {value}")
+        values = {}
+        for _, doc, name, value in found:
+            values.setdefault(name, set()).add(value)
+        for name, seen in sorted(values.items()):
+            if "" in {v.strip() for v in seen}:
+                print(f"no value: {name}", file=sys.stderr)
+            elif len(seen) > 1:
+                print(f"unlike values of {name}: {sorted(seen)}", file=sys.stderr)
         return
     figures = {"tests": from_tests, "bench": from_bench}.get(what, lambda: None)()
     if what == "firmware":
