@@ -301,8 +301,9 @@ mod whole_system_receptance {
 }
 
 /// Growth rates of the two-link arm: below its critical speed the count at `NEAR_ZERO` answers (no
-/// non-oscillatory mode); past it the argument principle in `lambda = i w` counts them, turning
-/// rigidly and with a joint rate, against the sign scan of the imaginary axis it replaced.
+/// non-oscillatory mode); past it, turning rigidly, they are followed from the system without
+/// gyroscopic terms and certified by their number, and with a joint rate counted by the argument
+/// principle; against the sign scan (the tests' reference).
 mod growth_rates_2_links {
     use super::*;
 

@@ -5,6 +5,8 @@
 
 //! Single-link solvers against the closed forms of the model (MODEL section 5), to 1e-9 relative.
 
+#[path = "../examples/support/chains.rs"]
+mod chains;
 #[path = "support/figures.rs"]
 mod figures;
 #[path = "support/steady.rs"]
@@ -12,15 +14,8 @@ mod steady;
 
 use figures::figure;
 
+use chains::FixedRod;
 use transflex::{Complex, Error, Link, Pose};
-
-transflex::chain! {
-    /// The paper's aluminium rod, pinned at the origin.
-    pub struct FixedRod {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-    }
-}
 
 transflex::chain! {
     /// The paper's rod, free to slide along its guide; its density spelled with the alias `ρ`,
@@ -284,7 +279,7 @@ fn mode_shapes_are_the_closed_forms_normalised() {
 
 #[test]
 fn steady_state_matches_the_closed_form_at_every_rate_and_diverges_at_the_critical_speed() {
-    let (mut worst_force, mut worst_u) = (0.0f64, 0.0f64);
+    let (mut worst_force, mut worst_u, mut worst_stress) = (0.0f64, 0.0f64, 0.0f64);
     // Down to 0.01 rad/s, where a particular solution -g s / z would cancel with the
     // homogeneous part (relative error 1e-4 there): 1e-12 at every rate.
     for omega in [0.01, 0.1, 1.0, 10.0, 100.0, 1000.0, 5000.0, 7900.0] {
@@ -307,16 +302,26 @@ fn steady_state_matches_the_closed_form_at_every_rate_and_diverges_at_the_critic
             for got in [chain.displacement(Link(0).at(s)).unwrap(), rod.displacement(s).unwrap()] {
                 worst_u = worst_u.max((got - u).abs() / u.abs());
             }
+            // The stress N / A from the declared area, against E u'(s) (relative to its root value:
+            // it vanishes at the tip).
+            let stress = E * steady::strain(beta, L, s);
+            for got in [chain.axial_stress(Link(0).at(s)).unwrap(), rod.axial_stress(s).unwrap()] {
+                worst_stress = worst_stress.max((got - stress).abs() / (E * steady::root_strain(beta, L)));
+            }
         }
         assert!(chain.axial_force(Link(0).at(L)).unwrap().abs() < 1e-9 * force);
         assert!(rod.axial_force(L).unwrap().abs() < 1e-9 * force);
     }
     eprintln!(
-        "steady state, 0.01 to 7900 rad/s: root force worst relative error {worst_force:.1e}, displacement {worst_u:.1e}"
+        "steady state, 0.01 to 7900 rad/s: root force worst relative error {worst_force:.1e}, displacement {worst_u:.1e}, axial stress {worst_stress:.1e} (of the root stress)"
     );
     figure("closed_forms.steady_state.root_force.worst", format!("{worst_force:.1e}"));
     figure("closed_forms.steady_state.displacement.worst", format!("{worst_u:.1e}"));
-    assert!(worst_force < 1e-12 && worst_u < 1e-12, "{worst_force:e} {worst_u:e}");
+    figure("closed_forms.steady_state.axial_stress.worst", format!("{worst_stress:.1e}"));
+    assert!(
+        worst_force < 1e-12 && worst_u < 1e-12 && worst_stress < 1e-12,
+        "{worst_force:e} {worst_u:e} {worst_stress:e}"
+    );
     let critical = std::f64::consts::PI * c() / (2.0 * L);
     assert!(matches!(
         FixedRod::new().steady_state(&Pose::new([0.0], [1.01 * critical])),

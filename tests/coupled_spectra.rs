@@ -1,27 +1,16 @@
 //! Free vibrations of the coupled chain: eigenvalues, natural frequencies, growth rates, mode
 //! shapes and critical speeds against the special cases of MODEL section 5.
 
+#[path = "../examples/support/chains.rs"]
+mod chains;
 #[path = "support/figures.rs"]
 mod figures;
 
 use std::f64::consts::PI;
 
+use chains::{FixedRod, FreeRod};
 use figures::figure;
 use transflex::{Complex, Error, Link, Pose};
-
-transflex::chain! {
-    pub struct Fixed {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-    }
-}
-
-transflex::chain! {
-    pub struct Free {
-        base: free,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-    }
-}
 
 transflex::chain! {
     pub struct EqualPair {
@@ -46,19 +35,19 @@ const TOL: f64 = 1e-9;
 fn single_links_through_the_coupled_search_match_the_closed_forms() {
     for omega in [0.0, 100.0, 1000.0] {
         let pose = Pose::new([0.0], [omega]);
-        let lambda: [Complex<f64>; 6] = Fixed::new().eigenvalues(&pose).unwrap();
+        let lambda: [Complex<f64>; 6] = FixedRod::new().eigenvalues(&pose).unwrap();
         for (n, l) in lambda.iter().enumerate() {
             let want = ((C * (2 * n + 1) as f64 * PI / 2.0).powi(2) - omega * omega).sqrt();
             // Re lambda = -Im w is zero for this conservative system up to the determinant's roundoff.
             assert!((l.im - want).abs() < TOL * want && l.re.abs() < 1e-7 * want, "fixed {n}: {l} vs {want}");
         }
-        let lambda: [Complex<f64>; 6] = Free::new().eigenvalues(&pose).unwrap();
+        let lambda: [Complex<f64>; 6] = FreeRod::new().eigenvalues(&pose).unwrap();
         for (n, l) in lambda.iter().enumerate() {
             let want = ((C * (n + 1) as f64 * PI).powi(2) - omega * omega).sqrt();
             assert!((l.im - want).abs() < TOL * want, "free {n}: {l} vs {want}");
         }
     }
-    let critical = Fixed::new().critical_speed(&[0.0]).unwrap();
+    let critical = FixedRod::new().critical_speed(&[0.0]).unwrap();
     assert!((critical - PI * C / 2.0).abs() < TOL * critical, "{critical}");
 }
 

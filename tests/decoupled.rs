@@ -1,6 +1,8 @@
 //! The paper's manipulators in its own (decoupled) model: every link an independent rod turning
 //! at its absolute rate, fixed at its joint; link 1 with the chain's base condition.
 
+#[path = "../examples/support/chains.rs"]
+mod chains;
 #[path = "support/figures.rs"]
 mod figures;
 #[path = "support/steady.rs"]
@@ -8,15 +10,8 @@ mod steady;
 
 use figures::figure;
 
+use chains::TwoLink;
 use transflex::{Complex, Error, Link, Pose};
-
-transflex::chain! {
-    pub struct TwoLink {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
-    }
-}
 
 transflex::chain! {
     /// A free base under a three-link arm with mixed materials and damping.

@@ -1,6 +1,8 @@
 //! The time domain against the frequency domain, the closed forms of MODEL section 6 and the
 //! integrator's invariants.
 
+#[path = "../examples/support/chains.rs"]
+mod chains;
 #[path = "support/fe.rs"]
 mod fe;
 #[path = "support/figures.rs"]
@@ -13,6 +15,7 @@ mod steady;
 
 use std::f64::consts::PI;
 
+use chains::{FixedRod, TwoLink, UndampedThreeLink};
 use figures::figure;
 use nalgebra::{DMatrix, DVector};
 use transflex::{Chain, ConstantRates, Cycloidal, Damping, Error, Link, Motion, Pose, Simulation, Start};
@@ -20,37 +23,11 @@ use transflex::{Chain, ConstantRates, Cycloidal, Damping, Error, Link, Motion, P
 type Complex64 = transflex::Complex<f64>;
 
 transflex::chain! {
-    /// The paper's aluminium rod.
-    pub struct Rod {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-    }
-}
-
-transflex::chain! {
-    /// The two-link arm of examples/motion.rs.
-    pub struct TwoLink {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
-    }
-}
-
-transflex::chain! {
     /// The two-link arm with a loss factor on each link.
     pub struct DampedTwoLink {
         base: fixed,
         link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, eta = 0.02),
         link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6, eta = 0.01),
-    }
-}
-
-transflex::chain! {
-    pub struct ThreeLink {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-        link(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7),
-        link(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3),
     }
 }
 
@@ -106,7 +83,7 @@ fn harmonic_response<const N: usize, const M: usize, C: Chain<N, Scalar = f64>>(
 
 #[test]
 fn harmonic_response_matches_the_receptance() {
-    let rod = Rod::new();
+    let rod = FixedRod::new();
     let pose = Pose::new([0.0], [1000.0]);
     let mut worst: f64 = 0.0;
     for w in [3000.0, 12000.0] {
@@ -200,9 +177,9 @@ fn free_response_spectrum_matches_the_natural_frequencies() {
             }
         }
     };
-    let rod = Rod::new();
+    let rod = FixedRod::new();
     let pose = Pose::new([0.0], [1000.0]);
-    let (model, _) = free_response_frequencies::<1, 12, Rod>(&pose, dt);
+    let (model, _) = free_response_frequencies::<1, 12, FixedRod>(&pose, dt);
     check("rod", &model[..3], &rod.natural_frequencies::<3>(&pose).unwrap());
     let arm = TwoLink::new();
     for pose in [Pose::rigid([0.3, 1.2], 300.0), Pose::new([0.0, PI / 2.0], [0.0, 0.0])] {
@@ -305,7 +282,7 @@ fn sudden_spin_up_oscillates_about_the_steady_state() {
     let (e, rho, l, omega) = (70e9_f64, 2700.0, 1.0, 1000.0);
     let (c, beta) = ((e / rho).sqrt(), omega / (e / rho).sqrt());
     let pose = Pose::new([0.0], [omega]);
-    let mut sim = Rod::new().simulation::<12>(&pose, Start::AtRest, Damping::none()).unwrap();
+    let mut sim = FixedRod::new().simulation::<12>(&pose, Start::AtRest, Damping::none()).unwrap();
     // The series, its coefficients by Simpson's rule on u_s.
     let modes: Vec<(f64, f64)> = (1..=40)
         .map(|n| {
@@ -432,12 +409,12 @@ fn the_energy_integral_is_conserved() {
 #[test]
 fn damping_matches_the_loss_factor_at_its_frequency() {
     let pose = Pose::new([0.0], [1000.0]);
-    let w1 = Rod::new().natural_frequencies::<1>(&pose).unwrap()[0];
-    let elastic = Rod::new().natural_frequencies::<1>(&Pose::at_rest()).unwrap()[0];
+    let w1 = FixedRod::new().natural_frequencies::<1>(&pose).unwrap()[0];
+    let elastic = FixedRod::new().natural_frequencies::<1>(&Pose::at_rest()).unwrap()[0];
     let eta = 0.02;
     let dt = 1e-6;
     let one = Complex64::new(1.0, 0.0);
-    let lambda = propagator_eigenvalues::<1, 6, Rod>(&pose, dt, Damping::loss_factor_at(eta, w1))
+    let lambda = propagator_eigenvalues::<1, 6, FixedRod>(&pose, dt, Damping::loss_factor_at(eta, w1))
         .iter()
         .map(|z| (z - one) / (z + one) * (2.0 / dt))
         .filter(|l| l.im > 1.0)
@@ -451,7 +428,7 @@ fn damping_matches_the_loss_factor_at_its_frequency() {
     assert!((zeta - expected).abs() < 1e-4 * expected);
     // Mass-proportional: every mode of one link decays at `mass / 2`.
     let alpha = 200.0;
-    let decay: Vec<f64> = propagator_eigenvalues::<1, 6, Rod>(&pose, dt, Damping::rayleigh(alpha, 0.0))
+    let decay: Vec<f64> = propagator_eigenvalues::<1, 6, FixedRod>(&pose, dt, Damping::rayleigh(alpha, 0.0))
         .iter()
         .map(|z| (z - one) / (z + one) * (2.0 / dt))
         .filter(|l| l.im > 1.0 && l.im < 5e4)
@@ -837,7 +814,7 @@ fn run_feeds_the_state_back_as_a_sampled_controller() {
 fn a_long_f32_run_keeps_its_clock() {
     let steps = (1 << 24) + 16;
     let start = Start::State { displacement: [[1e-6_f32]], velocity: [[0.0]] };
-    let mut rod = Rod::<f32>::new().simulation::<1>(&Pose::default(), start, Damping::none()).unwrap();
+    let mut rod = FixedRod::<f32>::new().simulation::<1>(&Pose::default(), start, Damping::none()).unwrap();
     let mut taken = 0usize;
     rod.run(&|_| Pose::<1, f32>::default(), |_, _| [0.0], 1.0, steps, |_| taken += 1).unwrap();
     assert_eq!(taken, steps + 1);
@@ -881,7 +858,7 @@ fn the_tip_loads_projections_are_the_frequency_domains() {
         }
     }
     check::<2, TwoLink>(&[Pose::new([0.3, 1.2], [10.0, -4.0]), Pose::new([-2.0, 0.4], [0.0, 30.0])]);
-    check::<3, ThreeLink>(&[
+    check::<3, UndampedThreeLink>(&[
         Pose::new([0.3, 1.2, -0.7], [10.0, -4.0, 2.0]).with_accelerations([1.0, 2.0, 3.0]),
         Pose::new([-2.0, 0.4, 2.5], [0.0, 30.0, 0.0]),
     ]);

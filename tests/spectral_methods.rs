@@ -4,8 +4,9 @@
 //! and with angular accelerations. Zero missed, zero spurious: the lowest six eigenvalues agree
 //! one by one to 1e-9, and where one method refuses a pose the other refuses it alike.
 //!
-//! The growth rates by the argument principle against the sign scan of the imaginary axis on
-//! the same chains, at poses up to 1.6 times the critical speed.
+//! The growth rates (followed from the system without gyroscopic terms and certified by their
+//! number, or counted by the argument principle) against the sign scan of the imaginary axis
+//! (in `w`) on the same chains, at poses from half to ten times the critical speed.
 
 #[path = "support/figures.rs"]
 mod figures;

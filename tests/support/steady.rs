@@ -28,3 +28,9 @@ pub fn root_strain(beta: f64, l: f64) -> f64 {
     let half = (0.5 * beta * l).sin();
     2.0 * half * half / (beta * l).cos()
 }
+
+/// `u'(s) = cos(beta s) / cos(beta l) - 1`, written as a product without cancellation: the axial
+/// stress over `E`.
+pub fn strain(beta: f64, l: f64, s: f64) -> f64 {
+    2.0 * (0.5 * beta * (l + s)).sin() * (0.5 * beta * (l - s)).sin() / (beta * l).cos()
+}
