@@ -23,6 +23,13 @@ use proc_macro2::{Span, TokenStream};
 
 /// Runs the pipeline on the body of a `chain!` invocation.
 pub fn expand(input: TokenStream) -> TokenStream {
+    let tokens = run(input);
+    // Every expression of the derivation is dropped by now.
+    symbolic::release_dead_nodes();
+    tokens
+}
+
+fn run(input: TokenStream) -> TokenStream {
     let decl: ast::ChainDecl = match syn::parse2(input) {
         Ok(d) => d,
         Err(e) => return e.to_compile_error(),

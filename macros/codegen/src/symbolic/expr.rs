@@ -4,9 +4,19 @@
 //! constructor returns the canonical form, so two equal expressions are equal trees:
 //! sums and products are flattened, like terms and like factors are merged, numbers are folded,
 //! children are sorted, and `sin`/`cos` take the canonical sign of their argument.
+//!
+//! Nodes are hash-consed: a per-thread table holds every live node once, so that equal trees are
+//! one allocation. Equality and hashing are then O(1) (by identity and by a structural hash
+//! stored in the node), the shared subtrees of a comparison are skipped by identity, and each
+//! node memoises what the engine derives from it alone (its expansion, its simplification), so
+//! that a subtree shared by many expressions is expanded and simplified once. The order of the
+//! children of sums and products stays the structural one of [`Node`]'s fields, independent of
+//! the table: the printed equations and the emitted code do not depend on allocation or hashing.
 
-use std::collections::BTreeMap;
-use std::rc::Rc;
+use std::cell::{OnceCell, RefCell};
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hash, Hasher};
+use std::rc::{Rc, Weak};
 
 /// A link parameter of the declaration.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -130,8 +140,194 @@ pub enum Node {
 
 /// A shared, canonical expression. Its `Debug` (the Unicode notation) is implemented in the
 /// printing module, so that printing depends on expressions and not the other way round.
-#[derive(Clone, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub struct Expr(Rc<Node>);
+#[derive(Clone)]
+pub struct Expr(Rc<Inner>);
+
+/// A node with its structural hash and the memoised results of the engine's functions of it.
+struct Inner {
+    node: Node,
+    hash: u64,
+    /// [`Expr::expand`]; `None` when the node is its own expansion.
+    expanded: OnceCell<Option<Expr>>,
+    /// [`super::simplify`]; `None` when the node is its own simplification.
+    simplified: OnceCell<Option<Expr>>,
+    /// One bottom-up pass of the trigonometric rules (the simplifier's step).
+    joined: OnceCell<Option<Expr>>,
+    /// Whether `-x` comes before `x` in the canonical order.
+    negation_first: OnceCell<bool>,
+}
+
+/// A deterministic 64-bit hash (FxHash's multiply-rotate step, with a final mix): the node
+/// hashes, and hence the table, are the same in every run.
+#[derive(Default)]
+struct StructuralHasher(u64);
+
+impl Hasher for StructuralHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(word));
+        }
+    }
+    fn write_u8(&mut self, x: u8) {
+        self.write_u64(u64::from(x));
+    }
+    fn write_u32(&mut self, x: u32) {
+        self.write_u64(u64::from(x));
+    }
+    fn write_i32(&mut self, x: i32) {
+        self.write_u64(x as u32 as u64);
+    }
+    fn write_usize(&mut self, x: usize) {
+        self.write_u64(x as u64);
+    }
+    fn write_u64(&mut self, x: u64) {
+        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+    fn finish(&self) -> u64 {
+        let z = self.0 ^ (self.0 >> 29);
+        z.wrapping_mul(0xbf58_476d_1ce4_e5b9) ^ (z >> 32)
+    }
+}
+
+/// The hasher of maps keyed by expressions: their stored structural hash, passed through.
+#[derive(Default)]
+pub(crate) struct PassThrough(u64);
+
+impl Hasher for PassThrough {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = self.0.rotate_left(8) ^ u64::from(b);
+        }
+    }
+    fn write_u64(&mut self, x: u64) {
+        self.0 = x;
+    }
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
+/// A map keyed by expressions (by identity, hashed by their stored structural hash). Never
+/// iterated into output: its order is that of the table, not the canonical one.
+pub(crate) type ExprMap<V> = HashMap<Expr, V, BuildHasherDefault<PassThrough>>;
+
+/// The live nodes: an open-addressing table of weak references by structural hash, probed
+/// linearly. A node that dies leaves its entry behind (dropping a node costs nothing here); dead
+/// entries are skipped by lookups, reused by insertions and removed when the table is rebuilt,
+/// which it is when half of it is in use, at a size for the live nodes alone.
+struct Table {
+    /// `None`: never used; a dead reference: a node that was.
+    slots: Vec<(u64, Option<Weak<Inner>>)>,
+    /// Slots that are not `None`.
+    used: usize,
+}
+
+impl Default for Table {
+    fn default() -> Self {
+        Table { slots: vec![(0, None); 1 << 10], used: 0 }
+    }
+}
+
+impl Table {
+    fn find(&self, hash: u64, node: &Node) -> Option<Rc<Inner>> {
+        let mask = self.slots.len() - 1;
+        let mut i = hash as usize & mask;
+        loop {
+            let (h, entry) = &self.slots[i];
+            let weak = entry.as_ref()?;
+            if *h == hash
+                && let Some(e) = weak.upgrade()
+                && e.node == *node
+            {
+                return Some(e);
+            }
+            i = (i + 1) & mask;
+        }
+    }
+
+    /// Adds a node known to be absent.
+    fn insert(&mut self, hash: u64, e: &Rc<Inner>) {
+        if 2 * (self.used + 1) > self.slots.len() {
+            self.rebuild();
+        }
+        let mask = self.slots.len() - 1;
+        let mut i = hash as usize & mask;
+        loop {
+            match &self.slots[i].1 {
+                None => {
+                    self.used += 1;
+                    break;
+                }
+                Some(w) if w.strong_count() == 0 => break,
+                Some(_) => i = (i + 1) & mask,
+            }
+        }
+        self.slots[i] = (hash, Some(Rc::downgrade(e)));
+    }
+
+    /// Keeps the live nodes only, in a table a quarter full of them.
+    fn rebuild(&mut self) {
+        let live: Vec<(u64, Weak<Inner>)> = std::mem::take(&mut self.slots)
+            .into_iter()
+            .filter_map(|(h, w)| w.filter(|w| w.strong_count() > 0).map(|w| (h, w)))
+            .collect();
+        let size = (4 * live.len()).next_power_of_two().max(1 << 10);
+        self.slots = vec![(0, None); size];
+        self.used = live.len();
+        let mask = size - 1;
+        for (h, w) in live {
+            let mut i = h as usize & mask;
+            while self.slots[i].1.is_some() {
+                i = (i + 1) & mask;
+            }
+            self.slots[i] = (h, Some(w));
+        }
+    }
+}
+
+/// Frees what the nodes that died left in this thread's table (a proc macro calls it when an
+/// expansion is done, so that the compiler's thread keeps nothing of it).
+pub fn release_dead_nodes() {
+    TABLE.with(|table| table.borrow_mut().rebuild());
+}
+
+thread_local! {
+    static TABLE: RefCell<Table> = RefCell::new(Table::default());
+    static ZERO: Expr = Expr::from_node(Node::Num(Num(0.0)));
+    static ONE: Expr = Expr::from_node(Node::Num(Num(1.0)));
+}
+
+impl PartialEq for Expr {
+    /// Equal trees are one node.
+    fn eq(&self, other: &Self) -> bool {
+        Rc::ptr_eq(&self.0, &other.0)
+    }
+}
+impl Eq for Expr {}
+
+impl std::hash::Hash for Expr {
+    fn hash<H: Hasher>(&self, h: &mut H) {
+        h.write_u64(self.0.hash)
+    }
+}
+
+impl PartialOrd for Expr {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Expr {
+    /// The structural order of the nodes (variant, then fields, children lexicographically);
+    /// shared subtrees compare equal at once.
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        if Rc::ptr_eq(&self.0, &other.0) {
+            return std::cmp::Ordering::Equal;
+        }
+        self.0.node.cmp(&other.0.node)
+    }
+}
 
 impl Default for Expr {
     /// Zero.
@@ -143,11 +339,74 @@ impl Default for Expr {
 impl Expr {
     /// The node.
     pub fn node(&self) -> &Node {
-        &self.0
+        &self.0.node
     }
+    /// The one live node equal to `n`.
     fn from_node(n: Node) -> Self {
-        Expr(Rc::new(n))
+        let mut hasher = StructuralHasher::default();
+        n.hash(&mut hasher);
+        let hash = hasher.finish();
+        let found = TABLE.with(|table| table.borrow().find(hash, &n));
+        if let Some(existing) = found {
+            // `n` (whose children the existing node shares) is dropped out of the table's borrow.
+            return Expr(existing);
+        }
+        let e = Rc::new(Inner {
+            node: n,
+            hash,
+            expanded: OnceCell::new(),
+            simplified: OnceCell::new(),
+            joined: OnceCell::new(),
+            negation_first: OnceCell::new(),
+        });
+        TABLE.with(|table| table.borrow_mut().insert(hash, &e));
+        Expr(e)
     }
+
+    /// `f(self)`, computed once per node and kept in `cell` of it.
+    fn memoized(&self, cell: fn(&Inner) -> &OnceCell<Option<Expr>>, f: impl FnOnce(&Expr) -> Expr) -> Expr {
+        if let Some(known) = cell(&self.0).get() {
+            return known.clone().unwrap_or_else(|| self.clone());
+        }
+        let value = f(self);
+        let _ = cell(&self.0).set((value != *self).then(|| value.clone()));
+        value
+    }
+
+    /// Records that `self` is its own image under the function memoised in `cell` (for the
+    /// results of idempotent functions).
+    fn mark_fixed(&self, cell: fn(&Inner) -> &OnceCell<Option<Expr>>) {
+        let _ = cell(&self.0).set(None);
+    }
+
+    /// [`super::simplify`] of this node, memoised: `f` computes it where it is not known yet.
+    /// Simplification is idempotent, so its result is marked as its own.
+    pub(crate) fn simplified_by(&self, f: impl FnOnce(&Expr) -> Expr) -> Expr {
+        let value = self.memoized(|i| &i.simplified, f);
+        value.mark_fixed(|i| &i.simplified);
+        value
+    }
+
+    /// One pass of the simplifier's rules over this node, memoised.
+    pub(crate) fn joined_by(&self, f: impl FnOnce(&Expr) -> Expr) -> Expr {
+        self.memoized(|i| &i.joined, f)
+    }
+
+    /// The children of this node, borrowed.
+    pub fn child_slice(&self) -> &[Expr] {
+        match self.node() {
+            Node::Num(_) | Node::Sym(_) => &[],
+            Node::Add(v) | Node::Mul(v) => v,
+            Node::Pow(b, _) => std::slice::from_ref(b),
+            Node::Sin(x) | Node::Cos(x) => std::slice::from_ref(x),
+        }
+    }
+
+    /// `true` for the number 1.
+    pub fn is_one(&self) -> bool {
+        self.as_num() == Some(1.0)
+    }
+
     /// The number `x`.
     pub fn num(x: f64) -> Self {
         Expr::from_node(Node::Num(Num(if x == 0.0 { 0.0 } else { x })))
@@ -162,11 +421,11 @@ impl Expr {
     }
     /// `0`.
     pub fn zero() -> Self {
-        Expr::num(0.0)
+        ZERO.with(Expr::clone)
     }
     /// `1`.
     pub fn one() -> Self {
-        Expr::num(1.0)
+        ONE.with(Expr::clone)
     }
     /// The value if this is a number.
     pub fn as_num(&self) -> Option<f64> {
@@ -182,28 +441,20 @@ impl Expr {
 
     /// The canonical sum of `terms`.
     pub fn add(terms: impl IntoIterator<Item = Expr>) -> Self {
-        let mut constant = 0.0;
-        let mut like: BTreeMap<Expr, f64> = BTreeMap::new();
-        let push = |t: Expr, constant: &mut f64, like: &mut BTreeMap<Expr, f64>| {
-            let (c, m) = t.split_coefficient();
-            if m == Expr::one() {
-                *constant += c;
-            } else {
-                *like.entry(m).or_insert(0.0) += c;
-            }
-        };
+        let mut like = Like::default();
         for t in terms {
             match t.node() {
                 Node::Add(inner) => {
                     for u in inner {
-                        push(u.clone(), &mut constant, &mut like);
+                        like.push_term(u);
                     }
                 }
-                _ => push(t, &mut constant, &mut like),
+                _ => like.push_term(&t),
             }
         }
+        let constant = like.constant;
         let mut out: Vec<Expr> =
-            like.into_iter().filter(|(_, c)| *c != 0.0).map(|(m, c)| Expr::scaled(c, m)).collect();
+            like.entries.into_iter().filter(|(_, c)| *c != 0.0).map(|(m, c)| Expr::scaled(c, m)).collect();
         if constant != 0.0 {
             out.push(Expr::num(constant));
         }
@@ -218,11 +469,11 @@ impl Expr {
     /// The canonical product of `factors`.
     pub fn mul(factors: impl IntoIterator<Item = Expr>) -> Self {
         let mut coefficient = 1.0;
-        let mut powers: BTreeMap<Expr, i32> = BTreeMap::new();
-        let push = |f: &Expr, coefficient: &mut f64, powers: &mut BTreeMap<Expr, i32>| match f.node() {
+        let mut powers: Like<i32> = Like::default();
+        let push = |f: &Expr, coefficient: &mut f64, powers: &mut Like<i32>| match f.node() {
             Node::Num(n) => *coefficient *= n.0,
-            Node::Pow(b, e) => *powers.entry(b.clone()).or_insert(0) += e,
-            _ => *powers.entry(f.clone()).or_insert(0) += 1,
+            Node::Pow(b, e) => powers.push(b, *e),
+            _ => powers.push(f, 1),
         };
         for f in factors {
             match f.node() {
@@ -237,7 +488,8 @@ impl Expr {
         if coefficient == 0.0 {
             return Expr::zero();
         }
-        let mut out: Vec<Expr> = powers.into_iter().filter(|(_, e)| *e != 0).map(|(b, e)| b.pow(e)).collect();
+        let mut out: Vec<Expr> =
+            powers.entries.into_iter().filter(|(_, e)| *e != 0).map(|(b, e)| b.pow(e)).collect();
         out.sort();
         // A number times one sum is that sum scaled: `-(a - b)` and `b - a` are one tree.
         if let [single] = out.as_slice()
@@ -306,11 +558,10 @@ impl Expr {
         if self.is_zero() {
             return Expr::zero();
         }
-        let negated = -self;
-        if negated < *self {
-            return -Expr::from_node(Node::Sin(negated));
+        match self.negated_if_first() {
+            Some(negated) => -Expr::from_node(Node::Sin(negated)),
+            None => Expr::from_node(Node::Sin(self.clone())),
         }
-        Expr::from_node(Node::Sin(self.clone()))
     }
 
     /// `cos(self)`, with `cos(-x) = cos(x)` and `cos(0) = 1`.
@@ -318,21 +569,28 @@ impl Expr {
         if self.is_zero() {
             return Expr::one();
         }
-        let negated = -self;
-        if negated < *self {
-            return Expr::from_node(Node::Cos(negated));
+        match self.negated_if_first() {
+            Some(negated) => Expr::from_node(Node::Cos(negated)),
+            None => Expr::from_node(Node::Cos(self.clone())),
         }
-        Expr::from_node(Node::Cos(self.clone()))
+    }
+
+    /// `-self` if it comes first in the canonical order (the sign `sin`/`cos` take off their
+    /// argument), else `None`. Which of the two comes first is kept in the node: the arguments
+    /// of the trigonometric factors met again and again are not negated again to be compared.
+    fn negated_if_first(&self) -> Option<Expr> {
+        if let Some(false) = self.0.negation_first.get() {
+            return None;
+        }
+        let negated = -self;
+        let first = negated < *self;
+        let _ = self.0.negation_first.set(first);
+        first.then_some(negated)
     }
 
     /// Children of this node, in order.
     pub fn children(&self) -> Vec<Expr> {
-        match self.node() {
-            Node::Num(_) | Node::Sym(_) => vec![],
-            Node::Add(v) | Node::Mul(v) => v.clone(),
-            Node::Pow(b, _) => vec![b.clone()],
-            Node::Sin(x) | Node::Cos(x) => vec![x.clone()],
-        }
+        self.child_slice().to_vec()
     }
 
     /// The same node with new children (rebuilt canonically).
@@ -347,15 +605,25 @@ impl Expr {
         }
     }
 
-    /// Bottom-up rewrite: `f` sees every node after its children were rewritten.
+    /// Bottom-up rewrite: `f` sees every node after its children were rewritten. `f` must be a
+    /// function of the node: each distinct subtree is rewritten once, however often it occurs.
     pub fn map_bottom_up(&self, f: &mut impl FnMut(Expr) -> Expr) -> Self {
-        let children = self.children();
-        let rebuilt = if children.is_empty() {
-            self.clone()
-        } else {
-            self.with_children(children.iter().map(|c| c.map_bottom_up(f)).collect())
-        };
-        f(rebuilt)
+        fn walk(e: &Expr, f: &mut impl FnMut(Expr) -> Expr, done: &mut ExprMap<Expr>) -> Expr {
+            if let Some(known) = done.get(e) {
+                return known.clone();
+            }
+            let children = e.child_slice();
+            let rebuilt = if children.is_empty() {
+                e.clone()
+            } else {
+                let new: Vec<Expr> = children.iter().map(|c| walk(c, f, done)).collect();
+                if new.iter().zip(children).all(|(a, b)| a == b) { e.clone() } else { e.with_children(new) }
+            };
+            let out = f(rebuilt);
+            done.insert(e.clone(), out.clone());
+            out
+        }
+        walk(self, f, &mut ExprMap::default())
     }
 
     /// Replaces symbols for which `f` returns an expression.
@@ -370,7 +638,7 @@ impl Expr {
     pub fn contains(&self, pred: &impl Fn(&Sym) -> bool) -> bool {
         match self.node() {
             Node::Sym(s) => pred(s),
-            _ => self.children().iter().any(|c| c.contains(pred)),
+            _ => self.child_slice().iter().any(|c| c.contains(pred)),
         }
     }
 
@@ -397,18 +665,24 @@ impl Expr {
     /// power, and `expand` is idempotent. Two spellings of one rational function may stay distinct:
     /// `(a + b)^-2` is not `(a^2 + 2ab + b^2)^-1`.
     pub fn expand(&self) -> Self {
-        match self.node() {
-            Node::Num(_) | Node::Sym(_) => self.clone(),
-            Node::Add(t) => Expr::add(t.iter().map(Expr::expand)),
-            // Rebuilding the product first merges equal bases, so `(a + b)^-1 (a + b (c+1) - b c)`
-            // cancels to 1 instead of splitting into `a/(a + b) + b/(a + b)`.
-            Node::Mul(f) => multiply_out(&Expr::mul(f.iter().map(Expr::expand))),
-            // A monomial base spreads the power over its factors, which may turn its own
-            // `(a + b)^-k` into a positive power to multiply out: `(x/(a+b))^-1 = a/x + b/x`.
-            Node::Pow(b, n) => multiply_out(&b.expand().pow(*n)),
-            Node::Sin(x) => x.expand().sin(),
-            Node::Cos(x) => x.expand().cos(),
-        }
+        let expanded = self.memoized(
+            |i| &i.expanded,
+            |e| match e.node() {
+                Node::Num(_) | Node::Sym(_) => e.clone(),
+                Node::Add(t) => Expr::add(t.iter().map(Expr::expand)),
+                // Rebuilding the product first merges equal bases, so `(a + b)^-1 (a + b (c+1) - b c)`
+                // cancels to 1 instead of splitting into `a/(a + b) + b/(a + b)`.
+                Node::Mul(f) => multiply_out(&Expr::mul(f.iter().map(Expr::expand))),
+                // A monomial base spreads the power over its factors, which may turn its own
+                // `(a + b)^-k` into a positive power to multiply out: `(x/(a+b))^-1 = a/x + b/x`.
+                Node::Pow(b, n) => multiply_out(&b.expand().pow(*n)),
+                Node::Sin(x) => x.expand().sin(),
+                Node::Cos(x) => x.expand().cos(),
+            },
+        );
+        // Expansion is idempotent: the result is its own expansion.
+        expanded.mark_fixed(|i| &i.expanded);
+        expanded
     }
 
     /// The exponent of `base` among the factors of this term (`x^3 y` has `3` of `x`).
@@ -469,6 +743,62 @@ impl Expr {
     }
 }
 
+/// Like terms (or like factors) merged: each distinct expression with its accumulated
+/// coefficient (or exponent), in order of first appearance, and the numeric constant. Few
+/// entries are searched in place, many through an index.
+struct Like<T> {
+    entries: Vec<(Expr, T)>,
+    index: Option<ExprMap<usize>>,
+    constant: f64,
+}
+
+impl<T> Default for Like<T> {
+    fn default() -> Self {
+        Like { entries: Vec::new(), index: None, constant: 0.0 }
+    }
+}
+
+impl<T: std::ops::AddAssign + Copy> Like<T> {
+    /// Up to this many entries a linear search is cheaper than hashing.
+    const SCAN: usize = 8;
+
+    fn push(&mut self, e: &Expr, amount: T) {
+        let found = match &self.index {
+            Some(index) => index.get(e).copied(),
+            None => self.entries.iter().position(|(x, _)| x == e),
+        };
+        match found {
+            Some(i) => self.entries[i].1 += amount,
+            None => {
+                self.entries.push((e.clone(), amount));
+                let n = self.entries.len();
+                match &mut self.index {
+                    Some(index) => {
+                        index.insert(e.clone(), n - 1);
+                    }
+                    None if n > Self::SCAN => {
+                        self.index =
+                            Some(self.entries.iter().enumerate().map(|(i, (x, _))| (x.clone(), i)).collect());
+                    }
+                    None => {}
+                }
+            }
+        }
+    }
+}
+
+impl Like<f64> {
+    /// A term of a sum, split into its coefficient and monomial.
+    fn push_term(&mut self, t: &Expr) {
+        let (c, m) = t.split_coefficient();
+        if m.is_one() {
+            self.constant += c;
+        } else {
+            self.push(&m, c);
+        }
+    }
+}
+
 /// A canonical product multiplied out. Its factors are expanded sums, monomials, or powers of
 /// expanded sums, which [`Expr::mul`] forms when it merges equal sums (`(a + b)(a + b)` is
 /// `(a + b)^2`): positive ones are multiplied out, negative ones kept.
@@ -489,9 +819,8 @@ fn distribute(factors: &[Expr]) -> Expr {
         match f.node() {
             Node::Add(t) => acc = times(&acc, t),
             Node::Pow(b, n) if *n > 0 && matches!(b.node(), Node::Add(_)) => {
-                let terms = b.children();
                 for _ in 0..*n {
-                    acc = times(&acc, &terms);
+                    acc = times(&acc, b.child_slice());
                 }
             }
             _ => acc = times(&acc, std::slice::from_ref(f)),

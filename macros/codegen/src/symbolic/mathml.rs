@@ -208,7 +208,7 @@ fn monomial(c: f64, m: &Expr, budget: usize) -> String {
 /// The terms of a sum in display order, each as (negative, unsigned body, width).
 fn terms(terms: &[Expr], budget: usize) -> Vec<(bool, String, usize)> {
     let mut terms = terms.to_vec();
-    terms.sort_by_key(term_rank);
+    terms.sort_by_cached_key(term_rank);
     terms
         .iter()
         .map(|t| {

@@ -12,7 +12,7 @@ mod rules;
 mod properties;
 
 pub use diff::{ds, dt};
-pub use expr::{At, Expr, Field, Node, Param, Sym};
+pub use expr::{At, Expr, Field, Node, Param, Sym, release_dead_nodes};
 pub use matrix::Matrix;
 pub use print::{RustEmitter, latex, unicode};
 pub use rules::{RULES, Rule, simplify};

@@ -1,12 +1,11 @@
 //! Printing: Unicode text and LaTeX for review, Rust tokens (with shared subexpressions) for code.
 
-use std::collections::BTreeMap;
 use std::fmt;
 
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
-use super::expr::{At, Expr, Field, Node, Param, Sym};
+use super::expr::{At, Expr, ExprMap, Field, Node, Param, Sym};
 
 /// How one notation spells the pieces of an expression.
 trait Notation {
@@ -242,7 +241,7 @@ pub(crate) fn term_rank(t: &Expr) -> (std::cmp::Reverse<u8>, std::cmp::Reverse<u
     fn walk(e: &Expr, best: &mut (u8, u8)) {
         match e.node() {
             Node::Sym(Sym::Field { ds, dt, .. }) => *best = (*best).max((dt + 1, *ds)),
-            _ => e.children().iter().for_each(|c| walk(c, best)),
+            _ => e.child_slice().iter().for_each(|c| walk(c, best)),
         }
     }
     walk(t, &mut best);
@@ -294,7 +293,7 @@ fn render<N: Notation>(n: &N, e: &Expr) -> String {
         Node::Add(terms) => {
             let mut out = String::new();
             let mut terms = terms.clone();
-            terms.sort_by_key(term_rank);
+            terms.sort_by_cached_key(term_rank);
             for (i, t) in terms.iter().enumerate() {
                 let (c, m) = t.split_coefficient();
                 let body = monomial(n, c.abs(), &m);
@@ -342,8 +341,8 @@ pub struct RustEmitter<'a> {
     private: TokenStream,
     scalar: TokenStream,
     leaf: &'a dyn Fn(&Sym) -> TokenStream,
-    uses: BTreeMap<Expr, usize>,
-    bound: BTreeMap<Expr, Ident>,
+    uses: ExprMap<usize>,
+    bound: ExprMap<Ident>,
     lets: Vec<TokenStream>,
 }
 
@@ -351,15 +350,22 @@ impl<'a> RustEmitter<'a> {
     /// `private` is the path of the runtime's float functions, `scalar` the float type the code
     /// computes in; `leaf` spells each symbol.
     pub fn new(private: TokenStream, scalar: TokenStream, leaf: &'a dyn Fn(&Sym) -> TokenStream) -> Self {
-        RustEmitter { private, scalar, leaf, uses: BTreeMap::new(), bound: BTreeMap::new(), lets: Vec::new() }
+        RustEmitter {
+            private,
+            scalar,
+            leaf,
+            uses: ExprMap::default(),
+            bound: ExprMap::default(),
+            lets: Vec::new(),
+        }
     }
 
     fn count(&mut self, e: &Expr) {
         let n = self.uses.entry(e.clone()).or_insert(0);
         *n += 1;
         if *n == 1 {
-            for c in e.children() {
-                self.count(&c);
+            for c in e.child_slice() {
+                self.count(c);
             }
         }
     }

@@ -4,9 +4,9 @@
 //! `R`. Matching works on the expanded sum, so a rule fires wherever its pair occurs inside any
 //! larger sum, whatever the other factors are.
 
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeSet;
 
-use super::expr::{Expr, Node};
+use super::expr::{Expr, ExprMap, Node};
 
 /// Which trigonometric factors a term must carry: `(sin a, cos a, sin b, cos b)` powers.
 #[derive(Clone, Copy)]
@@ -85,28 +85,33 @@ pub const RULES: &[Rule] = &[
     },
 ];
 
-/// A term as coefficient times a map of factor bases to powers.
+/// A term as coefficient times its factor bases with their powers, sorted by base.
 #[derive(Clone, PartialEq)]
 struct Term {
     coefficient: f64,
-    powers: BTreeMap<Expr, i32>,
+    powers: Vec<(Expr, i32)>,
 }
 
 impl Term {
     fn of(e: &Expr) -> Term {
         let (coefficient, m) = e.split_coefficient();
-        let mut powers = BTreeMap::new();
         let factors = match m.node() {
-            Node::Mul(f) => f.clone(),
-            _ if m == Expr::one() => vec![],
-            _ => vec![m.clone()],
+            Node::Mul(f) => f.as_slice(),
+            _ if m.is_one() => &[],
+            _ => std::slice::from_ref(&m),
         };
+        let mut powers: Vec<(Expr, i32)> = Vec::with_capacity(factors.len());
         for f in factors {
-            match f.node() {
-                Node::Pow(b, n) => *powers.entry(b.clone()).or_insert(0) += n,
-                _ => *powers.entry(f.clone()).or_insert(0) += 1,
+            let (base, n) = match f.node() {
+                Node::Pow(b, n) => (b, *n),
+                _ => (f, 1),
+            };
+            match powers.iter_mut().find(|(b, _)| b == base) {
+                Some((_, k)) => *k += n,
+                None => powers.push((base.clone(), n)),
             }
         }
+        powers.sort_by(|x, y| x.0.cmp(&y.0));
         Term { coefficient, powers }
     }
 
@@ -116,29 +121,26 @@ impl Term {
         )
     }
 
-    /// The cofactor left after removing `pattern` on angles `(a, b)`, if the term has it.
-    fn without(&self, pattern: Pattern, a: &Expr, b: &Expr) -> Option<BTreeMap<Expr, i32>> {
-        let mut rest = self.powers.clone();
-        for (base, n) in [
-            (a.sin(), pattern.sin_a),
-            (a.cos(), pattern.cos_a),
-            (b.sin(), pattern.sin_b),
-            (b.cos(), pattern.cos_b),
-        ] {
-            if n == 0 {
-                continue;
-            }
-            let have = rest.get(&base).copied().unwrap_or(0);
-            if have < n {
-                return None;
-            }
-            if have == n {
-                rest.remove(&base);
-            } else {
-                rest.insert(base, have - n);
-            }
+    fn power(&self, base: &Expr) -> i32 {
+        self.powers.iter().find(|(b, _)| b == base).map_or(0, |(_, n)| *n)
+    }
+
+    /// The cofactor left after removing `pattern` on angles `(a, b)` (each given as its sine
+    /// and cosine), if the term has it.
+    fn without(&self, pattern: Pattern, a: &(Expr, Expr), b: &(Expr, Expr)) -> Option<Vec<(Expr, i32)>> {
+        let wanted =
+            [(&a.0, pattern.sin_a), (&a.1, pattern.cos_a), (&b.0, pattern.sin_b), (&b.1, pattern.cos_b)];
+        if wanted.iter().any(|(base, n)| *n != 0 && self.power(base) < *n) {
+            return None;
         }
-        Some(rest)
+        let removed = |base: &Expr| wanted.iter().filter(|(b, _)| *b == base).map(|(_, n)| n).sum::<i32>();
+        Some(
+            self.powers
+                .iter()
+                .map(|(base, n)| (base.clone(), n - removed(base)))
+                .filter(|(base, n)| *n != 0 || removed(base) == 0)
+                .collect(),
+        )
     }
 
     /// The distinct angles `x` of the `sin x` / `cos x` factors of this term, in order. (The
@@ -147,8 +149,8 @@ impl Term {
     fn angles(&self) -> Vec<Expr> {
         let angles: BTreeSet<Expr> = self
             .powers
-            .keys()
-            .filter_map(|b| match b.node() {
+            .iter()
+            .filter_map(|(b, _)| match b.node() {
                 Node::Sin(x) | Node::Cos(x) => Some(x.clone()),
                 _ => None,
             })
@@ -158,77 +160,101 @@ impl Term {
 }
 
 /// A place where a rule could join two terms: the rule, its angles, the common cofactor and the
-/// coefficient the partner must carry.
+/// coefficient of the first term (the second carries it times the rule's sign).
 type MatchKey = (usize, Expr, Expr, Vec<(Expr, i32)>, u64);
 
-/// Every pattern occurrence in `terms`, keyed so that a first-pattern occurrence and its
-/// second-pattern partner share the key: one pass finds all joinable pairs without comparing
+/// Every pair of `terms` that a rule could join, by its key, with the indices of its first-
+/// and second-pattern terms. A first-pattern occurrence determines its partner term entirely
+/// (coefficient, cofactor and pattern), and the terms of a canonical sum are distinct: the
+/// partner is looked up by identity, so that each term is matched in one pass without comparing
 /// every pair of terms.
-fn occurrences(parsed: &[Term]) -> (BTreeMap<MatchKey, Vec<usize>>, BTreeMap<MatchKey, Vec<usize>>) {
-    let mut firsts: BTreeMap<MatchKey, Vec<usize>> = BTreeMap::new();
-    let mut seconds: BTreeMap<MatchKey, Vec<usize>> = BTreeMap::new();
-    for (idx, term) in parsed.iter().enumerate() {
-        let angles = term.angles();
+fn candidates(terms: &[Expr]) -> Vec<(MatchKey, usize, usize)> {
+    let index: ExprMap<usize> = terms.iter().enumerate().map(|(i, t)| (t.clone(), i)).collect();
+    let mut out = Vec::new();
+    for (i, t) in terms.iter().enumerate() {
+        let term = Term::of(t);
+        let angles: Vec<(Expr, (Expr, Expr))> =
+            term.angles().into_iter().map(|a| (a.clone(), (a.sin(), a.cos()))).collect();
         for (r, rule) in RULES.iter().enumerate() {
-            for a in &angles {
-                let bs: Vec<&Expr> =
-                    if rule.two_angles { angles.iter().filter(|b| *b != a).collect() } else { vec![a] };
-                for b in bs {
-                    if let Some(rest) = term.without(rule.first, a, b) {
-                        let key =
-                            (r, a.clone(), b.clone(), rest.into_iter().collect(), term.coefficient.to_bits());
-                        firsts.entry(key).or_default().push(idx);
+            for (a, trig_a) in &angles {
+                for (b, trig_b) in &angles {
+                    if (b != a) != rule.two_angles {
+                        continue;
                     }
-                    if let Some(rest) = term.without(rule.second, a, b) {
-                        let wanted = (term.coefficient / rule.sign).to_bits();
-                        seconds
-                            .entry((r, a.clone(), b.clone(), rest.into_iter().collect(), wanted))
-                            .or_default()
-                            .push(idx);
+                    let Some(rest) = term.without(rule.first, trig_a, trig_b) else { continue };
+                    let q = rule.second;
+                    let partner = Expr::mul(
+                        std::iter::once(Expr::num(term.coefficient * rule.sign))
+                            .chain(rest.iter().map(|(base, n)| base.pow(*n)))
+                            .chain([
+                                trig_a.0.pow(q.sin_a),
+                                trig_a.1.pow(q.cos_a),
+                                trig_b.0.pow(q.sin_b),
+                                trig_b.1.pow(q.cos_b),
+                            ]),
+                    );
+                    if let Some(&j) = index.get(&partner)
+                        && j != i
+                    {
+                        out.push(((r, a.clone(), b.clone(), rest, term.coefficient.to_bits()), i, j));
                     }
                 }
             }
         }
     }
-    (firsts, seconds)
+    out
 }
 
-/// Joins as many disjoint pairs of `terms` as the rules allow, in one pass; `None` if none.
+/// Joins as many disjoint pairs of `terms` as the rules allow, in one pass, in the order of
+/// their keys; `None` if none.
 fn join_pass(terms: &[Expr]) -> Option<Vec<Expr>> {
-    let parsed: Vec<Term> = terms.iter().map(Term::of).collect();
-    let (firsts, seconds) = occurrences(&parsed);
+    let mut pairs = candidates(terms);
+    if pairs.is_empty() {
+        return None;
+    }
+    pairs.sort_by(|x, y| x.0.cmp(&y.0));
     let mut used = vec![false; terms.len()];
     let mut joined = Vec::new();
-    for (key, first_idx) in &firsts {
-        let Some(second_idx) = seconds.get(key) else { continue };
-        let (r, a, b, rest, coefficient) = key;
-        for &i in first_idx {
-            if used[i] {
-                continue;
-            }
-            if let Some(&j) = second_idx.iter().find(|&&j| j != i && !used[j]) {
-                used[i] = true;
-                used[j] = true;
-                let cofactor = Term {
-                    coefficient: f64::from_bits(*coefficient),
-                    powers: rest.iter().cloned().collect(),
-                };
-                joined.push(cofactor.expr() * (RULES[*r].result)(a, b));
-            }
+    for ((r, a, b, rest, coefficient), i, j) in pairs {
+        if used[i] || used[j] {
+            continue;
         }
-    }
-    if joined.is_empty() {
-        return None;
+        used[i] = true;
+        used[j] = true;
+        let cofactor = Term { coefficient: f64::from_bits(coefficient), powers: rest };
+        joined.push(cofactor.expr() * (RULES[r].result)(&a, &b));
     }
     joined.extend(terms.iter().zip(&used).filter(|(_, u)| !**u).map(|(t, _)| t.clone()));
     Some(joined)
 }
 
-/// Expands and applies [`RULES`] to every sum until none fires.
+/// Expands and applies [`RULES`] to every sum until none fires. Memoised per node, as is each
+/// pass over a subtree: a subtree shared by many expressions is simplified once.
 pub fn simplify(e: &Expr) -> Expr {
-    let mut current = e.expand();
-    loop {
-        let next = current.map_bottom_up(&mut |node| match node.node() {
+    e.simplified_by(|e| {
+        let mut current = e.expand();
+        loop {
+            let next = join_everywhere(&current);
+            if next == current {
+                return current;
+            }
+            current = next.expand();
+        }
+    })
+}
+
+/// One bottom-up pass: every sum's terms joined by the rules until none fires, after its
+/// children were.
+fn join_everywhere(e: &Expr) -> Expr {
+    e.joined_by(|e| {
+        let children = e.child_slice();
+        let rebuilt = if children.is_empty() {
+            e.clone()
+        } else {
+            let new: Vec<Expr> = children.iter().map(join_everywhere).collect();
+            if new.iter().zip(children).all(|(a, b)| a == b) { e.clone() } else { e.with_children(new) }
+        };
+        match rebuilt.node() {
             Node::Add(terms) => {
                 let mut terms = terms.clone();
                 while let Some(joined) = join_pass(&terms) {
@@ -236,13 +262,9 @@ pub fn simplify(e: &Expr) -> Expr {
                 }
                 Expr::add(terms)
             }
-            _ => node,
-        });
-        if next == current {
-            return current;
+            _ => rebuilt,
         }
-        current = next.expand();
-    }
+    })
 }
 
 #[cfg(test)]
