@@ -440,21 +440,64 @@ impl Expr {
     }
 
     /// The canonical sum of `terms`.
+    ///
+    /// Like terms are found by their monomials' factors (hashed from the factors' stored hashes,
+    /// compared by identity), without building the monomials; a term without a like term is kept
+    /// as it is. Coefficients are added in the order the terms come.
     pub fn add(terms: impl IntoIterator<Item = Expr>) -> Self {
-        let mut like = Like::default();
+        let mut flat: Vec<Expr> = Vec::new();
         for t in terms {
             match t.node() {
-                Node::Add(inner) => {
-                    for u in inner {
-                        like.push_term(u);
-                    }
-                }
-                _ => like.push_term(&t),
+                Node::Add(inner) => flat.extend(inner.iter().cloned()),
+                _ => flat.push(t),
             }
         }
-        let constant = like.constant;
-        let mut out: Vec<Expr> =
-            like.entries.into_iter().filter(|(_, c)| *c != 0.0).map(|(m, c)| Expr::scaled(c, m)).collect();
+        let mut constant = 0.0;
+        let mut keyed: Vec<(u64, usize)> = Vec::with_capacity(flat.len());
+        for (i, t) in flat.iter().enumerate() {
+            match t.node() {
+                Node::Num(n) => constant += n.0,
+                _ => keyed.push((monomial_hash(t.monomial_factors()), i)),
+            }
+        }
+        // Stable: like terms stay in the order they came.
+        keyed.sort_by_key(|k| k.0);
+        let mut out: Vec<Expr> = Vec::with_capacity(keyed.len() + 1);
+        let mut start = 0;
+        while start < keyed.len() {
+            let mut end = start + 1;
+            while end < keyed.len() && keyed[end].0 == keyed[start].0 {
+                end += 1;
+            }
+            if end == start + 1 {
+                out.push(flat[keyed[start].1].clone());
+            } else {
+                let mut merged = vec![false; end - start];
+                for k in start..end {
+                    if merged[k - start] {
+                        continue;
+                    }
+                    let first = &flat[keyed[k].1];
+                    let factors = first.monomial_factors();
+                    let mut c = first.coefficient();
+                    let mut alone = true;
+                    for l in k + 1..end {
+                        let other = &flat[keyed[l].1];
+                        if !merged[l - start] && same_factors(other.monomial_factors(), factors) {
+                            merged[l - start] = true;
+                            c += other.coefficient();
+                            alone = false;
+                        }
+                    }
+                    if alone {
+                        out.push(first.clone());
+                    } else if c != 0.0 {
+                        out.push(Expr::scaled_factors(c, factors));
+                    }
+                }
+            }
+            start = end;
+        }
         if constant != 0.0 {
             out.push(Expr::num(constant));
         }
@@ -463,6 +506,38 @@ impl Expr {
             0 => Expr::zero(),
             1 => out.pop().unwrap_or_else(Expr::zero),
             _ => Expr::from_node(Node::Add(out)),
+        }
+    }
+
+    /// The factors of this term's monomial: all but a leading number.
+    fn monomial_factors(&self) -> &[Expr] {
+        match self.node() {
+            Node::Mul(f) if matches!(f[0].node(), Node::Num(_)) => &f[1..],
+            Node::Mul(f) => f,
+            _ => std::slice::from_ref(self),
+        }
+    }
+
+    /// The numeric coefficient of this term (`1` if it has none).
+    fn coefficient(&self) -> f64 {
+        match self.node() {
+            Node::Num(n) => n.0,
+            Node::Mul(f) => f[0].as_num().unwrap_or(1.0),
+            _ => 1.0,
+        }
+    }
+
+    /// `c` times the monomial of `factors` (canonical, without a numeric factor).
+    fn scaled_factors(c: f64, factors: &[Expr]) -> Expr {
+        match (c == 1.0, factors) {
+            (true, [single]) => single.clone(),
+            (true, _) => Expr::from_node(Node::Mul(factors.to_vec())),
+            (false, _) => {
+                let mut all = Vec::with_capacity(factors.len() + 1);
+                all.push(Expr::num(c));
+                all.extend(factors.iter().cloned());
+                Expr::from_node(Node::Mul(all))
+            }
         }
     }
 
@@ -506,19 +581,6 @@ impl Expr {
             1 => out.pop().unwrap_or_else(Expr::one),
             _ => Expr::from_node(Node::Mul(out)),
         }
-    }
-
-    /// `c * m` for a monomial `m` without numeric factor.
-    fn scaled(c: f64, m: Expr) -> Expr {
-        if c == 1.0 {
-            return m;
-        }
-        let mut factors = vec![Expr::num(c)];
-        match m.node() {
-            Node::Mul(inner) => factors.extend(inner.iter().cloned()),
-            _ => factors.push(m),
-        }
-        Expr::from_node(Node::Mul(factors))
     }
 
     /// `(c, m)` with `self = c * m` and `m` free of a numeric factor.
@@ -669,20 +731,53 @@ impl Expr {
             |i| &i.expanded,
             |e| match e.node() {
                 Node::Num(_) | Node::Sym(_) => e.clone(),
-                Node::Add(t) => Expr::add(t.iter().map(Expr::expand)),
-                // Rebuilding the product first merges equal bases, so `(a + b)^-1 (a + b (c+1) - b c)`
-                // cancels to 1 instead of splitting into `a/(a + b) + b/(a + b)`.
-                Node::Mul(f) => multiply_out(&Expr::mul(f.iter().map(Expr::expand))),
+                Node::Add(t) => {
+                    let terms: Vec<Expr> = t.iter().map(Expr::expand).collect();
+                    // A sum of its own terms' expansions is itself.
+                    if same_factors(&terms, t) { e.clone() } else { Expr::add(terms) }
+                }
+                Node::Mul(f) => {
+                    let factors: Vec<Expr> = f.iter().map(Expr::expand).collect();
+                    // A product of expanded factors none of which is a sum or a positive power
+                    // of one multiplies out to itself.
+                    if same_factors(&factors, f) && !factors.iter().any(Expr::multiplies_out) {
+                        return e.clone();
+                    }
+                    // Rebuilding the product first merges equal bases, so `(a + b)^-1 (a + b (c+1) - b c)`
+                    // cancels to 1 instead of splitting into `a/(a + b) + b/(a + b)`.
+                    multiply_out(&Expr::mul(factors))
+                }
                 // A monomial base spreads the power over its factors, which may turn its own
                 // `(a + b)^-k` into a positive power to multiply out: `(x/(a+b))^-1 = a/x + b/x`.
-                Node::Pow(b, n) => multiply_out(&b.expand().pow(*n)),
-                Node::Sin(x) => x.expand().sin(),
-                Node::Cos(x) => x.expand().cos(),
+                Node::Pow(b, n) => {
+                    let base = b.expand();
+                    if base == *b && !e.multiplies_out() {
+                        return e.clone();
+                    }
+                    multiply_out(&base.pow(*n))
+                }
+                Node::Sin(x) => {
+                    let arg = x.expand();
+                    if arg == *x { e.clone() } else { arg.sin() }
+                }
+                Node::Cos(x) => {
+                    let arg = x.expand();
+                    if arg == *x { e.clone() } else { arg.cos() }
+                }
             },
         );
         // Expansion is idempotent: the result is its own expansion.
         expanded.mark_fixed(|i| &i.expanded);
         expanded
+    }
+
+    /// A sum, or a positive power of a sum: a factor that a product multiplies out.
+    fn multiplies_out(&self) -> bool {
+        match self.node() {
+            Node::Add(_) => true,
+            Node::Pow(b, n) => *n > 0 && matches!(b.node(), Node::Add(_)),
+            _ => false,
+        }
     }
 
     /// The exponent of `base` among the factors of this term (`x^3 y` has `3` of `x`).
@@ -721,6 +816,31 @@ impl Expr {
         }
     }
 
+    /// Splits the expanded expression, linear in each of `xs`, into the coefficient of each
+    /// and the rest, in one pass over its terms: a term goes to the first of `xs` among its
+    /// factors. The same as collecting `xs[0]`, then `xs[1]` from the rest, and so on.
+    pub fn collect_linear_many(&self, xs: &[Expr]) -> (Vec<Expr>, Expr) {
+        let mut coefficients: Vec<Vec<Expr>> = vec![Vec::new(); xs.len()];
+        let mut rest = Vec::new();
+        for t in self.expand().terms() {
+            let factors = match t.node() {
+                Node::Mul(f) => f.as_slice(),
+                _ => std::slice::from_ref(&t),
+            };
+            let found =
+                xs.iter().enumerate().find_map(|(k, x)| factors.iter().position(|f| f == x).map(|i| (k, i)));
+            match found {
+                Some((k, i)) => {
+                    let mut others = factors.to_vec();
+                    others.remove(i);
+                    coefficients[k].push(Expr::mul(others));
+                }
+                None => rest.push(t),
+            }
+        }
+        (coefficients.into_iter().map(Expr::add).collect(), Expr::add(rest))
+    }
+
     /// Splits the expanded expression, linear in `x`, as `(coefficient of x, rest)`.
     pub fn collect_linear(&self, x: &Expr) -> (Expr, Expr) {
         let mut coefficient = Vec::new();
@@ -743,18 +863,16 @@ impl Expr {
     }
 }
 
-/// Like terms (or like factors) merged: each distinct expression with its accumulated
-/// coefficient (or exponent), in order of first appearance, and the numeric constant. Few
-/// entries are searched in place, many through an index.
+/// Like factors merged: each distinct base with its accumulated exponent, in order of first
+/// appearance. Few entries are searched in place, many through an index.
 struct Like<T> {
     entries: Vec<(Expr, T)>,
     index: Option<ExprMap<usize>>,
-    constant: f64,
 }
 
 impl<T> Default for Like<T> {
     fn default() -> Self {
-        Like { entries: Vec::new(), index: None, constant: 0.0 }
+        Like { entries: Vec::new(), index: None }
     }
 }
 
@@ -787,16 +905,23 @@ impl<T: std::ops::AddAssign + Copy> Like<T> {
     }
 }
 
-impl Like<f64> {
-    /// A term of a sum, split into its coefficient and monomial.
-    fn push_term(&mut self, t: &Expr) {
-        let (c, m) = t.split_coefficient();
-        if m.is_one() {
-            self.constant += c;
-        } else {
-            self.push(&m, c);
+/// A hash of a monomial by its factors (the monomial's own when it is a single factor).
+fn monomial_hash(factors: &[Expr]) -> u64 {
+    match factors {
+        [single] => single.0.hash,
+        _ => {
+            let mut h = StructuralHasher::default();
+            for f in factors {
+                h.write_u64(f.0.hash);
+            }
+            h.finish()
         }
     }
+}
+
+/// Whether two monomials' factors are the same (canonical monomials: elementwise identity).
+fn same_factors(a: &[Expr], b: &[Expr]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x == y)
 }
 
 /// A canonical product multiplied out. Its factors are expanded sums, monomials, or powers of
