@@ -118,13 +118,8 @@ fn to_frequency(e: &Expr) -> Expr {
 
 /// Coefficients of `e` (linear in `symbols`) on each symbol; an error if anything is left over.
 fn coefficients(e: &Expr, symbols: &[Expr], what: &str) -> Result<Vec<Expr>, String> {
-    let mut rest = e.expand();
-    let mut out = Vec::with_capacity(symbols.len());
-    for x in symbols {
-        let (c, r) = rest.collect_linear(x);
-        out.push(simplify(&c));
-        rest = r;
-    }
+    let (collected, rest) = e.collect_linear_many(symbols);
+    let out: Vec<Expr> = collected.iter().map(simplify).collect();
     if !simplify(&rest).is_zero() {
         return Err(format!("{what}: terms left over after collecting: {rest:?}"));
     }
@@ -228,11 +223,14 @@ pub fn coupled_system(
             rigid_inertia.push(rho_a * integrate_polynomial(&field_free(integrand), &param(Param::L, *k))?);
         }
         static_balance.push(factor_common(&simplify(&-Expr::add(rigid_inertia))));
-        let mut lhs = b.axial_force.clone();
+        let mut parts = vec![b.axial_force.clone()];
         for (k, integrand) in &b.inertia {
             let rho_a = param(Param::Rho, *k) * param(Param::A, *k);
-            lhs = lhs + rho_a * integrate_over(&to_frequency(&dynamic(integrand)), *k)?;
+            parts.push(rho_a * integrate_over(&to_frequency(&dynamic(integrand)), *k)?);
         }
+        // One sum of all the parts: the same as adding them one by one, without re-merging the
+        // growing sum at each.
+        let lhs = Expr::add(parts);
         let integrals: Vec<Expr> = (1..=n).map(|k| Expr::sym(Sym::Integral(k))).collect();
         let mut symbols = vec![field(j, 1, 0, At::Tip)];
         symbols.extend(integrals.iter().cloned());
