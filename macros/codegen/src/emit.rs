@@ -408,22 +408,33 @@ fn serial_holds(sys: &CoupledSystem, links: &[Link]) -> bool {
         }
     }
     // Each side as its terms, once: the value is their sum and the rounding it carries is of
-    // the sum of their moduli.
-    let terms = |e: &Expr| numeric(e, links, "").map(|e| e.expand().terms());
-    let Ok(pairs) =
-        pairs.iter().map(|(a, b)| Ok::<_, EmitError>((terms(a)?, terms(b)?))).collect::<Result<Vec<_>, _>>()
-    else {
-        return false;
-    };
+    // the sum of their moduli. The parameters and the absolute angles are given their values
+    // where the terms are evaluated (substituted, the sums of joint quantities would multiply
+    // out into a number of terms growing with the square of the chain's length); a value that is
+    // not finite fails the comparison.
+    let pairs: Vec<(Vec<Expr>, Vec<Expr>)> =
+        pairs.iter().map(|(a, b)| (a.expand().terms(), b.expand().terms())).collect();
     (0..4u32).all(|point| {
         // A small deterministic sequence: angles within a turn, rates, accelerations and i w of
         // unlike sizes.
         let x = |i: u32| (f64::from(i * 7919 + point * 104_729 + 13) * 0.618_033_988_749_895).fract() - 0.5;
-        let value = |s: &Sym| match s {
-            Sym::Joint { joint, order } => {
-                let i = *joint as u32 * 3 + u32::from(*order);
-                [6.0, 80.0, 900.0].get(usize::from(*order)).map_or(f64::NAN, |size| size * x(i))
+        let joint = |joint: usize, order: u8| {
+            let i = joint as u32 * 3 + u32::from(order);
+            [6.0, 80.0, 900.0].get(usize::from(order)).map_or(f64::NAN, |size| size * x(i))
+        };
+        // theta_k, Omega_k and dOmega_k/dt: the sums of the joints' up to k.
+        let mut absolute = vec![[0.0; 3]; n + 1];
+        for k in 1..=n {
+            for order in 0..3u8 {
+                absolute[k][usize::from(order)] = absolute[k - 1][usize::from(order)] + joint(k, order);
             }
+        }
+        let value = |s: &Sym| match s {
+            Sym::Joint { joint: j, order } => joint(*j, *order),
+            Sym::Absolute { link, order } if (1..=n).contains(link) => {
+                absolute[*link].get(usize::from(*order)).copied().unwrap_or(f64::NAN)
+            }
+            Sym::Param(p, k) if (1..=n).contains(k) => value_of(&links[k - 1], *p),
             Sym::ImagFreq => 4000.0 * x(1000),
             _ => f64::NAN,
         };
