@@ -519,7 +519,7 @@ impl Expr {
     }
 
     /// The numeric coefficient of this term (`1` if it has none).
-    fn coefficient(&self) -> f64 {
+    pub(crate) fn coefficient(&self) -> f64 {
         match self.node() {
             Node::Num(n) => n.0,
             Node::Mul(f) => f[0].as_num().unwrap_or(1.0),

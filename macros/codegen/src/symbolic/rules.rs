@@ -4,8 +4,6 @@
 //! `R`. Matching works on the expanded sum, so a rule fires wherever its pair occurs inside any
 //! larger sum, whatever the other factors are.
 
-use std::collections::BTreeSet;
-
 use super::expr::{Expr, ExprMap, Node};
 
 /// Which trigonometric factors a term must carry: `(sin a, cos a, sin b, cos b)` powers.
@@ -143,19 +141,32 @@ impl Term {
         )
     }
 
-    /// The distinct angles `x` of the `sin x` / `cos x` factors of this term, in order. (The
-    /// factor bases are sorted with every `sin` before every `cos`, so one angle need not
-    /// repeat adjacently: a set removes the duplicates.)
-    fn angles(&self) -> Vec<Expr> {
-        let angles: BTreeSet<Expr> = self
-            .powers
-            .iter()
-            .filter_map(|(b, _)| match b.node() {
-                Node::Sin(x) | Node::Cos(x) => Some(x.clone()),
-                _ => None,
-            })
-            .collect();
-        angles.into_iter().collect()
+    /// The distinct angles `x` of the `sin x` / `cos x` factors of this term, in order, each
+    /// with the powers of its sine and its cosine. (The factor bases are sorted with every `sin`
+    /// before every `cos`, so one angle need not repeat adjacently.)
+    fn angles(&self) -> Vec<(&Expr, i32, i32)> {
+        let mut angles: Vec<(&Expr, i32, i32)> = Vec::new();
+        for (base, n) in &self.powers {
+            let (x, sin) = match base.node() {
+                Node::Sin(x) => (x, true),
+                Node::Cos(x) => (x, false),
+                _ => continue,
+            };
+            let k = match angles.iter().position(|(a, _, _)| *a == x) {
+                Some(k) => k,
+                None => {
+                    angles.push((x, 0, 0));
+                    angles.len() - 1
+                }
+            };
+            if sin {
+                angles[k].1 += n;
+            } else {
+                angles[k].2 += n;
+            }
+        }
+        angles.sort_by(|x, y| x.0.cmp(y.0));
+        angles
     }
 }
 
@@ -163,40 +174,96 @@ impl Term {
 /// coefficient of the first term (the second carries it times the rule's sign).
 type MatchKey = (usize, Expr, Expr, Vec<(Expr, i32)>, u64);
 
+/// Of one term, `(rule group, a, b)` with the cofactor and the index of the partner's monomial
+/// among the terms, if it is one.
+type Lookup = ((usize, usize, usize), Vec<(Expr, i32)>, Option<usize>);
+
+impl Pattern {
+    fn same(self, o: Pattern) -> bool {
+        (self.sin_a, self.cos_a, self.sin_b, self.cos_b) == (o.sin_a, o.cos_a, o.sin_b, o.cos_b)
+    }
+    /// The pattern with its angles exchanged.
+    fn swapped(self) -> Pattern {
+        p(self.sin_b, self.cos_b, self.sin_a, self.cos_a)
+    }
+}
+
+impl Rule {
+    /// Whether exchanging the angles maps the rule's pair of terms onto itself: an occurrence
+    /// on `(b, a)` is then the pair of the one on `(a, b)`, whose key comes first.
+    fn symmetric(&self) -> bool {
+        self.two_angles && self.first.same(self.first.swapped()) && self.second.same(self.second.swapped())
+    }
+}
+
 /// Every pair of `terms` that a rule could join, by its key, with the indices of its first-
 /// and second-pattern terms. A first-pattern occurrence determines its partner term entirely
 /// (coefficient, cofactor and pattern), and the terms of a canonical sum are distinct: the
-/// partner is looked up by identity, so that each term is matched in one pass without comparing
-/// every pair of terms.
+/// partner is looked up by its monomial, so that each term is matched in one pass without
+/// comparing every pair of terms. Rules of the same patterns (a sum and a difference) share the
+/// lookup, and of a symmetric rule only the occurrence whose key comes first is listed (the
+/// other one pairs the same two terms, later).
 fn candidates(terms: &[Expr]) -> Vec<(MatchKey, usize, usize)> {
-    let index: ExprMap<usize> = terms.iter().enumerate().map(|(i, t)| (t.clone(), i)).collect();
+    let by_monomial: ExprMap<usize> =
+        terms.iter().enumerate().map(|(i, t)| (t.split_coefficient().1, i)).collect();
+    // The first rule of the same patterns as each.
+    let group: Vec<usize> = RULES
+        .iter()
+        .map(|r| {
+            RULES
+                .iter()
+                .position(|q| {
+                    q.first.same(r.first) && q.second.same(r.second) && q.two_angles == r.two_angles
+                })
+                .unwrap_or(0)
+        })
+        .collect();
     let mut out = Vec::new();
     for (i, t) in terms.iter().enumerate() {
         let term = Term::of(t);
-        let angles: Vec<(Expr, (Expr, Expr))> =
-            term.angles().into_iter().map(|a| (a.clone(), (a.sin(), a.cos()))).collect();
+        let angles = term.angles();
+        if angles.is_empty() {
+            continue;
+        }
+        let mut looked_up: Vec<Lookup> = Vec::new();
         for (r, rule) in RULES.iter().enumerate() {
-            for (a, trig_a) in &angles {
-                for (b, trig_b) in &angles {
-                    if (b != a) != rule.two_angles {
+            let p = rule.first;
+            let symmetric = rule.symmetric();
+            for (ka, &(a, sin_a, cos_a)) in angles.iter().enumerate() {
+                if sin_a < p.sin_a || cos_a < p.cos_a {
+                    continue;
+                }
+                for (kb, &(b, sin_b, cos_b)) in angles.iter().enumerate() {
+                    if (kb != ka) != rule.two_angles || sin_b < p.sin_b || cos_b < p.cos_b {
                         continue;
                     }
-                    let Some(rest) = term.without(rule.first, trig_a, trig_b) else { continue };
-                    let q = rule.second;
-                    let partner = Expr::mul(
-                        std::iter::once(Expr::num(term.coefficient * rule.sign))
-                            .chain(rest.iter().map(|(base, n)| base.pow(*n)))
-                            .chain([
+                    if symmetric && kb < ka {
+                        continue;
+                    }
+                    let key = (group[r], ka, kb);
+                    let k = match looked_up.iter().position(|(k, _, _)| *k == key) {
+                        Some(k) => k,
+                        None => {
+                            let (trig_a, trig_b) = ((a.sin(), a.cos()), (b.sin(), b.cos()));
+                            let Some(rest) = term.without(p, &trig_a, &trig_b) else { continue };
+                            let q = rule.second;
+                            let partner = Expr::mul(rest.iter().map(|(base, n)| base.pow(*n)).chain([
                                 trig_a.0.pow(q.sin_a),
                                 trig_a.1.pow(q.cos_a),
                                 trig_b.0.pow(q.sin_b),
                                 trig_b.1.pow(q.cos_b),
-                            ]),
-                    );
-                    if let Some(&j) = index.get(&partner)
+                            ]));
+                            looked_up.push((key, rest, by_monomial.get(&partner).copied()));
+                            looked_up.len() - 1
+                        }
+                    };
+                    let (_, rest, partner) = &looked_up[k];
+                    let wanted = (term.coefficient * rule.sign).to_bits();
+                    if let Some(j) = *partner
                         && j != i
+                        && terms[j].coefficient().to_bits() == wanted
                     {
-                        out.push(((r, a.clone(), b.clone(), rest, term.coefficient.to_bits()), i, j));
+                        out.push(((r, a.clone(), b.clone(), rest.clone(), term.coefficient.to_bits()), i, j));
                     }
                 }
             }
@@ -311,7 +378,7 @@ mod tests {
     #[test]
     fn each_angle_is_listed_once() {
         let t = Term::of(&e("x*sin(a)*cos(a)*sin(b)*cos(b)^2"));
-        assert_eq!(t.angles(), vec![e("a"), e("b")]);
+        assert_eq!(t.angles(), vec![(&e("a"), 1, 1), (&e("b"), 1, 2)]);
     }
 
     /// `P1 + sign P2 = result` holds for the rule data itself, tested by evaluation at
