@@ -345,6 +345,10 @@ fn section(out: &mut String, style: &Style, last: &mut String, group: &str, titl
 }
 
 fn render(chain: &Chain, d: &Derivation, style: &Style) -> String {
+    crate::symbolic::with_render_cache(|| render_uncached(chain, d, style))
+}
+
+fn render_uncached(chain: &Chain, d: &Derivation, style: &Style) -> String {
     let f = style.expr;
     let n = chain.links.len();
     let base = chain.base.keyword();

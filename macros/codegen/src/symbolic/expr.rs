@@ -14,8 +14,7 @@
 //! the table: the printed equations and the emitted code do not depend on allocation or hashing.
 
 use std::cell::{OnceCell, RefCell};
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hash, Hasher};
+use std::hash::{Hash, Hasher};
 use std::rc::{Rc, Weak};
 
 /// A link parameter of the declaration.
@@ -191,27 +190,80 @@ impl Hasher for StructuralHasher {
     }
 }
 
-/// The hasher of maps keyed by expressions: their stored structural hash, passed through.
-#[derive(Default)]
-pub(crate) struct PassThrough(u64);
+/// A map keyed by expressions: open addressing on their stored structural hash, probed
+/// linearly, keys compared by identity (a lookup is a few loads and comparisons, which matters
+/// in an unoptimised build). It cannot be iterated: nothing leaks its order into output.
+pub(crate) struct ExprMap<V> {
+    slots: Vec<Option<(Expr, V)>>,
+    len: usize,
+}
 
-impl Hasher for PassThrough {
-    fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.0 = self.0.rotate_left(8) ^ u64::from(b);
-        }
-    }
-    fn write_u64(&mut self, x: u64) {
-        self.0 = x;
-    }
-    fn finish(&self) -> u64 {
-        self.0
+impl<V> Default for ExprMap<V> {
+    fn default() -> Self {
+        ExprMap { slots: Vec::new(), len: 0 }
     }
 }
 
-/// A map keyed by expressions (by identity, hashed by their stored structural hash). Never
-/// iterated into output: its order is that of the table, not the canonical one.
-pub(crate) type ExprMap<V> = HashMap<Expr, V, BuildHasherDefault<PassThrough>>;
+impl<V> ExprMap<V> {
+    /// The slot of `e`, or the empty slot where it would go (the table is never full).
+    fn slot(&self, e: &Expr) -> usize {
+        let mask = self.slots.len() - 1;
+        let mut i = e.0.hash as usize & mask;
+        while let Some((k, _)) = &self.slots[i] {
+            if k == e {
+                break;
+            }
+            i = (i + 1) & mask;
+        }
+        i
+    }
+
+    pub(crate) fn get(&self, e: &Expr) -> Option<&V> {
+        if self.len == 0 {
+            return None;
+        }
+        self.slots[self.slot(e)].as_ref().map(|(_, v)| v)
+    }
+
+    pub(crate) fn get_mut(&mut self, e: &Expr) -> Option<&mut V> {
+        if self.len == 0 {
+            return None;
+        }
+        let i = self.slot(e);
+        self.slots[i].as_mut().map(|(_, v)| v)
+    }
+
+    pub(crate) fn contains_key(&self, e: &Expr) -> bool {
+        self.get(e).is_some()
+    }
+
+    /// Sets the value of `e`.
+    pub(crate) fn insert(&mut self, e: Expr, v: V) {
+        if 2 * (self.len + 1) > self.slots.len() {
+            let size = (4 * (self.len + 1)).next_power_of_two().max(16);
+            let old = std::mem::replace(&mut self.slots, (0..size).map(|_| None).collect());
+            for (k, v) in old.into_iter().flatten() {
+                let i = self.slot(&k);
+                self.slots[i] = Some((k, v));
+            }
+        }
+        let i = self.slot(&e);
+        if self.slots[i].is_none() {
+            self.len += 1;
+        }
+        self.slots[i] = Some((e, v));
+    }
+}
+
+impl<V> FromIterator<(Expr, V)> for ExprMap<V> {
+    fn from_iter<I: IntoIterator<Item = (Expr, V)>>(items: I) -> Self {
+        let mut map = ExprMap::default();
+        for (k, v) in items {
+            map.insert(k, v);
+        }
+        map
+    }
+}
 
 /// The live nodes: an open-addressing table of weak references by structural hash, probed
 /// linearly. A node that dies leaves its entry behind (dropping a node costs nothing here); dead

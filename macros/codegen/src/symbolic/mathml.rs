@@ -6,7 +6,7 @@
 //! `<mtable>`, each continuation row starting with its sign.
 
 use super::expr::{At, Expr, Field, Node, Sym};
-use super::print::{fraction_parts, param_letter, plain_number, term_rank};
+use super::print::{Dialect, cached, cached_width, fraction_parts, param_letter, plain_number, term_rank};
 
 /// The width of a displayed line, in characters: what the rustdoc page shows without scrolling.
 pub const LINE: usize = 96;
@@ -134,6 +134,10 @@ fn number(x: f64) -> String {
 
 /// Approximate displayed width of `e` in characters (that of its Unicode spelling).
 fn width(e: &Expr) -> usize {
+    cached_width(e, || width_of(e))
+}
+
+fn width_of(e: &Expr) -> usize {
     match e.node() {
         Node::Num(x) => plain_number(x.value()).len(),
         Node::Sym(s) => match s {
@@ -223,6 +227,10 @@ fn sign(negative: bool) -> &'static str {
 }
 
 fn render(e: &Expr, budget: usize) -> String {
+    cached(Dialect::MathMl, e, budget, || render_node(e, budget))
+}
+
+fn render_node(e: &Expr, budget: usize) -> String {
     match e.node() {
         Node::Num(x) => {
             let v = x.value();

@@ -14,6 +14,7 @@ mod properties;
 pub use diff::{ds, dt};
 pub use expr::{At, Expr, Field, Node, Param, Sym, release_dead_nodes};
 pub use matrix::Matrix;
+pub(crate) use print::with_render_cache;
 pub use print::{RustEmitter, latex, unicode};
 pub use rules::{RULES, Rule, simplify};
 

@@ -1,5 +1,6 @@
 //! Printing: Unicode text and LaTeX for review, Rust tokens (with shared subexpressions) for code.
 
+use std::cell::RefCell;
 use std::fmt;
 
 use proc_macro2::{Ident, Literal, Span, TokenStream};
@@ -19,6 +20,83 @@ trait Notation {
     }
     const TIMES: &'static str;
     const MINUS: &'static str;
+    /// Which notation, for the cache of rendered expressions.
+    const NOTATION: Dialect;
+}
+
+/// The notations whose renderings [`with_render_cache`] keeps.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Dialect {
+    Unicode,
+    Latex,
+    MathMl,
+}
+
+/// Rendered expressions by expression, notation and width budget, and widths, while
+/// [`with_render_cache`] runs.
+#[derive(Default)]
+pub(crate) struct RenderCache {
+    text: ExprMap<Vec<(Dialect, usize, String)>>,
+    widths: ExprMap<usize>,
+}
+
+thread_local! {
+    static CACHE: RefCell<Option<RenderCache>> = const { RefCell::new(None) };
+}
+
+/// Runs `f` with every expression rendered (in any notation) once: a report prints the same
+/// subexpressions in many equations.
+pub(crate) fn with_render_cache<T>(f: impl FnOnce() -> T) -> T {
+    let outer = CACHE.with(|c| c.borrow_mut().replace(RenderCache::default()));
+    let out = f();
+    CACHE.with(|c| *c.borrow_mut() = outer);
+    out
+}
+
+/// `render()`, or what it gave before for the same arguments while a cache is active.
+pub(crate) fn cached(dialect: Dialect, e: &Expr, budget: usize, render: impl FnOnce() -> String) -> String {
+    let known = CACHE.with(|c| {
+        c.borrow().as_ref().map(|c| {
+            c.text
+                .get(e)
+                .and_then(|v| v.iter().find(|(d, b, _)| *d == dialect && *b == budget))
+                .map(|(_, _, text)| text.clone())
+        })
+    });
+    match known {
+        None => render(),
+        Some(Some(text)) => text,
+        Some(None) => {
+            let text = render();
+            CACHE.with(|c| {
+                if let Some(c) = c.borrow_mut().as_mut() {
+                    match c.text.get_mut(e) {
+                        Some(v) => v.push((dialect, budget, text.clone())),
+                        None => c.text.insert(e.clone(), vec![(dialect, budget, text.clone())]),
+                    }
+                }
+            });
+            text
+        }
+    }
+}
+
+/// `width()`, kept like [`cached`].
+pub(crate) fn cached_width(e: &Expr, width: impl FnOnce() -> usize) -> usize {
+    let known = CACHE.with(|c| c.borrow().as_ref().map(|c| c.widths.get(e).copied()));
+    match known {
+        None => width(),
+        Some(Some(w)) => w,
+        Some(None) => {
+            let w = width();
+            CACHE.with(|c| {
+                if let Some(c) = c.borrow_mut().as_mut() {
+                    c.widths.insert(e.clone(), w);
+                }
+            });
+            w
+        }
+    }
 }
 
 fn subscript(n: usize) -> String {
@@ -68,6 +146,7 @@ pub(crate) fn param_letter(p: Param) -> &'static str {
 impl Notation for Unicode {
     const TIMES: &'static str = " ";
     const MINUS: &'static str = "−";
+    const NOTATION: Dialect = Dialect::Unicode;
     fn symbol(&self, s: &Sym) -> String {
         match s {
             Sym::Param(p, i) => format!("{}{}", param_letter(*p), subscript(*i)),
@@ -137,6 +216,7 @@ struct Latex;
 impl Notation for Latex {
     const TIMES: &'static str = " \\, ";
     const MINUS: &'static str = "-";
+    const NOTATION: Dialect = Dialect::Latex;
     fn symbol(&self, s: &Sym) -> String {
         match s {
             Sym::Param(p, i) => {
@@ -284,6 +364,10 @@ fn monomial<N: Notation>(n: &N, c: f64, m: &Expr) -> String {
 }
 
 fn render<N: Notation>(n: &N, e: &Expr) -> String {
+    cached(N::NOTATION, e, usize::MAX, || render_node(n, e))
+}
+
+fn render_node<N: Notation>(n: &N, e: &Expr) -> String {
     match e.node() {
         Node::Num(x) => {
             let v = x.value();
@@ -361,9 +445,17 @@ impl<'a> RustEmitter<'a> {
     }
 
     fn count(&mut self, e: &Expr) {
-        let n = self.uses.entry(e.clone()).or_insert(0);
-        *n += 1;
-        if *n == 1 {
+        let first = match self.uses.get_mut(e) {
+            Some(n) => {
+                *n += 1;
+                false
+            }
+            None => {
+                self.uses.insert(e.clone(), 1);
+                true
+            }
+        };
+        if first {
             for c in e.child_slice() {
                 self.count(c);
             }
