@@ -2,6 +2,8 @@
 //! trait, its coefficients being the derived expressions with the parameters substituted
 //! (constants folded, shared subexpressions computed once); the chain's struct gets the solvers.
 
+use std::cell::RefCell;
+
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
@@ -9,7 +11,7 @@ use crate::coupled::{CoupledSystem, powers_of_iw};
 use crate::derive::{Derivation, LinkDerivation};
 use crate::model::{Chain, Link};
 use crate::report;
-use crate::symbolic::{Expr, Node, Param, RustEmitter, Sym};
+use crate::symbolic::{Expr, ExprMap, Node, Param, RustEmitter, Sym};
 use crate::symbols::{absolute, absolute_definition};
 
 /// Why the emitter stopped.
@@ -74,20 +76,87 @@ fn value_of(link: &Link, p: Param) -> f64 {
     }
 }
 
+/// What the emission of one chain computes of its expressions once, for both scalars and for
+/// every expression sharing a subtree: the numeric forms of subtrees, which numeric subtrees are
+/// representable, and the powers of `i w` of the coefficients.
+#[derive(Default)]
+struct Memo {
+    numeric: ExprMap<Expr>,
+    finite: ExprMap<bool>,
+    powers: ExprMap<[Expr; 3]>,
+}
+
+thread_local! {
+    /// The memo of the emission running on this thread (its chain's parameters fixed).
+    static MEMO: RefCell<Option<Memo>> = const { RefCell::new(None) };
+}
+
+/// Runs `f` with a fresh [`Memo`], dropped when it returns (or unwinds).
+fn with_memo<T>(f: impl FnOnce() -> T) -> T {
+    struct Reset(Option<Memo>);
+    impl Drop for Reset {
+        fn drop(&mut self) {
+            let outer = self.0.take();
+            MEMO.with(|m| *m.borrow_mut() = outer);
+        }
+    }
+    let _reset = Reset(MEMO.with(|m| m.borrow_mut().replace(Memo::default())));
+    f()
+}
+
+/// Whether every number of `e` is representable, with the verdicts on subtrees kept in `known`.
+fn all_finite_with(e: &Expr, known: &mut ExprMap<bool>) -> bool {
+    if let Some(&k) = known.get(e) {
+        return k;
+    }
+    let ok = match e.as_num() {
+        Some(v) => v.is_finite() && (v == 0.0 || v.is_normal()),
+        None => e.child_slice().iter().all(|c| all_finite_with(c, known)),
+    };
+    known.insert(e.clone(), ok);
+    ok
+}
+
 /// Substitutes the declared numbers for the parameters and the joint sums for the absolutes
 /// (kept as sums: `Omega_3` is computed once as `omega_1 + omega_2 + omega_3`), and checks that
 /// every folded constant is finite.
 fn numeric(e: &Expr, links: &[Link], what: &str) -> Result<Expr, EmitError> {
-    let out = e.substitute(&|s| match s {
+    let f = |s: &Sym| match s {
         Sym::Param(p, i) => Some(Expr::num(value_of(&links[i - 1], *p))),
         Sym::Absolute { link, order } => Some(absolute_definition(*link, *order)),
         _ => None,
+    };
+    let (out, finite) = MEMO.with(|m| match m.borrow_mut().as_mut() {
+        Some(memo) => {
+            let out = e.substitute_with(&f, &mut memo.numeric);
+            let finite = all_finite_with(&out, &mut memo.finite);
+            (out, finite)
+        }
+        None => {
+            let out = e.substitute(&f);
+            let finite = all_finite(&out);
+            (out, finite)
+        }
     });
-    if all_finite(&out) {
+    if finite {
         Ok(out)
     } else {
         Err(EmitError::NonFinite { what: what.to_string(), params: parameters_of(e) })
     }
+}
+
+/// [`powers_of_iw`], computed once per expression while a [`Memo`] is active.
+fn powers(e: &Expr) -> Result<[Expr; 3], String> {
+    if let Some(known) = MEMO.with(|m| m.borrow().as_ref().and_then(|memo| memo.powers.get(e).cloned())) {
+        return Ok(known);
+    }
+    let p = powers_of_iw(e)?;
+    MEMO.with(|m| {
+        if let Some(memo) = m.borrow_mut().as_mut() {
+            memo.powers.insert(e.clone(), p.clone());
+        }
+    });
+    Ok(p)
 }
 
 /// A literal for a positive constant computed from `params` of `link` (1-based): it must be a
@@ -471,10 +540,10 @@ fn coupled_impl(
             let what = format!("{description} (coupled system)");
             match layout {
                 Layout::PolyVector | Layout::PolySquare => {
-                    roots.extend(powers_of_iw(e)?.into_iter().map(|c| (c, what.clone())))
+                    roots.extend(powers(e)?.into_iter().map(|c| (c, what.clone())))
                 }
                 Layout::RealVector | Layout::RealSquare => {
-                    let [c0, c1, c2] = powers_of_iw(e)?;
+                    let [c0, c1, c2] = powers(e)?;
                     if !c1.is_zero() || !c2.is_zero() {
                         return Err(EmitError::Internal(format!("{name}: {e:?} depends on w")));
                     }
@@ -510,7 +579,7 @@ fn coupled_impl(
     if serial {
         let what = "a serial factor (coupled system)".to_string();
         for e in sys.wave_number.iter().chain(sys.serial.motion.iter().flatten()) {
-            serial_roots.extend(powers_of_iw(e)?.into_iter().map(|c| (c, what.clone())));
+            serial_roots.extend(powers(e)?.into_iter().map(|c| (c, what.clone())));
         }
         serial_roots.extend(sys.serial.axis.iter().flatten().map(|e| (e.clone(), what.clone())));
     } else {
@@ -576,6 +645,10 @@ fn dispatch(types: &[syn::Ident], n: &Literal, solver: TokenStream, args: TokenS
 
 /// The generated items.
 pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
+    with_memo(|| emit_items(chain, d))
+}
+
+fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let n = Literal::usize_unsuffixed(chain.links.len());
     let name = &chain.name;
     let vis = &chain.vis;

@@ -13,7 +13,7 @@
 //! children of sums and products stays the structural one of [`Node`]'s fields, independent of
 //! the table: the printed equations and the emitted code do not depend on allocation or hashing.
 
-use std::cell::{OnceCell, RefCell};
+use std::cell::{Cell, OnceCell, RefCell};
 use std::hash::{Hash, Hasher};
 use std::rc::{Rc, Weak};
 
@@ -154,6 +154,9 @@ struct Inner {
     joined: OnceCell<Option<Expr>>,
     /// Whether `-x` comes before `x` in the canonical order.
     negation_first: OnceCell<bool>,
+    /// A fact about the node that the simplifier records (that its rules join no two of a sum's
+    /// terms).
+    marked: Cell<bool>,
 }
 
 /// A deterministic 64-bit hash (FxHash's multiply-rotate step, with a final mix): the node
@@ -395,9 +398,7 @@ impl Expr {
     }
     /// The one live node equal to `n`.
     fn from_node(n: Node) -> Self {
-        let mut hasher = StructuralHasher::default();
-        n.hash(&mut hasher);
-        let hash = hasher.finish();
+        let hash = node_hash(&n);
         let found = TABLE.with(|table| table.borrow().find(hash, &n));
         if let Some(existing) = found {
             // `n` (whose children the existing node shares) is dropped out of the table's borrow.
@@ -410,6 +411,7 @@ impl Expr {
             simplified: OnceCell::new(),
             joined: OnceCell::new(),
             negation_first: OnceCell::new(),
+            marked: Cell::new(false),
         });
         TABLE.with(|table| table.borrow_mut().insert(hash, &e));
         Expr(e)
@@ -437,6 +439,16 @@ impl Expr {
         let value = self.memoized(|i| &i.simplified, f);
         value.mark_fixed(|i| &i.simplified);
         value
+    }
+
+    /// Records the simplifier's fact about this node.
+    pub(crate) fn mark(&self) {
+        self.0.marked.set(true);
+    }
+
+    /// Whether the simplifier recorded its fact about this node.
+    pub(crate) fn is_marked(&self) -> bool {
+        self.0.marked.get()
     }
 
     /// One pass of the simplifier's rules over this node, memoised.
@@ -553,7 +565,7 @@ impl Expr {
         if constant != 0.0 {
             out.push(Expr::num(constant));
         }
-        out.sort();
+        sort_exprs(&mut out);
         match out.len() {
             0 => Expr::zero(),
             1 => out.pop().unwrap_or_else(Expr::zero),
@@ -597,27 +609,31 @@ impl Expr {
     pub fn mul(factors: impl IntoIterator<Item = Expr>) -> Self {
         let mut coefficient = 1.0;
         let mut powers: Like<i32> = Like::default();
-        let push = |f: &Expr, coefficient: &mut f64, powers: &mut Like<i32>| match f.node() {
-            Node::Num(n) => *coefficient *= n.0,
-            Node::Pow(b, e) => powers.push(b, *e),
-            _ => powers.push(f, 1),
-        };
         for f in factors {
-            match f.node() {
-                Node::Mul(inner) => {
-                    for g in inner {
-                        push(g, &mut coefficient, &mut powers);
-                    }
+            let inner = match f.node() {
+                Node::Mul(inner) => inner.as_slice(),
+                _ => std::slice::from_ref(&f),
+            };
+            for g in inner {
+                match g.node() {
+                    Node::Num(n) => coefficient *= n.0,
+                    Node::Pow(b, e) => powers.push(b, *e),
+                    _ => powers.push(g, 1),
                 }
-                _ => push(&f, &mut coefficient, &mut powers),
             }
         }
         if coefficient == 0.0 {
             return Expr::zero();
         }
-        let mut out: Vec<Expr> =
-            powers.entries.into_iter().filter(|(_, e)| *e != 0).map(|(b, e)| b.pow(e)).collect();
-        out.sort();
+        let mut out: Vec<Expr> = Vec::with_capacity(powers.entries.len() + 1);
+        for (b, e) in powers.entries {
+            match e {
+                0 => {}
+                1 => out.push(b),
+                _ => out.push(b.pow(e)),
+            }
+        }
+        sort_exprs(&mut out);
         // A number times one sum is that sum scaled: `-(a - b)` and `b - a` are one tree.
         if let [single] = out.as_slice()
             && let Node::Add(terms) = single.node()
@@ -722,6 +738,16 @@ impl Expr {
     /// Bottom-up rewrite: `f` sees every node after its children were rewritten. `f` must be a
     /// function of the node: each distinct subtree is rewritten once, however often it occurs.
     pub fn map_bottom_up(&self, f: &mut impl FnMut(Expr) -> Expr) -> Self {
+        self.map_bottom_up_with(f, &mut ExprMap::default())
+    }
+
+    /// [`Expr::map_bottom_up`] with the rewrites of subtrees kept in `done` (shared by calls of
+    /// one `f` on many expressions).
+    pub(crate) fn map_bottom_up_with(
+        &self,
+        f: &mut impl FnMut(Expr) -> Expr,
+        done: &mut ExprMap<Expr>,
+    ) -> Self {
         fn walk(e: &Expr, f: &mut impl FnMut(Expr) -> Expr, done: &mut ExprMap<Expr>) -> Expr {
             if let Some(known) = done.get(e) {
                 return known.clone();
@@ -737,7 +763,22 @@ impl Expr {
             done.insert(e.clone(), out.clone());
             out
         }
-        walk(self, f, &mut ExprMap::default())
+        walk(self, f, done)
+    }
+
+    /// [`Expr::substitute`] with the substituted subtrees kept in `done`, for one `f`.
+    pub(crate) fn substitute_with(
+        &self,
+        f: &impl Fn(&Sym) -> Option<Expr>,
+        done: &mut ExprMap<Expr>,
+    ) -> Self {
+        self.map_bottom_up_with(
+            &mut |e| match e.node() {
+                Node::Sym(s) => f(s).unwrap_or(e),
+                _ => e,
+            },
+            done,
+        )
     }
 
     /// Replaces symbols for which `f` returns an expression.
@@ -915,6 +956,64 @@ impl Expr {
     }
 }
 
+/// The structural hash of a node: its variant and payload, and its children's stored hashes.
+fn node_hash(n: &Node) -> u64 {
+    let mut h = StructuralHasher::default();
+    let children = match n {
+        Node::Num(x) => {
+            h.write_u64(0);
+            h.write_u64(x.0.to_bits());
+            &[]
+        }
+        Node::Sym(s) => {
+            h.write_u64(1);
+            s.hash(&mut h);
+            &[]
+        }
+        Node::Add(v) => {
+            h.write_u64(2);
+            v.as_slice()
+        }
+        Node::Mul(v) => {
+            h.write_u64(3);
+            v.as_slice()
+        }
+        Node::Pow(b, e) => {
+            h.write_u64(4);
+            h.write_u64(u64::from(*e as u32));
+            std::slice::from_ref(b)
+        }
+        Node::Sin(x) => {
+            h.write_u64(5);
+            std::slice::from_ref(x)
+        }
+        Node::Cos(x) => {
+            h.write_u64(6);
+            std::slice::from_ref(x)
+        }
+    };
+    for c in children {
+        h.write_u64(c.0.hash);
+    }
+    h.finish()
+}
+
+/// Sorts in the canonical order, stably: by insertion where there are few (the common case,
+/// cheaper than the general sort in an unoptimised build).
+fn sort_exprs(v: &mut [Expr]) {
+    if v.len() > 16 {
+        v.sort();
+        return;
+    }
+    for i in 1..v.len() {
+        let mut j = i;
+        while j > 0 && v[j - 1] > v[j] {
+            v.swap(j - 1, j);
+            j -= 1;
+        }
+    }
+}
+
 /// Like factors merged: each distinct base with its accumulated exponent, in order of first
 /// appearance. Few entries are searched in place, many through an index.
 struct Like<T> {
@@ -935,7 +1034,13 @@ impl<T: std::ops::AddAssign + Copy> Like<T> {
     fn push(&mut self, e: &Expr, amount: T) {
         let found = match &self.index {
             Some(index) => index.get(e).copied(),
-            None => self.entries.iter().position(|(x, _)| x == e),
+            None => {
+                let mut i = 0;
+                while i < self.entries.len() && self.entries[i].0 != *e {
+                    i += 1;
+                }
+                (i < self.entries.len()).then_some(i)
+            }
         };
         match found {
             Some(i) => self.entries[i].1 += amount,

@@ -12,6 +12,7 @@ mod rules;
 mod properties;
 
 pub use diff::{ds, dt};
+pub(crate) use expr::ExprMap;
 pub use expr::{At, Expr, Field, Node, Param, Sym, release_dead_nodes};
 pub use matrix::Matrix;
 pub(crate) use print::with_render_cache;

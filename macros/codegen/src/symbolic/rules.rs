@@ -322,12 +322,16 @@ fn join_everywhere(e: &Expr) -> Expr {
             if new.iter().zip(children).all(|(a, b)| a == b) { e.clone() } else { e.with_children(new) }
         };
         match rebuilt.node() {
+            Node::Add(_) if rebuilt.is_marked() => rebuilt,
             Node::Add(terms) => {
                 let mut terms = terms.clone();
                 while let Some(joined) = join_pass(&terms) {
                     terms = Expr::add(joined).expand().terms();
                 }
-                Expr::add(terms)
+                let out = Expr::add(terms);
+                // No rule joins two of its terms: the next pass over it need not look again.
+                out.mark();
+                out
             }
             _ => rebuilt,
         }
