@@ -159,7 +159,7 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
         let velocity = position.map(dt).simplified();
         let acceleration = velocity.map(dt).simplified();
         let q_t = q_absolute.transpose();
-        let local = |m: &Matrix| q_t.mul(&m.map(|e| dt(&dt(e)))).simplified();
+        let local = |m: &Matrix| q_t.mul_simplified(&m.map(|e| dt(&dt(e))));
         let own_local = local(&own);
         let base_local = local(&base_point);
         let mut local_terms = split_by_kind(own_local.at(0, 0), own_local.at(1, 0));
@@ -173,7 +173,8 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
 
         let rho_a = param(Param::Rho, i) * param(Param::A, i);
         let ea = param(Param::E, i) * param(Param::A, i);
-        let kinetic_density = simplify(&(Expr::num(0.5) * &rho_a * velocity.dot(&velocity)));
+        // A monomial times the joined dot product, multiplied out: what the simplifier makes of it.
+        let kinetic_density = (Expr::num(0.5) * &rho_a * velocity.dot_simplified(&velocity)).expand();
         let strain_density = Expr::num(0.5) * &ea * field(i, 1, 0, At::S).pow(2);
 
         let load = Expr::sym(Sym::Load(i));
@@ -270,7 +271,7 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
                 link: j,
                 axial_force: param(Param::E, j) * param(Param::A, j) * field(j, 1, 0, At::Tip),
                 external: simplify(&(Expr::sym(Sym::TipForce(n)) * e_j.dot(&e_n))),
-                inertia: (j + 1..=n).map(|k| (k, simplify(&e_j.dot(&accelerations[k - 1])))).collect(),
+                inertia: (j + 1..=n).map(|k| (k, e_j.dot_simplified(&accelerations[k - 1]))).collect(),
             }
         })
         .collect();

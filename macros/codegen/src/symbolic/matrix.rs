@@ -1,6 +1,7 @@
 //! Small dense matrices of expressions (rotation matrices, vectors).
 
 use super::expr::Expr;
+use super::planar::planar_dot;
 use super::rules::simplify;
 
 /// A `rows x cols` matrix, row-major.
@@ -93,6 +94,28 @@ impl Matrix {
     /// The dot product of two column vectors.
     pub fn dot(&self, other: &Matrix) -> Expr {
         Expr::add(self.data.iter().zip(&other.data).map(|(a, b)| a * b))
+    }
+
+    /// `simplify(self.dot(other))` for two planar 3-vectors (zero third components), computed in
+    /// rotating unit vectors where both have that form ([`planar_dot`]).
+    pub fn dot_simplified(&self, other: &Matrix) -> Expr {
+        let planar = |m: &Matrix| m.rows == 3 && m.cols == 1 && m.data[2].is_zero();
+        if planar(self) && planar(other) {
+            planar_dot([&self.data[0], &self.data[1]], [&other.data[0], &other.data[1]])
+        } else {
+            simplify(&self.dot(other))
+        }
+    }
+
+    /// `self.mul(other).simplified()`, each entry's dot product by [`Matrix::dot_simplified`].
+    pub fn mul_simplified(&self, other: &Matrix) -> Matrix {
+        debug_assert_eq!(self.cols, other.rows);
+        let row = |i: usize| Matrix::column((0..self.cols).map(|k| self.at(i, k).clone()).collect());
+        let col = |j: usize| Matrix::column((0..other.rows).map(|k| other.at(k, j).clone()).collect());
+        let data = (0..self.rows)
+            .flat_map(|i| (0..other.cols).map(move |j| row(i).dot_simplified(&col(j))))
+            .collect();
+        Matrix { rows: self.rows, cols: other.cols, data }
     }
 
     /// Every entry simplified by the trigonometric rules.

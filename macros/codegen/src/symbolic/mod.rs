@@ -5,6 +5,7 @@ mod diff;
 mod expr;
 pub mod mathml;
 mod matrix;
+mod planar;
 mod print;
 mod rules;
 
@@ -15,6 +16,7 @@ pub use diff::{ds, dt};
 pub(crate) use expr::ExprMap;
 pub use expr::{At, Expr, Field, Node, Param, Sym, release_dead_nodes};
 pub use matrix::Matrix;
+pub use planar::planar_dot;
 pub(crate) use print::with_render_cache;
 pub use print::{RustEmitter, latex, unicode};
 pub use rules::{RULES, Rule, simplify};
