@@ -2,6 +2,11 @@
 //! default, as users build the macro): `cargo run -p transflex-codegen --example expansion_time
 //! [links ...]`. Each size is expanded a few times and the fastest run printed, with the growth
 //! exponent between consecutive sizes.
+//!
+//! Outside a compiler, proc-macro2 escapes string literals itself, in the profile it is built in;
+//! inside one (a macro's expansion) the compiler's own library does, optimised. The equations the
+//! expansion carries as strings grow faster than the code, so the time their escaping takes here is
+//! measured apart and the expansion is also given without it: the time a compiler sees.
 
 use std::str::FromStr;
 use std::time::{Duration, Instant};
@@ -17,31 +22,57 @@ fn chain(n: usize) -> String {
     format!("pub struct Arm {{ base: fixed, {} }}", links.join(", "))
 }
 
-fn time(n: usize, runs: usize) -> Duration {
+/// The fastest of `runs` runs of `f`.
+fn fastest(runs: usize, mut f: impl FnMut() -> Duration) -> Duration {
+    (0..runs).map(|_| f()).min().unwrap_or_default()
+}
+
+/// `(expansion, of which the escaping of the equations' string literals)`.
+fn time(n: usize, runs: usize) -> (Duration, Duration) {
     let src = chain(n);
-    (0..runs)
-        .map(|_| {
-            let tokens = proc_macro2::TokenStream::from_str(&src).unwrap();
-            let start = Instant::now();
-            let out = transflex_codegen::expand(tokens);
-            let elapsed = start.elapsed();
-            assert!(!out.to_string().contains("compile_error"), "{n} links: {out}");
-            elapsed
-        })
-        .min()
-        .unwrap_or_default()
+    let expansion = fastest(runs, || {
+        let tokens = proc_macro2::TokenStream::from_str(&src).unwrap();
+        let start = Instant::now();
+        let out = transflex_codegen::expand(tokens);
+        let elapsed = start.elapsed();
+        assert!(!out.to_string().contains("compile_error"), "{n} links: {out}");
+        elapsed
+    });
+    let (chain, d) = transflex_codegen::derive_source(&src).unwrap();
+    let reports = [
+        transflex_codegen::report::text(&chain, &d),
+        transflex_codegen::report::latex_report(&chain, &d),
+        transflex_codegen::report::html(&chain, &d),
+    ];
+    let escaping = fastest(runs, || {
+        let start = Instant::now();
+        for r in &reports {
+            std::hint::black_box(proc_macro2::Literal::string(r));
+        }
+        start.elapsed()
+    });
+    (expansion, escaping)
 }
 
 fn main() {
     let sizes: Vec<usize> = std::env::args().skip(1).map(|a| a.parse().expect("a number of links")).collect();
     let sizes = if sizes.is_empty() { vec![1, 2, 3, 4, 6, 8, 12] } else { sizes };
-    let mut previous: Option<(usize, f64)> = None;
+    println!("links   expansion  (exponent)   escaping   without it  (exponent)");
+    let mut previous: Option<(usize, f64, f64)> = None;
     for n in sizes {
-        let t = time(n, if n <= 6 { 5 } else { 2 }).as_secs_f64();
-        let growth = previous
-            .map(|(m, s)| format!("  exponent {:.2}", (t / s).ln() / (n as f64 / m as f64).ln()))
-            .unwrap_or_default();
-        println!("{n:>3} links  {:>9.2} ms{growth}", t * 1e3);
-        previous = Some((n, t));
+        let (total, escaping) = time(n, if n <= 6 { 5 } else { 3 });
+        let (total, escaping) = (total.as_secs_f64(), escaping.as_secs_f64());
+        let without = (total - escaping).max(0.0);
+        let exponent = |now: f64, before: f64, m: usize| (now / before).ln() / (n as f64 / m as f64).ln();
+        let (e_total, e_without) = previous.map_or((String::new(), String::new()), |(m, t, w)| {
+            (format!("({:.2})", exponent(total, t, m)), format!("({:.2})", exponent(without, w, m)))
+        });
+        println!(
+            "{n:>5} {:>9.1} ms {e_total:>8} {:>8.1} ms {:>9.1} ms {e_without:>8}",
+            total * 1e3,
+            escaping * 1e3,
+            without * 1e3
+        );
+        previous = Some((n, total, without));
     }
 }
