@@ -74,7 +74,7 @@ fn serial_factors(links: &[LinkDerivation]) -> Result<SerialFactors, String> {
         let k = l.index;
         let e = to_first.mul(&l.q_absolute).mul(&crate::symbolic::Matrix::e_x());
         axis.push([simplify(e.at(0, 0)), simplify(e.at(1, 0))]);
-        let acceleration = to_first.mul(&l.acceleration);
+        let acceleration = to_first.mul_simplified(&l.acceleration);
         let component = |i: usize| -> Result<Expr, String> {
             let a = to_frequency(&dynamic(acceleration.at(i, 0)));
             let (c, _) = a.collect_linear(&field(k, 0, 0, At::S));
@@ -251,7 +251,7 @@ pub fn coupled_system(
     let along = |k: usize| -> Expr {
         let l = &links[k - 1];
         let axis = l.q_absolute.mul(&crate::symbolic::Matrix::e_x());
-        simplify(&dynamic(&axis.transpose().mul(&l.position).at(0, 0).clone()))
+        simplify(&dynamic(&axis.dot_simplified(&l.position)))
     };
     let tip_disp = along(n).substitute(&|s| match s {
         Sym::Field { link, at: At::S, ds: 0, dt: 0, .. } if *link == n => Some(tip(n)),
