@@ -6,7 +6,9 @@
 //! `<mtable>`, each continuation row starting with its sign.
 
 use super::expr::{At, Expr, Field, Node, Sym};
-use super::print::{Dialect, cached, cached_width, fraction_parts, param_letter, plain_number, term_rank};
+use super::print::{
+    Dialect, cached_width, fraction_parts, param_letter, plain_number, term_rank, write_cached,
+};
 
 /// The width of a displayed line, in characters: what the rustdoc page shows without scrolling.
 pub const LINE: usize = 96;
@@ -176,37 +178,60 @@ fn factor_width(e: &Expr) -> usize {
 /// `e` as a factor (parenthesised if it is a sum or signed product); sums may break within
 /// `budget`.
 fn factor(e: &Expr, budget: usize) -> String {
-    match e.node() {
-        Node::Add(_) | Node::Mul(_) => paren(render(e, budget.saturating_sub(2))),
-        Node::Num(x) if x.value() < 0.0 => paren(render(e, budget)),
-        _ => render(e, budget),
-    }
+    let mut out = String::new();
+    write_factor(e, budget, &mut out);
+    out
 }
 
-/// A monomial without sign, as a fraction where it has a denominator.
-fn monomial(c: f64, m: &Expr, budget: usize) -> String {
+fn write_factor(e: &Expr, budget: usize, out: &mut String) {
+    let inner = match e.node() {
+        Node::Add(_) | Node::Mul(_) => budget.saturating_sub(2),
+        Node::Num(x) if x.value() < 0.0 => budget,
+        _ => return write(e, budget, out),
+    };
+    out.push_str("<mrow><mo>(</mo>");
+    write(e, inner, out);
+    out.push_str("<mo>)</mo></mrow>");
+}
+
+/// Writes a monomial without sign, as a fraction where it has a denominator.
+fn write_monomial(c: f64, m: &Expr, budget: usize, out: &mut String) {
     let (top, bottom) = fraction_parts(m);
-    let mut num = Vec::new();
+    if !bottom.is_empty() {
+        out.push_str("<mfrac><mrow>");
+    }
+    let start = out.len();
     if c != 1.0 || (top.is_empty() && bottom.is_empty()) {
-        num.push(number(c));
+        out.push_str(&number(c));
     }
-    num.extend(top.iter().map(|f| factor(f, budget)));
-    let den: Vec<String> = bottom
-        .iter()
-        .map(|(b, e)| {
-            if *e == 1 {
-                factor(b, budget)
-            } else {
-                format!("<msup><mrow>{}</mrow>{}</msup>", factor(b, budget), mn(&e.to_string()))
-            }
-        })
-        .collect();
-    let top = if num.is_empty() { mn("1") } else { num.join(TIMES) };
-    if den.is_empty() {
-        top
-    } else {
-        format!("<mfrac><mrow>{top}</mrow><mrow>{}</mrow></mfrac>", den.join(TIMES))
+    for f in &top {
+        if out.len() > start {
+            out.push_str(TIMES);
+        }
+        write_factor(f, budget, out);
     }
+    if out.len() == start {
+        out.push_str("<mn>1</mn>");
+    }
+    if bottom.is_empty() {
+        return;
+    }
+    out.push_str("</mrow><mrow>");
+    for (k, (b, e)) in bottom.iter().enumerate() {
+        if k > 0 {
+            out.push_str(TIMES);
+        }
+        if *e == 1 {
+            write_factor(b, budget, out);
+        } else {
+            out.push_str("<msup><mrow>");
+            write_factor(b, budget, out);
+            out.push_str("</mrow>");
+            out.push_str(&mn(&e.to_string()));
+            out.push_str("</msup>");
+        }
+    }
+    out.push_str("</mrow></mfrac>");
 }
 
 /// The terms of a sum in display order, each as (negative, unsigned body, width).
@@ -217,7 +242,9 @@ fn terms(terms: &[Expr], budget: usize) -> Vec<(bool, String, usize)> {
         .iter()
         .map(|t| {
             let (c, m) = t.split_coefficient();
-            (c < 0.0, monomial(c.abs(), &m, budget), width(t))
+            let mut body = String::new();
+            write_monomial(c.abs(), &m, budget, &mut body);
+            (c < 0.0, body, width(t))
         })
         .collect()
 }
@@ -227,7 +254,38 @@ fn sign(negative: bool) -> &'static str {
 }
 
 fn render(e: &Expr, budget: usize) -> String {
-    cached(Dialect::MathMl, e, budget, || render_node(e, budget))
+    let mut out = String::new();
+    write(e, budget, &mut out);
+    out
+}
+
+/// Writes `e`, from the cache of renderings where one is active.
+fn write(e: &Expr, budget: usize, out: &mut String) {
+    write_cached(Dialect::MathMl, e, budget, out, |out| match e.node() {
+        Node::Sym(s) => out.push_str(&symbol(s)),
+        Node::Mul(_) => {
+            let (c, m) = e.split_coefficient();
+            out.push_str(if c < 0.0 { "<mrow><mo>−</mo>" } else { "<mrow>" });
+            write_monomial(c.abs(), &m, budget, out);
+            out.push_str("</mrow>");
+        }
+        Node::Pow(_, k) if *k < 0 => {
+            out.push_str("<mrow>");
+            write_monomial(1.0, e, budget, out);
+            out.push_str("</mrow>");
+        }
+        Node::Sin(x) | Node::Cos(x) => {
+            out.push_str(if matches!(e.node(), Node::Sin(_)) {
+                "<mrow><mi>sin</mi>"
+            } else {
+                "<mrow><mi>cos</mi>"
+            });
+            out.push_str("<mo>&#x2061;</mo><mrow><mo>(</mo>");
+            write(x, usize::MAX, out);
+            out.push_str("<mo>)</mo></mrow></mrow>");
+        }
+        _ => out.push_str(&render_node(e, budget)),
+    });
 }
 
 fn render_node(e: &Expr, budget: usize) -> String {
@@ -270,12 +328,9 @@ fn render_node(e: &Expr, budget: usize) -> String {
                 .collect();
             format!("<mtable columnalign=\"left\" displaystyle=\"true\">{rows}</mtable>")
         }
-        Node::Mul(_) => {
-            let (c, m) = e.split_coefficient();
-            let body = monomial(c.abs(), &m, budget);
-            if c < 0.0 { format!("<mrow><mo>−</mo>{body}</mrow>") } else { format!("<mrow>{body}</mrow>") }
-        }
-        Node::Pow(_, k) if *k < 0 => format!("<mrow>{}</mrow>", monomial(1.0, e, budget)),
+        // Written by `write`.
+        Node::Mul(_) | Node::Sin(_) | Node::Cos(_) => render(e, budget),
+        Node::Pow(_, k) if *k < 0 => render(e, budget),
         // A primed field to a power reads better as `(u′)²`.
         Node::Pow(b, k) if matches!(b.node(), Node::Sym(Sym::Field { ds: 1.., .. })) => {
             format!("<msup>{}{}</msup>", paren(symbol_of(b)), mn(&k.to_string()))
@@ -290,8 +345,6 @@ fn render_node(e: &Expr, budget: usize) -> String {
                 _ => format!("<msup><mrow>{base}</mrow>{}</msup>", mn(&k.to_string())),
             }
         }
-        Node::Sin(x) => function("sin", x),
-        Node::Cos(x) => function("cos", x),
     }
 }
 
@@ -300,10 +353,6 @@ fn symbol_of(e: &Expr) -> String {
         Node::Sym(s) => symbol(s),
         _ => render(e, usize::MAX),
     }
-}
-
-fn function(name: &str, arg: &Expr) -> String {
-    format!("<mrow><mi>{name}</mi><mo>&#x2061;</mo>{}</mrow>", paren(render(arg, usize::MAX)))
 }
 
 /// `e` in MathML on one line (a fragment for a `<math>` element).

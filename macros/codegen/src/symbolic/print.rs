@@ -12,12 +12,14 @@ use super::expr::{At, Expr, ExprMap, Field, Node, Param, Sym};
 trait Notation {
     fn symbol(&self, s: &Sym) -> String;
     fn number(&self, x: f64) -> String;
-    fn power(&self, base: String, n: i32) -> String;
-    fn function(&self, name: &str, arg: String) -> String;
-    fn fraction(&self, num: String, den: String) -> String;
-    fn paren(&self, s: String) -> String {
-        format!("({s})")
-    }
+    /// What follows a base raised to the power `n`.
+    fn power(&self, n: i32) -> String;
+    /// A function's name and argument: `{0}name{1}argument{2}`.
+    const FUNCTION: [&'static str; 3];
+    /// A fraction: `{0}numerator{1}denominator{2}`.
+    const FRACTION: [&'static str; 3];
+    /// Parentheses.
+    const PAREN: [&'static str; 2] = ["(", ")"];
     const TIMES: &'static str;
     const MINUS: &'static str;
     /// Which notation, for the cache of rendered expressions.
@@ -53,35 +55,46 @@ pub(crate) fn with_render_cache<T>(f: impl FnOnce() -> T) -> T {
     out
 }
 
-/// `render()`, or what it gave before for the same arguments while a cache is active.
-pub(crate) fn cached(dialect: Dialect, e: &Expr, budget: usize, render: impl FnOnce() -> String) -> String {
-    let known = CACHE.with(|c| {
-        c.borrow().as_ref().map(|c| {
-            c.text
-                .get(e)
-                .and_then(|v| v.iter().find(|(d, b, _)| *d == dialect && *b == budget))
-                .map(|(_, _, text)| text.clone())
-        })
+/// Writes `render`'s text to `out`, or what it wrote before for the same arguments while a cache
+/// is active.
+pub(crate) fn write_cached(
+    dialect: Dialect,
+    e: &Expr,
+    budget: usize,
+    out: &mut String,
+    render: impl FnOnce(&mut String),
+) {
+    // Without a cache, written from the cache, or to be written and kept.
+    let (active, written) = CACHE.with(|c| match c.borrow().as_ref() {
+        None => (false, false),
+        Some(c) => match c.text.get(e).and_then(|v| v.iter().find(|(d, b, _)| *d == dialect && *b == budget))
+        {
+            Some((_, _, text)) => {
+                out.push_str(text);
+                (true, true)
+            }
+            None => (true, false),
+        },
     });
-    match known {
-        None => render(),
-        Some(Some(text)) => text,
-        Some(None) => {
-            let text = render();
-            CACHE.with(|c| {
-                if let Some(c) = c.borrow_mut().as_mut() {
-                    match c.text.get_mut(e) {
-                        Some(v) => v.push((dialect, budget, text.clone())),
-                        None => c.text.insert(e.clone(), vec![(dialect, budget, text.clone())]),
-                    }
+    if written {
+        return;
+    }
+    let start = out.len();
+    render(out);
+    if active {
+        let text = out[start..].to_string();
+        CACHE.with(|c| {
+            if let Some(c) = c.borrow_mut().as_mut() {
+                match c.text.get_mut(e) {
+                    Some(v) => v.push((dialect, budget, text)),
+                    None => c.text.insert(e.clone(), vec![(dialect, budget, text)]),
                 }
-            });
-            text
-        }
+            }
+        });
     }
 }
 
-/// `width()`, kept like [`cached`].
+/// `width()`, kept like a rendering ([`write_cached`]).
 pub(crate) fn cached_width(e: &Expr, width: impl FnOnce() -> usize) -> usize {
     let known = CACHE.with(|c| c.borrow().as_ref().map(|c| c.widths.get(e).copied()));
     match known {
@@ -201,15 +214,11 @@ impl Notation for Unicode {
     fn number(&self, x: f64) -> String {
         plain_number(x)
     }
-    fn power(&self, base: String, n: i32) -> String {
-        format!("{base}{}", superscript(n))
+    fn power(&self, n: i32) -> String {
+        superscript(n)
     }
-    fn function(&self, name: &str, arg: String) -> String {
-        format!("{name}({arg})")
-    }
-    fn fraction(&self, num: String, den: String) -> String {
-        format!("{num}/{den}")
-    }
+    const FUNCTION: [&'static str; 3] = ["", "(", ")"];
+    const FRACTION: [&'static str; 3] = ["", "/", ""];
 }
 
 struct Latex;
@@ -282,27 +291,27 @@ impl Notation for Latex {
             None => s,
         }
     }
-    fn power(&self, base: String, n: i32) -> String {
-        format!("{base}^{{{n}}}")
+    fn power(&self, n: i32) -> String {
+        format!("^{{{n}}}")
     }
-    fn function(&self, name: &str, arg: String) -> String {
-        format!("\\{name}\\left({arg}\\right)")
-    }
-    fn fraction(&self, num: String, den: String) -> String {
-        format!("\\frac{{{num}}}{{{den}}}")
-    }
-    fn paren(&self, s: String) -> String {
-        format!("\\left({s}\\right)")
-    }
+    const FUNCTION: [&'static str; 3] = ["\\", "\\left(", "\\right)"];
+    const FRACTION: [&'static str; 3] = ["\\frac{", "}{", "}"];
+    const PAREN: [&'static str; 2] = ["\\left(", "\\right)"];
 }
 
-/// Text of `e` as a factor (parenthesised if it is a sum or signed product).
-fn factor<N: Notation>(n: &N, e: &Expr) -> String {
-    match e.node() {
-        Node::Add(_) => n.paren(render(n, e)),
-        Node::Num(x) if x.value() < 0.0 => n.paren(render(n, e)),
-        Node::Mul(_) => n.paren(render(n, e)),
-        _ => render(n, e),
+/// Writes `e` as a factor (parenthesised if it is a sum or signed product).
+fn write_factor<N: Notation>(n: &N, e: &Expr, out: &mut String) {
+    let paren = match e.node() {
+        Node::Add(_) | Node::Mul(_) => true,
+        Node::Num(x) => x.value() < 0.0,
+        _ => false,
+    };
+    if paren {
+        out.push_str(N::PAREN[0]);
+        write(n, e, out);
+        out.push_str(N::PAREN[1]);
+    } else {
+        write(n, e, out);
     }
 }
 
@@ -332,11 +341,16 @@ pub(crate) fn term_rank(t: &Expr) -> (std::cmp::Reverse<u8>, std::cmp::Reverse<u
 /// the denominator's, each of the latter with its exponent made positive. Every printer writes
 /// a monomial from these.
 pub(crate) fn fraction_parts(m: &Expr) -> (Vec<Expr>, Vec<(Expr, i32)>) {
-    let mut factors = match m.node() {
-        Node::Mul(f) => f.clone(),
-        _ if *m == Expr::one() => vec![],
-        _ => vec![m.clone()],
-    };
+    match m.node() {
+        Node::Mul(f) => fraction_parts_of(f),
+        _ if m.is_one() => fraction_parts_of(&[]),
+        _ => fraction_parts_of(std::slice::from_ref(m)),
+    }
+}
+
+/// [`fraction_parts`] of the monomial of `factors`.
+fn fraction_parts_of(factors: &[Expr]) -> (Vec<Expr>, Vec<(Expr, i32)>) {
+    let mut factors = factors.to_vec();
     factors.sort_by(|a, b| base_of(a).cmp(base_of(b)));
     let mut num = Vec::new();
     let mut den = Vec::new();
@@ -349,56 +363,114 @@ pub(crate) fn fraction_parts(m: &Expr) -> (Vec<Expr>, Vec<(Expr, i32)>) {
     (num, den)
 }
 
-/// A monomial without sign: numerator factors over denominator factors.
-fn monomial<N: Notation>(n: &N, c: f64, m: &Expr) -> String {
-    let (top, bottom) = fraction_parts(m);
-    let mut num = Vec::new();
-    if c != 1.0 || (top.is_empty() && bottom.is_empty()) {
-        num.push(n.number(c));
+/// Writes the monomial `c` times `factors` (`c >= 0`, no numeric factor among them) without
+/// sign: numerator factors over denominator factors.
+fn write_monomial<N: Notation>(n: &N, c: f64, factors: &[Expr], out: &mut String) {
+    let (top, bottom) = fraction_parts_of(factors);
+    if !bottom.is_empty() {
+        out.push_str(N::FRACTION[0]);
     }
-    num.extend(top.iter().map(|f| factor(n, f)));
-    let den: Vec<String> =
-        bottom.iter().map(|(b, e)| if *e == 1 { factor(n, b) } else { n.power(factor(n, b), *e) }).collect();
-    let top = if num.is_empty() { "1".to_string() } else { num.join(N::TIMES) };
-    if den.is_empty() { top } else { n.fraction(top, den.join(N::TIMES)) }
+    let start = out.len();
+    if c != 1.0 || (top.is_empty() && bottom.is_empty()) {
+        out.push_str(&n.number(c));
+    }
+    for f in &top {
+        if out.len() > start {
+            out.push_str(N::TIMES);
+        }
+        write_factor(n, f, out);
+    }
+    if out.len() == start {
+        out.push('1');
+    }
+    if bottom.is_empty() {
+        return;
+    }
+    out.push_str(N::FRACTION[1]);
+    for (k, (b, e)) in bottom.iter().enumerate() {
+        if k > 0 {
+            out.push_str(N::TIMES);
+        }
+        write_factor(n, b, out);
+        if *e != 1 {
+            out.push_str(&n.power(*e));
+        }
+    }
+    out.push_str(N::FRACTION[2]);
+}
+
+/// The factors of a term's monomial and its coefficient.
+fn monomial_of(t: &Expr) -> (f64, &[Expr]) {
+    match t.node() {
+        Node::Num(x) => (x.value(), &[]),
+        Node::Mul(f) => match f[0].as_num() {
+            Some(c) => (c, &f[1..]),
+            None => (1.0, f.as_slice()),
+        },
+        _ => (1.0, std::slice::from_ref(t)),
+    }
 }
 
 fn render<N: Notation>(n: &N, e: &Expr) -> String {
-    cached(N::NOTATION, e, usize::MAX, || render_node(n, e))
+    let mut out = String::new();
+    write(n, e, &mut out);
+    out
 }
 
-fn render_node<N: Notation>(n: &N, e: &Expr) -> String {
+/// Writes `e`, from the cache of renderings where one is active.
+fn write<N: Notation>(n: &N, e: &Expr, out: &mut String) {
+    write_cached(N::NOTATION, e, usize::MAX, out, |out| write_node(n, e, out));
+}
+
+fn write_node<N: Notation>(n: &N, e: &Expr, out: &mut String) {
     match e.node() {
         Node::Num(x) => {
             let v = x.value();
-            if v < 0.0 { format!("{}{}", N::MINUS, n.number(-v)) } else { n.number(v) }
+            if v < 0.0 {
+                out.push_str(N::MINUS);
+                out.push_str(&n.number(-v));
+            } else {
+                out.push_str(&n.number(v));
+            }
         }
-        Node::Sym(s) => n.symbol(s),
+        Node::Sym(s) => out.push_str(&n.symbol(s)),
         Node::Add(terms) => {
-            let mut out = String::new();
             let mut terms = terms.clone();
             terms.sort_by_cached_key(term_rank);
             for (i, t) in terms.iter().enumerate() {
-                let (c, m) = t.split_coefficient();
-                let body = monomial(n, c.abs(), &m);
+                let (c, factors) = monomial_of(t);
                 match (i, c < 0.0) {
-                    (0, false) => out.push_str(&body),
-                    (0, true) => out.push_str(&format!("{}{body}", N::MINUS)),
-                    (_, false) => out.push_str(&format!(" + {body}")),
-                    (_, true) => out.push_str(&format!(" {} {body}", N::MINUS)),
+                    (0, false) => {}
+                    (0, true) => out.push_str(N::MINUS),
+                    (_, false) => out.push_str(" + "),
+                    (_, true) => {
+                        out.push(' ');
+                        out.push_str(N::MINUS);
+                        out.push(' ');
+                    }
                 }
+                write_monomial(n, c.abs(), factors, out);
             }
-            out
         }
         Node::Mul(_) => {
-            let (c, m) = e.split_coefficient();
-            let body = monomial(n, c.abs(), &m);
-            if c < 0.0 { format!("{}{body}", N::MINUS) } else { body }
+            let (c, factors) = monomial_of(e);
+            if c < 0.0 {
+                out.push_str(N::MINUS);
+            }
+            write_monomial(n, c.abs(), factors, out);
         }
-        Node::Pow(_, k) if *k < 0 => monomial(n, 1.0, e),
-        Node::Pow(b, k) => n.power(factor(n, b), *k),
-        Node::Sin(x) => n.function("sin", render(n, x)),
-        Node::Cos(x) => n.function("cos", render(n, x)),
+        Node::Pow(_, k) if *k < 0 => write_monomial(n, 1.0, std::slice::from_ref(e), out),
+        Node::Pow(b, k) => {
+            write_factor(n, b, out);
+            out.push_str(&n.power(*k));
+        }
+        Node::Sin(x) | Node::Cos(x) => {
+            out.push_str(N::FUNCTION[0]);
+            out.push_str(if matches!(e.node(), Node::Sin(_)) { "sin" } else { "cos" });
+            out.push_str(N::FUNCTION[1]);
+            write(n, x, out);
+            out.push_str(N::FUNCTION[2]);
+        }
     }
 }
 
