@@ -119,18 +119,35 @@ pub fn planar_dot(a: [&Expr; 2], b: [&Expr; 2]) -> Expr {
     if pa.iter().any(|j| pb.iter().any(|k| j.angle == k.angle && j.sign != k.sign)) {
         return naive();
     }
-    let mut terms = Vec::with_capacity(2 * pa.len() * pb.len());
+    // Every product of a term of one vector's coefficient with one of the other's and the
+    // trigonometric factor, summed once.
+    let mut terms = Vec::new();
+    let mut products = |x: &Expr, y: &Expr, negated: bool, trig: &Expr| {
+        if trig.is_zero() {
+            return;
+        }
+        for a in x.terms() {
+            for b in y.terms() {
+                let mut factors = vec![a.clone(), b, trig.clone()];
+                if negated {
+                    factors.push(Expr::num(-1.0));
+                }
+                terms.push(Expr::mul(factors));
+            }
+        }
+    };
     for j in &pa {
         let phi = Expr::num(j.sign) * &j.angle;
         for k in &pb {
             let difference = &phi - Expr::num(k.sign) * &k.angle;
-            let along = &j.p * &k.p + &j.q * &k.q;
-            let across = &j.p * &k.q - &j.q * &k.p;
-            terms.push(along * difference.cos());
-            terms.push(across * difference.sin());
+            let (cos, sin) = (difference.cos(), difference.sin());
+            products(&j.p, &k.p, false, &cos);
+            products(&j.q, &k.q, false, &cos);
+            products(&j.p, &k.q, false, &sin);
+            products(&j.q, &k.p, true, &sin);
         }
     }
-    Expr::add(terms).expand()
+    Expr::add(terms)
 }
 
 #[cfg(test)]
