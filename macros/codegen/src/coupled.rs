@@ -9,7 +9,7 @@
 //! real and imaginary parts the emitter writes out.
 
 use crate::derived::{JointBalance, LinkDerivation};
-use crate::symbolic::{At, Expr, Param, Sym, simplify};
+use crate::symbolic::{At, Expr, ExprMap, Node, Param, Sym, simplify};
 use crate::symbols::{Equation, factor_common, field, field_free, param};
 
 /// The coefficients of the coupled frequency-domain system (indices from 0).
@@ -76,7 +76,7 @@ fn serial_factors(links: &[LinkDerivation]) -> Result<SerialFactors, String> {
         axis.push([simplify(e.at(0, 0)), simplify(e.at(1, 0))]);
         let acceleration = to_first.mul_simplified(&l.acceleration);
         let component = |i: usize| -> Result<Expr, String> {
-            let a = to_frequency(&dynamic(acceleration.at(i, 0)));
+            let a = to_frequency(&dynamic(acceleration.at(i, 0)), &mut ExprMap::default());
             let (c, _) = a.collect_linear(&field(k, 0, 0, At::S));
             let c = simplify(&c);
             if c.contains(&|s| matches!(s, Sym::Coord | Sym::Field { .. })) {
@@ -99,20 +99,25 @@ fn imag_freq() -> Expr {
     Expr::sym(Sym::ImagFreq)
 }
 
-/// The field-dependent part of an expression.
+/// The field-dependent part of an expression: its terms with a field (those `e - field_free(e)`
+/// leaves).
 fn dynamic(e: &Expr) -> Expr {
-    e.expand() - field_free(e)
+    Expr::add(e.expand().terms().into_iter().filter(|t| t.contains(&|s| matches!(s, Sym::Field { .. }))))
 }
 
-/// `u^(d)` (any point) becomes `(i w)^d U`.
-fn to_frequency(e: &Expr) -> Expr {
-    e.substitute(&|s| match s {
-        Sym::Field { field, link, ds, dt, at } if *dt > 0 => Some(
-            imag_freq().pow(*dt as i32)
-                * Expr::sym(Sym::Field { field: *field, link: *link, ds: *ds, dt: 0, at: *at }),
-        ),
-        _ => None,
-    })
+/// `u^(d)` (any point) becomes `(i w)^d U`; `memo` keeps the substituted subtrees of every
+/// expression it is given.
+fn to_frequency(e: &Expr, memo: &mut ExprMap<Expr>) -> Expr {
+    e.substitute_with(
+        &|s| match s {
+            Sym::Field { field, link, ds, dt, at } if *dt > 0 => Some(
+                imag_freq().pow(*dt as i32)
+                    * Expr::sym(Sym::Field { field: *field, link: *link, ds: *ds, dt: 0, at: *at }),
+            ),
+            _ => None,
+        },
+        memo,
+    )
     .expand()
 }
 
@@ -135,8 +140,19 @@ fn integrate_over(e: &Expr, k: usize) -> Result<Expr, String> {
         if t.contains(&|s| matches!(s, Sym::Coord)) {
             return Err(format!("link {k}: inertia integrand depends on s: {t:?}"));
         }
-        let (c, r) = t.collect_linear(&running);
-        out.push(c * Expr::sym(Sym::Integral(k)) + r * &l);
+        let factors = match t.node() {
+            Node::Mul(f) => f.as_slice(),
+            _ => std::slice::from_ref(&t),
+        };
+        // The term's coefficient of `U_k(s)` times the integral, or the term times the length.
+        out.push(match factors.iter().position(|f| *f == running) {
+            Some(i) => {
+                let mut others = factors.to_vec();
+                others[i] = Expr::sym(Sym::Integral(k));
+                Expr::mul(others)
+            }
+            None => &t * &l,
+        });
     }
     Ok(Expr::add(out))
 }
@@ -172,6 +188,7 @@ pub fn coupled_system(
 ) -> Result<CoupledSystem, String> {
     let n = links.len();
     let tips: Vec<Expr> = (1..=n).map(tip).collect();
+    let mut frequency = ExprMap::default();
     let mut base_load = Vec::with_capacity(n);
     let mut wave_number = Vec::with_capacity(n);
     let (mut static_uniform, mut static_linear) = (Vec::with_capacity(n), Vec::with_capacity(n));
@@ -189,7 +206,7 @@ pub fn coupled_system(
         let (curvature_static, _) = rest.collect_linear(&field(k, 2, 0, At::S));
         static_uniform.push(factor_common(&simplify(&(-(r0 / &curvature_static)))));
         static_linear.push(factor_common(&simplify(&(-(r1 / &curvature_static)))));
-        let residual = to_frequency(&dynamic(&(&l.axial_coupled.lhs - &l.axial_coupled.rhs)));
+        let residual = to_frequency(&dynamic(&(&l.axial_coupled.lhs - &l.axial_coupled.rhs)), &mut frequency);
         let (own, rest) = residual.collect_linear(&field(k, 0, 0, At::S));
         let (curvature, rest) = rest.collect_linear(&field(k, 2, 0, At::S));
         let coupling = coefficients(&rest, &tips, &format!("link {k} axial equation"))?;
@@ -226,7 +243,7 @@ pub fn coupled_system(
         let mut parts = vec![b.axial_force.clone()];
         for (k, integrand) in &b.inertia {
             let rho_a = param(Param::Rho, *k) * param(Param::A, *k);
-            parts.push(rho_a * integrate_over(&to_frequency(&dynamic(integrand)), *k)?);
+            parts.push(rho_a * integrate_over(&to_frequency(&dynamic(integrand), &mut frequency), *k)?);
         }
         // One sum of all the parts: the same as adding them one by one, without re-merging the
         // growing sum at each.
