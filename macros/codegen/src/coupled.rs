@@ -131,8 +131,9 @@ fn coefficients(e: &Expr, symbols: &[Expr], what: &str) -> Result<Vec<Expr>, Str
     Ok(out)
 }
 
-/// `int_0^{l_k} (...) ds` of an integrand linear in `U_k(s)` and in tip values, free of `s`.
-fn integrate_over(e: &Expr, k: usize) -> Result<Expr, String> {
+/// `factor int_0^{l_k} (...) ds` of an integrand linear in `U_k(s)` and in tip values, free of
+/// `s`, multiplied out.
+fn integrate_over(factor: &Expr, e: &Expr, k: usize) -> Result<Expr, String> {
     let running = field(k, 0, 0, At::S);
     let l = param(Param::L, k);
     let mut out = Vec::new();
@@ -149,9 +150,10 @@ fn integrate_over(e: &Expr, k: usize) -> Result<Expr, String> {
             Some(i) => {
                 let mut others = factors.to_vec();
                 others[i] = Expr::sym(Sym::Integral(k));
+                others.push(factor.clone());
                 Expr::mul(others)
             }
-            None => &t * &l,
+            None => Expr::mul([factor.clone(), t.clone(), l.clone()]),
         });
     }
     Ok(Expr::add(out))
@@ -243,7 +245,7 @@ pub fn coupled_system(
         let mut parts = vec![b.axial_force.clone()];
         for (k, integrand) in &b.inertia {
             let rho_a = param(Param::Rho, *k) * param(Param::A, *k);
-            parts.push(rho_a * integrate_over(&to_frequency(&dynamic(integrand), &mut frequency), *k)?);
+            parts.push(integrate_over(&rho_a, &to_frequency(&dynamic(integrand), &mut frequency), *k)?);
         }
         // One sum of all the parts: the same as adding them one by one, without re-merging the
         // growing sum at each.
