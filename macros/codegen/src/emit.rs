@@ -507,8 +507,13 @@ fn serial_holds(sys: &CoupledSystem, links: &[Link]) -> bool {
             Sym::ImagFreq => 4000.0 * x(1000),
             _ => f64::NAN,
         };
-        let sums = |terms: &[Expr]| {
-            terms.iter().map(|t| t.eval(&value)).fold((0.0, 0.0), |(sum, size), x| (sum + x, size + x.abs()))
+        // The terms share their factors: each evaluated once at this point.
+        let mut known = ExprMap::default();
+        let mut sums = |terms: &[Expr]| {
+            terms
+                .iter()
+                .map(|t| t.eval_with(&value, &mut known))
+                .fold((0.0, 0.0), |(sum, size), x| (sum + x, size + x.abs()))
         };
         pairs.iter().all(|(a, b)| {
             let ((a, size_a), (b, size_b)) = (sums(a), sums(b));

@@ -810,6 +810,30 @@ impl Expr {
         }
     }
 
+    /// [`Expr::eval`] with the values of subtrees kept in `known` (for one `value`), so that a
+    /// subtree shared by many expressions is evaluated once.
+    pub(crate) fn eval_with(&self, value: &impl Fn(&Sym) -> f64, known: &mut ExprMap<f64>) -> f64 {
+        // Leaves are not worth keeping.
+        let leaf = matches!(self.node(), Node::Num(_) | Node::Sym(_));
+        if !leaf && let Some(&v) = known.get(self) {
+            return v;
+        }
+        let v = match self.node() {
+            Node::Num(n) => n.0,
+            Node::Sym(s) => value(s),
+            Node::Add(t) => t.iter().map(|e| e.eval_with(value, known)).sum(),
+            Node::Mul(f) => f.iter().map(|e| e.eval_with(value, known)).product(),
+            Node::Pow(b, n) => b.eval_with(value, known).powi(*n),
+            Node::Sin(x) => x.eval_with(value, known).sin(),
+            Node::Cos(x) => x.eval_with(value, known).cos(),
+        };
+        if !leaf {
+            known.insert(self.clone(), v);
+        }
+        known.insert(self.clone(), v);
+        v
+    }
+
     /// The expression as a sum of monomials: products distributed over sums, positive integer
     /// powers of sums multiplied out, recursively (inside `sin`/`cos` too).
     ///
