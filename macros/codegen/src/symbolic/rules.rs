@@ -204,6 +204,12 @@ impl Rule {
 /// lookup, and of a symmetric rule only the occurrence whose key comes first is listed (the
 /// other one pairs the same two terms, later).
 fn candidates(terms: &[Expr]) -> Vec<(MatchKey, usize, usize)> {
+    // Every rule's first pattern is of degree two in sines and cosines: other terms can only be
+    // partners.
+    let firsts: Vec<usize> = (0..terms.len()).filter(|&i| trig_degree(&terms[i]) >= 2).collect();
+    if firsts.is_empty() {
+        return Vec::new();
+    }
     let by_monomial: ExprMap<usize> =
         terms.iter().enumerate().map(|(i, t)| (t.split_coefficient().1, i)).collect();
     // The first rule of the same patterns as each.
@@ -219,7 +225,8 @@ fn candidates(terms: &[Expr]) -> Vec<(MatchKey, usize, usize)> {
         })
         .collect();
     let mut out = Vec::new();
-    for (i, t) in terms.iter().enumerate() {
+    for i in firsts {
+        let t = &terms[i];
         let term = Term::of(t);
         let angles = term.angles();
         if angles.is_empty() {
@@ -270,6 +277,23 @@ fn candidates(terms: &[Expr]) -> Vec<(MatchKey, usize, usize)> {
         }
     }
     out
+}
+
+/// The total power of the `sin`/`cos` factors of a term (negative powers not counted).
+fn trig_degree(t: &Expr) -> i32 {
+    let factors = match t.node() {
+        Node::Mul(f) => f.as_slice(),
+        _ => std::slice::from_ref(t),
+    };
+    let mut degree = 0;
+    for f in factors {
+        degree += match f.node() {
+            Node::Sin(_) | Node::Cos(_) => 1,
+            Node::Pow(b, n) if *n > 0 && matches!(b.node(), Node::Sin(_) | Node::Cos(_)) => *n,
+            _ => 0,
+        };
+    }
+    degree
 }
 
 /// Joins as many disjoint pairs of `terms` as the rules allow, in one pass, in the order of
