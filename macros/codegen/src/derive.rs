@@ -173,8 +173,7 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
 
         let rho_a = param(Param::Rho, i) * param(Param::A, i);
         let ea = param(Param::E, i) * param(Param::A, i);
-        // A monomial times the joined dot product, multiplied out: what the simplifier makes of it.
-        let kinetic_density = (Expr::num(0.5) * &rho_a * velocity.dot_simplified(&velocity)).expand();
+        let kinetic_density = velocity.scaled_dot_simplified(&velocity, &(Expr::num(0.5) * &rho_a));
         let strain_density = Expr::num(0.5) * &ea * field(i, 1, 0, At::S).pow(2);
 
         let load = Expr::sym(Sym::Load(i));

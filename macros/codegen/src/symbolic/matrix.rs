@@ -99,11 +99,16 @@ impl Matrix {
     /// `simplify(self.dot(other))` for two planar 3-vectors (zero third components), computed in
     /// rotating unit vectors where both have that form ([`planar_dot`]).
     pub fn dot_simplified(&self, other: &Matrix) -> Expr {
+        self.scaled_dot_simplified(other, &Expr::one())
+    }
+
+    /// `simplify(k * self.dot(other))` for a monomial `k`, like [`Matrix::dot_simplified`].
+    pub fn scaled_dot_simplified(&self, other: &Matrix, k: &Expr) -> Expr {
         let planar = |m: &Matrix| m.rows == 3 && m.cols == 1 && m.data[2].is_zero();
         if planar(self) && planar(other) {
-            planar_dot([&self.data[0], &self.data[1]], [&other.data[0], &other.data[1]])
+            planar_dot([&self.data[0], &self.data[1]], [&other.data[0], &other.data[1]], k)
         } else {
-            simplify(&self.dot(other))
+            simplify(&(k * self.dot(other)))
         }
     }
 

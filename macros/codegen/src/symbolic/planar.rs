@@ -108,10 +108,10 @@ fn parts(x: &Expr, y: &Expr) -> Option<Vec<Part>> {
     Some(out)
 }
 
-/// `simplify(a_x b_x + a_y b_y)`, built in rotating unit vectors where both vectors have that
-/// form.
-pub fn planar_dot(a: [&Expr; 2], b: [&Expr; 2]) -> Expr {
-    let naive = || simplify(&(a[0] * b[0] + a[1] * b[1]));
+/// `simplify(k (a_x b_x + a_y b_y))`, built in rotating unit vectors where both vectors have
+/// that form (`k` a monomial, multiplied into every term).
+pub fn planar_dot(a: [&Expr; 2], b: [&Expr; 2], k: &Expr) -> Expr {
+    let naive = || simplify(&(k * (a[0] * b[0] + a[1] * b[1])));
     let (Some(pa), Some(pb)) = (parts(a[0], a[1]), parts(b[0], b[1])) else {
         return naive();
     };
@@ -132,19 +132,22 @@ pub fn planar_dot(a: [&Expr; 2], b: [&Expr; 2]) -> Expr {
                 if negated {
                     factors.push(Expr::num(-1.0));
                 }
+                if !k.is_one() {
+                    factors.push(k.clone());
+                }
                 terms.push(Expr::mul(factors));
             }
         }
     };
     for j in &pa {
         let phi = Expr::num(j.sign) * &j.angle;
-        for k in &pb {
-            let difference = &phi - Expr::num(k.sign) * &k.angle;
+        for l in &pb {
+            let difference = &phi - Expr::num(l.sign) * &l.angle;
             let (cos, sin) = (difference.cos(), difference.sin());
-            products(&j.p, &k.p, false, &cos);
-            products(&j.q, &k.q, false, &cos);
-            products(&j.p, &k.q, false, &sin);
-            products(&j.q, &k.p, true, &sin);
+            products(&j.p, &l.p, false, &cos);
+            products(&j.q, &l.q, false, &cos);
+            products(&j.p, &l.q, false, &sin);
+            products(&j.q, &l.p, true, &sin);
         }
     }
     Expr::add(terms)
@@ -184,7 +187,12 @@ mod tests {
         for (a, b) in cases {
             let (a, b) = (rotating(&a), rotating(&b));
             let naive = simplify(&(&a[0] * &b[0] + &a[1] * &b[1]));
-            assert_eq!(planar_dot([&a[0], &a[1]], [&b[0], &b[1]]), naive);
+            assert_eq!(planar_dot([&a[0], &a[1]], [&b[0], &b[1]], &Expr::one()), naive);
+            let k = e("3*x*y");
+            assert_eq!(
+                planar_dot([&a[0], &a[1]], [&b[0], &b[1]], &k),
+                simplify(&(&k * (&a[0] * &b[0] + &a[1] * &b[1])))
+            );
         }
     }
 
@@ -194,10 +202,10 @@ mod tests {
         let y = e("cos(a)^2 - x");
         let naive = simplify(&(&x * &x + &y * &y));
         assert!(parts(&x, &y).is_none());
-        assert_eq!(planar_dot([&x, &y], [&x, &y]), naive);
+        assert_eq!(planar_dot([&x, &y], [&x, &y], &Expr::one()), naive);
         // Components of no single rotating vector per angle: cos a along both axes.
         let (x, y) = (e("cos(a)"), e("cos(a)"));
         assert!(parts(&x, &y).is_none());
-        assert_eq!(planar_dot([&x, &y], [&y, &x]), simplify(&(&x * &y + &y * &x)));
+        assert_eq!(planar_dot([&x, &y], [&y, &x], &Expr::one()), simplify(&(&x * &y + &y * &x)));
     }
 }
