@@ -348,6 +348,14 @@ pub fn release_dead_nodes() {
     TABLE.with(|table| table.borrow_mut().rebuild());
 }
 
+/// How many nodes of this thread's table are alive.
+#[cfg(test)]
+pub(crate) fn live_nodes() -> usize {
+    TABLE.with(|table| {
+        table.borrow().slots.iter().filter(|(_, w)| w.as_ref().is_some_and(|w| w.strong_count() > 0)).count()
+    })
+}
+
 thread_local! {
     static TABLE: RefCell<Table> = RefCell::new(Table::default());
     static ZERO: Expr = Expr::from_node(Node::Num(Num(0.0)));
@@ -1188,6 +1196,22 @@ impl std::ops::Neg for &Expr {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The memoised results refer to other nodes, never back (an expansion to itself is kept as
+    /// `None`, results of idempotent functions are their own): once an expansion is dropped, none
+    /// of its nodes is left alive in a compiler's long-lived thread.
+    #[test]
+    fn an_expansion_leaves_no_node_alive() {
+        let src = "pub struct T { base: free, link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, eta = 0.01), \
+                   link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6), link(E = 2e11, rho = 7800.0, A = 1e-5, l = 0.3) }";
+        // The thread's constants 0 and 1 live on.
+        drop((Expr::zero(), Expr::one()));
+        let before = live_nodes();
+        let tokens: proc_macro2::TokenStream = src.parse().unwrap();
+        let out = crate::expand(tokens);
+        assert!(!out.is_empty());
+        assert_eq!(live_nodes(), before);
+    }
 
     fn x() -> Expr {
         Expr::named("x")
