@@ -11,7 +11,7 @@ use crate::coupled::{CoupledSystem, powers_of_iw};
 use crate::derive::{Derivation, LinkDerivation};
 use crate::model::{Chain, Link};
 use crate::report;
-use crate::symbolic::{Expr, ExprMap, Node, Param, RustEmitter, Sym};
+use crate::symbolic::{Emitted, Expr, ExprMap, Node, Param, RustEmitter, Sym};
 use crate::symbols::{absolute, absolute_definition};
 
 /// Why the emitter stopped.
@@ -78,12 +78,14 @@ fn value_of(link: &Link, p: Param) -> f64 {
 
 /// What the emission of one chain computes of its expressions once, for both scalars and for
 /// every expression sharing a subtree: the numeric forms of subtrees, which numeric subtrees are
-/// representable, and the powers of `i w` of the coefficients.
+/// representable, the powers of `i w` of the coefficients and the code of each body.
 #[derive(Default)]
 struct Memo {
     numeric: ExprMap<Expr>,
     finite: ExprMap<bool>,
     powers: ExprMap<[Expr; 3]>,
+    /// The code of each list of numeric expressions, in no scalar yet.
+    code: Vec<(Vec<Expr>, Emitted)>,
 }
 
 thread_local! {
@@ -285,11 +287,30 @@ fn bodies(
             }
         }
     };
-    let out = RustEmitter::new(scalar.float(), scalar.ty(), &leaf).emit(&exprs);
-    match unknown.into_inner() {
-        Some(s) => Err(EmitError::Internal(format!("symbol {s} has no numeric value in generated code"))),
-        None => Ok(out),
-    }
+    // The code is the same in both scalars but for its bindings' type: emitted once.
+    let known = MEMO.with(|m| {
+        m.borrow()
+            .as_ref()
+            .and_then(|memo| memo.code.iter().find(|(r, _)| *r == exprs).map(|(_, c)| c.clone()))
+    });
+    let code = match known {
+        Some(code) => code,
+        None => {
+            let code = RustEmitter::new(&leaf).emit(&exprs);
+            if let Some(s) = unknown.into_inner() {
+                return Err(EmitError::Internal(format!(
+                    "symbol {s} has no numeric value in generated code"
+                )));
+            }
+            MEMO.with(|m| {
+                if let Some(memo) = m.borrow_mut().as_mut() {
+                    memo.code.push((exprs, code.clone()));
+                }
+            });
+            code
+        }
+    };
+    Ok(code.tokens(&scalar.float(), &scalar.ty()))
 }
 
 /// `{ let __t0 = ...; value }` for `e`.

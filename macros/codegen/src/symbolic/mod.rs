@@ -18,7 +18,7 @@ pub use expr::{At, Expr, Field, Node, Param, Sym, release_dead_nodes};
 pub use matrix::Matrix;
 pub use planar::planar_dot;
 pub(crate) use print::with_render_cache;
-pub use print::{RustEmitter, latex, unicode};
+pub use print::{Emitted, RustEmitter, latex, unicode};
 pub use rules::{RULES, Rule, simplify};
 
 /// Parses the tiny test notation `2*a*cos(b + c)^2 - d/e` (free symbols by name).

@@ -491,29 +491,61 @@ pub fn latex(e: &Expr) -> String {
     render(&Latex, e)
 }
 
-/// Emits Rust code in `f64` or `f32` for expressions, computing every shared subexpression and every
-/// `sin`/`cos` once, in `let __tN` bindings.
+/// One binding of emitted code, to be written in a scalar.
+#[derive(Clone)]
+enum Binding {
+    /// `let name: scalar = value;`
+    Value(Ident, TokenStream),
+    /// `let name: scalar = private::function(argument);`
+    Call(Ident, Ident, TokenStream),
+    /// `let (sin, cos): (scalar, scalar) = private::sin_cos(argument);`
+    SinCos(Ident, Ident, TokenStream),
+}
+
+/// Code for expressions, in no scalar yet: the bindings of their shared subexpressions and their
+/// values (which only name the bindings' scalar through them).
+#[derive(Clone)]
+pub struct Emitted {
+    bindings: Vec<Binding>,
+    values: Vec<TokenStream>,
+}
+
+impl Emitted {
+    /// The statements and the value expressions in the float type `scalar`, `private` being the
+    /// path of the runtime's float functions in it.
+    pub fn tokens(
+        &self,
+        private: &TokenStream,
+        scalar: &TokenStream,
+    ) -> (Vec<TokenStream>, Vec<TokenStream>) {
+        let lets = self
+            .bindings
+            .iter()
+            .map(|b| match b {
+                Binding::Value(name, value) => quote! { let #name: #scalar = #value; },
+                Binding::Call(name, f, x) => quote! { let #name: #scalar = #private::#f(#x); },
+                Binding::SinCos(s, c, x) => {
+                    quote! { let (#s, #c): (#scalar, #scalar) = #private::sin_cos(#x); }
+                }
+            })
+            .collect();
+        (lets, self.values.clone())
+    }
+}
+
+/// Emits Rust code for expressions, computing every shared subexpression and every `sin`/`cos`
+/// once, in `let __tN` bindings.
 pub struct RustEmitter<'a> {
-    private: TokenStream,
-    scalar: TokenStream,
     leaf: &'a dyn Fn(&Sym) -> TokenStream,
     uses: ExprMap<usize>,
     bound: ExprMap<Ident>,
-    lets: Vec<TokenStream>,
+    lets: Vec<Binding>,
 }
 
 impl<'a> RustEmitter<'a> {
-    /// `private` is the path of the runtime's float functions, `scalar` the float type the code
-    /// computes in; `leaf` spells each symbol.
-    pub fn new(private: TokenStream, scalar: TokenStream, leaf: &'a dyn Fn(&Sym) -> TokenStream) -> Self {
-        RustEmitter {
-            private,
-            scalar,
-            leaf,
-            uses: ExprMap::default(),
-            bound: ExprMap::default(),
-            lets: Vec::new(),
-        }
+    /// `leaf` spells each symbol.
+    pub fn new(leaf: &'a dyn Fn(&Sym) -> TokenStream) -> Self {
+        RustEmitter { leaf, uses: ExprMap::default(), bound: ExprMap::default(), lets: Vec::new() }
     }
 
     fn count(&mut self, e: &Expr) {
@@ -534,19 +566,22 @@ impl<'a> RustEmitter<'a> {
         }
     }
 
-    /// The statements (bindings) and the value expressions for `roots`, in order.
-    pub fn emit(mut self, roots: &[Expr]) -> (Vec<TokenStream>, Vec<TokenStream>) {
+    /// The code of `roots`, in order.
+    pub fn emit(mut self, roots: &[Expr]) -> Emitted {
         for r in roots {
             self.count(r);
         }
         let values = roots.iter().map(|r| self.value(r)).collect();
-        (self.lets, values)
+        Emitted { bindings: self.lets, values }
+    }
+
+    fn name(&self) -> Ident {
+        format_ident!("__t{}", self.lets.len(), span = Span::call_site())
     }
 
     fn bind(&mut self, e: &Expr, tokens: TokenStream) -> TokenStream {
-        let name = format_ident!("__t{}", self.lets.len(), span = Span::call_site());
-        let scalar = &self.scalar;
-        self.lets.push(quote! { let #name: #scalar = #tokens; });
+        let name = self.name();
+        self.lets.push(Binding::Value(name.clone(), tokens));
         self.bound.insert(e.clone(), name.clone());
         quote! { #name }
     }
@@ -555,7 +590,6 @@ impl<'a> RustEmitter<'a> {
         if let Some(name) = self.bound.get(e) {
             return quote! { #name };
         }
-        let private = self.private.clone();
         let tokens = match e.node() {
             Node::Num(x) => {
                 let lit = Literal::f64_unsuffixed(x.value().abs());
@@ -636,18 +670,16 @@ impl<'a> RustEmitter<'a> {
                 if paired {
                     let n = self.lets.len();
                     let (s, c) = (format_ident!("__s{}", n), format_ident!("__c{}", n));
-                    let scalar = &self.scalar;
-                    self.lets.push(quote! { let (#s, #c): (#scalar, #scalar) = #private::sin_cos(#x); });
+                    self.lets.push(Binding::SinCos(s.clone(), c.clone(), x));
                     self.bound.insert(sin, s);
                     self.bound.insert(cos, c);
                     return self.value(e);
                 }
-                let f = if matches!(e.node(), Node::Sin(_)) {
-                    quote! { sin }
-                } else {
-                    quote! { cos }
-                };
-                return self.bind(e, quote! { #private::#f(#x) });
+                let f = format_ident!("{}", if matches!(e.node(), Node::Sin(_)) { "sin" } else { "cos" });
+                let name = self.name();
+                self.lets.push(Binding::Call(name.clone(), f, x));
+                self.bound.insert(e.clone(), name.clone());
+                return quote! { #name };
             }
         };
         if self.uses.get(e).copied().unwrap_or(0) > 1 { self.bind(e, tokens) } else { tokens }
@@ -692,7 +724,7 @@ mod tests {
             _ => quote! { unreachable },
         };
         let x = e("sin(a + b) * c + sin(a + b) * (a + b)^2");
-        let (lets, values) = RustEmitter::new(quote! { rt }, quote! { f64 }, &leaf).emit(&[x]);
+        let (lets, values) = RustEmitter::new(&leaf).emit(&[x]).tokens(&quote! { rt }, &quote! { f64 });
         let code = quote! { #(#lets)* #(#values)* }.to_string();
         assert_eq!(code.matches("rt :: sin").count(), 1, "{code}");
         assert_eq!(code.matches("(a + b)").count(), 1, "{code}");
