@@ -616,7 +616,7 @@ impl Expr {
     /// The canonical product of `factors`.
     pub fn mul(factors: impl IntoIterator<Item = Expr>) -> Self {
         let mut coefficient = 1.0;
-        let mut powers: Like<i32> = Like::default();
+        let mut powers = Powers::default();
         for f in factors {
             let inner = match f.node() {
                 Node::Mul(inner) => inner.as_slice(),
@@ -1048,22 +1048,17 @@ fn sort_exprs(v: &mut [Expr]) {
 
 /// Like factors merged: each distinct base with its accumulated exponent, in order of first
 /// appearance. Few entries are searched in place, many through an index.
-struct Like<T> {
-    entries: Vec<(Expr, T)>,
+#[derive(Default)]
+struct Powers {
+    entries: Vec<(Expr, i32)>,
     index: Option<ExprMap<usize>>,
 }
 
-impl<T> Default for Like<T> {
-    fn default() -> Self {
-        Like { entries: Vec::new(), index: None }
-    }
-}
-
-impl<T: std::ops::AddAssign + Copy> Like<T> {
+impl Powers {
     /// Up to this many entries a linear search is cheaper than hashing.
     const SCAN: usize = 8;
 
-    fn push(&mut self, e: &Expr, amount: T) {
+    fn push(&mut self, e: &Expr, amount: i32) {
         let found = match &self.index {
             Some(index) => index.get(e).copied(),
             None => {
