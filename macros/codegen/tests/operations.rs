@@ -64,18 +64,32 @@ fn mentions(tokens: &TokenStream, name: &str) -> bool {
     })
 }
 
-/// Every `fn name(__pose: ... f64 ...) ... { body }` of the expansion, with its cost.
+/// Every `fn name(__pose: ...) ... { body }` of the expansion, with its cost, but those of impls
+/// in `f32` (the same code as in `f64`, where the scalars have impls of their own).
 fn pose_functions(tokens: TokenStream, out: &mut Vec<(String, Cost)>) {
     let tokens: Vec<TokenTree> = tokens.into_iter().collect();
     let mut i = 0;
     while i < tokens.len() {
+        if let TokenTree::Ident(word) = &tokens[i]
+            && word == "impl"
+        {
+            // The impl's header, up to its body.
+            let header: TokenStream = tokens[i + 1..]
+                .iter()
+                .take_while(|t| !matches!(t, TokenTree::Group(g) if g.delimiter() == Delimiter::Brace))
+                .cloned()
+                .collect();
+            if mentions(&header, "f32") {
+                i += header.into_iter().count() + 2;
+                continue;
+            }
+        }
         if let TokenTree::Ident(f) = &tokens[i]
             && f == "fn"
             && let (Some(TokenTree::Ident(name)), Some(TokenTree::Group(params))) =
                 (tokens.get(i + 1), tokens.get(i + 2))
             && params.delimiter() == Delimiter::Parenthesis
             && mentions(&params.stream(), "__pose")
-            && mentions(&params.stream(), "f64")
         {
             let body = tokens[i + 3..].iter().find_map(|t| match t {
                 TokenTree::Group(g) if g.delimiter() == Delimiter::Brace => Some(g.stream()),
@@ -96,6 +110,14 @@ fn cost_of(n: usize) -> (Cost, Vec<(String, Cost)>) {
     assert!(!out.to_string().contains("compile_error"), "{n} links: {out}");
     let mut functions = Vec::new();
     pose_functions(out, &mut functions);
+    // A layout this check no longer recognises must fail it, not pass it with nothing counted.
+    let names: Vec<&str> = functions.iter().map(|(name, _)| name.as_str()).collect();
+    for wanted in ["coefficients", "wave_number_sq"] {
+        assert!(
+            names.contains(&wanted),
+            "{n} links: no function {wanted} taking the pose found in {names:?}"
+        );
+    }
     // Per function name, summed over the links.
     let mut by_name: Vec<(String, Cost)> = Vec::new();
     let mut total = Cost::default();
