@@ -10,7 +10,6 @@ mod figures;
 #[path = "../examples/support/moves.rs"]
 mod moves;
 #[path = "support/steady.rs"]
-#[allow(dead_code, reason = "the root force's closed form is not used here")]
 mod steady;
 
 use std::f64::consts::PI;

@@ -3,6 +3,8 @@
 //! `u(s) = sin(beta s) / (beta cos(beta l)) - s = [s (sinc(beta s) - 1) + 2 s sin^2(beta l / 2)] / cos(beta l)`
 //! and the root force `E A (1 / cos(beta l) - 1) = E A 2 sin^2(beta l / 2) / cos(beta l)`, `beta = Omega / c`.
 
+#![allow(dead_code, reason = "each test takes the parts it needs")]
+
 /// `sin(x) / x - 1`, by its series where the direct form cancels.
 fn sinc_minus_one(x: f64) -> f64 {
     if x.abs() > 0.5 {

@@ -9,7 +9,7 @@
 //! real and imaginary parts the emitter writes out.
 
 use crate::derived::{JointBalance, LinkDerivation};
-use crate::symbolic::{At, Expr, Param, Sym, simplify};
+use crate::symbolic::{At, Expr, ExprMap, Node, Param, Sym, simplify};
 use crate::symbols::{Equation, factor_common, field, field_free, param};
 
 /// The coefficients of the coupled frequency-domain system (indices from 0).
@@ -74,9 +74,9 @@ fn serial_factors(links: &[LinkDerivation]) -> Result<SerialFactors, String> {
         let k = l.index;
         let e = to_first.mul(&l.q_absolute).mul(&crate::symbolic::Matrix::e_x());
         axis.push([simplify(e.at(0, 0)), simplify(e.at(1, 0))]);
-        let acceleration = to_first.mul(&l.acceleration);
+        let acceleration = to_first.mul_simplified(&l.acceleration);
         let component = |i: usize| -> Result<Expr, String> {
-            let a = to_frequency(&dynamic(acceleration.at(i, 0)));
+            let a = to_frequency(&dynamic(acceleration.at(i, 0)), &mut ExprMap::default());
             let (c, _) = a.collect_linear(&field(k, 0, 0, At::S));
             let c = simplify(&c);
             if c.contains(&|s| matches!(s, Sym::Coord | Sym::Field { .. })) {
@@ -99,40 +99,41 @@ fn imag_freq() -> Expr {
     Expr::sym(Sym::ImagFreq)
 }
 
-/// The field-dependent part of an expression.
+/// The field-dependent part of an expression: its terms with a field (those `e - field_free(e)`
+/// leaves).
 fn dynamic(e: &Expr) -> Expr {
-    e.expand() - field_free(e)
+    Expr::add(e.expand().terms().into_iter().filter(|t| t.contains(&|s| matches!(s, Sym::Field { .. }))))
 }
 
-/// `u^(d)` (any point) becomes `(i w)^d U`.
-fn to_frequency(e: &Expr) -> Expr {
-    e.substitute(&|s| match s {
-        Sym::Field { field, link, ds, dt, at } if *dt > 0 => Some(
-            imag_freq().pow(*dt as i32)
-                * Expr::sym(Sym::Field { field: *field, link: *link, ds: *ds, dt: 0, at: *at }),
-        ),
-        _ => None,
-    })
+/// `u^(d)` (any point) becomes `(i w)^d U`; `memo` keeps the substituted subtrees of every
+/// expression it is given.
+fn to_frequency(e: &Expr, memo: &mut ExprMap<Expr>) -> Expr {
+    e.substitute_with(
+        &|s| match s {
+            Sym::Field { field, link, ds, dt, at } if *dt > 0 => Some(
+                imag_freq().pow(*dt as i32)
+                    * Expr::sym(Sym::Field { field: *field, link: *link, ds: *ds, dt: 0, at: *at }),
+            ),
+            _ => None,
+        },
+        memo,
+    )
     .expand()
 }
 
 /// Coefficients of `e` (linear in `symbols`) on each symbol; an error if anything is left over.
 fn coefficients(e: &Expr, symbols: &[Expr], what: &str) -> Result<Vec<Expr>, String> {
-    let mut rest = e.expand();
-    let mut out = Vec::with_capacity(symbols.len());
-    for x in symbols {
-        let (c, r) = rest.collect_linear(x);
-        out.push(simplify(&c));
-        rest = r;
-    }
+    let (collected, rest) = e.collect_linear_many(symbols);
+    let out: Vec<Expr> = collected.iter().map(simplify).collect();
     if !simplify(&rest).is_zero() {
         return Err(format!("{what}: terms left over after collecting: {rest:?}"));
     }
     Ok(out)
 }
 
-/// `int_0^{l_k} (...) ds` of an integrand linear in `U_k(s)` and in tip values, free of `s`.
-fn integrate_over(e: &Expr, k: usize) -> Result<Expr, String> {
+/// `factor int_0^{l_k} (...) ds` of an integrand linear in `U_k(s)` and in tip values, free of
+/// `s`, multiplied out.
+fn integrate_over(factor: &Expr, e: &Expr, k: usize) -> Result<Expr, String> {
     let running = field(k, 0, 0, At::S);
     let l = param(Param::L, k);
     let mut out = Vec::new();
@@ -140,8 +141,20 @@ fn integrate_over(e: &Expr, k: usize) -> Result<Expr, String> {
         if t.contains(&|s| matches!(s, Sym::Coord)) {
             return Err(format!("link {k}: inertia integrand depends on s: {t:?}"));
         }
-        let (c, r) = t.collect_linear(&running);
-        out.push(c * Expr::sym(Sym::Integral(k)) + r * &l);
+        let factors = match t.node() {
+            Node::Mul(f) => f.as_slice(),
+            _ => std::slice::from_ref(&t),
+        };
+        // The term's coefficient of `U_k(s)` times the integral, or the term times the length.
+        out.push(match factors.iter().position(|f| *f == running) {
+            Some(i) => {
+                let mut others = factors.to_vec();
+                others[i] = Expr::sym(Sym::Integral(k));
+                others.push(factor.clone());
+                Expr::mul(others)
+            }
+            None => Expr::mul([factor.clone(), t.clone(), l.clone()]),
+        });
     }
     Ok(Expr::add(out))
 }
@@ -177,6 +190,7 @@ pub fn coupled_system(
 ) -> Result<CoupledSystem, String> {
     let n = links.len();
     let tips: Vec<Expr> = (1..=n).map(tip).collect();
+    let mut frequency = ExprMap::default();
     let mut base_load = Vec::with_capacity(n);
     let mut wave_number = Vec::with_capacity(n);
     let (mut static_uniform, mut static_linear) = (Vec::with_capacity(n), Vec::with_capacity(n));
@@ -194,7 +208,7 @@ pub fn coupled_system(
         let (curvature_static, _) = rest.collect_linear(&field(k, 2, 0, At::S));
         static_uniform.push(factor_common(&simplify(&(-(r0 / &curvature_static)))));
         static_linear.push(factor_common(&simplify(&(-(r1 / &curvature_static)))));
-        let residual = to_frequency(&dynamic(&(&l.axial_coupled.lhs - &l.axial_coupled.rhs)));
+        let residual = to_frequency(&dynamic(&(&l.axial_coupled.lhs - &l.axial_coupled.rhs)), &mut frequency);
         let (own, rest) = residual.collect_linear(&field(k, 0, 0, At::S));
         let (curvature, rest) = rest.collect_linear(&field(k, 2, 0, At::S));
         let coupling = coefficients(&rest, &tips, &format!("link {k} axial equation"))?;
@@ -228,11 +242,14 @@ pub fn coupled_system(
             rigid_inertia.push(rho_a * integrate_polynomial(&field_free(integrand), &param(Param::L, *k))?);
         }
         static_balance.push(factor_common(&simplify(&-Expr::add(rigid_inertia))));
-        let mut lhs = b.axial_force.clone();
+        let mut parts = vec![b.axial_force.clone()];
         for (k, integrand) in &b.inertia {
             let rho_a = param(Param::Rho, *k) * param(Param::A, *k);
-            lhs = lhs + rho_a * integrate_over(&to_frequency(&dynamic(integrand)), *k)?;
+            parts.push(integrate_over(&rho_a, &to_frequency(&dynamic(integrand), &mut frequency), *k)?);
         }
+        // One sum of all the parts: the same as adding them one by one, without re-merging the
+        // growing sum at each.
+        let lhs = Expr::add(parts);
         let integrals: Vec<Expr> = (1..=n).map(|k| Expr::sym(Sym::Integral(k))).collect();
         let mut symbols = vec![field(j, 1, 0, At::Tip)];
         symbols.extend(integrals.iter().cloned());
@@ -253,7 +270,7 @@ pub fn coupled_system(
     let along = |k: usize| -> Expr {
         let l = &links[k - 1];
         let axis = l.q_absolute.mul(&crate::symbolic::Matrix::e_x());
-        simplify(&dynamic(&axis.transpose().mul(&l.position).at(0, 0).clone()))
+        simplify(&dynamic(&axis.dot_simplified(&l.position)))
     };
     let tip_disp = along(n).substitute(&|s| match s {
         Sym::Field { link, at: At::S, ds: 0, dt: 0, .. } if *link == n => Some(tip(n)),

@@ -2,6 +2,8 @@
 //! trait, its coefficients being the derived expressions with the parameters substituted
 //! (constants folded, shared subexpressions computed once); the chain's struct gets the solvers.
 
+use std::cell::RefCell;
+
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
@@ -9,7 +11,7 @@ use crate::coupled::{CoupledSystem, powers_of_iw};
 use crate::derive::{Derivation, LinkDerivation};
 use crate::model::{Chain, Link};
 use crate::report;
-use crate::symbolic::{Expr, Node, Param, RustEmitter, Sym};
+use crate::symbolic::{Expr, ExprMap, Node, Param, RustEmitter, Sym};
 use crate::symbols::{absolute, absolute_definition};
 
 /// Why the emitter stopped.
@@ -68,20 +70,87 @@ fn value_of(link: &Link, p: Param) -> f64 {
     *link.params.get(p)
 }
 
+/// What the emission of one chain computes of its expressions once, for every expression sharing
+/// a subtree: the numeric forms of subtrees, which numeric subtrees are representable and the
+/// powers of `i w` of the coefficients.
+#[derive(Default)]
+struct Memo {
+    numeric: ExprMap<Expr>,
+    finite: ExprMap<bool>,
+    powers: ExprMap<[Expr; 3]>,
+}
+
+thread_local! {
+    /// The memo of the emission running on this thread (its chain's parameters fixed).
+    static MEMO: RefCell<Option<Memo>> = const { RefCell::new(None) };
+}
+
+/// Runs `f` with a fresh [`Memo`], dropped when it returns (or unwinds).
+fn with_memo<T>(f: impl FnOnce() -> T) -> T {
+    struct Reset(Option<Memo>);
+    impl Drop for Reset {
+        fn drop(&mut self) {
+            let outer = self.0.take();
+            MEMO.with(|m| *m.borrow_mut() = outer);
+        }
+    }
+    let _reset = Reset(MEMO.with(|m| m.borrow_mut().replace(Memo::default())));
+    f()
+}
+
+/// Whether every number of `e` is representable, with the verdicts on subtrees kept in `known`.
+fn all_finite_with(e: &Expr, known: &mut ExprMap<bool>) -> bool {
+    if let Some(&k) = known.get(e) {
+        return k;
+    }
+    let ok = match e.as_num() {
+        Some(v) => v.is_finite() && (v == 0.0 || v.is_normal()),
+        None => e.child_slice().iter().all(|c| all_finite_with(c, known)),
+    };
+    known.insert(e.clone(), ok);
+    ok
+}
+
 /// Substitutes the declared numbers for the parameters and the joint sums for the absolutes
 /// (kept as sums: `Omega_3` is computed once as `omega_1 + omega_2 + omega_3`), and checks that
 /// every folded constant is finite.
 fn numeric(e: &Expr, links: &[Link], what: &str) -> Result<Expr, EmitError> {
-    let out = e.substitute(&|s| match s {
+    let f = |s: &Sym| match s {
         Sym::Param(p, i) => Some(Expr::num(value_of(&links[i - 1], *p))),
         Sym::Absolute { link, order } => Some(absolute_definition(*link, *order)),
         _ => None,
+    };
+    let (out, finite) = MEMO.with(|m| match m.borrow_mut().as_mut() {
+        Some(memo) => {
+            let out = e.substitute_with(&f, &mut memo.numeric);
+            let finite = all_finite_with(&out, &mut memo.finite);
+            (out, finite)
+        }
+        None => {
+            let out = e.substitute(&f);
+            let finite = all_finite(&out);
+            (out, finite)
+        }
     });
-    if all_finite(&out) {
+    if finite {
         Ok(out)
     } else {
         Err(EmitError::NonFinite { what: what.to_string(), params: parameters_of(e) })
     }
+}
+
+/// [`powers_of_iw`], computed once per expression while a [`Memo`] is active.
+fn powers(e: &Expr) -> Result<[Expr; 3], String> {
+    if let Some(known) = MEMO.with(|m| m.borrow().as_ref().and_then(|memo| memo.powers.get(e).cloned())) {
+        return Ok(known);
+    }
+    let p = powers_of_iw(e)?;
+    MEMO.with(|m| {
+        if let Some(memo) = m.borrow_mut().as_mut() {
+            memo.powers.insert(e.clone(), p.clone());
+        }
+    });
+    Ok(p)
 }
 
 /// A literal for a positive constant computed from `params` of `link` (1-based): it must be a
@@ -172,18 +241,19 @@ fn bodies(
     };
     let found = std::cell::RefCell::new((Magnitudes::new(), 0));
     let number = scalar_number(&found);
-    let real = quote! { <__T as ::transflex::__private::Real> };
-    let (mut lets, values) = RustEmitter::new(real, quote! { __T }, &leaf, &number).emit(&exprs);
+    let code = RustEmitter::new(&leaf, &number).emit(&exprs);
     drop(number);
+    if let Some(s) = unknown.into_inner() {
+        return Err(EmitError::Internal(format!("symbol {s} has no numeric value in generated code")));
+    }
     let (found, numbers) = found.into_inner();
     magnitudes.join(found);
+    let real = quote! { <__T as ::transflex::__private::Real> };
+    let (mut lets, values) = code.tokens(&real, &quote! { __T });
     if numbers > 0 {
         lets.insert(0, quote! { let __c = <__T as ::transflex::__private::Real>::from_f64; });
     }
-    match unknown.into_inner() {
-        Some(s) => Err(EmitError::Internal(format!("symbol {s} has no numeric value in generated code"))),
-        None => Ok((lets, values)),
-    }
+    Ok((lets, values))
 }
 
 /// `{ let __t0 = ...; value }` for `e`.
@@ -390,27 +460,43 @@ fn serial_holds(sys: &CoupledSystem, links: &[Link]) -> bool {
         }
     }
     // Each side as its terms, once: the value is their sum and the rounding it carries is of
-    // the sum of their moduli.
-    let terms = |e: &Expr| numeric(e, links, "").map(|e| e.expand().terms());
-    let Ok(pairs) =
-        pairs.iter().map(|(a, b)| Ok::<_, EmitError>((terms(a)?, terms(b)?))).collect::<Result<Vec<_>, _>>()
-    else {
-        return false;
-    };
+    // the sum of their moduli. The parameters and the absolute angles are given their values
+    // where the terms are evaluated (substituted, the sums of joint quantities would multiply
+    // out into a number of terms growing with the square of the chain's length); a value that is
+    // not finite fails the comparison.
+    let pairs: Vec<(Vec<Expr>, Vec<Expr>)> =
+        pairs.iter().map(|(a, b)| (a.expand().terms(), b.expand().terms())).collect();
     (0..4u32).all(|point| {
         // A small deterministic sequence: angles within a turn, rates, accelerations and i w of
         // unlike sizes.
         let x = |i: u32| (f64::from(i * 7919 + point * 104_729 + 13) * 0.618_033_988_749_895).fract() - 0.5;
-        let value = |s: &Sym| match s {
-            Sym::Joint { joint, order } => {
-                let i = *joint as u32 * 3 + u32::from(*order);
-                [6.0, 80.0, 900.0].get(usize::from(*order)).map_or(f64::NAN, |size| size * x(i))
+        let joint = |joint: usize, order: u8| {
+            let i = joint as u32 * 3 + u32::from(order);
+            [6.0, 80.0, 900.0].get(usize::from(order)).map_or(f64::NAN, |size| size * x(i))
+        };
+        // theta_k, Omega_k and dOmega_k/dt: the sums of the joints' up to k.
+        let mut absolute = vec![[0.0; 3]; n + 1];
+        for k in 1..=n {
+            for order in 0..3u8 {
+                absolute[k][usize::from(order)] = absolute[k - 1][usize::from(order)] + joint(k, order);
             }
+        }
+        let value = |s: &Sym| match s {
+            Sym::Joint { joint: j, order } => joint(*j, *order),
+            Sym::Absolute { link, order } if (1..=n).contains(link) => {
+                absolute[*link].get(usize::from(*order)).copied().unwrap_or(f64::NAN)
+            }
+            Sym::Param(p, k) if (1..=n).contains(k) => value_of(&links[k - 1], *p),
             Sym::ImagFreq => 4000.0 * x(1000),
             _ => f64::NAN,
         };
-        let sums = |terms: &[Expr]| {
-            terms.iter().map(|t| t.eval(&value)).fold((0.0, 0.0), |(sum, size), x| (sum + x, size + x.abs()))
+        // The terms share their factors: each evaluated once at this point.
+        let mut known = ExprMap::default();
+        let mut sums = |terms: &[Expr]| {
+            terms
+                .iter()
+                .map(|t| t.eval_with(&value, &mut known))
+                .fold((0.0, 0.0), |(sum, size), x| (sum + x, size + x.abs()))
         };
         pairs.iter().all(|(a, b)| {
             let ((a, size_a), (b, size_b)) = (sums(a), sums(b));
@@ -443,10 +529,10 @@ fn coupled_impl(
             let what = format!("{description} (coupled system)");
             match layout {
                 Layout::PolyVector | Layout::PolySquare => {
-                    roots.extend(powers_of_iw(e)?.into_iter().map(|c| (c, what.clone())))
+                    roots.extend(powers(e)?.into_iter().map(|c| (c, what.clone())))
                 }
                 Layout::RealVector | Layout::RealSquare => {
-                    let [c0, c1, c2] = powers_of_iw(e)?;
+                    let [c0, c1, c2] = powers(e)?;
                     if !c1.is_zero() || !c2.is_zero() {
                         return Err(EmitError::Internal(format!("{name}: {e:?} depends on w")));
                     }
@@ -488,7 +574,7 @@ fn coupled_impl(
     if serial {
         let what = "a serial factor (coupled system)".to_string();
         for e in sys.wave_number.iter().chain(sys.serial.motion.iter().flatten()) {
-            serial_roots.extend(powers_of_iw(e)?.into_iter().map(|c| (c, what.clone())));
+            serial_roots.extend(powers(e)?.into_iter().map(|c| (c, what.clone())));
         }
         serial_roots.extend(sys.serial.axis.iter().flatten().map(|e| (e.clone(), what.clone())));
     } else {
@@ -570,6 +656,10 @@ fn chain_identity(name: &str, equations: &str) -> u64 {
 
 /// The generated items.
 pub fn emit(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
+    with_memo(|| emit_items(chain, d))
+}
+
+fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let n = Literal::usize_unsuffixed(chain.links.len());
     let name = &chain.name;
     let vis = &chain.vis;

@@ -5,6 +5,7 @@ mod diff;
 mod expr;
 pub mod mathml;
 mod matrix;
+mod planar;
 mod print;
 mod rules;
 
@@ -12,9 +13,12 @@ mod rules;
 mod properties;
 
 pub use diff::{ds, dt};
-pub use expr::{At, Expr, Field, Node, Param, Sym};
+pub(crate) use expr::ExprMap;
+pub use expr::{At, Expr, Field, Node, Param, Sym, release_dead_nodes};
 pub use matrix::Matrix;
-pub use print::{RustEmitter, latex, param_letter, unicode};
+pub use planar::planar_dot;
+pub(crate) use print::with_render_cache;
+pub use print::{Emitted, RustEmitter, latex, param_letter, unicode};
 pub use rules::{RULES, Rule, simplify};
 
 /// Parses the tiny test notation `2*a*cos(b + c)^2 - d/e` (free symbols by name).

@@ -4,9 +4,7 @@
 //! `R`. Matching works on the expanded sum, so a rule fires wherever its pair occurs inside any
 //! larger sum, whatever the other factors are.
 
-use std::collections::{BTreeMap, BTreeSet};
-
-use super::expr::{Expr, Node};
+use super::expr::{Expr, ExprMap, Node};
 
 /// Which trigonometric factors a term must carry: `(sin a, cos a, sin b, cos b)` powers.
 #[derive(Clone, Copy)]
@@ -85,28 +83,33 @@ pub const RULES: &[Rule] = &[
     },
 ];
 
-/// A term as coefficient times a map of factor bases to powers.
+/// A term as coefficient times its factor bases with their powers, sorted by base.
 #[derive(Clone, PartialEq)]
 struct Term {
     coefficient: f64,
-    powers: BTreeMap<Expr, i32>,
+    powers: Vec<(Expr, i32)>,
 }
 
 impl Term {
     fn of(e: &Expr) -> Term {
         let (coefficient, m) = e.split_coefficient();
-        let mut powers = BTreeMap::new();
         let factors = match m.node() {
-            Node::Mul(f) => f.clone(),
-            _ if m == Expr::one() => vec![],
-            _ => vec![m.clone()],
+            Node::Mul(f) => f.as_slice(),
+            _ if m.is_one() => &[],
+            _ => std::slice::from_ref(&m),
         };
+        let mut powers: Vec<(Expr, i32)> = Vec::with_capacity(factors.len());
         for f in factors {
-            match f.node() {
-                Node::Pow(b, n) => *powers.entry(b.clone()).or_insert(0) += n,
-                _ => *powers.entry(f.clone()).or_insert(0) += 1,
+            let (base, n) = match f.node() {
+                Node::Pow(b, n) => (b, *n),
+                _ => (f, 1),
+            };
+            match powers.iter_mut().find(|(b, _)| b == base) {
+                Some((_, k)) => *k += n,
+                None => powers.push((base.clone(), n)),
             }
         }
+        powers.sort_by(|x, y| x.0.cmp(&y.0));
         Term { coefficient, powers }
     }
 
@@ -116,133 +119,247 @@ impl Term {
         )
     }
 
-    /// The cofactor left after removing `pattern` on angles `(a, b)`, if the term has it.
-    fn without(&self, pattern: Pattern, a: &Expr, b: &Expr) -> Option<BTreeMap<Expr, i32>> {
-        let mut rest = self.powers.clone();
-        for (base, n) in [
-            (a.sin(), pattern.sin_a),
-            (a.cos(), pattern.cos_a),
-            (b.sin(), pattern.sin_b),
-            (b.cos(), pattern.cos_b),
-        ] {
-            if n == 0 {
-                continue;
-            }
-            let have = rest.get(&base).copied().unwrap_or(0);
-            if have < n {
-                return None;
-            }
-            if have == n {
-                rest.remove(&base);
-            } else {
-                rest.insert(base, have - n);
-            }
-        }
-        Some(rest)
+    fn power(&self, base: &Expr) -> i32 {
+        self.powers.iter().find(|(b, _)| b == base).map_or(0, |(_, n)| *n)
     }
 
-    /// The distinct angles `x` of the `sin x` / `cos x` factors of this term, in order. (The
-    /// factor bases are sorted with every `sin` before every `cos`, so one angle need not
-    /// repeat adjacently: a set removes the duplicates.)
-    fn angles(&self) -> Vec<Expr> {
-        let angles: BTreeSet<Expr> = self
-            .powers
-            .keys()
-            .filter_map(|b| match b.node() {
-                Node::Sin(x) | Node::Cos(x) => Some(x.clone()),
-                _ => None,
-            })
-            .collect();
-        angles.into_iter().collect()
+    /// The cofactor left after removing `pattern` on angles `(a, b)` (each given as its sine
+    /// and cosine), if the term has it.
+    fn without(&self, pattern: Pattern, a: &(Expr, Expr), b: &(Expr, Expr)) -> Option<Vec<(Expr, i32)>> {
+        let wanted =
+            [(&a.0, pattern.sin_a), (&a.1, pattern.cos_a), (&b.0, pattern.sin_b), (&b.1, pattern.cos_b)];
+        if wanted.iter().any(|(base, n)| *n != 0 && self.power(base) < *n) {
+            return None;
+        }
+        let removed = |base: &Expr| wanted.iter().filter(|(b, _)| *b == base).map(|(_, n)| n).sum::<i32>();
+        Some(
+            self.powers
+                .iter()
+                .map(|(base, n)| (base.clone(), n - removed(base)))
+                .filter(|(base, n)| *n != 0 || removed(base) == 0)
+                .collect(),
+        )
+    }
+
+    /// The distinct angles `x` of the `sin x` / `cos x` factors of this term, in order, each
+    /// with the powers of its sine and its cosine. (The factor bases are sorted with every `sin`
+    /// before every `cos`, so one angle need not repeat adjacently.)
+    fn angles(&self) -> Vec<(&Expr, i32, i32)> {
+        let mut angles: Vec<(&Expr, i32, i32)> = Vec::new();
+        for (base, n) in &self.powers {
+            let (x, sin) = match base.node() {
+                Node::Sin(x) => (x, true),
+                Node::Cos(x) => (x, false),
+                _ => continue,
+            };
+            let k = match angles.iter().position(|(a, _, _)| *a == x) {
+                Some(k) => k,
+                None => {
+                    angles.push((x, 0, 0));
+                    angles.len() - 1
+                }
+            };
+            if sin {
+                angles[k].1 += n;
+            } else {
+                angles[k].2 += n;
+            }
+        }
+        angles.sort_by(|x, y| x.0.cmp(y.0));
+        angles
     }
 }
 
 /// A place where a rule could join two terms: the rule, its angles, the common cofactor and the
-/// coefficient the partner must carry.
+/// coefficient of the first term (the second carries it times the rule's sign).
 type MatchKey = (usize, Expr, Expr, Vec<(Expr, i32)>, u64);
 
-/// Every pattern occurrence in `terms`, keyed so that a first-pattern occurrence and its
-/// second-pattern partner share the key: one pass finds all joinable pairs without comparing
-/// every pair of terms.
-fn occurrences(parsed: &[Term]) -> (BTreeMap<MatchKey, Vec<usize>>, BTreeMap<MatchKey, Vec<usize>>) {
-    let mut firsts: BTreeMap<MatchKey, Vec<usize>> = BTreeMap::new();
-    let mut seconds: BTreeMap<MatchKey, Vec<usize>> = BTreeMap::new();
-    for (idx, term) in parsed.iter().enumerate() {
+/// Of one term, `(rule group, a, b)` with the cofactor and the index of the partner's monomial
+/// among the terms, if it is one.
+type Lookup = ((usize, usize, usize), Vec<(Expr, i32)>, Option<usize>);
+
+impl Pattern {
+    fn same(self, o: Pattern) -> bool {
+        (self.sin_a, self.cos_a, self.sin_b, self.cos_b) == (o.sin_a, o.cos_a, o.sin_b, o.cos_b)
+    }
+    /// The pattern with its angles exchanged.
+    fn swapped(self) -> Pattern {
+        p(self.sin_b, self.cos_b, self.sin_a, self.cos_a)
+    }
+}
+
+impl Rule {
+    /// Whether exchanging the angles maps the rule's pair of terms onto itself: an occurrence
+    /// on `(b, a)` is then the pair of the one on `(a, b)`, whose key comes first.
+    fn symmetric(&self) -> bool {
+        self.two_angles && self.first.same(self.first.swapped()) && self.second.same(self.second.swapped())
+    }
+}
+
+/// Every pair of `terms` that a rule could join, by its key, with the indices of its first-
+/// and second-pattern terms. A first-pattern occurrence determines its partner term entirely
+/// (coefficient, cofactor and pattern), and the terms of a canonical sum are distinct: the
+/// partner is looked up by its monomial, so that each term is matched in one pass without
+/// comparing every pair of terms. Rules of the same patterns (a sum and a difference) share the
+/// lookup, and of a symmetric rule only the occurrence whose key comes first is listed (the
+/// other one pairs the same two terms, later).
+fn candidates(terms: &[Expr]) -> Vec<(MatchKey, usize, usize)> {
+    // Every rule's first pattern is of degree two in sines and cosines: other terms can only be
+    // partners.
+    let firsts: Vec<usize> = (0..terms.len()).filter(|&i| trig_degree(&terms[i]) >= 2).collect();
+    if firsts.is_empty() {
+        return Vec::new();
+    }
+    let by_monomial: ExprMap<usize> =
+        terms.iter().enumerate().map(|(i, t)| (t.split_coefficient().1, i)).collect();
+    // The first rule of the same patterns as each.
+    let group: Vec<usize> = RULES
+        .iter()
+        .map(|r| {
+            RULES
+                .iter()
+                .position(|q| {
+                    q.first.same(r.first) && q.second.same(r.second) && q.two_angles == r.two_angles
+                })
+                .unwrap_or(0)
+        })
+        .collect();
+    let mut out = Vec::new();
+    for i in firsts {
+        let t = &terms[i];
+        let term = Term::of(t);
         let angles = term.angles();
+        if angles.is_empty() {
+            continue;
+        }
+        let mut looked_up: Vec<Lookup> = Vec::new();
         for (r, rule) in RULES.iter().enumerate() {
-            for a in &angles {
-                let bs: Vec<&Expr> =
-                    if rule.two_angles { angles.iter().filter(|b| *b != a).collect() } else { vec![a] };
-                for b in bs {
-                    if let Some(rest) = term.without(rule.first, a, b) {
-                        let key =
-                            (r, a.clone(), b.clone(), rest.into_iter().collect(), term.coefficient.to_bits());
-                        firsts.entry(key).or_default().push(idx);
+            let p = rule.first;
+            let symmetric = rule.symmetric();
+            for (ka, &(a, sin_a, cos_a)) in angles.iter().enumerate() {
+                if sin_a < p.sin_a || cos_a < p.cos_a {
+                    continue;
+                }
+                for (kb, &(b, sin_b, cos_b)) in angles.iter().enumerate() {
+                    if (kb != ka) != rule.two_angles || sin_b < p.sin_b || cos_b < p.cos_b {
+                        continue;
                     }
-                    if let Some(rest) = term.without(rule.second, a, b) {
-                        let wanted = (term.coefficient / rule.sign).to_bits();
-                        seconds
-                            .entry((r, a.clone(), b.clone(), rest.into_iter().collect(), wanted))
-                            .or_default()
-                            .push(idx);
+                    if symmetric && kb < ka {
+                        continue;
+                    }
+                    let key = (group[r], ka, kb);
+                    let k = match looked_up.iter().position(|(k, _, _)| *k == key) {
+                        Some(k) => k,
+                        None => {
+                            let (trig_a, trig_b) = ((a.sin(), a.cos()), (b.sin(), b.cos()));
+                            let Some(rest) = term.without(p, &trig_a, &trig_b) else { continue };
+                            let q = rule.second;
+                            let partner = Expr::mul(rest.iter().map(|(base, n)| base.pow(*n)).chain([
+                                trig_a.0.pow(q.sin_a),
+                                trig_a.1.pow(q.cos_a),
+                                trig_b.0.pow(q.sin_b),
+                                trig_b.1.pow(q.cos_b),
+                            ]));
+                            looked_up.push((key, rest, by_monomial.get(&partner).copied()));
+                            looked_up.len() - 1
+                        }
+                    };
+                    let (_, rest, partner) = &looked_up[k];
+                    let wanted = (term.coefficient * rule.sign).to_bits();
+                    if let Some(j) = *partner
+                        && j != i
+                        && terms[j].coefficient().to_bits() == wanted
+                    {
+                        out.push(((r, a.clone(), b.clone(), rest.clone(), term.coefficient.to_bits()), i, j));
                     }
                 }
             }
         }
     }
-    (firsts, seconds)
+    out
 }
 
-/// Joins as many disjoint pairs of `terms` as the rules allow, in one pass; `None` if none.
+/// The total power of the `sin`/`cos` factors of a term (negative powers not counted).
+fn trig_degree(t: &Expr) -> i32 {
+    let factors = match t.node() {
+        Node::Mul(f) => f.as_slice(),
+        _ => std::slice::from_ref(t),
+    };
+    let mut degree = 0;
+    for f in factors {
+        degree += match f.node() {
+            Node::Sin(_) | Node::Cos(_) => 1,
+            Node::Pow(b, n) if *n > 0 && matches!(b.node(), Node::Sin(_) | Node::Cos(_)) => *n,
+            _ => 0,
+        };
+    }
+    degree
+}
+
+/// Joins as many disjoint pairs of `terms` as the rules allow, in one pass, in the order of
+/// their keys; `None` if none.
 fn join_pass(terms: &[Expr]) -> Option<Vec<Expr>> {
-    let parsed: Vec<Term> = terms.iter().map(Term::of).collect();
-    let (firsts, seconds) = occurrences(&parsed);
+    let mut pairs = candidates(terms);
+    if pairs.is_empty() {
+        return None;
+    }
+    pairs.sort_by(|x, y| x.0.cmp(&y.0));
     let mut used = vec![false; terms.len()];
     let mut joined = Vec::new();
-    for (key, first_idx) in &firsts {
-        let Some(second_idx) = seconds.get(key) else { continue };
-        let (r, a, b, rest, coefficient) = key;
-        for &i in first_idx {
-            if used[i] {
-                continue;
-            }
-            if let Some(&j) = second_idx.iter().find(|&&j| j != i && !used[j]) {
-                used[i] = true;
-                used[j] = true;
-                let cofactor = Term {
-                    coefficient: f64::from_bits(*coefficient),
-                    powers: rest.iter().cloned().collect(),
-                };
-                joined.push(cofactor.expr() * (RULES[*r].result)(a, b));
-            }
+    for ((r, a, b, rest, coefficient), i, j) in pairs {
+        if used[i] || used[j] {
+            continue;
         }
-    }
-    if joined.is_empty() {
-        return None;
+        used[i] = true;
+        used[j] = true;
+        let cofactor = Term { coefficient: f64::from_bits(coefficient), powers: rest };
+        joined.push(cofactor.expr() * (RULES[r].result)(&a, &b));
     }
     joined.extend(terms.iter().zip(&used).filter(|(_, u)| !**u).map(|(t, _)| t.clone()));
     Some(joined)
 }
 
-/// Expands and applies [`RULES`] to every sum until none fires.
+/// Expands and applies [`RULES`] to every sum until none fires. Memoised per node, as is each
+/// pass over a subtree: a subtree shared by many expressions is simplified once.
 pub fn simplify(e: &Expr) -> Expr {
-    let mut current = e.expand();
-    loop {
-        let next = current.map_bottom_up(&mut |node| match node.node() {
+    e.simplified_by(|e| {
+        let mut current = e.expand();
+        loop {
+            let next = join_everywhere(&current);
+            if next == current {
+                return current;
+            }
+            current = next.expand();
+        }
+    })
+}
+
+/// One bottom-up pass: every sum's terms joined by the rules until none fires, after its
+/// children were.
+fn join_everywhere(e: &Expr) -> Expr {
+    e.joined_by(|e| {
+        let children = e.child_slice();
+        let rebuilt = if children.is_empty() {
+            e.clone()
+        } else {
+            let new: Vec<Expr> = children.iter().map(join_everywhere).collect();
+            if new.iter().zip(children).all(|(a, b)| a == b) { e.clone() } else { e.with_children(new) }
+        };
+        match rebuilt.node() {
+            Node::Add(_) if rebuilt.is_marked() => rebuilt,
             Node::Add(terms) => {
                 let mut terms = terms.clone();
                 while let Some(joined) = join_pass(&terms) {
                     terms = Expr::add(joined).expand().terms();
                 }
-                Expr::add(terms)
+                let out = Expr::add(terms);
+                // No rule joins two of its terms: the next pass over it need not look again.
+                out.mark();
+                out
             }
-            _ => node,
-        });
-        if next == current {
-            return current;
+            _ => rebuilt,
         }
-        current = next.expand();
-    }
+    })
 }
 
 #[cfg(test)]
@@ -289,7 +406,7 @@ mod tests {
     #[test]
     fn each_angle_is_listed_once() {
         let t = Term::of(&e("x*sin(a)*cos(a)*sin(b)*cos(b)^2"));
-        assert_eq!(t.angles(), vec![e("a"), e("b")]);
+        assert_eq!(t.angles(), vec![(&e("a"), 1, 1), (&e("b"), 1, 2)]);
     }
 
     /// `P1 + sign P2 = result` holds for the rule data itself, tested by evaluation at
