@@ -12,59 +12,165 @@ use crate::derived::{JointBalance, LinkDerivation};
 use crate::symbolic::{At, Expr, ExprMap, Node, Param, Sym, simplify};
 use crate::symbols::{Equation, factor_common, field, field_free, param};
 
-/// The coefficients of the coupled frequency-domain system (indices from 0).
+/// How a coefficient or a serial factor is laid out, named as the runtime's types
+/// (`transflex_runtime::derived::PolyVector`, ...): an entry per link, per pair of links or per
+/// link and plane component, each a polynomial `c0 + c1 (i w) + c2 (i w)^2` or a real number.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layout {
+    /// A polynomial in `i w` per link.
+    PolyVector,
+    /// A polynomial in `i w` per pair of links.
+    PolySquare,
+    /// A plane vector of polynomials in `i w` per link.
+    PolyPair,
+    /// A number per link.
+    RealVector,
+    /// A number per pair of links.
+    RealSquare,
+    /// A plane vector per link.
+    RealPair,
+}
+
+impl Layout {
+    /// Whether each entry is a polynomial in `i w` (three real coefficients).
+    pub fn polynomial(self) -> bool {
+        matches!(self, Layout::PolyVector | Layout::PolySquare | Layout::PolyPair)
+    }
+
+    /// How many entries one link's row holds where it is a row: `n` for a square, 2 for a plane
+    /// vector (`None`: one entry per link).
+    pub fn row(self, n: usize) -> Option<usize> {
+        match self {
+            Layout::PolyVector | Layout::RealVector => None,
+            Layout::PolySquare | Layout::RealSquare => Some(n),
+            Layout::PolyPair | Layout::RealPair => Some(2),
+        }
+    }
+}
+
+/// One named field of [`Coefficients`] or [`SerialFactors`]: its entries row-major.
+pub struct NamedEntries {
+    /// The runtime's field name.
+    pub name: &'static str,
+    /// What it is, for diagnostics.
+    pub what: &'static str,
+    /// Its layout.
+    pub layout: Layout,
+    /// Its entries, link by link (and row by row).
+    pub entries: Vec<Expr>,
+}
+
+/// The entries of a field, row-major.
+trait Entries {
+    fn flat(&self) -> Vec<Expr>;
+}
+
+impl Entries for Vec<Expr> {
+    fn flat(&self) -> Vec<Expr> {
+        self.clone()
+    }
+}
+
+impl Entries for Vec<Vec<Expr>> {
+    fn flat(&self) -> Vec<Expr> {
+        self.iter().flatten().cloned().collect()
+    }
+}
+
+impl Entries for Vec<[Expr; 2]> {
+    fn flat(&self) -> Vec<Expr> {
+        self.iter().flatten().cloned().collect()
+    }
+}
+
+/// The type holding the expressions of a layout.
+macro_rules! entries {
+    (PolyVector) => { Vec<Expr> };
+    (RealVector) => { Vec<Expr> };
+    (PolySquare) => { Vec<Vec<Expr>> };
+    (RealSquare) => { Vec<Vec<Expr>> };
+    (PolyPair) => { Vec<[Expr; 2]> };
+    (RealPair) => { Vec<[Expr; 2]> };
+}
+
+/// A struct of the expressions of one of the runtime's lists, a field per entry of the list.
+macro_rules! named_fields {
+    ($(#[$struct_doc:meta])* $name:ident; $($(#[$doc:meta])* $field:ident: $layout:ident, $what:literal;)*) => {
+        $(#[$struct_doc])*
+        #[derive(Clone, Debug)]
+        pub struct $name {
+            $($(#[$doc])* pub $field: entries!($layout),)*
+        }
+
+        impl $name {
+            /// Every field, in the list's order.
+            pub fn fields(&self) -> Vec<NamedEntries> {
+                vec![$(NamedEntries {
+                    name: stringify!($field),
+                    what: $what,
+                    layout: Layout::$layout,
+                    entries: Entries::flat(&self.$field),
+                }),*]
+            }
+        }
+    };
+}
+
+macro_rules! coefficients_struct {
+    ($($list:tt)*) => {
+        named_fields! {
+            /// The coefficients of the coupled frequency-domain system as derived (indices from
+            /// 0): the runtime's `Coefficients`, field by field, from the one list both are made
+            /// of (`transflex_runtime::coupled_coefficients!`).
+            Coefficients; $($list)*
+        }
+    };
+}
+transflex_runtime::coupled_coefficients!(coefficients_struct);
+
+macro_rules! serial_struct {
+    ($($list:tt)*) => {
+        named_fields! {
+            /// Per link `k`, the vectors every coupling coefficient of a serial chain is a product
+            /// of, in the first link's frame, and its wave number: the runtime's `Serial`, from
+            /// `transflex_runtime::serial_factors!`. The base load of link `k` is
+            /// `rho_k / E_k e_k . sum_{m<k} a_m T_m`; the force balance at tip `j` projects the outer
+            /// links' inertia `sum_{k>j} rho_k A_k (a_k int U_k + l_k sum_{m<k} a_m T_m)` on `e_j`;
+            /// displacements project `e_m` on `e_k`. The emitter checks these identities against
+            /// the coefficients as derived before it lets a solver rely on them.
+            SerialFactors; $($list)*
+        }
+    };
+}
+transflex_runtime::serial_factors!(serial_struct);
+
+/// The coupled frequency-domain system.
 #[derive(Clone, Debug)]
 pub struct CoupledSystem {
-    /// `G_k = sum_m base_load[k][m] T_m` (before the complex modulus `1 / (1 + i eta_k)`).
-    pub base_load: Vec<Vec<Expr>>,
-    /// The coefficient of `U_j'(l_j)` in the force balance at the tip of link `j`.
-    pub balance_own: Vec<Expr>,
-    /// The coefficient of `int_0^{l_k} U_k ds` in the force balance at the tip of link `j`.
-    pub balance_integral: Vec<Vec<Expr>>,
-    /// The coefficient of `T_m` in the force balance at the tip of link `j`.
-    pub balance_tip: Vec<Vec<Expr>>,
-    /// The right side of the force balance at the tip of link `j`, per unit tip force.
-    pub balance_load: Vec<Expr>,
-    /// Displacement of the chain's tip along `e_N`: `sum_m tip_projection[m] T_m`.
-    pub tip_projection: Vec<Expr>,
-    /// Displacement of point `s` of link `k` along `e_k`: `U_k(s) + sum_m point_projection[k][m] T_m`.
-    pub point_projection: Vec<Vec<Expr>>,
+    /// Its coefficients.
+    pub coefficients: Coefficients,
     /// The base condition of link `k` on `[U_k(0), U_k'(0)]`.
     pub base_functionals: Vec<[Expr; 2]>,
-    /// `k_k^2` of link `k` as a polynomial in `i w` (the coupled equation's own coefficient).
-    pub wave_number: Vec<Expr>,
-    /// Steady state: the static load of link `k` is `G_k + h0_k + h1_k s` (centrifugal and rigid
-    /// base acceleration): `h0`.
-    pub static_uniform: Vec<Expr>,
-    /// Steady state: `h1`.
-    pub static_linear: Vec<Expr>,
-    /// Steady state: the right side of the force balance at the tip of `j`, minus the outer
-    /// links' rigid inertia.
-    pub static_balance: Vec<Expr>,
-    /// The equations, for the report.
-    pub equations: Vec<Equation>,
-    /// The chain's kinematics per link, whose products the coefficients above are.
+    /// Its equations, for the report.
+    pub equations: CoupledEquations,
+    /// The chain's kinematics per link, whose products the coefficients are.
     pub serial: SerialFactors,
 }
 
-/// Per link `k`, the two vectors every coupling coefficient of a serial chain is a product of:
-/// its axis `e_k` and the acceleration of its points per unit axial displacement, both in the
-/// first link's frame. The base load of link `k` is `rho_k / E_k e_k . sum_{m<k} a_m T_m`; the force
-/// balance at tip `j` projects the outer links' inertia `sum_{k>j} rho_k A_k (a_k int U_k +
-/// l_k sum_{m<k} a_m T_m)` on `e_j`; displacements project `e_m` on `e_k`. The emitter checks
-/// these identities against the coefficients as derived before it lets a solver rely on them.
+/// The coupled system's equations, each kind by name.
 #[derive(Clone, Debug)]
-pub struct SerialFactors {
-    /// `e_k = [cos(theta_k - theta_1), sin(theta_k - theta_1)]`.
-    pub axis: Vec<[Expr; 2]>,
-    /// `a_k`: the coefficient of `U_k(s)` in `d2r_k/dt2` with `d/dt -> i w`,
-    /// `((i w)^2 - Omega_k^2) e_k + (2 i w Omega_k + dOmega_k/dt) e_k^perp`.
-    pub motion: Vec<[Expr; 2]>,
+pub struct CoupledEquations {
+    /// Link `k`'s field equation `U_k'' + k_k^2 U_k = G_k`.
+    pub field: Vec<Equation>,
+    /// The force balance at the tip of link `j`.
+    pub balance: Vec<Equation>,
+    /// The chain's tip displacement along its last link.
+    pub tip_displacement: Equation,
 }
 
 /// The [`SerialFactors`] read off the derived kinematics: the rotation `Q_0k e_x` and the
 /// acceleration `d2r_k/dt2`.
-fn serial_factors(links: &[LinkDerivation]) -> Result<SerialFactors, String> {
+fn serial_factors(links: &[LinkDerivation], wave_number: &[Expr]) -> Result<SerialFactors, String> {
     let mut axis = Vec::with_capacity(links.len());
     let mut motion = Vec::with_capacity(links.len());
     // In the first link's frame: every coupling is a dot product, the same in any frame, and
@@ -88,7 +194,7 @@ fn serial_factors(links: &[LinkDerivation]) -> Result<SerialFactors, String> {
         };
         motion.push([component(0)?, component(1)?]);
     }
-    Ok(SerialFactors { axis, motion })
+    Ok(SerialFactors { wave_number: wave_number.to_vec(), motion, axis })
 }
 
 fn tip(m: usize) -> Expr {
@@ -129,6 +235,17 @@ fn coefficients(e: &Expr, symbols: &[Expr], what: &str) -> Result<Vec<Expr>, Str
         return Err(format!("{what}: terms left over after collecting: {rest:?}"));
     }
     Ok(out)
+}
+
+/// [`coefficients`] of `e` on each group of symbols, group by group.
+fn coefficient_groups<const G: usize>(
+    e: &Expr,
+    groups: [&[Expr]; G],
+    what: &str,
+) -> Result<[Vec<Expr>; G], String> {
+    let symbols: Vec<Expr> = groups.iter().flat_map(|g| g.iter().cloned()).collect();
+    let mut all = coefficients(e, &symbols, what)?.into_iter();
+    Ok(groups.map(|g| all.by_ref().take(g.len()).collect()))
 }
 
 /// `factor int_0^{l_k} (...) ds` of an integrand linear in `U_k(s)` and in tip values, free of
@@ -194,7 +311,7 @@ pub fn coupled_system(
     let mut base_load = Vec::with_capacity(n);
     let mut wave_number = Vec::with_capacity(n);
     let (mut static_uniform, mut static_linear) = (Vec::with_capacity(n), Vec::with_capacity(n));
-    let mut equations = Vec::new();
+    let mut field_equations = Vec::with_capacity(n);
     for l in links {
         let k = l.index;
         // Steady state: c_s u'' + c_u u + sum c_m T_m + r0 + r1 s = 0 with the fields at rest.
@@ -221,7 +338,7 @@ pub fn coupled_system(
         }
         let g: Vec<Expr> = coupling.iter().map(|c| factor_common(&simplify(&(-(c / &curvature))))).collect();
         let load = Expr::add(g.iter().zip(&tips).map(|(c, t)| c * t));
-        equations.push(Equation {
+        field_equations.push(Equation {
             lhs: field(k, 2, 0, At::S) + Expr::sym(Sym::WaveNumberSq(k)) * field(k, 0, 0, At::S),
             rhs: load,
         });
@@ -234,6 +351,8 @@ pub fn coupled_system(
     let mut balance_tip = Vec::with_capacity(n);
     let mut balance_load = Vec::with_capacity(n);
     let mut static_balance = Vec::with_capacity(n);
+    let mut balance_equations = Vec::with_capacity(n);
+    let integrals: Vec<Expr> = (1..=n).map(|k| Expr::sym(Sym::Integral(k))).collect();
     for b in joint_balance {
         let j = b.link;
         let mut rigid_inertia = Vec::new();
@@ -250,19 +369,19 @@ pub fn coupled_system(
         // One sum of all the parts: the same as adding them one by one, without re-merging the
         // growing sum at each.
         let lhs = Expr::add(parts);
-        let integrals: Vec<Expr> = (1..=n).map(|k| Expr::sym(Sym::Integral(k))).collect();
-        let mut symbols = vec![field(j, 1, 0, At::Tip)];
-        symbols.extend(integrals.iter().cloned());
-        symbols.extend(tips.iter().cloned());
-        let c = coefficients(&lhs, &symbols, &format!("force balance at the tip of link {j}"))?;
+        let [own, integral, tip_values] = coefficient_groups(
+            &lhs,
+            [std::slice::from_ref(&field(j, 1, 0, At::Tip)), &integrals, &tips],
+            &format!("force balance at the tip of link {j}"),
+        )?;
         let (load, rest) = b.external.collect_linear(&Expr::sym(Sym::TipForce(n)));
         if !rest.is_zero() {
             return Err(format!("link {j}: external load is not proportional to the tip force"));
         }
-        equations.push(Equation { lhs: simplify(&lhs), rhs: simplify(&b.external) });
-        balance_own.push(c[0].clone());
-        balance_integral.push(c[1..=n].to_vec());
-        balance_tip.push(c[n + 1..].to_vec());
+        balance_equations.push(Equation { lhs: simplify(&lhs), rhs: simplify(&b.external) });
+        balance_own.extend(own);
+        balance_integral.push(integral);
+        balance_tip.push(tip_values);
         balance_load.push(simplify(&load));
     }
 
@@ -277,34 +396,39 @@ pub fn coupled_system(
         _ => None,
     });
     let tip_projection = coefficients(&tip_disp, &tips, "tip displacement")?;
-    equations.push(Equation { lhs: Expr::sym(Sym::Named("δ".into())), rhs: tip_disp });
+    let tip_displacement = Equation { lhs: Expr::sym(Sym::Named("δ".into())), rhs: tip_disp };
     let mut point_projection = Vec::with_capacity(n);
     for k in 1..=n {
-        let mut symbols = vec![field(k, 0, 0, At::S)];
-        symbols.extend(tips.iter().cloned());
-        let c = coefficients(&along(k), &symbols, &format!("displacement along link {k}"))?;
-        if c[0] != Expr::one() {
-            return Err(format!("link {k}: own displacement enters with {:?}", c[0]));
+        let [own, projection] = coefficient_groups(
+            &along(k),
+            [std::slice::from_ref(&field(k, 0, 0, At::S)), &tips],
+            &format!("displacement along link {k}"),
+        )?;
+        if own != [Expr::one()] {
+            return Err(format!("link {k}: own displacement enters with {own:?}"));
         }
-        point_projection.push(c[1..].to_vec());
+        point_projection.push(projection);
     }
     let base_functionals =
         links.iter().map(|l| [l.functionals[0][0].clone(), l.functionals[0][1].clone()]).collect();
+    let serial = serial_factors(links, &wave_number)?;
     Ok(CoupledSystem {
-        base_load,
-        balance_own,
-        balance_integral,
-        balance_tip,
-        balance_load,
-        tip_projection,
-        point_projection,
+        coefficients: Coefficients {
+            wave_number,
+            base_load,
+            balance_own,
+            balance_integral,
+            balance_tip,
+            balance_load,
+            tip_projection,
+            static_uniform,
+            static_linear,
+            static_balance,
+            point_projection,
+        },
         base_functionals,
-        wave_number,
-        static_uniform,
-        static_linear,
-        static_balance,
-        equations,
-        serial: serial_factors(links)?,
+        equations: CoupledEquations { field: field_equations, balance: balance_equations, tip_displacement },
+        serial,
     })
 }
 
@@ -346,7 +470,7 @@ mod tests {
     fn the_two_link_coupling_is_the_tip_acceleration_of_link_one() {
         let src = "struct T { link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0), link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6) }";
         let (_, d) = crate::derive_source(src).unwrap();
-        let c = &d.coupled;
+        let c = &d.coupled.coefficients;
         // G_2 = rho_2 / E_2 (e_2 . d2p_2/dt2): ((i w)^2 - Omega_1^2) cos(theta_1 - theta_2) - ...
         let [_, _, c2] = powers_of_iw(&c.base_load[1][0]).unwrap();
         assert!(format!("{c2:?}").contains("cos(θ₁ − θ₂)"), "{c2:?}");

@@ -7,7 +7,7 @@ use std::cell::RefCell;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::coupled::{CoupledSystem, powers_of_iw};
+use crate::coupled::{CoupledSystem, NamedEntries, powers_of_iw};
 use crate::derive::{Derivation, LinkDerivation};
 use crate::model::{Chain, Link};
 use crate::report;
@@ -347,82 +347,6 @@ fn link_impl(
     Ok((tokens, magnitudes))
 }
 
-/// How one field of the runtime's `Coefficients` is laid out.
-enum Layout {
-    /// `[Poly; N]`: polynomials `[c0, c1, c2]` in `i w`.
-    PolyVector,
-    /// `[[Poly; N]; N]`.
-    PolySquare,
-    /// `[f64; N]`: independent of `w`.
-    RealVector,
-    /// `[[f64; N]; N]`.
-    RealSquare,
-}
-
-/// The fields of the runtime's `Coefficients`, each named once with what it is (for
-/// diagnostics) and the derived expressions it holds (row-major for squares).
-fn coefficient_fields(sys: &CoupledSystem) -> Vec<(&'static str, &'static str, Layout, Vec<Expr>)> {
-    let flat = |m: &Vec<Vec<Expr>>| m.iter().flatten().cloned().collect::<Vec<_>>();
-    vec![
-        ("wave_number", "the wave number k² of a link", Layout::PolyVector, sys.wave_number.clone()),
-        ("base_load", "the load G of a link's base acceleration", Layout::PolySquare, flat(&sys.base_load)),
-        (
-            "balance_own",
-            "the axial stiffness E A in a joint's force balance",
-            Layout::RealVector,
-            sys.balance_own.clone(),
-        ),
-        (
-            "balance_integral",
-            "the outer links' inertia in a joint's force balance",
-            Layout::PolySquare,
-            flat(&sys.balance_integral),
-        ),
-        (
-            "balance_tip",
-            "the tip values' inertia in a joint's force balance",
-            Layout::PolySquare,
-            flat(&sys.balance_tip),
-        ),
-        (
-            "balance_load",
-            "the tip force in a joint's force balance",
-            Layout::RealVector,
-            sys.balance_load.clone(),
-        ),
-        (
-            "tip_projection",
-            "the tip displacement along the last link",
-            Layout::RealVector,
-            sys.tip_projection.clone(),
-        ),
-        (
-            "static_uniform",
-            "the uniform static load of a link",
-            Layout::RealVector,
-            sys.static_uniform.clone(),
-        ),
-        (
-            "static_linear",
-            "the centrifugal static load of a link",
-            Layout::RealVector,
-            sys.static_linear.clone(),
-        ),
-        (
-            "static_balance",
-            "the outer links' rigid inertia at a joint",
-            Layout::RealVector,
-            sys.static_balance.clone(),
-        ),
-        (
-            "point_projection",
-            "a point's displacement along its link",
-            Layout::RealSquare,
-            flat(&sys.point_projection),
-        ),
-    ]
-}
-
 /// Whether the coupled system's coefficients, as derived, are the products of the
 /// [`crate::coupled::SerialFactors`] a serial chain's transfer solve takes: checked as numeric
 /// identities at four pseudo-random poses and frequencies (the coefficients are polynomials in
@@ -430,15 +354,15 @@ fn coefficient_fields(sys: &CoupledSystem) -> Vec<(&'static str, &'static str, L
 /// at almost every point). Where they are not, the solvers keep the general path.
 fn serial_holds(sys: &CoupledSystem, links: &[Link]) -> bool {
     let n = links.len();
-    let f = &sys.serial;
+    let (co, f) = (&sys.coefficients, &sys.serial);
     let param = |p: Param, k: usize| Expr::num(value_of(&links[k], p));
     let dot = |a: &[Expr; 2], b: &[Expr; 2]| &a[0] * &b[0] + &a[1] * &b[1];
     let rho_a = |k: usize| param(Param::Rho, k) * param(Param::A, k);
     let mut pairs: Vec<(Expr, Expr)> = Vec::new();
     for k in 0..n {
-        pairs.push((sys.balance_own[k].clone(), param(Param::E, k) * param(Param::A, k)));
-        pairs.push((sys.balance_load[k].clone(), dot(&f.axis[k], &f.axis[n - 1])));
-        pairs.push((sys.tip_projection[k].clone(), dot(&f.axis[n - 1], &f.axis[k])));
+        pairs.push((co.balance_own[k].clone(), param(Param::E, k) * param(Param::A, k)));
+        pairs.push((co.balance_load[k].clone(), dot(&f.axis[k], &f.axis[n - 1])));
+        pairs.push((co.tip_projection[k].clone(), dot(&f.axis[n - 1], &f.axis[k])));
         if k > 0 {
             pairs.push((sys.base_functionals[k][0].clone(), Expr::one()));
             pairs.push((sys.base_functionals[k][1].clone(), Expr::zero()));
@@ -450,13 +374,13 @@ fn serial_holds(sys: &CoupledSystem, links: &[Link]) -> bool {
             } else {
                 Expr::zero()
             };
-            pairs.push((sys.base_load[k][m].clone(), base));
+            pairs.push((co.base_load[k][m].clone(), base));
             let integral = if above { rho_a(m) * dot(&f.axis[k], &f.motion[m]) } else { Expr::zero() };
-            pairs.push((sys.balance_integral[k][m].clone(), integral));
+            pairs.push((co.balance_integral[k][m].clone(), integral));
             let outer = Expr::add((k.max(m) + 1..n).map(|q| rho_a(q) * param(Param::L, q)));
-            pairs.push((sys.balance_tip[k][m].clone(), outer * dot(&f.axis[k], &f.motion[m])));
+            pairs.push((co.balance_tip[k][m].clone(), outer * dot(&f.axis[k], &f.motion[m])));
             let point = if below { dot(&f.axis[k], &f.axis[m]) } else { Expr::zero() };
-            pairs.push((sys.point_projection[k][m].clone(), point));
+            pairs.push((co.point_projection[k][m].clone(), point));
         }
     }
     // Each side as its terms, once: the value is their sum and the rounding it carries is of
@@ -505,6 +429,54 @@ fn serial_holds(sys: &CoupledSystem, links: &[Link]) -> bool {
     })
 }
 
+/// One function body computing the named fields (shared subexpressions once) and each field's
+/// initialiser, `name: [...]` laid out as the runtime's type of its layout.
+fn named_values(
+    fields: &[NamedEntries],
+    of: &str,
+    chain: &Chain,
+    magnitudes: &mut Magnitudes,
+) -> Result<(Vec<TokenStream>, Vec<TokenStream>), EmitError> {
+    let n = chain.links.len();
+    // One list of roots for the shared subexpressions; each field remembers its range.
+    let mut roots: Vec<(Expr, String)> = Vec::new();
+    let mut ranges = Vec::with_capacity(fields.len());
+    for f in fields {
+        let start = roots.len();
+        let what = format!("{} ({of})", f.what);
+        for e in &f.entries {
+            let [c0, c1, c2] = powers(e)?;
+            if f.layout.polynomial() {
+                roots.extend([c0, c1, c2].into_iter().map(|c| (c, what.clone())));
+            } else if c1.is_zero() && c2.is_zero() {
+                roots.push((c0, what.clone()));
+            } else {
+                return Err(EmitError::Internal(format!("{}: {e:?} depends on w", f.name)));
+            }
+        }
+        ranges.push(start..roots.len());
+    }
+    let (lets, values) = bodies(&roots, &chain.links, magnitudes)?;
+    let rows = |v: &[TokenStream], width: usize| -> Vec<TokenStream> {
+        v.chunks(width).map(|c| quote! { [#(#c),*] }).collect()
+    };
+    let inits = fields
+        .iter()
+        .zip(ranges)
+        .map(|(f, range)| {
+            let entries = &values[range];
+            let entries = if f.layout.polynomial() { rows(entries, 3) } else { entries.to_vec() };
+            let value = match f.layout.row(n) {
+                Some(width) => rows(&entries, width),
+                None => entries,
+            };
+            let field = format_ident!("{}", f.name);
+            quote! { #field: [#(#value),*] }
+        })
+        .collect();
+    Ok((lets, inits))
+}
+
 /// The chain's `Coupled` impl: the coupled system's coefficients as derived, each a polynomial in
 /// `i w` whose real coefficients depend on the pose, all computed in one function with shared
 /// subexpressions, written field by field.
@@ -519,44 +491,7 @@ fn coupled_impl(
 ) -> Result<TokenStream, EmitError> {
     let n = chain.links.len();
     let nl = Literal::usize_unsuffixed(n);
-    let fields = coefficient_fields(sys);
-    // One list of roots for the shared subexpressions; each field remembers its range.
-    let mut roots: Vec<(Expr, String)> = Vec::new();
-    let mut ranges = Vec::with_capacity(fields.len());
-    for (name, description, layout, exprs) in &fields {
-        let start = roots.len();
-        for e in exprs {
-            let what = format!("{description} (coupled system)");
-            match layout {
-                Layout::PolyVector | Layout::PolySquare => {
-                    roots.extend(powers(e)?.into_iter().map(|c| (c, what.clone())))
-                }
-                Layout::RealVector | Layout::RealSquare => {
-                    let [c0, c1, c2] = powers(e)?;
-                    if !c1.is_zero() || !c2.is_zero() {
-                        return Err(EmitError::Internal(format!("{name}: {e:?} depends on w")));
-                    }
-                    roots.push((c0, what));
-                }
-            }
-        }
-        ranges.push(start..roots.len());
-    }
-    let (lets, values) = bodies(&roots, &chain.links, &mut magnitudes)?;
-    let rows = |v: &[TokenStream], width: usize| -> Vec<TokenStream> {
-        v.chunks(width).map(|c| quote! { [#(#c),*] }).collect()
-    };
-    let inits = fields.iter().zip(ranges).map(|((name, _, layout, _), range)| {
-        let field = format_ident!("{}", name);
-        let v = &values[range];
-        let value = match layout {
-            Layout::PolyVector => rows(v, 3),
-            Layout::PolySquare => rows(&rows(v, 3), n),
-            Layout::RealVector => v.to_vec(),
-            Layout::RealSquare => rows(v, n),
-        };
-        quote! { #field: [#(#value),*] }
-    });
+    let (lets, inits) = named_values(&sys.coefficients.fields(), "coupled system", chain, &mut magnitudes)?;
     let mut base = Vec::new();
     for f in &sys.base_functionals {
         let entries = f
@@ -570,22 +505,14 @@ fn coupled_impl(
         base.push(quote! { [#(#entries),*] });
     }
     // The serial factors, where the coefficients are their products (zeros elsewhere: unused).
-    let mut serial_roots: Vec<(Expr, String)> = Vec::new();
-    if serial {
-        let what = "a serial factor (coupled system)".to_string();
-        for e in sys.wave_number.iter().chain(sys.serial.motion.iter().flatten()) {
-            serial_roots.extend(powers(e)?.into_iter().map(|c| (c, what.clone())));
+    let mut serial_fields = sys.serial.fields();
+    if !serial {
+        for f in &mut serial_fields {
+            f.entries.fill(Expr::zero());
         }
-        serial_roots.extend(sys.serial.axis.iter().flatten().map(|e| (e.clone(), what.clone())));
-    } else {
-        serial_roots.resize(11 * n, (Expr::zero(), String::new()));
     }
-    let (serial_lets, serial_values) = bodies(&serial_roots, &chain.links, &mut magnitudes)?;
-    let (wave, rest) = serial_values.split_at(3 * n);
-    let (motion, axis) = rest.split_at(6 * n);
-    let serial_wave = rows(wave, 3);
-    let serial_motion = rows(&rows(motion, 3), 2);
-    let serial_axis = rows(axis, 2);
+    let (serial_lets, serial_inits) =
+        named_values(&serial_fields, "a serial factor", chain, &mut magnitudes)?;
     let rod = quote! { ::transflex::__private::Rod<#nl> };
     let first = &links[0];
     let range = magnitudes.tokens();
@@ -609,11 +536,7 @@ fn coupled_impl(
             #[inline]
             fn serial<__T: #real>(__pose: #pose) -> ::transflex::__private::Serial<#nl, __T> {
                 #(#serial_lets)*
-                ::transflex::__private::Serial {
-                    wave_number: [#(#serial_wave),*],
-                    motion: [#(#serial_motion),*],
-                    axis: [#(#serial_axis),*],
-                }
+                ::transflex::__private::Serial { #(#serial_inits),* }
             }
         }
     })
@@ -966,6 +889,6 @@ mod tests {
         }));
         assert!(!corrupt(&|s| s.serial.axis[2] = [s.serial.axis[2][1].clone(), s.serial.axis[2][0].clone()]));
         // A coefficient as derived that is not the product: a base load from an outer link.
-        assert!(!corrupt(&|s| s.base_load[0][2] = s.base_load[2][0].clone()));
+        assert!(!corrupt(&|s| s.coefficients.base_load[0][2] = s.coefficients.base_load[2][0].clone()));
     }
 }

@@ -511,12 +511,21 @@ fn render_uncached(chain: &Chain, d: &Derivation, style: &Style) -> String {
             "Gₖ, the right side of link k's field equation, is the load of the acceleration of the link's \
              base (the tips of the inner links)",
         ));
-        for (k, e) in system.equations.iter().enumerate() {
-            let label = match k {
-                k if k < n => format!("field equation, link {} (its right side is G{})", k + 1, sub(k + 1)),
-                k if k < 2 * n => format!("force balance, tip of link {}", k - n + 1),
-                _ => "tip displacement along the last link".to_string(),
-            };
+        let equations = &system.equations;
+        let labelled = equations
+            .field
+            .iter()
+            .enumerate()
+            .map(|(k, e)| (format!("field equation, link {} (its right side is G{})", k + 1, sub(k + 1)), e))
+            .chain(
+                equations
+                    .balance
+                    .iter()
+                    .enumerate()
+                    .map(|(j, e)| (format!("force balance, tip of link {}", j + 1), e)),
+            )
+            .chain([("tip displacement along the last link".to_string(), &equations.tip_displacement)]);
+        for (label, e) in labelled {
             out.push_str(&(style.labelled)(&label, complex_modulus(eq(style, e), chain, style)));
         }
         for l in &d.links {
@@ -534,13 +543,14 @@ fn render_uncached(chain: &Chain, d: &Derivation, style: &Style) -> String {
              base-acceleration load Gₖ of the field equation",
         ));
         for k in 0..n {
-            let load = &system.static_uniform[k] + &system.static_linear[k] * Expr::sym(Sym::Coord);
+            let co = &system.coefficients;
+            let load = &co.static_uniform[k] + &co.static_linear[k] * Expr::sym(Sym::Coord);
             out.push_str(&(style.labelled)(
                 &format!("steady state, link {}: static load h₀ + h₁ s on top of G{}", k + 1, sub(k + 1)),
                 f(&load),
             ));
         }
-        for (j, b) in system.static_balance.iter().enumerate() {
+        for (j, b) in system.coefficients.static_balance.iter().enumerate() {
             out.push_str(&(style.labelled)(
                 &format!("steady state, tip of link {}: rigid inertia of the outer links", j + 1),
                 f(b),
