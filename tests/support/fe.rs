@@ -62,6 +62,21 @@ fn shape(x: f64) -> ([f64; 4], [f64; 4]) {
     (n, dn)
 }
 
+/// How link 1's base node is held: fixed, free along its guide, or by an axial spring (N/m);
+/// `true` is a free base, `false` a fixed one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Support {
+    Fixed,
+    Free,
+    Spring(f64),
+}
+
+impl From<bool> for Support {
+    fn from(free: bool) -> Self {
+        if free { Support::Free } else { Support::Fixed }
+    }
+}
+
 /// The assembled FE system at `i w = iw` (any complex value): matrix, load vector per unit tip
 /// force, the tip DOF of each link, and the projection of each tip on `e_N`.
 struct Assembled {
@@ -78,7 +93,7 @@ struct Assembled {
 #[allow(clippy::too_many_arguments, reason = "the chain, its pose, the frequency and the mesh")]
 fn assemble(
     links: &[LinkParams],
-    free_base: bool,
+    base: impl Into<Support>,
     angles: &[f64],
     rates: &[f64],
     accelerations: &[f64],
@@ -88,8 +103,10 @@ fn assemble(
     let n = links.len();
     let nodes = 3 * elements; // per link, node 0 (the base) excluded
     // DOF numbering: link k's nodes 1..=nodes at offset, plus link 1's base node if free.
-    let base_dof = if free_base { Some(0) } else { None };
-    let first = usize::from(free_base);
+    let base = base.into();
+    let moves = base != Support::Fixed;
+    let base_dof = if moves { Some(0) } else { None };
+    let first = usize::from(moves);
     let dof = |k: usize, node: usize| -> Option<usize> {
         if node == 0 { if k == 0 { base_dof } else { None } } else { Some(first + k * nodes + node - 1) }
     };
@@ -163,6 +180,9 @@ fn assemble(
             }
         }
     }
+    if let Support::Spring(k) = base {
+        m[(0, 0)] += Complex::new(k, 0.0);
+    }
     let e_n = axis(n - 1);
     let along_tip: Vec<f64> = (0..n).map(|j| e_n[0] * axis(j)[0] + e_n[1] * axis(j)[1]).collect();
     for j in 0..n {
@@ -174,14 +194,15 @@ fn assemble(
 /// Tip displacement along `e_N` per unit axial tip force, and each link's tip value `T_k`.
 pub fn receptance(
     links: &[LinkParams],
-    free_base: bool,
+    base: impl Into<Support>,
     angles: &[f64],
     rates: &[f64],
     accelerations: &[f64],
     w: f64,
     elements: usize,
 ) -> (Complex<f64>, Vec<Complex<f64>>) {
-    let a = assemble(links, free_base, angles, rates, accelerations, Complex::new(0.0, w), elements);
+    let base: Support = base.into();
+    let a = assemble(links, base, angles, rates, accelerations, Complex::new(0.0, w), elements);
     let x = a.m.lu().solve(&a.rhs).expect("the FE system is regular away from resonances");
     let tips: Vec<Complex<f64>> = a.tips.iter().map(|&d| x[d]).collect();
     (tips.iter().zip(&a.along_tip).map(|(t, p)| t * *p).sum(), tips)
@@ -193,16 +214,16 @@ pub fn receptance(
 /// `[[0, I], [-M^-1 K, -M^-1 G]]` (in `mu = lambda / L`) by a complex Schur decomposition.
 pub fn eigenvalues(
     links: &[LinkParams],
-    free_base: bool,
+    base: impl Into<Support>,
     angles: &[f64],
     rates: &[f64],
     elements: usize,
 ) -> Vec<Complex<f64>> {
+    let base: Support = base.into();
     let undamped: Vec<LinkParams> = links.iter().map(|p| LinkParams { eta: 0.0, ..*p }).collect();
     let zeros = vec![0.0; links.len()];
-    let at = |lambda: f64| {
-        assemble(&undamped, free_base, angles, rates, &zeros, Complex::new(lambda, 0.0), elements).m
-    };
+    let at =
+        |lambda: f64| assemble(&undamped, base, angles, rates, &zeros, Complex::new(lambda, 0.0), elements).m;
     const L: f64 = 1e4;
     let (k, plus, minus) = (at(0.0), at(L), at(-L));
     let g = (&plus - &minus) * Complex::new(0.5 / L, 0.0);
@@ -230,13 +251,14 @@ pub fn eigenvalues(
 /// it turns). Counted on the symmetric part, which in rigid rotation is the whole.
 pub fn static_negative_eigenvalues(
     links: &[LinkParams],
-    free_base: bool,
+    base: impl Into<Support>,
     angles: &[f64],
     rates: &[f64],
     elements: usize,
 ) -> usize {
+    let base: Support = base.into();
     let zeros = vec![0.0; links.len()];
-    let k = assemble(links, free_base, angles, rates, &zeros, Complex::new(0.0, 0.0), elements).m;
+    let k = assemble(links, base, angles, rates, &zeros, Complex::new(0.0, 0.0), elements).m;
     let real = DMatrix::<f64>::from_fn(k.nrows(), k.ncols(), |i, j| 0.5 * (k[(i, j)].re + k[(j, i)].re));
     real.symmetric_eigenvalues().iter().filter(|&&l| l < 0.0).count()
 }
@@ -258,16 +280,16 @@ pub struct TimeDomain {
 
 pub fn time_domain(
     links: &[LinkParams],
-    free_base: bool,
+    base: impl Into<Support>,
     angles: &[f64],
     rates: &[f64],
     accelerations: &[f64],
     elements: usize,
 ) -> TimeDomain {
+    let base: Support = base.into();
     let undamped: Vec<LinkParams> = links.iter().map(|p| LinkParams { eta: 0.0, ..*p }).collect();
-    let at = |iw: f64| {
-        assemble(&undamped, free_base, angles, rates, accelerations, Complex::new(iw, 0.0), elements)
-    };
+    let at =
+        |iw: f64| assemble(&undamped, base, angles, rates, accelerations, Complex::new(iw, 0.0), elements);
     const L: f64 = 1e4;
     let (zero, plus, minus) = (at(0.0), at(L), at(-L));
     let re = |m: &DMatrix<Complex<f64>>| m.map(|x| x.re);

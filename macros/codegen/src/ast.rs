@@ -17,12 +17,14 @@ pub struct ChainDecl {
     pub links: Vec<LinkDecl>,
 }
 
-/// `base: fixed`.
+/// `base: fixed`, `base: spring(k = ...)`.
 pub struct BaseDecl {
     /// The `base` keyword.
     pub keyword: Ident,
-    /// The kind, `fixed` or `free`.
+    /// The kind: `fixed`, `free` or `spring`.
     pub kind: Ident,
+    /// The kind's parameters as written, and the span of their list (`None`: no list).
+    pub params: Option<(Vec<ParamDecl>, Span)>,
 }
 
 /// `link name(key = value, ...)`.

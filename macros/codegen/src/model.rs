@@ -4,39 +4,70 @@
 use proc_macro2::Span;
 use syn::{Attribute, Ident, Visibility};
 
-use crate::ast::{ChainDecl, LinkDecl};
+use crate::ast::{BaseDecl, ChainDecl, LinkDecl};
 use crate::consteval::evaluate;
 use crate::symbolic::{At, Expr, Param};
 use crate::symbols::{Equation, equation, field, param};
 
 /// How the chain's first link is held at the origin. Everything downstream (the derived boundary
-/// functionals, and through them the runtime's spectral counts and drift checks) follows from
-/// [`Base::condition`]: a new kind of base is a variant, its keyword and its condition here.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// functionals, and through them the runtime's counts, drift checks and trial functions) follows
+/// from [`Base::condition`]: a new kind of base is a variant, its keyword and parameter in
+/// [`Base::KINDS`], and its condition here.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Base {
     /// `u_1(0) = 0`.
     Fixed,
     /// `E_1 A_1 u_1'(0) = 0`: sliding along its rotating guide.
     Free,
+    /// `E_1 A_1 u_1'(0) = k u_1(0)`: sliding along its rotating guide, held at the origin by an
+    /// axial spring of stiffness `k`, N/m.
+    Spring {
+        /// `k`, N/m.
+        stiffness: f64,
+    },
+}
+
+/// A base kind's one parameter: its key and unit.
+pub struct BaseParam {
+    /// The key, `k`.
+    pub key: &'static str,
+    /// The unit, `N/m`.
+    pub unit: &'static str,
 }
 
 impl Base {
-    /// Every kind with its keyword in the DSL.
-    pub const KINDS: [(Base, &'static str); 2] = [(Base::Fixed, "fixed"), (Base::Free, "free")];
+    /// Every kind's keyword in the DSL and its parameter, if it takes one.
+    pub const KINDS: [(&'static str, Option<BaseParam>); 3] =
+        [("fixed", None), ("free", None), ("spring", Some(BaseParam { key: "k", unit: "N/m" }))];
+
+    /// The kind of a keyword with its parameter's value (1 where it has none).
+    fn of(keyword: &str, value: f64) -> Option<Base> {
+        match keyword {
+            "fixed" => Some(Base::Fixed),
+            "free" => Some(Base::Free),
+            "spring" => Some(Base::Spring { stiffness: value }),
+            _ => None,
+        }
+    }
 
     /// The keyword of this kind.
     pub fn keyword(self) -> &'static str {
-        Base::KINDS.iter().find(|(b, _)| *b == self).map_or("", |(_, k)| k)
+        match self {
+            Base::Fixed => "fixed",
+            Base::Free => "free",
+            Base::Spring { .. } => "spring",
+        }
     }
 
     /// The condition at the base `s = 0` of link `link` (from 1) held this way.
     pub fn condition(self, link: usize) -> Equation {
+        let force = || param(Param::E, link) * param(Param::A, link) * field(link, 1, 0, At::Base);
         match self {
             Base::Fixed => equation(field(link, 0, 0, At::Base), Expr::zero()),
-            Base::Free => equation(
-                param(Param::E, link) * param(Param::A, link) * field(link, 1, 0, At::Base),
-                Expr::zero(),
-            ),
+            Base::Free => equation(force(), Expr::zero()),
+            Base::Spring { stiffness } => {
+                equation(force(), Expr::num(stiffness) * field(link, 0, 0, At::Base))
+            }
         }
     }
 }
@@ -168,9 +199,18 @@ pub struct Chain {
     pub name: Ident,
     /// The base condition of link 1.
     pub base: Base,
+    /// The base's parameter as declared (a spring's `k`).
+    pub base_declared: Option<Declared>,
     /// The links, base to tip.
     pub links: Vec<Link>,
 }
+
+/// The softest base spring, as `k l / (E A)` of the first link: below it the spring's own mode,
+/// whose frequency is `sqrt(k l / E A) / pi` of the link's spectral scale `pi c / l`, falls within
+/// the resolution the spectra take as non-oscillatory in single precision (a frequency squared
+/// below `1e-5` of the scale's, `NEUTRAL_EIGENVALUE`): the solvers could not tell it from a free
+/// base's drift.
+const SOFTEST_SPRING: f64 = 1e-3;
 
 /// Names that generated items already use.
 const RESERVED: &[&str] = &["LINKS", "EQUATIONS", "EQUATIONS_LATEX"];
@@ -200,24 +240,13 @@ impl Errors {
 /// Validates the declaration.
 pub fn validate(decl: ChainDecl) -> syn::Result<Chain> {
     let mut errors = Errors::default();
-    let base = match decl.bases.as_slice() {
-        [] => Base::Fixed,
+    let (base, base_declared) = match decl.bases.as_slice() {
+        [] => (Base::Fixed, None),
         [first, rest @ ..] => {
             for extra in rest {
                 errors.push(extra.keyword.span(), "duplicate `base`: a chain has one base condition");
             }
-            let word = first.kind.to_string();
-            match Base::KINDS.iter().find(|(_, k)| *k == word) {
-                Some((base, _)) => *base,
-                None => {
-                    let expected: Vec<String> = Base::KINDS.iter().map(|(_, k)| format!("`{k}`")).collect();
-                    errors.push(
-                        first.kind.span(),
-                        format!("unknown base kind `{word}`; expected {}", expected.join(" or ")),
-                    );
-                    Base::Fixed
-                }
-            }
+            validate_base(first, &mut errors)
         }
     };
     if decl.links.is_empty() {
@@ -227,6 +256,19 @@ pub fn validate(decl: ChainDecl) -> syn::Result<Chain> {
         );
     }
     let links: Vec<Link> = decl.links.iter().map(|l| validate_link(l, &mut errors)).collect();
+    if let (Base::Spring { stiffness }, Some(declared), Some(first)) = (base, &base_declared, links.first()) {
+        let softness = stiffness * first.params.l / (first.params.e * first.params.a);
+        if softness < SOFTEST_SPRING {
+            errors.push_spanned(
+                &declared.expr,
+                format!(
+                    "a base spring this soft (k l / E A = {softness:.1e} for link 1, below {SOFTEST_SPRING:e}) is a free \
+                     base to the solvers' resolution (its own frequency, sqrt(k l / E A) / pi of the \
+                     link's lowest, counts as a drift): declare `base: free`"
+                ),
+            );
+        }
+    }
     let mut seen: Vec<String> = Vec::new();
     for link in &decl.links {
         if let Some(name) = &link.name {
@@ -246,8 +288,67 @@ pub fn validate(decl: ChainDecl) -> syn::Result<Chain> {
     }
     match errors.0 {
         Some(e) => Err(e),
-        None => Ok(Chain { attrs: decl.attrs, vis: decl.vis, name: decl.name, base, links }),
+        None => Ok(Chain { attrs: decl.attrs, vis: decl.vis, name: decl.name, base, base_declared, links }),
     }
+}
+
+/// The base kind and its parameter: a kind that takes one needs it, finite and > 0; one that
+/// takes none refuses a list.
+fn validate_base(decl: &BaseDecl, errors: &mut Errors) -> (Base, Option<Declared>) {
+    let word = decl.kind.to_string();
+    let Some((_, param)) = Base::KINDS.iter().find(|(k, _)| *k == word) else {
+        let expected: Vec<String> = Base::KINDS
+            .iter()
+            .map(|(k, p)| match p {
+                Some(p) => format!("`{k}({} = ...)`", p.key),
+                None => format!("`{k}`"),
+            })
+            .collect();
+        errors
+            .push(decl.kind.span(), format!("unknown base kind `{word}`; expected {}", expected.join(", ")));
+        return (Base::Fixed, None);
+    };
+    let mut value = None;
+    let mut declared = None;
+    match (param, &decl.params) {
+        (None, None) => {}
+        (None, Some((_, span))) => errors.push(*span, format!("base `{word}` takes no parameters")),
+        (Some(p), None) => {
+            errors.push(decl.kind.span(), format!("base `{word}` needs `{word}({} = ...)`, N/m", p.key))
+        }
+        (Some(p), Some((params, span))) => {
+            for given in params {
+                if given.key != p.key {
+                    errors.push(
+                        given.key.span(),
+                        format!("unknown parameter `{}` of base `{word}`; expected `{}`", given.key, p.key),
+                    );
+                } else if declared.is_some() {
+                    errors.push(given.key.span(), format!("duplicate parameter `{}`", p.key));
+                } else {
+                    declared = Some(Declared::of(&given.value));
+                    match evaluate(&given.value) {
+                        Ok(v) if v.is_normal() && v > 0.0 => value = Some(v),
+                        Ok(v) if v > 0.0 && v.is_finite() => errors.push_spanned(
+                            &given.value,
+                            format!("`{}` = {v:e} is below f64's normal range; rescale the units", p.key),
+                        ),
+                        Ok(v) => errors.push_spanned(
+                            &given.value,
+                            format!("`{}` must be finite and > 0, found {v}", p.key),
+                        ),
+                        Err(e) => errors.add(e),
+                    }
+                }
+            }
+            if declared.is_none() {
+                errors.push(*span, format!("missing parameter `{}` in `{word}(...)`", p.key));
+            }
+        }
+    }
+    // A value refused above leaves the base's declaration out (its error is reported).
+    let declared = declared.filter(|_| value.is_some());
+    (Base::of(&word, value.unwrap_or(1.0)).unwrap_or(Base::Fixed), declared)
 }
 
 fn validate_link(decl: &LinkDecl, errors: &mut Errors) -> Link {

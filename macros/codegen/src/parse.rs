@@ -20,18 +20,33 @@ impl Parse for ChainDecl {
         let mut links = Vec::new();
         while !body.is_empty() {
             let keyword: Ident = body.parse().map_err(|e| {
-                syn::Error::new(e.span(), "expected `base: fixed`, `base: free` or `link(...)`")
+                syn::Error::new(
+                    e.span(),
+                    "expected `base: fixed`, `base: free`, `base: spring(k = ...)` or `link(...)`",
+                )
             })?;
             match keyword.to_string().as_str() {
                 "base" => {
                     if !body.peek(Token![:]) {
-                        return Err(body.error("expected `base: fixed` or `base: free`"));
+                        return Err(
+                            body.error("expected `base: fixed`, `base: free` or `base: spring(k = ...)`")
+                        );
                     }
                     body.parse::<Token![:]>()?;
-                    let kind: Ident = body
-                        .parse()
-                        .map_err(|e| syn::Error::new(e.span(), "expected `fixed` or `free` after `base:`"))?;
-                    bases.push(BaseDecl { keyword, kind });
+                    let kind: Ident = body.parse().map_err(|e| {
+                        syn::Error::new(
+                            e.span(),
+                            "expected `fixed`, `free` or `spring(k = ...)` after `base:`",
+                        )
+                    })?;
+                    let params = if body.peek(syn::token::Paren) {
+                        let content;
+                        let paren = parenthesized!(content in body);
+                        Some((parse_params(&content)?, paren.span.join()))
+                    } else {
+                        None
+                    };
+                    bases.push(BaseDecl { keyword, kind, params });
                 }
                 "link" => links.push(parse_link(keyword, &body)?),
                 other => {
@@ -63,12 +78,18 @@ fn parse_link(keyword: Ident, input: ParseStream) -> syn::Result<LinkDecl> {
     }
     let content;
     let paren = parenthesized!(content in input);
+    let params = parse_params(&content)?;
+    Ok(LinkDecl { keyword, name, params, paren: paren.span.join() })
+}
+
+/// `key = value, ...` inside a parameter list.
+fn parse_params(content: ParseStream) -> syn::Result<Vec<ParamDecl>> {
     let mut params = Vec::new();
     while !content.is_empty() {
         let key: Ident =
             content.parse().map_err(|e| syn::Error::new(e.span(), "expected a parameter `key = value`"))?;
         if !content.peek(Token![=]) {
-            let found = if content.is_empty() { "end of list".to_string() } else { found(&content) };
+            let found = if content.is_empty() { "end of list".to_string() } else { found(content) };
             return Err(content.error(format!("expected `{key} = <number>`, found {found}")));
         }
         content.parse::<Token![=]>()?;
@@ -87,7 +108,7 @@ fn parse_link(keyword: Ident, input: ParseStream) -> syn::Result<LinkDecl> {
         }
         content.parse::<Token![,]>()?;
     }
-    Ok(LinkDecl { keyword, name, params, paren: paren.span.join() })
+    Ok(params)
 }
 
 /// The next token, quoted, for "found ..." messages.

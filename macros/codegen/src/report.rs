@@ -3,7 +3,7 @@
 //! `Name::EQUATIONS_LATEX` hold; the MathML page is the generated struct's documentation.
 
 use crate::derive::Derivation;
-use crate::model::{Chain, Declared, Link};
+use crate::model::{Base, Chain, Declared, Link};
 use crate::symbolic::mathml::{self, LINE, dotted, escape};
 use crate::symbolic::{At, Expr, Matrix, Param, Sym, latex, unicode};
 use crate::symbols::{Equation, field, param};
@@ -277,6 +277,11 @@ fn declared_values(link: &Link) -> impl Iterator<Item = (Param, f64, &'static st
 fn list_parameters(chain: &Chain, style: &Style) -> String {
     let f = style.expr;
     let mut out = String::new();
+    if let (Base::Spring { stiffness }, Some(declared)) = (chain.base, &chain.base_declared) {
+        let value = (style.names.declared)(declared, stiffness);
+        out.push_str(&(style.title)("base: spring"));
+        out.push_str(&(style.line)(&f(&Expr::named("k")), format!("{value}{}", (style.names.unit)("N/m"))));
+    }
     for (k, link) in chain.links.iter().enumerate() {
         let i = k + 1;
         if let Some(name) = &link.name {
@@ -296,7 +301,12 @@ fn list_parameters(chain: &Chain, style: &Style) -> String {
 
 /// The parameters as a markdown table (the MathML page).
 fn table_parameters(chain: &Chain, style: &Style) -> String {
-    let mut out = String::from("\nAs declared (an expression with its value).\n\n| Link |");
+    let mut out = String::from("\nAs declared (an expression with its value).\n\n");
+    if let (Base::Spring { stiffness }, Some(declared)) = (chain.base, &chain.base_declared) {
+        let value = (style.names.declared)(declared, stiffness);
+        out.push_str(&format!("The base is held by a spring of stiffness k = {value} N/m.\n\n"));
+    }
+    out.push_str("| Link |");
     for p in Param::ALL {
         let letter = crate::symbolic::param_letter(p);
         match p.spec().unit.1 {

@@ -9,7 +9,12 @@ use proc_macro2::TokenStream;
 
 /// Expands `link(...)` lists and returns the compile error messages (empty when none).
 fn errors(links: &str) -> Vec<String> {
-    let src = format!("pub struct Arm {{ base: fixed, {links} }}");
+    errors_on("fixed", links)
+}
+
+/// [`errors`] with the base `base`.
+fn errors_on(base: &str, links: &str) -> Vec<String> {
+    let src = format!("pub struct Arm {{ base: {base}, {links} }}");
     let tokens = TokenStream::from_str(&src).unwrap();
     let out = std::panic::catch_unwind(|| transflex_codegen::expand(tokens))
         .unwrap_or_else(|_| panic!("the macro panicked on {links}"));
@@ -93,5 +98,20 @@ fn random_magnitudes_never_panic() {
             magnitude()
         );
         let _ = errors(&links); // an error or code; a panic fails inside `errors`
+        let spring = format!("spring(k = {})", magnitude());
+        let _ = errors_on(&spring, &links);
     }
+}
+
+#[test]
+fn extreme_base_springs_expand() {
+    let link = "link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0)";
+    for k in ["1e300", "1.7976931348623157e308"] {
+        assert_eq!(errors_on(&format!("spring(k = {k})"), link), Vec::<String>::new(), "{k}");
+    }
+    // A subnormal stiffness is refused on its token; one too soft to tell from a free base too.
+    let messages = errors_on("spring(k = 5e-324)", link);
+    assert!(messages.len() == 1 && messages[0].contains("`k`"), "{messages:?}");
+    let messages = errors_on("spring(k = 1e-300)", link);
+    assert!(messages.len() == 1 && messages[0].contains("`base: free`"), "{messages:?}");
 }

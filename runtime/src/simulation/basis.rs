@@ -6,7 +6,10 @@
 //! modes alone all have `U'(l) = 0`, so a tip force would enter only through the weak form's
 //! boundary term and the tip's response would converge like `1 / M`; the first non-modal
 //! function (`s / l`, `(s / l)^2`) has a slope at the tip and carries the quasi-static part of
-//! the tip force exactly.
+//! the tip force exactly. A link held at its base by a spring (`E A U'(0) = k U(0)`, natural
+//! too) takes the sliding family with `s / l` after `1`: the only function with a slope at the
+//! base, which the spring's force needs (without it the base's displacement converges like
+//! `1 / M` as well).
 
 use crate::Real;
 
@@ -17,6 +20,9 @@ pub(crate) enum Family {
     Pinned,
     /// `U'(0) = 0` (natural): `1`, `(s / l)^2`, then `cos(mu_n s)`.
     Sliding,
+    /// `E A U'(0) = k U(0)` (natural, a base spring): `1`, `s / l`, `(s / l)^2`, then
+    /// `cos(mu_n s)`: `s / l` carries the base's slope, which every other function lacks.
+    Spring,
 }
 
 /// What a trial function is.
@@ -35,6 +41,8 @@ enum Kind<T> {
 pub(crate) struct LinkBasis<const M: usize, T> {
     length: T,
     kinds: [Kind<T>; M],
+    /// `phi_j(0)`.
+    pub(crate) base: [T; M],
     /// `phi_j(l)`.
     pub(crate) tip: [T; M],
     /// `int phi_j ds`.
@@ -43,7 +51,8 @@ pub(crate) struct LinkBasis<const M: usize, T> {
     pub(crate) moment: [T; M],
     /// `int phi_i phi_j ds`.
     pub(crate) mass: [[T; M]; M],
-    /// `int phi_i' phi_j' ds`.
+    /// `int phi_i' phi_j' ds`, and a base spring's `sigma phi_i(0) phi_j(0)`: the elastic energy's
+    /// form over `E A`.
     pub(crate) stiffness: [[T; M]; M],
 }
 
@@ -63,18 +72,25 @@ impl<const M: usize, T: Real> LinkBasis<M, T> {
             Family::Pinned => Kind::Sine(f((2 * j - 1) as f64) * pi / (f(2.0) * l)),
             Family::Sliding if j < 2 => Kind::Power(2 * j as u8),
             Family::Sliding => Kind::Cosine(f((j - 1) as f64) * pi / l),
+            Family::Spring if j < 3 => Kind::Power(j as u8),
+            Family::Spring => Kind::Cosine(f((j - 2) as f64) * pi / l),
         });
         // The index n of sin((2n-1) pi s / 2l) or cos(n pi s / l).
         let n = |j: usize| match family {
             Family::Pinned => j,
             Family::Sliding => j - 1,
+            Family::Spring => j - 2,
         };
         let sign = |j: usize| -> T {
             match family {
                 Family::Pinned => alternating(n(j) + 1),
-                Family::Sliding => alternating(n(j)),
+                Family::Sliding | Family::Spring => alternating(n(j)),
             }
         };
+        let base = core::array::from_fn(|j| match kinds[j] {
+            Kind::Power(0) | Kind::Cosine(_) => T::one(),
+            Kind::Power(_) | Kind::Sine(_) => T::ZERO,
+        });
         let tip = core::array::from_fn(|j| match kinds[j] {
             Kind::Power(_) => T::one(),
             _ => sign(j),
@@ -107,6 +123,10 @@ impl<const M: usize, T: Real> LinkBasis<M, T> {
                     let s = sign(if let Kind::Cosine(_) = kinds[i] { i } else { j });
                     if p == 0 {
                         (T::ZERO, T::ZERO)
+                    } else if p == 1 {
+                        // s / l against cos(k s): int s cos = (sign - 1) / k^2; the slopes'
+                        // (1 / l)(-k sin(k s)) integrate to (sign - 1) / l.
+                        ((s - T::one()) / (l * k * k), (s - T::one()) / l)
                     } else {
                         // (s / l)^2 against cos(k s): int s^2 cos = 2 l sign / k^2; the slopes'
                         // (2 s / l^2)(-k sin(k s)) integrate to 2 sign / l.
@@ -125,7 +145,19 @@ impl<const M: usize, T: Real> LinkBasis<M, T> {
         };
         let mass = core::array::from_fn(|i| core::array::from_fn(|j| pair(i, j).0));
         let stiffness = core::array::from_fn(|i| core::array::from_fn(|j| pair(i, j).1));
-        LinkBasis { length, kinds, tip, integral, moment, mass, stiffness }
+        LinkBasis { length, kinds, base, tip, integral, moment, mass, stiffness }
+    }
+
+    /// The basis of a link whose base a spring holds, `E A U'(0) = k U(0)`, `sigma = k / (E A)`:
+    /// the spring's energy `k U(0)^2 / 2` joins the stiffness form (the weak form's base term
+    /// `E A phi_i(0) U'(0)`).
+    pub(crate) fn held_by_spring(mut self, sigma: T) -> Self {
+        for i in 0..M {
+            for j in 0..M {
+                self.stiffness[i][j] += sigma * self.base[i] * self.base[j];
+            }
+        }
+        self
     }
 
     /// `(phi_j(s), phi_j'(s))` at `0 <= s <= l`.
@@ -160,7 +192,7 @@ mod tests {
     /// Every closed-form integral against composite Simpson's rule on the functions themselves.
     #[test]
     fn integrals_match_quadrature() {
-        for family in [Family::Pinned, Family::Sliding] {
+        for family in [Family::Pinned, Family::Sliding, Family::Spring] {
             let l = 0.7;
             let b = LinkBasis::<6, f64>::new(family, l);
             let n = 4000;
@@ -191,9 +223,10 @@ mod tests {
                     }
                 }
             }
-            let tip = b.at(l);
+            let (root, tip) = (b.at(0.0), b.at(l));
             for a in 0..6 {
                 assert!((tip[a].0 - b.tip[a]).abs() < 1e-12, "{family:?} tip {a}");
+                assert_eq!(root[a].0, b.base[a], "{family:?} base {a}");
                 assert!((integral[a] - b.integral[a]).abs() < 1e-10, "{family:?} integral {a}");
                 assert!((moment[a] - b.moment[a]).abs() < 1e-10, "{family:?} moment {a}");
                 for c in 0..6 {
@@ -204,13 +237,16 @@ mod tests {
                     );
                 }
             }
-            // The base condition of the family.
-            let root = b.at(0.0);
+            // The base condition of the family: a spring's is natural, one function has a slope.
             for (value, slope) in root {
                 match family {
                     Family::Pinned => assert_eq!(value, 0.0),
                     Family::Sliding => assert_eq!(slope, 0.0),
+                    Family::Spring => {}
                 }
+            }
+            if family == Family::Spring {
+                assert_eq!(root.iter().filter(|(_, slope)| *slope != 0.0).count(), 1);
             }
         }
     }

@@ -318,7 +318,7 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
         operator::root_forces::<N, M, C::Scalar, C::Derived>(&self.state)
     }
 
-    /// The elastic energy `sum_k E_k A_k int U_k'^2 ds / 2`, J.
+    /// The elastic energy `sum_k E_k A_k int U_k'^2 ds / 2`, with a base spring's `k U_1(0)^2 / 2`, J.
     pub fn elastic_energy(&self) -> C::Scalar {
         let mut sum = C::Scalar::ZERO;
         for k in 0..N {

@@ -6,6 +6,7 @@
 use super::basis::{Family, LinkBasis};
 use super::{Damping, DampingCoefficients, Start, State};
 use crate::derived::{Coefficients, Coupled};
+use crate::solvers::rod::End;
 use crate::{Error, Pose, Real};
 
 /// The `N M` unknowns, per link and trial function.
@@ -248,9 +249,13 @@ pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N>>(
         )
     };
     let basis: [LinkBasis<M, T>; N] = core::array::from_fn(|k| {
-        // The derived base functional: `U(0) = 0` (pinned) or `U'(0) = 0` (sliding).
-        let family = if Ch::BASE[k][1] == 0.0 { Family::Pinned } else { Family::Sliding };
-        LinkBasis::new(family, T::from_f64(Ch::LINKS[k].length))
+        // The derived base functional: `U(0) = 0`, `U'(0) = 0` or a spring.
+        let length = T::from_f64(Ch::LINKS[k].length);
+        match End::base(Ch::BASE[k][0], Ch::BASE[k][1]) {
+            End::Pinned => LinkBasis::new(Family::Pinned, length),
+            End::Free => LinkBasis::new(Family::Sliding, length),
+            End::Spring(sigma) => LinkBasis::new(Family::Spring, length).held_by_spring(T::from_f64(sigma)),
+        }
     });
     let co = Ch::coefficients(pose);
     let op = Operator::of::<Ch>(&basis, &co, damping);

@@ -16,10 +16,36 @@ use crate::results::{LinkField, LinkSteadyState, Modes};
 use crate::{Complex, Error, Link, MAX_MODES, Pose, Real};
 
 /// Whether a boundary functional leaves the end's displacement free (a force condition, as at a
-/// free base or the loaded tip) rather than prescribing it: its coefficient on the displacement
-/// is zero. The one place where how an end is held is interpreted.
+/// free base or the loaded tip) rather than prescribing it or tying it to the force: its
+/// coefficient on the displacement is zero.
 pub const fn end_is_free(functional_on_displacement: f64) -> bool {
     functional_on_displacement == 0.0
+}
+
+/// How an end is held, read off its boundary functional's coefficients on the end's displacement
+/// and slope: the one place where a condition is interpreted.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum End {
+    /// By its displacement, `U = 0`.
+    Pinned,
+    /// By its force alone, `E A U' = 0` (or a given load).
+    Free,
+    /// By an axial spring at a base, `E A U'(0) = k U(0)`: `U'(0) = sigma U(0)` with
+    /// `sigma = k / (E A)` > 0, 1/m.
+    Spring(f64),
+}
+
+impl End {
+    /// The base held by `b0 U(0) + b1 U'(0) = 0`.
+    pub(crate) const fn base(b0: f64, b1: f64) -> End {
+        if b1 == 0.0 {
+            End::Pinned
+        } else if end_is_free(b0) {
+            End::Free
+        } else {
+            End::Spring(-b0 / b1)
+        }
+    }
 }
 
 /// What a link's scalar must hold: its derived constants, every one a normal number there
@@ -32,21 +58,23 @@ pub(crate) fn check_scalar<T: Real>(magnitudes: [f64; 2]) -> Result<(), Error> {
 const OUT_OF_RANGE: &str =
     "a derived constant of the chain in this scalar (outside its range, f32's say: solve in f64)";
 
-/// Which ends of the rod are free to move: `(base, tip)`.
-const fn free_ends<const N: usize, R: Rod<N>>() -> (bool, bool) {
+/// How the rod's ends are held: `(base, tip)`.
+const fn ends<const N: usize, R: Rod<N>>() -> (End, End) {
     const {
         let [base, tip] = R::BOUNDARY;
-        // Each condition holds its own end by its displacement or by its force alone: the
-        // spectral count and the reductions here know no spring or mixed end, which a new kind
-        // of end condition would have to teach them.
+        // Each condition holds its own end; the tip by its displacement or by its force alone
+        // (the counts and the reductions here know no spring at the tip), a base also by a
+        // stiffening spring.
         assert!(
             base[2] == 0.0 && base[3] == 0.0 && tip[0] == 0.0 && tip[1] == 0.0,
             "an end condition involves the other end"
         );
-        assert!((base[0] == 0.0) != (base[1] == 0.0), "a mixed base condition");
+        assert!(base[0] != 0.0 || base[1] != 0.0, "an empty base condition");
+        assert!(base[0] == 0.0 || base[1] == 0.0 || -base[0] / base[1] > 0.0, "a softening base spring");
         assert!((tip[2] == 0.0) != (tip[3] == 0.0), "a mixed tip condition");
     }
-    (end_is_free(R::BOUNDARY[0][0]), end_is_free(R::BOUNDARY[1][2]))
+    let tip = if end_is_free(R::BOUNDARY[1][2]) { End::Free } else { End::Pinned };
+    (End::base(R::BOUNDARY[0][0], R::BOUNDARY[0][1]), tip)
 }
 
 /// The rod's length in its scalar.
@@ -77,16 +105,13 @@ fn boundary_rows<const N: usize, R: Rod<N>, S: Scalar>(z: S, tip: (S, S), modulu
 }
 
 /// What the base condition alone fixes, read off its functional at compile time: a pinned base
-/// (`U(0)` only) makes `a = 0`, a sliding one (`U'(0)` only) `b = 0`; `None` for a mixed one.
+/// (`U(0)` only) makes `a = 0`, a sliding one (`U'(0)` only) `b = 0`; `None` for a spring.
 /// The 2x2 boundary system then reduces to one equation: the closed form the derivation implies.
 const fn base_fixes<const N: usize, R: Rod<N>>() -> Option<usize> {
-    let row = R::BOUNDARY[0];
-    if row[2] != 0.0 || row[3] != 0.0 || (row[0] == 0.0) == (row[1] == 0.0) {
-        None
-    } else if row[1] == 0.0 {
-        Some(0)
-    } else {
-        Some(1)
+    match ends::<N, R>().0 {
+        End::Pinned => Some(0),
+        End::Free => Some(1),
+        End::Spring(_) => None,
     }
 }
 
@@ -233,16 +258,46 @@ fn count_below<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, lambda: T)
     if s == T::ZERO {
         return clamped; // exactly at a clamped eigenvalue: measure zero, K undefined
     }
+    let (base, tip) = ends::<N, R>();
+    clamped.saturating_add(end_stiffness_negatives(z.sqrt(), kl, (s, c), base, tip))
+}
+
+/// The negative eigenvalues of a rod's dynamic stiffness on its ends' displacements that are not
+/// pinned, over `E A`: `(k / sin kl) [[cos kl, -1], [-1, cos kl]]` (base, tip), a base spring
+/// adding `sigma` to the base's entry. With the clamped rod's eigenvalues below `k^2`,
+/// `floor(k l / pi)`, they count the held rod's (Wittrick–Williams). `(s, c)` are `sin kl`,
+/// `cos kl`, `s != 0`.
+pub(crate) fn end_stiffness_negatives<T: Real>(k: T, kl: T, (s, c): (T, T), base: End, tip: End) -> usize {
+    // The sign of `x / s`, the entries' common factor.
     let negative = |x: T| usize::from(x != T::ZERO && (x < T::ZERO) != (s < T::ZERO));
-    let stiffness_negatives = match free_ends::<N, R>() {
-        (false, false) => 0,
-        (true, false) | (false, true) => negative(c),
-        (true, true) => {
+    match (base, tip) {
+        (End::Pinned, End::Pinned) => 0,
+        (End::Pinned, End::Free) | (End::Free, End::Pinned) => negative(c),
+        (End::Spring(sigma), End::Pinned) => negative(k * c + T::from_f64(sigma) * s),
+        (End::Free, End::Free) => {
+            // The eigenvalues `(C - 1) / S = -2 sin^2(kl/2) / S` and `(C + 1) / S = 2 cos^2(kl/2) / S`
+            // (the forms `C -+ 1` would cancel near `kl = m pi`).
             let (sh, ch) = (T::HALF * kl).sin_cos();
             negative(-sh * sh) + negative(ch * ch)
         }
-    };
-    clamped.saturating_add(stiffness_negatives)
+        (End::Spring(sigma), End::Free) => {
+            // `[[k c + sigma s, -k], [-k, k c]] / s`: its determinant (times `s^2`) is
+            // `k s (sigma c - k s)`, negative where the eigenvalues have opposite signs; else both
+            // have the sign of the trace over `s`.
+            let sigma = T::from_f64(sigma);
+            let det = k * s * (sigma * c - k * s);
+            let trace = T::TWO * k * c + sigma * s;
+            if det < T::ZERO {
+                1
+            } else if det == T::ZERO {
+                negative(trace)
+            } else {
+                2 * negative(trace)
+            }
+        }
+        // A spring holds a base only.
+        (_, End::Spring(_)) => 0,
+    }
 }
 
 /// The `n`-th eigenvalue `lambda = w^2` of the undamped link (0-based, ascending from the most
@@ -290,21 +345,39 @@ fn non_oscillatory<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>) -> usi
 /// mode).
 fn diverging<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>) -> usize {
     let neutral = non_oscillatory::<N, T, R>(pose);
-    neutral.saturating_sub(usize::from(free_ends::<N, R>() == (true, true)))
+    neutral.saturating_sub(usize::from(ends::<N, R>() == (End::Free, End::Free)))
 }
 
 /// `Err(PastCriticalSpeed)` where an elastic mode diverges: the one stability test of the rod
 /// solvers.
 pub(crate) fn check_stable<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>) -> Result<(), Error> {
-    // Below `k l = pi / 2` at `w = 0` no end condition lets a mode diverge (the lowest is the
-    // fixed-free rod's): no trigonometry on the poses a machine runs at.
+    // Below `(k l)^2 = clear_of_divergence` at `w = 0` no mode diverges: no trigonometry on the
+    // poses a machine runs at.
     let l = length::<N, T, R>();
     let kl_sq = R::wave_number_sq(pose, T::ZERO) * l * l;
-    let quarter_turn = T::HALF * T::PI;
-    if kl_sq < quarter_turn * quarter_turn * (T::ONE - T::SCREEN_MARGIN) || diverging::<N, T, R>(pose) == 0 {
+    if kl_sq < clear_of_divergence::<N, T, R>() * (T::ONE - T::SCREEN_MARGIN)
+        || diverging::<N, T, R>(pose) == 0
+    {
         return Ok(());
     }
     Err(past_critical::<N, T, R>(pose)?)
+}
+
+/// A `(k l)^2` of the static field equation below which no mode of the rod diverges: `(pi/2)^2`,
+/// the fixed-free rod's first divergence, the lowest of the ends held by displacement or force.
+/// A base spring diverges first, at `k l tan(k l) = sigma l`, whose root lies above
+/// `sigma l pi^2 / (pi^2 + 4 sigma l)` (as `x tan x < pi^2 x^2 / (pi^2 - 4 x^2)` below `pi/2`,
+/// Becker–Stark).
+fn clear_of_divergence<const N: usize, T: Real, R: Rod<N>>() -> T {
+    let quarter_turn = T::HALF * T::PI;
+    match ends::<N, R>().0 {
+        End::Spring(sigma) => {
+            let x = c::<T>(sigma) * length::<N, T, R>();
+            let pi_sq = T::PI * T::PI;
+            x * pi_sq / (pi_sq + T::from_f64(4.0) * x)
+        }
+        End::Pinned | End::Free => quarter_turn * quarter_turn,
+    }
 }
 
 /// The refusal of a pose past the critical speed: the link's rate and the speed itself.
@@ -462,7 +535,7 @@ pub fn steady_state<const N: usize, T: Real, R: Rod<N>>(
     let z = R::wave_number_sq(pose, T::ZERO);
     let g = R::static_load(pose);
     let l = length::<N, T, R>();
-    if free_ends::<N, R>() == (true, true) && (z != T::ZERO || g != T::ZERO) {
+    if ends::<N, R>() == (End::Free, End::Free) && (z != T::ZERO || g != T::ZERO) {
         return Err(Error::FreeBaseDrift { link: 0, rate: R::absolute_rate(pose).to_f64() });
     }
     check_stable::<N, T, R>(pose)?;

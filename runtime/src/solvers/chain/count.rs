@@ -52,11 +52,31 @@ fn clamped_count<const N: usize, T: Real, Ch: Coupled<N>>(z: &[Complex<T>; N]) -
             if z[k].re <= T::ZERO {
                 return 0;
             }
-            let turns = z[k].re.sqrt() * length[k] / T::PI;
-            // A sliding base: k l = (n - 1/2) pi; a pinned one: k l = n pi.
-            let shift = if end_is_free(Ch::BASE[k][0]) { T::HALF } else { T::ZERO };
+            let kl = z[k].re.sqrt() * length[k];
+            let turns = kl / T::PI;
             // Saturating: a rate too large for any count is past every critical speed.
-            (turns + shift).floor().to_usize()
+            match End::base(Ch::BASE[k][0], Ch::BASE[k][1]) {
+                // k l = n pi.
+                End::Pinned => turns.floor().to_usize(),
+                // k l = (n - 1/2) pi.
+                End::Free => (turns + T::HALF).floor().to_usize(),
+                // The clamped rod's eigenvalues and the base's stiffness entry.
+                base @ End::Spring(_) => {
+                    let (s, c) = kl.sin_cos();
+                    let clamped = turns.floor().to_usize();
+                    if s == T::ZERO {
+                        clamped
+                    } else {
+                        clamped.saturating_add(end_stiffness_negatives(
+                            kl / length[k],
+                            kl,
+                            (s, c),
+                            base,
+                            End::Pinned,
+                        ))
+                    }
+                }
+            }
         })
         .fold(0, usize::saturating_add)
 }

@@ -54,7 +54,7 @@ use core::marker::PhantomData;
 use super::basis::{Scalar, cubic, integrals, particular};
 use super::field::normalise;
 use super::linalg::{self, solve};
-use super::rod::{self, check_scalar, end_is_free};
+use super::rod::{self, End, check_scalar, end_is_free, end_stiffness_negatives};
 #[cfg(feature = "reference")]
 use super::spectrum::bisect_sign_change;
 use super::spectrum::{

@@ -35,7 +35,10 @@ const NEAR_ZERO_EDGES: ([f64; 2], [f64; 2]) = ([-0.97, 1.03], [-1.01, 0.99]);
 /// strain from the base along the chain (the joints are compatible), so the softening is at most
 /// that of a straight rod of length `L`, whose Rayleigh quotient is at least
 /// `(pi / 2 L)^2 min(E A) / max(rho A)`. A free base only adds a rigid drift: by interlacing,
-/// its elastic modes diverge no earlier than the pinned chain's.
+/// its elastic modes diverge no earlier than the pinned chain's. A base spring `k` moves every
+/// point by the base's `u_0` too: with `|delta r|^2 <= 2 u_0^2 + 2 (int |strain|)^2` the softening
+/// is at most `Omega^2 m u_0^2` (`m` the chain's mass) plus twice the pinned chain's, so that
+/// the bound is the smaller of `sqrt(k / 2 m)` and the pinned chain's over `sqrt 2`.
 pub(super) fn divergence_bound<const N: usize, T: Real, Ch: Coupled<N>>() -> T {
     let constants = Constants::<N, T>::of::<Ch>();
     let total = constants.length.iter().fold(T::ZERO, |sum, &l| sum + l);
@@ -43,7 +46,18 @@ pub(super) fn divergence_bound<const N: usize, T: Real, Ch: Coupled<N>>() -> T {
         let (stiffness, speed) = (constants.axial_stiffness[k], constants.wave_speed[k]);
         (ea.min(stiffness), rho_a.max(stiffness / (speed * speed)))
     });
-    T::PI / (T::TWO * total) * (stiffest_softening.0 / stiffest_softening.1).sqrt()
+    let pinned = T::PI / (T::TWO * total) * (stiffest_softening.0 / stiffest_softening.1).sqrt();
+    match End::base(Ch::BASE[0][0], Ch::BASE[0][1]) {
+        End::Spring(sigma) => {
+            let spring = T::from_f64(sigma) * constants.axial_stiffness[0];
+            let mass = (0..N).fold(T::ZERO, |m, k| {
+                let speed = constants.wave_speed[k];
+                m + constants.axial_stiffness[k] / (speed * speed) * constants.length[k]
+            });
+            (spring / (T::TWO * mass)).sqrt().min(pinned / T::TWO.sqrt())
+        }
+        End::Pinned | End::Free => pinned,
+    }
 }
 
 /// The pose with its rates scaled by `t` and its accelerations by `t^2`.
