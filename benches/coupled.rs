@@ -1,5 +1,5 @@
 //! The coupled chain's exact receptance for 1, 2, 3, 6 and 12 links and its first ten natural
-//! frequencies for 1 to 6 links, against the whole-system solve and the search they replaced and
+//! frequencies for 1 to 6 links, against the whole-system solve and the complex-plane search (the tests' references) and
 //! the independent finite-element model of the test suite at the mesh that matches it to 1e-6,
 //! in one run: `cargo bench --bench coupled`.
 
@@ -345,7 +345,7 @@ mod growth_rates_2_links {
 
 /// The stability test of a pose with a relative joint rate above the divergence bound (every
 /// solver runs it first): the count of the static characteristic function's real zeros in the
-/// square rate, against the scan in rate it replaced, below and past the critical speed.
+/// square rate, against the scan in rate (the tests' reference), below and past the critical speed.
 mod stability_with_a_joint_rate_2_links {
     use super::*;
 

@@ -238,8 +238,8 @@ transflex::chain! {
     }
 }
 
-/// Chains whose constants leave f32's range build, and every f32 solver refuses them (where
-/// the f32 derivation used to fail the build).
+/// Chains whose constants leave f32's range build, and every f32 solver refuses them at run
+/// time (`Error::NonFinite`), as docs/dsl.md promises.
 #[test]
 fn chains_of_tiny_constants_build_and_are_refused_in_f32() {
     let single: Pose<2, f32> = Pose::of([0.0, 1.0], [1.0, 0.0]);

@@ -1,5 +1,5 @@
 //! The counting and following methods of the free vibrations against the search of the complex
-//! plane they replaced (kept as the independent reference): 1008 random poses of twelve chains
+//! plane (the independent reference): 1008 random poses of twelve chains
 //! (1 to 6 links, both bases, four materials), at rest, turning rigidly, with relative joint rates
 //! and with angular accelerations. Zero missed, zero spurious: the lowest six eigenvalues agree
 //! one by one to 1e-9, and where one method refuses a pose the other refuses it alike.
@@ -325,7 +325,7 @@ const VERDICT_POSES_PER_CHAIN: usize = 40;
 
 /// The stability test of a non-conservative pose (relative rates, accelerations) by the count
 /// of the static characteristic function's real zeros in the square rate against the scan in
-/// rate it replaced, at 400 random poses of the chains of two links and more across their
+/// rate (the reference), at 400 random poses of the chains of two links and more across their
 /// critical speeds: the same verdict at every pose.
 #[test]
 fn stability_by_the_count_agrees_with_the_scan_on_400_random_poses() {

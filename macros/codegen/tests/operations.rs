@@ -105,7 +105,7 @@ fn cost_of(n: usize) -> (Cost, Vec<(String, Cost)>) {
     assert!(!out.to_string().contains("compile_error"), "{n} links: {out}");
     let mut functions = Vec::new();
     pose_functions(out, &mut functions);
-    // A layout this check no longer recognises must fail it, not pass it with nothing counted.
+    // A layout this check does not recognise must fail it, not pass it with nothing counted.
     let names: Vec<&str> = functions.iter().map(|(name, _)| name.as_str()).collect();
     for wanted in ["coefficients", "wave_number_sq"] {
         assert!(
