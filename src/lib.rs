@@ -24,16 +24,20 @@
 //!
 //! # The declaration
 //!
-//! `chain! { <attributes> <vis> struct Name { base: fixed | free, link [name](...), ... } }`
+//! `chain! { <attributes> <vis> struct Name { base: fixed | free | spring(k = ..), link [name](...), ... } }`
 //!
 //! - `base:` `fixed` pins link 1 at the origin (`u_1(0) = 0`); `free` lets it slide along its
-//!   rotating guide (`E_1 A_1 u_1'(0) = 0`). Optional, `fixed` by default; at most once.
+//!   rotating guide (`E_1 A_1 u_1'(0) = 0`); `spring(k = ..)` holds it there by an axial spring
+//!   of stiffness `k`, N/m (`E_1 A_1 u_1'(0) = k u_1(0)`; no softer than `k l_1 / E_1 A_1 = 1e-3`,
+//!   which the solvers could not tell from a free base). Optional, `fixed` by default; at most
+//!   once.
 //! - `link(E = .., rho = .., A = .., l = .., eta = ..)`: Young's modulus (Pa), density (kg/m³,
 //!   also spelled `ρ`, which makes rustc warn `mixed_script_confusables` in the declaring crate:
 //!   prefer `rho`), cross-section (m²), length (m), all finite and positive, and the optional
 //!   loss factor `eta` (also `η`, >= 0, default 0) used as the complex modulus `E (1 + i eta)`.
 //!   One or more links, base to tip. A link may be named (`link upper(...)`): the name becomes
-//!   the constant `Name::UPPER`, a [`Link`].
+//!   the constant `Name::UPPER`, a [`Link`](struct@Link). Links count from 0 at the base in the
+//!   API (`Link(0)`), from 1 in the equations and the compile-time diagnostics.
 //! - Values are constant expressions: integer and float literals, unary `-`, `+ - * /`,
 //!   parentheses, the constants of `core::f64::consts` spelled with their path
 //!   (`core::f64::consts::PI / 4.0`), and `.sqrt()` / `.powi(n)`.
@@ -43,10 +47,11 @@
 //!
 //! # What is generated
 //!
-//! For `struct Name` with `N` links: `Name::LINKS`, `Name::new()` (and `Default`), a [`Link`]
-//! constant per named link, `Name::EQUATIONS` / `Name::EQUATIONS_LATEX` (every derived equation,
+//! For `struct Name` with `N` links: `Name::LINKS`, `Name::new()` (and `Default`), a
+//! [`Link`](struct@Link) constant per named link, `Name::EQUATIONS` / `Name::EQUATIONS_LATEX` (every derived equation,
 //! then the parameters; rendered as mathematics in the struct's documentation), and the solvers.
-//! One argument order for all of them: the pose first; then, where they apply, the link, the
+//! One argument order for all of them: the pose first (`critical_speed` takes the joint angles
+//! alone); then, where they apply, the link, the
 //! frequency, the mode and the point ([`Point`], written `Name::UPPER.at(s)`):
 //!
 //! - the coupled chain, whose joints transmit motion and force: `receptance(pose, w)`,

@@ -131,3 +131,14 @@ fn raw_link_names_make_plain_constants_and_the_base_defaults_to_fixed() {
     // Fixed by default: no drift mode.
     assert_eq!(RawName::new().growth_rates(&Pose::new([0.0], [10.0]), &mut rates), Ok(0));
 }
+
+/// A chain value is its type: `Copy`, `Default`, and equal to any other value of it in either
+/// scalar (`Eq` with no bound on the scalar, which is not `Eq` itself).
+#[test]
+fn a_chain_value_is_plain_data() {
+    fn plain<T: Copy + Default + Eq + std::fmt::Debug>() {}
+    plain::<TwoLink>();
+    plain::<TwoLink<f32>>();
+    assert_eq!(TwoLink::<f64>::new(), TwoLink::default());
+    assert_eq!(format!("{:?}", TwoLink::<f32>::new()), "TwoLink");
+}

@@ -142,6 +142,7 @@ macro_rules! every_solver {
             s.root_forces().iter().all(|x| finite(*x))
                 && s.tip_displacements().iter().all(|x| finite(*x))
                 && s.axial_force(at).map_or(true, finite)
+                && s.axial_stress(at).map_or(true, finite)
         });
         check(&format!("{what} link_receptance"), arm.link_receptance(&pose, Link(0), w), |z| {
             finite_complex(*z)
@@ -152,8 +153,21 @@ macro_rules! every_solver {
             |v| v.iter().all(|x| finite(*x)),
         );
         check(&format!("{what} link_steady_state"), arm.link_steady_state(&pose, Link(1)), |s| {
-            finite(s.root_force())
+            finite(s.root_force()) && s.axial_stress(0.0).map_or(true, finite)
         });
+        check(&format!("{what} link_point_receptance"), arm.link_point_receptance(&pose, w, at), |z| {
+            finite_complex(*z)
+        });
+        check(&format!("{what} link_modes"), arm.link_modes::<2>(&pose, Link(0)), |m| {
+            m.frequencies().iter().all(|x| finite(*x))
+        });
+        check(&format!("{what} link_mode_shape"), arm.link_mode_shape(&pose, 1, at), |z| finite_complex(*z));
+        let mut rates = [<$t>::ZERO; 4];
+        check(
+            &format!("{what} link_growth_rates"),
+            arm.link_growth_rates(&pose, Link(1), &mut rates),
+            |&n| rates.iter().take(n).all(|x| finite(*x) && *x >= <$t>::ZERO),
+        );
     }};
 }
 
@@ -202,7 +216,8 @@ fn every_solver_answers_extreme_input_with_a_finite_value_or_a_true_refusal() {
     });
 }
 
-/// The cases: a huge angular acceleration at far angles, every rate at `f64::MAX`.
+/// Extremes that once could hang or overflow: a huge angular acceleration at far angles, every
+/// rate at `f64::MAX`.
 #[test]
 fn the_reported_extremes_return() {
     within(Duration::from_secs(60), "reported extremes", || {

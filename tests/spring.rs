@@ -189,6 +189,7 @@ fn the_spring_held_arm_matches_the_finite_elements() {
     for (angles, rates, accelerations) in [
         ([0.0, 0.0], [0.0, 0.0], [0.0, 0.0]),
         ([0.3, 1.1], [150.0, 0.0], [0.0, 0.0]),
+        ([0.5, -0.8], [100.0, 80.0], [0.0, 0.0]),
         ([-0.4, 0.7], [120.0, -60.0], [300.0, 100.0]),
     ] {
         let pose = Pose::new(angles, rates).with_accelerations(accelerations);
@@ -197,6 +198,7 @@ fn the_spring_held_arm_matches_the_finite_elements() {
             let got = arm_.receptance(&pose, w).unwrap();
             worst_r = worst_r.max((got - want).norm() / want.norm());
         }
+        // The finite elements' eigenvalues are of the gyroscopic system without accelerations.
         if accelerations == [0.0, 0.0] {
             let want = fe::eigenvalues(&links, base, &angles, &rates, 32);
             let got: [Complex<f64>; 4] = arm_.eigenvalues(&pose).unwrap();

@@ -127,7 +127,9 @@ pub enum Error {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
-            Error::NonFinite { what } => write!(f, "`{what}` must be finite (got NaN or infinity)"),
+            Error::NonFinite { what } => {
+                write!(f, "`{what}` is not finite (NaN, infinite, or beyond the scalar's range)")
+            }
             Error::NegativeFrequency { w } => {
                 write!(f, "excitation frequency must be >= 0 rad/s, got {}", Number(w))
             }
@@ -339,7 +341,7 @@ mod tests {
         .iter()
         .map(ToString::to_string)
         .collect();
-        assert_eq!(others[0], "`w` must be finite (got NaN or infinity)");
+        assert_eq!(others[0], "`w` is not finite (NaN, infinite, or beyond the scalar's range)");
         assert!(others[1].contains("3") && others[1].contains("2 link(s)"));
         assert!(others[2].contains("9") && others[2].contains("is 2"));
         assert!(others[3].contains("did not converge"));

@@ -631,7 +631,7 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
         l.name.as_ref().map(|id| {
             // Validated to be an identifier by `model::validate`.
             let c = syn::Ident::new(&crate::model::constant_name(id), id.span());
-            let doc = format!("Link `{id}` (link {} from the base).", k + 1);
+            let doc = format!("Link `{id}`: `Link({k})`, counting from 0 at the base.");
             let k = Literal::usize_unsuffixed(k);
             quote! { #[doc = #doc] pub const #c: ::transflex::Link = ::transflex::Link::of_chain(#k, #id_literal); }
         })
@@ -683,7 +683,6 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     Ok(quote! {
         #(#attrs)*
         #[doc = #struct_doc]
-        #[derive(::core::clone::Clone, ::core::marker::Copy, ::core::default::Default, ::core::cmp::PartialEq, ::core::cmp::Eq)]
         #vis struct #name<T = f64> {
             #[doc(hidden)]
             __private: ::core::marker::PhantomData<T>,
@@ -706,12 +705,30 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 }
             }
 
-            // All of the chain is in its type: it prints as its name.
+            // All of the chain is in its type: it prints as its name, and any two values of it are
+            // equal, whatever the scalar (no bound on `T`, which `derive` would add).
             impl<T> ::core::fmt::Debug for #name<T> {
                 fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
                     f.write_str(#name_text)
                 }
             }
+            impl<T> ::core::clone::Clone for #name<T> {
+                fn clone(&self) -> Self {
+                    *self
+                }
+            }
+            impl<T> ::core::marker::Copy for #name<T> {}
+            impl<T> ::core::default::Default for #name<T> {
+                fn default() -> Self {
+                    #name { __private: ::core::marker::PhantomData }
+                }
+            }
+            impl<T> ::core::cmp::PartialEq for #name<T> {
+                fn eq(&self, _: &Self) -> bool {
+                    true
+                }
+            }
+            impl<T> ::core::cmp::Eq for #name<T> {}
 
             impl #name {
                 /// Number of links.

@@ -398,7 +398,7 @@ mod tests {
             Damping::<f32>::declared_loss_factors_at(1e-39).resolve().map(|_| ()),
             Err(Error::NonFinite { .. })
         ));
-        // The two: neither says "finite".
+        // A finite negative damping and a matching frequency of 0: neither is called non-finite.
         for d in [Damping::rayleigh(-100.0, 0.0), Damping::loss_factor_at(0.01, 0.0)] {
             let text = d.resolve().map(|_| ()).map_err(|e| e.to_string()).err().unwrap_or_default();
             assert!(!text.is_empty() && !text.contains("finite"), "{text}");
