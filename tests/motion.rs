@@ -471,7 +471,7 @@ fn bad_input_is_refused() {
         (Damping::rayleigh(-100.0, 0.0), "`damping.mass` must be >= 0"),
         (Damping::loss_factor_at(-0.01, 100.0), "`damping.eta` must be >= 0"),
         (Damping::loss_factor_at(0.01, 0.0), "must be > 0 rad/s, got 0"),
-        (Damping::loss_factor_at(0.01, f64::NAN), "`damping.w` must be finite"),
+        (Damping::loss_factor_at(0.01, f64::NAN), "`damping.w` is not finite"),
     ] {
         let text = refusal(damping).map(|e| e.to_string()).unwrap_or_default();
         assert!(text.contains(says), "{text}");
