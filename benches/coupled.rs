@@ -1,7 +1,8 @@
-//! The coupled chain's exact receptance for 1, 2, 3, 6 and 12 links and its first ten natural
-//! frequencies for 1 to 6 links, against the whole-system solve and the complex-plane search (the tests' references) and
-//! the independent finite-element model of the test suite at the mesh that matches it to 1e-6,
-//! in one run: `cargo bench --bench coupled`.
+//! The coupled chain's exact receptance for 1, 2, 3, 6 and 12 links, its first ten natural
+//! frequencies for 1 to 6 links and its growth rates far past the critical speed, against the
+//! whole-system solve, the complex-plane search and the sign scan (the tests' references) and the
+//! independent finite-element model of the test suite at the mesh that matches it to 1e-6, in one
+//! run: `cargo bench --bench coupled`.
 
 #[path = "../examples/support/chains.rs"]
 mod chains;
@@ -16,6 +17,16 @@ use chains::{FixedRod, TwoLink, UndampedThreeLink};
 use divan::black_box;
 use fe::LinkParams;
 use transflex::{Complex, Link, Pose};
+
+transflex::chain! {
+    /// The three-link arm (its upper and hand links damped) on a free base.
+    pub struct FreeThreeLink {
+        base: free,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, eta = 0.002),
+        link fore(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7),
+        link hand(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3, eta = 0.01),
+    }
+}
 
 transflex::chain! {
     pub struct Six {
@@ -301,9 +312,9 @@ mod whole_system_receptance {
 }
 
 /// Growth rates of the two-link arm: below its critical speed the count at `NEAR_ZERO` answers (no
-/// non-oscillatory mode); past it, turning rigidly, they are followed from the system without
-/// gyroscopic terms and certified by their number, and with a joint rate counted by the argument
-/// principle; against the sign scan (the tests' reference).
+/// non-oscillatory mode); past it, turning rigidly, they are found on the real axis of
+/// `lambda = i w` and certified, and with a joint rate counted by the argument principle; against
+/// the sign scan (the tests' reference).
 mod growth_rates_2_links {
     use super::*;
 
@@ -340,6 +351,53 @@ mod growth_rates_2_links {
     fn scan_past_it_with_a_joint_rate(b: divan::Bencher) {
         let pose = past(0.1);
         b.bench_local(|| Reference::<TwoLink, 2, 6>::growth_rates_by_scan(black_box(&pose), &mut [0.0; 4]));
+    }
+}
+
+/// Growth rates of the three-link arm turning rigidly at angles (0.3, 1.0, -0.5), from just past
+/// its critical speed to ten times it, on a fixed and a free base (found on the real axis and
+/// certified: more rates, and complex pairs among them, the faster it turns); against the sign
+/// scan at ten times it.
+mod growth_rates_3_links {
+    use super::*;
+
+    const ANGLES: [f64; 3] = [0.3, 1.0, -0.5];
+    const FACTORS: [f64; 4] = [1.05, 4.0, 8.5, 10.0];
+
+    fn fixed(factor: f64) -> Pose<3> {
+        Pose::rigid(ANGLES, factor * UndampedThreeLink::new().critical_speed(&ANGLES).unwrap_or_default())
+    }
+
+    fn free(factor: f64) -> Pose<3> {
+        Pose::rigid(ANGLES, factor * FreeThreeLink::new().critical_speed(&ANGLES).unwrap_or_default())
+    }
+
+    #[divan::bench(args = FACTORS)]
+    fn fixed_base_times_critical(b: divan::Bencher, factor: f64) {
+        let pose = fixed(factor);
+        b.bench_local(|| UndampedThreeLink::new().growth_rates(black_box(&pose), &mut [0.0; 16]));
+    }
+
+    #[divan::bench(args = FACTORS)]
+    fn free_base_times_critical(b: divan::Bencher, factor: f64) {
+        let pose = free(factor);
+        b.bench_local(|| FreeThreeLink::new().growth_rates(black_box(&pose), &mut [0.0; 16]));
+    }
+
+    #[divan::bench]
+    fn scan_fixed_base_at_ten_times(b: divan::Bencher) {
+        let pose = fixed(10.0);
+        b.bench_local(|| {
+            Reference::<UndampedThreeLink, 3, 9>::growth_rates_by_scan(black_box(&pose), &mut [0.0; 16])
+        });
+    }
+
+    #[divan::bench]
+    fn scan_free_base_at_ten_times(b: divan::Bencher) {
+        let pose = free(10.0);
+        b.bench_local(|| {
+            Reference::<FreeThreeLink, 3, 9>::growth_rates_by_scan(black_box(&pose), &mut [0.0; 16])
+        });
     }
 }
 

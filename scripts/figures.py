@@ -106,6 +106,10 @@ RATIOS = [
      "coupled/growth_rates_2_links/scan_past_the_critical_speed", 2),
     ("ratio.growth_rates_per_scan.joint_rate", "coupled/growth_rates_2_links/counted_past_it_with_a_joint_rate",
      "coupled/growth_rates_2_links/scan_past_it_with_a_joint_rate", 2),
+    ("ratio.growth_rates_3_links_per_scan.fixed", "coupled/growth_rates_3_links/fixed_base_times_critical/10",
+     "coupled/growth_rates_3_links/scan_fixed_base_at_ten_times", 2),
+    ("ratio.growth_rates_3_links_per_scan.free", "coupled/growth_rates_3_links/free_base_times_critical/10",
+     "coupled/growth_rates_3_links/scan_free_base_at_ten_times", 2),
     # The time step (benches/motion.rs).
     ("ratio.step_2_links_per_fe", "motion/step_2_links_4_per_link", "motion/finite_elements_2_links_2_per_link", 2),
     ("ratio.step_3_links_per_fe", "motion/step_3_links_4_per_link", "motion/finite_elements_3_links_2_per_link", 2),

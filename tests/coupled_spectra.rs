@@ -430,43 +430,63 @@ fn solvers_agree_at_the_critical_speed_and_far_past_it() {
 }
 
 /// Growth rates turning rigidly from half to ten times the critical speed (400 random poses of
-/// the three-link arm, angles at random): counted without a scan, every rate the scan of the
-/// imaginary axis finds among them to 1e-9, and as many as the finite-element static stiffness's
-/// diverging directions, or fewer by pairs (a gyroscopic system's real rates number at most its
-/// static stiffness's negative eigenvalues, with their parity: the Hamiltonian–Krein count).
+/// a three-link arm on each base, angles at random): counted without a scan, every rate the scan
+/// of the imaginary axis finds among them to 1e-9, and as many as the finite-element static
+/// stiffness's diverging directions, or fewer by pairs (a gyroscopic system's real rates number at
+/// most its static stiffness's negative eigenvalues, with their parity: the Hamiltonian–Krein
+/// count; a free base's drift, a rate `Ω`, among both).
 #[test]
 fn growth_rates_far_past_the_critical_speed_against_the_finite_elements() {
-    let links = [
-        fe::LinkParams { e: 70e9, rho: 2700.0, a: 1e-4, l: 0.6, eta: 0.0 },
-        fe::LinkParams { e: 110e9, rho: 4430.0, a: 6e-5, l: 0.45, eta: 0.0 },
-        fe::LinkParams { e: 210e9, rho: 7850.0, a: 2e-5, l: 0.3, eta: 0.0 },
-    ];
+    let link = |e, rho, a, l| fe::LinkParams { e, rho, a, l, eta: 0.0 };
+    let fixed =
+        [link(70e9, 2700.0, 1e-4, 0.6), link(110e9, 4430.0, 6e-5, 0.45), link(210e9, 7850.0, 2e-5, 0.3)];
+    let free =
+        [link(70e9, 2700.0, 1e-4, 0.5), link(70e9, 2700.0, 6e-5, 0.4), link(210e9, 7850.0, 2e-5, 0.25)];
     let mut rng = rng::Rng(1015);
     let (mut poses, mut unstable, mut rates, mut fewer, mut worst) = (0, 0, 0, 0, 0.0f64);
-    for case in 0..400 {
-        let angles = [rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)];
-        let critical = Mixed::new().critical_speed(&angles).unwrap();
-        let factor = 0.5 * 20.0f64.powf(rng.next());
-        let pose = Pose::rigid(angles, factor * critical);
-        let (mut got, mut want) = ([0.0; 32], [0.0; 32]);
-        let found = Mixed::new().growth_rates(&pose, &mut got).unwrap_or_else(|e| panic!("case {case}: {e}"));
-        let scanned = Reference::<Mixed, 3, 9>::growth_rates_by_scan(&pose, &mut want).unwrap();
-        for w in &want[..scanned] {
-            let error = got[..found].iter().map(|g| (g - w).abs() / w).fold(f64::INFINITY, f64::min);
-            assert!(error < 1e-9, "case {case}: the scan's rate {w} not counted ({:?})", &got[..found]);
-            worst = worst.max(error);
-        }
-        let negative =
-            fe::static_negative_eigenvalues(&links, false, &angles, &[factor * critical, 0.0, 0.0], 8);
-        assert!(
-            found <= negative && found % 2 == negative % 2,
-            "case {case} at {factor:.2} x: {found} rates, {negative} negative"
-        );
-        poses += 1;
-        unstable += usize::from(found > 0);
-        rates += found;
-        fewer += usize::from(found < negative);
+    macro_rules! poses_of {
+        ($chain:ty, $links:expr, $free:expr) => {
+            for case in 0..400 {
+                let angles = [rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)];
+                let critical = <$chain>::new().critical_speed(&angles).unwrap();
+                let factor = 0.5 * 20.0f64.powf(rng.next());
+                let pose = Pose::rigid(angles, factor * critical);
+                let (mut got, mut want) = ([0.0; 32], [0.0; 32]);
+                let found = <$chain>::new()
+                    .growth_rates(&pose, &mut got)
+                    .unwrap_or_else(|e| panic!("{} case {case}: {e}", stringify!($chain)));
+                let scanned = Reference::<$chain, 3, 9>::growth_rates_by_scan(&pose, &mut want).unwrap();
+                for w in &want[..scanned] {
+                    let error = got[..found].iter().map(|g| (g - w).abs() / w).fold(f64::INFINITY, f64::min);
+                    assert!(
+                        error < 1e-9,
+                        "{} case {case}: the scan's rate {w} not counted ({:?})",
+                        stringify!($chain),
+                        &got[..found]
+                    );
+                    worst = worst.max(error);
+                }
+                let negative = fe::static_negative_eigenvalues(
+                    &$links,
+                    $free,
+                    &angles,
+                    &[factor * critical, 0.0, 0.0],
+                    8,
+                );
+                assert!(
+                    found <= negative && found % 2 == negative % 2,
+                    "{} case {case} at {factor:.2} x: {found} rates, {negative} negative",
+                    stringify!($chain)
+                );
+                poses += 1;
+                unstable += usize::from(found > 0);
+                rates += found;
+                fewer += usize::from(found < negative);
+            }
+        };
     }
+    poses_of!(Mixed, fixed, false);
+    poses_of!(FreeMixed, free, true);
     eprintln!(
         "growth rates from 0.5 to 10 times the critical speed: {poses} poses, {unstable} with rates, {rates} rates, {fewer} with fewer than the diverging directions (pairs turned complex), worst against the scan {worst:.1e}"
     );
@@ -475,5 +495,5 @@ fn growth_rates_far_past_the_critical_speed_against_the_finite_elements() {
     figure("coupled_spectra.growth_far_past.rates", rates);
     figure("coupled_spectra.growth_far_past.fewer", fewer);
     figure("coupled_spectra.growth_far_past.worst", format!("{worst:.1e}"));
-    assert!(unstable > 200 && fewer > 0, "{unstable} unstable, {fewer} with fewer");
+    assert!(unstable > 400 && fewer > 0, "{unstable} unstable, {fewer} with fewer");
 }

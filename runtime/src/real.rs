@@ -257,7 +257,14 @@ macro_rules! float_functions {
         }
         #[inline]
         fn sin_cos(self) -> (Self, Self) {
-            libm::Libm::<$t>::sincos(self)
+            #[cfg(feature = "std")]
+            {
+                <$t>::sin_cos(self)
+            }
+            #[cfg(not(feature = "std"))]
+            {
+                libm::Libm::<$t>::sincos(self)
+            }
         }
     };
     (@library $t:ty; $($name:ident),*) => {$(

@@ -109,19 +109,46 @@ fn forward<S: Scalar, const D: usize>(
     Some((sign, lo, hi))
 }
 
-/// Determinant of a small complex matrix: the product of the pivots of `forward` (zero at a
-/// zero pivot), or for one or two rows the products themselves (no division).
-pub fn determinant<T: Real, const D: usize>(mut a: [[Complex<T>; D]; D]) -> Complex<T> {
+/// Determinant of a small matrix: the product of the pivots of `forward` (zero at a zero
+/// pivot), or for one or two rows the products themselves (no division), for three the first
+/// pivot of `forward` (the largest of the first column) times the determinant of the `2 x 2`
+/// that its elimination leaves (the same elimination, unrolled).
+pub fn determinant<S: Scalar, const D: usize>(mut a: [[S; D]; D]) -> S {
     if D == 1 {
         return a[0][0];
     }
     if D == 2 {
         return a[0][0] * a[1][1] - a[0][1] * a[1][0];
     }
-    let zero = Complex::new(T::ZERO, T::ZERO);
+    if D == 3 {
+        let size = |i: usize| Scalar::magnitude(a[i][0]);
+        let p = if size(1) > size(0) {
+            if size(2) > size(1) { 2 } else { 1 }
+        } else if size(2) > size(0) {
+            2
+        } else {
+            0
+        };
+        // The pivot's row first and the other two in order (a permutation odd where the pivot is
+        // in the second row).
+        let (i, j, sign) = match p {
+            0 => (1, 2, S::Real::ONE),
+            1 => (0, 2, -S::Real::ONE),
+            _ => (0, 1, S::Real::ONE),
+        };
+        let pivot = a[p][0];
+        if Scalar::magnitude(pivot) == S::Real::ZERO {
+            return S::real(S::Real::ZERO);
+        }
+        let inverse = S::real(S::Real::ONE) / pivot;
+        let (fi, fj) = (a[i][0] * inverse, a[j][0] * inverse);
+        let s = |r: usize, f: S, c: usize| a[r][c] - f * a[p][c];
+        return pivot * (s(i, fi, 1) * s(j, fj, 2) - s(i, fi, 2) * s(j, fj, 1)) * sign;
+    }
+    let zero = S::real(S::Real::ZERO);
     let mut unused = [zero; D];
     match forward(&mut a, &mut unused) {
-        Some((sign, _, _)) => (0..D).fold(Complex::new(sign, T::ZERO), |det, j| det * a[j][j]),
+        Some((sign, _, _)) => (0..D).fold(S::real(sign), |det, j| det * a[j][j]),
         None => zero,
     }
 }
@@ -288,6 +315,32 @@ mod tests {
         assert_eq!(inertia(pair), Some((1, -4.0)));
         // Two rows: the products, as the elimination has them.
         assert_eq!(determinant(pair), Complex::new(-4.0, 0.0));
+    }
+
+    #[test]
+    fn three_rows_eliminate_as_more_do() {
+        // The unrolled elimination of three rows, with the pivot in each row in turn, against
+        // the general one (the same matrix with a fourth row and column of the identity).
+        let base = [[0.3, -1.2, 2.0], [0.7, 0.4, -0.9], [-0.2, 1.1, 0.5]];
+        for first in 0..3 {
+            let mut m = [[Complex::new(0.0, 0.0); 3]; 3];
+            let mut wide = [[Complex::new(0.0, 0.0); 4]; 4];
+            wide[3][3] = Complex::new(1.0, 0.0);
+            for i in 0..3 {
+                for j in 0..3 {
+                    // Row `first` the largest in the first column; complex entries.
+                    let scale = if i == first && j == 0 { 5.0 } else { 1.0 };
+                    m[i][j] = Complex::new(base[i][j] * scale, 0.1 * (i + 2 * j) as Real);
+                    wide[i][j] = m[i][j];
+                }
+            }
+            let (got, want) = (determinant(m), determinant(wide));
+            assert!(
+                Scalar::magnitude(got - want) <= 1e-14 * Scalar::magnitude(want),
+                "{first}: {got} vs {want}"
+            );
+        }
+        assert_eq!(determinant([[0.0, 1.0, 2.0], [0.0, 3.0, 4.0], [0.0, 5.0, 6.0]]), 0.0);
     }
 
     #[test]

@@ -47,6 +47,9 @@ const COUNT_SAMPLES: u32 = 16;
 /// Samples per edge, at least, of a count with a step that follows the nearest zero.
 const INSIDE_SAMPLES: u32 = 4;
 
+/// Samples per side of the square around a zero found that proves it ([`one_zero_in_square`]).
+const SQUARE_SAMPLES: u32 = 3;
+
 /// Iteration budget of the secant method (superlinear: a few steps from the starts it is given).
 const SECANT_STEPS: usize = 40;
 
@@ -317,6 +320,72 @@ fn refine<T: Real>(
     Root { at: if fa.abs() < fb.abs() { a } else { b }, slope: slope(&last) }
 }
 
+/// A zero of the continuous real `f` in `[a, b]`, whose ends' values `fa` and `fb` differ in sign,
+/// by inverse quadratic interpolation through the last three points evaluated (at first the
+/// bracket's ends and `beside`, a point known outside it; the secant through the last two where
+/// three do not interpolate), kept inside the bracket that every evaluation narrows (Brent's
+/// safeguard: an iterate that would leave it, or would not move by less than half the step
+/// before the last, is its midpoint instead), settled where an iterate moves by no more than
+/// `CONVERGED` of `scale` (or the bracket is that narrow). `None` where `f` is not finite, the
+/// ends do not differ in sign, or it does not settle within its budget.
+pub fn bracketed_zero<T: Real>(
+    f: &impl Fn(T) -> T,
+    (mut a, mut fa): (T, T),
+    (mut b, mut fb): (T, T),
+    beside: Option<(T, T)>,
+    scale: T,
+) -> Option<T> {
+    if !(fa.is_finite() && fb.is_finite() && fa.signum() != fb.signum() && a < b) {
+        return None;
+    }
+    let settled = T::CONVERGED * scale;
+    // The last three points evaluated, the latest last (a point known beside the bracket first,
+    // where there is one), and the last two steps (Brent's test: an interpolated step is taken
+    // where it is less than half the step before the last).
+    let first = beside.filter(|p| p.1.is_finite() && p.1 != fa && p.1 != fb).unwrap_or((a, fa));
+    let mut last = [first, (a, fa), (b, fb)];
+    let mut steps = [b - a; 2];
+    for _ in 0..SECANT_STEPS {
+        let [(x0, f0), (x1, f1), (x2, f2)] = last;
+        let secant = x2 - f2 * (x2 - x1) / (f2 - f1);
+        let interpolated = if f0 != f1 && f0 != f2 && x0 != x1 {
+            // The quadratic in `f` through the three points, at `f = 0` (Lagrange's form).
+            x0 * f1 * f2 / ((f0 - f1) * (f0 - f2))
+                + x1 * f0 * f2 / ((f1 - f0) * (f1 - f2))
+                + x2 * f0 * f1 / ((f2 - f0) * (f2 - f1))
+        } else {
+            secant
+        };
+        let step = (interpolated - x2).abs();
+        if step <= settled {
+            return Some(interpolated.max(a).min(b));
+        }
+        let x = if interpolated > a && interpolated < b && step < T::HALF * steps[0] {
+            interpolated
+        } else {
+            T::HALF * (a + b)
+        };
+        let fx = f(x);
+        if fx == T::ZERO {
+            return Some(x);
+        }
+        if !fx.is_finite() {
+            return None;
+        }
+        if fx.signum() == fa.signum() {
+            (a, fa) = (x, fx);
+        } else {
+            (b, fb) = (x, fx);
+        }
+        if b - a <= settled {
+            return Some(if fa.abs() < fb.abs() { a } else { b });
+        }
+        steps = [steps[1], (x - x2).abs()];
+        last = [last[1], last[2], (x, fx)];
+    }
+    None
+}
+
 /// Sorts a short slice in place by `before` (insertion sort: a handful of zeros or rates at a
 /// time, and unlike `core`'s sorts no check, and so no panic, for an inconsistent order).
 pub fn sort_by<T>(v: &mut [T], before: impl Fn(&T, &T) -> bool) {
@@ -411,13 +480,16 @@ fn arg<T: Real>(z: Complex<T>) -> T {
 /// the sign of `Im w` on the step (none on a step across the real axis), takes out the growth
 /// `exp(-+i growth w)` of an entire function of exponential type `growth` away from the real
 /// axis, whose own phase change along the step, `-+growth Re(b - a)`, is exact: only what remains
-/// is sampled. (Any factor gives the same change where the samples resolve it.)
+/// is sampled. (Any factor gives the same change where the samples resolve it.) Each resolved
+/// step is passed to `seen` in order, with the change of the tilted function (`f` with its growth
+/// taken out) along it.
 fn phase_change<T: Real>(
     f: &impl Fn(Complex<T>) -> Complex<T>,
     (a, fa): (Complex<T>, Complex<T>),
     (b, fb): (Complex<T>, Complex<T>),
     growth: T,
     depth: u32,
+    seen: &mut impl FnMut((Complex<T>, Complex<T>), (Complex<T>, Complex<T>), T),
 ) -> Option<T> {
     let tilt = if a.im >= T::ZERO && b.im >= T::ZERO {
         growth
@@ -437,6 +509,7 @@ fn phase_change<T: Real>(
         Scalar::magnitude(fb) / Scalar::magnitude(fa) * if rise == T::ZERO { T::ONE } else { (-rise).exp() };
     if turn.abs() < c::<T>(PHASE_STEP) * T::PI && stretch < c(STRETCH_STEP) && stretch > c(1.0 / STRETCH_STEP)
     {
+        seen((a, fa), (b, fb), turn);
         return Some(turn - shift);
     }
     if depth == 0 {
@@ -448,8 +521,8 @@ fn phase_change<T: Real>(
         return None;
     }
     Some(
-        phase_change(f, (a, fa), (m, fm), growth, depth - 1)?
-            + phase_change(f, (m, fm), (b, fb), growth, depth - 1)?,
+        phase_change(f, (a, fa), (m, fm), growth, depth - 1, seen)?
+            + phase_change(f, (m, fm), (b, fb), growth, depth - 1, seen)?,
     )
 }
 
@@ -490,25 +563,26 @@ fn winding<T: Real>(
         (Complex::new(x.0, y.1), across),
         (Complex::new(x.0, y.0), up),
     ];
-    whole_turns(path_phase(f, &path, step, growth)? / (T::TWO * T::PI))
+    whole_turns(path_phase(f, &path, step, growth, &mut |_, _, _| {})? / (T::TWO * T::PI))
 }
 
 /// The change of `arg f` along the polygonal path through `vertices`, each of its edges sampled
 /// as [`edge_phase`] samples them, in steps no longer than the vertex's second element on the
 /// edge that ends there (each vertex evaluated once; a path that closes on its first vertex
-/// reuses its value).
+/// reuses its value). Each resolved step is passed to `seen` in order, with its change.
 fn path_phase<T: Real>(
     f: &impl Fn(Complex<T>) -> Complex<T>,
     vertices: &[(Complex<T>, T)],
     step: &impl Fn(Complex<T>) -> T,
     growth: T,
+    seen: &mut impl FnMut((Complex<T>, Complex<T>), (Complex<T>, Complex<T>), T),
 ) -> Option<T> {
     let (&(first, _), rest) = vertices.split_first()?;
     let f_first = f(first);
     let (mut total, mut from) = (T::ZERO, (first, f_first));
     for &(to, longest) in rest {
         let known = (to == first).then_some(f_first);
-        let (phase, f_to) = edge_phase(f, from, (to, known), &|w| step(w).min(longest), growth)?;
+        let (phase, f_to) = edge_phase(f, from, (to, known), &|w| step(w).min(longest), growth, seen)?;
         total += phase;
         from = (to, f_to);
     }
@@ -517,13 +591,14 @@ fn path_phase<T: Real>(
 
 /// The change of `arg f` along the segment from `p` to `q`, sampled at least every `step(w)`,
 /// refined adaptively ([`phase_change`], with `growth`), and `f(q)`; `None` where a zero is on
-/// it or too near. `f(p)` is given, `f(q)` where known.
+/// it or too near. `f(p)` is given, `f(q)` where known. Each resolved step is passed to `seen`.
 fn edge_phase<T: Real>(
     f: &impl Fn(Complex<T>) -> Complex<T>,
     (p, fp): (Complex<T>, Complex<T>),
     (q, fq): (Complex<T>, Option<Complex<T>>),
     step: &impl Fn(Complex<T>) -> T,
     growth: T,
+    seen: &mut impl FnMut((Complex<T>, Complex<T>), (Complex<T>, Complex<T>), T),
 ) -> Option<(T, Complex<T>)> {
     if !usable(fp) {
         return None;
@@ -547,7 +622,7 @@ fn edge_phase<T: Real>(
         if !usable(fb) {
             return None;
         }
-        total += phase_change(f, (a, fa), (b, fb), growth, REFINEMENT_DEPTH)?;
+        total += phase_change(f, (a, fa), (b, fb), growth, REFINEMENT_DEPTH, seen)?;
         a = b;
         fa = fb;
     }
@@ -587,29 +662,93 @@ pub fn mirrored_zeros_inside<T: Real>(
         (Complex::new(right, height), up),
         (Complex::new(T::ZERO, height), across),
     ];
-    whole_turns(path_phase(&f, &path, step, growth)? / T::PI)
+    whole_turns(path_phase(&f, &path, step, growth, &mut |_, _, _| {})? / T::PI)
 }
 
-/// The number of zeros inside the rectangle `[a, b] x [-h, h]` of an `f` real on the real axis
-/// (`f(conj z) = conj f(z)`): its winding is twice the change of `arg f` along the upper half of
-/// the edge, from `b` up, across and down to `a` (both real, where `f` is real), so that only
-/// that half is sampled, at least every `step(z)`; `None` where an edge passes through or too
-/// near a zero.
+/// A band around the real axis, symmetric about it: `re.0 <= Re z <= re.1` (`re.0 > 0`),
+/// `|Im z| <= max(height, slope Re z)` (level at `height`, widening past `Re z = height / slope`
+/// where `slope > 0`).
+#[derive(Clone, Copy, Debug)]
+pub struct Band<T> {
+    /// The band's ends along the real axis.
+    pub re: (T, T),
+    /// Its half-height, up to where it widens.
+    pub height: T,
+    /// The slope of its half-height against `Re z` where it widens (zero for none).
+    pub slope: T,
+}
+
+impl<T: Real> Band<T> {
+    /// Its half-height at `Re z = x`.
+    pub fn half_height(&self, x: T) -> T {
+        self.height.max(self.slope * x)
+    }
+}
+
+/// The number of zeros of an `f` real on the real axis (`f(conj z) = conj f(z)`) inside the band
+/// `band`: its winding is twice the change of `arg f` along the upper half of the edge, from the
+/// band's right end up, across and down to its left end (both real, where `f` is real), so that
+/// only that half is sampled, at least every `step(z)`, with the growth `exp(growth z)` of an `f`
+/// of exponential type `growth` taken out ([`phase_change`], in `w = -i z`: also the turn
+/// `exp(i growth Im z)` up the widening edge); `None` where an edge passes through or too near a
+/// zero.
+///
+/// Where each zero lies is marked too, into `marks` (as many as it holds): the phase (with the
+/// growth taken out) rises by `pi` as the path passes over a zero inside, by `pi / 2` up to the
+/// point above a real one, so that the `j`-th zero from the right (0-based) is marked where the
+/// phase has risen to `(j + 1/2) pi`, at the zero of the line through the two samples it rose
+/// between: an estimate, where the zeros lie farther apart than the band is high, of where to
+/// look.
 pub fn real_axis_zeros_inside<T: Real>(
     f: &impl Fn(Complex<T>) -> Complex<T>,
-    (a, b): (T, T),
-    h: T,
+    band: &Band<T>,
     step: &impl Fn(Complex<T>) -> T,
+    growth: T,
+    marks: &mut [Complex<T>],
 ) -> Option<usize> {
+    // In `w = -i z`, where the band lies below the real axis (`Im w = -Re z < 0`), the half
+    // plane whose growth `phase_change` takes out.
+    let z_of = |w: Complex<T>| Complex::new(-w.im, w.re);
+    let w_of = |z: Complex<T>| Complex::new(z.im, -z.re);
     let f = budgeted(f, COUNT_EVALUATIONS);
-    // The long edge sampled at least twice, the short ones once.
+    let g = |w: Complex<T>| f(z_of(w));
+    let ((a, b), h) = (band.re, band.height);
+    // The band's upper edge: level at `h` up to its kink, rising beyond (where `b` is past it).
+    let kink = if band.slope > T::ZERO { (h / band.slope).max(a) } else { b };
+    let (kink, top) = if kink < b { (kink, band.slope * b) } else { (b, h) };
+    // Each long edge sampled at least twice, the short ones once.
     let path = [
-        (Complex::new(b, T::ZERO), T::ZERO),
-        (Complex::new(b, h), h),
-        (Complex::new(a, h), T::HALF * (b - a)),
-        (Complex::new(a, T::ZERO), h),
+        (w_of(Complex::new(b, T::ZERO)), T::ZERO),
+        (w_of(Complex::new(b, top)), top),
+        (w_of(Complex::new(kink, h)), T::HALF * Scalar::magnitude(Complex::new(b - kink, top - h))),
+        (w_of(Complex::new(a, h)), T::HALF * (kink - a)),
+        (w_of(Complex::new(a, T::ZERO)), h),
     ];
-    whole_turns(path_phase(&f, &path, step, T::ZERO)? / T::PI)
+    // The phase risen so far, in half turns (a resolved step turns it by less than a quarter of
+    // one, so that it passes at most one mark).
+    let mut risen = T::ZERO;
+    let mut seen = |(p, fp): (Complex<T>, Complex<T>), (q, fq): (Complex<T>, Complex<T>), change: T| {
+        let after = risen + change / T::PI;
+        let level = (after - T::HALF).floor();
+        if change > T::ZERO
+            && level >= T::ZERO
+            && level + T::HALF > risen
+            && let Some(mark) = marks.get_mut(level.to_usize())
+        {
+            let (p, q) = (z_of(p), z_of(q));
+            // The zero of the line through both samples of the tilted function `f exp(-growth z)`
+            // (smoother than `f`); where that line has none, the point along the step where the
+            // phase rose to the mark.
+            let (sin, cos) = (-growth * (q.im - p.im)).sin_cos();
+            let tilt = Complex::new(cos, sin) * (-growth * (q.re - p.re)).exp();
+            let fq = fq * tilt;
+            let at = q - fq * (q - p) / (fq - fp);
+            let along = (level + T::HALF - risen) / (after - risen);
+            *mark = if at.re.is_finite() && at.im.is_finite() { at } else { p + (q - p) * along };
+        }
+        risen = after;
+    };
+    whole_turns(path_phase(&g, &path, &|w| step(z_of(w)), growth, &mut seen)? / T::PI)
 }
 
 /// The number of zeros of the analytic `f` in `re x im`, the edges sampled at least every
@@ -624,6 +763,22 @@ pub fn zeros_inside<T: Real>(
     growth: T,
 ) -> Option<usize> {
     winding(&budgeted(f, COUNT_EVALUATIONS), &Rect { re, im }, step, INSIDE_SAMPLES, growth)
+}
+
+/// Whether the analytic `f` has exactly one zero inside the square of half-side `half` around
+/// `centre` (a zero found, whose neighbours lie farther than the square reaches): its winding
+/// along the edge, each side sampled [`SQUARE_SAMPLES`] times (a zero at the centre turns the
+/// phase by at most `2 atan(1/3) = 37` degrees between two samples, less than the refinement's
+/// threshold), refined adaptively where the others turn it more.
+pub fn one_zero_in_square<T: Real>(
+    f: &impl Fn(Complex<T>) -> Complex<T>,
+    centre: Complex<T>,
+    half: T,
+) -> bool {
+    let square = Rect { re: (centre.re - half, centre.re + half), im: (centre.im - half, centre.im + half) };
+    let samples = T::from_usize(SQUARE_SAMPLES as usize);
+    winding(&budgeted(f, COUNT_EVALUATIONS), &square, &|_| T::TWO * half / samples, SQUARE_SAMPLES, T::ZERO)
+        == Some(1)
 }
 
 /// The zero of the analytic `f` next to `start` by the secant method (one evaluation per step),
@@ -674,6 +829,75 @@ pub fn secant<T: Real>(
             return Some(w1);
         }
         f1 = f(w1);
+    }
+    None
+}
+
+/// A real zero of the continuous real `f` next to `start` by the secant method (as [`secant`]:
+/// settled to `CONVERGED` of `scale`), with the proof that it is one: an interval around it, within
+/// `within` of it, whose ends `f` takes of opposite signs (the last evaluated iterate, and across
+/// the zero from it an iterate or, where none was taken there, one more evaluation). `None` where
+/// the iteration does not settle or no such change of sign is found.
+pub fn real_zero<T: Real>(f: &impl Fn(T) -> T, start: T, scale: T, within: T) -> Option<(T, (T, T))> {
+    let (z, taken) = settled_secant(f, start, scale)?;
+    // The last evaluated iterate, next to the zero, and its sign (an exact zero is its own
+    // proof).
+    let (near, f_near) = taken[1];
+    if f_near == T::ZERO {
+        return Some((near, (near, near)));
+    }
+    if (near - z).abs() > within || !f_near.is_finite() {
+        return None;
+    }
+    let across = if near < z { T::ONE } else { -T::ONE };
+    let (far, f_far) = taken[0];
+    let other =
+        if (far - z) * across > T::ZERO && (far - z).abs() <= within && f_far.signum() != f_near.signum() {
+            far
+        } else {
+            let x = z + across * within;
+            let fx = f(x);
+            if !(fx.is_finite() && fx.signum() != f_near.signum()) {
+                return None;
+            }
+            x
+        };
+    Some((z, (near.min(other), near.max(other))))
+}
+
+/// The secant method on the real `f` from `start`, its first step a difference `SECANT_START` of
+/// `scale` long, settled as [`secant`] settles: the zero, and the last two iterates evaluated
+/// (the latest last). `None` where it does not settle within its budget.
+fn settled_secant<T: Real>(f: &impl Fn(T) -> T, start: T, scale: T) -> Option<(T, [(T, T); 2])> {
+    let settled = T::CONVERGED * scale;
+    let (mut x0, mut f0) = (start, f(start));
+    let mut x1 = start + T::SECANT_START * scale;
+    let mut f1 = f(x1);
+    let mut taken = [(x0, f0), (x1, f1)];
+    let mut before: Option<(T, T)> = None;
+    for _ in 0..SECANT_STEPS {
+        if f1 == T::ZERO {
+            return Some((x1, taken));
+        }
+        let slope = (f1 - f0) / (x1 - x0);
+        if !(slope.is_finite() && slope != T::ZERO && f1.is_finite()) {
+            return None;
+        }
+        let dx = f1 / slope;
+        let last_step = (x1 - x0).abs();
+        let curvature = match before {
+            Some((x_before, s_before)) => ((slope - s_before) / (x1 - x_before) / slope).abs(),
+            None => T::INFINITY,
+        };
+        before = Some((x0, slope));
+        (x0, f0) = (x1, f1);
+        x1 -= dx;
+        let step = dx.abs();
+        if step <= settled || c::<T>(SECANT_SAFETY) * curvature * step * last_step <= settled {
+            return Some((x1, taken));
+        }
+        f1 = f(x1);
+        taken = [taken[1], (x1, f1)];
     }
     None
 }
@@ -834,6 +1058,65 @@ mod tests {
         assert_eq!(zeros_inside(&divided(&[1.0, 3.0]), (0.5, 3.5), (-1.0, 1.0), &step, 0.0), Some(1));
         // A zero divided out that is not one: a pole inside, seen as a winding of -1 (refused).
         assert_eq!(zeros_inside(&divided(&[1.0, 2.0, 3.0, 2.5]), (0.5, 3.5), (-1.0, 1.0), &step, 0.0), None);
+    }
+
+    #[test]
+    fn a_bracketed_zero_settles_inside_its_bracket() {
+        let cos = |x: Real| Real::cos(x);
+        let z = bracketed_zero(&cos, (1.0, cos(1.0)), (2.0, cos(2.0)), None, 1.0).unwrap();
+        assert!((z - PI / 2.0).abs() < 1e-14, "{z}");
+        // With a point beside the bracket to interpolate through from the first step.
+        let cube = |x: Real| x * x * x - 2.0;
+        let z =
+            bracketed_zero(&cube, (0.5, cube(0.5)), (3.0, cube(3.0)), Some((0.0, cube(0.0))), 1.0).unwrap();
+        assert!((z - Real::cbrt(2.0)).abs() < 1e-14, "{z}");
+        // Ends of one sign, a reversed bracket, a function not finite inside: none.
+        assert_eq!(bracketed_zero(&cos, (0.0, cos(0.0)), (1.0, cos(1.0)), None, 1.0), None);
+        assert_eq!(bracketed_zero(&cos, (2.0, cos(2.0)), (1.0, cos(1.0)), None, 1.0), None);
+        let pole = |x: Real| if x > 1.2 { Real::NAN } else { cos(x) };
+        assert_eq!(bracketed_zero(&pole, (1.0, cos(1.0)), (2.0, cos(2.0)), None, 1.0), None);
+    }
+
+    #[test]
+    fn a_real_zero_comes_with_a_change_of_sign_around_it() {
+        let f = |x: Real| x * x - 2.0;
+        let (z, (lo, hi)) = real_zero(&f, 1.3, 1.0, 1e-9).unwrap();
+        assert!((z - Real::sqrt(2.0)).abs() < 1e-14, "{z}");
+        assert!(lo <= z && z <= hi && hi - lo <= 2e-9, "{lo} {hi}");
+        assert!(f(lo) * f(hi) <= 0.0);
+        // A double zero, which no change of sign proves: none.
+        let square = |x: Real| (x - 1.0) * (x - 1.0);
+        assert_eq!(real_zero(&square, 1.3, 1.0, 1e-9), None);
+    }
+
+    #[test]
+    fn a_square_around_a_zero_holds_it_alone() {
+        // Zeros at 1 +- 0.5 i and 3.
+        let (a, b) = (Complex::new(1.0, 0.5), Complex::new(1.0, -0.5));
+        let f = |z: Complex<Real>| (z - a) * (z - b) * (z - 3.0);
+        assert!(one_zero_in_square(&f, Complex::new(1.02, 0.49), 0.2));
+        // Both members of the pair inside, and none.
+        assert!(!one_zero_in_square(&f, Complex::new(1.0, 0.0), 0.7));
+        assert!(!one_zero_in_square(&f, Complex::new(2.0, 0.0), 0.3));
+    }
+
+    #[test]
+    fn the_band_count_marks_each_zero_from_the_right() {
+        // Real on the real axis: the zeros 1 and 2, and the pair 3 +- 0.1 i.
+        let f = |z: Complex<Real>| (z - 1.0) * (z - 2.0) * ((z - 3.0) * (z - 3.0) + 0.01);
+        let step = |_: Complex<Real>| 0.05;
+        let band = Band { re: (0.5, 4.0), height: 0.3, slope: 0.0 };
+        let mut marks = [Complex::new(Real::NAN, Real::NAN); 4];
+        assert_eq!(real_axis_zeros_inside(&f, &band, &step, 0.0, &mut marks), Some(4));
+        for (mark, near) in marks.iter().zip([3.0, 3.0, 2.0, 1.0]) {
+            assert!((mark.re - near).abs() < 0.3 && mark.im.abs() < 0.3, "{marks:?}");
+        }
+        // A band widening to a slope of 1/4 past `Re z = 1.2` holds the pair 7 +- i as well.
+        let g = |z: Complex<Real>| f(z) * ((z - 7.0) * (z - 7.0) + 1.0);
+        let widening = Band { re: (0.5, 8.0), height: 0.3, slope: 0.25 };
+        let step = |z: Complex<Real>| 0.1 * widening.half_height(z.re.abs().max(z.im.abs()));
+        assert_eq!(real_axis_zeros_inside(&g, &widening, &step, 0.0, &mut []), Some(6));
+        assert_eq!(real_axis_zeros_inside(&g, &band, &step, 0.0, &mut []), Some(4));
     }
 
     #[test]

@@ -82,14 +82,14 @@ fn clamped_count<const N: usize, T: Real, Ch: Coupled<N>>(z: &[Complex<T>; N]) -
 }
 
 /// Whether the reduced system gives the characteristic function: no link's block near singular.
-fn reduced_holds<const N: usize, T: Real>(r: &Reduced<N, T>) -> bool {
-    r.conditioning > T::REDUCED_CONDITIONING
+fn reduced_holds<const N: usize, S: Scalar>(r: &Reduced<N, S>) -> bool {
+    r.conditioning > S::Real::REDUCED_CONDITIONING
 }
 
 /// The characteristic function from the reduced system's determinant `det_r`: the whole
 /// system's blocks are `[[B0_k, B1_k / l_k], [-C_k, -S_k]]`, each minus `block_determinant`, so
 /// that `det = (-1)^N prod_k block_determinant_k det(R)`.
-fn from_reduced<const N: usize, T: Real>(r: &Reduced<N, T>, det_r: Complex<T>) -> Complex<T> {
+fn from_reduced<const N: usize, S: Scalar>(r: &Reduced<N, S>, det_r: S) -> S {
     r.block_determinant.iter().fold(det_r, |acc, b| acc * -*b)
 }
 
@@ -111,7 +111,7 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
     pub(super) fn count_at(&self, w: Complex<T>) -> Option<(usize, T)> {
         let co = &self.co;
         let p = parts::<N, T, Ch>(co, w, false);
-        let r = reduce::<N, T, Ch>(&p);
+        let r = reduce::<N, Complex<T>, Ch>(&p);
         let stiffness: [[Complex<T>; N]; N] =
             core::array::from_fn(|k| core::array::from_fn(|q| r.matrix[k][q] * co.balance_own[k]));
         let (negatives, det_stiffness) = linalg::inertia(stiffness)?;
@@ -122,6 +122,21 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
             T::NAN
         };
         Some((clamped_count::<N, T, Ch>(&p.z).saturating_add(negatives), value))
+    }
+
+    /// [`Frozen::count_at`] at `w = -i lambda` for a real `lambda` of a pose without gyroscopic
+    /// terms (`K + lambda^2 M`, real symmetric), in real arithmetic. `None` exactly at a zero
+    /// of `K_T` or a clamped eigenvalue.
+    pub(super) fn count_real(&self, lambda: T) -> Option<usize> {
+        let co = &self.co;
+        let p = parts_at::<N, T, Ch>(co, lambda, [T::ONE; N]);
+        let r = reduce::<N, T, Ch>(&p);
+        let stiffness: [[Complex<T>; N]; N] = core::array::from_fn(|k| {
+            core::array::from_fn(|q| Complex::new(r.matrix[k][q] * co.balance_own[k], T::ZERO))
+        });
+        let (negatives, _) = linalg::inertia(stiffness)?;
+        let z = p.z.map(|z| Complex::new(z, T::ZERO));
+        Some(clamped_count::<N, T, Ch>(&z).saturating_add(negatives))
     }
 
     /// [`Frozen::count_below`] at `w`, or where it is undefined in floating point the count
@@ -178,9 +193,22 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
     /// would amplify rounding.
     pub(super) fn characteristic(&self, w: Complex<T>) -> Complex<T> {
         let p = parts::<N, T, Ch>(&self.co, w, false);
-        let r = reduce::<N, T, Ch>(&p);
+        let r = reduce::<N, Complex<T>, Ch>(&p);
         if !reduced_holds(&r) {
             return determinant::<N, D, T, Ch>(&self.co, w);
+        }
+        from_reduced(&r, linalg::determinant(r.matrix))
+    }
+
+    /// [`Frozen::characteristic`] at `w = -i lambda` for a real `lambda` (the real axis of
+    /// `lambda = i w`, where it is real and the growth rates lie), in real arithmetic: the same
+    /// reduction with every quantity real (undamped), or the whole system's determinant next to
+    /// a link's clamped frequency.
+    pub(super) fn characteristic_real(&self, lambda: T) -> T {
+        let p = parts_at::<N, T, Ch>(&self.co, lambda, [T::ONE; N]);
+        let r = reduce::<N, T, Ch>(&p);
+        if !reduced_holds(&r) {
+            return determinant::<N, D, T, Ch>(&self.co, Complex::new(T::ZERO, -lambda)).re;
         }
         from_reduced(&r, linalg::determinant(r.matrix))
     }

@@ -58,8 +58,8 @@ use super::rod::{self, End, check_scalar, end_is_free, end_stiffness_negatives};
 #[cfg(feature = "reference")]
 use super::spectrum::bisect_sign_change;
 use super::spectrum::{
-    Accuracy, Probe, Root, first_past, mirrored_zeros_inside, nth_eigenvalue, real_axis_zeros_inside, secant,
-    sort_by, zeros_in, zeros_inside,
+    Accuracy, Band, Probe, Root, bracketed_zero, first_past, mirrored_zeros_inside, nth_eigenvalue,
+    one_zero_in_square, real_axis_zeros_inside, real_zero, secant, sort_by, zeros_in, zeros_inside,
 };
 use crate::derived::{Coefficients, Coupled, LinkConstants, Poly, Serial};
 use crate::error::{OVERFLOW, check_frequency, finite};
@@ -193,9 +193,11 @@ fn lengths<const N: usize, T: Real, Ch: Coupled<N>>() -> [T; N] {
     Constants::<N, T>::of::<Ch>().length
 }
 
+/// A derived polynomial `c0 + c1 (i w) + c2 (i w)^2` at `i w` (real on the real axis of `i w`,
+/// where the growth rates lie, complex elsewhere).
 #[inline]
-fn eval<T: Real>(p: &Poly<T>, iw: Complex<T>) -> Complex<T> {
-    (iw * p[2] + p[1]) * iw + p[0]
+fn eval<S: Scalar>(p: &Poly<S::Real>, iw: S) -> S {
+    (iw * p[2] + S::real(p[1])) * iw + S::real(p[0])
 }
 
 /// Whether the chain's base slides along its guide (read off the derived base functional).

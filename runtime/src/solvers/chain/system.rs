@@ -18,16 +18,17 @@ pub(super) struct System<const N: usize, const D: usize, T> {
 
 /// The per-link quantities of the system at one `w`: basis and particular solutions at the tips,
 /// the loads and the force-balance coefficients (the latter divided by `E_j A_j`, a constant, so
-/// that the determinant stays analytic in `w`).
-pub(super) struct Parts<const N: usize, T> {
-    pub(super) modulus: [Complex<T>; N],
-    pub(super) z: [Complex<T>; N],
-    pub(super) tip: [(Complex<T>, Complex<T>); N],
-    pub(super) d_tip: [Complex<T>; N],
-    pub(super) ints: [(Complex<T>, Complex<T>, Complex<T>); N],
-    pub(super) g: [[Complex<T>; N]; N],
-    pub(super) beta: [[Complex<T>; N]; N],
-    pub(super) tau: [[Complex<T>; N]; N],
+/// that the determinant stays analytic in `w`), in the scalar `S` of `i w` (complex, or real on
+/// the real axis of `i w` undamped).
+pub(super) struct Parts<const N: usize, S> {
+    pub(super) modulus: [S; N],
+    pub(super) z: [S; N],
+    pub(super) tip: [(S, S); N],
+    pub(super) d_tip: [S; N],
+    pub(super) ints: [(S, S, S); N],
+    pub(super) g: [[S; N]; N],
+    pub(super) beta: [[S; N]; N],
+    pub(super) tau: [[S; N]; N],
 }
 
 /// Whether the coefficients have the serial chain's structure that [`parts`] and [`reduce`]
@@ -47,28 +48,38 @@ pub(super) fn parts<const N: usize, T: Real, Ch: Coupled<N>>(
     co: &Coefficients<N, T>,
     w: Complex<T>,
     damped: bool,
-) -> Parts<N, T> {
-    let (zero, one) = (Complex::new(T::ZERO, T::ZERO), Complex::new(T::ONE, T::ZERO));
+) -> Parts<N, Complex<T>> {
     let iw = Complex::new(-w.im, w.re);
     let constants = Constants::<N, T>::of::<Ch>();
-    let l = constants.length;
     let modulus: [Complex<T>; N] = core::array::from_fn(|k| {
         Complex::new(T::ONE, if damped { constants.loss_factor[k] } else { T::ZERO })
     });
+    parts_at::<N, Complex<T>, Ch>(co, iw, modulus)
+}
+
+/// The parts at `i w` in the scalar `S`, each link's axial modulus `modulus` times its own
+/// (`1 + i eta` damped, 1 undamped).
+pub(super) fn parts_at<const N: usize, S: Scalar, Ch: Coupled<N>>(
+    co: &Coefficients<N, S::Real>,
+    iw: S,
+    modulus: [S; N],
+) -> Parts<N, S> {
+    let (zero, one) = (S::real(S::Real::ZERO), S::real(S::Real::ONE));
+    let constants = Constants::<N, S::Real>::of::<Ch>();
+    let l = constants.length;
     // `1 / (1 + i eta)`, exactly 1 for an undamped link (no division on the common path).
-    let compliance: [Complex<T>; N] =
-        core::array::from_fn(|k| if modulus[k].im == T::ZERO { one } else { one / modulus[k] });
-    let z: [Complex<T>; N] = core::array::from_fn(|k| eval(&co.wave_number[k], iw) * compliance[k]);
-    let tip: [(Complex<T>, Complex<T>); N] = core::array::from_fn(|k| Complex::basis(z[k], l[k], l[k]));
-    let d_tip: [Complex<T>; N] = core::array::from_fn(|k| particular(z[k], l[k], tip[k]).0);
+    let compliance: [S; N] = core::array::from_fn(|k| if modulus[k] == one { one } else { one / modulus[k] });
+    let z: [S; N] = core::array::from_fn(|k| eval(&co.wave_number[k], iw) * compliance[k]);
+    let tip: [(S, S); N] = core::array::from_fn(|k| S::basis(z[k], l[k], l[k]));
+    let d_tip: [S; N] = core::array::from_fn(|k| particular(z[k], l[k], tip[k]).0);
     let ints = core::array::from_fn(|k| integrals(z[k], l[k], tip[k], d_tip[k]));
     debug_assert!(serial_structure(co), "a base load from an outer link, or an inner link's inertia");
     // The chain is serial: link k's base moves with the inner tips (q < k) only.
     let g = core::array::from_fn(|k| {
         core::array::from_fn(|q| if q < k { eval(&co.base_load[k][q], iw) * compliance[k] } else { zero })
     });
-    let own_inverse: [T; N] = core::array::from_fn(|k| T::ONE / co.balance_own[k]);
-    let scaled = |p: &[[Poly<T>; N]; N], k: usize, q: usize| eval(&p[k][q], iw) * own_inverse[k];
+    let own_inverse: [S::Real; N] = core::array::from_fn(|k| S::Real::ONE / co.balance_own[k]);
+    let scaled = |p: &[[Poly<S::Real>; N]; N], k: usize, q: usize| eval(&p[k][q], iw) * own_inverse[k];
     Parts {
         modulus,
         z,
@@ -151,13 +162,13 @@ pub(super) fn assemble<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
 /// so `det` of the whole system is `prod_k det(block_k) det(R)`: the characteristic function of
 /// the spectral methods, except next to a link's clamped frequency, where a block is singular
 /// and `R` loses the digits its pole swamps.)
-pub(super) struct Reduced<const N: usize, T> {
-    pub(super) matrix: [[Complex<T>; N]; N],
+pub(super) struct Reduced<const N: usize, S: Scalar> {
+    pub(super) matrix: [[S; N]; N],
     /// The least `|det(block_k)|` relative to the block's size.
-    pub(super) conditioning: T,
+    pub(super) conditioning: S::Real,
     /// `det [[b0, b1], [C, S]]` of each link, minus that of its block above (the links clamped at
     /// their tip values are singular at its zeros).
-    pub(super) block_determinant: [Complex<T>; N],
+    pub(super) block_determinant: [S; N],
 }
 
 /// A link's block `[[b0, b1], [C(l), S(l)]]` (its base condition on `(U(0), U'(0))` and its tip
@@ -168,33 +179,34 @@ pub(super) fn link_block<S: Scalar>((c, s): (S, S), (b0, b1): (S::Real, S::Real)
     (det, det.magnitude() / ((b0.abs() + b1.abs()) * (c.magnitude() + s.magnitude())))
 }
 
-pub(super) fn reduce<const N: usize, T: Real, Ch: Coupled<N>>(p: &Parts<N, T>) -> Reduced<N, T> {
-    let constants = Constants::<N, T>::of::<Ch>();
-    let zero = Complex::new(T::ZERO, T::ZERO);
+pub(super) fn reduce<const N: usize, S: Scalar, Ch: Coupled<N>>(p: &Parts<N, S>) -> Reduced<N, S> {
+    let constants = Constants::<N, S::Real>::of::<Ch>();
+    let (zero, one) = (S::real(S::Real::ZERO), S::real(S::Real::ONE));
     let mut basis = [(zero, zero); N];
-    let mut conditioning = T::INFINITY;
+    let mut conditioning = S::Real::INFINITY;
     let mut block_determinant = [zero; N];
     for k in 0..N {
         let (b0, b1) = constants.base[k];
         let (det, relative) = link_block(p.tip[k], (b0, b1));
         conditioning = conditioning.min(relative);
         block_determinant[k] = det;
-        basis[k] = (Complex::new(-b1, T::ZERO) / det, Complex::new(b0, T::ZERO) / det);
+        let inverse = one / det;
+        basis[k] = (inverse * -b1, inverse * b0);
     }
     // `Y = (I - D G) T`, with `G` strictly lower triangular (a link's base moves with the inner
     // tips only): the products with its structural zeros are left out.
-    let ay: [[Complex<T>; N]; N] = core::array::from_fn(|k| {
+    let ay: [[S; N]; N] = core::array::from_fn(|k| {
         core::array::from_fn(|r| match r.cmp(&k) {
             core::cmp::Ordering::Less => -(p.d_tip[k] * p.g[k][r]),
-            core::cmp::Ordering::Equal => Complex::new(T::ONE, T::ZERO),
+            core::cmp::Ordering::Equal => one,
             core::cmp::Ordering::Greater => zero,
         })
     });
-    let own: [Complex<T>; N] = core::array::from_fn(|k| {
+    let own: [S; N] = core::array::from_fn(|k| {
         let (l, (c, s), (alpha, beta)) = (constants.length[k], p.tip[k], basis[k]);
-        p.modulus[k] * (-(p.z[k] * s) * l * alpha + c * (T::ONE / l) * beta)
+        p.modulus[k] * (-(p.z[k] * s) * l * alpha + c * (S::Real::ONE / l) * beta)
     });
-    let through_integral: [Complex<T>; N] =
+    let through_integral: [S; N] =
         core::array::from_fn(|q| basis[q].0 * p.ints[q].0 + basis[q].1 * p.ints[q].1);
     let mut matrix = [[zero; N]; N];
     for k in 0..N {
@@ -202,17 +214,17 @@ pub(super) fn reduce<const N: usize, T: Real, Ch: Coupled<N>>(p: &Parts<N, T>) -
         for r in 0..N {
             let mut x = p.tau[k][r];
             if r <= k {
-                x += own[k] * ay[k][r];
+                x = x + own[k] * ay[k][r];
             }
             if r < k {
-                x += tip_force * p.g[k][r];
+                x = x + tip_force * p.g[k][r];
             }
             for q in (k + 1..N).filter(|&q| r <= q) {
                 let mut y = through_integral[q] * ay[q][r];
                 if r < q {
-                    y += p.ints[q].2 * p.g[q][r];
+                    y = y + p.ints[q].2 * p.g[q][r];
                 }
-                x += p.beta[k][q] * y;
+                x = x + p.beta[k][q] * y;
             }
             matrix[k][r] = x;
         }

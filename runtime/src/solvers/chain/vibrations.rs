@@ -23,19 +23,39 @@ const REACH_FACTOR: f64 = 1.073_1;
 /// See [`REACH_FACTOR`].
 const REACH_MARGIN: f64 = 1.5;
 
-/// The paths from the system without gyroscopic terms to the pose's, in this many equal steps,
-/// tried in turn (the growth rates' following, as the frequencies').
-const FOLLOWING_STEPS: [usize; 3] = [1, 4, 16];
-
-/// The half-height, as a fraction of the spectral scale, of the thin rectangle around the real
-/// axis that certifies the real growth rates found when they are fewer than the static
-/// stiffness's negative eigenvalues: below the lowest frequency of a chain turning rigidly (its
-/// short left edge keeps clear of the imaginary axis's zeros).
+/// The half-height, as a fraction of the spectral scale, of the band around the real axis whose
+/// zeros certify the growth rates found where they are fewer than the static stiffness's negative
+/// eigenvalues: below the lowest frequency of a chain turning rigidly but at few poses (so that
+/// its short left edge, next to the imaginary axis, keeps clear of the zeros there; a frequency
+/// below it costs that edge's refinement some thirty samples). Its right edge runs as far past
+/// the largest rate.
 const AXIS_BAND: f64 = 0.25;
 
-/// That rectangle's sampling step as a fraction of its half-height: the real zeros keep that
+/// That band's sampling step as a fraction of its half-height there: the real zeros keep that
 /// distance from its long edges.
 const AXIS_SAMPLING: f64 = 0.8;
+
+/// The band widens, past `Re lambda = AXIS_BAND / AXIS_SLOPE` spectral scales, to this slope of
+/// its half-height against `Re lambda`: its samples, as far apart as its edge is from the real
+/// axis, grow in step with it, so that its count takes the logarithm of the reach in samples, not
+/// the reach. (Complex pairs inside it, a quarter of their real part or less from the real axis,
+/// are left to the band without the slope.)
+const AXIS_SLOPE: f64 = 0.25;
+
+/// The sign scan of the growth rates steps this many spectral scales at most along the real axis
+/// (a chain's rates lie about a scale apart, as its frequencies do): rates closer than that may
+/// share a step unseen, and are found where the band's count marks them.
+const AXIS_GRID: f64 = 0.5;
+
+/// The most steps of that scan (a pose so far past the critical speed that it would take more
+/// takes longer ones).
+const MAX_GRID: usize = 4 * MAX_ZEROS;
+
+/// The square that proves a complex zero found near the real axis reaches this fraction `1/4`
+/// of the distance `d` to its nearest neighbour (the real axis, the band's edge, another zero
+/// found): the others lie `d (1 - sqrt(2) / 4)` or more from its samples, four times their
+/// spacing `d / 6`, and turn the phase between two of them by a quarter of a radian at most.
+const BOX_FRACTION: f64 = 0.25;
 
 /// How often the complex search resizes its reach before it gives up.
 const REACH_ATTEMPTS: usize = 60;
@@ -231,147 +251,368 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
         Frozen { pose: self.pose, co: self.co.map_polynomials(|[c0, c1, c2]| [c0, c1 * t, c2]), ..*self }
     }
 
-    /// The growth rates of a conservative pose, followed from its system without gyroscopic
-    /// terms and certified by their number.
+    /// The growth rates of a conservative pose turning at the rate `omega != 0` (its static
+    /// stiffness with `negative` negative eigenvalues): the real zeros of the characteristic
+    /// function in `lambda`, found on the real axis and certified by a count.
     ///
     /// Turning rigidly and steadily the chain is gyroscopic, `M u'' + G u' + K u = 0` in the
-    /// turning frame; `k` negative eigenvalues of `K` (the static count `J(0)`: the diverged
-    /// modes and a free base's drift). Without `G` its growth rates are the `sigma` at which
-    /// `K + sigma^2 M` is singular, exactly `k` of them: the negative eigenvalues of
-    /// `K + sigma^2 M` number the rates above `sigma` ([`Frozen::count_at`] at `w = -i sigma`),
-    /// which isolate each by bisection and estimate it by regula falsi as the spectrum's counts
-    /// do. From those the secant method follows them to the system with `G` (in one step, or
-    /// where two land on one zero, in more). A gyroscopic system has at most `k` eigenvalues of
-    /// positive real part, real ones and complex pairs together (the count of its
-    /// Hamiltonian–Krein index: `k = n_real + 2 n_complex + 2 n_imaginary^-`), so `k` distinct
-    /// real rates found are all of them. `None` where fewer are found (a pair turned complex by
-    /// the gyroscopic coupling, or a following that failed): the caller counts instead.
-    fn rates_by_following(&self, rates: &mut Rates<'_, T>) -> Option<()> {
-        let total = self.count_near(T::ZERO).count;
-        if total == 0 {
-            return Some(());
-        }
-        if total > MAX_ZEROS {
-            return None;
-        }
-        let scale = self.scale;
-        let free = self.gyroscopic(T::ZERO);
-        // In `x = -sigma`, the rates above `sigma` are the eigenvalues below `x`; every rate
-        // lies in `(0, bound]`, past which the count is `total` again (`K + sigma^2 M` is even in
-        // `sigma`): clamped there.
-        let bound = imaginary_bound(&self.pose, scale);
-        let probe = |x: T| {
-            if x >= -T::GROWTH_FLOOR * scale {
-                return Probe::count(x, total);
-            }
-            match free.count_at(Complex::new(T::ZERO, x)) {
-                Some((count, value)) => Probe { at: x, count, value },
-                None => Probe::count(
-                    x,
-                    free.count_at(Complex::new(T::ZERO, x * (T::ONE + T::COUNT_NUDGE)))
-                        .map_or(total, |c| c.0),
-                ),
-            }
-        };
-        let characteristic = |x: T| free.in_lambda(Complex::new(-x, T::ZERO)).re;
-        let mut starts = [Root { at: T::ZERO, slope: T::NAN }; MAX_ZEROS];
-        let mut from = (probe(-c::<T>(RATES_REACH) * bound), None);
-        let accuracy = Accuracy::Estimate(T::START_TOLERANCE);
-        for (n, slot) in starts.iter_mut().take(total).enumerate() {
-            let isolated = nth_eigenvalue(probe, characteristic, n, from, scale, accuracy).ok()?;
-            *slot = isolated.root;
-            from = (isolated.above?, isolated.beyond);
-        }
-        // From each `sigma_0 = -x` to the gyroscopic system's zero of `f(lambda)` (its slope in
-        // `lambda` the opposite of the count's in `x`).
-        let first_slope =
-            |root: &Root<T>| Complex::new(if T::FOLLOW_ALONG_SLOPE { -root.slope } else { T::NAN }, T::ZERO);
-        let resolution = T::RESOLUTION * scale;
-        let f = |sigma: T| self.in_lambda(Complex::new(sigma, T::ZERO)).re;
-        // A real rate: positive, real, and the (real) characteristic function changes sign
-        // across it.
-        let is_rate = |z: &Complex<T>| {
-            let (below, above) = (f(z.re - resolution), f(z.re + resolution));
-            z.im.abs() <= resolution
-                && z.re > T::GROWTH_FLOOR * scale
-                && below.is_finite()
-                && above.is_finite()
-                && below.signum() != above.signum()
-        };
-        // The distinct real rates among the followed zeros (those the secant settled on).
-        let mut found = [T::ZERO; MAX_ZEROS];
-        let mut real;
-        // With more than one, the thin rectangle's count first: none inside is no rate.
-        let mut near_the_axis = (total > 1).then(|| self.real_zeros_near_the_axis());
-        if near_the_axis == Some(Some(0)) {
-            return Some(());
-        }
-        for steps in FOLLOWING_STEPS {
-            let mut zeros = [Some(Complex::new(T::ZERO, T::ZERO)); MAX_ZEROS];
-            for (z, root) in zeros.iter_mut().zip(&starts).take(total) {
-                *z = Some(Complex::new(-root.at, T::ZERO));
-            }
-            for i in 1..=steps {
-                let step = (i < steps).then(|| self.gyroscopic(T::from_usize(i) / T::from_usize(steps)));
-                let frozen = step.as_ref().unwrap_or(self);
-                let f = |lambda: Complex<T>| frozen.in_lambda(lambda);
-                for (z, root) in zeros.iter_mut().zip(&starts).take(total) {
-                    *z = z.and_then(|z| secant(&f, z, first_slope(root), scale));
-                }
-            }
-            real = 0;
-            // The zeros of a conservative pose come in pairs `+-lambda` (its characteristic
-            // function is even): a followed zero at `-sigma` is the rate `sigma`.
-            for z in zeros.iter().take(total).flatten().map(|z| Complex::new(z.re.abs(), z.im)) {
-                let new = found.iter().take(real).all(|r| (*r - z.re).abs() > resolution);
-                if let (true, true, Some(slot)) = (new, is_rate(&z), found.get_mut(real)) {
-                    *slot = z.re;
-                    real += 1;
-                }
-            }
-            // All `k` found, or as many as the zeros inside a thin rectangle around the real
-            // axis (the rest are complex, or imaginary of the other signature).
-            if real == total
-                || *near_the_axis.get_or_insert_with(|| self.real_zeros_near_the_axis()) == Some(real)
-            {
-                for &rate in found.iter().take(real) {
-                    rates.push(rate);
-                }
-                return Some(());
-            }
-        }
-        None
-    }
-
-    /// The number of zeros of the characteristic function in `lambda` inside the rectangle
-    /// `[GROWTH_FLOOR scale, RATES_REACH bound] x [-h, h]` around the real axis, `h` a fraction
-    /// of the spectral scale ([`AXIS_BAND`], below the lowest frequency of a chain, so that the
-    /// short left edge keeps clear of the imaginary axis's zeros): real on the real axis, it
-    /// winds twice as far as along the rectangle's upper half ([`real_axis_zeros_inside`]), each
-    /// edge sampled at [`AXIS_SAMPLING`] of the distance its nearest zeros keep (the real axis's
-    /// from the long edges). `None` where an edge passes too near a zero.
-    fn real_zeros_near_the_axis(&self) -> Option<usize> {
+    /// turning frame, with `K = K_e - omega^2 M` (the strain energy less the centrifugal
+    /// softening, which for a planar chain is `omega^2` times the kinetic metric). A real zero
+    /// `sigma` has a mode `u` with `u* (K + sigma G + sigma^2 M) u = 0`, whose real part
+    /// (`u* G u` is imaginary) makes `sigma^2 = -u* K u / u* M u`: no rate exceeds a `reach` at
+    /// which `K + reach^2 M` is positive definite, as `|omega| + h` is ([`Frozen::rates_reach`]
+    /// proves it by a count; `h` is the band's half-height, [`AXIS_BAND`]).
+    ///
+    /// The characteristic function is real on the real axis: its changes of sign bracket the
+    /// rates ([`Frozen::rates_on_the_axis`], in real arithmetic). They are all where they are as
+    /// many as `negative`: a gyroscopic system has at most as many eigenvalues of positive real
+    /// part as its static stiffness has negative eigenvalues (its Hamiltonian–Krein index,
+    /// `k = n_real + 2 n_complex + 2 n_imaginary^-`), and each bracket holds one at least.
+    /// Otherwise the zeros of the characteristic function with those found divided out are
+    /// counted inside a band around the real axis ([`Frozen::residual_rates`]): the rest of the
+    /// rates lie there, each found from where the count marked it. `None` where that fails (a
+    /// complex pair inside the band, a count that cannot be made): the caller searches the band.
+    fn rates_near_the_axis(&self, negative: usize, rates: &mut Rates<'_, T>) -> Option<()> {
         let scale = self.scale;
         let height = c::<T>(AXIS_BAND) * scale;
-        let re = (T::GROWTH_FLOOR * scale, c::<T>(RATES_REACH) * imaginary_bound(&self.pose, scale));
-        let step = |_: Complex<T>| c::<T>(AXIS_SAMPLING) * height;
-        real_axis_zeros_inside(&|lambda: Complex<T>| self.in_lambda(lambda), re, height, &step)
+        let reach = self.rates_reach(height)?;
+        let floor = T::GROWTH_FLOOR * scale;
+        // The characteristic function with its exponential growth along the real axis taken
+        // out (a positive factor: the same signs and zeros), smoother to interpolate.
+        let growth = Constants::<N, T>::of::<Ch>().exponential_type();
+        let value = |sigma: T| self.characteristic_real(sigma) * (-growth * sigma).exp();
+        let mut found = [T::ZERO; MAX_ZEROS];
+        let mut real = self.rates_on_the_axis((floor, reach), &value, &mut found)?;
+        // Fewer than the static stiffness's negative eigenvalues: the band, widening first (fewer
+        // samples), then thin where a complex pair inside the wide one took the place of a rate.
+        if real != negative
+            && ![c::<T>(AXIS_SLOPE), T::ZERO].iter().any(|&slope| {
+                self.residual_rates((floor, reach), (height, slope), &value, &mut found, &mut real)
+            })
+        {
+            return None;
+        }
+        for &rate in found.iter().take(real) {
+            rates.push(rate);
+        }
+        Some(())
+    }
+
+    /// The real zeros of the (real) `value` in `(floor, reach)` that its changes of sign bracket,
+    /// into `found`, and how many: on a grid of steps at most [`AXIS_GRID`] long, each step
+    /// whose ends differ in sign refined inside it ([`bracketed_zero`]); where `value` comes
+    /// nearest zero at a grid point without changing sign about it (a pair of zeros closer than
+    /// a step may lie beside it), each step beside it is split at its midpoint, and a change of
+    /// sign there brackets both. Each found zero lies in its own bracket, apart from the others
+    /// by more than twice `RESOLUTION` of the scale. `None` where `found` has no room.
+    fn rates_on_the_axis(
+        &self,
+        (floor, reach): (T, T),
+        value: &impl Fn(T) -> T,
+        found: &mut [T; MAX_ZEROS],
+    ) -> Option<usize> {
+        let scale = self.scale;
+        let apart = T::TWO * T::RESOLUTION * scale;
+        let steps = ((reach - floor) / (c::<T>(AXIS_GRID) * scale)).ceil().to_usize().clamp(1, MAX_GRID);
+        let mut real = 0;
+        let mut push = |zero: Option<T>| -> Option<()> {
+            if let Some(z) = zero.filter(|&z| found.iter().take(real).all(|r| (*r - z).abs() > apart)) {
+                *found.get_mut(real)? = z;
+                real += 1;
+            }
+            Some(())
+        };
+        // The zero inside a bracket (none where an end is a zero: a zero at a grid point is
+        // found there, once), `beside` a point known outside it.
+        let inside = |lower: (T, T), upper: (T, T), beside| {
+            if lower.1 == T::ZERO || upper.1 == T::ZERO {
+                None
+            } else {
+                bracketed_zero(value, lower, upper, beside, scale)
+            }
+        };
+        let mut lower = (floor, value(floor));
+        let mut before: Option<(T, T)> = None;
+        for i in 1..=steps {
+            let x = if i < steps {
+                floor + (reach - floor) * T::from_usize(i) / T::from_usize(steps)
+            } else {
+                reach
+            };
+            let upper = (x, value(x));
+            push((upper.1 == T::ZERO).then_some(x))?;
+            push(inside(lower, upper, before))?;
+            if let Some(left) = before {
+                let sign = lower.1.signum();
+                if left.1.signum() == sign
+                    && upper.1.signum() == sign
+                    && lower.1.abs() < left.1.abs()
+                    && lower.1.abs() < upper.1.abs()
+                {
+                    for (p, q) in [(left, lower), (lower, upper)] {
+                        let m = T::HALF * (p.0 + q.0);
+                        let middle = (m, value(m));
+                        push((middle.1 == T::ZERO).then_some(m))?;
+                        if middle.1.signum() != sign {
+                            push(inside(p, middle, None))?;
+                            push(inside(middle, q, None))?;
+                        }
+                    }
+                }
+            }
+            before = Some(lower);
+            lower = upper;
+        }
+        Some(real)
+    }
+
+    /// Whether the `real` rates `found` (distinct zeros inside `(floor, reach)`), with more found
+    /// from the count's marks, are all there are: the zeros of the characteristic function with
+    /// those found divided out ([`Frozen::divided`]) are counted inside the band `band`
+    /// ([`real_axis_zeros_inside`]: `|Im lambda| <= h`, widening to a slope), each edge sampled at
+    /// [`AXIS_SAMPLING`] of the distance the real axis keeps from it (the short left edge clear of
+    /// the imaginary axis's zeros where `h` is below the lowest frequency, see [`AXIS_BAND`]).
+    /// The count is of the zeros inside less those found (the quotient is smooth where
+    /// they lie, and needs few samples): none inside leaves no other rate. Where some are, each
+    /// is sought from its mark ([`Frozen::residual_zero`]), and where those found account for the
+    /// count, the real ones found are all the rates.
+    fn residual_rates(
+        &self,
+        (floor, reach): (T, T),
+        band: (T, T),
+        value: &impl Fn(T) -> T,
+        found: &mut [T; MAX_ZEROS],
+        real: &mut usize,
+    ) -> bool {
+        let growth = Constants::<N, T>::of::<Ch>().exponential_type();
+        let known = found.get(..*real).unwrap_or(&[]);
+        let f = |lambda: Complex<T>| self.divided(lambda, reach, known, &[]);
+        let band = Band { re: (floor, reach), height: band.0, slope: band.1 };
+        let step = |w: Complex<T>| c::<T>(AXIS_SAMPLING) * band.height.max(w.im);
+        let mut marks = [Complex::new(T::NAN, T::NAN); MAX_ZEROS];
+        let Some(residual) = real_axis_zeros_inside(&f, &band, &step, growth, &mut marks) else {
+            return false;
+        };
+        let Some(marks) = marks.get(..residual) else { return false };
+        // The pairs of complex zeros found inside, by their member above the real axis.
+        let mut pairs = [Complex::new(T::ZERO, T::ZERO); MAX_ZEROS];
+        let mut paired = 0;
+        let scanned = *real;
+        let accounted = |real: usize, paired: usize| real - scanned + 2 * paired;
+        // Each mark tried twice: a secant that found another zero than its own leaves its own to
+        // a later mark.
+        for &mark in marks.iter().chain(marks) {
+            if accounted(*real, paired) >= residual {
+                break;
+            }
+            let reals = found.get(..*real).unwrap_or(&[]);
+            let complex = pairs.get(..paired).unwrap_or(&[]);
+            match self.residual_zero(mark, &band, value, (reals, complex)) {
+                Some(Residual::Real(z)) => {
+                    if let Some(slot) = found.get_mut(*real) {
+                        *slot = z;
+                        *real += 1;
+                    }
+                }
+                Some(Residual::Pair(z)) => {
+                    if let Some(slot) = pairs.get_mut(paired) {
+                        *slot = z;
+                        paired += 1;
+                    }
+                }
+                None => {}
+            }
+        }
+        accounted(*real, paired) == residual
+    }
+
+    /// A zero inside the band `band` that the residual count marked at `mark`, not among the
+    /// real ones `reals` nor the complex pairs `complex` already found there, and proved to be
+    /// one. On the real axis, with those found divided out of `value` (so that none is found
+    /// twice: a change of sign of the quotient is a zero of `value` other than theirs):
+    ///
+    /// - a real zero where the quotient changes sign between the mark and half the band's
+    ///   half-height to either side, refined inside that bracket ([`bracketed_zero`]);
+    /// - where it does not, the parabola through those three values: where its vertex dips
+    ///   across zero, a real pair there, bracketed alike; where it keeps its sign, its complex
+    ///   zeros `x0 +- i y0` (a pair of zeros this near the real axis makes the quotient about
+    ///   `A ((x - x0)^2 + y0^2)`) are where the secant method starts, below.
+    ///
+    /// Otherwise the secant method on the quotient the count wound around (those found divided
+    /// out too, [`Frozen::divided`]) from there or the mark, kept to the band: a zero it settles
+    /// on within `RESOLUTION` of the real axis is proved by a change of sign within that of it
+    /// ([`real_zero`]), a complex one (with its conjugate, a pair of zeros inside) by the count
+    /// of one zero inside a small square around it that lies inside the band, apart from every
+    /// other zero found ([`one_zero_in_square`], [`BOX_FRACTION`]).
+    fn residual_zero(
+        &self,
+        mark: Complex<T>,
+        band: &Band<T>,
+        value: &impl Fn(T) -> T,
+        (reals, complex): (&[T], &[Complex<T>]),
+    ) -> Option<Residual<T>> {
+        let scale = self.scale;
+        let resolution = T::RESOLUTION * scale;
+        let (floor, reach) = band.re;
+        let half_height = |re: T| band.half_height(re);
+        // A real zero proved by its change of sign, inside the band and apart from those found.
+        let proved = |start: T, window: T| {
+            let deflated = |sigma: T| {
+                if (sigma - start).abs() < window {
+                    reals.iter().fold(value(sigma), |v, &r| v / ((sigma - r) * (sigma + r)))
+                } else {
+                    T::NAN
+                }
+            };
+            let (z, (lo, hi)) = real_zero(&deflated, start, scale, resolution)?;
+            let new = lo > floor && hi < reach && reals.iter().all(|r| (*r - z).abs() > T::TWO * resolution);
+            new.then_some(Residual::Real(z))
+        };
+        // A change of sign of the real quotient about the mark (half the band's half-height to
+        // either side, inside the band) brackets a real zero.
+        let deflated = |sigma: T| reals.iter().fold(value(sigma), |v, &r| v / ((sigma - r) * (sigma + r)));
+        let spread = T::HALF * half_height(mark.re);
+        let at = |x: T| {
+            let x = x.max(floor + resolution).min(reach - resolution);
+            (x, deflated(x))
+        };
+        let [left, middle, right] = [at(mark.re - spread), at(mark.re), at(mark.re + spread)];
+        let new = |z: &T| reals.iter().all(|r| (*r - *z).abs() > T::TWO * resolution);
+        let bracket = |p: (T, T), q: (T, T)| {
+            let (lower, upper) = if p.0 < q.0 { (p, q) } else { (q, p) };
+            bracketed_zero(&deflated, lower, upper, None, scale).filter(new)
+        };
+        if let Some(z) = bracket(left, middle).or_else(|| bracket(middle, right)) {
+            return Some(Residual::Real(z));
+        }
+        // Without one, the parabola through the three: where its vertex dips across zero, a real
+        // pair brackets there; where it does not, its complex pair `x +- i y` (a pair of zeros
+        // this near the real axis makes the quotient about `A ((x - x0)^2 + y0^2)`) is where the
+        // secant method starts.
+        let mut start = None;
+        let curvature = (right.1 - T::TWO * middle.1 + left.1) / (T::TWO * spread * spread);
+        let tilt = (right.1 - left.1) / (T::TWO * spread);
+        let vertex = middle.0 - tilt / (T::TWO * curvature);
+        let square = (middle.1 - tilt * tilt / (T::TWO * T::TWO * curvature)) / curvature;
+        if vertex.is_finite() && square.is_finite() && (vertex - middle.0).abs() < spread {
+            if square > T::ZERO {
+                // (Where the pair is nearer the axis than the samples are apart: the parabola is
+                // the quotient's near it.)
+                start = Some(Complex::new(vertex, square.sqrt())).filter(|z| z.im < spread);
+            } else {
+                let bottom = at(vertex);
+                let side = if vertex < middle.0 { left } else { right };
+                if let Some(z) = bracket(side, bottom).or_else(|| bracket(bottom, middle)) {
+                    return Some(Residual::Real(z));
+                }
+            }
+        }
+        // The quotient, fenced to the band (NaN outside, where the secant method stops).
+        let inside = |z: Complex<T>| z.re > floor && z.re < reach && z.im.abs() < half_height(z.re);
+        let g = |lambda: Complex<T>| {
+            if inside(lambda) {
+                self.divided(lambda, reach, reals, complex)
+            } else {
+                Complex::new(T::NAN, T::NAN)
+            }
+        };
+        let no_slope = Complex::new(T::NAN, T::ZERO);
+        let z = start
+            .and_then(|start| secant(&g, start, no_slope, scale))
+            .or_else(|| secant(&g, mark, no_slope, scale))?;
+        // (A zero at `conj lambda` is one at `lambda`: the function is real.)
+        let z = Complex::new(z.re, z.im.abs());
+        if z.im <= resolution {
+            return proved(z.re, half_height(z.re));
+        }
+        // The square's half-side: a fraction of the distance to the real axis, the band's edge
+        // and every zero found (its own square apart from theirs).
+        let edge = (half_height(z.re) - z.im).min(z.re - floor).min(reach - z.re);
+        let apart = reals
+            .iter()
+            .map(|&r| Scalar::magnitude(z - r))
+            .chain(complex.iter().map(|&p| Scalar::magnitude(z - p)))
+            .fold(z.im.min(edge), |m, d| m.min(d));
+        let half = c::<T>(BOX_FRACTION) * apart;
+        let f = |lambda: Complex<T>| self.divided(lambda, reach, reals, complex);
+        (half > resolution && one_zero_in_square(&f, z, half)).then_some(Residual::Pair(z))
+    }
+
+    /// The characteristic function at `lambda` with the real zeros `reals` and the complex pairs
+    /// `pairs` (by their member above the real axis) divided out, each with its mirror image
+    /// (the function is even), and as many zeros at `-reach` (far left of the band) multiplied in,
+    /// so that the quotient keeps the function's growth.
+    fn divided(&self, lambda: Complex<T>, reach: T, reals: &[T], pairs: &[Complex<T>]) -> Complex<T> {
+        let far = lambda + reach;
+        let far2 = far * far;
+        let v = reals.iter().fold(self.in_lambda(lambda), |v, &z| v * (far2 / ((lambda - z) * (lambda + z))));
+        pairs.iter().fold(v, |v, &z| {
+            let zc = z.conj();
+            v * (far2 / ((lambda - z) * (lambda + z))) * (far2 / ((lambda - zc) * (lambda + zc)))
+        })
+    }
+
+    /// Where the growth rates of a conservative pose end: `|omega| + height`, proved by the count
+    /// of `K + reach^2 M` (none negative); `None` where it finds one (the caller counts instead).
+    fn rates_reach(&self, height: T) -> Option<T> {
+        let omega = self.pose.rates.first().map_or(T::ZERO, |r| r.abs());
+        let reach = omega + height;
+        let free = self.gyroscopic(T::ZERO);
+        let count = free.count_real(reach).or_else(|| free.count_real(reach * (T::ONE + T::COUNT_NUDGE)))?;
+        (count == 0).then_some(reach)
+    }
+
+    /// The growth rates of a conservative pose by the search of every zero inside the band of
+    /// [`Frozen::rates_near_the_axis`] ([`zeros_in`]): the real ones, where the count alone did
+    /// not prove them all. `None` where the search fails.
+    fn rates_in_the_band(&self, rates: &mut Rates<'_, T>) -> Option<()> {
+        let scale = self.scale;
+        let height = c::<T>(AXIS_BAND) * scale;
+        let reach = self.rates_reach(height)?;
+        let f = |lambda: Complex<T>| self.in_lambda(lambda);
+        let mut zeros = [Complex::new(T::ZERO, T::ZERO); MAX_ZEROS];
+        let re = (T::GROWTH_FLOOR * scale, reach);
+        let step = c::<T>(AXIS_SAMPLING) * height;
+        let found = zeros_in(&f, re, (-height, height), step, &mut zeros).ok()?;
+        for z in zeros.get(..found)? {
+            if z.im.abs() <= T::RESOLUTION * scale {
+                rates.push(z.re);
+            }
+        }
+        Some(())
     }
 
     /// [`growth_rates`] of a checked pose: `Err(NoConvergence)` where they cannot be counted, or
     /// a rate found is not finite.
     fn rates(&self, out: &mut [T]) -> Result<usize, Error> {
         let conservative = conservative(&self.pose);
-        if conservative && self.non_oscillatory_count() == 0 {
+        let turning = self.pose.rates.iter().any(|r| *r != T::ZERO);
+        // Turning, the static stiffness's negative eigenvalues (the diverged modes, and a free
+        // base's drift; at `w = 0` the gyroscopic terms vanish: counted in real arithmetic, or
+        // where that count is undefined, next to it); at rest, the modes at or below `NEAR_ZERO`
+        // of the scale (a free base's drift, whose static stiffness is zero). None leaves none
+        // (Lagrange–Dirichlet).
+        let negative = match (conservative, turning) {
+            (false, _) => 0,
+            (true, true) => self.count_real(T::ZERO).unwrap_or_else(|| self.count_near(T::ZERO).count),
+            (true, false) => self.non_oscillatory_count(),
+        };
+        if conservative && negative == 0 {
             return Ok(0);
         }
-        let drift = self.drifts_at_rest();
+        // (Only a pose at rest has a zero at `w = 0`: a free base's drift.)
+        let drift = !(conservative && turning) && self.drifts_at_rest();
         let mut rates = Rates { out, count: 0 };
         if drift {
             rates.push(T::ZERO);
         }
-        let followed = conservative && !drift && self.rates_by_following(&mut rates).is_some();
-        if !followed {
+        let counted = conservative
+            && turning
+            && (self.rates_near_the_axis(negative, &mut rates).is_some() || {
+                rates.count = 0;
+                self.rates_in_the_band(&mut rates).is_some()
+            });
+        if !counted {
             rates.count = usize::from(drift);
             self.rates_by_count(&mut rates).ok_or(Error::NoConvergence)?;
         }
@@ -468,11 +709,13 @@ pub fn natural_frequencies<const N: usize, const D: usize, const M: usize, T: Re
 /// A conservative pose whose count finds no mode at or below `NEAR_ZERO` of the spectral scale
 /// (no drift, no divergence: the static stiffness positive definite) has none, without any
 /// search: its gyroscopic terms do no work, so by Lagrange–Dirichlet every free vibration is
-/// oscillatory. A conservative pose past it follows its rates from the system without
-/// gyroscopic terms and certifies them by their number (`rates_by_following`); every other pose,
-/// and one whose rates cannot be certified so, counts its zeros by the argument principle in
-/// `lambda = i w` (`rates_by_count`), and where that count cannot be made within its budget the
-/// pose is refused (`Error::NoConvergence`).
+/// oscillatory. A conservative pose turning past it finds its rates as the changes of sign of the
+/// characteristic function along the real axis of `lambda = i w` (in real arithmetic, up to a
+/// reach proved by a count), certified by their number against the static stiffness's negative
+/// eigenvalues or by the count of the zeros left inside a band around that axis
+/// (`rates_near_the_axis`); every other pose, and one whose rates cannot be certified so, counts
+/// its zeros by the argument principle in `lambda` (`rates_by_count`), and where that count
+/// cannot be made within its budget the pose is refused (`Error::NoConvergence`).
 pub fn growth_rates<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
     out: &mut [T],
@@ -502,6 +745,13 @@ pub fn growth_rates_by_scan<const N: usize, const D: usize, T: Real, Ch: Coupled
             frozen.rates_scanned(out)
         }
     }
+}
+
+/// A zero the residual count of the growth rates' band marked, proved: a real one, or a complex
+/// pair by its member above the real axis.
+enum Residual<T> {
+    Real(T),
+    Pair(Complex<T>),
 }
 
 /// The growth rates found so far: at most `out.len()` kept, all counted.
