@@ -109,41 +109,14 @@ fn forward<S: Scalar, const D: usize>(
     Some((sign, lo, hi))
 }
 
-/// Determinant of a small matrix: the product of the pivots of `forward` (zero at a zero
-/// pivot), or for one or two rows the products themselves (no division), for three the first
-/// pivot of `forward` (the largest of the first column) times the determinant of the `2 x 2`
-/// that its elimination leaves (the same elimination, unrolled).
+/// Determinant of a small matrix, complex or real: the product of the pivots of `forward` (zero
+/// at a zero pivot), or for one or two rows the products themselves (no division).
 pub fn determinant<S: Scalar, const D: usize>(mut a: [[S; D]; D]) -> S {
     if D == 1 {
         return a[0][0];
     }
     if D == 2 {
         return a[0][0] * a[1][1] - a[0][1] * a[1][0];
-    }
-    if D == 3 {
-        let size = |i: usize| Scalar::magnitude(a[i][0]);
-        let p = if size(1) > size(0) {
-            if size(2) > size(1) { 2 } else { 1 }
-        } else if size(2) > size(0) {
-            2
-        } else {
-            0
-        };
-        // The pivot's row first and the other two in order (a permutation odd where the pivot is
-        // in the second row).
-        let (i, j, sign) = match p {
-            0 => (1, 2, S::Real::ONE),
-            1 => (0, 2, -S::Real::ONE),
-            _ => (0, 1, S::Real::ONE),
-        };
-        let pivot = a[p][0];
-        if Scalar::magnitude(pivot) == S::Real::ZERO {
-            return S::real(S::Real::ZERO);
-        }
-        let inverse = S::real(S::Real::ONE) / pivot;
-        let (fi, fj) = (a[i][0] * inverse, a[j][0] * inverse);
-        let s = |r: usize, f: S, c: usize| a[r][c] - f * a[p][c];
-        return pivot * (s(i, fi, 1) * s(j, fj, 2) - s(i, fi, 2) * s(j, fj, 1)) * sign;
     }
     let zero = S::real(S::Real::ZERO);
     let mut unused = [zero; D];
