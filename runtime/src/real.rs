@@ -257,14 +257,7 @@ macro_rules! float_functions {
         }
         #[inline]
         fn sin_cos(self) -> (Self, Self) {
-            #[cfg(feature = "std")]
-            {
-                <$t>::sin_cos(self)
-            }
-            #[cfg(not(feature = "std"))]
-            {
-                libm::Libm::<$t>::sincos(self)
-            }
+            libm::Libm::<$t>::sincos(self)
         }
     };
     (@library $t:ty; $($name:ident),*) => {$(

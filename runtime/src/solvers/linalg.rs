@@ -291,27 +291,31 @@ mod tests {
     }
 
     #[test]
-    fn three_rows_eliminate_as_more_do() {
-        // The unrolled elimination of three rows, with the pivot in each row in turn, against
-        // the general one (the same matrix with a fourth row and column of the identity).
+    fn three_rows_match_the_cofactor_expansion_complex_and_real() {
+        // The pivot in each row in turn (the largest in the first column), complex entries, and
+        // the same matrix's real part in real arithmetic.
         let base = [[0.3, -1.2, 2.0], [0.7, 0.4, -0.9], [-0.2, 1.1, 0.5]];
+        let cofactors = |m: [[Complex<Real>; 3]; 3]| {
+            m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+                - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+        };
         for first in 0..3 {
-            let mut m = [[Complex::new(0.0, 0.0); 3]; 3];
-            let mut wide = [[Complex::new(0.0, 0.0); 4]; 4];
-            wide[3][3] = Complex::new(1.0, 0.0);
-            for i in 0..3 {
-                for j in 0..3 {
-                    // Row `first` the largest in the first column; complex entries.
-                    let scale = if i == first && j == 0 { 5.0 } else { 1.0 };
-                    m[i][j] = Complex::new(base[i][j] * scale, 0.1 * (i + 2 * j) as Real);
-                    wide[i][j] = m[i][j];
-                }
-            }
-            let (got, want) = (determinant(m), determinant(wide));
+            let entry = |i: usize, j: usize, im: Real| {
+                let scale = if i == first && j == 0 { 5.0 } else { 1.0 };
+                Complex::new(base[i][j] * scale, im * (i + 2 * j) as Real)
+            };
+            let m: [[Complex<Real>; 3]; 3] =
+                core::array::from_fn(|i| core::array::from_fn(|j| entry(i, j, 0.1)));
+            let (got, want) = (determinant(m), cofactors(m));
             assert!(
                 Scalar::magnitude(got - want) <= 1e-14 * Scalar::magnitude(want),
                 "{first}: {got} vs {want}"
             );
+            let real: [[Real; 3]; 3] =
+                core::array::from_fn(|i| core::array::from_fn(|j| entry(i, j, 0.0).re));
+            let want = cofactors(core::array::from_fn(|i| core::array::from_fn(|j| entry(i, j, 0.0)))).re;
+            assert!((determinant(real) - want).abs() <= 1e-14 * want.abs(), "{first}: real");
         }
         assert_eq!(determinant([[0.0, 1.0, 2.0], [0.0, 3.0, 4.0], [0.0, 5.0, 6.0]]), 0.0);
     }
