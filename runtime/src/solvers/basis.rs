@@ -35,6 +35,7 @@ pub trait Scalar:
     + Div<Output = Self>
     + Neg<Output = Self>
     + Mul<<Self as Scalar>::Real, Output = Self>
+    + Add<<Self as Scalar>::Real, Output = Self>
     + PartialEq
 {
     /// The real scalar of its parts.

@@ -197,7 +197,7 @@ fn lengths<const N: usize, T: Real, Ch: Coupled<N>>() -> [T; N] {
 /// where the growth rates lie, complex elsewhere).
 #[inline]
 fn eval<S: Scalar>(p: &Poly<S::Real>, iw: S) -> S {
-    (iw * p[2] + S::real(p[1])) * iw + S::real(p[0])
+    (iw * p[2] + p[1]) * iw + p[0]
 }
 
 /// Whether the chain's base slides along its guide (read off the derived base functional).

@@ -59,6 +59,7 @@ pub(super) fn parts<const N: usize, T: Real, Ch: Coupled<N>>(
 
 /// The parts at `i w` in the scalar `S`, each link's axial modulus `modulus` times its own
 /// (`1 + i eta` damped, 1 undamped).
+#[inline(always)]
 pub(super) fn parts_at<const N: usize, S: Scalar, Ch: Coupled<N>>(
     co: &Coefficients<N, S::Real>,
     iw: S,
