@@ -69,6 +69,7 @@ macro_rules! scalar {
             fn to_usize(self) -> usize;
             /// Whether every nonzero magnitude in `[least, largest]` is a normal number of this
             /// scalar: a chain whose derived constants span such a range is solved in it.
+            #[inline(always)]
             fn holds([least, largest]: [f64; 2]) -> bool {
                 least >= Self::MIN_POSITIVE.to_f64() && largest <= Self::MAX.to_f64()
             }

@@ -50,6 +50,7 @@ impl End {
 
 /// What a link's scalar must hold: its derived constants, every one a normal number there
 /// (`Err(NonFinite)` otherwise: the chain is solved in f64, or its units rescaled).
+#[inline(always)]
 pub(crate) fn check_scalar<T: Real>(magnitudes: [f64; 2]) -> Result<(), Error> {
     if T::holds(magnitudes) { Ok(()) } else { Err(Error::NonFinite { what: OUT_OF_RANGE }) }
 }
