@@ -455,29 +455,25 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
         let resolution = T::RESOLUTION * scale;
         let (floor, reach) = band.re;
         let half_height = |re: T| band.half_height(re);
-        // A real zero proved by its change of sign, inside the band and apart from those found.
+        // The real quotient: `value` with the real zeros found (and their mirror images) divided
+        // out.
+        let deflated = |sigma: T| reals.iter().fold(value(sigma), |v, &r| v / ((sigma - r) * (sigma + r)));
+        let new = |z: &T| reals.iter().all(|r| (*r - *z).abs() > T::TWO * resolution);
+        // A real zero proved by its change of sign within `window` of `start`, inside the band
+        // and apart from those found.
         let proved = |start: T, window: T| {
-            let deflated = |sigma: T| {
-                if (sigma - start).abs() < window {
-                    reals.iter().fold(value(sigma), |v, &r| v / ((sigma - r) * (sigma + r)))
-                } else {
-                    T::NAN
-                }
-            };
-            let (z, (lo, hi)) = real_zero(&deflated, start, scale, resolution)?;
-            let new = lo > floor && hi < reach && reals.iter().all(|r| (*r - z).abs() > T::TWO * resolution);
-            new.then_some(Residual::Real(z))
+            let near = |sigma: T| if (sigma - start).abs() < window { deflated(sigma) } else { T::NAN };
+            let (z, (lo, hi)) = real_zero(&near, start, scale, resolution)?;
+            (lo > floor && hi < reach && new(&z)).then_some(Residual::Real(z))
         };
         // A change of sign of the real quotient about the mark (half the band's half-height to
         // either side, inside the band) brackets a real zero.
-        let deflated = |sigma: T| reals.iter().fold(value(sigma), |v, &r| v / ((sigma - r) * (sigma + r)));
         let spread = T::HALF * half_height(mark.re);
         let at = |x: T| {
             let x = x.max(floor + resolution).min(reach - resolution);
             (x, deflated(x))
         };
         let [left, middle, right] = [at(mark.re - spread), at(mark.re), at(mark.re + spread)];
-        let new = |z: &T| reals.iter().all(|r| (*r - *z).abs() > T::TWO * resolution);
         let bracket = |p: (T, T), q: (T, T)| {
             let (lower, upper) = if p.0 < q.0 { (p, q) } else { (q, p) };
             bracketed_zero(&deflated, lower, upper, None, scale).filter(new)
