@@ -181,37 +181,41 @@ pub(super) fn link_block<S: Scalar>((c, s): (S, S), (b0, b1): (S::Real, S::Real)
 }
 
 pub(super) fn reduce<const N: usize, S: Scalar, Ch: Coupled<N>>(p: &Parts<N, S>) -> Reduced<N, S> {
-    let constants = Constants::<N, S::Real>::of::<Ch>();
+    // The links' lengths and base conditions read as constants (not through `Constants::of`,
+    // whose whole table is built here otherwise).
+    let length: [S::Real; N] = core::array::from_fn(|k| c(Ch::LINKS[k].length));
     let (zero, one) = (S::real(S::Real::ZERO), S::real(S::Real::ONE));
-    let mut basis = [(zero, zero); N];
     let mut conditioning = S::Real::INFINITY;
     let mut block_determinant = [zero; N];
+    // Per link: its own tip force per unit base solution (`own`), the integral's through the
+    // basis (`through_integral`), and its row of `Y = (I - D G) T`, with `G` strictly lower
+    // triangular (a link's base moves with the inner tips only): the products with its
+    // structural zeros are left out. (Loops, not `array::from_fn`: its closures are not all
+    // inlined here.)
+    let mut own = [zero; N];
+    let mut through_integral = [zero; N];
+    let mut ay = [[zero; N]; N];
     for k in 0..N {
-        let (b0, b1) = constants.base[k];
+        let [b0, b1] = Ch::BASE[k];
+        let (b0, b1) = (c::<S::Real>(b0), c::<S::Real>(b1) / length[k]);
         let (det, relative) = link_block(p.tip[k], (b0, b1));
         conditioning = conditioning.min(relative);
         block_determinant[k] = det;
         let inverse = one / det;
-        basis[k] = (inverse * -b1, inverse * b0);
+        let (alpha, beta) = (inverse * -b1, inverse * b0);
+        let (l, (cos, sin)) = (length[k], p.tip[k]);
+        own[k] = p.modulus[k] * (-(p.z[k] * sin) * l * alpha + cos * (S::Real::ONE / l) * beta);
+        through_integral[k] = alpha * p.ints[k].0 + beta * p.ints[k].1;
+        for r in 0..N {
+            if r < k {
+                ay[k][r] = -(p.d_tip[k] * p.g[k][r]);
+            }
+        }
+        ay[k][k] = one;
     }
-    // `Y = (I - D G) T`, with `G` strictly lower triangular (a link's base moves with the inner
-    // tips only): the products with its structural zeros are left out.
-    let ay: [[S; N]; N] = core::array::from_fn(|k| {
-        core::array::from_fn(|r| match r.cmp(&k) {
-            core::cmp::Ordering::Less => -(p.d_tip[k] * p.g[k][r]),
-            core::cmp::Ordering::Equal => one,
-            core::cmp::Ordering::Greater => zero,
-        })
-    });
-    let own: [S; N] = core::array::from_fn(|k| {
-        let (l, (c, s), (alpha, beta)) = (constants.length[k], p.tip[k], basis[k]);
-        p.modulus[k] * (-(p.z[k] * s) * l * alpha + c * (S::Real::ONE / l) * beta)
-    });
-    let through_integral: [S; N] =
-        core::array::from_fn(|q| basis[q].0 * p.ints[q].0 + basis[q].1 * p.ints[q].1);
     let mut matrix = [[zero; N]; N];
     for k in 0..N {
-        let tip_force = p.modulus[k] * p.tip[k].1 * constants.length[k];
+        let tip_force = p.modulus[k] * p.tip[k].1 * length[k];
         for r in 0..N {
             let mut x = p.tau[k][r];
             if r <= k {
