@@ -224,12 +224,15 @@ pub(super) fn reduce<const N: usize, S: Scalar, Ch: Coupled<N>>(p: &Parts<N, S>)
             if r < k {
                 x = x + tip_force * p.g[k][r];
             }
-            for q in (k + 1..N).filter(|&q| r <= q) {
-                let mut y = through_integral[q] * ay[q][r];
-                if r < q {
-                    y = y + p.ints[q].2 * p.g[q][r];
+            // (Over every `q` with a test, not a filtered range: a loop over `N` unrolls.)
+            for q in 0..N {
+                if q > k && q >= r {
+                    let mut y = through_integral[q] * ay[q][r];
+                    if r < q {
+                        y = y + p.ints[q].2 * p.g[q][r];
+                    }
+                    x = x + p.beta[k][q] * y;
                 }
-                x = x + p.beta[k][q] * y;
             }
             matrix[k][r] = x;
         }
