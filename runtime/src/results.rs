@@ -77,6 +77,7 @@ impl<const N: usize, const M: usize, T: Real> Modes<N, M, T> {
 
     /// Mode `mode` (0 = lowest) at a point: that link's own axial field, normalised as the type's
     /// documentation says. Costs one evaluation of the exact basis.
+    #[inline]
     pub fn shape(&self, mode: usize, at: Point) -> Result<Complex<T>, Error> {
         let Some(fields) = self.fields.get(mode) else {
             return Err(Error::ModeOutOfRange { mode, max: M.saturating_sub(1) });
