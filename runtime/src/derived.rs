@@ -8,8 +8,8 @@
 
 use crate::{Pose, Real};
 
-/// One link's constants, each named: as derived (in `f64`, [`Rod::LINK`]), or in a solver's
-/// scalar (what its results carry). A link's new constant is one more field here.
+/// One link's constants, each named: as derived (in `f64`, [`Rod::LINK`], to which a steady
+/// state refers), or in a solver's scalar. A link's new constant is one more field here.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LinkConstants<T = f64> {
     /// Length `l`, m.

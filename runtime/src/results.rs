@@ -51,8 +51,9 @@ pub struct LinkSteadyState<T = f64> {
     pub(crate) b: T,
     pub(crate) uniform: T,
     pub(crate) linear: T,
-    /// The link's constants.
-    pub(crate) link: LinkConstants<T>,
+    /// The link's constants, as derived (a reference to them: the result stays small, and each
+    /// accessor converts the one it reads).
+    pub(crate) link: &'static LinkConstants,
 }
 
 /// The static axial state of every link of an `N`-link chain.
@@ -103,17 +104,17 @@ impl<const N: usize, const M: usize, T: Real> fmt::Debug for Modes<N, M, T> {
 
 impl<T: Real> LinkSteadyState<T> {
     fn check(&self, s: f64) -> Result<T, Error> {
-        Link(0).at(s).check(&[self.link.length]).map(|(_, s)| s)
+        Link(0).at(s).check(&[self.length()]).map(|(_, s)| s)
     }
 
     /// Axial displacement of the tip relative to the link's joint, `u(l)`, m (the elongation).
     pub fn tip_displacement(&self) -> T {
-        self.at(self.link.length).0
+        self.at(self.length()).0
     }
 
     /// Axial force at the root, `E A u'(0)`, N (tension positive).
     pub fn root_force(&self) -> T {
-        self.link.axial_stiffness * self.at(T::ZERO).1
+        T::from_f64(self.link.axial_stiffness) * self.at(T::ZERO).1
     }
 
     /// Axial displacement at `s` (m from the joint) relative to the joint, m.
@@ -123,18 +124,18 @@ impl<T: Real> LinkSteadyState<T> {
 
     /// Axial force `E A u'(s)` at `s`, N.
     pub fn axial_force(&self, s: f64) -> Result<T, Error> {
-        Ok(self.link.axial_stiffness * self.at(self.check(s)?).1)
+        Ok(T::from_f64(self.link.axial_stiffness) * self.at(self.check(s)?).1)
     }
 
     /// Axial stress `N / A = E u'(s)` at `s`, Pa (tension positive); `Err(NonFinite)` where a
     /// finite force over a small area overflows the scalar.
     pub fn axial_stress(&self, s: f64) -> Result<T, Error> {
-        finite(self.axial_force(s)? / self.link.area, "the axial stress N / A")
+        finite(self.axial_force(s)? / T::from_f64(self.link.area), "the axial stress N / A")
     }
 
     /// The link's length, m.
     pub fn length(&self) -> T {
-        self.link.length
+        T::from_f64(self.link.length)
     }
 }
 
@@ -143,7 +144,7 @@ impl<T: Real> fmt::Debug for LinkSteadyState<T> {
         f.debug_struct("LinkSteadyState")
             .field("tip_displacement", &self.tip_displacement())
             .field("root_force", &self.root_force())
-            .field("length", &self.link.length)
+            .field("length", &self.length())
             .finish()
     }
 }

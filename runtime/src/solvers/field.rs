@@ -49,7 +49,7 @@ impl<T: Real> LinkSteadyState<T> {
     /// with the entire particular solutions `D`, `E` of [`super::basis`], so that no `1 / z` is
     /// ever formed and the state is as accurate at 0.01 rad/s as at 1000 rad/s.
     pub(crate) fn at(&self, s: T) -> (T, T) {
-        let (z, l) = (self.z, self.link.length);
+        let (z, l) = (self.z, self.length());
         if s == T::ZERO {
             // C(0) = 1, S(0) = 0, S'(0) = 1 / l; the particular parts start at rest.
             return (self.a, self.b / l);

@@ -540,7 +540,8 @@ pub fn steady_state<const N: usize, T: Real, R: Rod<N>>(
         return Err(Error::FreeBaseDrift { link: 0, rate: R::absolute_rate(pose).to_f64() });
     }
     check_stable::<N, T, R>(pose)?;
-    let state = |a: T, b: T| LinkSteadyState { z, a, b, uniform: T::ZERO, linear: -g, link: R::LINK.to() };
+    let state =
+        |a: T, b: T| LinkSteadyState { z, a, b, uniform: T::ZERO, linear: -g, link: const { &R::LINK } };
     // End values of the particular part -g E(s): E(0) = E'(0) = 0, E'(l) = D(l).
     let tip = T::basis(z, l, l);
     let (d_l, _) = particular(z, l, tip);

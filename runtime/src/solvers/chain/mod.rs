@@ -148,8 +148,6 @@ pub(super) struct Constants<const N: usize, T> {
     pub(super) loss_factor: [T; N],
     /// Each link's base condition on `(U(0), U'(0))` as `(b0, b1 / l)`.
     pub(super) base: [(T, T); N],
-    /// Every link's constants, as its results carry them.
-    pub(super) links: [LinkConstants<T>; N],
 }
 
 impl<const N: usize, T: Real> Constants<N, T> {
@@ -164,7 +162,6 @@ impl<const N: usize, T: Real> Constants<N, T> {
             wave_speed: links.map(|l| l.wave_speed),
             loss_factor: links.map(|l| l.loss_factor),
             base: core::array::from_fn(|k| (base[k][0], base[k][1] / length[k])),
-            links,
         }
     }
 }

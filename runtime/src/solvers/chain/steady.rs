@@ -66,6 +66,7 @@ pub fn steady_state<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
         return Err(overflow());
     }
     let fields = Fields::from_solution(&sys, &x);
+    let derived: &'static [LinkConstants; N] = const { &Ch::LINKS };
     let links = core::array::from_fn(|k| {
         let f = &fields.links[k];
         LinkSteadyState {
@@ -74,7 +75,7 @@ pub fn steady_state<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
             b: f.b.re,
             uniform: f.load.re + co.static_uniform[k],
             linear: co.static_linear[k],
-            link: constants.links[k],
+            link: &derived[k],
         }
     });
     Ok(SteadyState { links, chain: Ch::CHAIN })
