@@ -5,11 +5,14 @@
 //! their base node (receptance, eigenvalues, steady state) and its time domain against its steady
 //! state.
 
+#[path = "../examples/support/chains.rs"]
+mod chains;
 #[path = "support/fe.rs"]
 mod fe;
 #[path = "support/figures.rs"]
 mod figures;
 
+use chains::FixedRod;
 use fe::{LinkParams, Support};
 use figures::figure;
 use nalgebra::DVector;
@@ -34,13 +37,6 @@ transflex::chain! {
     /// The paper's rod on a spring a thousand times stiffer than the rod (`k l / E A = 2857`).
     pub struct StiffSpringRod {
         base: spring(k = 2e10),
-        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
-    }
-}
-
-transflex::chain! {
-    pub struct FixedRod {
-        base: fixed,
         link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
     }
 }

@@ -11,16 +11,9 @@
 use std::str::FromStr;
 use std::time::{Duration, Instant};
 
-/// A chain of `n` links of varied parameters, the first one damped.
-fn chain(n: usize) -> String {
-    let links: Vec<String> = (0..n)
-        .map(|i| {
-            let eta = if i == 0 { ", eta = 0.002" } else { "" };
-            format!("link(E = 70e9, rho = 2700.0, A = {}e-5, l = {}{eta})", 10 - i % 7, 1.0 - 0.05 * i as f64)
-        })
-        .collect();
-    format!("pub struct Arm {{ base: fixed, {} }}", links.join(", "))
-}
+#[path = "../tests/support/sized_chain.rs"]
+mod sized_chain;
+use sized_chain::chain;
 
 /// The fastest of `runs` runs of `f`.
 fn fastest(runs: usize, mut f: impl FnMut() -> Duration) -> Duration {

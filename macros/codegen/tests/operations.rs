@@ -8,16 +8,9 @@ use std::str::FromStr;
 
 use proc_macro2::{Delimiter, TokenStream, TokenTree};
 
-/// A chain of `n` links of unlike parameters, the first one damped.
-fn chain(n: usize) -> String {
-    let links: Vec<String> = (0..n)
-        .map(|i| {
-            let eta = if i == 0 { ", eta = 0.002" } else { "" };
-            format!("link(E = 70e9, rho = 2700.0, A = {}e-5, l = {}{eta})", 10 - i % 7, 1.0 - 0.05 * i as f64)
-        })
-        .collect();
-    format!("pub struct Arm {{ base: fixed, {} }}", links.join(", "))
-}
+#[path = "support/sized_chain.rs"]
+mod sized_chain;
+use sized_chain::chain;
 
 /// Operations and trigonometric calls of one generated function body.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
