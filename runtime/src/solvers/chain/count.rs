@@ -102,15 +102,8 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
     /// instead). `None` exactly at a zero of `K_T` or a clamped eigenvalue (measure zero: the
     /// caller moves off it).
     pub(super) fn count_below(&self, w: T) -> Option<(usize, T)> {
-        self.count_at(Complex::new(w, T::ZERO))
-    }
-
-    /// [`Frozen::count_below`] at complex `w` where the dynamic stiffness is Hermitian there: a
-    /// real `w` of a conservative pose, or `w = -i sigma` of one without its gyroscopic terms
-    /// (`K + sigma^2 M`: its negative eigenvalues the growth rates above `sigma`).
-    pub(super) fn count_at(&self, w: Complex<T>) -> Option<(usize, T)> {
         let co = &self.co;
-        let p = parts::<N, T, Ch>(co, w, false);
+        let p = parts::<N, T, Ch>(co, Complex::new(w, T::ZERO), false);
         let r = reduce::<N, Complex<T>, Ch>(&p);
         let stiffness: [[Complex<T>; N]; N] =
             core::array::from_fn(|k| core::array::from_fn(|q| r.matrix[k][q] * co.balance_own[k]));
@@ -124,8 +117,9 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
         Some((clamped_count::<N, T, Ch>(&p.z).saturating_add(negatives), value))
     }
 
-    /// [`Frozen::count_at`] at `w = -i lambda` for a real `lambda` of a pose without gyroscopic
-    /// terms (`K + lambda^2 M`, real symmetric), in real arithmetic. `None` exactly at a zero
+    /// [`Frozen::count_below`] at `w = -i lambda` for a real `lambda` of a pose without gyroscopic
+    /// terms (`K + lambda^2 M`, real symmetric: its negative eigenvalues the growth rates above
+    /// `lambda`), in real arithmetic. `None` exactly at a zero
     /// of `K_T` or a clamped eigenvalue.
     pub(super) fn count_real(&self, lambda: T) -> Option<usize> {
         let co = &self.co;
