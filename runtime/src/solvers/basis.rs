@@ -45,6 +45,10 @@ pub trait Scalar:
     /// The 1-norm `|re| + |im|`: a magnitude for scaling and singularity tests, within a factor
     /// `sqrt(2)` of the modulus and cheaper.
     fn magnitude(self) -> Self::Real;
+    /// The complex conjugate (the number itself for a real).
+    fn conj(self) -> Self;
+    /// The squared modulus `re^2 + im^2`.
+    fn norm_sqr(self) -> Self::Real;
     /// `(C(z, s), S(z, s))` for a link of length `l`.
     fn basis(z: Self, l: Self::Real, s: Self::Real) -> (Self, Self);
 }
@@ -58,6 +62,14 @@ impl<T: Real> Scalar for T {
     #[inline]
     fn magnitude(self) -> T {
         self.abs()
+    }
+    #[inline]
+    fn conj(self) -> T {
+        self
+    }
+    #[inline]
+    fn norm_sqr(self) -> T {
+        self * self
     }
     #[inline]
     fn basis(z: T, l: T, s: T) -> (T, T) {
@@ -87,6 +99,14 @@ impl<T: Real> Scalar for Complex<T> {
     #[inline]
     fn magnitude(self) -> T {
         self.re.abs() + self.im.abs()
+    }
+    #[inline]
+    fn conj(self) -> Self {
+        Complex::new(self.re, -self.im)
+    }
+    #[inline]
+    fn norm_sqr(self) -> T {
+        self.re * self.re + self.im * self.im
     }
     #[inline]
     fn basis(z: Self, l: T, s: T) -> (Self, Self) {

@@ -1,0 +1,666 @@
+//! One link's coupled axial and bending fields in the frequency domain, carried along the link
+//! (BENDING §2–3): the transfer of the state from the link's base to its tip.
+//!
+//! For `u = U e^{iwt}`, `v = V e^{iwt}` in the link's frame, a link that bends obeys
+//!
+//! ```text
+//! N' = -a_uu U - a_uv V          N = E A U'        (axial balance)
+//! Q' =  a_vv V - a_vu U          Q = E I V''' - N0 V'   (transverse balance)
+//! ```
+//!
+//! with the moment `M = E I V''` and `M' = Q + N0 V'`. A link turning at `Omega` has
+//! `a_uu = a_vv = rho A (w^2 + Omega^2)` and `a_uv = a_vu = rho A (2 i w Omega + dOmega/dt)`: the
+//! spin softening `-rho A Omega^2 V` and the Coriolis coupling of the two fields; the steady axial
+//! force `N0(s)` stiffens the bending (the geometric stiffness). `N0` varies along the link: it
+//! solves `N0'' = -k^2 N0 + c`, the form every link's steady axial force has (MODEL §4; `k^2` the
+//! steady field's wave number, of either sign), so the system has no closed-form solution.
+//!
+//! It is carried instead by its Taylor series, segment by segment, in the dimensionless state
+//! `y = (U/l, N/(E A), V/l, V', M l/(E I), Q l^2/(E I))` of `x = s/l`. Each segment's series is
+//! cut where a majorant bounds what is left: in the weighted max-norm `|y|_d = max d_i |y_i|`,
+//! whose weights `d` make every entry of the constant part of the system at most `nu`, the
+//! solution is majorised by `Y' = (nu + sum_m T_m t^m) Y`, `T_m` the norms of the tension's
+//! Taylor coefficients (Cauchy's majorants: every Taylor coefficient of `y`, by the same recursion,
+//! is at most `Y`'s). `Y(h)` is known in closed form, so `Y(h)` minus the partial sum of its own
+//! series bounds the truncation of `y`'s: the error the method reports is that bound, summed over
+//! the segments, not an assumption about the series' decay. Between segments the states are
+//! orthonormalised (see [`Carried`]), so that the solutions growing along the link do not swamp
+//! the others.
+#![allow(clippy::needless_range_loop, reason = "the series' recursions index several arrays together")]
+
+use super::basis::Scalar;
+use crate::real::c;
+use crate::{Error, Real};
+
+/// Most Taylor terms of one segment's series: the segments are short enough (`nu h <=`
+/// [`SEGMENT_REACH`]) that the majorant's terms fall below f64's rounding within 20.
+pub const MAX_TERMS: usize = 32;
+
+/// Most segments along one link: the reach `nu` grows as the square root of `w` (the bending
+/// wave number); a link needs about `2 nu` segments, and 256 cover `beta l` past 100, some 30
+/// bending modes.
+pub const MAX_SEGMENTS: usize = 256;
+
+/// The majorant's exponent `nu h` a segment spans: its series then falls at least as `2^-n / n!`.
+pub const SEGMENT_REACH: f64 = 0.5;
+
+/// The steady axial force `N0(s)` along a link, as the solution of `N0'' = -k^2 N0 + c` through
+/// its value and slope at the base: `N0 = E A u0'` of a steady state `u0'' + k^2 u0 = -g s - h`,
+/// with `c = -E A g`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tension<T> {
+    /// `N0(0)`, N.
+    pub at_base: T,
+    /// `N0'(0)`, N/m.
+    pub slope_at_base: T,
+    /// `k^2` of the steady field, 1/m^2 (negative past the critical speed).
+    pub wave_number_sq: T,
+    /// `c`, N/m^2.
+    pub constant: T,
+}
+
+impl<T: Real> Tension<T> {
+    /// No steady axial force (a link at rest).
+    pub const NONE: Tension<T> =
+        Tension { at_base: T::ZERO, slope_at_base: T::ZERO, wave_number_sq: T::ZERO, constant: T::ZERO };
+}
+
+/// One link's field equations in the frequency domain (the module's system), at one `w`.
+#[derive(Clone, Copy, Debug)]
+pub struct BeamField<S: Scalar> {
+    /// `E A`, N.
+    pub ea: S::Real,
+    /// `E I`, N m^2.
+    pub ei: S::Real,
+    /// `l`, m.
+    pub length: S::Real,
+    /// `a_uu`, N/m^2 (`rho A (w^2 + Omega^2)` turning).
+    pub a_uu: S,
+    /// `a_uv`, N/m^2.
+    pub a_uv: S,
+    /// `a_vu`, N/m^2.
+    pub a_vu: S,
+    /// `a_vv`, N/m^2.
+    pub a_vv: S,
+    /// The steady axial force `N0(s)`.
+    pub tension: Tension<S::Real>,
+}
+
+/// The link's state at a point: `(U, N, V, V', M, Q)`, with `N = E A U'`, `M = E I V''` and
+/// `Q = E I V''' - N0 V'`, in SI units.
+pub type State<S> = [S; 6];
+
+/// Where the states are carried: the orthonormal frame of the tip states that the base states
+/// span, and the method's bound on its error.
+///
+/// Carried as they are, the solutions that grow along a bending link (as `cosh(beta s)`) would
+/// swamp the others: a boundary determinant of them cancels `e^(2 beta l)` against its value, and
+/// a mode past the fifth would lose ten digits. So the states are orthonormalised after every
+/// segment (in the weighted inner product of the dimensionless state), and what is carried is the
+/// frame: the tip states `tip` are `Y R^-1` of the tip states `Y` of the base states given, `R`
+/// upper triangular with a positive diagonal. A determinant of end conditions on them has the
+/// sign and the zeros of the one on `Y` (it differs by `det R > 0`), and any combination of `Y`
+/// is one of them.
+#[derive(Clone, Copy, Debug)]
+pub struct Carried<S: Scalar, const C: usize> {
+    /// The frame at the tip, in SI units (see [`State`]).
+    pub tip: [State<S>; C],
+    /// A bound on the truncation of the frame's states in the weighted norm of the
+    /// dimensionless state, each of norm one: every segment's bound on what its series leaves
+    /// out, as the frame it starts from is carried, summed (to first order in them).
+    pub error: S::Real,
+}
+
+/// The dimensionless system on `x = s/l`: `y' = A y`, with the tension's entry `tau(x)`.
+#[derive(Clone, Copy)]
+struct System<S: Scalar> {
+    lambda_a: S,
+    c_uv: S,
+    lambda_b: S,
+    c_vu: S,
+    /// `tau(0)`, `tau'(0)` and `tau'' = -kappa tau + gamma`, all on `x`.
+    tau: [S::Real; 2],
+    kappa: S::Real,
+    gamma: S::Real,
+    /// The scales of the norm's weights `d = (1, 1/k_a, 1, 1/k_b, 1/k_b^2, 1/k_b^3)`: with them
+    /// every entry of `A` is at most about `k_a` or `k_b`, the fields' wave numbers times `l`.
+    k_a: S::Real,
+    k_b: S::Real,
+}
+
+impl<S: Scalar> System<S> {
+    fn of(f: &BeamField<S>) -> Self {
+        let l = f.length;
+        let (l2, one) = (l * l, S::Real::ONE);
+        let axial = l2 / f.ea;
+        let bending = l2 * l2 / f.ei;
+        let lambda_a = f.a_uu * axial;
+        let lambda_b = f.a_vv * bending;
+        let k_a = lambda_a.magnitude().sqrt().max(one);
+        let k_b = lambda_b.magnitude().sqrt().sqrt().max(one);
+        let t = f.tension;
+        System {
+            lambda_a,
+            c_uv: f.a_uv * axial,
+            lambda_b,
+            c_vu: f.a_vu * bending,
+            tau: [t.at_base * l2 / f.ei, t.slope_at_base * l2 * l / f.ei],
+            kappa: t.wave_number_sq * l2,
+            gamma: t.constant * l2 * l2 / f.ei,
+            k_a,
+            k_b,
+        }
+    }
+
+    /// The weights `d_i` of the norm.
+    fn weights(&self) -> [S::Real; 6] {
+        let one = S::Real::ONE;
+        let kb = self.k_b;
+        [one, one / self.k_a, one, one / kb, one / (kb * kb), one / (kb * kb * kb)]
+    }
+
+    /// The largest weighted row sum of the constant part of `A` with the tension `tau`: the
+    /// majorant's rate `nu`.
+    fn reach(&self, tau: S::Real) -> S::Real {
+        let (ka, kb) = (self.k_a, self.k_b);
+        let kb3 = kb * kb * kb;
+        let rows = [
+            ka,
+            (self.lambda_a.magnitude() + self.c_uv.magnitude()) / ka,
+            kb,
+            kb,
+            kb + tau.abs() / kb,
+            (self.lambda_b.magnitude() + self.c_vu.magnitude()) / kb3,
+        ];
+        rows.into_iter().fold(S::Real::ZERO, |m, r| m.max(r))
+    }
+}
+
+/// The dimensionless state of `state`: `(U/l, N/(E A), V/l, V', M l/(E I), Q l^2/(E I))`.
+fn scaled<S: Scalar>(f: &BeamField<S>, y: &State<S>) -> State<S> {
+    let l = f.length;
+    let one = S::Real::ONE;
+    let factors = [one / l, one / f.ea, one / l, one, l / f.ei, l * l / f.ei];
+    core::array::from_fn(|i| y[i] * factors[i])
+}
+
+/// The SI state of the dimensionless `y`.
+fn unscaled<S: Scalar>(f: &BeamField<S>, y: &State<S>) -> State<S> {
+    let l = f.length;
+    let one = S::Real::ONE;
+    let factors = [l, f.ea, l, one, f.ei / l, f.ei / (l * l)];
+    core::array::from_fn(|i| y[i] * factors[i])
+}
+
+/// Carries the base states `base` (SI units) to the link's tip.
+///
+/// `Err(NonFinite)` where a coefficient or a state is not finite, `Err(NoConvergence)` where the
+/// link needs more than [`MAX_SEGMENTS`] segments (a frequency or rate far past its modes) or a
+/// segment's series does not settle within [`MAX_TERMS`].
+pub fn carry<S: Scalar, const C: usize>(
+    f: &BeamField<S>,
+    base: &[State<S>; C],
+) -> Result<Carried<S, C>, Error> {
+    let zero = S::Real::ZERO;
+    let one = S::Real::ONE;
+    let finite = |x: S| x.magnitude().is_finite();
+    let positive = |x: S::Real| x > zero && x.is_finite();
+    if !(positive(f.ea)
+        && positive(f.ei)
+        && positive(f.length)
+        && [f.a_uu, f.a_uv, f.a_vu, f.a_vv].into_iter().all(finite))
+    {
+        return Err(Error::NonFinite { what: "a coefficient of the link's bending field" });
+    }
+    let system = System::of(f);
+    let [tau0, tau1] = system.tau;
+    if ![tau0, tau1, system.kappa, system.gamma, system.k_a, system.k_b].into_iter().all(Real::is_finite) {
+        return Err(Error::NonFinite { what: "the steady axial force of a bending link" });
+    }
+    let weights = system.weights();
+    let mut y: [State<S>; C] = core::array::from_fn(|j| scaled(f, &base[j]));
+    if orthonormalise(&mut y, &weights).is_none() {
+        return Err(Error::NonFinite { what: "the base states of a bending link (dependent or not finite)" });
+    }
+    let mut x = zero;
+    let mut tau = system.tau;
+    let mut error = zero;
+    for _ in 0..MAX_SEGMENTS {
+        if x >= one {
+            let tip = core::array::from_fn(|j| unscaled(f, &y[j]));
+            return Ok(Carried { tip, error });
+        }
+        let h = (c::<S::Real>(SEGMENT_REACH) / system.reach(tau[0])).min(one - x);
+        let tail = segment(&system, &mut y, &mut tau, h)?;
+        // The frame is remade from the carried states: their errors, by its pivots' inverse.
+        let Some(least_pivot) = orthonormalise(&mut y, &weights) else {
+            return Err(Error::NonFinite { what: "the state along a bending link" });
+        };
+        error += tail / least_pivot;
+        x = if one - x - h <= S::Real::EPSILON { one } else { x + h };
+    }
+    Err(Error::NoConvergence)
+}
+
+/// Gram-Schmidt (modified) on the states `y` in the inner product `sum_i d_i^2 a_i conj(b_i)`:
+/// `y` becomes an orthonormal frame of the same span, each state less its projections on the
+/// ones before. The smallest pivot (the norm a state keeps past those projections, at least
+/// a rounding's worth of its own norm); `None` where a state is not finite or depends on the
+/// ones before.
+fn orthonormalise<S: Scalar, const C: usize>(y: &mut [State<S>; C], d: &[S::Real; 6]) -> Option<S::Real> {
+    let dot = |a: &State<S>, b: &State<S>| {
+        (0..6).fold(S::real(S::Real::ZERO), |acc, i| acc + a[i] * b[i].conj() * (d[i] * d[i]))
+    };
+    let mut least = S::Real::INFINITY;
+    for j in 0..C {
+        for i in 0..j {
+            let projection = dot(&y[j], &y[i]);
+            let q = y[i];
+            for k in 0..6 {
+                y[j][k] = y[j][k] - projection * q[k];
+            }
+        }
+        let norm = (0..6).fold(S::Real::ZERO, |acc, k| acc + y[j][k].norm_sqr() * d[k] * d[k]).sqrt();
+        if !(norm.is_finite() && norm > S::Real::ZERO) {
+            return None;
+        }
+        let inverse = S::Real::ONE / norm;
+        for k in 0..6 {
+            y[j][k] = y[j][k] * inverse;
+        }
+        least = least.min(norm);
+    }
+    Some(least)
+}
+
+/// Carries the dimensionless states `y` and the tension `tau = (tau, tau')` over `h`: the bound
+/// on the truncation of its series, relative to the weighted max-norm of each state at its start.
+fn segment<S: Scalar, const C: usize>(
+    system: &System<S>,
+    y: &mut [State<S>; C],
+    tau: &mut [S::Real; 2],
+    h: S::Real,
+) -> Result<S::Real, Error> {
+    let zero = S::Real::ZERO;
+    // The tension's Taylor coefficients on the segment, scaled by h^m: t_{m+2} from t_m.
+    let mut t = [zero; MAX_TERMS + 2];
+    t[0] = tau[0];
+    t[1] = tau[1] * h;
+    let h2 = h * h;
+    for m in 0..MAX_TERMS {
+        let source = if m == 0 { system.gamma * h2 } else { zero };
+        t[m + 2] = (source - system.kappa * h2 * t[m]) / S::Real::from_usize((m + 1) * (m + 2));
+    }
+    // Their norms `T_m h^m` in the weighted norm, less the constant part (which `nu` carries),
+    // and the majorant's exponent `int_0^h alpha = nu h + h sum_m T_m h^m / (m + 1)`. The
+    // coefficients beyond the table fall at least by `r = kappa h^2 / ((M + 1)(M + 2))` every
+    // two: a geometric sum bounds them.
+    let nu = system.reach(tau[0]);
+    let variation: [S::Real; MAX_TERMS + 2] =
+        core::array::from_fn(|m| if m == 0 { zero } else { t[m].abs() / system.k_b });
+    let r = system.kappa.abs() * h2 / S::Real::from_usize((MAX_TERMS + 1) * (MAX_TERMS + 2));
+    if r.is_nan() || r >= S::Real::HALF {
+        return Err(Error::NoConvergence);
+    }
+    let beyond = (variation[MAX_TERMS] + variation[MAX_TERMS + 1]) * r / (S::Real::ONE - r);
+    let exponent = (1..MAX_TERMS + 2).fold(beyond, |acc, m| acc + variation[m] / S::Real::from_usize(m + 1));
+    let growth = (nu * h + h * exponent).exp();
+
+    // Every column's scaled Taylor coefficients `z_n = y_n h^n` (the V' history for the
+    // tension's convolution) and the majorant's `b_n`, from `b_0 = 1`.
+    let mut slopes = [[S::real(zero); MAX_TERMS + 1]; C];
+    let mut z = *y;
+    let mut sums = *y;
+    let mut b = [zero; MAX_TERMS + 1];
+    b[0] = S::Real::ONE;
+    let mut majorised = S::Real::ONE;
+    let settled = c::<S::Real>(16.0) * S::Real::EPSILON * growth;
+    for n in 0..MAX_TERMS {
+        let step = h / S::Real::from_usize(n + 1);
+        for (j, zj) in z.iter_mut().enumerate() {
+            slopes[j][n] = zj[3];
+            // sum_{m=0..n} t_m z_{n-m}[3] (t_0 included: the tension at the segment's start).
+            let mut tension = S::real(zero);
+            for m in 0..=n {
+                tension = tension + slopes[j][n - m] * t[m];
+            }
+            let [u, nn, v, slope, moment, shear] = *zj;
+            *zj = [
+                nn * step,
+                -(system.lambda_a * u + system.c_uv * v) * step,
+                slope * step,
+                moment * step,
+                (shear + tension) * step,
+                (system.lambda_b * v - system.c_vu * u) * step,
+            ];
+            for i in 0..6 {
+                sums[j][i] = sums[j][i] + zj[i];
+            }
+        }
+        let convolved = (1..=n).fold(nu * b[n], |acc, m| acc + variation[m] * b[n - m]);
+        b[n + 1] = convolved * step;
+        majorised += b[n + 1];
+        let tail = growth - majorised;
+        if b[n + 1] <= S::Real::EPSILON && tail <= settled {
+            // Rounding of the difference: the tail is at least the next term's bound.
+            let tail = tail.max(zero);
+            *y = sums;
+            let mut next = [zero; 2];
+            for m in 0..MAX_TERMS + 2 {
+                next[0] += t[m];
+                if m > 0 {
+                    next[1] += S::Real::from_usize(m) * t[m];
+                }
+            }
+            *tau = [next[0], next[1] / h];
+            return Ok(tail);
+        }
+    }
+    Err(Error::NoConvergence)
+}
+
+/// A rigid body at a link's tip (a payload): its mass and its rotary inertia about its centre,
+/// which sits at the tip.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TipBody<T> {
+    /// `m_p`, kg.
+    pub mass: T,
+    /// `J_p`, kg m^2.
+    pub inertia: T,
+}
+
+impl<T: Real> TipBody<T> {
+    /// No body: a free tip.
+    pub const NONE: TipBody<T> = TipBody { mass: T::ZERO, inertia: T::ZERO };
+}
+
+/// One link turning at a constant rate, clamped at its base (a hub of radius zero), its tip free
+/// or carrying a body: the decoupled model's bending link (BENDING §4).
+///
+/// Its undamped spectrum is real: with `V = i W` (the transverse field a quarter period behind
+/// the axial one), every coefficient of the system at a real `w` is real,
+/// `a_uv = -2 rho A Omega w` and `a_vu = 2 rho A Omega w` on `(U, W)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cantilever<T> {
+    /// `E A`, N.
+    pub ea: T,
+    /// `E I`, N m^2.
+    pub ei: T,
+    /// `rho A`, kg/m.
+    pub rho_a: T,
+    /// `l`, m.
+    pub length: T,
+    /// `Omega`, rad/s.
+    pub rate: T,
+    /// The body at the tip.
+    pub tip: TipBody<T>,
+}
+
+impl<T: Real> Cantilever<T> {
+    /// The steady axial force: `u0'' + k^2 u0 = -k^2 s` with `k^2 = rho A Omega^2 / (E A)`,
+    /// `u0(0) = 0` and the tip body's pull `E A u0'(l) = m_p Omega^2 (l + u0(l))`:
+    ///
+    /// ```text
+    /// N0(0) = E A (1 - cos kl + mu sin(kl)/k) / (cos kl - mu sin(kl)/k),   mu = m_p Omega^2 / (E A)
+    /// ```
+    ///
+    /// (`rho A Omega^2 l^2 / 2 + m_p Omega^2 l` as `k -> 0`). `Err(PastCriticalSpeed)` at and
+    /// past the critical speed, where the denominator vanishes (`pi c / (2 l)` without a body).
+    pub fn tension(&self) -> Result<Tension<T>, Error> {
+        let k2 = self.rho_a * self.rate * self.rate / self.ea;
+        let (sin_half, denominator) = self.pull(self.rate);
+        let mu = self.tip.mass * self.rate * self.rate / self.ea;
+        let sinc = self.sinc(self.rate);
+        // (NaN counts as past: no steady state is claimed from it.)
+        let past = |denominator: T| denominator.is_nan() || denominator <= T::ZERO;
+        if past(denominator) {
+            let below = |rate: T| past(self.pull(rate).1);
+            let critical = super::spectrum::first_past(below, T::ZERO, self.rate.abs())?;
+            return Err(Error::PastCriticalSpeed {
+                rate: self.rate.abs().to_f64(),
+                acceleration: 0.0,
+                critical: critical.to_f64(),
+            });
+        }
+        Ok(Tension {
+            at_base: self.ea * (T::TWO * sin_half * sin_half + mu * sinc) / denominator,
+            slope_at_base: T::ZERO,
+            wave_number_sq: k2,
+            constant: -self.rho_a * self.rate * self.rate,
+        })
+    }
+
+    /// `sin(kl) / k` at the rate `rate` (`l` at rest).
+    fn sinc(&self, rate: T) -> T {
+        let k = (self.rho_a * rate * rate / self.ea).sqrt();
+        let kl = k * self.length;
+        if kl == T::ZERO { self.length } else { kl.sin() / k }
+    }
+
+    /// `(sin(kl/2), cos kl - mu sin(kl)/k)` at the rate `rate`: `1 - cos kl = 2 sin^2(kl/2)`
+    /// without cancellation at small `k`, and the denominator of the steady force.
+    fn pull(&self, rate: T) -> (T, T) {
+        let kl = (self.rho_a * rate * rate / self.ea).sqrt() * self.length;
+        let mu = self.tip.mass * rate * rate / self.ea;
+        ((T::HALF * kl).sin(), kl.cos() - mu * self.sinc(rate))
+    }
+
+    /// The field at the real frequency `w`, on `(U, W)`.
+    pub fn field(&self, w: T, tension: Tension<T>) -> BeamField<T> {
+        let inertia = self.rho_a * (w * w + self.rate * self.rate);
+        let coriolis = T::TWO * self.rho_a * self.rate * w;
+        BeamField {
+            ea: self.ea,
+            ei: self.ei,
+            length: self.length,
+            a_uu: inertia,
+            a_uv: -coriolis,
+            a_vu: coriolis,
+            a_vv: inertia,
+            tension,
+        }
+    }
+
+    /// The determinant of the tip conditions on the frame carried from the three base unknowns
+    /// `(N, M, Q)` of the clamped base (`U = W = W' = 0`): zero at the natural frequencies, of the
+    /// sign of the conditions' determinant on the base unknowns themselves, and of order one. The tip's conditions, the body's inertia in the rotating frame:
+    ///
+    /// ```text
+    /// N = m_p (w^2 + Omega^2) U - 2 m_p Omega w W,   M = J_p w^2 W',   Q = 2 m_p Omega w U - m_p (w^2 + Omega^2) W
+    /// ```
+    pub fn determinant(&self, w: T, tension: Tension<T>) -> Result<(T, Carried<T, 3>), Error> {
+        self.determinant_of(w, &self.field(w, tension))
+    }
+
+    /// [`Self::determinant`] with the field `field` at `w`.
+    fn determinant_of(&self, w: T, field: &BeamField<T>) -> Result<(T, Carried<T, 3>), Error> {
+        let l = self.length;
+        let (ea, ei) = (self.ea, self.ei);
+        let zero = T::ZERO;
+        let base = [
+            [zero, ea, zero, zero, zero, zero],
+            [zero, zero, zero, zero, ei / l, zero],
+            [zero, zero, zero, zero, zero, ei / (l * l)],
+        ];
+        let carried = carry(field, &base)?;
+        let m = self.tip.mass;
+        let pull = m * (w * w + self.rate * self.rate);
+        let coriolis = T::TWO * m * self.rate * w;
+        let rotary = self.tip.inertia * w * w;
+        // Each condition in the dimensionless state's units (divided by E A, E I/l, E I/l^2).
+        let rows = carried.tip.map(|[u, n, v, slope, moment, shear]| {
+            [
+                (n - pull * u + coriolis * v) / ea,
+                (moment - rotary * slope) * l / ei,
+                (shear - coriolis * u + pull * v) * l * l / ei,
+            ]
+        });
+        let matrix: [[T; 3]; 3] = core::array::from_fn(|i| core::array::from_fn(|j| rows[j][i]));
+        Ok((super::linalg::determinant(matrix), carried))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solvers::spectrum::bracketed_zero;
+    use std::println;
+    use std::vec::Vec;
+
+    /// The paper's aluminium link with a square section: `I = A^2 / 12`.
+    fn link(rate: f64, tip: TipBody<f64>) -> Cantilever<f64> {
+        let (e, rho, a, l) = (70e9, 2700.0, 1e-4, 1.0);
+        Cantilever { ea: e * a, ei: e * a * a / 12.0, rho_a: rho * a, length: l, rate, tip }
+    }
+
+    /// The zeros of `f` in `(lo, hi)`, by sign changes on `steps` intervals, each refined.
+    fn zeros(f: impl Fn(f64) -> f64, lo: f64, hi: f64, steps: usize) -> Vec<f64> {
+        let mut out = Vec::new();
+        let mut previous = (lo, f(lo));
+        for i in 1..=steps {
+            let w = lo + (hi - lo) * i as f64 / steps as f64;
+            let next = (w, f(w));
+            if previous.1.signum() != next.1.signum() {
+                out.push(bracketed_zero(&f, previous, next, None, hi).unwrap());
+            }
+            previous = next;
+        }
+        out
+    }
+
+    fn spectrum(c: &Cantilever<f64>, hi: f64, steps: usize) -> Vec<f64> {
+        let tension = c.tension().unwrap();
+        zeros(|w| c.determinant(w, tension).unwrap().0, 1e-3, hi, steps)
+    }
+
+    /// The roots of `cos x cosh x = -1` (BENDING §5), the first five as printed there.
+    const CANTILEVER: [f64; 5] = [1.875104069, 4.694091133, 7.854757438, 10.99554073, 14.13716839];
+
+    #[test]
+    fn a_cantilever_at_rest_has_the_closed_forms_bending_and_axial_frequencies() {
+        let c = link(0.0, TipBody::NONE);
+        let bending = (c.ei / (c.rho_a * c.length.powi(4))).sqrt();
+        let axial = core::f64::consts::FRAC_PI_2 * (c.ea / c.rho_a).sqrt() / c.length;
+        // Below 1.1 times the first axial frequency (7998 rad/s): eight bending modes, it among them.
+        let found = spectrum(&c, 1.1 * axial, 4000);
+        // The roots of cos x cosh x + 1, refined from the five printed above and, past them,
+        // from (2n - 1) pi / 2; as cos x + 1 / cosh x, a function of order one.
+        let g = |x: f64| x.cos() + 1.0 / x.cosh();
+        let guesses =
+            CANTILEVER.into_iter().chain((6..=8).map(|n| (2 * n - 1) as f64 * core::f64::consts::FRAC_PI_2));
+        let beta_l: Vec<f64> = guesses
+            .map(|x| bracketed_zero(&g, (x - 0.1, g(x - 0.1)), (x + 0.1, g(x + 0.1)), None, 1.0).unwrap())
+            .collect();
+        for (refined, printed) in beta_l.iter().zip(CANTILEVER) {
+            assert!((refined - printed).abs() < 1e-8, "{refined} against {printed}");
+        }
+        let mut expected: Vec<f64> = beta_l.iter().map(|x| x * x * bending).collect();
+        expected.insert(7, axial);
+        assert_eq!(found.len(), expected.len(), "{found:?}");
+        for (n, (w, e)) in found.iter().zip(&expected).enumerate() {
+            let tolerance = 1e-13;
+            println!("mode {n}: {w} rad/s, {:.1e} from the closed form", w / e - 1.0);
+            assert!((w / e - 1.0).abs() < tolerance, "mode {n}: {w} against {e}");
+        }
+        assert!((found[0] - 51.7).abs() < 0.05, "{}", found[0]);
+    }
+
+    /// The cantilever with a tip body at rest: from `V = a (cos - cosh) + b (sin - sinh)` of
+    /// `beta s` (clamped), the 2x2 determinant of `E I V''(l) = J w^2 V'(l)` and
+    /// `E I V'''(l) = -m w^2 V(l)` on `(a, b)` is, with `x = beta l`, `mu = m / (rho A l)` and
+    /// `j = J / (rho A l^3)`, twice
+    ///
+    /// ```text
+    /// 1 + cos x cosh x + mu x (cos x sinh x - sin x cosh x) - j x^3 (sin x cosh x + cos x sinh x)
+    ///   + mu j x^4 (1 - cos x cosh x)
+    /// ```
+    ///
+    /// (BENDING §5's boundary determinant once the base fixes two of its four coefficients;
+    /// `cos x cosh x = -1` without the body). Divided by `cosh x` here, so that it is of order
+    /// one and its zeros exact to rounding.
+    fn tip_body_determinant(c: &Cantilever<f64>, w: f64) -> f64 {
+        let x = (c.rho_a * w * w / c.ei).sqrt().sqrt() * c.length;
+        let mu = c.tip.mass / (c.rho_a * c.length);
+        let j = c.tip.inertia / (c.rho_a * c.length.powi(3));
+        let (s, co, th, sech) = (x.sin(), x.cos(), x.tanh(), 1.0 / x.cosh());
+        sech + co + mu * x * (co * th - s) - j * x.powi(3) * (s + co * th) + mu * j * x.powi(4) * (sech - co)
+    }
+
+    #[test]
+    fn a_tip_body_at_rest_matches_its_boundary_determinant() {
+        let mass = 0.27; // the link's own mass
+        for tip in [
+            TipBody { mass, inertia: 0.0 },
+            TipBody { mass, inertia: 0.02 },
+            TipBody { mass: 0.0, inertia: 0.01 },
+        ] {
+            let c = link(0.0, tip);
+            let hi = 3000.0;
+            let exact = zeros(|w| tip_body_determinant(&c, w), 1e-3, hi, 6000);
+            let found = spectrum(&c, hi, 3000);
+            assert!(exact.len() >= 3, "{exact:?}");
+            assert_eq!(found.len(), exact.len(), "{tip:?}: {found:?} against {exact:?}");
+            for (w, e) in found.iter().zip(&exact) {
+                println!("{tip:?}: {w} rad/s, {:.1e} from the closed form", w / e - 1.0);
+                assert!((w / e - 1.0).abs() < 1e-11, "{tip:?}: {w} against {e}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_steady_force_is_the_rotating_rods() {
+        // N0(0) = E A (1/cos kl - 1) without a body: the closed form of MODEL §4.
+        let c = link(3000.0, TipBody::NONE);
+        let k = (c.rho_a / c.ea).sqrt() * c.rate;
+        let t = c.tension().unwrap();
+        let exact = c.ea * (1.0 / (k * c.length).cos() - 1.0);
+        assert!((t.at_base / exact - 1.0).abs() < 1e-14, "{} against {exact}", t.at_base);
+        // Slow, with a body: the inextensible limit rho A Omega^2 l^2 / 2 + m Omega^2 l.
+        let c = link(10.0, TipBody { mass: 0.5, inertia: 0.0 });
+        let limit = c.rho_a * 100.0 / 2.0 + 0.5 * 100.0;
+        // (to the stretch's relative order (kl)^2 = 3.9e-6)
+        assert!((c.tension().unwrap().at_base / limit - 1.0).abs() < 1e-5);
+        // At the critical speed of the rod, pi c / (2 l): no steady state.
+        let critical = core::f64::consts::FRAC_PI_2 * (c.ea / c.rho_a).sqrt() / c.length;
+        match link(1.0001 * critical, TipBody::NONE).tension() {
+            Err(Error::PastCriticalSpeed { critical: found, .. }) => {
+                assert!((found / critical - 1.0).abs() < 1e-12, "{found} against {critical}")
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn every_term_of_the_field_moves_the_first_frequency_turning_fast() {
+        // eta = Omega sqrt(rho A l^4 / (E I)) = 12, where the finite elements hold it to 2e-7.
+        let c = link(12.0 * 14.698_618_394_803_28, TipBody::NONE);
+        let tension = c.tension().unwrap();
+        let first = |change: &dyn Fn(&mut BeamField<f64>)| {
+            let f = |w: f64| {
+                let mut field = c.field(w, tension);
+                change(&mut field);
+                c.determinant_of(w, &field).unwrap().0
+            };
+            zeros(f, 1.0, 200.0, 400).first().copied()
+        };
+        let full = first(&|_| {}).unwrap();
+        let coriolis = first(&|f| (f.a_uv, f.a_vu) = (0.0, 0.0)).unwrap();
+        // Without it the spin softening wins past the first frequency at rest (51.7 rad/s):
+        // the mode diverges, no real frequency is left.
+        let stiffening = first(&|f| f.tension = Tension::NONE);
+        println!(
+            "eta 12: w = {full}, without Coriolis {coriolis}, without the geometric stiffness {stiffening:?}"
+        );
+        assert!((coriolis / full - 1.0).abs() > 1e-4);
+        assert_eq!(stiffening, None);
+    }
+
+    #[test]
+    fn the_carried_state_is_bounded_by_the_method() {
+        // At the seventh bending mode and turning: the bound stays within a few hundred roundings.
+        let c = link(40.0, TipBody { mass: 0.3, inertia: 0.01 });
+        let tension = c.tension().unwrap();
+        let (_, carried) = c.determinant(7000.0, tension).unwrap();
+        assert!(carried.error <= 1e-13, "{}", carried.error);
+    }
+}

@@ -1,0 +1,109 @@
+//! A bending link in the decoupled model, the rotating cantilever (BENDING §4–5): the runtime's
+//! series solution against an independent finite-element model, over the nondimensional rate
+//! `eta = Omega T` from 0 to 12, `T = sqrt(rho A l^4 / (E I))`, with and without a tip body.
+
+#[path = "support/beam_fe.rs"]
+mod beam_fe;
+
+use beam_fe::RotatingBeam;
+use transflex_runtime::solvers::beam::{Cantilever, TipBody};
+use transflex_runtime::solvers::spectrum::bracketed_zero;
+
+/// The paper's aluminium link, square section.
+const E: f64 = 70e9;
+const RHO: f64 = 2700.0;
+const A: f64 = 1e-4;
+const I: f64 = A * A / 12.0;
+const L: f64 = 1.0;
+
+/// The zeros of the cantilever's tip determinant below `up_to`, by sign changes every
+/// `up_to / steps`, each refined.
+fn series_frequencies(c: &Cantilever<f64>, up_to: f64, steps: usize) -> Vec<f64> {
+    let tension = c.tension().unwrap();
+    let f = |w: f64| c.determinant(w, tension).unwrap().0;
+    let mut out = Vec::new();
+    let mut previous = (1.0, f(1.0));
+    for i in 1..=steps {
+        let w = 1.0 + (up_to - 1.0) * i as f64 / steps as f64;
+        let next = (w, f(w));
+        if previous.1.signum() != next.1.signum() {
+            out.push(bracketed_zero(&f, previous, next, None, up_to).unwrap());
+        }
+        previous = next;
+    }
+    out
+}
+
+#[test]
+fn the_rotating_cantilever_matches_the_finite_elements_from_rest_to_eta_12() {
+    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    let up_to = 1500.0;
+    let (mut worst, mut finest): (f64, f64) = (0.0, 0.0);
+    for (mass, inertia) in [(0.0, 0.0), (0.27, 0.002)] {
+        for eta in [0.0, 1.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0] {
+            let rate = eta / period;
+            let tip = TipBody { mass, inertia };
+            let c = Cantilever { ea: E * A, ei: E * I, rho_a: RHO * A, length: L, rate, tip };
+            let fe = RotatingBeam {
+                ea: E * A,
+                ei: E * I,
+                rho_a: RHO * A,
+                l: L,
+                rate,
+                tip_mass: mass,
+                tip_inertia: inertia,
+            };
+            let (coarse, fine) = (fe.frequencies(24, up_to), fe.frequencies(48, up_to));
+            let series = series_frequencies(&c, up_to, 1500);
+            assert_eq!(series.len(), fine.len(), "eta {eta}, tip {tip:?}: {series:?} against {fine:?}");
+            assert_eq!(coarse.len(), fine.len());
+            for (n, ((s, f), g)) in series.iter().zip(&fine).zip(&coarse).enumerate() {
+                // Cubic elements converge as h^4 in frequency: the finer mesh is 16 times nearer
+                // than the two meshes are to each other, and their extrapolation nearer still.
+                let discretisation = (g - f).abs() / 15.0;
+                let extrapolated = f - (g - f) / 15.0;
+                // (Slowest next to a neutral mode: a tip body's pull against its spin softening
+                // leaves the in-plane turn about the base to E I alone, the difference of terms
+                // the elements resolve as h^4 each.)
+                assert!(
+                    discretisation < 1e-4 * f,
+                    "eta {eta}, mode {n}: the elements have not converged: {f}, {g}"
+                );
+                let error = (s / extrapolated - 1.0).abs();
+                // The extrapolation leaves the next order, h^6: up to 1e-7 next to the neutral
+                // mode, 1e-9 elsewhere. (Without the Coriolis coupling the first frequency at
+                // eta = 12 moves by 1e-3, without the geometric stiffness by a factor: see the
+                // runtime's tests.)
+                assert!(
+                    error < 2e-7,
+                    "eta {eta}, tip {tip:?}, mode {n}: series {s}, elements {f} (extrapolated {extrapolated})"
+                );
+                worst = worst.max(error);
+                finest = finest.max((s / f - 1.0).abs());
+            }
+            if mass == 0.0 {
+                // Hodges & Rutkowski's first flapwise frequencies of the inextensible rotating
+                // cantilever; in the plane of rotation the spin softening takes Omega^2 off its
+                // square. What differs is this model's: the axial stretch (`(Omega l / c)^2`,
+                // 1.2e-3 at eta = 12) and the Coriolis coupling with the axial field.
+                let flapwise = match eta as u32 {
+                    0 => 3.5160,
+                    1 => 3.6816,
+                    2 => 4.1373,
+                    4 => 5.5850,
+                    6 => 7.3604,
+                    8 => 9.2568,
+                    10 => 11.2023,
+                    _ => 13.1702,
+                };
+                let in_plane = f64::sqrt(flapwise * flapwise - eta * eta);
+                let found = series[0] * period;
+                println!("eta {eta}: first in-plane frequency w T = {found:.5}, published {in_plane:.5}");
+                assert!((found / in_plane - 1.0).abs() < 1e-3, "eta {eta}: {found} against {in_plane}");
+            }
+        }
+    }
+    println!(
+        "series against the elements extrapolated from 24 and 48: worst relative difference {worst:.1e} (against 48 elements {finest:.1e})"
+    );
+}

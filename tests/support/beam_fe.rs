@@ -1,0 +1,190 @@
+//! An independent discretisation of a bending link turning at a constant rate and clamped at its
+//! base: cubic Hermite elements for both fields (`u, u', v, v'` at every node), assembled from
+//! the kinetic and strain energies in the frame turning with the link,
+//!
+//! ```text
+//! T = 1/2 int rho A [(u_t - Omega v)^2 + (v_t + Omega (s + u))^2] ds + 1/2 m_p |r_t(l)|^2 + 1/2 J_p v_t'(l)^2
+//! V = 1/2 int [E A u'^2 + E I v''^2 + N0 v'^2] ds
+//! ```
+//!
+//! with `N0(s) = E A u0'(s)` the closed-form steady axial force of the rotating rod (the tip
+//! body's pull included). Lagrange's equations give `M q_tt + G q_t + (K - Omega^2 M) q = 0`, `G`
+//! the skew Coriolis matrix; the natural frequencies are the imaginary parts of the eigenvalues of
+//! its first-order form. Nothing of the runtime's series or its frame is used.
+
+#![allow(clippy::needless_range_loop, reason = "element loops index shape functions and DOFs together")]
+#![allow(dead_code, reason = "each test that includes the reference model uses part of it")]
+
+use nalgebra::DMatrix;
+use transflex_runtime::solvers::spectrum::bracketed_zero;
+
+/// A bending link turning at `rate`, clamped at its base, with a tip body.
+#[derive(Clone, Copy, Debug)]
+pub struct RotatingBeam {
+    pub ea: f64,
+    pub ei: f64,
+    pub rho_a: f64,
+    pub l: f64,
+    pub rate: f64,
+    pub tip_mass: f64,
+    pub tip_inertia: f64,
+}
+
+/// 5-point Gauss-Legendre on [0, 1]: exact for the mass matrices (degree 6) and, to far below the
+/// discretisation error, for the smooth `N0`.
+const GAUSS: [(f64, f64); 5] = [
+    (0.046_910_077_030_668_0, 0.118_463_442_528_094_5),
+    (0.230_765_344_947_158_5, 0.239_314_335_249_683_2),
+    (0.5, 0.284_444_444_444_444_4),
+    (0.769_234_655_052_841_5, 0.239_314_335_249_683_2),
+    (0.953_089_922_969_332, 0.118_463_442_528_094_5),
+];
+
+/// The cubic Hermite functions on an element of length `h` at `x = s/h` in [0, 1], with their
+/// first and second derivatives in `s`: coefficients of `(w(0), w'(0), w(h), w'(h))`.
+fn hermite(x: f64, h: f64) -> [[f64; 4]; 3] {
+    let (x2, x3) = (x * x, x * x * x);
+    [
+        [1.0 - 3.0 * x2 + 2.0 * x3, h * (x - 2.0 * x2 + x3), 3.0 * x2 - 2.0 * x3, h * (x3 - x2)],
+        [(-6.0 * x + 6.0 * x2) / h, 1.0 - 4.0 * x + 3.0 * x2, (6.0 * x - 6.0 * x2) / h, 3.0 * x2 - 2.0 * x],
+        [(-6.0 + 12.0 * x) / (h * h), (-4.0 + 6.0 * x) / h, (6.0 - 12.0 * x) / (h * h), (6.0 * x - 2.0) / h],
+    ]
+}
+
+impl RotatingBeam {
+    /// The steady axial force at `s`: `E A (A k cos(k s) - 1)` with
+    /// `A k = 1 / (cos kl - mu sin(kl)/k)`, `mu = m_p Omega^2 / (E A)`.
+    pub fn steady_force(&self, s: f64) -> f64 {
+        let k = (self.rho_a / self.ea).sqrt() * self.rate.abs();
+        if k == 0.0 {
+            return 0.0;
+        }
+        let mu = self.tip_mass * self.rate * self.rate / self.ea;
+        let ak = 1.0 / ((k * self.l).cos() - mu * (k * self.l).sin() / k);
+        self.ea * (ak * (k * s).cos() - 1.0)
+    }
+
+    /// `(M, G, K)` on the free DOFs (`u, u', v, v'` of nodes 1..=n: the base's `u, v, v'` are
+    /// clamped, its `u'` is free).
+    fn matrices(&self, elements: usize) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+        let nodes = elements + 1;
+        let dofs = 4 * nodes;
+        let (mut m, mut g, mut k) =
+            (DMatrix::zeros(dofs, dofs), DMatrix::zeros(dofs, dofs), DMatrix::zeros(dofs, dofs));
+        let h = self.l / elements as f64;
+        let omega = self.rate;
+        for e in 0..elements {
+            // Element DOFs: u at (4e, 4e+1, 4e+4, 4e+5), v at (4e+2, 4e+3, 4e+6, 4e+7).
+            let ui = [4 * e, 4 * e + 1, 4 * e + 4, 4 * e + 5];
+            let vi = [4 * e + 2, 4 * e + 3, 4 * e + 6, 4 * e + 7];
+            for (x, weight) in GAUSS {
+                let [n, dn, ddn] = hermite(x, h);
+                let w = weight * h;
+                let n0 = self.steady_force((e as f64 + x) * h);
+                for a in 0..4 {
+                    for b in 0..4 {
+                        let mass = self.rho_a * n[a] * n[b] * w;
+                        m[(ui[a], ui[b])] += mass;
+                        m[(vi[a], vi[b])] += mass;
+                        // Spin softening -Omega^2 rho A (u du + v dv).
+                        k[(ui[a], ui[b])] += self.ea * dn[a] * dn[b] * w - omega * omega * mass;
+                        k[(vi[a], vi[b])] +=
+                            (self.ei * ddn[a] * ddn[b] + n0 * dn[a] * dn[b]) * w - omega * omega * mass;
+                        // Coriolis: rho A (-2 Omega v_t) in the axial row, (2 Omega u_t) in the
+                        // transverse one.
+                        g[(ui[a], vi[b])] -= 2.0 * omega * mass;
+                        g[(vi[a], ui[b])] += 2.0 * omega * mass;
+                    }
+                }
+            }
+        }
+        // The tip body: mass on u and v, rotary inertia on v', its Coriolis and spin softening.
+        let (tu, tv, ts) = (4 * elements, 4 * elements + 2, 4 * elements + 3);
+        let mp = self.tip_mass;
+        m[(tu, tu)] += mp;
+        m[(tv, tv)] += mp;
+        m[(ts, ts)] += self.tip_inertia;
+        k[(tu, tu)] -= omega * omega * mp;
+        k[(tv, tv)] -= omega * omega * mp;
+        g[(tu, tv)] -= 2.0 * omega * mp;
+        g[(tv, tu)] += 2.0 * omega * mp;
+        // Clamp the base's u, v, v' (rows and columns 0, 2, 3).
+        let free: Vec<usize> = (0..dofs).filter(|d| ![0, 2, 3].contains(d)).collect();
+        let pick = |a: &DMatrix<f64>| DMatrix::from_fn(free.len(), free.len(), |i, j| a[(free[i], free[j])]);
+        (pick(&m), pick(&g), pick(&k))
+    }
+
+    /// The natural frequencies below `up_to`, ascending, with `elements` elements.
+    ///
+    /// In first-order form `B z_t = A z` with `z = (q, q_t)`, `B = diag(K, M)` and the skew
+    /// `A = [[0, K], [-K, -G]]`; with `B = L L^T` (below the critical speed `K` is positive),
+    /// `y = L^T z` obeys `y_t = S y` with `S = L^-1 A L^-T` skew, whose eigenvalues `+-i w` make
+    /// the frequencies the singular values of `S`, each twice. (The eigenvalues of the
+    /// unsymmetric first-order form would lose six digits to the range between the axial
+    /// elements' stiffness and the bending modes' inertia.)
+    pub fn frequencies(&self, elements: usize, up_to: f64) -> Vec<f64> {
+        let (m, g, k) = self.matrices(elements);
+        let n = m.nrows();
+        let mut a = DMatrix::zeros(2 * n, 2 * n);
+        let mut b = DMatrix::zeros(2 * n, 2 * n);
+        for i in 0..n {
+            for j in 0..n {
+                a[(i, n + j)] = k[(i, j)];
+                a[(n + i, j)] = -k[(i, j)];
+                a[(n + i, n + j)] = -g[(i, j)];
+                b[(i, j)] = k[(i, j)];
+                b[(n + i, n + j)] = m[(i, j)];
+            }
+        }
+        let l = b.cholesky().expect("a positive stiffness: below the critical speed").l();
+        let l_inv = l.try_inverse().expect("a regular factor");
+        let s = &l_inv * a * l_inv.transpose();
+        let mut singular: Vec<f64> = s.singular_values().iter().copied().collect();
+        singular.sort_by(f64::total_cmp);
+        // Each frequency twice (`+i w` and `-i w`), to about 1e-9: where the chain is near a
+        // neutral mode (a tip body's pull against its spin softening leaves the in-plane
+        // rotation about the base to `E I` alone) `K` is far from well conditioned, and its
+        // factor's rounding reaches 1e-5. So each is refined to a zero of the determinant of
+        // the real symmetric `K - w^2 M + w G'` (with `v = i v'` the Hermitian
+        // `K - w^2 M + i w G` made real: `G'` has the blocks `-G_uv` and `-G_uv^T`), which
+        // changes sign there.
+        let guesses: Vec<f64> =
+            singular.chunks(2).map(|pair| 0.5 * (pair[0] + pair[1])).filter(|w| *w < up_to).collect();
+        let transverse: Vec<bool> = (0..n).map(|i| i >= 1 && matches!((i - 1) % 4, 2 | 3)).collect();
+        let symmetric = |w: f64| {
+            DMatrix::from_fn(n, n, |i, j| {
+                let coriolis = match (transverse[i], transverse[j]) {
+                    (false, true) => -w * g[(i, j)],
+                    (true, false) => w * g[(i, j)],
+                    _ => 0.0,
+                };
+                k[(i, j)] - w * w * m[(i, j)] + coriolis
+            })
+        };
+        // The determinant's sign and the logarithm of its size, from one LU factorisation.
+        let log_det = |w: f64| {
+            let lu = symmetric(w).lu();
+            let u = lu.u();
+            let sign: f64 = lu.p().determinant();
+            (0..n).fold((sign, 0.0), |(s, log), i| (s * u[(i, i)].signum(), log + u[(i, i)].abs().ln()))
+        };
+        guesses
+            .into_iter()
+            .map(|guess| {
+                let reference = log_det(guess).1;
+                let f = |w: f64| {
+                    let (sign, log) = log_det(w);
+                    sign * (log - reference).exp()
+                };
+                let width = [1e-7, 1e-6, 1e-5, 1e-4, 1e-3]
+                    .into_iter()
+                    .find(|r| f(guess * (1.0 - r)).signum() != f(guess * (1.0 + r)).signum())
+                    .expect("a sign change of the determinant beside each singular value");
+                let (lo, hi) = (guess * (1.0 - width), guess * (1.0 + width));
+                // Settled at 1e-10 of the frequency: the determinant's rounding is about that.
+                bracketed_zero(&f, (lo, f(lo)), (hi, f(hi)), None, 1e4 * guess)
+                    .expect("a zero in the bracket")
+            })
+            .collect()
+    }
+}
