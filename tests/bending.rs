@@ -107,3 +107,64 @@ fn the_rotating_cantilever_matches_the_finite_elements_from_rest_to_eta_12() {
         "series against the elements extrapolated from 24 and 48: worst relative difference {worst:.1e} (against 48 elements {finest:.1e})"
     );
 }
+
+#[path = "support/rng.rs"]
+mod rng;
+
+/// Random cantilevers: rates from rest to eta = 12, with and without a tip body.
+fn random_cantilevers(count: usize, seed: u64) -> Vec<(Cantilever<f64>, RotatingBeam)> {
+    let mut rng = rng::Rng(seed);
+    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    (0..count)
+        .map(|k| {
+            let rate = rng.range(0.0, 12.0) / period * if k % 2 == 0 { 1.0 } else { -1.0 };
+            let (mass, inertia) =
+                if k % 3 == 0 { (0.0, 0.0) } else { (rng.range(0.0, 0.5), rng.range(0.0, 0.005)) };
+            let tip = TipBody { mass, inertia };
+            let c = Cantilever { ea: E * A, ei: E * I, rho_a: RHO * A, length: L, rate, tip };
+            let fe = RotatingBeam {
+                ea: E * A,
+                ei: E * I,
+                rho_a: RHO * A,
+                l: L,
+                rate,
+                tip_mass: mass,
+                tip_inertia: inertia,
+            };
+            (c, fe)
+        })
+        .collect()
+}
+
+#[test]
+fn the_count_and_the_frequencies_are_the_finite_elements() {
+    let up_to = 1500.0;
+    let (mut counted, mut worst) = (0, 0.0f64);
+    for (c, fe) in random_cantilevers(12, 7) {
+        let tension = c.tension().unwrap();
+        let (coarse, fine) = (fe.frequencies(24, up_to), fe.frequencies(48, up_to));
+        let reference: Vec<f64> = fine.iter().zip(&coarse).map(|(f, g)| f - (g - f) / 15.0).collect();
+        // The count at points between and beside the frequencies.
+        let mut rng = rng::Rng(counted as u64 + 1);
+        for _ in 0..20 {
+            let w = rng.range(0.0, up_to);
+            if reference.iter().any(|f| (w / f - 1.0).abs() < 1e-5) {
+                continue;
+            }
+            let expected = reference.iter().filter(|f| **f < w).count();
+            assert_eq!(c.count_below(w, tension).unwrap(), expected, "{c:?} at {w}: {reference:?}");
+            counted += 1;
+        }
+        // The lowest frequencies, each isolated by the count.
+        // (Against the elements extrapolated: to 1e-6 next to the neutral mode of a heavy tip
+        // body turning fast, where they converge slowest.)
+        let found: [f64; 3] = c.natural_frequencies().unwrap();
+        for (n, (w, f)) in found.iter().zip(&reference).enumerate() {
+            assert!((w / f - 1.0).abs() < 1e-6, "{c:?}, mode {n}: {w} against {f}");
+            worst = worst.max((w / f - 1.0).abs());
+        }
+    }
+    println!(
+        "{counted} counts equal to the finite elements'; the first three frequencies within {worst:.1e}"
+    );
+}

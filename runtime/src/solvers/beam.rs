@@ -203,20 +203,7 @@ pub fn carry<S: Scalar, const C: usize>(
 ) -> Result<Carried<S, C>, Error> {
     let zero = S::Real::ZERO;
     let one = S::Real::ONE;
-    let finite = |x: S| x.magnitude().is_finite();
-    let positive = |x: S::Real| x > zero && x.is_finite();
-    if !(positive(f.ea)
-        && positive(f.ei)
-        && positive(f.length)
-        && [f.a_uu, f.a_uv, f.a_vu, f.a_vv].into_iter().all(finite))
-    {
-        return Err(Error::NonFinite { what: "a coefficient of the link's bending field" });
-    }
-    let system = System::of(f);
-    let [tau0, tau1] = system.tau;
-    if ![tau0, tau1, system.kappa, system.gamma, system.k_a, system.k_b].into_iter().all(Real::is_finite) {
-        return Err(Error::NonFinite { what: "the steady axial force of a bending link" });
-    }
+    let system = checked(f)?;
     let weights = system.weights();
     let mut y: [State<S>; C] = core::array::from_fn(|j| scaled(f, &base[j]));
     if orthonormalise(&mut y, &weights).is_none() {
@@ -240,6 +227,27 @@ pub fn carry<S: Scalar, const C: usize>(
         x = if one - x - h <= S::Real::EPSILON { one } else { x + h };
     }
     Err(Error::NoConvergence)
+}
+
+/// The dimensionless system of `f`, checked: `Err(NonFinite)` where a coefficient is not finite
+/// (or a stiffness or the length not positive), or the steady force's is not.
+fn checked<S: Scalar>(f: &BeamField<S>) -> Result<System<S>, Error> {
+    let zero = S::Real::ZERO;
+    let finite = |x: S| x.magnitude().is_finite();
+    let positive = |x: S::Real| x > zero && x.is_finite();
+    if !(positive(f.ea)
+        && positive(f.ei)
+        && positive(f.length)
+        && [f.a_uu, f.a_uv, f.a_vu, f.a_vv].into_iter().all(finite))
+    {
+        return Err(Error::NonFinite { what: "a coefficient of the link's bending field" });
+    }
+    let system = System::of(f);
+    let [tau0, tau1] = system.tau;
+    if ![tau0, tau1, system.kappa, system.gamma, system.k_a, system.k_b].into_iter().all(Real::is_finite) {
+        return Err(Error::NonFinite { what: "the steady axial force of a bending link" });
+    }
+    Ok(system)
 }
 
 /// Gram-Schmidt (modified) on the states `y` in the inner product `sum_i d_i^2 a_i conj(b_i)`:
@@ -359,6 +367,194 @@ fn segment<S: Scalar, const C: usize>(
     Err(Error::NoConvergence)
 }
 
+/// A 3x3 block of the dynamic stiffness, on the end displacements `(U, V, V')`.
+type Block<T> = [[T; 3]; 3];
+
+/// Where the end displacements `(U, V, V')` and their conjugate end forces `(N, -Q, M)` (at a
+/// segment's far end; their negatives at its near end) sit in the dimensionless state, with the
+/// forces' signs.
+const DISPLACEMENTS: [usize; 3] = [0, 2, 3];
+const FORCES: [usize; 3] = [1, 5, 4];
+const FORCE_SIGNS: [f64; 3] = [1.0, -1.0, 1.0];
+
+/// The first eigenvalue `(beta h)^4` of a clamped-clamped beam, `beta h = 4.7300407448627`: a
+/// segment whose inertia stays below it (and below the clamped rod's `(pi / h)^2`) has no natural
+/// frequency of its own below `w`, so that the count is its ends' alone (Wittrick-Williams).
+const CLAMPED_BEAM: f64 = 500.563_901_740_1;
+
+/// The number of natural frequencies below `w` of a link clamped at its base whose tip carries
+/// the end stiffness `-tip` (a body's inertia at `w`, on `(U, V, V')` in SI units), the field
+/// `f` being real and self-adjoint at `w` (`a_vu = -a_uv`: undamped at a real frequency, on
+/// `(U, W)` of [`Cantilever`]).
+///
+/// Wittrick and Williams' count: the link is cut into segments each too short to have a natural
+/// frequency of its own below `w` when clamped at both ends (its inertia, the largest eigenvalue
+/// of `[[a_uu, a_uv], [a_uv, a_vv]]`, below what the clamped rod's and the clamped beam's first
+/// modes need, the beam's less what a compression could take off), and the count is the number
+/// of negative eigenvalues of the dynamic stiffness of their ends, counted by the inertia of its
+/// block Schur complements node by node. Every eigenvalue of the stiffness falls with `w`, a
+/// gyroscopic one too (a mode of a conservative gyroscopic system is of positive type:
+/// `x^H (2 w M - i G) x = (x^H K x + w^2 x^H M x) / w > 0`), so each passes zero once, at a
+/// natural frequency.
+pub fn count_below<T: Real>(f: &BeamField<T>, tip: Block<T>) -> Result<usize, Error> {
+    if f.a_vu != -f.a_uv {
+        return Err(Error::NonFinite { what: "a count of a bending link's field that is not self-adjoint" });
+    }
+    let system = checked(f)?;
+    let l = f.length;
+    let zero = T::ZERO;
+    let one = T::ONE;
+    // The largest eigenvalue of the inertia, and its limits per segment of length h (in x).
+    let (a, b, cc) = (f.a_uu, f.a_vv, f.a_uv);
+    let inertia = T::HALF * (a + b) + (T::HALF * (a - b)).hypot(cc);
+    let ei_l2 = f.ei / (l * l);
+    // The force weights making the stiffness symmetric (the work of each pair, over E I / l).
+    let weights = [f.ea * l * l / f.ei, one, one];
+    let mut x = zero;
+    let mut tau = system.tau;
+    let mut count = 0;
+    // The diagonal block of the last node reached, less what eliminating the nodes before it
+    // took (the base's are clamped: none before the first segment's far end).
+    let mut pending: Option<Block<T>> = None;
+    for _ in 0..MAX_SEGMENTS {
+        let mut h = (c::<T>(SEGMENT_REACH) / system.reach(tau[0])).min(one - x);
+        // Shorter where the segment's own clamped modes could reach w.
+        for _ in 0..64 {
+            let (hl2, p) = (h * h * l * l, compression(&system, tau, h) * ei_l2 * l * l);
+            let rod = inertia * hl2 / f.ea < c::<T>(core::f64::consts::PI * core::f64::consts::PI);
+            let beam = inertia * hl2 * hl2
+                < (f.ei - p * hl2 * c::<T>(1.0 / (core::f64::consts::PI * core::f64::consts::PI)))
+                    * c::<T>(CLAMPED_BEAM);
+            if rod && beam {
+                break;
+            }
+            h = T::HALF * h;
+        }
+        let mut columns: [State<T>; 6] =
+            core::array::from_fn(|j| core::array::from_fn(|i| if i == j { one } else { zero }));
+        segment(&system, &mut columns, &mut tau, h)?;
+        let [near, coupling, coupling_back, far] = stiffness(&columns, &weights)?;
+        let diagonal = match pending {
+            None => far,
+            Some(mut node) => {
+                // The node is complete with this segment's near end: its block's negative
+                // eigenvalues are counted, and it is eliminated into the next node's.
+                for i in 0..3 {
+                    for j in 0..3 {
+                        node[i][j] += near[i][j];
+                    }
+                }
+                count += negatives(&node)?;
+                let mut solved: Block<T> = [[zero; 3]; 3];
+                for j in 0..3 {
+                    let column = core::array::from_fn(|i| coupling[i][j]);
+                    let column = super::linalg::solve_near_singular(node, column)
+                        .ok_or(Error::NonFinite { what: "the dynamic stiffness of a bending link" })?;
+                    for i in 0..3 {
+                        solved[i][j] = column[i];
+                    }
+                }
+                core::array::from_fn(|i| {
+                    core::array::from_fn(|j| {
+                        far[i][j] - (0..3).fold(zero, |acc, k| acc + coupling_back[i][k] * solved[k][j])
+                    })
+                })
+            }
+        };
+        x = if one - x - h <= T::EPSILON { one } else { x + h };
+        if x >= one {
+            // The tip: less the body's inertia, in the dimensionless units and weights.
+            let displacement_scale = [l, l, one];
+            let force_scale = [f.ea, f.ei / (l * l), f.ei / l];
+            let tip_node: Block<T> = core::array::from_fn(|i| {
+                core::array::from_fn(|j| {
+                    diagonal[i][j] - tip[i][j] * displacement_scale[j] / force_scale[i] * weights[i]
+                })
+            });
+            return Ok(count + negatives(&tip_node)?);
+        }
+        pending = Some(diagonal);
+    }
+    Err(Error::NoConvergence)
+}
+
+/// The largest compression `-N0` over a segment of length `h` from `tau` (dimensionless, on
+/// `x`; zero for a tension): the tension's value less the sum of its Taylor terms' sizes.
+fn compression<S: Scalar>(system: &System<S>, tau: [S::Real; 2], h: S::Real) -> S::Real {
+    let zero = S::Real::ZERO;
+    let h2 = h * h;
+    let mut terms = [tau[0], tau[1] * h];
+    let mut spread = terms[1].abs();
+    for m in 0..MAX_TERMS {
+        let source = if m == 0 { system.gamma * h2 } else { zero };
+        let next = (source - system.kappa * h2 * terms[m % 2]) / S::Real::from_usize((m + 1) * (m + 2));
+        terms[m % 2] = next;
+        spread += next.abs();
+    }
+    (spread - tau[0]).max(zero)
+}
+
+/// The number of negative eigenvalues of the symmetric 3x3 block `m` (made exactly symmetric
+/// first: its rounding's asymmetry is no part of it).
+fn negatives<T: Real>(m: &Block<T>) -> Result<usize, Error> {
+    let hermitian: [[crate::Complex<T>; 3]; 3] = core::array::from_fn(|i| {
+        core::array::from_fn(|j| crate::Complex::new(T::HALF * (m[i][j] + m[j][i]), T::ZERO))
+    });
+    super::linalg::inertia(hermitian)
+        .map(|(n, _)| n)
+        .ok_or(Error::NonFinite { what: "the dynamic stiffness of a bending link" })
+}
+
+/// A segment's dynamic stiffness on its end displacements, from its transfer matrix `columns`
+/// (the dimensionless states carried from the unit ones): with `d` the displacements and `g`
+/// the conjugate forces, `d1 = T_dd d0 + T_dg g0`, `g1 = T_gd d0 + T_gg g0`, so
+///
+/// ```text
+/// (-g0, g1) = [[T_dg^-1 T_dd, -T_dg^-1], [T_gd - T_gg T_dg^-1 T_dd, T_gg T_dg^-1]] (d0, d1)
+/// ```
+///
+/// each row by its force's weight (symmetric then). `(near, coupling, coupling back, far)`.
+fn stiffness<T: Real>(columns: &[State<T>; 6], weights: &[T; 3]) -> Result<[Block<T>; 4], Error> {
+    let zero = T::ZERO;
+    // The transfer's blocks: rows and columns by displacement or force.
+    let entry = |row: (bool, usize), column: (bool, usize)| {
+        let (row_is_force, i) = row;
+        let (column_is_force, j) = column;
+        let (start, start_sign) =
+            if column_is_force { (FORCES[j], c::<T>(FORCE_SIGNS[j])) } else { (DISPLACEMENTS[j], T::ONE) };
+        let (end, end_sign) =
+            if row_is_force { (FORCES[i], c::<T>(FORCE_SIGNS[i])) } else { (DISPLACEMENTS[i], T::ONE) };
+        columns[start][end] * start_sign * end_sign
+    };
+    let block = |rows: bool, cols: bool| -> Block<T> {
+        core::array::from_fn(|i| core::array::from_fn(|j| entry((rows, i), (cols, j))))
+    };
+    let (dd, dg, gd, gg) = (block(false, false), block(false, true), block(true, false), block(true, true));
+    // T_dg^-1 column by column.
+    let mut inverse: Block<T> = [[zero; 3]; 3];
+    for j in 0..3 {
+        let unit = core::array::from_fn(|i| if i == j { T::ONE } else { zero });
+        let column = super::linalg::solve(dg, unit)
+            .ok_or(Error::NonFinite { what: "the transfer of a bending link's segment" })?;
+        for i in 0..3 {
+            inverse[i][j] = column[i];
+        }
+    }
+    let product = |a: &Block<T>, b: &Block<T>| -> Block<T> {
+        core::array::from_fn(|i| {
+            core::array::from_fn(|j| (0..3).fold(zero, |acc, k| acc + a[i][k] * b[k][j]))
+        })
+    };
+    let near = product(&inverse, &dd);
+    let coupling = inverse.map(|row| row.map(|v| -v));
+    let far = product(&gg, &inverse);
+    let back_part = product(&far, &dd);
+    let coupling_back: Block<T> =
+        core::array::from_fn(|i| core::array::from_fn(|j| gd[i][j] - back_part[i][j]));
+    let weigh = |m: Block<T>| -> Block<T> { core::array::from_fn(|i| m[i].map(|v| v * weights[i])) };
+    Ok([weigh(near), weigh(coupling), weigh(coupling_back), weigh(far)])
+}
+
 /// A rigid body at a link's tip (a payload): its mass and its rotary inertia about its centre,
 /// which sits at the tip.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -407,6 +603,16 @@ impl<T: Real> Cantilever<T> {
     /// (`rho A Omega^2 l^2 / 2 + m_p Omega^2 l` as `k -> 0`). `Err(PastCriticalSpeed)` at and
     /// past the critical speed, where the denominator vanishes (`pi c / (2 l)` without a body).
     pub fn tension(&self) -> Result<Tension<T>, Error> {
+        let positive = |x: T| x > T::ZERO && x.is_finite();
+        let held = |x: T| x >= T::ZERO && x.is_finite();
+        if !(positive(self.ea) && positive(self.ei) && positive(self.rho_a) && positive(self.length)) {
+            return Err(Error::NonFinite {
+                what: "a stiffness, the mass per length or the length of a cantilever",
+            });
+        }
+        if !(self.rate.is_finite() && held(self.tip.mass) && held(self.tip.inertia)) {
+            return Err(Error::NonFinite { what: "the rate or the tip body of a cantilever" });
+        }
         let k2 = self.rho_a * self.rate * self.rate / self.ea;
         let (sin_half, denominator) = self.pull(self.rate);
         let mu = self.tip.mass * self.rate * self.rate / self.ea;
@@ -470,6 +676,68 @@ impl<T: Real> Cantilever<T> {
     /// ```
     pub fn determinant(&self, w: T, tension: Tension<T>) -> Result<(T, Carried<T, 3>), Error> {
         self.determinant_of(w, &self.field(w, tension))
+    }
+
+    /// The number of natural frequencies below `w` ([`count_below`]).
+    pub fn count_below(&self, w: T, tension: Tension<T>) -> Result<usize, Error> {
+        let m = self.tip.mass;
+        let pull = m * (w * w + self.rate * self.rate);
+        let coriolis = T::TWO * m * self.rate * w;
+        let zero = T::ZERO;
+        // The body's end stiffness on (U, W, W'), with the conjugate forces (N, -Q, M).
+        let body = [[pull, -coriolis, zero], [-coriolis, pull, zero], [zero, zero, self.tip.inertia * w * w]];
+        count_below(&self.field(w, tension), body)
+    }
+
+    /// The `M` lowest natural frequencies, axial and bending together, ascending: each isolated
+    /// by the count ([`Self::count_below`]), so that none is missed, and refined on the
+    /// determinant. `Err(PastCriticalSpeed)` without a steady state.
+    pub fn natural_frequencies<const M: usize>(&self) -> Result<[T; M], Error> {
+        let tension = self.tension()?;
+        // The scale of the first bending mode, (1.875 / l)^2 sqrt(E I / (rho A)).
+        let scale = c::<T>(3.5) * (self.ei / self.rho_a).sqrt() / (self.length * self.length);
+        // A count that fails ends the search (its probe then counts everything below it) and
+        // is what the call returns.
+        let failed = core::cell::Cell::new(None);
+        let probe = |w: T| match self.count_below(w, tension) {
+            Ok(n) => super::spectrum::Probe::count(w, n),
+            Err(e) => {
+                failed.set(Some(e));
+                super::spectrum::Probe::count(w, usize::MAX)
+            }
+        };
+        let characteristic = |w: T| self.determinant(w, tension).map_or(T::NAN, |(d, _)| d);
+        let mut out = [T::ZERO; M];
+        // At rest in the frame the static stiffness is positive (the tension's outweighs the spin
+        // softening): no frequency below zero.
+        let mut lo = probe(T::ZERO);
+        if let Some(e) = failed.get() {
+            return Err(e);
+        }
+        if lo.count != 0 {
+            return Err(Error::NoConvergence);
+        }
+        let mut hi = None;
+        for (n, slot) in out.iter_mut().enumerate() {
+            let found = super::spectrum::nth_eigenvalue(
+                probe,
+                characteristic,
+                n,
+                (lo, hi),
+                scale,
+                super::spectrum::Accuracy::full(),
+            );
+            if let Some(e) = failed.get() {
+                return Err(e);
+            }
+            let found = found?;
+            *slot = found.root.at;
+            if let Some(above) = found.above {
+                lo = above;
+            }
+            hi = found.beyond;
+        }
+        Ok(out)
     }
 
     /// [`Self::determinant`] with the field `field` at `w`.
@@ -563,6 +831,16 @@ mod tests {
             assert!((w / e - 1.0).abs() < tolerance, "mode {n}: {w} against {e}");
         }
         assert!((found[0] - 51.7).abs() < 0.05, "{}", found[0]);
+        // Counted: none missed, each isolated by the count and refined on the determinant.
+        let counted: [f64; 9] = c.natural_frequencies().unwrap();
+        for (n, (w, e)) in counted.iter().zip(&expected).enumerate() {
+            assert!((w / e - 1.0).abs() < 1e-13, "mode {n}: {w} counted against {e}");
+        }
+        let tension = c.tension().unwrap();
+        for (n, pair) in expected.windows(2).enumerate() {
+            let between = 0.5 * (pair[0] + pair[1]);
+            assert_eq!(c.count_below(between, tension).unwrap(), n + 1, "between modes {n} and {}", n + 1);
+        }
     }
 
     /// The cantilever with a tip body at rest: from `V = a (cos - cosh) + b (sin - sinh)` of
@@ -662,5 +940,38 @@ mod tests {
         let tension = c.tension().unwrap();
         let (_, carried) = c.determinant(7000.0, tension).unwrap();
         assert!(carried.error <= 1e-13, "{}", carried.error);
+    }
+
+    #[test]
+    fn extreme_input_is_refused_or_finite() {
+        let extremes = [f64::NAN, f64::INFINITY, -1.0, 0.0, -0.0, 5e-324, 1e-300, 1e300, f64::MAX];
+        let base = link(40.0, TipBody { mass: 0.3, inertia: 0.01 });
+        for (k, x) in extremes.into_iter().enumerate() {
+            for field in 0..7 {
+                let mut c = base;
+                match field {
+                    0 => c.ea = x,
+                    1 => c.ei = x,
+                    2 => c.rho_a = x,
+                    3 => c.length = x,
+                    4 => c.rate = x,
+                    5 => c.tip.mass = x,
+                    _ => c.tip.inertia = x,
+                }
+                let w = [1.0, x, 300.0][k % 3];
+                if let Ok(t) = c.tension() {
+                    for v in [t.at_base, t.wave_number_sq, t.constant] {
+                        assert!(!v.is_nan() || x.is_nan(), "{c:?}: {t:?}");
+                    }
+                    if let Ok((d, carried)) = c.determinant(w, t) {
+                        assert!(d.is_finite() && carried.error.is_finite(), "{c:?} at {w}: {d}");
+                    }
+                    let _ = c.count_below(w, t);
+                }
+                if let Ok(found) = c.natural_frequencies::<3>() {
+                    assert!(found.iter().all(|w| w.is_finite() && *w >= 0.0), "{c:?}: {found:?}");
+                }
+            }
+        }
     }
 }

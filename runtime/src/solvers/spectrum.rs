@@ -401,6 +401,9 @@ pub fn sort_by<T>(v: &mut [T], before: impl Fn(&T, &T) -> bool) {
 /// The least `x > lo` at which the monotone predicate `past` holds (to the last bit), given that
 /// it fails at `lo`: bracketed by doubling from `hi`, then bisected.
 pub fn first_past<T: Real>(past: impl Fn(T) -> bool, mut lo: T, mut hi: T) -> Result<T, Error> {
+    if !(lo.is_finite() && hi.is_finite()) {
+        return Err(Error::NoConvergence);
+    }
     for _ in 0..64 {
         if past(hi) {
             break;
