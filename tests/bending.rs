@@ -168,3 +168,70 @@ fn the_count_and_the_frequencies_are_the_finite_elements() {
         "{counted} counts equal to the finite elements'; the first three frequencies within {worst:.1e}"
     );
 }
+
+transflex::chain! {
+    /// The paper's link, bending: a square section, `I = A^2 / 12`.
+    pub struct BendingRod {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, I = 1e-8 / 12.0),
+    }
+}
+
+transflex::chain! {
+    /// A two-link arm whose fore link bends (the upper one is rigid in bending).
+    pub struct BendingArm {
+        base: fixed,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        link fore(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7, I = 3.6e-9 / 12.0),
+    }
+}
+
+/// The runtime's cantilever of the same link, its field written by hand (`Cantilever::field`).
+fn by_hand(e: f64, rho: f64, a: f64, l: f64, i: f64, rate: f64) -> Cantilever<f64> {
+    Cantilever { ea: e * a, ei: e * i, rho_a: rho * a, length: l, rate, tip: TipBody::NONE }
+}
+
+#[test]
+fn a_declared_bending_link_has_the_derived_fields_frequencies() {
+    use transflex::{Error, Pose};
+    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    for eta in [0.0, 3.0, 12.0] {
+        let rate = eta / period;
+        let pose = Pose::new([0.4], [rate]);
+        let derived: [f64; 6] = BendingRod::new().natural_frequencies(&pose).unwrap();
+        let expected: [f64; 6] = by_hand(E, RHO, A, L, I, rate).natural_frequencies().unwrap();
+        for (n, (d, e)) in derived.iter().zip(&expected).enumerate() {
+            assert!((d / e - 1.0).abs() < 1e-13, "eta {eta}, mode {n}: derived {d}, by hand {e}");
+        }
+        // At rest, the closed form's first root: 3.516 / T.
+        if eta == 0.0 {
+            assert!((derived[0] * period / 3.516_015_2 - 1.0).abs() < 1e-7, "{}", derived[0] * period);
+        }
+    }
+    // The fore link of the arm, turning at the absolute rate Omega_1 + Omega_2 in the decoupled
+    // model; the upper link, rigid in bending, keeps its axial spectrum.
+    let pose = Pose::new([0.3, -0.8], [20.0, 35.0]);
+    let arm = BendingArm::new();
+    let fore: [f64; 4] = arm.link_natural_frequencies(&pose, BendingArm::FORE).unwrap();
+    let expected: [f64; 4] = by_hand(E, RHO, 6e-5, 0.7, 3.6e-9 / 12.0, 55.0).natural_frequencies().unwrap();
+    for (d, e) in fore.iter().zip(&expected) {
+        assert!((d / e - 1.0).abs() < 1e-13, "fore link: derived {d}, by hand {e}");
+    }
+    let upper: [f64; 1] = arm.link_natural_frequencies(&pose, BendingArm::UPPER).unwrap();
+    assert!(upper[0] > 7000.0, "the upper link's first frequency is its axial one: {}", upper[0]);
+    // What does not model bending yet refuses rather than answer without it.
+    let refused = |r: Result<(), Error>| matches!(r, Err(Error::BendingNotModelled { .. }));
+    let rod = BendingRod::new();
+    let at_rest = Pose::at_rest();
+    assert!(refused(rod.receptance(&at_rest, 100.0).map(|_| ())));
+    assert!(refused(rod.steady_state(&at_rest).map(|_| ())));
+    assert!(refused(rod.modes::<2>(&at_rest).map(|_| ())));
+    assert!(refused(arm.natural_frequencies::<2>(&pose).map(|_| ())));
+    assert!(refused(arm.link_receptance(&pose, BendingArm::FORE, 10.0).map(|_| ())));
+    assert!(refused(
+        arm.simulation::<2>(&pose, transflex::Start::AtRest, transflex::Damping::none()).map(|_| ())
+    ));
+    // An accelerating link's field is circulatory (the Euler force): refused too.
+    let accelerating = Pose::new([0.4], [10.0]).with_accelerations([5.0]);
+    assert!(refused(rod.natural_frequencies::<2>(&accelerating).map(|_| ())));
+}

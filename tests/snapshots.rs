@@ -170,3 +170,33 @@ fn equations_two_link() {
 fn equations_three_link() {
     insta::assert_snapshot!(equations(three_link()));
 }
+
+/// The paper's rod bending (`I = A^2 / 12` of its square section).
+fn bending_rod() -> TokenStream {
+    quote! {
+        pub struct BendingRod {
+            base: fixed,
+            link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, I = 1e-8 / 12.0),
+        }
+    }
+}
+
+#[test]
+fn expansion_bending_rod() {
+    insta::assert_snapshot!(expansion(bending_rod()));
+}
+
+#[test]
+fn equations_bending_rod() {
+    insta::assert_snapshot!(equations(bending_rod()));
+}
+
+#[test]
+fn a_bending_link_documents_its_field() {
+    let doc = documentation(bending_rod());
+    check_documentation(&doc);
+    assert!(doc.contains("\n### Bending in the link frame (decoupled model)\n"), "{doc}");
+    assert!(doc.contains("| Link | E (Pa) | ρ (kg/m³) | A (m²) | l (m) | η | I (m⁴) |"), "{doc}");
+    // A chain rigid in bending has no column for I.
+    assert!(!documentation(fixed_rod()).contains("I (m⁴)"));
+}

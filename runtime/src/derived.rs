@@ -62,6 +62,18 @@ pub trait Rod<const N: usize> {
     fn wave_number_sq<T: Real>(pose: &Pose<N, T>, w_sq: T) -> T;
     /// `g` of the static field equation `u'' + z(0) u = -g s` (the centrifugal load), 1/m^3.
     fn static_load<T: Real>(pose: &Pose<N, T>) -> T;
+
+    /// `E I`, N m^2, of a link that bends in the chain's plane; 0 (the default) for one rigid in
+    /// bending.
+    const FLEXURAL_RIGIDITY: f64 = 0.0;
+    /// A bending link's field in the frequency domain: `[a_uu, a_uv, a_vu, a_vv]` of
+    /// `N' = -a_uu U - a_uv V`, `Q' = a_vv V - a_vu U` (`N = E A U'`, `Q = E I V''' - N0 V'`), each a
+    /// polynomial in `i w`, N/m^2 ([`crate::solvers::beam`]). Zero for a link rigid in bending.
+    #[inline]
+    fn bending_field<T: Real>(pose: &Pose<N, T>) -> [Poly<T>; 4] {
+        let _ = pose;
+        [[T::ZERO; 3]; 4]
+    }
 }
 
 /// `[c0, c1, c2]`: the polynomial `c0 + c1 (i w) + c2 (i w)^2`.
@@ -214,6 +226,9 @@ pub trait Coupled<const N: usize> {
     /// Whether the derived coefficients are the products of [`Coupled::serial`] (checked by the
     /// macro): the solvers then take the transfer solve.
     const SERIAL: bool;
+    /// Whether a link bends ([`Rod::FLEXURAL_RIGIDITY`] > 0): the coupled chain's solvers do not
+    /// model bending yet, and refuse such a chain.
+    const BENDS: bool = false;
     /// The first link as a rod. A chain of one link is that rod (the same derived equations):
     /// every solver then takes the rod's path, the one routing policy for `N = 1`.
     type FirstLink: Rod<N>;

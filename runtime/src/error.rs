@@ -88,6 +88,12 @@ pub enum Error {
     /// A search did not converge within its budget (every loop of the solvers is bounded: an
     /// extreme pose or parameter is refused rather than searched without end).
     NoConvergence,
+    /// A solver that does not model the bending of links yet was asked about a chain with a
+    /// bending link (one declared with `I`): its answer would leave the bending out.
+    BendingNotModelled {
+        /// Which solver.
+        solver: &'static str,
+    },
     /// A move's duration that is not a positive finite number of seconds.
     Duration {
         /// The duration given, s.
@@ -191,6 +197,10 @@ impl fmt::Display for Error {
             Error::NoConvergence => {
                 write!(f, "the search did not converge within its budget (an extreme pose or parameter)")
             }
+            Error::BendingNotModelled { solver } => write!(
+                f,
+                "{solver} does not model the bending of links yet, and a link of this chain bends (it declares `I`)"
+            ),
             Error::Duration { duration } => write!(
                 f,
                 "a move's duration must be a positive finite number of seconds, got {}",
@@ -337,6 +347,7 @@ mod tests {
             Error::LinkOutOfRange { link: 3, links: 2 },
             Error::ModeOutOfRange { mode: 9, max: 2 },
             Error::NoConvergence,
+            Error::BendingNotModelled { solver: "`receptance`" },
         ]
         .iter()
         .map(ToString::to_string)
@@ -345,6 +356,7 @@ mod tests {
         assert!(others[1].contains("3") && others[1].contains("2 link(s)"));
         assert!(others[2].contains("9") && others[2].contains("is 2"));
         assert!(others[3].contains("did not converge"));
+        assert!(others[4].contains("`receptance` does not model the bending") && others[4].contains("`I`"));
     }
 
     /// Damping's refusals: a negative coefficient as negative, a zero frequency as not positive.

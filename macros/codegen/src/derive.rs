@@ -6,7 +6,7 @@
 //! [`crate::emit`] substitutes the declared parameters.
 
 use crate::coupled::{CoupledSystem, coupled_system};
-pub use crate::derived::{AccelerationTerm, JointBalance, LinkDerivation};
+pub use crate::derived::{AccelerationTerm, BendingDerivation, JointBalance, LinkDerivation};
 use crate::model::{Base, Chain};
 use crate::symbolic::{At, Expr, Field, Matrix, Node, Param, Sym, dt, simplify};
 use crate::symbols::{
@@ -123,6 +123,64 @@ fn to_global(e: &Expr, i: usize) -> Result<Expr, String> {
     Err("global projection did not terminate".into())
 }
 
+/// The field `field` of link `i` at `s`, `d^ds/ds^ds d^dt/dt^dt`.
+fn field_of(field: Field, i: usize, ds: u8, dt: u8) -> Expr {
+    Expr::sym(Sym::Field { field, link: i, ds, dt, at: At::S })
+}
+
+/// The bending of link `i` in the decoupled model, its frame `q` turning at `Omega_i`: the
+/// acceleration of `r = q ((s + u) e_x + v e_y)` in that frame, the balances of a slice along and
+/// across it, and their frequency-domain coefficients, read off term by term.
+fn bending_of(i: usize, q: &Matrix) -> Result<BendingDerivation, String> {
+    let (u, v) = (field_of(Field::Axial, i, 0, 0), field_of(Field::Transverse, i, 0, 0));
+    let e_y = Matrix::column(vec![Expr::zero(), Expr::one(), Expr::zero()]);
+    let own = q.mul(&Matrix::e_x()).scale(&(s() + &u)).add(&q.mul(&e_y).scale(&v));
+    let local = q.transpose().mul_simplified(&own.map(|e| dt(&dt(e))));
+    let acceleration = [local.at(0, 0).clone(), local.at(1, 0).clone()];
+    let rho_a = param(Param::Rho, i) * param(Param::A, i);
+    let ea = param(Param::E, i) * param(Param::A, i);
+    let ei = param(Param::E, i) * param(Param::I, i);
+    let steady = |ds: u8| Expr::sym(Sym::SteadyForce { link: i, ds });
+    let axial = equation(
+        simplify(&(&rho_a * &acceleration[0] - &ea * field_of(Field::Axial, i, 2, 0))),
+        Expr::zero(),
+    );
+    // (N0 v')' = N0' v' + N0 v''
+    let geometric =
+        steady(1) * field_of(Field::Transverse, i, 1, 0) + steady(0) * field_of(Field::Transverse, i, 2, 0);
+    let transverse = equation(
+        simplify(&(&rho_a * &acceleration[1] + &ei * field_of(Field::Transverse, i, 4, 0) - geometric)),
+        Expr::zero(),
+    );
+    // Each component's coefficients on a field and its rates: u^(k) -> (i w)^k U. What is left
+    // must be free of the fields (the rigid motion's static load).
+    let poly = |component: &Expr, f: Field| -> (Expr, [Expr; 3]) {
+        let mut rest = component.expand();
+        let mut out: [Expr; 3] = Default::default();
+        for (k, slot) in out.iter_mut().enumerate() {
+            let (c, r) = rest.collect_linear(&field_of(f, i, 0, k as u8));
+            *slot = simplify(&c);
+            rest = r;
+        }
+        (rest, out)
+    };
+    let mut field: [[Expr; 3]; 4] = Default::default();
+    // N' = rho A a_x and Q' = -rho A a_y (a slice's balances): a_uu = -rho A (a_x on U),
+    // a_uv = -rho A (a_x on V), a_vu = rho A (a_y on U), a_vv = -rho A (a_y on V).
+    for (component, (along, across), (on_u, on_v)) in
+        [(&acceleration[0], (0, 1), (-1.0, -1.0)), (&acceleration[1], (2, 3), (1.0, -1.0))]
+    {
+        let (rest, of_u) = poly(component, Field::Axial);
+        let (rest, of_v) = poly(&rest, Field::Transverse);
+        if has_field_of(&rest, |_, _| true) {
+            return Err(format!("link {i}: the bending kinematics have a term not linear in the fields"));
+        }
+        field[along] = of_u.map(|c| simplify(&(Expr::num(on_u) * &rho_a * c)));
+        field[across] = of_v.map(|c| simplify(&(Expr::num(on_v) * &rho_a * c)));
+    }
+    Ok(BendingDerivation { acceleration, axial, transverse, flexural_rigidity: ei, field })
+}
+
 /// Splits `residual = 0` into field terms on the left and the rest, negated, on the right.
 fn as_balance(residual: &Expr) -> Equation {
     let free = field_free(residual);
@@ -233,6 +291,8 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
             tip_load[row] = per_force;
         }
 
+        let bending =
+            if chain.links[i - 1].params.i > 0.0 { Some(bending_of(i, &q_absolute)?) } else { None };
         accelerations.push(acceleration.clone());
         links.push(LinkDerivation {
             index: i,
@@ -255,6 +315,7 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
             static_load,
             functionals,
             tip_load,
+            bending,
         });
         let tip = q_absolute.mul(&e_x).scale(&(param(Param::L, i) + field(i, 0, 0, At::Tip)));
         base_point = base_point.add(&tip);

@@ -60,6 +60,26 @@ pub struct LinkDerivation {
     pub functionals: [[Expr; 4]; 2],
     /// Right-hand side of the functionals per unit tip force.
     pub tip_load: [Expr; 2],
+    /// Its bending, for a link with `I` (`None`: rigid in bending).
+    pub bending: Option<BendingDerivation>,
+}
+
+/// A bending link in the decoupled model: the link in its own frame turning at `Omega_i`, its
+/// two fields coupled by the transportation effect.
+#[derive(Clone, Debug)]
+pub struct BendingDerivation {
+    /// `Q_{0i}^T d2r/dt2` of `r = Q_{0i} ((s + u) e_x + v e_y)`: along and across the link.
+    pub acceleration: [Expr; 2],
+    /// The axial balance `rho A a_x - E A u'' = 0`.
+    pub axial: Equation,
+    /// The transverse balance `rho A a_y + E I v'''' - (N0 v')' = 0`.
+    pub transverse: Equation,
+    /// `E I`.
+    pub flexural_rigidity: Expr,
+    /// The frequency-domain coefficients `[a_uu, a_uv, a_vu, a_vv]` of
+    /// `N' = -a_uu U - a_uv V`, `Q' = a_vv V - a_vu U` (`N = E A U'`, `Q = E I V''' - N0 V'`),
+    /// each as `[c0, c1, c2]` of `c0 + c1 (i w) + c2 (i w)^2`.
+    pub field: [[Expr; 3]; 4],
 }
 
 /// Force balance at the tip of link `j` in the coupled chain:

@@ -294,6 +294,10 @@ fn link_impl(
         "the square of the link's lowest frequency scale (pi c / l)²",
         &[Param::E, Param::Rho, Param::L],
     )?;
+    let flexural_rigidity = match l.bending {
+        Some(_) => Some(constant(link.e * link.i, "the flexural rigidity E I", &[Param::E, Param::I])?),
+        None => None,
+    };
     // Validated finite and >= 0, and emitted as declared: nothing is derived from it here.
     magnitudes.add(link.eta);
     let eta = Literal::f64_unsuffixed(link.eta);
@@ -317,9 +321,30 @@ fn link_impl(
         crate::symbolic::unicode(&l.wave_number_sq),
         crate::symbolic::unicode(&l.static_load)
     );
-    let range = magnitudes.tokens();
     let real = quote! { ::transflex::__private::Real };
     let pose = quote! { &::transflex::Pose<#n, __T> };
+    // A bending link's rigidity and field (a link rigid in bending keeps the trait's defaults:
+    // its code is what it was before bending was modelled).
+    let bending = match (&l.bending, flexural_rigidity) {
+        (Some(b), Some(ei)) => {
+            let mut rows = Vec::new();
+            for p in &b.field {
+                let entries = p
+                    .iter()
+                    .map(|e| body(e, &chain.links, "a coefficient of the bending field", &mut magnitudes))
+                    .collect::<Result<Vec<_>, _>>()?;
+                // Each a block: a body computes its shared subexpressions first.
+                rows.push(quote! { [#({ #entries }),*] });
+            }
+            quote! {
+                const FLEXURAL_RIGIDITY: f64 = #ei;
+                #[inline]
+                fn bending_field<__T: #real>(__pose: #pose) -> [[__T; 3]; 4] { [#(#rows),*] }
+            }
+        }
+        _ => TokenStream::new(),
+    };
+    let range = magnitudes.tokens();
     let tokens = quote! {
         #[doc = #doc]
         #[doc(hidden)]
@@ -342,6 +367,7 @@ fn link_impl(
             fn wave_number_sq<__T: #real>(__pose: #pose, __w_sq: __T) -> __T { #z }
             #[inline]
             fn static_load<__T: #real>(__pose: #pose) -> __T { #g }
+            #bending
         }
     };
     Ok((tokens, magnitudes))
@@ -518,6 +544,12 @@ fn coupled_impl(
     let range = magnitudes.tokens();
     let real = quote! { ::transflex::__private::Real };
     let pose = quote! { &::transflex::Pose<#nl, __T> };
+    // Only a chain with a bending link says so (the trait's default, `false`, is the others').
+    let bends = if chain.links.iter().any(|l| l.params.i > 0.0) {
+        quote! { const BENDS: bool = true; }
+    } else {
+        TokenStream::new()
+    };
     Ok(quote! {
         #[doc(hidden)]
         pub struct #ty;
@@ -527,6 +559,7 @@ fn coupled_impl(
             const MAGNITUDES: [f64; 2] = #range;
             const CHAIN: u64 = #id;
             const SERIAL: bool = #serial;
+            #bends
             type FirstLink = #first;
             #[inline]
             fn coefficients<__T: #real>(__pose: #pose) -> ::transflex::__private::Coefficients<#nl, __T> {

@@ -100,6 +100,8 @@ pub struct Parameters<V> {
     pub l: V,
     /// Loss factor `eta`.
     pub eta: V,
+    /// Second moment of area `I` of bending in the chain's plane, m^4 (0: rigid in bending).
+    pub i: V,
 }
 
 impl<V> Parameters<V> {
@@ -111,6 +113,7 @@ impl<V> Parameters<V> {
             Param::A => &self.a,
             Param::L => &self.l,
             Param::Eta => &self.eta,
+            Param::I => &self.i,
         }
     }
 
@@ -121,6 +124,7 @@ impl<V> Parameters<V> {
             Param::A => &mut self.a,
             Param::L => &mut self.l,
             Param::Eta => &mut self.eta,
+            Param::I => &mut self.i,
         }
     }
 }
@@ -139,7 +143,7 @@ pub struct ParamSpec {
 
 impl Param {
     /// Every parameter, in the order of the reports' lists and tables.
-    pub const ALL: [Param; 5] = [Param::E, Param::Rho, Param::A, Param::L, Param::Eta];
+    pub const ALL: [Param; 6] = [Param::E, Param::Rho, Param::A, Param::L, Param::Eta, Param::I];
 
     /// Its keys, unit, default and range.
     pub fn spec(self) -> ParamSpec {
@@ -149,6 +153,8 @@ impl Param {
             Param::A => (&["A"], ("m^2", "m²"), None, false),
             Param::L => (&["l"], ("m", "m"), None, false),
             Param::Eta => (&["eta", "η"], ("", ""), Some(0.0), true),
+            // Left out (or 0), the link is rigid in bending.
+            Param::I => (&["I"], ("m^4", "m⁴"), Some(0.0), true),
         };
         ParamSpec { keys, unit, default, zero_allowed }
     }
@@ -256,6 +262,18 @@ pub fn validate(decl: ChainDecl) -> syn::Result<Chain> {
         );
     }
     let links: Vec<Link> = decl.links.iter().map(|l| validate_link(l, &mut errors)).collect();
+    // The bending of a link is modelled clamped at its base (its joint, or a fixed base).
+    if let (Some(first), false) = (links.first(), base == Base::Fixed)
+        && let Some(declared) = first.declared.i.as_ref().filter(|_| first.params.i > 0.0)
+    {
+        errors.push_spanned(
+            &declared.expr,
+            format!(
+                "a bending first link (`I` > 0) needs `base: fixed`: the bending of a link on a `{}` base is not modelled yet",
+                base.keyword()
+            ),
+        );
+    }
     if let (Base::Spring { stiffness }, Some(declared), Some(first)) = (base, &base_declared, links.first()) {
         let softness = stiffness * first.params.l / (first.params.e * first.params.a);
         if softness < SOFTEST_SPRING {

@@ -141,7 +141,8 @@ const LATEX: Style = Style {
     heading: |h| format!("\n% {h}\n"),
     group: None,
     line: |name, body| format!("{name} = {body} \\\\\n"),
-    labelled: |label, body| format!("\\text{{{label}:}} \\quad {body} \\\\\n"),
+    // (`_` escaped: a label may name a coefficient, `a_uv`.)
+    labelled: |label, body| format!("\\text{{{}:}} \\quad {body} \\\\\n", label.replace('_', "\\_")),
     note: |n| format!("% ({n})\n"),
     matrix: |m, f| {
         let rows: Vec<String> = (0..m.rows())
@@ -270,7 +271,17 @@ fn eq(style: &Style, e: &Equation) -> String {
 
 /// The declared parameters of `link`: symbol, value, ASCII unit, as declared.
 fn declared_values(link: &Link) -> impl Iterator<Item = (Param, f64, &'static str, Option<&Declared>)> {
-    Param::ALL.into_iter().map(|p| (p, *link.params.get(p), p.spec().unit.0, link.declared.get(p).as_ref()))
+    Param::ALL
+        .into_iter()
+        .filter(|p| *p != Param::I || link.declared.i.is_some())
+        .map(|p| (p, *link.params.get(p), p.spec().unit.0, link.declared.get(p).as_ref()))
+}
+
+/// The parameters of the table's columns: `I` only where a link bends (a chain rigid in bending
+/// reads as it did before bending was modelled).
+fn shown_parameters(chain: &Chain) -> Vec<Param> {
+    let bends = chain.links.iter().any(|l| l.declared.i.is_some());
+    Param::ALL.into_iter().filter(|p| *p != Param::I || bends).collect()
 }
 
 /// The parameters one a line (text and LaTeX).
@@ -307,18 +318,20 @@ fn table_parameters(chain: &Chain, style: &Style) -> String {
         out.push_str(&format!("The base is held by a spring of stiffness k = {value} N/m.\n\n"));
     }
     out.push_str("| Link |");
-    for p in Param::ALL {
+    let shown = shown_parameters(chain);
+    for &p in &shown {
         let letter = crate::symbolic::param_letter(p);
         match p.spec().unit.1 {
             "" => out.push_str(&format!(" {letter} |")),
             unit => out.push_str(&format!(" {letter} ({unit}) |")),
         }
     }
-    out.push_str(&format!("\n|---|{}\n", "---|".repeat(Param::ALL.len())));
+    out.push_str(&format!("\n|---|{}\n", "---|".repeat(shown.len())));
     for (k, link) in chain.links.iter().enumerate() {
         let name = link.name.as_ref().map(|n| format!(" (`{n}`)")).unwrap_or_default();
         out.push_str(&format!("| {}{name} |", k + 1));
-        for (_, v, _, declared) in declared_values(link) {
+        for &p in &shown {
+            let (v, declared) = (*link.params.get(p), link.declared.get(p).as_ref());
             let value = match declared {
                 Some(d) => (style.names.declared)(d, v),
                 None => (style.names.undeclared)(v.to_string()),
@@ -474,6 +487,37 @@ fn render_uncached(chain: &Chain, d: &Derivation, style: &Style) -> String {
         };
         out.push_str(&(style.labelled)(static_label, statics));
         out.push_str(&(style.line)(&f(&gs), f(&l.static_load)));
+        if let Some(b) = &l.bending {
+            section(
+                &mut out,
+                style,
+                &mut group,
+                &g,
+                "Bending in the link frame (decoupled model)",
+                &format!("Link {i}: bending in the link frame (decoupled model)"),
+            );
+            out.push_str(&(style.note)(&format!(
+                "r{s} = Q{z}{s} ((s + u{s}) eₓ + v{s} e_y): the acceleration in the link frame, along and across \
+                 (the Coriolis terms couple the two fields, −Ω{s}² v{s} softens the bending, the steady axial \
+                 force's (N⁰{s} v{s}′)′ stiffens it)",
+                s = sub(i),
+                z = sub(0)
+            )));
+            out.push_str(&(style.labelled)("along", f(&b.acceleration[0])));
+            out.push_str(&(style.labelled)("across", f(&b.acceleration[1])));
+            out.push_str(&(style.labelled)("axial balance", eq(style, &b.axial)));
+            out.push_str(&(style.labelled)("transverse balance", eq(style, &b.transverse)));
+            let iw = Expr::sym(Sym::ImagFreq);
+            let poly = |p: &[Expr; 3]| f(&Expr::add((0..3).map(|k| &p[k] * iw.pow(k as i32))));
+            out.push_str(&(style.note)(&format!(
+                "frequency domain, u = U(s) exp(i w t) and v = V(s) exp(i w t): N{s}′ = −a_uu U − a_uv V and \
+                 Q{s}′ = a_vv V − a_vu U, with N{s} = E{s} A{s} U′ and Q{s} = E{s} I{s} V‴ − N⁰{s} V′",
+                s = sub(i)
+            )));
+            for (name, p) in ["a_uu", "a_uv", "a_vu", "a_vv"].into_iter().zip(&b.field) {
+                out.push_str(&(style.labelled)(name, poly(p)));
+            }
+        }
     }
     section(
         &mut out,

@@ -131,6 +131,7 @@ impl Case {
                     Field::Axial => [1.0, 0.0, 0.0],
                     Field::GlobalX => [c, -sn * th1, -c * th1 * th1 - sn * th2],
                     Field::GlobalY => [sn, c * th1, -sn * th1 * th1 + c * th2],
+                    Field::Transverse => panic!("the chains here are rigid in bending"),
                 };
                 // Leibniz: d^k/dt^k (u f) = sum_m C(k, m) u^(m) f^(k - m).
                 let binomial = [[1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [1.0, 2.0, 1.0]];

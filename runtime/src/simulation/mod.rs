@@ -193,6 +193,9 @@ impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
         start: Start<N, M, C::Scalar>,
         damping: Damping<C::Scalar>,
     ) -> Result<Self, Error> {
+        if <C::Derived as crate::derived::Coupled<N>>::BENDS {
+            return Err(Error::BendingNotModelled { solver: "the time domain (`Simulation`)" });
+        }
         if let Start::Steady = start {
             C::steady_state(pose)?;
         }

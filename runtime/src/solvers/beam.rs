@@ -63,6 +63,40 @@ impl<T: Real> Tension<T> {
     /// No steady axial force (a link at rest).
     pub const NONE: Tension<T> =
         Tension { at_base: T::ZERO, slope_at_base: T::ZERO, wave_number_sq: T::ZERO, constant: T::ZERO };
+
+    /// The steady force of a rod held at its base (`u0(0) = 0`) with a free tip
+    /// (`u0'(l) = 0`) under `u0'' + z u0 = -g s`: `u0 = g (sin(k s) / (k^3 cos kl) - s / k^2)`,
+    ///
+    /// ```text
+    /// N0(0) = E A g (1 - cos kl) / (k^2 cos kl) = E A g 2 sin^2(kl/2) / (k^2 cos kl)
+    /// ```
+    ///
+    /// (`E A g l^2 / 2` at `z = 0`, with `cosh` for `z < 0`). `None` at and past the critical
+    /// speed (`cos kl <= 0`).
+    pub fn of_free_tip(ea: T, z: T, g: T, l: T) -> Option<Tension<T>> {
+        let ratio = if z > T::ZERO {
+            let kl = z.sqrt() * l;
+            let cos = kl.cos();
+            if cos.is_nan() || cos <= T::ZERO {
+                return None;
+            }
+            let half = (T::HALF * kl).sin();
+            T::TWO * half * half / (z * cos)
+        } else if z < T::ZERO {
+            let kl = (-z).sqrt() * l;
+            let half = (T::HALF * kl).sinh();
+            T::TWO * half * half / (-z * kl.cosh())
+        } else {
+            T::HALF * l * l
+        };
+        let at_base = ea * g * ratio;
+        at_base.is_finite().then_some(Tension {
+            at_base,
+            slope_at_base: T::ZERO,
+            wave_number_sq: z,
+            constant: -ea * g,
+        })
+    }
 }
 
 /// One link's field equations in the frequency domain (the module's system), at one `w`.
@@ -680,13 +714,18 @@ impl<T: Real> Cantilever<T> {
 
     /// The number of natural frequencies below `w` ([`count_below`]).
     pub fn count_below(&self, w: T, tension: Tension<T>) -> Result<usize, Error> {
+        self.count_of(w, &self.field(w, tension))
+    }
+
+    /// [`Self::count_below`] with the field `field` at `w`.
+    fn count_of(&self, w: T, field: &BeamField<T>) -> Result<usize, Error> {
         let m = self.tip.mass;
         let pull = m * (w * w + self.rate * self.rate);
         let coriolis = T::TWO * m * self.rate * w;
         let zero = T::ZERO;
         // The body's end stiffness on (U, W, W'), with the conjugate forces (N, -Q, M).
         let body = [[pull, -coriolis, zero], [-coriolis, pull, zero], [zero, zero, self.tip.inertia * w * w]];
-        count_below(&self.field(w, tension), body)
+        count_below(field, body)
     }
 
     /// The `M` lowest natural frequencies, axial and bending together, ascending: each isolated
@@ -694,19 +733,26 @@ impl<T: Real> Cantilever<T> {
     /// determinant. `Err(PastCriticalSpeed)` without a steady state.
     pub fn natural_frequencies<const M: usize>(&self) -> Result<[T; M], Error> {
         let tension = self.tension()?;
+        self.frequencies_of(|w| self.field(w, tension))
+    }
+
+    /// [`Self::natural_frequencies`] of the fields `field(w)` (the link's as derived, say), each
+    /// real and self-adjoint at a real `w`, on `(U, W)`; the cantilever's constants give the
+    /// scale of the search and the tip body.
+    pub fn frequencies_of<const M: usize>(&self, field: impl Fn(T) -> BeamField<T>) -> Result<[T; M], Error> {
         // The scale of the first bending mode, (1.875 / l)^2 sqrt(E I / (rho A)).
         let scale = c::<T>(3.5) * (self.ei / self.rho_a).sqrt() / (self.length * self.length);
         // A count that fails ends the search (its probe then counts everything below it) and
         // is what the call returns.
         let failed = core::cell::Cell::new(None);
-        let probe = |w: T| match self.count_below(w, tension) {
+        let probe = |w: T| match self.count_of(w, &field(w)) {
             Ok(n) => super::spectrum::Probe::count(w, n),
             Err(e) => {
                 failed.set(Some(e));
                 super::spectrum::Probe::count(w, usize::MAX)
             }
         };
-        let characteristic = |w: T| self.determinant(w, tension).map_or(T::NAN, |(d, _)| d);
+        let characteristic = |w: T| self.determinant_of(w, &field(w)).map_or(T::NAN, |(d, _)| d);
         let mut out = [T::ZERO; M];
         // At rest in the frame the static stiffness is positive (the tension's outweighs the spin
         // softening): no frequency below zero.

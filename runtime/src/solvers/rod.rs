@@ -201,6 +201,7 @@ pub fn point_receptance<const N: usize, T: Real, R: Rod<N>>(
     w: T,
     s: f64,
 ) -> Result<Complex<T>, Error> {
+    refuse_bending::<N, R>("the point receptance")?;
     check_scalar::<T>(R::MAGNITUDES)?;
     let s = check_position::<N, T, R>(s)?;
     response::<N, T, R>(pose, w, s)
@@ -234,6 +235,7 @@ fn response<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, w: T, s: T) -
 /// around `tan`, the `Result` in memory).
 #[inline(always)]
 pub fn receptance<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, w: T) -> Result<Complex<T>, Error> {
+    refuse_bending::<N, R>("the receptance")?;
     check_scalar::<T>(R::MAGNITUDES)?;
     response::<N, T, R>(pose, w, length::<N, T, R>())
 }
@@ -409,11 +411,68 @@ pub fn critical_speed<const N: usize, T: Real, R: Rod<N>>(angles: &[T; N]) -> Re
     divergence_speed::<N, T, R>(angles)
 }
 
-/// The lowest `M` natural frequencies (rad/s, ascending) of the undamped link.
+/// The lowest `M` natural frequencies (rad/s, ascending) of the undamped link: for a bending
+/// link axial and bending together, of its derived field ([`bending_frequencies`]).
 pub fn natural_frequencies<const N: usize, const M: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
 ) -> Result<[T; M], Error> {
+    if R::FLEXURAL_RIGIDITY > 0.0 {
+        return bending_frequencies::<N, M, T, R>(pose);
+    }
     Ok(modes_with::<N, M, T, R, false>(pose)?.map(|(w, _)| w))
+}
+
+/// `Err(BendingNotModelled)` for a bending link: the solvers that do not model its bending yet.
+#[inline(always)]
+fn refuse_bending<const N: usize, R: Rod<N>>(solver: &'static str) -> Result<(), Error> {
+    if R::FLEXURAL_RIGIDITY > 0.0 { Err(Error::BendingNotModelled { solver }) } else { Ok(()) }
+}
+
+/// The natural frequencies of a bending link turning at its absolute rate, clamped at its joint
+/// with a free tip (the rotating cantilever, [`super::beam::Cantilever`]), of the field as
+/// derived ([`Rod::bending_field`]) and the steady force of its derived static load.
+///
+/// Undamped at a constant rate the field is real on `(U, W)`, `V = i W`: `a_uu` and `a_vv` are
+/// even in `i w` and the couplings odd, `a_uv (i W) = -c1 w W`. An angular acceleration adds an
+/// even part to the couplings (the Euler force, circulatory): refused.
+fn bending_frequencies<const N: usize, const M: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+) -> Result<[T; M], Error> {
+    const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
+    check_scalar::<T>(R::MAGNITUDES)?;
+    pose.check()?;
+    check_stable::<N, T, R>(pose)?;
+    let [a_uu, a_uv, a_vu, a_vv] = R::bending_field(pose);
+    if a_uv[0] != T::ZERO || a_vu[0] != T::ZERO || a_uu[1] != T::ZERO || a_vv[1] != T::ZERO {
+        return Err(Error::BendingNotModelled {
+            solver: "the bending frequencies of a link whose rate changes",
+        });
+    }
+    let link = R::LINK.to::<T>();
+    let (ea, l) = (link.axial_stiffness, link.length);
+    let rho_a = ea / (link.wave_speed * link.wave_speed);
+    let ei: T = c(R::FLEXURAL_RIGIDITY);
+    let (z, g) = (R::wave_number_sq(pose, T::ZERO), R::static_load(pose));
+    let tension =
+        super::beam::Tension::of_free_tip(ea, z, g, l).ok_or(Error::NonFinite { what: OVERFLOW })?;
+    let cantilever = super::beam::Cantilever {
+        ea,
+        ei,
+        rho_a,
+        length: l,
+        rate: R::absolute_rate(pose),
+        tip: super::beam::TipBody::NONE,
+    };
+    cantilever.frequencies_of(|w| super::beam::BeamField {
+        ea,
+        ei,
+        length: l,
+        a_uu: a_uu[0] - a_uu[2] * w * w,
+        a_uv: -a_uv[1] * w,
+        a_vu: a_vu[1] * w,
+        a_vv: a_vv[0] - a_vv[2] * w * w,
+        tension,
+    })
 }
 
 /// The growth rates `sqrt(-lambda)` (1/s, largest first) of the non-oscillatory modes: the free
@@ -424,6 +483,7 @@ pub fn growth_rates<const N: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
     out: &mut [T],
 ) -> Result<usize, Error> {
+    refuse_bending::<N, R>("the growth rates")?;
     check_scalar::<T>(R::MAGNITUDES)?;
     pose.check()?;
     let total = non_oscillatory::<N, T, R>(pose);
@@ -487,6 +547,7 @@ fn modes_with<const N: usize, const M: usize, T: Real, R: Rod<N>, const FIELDS: 
 pub(crate) fn modes<const N: usize, const M: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
 ) -> Result<[(T, LinkField<T>); M], Error> {
+    refuse_bending::<N, R>("the modes")?;
     modes_with::<N, M, T, R, true>(pose)
 }
 
@@ -513,6 +574,7 @@ pub fn mode_shape<const N: usize, T: Real, R: Rod<N>>(
     mode_index: usize,
     s: f64,
 ) -> Result<Complex<T>, Error> {
+    refuse_bending::<N, R>("the mode shapes")?;
     check_scalar::<T>(R::MAGNITUDES)?;
     pose.check()?;
     let s = check_position::<N, T, R>(s)?;
@@ -531,6 +593,7 @@ pub fn mode_shape<const N: usize, T: Real, R: Rod<N>>(
 pub fn steady_state<const N: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
 ) -> Result<LinkSteadyState<T>, Error> {
+    refuse_bending::<N, R>("the steady state")?;
     check_scalar::<T>(R::MAGNITUDES)?;
     pose.check()?;
     let z = R::wave_number_sq(pose, T::ZERO);

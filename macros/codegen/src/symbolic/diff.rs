@@ -23,6 +23,7 @@ pub fn dt(e: &Expr) -> Expr {
             | Sym::WaveNumberSq(_)
             | Sym::StaticLoad(_)
             | Sym::Load(_)
+            | Sym::SteadyForce { .. }
             | Sym::Named(_) => Expr::zero(),
         },
         Node::Add(t) => Expr::add(t.iter().map(dt)),
@@ -41,6 +42,7 @@ pub fn ds(e: &Expr) -> Expr {
             Sym::Field { field, link, ds, dt, at: At::S } => {
                 Expr::sym(Sym::Field { field: *field, link: *link, ds: ds + 1, dt: *dt, at: At::S })
             }
+            Sym::SteadyForce { link, ds } => Expr::sym(Sym::SteadyForce { link: *link, ds: ds + 1 }),
             Sym::Coord => Expr::one(),
             _ => Expr::zero(),
         },

@@ -30,6 +30,8 @@ pub enum Param {
     L,
     /// Loss factor `eta`.
     Eta,
+    /// Second moment of area `I` of bending in the chain's plane (0: rigid in bending).
+    I,
 }
 
 /// Which axial field.
@@ -41,6 +43,8 @@ pub enum Field {
     GlobalX,
     /// Its projection on the global Y axis, `u_iY = u_i sin(theta_i)`.
     GlobalY,
+    /// The transverse displacement `v_i(s, t)` across the link, in its plane (a link with `I`).
+    Transverse,
 }
 
 /// Where along its link a field is taken.
@@ -82,6 +86,9 @@ pub enum Sym {
     Field { field: Field, link: usize, ds: u8, dt: u8, at: At },
     /// The distributed axial load `f_i(s, t)` per unit length.
     Load(usize),
+    /// `d^ds/ds^ds` of the steady axial force `N0_i(s)` of link `i` (constant in time: it is the
+    /// frozen pose's), whose geometric stiffness `(N0 v')'` a bending link feels.
+    SteadyForce { link: usize, ds: u8 },
     /// A free symbol (tests and rule patterns).
     Named(String),
 }

@@ -62,9 +62,11 @@ fn symbol(s: &Sym) -> String {
                 Field::Axial => String::new(),
                 Field::GlobalX => mi("X"),
                 Field::GlobalY => mi("Y"),
+                Field::Transverse => String::new(),
             };
             let index = format!("<mrow>{}{axis}</mrow>", mn(&link.to_string()));
-            let u = dotted(mi("u"), *dt);
+            let letter = if *field == Field::Transverse { "v" } else { "u" };
+            let u = dotted(mi(letter), *dt);
             let body = match ds {
                 0 => format!("<msub>{u}{index}</msub>"),
                 // Primes on the baseline: a math font's prime glyph is raised already (as a
@@ -79,6 +81,15 @@ fn symbol(s: &Sym) -> String {
                 At::S => body,
                 At::Base => format!("<mrow>{body}{}</mrow>", paren(mn("0"))),
                 At::Tip => format!("<mrow>{body}{}</mrow>", paren(sub(mi("l"), *link))),
+            }
+        }
+        Sym::SteadyForce { link, ds } => {
+            let n = format!("<msubsup>{}{}{}</msubsup>", mi("N"), mn(&link.to_string()), mn("0"));
+            match ds {
+                0 => n,
+                d => {
+                    format!("<mrow>{n}<mo lspace=\"0\" rspace=\"0\">{}</mo></mrow>", "′".repeat(*d as usize))
+                }
             }
         }
         Sym::Coord => mi("s"),

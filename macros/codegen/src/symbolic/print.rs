@@ -153,6 +153,7 @@ pub fn param_letter(p: Param) -> &'static str {
         Param::A => "A",
         Param::L => "l",
         Param::Eta => "η",
+        Param::I => "I",
     }
 }
 
@@ -182,10 +183,11 @@ impl Notation for Unicode {
                     2 => "\u{308}".into(),
                     n => format!("⁽{}⁾", superscript(*n as i32)),
                 };
-                let axis = match field {
-                    Field::Axial => "",
-                    Field::GlobalX => "X",
-                    Field::GlobalY => "Y",
+                let (letter, axis) = match field {
+                    Field::Axial => ("u", ""),
+                    Field::GlobalX => ("u", "X"),
+                    Field::GlobalY => ("u", "Y"),
+                    Field::Transverse => ("v", ""),
                 };
                 let primes = match ds {
                     0 => String::new(),
@@ -198,7 +200,16 @@ impl Notation for Unicode {
                     At::Base => "(0)".into(),
                     At::Tip => format!("(l{})", subscript(*link)),
                 };
-                format!("u{dots}{}{axis}{primes}{at}", subscript(*link))
+                format!("{letter}{dots}{}{axis}{primes}{at}", subscript(*link))
+            }
+            Sym::SteadyForce { link, ds } => {
+                let primes = match ds {
+                    0 => String::new(),
+                    1 => "′".into(),
+                    2 => "″".into(),
+                    n => format!("⁽{}⁾", superscript(*n as i32)),
+                };
+                format!("N⁰{}{primes}", subscript(*link))
             }
             Sym::Coord => "s".into(),
             Sym::Load(i) => format!("f{}", subscript(*i)),
@@ -235,6 +246,7 @@ impl Notation for Latex {
                     Param::A => "A",
                     Param::L => "l",
                     Param::Eta => "\\eta",
+                    Param::I => "I",
                 };
                 format!("{name}_{{{i}}}")
             }
@@ -251,16 +263,17 @@ impl Notation for Latex {
                 n => format!("\\theta_{{{link}}}^{{({n})}}"),
             },
             Sym::Field { field, link, ds, dt, at } => {
-                let axis = match field {
-                    Field::Axial => "",
-                    Field::GlobalX => "X",
-                    Field::GlobalY => "Y",
+                let (letter, axis) = match field {
+                    Field::Axial => ("u", ""),
+                    Field::GlobalX => ("u", "X"),
+                    Field::GlobalY => ("u", "Y"),
+                    Field::Transverse => ("v", ""),
                 };
                 let base = match dt {
-                    0 => "u".to_string(),
-                    1 => "\\dot{u}".into(),
-                    2 => "\\ddot{u}".into(),
-                    n => format!("u^{{({n})}}"),
+                    0 => letter.to_string(),
+                    1 => format!("\\dot{{{letter}}}"),
+                    2 => format!("\\ddot{{{letter}}}"),
+                    n => format!("{letter}^{{({n})}}"),
                 };
                 let primes = "'".repeat(*ds as usize);
                 let at = match at {
@@ -270,6 +283,7 @@ impl Notation for Latex {
                 };
                 format!("{base}_{{{link}{axis}}}{primes}{at}")
             }
+            Sym::SteadyForce { link, ds } => format!("N^{{0}}_{{{link}}}{}", "'".repeat(*ds as usize)),
             Sym::Coord => "s".into(),
             Sym::Load(i) => format!("f_{{{i}}}"),
             Sym::FreqSq => "w^{2}".into(),

@@ -88,6 +88,9 @@ pub(super) fn route<const N: usize, T: Real, Ch: Coupled<N>>(pose: &Pose<N, T>) 
     if N == 1 {
         return Ok(Route::Rod);
     }
+    if Ch::BENDS {
+        return Err(Error::BendingNotModelled { solver: "the coupled chain of several links" });
+    }
     check_scalar::<T>(Ch::MAGNITUDES)?;
     pose.check()?;
     Ok(Route::Chain)
