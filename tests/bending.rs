@@ -235,3 +235,11 @@ fn a_declared_bending_link_has_the_derived_fields_frequencies() {
     let accelerating = Pose::new([0.4], [10.0]).with_accelerations([5.0]);
     assert!(refused(rod.natural_frequencies::<2>(&accelerating).map(|_| ())));
 }
+
+#[test]
+fn a_bending_link_is_refused_in_single_precision() {
+    // Its count at the lowest frequencies of a turning link is not yet reliable in f32: refused.
+    let pose: transflex::Pose<1, f32> = transflex::Pose::rigid_of([0.2], 30.0);
+    let got = BendingRod::<f32>::new().natural_frequencies::<3>(&pose);
+    assert!(matches!(got, Err(transflex::Error::BendingNotModelled { .. })), "{got:?}");
+}

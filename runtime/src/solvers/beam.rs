@@ -356,7 +356,8 @@ fn segment<S: Scalar, const C: usize>(
     let mut b = [zero; MAX_TERMS + 1];
     b[0] = S::Real::ONE;
     let mut majorised = S::Real::ONE;
-    let settled = c::<S::Real>(16.0) * S::Real::EPSILON * growth;
+    // The rounding of the difference below: the sum of up to MAX_TERMS terms and the exponential.
+    let settled = c::<S::Real>(64.0) * S::Real::EPSILON * growth;
     for n in 0..MAX_TERMS {
         let step = h / S::Real::from_usize(n + 1);
         for (j, zj) in z.iter_mut().enumerate() {
@@ -442,8 +443,12 @@ pub fn count_below<T: Real>(f: &BeamField<T>, tip: Block<T>) -> Result<usize, Er
     let (a, b, cc) = (f.a_uu, f.a_vv, f.a_uv);
     let inertia = T::HALF * (a + b) + (T::HALF * (a - b)).hypot(cc);
     let ei_l2 = f.ei / (l * l);
-    // The force weights making the stiffness symmetric (the work of each pair, over E I / l).
-    let weights = [f.ea * l * l / f.ei, one, one];
+    // The force weights making the stiffness symmetric (the work of each pair, over E I / l:
+    // `alpha^2 = E A l^2 / (E I)` for the axial pair), balanced by the congruence that divides
+    // the axial row and column by `alpha` (the inertia is the same; the axial entries come to the
+    // size of the bending ones, which single precision needs).
+    let alpha = (f.ea * l * l / f.ei).sqrt();
+    let weights = [[alpha, one, one], [one / alpha, one, one]];
     let mut x = zero;
     let mut tau = system.tau;
     let mut count = 0;
@@ -502,7 +507,8 @@ pub fn count_below<T: Real>(f: &BeamField<T>, tip: Block<T>) -> Result<usize, Er
             let force_scale = [f.ea, f.ei / (l * l), f.ei / l];
             let tip_node: Block<T> = core::array::from_fn(|i| {
                 core::array::from_fn(|j| {
-                    diagonal[i][j] - tip[i][j] * displacement_scale[j] / force_scale[i] * weights[i]
+                    diagonal[i][j]
+                        - tip[i][j] * displacement_scale[j] / force_scale[i] * weights[0][i] * weights[1][j]
                 })
             });
             return Ok(count + negatives(&tip_node)?);
@@ -547,8 +553,9 @@ fn negatives<T: Real>(m: &Block<T>) -> Result<usize, Error> {
 /// (-g0, g1) = [[T_dg^-1 T_dd, -T_dg^-1], [T_gd - T_gg T_dg^-1 T_dd, T_gg T_dg^-1]] (d0, d1)
 /// ```
 ///
-/// each row by its force's weight (symmetric then). `(near, coupling, coupling back, far)`.
-fn stiffness<T: Real>(columns: &[State<T>; 6], weights: &[T; 3]) -> Result<[Block<T>; 4], Error> {
+/// each row by its force's weight `weights[0]` (symmetric then) and each column by `weights[1]`
+/// (a congruence with the row weights' balance). `(near, coupling, coupling back, far)`.
+fn stiffness<T: Real>(columns: &[State<T>; 6], weights: &[[T; 3]; 2]) -> Result<[Block<T>; 4], Error> {
     let zero = T::ZERO;
     // The transfer's blocks: rows and columns by displacement or force.
     let entry = |row: (bool, usize), column: (bool, usize)| {
@@ -585,7 +592,10 @@ fn stiffness<T: Real>(columns: &[State<T>; 6], weights: &[T; 3]) -> Result<[Bloc
     let back_part = product(&far, &dd);
     let coupling_back: Block<T> =
         core::array::from_fn(|i| core::array::from_fn(|j| gd[i][j] - back_part[i][j]));
-    let weigh = |m: Block<T>| -> Block<T> { core::array::from_fn(|i| m[i].map(|v| v * weights[i])) };
+    let [rows, columns] = weights;
+    let weigh = |m: Block<T>| -> Block<T> {
+        core::array::from_fn(|i| core::array::from_fn(|j| m[i][j] * rows[i] * columns[j]))
+    };
     Ok([weigh(near), weigh(coupling), weigh(coupling_back), weigh(far)])
 }
 
