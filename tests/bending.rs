@@ -237,9 +237,25 @@ fn a_declared_bending_link_has_the_derived_fields_frequencies() {
 }
 
 #[test]
-fn a_bending_link_is_refused_in_single_precision() {
-    // Its count at the lowest frequencies of a turning link is not yet reliable in f32: refused.
-    let pose: transflex::Pose<1, f32> = transflex::Pose::rigid_of([0.2], 30.0);
-    let got = BendingRod::<f32>::new().natural_frequencies::<3>(&pose);
-    assert!(matches!(got, Err(transflex::Error::BendingNotModelled { .. })), "{got:?}");
+fn a_bending_link_in_single_precision() {
+    use transflex::Pose;
+    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    let mut worst: f64 = 0.0;
+    for k in 0..=48 {
+        let eta = 0.25 * k as f64;
+        let single: Pose<1, f32> = Pose::rigid_of([0.2], (eta / period) as f32);
+        let double: Pose<1> = single.cast();
+        let want: [f64; 6] = BendingRod::new().natural_frequencies(&double).unwrap();
+        let got: [f32; 6] = BendingRod::<f32>::new()
+            .natural_frequencies(&single)
+            .unwrap_or_else(|e| panic!("eta {eta}: {e}"));
+        for (w, g) in want.iter().zip(&got) {
+            let e = (f64::from(*g) / w - 1.0).abs();
+            assert!(e < 2e-5, "eta {eta}: {w} in f64, {g} in f32");
+            worst = worst.max(e);
+        }
+    }
+    println!(
+        "f32 against f64, the first six frequencies at eta = 0 to 12: worst relative difference {worst:.1e}"
+    );
 }

@@ -251,7 +251,7 @@ pub fn carry<S: Scalar, const C: usize>(
             let tip = core::array::from_fn(|j| unscaled(f, &y[j]));
             return Ok(Carried { tip, error });
         }
-        let h = (c::<S::Real>(SEGMENT_REACH) / system.reach(tau[0])).min(one - x);
+        let h = segment_length(c::<S::Real>(SEGMENT_REACH) / system.reach(tau[0]), one - x);
         let tail = segment(&system, &mut y, &mut tau, h)?;
         // The frame is remade from the carried states: their errors, by its pivots' inverse.
         let Some(least_pivot) = orthonormalise(&mut y, &weights) else {
@@ -261,6 +261,17 @@ pub fn carry<S: Scalar, const C: usize>(
         x = if one - x - h <= S::Real::EPSILON { one } else { x + h };
     }
     Err(Error::NoConvergence)
+}
+
+/// The next segment's length: at most `longest`, the rest of the link `rest` cut into equal
+/// parts. (A last segment of what is left over could be a sliver, whose dynamic stiffness of
+/// order `1/h^3` the count's Schur complements would cancel to its last digits.)
+fn segment_length<T: Real>(longest: T, rest: T) -> T {
+    if longest.is_nan() || longest >= rest {
+        return rest;
+    }
+    let parts = (rest / longest).ceil();
+    rest / parts
 }
 
 /// The dimensionless system of `f`, checked: `Err(NonFinite)` where a coefficient is not finite
@@ -456,7 +467,7 @@ pub fn count_below<T: Real>(f: &BeamField<T>, tip: Block<T>) -> Result<usize, Er
     // took (the base's are clamped: none before the first segment's far end).
     let mut pending: Option<Block<T>> = None;
     for _ in 0..MAX_SEGMENTS {
-        let mut h = (c::<T>(SEGMENT_REACH) / system.reach(tau[0])).min(one - x);
+        let mut h = segment_length(c::<T>(SEGMENT_REACH) / system.reach(tau[0]), one - x);
         // Shorter where the segment's own clamped modes could reach w.
         for _ in 0..64 {
             let (hl2, p) = (h * h * l * l, compression(&system, tau, h) * ei_l2 * l * l);

@@ -442,12 +442,6 @@ fn bending_frequencies<const N: usize, const M: usize, T: Real, R: Rod<N>>(
     check_scalar::<T>(R::MAGNITUDES)?;
     pose.check()?;
     check_stable::<N, T, R>(pose)?;
-    // In single precision the count of a turning link's lowest modes is not yet reliable (the
-    // dynamic stiffness of its ends at low frequencies loses what tells its sign): refused, not
-    // answered.
-    if T::EPSILON.to_f64() > 1e-10 {
-        return Err(Error::BendingNotModelled { solver: "the bending frequencies in single precision" });
-    }
     let [a_uu, a_uv, a_vu, a_vv] = R::bending_field(pose);
     if a_uv[0] != T::ZERO || a_vu[0] != T::ZERO || a_uu[1] != T::ZERO || a_vv[1] != T::ZERO {
         return Err(Error::BendingNotModelled {
