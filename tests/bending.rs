@@ -223,11 +223,29 @@ fn a_declared_bending_link_has_the_derived_fields_frequencies() {
     let refused = |r: Result<(), Error>| matches!(r, Err(Error::BendingNotModelled { .. }));
     let rod = BendingRod::new();
     let at_rest = Pose::at_rest();
-    assert!(refused(rod.receptance(&at_rest, 100.0).map(|_| ())));
     assert!(refused(rod.steady_state(&at_rest).map(|_| ())));
     assert!(refused(rod.modes::<2>(&at_rest).map(|_| ())));
     assert!(refused(arm.natural_frequencies::<2>(&pose).map(|_| ())));
-    assert!(refused(arm.link_receptance(&pose, BendingArm::FORE, 10.0).map(|_| ())));
+    assert!(refused(arm.link_point_receptance(&pose, 10.0, BendingArm::FORE.at(0.3)).map(|_| ())));
+    assert!(refused(arm.receptance(&pose, 10.0).map(|_| ())));
+    // The fore link's decoupled receptance along it: the along-along entry of its tip matrix.
+    let along = arm.link_receptance(&pose, BendingArm::FORE, 10.0).unwrap();
+    let c = by_hand(E, RHO, 6e-5, 0.7, 3.6e-9 / 12.0, 55.0);
+    let tension = c.tension().unwrap();
+    let (w, rho_a) = (10.0, RHO * 6e-5);
+    let field = transflex_runtime::solvers::beam::BeamField {
+        a_uu: transflex::Complex::new(c.field(w, tension).a_uu, 0.0),
+        a_uv: transflex::Complex::new(0.0, 2.0 * rho_a * 55.0 * w),
+        a_vu: transflex::Complex::new(0.0, 2.0 * rho_a * 55.0 * w),
+        a_vv: transflex::Complex::new(c.field(w, tension).a_vv, 0.0),
+        ea: c.ea,
+        ei: c.ei,
+        length: c.length,
+        tension,
+        modulus: transflex::Complex::new(1.0, 0.0),
+    };
+    let by_hand_along = c.tip_receptance(w, &field).unwrap()[0][0];
+    assert!((along - by_hand_along).norm() < 1e-12 * along.norm(), "{along} against {by_hand_along}");
     assert!(refused(
         arm.simulation::<2>(&pose, transflex::Start::AtRest, transflex::Damping::none()).map(|_| ())
     ));
@@ -258,4 +276,76 @@ fn a_bending_link_in_single_precision() {
     println!(
         "f32 against f64, the first six frequencies at eta = 0 to 12: worst relative difference {worst:.1e}"
     );
+}
+
+/// The Euler-Bernoulli cantilever's tip receptance at rest, `V(l) / F`:
+/// `(sin x cosh x - cos x sinh x) / (E I beta^3 (1 + cos x cosh x))`, `x = beta l`
+/// (`l^3 / (3 E I)` as `w -> 0`).
+fn bending_closed_form(ei: f64, rho_a: f64, l: f64, w: f64) -> f64 {
+    let beta = (rho_a * w * w / ei).sqrt().sqrt();
+    let x = beta * l;
+    (x.sin() * x.cosh() - x.cos() * x.sinh()) / (ei * beta.powi(3) * (1.0 + x.cos() * x.cosh()))
+}
+
+#[test]
+fn the_tip_receptance_is_the_closed_forms_at_rest_and_the_elements_turning() {
+    use transflex::{Complex, Pose};
+    let (ea, ei, rho_a) = (E * A, E * I, RHO * A);
+    // At rest: along, the rod's tan(kl) / (E A k); across, the beam's closed form.
+    for w in [5.0, 30.0, 100.0, 700.0, 2000.0, 5000.0] {
+        let k = w * (RHO / E).sqrt();
+        let along = (k * L).tan() / (ea * k);
+        let got = BendingRod::new().receptance(&Pose::at_rest(), w).unwrap();
+        assert!((got.re / along - 1.0).abs() < 1e-12 && got.im == 0.0, "w {w}: {got} against {along}");
+        let c = by_hand(E, RHO, A, L, I, 0.0);
+        let field = |w: f64| transflex_runtime::solvers::beam::BeamField {
+            ea,
+            ei,
+            length: L,
+            a_uu: Complex::new(rho_a * w * w, 0.0),
+            a_uv: Complex::new(0.0, 0.0),
+            a_vu: Complex::new(0.0, 0.0),
+            a_vv: Complex::new(rho_a * w * w, 0.0),
+            tension: transflex_runtime::solvers::beam::Tension::NONE,
+            modulus: Complex::new(1.0, 0.0),
+        };
+        let matrix = c.tip_receptance(w, &field(w)).unwrap();
+        let across = bending_closed_form(ei, rho_a, L, w);
+        assert!((matrix[1][1].re / across - 1.0).abs() < 1e-11, "w {w}: {} against {across}", matrix[1][1]);
+        assert!(matrix[0][1].norm() == 0.0 && matrix[1][0].norm() == 0.0, "uncoupled at rest");
+    }
+    // Turning and damped: against the elements (extrapolated), the whole matrix.
+    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    let mut worst: f64 = 0.0;
+    for (eta, loss, w) in [(2.0, 0.0, 20.0), (6.0, 0.0, 150.0), (12.0, 0.01, 300.0), (12.0, 0.0, 1200.0)] {
+        let rate = eta / period;
+        let c = by_hand(E, RHO, A, L, I, rate);
+        let tension = c.tension().unwrap();
+        let real = c.field(w, tension);
+        // On (U, V): the couplings of the real form are i times the complex ones.
+        let field = transflex_runtime::solvers::beam::BeamField {
+            ea,
+            ei,
+            length: L,
+            a_uu: Complex::new(real.a_uu, 0.0),
+            a_uv: Complex::new(0.0, 2.0 * rho_a * rate * w),
+            a_vu: Complex::new(0.0, 2.0 * rho_a * rate * w),
+            a_vv: Complex::new(real.a_vv, 0.0),
+            tension,
+            modulus: Complex::new(1.0, loss),
+        };
+        let matrix = c.tip_receptance(w, &field).unwrap();
+        let fe = RotatingBeam { ea, ei, rho_a, l: L, rate, tip_mass: 0.0, tip_inertia: 0.0 };
+        let (coarse, fine) = (fe.receptance(24, w, loss), fe.receptance(48, w, loss));
+        let scale = matrix.iter().flatten().map(|z| z.norm()).fold(0.0, f64::max);
+        for i in 0..2 {
+            for j in 0..2 {
+                let extrapolated = fine[i][j] + (fine[i][j] - coarse[i][j]) / 15.0;
+                let e = (matrix[i][j] - extrapolated).norm() / scale;
+                assert!(e < 1e-6, "eta {eta}, w {w}, entry {i}{j}: {} against {extrapolated}", matrix[i][j]);
+                worst = worst.max(e);
+            }
+        }
+    }
+    println!("the tip receptance matrix against the elements: worst {worst:.1e} of its largest entry");
 }

@@ -16,6 +16,7 @@
 #![allow(dead_code, reason = "each test that includes the reference model uses part of it")]
 
 use nalgebra::DMatrix;
+use transflex::Complex;
 use transflex_runtime::solvers::spectrum::bracketed_zero;
 
 /// A bending link turning at `rate`, clamped at its base, with a tip body.
@@ -186,5 +187,36 @@ impl RotatingBeam {
                     .expect("a zero in the bracket")
             })
             .collect()
+    }
+}
+
+impl RotatingBeam {
+    /// The tip's displacement along and across the link per unit harmonic tip force along and
+    /// across it at `w`, `[[along/along, along/across], [across/along, across/across]]`: the
+    /// solve of `(K - w^2 M + i w G) q = F` (loss factor `eta` on the stiffness of the elastic
+    /// energies: `E* = E (1 + i eta)`).
+    pub fn receptance(&self, elements: usize, w: f64, eta: f64) -> [[Complex<f64>; 2]; 2] {
+        let elastic = RotatingBeam { rate: 0.0, ..*self };
+        // The elastic stiffness alone (EA, EI) is what the loss factor scales; the geometric and
+        // spin-softening parts are the rotation's.
+        let (_, _, k_elastic) =
+            RotatingBeam { rate: 0.0, tip_mass: 0.0, tip_inertia: 0.0, ..elastic }.matrices(elements);
+        let (m, g, k) = self.matrices(elements);
+        let n = m.nrows();
+        let a = DMatrix::from_fn(n, n, |i, j| {
+            Complex::new(k[(i, j)] - w * w * m[(i, j)], eta * k_elastic[(i, j)] + w * g[(i, j)])
+        });
+        let lu = a.lu();
+        // The tip's u and v are the free DOFs 4 elements - 3 and 4 elements - 1.
+        let (tu, tv) = (4 * elements - 3, 4 * elements - 1);
+        let mut out = [[Complex::new(0.0, 0.0); 2]; 2];
+        for (column, dof) in [tu, tv].into_iter().enumerate() {
+            let mut f = nalgebra::DVector::from_element(n, Complex::new(0.0, 0.0));
+            f[dof] = Complex::new(1.0, 0.0);
+            let x = lu.solve(&f).expect("off resonance");
+            out[0][column] = x[tu];
+            out[1][column] = x[tv];
+        }
+        out
     }
 }

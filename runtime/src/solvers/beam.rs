@@ -118,6 +118,9 @@ pub struct BeamField<S: Scalar> {
     pub a_vv: S,
     /// The steady axial force `N0(s)`.
     pub tension: Tension<S::Real>,
+    /// `E*/E = 1 + i eta`, the complex modulus of a damped link (`N = E* A U'`,
+    /// `M = E* I V''`); 1 undamped.
+    pub modulus: S,
 }
 
 /// The link's state at a point: `(U, N, V, V', M, Q)`, with `N = E A U'`, `M = E I V''` and
@@ -148,6 +151,8 @@ pub struct Carried<S: Scalar, const C: usize> {
 /// The dimensionless system on `x = s/l`: `y' = A y`, with the tension's entry `tau(x)`.
 #[derive(Clone, Copy)]
 struct System<S: Scalar> {
+    /// `E / E*`: the strains of the forces `N` and `M`.
+    compliance: S,
     lambda_a: S,
     c_uv: S,
     lambda_b: S,
@@ -174,6 +179,7 @@ impl<S: Scalar> System<S> {
         let k_b = lambda_b.magnitude().sqrt().sqrt().max(one);
         let t = f.tension;
         System {
+            compliance: S::real(one) / f.modulus,
             lambda_a,
             c_uv: f.a_uv * axial,
             lambda_b,
@@ -283,7 +289,10 @@ fn checked<S: Scalar>(f: &BeamField<S>) -> Result<System<S>, Error> {
     if !(positive(f.ea)
         && positive(f.ei)
         && positive(f.length)
-        && [f.a_uu, f.a_uv, f.a_vu, f.a_vv].into_iter().all(finite))
+        && [f.a_uu, f.a_uv, f.a_vu, f.a_vv].into_iter().all(finite)
+        // |E*/E| >= 1 (a loss factor >= 0) keeps the reach a bound on the compliant entries.
+        && finite(f.modulus)
+        && f.modulus.norm_sqr() >= S::Real::ONE)
     {
         return Err(Error::NonFinite { what: "a coefficient of the link's bending field" });
     }
@@ -380,10 +389,10 @@ fn segment<S: Scalar, const C: usize>(
             }
             let [u, nn, v, slope, moment, shear] = *zj;
             *zj = [
-                nn * step,
+                nn * system.compliance * step,
                 -(system.lambda_a * u + system.c_uv * v) * step,
                 slope * step,
-                moment * step,
+                moment * system.compliance * step,
                 (shear + tension) * step,
                 (system.lambda_b * v - system.c_vu * u) * step,
             ];
@@ -443,7 +452,7 @@ const CLAMPED_BEAM: f64 = 500.563_901_740_1;
 /// `x^H (2 w M - i G) x = (x^H K x + w^2 x^H M x) / w > 0`), so each passes zero once, at a
 /// natural frequency.
 pub fn count_below<T: Real>(f: &BeamField<T>, tip: Block<T>) -> Result<usize, Error> {
-    if f.a_vu != -f.a_uv {
+    if f.a_vu != -f.a_uv || f.modulus != T::ONE {
         return Err(Error::NonFinite { what: "a count of a bending link's field that is not self-adjoint" });
     }
     let system = checked(f)?;
@@ -719,6 +728,7 @@ impl<T: Real> Cantilever<T> {
             a_vu: coriolis,
             a_vv: inertia,
             tension,
+            modulus: T::ONE,
         }
     }
 
@@ -803,6 +813,58 @@ impl<T: Real> Cantilever<T> {
                 lo = above;
             }
             hi = found.beyond;
+        }
+        Ok(out)
+    }
+
+    /// The tip receptance matrix at `w` of the field `field` (complex: damped, accelerating,
+    /// on `(U, V)`): the tip's displacement along and across the link per unit harmonic force
+    /// along and across it, `[[along/along, along/across], [across/along, across/across]]`, m/N.
+    ///
+    /// The frame carried from the clamped base is combined to meet the tip's conditions under
+    /// the force `F`: `N = F_a + m_p (w^2 + Omega^2) U + m_p c V`,
+    /// `-Q = F_t + m_p (w^2 + Omega^2) V - m_p c U` (`c = 2 i w Omega + dOmega/dt`, the body's
+    /// inertia in the turning frame) and `M = J_p w^2 V'`. `Err(AtResonance)` where those
+    /// conditions are singular to the scalar's resolution.
+    pub fn tip_receptance(
+        &self,
+        w: T,
+        field: &BeamField<crate::Complex<T>>,
+    ) -> Result<[[crate::Complex<T>; 2]; 2], Error> {
+        type C<T> = crate::Complex<T>;
+        let (l, zero) = (self.length, C::new(T::ZERO, T::ZERO));
+        let base = [
+            [zero, C::new(self.ea, T::ZERO), zero, zero, zero, zero],
+            [zero, zero, zero, zero, C::new(self.ei / l, T::ZERO), zero],
+            [zero, zero, zero, zero, zero, C::new(self.ei / (l * l), T::ZERO)],
+        ];
+        let carried = carry(field, &base)?;
+        let m = self.tip.mass;
+        let pull = C::new(m * (w * w + self.rate * self.rate), T::ZERO);
+        let coriolis = (field.a_uv / C::new(self.rho_a, T::ZERO)) * m; // m_p (2 i w Omega + dOmega/dt)
+        let rotary = C::new(self.tip.inertia * w * w, T::ZERO);
+        // Row k: condition k on the frame's states, in the dimensionless units (forces over
+        // E A, E I / l^2 and E I / l).
+        let (ea, ei) = (self.ea, self.ei);
+        let rows: [[C<T>; 3]; 3] = core::array::from_fn(|k| {
+            core::array::from_fn(|j| {
+                let [u, n, v, slope, moment, shear] = carried.tip[j];
+                match k {
+                    0 => (n - pull * u - coriolis * v) / ea,
+                    1 => (-shear - pull * v + coriolis * u) * l * l / ei,
+                    _ => (moment - rotary * slope) * l / ei,
+                }
+            })
+        });
+        let scales = [ea, ei / (l * l)];
+        let mut out = [[zero; 2]; 2];
+        for (force, scale) in scales.into_iter().enumerate() {
+            let mut rhs = [zero; 3];
+            rhs[force] = C::new(T::ONE / scale, T::ZERO);
+            let weights = super::linalg::solve(rows, rhs).ok_or_else(|| Error::at_resonance(w))?;
+            for (along, state) in [0, 2].into_iter().enumerate() {
+                out[along][force] = (0..3).fold(zero, |acc, j| acc + weights[j] * carried.tip[j][state]);
+            }
         }
         Ok(out)
     }

@@ -235,7 +235,9 @@ fn response<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, w: T, s: T) -
 /// around `tan`, the `Result` in memory).
 #[inline(always)]
 pub fn receptance<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, w: T) -> Result<Complex<T>, Error> {
-    refuse_bending::<N, R>("the receptance")?;
+    if R::FLEXURAL_RIGIDITY > 0.0 {
+        return Ok(bending_receptance::<N, T, R>(pose, w)?[0][0]);
+    }
     check_scalar::<T>(R::MAGNITUDES)?;
     response::<N, T, R>(pose, w, length::<N, T, R>())
 }
@@ -472,7 +474,51 @@ fn bending_frequencies<const N: usize, const M: usize, T: Real, R: Rod<N>>(
         a_vu: a_vu[1] * w,
         a_vv: a_vv[0] - a_vv[2] * w * w,
         tension,
+        modulus: T::ONE,
     })
+}
+
+/// The tip receptance matrix of a bending link at `w` (its along-along entry is the link's
+/// `receptance`), of its field as derived, damped by its loss factor: the link turning at its
+/// absolute rate, clamped at its joint, free at its tip ([`super::beam::Cantilever::tip_receptance`]).
+pub fn bending_receptance<const N: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+    w: T,
+) -> Result<[[Complex<T>; 2]; 2], Error> {
+    check_scalar::<T>(R::MAGNITUDES)?;
+    pose.check()?;
+    let w = check_frequency(w)?;
+    check_stable::<N, T, R>(pose)?;
+    let link = R::LINK.to::<T>();
+    let (ea, l) = (link.axial_stiffness, link.length);
+    let rho_a = ea / (link.wave_speed * link.wave_speed);
+    let ei: T = c(R::FLEXURAL_RIGIDITY);
+    let (z, g) = (R::wave_number_sq(pose, T::ZERO), R::static_load(pose));
+    let tension =
+        super::beam::Tension::of_free_tip(ea, z, g, l).ok_or(Error::NonFinite { what: OVERFLOW })?;
+    let iw = Complex::new(T::ZERO, w);
+    let at = |p: [T; 3]| Complex::new(p[0], T::ZERO) + iw * p[1] + iw * iw * p[2];
+    let [a_uu, a_uv, a_vu, a_vv] = R::bending_field(pose).map(at);
+    let field = super::beam::BeamField {
+        ea,
+        ei,
+        length: l,
+        a_uu,
+        a_uv,
+        a_vu,
+        a_vv,
+        tension,
+        modulus: Complex::new(T::ONE, c(R::LINK.loss_factor)),
+    };
+    let cantilever = super::beam::Cantilever {
+        ea,
+        ei,
+        rho_a,
+        length: l,
+        rate: R::absolute_rate(pose),
+        tip: super::beam::TipBody::NONE,
+    };
+    cantilever.tip_receptance(w, &field)
 }
 
 /// The growth rates `sqrt(-lambda)` (1/s, largest first) of the non-oscillatory modes: the free
