@@ -33,6 +33,16 @@ transflex::chain! {
     }
 }
 
+transflex::chain! {
+    /// The fixed arm with both links bending (the solvers that model bending answer, the others
+    /// refuse).
+    pub struct BendArm {
+        base: fixed,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, I = 8.3e-10),
+        link fore(E = 210e9, rho = 7850.0, A = 4e-5, l = 0.8, eta = 0.01, I = 1.3e-10),
+    }
+}
+
 /// Values a fuzzer reaches for.
 const EXTREMES: [f64; 22] = [
     0.0,
@@ -213,6 +223,42 @@ fn every_solver_answers_extreme_input_with_a_finite_value_or_a_true_refusal() {
         figure("fuzz.extreme_input.calls", answered + refused);
         figure("fuzz.extreme_input.answered", answered);
         figure("fuzz.extreme_input.refused", refused);
+    });
+}
+
+#[test]
+fn the_bending_solvers_answer_extreme_input_with_a_finite_value_or_a_true_refusal() {
+    within(Duration::from_secs(240), "extreme input to a bending arm", || {
+        let mut rng = Rng(2031);
+        for case in 0..150 {
+            let pose = extreme_pose(&mut rng);
+            // Constant rates in half the cases: the bending frequencies' poses.
+            let pose = if case % 2 == 0 { pose.with_accelerations([0.0, 0.0]) } else { pose };
+            let w = pick(&mut rng, 20_000.0);
+            let s = if rng.next() < 0.3 { pick(&mut rng, 1.0) } else { rng.range(0.0, 0.8) };
+            let what = format!("bending case {case} at {pose:?}, w = {w:e}, s = {s:e}");
+            every_solver!(BendArm, f64, pose, w, s, &what);
+            every_solver!(BendArm, f32, pose.cast(), w as f32, s, &format!("{what} (f32)"));
+        }
+        // Ordinary poses too: the bending solvers answer there.
+        for case in 0..40 {
+            let pose = Pose::new(
+                [rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)],
+                [rng.range(-200.0, 200.0), rng.range(-200.0, 200.0)],
+            );
+            let w = rng.range(0.0, 3000.0);
+            let what = format!("bending case {case} at {pose:?}, w = {w}");
+            let arm = BendArm::new();
+            let f: [f64; 4] =
+                arm.link_natural_frequencies(&pose, Link(1)).unwrap_or_else(|e| panic!("{what}: {e}"));
+            assert!(
+                f.iter().all(|x| x.is_finite() && *x > 0.0) && f.windows(2).all(|p| p[0] <= p[1]),
+                "{what}: {f:?}"
+            );
+            let z = arm.link_receptance(&pose, Link(0), w);
+            check(&what, z, |z| finite_complex(*z));
+            every_solver!(BendArm, f64, pose, w, 0.4, &what);
+        }
     });
 }
 
