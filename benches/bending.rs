@@ -1,0 +1,61 @@
+//! A bending link's solvers against the finite-element model of the tests, in one run:
+//! `cargo bench --bench bending`. The paper's link with `I = A^2 / 12`, turning at
+//! `eta = Omega sqrt(rho A l^4 / (E I))` of 0, 6 and 12.
+
+#[path = "../tests/support/beam_fe.rs"]
+mod beam_fe;
+
+use beam_fe::RotatingBeam;
+use divan::black_box;
+use transflex::Pose;
+
+transflex::chain! {
+    /// The paper's link, bending.
+    pub struct BendingRod {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, I = 1e-8 / 12.0),
+    }
+}
+
+const E: f64 = 70e9;
+const RHO: f64 = 2700.0;
+const A: f64 = 1e-4;
+const I: f64 = 1e-8 / 12.0;
+
+fn main() {
+    divan::main();
+}
+
+/// The rate of `eta`, rad/s.
+fn rate(eta: f64) -> f64 {
+    eta / (RHO * A / (E * I)).sqrt()
+}
+
+/// The first six natural frequencies, axial and bending (counted).
+#[divan::bench(args = [0.0, 6.0, 12.0])]
+fn natural_frequencies_6(bencher: divan::Bencher, eta: f64) {
+    let pose = Pose::new([0.3], [rate(eta)]);
+    bencher.bench_local(|| BendingRod::new().natural_frequencies::<6>(black_box(&pose)));
+}
+
+/// The receptance along the link (the tip matrix's first entry) at 200 rad/s.
+#[divan::bench(args = [0.0, 6.0, 12.0])]
+fn receptance(bencher: divan::Bencher, eta: f64) {
+    let pose = Pose::new([0.3], [rate(eta)]);
+    bencher.bench_local(|| BendingRod::new().receptance(black_box(&pose), black_box(200.0)));
+}
+
+/// The finite elements' frequencies below 1500 rad/s (the first five), 24 Hermite elements.
+#[divan::bench(args = [0.0, 6.0, 12.0], sample_count = 10)]
+fn finite_elements_24(bencher: divan::Bencher, eta: f64) {
+    let fe = RotatingBeam {
+        ea: E * A,
+        ei: E * I,
+        rho_a: RHO * A,
+        l: 1.0,
+        rate: rate(eta),
+        tip_mass: 0.0,
+        tip_inertia: 0.0,
+    };
+    bencher.bench_local(|| black_box(&fe).frequencies(24, 1500.0));
+}
