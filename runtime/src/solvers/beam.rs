@@ -33,16 +33,16 @@ use crate::real::c;
 use crate::{Error, Real};
 
 /// Most Taylor terms of one segment's series: the segments are short enough (`nu h <=`
-/// [`SEGMENT_REACH`]) that the majorant's terms fall below f64's rounding within 20.
+/// [`SEGMENT_REACH`]) that the majorant's terms fall below f64's rounding within about 20.
 pub const MAX_TERMS: usize = 32;
 
 /// Most segments along one link: the reach `nu` grows as the square root of `w` (the bending
-/// wave number); a link needs about `2 nu` segments, and 256 cover `beta l` past 100, some 30
-/// bending modes.
+/// wave number); a link needs about `nu` segments, and 256 cover `beta l` past 200.
 pub const MAX_SEGMENTS: usize = 256;
 
-/// The majorant's exponent `nu h` a segment spans: its series then falls at least as `2^-n / n!`.
-pub const SEGMENT_REACH: f64 = 0.5;
+/// The majorant's exponent `nu h` a segment spans: its series then falls at least as `1 / n!`,
+/// and the states it carries grow by at most `e` before they are orthonormalised again.
+pub const SEGMENT_REACH: f64 = 1.0;
 
 /// The steady axial force `N0(s)` along a link, as the solution of `N0'' = -k^2 N0 + c` through
 /// its value and slope at the base: `N0 = E A u0'` of a steady state `u0'' + k^2 u0 = -g s - h`,
@@ -176,8 +176,11 @@ impl<S: Scalar> System<S> {
         let lambda_a = f.a_uu * axial;
         let lambda_b = f.a_vv * bending;
         let k_a = lambda_a.magnitude().sqrt().max(one);
-        let k_b = lambda_b.magnitude().sqrt().sqrt().max(one);
         let t = f.tension;
+        // The bending wave number, or the tension's where it dominates (`tau / k_b` is then at
+        // most `k_b`): every entry of the weighted system stays below about `k_b`.
+        let tension = (t.at_base * l2 / f.ei).abs().sqrt();
+        let k_b = lambda_b.magnitude().sqrt().sqrt().max(tension).max(one);
         System {
             compliance: S::real(one) / f.modulus,
             lambda_a,
@@ -368,6 +371,10 @@ fn segment<S: Scalar, const C: usize>(
     let exponent = (1..MAX_TERMS + 2).fold(beyond, |acc, m| acc + variation[m] / S::Real::from_usize(m + 1));
     let growth = (nu * h + h * exponent).exp();
 
+    // The tension's terms that count: past a few they carry `kappa h^2`, the steady field's
+    // stretch, and fall below the rounding of the first (an exact zero at rest).
+    let size = t[0].abs() + t[1].abs() + t[2].abs();
+    let counted = (0..MAX_TERMS + 2).rev().find(|&m| t[m].abs() > S::Real::EPSILON * size).unwrap_or(0);
     // Every column's scaled Taylor coefficients `z_n = y_n h^n` (the V' history for the
     // tension's convolution) and the majorant's `b_n`, from `b_0 = 1`.
     let mut slopes = [[S::real(zero); MAX_TERMS + 1]; C];
@@ -384,7 +391,7 @@ fn segment<S: Scalar, const C: usize>(
             slopes[j][n] = zj[3];
             // sum_{m=0..n} t_m z_{n-m}[3] (t_0 included: the tension at the segment's start).
             let mut tension = S::real(zero);
-            for m in 0..=n {
+            for m in 0..=n.min(counted) {
                 tension = tension + slopes[j][n - m] * t[m];
             }
             let [u, nn, v, slope, moment, shear] = *zj;
