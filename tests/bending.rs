@@ -139,14 +139,14 @@ fn random_cantilevers(count: usize, seed: u64) -> Vec<(Cantilever<f64>, Rotating
 #[test]
 fn the_count_and_the_frequencies_are_the_finite_elements() {
     let up_to = 1500.0;
-    let (mut counted, mut worst) = (0, 0.0f64);
-    for (c, fe) in random_cantilevers(12, 7) {
+    let (mut counted, mut compared, mut worst) = (0, 0, 0.0f64);
+    for (c, fe) in random_cantilevers(32, 7) {
         let tension = c.tension().unwrap();
         let (coarse, fine) = (fe.frequencies(24, up_to), fe.frequencies(48, up_to));
         let reference: Vec<f64> = fine.iter().zip(&coarse).map(|(f, g)| f - (g - f) / 15.0).collect();
         // The count at points between and beside the frequencies.
         let mut rng = rng::Rng(counted as u64 + 1);
-        for _ in 0..20 {
+        for _ in 0..10 {
             let w = rng.range(0.0, up_to);
             if reference.iter().any(|f| (w / f - 1.0).abs() < 1e-5) {
                 continue;
@@ -155,17 +155,23 @@ fn the_count_and_the_frequencies_are_the_finite_elements() {
             assert_eq!(c.count_below(w, tension).unwrap(), expected, "{c:?} at {w}: {reference:?}");
             counted += 1;
         }
-        // The lowest frequencies, each isolated by the count.
-        // (Against the elements extrapolated: to 1e-6 next to the neutral mode of a heavy tip
-        // body turning fast, where they converge slowest.)
-        let found: [f64; 3] = c.natural_frequencies().unwrap();
+        // Every frequency below 1500 rad/s, each isolated by the count: none missed, none
+        // spurious (the next counted one lies above). (Against the elements extrapolated: to
+        // 1e-6 next to the neutral mode of a heavy tip body turning fast, where they converge
+        // slowest.)
+        let found: [f64; 8] = c.natural_frequencies().unwrap();
+        assert!(
+            reference.len() < 8 && found[reference.len()] > up_to * (1.0 - 1e-6),
+            "{c:?}: {found:?} against {reference:?}"
+        );
         for (n, (w, f)) in found.iter().zip(&reference).enumerate() {
             assert!((w / f - 1.0).abs() < 1e-6, "{c:?}, mode {n}: {w} against {f}");
             worst = worst.max((w / f - 1.0).abs());
+            compared += 1;
         }
     }
     println!(
-        "{counted} counts equal to the finite elements'; the first three frequencies within {worst:.1e}"
+        "{counted} counts equal to the finite elements'; {compared} frequencies below 1500 rad/s within {worst:.1e}, none missed or spurious"
     );
 }
 
