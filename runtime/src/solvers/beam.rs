@@ -389,11 +389,13 @@ fn segment<S: Scalar, const C: usize>(
         let step = h / S::Real::from_usize(n + 1);
         for (j, zj) in z.iter_mut().enumerate() {
             slopes[j][n] = zj[3];
-            // sum_{m=0..n} t_m z_{n-m}[3] (t_0 included: the tension at the segment's start).
-            let mut tension = S::real(zero);
-            for m in 0..=n.min(counted) {
-                tension = tension + slopes[j][n - m] * t[m];
-            }
+            // sum_{m=0..n} t_m z_{n-m}[3] (t_0 included: the tension at the segment's start), by
+            // iterators: no index the optimiser must prove in range.
+            let history = slopes[j].iter().take(n + 1).rev();
+            let tension = history
+                .zip(t.iter())
+                .take(counted + 1)
+                .fold(S::real(zero), |acc, (slope, tm)| acc + *slope * *tm);
             let [u, nn, v, slope, moment, shear] = *zj;
             *zj = [
                 nn * system.compliance * step,
@@ -407,7 +409,8 @@ fn segment<S: Scalar, const C: usize>(
                 sums[j][i] = sums[j][i] + zj[i];
             }
         }
-        let convolved = (1..=n).fold(nu * b[n], |acc, m| acc + variation[m] * b[n - m]);
+        let earlier = b.iter().take(n).rev().zip(variation.iter().skip(1));
+        let convolved = earlier.fold(nu * b[n], |acc, (bm, vm)| acc + *vm * *bm);
         b[n + 1] = convolved * step;
         majorised += b[n + 1];
         let tail = growth - majorised;

@@ -8,6 +8,23 @@ use core::hint::black_box;
 use transflex::{Link, Pose, Real};
 use transflex_firmware::{ThreeLink, TwoLink};
 
+transflex::chain! {
+    /// A two-link arm whose fore link bends: the bending solvers of the decoupled model.
+    pub struct BendingArm {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, I = 8.3e-10),
+        link(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7, I = 3e-10, eta = 0.01),
+    }
+}
+
+transflex::chain! {
+    /// One bending link: the chain's solvers take its rod's bending path.
+    pub struct BendingRod {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, I = 8.3e-10, eta = 0.002),
+    }
+}
+
 /// Keeps `x` alive without formatting it.
 fn keep<T>(x: T) {
     black_box(x);
@@ -84,6 +101,15 @@ fn solve_all<T: Real>() {
         two.simulation::<4>(&p2, transflex::Start::AtRest, transflex::Damping::declared_loss_factors_at(w))
             .map(|s| s.time()),
     );
+    // Bending links: the decoupled model's frequencies and receptance, and a one-link chain's.
+    let (bending, rod) = (BendingArm::<T>::new(), BendingRod::<T>::new());
+    let p1: Pose<1, T> = black_box(Pose::of([at(0.1)], [at(30.0)]));
+    keep(bending.link_natural_frequencies::<3>(&p2, Link(link)));
+    keep(bending.link_receptance(&p2, Link(link), w));
+    keep(bending.natural_frequencies::<3>(&p2));
+    keep(rod.natural_frequencies::<3>(&p1));
+    keep(rod.eigenvalues::<3>(&p1));
+    keep(rod.receptance(&p1, w));
 }
 
 #[cortex_m_rt::entry]
