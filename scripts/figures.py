@@ -59,6 +59,9 @@ FIRMWARE_ROWS = [
     ("three-link `steady_state`", "three.steady_state", "flash_three_steady_state", None),
     ("two-link `Simulation::step`, 4 trial functions per link, mid-move", "two.simulation.step",
      "flash_two_simulation_step", "flash_two_simulation_step_f32 (with `new`)"),
+    ("bending rod `natural_frequencies::<3>`, turning at 30 rad/s (counted)", "bend.natural_frequencies_3",
+     None, None),
+    ("bending rod `receptance`, turning at 30 rad/s", "bend.receptance", None, None),
 ]
 
 # The benchmarks, in this order, each run once with these arguments (the receptance's rows take

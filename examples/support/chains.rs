@@ -46,3 +46,12 @@ transflex::chain! {
         link hand(E = 210e9, rho = 7850.0, A = 2e-5, l = 0.3),
     }
 }
+
+transflex::chain! {
+    /// The paper's rod bending in the chain's plane (`I = A^2 / 12` of its square section): its
+    /// axial and bending modes together.
+    pub struct BendingRod {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, I = 1e-8 / 12.0),
+    }
+}
