@@ -414,7 +414,8 @@ fn segment<S: Scalar, const C: usize>(
         b[n + 1] = convolved * step;
         majorised += b[n + 1];
         let tail = growth - majorised;
-        if b[n + 1] <= S::Real::EPSILON && tail <= settled {
+        // Done where the terms left are a rounding of the majorant and its tail is too.
+        if b[n + 1] <= S::Real::EPSILON * growth && tail <= settled {
             // Rounding of the difference: the tail is at least the next term's bound.
             let tail = tail.max(zero);
             *y = sums;
