@@ -4,6 +4,10 @@
 
 #[path = "support/beam_fe.rs"]
 mod beam_fe;
+#[path = "support/figures.rs"]
+mod figures;
+
+use figures::figure;
 
 use beam_fe::RotatingBeam;
 use transflex_runtime::solvers::beam::{Cantilever, TipBody};
@@ -38,7 +42,7 @@ fn series_frequencies(c: &Cantilever<f64>, up_to: f64, steps: usize) -> Vec<f64>
 fn the_rotating_cantilever_matches_the_finite_elements_from_rest_to_eta_12() {
     let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
     let up_to = 1500.0;
-    let (mut worst, mut finest): (f64, f64) = (0.0, 0.0);
+    let (mut worst, mut finest, mut published): (f64, f64, f64) = (0.0, 0.0, 0.0);
     for (mass, inertia) in [(0.0, 0.0), (0.27, 0.002)] {
         for eta in [0.0, 1.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0] {
             let rate = eta / period;
@@ -100,12 +104,16 @@ fn the_rotating_cantilever_matches_the_finite_elements_from_rest_to_eta_12() {
                 let found = series[0] * period;
                 println!("eta {eta}: first in-plane frequency w T = {found:.5}, published {in_plane:.5}");
                 assert!((found / in_plane - 1.0).abs() < 1e-3, "eta {eta}: {found} against {in_plane}");
+                published = published.max((found / in_plane - 1.0).abs());
             }
         }
     }
     println!(
         "series against the elements extrapolated from 24 and 48: worst relative difference {worst:.1e} (against 48 elements {finest:.1e})"
     );
+    figure("bending.elements.worst", format!("{worst:.1e}"));
+    figure("bending.elements.finest", format!("{finest:.1e}"));
+    figure("bending.published.worst", format!("{published:.1e}"));
 }
 
 #[path = "support/rng.rs"]
@@ -173,6 +181,9 @@ fn the_count_and_the_frequencies_are_the_finite_elements() {
     println!(
         "{counted} counts equal to the finite elements'; {compared} frequencies below 1500 rad/s within {worst:.1e}, none missed or spurious"
     );
+    figure("bending.count.counts", counted);
+    figure("bending.count.frequencies", compared);
+    figure("bending.count.worst", format!("{worst:.1e}"));
 }
 
 transflex::chain! {
@@ -282,6 +293,7 @@ fn a_bending_link_in_single_precision() {
     println!(
         "f32 against f64, the first six frequencies at eta = 0 to 12: worst relative difference {worst:.1e}"
     );
+    figure("bending.single_precision.worst", format!("{worst:.1e}"));
 }
 
 /// The Euler-Bernoulli cantilever's tip receptance at rest, `V(l) / F`:
@@ -354,4 +366,5 @@ fn the_tip_receptance_is_the_closed_forms_at_rest_and_the_elements_turning() {
         }
     }
     println!("the tip receptance matrix against the elements: worst {worst:.1e} of its largest entry");
+    figure("bending.receptance.elements", format!("{worst:.1e}"));
 }

@@ -912,8 +912,14 @@ impl<T: Real> Cantilever<T> {
 mod tests {
     use super::*;
     use crate::solvers::spectrum::bracketed_zero;
-    use std::println;
     use std::vec::Vec;
+    use std::{format, println};
+
+    /// A figure the documents quote (`tests/support/figures.rs` prints them alike for the other
+    /// test binaries): `figure NAME VALUE` on stderr, read by `scripts/figures.py tests`.
+    fn figure(name: &str, value: impl core::fmt::Display) {
+        std::eprintln!("figure {name} {value}");
+    }
 
     /// The paper's aluminium link with a square section: `I = A^2 / 12`.
     fn link(rate: f64, tip: TipBody<f64>) -> Cantilever<f64> {
@@ -965,17 +971,21 @@ mod tests {
         let mut expected: Vec<f64> = beta_l.iter().map(|x| x * x * bending).collect();
         expected.insert(7, axial);
         assert_eq!(found.len(), expected.len(), "{found:?}");
+        let mut worst: f64 = 0.0;
         for (n, (w, e)) in found.iter().zip(&expected).enumerate() {
             let tolerance = 1e-13;
             println!("mode {n}: {w} rad/s, {:.1e} from the closed form", w / e - 1.0);
             assert!((w / e - 1.0).abs() < tolerance, "mode {n}: {w} against {e}");
+            worst = worst.max((w / e - 1.0).abs());
         }
         assert!((found[0] - 51.7).abs() < 0.05, "{}", found[0]);
         // Counted: none missed, each isolated by the count and refined on the determinant.
         let counted: [f64; 9] = c.natural_frequencies().unwrap();
         for (n, (w, e)) in counted.iter().zip(&expected).enumerate() {
             assert!((w / e - 1.0).abs() < 1e-13, "mode {n}: {w} counted against {e}");
+            worst = worst.max((w / e - 1.0).abs());
         }
+        figure("beam.cantilever_at_rest.worst", format!("{worst:.1e}"));
         let tension = c.tension().unwrap();
         for (n, pair) in expected.windows(2).enumerate() {
             let between = 0.5 * (pair[0] + pair[1]);
@@ -1007,6 +1017,7 @@ mod tests {
     #[test]
     fn a_tip_body_at_rest_matches_its_boundary_determinant() {
         let mass = 0.27; // the link's own mass
+        let mut worst: f64 = 0.0;
         for tip in [
             TipBody { mass, inertia: 0.0 },
             TipBody { mass, inertia: 0.02 },
@@ -1021,8 +1032,10 @@ mod tests {
             for (w, e) in found.iter().zip(&exact) {
                 println!("{tip:?}: {w} rad/s, {:.1e} from the closed form", w / e - 1.0);
                 assert!((w / e - 1.0).abs() < 1e-11, "{tip:?}: {w} against {e}");
+                worst = worst.max((w / e - 1.0).abs());
             }
         }
+        figure("beam.tip_body_at_rest.worst", format!("{worst:.1e}"));
     }
 
     #[test]
@@ -1071,6 +1084,7 @@ mod tests {
         );
         assert!((coriolis / full - 1.0).abs() > 1e-4);
         assert_eq!(stiffening, None);
+        figure("beam.without_coriolis.shift", format!("{:.1e}", (coriolis / full - 1.0).abs()));
     }
 
     #[test]
