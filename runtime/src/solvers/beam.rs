@@ -490,7 +490,8 @@ pub fn count_below<T: Real>(f: &BeamField<T>, tip: Block<T>) -> Result<usize, Er
         let mut h = segment_length(c::<T>(SEGMENT_REACH) / system.reach(tau[0]), one - x);
         // Shorter where the segment's own clamped modes could reach w.
         for _ in 0..64 {
-            let (hl2, p) = (h * h * l * l, compression(&system, tau, h) * ei_l2 * l * l);
+            // The largest compression over the segment, N (the dimensionless tension times E I / l^2).
+            let (hl2, p) = (h * h * l * l, compression(&system, tau, h) * ei_l2);
             let rod = inertia * hl2 / f.ea < c::<T>(core::f64::consts::PI * core::f64::consts::PI);
             let beam = inertia * hl2 * hl2
                 < (f.ei - p * hl2 * c::<T>(1.0 / (core::f64::consts::PI * core::f64::consts::PI)))
@@ -1085,6 +1086,34 @@ mod tests {
         assert!((coriolis / full - 1.0).abs() > 1e-4);
         assert_eq!(stiffening, None);
         figure("beam.without_coriolis.shift", format!("{:.1e}", (coriolis / full - 1.0).abs()));
+    }
+
+    #[test]
+    fn the_count_agrees_with_the_determinant_under_compression() {
+        // A link of 0.5 m at rest under a uniform compression of 60 % of its Euler load
+        // (pi^2 E I / (4 l^2)): the count between each two zeros of the determinant is the
+        // number below.
+        let mut c = link(0.0, TipBody::NONE);
+        c.length = 0.5;
+        let euler = core::f64::consts::PI.powi(2) * c.ei / (4.0 * c.length * c.length);
+        let compressed =
+            Tension { at_base: -0.6 * euler, slope_at_base: 0.0, wave_number_sq: 0.0, constant: 0.0 };
+        let field = |w: f64| c.field(w, compressed);
+        let found = zeros(|w| c.determinant_of(w, &field(w)).unwrap().0, 1.0, 20_000.0, 8000);
+        assert!(found.len() >= 4, "{found:?}");
+        for (n, pair) in found.windows(2).enumerate() {
+            let between = 0.5 * (pair[0] + pair[1]);
+            assert_eq!(
+                c.count_of(between, &field(between)).unwrap(),
+                n + 1,
+                "between {} and {}",
+                pair[0],
+                pair[1]
+            );
+        }
+        // The compression softens the first mode: below the free cantilever's.
+        let free = zeros(|w| c.determinant_of(w, &c.field(w, Tension::NONE)).unwrap().0, 1.0, 20_000.0, 8000);
+        assert!(found[0] < free[0], "{} against {}", found[0], free[0]);
     }
 
     #[test]
