@@ -15,7 +15,7 @@ mod sample;
 use std::f64::consts::PI;
 use std::path::PathBuf;
 
-use chains::{ThreeLink, TwoLink};
+use chains::{BendingRod, ThreeLink, TwoLink};
 use figure::{Panel, Scale, Series, figure, line_chart};
 use transflex::{Complex, Error, Link, Modes, Pose};
 
@@ -259,6 +259,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     )?;
     written.push(path);
 
+    // A bending link: its first bending frequencies against its rate (eta = Omega T), the rate's
+    // line w = Omega beside them, and what the spin softening alone would leave.
+    let path = out.join("bending_rod_campbell.svg");
+    bending_campbell(&path)?;
+    written.push(path);
+
     println!("Two-link arm turning rigidly: the tip's |alpha| along e2, coupled chain against link 2 alone");
     compare::elbow_table(
         &|p, w| TwoLink::new().receptance(p, w),
@@ -272,6 +278,53 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         println!("  {}", p.display());
     }
     Ok(())
+}
+
+/// The paper's rod bending (`BendingRod`, `I = A^2 / 12`): its first three natural frequencies,
+/// all bending (the first axial one is at 7998 rad/s), against its rate from rest to
+/// `eta = Omega T = 12` (`T = sqrt(rho A l^4 / (E I))`), with the rate's line `w = Omega` and, for
+/// the first mode, its frequency at rest less the spin softening, `sqrt(w0^2 - Omega^2)`: what
+/// the geometric stiffness of the steady force lifts it from.
+fn bending_campbell(path: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
+    let period = (2700.0f64 * 1e-4 / (70e9 * 1e-8 / 12.0)).sqrt();
+    let top_rate = 12.0 / period;
+    let mut series: Vec<Series> =
+        (0..3).map(|n| Series::new(format!("bending mode {}", n + 1), Vec::new()).color(n)).collect();
+    let mut softened = Series::new("mode 1, spin softening alone", Vec::new()).dotted().color(0);
+    let first_at_rest = BendingRod::new().natural_frequencies::<1>(&Pose::at_rest())?[0];
+    for i in 0..=120 {
+        let rate = top_rate * i as f64 / 120.0;
+        let w: [f64; 3] = BendingRod::new().natural_frequencies(&Pose::new([0.0], [rate]))?;
+        for (s, w) in series.iter_mut().zip(w) {
+            s.points.push((rate, w));
+        }
+        if rate < first_at_rest {
+            softened.points.push((rate, (first_at_rest * first_at_rest - rate * rate).sqrt()));
+        }
+    }
+    series.push(softened);
+    series.push(Series::new("w = Ω", vec![(0.0, 0.0), (top_rate, top_rate)]).dashed().color(7));
+    figure(
+        path,
+        "The paper's rod bending in its plane, turning at Ω: Campbell diagram",
+        &[
+            "Link: E = 70 GPa, ρ = 2700 kg/m³, A = 1·10⁻⁴ m², l = 1 m, square section (I = A²/12 = \
+             8.3·10⁻¹⁰ m⁴), clamped at its joint, free tip; decoupled model."
+                .into(),
+            format!(
+                "Ω from rest to η = ΩT = 12, T = √(ρAl⁴/EI) = {:.4} s. In the plane of rotation the spin \
+                 softening −ρAΩ²v takes Ω² off the square of each frequency, and the steady axial \
+                 force's geometric stiffness (N⁰v′)′ puts back more: at low rates the first mode's square grows by \
+                 about 0.19 Ω². Without it (dotted, √(w₀² − Ω²)) the first mode would stop oscillating at Ω = w₀ \
+                 = {first_at_rest:.1} rad/s.",
+                period
+            ),
+        ],
+        vec![
+            Panel::new("rotation rate Ω, rad/s", "natural frequency, rad/s", Scale::Linear, series)
+                .x_range(0.0, top_rate),
+        ],
+    )
 }
 
 /// Natural frequencies of a chain turning rigidly at a rate, written into the slice.
