@@ -26,6 +26,19 @@ fn main() {
     divan::main();
 }
 
+/// The finite-element model of the link at `eta`.
+fn elements(eta: f64) -> RotatingBeam {
+    RotatingBeam {
+        ea: E * A,
+        ei: E * I,
+        rho_a: RHO * A,
+        l: 1.0,
+        rate: rate(eta),
+        tip_mass: 0.0,
+        tip_inertia: 0.0,
+    }
+}
+
 /// The rate of `eta`, rad/s.
 fn rate(eta: f64) -> f64 {
     eta / (RHO * A / (E * I)).sqrt()
@@ -45,17 +58,28 @@ fn receptance(bencher: divan::Bencher, eta: f64) {
     bencher.bench_local(|| BendingRod::new().receptance(black_box(&pose), black_box(200.0)));
 }
 
+/// The steady state with its static bending under an angular acceleration of 100 rad/s^2, and
+/// its tip's transverse displacement read.
+#[divan::bench(args = [0.0, 6.0, 12.0])]
+fn steady_state(bencher: divan::Bencher, eta: f64) {
+    let pose = Pose::new([0.3], [rate(eta)]).with_accelerations([100.0]);
+    bencher.bench_local(|| {
+        BendingRod::new()
+            .steady_state(black_box(&pose))
+            .and_then(|s| s.links()[0].transverse_displacement(1.0))
+    });
+}
+
+/// The elements' static bending under the same load, 64 Hermite elements.
+#[divan::bench(args = [0.0, 6.0, 12.0], sample_count = 10)]
+fn finite_elements_static_64(bencher: divan::Bencher, eta: f64) {
+    let fe = elements(eta);
+    bencher.bench_local(|| black_box(&fe).static_bending(64, 100.0));
+}
+
 /// The finite elements' frequencies below 1500 rad/s (the first five), 24 Hermite elements.
 #[divan::bench(args = [0.0, 6.0, 12.0], sample_count = 10)]
 fn finite_elements_24(bencher: divan::Bencher, eta: f64) {
-    let fe = RotatingBeam {
-        ea: E * A,
-        ei: E * I,
-        rho_a: RHO * A,
-        l: 1.0,
-        rate: rate(eta),
-        tip_mass: 0.0,
-        tip_inertia: 0.0,
-    };
+    let fe = elements(eta);
     bencher.bench_local(|| black_box(&fe).frequencies(24, 1500.0));
 }

@@ -62,6 +62,8 @@ FIRMWARE_ROWS = [
     ("bending rod `natural_frequencies::<3>`, turning at 30 rad/s (counted)", "bend.natural_frequencies_3",
      None, None),
     ("bending rod `receptance`, turning at 30 rad/s", "bend.receptance", None, None),
+    ("bending rod `steady_state`, turning at 30 rad/s and accelerating (static bending)", "bend.steady_state",
+     None, None),
 ]
 
 # The benchmarks, in this order, each run once with these arguments (the receptance's rows take

@@ -240,8 +240,8 @@ fn a_declared_bending_link_has_the_derived_fields_frequencies() {
     let refused = |r: Result<(), Error>| matches!(r, Err(Error::BendingNotModelled { .. }));
     let rod = BendingRod::new();
     let at_rest = Pose::at_rest();
-    assert!(refused(rod.steady_state(&at_rest).map(|_| ())));
     assert!(refused(rod.modes::<2>(&at_rest).map(|_| ())));
+    assert!(refused(arm.steady_state(&pose).map(|_| ())));
     assert!(refused(arm.natural_frequencies::<2>(&pose).map(|_| ())));
     assert!(refused(arm.link_point_receptance(&pose, 10.0, BendingArm::FORE.at(0.3)).map(|_| ())));
     assert!(refused(arm.receptance(&pose, 10.0).map(|_| ())));
@@ -367,4 +367,145 @@ fn the_tip_receptance_is_the_closed_forms_at_rest_and_the_elements_turning() {
     }
     println!("the tip receptance matrix against the elements: worst {worst:.1e} of its largest entry");
     figure("bending.receptance.elements", format!("{worst:.1e}"));
+}
+
+/// The static bending of a turning cantilever under an angular acceleration (BENDING §3, stage 2:
+/// the steady force's geometric stiffness, the spin softening, the tip body's inertia) against
+/// the elements on 16, 32 and 64, extrapolated twice (Hermite elements converge as `h^4` at the
+/// nodes and in the clamp's reactions, then as `h^6`; finer meshes reach the rounding of their
+/// stiffness, about 1e-8 at 96). Without the spin softening the worst entry is 93 % off, without
+/// the geometric stiffness 560 %.
+#[test]
+fn the_static_bending_is_the_finite_elements_turning() {
+    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    let mut rng = rng::Rng(11);
+    let mut worst: f64 = 0.0;
+    for (c, fe) in random_cantilevers(24, 5) {
+        let acceleration = rng.range(-2.0, 2.0) / (period * period);
+        let tension = c.tension().unwrap();
+        let softening = c.rho_a * c.rate * c.rate;
+        let bent = c.static_bending(softening, [0.0, acceleration], acceleration, tension).unwrap();
+        let (tip, root) = (bent.at(c.length).unwrap(), bent.at(0.0).unwrap());
+        let series = [tip.displacement, tip.slope, root.moment, root.shear];
+        let meshes = [16, 32, 64].map(|n| fe.static_bending(n, acceleration));
+        for k in 0..4 {
+            // Richardson's extrapolation twice: the h^4 term, then the h^6 term.
+            let once = |c: usize| (16.0 * meshes[c + 1][k] - meshes[c][k]) / 15.0;
+            let reference = (64.0 * once(1) - once(0)) / 63.0;
+            let error = (series[k] - reference).abs() / reference.abs();
+            assert!(error < 1e-8, "{c:?} at {acceleration}, entry {k}: {} against {reference}", series[k]);
+            worst = worst.max(error);
+        }
+    }
+    figure("bending.static_bending_fe.worst", format!("{worst:.1e}"));
+}
+
+/// A declared bending link's steady state (BENDING §3, stage 2) is the runtime's hand-written
+/// cantilever's static bending under the Euler acceleration `dOmega/dt s` across it, with the
+/// spin softening `rho A Omega^2` and the steady force (the derivation supplies both: a sign or a
+/// term lost there is a difference of order 1); at rest it is the closed form; the arm's fore
+/// link turns at its joints' absolute rate and acceleration; f32 follows f64; a link rigid in
+/// bending has no bending state to give.
+#[test]
+fn a_declared_bending_links_steady_state_is_its_static_bending() {
+    use transflex::{Error, Pose};
+    let (rho_a, ei) = (RHO * A, E * I);
+    // At rest, E I v'''' = -q s (q = rho A dOmega/dt), clamped and free: v(l) = -11 q l^5 / (120 E I),
+    // v'(l) = -q l^4 / (8 E I), M(0) = -q l^3 / 3, -Q(0) = -q l^2 / 2; M and Q vanish at the tip.
+    let acceleration = 40.0;
+    let q = rho_a * acceleration;
+    let state =
+        BendingRod::new().steady_state(&Pose::new([0.2], [0.0]).with_accelerations([acceleration])).unwrap();
+    let link = &state.links()[0];
+    let tip = link.bending(L).unwrap();
+    let root = [-q * L.powi(3) / 3.0, -q * L * L / 2.0];
+    let expected = [
+        (tip.displacement, -11.0 * q * L.powi(5) / (120.0 * ei)),
+        (tip.slope, -q * L.powi(4) / (8.0 * ei)),
+        (link.root_bending_moment().unwrap(), root[0]),
+        (link.root_shear_force().unwrap(), root[1]),
+        (state.bending(transflex::Link(0).at(0.0)).unwrap().moment, root[0]),
+    ];
+    for (k, (got, want)) in expected.into_iter().enumerate() {
+        assert!((got / want - 1.0).abs() < 1e-13, "entry {k}: {got} against the closed form {want}");
+    }
+    assert!(tip.moment.abs() < 1e-13 * root[0].abs() && tip.shear.abs() < 1e-13 * root[1].abs(), "{tip:?}");
+    assert_eq!(link.tip_displacement(), 0.0, "at rest the link does not stretch");
+    // Turning, at eta = Omega T = 2, 6 and 12, accelerating either way: the derived against the
+    // hand-written, at points along the link.
+    let period = (rho_a * L.powi(4) / ei).sqrt();
+    let mut worst: f64 = 0.0;
+    for (eta, acceleration) in [(2.0, 30.0), (6.0, -250.0), (12.0, 1000.0), (12.0, 0.0)] {
+        let rate = eta / period;
+        let pose = Pose::new([0.7], [rate]).with_accelerations([acceleration]);
+        let derived = BendingRod::new().steady_state(&pose).unwrap().links()[0];
+        let c = by_hand(E, RHO, A, L, I, rate);
+        let hand =
+            c.static_bending(rho_a * rate * rate, [0.0, acceleration], 0.0, c.tension().unwrap()).unwrap();
+        let scale = hand.at(L).unwrap().displacement.abs().max(f64::MIN_POSITIVE);
+        for s in [0.0, 0.25, 0.6, 1.0] {
+            let (got, want) = (derived.bending(s).unwrap(), hand.at(s).unwrap());
+            let error = (got.displacement - want.displacement).abs() / scale;
+            assert!(error < 1e-12, "eta {eta}, s {s}: {got:?} against {want:?}");
+            assert!((got.moment - want.moment).abs() <= 1e-12 * hand.root_moment().abs());
+            worst = worst.max(error);
+        }
+        assert_eq!(derived.transverse_displacement(L).unwrap(), derived.bending(L).unwrap().displacement);
+        if acceleration == 0.0 {
+            assert_eq!(derived.root_bending_moment().unwrap(), 0.0, "a link turning steadily stays straight");
+        }
+    }
+    // The stiffening: at eta = 12 the same acceleration bends the link less than half as much as
+    // at rest.
+    let bent = |eta: f64| {
+        let pose = Pose::new([0.0], [eta / period]).with_accelerations([100.0]);
+        BendingRod::new().steady_state(&pose).unwrap().links()[0].transverse_displacement(L).unwrap()
+    };
+    assert!(bent(12.0).abs() < 0.5 * bent(0.0).abs(), "{} against {} at rest", bent(12.0), bent(0.0));
+    // The arm's fore link in the decoupled model: its joints' absolute rate 55 rad/s and
+    // acceleration 3 - 7 = -4 rad/s^2; the upper link is rigid in bending.
+    let pose = Pose::new([0.3, -0.8], [20.0, 35.0]).with_accelerations([3.0, -7.0]);
+    let arm = BendingArm::new();
+    let fore = arm.link_steady_state(&pose, BendingArm::FORE).unwrap();
+    let c = by_hand(E, RHO, 6e-5, 0.7, 3.6e-9 / 12.0, 55.0);
+    let hand = c.static_bending(c.rho_a * 55.0 * 55.0, [0.0, -4.0], 0.0, c.tension().unwrap()).unwrap();
+    let (got, want) = (fore.root_bending_moment().unwrap(), hand.root_moment());
+    assert!((got / want - 1.0).abs() < 1e-12, "fore link: {got} against {want}");
+    assert!(got > 0.0, "a link decelerating counterclockwise bends forward: {got}");
+    let upper = arm.link_steady_state(&pose, BendingArm::UPPER).unwrap();
+    assert!(matches!(upper.root_bending_moment(), Err(Error::RigidInBending)));
+    assert!(matches!(upper.bending(0.5), Err(Error::RigidInBending)));
+    assert!(upper.root_force() > 0.0, "its axial state stays");
+    // Points: a rounding past the tip is the tip, beyond it refused.
+    assert!(
+        fore.bending(0.7 + 1e-16).is_ok() && fore.bending(0.71).is_err() && fore.bending(f64::NAN).is_err()
+    );
+    // f32 against f64 at eta = 6.
+    let single: Pose<1, f32> = Pose::new([0.7], [6.0 / period]).with_accelerations([-250.0]).cast();
+    let one = BendingRod::<f32>::new().steady_state(&single).unwrap().links()[0];
+    let double = BendingRod::<f64>::new().steady_state(&single.cast()).unwrap().links()[0];
+    let (tip, moments) = (
+        double.bending(L).unwrap(),
+        [double.root_bending_moment().unwrap(), double.root_shear_force().unwrap()],
+    );
+    let mut single_worst: f64 = 0.0;
+    for s in [0.0, 0.5, 1.0] {
+        let (g, w) = (one.bending(s).unwrap(), double.bending(s).unwrap());
+        let entries = [
+            (g.displacement, w.displacement, tip.displacement),
+            (g.slope, w.slope, tip.slope),
+            (g.moment, w.moment, moments[0]),
+            (g.shear, w.shear, moments[1]),
+        ];
+        for (k, (g, w, scale)) in entries.into_iter().enumerate() {
+            let error: f64 = (f64::from(g) - w).abs() / scale.abs();
+            assert!(error < 3e-5, "f32 at {s}, entry {k}: {g} against {w}");
+            single_worst = single_worst.max(error);
+        }
+    }
+    println!(
+        "the static bending, derived against hand-written: worst {worst:.1e}; f32 against f64: {single_worst:.1e}"
+    );
+    figure("bending.static_bending_derived.worst", format!("{worst:.1e}"));
+    figure("bending.static_bending_single.worst", format!("{single_worst:.1e}"));
 }

@@ -162,8 +162,24 @@ macro_rules! every_solver {
             arm.link_natural_frequencies::<2>(&pose, Link(1)),
             |v| v.iter().all(|x| finite(*x)),
         );
-        check(&format!("{what} link_steady_state"), arm.link_steady_state(&pose, Link(1)), |s| {
-            finite(s.root_force()) && s.axial_stress(0.0).map_or(true, finite)
+        check(&format!("{what} link_steady_state"), arm.link_steady_state(&pose, Link(1)), |state| {
+            // A link rigid in bending refuses its bending (checked as a refusal), a bending one
+            // answers finite values.
+            let bending = |b: Result<transflex::BendingState<$t>, Error>| {
+                b.map_or_else(
+                    |e| {
+                        check_refusal(&e, what);
+                        true
+                    },
+                    |b| [b.displacement, b.slope, b.moment, b.shear].iter().all(|x| finite(*x)),
+                )
+            };
+            let moment = state.root_bending_moment().map_or(true, finite);
+            finite(state.root_force())
+                && state.axial_stress(0.0).map_or(true, finite)
+                && moment
+                && state.root_shear_force().map_or(true, finite)
+                && bending(state.bending($s))
         });
         check(&format!("{what} link_point_receptance"), arm.link_point_receptance(&pose, w, at), |z| {
             finite_complex(*z)

@@ -74,6 +74,14 @@ pub trait Rod<const N: usize> {
         let _ = pose;
         [[T::ZERO; 3]; 4]
     }
+    /// A bending link's rigid-motion acceleration across it, `[c0, c1]` of `c0 + c1 s` (m/s^2 and
+    /// 1/s^2): the load `-rho A (c0 + c1 s)` of its static bending. Zero for a link rigid in
+    /// bending.
+    #[inline]
+    fn transverse_acceleration<T: Real>(pose: &Pose<N, T>) -> [T; 2] {
+        let _ = pose;
+        [T::ZERO; 2]
+    }
 }
 
 /// `[c0, c1, c2]`: the polynomial `c0 + c1 (i w) + c2 (i w)^2`.

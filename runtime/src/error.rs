@@ -94,6 +94,9 @@ pub enum Error {
         /// Which solver.
         solver: &'static str,
     },
+    /// A bending quantity (a transverse displacement, slope, bending moment or shear force) of a
+    /// link rigid in bending (declared without `I`): the model has no bending state for it.
+    RigidInBending,
     /// A move's duration that is not a positive finite number of seconds.
     Duration {
         /// The duration given, s.
@@ -200,6 +203,10 @@ impl fmt::Display for Error {
             Error::BendingNotModelled { solver } => write!(
                 f,
                 "{solver} does not model the bending of links yet, and a link of this chain bends (it declares `I`)"
+            ),
+            Error::RigidInBending => write!(
+                f,
+                "the link is rigid in bending (it declares no `I`): it has no bending moment, shear force or transverse displacement to give"
             ),
             Error::Duration { duration } => write!(
                 f,
@@ -348,6 +355,7 @@ mod tests {
             Error::ModeOutOfRange { mode: 9, max: 2 },
             Error::NoConvergence,
             Error::BendingNotModelled { solver: "`receptance`" },
+            Error::RigidInBending,
         ]
         .iter()
         .map(ToString::to_string)
@@ -357,6 +365,7 @@ mod tests {
         assert!(others[2].contains("9") && others[2].contains("is 2"));
         assert!(others[3].contains("did not converge"));
         assert!(others[4].contains("`receptance` does not model the bending") && others[4].contains("`I`"));
+        assert!(others[5].contains("rigid in bending") && others[5].contains("no `I`"));
     }
 
     /// Damping's refusals: a negative coefficient as negative, a zero frequency as not positive.

@@ -37,3 +37,4 @@ pub use results::{LinkSteadyState, MAX_MODES, Modes, SteadyState};
 #[doc(hidden)]
 pub use simulation::State;
 pub use simulation::{Damping, MAX_UNKNOWNS, Simulation, Start};
+pub use solvers::beam::BendingState;

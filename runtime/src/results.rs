@@ -5,6 +5,7 @@ use core::fmt;
 
 use crate::derived::LinkConstants;
 use crate::error::finite;
+use crate::solvers::beam::{BendingState, StaticBending};
 use crate::{Complex, Error, Link, Point, Real};
 
 /// The most modes one search resolves, for every chain: `Modes<N, M>` and the spectra
@@ -43,7 +44,9 @@ pub struct Modes<const N: usize, const M: usize, T = f64> {
     pub(crate) chain: u64,
 }
 
-/// The static axial state of one link: displacement and axial force along it.
+/// The static state of one link: displacement and axial force along it and, for a link that
+/// bends (declared with `I`), its static bending: transverse displacement, slope, bending moment
+/// and shear force.
 #[derive(Clone, Copy, PartialEq)]
 pub struct LinkSteadyState<T = f64> {
     pub(crate) z: T,
@@ -51,12 +54,14 @@ pub struct LinkSteadyState<T = f64> {
     pub(crate) b: T,
     pub(crate) uniform: T,
     pub(crate) linear: T,
+    /// The static bending of a bending link; `None` for a link rigid in bending.
+    pub(crate) bending: Option<StaticBending<T>>,
     /// The link's constants, as derived (a reference to them: the result stays small, and each
     /// accessor converts the one it reads).
     pub(crate) link: &'static LinkConstants,
 }
 
-/// The static axial state of every link of an `N`-link chain.
+/// The static state of every link of an `N`-link chain.
 #[derive(Clone, Copy, PartialEq)]
 pub struct SteadyState<const N: usize, T = f64> {
     pub(crate) links: [LinkSteadyState<T>; N],
@@ -137,6 +142,46 @@ impl<T: Real> LinkSteadyState<T> {
     pub fn length(&self) -> T {
         T::from_f64(self.link.length)
     }
+
+    /// The static bending at `s` (m from the joint): the state the link's other bending accessors
+    /// read. `Err(RigidInBending)` for a link declared without `I`.
+    pub fn bending(&self, s: f64) -> Result<BendingState<T>, Error> {
+        let s = self.check(s)?;
+        self.bending.ok_or(Error::RigidInBending)?.at(s)
+    }
+
+    /// Transverse displacement `v0(s)` along the link frame's `e_y` at `s`, m.
+    pub fn transverse_displacement(&self, s: f64) -> Result<T, Error> {
+        Ok(self.bending(s)?.displacement)
+    }
+
+    /// Slope `v0'(s)` at `s`, rad.
+    pub fn slope(&self, s: f64) -> Result<T, Error> {
+        Ok(self.bending(s)?.slope)
+    }
+
+    /// Bending moment `E I v0''(s)` at `s`, N m: what the part beyond `s` exerts on the part
+    /// before it, counterclockwise positive.
+    pub fn bending_moment(&self, s: f64) -> Result<T, Error> {
+        Ok(self.bending(s)?.moment)
+    }
+
+    /// Shear force at `s` along `e_y`, N: `N0 v0' - E I v0'''`, the force across the link that
+    /// the part beyond `s` exerts on the part before it.
+    pub fn shear_force(&self, s: f64) -> Result<T, Error> {
+        Ok(self.bending(s)?.shear)
+    }
+
+    /// Bending moment at the root, N m: what the link exerts on its joint (the joint's torque
+    /// holds it).
+    pub fn root_bending_moment(&self) -> Result<T, Error> {
+        Ok(self.bending.ok_or(Error::RigidInBending)?.root_moment())
+    }
+
+    /// Shear force at the root along `e_y`, N: what the link exerts on its joint across it.
+    pub fn root_shear_force(&self) -> Result<T, Error> {
+        Ok(self.bending.ok_or(Error::RigidInBending)?.root_shear())
+    }
 }
 
 impl<T: Real> fmt::Debug for LinkSteadyState<T> {
@@ -144,6 +189,7 @@ impl<T: Real> fmt::Debug for LinkSteadyState<T> {
         f.debug_struct("LinkSteadyState")
             .field("tip_displacement", &self.tip_displacement())
             .field("root_force", &self.root_force())
+            .field("root_bending_moment", &self.root_bending_moment().ok())
             .field("length", &self.length())
             .finish()
     }
@@ -176,6 +222,14 @@ impl<const N: usize, T: Real> SteadyState<N, T> {
     pub fn axial_stress(&self, at: Point) -> Result<T, Error> {
         let (k, _) = at.check_in(self.chain, &self.links.map(|l| l.link.length))?;
         self.links[k].axial_stress(at.s)
+    }
+
+    /// The static bending at a point of a bending link (`Err(RigidInBending)` on a link
+    /// declared without `I`): its transverse displacement, slope, bending moment and shear force
+    /// ([`LinkSteadyState::bending`]).
+    pub fn bending(&self, at: Point) -> Result<BendingState<T>, Error> {
+        let (k, _) = at.check_in(self.chain, &self.links.map(|l| l.link.length))?;
+        self.links[k].bending(at.s)
     }
 
     /// The links' states, base to tip.

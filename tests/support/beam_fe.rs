@@ -68,6 +68,19 @@ impl RotatingBeam {
     /// `(M, G, K)` on the free DOFs (`u, u', v, v'` of nodes 1..=n: the base's `u, v, v'` are
     /// clamped, its `u'` is free).
     fn matrices(&self, elements: usize) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+        let (m, g, k, free) = self.assembled(elements);
+        let pick = |a: &DMatrix<f64>| DMatrix::from_fn(free.len(), free.len(), |i, j| a[(free[i], free[j])]);
+        (pick(&m), pick(&g), pick(&k))
+    }
+
+    /// The stiffness on every DOF, the clamped ones included, and the free DOFs.
+    fn stiffness_and_free_dofs(&self, elements: usize) -> (DMatrix<f64>, Vec<usize>) {
+        let (_, _, k, free) = self.assembled(elements);
+        (k, free)
+    }
+
+    /// `(M, G, K)` on every DOF, and the free ones.
+    fn assembled(&self, elements: usize) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, Vec<usize>) {
         let nodes = elements + 1;
         let dofs = 4 * nodes;
         let (mut m, mut g, mut k) =
@@ -111,8 +124,7 @@ impl RotatingBeam {
         g[(tv, tu)] += 2.0 * omega * mp;
         // Clamp the base's u, v, v' (rows and columns 0, 2, 3).
         let free: Vec<usize> = (0..dofs).filter(|d| ![0, 2, 3].contains(d)).collect();
-        let pick = |a: &DMatrix<f64>| DMatrix::from_fn(free.len(), free.len(), |i, j| a[(free[i], free[j])]);
-        (pick(&m), pick(&g), pick(&k))
+        (m, g, k, free)
     }
 
     /// The natural frequencies below `up_to`, ascending, with `elements` elements.
@@ -218,5 +230,40 @@ impl RotatingBeam {
             out[1][column] = x[tv];
         }
         out
+    }
+}
+
+impl RotatingBeam {
+    /// The static bending under the angular acceleration `acceleration` (BENDING §3, stage 2):
+    /// `K q = f` with the consistent load of `-rho A acceleration s`, the tip body's force
+    /// `-m_p acceleration l` on its `v` and moment `-J_p acceleration` on its `v'`.
+    /// `[v(l), v'(l), root moment, root force across]`, the last two what the link exerts on its
+    /// base: the negatives of the clamp's reactions `K_full q - f` on `v'` and `v`.
+    pub fn static_bending(&self, elements: usize, acceleration: f64) -> [f64; 4] {
+        let (k_full, free) = self.stiffness_and_free_dofs(elements);
+        let h = self.l / elements as f64;
+        let mut f = nalgebra::DVector::zeros(k_full.nrows());
+        for e in 0..elements {
+            let vi = [4 * e + 2, 4 * e + 3, 4 * e + 6, 4 * e + 7];
+            for (x, weight) in GAUSS {
+                let [n, _, _] = hermite(x, h);
+                let s = (e as f64 + x) * h;
+                for a in 0..4 {
+                    f[vi[a]] += -self.rho_a * acceleration * s * n[a] * weight * h;
+                }
+            }
+        }
+        let (tv, ts) = (4 * elements + 2, 4 * elements + 3);
+        f[tv] += -self.tip_mass * acceleration * self.l;
+        f[ts] += -self.tip_inertia * acceleration;
+        let k = DMatrix::from_fn(free.len(), free.len(), |i, j| k_full[(free[i], free[j])]);
+        let rhs = nalgebra::DVector::from_fn(free.len(), |i, _| f[free[i]]);
+        let solved = k.lu().solve(&rhs).expect("a regular static stiffness");
+        let mut q = nalgebra::DVector::zeros(k_full.nrows());
+        for (i, d) in free.iter().enumerate() {
+            q[*d] = solved[i];
+        }
+        let reaction = &k_full * &q - &f;
+        [q[tv], q[ts], -reaction[3], -reaction[2]]
     }
 }

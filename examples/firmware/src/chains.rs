@@ -21,6 +21,9 @@ pub const THREE_POSES: [transflex::Pose<3>; 2] = [
     transflex::Pose::new([0.2, 1.0, -0.7], [60.0, 20.0, -30.0]).with_accelerations([100.0, 0.0, 50.0]),
 ];
 
+/// The bending rod turning at 30 rad/s (`eta = 2`) and accelerating at 100 rad/s^2.
+pub const BENDING_POSE: transflex::Pose<1> = transflex::Pose::new([0.0], [30.0]).with_accelerations([100.0]);
+
 /// The two-link arm's move in the time domain: a cycloidal rest-to-rest move of 5 ms, simulated
 /// with 4 trial functions per link in steps of 10 us (500 steps: the move and 1.25 periods of the
 /// first mode after it).
@@ -91,6 +94,11 @@ pub fn values<T: transflex::Real>(out: &mut impl FnMut(&'static str, f64)) -> Re
         out("three.steady_state.tip_displacement", u.to_f64());
         out("three.steady_state.root_force", f.to_f64());
     }
+    // The bending rod accelerating at 30 rad/s: its static bending at the root and the tip.
+    let statics = BendingRod::<T>::new().steady_state(&scalar_pose(&BENDING_POSE))?.links()[0];
+    out("bend.steady_state.root_bending_moment", statics.root_bending_moment()?.to_f64());
+    out("bend.steady_state.root_shear_force", statics.root_shear_force()?.to_f64());
+    out("bend.steady_state.tip_deflection", statics.transverse_displacement(1.0)?.to_f64());
     // Along the move: the largest tip displacement, and the tip at the move's middle.
     let mut sim = two_link_simulation::<T>()?;
     let (mut largest, mut middle, mut step) = (0.0f64, 0.0, 0);

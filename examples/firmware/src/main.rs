@@ -9,8 +9,8 @@ use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprintln};
 use transflex::{Error, Link, Motion, Real};
 use transflex_firmware::{
-    BendingRod, Cost, FREQUENCIES, MOVE_STEPS, THREE_POSES, TWO_POSES, ThreeLink, TwoLink, measure,
-    scalar_pose, start_clock, two_link_move, two_link_simulation, values,
+    BENDING_POSE, BendingRod, Cost, FREQUENCIES, MOVE_STEPS, THREE_POSES, TWO_POSES, ThreeLink, TwoLink,
+    measure, scalar_pose, start_clock, two_link_move, two_link_simulation, values,
 };
 
 /// Prints one solver's cost (its result kept by `measure`, its error reported).
@@ -58,6 +58,8 @@ fn costs<T: Real>(scalar: &str) -> Result<(), Error> {
     let p1 = &transflex::Pose::of([T::ZERO], [T::from_f64(30.0)]);
     cost(scalar, "bend.natural_frequencies_3", measure(|| bending.natural_frequencies::<3>(p1)))?;
     cost(scalar, "bend.receptance", measure(|| bending.receptance(p1, T::from_f64(200.0))))?;
+    let accelerating = &scalar_pose(&BENDING_POSE);
+    cost(scalar, "bend.steady_state", measure(|| bending.steady_state(accelerating)))?;
     Ok(())
 }
 

@@ -165,6 +165,7 @@ fn bending_of(i: usize, q: &Matrix) -> Result<BendingDerivation, String> {
         (rest, out)
     };
     let mut field: [[Expr; 3]; 4] = Default::default();
+    let mut rigid = Vec::with_capacity(2);
     // N' = rho A a_x and Q' = -rho A a_y (a slice's balances): a_uu = -rho A (a_x on U),
     // a_uv = -rho A (a_x on V), a_vu = rho A (a_y on U), a_vv = -rho A (a_y on V).
     for (component, (along, across), (on_u, on_v)) in
@@ -177,8 +178,22 @@ fn bending_of(i: usize, q: &Matrix) -> Result<BendingDerivation, String> {
         }
         field[along] = of_u.map(|c| simplify(&(Expr::num(on_u) * &rho_a * c)));
         field[across] = of_v.map(|c| simplify(&(Expr::num(on_v) * &rho_a * c)));
+        rigid.push(rest);
     }
-    Ok(BendingDerivation { acceleration, axial, transverse, flexural_rigidity: ei, field })
+    // The rigid motion's acceleration across the link, c0 + c1 s: the static bending's load.
+    let (c1, c0) = rigid[1].collect_linear(&s());
+    let (c0, c1) = (simplify(&c0), simplify(&c1));
+    if c0.contains(&|x| matches!(x, Sym::Coord)) || c1.contains(&|x| matches!(x, Sym::Coord)) {
+        return Err(format!("link {i}: the rigid acceleration across the link is not linear in s"));
+    }
+    Ok(BendingDerivation {
+        acceleration,
+        axial,
+        transverse,
+        flexural_rigidity: ei,
+        field,
+        rigid_transverse: [c0, c1],
+    })
 }
 
 /// Splits `residual = 0` into field terms on the left and the rest, negated, on the right.

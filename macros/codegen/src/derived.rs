@@ -80,6 +80,9 @@ pub struct BendingDerivation {
     /// `N' = -a_uu U - a_uv V`, `Q' = a_vv V - a_vu U` (`N = E A U'`, `Q = E I V''' - N0 V'`),
     /// each as `[c0, c1, c2]` of `c0 + c1 (i w) + c2 (i w)^2`.
     pub field: [[Expr; 3]; 4],
+    /// `[c0, c1]` of the rigid motion's acceleration across the link, `c0 + c1 s` (the static
+    /// bending's load is `-rho A (c0 + c1 s)`).
+    pub rigid_transverse: [Expr; 2],
 }
 
 /// Force balance at the tip of link `j` in the coupled chain:

@@ -336,10 +336,17 @@ fn link_impl(
                 // Each a block: a body computes its shared subexpressions first.
                 rows.push(quote! { [#({ #entries }),*] });
             }
+            let across = b
+                .rigid_transverse
+                .iter()
+                .map(|e| body(e, &chain.links, "the rigid acceleration across the link", &mut magnitudes))
+                .collect::<Result<Vec<_>, _>>()?;
             quote! {
                 const FLEXURAL_RIGIDITY: f64 = #ei;
                 #[inline]
                 fn bending_field<__T: #real>(__pose: #pose) -> [[__T; 3]; 4] { [#(#rows),*] }
+                #[inline]
+                fn transverse_acceleration<__T: #real>(__pose: #pose) -> [__T; 2] { [#({ #across }),*] }
             }
         }
         _ => TokenStream::new(),

@@ -517,6 +517,17 @@ fn render_uncached(chain: &Chain, d: &Derivation, style: &Style) -> String {
             for (name, p) in ["a_uu", "a_uv", "a_vu", "a_vv"].into_iter().zip(&b.field) {
                 out.push_str(&(style.labelled)(name, poly(p)));
             }
+            out.push_str(&(style.note)(&format!(
+                "steady state: v⁰{s} solves E{s} I{s} v⁰{s}⁗ − (N⁰{s} v⁰{s}′)′ − a_vv(0) v⁰{s} = −ρ{s} A{s} a⁰{s}, \
+                 clamped at the joint and free at the tip; a_vv(0), at w = 0, is the spin softening and \
+                 a⁰{s} the rigid acceleration across the link (the across line without the fields)",
+                s = sub(i)
+            )));
+            let [c0, c1] = &b.rigid_transverse;
+            out.push_str(&(style.labelled)(
+                "rigid acceleration across",
+                f(&(c0 + c1 * Expr::sym(Sym::Coord))),
+            ));
         }
     }
     section(

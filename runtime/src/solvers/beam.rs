@@ -272,6 +272,48 @@ pub fn carry<S: Scalar, const C: usize>(
     Err(Error::NoConvergence)
 }
 
+/// Carries the states `base` (SI units) from the link's base to `to` (m, in `[0, l]`) as they
+/// are, not as a frame: the states there of the solutions through them, and the method's bound
+/// on their truncation relative to the largest weighted norm a state had on the way.
+///
+/// What a single solution grows by along the link is its own; what it loses is the rounding of
+/// the solutions it is not, which grow no faster than the majorant's `e^(nu x)`: a carry for
+/// solutions that stay of their own size (a static or a modal field), not for a boundary
+/// determinant ([`carry`] is that). `Err(NonFinite)` where `to` is not in `[0, l]`.
+pub fn carry_states<S: Scalar, const C: usize>(
+    f: &BeamField<S>,
+    base: &[State<S>; C],
+    to: S::Real,
+) -> Result<([State<S>; C], S::Real), Error> {
+    let zero = S::Real::ZERO;
+    let system = checked(f)?;
+    let end = to / f.length;
+    if !(end >= zero && end <= S::Real::ONE) {
+        return Err(Error::NonFinite { what: "a point along a bending link (outside it)" });
+    }
+    let weights = system.weights();
+    let norm = |y: &[State<S>; C]| {
+        y.iter().flat_map(|y| (0..6).map(|i| y[i].magnitude() * weights[i])).fold(zero, S::Real::max)
+    };
+    let mut y: [State<S>; C] = core::array::from_fn(|j| scaled(f, &base[j]));
+    let (mut x, mut tau, mut error, mut largest) = (zero, system.tau, zero, norm(&y));
+    for _ in 0..MAX_SEGMENTS {
+        if x >= end {
+            let relative = if largest > zero { error / largest } else { zero };
+            return Ok((core::array::from_fn(|j| unscaled(f, &y[j])), relative));
+        }
+        let h = segment_length(c::<S::Real>(SEGMENT_REACH) / system.reach(tau[0]), end - x);
+        let start = norm(&y);
+        error += segment(&system, &mut y, &mut tau, h)? * start;
+        largest = largest.max(norm(&y));
+        if !largest.is_finite() {
+            return Err(Error::NonFinite { what: "the state along a bending link" });
+        }
+        x = if end - x - h <= S::Real::EPSILON { end } else { x + h };
+    }
+    Err(Error::NoConvergence)
+}
+
 /// The next segment's length: at most `longest`, the rest of the link `rest` cut into equal
 /// parts. (A last segment of what is left over could be a sliver, whose dynamic stiffness of
 /// order `1/h^3` the count's Schur complements would cancel to its last digits.)
@@ -646,6 +688,83 @@ impl<T: Real> TipBody<T> {
     pub const NONE: TipBody<T> = TipBody { mass: T::ZERO, inertia: T::ZERO };
 }
 
+/// A bending link's static state at a point: its transverse displacement and slope, and the
+/// moment and the force across the link that the part beyond the point exerts on the part
+/// before it (at the root: what the link exerts on its joint).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BendingState<T> {
+    /// `v0`, m, along the link frame's `e_y`.
+    pub displacement: T,
+    /// `v0'`, rad.
+    pub slope: T,
+    /// `M = E I v0''`, N m.
+    pub moment: T,
+    /// `-Q = N0 v0' - E I v0'''`, N, along `e_y`.
+    pub shear: T,
+}
+
+/// The static bending of a link clamped at its base (BENDING §3, stage 2): the steady axial force
+/// `N0` of the pose stiffening it, the spin softening and the rigid motion's transverse load
+/// across it, `E I v0'''' - (N0 v0')' - rho A Omega^2 v0 = -rho A (c0 + c1 s)`.
+///
+/// The load is linear in `s`, and is carried as a state of the system itself: with no axial
+/// inertia the axial pair solves `U' = N / (E A)`, `N' = 0`, so the state `U = (c0 + c1 s) /
+/// kappa`, `N = E A c1 / kappa` is exact, and the coupling `a_vu = rho A kappa` turns it into the
+/// load `-a_vu U` of `Q' = a_vv V - a_vu U` (`kappa` scales `U` to the link's length). What the
+/// bending solution is at a point is then one [`carry_states`] of its base state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StaticBending<T> {
+    /// `[E A, E I, l]`.
+    constants: [T; 3],
+    /// The static system's `a_vu` (the load's coupling) and `a_vv` (the spin softening).
+    coupling: [T; 2],
+    tension: Tension<T>,
+    /// The solution's state at the base (the load's in the axial slots).
+    base: [T; 6],
+    /// Its state at the tip, from the solve (the point read most, with the root).
+    tip: [T; 6],
+}
+
+impl<T: Real> StaticBending<T> {
+    /// The static system.
+    fn field(&self) -> BeamField<T> {
+        let [ea, ei, length] = self.constants;
+        let [a_vu, a_vv] = self.coupling;
+        let zero = T::ZERO;
+        BeamField {
+            ea,
+            ei,
+            length,
+            a_uu: zero,
+            a_uv: zero,
+            a_vu,
+            a_vv,
+            tension: self.tension,
+            modulus: T::ONE,
+        }
+    }
+
+    /// The state at `s`, m from the base (`Err(NonFinite)` outside `[0, l]`).
+    pub fn at(&self, s: T) -> Result<BendingState<T>, Error> {
+        let [_, _, v, slope, moment, shear] = match s {
+            s if s == T::ZERO => self.base,
+            s if s == self.constants[2] => self.tip,
+            s => carry_states(&self.field(), &[self.base], s)?.0[0],
+        };
+        Ok(BendingState { displacement: v, slope, moment, shear: -shear })
+    }
+
+    /// The moment at the root, N m: what the link exerts on its joint.
+    pub fn root_moment(&self) -> T {
+        self.base[4]
+    }
+
+    /// The force across the link at the root, N: what the link exerts on its joint.
+    pub fn root_shear(&self) -> T {
+        -self.base[5]
+    }
+}
+
 /// One link turning at a constant rate, clamped at its base (a hub of radius zero), its tip free
 /// or carrying a body: the decoupled model's bending link (BENDING §4).
 ///
@@ -881,6 +1000,68 @@ impl<T: Real> Cantilever<T> {
         Ok(out)
     }
 
+    /// The static bending of the link ([`StaticBending`]) under the transverse acceleration
+    /// `c0 + c1 s` of its frame's rigid motion (`load = [c0, c1]`: `dOmega/dt s` for a link turning
+    /// about its joint), with the spin softening `softening = rho A Omega^2` and the steady force
+    /// `tension`. The tip body's inertia loads the tip: `-Q = m_p Omega^2 V - m_p (c0 + c1 l)` and
+    /// `M = -J_p acceleration`, `acceleration` the frame's angular acceleration.
+    ///
+    /// `Err(NonFinite)` where a coefficient is not finite or the static stiffness is singular
+    /// (which the steady force keeps it from being below the critical speed).
+    pub fn static_bending(
+        &self,
+        softening: T,
+        load: [T; 2],
+        acceleration: T,
+        tension: Tension<T>,
+    ) -> Result<StaticBending<T>, Error> {
+        let (l, zero) = (self.length, T::ZERO);
+        let [c0, c1] = load;
+        let kappa = c0.abs() / l + c1.abs();
+        if !(kappa.is_finite() && softening.is_finite() && acceleration.is_finite()) {
+            return Err(Error::NonFinite { what: "the static load of a bending link" });
+        }
+        let (generator, along) = if kappa > zero { (c0 / kappa, c1 / kappa) } else { (zero, zero) };
+        let field = BeamField {
+            ea: self.ea,
+            ei: self.ei,
+            length: l,
+            a_uu: zero,
+            a_uv: zero,
+            a_vu: self.rho_a * kappa,
+            a_vv: softening,
+            tension,
+            modulus: T::ONE,
+        };
+        let (ea, ei) = (self.ea, self.ei);
+        let columns = [
+            [generator, ea * along, zero, zero, zero, zero],
+            [zero, zero, zero, zero, ei / l, zero],
+            [zero, zero, zero, zero, zero, ei / (l * l)],
+        ];
+        let (tips, _) = carry_states(&field, &columns, l)?;
+        // The tip's conditions on the two unknowns, in the dimensionless units (over E I / l and
+        // E I / l^2): M = -J_p acceleration, -Q - m_p Omega^2 V = -m_p (c0 + c1 l).
+        let spin = softening / self.rho_a;
+        let m = self.tip.mass;
+        let moment = |y: &State<T>| y[4] * l / ei;
+        let shear = |y: &State<T>| (-y[5] - m * spin * y[2]) * l * l / ei;
+        let rows = [[moment(&tips[1]), moment(&tips[2])], [shear(&tips[1]), shear(&tips[2])]];
+        let rhs = [
+            -self.tip.inertia * acceleration * l / ei - moment(&tips[0]),
+            -m * (c0 + c1 * l) * l * l / ei - shear(&tips[0]),
+        ];
+        let [a, b] = super::linalg::solve(rows, rhs)
+            .ok_or(Error::NonFinite { what: "the static bending stiffness of a link (singular)" })?;
+        let of =
+            |y: &[State<T>; 3]| -> State<T> { core::array::from_fn(|i| y[0][i] + a * y[1][i] + b * y[2][i]) };
+        let (base, tip) = (of(&columns), of(&tips));
+        if !base.iter().chain(&tip).all(|x: &T| x.is_finite()) {
+            return Err(Error::NonFinite { what: "the static bending of a link" });
+        }
+        Ok(StaticBending { constants: [ea, ei, l], coupling: [field.a_vu, field.a_vv], tension, base, tip })
+    }
+
     /// [`Self::determinant`] with the field `field` at `w`.
     fn determinant_of(&self, w: T, field: &BeamField<T>) -> Result<(T, Carried<T, 3>), Error> {
         let l = self.length;
@@ -1114,6 +1295,61 @@ mod tests {
         // The compression softens the first mode: below the free cantilever's.
         let free = zeros(|w| c.determinant_of(w, &c.field(w, Tension::NONE)).unwrap().0, 1.0, 20_000.0, 8000);
         assert!(found[0] < free[0], "{} against {}", found[0], free[0]);
+    }
+
+    /// At rest under the angular acceleration `a`: `E I v'''' = -rho A a s` with the tip body's
+    /// force `P = -m_p a l` and moment `C = -J_p a` at the free end, in closed form,
+    ///
+    /// ```text
+    /// E I v = -q (s^5/120 - l^2 s^3/12 + l^3 s^2/6) + P (l s^2/2 - s^3/6) + C s^2/2,   q = rho A a
+    /// ```
+    #[test]
+    fn the_static_bending_at_rest_is_the_closed_form() {
+        let mut worst: f64 = 0.0;
+        for (tip, a) in [(TipBody::NONE, 30.0), (TipBody { mass: 0.4, inertia: 0.02 }, -12.5)] {
+            let c = link(0.0, tip);
+            let (l, ei) = (c.length, c.ei);
+            let q = c.rho_a * a;
+            let (p, m) = (-tip.mass * a * l, -tip.inertia * a);
+            let bent = c.static_bending(0.0, [0.0, a], a, Tension::NONE).unwrap();
+            let expected = |s: f64| {
+                let (s2, s3, l2, l3) = (s * s, s * s * s, l * l, l * l * l);
+                BendingState {
+                    displacement: (-q * (s3 * s2 / 120.0 - l2 * s3 / 12.0 + l3 * s2 / 6.0)
+                        + p * (l * s2 / 2.0 - s3 / 6.0)
+                        + m * s2 / 2.0)
+                        / ei,
+                    slope: (-q * (s2 * s2 / 24.0 - l2 * s2 / 4.0 + l3 * s / 3.0)
+                        + p * (l * s - s2 / 2.0)
+                        + m * s)
+                        / ei,
+                    moment: -q * (s3 / 6.0 - l2 * s / 2.0 + l3 / 3.0) + p * (l - s) + m,
+                    shear: -q * (l2 - s2) / 2.0 + p,
+                }
+            };
+            // Scales: the tip's displacement and slope, the root's moment and force.
+            let root = expected(0.0);
+            let tip_state = expected(l);
+            let scales = [tip_state.displacement, tip_state.slope, root.moment, root.shear].map(f64::abs);
+            for s in [0.0, 0.1, 0.37, 0.5, 0.81, 1.0] {
+                let (got, want) = (bent.at(s).unwrap(), expected(s));
+                let pairs = [
+                    (got.displacement, want.displacement),
+                    (got.slope, want.slope),
+                    (got.moment, want.moment),
+                    (got.shear, want.shear),
+                ];
+                for (k, ((g, w), scale)) in pairs.into_iter().zip(scales).enumerate() {
+                    let error = (g - w).abs() / scale;
+                    assert!(error < 1e-13, "{tip:?} at {s}, entry {k}: {g} against {w}");
+                    worst = worst.max(error);
+                }
+            }
+            assert!((bent.root_moment() - root.moment).abs() < 1e-13 * scales[2]);
+            assert!((bent.root_shear() - root.shear).abs() < 1e-13 * scales[3]);
+            assert!(bent.at(1.0 + 1e-9).is_err() && bent.at(-1e-9).is_err() && bent.at(f64::NAN).is_err());
+        }
+        figure("beam.static_bending_at_rest.worst", format!("{worst:.1e}"));
     }
 
     #[test]

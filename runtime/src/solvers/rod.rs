@@ -6,6 +6,7 @@
 //! using the exact basis of [`super::basis`].
 
 use super::basis::{SERIES_LIMIT, Scalar, cubic, end_values, particular};
+use super::beam::{Cantilever, StaticBending, Tension, TipBody};
 use super::field::normalise;
 use super::linalg::{det2, solve};
 use super::spectrum::{Accuracy, Probe, first_past, nth_eigenvalue};
@@ -450,25 +451,12 @@ fn bending_frequencies<const N: usize, const M: usize, T: Real, R: Rod<N>>(
             solver: "the bending frequencies of a link whose rate changes",
         });
     }
-    let link = R::LINK.to::<T>();
-    let (ea, l) = (link.axial_stiffness, link.length);
-    let rho_a = ea / (link.wave_speed * link.wave_speed);
-    let ei: T = c(R::FLEXURAL_RIGIDITY);
-    let (z, g) = (R::wave_number_sq(pose, T::ZERO), R::static_load(pose));
-    let tension =
-        super::beam::Tension::of_free_tip(ea, z, g, l).ok_or(Error::NonFinite { what: OVERFLOW })?;
-    let cantilever = super::beam::Cantilever {
-        ea,
-        ei,
-        rho_a,
-        length: l,
-        rate: R::absolute_rate(pose),
-        tip: super::beam::TipBody::NONE,
-    };
+    let (cantilever, tension) = cantilever::<N, T, R>(pose)?;
+    let Cantilever { ea, ei, length, .. } = cantilever;
     cantilever.frequencies_of(|w| super::beam::BeamField {
         ea,
         ei,
-        length: l,
+        length,
         a_uu: a_uu[0] - a_uu[2] * w * w,
         a_uv: -a_uv[1] * w,
         a_vu: a_vu[1] * w,
@@ -489,20 +477,14 @@ pub fn bending_receptance<const N: usize, T: Real, R: Rod<N>>(
     pose.check()?;
     let w = check_frequency(w)?;
     check_stable::<N, T, R>(pose)?;
-    let link = R::LINK.to::<T>();
-    let (ea, l) = (link.axial_stiffness, link.length);
-    let rho_a = ea / (link.wave_speed * link.wave_speed);
-    let ei: T = c(R::FLEXURAL_RIGIDITY);
-    let (z, g) = (R::wave_number_sq(pose, T::ZERO), R::static_load(pose));
-    let tension =
-        super::beam::Tension::of_free_tip(ea, z, g, l).ok_or(Error::NonFinite { what: OVERFLOW })?;
+    let (cantilever, tension) = cantilever::<N, T, R>(pose)?;
     let iw = Complex::new(T::ZERO, w);
     let at = |p: [T; 3]| Complex::new(p[0], T::ZERO) + iw * p[1] + iw * iw * p[2];
     let [a_uu, a_uv, a_vu, a_vv] = R::bending_field(pose).map(at);
     let field = super::beam::BeamField {
-        ea,
-        ei,
-        length: l,
+        ea: cantilever.ea,
+        ei: cantilever.ei,
+        length: cantilever.length,
         a_uu,
         a_uv,
         a_vu,
@@ -510,15 +492,27 @@ pub fn bending_receptance<const N: usize, T: Real, R: Rod<N>>(
         tension,
         modulus: Complex::new(T::ONE, c(R::LINK.loss_factor)),
     };
-    let cantilever = super::beam::Cantilever {
-        ea,
-        ei,
-        rho_a,
-        length: l,
-        rate: R::absolute_rate(pose),
-        tip: super::beam::TipBody::NONE,
-    };
     cantilever.tip_receptance(w, &field)
+}
+
+/// A bending link as the decoupled model has it, the rotating cantilever clamped at its joint
+/// and free at its tip, with the steady force of its derived static load.
+fn cantilever<const N: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+) -> Result<(Cantilever<T>, Tension<T>), Error> {
+    let link = R::LINK.to::<T>();
+    let (ea, length) = (link.axial_stiffness, link.length);
+    let (z, g) = (R::wave_number_sq(pose, T::ZERO), R::static_load(pose));
+    let tension = Tension::of_free_tip(ea, z, g, length).ok_or(Error::NonFinite { what: OVERFLOW })?;
+    let cantilever = Cantilever {
+        ea,
+        ei: c(R::FLEXURAL_RIGIDITY),
+        rho_a: ea / (link.wave_speed * link.wave_speed),
+        length,
+        rate: R::absolute_rate(pose),
+        tip: TipBody::NONE,
+    };
+    Ok((cantilever, tension))
 }
 
 /// The growth rates `sqrt(-lambda)` (1/s, largest first) of the non-oscillatory modes: the free
@@ -635,11 +629,11 @@ pub fn mode_shape<const N: usize, T: Real, R: Rod<N>>(
 
 /// The static deformation under the centrifugal load `u'' + z(0) u = -g s` with the link's
 /// boundary conditions and no tip force: `u = a C + b S - g E(s)` with the entire particular
-/// solution `E`, exact down to `Omega = 0`.
+/// solution `E`, exact down to `Omega = 0`; for a bending link also its static bending
+/// ([`static_bending`]).
 pub fn steady_state<const N: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
 ) -> Result<LinkSteadyState<T>, Error> {
-    refuse_bending::<N, R>("the steady state")?;
     check_scalar::<T>(R::MAGNITUDES)?;
     pose.check()?;
     let z = R::wave_number_sq(pose, T::ZERO);
@@ -649,8 +643,16 @@ pub fn steady_state<const N: usize, T: Real, R: Rod<N>>(
         return Err(Error::FreeBaseDrift { link: 0, rate: R::absolute_rate(pose).to_f64() });
     }
     check_stable::<N, T, R>(pose)?;
-    let state =
-        |a: T, b: T| LinkSteadyState { z, a, b, uniform: T::ZERO, linear: -g, link: const { &R::LINK } };
+    let bending = if R::FLEXURAL_RIGIDITY > 0.0 { Some(static_bending::<N, T, R>(pose)?) } else { None };
+    let state = |a: T, b: T| LinkSteadyState {
+        z,
+        a,
+        b,
+        uniform: T::ZERO,
+        linear: -g,
+        bending,
+        link: const { &R::LINK },
+    };
     // End values of the particular part -g E(s): E(0) = E'(0) = 0, E'(l) = D(l).
     let tip = T::basis(z, l, l);
     let (d_l, _) = particular(z, l, tip);
@@ -682,4 +684,14 @@ pub fn steady_state<const N: usize, T: Real, R: Rod<N>>(
         }
     };
     Ok(state(a, b))
+}
+
+/// A bending link's static bending in the pose (BENDING §3, stage 2): the cantilever under its
+/// rigid motion's acceleration across it ([`Rod::transverse_acceleration`]), softened by its
+/// derived spin softening (`a_vv` at `w = 0`) and stiffened by the steady axial force.
+fn static_bending<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>) -> Result<StaticBending<T>, Error> {
+    let (cantilever, tension) = cantilever::<N, T, R>(pose)?;
+    let softening = R::bending_field(pose)[3][0];
+    // No body at the tip: its rotary inertia, the only user of the frame's acceleration, is 0.
+    cantilever.static_bending(softening, R::transverse_acceleration(pose), T::ZERO, tension)
 }

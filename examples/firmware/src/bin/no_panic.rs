@@ -110,6 +110,18 @@ fn solve_all<T: Real>() {
     keep(rod.natural_frequencies::<3>(&p1));
     keep(rod.eigenvalues::<3>(&p1));
     keep(rod.receptance(&p1, w));
+    // The static bending along a bending link, and the refusal of a link rigid in bending.
+    let p1_accelerating = black_box(p1.with_accelerations([at(40.0)]));
+    keep(rod.steady_state(&p1_accelerating).and_then(|st| st.bending(Link(0).at(s))));
+    keep(bending.link_steady_state(&p2, Link(link)).and_then(|st| {
+        Ok((st.root_bending_moment()?, st.root_shear_force()?, st.slope(s)?, st.bending_moment(s)?))
+    }));
+    keep(
+        bending
+            .link_steady_state(&p2, Link(link))
+            .and_then(|st| Ok((st.transverse_displacement(s)?, st.shear_force(s)?))),
+    );
+    keep(two.link_steady_state(&p2, Link(link)).and_then(|st| st.root_bending_moment()));
 }
 
 #[cortex_m_rt::entry]

@@ -75,6 +75,8 @@ pub fn steady_state<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
             b: f.b.re,
             uniform: f.load.re + co.static_uniform[k],
             linear: co.static_linear[k],
+            // The coupled chain refuses bending links before it gets here.
+            bending: None,
             link: &derived[k],
         }
     });
