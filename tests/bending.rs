@@ -261,8 +261,23 @@ fn a_declared_bending_link_has_the_derived_fields_frequencies() {
         tension,
         modulus: transflex::Complex::new(1.0, 0.0),
     };
-    let by_hand_along = c.tip_receptance(w, &field).unwrap()[0][0];
+    let by_hand_matrix = c.tip_receptance(w, &field).unwrap();
+    let by_hand_along = by_hand_matrix[0][0];
     assert!((along - by_hand_along).norm() < 1e-12 * along.norm(), "{along} against {by_hand_along}");
+    // Its whole tip matrix, turning (the Coriolis coupling across); the upper link, rigid in
+    // bending, does not move across.
+    let matrix = arm.link_receptance_matrix(&pose, BendingArm::FORE, w).unwrap();
+    let largest = by_hand_matrix.iter().flatten().fold(0.0f64, |m, z| m.max(z.norm()));
+    for (d, h) in matrix.iter().flatten().zip(by_hand_matrix.iter().flatten()) {
+        assert!(
+            (d - h).norm() < 1e-12 * largest,
+            "fore link's matrix: {matrix:?} against {by_hand_matrix:?}"
+        );
+    }
+    assert!(matrix[0][1].norm() > 1e-6 * largest, "turning couples along and across: {matrix:?}");
+    let upper = arm.link_receptance_matrix(&pose, BendingArm::UPPER, w).unwrap();
+    let zero = transflex::Complex::new(0.0, 0.0);
+    assert_eq!(upper, [[arm.link_receptance(&pose, BendingArm::UPPER, w).unwrap(), zero], [zero, zero]]);
     assert!(refused(
         arm.simulation::<2>(&pose, transflex::Start::AtRest, transflex::Damping::none()).map(|_| ())
     ));
@@ -327,7 +342,17 @@ fn the_tip_receptance_is_the_closed_forms_at_rest_and_the_elements_turning() {
             tension: transflex_runtime::solvers::beam::Tension::NONE,
             modulus: Complex::new(1.0, 0.0),
         };
-        let matrix = c.tip_receptance(w, &field(w)).unwrap();
+        let matrix =
+            BendingRod::new().link_receptance_matrix(&Pose::at_rest(), transflex::Link(0), w).unwrap();
+        let by_hand = c.tip_receptance(w, &field(w)).unwrap();
+        assert!(
+            matrix
+                .iter()
+                .flatten()
+                .zip(by_hand.iter().flatten())
+                .all(|(d, h)| (d - h).norm() <= 1e-13 * h.norm())
+        );
+        assert_eq!(matrix[0][0], got, "its first entry is the receptance");
         let across = bending_closed_form(ei, rho_a, L, w);
         assert!((matrix[1][1].re / across - 1.0).abs() < 1e-11, "w {w}: {} against {across}", matrix[1][1]);
         assert!(matrix[0][1].norm() == 0.0 && matrix[1][0].norm() == 0.0, "uncoupled at rest");

@@ -158,6 +158,11 @@ macro_rules! every_solver {
             finite_complex(*z)
         });
         check(
+            &format!("{what} link_receptance_matrix"),
+            arm.link_receptance_matrix(&pose, Link(1), w),
+            |m| m.iter().flatten().all(|z| finite_complex(*z)),
+        );
+        check(
             &format!("{what} link_natural_frequencies"),
             arm.link_natural_frequencies::<2>(&pose, Link(1)),
             |v| v.iter().all(|x| finite(*x)),

@@ -714,6 +714,7 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
         dispatch(&types, &n, id, format_ident!("{}", solver), m, args)
     };
     let link_receptance = link_solver("receptance", false, quote! { pose, w });
+    let link_receptance_matrix = link_solver("receptance_matrix", false, quote! { pose, w });
     let link_point_receptance = link_solver("point_receptance", false, quote! { pose, w, at.s });
     let link_natural_frequencies = link_solver("natural_frequencies", true, quote! { pose });
     let link_mode_shape = link_solver("mode_shape", false, quote! { pose, mode, at.s });
@@ -867,6 +868,14 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 /// harmonic at `w` rad/s, the link turning as an independent rod at its absolute rate.
                 pub fn link_receptance(&self, pose: #pose, link: #link, w: T) -> #r_complex {
                     #link_receptance
+                }
+                /// Decoupled model: the tip receptance matrix of `link` at `w` rad/s, m/N: its
+                /// tip's displacement along and across it per unit harmonic force along and across
+                /// it, `[[along/along, along/across], [across/along, across/across]]` (the first
+                /// entry is `link_receptance`). A link rigid in bending does not move across: its
+                /// other entries are 0.
+                pub fn link_receptance_matrix(&self, pose: #pose, link: #link, w: T) -> ::core::result::Result<[[::transflex::Complex<T>; 2]; 2], ::transflex::Error> {
+                    #link_receptance_matrix
                 }
                 /// Decoupled model: displacement at the point `at` per unit axial force at the tip
                 /// of its link.

@@ -293,7 +293,7 @@ pub fn carry_states<S: Scalar, const C: usize>(
     }
     let weights = system.weights();
     let norm = |y: &[State<S>; C]| {
-        y.iter().flat_map(|y| (0..6).map(|i| y[i].magnitude() * weights[i])).fold(zero, S::Real::max)
+        y.iter().fold(zero, |m, y| y.iter().zip(&weights).fold(m, |m, (x, d)| m.max(x.magnitude() * *d)))
     };
     let mut y: [State<S>; C] = core::array::from_fn(|j| scaled(f, &base[j]));
     let (mut x, mut tau, mut error, mut largest) = (zero, system.tau, zero, norm(&y));

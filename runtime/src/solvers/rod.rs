@@ -243,6 +243,21 @@ pub fn receptance<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, w: T) -
     response::<N, T, R>(pose, w, length::<N, T, R>())
 }
 
+/// The tip receptance matrix at `w`, m/N: the tip's displacement along and across the link per
+/// unit harmonic force along and across it, `[[along/along, along/across], [across/along,
+/// across/across]]`. A bending link's is [`bending_receptance`]; a link rigid in bending does not
+/// move across, and its matrix is its [`receptance`] alone, `[[alpha, 0], [0, 0]]`.
+pub fn receptance_matrix<const N: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+    w: T,
+) -> Result<[[Complex<T>; 2]; 2], Error> {
+    if R::FLEXURAL_RIGIDITY > 0.0 {
+        return bending_receptance::<N, T, R>(pose, w);
+    }
+    let zero = Complex::new(T::ZERO, T::ZERO);
+    Ok([[receptance::<N, T, R>(pose, w)?, zero], [zero, zero]])
+}
+
 /// `#{eigenvalues lambda_n < lambda}` by Wittrick-Williams: the clamped-clamped eigenvalues below
 /// `lambda` plus the negative eigenvalues of the dynamic stiffness on the ends left free by the
 /// boundary functionals, `K = E A / (l S(l)) [[C(l), -1], [-1, C(l)]]` on `(U(0), U(l))`.

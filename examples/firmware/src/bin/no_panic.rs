@@ -106,6 +106,8 @@ fn solve_all<T: Real>() {
     let p1: Pose<1, T> = black_box(Pose::of([at(0.1)], [at(30.0)]));
     keep(bending.link_natural_frequencies::<3>(&p2, Link(link)));
     keep(bending.link_receptance(&p2, Link(link), w));
+    keep(bending.link_receptance_matrix(&p2, Link(link), w));
+    keep(two.link_receptance_matrix(&p2, Link(link), w));
     keep(bending.natural_frequencies::<3>(&p2));
     keep(rod.natural_frequencies::<3>(&p1));
     keep(rod.eigenvalues::<3>(&p1));
