@@ -58,6 +58,17 @@ fn receptance(bencher: divan::Bencher, eta: f64) {
     bencher.bench_local(|| BendingRod::new().receptance(black_box(&pose), black_box(200.0)));
 }
 
+/// The point receptance matrix at mid-length at 200 rad/s (the frame carried through the point
+/// and the tip's solution brought back to it).
+#[divan::bench(args = [0.0, 6.0, 12.0])]
+fn point_receptance_matrix(bencher: divan::Bencher, eta: f64) {
+    let pose = Pose::new([0.3], [rate(eta)]);
+    let at = transflex::Link(0).at(0.5);
+    bencher.bench_local(|| {
+        BendingRod::new().link_point_receptance_matrix(black_box(&pose), black_box(200.0), at)
+    });
+}
+
 /// The steady state with its static bending under an angular acceleration of 100 rad/s^2, and
 /// its tip's transverse displacement read.
 #[divan::bench(args = [0.0, 6.0, 12.0])]

@@ -243,7 +243,6 @@ fn a_declared_bending_link_has_the_derived_fields_frequencies() {
     assert!(refused(rod.modes::<2>(&at_rest).map(|_| ())));
     assert!(refused(arm.steady_state(&pose).map(|_| ())));
     assert!(refused(arm.natural_frequencies::<2>(&pose).map(|_| ())));
-    assert!(refused(arm.link_point_receptance(&pose, 10.0, BendingArm::FORE.at(0.3)).map(|_| ())));
     assert!(refused(arm.receptance(&pose, 10.0).map(|_| ())));
     // The fore link's decoupled receptance along it: the along-along entry of its tip matrix.
     let along = arm.link_receptance(&pose, BendingArm::FORE, 10.0).unwrap();
@@ -278,6 +277,22 @@ fn a_declared_bending_link_has_the_derived_fields_frequencies() {
     let upper = arm.link_receptance_matrix(&pose, BendingArm::UPPER, w).unwrap();
     let zero = transflex::Complex::new(0.0, 0.0);
     assert_eq!(upper, [[arm.link_receptance(&pose, BendingArm::UPPER, w).unwrap(), zero], [zero, zero]]);
+    // Inside the fore link: its point receptance matrix is the hand-written field's, its first
+    // entry the point receptance; the upper link's is its point receptance alone.
+    let at = BendingArm::FORE.at(0.35);
+    let point = arm.link_point_receptance_matrix(&pose, w, at).unwrap();
+    let by_hand_point = c.point_receptance(w, &field, 0.35).unwrap();
+    for (d, h) in point.iter().flatten().zip(by_hand_point.iter().flatten()) {
+        assert!(
+            (d - h).norm() < 1e-12 * largest,
+            "fore link's point matrix: {point:?} against {by_hand_point:?}"
+        );
+    }
+    assert_eq!(point[0][0], arm.link_point_receptance(&pose, w, at).unwrap());
+    let upper_at = BendingArm::UPPER.at(0.5);
+    let upper_point = arm.link_point_receptance_matrix(&pose, w, upper_at).unwrap();
+    assert_eq!(upper_point, [[arm.link_point_receptance(&pose, w, upper_at).unwrap(), zero], [zero, zero]]);
+    assert!(arm.link_point_receptance_matrix(&pose, w, BendingArm::FORE.at(0.71)).is_err());
     assert!(refused(
         arm.simulation::<2>(&pose, transflex::Start::AtRest, transflex::Damping::none()).map(|_| ())
     ));
@@ -360,6 +375,7 @@ fn the_tip_receptance_is_the_closed_forms_at_rest_and_the_elements_turning() {
     // Turning and damped: against the elements (extrapolated), the whole matrix.
     let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
     let mut worst: f64 = 0.0;
+    let mut point_worst: f64 = 0.0;
     for (eta, loss, w) in [(2.0, 0.0, 20.0), (6.0, 0.0, 150.0), (12.0, 0.01, 300.0), (12.0, 0.0, 1200.0)] {
         let rate = eta / period;
         let c = by_hand(E, RHO, A, L, I, rate);
@@ -389,9 +405,48 @@ fn the_tip_receptance_is_the_closed_forms_at_rest_and_the_elements_turning() {
                 worst = worst.max(e);
             }
         }
+        // Inside the link: the point receptance matrix at a quarter, half and three quarters of
+        // the length, against the elements' nodes there; at the tip it is the tip's, at the
+        // clamp zero.
+        for quarter in 1..=3 {
+            let s = L * quarter as f64 / 4.0;
+            let point = c.point_receptance(w, &field, s).unwrap();
+            let (coarse, fine) = (
+                fe.point_receptance(24, w, loss, 6 * quarter),
+                fe.point_receptance(48, w, loss, 12 * quarter),
+            );
+            for i in 0..2 {
+                for j in 0..2 {
+                    let extrapolated = fine[i][j] + (fine[i][j] - coarse[i][j]) / 15.0;
+                    let e = (point[i][j] - extrapolated).norm() / scale;
+                    assert!(
+                        e < 1e-6,
+                        "eta {eta}, w {w}, s {s}, entry {i}{j}: {} against {extrapolated}",
+                        point[i][j]
+                    );
+                    point_worst = point_worst.max(e);
+                }
+            }
+        }
+        let at_tip = c.point_receptance(w, &field, L).unwrap();
+        assert!(
+            at_tip
+                .iter()
+                .flatten()
+                .zip(matrix.iter().flatten())
+                .all(|(p, t)| (p - t).norm() <= 1e-14 * scale)
+        );
+        assert!(
+            c.point_receptance(w, &field, 0.0).unwrap().iter().flatten().all(|z| z.norm() <= 1e-14 * scale)
+        );
+        assert!(c.point_receptance(w, &field, L * (1.0 + 1e-9)).is_err());
     }
     println!("the tip receptance matrix against the elements: worst {worst:.1e} of its largest entry");
+    println!(
+        "the point receptance matrix inside the link: worst {point_worst:.1e} of the tip's largest entry"
+    );
     figure("bending.receptance.elements", format!("{worst:.1e}"));
+    figure("bending.point_receptance.elements", format!("{point_worst:.1e}"));
 }
 
 /// The static bending of a turning cantilever under an angular acceleration (BENDING §3, stage 2:

@@ -163,6 +163,11 @@ macro_rules! every_solver {
             |m| m.iter().flatten().all(|z| finite_complex(*z)),
         );
         check(
+            &format!("{what} link_point_receptance_matrix"),
+            arm.link_point_receptance_matrix(&pose, w, at),
+            |m| m.iter().flatten().all(|z| finite_complex(*z)),
+        );
+        check(
             &format!("{what} link_natural_frequencies"),
             arm.link_natural_frequencies::<2>(&pose, Link(1)),
             |v| v.iter().all(|x| finite(*x)),

@@ -208,6 +208,13 @@ impl RotatingBeam {
     /// solve of `(K - w^2 M + i w G) q = F` (loss factor `eta` on the stiffness of the elastic
     /// energies: `E* = E (1 + i eta)`).
     pub fn receptance(&self, elements: usize, w: f64, eta: f64) -> [[Complex<f64>; 2]; 2] {
+        self.point_receptance(elements, w, eta, elements)
+    }
+
+    /// [`Self::receptance`]'s displacements at node `node` (at `node l / elements`, 1 to
+    /// `elements`) instead of the tip: the point receptance matrix there.
+    #[allow(dead_code, reason = "each test binary uses some of the model")]
+    pub fn point_receptance(&self, elements: usize, w: f64, eta: f64, node: usize) -> [[Complex<f64>; 2]; 2] {
         let elastic = RotatingBeam { rate: 0.0, ..*self };
         // The elastic stiffness alone (EA, EI) is what the loss factor scales; the geometric and
         // spin-softening parts are the rotation's.
@@ -219,15 +226,16 @@ impl RotatingBeam {
             Complex::new(k[(i, j)] - w * w * m[(i, j)], eta * k_elastic[(i, j)] + w * g[(i, j)])
         });
         let lu = a.lu();
-        // The tip's u and v are the free DOFs 4 elements - 3 and 4 elements - 1.
+        // Node k's u and v are the free DOFs 4 k - 3 and 4 k - 1 (the tip's at k = elements).
         let (tu, tv) = (4 * elements - 3, 4 * elements - 1);
+        let (pu, pv) = (4 * node - 3, 4 * node - 1);
         let mut out = [[Complex::new(0.0, 0.0); 2]; 2];
         for (column, dof) in [tu, tv].into_iter().enumerate() {
             let mut f = nalgebra::DVector::from_element(n, Complex::new(0.0, 0.0));
             f[dof] = Complex::new(1.0, 0.0);
             let x = lu.solve(&f).expect("off resonance");
-            out[0][column] = x[tu];
-            out[1][column] = x[tv];
+            out[0][column] = x[pu];
+            out[1][column] = x[pv];
         }
         out
     }

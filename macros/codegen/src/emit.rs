@@ -716,6 +716,8 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let link_receptance = link_solver("receptance", false, quote! { pose, w });
     let link_receptance_matrix = link_solver("receptance_matrix", false, quote! { pose, w });
     let link_point_receptance = link_solver("point_receptance", false, quote! { pose, w, at.s });
+    let link_point_receptance_matrix =
+        link_solver("point_receptance_matrix", false, quote! { pose, w, at.s });
     let link_natural_frequencies = link_solver("natural_frequencies", true, quote! { pose });
     let link_mode_shape = link_solver("mode_shape", false, quote! { pose, mode, at.s });
     let link_modes = link_solver("link_modes", true, quote! { pose, link });
@@ -882,6 +884,15 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 pub fn link_point_receptance(&self, pose: #pose, w: T, at: #point) -> #r_complex {
                     let link = at.link;
                     #link_point_receptance
+                }
+                /// Decoupled model: the point receptance matrix at `at`, m/N: the displacement
+                /// there along and across its link per unit harmonic force along and across it at
+                /// the link's tip, laid out as `link_receptance_matrix`'s (the first entry is
+                /// `link_point_receptance`). A link rigid in bending does not move across: its
+                /// other entries are 0.
+                pub fn link_point_receptance_matrix(&self, pose: #pose, w: T, at: #point) -> ::core::result::Result<[[::transflex::Complex<T>; 2]; 2], ::transflex::Error> {
+                    let link = at.link;
+                    #link_point_receptance_matrix
                 }
                 /// Decoupled model: the lowest `M` natural frequencies of `link`, rad/s, ascending
                 /// (`M <= transflex::MAX_MODES`).

@@ -244,32 +244,122 @@ pub fn carry<S: Scalar, const C: usize>(
     f: &BeamField<S>,
     base: &[State<S>; C],
 ) -> Result<Carried<S, C>, Error> {
-    let zero = S::Real::ZERO;
-    let one = S::Real::ONE;
     let system = checked(f)?;
-    let weights = system.weights();
-    let mut y: [State<S>; C] = core::array::from_fn(|j| scaled(f, &base[j]));
-    if orthonormalise(&mut y, &weights).is_none() {
-        return Err(Error::NonFinite { what: "the base states of a bending link (dependent or not finite)" });
+    let mut leg = Leg::start(f, &system, base)?;
+    leg.to(&system, S::Real::ONE, None)?;
+    Ok(leg.carried(f))
+}
+
+/// The frame carried to the tip as [`carry`] carries it, and through the point `at` (m, in
+/// `[0, l]`) on the way: the frame there and the map from the tip's frame back to it.
+///
+/// A combination `c` of the tip's frame is the solution whose state at `at` is the frame there
+/// times `map c`. Each orthonormalisation past `at` is `F_new = F_old R^-1` (`R` upper
+/// triangular, Gram-Schmidt's), so the weights of one solution on the frames before and after
+/// are `c_old = R^-1 c_new`: `map` is the product of the `R^-1` past `at`, built by the same
+/// column operations as the frame (Conte's orthonormalisation with its back substitution).
+pub fn carry_through<S: Scalar, const C: usize>(
+    f: &BeamField<S>,
+    base: &[State<S>; C],
+    at: S::Real,
+) -> Result<(Carried<S, C>, Interior<S, C>), Error> {
+    let system = checked(f)?;
+    let point = at / f.length;
+    if !(point >= S::Real::ZERO && point <= S::Real::ONE) {
+        return Err(Error::NonFinite { what: "a point along a bending link (outside it)" });
     }
-    let mut x = zero;
-    let mut tau = system.tau;
-    let mut error = zero;
-    for _ in 0..MAX_SEGMENTS {
-        if x >= one {
-            let tip = core::array::from_fn(|j| unscaled(f, &y[j]));
-            return Ok(Carried { tip, error });
+    let mut leg = Leg::start(f, &system, base)?;
+    leg.to(&system, point, None)?;
+    let frame = core::array::from_fn(|j| unscaled(f, &leg.y[j]));
+    let mut map: [[S; C]; C] = core::array::from_fn(|i| {
+        core::array::from_fn(|j| S::real(if i == j { S::Real::ONE } else { S::Real::ZERO }))
+    });
+    leg.to(&system, S::Real::ONE, Some(&mut map))?;
+    Ok((leg.carried(f), Interior { frame, map }))
+}
+
+/// The frame of [`carry_through`] at its interior point.
+#[derive(Clone, Copy, Debug)]
+pub struct Interior<S: Scalar, const C: usize> {
+    /// The frame at the point, in SI units.
+    pub frame: [State<S>; C],
+    /// `map[i][j]`: the weight on the frame's state `i` here of the tip frame's state `j`.
+    pub map: [[S; C]; C],
+}
+
+impl<S: Scalar, const C: usize> Interior<S, C> {
+    /// The state at the point of the solution `weights` of the tip's frame.
+    pub fn state(&self, weights: &[S; C]) -> State<S> {
+        let zero = S::real(S::Real::ZERO);
+        let here: [S; C] =
+            core::array::from_fn(|i| (0..C).fold(zero, |acc, j| acc + self.map[i][j] * weights[j]));
+        state_of(&self.frame, &here)
+    }
+}
+
+/// The state of the combination `weights` of the states `frame`.
+fn state_of<S: Scalar, const C: usize>(frame: &[State<S>; C], weights: &[S; C]) -> State<S> {
+    let zero = S::real(S::Real::ZERO);
+    core::array::from_fn(|k| (0..C).fold(zero, |acc, j| acc + weights[j] * frame[j][k]))
+}
+
+/// A receptance matrix, `[[along/along, along/across], [across/along, across/across]]`, from the
+/// state under a unit force along (`0`) and across (`1`).
+fn displacements<T: Real>(state: impl Fn(usize) -> State<crate::Complex<T>>) -> [[crate::Complex<T>; 2]; 2] {
+    let [along, across] = [state(0), state(1)];
+    [[along[0], across[0]], [along[2], across[2]]]
+}
+
+/// A frame being carried along a link, orthonormalised after every segment.
+struct Leg<S: Scalar, const C: usize> {
+    y: [State<S>; C],
+    weights: [S::Real; 6],
+    x: S::Real,
+    tau: [S::Real; 2],
+    error: S::Real,
+}
+
+impl<S: Scalar, const C: usize> Leg<S, C> {
+    /// The base states, dimensionless and orthonormalised.
+    fn start(f: &BeamField<S>, system: &System<S>, base: &[State<S>; C]) -> Result<Self, Error> {
+        let weights = system.weights();
+        let mut y: [State<S>; C] = core::array::from_fn(|j| scaled(f, &base[j]));
+        if orthonormalise(&mut y, &weights, None).is_none() {
+            return Err(Error::NonFinite {
+                what: "the base states of a bending link (dependent or not finite)",
+            });
         }
-        let h = segment_length(c::<S::Real>(SEGMENT_REACH) / system.reach(tau[0]), one - x);
-        let tail = segment(&system, &mut y, &mut tau, h)?;
-        // The frame is remade from the carried states: their errors, by its pivots' inverse.
-        let Some(least_pivot) = orthonormalise(&mut y, &weights) else {
-            return Err(Error::NonFinite { what: "the state along a bending link" });
-        };
-        error += tail / least_pivot;
-        x = if one - x - h <= S::Real::EPSILON { one } else { x + h };
+        Ok(Leg { y, weights, x: S::Real::ZERO, tau: system.tau, error: S::Real::ZERO })
     }
-    Err(Error::NoConvergence)
+
+    /// Carries the frame on to `end` (of the length), the link from where it is to `end` cut
+    /// into equal segments; `map` (if any) takes the same column operations as the frame.
+    fn to(
+        &mut self,
+        system: &System<S>,
+        end: S::Real,
+        mut map: Option<&mut [[S; C]; C]>,
+    ) -> Result<(), Error> {
+        for _ in 0..MAX_SEGMENTS {
+            if self.x >= end {
+                return Ok(());
+            }
+            let h = segment_length(c::<S::Real>(SEGMENT_REACH) / system.reach(self.tau[0]), end - self.x);
+            let tail = segment(system, &mut self.y, &mut self.tau, h)?;
+            // The frame is remade from the carried states: their errors, by its pivots' inverse.
+            let Some(least_pivot) = orthonormalise(&mut self.y, &self.weights, map.as_deref_mut()) else {
+                return Err(Error::NonFinite { what: "the state along a bending link" });
+            };
+            self.error += tail / least_pivot;
+            self.x = if end - self.x - h <= S::Real::EPSILON { end } else { self.x + h };
+        }
+        Err(Error::NoConvergence)
+    }
+
+    /// The frame at the tip, in SI units, with its bound.
+    fn carried(&self, f: &BeamField<S>) -> Carried<S, C> {
+        Carried { tip: core::array::from_fn(|j| unscaled(f, &self.y[j])), error: self.error }
+    }
 }
 
 /// Carries the states `base` (SI units) from the link's base to `to` (m, in `[0, l]`) as they
@@ -353,8 +443,13 @@ fn checked<S: Scalar>(f: &BeamField<S>) -> Result<System<S>, Error> {
 /// `y` becomes an orthonormal frame of the same span, each state less its projections on the
 /// ones before. The smallest pivot (the norm a state keeps past those projections, at least
 /// a rounding's worth of its own norm); `None` where a state is not finite or depends on the
-/// ones before.
-fn orthonormalise<S: Scalar, const C: usize>(y: &mut [State<S>; C], d: &[S::Real; 6]) -> Option<S::Real> {
+/// ones before. `companion` (columns `companion[..][j]` beside the states `y[j]`) takes the same
+/// column operations: it becomes `companion R^-1` where `y` became `y R^-1`.
+fn orthonormalise<S: Scalar, const C: usize>(
+    y: &mut [State<S>; C],
+    d: &[S::Real; 6],
+    mut companion: Option<&mut [[S; C]; C]>,
+) -> Option<S::Real> {
     let dot = |a: &State<S>, b: &State<S>| {
         (0..6).fold(S::real(S::Real::ZERO), |acc, i| acc + a[i] * b[i].conj() * (d[i] * d[i]))
     };
@@ -366,6 +461,11 @@ fn orthonormalise<S: Scalar, const C: usize>(y: &mut [State<S>; C], d: &[S::Real
             for k in 0..6 {
                 y[j][k] = y[j][k] - projection * q[k];
             }
+            if let Some(m) = companion.as_deref_mut() {
+                for row in m.iter_mut() {
+                    row[j] = row[j] - projection * row[i];
+                }
+            }
         }
         let norm = (0..6).fold(S::Real::ZERO, |acc, k| acc + y[j][k].norm_sqr() * d[k] * d[k]).sqrt();
         if !(norm.is_finite() && norm > S::Real::ZERO) {
@@ -374,6 +474,11 @@ fn orthonormalise<S: Scalar, const C: usize>(y: &mut [State<S>; C], d: &[S::Real
         let inverse = S::Real::ONE / norm;
         for k in 0..6 {
             y[j][k] = y[j][k] * inverse;
+        }
+        if let Some(m) = companion.as_deref_mut() {
+            for row in m.iter_mut() {
+                row[j] = row[j] * inverse;
+            }
         }
         least = least.min(norm);
     }
@@ -962,14 +1067,48 @@ impl<T: Real> Cantilever<T> {
         w: T,
         field: &BeamField<crate::Complex<T>>,
     ) -> Result<[[crate::Complex<T>; 2]; 2], Error> {
+        let carried = carry(field, &self.clamped_base())?;
+        let weights = self.tip_weights(w, field, &carried.tip)?;
+        Ok(displacements(|force| state_of(&carried.tip, &weights[force])))
+    }
+
+    /// The point receptance matrix at `s` (m from the base) at `w`: the displacement along and
+    /// across the link at `s` per unit harmonic force along and across it at the tip, laid out
+    /// as [`Self::tip_receptance`]'s (which it is at `s = l`). The frame is carried through `s`
+    /// and the tip's solution brought back to it ([`carry_through`]).
+    pub fn point_receptance(
+        &self,
+        w: T,
+        field: &BeamField<crate::Complex<T>>,
+        s: T,
+    ) -> Result<[[crate::Complex<T>; 2]; 2], Error> {
+        let (carried, interior) = carry_through(field, &self.clamped_base(), s)?;
+        let weights = self.tip_weights(w, field, &carried.tip)?;
+        Ok(displacements(|force| interior.state(&weights[force])))
+    }
+
+    /// The clamped base's three free states: unit axial force, moment and shear (`U = V = V' =
+    /// 0`), in the units that make them of one size.
+    fn clamped_base(&self) -> [State<crate::Complex<T>>; 3] {
         type C<T> = crate::Complex<T>;
         let (l, zero) = (self.length, C::new(T::ZERO, T::ZERO));
-        let base = [
+        [
             [zero, C::new(self.ea, T::ZERO), zero, zero, zero, zero],
             [zero, zero, zero, zero, C::new(self.ei / l, T::ZERO), zero],
             [zero, zero, zero, zero, zero, C::new(self.ei / (l * l), T::ZERO)],
-        ];
-        let carried = carry(field, &base)?;
+        ]
+    }
+
+    /// The weights on the tip's frame `tip` of the solutions under a unit force along (`[0]`)
+    /// and across (`[1]`) the link at the tip, the tip body's inertia included.
+    fn tip_weights(
+        &self,
+        w: T,
+        field: &BeamField<crate::Complex<T>>,
+        tip: &[State<crate::Complex<T>>; 3],
+    ) -> Result<[[crate::Complex<T>; 3]; 2], Error> {
+        type C<T> = crate::Complex<T>;
+        let (l, zero) = (self.length, C::new(T::ZERO, T::ZERO));
         let m = self.tip.mass;
         let pull = C::new(m * (w * w + self.rate * self.rate), T::ZERO);
         let coriolis = (field.a_uv / C::new(self.rho_a, T::ZERO)) * m; // m_p (2 i w Omega + dOmega/dt)
@@ -979,7 +1118,7 @@ impl<T: Real> Cantilever<T> {
         let (ea, ei) = (self.ea, self.ei);
         let rows: [[C<T>; 3]; 3] = core::array::from_fn(|k| {
             core::array::from_fn(|j| {
-                let [u, n, v, slope, moment, shear] = carried.tip[j];
+                let [u, n, v, slope, moment, shear] = tip[j];
                 match k {
                     0 => (n - pull * u - coriolis * v) / ea,
                     1 => (-shear - pull * v + coriolis * u) * l * l / ei,
@@ -987,15 +1126,11 @@ impl<T: Real> Cantilever<T> {
                 }
             })
         });
-        let scales = [ea, ei / (l * l)];
-        let mut out = [[zero; 2]; 2];
-        for (force, scale) in scales.into_iter().enumerate() {
+        let mut out = [[zero; 3]; 2];
+        for (force, (weights, scale)) in out.iter_mut().zip([ea, ei / (l * l)]).enumerate() {
             let mut rhs = [zero; 3];
             rhs[force] = C::new(T::ONE / scale, T::ZERO);
-            let weights = super::linalg::solve(rows, rhs).ok_or_else(|| Error::at_resonance(w))?;
-            for (along, state) in [0, 2].into_iter().enumerate() {
-                out[along][force] = (0..3).fold(zero, |acc, j| acc + weights[j] * carried.tip[j][state]);
-            }
+            *weights = super::linalg::solve(rows, rhs).ok_or_else(|| Error::at_resonance(w))?;
         }
         Ok(out)
     }

@@ -193,7 +193,8 @@ fn tip_closed_form<const N: usize, T: Real, R: Rod<N>>(z: T) -> Option<Option<T>
     Some((!resonant && t.is_finite()).then(|| if pinned { gain * t / k } else { -gain / (t * k) }))
 }
 
-/// Axial displacement at `s` per unit harmonic axial tip force at `w`, m/N.
+/// Axial displacement at `s` per unit harmonic axial tip force at `w`, m/N (a bending link's:
+/// the along-along entry of its [`point_receptance_matrix`]).
 ///
 /// With the complex modulus `E (1 + i eta)`, `z = rho (w^2 + Omega^2) / E*`; an undamped link
 /// (`eta = 0`, known at compile time) is solved in real arithmetic.
@@ -202,7 +203,9 @@ pub fn point_receptance<const N: usize, T: Real, R: Rod<N>>(
     w: T,
     s: f64,
 ) -> Result<Complex<T>, Error> {
-    refuse_bending::<N, R>("the point receptance")?;
+    if R::FLEXURAL_RIGIDITY > 0.0 {
+        return Ok(point_receptance_matrix::<N, T, R>(pose, w, s)?[0][0]);
+    }
     check_scalar::<T>(R::MAGNITUDES)?;
     let s = check_position::<N, T, R>(s)?;
     response::<N, T, R>(pose, w, s)
@@ -237,7 +240,7 @@ fn response<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, w: T, s: T) -
 #[inline(always)]
 pub fn receptance<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, w: T) -> Result<Complex<T>, Error> {
     if R::FLEXURAL_RIGIDITY > 0.0 {
-        return Ok(bending_receptance::<N, T, R>(pose, w)?[0][0]);
+        return Ok(bending_receptance::<N, T, R>(pose, w, None)?[0][0]);
     }
     check_scalar::<T>(R::MAGNITUDES)?;
     response::<N, T, R>(pose, w, length::<N, T, R>())
@@ -252,7 +255,7 @@ pub fn receptance_matrix<const N: usize, T: Real, R: Rod<N>>(
     w: T,
 ) -> Result<[[Complex<T>; 2]; 2], Error> {
     if R::FLEXURAL_RIGIDITY > 0.0 {
-        return bending_receptance::<N, T, R>(pose, w);
+        return bending_receptance::<N, T, R>(pose, w, None);
     }
     let zero = Complex::new(T::ZERO, T::ZERO);
     Ok([[receptance::<N, T, R>(pose, w)?, zero], [zero, zero]])
@@ -481,12 +484,16 @@ fn bending_frequencies<const N: usize, const M: usize, T: Real, R: Rod<N>>(
     })
 }
 
-/// The tip receptance matrix of a bending link at `w` (its along-along entry is the link's
-/// `receptance`), of its field as derived, damped by its loss factor: the link turning at its
-/// absolute rate, clamped at its joint, free at its tip ([`super::beam::Cantilever::tip_receptance`]).
+/// The receptance matrix of a bending link at `w` at the point `at` (m from its joint; the tip
+/// when `None`): its displacement there along and across it per unit harmonic force along and
+/// across it at the tip (the tip's along-along entry is the link's `receptance`), of its field as
+/// derived, damped by its loss factor: the link turning at its absolute rate, clamped at its
+/// joint, free at its tip ([`super::beam::Cantilever::tip_receptance`],
+/// [`super::beam::Cantilever::point_receptance`]).
 pub fn bending_receptance<const N: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
     w: T,
+    at: Option<T>,
 ) -> Result<[[Complex<T>; 2]; 2], Error> {
     check_scalar::<T>(R::MAGNITUDES)?;
     pose.check()?;
@@ -494,8 +501,8 @@ pub fn bending_receptance<const N: usize, T: Real, R: Rod<N>>(
     check_stable::<N, T, R>(pose)?;
     let (cantilever, tension) = cantilever::<N, T, R>(pose)?;
     let iw = Complex::new(T::ZERO, w);
-    let at = |p: [T; 3]| Complex::new(p[0], T::ZERO) + iw * p[1] + iw * iw * p[2];
-    let [a_uu, a_uv, a_vu, a_vv] = R::bending_field(pose).map(at);
+    let at_w = |p: [T; 3]| Complex::new(p[0], T::ZERO) + iw * p[1] + iw * iw * p[2];
+    let [a_uu, a_uv, a_vu, a_vv] = R::bending_field(pose).map(at_w);
     let field = super::beam::BeamField {
         ea: cantilever.ea,
         ei: cantilever.ei,
@@ -507,7 +514,27 @@ pub fn bending_receptance<const N: usize, T: Real, R: Rod<N>>(
         tension,
         modulus: Complex::new(T::ONE, c(R::LINK.loss_factor)),
     };
-    cantilever.tip_receptance(w, &field)
+    match at {
+        Some(s) => cantilever.point_receptance(w, &field, s),
+        None => cantilever.tip_receptance(w, &field),
+    }
+}
+
+/// The point receptance matrix at `s` (m from the joint) at `w`, m/N: the displacement there
+/// along and across the link per unit harmonic force along and across it at the tip, laid out
+/// as [`receptance_matrix`]'s. A link rigid in bending does not move across: `[[alpha(s), 0],
+/// [0, 0]]`, `alpha(s)` its [`point_receptance`].
+pub fn point_receptance_matrix<const N: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+    w: T,
+    s: f64,
+) -> Result<[[Complex<T>; 2]; 2], Error> {
+    if R::FLEXURAL_RIGIDITY > 0.0 {
+        check_scalar::<T>(R::MAGNITUDES)?;
+        return bending_receptance::<N, T, R>(pose, w, Some(check_position::<N, T, R>(s)?));
+    }
+    let zero = Complex::new(T::ZERO, T::ZERO);
+    Ok([[point_receptance::<N, T, R>(pose, w, s)?, zero], [zero, zero]])
 }
 
 /// A bending link as the decoupled model has it, the rotating cantilever clamped at its joint

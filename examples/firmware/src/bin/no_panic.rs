@@ -108,6 +108,10 @@ fn solve_all<T: Real>() {
     keep(bending.link_receptance(&p2, Link(link), w));
     keep(bending.link_receptance_matrix(&p2, Link(link), w));
     keep(two.link_receptance_matrix(&p2, Link(link), w));
+    keep(bending.link_point_receptance(&p2, w, Link(link).at(s)));
+    keep(bending.link_point_receptance_matrix(&p2, w, Link(link).at(s)));
+    keep(two.link_point_receptance_matrix(&p2, w, Link(link).at(s)));
+    keep(rod.point_receptance(&p1, w, Link(0).at(s)));
     keep(bending.natural_frequencies::<3>(&p2));
     keep(rod.natural_frequencies::<3>(&p1));
     keep(rod.eigenvalues::<3>(&p1));
