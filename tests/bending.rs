@@ -324,6 +324,56 @@ fn a_bending_link_in_single_precision() {
         "f32 against f64, the first six frequencies at eta = 0 to 12: worst relative difference {worst:.1e}"
     );
     figure("bending.single_precision.worst", format!("{worst:.1e}"));
+    // The tip and point receptance matrices, away from resonances (at 0.3, 0.55 and 1.6 times the
+    // first bending frequency, and between the second and third), against each matrix's largest
+    // entry.
+    let mut receptance_worst: f64 = 0.0;
+    for eta in [0.0, 2.0, 6.0, 12.0] {
+        let single: Pose<1, f32> = Pose::rigid_of([0.2], (eta / period) as f32);
+        let double: Pose<1> = single.cast();
+        let f: [f64; 3] = BendingRod::new().natural_frequencies(&double).unwrap();
+        for w in [0.3 * f[0], 0.55 * f[0], 1.6 * f[0], 0.5 * (f[1] + f[2])] {
+            for at in [None, Some(0.4), Some(0.85)] {
+                let (got, want) = match at {
+                    None => (
+                        BendingRod::<f32>::new().link_receptance_matrix(
+                            &single,
+                            transflex::Link(0),
+                            w as f32,
+                        ),
+                        BendingRod::new().link_receptance_matrix(
+                            &double,
+                            transflex::Link(0),
+                            f64::from(w as f32),
+                        ),
+                    ),
+                    Some(s) => (
+                        BendingRod::<f32>::new().link_point_receptance_matrix(
+                            &single,
+                            w as f32,
+                            transflex::Link(0).at(s),
+                        ),
+                        BendingRod::new().link_point_receptance_matrix(
+                            &double,
+                            f64::from(w as f32),
+                            transflex::Link(0).at(s),
+                        ),
+                    ),
+                };
+                let (got, want) = (got.unwrap(), want.unwrap());
+                let largest = want.iter().flatten().fold(0.0f64, |m, z| m.max(z.norm()));
+                for (g, w_) in got.iter().flatten().zip(want.iter().flatten()) {
+                    let e = (transflex::Complex::new(f64::from(g.re), f64::from(g.im)) - w_).norm() / largest;
+                    assert!(e < 1e-4, "eta {eta}, w {w}, at {at:?}: {got:?} in f32, {want:?} in f64");
+                    receptance_worst = receptance_worst.max(e);
+                }
+            }
+        }
+    }
+    println!(
+        "f32 against f64, the tip and point receptance matrices: worst {receptance_worst:.1e} of the largest entry"
+    );
+    figure("bending.single_precision.receptance", format!("{receptance_worst:.1e}"));
 }
 
 /// The Euler-Bernoulli cantilever's tip receptance at rest, `V(l) / F`:
@@ -588,4 +638,40 @@ fn a_declared_bending_links_steady_state_is_its_static_bending() {
     );
     figure("bending.static_bending_derived.worst", format!("{worst:.1e}"));
     figure("bending.static_bending_single.worst", format!("{single_worst:.1e}"));
+}
+
+/// A bending link's growth rates: none below its critical speed at constant rates, certified by
+/// the count of its static stiffness's negative eigenvalues (which does see one: a field softened
+/// past its first bending frequency at rest counts it); refused where its rate changes and past
+/// its critical speed.
+#[test]
+fn a_bending_link_has_no_growth_rates_below_its_critical_speed() {
+    use transflex::{Error, Pose};
+    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    let mut rates = [0.0; 4];
+    for eta in [0.0, 1.0, 6.0, 12.0, 100.0] {
+        let pose = Pose::rigid_of([0.4], eta / period);
+        assert_eq!(BendingRod::new().growth_rates(&pose, &mut rates), Ok(0), "eta {eta}");
+    }
+    let critical = BendingRod::new().critical_speed(&[0.4]).unwrap();
+    // Near the critical speed (eta about 540) the steady force needs more segments than a carry
+    // takes: refused, as the frequencies are there.
+    let near = Pose::rigid_of([0.4], 0.999 * critical);
+    assert!(matches!(BendingRod::new().growth_rates(&near, &mut rates), Err(Error::NoConvergence)));
+    assert!(BendingRod::new().natural_frequencies::<1>(&near).is_err());
+    let past = BendingRod::new().growth_rates(&Pose::rigid_of([0.4], 1.01 * critical), &mut rates);
+    assert!(matches!(past, Err(Error::PastCriticalSpeed { .. })), "{past:?}");
+    let accelerating = Pose::new([0.4], [10.0]).with_accelerations([5.0]);
+    let refused = BendingRod::new().growth_rates(&accelerating, &mut rates);
+    assert!(matches!(refused, Err(Error::BendingNotModelled { .. })), "{refused:?}");
+    // The count behind the Ok(0) sees a negative static stiffness: the link at rest softened by
+    // 1.5 times its first bending frequency's inertia.
+    let c = by_hand(E, RHO, A, L, I, 0.0);
+    let first = 3.516_015_2 / period;
+    let softened = transflex_runtime::solvers::beam::BeamField {
+        a_vv: 1.5 * c.rho_a * first * first,
+        ..c.field(0.0, transflex_runtime::solvers::beam::Tension::NONE)
+    };
+    assert_eq!(c.count_of(0.0, &softened), Ok(1));
+    assert_eq!(c.count_of(0.0, &c.field(0.0, transflex_runtime::solvers::beam::Tension::NONE)), Ok(0));
 }

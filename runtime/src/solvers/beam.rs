@@ -984,8 +984,8 @@ impl<T: Real> Cantilever<T> {
         self.count_of(w, &self.field(w, tension))
     }
 
-    /// [`Self::count_below`] with the field `field` at `w`.
-    fn count_of(&self, w: T, field: &BeamField<T>) -> Result<usize, Error> {
+    /// [`Self::count_below`] with the field `field` at `w` (a derived one, on `(U, W)`).
+    pub fn count_of(&self, w: T, field: &BeamField<T>) -> Result<usize, Error> {
         let m = self.tip.mass;
         let pull = m * (w * w + self.rate * self.rate);
         let coriolis = T::TWO * m * self.rate * w;

@@ -565,7 +565,9 @@ pub fn growth_rates<const N: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
     out: &mut [T],
 ) -> Result<usize, Error> {
-    refuse_bending::<N, R>("the growth rates")?;
+    if R::FLEXURAL_RIGIDITY > 0.0 {
+        return bending_growth_rates::<N, T, R>(pose);
+    }
     check_scalar::<T>(R::MAGNITUDES)?;
     pose.check()?;
     let total = non_oscillatory::<N, T, R>(pose);
@@ -579,6 +581,45 @@ pub fn growth_rates<const N: usize, T: Real, R: Rod<N>>(
         lo = lam;
     }
     Ok(total)
+}
+
+/// A bending link's growth rates (none, or a refusal): below its critical speed (past it the
+/// steady state the link vibrates about does not exist, `PastCriticalSpeed`) and at constant
+/// rates the link is a conservative gyroscopic system, which has a non-oscillatory mode only
+/// where its static stiffness is not positive definite, that is where the count of frequencies
+/// below `w = 0` (its negative eigenvalues, [`super::beam::count_below`]) is not zero. The
+/// count certifies the `Ok(0)`; a pose whose count is not zero, or whose rates change (the
+/// Euler force is circulatory), is refused.
+fn bending_growth_rates<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>) -> Result<usize, Error> {
+    check_scalar::<T>(R::MAGNITUDES)?;
+    pose.check()?;
+    check_stable::<N, T, R>(pose)?;
+    let [a_uu, a_uv, a_vu, a_vv] = R::bending_field(pose);
+    if a_uv[0] != T::ZERO || a_vu[0] != T::ZERO {
+        return Err(Error::BendingNotModelled {
+            solver: "the growth rates of a bending link whose rate changes",
+        });
+    }
+    let (cantilever, tension) = cantilever::<N, T, R>(pose)?;
+    let Cantilever { ea, ei, length, .. } = cantilever;
+    let zero = T::ZERO;
+    let field = super::beam::BeamField {
+        ea,
+        ei,
+        length,
+        a_uu: a_uu[0],
+        a_uv: zero,
+        a_vu: zero,
+        a_vv: a_vv[0],
+        tension,
+        modulus: T::ONE,
+    };
+    match cantilever.count_of(zero, &field)? {
+        0 => Ok(0),
+        _ => Err(Error::BendingNotModelled {
+            solver: "the growth rates of a bending link whose static stiffness is not positive",
+        }),
+    }
 }
 
 /// Mode `mode` (0 = lowest natural frequency), searched from `lo` on: its eigenvalue

@@ -112,6 +112,8 @@ fn solve_all<T: Real>() {
     keep(bending.link_point_receptance_matrix(&p2, w, Link(link).at(s)));
     keep(two.link_point_receptance_matrix(&p2, w, Link(link).at(s)));
     keep(rod.point_receptance(&p1, w, Link(0).at(s)));
+    keep(bending.link_growth_rates(&p2, Link(link), &mut [T::ZERO; 2]));
+    keep(rod.growth_rates(&p1, &mut [T::ZERO; 2]));
     keep(bending.natural_frequencies::<3>(&p2));
     keep(rod.natural_frequencies::<3>(&p1));
     keep(rod.eigenvalues::<3>(&p1));
