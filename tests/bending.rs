@@ -516,7 +516,7 @@ fn the_static_bending_is_the_finite_elements_turning() {
         let softening = c.rho_a * c.rate * c.rate;
         let bent = c.static_bending(softening, [0.0, acceleration], acceleration, tension).unwrap();
         let (tip, root) = (bent.at(c.length).unwrap(), bent.at(0.0).unwrap());
-        let series = [tip.displacement, tip.slope, root.moment, root.shear];
+        let series = [tip.transverse_displacement, tip.slope, root.bending_moment, root.shear_force];
         let meshes = [16, 32, 64].map(|n| fe.static_bending(n, acceleration));
         for k in 0..4 {
             // Richardson's extrapolation twice: the h^4 term, then the h^6 term.
@@ -550,16 +550,19 @@ fn a_declared_bending_links_steady_state_is_its_static_bending() {
     let tip = link.bending(L).unwrap();
     let root = [-q * L.powi(3) / 3.0, -q * L * L / 2.0];
     let expected = [
-        (tip.displacement, -11.0 * q * L.powi(5) / (120.0 * ei)),
+        (tip.transverse_displacement, -11.0 * q * L.powi(5) / (120.0 * ei)),
         (tip.slope, -q * L.powi(4) / (8.0 * ei)),
         (link.root_bending_moment().unwrap(), root[0]),
         (link.root_shear_force().unwrap(), root[1]),
-        (state.bending(transflex::Link(0).at(0.0)).unwrap().moment, root[0]),
+        (state.bending(transflex::Link(0).at(0.0)).unwrap().bending_moment, root[0]),
     ];
     for (k, (got, want)) in expected.into_iter().enumerate() {
         assert!((got / want - 1.0).abs() < 1e-13, "entry {k}: {got} against the closed form {want}");
     }
-    assert!(tip.moment.abs() < 1e-13 * root[0].abs() && tip.shear.abs() < 1e-13 * root[1].abs(), "{tip:?}");
+    assert!(
+        tip.bending_moment.abs() < 1e-13 * root[0].abs() && tip.shear_force.abs() < 1e-13 * root[1].abs(),
+        "{tip:?}"
+    );
     assert_eq!(link.tip_displacement(), 0.0, "at rest the link does not stretch");
     // Turning, at eta = Omega T = 2, 6 and 12, accelerating either way: the derived against the
     // hand-written, at points along the link.
@@ -572,15 +575,18 @@ fn a_declared_bending_links_steady_state_is_its_static_bending() {
         let c = by_hand(E, RHO, A, L, I, rate);
         let hand =
             c.static_bending(rho_a * rate * rate, [0.0, acceleration], 0.0, c.tension().unwrap()).unwrap();
-        let scale = hand.at(L).unwrap().displacement.abs().max(f64::MIN_POSITIVE);
+        let scale = hand.at(L).unwrap().transverse_displacement.abs().max(f64::MIN_POSITIVE);
         for s in [0.0, 0.25, 0.6, 1.0] {
             let (got, want) = (derived.bending(s).unwrap(), hand.at(s).unwrap());
-            let error = (got.displacement - want.displacement).abs() / scale;
+            let error = (got.transverse_displacement - want.transverse_displacement).abs() / scale;
             assert!(error < 1e-12, "eta {eta}, s {s}: {got:?} against {want:?}");
-            assert!((got.moment - want.moment).abs() <= 1e-12 * hand.root_moment().abs());
+            assert!((got.bending_moment - want.bending_moment).abs() <= 1e-12 * hand.root_moment().abs());
             worst = worst.max(error);
         }
-        assert_eq!(derived.transverse_displacement(L).unwrap(), derived.bending(L).unwrap().displacement);
+        assert_eq!(
+            derived.transverse_displacement(L).unwrap(),
+            derived.bending(L).unwrap().transverse_displacement
+        );
         if acceleration == 0.0 {
             assert_eq!(derived.root_bending_moment().unwrap(), 0.0, "a link turning steadily stays straight");
         }
@@ -592,6 +598,15 @@ fn a_declared_bending_links_steady_state_is_its_static_bending() {
         BendingRod::new().steady_state(&pose).unwrap().links()[0].transverse_displacement(L).unwrap()
     };
     assert!(bent(12.0).abs() < 0.5 * bent(0.0).abs(), "{} against {} at rest", bent(12.0), bent(0.0));
+    // And on, far faster (the solutions growing as the tension's e^(sqrt(N0 l^2 / EI) s) are
+    // carried as an orthonormal frame): the deflection keeps falling with the rate.
+    let fast = [12.0, 40.0, 100.0, 150.0].map(bent);
+    assert!(fast.windows(2).all(|p| p[1].abs() < p[0].abs() && p[1] * p[0] > 0.0), "{fast:?}");
+    // The problem is linear: an acceleration of 1e6 rad/s^2 at rest is the closed form too.
+    let huge = BendingRod::new().steady_state(&Pose::new([0.0], [0.0]).with_accelerations([1e6])).unwrap();
+    let expected = -1e6 * rho_a * L.powi(3) / 3.0;
+    let got = huge.links()[0].root_bending_moment().unwrap();
+    assert!((got / expected - 1.0).abs() < 1e-13, "{got} against {expected}");
     // The arm's fore link in the decoupled model: its joints' absolute rate 55 rad/s and
     // acceleration 3 - 7 = -4 rad/s^2; the upper link is rigid in bending.
     let pose = Pose::new([0.3, -0.8], [20.0, 35.0]).with_accelerations([3.0, -7.0]);
@@ -622,10 +637,10 @@ fn a_declared_bending_links_steady_state_is_its_static_bending() {
     for s in [0.0, 0.5, 1.0] {
         let (g, w) = (one.bending(s).unwrap(), double.bending(s).unwrap());
         let entries = [
-            (g.displacement, w.displacement, tip.displacement),
+            (g.transverse_displacement, w.transverse_displacement, tip.transverse_displacement),
             (g.slope, w.slope, tip.slope),
-            (g.moment, w.moment, moments[0]),
-            (g.shear, w.shear, moments[1]),
+            (g.bending_moment, w.bending_moment, moments[0]),
+            (g.shear_force, w.shear_force, moments[1]),
         ];
         for (k, (g, w, scale)) in entries.into_iter().enumerate() {
             let error: f64 = (f64::from(g) - w).abs() / scale.abs();

@@ -181,7 +181,11 @@ macro_rules! every_solver {
                         check_refusal(&e, what);
                         true
                     },
-                    |b| [b.displacement, b.slope, b.moment, b.shear].iter().all(|x| finite(*x)),
+                    |b| {
+                        [b.transverse_displacement, b.slope, b.bending_moment, b.shear_force]
+                            .iter()
+                            .all(|x| finite(*x))
+                    },
                 )
             };
             let moment = state.root_bending_moment().map_or(true, finite);

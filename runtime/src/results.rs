@@ -146,13 +146,13 @@ impl<T: Real> LinkSteadyState<T> {
     /// The static bending at `s` (m from the joint): the state the link's other bending accessors
     /// read. `Err(RigidInBending)` for a link declared without `I`.
     pub fn bending(&self, s: f64) -> Result<BendingState<T>, Error> {
-        let s = self.check(s)?;
-        self.bending.ok_or(Error::RigidInBending)?.at(s)
+        let bending = self.bending.ok_or(Error::RigidInBending)?;
+        bending.at(self.check(s)?)
     }
 
     /// Transverse displacement `v0(s)` along the link frame's `e_y` at `s`, m.
     pub fn transverse_displacement(&self, s: f64) -> Result<T, Error> {
-        Ok(self.bending(s)?.displacement)
+        Ok(self.bending(s)?.transverse_displacement)
     }
 
     /// Slope `v0'(s)` at `s`, rad.
@@ -163,13 +163,13 @@ impl<T: Real> LinkSteadyState<T> {
     /// Bending moment `E I v0''(s)` at `s`, N m: what the part beyond `s` exerts on the part
     /// before it, counterclockwise positive.
     pub fn bending_moment(&self, s: f64) -> Result<T, Error> {
-        Ok(self.bending(s)?.moment)
+        Ok(self.bending(s)?.bending_moment)
     }
 
     /// Shear force at `s` along `e_y`, N: `N0 v0' - E I v0'''`, the force across the link that
     /// the part beyond `s` exerts on the part before it.
     pub fn shear_force(&self, s: f64) -> Result<T, Error> {
-        Ok(self.bending(s)?.shear)
+        Ok(self.bending(s)?.shear_force)
     }
 
     /// Bending moment at the root, N m: what the link exerts on its joint (the joint's torque

@@ -362,48 +362,6 @@ impl<S: Scalar, const C: usize> Leg<S, C> {
     }
 }
 
-/// Carries the states `base` (SI units) from the link's base to `to` (m, in `[0, l]`) as they
-/// are, not as a frame: the states there of the solutions through them, and the method's bound
-/// on their truncation relative to the largest weighted norm a state had on the way.
-///
-/// What a single solution grows by along the link is its own; what it loses is the rounding of
-/// the solutions it is not, which grow no faster than the majorant's `e^(nu x)`: a carry for
-/// solutions that stay of their own size (a static or a modal field), not for a boundary
-/// determinant ([`carry`] is that). `Err(NonFinite)` where `to` is not in `[0, l]`.
-pub fn carry_states<S: Scalar, const C: usize>(
-    f: &BeamField<S>,
-    base: &[State<S>; C],
-    to: S::Real,
-) -> Result<([State<S>; C], S::Real), Error> {
-    let zero = S::Real::ZERO;
-    let system = checked(f)?;
-    let end = to / f.length;
-    if !(end >= zero && end <= S::Real::ONE) {
-        return Err(Error::NonFinite { what: "a point along a bending link (outside it)" });
-    }
-    let weights = system.weights();
-    let norm = |y: &[State<S>; C]| {
-        y.iter().fold(zero, |m, y| y.iter().zip(&weights).fold(m, |m, (x, d)| m.max(x.magnitude() * *d)))
-    };
-    let mut y: [State<S>; C] = core::array::from_fn(|j| scaled(f, &base[j]));
-    let (mut x, mut tau, mut error, mut largest) = (zero, system.tau, zero, norm(&y));
-    for _ in 0..MAX_SEGMENTS {
-        if x >= end {
-            let relative = if largest > zero { error / largest } else { zero };
-            return Ok((core::array::from_fn(|j| unscaled(f, &y[j])), relative));
-        }
-        let h = segment_length(c::<S::Real>(SEGMENT_REACH) / system.reach(tau[0]), end - x);
-        let start = norm(&y);
-        error += segment(&system, &mut y, &mut tau, h)? * start;
-        largest = largest.max(norm(&y));
-        if !largest.is_finite() {
-            return Err(Error::NonFinite { what: "the state along a bending link" });
-        }
-        x = if end - x - h <= S::Real::EPSILON { end } else { x + h };
-    }
-    Err(Error::NoConvergence)
-}
-
 /// The next segment's length: at most `longest`, the rest of the link `rest` cut into equal
 /// parts. (A last segment of what is left over could be a sliver, whose dynamic stiffness of
 /// order `1/h^3` the count's Schur complements would cancel to its last digits.)
@@ -799,13 +757,13 @@ impl<T: Real> TipBody<T> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BendingState<T> {
     /// `v0`, m, along the link frame's `e_y`.
-    pub displacement: T,
+    pub transverse_displacement: T,
     /// `v0'`, rad.
     pub slope: T,
     /// `M = E I v0''`, N m.
-    pub moment: T,
+    pub bending_moment: T,
     /// `-Q = N0 v0' - E I v0'''`, N, along `e_y`.
-    pub shear: T,
+    pub shear_force: T,
 }
 
 /// The static bending of a link clamped at its base (BENDING §3, stage 2): the steady axial force
@@ -815,8 +773,12 @@ pub struct BendingState<T> {
 /// The load is linear in `s`, and is carried as a state of the system itself: with no axial
 /// inertia the axial pair solves `U' = N / (E A)`, `N' = 0`, so the state `U = (c0 + c1 s) /
 /// kappa`, `N = E A c1 / kappa` is exact, and the coupling `a_vu = rho A kappa` turns it into the
-/// load `-a_vu U` of `Q' = a_vv V - a_vu U` (`kappa` scales `U` to the link's length). What the
-/// bending solution is at a point is then one [`carry_states`] of its base state.
+/// load `-a_vu U` of `Q' = a_vv V - a_vu U` (`kappa = E I / (rho A l^4)` keeps the coupling of
+/// the size of the bending stiffness, whatever the load). The solution is the load's state plus
+/// the clamped base's unit moment and shear, in the proportions that meet the tip's conditions:
+/// the three are carried as a frame, orthonormalised on the way ([`carry_through`]), so that the
+/// solutions growing along a fast-turning link do not swamp the others, and the conditions are
+/// solved on the frame at the tip (the load's share there read off its exact axial pair).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StaticBending<T> {
     /// `[E A, E I, l]`.
@@ -824,9 +786,16 @@ pub struct StaticBending<T> {
     /// The static system's `a_vu` (the load's coupling) and `a_vv` (the spin softening).
     coupling: [T; 2],
     tension: Tension<T>,
-    /// The solution's state at the base (the load's in the axial slots).
+    /// The base states: the load's, the unit moment's and the unit shear's.
+    columns: [[T; 6]; 3],
+    /// The load's axial pair at the tip, dimensionless (`U / l`, `N / (E A)`).
+    load_at_tip: [T; 2],
+    /// The tip body's `m_p Omega^2`.
+    body_stiffness: T,
+    /// The moment and the force the tip carries, dimensionless (over `E I / l`, `E I / l^2`).
+    tip_loads: [T; 2],
+    /// The solution's states at the base and at the tip (the points read most).
     base: [T; 6],
-    /// Its state at the tip, from the solve (the point read most, with the root).
     tip: [T; 6],
 }
 
@@ -849,14 +818,39 @@ impl<T: Real> StaticBending<T> {
         }
     }
 
+    /// The solution's states at `s` and at the tip: the frame carried through `s` to the tip, the
+    /// tip's conditions solved on it, the solution brought back to `s`.
+    fn solve(&self, s: T) -> Result<(State<T>, State<T>), Error> {
+        let [ea, ei, l] = self.constants;
+        let (carried, interior) = carry_through(&self.field(), &self.columns, s)?;
+        let [g_u, g_n] = self.load_at_tip;
+        let share = |y: &State<T>| (y[0] / l * g_u + y[1] / ea * g_n) / (g_u * g_u + g_n * g_n);
+        let moment = |y: &State<T>| y[4] * l / ei;
+        let shear = |y: &State<T>| (-y[5] - self.body_stiffness * y[2]) * l * l / ei;
+        let tips = &carried.tip;
+        let rows = [
+            [share(&tips[0]), share(&tips[1]), share(&tips[2])],
+            [moment(&tips[0]), moment(&tips[1]), moment(&tips[2])],
+            [shear(&tips[0]), shear(&tips[1]), shear(&tips[2])],
+        ];
+        let [m, q] = self.tip_loads;
+        let weights = super::linalg::solve(rows, [T::ONE, m, q])
+            .ok_or(Error::NonFinite { what: "the static bending stiffness of a link (singular)" })?;
+        let (here, tip) = (interior.state(&weights), state_of(tips, &weights));
+        if !here.iter().chain(&tip).all(|x: &T| x.is_finite()) {
+            return Err(Error::NonFinite { what: "the static bending of a link" });
+        }
+        Ok((here, tip))
+    }
+
     /// The state at `s`, m from the base (`Err(NonFinite)` outside `[0, l]`).
     pub fn at(&self, s: T) -> Result<BendingState<T>, Error> {
         let [_, _, v, slope, moment, shear] = match s {
             s if s == T::ZERO => self.base,
             s if s == self.constants[2] => self.tip,
-            s => carry_states(&self.field(), &[self.base], s)?.0[0],
+            s => self.solve(s)?.0,
         };
-        Ok(BendingState { displacement: v, slope, moment, shear: -shear })
+        Ok(BendingState { transverse_displacement: v, slope, bending_moment: moment, shear_force: -shear })
     }
 
     /// The moment at the root, N m: what the link exerts on its joint.
@@ -1151,50 +1145,41 @@ impl<T: Real> Cantilever<T> {
         tension: Tension<T>,
     ) -> Result<StaticBending<T>, Error> {
         let (l, zero) = (self.length, T::ZERO);
+        let (ea, ei) = (self.ea, self.ei);
         let [c0, c1] = load;
-        let kappa = c0.abs() / l + c1.abs();
-        if !(kappa.is_finite() && softening.is_finite() && acceleration.is_finite()) {
+        if !(c0.is_finite() && c1.is_finite() && softening.is_finite() && acceleration.is_finite()) {
             return Err(Error::NonFinite { what: "the static load of a bending link" });
         }
-        let (generator, along) = if kappa > zero { (c0 / kappa, c1 / kappa) } else { (zero, zero) };
-        let field = BeamField {
-            ea: self.ea,
-            ei: self.ei,
-            length: l,
-            a_uu: zero,
-            a_uv: zero,
-            a_vu: self.rho_a * kappa,
-            a_vv: softening,
-            tension,
-            modulus: T::ONE,
-        };
-        let (ea, ei) = (self.ea, self.ei);
+        // Without a load the load's state is any one that loads nothing (a_vu = 0).
+        let loaded = c0 != zero || c1 != zero;
+        let kappa = ei / (self.rho_a * l * l * l * l);
+        let (generator, along) = if loaded { (c0 / kappa, c1 / kappa) } else { (l, zero) };
         let columns = [
             [generator, ea * along, zero, zero, zero, zero],
             [zero, zero, zero, zero, ei / l, zero],
             [zero, zero, zero, zero, zero, ei / (l * l)],
         ];
-        let (tips, _) = carry_states(&field, &columns, l)?;
-        // The tip's conditions on the two unknowns, in the dimensionless units (over E I / l and
-        // E I / l^2): M = -J_p acceleration, -Q - m_p Omega^2 V = -m_p (c0 + c1 l).
-        let spin = softening / self.rho_a;
+        // The tip's conditions, in the dimensionless units (over E I / l and E I / l^2):
+        // M = -J_p acceleration, -Q - m_p Omega^2 V = -m_p (c0 + c1 l).
         let m = self.tip.mass;
-        let moment = |y: &State<T>| y[4] * l / ei;
-        let shear = |y: &State<T>| (-y[5] - m * spin * y[2]) * l * l / ei;
-        let rows = [[moment(&tips[1]), moment(&tips[2])], [shear(&tips[1]), shear(&tips[2])]];
-        let rhs = [
-            -self.tip.inertia * acceleration * l / ei - moment(&tips[0]),
-            -m * (c0 + c1 * l) * l * l / ei - shear(&tips[0]),
-        ];
-        let [a, b] = super::linalg::solve(rows, rhs)
-            .ok_or(Error::NonFinite { what: "the static bending stiffness of a link (singular)" })?;
-        let of =
-            |y: &[State<T>; 3]| -> State<T> { core::array::from_fn(|i| y[0][i] + a * y[1][i] + b * y[2][i]) };
-        let (base, tip) = (of(&columns), of(&tips));
-        if !base.iter().chain(&tip).all(|x: &T| x.is_finite()) {
-            return Err(Error::NonFinite { what: "the static bending of a link" });
+        let tip_loads = [-self.tip.inertia * acceleration * l / ei, -m * (c0 + c1 * l) * l * l / ei];
+        let load_at_tip = [(generator + along * l) / l, along];
+        if !tip_loads.iter().chain(&load_at_tip).all(|x| x.is_finite()) {
+            return Err(Error::NonFinite { what: "the static load of a bending link" });
         }
-        Ok(StaticBending { constants: [ea, ei, l], coupling: [field.a_vu, field.a_vv], tension, base, tip })
+        let unsolved = StaticBending {
+            constants: [ea, ei, l],
+            coupling: [if loaded { self.rho_a * kappa } else { zero }, softening],
+            tension,
+            columns,
+            load_at_tip,
+            body_stiffness: m * softening / self.rho_a,
+            tip_loads,
+            base: [zero; 6],
+            tip: [zero; 6],
+        };
+        let (base, tip) = unsolved.solve(zero)?;
+        Ok(StaticBending { base, tip, ..unsolved })
     }
 
     /// [`Self::determinant`] with the field `field` at `w`.
@@ -1450,7 +1435,7 @@ mod tests {
             let expected = |s: f64| {
                 let (s2, s3, l2, l3) = (s * s, s * s * s, l * l, l * l * l);
                 BendingState {
-                    displacement: (-q * (s3 * s2 / 120.0 - l2 * s3 / 12.0 + l3 * s2 / 6.0)
+                    transverse_displacement: (-q * (s3 * s2 / 120.0 - l2 * s3 / 12.0 + l3 * s2 / 6.0)
                         + p * (l * s2 / 2.0 - s3 / 6.0)
                         + m * s2 / 2.0)
                         / ei,
@@ -1458,21 +1443,23 @@ mod tests {
                         + p * (l * s - s2 / 2.0)
                         + m * s)
                         / ei,
-                    moment: -q * (s3 / 6.0 - l2 * s / 2.0 + l3 / 3.0) + p * (l - s) + m,
-                    shear: -q * (l2 - s2) / 2.0 + p,
+                    bending_moment: -q * (s3 / 6.0 - l2 * s / 2.0 + l3 / 3.0) + p * (l - s) + m,
+                    shear_force: -q * (l2 - s2) / 2.0 + p,
                 }
             };
             // Scales: the tip's displacement and slope, the root's moment and force.
             let root = expected(0.0);
             let tip_state = expected(l);
-            let scales = [tip_state.displacement, tip_state.slope, root.moment, root.shear].map(f64::abs);
+            let scales =
+                [tip_state.transverse_displacement, tip_state.slope, root.bending_moment, root.shear_force]
+                    .map(f64::abs);
             for s in [0.0, 0.1, 0.37, 0.5, 0.81, 1.0] {
                 let (got, want) = (bent.at(s).unwrap(), expected(s));
                 let pairs = [
-                    (got.displacement, want.displacement),
+                    (got.transverse_displacement, want.transverse_displacement),
                     (got.slope, want.slope),
-                    (got.moment, want.moment),
-                    (got.shear, want.shear),
+                    (got.bending_moment, want.bending_moment),
+                    (got.shear_force, want.shear_force),
                 ];
                 for (k, ((g, w), scale)) in pairs.into_iter().zip(scales).enumerate() {
                     let error = (g - w).abs() / scale;
@@ -1480,8 +1467,8 @@ mod tests {
                     worst = worst.max(error);
                 }
             }
-            assert!((bent.root_moment() - root.moment).abs() < 1e-13 * scales[2]);
-            assert!((bent.root_shear() - root.shear).abs() < 1e-13 * scales[3]);
+            assert!((bent.root_moment() - root.bending_moment).abs() < 1e-13 * scales[2]);
+            assert!((bent.root_shear() - root.shear_force).abs() < 1e-13 * scales[3]);
             assert!(bent.at(1.0 + 1e-9).is_err() && bent.at(-1e-9).is_err() && bent.at(f64::NAN).is_err());
         }
         figure("beam.static_bending_at_rest.worst", format!("{worst:.1e}"));
