@@ -690,3 +690,46 @@ fn a_bending_link_has_no_growth_rates_below_its_critical_speed() {
     assert_eq!(c.count_of(0.0, &softened), Ok(1));
     assert_eq!(c.count_of(0.0, &c.field(0.0, transflex_runtime::solvers::beam::Tension::NONE)), Ok(0));
 }
+
+transflex::chain! {
+    /// `BendingArm` with neither link bending: what its upper link must stay.
+    pub struct PlainArm {
+        base: fixed,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        link fore(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7),
+    }
+}
+
+/// A chain that mixes links with and without `I` keeps, for the links without it, today's
+/// results: the bending arm's upper link answers every decoupled solver exactly as the same arm
+/// declared without any `I` does, at rest, turning and accelerating.
+#[test]
+fn a_link_without_i_beside_a_bending_one_keeps_its_results() {
+    use transflex::Pose;
+    let (bending, plain) = (BendingArm::new(), PlainArm::new());
+    for pose in [
+        Pose::at_rest(),
+        Pose::new([0.3, -0.8], [20.0, 35.0]),
+        Pose::new([1.1, 0.4], [-150.0, 60.0]).with_accelerations([30.0, -10.0]),
+    ] {
+        let (b, p) = (BendingArm::UPPER, PlainArm::UPPER);
+        let frequencies: [f64; 3] = bending.link_natural_frequencies(&pose, b).unwrap();
+        assert_eq!(frequencies, plain.link_natural_frequencies::<3>(&pose, p).unwrap());
+        for w in [10.0, 3000.0, 12_000.0] {
+            assert_eq!(bending.link_receptance(&pose, b, w), plain.link_receptance(&pose, p, w));
+            let (at_b, at_p) = (b.at(0.6), p.at(0.6));
+            assert_eq!(
+                bending.link_point_receptance(&pose, w, at_b),
+                plain.link_point_receptance(&pose, w, at_p)
+            );
+        }
+        let (sb, sp) =
+            (bending.link_steady_state(&pose, b).unwrap(), plain.link_steady_state(&pose, p).unwrap());
+        assert_eq!((sb.root_force(), sb.tip_displacement()), (sp.root_force(), sp.tip_displacement()));
+        assert_eq!(sb.axial_force(0.4), sp.axial_force(0.4));
+        let (mut rb, mut rp) = ([0.0; 2], [0.0; 2]);
+        assert_eq!(bending.link_growth_rates(&pose, b, &mut rb), plain.link_growth_rates(&pose, p, &mut rp));
+        assert_eq!(rb, rp);
+        assert_eq!(bending.link_mode_shape(&pose, 1, b.at(0.5)), plain.link_mode_shape(&pose, 1, p.at(0.5)));
+    }
+}
