@@ -257,8 +257,14 @@ pub fn receptance_matrix<const N: usize, T: Real, R: Rod<N>>(
     if R::FLEXURAL_RIGIDITY > 0.0 {
         return bending_receptance::<N, T, R>(pose, w, None);
     }
+    Ok(along_only(receptance::<N, T, R>(pose, w)?))
+}
+
+/// The receptance matrix of a link rigid in bending: its axial receptance `alpha` alone,
+/// `[[alpha, 0], [0, 0]]` (it does not move across).
+fn along_only<T: Real>(alpha: Complex<T>) -> [[Complex<T>; 2]; 2] {
     let zero = Complex::new(T::ZERO, T::ZERO);
-    Ok([[receptance::<N, T, R>(pose, w)?, zero], [zero, zero]])
+    [[alpha, zero], [zero, zero]]
 }
 
 /// `#{eigenvalues lambda_n < lambda}` by Wittrick-Williams: the clamped-clamped eigenvalues below
@@ -452,36 +458,58 @@ fn refuse_bending<const N: usize, R: Rod<N>>(solver: &'static str) -> Result<(),
 /// The natural frequencies of a bending link turning at its absolute rate, clamped at its joint
 /// with a free tip (the rotating cantilever, [`super::beam::Cantilever`]), of the field as
 /// derived ([`Rod::bending_field`]) and the steady force of its derived static load.
-///
-/// Undamped at a constant rate the field is real on `(U, W)`, `V = i W`: `a_uu` and `a_vv` are
-/// even in `i w` and the couplings odd, `a_uv (i W) = -c1 w W`. An angular acceleration adds an
-/// even part to the couplings (the Euler force, circulatory): refused.
 fn bending_frequencies<const N: usize, const M: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
 ) -> Result<[T; M], Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
-    check_scalar::<T>(R::MAGNITUDES)?;
-    pose.check()?;
-    check_stable::<N, T, R>(pose)?;
-    let [a_uu, a_uv, a_vu, a_vv] = R::bending_field(pose);
-    if a_uv[0] != T::ZERO || a_vu[0] != T::ZERO || a_uu[1] != T::ZERO || a_vv[1] != T::ZERO {
-        return Err(Error::BendingNotModelled {
-            solver: "the bending frequencies of a link whose rate changes",
-        });
+    let link = Conservative::of::<N, R>(pose, "the bending frequencies of a link whose rate changes")?;
+    link.cantilever.frequencies_of(|w| link.at(w))
+}
+
+/// A bending link's cantilever with its derived field, undamped, for the solvers that take the
+/// link as a conservative gyroscopic system (its spectrum, its growth rates).
+struct Conservative<T> {
+    cantilever: Cantilever<T>,
+    tension: Tension<T>,
+    /// `[a_uu, a_uv, a_vu, a_vv]` as derived ([`Rod::bending_field`]).
+    coefficients: [[T; 3]; 4],
+}
+
+impl<T: Real> Conservative<T> {
+    /// The link's, its pose and stability checked.
+    ///
+    /// Undamped at a constant rate the field is real on `(U, W)`, `V = i W`: `a_uu` and `a_vv`
+    /// are even in `i w` and the couplings odd, `a_uv (i W) = -c1 w W`. An angular acceleration
+    /// adds an even part to the couplings (the Euler force, circulatory):
+    /// `Err(BendingNotModelled)` naming `solver`.
+    fn of<const N: usize, R: Rod<N>>(pose: &Pose<N, T>, solver: &'static str) -> Result<Self, Error> {
+        check_scalar::<T>(R::MAGNITUDES)?;
+        pose.check()?;
+        check_stable::<N, T, R>(pose)?;
+        let coefficients = R::bending_field(pose);
+        let [a_uu, a_uv, a_vu, a_vv] = coefficients;
+        if a_uv[0] != T::ZERO || a_vu[0] != T::ZERO || a_uu[1] != T::ZERO || a_vv[1] != T::ZERO {
+            return Err(Error::BendingNotModelled { solver });
+        }
+        let (cantilever, tension) = cantilever::<N, T, R>(pose)?;
+        Ok(Conservative { cantilever, tension, coefficients })
     }
-    let (cantilever, tension) = cantilever::<N, T, R>(pose)?;
-    let Cantilever { ea, ei, length, .. } = cantilever;
-    cantilever.frequencies_of(|w| super::beam::BeamField {
-        ea,
-        ei,
-        length,
-        a_uu: a_uu[0] - a_uu[2] * w * w,
-        a_uv: -a_uv[1] * w,
-        a_vu: a_vu[1] * w,
-        a_vv: a_vv[0] - a_vv[2] * w * w,
-        tension,
-        modulus: T::ONE,
-    })
+
+    /// The field at the real frequency `w`, on `(U, W)`.
+    fn at(&self, w: T) -> super::beam::BeamField<T> {
+        let [a_uu, a_uv, a_vu, a_vv] = self.coefficients;
+        super::beam::BeamField {
+            ea: self.cantilever.ea,
+            ei: self.cantilever.ei,
+            length: self.cantilever.length,
+            a_uu: a_uu[0] - a_uu[2] * w * w,
+            a_uv: -a_uv[1] * w,
+            a_vu: a_vu[1] * w,
+            a_vv: a_vv[0] - a_vv[2] * w * w,
+            tension: self.tension,
+            modulus: T::ONE,
+        }
+    }
 }
 
 /// The receptance matrix of a bending link at `w` at the point `at` (m from its joint; the tip
@@ -533,8 +561,7 @@ pub fn point_receptance_matrix<const N: usize, T: Real, R: Rod<N>>(
         check_scalar::<T>(R::MAGNITUDES)?;
         return bending_receptance::<N, T, R>(pose, w, Some(check_position::<N, T, R>(s)?));
     }
-    let zero = Complex::new(T::ZERO, T::ZERO);
-    Ok([[point_receptance::<N, T, R>(pose, w, s)?, zero], [zero, zero]])
+    Ok(along_only(point_receptance::<N, T, R>(pose, w, s)?))
 }
 
 /// A bending link as the decoupled model has it, the rotating cantilever clamped at its joint
@@ -591,30 +618,8 @@ pub fn growth_rates<const N: usize, T: Real, R: Rod<N>>(
 /// count certifies the `Ok(0)`; a pose whose count is not zero, or whose rates change (the
 /// Euler force is circulatory), is refused.
 fn bending_growth_rates<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>) -> Result<usize, Error> {
-    check_scalar::<T>(R::MAGNITUDES)?;
-    pose.check()?;
-    check_stable::<N, T, R>(pose)?;
-    let [a_uu, a_uv, a_vu, a_vv] = R::bending_field(pose);
-    if a_uv[0] != T::ZERO || a_vu[0] != T::ZERO {
-        return Err(Error::BendingNotModelled {
-            solver: "the growth rates of a bending link whose rate changes",
-        });
-    }
-    let (cantilever, tension) = cantilever::<N, T, R>(pose)?;
-    let Cantilever { ea, ei, length, .. } = cantilever;
-    let zero = T::ZERO;
-    let field = super::beam::BeamField {
-        ea,
-        ei,
-        length,
-        a_uu: a_uu[0],
-        a_uv: zero,
-        a_vu: zero,
-        a_vv: a_vv[0],
-        tension,
-        modulus: T::ONE,
-    };
-    match cantilever.count_of(zero, &field)? {
+    let link = Conservative::of::<N, R>(pose, "the growth rates of a bending link whose rate changes")?;
+    match link.cantilever.count_of(T::ZERO, &link.at(T::ZERO))? {
         0 => Ok(0),
         _ => Err(Error::BendingNotModelled {
             solver: "the growth rates of a bending link whose static stiffness is not positive",
