@@ -355,14 +355,21 @@ pub fn coupled_system(
     let integrals: Vec<Expr> = (1..=n).map(|k| Expr::sym(Sym::Integral(k))).collect();
     for b in joint_balance {
         let j = b.link;
+        // The rigid motion's inertia (the fields at rest): the steady state's load at this tip.
         let mut rigid_inertia = Vec::new();
-        for (k, integrand) in &b.inertia {
+        for (mass, projection) in &b.translation {
+            rigid_inertia.push(mass * field_free(projection));
+        }
+        for (k, integrand) in &b.own {
             let rho_a = param(Param::Rho, *k) * param(Param::A, *k);
             rigid_inertia.push(rho_a * integrate_polynomial(&field_free(integrand), &param(Param::L, *k))?);
         }
         static_balance.push(factor_common(&simplify(&-Expr::add(rigid_inertia))));
         let mut parts = vec![b.axial_force.clone()];
-        for (k, integrand) in &b.inertia {
+        for (mass, projection) in &b.translation {
+            parts.push(mass * to_frequency(&dynamic(projection), &mut frequency));
+        }
+        for (k, integrand) in &b.own {
             let rho_a = param(Param::Rho, *k) * param(Param::A, *k);
             parts.push(integrate_over(&rho_a, &to_frequency(&dynamic(integrand), &mut frequency), *k)?);
         }

@@ -21,6 +21,8 @@ pub struct Derivation {
     pub absolutes: Vec<[Equation; 3]>,
     /// Per link.
     pub links: Vec<LinkDerivation>,
+    /// `M_j = rho_(j+1) A_(j+1) l_(j+1) + M_(j+1)`, the mass outside link `j`, for `j < N`.
+    pub outer_mass: Vec<Equation>,
     /// Force balance at the tip of every link of the coupled chain.
     pub joint_balance: Vec<JointBalance>,
     /// The coupled chain's frequency-domain system, read off the equations above.
@@ -196,6 +198,22 @@ fn bending_of(i: usize, q: &Matrix) -> Result<BendingDerivation, String> {
     })
 }
 
+/// `e` at the tip of link `i`: `s -> l_i` and its field at `s` -> its tip value.
+fn at_tip(e: &Expr, i: usize) -> Expr {
+    e.substitute(&|x| match x {
+        Sym::Coord => Some(param(Param::L, i)),
+        Sym::Field { field, link, ds, dt, at: At::S } if *link == i => {
+            Some(Expr::sym(Sym::Field { field: *field, link: i, ds: *ds, dt: *dt, at: At::Tip }))
+        }
+        _ => None,
+    })
+}
+
+/// `[dp_i/dt along, across]`: the velocity of link `i`'s base in its own frame, as symbols.
+fn base_velocity(i: usize) -> [Expr; 2] {
+    [false, true].map(|across| Expr::sym(Sym::BaseVelocity { link: i, across, dt: 0 }))
+}
+
 /// Splits `residual = 0` into field terms on the left and the rest, negated, on the right.
 fn as_balance(residual: &Expr) -> Equation {
     let free = field_free(residual);
@@ -213,7 +231,12 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
     let mut links = Vec::with_capacity(n);
     let mut q_prev: Option<Matrix> = None;
     let mut base_point = Matrix::column(vec![Expr::zero(), Expr::zero(), Expr::zero()]);
-    let mut accelerations = Vec::with_capacity(n);
+    // Of the link before: its absolute rotation and its tip's velocity in its own frame.
+    let mut inner_tip: Option<(Matrix, [Expr; 2])> = None;
+    // Per link, the acceleration of its own motion about its base, `d2/dt2 (Q_0i (s + u_i) e_x)`,
+    // and that at its tip.
+    let mut own_accelerations = Vec::with_capacity(n);
+    let mut own_tip_accelerations = Vec::with_capacity(n);
     for i in 1..=n {
         let q_relative = Matrix::rot_z(&joint(i, 0));
         let q_product = match &q_prev {
@@ -246,7 +269,27 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
 
         let rho_a = param(Param::Rho, i) * param(Param::A, i);
         let ea = param(Param::E, i) * param(Param::A, i);
-        let kinetic_density = velocity.scaled_dot_simplified(&velocity, &(Expr::num(0.5) * &rho_a));
+        // In the link's frame the velocity is its base's, dp_i/dt (the inner link's tip velocity
+        // turned into this frame), plus its own, [du/dt, Omega_i (s + u)]: a kinetic energy of a
+        // few terms per link, where multiplied out |dr_i/dt|^2 has O(i^2).
+        let own_velocity = q_t.mul_simplified(&own.map(dt));
+        let base_velocity_definition = match &inner_tip {
+            Some((q_inner, tip)) => {
+                let turned = q_t.mul_simplified(q_inner);
+                let tip = Matrix::column(vec![tip[0].clone(), tip[1].clone(), Expr::zero()]);
+                let v = turned.mul(&tip).simplified();
+                [v.at(0, 0).clone(), v.at(1, 0).clone()]
+            }
+            None => [Expr::zero(), Expr::zero()],
+        };
+        let v_base = if inner_tip.is_some() { base_velocity(i) } else { [Expr::zero(), Expr::zero()] };
+        let frame_velocity = [&v_base[0] + own_velocity.at(0, 0), &v_base[1] + own_velocity.at(1, 0)];
+        let kinetic_density =
+            simplify(&(Expr::num(0.5) * &rho_a * (frame_velocity[0].pow(2) + frame_velocity[1].pow(2))));
+        inner_tip = Some((q_absolute.clone(), frame_velocity.clone().map(|e| simplify(&at_tip(&e, i)))));
+        let own_acceleration = own.map(|e| dt(&dt(e))).simplified();
+        own_tip_accelerations.push(own_acceleration.map(|e| simplify(&at_tip(e, i))));
+        own_accelerations.push(own_acceleration);
         let strain_density = Expr::num(0.5) * &ea * field(i, 1, 0, At::S).pow(2);
 
         let load = Expr::sym(Sym::Load(i));
@@ -308,7 +351,6 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
 
         let bending =
             if chain.links[i - 1].params.i > 0.0 { Some(bending_of(i, &q_absolute)?) } else { None };
-        accelerations.push(acceleration.clone());
         links.push(LinkDerivation {
             index: i,
             q_relative,
@@ -318,6 +360,7 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
             velocity,
             acceleration,
             local_terms,
+            base_velocity: base_velocity_definition,
             kinetic_density,
             strain_density,
             axial_coupled,
@@ -337,20 +380,46 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
     }
 
     // Coupled force balance at the tip of link j: the axial force equals the e_j-component of
-    // what the outer part exerts, the external tip load minus the inertia of links j+1..N.
+    // what the outer part exerts, the external tip load minus the inertia of links j+1..N. Link
+    // k's acceleration is the sum of the inner links' own tip accelerations and its own, so the
+    // outer links' inertia is the mass outside j moving with j's tip, that outside each m > j
+    // moving with m's own tip motion, and each outer link's own motion: O(N) terms per joint,
+    // where the accelerations multiplied out would give O(N^2).
+    let outer_mass = |j: usize| Expr::sym(Sym::OuterMass(j));
     let e_n = Matrix::rot_z(&absolute(n, 0)).mul(&e_x);
     let joint_balance: Vec<JointBalance> = (1..=n)
         .map(|j| {
             let e_j = Matrix::rot_z(&absolute(j, 0)).mul(&e_x);
+            // The mass outside j moves with the tip of j; that outside m > j with the tip of m.
+            let tip_j =
+                own_tip_accelerations[1..j].iter().fold(own_tip_accelerations[0].clone(), |a, b| a.add(b));
+            let translation = if j < n {
+                std::iter::once((outer_mass(j), e_j.dot_simplified(&tip_j)))
+                    .chain(
+                        (j + 1..n)
+                            .map(|m| (outer_mass(m), e_j.dot_simplified(&own_tip_accelerations[m - 1]))),
+                    )
+                    .collect()
+            } else {
+                Vec::new()
+            };
             JointBalance {
                 link: j,
                 axial_force: param(Param::E, j) * param(Param::A, j) * field(j, 1, 0, At::Tip),
                 external: simplify(&(Expr::sym(Sym::TipForce(n)) * e_j.dot(&e_n))),
-                inertia: (j + 1..=n).map(|k| (k, e_j.dot_simplified(&accelerations[k - 1]))).collect(),
+                translation,
+                own: (j + 1..=n).map(|k| (k, e_j.dot_simplified(&own_accelerations[k - 1]))).collect(),
             }
+        })
+        .collect();
+    let outer_mass = (1..n)
+        .map(|j| {
+            let link = param(Param::Rho, j + 1) * param(Param::A, j + 1) * param(Param::L, j + 1);
+            let rest = if j + 1 < n { outer_mass(j + 1) } else { Expr::zero() };
+            equation(outer_mass(j), link + rest)
         })
         .collect();
 
     let coupled = coupled_system(&links, &joint_balance)?;
-    Ok(Derivation { absolutes, links, joint_balance, coupled })
+    Ok(Derivation { absolutes, links, outer_mass, joint_balance, coupled })
 }

@@ -36,7 +36,12 @@ pub struct LinkDerivation {
     pub acceleration: Matrix,
     /// `Q_{0i}^T d2r_i/dt2`, split by kind.
     pub local_terms: Vec<AccelerationTerm>,
-    /// Kinetic energy per unit length, `1/2 rho A |dr/dt|^2`.
+    /// `[dp_i/dt along, across]`, the velocity of the link's base in its frame, in the inner
+    /// link's (`dp_(i-1)/dt` and its own motion at its tip, turned by `theta_(i-1) - theta_i`; zero
+    /// for link 1, whose base point is fixed).
+    pub base_velocity: [Expr; 2],
+    /// Kinetic energy per unit length, `1/2 rho A |dr/dt|^2`, in the link's frame: the base
+    /// velocity `dp_i/dt` plus the link's own.
     pub kinetic_density: Expr,
     /// Strain energy per unit length, `1/2 E A u'^2`.
     pub strain_density: Expr,
@@ -86,7 +91,11 @@ pub struct BendingDerivation {
 }
 
 /// Force balance at the tip of link `j` in the coupled chain:
-/// `E_j A_j u_j'(l_j) = external - sum_k int_0^{l_k} rho_k A_k (e_j . d2r_k/dt2) ds`.
+/// `E_j A_j u_j'(l_j) = external - M_j e_j . sum_(m<=j) a_m(l_m) - sum_(j<m<N) M_m (e_j . a_m(l_m))
+///  - sum_(k>j) int_0^{l_k} rho_k A_k (e_j . a_k) ds`,
+///
+/// with `a_k` the acceleration of link `k`'s own motion about its base (the outer links move with
+/// the tip of every link inside them).
 #[derive(Clone, Debug)]
 pub struct JointBalance {
     /// The link `j` whose tip it is.
@@ -95,6 +104,9 @@ pub struct JointBalance {
     pub axial_force: Expr,
     /// The e_j-component of the external tip load `F e_N`.
     pub external: Expr,
-    /// `(k, e_j . d2r_k/dt2)` for the outer links `k > j`.
-    pub inertia: Vec<(usize, Expr)>,
+    /// `(M_j, e_j . sum_(m<=j) a_m(l_m))`, then `(M_m, e_j . a_m(l_m))` for `j < m < N`: a mass
+    /// outside a tip and the projection of what moves it (none at the last tip).
+    pub translation: Vec<(Expr, Expr)>,
+    /// `(k, e_j . a_k)` for the outer links `k > j`: the own motion's acceleration along the link.
+    pub own: Vec<(usize, Expr)>,
 }

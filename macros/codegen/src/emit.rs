@@ -35,19 +35,36 @@ impl From<String> for EmitError {
     }
 }
 
-/// The parameters `(link, parameter)` that `e` is made of, in order of first appearance.
-fn parameters_of(e: &Expr) -> Vec<(usize, Param)> {
+/// The parameters `(link, parameter)` that `e` is made of, in order of first appearance (an
+/// outer mass of a chain of `n` links is made of the outer links' `rho`, `A` and `l`).
+fn parameters_of(e: &Expr, n: usize) -> Vec<(usize, Param)> {
     let mut out = Vec::new();
     let mut stack = vec![e.clone()];
     while let Some(x) = stack.pop() {
-        if let Node::Sym(Sym::Param(p, i)) = x.node()
-            && !out.contains(&(*i, *p))
-        {
-            out.push((*i, *p));
+        let made_of: Vec<(usize, Param)> = match x.node() {
+            Node::Sym(Sym::Param(p, i)) => vec![(*i, *p)],
+            Node::Sym(Sym::OuterMass(j)) => {
+                (j + 1..=n).flat_map(|k| [(k, Param::Rho), (k, Param::A), (k, Param::L)]).collect()
+            }
+            _ => Vec::new(),
+        };
+        for pair in made_of {
+            if !out.contains(&pair) {
+                out.push(pair);
+            }
         }
         stack.extend(x.children());
     }
     out
+}
+
+/// The value of the outer mass `M_j = sum_(k>j) rho_k A_k l_k` ([`Sym::OuterMass`]) of `links`.
+fn outer_mass_of(links: &[Link], j: usize) -> f64 {
+    links
+        .iter()
+        .skip(j)
+        .map(|l| value_of(l, Param::Rho) * value_of(l, Param::A) * value_of(l, Param::L))
+        .sum()
 }
 
 /// Whether every number in `e` is representable: finite, and zero or normal (a subnormal
@@ -117,6 +134,7 @@ fn all_finite_with(e: &Expr, known: &mut ExprMap<bool>) -> bool {
 fn numeric(e: &Expr, links: &[Link], what: &str) -> Result<Expr, EmitError> {
     let f = |s: &Sym| match s {
         Sym::Param(p, i) => Some(Expr::num(value_of(&links[i - 1], *p))),
+        Sym::OuterMass(j) => Some(Expr::num(outer_mass_of(links, *j))),
         Sym::Absolute { link, order } => Some(absolute_definition(*link, *order)),
         _ => None,
     };
@@ -135,7 +153,7 @@ fn numeric(e: &Expr, links: &[Link], what: &str) -> Result<Expr, EmitError> {
     if finite {
         Ok(out)
     } else {
-        Err(EmitError::NonFinite { what: what.to_string(), params: parameters_of(e) })
+        Err(EmitError::NonFinite { what: what.to_string(), params: parameters_of(e, links.len()) })
     }
 }
 
@@ -410,7 +428,16 @@ fn serial_holds(sys: &CoupledSystem, links: &[Link]) -> bool {
             pairs.push((co.base_load[k][m].clone(), base));
             let integral = if above { rho_a(m) * dot(&f.axis[k], &f.motion[m]) } else { Expr::zero() };
             pairs.push((co.balance_integral[k][m].clone(), integral));
-            let outer = Expr::add((k.max(m) + 1..n).map(|q| rho_a(q) * param(Param::L, q)));
+            // The mass outside links k and m, summed here from the parameters.
+            let outer = Expr::num(
+                (k.max(m) + 1..n)
+                    .map(|q| {
+                        value_of(&links[q], Param::Rho)
+                            * value_of(&links[q], Param::A)
+                            * value_of(&links[q], Param::L)
+                    })
+                    .sum(),
+            );
             pairs.push((co.balance_tip[k][m].clone(), outer * dot(&f.axis[k], &f.motion[m])));
             let point = if below { dot(&f.axis[k], &f.axis[m]) } else { Expr::zero() };
             pairs.push((co.point_projection[k][m].clone(), point));
@@ -444,6 +471,7 @@ fn serial_holds(sys: &CoupledSystem, links: &[Link]) -> bool {
                 absolute[*link].get(usize::from(*order)).copied().unwrap_or(f64::NAN)
             }
             Sym::Param(p, k) if (1..=n).contains(k) => value_of(&links[k - 1], *p),
+            Sym::OuterMass(j) => outer_mass_of(links, *j),
             Sym::ImagFreq => 4000.0 * x(1000),
             _ => f64::NAN,
         };

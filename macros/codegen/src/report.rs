@@ -435,6 +435,18 @@ fn render_uncached(chain: &Chain, d: &Derivation, style: &Style) -> String {
             "Kinetic and strain energy",
             &format!("Link {i}: kinetic and strain energy"),
         );
+        if i > 1 {
+            out.push_str(&(style.note)(&format!(
+                "ṗ{s}∥ and ṗ{s}⊥ are the velocity of the link's base (the tip of link {}) along and across \
+                 the link",
+                i - 1,
+                s = sub(i)
+            )));
+            for (across, v) in [false, true].into_iter().zip(&l.base_velocity) {
+                let symbol = Expr::sym(Sym::BaseVelocity { link: i, across, dt: 0 });
+                out.push_str(&(style.line)(&f(&symbol), f(v)));
+            }
+        }
         out.push_str(&(style.line)(&(names.energy)("T", i), (names.integrate)(i, f(&l.kinetic_density))));
         out.push_str(&(style.line)(&(names.energy)("V", i), (names.integrate)(i, f(&l.strain_density))));
         section(
@@ -538,9 +550,25 @@ fn render_uncached(chain: &Chain, d: &Derivation, style: &Style) -> String {
         "Force balance at each link's tip",
         "Coupled chain: force balance at each link's tip",
     );
+    if !d.outer_mass.is_empty() {
+        out.push_str(&(style.note)(
+            "the outer links move with the tip of every link inside them: Mⱼ is the mass outside link j, \
+             and each link's acceleration is split into its inner links' tip accelerations and that of \
+             its own motion about its base",
+        ));
+    }
+    for m in &d.outer_mass {
+        out.push_str(&(style.line)(&f(&m.lhs), f(&m.rhs)));
+    }
     for b in &d.joint_balance {
         let mut rhs = f(&b.external);
-        for (k, integrand) in &b.inertia {
+        for (mass, projection) in &b.translation {
+            if !projection.is_zero() {
+                rhs.push_str(style.names.minus);
+                rhs.push_str(&f(&(mass * projection)));
+            }
+        }
+        for (k, integrand) in &b.own {
             rhs.push_str(style.names.minus);
             rhs.push_str(&(style.names.integral)(*k, f(integrand)));
         }

@@ -106,6 +106,13 @@ impl Case {
         }
     }
 
+    /// A random case of the chain of `params` and a time to evaluate it at.
+    fn at_random_time(rng: &mut Rng, params: &[[f64; 5]]) -> (Case, f64) {
+        let mut case = Case::random(rng, params.len());
+        case.params = params.to_vec();
+        (case, rng.range(0.0, 3.0))
+    }
+
     /// The value of every symbol at time `t`; fields of link `link` at `s`.
     fn value(&self, sym: &Sym, t: f64, s_link: usize) -> f64 {
         match sym {
@@ -184,9 +191,7 @@ fn derived_velocity_and_acceleration_are_the_time_derivatives_of_the_position() 
     for n in 1..=4 {
         let (_, d, params) = declaration(n, &mut rng);
         for _ in 0..5 {
-            let mut case = Case::random(&mut rng, n);
-            case.params = params.clone();
-            let t0 = rng.range(0.0, 3.0);
+            let (case, t0) = Case::at_random_time(&mut rng, &params);
             for link in &d.links {
                 let i = link.index;
                 for row in 0..2 {
@@ -283,4 +288,109 @@ fn global_axis_equations_are_the_axial_equation_projected() {
 
 fn param(p: Param, i: usize) -> Expr {
     Expr::sym(Sym::Param(p, i))
+}
+
+/// `Case` at another running coordinate `s`.
+fn at_s(case: &Case, s: f64) -> Case {
+    Case { params: case.params.clone(), joints: case.joints.clone(), fields: case.fields.clone(), s }
+}
+
+/// `int_0^l f(s) ds` by three-point Gauss quadrature: exact for the polynomials of degree five
+/// that the integrands here are (the fields are quadratic in `s`).
+fn integral(l: f64, f: impl Fn(f64) -> f64) -> f64 {
+    let (x, w) = ((0.6f64).sqrt(), [5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0]);
+    [-x, 0.0, x].iter().zip(w).map(|(p, w)| w * f(0.5 * l * (1.0 + p))).sum::<f64>() * 0.5 * l
+}
+
+#[test]
+fn the_kinetic_energy_in_the_base_velocity_is_that_of_the_velocity() {
+    // T_i's density is written in the velocity of the link's base, carried from link to link:
+    // with those velocities evaluated in turn it is 1/2 rho A |dr_i/dt|^2 of the derived velocity.
+    let mut rng = Rng(5);
+    for n in 1..=4 {
+        let (_, d, params) = declaration(n, &mut rng);
+        for _ in 0..5 {
+            let (case, t0) = Case::at_random_time(&mut rng, &params);
+            // [along, across] of each link's base velocity, link by link.
+            let mut base: Vec<[f64; 2]> = Vec::new();
+            for link in &d.links {
+                let i = link.index;
+                let value = |s: &Sym| match s {
+                    Sym::BaseVelocity { link, across, dt: 0 } => base[link - 1][usize::from(*across)],
+                    other => case.value(other, t0, i),
+                };
+                let own = [link.base_velocity[0].eval(&value), link.base_velocity[1].eval(&value)];
+                base.push(own);
+                let value = |s: &Sym| match s {
+                    Sym::BaseVelocity { link, across, dt: 0 } => base[link - 1][usize::from(*across)],
+                    other => case.value(other, t0, i),
+                };
+                let density = link.kinetic_density.eval(&value);
+                let v = [link.velocity.at(0, 0).eval(&value), link.velocity.at(1, 0).eval(&value)];
+                let rho_a = params[i - 1][1] * params[i - 1][2];
+                let expected = 0.5 * rho_a * (v[0] * v[0] + v[1] * v[1]);
+                assert!(
+                    (density - expected).abs() <= 1e-12 * expected.abs(),
+                    "n {n} link {i}: {density} vs {expected}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn each_joint_balance_is_the_outer_links_inertia() {
+    // The balance at tip j, written with the outer masses M and each link's own motion, equals
+    // E_j A_j u_j'(l_j) = F e_j.e_N - sum_(k>j) int rho_k A_k e_j . d2r_k/dt2 ds with the derived
+    // accelerations d2r_k/dt2 of the whole chain, integrated over each outer link.
+    let mut rng = Rng(9);
+    for n in 1..=4 {
+        let (_, d, params) = declaration(n, &mut rng);
+        let mass = |k: usize| params[k - 1][1] * params[k - 1][2] * params[k - 1][3];
+        for _ in 0..4 {
+            let (case, t0) = Case::at_random_time(&mut rng, &params);
+            let value = |case: &Case, link: usize, s: &Sym| match s {
+                Sym::OuterMass(j) => (j + 1..=n).map(mass).sum(),
+                Sym::TipForce(_) => 0.7,
+                other => case.value(other, t0, link),
+            };
+            for b in &d.joint_balance {
+                let j = b.link;
+                let e_j = [theta_at(&case, j, t0).cos(), theta_at(&case, j, t0).sin()];
+                let whole: f64 = (j + 1..=n)
+                    .map(|k| {
+                        let a = &d.links[k - 1].acceleration;
+                        integral(params[k - 1][3], |s| {
+                            let c = at_s(&case, s);
+                            let rho_a = params[k - 1][1] * params[k - 1][2];
+                            rho_a
+                                * (e_j[0] * a.at(0, 0).eval(&|x| value(&c, k, x))
+                                    + e_j[1] * a.at(1, 0).eval(&|x| value(&c, k, x)))
+                        })
+                    })
+                    .sum();
+                let split: f64 =
+                    b.translation.iter().map(|(m, p)| (m * p).eval(&|x| value(&case, j, x))).sum::<f64>()
+                        + b.own
+                            .iter()
+                            .map(|(k, integrand)| {
+                                let rho_a = params[k - 1][1] * params[k - 1][2];
+                                integral(params[k - 1][3], |s| {
+                                    rho_a * integrand.eval(&|x| value(&at_s(&case, s), *k, x))
+                                })
+                            })
+                            .sum::<f64>();
+                let scale = 1.0 + whole.abs();
+                assert!((whole - split).abs() < 1e-12 * scale, "n {n} tip {j}: {split} vs {whole}");
+                let external = b.external.eval(&|x| value(&case, j, x));
+                let e_n = [theta_at(&case, n, t0).cos(), theta_at(&case, n, t0).sin()];
+                assert!((external - 0.7 * (e_j[0] * e_n[0] + e_j[1] * e_n[1])).abs() < 1e-14);
+            }
+            // The outer masses as the derivation defines them: M_j = rho A l of j + 1 plus M_(j+1).
+            for m in &d.outer_mass {
+                let v = |x: &Sym| value(&case, 1, x);
+                assert!((m.lhs.eval(&v) - m.rhs.eval(&v)).abs() <= 1e-14 * m.lhs.eval(&v));
+            }
+        }
+    }
 }

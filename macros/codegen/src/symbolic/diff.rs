@@ -14,6 +14,9 @@ pub fn dt(e: &Expr) -> Expr {
             Sym::Field { field, link, ds, dt, at } => {
                 Expr::sym(Sym::Field { field: *field, link: *link, ds: *ds, dt: dt + 1, at: *at })
             }
+            Sym::BaseVelocity { link, across, dt } => {
+                Expr::sym(Sym::BaseVelocity { link: *link, across: *across, dt: dt + 1 })
+            }
             Sym::Param(..)
             | Sym::Coord
             | Sym::FreqSq
@@ -24,6 +27,7 @@ pub fn dt(e: &Expr) -> Expr {
             | Sym::StaticLoad(_)
             | Sym::Load(_)
             | Sym::SteadyForce { .. }
+            | Sym::OuterMass(_)
             | Sym::Named(_) => Expr::zero(),
         },
         Node::Add(t) => Expr::add(t.iter().map(dt)),

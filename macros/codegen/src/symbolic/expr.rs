@@ -63,6 +63,9 @@ pub enum At {
 pub enum Sym {
     /// A parameter of link `i`.
     Param(Param, usize),
+    /// `M_j = sum_{k>j} rho_k A_k l_k`: the mass of the links outside link `j`, which all move
+    /// with the tip of link `j` (ordered beside the parameters: printed, it leads a term as they do).
+    OuterMass(usize),
     /// The square `w^2` of the excitation frequency.
     FreqSq,
     /// `i w`: the factor each time derivative becomes for `u = U e^{iwt}`.
@@ -89,6 +92,9 @@ pub enum Sym {
     /// `d^ds/ds^ds` of the steady axial force `N0_i(s)` of link `i` (constant in time: it is the
     /// frozen pose's), whose geometric stiffness `(N0 v')'` a bending link feels.
     SteadyForce { link: usize, ds: u8 },
+    /// The velocity `dp_i/dt` of the base of link `i` (the tip of link `i - 1`) in link `i`'s
+    /// frame, along the link or across it, and its component's `dt`-th time derivative.
+    BaseVelocity { link: usize, across: bool, dt: u8 },
     /// A free symbol (tests and rule patterns).
     Named(String),
 }

@@ -101,6 +101,16 @@ fn symbol(s: &Sym) -> String {
         Sym::TipForce(i) => sub(mi("F"), *i),
         Sym::WaveNumberSq(i) => format!("<msubsup>{}{}{}</msubsup>", mi("k"), mn(&i.to_string()), mn("2")),
         Sym::StaticLoad(i) => sub(mi("g"), *i),
+        Sym::OuterMass(i) => sub(mi("M"), *i),
+        Sym::BaseVelocity { link, across, dt } => {
+            let p = format!(
+                "<msub>{}<mrow>{}<mo lspace=\"0\" rspace=\"0\">{}</mo></mrow></msub>",
+                dotted(mi("p"), 1),
+                mn(&link.to_string()),
+                if *across { "⊥" } else { "∥" }
+            );
+            if *dt == 0 { p } else { format!("<msup>{p}{}</msup>", paren(mn(&dt.to_string()))) }
+        }
         // Free symbols: spelled in MathML already, or a plain name.
         Sym::Named(n) if n.starts_with('<') => n.clone(),
         Sym::Named(n) => mi(&escape(n)),

@@ -219,6 +219,12 @@ impl Notation for Unicode {
             Sym::TipForce(i) => format!("F{}", subscript(*i)),
             Sym::WaveNumberSq(i) => format!("k{}²", subscript(*i)),
             Sym::StaticLoad(i) => format!("g{}", subscript(*i)),
+            Sym::OuterMass(i) => format!("M{}", subscript(*i)),
+            Sym::BaseVelocity { link, across, dt } => {
+                let order =
+                    if *dt == 0 { String::new() } else { format!("⁽{}⁾", superscript(i32::from(*dt))) };
+                format!("ṗ{}{}{order}", subscript(*link), if *across { "⊥" } else { "∥" })
+            }
             Sym::Named(n) => n.clone(),
         }
     }
@@ -292,6 +298,11 @@ impl Notation for Latex {
             Sym::TipForce(i) => format!("F_{{{i}}}"),
             Sym::WaveNumberSq(i) => format!("k_{{{i}}}^{{2}}"),
             Sym::StaticLoad(i) => format!("g_{{{i}}}"),
+            Sym::OuterMass(i) => format!("M_{{{i}}}"),
+            Sym::BaseVelocity { link, across, dt } => {
+                let order = if *dt == 0 { String::new() } else { format!("^{{({dt})}}") };
+                format!("\\dot{{p}}_{{{link}{}}}{order}", if *across { "\\perp" } else { "\\parallel" })
+            }
             Sym::Named(n) => n.clone(),
         }
     }
