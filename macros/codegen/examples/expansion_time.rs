@@ -3,10 +3,10 @@
 //! [links ...]`. Each size is expanded a few times and the fastest run printed, with the growth
 //! exponent between consecutive sizes.
 //!
-//! Outside a compiler, proc-macro2 escapes string literals itself, in the profile it is built in;
-//! inside one (a macro's expansion) the compiler's own library does, optimised. The equations the
-//! expansion carries as strings grow faster than the code, so the time their escaping takes here is
-//! measured apart and the expansion is also given without it: the time a compiler sees.
+//! The escaping of the equations' string literals runs in the macro's own code, unoptimised, inside
+//! a compiler as here (about a quarter of the expansion's instructions in `rustc` at 6 links); it
+//! grows with the text the report prints rather than with the derivation, so the time it takes is
+//! measured apart and the expansion is also given without it.
 
 use std::str::FromStr;
 use std::time::{Duration, Instant};
