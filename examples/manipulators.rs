@@ -15,7 +15,8 @@ mod sample;
 use std::f64::consts::PI;
 use std::path::PathBuf;
 
-use chains::{BendingRod, ThreeLink, TwoLink};
+// Public, so that `cargo doc --example manipulators` shows their derived equations.
+pub use chains::{BendingRod, ThreeLink, TwoLink};
 use figure::{Panel, Scale, Series, figure, line_chart};
 use transflex::{Complex, Error, Link, Modes, Pose};
 
