@@ -88,6 +88,28 @@ fn finite_elements_static_64(bencher: divan::Bencher, eta: f64) {
     bencher.bench_local(|| black_box(&fe).static_bending(64, 100.0));
 }
 
+/// The third mode (its frequency searched), its shape at one point and its energy shares.
+#[divan::bench(args = [0.0, 6.0, 12.0])]
+fn mode_shape_and_energy_shares(bencher: divan::Bencher, eta: f64) {
+    let pose = Pose::new([0.3], [rate(eta)]);
+    bencher.bench_local(|| {
+        let mode = BendingRod::new().link_bending_mode(black_box(&pose), transflex::Link(0), 2)?;
+        Ok::<_, transflex::Error>((mode.at(black_box(0.6))?, mode.energy_shares()?))
+    });
+}
+
+/// The finite elements' third mode at its frequency (24 Hermite elements): the frequencies
+/// below 1500 rad/s, then the null vector at the third.
+#[divan::bench(args = [0.0, 6.0, 12.0], sample_count = 10)]
+fn finite_elements_mode_24(bencher: divan::Bencher, eta: f64) {
+    let fe = elements(eta);
+    bencher.bench_local(|| {
+        let fe = black_box(&fe);
+        let w = fe.frequencies(24, 1500.0)[2];
+        fe.mode(24, w)
+    });
+}
+
 /// The finite elements' frequencies below 1500 rad/s (the first five), 24 Hermite elements.
 #[divan::bench(args = [0.0, 6.0, 12.0], sample_count = 10)]
 fn finite_elements_24(bencher: divan::Bencher, eta: f64) {

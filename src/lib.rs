@@ -104,15 +104,16 @@
 pub use transflex_macros::chain;
 pub use transflex_runtime::derived::Chain;
 pub use transflex_runtime::{
-    BendingState, Complex, ConstantRates, Cycloidal, Damping, Error, Link, LinkSteadyState, MAX_MODES,
-    MAX_UNKNOWNS, Modes, Motion, Point, Pose, Real, Simulation, Start, SteadyState,
+    BendingMode, BendingState, Complex, ConstantRates, Cycloidal, Damping, Error, Link, LinkSteadyState,
+    MAX_MODES, MAX_UNKNOWNS, Modes, Motion, Point, Pose, Real, Simulation, Start, SteadyState,
 };
 
 /// The names a user of generated chains needs.
 pub mod prelude {
     pub use crate::{
-        BendingState, Chain, Complex, ConstantRates, Cycloidal, Damping, Error, Link, LinkSteadyState,
-        MAX_MODES, MAX_UNKNOWNS, Modes, Motion, Point, Pose, Real, Simulation, Start, SteadyState, chain,
+        BendingMode, BendingState, Chain, Complex, ConstantRates, Cycloidal, Damping, Error, Link,
+        LinkSteadyState, MAX_MODES, MAX_UNKNOWNS, Modes, Motion, Point, Pose, Real, Simulation, Start,
+        SteadyState, chain,
     };
 }
 

@@ -128,20 +128,25 @@ fn random_cantilevers(count: usize, seed: u64) -> Vec<(Cantilever<f64>, Rotating
             let rate = rng.range(0.0, 12.0) / period * if k % 2 == 0 { 1.0 } else { -1.0 };
             let (mass, inertia) =
                 if k % 3 == 0 { (0.0, 0.0) } else { (rng.range(0.0, 0.5), rng.range(0.0, 0.005)) };
-            let tip = TipBody { mass, inertia };
-            let c = Cantilever { ea: E * A, ei: E * I, rho_a: RHO * A, length: L, rate, tip };
-            let fe = RotatingBeam {
-                ea: E * A,
-                ei: E * I,
-                rho_a: RHO * A,
-                l: L,
-                rate,
-                tip_mass: mass,
-                tip_inertia: inertia,
-            };
-            (c, fe)
+            both_models(E * I, rate, TipBody { mass, inertia })
         })
         .collect()
+}
+
+/// The link of the paper's section but for its `E I`, turning at `rate` with the body `tip`: the
+/// runtime's cantilever and the finite elements' beam.
+fn both_models(ei: f64, rate: f64, tip: TipBody<f64>) -> (Cantilever<f64>, RotatingBeam) {
+    let c = Cantilever { ea: E * A, ei, rho_a: RHO * A, length: L, rate, tip };
+    let fe = RotatingBeam {
+        ea: E * A,
+        ei,
+        rho_a: RHO * A,
+        l: L,
+        rate,
+        tip_mass: tip.mass,
+        tip_inertia: tip.inertia,
+    };
+    (c, fe)
 }
 
 #[test]
@@ -324,6 +329,26 @@ fn a_bending_link_in_single_precision() {
         "f32 against f64, the first six frequencies at eta = 0 to 12: worst relative difference {worst:.1e}"
     );
     figure("bending.single_precision.worst", format!("{worst:.1e}"));
+    // The modes' shapes (against the unit tip displacement) and energy shares.
+    let mut mode_worst: f64 = 0.0;
+    for eta in [0.0, 4.0, 12.0] {
+        let single: Pose<1, f32> = Pose::rigid_of([0.2], (eta / period) as f32);
+        let double: Pose<1> = single.cast();
+        for n in [0, 2, 7] {
+            let want = BendingRod::new().link_bending_mode(&double, transflex::Link(0), n).unwrap();
+            let got = BendingRod::<f32>::new().link_bending_mode(&single, transflex::Link(0), n).unwrap();
+            for x in [0.3, 0.7, 1.0] {
+                let ([wu, wv], [gu, gv]) = (want.at(x).unwrap(), got.at(x).unwrap());
+                let e = (f64::from(gu.re) - wu.re).abs().max((f64::from(gv.im) - wv.im).abs());
+                mode_worst = mode_worst.max(e);
+            }
+            let (ws, gs) = (want.energy_shares().unwrap(), got.energy_shares().unwrap());
+            mode_worst = mode_worst.max((f64::from(gs[0]) - ws[0]).abs());
+        }
+    }
+    assert!(mode_worst < 1e-4, "bending modes in f32: {mode_worst}");
+    println!("f32 against f64, bending mode shapes and energy shares: {mode_worst:.1e}");
+    figure("bending.single_precision.modes", format!("{mode_worst:.1e}"));
     // The tip and point receptance matrices, away from resonances (at 0.3, 0.55 and 1.6 times the
     // first bending frequency, and between the second and third), against each matrix's largest
     // entry.
@@ -732,4 +757,112 @@ fn a_link_without_i_beside_a_bending_one_keeps_its_results() {
         assert_eq!(rb, rp);
         assert_eq!(bending.link_mode_shape(&pose, 1, b.at(0.5)), plain.link_mode_shape(&pose, 1, p.at(0.5)));
     }
+}
+
+/// The cantilever's bending mode at rest at `x = s / l`, `cosh - cos - sigma (sinh - sin)` of
+/// `bl x`, `sigma = (cosh bl + cos bl) / (sinh bl + sin bl)`.
+fn cantilever_shape(bl: f64, x: f64) -> f64 {
+    let sigma = (bl.cosh() + bl.cos()) / (bl.sinh() + bl.sin());
+    let b = bl * x;
+    b.cosh() - b.cos() - sigma * (b.sinh() - b.sin())
+}
+
+#[test]
+fn a_bending_links_modes_are_the_closed_forms_at_rest_and_the_elements_turning() {
+    use transflex::{Error, Link, Pose};
+    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    let rod = BendingRod::new();
+    let rest = Pose::new([0.4], [0.0]);
+    // At rest the fields part: the bending modes are the closed form's, all bending; the first
+    // axial mode (the eighth, above seven bending ones) is sin(pi s / 2 l), all axial.
+    let mut worst_rest = 0.0f64;
+    // The roots of cos(bl) cosh(bl) = -1, to rounding: cos x + 1 / cosh x changes sign once
+    // within half a unit of (n + 1/2) pi.
+    let root = |n: usize| {
+        let f = |x: f64| x.cos() + 1.0 / x.cosh();
+        let centre = (n as f64 + 0.5) * std::f64::consts::PI;
+        let (mut lo, mut hi) = (centre - 0.5, centre + 0.5);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if f(mid).signum() == f(lo).signum() { lo = mid } else { hi = mid }
+        }
+        0.5 * (lo + hi)
+    };
+    for (mode, bl) in [0, 1, 2, 4].map(|n| (n, root(n))) {
+        let m = rod.link_bending_mode(&rest, Link(0), mode).unwrap();
+        assert!((m.frequency() * period / (bl * bl) - 1.0).abs() < 1e-10, "mode {mode}: {}", m.frequency());
+        for x in [0.1, 0.25, 0.5, 0.8, 1.0] {
+            let [u, v] = m.at(x * L).unwrap();
+            let expected = cantilever_shape(bl, x) / cantilever_shape(bl, 1.0);
+            assert!(u.norm() < 1e-12 && v.re == 0.0, "mode {mode} at {x}: {u} {v}");
+            worst_rest = worst_rest.max((v.im - expected).abs());
+            assert!((v.im - expected).abs() < 1e-10, "mode {mode} at {x}: {} against {expected}", v.im);
+        }
+        let [axial, bending] = m.energy_shares().unwrap();
+        assert!(axial < 1e-20 && (bending - 1.0).abs() < 1e-15, "mode {mode}: {axial} {bending}");
+    }
+    let axial_mode = rod.link_bending_mode(&rest, Link(0), 7).unwrap();
+    let c = (E / RHO).sqrt();
+    assert!((axial_mode.frequency() / (std::f64::consts::FRAC_PI_2 * c / L) - 1.0).abs() < 1e-10);
+    for x in [0.2, 0.5, 1.0] {
+        let [u, v] = axial_mode.at(x * L).unwrap();
+        assert!((u.re - (std::f64::consts::FRAC_PI_2 * x).sin()).abs() < 1e-9 && v.norm() < 1e-12, "{u} {v}");
+    }
+    let [axial, bending] = axial_mode.energy_shares().unwrap();
+    assert!((axial - 1.0).abs() < 1e-15 && bending < 1e-20, "{axial} {bending}");
+
+    // Turning, with and without a tip body: the shapes at the nodes and the energy shares
+    // against the finite elements' null vectors (20 and 40 elements, extrapolated as h^4). The
+    // paper's slender link, whose first modes bend almost alone, and stubby ones (slenderness
+    // l sqrt(A / I) from 8 to 16) whose axial mode lies among the first bending ones, where the
+    // Coriolis force mixes the fields.
+    let mut rng = rng::Rng(29);
+    let stubby = (0..5).map(|k| {
+        let (slenderness, eta) = (rng.range(8.0, 16.0), rng.range(0.0, 6.0));
+        let i = A * L * L / (slenderness * slenderness);
+        let rate = eta / (RHO * A * L.powi(4) / (E * i)).sqrt();
+        let (mass, inertia) =
+            if k % 2 == 0 { (0.0, 0.0) } else { (rng.range(0.0, 0.5), rng.range(0.0, 0.005)) };
+        both_models(E * i, rate, TipBody { mass, inertia })
+    });
+    let (mut worst_shape, mut worst_share, mut mixed, mut compared) = (0.0f64, 0.0f64, 0.0f64, 0);
+    for (c, fe) in random_cantilevers(5, 23).into_iter().chain(stubby) {
+        let modes: Vec<_> = (0..4).map(|n| c.mode(n).unwrap()).collect();
+        let up_to = modes[3].frequency() * 1.01;
+        let spectra = [20, 40].map(|elements| fe.frequencies(elements, up_to));
+        for (n, mode) in modes.iter().enumerate() {
+            let [(coarse, coarse_shares), (fine, fine_shares)] =
+                [0, 1].map(|k| fe.mode([20, 40][k], spectra[k][n]));
+            let extrapolate = |f: f64, g: f64| f + (f - g) / 15.0;
+            for j in 0..=20 {
+                let [u, v] = mode.at(L * j as f64 / 20.0).unwrap();
+                let [fu, fw] = [0, 1].map(|k| extrapolate(fine[2 * j][k], coarse[j][k]));
+                let error = (u.re - fu).abs().max((v.im - fw).abs());
+                worst_shape = worst_shape.max(error);
+                assert!(error < 1e-6, "{c:?}, mode {n} at node {j}: ({u}, {v}) against ({fu}, {fw})");
+            }
+            let shares = mode.energy_shares().unwrap();
+            let fe_shares = [0, 1].map(|k| extrapolate(fine_shares[k], coarse_shares[k]));
+            let error = (shares[0] - fe_shares[0]).abs();
+            worst_share = worst_share.max(error);
+            mixed = mixed.max(shares[0].min(shares[1]));
+            assert!(error < 1e-7, "{c:?}, mode {n}: shares {shares:?} against {fe_shares:?}");
+            assert!((shares[0] + shares[1] - 1.0).abs() < 1e-14);
+            compared += 1;
+        }
+    }
+    println!(
+        "bending modes: at rest within {worst_rest:.1e} of the closed form; {compared} modes turning, shapes within {worst_shape:.1e} and axial energy shares within {worst_share:.1e} of the elements (the most mixed mode {mixed:.2} in its lesser field)"
+    );
+    assert!(mixed > 0.1, "the stubby links mix the fields: {mixed}");
+    figure("bending.modes.rest", format!("{worst_rest:.1e}"));
+    figure("bending.modes.compared", compared);
+    figure("bending.modes.shape", format!("{worst_shape:.1e}"));
+    figure("bending.modes.share", format!("{worst_share:.1e}"));
+    // A link rigid in bending has no bending modes; the mode's index is bounded.
+    let arm = BendingArm::new();
+    let pose = Pose::new([0.3, -0.8], [20.0, 35.0]);
+    assert!(matches!(arm.link_bending_mode(&pose, BendingArm::UPPER, 0), Err(Error::RigidInBending)));
+    assert!(matches!(rod.link_bending_mode(&rest, Link(0), 10_000), Err(Error::ModeOutOfRange { .. })));
+    assert!(matches!(rod.link_bending_mode(&rest, Link(3), 0), Err(Error::LinkOutOfRange { .. })));
 }

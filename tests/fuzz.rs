@@ -202,6 +202,24 @@ macro_rules! every_solver {
             m.frequencies().iter().all(|x| finite(*x))
         });
         check(&format!("{what} link_mode_shape"), arm.link_mode_shape(&pose, 1, at), |z| finite_complex(*z));
+        check(&format!("{what} link_bending_mode"), arm.link_bending_mode(&pose, Link(1), 1), |m| {
+            // The shape's refusals are checked as the others' are; what it answers is finite.
+            let shape = m.at($s).map_or_else(
+                |e| {
+                    check_refusal(&e, what);
+                    true
+                },
+                |[u, v]| finite_complex(u) && finite_complex(v),
+            );
+            let shares = m.energy_shares().map_or_else(
+                |e| {
+                    check_refusal(&e, what);
+                    true
+                },
+                |[a, b]| finite(a) && finite(b) && a >= <$t>::ZERO && b >= <$t>::ZERO,
+            );
+            finite(m.frequency()) && shape && shares
+        });
         let mut rates = [<$t>::ZERO; 4];
         check(
             &format!("{what} link_growth_rates"),

@@ -33,7 +33,7 @@ pub use num_complex::Complex;
 pub use point::{Link, Point};
 pub use pose::Pose;
 pub use real::Real;
-pub use results::{LinkSteadyState, MAX_MODES, Modes, SteadyState};
+pub use results::{BendingMode, LinkSteadyState, MAX_MODES, Modes, SteadyState};
 #[doc(hidden)]
 pub use simulation::State;
 pub use simulation::{Damping, MAX_UNKNOWNS, Simulation, Start};

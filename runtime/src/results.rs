@@ -5,7 +5,7 @@ use core::fmt;
 
 use crate::derived::LinkConstants;
 use crate::error::finite;
-use crate::solvers::beam::{BendingState, StaticBending};
+use crate::solvers::beam::{BeamField, BendingState, Cantilever, StaticBending};
 use crate::{Complex, Error, Link, Point, Real};
 
 /// The most modes one search resolves, for every chain: `Modes<N, M>` and the spectra
@@ -244,5 +244,99 @@ impl<const N: usize, T: Real> fmt::Debug for SteadyState<N, T> {
             .field("tip_displacements", &self.tip_displacements())
             .field("root_forces", &self.root_forces())
             .finish()
+    }
+}
+
+/// One mode of a bending link in the decoupled model (the link turning at its absolute rate,
+/// clamped at its joint, free at its tip: the rotating cantilever), undamped: its natural
+/// frequency and its shape along and across the link.
+///
+/// Turning, the Coriolis force couples the fields a quarter period apart: the shape is
+/// `(U(s), V(s)) = (U, i W)` with `U` and `W` real, the displacement across the link a quarter
+/// period behind the one along it (`v = -W sin(w t)` where `u = U cos(w t)`). At rest a mode is
+/// axial (`W = 0`) or bending (`U = 0`). The shape is normalised to a unit tip displacement,
+/// `U(l)^2 + W(l)^2 = 1`, the larger of `U(l)` and `W(l)` positive.
+#[derive(Clone, Copy, Debug)]
+pub struct BendingMode<T: Real = f64> {
+    pub(crate) frequency: T,
+    pub(crate) cantilever: Cantilever<T>,
+    /// The undamped field at the frequency, on `(U, W)`.
+    pub(crate) field: BeamField<T>,
+}
+
+/// The nodes and weights of 8-point Gauss–Legendre quadrature on `[-1, 1]` (the nodes' positive
+/// half; the rule is symmetric).
+const GAUSS_8: [(f64, f64); 4] = [
+    (0.183_434_642_495_649_8, 0.362_683_783_378_362),
+    (0.525_532_409_916_329, 0.313_706_645_877_887_3),
+    (0.796_666_477_413_626_7, 0.222_381_034_453_374_5),
+    (0.960_289_856_497_536_3, 0.101_228_536_290_376_3),
+];
+
+/// The panels the energy integrals start from and the most they are refined to (doubling).
+const PANELS: (usize, usize) = (4, 256);
+
+impl<T: Real> BendingMode<T> {
+    /// The natural frequency `w`, rad/s.
+    pub fn frequency(&self) -> T {
+        self.frequency
+    }
+
+    /// `[U(s), V(s)]`, the displacement along and across the link at `s` (m from its joint),
+    /// normalised as the type says (`V` is `i W`): one carry of the link's frame.
+    pub fn at(&self, s: f64) -> Result<[Complex<T>; 2], Error> {
+        let s = Link(0).at(s).check(&[self.cantilever.length]).map(|(_, s)| s)?;
+        let ([state], _) = self.cantilever.mode_states(self.frequency, &self.field, &[s])?;
+        Ok([Complex::new(state[0], T::ZERO), Complex::new(T::ZERO, state[2])])
+    }
+
+    /// `[axial, bending]`: the shares of the mode's kinetic energy in the axial and in the
+    /// transverse field, `int rho A U^2 ds` against `int rho A W^2 ds` (a tip body's mass
+    /// with the tip's `U(l)^2` and `W(l)^2`, its rotary inertia with `W'(l)^2`), summing to one.
+    ///
+    /// The integrals are composite 8-point Gauss–Legendre on equal panels, doubled from 4 until
+    /// two successive ones agree to `0.01 sqrt(epsilon)` of the total (`Err(NoConvergence)` past
+    /// 256 panels).
+    pub fn energy_shares(&self) -> Result<[T; 2], Error> {
+        let c = self.cantilever;
+        let tip = self.cantilever.mode_states(self.frequency, &self.field, &[])?.1;
+        let body =
+            [c.tip.mass * tip[0] * tip[0], c.tip.mass * tip[2] * tip[2] + c.tip.inertia * tip[3] * tip[3]];
+        let integrals = |panels: usize| -> Result<[T; 2], Error> {
+            let h = c.length / T::from_usize(panels);
+            let mut sum = [T::ZERO; 2];
+            for p in 0..panels {
+                let mid = h * (T::from_usize(p) + T::from_f64(0.5));
+                let half = h * T::from_f64(0.5);
+                let mut points = [T::ZERO; 8];
+                for (k, &(x, _)) in GAUSS_8.iter().enumerate() {
+                    points[3 - k] = mid - half * T::from_f64(x);
+                    points[4 + k] = mid + half * T::from_f64(x);
+                }
+                let (states, _) = c.mode_states(self.frequency, &self.field, &points)?;
+                for (k, state) in states.iter().enumerate() {
+                    let weight = T::from_f64(GAUSS_8[if k < 4 { 3 - k } else { k - 4 }].1) * half * c.rho_a;
+                    sum[0] += weight * state[0] * state[0];
+                    sum[1] += weight * state[2] * state[2];
+                }
+            }
+            Ok([sum[0] + body[0], sum[1] + body[1]])
+        };
+        let tolerance = T::from_f64(0.01) * T::EPSILON.sqrt();
+        let mut panels = PANELS.0;
+        let mut coarse = integrals(panels)?;
+        while panels < PANELS.1 {
+            panels *= 2;
+            let fine = integrals(panels)?;
+            let total = fine[0] + fine[1];
+            if !(total > T::ZERO && total.is_finite()) {
+                return Err(Error::NonFinite { what: "the kinetic energy of a bending mode" });
+            }
+            if (fine[0] - coarse[0]).abs() + (fine[1] - coarse[1]).abs() <= tolerance * total {
+                return Ok([fine[0] / total, fine[1] / total]);
+            }
+            coarse = fine;
+        }
+        Err(Error::NoConvergence)
     }
 }

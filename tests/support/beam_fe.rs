@@ -163,17 +163,7 @@ impl RotatingBeam {
         // changes sign there.
         let guesses: Vec<f64> =
             singular.chunks(2).map(|pair| 0.5 * (pair[0] + pair[1])).filter(|w| *w < up_to).collect();
-        let transverse: Vec<bool> = (0..n).map(|i| i >= 1 && matches!((i - 1) % 4, 2 | 3)).collect();
-        let symmetric = |w: f64| {
-            DMatrix::from_fn(n, n, |i, j| {
-                let coriolis = match (transverse[i], transverse[j]) {
-                    (false, true) => -w * g[(i, j)],
-                    (true, false) => w * g[(i, j)],
-                    _ => 0.0,
-                };
-                k[(i, j)] - w * w * m[(i, j)] + coriolis
-            })
-        };
+        let symmetric = |w: f64| Self::dynamic_stiffness(&m, &g, &k, w);
         // The determinant's sign and the logarithm of its size, from one LU factorisation.
         let log_det = |w: f64| {
             let lu = symmetric(w).lu();
@@ -203,6 +193,56 @@ impl RotatingBeam {
 }
 
 impl RotatingBeam {
+    /// The real symmetric `K - w^2 M + w G'` on the free DOFs (`v = i v'` on the transverse
+    /// ones, which makes the Hermitian `K - w^2 M + i w G` real).
+    fn dynamic_stiffness(m: &DMatrix<f64>, g: &DMatrix<f64>, k: &DMatrix<f64>, w: f64) -> DMatrix<f64> {
+        let n = m.nrows();
+        // The free DOFs are the base's `u'` and then `u, u', v, v'` of every node past it.
+        let transverse: Vec<bool> = (0..n).map(|i| i >= 1 && matches!((i - 1) % 4, 2 | 3)).collect();
+        DMatrix::from_fn(n, n, |i, j| {
+            let coriolis = match (transverse[i], transverse[j]) {
+                (false, true) => -w * g[(i, j)],
+                (true, false) => w * g[(i, j)],
+                _ => 0.0,
+            };
+            k[(i, j)] - w * w * m[(i, j)] + coriolis
+        })
+    }
+
+    /// The mode at the natural frequency `w` (one of [`Self::frequencies`]'): `U` and `W` (`v =
+    /// i W`) at the nodes, base to tip, normalised to `U(l)^2 + W(l)^2 = 1` with the larger
+    /// positive, and `[axial, bending]` shares of its kinetic energy (the mass matrix's quadratic
+    /// form on the axial and on the transverse DOFs): the null vector of the dynamic stiffness,
+    /// by inverse iteration.
+    pub fn mode(&self, elements: usize, w: f64) -> (Vec<[f64; 2]>, [f64; 2]) {
+        let (m, g, k) = self.matrices(elements);
+        // Inverse iteration: at a frequency to rounding, two solves leave the null vector.
+        let lu = Self::dynamic_stiffness(&m, &g, &k, w).lu();
+        let mut q = nalgebra::DVector::from_element(m.nrows(), 1.0);
+        for _ in 0..3 {
+            q = lu.solve(&q).expect("a factor of the dynamic stiffness near, not at, its zero");
+            q /= q.norm();
+        }
+        let q: Vec<f64> = q.iter().copied().collect();
+        // Free DOF 0 is the base's u'; node j >= 1 has u, u', v, v' at 4 j - 3 ..= 4 j.
+        let nodal = |j: usize| if j == 0 { [0.0, 0.0] } else { [q[4 * j - 3], q[4 * j - 1]] };
+        let [u, v] = nodal(elements);
+        let larger = if u.abs() >= v.abs() { u } else { v };
+        let scale = larger.signum() / u.hypot(v);
+        let shape = (0..=elements).map(|j| nodal(j).map(|x| x * scale)).collect();
+        let transverse: Vec<bool> = (0..q.len()).map(|i| i >= 1 && matches!((i - 1) % 4, 2 | 3)).collect();
+        let mut energy = [0.0; 2];
+        for i in 0..q.len() {
+            for j in 0..q.len() {
+                if transverse[i] == transverse[j] {
+                    energy[usize::from(transverse[i])] += q[i] * m[(i, j)] * q[j];
+                }
+            }
+        }
+        let total = energy[0] + energy[1];
+        (shape, [energy[0] / total, energy[1] / total])
+    }
+
     /// The tip's displacement along and across the link per unit harmonic tip force along and
     /// across it at `w`, `[[along/along, along/across], [across/along, across/across]]`: the
     /// solve of `(K - w^2 M + i w G) q = F` (loss factor `eta` on the stiffness of the elastic

@@ -748,6 +748,7 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
         link_solver("point_receptance_matrix", false, quote! { pose, w, at.s });
     let link_natural_frequencies = link_solver("natural_frequencies", true, quote! { pose });
     let link_mode_shape = link_solver("mode_shape", false, quote! { pose, mode, at.s });
+    let link_bending_mode = link_solver("bending_mode", false, quote! { pose, mode });
     let link_modes = link_solver("link_modes", true, quote! { pose, link });
     let link_growth_rates = link_solver("growth_rates", false, quote! { pose, out });
     let link_steady_state = link_solver("steady_state", false, quote! { pose });
@@ -937,6 +938,14 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 pub fn link_mode_shape(&self, pose: #pose, mode: usize, at: #point) -> #r_complex {
                     let link = at.link;
                     #link_mode_shape
+                }
+                /// Decoupled model: mode `mode` (0 = lowest) of the bending `link` (declared with
+                /// `I`), the rotating cantilever clamped at its joint: its frequency, its shape
+                /// along and across the link and its shares of axial and bending energy
+                /// (`Error::RigidInBending` for a link without `I`, whose modes
+                /// `link_mode_shape` gives); one search per call.
+                pub fn link_bending_mode(&self, pose: #pose, link: #link, mode: usize) -> ::core::result::Result<::transflex::BendingMode<T>, ::transflex::Error> {
+                    #link_bending_mode
                 }
                 /// Decoupled model: growth rates (1/s, largest first) of `link`'s non-oscillatory
                 /// modes, written to the start of `out`; returns how many exist

@@ -246,7 +246,7 @@ pub fn carry<S: Scalar, const C: usize>(
 ) -> Result<Carried<S, C>, Error> {
     let system = checked(f)?;
     let mut leg = Leg::start(f, &system, base)?;
-    leg.to(&system, S::Real::ONE, None)?;
+    leg.to(&system, S::Real::ONE, &mut [])?;
     Ok(leg.carried(f))
 }
 
@@ -269,13 +269,19 @@ pub fn carry_through<S: Scalar, const C: usize>(
         return Err(Error::NonFinite { what: "a point along a bending link (outside it)" });
     }
     let mut leg = Leg::start(f, &system, base)?;
-    leg.to(&system, point, None)?;
+    leg.to(&system, point, &mut [])?;
     let frame = core::array::from_fn(|j| unscaled(f, &leg.y[j]));
-    let mut map: [[S; C]; C] = core::array::from_fn(|i| {
-        core::array::from_fn(|j| S::real(if i == j { S::Real::ONE } else { S::Real::ZERO }))
-    });
-    leg.to(&system, S::Real::ONE, Some(&mut map))?;
+    let mut map = [identity()];
+    leg.to(&system, S::Real::ONE, &mut map)?;
+    let [map] = map;
     Ok((leg.carried(f), Interior { frame, map }))
+}
+
+/// The identity map of a frame's weights.
+fn identity<S: Scalar, const C: usize>() -> [[S; C]; C] {
+    core::array::from_fn(|i| {
+        core::array::from_fn(|j| S::real(if i == j { S::Real::ONE } else { S::Real::ZERO }))
+    })
 }
 
 /// The frame of [`carry_through`] at its interior point.
@@ -324,7 +330,7 @@ impl<S: Scalar, const C: usize> Leg<S, C> {
     fn start(f: &BeamField<S>, system: &System<S>, base: &[State<S>; C]) -> Result<Self, Error> {
         let weights = system.weights();
         let mut y: [State<S>; C] = core::array::from_fn(|j| scaled(f, &base[j]));
-        if orthonormalise(&mut y, &weights, None).is_none() {
+        if orthonormalise(&mut y, &weights, &mut []).is_none() {
             return Err(Error::NonFinite {
                 what: "the base states of a bending link (dependent or not finite)",
             });
@@ -333,13 +339,8 @@ impl<S: Scalar, const C: usize> Leg<S, C> {
     }
 
     /// Carries the frame on to `end` (of the length), the link from where it is to `end` cut
-    /// into equal segments; `map` (if any) takes the same column operations as the frame.
-    fn to(
-        &mut self,
-        system: &System<S>,
-        end: S::Real,
-        mut map: Option<&mut [[S; C]; C]>,
-    ) -> Result<(), Error> {
+    /// into equal segments; each of `maps` takes the same column operations as the frame.
+    fn to(&mut self, system: &System<S>, end: S::Real, maps: &mut [[[S; C]; C]]) -> Result<(), Error> {
         for _ in 0..MAX_SEGMENTS {
             if self.x >= end {
                 return Ok(());
@@ -347,7 +348,7 @@ impl<S: Scalar, const C: usize> Leg<S, C> {
             let h = segment_length(c::<S::Real>(SEGMENT_REACH) / system.reach(self.tau[0]), end - self.x);
             let tail = segment(system, &mut self.y, &mut self.tau, h)?;
             // The frame is remade from the carried states: their errors, by its pivots' inverse.
-            let Some(least_pivot) = orthonormalise(&mut self.y, &self.weights, map.as_deref_mut()) else {
+            let Some(least_pivot) = orthonormalise(&mut self.y, &self.weights, maps) else {
                 return Err(Error::NonFinite { what: "the state along a bending link" });
             };
             self.error += tail / least_pivot;
@@ -401,12 +402,12 @@ fn checked<S: Scalar>(f: &BeamField<S>) -> Result<System<S>, Error> {
 /// `y` becomes an orthonormal frame of the same span, each state less its projections on the
 /// ones before. The smallest pivot (the norm a state keeps past those projections, at least
 /// a rounding's worth of its own norm); `None` where a state is not finite or depends on the
-/// ones before. `companion` (columns `companion[..][j]` beside the states `y[j]`) takes the same
-/// column operations: it becomes `companion R^-1` where `y` became `y R^-1`.
+/// ones before. Each of `companions` (columns `companion[..][j]` beside the states `y[j]`) takes
+/// the same column operations: it becomes `companion R^-1` where `y` became `y R^-1`.
 fn orthonormalise<S: Scalar, const C: usize>(
     y: &mut [State<S>; C],
     d: &[S::Real; 6],
-    mut companion: Option<&mut [[S; C]; C]>,
+    companions: &mut [[[S; C]; C]],
 ) -> Option<S::Real> {
     let dot = |a: &State<S>, b: &State<S>| {
         (0..6).fold(S::real(S::Real::ZERO), |acc, i| acc + a[i] * b[i].conj() * (d[i] * d[i]))
@@ -419,10 +420,8 @@ fn orthonormalise<S: Scalar, const C: usize>(
             for k in 0..6 {
                 y[j][k] = y[j][k] - projection * q[k];
             }
-            if let Some(m) = companion.as_deref_mut() {
-                for row in m.iter_mut() {
-                    row[j] = row[j] - projection * row[i];
-                }
+            for row in companions.iter_mut().flatten() {
+                row[j] = row[j] - projection * row[i];
             }
         }
         let norm = (0..6).fold(S::Real::ZERO, |acc, k| acc + y[j][k].norm_sqr() * d[k] * d[k]).sqrt();
@@ -433,10 +432,8 @@ fn orthonormalise<S: Scalar, const C: usize>(
         for k in 0..6 {
             y[j][k] = y[j][k] * inverse;
         }
-        if let Some(m) = companion.as_deref_mut() {
-            for row in m.iter_mut() {
-                row[j] = row[j] * inverse;
-            }
+        for row in companions.iter_mut().flatten() {
+            row[j] = row[j] * inverse;
         }
         least = least.min(norm);
     }
@@ -997,10 +994,31 @@ impl<T: Real> Cantilever<T> {
         self.frequencies_of(|w| self.field(w, tension))
     }
 
+    /// Mode `n` (0 = the lowest) of the link's hand-written field ([`Self::field`]), found as
+    /// [`Self::natural_frequencies`] finds the frequencies.
+    pub fn mode(&self, n: usize) -> Result<crate::BendingMode<T>, Error> {
+        if n >= crate::MAX_MODES {
+            return Err(Error::ModeOutOfRange { mode: n, max: crate::MAX_MODES - 1 });
+        }
+        let tension = self.tension()?;
+        let [frequency] = self.frequencies_from(|w| self.field(w, tension), n)?;
+        Ok(crate::BendingMode { frequency, cantilever: *self, field: self.field(frequency, tension) })
+    }
+
     /// [`Self::natural_frequencies`] of the fields `field(w)` (the link's as derived, say), each
     /// real and self-adjoint at a real `w`, on `(U, W)`; the cantilever's constants give the
     /// scale of the search and the tip body.
     pub fn frequencies_of<const M: usize>(&self, field: impl Fn(T) -> BeamField<T>) -> Result<[T; M], Error> {
+        self.frequencies_from(field, 0)
+    }
+
+    /// The `M` natural frequencies from the `first`-th on (0 = the lowest) of the fields
+    /// `field(w)`, as [`Self::frequencies_of`] finds them.
+    pub fn frequencies_from<const M: usize>(
+        &self,
+        field: impl Fn(T) -> BeamField<T>,
+        first: usize,
+    ) -> Result<[T; M], Error> {
         // The scale of the first bending mode, (1.875 / l)^2 sqrt(E I / (rho A)).
         let scale = c::<T>(3.5) * (self.ei / self.rho_a).sqrt() / (self.length * self.length);
         // A count that fails ends the search (its probe then counts everything below it) and
@@ -1029,7 +1047,7 @@ impl<T: Real> Cantilever<T> {
             let found = super::spectrum::nth_eigenvalue(
                 probe,
                 characteristic,
-                n,
+                first + n,
                 (lo, hi),
                 scale,
                 super::spectrum::Accuracy::full(),
@@ -1184,29 +1202,92 @@ impl<T: Real> Cantilever<T> {
 
     /// [`Self::determinant`] with the field `field` at `w`.
     fn determinant_of(&self, w: T, field: &BeamField<T>) -> Result<(T, Carried<T, 3>), Error> {
-        let l = self.length;
-        let (ea, ei) = (self.ea, self.ei);
-        let zero = T::ZERO;
-        let base = [
-            [zero, ea, zero, zero, zero, zero],
-            [zero, zero, zero, zero, ei / l, zero],
-            [zero, zero, zero, zero, zero, ei / (l * l)],
-        ];
-        let carried = carry(field, &base)?;
+        let carried = carry(field, &self.real_clamped_base())?;
+        Ok((super::linalg::determinant(self.free_tip(w, &carried.tip)), carried))
+    }
+
+    /// [`Self::clamped_base`] of the real (undamped, `(U, W)`) field.
+    fn real_clamped_base(&self) -> [State<T>; 3] {
+        self.clamped_base().map(|state| state.map(|x| x.re))
+    }
+
+    /// The undamped tip's conditions on the real (`(U, W)`) tip states `tip` at `w`, entry
+    /// `[k][j]` condition `k` on state `j`: the axial force, the moment and the shear against
+    /// the tip body's inertia, each in the dimensionless state's units (divided by `E A`,
+    /// `E I / l` and `E I / l^2`).
+    fn free_tip(&self, w: T, tip: &[State<T>; 3]) -> [[T; 3]; 3] {
+        let (l, ea, ei) = (self.length, self.ea, self.ei);
         let m = self.tip.mass;
         let pull = m * (w * w + self.rate * self.rate);
         let coriolis = T::TWO * m * self.rate * w;
         let rotary = self.tip.inertia * w * w;
-        // Each condition in the dimensionless state's units (divided by E A, E I/l, E I/l^2).
-        let rows = carried.tip.map(|[u, n, v, slope, moment, shear]| {
-            [
-                (n - pull * u + coriolis * v) / ea,
-                (moment - rotary * slope) * l / ei,
-                (shear - coriolis * u + pull * v) * l * l / ei,
-            ]
+        core::array::from_fn(|k| {
+            core::array::from_fn(|j| {
+                let [u, n, v, slope, moment, shear] = tip[j];
+                match k {
+                    0 => (n - pull * u + coriolis * v) / ea,
+                    1 => (moment - rotary * slope) * l / ei,
+                    _ => (shear - coriolis * u + pull * v) * l * l / ei,
+                }
+            })
+        })
+    }
+
+    /// The undamped mode at the natural frequency `w` of the real field `field` (on `(U, W)`,
+    /// `V = i W`): its states at the points `points` (m from the joint, ascending, in `[0, l]`)
+    /// and at the tip, normalised to a unit tip displacement, `U(l)^2 + W(l)^2 = 1`, its larger
+    /// component positive. The frame is carried once, through every point ([`carry_through`]'s
+    /// back substitution, a map per point), and the mode is the null vector of the tip's
+    /// conditions on it (the cross product of their two rows that span the most).
+    ///
+    /// `Err(NonFinite)` where a point is outside the link or out of order, or the tip does not
+    /// move (no normalisation).
+    pub fn mode_states<const P: usize>(
+        &self,
+        w: T,
+        field: &BeamField<T>,
+        points: &[T; P],
+    ) -> Result<([State<T>; P], State<T>), Error> {
+        let system = checked(field)?;
+        let mut leg = Leg::start(field, &system, &self.real_clamped_base())?;
+        let mut frames = [[[T::ZERO; 6]; 3]; P];
+        let mut maps: [[[T; 3]; 3]; P] = [identity(); P];
+        for (k, &s) in points.iter().enumerate() {
+            let x = s / self.length;
+            if !(x >= leg.x && x <= T::ONE) {
+                return Err(Error::NonFinite {
+                    what: "a point of a bending mode (outside the link or out of order)",
+                });
+            }
+            leg.to(&system, x, &mut maps[..k])?;
+            frames[k] = core::array::from_fn(|j| unscaled(field, &leg.y[j]));
+        }
+        leg.to(&system, T::ONE, &mut maps)?;
+        let tip = leg.carried(field).tip;
+        let rows = self.free_tip(w, &tip);
+        let cross = |a: &[T; 3], b: &[T; 3]| {
+            [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+        };
+        let size = |v: &[T; 3]| v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+        let candidates = [cross(&rows[0], &rows[1]), cross(&rows[1], &rows[2]), cross(&rows[2], &rows[0])];
+        let null = candidates
+            .into_iter()
+            .fold([T::ZERO; 3], |best, c| if size(&c) > size(&best) { c } else { best });
+        let at_tip = state_of(&tip, &null);
+        let (u, v) = (at_tip[0], at_tip[2]);
+        let norm = u.hypot(v);
+        if !(norm > T::ZERO && norm.is_finite()) {
+            return Err(Error::NonFinite { what: "a bending mode whose tip does not move" });
+        }
+        let larger = if u.abs() >= v.abs() { u } else { v };
+        let scale = if larger < T::ZERO { -T::ONE / norm } else { T::ONE / norm };
+        let weights = null.map(|x| x * scale);
+        let states = core::array::from_fn(|k| {
+            let here: [T; 3] =
+                core::array::from_fn(|i| (0..3).fold(T::ZERO, |acc, j| acc + maps[k][i][j] * weights[j]));
+            state_of(&frames[k], &here)
         });
-        let matrix: [[T; 3]; 3] = core::array::from_fn(|i| core::array::from_fn(|j| rows[j][i]));
-        Ok((super::linalg::determinant(matrix), carried))
+        Ok((states, state_of(&tip, &weights)))
     }
 }
 

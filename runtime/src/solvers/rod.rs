@@ -13,7 +13,7 @@ use super::spectrum::{Accuracy, Probe, first_past, nth_eigenvalue};
 use crate::derived::Rod;
 use crate::error::{OVERFLOW, check_frequency, finite};
 use crate::real::c;
-use crate::results::{LinkField, LinkSteadyState, Modes};
+use crate::results::{BendingMode, LinkField, LinkSteadyState, Modes};
 use crate::{Complex, Error, Link, MAX_MODES, Pose, Real};
 
 /// Whether a boundary functional leaves the end's displacement free (a force condition, as at a
@@ -464,6 +464,26 @@ fn bending_frequencies<const N: usize, const M: usize, T: Real, R: Rod<N>>(
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
     let link = Conservative::of::<N, R>(pose, "the bending frequencies of a link whose rate changes")?;
     link.cantilever.frequencies_of(|w| link.at(w))
+}
+
+/// Mode `mode` (0 = the lowest natural frequency) of a bending link turning at a constant rate,
+/// clamped at its joint with a free tip (the rotating cantilever, of the field as derived): its
+/// frequency, found as [`natural_frequencies`] finds it, with the field there for its shape and
+/// its energy shares ([`BendingMode`]). `Err(RigidInBending)` for a link without `I` (its modes
+/// are axial: [`mode_shape`]).
+pub fn bending_mode<const N: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+    mode: usize,
+) -> Result<BendingMode<T>, Error> {
+    if R::FLEXURAL_RIGIDITY <= 0.0 {
+        return Err(Error::RigidInBending);
+    }
+    if mode >= MAX_MODES {
+        return Err(Error::ModeOutOfRange { mode, max: MAX_MODES - 1 });
+    }
+    let link = Conservative::of::<N, R>(pose, "the bending modes of a link whose rate changes")?;
+    let [frequency] = link.cantilever.frequencies_from(|w| link.at(w), mode)?;
+    Ok(BendingMode { frequency, cantilever: link.cantilever, field: link.at(frequency) })
 }
 
 /// A bending link's cantilever with its derived field, undamped, for the solvers that take the

@@ -130,6 +130,12 @@ fn solve_all<T: Real>() {
             .and_then(|st| Ok((st.transverse_displacement(s)?, st.shear_force(s)?))),
     );
     keep(two.link_steady_state(&p2, Link(link)).and_then(|st| st.root_bending_moment()));
+    // A bending link's modes: shape and energy shares.
+    keep(
+        bending
+            .link_bending_mode(&p2, Link(link), black_box(2))
+            .and_then(|m| Ok((m.at(s)?, m.energy_shares()?))),
+    );
 }
 
 #[cortex_m_rt::entry]
