@@ -20,24 +20,6 @@ const A: f64 = 1e-4;
 const I: f64 = A * A / 12.0;
 const L: f64 = 1.0;
 
-/// The zeros of the cantilever's tip determinant below `up_to`, by sign changes every
-/// `up_to / steps`, each refined.
-fn series_frequencies(c: &Cantilever<f64>, up_to: f64, steps: usize) -> Vec<f64> {
-    let tension = c.tension().unwrap();
-    let f = |w: f64| c.determinant(w, tension).unwrap().0;
-    let mut out = Vec::new();
-    let mut previous = (1.0, f(1.0));
-    for i in 1..=steps {
-        let w = 1.0 + (up_to - 1.0) * i as f64 / steps as f64;
-        let next = (w, f(w));
-        if previous.1.signum() != next.1.signum() {
-            out.push(bracketed_zero(&f, previous, next, None, up_to).unwrap());
-        }
-        previous = next;
-    }
-    out
-}
-
 #[test]
 fn the_rotating_cantilever_matches_the_finite_elements_from_rest_to_eta_12() {
     let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
@@ -58,7 +40,7 @@ fn the_rotating_cantilever_matches_the_finite_elements_from_rest_to_eta_12() {
                 tip_inertia: inertia,
             };
             let (coarse, fine) = (fe.frequencies(24, up_to), fe.frequencies(48, up_to));
-            let series = series_frequencies(&c, up_to, 1500);
+            let series = determinant_zeros(&c, 1.0, up_to, 1500);
             assert_eq!(series.len(), fine.len(), "eta {eta}, tip {tip:?}: {series:?} against {fine:?}");
             assert_eq!(coarse.len(), fine.len());
             for (n, ((s, f), g)) in series.iter().zip(&fine).zip(&coarse).enumerate() {
@@ -865,4 +847,78 @@ fn a_bending_links_modes_are_the_closed_forms_at_rest_and_the_elements_turning()
     assert!(matches!(arm.link_bending_mode(&pose, BendingArm::UPPER, 0), Err(Error::RigidInBending)));
     assert!(matches!(rod.link_bending_mode(&rest, Link(0), 10_000), Err(Error::ModeOutOfRange { .. })));
     assert!(matches!(rod.link_bending_mode(&rest, Link(3), 0), Err(Error::LinkOutOfRange { .. })));
+}
+
+/// The zeros of the cantilever's tip determinant in `(lo, hi)`, by its sign changes on `steps`
+/// points spaced evenly in `sqrt(w)` (as a beam's frequencies are), each refined.
+fn determinant_zeros(c: &Cantilever<f64>, lo: f64, hi: f64, steps: usize) -> Vec<f64> {
+    let tension = c.tension().unwrap();
+    let f = |w: f64| c.determinant(w, tension).unwrap().0;
+    let at = |i: usize| (lo.sqrt() + (hi.sqrt() - lo.sqrt()) * i as f64 / steps as f64).powi(2);
+    let mut out = Vec::new();
+    let mut previous = (at(0), f(at(0)));
+    for i in 1..=steps {
+        let next = (at(i), f(at(i)));
+        if previous.1.signum() != next.1.signum() {
+            out.push(bracketed_zero(&f, previous, next, None, hi).unwrap());
+        }
+        previous = next;
+    }
+    out
+}
+
+#[test]
+fn the_spectrum_is_certified_on_a_thousand_random_cantilevers() {
+    // Random links (slenderness l sqrt(A / I) from 8, where the axial mode lies among the first
+    // bending ones, to 400), rates to eta = 12 both ways, two in three with a tip body: the first
+    // six frequencies as the count isolates them, against the determinant's sign changes up to
+    // halfway to the seventh (an
+    // independent search: no count), the scan refined around any frequency it missed (two
+    // frequencies closer than its step). None missed, none spurious.
+    let mut rng = rng::Rng(41);
+    let (mut frequencies, mut refined, mut worst) = (0, 0, 0.0f64);
+    for k in 0..1000 {
+        let slenderness = (rng.range(8f64.ln(), 400f64.ln())).exp();
+        let i = A * L * L / (slenderness * slenderness);
+        let eta = rng.range(0.0, 12.0) * if k % 2 == 0 { 1.0 } else { -1.0 };
+        let rate = eta / (RHO * A * L.powi(4) / (E * i)).sqrt();
+        let mass = RHO * A * L;
+        let tip = if k % 3 == 0 {
+            TipBody::NONE
+        } else {
+            TipBody { mass: rng.range(0.0, 2.0) * mass, inertia: rng.range(0.0, 0.1) * mass * L * L }
+        };
+        // A stubby link with a heavy tip body reaches its axial critical speed before eta = 12:
+        // halve the rate until it turns below it.
+        let rate = (0..20)
+            .map(|h| rate * 0.5f64.powi(h))
+            .find(|&rate| both_models(E * i, rate, tip).0.tension().is_ok())
+            .unwrap_or(0.0);
+        let (c, _) = both_models(E * i, rate, tip);
+        let seven: [f64; 7] = c.natural_frequencies().unwrap_or_else(|e| panic!("{c:?}: {e}"));
+        let found = &seven[..6];
+        // Up to halfway to the seventh: a frequency missed below it would be a zero there.
+        let hi = 0.5 * (seven[5] + seven[6]);
+        let mut zeros = determinant_zeros(&c, found[0] * 1e-3, hi, 200);
+        // Where the scan has fewer, two frequencies lie within one of its steps: look closer.
+        if zeros.len() < 6 {
+            refined += 1;
+            zeros =
+                found.iter().flat_map(|w| determinant_zeros(&c, w * 0.97, (w * 1.03).min(hi), 600)).collect();
+            zeros.sort_by(f64::total_cmp);
+            zeros.dedup_by(|a, b| (*a / *b - 1.0).abs() < 1e-9);
+        }
+        assert_eq!(zeros.len(), 6, "{c:?}: the count's {found:?}, the determinant's {zeros:?}");
+        for (w, z) in found.iter().zip(&zeros) {
+            worst = worst.max((w / z - 1.0).abs());
+            assert!((w / z - 1.0).abs() < 1e-9, "{c:?}: {found:?} against {zeros:?}");
+        }
+        frequencies += 6;
+    }
+    println!(
+        "1000 random cantilevers: {frequencies} frequencies equal to the determinant's zeros within {worst:.1e} ({refined} scans refined), none missed or spurious"
+    );
+    figure("bending.certified.frequencies", frequencies);
+    figure("bending.certified.refined", refined);
+    figure("bending.certified.worst", format!("{worst:.1e}"));
 }
