@@ -265,6 +265,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = out.join("bending_rod_campbell.svg");
     bending_campbell(&path)?;
     written.push(path);
+    // Its first mode shapes at rest and turning fast.
+    let path = out.join("bending_rod_modes.svg");
+    bending_modes(&path)?;
+    written.push(path);
 
     println!("Two-link arm turning rigidly: the tip's |alpha| along e2, coupled chain against link 2 alone");
     compare::elbow_table(
@@ -324,6 +328,57 @@ fn bending_campbell(path: &std::path::Path) -> Result<(), Box<dyn std::error::Er
         vec![
             Panel::new("rotation rate Ω, rad/s", "natural frequency, rad/s", Scale::Linear, series)
                 .x_range(0.0, top_rate),
+        ],
+    )
+}
+
+/// The paper's rod bending: the shapes across it, `W(s)` (`V = i W`), of its first three modes at
+/// rest (dashed) and turning at `eta = 12` (solid), normalised to a unit tip displacement, with
+/// their frequencies and the share of their kinetic energy in the axial field.
+fn bending_modes(path: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
+    let period = (2700.0f64 * 1e-4 / (70e9 * 1e-8 / 12.0)).sqrt();
+    let mut series = Vec::new();
+    let mut shares = Vec::new();
+    for (eta, dashed) in [(0.0, true), (12.0, false)] {
+        let pose = Pose::new([0.0], [eta / period]);
+        for n in 0..3 {
+            let mode = BendingRod::new().link_bending_mode(&pose, Link(0), n)?;
+            let [axial, _] = mode.energy_shares()?;
+            if eta > 0.0 {
+                shares.push(format!("{axial:.1e}"));
+            }
+            let points = (0..=100)
+                .map(|i| {
+                    let s = i as f64 / 100.0;
+                    Ok((s, mode.at(s)?[1].im))
+                })
+                .collect::<Result<Vec<_>, Error>>()?;
+            let label = format!("mode {}, η = {eta}: w = {:.1} rad/s", n + 1, mode.frequency());
+            let line = Series::new(label, points).color(n);
+            series.push(if dashed { line.dashed() } else { line });
+        }
+    }
+    figure(
+        path,
+        "The paper's rod bending in its plane: its first three mode shapes, at rest and turning",
+        &[
+            "Link: E = 70 GPa, ρ = 2700 kg/m³, A = 1·10⁻⁴ m², l = 1 m, I = A²/12, clamped at its joint, \
+             free tip; decoupled model (link_bending_mode)."
+                .into(),
+            format!(
+                "Displacement across the link, W(s), normalised to a unit tip displacement; dashed at \
+                 rest, solid turning at η = ΩT = 12 (Ω = {:.0} rad/s), where the steady axial force, \
+                 largest at the joint, straightens the shapes there (the first one towards a string's). \
+                 Turning, the Coriolis force couples the axial field a quarter period ahead; its share of \
+                 the kinetic energy is 0 at rest and {} for the three modes at η = 12: the slender link \
+                 bends alone.",
+                12.0 / period,
+                shares.join(", ")
+            ),
+        ],
+        vec![
+            Panel::new("s, m from the joint", "W(s), per unit tip displacement", Scale::Linear, series)
+                .x_range(0.0, 1.0),
         ],
     )
 }
