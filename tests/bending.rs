@@ -847,6 +847,18 @@ fn a_bending_links_modes_are_the_closed_forms_at_rest_and_the_elements_turning()
     assert!(matches!(arm.link_bending_mode(&pose, BendingArm::UPPER, 0), Err(Error::RigidInBending)));
     assert!(matches!(rod.link_bending_mode(&rest, Link(0), 10_000), Err(Error::ModeOutOfRange { .. })));
     assert!(matches!(rod.link_bending_mode(&rest, Link(3), 0), Err(Error::LinkOutOfRange { .. })));
+    // What Debug shows of a bending link's steady state: its root moment and its tip's bending.
+    let accelerating = Pose::new([0.4], [0.0]).with_accelerations([50.0]);
+    let steady = rod.steady_state(&accelerating).unwrap();
+    let shown = format!("{steady:?}");
+    assert!(shown.contains("root_bending_moments: [Some("), "{shown}");
+    let shown = format!("{:?}", steady.links()[0]);
+    assert!(
+        shown.contains("tip_bending: Some(BendingState {") && shown.contains("root_shear_force: Some("),
+        "{shown}"
+    );
+    let rigid = format!("{:?}", arm.link_steady_state(&pose, BendingArm::UPPER).unwrap());
+    assert!(rigid.contains("root_bending_moment: None") && rigid.contains("tip_bending: None"), "{rigid}");
 }
 
 /// The zeros of the cantilever's tip determinant in `(lo, hi)`, by its sign changes on `steps`

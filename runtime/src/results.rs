@@ -190,6 +190,8 @@ impl<T: Real> fmt::Debug for LinkSteadyState<T> {
             .field("tip_displacement", &self.tip_displacement())
             .field("root_force", &self.root_force())
             .field("root_bending_moment", &self.root_bending_moment().ok())
+            .field("root_shear_force", &self.root_shear_force().ok())
+            .field("tip_bending", &self.bending(self.link.length).ok())
             .field("length", &self.length())
             .finish()
     }
@@ -243,6 +245,7 @@ impl<const N: usize, T: Real> fmt::Debug for SteadyState<N, T> {
         f.debug_struct("SteadyState")
             .field("tip_displacements", &self.tip_displacements())
             .field("root_forces", &self.root_forces())
+            .field("root_bending_moments", &self.links.map(|l| l.root_bending_moment().ok()))
             .finish()
     }
 }
