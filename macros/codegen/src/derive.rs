@@ -151,7 +151,7 @@ fn bending_of(i: usize, q: &Matrix) -> Result<BendingDerivation, String> {
     let geometric =
         steady(1) * field_of(Field::Transverse, i, 1, 0) + steady(0) * field_of(Field::Transverse, i, 2, 0);
     let transverse = equation(
-        simplify(&(&rho_a * &acceleration[1] + &ei * field_of(Field::Transverse, i, 4, 0) - geometric)),
+        simplify(&(&rho_a * &acceleration[1] + &ei * field_of(Field::Transverse, i, 4, 0) - &geometric)),
         Expr::zero(),
     );
     // Each component's coefficients on a field and its rates: u^(k) -> (i w)^k U. What is left
@@ -189,7 +189,9 @@ fn bending_of(i: usize, q: &Matrix) -> Result<BendingDerivation, String> {
         return Err(format!("link {i}: the rigid acceleration across the link is not linear in s"));
     }
     Ok(BendingDerivation {
+        terms: split_by_kind(&acceleration[0], &acceleration[1]),
         acceleration,
+        geometric_stiffness: geometric,
         axial,
         transverse,
         flexural_rigidity: ei,

@@ -75,6 +75,11 @@ pub struct LinkDerivation {
 pub struct BendingDerivation {
     /// `Q_{0i}^T d2r/dt2` of `r = Q_{0i} ((s + u) e_x + v e_y)`: along and across the link.
     pub acceleration: [Expr; 2],
+    /// [`BendingDerivation::acceleration`] split by kind (relative, centrifugal: across, on `v`,
+    /// the spin softening; Coriolis: the coupling of the fields; Euler).
+    pub terms: Vec<AccelerationTerm>,
+    /// `(N0 v')' = N0' v' + N0 v''`: the geometric stiffness of the steady axial force.
+    pub geometric_stiffness: Expr,
     /// The axial balance `rho A a_x - E A u'' = 0`.
     pub axial: Equation,
     /// The transverse balance `rho A a_y + E I v'''' - (N0 v')' = 0`.

@@ -517,6 +517,18 @@ fn render_uncached(chain: &Chain, d: &Derivation, style: &Style) -> String {
             )));
             out.push_str(&(style.labelled)("along", f(&b.acceleration[0])));
             out.push_str(&(style.labelled)("across", f(&b.acceleration[1])));
+            for t in &b.terms {
+                let label = match t.name {
+                    "centrifugal" => "centrifugal (across, on v: the spin softening)",
+                    "Coriolis" => "Coriolis (the coupling of the fields)",
+                    other => other,
+                };
+                out.push_str(&(style.labelled)(label, (names.local)(i, f(&t.axial), f(&t.transverse))));
+            }
+            out.push_str(&(style.labelled)(
+                "geometric stiffness of the steady axial force",
+                f(&b.geometric_stiffness),
+            ));
             out.push_str(&(style.labelled)("axial balance", eq(style, &b.axial)));
             out.push_str(&(style.labelled)("transverse balance", eq(style, &b.transverse)));
             let iw = Expr::sym(Sym::ImagFreq);
