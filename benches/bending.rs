@@ -88,6 +88,22 @@ fn finite_elements_static_64(bencher: divan::Bencher, eta: f64) {
     bencher.bench_local(|| black_box(&fe).static_bending(64, 100.0));
 }
 
+/// The joint transmissibility at 200 rad/s.
+#[divan::bench(args = [0.0, 6.0, 12.0])]
+fn transmissibility(bencher: divan::Bencher, eta: f64) {
+    let pose = Pose::new([0.3], [rate(eta)]);
+    bencher.bench_local(|| {
+        BendingRod::new().link_transmissibility(black_box(&pose), transflex::Link(0), black_box(200.0))
+    });
+}
+
+/// The finite elements' joint transmissibility at 200 rad/s, 24 Hermite elements.
+#[divan::bench(args = [0.0, 6.0, 12.0], sample_count = 10)]
+fn finite_elements_transmissibility_24(bencher: divan::Bencher, eta: f64) {
+    let fe = elements(eta);
+    bencher.bench_local(|| black_box(&fe).transmissibility(24, 200.0, 0.0));
+}
+
 /// The third mode (its frequency searched), its shape at one point and its energy shares.
 #[divan::bench(args = [0.0, 6.0, 12.0])]
 fn mode_shape_and_energy_shares(bencher: divan::Bencher, eta: f64) {

@@ -934,3 +934,117 @@ fn the_spectrum_is_certified_on_a_thousand_random_cantilevers() {
     figure("bending.certified.refined", refined);
     figure("bending.certified.worst", format!("{worst:.1e}"));
 }
+
+/// The complex field of [`Cantilever::field`] at `w` on `(U, V)` (`V` itself, not `i W`),
+/// damped by `eta`: the forced responses' field, written by hand.
+fn forced_field(
+    c: &Cantilever<f64>,
+    w: f64,
+    eta: f64,
+) -> transflex_runtime::solvers::beam::BeamField<transflex::Complex<f64>> {
+    use transflex::Complex;
+    let real = c.field(w, c.tension().unwrap());
+    let coriolis = Complex::new(0.0, 2.0 * c.rho_a * c.rate * w);
+    transflex_runtime::solvers::beam::BeamField {
+        ea: real.ea,
+        ei: real.ei,
+        length: real.length,
+        a_uu: Complex::new(real.a_uu, 0.0),
+        a_uv: coriolis,
+        a_vu: coriolis,
+        a_vv: Complex::new(real.a_vv, 0.0),
+        tension: real.tension,
+        modulus: Complex::new(1.0, eta),
+    }
+}
+
+#[test]
+fn the_joint_transmissibility_is_the_closed_form_at_rest_and_the_elements_turning() {
+    use transflex::{Complex, Error, Link, Pose};
+    let rod = BendingRod::new();
+    let rest = Pose::new([0.4], [0.0]);
+    // At rest the beam alone: v = c1 (cosh - cos) + c2 (sinh - sin) + sin(b s) / b, slope 1 at
+    // the clamp, no moment or shear at the tip; the axial field does not move.
+    let closed_form = |w: f64| {
+        let b = (RHO * A * w * w / (E * I)).powf(0.25);
+        let bl = b * L;
+        let (ch, sh, cs, sn) = (bl.cosh(), bl.sinh(), bl.cos(), bl.sin());
+        // v''(l) and v'''(l), over b^2 and b^3: rows on (c1, c2) and the sine's part.
+        let m = [[ch + cs, sh + sn], [sh - sn, ch + cs]];
+        let rhs = [sn / b, cs / b];
+        let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+        let c1 = (rhs[0] * m[1][1] - m[0][1] * rhs[1]) / det;
+        let c2 = (m[0][0] * rhs[1] - m[1][0] * rhs[0]) / det;
+        c1 * (ch - cs) + c2 * (sh - sn) + sn / b
+    };
+    let mut worst_rest = 0.0f64;
+    for w in [0.5, 20.0, 100.0, 400.0, 2000.0] {
+        let [along, across] = rod.link_transmissibility(&rest, Link(0), w).unwrap();
+        let expected = closed_form(w);
+        worst_rest = worst_rest.max((across.re / expected - 1.0).abs());
+        assert!(
+            (across.re / expected - 1.0).abs() < 1e-9 && across.im == 0.0,
+            "w {w}: {across} against {expected}"
+        );
+        assert!(along.norm() < 1e-12 * expected.abs(), "w {w}: {along}");
+    }
+    // Slowly, the rigid rotation: l per radian.
+    let [_, slow] = rod.link_transmissibility(&rest, Link(0), 1e-3).unwrap();
+    assert!((slow.re / L - 1.0).abs() < 1e-9, "{slow}");
+    // Turning, damped or not, with tip bodies: against the elements' solve with the clamp's slope
+    // held, extrapolated from 24 and 48 elements; the derived field's equal to the hand-written.
+    let (mut worst, mut compared) = (0.0f64, 0);
+    let (mut without_coriolis, mut worst_along) = (f64::INFINITY, 0.0f64);
+    for (c, fe) in random_cantilevers(8, 31) {
+        let first = c.natural_frequencies::<1>().unwrap()[0];
+        for (ratio, eta) in [(0.4, 0.0), (1.7, 0.01), (4.5, 0.0)] {
+            let w = ratio * first;
+            let got = c.transmissibility(w, &forced_field(&c, w, eta)).unwrap();
+            let [coarse, fine] = [24, 48].map(|elements| fe.transmissibility(elements, w, eta));
+            let reference: [Complex<f64>; 2] =
+                core::array::from_fn(|k| fine[k] + (fine[k] - coarse[k]) / 15.0);
+            let size = reference[0].norm().max(reference[1].norm());
+            let error = (0..2).map(|k| (got[k] - reference[k]).norm()).fold(0.0, f64::max) / size;
+            worst = worst.max(error);
+            assert!(error < 1e-6, "{c:?} at {w} (eta {eta}): {got:?} against {reference:?}");
+            // The Coriolis force's share: left out, the along component is far off.
+            if c.rate != 0.0 {
+                let mut field = forced_field(&c, w, eta);
+                field.a_uv = Complex::new(0.0, 0.0);
+                field.a_vu = Complex::new(0.0, 0.0);
+                let plain = c.transmissibility(w, &field).unwrap();
+                let along = reference[0].norm();
+                without_coriolis = without_coriolis.min((plain[0] - reference[0]).norm() / along);
+                worst_along = worst_along.max((got[0] - reference[0]).norm() / along);
+            }
+            compared += 1;
+        }
+    }
+    // The along component, the Coriolis force's alone (the centrifugal pull's change with the
+    // joint's rate): within its own size of the elements', and left out without it.
+    assert!(worst_along < 1e-4, "the along component: {worst_along}");
+    assert!(without_coriolis > 0.5, "without the Coriolis coupling: {without_coriolis}");
+    // The declared link's, of its derived field, is the hand-written field's.
+    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    let turning = Pose::new([0.4], [6.0 / period]);
+    let hand = by_hand(E, RHO, A, L, I, 6.0 / period);
+    for w in [30.0, 250.0] {
+        let derived = rod.link_transmissibility(&turning, Link(0), w).unwrap();
+        let written = hand.transmissibility(w, &forced_field(&hand, w, 0.0)).unwrap();
+        for k in 0..2 {
+            assert!((derived[k] - written[k]).norm() <= 1e-12 * written[1].norm(), "{derived:?} {written:?}");
+        }
+    }
+    println!(
+        "joint transmissibility: at rest within {worst_rest:.1e} of the closed form; {compared} turning within {worst:.1e} of the elements (the along component within {worst_along:.1e} of its size; without the Coriolis coupling at least {without_coriolis:.2} off)"
+    );
+    figure("bending.transmissibility.rest", format!("{worst_rest:.1e}"));
+    figure("bending.transmissibility.compared", compared);
+    figure("bending.transmissibility.elements", format!("{worst:.1e}"));
+    figure("bending.transmissibility.along", format!("{worst_along:.1e}"));
+    figure("bending.transmissibility.without_coriolis", format!("{without_coriolis:.2}"));
+    let arm = BendingArm::new();
+    let pose = Pose::new([0.3, -0.8], [20.0, 35.0]);
+    assert!(matches!(arm.link_transmissibility(&pose, BendingArm::UPPER, 10.0), Err(Error::RigidInBending)));
+    assert!(arm.link_transmissibility(&pose, BendingArm::FORE, 10.0).is_ok());
+}

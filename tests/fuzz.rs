@@ -202,6 +202,9 @@ macro_rules! every_solver {
             m.frequencies().iter().all(|x| finite(*x))
         });
         check(&format!("{what} link_mode_shape"), arm.link_mode_shape(&pose, 1, at), |z| finite_complex(*z));
+        check(&format!("{what} link_transmissibility"), arm.link_transmissibility(&pose, Link(1), w), |t| {
+            t.iter().all(|z| finite_complex(*z))
+        });
         check(&format!("{what} link_bending_mode"), arm.link_bending_mode(&pose, Link(1), 1), |m| {
             // The shape's refusals are checked as the others' are; what it answers is finite.
             let shape = m.at($s).map_or_else(

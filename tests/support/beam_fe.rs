@@ -282,6 +282,27 @@ impl RotatingBeam {
 }
 
 impl RotatingBeam {
+    /// The joint transmissibility at `w`: the tip's displacement along and across the link per
+    /// unit harmonic slope of its clamp (the joint's angle), `[along, across]`, m/rad: the
+    /// harmonic solve `(K (1 + i eta) - w^2 M + i w G) q = 0` on the free DOFs with the base's
+    /// `v'` held at 1 (its column moved to the right side), the loss factor on the elastic
+    /// stiffness alone.
+    pub fn transmissibility(&self, elements: usize, w: f64, eta: f64) -> [Complex<f64>; 2] {
+        let elastic = RotatingBeam { rate: 0.0, tip_mass: 0.0, tip_inertia: 0.0, ..*self };
+        let (_, _, k_elastic, _) = elastic.assembled(elements);
+        let (m, g, k, free) = self.assembled(elements);
+        let dynamic = |i: usize, j: usize| {
+            Complex::new(k[(i, j)] - w * w * m[(i, j)], eta * k_elastic[(i, j)] + w * g[(i, j)])
+        };
+        let n = free.len();
+        let a = DMatrix::from_fn(n, n, |i, j| dynamic(free[i], free[j]));
+        // The base's v' is DOF 3.
+        let f = nalgebra::DVector::from_fn(n, |i, _| -dynamic(free[i], 3));
+        let x = a.lu().solve(&f).expect("off resonance");
+        // The tip's u and v are the free DOFs 4 n - 3 and 4 n - 1 of n elements.
+        [x[4 * elements - 3], x[4 * elements - 1]]
+    }
+
     /// The static bending under the angular acceleration `acceleration` (BENDING §3, stage 2):
     /// `K q = f` with the consistent load of `-rho A acceleration s`, the tip body's force
     /// `-m_p acceleration l` on its `v` and moment `-J_p acceleration` on its `v'`.

@@ -749,6 +749,7 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let link_natural_frequencies = link_solver("natural_frequencies", true, quote! { pose });
     let link_mode_shape = link_solver("mode_shape", false, quote! { pose, mode, at.s });
     let link_bending_mode = link_solver("bending_mode", false, quote! { pose, mode });
+    let link_transmissibility = link_solver("transmissibility", false, quote! { pose, w });
     let link_modes = link_solver("link_modes", true, quote! { pose, link });
     let link_growth_rates = link_solver("growth_rates", false, quote! { pose, out });
     let link_steady_state = link_solver("steady_state", false, quote! { pose });
@@ -946,6 +947,13 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 /// `link_mode_shape` gives); one search per call.
                 pub fn link_bending_mode(&self, pose: #pose, link: #link, mode: usize) -> ::core::result::Result<::transflex::BendingMode<T>, ::transflex::Error> {
                     #link_bending_mode
+                }
+                /// Decoupled model: the joint transmissibility of the bending `link` (declared
+                /// with `I`) at `w`: its tip's displacement along and across it, in the frame
+                /// turning at its steady rate, per unit harmonic angle of its joint, m/rad
+                /// (`Error::RigidInBending` for a link without `I`).
+                pub fn link_transmissibility(&self, pose: #pose, link: #link, w: T) -> ::core::result::Result<[::transflex::Complex<T>; 2], ::transflex::Error> {
+                    #link_transmissibility
                 }
                 /// Decoupled model: growth rates (1/s, largest first) of `link`'s non-oscillatory
                 /// modes, written to the start of `out`; returns how many exist

@@ -1121,14 +1121,34 @@ impl<T: Real> Cantilever<T> {
     ) -> Result<[[crate::Complex<T>; 3]; 2], Error> {
         type C<T> = crate::Complex<T>;
         let (l, zero) = (self.length, C::new(T::ZERO, T::ZERO));
+        let (ea, ei) = (self.ea, self.ei);
+        let rows = self.tip_conditions(w, field, tip);
+        let mut out = [[zero; 3]; 2];
+        for (force, (weights, scale)) in out.iter_mut().zip([ea, ei / (l * l)]).enumerate() {
+            let mut rhs = [zero; 3];
+            rhs[force] = C::new(T::ONE / scale, T::ZERO);
+            *weights = super::linalg::solve(rows, rhs).ok_or_else(|| Error::at_resonance(w))?;
+        }
+        Ok(out)
+    }
+
+    /// The tip's conditions on the tip states `tip` (complex: damped, accelerating) at `w`, with
+    /// the tip body's inertia: row `k` condition `k` on each state, the axial force, the shear
+    /// and the moment in the dimensionless units (over `E A`, `E I / l^2` and `E I / l`).
+    fn tip_conditions<const K: usize>(
+        &self,
+        w: T,
+        field: &BeamField<crate::Complex<T>>,
+        tip: &[State<crate::Complex<T>>; K],
+    ) -> [[crate::Complex<T>; K]; 3] {
+        type C<T> = crate::Complex<T>;
+        let l = self.length;
         let m = self.tip.mass;
         let pull = C::new(m * (w * w + self.rate * self.rate), T::ZERO);
         let coriolis = (field.a_uv / C::new(self.rho_a, T::ZERO)) * m; // m_p (2 i w Omega + dOmega/dt)
         let rotary = C::new(self.tip.inertia * w * w, T::ZERO);
-        // Row k: condition k on the frame's states, in the dimensionless units (forces over
-        // E A, E I / l^2 and E I / l).
         let (ea, ei) = (self.ea, self.ei);
-        let rows: [[C<T>; 3]; 3] = core::array::from_fn(|k| {
+        core::array::from_fn(|k| {
             core::array::from_fn(|j| {
                 let [u, n, v, slope, moment, shear] = tip[j];
                 match k {
@@ -1137,14 +1157,42 @@ impl<T: Real> Cantilever<T> {
                     _ => (moment - rotary * slope) * l / ei,
                 }
             })
-        });
-        let mut out = [[zero; 3]; 2];
-        for (force, (weights, scale)) in out.iter_mut().zip([ea, ei / (l * l)]).enumerate() {
-            let mut rhs = [zero; 3];
-            rhs[force] = C::new(T::ONE / scale, T::ZERO);
-            *weights = super::linalg::solve(rows, rhs).ok_or_else(|| Error::at_resonance(w))?;
-        }
-        Ok(out)
+        })
+    }
+
+    /// The joint transmissibility at `w` of the field `field` (complex: damped, accelerating):
+    /// the tip's displacement along and across the link, in the frame turning at the link's
+    /// steady rate, per unit harmonic angle of its joint, m/rad.
+    ///
+    /// The joint's angle turns the clamp: the link's motion in the frame turning at its steady
+    /// rate is a solution of the field equations with `U(0) = V(0) = 0` and the slope
+    /// `V'(0) = 1` at the base, its tip free (the tip body's inertia included), so no load is
+    /// needed: the rigid rotation, its centrifugal, Coriolis and Euler loads and the elastic
+    /// response are all in the one solution. The clamped base's three free states and the unit
+    /// slope are carried as an orthonormal frame (and brought back to the base, [`carry_through`]
+    /// at `s = 0`), and the four weights meet the three tip conditions and the slope.
+    /// `Err(AtResonance)` where those conditions are singular to the scalar's resolution (at a
+    /// natural frequency of the link clamped at its joint).
+    pub fn transmissibility(
+        &self,
+        w: T,
+        field: &BeamField<crate::Complex<T>>,
+    ) -> Result<[crate::Complex<T>; 2], Error> {
+        type C<T> = crate::Complex<T>;
+        let zero = C::new(T::ZERO, T::ZERO);
+        let [axial, moment, shear] = self.clamped_base();
+        let slope = [zero, zero, zero, C::new(T::ONE, T::ZERO), zero, zero];
+        let (carried, base) = carry_through(field, &[axial, moment, shear, slope], T::ZERO)?;
+        let [r0, r1, r2] = self.tip_conditions(w, field, &carried.tip);
+        // The base's slope of the weights `c` on the tip's frame: the frame at the base times
+        // the map back to it.
+        let at_base: [C<T>; 4] =
+            core::array::from_fn(|j| (0..4).fold(zero, |acc, i| acc + base.frame[i][3] * base.map[i][j]));
+        let one = C::new(T::ONE, T::ZERO);
+        let weights = super::linalg::solve([r0, r1, r2, at_base], [zero, zero, zero, one])
+            .ok_or_else(|| Error::at_resonance(w))?;
+        let tip = state_of(&carried.tip, &weights);
+        Ok([tip[0], tip[2]])
     }
 
     /// The static bending of the link ([`StaticBending`]) under the transverse acceleration

@@ -543,6 +543,19 @@ pub fn bending_receptance<const N: usize, T: Real, R: Rod<N>>(
     w: T,
     at: Option<T>,
 ) -> Result<[[Complex<T>; 2]; 2], Error> {
+    let (w, cantilever, field) = forced::<N, T, R>(pose, w)?;
+    match at {
+        Some(s) => cantilever.point_receptance(w, &field, s),
+        None => cantilever.tip_receptance(w, &field),
+    }
+}
+
+/// What a bending link's forced responses solve: the frequency (checked), the link's
+/// cantilever and its field as derived there, damped by its loss factor.
+type Forced<T> = (T, Cantilever<T>, super::beam::BeamField<Complex<T>>);
+
+/// The [`Forced`] problem of a bending link at `w`.
+fn forced<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, w: T) -> Result<Forced<T>, Error> {
     check_scalar::<T>(R::MAGNITUDES)?;
     pose.check()?;
     let w = check_frequency(w)?;
@@ -562,10 +575,22 @@ pub fn bending_receptance<const N: usize, T: Real, R: Rod<N>>(
         tension,
         modulus: Complex::new(T::ONE, c(R::LINK.loss_factor)),
     };
-    match at {
-        Some(s) => cantilever.point_receptance(w, &field, s),
-        None => cantilever.tip_receptance(w, &field),
+    Ok((w, cantilever, field))
+}
+
+/// The joint transmissibility of a bending link at `w`: its tip's displacement along and across
+/// it (in the frame turning at its steady rate) per unit harmonic angle of its joint, m/rad, of
+/// its field as derived, damped by its loss factor, the link clamped at its joint
+/// ([`super::beam::Cantilever::transmissibility`]). `Err(RigidInBending)` for a link without `I`.
+pub fn transmissibility<const N: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+    w: T,
+) -> Result<[Complex<T>; 2], Error> {
+    if R::FLEXURAL_RIGIDITY <= 0.0 {
+        return Err(Error::RigidInBending);
     }
+    let (w, cantilever, field) = forced::<N, T, R>(pose, w)?;
+    cantilever.transmissibility(w, &field)
 }
 
 /// The point receptance matrix at `s` (m from the joint) at `w`, m/N: the displacement there

@@ -136,6 +136,7 @@ fn solve_all<T: Real>() {
             .link_bending_mode(&p2, Link(link), black_box(2))
             .and_then(|m| Ok((m.at(s)?, m.energy_shares()?))),
     );
+    keep(bending.link_transmissibility(&p2, Link(link), w));
 }
 
 #[cortex_m_rt::entry]
