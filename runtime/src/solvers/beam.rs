@@ -997,9 +997,6 @@ impl<T: Real> Cantilever<T> {
     /// Mode `n` (0 = the lowest) of the link's hand-written field ([`Self::field`]), found as
     /// [`Self::natural_frequencies`] finds the frequencies.
     pub fn mode(&self, n: usize) -> Result<crate::BendingMode<T>, Error> {
-        if n >= crate::MAX_MODES {
-            return Err(Error::ModeOutOfRange { mode: n, max: crate::MAX_MODES - 1 });
-        }
         let tension = self.tension()?;
         let [frequency] = self.frequencies_from(|w| self.field(w, tension), n)?;
         Ok(crate::BendingMode { frequency, cantilever: *self, field: self.field(frequency, tension) })
@@ -1013,12 +1010,17 @@ impl<T: Real> Cantilever<T> {
     }
 
     /// The `M` natural frequencies from the `first`-th on (0 = the lowest) of the fields
-    /// `field(w)`, as [`Self::frequencies_of`] finds them.
+    /// `field(w)`, as [`Self::frequencies_of`] finds them (`Err(ModeOutOfRange)` past the
+    /// [`crate::MAX_MODES`]-th).
     pub fn frequencies_from<const M: usize>(
         &self,
         field: impl Fn(T) -> BeamField<T>,
         first: usize,
     ) -> Result<[T; M], Error> {
+        let past = first.saturating_add(M);
+        if past > crate::MAX_MODES {
+            return Err(Error::ModeOutOfRange { mode: past - 1, max: crate::MAX_MODES - 1 });
+        }
         // The scale of the first bending mode, (1.875 / l)^2 sqrt(E I / (rho A)).
         let scale = c::<T>(3.5) * (self.ei / self.rho_a).sqrt() / (self.length * self.length);
         // A count that fails ends the search (its probe then counts everything below it) and

@@ -478,9 +478,6 @@ pub fn bending_mode<const N: usize, T: Real, R: Rod<N>>(
     if R::FLEXURAL_RIGIDITY <= 0.0 {
         return Err(Error::RigidInBending);
     }
-    if mode >= MAX_MODES {
-        return Err(Error::ModeOutOfRange { mode, max: MAX_MODES - 1 });
-    }
     let link = Conservative::of::<N, R>(pose, "the bending modes of a link whose rate changes")?;
     let [frequency] = link.cantilever.frequencies_from(|w| link.at(w), mode)?;
     Ok(BendingMode { frequency, cantilever: link.cantilever, field: link.at(frequency) })
