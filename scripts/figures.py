@@ -64,6 +64,9 @@ FIRMWARE_ROWS = [
     ("bending rod `receptance`, turning at 30 rad/s", "bend.receptance", None, None),
     ("bending rod `steady_state`, turning at 30 rad/s and accelerating (static bending)", "bend.steady_state",
      None, None),
+    ("bending rod `link_transmissibility`, turning at 30 rad/s", "bend.transmissibility", None, None),
+    ("bending rod `link_bending_mode` (second mode) with one shape value, turning at 30 rad/s", "bend.mode",
+     None, None),
 ]
 
 # The benchmarks, in this order, each run once with these arguments (the receptance's rows take

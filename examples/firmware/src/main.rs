@@ -60,6 +60,11 @@ fn costs<T: Real>(scalar: &str) -> Result<(), Error> {
     cost(scalar, "bend.receptance", measure(|| bending.receptance(p1, T::from_f64(200.0))))?;
     let accelerating = &scalar_pose(&BENDING_POSE);
     cost(scalar, "bend.steady_state", measure(|| bending.steady_state(accelerating)))?;
+    // Its joint transmissibility at 200 rad/s, and its second mode with one shape value.
+    let w = T::from_f64(200.0);
+    cost(scalar, "bend.transmissibility", measure(|| bending.link_transmissibility(p1, Link(0), w)))?;
+    let mode = || bending.link_bending_mode(p1, Link(0), 1).and_then(|m| m.at(0.5));
+    cost(scalar, "bend.mode", measure(mode))?;
     Ok(())
 }
 
