@@ -283,9 +283,12 @@ fn a_declared_bending_link_has_the_derived_fields_frequencies() {
     assert!(refused(
         arm.simulation::<2>(&pose, transflex::Start::AtRest, transflex::Damping::none()).map(|_| ())
     ));
-    // An accelerating link's field is circulatory (the Euler force): refused too.
+    // An accelerating link's field is circulatory (the Euler force): its spectrum and modes are
+    // refused as taken at constant rates only.
     let accelerating = Pose::new([0.4], [10.0]).with_accelerations([5.0]);
-    assert!(refused(rod.natural_frequencies::<2>(&accelerating).map(|_| ())));
+    let changing = |r: Result<(), Error>| matches!(r, Err(Error::ChangingRate { .. }));
+    assert!(changing(rod.natural_frequencies::<2>(&accelerating).map(|_| ())));
+    assert!(changing(rod.link_bending_mode(&accelerating, transflex::Link(0), 0).map(|_| ())));
 }
 
 #[test]
@@ -685,7 +688,7 @@ fn a_bending_link_has_no_growth_rates_below_its_critical_speed() {
     assert!(matches!(past, Err(Error::PastCriticalSpeed { .. })), "{past:?}");
     let accelerating = Pose::new([0.4], [10.0]).with_accelerations([5.0]);
     let refused = BendingRod::new().growth_rates(&accelerating, &mut rates);
-    assert!(matches!(refused, Err(Error::BendingNotModelled { .. })), "{refused:?}");
+    assert!(matches!(refused, Err(Error::ChangingRate { .. })), "{refused:?}");
     // The count behind the Ok(0) sees a negative static stiffness: the link at rest softened by
     // 1.5 times its first bending frequency's inertia.
     let c = by_hand(E, RHO, A, L, I, 0.0);

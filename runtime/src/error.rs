@@ -85,8 +85,9 @@ pub enum Error {
         /// That link's absolute rotation rate `Omega`, rad/s (0 where it only accelerates).
         rate: f64,
     },
-    /// A search did not converge within its budget (every loop of the solvers is bounded: an
-    /// extreme pose or parameter is refused rather than searched without end).
+    /// A search or a carry along a link did not converge within its budget (every loop of the
+    /// solvers is bounded: an extreme pose, frequency or parameter is refused rather than
+    /// computed without end).
     NoConvergence,
     /// A solver that does not model the bending of links yet was asked about a chain with a
     /// bending link (one declared with `I`): its answer would leave the bending out.
@@ -94,9 +95,17 @@ pub enum Error {
         /// Which solver.
         solver: &'static str,
     },
-    /// A bending quantity (a transverse displacement, slope, bending moment or shear force) of a
-    /// link rigid in bending (declared without `I`): the model has no bending state for it.
+    /// A bending quantity (a transverse displacement, slope, bending moment or shear force, a
+    /// bending mode, a joint transmissibility) of a link rigid in bending (declared without `I`):
+    /// the model has no bending for it.
     RigidInBending,
+    /// A bending link's spectrum, modes or growth rates at a pose whose rates change: an angular
+    /// acceleration makes its field circulatory (the Euler force), and these are found at
+    /// constant rates only.
+    ChangingRate {
+        /// Which solver.
+        solver: &'static str,
+    },
     /// A move's duration that is not a positive finite number of seconds.
     Duration {
         /// The duration given, s.
@@ -198,15 +207,22 @@ impl fmt::Display for Error {
                 Number(rate)
             ),
             Error::NoConvergence => {
-                write!(f, "the search did not converge within its budget (an extreme pose or parameter)")
+                write!(
+                    f,
+                    "the computation did not converge within its budget (an extreme pose, frequency or parameter)"
+                )
             }
             Error::BendingNotModelled { solver } => write!(
                 f,
-                "{solver} does not model the bending of links yet, and a link of this chain bends (it declares `I`)"
+                "{solver} is not modelled yet for a link that bends (one declared with `I`), and a link of this chain bends"
             ),
             Error::RigidInBending => write!(
                 f,
-                "the link is rigid in bending (it declares no `I`): it has no bending moment, shear force or transverse displacement to give"
+                "the link is rigid in bending (it declares no `I`): it has no bending to give (no transverse displacement, bending moment, shear force, bending mode or joint transmissibility)"
+            ),
+            Error::ChangingRate { solver } => write!(
+                f,
+                "{solver} of a bending link are found at constant rates only: the pose's angular acceleration makes its field circulatory (the Euler force)"
             ),
             Error::Duration { duration } => write!(
                 f,
@@ -356,6 +372,7 @@ mod tests {
             Error::NoConvergence,
             Error::BendingNotModelled { solver: "`receptance`" },
             Error::RigidInBending,
+            Error::ChangingRate { solver: "the natural frequencies" },
         ]
         .iter()
         .map(ToString::to_string)
@@ -364,8 +381,11 @@ mod tests {
         assert!(others[1].contains("3") && others[1].contains("2 link(s)"));
         assert!(others[2].contains("9") && others[2].contains("is 2"));
         assert!(others[3].contains("did not converge"));
-        assert!(others[4].contains("`receptance` does not model the bending") && others[4].contains("`I`"));
+        assert!(others[4].contains("`receptance` is not modelled yet") && others[4].contains("`I`"));
         assert!(others[5].contains("rigid in bending") && others[5].contains("no `I`"));
+        assert!(
+            others[6].starts_with("the natural frequencies of a bending link are found at constant rates")
+        );
     }
 
     /// Damping's refusals: a negative coefficient as negative, a zero frequency as not positive.

@@ -1019,7 +1019,11 @@ impl<T: Real> Cantilever<T> {
     ) -> Result<[T; M], Error> {
         let past = first.saturating_add(M);
         if past > crate::MAX_MODES {
-            return Err(Error::ModeOutOfRange { mode: past - 1, max: crate::MAX_MODES - 1 });
+            // The first mode asked for past the last one resolved.
+            return Err(Error::ModeOutOfRange {
+                mode: first.max(crate::MAX_MODES),
+                max: crate::MAX_MODES - 1,
+            });
         }
         // The scale of the first bending mode, (1.875 / l)^2 sqrt(E I / (rho A)).
         let scale = c::<T>(3.5) * (self.ei / self.rho_a).sqrt() / (self.length * self.length);

@@ -462,7 +462,7 @@ fn bending_frequencies<const N: usize, const M: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
 ) -> Result<[T; M], Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
-    let link = Conservative::of::<N, R>(pose, "the bending frequencies of a link whose rate changes")?;
+    let link = Conservative::of::<N, R>(pose, "the natural frequencies")?;
     link.cantilever.frequencies_of(|w| link.at(w))
 }
 
@@ -478,7 +478,7 @@ pub fn bending_mode<const N: usize, T: Real, R: Rod<N>>(
     if R::FLEXURAL_RIGIDITY <= 0.0 {
         return Err(Error::RigidInBending);
     }
-    let link = Conservative::of::<N, R>(pose, "the bending modes of a link whose rate changes")?;
+    let link = Conservative::of::<N, R>(pose, "the modes")?;
     let [frequency] = link.cantilever.frequencies_from(|w| link.at(w), mode)?;
     Ok(BendingMode { frequency, cantilever: link.cantilever, field: link.at(frequency) })
 }
@@ -498,7 +498,7 @@ impl<T: Real> Conservative<T> {
     /// Undamped at a constant rate the field is real on `(U, W)`, `V = i W`: `a_uu` and `a_vv`
     /// are even in `i w` and the couplings odd, `a_uv (i W) = -c1 w W`. An angular acceleration
     /// adds an even part to the couplings (the Euler force, circulatory):
-    /// `Err(BendingNotModelled)` naming `solver`.
+    /// `Err(ChangingRate)` naming `solver`.
     fn of<const N: usize, R: Rod<N>>(pose: &Pose<N, T>, solver: &'static str) -> Result<Self, Error> {
         check_scalar::<T>(R::MAGNITUDES)?;
         pose.check()?;
@@ -506,7 +506,7 @@ impl<T: Real> Conservative<T> {
         let coefficients = R::bending_field(pose);
         let [a_uu, a_uv, a_vu, a_vv] = coefficients;
         if a_uv[0] != T::ZERO || a_vu[0] != T::ZERO || a_uu[1] != T::ZERO || a_vv[1] != T::ZERO {
-            return Err(Error::BendingNotModelled { solver });
+            return Err(Error::ChangingRate { solver });
         }
         let (cantilever, tension) = cantilever::<N, T, R>(pose)?;
         Ok(Conservative { cantilever, tension, coefficients })
@@ -660,7 +660,7 @@ pub fn growth_rates<const N: usize, T: Real, R: Rod<N>>(
 /// count certifies the `Ok(0)`; a pose whose count is not zero, or whose rates change (the
 /// Euler force is circulatory), is refused.
 fn bending_growth_rates<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>) -> Result<usize, Error> {
-    let link = Conservative::of::<N, R>(pose, "the growth rates of a bending link whose rate changes")?;
+    let link = Conservative::of::<N, R>(pose, "the growth rates")?;
     match link.cantilever.count_of(T::ZERO, &link.at(T::ZERO))? {
         0 => Ok(0),
         _ => Err(Error::BendingNotModelled {
