@@ -848,9 +848,13 @@ fn a_bending_links_modes_are_the_closed_forms_at_rest_and_the_elements_turning()
     let arm = BendingArm::new();
     let pose = Pose::new([0.3, -0.8], [20.0, 35.0]);
     assert!(matches!(arm.link_bending_mode(&pose, BendingArm::UPPER, 0), Err(Error::RigidInBending)));
-    assert!(matches!(rod.link_bending_mode(&rest, Link(0), 10_000), Err(Error::ModeOutOfRange { .. })));
+    // The refusal names the mode asked for.
+    assert!(matches!(
+        rod.link_bending_mode(&rest, Link(0), 10_000),
+        Err(Error::ModeOutOfRange { mode: 10_000, max: 87 })
+    ));
     let hand = by_hand(E, RHO, A, L, I, 0.0);
-    assert!(matches!(hand.mode(usize::MAX), Err(Error::ModeOutOfRange { .. })));
+    assert!(matches!(hand.mode(usize::MAX), Err(Error::ModeOutOfRange { mode: usize::MAX, .. })));
     assert!(matches!(rod.link_bending_mode(&rest, Link(3), 0), Err(Error::LinkOutOfRange { .. })));
     // What Debug shows of a bending link's steady state: its root moment and its tip's bending.
     let accelerating = Pose::new([0.4], [0.0]).with_accelerations([50.0]);
