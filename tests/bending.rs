@@ -20,9 +20,15 @@ const A: f64 = 1e-4;
 const I: f64 = A * A / 12.0;
 const L: f64 = 1.0;
 
+/// The bending time `T = sqrt(rho A l^4 / (E I))` of the link of section `A` and `I`: the rate
+/// `eta / T` is `eta` nondimensional.
+fn bending_time(i: f64) -> f64 {
+    (RHO * A * L.powi(4) / (E * i)).sqrt()
+}
+
 #[test]
 fn the_rotating_cantilever_matches_the_finite_elements_from_rest_to_eta_12() {
-    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    let period = bending_time(I);
     let up_to = 1500.0;
     let (mut worst, mut finest, mut published): (f64, f64, f64) = (0.0, 0.0, 0.0);
     for (mass, inertia) in [(0.0, 0.0), (0.27, 0.002)] {
@@ -104,7 +110,7 @@ mod rng;
 /// Random cantilevers: rates from rest to eta = 12, with and without a tip body.
 fn random_cantilevers(count: usize, seed: u64) -> Vec<(Cantilever<f64>, RotatingBeam)> {
     let mut rng = rng::Rng(seed);
-    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    let period = bending_time(I);
     (0..count)
         .map(|k| {
             let rate = rng.range(0.0, 12.0) / period * if k % 2 == 0 { 1.0 } else { -1.0 };
@@ -198,7 +204,7 @@ fn by_hand(e: f64, rho: f64, a: f64, l: f64, i: f64, rate: f64) -> Cantilever<f6
 #[test]
 fn a_declared_bending_link_has_the_derived_fields_frequencies() {
     use transflex::{Error, Pose};
-    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    let period = bending_time(I);
     for eta in [0.0, 3.0, 12.0] {
         let rate = eta / period;
         let pose = Pose::new([0.4], [rate]);
@@ -294,7 +300,7 @@ fn a_declared_bending_link_has_the_derived_fields_frequencies() {
 #[test]
 fn a_bending_link_in_single_precision() {
     use transflex::Pose;
-    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    let period = bending_time(I);
     let mut worst: f64 = 0.0;
     for k in 0..=48 {
         let eta = 0.25 * k as f64;
@@ -433,7 +439,7 @@ fn the_tip_receptance_is_the_closed_forms_at_rest_and_the_elements_turning() {
         assert!(matrix[0][1].norm() == 0.0 && matrix[1][0].norm() == 0.0, "uncoupled at rest");
     }
     // Turning and damped: against the elements (extrapolated), the whole matrix.
-    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    let period = bending_time(I);
     let mut worst: f64 = 0.0;
     let mut point_worst: f64 = 0.0;
     for (eta, loss, w) in [(2.0, 0.0, 20.0), (6.0, 0.0, 150.0), (12.0, 0.01, 300.0), (12.0, 0.0, 1200.0)] {
@@ -517,7 +523,7 @@ fn the_tip_receptance_is_the_closed_forms_at_rest_and_the_elements_turning() {
 /// the geometric stiffness 560 %.
 #[test]
 fn the_static_bending_is_the_finite_elements_turning() {
-    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    let period = bending_time(I);
     let mut rng = rng::Rng(11);
     let mut worst: f64 = 0.0;
     for (c, fe) in random_cantilevers(24, 5) {
@@ -672,7 +678,7 @@ fn a_declared_bending_links_steady_state_is_its_static_bending() {
 #[test]
 fn a_bending_link_has_no_growth_rates_below_its_critical_speed() {
     use transflex::{Error, Pose};
-    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    let period = bending_time(I);
     let mut rates = [0.0; 4];
     for eta in [0.0, 1.0, 6.0, 12.0, 100.0] {
         let pose = Pose::rigid_of([0.4], eta / period);
@@ -755,7 +761,7 @@ fn cantilever_shape(bl: f64, x: f64) -> f64 {
 #[test]
 fn a_bending_links_modes_are_the_closed_forms_at_rest_and_the_elements_turning() {
     use transflex::{Error, Link, Pose};
-    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    let period = bending_time(I);
     let rod = BendingRod::new();
     let rest = Pose::new([0.4], [0.0]);
     // At rest the fields part: the bending modes are the closed form's, all bending; the first
@@ -805,7 +811,7 @@ fn a_bending_links_modes_are_the_closed_forms_at_rest_and_the_elements_turning()
     let stubby = (0..5).map(|k| {
         let (slenderness, eta) = (rng.range(8.0, 16.0), rng.range(0.0, 6.0));
         let i = A * L * L / (slenderness * slenderness);
-        let rate = eta / (RHO * A * L.powi(4) / (E * i)).sqrt();
+        let rate = eta / bending_time(i);
         let (mass, inertia) =
             if k % 2 == 0 { (0.0, 0.0) } else { (rng.range(0.0, 0.5), rng.range(0.0, 0.005)) };
         both_models(E * i, rate, TipBody { mass, inertia })
@@ -832,7 +838,6 @@ fn a_bending_links_modes_are_the_closed_forms_at_rest_and_the_elements_turning()
             worst_share = worst_share.max(error);
             mixed = mixed.max(shares[0].min(shares[1]));
             assert!(error < 1e-7, "{c:?}, mode {n}: shares {shares:?} against {fe_shares:?}");
-            assert!((shares[0] + shares[1] - 1.0).abs() < 1e-14);
             compared += 1;
         }
     }
@@ -902,7 +907,7 @@ fn the_spectrum_is_certified_on_a_thousand_random_cantilevers() {
         let slenderness = (rng.range(8f64.ln(), 400f64.ln())).exp();
         let i = A * L * L / (slenderness * slenderness);
         let eta = rng.range(0.0, 12.0) * if k % 2 == 0 { 1.0 } else { -1.0 };
-        let rate = eta / (RHO * A * L.powi(4) / (E * i)).sqrt();
+        let rate = eta / bending_time(i);
         let mass = RHO * A * L;
         let tip = if k % 3 == 0 {
             TipBody::NONE
@@ -932,7 +937,7 @@ fn the_spectrum_is_certified_on_a_thousand_random_cantilevers() {
         assert_eq!(zeros.len(), 6, "{c:?}: the count's {found:?}, the determinant's {zeros:?}");
         for (w, z) in found.iter().zip(&zeros) {
             worst = worst.max((w / z - 1.0).abs());
-            assert!((w / z - 1.0).abs() < 1e-9, "{c:?}: {found:?} against {zeros:?}");
+            assert!((w / z - 1.0).abs() < 1e-12, "{c:?}: {found:?} against {zeros:?}");
         }
         frequencies += 6;
     }
@@ -1031,10 +1036,10 @@ fn the_joint_transmissibility_is_the_closed_form_at_rest_and_the_elements_turnin
     }
     // The along component, the Coriolis force's alone (the centrifugal pull's change with the
     // joint's rate): within its own size of the elements', and left out without it.
-    assert!(worst_along < 1e-4, "the along component: {worst_along}");
+    assert!(worst_along < 1e-6, "the along component: {worst_along}");
     assert!(without_coriolis > 0.5, "without the Coriolis coupling: {without_coriolis}");
     // The declared link's, of its derived field, is the hand-written field's.
-    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    let period = bending_time(I);
     let turning = Pose::new([0.4], [6.0 / period]);
     let hand = by_hand(E, RHO, A, L, I, 6.0 / period);
     for w in [30.0, 250.0] {

@@ -302,28 +302,29 @@ impl<T: Real> BendingMode<T> {
     /// 256 panels).
     pub fn energy_shares(&self) -> Result<[T; 2], Error> {
         let c = self.cantilever;
-        let tip = self.cantilever.mode_states(self.frequency, &self.field, &[])?.1;
-        let body =
-            [c.tip.mass * tip[0] * tip[0], c.tip.mass * tip[2] * tip[2] + c.tip.inertia * tip[3] * tip[3]];
+        // The rule's eight nodes on [-1, 1], ascending, with their weights.
+        let rule: [(f64, f64); 8] =
+            core::array::from_fn(
+                |k| if k < 4 { (-GAUSS_8[3 - k].0, GAUSS_8[3 - k].1) } else { GAUSS_8[k - 4] },
+            );
         let integrals = |panels: usize| -> Result<[T; 2], Error> {
-            let h = c.length / T::from_usize(panels);
+            let half = c.length / T::from_usize(2 * panels);
             let mut sum = [T::ZERO; 2];
+            let mut tip = [T::ZERO; 6];
             for p in 0..panels {
-                let mid = h * (T::from_usize(p) + T::from_f64(0.5));
-                let half = h * T::from_f64(0.5);
-                let mut points = [T::ZERO; 8];
-                for (k, &(x, _)) in GAUSS_8.iter().enumerate() {
-                    points[3 - k] = mid - half * T::from_f64(x);
-                    points[4 + k] = mid + half * T::from_f64(x);
-                }
-                let (states, _) = c.mode_states(self.frequency, &self.field, &points)?;
-                for (k, state) in states.iter().enumerate() {
-                    let weight = T::from_f64(GAUSS_8[if k < 4 { 3 - k } else { k - 4 }].1) * half * c.rho_a;
+                let mid = half * T::from_usize(2 * p + 1);
+                let points = rule.map(|(x, _)| mid + half * T::from_f64(x));
+                let (states, at_tip) = c.mode_states(self.frequency, &self.field, &points)?;
+                for (state, &(_, weight)) in states.iter().zip(&rule) {
+                    let weight = T::from_f64(weight) * half * c.rho_a;
                     sum[0] += weight * state[0] * state[0];
                     sum[1] += weight * state[2] * state[2];
                 }
+                tip = at_tip;
             }
-            Ok([sum[0] + body[0], sum[1] + body[1]])
+            // The tip body: its mass with the tip's displacements, its rotary inertia with the slope.
+            let m = c.tip.mass;
+            Ok([sum[0] + m * tip[0] * tip[0], sum[1] + m * tip[2] * tip[2] + c.tip.inertia * tip[3] * tip[3]])
         };
         let tolerance = T::from_f64(0.01) * T::EPSILON.sqrt();
         let mut panels = PANELS.0;

@@ -389,14 +389,21 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
     // where the accelerations multiplied out would give O(N^2).
     let outer_mass = |j: usize| Expr::sym(Sym::OuterMass(j));
     let e_n = Matrix::rot_z(&absolute(n, 0)).mul(&e_x);
+    // The acceleration of each link's tip: the own tip accelerations summed from the base.
+    let tip_accelerations: Vec<Matrix> = own_tip_accelerations
+        .iter()
+        .scan(None::<Matrix>, |sum, a| {
+            let next = sum.as_ref().map_or_else(|| a.clone(), |s| s.add(a));
+            *sum = Some(next.clone());
+            Some(next)
+        })
+        .collect();
     let joint_balance: Vec<JointBalance> = (1..=n)
         .map(|j| {
             let e_j = Matrix::rot_z(&absolute(j, 0)).mul(&e_x);
             // The mass outside j moves with the tip of j; that outside m > j with the tip of m.
-            let tip_j =
-                own_tip_accelerations[1..j].iter().fold(own_tip_accelerations[0].clone(), |a, b| a.add(b));
             let translation = if j < n {
-                std::iter::once((outer_mass(j), e_j.dot_simplified(&tip_j)))
+                std::iter::once((outer_mass(j), e_j.dot_simplified(&tip_accelerations[j - 1])))
                     .chain(
                         (j + 1..n)
                             .map(|m| (outer_mass(m), e_j.dot_simplified(&own_tip_accelerations[m - 1]))),

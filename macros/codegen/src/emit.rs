@@ -428,16 +428,8 @@ fn serial_holds(sys: &CoupledSystem, links: &[Link]) -> bool {
             pairs.push((co.base_load[k][m].clone(), base));
             let integral = if above { rho_a(m) * dot(&f.axis[k], &f.motion[m]) } else { Expr::zero() };
             pairs.push((co.balance_integral[k][m].clone(), integral));
-            // The mass outside links k and m, summed here from the parameters.
-            let outer = Expr::num(
-                (k.max(m) + 1..n)
-                    .map(|q| {
-                        value_of(&links[q], Param::Rho)
-                            * value_of(&links[q], Param::A)
-                            * value_of(&links[q], Param::L)
-                    })
-                    .sum(),
-            );
+            // The mass outside links k and m (indices from 0: `M` of link `max + 1` from 1).
+            let outer = Expr::num(outer_mass_of(links, k.max(m) + 1));
             pairs.push((co.balance_tip[k][m].clone(), outer * dot(&f.axis[k], &f.motion[m])));
             let point = if below { dot(&f.axis[k], &f.axis[m]) } else { Expr::zero() };
             pairs.push((co.point_projection[k][m].clone(), point));

@@ -263,18 +263,35 @@ pub fn carry_through<S: Scalar, const C: usize>(
     base: &[State<S>; C],
     at: S::Real,
 ) -> Result<(Carried<S, C>, Interior<S, C>), Error> {
+    let (carried, [interior]) = carry_through_points(f, base, &[at])?;
+    Ok((carried, interior))
+}
+
+/// [`carry_through`] through each of the points `points` (m, ascending in `[0, l]`) in one carry:
+/// a map per point, each taking the column operations past its point.
+pub fn carry_through_points<S: Scalar, const C: usize, const P: usize>(
+    f: &BeamField<S>,
+    base: &[State<S>; C],
+    points: &[S::Real; P],
+) -> Result<(Carried<S, C>, [Interior<S, C>; P]), Error> {
     let system = checked(f)?;
-    let point = at / f.length;
-    if !(point >= S::Real::ZERO && point <= S::Real::ONE) {
-        return Err(Error::NonFinite { what: "a point along a bending link (outside it)" });
-    }
     let mut leg = Leg::start(f, &system, base)?;
-    leg.to(&system, point, &mut [])?;
-    let frame = core::array::from_fn(|j| unscaled(f, &leg.y[j]));
-    let mut map = [identity()];
-    leg.to(&system, S::Real::ONE, &mut map)?;
-    let [map] = map;
-    Ok((leg.carried(f), Interior { frame, map }))
+    let zero = S::real(S::Real::ZERO);
+    let mut frames = [[[zero; 6]; C]; P];
+    let mut maps: [[[S; C]; C]; P] = [identity(); P];
+    for (k, &at) in points.iter().enumerate() {
+        let point = at / f.length;
+        if !(point >= leg.x && point <= S::Real::ONE) {
+            return Err(Error::NonFinite {
+                what: "a point along a bending link (outside it, or out of order)",
+            });
+        }
+        leg.to(&system, point, &mut maps[..k])?;
+        frames[k] = core::array::from_fn(|j| unscaled(f, &leg.y[j]));
+    }
+    leg.to(&system, S::Real::ONE, &mut maps)?;
+    let interiors = core::array::from_fn(|k| Interior { frame: frames[k], map: maps[k] });
+    Ok((leg.carried(f), interiors))
 }
 
 /// The identity map of a frame's weights.
@@ -1290,8 +1307,8 @@ impl<T: Real> Cantilever<T> {
     /// The undamped mode at the natural frequency `w` of the real field `field` (on `(U, W)`,
     /// `V = i W`): its states at the points `points` (m from the joint, ascending, in `[0, l]`)
     /// and at the tip, normalised to a unit tip displacement, `U(l)^2 + W(l)^2 = 1`, its larger
-    /// component positive. The frame is carried once, through every point ([`carry_through`]'s
-    /// back substitution, a map per point), and the mode is the null vector of the tip's
+    /// component positive. The frame is carried once, through every point
+    /// ([`carry_through_points`]), and the mode is the null vector of the tip's
     /// conditions on it (the cross product of their two rows that span the most).
     ///
     /// `Err(NonFinite)` where a point is outside the link or out of order, or the tip does not
@@ -1302,22 +1319,8 @@ impl<T: Real> Cantilever<T> {
         field: &BeamField<T>,
         points: &[T; P],
     ) -> Result<([State<T>; P], State<T>), Error> {
-        let system = checked(field)?;
-        let mut leg = Leg::start(field, &system, &self.real_clamped_base())?;
-        let mut frames = [[[T::ZERO; 6]; 3]; P];
-        let mut maps: [[[T; 3]; 3]; P] = [identity(); P];
-        for (k, &s) in points.iter().enumerate() {
-            let x = s / self.length;
-            if !(x >= leg.x && x <= T::ONE) {
-                return Err(Error::NonFinite {
-                    what: "a point of a bending mode (outside the link or out of order)",
-                });
-            }
-            leg.to(&system, x, &mut maps[..k])?;
-            frames[k] = core::array::from_fn(|j| unscaled(field, &leg.y[j]));
-        }
-        leg.to(&system, T::ONE, &mut maps)?;
-        let tip = leg.carried(field).tip;
+        let (carried, interiors) = carry_through_points(field, &self.real_clamped_base(), points)?;
+        let tip = carried.tip;
         let rows = self.free_tip(w, &tip);
         let cross = |a: &[T; 3], b: &[T; 3]| {
             [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
@@ -1336,12 +1339,7 @@ impl<T: Real> Cantilever<T> {
         let larger = if u.abs() >= v.abs() { u } else { v };
         let scale = if larger < T::ZERO { -T::ONE / norm } else { T::ONE / norm };
         let weights = null.map(|x| x * scale);
-        let states = core::array::from_fn(|k| {
-            let here: [T; 3] =
-                core::array::from_fn(|i| (0..3).fold(T::ZERO, |acc, j| acc + maps[k][i][j] * weights[j]));
-            state_of(&frames[k], &here)
-        });
-        Ok((states, state_of(&tip, &weights)))
+        Ok((interiors.map(|interior| interior.state(&weights)), state_of(&tip, &weights)))
     }
 }
 

@@ -600,7 +600,6 @@ pub fn point_receptance_matrix<const N: usize, T: Real, R: Rod<N>>(
     s: f64,
 ) -> Result<[[Complex<T>; 2]; 2], Error> {
     if R::FLEXURAL_RIGIDITY > 0.0 {
-        check_scalar::<T>(R::MAGNITUDES)?;
         return bending_receptance::<N, T, R>(pose, w, Some(check_position::<N, T, R>(s)?));
     }
     Ok(along_only(point_receptance::<N, T, R>(pose, w, s)?))
