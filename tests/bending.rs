@@ -10,7 +10,8 @@ mod figures;
 use figures::figure;
 
 use beam_fe::RotatingBeam;
-use transflex_runtime::solvers::beam::{Cantilever, TipBody};
+use transflex_runtime::Payload;
+use transflex_runtime::solvers::beam::Cantilever;
 use transflex_runtime::solvers::spectrum::bracketed_zero;
 
 /// The paper's aluminium link, square section.
@@ -34,7 +35,7 @@ fn the_rotating_cantilever_matches_the_finite_elements_from_rest_to_eta_12() {
     for (mass, inertia) in [(0.0, 0.0), (0.27, 0.002)] {
         for eta in [0.0, 1.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0] {
             let rate = eta / period;
-            let tip = TipBody { mass, inertia };
+            let tip = Payload { mass, inertia };
             let c = Cantilever { ea: E * A, ei: E * I, rho_a: RHO * A, length: L, rate, tip };
             let fe = RotatingBeam {
                 ea: E * A,
@@ -116,14 +117,14 @@ fn random_cantilevers(count: usize, seed: u64) -> Vec<(Cantilever<f64>, Rotating
             let rate = rng.range(0.0, 12.0) / period * if k % 2 == 0 { 1.0 } else { -1.0 };
             let (mass, inertia) =
                 if k % 3 == 0 { (0.0, 0.0) } else { (rng.range(0.0, 0.5), rng.range(0.0, 0.005)) };
-            both_models(E * I, rate, TipBody { mass, inertia })
+            both_models(E * I, rate, Payload { mass, inertia })
         })
         .collect()
 }
 
 /// The link of the paper's section but for its `E I`, turning at `rate` with the body `tip`: the
 /// runtime's cantilever and the finite elements' beam.
-fn both_models(ei: f64, rate: f64, tip: TipBody<f64>) -> (Cantilever<f64>, RotatingBeam) {
+fn both_models(ei: f64, rate: f64, tip: Payload<f64>) -> (Cantilever<f64>, RotatingBeam) {
     let c = Cantilever { ea: E * A, ei, rho_a: RHO * A, length: L, rate, tip };
     let fe = RotatingBeam {
         ea: E * A,
@@ -198,7 +199,7 @@ transflex::chain! {
 
 /// The runtime's cantilever of the same link, its field written by hand (`Cantilever::field`).
 fn by_hand(e: f64, rho: f64, a: f64, l: f64, i: f64, rate: f64) -> Cantilever<f64> {
-    Cantilever { ea: e * a, ei: e * i, rho_a: rho * a, length: l, rate, tip: TipBody::NONE }
+    Cantilever { ea: e * a, ei: e * i, rho_a: rho * a, length: l, rate, tip: Payload::NONE }
 }
 
 #[test]
@@ -814,7 +815,7 @@ fn a_bending_links_modes_are_the_closed_forms_at_rest_and_the_elements_turning()
         let rate = eta / bending_time(i);
         let (mass, inertia) =
             if k % 2 == 0 { (0.0, 0.0) } else { (rng.range(0.0, 0.5), rng.range(0.0, 0.005)) };
-        both_models(E * i, rate, TipBody { mass, inertia })
+        both_models(E * i, rate, Payload { mass, inertia })
     });
     let (mut worst_shape, mut worst_share, mut mixed, mut compared) = (0.0f64, 0.0f64, 0.0f64, 0);
     for (c, fe) in random_cantilevers(5, 23).into_iter().chain(stubby) {
@@ -910,9 +911,9 @@ fn the_spectrum_is_certified_on_a_thousand_random_cantilevers() {
         let rate = eta / bending_time(i);
         let mass = RHO * A * L;
         let tip = if k % 3 == 0 {
-            TipBody::NONE
+            Payload::NONE
         } else {
-            TipBody { mass: rng.range(0.0, 2.0) * mass, inertia: rng.range(0.0, 0.1) * mass * L * L }
+            Payload { mass: rng.range(0.0, 2.0) * mass, inertia: rng.range(0.0, 0.1) * mass * L * L }
         };
         // A stubby link with a heavy tip body reaches its axial critical speed before eta = 12:
         // halve the rate until it turns below it.

@@ -13,7 +13,7 @@ use std::time::Duration;
 
 use figures::figure;
 use rng::Rng;
-use transflex::{Complex, Cycloidal, Damping, Error, Link, Pose, Real, Start};
+use transflex::{Complex, Cycloidal, Damping, Error, Link, Payload, Pose, Real, Start};
 
 transflex::chain! {
     /// A fixed two-link arm of aluminium and steel, the fore link damped.
@@ -21,6 +21,24 @@ transflex::chain! {
         base: fixed,
         link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
         link fore(E = 210e9, rho = 7850.0, A = 4e-5, l = 0.8, eta = 0.01),
+    }
+}
+
+transflex::chain! {
+    /// The bending fore link carrying a payload, set at run time to extremes.
+    pub struct Gripper {
+        base: fixed,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        link fore(E = 210e9, rho = 7850.0, A = 4e-5, l = 0.8, eta = 0.01, I = 1.3e-10),
+        payload(m = 0.5, J = 1e-3),
+    }
+}
+
+transflex::chain! {
+    /// One rod with a payload: the chain solvers' own path to it.
+    pub struct LoadedRod {
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        payload(m = 0.27),
     }
 }
 
@@ -123,8 +141,11 @@ fn check<V>(what: &str, result: Result<V, Error>, ok_is_finite: impl Fn(&V) -> b
 
 /// Every solver of a two-link chain `$chain` at one pose, frequency and point, in `$t`.
 macro_rules! every_solver {
-    ($chain:ident, $t:ty, $pose:expr, $w:expr, $s:expr, $what:expr) => {{
-        let arm = $chain::<$t>::new();
+    ($chain:ident, $t:ty, $pose:expr, $w:expr, $s:expr, $what:expr) => {
+        every_solver!(value $chain::<$t>::new(), $t, $pose, $w, $s, $what)
+    };
+    (value $arm:expr, $t:ty, $pose:expr, $w:expr, $s:expr, $what:expr) => {{
+        let arm = $arm;
         let pose: Pose<2, $t> = $pose;
         let w: $t = $w;
         let what: &str = $what;
@@ -310,6 +331,50 @@ fn the_bending_solvers_answer_extreme_input_with_a_finite_value_or_a_true_refusa
             check(&what, z, |z| finite_complex(*z));
             every_solver!(BendArm, f64, pose, w, 0.4, &what);
         }
+    });
+}
+
+/// A payload's extremes: any finite mass and inertia `>= 0` is a payload (a `1e300` kg one, a
+/// subnormal one), which every solver answers or refuses truly; anything else is refused when it
+/// is set.
+#[test]
+fn a_payload_of_extreme_mass_is_answered_or_refused() {
+    within(Duration::from_secs(240), "extreme payloads", || {
+        let mut rng = Rng(2039);
+        for case in 0..120 {
+            let (mass, inertia) = (pick(&mut rng, 10.0), pick(&mut rng, 0.1));
+            let payload = Payload { mass, inertia };
+            let set = Gripper::new().with_payload(payload);
+            let valid = |x: f64| x.is_finite() && x >= 0.0;
+            assert_eq!(set.is_ok(), valid(mass) && valid(inertia), "case {case}: {payload:?} -> {set:?}");
+            let (Ok(arm), Ok(rod)) = (set, LoadedRod::new().with_payload(payload)) else { continue };
+            let pose =
+                if case % 2 == 0 { Pose::new([0.3, -1.0], [20.0, 5.0]) } else { extreme_pose(&mut rng) };
+            let w = pick(&mut rng, 20_000.0);
+            let what = format!("payload case {case}, {payload:?} at {pose:?}, w = {w:e}");
+            every_solver!(value arm, f64, pose, w, 0.5, &what);
+            let arm32 =
+                Gripper::<f32>::new().with_payload(Payload { mass: mass as f32, inertia: inertia as f32 });
+            if let Ok(arm32) = arm32 {
+                every_solver!(value arm32, f32, pose.cast(), w as f32, 0.5, &format!("{what} (f32)"));
+            }
+            let one =
+                Pose::new([pose.angles[0]], [pose.rates[0]]).with_accelerations([pose.accelerations[0]]);
+            check(&format!("{what}: rod receptance"), rod.receptance(&one, w), |z| finite_complex(*z));
+            check(&format!("{what}: rod frequencies"), rod.natural_frequencies::<3>(&one), |v| {
+                v.iter().all(|x| finite(*x))
+            });
+            check(&format!("{what}: rod steady state"), rod.steady_state(&one), |s| {
+                s.tip_displacements().iter().all(|x| finite(*x))
+            });
+            check(&format!("{what}: rod critical speed"), rod.critical_speed(&one.angles), |x| finite(*x));
+            check(&format!("{what}: rod mode shape"), rod.mode_shape(&one, 2, Link(0).at(0.7)), |z| {
+                finite_complex(*z)
+            });
+        }
+        let (answered, refused) = CALLS.get();
+        figure("fuzz.extreme_payload.answered", answered);
+        figure("fuzz.extreme_payload.refused", refused);
     });
 }
 

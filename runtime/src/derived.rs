@@ -63,6 +63,18 @@ pub trait Rod<const N: usize> {
     /// `g` of the static field equation `u'' + z(0) u = -g s` (the centrifugal load), 1/m^3.
     fn static_load<T: Real>(pose: &Pose<N, T>) -> T;
 
+    /// The acceleration along the link of a body at its tip, per unit of the body's mass, as
+    /// `[c_u, c_0]` at `w^2 = w_sq`: in the frequency domain it is `-(c_u U(l) + c_0)`
+    /// (`c_u = w^2 + Omega^2` and `c_0 = Omega^2 l` for a link turning about its joint), so that
+    /// a payload of mass `m_p` makes the tip's condition `E A U'(l) = F + m_p (c_u U(l) + c_0)`;
+    /// 1/s^2 and m/s^2. Derived for the last link of a chain that declares a payload; zero (no
+    /// body at the tip) for every other.
+    #[inline]
+    fn payload_acceleration<T: Real>(pose: &Pose<N, T>, w_sq: T) -> [T; 2] {
+        let _ = (pose, w_sq);
+        [T::ZERO; 2]
+    }
+
     /// `E I`, N m^2, of a link that bends in the chain's plane; 0 (the default) for one rigid in
     /// bending.
     const FLEXURAL_RIGIDITY: f64 = 0.0;

@@ -15,6 +15,18 @@ pub struct ChainDecl {
     pub bases: Vec<BaseDecl>,
     /// The `link` items in order.
     pub links: Vec<LinkDecl>,
+    /// Every `payload(...)` item (validation rejects more than one).
+    pub payloads: Vec<PayloadDecl>,
+}
+
+/// `payload(m = ..., J = ...)`: the body at the tip of the last link.
+pub struct PayloadDecl {
+    /// The `payload` keyword.
+    pub keyword: Ident,
+    /// The parameters as written.
+    pub params: Vec<ParamDecl>,
+    /// The span of the parenthesised parameter list.
+    pub paren: Span,
 }
 
 /// `base: fixed`, `base: spring(k = ...)`.

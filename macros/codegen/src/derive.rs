@@ -6,7 +6,9 @@
 //! [`crate::emit`] substitutes the declared parameters.
 
 use crate::coupled::{CoupledSystem, coupled_system};
-pub use crate::derived::{AccelerationTerm, BendingDerivation, JointBalance, LinkDerivation};
+pub use crate::derived::{
+    AccelerationTerm, BendingDerivation, JointBalance, LinkDerivation, PayloadDerivation,
+};
 use crate::model::{Base, Chain};
 use crate::symbolic::{At, Expr, Field, Matrix, Node, Param, Sym, dt, simplify};
 use crate::symbols::{
@@ -200,6 +202,77 @@ fn bending_of(i: usize, q: &Matrix) -> Result<BendingDerivation, String> {
     })
 }
 
+/// The payload at the tip of link `i` (the last), the link turning about its joint (the
+/// decoupled model): its energy from the velocity of the tip in the link's frame (`q`, its base
+/// moving at `base_velocity`), its
+/// acceleration from the link's own `own_local` (or, for a bending link, its bending
+/// kinematics'), the tip's conditions with its inertia, and the frequency-domain coefficients of
+/// its acceleration along the link, read off term by term.
+fn payload_of(
+    i: usize,
+    q: &Matrix,
+    own_local: &Matrix,
+    base_velocity: &[Expr; 2],
+    bending: Option<&BendingDerivation>,
+) -> Result<PayloadDerivation, String> {
+    let (mass, inertia) =
+        (Expr::sym(Sym::Payload { inertia: false }), Expr::sym(Sym::Payload { inertia: true }));
+    let tip_slope_rate =
+        Expr::sym(Sym::Field { field: Field::Transverse, link: i, ds: 1, dt: 1, at: At::Tip });
+    let frame_rate = match bending {
+        Some(_) => absolute(i, 1) + &tip_slope_rate,
+        None => absolute(i, 1),
+    };
+    // The tip's velocity in the link's frame: its base's and its own, `(s + u) e_x + v e_y` turned
+    // by `q` (`v` = 0 for a link rigid in bending).
+    let across = match bending {
+        Some(_) => field_of(Field::Transverse, i, 0, 0),
+        None => Expr::zero(),
+    };
+    let e_y = Matrix::column(vec![Expr::zero(), Expr::one(), Expr::zero()]);
+    let own = q.mul(&Matrix::e_x()).scale(&(s() + field(i, 0, 0, At::S))).add(&q.mul(&e_y).scale(&across));
+    let own_velocity = q.transpose().mul_simplified(&own.map(dt));
+    let speed_sq = (0..2)
+        .fold(Expr::zero(), |acc, k| acc + at_tip(&(&base_velocity[k] + own_velocity.at(k, 0)), i).pow(2));
+    let kinetic_energy =
+        simplify(&(Expr::num(0.5) * &mass * speed_sq + Expr::num(0.5) * &inertia * frame_rate.pow(2)));
+    let acceleration = match bending {
+        Some(b) => b.acceleration.clone().map(|a| simplify(&at_tip(&a, i))),
+        None => [simplify(&at_tip(own_local.at(0, 0), i)), Expr::zero()],
+    };
+    let ea = param(Param::E, i) * param(Param::A, i);
+    let mut conditions =
+        vec![equation(&ea * field(i, 1, 0, At::Tip), Expr::sym(Sym::TipForce(i)) - &mass * &acceleration[0])];
+    if let Some(b) = bending {
+        let v = |ds: u8| Expr::sym(Sym::Field { field: Field::Transverse, link: i, ds, dt: 0, at: At::Tip });
+        let steady = Expr::sym(Sym::SteadyForce { link: i, ds: 0 });
+        conditions.push(equation(
+            simplify(&(&b.flexural_rigidity * v(3) - steady * v(1))),
+            &mass * &acceleration[1],
+        ));
+        let slope_acceleration =
+            Expr::sym(Sym::Field { field: Field::Transverse, link: i, ds: 1, dt: 2, at: At::Tip });
+        conditions.push(equation(
+            &b.flexural_rigidity * v(2),
+            simplify(&-(&inertia * (absolute(i, 2) + slope_acceleration))),
+        ));
+    }
+    // Along the link, of the axial kinematics: u(l)'' -> -w^2 U(l), no rate of u(l) (no Coriolis
+    // term along a link rigid in bending), the rest the rigid motion's.
+    let along = simplify(&at_tip(own_local.at(0, 0), i)).expand();
+    let (of_acceleration, rest) = along.collect_linear(&field(i, 0, 2, At::Tip));
+    let (of_displacement, rigid) = rest.collect_linear(&field(i, 0, 0, At::Tip));
+    if has_field_of(&rigid, |_, _| true) {
+        return Err(format!(
+            "link {i}: the payload's acceleration along the link has a term of another kind"
+        ));
+    }
+    let w_sq = Expr::sym(Sym::FreqSq);
+    let c_u = factor_common(&simplify(&(&of_acceleration * &w_sq - &of_displacement)));
+    let c_0 = factor_common(&simplify(&-rigid));
+    Ok(PayloadDerivation { kinetic_energy, acceleration, conditions, along: [c_u, c_0] })
+}
+
 /// `e` at the tip of link `i`: `s -> l_i` and its field at `s` -> its tip value.
 fn at_tip(e: &Expr, i: usize) -> Expr {
     e.substitute(&|x| match x {
@@ -353,6 +426,10 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
 
         let bending =
             if chain.links[i - 1].params.i > 0.0 { Some(bending_of(i, &q_absolute)?) } else { None };
+        let payload = match chain.payload {
+            Some(_) if i == n => Some(payload_of(i, &q_absolute, &own_local, &v_base, bending.as_ref())?),
+            _ => None,
+        };
         links.push(LinkDerivation {
             index: i,
             q_relative,
@@ -376,6 +453,7 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
             functionals,
             tip_load,
             bending,
+            payload,
         });
         let tip = q_absolute.mul(&e_x).scale(&(param(Param::L, i) + field(i, 0, 0, At::Tip)));
         base_point = base_point.add(&tip);

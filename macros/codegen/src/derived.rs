@@ -67,6 +67,25 @@ pub struct LinkDerivation {
     pub tip_load: [Expr; 2],
     /// Its bending, for a link with `I` (`None`: rigid in bending).
     pub bending: Option<BendingDerivation>,
+    /// The payload at its tip, for the last link of a chain that declares one.
+    pub payload: Option<PayloadDerivation>,
+}
+
+/// The payload at the tip of the last link in the decoupled model: the body's energy and its
+/// inertia in the tip's conditions, its mass `m_p` and inertia `J_p` kept as symbols.
+#[derive(Clone, Debug)]
+pub struct PayloadDerivation {
+    /// `1/2 m_p |dr(l)/dt|^2 + 1/2 J_p (rate of the tip's frame)^2`, in the link's frame.
+    pub kinetic_energy: Expr,
+    /// The body's acceleration in the link's frame, along and across the link (across: zero for
+    /// a link rigid in bending).
+    pub acceleration: [Expr; 2],
+    /// The tip's conditions with the body's inertia: the axial force, and for a bending link the
+    /// shear and the moment.
+    pub conditions: Vec<Equation>,
+    /// `[c_u, c_0]` of the acceleration along the link in the frequency domain,
+    /// `-(c_u U(l) + c_0)`, in `w^2` and the pose (what `Rod::payload_acceleration` computes).
+    pub along: [Expr; 2],
 }
 
 /// A bending link in the decoupled model: the link in its own frame turning at `Omega_i`, its

@@ -369,6 +369,22 @@ fn link_impl(
         }
         _ => TokenStream::new(),
     };
+    // The payload's acceleration along the last link, per unit of its mass (the mass itself is
+    // the chain value's, at run time).
+    let payload = match &l.payload {
+        Some(p) => {
+            let along = p
+                .along
+                .iter()
+                .map(|e| body(e, &chain.links, "the payload's acceleration", &mut magnitudes))
+                .collect::<Result<Vec<_>, _>>()?;
+            quote! {
+                #[inline]
+                fn payload_acceleration<__T: #real>(__pose: #pose, __w_sq: __T) -> [__T; 2] { [#({ #along }),*] }
+            }
+        }
+        None => TokenStream::new(),
+    };
     let range = magnitudes.tokens();
     let tokens = quote! {
         #[doc = #doc]
@@ -393,6 +409,7 @@ fn link_impl(
             #[inline]
             fn static_load<__T: #real>(__pose: #pose) -> __T { #g }
             #bending
+            #payload
         }
     };
     Ok((tokens, magnitudes))
@@ -604,6 +621,8 @@ fn coupled_impl(
 
 /// One `match link.0 { 0 => rod::f::<N, [M,] T, __Link0>(args), ... }` dispatch over the links
 /// as rods.
+/// The `match` of a decoupled solver on the link: each link's rod, the last with the chain's
+/// `payload`.
 fn dispatch(
     types: &[syn::Ident],
     n: &Literal,
@@ -611,10 +630,12 @@ fn dispatch(
     solver: syn::Ident,
     modes: TokenStream,
     args: TokenStream,
+    payload: &TokenStream,
 ) -> TokenStream {
     let arms = types.iter().enumerate().map(|(k, ty)| {
+        let body = if k + 1 == types.len() { payload.clone() } else { quote! { ::transflex::Payload::NONE } };
         let k = Literal::usize_unsuffixed(k);
-        quote! { ::core::result::Result::Ok(#k) => ::transflex::__private::rod::#solver::<#n, #modes T, #ty>(#args), }
+        quote! { ::core::result::Result::Ok(#k) => ::transflex::__private::rod::#solver::<#n, #modes T, #ty>(#args, #body), }
     });
     let id = Literal::u64_suffixed(id);
     quote! {
@@ -699,11 +720,19 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let pose = quote! { &::transflex::Pose<#n, T> };
     let result = |t: TokenStream| quote! { ::core::result::Result<#t, ::transflex::Error> };
     let r_complex = result(quote! { ::transflex::Complex<T> });
+    let (payload_field, value_impls, constructors, simulation_refusal) =
+        value_items(chain, name, &name_text, &result);
     let r_real = result(quote! { T });
     let r_usize = result(quote! { usize });
     let r_frequencies = result(quote! { [T; M] });
     let r_eigenvalues = result(quote! { [::transflex::Complex<T>; M] });
     let link = quote! { ::transflex::Link };
+    // A chain that declares a payload carries it in its value (set at run time); every other
+    // chain's last link has a free tip.
+    let payload = match chain.payload {
+        Some(_) => quote! { self.payload },
+        None => quote! { ::transflex::Payload::NONE },
+    };
     let point = quote! { ::transflex::Point };
     // Every solver is generic over the scalar of the pose, `T`: the chain solvers take the chain
     // (of `3 N` unknowns), the decoupled model's the link's rod.
@@ -731,7 +760,7 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
         } else {
             TokenStream::new()
         };
-        dispatch(&types, &n, id, format_ident!("{}", solver), m, args)
+        dispatch(&types, &n, id, format_ident!("{}", solver), m, args, &payload)
     };
     let link_receptance = link_solver("receptance", false, quote! { pose, w });
     let link_receptance_matrix = link_solver("receptance_matrix", false, quote! { pose, w });
@@ -751,6 +780,7 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
         #vis struct #name<T = f64> {
             #[doc(hidden)]
             __private: ::core::marker::PhantomData<T>,
+            #payload_field
         }
 
         // Folded parameter values can be digits of a well-known constant (l = FRAC_PI_2).
@@ -765,35 +795,13 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             impl<T: ::transflex::Real> ::transflex::Chain<#n> for #name<T> {
                 type Scalar = T;
                 type Derived = #chain_ty;
+                // The simulation's start (which refuses a payload: `simulation`).
                 fn steady_state(pose: #pose) -> ::core::result::Result<::transflex::SteadyState<#n, T>, ::transflex::Error> {
-                    #steady_state(pose)
+                    #steady_state(pose, ::transflex::Payload::NONE)
                 }
             }
 
-            // All of the chain is in its type: it prints as its name, and any two values of it are
-            // equal, whatever the scalar (no bound on `T`, which `derive` would add).
-            impl<T> ::core::fmt::Debug for #name<T> {
-                fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
-                    f.write_str(#name_text)
-                }
-            }
-            impl<T> ::core::clone::Clone for #name<T> {
-                fn clone(&self) -> Self {
-                    *self
-                }
-            }
-            impl<T> ::core::marker::Copy for #name<T> {}
-            impl<T> ::core::default::Default for #name<T> {
-                fn default() -> Self {
-                    #name { __private: ::core::marker::PhantomData }
-                }
-            }
-            impl<T> ::core::cmp::PartialEq for #name<T> {
-                fn eq(&self, _: &Self) -> bool {
-                    true
-                }
-            }
-            impl<T> ::core::cmp::Eq for #name<T> {}
+            #value_impls
 
             impl #name {
                 /// Number of links.
@@ -810,51 +818,48 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             /// The solvers, in the scalar `T` of the pose and frequency (`f64`, or `f32` for a
             /// single-precision FPU).
             impl<T: ::transflex::Real> #name<T> {
-                /// The chain (all of its data is in its type), solved in `T`.
-                pub const fn new() -> Self {
-                    #name { __private: ::core::marker::PhantomData }
-                }
+                #constructors
 
                 /// Dynamic flexibility of the coupled chain: the tip's displacement along the last
                 /// link, base motion included, per unit harmonic axial tip force at `w` rad/s, m/N
                 /// (complex: Coriolis coupling and loss factors).
                 #[inline(always)]
                 pub fn receptance(&self, pose: #pose, w: T) -> #r_complex {
-                    #receptance(pose, w)
+                    #receptance(pose, w, #payload)
                 }
                 /// Coupled chain: displacement of the point `at` along its link's axis, base
                 /// motion included, per unit harmonic axial tip force at `w` rad/s, m/N.
                 pub fn point_receptance(&self, pose: #pose, w: T, at: #point) -> #r_complex {
-                    #point_receptance(pose, w, at)
+                    #point_receptance(pose, w, at, #payload)
                 }
                 /// Coupled chain, undamped, frozen pose: the lowest `M` natural frequencies, rad/s,
                 /// ascending (`M <= transflex::MAX_MODES`, checked when the call is built).
                 pub fn natural_frequencies<const M: usize>(&self, pose: #pose) -> #r_frequencies {
-                    #natural_frequencies(pose)
+                    #natural_frequencies(pose, #payload)
                 }
                 /// Coupled chain, undamped, frozen pose: the lowest `M` eigenvalues `lambda = i w`
                 /// of the oscillatory free vibrations (`Im lambda` the frequency, rad/s, ascending;
                 /// `Re lambda > 0` a growing mode; `M <= transflex::MAX_MODES`).
                 pub fn eigenvalues<const M: usize>(&self, pose: #pose) -> #r_eigenvalues {
-                    #eigenvalues(pose)
+                    #eigenvalues(pose, #payload)
                 }
                 /// Coupled chain, undamped, frozen pose: the lowest `M` free vibrations computed
                 /// once, eigenvalues and mode shapes, to evaluate any mode anywhere
                 /// (`M <= transflex::MAX_MODES`).
                 pub fn modes<const M: usize>(&self, pose: #pose) -> ::core::result::Result<::transflex::Modes<#n, M, T>, ::transflex::Error> {
-                    #modes(pose)
+                    #modes(pose, #payload)
                 }
                 /// Coupled chain: mode `mode` (0 = lowest) at the point `at`, normalised as
                 /// `transflex::Modes` says; one eigenvalue search per call (use `modes` to draw a shape).
                 pub fn mode_shape(&self, pose: #pose, mode: usize, at: #point) -> #r_complex {
-                    #mode_shape(pose, mode, at)
+                    #mode_shape(pose, mode, at, #payload)
                 }
                 /// Coupled chain: growth rates (1/s, largest first) of the non-oscillatory modes
                 /// (a free base's drift, diverging modes past a critical speed), written to the
                 /// start of `out`; returns how many exist (`Error::TooManyRates` where `out` holds
                 /// fewer).
                 pub fn growth_rates(&self, pose: #pose, out: &mut [T]) -> #r_usize {
-                    #growth_rates(pose, out)
+                    #growth_rates(pose, out, #payload)
                 }
                 /// The rigid rotation rate at the joint angles `angles` (rad; the chain turning as
                 /// one) at which the first elastic mode diverges, rad/s: past it every
@@ -862,12 +867,12 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 /// domain's `Start::Steady`. (A free base also drifts at any nonzero rate:
                 /// `growth_rates` reports it, `steady_state` refuses it.)
                 pub fn critical_speed(&self, angles: &[T; #n]) -> #r_real {
-                    #critical_speed(angles)
+                    #critical_speed(angles, #payload)
                 }
                 /// Coupled chain: the static deformation and axial force of every link under the
                 /// steady motion (the transportation effect on the static configuration).
                 pub fn steady_state(&self, pose: #pose) -> ::core::result::Result<::transflex::SteadyState<#n, T>, ::transflex::Error> {
-                    #steady_state(pose)
+                    #steady_state(pose, #payload)
                 }
 
                 /// Coupled chain in motion, from `t = 0` at `pose`: `M` trial functions per link,
@@ -885,6 +890,7 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                             "`simulation::<M>` takes at most transflex::MAX_UNKNOWNS unknowns (links times M)"
                         );
                     }
+                    #simulation_refusal
                     ::transflex::Simulation::new(pose, start, damping)
                 }
 
@@ -960,6 +966,111 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             }
         };
     })
+}
+
+/// The chain value's field, its value traits, its constructors and the simulation's refusal of a
+/// payload. A chain without a payload is all in its type: it prints as its name, any two values
+/// of it are equal whatever the scalar (no bound on `T`, which `derive` would add), and `new` is
+/// `const`. A chain with one carries it (`m_p`, `J_p`): `new` gives the declared one,
+/// `with_payload` another, checked.
+fn value_items(
+    chain: &Chain,
+    name: &syn::Ident,
+    name_text: &str,
+    result: &dyn Fn(TokenStream) -> TokenStream,
+) -> (TokenStream, TokenStream, TokenStream, TokenStream) {
+    let phantom = quote! { __private: ::core::marker::PhantomData };
+    let Some(declared) = &chain.payload else {
+        let impls = quote! {
+            impl<T> ::core::fmt::Debug for #name<T> {
+                fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
+                    f.write_str(#name_text)
+                }
+            }
+            impl<T> ::core::clone::Clone for #name<T> {
+                fn clone(&self) -> Self {
+                    *self
+                }
+            }
+            impl<T> ::core::marker::Copy for #name<T> {}
+            impl<T> ::core::default::Default for #name<T> {
+                fn default() -> Self {
+                    #name { #phantom }
+                }
+            }
+            impl<T> ::core::cmp::PartialEq for #name<T> {
+                fn eq(&self, _: &Self) -> bool {
+                    true
+                }
+            }
+            impl<T> ::core::cmp::Eq for #name<T> {}
+        };
+        let new = quote! {
+            /// The chain (all of its data is in its type), solved in `T`.
+            pub const fn new() -> Self {
+                #name { #phantom }
+            }
+        };
+        return (TokenStream::new(), impls, new, TokenStream::new());
+    };
+    let (mass, inertia) = (Literal::f64_unsuffixed(declared.mass), Literal::f64_unsuffixed(declared.inertia));
+    let field = quote! {
+        /// The payload at the tip of the last link.
+        payload: ::transflex::Payload<T>,
+    };
+    let impls = quote! {
+        impl<T: ::core::fmt::Debug> ::core::fmt::Debug for #name<T> {
+            fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
+                f.debug_struct(#name_text).field("payload", &self.payload).finish()
+            }
+        }
+        impl<T: ::core::marker::Copy> ::core::clone::Clone for #name<T> {
+            fn clone(&self) -> Self {
+                *self
+            }
+        }
+        impl<T: ::core::marker::Copy> ::core::marker::Copy for #name<T> {}
+        impl<T: ::transflex::Real> ::core::default::Default for #name<T> {
+            fn default() -> Self {
+                Self::new()
+            }
+        }
+        impl<T: ::core::cmp::PartialEq> ::core::cmp::PartialEq for #name<T> {
+            fn eq(&self, other: &Self) -> bool {
+                self.payload == other.payload
+            }
+        }
+    };
+    let r_self = result(quote! { Self });
+    let doc_new = format!(
+        "The chain with its declared payload (`m = {}` kg, `J = {}` kg m²), solved in `T`.",
+        declared.mass, declared.inertia
+    );
+    let constructors = quote! {
+        #[doc = #doc_new]
+        pub fn new() -> Self {
+            #name {
+                #phantom,
+                payload: ::transflex::Payload { mass: T::from_f64(#mass), inertia: T::from_f64(#inertia) },
+            }
+        }
+        /// The same chain carrying `payload` at the tip of its last link instead (its mass and
+        /// inertia finite and >= 0: `Error::NonFinite` otherwise): the derived equations keep
+        /// `m_p` and `J_p` as symbols, so nothing is rebuilt.
+        pub fn with_payload(self, payload: ::transflex::Payload<T>) -> #r_self {
+            ::core::result::Result::Ok(#name { payload: payload.checked()?, ..self })
+        }
+        /// The payload at the tip of the last link.
+        pub fn payload(&self) -> ::transflex::Payload<T> {
+            self.payload
+        }
+    };
+    let refusal = quote! {
+        if self.payload.mass != T::ZERO {
+            return ::core::result::Result::Err(::transflex::Error::PayloadNotModelled { solver: "the simulation" });
+        }
+    };
+    (field, impls, constructors, refusal)
 }
 
 /// What is emitted after a compile error: the struct and its constructor, so that the user sees

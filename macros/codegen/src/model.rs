@@ -4,7 +4,7 @@
 use proc_macro2::Span;
 use syn::{Attribute, Ident, Visibility};
 
-use crate::ast::{BaseDecl, ChainDecl, LinkDecl};
+use crate::ast::{BaseDecl, ChainDecl, LinkDecl, PayloadDecl};
 use crate::consteval::evaluate;
 use crate::symbolic::{At, Expr, Param};
 use crate::symbols::{Equation, equation, field, param};
@@ -209,6 +209,25 @@ pub struct Chain {
     pub base_declared: Option<Declared>,
     /// The links, base to tip.
     pub links: Vec<Link>,
+    /// The body at the tip of the last link, where one is declared.
+    pub payload: Option<Payload>,
+}
+
+/// A validated `payload(m = ..., J = ...)`: the declared values, which the chain value starts
+/// with (the derivation keeps them as the symbols `m_p`, `J_p`, set at run time).
+pub struct Payload {
+    /// `m_p`, kg.
+    pub mass: f64,
+    /// `J_p`, kg m^2.
+    pub inertia: f64,
+    /// `m` and `J` as declared.
+    pub declared: [Option<Declared>; 2],
+}
+
+impl Payload {
+    /// The keys (canonical first, then the aliases) and ASCII units of `m` and `J`.
+    pub const KEYS: [(&'static [&'static str], &'static str); 2] =
+        [(&["m", "mass"], "kg"), (&["J", "inertia"], "kg m^2")];
 }
 
 /// The softest base spring, as `k l / (E A)` of the first link: below it the spring's own mode,
@@ -262,6 +281,18 @@ pub fn validate(decl: ChainDecl) -> syn::Result<Chain> {
         );
     }
     let links: Vec<Link> = decl.links.iter().map(|l| validate_link(l, &mut errors)).collect();
+    let payload = match decl.payloads.as_slice() {
+        [] => None,
+        [first, rest @ ..] => {
+            for extra in rest {
+                errors.push(
+                    extra.keyword.span(),
+                    "duplicate `payload`: a chain carries one, at the tip of its last link",
+                );
+            }
+            validate_payload(first, links.last(), &mut errors)
+        }
+    };
     // The bending of a link is modelled clamped at its base (its joint, or a fixed base).
     if let (Some(first), false) = (links.first(), base == Base::Fixed)
         && let Some(declared) = first.declared.i.as_ref().filter(|_| first.params.i > 0.0)
@@ -306,7 +337,15 @@ pub fn validate(decl: ChainDecl) -> syn::Result<Chain> {
     }
     match errors.0 {
         Some(e) => Err(e),
-        None => Ok(Chain { attrs: decl.attrs, vis: decl.vis, name: decl.name, base, base_declared, links }),
+        None => Ok(Chain {
+            attrs: decl.attrs,
+            vis: decl.vis,
+            name: decl.name,
+            base,
+            base_declared,
+            links,
+            payload,
+        }),
     }
 }
 
@@ -367,6 +406,91 @@ fn validate_base(decl: &BaseDecl, errors: &mut Errors) -> (Base, Option<Declared
     // A value refused above leaves the base's declaration out (its error is reported).
     let declared = declared.filter(|_| value.is_some());
     (Base::of(&word, value.unwrap_or(1.0)).unwrap_or(Base::Fixed), declared)
+}
+
+/// The payload's mass and inertia, each finite and `>= 0` (0 where left out, not both), and
+/// each of a size the last link's own can be measured against in `f64` (`m / (rho A l)` and
+/// `J / (rho A l^3)`: the solvers form them).
+fn validate_payload(decl: &PayloadDecl, last: Option<&Link>, errors: &mut Errors) -> Option<Payload> {
+    let mut values = [None, None];
+    let mut declared: [Option<Declared>; 2] = [None, None];
+    let mut valid = true;
+    for p in &decl.params {
+        let key = p.key.to_string();
+        let Some(k) = Payload::KEYS.iter().position(|(keys, _)| keys.contains(&key.as_str())) else {
+            let all: Vec<&str> = Payload::KEYS.iter().flat_map(|(keys, _)| keys.iter().copied()).collect();
+            let hint = all
+                .iter()
+                .map(|a| (*a, edit_distance(&key, a)))
+                .filter(|&(_, d)| d <= 2)
+                .min_by_key(|&(_, d)| d)
+                .map(|(a, _)| {
+                    let canonical =
+                        Payload::KEYS.iter().find(|(keys, _)| keys.contains(&a)).map_or(a, |(k, _)| k[0]);
+                    format!(" (did you mean `{canonical}`?)")
+                })
+                .unwrap_or_default();
+            errors.push(
+                p.key.span(),
+                format!("unknown parameter `{key}` of `payload`; expected `m` (kg) or `J` (kg m²){hint}"),
+            );
+            valid = false;
+            continue;
+        };
+        let canonical = Payload::KEYS[k].0[0];
+        if declared[k].is_some() {
+            let alias = if key == canonical { String::new() } else { format!(" (written `{key}`)") };
+            errors.push(p.key.span(), format!("duplicate parameter `{canonical}`{alias}"));
+            valid = false;
+            continue;
+        }
+        declared[k] = Some(Declared::of(&p.value));
+        match evaluate(&p.value) {
+            Ok(v) if v == 0.0 || (v.is_normal() && v > 0.0) => values[k] = Some(v),
+            Ok(v) if v > 0.0 && v.is_finite() => {
+                errors.push_spanned(
+                    &p.value,
+                    format!("`{canonical}` = {v:e} is below f64's normal range; rescale the units"),
+                );
+                valid = false;
+            }
+            Ok(v) => {
+                errors.push_spanned(&p.value, format!("`{canonical}` must be finite and >= 0, found {v}"));
+                valid = false;
+            }
+            Err(e) => {
+                errors.add(e);
+                valid = false;
+            }
+        }
+    }
+    if decl.params.is_empty() {
+        errors.push(decl.paren, "a payload needs `m = ...` (kg) or `J = ...` (kg m²), or both: `payload(m = 0.0)` for one set at run time only");
+        return None;
+    }
+    let [mass, inertia] = values.map(|v| v.unwrap_or(0.0));
+    if let Some(last) = last {
+        let link_mass = last.params.rho * last.params.a * last.params.l;
+        for (k, (ratio, of)) in
+            [(mass / link_mass, "ρ A l"), (inertia / (link_mass * last.params.l * last.params.l), "ρ A l³")]
+                .into_iter()
+                .enumerate()
+        {
+            if let Some(d) = &declared[k]
+                && !(ratio == 0.0 || ratio.is_normal())
+            {
+                errors.push_spanned(
+                    &d.expr,
+                    format!(
+                        "`{}` against the last link's {of} ({ratio:e}) is not representable in f64: their magnitudes overflow or underflow; rescale the units",
+                        Payload::KEYS[k].0[0]
+                    ),
+                );
+                valid = false;
+            }
+        }
+    }
+    valid.then_some(Payload { mass, inertia, declared })
 }
 
 fn validate_link(decl: &LinkDecl, errors: &mut Errors) -> Link {

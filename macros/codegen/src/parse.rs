@@ -3,7 +3,7 @@
 use syn::parse::{Parse, ParseStream};
 use syn::{Attribute, Ident, Token, Visibility, braced, parenthesized};
 
-use crate::ast::{BaseDecl, ChainDecl, LinkDecl, ParamDecl};
+use crate::ast::{BaseDecl, ChainDecl, LinkDecl, ParamDecl, PayloadDecl};
 
 impl Parse for ChainDecl {
     fn parse(input: ParseStream) -> syn::Result<Self> {
@@ -18,11 +18,12 @@ impl Parse for ChainDecl {
         braced!(body in input);
         let mut bases = Vec::new();
         let mut links = Vec::new();
+        let mut payloads = Vec::new();
         while !body.is_empty() {
             let keyword: Ident = body.parse().map_err(|e| {
                 syn::Error::new(
                     e.span(),
-                    "expected `base: fixed`, `base: free`, `base: spring(k = ...)` or `link(...)`",
+                    "expected `base: fixed`, `base: free`, `base: spring(k = ...)`, `link(...)` or `payload(...)`",
                 )
             })?;
             match keyword.to_string().as_str() {
@@ -49,10 +50,19 @@ impl Parse for ChainDecl {
                     bases.push(BaseDecl { keyword, kind, params });
                 }
                 "link" => links.push(parse_link(keyword, &body)?),
+                "payload" => {
+                    if !body.peek(syn::token::Paren) {
+                        return Err(body.error("expected `(m = ..., J = ...)` after `payload`"));
+                    }
+                    let content;
+                    let paren = parenthesized!(content in body);
+                    let params = parse_params(&content)?;
+                    payloads.push(PayloadDecl { keyword, params, paren: paren.span.join() });
+                }
                 other => {
                     return Err(syn::Error::new(
                         keyword.span(),
-                        format!("expected `base: ...` or `link(...)`, found `{other}`"),
+                        format!("expected `base: ...`, `link(...)` or `payload(...)`, found `{other}`"),
                     ));
                 }
             }
@@ -67,7 +77,7 @@ impl Parse for ChainDecl {
         if !input.is_empty() {
             return Err(input.error("unexpected tokens after the chain's `{ ... }`"));
         }
-        Ok(ChainDecl { attrs, vis, name, bases, links })
+        Ok(ChainDecl { attrs, vis, name, bases, links, payloads })
     }
 }
 

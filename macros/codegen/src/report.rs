@@ -3,7 +3,7 @@
 //! `Name::EQUATIONS_LATEX` hold; the MathML page is the generated struct's documentation.
 
 use crate::derive::Derivation;
-use crate::model::{Base, Chain, Declared, Link};
+use crate::model::{Base, Chain, Declared, Link, Payload};
 use crate::symbolic::mathml::{self, LINE, dotted, escape};
 use crate::symbolic::{At, Expr, Matrix, Param, Sym, latex, unicode};
 use crate::symbols::{Equation, field, param};
@@ -178,7 +178,7 @@ const LATEX: Style = Style {
                 format!("\\texttt{{{}}} = {}", d.text.replace('_', "\\_"), latex_literal(&decimal(v)))
             }
         },
-        unit: |u| format!(" \\,\\mathrm{{{u}}}"),
+        unit: |u| format!(" \\,\\mathrm{{{}}}", u.replace(' ', "\\,")),
     },
 };
 
@@ -307,6 +307,19 @@ fn list_parameters(chain: &Chain, style: &Style) -> String {
             out.push_str(&(style.line)(&f(&param(p, i)), format!("{value}{unit}")));
         }
     }
+    if let Some(p) = &chain.payload {
+        out.push_str(&(style.title)("payload (the chain value's at the start; set at run time)"));
+        for ((inertia, v), (_, unit)) in [(false, p.mass), (true, p.inertia)].into_iter().zip(Payload::KEYS) {
+            let value = match &p.declared[usize::from(inertia)] {
+                Some(d) => (style.names.declared)(d, v),
+                None => (style.names.undeclared)(f(&Expr::num(v))),
+            };
+            out.push_str(&(style.line)(
+                &f(&Expr::sym(Sym::Payload { inertia })),
+                format!("{value}{}", (style.names.unit)(unit)),
+            ));
+        }
+    }
     out
 }
 
@@ -339,6 +352,18 @@ fn table_parameters(chain: &Chain, style: &Style) -> String {
             out.push_str(&format!(" {value} |"));
         }
         out.push('\n');
+    }
+    if let Some(p) = &chain.payload {
+        let value = |k: usize, v: f64| match &p.declared[k] {
+            Some(d) => (style.names.declared)(d, v),
+            None => (style.names.undeclared)(v.to_string()),
+        };
+        out.push_str(&format!(
+            "\nThe tip of the last link carries a payload of mass m_p = {} kg and rotary inertia J_p = {} kg m² \
+             (the chain value's at the start; set at run time).\n",
+            value(0, p.mass),
+            value(1, p.inertia)
+        ));
     }
     out
 }
@@ -553,6 +578,39 @@ fn render_uncached(chain: &Chain, d: &Derivation, style: &Style) -> String {
                 f(&(c0 + c1 * Expr::sym(Sym::Coord))),
             ));
         }
+        if let Some(p) = &l.payload {
+            section(
+                &mut out,
+                style,
+                &mut group,
+                &g,
+                "Payload at the tip (decoupled model)",
+                &format!("Link {i}: payload at the tip (decoupled model)"),
+            );
+            out.push_str(&(style.note)(&format!(
+                "a rigid body of mass mₚ and rotary inertia Jₚ about its centre, which sits at the tip of link {i}: \
+                 kept as symbols, their values the chain value's (declared, or set at run time); it loads the \
+                 tip by its inertia in the link frame, turning with the link{}",
+                if l.bending.is_some() { " and its tip slope" } else { "" }
+            )));
+            out.push_str(&(style.labelled)("kinetic energy", f(&p.kinetic_energy)));
+            out.push_str(&(style.labelled)("acceleration along", f(&p.acceleration[0])));
+            if l.bending.is_some() {
+                out.push_str(&(style.labelled)("acceleration across", f(&p.acceleration[1])));
+            }
+            for (label, c) in
+                ["tip: axial force", "tip: shear force", "tip: bending moment"].into_iter().zip(&p.conditions)
+            {
+                out.push_str(&(style.labelled)(label, eq(style, c)));
+            }
+            out.push_str(&(style.note)(&format!(
+                "frequency domain: the acceleration along is −(c_u U{s}(l{s}) + c₀), so that \
+                 E{s} A{s} U{s}′(l{s}) = F{s} + mₚ (c_u U{s}(l{s}) + c₀)",
+                s = sub(i)
+            )));
+            out.push_str(&(style.labelled)("c_u", f(&p.along[0])));
+            out.push_str(&(style.labelled)("c₀", f(&p.along[1])));
+        }
     }
     section(
         &mut out,
@@ -562,6 +620,12 @@ fn render_uncached(chain: &Chain, d: &Derivation, style: &Style) -> String {
         "Force balance at each link's tip",
         "Coupled chain: force balance at each link's tip",
     );
+    if chain.payload.is_some() && n > 1 {
+        out.push_str(&(style.note)(
+            "the payload is the decoupled model's: the coupled chain of several links does not carry it \
+             yet, and its solvers refuse a payload of nonzero mass",
+        ));
+    }
     if !d.outer_mass.is_empty() {
         out.push_str(&(style.note)(
             "the outer links move with the tip of every link inside them: Mⱼ is the mass outside link j, \

@@ -30,7 +30,7 @@
 
 use super::basis::Scalar;
 use crate::real::c;
-use crate::{Error, Real};
+use crate::{Error, Payload, Real};
 
 /// Most Taylor terms of one segment's series: the segments are short enough (`nu h <=`
 /// [`SEGMENT_REACH`]) that the majorant's terms fall below f64's rounding within about 20.
@@ -96,6 +96,62 @@ impl<T: Real> Tension<T> {
             wave_number_sq: z,
             constant: -ea * g,
         })
+    }
+
+    /// The steady force of the same rod whose tip carries a body: `E A u0'(l) = pull +
+    /// stiffness u0(l)` (a payload's `m_p Omega^2 l` and `m_p Omega^2`). It is the free tip's
+    /// force plus `Y cos(k s)` (the field's solution that keeps `u0(0) = 0`), whose tip
+    /// condition gives
+    ///
+    /// ```text
+    /// Y (cos kl - stiffness sin(kl) / (k E A)) = pull + stiffness u0_free(l),
+    /// u0_free(l) = g l^3 (tan kl - kl) / (kl)^3
+    /// ```
+    ///
+    /// (`cosh`, `sinh` and `kl - tanh kl` for `z < 0`; the ratio by its series below
+    /// `kl = 0.1`, where the difference would cancel). `None` at and past the critical speed,
+    /// where the bracket on `Y` is no longer positive.
+    pub fn of_loaded_tip(ea: T, z: T, g: T, l: T, [stiffness, pull]: [T; 2]) -> Option<Tension<T>> {
+        let free = Tension::of_free_tip(ea, z, g, l)?;
+        if stiffness == T::ZERO && pull == T::ZERO {
+            return Some(free);
+        }
+        let x = (z.abs()).sqrt() * l;
+        let (cos, sinc, stretch) = if z >= T::ZERO {
+            let sinc = if x == T::ZERO { l } else { x.sin() / x * l };
+            (x.cos(), sinc, Self::tan_excess(x, T::ONE))
+        } else {
+            (x.cosh(), x.sinh() / x * l, Self::tan_excess(x, -T::ONE))
+        };
+        let bracket = cos - stiffness * sinc / ea;
+        if bracket.is_nan() || bracket <= T::ZERO {
+            return None;
+        }
+        let free_tip = g * l * l * l * stretch;
+        let at_base = free.at_base + (pull + stiffness * free_tip) / bracket;
+        at_base.is_finite().then_some(Tension { at_base, ..free })
+    }
+
+    /// `(tan x - x) / x^3` (`sign` 1) or `(x - tanh x) / x^3` (`sign` -1), `x >= 0`: by the
+    /// Taylor series `1/3 + sign 2 x^2/15 + 17 x^4/315 + ...` below `x = 0.1` (the tail past
+    /// `x^10` under `1e-15` of the sum), directly above.
+    fn tan_excess(x: T, sign: T) -> T {
+        if x < T::from_f64(0.1) {
+            let x2 = sign * x * x;
+            let series = [
+                1.0 / 3.0,
+                2.0 / 15.0,
+                17.0 / 315.0,
+                62.0 / 2835.0,
+                1382.0 / 155_925.0,
+                21844.0 / 6_081_075.0,
+            ];
+            series.iter().rev().fold(T::ZERO, |acc, &k| acc * x2 + T::from_f64(k))
+        } else if sign > T::ZERO {
+            (x.tan() - x) / (x * x * x)
+        } else {
+            (x - x.sinh() / x.cosh()) / (x * x * x)
+        }
     }
 }
 
@@ -750,21 +806,6 @@ fn stiffness<T: Real>(columns: &[State<T>; 6], weights: &[[T; 3]; 2]) -> Result<
     Ok([weigh(near), weigh(coupling), weigh(coupling_back), weigh(far)])
 }
 
-/// A rigid body at a link's tip (a payload): its mass and its rotary inertia about its centre,
-/// which sits at the tip.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TipBody<T> {
-    /// `m_p`, kg.
-    pub mass: T,
-    /// `J_p`, kg m^2.
-    pub inertia: T,
-}
-
-impl<T: Real> TipBody<T> {
-    /// No body: a free tip.
-    pub const NONE: TipBody<T> = TipBody { mass: T::ZERO, inertia: T::ZERO };
-}
-
 /// A bending link's static state at a point: its transverse displacement and slope, and the
 /// moment and the force across the link that the part beyond the point exerts on the part
 /// before it (at the root: what the link exerts on its joint).
@@ -897,7 +938,7 @@ pub struct Cantilever<T> {
     /// `Omega`, rad/s.
     pub rate: T,
     /// The body at the tip.
-    pub tip: TipBody<T>,
+    pub tip: Payload<T>,
 }
 
 impl<T: Real> Cantilever<T> {
@@ -1357,7 +1398,7 @@ mod tests {
     }
 
     /// The paper's aluminium link with a square section: `I = A^2 / 12`.
-    fn link(rate: f64, tip: TipBody<f64>) -> Cantilever<f64> {
+    fn link(rate: f64, tip: Payload<f64>) -> Cantilever<f64> {
         let (e, rho, a, l) = (70e9, 2700.0, 1e-4, 1.0);
         Cantilever { ea: e * a, ei: e * a * a / 12.0, rho_a: rho * a, length: l, rate, tip }
     }
@@ -1387,7 +1428,7 @@ mod tests {
 
     #[test]
     fn a_cantilever_at_rest_has_the_closed_forms_bending_and_axial_frequencies() {
-        let c = link(0.0, TipBody::NONE);
+        let c = link(0.0, Payload::NONE);
         let bending = (c.ei / (c.rho_a * c.length.powi(4))).sqrt();
         let axial = core::f64::consts::FRAC_PI_2 * (c.ea / c.rho_a).sqrt() / c.length;
         // Below 1.1 times the first axial frequency (7998 rad/s): eight bending modes, it among them.
@@ -1454,9 +1495,9 @@ mod tests {
         let mass = 0.27; // the link's own mass
         let mut worst: f64 = 0.0;
         for tip in [
-            TipBody { mass, inertia: 0.0 },
-            TipBody { mass, inertia: 0.02 },
-            TipBody { mass: 0.0, inertia: 0.01 },
+            Payload { mass, inertia: 0.0 },
+            Payload { mass, inertia: 0.02 },
+            Payload { mass: 0.0, inertia: 0.01 },
         ] {
             let c = link(0.0, tip);
             let hi = 3000.0;
@@ -1476,19 +1517,19 @@ mod tests {
     #[test]
     fn the_steady_force_is_the_rotating_rods() {
         // N0(0) = E A (1/cos kl - 1) without a body: the closed form of MODEL §4.
-        let c = link(3000.0, TipBody::NONE);
+        let c = link(3000.0, Payload::NONE);
         let k = (c.rho_a / c.ea).sqrt() * c.rate;
         let t = c.tension().unwrap();
         let exact = c.ea * (1.0 / (k * c.length).cos() - 1.0);
         assert!((t.at_base / exact - 1.0).abs() < 1e-14, "{} against {exact}", t.at_base);
         // Slow, with a body: the inextensible limit rho A Omega^2 l^2 / 2 + m Omega^2 l.
-        let c = link(10.0, TipBody { mass: 0.5, inertia: 0.0 });
+        let c = link(10.0, Payload { mass: 0.5, inertia: 0.0 });
         let limit = c.rho_a * 100.0 / 2.0 + 0.5 * 100.0;
         // (to the stretch's relative order (kl)^2 = 3.9e-6)
         assert!((c.tension().unwrap().at_base / limit - 1.0).abs() < 1e-5);
         // At the critical speed of the rod, pi c / (2 l): no steady state.
         let critical = core::f64::consts::FRAC_PI_2 * (c.ea / c.rho_a).sqrt() / c.length;
-        match link(1.0001 * critical, TipBody::NONE).tension() {
+        match link(1.0001 * critical, Payload::NONE).tension() {
             Err(Error::PastCriticalSpeed { critical: found, .. }) => {
                 assert!((found / critical - 1.0).abs() < 1e-12, "{found} against {critical}")
             }
@@ -1499,7 +1540,7 @@ mod tests {
     #[test]
     fn every_term_of_the_field_moves_the_first_frequency_turning_fast() {
         // eta = Omega sqrt(rho A l^4 / (E I)) = 12, where the finite elements hold it to 2e-7.
-        let c = link(12.0 * 14.698_618_394_803_28, TipBody::NONE);
+        let c = link(12.0 * 14.698_618_394_803_28, Payload::NONE);
         let tension = c.tension().unwrap();
         let first = |change: &dyn Fn(&mut BeamField<f64>)| {
             let f = |w: f64| {
@@ -1527,7 +1568,7 @@ mod tests {
         // A link of 0.5 m at rest under a uniform compression of 60 % of its Euler load
         // (pi^2 E I / (4 l^2)): the count between each two zeros of the determinant is the
         // number below.
-        let mut c = link(0.0, TipBody::NONE);
+        let mut c = link(0.0, Payload::NONE);
         c.length = 0.5;
         let euler = core::f64::consts::PI.powi(2) * c.ei / (4.0 * c.length * c.length);
         let compressed =
@@ -1559,7 +1600,7 @@ mod tests {
     #[test]
     fn the_static_bending_at_rest_is_the_closed_form() {
         let mut worst: f64 = 0.0;
-        for (tip, a) in [(TipBody::NONE, 30.0), (TipBody { mass: 0.4, inertia: 0.02 }, -12.5)] {
+        for (tip, a) in [(Payload::NONE, 30.0), (Payload { mass: 0.4, inertia: 0.02 }, -12.5)] {
             let c = link(0.0, tip);
             let (l, ei) = (c.length, c.ei);
             let q = c.rho_a * a;
@@ -1610,7 +1651,7 @@ mod tests {
     #[test]
     fn the_carried_state_is_bounded_by_the_method() {
         // At the seventh bending mode and turning: the bound stays within a few hundred roundings.
-        let c = link(40.0, TipBody { mass: 0.3, inertia: 0.01 });
+        let c = link(40.0, Payload { mass: 0.3, inertia: 0.01 });
         let tension = c.tension().unwrap();
         let (_, carried) = c.determinant(7000.0, tension).unwrap();
         assert!(carried.error <= 1e-13, "{}", carried.error);
@@ -1619,7 +1660,7 @@ mod tests {
     #[test]
     fn extreme_input_is_refused_or_finite() {
         let extremes = [f64::NAN, f64::INFINITY, -1.0, 0.0, -0.0, 5e-324, 1e-300, 1e300, f64::MAX];
-        let base = link(40.0, TipBody { mass: 0.3, inertia: 0.01 });
+        let base = link(40.0, Payload { mass: 0.3, inertia: 0.01 });
         for (k, x) in extremes.into_iter().enumerate() {
             for field in 0..7 {
                 let mut c = base;

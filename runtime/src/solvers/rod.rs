@@ -6,7 +6,7 @@
 //! using the exact basis of [`super::basis`].
 
 use super::basis::{SERIES_LIMIT, Scalar, cubic, end_values, particular};
-use super::beam::{Cantilever, StaticBending, Tension, TipBody};
+use super::beam::{Cantilever, StaticBending, Tension};
 use super::field::normalise;
 use super::linalg::{det2, solve};
 use super::spectrum::{Accuracy, Probe, first_past, nth_eigenvalue};
@@ -14,7 +14,7 @@ use crate::derived::Rod;
 use crate::error::{OVERFLOW, check_frequency, finite};
 use crate::real::c;
 use crate::results::{BendingMode, LinkField, LinkSteadyState, Modes};
-use crate::{Complex, Error, Link, MAX_MODES, Pose, Real};
+use crate::{Complex, Error, Link, MAX_MODES, Payload, Pose, Real};
 
 /// Whether a boundary functional leaves the end's displacement free (a force condition, as at a
 /// free base or the loaded tip) rather than prescribing it or tying it to the force: its
@@ -88,9 +88,16 @@ fn length<const N: usize, T: Real, R: Rod<N>>() -> T {
 /// The boundary system on the basis coefficients `(a, b)` of `U = a C + b S`.
 ///
 /// `modulus` is `E*/E = 1 + i eta`: the derivative end values enter the conditions only through
-/// the axial force `E A U'`, which the complex modulus scales.
+/// the axial force `E A U'`, which the complex modulus scales. `body` is a payload's end
+/// stiffness `m_p c_u` at the tip ([`tip_body`]): its inertia against the tip's displacement in
+/// the tip's force condition.
 #[inline]
-fn boundary_rows<const N: usize, R: Rod<N>, S: Scalar>(z: S, tip: (S, S), modulus: S) -> [[S; 2]; 2] {
+fn boundary_rows<const N: usize, R: Rod<N>, S: Scalar>(
+    z: S,
+    tip: (S, S),
+    modulus: S,
+    body: S::Real,
+) -> [[S; 2]; 2] {
     let mut ends = end_values(z, length::<N, S::Real, R>(), tip);
     for derivative in [1, 3] {
         ends[derivative] = ends[derivative].map(|v| v * modulus);
@@ -98,12 +105,24 @@ fn boundary_rows<const N: usize, R: Rod<N>, S: Scalar>(z: S, tip: (S, S), modulu
     core::array::from_fn(|row| {
         core::array::from_fn(|col| {
             // The functionals are constants: the zero ones drop out at compile time.
-            (0..4).fold(S::real(S::Real::ZERO), |acc, e| {
+            let condition = (0..4).fold(S::real(S::Real::ZERO), |acc, e| {
                 let f = R::BOUNDARY[row][e];
                 if f == 0.0 { acc } else { acc + ends[e][col] * S::Real::from_f64(f) }
-            })
+            });
+            if row == 1 && body != S::Real::ZERO { condition - ends[2][col] * body } else { condition }
         })
     })
+}
+
+/// A payload's terms in the tip's force condition at `w^2 = w_sq`, `[m_p c_u, m_p c_0]` (N/m and
+/// N) of `E A U'(l) = F + m_p (c_u U(l) + c_0)` ([`Rod::payload_acceleration`]); zero without
+/// one. Only a tip held by its force carries a body.
+#[inline(always)]
+fn tip_body<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, w_sq: T, payload: Payload<T>) -> [T; 2] {
+    if payload.mass == T::ZERO || !end_is_free(R::BOUNDARY[1][2]) {
+        return [T::ZERO; 2];
+    }
+    R::payload_acceleration(pose, w_sq).map(|c| payload.mass * c)
 }
 
 /// What the base condition alone fixes, read off its functional at compile time: a pinned base
@@ -122,12 +141,18 @@ fn check_position<const N: usize, T: Real, R: Rod<N>>(s: f64) -> Result<T, Error
     Link(0).at(s).check(&[length::<N, T, R>()]).map(|(_, s)| s)
 }
 
-/// `U(s)` of the forced response to a unit tip force, in `S` (real when undamped).
+/// `U(s)` of the forced response to a unit tip force, in `S` (real when undamped), the tip
+/// carrying the end stiffness `body` of a payload.
 #[inline]
-fn forced_response<const N: usize, R: Rod<N>, S: Scalar>(z: S, modulus: S, s: S::Real) -> Option<S> {
+fn forced_response<const N: usize, R: Rod<N>, S: Scalar>(
+    z: S,
+    modulus: S,
+    body: S::Real,
+    s: S::Real,
+) -> Option<S> {
     let l = length::<N, S::Real, R>();
     let tip = S::basis(z, l, l);
-    let rows = boundary_rows::<N, R, S>(z, tip, modulus);
+    let rows = boundary_rows::<N, R, S>(z, tip, modulus, body);
     let load = R::TIP_LOAD.map(|x| S::real(c(x)));
     let [a, b] = match base_fixes::<N, R>() {
         // The base's right side is 0 (no force at the base): the other coefficient follows from
@@ -197,37 +222,46 @@ fn tip_closed_form<const N: usize, T: Real, R: Rod<N>>(z: T) -> Option<Option<T>
 /// the along-along entry of its [`point_receptance_matrix`]).
 ///
 /// With the complex modulus `E (1 + i eta)`, `z = rho (w^2 + Omega^2) / E*`; an undamped link
-/// (`eta = 0`, known at compile time) is solved in real arithmetic.
+/// (`eta = 0`, known at compile time) is solved in real arithmetic. `payload` is the body at the
+/// link's tip ([`Payload::NONE`] but for a chain's last link).
 pub fn point_receptance<const N: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
     w: T,
     s: f64,
+    payload: Payload<T>,
 ) -> Result<Complex<T>, Error> {
     if R::FLEXURAL_RIGIDITY > 0.0 {
-        return Ok(point_receptance_matrix::<N, T, R>(pose, w, s)?[0][0]);
+        return Ok(point_receptance_matrix::<N, T, R>(pose, w, s, payload)?[0][0]);
     }
     check_scalar::<T>(R::MAGNITUDES)?;
     let s = check_position::<N, T, R>(s)?;
-    response::<N, T, R>(pose, w, s)
+    response::<N, T, R>(pose, w, s, payload)
 }
 
 /// [`point_receptance`] at a checked position.
 #[inline(always)]
-fn response<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, w: T, s: T) -> Result<Complex<T>, Error> {
+fn response<const N: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+    w: T,
+    s: T,
+    payload: Payload<T>,
+) -> Result<Complex<T>, Error> {
     pose.check()?;
     let w = check_frequency(w)?;
-    check_stable::<N, T, R>(pose)?;
+    check_stable::<N, T, R>(pose, payload)?;
     let z = finite(R::wave_number_sq(pose, w * w), OVERFLOW)?;
+    let [body, _] = tip_body::<N, T, R>(pose, w * w, payload);
     if s == length::<N, T, R>()
+        && body == T::ZERO
         && let Some(u) = tip_closed_form::<N, T, R>(z)
     {
         return u.map(|u| Complex::new(u, T::ZERO)).ok_or_else(|| Error::at_resonance(w));
     }
     let u = if R::LINK.loss_factor == 0.0 {
-        forced_response::<N, R, T>(z, T::ONE, s).map(|u| Complex::new(u, T::ZERO))
+        forced_response::<N, R, T>(z, T::ONE, body, s).map(|u| Complex::new(u, T::ZERO))
     } else {
         let modulus = Complex::new(T::ONE, c(R::LINK.loss_factor));
-        forced_response::<N, R, Complex<T>>(Complex::new(z, T::ZERO) / modulus, modulus, s)
+        forced_response::<N, R, Complex<T>>(Complex::new(z, T::ZERO) / modulus, modulus, body, s)
     };
     u.ok_or_else(|| Error::at_resonance(w))
 }
@@ -238,12 +272,16 @@ fn response<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, w: T, s: T) -
 /// `N = 1` routing): a call would cost more than the closed form's arithmetic (the spills
 /// around `tan`, the `Result` in memory).
 #[inline(always)]
-pub fn receptance<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, w: T) -> Result<Complex<T>, Error> {
+pub fn receptance<const N: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+    w: T,
+    payload: Payload<T>,
+) -> Result<Complex<T>, Error> {
     if R::FLEXURAL_RIGIDITY > 0.0 {
-        return Ok(bending_receptance::<N, T, R>(pose, w, None)?[0][0]);
+        return Ok(bending_receptance::<N, T, R>(pose, w, None, payload)?[0][0]);
     }
     check_scalar::<T>(R::MAGNITUDES)?;
-    response::<N, T, R>(pose, w, length::<N, T, R>())
+    response::<N, T, R>(pose, w, length::<N, T, R>(), payload)
 }
 
 /// The tip receptance matrix at `w`, m/N: the tip's displacement along and across the link per
@@ -253,11 +291,12 @@ pub fn receptance<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, w: T) -
 pub fn receptance_matrix<const N: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
     w: T,
+    payload: Payload<T>,
 ) -> Result<[[Complex<T>; 2]; 2], Error> {
     if R::FLEXURAL_RIGIDITY > 0.0 {
-        return bending_receptance::<N, T, R>(pose, w, None);
+        return bending_receptance::<N, T, R>(pose, w, None, payload);
     }
-    Ok(along_only(receptance::<N, T, R>(pose, w)?))
+    Ok(along_only(receptance::<N, T, R>(pose, w, payload)?))
 }
 
 /// The receptance matrix of a link rigid in bending: its axial receptance `alpha` alone,
@@ -274,8 +313,13 @@ fn along_only<T: Real>(alpha: Complex<T>) -> [[Complex<T>; 2]; 2] {
 /// The inertia of `K` is read from signs that are exact in floating point: with one end free the
 /// diagonal entry `C / S`; with both free the eigenvalues `(C - 1) / S = -2 sin^2(kl/2) / S` and
 /// `(C + 1) / S = 2 cos^2(kl/2) / S` (the forms `C -+ 1` would cancel near `kl = m pi`). A `k l`
-/// beyond any count (past every critical speed) saturates.
-fn count_below<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, lambda: T) -> usize {
+/// beyond any count (past every critical speed) saturates. A payload adds its end stiffness
+/// `-m_p c_u` to the tip's entry (a lumped mass: no clamped eigenvalue of its own).
+fn count_below<const N: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+    lambda: T,
+    payload: Payload<T>,
+) -> usize {
     let z = R::wave_number_sq(pose, lambda);
     let l = length::<N, T, R>();
     if z <= T::ZERO {
@@ -289,42 +333,52 @@ fn count_below<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, lambda: T)
         return clamped; // exactly at a clamped eigenvalue: measure zero, K undefined
     }
     let (base, tip) = ends::<N, R>();
-    clamped.saturating_add(end_stiffness_negatives(z.sqrt(), kl, (s, c), base, tip))
+    let body = tip_body::<N, T, R>(pose, lambda, payload)[0] / crate::real::c::<T>(R::LINK.axial_stiffness);
+    clamped.saturating_add(end_stiffness_negatives(z.sqrt(), kl, (s, c), base, tip, body))
 }
 
 /// The negative eigenvalues of a rod's dynamic stiffness on its ends' displacements that are not
 /// pinned, over `E A`: `(k / sin kl) [[cos kl, -1], [-1, cos kl]]` (base, tip), a base spring
-/// adding `sigma` to the base's entry. With the clamped rod's eigenvalues below `k^2`,
-/// `floor(k l / pi)`, they count the held rod's (Wittrick–Williams). `(s, c)` are `sin kl`,
-/// `cos kl`, `s != 0`.
-pub(crate) fn end_stiffness_negatives<T: Real>(k: T, kl: T, (s, c): (T, T), base: End, tip: End) -> usize {
+/// adding `sigma` to the base's entry and a tip body its end stiffness `-tau` (over `E A`, 1/m) to
+/// the tip's. With the clamped rod's eigenvalues below `k^2`, `floor(k l / pi)`, they count the
+/// held rod's (Wittrick–Williams). `(s, c)` are `sin kl`, `cos kl`, `s != 0`.
+pub(crate) fn end_stiffness_negatives<T: Real>(
+    k: T,
+    kl: T,
+    (s, c): (T, T),
+    base: End,
+    tip: End,
+    tau: T,
+) -> usize {
     // The sign of `x / s`, the entries' common factor.
     let negative = |x: T| usize::from(x != T::ZERO && (x < T::ZERO) != (s < T::ZERO));
+    // `[[k c + sigma s, -k], [-k, k c - tau s]] / s` with both ends free: its determinant (times
+    // `s^2`) `s (k c (sigma - tau) - s (k^2 + sigma tau))`, negative where its eigenvalues have
+    // opposite signs; else both have the sign of the trace over `s`.
+    let both_free = |sigma: T| {
+        let det = s * (k * c * (sigma - tau) - s * (k * k + sigma * tau));
+        let trace = T::TWO * k * c + (sigma - tau) * s;
+        if det < T::ZERO {
+            1
+        } else if det == T::ZERO {
+            negative(trace)
+        } else {
+            2 * negative(trace)
+        }
+    };
     match (base, tip) {
         (End::Pinned, End::Pinned) => 0,
-        (End::Pinned, End::Free) | (End::Free, End::Pinned) => negative(c),
+        (End::Free, End::Pinned) => negative(c),
+        (End::Pinned, End::Free) => negative(k * c - tau * s),
         (End::Spring(sigma), End::Pinned) => negative(k * c + T::from_f64(sigma) * s),
+        (End::Free, End::Free) if tau != T::ZERO => both_free(T::ZERO),
         (End::Free, End::Free) => {
             // The eigenvalues `(C - 1) / S = -2 sin^2(kl/2) / S` and `(C + 1) / S = 2 cos^2(kl/2) / S`
             // (the forms `C -+ 1` would cancel near `kl = m pi`).
             let (sh, ch) = (T::HALF * kl).sin_cos();
             negative(-sh * sh) + negative(ch * ch)
         }
-        (End::Spring(sigma), End::Free) => {
-            // `[[k c + sigma s, -k], [-k, k c]] / s`: its determinant (times `s^2`) is
-            // `k s (sigma c - k s)`, negative where the eigenvalues have opposite signs; else both
-            // have the sign of the trace over `s`.
-            let sigma = T::from_f64(sigma);
-            let det = k * s * (sigma * c - k * s);
-            let trace = T::TWO * k * c + sigma * s;
-            if det < T::ZERO {
-                1
-            } else if det == T::ZERO {
-                negative(trace)
-            } else {
-                2 * negative(trace)
-            }
-        }
+        (End::Spring(sigma), End::Free) => both_free(T::from_f64(sigma)),
         // A spring holds a base only.
         (_, End::Spring(_)) => 0,
     }
@@ -332,9 +386,16 @@ pub(crate) fn end_stiffness_negatives<T: Real>(k: T, kl: T, (s, c): (T, T), base
 
 /// The `n`-th eigenvalue `lambda = w^2` of the undamped link (0-based, ascending from the most
 /// negative), searched from `lo`.
-fn eigenvalue<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, n: usize, lo: T) -> Result<T, Error> {
+fn eigenvalue<const N: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+    n: usize,
+    lo: T,
+    payload: Payload<T>,
+) -> Result<T, Error> {
     let scale = reference_eigenvalue::<N, T, R>();
-    if let Some(turns) = closed_form_turns::<N, R>() {
+    if let Some(turns) = closed_form_turns::<N, R>()
+        && payload.mass == T::ZERO
+    {
         // `z` is linear in `lambda = w^2` (rho (w^2 + Omega^2) / E): its slope from a difference
         // over the spectrum's scale, where the rate's part cannot cancel it away.
         let z0 = R::wave_number_sq(pose, T::ZERO);
@@ -342,13 +403,14 @@ fn eigenvalue<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, n: usize, l
         let k = (T::from_usize(n) + c(turns)) * T::PI / length::<N, T, R>();
         return Ok((k * k - z0) / slope);
     }
-    let probe = |lam| Probe::count(lam, count_below::<N, T, R>(pose, lam));
+    let probe = |lam| Probe::count(lam, count_below::<N, T, R>(pose, lam, payload));
     let l = length::<N, T, R>();
     let isolated = nth_eigenvalue(
         probe,
         |lam| {
             let z = R::wave_number_sq(pose, lam);
-            det2(boundary_rows::<N, R, T>(z, T::basis(z, l, l), T::ONE))
+            let [body, _] = tip_body::<N, T, R>(pose, lam, payload);
+            det2(boundary_rows::<N, R, T>(z, T::basis(z, l, l), T::ONE, body))
         },
         n,
         (probe(lo), None),
@@ -365,64 +427,93 @@ fn reference_eigenvalue<const N: usize, T: Real, R: Rod<N>>() -> T {
 }
 
 /// How many eigenvalues are non-oscillatory (`lambda <= NEUTRAL_EIGENVALUE` times the scale).
-fn non_oscillatory<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>) -> usize {
-    count_below::<N, T, R>(pose, T::NEUTRAL_EIGENVALUE * reference_eigenvalue::<N, T, R>())
+fn non_oscillatory<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, payload: Payload<T>) -> usize {
+    count_below::<N, T, R>(pose, T::NEUTRAL_EIGENVALUE * reference_eigenvalue::<N, T, R>(), payload)
 }
 
 /// How many elastic modes diverge at the frozen pose, or are so close to it that the spectrum
 /// counts them non-oscillatory: the eigenvalues up to `NEUTRAL_EIGENVALUE` of the scale, less
 /// the rigid drift of a rod free at both ends (`lambda = -Omega^2`, or 0 at rest: not an elastic
 /// mode).
-fn diverging<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>) -> usize {
-    let neutral = non_oscillatory::<N, T, R>(pose);
+fn diverging<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, payload: Payload<T>) -> usize {
+    let neutral = non_oscillatory::<N, T, R>(pose, payload);
     neutral.saturating_sub(usize::from(ends::<N, R>() == (End::Free, End::Free)))
 }
 
 /// `Err(PastCriticalSpeed)` where an elastic mode diverges: the one stability test of the rod
 /// solvers.
-pub(crate) fn check_stable<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>) -> Result<(), Error> {
+pub(crate) fn check_stable<const N: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+    payload: Payload<T>,
+) -> Result<(), Error> {
     // Below `(k l)^2 = clear_of_divergence` at `w = 0` no mode diverges: no trigonometry on the
     // poses a machine runs at.
     let l = length::<N, T, R>();
     let kl_sq = R::wave_number_sq(pose, T::ZERO) * l * l;
-    if kl_sq < clear_of_divergence::<N, T, R>() * (T::ONE - T::SCREEN_MARGIN)
-        || diverging::<N, T, R>(pose) == 0
+    if kl_sq < clear_of_divergence::<N, T, R>(pose, payload, kl_sq) * (T::ONE - T::SCREEN_MARGIN)
+        || diverging::<N, T, R>(pose, payload) == 0
     {
         return Ok(());
     }
-    Err(past_critical::<N, T, R>(pose)?)
+    Err(past_critical::<N, T, R>(pose, payload)?)
 }
 
-/// A `(k l)^2` of the static field equation below which no mode of the rod diverges: `(pi/2)^2`,
-/// the fixed-free rod's first divergence, the lowest of the ends held by displacement or force.
-/// A base spring diverges first, at `k l tan(k l) = sigma l`, whose root lies above
-/// `sigma l pi^2 / (pi^2 + 4 sigma l)` (as `x tan x < pi^2 x^2 / (pi^2 - 4 x^2)` below `pi/2`,
-/// Becker–Stark).
-fn clear_of_divergence<const N: usize, T: Real, R: Rod<N>>() -> T {
+/// A `(k l)^2 = x^2` of the static field equation below which no mode of the rod diverges
+/// (`kl_sq` the pose's). Bounds below a root of `x tan x = a` come from
+/// `x tan x < pi^2 x^2 / (pi^2 - 4 x^2)` below `pi/2` (Becker–Stark): the root lies above
+/// `a pi^2 / (pi^2 + 4 a)`.
+///
+/// - Ends held by displacement or force: `(pi/2)^2`, the fixed-free rod's first divergence,
+///   the lowest of them.
+/// - A base spring diverges first, at `k l tan(k l) = sigma l`.
+/// - A pinned base and a payload's end stiffness `tau = m_p c_u / (E A)` at the tip diverge at
+///   `k l tan(k l) = k^2 l / tau = 1 / r`, `r = tau l / (k l)^2` (the payload's mass over the
+///   link's, `m_p / (rho A l)`, for a link turning about its joint): `pi^2 / (r pi^2 + 4)`.
+/// - Any other end with a payload: 0 (the count decides).
+fn clear_of_divergence<const N: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+    payload: Payload<T>,
+    kl_sq: T,
+) -> T {
     let quarter_turn = T::HALF * T::PI;
+    let pi_sq = T::PI * T::PI;
+    let [body, _] = tip_body::<N, T, R>(pose, T::ZERO, payload);
     match ends::<N, R>().0 {
-        End::Spring(sigma) => {
-            let x = c::<T>(sigma) * length::<N, T, R>();
-            let pi_sq = T::PI * T::PI;
-            x * pi_sq / (pi_sq + T::from_f64(4.0) * x)
+        _ if body == T::ZERO => match ends::<N, R>().0 {
+            End::Spring(sigma) => {
+                let x = c::<T>(sigma) * length::<N, T, R>();
+                x * pi_sq / (pi_sq + T::from_f64(4.0) * x)
+            }
+            End::Pinned | End::Free => quarter_turn * quarter_turn,
+        },
+        End::Pinned if kl_sq > T::ZERO => {
+            let r = body / c::<T>(R::LINK.axial_stiffness) * length::<N, T, R>() / kl_sq;
+            let bound = pi_sq / (r * pi_sq + T::from_f64(4.0));
+            if bound.is_finite() { bound } else { T::ZERO }
         }
-        End::Pinned | End::Free => quarter_turn * quarter_turn,
+        _ => T::ZERO,
     }
 }
 
 /// The refusal of a pose past the critical speed: the link's rate and the speed itself.
-fn past_critical<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>) -> Result<Error, Error> {
+fn past_critical<const N: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+    payload: Payload<T>,
+) -> Result<Error, Error> {
     Ok(Error::PastCriticalSpeed {
         rate: R::absolute_rate(pose).abs().to_f64(),
         acceleration: 0.0,
-        critical: divergence_speed::<N, T, R>(&pose.angles)?.to_f64(),
+        critical: divergence_speed::<N, T, R>(&pose.angles, payload)?.to_f64(),
     })
 }
 
 /// The rigid rotation rate at which the first elastic mode diverges, from the derived wave
 /// number: bracketed by doubling, then bisected on the count to the last bit.
-fn divergence_speed<const N: usize, T: Real, R: Rod<N>>(angles: &[T; N]) -> Result<T, Error> {
-    let past = |rate: T| diverging::<N, T, R>(&Pose::rigid_of(*angles, rate)) > 0;
+fn divergence_speed<const N: usize, T: Real, R: Rod<N>>(
+    angles: &[T; N],
+    payload: Payload<T>,
+) -> Result<T, Error> {
+    let past = |rate: T| diverging::<N, T, R>(&Pose::rigid_of(*angles, rate), payload) > 0;
     first_past(past, T::ZERO, T::PI * c(R::LINK.wave_speed / R::LINK.length))
 }
 
@@ -430,23 +521,27 @@ fn divergence_speed<const N: usize, T: Real, R: Rod<N>>(angles: &[T; N]) -> Resu
 /// diverges, rad/s (`pi c / (2 l)` pinned, `pi c / l` free at both ends): past it every solver
 /// but `growth_rates` refuses the pose. (A rod free at its base also drifts along its guide at
 /// any nonzero rate: a rigid mode, which `growth_rates` reports and `steady_state` refuses.)
-pub fn critical_speed<const N: usize, T: Real, R: Rod<N>>(angles: &[T; N]) -> Result<T, Error> {
+pub fn critical_speed<const N: usize, T: Real, R: Rod<N>>(
+    angles: &[T; N],
+    payload: Payload<T>,
+) -> Result<T, Error> {
     check_scalar::<T>(R::MAGNITUDES)?;
     for &a in angles {
         finite(a, "angles")?;
     }
-    divergence_speed::<N, T, R>(angles)
+    divergence_speed::<N, T, R>(angles, payload)
 }
 
 /// The lowest `M` natural frequencies (rad/s, ascending) of the undamped link: for a bending
 /// link axial and bending together, of its derived field ([`bending_frequencies`]).
 pub fn natural_frequencies<const N: usize, const M: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
+    payload: Payload<T>,
 ) -> Result<[T; M], Error> {
     if R::FLEXURAL_RIGIDITY > 0.0 {
-        return bending_frequencies::<N, M, T, R>(pose);
+        return bending_frequencies::<N, M, T, R>(pose, payload);
     }
-    Ok(modes_with::<N, M, T, R, false>(pose)?.map(|(w, _)| w))
+    Ok(modes_with::<N, M, T, R, false>(pose, payload)?.map(|(w, _)| w))
 }
 
 /// `Err(BendingNotModelled)` for a bending link: the solvers that do not model its bending yet.
@@ -460,9 +555,10 @@ fn refuse_bending<const N: usize, R: Rod<N>>(solver: &'static str) -> Result<(),
 /// derived ([`Rod::bending_field`]) and the steady force of its derived static load.
 fn bending_frequencies<const N: usize, const M: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
+    payload: Payload<T>,
 ) -> Result<[T; M], Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
-    let link = Conservative::of::<N, R>(pose, "the natural frequencies")?;
+    let link = Conservative::of::<N, R>(pose, "the natural frequencies", payload)?;
     link.cantilever.frequencies_of(|w| link.at(w))
 }
 
@@ -474,11 +570,12 @@ fn bending_frequencies<const N: usize, const M: usize, T: Real, R: Rod<N>>(
 pub fn bending_mode<const N: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
     mode: usize,
+    payload: Payload<T>,
 ) -> Result<BendingMode<T>, Error> {
     if R::FLEXURAL_RIGIDITY <= 0.0 {
         return Err(Error::RigidInBending);
     }
-    let link = Conservative::of::<N, R>(pose, "the modes")?;
+    let link = Conservative::of::<N, R>(pose, "the modes", payload)?;
     let [frequency] = link.cantilever.frequencies_from(|w| link.at(w), mode)?;
     Ok(BendingMode { frequency, cantilever: link.cantilever, field: link.at(frequency) })
 }
@@ -499,16 +596,20 @@ impl<T: Real> Conservative<T> {
     /// are even in `i w` and the couplings odd, `a_uv (i W) = -c1 w W`. An angular acceleration
     /// adds an even part to the couplings (the Euler force, circulatory):
     /// `Err(ChangingRate)` naming `solver`.
-    fn of<const N: usize, R: Rod<N>>(pose: &Pose<N, T>, solver: &'static str) -> Result<Self, Error> {
+    fn of<const N: usize, R: Rod<N>>(
+        pose: &Pose<N, T>,
+        solver: &'static str,
+        payload: Payload<T>,
+    ) -> Result<Self, Error> {
         check_scalar::<T>(R::MAGNITUDES)?;
         pose.check()?;
-        check_stable::<N, T, R>(pose)?;
+        check_stable::<N, T, R>(pose, payload)?;
         let coefficients = R::bending_field(pose);
         let [a_uu, a_uv, a_vu, a_vv] = coefficients;
         if a_uv[0] != T::ZERO || a_vu[0] != T::ZERO || a_uu[1] != T::ZERO || a_vv[1] != T::ZERO {
             return Err(Error::ChangingRate { solver });
         }
-        let (cantilever, tension) = cantilever::<N, T, R>(pose)?;
+        let (cantilever, tension) = cantilever::<N, T, R>(pose, payload)?;
         Ok(Conservative { cantilever, tension, coefficients })
     }
 
@@ -539,8 +640,9 @@ pub fn bending_receptance<const N: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
     w: T,
     at: Option<T>,
+    payload: Payload<T>,
 ) -> Result<[[Complex<T>; 2]; 2], Error> {
-    let (w, cantilever, field) = forced::<N, T, R>(pose, w)?;
+    let (w, cantilever, field) = forced::<N, T, R>(pose, w, payload)?;
     match at {
         Some(s) => cantilever.point_receptance(w, &field, s),
         None => cantilever.tip_receptance(w, &field),
@@ -552,12 +654,16 @@ pub fn bending_receptance<const N: usize, T: Real, R: Rod<N>>(
 type Forced<T> = (T, Cantilever<T>, super::beam::BeamField<Complex<T>>);
 
 /// The [`Forced`] problem of a bending link at `w`.
-fn forced<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, w: T) -> Result<Forced<T>, Error> {
+fn forced<const N: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+    w: T,
+    payload: Payload<T>,
+) -> Result<Forced<T>, Error> {
     check_scalar::<T>(R::MAGNITUDES)?;
     pose.check()?;
     let w = check_frequency(w)?;
-    check_stable::<N, T, R>(pose)?;
-    let (cantilever, tension) = cantilever::<N, T, R>(pose)?;
+    check_stable::<N, T, R>(pose, payload)?;
+    let (cantilever, tension) = cantilever::<N, T, R>(pose, payload)?;
     let iw = Complex::new(T::ZERO, w);
     let at_w = |p: [T; 3]| Complex::new(p[0], T::ZERO) + iw * p[1] + iw * iw * p[2];
     let [a_uu, a_uv, a_vu, a_vv] = R::bending_field(pose).map(at_w);
@@ -582,11 +688,12 @@ fn forced<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, w: T) -> Result
 pub fn transmissibility<const N: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
     w: T,
+    payload: Payload<T>,
 ) -> Result<[Complex<T>; 2], Error> {
     if R::FLEXURAL_RIGIDITY <= 0.0 {
         return Err(Error::RigidInBending);
     }
-    let (w, cantilever, field) = forced::<N, T, R>(pose, w)?;
+    let (w, cantilever, field) = forced::<N, T, R>(pose, w, payload)?;
     cantilever.transmissibility(w, &field)
 }
 
@@ -598,29 +705,34 @@ pub fn point_receptance_matrix<const N: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
     w: T,
     s: f64,
+    payload: Payload<T>,
 ) -> Result<[[Complex<T>; 2]; 2], Error> {
     if R::FLEXURAL_RIGIDITY > 0.0 {
-        return bending_receptance::<N, T, R>(pose, w, Some(check_position::<N, T, R>(s)?));
+        return bending_receptance::<N, T, R>(pose, w, Some(check_position::<N, T, R>(s)?), payload);
     }
-    Ok(along_only(point_receptance::<N, T, R>(pose, w, s)?))
+    Ok(along_only(point_receptance::<N, T, R>(pose, w, s, payload)?))
 }
 
-/// A bending link as the decoupled model has it, the rotating cantilever clamped at its joint
-/// and free at its tip, with the steady force of its derived static load.
+/// A bending link as the decoupled model has it, the rotating cantilever clamped at its joint,
+/// its tip free or carrying `payload`, with the steady force of its derived static load and of
+/// the payload's derived pull.
 fn cantilever<const N: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
+    payload: Payload<T>,
 ) -> Result<(Cantilever<T>, Tension<T>), Error> {
     let link = R::LINK.to::<T>();
     let (ea, length) = (link.axial_stiffness, link.length);
     let (z, g) = (R::wave_number_sq(pose, T::ZERO), R::static_load(pose));
-    let tension = Tension::of_free_tip(ea, z, g, length).ok_or(Error::NonFinite { what: OVERFLOW })?;
+    let body = tip_body::<N, T, R>(pose, T::ZERO, payload);
+    let tension =
+        Tension::of_loaded_tip(ea, z, g, length, body).ok_or(Error::NonFinite { what: OVERFLOW })?;
     let cantilever = Cantilever {
         ea,
         ei: c(R::FLEXURAL_RIGIDITY),
         rho_a: ea / (link.wave_speed * link.wave_speed),
         length,
         rate: R::absolute_rate(pose),
-        tip: TipBody::NONE,
+        tip: payload,
     };
     Ok((cantilever, tension))
 }
@@ -632,19 +744,20 @@ fn cantilever<const N: usize, T: Real, R: Rod<N>>(
 pub fn growth_rates<const N: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
     out: &mut [T],
+    payload: Payload<T>,
 ) -> Result<usize, Error> {
     if R::FLEXURAL_RIGIDITY > 0.0 {
-        return bending_growth_rates::<N, T, R>(pose);
+        return bending_growth_rates::<N, T, R>(pose, payload);
     }
     check_scalar::<T>(R::MAGNITUDES)?;
     pose.check()?;
-    let total = non_oscillatory::<N, T, R>(pose);
+    let total = non_oscillatory::<N, T, R>(pose, payload);
     if total > out.len() {
         return Err(Error::TooManyRates { rates: total, room: out.len() });
     }
     let mut lo = -reference_eigenvalue::<N, T, R>();
     for (m, slot) in out.iter_mut().take(total).enumerate() {
-        let lam = eigenvalue::<N, T, R>(pose, m, lo)?;
+        let lam = eigenvalue::<N, T, R>(pose, m, lo, payload)?;
         *slot = (-lam).max(T::ZERO).sqrt();
         lo = lam;
     }
@@ -658,8 +771,11 @@ pub fn growth_rates<const N: usize, T: Real, R: Rod<N>>(
 /// below `w = 0` (its negative eigenvalues, [`super::beam::count_below`]) is not zero. The
 /// count certifies the `Ok(0)`; a pose whose count is not zero, or whose rates change (the
 /// Euler force is circulatory), is refused.
-fn bending_growth_rates<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>) -> Result<usize, Error> {
-    let link = Conservative::of::<N, R>(pose, "the growth rates")?;
+fn bending_growth_rates<const N: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+    payload: Payload<T>,
+) -> Result<usize, Error> {
+    let link = Conservative::of::<N, R>(pose, "the growth rates", payload)?;
     match link.cantilever.count_of(T::ZERO, &link.at(T::ZERO))? {
         0 => Ok(0),
         _ => Err(Error::BendingNotModelled {
@@ -670,21 +786,23 @@ fn bending_growth_rates<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>) -
 
 /// Mode `mode` (0 = lowest natural frequency), searched from `lo` on: its eigenvalue
 /// `lambda = w^2` and, where `FIELD`, its field, normalised to `U(l) = 1` (which is `max |U|`
-/// for a rod).
+/// for a rod without a payload).
 fn mode<const N: usize, T: Real, R: Rod<N>, const FIELD: bool>(
     pose: &Pose<N, T>,
     first: usize,
     mode: usize,
     lo: T,
+    payload: Payload<T>,
 ) -> Result<(T, LinkField<T>), Error> {
-    let lam = eigenvalue::<N, T, R>(pose, first + mode, lo)?;
+    let lam = eigenvalue::<N, T, R>(pose, first + mode, lo, payload)?;
     if !FIELD {
         return Ok((lam, LinkField::ZERO));
     }
     let z = R::wave_number_sq(pose, lam);
     let l = length::<N, T, R>();
     let tip = T::basis(z, l, l);
-    let [r0, r1] = boundary_rows::<N, R, T>(z, tip, T::ONE);
+    let [body, _] = tip_body::<N, T, R>(pose, lam, payload);
+    let [r0, r1] = boundary_rows::<N, R, T>(z, tip, T::ONE, body);
     // Null vector of the singular 2x2 system from its better-conditioned row.
     let (a, b) = if r0[0].hypot(r0[1]) >= r1[0].hypot(r1[1]) { (r0[1], -r0[0]) } else { (r1[1], -r1[0]) };
     let re = |x: T| Complex::new(x, T::ZERO);
@@ -696,16 +814,17 @@ fn mode<const N: usize, T: Real, R: Rod<N>, const FIELD: bool>(
 /// The lowest `M` modes of the link (frequencies and, where `FIELDS`, shapes), computed once.
 fn modes_with<const N: usize, const M: usize, T: Real, R: Rod<N>, const FIELDS: bool>(
     pose: &Pose<N, T>,
+    payload: Payload<T>,
 ) -> Result<[(T, LinkField<T>); M], Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
     check_scalar::<T>(R::MAGNITUDES)?;
     pose.check()?;
-    check_stable::<N, T, R>(pose)?;
-    let first = non_oscillatory::<N, T, R>(pose);
+    check_stable::<N, T, R>(pose, payload)?;
+    let first = non_oscillatory::<N, T, R>(pose, payload);
     let mut out = [(T::ZERO, LinkField::ZERO); M];
     let mut lo = -reference_eigenvalue::<N, T, R>();
     for (m, slot) in out.iter_mut().enumerate() {
-        let (lam, field) = mode::<N, T, R, FIELDS>(pose, first, m, lo)?;
+        let (lam, field) = mode::<N, T, R, FIELDS>(pose, first, m, lo, payload)?;
         *slot = (lam.max(T::ZERO).sqrt(), field);
         lo = lam;
     }
@@ -715,9 +834,10 @@ fn modes_with<const N: usize, const M: usize, T: Real, R: Rod<N>, const FIELDS: 
 /// The lowest `M` modes of the link (frequencies and shapes), computed once.
 pub(crate) fn modes<const N: usize, const M: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
+    payload: Payload<T>,
 ) -> Result<[(T, LinkField<T>); M], Error> {
     refuse_bending::<N, R>("the modes")?;
-    modes_with::<N, M, T, R, true>(pose)
+    modes_with::<N, M, T, R, true>(pose, payload)
 }
 
 /// The lowest `M` modes of the link (the chain's link `link`), computed once, as a [`Modes`] of
@@ -725,8 +845,9 @@ pub(crate) fn modes<const N: usize, const M: usize, T: Real, R: Rod<N>>(
 pub fn link_modes<const N: usize, const M: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
     link: Link,
+    payload: Payload<T>,
 ) -> Result<Modes<1, M, T>, Error> {
-    let found = modes::<N, M, T, R>(pose)?;
+    let found = modes::<N, M, T, R>(pose, payload)?;
     Ok(Modes {
         eigenvalues: found.map(|(w, _)| Complex::new(T::ZERO, w)),
         fields: found.map(|(_, f)| [f]),
@@ -736,12 +857,13 @@ pub fn link_modes<const N: usize, const M: usize, T: Real, R: Rod<N>>(
     })
 }
 
-/// Mode `mode` (0 = lowest natural frequency) at `s`, normalised to `U(l) = 1 = max |U|`: one
-/// eigenvalue search (microseconds), then one basis evaluation.
+/// Mode `mode` (0 = lowest natural frequency) at `s`, normalised to `U(l) = 1` (`max |U|`
+/// without a payload): one eigenvalue search (microseconds), then one basis evaluation.
 pub fn mode_shape<const N: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
     mode_index: usize,
     s: f64,
+    payload: Payload<T>,
 ) -> Result<Complex<T>, Error> {
     refuse_bending::<N, R>("the mode shapes")?;
     check_scalar::<T>(R::MAGNITUDES)?;
@@ -750,18 +872,21 @@ pub fn mode_shape<const N: usize, T: Real, R: Rod<N>>(
     if mode_index >= MAX_MODES {
         return Err(Error::ModeOutOfRange { mode: mode_index, max: MAX_MODES - 1 });
     }
-    check_stable::<N, T, R>(pose)?;
-    let first = non_oscillatory::<N, T, R>(pose);
-    let (_, field) = mode::<N, T, R, true>(pose, first, mode_index, -reference_eigenvalue::<N, T, R>())?;
+    check_stable::<N, T, R>(pose, payload)?;
+    let first = non_oscillatory::<N, T, R>(pose, payload);
+    let lo = -reference_eigenvalue::<N, T, R>();
+    let (_, field) = mode::<N, T, R, true>(pose, first, mode_index, lo, payload)?;
     Ok(field.value(length::<N, T, R>(), s))
 }
 
 /// The static deformation under the centrifugal load `u'' + z(0) u = -g s` with the link's
 /// boundary conditions and no tip force: `u = a C + b S - g E(s)` with the entire particular
-/// solution `E`, exact down to `Omega = 0`; for a bending link also its static bending
-/// ([`static_bending`]).
+/// solution `E`, exact down to `Omega = 0`, a payload's pull `m_p c_0` and end stiffness
+/// `m_p c_u` at the tip ([`Rod::payload_acceleration`] at `w = 0`); for a bending link also its
+/// static bending ([`static_bending`]).
 pub fn steady_state<const N: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
+    payload: Payload<T>,
 ) -> Result<LinkSteadyState<T>, Error> {
     check_scalar::<T>(R::MAGNITUDES)?;
     pose.check()?;
@@ -771,8 +896,9 @@ pub fn steady_state<const N: usize, T: Real, R: Rod<N>>(
     if ends::<N, R>() == (End::Free, End::Free) && (z != T::ZERO || g != T::ZERO) {
         return Err(Error::FreeBaseDrift { link: 0, rate: R::absolute_rate(pose).to_f64() });
     }
-    check_stable::<N, T, R>(pose)?;
-    let bending = if R::FLEXURAL_RIGIDITY > 0.0 { Some(static_bending::<N, T, R>(pose)?) } else { None };
+    check_stable::<N, T, R>(pose, payload)?;
+    let bending =
+        if R::FLEXURAL_RIGIDITY > 0.0 { Some(static_bending::<N, T, R>(pose, payload)?) } else { None };
     let state = |a: T, b: T| LinkSteadyState {
         z,
         a,
@@ -785,8 +911,12 @@ pub fn steady_state<const N: usize, T: Real, R: Rod<N>>(
     // End values of the particular part -g E(s): E(0) = E'(0) = 0, E'(l) = D(l).
     let tip = T::basis(z, l, l);
     let (d_l, _) = particular(z, l, tip);
+    let [body, pull] = tip_body::<N, T, R>(pose, T::ZERO, payload);
     // A pinned or sliding base and a free tip: the tip row alone, u'(l) = 0, in closed form.
-    if let Some(turns) = closed_form_turns::<N, R>() {
+    if let Some(turns) = closed_form_turns::<N, R>()
+        && body == T::ZERO
+        && pull == T::ZERO
+    {
         let (a, b) = if turns != 0.0 {
             (T::ZERO, g * d_l * l / tip.0) // b C(l) / l - g D(l) = 0
         } else if g == T::ZERO {
@@ -795,21 +925,24 @@ pub fn steady_state<const N: usize, T: Real, R: Rod<N>>(
             (-g * d_l / (z * l * tip.1), T::ZERO) // -a z l S(l) - g D(l) = 0
         };
         if !(a.is_finite() && b.is_finite()) {
-            return Err(past_critical::<N, T, R>(pose)?);
+            return Err(past_critical::<N, T, R>(pose, payload)?);
         }
         return Ok(state(a, b));
     }
     let (e_l, _) = cubic(z, l, l, tip.1, d_l);
     let particular_ends = [T::ZERO, T::ZERO, -g * e_l, -g * d_l];
-    let rhs =
+    // The rows on `(a, b)` equal each condition's right side less its particular part: the tip's
+    // is `E A u'(l) - m_p c_u u(l) = m_p c_0`.
+    let mut rhs =
         R::BOUNDARY.map(|row| -(0..4).fold(T::ZERO, |acc, e| acc + c::<T>(row[e]) * particular_ends[e]));
+    rhs[1] += pull + body * particular_ends[2];
     let (a, b) = if rhs == [T::ZERO; 2] {
         (T::ZERO, T::ZERO)
     } else {
-        match solve(boundary_rows::<N, R, T>(z, tip, T::ONE), rhs) {
-            Some([a, b]) => (a, b),
+        match solve(boundary_rows::<N, R, T>(z, tip, T::ONE, body), rhs) {
+            Some([a, b]) if a.is_finite() && b.is_finite() => (a, b),
             // Singular only at the critical speed itself (the count is 0 just below it).
-            None => return Err(past_critical::<N, T, R>(pose)?),
+            _ => return Err(past_critical::<N, T, R>(pose, payload)?),
         }
     };
     Ok(state(a, b))
@@ -818,9 +951,15 @@ pub fn steady_state<const N: usize, T: Real, R: Rod<N>>(
 /// A bending link's static bending in the pose (BENDING §3, stage 2): the cantilever under its
 /// rigid motion's acceleration across it ([`Rod::transverse_acceleration`]), softened by its
 /// derived spin softening (`a_vv` at `w = 0`) and stiffened by the steady axial force.
-fn static_bending<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>) -> Result<StaticBending<T>, Error> {
-    let (cantilever, tension) = cantilever::<N, T, R>(pose)?;
+fn static_bending<const N: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+    payload: Payload<T>,
+) -> Result<StaticBending<T>, Error> {
+    let (cantilever, tension) = cantilever::<N, T, R>(pose, payload)?;
     let softening = R::bending_field(pose)[3][0];
-    // No body at the tip: its rotary inertia, the only user of the frame's acceleration, is 0.
-    cantilever.static_bending(softening, R::transverse_acceleration(pose), T::ZERO, tension)
+    // The frame's angular acceleration, which a payload's rotary inertia resists: the rate of
+    // the link's own rigid acceleration across it, `c1` of `c0 + c1 s` (`dOmega/dt` for a link
+    // turning about its joint).
+    let load = R::transverse_acceleration(pose);
+    cantilever.static_bending(softening, load, load[1], tension)
 }

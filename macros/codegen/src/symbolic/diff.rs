@@ -28,6 +28,7 @@ pub fn dt(e: &Expr) -> Expr {
             | Sym::Load(_)
             | Sym::SteadyForce { .. }
             | Sym::OuterMass(_)
+            | Sym::Payload { .. }
             | Sym::Named(_) => Expr::zero(),
         },
         Node::Add(t) => Expr::add(t.iter().map(dt)),

@@ -66,6 +66,9 @@ pub enum Sym {
     /// `M_j = sum_{k>j} rho_k A_k l_k`: the mass of the links outside link `j`, which all move
     /// with the tip of link `j` (ordered beside the parameters: printed, it leads a term as they do).
     OuterMass(usize),
+    /// The payload at the tip of the last link: its mass `m_p` (`inertia` false) or its rotary
+    /// inertia `J_p` (true). Kept a symbol: its values are the chain value's, set at run time.
+    Payload { inertia: bool },
     /// The square `w^2` of the excitation frequency.
     FreqSq,
     /// `i w`: the factor each time derivative becomes for `u = U e^{iwt}`.

@@ -102,6 +102,9 @@ fn symbol(s: &Sym) -> String {
         Sym::WaveNumberSq(i) => format!("<msubsup>{}{}{}</msubsup>", mi("k"), mn(&i.to_string()), mn("2")),
         Sym::StaticLoad(i) => sub(mi("g"), *i),
         Sym::OuterMass(i) => sub(mi("M"), *i),
+        Sym::Payload { inertia } => {
+            format!("<msub>{}{}</msub>", mi(if *inertia { "J" } else { "m" }), mi("p"))
+        }
         Sym::BaseVelocity { link, across, dt } => {
             let p = format!(
                 "<msub>{}<mrow>{}<mo lspace=\"0\" rspace=\"0\">{}</mo></mrow></msub>",

@@ -220,6 +220,7 @@ impl Notation for Unicode {
             Sym::WaveNumberSq(i) => format!("k{}²", subscript(*i)),
             Sym::StaticLoad(i) => format!("g{}", subscript(*i)),
             Sym::OuterMass(i) => format!("M{}", subscript(*i)),
+            Sym::Payload { inertia } => if *inertia { "Jₚ" } else { "mₚ" }.into(),
             Sym::BaseVelocity { link, across, dt } => {
                 let order =
                     if *dt == 0 { String::new() } else { format!("⁽{}⁾", superscript(i32::from(*dt))) };
@@ -299,6 +300,7 @@ impl Notation for Latex {
             Sym::WaveNumberSq(i) => format!("k_{{{i}}}^{{2}}"),
             Sym::StaticLoad(i) => format!("g_{{{i}}}"),
             Sym::OuterMass(i) => format!("M_{{{i}}}"),
+            Sym::Payload { inertia } => if *inertia { "J_{p}" } else { "m_{p}" }.into(),
             Sym::BaseVelocity { link, across, dt } => {
                 let order = if *dt == 0 { String::new() } else { format!("^{{({dt})}}") };
                 format!("\\dot{{p}}_{{{link}{}}}{order}", if *across { "\\perp" } else { "\\parallel" })

@@ -73,6 +73,7 @@ fn clamped_count<const N: usize, T: Real, Ch: Coupled<N>>(z: &[Complex<T>; N]) -
                             (s, c),
                             base,
                             End::Pinned,
+                            T::ZERO,
                         ))
                     }
                 }

@@ -65,7 +65,7 @@ use crate::derived::{Coefficients, Coupled, LinkConstants, Poly, Serial};
 use crate::error::{OVERFLOW, check_frequency, finite};
 use crate::real::c;
 use crate::results::{LinkField, LinkSteadyState, Modes, SteadyState};
-use crate::{Complex, Error, MAX_MODES, Point, Pose, Real};
+use crate::{Complex, Error, MAX_MODES, Payload, Point, Pose, Real};
 use count::*;
 use stability::*;
 use system::*;
@@ -81,15 +81,22 @@ pub(super) enum Route {
     Chain,
 }
 
-/// The entry of every chain solver: one link routed to its rod; otherwise the scalar checked to
-/// hold the chain's constants and the pose to be finite.
+/// The entry of every chain solver: one link routed to its rod (which takes the payload);
+/// otherwise the scalar checked to hold the chain's constants and the pose to be finite.
 #[inline(always)]
-pub(super) fn route<const N: usize, T: Real, Ch: Coupled<N>>(pose: &Pose<N, T>) -> Result<Route, Error> {
+pub(super) fn route<const N: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    payload: Payload<T>,
+) -> Result<Route, Error> {
     if N == 1 {
         return Ok(Route::Rod);
     }
     if Ch::BENDS {
         return Err(Error::BendingNotModelled { solver: "the coupled chain of several links" });
+    }
+    // Its rotary inertia is turned rigidly with the last link: only its mass loads the axial field.
+    if payload.mass != T::ZERO {
+        return Err(Error::PayloadNotModelled { solver: "the coupled chain of several links" });
     }
     check_scalar::<T>(Ch::MAGNITUDES)?;
     pose.check()?;

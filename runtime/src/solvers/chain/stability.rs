@@ -200,8 +200,8 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
 pub fn check_stable_by_scan<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
 ) -> Result<(), Error> {
-    match route::<N, T, Ch>(pose)? {
-        Route::Rod => rod::check_stable::<N, T, Ch::FirstLink>(pose),
+    match route::<N, T, Ch>(pose, Payload::NONE)? {
+        Route::Rod => rod::check_stable::<N, T, Ch::FirstLink>(pose, Payload::NONE),
         Route::Chain => {
             let frozen = Frozen::<N, D, T, Ch>::at(pose);
             frozen.check_finite()?;
@@ -266,9 +266,10 @@ fn divergence_speed<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
 /// nonzero rate: a rigid mode, which `growth_rates` reports and [`steady_state`] refuses.
 pub fn critical_speed<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     angles: &[T; N],
+    payload: Payload<T>,
 ) -> Result<T, Error> {
-    match route::<N, T, Ch>(&Pose::of(*angles, [T::ZERO; N]))? {
-        Route::Rod => rod::critical_speed::<N, T, Ch::FirstLink>(angles),
+    match route::<N, T, Ch>(&Pose::of(*angles, [T::ZERO; N]), payload)? {
+        Route::Rod => rod::critical_speed::<N, T, Ch::FirstLink>(angles, payload),
         Route::Chain => divergence_speed::<N, D, T, Ch>(angles),
     }
 }

@@ -11,9 +11,10 @@ use super::*;
 /// diverges (`Error::PastCriticalSpeed`).
 pub fn steady_state<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
+    payload: Payload<T>,
 ) -> Result<SteadyState<N, T>, Error> {
-    if let Route::Rod = route::<N, T, Ch>(pose)? {
-        let link = rod::steady_state::<N, T, Ch::FirstLink>(pose)?;
+    if let Route::Rod = route::<N, T, Ch>(pose, payload)? {
+        let link = rod::steady_state::<N, T, Ch::FirstLink>(pose, payload)?;
         return Ok(SteadyState { links: [link; N], chain: Ch::CHAIN });
     }
     let slides = base_slides::<N, Ch>();

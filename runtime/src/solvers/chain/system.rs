@@ -302,9 +302,10 @@ type Transferred<const N: usize, T> = (Fields<N, T>, Serial<N, T>);
 pub fn receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
     w: T,
+    payload: Payload<T>,
 ) -> Result<Complex<T>, Error> {
-    match route::<N, T, Ch>(pose)? {
-        Route::Rod => rod::receptance::<N, T, Ch::FirstLink>(pose, w),
+    match route::<N, T, Ch>(pose, payload)? {
+        Route::Rod => rod::receptance::<N, T, Ch::FirstLink>(pose, w, payload),
         Route::Chain => chain_receptance::<N, D, T, Ch>(pose, w),
     }
 }
@@ -345,8 +346,8 @@ pub fn receptance_whole_system<const N: usize, const D: usize, T: Real, Ch: Coup
     pose: &Pose<N, T>,
     w: T,
 ) -> Result<Complex<T>, Error> {
-    match route::<N, T, Ch>(pose)? {
-        Route::Rod => rod::receptance::<N, T, Ch::FirstLink>(pose, w),
+    match route::<N, T, Ch>(pose, Payload::NONE)? {
+        Route::Rod => rod::receptance::<N, T, Ch::FirstLink>(pose, w, Payload::NONE),
         Route::Chain => whole_system_receptance::<N, D, T, Ch>(pose, check_frequency(w)?),
     }
 }
@@ -357,10 +358,11 @@ pub fn point_receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>
     pose: &Pose<N, T>,
     w: T,
     at: Point,
+    payload: Payload<T>,
 ) -> Result<Complex<T>, Error> {
-    if let Route::Rod = route::<N, T, Ch>(pose)? {
+    if let Route::Rod = route::<N, T, Ch>(pose, payload)? {
         at.check_in(Ch::CHAIN, &lengths::<N, T, Ch>())?;
-        return rod::point_receptance::<N, T, Ch::FirstLink>(pose, w, at.s);
+        return rod::point_receptance::<N, T, Ch::FirstLink>(pose, w, at.s, payload);
     }
     let length = lengths::<N, T, Ch>();
     let (link, s) = at.check_in(Ch::CHAIN, &length)?;

@@ -632,7 +632,7 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
 pub fn spectral_method<const N: usize, const D: usize, const M: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
 ) -> Result<SpectralMethod, Error> {
-    match route::<N, T, Ch>(pose)? {
+    match route::<N, T, Ch>(pose, Payload::NONE)? {
         Route::Rod => Ok(SpectralMethod::Counted),
         Route::Chain => {
             let frozen = Frozen::<N, D, T, Ch>::at(pose);
@@ -650,8 +650,8 @@ pub fn eigenvalues_by_search<const N: usize, const D: usize, const M: usize, T: 
     pose: &Pose<N, T>,
 ) -> Result<[Complex<T>; M], Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
-    match route::<N, T, Ch>(pose)? {
-        Route::Rod => eigenvalues::<N, D, M, T, Ch>(pose),
+    match route::<N, T, Ch>(pose, Payload::NONE)? {
+        Route::Rod => eigenvalues::<N, D, M, T, Ch>(pose, Payload::NONE),
         Route::Chain => {
             let frozen = Frozen::<N, D, T, Ch>::at(pose);
             frozen.check_finite()?;
@@ -671,11 +671,12 @@ fn eigenvalue_of<T: Real>(w: Complex<T>) -> Complex<T> {
 /// ascending in `Im lambda`); `Re lambda > 0` is a growing mode.
 pub fn eigenvalues<const N: usize, const D: usize, const M: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
+    payload: Payload<T>,
 ) -> Result<[Complex<T>; M], Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
-    match route::<N, T, Ch>(pose)? {
+    match route::<N, T, Ch>(pose, payload)? {
         Route::Rod => {
-            let w = rod::natural_frequencies::<N, M, T, Ch::FirstLink>(pose)?;
+            let w = rod::natural_frequencies::<N, M, T, Ch::FirstLink>(pose, payload)?;
             Ok(w.map(|w| Complex::new(T::ZERO, w)))
         }
         Route::Chain => {
@@ -692,8 +693,9 @@ pub fn eigenvalues<const N: usize, const D: usize, const M: usize, T: Real, Ch: 
 /// eigenvalues `lambda = i w` of the oscillatory free vibrations.
 pub fn natural_frequencies<const N: usize, const D: usize, const M: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
+    payload: Payload<T>,
 ) -> Result<[T; M], Error> {
-    Ok(eigenvalues::<N, D, M, T, Ch>(pose)?.map(|l| l.im))
+    Ok(eigenvalues::<N, D, M, T, Ch>(pose, payload)?.map(|l| l.im))
 }
 
 /// Growth rates (1/s, largest first) of the non-oscillatory free vibrations, the zeros
@@ -715,9 +717,10 @@ pub fn natural_frequencies<const N: usize, const D: usize, const M: usize, T: Re
 pub fn growth_rates<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
     out: &mut [T],
+    payload: Payload<T>,
 ) -> Result<usize, Error> {
-    match route::<N, T, Ch>(pose)? {
-        Route::Rod => rod::growth_rates::<N, T, Ch::FirstLink>(pose, out),
+    match route::<N, T, Ch>(pose, payload)? {
+        Route::Rod => rod::growth_rates::<N, T, Ch::FirstLink>(pose, out, payload),
         Route::Chain => {
             let frozen = Frozen::<N, D, T, Ch>::at(pose);
             frozen.check_finite()?;
@@ -733,8 +736,8 @@ pub fn growth_rates_by_scan<const N: usize, const D: usize, T: Real, Ch: Coupled
     pose: &Pose<N, T>,
     out: &mut [T],
 ) -> Result<usize, Error> {
-    match route::<N, T, Ch>(pose)? {
-        Route::Rod => rod::growth_rates::<N, T, Ch::FirstLink>(pose, out),
+    match route::<N, T, Ch>(pose, Payload::NONE)? {
+        Route::Rod => rod::growth_rates::<N, T, Ch::FirstLink>(pose, out, Payload::NONE),
         Route::Chain => {
             let frozen = Frozen::<N, D, T, Ch>::at(pose);
             frozen.check_finite()?;
@@ -779,10 +782,11 @@ impl<T: Real> Rates<'_, T> {
 /// The lowest `M` free vibrations, eigenvalues and mode shapes, computed once ([`Modes`]).
 pub fn modes<const N: usize, const D: usize, const M: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
+    payload: Payload<T>,
 ) -> Result<Modes<N, M, T>, Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
-    if let Route::Rod = route::<N, T, Ch>(pose)? {
-        let found = rod::modes::<N, M, T, Ch::FirstLink>(pose)?;
+    if let Route::Rod = route::<N, T, Ch>(pose, payload)? {
+        let found = rod::modes::<N, M, T, Ch::FirstLink>(pose, payload)?;
         return Ok(Modes {
             eigenvalues: found.map(|(w, _)| Complex::new(T::ZERO, w)),
             fields: found.map(|(_, f)| [f; N]),
@@ -814,11 +818,12 @@ pub fn mode_shape<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
     mode: usize,
     at: Point,
+    payload: Payload<T>,
 ) -> Result<Complex<T>, Error> {
     let length = lengths::<N, T, Ch>();
     let (link, s) = at.check_in(Ch::CHAIN, &length)?;
-    if let Route::Rod = route::<N, T, Ch>(pose)? {
-        return rod::mode_shape::<N, T, Ch::FirstLink>(pose, mode, at.s);
+    if let Route::Rod = route::<N, T, Ch>(pose, payload)? {
+        return rod::mode_shape::<N, T, Ch::FirstLink>(pose, mode, at.s, payload);
     }
     if mode >= MAX_MODES {
         return Err(Error::ModeOutOfRange { mode, max: MAX_MODES - 1 });

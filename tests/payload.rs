@@ -1,0 +1,420 @@
+//! A payload at the tip of the last link (BENDING §1, §5): declared in `chain!` or set on the
+//! chain value at run time, it loads the decoupled model's last link along it (the rod with a
+//! tip mass, in closed form) and across it (the cantilever with a tip mass and rotary inertia,
+//! the 4x4 boundary determinant of BENDING §5).
+
+#[path = "support/figures.rs"]
+mod figures;
+
+use figures::figure;
+use transflex::{Complex, Error, Link, Payload, Pose};
+use transflex_runtime::solvers::beam::{BeamField, Cantilever};
+use transflex_runtime::solvers::spectrum::bracketed_zero;
+
+const E: f64 = 70e9;
+const RHO: f64 = 2700.0;
+const A: f64 = 1e-4;
+const L: f64 = 1.0;
+const I: f64 = A * A / 12.0;
+/// The link's own mass `rho A l`, kg.
+const LINK_MASS: f64 = RHO * A * L;
+
+transflex::chain! {
+    /// The paper's rod fixed at the origin, carrying a payload of its own mass.
+    pub struct LoadedRod {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        payload(m = 0.27),
+    }
+}
+
+transflex::chain! {
+    /// The same rod, its payload set at run time only.
+    pub struct RuntimeRod {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        payload(m = 0.0),
+    }
+}
+
+transflex::chain! {
+    /// The same rod without a payload.
+    pub struct BareRod {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+    }
+}
+
+transflex::chain! {
+    /// The paper's link, square section, bending, with a payload of mass and inertia.
+    pub struct LoadedBeam {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, I = 1e-4 * 1e-4 / 12.0),
+        payload(mass = 0.27, inertia = 0.002),
+    }
+}
+
+transflex::chain! {
+    /// A two-link arm whose forearm bends and carries a gripper.
+    pub struct LoadedArm {
+        base: fixed,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        link fore(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.7, I = 1e-4 * 1e-4 / 12.0),
+        payload(m = 0.5, J = 1e-3),
+    }
+}
+
+/// `sqrt(E / rho)`, m/s.
+fn wave_speed() -> f64 {
+    (E / RHO).sqrt()
+}
+
+/// The roots `x_n` of the fixed rod's tip-mass equation `x tan x = a` (`a = rho A l / m_p`), one
+/// in each `(n pi, n pi + pi/2)`.
+fn tip_mass_roots(a: f64, count: usize) -> Vec<f64> {
+    (0..count)
+        .map(|n| {
+            let lo = n as f64 * std::f64::consts::PI;
+            let hi = lo + std::f64::consts::FRAC_PI_2 * (1.0 - 1e-15);
+            let f = |x: f64| x * x.sin() - a * x.cos();
+            bracketed_zero(&f, (lo, f(lo)), (hi, f(hi)), None, hi).expect("one root in each branch")
+        })
+        .collect()
+}
+
+/// The fixed rod with a tip mass `m` turning at `rate`: its natural frequencies in closed form,
+/// `k_n l = x_n`, `k^2 = rho (w^2 + Omega^2) / E`.
+fn rod_frequencies(m: f64, rate: f64, count: usize) -> Vec<f64> {
+    tip_mass_roots(LINK_MASS / m, count)
+        .into_iter()
+        .map(|x| ((wave_speed() * x / L).powi(2) - rate * rate).sqrt())
+        .collect()
+}
+
+fn relative(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+#[test]
+fn a_rod_with_a_tip_mass_has_the_closed_form_spectrum_at_rest_and_turning() {
+    let mut worst: f64 = 0.0;
+    for m in [0.27, 0.01, 0.5, 5.0, 200.0] {
+        let rod = RuntimeRod::new().with_payload(Payload::new(m, 0.0).unwrap()).unwrap();
+        // The critical speed, where the first root's frequency reaches zero (187 rad/s at m = 200).
+        let critical = tip_mass_roots(LINK_MASS / m, 1)[0] / L * wave_speed();
+        for rate in [0.0, 100.0, 1000.0, 2000.0] {
+            let pose = Pose::new([0.0], [rate]);
+            if rate > critical {
+                let past = rod.natural_frequencies::<8>(&pose);
+                assert!(matches!(past, Err(Error::PastCriticalSpeed { .. })), "m {m}, rate {rate}: {past:?}");
+                continue;
+            }
+            let found: [f64; 8] = rod.natural_frequencies(&pose).unwrap();
+            let closed = rod_frequencies(m, rate, 8);
+            for (f, c) in found.iter().zip(&closed) {
+                worst = worst.max(relative(*f, *c));
+            }
+            let decoupled: [f64; 8] = rod.link_natural_frequencies(&pose, Link(0)).unwrap();
+            assert_eq!(decoupled, found, "one link: one rod");
+        }
+    }
+    figure("payload.rod_spectra.worst", format!("{worst:.1e}"));
+    assert!(worst < 1e-12, "{worst:e}");
+}
+
+#[test]
+fn a_rod_with_a_tip_mass_has_the_closed_form_receptance_mode_shapes_steady_state_and_critical_speed() {
+    let m = 0.27;
+    let rod = LoadedRod::new();
+    let ea = E * A;
+    // Receptance U(l)/F = sin kl / (E A k cos kl - m (w^2 + Omega^2) sin kl).
+    let mut worst: f64 = 0.0;
+    for rate in [0.0, 300.0, 2000.0] {
+        let pose = Pose::new([0.0], [rate]);
+        for w in [10.0, 2500.0, 7000.0, 12_000.0, 40_000.0] {
+            let k = (RHO * (w * w + rate * rate) / E).sqrt();
+            let closed = (k * L).sin() / (ea * k * (k * L).cos() - m * (w * w + rate * rate) * (k * L).sin());
+            let found = rod.receptance(&pose, w).unwrap();
+            assert_eq!(found.im, 0.0);
+            worst = worst.max(relative(found.re, closed));
+            // The tip mass's inertia counts away from the static limit.
+            let bare = BareRod::new().receptance(&pose, w).unwrap().re;
+            assert!(w < 100.0 || relative(bare, closed) > 1e-3, "w {w}: the payload changes the receptance");
+        }
+        // Mode n: U = sin(k_n s) / sin(k_n l).
+        let x = tip_mass_roots(LINK_MASS / m, 4);
+        for (n, xn) in x.iter().enumerate() {
+            for s in [0.2, 0.5, 0.9] {
+                let found = rod.mode_shape(&pose, n, Link(0).at(s)).unwrap();
+                let closed = (xn * s / L).sin() / xn.sin();
+                worst = worst.max((found.re - closed).abs());
+            }
+        }
+    }
+    figure("payload.rod_receptance_modes.worst", format!("{worst:.1e}"));
+    assert!(worst < 1e-11, "{worst:e}");
+
+    // Steady state: u0 = B sin(k s) - s, B = E A / (E A k cos kl - m Omega^2 sin kl), so that
+    // E A u0'(l) = m Omega^2 (l + u0(l)) (the payload's pull), and the root force E A (B k - 1).
+    // (`B k - 1` and `B sin kl - l` written without their cancellations at small `k l`, the
+    // rates kept where the second's, `1e-16 / (k l)^2`, is below the tolerance.)
+    for rate in [200.0, 500.0, 3000.0] {
+        let k = rate * (RHO / E).sqrt();
+        let (x, pull) = (k * L, m * rate * rate);
+        let denominator = ea * k * x.cos() - pull * x.sin();
+        let steady = rod.steady_state(&Pose::new([0.0], [rate])).unwrap();
+        let tip = steady.tip_displacements()[0];
+        let root = steady.root_forces()[0];
+        let closed_tip = (ea * (x.sin() - x * x.cos()) + L * pull * x.sin()) / denominator;
+        let closed_root = ea * (ea * k * 2.0 * (x / 2.0).sin().powi(2) + pull * x.sin()) / denominator;
+        assert!(relative(tip, closed_tip) < 1e-10, "rate {rate}: {tip:e} against {closed_tip:e}");
+        assert!(relative(root, closed_root) < 1e-12, "rate {rate}: {root:e} against {closed_root:e}");
+        // The pull of a payload of the link's own mass: more than the link's own pull (rho A l^2 / 2).
+        let bare = BareRod::new().steady_state(&Pose::new([0.0], [rate])).unwrap().root_forces()[0];
+        assert!(root > 2.9 * bare, "rate {rate}: {root} against {bare}");
+    }
+
+    // The critical speed: x tan x = rho A l / m at x = Omega l sqrt(rho / E).
+    let [x] = tip_mass_roots(LINK_MASS / m, 1)[..] else { unreachable!() };
+    let critical = x / L * wave_speed();
+    let found = rod.critical_speed(&[0.0]).unwrap();
+    // (The solvers' critical speed is where the first frequency enters the band they count as
+    // non-oscillatory, `w^2` within 1e-12 of the scale `(pi c / l)^2`: 7e-12 below the root here.)
+    assert!(relative(found, critical) < 1e-10, "{found} against {critical}");
+    figure("payload.rod_critical_speed.relative", format!("{:.1e}", relative(found, critical)));
+    assert!(found < BareRod::new().critical_speed(&[0.0]).unwrap());
+    let past = rod.natural_frequencies::<2>(&Pose::new([0.0], [1.001 * critical]));
+    assert!(matches!(past, Err(Error::PastCriticalSpeed { .. })), "{past:?}");
+    let mut rates = [0.0; 2];
+    assert_eq!(rod.growth_rates(&Pose::new([0.0], [0.999 * critical]), &mut rates).unwrap(), 0);
+    assert_eq!(rod.growth_rates(&Pose::new([0.0], [1.001 * critical]), &mut rates).unwrap(), 1);
+}
+
+/// The roots `x = beta l` of the clamped beam with a tip mass `m` and rotary inertia `J` at rest
+/// (BENDING §5): with `V = a (cosh - cos) + b (sinh - sin)` of `beta s`, the tip's conditions
+/// `E I V''(l) = J w^2 V'(l)` and `E I V'''(l) = -m w^2 V(l)` (`w^2 = E I beta^4 / (rho A)`)
+/// are the boundary determinant with the clamp's two rows eliminated, multiplied out:
+///
+/// ```text
+/// 1 + cos x cosh x + mu x (cos x sinh x - sin x cosh x) - iota x^3 (sinh x cos x + sin x cosh x)
+///   + mu iota x^4 (1 - cos x cosh x) = 0,    mu = m / (rho A l),  iota = J / (rho A l^3)
+/// ```
+///
+/// divided by `cosh x` (which keeps its digits at large `x`); `cos x cosh x = -1` without a body.
+fn tip_body_beam_roots(m: f64, j: f64, up_to: f64) -> Vec<f64> {
+    let (mu, iota) = (m / LINK_MASS, j / (LINK_MASS * L * L));
+    let determinant = |x: f64| {
+        let (sech, tanh, c, s) = (1.0 / x.cosh(), x.tanh(), x.cos(), x.sin());
+        sech + c + mu * x * (c * tanh - s) - iota * x.powi(3) * (tanh * c + s)
+            + mu * iota * x.powi(4) * (sech - c)
+    };
+    let steps = 20_000;
+    let mut roots = Vec::new();
+    for k in 0..steps {
+        let (lo, hi) = (up_to * k as f64 / steps as f64 + 1e-9, up_to * (k + 1) as f64 / steps as f64);
+        if determinant(lo).signum() != determinant(hi).signum() {
+            roots.push(
+                bracketed_zero(&determinant, (lo, determinant(lo)), (hi, determinant(hi)), None, hi).unwrap(),
+            );
+        }
+    }
+    roots
+}
+
+#[test]
+fn a_bending_link_with_a_payload_at_rest_has_the_closed_form_spectrum() {
+    let (m, j) = (0.27, 0.002);
+    let beam = LoadedBeam::new();
+    assert_eq!(beam.payload(), Payload { mass: m, inertia: j });
+    let found: [f64; 10] = beam.natural_frequencies(&Pose::new([0.0], [0.0])).unwrap();
+    // At rest the fields do not couple: the spectrum is the bending roots' and the rod's,
+    // interleaved.
+    let bending_scale = (E * I / (RHO * A * L.powi(4))).sqrt();
+    let mut closed: Vec<f64> =
+        tip_body_beam_roots(m, j, 60.0).into_iter().map(|x| x * x * bending_scale).collect();
+    closed.extend(rod_frequencies(m, 0.0, 3));
+    closed.sort_by(f64::total_cmp);
+    let worst = found.iter().zip(&closed).map(|(f, c)| relative(*f, *c)).fold(0.0, f64::max);
+    figure("payload.beam_at_rest.worst", format!("{worst:.1e}"));
+    assert!(worst < 1e-10, "{found:?} against {:?}", &closed[..10]);
+    // Without the payload the first bending frequency is the cantilever's, 3.516 of the scale.
+    let free = LoadedBeam::new().with_payload(Payload::NONE).unwrap();
+    let [first]: [f64; 1] = free.natural_frequencies(&Pose::new([0.0], [0.0])).unwrap();
+    assert!(relative(first, 1.875_104_068_711_961_2_f64.powi(2) * bending_scale) < 1e-10);
+    assert!(found[0] < 0.6 * first, "the payload lowers the first bending frequency");
+}
+
+/// The declared link's bending solvers against the runtime's cantilever with the same tip body,
+/// made by hand: the payload reaches every one of them, turning and accelerating.
+#[test]
+fn every_bending_solver_of_the_last_link_carries_the_payload() {
+    let payload = Payload { mass: 0.4, inertia: 0.003 };
+    let beam = LoadedBeam::new().with_payload(payload).unwrap();
+    let period = (RHO * A * L.powi(4) / (E * I)).sqrt();
+    for eta in [0.0, 3.0, 9.0] {
+        let rate = eta / period;
+        let pose = Pose::new([0.0], [rate]);
+        let hand = Cantilever { ea: E * A, ei: E * I, rho_a: RHO * A, length: L, rate, tip: payload };
+        let found: [f64; 6] = beam.link_natural_frequencies(&pose, Link(0)).unwrap();
+        let by_hand: [f64; 6] = hand.natural_frequencies().unwrap();
+        for (f, h) in found.iter().zip(&by_hand) {
+            assert!(relative(*f, *h) < 1e-12, "eta {eta}: {found:?} against {by_hand:?}");
+        }
+        let mode = beam.link_bending_mode(&pose, Link(0), 1).unwrap();
+        let by_hand_mode = hand.mode(1).unwrap();
+        assert!(relative(mode.frequency(), by_hand_mode.frequency()) < 1e-12);
+        for s in [0.3, 1.0] {
+            let (a, b) = (mode.at(s).unwrap(), by_hand_mode.at(s).unwrap());
+            for k in 0..2 {
+                assert!((a[k] - b[k]).norm() < 1e-10, "eta {eta}, s {s}: {a:?} against {b:?}");
+            }
+        }
+        // The forced field on (U, V): the hand-made cantilever's on (U, W) with the Coriolis
+        // couplings turned a quarter period (`V = i W`).
+        let tension = hand.tension().unwrap();
+        let bare = LoadedBeam::new().with_payload(Payload::NONE).unwrap();
+        for w in [20.0, 150.0, 3000.0] {
+            let real = hand.field(w, tension);
+            let field = BeamField {
+                ea: real.ea,
+                ei: real.ei,
+                length: real.length,
+                a_uu: real.a_uu.into(),
+                a_uv: Complex::new(0.0, -real.a_uv),
+                a_vu: Complex::new(0.0, real.a_vu),
+                a_vv: real.a_vv.into(),
+                tension,
+                modulus: Complex::new(1.0, 0.0),
+            };
+            let close = |a: Complex<f64>, b: Complex<f64>, what: &str| {
+                assert!(
+                    (a - b).norm() <= 1e-10 * b.norm().max(1e-300),
+                    "eta {eta}, w {w}, {what}: {a} against {b}"
+                );
+            };
+            let matrix = beam.link_receptance_matrix(&pose, Link(0), w).unwrap();
+            let by_hand = hand.tip_receptance(w, &field).unwrap();
+            for (row, hand_row) in matrix.iter().zip(&by_hand) {
+                for (x, y) in row.iter().zip(hand_row) {
+                    close(*x, *y, "receptance");
+                }
+            }
+            let moved = beam.link_transmissibility(&pose, Link(0), w).unwrap();
+            for (x, y) in moved.iter().zip(&hand.transmissibility(w, &field).unwrap()) {
+                close(*x, *y, "transmissibility");
+            }
+            let free = bare.link_receptance_matrix(&pose, Link(0), w).unwrap();
+            assert!(
+                (matrix[1][1] - free[1][1]).norm() > 1e-3 * free[1][1].norm(),
+                "w {w}: the payload counts"
+            );
+        }
+    }
+}
+
+/// Under an angular acceleration `a` at rest the link bends statically under `-rho A a s` along
+/// it, the payload's inertia `-m a l` across its tip and its rotary inertia's `-J a`: by
+/// superposition of the cantilever's closed forms, `E I v(l) = 11 q l^5 / 120 + P l^3 / 3 +
+/// M l^2 / 2` and the root moment `q l^3 / 3 + P l + M` (`q = -rho A a`, `P = -m a l`, `M = -J a`).
+#[test]
+fn the_static_bending_of_a_link_carries_its_payload() {
+    let (m, j) = (0.27, 0.002);
+    for a in [30.0, -12.5] {
+        let pose = Pose::new([0.0], [0.0]).with_accelerations([a]);
+        let steady = LoadedBeam::new().link_steady_state(&pose, Link(0)).unwrap();
+        let (q, p, moment) = (-RHO * A * a, -m * a * L, -j * a);
+        let ei = E * I;
+        let tip = (11.0 * q * L.powi(5) / 120.0 + p * L.powi(3) / 3.0 + moment * L * L / 2.0) / ei;
+        let root = q * L.powi(3) / 3.0 + p * L + moment;
+        let found = steady.transverse_displacement(L).unwrap();
+        assert!(relative(found, tip) < 1e-10, "a {a}: {found:e} against {tip:e}");
+        let found = steady.root_bending_moment().unwrap();
+        assert!(relative(found, root) < 1e-10, "a {a}: {found:e} against {root:e}");
+    }
+}
+
+#[test]
+fn a_runtime_payload_gives_what_the_declared_one_gives() {
+    let declared = LoadedRod::new();
+    let runtime = RuntimeRod::new().with_payload(Payload::new(0.27, 0.0).unwrap()).unwrap();
+    let pose = Pose::new([0.0], [700.0]);
+    assert_eq!(declared.receptance(&pose, 3000.0).unwrap(), runtime.receptance(&pose, 3000.0).unwrap());
+    assert_eq!(
+        declared.natural_frequencies::<5>(&pose).unwrap(),
+        runtime.natural_frequencies::<5>(&pose).unwrap()
+    );
+    assert_eq!(
+        declared.steady_state(&pose).unwrap().tip_displacements(),
+        runtime.steady_state(&pose).unwrap().tip_displacements()
+    );
+    // No payload is the free tip, whose closed forms the general path meets to rounding.
+    let none = RuntimeRod::new();
+    assert_eq!(none.payload(), Payload::NONE);
+    for (w, rate) in [(3000.0, 0.0), (12_000.0, 800.0)] {
+        let pose = Pose::new([0.0], [rate]);
+        let (a, b) = (none.receptance(&pose, w).unwrap(), BareRod::new().receptance(&pose, w).unwrap());
+        assert!(relative(a.re, b.re) < 1e-13, "{a} against {b}");
+        let fa: [f64; 4] = none.natural_frequencies(&pose).unwrap();
+        let fb: [f64; 4] = BareRod::new().natural_frequencies(&pose).unwrap();
+        for (x, y) in fa.iter().zip(&fb) {
+            assert!(relative(*x, *y) < 1e-13, "{fa:?} against {fb:?}");
+        }
+    }
+    // A changed payload is a changed chain value.
+    assert_ne!(declared, declared.with_payload(Payload::new(0.3, 0.0).unwrap()).unwrap());
+    assert_eq!(format!("{declared:?}"), "LoadedRod { payload: Payload { mass: 0.27, inertia: 0.0 } }");
+}
+
+#[test]
+fn a_payload_out_of_range_and_the_solvers_that_do_not_carry_one_are_refused() {
+    for (mass, inertia) in
+        [(-0.1, 0.0), (f64::NAN, 0.0), (0.0, -1e-300), (f64::INFINITY, 0.0), (0.1, f64::NAN)]
+    {
+        let refused = LoadedRod::new().with_payload(Payload { mass, inertia });
+        assert!(matches!(refused, Err(Error::NonFinite { .. })), "{mass}, {inertia}: {refused:?}");
+        assert!(Payload::new(mass, inertia).is_err());
+    }
+    let arm = LoadedArm::new();
+    let pose = Pose::new([0.0, 0.3], [20.0, 0.0]);
+    // The decoupled model carries it on the last link only.
+    let carried: [f64; 3] = arm.link_natural_frequencies(&pose, LoadedArm::FORE).unwrap();
+    let free: [f64; 3] =
+        arm.with_payload(Payload::NONE).unwrap().link_natural_frequencies(&pose, LoadedArm::FORE).unwrap();
+    assert!(carried[0] < 0.7 * free[0], "{carried:?} against {free:?}");
+    let upper: [f64; 3] = arm.link_natural_frequencies(&pose, LoadedArm::UPPER).unwrap();
+    let upper_free: [f64; 3] =
+        arm.with_payload(Payload::NONE).unwrap().link_natural_frequencies(&pose, LoadedArm::UPPER).unwrap();
+    assert_eq!(upper, upper_free, "the payload is at the last link's tip only");
+}
+
+transflex::chain! {
+    /// Two rigid-in-bending links with a payload: the coupled chain refuses it.
+    pub struct LoadedPair {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.7),
+        payload(m = 0.5),
+    }
+}
+
+#[test]
+fn the_coupled_chain_and_the_simulation_refuse_a_payload_with_mass() {
+    let pair = LoadedPair::new();
+    let pose = Pose::new([0.0, 0.3], [20.0, 0.0]);
+    let refused = |r: Result<(), Error>| assert!(matches!(r, Err(Error::PayloadNotModelled { .. })), "{r:?}");
+    refused(pair.receptance(&pose, 100.0).map(drop));
+    refused(pair.natural_frequencies::<2>(&pose).map(drop));
+    refused(pair.steady_state(&pose).map(drop));
+    refused(pair.critical_speed(&[0.0, 0.3]).map(drop));
+    refused(pair.growth_rates(&pose, &mut [0.0; 2]).map(drop));
+    refused(pair.modes::<2>(&pose).map(drop));
+    refused(pair.simulation::<2>(&pose, transflex::Start::AtRest, transflex::Damping::none()).map(drop));
+    // Its rotary inertia alone does not load the axial field; without mass the chain is solved.
+    let inertia_only = pair.with_payload(Payload::new(0.0, 0.01).unwrap()).unwrap();
+    let [w]: [f64; 1] = inertia_only.natural_frequencies(&pose).unwrap();
+    assert!(w > 0.0);
+    // The decoupled model carries it on the last link.
+    let carried = pair.link_receptance(&pose, Link(1), 3000.0).unwrap();
+    let free = pair.with_payload(Payload::NONE).unwrap().link_receptance(&pose, Link(1), 3000.0).unwrap();
+    assert!(relative(carried.re, free.re) > 1e-3);
+}
