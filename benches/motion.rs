@@ -28,7 +28,13 @@ fn move_of<const N: usize>() -> Cycloidal<N> {
 /// Steps a simulation along the move, one step per iteration.
 fn bench_steps<const N: usize, const M: usize, C: transflex::Chain<N, Scalar = f64>>(b: divan::Bencher) {
     let motion = move_of::<N>();
-    let mut sim = Simulation::<N, M, C>::new(&motion.pose(0.0), Start::AtRest, Damping::none()).unwrap();
+    let mut sim = Simulation::<N, M, C>::new(
+        &motion.pose(0.0),
+        Start::AtRest,
+        Damping::none(),
+        transflex::Payload::NONE,
+    )
+    .unwrap();
     let mut t = 0.0;
     b.bench_local(|| {
         t += DT;

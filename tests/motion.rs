@@ -17,7 +17,9 @@ use std::f64::consts::PI;
 use chains::{FixedRod, TwoLink, UndampedThreeLink};
 use figures::figure;
 use nalgebra::{DMatrix, DVector};
-use transflex::{Chain, ConstantRates, Cycloidal, Damping, Error, Link, Motion, Pose, Simulation, Start};
+use transflex::{
+    Chain, ConstantRates, Cycloidal, Damping, Error, Link, Motion, Payload, Pose, Simulation, Start,
+};
 
 type Complex64 = transflex::Complex<f64>;
 
@@ -138,8 +140,13 @@ fn propagator_eigenvalues<const N: usize, const M: usize, C: Chain<N, Scalar = f
     let d = N * M;
     let motion = ConstantRates { angles: pose.angles, rates: pose.rates };
     let after_one_step = |q: [[f64; M]; N], v: [[f64; M]; N]| {
-        let mut sim =
-            Simulation::<N, M, C>::new(pose, Start::State { displacement: q, velocity: v }, damping).unwrap();
+        let mut sim = Simulation::<N, M, C>::new(
+            pose,
+            Start::State { displacement: q, velocity: v },
+            damping,
+            Payload::NONE,
+        )
+        .unwrap();
         sim.step(dt, &motion.pose(dt), &[0.0; N]).unwrap();
         (*sim.coordinates(), *sim.velocities())
     };
@@ -849,7 +856,7 @@ fn the_tip_loads_projections_are_the_frequency_domains() {
     use transflex::__private::Coupled;
     fn check<const N: usize, C: Chain<N, Scalar = f64>>(poses: &[Pose<N>]) {
         for pose in poses {
-            let co = <C::Derived as Coupled<N>>::coefficients(pose);
+            let co = <C::Derived as Coupled<N>>::coefficients(pose, 0.0);
             for k in 0..N {
                 let projected = if k == N - 1 { 1.0 } else { co.point_projection[N - 1][k] };
                 assert!((projected - co.balance_load[k]).abs() < 1e-15, "link {k} at {pose:?}");

@@ -1,10 +1,16 @@
-//! A payload at the tip of the last link (BENDING §1, §5): declared in `chain!` or set on the
-//! chain value at run time, it loads the decoupled model's last link along it (the rod with a
-//! tip mass, in closed form) and across it (the cantilever with a tip mass and rotary inertia,
-//! the 4x4 boundary determinant of BENDING §5).
+//! A payload at the tip of the last link and hubs at the joints (BENDING §1, §5). Declared in
+//! `chain!` or (a payload) set on the chain value at run time, the payload loads the decoupled
+//! model's last link along it (the rod with a tip mass, in closed form) and across it (the
+//! cantilever with a tip mass and rotary inertia, the 4x4 boundary determinant of BENDING §5);
+//! in the coupled chain the payload and the hubs are lumped masses on its axial field (a
+//! collinear chain is one long rod with them; any other against the finite elements).
 
+#[path = "support/fe.rs"]
+mod fe;
 #[path = "support/figures.rs"]
 mod figures;
+#[path = "support/rng.rs"]
+mod rng;
 
 use figures::figure;
 use transflex::{Complex, Error, Link, Payload, Pose};
@@ -388,7 +394,7 @@ fn a_payload_out_of_range_and_the_solvers_that_do_not_carry_one_are_refused() {
 }
 
 transflex::chain! {
-    /// Two rigid-in-bending links with a payload: the coupled chain refuses it.
+    /// Two collinear links of one material and section, with a payload: one rod of 1.7 m.
     pub struct LoadedPair {
         base: fixed,
         link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
@@ -397,24 +403,205 @@ transflex::chain! {
     }
 }
 
+transflex::chain! {
+    /// The same links with a hub at their joint: a rod with a lumped mass 1 m from its base.
+    pub struct HubbedPair {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        hub(m = 0.3, J = 1e-3),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.7),
+    }
+}
+
+/// The fixed rod of length `length` with a point mass `m` at `a` from its base and a free tip,
+/// turning rigidly at `rate` (BENDING §5's "collinear chain ... is one long beam", axially): with
+/// `U = A sin(k s)` inside and `B cos(k (L - s))` outside, the mass's jump in force
+/// `E A [U'] = -m (w^2 + Omega^2) U(a)`, its frequencies solve
+/// `cos(k L) = (m k / (rho A)) sin(k a) cos(k (L - a))` (`m (w^2 + Omega^2) = m E k^2 / rho`).
+/// At `a = L` it is the tip mass's `x tan x = rho A L / m`.
+fn lumped_rod_frequencies(length: f64, a: f64, m: f64, rate: f64, count: usize) -> Vec<f64> {
+    let mu = m / (RHO * A);
+    let f = |k: f64| (k * length).cos() - mu * k * (k * a).sin() * (k * (length - a)).cos();
+    let (steps, top) = (40_000, (count as f64 + 1.0) * std::f64::consts::PI / length);
+    let mut out = Vec::new();
+    for i in 0..steps {
+        let (lo, hi) = (top * i as f64 / steps as f64 + 1e-12, top * (i + 1) as f64 / steps as f64);
+        if f(lo).signum() != f(hi).signum() && out.len() < count {
+            let k = bracketed_zero(&f, (lo, f(lo)), (hi, f(hi)), None, hi).unwrap();
+            out.push(((wave_speed() * k).powi(2) - rate * rate).sqrt());
+        }
+    }
+    out
+}
+
 #[test]
-fn the_coupled_chain_and_the_simulation_refuse_a_payload_with_mass() {
+fn a_collinear_pair_with_a_payload_is_one_long_rod_with_a_tip_mass() {
+    let length = 1.7;
+    let mut worst: f64 = 0.0;
+    for m in [0.5, 2.0, 0.02] {
+        let pair = LoadedPair::new().with_payload(Payload::new(m, 0.0).unwrap()).unwrap();
+        let critical = {
+            let [x] = tip_mass_roots(RHO * A * length / m, 1)[..] else { unreachable!() };
+            x / length * wave_speed()
+        };
+        for rate in [0.0, 300.0, 0.8 * critical] {
+            let pose = Pose::rigid([0.0, 0.0], rate);
+            let found: [f64; 5] = pair.natural_frequencies(&pose).unwrap();
+            let closed = lumped_rod_frequencies(length, length, m, rate, 5);
+            for (f, c) in found.iter().zip(&closed) {
+                worst = worst.max(relative(*f, *c));
+            }
+            // The tip receptance of the long rod with the tip mass.
+            for w in [900.0, 4000.0, 11_000.0] {
+                let k = (RHO * (w * w + rate * rate) / E).sqrt();
+                let (x, ea) = (k * length, E * A);
+                let closed = x.sin() / (ea * k * x.cos() - m * (w * w + rate * rate) * x.sin());
+                let found = pair.receptance(&pose, w).unwrap();
+                worst = worst.max(relative(found.re, closed));
+            }
+        }
+        let found = pair.critical_speed(&[0.0, 0.0]).unwrap();
+        assert!(relative(found, critical) < 1e-9, "m {m}: critical speed {found} against {critical}");
+        // Its steady state: the long rod's, pulled by the payload.
+        let rate = 0.5 * critical;
+        let k = rate / wave_speed();
+        let (x, pull, ea) = (k * length, m * rate * rate, E * A);
+        let denominator = ea * k * x.cos() - pull * x.sin();
+        let closed_tip = (ea * (x.sin() - x * x.cos()) + length * pull * x.sin()) / denominator;
+        let steady = pair.steady_state(&Pose::rigid([0.0, 0.0], rate)).unwrap();
+        let tip: f64 = steady.tip_displacements().iter().sum();
+        assert!(relative(tip, closed_tip) < 1e-9, "m {m}: {tip:e} against {closed_tip:e}");
+    }
+    figure("payload.coupled_long_rod.worst", format!("{worst:.1e}"));
+    assert!(worst < 1e-10, "{worst:e}");
+}
+
+#[test]
+fn a_hub_between_collinear_links_is_a_lumped_mass_along_one_rod() {
+    let pair = HubbedPair::new();
+    let mut worst: f64 = 0.0;
+    for rate in [0.0, 500.0, 2000.0] {
+        let pose = Pose::rigid([0.0, 0.0], rate);
+        let found: [f64; 6] = pair.natural_frequencies(&pose).unwrap();
+        let closed = lumped_rod_frequencies(1.7, 1.0, 0.3, rate, 6);
+        for (f, c) in found.iter().zip(&closed) {
+            worst = worst.max(relative(*f, *c));
+        }
+    }
+    figure("payload.coupled_hub.worst", format!("{worst:.1e}"));
+    assert!(worst < 1e-10, "{worst:e}");
+}
+
+transflex::chain! {
+    /// Three links of two materials with a hub at each joint and a payload.
+    pub struct Gripper {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.9),
+        hub(m = 0.8),
+        link(E = 210e9, rho = 7850.0, A = 3e-5, l = 0.6),
+        hub(m = 0.25, J = 2e-4),
+        link(E = 70e9, rho = 2700.0, A = 4e-5, l = 0.4),
+        payload(m = 0.4, J = 1e-3),
+    }
+}
+
+/// Random poses (bent joints, rigid rotation, relative rates and accelerations) of the gripper
+/// with random payloads, against the finite elements with the same point masses: the receptance
+/// (extrapolated from 16 and 32 elements a link) and, at the conservative poses, the spectrum (10
+/// elements a link).
+#[test]
+fn a_chain_with_hubs_and_a_payload_matches_the_finite_elements() {
+    let links = [
+        fe::LinkParams { e: 70e9, rho: 2700.0, a: 1e-4, l: 0.9, eta: 0.0 },
+        fe::LinkParams { e: 210e9, rho: 7850.0, a: 3e-5, l: 0.6, eta: 0.0 },
+        fe::LinkParams { e: 70e9, rho: 2700.0, a: 4e-5, l: 0.4, eta: 0.0 },
+    ];
+    let mut rng = rng::Rng(4242);
+    let (mut worst_receptance, mut worst_frequency): (f64, f64) = (0.0, 0.0);
+    for case in 0..12 {
+        let m = rng.range(0.0, 1.5);
+        let chain = Gripper::new().with_payload(Payload::new(m, 0.0).unwrap()).unwrap();
+        let masses = [0.8, 0.25, m];
+        let angles = [rng.range(-3.0, 3.0), rng.range(-2.0, 2.0), rng.range(-2.0, 2.0)];
+        let rigid = case % 2 == 0;
+        let rates = if rigid { [rng.range(-400.0, 400.0), 0.0, 0.0] } else { [200.0, -80.0, 50.0] };
+        let accelerations = if rigid { [0.0; 3] } else { [rng.range(-300.0, 300.0), 0.0, 0.0] };
+        let pose = Pose::new(angles, rates).with_accelerations(accelerations);
+        for w in [rng.range(100.0, 3000.0), rng.range(3000.0, 20_000.0)] {
+            let found = match chain.receptance(&pose, w) {
+                Ok(z) => z,
+                Err(Error::AtResonance { .. }) => continue,
+                Err(e) => panic!("case {case}: {e}"),
+            };
+            let element = |ne| {
+                fe::receptance_carrying(&links, &masses, false, &angles, &rates, &accelerations, w, ne).0
+            };
+            let (coarse, fine) = (element(16), element(32));
+            // Cubic elements: the error falls as h^6 in a receptance; the extrapolation's own
+            // error well below the difference.
+            let extrapolated = fine + (fine - coarse) / 63.0;
+            let error = (found - extrapolated).norm() / extrapolated.norm();
+            assert!(error < 1e-6, "case {case}, w {w}: {found} against {extrapolated} ({error:e})");
+            worst_receptance = worst_receptance.max(error);
+        }
+        if rigid {
+            let found: [f64; 4] = chain.natural_frequencies(&pose).unwrap();
+            let elements = fe::eigenvalues_carrying(&links, &masses, false, &angles, &rates, 10);
+            for (f, e) in found.iter().zip(&elements) {
+                let error = relative(*f, e.im);
+                assert!(error < 1e-6, "case {case}: {found:?} against {elements:?}");
+                worst_frequency = worst_frequency.max(error);
+            }
+        }
+    }
+    figure("payload.coupled_fe.receptance", format!("{worst_receptance:.1e}"));
+    figure("payload.coupled_fe.frequencies", format!("{worst_frequency:.1e}"));
+}
+
+/// The chain in motion carries its payload: its harmonic response turning rigidly is the
+/// receptance's, and its free response rings at the natural frequencies.
+#[test]
+fn the_simulation_carries_the_payload() {
     let pair = LoadedPair::new();
-    let pose = Pose::new([0.0, 0.3], [20.0, 0.0]);
-    let refused = |r: Result<(), Error>| assert!(matches!(r, Err(Error::PayloadNotModelled { .. })), "{r:?}");
-    refused(pair.receptance(&pose, 100.0).map(drop));
-    refused(pair.natural_frequencies::<2>(&pose).map(drop));
-    refused(pair.steady_state(&pose).map(drop));
-    refused(pair.critical_speed(&[0.0, 0.3]).map(drop));
-    refused(pair.growth_rates(&pose, &mut [0.0; 2]).map(drop));
-    refused(pair.modes::<2>(&pose).map(drop));
-    refused(pair.simulation::<2>(&pose, transflex::Start::AtRest, transflex::Damping::none()).map(drop));
-    // Its rotary inertia alone does not load the axial field; without mass the chain is solved.
-    let inertia_only = pair.with_payload(Payload::new(0.0, 0.01).unwrap()).unwrap();
-    let [w]: [f64; 1] = inertia_only.natural_frequencies(&pose).unwrap();
-    assert!(w > 0.0);
-    // The decoupled model carries it on the last link.
-    let carried = pair.link_receptance(&pose, Link(1), 3000.0).unwrap();
-    let free = pair.with_payload(Payload::NONE).unwrap().link_receptance(&pose, Link(1), 3000.0).unwrap();
-    assert!(relative(carried.re, free.re) > 1e-3);
+    let pose = Pose::rigid([0.3, 1.1], 200.0);
+    let w = 3000.0;
+    let exact = pair.receptance(&pose, w).unwrap();
+    let free = pair.with_payload(Payload::NONE).unwrap().receptance(&pose, w).unwrap();
+    let sim = pair.simulation::<8>(&pose, transflex::Start::Steady, transflex::Damping::none()).unwrap();
+    let motion = transflex::ConstantRates { angles: pose.angles, rates: pose.rates };
+    // The steady response to cos(w t) ramped on over 200 periods, fitted after 100 more.
+    let period = 2.0 * std::f64::consts::PI / w;
+    let (ramp, hold, dt) = (200.0 * period, 100.0 * period, period / 400.0);
+    let u0 = sim.tip_displacement();
+    let (mut normal, mut right) = ([[0.0; 2]; 2], [0.0; 2]);
+    let mut sim = sim;
+    sim.run(
+        &motion,
+        |t, _| {
+            let envelope = if t < ramp { 0.5 * (1.0 - (std::f64::consts::PI * t / ramp).cos()) } else { 1.0 };
+            [0.0, envelope * (w * t).cos()]
+        },
+        dt,
+        ((ramp + hold) / dt) as usize,
+        |s| {
+            if s.time() > ramp {
+                let basis = [(w * s.time()).cos(), (w * s.time()).sin()];
+                for i in 0..2 {
+                    right[i] += (s.tip_displacement() - u0) * basis[i];
+                    for j in 0..2 {
+                        normal[i][j] += basis[i] * basis[j];
+                    }
+                }
+            }
+        },
+    )
+    .unwrap();
+    let det = normal[0][0] * normal[1][1] - normal[0][1] * normal[1][0];
+    let a = (right[0] * normal[1][1] - right[1] * normal[0][1]) / det;
+    let b = (right[1] * normal[0][0] - right[0] * normal[1][0]) / det;
+    let response = Complex::new(a, -b);
+    let error = (response - exact).norm() / exact.norm();
+    figure("payload.simulation.harmonic", format!("{error:.1e}"));
+    assert!(error < 1e-3, "{response} against {exact} ({error:e})");
+    assert!((free - exact).norm() > 0.05 * exact.norm(), "the payload changes the response");
 }

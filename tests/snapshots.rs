@@ -200,3 +200,35 @@ fn a_bending_link_documents_its_field() {
     // A chain rigid in bending has no column for I.
     assert!(!documentation(fixed_rod()).contains("I (m⁴)"));
 }
+
+/// A two-link arm whose forearm bends, with a hub at its elbow and a payload at its tip.
+fn gripper_arm() -> TokenStream {
+    quote! {
+        pub struct GripperArm {
+            base: fixed,
+            link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+            hub(m = 0.8, J = 2e-3),
+            link fore(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7, I = 3.6e-9 / 12.0),
+            payload(m = 0.5, J = 1e-3),
+        }
+    }
+}
+
+#[test]
+fn expansion_gripper_arm() {
+    insta::assert_snapshot!(expansion(gripper_arm()));
+}
+
+#[test]
+fn equations_gripper_arm() {
+    insta::assert_snapshot!(equations(gripper_arm()));
+}
+
+#[test]
+fn a_payload_and_a_hub_are_documented() {
+    let doc = documentation(gripper_arm());
+    check_documentation(&doc);
+    assert!(doc.contains("\n### Payload at the tip (decoupled model)\n"), "{doc}");
+    assert!(doc.contains("carries a payload of mass m_p = `0.5` kg"), "{doc}");
+    assert!(doc.contains("A hub at the tip of link 1 (the joint of links 1 and 2): mass `0.8` kg"), "{doc}");
+}

@@ -80,8 +80,12 @@ fn simulate<C: Chain<2, Scalar = f64>>(
     observe: impl FnMut(&Simulation<2, TRIAL_FUNCTIONS, C>),
 ) -> Result<(), Error> {
     let dt = 2.0 * PI / highest / STEPS_PER_PERIOD;
-    let mut sim =
-        Simulation::<2, TRIAL_FUNCTIONS, C>::new(&motion.pose(0.0), Start::AtRest, Damping::none())?;
+    let mut sim = Simulation::<2, TRIAL_FUNCTIONS, C>::new(
+        &motion.pose(0.0),
+        Start::AtRest,
+        Damping::none(),
+        transflex::Payload::NONE,
+    )?;
     sim.run(motion, |_, _| [0.0; 2], dt, (until / dt).ceil() as usize, observe)
 }
 

@@ -252,8 +252,12 @@ pub trait Coupled<const N: usize> {
     /// The first link as a rod. A chain of one link is that rod (the same derived equations):
     /// every solver then takes the rod's path, the one routing policy for `N = 1`.
     type FirstLink: Rod<N>;
-    /// The derived coefficients at a pose.
-    fn coefficients<T: Real>(pose: &Pose<N, T>) -> Coefficients<N, T>;
+    /// The mass of the chain's hubs, kg, lumped at its joints (in the outer masses of the
+    /// coefficients; the chain solvers' bound on the divergence speed reads it).
+    const HUB_MASS: f64 = 0.0;
+    /// The derived coefficients at a pose, the chain carrying a payload of mass `payload_mass` at
+    /// its tip (in the outer masses `M_j`; 0 for none).
+    fn coefficients<T: Real>(pose: &Pose<N, T>, payload_mass: T) -> Coefficients<N, T>;
     /// The serial factors at a pose (meaningful where [`Coupled::SERIAL`]).
     fn serial<T: Real>(pose: &Pose<N, T>) -> Serial<N, T>;
 }
@@ -266,9 +270,10 @@ pub trait Chain<const N: usize> {
     /// The derived chain behind it.
     #[doc(hidden)]
     type Derived: Coupled<N>;
-    /// The chain's `steady_state` (whose refusals `Start::Steady` shares).
+    /// The chain's `steady_state` carrying `payload` (whose refusals `Start::Steady` shares).
     #[doc(hidden)]
     fn steady_state(
         pose: &Pose<N, Self::Scalar>,
+        payload: crate::Payload<Self::Scalar>,
     ) -> Result<crate::SteadyState<N, Self::Scalar>, crate::Error>;
 }

@@ -95,13 +95,6 @@ pub enum Error {
         /// Which solver.
         solver: &'static str,
     },
-    /// A solver that does not model a payload yet was asked about a chain that carries one (a
-    /// payload of nonzero mass, declared or set on the chain value): its answer would leave the
-    /// payload out.
-    PayloadNotModelled {
-        /// Which solver.
-        solver: &'static str,
-    },
     /// A bending quantity (a transverse displacement, slope, bending moment or shear force, a
     /// bending mode, a joint transmissibility) of a link rigid in bending (declared without `I`):
     /// the model has no bending for it.
@@ -222,10 +215,6 @@ impl fmt::Display for Error {
             Error::BendingNotModelled { solver } => write!(
                 f,
                 "{solver} is not modelled yet for a link that bends (one declared with `I`), and a link of this chain bends"
-            ),
-            Error::PayloadNotModelled { solver } => write!(
-                f,
-                "{solver} does not model a payload yet, and this chain carries one (the decoupled model's solvers do)"
             ),
             Error::RigidInBending => write!(
                 f,

@@ -7,8 +7,9 @@
 //! ```
 //!
 //! in the frequency domain at a frozen pose: a point `x e_j` carried by frame `j` accelerates
-//! as `((i w)^2 - Omega_j^2) x e_j + (2 i w Omega_j + dOmega_j/dt) x n_j`. Nothing of the exact
-//! solver (its basis, its derived coefficients) is used.
+//! as `((i w)^2 - Omega_j^2) x e_j + (2 i w Omega_j + dOmega_j/dt) x n_j`. Point masses at the
+//! links' tips (hubs, a payload: the `_carrying` functions' `masses`) add `m dr . d2r/dt2` there. Nothing of
+//! the exact solver (its basis, its derived coefficients) is used.
 
 #![allow(clippy::needless_range_loop, reason = "element loops index shape functions and DOFs together")]
 #![allow(dead_code, reason = "each test or bench that includes the reference model uses part of it")]
@@ -93,6 +94,7 @@ struct Assembled {
 #[allow(clippy::too_many_arguments, reason = "the chain, its pose, the frequency and the mesh")]
 fn assemble(
     links: &[LinkParams],
+    masses: &[f64],
     base: impl Into<Support>,
     angles: &[f64],
     rates: &[f64],
@@ -180,6 +182,26 @@ fn assemble(
             }
         }
     }
+    // A point mass at the tip of link k moves with every tip up to its own, and rigidly with the
+    // links' lengths: `m dr . d2r/dt2` with `r = sum_{j<=k} (l_j + T_j) e_j`.
+    for (k, &mass) in masses.iter().enumerate().take(n) {
+        if mass == 0.0 {
+            continue;
+        }
+        let mut a_rigid = [0.0; 2];
+        for j in 0..=k {
+            let r = rigid_accel(j);
+            a_rigid = [a_rigid[0] + links[j].l * r[0], a_rigid[1] + links[j].l * r[1]];
+        }
+        for i in 0..=k {
+            let v = axis(i);
+            for j in 0..=k {
+                let acc = accel(j);
+                m[(tip_dof(i), tip_dof(j))] += (acc[0] * v[0] + acc[1] * v[1]) * mass;
+            }
+            rigid[tip_dof(i)] -= (a_rigid[0] * v[0] + a_rigid[1] * v[1]) * mass;
+        }
+    }
     if let Support::Spring(k) = base {
         m[(0, 0)] += Complex::new(k, 0.0);
     }
@@ -201,8 +223,24 @@ pub fn receptance(
     w: f64,
     elements: usize,
 ) -> (Complex<f64>, Vec<Complex<f64>>) {
+    receptance_carrying(links, &[], base, angles, rates, accelerations, w, elements)
+}
+
+/// [`receptance`] of the chain carrying a point mass `masses[k]` at the tip of each link `k`
+/// (hubs at the joints, a payload at the last tip; missing entries 0).
+#[allow(clippy::too_many_arguments, reason = "the chain, its bodies, its pose, the frequency and the mesh")]
+pub fn receptance_carrying(
+    links: &[LinkParams],
+    masses: &[f64],
+    base: impl Into<Support>,
+    angles: &[f64],
+    rates: &[f64],
+    accelerations: &[f64],
+    w: f64,
+    elements: usize,
+) -> (Complex<f64>, Vec<Complex<f64>>) {
     let base: Support = base.into();
-    let a = assemble(links, base, angles, rates, accelerations, Complex::new(0.0, w), elements);
+    let a = assemble(links, masses, base, angles, rates, accelerations, Complex::new(0.0, w), elements);
     let x = a.m.lu().solve(&a.rhs).expect("the FE system is regular away from resonances");
     let tips: Vec<Complex<f64>> = a.tips.iter().map(|&d| x[d]).collect();
     (tips.iter().zip(&a.along_tip).map(|(t, p)| t * *p).sum(), tips)
@@ -219,11 +257,24 @@ pub fn eigenvalues(
     rates: &[f64],
     elements: usize,
 ) -> Vec<Complex<f64>> {
+    eigenvalues_carrying(links, &[], base, angles, rates, elements)
+}
+
+/// [`eigenvalues`] of the chain carrying point masses at its links' tips ([`receptance_carrying`]).
+pub fn eigenvalues_carrying(
+    links: &[LinkParams],
+    masses: &[f64],
+    base: impl Into<Support>,
+    angles: &[f64],
+    rates: &[f64],
+    elements: usize,
+) -> Vec<Complex<f64>> {
     let base: Support = base.into();
     let undamped: Vec<LinkParams> = links.iter().map(|p| LinkParams { eta: 0.0, ..*p }).collect();
     let zeros = vec![0.0; links.len()];
-    let at =
-        |lambda: f64| assemble(&undamped, base, angles, rates, &zeros, Complex::new(lambda, 0.0), elements).m;
+    let at = |lambda: f64| {
+        assemble(&undamped, masses, base, angles, rates, &zeros, Complex::new(lambda, 0.0), elements).m
+    };
     const L: f64 = 1e4;
     let (k, plus, minus) = (at(0.0), at(L), at(-L));
     let g = (&plus - &minus) * Complex::new(0.5 / L, 0.0);
@@ -258,7 +309,7 @@ pub fn static_negative_eigenvalues(
 ) -> usize {
     let base: Support = base.into();
     let zeros = vec![0.0; links.len()];
-    let k = assemble(links, base, angles, rates, &zeros, Complex::new(0.0, 0.0), elements).m;
+    let k = assemble(links, &[], base, angles, rates, &zeros, Complex::new(0.0, 0.0), elements).m;
     let real = DMatrix::<f64>::from_fn(k.nrows(), k.ncols(), |i, j| 0.5 * (k[(i, j)].re + k[(j, i)].re));
     real.symmetric_eigenvalues().iter().filter(|&&l| l < 0.0).count()
 }
@@ -288,8 +339,9 @@ pub fn time_domain(
 ) -> TimeDomain {
     let base: Support = base.into();
     let undamped: Vec<LinkParams> = links.iter().map(|p| LinkParams { eta: 0.0, ..*p }).collect();
-    let at =
-        |iw: f64| assemble(&undamped, base, angles, rates, accelerations, Complex::new(iw, 0.0), elements);
+    let at = |iw: f64| {
+        assemble(&undamped, &[], base, angles, rates, accelerations, Complex::new(iw, 0.0), elements)
+    };
     const L: f64 = 1e4;
     let (zero, plus, minus) = (at(0.0), at(L), at(-L));
     let re = |m: &DMatrix<Complex<f64>>| m.map(|x| x.re);

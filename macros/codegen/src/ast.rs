@@ -16,12 +16,16 @@ pub struct ChainDecl {
     /// The `link` items in order.
     pub links: Vec<LinkDecl>,
     /// Every `payload(...)` item (validation rejects more than one).
-    pub payloads: Vec<PayloadDecl>,
+    pub payloads: Vec<BodyDecl>,
+    /// Every `hub(...)` item, with the number of links declared before it (validation places
+    /// each at the joint between two links).
+    pub hubs: Vec<(usize, BodyDecl)>,
 }
 
-/// `payload(m = ..., J = ...)`: the body at the tip of the last link.
-pub struct PayloadDecl {
-    /// The `payload` keyword.
+/// `payload(m = ..., J = ...)`, the body at the tip of the last link, or `hub(m = ..., J = ...)`,
+/// the body at a joint.
+pub struct BodyDecl {
+    /// The `payload` or `hub` keyword.
     pub keyword: Ident,
     /// The parameters as written.
     pub params: Vec<ParamDecl>,

@@ -466,6 +466,10 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
     // moving with m's own tip motion, and each outer link's own motion: O(N) terms per joint,
     // where the accelerations multiplied out would give O(N^2).
     let outer_mass = |j: usize| Expr::sym(Sym::OuterMass(j));
+    // The mass outside link j is the outer links', the hubs' at the joints from j's tip on and
+    // the payload's: M_j, down to M_N = m_p where the chain carries one.
+    let carries = chain.payload.is_some();
+    let last_outer = if carries { n + 1 } else { n };
     let e_n = Matrix::rot_z(&absolute(n, 0)).mul(&e_x);
     // The acceleration of each link's tip: the own tip accelerations summed from the base.
     let tip_accelerations: Vec<Matrix> = own_tip_accelerations
@@ -480,10 +484,11 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
         .map(|j| {
             let e_j = Matrix::rot_z(&absolute(j, 0)).mul(&e_x);
             // The mass outside j moves with the tip of j; that outside m > j with the tip of m.
-            let translation = if j < n {
+            // A payload is mass outside the last link, at its tip: M_N.
+            let translation = if j < n || carries {
                 std::iter::once((outer_mass(j), e_j.dot_simplified(&tip_accelerations[j - 1])))
                     .chain(
-                        (j + 1..n)
+                        (j + 1..last_outer)
                             .map(|m| (outer_mass(m), e_j.dot_simplified(&own_tip_accelerations[m - 1]))),
                     )
                     .collect()
@@ -499,11 +504,18 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
             }
         })
         .collect();
-    let outer_mass = (1..n)
+    let outer_mass = (1..last_outer)
         .map(|j| {
+            if j == n {
+                return equation(outer_mass(j), Expr::sym(Sym::Payload { inertia: false }));
+            }
+            let hub = match chain.hub(j) {
+                Some(_) => Expr::sym(Sym::Hub { joint: j, inertia: false }),
+                None => Expr::zero(),
+            };
             let link = param(Param::Rho, j + 1) * param(Param::A, j + 1) * param(Param::L, j + 1);
-            let rest = if j + 1 < n { outer_mass(j + 1) } else { Expr::zero() };
-            equation(outer_mass(j), link + rest)
+            let rest = if j + 1 < last_outer { outer_mass(j + 1) } else { Expr::zero() };
+            equation(outer_mass(j), hub + link + rest)
         })
         .collect();
 

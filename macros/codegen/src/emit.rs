@@ -58,13 +58,17 @@ fn parameters_of(e: &Expr, n: usize) -> Vec<(usize, Param)> {
     out
 }
 
-/// The value of the outer mass `M_j = sum_(k>j) rho_k A_k l_k` ([`Sym::OuterMass`]) of `links`.
-fn outer_mass_of(links: &[Link], j: usize) -> f64 {
-    links
+/// The constant part of the outer mass `M_j` ([`Sym::OuterMass`]) of `chain`: the links' beyond
+/// link `j`, `sum_(k>j) rho_k A_k l_k`, and the hubs' at the joints from `j`'s tip on. (A
+/// payload's mass, also outside every link, is the chain value's: [`numeric`] adds its symbol.)
+fn outer_mass_of(chain: &Chain, j: usize) -> f64 {
+    let links: f64 = chain
+        .links
         .iter()
         .skip(j)
         .map(|l| value_of(l, Param::Rho) * value_of(l, Param::A) * value_of(l, Param::L))
-        .sum()
+        .sum();
+    links + chain.hubs.iter().filter(|(k, _)| *k >= j).map(|(_, h)| h.mass).sum::<f64>()
 }
 
 /// Whether every number in `e` is representable: finite, and zero or normal (a subnormal
@@ -131,10 +135,16 @@ fn all_finite_with(e: &Expr, known: &mut ExprMap<bool>) -> bool {
 /// Substitutes the declared numbers for the parameters and the joint sums for the absolutes
 /// (kept as sums: `Omega_3` is computed once as `omega_1 + omega_2 + omega_3`), and checks that
 /// every folded constant is finite.
-fn numeric(e: &Expr, links: &[Link], what: &str) -> Result<Expr, EmitError> {
+fn numeric(e: &Expr, chain: &Chain, what: &str) -> Result<Expr, EmitError> {
+    let links = &chain.links;
+    let payload = || match chain.payload {
+        Some(_) => Expr::sym(Sym::Payload { inertia: false }),
+        None => Expr::zero(),
+    };
     let f = |s: &Sym| match s {
         Sym::Param(p, i) => Some(Expr::num(value_of(&links[i - 1], *p))),
-        Sym::OuterMass(j) => Some(Expr::num(outer_mass_of(links, *j))),
+        Sym::OuterMass(j) => Some(Expr::num(outer_mass_of(chain, *j)) + payload()),
+        Sym::Hub { joint, inertia: false } => chain.hub(*joint).map(|h| Expr::num(h.mass)),
         Sym::Absolute { link, order } => Some(absolute_definition(*link, *order)),
         _ => None,
     };
@@ -235,10 +245,10 @@ fn scalar_number(found: &std::cell::RefCell<(Magnitudes, usize)>) -> impl Fn(f64
 /// in the generic scalar `__T`; the magnitudes of their numbers join `magnitudes`.
 fn bodies(
     exprs: &[(Expr, String)],
-    links: &[Link],
+    chain: &Chain,
     magnitudes: &mut Magnitudes,
 ) -> Result<(Vec<TokenStream>, Vec<TokenStream>), EmitError> {
-    let exprs: Vec<Expr> = exprs.iter().map(|(e, what)| numeric(e, links, what)).collect::<Result<_, _>>()?;
+    let exprs: Vec<Expr> = exprs.iter().map(|(e, what)| numeric(e, chain, what)).collect::<Result<_, _>>()?;
     let unknown = std::cell::RefCell::new(None);
     let leaf = |s: &Sym| -> TokenStream {
         match s {
@@ -251,6 +261,8 @@ fn bodies(
                 }
             }
             Sym::FreqSq => quote! { __w_sq },
+            // The coupled coefficients' outer masses (the chain value's payload).
+            Sym::Payload { inertia: false } => quote! { __payload_mass },
             other => {
                 *unknown.borrow_mut() = Some(format!("{other:?}"));
                 quote! { 0.0 }
@@ -275,13 +287,13 @@ fn bodies(
 }
 
 /// `{ let __t0 = ...; value }` for `e`.
-fn body(e: &Expr, links: &[Link], what: &str, magnitudes: &mut Magnitudes) -> Result<TokenStream, EmitError> {
-    let (lets, values) = bodies(&[(e.clone(), what.to_string())], links, magnitudes)?;
+fn body(e: &Expr, chain: &Chain, what: &str, magnitudes: &mut Magnitudes) -> Result<TokenStream, EmitError> {
+    let (lets, values) = bodies(&[(e.clone(), what.to_string())], chain, magnitudes)?;
     Ok(quote! { #(#lets)* #(#values)* })
 }
 
-fn number(e: &Expr, links: &[Link], what: &str) -> Result<f64, EmitError> {
-    numeric(e, links, what)?.as_num().ok_or_else(|| EmitError::Internal(format!("{what} is not a constant")))
+fn number(e: &Expr, chain: &Chain, what: &str) -> Result<f64, EmitError> {
+    numeric(e, chain, what)?.as_num().ok_or_else(|| EmitError::Internal(format!("{what} is not a constant")))
 }
 
 /// A link's `Rod` impl and the magnitudes of its numbers.
@@ -320,7 +332,7 @@ fn link_impl(
     magnitudes.add(link.eta);
     let eta = Literal::f64_unsuffixed(link.eta);
     let mut value = |e: &Expr, what: &str| {
-        let x = number(e, &chain.links, what)?;
+        let x = number(e, chain, what)?;
         magnitudes.add(x);
         Ok::<_, EmitError>(Literal::f64_unsuffixed(x))
     };
@@ -330,9 +342,9 @@ fn link_impl(
         rows.push(quote! { [#(#entries),*] });
     }
     let load = l.tip_load.iter().map(|e| value(e, "the tip load")).collect::<Result<Vec<_>, _>>()?;
-    let rate = body(&absolute(i, 1), &chain.links, "the absolute rate", &mut magnitudes)?;
-    let z = body(&l.wave_number_sq, &chain.links, "the wave number k²", &mut magnitudes)?;
-    let g = body(&l.static_load, &chain.links, "the static load", &mut magnitudes)?;
+    let rate = body(&absolute(i, 1), chain, "the absolute rate", &mut magnitudes)?;
+    let z = body(&l.wave_number_sq, chain, "the wave number k²", &mut magnitudes)?;
+    let g = body(&l.static_load, chain, "the static load", &mut magnitudes)?;
     let doc = format!(
         "Link {}: k² = {}, g = {}.",
         i,
@@ -349,7 +361,7 @@ fn link_impl(
             for p in &b.field {
                 let entries = p
                     .iter()
-                    .map(|e| body(e, &chain.links, "a coefficient of the bending field", &mut magnitudes))
+                    .map(|e| body(e, chain, "a coefficient of the bending field", &mut magnitudes))
                     .collect::<Result<Vec<_>, _>>()?;
                 // Each a block: a body computes its shared subexpressions first.
                 rows.push(quote! { [#({ #entries }),*] });
@@ -357,7 +369,7 @@ fn link_impl(
             let across = b
                 .rigid_transverse
                 .iter()
-                .map(|e| body(e, &chain.links, "the rigid acceleration across the link", &mut magnitudes))
+                .map(|e| body(e, chain, "the rigid acceleration across the link", &mut magnitudes))
                 .collect::<Result<Vec<_>, _>>()?;
             quote! {
                 const FLEXURAL_RIGIDITY: f64 = #ei;
@@ -376,7 +388,7 @@ fn link_impl(
             let along = p
                 .along
                 .iter()
-                .map(|e| body(e, &chain.links, "the payload's acceleration", &mut magnitudes))
+                .map(|e| body(e, chain, "the payload's acceleration", &mut magnitudes))
                 .collect::<Result<Vec<_>, _>>()?;
             quote! {
                 #[inline]
@@ -420,7 +432,13 @@ fn link_impl(
 /// identities at four pseudo-random poses and frequencies (the coefficients are polynomials in
 /// the rates, `i w` and the sines and cosines of the angles, so that unequal expressions differ
 /// at almost every point). Where they are not, the solvers keep the general path.
-fn serial_holds(sys: &CoupledSystem, links: &[Link]) -> bool {
+fn serial_holds(sys: &CoupledSystem, chain: &Chain) -> bool {
+    // The transfer solve's factors have no lumped bodies: a chain with a hub or a payload takes
+    // the general path.
+    if chain.payload.is_some() || !chain.hubs.is_empty() {
+        return false;
+    }
+    let links = &chain.links;
     let n = links.len();
     let (co, f) = (&sys.coefficients, &sys.serial);
     let param = |p: Param, k: usize| Expr::num(value_of(&links[k], p));
@@ -446,7 +464,7 @@ fn serial_holds(sys: &CoupledSystem, links: &[Link]) -> bool {
             let integral = if above { rho_a(m) * dot(&f.axis[k], &f.motion[m]) } else { Expr::zero() };
             pairs.push((co.balance_integral[k][m].clone(), integral));
             // The mass outside links k and m (indices from 0: `M` of link `max + 1` from 1).
-            let outer = Expr::num(outer_mass_of(links, k.max(m) + 1));
+            let outer = Expr::num(outer_mass_of(chain, k.max(m) + 1));
             pairs.push((co.balance_tip[k][m].clone(), outer * dot(&f.axis[k], &f.motion[m])));
             let point = if below { dot(&f.axis[k], &f.axis[m]) } else { Expr::zero() };
             pairs.push((co.point_projection[k][m].clone(), point));
@@ -480,7 +498,7 @@ fn serial_holds(sys: &CoupledSystem, links: &[Link]) -> bool {
                 absolute[*link].get(usize::from(*order)).copied().unwrap_or(f64::NAN)
             }
             Sym::Param(p, k) if (1..=n).contains(k) => value_of(&links[k - 1], *p),
-            Sym::OuterMass(j) => outer_mass_of(links, *j),
+            Sym::OuterMass(j) => outer_mass_of(chain, *j),
             Sym::ImagFreq => 4000.0 * x(1000),
             _ => f64::NAN,
         };
@@ -526,7 +544,7 @@ fn named_values(
         }
         ranges.push(start..roots.len());
     }
-    let (lets, values) = bodies(&roots, &chain.links, magnitudes)?;
+    let (lets, values) = bodies(&roots, chain, magnitudes)?;
     let rows = |v: &[TokenStream], width: usize| -> Vec<TokenStream> {
         v.chunks(width).map(|c| quote! { [#(#c),*] }).collect()
     };
@@ -567,7 +585,7 @@ fn coupled_impl(
         let entries = f
             .iter()
             .map(|e| {
-                let x = number(e, &chain.links, "a base condition")?;
+                let x = number(e, chain, "a base condition")?;
                 magnitudes.add(x);
                 Ok(Literal::f64_unsuffixed(x))
             })
@@ -594,11 +612,20 @@ fn coupled_impl(
     } else {
         TokenStream::new()
     };
+    // The hubs' mass, lumped at the joints (the divergence bound's; the trait's default is 0).
+    let hub_mass = match chain.hubs.iter().map(|(_, h)| h.mass).sum::<f64>() {
+        0.0 => TokenStream::new(),
+        m => {
+            let m = Literal::f64_unsuffixed(m);
+            quote! { const HUB_MASS: f64 = #m; }
+        }
+    };
     Ok(quote! {
         #[doc(hidden)]
         pub struct #ty;
         impl ::transflex::__private::Coupled<#nl> for #ty {
             const BASE: [[f64; 2]; #nl] = [#(#base),*];
+            #hub_mass
             const LINKS: [::transflex::__private::LinkConstants; #nl] = [#(<#links as #rod>::LINK),*];
             const MAGNITUDES: [f64; 2] = #range;
             const CHAIN: u64 = #id;
@@ -606,7 +633,7 @@ fn coupled_impl(
             #bends
             type FirstLink = #first;
             #[inline]
-            fn coefficients<__T: #real>(__pose: #pose) -> ::transflex::__private::Coefficients<#nl, __T> {
+            fn coefficients<__T: #real>(__pose: #pose, __payload_mass: __T) -> ::transflex::__private::Coefficients<#nl, __T> {
                 #(#lets)*
                 ::transflex::__private::Coefficients { #(#inits),* }
             }
@@ -673,7 +700,7 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let chain_ty = format_ident!("__{}Chain", name);
     let name_text = syn::ext::IdentExt::unraw(name).to_string();
     let unknowns = Literal::usize_unsuffixed(3 * chain.links.len());
-    let serial = serial_holds(&d.coupled, &chain.links);
+    let serial = serial_holds(&d.coupled, chain);
     let text = report::text(chain, d);
     let id = chain_identity(&name_text, &text);
     let id_literal = Literal::u64_suffixed(id);
@@ -720,8 +747,7 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let pose = quote! { &::transflex::Pose<#n, T> };
     let result = |t: TokenStream| quote! { ::core::result::Result<#t, ::transflex::Error> };
     let r_complex = result(quote! { ::transflex::Complex<T> });
-    let (payload_field, value_impls, constructors, simulation_refusal) =
-        value_items(chain, name, &name_text, &result);
+    let (payload_field, value_impls, constructors) = value_items(chain, name, &name_text, &result);
     let r_real = result(quote! { T });
     let r_usize = result(quote! { usize });
     let r_frequencies = result(quote! { [T; M] });
@@ -795,9 +821,8 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             impl<T: ::transflex::Real> ::transflex::Chain<#n> for #name<T> {
                 type Scalar = T;
                 type Derived = #chain_ty;
-                // The simulation's start (which refuses a payload: `simulation`).
-                fn steady_state(pose: #pose) -> ::core::result::Result<::transflex::SteadyState<#n, T>, ::transflex::Error> {
-                    #steady_state(pose, ::transflex::Payload::NONE)
+                fn steady_state(pose: #pose, payload: ::transflex::Payload<T>) -> ::core::result::Result<::transflex::SteadyState<#n, T>, ::transflex::Error> {
+                    #steady_state(pose, payload)
                 }
             }
 
@@ -890,8 +915,7 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                             "`simulation::<M>` takes at most transflex::MAX_UNKNOWNS unknowns (links times M)"
                         );
                     }
-                    #simulation_refusal
-                    ::transflex::Simulation::new(pose, start, damping)
+                    ::transflex::Simulation::new(pose, start, damping, #payload)
                 }
 
                 /// Decoupled model: tip displacement of `link` per unit axial force at its tip,
@@ -968,8 +992,7 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     })
 }
 
-/// The chain value's field, its value traits, its constructors and the simulation's refusal of a
-/// payload. A chain without a payload is all in its type: it prints as its name, any two values
+/// The chain value's field, its value traits and its constructors. A chain without a payload is all in its type: it prints as its name, any two values
 /// of it are equal whatever the scalar (no bound on `T`, which `derive` would add), and `new` is
 /// `const`. A chain with one carries it (`m_p`, `J_p`): `new` gives the declared one,
 /// `with_payload` another, checked.
@@ -978,7 +1001,7 @@ fn value_items(
     name: &syn::Ident,
     name_text: &str,
     result: &dyn Fn(TokenStream) -> TokenStream,
-) -> (TokenStream, TokenStream, TokenStream, TokenStream) {
+) -> (TokenStream, TokenStream, TokenStream) {
     let phantom = quote! { __private: ::core::marker::PhantomData };
     let Some(declared) = &chain.payload else {
         let impls = quote! {
@@ -1011,7 +1034,7 @@ fn value_items(
                 #name { #phantom }
             }
         };
-        return (TokenStream::new(), impls, new, TokenStream::new());
+        return (TokenStream::new(), impls, new);
     };
     let (mass, inertia) = (Literal::f64_unsuffixed(declared.mass), Literal::f64_unsuffixed(declared.inertia));
     let field = quote! {
@@ -1043,7 +1066,7 @@ fn value_items(
     };
     let r_self = result(quote! { Self });
     let doc_new = format!(
-        "The chain with its declared payload (`m = {}` kg, `J = {}` kg m²), solved in `T`.",
+        " The chain with its declared payload (`m = {}` kg, `J = {}` kg m²), solved in `T`.",
         declared.mass, declared.inertia
     );
     let constructors = quote! {
@@ -1065,12 +1088,7 @@ fn value_items(
             self.payload
         }
     };
-    let refusal = quote! {
-        if self.payload.mass != T::ZERO {
-            return ::core::result::Result::Err(::transflex::Error::PayloadNotModelled { solver: "the simulation" });
-        }
-    };
-    (field, impls, constructors, refusal)
+    (field, impls, constructors)
 }
 
 /// What is emitted after a compile error: the struct and its constructor, so that the user sees
@@ -1098,11 +1116,11 @@ mod tests {
         let src = "struct T { base: free, link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0), \
                    link(E = 210e9, rho = 7850.0, A = 4e-5, l = 0.6), link(E = 70e9, rho = 2700.0, A = 2e-5, l = 0.3) }";
         let (chain, d) = crate::derive_source(src).unwrap();
-        assert!(serial_holds(&d.coupled, &chain.links));
+        assert!(serial_holds(&d.coupled, &chain));
         let corrupt = |f: &dyn Fn(&mut CoupledSystem)| {
             let mut sys = d.coupled.clone();
             f(&mut sys);
-            serial_holds(&sys, &chain.links)
+            serial_holds(&sys, &chain)
         };
         assert!(!corrupt(&|s| s.serial.motion[1][0] = -s.serial.motion[1][0].clone()));
         assert!(!corrupt(&|s| s.serial.motion[0][1] = Expr::num(1.001) * &s.serial.motion[0][1]));

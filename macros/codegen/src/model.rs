@@ -4,7 +4,7 @@
 use proc_macro2::Span;
 use syn::{Attribute, Ident, Visibility};
 
-use crate::ast::{BaseDecl, ChainDecl, LinkDecl, PayloadDecl};
+use crate::ast::{BaseDecl, BodyDecl, ChainDecl, LinkDecl};
 use crate::consteval::evaluate;
 use crate::symbolic::{At, Expr, Param};
 use crate::symbols::{Equation, equation, field, param};
@@ -210,21 +210,32 @@ pub struct Chain {
     /// The links, base to tip.
     pub links: Vec<Link>,
     /// The body at the tip of the last link, where one is declared.
-    pub payload: Option<Payload>,
+    pub payload: Option<Body>,
+    /// The hubs, each at the joint between links `j` and `j + 1` (`j` from 1: the tip of link
+    /// `j`), in order.
+    pub hubs: Vec<(usize, Body)>,
 }
 
-/// A validated `payload(m = ..., J = ...)`: the declared values, which the chain value starts
-/// with (the derivation keeps them as the symbols `m_p`, `J_p`, set at run time).
-pub struct Payload {
-    /// `m_p`, kg.
+impl Chain {
+    /// The hub at the tip of link `j` (from 1), where one is declared.
+    pub fn hub(&self, j: usize) -> Option<&Body> {
+        self.hubs.iter().find(|(k, _)| *k == j).map(|(_, b)| b)
+    }
+}
+
+/// A validated `payload(m = ..., J = ...)` or `hub(m = ..., J = ...)`: a rigid body's mass and
+/// rotary inertia about its centre. A payload's are the values the chain value starts with (the
+/// derivation keeps them as the symbols `m_p`, `J_p`, set at run time); a hub's are constants.
+pub struct Body {
+    /// `m`, kg.
     pub mass: f64,
-    /// `J_p`, kg m^2.
+    /// `J`, kg m^2.
     pub inertia: f64,
     /// `m` and `J` as declared.
     pub declared: [Option<Declared>; 2],
 }
 
-impl Payload {
+impl Body {
     /// The keys (canonical first, then the aliases) and ASCII units of `m` and `J`.
     pub const KEYS: [(&'static [&'static str], &'static str); 2] =
         [(&["m", "mass"], "kg"), (&["J", "inertia"], "kg m^2")];
@@ -290,9 +301,28 @@ pub fn validate(decl: ChainDecl) -> syn::Result<Chain> {
                     "duplicate `payload`: a chain carries one, at the tip of its last link",
                 );
             }
-            validate_payload(first, links.last(), &mut errors)
+            validate_body(first, links.last(), &mut errors)
         }
     };
+    let mut hubs: Vec<(usize, Body)> = Vec::new();
+    for (before, decl) in &decl.hubs {
+        let joint = *before;
+        if joint == 0 || joint >= links.len() {
+            errors.push(
+                decl.keyword.span(),
+                "a hub sits at a joint between two links: declare it between their `link(...)` items \
+                 (the body at the last link's tip is its `payload(...)`)",
+            );
+            validate_body(decl, None, &mut errors);
+        } else if hubs.iter().any(|(j, _)| *j == joint) {
+            errors.push(
+                decl.keyword.span(),
+                format!("duplicate `hub` at the joint between links {joint} and {}", joint + 1),
+            );
+        } else if let Some(body) = validate_body(decl, links.get(joint - 1), &mut errors) {
+            hubs.push((joint, body));
+        }
+    }
     // The bending of a link is modelled clamped at its base (its joint, or a fixed base).
     if let (Some(first), false) = (links.first(), base == Base::Fixed)
         && let Some(declared) = first.declared.i.as_ref().filter(|_| first.params.i > 0.0)
@@ -345,6 +375,7 @@ pub fn validate(decl: ChainDecl) -> syn::Result<Chain> {
             base_declared,
             links,
             payload,
+            hubs,
         }),
     }
 }
@@ -408,17 +439,18 @@ fn validate_base(decl: &BaseDecl, errors: &mut Errors) -> (Base, Option<Declared
     (Base::of(&word, value.unwrap_or(1.0)).unwrap_or(Base::Fixed), declared)
 }
 
-/// The payload's mass and inertia, each finite and `>= 0` (0 where left out, not both), and
-/// each of a size the last link's own can be measured against in `f64` (`m / (rho A l)` and
-/// `J / (rho A l^3)`: the solvers form them).
-fn validate_payload(decl: &PayloadDecl, last: Option<&Link>, errors: &mut Errors) -> Option<Payload> {
+/// A payload's or hub's mass and inertia, each finite and `>= 0` (0 where left out, not both),
+/// and each of a size the link it sits at the tip of (`beside`) can be measured against in `f64`
+/// (`m / (rho A l)` and `J / (rho A l^3)`: the solvers form them).
+fn validate_body(decl: &BodyDecl, beside: Option<&Link>, errors: &mut Errors) -> Option<Body> {
+    let item = decl.keyword.to_string();
     let mut values = [None, None];
     let mut declared: [Option<Declared>; 2] = [None, None];
     let mut valid = true;
     for p in &decl.params {
         let key = p.key.to_string();
-        let Some(k) = Payload::KEYS.iter().position(|(keys, _)| keys.contains(&key.as_str())) else {
-            let all: Vec<&str> = Payload::KEYS.iter().flat_map(|(keys, _)| keys.iter().copied()).collect();
+        let Some(k) = Body::KEYS.iter().position(|(keys, _)| keys.contains(&key.as_str())) else {
+            let all: Vec<&str> = Body::KEYS.iter().flat_map(|(keys, _)| keys.iter().copied()).collect();
             let hint = all
                 .iter()
                 .map(|a| (*a, edit_distance(&key, a)))
@@ -426,18 +458,18 @@ fn validate_payload(decl: &PayloadDecl, last: Option<&Link>, errors: &mut Errors
                 .min_by_key(|&(_, d)| d)
                 .map(|(a, _)| {
                     let canonical =
-                        Payload::KEYS.iter().find(|(keys, _)| keys.contains(&a)).map_or(a, |(k, _)| k[0]);
+                        Body::KEYS.iter().find(|(keys, _)| keys.contains(&a)).map_or(a, |(k, _)| k[0]);
                     format!(" (did you mean `{canonical}`?)")
                 })
                 .unwrap_or_default();
             errors.push(
                 p.key.span(),
-                format!("unknown parameter `{key}` of `payload`; expected `m` (kg) or `J` (kg m²){hint}"),
+                format!("unknown parameter `{key}` of `{item}`; expected `m` (kg) or `J` (kg m²){hint}"),
             );
             valid = false;
             continue;
         };
-        let canonical = Payload::KEYS[k].0[0];
+        let canonical = Body::KEYS[k].0[0];
         if declared[k].is_some() {
             let alias = if key == canonical { String::new() } else { format!(" (written `{key}`)") };
             errors.push(p.key.span(), format!("duplicate parameter `{canonical}`{alias}"));
@@ -465,14 +497,15 @@ fn validate_payload(decl: &PayloadDecl, last: Option<&Link>, errors: &mut Errors
         }
     }
     if decl.params.is_empty() {
-        errors.push(decl.paren, "a payload needs `m = ...` (kg) or `J = ...` (kg m²), or both: `payload(m = 0.0)` for one set at run time only");
+        let hint = if item == "payload" { ": `payload(m = 0.0)` for one set at run time only" } else { "" };
+        errors.push(decl.paren, format!("a {item} needs `m = ...` (kg) or `J = ...` (kg m²), or both{hint}"));
         return None;
     }
     let [mass, inertia] = values.map(|v| v.unwrap_or(0.0));
-    if let Some(last) = last {
-        let link_mass = last.params.rho * last.params.a * last.params.l;
+    if let Some(link) = beside {
+        let link_mass = link.params.rho * link.params.a * link.params.l;
         for (k, (ratio, of)) in
-            [(mass / link_mass, "ρ A l"), (inertia / (link_mass * last.params.l * last.params.l), "ρ A l³")]
+            [(mass / link_mass, "ρ A l"), (inertia / (link_mass * link.params.l * link.params.l), "ρ A l³")]
                 .into_iter()
                 .enumerate()
         {
@@ -482,15 +515,15 @@ fn validate_payload(decl: &PayloadDecl, last: Option<&Link>, errors: &mut Errors
                 errors.push_spanned(
                     &d.expr,
                     format!(
-                        "`{}` against the last link's {of} ({ratio:e}) is not representable in f64: their magnitudes overflow or underflow; rescale the units",
-                        Payload::KEYS[k].0[0]
+                        "`{}` against its link's {of} ({ratio:e}) is not representable in f64: their magnitudes overflow or underflow; rescale the units",
+                        Body::KEYS[k].0[0]
                     ),
                 );
                 valid = false;
             }
         }
     }
-    valid.then_some(Payload { mass, inertia, declared })
+    valid.then_some(Body { mass, inertia, declared })
 }
 
 fn validate_link(decl: &LinkDecl, errors: &mut Errors) -> Link {

@@ -3,7 +3,7 @@
 use syn::parse::{Parse, ParseStream};
 use syn::{Attribute, Ident, Token, Visibility, braced, parenthesized};
 
-use crate::ast::{BaseDecl, ChainDecl, LinkDecl, ParamDecl, PayloadDecl};
+use crate::ast::{BaseDecl, BodyDecl, ChainDecl, LinkDecl, ParamDecl};
 
 impl Parse for ChainDecl {
     fn parse(input: ParseStream) -> syn::Result<Self> {
@@ -19,11 +19,12 @@ impl Parse for ChainDecl {
         let mut bases = Vec::new();
         let mut links = Vec::new();
         let mut payloads = Vec::new();
+        let mut hubs = Vec::new();
         while !body.is_empty() {
             let keyword: Ident = body.parse().map_err(|e| {
                 syn::Error::new(
                     e.span(),
-                    "expected `base: fixed`, `base: free`, `base: spring(k = ...)`, `link(...)` or `payload(...)`",
+                    "expected `base: fixed`, `base: free`, `base: spring(k = ...)`, `link(...)`, `hub(...)` or `payload(...)`",
                 )
             })?;
             match keyword.to_string().as_str() {
@@ -50,19 +51,14 @@ impl Parse for ChainDecl {
                     bases.push(BaseDecl { keyword, kind, params });
                 }
                 "link" => links.push(parse_link(keyword, &body)?),
-                "payload" => {
-                    if !body.peek(syn::token::Paren) {
-                        return Err(body.error("expected `(m = ..., J = ...)` after `payload`"));
-                    }
-                    let content;
-                    let paren = parenthesized!(content in body);
-                    let params = parse_params(&content)?;
-                    payloads.push(PayloadDecl { keyword, params, paren: paren.span.join() });
-                }
+                "payload" => payloads.push(parse_body(keyword, &body)?),
+                "hub" => hubs.push((links.len(), parse_body(keyword, &body)?)),
                 other => {
                     return Err(syn::Error::new(
                         keyword.span(),
-                        format!("expected `base: ...`, `link(...)` or `payload(...)`, found `{other}`"),
+                        format!(
+                            "expected `base: ...`, `link(...)`, `hub(...)` or `payload(...)`, found `{other}`"
+                        ),
                     ));
                 }
             }
@@ -77,7 +73,7 @@ impl Parse for ChainDecl {
         if !input.is_empty() {
             return Err(input.error("unexpected tokens after the chain's `{ ... }`"));
         }
-        Ok(ChainDecl { attrs, vis, name, bases, links, payloads })
+        Ok(ChainDecl { attrs, vis, name, bases, links, payloads, hubs })
     }
 }
 
@@ -90,6 +86,17 @@ fn parse_link(keyword: Ident, input: ParseStream) -> syn::Result<LinkDecl> {
     let paren = parenthesized!(content in input);
     let params = parse_params(&content)?;
     Ok(LinkDecl { keyword, name, params, paren: paren.span.join() })
+}
+
+/// `(m = ..., J = ...)` after `payload` or `hub`.
+fn parse_body(keyword: Ident, input: ParseStream) -> syn::Result<BodyDecl> {
+    if !input.peek(syn::token::Paren) {
+        return Err(input.error(format!("expected `(m = ..., J = ...)` after `{keyword}`")));
+    }
+    let content;
+    let paren = parenthesized!(content in input);
+    let params = parse_params(&content)?;
+    Ok(BodyDecl { keyword, params, paren: paren.span.join() })
 }
 
 /// `key = value, ...` inside a parameter list.

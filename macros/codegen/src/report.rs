@@ -3,7 +3,7 @@
 //! `Name::EQUATIONS_LATEX` hold; the MathML page is the generated struct's documentation.
 
 use crate::derive::Derivation;
-use crate::model::{Base, Chain, Declared, Link, Payload};
+use crate::model::{Base, Body, Chain, Declared, Link};
 use crate::symbolic::mathml::{self, LINE, dotted, escape};
 use crate::symbolic::{At, Expr, Matrix, Param, Sym, latex, unicode};
 use crate::symbols::{Equation, field, param};
@@ -306,10 +306,23 @@ fn list_parameters(chain: &Chain, style: &Style) -> String {
             };
             out.push_str(&(style.line)(&f(&param(p, i)), format!("{value}{unit}")));
         }
+        if let Some(hub) = chain.hub(i) {
+            out.push_str(&(style.title)(&format!("hub at the tip of link {i}")));
+            for ((inertia, v), (_, unit)) in
+                [(false, hub.mass), (true, hub.inertia)].into_iter().zip(Body::KEYS)
+            {
+                let value = match &hub.declared[usize::from(inertia)] {
+                    Some(d) => (style.names.declared)(d, v),
+                    None => (style.names.undeclared)(f(&Expr::num(v))),
+                };
+                let symbol = f(&Expr::sym(Sym::Hub { joint: i, inertia }));
+                out.push_str(&(style.line)(&symbol, format!("{value}{}", (style.names.unit)(unit))));
+            }
+        }
     }
     if let Some(p) = &chain.payload {
         out.push_str(&(style.title)("payload (the chain value's at the start; set at run time)"));
-        for ((inertia, v), (_, unit)) in [(false, p.mass), (true, p.inertia)].into_iter().zip(Payload::KEYS) {
+        for ((inertia, v), (_, unit)) in [(false, p.mass), (true, p.inertia)].into_iter().zip(Body::KEYS) {
             let value = match &p.declared[usize::from(inertia)] {
                 Some(d) => (style.names.declared)(d, v),
                 None => (style.names.undeclared)(f(&Expr::num(v))),
@@ -352,6 +365,18 @@ fn table_parameters(chain: &Chain, style: &Style) -> String {
             out.push_str(&format!(" {value} |"));
         }
         out.push('\n');
+    }
+    for (j, hub) in &chain.hubs {
+        let value = |k: usize, v: f64| match &hub.declared[k] {
+            Some(d) => (style.names.declared)(d, v),
+            None => (style.names.undeclared)(v.to_string()),
+        };
+        out.push_str(&format!(
+            "\nA hub at the tip of link {j} (the joint of links {j} and {}): mass {} kg, rotary inertia {} kg m².\n",
+            j + 1,
+            value(0, hub.mass),
+            value(1, hub.inertia)
+        ));
     }
     if let Some(p) = &chain.payload {
         let value = |k: usize, v: f64| match &p.declared[k] {
@@ -620,17 +645,18 @@ fn render_uncached(chain: &Chain, d: &Derivation, style: &Style) -> String {
         "Force balance at each link's tip",
         "Coupled chain: force balance at each link's tip",
     );
-    if chain.payload.is_some() && n > 1 {
-        out.push_str(&(style.note)(
-            "the payload is the decoupled model's: the coupled chain of several links does not carry it \
-             yet, and its solvers refuse a payload of nonzero mass",
-        ));
-    }
     if !d.outer_mass.is_empty() {
         out.push_str(&(style.note)(
             "the outer links move with the tip of every link inside them: Mⱼ is the mass outside link j, \
              and each link's acceleration is split into its inner links' tip accelerations and that of \
              its own motion about its base",
+        ));
+    }
+    if chain.payload.is_some() || !chain.hubs.is_empty() {
+        out.push_str(&(style.note)(
+            "a hub at the tip of link j (its mass mₕⱼ) and the payload at the last link's tip (mₚ) are mass \
+             outside link j moving with its tip: they enter Mⱼ (the payload as Mₙ = mₚ), lumped; their \
+             rotary inertia is turned rigidly by the joints and loads no axial field",
         ));
     }
     for m in &d.outer_mass {

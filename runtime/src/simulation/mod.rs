@@ -167,6 +167,8 @@ pub struct State<const N: usize, const M: usize, T> {
     damping: DampingCoefficients<T>,
     basis: [LinkBasis<M, T>; N],
     lengths: [T; N],
+    /// The payload's mass at the chain's tip, kg (in the coefficients' outer masses).
+    payload: T,
     /// The derived coefficients at `pose`.
     co: Coefficients<N, T>,
 }
@@ -185,24 +187,28 @@ pub struct Simulation<const N: usize, const M: usize, C: Chain<N>> {
 
 impl<const N: usize, const M: usize, C: Chain<N>> Simulation<N, M, C> {
     /// A simulation at `t = 0` in `pose`, from `start`, with `damping`, no tip force (apply one
-    /// with [`Simulation::apply_forces`]). `Start::Steady` is refused where `steady_state` is: past
-    /// a critical speed, and for a free base in motion. (From other starts a pose past a critical
-    /// speed is simulated: its response grows, as the diverging mode does.)
+    /// with [`Simulation::apply_forces`]), the chain carrying `payload` at its tip (its mass
+    /// loads the axial field; [`crate::Payload::NONE`] for none). `Start::Steady` is refused where
+    /// `steady_state` is: past a critical speed, and for a free base in motion. (From other
+    /// starts a pose past a critical speed is simulated: its response grows, as the diverging
+    /// mode does.)
     pub fn new(
         pose: &Pose<N, C::Scalar>,
         start: Start<N, M, C::Scalar>,
         damping: Damping<C::Scalar>,
+        payload: crate::Payload<C::Scalar>,
     ) -> Result<Self, Error> {
         if <C::Derived as crate::derived::Coupled<N>>::BENDS {
             return Err(Error::BendingNotModelled { solver: "the time domain (`Simulation`)" });
         }
+        let payload = payload.checked()?;
         if let Start::Steady = start {
-            C::steady_state(pose)?;
+            C::steady_state(pose, payload)?;
         }
         crate::solvers::rod::check_scalar::<C::Scalar>(
             <C::Derived as crate::derived::Coupled<N>>::MAGNITUDES,
         )?;
-        let state = operator::start::<N, M, C::Scalar, C::Derived>(pose, start, damping)?;
+        let state = operator::start::<N, M, C::Scalar, C::Derived>(pose, start, damping, payload.mass)?;
         Ok(Simulation { state, chain: PhantomData })
     }
 

@@ -231,11 +231,13 @@ fn check_forces<const N: usize, T: Real>(forces: &[T; N]) -> Result<(), Error> {
     Ok(())
 }
 
-/// The elastic state at `t = 0`, its acceleration from the equations of motion.
+/// The elastic state at `t = 0`, its acceleration from the equations of motion, the chain
+/// carrying a payload of mass `payload` (checked).
 pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
     start: Start<N, M, T>,
     damping: Damping<T>,
+    payload: T,
 ) -> Result<State<N, M, T>, Error> {
     pose.check()?;
     let damping = damping.resolve()?;
@@ -257,7 +259,7 @@ pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N>>(
             End::Spring(sigma) => LinkBasis::new(Family::Spring, length).held_by_spring(T::from_f64(sigma)),
         }
     });
-    let co = Ch::coefficients(pose);
+    let co = Ch::coefficients(pose, payload);
     let op = Operator::of::<Ch>(&basis, &co, damping);
     let zero = [[T::ZERO; M]; N];
     let forces = [T::ZERO; N];
@@ -296,6 +298,7 @@ pub(crate) fn start<const N: usize, const M: usize, T: Real, Ch: Coupled<N>>(
         damping,
         basis,
         lengths: Ch::LINKS.map(|l| T::from_f64(l.length)),
+        payload,
         co,
     })
 }
@@ -343,7 +346,7 @@ pub(crate) fn step<const N: usize, const M: usize, T: Real, Ch: Coupled<N>>(
     });
     let predicted_v: Vector<N, M, T> =
         core::array::from_fn(|k| core::array::from_fn(|j| state.v[k][j] + half * state.a[k][j]));
-    let co = Ch::coefficients(pose);
+    let co = Ch::coefficients(pose, state.payload);
     let op = Operator::of::<Ch>(&state.basis, &co, state.damping);
     let (s, r) = op.combined([quarter, half, T::one()], &predicted_q, &predicted_v, forces);
     let time = state.time + dt.to_f64();

@@ -29,6 +29,7 @@ pub fn dt(e: &Expr) -> Expr {
             | Sym::SteadyForce { .. }
             | Sym::OuterMass(_)
             | Sym::Payload { .. }
+            | Sym::Hub { .. }
             | Sym::Named(_) => Expr::zero(),
         },
         Node::Add(t) => Expr::add(t.iter().map(dt)),

@@ -69,6 +69,9 @@ pub enum Sym {
     /// The payload at the tip of the last link: its mass `m_p` (`inertia` false) or its rotary
     /// inertia `J_p` (true). Kept a symbol: its values are the chain value's, set at run time.
     Payload { inertia: bool },
+    /// The hub at the joint at the tip of link `joint`: its mass `m_h,joint` (`inertia` false) or
+    /// its rotary inertia.
+    Hub { joint: usize, inertia: bool },
     /// The square `w^2` of the excitation frequency.
     FreqSq,
     /// `i w`: the factor each time derivative becomes for `u = U e^{iwt}`.

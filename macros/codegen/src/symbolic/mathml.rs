@@ -105,6 +105,12 @@ fn symbol(s: &Sym) -> String {
         Sym::Payload { inertia } => {
             format!("<msub>{}{}</msub>", mi(if *inertia { "J" } else { "m" }), mi("p"))
         }
+        Sym::Hub { joint, inertia } => format!(
+            "<msub>{}<mrow>{}{}</mrow></msub>",
+            mi(if *inertia { "J" } else { "m" }),
+            mi("h"),
+            mn(&joint.to_string())
+        ),
         Sym::BaseVelocity { link, across, dt } => {
             let p = format!(
                 "<msub>{}<mrow>{}<mo lspace=\"0\" rspace=\"0\">{}</mo></mrow></msub>",

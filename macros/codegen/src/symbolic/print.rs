@@ -221,6 +221,9 @@ impl Notation for Unicode {
             Sym::StaticLoad(i) => format!("g{}", subscript(*i)),
             Sym::OuterMass(i) => format!("M{}", subscript(*i)),
             Sym::Payload { inertia } => if *inertia { "Jₚ" } else { "mₚ" }.into(),
+            Sym::Hub { joint, inertia } => {
+                format!("{}ₕ{}", if *inertia { "J" } else { "m" }, subscript(*joint))
+            }
             Sym::BaseVelocity { link, across, dt } => {
                 let order =
                     if *dt == 0 { String::new() } else { format!("⁽{}⁾", superscript(i32::from(*dt))) };
@@ -301,6 +304,7 @@ impl Notation for Latex {
             Sym::StaticLoad(i) => format!("g_{{{i}}}"),
             Sym::OuterMass(i) => format!("M_{{{i}}}"),
             Sym::Payload { inertia } => if *inertia { "J_{p}" } else { "m_{p}" }.into(),
+            Sym::Hub { joint, inertia } => format!("{}_{{h{joint}}}", if *inertia { "J" } else { "m" }),
             Sym::BaseVelocity { link, across, dt } => {
                 let order = if *dt == 0 { String::new() } else { format!("^{{({dt})}}") };
                 format!("\\dot{{p}}_{{{link}{}}}{order}", if *across { "\\perp" } else { "\\parallel" })

@@ -55,7 +55,7 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
         let pose = &self.pose;
         let mut rigid = Pose::rigid_of(pose.angles, T::ZERO);
         rigid.rates[0] = pose.rates[0];
-        let reference = Frozen::<N, D, T, Ch>::at(&rigid);
+        let reference = Frozen::<N, D, T, Ch>::at(&rigid, self.payload);
         let counting = Counting::new(&reference);
         if counting.floor.count != usize::from(base_slides::<N, Ch>()) {
             return None; // a mode of the conservative pose diverging
@@ -83,7 +83,7 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
                 *r *= t;
             }
             p.accelerations = p.accelerations.map(|e| e * t);
-            Frozen::<N, D, T, Ch>::at(&p)
+            Frozen::<N, D, T, Ch>::at(&p, self.payload)
         };
         // Every secant's first step along the conservative pose's slope (near enough where the
         // steps are small), where the precision allows it.

@@ -81,33 +81,28 @@ pub(super) enum Route {
     Chain,
 }
 
-/// The entry of every chain solver: one link routed to its rod (which takes the payload);
-/// otherwise the scalar checked to hold the chain's constants and the pose to be finite.
+/// The entry of every chain solver: one link routed to its rod; otherwise the scalar checked to
+/// hold the chain's constants and the pose to be finite.
 #[inline(always)]
-pub(super) fn route<const N: usize, T: Real, Ch: Coupled<N>>(
-    pose: &Pose<N, T>,
-    payload: Payload<T>,
-) -> Result<Route, Error> {
+pub(super) fn route<const N: usize, T: Real, Ch: Coupled<N>>(pose: &Pose<N, T>) -> Result<Route, Error> {
     if N == 1 {
         return Ok(Route::Rod);
     }
     if Ch::BENDS {
         return Err(Error::BendingNotModelled { solver: "the coupled chain of several links" });
     }
-    // Its rotary inertia is turned rigidly with the last link: only its mass loads the axial field.
-    if payload.mass != T::ZERO {
-        return Err(Error::PayloadNotModelled { solver: "the coupled chain of several links" });
-    }
     check_scalar::<T>(Ch::MAGNITUDES)?;
     pose.check()?;
     Ok(Route::Chain)
 }
 
-/// A frozen pose of the chain `Ch` (of `D = 3 N` unknowns) with its derived coefficients and its
-/// spectral scale, made together from the pose so that they cannot disagree: what the solvers
+/// A frozen pose of the chain `Ch` (of `D = 3 N` unknowns) and its payload's mass, with its
+/// derived coefficients and its spectral scale, made together from the pose so that they cannot disagree: what the solvers
 /// past the entry take.
 pub(super) struct Frozen<const N: usize, const D: usize, T, Ch> {
     pub(super) pose: Pose<N, T>,
+    /// The payload's mass, kg (in the coefficients' outer masses).
+    pub(super) payload: T,
     pub(super) co: Coefficients<N, T>,
     /// The spectrum's scale, [`Constants::scale`].
     pub(super) scale: T,
@@ -119,10 +114,11 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
     /// inlined so that the coefficients are built in place (a solver checks its stability with
     /// [`Frozen::check_stable`] before it goes on: it is not moved through a `Result`).
     #[inline(always)]
-    pub(super) fn at(pose: &Pose<N, T>) -> Self {
+    pub(super) fn at(pose: &Pose<N, T>, payload: T) -> Self {
         Frozen {
             pose: *pose,
-            co: Ch::coefficients(pose),
+            payload,
+            co: Ch::coefficients(pose, payload),
             scale: Constants::<N, T>::of::<Ch>().scale(),
             chain: PhantomData,
         }

@@ -39,21 +39,26 @@ const NEAR_ZERO_EDGES: ([f64; 2], [f64; 2]) = ([-0.97, 1.03], [-1.01, 0.99]);
 /// point by the base's `u_0` too: with `|delta r|^2 <= 2 u_0^2 + 2 (int |strain|)^2` the softening
 /// is at most `Omega^2 m u_0^2` (`m` the chain's mass) plus twice the pinned chain's, so that
 /// the bound is the smaller of `sqrt(k / 2 m)` and the pinned chain's over `sqrt 2`.
-pub(super) fn divergence_bound<const N: usize, T: Real, Ch: Coupled<N>>() -> T {
+pub(super) fn divergence_bound<const N: usize, T: Real, Ch: Coupled<N>>(payload: T) -> T {
     let constants = Constants::<N, T>::of::<Ch>();
     let total = constants.length.iter().fold(T::ZERO, |sum, &l| sum + l);
     let stiffest_softening = (0..N).fold((T::INFINITY, T::ZERO), |(ea, rho_a), k| {
         let (stiffness, speed) = (constants.axial_stiffness[k], constants.wave_speed[k]);
         (ea.min(stiffness), rho_a.max(stiffness / (speed * speed)))
     });
-    let pinned = T::PI / (T::TWO * total) * (stiffest_softening.0 / stiffest_softening.1).sqrt();
+    // Lumped bodies (hubs, a payload) of mass `m` soften by at most `Omega^2 m L S / min(E A)`
+    // (each point within `L` of the base moves by at most `sqrt(L S / min(E A))`, `S` twice the
+    // strain energy), so that `Omega^2 < min(E A) / (max(rho A) (2 L / pi)^2 + m L)`.
+    let lumped = c::<T>(Ch::HUB_MASS) + payload;
+    let reach = T::TWO * total / T::PI;
+    let pinned = (stiffest_softening.0 / (stiffest_softening.1 * reach * reach + lumped * total)).sqrt();
     match End::base(Ch::BASE[0][0], Ch::BASE[0][1]) {
         End::Spring(sigma) => {
             let spring = T::from_f64(sigma) * constants.axial_stiffness[0];
             let mass = (0..N).fold(T::ZERO, |m, k| {
                 let speed = constants.wave_speed[k];
                 m + constants.axial_stiffness[k] / (speed * speed) * constants.length[k]
-            });
+            }) + lumped;
             (spring / (T::TWO * mass)).sqrt().min(pinned / T::TWO.sqrt())
         }
         End::Pinned | End::Free => pinned,
@@ -77,19 +82,23 @@ fn size_of<const N: usize, T: Real>(pose: &Pose<N, T>) -> T {
 
 /// Whether the pose is clear of [`divergence_bound`] (its size below [`CLEAR`] of it): nothing
 /// diverges there and the lowest frequency stays clear of zero, with nothing computed.
-pub(super) fn clear_of_divergence<const N: usize, T: Real, Ch: Coupled<N>>(pose: &Pose<N, T>) -> bool {
-    size_of(pose) < c::<T>(CLEAR) * divergence_bound::<N, T, Ch>()
+pub(super) fn clear_of_divergence<const N: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    payload: T,
+) -> bool {
+    size_of(pose) < c::<T>(CLEAR) * divergence_bound::<N, T, Ch>(payload)
 }
 
 /// `Err(PastCriticalSpeed)` where an elastic mode diverges at a checked pose, its coefficients
 /// computed only where it is not clear of divergence.
 pub(super) fn check_stable_at<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
+    payload: T,
 ) -> Result<(), Error> {
-    if clear_of_divergence::<N, T, Ch>(pose) {
+    if clear_of_divergence::<N, T, Ch>(pose, payload) {
         return Ok(());
     }
-    Frozen::<N, D, T, Ch>::at(pose).check_stable()
+    Frozen::<N, D, T, Ch>::at(pose, payload).check_stable()
 }
 
 impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch> {
@@ -109,7 +118,7 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
     /// frequency near zero at the pose.
     pub(super) fn check_stable(&self) -> Result<(), Error> {
         // Clear of divergence nothing is computed (a solver that goes on checks what it computes).
-        if clear_of_divergence::<N, T, Ch>(&self.pose) {
+        if clear_of_divergence::<N, T, Ch>(&self.pose, self.payload) {
             return Ok(());
         }
         if let Err(overflow) = self.check_finite() {
@@ -117,8 +126,9 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
             // rate): past it, whatever the coefficients' range.
             let rate = largest(absolute(&self.pose.rates));
             let past = conservative(&self.pose)
-                && divergence_speed::<N, D, T, Ch>(&self.pose.angles).is_ok_and(|critical| rate > critical);
-            return Err(if past { past_critical::<N, D, T, Ch>(&self.pose) } else { overflow });
+                && divergence_speed::<N, D, T, Ch>(&self.pose.angles, self.payload)
+                    .is_ok_and(|critical| rate > critical);
+            return Err(if past { past_critical::<N, D, T, Ch>(&self.pose, self.payload) } else { overflow });
         }
         self.verdict(true)
     }
@@ -133,7 +143,7 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
     /// scanned.
     fn verdict(&self, by_count: bool) -> Result<(), Error> {
         let pose = &self.pose;
-        if clear_of_divergence::<N, T, Ch>(pose) {
+        if clear_of_divergence::<N, T, Ch>(pose, self.payload) {
             return Ok(());
         }
         // A conservative pose: one count at (next to) `w = 0`.
@@ -141,10 +151,10 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
             return if self.diverging_count() == 0 {
                 Ok(())
             } else {
-                Err(past_critical::<N, D, T, Ch>(pose))
+                Err(past_critical::<N, D, T, Ch>(pose, self.payload))
             };
         }
-        let start = c::<T>(BELOW_BOUND) * divergence_bound::<N, T, Ch>() / size_of(pose);
+        let start = c::<T>(BELOW_BOUND) * divergence_bound::<N, T, Ch>(self.payload) / size_of(pose);
         let counted = if by_count && Ch::SERIAL { crossing_by_count::<N, T, Ch>(pose, start) } else { None };
         let crossed = match counted {
             Some(crossed) => crossed,
@@ -153,7 +163,7 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
         if !crossed && !self.near_zero_frequency() {
             return Ok(());
         }
-        Err(past_critical::<N, D, T, Ch>(pose))
+        Err(past_critical::<N, D, T, Ch>(pose, self.payload))
     }
 
     /// Whether the static determinant changes sign between the fraction `start` of the pose's
@@ -162,8 +172,9 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
     /// takes more than [`SCAN_SAMPLES`] samples and none crossed.
     fn crossing_by_scan(&self, start: T) -> Option<bool> {
         let pose = &self.pose;
-        let det_at = |t: T| static_determinant::<N, D, T, Ch>(&Ch::coefficients(&scaled(pose, t)));
-        let step = c::<T>(SCAN_STEP) * divergence_bound::<N, T, Ch>() / size_of(pose);
+        let det_at =
+            |t: T| static_determinant::<N, D, T, Ch>(&Ch::coefficients(&scaled(pose, t), self.payload));
+        let step = c::<T>(SCAN_STEP) * divergence_bound::<N, T, Ch>(self.payload) / size_of(pose);
         let mut t = start;
         let mut previous = det_at(t);
         // Up to the first crossing only: a pose far past the critical speed costs no more samples
@@ -200,10 +211,10 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
 pub fn check_stable_by_scan<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
 ) -> Result<(), Error> {
-    match route::<N, T, Ch>(pose, Payload::NONE)? {
+    match route::<N, T, Ch>(pose)? {
         Route::Rod => rod::check_stable::<N, T, Ch::FirstLink>(pose, Payload::NONE),
         Route::Chain => {
-            let frozen = Frozen::<N, D, T, Ch>::at(pose);
+            let frozen = Frozen::<N, D, T, Ch>::at(pose, T::ZERO);
             frozen.check_finite()?;
             frozen.verdict(false)
         }
@@ -239,11 +250,12 @@ fn crossing_by_count<const N: usize, T: Real, Ch: Coupled<N>>(pose: &Pose<N, T>,
 /// acceleration, and the critical speed at the pose's angles.
 pub(super) fn past_critical<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
+    payload: T,
 ) -> Error {
     Error::PastCriticalSpeed {
         rate: largest(absolute(&pose.rates)).to_f64(),
         acceleration: largest(absolute(&pose.accelerations)).to_f64(),
-        critical: divergence_speed::<N, D, T, Ch>(&pose.angles).map_or(f64::NAN, Real::to_f64),
+        critical: divergence_speed::<N, D, T, Ch>(&pose.angles, payload).map_or(f64::NAN, Real::to_f64),
     }
 }
 
@@ -251,12 +263,14 @@ pub(super) fn past_critical<const N: usize, const D: usize, T: Real, Ch: Coupled
 /// where the static stiffness first has a negative eigenvalue ([`Frozen::diverged_count`]).
 fn divergence_speed<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     angles: &[T; N],
+    payload: T,
 ) -> Result<T, Error> {
     // Rigid rotation is conservative: the count of the static stiffness's negative eigenvalues
     // grows with the rate (the centrifugal softening `-Omega^2 M_c` is semi-definite), so a
     // bisection on it from the proven bound finds the first divergence to the last bit.
-    let past = |rate: T| Frozen::<N, D, T, Ch>::at(&Pose::rigid_of(*angles, rate)).diverged_count() > 0;
-    let bound = divergence_bound::<N, T, Ch>();
+    let past =
+        |rate: T| Frozen::<N, D, T, Ch>::at(&Pose::rigid_of(*angles, rate), payload).diverged_count() > 0;
+    let bound = divergence_bound::<N, T, Ch>(payload);
     first_past(past, c::<T>(BELOW_BOUND) * bound, T::TWO * bound)
 }
 
@@ -268,8 +282,8 @@ pub fn critical_speed<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     angles: &[T; N],
     payload: Payload<T>,
 ) -> Result<T, Error> {
-    match route::<N, T, Ch>(&Pose::of(*angles, [T::ZERO; N]), payload)? {
+    match route::<N, T, Ch>(&Pose::of(*angles, [T::ZERO; N]))? {
         Route::Rod => rod::critical_speed::<N, T, Ch::FirstLink>(angles, payload),
-        Route::Chain => divergence_speed::<N, D, T, Ch>(angles),
+        Route::Chain => divergence_speed::<N, D, T, Ch>(angles, payload.mass),
     }
 }

@@ -13,7 +13,7 @@ pub fn steady_state<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
     payload: Payload<T>,
 ) -> Result<SteadyState<N, T>, Error> {
-    if let Route::Rod = route::<N, T, Ch>(pose, payload)? {
+    if let Route::Rod = route::<N, T, Ch>(pose)? {
         let link = rod::steady_state::<N, T, Ch::FirstLink>(pose, payload)?;
         return Ok(SteadyState { links: [link; N], chain: Ch::CHAIN });
     }
@@ -25,7 +25,7 @@ pub fn steady_state<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
             return Err(Error::FreeBaseDrift { link, rate: rates[link].to_f64() });
         }
     }
-    let frozen = Frozen::<N, D, T, Ch>::at(pose);
+    let frozen = Frozen::<N, D, T, Ch>::at(pose, payload.mass);
     frozen.check_stable()?;
     let co = &frozen.co;
     let zero = Complex::new(T::ZERO, T::ZERO);
@@ -57,7 +57,7 @@ pub fn steady_state<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
             Some(x) => x,
             // Singular at rest with a load along the guide: the free base is pushed along it.
             None if slides => return Err(Error::FreeBaseDrift { link: 0, rate: 0.0 }),
-            None => return Err(past_critical::<N, D, T, Ch>(pose)),
+            None => return Err(past_critical::<N, D, T, Ch>(pose, payload.mass)),
         }
     };
     // Coefficients that overflow (rates or accelerations beyond the scalar's range) leave the

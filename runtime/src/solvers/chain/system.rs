@@ -281,7 +281,8 @@ fn transferred<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
     w: T,
 ) -> Result<Option<Transferred<N, T>>, Error> {
-    check_stable_at::<N, D, T, Ch>(pose)?;
+    // (A serial chain carries no payload: the macro's check refuses the transfer to one.)
+    check_stable_at::<N, D, T, Ch>(pose, T::ZERO)?;
     let serial = Ch::serial(pose);
     match transfer_response::<N, T, Ch>(&serial, w) {
         Some(Some(fields)) => Ok(Some((fields, serial))),
@@ -304,9 +305,9 @@ pub fn receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     w: T,
     payload: Payload<T>,
 ) -> Result<Complex<T>, Error> {
-    match route::<N, T, Ch>(pose, payload)? {
+    match route::<N, T, Ch>(pose)? {
         Route::Rod => rod::receptance::<N, T, Ch::FirstLink>(pose, w, payload),
-        Route::Chain => chain_receptance::<N, D, T, Ch>(pose, w),
+        Route::Chain => chain_receptance::<N, D, T, Ch>(pose, w, payload.mass),
     }
 }
 
@@ -316,6 +317,7 @@ pub fn receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
 fn chain_receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
     w: T,
+    payload: T,
 ) -> Result<Complex<T>, Error> {
     let w = check_frequency(w)?;
     if Ch::SERIAL
@@ -323,15 +325,16 @@ fn chain_receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     {
         return finite_response(carried_along(&serial, &f.tips, N));
     }
-    whole_system_receptance::<N, D, T, Ch>(pose, w)
+    whole_system_receptance::<N, D, T, Ch>(pose, w, payload)
 }
 
 /// [`receptance`] of a checked pose and frequency by the whole system.
 fn whole_system_receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
     w: T,
+    payload: T,
 ) -> Result<Complex<T>, Error> {
-    let frozen = Frozen::<N, D, T, Ch>::at(pose);
+    let frozen = Frozen::<N, D, T, Ch>::at(pose, payload);
     frozen.check_stable()?;
     let f = forced::<N, D, T, Ch>(&frozen, w)?;
     finite_response(
@@ -346,9 +349,9 @@ pub fn receptance_whole_system<const N: usize, const D: usize, T: Real, Ch: Coup
     pose: &Pose<N, T>,
     w: T,
 ) -> Result<Complex<T>, Error> {
-    match route::<N, T, Ch>(pose, Payload::NONE)? {
+    match route::<N, T, Ch>(pose)? {
         Route::Rod => rod::receptance::<N, T, Ch::FirstLink>(pose, w, Payload::NONE),
-        Route::Chain => whole_system_receptance::<N, D, T, Ch>(pose, check_frequency(w)?),
+        Route::Chain => whole_system_receptance::<N, D, T, Ch>(pose, check_frequency(w)?, T::ZERO),
     }
 }
 
@@ -360,7 +363,7 @@ pub fn point_receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>
     at: Point,
     payload: Payload<T>,
 ) -> Result<Complex<T>, Error> {
-    if let Route::Rod = route::<N, T, Ch>(pose, payload)? {
+    if let Route::Rod = route::<N, T, Ch>(pose)? {
         at.check_in(Ch::CHAIN, &lengths::<N, T, Ch>())?;
         return rod::point_receptance::<N, T, Ch::FirstLink>(pose, w, at.s, payload);
     }
@@ -373,7 +376,7 @@ pub fn point_receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>
     {
         return finite_response(f.links[link].value(l, s) + carried_along(&serial, &f.tips, link));
     }
-    let frozen = Frozen::<N, D, T, Ch>::at(pose);
+    let frozen = Frozen::<N, D, T, Ch>::at(pose, payload.mass);
     frozen.check_stable()?;
     let f = forced::<N, D, T, Ch>(&frozen, w)?;
     let projection = &frozen.co.point_projection[link];

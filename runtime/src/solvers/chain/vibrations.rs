@@ -632,10 +632,10 @@ impl<const N: usize, const D: usize, T: Real, Ch: Coupled<N>> Frozen<N, D, T, Ch
 pub fn spectral_method<const N: usize, const D: usize, const M: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
 ) -> Result<SpectralMethod, Error> {
-    match route::<N, T, Ch>(pose, Payload::NONE)? {
+    match route::<N, T, Ch>(pose)? {
         Route::Rod => Ok(SpectralMethod::Counted),
         Route::Chain => {
-            let frozen = Frozen::<N, D, T, Ch>::at(pose);
+            let frozen = Frozen::<N, D, T, Ch>::at(pose, T::ZERO);
             frozen.check_finite()?;
             frozen.check_stable()?;
             Ok(frozen.lowest_zeros(M)?.1)
@@ -650,10 +650,10 @@ pub fn eigenvalues_by_search<const N: usize, const D: usize, const M: usize, T: 
     pose: &Pose<N, T>,
 ) -> Result<[Complex<T>; M], Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
-    match route::<N, T, Ch>(pose, Payload::NONE)? {
+    match route::<N, T, Ch>(pose)? {
         Route::Rod => eigenvalues::<N, D, M, T, Ch>(pose, Payload::NONE),
         Route::Chain => {
-            let frozen = Frozen::<N, D, T, Ch>::at(pose);
+            let frozen = Frozen::<N, D, T, Ch>::at(pose, T::ZERO);
             frozen.check_finite()?;
             frozen.check_stable()?;
             let zeros = frozen.searched_zeros(M)?;
@@ -674,13 +674,13 @@ pub fn eigenvalues<const N: usize, const D: usize, const M: usize, T: Real, Ch: 
     payload: Payload<T>,
 ) -> Result<[Complex<T>; M], Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
-    match route::<N, T, Ch>(pose, payload)? {
+    match route::<N, T, Ch>(pose)? {
         Route::Rod => {
             let w = rod::natural_frequencies::<N, M, T, Ch::FirstLink>(pose, payload)?;
             Ok(w.map(|w| Complex::new(T::ZERO, w)))
         }
         Route::Chain => {
-            let frozen = Frozen::<N, D, T, Ch>::at(pose);
+            let frozen = Frozen::<N, D, T, Ch>::at(pose, payload.mass);
             frozen.check_finite()?;
             frozen.check_stable()?;
             let (zeros, _) = frozen.lowest_zeros(M)?;
@@ -719,10 +719,10 @@ pub fn growth_rates<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     out: &mut [T],
     payload: Payload<T>,
 ) -> Result<usize, Error> {
-    match route::<N, T, Ch>(pose, payload)? {
+    match route::<N, T, Ch>(pose)? {
         Route::Rod => rod::growth_rates::<N, T, Ch::FirstLink>(pose, out, payload),
         Route::Chain => {
-            let frozen = Frozen::<N, D, T, Ch>::at(pose);
+            let frozen = Frozen::<N, D, T, Ch>::at(pose, payload.mass);
             frozen.check_finite()?;
             frozen.rates(out)
         }
@@ -736,10 +736,10 @@ pub fn growth_rates_by_scan<const N: usize, const D: usize, T: Real, Ch: Coupled
     pose: &Pose<N, T>,
     out: &mut [T],
 ) -> Result<usize, Error> {
-    match route::<N, T, Ch>(pose, Payload::NONE)? {
+    match route::<N, T, Ch>(pose)? {
         Route::Rod => rod::growth_rates::<N, T, Ch::FirstLink>(pose, out, Payload::NONE),
         Route::Chain => {
-            let frozen = Frozen::<N, D, T, Ch>::at(pose);
+            let frozen = Frozen::<N, D, T, Ch>::at(pose, T::ZERO);
             frozen.check_finite()?;
             frozen.rates_scanned(out)
         }
@@ -785,7 +785,7 @@ pub fn modes<const N: usize, const D: usize, const M: usize, T: Real, Ch: Couple
     payload: Payload<T>,
 ) -> Result<Modes<N, M, T>, Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
-    if let Route::Rod = route::<N, T, Ch>(pose, payload)? {
+    if let Route::Rod = route::<N, T, Ch>(pose)? {
         let found = rod::modes::<N, M, T, Ch::FirstLink>(pose, payload)?;
         return Ok(Modes {
             eigenvalues: found.map(|(w, _)| Complex::new(T::ZERO, w)),
@@ -795,7 +795,7 @@ pub fn modes<const N: usize, const D: usize, const M: usize, T: Real, Ch: Couple
             chain: Ch::CHAIN,
         });
     }
-    let frozen = Frozen::<N, D, T, Ch>::at(pose);
+    let frozen = Frozen::<N, D, T, Ch>::at(pose, payload.mass);
     frozen.check_finite()?;
     frozen.check_stable()?;
     let (zeros, _) = frozen.lowest_zeros(M)?;
@@ -822,13 +822,13 @@ pub fn mode_shape<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
 ) -> Result<Complex<T>, Error> {
     let length = lengths::<N, T, Ch>();
     let (link, s) = at.check_in(Ch::CHAIN, &length)?;
-    if let Route::Rod = route::<N, T, Ch>(pose, payload)? {
+    if let Route::Rod = route::<N, T, Ch>(pose)? {
         return rod::mode_shape::<N, T, Ch::FirstLink>(pose, mode, at.s, payload);
     }
     if mode >= MAX_MODES {
         return Err(Error::ModeOutOfRange { mode, max: MAX_MODES - 1 });
     }
-    let frozen = Frozen::<N, D, T, Ch>::at(pose);
+    let frozen = Frozen::<N, D, T, Ch>::at(pose, payload.mass);
     frozen.check_finite()?;
     frozen.check_stable()?;
     let (zeros, _) = frozen.lowest_zeros(mode + 1)?;
