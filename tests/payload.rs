@@ -9,6 +9,8 @@
 mod fe;
 #[path = "support/figures.rs"]
 mod figures;
+#[path = "support/harmonic.rs"]
+mod harmonic;
 #[path = "support/rng.rs"]
 mod rng;
 
@@ -559,7 +561,7 @@ fn a_chain_with_hubs_and_a_payload_matches_the_finite_elements() {
 }
 
 /// The chain in motion carries its payload: its harmonic response turning rigidly is the
-/// receptance's, and its free response rings at the natural frequencies.
+/// receptance's.
 #[test]
 fn the_simulation_carries_the_payload() {
     let pair = LoadedPair::new();
@@ -568,40 +570,9 @@ fn the_simulation_carries_the_payload() {
     let exact = pair.receptance(&pose, w).unwrap();
     let free = pair.with_payload(Payload::NONE).unwrap().receptance(&pose, w).unwrap();
     let sim = pair.simulation::<8>(&pose, transflex::Start::Steady, transflex::Damping::none()).unwrap();
-    let motion = transflex::ConstantRates { angles: pose.angles, rates: pose.rates };
-    // The steady response to cos(w t) ramped on over 200 periods, fitted after 100 more.
-    let period = 2.0 * std::f64::consts::PI / w;
-    let (ramp, hold, dt) = (200.0 * period, 100.0 * period, period / 400.0);
-    let u0 = sim.tip_displacement();
-    let (mut normal, mut right) = ([[0.0; 2]; 2], [0.0; 2]);
-    let mut sim = sim;
-    sim.run(
-        &motion,
-        |t, _| {
-            let envelope = if t < ramp { 0.5 * (1.0 - (std::f64::consts::PI * t / ramp).cos()) } else { 1.0 };
-            [0.0, envelope * (w * t).cos()]
-        },
-        dt,
-        ((ramp + hold) / dt) as usize,
-        |s| {
-            if s.time() > ramp {
-                let basis = [(w * s.time()).cos(), (w * s.time()).sin()];
-                for i in 0..2 {
-                    right[i] += (s.tip_displacement() - u0) * basis[i];
-                    for j in 0..2 {
-                        normal[i][j] += basis[i] * basis[j];
-                    }
-                }
-            }
-        },
-    )
-    .unwrap();
-    let det = normal[0][0] * normal[1][1] - normal[0][1] * normal[1][0];
-    let a = (right[0] * normal[1][1] - right[1] * normal[0][1]) / det;
-    let b = (right[1] * normal[0][0] - right[0] * normal[1][0]) / det;
-    let response = Complex::new(a, -b);
+    let response = harmonic::harmonic_response(sim, w);
     let error = (response - exact).norm() / exact.norm();
     figure("payload.simulation.harmonic", format!("{error:.1e}"));
-    assert!(error < 1e-3, "{response} against {exact} ({error:e})");
+    assert!(error < 1e-4, "{response} against {exact} ({error:e})");
     assert!((free - exact).norm() > 0.05 * exact.norm(), "the payload changes the response");
 }
