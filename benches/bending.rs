@@ -132,3 +132,102 @@ fn finite_elements_24(bencher: divan::Bencher, eta: f64) {
     let fe = elements(eta);
     bencher.bench_local(|| black_box(&fe).frequencies(24, 1500.0));
 }
+
+/// A payload declared in `chain!` against the same payload set on the chain value at run time
+/// (one code path: the payload is the value's either way), and the link without one, at
+/// `eta = 6`: the bending link's spectrum and tip receptance matrix, and a rod's receptance
+/// (whose free tip has a closed form that a tip mass turns into the general 2x2 solve).
+mod payload {
+    use divan::black_box;
+    use transflex::{Payload, Pose};
+
+    use super::{BendingRod, rate};
+
+    transflex::chain! {
+        /// The paper's link, bending, with a gripper at its tip.
+        pub struct LoadedBendingRod {
+            base: fixed,
+            link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, I = 1e-8 / 12.0),
+            payload(m = 0.27, J = 2e-3),
+        }
+    }
+
+    transflex::chain! {
+        /// The paper's rod fixed at the origin, with a tip mass.
+        pub struct LoadedRod {
+            base: fixed,
+            link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+            payload(m = 0.27),
+        }
+    }
+
+    transflex::chain! {
+        /// The paper's rod fixed at the origin.
+        pub struct Rod {
+            base: fixed,
+            link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        }
+    }
+
+    /// The payload of `LoadedBendingRod`, set at run time on a value declared with another.
+    fn runtime() -> LoadedBendingRod {
+        LoadedBendingRod::new().with_payload(Payload { mass: 0.27, inertia: 2e-3 }).unwrap()
+    }
+
+    fn pose() -> Pose<1> {
+        Pose::new([0.3], [rate(6.0)])
+    }
+
+    #[divan::bench]
+    fn frequencies_6_declared(bencher: divan::Bencher) {
+        let (chain, pose) = (LoadedBendingRod::new(), pose());
+        bencher.bench_local(|| black_box(chain).natural_frequencies::<6>(black_box(&pose)));
+    }
+
+    #[divan::bench]
+    fn frequencies_6_runtime(bencher: divan::Bencher) {
+        let (chain, pose) = (runtime(), pose());
+        bencher.bench_local(|| black_box(chain).natural_frequencies::<6>(black_box(&pose)));
+    }
+
+    #[divan::bench]
+    fn frequencies_6_none(bencher: divan::Bencher) {
+        let pose = pose();
+        bencher.bench_local(|| BendingRod::new().natural_frequencies::<6>(black_box(&pose)));
+    }
+
+    #[divan::bench]
+    fn receptance_matrix_declared(bencher: divan::Bencher) {
+        let (chain, pose) = (LoadedBendingRod::new(), pose());
+        bencher.bench_local(|| {
+            black_box(chain).link_receptance_matrix(black_box(&pose), transflex::Link(0), 200.0)
+        });
+    }
+
+    #[divan::bench]
+    fn receptance_matrix_runtime(bencher: divan::Bencher) {
+        let (chain, pose) = (runtime(), pose());
+        bencher.bench_local(|| {
+            black_box(chain).link_receptance_matrix(black_box(&pose), transflex::Link(0), 200.0)
+        });
+    }
+
+    #[divan::bench]
+    fn rod_receptance_declared(bencher: divan::Bencher) {
+        let (chain, pose) = (LoadedRod::new(), Pose::new([0.3], [300.0]));
+        bencher.bench_local(|| black_box(chain).receptance(black_box(&pose), black_box(5000.0)));
+    }
+
+    #[divan::bench]
+    fn rod_receptance_runtime(bencher: divan::Bencher) {
+        let chain = LoadedRod::new().with_payload(Payload { mass: 0.27, inertia: 0.0 }).unwrap();
+        let pose = Pose::new([0.3], [300.0]);
+        bencher.bench_local(|| black_box(chain).receptance(black_box(&pose), black_box(5000.0)));
+    }
+
+    #[divan::bench]
+    fn rod_receptance_none(bencher: divan::Bencher) {
+        let pose = Pose::new([0.3], [300.0]);
+        bencher.bench_local(|| Rod::new().receptance(black_box(&pose), black_box(5000.0)));
+    }
+}

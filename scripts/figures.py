@@ -75,6 +75,7 @@ BENCHES = [
     ("receptance", ["--sample-size", "512", "--sample-count", "200"]),
     ("coupled", []),
     ("motion", []),
+    ("bending", []),
 ]
 
 # Figures derived from the medians of one run: name, numerator, denominator, significant digits.
@@ -118,6 +119,19 @@ RATIOS = [
      "coupled/growth_rates_3_links/scan_fixed_base_at_ten_times", 2),
     ("ratio.growth_rates_3_links_per_scan.free", "coupled/growth_rates_3_links/free_base_times_critical/10",
      "coupled/growth_rates_3_links/scan_free_base_at_ten_times", 2),
+    # A bending link and a payload (benches/bending.rs).
+    ("ratio.payload_runtime.frequencies", "bending/payload/frequencies_6_runtime",
+     "bending/payload/frequencies_6_declared", 3),
+    ("ratio.payload_runtime.receptance_matrix", "bending/payload/receptance_matrix_runtime",
+     "bending/payload/receptance_matrix_declared", 3),
+    ("ratio.payload_runtime.rod_receptance", "bending/payload/rod_receptance_runtime",
+     "bending/payload/rod_receptance_declared", 3),
+    ("ratio.payload_cost.frequencies", "bending/payload/frequencies_6_declared", "bending/payload/frequencies_6_none", 3),
+    ("ratio.payload_cost.rod_receptance", "bending/payload/rod_receptance_declared",
+     "bending/payload/rod_receptance_none", 2),
+    ("ratio.bending_transmissibility_per_fe", "bending/transmissibility/6",
+     "bending/finite_elements_transmissibility_24/6", 2),
+    ("ratio.bending_mode_per_fe", "bending/mode_shape_and_energy_shares/6", "bending/finite_elements_mode_24/6", 2),
     # The time step (benches/motion.rs).
     ("ratio.step_2_links_per_fe", "motion/step_2_links_4_per_link", "motion/finite_elements_2_links_2_per_link", 2),
     ("ratio.step_3_links_per_fe", "motion/step_3_links_4_per_link", "motion/finite_elements_3_links_2_per_link", 2),
