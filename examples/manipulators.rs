@@ -16,9 +16,9 @@ use std::f64::consts::PI;
 use std::path::PathBuf;
 
 // Public, so that `cargo doc --example manipulators` shows their derived equations.
-pub use chains::{BendingRod, ThreeLink, TwoLink};
+pub use chains::{BendingRod, GripperArm, LoadedBendingRod, ThreeLink, TwoLink};
 use figure::{Panel, Scale, Series, figure, line_chart};
-use transflex::{Complex, Error, Link, Modes, Pose};
+use transflex::{Complex, Error, Link, Modes, Payload, Pose};
 
 /// The excitation frequencies of the flexibility figures, rad/s.
 const W_LO: f64 = 30.0;
@@ -269,6 +269,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = out.join("bending_rod_modes.svg");
     bending_modes(&path)?;
     written.push(path);
+    // Its frequencies, and the coupled arm's, against the payload's mass (set at run time).
+    let path = out.join("payload_frequencies.svg");
+    payload_frequencies(&path)?;
+    written.push(path);
 
     println!("Two-link arm turning rigidly: the tip's |alpha| along e2, coupled chain against link 2 alone");
     compare::elbow_table(
@@ -379,6 +383,101 @@ fn bending_modes(path: &std::path::Path) -> Result<(), Box<dyn std::error::Error
         vec![
             Panel::new("s, m from the joint", "W(s), per unit tip displacement", Scale::Linear, series)
                 .x_range(0.0, 1.0),
+        ],
+    )
+}
+
+/// A gripper's part of mass `m`: a compact body of radius 3 cm, `J = m r^2 / 2`.
+fn gripper(m: f64) -> Result<Payload, Error> {
+    Payload::new(m, 0.5 * m * 0.03 * 0.03)
+}
+
+/// Natural frequencies against the payload's mass, from none to five times the link's own
+/// (0.27 kg), each set at run time on one chain value: the paper's rod bending (its first three
+/// bending frequencies and its first axial one, at rest and turning at `eta = 6`, decoupled
+/// model), and the two-link arm with a motor at its elbow (its first three, axial, coupled
+/// chain, at rest at a right-angled elbow and turning rigidly at 300 rad/s).
+fn payload_frequencies(path: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
+    let period = (2700.0f64 * 1e-4 / (70e9 * 1e-8 / 12.0)).sqrt();
+    let masses: Vec<f64> = (0..=60).map(|i| 1.35 * i as f64 / 60.0).collect();
+    let mut bending = Vec::new();
+    let mut axial = Vec::new();
+    for (eta, dashed) in [(0.0, true), (6.0, false)] {
+        let pose = Pose::new([0.0], [eta / period]);
+        let mut lines: Vec<Vec<(f64, f64)>> = vec![Vec::new(); 4];
+        for &m in &masses {
+            let rod = LoadedBendingRod::new().with_payload(gripper(m)?)?;
+            // Each mode by the field that holds most of its kinetic energy: the first three
+            // bending ones and the first axial one (the eighth mode without a payload).
+            let (mut bends, mut found_axial) = (0, false);
+            for n in 0..10 {
+                let mode = rod.link_bending_mode(&pose, Link(0), n)?;
+                let [along, _] = mode.energy_shares()?;
+                if along > 0.5 && !found_axial {
+                    lines[3].push((m, mode.frequency()));
+                    found_axial = true;
+                } else if along <= 0.5 && bends < 3 {
+                    lines[bends].push((m, mode.frequency()));
+                    bends += 1;
+                }
+                if found_axial && bends == 3 {
+                    break;
+                }
+            }
+        }
+        for (n, points) in lines.into_iter().enumerate() {
+            let label = match n {
+                3 => format!("first axial mode, η = {eta}"),
+                _ => format!("bending mode {}, η = {eta}", n + 1),
+            };
+            let line = Series::new(label, points).color(n);
+            let line = if dashed { line.dashed() } else { line };
+            if n == 3 { axial.push(line) } else { bending.push(line) }
+        }
+    }
+    let mut coupled = Vec::new();
+    for (pose, name, dashed) in [
+        (Pose::new([0.0, PI / 2.0], [0.0, 0.0]), "at rest, elbow 90°", true),
+        (Pose::rigid([0.0, PI / 2.0], 300.0), "turning at 300 rad/s", false),
+    ] {
+        let mut lines: Vec<Vec<(f64, f64)>> = vec![Vec::new(); 3];
+        for &m in &masses {
+            let arm = GripperArm::new().with_payload(gripper(m)?)?;
+            let w: [f64; 3] = arm.natural_frequencies(&pose)?;
+            for (line, &w) in lines.iter_mut().zip(&w) {
+                line.push((m, w));
+            }
+        }
+        for (n, points) in lines.into_iter().enumerate() {
+            let line = Series::new(format!("mode {}, {name}", n + 1), points).color(n);
+            coupled.push(if dashed { line.dashed() } else { line });
+        }
+    }
+    figure(
+        path,
+        "Natural frequencies against the payload's mass, set at run time",
+        &[
+            "Payload: a compact part of radius 3 cm at the tip, J = m r²/2, from none to 1.35 kg (five times \
+             the bending link's own mass), each set on one chain value (with_payload): nothing is rebuilt."
+                .into(),
+            "Top: the paper's rod bending (E = 70 GPa, ρ = 2700 kg/m³, A = 1·10⁻⁴ m², l = 1 m, I = A²/12), \
+             clamped at its joint, decoupled model; dashed at rest, solid turning at η = ΩT = 6. Its first \
+             bending frequency falls as 1/√m once the payload outweighs the link; turning, the payload's \
+             centrifugal pull stiffens it (the geometric stiffness of the steady axial force it adds). \
+             Middle: its first axial mode, lowered by the tip mass (at rest and at η = 6, 88 rad/s, the \
+             lines coincide: the rate is far below the axial critical speed, 2200 rad/s with the heaviest \
+             payload)."
+                .into(),
+            "Bottom: the two-link arm (links 1 m and 0.6 m, E = 70 GPa, ρ = 2700 kg/m³, A = 1·10⁻⁴ m², rigid in \
+             bending) with a 0.6 kg motor at its elbow, its first three axial frequencies, coupled chain: \
+             dashed at rest at a right-angled elbow, solid turning rigidly at 300 rad/s."
+                .into(),
+        ],
+        vec![
+            Panel::new("payload mass, kg", "bending frequency, rad/s", Scale::Linear, bending).x_range(0.0, 1.35),
+            Panel::new("payload mass, kg", "axial frequency, rad/s", Scale::Linear, axial).x_range(0.0, 1.35),
+            Panel::new("payload mass, kg", "coupled arm frequency, rad/s", Scale::Linear, coupled)
+                .x_range(0.0, 1.35),
         ],
     )
 }

@@ -576,3 +576,18 @@ fn the_simulation_carries_the_payload() {
     assert!(error < 1e-4, "{response} against {exact} ({error:e})");
     assert!((free - exact).norm() > 0.05 * exact.norm(), "the payload changes the response");
 }
+
+/// A heavy payload nearly pins the tip across: a mode whose tip barely moves, scaled to a unit tip
+/// displacement, has its shares of energy to the rounding of its states, and gives them.
+#[test]
+fn the_energy_shares_of_a_mode_whose_tip_barely_moves_are_found() {
+    let payload = Payload::new(1.35, 6.075e-4).unwrap();
+    let beam = LoadedBeam::new().with_payload(payload).unwrap();
+    let rate = 6.0 / (RHO * A * L.powi(4) / (E * I)).sqrt();
+    let mode = beam.link_bending_mode(&Pose::new([0.0], [rate]), Link(0), 2).unwrap();
+    let [along, across] = mode.energy_shares().unwrap();
+    assert!((along + across - 1.0).abs() < 1e-12 && across > 0.999, "{along}, {across}");
+    // Its tip moves along the link (the Coriolis force), hardly across.
+    let [u, v] = mode.at(L).unwrap();
+    assert!(u.re > 0.99 && v.im.abs() < 0.05, "{u}, {v}");
+}

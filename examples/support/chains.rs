@@ -55,3 +55,24 @@ transflex::chain! {
         link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, I = 1e-8 / 12.0),
     }
 }
+
+transflex::chain! {
+    /// The paper's rod bending, carrying a gripper at its tip whose part changes in service (set
+    /// at run time: `with_payload`).
+    pub struct LoadedBendingRod {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, I = 1e-8 / 12.0),
+        payload(m = 0.27, J = 1.2e-4),
+    }
+}
+
+transflex::chain! {
+    /// The two-link arm with a motor at its elbow and a gripper at its tip.
+    pub struct GripperArm {
+        base: fixed,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        hub(m = 0.6, J = 4e-4),
+        link fore(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.6),
+        payload(m = 0.27),
+    }
+}

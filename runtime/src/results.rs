@@ -298,8 +298,9 @@ impl<T: Real> BendingMode<T> {
     /// with the tip's `U(l)^2` and `W(l)^2`, its rotary inertia with `W'(l)^2`), summing to one.
     ///
     /// The integrals are composite 8-point Gauss–Legendre on equal panels, doubled from 4 until
-    /// two successive ones agree to `0.01 sqrt(epsilon)` of the total (`Err(NoConvergence)` past
-    /// 256 panels).
+    /// two successive ones agree to `0.01 sqrt(epsilon)` of the total, or until their difference,
+    /// below `sqrt(epsilon)`, no longer falls by 4 (the states' own rounding: a mode whose tip
+    /// barely moves, scaled to a unit tip displacement); `Err(NoConvergence)` past 256 panels.
     pub fn energy_shares(&self) -> Result<[T; 2], Error> {
         let c = self.cantilever;
         // The rule's eight nodes on [-1, 1], ascending, with their weights.
@@ -329,6 +330,7 @@ impl<T: Real> BendingMode<T> {
         let tolerance = T::from_f64(0.01) * T::EPSILON.sqrt();
         let mut panels = PANELS.0;
         let mut coarse = integrals(panels)?;
+        let mut last_change = T::INFINITY;
         while panels < PANELS.1 {
             panels *= 2;
             let fine = integrals(panels)?;
@@ -336,9 +338,16 @@ impl<T: Real> BendingMode<T> {
             if !(total > T::ZERO && total.is_finite()) {
                 return Err(Error::NonFinite { what: "the kinetic energy of a bending mode" });
             }
-            if (fine[0] - coarse[0]).abs() + (fine[1] - coarse[1]).abs() <= tolerance * total {
+            let change = ((fine[0] - coarse[0]).abs() + (fine[1] - coarse[1]).abs()) / total;
+            // Converged; or settled on the rounding of the states themselves, which each panel's
+            // carry makes anew (a mode whose tip barely moves, scaled up to a unit tip
+            // displacement, carries it up): the rule's error falls as `panels^-16`, so two
+            // doublings that no longer shrink the change by 4 are that floor.
+            let settled = change > T::from_f64(0.25) * last_change && change <= T::EPSILON.sqrt();
+            if change <= tolerance || settled {
                 return Ok([fine[0] / total, fine[1] / total]);
             }
+            last_change = change;
             coarse = fine;
         }
         Err(Error::NoConvergence)
