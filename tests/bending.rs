@@ -975,7 +975,7 @@ fn forced_field(
 
 #[test]
 fn the_joint_transmissibility_is_the_closed_form_at_rest_and_the_elements_turning() {
-    use transflex::{Complex, Error, Link, Pose};
+    use transflex::{Complex, Link, Pose};
     let rod = BendingRod::new();
     let rest = Pose::new([0.4], [0.0]);
     // At rest the beam alone: v = c1 (cosh - cos) + c2 (sinh - sin) + sin(b s) / b, slope 1 at
@@ -1060,6 +1060,9 @@ fn the_joint_transmissibility_is_the_closed_form_at_rest_and_the_elements_turnin
     figure("bending.transmissibility.without_coriolis", format!("{without_coriolis:.2}"));
     let arm = BendingArm::new();
     let pose = Pose::new([0.3, -0.8], [20.0, 35.0]);
-    assert!(matches!(arm.link_transmissibility(&pose, BendingArm::UPPER, 10.0), Err(Error::RigidInBending)));
+    // The upper link, rigid in bending, turns rigidly across (its along component is
+    // tests/payload.rs's closed form).
+    let [_, across] = arm.link_transmissibility(&pose, BendingArm::UPPER, 10.0).unwrap();
+    assert_eq!(across.re, 1.0);
     assert!(arm.link_transmissibility(&pose, BendingArm::FORE, 10.0).is_ok());
 }

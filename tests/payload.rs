@@ -591,3 +591,65 @@ fn the_energy_shares_of_a_mode_whose_tip_barely_moves_are_found() {
     let [u, v] = mode.at(L).unwrap();
     assert!(u.re > 0.99 && v.im.abs() < 0.05, "{u}, {v}");
 }
+
+/// A link rigid in bending turns rigidly across, `l` per radian of its joint, and along it the
+/// turn's Coriolis force `-2 Omega (i w) s psi` drives its axial field: with
+/// `U = B sin(k s) + (q/z) s`, `q = -2 Omega i w / c^2`, `z = (w^2 + Omega^2)/c^2` and the tip's
+/// `E A U'(l) = m (w^2 + Omega^2) U(l) - m p l`, `B = -E A q / (z (E A k cos kl - m c^2 z sin kl))`.
+/// A very stiff bending link, which turns as a rigid one, has the same along component.
+#[test]
+fn a_link_rigid_in_bending_has_its_joint_transmissibility_in_closed_form() {
+    let ea = E * A;
+    let c2 = wave_speed().powi(2);
+    let mut worst: f64 = 0.0;
+    for m in [0.0, 0.27, 1.0] {
+        let rod = RuntimeRod::new().with_payload(Payload::new(m, 0.0).unwrap()).unwrap();
+        for rate in [0.0, 150.0, 1500.0] {
+            let pose = Pose::new([0.4], [rate]);
+            for w in [30.0, 900.0, 6000.0] {
+                let [along, across] = rod.link_transmissibility(&pose, Link(0), w).unwrap();
+                let z = (w * w + rate * rate) / c2;
+                let k = z.sqrt();
+                let q = Complex::new(0.0, -2.0 * rate * w / c2);
+                let b = -q * ea / (z * (ea * k * (k * L).cos() - m * c2 * z * (k * L).sin()));
+                let closed = b * (k * L).sin() + q * (L / z);
+                let error = (along - closed).norm() / closed.norm().max(1e-300);
+                if rate == 0.0 {
+                    assert_eq!(along.norm(), 0.0, "at rest nothing drives the axial field");
+                } else {
+                    worst = worst.max(error);
+                }
+                assert_eq!(across, Complex::new(L, 0.0));
+            }
+        }
+    }
+    figure("payload.rigid_transmissibility.worst", format!("{worst:.1e}"));
+    // (The closed form's two terms cancel to `q l^3 / 3` slowly: it keeps 1e-12 there.)
+    assert!(worst < 1e-10, "{worst:e}");
+}
+
+transflex::chain! {
+    /// The paper's link, bending and a thousand times stiffer in bending than its square section.
+    pub struct StiffBeam {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, I = 1e3 * 1e-4 * 1e-4 / 12.0),
+        payload(m = 0.3),
+    }
+}
+
+#[test]
+fn a_stiff_bending_link_turns_as_a_rigid_one() {
+    let rod = RuntimeRod::new().with_payload(Payload::new(0.3, 0.0).unwrap()).unwrap();
+    let pose = Pose::new([0.0], [300.0]);
+    for w in [5.0, 15.0] {
+        let [rigid_along, rigid_across] = rod.link_transmissibility(&pose, Link(0), w).unwrap();
+        let [along, across] = StiffBeam::new().link_transmissibility(&pose, Link(0), w).unwrap();
+        // Well below its first bending frequency (690 rad/s with the payload) the stiff link's turn
+        // is a rigid one's to the order of (w / w_1)^2 and of the steady strain.
+        assert!(
+            (along - rigid_along).norm() < 2e-3 * rigid_along.norm(),
+            "w {w}: {along} against {rigid_along}"
+        );
+        assert!((across - rigid_across).norm() < 2e-3 * L, "w {w}: {across} against {rigid_across}");
+    }
+}

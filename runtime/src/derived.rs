@@ -75,6 +75,12 @@ pub trait Rod<const N: usize> {
         [T::ZERO; 2]
     }
 
+    /// The acceleration along the link of its point `s` when it turns by a small angle `psi` about
+    /// its joint, per unit `s` and `psi`: `[c0, c1, c2]` of `c0 + c1 (i w) + c2 (i w)^2`
+    /// (`-(dOmega/dt + 2 Omega i w)`: the Euler and Coriolis forces of the turn), 1/s^2. What a
+    /// harmonic joint angle drives the axial field of a link rigid in bending with.
+    fn joint_rotation<T: Real>(pose: &Pose<N, T>) -> Poly<T>;
+
     /// `E I`, N m^2, of a link that bends in the chain's plane; 0 (the default) for one rigid in
     /// bending.
     const FLEXURAL_RIGIDITY: f64 = 0.0;

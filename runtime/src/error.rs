@@ -96,7 +96,7 @@ pub enum Error {
         solver: &'static str,
     },
     /// A bending quantity (a transverse displacement, slope, bending moment or shear force, a
-    /// bending mode, a joint transmissibility) of a link rigid in bending (declared without `I`):
+    /// bending mode) of a link rigid in bending (declared without `I`):
     /// the model has no bending for it.
     RigidInBending,
     /// A bending link's spectrum, modes or growth rates at a pose whose rates change: an angular
@@ -218,7 +218,7 @@ impl fmt::Display for Error {
             ),
             Error::RigidInBending => write!(
                 f,
-                "the link is rigid in bending (it declares no `I`): it has no bending to give (no transverse displacement, bending moment, shear force, bending mode or joint transmissibility)"
+                "the link is rigid in bending (it declares no `I`): it has no bending to give (no transverse displacement, bending moment, shear force or bending mode)"
             ),
             Error::ChangingRate { solver } => write!(
                 f,

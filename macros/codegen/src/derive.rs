@@ -273,6 +273,28 @@ fn payload_of(
     Ok(PayloadDerivation { kinetic_energy, acceleration, conditions, along: [c_u, c_0] })
 }
 
+/// The acceleration along link `i` (its frame `q` turning at `Omega_i`) of its point `s` turned by
+/// a small angle `psi` about the joint, per unit `s`: the point at `r = q (s e_x + s psi e_y)`
+/// (the turn's displacement across, `v = s psi`), its link-frame acceleration along the link read
+/// off on `v` and its rates, `u^(k) -> (i w)^k`.
+fn joint_rotation_of(i: usize, q: &Matrix) -> Result<[Expr; 3], String> {
+    let v = field_of(Field::Transverse, i, 0, 0);
+    let e_y = Matrix::column(vec![Expr::zero(), Expr::one(), Expr::zero()]);
+    let point = q.mul(&Matrix::e_x()).scale(&s()).add(&q.mul(&e_y).scale(&v));
+    let along = q.transpose().mul_simplified(&point.map(|e| dt(&dt(e)))).at(0, 0).expand();
+    let mut rest = along;
+    let mut out: [Expr; 3] = Default::default();
+    for (k, slot) in out.iter_mut().enumerate() {
+        let (c, r) = rest.collect_linear(&field_of(Field::Transverse, i, 0, k as u8));
+        *slot = simplify(&c);
+        rest = r;
+    }
+    if has_field_of(&rest, |_, _| true) {
+        return Err(format!("link {i}: the turn's acceleration along the link is not linear in it"));
+    }
+    Ok(out)
+}
+
 /// `e` at the tip of link `i`: `s -> l_i` and its field at `s` -> its tip value.
 fn at_tip(e: &Expr, i: usize) -> Expr {
     e.substitute(&|x| match x {
@@ -426,6 +448,7 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
 
         let bending =
             if chain.links[i - 1].params.i > 0.0 { Some(bending_of(i, &q_absolute)?) } else { None };
+        let joint_rotation = joint_rotation_of(i, &q_absolute)?;
         let payload = match chain.payload {
             Some(_) if i == n => Some(payload_of(i, &q_absolute, &own_local, &v_base, bending.as_ref())?),
             _ => None,
@@ -453,6 +476,7 @@ pub fn derive(chain: &Chain) -> Result<Derivation, String> {
             functionals,
             tip_load,
             bending,
+            joint_rotation,
             payload,
         });
         let tip = q_absolute.mul(&e_x).scale(&(param(Param::L, i) + field(i, 0, 0, At::Tip)));

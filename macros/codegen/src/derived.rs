@@ -67,6 +67,12 @@ pub struct LinkDerivation {
     pub tip_load: [Expr; 2],
     /// Its bending, for a link with `I` (`None`: rigid in bending).
     pub bending: Option<BendingDerivation>,
+    /// The acceleration along the link of its point `s` when it turns by a small angle `psi`
+    /// about its joint (the decoupled model's frame turning at `Omega_i`), per unit `s`, as
+    /// `[c0, c1, c2]` of `(c0 + c1 (i w) + c2 (i w)^2) psi`: `-(dOmega/dt + 2 Omega (i w))`, the
+    /// Euler and Coriolis forces of the turn (what a harmonic joint angle drives the axial field
+    /// of a link rigid in bending with: its joint transmissibility).
+    pub joint_rotation: [Expr; 3],
     /// The payload at its tip, for the last link of a chain that declares one.
     pub payload: Option<PayloadDerivation>,
 }

@@ -345,6 +345,11 @@ fn link_impl(
     let rate = body(&absolute(i, 1), chain, "the absolute rate", &mut magnitudes)?;
     let z = body(&l.wave_number_sq, chain, "the wave number k²", &mut magnitudes)?;
     let g = body(&l.static_load, chain, "the static load", &mut magnitudes)?;
+    let turn = l
+        .joint_rotation
+        .iter()
+        .map(|e| body(e, chain, "the acceleration of a turn about the joint", &mut magnitudes))
+        .collect::<Result<Vec<_>, _>>()?;
     let doc = format!(
         "Link {}: k² = {}, g = {}.",
         i,
@@ -420,6 +425,8 @@ fn link_impl(
             fn wave_number_sq<__T: #real>(__pose: #pose, __w_sq: __T) -> __T { #z }
             #[inline]
             fn static_load<__T: #real>(__pose: #pose) -> __T { #g }
+            #[inline]
+            fn joint_rotation<__T: #real>(__pose: #pose) -> [__T; 3] { [#({ #turn }),*] }
             #bending
             #payload
         }

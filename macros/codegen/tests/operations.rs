@@ -119,9 +119,10 @@ fn cost_of(n: usize) -> (Cost, Vec<(String, Cost)>) {
     (total, by_name)
 }
 
-/// `(links, arithmetic operations, trigonometric calls)` of the f64 code as recorded.
+/// `(links, arithmetic operations, trigonometric calls)` of the f64 code as recorded (with each
+/// link's `joint_rotation`, the acceleration of a turn about its joint, a few operations a link).
 const RECORDED: &[(usize, usize, usize)] =
-    &[(1, 12, 0), (2, 65, 2), (3, 183, 5), (4, 360, 9), (6, 895, 20), (8, 1678, 35), (12, 4020, 77)];
+    &[(1, 14, 0), (2, 72, 2), (3, 197, 5), (4, 383, 9), (6, 942, 20), (8, 1757, 35), (12, 4187, 77)];
 
 #[test]
 fn the_generated_code_costs_no_more_than_recorded() {

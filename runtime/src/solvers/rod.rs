@@ -681,20 +681,74 @@ fn forced<const N: usize, T: Real, R: Rod<N>>(
     Ok((w, cantilever, field))
 }
 
-/// The joint transmissibility of a bending link at `w`: its tip's displacement along and across
-/// it (in the frame turning at its steady rate) per unit harmonic angle of its joint, m/rad, of
-/// its field as derived, damped by its loss factor, the link clamped at its joint
-/// ([`super::beam::Cantilever::transmissibility`]). `Err(RigidInBending)` for a link without `I`.
+/// The joint transmissibility at `w`: the tip's displacement along and across the link (in the
+/// frame turning at its steady rate) per unit harmonic angle of its joint, m/rad, damped by its
+/// loss factor, the link clamped at its joint. A bending link's is its field's as derived
+/// ([`super::beam::Cantilever::transmissibility`]); a link rigid in bending turns rigidly
+/// across, `l` per radian, and along it the turn's Euler and Coriolis forces drive its axial
+/// field ([`rigid_transmissibility`]).
 pub fn transmissibility<const N: usize, T: Real, R: Rod<N>>(
     pose: &Pose<N, T>,
     w: T,
     payload: Payload<T>,
 ) -> Result<[Complex<T>; 2], Error> {
     if R::FLEXURAL_RIGIDITY <= 0.0 {
-        return Err(Error::RigidInBending);
+        return rigid_transmissibility::<N, T, R>(pose, w, payload);
     }
     let (w, cantilever, field) = forced::<N, T, R>(pose, w, payload)?;
     cantilever.transmissibility(w, &field)
+}
+
+/// [`transmissibility`] of a link rigid in bending. Turned by `psi e^{i w t}` about its joint, its
+/// point `s` accelerates along it by `p(i w) s psi` ([`Rod::joint_rotation`]: `-(dOmega/dt + 2
+/// Omega i w) s`), so that, with `z = rho (w^2 + Omega^2) / E*`,
+///
+/// ```text
+/// U'' + z U = q s,   q = p (rho / E*) = p / (c^2 (1 + i eta)),
+/// E* A U'(l) = m_p (c_u U(l) - p l)        (a payload's inertia in the turn)
+/// ```
+///
+/// solved as `U = a C + b S + q E(s)` (`E` the entire particular solution of `U'' + z U = s`) with
+/// the link's boundary rows; across, the tip turns with the link, `l`. `Err(AtResonance)` at a
+/// natural frequency of the link.
+fn rigid_transmissibility<const N: usize, T: Real, R: Rod<N>>(
+    pose: &Pose<N, T>,
+    w: T,
+    payload: Payload<T>,
+) -> Result<[Complex<T>; 2], Error> {
+    check_scalar::<T>(R::MAGNITUDES)?;
+    pose.check()?;
+    let w = check_frequency(w)?;
+    check_stable::<N, T, R>(pose, payload)?;
+    let l = length::<N, T, R>();
+    let iw = Complex::new(T::ZERO, w);
+    let [c0, c1, c2] = R::joint_rotation(pose);
+    let p = Complex::new(c0, T::ZERO) + iw * c1 + iw * iw * c2;
+    let modulus = Complex::new(T::ONE, c(R::LINK.loss_factor));
+    let speed: T = c(R::LINK.wave_speed);
+    let z = finite(R::wave_number_sq(pose, w * w), OVERFLOW)?;
+    let z = Complex::new(z, T::ZERO) / modulus;
+    let q = p / (modulus * (speed * speed));
+    let [body, _] = tip_body::<N, T, R>(pose, w * w, payload);
+    let carried = if end_is_free(R::BOUNDARY[1][2]) { payload.mass } else { T::ZERO };
+    let tip = Complex::<T>::basis(z, l, l);
+    let rows = boundary_rows::<N, R, Complex<T>>(z, tip, modulus, body);
+    // The particular part's end values, `q [E(0), E'(0), E(l), E'(l)] = q [0, 0, E(l), D(l)]`, its
+    // derivatives through the complex modulus as the rows take them.
+    let (d_l, _) = particular(z, l, tip);
+    let (e_l, _) = cubic(z, l, l, tip.1, d_l);
+    let ends = [Complex::new(T::ZERO, T::ZERO), Complex::new(T::ZERO, T::ZERO), q * e_l, q * d_l * modulus];
+    let rhs: [Complex<T>; 2] = core::array::from_fn(|row| {
+        let particular =
+            (0..4).fold(Complex::new(T::ZERO, T::ZERO), |acc, e| acc + ends[e] * c::<T>(R::BOUNDARY[row][e]));
+        if row == 1 { -particular + ends[2] * body - p * (carried * l) } else { -particular }
+    });
+    let [a, b] = solve(rows, rhs).ok_or_else(|| Error::at_resonance(w))?;
+    let along = a * tip.0 + b * tip.1 + q * e_l;
+    if !(along.re.is_finite() && along.im.is_finite()) {
+        return Err(Error::NonFinite { what: OVERFLOW });
+    }
+    Ok([along, Complex::new(l, T::ZERO)])
 }
 
 /// The point receptance matrix at `s` (m from the joint) at `w`, m/N: the displacement there
