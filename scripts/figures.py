@@ -67,6 +67,10 @@ FIRMWARE_ROWS = [
     ("bending rod `link_transmissibility`, turning at 30 rad/s", "bend.transmissibility", None, None),
     ("bending rod `link_bending_mode` (second mode) with one shape value, turning at 30 rad/s", "bend.mode",
      None, None),
+    ("bending rod carrying a part set at run time (`with_payload`), `natural_frequencies::<3>` at 30 rad/s",
+     "bend.payload.natural_frequencies_3", None, None),
+    ("two-link arm with an elbow motor and the part, `natural_frequencies::<3>`, turning rigidly (coupled, "
+     "general path)", "gripper.natural_frequencies_3", None, None),
 ]
 
 # The benchmarks, in this order, each run once with these arguments (the receptance's rows take

@@ -21,6 +21,15 @@ pub const THREE_POSES: [transflex::Pose<3>; 2] = [
     transflex::Pose::new([0.2, 1.0, -0.7], [60.0, 20.0, -30.0]).with_accelerations([100.0, 0.0, 50.0]),
 ];
 
+/// The gripper's part that a firmware sets at run time when it picks one up: 0.5 kg, a compact
+/// body of radius 3 cm (`J = m r^2 / 2`).
+pub const PART: transflex::Payload = transflex::Payload { mass: 0.5, inertia: 2.25e-4 };
+
+/// The payload in the scalar `T`.
+pub fn part<T: transflex::Real>() -> transflex::Payload<T> {
+    transflex::Payload { mass: T::from_f64(PART.mass), inertia: T::from_f64(PART.inertia) }
+}
+
 /// The bending rod turning at 30 rad/s (`eta = 2`) and accelerating at 100 rad/s^2.
 pub const BENDING_POSE: transflex::Pose<1> = transflex::Pose::new([0.0], [30.0]).with_accelerations([100.0]);
 
@@ -99,6 +108,17 @@ pub fn values<T: transflex::Real>(out: &mut impl FnMut(&'static str, f64)) -> Re
     out("bend.steady_state.root_bending_moment", statics.root_bending_moment()?.to_f64());
     out("bend.steady_state.root_shear_force", statics.root_shear_force()?.to_f64());
     out("bend.steady_state.tip_deflection", statics.transverse_displacement(1.0)?.to_f64());
+    // The part picked up, set at run time: the loaded bending rod's first three frequencies at 30
+    // rad/s, and the gripper arm's (coupled, its elbow motor and the part lumped) at the first pose.
+    let loaded = LoadedBendingRod::<T>::new().with_payload(part())?;
+    let turning = transflex::Pose::of([T::ZERO], [T::from_f64(30.0)]);
+    for w in loaded.natural_frequencies::<3>(&turning)? {
+        out("payload.bend.frequency", w.to_f64());
+    }
+    let gripper = GripperArm::<T>::new().with_payload(part())?;
+    for w in gripper.natural_frequencies::<3>(&scalar_pose(&TWO_POSES[0]))? {
+        out("payload.gripper.frequency", w.to_f64());
+    }
     // Along the move: the largest tip displacement, and the tip at the move's middle.
     let mut sim = two_link_simulation::<T>()?;
     let (mut largest, mut middle, mut step) = (0.0f64, 0.0, 0);

@@ -9,8 +9,9 @@ use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprintln};
 use transflex::{Error, Link, Motion, Real};
 use transflex_firmware::{
-    BENDING_POSE, BendingRod, Cost, FREQUENCIES, MOVE_STEPS, THREE_POSES, TWO_POSES, ThreeLink, TwoLink,
-    measure, scalar_pose, start_clock, two_link_move, two_link_simulation, values,
+    BENDING_POSE, BendingRod, Cost, FREQUENCIES, GripperArm, LoadedBendingRod, MOVE_STEPS, THREE_POSES,
+    TWO_POSES, ThreeLink, TwoLink, measure, part, scalar_pose, start_clock, two_link_move,
+    two_link_simulation, values,
 };
 
 /// Prints one solver's cost (its result kept by `measure`, its error reported).
@@ -65,6 +66,12 @@ fn costs<T: Real>(scalar: &str) -> Result<(), Error> {
     cost(scalar, "bend.transmissibility", measure(|| bending.link_transmissibility(p1, Link(0), w)))?;
     let mode = || bending.link_bending_mode(p1, Link(0), 1).and_then(|m| m.at(0.5));
     cost(scalar, "bend.mode", measure(mode))?;
+    // A part picked up (set at run time, nothing rebuilt): the loaded rod's frequencies with it, and
+    // the gripper arm's (the coupled chain with its elbow motor and the part).
+    let loaded = LoadedBendingRod::<T>::new().with_payload(part())?;
+    cost(scalar, "bend.payload.natural_frequencies_3", measure(|| loaded.natural_frequencies::<3>(p1)))?;
+    let gripper = GripperArm::<T>::new().with_payload(part())?;
+    cost(scalar, "gripper.natural_frequencies_3", measure(|| gripper.natural_frequencies::<3>(p2)))?;
     Ok(())
 }
 
