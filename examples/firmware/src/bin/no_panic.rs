@@ -6,7 +6,7 @@
 
 use core::hint::black_box;
 use transflex::{Link, Pose, Real};
-use transflex_firmware::{ThreeLink, TwoLink};
+use transflex_firmware::{GripperArm, LoadedBendingRod, ThreeLink, TwoLink};
 
 transflex::chain! {
     /// A two-link arm whose fore link bends: the bending solvers of the decoupled model.
@@ -137,6 +137,35 @@ fn solve_all<T: Real>() {
             .and_then(|m| Ok((m.at(s)?, m.energy_shares()?))),
     );
     keep(bending.link_transmissibility(&p2, Link(link), w));
+    keep(two.link_transmissibility(&p2, Link(link), w));
+    // A payload and a hub: set at run time from what the program cannot know, the decoupled
+    // last link's solvers and the coupled chain's, and the simulation carrying it.
+    let part = transflex::Payload { mass: black_box(at(0.5)), inertia: black_box(at(2e-4)) };
+    if let (Ok(loaded), Ok(gripper)) =
+        (LoadedBendingRod::<T>::new().with_payload(part), GripperArm::<T>::new().with_payload(part))
+    {
+        keep(loaded.natural_frequencies::<3>(&p1));
+        keep(loaded.receptance(&p1, w));
+        keep(loaded.link_receptance_matrix(&p1, Link(0), w));
+        keep(loaded.link_transmissibility(&p1, Link(0), w));
+        keep(loaded.steady_state(&p1_accelerating).and_then(|st| st.bending(Link(0).at(s))));
+        keep(loaded.link_bending_mode(&p1, Link(0), mode).and_then(|m| Ok((m.at(s)?, m.energy_shares()?))));
+        keep(loaded.critical_speed(&p1.angles));
+        keep(gripper.receptance(&p2, w));
+        keep(gripper.natural_frequencies::<3>(&p2));
+        keep(gripper.modes::<3>(&p2).and_then(|m| m.shape(mode, Link(link).at(s))));
+        keep(gripper.steady_state(&p2).map(|st| st.tip_displacements()));
+        keep(gripper.critical_speed(&p2.angles));
+        keep(gripper.growth_rates(&p2, &mut [T::ZERO; 2]));
+        keep(gripper.link_natural_frequencies::<3>(&p2, Link(link)));
+        keep(gripper.link_transmissibility(&p2, Link(link), w));
+        if let Ok(mut sim) =
+            gripper.simulation::<4>(&p2, transflex::Start::Steady, transflex::Damping::none())
+        {
+            keep(sim.step(black_box(at(1e-5)), &p2, &black_box([at(1.0), at(2.0)])));
+            keep(sim.tip_displacement());
+        }
+    }
 }
 
 #[cortex_m_rt::entry]
