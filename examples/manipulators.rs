@@ -269,6 +269,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = out.join("bending_rod_modes.svg");
     bending_modes(&path)?;
     written.push(path);
+    // Carrying a payload: its tip receptance matrix and its joint transmissibility, with its zeros.
+    let path = out.join("bending_rod_receptance.svg");
+    bending_receptance(&path)?;
+    written.push(path);
     // Its frequencies, and the coupled arm's, against the payload's mass (set at run time).
     let path = out.join("payload_frequencies.svg");
     payload_frequencies(&path)?;
@@ -383,6 +387,113 @@ fn bending_modes(path: &std::path::Path) -> Result<(), Box<dyn std::error::Error
         vec![
             Panel::new("s, m from the joint", "W(s), per unit tip displacement", Scale::Linear, series)
                 .x_range(0.0, 1.0),
+        ],
+    )
+}
+
+/// The zeros of `f` in `[lo, hi]`: the sign changes of `Re f` on a log grid of `n` points where
+/// `|f|` is small against its neighbours (not a resonance's, through infinity), bisected.
+fn zeros_of(f: &dyn Fn(f64) -> Result<Complex<f64>, Error>, lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    let grid: Vec<f64> = (0..=n).map(|i| lo * (hi / lo).powf(i as f64 / n as f64)).collect();
+    let mut out = Vec::new();
+    for pair in grid.windows(2) {
+        let (Ok(a), Ok(b)) = (f(pair[0]), f(pair[1])) else { continue };
+        if (a.re < 0.0) == (b.re < 0.0) {
+            continue;
+        }
+        let (mut x0, mut x1, mut f0) = (pair[0], pair[1], a.re);
+        for _ in 0..80 {
+            let m = 0.5 * (x0 + x1);
+            match f(m) {
+                Ok(v) if (v.re < 0.0) == (f0 < 0.0) => (x0, f0) = (m, v.re),
+                Ok(_) => x1 = m,
+                Err(_) => break,
+            }
+        }
+        let at = 0.5 * (x0 + x1);
+        // A zero, not a pole: the value there is small against the interval's ends.
+        if f(at).is_ok_and(|v| v.norm() < 1e-6 * a.norm().max(b.norm())) {
+            out.push(at);
+        }
+    }
+    out
+}
+
+/// The paper's rod bending, carrying the gripper's part of 0.27 kg (its own mass): its tip
+/// receptance matrix turning at `eta = 6` (along and across, and their Coriolis coupling), and its
+/// joint transmissibility (the tip's displacement per unit harmonic joint angle) at rest, whose
+/// zeros are marked (the non-minimum-phase zeros a controller of the joint must respect), and
+/// turning.
+fn bending_receptance(path: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
+    let period = (2700.0f64 * 1e-4 / (70e9 * 1e-8 / 12.0)).sqrt();
+    let (rest, turning) = (Pose::new([0.0], [0.0]), Pose::new([0.0], [6.0 / period]));
+    let rod = LoadedBendingRod::new();
+    let resonances = |pose: &Pose<1>| modes(rod.natural_frequencies::<10>(pose));
+    let (lo, hi) = (3.0, 3000.0);
+    let turning_resonances = resonances(&turning);
+    let entry = |row: usize, col: usize| {
+        move |w: f64| rod.link_receptance_matrix(&turning, Link(0), w).map(|m| m[row][col])
+    };
+    let receptance = [(0, 0, "along / along"), (1, 1, "across / across"), (0, 1, "along / across")]
+        .into_iter()
+        .enumerate()
+        .map(|(n, (row, col, label))| {
+            Series::new(label, sample::flexibility(&entry(row, col), lo, hi, 3000, &turning_resonances))
+                .color(n)
+        })
+        .collect();
+    let moved =
+        |pose: Pose<1>, k: usize| move |w: f64| rod.link_transmissibility(&pose, Link(0), w).map(|t| t[k]);
+    let zeros = zeros_of(&moved(rest, 1), lo, hi, 4000);
+    let mut transmissibility = vec![
+        Series::new(
+            "across, at rest",
+            sample::flexibility(&moved(rest, 1), lo, hi, 3000, &resonances(&rest)),
+        )
+        .dashed()
+        .color(0),
+        Series::new(
+            "across, turning at η = 6",
+            sample::flexibility(&moved(turning, 1), lo, hi, 3000, &turning_resonances),
+        )
+        .color(0),
+        Series::new(
+            "along, turning at η = 6",
+            sample::flexibility(&moved(turning, 0), lo, hi, 3000, &turning_resonances),
+        )
+        .color(1),
+    ];
+    for (n, &z) in zeros.iter().enumerate() {
+        let label = if n == 0 { "real zero at rest" } else { "" };
+        transmissibility.push(Series::new(label, vec![(z, 1e-7), (z, 1e1)]).dotted().color(7));
+    }
+    let listed: Vec<String> = zeros.iter().map(|z| format!("{z:.1}")).collect();
+    figure(
+        path,
+        "The paper's rod bending with a payload: tip receptance matrix and joint transmissibility",
+        &[
+            "Link: E = 70 GPa, ρ = 2700 kg/m³, A = 1·10⁻⁴ m², l = 1 m, I = A²/12, clamped at its joint, \
+             undamped; at its tip a part of 0.27 kg and 1.2·10⁻⁴ kg m²; decoupled model."
+                .into(),
+            "Top: |α| of the tip receptance matrix turning at η = ΩT = 6 (88 rad/s), m/N \
+             (link_receptance_matrix): along the link per force along it, across per force across, and \
+             the Coriolis coupling between them."
+                .into(),
+            format!(
+                "Bottom: the joint transmissibility (link_transmissibility), the tip's displacement per radian \
+                 of the joint's harmonic angle, m/rad: across it l = 1 m slowly (the rigid turn), its \
+                 resonances those of the link clamped at its joint. Between them it does not vanish: the \
+                 non-minimum-phase zeros of a joint-to-tip transfer function lie off the real axis of w (at \
+                 w = ±iσ, real s = iw); at rest (dashed) it has one real zero here (dotted, {} rad/s). \
+                 Turning at η = 6 the payload's pull stiffens the link (its resonances rise) and the Coriolis \
+                 force drives the tip along. The curves are sampled densely about each resonance and sign \
+                 change, clipped to the drawn range.",
+                listed.join(", ")
+            ),
+        ],
+        vec![
+            Panel::new("frequency w, rad/s", "|α|, m/N", Scale::Log, receptance).y_range(1e-9, 1e-1),
+            Panel::new("frequency w, rad/s", "|T|, m/rad", Scale::Log, transmissibility).y_range(1e-7, 1e1),
         ],
     )
 }
