@@ -16,7 +16,7 @@ use std::f64::consts::PI;
 use std::path::PathBuf;
 
 // Public, so that `cargo doc --example manipulators` shows their derived equations.
-pub use chains::{BendingRod, GripperArm, LoadedBendingRod, ThreeLink, TwoLink};
+pub use chains::{BendingGripperArm, BendingRod, GripperArm, LoadedBendingRod, ThreeLink, TwoLink};
 use figure::{Panel, Scale, Series, figure, line_chart};
 use transflex::{Complex, Error, Link, Modes, Payload, Pose};
 
@@ -273,6 +273,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = out.join("bending_rod_receptance.svg");
     bending_receptance(&path)?;
     written.push(path);
+    // A bending forearm's modes drawn on the arm, at rest and turning.
+    let path = out.join("bending_arm_modes.svg");
+    bending_arm_modes(&path)?;
+    written.push(path);
     // Its frequencies, and the coupled arm's, against the payload's mass (set at run time).
     let path = out.join("payload_frequencies.svg");
     payload_frequencies(&path)?;
@@ -494,6 +498,66 @@ fn bending_receptance(path: &std::path::Path) -> Result<(), Box<dyn std::error::
         vec![
             Panel::new("frequency w, rad/s", "|α|, m/N", Scale::Log, receptance).y_range(1e-9, 1e-1),
             Panel::new("frequency w, rad/s", "|T|, m/rad", Scale::Log, transmissibility).y_range(1e-7, 1e1),
+        ],
+    )
+}
+
+/// The forearm of `BendingGripperArm` (its gripper at the tip) at its elbow of 60°: its first
+/// three modes (decoupled model, the forearm clamped at the elbow and turning at its absolute
+/// rate) drawn on the arm, the displacement along and across the link, `U` and `W` (`V = i W`),
+/// scaled to 0.1 m at its largest; at rest (dashed) and turning at 60 rad/s (solid).
+fn bending_arm_modes(path: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
+    let elbow = PI / 3.0;
+    let (along, across) = ([elbow.cos(), elbow.sin()], [-elbow.sin(), elbow.cos()]);
+    let (l1, l2, scale) = (1.0, 0.7, 0.1);
+    let mut series = vec![
+        Series::new("the arm undeformed", vec![(0.0, 0.0), (l1, 0.0), (l1 + l2 * along[0], l2 * along[1])])
+            .color(7),
+    ];
+    let mut frequencies = Vec::new();
+    for (rate, dashed) in [(0.0, true), (60.0, false)] {
+        let pose = Pose::new([0.0, elbow], [rate, 0.0]);
+        for n in 0..3 {
+            let mode = BendingGripperArm::new().link_bending_mode(&pose, BendingGripperArm::FORE, n)?;
+            frequencies.push(format!("{:.0}", mode.frequency()));
+            let shape = (0..=100)
+                .map(|i| {
+                    let s = l2 * i as f64 / 100.0;
+                    mode.at(s).map(|[u, v]| (s, u.re, v.im))
+                })
+                .collect::<Result<Vec<_>, Error>>()?;
+            // Scaled to `scale` at its largest displacement (a heavy gripper nearly pins the tip
+            // of the higher modes: their unit tip displacement is a small part of them).
+            let largest = shape.iter().fold(0.0f64, |m, &(_, u, w)| m.max(u.hypot(w)));
+            let points = shape
+                .iter()
+                .map(|&(s, u, w)| {
+                    let (du, dw) = (scale * u / largest, scale * w / largest);
+                    (l1 + (s + du) * along[0] + dw * across[0], (s + du) * along[1] + dw * across[1])
+                })
+                .collect();
+            let label = format!("mode {}, Ω = {rate} rad/s: {:.0} rad/s", n + 1, mode.frequency());
+            let line = Series::new(label, points).color(n);
+            series.push(if dashed { line.dashed() } else { line });
+        }
+    }
+    figure(
+        path,
+        "A bending forearm's first modes drawn on the arm, at rest and turning",
+        &[
+            "Arm: upper link 1 m (E = 70 GPa, ρ = 2700 kg/m³, A = 1·10⁻⁴ m², rigid in bending), a 0.6 kg motor at \
+             the elbow, forearm 0.7 m (A = 6·10⁻⁵ m², I = 3·10⁻¹⁰ m⁴) at 60° to it carrying a gripper of 0.2 kg \
+             and 1·10⁻⁴ kg m²; decoupled model: the forearm clamped at the elbow, turning at its absolute rate."
+                .into(),
+            "Each mode's displacement along and across the forearm (U and W of link_bending_mode, V = i W \
+             turning: the transverse field a quarter period behind the axial one), scaled to 0.1 m at its \
+             largest and drawn on the arm to scale; dashed at rest, solid with the whole arm turning at 60 \
+             rad/s, where the steady axial force of the turn (the gripper's pull and the forearm's own) \
+             raises the frequencies and changes the shapes little."
+                .into(),
+        ],
+        vec![
+            Panel::new("x, m", "y, m", Scale::Linear, series).x_range(-0.1, 1.73).y_range(-0.15, 0.75),
         ],
     )
 }

@@ -67,6 +67,18 @@ transflex::chain! {
 }
 
 transflex::chain! {
+    /// A two-link arm whose slender forearm bends, with a motor at its elbow and a gripper at its
+    /// tip.
+    pub struct BendingGripperArm {
+        base: fixed,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        hub(m = 0.6, J = 4e-4),
+        link fore(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.7, I = 3.6e-9 / 12.0),
+        payload(m = 0.2, J = 1e-4),
+    }
+}
+
+transflex::chain! {
     /// The two-link arm with a motor at its elbow and a gripper at its tip.
     pub struct GripperArm {
         base: fixed,
