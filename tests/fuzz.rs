@@ -345,8 +345,11 @@ fn a_payload_of_extreme_mass_is_answered_or_refused() {
             let (mass, inertia) = (pick(&mut rng, 10.0), pick(&mut rng, 0.1));
             let payload = Payload { mass, inertia };
             let set = Gripper::new().with_payload(payload);
-            let valid = |x: f64| x.is_finite() && x >= 0.0;
-            assert_eq!(set.is_ok(), valid(mass) && valid(inertia), "case {case}: {payload:?} -> {set:?}");
+            // Finite, >= 0, and at most 1e6 times the fore link (`Real::HEAVIEST_BODY` of f64).
+            let link_mass = 7850.0 * 4e-5 * 0.8;
+            let valid = |x: f64, limit: f64| x.is_finite() && x >= 0.0 && x <= limit;
+            let expected = valid(mass, 1e6 * link_mass) && valid(inertia, 1e6 * link_mass * 0.64);
+            assert_eq!(set.is_ok(), expected, "case {case}: {payload:?} -> {set:?}");
             let (Ok(arm), Ok(rod)) = (set, LoadedRod::new().with_payload(payload)) else { continue };
             let pose =
                 if case % 2 == 0 { Pose::new([0.3, -1.0], [20.0, 5.0]) } else { extreme_pose(&mut rng) };

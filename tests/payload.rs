@@ -373,8 +373,17 @@ fn a_runtime_payload_gives_what_the_declared_one_gives() {
     assert_eq!(format!("{declared:?}"), "LoadedRod { payload: Payload { mass: 0.27, inertia: 0.0 } }");
 }
 
+transflex::chain! {
+    /// A rod with a payload of 185 times its own mass: solved in f64, refused in f32.
+    pub struct OverloadedRod {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        payload(m = 50.0),
+    }
+}
+
 #[test]
-fn a_payload_out_of_range_and_the_solvers_that_do_not_carry_one_are_refused() {
+fn a_payload_out_of_range_is_refused() {
     for (mass, inertia) in
         [(-0.1, 0.0), (f64::NAN, 0.0), (0.0, -1e-300), (f64::INFINITY, 0.0), (0.1, f64::NAN)]
     {
@@ -382,6 +391,25 @@ fn a_payload_out_of_range_and_the_solvers_that_do_not_carry_one_are_refused() {
         assert!(matches!(refused, Err(Error::NonFinite { .. })), "{mass}, {inertia}: {refused:?}");
         assert!(Payload::new(mass, inertia).is_err());
     }
+    // Heavier than `Real::HEAVIEST_BODY` times the link (1e6 in f64, 100 in f32) its lowest mode
+    // would lie within the spectra's resolution of zero: refused where it is set, and a declared
+    // one in the scalar that cannot resolve it.
+    let heavy = |m: f64| Payload::new(m, 0.0).unwrap();
+    assert!(LoadedRod::new().with_payload(heavy(0.99e6 * LINK_MASS)).is_ok());
+    assert!(matches!(LoadedRod::new().with_payload(heavy(1.01e6 * LINK_MASS)), Err(Error::NonFinite { .. })));
+    assert!(LoadedRod::new().with_payload(Payload::new(0.0, 1.01e6 * LINK_MASS * L * L).unwrap()).is_err());
+    let in_f32 = |m: f32| LoadedRod::<f32>::new().with_payload(Payload::new(m, 0.0).unwrap());
+    assert!(in_f32(99.0 * LINK_MASS as f32).is_ok() && in_f32(101.0 * LINK_MASS as f32).is_err());
+    let at_rest = Pose::of([0.0f32], [0.0]);
+    let refused = OverloadedRod::<f32>::new().natural_frequencies::<2>(&at_rest);
+    assert!(matches!(refused, Err(Error::NonFinite { .. })), "{refused:?}");
+    let [w]: [f64; 1] = OverloadedRod::new().natural_frequencies(&Pose::at_rest()).unwrap();
+    let [x] = tip_mass_roots(LINK_MASS / 50.0, 1)[..] else { unreachable!() };
+    assert!(relative(w, x / L * wave_speed()) < 1e-12, "{w}");
+}
+
+#[test]
+fn the_decoupled_model_carries_the_payload_on_the_last_link_only() {
     let arm = LoadedArm::new();
     let pose = Pose::new([0.0, 0.3], [20.0, 0.0]);
     // The decoupled model carries it on the last link only.

@@ -28,8 +28,8 @@ impl<T: Real> Payload<T> {
         Payload { mass, inertia }.checked()
     }
 
-    /// The payload itself where its mass and inertia are finite and `>= 0`: the check of every
-    /// solver that takes one (its fields are public).
+    /// The payload itself where its mass and inertia are finite and `>= 0` (its fields are
+    /// public: what a chain value carries is checked when it is set).
     #[inline]
     pub fn checked(self) -> Result<Self, Error> {
         let held = |x: T| x >= T::ZERO && x.is_finite();
@@ -37,6 +37,23 @@ impl<T: Real> Payload<T> {
             Ok(self)
         } else {
             Err(Error::NonFinite { what: "the payload (its mass and inertia must be finite and >= 0)" })
+        }
+    }
+
+    /// [`Payload::checked`], and at most [`Real::HEAVIEST_BODY`] times the link it sits at the
+    /// tip of: `link_mass` (`rho A l`, kg) and `link_length` (`l`, m), its inertia against
+    /// `rho A l^3` (1e6 in f64, 100 in f32: a heavier body's lowest mode would lie within the
+    /// spectra's resolution of zero).
+    #[inline]
+    pub fn checked_on(self, link_mass: T, link_length: T) -> Result<Self, Error> {
+        let payload = self.checked()?;
+        let limit = T::HEAVIEST_BODY * link_mass;
+        if payload.mass <= limit && payload.inertia <= limit * link_length * link_length {
+            Ok(payload)
+        } else {
+            Err(Error::NonFinite {
+                what: "the payload (heavier than 1e6 times its link in f64, 100 in f32: mass against rho A l, inertia against rho A l^3)",
+            })
         }
     }
 }

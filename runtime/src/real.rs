@@ -293,6 +293,12 @@ scalar! {
     /// eigenvalue `lambda = w^2` counts as non-oscillatory (zero frequency, a drift or neutral
     /// mode).
     NEUTRAL_EIGENVALUE: Self = 1e-12, 1e-5;
+    /// The heaviest body (a payload, a hub) in units of the link it sits at the tip of (its mass
+    /// against `rho A l`, its rotary inertia against `rho A l^3`): a heavier one's lowest mode,
+    /// `w^2 ~ (pi c / l)^2 / (pi^2 m / (rho A l))`, would lie within a few decades of
+    /// `NEUTRAL_EIGENVALUE`, where the spectra take it for a neutral mode and the critical speed
+    /// is found short of the true one by the band's width.
+    HEAVIEST_BODY: Self = 1e6, 1e2;
     /// Relative margin of the rod's stability screen on `(k l)^2` below `(pi / 2)^2`, beyond the
     /// rounding of `k l`.
     SCREEN_MARGIN: Self = 1e-9, 1e-5;

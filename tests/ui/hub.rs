@@ -10,4 +10,12 @@ transflex::chain! {
     }
 }
 
+transflex::chain! {
+    pub struct HeavyHub {
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        hub(m = 30.0),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+    }
+}
+
 fn main() {}

@@ -28,4 +28,18 @@ transflex::chain! {
     }
 }
 
+transflex::chain! {
+    pub struct Early {
+        payload(m = 0.5),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+    }
+}
+
+transflex::chain! {
+    pub struct Heavy {
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0),
+        payload(m = 1e6),
+    }
+}
+
 fn main() {}

@@ -15,8 +15,9 @@ pub struct ChainDecl {
     pub bases: Vec<BaseDecl>,
     /// The `link` items in order.
     pub links: Vec<LinkDecl>,
-    /// Every `payload(...)` item (validation rejects more than one).
-    pub payloads: Vec<BodyDecl>,
+    /// Every `payload(...)` item, with the number of links declared before it (validation
+    /// rejects more than one, and one before the last link).
+    pub payloads: Vec<(usize, BodyDecl)>,
     /// Every `hub(...)` item, with the number of links declared before it (validation places
     /// each at the joint between two links).
     pub hubs: Vec<(usize, BodyDecl)>,

@@ -763,7 +763,7 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     // A chain that declares a payload carries it in its value (set at run time); every other
     // chain's last link has a free tip.
     let payload = match chain.payload {
-        Some(_) => quote! { self.payload },
+        Some(_) => quote! { self.__payload()? },
         None => quote! { ::transflex::Payload::NONE },
     };
     let point = quote! { ::transflex::Point };
@@ -1044,6 +1044,10 @@ fn value_items(
         return (TokenStream::new(), impls, new);
     };
     let (mass, inertia) = (Literal::f64_unsuffixed(declared.mass), Literal::f64_unsuffixed(declared.inertia));
+    // The last link, which the payload is measured against (`Real::HEAVIEST_BODY`).
+    let last = &chain.links[chain.links.len() - 1].params;
+    let (link_mass, link_length) =
+        (Literal::f64_unsuffixed(last.rho * last.a * last.l), Literal::f64_unsuffixed(last.l));
     let field = quote! {
         /// The payload at the tip of the last link.
         payload: ::transflex::Payload<T>,
@@ -1088,7 +1092,14 @@ fn value_items(
         /// inertia finite and >= 0: `Error::NonFinite` otherwise): the derived equations keep
         /// `m_p` and `J_p` as symbols, so nothing is rebuilt.
         pub fn with_payload(self, payload: ::transflex::Payload<T>) -> #r_self {
-            ::core::result::Result::Ok(#name { payload: payload.checked()?, ..self })
+            ::core::result::Result::Ok(#name { payload: payload.checked_on(T::from_f64(#link_mass), T::from_f64(#link_length))?, ..self })
+        }
+        /// The payload as the solvers take it: at most `Real::HEAVIEST_BODY` times the last link
+        /// in the scalar `T` (a declared one is checked in the scalar it is solved in).
+        #[doc(hidden)]
+        #[inline(always)]
+        fn __payload(&self) -> ::core::result::Result<::transflex::Payload<T>, ::transflex::Error> {
+            self.payload.checked_on(T::from_f64(#link_mass), T::from_f64(#link_length))
         }
         /// The payload at the tip of the last link.
         pub fn payload(&self) -> ::transflex::Payload<T> {
@@ -1104,10 +1115,15 @@ pub fn fallback(decl_name: &syn::Ident, vis: &syn::Visibility, error: syn::Error
     let e = error.to_compile_error();
     quote! {
         #e
-        #vis struct #decl_name { __private: () }
-        impl #decl_name {
+        #vis struct #decl_name<T = f64> { __private: ::core::marker::PhantomData<T> }
+        impl<T> #decl_name<T> {
             /// The chain (its declaration has errors).
-            pub const fn new() -> Self { #decl_name { __private: () } }
+            pub const fn new() -> Self { #decl_name { __private: ::core::marker::PhantomData } }
+        }
+        impl<T> ::core::fmt::Debug for #decl_name<T> {
+            fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
+                f.write_str(::core::stringify!(#decl_name))
+            }
         }
     }
 }

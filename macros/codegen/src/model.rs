@@ -248,6 +248,12 @@ impl Body {
 /// base's drift.
 const SOFTEST_SPRING: f64 = 1e-3;
 
+/// The heaviest payload, and hub, in units of the link it sits at the tip of (mass against
+/// `rho A l`, rotary inertia against `rho A l^3`): the runtime's `Real::HEAVIEST_BODY` of f64,
+/// and of f32 for a hub (a constant of the chain in both scalars).
+const HEAVIEST_PAYLOAD: f64 = 1e6;
+const HEAVIEST_HUB: f64 = 1e2;
+
 /// Names that generated items already use.
 const RESERVED: &[&str] = &["LINKS", "EQUATIONS", "EQUATIONS_LATEX"];
 
@@ -294,11 +300,18 @@ pub fn validate(decl: ChainDecl) -> syn::Result<Chain> {
     let links: Vec<Link> = decl.links.iter().map(|l| validate_link(l, &mut errors)).collect();
     let payload = match decl.payloads.as_slice() {
         [] => None,
-        [first, rest @ ..] => {
-            for extra in rest {
+        [(before, first), rest @ ..] => {
+            for (_, extra) in rest {
                 errors.push(
                     extra.keyword.span(),
                     "duplicate `payload`: a chain carries one, at the tip of its last link",
+                );
+            }
+            if *before < links.len() {
+                errors.push(
+                    first.keyword.span(),
+                    "declare `payload(...)` after the last link: it sits at the last link's tip (a body at a joint \
+                     between two links is a `hub(...)`)",
                 );
             }
             validate_body(first, links.last(), &mut errors)
@@ -502,6 +515,13 @@ fn validate_body(decl: &BodyDecl, beside: Option<&Link>, errors: &mut Errors) ->
         return None;
     }
     let [mass, inertia] = values.map(|v| v.unwrap_or(0.0));
+    // A payload is the chain value's, checked in the scalar it is solved in (f32's limit is 100):
+    // declared, it takes f64's. A hub is a constant of both.
+    let (heaviest, scalars) = if item == "payload" {
+        (HEAVIEST_PAYLOAD, " (f64's limit; f32 refuses one above 100 times at run time)")
+    } else {
+        (HEAVIEST_HUB, " in f32 (the limit of both scalars for a constant of the chain)")
+    };
     if let Some(link) = beside {
         let link_mass = link.params.rho * link.params.a * link.params.l;
         for (k, (ratio, of)) in
@@ -509,14 +529,22 @@ fn validate_body(decl: &BodyDecl, beside: Option<&Link>, errors: &mut Errors) ->
                 .into_iter()
                 .enumerate()
         {
-            if let Some(d) = &declared[k]
-                && !(ratio == 0.0 || ratio.is_normal())
-            {
+            let Some(d) = &declared[k] else { continue };
+            let key = Body::KEYS[k].0[0];
+            if !(ratio == 0.0 || ratio.is_normal()) {
                 errors.push_spanned(
                     &d.expr,
                     format!(
-                        "`{}` against its link's {of} ({ratio:e}) is not representable in f64: their magnitudes overflow or underflow; rescale the units",
-                        Body::KEYS[k].0[0]
+                        "`{key}` / ({of}) of its link ({ratio:e}) is not representable in f64: their magnitudes overflow or underflow; rescale the units"
+                    ),
+                );
+                valid = false;
+            } else if ratio > heaviest {
+                errors.push_spanned(
+                    &d.expr,
+                    format!(
+                        "a {item} this heavy (`{key}` = {ratio:.1e} times its link's {of}, above {heaviest:e}) puts the chain's lowest \
+                         mode within the spectra's resolution of zero{scalars}"
                     ),
                 );
                 valid = false;

@@ -51,7 +51,7 @@ impl Parse for ChainDecl {
                     bases.push(BaseDecl { keyword, kind, params });
                 }
                 "link" => links.push(parse_link(keyword, &body)?),
-                "payload" => payloads.push(parse_body(keyword, &body)?),
+                "payload" => payloads.push((links.len(), parse_body(keyword, &body)?)),
                 "hub" => hubs.push((links.len(), parse_body(keyword, &body)?)),
                 other => {
                     return Err(syn::Error::new(
