@@ -681,3 +681,30 @@ fn a_stiff_bending_link_turns_as_a_rigid_one() {
         assert!((across - rigid_across).norm() < 2e-3 * L, "w {w}: {across} against {rigid_across}");
     }
 }
+
+/// In single precision, a payload set at run time: the bending link's spectrum and receptance
+/// matrix and the coupled gripper's spectrum against f64.
+#[test]
+fn single_precision_carries_the_payload() {
+    let pose = Pose::new([0.3], [60.0]);
+    let payload = Payload::new(0.4, 3e-4).unwrap();
+    let double: [f64; 5] =
+        LoadedBeam::new().with_payload(payload).unwrap().natural_frequencies(&pose).unwrap();
+    let single: [f32; 5] = LoadedBeam::<f32>::new()
+        .with_payload(Payload::new(0.4, 3e-4).unwrap())
+        .unwrap()
+        .natural_frequencies(&pose.cast())
+        .unwrap();
+    let mut worst: f64 = 0.0;
+    for (d, s) in double.iter().zip(&single) {
+        worst = worst.max(relative(f64::from(*s), *d));
+    }
+    let pose3 = Pose::rigid([0.2, 1.0, -0.5], 150.0);
+    let double: [f64; 4] = Gripper::new().natural_frequencies(&pose3).unwrap();
+    let single: [f32; 4] = Gripper::<f32>::new().natural_frequencies(&pose3.cast()).unwrap();
+    for (d, s) in double.iter().zip(&single) {
+        worst = worst.max(relative(f64::from(*s), *d));
+    }
+    figure("payload.single_precision.frequencies", format!("{worst:.1e}"));
+    assert!(worst < 1e-5, "{worst:e}");
+}
