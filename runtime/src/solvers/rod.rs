@@ -478,14 +478,13 @@ fn clear_of_divergence<const N: usize, T: Real, R: Rod<N>>(
     let quarter_turn = T::HALF * T::PI;
     let pi_sq = T::PI * T::PI;
     let [body, _] = tip_body::<N, T, R>(pose, T::ZERO, payload);
+    let carries = body != T::ZERO;
     match ends::<N, R>().0 {
-        _ if body == T::ZERO => match ends::<N, R>().0 {
-            End::Spring(sigma) => {
-                let x = c::<T>(sigma) * length::<N, T, R>();
-                x * pi_sq / (pi_sq + T::from_f64(4.0) * x)
-            }
-            End::Pinned | End::Free => quarter_turn * quarter_turn,
-        },
+        End::Spring(sigma) if !carries => {
+            let x = c::<T>(sigma) * length::<N, T, R>();
+            x * pi_sq / (pi_sq + T::from_f64(4.0) * x)
+        }
+        End::Pinned | End::Free if !carries => quarter_turn * quarter_turn,
         End::Pinned if kl_sq > T::ZERO => {
             let r = body / c::<T>(R::LINK.axial_stiffness) * length::<N, T, R>() / kl_sq;
             let bound = pi_sq / (r * pi_sq + T::from_f64(4.0));
