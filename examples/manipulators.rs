@@ -273,6 +273,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = out.join("bending_rod_receptance.svg");
     bending_receptance(&path)?;
     written.push(path);
+    // Its bending and axial modes together against the rate, with the payload.
+    let path = out.join("loaded_rod_campbell.svg");
+    loaded_campbell(&path)?;
+    written.push(path);
     // A bending forearm's modes drawn on the arm, at rest and turning.
     let path = out.join("bending_arm_modes.svg");
     bending_arm_modes(&path)?;
@@ -499,6 +503,72 @@ fn bending_receptance(path: &std::path::Path) -> Result<(), Box<dyn std::error::
             Panel::new("frequency w, rad/s", "|α|, m/N", Scale::Log, receptance).y_range(1e-9, 1e-1),
             Panel::new("frequency w, rad/s", "|T|, m/rad", Scale::Log, transmissibility).y_range(1e-7, 1e1),
         ],
+    )
+}
+
+/// The paper's rod bending with the gripper's part of its own mass (`LoadedBendingRod`): its first
+/// eight natural frequencies, bending and axial together, against its rate up to 1500 rad/s
+/// (`eta` = 22 at 1500 / 68: where a bending link's carry still fits its segment budget), with the
+/// mode that holds most of its energy in the axial field traced on each axial branch
+/// (`energy_shares`): the
+/// centrifugal stiffening lifts the bending modes through the axial one, which the Coriolis
+/// coupling makes them veer from.
+fn loaded_campbell(path: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
+    let rod = LoadedBendingRod::new();
+    let top = 1500.0;
+    let mut lines: Vec<Vec<(f64, f64)>> = vec![Vec::new(); 8];
+    let mut axial: [Vec<(f64, f64)>; 2] = [Vec::new(), Vec::new()];
+    for i in 0..=40 {
+        let rate = top * i as f64 / 40.0;
+        let pose = Pose::new([0.0], [rate]);
+        let w: [f64; 8] = rod.natural_frequencies(&pose)?;
+        for (line, &w) in lines.iter_mut().zip(&w) {
+            line.push((rate, w));
+        }
+        // On each axial branch (below and above 10 000 rad/s here) the mode with the largest share
+        // of its kinetic energy in the axial field, where that share is a substantial one.
+        let mut best = [(0.0, 0.0); 2];
+        for n in 0..8 {
+            let mode = rod.link_bending_mode(&pose, Link(0), n)?;
+            let (share, w) = (mode.energy_shares()?[0], mode.frequency());
+            let branch = usize::from(w > 10_000.0);
+            if share > best[branch].0 {
+                best[branch] = (share, w);
+            }
+        }
+        // (A branch not among the first eight modes, the second at low rates, is left out.)
+        for (trace, (share, w)) in axial.iter_mut().zip(best) {
+            if share > 0.3 {
+                trace.push((rate, w));
+            }
+        }
+    }
+    let mut series: Vec<Series> = lines
+        .into_iter()
+        .enumerate()
+        .map(|(n, p)| Series::new(format!("mode {}", n + 1), p).color(n))
+        .collect();
+    for (k, trace) in axial.into_iter().enumerate() {
+        let label = ["first axial branch", "second axial branch"][k];
+        series.push(Series::new(label, trace).dashed().color(7));
+    }
+    figure(
+        path,
+        "The paper's rod bending with a payload: bending and axial modes against the rate",
+        &[
+            "Link: E = 70 GPa, ρ = 2700 kg/m³, A = 1·10⁻⁴ m², l = 1 m, I = A²/12, clamped at its joint, turning at \
+             Ω; at its tip a part of 0.27 kg (the link's own mass) and 1.2·10⁻⁴ kg m²; decoupled model."
+                .into(),
+            "Its first eight natural frequencies (natural_frequencies, axial and bending interleaved, none \
+             missed), numbered in ascending order at each rate. The steady axial force, the payload's pull most of \
+             it, stiffens every bending mode (the first rises from 23 to 456 rad/s); they rise through the \
+             first axial one (4381 rad/s at rest) and, higher, through the second, which the dashed lines \
+             trace (the mode with the largest axial share of its kinetic energy, link_bending_mode's \
+             energy_shares): where they meet, the Coriolis coupling makes the modes veer rather than cross, \
+             and the axial character passes from one to the next."
+                .into(),
+        ],
+        vec![Panel::new("rotation rate Ω, rad/s", "natural frequency, rad/s", Scale::Linear, series).x_range(0.0, top)],
     )
 }
 
