@@ -943,7 +943,8 @@ pub struct Cantilever<T> {
 
 impl<T: Real> Cantilever<T> {
     /// The steady axial force: `u0'' + k^2 u0 = -k^2 s` with `k^2 = rho A Omega^2 / (E A)`,
-    /// `u0(0) = 0` and the tip body's pull `E A u0'(l) = m_p Omega^2 (l + u0(l))`:
+    /// `u0(0) = 0` and the tip body's pull `E A u0'(l) = m_p Omega^2 (l + u0(l))`
+    /// ([`Tension::of_loaded_tip`], the one form of it):
     ///
     /// ```text
     /// N0(0) = E A (1 - cos kl + mu sin(kl)/k) / (cos kl - mu sin(kl)/k),   mu = m_p Omega^2 / (E A)
@@ -962,42 +963,26 @@ impl<T: Real> Cantilever<T> {
         if !(self.rate.is_finite() && held(self.tip.mass) && held(self.tip.inertia)) {
             return Err(Error::NonFinite { what: "the rate or the tip body of a cantilever" });
         }
-        let k2 = self.rho_a * self.rate * self.rate / self.ea;
-        let (sin_half, denominator) = self.pull(self.rate);
-        let mu = self.tip.mass * self.rate * self.rate / self.ea;
-        let sinc = self.sinc(self.rate);
-        // (NaN counts as past: no steady state is claimed from it.)
-        let past = |denominator: T| denominator.is_nan() || denominator <= T::ZERO;
-        if past(denominator) {
-            let below = |rate: T| past(self.pull(rate).1);
-            let critical = super::spectrum::first_past(below, T::ZERO, self.rate.abs())?;
-            return Err(Error::PastCriticalSpeed {
-                rate: self.rate.abs().to_f64(),
-                acceleration: 0.0,
-                critical: critical.to_f64(),
-            });
-        }
-        Ok(Tension {
-            at_base: self.ea * (T::TWO * sin_half * sin_half + mu * sinc) / denominator,
-            slope_at_base: T::ZERO,
-            wave_number_sq: k2,
-            constant: -self.rho_a * self.rate * self.rate,
-        })
+        self.tension_at(self.rate).map_or_else(
+            || {
+                let past = |rate: T| self.tension_at(rate).is_none();
+                let critical = super::spectrum::first_past(past, T::ZERO, self.rate.abs())?;
+                Err(Error::PastCriticalSpeed {
+                    rate: self.rate.abs().to_f64(),
+                    acceleration: 0.0,
+                    critical: critical.to_f64(),
+                })
+            },
+            Ok,
+        )
     }
 
-    /// `sin(kl) / k` at the rate `rate` (`l` at rest).
-    fn sinc(&self, rate: T) -> T {
-        let k = (self.rho_a * rate * rate / self.ea).sqrt();
-        let kl = k * self.length;
-        if kl == T::ZERO { self.length } else { kl.sin() / k }
-    }
-
-    /// `(sin(kl/2), cos kl - mu sin(kl)/k)` at the rate `rate`: `1 - cos kl = 2 sin^2(kl/2)`
-    /// without cancellation at small `k`, and the denominator of the steady force.
-    fn pull(&self, rate: T) -> (T, T) {
-        let kl = (self.rho_a * rate * rate / self.ea).sqrt() * self.length;
-        let mu = self.tip.mass * rate * rate / self.ea;
-        ((T::HALF * kl).sin(), kl.cos() - mu * self.sinc(rate))
+    /// The steady force at the rate `rate`: the static load `g = k^2` and the tip body's pull
+    /// `m_p Omega^2` per unit `l + u0(l)`. `None` at and past the critical speed.
+    fn tension_at(&self, rate: T) -> Option<Tension<T>> {
+        let z = self.rho_a * rate * rate / self.ea;
+        let pull = self.tip.mass * rate * rate;
+        Tension::of_loaded_tip(self.ea, z, z, self.length, [pull, pull * self.length])
     }
 
     /// The field at the real frequency `w`, on `(U, W)`.

@@ -119,10 +119,18 @@ fn boundary_rows<const N: usize, R: Rod<N>, S: Scalar>(
 /// one. Only a tip held by its force carries a body.
 #[inline(always)]
 fn tip_body<const N: usize, T: Real, R: Rod<N>>(pose: &Pose<N, T>, w_sq: T, payload: Payload<T>) -> [T; 2] {
-    if payload.mass == T::ZERO || !end_is_free(R::BOUNDARY[1][2]) {
+    let mass = carried_mass::<N, T, R>(payload);
+    if mass == T::ZERO {
         return [T::ZERO; 2];
     }
-    R::payload_acceleration(pose, w_sq).map(|c| payload.mass * c)
+    R::payload_acceleration(pose, w_sq).map(|c| mass * c)
+}
+
+/// The mass of `payload` that the link's tip carries: all of it at a tip held by its force, none
+/// at a pinned one.
+#[inline(always)]
+fn carried_mass<const N: usize, T: Real, R: Rod<N>>(payload: Payload<T>) -> T {
+    if end_is_free(R::BOUNDARY[1][2]) { payload.mass } else { T::ZERO }
 }
 
 /// What the base condition alone fixes, read off its functional at compile time: a pinned base
@@ -394,7 +402,7 @@ fn eigenvalue<const N: usize, T: Real, R: Rod<N>>(
 ) -> Result<T, Error> {
     let scale = reference_eigenvalue::<N, T, R>();
     if let Some(turns) = closed_form_turns::<N, R>()
-        && payload.mass == T::ZERO
+        && carried_mass::<N, T, R>(payload) == T::ZERO
     {
         // `z` is linear in `lambda = w^2` (rho (w^2 + Omega^2) / E): its slope from a difference
         // over the spectrum's scale, where the rate's part cannot cancel it away.
@@ -729,7 +737,7 @@ fn rigid_transmissibility<const N: usize, T: Real, R: Rod<N>>(
     let z = Complex::new(z, T::ZERO) / modulus;
     let q = p / (modulus * (speed * speed));
     let [body, _] = tip_body::<N, T, R>(pose, w * w, payload);
-    let carried = if end_is_free(R::BOUNDARY[1][2]) { payload.mass } else { T::ZERO };
+    let carried = carried_mass::<N, T, R>(payload);
     let tip = Complex::<T>::basis(z, l, l);
     let rows = boundary_rows::<N, R, Complex<T>>(z, tip, modulus, body);
     // The particular part's end values, `q [E(0), E'(0), E(l), E'(l)] = q [0, 0, E(l), D(l)]`, its
