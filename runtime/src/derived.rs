@@ -252,9 +252,30 @@ pub trait Coupled<const N: usize> {
     /// Whether the derived coefficients are the products of [`Coupled::serial`] (checked by the
     /// macro): the solvers then take the transfer solve.
     const SERIAL: bool;
-    /// Whether a link bends ([`Rod::FLEXURAL_RIGIDITY`] > 0): the coupled chain's solvers do not
-    /// model bending yet, and refuse such a chain.
+    /// Whether a link bends ([`Rod::FLEXURAL_RIGIDITY`] > 0): the coupled chain's solvers then
+    /// take the bending chain's path ([`crate::solvers::chain`]), or refuse where they do not
+    /// model it yet.
     const BENDS: bool = false;
+    /// Each link's [`Rod::FLEXURAL_RIGIDITY`], N m^2 (0 rigid in bending).
+    const FLEXURAL_RIGIDITIES: [f64; N] = [0.0; N];
+    /// The hub at the tip of each link as `[m_h, J_h]`, kg and kg m^2 (zeros where there is none;
+    /// the last link's tip carries the payload, given at run time).
+    const HUBS: [[f64; 2]; N] = [[0.0; 2]; N];
+    /// Each link's [`Rod::bending_field`] at the pose (zeros for a chain without bending).
+    #[inline]
+    fn bending_fields<T: Real>(pose: &Pose<N, T>) -> [[Poly<T>; 4]; N] {
+        let _ = pose;
+        [[[T::ZERO; 3]; 4]; N]
+    }
+    /// The turn of each link's frame from the one before, `[cos phi_k, sin phi_k]` with
+    /// `phi_k = theta_k - theta_(k-1)` (`[1, 0]` for the first link), as derived from the
+    /// frames' rotations `Q_(0,k-1)^T Q_0k`: what a joint turns the displacement and force across
+    /// it by. Derived for a chain with bending (`[1, 0]` everywhere for the others, unused).
+    #[inline]
+    fn frame_turns<T: Real>(pose: &Pose<N, T>) -> [[T; 2]; N] {
+        let _ = pose;
+        [[T::ONE, T::ZERO]; N]
+    }
     /// The first link as a rod. A chain of one link is that rod (the same derived equations):
     /// every solver then takes the rod's path, the one routing policy for `N = 1`.
     type FirstLink: Rod<N>;

@@ -81,6 +81,15 @@ impl RotatingBeam {
 
     /// `(M, G, K)` on every DOF, and the free ones.
     fn assembled(&self, elements: usize) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, Vec<usize>) {
+        self.assembled_with(elements, &|s| self.steady_force(s))
+    }
+
+    /// [`Self::assembled`] with the steady axial force `n0(s)` (a chain's, where the link is one).
+    fn assembled_with(
+        &self,
+        elements: usize,
+        n0: &dyn Fn(f64) -> f64,
+    ) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, Vec<usize>) {
         let nodes = elements + 1;
         let dofs = 4 * nodes;
         let (mut m, mut g, mut k) =
@@ -94,7 +103,7 @@ impl RotatingBeam {
             for (x, weight) in GAUSS {
                 let [n, dn, ddn] = hermite(x, h);
                 let w = weight * h;
-                let n0 = self.steady_force((e as f64 + x) * h);
+                let n0 = n0((e as f64 + x) * h);
                 for a in 0..4 {
                     for b in 0..4 {
                         let mass = self.rho_a * n[a] * n[b] * w;
@@ -335,4 +344,218 @@ impl RotatingBeam {
         let reaction = &k_full * &q - &f;
         [q[tv], q[ts], -reaction[3], -reaction[2]]
     }
+}
+
+/// A chain of bending links turning rigidly at one rate about its fixed base: each link the
+/// [`RotatingBeam`] it is in its own frame (its tip body the hub there, the last the payload), in
+/// the frame of its rigid motion (`u, v` the displacement from where the rigid motion puts the
+/// point, which holds the inner links' tips' displacements and slopes), with the steady axial
+/// force `N0` of the chain (its closure per link). Link `k`'s base node is not free: its `u, v`
+/// are the tip's of link `k - 1` turned by `-phi_k` (the joint angle between their frames) and
+/// its `v'` is the tip's (the motor holds the angle), its `u'` its own; the first link's base is
+/// clamped. The links' matrices, assembled through that map, are the chain's `M q_tt + G q_t +
+/// K q = F`. Nothing of the runtime's series, joints or count is used.
+pub struct BeamChain<'a> {
+    pub links: Vec<RotatingBeam>,
+    /// `phi_k`, rad (the first unused: the chain turns rigidly).
+    pub angles: Vec<f64>,
+    /// `N0_k(s)`, N.
+    pub tension: &'a dyn Fn(usize, f64) -> f64,
+}
+
+impl BeamChain<'_> {
+    /// `(M, G, K, K_elastic)` on the chain's DOFs, the last the stiffness of `E A` and `E I`
+    /// alone (what a loss factor scales), and the DOFs of the last tip's `u` and `v`.
+    fn matrices(&self, elements: usize) -> ([DMatrix<f64>; 4], [usize; 2]) {
+        let n = self.links.len();
+        let local = 4 * (elements + 1);
+        // Each link's own DOFs: its base's u', then u, u', v, v' of its nodes 1..=elements.
+        let own = 1 + 4 * elements;
+        let global = n * own;
+        let own_dof = |k: usize, node: usize, c: usize| -> usize {
+            if node == 0 { k * own } else { k * own + 1 + 4 * (node - 1) + c }
+        };
+        // Each local DOF as a combination of the chain's: `(global DOF, coefficient)` pairs.
+        let map = |k: usize, node: usize, c: usize| -> Vec<(usize, f64)> {
+            if node > 0 || c == 1 {
+                return vec![(own_dof(k, node, c), 1.0)];
+            }
+            if k == 0 {
+                return Vec::new();
+            }
+            // u, v, v' of the base node of link k from the tip of link k - 1.
+            let (sin, cos) = self.angles[k].sin_cos();
+            let (pu, pv, ps) =
+                (own_dof(k - 1, elements, 0), own_dof(k - 1, elements, 2), own_dof(k - 1, elements, 3));
+            match c {
+                0 => vec![(pu, cos), (pv, sin)],
+                2 => vec![(pu, -sin), (pv, cos)],
+                _ => vec![(ps, 1.0)],
+            }
+        };
+        let mut matrices = [(); 4].map(|_| DMatrix::<f64>::zeros(global, global));
+        for (k, link) in self.links.iter().enumerate() {
+            let tension = |s: f64| (self.tension)(k, s);
+            let (m, g, stiffness, _) = link.assembled_with(elements, &tension);
+            let elastic = RotatingBeam { rate: 0.0, tip_mass: 0.0, tip_inertia: 0.0, ..*link }
+                .assembled_with(elements, &|_| 0.0)
+                .2;
+            let maps: Vec<Vec<(usize, f64)>> = (0..local).map(|d| map(k, d / 4, d % 4)).collect();
+            for (matrix, part) in matrices.iter_mut().zip([&m, &g, &stiffness, &elastic]) {
+                for i in 0..local {
+                    for j in 0..local {
+                        let value = part[(i, j)];
+                        if value == 0.0 {
+                            continue;
+                        }
+                        for &(gi, ci) in &maps[i] {
+                            for &(gj, cj) in &maps[j] {
+                                matrix[(gi, gj)] += ci * value * cj;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        (matrices, [own_dof(n - 1, elements, 0), own_dof(n - 1, elements, 2)])
+    }
+
+    /// The chain's matrices with `elements` per link.
+    pub fn assembled(&self, elements: usize) -> AssembledChain {
+        let (matrices, tip) = self.matrices(elements);
+        AssembledChain { matrices, tip }
+    }
+}
+
+/// A [`BeamChain`]'s `(M, G, K, K_elastic)` and the DOFs of its last tip's `u` and `v`.
+pub struct AssembledChain {
+    matrices: [DMatrix<f64>; 4],
+    tip: [usize; 2],
+}
+
+impl AssembledChain {
+    /// How many eigenvalues of the static stiffness `K` (spin softening and geometric stiffness
+    /// included) are negative: the statically diverging modes of the turning chain.
+    pub fn static_negatives(&self) -> usize {
+        let [_, _, k, _] = &self.matrices;
+        let symmetric = (k + k.transpose()) * 0.5;
+        symmetric.symmetric_eigenvalues().iter().filter(|&&l| l < 0.0).count()
+    }
+
+    /// The last tip's displacement along and across the last link per unit harmonic force along
+    /// and across it at `w`, laid out as [`RotatingBeam::receptance`]'s, the loss factor `eta` on
+    /// the elastic stiffness.
+    pub fn receptance(&self, w: f64, eta: f64) -> [[Complex<f64>; 2]; 2] {
+        let [m, g, k, elastic] = &self.matrices;
+        let tip = self.tip;
+        let n = m.nrows();
+        // Scaled symmetrically by the stiffness's diagonal: the axial and the bending DOFs' sizes
+        // differ by orders of magnitude, which an unscaled elimination loses digits to.
+        let scale: Vec<f64> = (0..n).map(|i| 1.0 / k[(i, i)].abs().sqrt()).collect();
+        let a = DMatrix::from_fn(n, n, |i, j| {
+            Complex::new(k[(i, j)] - w * w * m[(i, j)], eta * elastic[(i, j)] + w * g[(i, j)])
+                * (scale[i] * scale[j])
+        });
+        let lu = a.lu();
+        let mut out = [[Complex::new(0.0, 0.0); 2]; 2];
+        for (column, &dof) in tip.iter().enumerate() {
+            let mut f = nalgebra::DVector::from_element(n, Complex::new(0.0, 0.0));
+            f[dof] = Complex::new(scale[dof], 0.0);
+            let x = lu.solve(&f).expect("off resonance");
+            out[0][column] = x[tip[0]] * scale[tip[0]];
+            out[1][column] = x[tip[1]] * scale[tip[1]];
+        }
+        out
+    }
+
+    /// The largest `|i - j|` of an entry of the matrices: the DOFs are numbered link by link and
+    /// node by node, so that they are banded (a joint couples the DOFs on either side of it).
+    fn bandwidth(&self) -> usize {
+        let m = &self.matrices;
+        let n = m[0].nrows();
+        let mut band = 0;
+        for i in 0..n {
+            for j in 0..n {
+                if m.iter().any(|a| a[(i, j)] != 0.0) {
+                    band = band.max(i.abs_diff(j));
+                }
+            }
+        }
+        band
+    }
+
+    /// The Hermitian dynamic stiffness `K - w^2 M + i w G` at the real `w`.
+    fn dynamic(matrices: &[DMatrix<f64>; 4], w: f64) -> DMatrix<Complex<f64>> {
+        let [m, g, k, _] = matrices;
+        DMatrix::from_fn(m.nrows(), m.ncols(), |i, j| {
+            Complex::new(k[(i, j)] - w * w * m[(i, j)], w * g[(i, j)])
+        })
+    }
+
+    /// How many natural frequencies lie below `w`: the negative eigenvalues of the Hermitian
+    /// dynamic stiffness at `w` (each falls with `w` and passes zero at a natural frequency of the
+    /// conservative gyroscopic system, `K` positive).
+    pub fn count_below(&self, w: f64) -> usize {
+        let d = Self::dynamic(&self.matrices, w);
+        let hermitian = (&d + d.adjoint()) * Complex::new(0.5, 0.0);
+        hermitian.symmetric_eigenvalues().iter().filter(|&&l| l < 0.0).count()
+    }
+
+    /// The natural frequency of the finite elements next to each of `near`: a zero of the real
+    /// determinant of the Hermitian dynamic stiffness bracketed within 1 % of it (its sign from
+    /// the phases of the LU pivots, its size from their logarithms).
+    pub fn frequencies_near(&self, near: &[f64]) -> Vec<f64> {
+        let band = self.bandwidth();
+        let log_det = |w: f64| banded_log_determinant(Self::dynamic(&self.matrices, w), band);
+        near.iter()
+            .map(|&guess| {
+                let reference = log_det(guess).1;
+                let f = |w: f64| {
+                    let (sign, log) = log_det(w);
+                    sign * (log - reference).exp()
+                };
+                let width = [1e-5, 1e-4, 1e-3, 1e-2]
+                    .into_iter()
+                    .find(|r| f(guess * (1.0 - r)).signum() != f(guess * (1.0 + r)).signum())
+                    .expect("a sign change of the determinant within 1 % of each frequency");
+                let (lo, hi) = (guess * (1.0 - width), guess * (1.0 + width));
+                // Settled to about 1e-10 of the frequency, far below the discretisation's error.
+                bracketed_zero(&f, (lo, f(lo)), (hi, f(hi)), None, 1e4 * guess)
+                    .expect("a zero in the bracket")
+            })
+            .collect()
+    }
+}
+
+/// The sign and the logarithm of the modulus of the determinant of `a`, real (`a` Hermitian),
+/// by Gaussian elimination with partial pivoting inside its band of half-width `band` (the
+/// pivoting widens the upper band to `2 band`): `O(n band^2)` where a dense LU is `O(n^3)`.
+fn banded_log_determinant(mut a: DMatrix<Complex<f64>>, band: usize) -> (f64, f64) {
+    let n = a.nrows();
+    let mut phase = Complex::new(1.0, 0.0);
+    let mut log = 0.0;
+    for j in 0..n {
+        let last = (j + band).min(n - 1);
+        let pivot_row =
+            (j..=last).max_by(|&p, &q| a[(p, j)].norm().total_cmp(&a[(q, j)].norm())).expect("rows");
+        if pivot_row != j {
+            a.swap_rows(pivot_row, j);
+            phase = -phase;
+        }
+        let pivot = a[(j, j)];
+        phase *= pivot / pivot.norm();
+        log += pivot.norm().ln();
+        let right = (j + 2 * band).min(n - 1);
+        for i in j + 1..=last {
+            let factor = a[(i, j)] / pivot;
+            if factor == Complex::new(0.0, 0.0) {
+                continue;
+            }
+            for k in j..=right {
+                let t = a[(j, k)];
+                a[(i, k)] -= factor * t;
+            }
+        }
+    }
+    (phase.re.signum(), log)
 }

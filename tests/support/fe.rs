@@ -374,3 +374,49 @@ pub fn trapezoidal_step(
     let a = lhs.lu().solve(&rhs).expect("the step's matrix is regular");
     (xp + &a * (0.25 * dt * dt), vp + &a * (0.5 * dt), a)
 }
+
+/// The steady axial state of the chain turning rigidly at `rate` at the joint angles `angles`
+/// (every link rigid in bending, the joints transmitting force: BENDING §3, stage 1), carrying
+/// the point masses `masses` at its links' tips: the static solve `K u = f` of the system at
+/// `w = 0` under the rigid motion's centrifugal load.
+pub struct SteadyAxial {
+    x: DVector<f64>,
+    links: Vec<LinkParams>,
+    elements: usize,
+}
+
+impl SteadyAxial {
+    pub fn solve(links: &[LinkParams], masses: &[f64], angles: &[f64], rate: f64, elements: usize) -> Self {
+        let n = links.len();
+        let mut rates = vec![0.0; n];
+        rates[0] = rate;
+        let zeros = vec![0.0; n];
+        let undamped: Vec<LinkParams> = links.iter().map(|p| LinkParams { eta: 0.0, ..*p }).collect();
+        let a = assemble(
+            &undamped,
+            masses,
+            Support::Fixed,
+            angles,
+            &rates,
+            &zeros,
+            Complex::new(0.0, 0.0),
+            elements,
+        );
+        let k = a.m.map(|x| x.re);
+        let x = k.lu().solve(&a.rigid).expect("a regular static stiffness below the critical speed");
+        SteadyAxial { x, links: undamped, elements }
+    }
+
+    /// The axial force `E A u'(s)` of link `k` at `s`, N.
+    pub fn force(&self, k: usize, s: f64) -> f64 {
+        let p = &self.links[k];
+        let h = p.l / self.elements as f64;
+        let el = ((s / h).floor() as usize).min(self.elements - 1);
+        let x = s / h - el as f64;
+        let (_, dn) = shape(x);
+        let nodes = 3 * self.elements;
+        let value = |node: usize| if node == 0 { 0.0 } else { self.x[k * nodes + node - 1] };
+        let slope: f64 = (0..4).map(|a| dn[a] * value(3 * el + a)).sum();
+        p.e * p.a * slope / h
+    }
+}

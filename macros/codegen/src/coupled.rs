@@ -155,6 +155,10 @@ pub struct CoupledSystem {
     pub equations: CoupledEquations,
     /// The chain's kinematics per link, whose products the coefficients are.
     pub serial: SerialFactors,
+    /// The turn of each link's frame from the one before, `[cos phi_k, sin phi_k]`, the first
+    /// column of `Q_(0,k-1)^T Q_0k` (`[1, 0]` for the first link): what a joint turns the
+    /// displacement and the force across it by in a chain of bending links.
+    pub frame_turns: Vec<[Expr; 2]>,
 }
 
 /// The coupled system's equations, each kind by name.
@@ -436,7 +440,27 @@ pub fn coupled_system(
         base_functionals,
         equations: CoupledEquations { field: field_equations, balance: balance_equations, tip_displacement },
         serial,
+        frame_turns: frame_turns(links),
     })
+}
+
+/// [`CoupledSystem::frame_turns`], from the links' rotations as derived.
+fn frame_turns(links: &[LinkDerivation]) -> Vec<[Expr; 2]> {
+    let mut before: Option<&crate::symbolic::Matrix> = None;
+    links
+        .iter()
+        .map(|l| {
+            let turn = match before {
+                Some(q) => {
+                    let relative = q.transpose().mul_simplified(&l.q_absolute);
+                    [simplify(relative.at(0, 0)), simplify(relative.at(1, 0))]
+                }
+                None => [Expr::one(), Expr::zero()],
+            };
+            before = Some(&l.q_absolute);
+            turn
+        })
+        .collect()
 }
 
 /// The coefficients `[c0, c1, c2]` of `c0 + c1 (i w) + c2 (i w)^2`: every coefficient of the

@@ -610,15 +610,40 @@ fn coupled_impl(
         named_values(&serial_fields, "a serial factor", chain, &mut magnitudes)?;
     let rod = quote! { ::transflex::__private::Rod<#nl> };
     let first = &links[0];
-    let range = magnitudes.tokens();
     let real = quote! { ::transflex::__private::Real };
     let pose = quote! { &::transflex::Pose<#nl, __T> };
     // Only a chain with a bending link says so (the trait's default, `false`, is the others').
+    // Only a chain with a bending link says so (the trait's defaults are the others'): its
+    // links' rigidities and fields, its hubs, and the turns of its frames as derived.
     let bends = if chain.links.iter().any(|l| l.params.i > 0.0) {
-        quote! { const BENDS: bool = true; }
+        let mut turns = Vec::with_capacity(n);
+        for turn in &sys.frame_turns {
+            let entries = turn
+                .iter()
+                .map(|e| body(e, chain, "the turn of a link's frame", &mut magnitudes))
+                .collect::<Result<Vec<_>, _>>()?;
+            turns.push(quote! { [#({ #entries }),*] });
+        }
+        let hubs = (1..=n).map(|j| {
+            let [m, inertia] =
+                chain.hub(j).map_or([0.0; 2], |h| [h.mass, h.inertia]).map(Literal::f64_unsuffixed);
+            quote! { [#m, #inertia] }
+        });
+        quote! {
+            const BENDS: bool = true;
+            const FLEXURAL_RIGIDITIES: [f64; #nl] = [#(<#links as #rod>::FLEXURAL_RIGIDITY),*];
+            const HUBS: [[f64; 2]; #nl] = [#(#hubs),*];
+            #[inline]
+            fn bending_fields<__T: #real>(__pose: #pose) -> [[[__T; 3]; 4]; #nl] {
+                [#(<#links as #rod>::bending_field(__pose)),*]
+            }
+            #[inline]
+            fn frame_turns<__T: #real>(__pose: #pose) -> [[__T; 2]; #nl] { [#(#turns),*] }
+        }
     } else {
         TokenStream::new()
     };
+    let range = magnitudes.tokens();
     // The hubs' mass, lumped at the joints (the divergence bound's; the trait's default is 0).
     let hub_mass = match chain.hubs.iter().map(|(_, h)| h.mass).sum::<f64>() {
         0.0 => TokenStream::new(),
@@ -779,6 +804,22 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
         quote! { ::transflex::__private::chain::#f::<#n, #unknowns, #m T, #chain_ty> }
     };
     let receptance = chain_solver("receptance", false);
+    // The receptance matrix of a chain with bending links (the others' tips move along the last
+    // link only: `receptance`).
+    let receptance_matrix = if chain.links.iter().any(|l| l.params.i > 0.0) {
+        let solver = chain_solver("receptance_matrix", false);
+        quote! {
+            /// Coupled chain of bending links: the tip's displacement along and across the last
+            /// link per unit harmonic force along and across it at the tip, at `w` rad/s,
+            /// `[[along/along, along/across], [across/along, across/across]]`, m/N (its first
+            /// entry is `receptance`).
+            pub fn receptance_matrix(&self, pose: #pose, w: T) -> ::core::result::Result<[[::transflex::Complex<T>; 2]; 2], ::transflex::Error> {
+                #solver(pose, w, #payload)
+            }
+        }
+    } else {
+        TokenStream::new()
+    };
     let point_receptance = chain_solver("point_receptance", false);
     let natural_frequencies = chain_solver("natural_frequencies", true);
     let eigenvalues = chain_solver("eigenvalues", true);
@@ -859,6 +900,7 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
                 pub fn receptance(&self, pose: #pose, w: T) -> #r_complex {
                     #receptance(pose, w, #payload)
                 }
+                #receptance_matrix
                 /// Coupled chain: displacement of the point `at` along its link's axis, base
                 /// motion included, per unit harmonic axial tip force at `w` rad/s, m/N.
                 pub fn point_receptance(&self, pose: #pose, w: T, at: #point) -> #r_complex {

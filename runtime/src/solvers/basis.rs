@@ -49,6 +49,8 @@ pub trait Scalar:
     fn conj(self) -> Self;
     /// The squared modulus `re^2 + im^2`.
     fn norm_sqr(self) -> Self::Real;
+    /// The number as a complex one.
+    fn complex(self) -> Complex<Self::Real>;
     /// `(C(z, s), S(z, s))` for a link of length `l`.
     fn basis(z: Self, l: Self::Real, s: Self::Real) -> (Self, Self);
 }
@@ -70,6 +72,10 @@ impl<T: Real> Scalar for T {
     #[inline]
     fn norm_sqr(self) -> T {
         self * self
+    }
+    #[inline]
+    fn complex(self) -> Complex<T> {
+        Complex::new(self, T::ZERO)
     }
     #[inline]
     fn basis(z: T, l: T, s: T) -> (T, T) {
@@ -107,6 +113,10 @@ impl<T: Real> Scalar for Complex<T> {
     #[inline]
     fn norm_sqr(self) -> T {
         self.re * self.re + self.im * self.im
+    }
+    #[inline]
+    fn complex(self) -> Complex<T> {
+        self
     }
     #[inline]
     fn basis(z: Self, l: T, s: T) -> (Self, Self) {

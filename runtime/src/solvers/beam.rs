@@ -609,7 +609,7 @@ fn segment<S: Scalar, const C: usize>(
 }
 
 /// A 3x3 block of the dynamic stiffness, on the end displacements `(U, V, V')`.
-type Block<T> = [[T; 3]; 3];
+pub type Block<S> = [[S; 3]; 3];
 
 /// Where the end displacements `(U, V, V')` and their conjugate end forces `(N, -Q, M)` (at a
 /// segment's far end; their negatives at its near end) sit in the dimensionless state, with the
@@ -625,61 +625,95 @@ const CLAMPED_BEAM: f64 = 500.563_901_740_1;
 
 /// The number of natural frequencies below `w` of a link clamped at its base whose tip carries
 /// the end stiffness `-tip` (a body's inertia at `w`, on `(U, V, V')` in SI units), the field
-/// `f` being real and self-adjoint at `w` (`a_vu = -a_uv`: undamped at a real frequency, on
-/// `(U, W)` of [`Cantilever`]).
+/// `f` being self-adjoint at `w` ([`count_along`]): the chain of this one link.
+pub fn count_below<S: Scalar>(f: &BeamField<S>, tip: Block<S>) -> Result<usize, Error> {
+    let straight = [S::Real::ONE, S::Real::ZERO];
+    count_chain(&[*f], &[tip], &[straight])
+}
+
+/// The number of natural frequencies below `w` of a chain of bending links clamped at its base,
+/// each link's field `fields[k]` self-adjoint at `w` ([`count_along`]), the joint at its tip
+/// carrying the end stiffness `-bodies[k]` (a hub's inertia at `w`, the last a payload's; on
+/// `(U, V, V')` in SI units and the link's frame), the frame of link `k` the one before turned
+/// by `turns[k] = (cos phi_k, sin phi_k)` (`turns[0]` unused). Wittrick and Williams' count over
+/// all the links' segments: a joint's node is the tip node of the link before, less its body,
+/// [`turned`] into the next link's frame, where that link's first segment completes it.
+pub fn count_chain<S: Scalar, const N: usize>(
+    fields: &[BeamField<S>; N],
+    bodies: &[Block<S>; N],
+    turns: &[[S::Real; 2]; N],
+) -> Result<usize, Error> {
+    let mut count = 0;
+    let mut pending = None;
+    for k in 0..N {
+        let (along, tip) = count_along(&fields[k], pending)?;
+        count += along;
+        let mut node = less(tip, &bodies[k]);
+        if k + 1 == N {
+            return Ok(count + counted(&mut node)?);
+        }
+        pending = Some(turned(&node, turns[k + 1]));
+    }
+    Ok(count)
+}
+
+/// Wittrick and Williams' count along one link, from the node at its base to the one at its tip.
 ///
-/// Wittrick and Williams' count: the link is cut into segments each too short to have a natural
-/// frequency of its own below `w` when clamped at both ends (its inertia, the largest eigenvalue
-/// of `[[a_uu, a_uv], [a_uv, a_vv]]`, below what the clamped rod's and the clamped beam's first
+/// The link is cut into segments each too short to have a natural frequency of its own below `w`
+/// when clamped at both ends (its inertia, the largest eigenvalue of
+/// `[[a_uu, a_uv], [conj a_uv, a_vv]]`, below what the clamped rod's and the clamped beam's first
 /// modes need, the beam's less what a compression could take off), and the count is the number
 /// of negative eigenvalues of the dynamic stiffness of their ends, counted by the inertia of its
 /// block Schur complements node by node. Every eigenvalue of the stiffness falls with `w`, a
 /// gyroscopic one too (a mode of a conservative gyroscopic system is of positive type:
 /// `x^H (2 w M - i G) x = (x^H K x + w^2 x^H M x) / w > 0`), so each passes zero once, at a
 /// natural frequency.
-pub fn count_below<T: Real>(f: &BeamField<T>, tip: Block<T>) -> Result<usize, Error> {
-    if f.a_vu != -f.a_uv || f.modulus != T::ONE {
+///
+/// `base` is the block of the node at the base (SI units, in the link's frame: what the links
+/// before it left, [`turned`] into it), or `None` for a clamped base. Returns the negative
+/// eigenvalues counted at the nodes completed (the base's included) and the tip node's block in
+/// SI units, which the caller completes (a body's inertia, the next link) and counts. The field
+/// must be self-adjoint at the real `w`: undamped, `a_uu` and `a_vv` real and
+/// `a_vu = -conj(a_uv)` (on `(U, V)` in rotation, where the couplings are imaginary, or on
+/// `(U, W)`, `V = i W`, where they are real).
+pub fn count_along<S: Scalar>(f: &BeamField<S>, base: Option<Block<S>>) -> Result<(usize, Block<S>), Error> {
+    let real = |x: S| x.conj() == x;
+    if f.a_vu != -f.a_uv.conj() || !real(f.a_uu) || !real(f.a_vv) || f.modulus != S::real(S::Real::ONE) {
         return Err(Error::NonFinite { what: "a count of a bending link's field that is not self-adjoint" });
     }
     let system = checked(f)?;
     let l = f.length;
-    let zero = T::ZERO;
-    let one = T::ONE;
+    let (zero, one) = (S::Real::ZERO, S::Real::ONE);
     // The largest eigenvalue of the inertia, and its limits per segment of length h (in x).
-    let (a, b, cc) = (f.a_uu, f.a_vv, f.a_uv);
-    let inertia = T::HALF * (a + b) + (T::HALF * (a - b)).hypot(cc);
+    let (a, b, cc) = (f.a_uu.magnitude(), f.a_vv.magnitude(), f.a_uv.magnitude());
+    let inertia = S::Real::HALF * (a + b) + (S::Real::HALF * (a - b)).hypot(cc);
     let ei_l2 = f.ei / (l * l);
-    // The force weights making the stiffness symmetric (the work of each pair, over E I / l:
-    // `alpha^2 = E A l^2 / (E I)` for the axial pair), balanced by the congruence that divides
-    // the axial row and column by `alpha` (the inertia is the same; the axial entries come to the
-    // size of the bending ones, which single precision needs).
-    let alpha = (f.ea * l * l / f.ei).sqrt();
-    let weights = [[alpha, one, one], [one / alpha, one, one]];
+    let units = Units::of(f);
     let mut x = zero;
     let mut tau = system.tau;
     let mut count = 0;
     // The diagonal block of the last node reached, less what eliminating the nodes before it
-    // took (the base's are clamped: none before the first segment's far end).
-    let mut pending: Option<Block<T>> = None;
+    // took (a clamped base's none: the count starts at the first segment's far end).
+    let mut pending: Option<Block<S>> = base.map(|b| units.weighted(&b));
     for _ in 0..MAX_SEGMENTS {
-        let mut h = segment_length(c::<T>(SEGMENT_REACH) / system.reach(tau[0]), one - x);
+        let mut h = segment_length(c::<S::Real>(SEGMENT_REACH) / system.reach(tau[0]), one - x);
         // Shorter where the segment's own clamped modes could reach w.
         for _ in 0..64 {
             // The largest compression over the segment, N (the dimensionless tension times E I / l^2).
             let (hl2, p) = (h * h * l * l, compression(&system, tau, h) * ei_l2);
-            let rod = inertia * hl2 / f.ea < c::<T>(core::f64::consts::PI * core::f64::consts::PI);
+            let rod = inertia * hl2 / f.ea < c::<S::Real>(core::f64::consts::PI * core::f64::consts::PI);
             let beam = inertia * hl2 * hl2
-                < (f.ei - p * hl2 * c::<T>(1.0 / (core::f64::consts::PI * core::f64::consts::PI)))
-                    * c::<T>(CLAMPED_BEAM);
+                < (f.ei - p * hl2 * c::<S::Real>(1.0 / (core::f64::consts::PI * core::f64::consts::PI)))
+                    * c::<S::Real>(CLAMPED_BEAM);
             if rod && beam {
                 break;
             }
-            h = T::HALF * h;
+            h = S::Real::HALF * h;
         }
-        let mut columns: [State<T>; 6] =
-            core::array::from_fn(|j| core::array::from_fn(|i| if i == j { one } else { zero }));
+        let mut columns: [State<S>; 6] =
+            core::array::from_fn(|j| core::array::from_fn(|i| S::real(if i == j { one } else { zero })));
         segment(&system, &mut columns, &mut tau, h)?;
-        let [near, coupling, coupling_back, far] = stiffness(&columns, &weights)?;
+        let [near, coupling, coupling_back, far] = stiffness(&columns, &units.weights)?;
         let diagonal = match pending {
             None => far,
             Some(mut node) => {
@@ -687,14 +721,15 @@ pub fn count_below<T: Real>(f: &BeamField<T>, tip: Block<T>) -> Result<usize, Er
                 // eigenvalues are counted, and it is eliminated into the next node's.
                 for i in 0..3 {
                     for j in 0..3 {
-                        node[i][j] += near[i][j];
+                        node[i][j] = node[i][j] + near[i][j];
                     }
                 }
-                count += negatives(&node)?;
-                let mut solved: Block<T> = [[zero; 3]; 3];
+                count += counted(&mut node)?;
+                let mut solved: Block<S> = [[S::real(zero); 3]; 3];
                 for j in 0..3 {
                     let column = core::array::from_fn(|i| coupling[i][j]);
                     let column = super::linalg::solve_near_singular(node, column)
+                        .or_else(|| super::linalg::solve_near_singular(nudged(node), column))
                         .ok_or(Error::NonFinite { what: "the dynamic stiffness of a bending link" })?;
                     for i in 0..3 {
                         solved[i][j] = column[i];
@@ -702,27 +737,94 @@ pub fn count_below<T: Real>(f: &BeamField<T>, tip: Block<T>) -> Result<usize, Er
                 }
                 core::array::from_fn(|i| {
                     core::array::from_fn(|j| {
-                        far[i][j] - (0..3).fold(zero, |acc, k| acc + coupling_back[i][k] * solved[k][j])
+                        far[i][j]
+                            - (0..3).fold(S::real(zero), |acc, k| acc + coupling_back[i][k] * solved[k][j])
                     })
                 })
             }
         };
-        x = if one - x - h <= T::EPSILON { one } else { x + h };
+        x = if one - x - h <= S::Real::EPSILON { one } else { x + h };
         if x >= one {
-            // The tip: less the body's inertia, in the dimensionless units and weights.
-            let displacement_scale = [l, l, one];
-            let force_scale = [f.ea, f.ei / (l * l), f.ei / l];
-            let tip_node: Block<T> = core::array::from_fn(|i| {
-                core::array::from_fn(|j| {
-                    diagonal[i][j]
-                        - tip[i][j] * displacement_scale[j] / force_scale[i] * weights[0][i] * weights[1][j]
-                })
-            });
-            return Ok(count + negatives(&tip_node)?);
+            return Ok((count, units.si(&diagonal)));
         }
         pending = Some(diagonal);
     }
     Err(Error::NoConvergence)
+}
+
+/// The negative eigenvalues of a node's block. A node singular to the last bit (`w` a natural
+/// frequency of the links before it, to rounding) is counted, and then eliminated, a rounding
+/// above it ([`nudged`]): its zero eigenvalue is not below `w`.
+fn counted<S: Scalar>(node: &mut Block<S>) -> Result<usize, Error> {
+    negatives(node).or_else(|_| {
+        *node = nudged(*node);
+        negatives(node)
+    })
+}
+
+/// `node` with a rounding of its largest entry added to its diagonal: a block singular to the
+/// last bit made definite in the direction its count takes (a zero eigenvalue is not negative).
+fn nudged<S: Scalar>(mut node: Block<S>) -> Block<S> {
+    let largest = node.iter().flatten().fold(S::Real::ZERO, |m, x| m.max(x.magnitude()));
+    let shift = c::<S::Real>(4.0) * S::Real::EPSILON * largest;
+    for (i, row) in node.iter_mut().enumerate() {
+        row[i] = row[i] + shift;
+    }
+    node
+}
+
+/// `a - b`.
+pub fn less<S: Scalar>(a: Block<S>, b: &Block<S>) -> Block<S> {
+    core::array::from_fn(|i| core::array::from_fn(|j| a[i][j] - b[i][j]))
+}
+
+/// The block `node` of a joint (SI units, in the frame of the link before it) in the frame of the
+/// link after it, turned by `turn = (cos phi, sin phi)` (the frame after is the one before
+/// turned by `phi`): with `d_before = T d_after`, `T` the turn of `(U, V)` (the slope is the
+/// same in both), the block is `T^T node T`, a congruence, so that its inertia is the same.
+pub fn turned<S: Scalar>(node: &Block<S>, [cos, sin]: [S::Real; 2]) -> Block<S> {
+    let zero = S::Real::ZERO;
+    let t = [[cos, -sin, zero], [sin, cos, zero], [zero, zero, S::Real::ONE]];
+    let right: Block<S> = core::array::from_fn(|i| {
+        core::array::from_fn(|j| (0..3).fold(S::real(zero), |acc, k| acc + node[i][k] * t[k][j]))
+    });
+    core::array::from_fn(|i| {
+        core::array::from_fn(|j| (0..3).fold(S::real(zero), |acc, k| acc + right[k][j] * t[k][i]))
+    })
+}
+
+/// A link's units for its count: the force weights making each segment's stiffness symmetric
+/// (the work of each pair, over `E I / l`: `alpha^2 = E A l^2 / (E I)` for the axial pair),
+/// balanced by the congruence that divides the axial row and column by `alpha` (the inertia is
+/// the same; the axial entries come to the size of the bending ones, which single precision
+/// needs), and the scales between the dimensionless and the SI blocks.
+struct Units<R> {
+    weights: [[R; 3]; 2],
+    /// The SI block's entry `(i, j)` times `to_weighted[i][j]` is the weighted block's: a positive
+    /// multiple `l / (E I)` of the congruence by `diag(l / alpha, l, 1)`.
+    to_weighted: [[R; 3]; 3],
+}
+
+impl<R: Real> Units<R> {
+    fn of<S: Scalar<Real = R>>(f: &BeamField<S>) -> Self {
+        let (l, one) = (f.length, R::ONE);
+        let alpha = (f.ea * l * l / f.ei).sqrt();
+        let weights = [[alpha, one, one], [one / alpha, one, one]];
+        let displacement_scale = [l, l, one];
+        let force_scale = [f.ea, f.ei / (l * l), f.ei / l];
+        let to_weighted = core::array::from_fn(|i| {
+            core::array::from_fn(|j| displacement_scale[j] / force_scale[i] * weights[0][i] * weights[1][j])
+        });
+        Units { weights, to_weighted }
+    }
+
+    fn weighted<S: Scalar<Real = R>>(&self, si: &Block<S>) -> Block<S> {
+        core::array::from_fn(|i| core::array::from_fn(|j| si[i][j] * self.to_weighted[i][j]))
+    }
+
+    fn si<S: Scalar<Real = R>>(&self, weighted: &Block<S>) -> Block<S> {
+        core::array::from_fn(|i| core::array::from_fn(|j| weighted[i][j] * (R::ONE / self.to_weighted[i][j])))
+    }
 }
 
 /// The largest compression `-N0` over a segment of length `h` from `tau` (dimensionless, on
@@ -741,11 +843,11 @@ fn compression<S: Scalar>(system: &System<S>, tau: [S::Real; 2], h: S::Real) -> 
     (spread - tau[0]).max(zero)
 }
 
-/// The number of negative eigenvalues of the symmetric 3x3 block `m` (made exactly symmetric
+/// The number of negative eigenvalues of the Hermitian 3x3 block `m` (made exactly Hermitian
 /// first: its rounding's asymmetry is no part of it).
-fn negatives<T: Real>(m: &Block<T>) -> Result<usize, Error> {
-    let hermitian: [[crate::Complex<T>; 3]; 3] = core::array::from_fn(|i| {
-        core::array::from_fn(|j| crate::Complex::new(T::HALF * (m[i][j] + m[j][i]), T::ZERO))
+fn negatives<S: Scalar>(m: &Block<S>) -> Result<usize, Error> {
+    let hermitian: [[crate::Complex<S::Real>; 3]; 3] = core::array::from_fn(|i| {
+        core::array::from_fn(|j| (m[i][j] + m[j][i].conj()).complex() * S::Real::HALF)
     });
     super::linalg::inertia(hermitian)
         .map(|(n, _)| n)
@@ -762,33 +864,37 @@ fn negatives<T: Real>(m: &Block<T>) -> Result<usize, Error> {
 ///
 /// each row by its force's weight `weights[0]` (symmetric then) and each column by `weights[1]`
 /// (a congruence with the row weights' balance). `(near, coupling, coupling back, far)`.
-fn stiffness<T: Real>(columns: &[State<T>; 6], weights: &[[T; 3]; 2]) -> Result<[Block<T>; 4], Error> {
-    let zero = T::ZERO;
+fn stiffness<S: Scalar>(
+    columns: &[State<S>; 6],
+    weights: &[[S::Real; 3]; 2],
+) -> Result<[Block<S>; 4], Error> {
+    let zero = S::real(S::Real::ZERO);
+    let one = S::Real::ONE;
     // The transfer's blocks: rows and columns by displacement or force.
     let entry = |row: (bool, usize), column: (bool, usize)| {
         let (row_is_force, i) = row;
         let (column_is_force, j) = column;
         let (start, start_sign) =
-            if column_is_force { (FORCES[j], c::<T>(FORCE_SIGNS[j])) } else { (DISPLACEMENTS[j], T::ONE) };
+            if column_is_force { (FORCES[j], c::<S::Real>(FORCE_SIGNS[j])) } else { (DISPLACEMENTS[j], one) };
         let (end, end_sign) =
-            if row_is_force { (FORCES[i], c::<T>(FORCE_SIGNS[i])) } else { (DISPLACEMENTS[i], T::ONE) };
+            if row_is_force { (FORCES[i], c::<S::Real>(FORCE_SIGNS[i])) } else { (DISPLACEMENTS[i], one) };
         columns[start][end] * start_sign * end_sign
     };
-    let block = |rows: bool, cols: bool| -> Block<T> {
+    let block = |rows: bool, cols: bool| -> Block<S> {
         core::array::from_fn(|i| core::array::from_fn(|j| entry((rows, i), (cols, j))))
     };
     let (dd, dg, gd, gg) = (block(false, false), block(false, true), block(true, false), block(true, true));
     // T_dg^-1 column by column.
-    let mut inverse: Block<T> = [[zero; 3]; 3];
+    let mut inverse: Block<S> = [[zero; 3]; 3];
     for j in 0..3 {
-        let unit = core::array::from_fn(|i| if i == j { T::ONE } else { zero });
+        let unit = core::array::from_fn(|i| if i == j { S::real(one) } else { zero });
         let column = super::linalg::solve(dg, unit)
             .ok_or(Error::NonFinite { what: "the transfer of a bending link's segment" })?;
         for i in 0..3 {
             inverse[i][j] = column[i];
         }
     }
-    let product = |a: &Block<T>, b: &Block<T>| -> Block<T> {
+    let product = |a: &Block<S>, b: &Block<S>| -> Block<S> {
         core::array::from_fn(|i| {
             core::array::from_fn(|j| (0..3).fold(zero, |acc, k| acc + a[i][k] * b[k][j]))
         })
@@ -797,10 +903,10 @@ fn stiffness<T: Real>(columns: &[State<T>; 6], weights: &[[T; 3]; 2]) -> Result<
     let coupling = inverse.map(|row| row.map(|v| -v));
     let far = product(&gg, &inverse);
     let back_part = product(&far, &dd);
-    let coupling_back: Block<T> =
+    let coupling_back: Block<S> =
         core::array::from_fn(|i| core::array::from_fn(|j| gd[i][j] - back_part[i][j]));
     let [rows, columns] = weights;
-    let weigh = |m: Block<T>| -> Block<T> {
+    let weigh = |m: Block<S>| -> Block<S> {
         core::array::from_fn(|i| core::array::from_fn(|j| m[i][j] * rows[i] * columns[j]))
     };
     Ok([weigh(near), weigh(coupling), weigh(coupling_back), weigh(far)])
@@ -1070,48 +1176,16 @@ impl<T: Real> Cantilever<T> {
         }
         // The scale of the first bending mode, (1.875 / l)^2 sqrt(E I / (rho A)).
         let scale = c::<T>(3.5) * (self.ei / self.rho_a).sqrt() / (self.length * self.length);
-        // A count that fails ends the search (its probe then counts everything below it) and
-        // is what the call returns.
-        let failed = core::cell::Cell::new(None);
-        let probe = |w: T| match self.count_of(w, &field(w)) {
-            Ok(n) => super::spectrum::Probe::count(w, n),
-            Err(e) => {
-                failed.set(Some(e));
-                super::spectrum::Probe::count(w, usize::MAX)
-            }
-        };
         let characteristic = |w: T| self.determinant_of(w, &field(w)).map_or(T::NAN, |(d, _)| d);
-        let mut out = [T::ZERO; M];
         // At rest in the frame the static stiffness is positive (the tension's outweighs the spin
         // softening): no frequency below zero.
-        let mut lo = probe(T::ZERO);
-        if let Some(e) = failed.get() {
-            return Err(e);
-        }
-        if lo.count != 0 {
-            return Err(Error::NoConvergence);
-        }
-        let mut hi = None;
-        for (n, slot) in out.iter_mut().enumerate() {
-            let found = super::spectrum::nth_eigenvalue(
-                probe,
-                characteristic,
-                first + n,
-                (lo, hi),
-                scale,
-                super::spectrum::Accuracy::full(),
-            );
-            if let Some(e) = failed.get() {
-                return Err(e);
-            }
-            let found = found?;
-            *slot = found.root.at;
-            if let Some(above) = found.above {
-                lo = above;
-            }
-            hi = found.beyond;
-        }
-        Ok(out)
+        super::spectrum::counted(
+            |w| self.count_of(w, &field(w)),
+            characteristic,
+            first,
+            scale,
+            Error::NoConvergence,
+        )
     }
 
     /// The tip receptance matrix at `w` of the field `field` (complex: damped, accelerating,
@@ -1129,8 +1203,7 @@ impl<T: Real> Cantilever<T> {
         field: &BeamField<crate::Complex<T>>,
     ) -> Result<[[crate::Complex<T>; 2]; 2], Error> {
         let carried = carry(field, &self.clamped_base())?;
-        let weights = self.tip_weights(w, field, &carried.tip)?;
-        Ok(displacements(|force| state_of(&carried.tip, &weights[force])))
+        self.tip_response(w, &self.body(w, field), &carried.tip)
     }
 
     /// The point receptance matrix at `s` (m from the base) at `w`: the displacement along and
@@ -1144,13 +1217,13 @@ impl<T: Real> Cantilever<T> {
         s: T,
     ) -> Result<[[crate::Complex<T>; 2]; 2], Error> {
         let (carried, interior) = carry_through(field, &self.clamped_base(), s)?;
-        let weights = self.tip_weights(w, field, &carried.tip)?;
+        let weights = self.tip_weights(w, &self.body(w, field), &carried.tip)?;
         Ok(displacements(|force| interior.state(&weights[force])))
     }
 
     /// The clamped base's three free states: unit axial force, moment and shear (`U = V = V' =
     /// 0`), in the units that make them of one size.
-    fn clamped_base(&self) -> [State<crate::Complex<T>>; 3] {
+    pub fn clamped_base(&self) -> [State<crate::Complex<T>>; 3] {
         type C<T> = crate::Complex<T>;
         let (l, zero) = (self.length, C::new(T::ZERO, T::ZERO));
         [
@@ -1161,17 +1234,18 @@ impl<T: Real> Cantilever<T> {
     }
 
     /// The weights on the tip's frame `tip` of the solutions under a unit force along (`[0]`)
-    /// and across (`[1]`) the link at the tip, the tip body's inertia included.
+    /// and across (`[1]`) the link at the tip, the tip body's inertia `body` ([`Self::body`])
+    /// included.
     fn tip_weights(
         &self,
         w: T,
-        field: &BeamField<crate::Complex<T>>,
+        body: &Block<crate::Complex<T>>,
         tip: &[State<crate::Complex<T>>; 3],
     ) -> Result<[[crate::Complex<T>; 3]; 2], Error> {
         type C<T> = crate::Complex<T>;
         let (l, zero) = (self.length, C::new(T::ZERO, T::ZERO));
         let (ea, ei) = (self.ea, self.ei);
-        let rows = self.tip_conditions(w, field, tip);
+        let rows = self.tip_conditions(body, tip);
         let mut out = [[zero; 3]; 2];
         for (force, (weights, scale)) in out.iter_mut().zip([ea, ei / (l * l)]).enumerate() {
             let mut rhs = [zero; 3];
@@ -1181,30 +1255,53 @@ impl<T: Real> Cantilever<T> {
         Ok(out)
     }
 
-    /// The tip's conditions on the tip states `tip` (complex: damped, accelerating) at `w`, with
-    /// the tip body's inertia: row `k` condition `k` on each state, the axial force, the shear
-    /// and the moment in the dimensionless units (over `E A`, `E I / l^2` and `E I / l`).
-    fn tip_conditions<const K: usize>(
+    /// The receptance matrix at the tip (laid out as [`Self::tip_receptance`]'s) of the frame
+    /// `tip` carried to it, the tip carrying the body's inertia `body`.
+    pub fn tip_response(
         &self,
         w: T,
-        field: &BeamField<crate::Complex<T>>,
-        tip: &[State<crate::Complex<T>>; K],
-    ) -> [[crate::Complex<T>; K]; 3] {
+        body: &Block<crate::Complex<T>>,
+        tip: &[State<crate::Complex<T>>; 3],
+    ) -> Result<[[crate::Complex<T>; 2]; 2], Error> {
+        let weights = self.tip_weights(w, body, tip)?;
+        Ok(displacements(|force| state_of(tip, &weights[force])))
+    }
+
+    /// The inertia of the tip body at `w` in the link's field `field` (complex: damped,
+    /// accelerating, on `(U, V)`), on the tip's `(U, V, V')` to the forces `(N, -Q, M)`: its mass
+    /// accelerating as the link's frame carries the tip, `m_p (w^2 + Omega^2)` along and across
+    /// and `m_p c` between them (`c = 2 i w Omega + dOmega/dt`, the field's couplings per unit
+    /// mass), and its rotary inertia `J_p w^2` with the tip's slope.
+    pub fn body(&self, w: T, field: &BeamField<crate::Complex<T>>) -> Block<crate::Complex<T>> {
         type C<T> = crate::Complex<T>;
-        let l = self.length;
         let m = self.tip.mass;
         let pull = C::new(m * (w * w + self.rate * self.rate), T::ZERO);
-        let coriolis = (field.a_uv / C::new(self.rho_a, T::ZERO)) * m; // m_p (2 i w Omega + dOmega/dt)
-        let rotary = C::new(self.tip.inertia * w * w, T::ZERO);
+        let per_mass = C::new(m / self.rho_a, T::ZERO);
+        let zero = C::new(T::ZERO, T::ZERO);
+        [
+            [pull, field.a_uv * per_mass, zero],
+            [-(field.a_vu * per_mass), pull, zero],
+            [zero, zero, C::new(self.tip.inertia * w * w, T::ZERO)],
+        ]
+    }
+
+    /// The tip's conditions on the tip states `tip`, the tip carrying the body's inertia `body`:
+    /// row `k` condition `k` on each state, the axial force, the shear and the moment in the
+    /// dimensionless units (over `E A`, `E I / l^2` and `E I / l`).
+    fn tip_conditions<const K: usize>(
+        &self,
+        body: &Block<crate::Complex<T>>,
+        tip: &[State<crate::Complex<T>>; K],
+    ) -> [[crate::Complex<T>; K]; 3] {
+        let l = self.length;
         let (ea, ei) = (self.ea, self.ei);
+        let scale = [T::ONE / ea, l * l / ei, l / ei];
         core::array::from_fn(|k| {
             core::array::from_fn(|j| {
                 let [u, n, v, slope, moment, shear] = tip[j];
-                match k {
-                    0 => (n - pull * u - coriolis * v) / ea,
-                    1 => (-shear - pull * v + coriolis * u) * l * l / ei,
-                    _ => (moment - rotary * slope) * l / ei,
-                }
+                let force = [n, -shear, moment][k];
+                let inertia = body[k][0] * u + body[k][1] * v + body[k][2] * slope;
+                (force - inertia) * scale[k]
             })
         })
     }
@@ -1232,7 +1329,7 @@ impl<T: Real> Cantilever<T> {
         let [axial, moment, shear] = self.clamped_base();
         let slope = [zero, zero, zero, C::new(T::ONE, T::ZERO), zero, zero];
         let (carried, base) = carry_through(field, &[axial, moment, shear, slope], T::ZERO)?;
-        let [r0, r1, r2] = self.tip_conditions(w, field, &carried.tip);
+        let [r0, r1, r2] = self.tip_conditions(&self.body(w, field), &carried.tip);
         // The base's slope of the weights `c` on the tip's frame: the frame at the base times
         // the map back to it.
         let at_base: [C<T>; 4] =

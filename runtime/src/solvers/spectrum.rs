@@ -228,6 +228,50 @@ pub fn nth_eigenvalue<T: Real>(
     Ok(Isolated { root, above: Some(hi), beyond })
 }
 
+/// The `M` eigenvalues from the `first`-th on (0-based, ascending) of a spectrum that has none
+/// below zero, each isolated by the counting function `count` ([`nth_eigenvalue`]: none is
+/// missed) and refined on `characteristic` (NaN everywhere: on the count alone) to the scalar's
+/// resolution. A count that fails ends the search and is what the call returns (its probe then
+/// counts everything below it); `Err(negative)` where the count at zero is not zero.
+pub fn counted<T: Real, const M: usize>(
+    count: impl Fn(T) -> Result<usize, Error>,
+    characteristic: impl Fn(T) -> T,
+    first: usize,
+    scale: T,
+    negative: Error,
+) -> Result<[T; M], Error> {
+    let failed = core::cell::Cell::new(None);
+    let probe = |w: T| match count(w) {
+        Ok(n) => Probe::count(w, n),
+        Err(e) => {
+            failed.set(Some(e));
+            Probe::count(w, usize::MAX)
+        }
+    };
+    let mut lo = probe(T::ZERO);
+    if let Some(e) = failed.get() {
+        return Err(e);
+    }
+    if lo.count != 0 {
+        return Err(negative);
+    }
+    let mut out = [T::ZERO; M];
+    let mut hi = None;
+    for (n, slot) in out.iter_mut().enumerate() {
+        let found = nth_eigenvalue(probe, &characteristic, first + n, (lo, hi), scale, Accuracy::full());
+        if let Some(e) = failed.get() {
+            return Err(e);
+        }
+        let found = found?;
+        *slot = found.root.at;
+        if let Some(above) = found.above {
+            lo = above;
+        }
+        hi = found.beyond;
+    }
+    Ok(out)
+}
+
 /// A zero of the characteristic function and its slope there (from the last two evaluations,
 /// NaN where unknown).
 #[derive(Clone, Copy, Debug)]

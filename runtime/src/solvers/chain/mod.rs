@@ -26,6 +26,7 @@
 
 #![allow(clippy::needless_range_loop, reason = "assembly loops index several per-link arrays together")]
 
+mod bending;
 mod count;
 mod follow;
 mod stability;
@@ -34,6 +35,7 @@ mod system;
 mod transfer;
 mod vibrations;
 
+pub use bending::receptance_matrix;
 pub use stability::critical_speed;
 pub use steady::steady_state;
 pub use system::{point_receptance, receptance};
@@ -66,8 +68,10 @@ use crate::error::{OVERFLOW, check_frequency, finite};
 use crate::real::c;
 use crate::results::{LinkField, LinkSteadyState, Modes, SteadyState};
 use crate::{Complex, Error, MAX_MODES, Payload, Point, Pose, Real};
+use bending::*;
 use count::*;
 use stability::*;
+use steady::axial_steady_state;
 use system::*;
 use transfer::*;
 use vibrations::*;

@@ -17,6 +17,16 @@ pub fn steady_state<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
         let link = rod::steady_state::<N, T, Ch::FirstLink>(pose, payload)?;
         return Ok(SteadyState { links: [link; N], chain: Ch::CHAIN });
     }
+    axial_steady_state::<N, D, T, Ch>(pose, payload)
+}
+
+/// [`steady_state`] of a chain of two links or more (the scalar and the pose checked), every link
+/// rigid in bending: today's axial steady state, and for a chain with bending links the first of
+/// the two stages of BENDING §3 (its axial force `N0` is the geometric stiffness of their bending).
+pub(super) fn axial_steady_state<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    payload: Payload<T>,
+) -> Result<SteadyState<N, T>, Error> {
     let slides = base_slides::<N, Ch>();
     if slides {
         // The outer links' centrifugal and tangential inertia pushes the base along its guide.
@@ -76,7 +86,7 @@ pub fn steady_state<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
             b: f.b.re,
             uniform: f.load.re + co.static_uniform[k],
             linear: co.static_linear[k],
-            // The coupled chain refuses bending links before it gets here.
+            // The axial stage: a bending chain's static bending is not part of it.
             bending: None,
             link: &derived[k],
         }

@@ -305,6 +305,10 @@ pub fn receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     w: T,
     payload: Payload<T>,
 ) -> Result<Complex<T>, Error> {
+    if N > 1 && Ch::BENDS {
+        // The along-along entry of the bending chain's receptance matrix.
+        return Ok(receptance_matrix::<N, D, T, Ch>(pose, w, payload)?[0][0]);
+    }
     match route::<N, T, Ch>(pose)? {
         Route::Rod => rod::receptance::<N, T, Ch::FirstLink>(pose, w, payload),
         Route::Chain => chain_receptance::<N, D, T, Ch>(pose, w, payload.mass),

@@ -695,6 +695,9 @@ pub fn natural_frequencies<const N: usize, const D: usize, const M: usize, T: Re
     pose: &Pose<N, T>,
     payload: Payload<T>,
 ) -> Result<[T; M], Error> {
+    if N > 1 && Ch::BENDS {
+        return bending_frequencies::<N, D, M, T, Ch>(pose, payload);
+    }
     Ok(eigenvalues::<N, D, M, T, Ch>(pose, payload)?.map(|l| l.im))
 }
 

@@ -1,0 +1,244 @@
+//! The coupled chain of bending links in the frequency domain (BENDING §2–4): each link's axial
+//! and bending fields carried along it ([`crate::solvers::beam`]), every joint passing the state
+//! on to the next link.
+//!
+//! Each link's state is taken in the frame of its rigid motion: `(U, V)` is the displacement of
+//! its point from where the rigid motion puts it, which holds its base's displacement and the
+//! turn of the inner links' tip slopes, and `V'` its slope from the rigid axis. The strains do not
+//! see that rigid part (`U'`, `V''` are the link's own), and the steady axial force `N0` follows
+//! the material's tangent, so that across the link the force is `-Q = N0 V' - E I V'''`: in that
+//! frame a link obeys the field equations of the one link turning at its rate, as derived
+//! ([`crate::derived::Rod::bending_field`]). Through the joint at the tip of link `k`, the frame
+//! of link `k + 1` being link `k`'s turned by `phi = theta_(k+1) - theta_k`:
+//!
+//! ```text
+//! (U, V)_(k+1)(0)   = R(-phi) (U, V)_k(l_k)                    the displacement is continuous
+//! V'_(k+1)(0)       = V'_k(l_k)                                the motor holds the joint's angle
+//! (N, -Q)_(k+1)(0)  = R(-phi) [(N, -Q)_k(l_k) - B_k (U, V)_k(l_k)]   the force, through the hub
+//! M_(k+1)(0)        = M_k(l_k) - J_k w^2 V'_k(l_k)
+//! ```
+//!
+//! `B_k` the hub's inertia in link `k`'s frame (`m_k (w^2 + Omega^2)` along, `m_k (2 i w Omega +
+//! dOmega/dt)` across: the derived field's per unit mass), the payload's at the last tip. A
+//! joint's base acceleration is then the one link `k`'s frame gives its tip: where every link
+//! turns at the same rate (at rest, or the chain turning rigidly, accelerating or not), it is the
+//! one link `k + 1`'s frame gives its base, and the links' equations hold as they are. Poses with
+//! relative joint rates or accelerations are refused (`BendingNotModelled`): the difference of
+//! the two frames' accelerations loads the outer links, which this path does not carry yet.
+//!
+//! The forced response carries the three base unknowns of the clamped base through every link
+//! and joint and meets the tip's conditions; the natural frequencies are isolated by Wittrick and
+//! Williams' count over every link's segments and joints ([`super::super::beam::count_chain`]),
+//! so that none is missed, and resolved on it.
+
+use super::super::beam::{BeamField, Block, Cantilever, State, Tension, carry, count_chain};
+use super::super::spectrum::counted;
+use super::*;
+
+/// Where a bending chain's solvers go: the checks every one of them makes, and what it is refused.
+#[inline(always)]
+fn check<const N: usize, T: Real, Ch: Coupled<N>>(pose: &Pose<N, T>) -> Result<(), Error> {
+    check_scalar::<T>(Ch::MAGNITUDES)?;
+    pose.check()?;
+    if Ch::FLEXURAL_RIGIDITIES.iter().any(|&ei| ei <= 0.0) {
+        return Err(Error::BendingNotModelled {
+            solver: "the coupled chain mixing links with and without `I`",
+        });
+    }
+    if base_slides::<N, Ch>() {
+        return Err(Error::BendingNotModelled {
+            solver: "the coupled chain of bending links on a free base",
+        });
+    }
+    if pose.rates[1..].iter().chain(&pose.accelerations[1..]).any(|&r| r != T::ZERO) {
+        return Err(Error::BendingNotModelled {
+            solver: "the coupled chain of bending links whose joints turn (relative joint rates or accelerations)",
+        });
+    }
+    Ok(())
+}
+
+/// Every link's undamped field and tip body at one real frequency.
+type Undamped<const N: usize, T> = ([BeamField<Complex<T>>; N], [Block<Complex<T>>; N]);
+
+/// A chain of bending links at a pose: each link's constants, its field as derived, its steady
+/// axial force and the body at its tip, and the turn of its frame from the one before.
+pub(super) struct BendingChain<const N: usize, T> {
+    /// Each link as the one rotating link it is in its frame (its tip body the hub there, the
+    /// last the payload).
+    links: [Cantilever<T>; N],
+    loss_factor: [T; N],
+    /// `[a_uu, a_uv, a_vu, a_vv]` per link, as derived.
+    fields: [[Poly<T>; 4]; N],
+    /// `N0(s)` per link: the axial steady state's (BENDING §3, stage 1).
+    tension: [Tension<T>; N],
+    /// `[cos phi_k, sin phi_k]`, as derived.
+    turns: [[T; 2]; N],
+}
+
+impl<const N: usize, T: Real> BendingChain<N, T> {
+    /// The chain `Ch` at `pose` carrying `payload`, the pose checked ([`check`]) and its axial
+    /// steady state solved (`Err(PastCriticalSpeed)` past a critical speed, where it does not
+    /// exist).
+    pub(super) fn of<const D: usize, Ch: Coupled<N>>(
+        pose: &Pose<N, T>,
+        payload: Payload<T>,
+    ) -> Result<Self, Error> {
+        check::<N, T, Ch>(pose)?;
+        let steady = axial_steady_state::<N, D, T, Ch>(pose, payload)?;
+        let constants = Ch::LINKS.map(|l| l.to::<T>());
+        let rates = absolute(&pose.rates);
+        let links = core::array::from_fn(|k| {
+            let link = constants[k];
+            let [mass, inertia] = Ch::HUBS[k].map(c::<T>);
+            Cantilever {
+                ea: link.axial_stiffness,
+                ei: c(Ch::FLEXURAL_RIGIDITIES[k]),
+                rho_a: link.axial_stiffness / (link.wave_speed * link.wave_speed),
+                length: link.length,
+                rate: rates[k],
+                tip: if k + 1 == N { payload } else { Payload { mass, inertia } },
+            }
+        });
+        let tension = core::array::from_fn(|k| {
+            let s = &steady.links[k];
+            let (ea, l) = (constants[k].axial_stiffness, constants[k].length);
+            Tension {
+                at_base: ea * s.b / l,
+                slope_at_base: ea * (s.uniform - s.z * s.a),
+                wave_number_sq: s.z,
+                constant: ea * s.linear,
+            }
+        });
+        Ok(BendingChain {
+            links,
+            loss_factor: constants.map(|l| l.loss_factor),
+            fields: Ch::bending_fields(pose),
+            tension,
+            turns: Ch::frame_turns(pose),
+        })
+    }
+
+    /// Link `k`'s field at `i w = iw` on `(U, V)`, with the complex modulus `modulus`.
+    fn field_at(&self, k: usize, iw: Complex<T>, modulus: Complex<T>) -> BeamField<Complex<T>> {
+        let at = |p: Poly<T>| Complex::new(p[0], T::ZERO) + iw * p[1] + iw * iw * p[2];
+        let [a_uu, a_uv, a_vu, a_vv] = self.fields[k].map(at);
+        let link = &self.links[k];
+        BeamField {
+            ea: link.ea,
+            ei: link.ei,
+            length: link.length,
+            a_uu,
+            a_uv,
+            a_vu,
+            a_vv,
+            tension: self.tension[k],
+            modulus,
+        }
+    }
+
+    /// The inertia of the body at link `k`'s tip at `w` (its field `f`: [`Cantilever::body`]).
+    fn body(&self, k: usize, w: T, f: &BeamField<Complex<T>>) -> Block<Complex<T>> {
+        self.links[k].body(w, f)
+    }
+
+    /// The state at the base of link `k + 1` of the state `y` at the tip of link `k` (the module's
+    /// joint conditions), `body` the inertia of the hub there.
+    fn through_joint(&self, k: usize, body: &Block<Complex<T>>, y: &State<Complex<T>>) -> State<Complex<T>> {
+        let [u, n, v, slope, moment, shear] = *y;
+        let d = [u, v, slope];
+        let inertia = |i: usize| body[i][0] * d[0] + body[i][1] * d[1] + body[i][2] * d[2];
+        let (along, across, moment) = (n - inertia(0), -shear - inertia(1), moment - inertia(2));
+        let [cos, sin] = self.turns[k + 1];
+        [
+            u * cos + v * sin,
+            along * cos + across * sin,
+            v * cos - u * sin,
+            slope,
+            moment,
+            -(across * cos - along * sin),
+        ]
+    }
+
+    /// The tip receptance matrix at `w` (damped by the links' loss factors): the displacement of
+    /// the last tip along and across the last link per unit harmonic force along and across it,
+    /// `[[along/along, along/across], [across/along, across/across]]`, m/N.
+    pub(super) fn tip_receptance(&self, w: T) -> Result<[[Complex<T>; 2]; 2], Error> {
+        let iw = Complex::new(T::ZERO, w);
+        let mut states = self.links[0].clamped_base();
+        let mut k = 0;
+        let (tip, field) = loop {
+            let field = self.field_at(k, iw, Complex::new(T::ONE, self.loss_factor[k]));
+            let carried = carry(&field, &states)?;
+            if k + 1 == N {
+                break (carried.tip, field);
+            }
+            let body = self.body(k, w, &field);
+            states = carried.tip.map(|y| self.through_joint(k, &body, &y));
+            k += 1;
+        };
+        let last = &self.links[N - 1];
+        let body = self.body(N - 1, w, &field);
+        let response = last.tip_response(w, &body, &tip)?;
+        let finite = |z: &Complex<T>| z.re.is_finite() && z.im.is_finite();
+        if response.iter().flatten().all(finite) { Ok(response) } else { Err(overflow()) }
+    }
+
+    /// The undamped field and tip body of every link at the real `w`, on `(U, V)`.
+    fn undamped(&self, w: T) -> Undamped<N, T> {
+        let (iw, one) = (Complex::new(T::ZERO, w), Complex::new(T::ONE, T::ZERO));
+        let fields: [BeamField<Complex<T>>; N] = core::array::from_fn(|k| self.field_at(k, iw, one));
+        let bodies = core::array::from_fn(|k| self.body(k, w, &fields[k]));
+        (fields, bodies)
+    }
+
+    /// The number of natural frequencies below `w` ([`count_chain`]).
+    fn count_below(&self, w: T) -> Result<usize, Error> {
+        let (fields, bodies) = self.undamped(w);
+        count_chain(&fields, &bodies, &self.turns)
+    }
+
+    /// The lowest `M` natural frequencies, axial and bending together, ascending, each isolated
+    /// by the count and resolved on it to the scalar's resolution. The chain must turn at a
+    /// constant rate (`Err(ChangingRate)`: the Euler force is circulatory) and its static
+    /// stiffness be positive (no frequency below zero).
+    pub(super) fn natural_frequencies<const M: usize>(&self) -> Result<[T; M], Error> {
+        const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
+        if self.fields.iter().any(|[_, a_uv, a_vu, _]| a_uv[0] != T::ZERO || a_vu[0] != T::ZERO) {
+            return Err(Error::ChangingRate { solver: "the natural frequencies" });
+        }
+        // The scale of the first bending mode of the chain stretched out as one beam.
+        let total = self.links.iter().fold(T::ZERO, |sum, l| sum + l.length);
+        let slowest = self.links.iter().fold(T::INFINITY, |m, l| m.min((l.ei / l.rho_a).sqrt()));
+        let scale = c::<T>(3.5) * slowest / (total * total);
+        let negative = Error::BendingNotModelled {
+            solver: "the coupled chain of bending links whose static stiffness is not positive",
+        };
+        counted(|w| self.count_below(w), |_| T::NAN, 0, scale, negative)
+    }
+}
+
+/// The tip receptance matrix of the coupled chain of bending links ([`BendingChain::tip_receptance`]).
+pub fn receptance_matrix<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    w: T,
+    payload: Payload<T>,
+) -> Result<[[Complex<T>; 2]; 2], Error> {
+    if N == 1 {
+        return rod::receptance_matrix::<N, T, Ch::FirstLink>(pose, w, payload);
+    }
+    if !Ch::BENDS {
+        return Err(Error::RigidInBending);
+    }
+    let w = check_frequency(w)?;
+    BendingChain::<N, T>::of::<D, Ch>(pose, payload)?.tip_receptance(w)
+}
+
+/// The natural frequencies of the coupled chain of bending links
+/// ([`BendingChain::natural_frequencies`]).
+pub(super) fn bending_frequencies<const N: usize, const D: usize, const M: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    payload: Payload<T>,
+) -> Result<[T; M], Error> {
+    BendingChain::<N, T>::of::<D, Ch>(pose, payload)?.natural_frequencies()
+}

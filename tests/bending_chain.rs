@@ -1,0 +1,301 @@
+//! The coupled chain of bending links (BENDING §2–5): its receptance matrix and its natural
+//! frequencies against the closed form of the collinear chain at rest (one long beam) and against
+//! an independent finite-element model of the chain (Hermite beam elements in each link's frame,
+//! the joints as constraints, the steady axial force from the axial finite elements), at rest and
+//! turning rigidly, with hubs and a payload.
+
+#[path = "support/beam_fe.rs"]
+mod beam_fe;
+#[path = "support/fe.rs"]
+mod fe;
+#[path = "support/figures.rs"]
+mod figures;
+#[path = "support/rng.rs"]
+mod rng;
+
+use beam_fe::{BeamChain, RotatingBeam};
+use fe::{LinkParams, SteadyAxial};
+use figures::{error, figure};
+use transflex::{Complex, Error, Payload, Pose};
+use transflex_runtime::solvers::spectrum::bracketed_zero;
+
+transflex::chain! {
+    /// Two equal aluminium links, square section: collinear, one beam of twice the length.
+    pub struct TwoBeams {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.5, I = 1e-8 / 12.0),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.5, I = 1e-8 / 12.0),
+    }
+}
+
+transflex::chain! {
+    /// Three equal links: one beam of three times the length.
+    pub struct ThreeBeams {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.4, I = 1e-8 / 12.0),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.4, I = 1e-8 / 12.0),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.4, I = 1e-8 / 12.0),
+    }
+}
+
+transflex::chain! {
+    /// A bending arm with a motor hub at its elbow and a gripper's payload.
+    pub struct BendingGripper {
+        base: fixed,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.8, I = 1.2e-9),
+        hub(m = 0.4, J = 2e-4),
+        link fore(E = 200e9, rho = 7800.0, A = 4e-5, l = 0.6, I = 2.5e-10),
+        payload(m = 0.3, J = 1e-4),
+    }
+}
+
+transflex::chain! {
+    /// Three unlike links, two hubs.
+    pub struct ThreeUnlike {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1.2e-4, l = 0.7, I = 2e-9),
+        hub(m = 0.5, J = 3e-4),
+        link(E = 110e9, rho = 4400.0, A = 6e-5, l = 0.5, I = 6e-10),
+        hub(m = 0.2),
+        link(E = 70e9, rho = 2700.0, A = 4e-5, l = 0.35, I = 2e-10),
+    }
+}
+
+transflex::chain! {
+    /// A chain mixing a link rigid in bending with a bending one: refused by the coupled model.
+    pub struct Mixed {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.5),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.5, I = 1e-8 / 12.0),
+    }
+}
+
+/// One link's constants: `[E, rho, A, l, I]`.
+type Constants = [f64; 5];
+
+const TWO: [Constants; 2] = [[70e9, 2700.0, 1e-4, 0.5, 1e-8 / 12.0]; 2];
+const GRIPPER: [Constants; 2] = [[70e9, 2700.0, 1e-4, 0.8, 1.2e-9], [200e9, 7800.0, 4e-5, 0.6, 2.5e-10]];
+const THREE: [Constants; 3] =
+    [[70e9, 2700.0, 1.2e-4, 0.7, 2e-9], [110e9, 4400.0, 6e-5, 0.5, 6e-10], [70e9, 2700.0, 4e-5, 0.35, 2e-10]];
+
+/// The roots `beta L` of the cantilever's `cos x cosh x = -1`, the `n`-th (from 0).
+fn cantilever_root(n: usize) -> f64 {
+    let f = |x: f64| x.cos() * x.cosh() + 1.0;
+    let guess = (n as f64 + 0.5) * std::f64::consts::PI;
+    let (lo, hi) = (guess - 0.6, guess + 0.6);
+    bracketed_zero(&f, (lo, f(lo)), (hi, f(hi)), None, guess).expect("a root near (n + 1/2) pi")
+}
+
+#[test]
+fn collinear_equal_beams_at_rest_are_one_long_beam() {
+    // E I / (rho A) and the long beam's length.
+    let (e, rho, a, i): (f64, f64, f64, f64) = (70e9, 2700.0, 1e-4, 1e-8 / 12.0);
+    let speed = (e * i / (rho * a)).sqrt();
+    let check = |frequencies: &[f64], length: f64| -> f64 {
+        frequencies
+            .iter()
+            .enumerate()
+            .map(|(n, w)| {
+                let beta_l = cantilever_root(n);
+                let exact = beta_l * beta_l * speed / (length * length);
+                ((w - exact) / exact).abs()
+            })
+            .fold(0.0, f64::max)
+    };
+    // The first 5 modes are bending below the first axial one (7998 rad/s for 1 m).
+    let two: [f64; 5] = TwoBeams::new().natural_frequencies(&Pose::at_rest()).unwrap();
+    let three: [f64; 5] = ThreeBeams::new().natural_frequencies(&Pose::at_rest()).unwrap();
+    let (e2, e3) = (check(&two, 1.0), check(&three, 1.2));
+    figure("bending_chain.collinear.two", error(e2));
+    figure("bending_chain.collinear.three", error(e3));
+    assert!(e2 < 1e-10 && e3 < 1e-10, "{two:?} {three:?}: {e2:e} {e3:e}");
+}
+
+/// The runtime's chain as the finite elements take it: links, their hubs and payload as each
+/// link's tip body, and the tension of the axial finite elements.
+struct Reference {
+    beams: Vec<RotatingBeam>,
+    links: Vec<LinkParams>,
+    masses: Vec<f64>,
+}
+
+impl Reference {
+    fn of(constants: &[Constants], hubs: &[[f64; 2]], payload: Payload, rate: f64) -> Self {
+        let n = constants.len();
+        let bodies: Vec<[f64; 2]> =
+            (0..n).map(|k| if k + 1 == n { [payload.mass, payload.inertia] } else { hubs[k] }).collect();
+        let beams = constants
+            .iter()
+            .zip(&bodies)
+            .map(|(&[e, rho, a, l, i], &[tip_mass, tip_inertia])| RotatingBeam {
+                ea: e * a,
+                ei: e * i,
+                rho_a: rho * a,
+                l,
+                rate,
+                tip_mass,
+                tip_inertia,
+            })
+            .collect();
+        let links =
+            constants.iter().map(|&[e, rho, a, l, _]| LinkParams { e, rho, a, l, eta: 0.0 }).collect();
+        Reference { beams, links, masses: bodies.iter().map(|b| b[0]).collect() }
+    }
+
+    /// The finite elements' chain at the joint angles `angles` with the steady axial force of the
+    /// axial finite elements, called with it.
+    fn chain<R>(&self, angles: &[f64], then: impl FnOnce(&BeamChain) -> R) -> R {
+        let rate = self.beams[0].rate;
+        let steady = SteadyAxial::solve(&self.links, &self.masses, angles, rate, AXIAL_ELEMENTS);
+        let tension = |k: usize, s: f64| steady.force(k, s);
+        then(&BeamChain { links: self.beams.clone(), angles: angles.to_vec(), tension: &tension })
+    }
+
+    /// How many eigenvalues of the finite elements' static stiffness are negative.
+    fn static_negatives(&self, angles: &[f64], elements: usize) -> usize {
+        self.chain(angles, |chain| chain.assembled(elements).static_negatives())
+    }
+
+    /// The finite elements' frequencies next to the runtime's `ours` (all but the last), their
+    /// count below the middle of the last two (the number of the others, where none is missed and
+    /// none spurious), and the receptance matrix at `w`, at the joint angles `angles` (the first
+    /// link's unused), `elements` per link.
+    fn solve(
+        &self,
+        angles: &[f64],
+        ours: &[f64],
+        w: f64,
+        elements: usize,
+    ) -> (Vec<f64>, usize, [[Complex<f64>; 2]; 2]) {
+        let (below, last) = ours.split_at(ours.len() - 1);
+        let between = 0.5 * (below[below.len() - 1] + last[0]);
+        self.chain(angles, |chain| {
+            let fe = chain.assembled(elements);
+            let receptance = chain.assembled(RECEPTANCE_ELEMENTS).receptance(w, 0.0);
+            (fe.frequencies_near(below), fe.count_below(between), receptance)
+        })
+    }
+}
+
+/// Finite elements per link: their error on the first five frequencies of the chains here is
+/// below 1e-7 (it falls as `h^4`: the elbow's test).
+const ELEMENTS: usize = 60;
+
+/// Finite elements per link for the receptance matrix: past about 40 the rounding of solving
+/// `K - w^2 M` at a low frequency (its stiffness growing as `h^-3` against the inertia) outgrows
+/// the discretisation's error.
+const RECEPTANCE_ELEMENTS: usize = 30;
+
+/// Cubic axial elements per link for the steady axial force: its error is far below the bending
+/// elements'.
+const AXIAL_ELEMENTS: usize = 12;
+
+/// The largest relative difference of two receptance matrices, against the largest entry.
+fn matrix_error(a: &[[Complex<f64>; 2]; 2], b: &[[Complex<f64>; 2]; 2]) -> f64 {
+    let size = b.iter().flatten().fold(0.0f64, |m, z| m.max(z.norm()));
+    a.iter().flatten().zip(b.iter().flatten()).fold(0.0, |m, (x, y)| m.max((x - y).norm() / size))
+}
+
+#[test]
+fn the_bending_chain_matches_the_finite_elements_at_rest_and_turning() {
+    let mut rng = rng::Rng(0x6265_6e64);
+    let (mut worst_frequency, mut worst_receptance): (f64, f64) = (0.0, 0.0);
+    let (mut compared, mut diverging) = (0, 0);
+    for case in 0..8 {
+        let turning = case % 2 == 1;
+        let angles = [rng.range(-1.0, 1.0), rng.range(-2.5, 2.5)];
+        let payload = Payload { mass: rng.range(0.0, 0.6), inertia: rng.range(0.0, 3e-4) };
+        let arm = BendingGripper::new().with_payload(payload).unwrap();
+        // Up to past the first bending frequency at rest (about 9 rad/s with no payload).
+        let rate = if turning { rng.range(5.0, 40.0) } else { 0.0 };
+        let reference = Reference::of(&GRIPPER, &[[0.4, 2e-4]], payload, rate);
+        let pose = Pose::rigid_of(angles, rate);
+        let frequencies: Result<[f64; 6], Error> = arm.natural_frequencies(&pose);
+        let Ok(frequencies) = frequencies else {
+            // A folded arm turning fast enough diverges statically (its fore link in
+            // compression): the finite elements' static stiffness has a negative eigenvalue too.
+            assert!(matches!(frequencies, Err(Error::BendingNotModelled { .. })), "{frequencies:?}");
+            assert!(reference.static_negatives(&angles, ELEMENTS) > 0, "{angles:?} {rate}");
+            diverging += 1;
+            continue;
+        };
+        let w = rng.range(0.3, 0.9) * frequencies[1];
+        let receptance = arm.receptance_matrix(&pose, w).unwrap();
+        let (fe, count, fe_receptance) = reference.solve(&angles, &frequencies, w, ELEMENTS);
+        assert_eq!(count, 5, "{frequencies:?} {fe:?}");
+        for (ours, theirs) in frequencies.iter().zip(&fe) {
+            worst_frequency = worst_frequency.max(((ours - theirs) / theirs).abs());
+        }
+        worst_receptance = worst_receptance.max(matrix_error(&receptance, &fe_receptance));
+        compared += 1;
+    }
+    figure("bending_chain.fe.gripper.frequencies", error(worst_frequency));
+    figure("bending_chain.fe.gripper.receptance", error(worst_receptance));
+    figure("bending_chain.fe.gripper.compared", compared);
+    figure("bending_chain.fe.gripper.diverging", diverging);
+    assert!(compared >= 6, "{compared} compared");
+    assert!(worst_frequency < 1e-6, "{worst_frequency:e}");
+    assert!(worst_receptance < 1e-6, "{worst_receptance:e}");
+}
+
+#[test]
+fn three_unlike_links_match_the_finite_elements() {
+    let mut rng = rng::Rng(0x0074_6872_6565);
+    let (mut worst_frequency, mut worst_receptance): (f64, f64) = (0.0, 0.0);
+    for rate in [0.0, 25.0] {
+        let angles = [0.0, rng.range(-2.0, 2.0), rng.range(-2.0, 2.0)];
+        let pose = Pose::rigid_of(angles, rate);
+        let frequencies: [f64; 6] = ThreeUnlike::new().natural_frequencies(&pose).unwrap();
+        let w = 0.5 * (frequencies[2] + frequencies[3]);
+        let receptance = ThreeUnlike::new().receptance_matrix(&pose, w).unwrap();
+        let reference = Reference::of(&THREE, &[[0.5, 3e-4], [0.2, 0.0]], Payload::NONE, rate);
+        let (fe, count, fe_receptance) = reference.solve(&angles, &frequencies, w, ELEMENTS);
+        assert_eq!(count, 5, "{frequencies:?} {fe:?}");
+        for (ours, theirs) in frequencies.iter().zip(&fe) {
+            worst_frequency = worst_frequency.max(((ours - theirs) / theirs).abs());
+        }
+        worst_receptance = worst_receptance.max(matrix_error(&receptance, &fe_receptance));
+    }
+    figure("bending_chain.fe.three.frequencies", error(worst_frequency));
+    figure("bending_chain.fe.three.receptance", error(worst_receptance));
+    assert!(worst_frequency < 1e-6, "{worst_frequency:e}");
+    assert!(worst_receptance < 1e-6, "{worst_receptance:e}");
+}
+
+#[test]
+fn the_90_degree_elbow_at_rest_matches_the_finite_elements_as_they_converge() {
+    // At rest a right-angled elbow puts one link's bending against the other's axial motion.
+    let angles = [0.0, std::f64::consts::FRAC_PI_2];
+    let frequencies: [f64; 6] = TwoBeams::new().natural_frequencies(&Pose::rigid(angles, 0.0)).unwrap();
+    let reference = Reference::of(&TWO, &[[0.0, 0.0]], Payload::NONE, 0.0);
+    // The finite elements' error at 20, 40 and 80 elements per link: it falls as h^4 (Hermite
+    // cubics) towards the series' values, which are its limit.
+    let errors: Vec<f64> = [20, 40, 80]
+        .into_iter()
+        .map(|elements| {
+            let (fe, count, _) = reference.solve(&angles, &frequencies, 10.0, elements);
+            assert_eq!(count, 5, "{frequencies:?} {fe:?}");
+            frequencies.iter().zip(&fe).fold(0.0f64, |m, (a, b)| m.max(((a - b) / b).abs()))
+        })
+        .collect();
+    let orders: Vec<f64> = errors.windows(2).map(|e| (e[0] / e[1]).log2()).collect();
+    figure("bending_chain.fe.elbow.frequencies", error(errors[2]));
+    figure("bending_chain.fe.elbow.orders", figures::orders(&orders, 2));
+    assert!(errors[2] < 1e-7, "{errors:?}");
+    assert!(orders.iter().all(|&p| p > 3.8), "{orders:?}");
+}
+
+#[test]
+fn what_the_bending_chain_does_not_model_is_refused() {
+    let refused = |r: Result<[f64; 3], Error>| matches!(r, Err(Error::BendingNotModelled { .. }));
+    assert!(refused(Mixed::new().natural_frequencies(&Pose::at_rest())));
+    let joint_turning = Pose::new([0.2, 0.4], [3.0, 1.0]);
+    assert!(refused(TwoBeams::new().natural_frequencies(&joint_turning)));
+    let accelerating = Pose::rigid_of([0.2, 0.4], 3.0).with_accelerations([2.0, 0.0]);
+    assert!(matches!(
+        TwoBeams::new().natural_frequencies::<3>(&accelerating),
+        Err(Error::ChangingRate { .. })
+    ));
+    // The forced response of a chain accelerating as one is modelled.
+    assert!(TwoBeams::new().receptance_matrix(&accelerating, 10.0).is_ok());
+}
