@@ -213,12 +213,25 @@ fn the_bending_chain_matches_the_finite_elements_at_rest_and_turning() {
         let frequencies: Result<[f64; 6], Error> = arm.natural_frequencies(&pose);
         let Ok(frequencies) = frequencies else {
             // A folded arm turning fast enough diverges statically (its fore link in
-            // compression): the finite elements' static stiffness has a negative eigenvalue too.
-            assert!(matches!(frequencies, Err(Error::BendingNotModelled { .. })), "{frequencies:?}");
-            assert!(reference.static_negatives(&angles, ELEMENTS) > 0, "{angles:?} {rate}");
+            // compression): past its critical speed, which the finite elements' static stiffness
+            // finds too (a negative eigenvalue appears there).
+            let Err(Error::PastCriticalSpeed { critical, .. }) = frequencies else {
+                panic!("{frequencies:?}")
+            };
+            assert!(critical < rate && critical == arm.critical_speed(&angles).unwrap(), "{critical} {rate}");
+            let negatives = |rate: f64| {
+                let reference = Reference::of(&GRIPPER, &[[0.4, 2e-4]], payload, rate);
+                reference.static_negatives(&angles, ELEMENTS)
+            };
+            let (below, above) = (negatives(critical * (1.0 - 1e-4)), negatives(critical * (1.0 + 1e-4)));
+            assert!(below == 0 && above > 0, "{below} {above} at {critical}");
             diverging += 1;
             continue;
         };
+        // Conservative: no growth rate, the eigenvalues on the imaginary axis.
+        assert_eq!(arm.growth_rates(&pose, &mut []), Ok(0));
+        let eigenvalues: [Complex<f64>; 6] = arm.eigenvalues(&pose).unwrap();
+        assert!(eigenvalues.iter().zip(&frequencies).all(|(l, w)| l.re == 0.0 && l.im == *w));
         let w = rng.range(0.3, 0.9) * frequencies[1];
         let receptance = arm.receptance_matrix(&pose, w).unwrap();
         let (fe, count, fe_receptance) = reference.solve(&angles, &frequencies, w, ELEMENTS);
@@ -298,4 +311,31 @@ fn what_the_bending_chain_does_not_model_is_refused() {
     ));
     // The forced response of a chain accelerating as one is modelled.
     assert!(TwoBeams::new().receptance_matrix(&accelerating, 10.0).is_ok());
+}
+
+#[test]
+fn single_precision_follows_double() {
+    // The arm at rest and turning, folded and stretched: f32 against f64.
+    let (mut frequency, mut receptance): (f64, f64) = (0.0, 0.0);
+    for (angles, rate) in [([0.3, 1.2], 0.0), ([0.0, 0.0], 8.0), ([-0.4, -1.9], 12.0)] {
+        let pose = Pose::rigid_of(angles, rate);
+        let single: Pose<2, f32> = pose.cast();
+        let ours: [f64; 6] = BendingGripper::new().natural_frequencies(&pose).unwrap();
+        let got: [f32; 6] = BendingGripper::<f32>::new().natural_frequencies(&single).unwrap();
+        for (w, g) in ours.iter().zip(&got) {
+            frequency = frequency.max(((f64::from(*g) - w) / w).abs());
+        }
+        let w = 0.5 * (ours[1] + ours[2]);
+        let double = BendingGripper::new().receptance_matrix(&pose, w).unwrap();
+        let single = BendingGripper::<f32>::new().receptance_matrix(&single, w as f32).unwrap();
+        let single = single.map(|row| row.map(|z| Complex::new(f64::from(z.re), f64::from(z.im))));
+        receptance = receptance.max(matrix_error(&single, &double));
+    }
+    figure("bending_chain.f32.frequencies", error(frequency));
+    figure("bending_chain.f32.receptance", error(receptance));
+    // At rest single precision resolves the frequencies to its rounding (1e-7); turning, its error
+    // grows with the rate, to 1.2e-4 for the folded arm at 12 rad/s (the joints' turn of the
+    // frame into the next link's units costs digits the stretched arm does not lose).
+    assert!(frequency < 2e-4, "{frequency:e}");
+    assert!(receptance < 1e-4, "{receptance:e}");
 }

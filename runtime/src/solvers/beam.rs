@@ -1267,6 +1267,17 @@ impl<T: Real> Cantilever<T> {
         Ok(displacements(|force| state_of(tip, &weights[force])))
     }
 
+    /// The determinant of the tip's conditions on the frame `tip` carried to it, the tip carrying
+    /// the body's inertia `body` (dimensionless rows, [`Self::tip_conditions`]): zero where the
+    /// frame holds a free vibration.
+    pub fn tip_determinant(
+        &self,
+        body: &Block<crate::Complex<T>>,
+        tip: &[State<crate::Complex<T>>; 3],
+    ) -> crate::Complex<T> {
+        super::linalg::determinant(self.tip_conditions(body, tip))
+    }
+
     /// The inertia of the tip body at `w` in the link's field `field` (complex: damped,
     /// accelerating, on `(U, V)`), on the tip's `(U, V, V')` to the forces `(N, -Q, M)`: its mass
     /// accelerating as the link's frame carries the tip, `m_p (w^2 + Omega^2)` along and across

@@ -240,6 +240,18 @@ pub fn counted<T: Real, const M: usize>(
     scale: T,
     negative: Error,
 ) -> Result<[T; M], Error> {
+    counted_to(count, characteristic, first, scale, negative, Accuracy::full())
+}
+
+/// [`counted`] refined as `accuracy` says.
+pub fn counted_to<T: Real, const M: usize>(
+    count: impl Fn(T) -> Result<usize, Error>,
+    characteristic: impl Fn(T) -> T,
+    first: usize,
+    scale: T,
+    negative: Error,
+    accuracy: Accuracy<T>,
+) -> Result<[T; M], Error> {
     let failed = core::cell::Cell::new(None);
     let probe = |w: T| match count(w) {
         Ok(n) => Probe::count(w, n),
@@ -258,7 +270,7 @@ pub fn counted<T: Real, const M: usize>(
     let mut out = [T::ZERO; M];
     let mut hi = None;
     for (n, slot) in out.iter_mut().enumerate() {
-        let found = nth_eigenvalue(probe, &characteristic, first + n, (lo, hi), scale, Accuracy::full());
+        let found = nth_eigenvalue(probe, &characteristic, first + n, (lo, hi), scale, accuracy);
         if let Some(e) = failed.get() {
             return Err(e);
         }

@@ -32,7 +32,7 @@
 //! so that none is missed, and resolved on it.
 
 use super::super::beam::{BeamField, Block, Cantilever, State, Tension, carry, count_chain};
-use super::super::spectrum::counted;
+use super::super::spectrum::{counted, counted_to, first_past};
 use super::*;
 
 /// Where a bending chain's solvers go: the checks every one of them makes, and what it is refused.
@@ -57,6 +57,9 @@ fn check<const N: usize, T: Real, Ch: Coupled<N>>(pose: &Pose<N, T>) -> Result<(
     }
     Ok(())
 }
+
+/// The frame carried to the last tip, with the last link's field there.
+type AtTip<T> = ([State<Complex<T>>; 3], BeamField<Complex<T>>);
 
 /// Every link's undamped field and tip body at one real frequency.
 type Undamped<const N: usize, T> = ([BeamField<Complex<T>>; N], [Block<Complex<T>>; N]);
@@ -160,23 +163,66 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
         ]
     }
 
-    /// The tip receptance matrix at `w` (damped by the links' loss factors): the displacement of
-    /// the last tip along and across the last link per unit harmonic force along and across it,
-    /// `[[along/along, along/across], [across/along, across/across]]`, m/N.
-    pub(super) fn tip_receptance(&self, w: T) -> Result<[[Complex<T>; 2]; 2], Error> {
+    /// The frame carried from the clamped base through every link and joint to the last tip, at
+    /// `i w = iw` with the links' moduli `modulus(k)`, and the last link's field there.
+    fn carried(
+        &self,
+        w: T,
+        modulus: impl Fn(usize) -> Complex<T>,
+    ) -> Result<AtTip<T>, Error> {
         let iw = Complex::new(T::ZERO, w);
         let mut states = self.links[0].clamped_base();
         let mut k = 0;
-        let (tip, field) = loop {
-            let field = self.field_at(k, iw, Complex::new(T::ONE, self.loss_factor[k]));
+        loop {
+            let field = self.field_at(k, iw, modulus(k));
             let carried = carry(&field, &states)?;
             if k + 1 == N {
-                break (carried.tip, field);
+                return Ok((carried.tip, field));
             }
             let body = self.body(k, w, &field);
             states = carried.tip.map(|y| self.through_joint(k, &body, &y));
             k += 1;
-        };
+        }
+    }
+
+    /// The characteristic function at the real `w`: the determinant of the last tip's conditions
+    /// on the undamped frame carried to it ([`Cantilever::tip_determinant`]), complex (the joints
+    /// turn the displacement along one link into one across the next, a quarter period apart in
+    /// rotation) and entire, its zeros on the real axis the natural frequencies.
+    fn characteristic(&self, w: T) -> Result<Complex<T>, Error> {
+        let (tip, field) = self.carried(w, |_| Complex::new(T::ONE, T::ZERO))?;
+        let last = &self.links[N - 1];
+        Ok(last.tip_determinant(&self.body(N - 1, w, &field), &tip))
+    }
+
+    /// The zero of the characteristic function next to `estimate` (within `reach` of it,
+    /// relative): the secant of the complex function along the real axis, where near a simple
+    /// zero it is `c (w - w0)`, its quotient's real part the step. `None` where it leaves the
+    /// reach or does not settle to the scalar's resolution.
+    fn polished(&self, estimate: T, reach: T) -> Option<T> {
+        let (lo, hi) = (estimate * (T::ONE - reach), estimate * (T::ONE + reach));
+        let (mut a, mut b) = (lo, hi);
+        let (mut fa, mut fb) = (self.characteristic(a).ok()?, self.characteristic(b).ok()?);
+        for _ in 0..32 {
+            let slope = (fb - fa) / Complex::new(b - a, T::ZERO);
+            let next = b - (fb / slope).re;
+            if !(next >= lo && next <= hi) {
+                return None;
+            }
+            if (next - b).abs() <= c::<T>(64.0) * T::EPSILON * next {
+                return Some(next);
+            }
+            (a, fa) = (b, fb);
+            (b, fb) = (next, self.characteristic(next).ok()?);
+        }
+        None
+    }
+
+    /// The tip receptance matrix at `w` (damped by the links' loss factors): the displacement of
+    /// the last tip along and across the last link per unit harmonic force along and across it,
+    /// `[[along/along, along/across], [across/along, across/across]]`, m/N.
+    pub(super) fn tip_receptance(&self, w: T) -> Result<[[Complex<T>; 2]; 2], Error> {
+        let (tip, field) = self.carried(w, |k| Complex::new(T::ONE, self.loss_factor[k]))?;
         let last = &self.links[N - 1];
         let body = self.body(N - 1, w, &field);
         let response = last.tip_response(w, &body, &tip)?;
@@ -198,23 +244,86 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
         count_chain(&fields, &bodies, &self.turns)
     }
 
-    /// The lowest `M` natural frequencies, axial and bending together, ascending, each isolated
-    /// by the count and resolved on it to the scalar's resolution. The chain must turn at a
-    /// constant rate (`Err(ChangingRate)`: the Euler force is circulatory) and its static
-    /// stiffness be positive (no frequency below zero).
-    pub(super) fn natural_frequencies<const M: usize>(&self) -> Result<[T; M], Error> {
+    /// The lowest `M` natural frequencies, axial and bending together, ascending, of a chain at
+    /// constant rates whose static stiffness is positive ([`stable`]): each isolated by the count
+    /// (so that none is missed) to `epsilon^(1/4)` of itself, then polished on the characteristic
+    /// function to the scalar's resolution ([`Self::polished`]: the count's own resolution near a
+    /// low frequency, where the segments' stiffness dwarfs the inertia, is far coarser in single
+    /// precision), or, where the polish does not settle in the bracket, resolved on the count.
+    fn natural_frequencies<const M: usize>(&self) -> Result<[T; M], Error> {
         const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
-        if self.fields.iter().any(|[_, a_uv, a_vu, _]| a_uv[0] != T::ZERO || a_vu[0] != T::ZERO) {
-            return Err(Error::ChangingRate { solver: "the natural frequencies" });
+        let scale = self.scale();
+        let reach = T::EPSILON.sqrt().sqrt();
+        let count = |w: T| self.count_below(w);
+        let isolated: [T; M] =
+            counted_to(count, |_| T::NAN, 0, scale, Error::NoConvergence, Accuracy::Bracket(reach))?;
+        let mut out = isolated;
+        for (n, slot) in out.iter_mut().enumerate() {
+            *slot = match self.polished(isolated[n], T::TWO * reach) {
+                Some(w) => w,
+                None => counted::<T, 1>(count, |_| T::NAN, n, scale, Error::NoConvergence)?[0],
+            };
         }
-        // The scale of the first bending mode of the chain stretched out as one beam.
+        Ok(out)
+    }
+
+    /// `Ok(())` where the static stiffness is positive (no natural frequency below zero: the
+    /// count at `w = 0`), the refusal of a pose past the chain's critical speed otherwise.
+    fn check_stable<const D: usize, Ch: Coupled<N>>(
+        &self,
+        pose: &Pose<N, T>,
+        payload: Payload<T>,
+    ) -> Result<(), Error> {
+        if self.count_below(T::ZERO)? == 0 {
+            return Ok(());
+        }
+        let rates = absolute(&pose.rates).map(|r| r.abs().to_f64());
+        let accelerations = absolute(&pose.accelerations).map(|r| r.abs().to_f64());
+        let largest = |v: [f64; N]| v.into_iter().fold(0.0, f64::max);
+        Err(Error::PastCriticalSpeed {
+            rate: largest(rates),
+            acceleration: largest(accelerations),
+            critical: critical_speed_of::<N, D, T, Ch>(&pose.angles, payload)?.to_f64(),
+        })
+    }
+
+    /// The scale of the first bending mode of the chain stretched out as one beam, rad/s.
+    fn scale(&self) -> T {
         let total = self.links.iter().fold(T::ZERO, |sum, l| sum + l.length);
         let slowest = self.links.iter().fold(T::INFINITY, |m, l| m.min((l.ei / l.rho_a).sqrt()));
-        let scale = c::<T>(3.5) * slowest / (total * total);
-        let negative = Error::BendingNotModelled {
-            solver: "the coupled chain of bending links whose static stiffness is not positive",
-        };
-        counted(|w| self.count_below(w), |_| T::NAN, 0, scale, negative)
+        c::<T>(3.5) * slowest / (total * total)
+    }
+}
+
+/// The rigid rotation rate at the joint angles `angles` at which the chain of bending links first
+/// diverges, rad/s: where its static stiffness (the geometric stiffness of the steady axial
+/// force, the spin softening) first has a negative eigenvalue (a folded arm, whose outer links
+/// are in compression), or where the axial steady state first ceases to exist, whichever comes
+/// first. Bisected on the count at `w = 0` to the last bit.
+fn critical_speed_of<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    angles: &[T; N],
+    payload: Payload<T>,
+) -> Result<T, Error> {
+    let failed = core::cell::Cell::new(None);
+    let past = |rate: T| match BendingChain::<N, T>::of::<D, Ch>(&Pose::rigid_of(*angles, rate), payload) {
+        Err(Error::PastCriticalSpeed { .. }) => true,
+        Err(e) => {
+            failed.set(Some(e));
+            true
+        }
+        Ok(chain) => chain.count_below(T::ZERO).map_or_else(
+            |e| {
+                failed.set(Some(e));
+                true
+            },
+            |n| n > 0,
+        ),
+    };
+    let at_rest = BendingChain::<N, T>::of::<D, Ch>(&Pose::rigid_of(*angles, T::ZERO), payload)?;
+    let critical = first_past(past, T::ZERO, at_rest.scale());
+    match failed.get() {
+        Some(e) => Err(e),
+        None => critical,
     }
 }
 
@@ -234,11 +343,50 @@ pub fn receptance_matrix<const N: usize, const D: usize, T: Real, Ch: Coupled<N>
     BendingChain::<N, T>::of::<D, Ch>(pose, payload)?.tip_receptance(w)
 }
 
+/// The chain of bending links at a pose whose static stiffness is positive
+/// ([`BendingChain::check_stable`]).
+/// At constant rates only (`Err(ChangingRate)` naming `solver`: an angular acceleration makes the
+/// field circulatory, the Euler force, and the count does not hold).
+fn stable<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    payload: Payload<T>,
+    solver: &'static str,
+) -> Result<BendingChain<N, T>, Error> {
+    let chain = BendingChain::<N, T>::of::<D, Ch>(pose, payload)?;
+    if chain.fields.iter().any(|[_, a_uv, a_vu, _]| a_uv[0] != T::ZERO || a_vu[0] != T::ZERO) {
+        return Err(Error::ChangingRate { solver });
+    }
+    chain.check_stable::<D, Ch>(pose, payload)?;
+    Ok(chain)
+}
+
 /// The natural frequencies of the coupled chain of bending links
 /// ([`BendingChain::natural_frequencies`]).
 pub(super) fn bending_frequencies<const N: usize, const D: usize, const M: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
     payload: Payload<T>,
 ) -> Result<[T; M], Error> {
-    BendingChain::<N, T>::of::<D, Ch>(pose, payload)?.natural_frequencies()
+    stable::<N, D, T, Ch>(pose, payload, "the natural frequencies")?.natural_frequencies()
+}
+
+/// The growth rates of the coupled chain of bending links: none. Below its critical speed and at
+/// constant rates it is a conservative gyroscopic system with a positive static stiffness (the
+/// count at `w = 0`, which certifies the `Ok(0)`), whose free vibrations are all oscillatory
+/// (Lagrange–Dirichlet); past it the pose is refused (`PastCriticalSpeed`), and one whose rates
+/// change too (`ChangingRate`: the Euler force is circulatory).
+pub(super) fn bending_growth_rates<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    payload: Payload<T>,
+) -> Result<usize, Error> {
+    stable::<N, D, T, Ch>(pose, payload, "the growth rates").map(|_| 0)
+}
+
+/// The critical speed of the coupled chain of bending links ([`critical_speed_of`]), its angles
+/// checked.
+pub(super) fn bending_critical_speed<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    angles: &[T; N],
+    payload: Payload<T>,
+) -> Result<T, Error> {
+    check::<N, T, Ch>(&Pose::of(*angles, [T::ZERO; N]))?;
+    critical_speed_of::<N, D, T, Ch>(angles, payload)
 }

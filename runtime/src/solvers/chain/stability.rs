@@ -282,6 +282,9 @@ pub fn critical_speed<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     angles: &[T; N],
     payload: Payload<T>,
 ) -> Result<T, Error> {
+    if N > 1 && Ch::BENDS {
+        return bending_critical_speed::<N, D, T, Ch>(angles, payload);
+    }
     match route::<N, T, Ch>(&Pose::of(*angles, [T::ZERO; N]))? {
         Route::Rod => rod::critical_speed::<N, T, Ch::FirstLink>(angles, payload),
         Route::Chain => divergence_speed::<N, D, T, Ch>(angles, payload.mass),

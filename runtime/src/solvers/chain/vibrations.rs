@@ -674,6 +674,11 @@ pub fn eigenvalues<const N: usize, const D: usize, const M: usize, T: Real, Ch: 
     payload: Payload<T>,
 ) -> Result<[Complex<T>; M], Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
+    if N > 1 && Ch::BENDS {
+        // Undamped and conservative: `lambda = i w`.
+        let w = bending_frequencies::<N, D, M, T, Ch>(pose, payload)?;
+        return Ok(w.map(|w| Complex::new(T::ZERO, w)));
+    }
     match route::<N, T, Ch>(pose)? {
         Route::Rod => {
             let w = rod::natural_frequencies::<N, M, T, Ch::FirstLink>(pose, payload)?;
@@ -722,6 +727,9 @@ pub fn growth_rates<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     out: &mut [T],
     payload: Payload<T>,
 ) -> Result<usize, Error> {
+    if N > 1 && Ch::BENDS {
+        return bending_growth_rates::<N, D, T, Ch>(pose, payload);
+    }
     match route::<N, T, Ch>(pose)? {
         Route::Rod => rod::growth_rates::<N, T, Ch::FirstLink>(pose, out, payload),
         Route::Chain => {
