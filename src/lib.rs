@@ -104,14 +104,15 @@
 pub use transflex_macros::chain;
 pub use transflex_runtime::derived::Chain;
 pub use transflex_runtime::{
-    BendingMode, BendingState, Complex, ConstantRates, Cycloidal, Damping, Error, Link, LinkSteadyState,
-    MAX_MODES, MAX_UNKNOWNS, Modes, Motion, Payload, Point, Pose, Real, Simulation, Start, SteadyState,
+    BendingMode, BendingState, ChainMode, Complex, ConstantRates, Cycloidal, Damping, Error, Link,
+    LinkSteadyState, MAX_MODES, MAX_UNKNOWNS, Modes, Motion, Payload, Point, Pose, Real, Simulation, Start,
+    SteadyState,
 };
 
 /// The names a user of generated chains needs.
 pub mod prelude {
     pub use crate::{
-        BendingMode, BendingState, Chain, Complex, ConstantRates, Cycloidal, Damping, Error, Link,
+        BendingMode, BendingState, Chain, ChainMode, Complex, ConstantRates, Cycloidal, Damping, Error, Link,
         LinkSteadyState, MAX_MODES, MAX_UNKNOWNS, Modes, Motion, Payload, Point, Pose, Real, Simulation,
         Start, SteadyState, chain,
     };

@@ -339,3 +339,42 @@ fn single_precision_follows_double() {
     assert!(frequency < 2e-4, "{frequency:e}");
     assert!(receptance < 1e-4, "{receptance:e}");
 }
+
+#[test]
+fn mode_shapes_match_the_finite_elements() {
+    // The arm bent and turning, with its payload: the first five modes, along and across every
+    // link, at every tenth of each link.
+    let angles = [0.4, -1.3];
+    let payload = Payload { mass: 0.3, inertia: 1e-4 };
+    let rate = 9.0;
+    let arm = BendingGripper::new();
+    let pose = Pose::rigid_of(angles, rate);
+    let reference = Reference::of(&GRIPPER, &[[0.4, 2e-4]], payload, rate);
+    let frequencies: [f64; 6] = arm.natural_frequencies(&pose).unwrap();
+    let elements = 60;
+    let (worst, largest_across) = reference.chain(&angles, |chain| {
+        let fe = chain.assembled(elements);
+        let fe_frequencies = fe.frequencies_near(&frequencies[..5]);
+        let mut worst: f64 = 0.0;
+        let mut largest_across: f64 = 0.0;
+        for (n, &w) in fe_frequencies.iter().enumerate() {
+            let mode = arm.bending_mode(&pose, n).unwrap();
+            assert_eq!(mode.frequency(), frequencies[n]);
+            let shape = fe.mode(w);
+            for (k, &[.., l, _]) in GRIPPER.iter().enumerate() {
+                for node in (6..=elements).step_by(6) {
+                    let s = l * node as f64 / elements as f64;
+                    let ours = mode.at(transflex::Link(k).at(s)).unwrap();
+                    let theirs = shape[k][node - 1];
+                    worst = worst.max((ours[0] - theirs[0]).norm().max((ours[1] - theirs[1]).norm()));
+                    largest_across = largest_across.max(ours[1].norm());
+                }
+            }
+        }
+        (worst, largest_across)
+    });
+    figure("bending_chain.fe.modes", error(worst));
+    // The shapes are of order one: a tip displacement of one, larger inside the links.
+    assert!(largest_across > 0.5, "{largest_across}");
+    assert!(worst < 1e-5, "{worst:e}");
+}

@@ -35,7 +35,7 @@ pub use payload::Payload;
 pub use point::{Link, Point};
 pub use pose::Pose;
 pub use real::Real;
-pub use results::{BendingMode, LinkSteadyState, MAX_MODES, Modes, SteadyState};
+pub use results::{BendingMode, ChainMode, LinkSteadyState, MAX_MODES, Modes, SteadyState};
 #[doc(hidden)]
 pub use simulation::State;
 pub use simulation::{Damping, MAX_UNKNOWNS, Simulation, Start};

@@ -5,7 +5,7 @@ use core::fmt;
 
 use crate::derived::LinkConstants;
 use crate::error::finite;
-use crate::solvers::beam::{BeamField, BendingState, Cantilever, StaticBending};
+use crate::solvers::beam::{self, BeamField, BendingState, Cantilever, StaticBending};
 use crate::{Complex, Error, Link, Point, Real};
 
 /// The most modes one search resolves, for every chain: `Modes<N, M>` and the spectra
@@ -351,5 +351,40 @@ impl<T: Real> BendingMode<T> {
             coarse = fine;
         }
         Err(Error::NoConvergence)
+    }
+}
+
+/// One free vibration of the coupled chain of bending links, undamped at a frozen pose at rest or
+/// turning rigidly: its natural frequency and its shape along and across every link.
+///
+/// The shape at a point is `[U, V]`, its displacement along and across its link from where the
+/// rigid motion puts it, in the link's frame (the inner links' tip displacements and slopes
+/// included). It is complex: turning, the Coriolis force puts the displacement across a link a
+/// quarter period behind the one along it, and a bent joint turns the one into the other. It is
+/// normalised to a unit displacement of the last tip, `|U(l)|^2 + |V(l)|^2 = 1`, the larger of
+/// the two real and positive.
+#[derive(Clone, Copy, Debug)]
+pub struct ChainMode<const N: usize, T: Real = f64> {
+    pub(crate) frequency: T,
+    /// Each link's undamped field at the frequency, on `(U, V)`.
+    pub(crate) fields: [BeamField<Complex<T>>; N],
+    /// Each link's state at its base.
+    pub(crate) bases: [beam::State<Complex<T>>; N],
+    /// The identity of the chain (its named links carry it).
+    pub(crate) chain: u64,
+}
+
+impl<const N: usize, T: Real> ChainMode<N, T> {
+    /// The natural frequency `w`, rad/s.
+    pub fn frequency(&self) -> T {
+        self.frequency
+    }
+
+    /// `[U, V]` at `at`, normalised as the type says: one carry of its link's base state to it.
+    pub fn at(&self, at: Point) -> Result<[Complex<T>; 2], Error> {
+        let lengths = self.fields.map(|f| f.length);
+        let (k, s) = at.check_in(self.chain, &lengths)?;
+        let state = beam::state_at(&self.fields[k], &self.bases[k], s)?;
+        Ok([state[0], state[2]])
     }
 }

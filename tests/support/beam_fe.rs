@@ -423,7 +423,7 @@ impl BeamChain<'_> {
     /// The chain's matrices with `elements` per link.
     pub fn assembled(&self, elements: usize) -> AssembledChain {
         let (matrices, tip) = self.matrices(elements);
-        AssembledChain { matrices, tip }
+        AssembledChain { matrices, tip, shape: [self.links.len(), elements] }
     }
 }
 
@@ -431,6 +431,8 @@ impl BeamChain<'_> {
 pub struct AssembledChain {
     matrices: [DMatrix<f64>; 4],
     tip: [usize; 2],
+    /// Links and elements per link.
+    shape: [usize; 2],
 }
 
 impl AssembledChain {
@@ -466,6 +468,35 @@ impl AssembledChain {
             out[1][column] = x[tip[1]] * scale[tip[1]];
         }
         out
+    }
+
+    /// The free vibration at the natural frequency `w` (one of [`Self::frequencies_near`]'):
+    /// `[u, v]` at nodes 1 to `elements` of every link, in its frame, normalised to a unit
+    /// displacement of the last tip with the larger of its two components real and positive.
+    /// The null vector of the dynamic stiffness, by inverse iteration.
+    pub fn mode(&self, w: f64) -> Vec<Vec<[Complex<f64>; 2]>> {
+        let lu = Self::dynamic(&self.matrices, w).lu();
+        let n = self.matrices[0].nrows();
+        let mut q = nalgebra::DVector::from_element(n, Complex::new(1.0, 0.0));
+        for _ in 0..3 {
+            q = lu.solve(&q).expect("a factor of the dynamic stiffness near, not at, its zero");
+            q /= Complex::new(q.norm(), 0.0);
+        }
+        let [u, v] = [q[self.tip[0]], q[self.tip[1]]];
+        let larger = if u.norm() >= v.norm() { u } else { v };
+        let phase = larger.conj() / (larger.norm() * (u.norm_sqr() + v.norm_sqr()).sqrt());
+        let [links, elements] = self.shape;
+        let own = 1 + 4 * elements;
+        (0..links)
+            .map(|k| {
+                (1..=elements)
+                    .map(|node| {
+                        let at = k * own + 1 + 4 * (node - 1);
+                        [q[at] * phase, q[at + 2] * phase]
+                    })
+                    .collect()
+            })
+            .collect()
     }
 
     /// The largest `|i - j|` of an entry of the matrices: the DOFs are numbered link by link and

@@ -808,6 +808,7 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     // link only: `receptance`).
     let receptance_matrix = if chain.links.iter().any(|l| l.params.i > 0.0) {
         let solver = chain_solver("receptance_matrix", false);
+        let mode_solver = chain_solver("bending_mode", false);
         quote! {
             /// Coupled chain of bending links: the tip's displacement along and across the last
             /// link per unit harmonic force along and across it at the tip, at `w` rad/s,
@@ -815,6 +816,12 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             /// entry is `receptance`).
             pub fn receptance_matrix(&self, pose: #pose, w: T) -> ::core::result::Result<[[::transflex::Complex<T>; 2]; 2], ::transflex::Error> {
                 #solver(pose, w, #payload)
+            }
+            /// Coupled chain of bending links, undamped, at rest or turning rigidly: mode `mode`
+            /// (0 = lowest), its frequency and its shape along and across every link
+            /// (`transflex::ChainMode`).
+            pub fn bending_mode(&self, pose: #pose, mode: usize) -> ::core::result::Result<::transflex::ChainMode<#n, T>, ::transflex::Error> {
+                #mode_solver(pose, mode, #payload)
             }
         }
     } else {

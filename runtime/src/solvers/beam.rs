@@ -350,6 +350,43 @@ pub fn carry_through_points<S: Scalar, const C: usize, const P: usize>(
     Ok((leg.carried(f), interiors))
 }
 
+/// The state at `at` (m from the base, in `[0, l]`) of the one solution whose base state is
+/// `base`: carried as [`carry`] carries a frame of one state, its scale kept by the same column
+/// operations on a companion (the product of the norms it was divided by).
+pub fn state_at<S: Scalar>(f: &BeamField<S>, base: &State<S>, at: S::Real) -> Result<State<S>, Error> {
+    let system = checked(f)?;
+    let point = at / f.length;
+    if !(point >= S::Real::ZERO && point <= S::Real::ONE) {
+        return Err(Error::NonFinite { what: "a point along a bending link (outside it)" });
+    }
+    let weights = system.weights();
+    let mut y = [scaled(f, base)];
+    let mut scale = [[[S::real(S::Real::ONE)]]];
+    if orthonormalise(&mut y, &weights, &mut scale).is_none() {
+        return Err(Error::NonFinite { what: "the base state of a bending link (zero or not finite)" });
+    }
+    let mut leg = Leg { y, weights, x: S::Real::ZERO, tau: system.tau, error: S::Real::ZERO };
+    leg.to(&system, point, &mut scale)?;
+    let inverse = S::real(S::Real::ONE) / scale[0][0][0];
+    Ok(unscaled(f, &leg.y[0]).map(|x| x * inverse))
+}
+
+/// The weights on the frame `frame` (a carried one: orthonormal in the weighted inner product of
+/// the link's dimensionless state) of the state `y` in its span: its projections on the frame's
+/// states.
+pub fn weights_on<S: Scalar, const C: usize>(
+    f: &BeamField<S>,
+    frame: &[State<S>; C],
+    y: &State<S>,
+) -> Result<[S; C], Error> {
+    let d = checked(f)?.weights();
+    let y = scaled(f, y);
+    Ok(core::array::from_fn(|j| {
+        let state = scaled(f, &frame[j]);
+        (0..6).fold(S::real(S::Real::ZERO), |acc, i| acc + y[i] * state[i].conj() * (d[i] * d[i]))
+    }))
+}
+
 /// The identity map of a frame's weights.
 fn identity<S: Scalar, const C: usize>() -> [[S; C]; C] {
     core::array::from_fn(|i| {
@@ -377,7 +414,7 @@ impl<S: Scalar, const C: usize> Interior<S, C> {
 }
 
 /// The state of the combination `weights` of the states `frame`.
-fn state_of<S: Scalar, const C: usize>(frame: &[State<S>; C], weights: &[S; C]) -> State<S> {
+pub fn state_of<S: Scalar, const C: usize>(frame: &[State<S>; C], weights: &[S; C]) -> State<S> {
     let zero = S::real(S::Real::ZERO);
     core::array::from_fn(|k| (0..C).fold(zero, |acc, j| acc + weights[j] * frame[j][k]))
 }
@@ -1299,7 +1336,7 @@ impl<T: Real> Cantilever<T> {
     /// The tip's conditions on the tip states `tip`, the tip carrying the body's inertia `body`:
     /// row `k` condition `k` on each state, the axial force, the shear and the moment in the
     /// dimensionless units (over `E A`, `E I / l^2` and `E I / l`).
-    fn tip_conditions<const K: usize>(
+    pub fn tip_conditions<const K: usize>(
         &self,
         body: &Block<crate::Complex<T>>,
         tip: &[State<crate::Complex<T>>; K],

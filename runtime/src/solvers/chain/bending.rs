@@ -31,9 +31,10 @@
 //! Williams' count over every link's segments and joints ([`super::super::beam::count_chain`]),
 //! so that none is missed, and resolved on it.
 
-use super::super::beam::{BeamField, Block, Cantilever, State, Tension, carry, count_chain};
+use super::super::beam::{self, BeamField, Block, Cantilever, State, Tension, carry, count_chain};
 use super::super::spectrum::{counted, counted_to, first_past};
 use super::*;
+use crate::ChainMode;
 
 /// Where a bending chain's solvers go: the checks every one of them makes, and what it is refused.
 #[inline(always)]
@@ -165,11 +166,7 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
 
     /// The frame carried from the clamped base through every link and joint to the last tip, at
     /// `i w = iw` with the links' moduli `modulus(k)`, and the last link's field there.
-    fn carried(
-        &self,
-        w: T,
-        modulus: impl Fn(usize) -> Complex<T>,
-    ) -> Result<AtTip<T>, Error> {
+    fn carried(&self, w: T, modulus: impl Fn(usize) -> Complex<T>) -> Result<AtTip<T>, Error> {
         let iw = Complex::new(T::ZERO, w);
         let mut states = self.links[0].clamped_base();
         let mut k = 0;
@@ -218,6 +215,76 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
         None
     }
 
+    /// The state at the tip of link `k` whose state at the base of link `k + 1` is `y`: the joint
+    /// conditions of [`Self::through_joint`] solved back, `body` the inertia of the hub there.
+    fn back_through_joint(
+        &self,
+        k: usize,
+        body: &Block<Complex<T>>,
+        y: &State<Complex<T>>,
+    ) -> State<Complex<T>> {
+        let [u, n, v, slope, moment, shear] = *y;
+        let [cos, sin] = self.turns[k + 1];
+        let (u, v) = (u * cos - v * sin, u * sin + v * cos);
+        let (along, across) = (n * cos + shear * sin, n * sin - shear * cos);
+        let d = [u, v, slope];
+        let inertia = |i: usize| body[i][0] * d[0] + body[i][1] * d[1] + body[i][2] * d[2];
+        [u, along + inertia(0), v, slope, moment + inertia(2), -(across + inertia(1))]
+    }
+
+    /// The free vibration at the natural frequency `w`: the null vector of the last tip's
+    /// conditions on the frame carried there, brought back link by link to each link's base
+    /// (through the frame at its base and the map to it from its tip's, and back through each
+    /// joint onto the frame at the tip of the link before), normalised as [`ChainMode`] says.
+    fn mode(&self, w: T, chain: u64) -> Result<ChainMode<N, T>, Error> {
+        let (iw, one) = (Complex::new(T::ZERO, w), Complex::new(T::ONE, T::ZERO));
+        let fields: [BeamField<Complex<T>>; N] = core::array::from_fn(|k| self.field_at(k, iw, one));
+        let bodies: [Block<Complex<T>>; N] = core::array::from_fn(|k| self.body(k, w, &fields[k]));
+        let zero_state = [Complex::new(T::ZERO, T::ZERO); 6];
+        let mut frames =
+            [([zero_state; 3], beam::Interior { frame: [zero_state; 3], map: [[one; 3]; 3] }); N];
+        let mut states = self.links[0].clamped_base();
+        for k in 0..N {
+            let (carried, base) = beam::carry_through(&fields[k], &states, T::ZERO)?;
+            frames[k] = (carried.tip, base);
+            if k + 1 < N {
+                states = carried.tip.map(|y| self.through_joint(k, &bodies[k], &y));
+            }
+        }
+        // The null vector of the last tip's conditions, from its best-conditioned pair of rows.
+        let rows = self.links[N - 1].tip_conditions(&bodies[N - 1], &frames[N - 1].0);
+        let cross = |a: &[Complex<T>; 3], b: &[Complex<T>; 3]| {
+            [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+        };
+        let size = |v: &[Complex<T>; 3]| v.iter().fold(T::ZERO, |acc, x| acc + x.norm_sqr());
+        let mut weights = [cross(&rows[0], &rows[1]), cross(&rows[1], &rows[2]), cross(&rows[2], &rows[0])]
+            .into_iter()
+            .fold(
+                [Complex::new(T::ZERO, T::ZERO); 3],
+                |best, c| if size(&c) > size(&best) { c } else { best },
+            );
+        // Normalised at the last tip.
+        let tip = beam::state_of(&frames[N - 1].0, &weights);
+        let (u, v) = (tip[0], tip[2]);
+        let norm = (u.norm_sqr() + v.norm_sqr()).sqrt();
+        if !(norm > T::ZERO && norm.is_finite()) {
+            return Err(Error::NonFinite { what: "a mode of the chain whose last tip does not move" });
+        }
+        let larger = if u.norm_sqr() >= v.norm_sqr() { u } else { v };
+        let phase = larger.conj() / Complex::new(larger.norm_sqr().sqrt() * norm, T::ZERO);
+        weights = weights.map(|x| x * phase);
+        let mut bases = [zero_state; N];
+        for k in (0..N).rev() {
+            let base = frames[k].1.state(&weights);
+            bases[k] = base;
+            if k > 0 {
+                let tip_before = self.back_through_joint(k - 1, &bodies[k - 1], &base);
+                weights = beam::weights_on(&fields[k - 1], &frames[k - 1].0, &tip_before)?;
+            }
+        }
+        Ok(ChainMode { frequency: w, fields, bases, chain })
+    }
+
     /// The tip receptance matrix at `w` (damped by the links' loss factors): the displacement of
     /// the last tip along and across the last link per unit harmonic force along and across it,
     /// `[[along/along, along/across], [across/along, across/across]]`, m/N.
@@ -252,16 +319,21 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
     /// precision), or, where the polish does not settle in the bracket, resolved on the count.
     fn natural_frequencies<const M: usize>(&self) -> Result<[T; M], Error> {
         const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
+        self.frequencies_from(0)
+    }
+
+    /// [`Self::natural_frequencies`] from the `first`-th on.
+    fn frequencies_from<const M: usize>(&self, first: usize) -> Result<[T; M], Error> {
         let scale = self.scale();
         let reach = T::EPSILON.sqrt().sqrt();
         let count = |w: T| self.count_below(w);
         let isolated: [T; M] =
-            counted_to(count, |_| T::NAN, 0, scale, Error::NoConvergence, Accuracy::Bracket(reach))?;
+            counted_to(count, |_| T::NAN, first, scale, Error::NoConvergence, Accuracy::Bracket(reach))?;
         let mut out = isolated;
         for (n, slot) in out.iter_mut().enumerate() {
             *slot = match self.polished(isolated[n], T::TWO * reach) {
                 Some(w) => w,
-                None => counted::<T, 1>(count, |_| T::NAN, n, scale, Error::NoConvergence)?[0],
+                None => counted::<T, 1>(count, |_| T::NAN, first + n, scale, Error::NoConvergence)?[0],
             };
         }
         Ok(out)
@@ -367,6 +439,21 @@ pub(super) fn bending_frequencies<const N: usize, const D: usize, const M: usize
     payload: Payload<T>,
 ) -> Result<[T; M], Error> {
     stable::<N, D, T, Ch>(pose, payload, "the natural frequencies")?.natural_frequencies()
+}
+
+/// Mode `mode` (0 = the lowest natural frequency) of the coupled chain of bending links: its
+/// frequency found as [`bending_frequencies`] finds it, its shape ([`ChainMode`]).
+pub fn bending_mode<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    mode: usize,
+    payload: Payload<T>,
+) -> Result<ChainMode<N, T>, Error> {
+    if mode >= MAX_MODES {
+        return Err(Error::ModeOutOfRange { mode, max: MAX_MODES - 1 });
+    }
+    let chain = stable::<N, D, T, Ch>(pose, payload, "the modes")?;
+    let [frequency] = chain.frequencies_from(mode)?;
+    chain.mode(frequency, Ch::CHAIN)
 }
 
 /// The growth rates of the coupled chain of bending links: none. Below its critical speed and at

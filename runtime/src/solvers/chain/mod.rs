@@ -35,7 +35,7 @@ mod system;
 mod transfer;
 mod vibrations;
 
-pub use bending::receptance_matrix;
+pub use bending::{bending_mode, receptance_matrix};
 pub use stability::critical_speed;
 pub use steady::steady_state;
 pub use system::{point_receptance, receptance};
