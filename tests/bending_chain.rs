@@ -378,3 +378,59 @@ fn mode_shapes_match_the_finite_elements() {
     assert!(largest_across > 0.5, "{largest_across}");
     assert!(worst < 1e-5, "{worst:e}");
 }
+
+#[test]
+fn point_receptances_match_the_finite_elements() {
+    // Three unlike links bent and turning: at the middle and the tip of every link.
+    let angles = [0.0, 0.9, -1.4];
+    let rate = 15.0;
+    let pose = Pose::rigid_of(angles, rate);
+    let chain = ThreeUnlike::new();
+    let frequencies: [f64; 3] = chain.natural_frequencies(&pose).unwrap();
+    let w = 0.5 * (frequencies[1] + frequencies[2]);
+    let reference = Reference::of(&THREE, &[[0.5, 3e-4], [0.2, 0.0]], Payload::NONE, rate);
+    let worst = reference.chain(&angles, |fe| {
+        let fe = fe.assembled(RECEPTANCE_ELEMENTS);
+        let mut worst: f64 = 0.0;
+        for (k, &[.., l, _]) in THREE.iter().enumerate() {
+            for node in [RECEPTANCE_ELEMENTS / 2, RECEPTANCE_ELEMENTS] {
+                let s = l * node as f64 / RECEPTANCE_ELEMENTS as f64;
+                let ours = chain.point_receptance_matrix(&pose, w, transflex::Link(k).at(s)).unwrap();
+                worst = worst.max(matrix_error(&ours, &fe.point_receptance(w, 0.0, k, node)));
+                assert_eq!(chain.point_receptance(&pose, w, transflex::Link(k).at(s)).unwrap(), ours[0][0]);
+            }
+        }
+        // The last tip's is the receptance matrix.
+        let tip = chain.point_receptance_matrix(&pose, w, transflex::Link(2).at(THREE[2][3])).unwrap();
+        assert!(matrix_error(&tip, &chain.receptance_matrix(&pose, w).unwrap()) < 1e-12);
+        worst
+    });
+    figure("bending_chain.fe.point_receptance", error(worst));
+    assert!(worst < 1e-6, "{worst:e}");
+}
+
+#[test]
+fn joint_transmissibilities_match_the_finite_elements() {
+    // The arm bent and turning, each joint driven, between and past its first modes.
+    let angles = [0.3, 1.1];
+    let payload = Payload { mass: 0.3, inertia: 1e-4 };
+    let rate = 6.0;
+    let arm = BendingGripper::new();
+    let pose = Pose::rigid_of(angles, rate);
+    let frequencies: [f64; 3] = arm.natural_frequencies(&pose).unwrap();
+    let reference = Reference::of(&GRIPPER, &[[0.4, 2e-4]], payload, rate);
+    let worst = reference.chain(&angles, |fe| {
+        let mut worst: f64 = 0.0;
+        for joint in 0..2 {
+            for w in [0.5 * frequencies[0], 0.5 * (frequencies[0] + frequencies[1]), 1.3 * frequencies[2]] {
+                let ours = arm.transmissibility(&pose, transflex::Link(joint), w).unwrap();
+                let theirs = fe.transmissibility(ELEMENTS, w, 0.0, joint);
+                let size = theirs[0].norm().max(theirs[1].norm());
+                worst = worst.max((ours[0] - theirs[0]).norm().max((ours[1] - theirs[1]).norm()) / size);
+            }
+        }
+        worst
+    });
+    figure("bending_chain.fe.transmissibility", error(worst));
+    assert!(worst < 1e-6, "{worst:e}");
+}

@@ -367,11 +367,19 @@ impl BeamChain<'_> {
     /// `(M, G, K, K_elastic)` on the chain's DOFs, the last the stiffness of `E A` and `E I`
     /// alone (what a loss factor scales), and the DOFs of the last tip's `u` and `v`.
     fn matrices(&self, elements: usize) -> ([DMatrix<f64>; 4], [usize; 2]) {
+        self.matrices_jumping(elements, None)
+    }
+
+    /// [`Self::matrices`] with, where `jump` names a joint, one more DOF after the others: the
+    /// joint's angle, a jump of the slope from the link before to the link after it (the base's
+    /// slope itself for joint 0).
+    fn matrices_jumping(&self, elements: usize, jump: Option<usize>) -> ([DMatrix<f64>; 4], [usize; 2]) {
         let n = self.links.len();
         let local = 4 * (elements + 1);
         // Each link's own DOFs: its base's u', then u, u', v, v' of its nodes 1..=elements.
         let own = 1 + 4 * elements;
-        let global = n * own;
+        let angle = n * own;
+        let global = angle + usize::from(jump.is_some());
         let own_dof = |k: usize, node: usize, c: usize| -> usize {
             if node == 0 { k * own } else { k * own + 1 + 4 * (node - 1) + c }
         };
@@ -380,8 +388,9 @@ impl BeamChain<'_> {
             if node > 0 || c == 1 {
                 return vec![(own_dof(k, node, c), 1.0)];
             }
+            let jumped = if jump == Some(k) && c == 3 { vec![(angle, 1.0)] } else { Vec::new() };
             if k == 0 {
-                return Vec::new();
+                return jumped;
             }
             // u, v, v' of the base node of link k from the tip of link k - 1.
             let (sin, cos) = self.angles[k].sin_cos();
@@ -390,7 +399,7 @@ impl BeamChain<'_> {
             match c {
                 0 => vec![(pu, cos), (pv, sin)],
                 2 => vec![(pu, -sin), (pv, cos)],
-                _ => vec![(ps, 1.0)],
+                _ => [vec![(ps, 1.0)], jumped].concat(),
             }
         };
         let mut matrices = [(); 4].map(|_| DMatrix::<f64>::zeros(global, global));
@@ -418,6 +427,22 @@ impl BeamChain<'_> {
             }
         }
         (matrices, [own_dof(n - 1, elements, 0), own_dof(n - 1, elements, 2)])
+    }
+
+    /// The last tip's displacement along and across the last link per unit harmonic angle of
+    /// joint `joint` (0 the base's) at `w`, `[along, across]`: the harmonic solve with the joint's
+    /// angle held at 1 (its column moved to the right side), the loss factor `eta` on the elastic
+    /// stiffness.
+    pub fn transmissibility(&self, elements: usize, w: f64, eta: f64, joint: usize) -> [Complex<f64>; 2] {
+        let ([m, g, k, elastic], tip) = self.matrices_jumping(elements, Some(joint));
+        let n = m.nrows() - 1;
+        let dynamic = |i: usize, j: usize| {
+            Complex::new(k[(i, j)] - w * w * m[(i, j)], eta * elastic[(i, j)] + w * g[(i, j)])
+        };
+        let a = DMatrix::from_fn(n, n, dynamic);
+        let f = nalgebra::DVector::from_fn(n, |i, _| -dynamic(i, n));
+        let x = a.lu().solve(&f).expect("off resonance");
+        [x[tip[0]], x[tip[1]]]
     }
 
     /// The chain's matrices with `elements` per link.
@@ -448,8 +473,16 @@ impl AssembledChain {
     /// and across it at `w`, laid out as [`RotatingBeam::receptance`]'s, the loss factor `eta` on
     /// the elastic stiffness.
     pub fn receptance(&self, w: f64, eta: f64) -> [[Complex<f64>; 2]; 2] {
+        self.point_receptance(w, eta, self.shape[0] - 1, self.shape[1])
+    }
+
+    /// [`Self::receptance`]'s displacements at node `node` (1 to `elements`) of link `link`
+    /// instead of the last tip: the point receptance matrix there.
+    pub fn point_receptance(&self, w: f64, eta: f64, link: usize, node: usize) -> [[Complex<f64>; 2]; 2] {
         let [m, g, k, elastic] = &self.matrices;
         let tip = self.tip;
+        let at = link * (1 + 4 * self.shape[1]) + 1 + 4 * (node - 1);
+        let point = [at, at + 2];
         let n = m.nrows();
         // Scaled symmetrically by the stiffness's diagonal: the axial and the bending DOFs' sizes
         // differ by orders of magnitude, which an unscaled elimination loses digits to.
@@ -464,8 +497,8 @@ impl AssembledChain {
             let mut f = nalgebra::DVector::from_element(n, Complex::new(0.0, 0.0));
             f[dof] = Complex::new(scale[dof], 0.0);
             let x = lu.solve(&f).expect("off resonance");
-            out[0][column] = x[tip[0]] * scale[tip[0]];
-            out[1][column] = x[tip[1]] * scale[tip[1]];
+            out[0][column] = x[point[0]] * scale[point[0]];
+            out[1][column] = x[point[1]] * scale[point[1]];
         }
         out
     }

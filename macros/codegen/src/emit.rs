@@ -809,6 +809,8 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
     let receptance_matrix = if chain.links.iter().any(|l| l.params.i > 0.0) {
         let solver = chain_solver("receptance_matrix", false);
         let mode_solver = chain_solver("bending_mode", false);
+        let point_solver = chain_solver("point_receptance_matrix", false);
+        let transmissibility_solver = chain_solver("transmissibility", false);
         quote! {
             /// Coupled chain of bending links: the tip's displacement along and across the last
             /// link per unit harmonic force along and across it at the tip, at `w` rad/s,
@@ -816,6 +818,20 @@ fn emit_items(chain: &Chain, d: &Derivation) -> Result<TokenStream, EmitError> {
             /// entry is `receptance`).
             pub fn receptance_matrix(&self, pose: #pose, w: T) -> ::core::result::Result<[[::transflex::Complex<T>; 2]; 2], ::transflex::Error> {
                 #solver(pose, w, #payload)
+            }
+            /// Coupled chain of bending links: the displacement of the point `at` along and
+            /// across its link per unit harmonic force along and across the last link at its tip,
+            /// at `w` rad/s, laid out as `receptance_matrix`'s (its first entry is
+            /// `point_receptance`), m/N.
+            pub fn point_receptance_matrix(&self, pose: #pose, w: T, at: ::transflex::Point) -> ::core::result::Result<[[::transflex::Complex<T>; 2]; 2], ::transflex::Error> {
+                #point_solver(pose, w, at, #payload)
+            }
+            /// Coupled chain of bending links: the joint transmissibility, the last tip's
+            /// displacement along and across the last link per unit harmonic angle of the joint
+            /// at the base of `joint` (`Link(0)` the base's) at `w` rad/s, `[along, across]`,
+            /// m/rad: the transfer function a controller of the flexible arm is designed on.
+            pub fn transmissibility(&self, pose: #pose, joint: ::transflex::Link, w: T) -> ::core::result::Result<[::transflex::Complex<T>; 2], ::transflex::Error> {
+                #transmissibility_solver(pose, joint, w, #payload)
             }
             /// Coupled chain of bending links, undamped, at rest or turning rigidly: mode `mode`
             /// (0 = lowest), its frequency and its shape along and across every link

@@ -379,12 +379,19 @@ pub fn weights_on<S: Scalar, const C: usize>(
     frame: &[State<S>; C],
     y: &State<S>,
 ) -> Result<[S; C], Error> {
+    let mut out = [S::real(S::Real::ZERO); C];
+    for (weight, state) in out.iter_mut().zip(frame) {
+        *weight = inner(f, y, state)?;
+    }
+    Ok(out)
+}
+
+/// The inner product `<a, b>` of two states in which a carried frame is orthonormal: the
+/// weighted one of the link's dimensionless state.
+pub fn inner<S: Scalar>(f: &BeamField<S>, a: &State<S>, b: &State<S>) -> Result<S, Error> {
     let d = checked(f)?.weights();
-    let y = scaled(f, y);
-    Ok(core::array::from_fn(|j| {
-        let state = scaled(f, &frame[j]);
-        (0..6).fold(S::real(S::Real::ZERO), |acc, i| acc + y[i] * state[i].conj() * (d[i] * d[i]))
-    }))
+    let (a, b) = (scaled(f, a), scaled(f, b));
+    Ok((0..6).fold(S::real(S::Real::ZERO), |acc, i| acc + a[i] * b[i].conj() * (d[i] * d[i])))
 }
 
 /// The identity map of a frame's weights.
@@ -1273,7 +1280,7 @@ impl<T: Real> Cantilever<T> {
     /// The weights on the tip's frame `tip` of the solutions under a unit force along (`[0]`)
     /// and across (`[1]`) the link at the tip, the tip body's inertia `body` ([`Self::body`])
     /// included.
-    fn tip_weights(
+    pub fn tip_weights(
         &self,
         w: T,
         body: &Block<crate::Complex<T>>,

@@ -59,6 +59,18 @@ fn check<const N: usize, T: Real, Ch: Coupled<N>>(pose: &Pose<N, T>) -> Result<(
     Ok(())
 }
 
+/// Every link's field and tip body at one frequency, and the frame carried through it: at its tip,
+/// and at its base with the map to it from the tip's.
+struct Frames<const N: usize, T: Real> {
+    fields: [BeamField<Complex<T>>; N],
+    bodies: [Block<Complex<T>>; N],
+    frames: [Frame<T, 3>; N],
+}
+
+/// The frame of `C` states carried through a link: at its tip, and at its base with the map to
+/// it from the tip's.
+type Frame<T, const C: usize> = ([State<Complex<T>>; C], beam::Interior<Complex<T>, C>);
+
 /// The frame carried to the last tip, with the last link's field there.
 type AtTip<T> = ([State<Complex<T>>; 3], BeamField<Complex<T>>);
 
@@ -232,17 +244,16 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
         [u, along + inertia(0), v, slope, moment + inertia(2), -(across + inertia(1))]
     }
 
-    /// The free vibration at the natural frequency `w`: the null vector of the last tip's
-    /// conditions on the frame carried there, brought back link by link to each link's base
-    /// (through the frame at its base and the map to it from its tip's, and back through each
-    /// joint onto the frame at the tip of the link before), normalised as [`ChainMode`] says.
-    fn mode(&self, w: T, chain: u64) -> Result<ChainMode<N, T>, Error> {
-        let (iw, one) = (Complex::new(T::ZERO, w), Complex::new(T::ONE, T::ZERO));
-        let fields: [BeamField<Complex<T>>; N] = core::array::from_fn(|k| self.field_at(k, iw, one));
+    /// Every link's field (its modulus `modulus(k)`) and tip body at `w`, and the frame carried
+    /// through it from the clamped base: at its tip, and at its base with the map to it from the
+    /// tip's ([`beam::carry_through`]).
+    fn frames(&self, w: T, modulus: impl Fn(usize) -> Complex<T>) -> Result<Frames<N, T>, Error> {
+        let iw = Complex::new(T::ZERO, w);
+        let fields: [BeamField<Complex<T>>; N] = core::array::from_fn(|k| self.field_at(k, iw, modulus(k)));
         let bodies: [Block<Complex<T>>; N] = core::array::from_fn(|k| self.body(k, w, &fields[k]));
-        let zero_state = [Complex::new(T::ZERO, T::ZERO); 6];
-        let mut frames =
-            [([zero_state; 3], beam::Interior { frame: [zero_state; 3], map: [[one; 3]; 3] }); N];
+        let (zero, one) = (Complex::new(T::ZERO, T::ZERO), Complex::new(T::ONE, T::ZERO));
+        let unset = ([[zero; 6]; 3], beam::Interior { frame: [[zero; 6]; 3], map: [[one; 3]; 3] });
+        let mut frames = [unset; N];
         let mut states = self.links[0].clamped_base();
         for k in 0..N {
             let (carried, base) = beam::carry_through(&fields[k], &states, T::ZERO)?;
@@ -251,38 +262,158 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
                 states = carried.tip.map(|y| self.through_joint(k, &bodies[k], &y));
             }
         }
+        Ok(Frames { fields, bodies, frames })
+    }
+
+    /// Each link's state at its base of the solution whose weights on the last tip's frame are
+    /// `weights`: brought back link by link, through the frame at its base and the map to it from
+    /// its tip's, and back through each joint onto the frame at the tip of the link before (its
+    /// projections on that frame's orthonormal states).
+    fn bases(
+        &self,
+        frames: &Frames<N, T>,
+        mut weights: [Complex<T>; 3],
+    ) -> Result<[State<Complex<T>>; N], Error> {
+        let mut bases = [[Complex::new(T::ZERO, T::ZERO); 6]; N];
+        for k in (0..N).rev() {
+            let base = frames.frames[k].1.state(&weights);
+            bases[k] = base;
+            if k > 0 {
+                let tip_before = self.back_through_joint(k - 1, &frames.bodies[k - 1], &base);
+                weights = beam::weights_on(&frames.fields[k - 1], &frames.frames[k - 1].0, &tip_before)?;
+            }
+        }
+        Ok(bases)
+    }
+
+    /// The free vibration at the natural frequency `w`: the null vector of the last tip's
+    /// conditions on the frame carried there, brought back to each link's base ([`Self::bases`]),
+    /// normalised as [`ChainMode`] says.
+    fn mode(&self, w: T, chain: u64) -> Result<ChainMode<N, T>, Error> {
+        let frames = self.frames(w, |_| Complex::new(T::ONE, T::ZERO))?;
+        let tip = &frames.frames[N - 1].0;
         // The null vector of the last tip's conditions, from its best-conditioned pair of rows.
-        let rows = self.links[N - 1].tip_conditions(&bodies[N - 1], &frames[N - 1].0);
+        let rows = self.links[N - 1].tip_conditions(&frames.bodies[N - 1], tip);
         let cross = |a: &[Complex<T>; 3], b: &[Complex<T>; 3]| {
             [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
         };
         let size = |v: &[Complex<T>; 3]| v.iter().fold(T::ZERO, |acc, x| acc + x.norm_sqr());
-        let mut weights = [cross(&rows[0], &rows[1]), cross(&rows[1], &rows[2]), cross(&rows[2], &rows[0])]
+        let weights = [cross(&rows[0], &rows[1]), cross(&rows[1], &rows[2]), cross(&rows[2], &rows[0])]
             .into_iter()
             .fold(
                 [Complex::new(T::ZERO, T::ZERO); 3],
                 |best, c| if size(&c) > size(&best) { c } else { best },
             );
         // Normalised at the last tip.
-        let tip = beam::state_of(&frames[N - 1].0, &weights);
-        let (u, v) = (tip[0], tip[2]);
+        let at_tip = beam::state_of(tip, &weights);
+        let (u, v) = (at_tip[0], at_tip[2]);
         let norm = (u.norm_sqr() + v.norm_sqr()).sqrt();
         if !(norm > T::ZERO && norm.is_finite()) {
             return Err(Error::NonFinite { what: "a mode of the chain whose last tip does not move" });
         }
         let larger = if u.norm_sqr() >= v.norm_sqr() { u } else { v };
         let phase = larger.conj() / Complex::new(larger.norm_sqr().sqrt() * norm, T::ZERO);
-        weights = weights.map(|x| x * phase);
-        let mut bases = [zero_state; N];
-        for k in (0..N).rev() {
-            let base = frames[k].1.state(&weights);
-            bases[k] = base;
-            if k > 0 {
-                let tip_before = self.back_through_joint(k - 1, &bodies[k - 1], &base);
-                weights = beam::weights_on(&fields[k - 1], &frames[k - 1].0, &tip_before)?;
+        let bases = self.bases(&frames, weights.map(|x| x * phase))?;
+        Ok(ChainMode { frequency: w, fields: frames.fields, bases, chain })
+    }
+
+    /// The point receptance matrix at `w` at the point `s` of link `k` (damped by the links' loss
+    /// factors): its displacement along and across its link per unit harmonic force along and
+    /// across the last link at its tip, laid out as [`Self::tip_receptance`]'s. The forced
+    /// solutions' weights on the last tip's frame, brought back to link `k`'s base
+    /// ([`Self::bases`]) and carried from there to `s`.
+    fn point_receptance(&self, w: T, k: usize, s: T) -> Result<[[Complex<T>; 2]; 2], Error> {
+        let frames = self.frames(w, |k| Complex::new(T::ONE, self.loss_factor[k]))?;
+        let last = &self.links[N - 1];
+        let weights = last.tip_weights(w, &frames.bodies[N - 1], &frames.frames[N - 1].0)?;
+        let mut out = [[Complex::new(T::ZERO, T::ZERO); 2]; 2];
+        for (force, weights) in weights.into_iter().enumerate() {
+            let bases = self.bases(&frames, weights)?;
+            let state = beam::state_at(&frames.fields[k], &bases[k], s)?;
+            out[0][force] = finite_response(state[0])?;
+            out[1][force] = finite_response(state[2])?;
+        }
+        Ok(out)
+    }
+
+    /// The joint transmissibility at `w` (damped by the links' loss factors): the last tip's
+    /// displacement along and across the last link per unit harmonic angle of joint `j` (0 the
+    /// base's), m/rad.
+    ///
+    /// The joint's angle turns everything beyond it: in the links' frames of the rigid motion it
+    /// is a unit jump of the slope at the base of link `j` (`V'_j(0) = V'_(j-1)(l) + 1`, `V'_0(0)
+    /// = 1` at the base), the rest of the joint's conditions and the free tip's as they are, so
+    /// that the rigid turn, its centrifugal, Coriolis and Euler loads, the turn of the steady
+    /// force and the elastic response are all in the one solution. The three solutions of the
+    /// clamped base, carried to link `j`'s base, and the unit slope there are carried on as a
+    /// frame of four; its weights meet the last tip's three conditions and the one that the
+    /// solution's state at link `j`'s base holds the unit slope once (its share of the slope
+    /// state beyond the span of the other three, the solution brought back from the tip as
+    /// [`Self::bases`] brings it).
+    fn transmissibility(&self, w: T, j: usize) -> Result<[Complex<T>; 2], Error> {
+        let iw = Complex::new(T::ZERO, w);
+        let zero = Complex::new(T::ZERO, T::ZERO);
+        let fields: [BeamField<Complex<T>>; N] =
+            core::array::from_fn(|k| self.field_at(k, iw, Complex::new(T::ONE, self.loss_factor[k])));
+        let bodies: [Block<Complex<T>>; N] = core::array::from_fn(|k| self.body(k, w, &fields[k]));
+        // The clamped base's solutions carried to link j's base.
+        let mut before = self.links[0].clamped_base();
+        for k in 0..j {
+            let carried = carry(&fields[k], &before)?;
+            before = carried.tip.map(|y| self.through_joint(k, &bodies[k], &y));
+        }
+        let mut slope = [zero; 6];
+        slope[3] = Complex::new(T::ONE, T::ZERO);
+        // The slope's share of a state `x = B a + alpha slope` at link j's base: `alpha =
+        // <x, e> / <slope, e>`, `e` the slope less its projection on the span of `B`.
+        let f = &fields[j];
+        let mut gram = [[zero; 3]; 3];
+        let mut right = [zero; 3];
+        for r in 0..3 {
+            for c in 0..3 {
+                gram[r][c] = beam::inner(f, &before[c], &before[r])?;
+            }
+            right[r] = beam::inner(f, &slope, &before[r])?;
+        }
+        let a = super::linalg::solve(gram, right)
+            .ok_or(Error::NonFinite { what: "the solutions at a joint (dependent)" })?;
+        let beyond: State<Complex<T>> =
+            core::array::from_fn(|i| slope[i] - (0..3).fold(zero, |acc, c| acc + before[c][i] * a[c]));
+        let unit = beam::inner(f, &slope, &beyond)?;
+        let share = |x: &State<Complex<T>>| beam::inner(f, x, &beyond).map(|v| v / unit);
+        // The four carried on from link j.
+        let one = Complex::new(T::ONE, T::ZERO);
+        let unset = ([[zero; 6]; 4], beam::Interior { frame: [[zero; 6]; 4], map: [[one; 4]; 4] });
+        let mut frames = [unset; N];
+        let mut states = [before[0], before[1], before[2], slope];
+        for k in j..N {
+            let (carried, base) = beam::carry_through(&fields[k], &states, T::ZERO)?;
+            frames[k] = (carried.tip, base);
+            if k + 1 < N {
+                states = carried.tip.map(|y| self.through_joint(k, &bodies[k], &y));
             }
         }
-        Ok(ChainMode { frequency: w, fields, bases, chain })
+        let tip = &frames[N - 1].0;
+        let [r0, r1, r2] = self.links[N - 1].tip_conditions(&bodies[N - 1], tip);
+        // The slope's share, per unit weight of each of the tip frame's states.
+        let mut r3 = [zero; 4];
+        for (i, entry) in r3.iter_mut().enumerate() {
+            let mut weights = [zero; 4];
+            weights[i] = one;
+            for k in (j..N).rev() {
+                let base = frames[k].1.state(&weights);
+                if k == j {
+                    *entry = share(&base)?;
+                } else {
+                    let tip_before = self.back_through_joint(k - 1, &bodies[k - 1], &base);
+                    weights = beam::weights_on(&fields[k - 1], &frames[k - 1].0, &tip_before)?;
+                }
+            }
+        }
+        let weights = super::linalg::solve([r0, r1, r2, r3], [zero, zero, zero, one])
+            .ok_or_else(|| Error::at_resonance(w))?;
+        let at_tip = beam::state_of(tip, &weights);
+        Ok([finite_response(at_tip[0])?, finite_response(at_tip[2])?])
     }
 
     /// The tip receptance matrix at `w` (damped by the links' loss factors): the displacement of
@@ -430,6 +561,42 @@ fn stable<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     }
     chain.check_stable::<D, Ch>(pose, payload)?;
     Ok(chain)
+}
+
+/// The joint transmissibility of the coupled chain of bending links for the joint at the base of
+/// the link `joint` (`Link(0)` the base's) ([`BendingChain::transmissibility`]).
+pub fn transmissibility<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    joint: crate::Link,
+    w: T,
+    payload: Payload<T>,
+) -> Result<[Complex<T>; 2], Error> {
+    let joint = joint.index_in(Ch::CHAIN)?;
+    if joint >= N {
+        return Err(Error::LinkOutOfRange { link: joint, links: N });
+    }
+    if N == 1 {
+        return rod::transmissibility::<N, T, Ch::FirstLink>(pose, w, payload);
+    }
+    let w = check_frequency(w)?;
+    BendingChain::<N, T>::of::<D, Ch>(pose, payload)?.transmissibility(w, joint)
+}
+
+/// The point receptance matrix of the coupled chain of bending links at `at`
+/// ([`BendingChain::point_receptance`]).
+pub fn point_receptance_matrix<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    w: T,
+    at: Point,
+    payload: Payload<T>,
+) -> Result<[[Complex<T>; 2]; 2], Error> {
+    let lengths = Constants::<N, T>::of::<Ch>().length;
+    let (k, s) = at.check_in(Ch::CHAIN, &lengths)?;
+    if N == 1 {
+        return rod::point_receptance_matrix::<N, T, Ch::FirstLink>(pose, w, s.to_f64(), payload);
+    }
+    let w = check_frequency(w)?;
+    BendingChain::<N, T>::of::<D, Ch>(pose, payload)?.point_receptance(w, k, s)
 }
 
 /// The natural frequencies of the coupled chain of bending links

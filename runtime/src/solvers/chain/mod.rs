@@ -35,7 +35,7 @@ mod system;
 mod transfer;
 mod vibrations;
 
-pub use bending::{bending_mode, receptance_matrix};
+pub use bending::{bending_mode, point_receptance_matrix, receptance_matrix, transmissibility};
 pub use stability::critical_speed;
 pub use steady::steady_state;
 pub use system::{point_receptance, receptance};

@@ -367,6 +367,10 @@ pub fn point_receptance<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>
     at: Point,
     payload: Payload<T>,
 ) -> Result<Complex<T>, Error> {
+    if N > 1 && Ch::BENDS {
+        // The along-along entry of the bending chain's point receptance matrix.
+        return Ok(point_receptance_matrix::<N, D, T, Ch>(pose, w, at, payload)?[0][0]);
+    }
     if let Route::Rod = route::<N, T, Ch>(pose)? {
         at.check_in(Ch::CHAIN, &lengths::<N, T, Ch>())?;
         return rod::point_receptance::<N, T, Ch::FirstLink>(pose, w, at.s, payload);
