@@ -231,3 +231,92 @@ mod payload {
         bencher.bench_local(|| Rod::new().receptance(black_box(&pose), black_box(5000.0)));
     }
 }
+
+/// The coupled chain of bending links, against the finite-element chain of the tests at the same
+/// pose: the two-link arm with a motor hub and a gripper's payload, bent at the elbow and turning
+/// at 8 rad/s, and three unlike links.
+mod chain {
+    use super::beam_fe::{BeamChain, RotatingBeam};
+    use divan::black_box;
+    use transflex::Pose;
+
+    transflex::chain! {
+        /// A bending arm with a motor hub at its elbow and a gripper's payload.
+        pub struct BendingGripper {
+            base: fixed,
+            link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.8, I = 1.2e-9),
+            hub(m = 0.4, J = 2e-4),
+            link fore(E = 200e9, rho = 7800.0, A = 4e-5, l = 0.6, I = 2.5e-10),
+            payload(m = 0.3, J = 1e-4),
+        }
+    }
+
+    transflex::chain! {
+        /// Three unlike links, two hubs.
+        pub struct ThreeUnlike {
+            base: fixed,
+            link(E = 70e9, rho = 2700.0, A = 1.2e-4, l = 0.7, I = 2e-9),
+            hub(m = 0.5, J = 3e-4),
+            link(E = 110e9, rho = 4400.0, A = 6e-5, l = 0.5, I = 6e-10),
+            hub(m = 0.2),
+            link(E = 70e9, rho = 2700.0, A = 4e-5, l = 0.35, I = 2e-10),
+        }
+    }
+
+    const ANGLES: [f64; 2] = [0.3, 1.2];
+    const RATE: f64 = 8.0;
+
+    fn pose() -> Pose<2> {
+        Pose::rigid(ANGLES, RATE)
+    }
+
+    /// Between the first two frequencies.
+    const W: f64 = 30.0;
+
+    #[divan::bench]
+    fn tip_receptance_matrix_2_links(bencher: divan::Bencher) {
+        let (arm, pose) = (BendingGripper::new(), pose());
+        bencher.bench_local(|| arm.receptance_matrix(black_box(&pose), black_box(W)));
+    }
+
+    #[divan::bench(sample_count = 20)]
+    fn natural_frequencies_6_2_links(bencher: divan::Bencher) {
+        let (arm, pose) = (BendingGripper::new(), pose());
+        bencher.bench_local(|| arm.natural_frequencies::<6>(black_box(&pose)));
+    }
+
+    #[divan::bench(sample_count = 20)]
+    fn natural_frequencies_6_3_links(bencher: divan::Bencher) {
+        let (chain, pose) = (ThreeUnlike::new(), Pose::rigid([0.0, 0.5, -1.0], RATE));
+        bencher.bench_local(|| chain.natural_frequencies::<6>(black_box(&pose)));
+    }
+
+    #[divan::bench]
+    fn transmissibility_2_links(bencher: divan::Bencher) {
+        let (arm, pose) = (BendingGripper::new(), pose());
+        bencher.bench_local(|| arm.transmissibility(black_box(&pose), transflex::Link(1), black_box(W)));
+    }
+
+    /// The finite-element chain's tip receptance matrix at the same pose with 30 elements a link
+    /// (the tests' accuracy for it), its steady axial force given (a closed form stands in for the
+    /// axial elements: the solve is what is timed).
+    #[divan::bench(sample_count = 10)]
+    fn finite_elements_receptance_30(bencher: divan::Bencher) {
+        let beam = |ea: f64, ei: f64, rho_a: f64, l: f64, tip_mass: f64, tip_inertia: f64| RotatingBeam {
+            ea,
+            ei,
+            rho_a,
+            l,
+            rate: RATE,
+            tip_mass,
+            tip_inertia,
+        };
+        let links = vec![
+            beam(70e9 * 1e-4, 70e9 * 1.2e-9, 0.27, 0.8, 0.4, 2e-4),
+            beam(200e9 * 4e-5, 200e9 * 2.5e-10, 7800.0 * 4e-5, 0.6, 0.3, 1e-4),
+        ];
+        let tension = |k: usize, s: f64| links[k].steady_force(s);
+        let chain = BeamChain { links: links.clone(), angles: ANGLES.to_vec(), tension: &tension };
+        bencher.bench_local(|| chain.assembled(black_box(30)).receptance(black_box(W), 0.0));
+    }
+}
