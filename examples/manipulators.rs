@@ -16,7 +16,9 @@ use std::f64::consts::PI;
 use std::path::PathBuf;
 
 // Public, so that `cargo doc --example manipulators` shows their derived equations.
-pub use chains::{BendingGripperArm, BendingRod, GripperArm, LoadedBendingRod, ThreeLink, TwoLink};
+pub use chains::{
+    BendingGripperArm, BendingRod, FlexibleArm, GripperArm, LoadedBendingRod, ThreeLink, TwoLink,
+};
 use figure::{Panel, Scale, Series, figure, line_chart};
 use transflex::{Complex, Error, Link, Modes, Payload, Pose};
 
@@ -284,6 +286,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // Its frequencies, and the coupled arm's, against the payload's mass (set at run time).
     let path = out.join("payload_frequencies.svg");
     payload_frequencies(&path)?;
+    written.push(path);
+    // An arm whose links both bend, as one coupled chain: its spectrum against the rate, the
+    // elbow angle and the payload; its modes drawn on it; its joints' transmissibilities.
+    let path = out.join("flexible_arm_frequencies.svg");
+    flexible_arm_frequencies(&path)?;
+    written.push(path);
+    let path = out.join("flexible_arm_modes.svg");
+    flexible_arm_modes(&path)?;
+    written.push(path);
+    let path = out.join("flexible_arm_transmissibility.svg");
+    flexible_arm_transmissibility(&path)?;
     written.push(path);
 
     println!("Two-link arm turning rigidly: the tip's |alpha| along e2, coupled chain against link 2 alone");
@@ -822,4 +835,231 @@ fn mode_shapes<const N: usize>(
         Scale::Linear,
         series,
     )
+}
+
+/// `FlexibleArm`'s description, for the notes of its figures.
+const FLEXIBLE_ARM: &str = "Arm: upper link 0.8 m (A = 1·10⁻⁴ m², I = 1.2·10⁻⁹ m⁴), a 0.4 kg motor (2·10⁻⁴ kg m²) at \
+     the elbow, fore link 0.6 m (A = 6·10⁻⁵ m², I = 3·10⁻¹⁰ m⁴), both aluminium (E = 70 GPa, ρ = 2700 \
+     kg/m³) and bending; a gripper's part of 0.3 kg and 1·10⁻⁴ kg m² at the tip (set at run time); \
+     coupled model, undamped.";
+
+/// `FlexibleArm`'s first natural frequencies, bending and axial together, against the rigid rate
+/// (the elbow stretched and at 90°), against the elbow angle (at rest and turning) and against the
+/// payload's mass: the coupled chain of bending links.
+fn flexible_arm_frequencies(path: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
+    let arm = FlexibleArm::new();
+    let modes = 4;
+    // Each mode's line over `xs`, up to the first `x` past a critical speed.
+    let lines = |points: &dyn Fn(f64) -> Result<[f64; 4], Error>,
+                 xs: &[f64]|
+     -> Result<Vec<Vec<(f64, f64)>>, Error> {
+        let mut lines = vec![Vec::new(); modes];
+        for &x in xs {
+            let w = match points(x) {
+                Err(Error::PastCriticalSpeed { .. }) => break,
+                found => found?,
+            };
+            for (line, w) in lines.iter_mut().zip(w) {
+                line.push((x, w));
+            }
+        }
+        Ok(lines)
+    };
+    // Against the rate: stretched and at a right angle.
+    let rates: Vec<f64> = (0..=60).map(|i| 60.0 * i as f64 / 60.0).collect();
+    let mut by_rate = Vec::new();
+    for (elbow, dashed) in [(0.0, false), (PI / 2.0, true)] {
+        let found = lines(&|rate| arm.natural_frequencies(&Pose::rigid([0.0, elbow], rate)), &rates)?;
+        for (n, points) in found.into_iter().enumerate() {
+            let label = if dashed {
+                format!("mode {}, elbow 90°", n + 1)
+            } else {
+                format!("mode {}, stretched", n + 1)
+            };
+            let line = Series::new(label, points).color(n);
+            by_rate.push(if dashed { line.dashed() } else { line });
+        }
+    }
+    by_rate.push(Series::new("w = Ω", vec![(5.0, 5.0), (60.0, 60.0)]).dotted().color(7));
+    // Against the elbow angle: at rest and turning at 30 rad/s.
+    let elbows: Vec<f64> = (0..=72).map(|i| 180.0 * i as f64 / 72.0).collect();
+    let mut by_elbow = Vec::new();
+    for (rate, dashed) in [(0.0, true), (30.0, false)] {
+        let found =
+            lines(&|deg| arm.natural_frequencies(&Pose::rigid([0.0, deg.to_radians()], rate)), &elbows)?;
+        for (n, points) in found.into_iter().enumerate() {
+            let label = format!("mode {}, Ω = {rate} rad/s", n + 1);
+            let line = Series::new(label, points).color(n);
+            by_elbow.push(if dashed { line.dashed() } else { line });
+        }
+    }
+    // Against the payload's mass, at rest and elbow 90°.
+    // Finer where a light part already moves the frequencies most.
+    let masses: Vec<f64> = (0..=40).map(|i| 2.0 * (i as f64 / 40.0).powi(2)).collect();
+    let elbow = Pose::rigid([0.0, PI / 2.0], 0.0);
+    let found =
+        lines(&|m| FlexibleArm::new().with_payload(gripper(m)?)?.natural_frequencies(&elbow), &masses)?;
+    let by_mass = found
+        .into_iter()
+        .enumerate()
+        .map(|(n, p)| Series::new(format!("mode {}", n + 1), p).color(n))
+        .collect();
+    let critical = arm.critical_speed(&[0.0, 2.6])?;
+    let folded = by_elbow.iter().filter_map(|s| s.points.last().map(|p| p.0)).fold(180.0f64, f64::min);
+    figure(
+        path,
+        "An arm whose links both bend, as one coupled chain: its first four frequencies",
+        &[
+            FLEXIBLE_ARM.into(),
+            "Top: against the rigid rate Ω, elbow stretched (solid) and at 90° (dashed): the steady pull \
+             stiffens every mode of the stretched arm; with the elbow at 90° the first mode softens instead, \
+             the spin softening outgrowing what the pull adds to it (the dotted line is w = Ω)."
+                .into(),
+            format!(
+                "Middle: against the elbow angle at rest (dashed) and turning at 30 rad/s (solid): folding the \
+                 arm trades the upper link's bending against the fore link's axial motion, and folded far the \
+                 turn compresses the fore link until its static stiffness fails: turning at 30 rad/s the arm \
+                 diverges past an elbow of {folded:.0}°, where the line ends (its critical speed at 2.6 rad is \
+                 {critical:.1} rad/s)."
+            ),
+            "Bottom: at rest, elbow 90°, against the mass of the gripper's part (a compact body of radius \
+             3 cm), set at run time on the chain value (with_payload): no rebuild."
+                .into(),
+        ],
+        vec![
+            Panel::new("rigid rotation rate Ω, rad/s", "natural frequency, rad/s", Scale::Log, by_rate)
+                .y_range(5.0, 1000.0),
+            Panel::new("elbow angle, degrees", "natural frequency, rad/s", Scale::Log, by_elbow)
+                .y_range(5.0, 1000.0),
+            Panel::new("payload mass, kg", "natural frequency, rad/s", Scale::Log, by_mass)
+                .y_range(5.0, 1000.0),
+        ],
+    )
+}
+
+/// `FlexibleArm`'s first three modes drawn on its geometry, elbow 60°, at rest and turning: the
+/// displacement along and across each link (`ChainMode::at`, its real part: the shape at the
+/// instant the last tip is at its largest displacement), scaled and added to the arm.
+fn flexible_arm_modes(path: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
+    let arm = FlexibleArm::new();
+    let elbow = PI / 3.0;
+    let lengths = [0.8, 0.6];
+    let (scale, samples) = (0.12, 60);
+    let axes = [[1.0, 0.0], [elbow.cos(), elbow.sin()]];
+    let base = [[0.0, 0.0], [lengths[0], 0.0]];
+    let mut series = vec![
+        Series::new(
+            "the arm undeformed",
+            vec![
+                (0.0, 0.0),
+                (lengths[0], 0.0),
+                (lengths[0] + lengths[1] * axes[1][0], lengths[1] * axes[1][1]),
+            ],
+        )
+        .color(7),
+    ];
+    let mut largest_imaginary: f64 = 0.0;
+    for (rate, dashed) in [(0.0, true), (30.0, false)] {
+        let pose = Pose::rigid([0.0, elbow], rate);
+        for n in 0..3 {
+            let mode = arm.bending_mode(&pose, n)?;
+            let mut shape = Vec::new();
+            for (k, &l) in lengths.iter().enumerate() {
+                for i in 0..=samples {
+                    let s = l * i as f64 / samples as f64;
+                    let [u, v] = mode.at(Link(k).at(s))?;
+                    largest_imaginary = largest_imaginary.max(u.im.abs().max(v.im.abs()));
+                    shape.push((k, s, u.re, v.re));
+                }
+            }
+            let largest = shape.iter().fold(0.0f64, |m, &(_, _, u, v)| m.max(u.hypot(v)));
+            let points = shape
+                .iter()
+                .map(|&(k, s, u, v)| {
+                    let ([ex, ey], [bx, by]) = (axes[k], base[k]);
+                    let (du, dv) = (scale * u / largest, scale * v / largest);
+                    (bx + (s + du) * ex - dv * ey, by + (s + du) * ey + dv * ex)
+                })
+                .collect();
+            let label = format!("mode {}, Ω = {rate} rad/s: {:.1} rad/s", n + 1, mode.frequency());
+            let line = Series::new(label, points).color(n);
+            series.push(if dashed { line.dashed() } else { line });
+        }
+    }
+    figure(
+        path,
+        "An arm whose links both bend: its first modes drawn on it, at rest and turning",
+        &[
+            FLEXIBLE_ARM.into(),
+            format!(
+                "Elbow at 60°. Each mode's displacement along and across every link (bending_mode's U and V, \
+                 in each link's frame of its rigid motion, so that the fore link carries the upper link's tip \
+                 displacement and slope), its real part, scaled to 0.12 m at its largest and drawn on the arm \
+                 to scale; dashed at rest, solid turning at 30 rad/s. Turning, the Coriolis force and the bent \
+                 elbow make the shapes complex: their imaginary part, a quarter period later, reaches \
+                 {largest_imaginary:.2} of the unit tip displacement."
+            ),
+        ],
+        vec![Panel::new("x, m", "y, m", Scale::Linear, series).x_range(-0.15, 1.35).y_range(-0.25, 0.75)],
+    )
+}
+
+/// `FlexibleArm`'s joint transmissibilities: the tip's displacement across the fore link per unit
+/// harmonic angle of the base joint and of the elbow, at rest and turning, with the natural
+/// frequencies where they resonate and the real zeros between.
+fn flexible_arm_transmissibility(path: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
+    let arm = FlexibleArm::new();
+    let (lo, hi) = (1.0, 700.0);
+    let mut panels = Vec::new();
+    let mut notes = vec![FLEXIBLE_ARM.into()];
+    for (joint, name) in [(0, "the base joint"), (1, "the elbow")] {
+        let mut series = Vec::new();
+        for (rate, dashed) in [(0.0, true), (30.0, false)] {
+            let pose = Pose::rigid([0.0, PI / 3.0], rate);
+            let resonances = modes(arm.natural_frequencies::<10>(&pose));
+            let across = move |w: f64| arm.transmissibility(&pose, Link(joint), w).map(|t| t[1]);
+            let along = move |w: f64| arm.transmissibility(&pose, Link(joint), w).map(|t| t[0]);
+            let line = Series::new(
+                format!("across, Ω = {rate} rad/s"),
+                sample::flexibility(&across, lo, hi, 3000, &resonances),
+            )
+            .color(0);
+            series.push(if dashed { line.dashed() } else { line });
+            let line = Series::new(
+                format!("along, Ω = {rate} rad/s"),
+                sample::flexibility(&along, lo, hi, 3000, &resonances),
+            )
+            .color(1);
+            series.push(if dashed { line.dashed() } else { line });
+            if rate == 0.0 {
+                let zeros = zeros_of(&across, lo, hi, 4000);
+                // One series, broken between the zeros.
+                let marks = zeros.iter().flat_map(|&z| [(z, 1e-7), (z, 1e2), (f64::NAN, f64::NAN)]).collect();
+                series.push(Series::new("real zeros across, at rest", marks).dotted().color(7));
+                let listed: Vec<String> = zeros.iter().map(|z| format!("{z:.1}")).collect();
+                notes.push(match listed.is_empty() {
+                    true => format!("Driven by {name}: no real zero across at rest below {hi} rad/s."),
+                    false => format!(
+                        "Driven by {name}: real zeros across at rest at {} rad/s (dotted).",
+                        listed.join(", ")
+                    ),
+                });
+            }
+        }
+        panels.push(
+            Panel::new("frequency w, rad/s", &format!("|T| of {name}, m/rad"), Scale::Log, series)
+                .y_range(1e-7, 1e2),
+        );
+    }
+    notes.push(
+        "Elbow at 60°: the tip's displacement along and across the fore link per radian of the joint's \
+         harmonic angle (transmissibility), at rest (dashed) and turning at 30 rad/s (solid). Slowly both \
+         turn the arm as if rigid: per radian of the base joint the tip moves across the fore link by its \
+         radius's projection on the fore link's axis (1.0 m) and along it by the projection across it \
+         (0.69 m), per radian of the elbow across by the fore link's length (0.6 m). The zeros off the real axis of \
+         w (at real s = iw: the non-minimum-phase ones of a joint-to-tip transfer function) are not drawn. \
+         Sampled densely about each resonance and sign change, clipped to the drawn range."
+            .into(),
+    );
+    figure(path, "An arm whose links both bend: its joints' transmissibilities", &notes, panels)
 }

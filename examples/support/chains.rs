@@ -88,3 +88,16 @@ transflex::chain! {
         payload(m = 0.27),
     }
 }
+
+transflex::chain! {
+    /// A two-link arm whose links both bend (slender aluminium tubes of solid section), with a
+    /// motor at its elbow and a gripper whose part changes in service (set at run time): the
+    /// coupled chain of bending links.
+    pub struct FlexibleArm {
+        base: fixed,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.8, I = 1.2e-9),
+        hub(m = 0.4, J = 2e-4),
+        link fore(E = 70e9, rho = 2700.0, A = 6e-5, l = 0.6, I = 3e-10),
+        payload(m = 0.3, J = 1e-4),
+    }
+}
