@@ -334,8 +334,8 @@ fn single_precision_follows_double() {
     figure("bending_chain.f32.frequencies", error(frequency));
     figure("bending_chain.f32.receptance", error(receptance));
     // At rest single precision resolves the frequencies to its rounding (1e-7); turning, its error
-    // grows with the rate, to 1.2e-4 for the folded arm at 12 rad/s (the joints' turn of the
-    // frame into the next link's units costs digits the stretched arm does not lose).
+    // grows with the rate, to 6e-5 for the folded arm at 12 rad/s (the joints' turn of the frame
+    // into the next link's units costs digits the stretched arm does not lose).
     assert!(frequency < 2e-4, "{frequency:e}");
     assert!(receptance < 1e-4, "{receptance:e}");
 }

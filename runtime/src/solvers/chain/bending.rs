@@ -74,6 +74,12 @@ type Frame<T, const C: usize> = ([State<Complex<T>>; C], beam::Interior<Complex<
 /// The frame carried to the last tip, with the last link's field there.
 type AtTip<T> = ([State<Complex<T>>; 3], BeamField<Complex<T>>);
 
+/// How near the count isolates each natural frequency before its polish, relative: well above
+/// the count's own resolution near a low frequency in single precision (about 2e-3: the segments'
+/// stiffness dwarfs the inertia there), near enough that the characteristic function is close to
+/// linear across the bracket.
+const ISOLATION: f64 = 1e-2;
+
 /// Every link's undamped field and tip body at one real frequency.
 type Undamped<const N: usize, T> = ([BeamField<Complex<T>>; N], [Block<Complex<T>>; N]);
 
@@ -444,10 +450,9 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
 
     /// The lowest `M` natural frequencies, axial and bending together, ascending, of a chain at
     /// constant rates whose static stiffness is positive ([`stable`]): each isolated by the count
-    /// (so that none is missed) to `epsilon^(1/4)` of itself, then polished on the characteristic
-    /// function to the scalar's resolution ([`Self::polished`]: the count's own resolution near a
-    /// low frequency, where the segments' stiffness dwarfs the inertia, is far coarser in single
-    /// precision), or, where the polish does not settle in the bracket, resolved on the count.
+    /// (so that none is missed) to [`ISOLATION`] of itself, then polished on the characteristic
+    /// function to the scalar's resolution ([`Self::polished`]), or, where the polish does not
+    /// settle in the bracket, resolved on the count.
     fn natural_frequencies<const M: usize>(&self) -> Result<[T; M], Error> {
         const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
         self.frequencies_from(0)
@@ -456,7 +461,7 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
     /// [`Self::natural_frequencies`] from the `first`-th on.
     fn frequencies_from<const M: usize>(&self, first: usize) -> Result<[T; M], Error> {
         let scale = self.scale();
-        let reach = T::EPSILON.sqrt().sqrt();
+        let reach = c::<T>(ISOLATION);
         let count = |w: T| self.count_below(w);
         let isolated: [T; M] =
             counted_to(count, |_| T::NAN, first, scale, Error::NoConvergence, Accuracy::Bracket(reach))?;
