@@ -62,6 +62,25 @@ transflex::chain! {
 }
 
 transflex::chain! {
+    /// One beam of `TwoBeams`' whole length.
+    pub struct OneBeam {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 1.0, I = 1e-8 / 12.0),
+    }
+}
+
+transflex::chain! {
+    /// `BendingGripper` rigid in bending: the axial model of the same arm.
+    pub struct RigidGripper {
+        base: fixed,
+        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.8),
+        hub(m = 0.4, J = 2e-4),
+        link fore(E = 200e9, rho = 7800.0, A = 4e-5, l = 0.6),
+        payload(m = 0.3, J = 1e-4),
+    }
+}
+
+transflex::chain! {
     /// A chain mixing a link rigid in bending with a bending one: refused by the coupled model.
     pub struct Mixed {
         base: fixed,
@@ -433,4 +452,95 @@ fn joint_transmissibilities_match_the_finite_elements() {
     });
     figure("bending_chain.fe.transmissibility", error(worst));
     assert!(worst < 1e-6, "{worst:e}");
+}
+
+#[test]
+fn the_steady_bending_of_a_bent_turning_chain_matches_the_finite_elements() {
+    // A bent chain turning at a constant rate bends in its steady state: its centrifugal load has a
+    // component across every outer link.
+    let mut worst: f64 = 0.0;
+    let mut largest: f64 = 0.0;
+    for (angles, rate) in [([0.0, 0.9, -1.4], 15.0), ([0.3, -0.6, 1.1], 25.0)] {
+        let pose = Pose::rigid_of(angles, rate);
+        let steady = ThreeUnlike::new().steady_state(&pose).unwrap();
+        let reference = Reference::of(&THREE, &[[0.5, 3e-4], [0.2, 0.0]], Payload::NONE, rate);
+        let elements = 40;
+        let fe = reference.chain(&angles, |chain| chain.static_bending(elements));
+        for (k, &[.., l, _]) in THREE.iter().enumerate() {
+            // Deflections relative to the link's largest, slopes to its largest.
+            let size = fe[k].iter().fold([0.0f64; 2], |m, v| [m[0].max(v[0].abs()), m[1].max(v[1].abs())]);
+            largest = largest.max(size[0]);
+            for node in (4..=elements).step_by(4) {
+                let s = l * node as f64 / elements as f64;
+                let ours = steady.bending(transflex::Link(k).at(s)).unwrap();
+                let [v, slope] = fe[k][node];
+                worst = worst.max(((ours.transverse_displacement - v) / size[0]).abs());
+                worst = worst.max(((ours.slope - slope) / size[1]).abs());
+            }
+        }
+    }
+    figure("bending_chain.fe.static_bending", error(worst));
+    // The chain bends visibly: micrometres to millimetres at these rates.
+    assert!(largest > 1e-6, "{largest:e}");
+    assert!(worst < 1e-6, "{worst:e}");
+}
+
+#[test]
+fn the_steady_bending_of_collinear_links_under_an_angular_acceleration_is_one_beams() {
+    // Two collinear links accelerating as one are the long beam accelerating: its root moment, its
+    // moment at the joint, its deflections relative to the root and to the joint's tangent (to the
+    // order of the steady strain, at most this fraction of it).
+    let mut worst: f64 = 0.0;
+    for (rate, acceleration) in [(0.0f64, 40.0f64), (20.0, -25.0), (45.0, 60.0)] {
+        let pose = Pose::rigid_of([0.3, 0.0], rate).with_accelerations([acceleration, 0.0]);
+        let chain: transflex::SteadyState<2> = TwoBeams::new().steady_state(&pose).unwrap();
+        let beam = OneBeam::new()
+            .steady_state(&Pose::rigid_of([0.3], rate).with_accelerations([acceleration]))
+            .unwrap();
+        let at = |k: usize, s: f64| chain.bending(transflex::Link(k).at(s)).unwrap();
+        let long = |s: f64| beam.bending(transflex::Link(0).at(s)).unwrap();
+        let moment = long(0.0).bending_moment.abs();
+        let (joint, tip) = (long(0.5), long(1.0));
+        let deflection = tip.transverse_displacement.abs();
+        let relative = tip.transverse_displacement - joint.transverse_displacement - 0.5 * joint.slope;
+        for (ours, theirs, size) in [
+            (at(0, 0.0).bending_moment, long(0.0).bending_moment, moment),
+            (at(1, 0.0).bending_moment, joint.bending_moment, moment),
+            (at(1, 0.0).shear_force, joint.shear_force, moment),
+            (at(0, 0.5).transverse_displacement, joint.transverse_displacement, deflection),
+            (at(0, 0.25).slope, long(0.25).slope, tip.slope.abs()),
+            (at(1, 0.5).transverse_displacement, relative, deflection),
+            (at(1, 0.5).slope, tip.slope - joint.slope, tip.slope.abs()),
+        ] {
+            // The chain's static problem keeps the centrifugal and Euler forces on the steady
+            // stretch, which the one link's stage 2 leaves out: they differ by the order of the
+            // steady strain, `rho (Omega^2 + |dOmega/dt|) l^2 / E`.
+            let strain = 2700.0 * (rate * rate + acceleration.abs()) / 70e9;
+            let difference = ((ours - theirs) / size).abs();
+            assert!(difference < strain, "{rate} {acceleration}: {ours:e} {theirs:e}");
+            worst = worst.max(difference / strain);
+        }
+    }
+    figure("bending_chain.static_bending.long_beam", format!("{worst:.2}"));
+}
+
+#[test]
+fn a_straight_arm_keeps_the_axial_critical_speed_a_folded_one_diverges_in_bending() {
+    let arm = BendingGripper::new();
+    let straight = arm.critical_speed(&[0.0, 0.0]).unwrap();
+    assert_eq!(straight, RigidGripper::new().critical_speed(&[0.0, 0.0]).unwrap());
+    let folded = arm.critical_speed(&[0.0, 2.8]).unwrap();
+    assert!(folded < 0.05 * straight, "{folded} {straight}");
+    // Past it every solver refuses the pose, naming it.
+    let past = Pose::rigid_of([0.0, 2.8], 1.1 * folded);
+    let named = |e: Error| matches!(e, Error::PastCriticalSpeed { critical, .. } if critical == folded);
+    assert!(named(arm.receptance_matrix(&past, 10.0).unwrap_err()));
+    assert!(named(arm.transmissibility(&past, transflex::Link(1), 10.0).unwrap_err()));
+    assert!(named(arm.natural_frequencies::<2>(&past).unwrap_err()));
+    assert!(named(arm.steady_state(&past).unwrap_err()));
+    // Past the axial critical speed too, the folded arm's is named.
+    let far = Pose::rigid_of([0.0, 2.8], 1.01 * RigidGripper::new().critical_speed(&[0.0, 2.8]).unwrap());
+    assert!(named(arm.receptance_matrix(&far, 10.0).unwrap_err()));
+    figure("bending_chain.critical_speed.straight", format!("{straight:.1}"));
+    figure("bending_chain.critical_speed.folded", format!("{folded:.2}"));
 }

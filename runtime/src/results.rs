@@ -5,7 +5,7 @@ use core::fmt;
 
 use crate::derived::LinkConstants;
 use crate::error::finite;
-use crate::solvers::beam::{self, BeamField, BendingState, Cantilever, StaticBending};
+use crate::solvers::beam::{self, BeamField, BendingState, Cantilever, LinkBending};
 use crate::{Complex, Error, Link, Point, Real};
 
 /// The most modes one search resolves, for every chain: `Modes<N, M>` and the spectra
@@ -55,7 +55,7 @@ pub struct LinkSteadyState<T = f64> {
     pub(crate) uniform: T,
     pub(crate) linear: T,
     /// The static bending of a bending link; `None` for a link rigid in bending.
-    pub(crate) bending: Option<StaticBending<T>>,
+    pub(crate) bending: Option<LinkBending<T>>,
     /// The link's constants, as derived (a reference to them: the result stays small, and each
     /// accessor converts the one it reads).
     pub(crate) link: &'static LinkConstants,

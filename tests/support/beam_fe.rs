@@ -374,6 +374,44 @@ impl BeamChain<'_> {
     /// joint's angle, a jump of the slope from the link before to the link after it (the base's
     /// slope itself for joint 0).
     fn matrices_jumping(&self, elements: usize, jump: Option<usize>) -> ([DMatrix<f64>; 4], [usize; 2]) {
+        let local = 4 * (elements + 1);
+        let (map, global, tip) = self.dof_map(elements, jump);
+        let mut matrices = [(); 4].map(|_| DMatrix::<f64>::zeros(global, global));
+        for (k, link) in self.links.iter().enumerate() {
+            let tension = |s: f64| (self.tension)(k, s);
+            let (m, g, stiffness, _) = link.assembled_with(elements, &tension);
+            let elastic = RotatingBeam { rate: 0.0, tip_mass: 0.0, tip_inertia: 0.0, ..*link }
+                .assembled_with(elements, &|_| 0.0)
+                .2;
+            let maps = &map[k];
+            for (matrix, part) in matrices.iter_mut().zip([&m, &g, &stiffness, &elastic]) {
+                for i in 0..local {
+                    for j in 0..local {
+                        let value = part[(i, j)];
+                        if value == 0.0 {
+                            continue;
+                        }
+                        for &(gi, ci) in &maps[i] {
+                            for &(gj, cj) in &maps[j] {
+                                matrix[(gi, gj)] += ci * value * cj;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        (matrices, tip)
+    }
+
+    /// Each link's local DOFs (`u, u', v, v'` of its nodes `0..=elements`) as combinations of the
+    /// chain's (`(global DOF, coefficient)` pairs), how many the chain has (one more, the joint's
+    /// angle, where `jump` names a joint), and the last tip's `u` and `v`.
+    #[allow(clippy::type_complexity, reason = "a map of lists of pairs, read where it is built")]
+    fn dof_map(
+        &self,
+        elements: usize,
+        jump: Option<usize>,
+    ) -> (Vec<Vec<Vec<(usize, f64)>>>, usize, [usize; 2]) {
         let n = self.links.len();
         let local = 4 * (elements + 1);
         // Each link's own DOFs: its base's u', then u, u', v, v' of its nodes 1..=elements.
@@ -402,31 +440,67 @@ impl BeamChain<'_> {
                 _ => [vec![(ps, 1.0)], jumped].concat(),
             }
         };
-        let mut matrices = [(); 4].map(|_| DMatrix::<f64>::zeros(global, global));
-        for (k, link) in self.links.iter().enumerate() {
-            let tension = |s: f64| (self.tension)(k, s);
-            let (m, g, stiffness, _) = link.assembled_with(elements, &tension);
-            let elastic = RotatingBeam { rate: 0.0, tip_mass: 0.0, tip_inertia: 0.0, ..*link }
-                .assembled_with(elements, &|_| 0.0)
-                .2;
-            let maps: Vec<Vec<(usize, f64)>> = (0..local).map(|d| map(k, d / 4, d % 4)).collect();
-            for (matrix, part) in matrices.iter_mut().zip([&m, &g, &stiffness, &elastic]) {
-                for i in 0..local {
-                    for j in 0..local {
-                        let value = part[(i, j)];
-                        if value == 0.0 {
-                            continue;
-                        }
-                        for &(gi, ci) in &maps[i] {
-                            for &(gj, cj) in &maps[j] {
-                                matrix[(gi, gj)] += ci * value * cj;
-                            }
-                        }
+        let maps = (0..n).map(|k| (0..local).map(|d| map(k, d / 4, d % 4)).collect()).collect();
+        (maps, global, [own_dof(n - 1, elements, 0), own_dof(n - 1, elements, 2)])
+    }
+
+    /// The static bending turning at the constant rate of the links (BENDING §3, stage 2, in the
+    /// frame of each link's rigid motion): `K q = f` with `K` the stiffness less the spin softening,
+    /// the geometric stiffness of the steady axial force included, and `f` the consistent load of
+    /// the rigid motion's centrifugal force `rho A Omega^2 P(s)` on every link (`P` the point's
+    /// rigid position in its link's frame) and `m Omega^2 P` on the hubs and the payload. Per link,
+    /// `[v, v']` at its nodes `0..=elements` taken from its joint's tangent (the displacement less
+    /// the base's and its turn): the link's own bending.
+    pub fn static_bending(&self, elements: usize) -> Vec<Vec<[f64; 2]>> {
+        let ([_, _, k, _], _) = self.matrices(elements);
+        let (map, global, _) = self.dof_map(elements, None);
+        let mut f = nalgebra::DVector::<f64>::zeros(global);
+        let mut base = [0.0, 0.0];
+        for (link, (beam, maps)) in self.links.iter().zip(&map).enumerate() {
+            if link > 0 {
+                // The base point of this link in its own frame: the tip before, turned by -phi.
+                let before = &self.links[link - 1];
+                let (x, y) = (base[0] + before.l, base[1]);
+                let (sin, cos) = self.angles[link].sin_cos();
+                base = [cos * x + sin * y, -sin * x + cos * y];
+            }
+            let h = beam.l / elements as f64;
+            let omega2 = beam.rate * beam.rate;
+            let mut local = vec![0.0; 4 * (elements + 1)];
+            for e in 0..elements {
+                for (x, weight) in GAUSS {
+                    let [n, _, _] = hermite(x, h);
+                    let s = (e as f64 + x) * h;
+                    for a in 0..4 {
+                        let dof = 4 * e + [0, 1, 4, 5][a];
+                        local[dof] += beam.rho_a * omega2 * (base[0] + s) * n[a] * weight * h;
+                        local[dof + 2] += beam.rho_a * omega2 * base[1] * n[a] * weight * h;
                     }
                 }
             }
+            let tip = 4 * elements;
+            local[tip] += beam.tip_mass * omega2 * (base[0] + beam.l);
+            local[tip + 2] += beam.tip_mass * omega2 * base[1];
+            for (d, value) in local.iter().enumerate() {
+                for &(g, c) in &maps[d] {
+                    f[g] += c * value;
+                }
+            }
         }
-        (matrices, [own_dof(n - 1, elements, 0), own_dof(n - 1, elements, 2)])
+        let q = k.lu().solve(&f).expect("a regular static stiffness below the critical speed");
+        let value = |k: usize, d: usize| map[k][d].iter().map(|&(g, c)| c * q[g]).sum::<f64>();
+        (0..self.links.len())
+            .map(|k| {
+                let h = self.links[k].l / elements as f64;
+                let (v0, slope0) = (value(k, 2), value(k, 3));
+                (0..=elements)
+                    .map(|node| {
+                        let s = node as f64 * h;
+                        [value(k, 4 * node + 2) - v0 - slope0 * s, value(k, 4 * node + 3) - slope0]
+                    })
+                    .collect()
+            })
+            .collect()
     }
 
     /// The last tip's displacement along and across the last link per unit harmonic angle of

@@ -1004,6 +1004,79 @@ pub struct StaticBending<T> {
     tip: [T; 6],
 }
 
+/// The static bending of a link of the coupled chain of bending links (BENDING §3, stage 2, as
+/// the chain solves it: `runtime/src/solvers/chain/bending.rs`): its static field (at `w = 0`) and
+/// its state at its base, in the frame of its rigid motion and shifted by the rigid position
+/// (`Z = (U, V) + P`, in which the rigid motion's loads are the field's own inertia). The state at
+/// a point is one carry of the base state; its bending is taken from the joint's tangent (the
+/// displacement and slope less the base's and the base's turn), as a link alone has it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ChainStaticBending<T> {
+    /// `[E A, E I, l]`.
+    pub(crate) constants: [T; 3],
+    /// `[a_uu, a_uv, a_vu, a_vv]` at `w = 0`.
+    pub(crate) coefficients: [T; 4],
+    pub(crate) tension: Tension<T>,
+    pub(crate) base: [T; 6],
+}
+
+impl<T: Real> ChainStaticBending<T> {
+    /// The static field.
+    fn field(&self) -> BeamField<T> {
+        let [ea, ei, length] = self.constants;
+        let [a_uu, a_uv, a_vu, a_vv] = self.coefficients;
+        BeamField { ea, ei, length, a_uu, a_uv, a_vu, a_vv, tension: self.tension, modulus: T::ONE }
+    }
+
+    /// The state at `s`, m from the base.
+    pub fn at(&self, s: T) -> Result<BendingState<T>, Error> {
+        let y = if s == T::ZERO { self.base } else { state_at(&self.field(), &self.base, s)? };
+        let b = &self.base;
+        Ok(BendingState {
+            transverse_displacement: y[2] - b[2] - b[3] * s,
+            slope: y[3] - b[3],
+            bending_moment: y[4],
+            shear_force: -y[5],
+        })
+    }
+}
+
+/// A link's static bending: a link alone (the decoupled model's, or a chain of one link) or one
+/// of the coupled chain of bending links.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LinkBending<T> {
+    /// A link alone, clamped at its joint.
+    Alone(StaticBending<T>),
+    /// A link of the coupled chain.
+    InChain(ChainStaticBending<T>),
+}
+
+impl<T: Real> LinkBending<T> {
+    /// The state at `s`, m from the base ([`StaticBending::at`], [`ChainStaticBending::at`]).
+    pub fn at(&self, s: T) -> Result<BendingState<T>, Error> {
+        match self {
+            LinkBending::Alone(b) => b.at(s),
+            LinkBending::InChain(b) => b.at(s),
+        }
+    }
+
+    /// The moment at the root, N m: what the link exerts on its joint.
+    pub fn root_moment(&self) -> T {
+        match self {
+            LinkBending::Alone(b) => b.root_moment(),
+            LinkBending::InChain(b) => b.base[4],
+        }
+    }
+
+    /// The force across the link at the root, N: what the link exerts on its joint.
+    pub fn root_shear(&self) -> T {
+        match self {
+            LinkBending::Alone(b) => b.root_shear(),
+            LinkBending::InChain(b) => -b.base[5],
+        }
+    }
+}
+
 impl<T: Real> StaticBending<T> {
     /// The static system.
     fn field(&self) -> BeamField<T> {

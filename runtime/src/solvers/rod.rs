@@ -958,8 +958,11 @@ pub fn steady_state<const N: usize, T: Real, R: Rod<N>>(
         return Err(Error::FreeBaseDrift { link: 0, rate: R::absolute_rate(pose).to_f64() });
     }
     check_stable::<N, T, R>(pose, payload)?;
-    let bending =
-        if R::FLEXURAL_RIGIDITY > 0.0 { Some(static_bending::<N, T, R>(pose, payload)?) } else { None };
+    let bending = if R::FLEXURAL_RIGIDITY > 0.0 {
+        Some(super::beam::LinkBending::Alone(static_bending::<N, T, R>(pose, payload)?))
+    } else {
+        None
+    };
     let state = |a: T, b: T| LinkSteadyState {
         z,
         a,

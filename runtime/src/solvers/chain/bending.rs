@@ -31,7 +31,9 @@
 //! Williams' count over every link's segments and joints ([`super::super::beam::count_chain`]),
 //! so that none is missed, and resolved on it.
 
-use super::super::beam::{self, BeamField, Block, Cantilever, State, Tension, carry, count_chain};
+use super::super::beam::{
+    self, BeamField, Block, Cantilever, ChainStaticBending, State, Tension, carry, count_chain,
+};
 use super::super::spectrum::{counted, counted_to, first_past};
 use super::*;
 use crate::ChainMode;
@@ -96,6 +98,10 @@ pub(super) struct BendingChain<const N: usize, T> {
     tension: [Tension<T>; N],
     /// `[cos phi_k, sin phi_k]`, as derived.
     turns: [[T; 2]; N],
+    /// The axial steady state (stage 1), whose `N0` the tension is.
+    axial: SteadyState<N, T>,
+    /// The chain's angular acceleration `dOmega/dt`, rad/s^2 (every link's: it turns as one).
+    acceleration: T,
 }
 
 impl<const N: usize, T: Real> BendingChain<N, T> {
@@ -138,6 +144,8 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
             fields: Ch::bending_fields(pose),
             tension,
             turns: Ch::frame_turns(pose),
+            axial: steady,
+            acceleration: pose.accelerations[0],
         })
     }
 
@@ -422,6 +430,89 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
         Ok([finite_response(at_tip[0])?, finite_response(at_tip[2])?])
     }
 
+    /// The static bending of every link (BENDING §3, stage 2): the static problem at `w = 0`, the
+    /// steady force `N0` of stage 1 its geometric stiffness.
+    ///
+    /// In the frame of a link's rigid motion the rigid motion's loads are the field's own inertia
+    /// on the rigid position `P(s) = p + s e_x` (`p` the link's base point in its frame): turning as
+    /// one, a point of the chain accelerates as `L(P + W)` with `L` the frame's operator, so that in
+    /// `Z = W + P` the balances are the homogeneous field's, with the axial force `N + E A`
+    /// (`E A Z_x' = N + E A`). The clamped base is `Z = 0`, a joint passes `Z` turned and the
+    /// hub's inertia on it as it does `W`; what is left are constants: at each joint the links'
+    /// `E A` (`(E A_(k+1), 0) - R(-phi) (E A_k, 0)` on the force) and the hub's rotary inertia
+    /// `J dOmega/dt` on the moment, at the tip the last link's `E A` and the payload's `J_p
+    /// dOmega/dt`. Their particular solution is carried from the first joint that has one
+    /// (`beam::state_at`), the clamped base's three states as a frame, and the tip's conditions
+    /// fix the frame's weights; each link's base state is the two brought back to it.
+    fn static_bending(&self) -> Result<[ChainStaticBending<T>; N], Error> {
+        let (zero, one) = (Complex::new(T::ZERO, T::ZERO), Complex::new(T::ONE, T::ZERO));
+        let re = |x: T| Complex::new(x, T::ZERO);
+        let frames = self.frames(T::ZERO, |_| one)?;
+        let accel = self.acceleration;
+        // The constants at the joint at the tip of link `k`, on the state at the base of `k + 1`.
+        let source = |k: usize| -> State<Complex<T>> {
+            let [cos, sin] = self.turns[k + 1];
+            let (before, after) = (self.links[k].ea, self.links[k + 1].ea);
+            [
+                zero,
+                re(after - cos * before),
+                zero,
+                zero,
+                re(self.links[k].tip.inertia * accel),
+                re(-sin * before),
+            ]
+        };
+        // The particular solution at each link's base, and at the last tip.
+        let mut particular = [[zero; 6]; N];
+        let mut at_tip = [zero; 6];
+        let mut started = false;
+        for k in 0..N {
+            if k > 0 {
+                let mapped = if started {
+                    self.through_joint(k - 1, &frames.bodies[k - 1], &at_tip)
+                } else {
+                    [zero; 6]
+                };
+                let constant = source(k - 1);
+                particular[k] = core::array::from_fn(|i| mapped[i] + constant[i]);
+                started = started || particular[k].iter().any(|x| *x != zero);
+            }
+            if started {
+                at_tip = beam::state_at(&frames.fields[k], &particular[k], self.links[k].length)?;
+            }
+        }
+        // The tip's conditions (dimensionless: over E A, E I / l^2, E I / l) on the frame, less the
+        // particular's: `N + E A - m_p L_x(Z) = E A`, `-Q - m_p L_y(Z) = 0`, `M = -J_p dOmega/dt`.
+        let last = &self.links[N - 1];
+        let bodies = &frames.bodies[N - 1];
+        let rows = last.tip_conditions(bodies, &frames.frames[N - 1].0);
+        let [[p0], [p1], [p2]] = last.tip_conditions(bodies, &[at_tip]);
+        let rhs = [one - p0, -p1, re(-last.tip.inertia * accel * last.length / last.ei) - p2];
+        let weights = super::linalg::solve(rows, rhs)
+            .ok_or(Error::NonFinite { what: "the static bending stiffness of the chain (singular)" })?;
+        let homogeneous = self.bases(&frames, weights)?;
+        let mut out = [ChainStaticBending {
+            constants: [T::ZERO; 3],
+            coefficients: [T::ZERO; 4],
+            tension: Tension::NONE,
+            base: [T::ZERO; 6],
+        }; N];
+        for (k, slot) in out.iter_mut().enumerate() {
+            let f = &frames.fields[k];
+            let base: [T; 6] = core::array::from_fn(|i| (homogeneous[k][i] + particular[k][i]).re);
+            if !base.iter().all(|x| x.is_finite()) {
+                return Err(Error::NonFinite { what: "the static bending of the chain" });
+            }
+            *slot = ChainStaticBending {
+                constants: [f.ea, f.ei, f.length],
+                coefficients: [f.a_uu.re, f.a_uv.re, f.a_vu.re, f.a_vv.re],
+                tension: f.tension,
+                base,
+            };
+        }
+        Ok(out)
+    }
+
     /// The tip receptance matrix at `w` (damped by the links' loss factors): the displacement of
     /// the last tip along and across the last link per unit harmonic force along and across it,
     /// `[[along/along, along/across], [across/along, across/across]]`, m/N.
@@ -506,33 +597,91 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
 /// The rigid rotation rate at the joint angles `angles` at which the chain of bending links first
 /// diverges, rad/s: where its static stiffness (the geometric stiffness of the steady axial
 /// force, the spin softening) first has a negative eigenvalue (a folded arm, whose outer links
-/// are in compression), or where the axial steady state first ceases to exist, whichever comes
-/// first. Bisected on the count at `w = 0` to the last bit.
+/// are in compression), or else the axial critical speed of the chain rigid in bending, where its
+/// steady axial force diverges.
+///
+/// The static count is taken at rates doubling from the scale of the first bending mode, up to
+/// [`BELOW_AXIAL`] of the axial critical speed or as far as the carry reaches (its segments span
+/// the steady force's wave number, which grows with the rate: about 0.4 of the axial critical
+/// speed for a slender link), and bisected to the last bit between the last rate it found stable
+/// and the first it found diverging. A chain that stays stable as far as the count reaches keeps
+/// the axial critical speed; the poses between, where no count can be made, every solver refuses
+/// (`NoConvergence`).
 fn critical_speed_of<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     angles: &[T; N],
     payload: Payload<T>,
 ) -> Result<T, Error> {
-    let failed = core::cell::Cell::new(None);
-    let past = |rate: T| match BendingChain::<N, T>::of::<D, Ch>(&Pose::rigid_of(*angles, rate), payload) {
-        Err(Error::PastCriticalSpeed { .. }) => true,
-        Err(e) => {
-            failed.set(Some(e));
-            true
+    let axial = divergence_speed::<N, D, T, Ch>(angles, payload.mass)?;
+    let below = axial * c::<T>(BELOW_AXIAL);
+    let diverged = |rate: T| -> Result<bool, Error> {
+        match BendingChain::<N, T>::of::<D, Ch>(&Pose::rigid_of(*angles, rate), payload) {
+            Err(Error::PastCriticalSpeed { .. }) => Ok(true),
+            Err(e) => Err(e),
+            Ok(chain) => Ok(chain.count_below(T::ZERO)? > 0),
         }
-        Ok(chain) => chain.count_below(T::ZERO).map_or_else(
-            |e| {
-                failed.set(Some(e));
-                true
-            },
-            |n| n > 0,
-        ),
     };
     let at_rest = BendingChain::<N, T>::of::<D, Ch>(&Pose::rigid_of(*angles, T::ZERO), payload)?;
-    let critical = first_past(past, T::ZERO, at_rest.scale());
+    let (mut stable, mut rate) = (T::ZERO, at_rest.scale().min(below));
+    for _ in 0..64 {
+        match diverged(rate) {
+            Ok(true) => break,
+            Ok(false) if rate >= below => return Ok(axial),
+            Ok(false) => (stable, rate) = (rate, (T::TWO * rate).min(below)),
+            // Past the carry's reach: stable as far as it goes.
+            Err(Error::NoConvergence) => return Ok(axial),
+            Err(e) => return Err(e),
+        }
+    }
+    let failed = core::cell::Cell::new(None);
+    let past = |r: T| {
+        diverged(r).unwrap_or_else(|e| {
+            failed.set(Some(e));
+            true
+        })
+    };
+    let critical = first_past(past, stable, rate);
     match failed.get() {
         Some(e) => Err(e),
         None => critical,
     }
+}
+
+/// How near the axial critical speed the static count of [`critical_speed_of`] looks for a
+/// divergence in bending, relative.
+const BELOW_AXIAL: f64 = 0.9;
+
+/// The chain at `pose` ([`BendingChain::of`]), a pose past the axial critical speed refused
+/// naming the chain's own ([`critical_speed_of`]: a folded arm's is its bending's).
+fn chain_at<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    payload: Payload<T>,
+) -> Result<BendingChain<N, T>, Error> {
+    match BendingChain::<N, T>::of::<D, Ch>(pose, payload) {
+        Err(Error::PastCriticalSpeed { rate, acceleration, .. }) => Err(Error::PastCriticalSpeed {
+            rate,
+            acceleration,
+            critical: critical_speed_of::<N, D, T, Ch>(&pose.angles, payload)?.to_f64(),
+        }),
+        chain => chain,
+    }
+}
+
+/// The chain at `pose` below its critical speed: the same pose at a constant rate (the Euler
+/// force of an angular acceleration is circulatory: stability is the conservative pose's) has a
+/// positive static stiffness ([`BendingChain::check_stable`]). What every solver of the chain
+/// takes: receptances, spectra, modes and steady state say the same about a pose.
+fn checked<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    payload: Payload<T>,
+) -> Result<BendingChain<N, T>, Error> {
+    let chain = chain_at::<N, D, T, Ch>(pose, payload)?;
+    if chain.acceleration == T::ZERO {
+        chain.check_stable::<D, Ch>(pose, payload)?;
+    } else {
+        let constant_rate = Pose { accelerations: [T::ZERO; N], ..*pose };
+        chain_at::<N, D, T, Ch>(&constant_rate, payload)?.check_stable::<D, Ch>(&constant_rate, payload)?;
+    }
+    Ok(chain)
 }
 
 /// The tip receptance matrix of the coupled chain of bending links ([`BendingChain::tip_receptance`]).
@@ -548,7 +697,7 @@ pub fn receptance_matrix<const N: usize, const D: usize, T: Real, Ch: Coupled<N>
         return Err(Error::RigidInBending);
     }
     let w = check_frequency(w)?;
-    BendingChain::<N, T>::of::<D, Ch>(pose, payload)?.tip_receptance(w)
+    checked::<N, D, T, Ch>(pose, payload)?.tip_receptance(w)
 }
 
 /// The chain of bending links at a pose whose static stiffness is positive
@@ -560,12 +709,30 @@ fn stable<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     payload: Payload<T>,
     solver: &'static str,
 ) -> Result<BendingChain<N, T>, Error> {
-    let chain = BendingChain::<N, T>::of::<D, Ch>(pose, payload)?;
+    let chain = chain_at::<N, D, T, Ch>(pose, payload)?;
     if chain.fields.iter().any(|[_, a_uv, a_vu, _]| a_uv[0] != T::ZERO || a_vu[0] != T::ZERO) {
         return Err(Error::ChangingRate { solver });
     }
     chain.check_stable::<D, Ch>(pose, payload)?;
     Ok(chain)
+}
+
+/// The steady state of the coupled chain of bending links: the axial steady state (stage 1 of
+/// BENDING §3) with every link's static bending (stage 2, [`BendingChain::static_bending`]). The
+/// pose must turn as one (accelerating or not) below its critical speed: the one at the same
+/// rate and angles without the acceleration (the Euler force is circulatory: stability is the
+/// conservative pose's).
+pub(super) fn bending_steady_state<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+    pose: &Pose<N, T>,
+    payload: Payload<T>,
+) -> Result<SteadyState<N, T>, Error> {
+    let chain = checked::<N, D, T, Ch>(pose, payload)?;
+    let bending = chain.static_bending()?;
+    let mut steady = chain.axial;
+    for (link, bending) in steady.links.iter_mut().zip(bending) {
+        link.bending = Some(beam::LinkBending::InChain(bending));
+    }
+    Ok(steady)
 }
 
 /// The joint transmissibility of the coupled chain of bending links for the joint at the base of
@@ -584,7 +751,7 @@ pub fn transmissibility<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>
         return rod::transmissibility::<N, T, Ch::FirstLink>(pose, w, payload);
     }
     let w = check_frequency(w)?;
-    BendingChain::<N, T>::of::<D, Ch>(pose, payload)?.transmissibility(w, joint)
+    checked::<N, D, T, Ch>(pose, payload)?.transmissibility(w, joint)
 }
 
 /// The point receptance matrix of the coupled chain of bending links at `at`
@@ -601,7 +768,7 @@ pub fn point_receptance_matrix<const N: usize, const D: usize, T: Real, Ch: Coup
         return rod::point_receptance_matrix::<N, T, Ch::FirstLink>(pose, w, s.to_f64(), payload);
     }
     let w = check_frequency(w)?;
-    BendingChain::<N, T>::of::<D, Ch>(pose, payload)?.point_receptance(w, k, s)
+    checked::<N, D, T, Ch>(pose, payload)?.point_receptance(w, k, s)
 }
 
 /// The natural frequencies of the coupled chain of bending links

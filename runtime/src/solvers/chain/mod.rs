@@ -93,7 +93,8 @@ pub(super) fn route<const N: usize, T: Real, Ch: Coupled<N>>(pose: &Pose<N, T>) 
         return Ok(Route::Rod);
     }
     if Ch::BENDS {
-        return Err(Error::BendingNotModelled { solver: "the coupled chain of several links" });
+        // The bending chain's solvers enter before this; what comes here does not model it.
+        return Err(Error::BendingNotModelled { solver: "this solver of a coupled chain of several links" });
     }
     check_scalar::<T>(Ch::MAGNITUDES)?;
     pose.check()?;

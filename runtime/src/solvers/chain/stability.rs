@@ -261,7 +261,7 @@ pub(super) fn past_critical<const N: usize, const D: usize, T: Real, Ch: Coupled
 
 /// The rigid rotation rate (joints locked at `angles`) at which the first elastic mode diverges:
 /// where the static stiffness first has a negative eigenvalue ([`Frozen::diverged_count`]).
-fn divergence_speed<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
+pub(super) fn divergence_speed<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     angles: &[T; N],
     payload: T,
 ) -> Result<T, Error> {

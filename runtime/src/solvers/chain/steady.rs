@@ -13,6 +13,9 @@ pub fn steady_state<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
     payload: Payload<T>,
 ) -> Result<SteadyState<N, T>, Error> {
+    if N > 1 && Ch::BENDS {
+        return bending_steady_state::<N, D, T, Ch>(pose, payload);
+    }
     if let Route::Rod = route::<N, T, Ch>(pose)? {
         let link = rod::steady_state::<N, T, Ch::FirstLink>(pose, payload)?;
         return Ok(SteadyState { links: [link; N], chain: Ch::CHAIN });

@@ -796,6 +796,11 @@ pub fn modes<const N: usize, const D: usize, const M: usize, T: Real, Ch: Couple
     payload: Payload<T>,
 ) -> Result<Modes<N, M, T>, Error> {
     const { assert!(M <= MAX_MODES, "at most transflex::MAX_MODES modes are resolved per call") };
+    if N > 1 && Ch::BENDS {
+        return Err(Error::BendingNotModelled {
+            solver: "`modes` of a chain of bending links (its axial shapes alone would leave out the bending: `bending_mode` gives each mode)",
+        });
+    }
     if let Route::Rod = route::<N, T, Ch>(pose)? {
         let found = rod::modes::<N, M, T, Ch::FirstLink>(pose, payload)?;
         return Ok(Modes {
@@ -831,6 +836,11 @@ pub fn mode_shape<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     at: Point,
     payload: Payload<T>,
 ) -> Result<Complex<T>, Error> {
+    if N > 1 && Ch::BENDS {
+        return Err(Error::BendingNotModelled {
+            solver: "`mode_shape` of a chain of bending links (its axial shape alone would leave out the bending: `bending_mode` gives each mode's `U` and `V`)",
+        });
+    }
     let length = lengths::<N, T, Ch>();
     let (link, s) = at.check_in(Ch::CHAIN, &length)?;
     if let Route::Rod = route::<N, T, Ch>(pose)? {
