@@ -71,6 +71,9 @@ FIRMWARE_ROWS = [
      "bend.payload.natural_frequencies_3", None, None),
     ("two-link arm with an elbow motor and the part, `natural_frequencies::<3>`, turning rigidly (coupled, "
      "general path)", "gripper.natural_frequencies_3", None, None),
+    ("two-link arm whose links both bend, with an elbow motor and the part, `natural_frequencies::<3>`, "
+     "turning at 8 rad/s (coupled chain of bending links, counted)", "flex.natural_frequencies_3", None, None),
+    ("the same, `receptance_matrix`", "flex.receptance_matrix", None, None),
 ]
 
 # The benchmarks, in this order, each run once with these arguments (the receptance's rows take

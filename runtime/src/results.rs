@@ -384,7 +384,10 @@ impl<const N: usize, T: Real> ChainMode<N, T> {
     pub fn at(&self, at: Point) -> Result<[Complex<T>; 2], Error> {
         let lengths = self.fields.map(|f| f.length);
         let (k, s) = at.check_in(self.chain, &lengths)?;
-        let state = beam::state_at(&self.fields[k], &self.bases[k], s)?;
+        let (Some(field), Some(base)) = (self.fields.get(k), self.bases.get(k)) else {
+            return Err(Error::LinkOutOfRange { link: k, links: N });
+        };
+        let state = beam::state_at(field, base, s)?;
         Ok([state[0], state[2]])
     }
 }

@@ -33,6 +33,12 @@ pub fn part<T: transflex::Real>() -> transflex::Payload<T> {
 /// The bending rod turning at 30 rad/s (`eta = 2`) and accelerating at 100 rad/s^2.
 pub const BENDING_POSE: transflex::Pose<1> = transflex::Pose::new([0.0], [30.0]).with_accelerations([100.0]);
 
+/// The arm whose links both bend, elbow at 60 degrees, turning at 8 rad/s.
+pub const FLEXIBLE_POSE: transflex::Pose<2> = transflex::Pose::new([0.0, core::f64::consts::FRAC_PI_3], [8.0, 0.0]);
+
+/// Between its first two frequencies, rad/s.
+pub const FLEXIBLE_FREQUENCY: f64 = 25.0;
+
 /// The two-link arm's move in the time domain: a cycloidal rest-to-rest move of 5 ms, simulated
 /// with 4 trial functions per link in steps of 10 us (500 steps: the move and 1.25 periods of the
 /// first mode after it).
@@ -118,6 +124,18 @@ pub fn values<T: transflex::Real>(out: &mut impl FnMut(&'static str, f64)) -> Re
     let gripper = GripperArm::<T>::new().with_payload(part())?;
     for w in gripper.natural_frequencies::<3>(&scalar_pose(&TWO_POSES[0]))? {
         out("payload.gripper.frequency", w.to_f64());
+    }
+    // The arm whose links both bend, one coupled chain, with the part: its first three frequencies
+    // and its tip receptance matrix between the first two.
+    let flexible = FlexibleArm::<T>::new().with_payload(part())?;
+    let bent = scalar_pose(&FLEXIBLE_POSE);
+    for w in flexible.natural_frequencies::<3>(&bent)? {
+        out("flex.frequency", w.to_f64());
+    }
+    for row in flexible.receptance_matrix(&bent, T::from_f64(FLEXIBLE_FREQUENCY))? {
+        for z in row {
+            out("flex.receptance_matrix.re", z.re.to_f64());
+        }
     }
     // Along the move: the largest tip displacement, and the tip at the move's middle.
     let mut sim = two_link_simulation::<T>()?;

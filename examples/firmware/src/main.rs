@@ -9,9 +9,9 @@ use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprintln};
 use transflex::{Error, Link, Motion, Real};
 use transflex_firmware::{
-    BENDING_POSE, BendingRod, Cost, FREQUENCIES, GripperArm, LoadedBendingRod, MOVE_STEPS, THREE_POSES,
-    TWO_POSES, ThreeLink, TwoLink, measure, part, scalar_pose, start_clock, two_link_move,
-    two_link_simulation, values,
+    BENDING_POSE, BendingRod, Cost, FLEXIBLE_FREQUENCY, FLEXIBLE_POSE, FREQUENCIES, FlexibleArm, GripperArm,
+    LoadedBendingRod, MOVE_STEPS, THREE_POSES, TWO_POSES, ThreeLink, TwoLink, measure, part, scalar_pose,
+    start_clock, two_link_move, two_link_simulation, values,
 };
 
 /// Prints one solver's cost (its result kept by `measure`, its error reported).
@@ -72,6 +72,12 @@ fn costs<T: Real>(scalar: &str) -> Result<(), Error> {
     cost(scalar, "bend.payload.natural_frequencies_3", measure(|| loaded.natural_frequencies::<3>(p1)))?;
     let gripper = GripperArm::<T>::new().with_payload(part())?;
     cost(scalar, "gripper.natural_frequencies_3", measure(|| gripper.natural_frequencies::<3>(p2)))?;
+    // The arm whose links both bend, as one coupled chain, with the part.
+    let flexible = FlexibleArm::<T>::new().with_payload(part())?;
+    let bent = &scalar_pose(&FLEXIBLE_POSE);
+    cost(scalar, "flex.natural_frequencies_3", measure(|| flexible.natural_frequencies::<3>(bent)))?;
+    let w = T::from_f64(FLEXIBLE_FREQUENCY);
+    cost(scalar, "flex.receptance_matrix", measure(|| flexible.receptance_matrix(bent, w)))?;
     Ok(())
 }
 

@@ -6,7 +6,7 @@
 
 use core::hint::black_box;
 use transflex::{Link, Pose, Real};
-use transflex_firmware::{GripperArm, LoadedBendingRod, ThreeLink, TwoLink};
+use transflex_firmware::{FlexibleArm, GripperArm, LoadedBendingRod, ThreeLink, TwoLink};
 
 transflex::chain! {
     /// A two-link arm whose fore link bends: the bending solvers of the decoupled model.
@@ -165,6 +165,19 @@ fn solve_all<T: Real>() {
             keep(sim.step(black_box(at(1e-5)), &p2, &black_box([at(1.0), at(2.0)])));
             keep(sim.tip_displacement());
         }
+    }
+    // The coupled chain of bending links, its part set at run time: every one of its solvers.
+    if let Ok(flexible) = FlexibleArm::<T>::new().with_payload(part) {
+        keep(flexible.natural_frequencies::<3>(&p2));
+        keep(flexible.eigenvalues::<3>(&p2));
+        keep(flexible.receptance(&p2, w));
+        keep(flexible.receptance_matrix(&p2, w));
+        keep(flexible.point_receptance_matrix(&p2, w, Link(link).at(s)));
+        keep(flexible.transmissibility(&p2, Link(link), w));
+        keep(flexible.bending_mode(&p2, mode).and_then(|m| m.at(Link(link).at(s))));
+        keep(flexible.steady_state(&p2).and_then(|st| st.bending(Link(link).at(s))));
+        keep(flexible.growth_rates(&p2, &mut [T::ZERO; 2]));
+        keep(flexible.critical_speed(&p2.angles));
     }
 }
 

@@ -150,6 +150,7 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
     }
 
     /// Link `k`'s field at `i w = iw` on `(U, V)`, with the complex modulus `modulus`.
+    #[inline(always)]
     fn field_at(&self, k: usize, iw: Complex<T>, modulus: Complex<T>) -> BeamField<Complex<T>> {
         let at = |p: Poly<T>| Complex::new(p[0], T::ZERO) + iw * p[1] + iw * iw * p[2];
         let [a_uu, a_uv, a_vu, a_vv] = self.fields[k].map(at);
@@ -168,18 +169,23 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
     }
 
     /// The inertia of the body at link `k`'s tip at `w` (its field `f`: [`Cantilever::body`]).
+    #[inline(always)]
     fn body(&self, k: usize, w: T, f: &BeamField<Complex<T>>) -> Block<Complex<T>> {
         self.links[k].body(w, f)
     }
 
-    /// The state at the base of link `k + 1` of the state `y` at the tip of link `k` (the module's
-    /// joint conditions), `body` the inertia of the hub there.
-    fn through_joint(&self, k: usize, body: &Block<Complex<T>>, y: &State<Complex<T>>) -> State<Complex<T>> {
+    /// The state at the base of the link after a joint of the state `y` at the tip of the link
+    /// before (the module's joint conditions), the joint turning the frame by `(cos phi, sin phi)`,
+    /// `body` the inertia of the hub there.
+    fn through_joint(
+        [cos, sin]: [T; 2],
+        body: &Block<Complex<T>>,
+        y: &State<Complex<T>>,
+    ) -> State<Complex<T>> {
         let [u, n, v, slope, moment, shear] = *y;
         let d = [u, v, slope];
         let inertia = |i: usize| body[i][0] * d[0] + body[i][1] * d[1] + body[i][2] * d[2];
         let (along, across, moment) = (n - inertia(0), -shear - inertia(1), moment - inertia(2));
-        let [cos, sin] = self.turns[k + 1];
         [
             u * cos + v * sin,
             along * cos + across * sin,
@@ -203,7 +209,7 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
                 return Ok((carried.tip, field));
             }
             let body = self.body(k, w, &field);
-            states = carried.tip.map(|y| self.through_joint(k, &body, &y));
+            states = carried.tip.map(|y| Self::through_joint(self.turns[k + 1], &body, &y));
             k += 1;
         }
     }
@@ -241,16 +247,14 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
         None
     }
 
-    /// The state at the tip of link `k` whose state at the base of link `k + 1` is `y`: the joint
-    /// conditions of [`Self::through_joint`] solved back, `body` the inertia of the hub there.
+    /// The state at the tip of the link before a joint whose state at the base of the link after it
+    /// is `y`: the joint conditions of [`Self::through_joint`] solved back.
     fn back_through_joint(
-        &self,
-        k: usize,
+        [cos, sin]: [T; 2],
         body: &Block<Complex<T>>,
         y: &State<Complex<T>>,
     ) -> State<Complex<T>> {
         let [u, n, v, slope, moment, shear] = *y;
-        let [cos, sin] = self.turns[k + 1];
         let (u, v) = (u * cos - v * sin, u * sin + v * cos);
         let (along, across) = (n * cos + shear * sin, n * sin - shear * cos);
         let d = [u, v, slope];
@@ -273,7 +277,7 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
             let (carried, base) = beam::carry_through(&fields[k], &states, T::ZERO)?;
             frames[k] = (carried.tip, base);
             if k + 1 < N {
-                states = carried.tip.map(|y| self.through_joint(k, &bodies[k], &y));
+                states = carried.tip.map(|y| Self::through_joint(self.turns[k + 1], &bodies[k], &y));
             }
         }
         Ok(Frames { fields, bodies, frames })
@@ -293,7 +297,7 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
             let base = frames.frames[k].1.state(&weights);
             bases[k] = base;
             if k > 0 {
-                let tip_before = self.back_through_joint(k - 1, &frames.bodies[k - 1], &base);
+                let tip_before = Self::back_through_joint(self.turns[k], &frames.bodies[k - 1], &base);
                 weights = beam::weights_on(&frames.fields[k - 1], &frames.frames[k - 1].0, &tip_before)?;
             }
         }
@@ -337,6 +341,9 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
     /// solutions' weights on the last tip's frame, brought back to link `k`'s base
     /// ([`Self::bases`]) and carried from there to `s`.
     fn point_receptance(&self, w: T, k: usize, s: T) -> Result<[[Complex<T>; 2]; 2], Error> {
+        if k >= N {
+            return Err(Error::LinkOutOfRange { link: k, links: N });
+        }
         let frames = self.frames(w, |k| Complex::new(T::ONE, self.loss_factor[k]))?;
         let last = &self.links[N - 1];
         let weights = last.tip_weights(w, &frames.bodies[N - 1], &frames.frames[N - 1].0)?;
@@ -365,6 +372,9 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
     /// state beyond the span of the other three, the solution brought back from the tip as
     /// [`Self::bases`] brings it).
     fn transmissibility(&self, w: T, j: usize) -> Result<[Complex<T>; 2], Error> {
+        if j >= N {
+            return Err(Error::LinkOutOfRange { link: j, links: N });
+        }
         let iw = Complex::new(T::ZERO, w);
         let zero = Complex::new(T::ZERO, T::ZERO);
         let fields: [BeamField<Complex<T>>; N] =
@@ -374,7 +384,7 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
         let mut before = self.links[0].clamped_base();
         for k in 0..j {
             let carried = carry(&fields[k], &before)?;
-            before = carried.tip.map(|y| self.through_joint(k, &bodies[k], &y));
+            before = carried.tip.map(|y| Self::through_joint(self.turns[k + 1], &bodies[k], &y));
         }
         let mut slope = [zero; 6];
         slope[3] = Complex::new(T::ONE, T::ZERO);
@@ -404,7 +414,7 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
             let (carried, base) = beam::carry_through(&fields[k], &states, T::ZERO)?;
             frames[k] = (carried.tip, base);
             if k + 1 < N {
-                states = carried.tip.map(|y| self.through_joint(k, &bodies[k], &y));
+                states = carried.tip.map(|y| Self::through_joint(self.turns[k + 1], &bodies[k], &y));
             }
         }
         let tip = &frames[N - 1].0;
@@ -414,15 +424,15 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
         for (i, entry) in r3.iter_mut().enumerate() {
             let mut weights = [zero; 4];
             weights[i] = one;
-            for k in (j..N).rev() {
-                let base = frames[k].1.state(&weights);
-                if k == j {
-                    *entry = share(&base)?;
-                } else {
-                    let tip_before = self.back_through_joint(k - 1, &bodies[k - 1], &base);
-                    weights = beam::weights_on(&fields[k - 1], &frames[k - 1].0, &tip_before)?;
-                }
+            // Back from the last link to link j, each link after j through its joint onto the
+            // tip frame of the one before (by pairs of links: no index for the optimiser to prove).
+            let after_j = frames.iter().zip(&self.turns).skip(j + 1);
+            let before = frames.iter().zip(bodies.iter().zip(&fields)).skip(j);
+            for ((frame, turn), (tip_frame, (body, field))) in after_j.zip(before).rev() {
+                let tip_before = Self::back_through_joint(*turn, body, &frame.1.state(&weights));
+                weights = beam::weights_on(field, &tip_frame.0, &tip_before)?;
             }
+            *entry = share(&frames[j].1.state(&weights))?;
         }
         let weights = super::linalg::solve([r0, r1, r2, r3], [zero, zero, zero, one])
             .ok_or_else(|| Error::at_resonance(w))?;
@@ -469,7 +479,7 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
         for k in 0..N {
             if k > 0 {
                 let mapped = if started {
-                    self.through_joint(k - 1, &frames.bodies[k - 1], &at_tip)
+                    Self::through_joint(self.turns[k], &frames.bodies[k - 1], &at_tip)
                 } else {
                     [zero; 6]
                 };
