@@ -253,6 +253,38 @@ macro_rules! every_solver {
     }};
 }
 
+/// The solvers only a chain of bending links has, at one pose, frequency and point, in `$t`.
+macro_rules! bending_chain_solvers {
+    ($chain:ident, $t:ty, $pose:expr, $w:expr, $s:expr, $what:expr) => {{
+        let arm = $chain::<$t>::new();
+        let pose: Pose<2, $t> = $pose;
+        let w: $t = $w;
+        let what: &str = $what;
+        let at = Link(1).at($s);
+        let matrix = |m: &[[Complex<$t>; 2]; 2]| m.iter().flatten().all(|z| finite_complex(*z));
+        check(&format!("{what} receptance_matrix"), arm.receptance_matrix(&pose, w), matrix);
+        check(&format!("{what} point_receptance_matrix"), arm.point_receptance_matrix(&pose, w, at), matrix);
+        for joint in [Link(0), Link(1), Link(7)] {
+            check(&format!("{what} transmissibility"), arm.transmissibility(&pose, joint, w), |t| {
+                t.iter().all(|z| finite_complex(*z))
+            });
+        }
+        check(&format!("{what} bending_mode"), arm.bending_mode(&pose, 1).and_then(|m| m.at(at)), |v| {
+            v.iter().all(|z| finite_complex(*z))
+        });
+        check(
+            &format!("{what} steady bending"),
+            arm.steady_state(&pose).and_then(|st| st.bending(at)),
+            |b| {
+                finite(b.transverse_displacement)
+                    && finite(b.slope)
+                    && finite(b.bending_moment)
+                    && finite(b.shear_force)
+            },
+        );
+    }};
+}
+
 /// A pose of extremes and ordinary values.
 fn extreme_pose(rng: &mut Rng) -> Pose<2> {
     Pose::new([pick(rng, 3.0), pick(rng, 3.0)], [pick(rng, 300.0), pick(rng, 300.0)])
@@ -311,6 +343,10 @@ fn the_bending_solvers_answer_extreme_input_with_a_finite_value_or_a_true_refusa
             let what = format!("bending case {case} at {pose:?}, w = {w:e}, s = {s:e}");
             every_solver!(BendArm, f64, pose, w, s, &what);
             every_solver!(BendArm, f32, pose.cast(), w as f32, s, &format!("{what} (f32)"));
+            // Turning as one (the chain of bending links' poses) in the other half.
+            let rigid = if case % 2 == 1 { Pose { rates: [pose.rates[0], 0.0], ..pose } } else { pose };
+            bending_chain_solvers!(BendArm, f64, rigid, w, s, &what);
+            bending_chain_solvers!(BendArm, f32, rigid.cast(), w as f32, s, &format!("{what} (f32)"));
         }
         // Ordinary poses too: the bending solvers answer there.
         for case in 0..40 {
