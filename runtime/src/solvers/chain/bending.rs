@@ -26,10 +26,15 @@
 //! relative joint rates or accelerations are refused (`BendingNotModelled`): the difference of
 //! the two frames' accelerations loads the outer links, which this path does not carry yet.
 //!
-//! The forced response carries the three base unknowns of the clamped base through every link
-//! and joint and meets the tip's conditions; the natural frequencies are isolated by Wittrick and
-//! Williams' count over every link's segments and joints ([`super::super::beam::count_chain`]),
-//! so that none is missed, and resolved on it.
+//! The forced responses carry the three base unknowns of the clamped base through every link
+//! and joint and meet the tip's conditions, and bring the solution back to any point
+//! ([`BendingChain::bases`]); the joint transmissibility carries a unit slope jump at its joint as
+//! a fourth state; the natural frequencies are isolated by Wittrick and Williams' count over
+//! every link's segments and joints ([`super::super::beam::count_chain`]), so that none is
+//! missed, and polished on the characteristic function; the modes are the null vectors of the
+//! tip's conditions brought back; the steady state's bending is the static problem in the rigid
+//! position's shift ([`BendingChain::static_bending`]); the critical speed is where the static
+//! count first turns positive ([`critical_speed_of`]). `docs/model.md` §10 gives the whole.
 
 use super::super::beam::{
     self, BeamField, Block, Cantilever, ChainStaticBending, State, Tension, carry, count_chain,
@@ -38,9 +43,11 @@ use super::super::spectrum::{counted, counted_to, first_past};
 use super::*;
 use crate::ChainMode;
 
-/// Where a bending chain's solvers go: the checks every one of them makes, and what it is refused.
+/// What every solver of a chain of bending links checks first: the scalar, the pose, and what
+/// this path does not model (a chain mixing links with and without `I`; a free base, which the
+/// macro refuses to declare; relative joint rates or accelerations).
 #[inline(always)]
-fn check<const N: usize, T: Real, Ch: Coupled<N>>(pose: &Pose<N, T>) -> Result<(), Error> {
+fn check_pose<const N: usize, T: Real, Ch: Coupled<N>>(pose: &Pose<N, T>) -> Result<(), Error> {
     check_scalar::<T>(Ch::MAGNITUDES)?;
     pose.check()?;
     if Ch::FLEXURAL_RIGIDITIES.iter().any(|&ei| ei <= 0.0) {
@@ -105,14 +112,14 @@ pub(super) struct BendingChain<const N: usize, T> {
 }
 
 impl<const N: usize, T: Real> BendingChain<N, T> {
-    /// The chain `Ch` at `pose` carrying `payload`, the pose checked ([`check`]) and its axial
+    /// The chain `Ch` at `pose` carrying `payload`, the pose checked ([`check_pose`]) and its axial
     /// steady state solved (`Err(PastCriticalSpeed)` past a critical speed, where it does not
     /// exist).
     pub(super) fn of<const D: usize, Ch: Coupled<N>>(
         pose: &Pose<N, T>,
         payload: Payload<T>,
     ) -> Result<Self, Error> {
-        check::<N, T, Ch>(pose)?;
+        check_pose::<N, T, Ch>(pose)?;
         let steady = axial_steady_state::<N, D, T, Ch>(pose, payload)?;
         let constants = Ch::LINKS.map(|l| l.to::<T>());
         let rates = absolute(&pose.rates);
@@ -823,6 +830,6 @@ pub(super) fn bending_critical_speed<const N: usize, const D: usize, T: Real, Ch
     angles: &[T; N],
     payload: Payload<T>,
 ) -> Result<T, Error> {
-    check::<N, T, Ch>(&Pose::of(*angles, [T::ZERO; N]))?;
+    check_pose::<N, T, Ch>(&Pose::of(*angles, [T::ZERO; N]))?;
     critical_speed_of::<N, D, T, Ch>(angles, payload)
 }
