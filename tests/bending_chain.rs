@@ -544,3 +544,65 @@ fn a_straight_arm_keeps_the_axial_critical_speed_a_folded_one_diverges_in_bendin
     figure("bending_chain.critical_speed.straight", format!("{straight:.1}"));
     figure("bending_chain.critical_speed.folded", format!("{folded:.2}"));
 }
+
+/// The certification of [`the_spectrum_of_500_random_arms_is_certified`] and its three-link
+/// twin: at `cases` random poses (elbows all round, rates to past the first bending frequency,
+/// `chain(rng, rate)` drawing the rest and solving), the elements' count (10 elements a link)
+/// between consecutive frequencies of ours is each time the number below, so that ours misses
+/// none and has none spurious; past the critical speed both refuse. `(certified, diverging)`.
+fn certify(
+    cases: usize,
+    seed: u64,
+    chain: impl Fn(&mut rng::Rng, f64) -> (Result<[f64; 6], Error>, Reference, Vec<f64>),
+) -> (usize, usize) {
+    let mut rng = rng::Rng(seed);
+    let (mut checked, mut diverging) = (0, 0);
+    for case in 0..cases {
+        let rate = if rng.next() < 0.3 { 0.0 } else { rng.range(-40.0, 40.0) };
+        let (ours, reference, angles) = chain(&mut rng, rate);
+        let fe = reference.chain(&angles, |chain| chain.assembled(10));
+        let frequencies = match ours {
+            Ok(f) => f,
+            Err(Error::PastCriticalSpeed { .. }) => {
+                assert!(fe.static_negatives() > 0, "case {case}: refused, the elements stable");
+                diverging += 1;
+                continue;
+            }
+            Err(e) => panic!("case {case}: {e}"),
+        };
+        assert_eq!(fe.static_negatives(), 0, "case {case}: answered, the elements diverging");
+        let probes =
+            std::iter::once(0.5 * frequencies[0]).chain(frequencies.windows(2).map(|p| 0.5 * (p[0] + p[1])));
+        for (n, w) in probes.enumerate() {
+            assert_eq!(fe.count_below(w), n, "case {case}: {frequencies:?}, the elements' count at {w}");
+        }
+        checked += 1;
+    }
+    (checked, diverging)
+}
+
+#[test]
+fn the_spectrum_of_500_random_arms_is_certified() {
+    let (checked, diverging) = certify(500, 0x6365_7274, |rng, rate| {
+        let payload = Payload { mass: rng.range(0.0, 0.8), inertia: rng.range(0.0, 4e-4) };
+        let angles = [rng.range(-3.1, 3.1), rng.range(-3.1, 3.1)];
+        let arm = BendingGripper::new().with_payload(payload).unwrap();
+        let found = arm.natural_frequencies(&Pose::rigid_of(angles, rate));
+        (found, Reference::of(&GRIPPER, &[[0.4, 2e-4]], payload, rate), angles.to_vec())
+    });
+    figure("bending_chain.certified.arms", checked);
+    figure("bending_chain.certified.arms_diverging", diverging);
+    assert!(checked >= 450, "{checked}");
+}
+
+#[test]
+fn the_spectrum_of_500_random_three_link_chains_is_certified() {
+    let (checked, diverging) = certify(500, 0x7468_7265, |rng, rate| {
+        let angles = [0.0, rng.range(-3.1, 3.1), rng.range(-3.1, 3.1)];
+        let found = ThreeUnlike::new().natural_frequencies(&Pose::rigid_of(angles, rate));
+        (found, Reference::of(&THREE, &[[0.5, 3e-4], [0.2, 0.0]], Payload::NONE, rate), angles.to_vec())
+    });
+    figure("bending_chain.certified.three", checked);
+    figure("bending_chain.certified.three_diverging", diverging);
+    assert!(checked >= 450, "{checked}");
+}
