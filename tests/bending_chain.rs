@@ -371,6 +371,7 @@ fn mode_shapes_match_the_finite_elements() {
     let reference = Reference::of(&GRIPPER, &[[0.4, 2e-4]], payload, rate);
     let frequencies: [f64; 6] = arm.natural_frequencies(&pose).unwrap();
     let elements = 60;
+    let mut worst_share: f64 = 0.0;
     let (worst, largest_across) = reference.chain(&angles, |chain| {
         let fe = chain.assembled(elements);
         let fe_frequencies = fe.frequencies_near(&frequencies[..5]);
@@ -379,6 +380,10 @@ fn mode_shapes_match_the_finite_elements() {
         for (n, &w) in fe_frequencies.iter().enumerate() {
             let mode = arm.bending_mode(&pose, n).unwrap();
             assert_eq!(mode.frequency(), frequencies[n]);
+            let [axial, bending] = mode.energy_shares().unwrap();
+            let fe_shares = chain.energy_shares(elements, w);
+            worst_share = worst_share.max((axial - fe_shares[0]).abs());
+            assert!((axial + bending - 1.0).abs() < 1e-12);
             let shape = fe.mode(w);
             for (k, &[.., l, _]) in GRIPPER.iter().enumerate() {
                 for node in (6..=elements).step_by(6) {
@@ -393,6 +398,8 @@ fn mode_shapes_match_the_finite_elements() {
         (worst, largest_across)
     });
     figure("bending_chain.fe.modes", error(worst));
+    figure("bending_chain.fe.energy_shares", error(worst_share));
+    assert!(worst_share < 1e-6, "{worst_share:e}");
     // The shapes are of order one: a tip displacement of one, larger inside the links.
     assert!(largest_across > 0.5, "{largest_across}");
     assert!(worst < 1e-5, "{worst:e}");

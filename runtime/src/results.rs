@@ -303,11 +303,7 @@ impl<T: Real> BendingMode<T> {
     /// barely moves, scaled to a unit tip displacement); `Err(NoConvergence)` past 256 panels.
     pub fn energy_shares(&self) -> Result<[T; 2], Error> {
         let c = self.cantilever;
-        // The rule's eight nodes on [-1, 1], ascending, with their weights.
-        let rule: [(f64, f64); 8] =
-            core::array::from_fn(
-                |k| if k < 4 { (-GAUSS_8[3 - k].0, GAUSS_8[3 - k].1) } else { GAUSS_8[k - 4] },
-            );
+        let rule = gauss_8();
         let integrals = |panels: usize| -> Result<[T; 2], Error> {
             let half = c.length / T::from_usize(2 * panels);
             let mut sum = [T::ZERO; 2];
@@ -327,31 +323,44 @@ impl<T: Real> BendingMode<T> {
             let m = c.tip.mass;
             Ok([sum[0] + m * tip[0] * tip[0], sum[1] + m * tip[2] * tip[2] + c.tip.inertia * tip[3] * tip[3]])
         };
-        let tolerance = T::from_f64(0.01) * T::EPSILON.sqrt();
-        let mut panels = PANELS.0;
-        let mut coarse = integrals(panels)?;
-        let mut last_change = T::INFINITY;
-        while panels < PANELS.1 {
-            panels *= 2;
-            let fine = integrals(panels)?;
-            let total = fine[0] + fine[1];
-            if !(total > T::ZERO && total.is_finite()) {
-                return Err(Error::NonFinite { what: "the kinetic energy of a bending mode" });
-            }
-            let change = ((fine[0] - coarse[0]).abs() + (fine[1] - coarse[1]).abs()) / total;
-            // Converged; or settled on the rounding of the states themselves, which each panel's
-            // carry makes anew (a mode whose tip barely moves, scaled up to a unit tip
-            // displacement, carries it up): the rule's error falls as `panels^-16`, so two
-            // doublings that no longer shrink the change by 4 are that floor.
-            let settled = change > T::from_f64(0.25) * last_change && change <= T::EPSILON.sqrt();
-            if change <= tolerance || settled {
-                return Ok([fine[0] / total, fine[1] / total]);
-            }
-            last_change = change;
-            coarse = fine;
-        }
-        Err(Error::NoConvergence)
+        shares(integrals)
     }
+}
+
+/// The 8-point Gauss–Legendre rule on `[-1, 1]`, its nodes ascending, with their weights.
+fn gauss_8() -> [(f64, f64); 8] {
+    core::array::from_fn(|k| if k < 4 { (-GAUSS_8[3 - k].0, GAUSS_8[3 - k].1) } else { GAUSS_8[k - 4] })
+}
+
+/// `[axial, bending]` shares of a mode's kinetic energy from its integrals over `panels` equal
+/// panels (`integrals(panels)`), doubled from [`PANELS`]`.0` until two successive ones agree to
+/// `0.01 sqrt(epsilon)` of the total, or until their difference, below `sqrt(epsilon)`, no longer
+/// falls by 4 (the states' own rounding: a mode whose tip barely moves, scaled up to a unit tip
+/// displacement); `Err(NoConvergence)` past [`PANELS`]`.1`.
+fn shares<T: Real>(integrals: impl Fn(usize) -> Result<[T; 2], Error>) -> Result<[T; 2], Error> {
+    let tolerance = T::from_f64(0.01) * T::EPSILON.sqrt();
+    let mut panels = PANELS.0;
+    let mut coarse = integrals(panels)?;
+    let mut last_change = T::INFINITY;
+    while panels < PANELS.1 {
+        panels *= 2;
+        let fine = integrals(panels)?;
+        let total = fine[0] + fine[1];
+        if !(total > T::ZERO && total.is_finite()) {
+            return Err(Error::NonFinite { what: "the kinetic energy of a bending mode" });
+        }
+        let change = ((fine[0] - coarse[0]).abs() + (fine[1] - coarse[1]).abs()) / total;
+        // Converged; or settled on the rounding of the states themselves, which each panel's
+        // carry makes anew: the rule's error falls as `panels^-16`, so two doublings that no
+        // longer shrink the change by 4 are that floor.
+        let settled = change > T::from_f64(0.25) * last_change && change <= T::EPSILON.sqrt();
+        if change <= tolerance || settled {
+            return Ok([fine[0] / total, fine[1] / total]);
+        }
+        last_change = change;
+        coarse = fine;
+    }
+    Err(Error::NoConvergence)
 }
 
 /// One free vibration of the coupled chain of bending links, undamped at a frozen pose at rest or
@@ -370,6 +379,8 @@ pub struct ChainMode<const N: usize, T: Real = f64> {
     pub(crate) fields: [BeamField<Complex<T>>; N],
     /// Each link's state at its base.
     pub(crate) bases: [beam::State<Complex<T>>; N],
+    /// Each link's mass per length `rho A`, kg/m, and the body at its tip (a hub, the payload).
+    pub(crate) masses: [(T, crate::Payload<T>); N],
     /// The identity of the chain (its named links carry it).
     pub(crate) chain: u64,
 }
@@ -389,5 +400,34 @@ impl<const N: usize, T: Real> ChainMode<N, T> {
         };
         let state = beam::state_at(field, base, s)?;
         Ok([state[0], state[2]])
+    }
+
+    /// `[axial, bending]`: the shares of the mode's kinetic energy in the axial and in the
+    /// transverse fields of all the links, `sum int rho A |U|^2 ds` against `sum int rho A |V|^2
+    /// ds` (each hub's and the payload's mass with its point's `|U|^2` and `|V|^2`, its rotary
+    /// inertia with `|V'|^2`), summing to one; integrated as [`BendingMode::energy_shares`]
+    /// integrates them, each point one carry of its link's base state.
+    pub fn energy_shares(&self) -> Result<[T; 2], Error> {
+        let rule = gauss_8();
+        let integrals = |panels: usize| -> Result<[T; 2], Error> {
+            let mut sum = [T::ZERO; 2];
+            for ((field, base), (rho_a, body)) in self.fields.iter().zip(&self.bases).zip(&self.masses) {
+                let half = field.length / T::from_usize(2 * panels);
+                for p in 0..panels {
+                    let mid = half * T::from_usize(2 * p + 1);
+                    for &(x, weight) in &rule {
+                        let state = beam::state_at(field, base, mid + half * T::from_f64(x))?;
+                        let weight = T::from_f64(weight) * half * *rho_a;
+                        sum[0] += weight * state[0].norm_sqr();
+                        sum[1] += weight * state[2].norm_sqr();
+                    }
+                }
+                let tip = beam::state_at(field, base, field.length)?;
+                sum[0] += body.mass * tip[0].norm_sqr();
+                sum[1] += body.mass * tip[2].norm_sqr() + body.inertia * tip[3].norm_sqr();
+            }
+            Ok(sum)
+        };
+        shares(integrals)
     }
 }

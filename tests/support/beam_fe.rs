@@ -519,6 +519,34 @@ impl BeamChain<'_> {
         [x[tip[0]], x[tip[1]]]
     }
 
+    /// `[axial, bending]` shares of the kinetic energy of the free vibration at the natural
+    /// frequency `w` (one of [`AssembledChain::frequencies_near`]'): each link's mass matrix on
+    /// its axial and on its transverse DOFs (its tip body's mass with `u` and `v`, its rotary
+    /// inertia with `v'`), the vibration's local DOFs taken through the joints' map.
+    pub fn energy_shares(&self, elements: usize, w: f64) -> [f64; 2] {
+        let q = self.assembled(elements).null_vector(w);
+        let (map, _, _) = self.dof_map(elements, None);
+        let mut energy = [0.0; 2];
+        for (k, link) in self.links.iter().enumerate() {
+            let tension = |s: f64| (self.tension)(k, s);
+            let (m, _, _, _) = link.assembled_with(elements, &tension);
+            let local: Vec<Complex<f64>> = map[k]
+                .iter()
+                .map(|pairs| pairs.iter().map(|&(g, c)| q[g] * c).sum::<Complex<f64>>())
+                .collect();
+            for i in 0..local.len() {
+                for j in 0..local.len() {
+                    let (across_i, across_j) = (i % 4 >= 2, j % 4 >= 2);
+                    if across_i == across_j && m[(i, j)] != 0.0 {
+                        energy[usize::from(across_i)] += (local[i].conj() * local[j]).re * m[(i, j)];
+                    }
+                }
+            }
+        }
+        let total = energy[0] + energy[1];
+        [energy[0] / total, energy[1] / total]
+    }
+
     /// The chain's matrices with `elements` per link.
     pub fn assembled(&self, elements: usize) -> AssembledChain {
         let (matrices, tip) = self.matrices(elements);
@@ -582,13 +610,7 @@ impl AssembledChain {
     /// displacement of the last tip with the larger of its two components real and positive.
     /// The null vector of the dynamic stiffness, by inverse iteration.
     pub fn mode(&self, w: f64) -> Vec<Vec<[Complex<f64>; 2]>> {
-        let lu = Self::dynamic(&self.matrices, w).lu();
-        let n = self.matrices[0].nrows();
-        let mut q = nalgebra::DVector::from_element(n, Complex::new(1.0, 0.0));
-        for _ in 0..3 {
-            q = lu.solve(&q).expect("a factor of the dynamic stiffness near, not at, its zero");
-            q /= Complex::new(q.norm(), 0.0);
-        }
+        let q = self.null_vector(w);
         let [u, v] = [q[self.tip[0]], q[self.tip[1]]];
         let larger = if u.norm() >= v.norm() { u } else { v };
         let phase = larger.conj() / (larger.norm() * (u.norm_sqr() + v.norm_sqr()).sqrt());
@@ -604,6 +626,19 @@ impl AssembledChain {
                     .collect()
             })
             .collect()
+    }
+
+    /// The null vector of the dynamic stiffness at the natural frequency `w`, of unit norm: by
+    /// inverse iteration.
+    fn null_vector(&self, w: f64) -> nalgebra::DVector<Complex<f64>> {
+        let lu = Self::dynamic(&self.matrices, w).lu();
+        let n = self.matrices[0].nrows();
+        let mut q = nalgebra::DVector::from_element(n, Complex::new(1.0, 0.0));
+        for _ in 0..3 {
+            q = lu.solve(&q).expect("a factor of the dynamic stiffness near, not at, its zero");
+            q /= Complex::new(q.norm(), 0.0);
+        }
+        q
     }
 
     /// The largest `|i - j|` of an entry of the matrices: the DOFs are numbered link by link and

@@ -339,7 +339,8 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
         let larger = if u.norm_sqr() >= v.norm_sqr() { u } else { v };
         let phase = larger.conj() / Complex::new(larger.norm_sqr().sqrt() * norm, T::ZERO);
         let bases = self.bases(&frames, weights.map(|x| x * phase))?;
-        Ok(ChainMode { frequency: w, fields: frames.fields, bases, chain })
+        let masses = self.links.map(|l| (l.rho_a, l.tip));
+        Ok(ChainMode { frequency: w, fields: frames.fields, bases, masses, chain })
     }
 
     /// The point receptance matrix at `w` at the point `s` of link `k` (damped by the links' loss
