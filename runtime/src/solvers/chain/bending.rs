@@ -686,14 +686,18 @@ fn chain_at<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
 
 /// The chain at `pose` below its critical speed: the same pose at a constant rate (the Euler
 /// force of an angular acceleration is circulatory: stability is the conservative pose's) has a
-/// positive static stiffness ([`BendingChain::check_stable`]). What every solver of the chain
+/// positive static stiffness ([`BendingChain::check_stable`]; a count at `w = 0`, of about the
+/// cost of two receptances, which a chain at rest needs none of). What every solver of the chain
 /// takes: receptances, spectra, modes and steady state say the same about a pose.
 fn checked<const N: usize, const D: usize, T: Real, Ch: Coupled<N>>(
     pose: &Pose<N, T>,
     payload: Payload<T>,
 ) -> Result<BendingChain<N, T>, Error> {
     let chain = chain_at::<N, D, T, Ch>(pose, payload)?;
-    if chain.acceleration == T::ZERO {
+    if pose.rates[0] == T::ZERO {
+        // At rest (at its constant rate) the static stiffness is the clamped chain's elastic one:
+        // positive, no count needed.
+    } else if chain.acceleration == T::ZERO {
         chain.check_stable::<D, Ch>(pose, payload)?;
     } else {
         let constant_rate = Pose { accelerations: [T::ZERO; N], ..*pose };
