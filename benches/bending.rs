@@ -279,6 +279,13 @@ mod chain {
         bencher.bench_local(|| arm.receptance_matrix(black_box(&pose), black_box(W)));
     }
 
+    /// At rest: no count at `w = 0` proves the pose stable (the turning one's does).
+    #[divan::bench]
+    fn tip_receptance_matrix_2_links_at_rest(bencher: divan::Bencher) {
+        let (arm, pose) = (BendingGripper::new(), Pose::rigid(ANGLES, 0.0));
+        bencher.bench_local(|| arm.receptance_matrix(black_box(&pose), black_box(W)));
+    }
+
     #[divan::bench(sample_count = 20)]
     fn natural_frequencies_6_2_links(bencher: divan::Bencher) {
         let (arm, pose) = (BendingGripper::new(), pose());

@@ -141,6 +141,8 @@ RATIOS = [
     ("ratio.bending_mode_per_fe", "bending/mode_shape_and_energy_shares/6", "bending/finite_elements_mode_24/6", 2),
     ("ratio.bending_chain_receptance_per_fe", "bending/chain/tip_receptance_matrix_2_links",
      "bending/chain/finite_elements_receptance_30", 2),
+    ("ratio.bending_chain_receptance_turning_per_rest", "bending/chain/tip_receptance_matrix_2_links",
+     "bending/chain/tip_receptance_matrix_2_links_at_rest", 2),
     # The time step (benches/motion.rs).
     ("ratio.step_2_links_per_fe", "motion/step_2_links_4_per_link", "motion/finite_elements_2_links_2_per_link", 2),
     ("ratio.step_3_links_per_fe", "motion/step_3_links_4_per_link", "motion/finite_elements_3_links_2_per_link", 2),
