@@ -720,7 +720,7 @@ pub fn count_chain<S: Scalar, const N: usize>(
 /// must be self-adjoint at the real `w`: undamped, `a_uu` and `a_vv` real and
 /// `a_vu = -conj(a_uv)` (on `(U, V)` in rotation, where the couplings are imaginary, or on
 /// `(U, W)`, `V = i W`, where they are real).
-pub fn count_along<S: Scalar>(f: &BeamField<S>, base: Option<Block<S>>) -> Result<(usize, Block<S>), Error> {
+fn count_along<S: Scalar>(f: &BeamField<S>, base: Option<Block<S>>) -> Result<(usize, Block<S>), Error> {
     let real = |x: S| x.conj() == x;
     if f.a_vu != -f.a_uv.conj() || !real(f.a_uu) || !real(f.a_vv) || f.modulus != S::real(S::Real::ONE) {
         return Err(Error::NonFinite { what: "a count of a bending link's field that is not self-adjoint" });
@@ -818,7 +818,7 @@ fn nudged<S: Scalar>(mut node: Block<S>) -> Block<S> {
 }
 
 /// `a - b`.
-pub fn less<S: Scalar>(a: Block<S>, b: &Block<S>) -> Block<S> {
+fn less<S: Scalar>(a: Block<S>, b: &Block<S>) -> Block<S> {
     core::array::from_fn(|i| core::array::from_fn(|j| a[i][j] - b[i][j]))
 }
 
@@ -826,7 +826,7 @@ pub fn less<S: Scalar>(a: Block<S>, b: &Block<S>) -> Block<S> {
 /// link after it, turned by `turn = (cos phi, sin phi)` (the frame after is the one before
 /// turned by `phi`): with `d_before = T d_after`, `T` the turn of `(U, V)` (the slope is the
 /// same in both), the block is `T^T node T`, a congruence, so that its inertia is the same.
-pub fn turned<S: Scalar>(node: &Block<S>, [cos, sin]: [S::Real; 2]) -> Block<S> {
+fn turned<S: Scalar>(node: &Block<S>, [cos, sin]: [S::Real; 2]) -> Block<S> {
     let zero = S::Real::ZERO;
     let t = [[cos, -sin, zero], [sin, cos, zero], [zero, zero, S::Real::ONE]];
     let right: Block<S> = core::array::from_fn(|i| {
@@ -1572,15 +1572,7 @@ impl<T: Real> Cantilever<T> {
     ) -> Result<([State<T>; P], State<T>), Error> {
         let (carried, interiors) = carry_through_points(field, &self.real_clamped_base(), points)?;
         let tip = carried.tip;
-        let rows = self.free_tip(w, &tip);
-        let cross = |a: &[T; 3], b: &[T; 3]| {
-            [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-        };
-        let size = |v: &[T; 3]| v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-        let candidates = [cross(&rows[0], &rows[1]), cross(&rows[1], &rows[2]), cross(&rows[2], &rows[0])];
-        let null = candidates
-            .into_iter()
-            .fold([T::ZERO; 3], |best, c| if size(&c) > size(&best) { c } else { best });
+        let null = super::linalg::null_vector(&self.free_tip(w, &tip));
         let at_tip = state_of(&tip, &null);
         let (u, v) = (at_tip[0], at_tip[2]);
         let norm = u.hypot(v);

@@ -64,6 +64,18 @@ fn eliminate<S: Scalar, const D: usize>(m: [[S; D]; D], b: [S; D], singular: S::
     Some(x)
 }
 
+/// A null vector of the singular 3x3 `m` (of rank two): the largest of the cross products of
+/// two of its rows, each orthogonal (without conjugation) to both.
+pub fn null_vector<S: Scalar>(m: &[[S; 3]; 3]) -> [S; 3] {
+    let cross = |a: &[S; 3], b: &[S; 3]| {
+        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    };
+    let size = |v: &[S; 3]| v.iter().fold(S::Real::ZERO, |acc, x| acc + x.norm_sqr());
+    [cross(&m[0], &m[1]), cross(&m[1], &m[2]), cross(&m[2], &m[0])]
+        .into_iter()
+        .fold([S::real(S::Real::ZERO); 3], |best, c| if size(&c) > size(&best) { c } else { best })
+}
+
 /// Determinant of a 2x2 matrix, `a d - b c`.
 #[inline]
 pub fn det2<S: Scalar>(m: [[S; 2]; 2]) -> S {

@@ -80,8 +80,8 @@ struct Frames<const N: usize, T: Real> {
 /// it from the tip's.
 type Frame<T, const C: usize> = ([State<Complex<T>>; C], beam::Interior<Complex<T>, C>);
 
-/// The frame carried to the last tip, with the last link's field there.
-type AtTip<T> = ([State<Complex<T>>; 3], BeamField<Complex<T>>);
+/// The frame carried to the last tip, with the last link's tip body there.
+type AtTip<T> = ([State<Complex<T>>; 3], Block<Complex<T>>);
 
 /// How near the count isolates each natural frequency before its polish, relative: well above
 /// the count's own resolution near a low frequency in single precision (about 2e-3: the segments'
@@ -89,8 +89,8 @@ type AtTip<T> = ([State<Complex<T>>; 3], BeamField<Complex<T>>);
 /// linear across the bracket.
 const ISOLATION: f64 = 1e-2;
 
-/// Every link's undamped field and tip body at one real frequency.
-type Undamped<const N: usize, T> = ([BeamField<Complex<T>>; N], [Block<Complex<T>>; N]);
+/// Every link's field and tip body at one frequency.
+type Links<const N: usize, T> = ([BeamField<Complex<T>>; N], [Block<Complex<T>>; N]);
 
 /// A chain of bending links at a pose: each link's constants, its field as derived, its steady
 /// axial force and the body at its tip, and the turn of its frame from the one before.
@@ -175,10 +175,50 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
         }
     }
 
-    /// The inertia of the body at link `k`'s tip at `w` (its field `f`: [`Cantilever::body`]).
-    #[inline(always)]
-    fn body(&self, k: usize, w: T, f: &BeamField<Complex<T>>) -> Block<Complex<T>> {
-        self.links[k].body(w, f)
+    /// Every link's field at `i w` with the modulus `modulus(k)`, and the inertia of the body at
+    /// its tip at `w` in that field ([`Cantilever::body`]).
+    fn links_at(&self, w: T, modulus: impl Fn(usize) -> Complex<T>) -> Links<N, T> {
+        let iw = Complex::new(T::ZERO, w);
+        let fields: [BeamField<Complex<T>>; N] = core::array::from_fn(|k| self.field_at(k, iw, modulus(k)));
+        let bodies = core::array::from_fn(|k| self.links[k].body(w, &fields[k]));
+        (fields, bodies)
+    }
+
+    /// The links' fields, damped by their loss factors.
+    fn damped(&self, k: usize) -> Complex<T> {
+        Complex::new(T::ONE, self.loss_factor[k])
+    }
+
+    /// Carries the frame `states` at the base of link `links.start` through the links `links` and
+    /// the joint after each (the fields `fields`, the hubs' inertia `bodies`), keeping each link's
+    /// frame at its tip and at its base in `frames[k]` where `frames` is given: the states at the
+    /// base of link `links.end`, or at the last tip where that is `N`.
+    fn carry_links<const C: usize>(
+        &self,
+        (fields, bodies): &Links<N, T>,
+        links: core::ops::Range<usize>,
+        mut states: [State<Complex<T>>; C],
+        mut frames: Option<&mut [Frame<T, C>; N]>,
+    ) -> Result<[State<Complex<T>>; C], Error> {
+        // Each link with its tip body and the turn into the next one's frame (none past the last):
+        // by iterators, no index for the optimiser to prove in range.
+        let next_turns = self.turns.iter().skip(1).map(Some).chain([None]);
+        let chosen = fields.iter().zip(bodies).zip(next_turns).enumerate().take(links.end).skip(links.start);
+        for (k, ((field, body), turn)) in chosen {
+            let tip = match frames.as_deref_mut().and_then(|frames| frames.get_mut(k)) {
+                Some(slot) => {
+                    let (carried, base) = beam::carry_through(field, &states, T::ZERO)?;
+                    *slot = (carried.tip, base);
+                    carried.tip
+                }
+                None => carry(field, &states)?.tip,
+            };
+            states = match turn {
+                Some(&turn) => tip.map(|y| Self::through_joint(turn, body, &y)),
+                None => tip,
+            };
+        }
+        Ok(states)
     }
 
     /// The state at the base of the link after a joint of the state `y` at the tip of the link
@@ -204,21 +244,11 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
     }
 
     /// The frame carried from the clamped base through every link and joint to the last tip, at
-    /// `i w = iw` with the links' moduli `modulus(k)`, and the last link's field there.
+    /// `w` with the links' moduli `modulus(k)`, and the last link's tip body there.
     fn carried(&self, w: T, modulus: impl Fn(usize) -> Complex<T>) -> Result<AtTip<T>, Error> {
-        let iw = Complex::new(T::ZERO, w);
-        let mut states = self.links[0].clamped_base();
-        let mut k = 0;
-        loop {
-            let field = self.field_at(k, iw, modulus(k));
-            let carried = carry(&field, &states)?;
-            if k + 1 == N {
-                return Ok((carried.tip, field));
-            }
-            let body = self.body(k, w, &field);
-            states = carried.tip.map(|y| Self::through_joint(self.turns[k + 1], &body, &y));
-            k += 1;
-        }
+        let links = self.links_at(w, modulus);
+        let tip = self.carry_links(&links, 0..N, self.links[0].clamped_base(), None)?;
+        Ok((tip, links.1[N - 1]))
     }
 
     /// The characteristic function at the real `w`: the determinant of the last tip's conditions
@@ -226,9 +256,8 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
     /// turn the displacement along one link into one across the next, a quarter period apart in
     /// rotation) and entire, its zeros on the real axis the natural frequencies.
     fn characteristic(&self, w: T) -> Result<Complex<T>, Error> {
-        let (tip, field) = self.carried(w, |_| Complex::new(T::ONE, T::ZERO))?;
-        let last = &self.links[N - 1];
-        Ok(last.tip_determinant(&self.body(N - 1, w, &field), &tip))
+        let (tip, body) = self.carried(w, |_| Complex::new(T::ONE, T::ZERO))?;
+        Ok(self.links[N - 1].tip_determinant(&body, &tip))
     }
 
     /// The zero of the characteristic function next to `estimate` (within `reach` of it,
@@ -273,20 +302,12 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
     /// through it from the clamped base: at its tip, and at its base with the map to it from the
     /// tip's ([`beam::carry_through`]).
     fn frames(&self, w: T, modulus: impl Fn(usize) -> Complex<T>) -> Result<Frames<N, T>, Error> {
-        let iw = Complex::new(T::ZERO, w);
-        let fields: [BeamField<Complex<T>>; N] = core::array::from_fn(|k| self.field_at(k, iw, modulus(k)));
-        let bodies: [Block<Complex<T>>; N] = core::array::from_fn(|k| self.body(k, w, &fields[k]));
+        let links = self.links_at(w, modulus);
         let (zero, one) = (Complex::new(T::ZERO, T::ZERO), Complex::new(T::ONE, T::ZERO));
         let unset = ([[zero; 6]; 3], beam::Interior { frame: [[zero; 6]; 3], map: [[one; 3]; 3] });
         let mut frames = [unset; N];
-        let mut states = self.links[0].clamped_base();
-        for k in 0..N {
-            let (carried, base) = beam::carry_through(&fields[k], &states, T::ZERO)?;
-            frames[k] = (carried.tip, base);
-            if k + 1 < N {
-                states = carried.tip.map(|y| Self::through_joint(self.turns[k + 1], &bodies[k], &y));
-            }
-        }
+        self.carry_links(&links, 0..N, self.links[0].clamped_base(), Some(&mut frames))?;
+        let (fields, bodies) = links;
         Ok(Frames { fields, bodies, frames })
     }
 
@@ -317,18 +338,8 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
     fn mode(&self, w: T, chain: u64) -> Result<ChainMode<N, T>, Error> {
         let frames = self.frames(w, |_| Complex::new(T::ONE, T::ZERO))?;
         let tip = &frames.frames[N - 1].0;
-        // The null vector of the last tip's conditions, from its best-conditioned pair of rows.
-        let rows = self.links[N - 1].tip_conditions(&frames.bodies[N - 1], tip);
-        let cross = |a: &[Complex<T>; 3], b: &[Complex<T>; 3]| {
-            [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-        };
-        let size = |v: &[Complex<T>; 3]| v.iter().fold(T::ZERO, |acc, x| acc + x.norm_sqr());
-        let weights = [cross(&rows[0], &rows[1]), cross(&rows[1], &rows[2]), cross(&rows[2], &rows[0])]
-            .into_iter()
-            .fold(
-                [Complex::new(T::ZERO, T::ZERO); 3],
-                |best, c| if size(&c) > size(&best) { c } else { best },
-            );
+        let weights =
+            super::linalg::null_vector(&self.links[N - 1].tip_conditions(&frames.bodies[N - 1], tip));
         // Normalised at the last tip.
         let at_tip = beam::state_of(tip, &weights);
         let (u, v) = (at_tip[0], at_tip[2]);
@@ -352,7 +363,7 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
         if k >= N {
             return Err(Error::LinkOutOfRange { link: k, links: N });
         }
-        let frames = self.frames(w, |k| Complex::new(T::ONE, self.loss_factor[k]))?;
+        let frames = self.frames(w, |k| self.damped(k))?;
         let last = &self.links[N - 1];
         let weights = last.tip_weights(w, &frames.bodies[N - 1], &frames.frames[N - 1].0)?;
         let mut out = [[Complex::new(T::ZERO, T::ZERO); 2]; 2];
@@ -383,17 +394,11 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
         if j >= N {
             return Err(Error::LinkOutOfRange { link: j, links: N });
         }
-        let iw = Complex::new(T::ZERO, w);
         let zero = Complex::new(T::ZERO, T::ZERO);
-        let fields: [BeamField<Complex<T>>; N] =
-            core::array::from_fn(|k| self.field_at(k, iw, Complex::new(T::ONE, self.loss_factor[k])));
-        let bodies: [Block<Complex<T>>; N] = core::array::from_fn(|k| self.body(k, w, &fields[k]));
+        let links = self.links_at(w, |k| self.damped(k));
         // The clamped base's solutions carried to link j's base.
-        let mut before = self.links[0].clamped_base();
-        for k in 0..j {
-            let carried = carry(&fields[k], &before)?;
-            before = carried.tip.map(|y| Self::through_joint(self.turns[k + 1], &bodies[k], &y));
-        }
+        let before = self.carry_links(&links, 0..j, self.links[0].clamped_base(), None)?;
+        let (fields, bodies) = &links;
         let mut slope = [zero; 6];
         slope[3] = Complex::new(T::ONE, T::ZERO);
         // The slope's share of a state `x = B a + alpha slope` at link j's base: `alpha =
@@ -417,14 +422,7 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
         let one = Complex::new(T::ONE, T::ZERO);
         let unset = ([[zero; 6]; 4], beam::Interior { frame: [[zero; 6]; 4], map: [[one; 4]; 4] });
         let mut frames = [unset; N];
-        let mut states = [before[0], before[1], before[2], slope];
-        for k in j..N {
-            let (carried, base) = beam::carry_through(&fields[k], &states, T::ZERO)?;
-            frames[k] = (carried.tip, base);
-            if k + 1 < N {
-                states = carried.tip.map(|y| Self::through_joint(self.turns[k + 1], &bodies[k], &y));
-            }
-        }
+        self.carry_links(&links, j..N, [before[0], before[1], before[2], slope], Some(&mut frames))?;
         let tip = &frames[N - 1].0;
         let [r0, r1, r2] = self.links[N - 1].tip_conditions(&bodies[N - 1], tip);
         // The slope's share, per unit weight of each of the tip frame's states.
@@ -435,7 +433,7 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
             // Back from the last link to link j, each link after j through its joint onto the
             // tip frame of the one before (by pairs of links: no index for the optimiser to prove).
             let after_j = frames.iter().zip(&self.turns).skip(j + 1);
-            let before = frames.iter().zip(bodies.iter().zip(&fields)).skip(j);
+            let before = frames.iter().zip(bodies.iter().zip(fields.iter())).skip(j);
             for ((frame, turn), (tip_frame, (body, field))) in after_j.zip(before).rev() {
                 let tip_before = Self::back_through_joint(*turn, body, &frame.1.state(&weights));
                 weights = beam::weights_on(field, &tip_frame.0, &tip_before)?;
@@ -535,25 +533,16 @@ impl<const N: usize, T: Real> BendingChain<N, T> {
     /// the last tip along and across the last link per unit harmonic force along and across it,
     /// `[[along/along, along/across], [across/along, across/across]]`, m/N.
     pub(super) fn tip_receptance(&self, w: T) -> Result<[[Complex<T>; 2]; 2], Error> {
-        let (tip, field) = self.carried(w, |k| Complex::new(T::ONE, self.loss_factor[k]))?;
+        let (tip, body) = self.carried(w, |k| self.damped(k))?;
         let last = &self.links[N - 1];
-        let body = self.body(N - 1, w, &field);
         let response = last.tip_response(w, &body, &tip)?;
         let finite = |z: &Complex<T>| z.re.is_finite() && z.im.is_finite();
         if response.iter().flatten().all(finite) { Ok(response) } else { Err(overflow()) }
     }
 
-    /// The undamped field and tip body of every link at the real `w`, on `(U, V)`.
-    fn undamped(&self, w: T) -> Undamped<N, T> {
-        let (iw, one) = (Complex::new(T::ZERO, w), Complex::new(T::ONE, T::ZERO));
-        let fields: [BeamField<Complex<T>>; N] = core::array::from_fn(|k| self.field_at(k, iw, one));
-        let bodies = core::array::from_fn(|k| self.body(k, w, &fields[k]));
-        (fields, bodies)
-    }
-
     /// The number of natural frequencies below `w` ([`count_chain`]).
     fn count_below(&self, w: T) -> Result<usize, Error> {
-        let (fields, bodies) = self.undamped(w);
+        let (fields, bodies) = self.links_at(w, |_| Complex::new(T::ONE, T::ZERO));
         count_chain(&fields, &bodies, &self.turns)
     }
 
