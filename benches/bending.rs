@@ -4,6 +4,8 @@
 
 #[path = "../tests/support/beam_fe.rs"]
 mod beam_fe;
+#[path = "../tests/support/bending_chains.rs"]
+mod bending_chains;
 
 use beam_fe::RotatingBeam;
 use divan::black_box;
@@ -237,31 +239,9 @@ mod payload {
 /// at 8 rad/s, and three unlike links.
 mod chain {
     use super::beam_fe::{BeamChain, RotatingBeam};
+    use super::bending_chains::{BendingGripper, GRIPPER, GRIPPER_HUB, ThreeUnlike};
     use divan::black_box;
     use transflex::Pose;
-
-    transflex::chain! {
-        /// A bending arm with a motor hub at its elbow and a gripper's payload.
-        pub struct BendingGripper {
-            base: fixed,
-            link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.8, I = 1.2e-9),
-            hub(m = 0.4, J = 2e-4),
-            link fore(E = 200e9, rho = 7800.0, A = 4e-5, l = 0.6, I = 2.5e-10),
-            payload(m = 0.3, J = 1e-4),
-        }
-    }
-
-    transflex::chain! {
-        /// Three unlike links, two hubs.
-        pub struct ThreeUnlike {
-            base: fixed,
-            link(E = 70e9, rho = 2700.0, A = 1.2e-4, l = 0.7, I = 2e-9),
-            hub(m = 0.5, J = 3e-4),
-            link(E = 110e9, rho = 4400.0, A = 6e-5, l = 0.5, I = 6e-10),
-            hub(m = 0.2),
-            link(E = 70e9, rho = 2700.0, A = 4e-5, l = 0.35, I = 2e-10),
-        }
-    }
 
     const ANGLES: [f64; 2] = [0.3, 1.2];
     const RATE: f64 = 8.0;
@@ -309,19 +289,21 @@ mod chain {
     /// axial elements: the solve is what is timed).
     #[divan::bench(sample_count = 10)]
     fn finite_elements_receptance_30(bencher: divan::Bencher) {
-        let beam = |ea: f64, ei: f64, rho_a: f64, l: f64, tip_mass: f64, tip_inertia: f64| RotatingBeam {
-            ea,
-            ei,
-            rho_a,
-            l,
-            rate: RATE,
-            tip_mass,
-            tip_inertia,
-        };
-        let links = vec![
-            beam(70e9 * 1e-4, 70e9 * 1.2e-9, 0.27, 0.8, 0.4, 2e-4),
-            beam(200e9 * 4e-5, 200e9 * 2.5e-10, 7800.0 * 4e-5, 0.6, 0.3, 1e-4),
-        ];
+        // The links with their tip bodies: the hub, and the payload as declared.
+        let bodies = [GRIPPER_HUB, [0.3, 1e-4]];
+        let links: Vec<RotatingBeam> = GRIPPER
+            .iter()
+            .zip(bodies)
+            .map(|(&[e, rho, a, l, i], [tip_mass, tip_inertia])| RotatingBeam {
+                ea: e * a,
+                ei: e * i,
+                rho_a: rho * a,
+                l,
+                rate: RATE,
+                tip_mass,
+                tip_inertia,
+            })
+            .collect();
         let tension = |k: usize, s: f64| links[k].steady_force(s);
         let chain = BeamChain { links: links.clone(), angles: ANGLES.to_vec(), tension: &tension };
         bencher.bench_local(|| chain.assembled(black_box(30)).receptance(black_box(W), 0.0));

@@ -6,6 +6,8 @@
 
 #[path = "support/beam_fe.rs"]
 mod beam_fe;
+#[path = "support/bending_chains.rs"]
+mod bending_chains;
 #[path = "support/fe.rs"]
 mod fe;
 #[path = "support/figures.rs"]
@@ -14,6 +16,7 @@ mod figures;
 mod rng;
 
 use beam_fe::{BeamChain, RotatingBeam};
+use bending_chains::{BendingGripper, Constants, GRIPPER, GRIPPER_HUB, THREE, THREE_HUBS, ThreeUnlike};
 use fe::{LinkParams, SteadyAxial};
 use figures::{error, figure};
 use transflex::{Complex, Error, Payload, Pose};
@@ -35,29 +38,6 @@ transflex::chain! {
         link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.4, I = 1e-8 / 12.0),
         link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.4, I = 1e-8 / 12.0),
         link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.4, I = 1e-8 / 12.0),
-    }
-}
-
-transflex::chain! {
-    /// A bending arm with a motor hub at its elbow and a gripper's payload.
-    pub struct BendingGripper {
-        base: fixed,
-        link upper(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.8, I = 1.2e-9),
-        hub(m = 0.4, J = 2e-4),
-        link fore(E = 200e9, rho = 7800.0, A = 4e-5, l = 0.6, I = 2.5e-10),
-        payload(m = 0.3, J = 1e-4),
-    }
-}
-
-transflex::chain! {
-    /// Three unlike links, two hubs.
-    pub struct ThreeUnlike {
-        base: fixed,
-        link(E = 70e9, rho = 2700.0, A = 1.2e-4, l = 0.7, I = 2e-9),
-        hub(m = 0.5, J = 3e-4),
-        link(E = 110e9, rho = 4400.0, A = 6e-5, l = 0.5, I = 6e-10),
-        hub(m = 0.2),
-        link(E = 70e9, rho = 2700.0, A = 4e-5, l = 0.35, I = 2e-10),
     }
 }
 
@@ -89,13 +69,7 @@ transflex::chain! {
     }
 }
 
-/// One link's constants: `[E, rho, A, l, I]`.
-type Constants = [f64; 5];
-
 const TWO: [Constants; 2] = [[70e9, 2700.0, 1e-4, 0.5, 1e-8 / 12.0]; 2];
-const GRIPPER: [Constants; 2] = [[70e9, 2700.0, 1e-4, 0.8, 1.2e-9], [200e9, 7800.0, 4e-5, 0.6, 2.5e-10]];
-const THREE: [Constants; 3] =
-    [[70e9, 2700.0, 1.2e-4, 0.7, 2e-9], [110e9, 4400.0, 6e-5, 0.5, 6e-10], [70e9, 2700.0, 4e-5, 0.35, 2e-10]];
 
 /// The roots `beta L` of the cantilever's `cos x cosh x = -1`, the `n`-th (from 0).
 fn cantilever_root(n: usize) -> f64 {
@@ -227,7 +201,7 @@ fn the_bending_chain_matches_the_finite_elements_at_rest_and_turning() {
         let arm = BendingGripper::new().with_payload(payload).unwrap();
         // Up to past the first bending frequency at rest (about 9 rad/s with no payload).
         let rate = if turning { rng.range(5.0, 40.0) } else { 0.0 };
-        let reference = Reference::of(&GRIPPER, &[[0.4, 2e-4]], payload, rate);
+        let reference = Reference::of(&GRIPPER, &[GRIPPER_HUB], payload, rate);
         let pose = Pose::rigid_of(angles, rate);
         let frequencies: Result<[f64; 6], Error> = arm.natural_frequencies(&pose);
         let Ok(frequencies) = frequencies else {
@@ -239,7 +213,7 @@ fn the_bending_chain_matches_the_finite_elements_at_rest_and_turning() {
             };
             assert!(critical < rate && critical == arm.critical_speed(&angles).unwrap(), "{critical} {rate}");
             let negatives = |rate: f64| {
-                let reference = Reference::of(&GRIPPER, &[[0.4, 2e-4]], payload, rate);
+                let reference = Reference::of(&GRIPPER, &[GRIPPER_HUB], payload, rate);
                 reference.static_negatives(&angles, ELEMENTS)
             };
             let (below, above) = (negatives(critical * (1.0 - 1e-4)), negatives(critical * (1.0 + 1e-4)));
@@ -280,7 +254,7 @@ fn three_unlike_links_match_the_finite_elements() {
         let frequencies: [f64; 6] = ThreeUnlike::new().natural_frequencies(&pose).unwrap();
         let w = 0.5 * (frequencies[2] + frequencies[3]);
         let receptance = ThreeUnlike::new().receptance_matrix(&pose, w).unwrap();
-        let reference = Reference::of(&THREE, &[[0.5, 3e-4], [0.2, 0.0]], Payload::NONE, rate);
+        let reference = Reference::of(&THREE, &THREE_HUBS, Payload::NONE, rate);
         let (fe, count, fe_receptance) = reference.solve(&angles, &frequencies, w, ELEMENTS);
         assert_eq!(count, 5, "{frequencies:?} {fe:?}");
         for (ours, theirs) in frequencies.iter().zip(&fe) {
@@ -368,7 +342,7 @@ fn mode_shapes_match_the_finite_elements() {
     let rate = 9.0;
     let arm = BendingGripper::new();
     let pose = Pose::rigid_of(angles, rate);
-    let reference = Reference::of(&GRIPPER, &[[0.4, 2e-4]], payload, rate);
+    let reference = Reference::of(&GRIPPER, &[GRIPPER_HUB], payload, rate);
     let frequencies: [f64; 6] = arm.natural_frequencies(&pose).unwrap();
     let elements = 60;
     let mut worst_share: f64 = 0.0;
@@ -414,7 +388,7 @@ fn point_receptances_match_the_finite_elements() {
     let chain = ThreeUnlike::new();
     let frequencies: [f64; 3] = chain.natural_frequencies(&pose).unwrap();
     let w = 0.5 * (frequencies[1] + frequencies[2]);
-    let reference = Reference::of(&THREE, &[[0.5, 3e-4], [0.2, 0.0]], Payload::NONE, rate);
+    let reference = Reference::of(&THREE, &THREE_HUBS, Payload::NONE, rate);
     let worst = reference.chain(&angles, |fe| {
         let fe = fe.assembled(RECEPTANCE_ELEMENTS);
         let mut worst: f64 = 0.0;
@@ -444,7 +418,7 @@ fn joint_transmissibilities_match_the_finite_elements() {
     let arm = BendingGripper::new();
     let pose = Pose::rigid_of(angles, rate);
     let frequencies: [f64; 3] = arm.natural_frequencies(&pose).unwrap();
-    let reference = Reference::of(&GRIPPER, &[[0.4, 2e-4]], payload, rate);
+    let reference = Reference::of(&GRIPPER, &[GRIPPER_HUB], payload, rate);
     let worst = reference.chain(&angles, |fe| {
         let mut worst: f64 = 0.0;
         for joint in 0..2 {
@@ -470,7 +444,7 @@ fn the_steady_bending_of_a_bent_turning_chain_matches_the_finite_elements() {
     for (angles, rate) in [([0.0, 0.9, -1.4], 15.0), ([0.3, -0.6, 1.1], 25.0)] {
         let pose = Pose::rigid_of(angles, rate);
         let steady = ThreeUnlike::new().steady_state(&pose).unwrap();
-        let reference = Reference::of(&THREE, &[[0.5, 3e-4], [0.2, 0.0]], Payload::NONE, rate);
+        let reference = Reference::of(&THREE, &THREE_HUBS, Payload::NONE, rate);
         let elements = 40;
         let fe = reference.chain(&angles, |chain| chain.static_bending(elements));
         for (k, &[.., l, _]) in THREE.iter().enumerate() {
@@ -595,7 +569,7 @@ fn the_spectrum_of_500_random_arms_is_certified() {
         let angles = [rng.range(-3.1, 3.1), rng.range(-3.1, 3.1)];
         let arm = BendingGripper::new().with_payload(payload).unwrap();
         let found = arm.natural_frequencies(&Pose::rigid_of(angles, rate));
-        (found, Reference::of(&GRIPPER, &[[0.4, 2e-4]], payload, rate), angles.to_vec())
+        (found, Reference::of(&GRIPPER, &[GRIPPER_HUB], payload, rate), angles.to_vec())
     });
     figure("bending_chain.certified.arms", checked);
     figure("bending_chain.certified.arms_diverging", diverging);
@@ -607,7 +581,7 @@ fn the_spectrum_of_500_random_three_link_chains_is_certified() {
     let (checked, diverging) = certify(500, 0x7468_7265, |rng, rate| {
         let angles = [0.0, rng.range(-3.1, 3.1), rng.range(-3.1, 3.1)];
         let found = ThreeUnlike::new().natural_frequencies(&Pose::rigid_of(angles, rate));
-        (found, Reference::of(&THREE, &[[0.5, 3e-4], [0.2, 0.0]], Payload::NONE, rate), angles.to_vec())
+        (found, Reference::of(&THREE, &THREE_HUBS, Payload::NONE, rate), angles.to_vec())
     });
     figure("bending_chain.certified.three", checked);
     figure("bending_chain.certified.three_diverging", diverging);
