@@ -42,6 +42,17 @@ transflex::chain! {
 }
 
 transflex::chain! {
+    /// `TwoBeams` with a motor at the joint and a gripper at the tip, each with a rotary inertia.
+    pub struct HubbedBeams {
+        base: fixed,
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.5, I = 1e-8 / 12.0),
+        hub(m = 0.3, J = 2e-3),
+        link(E = 70e9, rho = 2700.0, A = 1e-4, l = 0.5, I = 1e-8 / 12.0),
+        payload(m = 0.2, J = 1e-3),
+    }
+}
+
+transflex::chain! {
     /// One beam of `TwoBeams`' whole length.
     pub struct OneBeam {
         base: fixed,
@@ -586,4 +597,36 @@ fn the_spectrum_of_500_random_three_link_chains_is_certified() {
     figure("bending_chain.certified.three", checked);
     figure("bending_chain.certified.three_diverging", diverging);
     assert!(checked >= 450, "{checked}");
+}
+
+#[test]
+fn an_accelerating_chain_at_rest_carries_its_bodies_angular_momentum_at_its_joints() {
+    // At rest, under an angular acceleration alone, the moment at a section is the rate of change
+    // of the angular momentum about it of everything beyond it: the links' `rho A dOmega/dt s`,
+    // the hub's mass at the joint and its rotary inertia, the payload's; so the root moment is
+    // `-(rho A L^3 / 3 + m_h a^2 + J_h + m_p L^2 + J_p) dOmega/dt`, and the fore link's root
+    // moment (beyond the hub) `-(int_a^L rho A s (s - a) ds + m_p L (L - a) + J_p) dOmega/dt`.
+    let (rho_a, a, l): (f64, f64, f64) = (2700.0 * 1e-4, 0.5, 1.0);
+    let ([m_h, j_h], [m_p, j_p]): ([f64; 2], [f64; 2]) = ([0.3, 2e-3], [0.2, 1e-3]);
+    let mut worst: f64 = 0.0;
+    for acceleration in [40.0f64, -250.0] {
+        let pose = Pose::rigid_of([0.3, 0.0], 0.0).with_accelerations([acceleration, 0.0]);
+        let steady = HubbedBeams::new().steady_state(&pose).unwrap();
+        let moment = |k: usize| steady.bending(transflex::Link(k).at(0.0)).unwrap().bending_moment;
+        let root = -(rho_a * l * l * l / 3.0 + m_h * a * a + j_h + m_p * l * l + j_p) * acceleration;
+        // int_a^L s (s - a) ds = (L^3 - a^3) / 3 - a (L^2 - a^2) / 2.
+        let beyond = (l * l * l - a * a * a) / 3.0 - a * (l * l - a * a) / 2.0;
+        let fore = -(rho_a * beyond + m_p * l * (l - a) + j_p) * acceleration;
+        // Up to the Euler force on the steady stretch, of the order of the steady strain
+        // `rho |dOmega/dt| l^2 / E`, which the chain's static problem keeps.
+        let strain = 2700.0 * acceleration.abs() * l * l / 70e9;
+        for (ours, exact) in [(moment(0), root), (moment(1), fore)] {
+            let difference = ((ours - exact) / exact).abs();
+            assert!(difference < strain, "{acceleration}: {ours:e} against {exact:e}");
+            worst = worst.max(difference / strain);
+        }
+    }
+    // The rotary inertias are about one per cent of the moments, a thousand times the steady
+    // strain: a flipped sign or a missing body fails.
+    figure("bending_chain.static_bending.angular_momentum", format!("{worst:.2}"));
 }
